@@ -1,0 +1,50 @@
+# cglab — a computer-graphics lab in one C++ program.
+# Layers, bottom to top: core <- logic libraries <- gl <- labs <- app (see ARCHITECTURE in README).
+cmake_minimum_required(VERSION 3.25)
+project(cglab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(CGLAB_TESTS "Build the GoogleTest suite" ON)
+option(CGLAB_BENCH "Build Google Benchmark programs" ON)
+option(CGLAB_FUZZ "Build libFuzzer targets (clang only)" OFF)
+
+include(cmake/cglab.cmake)
+
+find_package(PkgConfig REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(glfw3 3.3 REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+# Logic libraries (no GL). Each folder owns its CMakeLists.txt.
+set(CGLAB_LOGIC_LIBRARIES core raster rotations helicopter flight raytrace particles curves)
+foreach(lib IN LISTS CGLAB_LOGIC_LIBRARIES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${lib}/CMakeLists.txt)
+    add_subdirectory(src/${lib})
+  endif()
+endforeach()
+add_subdirectory(src/gl)
+add_subdirectory(src/labs)
+add_subdirectory(src/app)
+
+if(CGLAB_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(CGLAB_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+if(CGLAB_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# README command (b): build everything and run the whole test suite with CTest — the release
+# build, then (unless CGLAB_SKIP_ASAN=1) the same suite under ASan + UBSan.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+export EGL_PLATFORM=surfaceless
+cmake --preset release >/dev/null
+cmake --build --preset release
+ctest --preset release
+if [ "${CGLAB_SKIP_ASAN:-0}" != "1" ]; then
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan
+  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --preset asan
+fi

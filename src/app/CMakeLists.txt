@@ -1,0 +1,11 @@
+# app/ — main, command line, launcher window, shot, bench, homework. Subcommands live one per file
+# in commands/ and are listed in command_registry.cpp.
+file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+add_executable(cglab ${CGLAB_APP_SOURCES})
+target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)
+target_include_directories(cglab PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
+cglab_target_options(cglab)
+if(TARGET benchmark::benchmark)
+  target_link_libraries(cglab PRIVATE benchmark::benchmark)
+endif()

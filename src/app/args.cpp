@@ -1,0 +1,134 @@
+// Command-line parsing (see args.h).
+#include "app/args.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/text_input.h"
+
+namespace cglab {
+
+ArgParser::ArgParser(std::string command, std::string usage, std::string description)
+    : command_(std::move(command)), usage_(std::move(usage)), description_(std::move(description)) {}
+
+ArgParser& ArgParser::flag(const std::string& name, const std::string& help) {
+  options_.push_back({name, {}, help, false, false});
+  return *this;
+}
+ArgParser& ArgParser::option(const std::string& name, const std::string& value_name, const std::string& help, bool repeatable) {
+  options_.push_back({name, value_name, help, true, repeatable});
+  return *this;
+}
+ArgParser& ArgParser::positional(const std::string& name, const std::string& help, bool required) {
+  positionals_.push_back({name, help, required});
+  return *this;
+}
+
+const ArgParser::Option* ArgParser::find(const std::string& name) const {
+  for (const auto& o : options_)
+    if (o.name == name) return &o;
+  return nullptr;
+}
+
+void ArgParser::fail(const std::string& message) const {
+  throw UsageError(command_ + ": " + message + " (see 'cglab " + command_ + " --help')");
+}
+
+bool ArgParser::parse(std::span<const std::string> args) {
+  std::size_t next_positional = 0;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string arg = args[i];
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(help_text().c_str(), stdout);
+      return false;
+    }
+    if (arg.size() > 1 && arg[0] == '-' && !parse_double(arg)) {
+      std::string value;
+      bool inline_value = false;
+      if (const auto eq = arg.find('='); eq != std::string::npos && arg.rfind("--", 0) == 0) {
+        value = arg.substr(eq + 1);
+        arg = arg.substr(0, eq);
+        inline_value = true;
+      }
+      const Option* o = find(arg);
+      if (!o) fail("unknown option '" + arg + "'");
+      if (!o->takes_value) {
+        if (inline_value) fail("option '" + arg + "' takes no value");
+        values_[o->name].push_back("");
+        continue;
+      }
+      if (!inline_value) {
+        if (i + 1 >= args.size()) fail("option '" + arg + "' needs a value " + o->value_name);
+        value = args[++i];
+      }
+      auto& list = values_[o->name];
+      if (!o->repeatable && !list.empty()) fail("option '" + arg + "' given twice");
+      list.push_back(value);
+      continue;
+    }
+    if (next_positional >= positionals_.size()) fail("unexpected argument '" + arg + "'");
+    positional_values_[positionals_[next_positional++].name] = arg;
+  }
+  for (std::size_t p = next_positional; p < positionals_.size(); ++p)
+    if (positionals_[p].required) fail("missing " + positionals_[p].name);
+  return true;
+}
+
+bool ArgParser::has(const std::string& name) const { return values_.count(name) > 0; }
+std::string ArgParser::get(const std::string& name, const std::string& fallback) const {
+  const auto it = values_.find(name);
+  return it == values_.end() ? fallback : it->second.back();
+}
+const std::vector<std::string>& ArgParser::all(const std::string& name) const {
+  static const std::vector<std::string> none;
+  const auto it = values_.find(name);
+  return it == values_.end() ? none : it->second;
+}
+std::optional<std::string> ArgParser::positional_value(const std::string& name) const {
+  const auto it = positional_values_.find(name);
+  if (it == positional_values_.end()) return std::nullopt;
+  return it->second;
+}
+
+int ArgParser::get_int(const std::string& name, int fallback, int min, int max) const {
+  if (!has(name)) return fallback;
+  const auto v = parse_integer(get(name), min, max);
+  if (!v) fail(name + " expects an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", found '" + get(name) + "'");
+  return static_cast<int>(*v);
+}
+double ArgParser::get_double(const std::string& name, double fallback) const {
+  if (!has(name)) return fallback;
+  const auto v = parse_double(get(name));
+  if (!v) fail(name + " expects a finite number, found '" + get(name) + "'");
+  return *v;
+}
+std::pair<int, int> ArgParser::get_size(const std::string& name, std::pair<int, int> fallback, int min, int max) const {
+  if (!has(name)) return fallback;
+  const std::string s = get(name);
+  const auto x = s.find_first_of("xX");
+  std::optional<long long> w, h;
+  if (x != std::string::npos) {
+    w = parse_integer(s.substr(0, x), min, max);
+    h = parse_integer(s.substr(x + 1), min, max);
+  }
+  if (!w || !h) fail(name + " expects WxH with each from " + std::to_string(min) + " to " + std::to_string(max) + ", found '" + s + "'");
+  return {static_cast<int>(*w), static_cast<int>(*h)};
+}
+
+std::string ArgParser::help_text() const {
+  std::ostringstream os;
+  os << "usage: cglab " << usage_ << "\n\n" << description_ << "\n";
+  if (!positionals_.empty()) {
+    os << "\narguments:\n";
+    for (const auto& p : positionals_) os << "  " << p.name << std::string(p.name.size() < 22 ? 22 - p.name.size() : 1, ' ') << p.help << "\n";
+  }
+  os << "\noptions:\n";
+  for (const auto& o : options_) {
+    std::string left = o.name + (o.takes_value ? " " + o.value_name : "");
+    os << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << o.help << (o.repeatable ? " (repeatable)" : "") << "\n";
+  }
+  os << "  --help                show this help\n";
+  return os.str();
+}
+
+}  // namespace cglab

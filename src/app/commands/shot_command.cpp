@@ -1,0 +1,58 @@
+// `cglab shot LAB -o OUT.png [--size WxH] [--input "..."] [--frames N]` — renders a lab headlessly
+// exactly as its window draws it (CONTRACTS.md).
+#include <chrono>
+#include <cstdio>
+
+#include "app/args.h"
+#include "app/lab_session.h"
+#include "core/image.h"
+#include "gl/gl.h"
+#include "gl/headless_context.h"
+
+namespace cglab {
+
+namespace {
+
+int print_lists(const ArgParser& parser, Lab& lab) {
+  if (parser.has("--list-actions"))
+    for (const auto& a : lab.controls().actions()) std::printf("%s\n", (a.name + (a.argument.empty() ? "" : ":" + a.argument)).c_str());
+  if (parser.has("--list-parameters"))
+    for (const auto& p : lab.controls().parameters()) std::printf("%s=%s\t%s\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int run_shot_command(std::span<const std::string> args) {
+  ArgParser parser("shot", "shot LAB -o OUT.png [--size WxH] [--input \"ACTION ...\"] [--frames N]",
+                   "Render LAB headlessly (EGL, no display) after applying inputs, and write a PNG.");
+  parser.positional("LAB", "raster, rotations, flight, raytrace or particles")
+      .option("-o", "OUT.png", "output PNG (written atomically)")
+      .option("--size", "WxH", "framebuffer size (default 1280x720)")
+      .option("--frames", "N", "animation frames to run at 1/60 s each (default 1)");
+  add_lab_options(parser);
+  if (!parser.parse(args)) return 0;
+  const auto lab = create_lab(*parser.positional_value("LAB"));
+  if (parser.has("--list-actions") || parser.has("--list-parameters")) return print_lists(parser, *lab);
+  if (!parser.has("-o")) parser.fail("missing -o OUT.png");
+  const auto [width, height] = parser.get_size("--size", {1280, 720}, 2, 8192);
+  const int frames = parser.get_int("--frames", 1, 1, 1000000);
+
+  gl::HeadlessContext context(width, height);
+  lab->setup();
+  const auto replay = apply_lab_options(parser, *lab);
+  std::size_t next_event = 0;
+  for (int frame = 0; frame < frames; ++frame) {
+    while (next_event < replay.size() && replay[next_event].frame <= frame) apply_event(lab->controls(), replay[next_event++].event);
+    lab->update(1.0 / 60.0);
+    glViewport(0, 0, width, height);
+    lab->draw(width, height);
+  }
+  glFinish();
+  const Image image = gl::read_pixels(width, height);
+  lab->teardown();
+  write_png(parser.get("-o"), image);
+  return 0;
+}
+
+}  // namespace cglab

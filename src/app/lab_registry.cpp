@@ -1,0 +1,25 @@
+// The one list of labs. A lab whose create is nullptr is not built yet: the launcher shows it as
+// "coming" and the commands refuse it.
+#include "app/lab_registry.h"
+
+namespace cglab {
+
+namespace {
+const LabInfo kLabs[] = {
+    {"raster", "Scan conversion", "Three clicks make a smoothly colored triangle in a simulated frame buffer", nullptr},
+    {"rotations", "Rotations", "Four helicopters: Euler angles, local matrix, world matrix, quaternion", nullptr},
+    {"flight", "Flight", "Two helicopters with moving parts, follow camera, lights, textures, shadows", nullptr},
+    {"raytrace", "Ray casting", "Whitted ray tracing of scene files and SPD scenes, BVH, threads", nullptr},
+    {"particles", "Particles and curves", "Emitter, attractor, bouncing obstacles, Bezier animation", nullptr},
+};
+}  // namespace
+
+std::span<const LabInfo> labs() { return kLabs; }
+
+const LabInfo* find_lab(std::string_view name) {
+  for (const auto& lab : kLabs)
+    if (lab.name == name) return &lab;
+  return nullptr;
+}
+
+}  // namespace cglab

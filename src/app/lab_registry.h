@@ -1,0 +1,16 @@
+// The registration list of labs: adding a lab is a folder under src/labs/ plus one line in
+// lab_registry.cpp.
+#pragma once
+
+#include <span>
+#include <string_view>
+
+#include "labs/lab.h"
+
+namespace cglab {
+
+std::span<const LabInfo> labs();
+// nullptr if no lab has that name; throws UsageError listing the names when `required`.
+const LabInfo* find_lab(std::string_view name);
+
+}  // namespace cglab

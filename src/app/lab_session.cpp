@@ -1,0 +1,63 @@
+// See lab_session.h.
+#include "app/lab_session.h"
+
+#include "app/lab_registry.h"
+#include "core/atomic_file.h"
+#include "core/text_input.h"
+
+namespace cglab {
+
+std::vector<ReplayEvent> read_replay(const std::string& path) {
+  TextInput in = TextInput::open(path, std::size_t(64) << 20);
+  std::vector<ReplayEvent> events;
+  long long last_frame = 0;
+  while (auto line = in.next()) {
+    if (line->tokens.size() != 3 || (line->tokens[1] != "set" && line->tokens[1] != "action"))
+      in.fail(line->number, "expected 'FRAME set KEY=VALUE' or 'FRAME action NAME'");
+    const long long frame = in.integer(*line, 0, "a frame number", 0, 1LL << 40);
+    if (frame < last_frame) in.fail(line->number, "frame numbers must not decrease");
+    last_frame = frame;
+    events.push_back({frame, line->tokens[1] + " " + line->tokens[2]});
+  }
+  return events;
+}
+
+void write_replay(const std::string& path, const std::vector<ReplayEvent>& events) {
+  std::string out = "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG]\n";
+  for (const auto& e : events) out += std::to_string(e.frame) + " " + e.event + "\n";
+  write_file_atomically(path, out);
+}
+
+void apply_event(Controls& controls, const std::string& event) {
+  if (event.rfind("set ", 0) == 0) controls.set(std::string_view(event).substr(4));
+  else if (event.rfind("action ", 0) == 0) controls.invoke(std::string_view(event).substr(7));
+  else throw Error("bad recorded event '" + event + "'");
+}
+
+std::unique_ptr<Lab> create_lab(const std::string& name) {
+  const LabInfo* info = find_lab(name);
+  if (!info || !info->create) {
+    std::string built;
+    for (const auto& l : labs())
+      if (l.create) built += (built.empty() ? "" : ", ") + std::string(l.name);
+    throw UsageError("unknown lab '" + name + "'" + (info ? " (not built yet)" : "") + "; labs: " + (built.empty() ? "none yet" : built));
+  }
+  return info->create();
+}
+
+void add_lab_options(ArgParser& parser) {
+  parser.option("--set", "KEY=VALUE", "set a lab parameter before the first frame", true)
+      .option("--input", "\"ACTION ...\"", "apply the named input actions in order", true)
+      .option("--replay", "FILE", "replay a recorded input file, event by event at its frames")
+      .flag("--list-actions", "print the lab's action names, one a line, and exit")
+      .flag("--list-parameters", "print the lab's parameters (KEY=DEFAULT  help) and exit");
+}
+
+std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab) {
+  for (const auto& assignment : parser.all("--set")) lab.controls().set(assignment);
+  for (const auto& list : parser.all("--input")) lab.controls().invoke_all(list);
+  if (parser.has("--replay")) return read_replay(parser.get("--replay"));
+  return {};
+}
+
+}  // namespace cglab

@@ -1,0 +1,34 @@
+// Driving a lab the same way in a window and headlessly: applying --set/--input/--replay, the
+// recorder, and the fixed-step frame loop that `shot` uses.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/args.h"
+#include "labs/lab.h"
+
+namespace cglab {
+
+// One recorded or replayed event: at frame `frame`, either "set KEY=VALUE" or "action NAME[:ARG]".
+struct ReplayEvent {
+  long long frame = 0;
+  std::string event;
+};
+
+// Reads a replay file (lines "FRAME set KEY=VALUE" / "FRAME action NAME"); FILE:LINE errors.
+std::vector<ReplayEvent> read_replay(const std::string& path);
+void write_replay(const std::string& path, const std::vector<ReplayEvent>& events);
+// Applies one event to a lab's controls (throws cglab::Error on a bad one).
+void apply_event(Controls& controls, const std::string& event);
+
+// Creates the named lab or fails with a usage error listing the built labs.
+std::unique_ptr<Lab> create_lab(const std::string& name);
+
+// The lab-driving options every lab command shares: --set, --input, --replay, --record.
+void add_lab_options(ArgParser& parser);
+// Applies --set (all), then --input (in order). Replay events are returned for frame-wise use.
+std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab);
+
+}  // namespace cglab

@@ -1,0 +1,213 @@
+// Parameter parsing/formatting and action dispatch (see controls.h).
+#include "core/controls.h"
+
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/text_input.h"
+
+namespace cglab {
+
+std::string format_number(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+namespace {
+
+std::string format_short(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.9g", value);
+  return buffer;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+[[noreturn]] void bad_value(const Parameter& p, std::string_view value, const std::string& expected) {
+  throw Error("parameter '" + p.key + "': expected " + expected + ", found '" + std::string(value) + "'");
+}
+
+double parse_in_range(const Parameter& p, std::string_view token, std::string_view whole) {
+  const auto v = parse_double(token);
+  if (!v) bad_value(p, whole, "a finite number");
+  if (*v < p.min || *v > p.max) bad_value(p, whole, "a value from " + format_short(p.min) + " to " + format_short(p.max));
+  return *v;
+}
+
+Vec3d parse_vector(const Parameter& p, std::string_view value) {
+  const auto parts = split_tokens(value, ',');
+  if (parts.size() != 3) bad_value(p, value, "three numbers X,Y,Z");
+  return {parse_in_range(p, parts[0], value), parse_in_range(p, parts[1], value), parse_in_range(p, parts[2], value)};
+}
+
+}  // namespace
+
+std::string Parameter::value() const {
+  switch (kind) {
+    case ParameterKind::Number: return format_short(*number);
+    case ParameterKind::Integer: return std::to_string(*integer);
+    case ParameterKind::Boolean: return *boolean ? "true" : "false";
+    case ParameterKind::Vector3: return format_short(vector->x) + "," + format_short(vector->y) + "," + format_short(vector->z);
+    case ParameterKind::Color: return format_short(color->x) + "," + format_short(color->y) + "," + format_short(color->z);
+    case ParameterKind::Choice: return options.at(static_cast<std::size_t>(*choice));
+  }
+  return {};
+}
+
+Parameter& Controls::add(Parameter p) {
+  if (find_parameter(p.key)) throw Error("parameter '" + p.key + "' declared twice");
+  p.default_value = p.value();
+  parameters_.push_back(std::move(p));
+  return parameters_.back();
+}
+
+Parameter& Controls::number(std::string key, double* value, double min, double max, std::string help) {
+  Parameter p;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Number, p.number = value, p.min = min, p.max = max;
+  return add(std::move(p));
+}
+Parameter& Controls::integer(std::string key, int* value, int min, int max, std::string help) {
+  Parameter p;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Integer, p.integer = value, p.min = min, p.max = max;
+  return add(std::move(p));
+}
+Parameter& Controls::boolean(std::string key, bool* value, std::string help) {
+  Parameter p;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Boolean, p.boolean = value;
+  return add(std::move(p));
+}
+Parameter& Controls::vector3(std::string key, Vec3d* value, double min, double max, std::string help) {
+  Parameter p;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Vector3, p.vector = value, p.min = min, p.max = max;
+  return add(std::move(p));
+}
+Parameter& Controls::color(std::string key, Vec3f* value, std::string help) {
+  Parameter p;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Color, p.color = value, p.min = 0, p.max = 1;
+  return add(std::move(p));
+}
+Parameter& Controls::choice(std::string key, int* value, std::vector<std::string> options, std::string help) {
+  Parameter p;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Choice, p.choice = value, p.options = std::move(options);
+  return add(std::move(p));
+}
+
+Action& Controls::action(std::string name, std::string key, std::string help, std::function<void()> run) {
+  if (find_action(name)) throw Error("action '" + name + "' declared twice");
+  actions_.push_back(Action{std::move(name), std::move(help), std::move(key), {}, [run = std::move(run)](std::string_view) { run(); }});
+  return actions_.back();
+}
+
+Action& Controls::action_with_argument(std::string name, std::string argument, std::string help,
+                                       std::function<void(std::string_view)> run) {
+  if (find_action(name)) throw Error("action '" + name + "' declared twice");
+  actions_.push_back(Action{std::move(name), std::move(help), {}, std::move(argument), std::move(run)});
+  return actions_.back();
+}
+
+const Parameter* Controls::find_parameter(std::string_view key) const {
+  for (const auto& p : parameters_)
+    if (p.key == key) return &p;
+  return nullptr;
+}
+const Action* Controls::find_action(std::string_view name) const {
+  for (const auto& a : actions_)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+const Action* Controls::find_action_by_key(std::string_view key) const {
+  for (const auto& a : actions_)
+    if (!a.key.empty() && a.key == key) return &a;
+  return nullptr;
+}
+
+void Controls::set(std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0) throw Error("expected KEY=VALUE, found '" + std::string(assignment) + "'");
+  set(assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+void Controls::set(std::string_view key, std::string_view value) {
+  const Parameter* found = find_parameter(key);
+  if (!found) {
+    std::string known;
+    for (const auto& p : parameters_) known += (known.empty() ? "" : ", ") + p.key;
+    throw Error("unknown parameter '" + std::string(key) + "'" + (known.empty() ? "" : " (known: " + known + ")"));
+  }
+  const Parameter& p = *found;
+  switch (p.kind) {
+    case ParameterKind::Number: *p.number = parse_in_range(p, value, value); break;
+    case ParameterKind::Integer: {
+      const auto v = parse_integer(value, static_cast<long long>(p.min), static_cast<long long>(p.max));
+      if (!v) bad_value(p, value, "an integer from " + format_short(p.min) + " to " + format_short(p.max));
+      *p.integer = static_cast<int>(*v);
+      break;
+    }
+    case ParameterKind::Boolean: {
+      const std::string v = lower(value);
+      if (v == "true" || v == "on" || v == "1" || v == "yes") *p.boolean = true;
+      else if (v == "false" || v == "off" || v == "0" || v == "no") *p.boolean = false;
+      else bad_value(p, value, "true or false");
+      break;
+    }
+    case ParameterKind::Vector3: *p.vector = parse_vector(p, value); break;
+    case ParameterKind::Color: {
+      const Vec3d c = parse_vector(p, value);
+      *p.color = Vec3f(c);
+      break;
+    }
+    case ParameterKind::Choice: {
+      int index = -1;
+      for (std::size_t i = 0; i < p.options.size(); ++i)
+        if (p.options[i] == value) index = static_cast<int>(i);
+      if (index < 0) {
+        const auto v = parse_integer(value, 0, static_cast<long long>(p.options.size()) - 1);
+        if (v) index = static_cast<int>(*v);
+      }
+      if (index < 0) {
+        std::string names;
+        for (const auto& o : p.options) names += (names.empty() ? "" : "|") + o;
+        bad_value(p, value, "one of " + names);
+      }
+      *p.choice = index;
+      break;
+    }
+  }
+  notify_changed(p);
+}
+
+void Controls::notify_changed(const Parameter& parameter) {
+  if (parameter.on_change) parameter.on_change();
+  if (observer_) observer_("set " + parameter.key + "=" + parameter.value());
+}
+
+void Controls::invoke(std::string_view spec) {
+  const auto colon = spec.find(':');
+  const std::string_view name = spec.substr(0, colon);
+  const std::string_view argument = colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1);
+  const Action* action = find_action(name);
+  if (!action) throw Error("unknown action '" + std::string(name) + "' (see --list-actions)");
+  if (!action->argument.empty() && colon == std::string_view::npos)
+    throw Error("action '" + action->name + "' needs an argument: " + action->name + ":" + action->argument);
+  if (action->argument.empty() && colon != std::string_view::npos)
+    throw Error("action '" + action->name + "' takes no argument");
+  action->run(argument);
+  if (observer_) observer_("action " + std::string(spec));
+}
+
+void Controls::invoke_all(std::string_view list) {
+  for (std::string_view spec : split_tokens(list)) invoke(spec);
+}
+
+void Controls::reset_parameters() {
+  for (const auto& p : parameters_) {
+    set(p.key, p.default_value);
+  }
+}
+
+}  // namespace cglab

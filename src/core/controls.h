@@ -1,0 +1,98 @@
+// Parameters and actions: the one declaration from which every way of driving a lab is made —
+// the ImGui panel, key bindings, `--set KEY=VALUE`, `--input "ACTION ..."`, `--list-actions`,
+// input record/replay, and the tests. A lab declares each parameter (bound to its own variable)
+// and each action once; nothing else lists them again.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "core/math/vec.h"
+
+namespace cglab {
+
+enum class ParameterKind { Number, Integer, Boolean, Vector3, Color, Choice };
+
+struct Parameter {
+  std::string key;    // as typed on the command line: "dt", "light.ambient"
+  std::string help;   // one line, shown as the panel tooltip and in --help
+  ParameterKind kind = ParameterKind::Number;
+  // The lab's own variable; exactly the member matching `kind` is set.
+  double* number = nullptr;
+  int* integer = nullptr;
+  bool* boolean = nullptr;
+  Vec3d* vector = nullptr;
+  Vec3f* color = nullptr;  // linear RGB in [0, 1]
+  int* choice = nullptr;   // index into options
+  std::vector<std::string> options;
+  double min = 0, max = 0;       // range for numbers, integers and vector components
+  bool logarithmic = false;      // slider hint for ranges spanning decades
+  std::string default_value;     // formatted at declaration time; reset() restores it
+  std::function<void()> on_change;  // called after any change made through Controls
+
+  Parameter& with_log_scale() { logarithmic = true; return *this; }
+  Parameter& changed(std::function<void()> f) { on_change = std::move(f); return *this; }
+  std::string value() const;  // formatted as `--set` accepts it
+};
+
+struct Action {
+  std::string name;   // "+X", "heli0.pitch+", "clear"
+  std::string help;
+  std::string key;    // default key: one printable character ("x", "X", "+") or a named key
+                      // ("Left", "Right", "Up", "Down", "PageUp", "PageDown", "Space", "Enter",
+                      // "Tab", "Backspace", "Delete", "Home", "End", "F2" … "F11"); empty for none
+  std::string argument;  // non-empty if the action takes one, describing it: "X,Y"
+  std::function<void(std::string_view argument)> run;
+};
+
+class Controls {
+ public:
+  // Declaring. The variable's current value becomes the default.
+  Parameter& number(std::string key, double* value, double min, double max, std::string help);
+  Parameter& integer(std::string key, int* value, int min, int max, std::string help);
+  Parameter& boolean(std::string key, bool* value, std::string help);
+  Parameter& vector3(std::string key, Vec3d* value, double min, double max, std::string help);
+  Parameter& color(std::string key, Vec3f* value, std::string help);
+  Parameter& choice(std::string key, int* value, std::vector<std::string> options, std::string help);
+  Action& action(std::string name, std::string key, std::string help, std::function<void()> run);
+  Action& action_with_argument(std::string name, std::string argument, std::string help,
+                               std::function<void(std::string_view)> run);
+
+  const std::vector<Parameter>& parameters() const { return parameters_; }
+  const std::vector<Action>& actions() const { return actions_; }
+  const Parameter* find_parameter(std::string_view key) const;
+  const Action* find_action(std::string_view name) const;
+  const Action* find_action_by_key(std::string_view key) const;
+
+  // Driving. Both throw cglab::Error with a one-line message on an unknown name or bad value.
+  // `assignment` is "KEY=VALUE"; vectors and colors as "X,Y,Z", booleans as true/false/on/off/1/0,
+  // choices by option name or index.
+  void set(std::string_view assignment);
+  void set(std::string_view key, std::string_view value);
+  // `spec` is "NAME" or "NAME:ARGUMENT".
+  void invoke(std::string_view spec);
+  // Invokes each whitespace-separated action of a list in order ("+X +Y -Z").
+  void invoke_all(std::string_view list);
+  // Tells the observer (the recorder) about a change made outside set() — by a panel widget.
+  void notify_changed(const Parameter& parameter);
+  void reset_parameters();
+
+  // Every successful set/invoke is reported as it would be written in a replay file:
+  // "set KEY=VALUE" or "action NAME[:ARG]".
+  void set_observer(std::function<void(const std::string& event)> observer) { observer_ = std::move(observer); }
+
+ private:
+  Parameter& add(Parameter p);
+  std::vector<Parameter> parameters_;
+  std::vector<Action> actions_;
+  std::function<void(const std::string&)> observer_;
+};
+
+// "%.17g"-formatting used everywhere a number is printed for a machine (CONTRACTS.md).
+std::string format_number(double value);
+
+}  // namespace cglab

@@ -1,0 +1,11 @@
+# labs/ — one thin front-end per lab, each in its own folder adding its sources to cglab_labs:
+#   target_sources(cglab_labs PRIVATE my_lab.cpp)
+#   target_link_libraries(cglab_labs PUBLIC cglab::mylogic)
+file(GLOB CGLAB_LABS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+cglab_library(labs SOURCES ${CGLAB_LABS_SOURCES} DEPS cglab::gl PkgConfig::IMGUI)
+target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)
+foreach(lab raster rotations flight raytrace particles)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lab}/CMakeLists.txt)
+    add_subdirectory(${lab})
+  endif()
+endforeach()

@@ -1,0 +1,62 @@
+// The one small interface every lab implements. The app owns the window (or the headless
+// context), calls setup() once with a current GL context, then per frame: update(dt), draw(), and
+// — in a window — panel() inside the lab's ImGui window. Everything the user can change or do is
+// declared once in controls() (core/controls.h); the panel, keys, --set, --input, --list-actions
+// and record/replay are all generated from it.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/controls.h"
+
+namespace cglab {
+
+// Mouse input in framebuffer pixels with y from the bottom (as glDrawPixels and glViewport).
+struct MouseEvent {
+  enum class Type { Press, Release, Move, Scroll };
+  Type type = Type::Move;
+  double x = 0, y = 0;
+  int button = 0;  // 0 left, 1 right, 2 middle
+  double scroll = 0;
+  bool shift = false, ctrl = false;
+};
+
+class Lab {
+ public:
+  virtual ~Lab() = default;
+  Lab() = default;
+  Lab(const Lab&) = delete;
+  Lab& operator=(const Lab&) = delete;
+
+  // Creates GL resources; a GL (compatibility) context is current. Called once, before anything else.
+  virtual void setup() {}
+  // Frees GL resources while the context is still current.
+  virtual void teardown() {}
+  Controls& controls() { return controls_; }
+  // Advances animation by dt seconds. Headless shots use dt = 1/60 per frame.
+  virtual void update(double /*dt*/) {}
+  // Draws the whole frame into the current framebuffer (viewport width × height, already set).
+  virtual void draw(int width, int height) = 0;
+  // Extra ImGui widgets below the generated parameter/action panel (labs/panel.h).
+  virtual void panel() {}
+  // Returns true if the lab consumed the event (ImGui gets it first in a window).
+  virtual bool mouse(const MouseEvent& /*event*/) { return false; }
+  // True while the lab wants continuous frames (simulation running, progressive render).
+  virtual bool animating() const { return false; }
+  // One line shown in the status bar of the window ("3 triangles", "12.4 Mrays/s").
+  virtual std::string status() const { return {}; }
+
+ protected:
+  Controls controls_;
+};
+
+// One entry of the registration list (app/lab_registry.cpp).
+struct LabInfo {
+  const char* name;         // "raster"
+  const char* title;        // "Scan conversion"
+  const char* description;  // one line for the launcher
+  std::unique_ptr<Lab> (*create)();  // nullptr: not built yet, shown as "coming"
+};
+
+}  // namespace cglab

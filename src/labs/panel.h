@@ -1,0 +1,13 @@
+// The ImGui panel generated from a lab's Controls: one widget per parameter, one button per
+// action (with its key), a reset button. Labs add their own widgets in Lab::panel().
+#pragma once
+
+#include "core/controls.h"
+
+namespace cglab {
+
+void draw_controls_panel(Controls& controls);
+// Key names as Action::key spells them, for the help overlay and buttons' tooltips.
+void draw_key_help(const Controls& controls);
+
+}  // namespace cglab

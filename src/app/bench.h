@@ -1,0 +1,25 @@
+// `cglab bench WORKLOAD`: fixed, documented workloads that print throughput. Each workload is one
+// function (in its lab's commands/bench_*.cpp) listed in commands/bench_command.cpp.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cglab {
+
+struct BenchResult {
+  std::string name;   // "large-triangles", "peer-llvmpipe-large-triangles"
+  int threads = 1;
+  double value = 0;
+  std::string unit;   // "pixels/s"
+  std::string note;   // free text for the human-readable table (ratio to a peer, …)
+};
+
+struct BenchOptions {
+  int threads = 0;  // --threads N; 0 = the workload's default (usually: 1 and all cores)
+  bool quick = false;  // --quick: a smaller workload for tests (documented per workload)
+};
+
+using BenchFunction = std::vector<BenchResult> (*)(const BenchOptions& options);
+
+}  // namespace cglab

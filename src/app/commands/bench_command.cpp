@@ -1,0 +1,62 @@
+// `cglab bench raster|raytrace|particles [--json] [--threads N] [--quick]` (CONTRACTS.md).
+#include <cstdio>
+#include <thread>
+
+#include "app/args.h"
+#include "app/bench.h"
+#include "core/json.h"
+
+namespace cglab {
+
+namespace {
+
+struct Workload {
+  const char* name;
+  const char* description;
+  BenchFunction run;
+};
+
+// One line per workload, defined in commands/bench_<name>.cpp.
+const std::vector<Workload>& workloads() {
+  static const std::vector<Workload> list = {
+  };
+  return list;
+}
+
+}  // namespace
+
+int run_bench_command(std::span<const std::string> args) {
+  std::string names;
+  for (const auto& w : workloads()) names += (names.empty() ? "" : "|") + std::string(w.name);
+  ArgParser parser("bench", "bench " + (names.empty() ? std::string("WORKLOAD") : names) + " [--json] [--threads N] [--quick]",
+                   "Run a fixed, documented workload and print its throughput (README, 'Benchmarks').");
+  parser.positional("WORKLOAD", "which workload to run")
+      .flag("--json", "print {\"results\": [...]} instead of a table")
+      .option("--threads", "N", "worker threads for the multi-threaded rows (default: all cores)")
+      .flag("--quick", "a small version of the workload (for tests; numbers are not comparable)");
+  if (!parser.parse(args)) return 0;
+  const std::string name = *parser.positional_value("WORKLOAD");
+  const Workload* workload = nullptr;
+  for (const auto& w : workloads())
+    if (name == w.name) workload = &w;
+  if (!workload) parser.fail("unknown workload '" + name + "' (workloads: " + (names.empty() ? "none yet" : names) + ")");
+  BenchOptions options;
+  options.threads = parser.get_int("--threads", 0, 1, 1024);
+  options.quick = parser.has("--quick");
+  const auto results = workload->run(options);
+  if (parser.has("--json")) {
+    JsonWriter json;
+    json.begin_object().key("results").begin_array();
+    for (const auto& r : results)
+      json.begin_object().key("name").value(r.name).key("threads").value(r.threads).key("value").value(r.value).key("unit").value(r.unit).end_object();
+    json.end_array().end_object();
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    std::printf("%-40s %7s %16s  %s\n", "workload", "threads", "value", "unit");
+    for (const auto& r : results)
+      std::printf("%-40s %7d %16.6g  %s%s%s\n", r.name.c_str(), r.threads, r.value, r.unit.c_str(), r.note.empty() ? "" : "   ", r.note.c_str());
+  }
+  return 0;
+}
+
+}  // namespace cglab

@@ -3,6 +3,9 @@ set(CGLAB_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undef
 
 function(cglab_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  # GCC 12 reports false -Wrestrict errors inside libstdc++'s std::string operator+ at -O3
+  # (GCC bug 105329); the warning stays on for clang.
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   if(CGLAB_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=${CGLAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${CGLAB_SANITIZE})

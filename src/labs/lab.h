@@ -9,18 +9,9 @@
 #include <string>
 
 #include "core/controls.h"
+#include "core/mouse_event.h"
 
 namespace cglab {
-
-// Mouse input in framebuffer pixels with y from the bottom (as glDrawPixels and glViewport).
-struct MouseEvent {
-  enum class Type { Press, Release, Move, Scroll };
-  Type type = Type::Move;
-  double x = 0, y = 0;
-  int button = 0;  // 0 left, 1 right, 2 middle
-  double scroll = 0;
-  bool shift = false, ctrl = false;
-};
 
 class Lab {
  public:

@@ -1,5 +1,66 @@
+// `cglab` (launcher) and `cglab gui LAB`: the interactive window; without a display, the launcher
+// says so and renders a gallery of every lab headlessly instead.
+#include <cstdio>
+
 #include "app/args.h"
+#include "app/lab_session.h"
+#include "app/window_shell.h"
+#include "gl/window.h"
+
 namespace cglab {
-int run_launch_command(std::span<const std::string>) { throw Error("window not yet implemented"); }
-int run_gui_command(std::span<const std::string>) { throw Error("window not yet implemented"); }
+
+namespace {
+
+void add_window_options(ArgParser& parser) {
+  parser.option("--size", "WxH", "initial window size (default 1280x720)")
+      .option("--record", "FILE", "record every input action and parameter change to FILE")
+      .option("--frames", "N", "close after N frames (for scripted runs and tests)")
+      .option("--screenshot", "FILE", "with --frames: save the last frame to FILE");
 }
+
+ShellOptions shell_options(const ArgParser& parser) {
+  ShellOptions options;
+  std::tie(options.width, options.height) = parser.get_size("--size", {1280, 720}, 64, 8192);
+  options.record_path = parser.get("--record");
+  options.max_frames = parser.get_int("--frames", 0, 1, 100000000);
+  options.screenshot_path = parser.get("--screenshot");
+  return options;
+}
+
+}  // namespace
+
+int run_launch_command(std::span<const std::string> args) {
+  ArgParser parser("launch", "[launch] [--size WxH] [--gallery DIR]",
+                   "Open the launcher window listing every lab. With no display, render a gallery of every lab to PNG files.");
+  add_window_options(parser);
+  parser.option("--gallery", "DIR", "where the no-display gallery goes (default gallery/)");
+  if (!parser.parse(args)) return 0;
+  if (!gl::Window::display_available()) {
+    const std::string dir = parser.get("--gallery", "gallery");
+    std::printf("cglab: no display (DISPLAY and WAYLAND_DISPLAY are unset), so no window can open.\n"
+                "Rendering every lab headlessly instead, into %s/:\n", dir.c_str());
+    for (const auto& path : render_gallery(dir, 1280, 720)) std::printf("  %s\n", path.c_str());
+    std::printf("Open them with any image viewer; run 'cglab shot LAB -o FILE.png --input \"...\"' for more.\n");
+    return 0;
+  }
+  return run_window_shell(shell_options(parser));
+}
+
+int run_gui_command(std::span<const std::string> args) {
+  ArgParser parser("gui", "gui LAB [--set KEY=VALUE] [--input \"ACTION ...\"] [--replay FILE] [--record FILE]",
+                   "Open one lab in a window (Esc returns to the launcher).");
+  parser.positional("LAB", "raster, rotations, flight, raytrace or particles");
+  add_lab_options(parser);
+  add_window_options(parser);
+  if (!parser.parse(args)) return 0;
+  ShellOptions options = shell_options(parser);
+  options.initial_lab = *parser.positional_value("LAB");
+  create_lab(options.initial_lab);  // fails early, before any window, on an unknown lab
+  options.set = parser.all("--set");
+  options.input = parser.all("--input");
+  if (parser.has("--replay")) options.replay = read_replay(parser.get("--replay"));
+  if (!gl::Window::display_available()) throw Error("no display (DISPLAY is unset): use 'cglab shot " + options.initial_lab + " -o FILE.png' to render headlessly");
+  return run_window_shell(options);
+}
+
+}  // namespace cglab

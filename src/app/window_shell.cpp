@@ -1,0 +1,270 @@
+// The interactive shell (see window_shell.h).
+#include "app/window_shell.h"
+
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl2.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+
+#include "app/lab_registry.h"
+#include "core/image.h"
+#include "gl/gl.h"
+#include "gl/headless_context.h"
+#include "gl/window.h"
+#include "labs/panel.h"
+
+namespace cglab {
+
+namespace {
+
+class Shell {
+ public:
+  explicit Shell(const ShellOptions& options) : options_(options), window_(options.width, options.height, "cglab") {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window_.native_handle(), true);
+    ImGui_ImplOpenGL2_Init();
+    window_.on_key = [this](const std::string& key) { key_pressed(key); };
+    window_.on_mouse = [this](const MouseEvent& e) {
+      if (lab_ && !ImGui::GetIO().WantCaptureMouse) lab_->mouse(e);
+    };
+    if (!options.initial_lab.empty()) {
+      open_lab(options.initial_lab);
+      for (const auto& s : options.set) lab_->controls().set(s);
+      for (const auto& list : options.input) lab_->controls().invoke_all(list);
+    }
+  }
+
+  ~Shell() {
+    close_lab();
+    ImGui_ImplOpenGL2_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+
+  int run() {
+    double last = window_.time();
+    std::size_t next_replay = 0;
+    while (!window_.should_close()) {
+      const bool busy = (lab_ && lab_->animating()) || next_replay < options_.replay.size() || options_.max_frames > 0;
+      window_.process_events(!busy && idle_frames_ > 2);
+      while (next_replay < options_.replay.size() && options_.replay[next_replay].frame <= frame_ && lab_)
+        apply_event(lab_->controls(), options_.replay[next_replay++].event);
+      const double now = window_.time();
+      const double dt = now - last;
+      last = now;
+      frame_times_[frame_count_ % frame_times_.size()] = static_cast<float>(dt * 1000.0);
+      ++frame_count_;
+      render_frame(dt);
+      ++frame_;
+      if (options_.max_frames > 0 && frame_ >= options_.max_frames) {
+        if (!options_.screenshot_path.empty()) save_screenshot(options_.screenshot_path);
+        window_.request_close();
+      }
+      window_.swap_buffers();
+    }
+    if (!options_.record_path.empty()) write_replay(options_.record_path, recorded_);
+    return 0;
+  }
+
+ private:
+  void open_lab(const std::string& name) {
+    close_lab();
+    lab_ = create_lab(name);
+    lab_name_ = name;
+    lab_->setup();
+    lab_->controls().set_observer([this](const std::string& event) { recorded_.push_back({frame_, event}); });
+    window_.set_title("cglab — " + std::string(find_lab(name)->title));
+    idle_frames_ = 0;
+  }
+  void close_lab() {
+    if (!lab_) return;
+    lab_->teardown();
+    lab_.reset();
+    lab_name_.clear();
+    window_.set_title("cglab");
+  }
+
+  void key_pressed(const std::string& key) {
+    idle_frames_ = 0;
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureKeyboard || io.WantTextInput) return;
+    if (key == "F1" || key == "?") { show_help_ = !show_help_; return; }
+    if (key == "F12") { screenshot_requested_ = true; return; }
+    if (key == "Escape") {
+      if (show_help_) show_help_ = false;
+      else close_lab();
+      return;
+    }
+    if (!lab_) return;
+    if (const Action* a = lab_->controls().find_action_by_key(key)) {
+      try {
+        lab_->controls().invoke(a->name);
+      } catch (const std::exception& e) {
+        message_ = e.what();
+      }
+    }
+  }
+
+  void render_frame(double dt) {
+    ImGui_ImplOpenGL2_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const auto [width, height] = window_.framebuffer_size();
+    glViewport(0, 0, width, height);
+    if (lab_) {
+      lab_->update(dt);
+      lab_->draw(width, height);
+      lab_panel();
+    } else {
+      glClearColor(0.11f, 0.12f, 0.14f, 1);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+      launcher();
+    }
+    stats_overlay();
+    if (show_help_) help_overlay();
+    ImGui::Render();
+    // ImGui's GL2 backend sets its own state; the lab sets all of its own each frame.
+    glViewport(0, 0, width, height);
+    ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    if (screenshot_requested_) {
+      screenshot_requested_ = false;
+      std::filesystem::create_directories("screenshots");
+      char stamp[32];
+      const std::time_t t = std::time(nullptr);
+      std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+      save_screenshot("screenshots/cglab-" + (lab_ ? lab_name_ : std::string("launcher")) + "-" + stamp + ".png");
+    }
+    ++idle_frames_;
+  }
+
+  void save_screenshot(const std::string& path) {
+    const auto [width, height] = window_.framebuffer_size();
+    try {
+      write_png(path, gl::read_pixels(width, height));
+      message_ = "saved " + path;
+    } catch (const std::exception& e) {
+      message_ = e.what();
+    }
+    std::fprintf(stderr, "cglab: %s\n", message_.c_str());
+  }
+
+  void launcher() {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.45f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(620, 0));
+    ImGui::Begin("cglab - a computer-graphics lab", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
+    ImGui::TextWrapped("Choose a lab. Each follows one programming assignment of the course; F1 shows its keys, Esc comes back here.");
+    ImGui::Separator();
+    for (const LabInfo& info : labs()) {
+      ImGui::PushID(info.name);
+      const bool built = info.create != nullptr;
+      if (!built) ImGui::BeginDisabled();
+      if (ImGui::Button(info.title, ImVec2(180, 0))) open_lab(info.name);
+      if (!built) ImGui::EndDisabled();
+      ImGui::SameLine();
+      ImGui::TextWrapped("%s%s", info.description, built ? "" : "  (coming)");
+      ImGui::PopID();
+    }
+    ImGui::End();
+  }
+
+  void lab_panel() {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - 10, vp->WorkPos.y + 10), ImGuiCond_FirstUseEver, ImVec2(1, 0));
+    ImGui::SetNextWindowSize(ImVec2(360, vp->WorkSize.y * 0.8f), ImGuiCond_FirstUseEver);
+    ImGui::Begin(find_lab(lab_name_)->title);
+    try {
+      draw_controls_panel(lab_->controls());
+      lab_->panel();
+    } catch (const std::exception& e) {
+      message_ = e.what();
+    }
+    ImGui::End();
+  }
+
+  void stats_overlay() {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.55f);
+    ImGui::Begin("##stats", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                                          ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::Text("%.0f fps  %.2f ms/frame   F1 help  F12 screenshot%s", io.Framerate, 1000.0f / (io.Framerate > 0 ? io.Framerate : 1),
+                lab_ ? "  Esc launcher" : "");
+    ImGui::PlotLines("##frametimes", frame_times_.data(), static_cast<int>(frame_times_.size()),
+                     static_cast<int>(frame_count_ % frame_times_.size()), "frame time (ms)", 0.0f, 50.0f, ImVec2(300, 40));
+    if (lab_) {
+      const std::string status = lab_->status();
+      if (!status.empty()) ImGui::TextUnformatted(status.c_str());
+    }
+    if (!message_.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%s", message_.c_str());
+    ImGui::End();
+  }
+
+  void help_overlay() {
+    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.9f);
+    ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F12  screenshot to screenshots/    Esc  back to the launcher");
+    ImGui::Separator();
+    if (lab_) {
+      ImGui::Text("%s — keys and actions", find_lab(lab_name_)->title);
+      draw_key_help(lab_->controls());
+    } else {
+      ImGui::TextUnformatted("Click a lab in the launcher to open it.");
+    }
+    ImGui::End();
+  }
+
+  ShellOptions options_;
+  gl::Window window_;
+  std::unique_ptr<Lab> lab_;
+  std::string lab_name_;
+  std::vector<ReplayEvent> recorded_;
+  long long frame_ = 0;
+  int idle_frames_ = 0;
+  bool show_help_ = false;
+  bool screenshot_requested_ = false;
+  std::string message_;
+  std::array<float, 120> frame_times_{};
+  std::size_t frame_count_ = 0;
+};
+
+}  // namespace
+
+int run_window_shell(const ShellOptions& options) {
+  Shell shell(options);
+  return shell.run();
+}
+
+std::vector<std::string> render_gallery(const std::string& directory, int width, int height) {
+  std::filesystem::create_directories(directory);
+  std::vector<std::string> written;
+  gl::HeadlessContext context(width, height);
+  for (const LabInfo& info : labs()) {
+    if (!info.create) continue;
+    auto lab = info.create();
+    lab->setup();
+    for (int frame = 0; frame < 30; ++frame) {
+      lab->update(1.0 / 60.0);
+      glViewport(0, 0, width, height);
+      lab->draw(width, height);
+    }
+    glFinish();
+    const std::string path = directory + "/" + info.name + ".png";
+    write_png(path, gl::read_pixels(width, height));
+    lab->teardown();
+    written.push_back(path);
+  }
+  return written;
+}
+
+}  // namespace cglab

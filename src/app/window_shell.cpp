@@ -216,7 +216,7 @@ class Shell {
     ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F12  screenshot to screenshots/    Esc  back to the launcher");
     ImGui::Separator();
     if (lab_) {
-      ImGui::Text("%s — keys and actions", find_lab(lab_name_)->title);
+      ImGui::Text("%s - keys and actions", find_lab(lab_name_)->title);
       draw_key_help(lab_->controls());
     } else {
       ImGui::TextUnformatted("Click a lab in the launcher to open it.");

@@ -35,10 +35,11 @@ int main(int argc, char** argv) {
       std::printf("cglab %s\n", CGLAB_VERSION);
       return 0;
     }
-    std::string name = args.empty() ? "launch" : args[0];
-    if (!args.empty() && args[0].rfind("-", 0) == 0) throw cglab::UsageError("unknown option '" + args[0] + "' (see 'cglab --help')");
+    // No subcommand, or options only: the launcher, which owns those options.
+    const bool launcher = args.empty() || args[0].rfind("-", 0) == 0;
+    const std::string name = launcher ? "launch" : args[0];
     for (const auto& c : cglab::commands()) {
-      if (name == c.name) return c.run(std::span<const std::string>(args).subspan(args.empty() ? 0 : 1));
+      if (name == c.name) return c.run(std::span<const std::string>(args).subspan(launcher ? 0 : 1));
     }
     throw cglab::UsageError("unknown subcommand '" + name + "' (see 'cglab --help')");
   } catch (const cglab::UsageError& e) {

@@ -1,0 +1,98 @@
+// The command line as a user meets it: help, version, one-line errors with exit 2, a window under
+// Xvfb when xvfb-run is installed, the no-display gallery, and record/replay files.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "app/lab_session.h"
+#include "core/error.h"
+
+namespace cglab {
+namespace {
+
+struct Result {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& arguments, const std::string& env = "env -u DISPLAY -u WAYLAND_DISPLAY ") {
+  const std::string command = env + std::string(CGLAB_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, output};
+}
+
+std::string temp_dir() {
+  const auto dir = std::filesystem::temp_directory_path() / ("cglab-cli-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+TEST(AppCli, HelpAndVersion) {
+  auto help = run("--help");
+  EXPECT_EQ(help.status, 0);
+  for (const char* sub : {"gui", "shot", "bench"}) EXPECT_NE(help.output.find(sub), std::string::npos) << sub;
+  auto version = run("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.output.rfind("cglab ", 0), 0u);
+  EXPECT_EQ(run("shot --help").status, 0);
+}
+
+TEST(AppCli, UnknownThingsAreOneLineUsageErrors) {
+  for (const char* bad : {"frobnicate", "--frobnicate", "gui", "shot raster --frobnicate", "shot", "bench nosuch"}) {
+    auto r = run(bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.output;
+    EXPECT_EQ(r.output.rfind("cglab: ", 0), 0u) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  auto lab = run("shot nolab -o /tmp/x.png");
+  EXPECT_EQ(lab.status, 2) << lab.output;
+}
+
+TEST(AppCli, NoDisplayLauncherRendersAGallery) {
+  const std::string dir = temp_dir() + "/gallery";
+  auto r = run("--gallery " + dir);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir));
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) EXPECT_EQ(entry.path().extension(), ".png");
+}
+
+TEST(AppCli, WindowRunsUnderXvfb) {
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const std::string shot = temp_dir() + "/window.png";
+  auto r = run("--frames 3 --screenshot " + shot, "xvfb-run -a -s '-screen 0 1024x768x24' ");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(shot)) << r.output;
+}
+
+TEST(AppReplay, RoundTripAndErrors) {
+  const std::string path = temp_dir() + "/session.replay";
+  const std::vector<ReplayEvent> events = {{0, "action +X"}, {3, "set dt=0.5"}, {3, "action click:4,5"}};
+  write_replay(path, events);
+  const auto back = read_replay(path);
+  ASSERT_EQ(back.size(), events.size());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    EXPECT_EQ(back[i].frame, events[i].frame);
+    EXPECT_EQ(back[i].event, events[i].event);
+  }
+  std::ofstream(path) << "# comment\n0 action go\n5 jump high\n";
+  try {
+    read_replay(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3);
+  }
+  std::ofstream(path) << "5 action a\n2 action b\n";
+  EXPECT_THROW(read_replay(path), InputError);
+}
+
+}  // namespace
+}  // namespace cglab

@@ -1,0 +1,114 @@
+// Parameters and actions: one declaration drives --set, --input and the recorder.
+#include "core/controls.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace cglab {
+namespace {
+
+struct Fixture : ::testing::Test {
+  double dt = 0.01;
+  int count = 100;
+  bool paused = false;
+  Vec3d wind{0, 0, 0};
+  Vec3f tint{1, 0, 0};
+  int mode = 0;
+  std::vector<std::string> log;
+  Controls c;
+  void SetUp() override {
+    c.number("dt", &dt, 1e-4, 1.0, "time step");
+    c.integer("count", &count, 1, 1000, "particles");
+    c.boolean("paused", &paused, "pause");
+    c.vector3("wind", &wind, -10, 10, "wind velocity");
+    c.color("tint", &tint, "color");
+    c.choice("mode", &mode, {"lines", "points"}, "drawing");
+    c.action("step", "s", "single step", [this] { log.push_back("step"); });
+    c.action_with_argument("click", "X,Y", "a click", [this](std::string_view a) { log.push_back("click " + std::string(a)); });
+  }
+};
+
+TEST_F(Fixture, SetParsesEveryKind) {
+  c.set("dt=0.5");
+  c.set("count=7");
+  c.set("paused=on");
+  c.set("wind=1,-2.5,3e-1");
+  c.set("tint=0,0.5,1");
+  c.set("mode=points");
+  EXPECT_DOUBLE_EQ(dt, 0.5);
+  EXPECT_EQ(count, 7);
+  EXPECT_TRUE(paused);
+  EXPECT_EQ(wind, Vec3d(1, -2.5, 0.3));
+  EXPECT_FLOAT_EQ(tint.y, 0.5f);
+  EXPECT_EQ(mode, 1);
+  c.set("mode=0");
+  EXPECT_EQ(mode, 0);
+}
+
+TEST_F(Fixture, SetRefusesBadValuesWithoutChangingThem) {
+  EXPECT_THROW(c.set("dt=2"), Error);          // out of range
+  EXPECT_THROW(c.set("dt=nan"), Error);
+  EXPECT_THROW(c.set("dt=1e999"), Error);
+  EXPECT_THROW(c.set("count=1.5"), Error);
+  EXPECT_THROW(c.set("wind=1,2"), Error);
+  EXPECT_THROW(c.set("paused=maybe"), Error);
+  EXPECT_THROW(c.set("mode=spheres"), Error);
+  EXPECT_THROW(c.set("nosuch=1"), Error);
+  EXPECT_THROW(c.set("dt"), Error);
+  EXPECT_DOUBLE_EQ(dt, 0.01);
+  EXPECT_EQ(count, 100);
+}
+
+TEST_F(Fixture, ResetRestoresDeclaredDefaults) {
+  c.set("dt=0.5");
+  c.set("wind=1,1,1");
+  c.reset_parameters();
+  EXPECT_DOUBLE_EQ(dt, 0.01);
+  EXPECT_EQ(wind, Vec3d(0, 0, 0));
+}
+
+TEST_F(Fixture, InvokeRunsActionsInOrderAndChecksArguments) {
+  c.invoke_all("step click:3,4  step");
+  EXPECT_EQ(log, (std::vector<std::string>{"step", "click 3,4", "step"}));
+  EXPECT_THROW(c.invoke("click"), Error);
+  EXPECT_THROW(c.invoke("step:1"), Error);
+  EXPECT_THROW(c.invoke("jump"), Error);
+  EXPECT_EQ(c.find_action_by_key("s")->name, "step");
+}
+
+TEST_F(Fixture, ObserverSeesReplayableEvents) {
+  std::vector<std::string> events;
+  c.set_observer([&](const std::string& e) { events.push_back(e); });
+  c.set("dt=0.25");
+  c.invoke("click:1,2");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0], "set dt=0.25");
+  EXPECT_EQ(events[1], "action click:1,2");
+  // Replaying the recorded events on a fresh declaration reproduces the state.
+  dt = 0.01;
+  log.clear();
+  c.set_observer(nullptr);
+  c.set(events[0].substr(4));
+  c.invoke(events[1].substr(7));
+  EXPECT_DOUBLE_EQ(dt, 0.25);
+  EXPECT_EQ(log, std::vector<std::string>{"click 1,2"});
+}
+
+TEST(ControlsDeclaration, DuplicateNamesAreRefused) {
+  Controls c;
+  double a = 0;
+  c.number("a", &a, 0, 1, "");
+  EXPECT_THROW(c.number("a", &a, 0, 1, ""), Error);
+  c.action("go", "", "", [] {});
+  EXPECT_THROW(c.action("go", "", "", [] {}), Error);
+}
+
+TEST(FormatNumber, SeventeenDigitsRoundTrip) {
+  const double values[] = {0.1, 1.0 / 3.0, -2.5e-300, 6.02214076e23, 0.0};
+  for (double v : values) EXPECT_EQ(std::stod(format_number(v)), v);
+  EXPECT_EQ(format_number(0.1), "0.10000000000000001");
+}
+
+}  // namespace
+}  // namespace cglab

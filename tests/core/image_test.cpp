@@ -1,0 +1,102 @@
+// Image I/O: PNG round trips (8-bit and 16-bit), PPM P3/P6 reading, atomic writes.
+#include "core/image.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace cglab {
+namespace {
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cglab-test-" + std::to_string(::getpid()) + "-" + name)).string();
+}
+
+void write_raw(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+TEST(Image, PngRoundTripIsExact) {
+  Image img(5, 3, 3);
+  for (std::size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = static_cast<std::uint8_t>(i * 17);
+  const auto path = temp_path("rt.png");
+  write_png(path, img);
+  const Image back = read_image(path);
+  EXPECT_EQ(back.width, 5);
+  EXPECT_EQ(back.height, 3);
+  EXPECT_EQ(back.pixels, img.pixels);
+  std::filesystem::remove(path);
+}
+
+TEST(Image, Gray16RoundTripKeepsFullRange) {
+  std::vector<std::uint16_t> ids = {0, 1, 255, 256, 65535, 1234};
+  const auto path = temp_path("ids.png");
+  write_png_gray16(path, 3, 2, ids);
+  int w = 0, h = 0;
+  EXPECT_EQ(read_png_gray16(path, &w, &h), ids);
+  EXPECT_EQ(w, 3);
+  EXPECT_EQ(h, 2);
+  std::filesystem::remove(path);
+}
+
+TEST(Image, FlipPutsBottomRowOnTop) {
+  Image img(1, 2, 3);
+  img.at(0, 0)[0] = 10;
+  img.at(0, 1)[0] = 20;
+  const Image f = img.flipped_vertically();
+  EXPECT_EQ(f.at(0, 0)[0], 20);
+  EXPECT_EQ(f.at(0, 1)[0], 10);
+}
+
+TEST(Ppm, ReadsAsciiAndBinaryWithComments) {
+  const auto p3 = temp_path("a.ppm");
+  write_raw(p3, "P3\n# a comment\n2 1\n255\n255 0 0   0 128 255\n");
+  const Image a = read_image(p3);
+  ASSERT_EQ(a.width, 2);
+  EXPECT_EQ(a.pixels, (std::vector<std::uint8_t>{255, 0, 0, 0, 128, 255}));
+  const auto p6 = temp_path("b.ppm");
+  write_raw(p6, std::string("P6 1 1 15\n\x0f\x00\x05", 13));
+  const Image b = read_image(p6);
+  EXPECT_EQ(b.pixels, (std::vector<std::uint8_t>{255, 0, 85}));  // scaled from maxval 15
+  std::filesystem::remove(p3);
+  std::filesystem::remove(p6);
+}
+
+TEST(Ppm, RefusesBrokenFilesWithLineNumbers) {
+  const auto path = temp_path("bad.ppm");
+  write_raw(path, "P3\n2 2\n255\n1 2 3\n4 5 6\n300 0 0\n");
+  try {
+    read_image(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 6) << e.what();
+  }
+  write_raw(path, "P6 100000 100000 255\n");
+  EXPECT_THROW(read_image(path), InputError);  // size refused before any allocation
+  write_raw(path, "P6 4 4 255\nabc");
+  EXPECT_THROW(read_image(path), InputError);  // truncated
+  std::filesystem::remove(path);
+}
+
+TEST(AtomicFile, ReplacesWholeAndLeavesNoTemporaries) {
+  const auto dir = std::filesystem::path(temp_path("dir"));
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / "out.txt").string();
+  write_file_atomically(path, "first");
+  write_file_atomically(path, "second version");
+  std::ifstream in(path);
+  std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(contents, "second version");
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1);
+  EXPECT_THROW(write_file_atomically((dir / "missing" / "x.txt").string(), "x"), Error);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace cglab

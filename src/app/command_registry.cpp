@@ -7,6 +7,7 @@ int run_launch_command(std::span<const std::string> args);
 int run_gui_command(std::span<const std::string> args);
 int run_shot_command(std::span<const std::string> args);
 int run_bench_command(std::span<const std::string> args);
+int run_curve_command(std::span<const std::string> args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
@@ -14,6 +15,7 @@ const std::vector<Command>& commands() {
       {"gui", "open one lab in a window: cglab gui LAB", run_gui_command},
       {"shot", "render a lab headlessly to PNG: cglab shot LAB -o OUT.png", run_shot_command},
       {"bench", "run a fixed benchmark workload: cglab bench raster|raytrace|particles", run_bench_command},
+      {"curve", "sample a closed Bezier curve: cglab curve sample FILE --steps K", run_curve_command},
   };
   return list;
 }

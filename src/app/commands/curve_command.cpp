@@ -1,0 +1,74 @@
+// `cglab curve sample FILE --steps K [--method direct|forward]` (CONTRACTS.md "Curves"): samples
+// every segment of the closed Bézier curve through a value-set file at t = j/K, j = 0 … K, and
+// prints CSV `segment,t,v0,v1,…` with %.17g numbers.
+#include <cstdio>
+#include <string>
+
+#include "app/args.h"
+#include "curves/bezier_curve.h"
+#include "curves/curve_file.h"
+#include "curves/forward_differences.h"
+
+namespace cglab {
+
+namespace {
+
+void append_row(std::string& out, std::size_t segment, double t, std::span<const double> values) {
+  char buffer[40];
+  out += std::to_string(segment);
+  std::snprintf(buffer, sizeof buffer, ",%.17g", t);
+  out += buffer;
+  for (double v : values) {
+    std::snprintf(buffer, sizeof buffer, ",%.17g", v);
+    out += buffer;
+  }
+  out += '\n';
+}
+
+}  // namespace
+
+int run_curve_command(std::span<const std::string> args) {
+  ArgParser parser("curve", "curve sample FILE --steps K [--method direct|forward]",
+                   "Sample the closed piecewise Bezier curve through the value sets of FILE (one set a line,\n"
+                   "n >= 3) at t = j/K, j = 0..K, on every segment; prints CSV segment,t,v0,v1,...\n"
+                   "forward (default): forward differences restarted at every segment; direct: T*M_B*G_B.");
+  parser.positional("ACTION", "sample")
+      .positional("FILE", "the curve file")
+      .option("--steps", "K", "steps per segment (1 to 10000000)")
+      .option("--method", "direct|forward", "evaluation method (default forward)");
+  if (!parser.parse(args)) return 0;
+  if (*parser.positional_value("ACTION") != "sample") parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: sample)");
+  if (!parser.has("--steps")) parser.fail("missing --steps K");
+  const int steps = parser.get_int("--steps", 0, 1, 10000000);
+  const std::string method = parser.get("--method", "forward");
+  if (method != "direct" && method != "forward") parser.fail("--method must be direct or forward, not '" + method + "'");
+  const auto file = *parser.positional_value("FILE");
+
+  const curves::BezierCurve curve(curves::read_curve_file(file));
+  std::string out = "segment,t";
+  for (std::size_t k = 0; k < curve.dimension(); ++k) out += ",v" + std::to_string(k);
+  out += '\n';
+  std::vector<double> value(curve.dimension());
+  curves::ForwardDifferences differences;
+  for (std::size_t s = 0; s < curve.segment_count(); ++s) {
+    if (method == "forward") differences.start(curve.coefficients(s), steps);
+    for (int j = 0; j <= steps; ++j) {
+      const double t = static_cast<double>(j) / steps;
+      if (method == "forward") {
+        append_row(out, s, t, differences.value());
+        if (j < steps) differences.advance();
+      } else {
+        curve.evaluate(s, t, value);
+        append_row(out, s, t, value);
+      }
+    }
+    if (out.size() > (std::size_t(1) << 22)) {
+      std::fwrite(out.data(), 1, out.size(), stdout);
+      out.clear();
+    }
+  }
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  return std::fflush(stdout) == 0 ? 0 : 1;
+}
+
+}  // namespace cglab

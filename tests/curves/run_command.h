@@ -1,0 +1,44 @@
+// Test helper: runs a shell command (the built cglab, via CGLAB_BINARY) and captures its exit
+// status, stdout and stderr, for the command-line contract tests of curves and particles.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace cglab::testing {
+
+struct CommandResult {
+  int status = -1;  // exit status, or -1 if the command did not exit normally
+  std::string out, err;
+};
+
+inline std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void write_whole_file(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// `arguments` is appended to the cglab path as shell words (callers quote what needs quoting).
+inline CommandResult run_cglab(const std::string& arguments, const std::string& scratch) {
+  const std::string out_path = scratch + ".out", err_path = scratch + ".err";
+  const std::string command = std::string("'") + CGLAB_BINARY + "' " + arguments + " >'" + out_path + "' 2>'" + err_path + "'";
+  const int raw = std::system(command.c_str());
+  CommandResult result;
+  result.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+  result.out = read_whole_file(out_path);
+  result.err = read_whole_file(err_path);
+  std::remove(out_path.c_str());
+  std::remove(err_path.c_str());
+  return result;
+}
+
+}  // namespace cglab::testing

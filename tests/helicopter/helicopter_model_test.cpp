@@ -1,0 +1,106 @@
+// The helicopter model: its hierarchy (subpart origins off the body origin, nested paths, joints)
+// and the shape requirements of Assignments 2 and 3, checked by independent geometry.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "helicopter/helicopter_model.h"
+
+namespace cglab::helicopter {
+namespace {
+
+const Model& model() {
+  static const Model m = make_helicopter_model();
+  return m;
+}
+
+TEST(helicopter_model, body_is_first_and_parents_come_before_children) {
+  const Model& m = model();
+  ASSERT_GE(m.parts.size(), 4u);
+  EXPECT_EQ(m.parts[0].parent, -1);
+  EXPECT_EQ(m.parts[0].path, "");
+  for (std::size_t i = 1; i < m.parts.size(); ++i) {
+    EXPECT_GE(m.parts[i].parent, 0);
+    EXPECT_LT(static_cast<std::size_t>(m.parts[i].parent), i);
+  }
+  EXPECT_EQ(m.parts[m.find("rotor")].path, "mast/rotor");
+  EXPECT_EQ(m.find("mast/rotor"), m.find("rotor"));
+  EXPECT_EQ(m.find("nothing"), m.parts.size());
+}
+
+TEST(helicopter_model, at_least_three_movable_subparts_two_rotating_each_off_the_body_origin) {
+  const Model& m = model();
+  int movable = 0;
+  for (std::size_t i = 1; i < m.parts.size(); ++i) {
+    if (m.parts[i].joint.movable()) ++movable;
+    const Vec3d origin = m.part_to_body(i, m.rest_angles()).translation();
+    EXPECT_GT(length(origin), 0.3) << m.parts[i].path;
+  }
+  EXPECT_GE(movable, 3);
+}
+
+TEST(helicopter_model, part_to_body_composes_the_edges) {
+  const Model& m = model();
+  std::vector<double> angles = m.rest_angles();
+  const std::size_t rotor = m.find("rotor"), mast = m.find("mast");
+  angles[mast] = 10;
+  angles[rotor] = 33;
+  const Mat4d expected = m.parts[mast].attachment * rotation_x(radians(10.0)) * m.parts[rotor].attachment *
+                         rotation_y(radians(33.0));
+  const Mat4d got = m.part_to_body(rotor, angles);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(got(r, c), expected(r, c), 1e-12);
+}
+
+TEST(helicopter_model, opening_the_door_swings_its_back_edge_outward) {
+  const Model& m = model();
+  const std::size_t door = m.find("door");
+  std::vector<double> angles = m.rest_angles();
+  const Bounds b = bounds(m.parts[door].surfaces[0].mesh);
+  const Vec3d back_edge{0, 0, b.max.z};
+  const double closed_x = transform_point(m.part_to_body(door, angles), back_edge).x;
+  angles[door] = m.parts[door].joint.limit(90);
+  const double open_x = transform_point(m.part_to_body(door, angles), back_edge).x;
+  EXPECT_GT(open_x, closed_x + 0.5 * b.max.z);
+}
+
+TEST(helicopter_model, joint_limits_clamp_and_rotors_wrap) {
+  const Model& m = model();
+  EXPECT_EQ(m.parts[m.find("door")].joint.limit(500), m.parts[m.find("door")].joint.max_deg);
+  EXPECT_EQ(m.parts[m.find("door")].joint.limit(-5), m.parts[m.find("door")].joint.min_deg);
+  EXPECT_DOUBLE_EQ(m.parts[m.find("rotor")].joint.limit(370), 10);
+  EXPECT_DOUBLE_EQ(m.parts[m.find("rotor")].joint.limit(-30), 330);
+}
+
+TEST(helicopter_model, fuselage_has_no_radial_symmetry_and_the_nose_points_to_minus_z) {
+  const Surface& hull = model().parts[0].surfaces[0];
+  const Bounds b = bounds(hull.mesh);
+  const Vec3f extent = b.max - b.min;
+  EXPECT_GT(std::abs(extent.x - extent.y), 0.05f);
+  EXPECT_GT(std::abs(extent.y - extent.z), 0.5f);
+  // Fatter toward the nose (−z) than toward the tail: compare widths at z = ∓1.
+  float front = 0, back = 0;
+  for (const auto& v : hull.mesh.vertices) {
+    if (std::abs(v.position.z + 1.0f) < 0.1f) front = std::max(front, v.position.x);
+    if (std::abs(v.position.z - 1.0f) < 0.1f) back = std::max(back, v.position.x);
+  }
+  EXPECT_GT(front, back + 0.1f);
+  // Lab 2 colors: the nose differs from the tail.
+  Vec3f nose_color{}, tail_color{};
+  for (const auto& v : hull.mesh.vertices) {
+    if (v.position.z < b.min.z + 0.05f) nose_color = v.color;
+    if (v.position.z > b.max.z - 0.05f) tail_color = v.color;
+  }
+  EXPECT_GT(length(Vec3d(nose_color - tail_color)), 0.3);
+  EXPECT_EQ(hull.texture, TextureSlot::Fuselage);
+}
+
+TEST(helicopter_model, materials_differ_between_parts) {
+  std::set<std::tuple<float, float, float>> diffuse;
+  for (const auto& p : model().parts)
+    for (const auto& s : p.surfaces) diffuse.insert({s.material.diffuse.x, s.material.diffuse.y, s.material.diffuse.z});
+  EXPECT_GE(diffuse.size(), 5u);
+}
+
+}  // namespace
+}  // namespace cglab::helicopter

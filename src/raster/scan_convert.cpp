@@ -1,0 +1,190 @@
+// Assignment 1's triangle scan conversion (see scan_convert.h for the rules and their exactness).
+#include "raster/scan_convert.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <utility>
+
+#include "core/error.h"
+#include "raster/span_fill.h"
+
+namespace cglab::raster {
+
+namespace {
+
+using i64 = std::int64_t;
+
+// ⌊a / b⌋ for b > 0 (C++ division truncates toward zero).
+i64 floor_div(i64 a, i64 b) {
+  const i64 q = a / b;
+  return (a % b < 0) ? q - 1 : q;
+}
+
+// One edge's intersection with successive scan lines, the spec's DDA: at each line up, x grows by
+// the precomputed ratio dx/dy and the color by dC/dy. x is held exactly as whole + remainder/dy
+// (0 ≤ remainder < dy), the ratio likewise as whole_step + remainder_step/dy; the color in double.
+class EdgeWalk {
+ public:
+  // The edge from `a` to `b` (a.y ≤ b.y) at scan line y, reached analytically rather than by
+  // walking the lines before it. A horizontal edge is only asked for its own line: x = a.x and
+  // a's color, with no ratio computed.
+  EdgeWalk(const Vertex& a, const Vertex& b, int y) : color_(a.color) {
+    const i64 dy = i64(b.y) - a.y, dx = i64(b.x) - a.x;
+    if (dy == 0) {
+      whole_ = a.x;
+      return;
+    }
+    dy_ = dy;
+    inverse_dy_ = 1.0 / double(dy);
+    whole_step_ = floor_div(dx, dy);
+    remainder_step_ = dx - whole_step_ * dy;
+    const Vec3d color_change = b.color - a.color;
+    color_step_ = color_change * inverse_dy_;
+    const i64 lines = i64(y) - a.y;
+    if (lines == 0) {
+      whole_ = a.x;
+      return;
+    }
+    const i64 travel = lines * dx;  // |lines|, |dx| ≤ 2·kMaxCoordinate: exact in 64 bits
+    const i64 q = floor_div(travel, dy);
+    whole_ = a.x + q;
+    remainder_ = travel - q * dy;
+    color_ = a.color + color_change * (double(lines) / double(dy));
+  }
+
+  void next_line() {
+    whole_ += whole_step_;
+    remainder_ += remainder_step_;
+    if (remainder_ >= dy_) {
+      remainder_ -= dy_;
+      ++whole_;
+    }
+    color_ += color_step_;
+  }
+
+  i64 ceil_x() const { return whole_ + (remainder_ != 0); }
+  i64 floor_x() const { return whole_; }
+  double x() const { return double(whole_) + fraction(); }
+  const Vec3d& color() const { return color_; }
+
+  // x(right) − x(left), with the whole parts subtracted exactly first (x may be near ±10^6).
+  friend double distance(const EdgeWalk& left, const EdgeWalk& right) {
+    if (left.whole_ == right.whole_ && left.remainder_ * right.dy_ == right.remainder_ * left.dy_) return 0.0;
+    return double(right.whole_ - left.whole_) + (right.fraction() - left.fraction());
+  }
+  // ⌈x⌉ − x.
+  double lead() const { return remainder_ == 0 ? 0.0 : 1.0 - fraction(); }
+
+ private:
+  double fraction() const { return double(remainder_) * inverse_dy_; }
+
+  i64 whole_ = 0, remainder_ = 0, dy_ = 1, whole_step_ = 0, remainder_step_ = 0;
+  double inverse_dy_ = 0;
+  Vec3d color_, color_step_;
+};
+
+// One scan line's span as the walk sees it, before clipping.
+struct Span {
+  i64 first;          // ⌈xL⌉
+  i64 last;           // ⌊xR⌋
+  double lead;        // ⌈xL⌉ − xL
+  double width;       // xR − xL; exactly 0 when the two coincide
+  Vec3d left_color;   // R_L (and G, B)
+  Vec3d right_color;  // R_R
+};
+
+// Sets the span's pixels that lie in the frame buffer; returns the first and last set (first > last:
+// none). ΔR = (R_R − R_L)/(xR − xL); the first pixel drawn gets R_L + (x_first − xL)·ΔR, which is
+// the spec's R_L + (⌈xL⌉ − xL)·ΔR when the span is not clipped on the left.
+std::pair<int, int> fill_clipped(FrameBuffer& frame, int y, const Span& span) {
+  const i64 first = std::max<i64>(span.first, 0);
+  const i64 last = std::min<i64>(span.last, frame.width() - 1);
+  if (first > last) return {0, -1};
+  // A zero width means xL = xR: at most one pixel, and no direction to interpolate in.
+  const Vec3d delta = span.width > 0 ? (span.right_color - span.left_color) * (1.0 / span.width) : Vec3d{};
+  const double offset = double(first - span.first) + span.lead;
+  const int count = int(last - first + 1);
+  fill_span(frame.row(y) + first * 3, count, make_span_gradient(span.left_color + delta * offset, delta, count));
+  return {int(first), int(last)};
+}
+
+void record(ScanTrace* trace, int y, int half, double x_left, double x_right, std::pair<int, int> drawn) {
+  if (trace) trace->lines.push_back({y, half, x_left, x_right, drawn.first, drawn.second});
+}
+
+// y0 = y1 = y2: "the second half should just draw one line" — the whole segment from the least to
+// the greatest x, colored along it through the middle vertex (there is no unique affine function).
+void draw_horizontal(FrameBuffer& frame, const Vertex* v[3], ScanTrace* trace) {
+  if (v[1]->x < v[0]->x) std::swap(v[0], v[1]);
+  if (v[2]->x < v[1]->x) std::swap(v[1], v[2]);
+  if (v[1]->x < v[0]->x) std::swap(v[0], v[1]);
+  const int y = v[0]->y;
+  auto piece = [&](const Vertex& l, const Vertex& r) {
+    return fill_clipped(frame, y, {l.x, r.x, 0.0, double(r.x) - l.x, l.color, r.color});
+  };
+  const auto low = piece(*v[0], *v[1]);
+  const auto high = piece(*v[1], *v[2]);
+  const std::pair<int, int> drawn = low.first <= low.second ? std::pair{low.first, std::max(low.second, high.second)} : high;
+  record(trace, y, 1, v[0]->x, v[2]->x, drawn);
+}
+
+}  // namespace
+
+void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b, const Vertex& c, ScanTrace* trace) {
+  for (const Vertex* p : {&a, &b, &c})
+    if (std::abs(p->x) > kMaxCoordinate || std::abs(p->y) > kMaxCoordinate)
+      throw Error("triangle vertex (" + std::to_string(p->x) + ", " + std::to_string(p->y) + ") is beyond ±" +
+                  std::to_string(kMaxCoordinate));
+
+  // Order by y by comparing and exchanging pointers; the vertices themselves never move.
+  const Vertex* v[3] = {&a, &b, &c};
+  if (v[1]->y < v[0]->y) std::swap(v[0], v[1]);
+  if (v[2]->y < v[1]->y) std::swap(v[1], v[2]);
+  if (v[1]->y < v[0]->y) std::swap(v[0], v[1]);
+  if (trace) {
+    trace->lines.clear();
+    const Vertex* input[3] = {&a, &b, &c};
+    for (int k = 0; k < 3; ++k) trace->order[k] = int(std::find(input, input + 3, v[k]) - input);
+  }
+  const Vertex &v0 = *v[0], &v1 = *v[1], &v2 = *v[2];
+  const int height = frame.height();
+  if (v2.y < 0 || v0.y >= height) return;  // entirely above or below the frame buffer
+
+  // Side of L02 (directed upward) that vertex 1 lies on: cross(v2 − v0, v1 − v0) > 0 is the left.
+  // Zero area counts as "left", so that R_L then comes from L01/L12, the edges through vertex 1.
+  const i64 side = (i64(v2.x) - v0.x) * (i64(v1.y) - v0.y) - (i64(v2.y) - v0.y) * (i64(v1.x) - v0.x);
+  const bool long_edge_left = side < 0;
+  if (trace) trace->long_edge_left = long_edge_left;
+  if (v0.y == v2.y) {
+    draw_horizontal(frame, v, trace);
+    return;
+  }
+
+  const int y_first = std::max(v0.y, 0), y_last = std::min(v2.y, height - 1);
+  EdgeWalk long_edge(v0, v2, y_first);
+  auto walk = [&](EdgeWalk& short_edge, int half, int y_begin, int y_end) {
+    const EdgeWalk& left = long_edge_left ? long_edge : short_edge;
+    const EdgeWalk& right = long_edge_left ? short_edge : long_edge;
+    for (int y = y_begin; y <= y_end; ++y) {
+      const Span span{left.ceil_x(), right.floor_x(), left.lead(), distance(left, right), left.color(), right.color()};
+      const auto drawn = fill_clipped(frame, y, span);
+      if (trace) record(trace, y, half, left.x(), right.x(), drawn);
+      long_edge.next_line();
+      short_edge.next_line();
+    }
+  };
+  int y = y_first;
+  if (y < v1.y) {  // scan lines y0 … y1−1: L01 and L02 (none when y0 = y1)
+    EdgeWalk edge01(v0, v1, y);
+    const int y_end = std::min(v1.y - 1, y_last);
+    walk(edge01, 0, y, y_end);
+    y = y_end + 1;
+  }
+  if (y <= y_last) {  // scan lines y1 … y2: L12 and L02 (one line when y1 = y2)
+    EdgeWalk edge12(v1, v2, y);
+    walk(edge12, 1, y, y_last);
+  }
+}
+
+}  // namespace cglab::raster

@@ -1,0 +1,4 @@
+# Tests of src/raster (scan conversion), the raster lab and `cglab raster render` / `bench raster`.
+cglab_test(raster_tests
+  SOURCES scan_convert_ascii_test.cpp scan_convert_random_test.cpp span_fill_test.cpp
+  DEPS cglab::raster)

@@ -1,2 +1,2 @@
 # labs/particles — the particles-and-curves front-end (Assignment 5).
-target_link_libraries(cglab_labs PUBLIC cglab::curves)
+target_link_libraries(cglab_labs PUBLIC cglab::particles cglab::curves)

@@ -1,0 +1,51 @@
+// Everything that defines a particle run (Assignment 5 Part I/II; CONTRACTS.md "Particles"): the
+// physics constants, the attractor, the emitter and its randomised ejection, the re-emission
+// distances and the spherical obstacles. The defaults below are the documented defaults of
+// `cglab particles run` and of the lab (assets/particles/default.config lists them all).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/math/vec.h"
+
+namespace cglab::particles {
+
+struct Obstacle {
+  Vec3d center;
+  double radius = 1;
+};
+
+// The four spheres of the default scene (and of `cglab bench particles`).
+std::vector<Obstacle> default_obstacles();
+
+struct ParticleParameters {
+  // Motion (the contract's keys).
+  double dt = 0.01;           // time step Δ of explicit Euler
+  double restitution = 0.6;   // c in v ← v_t − c·v_n
+  double k1 = 12.0;           // attractor strength: a = k1·d/r²
+  double k2 = 0.5;            // viscous drag: a = −(k2/m)(v − v_wind)
+  Vec3d wind{0.0, 0.0, 0.0};  // v_wind
+  Vec3d attractor{2.0, 1.5, 0.0};
+  Vec3d emitter{-2.0, 0.0, 0.0};
+  long long count = 10000;    // particles emitted at the start (ignored with --state-in)
+  double near = 0.15;         // re-emit closer than this to the attractor
+  double far = 20.0;          // re-emit farther than this from the origin
+  bool push_out = false;      // on a collision also move p to the sphere's surface (off: contract)
+  std::vector<Obstacle> obstacles = default_obstacles();
+
+  // Emission ("random velocity, mass and life"): a particle is emitted exactly at the emitter with
+  //   velocity = `velocity` + a vector uniform in the ball of radius `velocity_spread`,
+  //   mass     = `mass` · uniform[1 − mass_spread, 1 + mass_spread),
+  //   life     = integer uniform in [life_min, life_max] steps.
+  // The initial particles get life uniform in [1, life_max] instead, so that they do not all die
+  // on the same step and the emitter settles into a steady stream.
+  Vec3d velocity{1.5, 3.5, 0.0};
+  double velocity_spread = 1.2;
+  double mass = 1.0;
+  double mass_spread = 0.5;
+  int life_min = 150;
+  int life_max = 450;
+};
+
+}  // namespace cglab::particles

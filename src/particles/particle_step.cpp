@@ -1,0 +1,110 @@
+// See particle_step.h.
+#include "particles/particle_step.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+namespace cglab::particles {
+
+namespace {
+
+constexpr std::size_t kBlock = 256;
+
+struct Arrays {
+  double* __restrict px;
+  double* __restrict py;
+  double* __restrict pz;
+  double* __restrict vx;
+  double* __restrict vy;
+  double* __restrict vz;
+  const double* __restrict mass;
+  std::int32_t* __restrict life;
+};
+
+// Steps 1 and 2: forces from the old state, then explicit Euler.
+void integrate(const ParticleParameters& q, Arrays a, std::size_t n) {
+  const double ax = q.attractor.x, ay = q.attractor.y, az = q.attractor.z;
+  const double wx = q.wind.x, wy = q.wind.y, wz = q.wind.z;
+  const double k1 = q.k1, k2 = q.k2, dt = q.dt;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = ax - a.px[i], dy = ay - a.py[i], dz = az - a.pz[i];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    // k1·d/r² with d = (dx,dy,dz)/r is k1·(dx,dy,dz)/r³.
+    const double s = r2 > 0 ? k1 / (r2 * std::sqrt(r2)) : 0.0;
+    const double drag = k2 / a.mass[i];
+    const double old_vx = a.vx[i], old_vy = a.vy[i], old_vz = a.vz[i];
+    const double accx = s * dx - drag * (old_vx - wx);
+    const double accy = s * dy - drag * (old_vy - wy);
+    const double accz = s * dz - drag * (old_vz - wz);
+    a.px[i] += dt * old_vx;
+    a.py[i] += dt * old_vy;
+    a.pz[i] += dt * old_vz;
+    a.vx[i] = old_vx + dt * accx;
+    a.vy[i] = old_vy + dt * accy;
+    a.vz[i] = old_vz + dt * accz;
+  }
+}
+
+// Step 3 for one sphere. With e = p − c, n = e/|e|: v·n < 0 ⇔ v·e < 0, and
+// v_t − c·v_n = v − (1 + c)(v·e)e/|e|², which needs no square root.
+template <bool kPushOut>
+void collide(const Obstacle& o, double restitution, Arrays a, std::size_t n) {
+  const double cx = o.center.x, cy = o.center.y, cz = o.center.z;
+  const double r2 = o.radius * o.radius, bounce = 1.0 + restitution;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ex = a.px[i] - cx, ey = a.py[i] - cy, ez = a.pz[i] - cz;
+    const double e2 = ex * ex + ey * ey + ez * ez;
+    const double ve = a.vx[i] * ex + a.vy[i] * ey + a.vz[i] * ez;
+    const bool hit = e2 < r2 && ve < 0;
+    const double k = hit ? bounce * ve / e2 : 0.0;
+    a.vx[i] -= k * ex;
+    a.vy[i] -= k * ey;
+    a.vz[i] -= k * ez;
+    if constexpr (kPushOut) {
+      const double out = hit ? o.radius / std::sqrt(e2) - 1.0 : 0.0;
+      a.px[i] += out * ex;
+      a.py[i] += out * ey;
+      a.pz[i] += out * ez;
+    }
+  }
+}
+
+// Step 4: lifetimes and the re-emission test, as one flag per particle.
+void age(const ParticleParameters& q, Arrays a, std::size_t n, std::uint8_t* __restrict flags) {
+  const double ax = q.attractor.x, ay = q.attractor.y, az = q.attractor.z;
+  const double far2 = q.far * q.far, near2 = q.near * q.near;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t life = a.life[i] - 1;
+    a.life[i] = life;
+    const double p2 = a.px[i] * a.px[i] + a.py[i] * a.py[i] + a.pz[i] * a.pz[i];
+    const double dx = a.px[i] - ax, dy = a.py[i] - ay, dz = a.pz[i] - az;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const double v2 = a.vx[i] * a.vx[i] + a.vy[i] * a.vy[i] + a.vz[i] * a.vz[i];
+    // Written so that NaN compares false and so flags the particle: !(p2 <= far2), !(v2 <= max).
+    const bool gone = life <= 0 || !(p2 <= far2) || d2 < near2 || !(v2 <= DBL_MAX);
+    flags[i] = gone ? 1 : 0;
+  }
+}
+
+}  // namespace
+
+void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin, std::size_t end,
+                std::vector<std::uint32_t>& to_emit) {
+  std::uint8_t flags[kBlock];
+  for (std::size_t b = begin; b < end; b += kBlock) {
+    const std::size_t n = std::min(kBlock, end - b);
+    const Arrays a{s.px.data() + b, s.py.data() + b, s.pz.data() + b, s.vx.data() + b,
+                   s.vy.data() + b, s.vz.data() + b, s.mass.data() + b, s.life.data() + b};
+    integrate(q, a, n);
+    for (const Obstacle& o : q.obstacles) {
+      if (q.push_out) collide<true>(o, q.restitution, a, n);
+      else collide<false>(o, q.restitution, a, n);
+    }
+    age(q, a, n, flags);
+    for (std::size_t i = 0; i < n; ++i)
+      if (flags[i]) to_emit.push_back(static_cast<std::uint32_t>(b + i));
+  }
+}
+
+}  // namespace cglab::particles

@@ -1,0 +1,56 @@
+// The particle system: state + parameters + the seeded generator + the worker threads. step() runs
+// the contract's step (particle_step.h) over fixed chunks of particles in parallel, then re-emits
+// the particles that died in index order from the one generator — so a run is reproducible byte
+// for byte for a seed, whatever the thread count.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/rng.h"
+#include "particles/particle_parameters.h"
+#include "particles/particle_state.h"
+#include "particles/thread_pool.h"
+
+namespace cglab::particles {
+
+class ParticleSystem {
+ public:
+  // Starts with parameters.count freshly emitted particles. threads: 1 = inline, 0 = all cores.
+  ParticleSystem(const ParticleParameters& parameters, std::uint64_t seed, int threads = 1);
+
+  ParticleParameters& parameters() { return parameters_; }
+  const ParticleParameters& parameters() const { return parameters_; }
+  const ParticleState& state() const { return state_; }
+  ParticleState& state() { return state_; }
+
+  // Replaces the state (e.g. from --state-in); the generator keeps its position.
+  void set_state(ParticleState state) { state_ = std::move(state); }
+  // Reseeds and emits `count` new particles (ids 0 … count-1).
+  void reset(std::uint64_t seed, std::size_t count);
+  // Changes the particle count keeping the existing particles; new ones are emitted now.
+  void resize(std::size_t count);
+
+  void step();
+  // Indices re-emitted by the last step, ascending (the lab starts their motion blur afresh).
+  std::span<const std::uint32_t> last_emitted() const { return emitted_; }
+
+  void set_threads(int threads);
+  int threads() const { return pool_->size(); }
+
+ private:
+  ParticleParameters parameters_;
+  ParticleState state_;
+  Rng rng_;
+  std::unique_ptr<ThreadPool> pool_;
+  std::vector<std::vector<std::uint32_t>> chunk_emits_;
+  std::vector<std::uint32_t> emitted_;
+};
+
+// Particles per parallel task: a fixed size (not count/threads) so that how the work is split
+// never changes the result.
+inline constexpr std::size_t kChunkParticles = 16384;
+
+}  // namespace cglab::particles

@@ -1,0 +1,79 @@
+// See state_csv.h.
+#include "particles/state_csv.h"
+
+#include <charconv>
+#include <cstdint>
+#include <limits>
+#include <unordered_set>
+
+#include "core/text_input.h"
+
+namespace cglab::particles {
+
+namespace {
+
+ParticleState read_state(TextInput& in) {
+  ParticleState s;
+  const auto header = in.next(',');
+  if (!header) in.fail(1, std::string("missing header line '") + kStateCsvHeader + "'");
+  {
+    std::string joined;
+    for (const auto& t : header->tokens) joined += (joined.empty() ? "" : ",") + t;
+    if (joined != kStateCsvHeader) in.fail(header->number, std::string("expected the header '") + kStateCsvHeader + "', found '" + header->text + "'");
+  }
+  std::unordered_set<std::int64_t> ids;
+  while (auto line = in.next(',')) {
+    if (line->tokens.size() != 9)
+      in.fail(line->number, "expected 9 comma-separated fields (" + std::string(kStateCsvHeader) + "), found " + std::to_string(line->tokens.size()));
+    const std::int64_t id = in.integer(*line, 0, "an integer id", std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
+    if (!ids.insert(id).second) in.fail(line->number, "particle id " + std::to_string(id) + " appears twice");
+    const double px = in.number(*line, 1, "px"), py = in.number(*line, 2, "py"), pz = in.number(*line, 3, "pz");
+    const double vx = in.number(*line, 4, "vx"), vy = in.number(*line, 5, "vy"), vz = in.number(*line, 6, "vz");
+    const double mass = in.number(*line, 7, "mass");
+    if (!(mass > 0)) in.fail(line->number, "mass must be > 0, found '" + line->tokens[7] + "'");
+    const auto life = in.integer(*line, 8, "life", 1, std::numeric_limits<std::int32_t>::max());
+    s.id.push_back(id);
+    s.px.push_back(px), s.py.push_back(py), s.pz.push_back(pz);
+    s.vx.push_back(vx), s.vy.push_back(vy), s.vz.push_back(vz);
+    s.mass.push_back(mass);
+    s.life.push_back(static_cast<std::int32_t>(life));
+  }
+  return s;
+}
+
+// %.17g, as std::to_chars in general format with precision 17 is specified to produce.
+void append_number(std::string& out, double v) {
+  char buffer[40];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 17);
+  out.append(buffer, r.ptr);
+}
+
+}  // namespace
+
+ParticleState read_state_csv(const std::string& path) {
+  TextInput in = TextInput::open(path, std::size_t(4) << 30);
+  return read_state(in);
+}
+
+ParticleState parse_state_csv(const std::string& name, const std::string& text) {
+  TextInput in = TextInput::from_string(name, text);
+  return read_state(in);
+}
+
+std::string format_state_csv(const ParticleState& s) {
+  std::string out = std::string(kStateCsvHeader) + "\n";
+  out.reserve(out.size() + s.size() * 160);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    out += std::to_string(s.id[i]);
+    for (const double v : {s.px[i], s.py[i], s.pz[i], s.vx[i], s.vy[i], s.vz[i], s.mass[i]}) {
+      out += ',';
+      append_number(out, v);
+    }
+    out += ',';
+    out += std::to_string(s.life[i]);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace cglab::particles

@@ -1,0 +1,19 @@
+// The particle state CSV of `cglab particles run --state-in/--state-out` (CONTRACTS.md
+// "Particles"): header `id,px,py,pz,vx,vy,vz,mass,life`, then one particle a line; numbers written
+// as %.17g so they round-trip. Reading refuses, with FILE:LINE, a wrong header or field count,
+// non-finite or malformed numbers, mass <= 0, a life that is not an integer >= 1, and repeated ids.
+#pragma once
+
+#include <string>
+
+#include "particles/particle_state.h"
+
+namespace cglab::particles {
+
+inline constexpr const char* kStateCsvHeader = "id,px,py,pz,vx,vy,vz,mass,life";
+
+ParticleState read_state_csv(const std::string& path);
+ParticleState parse_state_csv(const std::string& name, const std::string& text);
+std::string format_state_csv(const ParticleState& state);
+
+}  // namespace cglab::particles

@@ -1,3 +1,6 @@
-cglab_test(core_spine_tests
-  SOURCES controls_test.cpp text_input_test.cpp image_test.cpp rng_test.cpp
-  DEPS cglab::core)
+# core/math tests. Eigen and GLM are independent oracles, used here only (never in src/).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
+cglab_test(core_math_tests
+  SOURCES linear_algebra_test.cpp quaternion_test.cpp rotation_conversions_test.cpp rotation_repair_test.cpp
+  DEPS cglab::core Eigen3::Eigen glm::glm)

@@ -92,6 +92,24 @@ using Mat4d = Mat4<double>;
 template <typename T> constexpr bool operator==(const Mat3<T>& a, const Mat3<T>& b) { return a.c == b.c; }
 template <typename T> constexpr bool operator==(const Mat4<T>& a, const Mat4<T>& b) { return a.c == b.c; }
 
+// Entry-wise sums and scalings (for blends such as re-orthonormalisation's (X + X⁻ᵀ)/2).
+template <typename T> constexpr Mat3<T> operator+(const Mat3<T>& a, const Mat3<T>& b) {
+  Mat3<T> m;
+  for (std::size_t i = 0; i < 9; ++i) m.c[i] = a.c[i] + b.c[i];
+  return m;
+}
+template <typename T> constexpr Mat3<T> operator-(const Mat3<T>& a, const Mat3<T>& b) {
+  Mat3<T> m;
+  for (std::size_t i = 0; i < 9; ++i) m.c[i] = a.c[i] - b.c[i];
+  return m;
+}
+template <typename T> constexpr Mat3<T> operator*(const Mat3<T>& a, T s) {
+  Mat3<T> m;
+  for (std::size_t i = 0; i < 9; ++i) m.c[i] = a.c[i] * s;
+  return m;
+}
+template <typename T> constexpr Mat3<T> operator*(T s, const Mat3<T>& a) { return a * s; }
+
 template <typename T> constexpr Mat3<T> operator*(const Mat3<T>& a, const Mat3<T>& b) {
   Mat3<T> m;
   for (int k = 0; k < 3; ++k)
@@ -121,6 +139,7 @@ template <typename T> constexpr Vec4<T> operator*(const Mat4<T>& a, const Vec4<T
   return out;
 }
 template <typename T> constexpr Mat4<T>& operator*=(Mat4<T>& a, const Mat4<T>& b) { return a = a * b; }
+template <typename T> constexpr Mat3<T>& operator*=(Mat3<T>& a, const Mat3<T>& b) { return a = a * b; }
 
 // Points carry w = 1 (translation applies), directions w = 0 (it does not).
 template <typename T> constexpr Vec3<T> transform_point(const Mat4<T>& m, const Vec3<T>& p) {

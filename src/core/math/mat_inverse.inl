@@ -1,6 +1,8 @@
 // Determinant and general inverse of Mat3/Mat4 by cofactor expansion (included by mat.h).
 #pragma once
 
+#include <limits>
+
 namespace cglab {
 
 // The 2×2 sub-determinants of the top two and bottom two rows (Laplace expansion). The formulas
@@ -28,14 +30,22 @@ template <typename T> struct Mat4Minors {
 
 template <typename T> T determinant(const Mat4<T>& a) { return Mat4Minors<T>(a.c.data()).determinant(); }
 
+// Whether det is far enough from 0 to divide by. Hadamard's inequality bounds |det| by the product
+// of the column lengths (equality for orthogonal columns), so |det| / Π‖column‖ in [0, 1] measures
+// how close the columns are to dependent, independent of the scale of each column: diag(1e6, 1, 1e-6)
+// is as invertible as the identity, while a matrix with two nearly parallel columns is not. (An
+// earlier test compared det with the mean entry to the 4th power and refused such diagonal scalings.)
+template <typename T> bool determinant_is_usable(T det, T column_length_product) {
+  return std::isfinite(det) && det != T(0) && std::isfinite(column_length_product) &&
+         std::abs(det) > column_length_product * T(64) * std::numeric_limits<T>::epsilon();
+}
+
 template <typename T> Mat4<T> inverse(const Mat4<T>& a, bool* ok) {
   const T* m = a.c.data();
   const Mat4Minors<T> k(m);
   const T det = k.determinant();
-  T scale_sum = T(0);
-  for (T v : a.c) scale_sum += std::abs(v);
-  const T mean = scale_sum / T(16);
-  const bool invertible = std::isfinite(det) && det != T(0) && std::abs(det) > mean * mean * mean * mean * T(1e-12);
+  const T column_product = length(a.column(0)) * length(a.column(1)) * length(a.column(2)) * length(a.column(3));
+  const bool invertible = determinant_is_usable(det, column_product);
   if (ok) *ok = invertible;
   if (!invertible) return Mat4<T>::identity();
   const T inv = T(1) / det;
@@ -66,10 +76,7 @@ template <typename T> Mat3<T> inverse(const Mat3<T>& a, bool* ok) {
   const Vec3<T> c0 = a.column(0), c1 = a.column(1), c2 = a.column(2);
   const Vec3<T> r0 = cross(c1, c2), r1 = cross(c2, c0), r2 = cross(c0, c1);
   const T det = dot(c0, r0);
-  T scale_sum = T(0);
-  for (T v : a.c) scale_sum += std::abs(v);
-  const T s = scale_sum / T(9);
-  const bool invertible = std::isfinite(det) && det != T(0) && std::abs(det) > s * s * s * T(1e-12);
+  const bool invertible = determinant_is_usable(det, length(c0) * length(c1) * length(c2));
   if (ok) *ok = invertible;
   if (!invertible) return Mat3<T>::identity();
   return Mat3<T>::from_rows(r0 / det, r1 / det, r2 / det);

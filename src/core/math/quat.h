@@ -14,9 +14,11 @@ template <typename T> struct Quaternion {
   constexpr Quaternion(T w_, const Vec3<T>& v) : w(w_), x(v.x), y(v.y), z(v.z) {}
   constexpr Vec3<T> vector() const { return {x, y, z}; }
   static constexpr Quaternion identity() { return {}; }
-  // The formula from lecture: q = (cos(θ/2), sin(θ/2)·û).
+  // The formula from lecture: q = (cos(θ/2), sin(θ/2)·û). A zero axis names no rotation: the
+  // identity (a bare cos(θ/2) would not be a unit quaternion).
   static Quaternion from_axis_angle(const Vec3<T>& axis, T angle) {
     const Vec3<T> u = normalize(axis);
+    if (u == Vec3<T>{}) return identity();
     return {std::cos(angle / 2), u * std::sin(angle / 2)};
   }
 };
@@ -35,6 +37,10 @@ template <typename T> constexpr Quaternion<T> operator*(const Quaternion<T>& a, 
 template <typename T> constexpr Quaternion<T> operator+(const Quaternion<T>& a, const Quaternion<T>& b) {
   return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
 }
+template <typename T> constexpr Quaternion<T> operator*(T s, const Quaternion<T>& a) { return a * s; }
+template <typename T> constexpr Quaternion<T> operator-(const Quaternion<T>& a, const Quaternion<T>& b) {
+  return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
+}
 template <typename T> constexpr Quaternion<T> operator-(const Quaternion<T>& a) { return {-a.w, -a.x, -a.y, -a.z}; }
 template <typename T> constexpr T dot(const Quaternion<T>& a, const Quaternion<T>& b) {
   return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
@@ -51,6 +57,19 @@ template <typename T> Quaternion<T> inverse(const Quaternion<T>& q) {
   const T n2 = dot(q, q);
   if (!(n2 > T(0))) return Quaternion<T>::identity();
   return conjugate(q) * (T(1) / n2);
+}
+
+// Spherical linear interpolation of unit quaternions along the shorter arc: q1 is negated when
+// q0·q1 < 0 (q and −q are the same rotation), so the result turns by the smaller angle at constant
+// angular speed; t = 0 gives q0, t = 1 gives ±q1. The angle between them on the unit sphere is taken
+// as φ = 2·atan2(|q0 − q1|, |q0 + q1|), accurate for every φ (acos(q0·q1) loses half its digits
+// near 0), so the sine weights need no lerp fallback except at φ = 0 exactly.
+template <typename T> Quaternion<T> slerp(const Quaternion<T>& q0, const Quaternion<T>& q1_in, T t) {
+  const Quaternion<T> q1 = dot(q0, q1_in) < T(0) ? -q1_in : q1_in;
+  const T phi = T(2) * std::atan2(norm(q0 - q1), norm(q0 + q1));
+  const T s = std::sin(phi);
+  if (!(s > T(0))) return q0;
+  return q0 * (std::sin((T(1) - t) * phi) / s) + q1 * (std::sin(t * phi) / s);
 }
 
 // v' = q v q* for unit q, in the expanded form v + 2w(u×v) + 2u×(u×v).

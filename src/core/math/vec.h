@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace cglab {
 
@@ -107,8 +108,27 @@ template <typename T> constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b
 // 2D cross product (z of the 3D one): > 0 when b is counter-clockwise from a.
 template <typename T> constexpr T cross(const Vec2<T>& a, const Vec2<T>& b) { return a.x * b.y - a.y * b.x; }
 
+template <typename T> T max_abs_component(const Vec2<T>& v) { return std::max(std::abs(v.x), std::abs(v.y)); }
+template <typename T> T max_abs_component(const Vec3<T>& v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+template <typename T> T max_abs_component(const Vec4<T>& v) {
+  return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z), std::abs(v.w)});
+}
+
 template <typename V> constexpr auto length_squared(const V& v) { return dot(v, v); }
-template <typename V> auto length(const V& v) { return std::sqrt(dot(v, v)); }
+// Euclidean length. The plain sqrt(v·v) is the fast path; only when v·v under- or overflows
+// (components below ~1e-154 or above ~1e154 in double) is v rescaled by its largest component first,
+// so e.g. length({1e-200, 0, 0}) is 1e-200, not 0.
+template <typename V> auto length(const V& v) {
+  const auto s = dot(v, v);
+  using T = decltype(s);
+  if (std::isnormal(s) && s < std::numeric_limits<T>::max()) return std::sqrt(s);
+  const T m = max_abs_component(v);
+  if (!(m > T(0)) || !std::isfinite(m)) return m;  // zero, inf or NaN: nothing to rescale
+  const V u = v / m;
+  return m * std::sqrt(dot(u, u));
+}
 template <typename V> auto distance(const V& a, const V& b) { return length(a - b); }
 
 // Unit vector in the direction of v. A zero (or non-finite-length) vector has no direction: the
@@ -117,7 +137,11 @@ template <typename V> V normalize(const V& v) {
   const auto len = length(v);
   using T = decltype(len);
   if (!(len > T(0)) || !std::isfinite(len)) return V{};
-  return v / len;
+  if (len >= std::numeric_limits<T>::min() * T(1e4)) return v / len;
+  // A vector near the denormal range: scale it up to a largest component of 1 first, so the
+  // quotient keeps its digits.
+  const V u = v / max_abs_component(v);
+  return u / std::sqrt(dot(u, u));
 }
 
 template <typename V, typename T> constexpr V lerp(const V& a, const V& b, T t) { return a + (b - a) * t; }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "eigen_bridge.h"
 #include "reference_rotations.h"
 #include "core/error.h"
 #include "rotations/drift.h"
@@ -15,15 +16,7 @@ namespace cglab::rotations {
 namespace {
 
 namespace ref = reference;
-
-Eigen::Matrix4d to_eigen(const Mat4d& m) {
-  Eigen::Matrix4d e;
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) e(r, c) = m(r, c);
-  return e;
-}
-Eigen::Matrix3d to_eigen(const Mat3d& m) { return to_eigen(Mat4d::from_linear(m)).topLeftCorner<3, 3>(); }
-Eigen::Vector3d to_eigen(const Vec3d& v) { return {v.x, v.y, v.z}; }
+using test_support::to_eigen;
 
 void apply_all(HelicopterFleet& fleet, const std::vector<ref::Step>& steps) {
   for (const auto& s : steps) {

@@ -1,5 +1,10 @@
 # Shared build settings: warnings as errors on our own code only, and the sanitizer switch.
 set(CGLAB_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+# The libFuzzer build (CGLAB_FUZZ, fuzz/) sanitizes every cglab target like the asan preset unless
+# CGLAB_SANITIZE names others, and instruments it for libFuzzer's coverage feedback.
+if(CGLAB_FUZZ AND NOT CGLAB_SANITIZE)
+  set(CGLAB_SANITIZE "address,undefined")
+endif()
 
 function(cglab_target_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
@@ -9,6 +14,9 @@ function(cglab_target_options target)
   if(CGLAB_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=${CGLAB_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=${CGLAB_SANITIZE})
+  endif()
+  if(CGLAB_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
 

@@ -2,6 +2,7 @@
 #include "core/controls.h"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "core/error.h"
 #include "core/text_input.h"
@@ -19,6 +20,10 @@ namespace {
 std::string format_short(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.9g", value);
+  // Short for people but exact: a value nine digits do not give back is printed in full, so that
+  // a recorded "set KEY=VALUE" replays to the same value and a value on a range's bound (1/3, say)
+  // is not formatted just outside the range and then refused.
+  if (std::strtod(buffer, nullptr) != value) std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return buffer;
 }
 

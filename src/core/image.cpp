@@ -4,6 +4,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <fstream>
@@ -142,42 +143,57 @@ Image read_ppm(const std::string& path) {
   const int width = header_int("width", 1, kMaxImageSide);
   const int height = header_int("height", 1, kMaxImageSide);
   const int maxval = header_int("maximum value", 1, 65535);
-  Image image(width, height, 3);
   const std::size_t count = static_cast<std::size_t>(width) * height * 3;
+  // Pixels are allocated only once the file has shown it holds them (P6) or as they are read
+  // (P3), so a header claiming 16384x16384 in a few bytes allocates nothing big.
+  std::vector<std::uint8_t> pixels;
   auto scale = [maxval](unsigned v) { return static_cast<std::uint8_t>((v * 255u + static_cast<unsigned>(maxval) / 2) / static_cast<unsigned>(maxval)); };
   if (magic == "P6") {
     ++pos;  // the single whitespace byte after maxval
     const std::size_t bytes_per = maxval < 256 ? 1 : 2;
     if (data.size() < pos + count * bytes_per) throw InputError(path, line, "pixel data is truncated (" + std::to_string(count * bytes_per) + " bytes expected)");
+    pixels.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
       unsigned v = static_cast<std::uint8_t>(data[pos + i * bytes_per]);
       if (bytes_per == 2) v = (v << 8) | static_cast<std::uint8_t>(data[pos + i * 2 + 1]);
       if (v > static_cast<unsigned>(maxval)) throw InputError(path, line, "sample exceeds the maximum value");
-      image.pixels[i] = scale(v);
+      pixels[i] = scale(v);
     }
   } else {
+    pixels.reserve(std::min(count, data.size() / 2 + 1));  // a sample takes a digit and a separator
     for (std::size_t i = 0; i < count; ++i) {
       const std::string t = next_token();
       if (t.empty()) throw InputError(path, line, "pixel data is truncated");
       const auto v = parse_integer(t, 0, maxval);
       if (!v) throw InputError(path, line, "expected a sample from 0 to " + std::to_string(maxval) + ", found '" + t.substr(0, 16) + "'");
-      image.pixels[i] = scale(static_cast<unsigned>(*v));
+      pixels.push_back(scale(static_cast<unsigned>(*v)));
     }
   }
+  Image image;
+  image.width = width;
+  image.height = height;
+  image.channels = 3;
+  image.pixels = std::move(pixels);
   return image;
 }
 
 Image read_image(const std::string& path) {
+  bool is_png = false;
   {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "cannot open image");
-    char magic[2] = {0, 0};
-    in.read(magic, 2);
+    char magic[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    in.read(magic, 8);
     if (magic[0] == 'P' && (magic[1] == '3' || magic[1] == '6')) return read_ppm(path);
+    is_png = std::memcmp(magic, "\x89PNG\r\n\x1a\n", 8) == 0;
   }
+  // Only PNG goes to stb_image: its other decoders (TGA has no signature at all) would turn any
+  // stray file into a "texture" and widen what untrusted input can reach.
+  if (!is_png) throw InputError(path, 0, "not a PNG or PPM (P3/P6) image");
   int w = 0, h = 0, n = 0;
   if (!stbi_info(path.c_str(), &w, &h, &n)) throw InputError(path, 0, std::string("cannot read image: ") + stbi_failure_reason());
-  if (w > kMaxImageSide || h > kMaxImageSide) throw InputError(path, 0, "image is too large");
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    throw InputError(path, 0, "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
   const int channels = (n == 1 || n == 2) ? 3 : n;  // gray becomes RGB; alpha kept
   std::unique_ptr<unsigned char, decltype(&stbi_image_free)> data(stbi_load(path.c_str(), &w, &h, &n, channels), &stbi_image_free);
   if (!data) throw InputError(path, 0, std::string("cannot read image: ") + stbi_failure_reason());

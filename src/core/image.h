@@ -32,7 +32,8 @@ void write_png(const std::string& path, const Image& image);
 void write_png_gray16(const std::string& path, int width, int height, const std::vector<std::uint16_t>& values);
 std::string encode_png(const Image& image);
 
-// Reads PNG (and whatever else stb_image reads) or PPM; throws InputError naming the file.
+// Reads PNG (through stb_image) or PPM P3/P6, chosen by the file's signature; anything else, and any
+// malformed or oversized image, is refused with an InputError naming the file.
 Image read_image(const std::string& path);
 Image read_ppm(const std::string& path);
 // 16-bit grayscale reading, for tests of --ids output.

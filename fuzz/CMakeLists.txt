@@ -1,0 +1,22 @@
+# fuzz/ — libFuzzer targets for every reader of untrusted input (issue 9, docs/hardening.md).
+# Configured by the `fuzz` preset (clang 14, CGLAB_FUZZ=ON): cmake/cglab.cmake then builds every
+# cglab library with -fsanitize=fuzzer-no-link,address,undefined, and each target here links
+# libFuzzer's driver. `fuzz_all` builds them all; scripts/fuzz-smoke.sh runs each briefly.
+add_custom_target(fuzz_all)
+
+# cglab_fuzzer(NAME SOURCES... DEPS...) — executable fuzz_NAME, seeds in fuzz/corpus/NAME/.
+function(cglab_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(fuzz_${name} ${ARG_SOURCES})
+  target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPS})
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  cglab_target_options(fuzz_${name})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(fuzz_all fuzz_${name})
+endfunction()
+
+cglab_fuzzer(image SOURCES fuzz_image.cpp stb_image_instrumented.c DEPS cglab::core)
+# Third-party code: compiled with our sanitizers, but not held to our warning flags.
+set_source_files_properties(stb_image_instrumented.c PROPERTIES COMPILE_OPTIONS "-w;-Wno-error")
+cglab_fuzzer(text_input SOURCES fuzz_text_input.cpp DEPS cglab::core)
+cglab_fuzzer(controls SOURCES fuzz_controls.cpp DEPS cglab::core)

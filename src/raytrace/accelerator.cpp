@@ -1,0 +1,284 @@
+// BVH traversal and primitive dispatch (see accelerator.h). Traversal runs on a float copy of the
+// ray against float boxes (padded at build time, bvh.cpp); primitive tests run in double.
+#include "raytrace/accelerator.h"
+
+#include <algorithm>
+
+#include "raytrace/primitives.h"
+
+namespace cglab::raytrace {
+
+namespace {
+
+struct FloatRay {
+  float origin[3];
+  float inverse[3];
+  explicit FloatRay(const Ray& ray) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      origin[k] = static_cast<float>(ray.origin[k]);
+      const double d = ray.direction[k];
+      // A zero component would give 0·∞ = NaN at a slab boundary; a huge finite inverse gives the
+      // same answer as the limit without NaN.
+      inverse[k] = std::abs(d) > 1e-30 ? static_cast<float>(1.0 / d) : std::copysign(1e30f, static_cast<float>(d) + 0.0f);
+    }
+  }
+};
+
+// Slab test; on a hit, *t_near is the entry distance (clamped to 0).
+inline bool hit_box(const BvhNode& n, const FloatRay& r, float t_max, float* t_near) {
+  float t0 = 0, t1 = t_max;
+  for (int k = 0; k < 3; ++k) {
+    const float a = (n.lo[k] - r.origin[k]) * r.inverse[k];
+    const float b = (n.hi[k] - r.origin[k]) * r.inverse[k];
+    t0 = std::max(t0, std::min(a, b));
+    t1 = std::min(t1, std::max(a, b));
+  }
+  *t_near = t0;
+  // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
+  return t0 <= t1 * 1.0000004f;
+}
+
+float float_bound(double t) {
+  if (!(t < 3e38)) return 3e38f;
+  return static_cast<float>(t) * 1.000001f;
+}
+
+}  // namespace
+
+Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : scene_(scene) {
+  std::vector<Box> boxes;
+  std::vector<std::uint32_t> input_refs;
+  boxes.reserve(scene.spheres.size() + scene.triangles.size() + scene.cones.size());
+  for (std::uint32_t i = 0; i < scene.spheres.size(); ++i) {
+    const Sphere& s = scene.spheres[i];
+    boxes.push_back({s.center - Vec3d(s.radius), s.center + Vec3d(s.radius)});
+    input_refs.push_back(ref(kSphere, i));
+  }
+  for (std::uint32_t i = 0; i < scene.triangles.size(); ++i) {
+    const Triangle& t = scene.triangles[i];
+    if (!(length_squared(cross(t.v[1] - t.v[0], t.v[2] - t.v[0])) > 0)) continue;  // never hit
+    Box b;
+    for (const auto& v : t.v) b.grow(v);
+    boxes.push_back(b);
+    input_refs.push_back(ref(kTriangle, i));
+  }
+  for (std::uint32_t i = 0; i < scene.cones.size(); ++i) {
+    const Cone& c = scene.cones[i];
+    // The cone lies inside the union of the two end spheres' boxes (conservative, simple).
+    Box b;
+    b.grow(c.base - Vec3d(c.base_radius));
+    b.grow(c.base + Vec3d(c.base_radius));
+    b.grow(c.apex - Vec3d(c.apex_radius));
+    b.grow(c.apex + Vec3d(c.apex_radius));
+    boxes.push_back(b);
+    input_refs.push_back(ref(kCone, i));
+  }
+  for (std::uint32_t i = 0; i < scene.planes.size(); ++i) planes_.push_back(i);
+
+  bvh_ = build_bvh(boxes, options);
+  // Store the primitives in BVH order, so that a leaf's tests read consecutive memory.
+  refs_.reserve(bvh_.order.size());
+  for (std::uint32_t slot : bvh_.order) {
+    const std::uint32_t r = input_refs[slot];
+    const std::uint32_t index = r & ((1u << kIndexBits) - 1);
+    switch (static_cast<Kind>(r >> kIndexBits)) {
+      case kSphere: {
+        const Sphere& s = scene.spheres[index];
+        refs_.push_back(ref(kSphere, static_cast<std::uint32_t>(spheres_.size())));
+        spheres_.push_back({s.center, s.radius, index});
+        break;
+      }
+      case kTriangle: {
+        const Triangle& t = scene.triangles[index];
+        refs_.push_back(ref(kTriangle, static_cast<std::uint32_t>(triangles_.size())));
+        triangles_.push_back({t.v[0], t.v[1] - t.v[0], t.v[2] - t.v[0], index});
+        break;
+      }
+      case kCone: {
+        const Cone& c = scene.cones[index];
+        const Vec3d axis = c.apex - c.base;
+        const double h = length(axis);
+        refs_.push_back(ref(kCone, static_cast<std::uint32_t>(cones_.size())));
+        cones_.push_back({c.base, axis / h, c.base_radius, h, (c.apex_radius - c.base_radius) / h, index});
+        break;
+      }
+      case kPlane:
+        break;
+    }
+  }
+}
+
+inline bool Accelerator::test(std::uint32_t primitive, const Ray& ray, double t_min, double t_max, Hit* hit) const {
+  const std::uint32_t index = primitive & ((1u << kIndexBits) - 1);
+  double t, u = 0, v = 0;
+  bool found = false;
+  switch (primitive >> kIndexBits) {
+    case kSphere: {
+      const SphereData& s = spheres_[index];
+      found = intersect_sphere(s.center, s.radius, ray, t_min, t_max, &t);
+      break;
+    }
+    case kTriangle: {
+      const TriangleData& tr = triangles_[index];
+      found = intersect_triangle(tr.v0, tr.e1, tr.e2, ray, t_min, t_max, &t, &u, &v);
+      break;
+    }
+    case kCone: {
+      const ConeData& c = cones_[index];
+      found = intersect_cone(c.base, c.base_radius, c.axis, c.height, c.slope, ray, t_min, t_max, &t);
+      break;
+    }
+    default: {
+      const Plane& p = scene_.planes[index];
+      found = intersect_plane(p.normal, p.offset, ray, t_min, t_max, &t);
+      break;
+    }
+  }
+  if (!found) return false;
+  hit->t = t;
+  hit->u = u;
+  hit->v = v;
+  hit->primitive = primitive;
+  return true;
+}
+
+Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
+  Hit hit;
+  double limit = t_max;
+  for (std::uint32_t p : planes_)
+    if (test(ref(kPlane, p), ray, t_min, limit, &hit)) limit = hit.t;
+  if (bvh_.nodes.empty()) return hit;
+  const FloatRay fray(ray);
+  float t_near;
+  if (!hit_box(bvh_.nodes[0], fray, float_bound(limit), &t_near)) return hit;
+  std::uint32_t stack[128];
+  int top = 0;
+  std::uint32_t current = 0;
+  for (;;) {
+    const BvhNode& node = bvh_.nodes[current];
+    if (node.count > 0) {
+      for (std::uint32_t i = node.first, end = node.first + node.count; i < end; ++i)
+        if (test(refs_[i], ray, t_min, limit, &hit)) limit = hit.t;
+    } else {
+      const float bound = float_bound(limit);
+      float t_left, t_right;
+      const bool left = hit_box(bvh_.nodes[node.first], fray, bound, &t_left);
+      const bool right = hit_box(bvh_.nodes[node.first + 1], fray, bound, &t_right);
+      if (left && right) {
+        // Nearer child first; the farther one waits on the stack.
+        if (t_left <= t_right) {
+          stack[top++] = node.first + 1;
+          current = node.first;
+        } else {
+          stack[top++] = node.first;
+          current = node.first + 1;
+        }
+        continue;
+      }
+      if (left || right) {
+        current = left ? node.first : node.first + 1;
+        continue;
+      }
+    }
+    if (top == 0) break;
+    current = stack[--top];
+  }
+  return hit;
+}
+
+bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
+  Hit hit;
+  for (std::uint32_t p : planes_)
+    if (test(ref(kPlane, p), ray, t_min, t_max, &hit)) return true;
+  if (bvh_.nodes.empty()) return false;
+  const FloatRay fray(ray);
+  const float bound = float_bound(t_max);
+  float t_near;
+  if (!hit_box(bvh_.nodes[0], fray, bound, &t_near)) return false;
+  std::uint32_t stack[128];
+  int top = 0;
+  std::uint32_t current = 0;
+  for (;;) {
+    const BvhNode& node = bvh_.nodes[current];
+    if (node.count > 0) {
+      for (std::uint32_t i = node.first, end = node.first + node.count; i < end; ++i)
+        if (test(refs_[i], ray, t_min, t_max, &hit)) return true;
+    } else {
+      float t_left, t_right;
+      const bool left = hit_box(bvh_.nodes[node.first], fray, bound, &t_left);
+      const bool right = hit_box(bvh_.nodes[node.first + 1], fray, bound, &t_right);
+      if (left && right) {
+        stack[top++] = node.first + 1;
+        current = node.first;
+        continue;
+      }
+      if (left || right) {
+        current = left ? node.first : node.first + 1;
+        continue;
+      }
+    }
+    if (top == 0) return false;
+    current = stack[--top];
+  }
+}
+
+Hit Accelerator::closest_brute_force(const Ray& ray, double t_min, double t_max) const {
+  Hit hit;
+  double limit = t_max;
+  for (std::uint32_t p : planes_)
+    if (test(ref(kPlane, p), ray, t_min, limit, &hit)) limit = hit.t;
+  for (std::uint32_t r : refs_)
+    if (test(r, ray, t_min, limit, &hit)) limit = hit.t;
+  return hit;
+}
+
+SurfacePoint Accelerator::surface(const Ray& ray, const Hit& hit) const {
+  SurfacePoint s;
+  const std::uint32_t index = hit.primitive & ((1u << kIndexBits) - 1);
+  s.position = ray.at(hit.t);
+  switch (hit.primitive >> kIndexBits) {
+    case kSphere: {
+      const SphereData& d = spheres_[index];
+      const Sphere& src = scene_.spheres[d.source];
+      const Vec3d n = normalize(s.position - d.center);
+      // Project the point back onto the sphere: removes the error of o + t·d along the normal.
+      s.position = d.center + n * d.radius;
+      s.geometric_normal = s.shading_normal = n;
+      s.object = src.object;
+      s.material = src.material;
+      break;
+    }
+    case kTriangle: {
+      const TriangleData& d = triangles_[index];
+      const Triangle& src = scene_.triangles[d.source];
+      s.position = d.v0 + d.e1 * hit.u + d.e2 * hit.v;  // barycentric point lies exactly in the plane
+      s.geometric_normal = normalize(cross(d.e1, d.e2));
+      s.shading_normal = s.geometric_normal;
+      if (src.smooth) {
+        const Vec3d n = normalize(src.n[0] * (1 - hit.u - hit.v) + src.n[1] * hit.u + src.n[2] * hit.v);
+        if (length_squared(n) > 0) s.shading_normal = n;
+      }
+      s.object = src.object;
+      s.material = src.material;
+      break;
+    }
+    case kCone: {
+      const ConeData& d = cones_[index];
+      const Cone& src = scene_.cones[d.source];
+      s.geometric_normal = s.shading_normal = cone_normal(d.base, d.axis, d.slope, s.position);
+      s.object = src.object;
+      s.material = src.material;
+      break;
+    }
+    default: {
+      const Plane& p = scene_.planes[index];
+      s.geometric_normal = s.shading_normal = p.normal;
+      s.object = p.object;
+      s.material = p.material;
+      break;
+    }
+  }
+  return s;
+}
+
+}  // namespace cglab::raytrace

@@ -1,0 +1,71 @@
+// The geometry a renderer queries: every bounded primitive (spheres, triangles, cones) in one
+// binned-SAH BVH, the unbounded planes in a short list beside it (SPD-Readme.txt rule 11 allows
+// such a split; a plane has no box). Closest-hit and any-hit (shadow) queries, with counters.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "raytrace/bvh.h"
+#include "raytrace/ray.h"
+#include "raytrace/scene.h"
+
+namespace cglab::raytrace {
+
+// What a hit means for shading.
+struct SurfacePoint {
+  Vec3d position;
+  Vec3d geometric_normal;  // unit, outward (sphere/cone) or by vertex order (triangle) / given (plane)
+  Vec3d shading_normal;    // unit; interpolated for smooth triangles
+  std::uint32_t object = 0;
+  std::uint32_t material = 0;
+};
+
+class Accelerator {
+ public:
+  explicit Accelerator(const Scene& scene, const BvhBuildOptions& options = {});
+
+  // Closest hit with t in (t_min, t_max).
+  Hit closest(const Ray& ray, double t_min = 0, double t_max = INFINITY) const;
+  // True if anything lies on the ray with t in (t_min, t_max).
+  bool occluded(const Ray& ray, double t_min, double t_max) const;
+  SurfacePoint surface(const Ray& ray, const Hit& hit) const;
+
+  // The same closest-hit answer by testing every primitive: the reference for tests.
+  Hit closest_brute_force(const Ray& ray, double t_min = 0, double t_max = INFINITY) const;
+
+  const Bvh& bvh() const { return bvh_; }
+  std::size_t primitive_count() const { return refs_.size() + planes_.size(); }
+
+ private:
+  enum Kind : std::uint32_t { kSphere = 0, kTriangle = 1, kCone = 2, kPlane = 3 };
+  static constexpr std::uint32_t kIndexBits = 30;
+  static std::uint32_t ref(Kind kind, std::uint32_t index) { return (static_cast<std::uint32_t>(kind) << kIndexBits) | index; }
+
+  struct SphereData {
+    Vec3d center;
+    double radius;
+    std::uint32_t source;
+  };
+  struct TriangleData {
+    Vec3d v0, e1, e2;
+    std::uint32_t source;
+  };
+  struct ConeData {
+    Vec3d base, axis;
+    double base_radius, height, slope;
+    std::uint32_t source;
+  };
+
+  bool test(std::uint32_t primitive, const Ray& ray, double t_min, double t_max, Hit* hit) const;
+
+  const Scene& scene_;
+  Bvh bvh_;
+  std::vector<std::uint32_t> refs_;  // BVH slot order
+  std::vector<SphereData> spheres_;
+  std::vector<TriangleData> triangles_;
+  std::vector<ConeData> cones_;
+  std::vector<std::uint32_t> planes_;  // indices into scene.planes
+};
+
+}  // namespace cglab::raytrace

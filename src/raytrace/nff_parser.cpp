@@ -1,0 +1,212 @@
+// NFF reader (see nff_parser.h). Polygons are triangulated by ear clipping; every triangle of one
+// polygon keeps the polygon's object id.
+#include "raytrace/nff_parser.h"
+
+#include <cmath>
+
+#include "core/image.h"
+#include "raytrace/polygon_triangulation.h"
+#include "raytrace/scene_parser.h"
+
+namespace cglab::raytrace {
+
+namespace {
+
+class NffReader {
+ public:
+  // NFF is a stream of entities whose fields may share a line or spread over several (the SPD
+  // generators write `c` and `p` both ways), so the reader walks tokens, keeping each one's line.
+  explicit NffReader(TextInput& input) : in_(input) {
+    scene_.source = input.name();
+    while (auto line = in_.next()) {
+      lines_.push_back(std::move(*line));
+      for (std::size_t i = 0; i < lines_.back().tokens.size(); ++i) tokens_.push_back({lines_.size() - 1, i});
+    }
+  }
+
+  Scene read() {
+    while (position_ < tokens_.size()) entity();
+    if (!have_view_) in_.fail(last_line(), "missing 'v' (viewpoint) entity");
+    finish_lights();
+    return std::move(scene_);
+  }
+
+ private:
+  struct TokenRef {
+    std::size_t line, index;
+  };
+  int last_line() const { return lines_.empty() ? 1 : lines_.back().number; }
+  const std::string& text(const TokenRef& t) const { return lines_[t.line].tokens[t.index]; }
+  int line_of(const TokenRef& t) const { return lines_[t.line].number; }
+  bool at_number() const { return position_ < tokens_.size() && parse_double(text(tokens_[position_])).has_value(); }
+  const TokenRef& take(const char* what) {
+    if (position_ >= tokens_.size()) in_.fail(last_line(), std::string("unexpected end of file: expected ") + what);
+    return tokens_[position_++];
+  }
+  double number(const char* what) {
+    const TokenRef& t = take(what);
+    const auto v = parse_double(text(t));
+    if (!v) in_.fail(line_of(t), std::string("expected ") + what + " (a finite number), found '" + text(t) + "'");
+    return *v;
+  }
+  Vec3d vec(const char* what) {
+    const double x = number(what), y = number(what);
+    return {x, y, number(what)};
+  }
+  int current_line() const { return position_ < tokens_.size() ? line_of(tokens_[position_]) : last_line(); }
+  std::uint32_t material(int line) {
+    if (scene_.materials.empty()) in_.fail(line, "object before any 'f' (fill color) entity");
+    return static_cast<std::uint32_t>(scene_.materials.size() - 1);
+  }
+
+  void entity() {
+    const TokenRef& t = take("an entity");
+    const std::string& key = text(t);
+    const int line = line_of(t);
+    if (key == "v") return view(line);
+    if (key == "b") {
+      scene_.background = vec("background color");
+      return;
+    }
+    if (key == "l") {
+      Light l{vec("light position"), Vec3d(1.0)};
+      if (at_number()) l.intensity = vec("light color");
+      scene_.lights.push_back(l);
+      return;
+    }
+    if (key == "f") return fill(line);
+    if (key == "s") {
+      const Vec3d c = vec("sphere center");
+      const int radius_line = current_line();
+      const double r = number("sphere radius");
+      if (r == 0) in_.fail(radius_line, "sphere radius must not be zero");
+      scene_.spheres.push_back({c, std::abs(r), ++scene_.object_count, material(line)});
+      return;
+    }
+    if (key == "c") return cone(line);
+    if (key == "p" || key == "pp") return polygon(line, key == "pp");
+    in_.fail(line, "unknown NFF entity '" + key + "' (expected v, b, l, f, c, s, p or pp)");
+  }
+
+  void view(int line) {
+    if (have_view_) in_.fail(line, "second 'v' (viewpoint) entity");
+    Camera& c = scene_.camera;
+    double angle = 0;
+    for (const char* name : {"from", "at", "up", "angle", "hither", "resolution"}) {
+      const TokenRef& t = take(name);
+      const int l = line_of(t);
+      if (text(t) != name) in_.fail(l, std::string("expected '") + name + "' in the viewpoint entity, found '" + text(t) + "'");
+      const std::string key = name;
+      if (key == "from" || key == "at" || key == "up") {
+        (key == "from" ? c.eye : key == "at" ? c.center : c.up) = vec(name);
+        if (key == "up") validate_lookat(in_, l, c.eye, c.center, c.up);
+      } else if (key == "angle") {
+        angle = number("angle");
+        if (!(angle > 0 && angle < 180)) in_.fail(l, "angle must be between 0 and 180 degrees");
+      } else if (key == "hither") {
+        number("hither");  // rays start at the eye; hither only matters to z-buffers
+      } else {
+        const double w = number("x resolution"), h = number("y resolution");
+        if (w != std::floor(w) || h != std::floor(h) || w < 2 || h < 2 || w > kMaxImageSide || h > kMaxImageSide)
+          in_.fail(l, "resolution must be two integers from 2 to " + std::to_string(kMaxImageSide));
+        c.width = static_cast<int>(w);
+        c.height = static_cast<int>(h);
+      }
+    }
+    c.near = 1;
+    c.top = std::tan(radians(angle) / 2);
+    c.bottom = -c.top;
+    c.right = c.top * (c.width - 1) / (c.height - 1);
+    c.left = -c.right;
+    have_view_ = true;
+  }
+
+  void fill(int line) {
+    const Vec3d rgb = vec("fill color");
+    const double kd = number("Kd"), ks = number("Ks"), shine = number("Shine");
+    const double t = number("T"), ior = number("index of refraction");
+    if (rgb.x < 0 || rgb.y < 0 || rgb.z < 0 || kd < 0 || ks < 0 || t < 0) in_.fail(line, "colors and coefficients must not be negative");
+    if (shine < 0) in_.fail(line, "Shine must not be negative");
+    if (t > 0 && !(ior > 0)) in_.fail(line, "index of refraction must be > 0 for a transmitter");
+    Material m;
+    m.name = "f@" + std::to_string(line);
+    m.ka = rgb * kd;  // ambient reflectance follows the diffuse one (a glass with Kd 0.1 stays clear)
+    m.kd = rgb * kd;
+    m.ks = Vec3d(ks);
+    m.shininess = shine;
+    m.reflect = ks;
+    m.transmit = t;
+    m.ior = ior > 0 ? ior : 1;
+    scene_.materials.push_back(m);
+  }
+
+  void cone(int line) {
+    const Vec3d base = vec("cone base point");
+    const double rb = number("cone base radius");
+    const Vec3d apex = vec("cone apex point");
+    const double ra = number("cone apex radius");
+    Cone c{base, std::abs(rb), apex, std::abs(ra), 0, 0};
+    if (!(length_squared(c.apex - c.base) > 0)) in_.fail(line, "cone base and apex must not coincide");
+    if (c.base_radius == 0 && c.apex_radius == 0) in_.fail(line, "cone radii must not both be zero");
+    c.object = ++scene_.object_count;
+    c.material = material(line);
+    scene_.cones.push_back(c);
+  }
+
+  void polygon(int line, bool patch) {
+    const TokenRef& t = take("vertex count");
+    const auto count = parse_integer(text(t), 3, 1000000);
+    if (!count) in_.fail(line_of(t), "expected a vertex count (an integer from 3 to 1000000), found '" + text(t) + "'");
+    const auto n = static_cast<std::size_t>(*count);
+    std::vector<Vec3d> v(n), nv(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      v[i] = vec("vertex coordinate");
+      if (patch) {
+        const int l = current_line();
+        nv[i] = normalize(vec("vertex normal"));
+        if (!(length_squared(nv[i]) > 0)) in_.fail(l, "vertex normal must not be zero");
+      }
+    }
+    const std::uint32_t object = ++scene_.object_count, mat = material(line);
+    const auto triangles = triangulate_polygon(v);
+    if (triangles.empty())
+      scene_.warnings.push_back(in_.name() + ":" + std::to_string(line) + ": degenerate polygon (zero area) is never hit");
+    for (const auto& tri_index : triangles) {
+      Triangle tri{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        tri.v[k] = v[static_cast<std::size_t>(tri_index[k])];
+        tri.n[k] = nv[static_cast<std::size_t>(tri_index[k])];
+      }
+      tri.smooth = patch;
+      tri.object = object;
+      tri.material = mat;
+      scene_.triangles.push_back(tri);
+    }
+  }
+
+  void finish_lights() {
+    if (scene_.lights.empty()) return;
+    const double n = static_cast<double>(scene_.lights.size());
+    const double level = std::sqrt(n) / (2 * n);
+    for (auto& l : scene_.lights) l.intensity = l.intensity * level;
+    scene_.ambient = Vec3d(level);
+  }
+
+  TextInput& in_;
+  Scene scene_;
+  std::vector<InputLine> lines_;
+  std::vector<TokenRef> tokens_;
+  std::size_t position_ = 0;
+  bool have_view_ = false;
+};
+
+}  // namespace
+
+Scene parse_nff(TextInput& input) { return NffReader(input).read(); }
+
+Scene read_nff_file(const std::string& path) {
+  TextInput input = TextInput::open(path, std::size_t(512) << 20);
+  return parse_nff(input);
+}
+
+}  // namespace cglab::raytrace

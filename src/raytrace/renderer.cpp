@@ -1,0 +1,172 @@
+// Image rendering (see renderer.h).
+#include "raytrace/renderer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+namespace cglab::raytrace {
+
+Frame::Frame(int w, int h) : width(w), height(h) {
+  const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  color_sum.assign(n, Vec3d{});
+  samples.assign(n, 0);
+  ids.assign(n, 0);
+  normals.assign(n, Vec3f{});
+  depth.assign(n, INFINITY);
+}
+
+Vec3d Frame::color(int i, int j) const {
+  const std::size_t k = index(i, j);
+  return samples[k] ? color_sum[k] / static_cast<double>(samples[k]) : Vec3d{};
+}
+
+std::vector<Tile> make_tiles(int width, int height, int size) {
+  std::vector<Tile> tiles;
+  for (int y = 0; y < height; y += size)
+    for (int x = 0; x < width; x += size) tiles.push_back({x, y, std::min(width, x + size), std::min(height, y + size)});
+  return tiles;
+}
+
+namespace {
+
+std::uint64_t mix(std::uint64_t z) {
+  z += 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+double unit(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1p-53; }
+
+}  // namespace
+
+Vec2d sample_offset(std::uint64_t seed, int k, int n) {
+  if (n <= 1) return {0, 0};
+  const std::uint64_t h = mix(seed * 0x100000001B3ull + static_cast<std::uint64_t>(k));
+  const double jx = unit(mix(h)), jy = unit(mix(h ^ 0x5555));
+  const int g = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
+  if (g * g == n) return {((k % g) + jx) / g - 0.5, ((k / g) + jy) / g - 0.5};
+  // Latin hypercube: column stratum k, row stratum π(k) for a per-pixel pseudo-random permutation
+  // (an affine map k → (a·k + b) mod n with a coprime to n).
+  std::uint64_t a = mix(seed ^ 0xA5A5) % static_cast<std::uint64_t>(n);
+  auto gcd = [](std::uint64_t x, std::uint64_t y) {
+    while (y) x %= y, std::swap(x, y);
+    return x;
+  };
+  while (a == 0 || gcd(a, static_cast<std::uint64_t>(n)) != 1) a = (a + 1) % static_cast<std::uint64_t>(n);
+  const std::uint64_t b = mix(seed ^ 0x3C3C) % static_cast<std::uint64_t>(n);
+  const auto row = static_cast<int>((a * static_cast<std::uint64_t>(k) + b) % static_cast<std::uint64_t>(n));
+  return {(k + jx) / n - 0.5, (row + jy) / n - 0.5};
+}
+
+void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame, RayStats& stats) {
+  for (int j = tile.y0; j < tile.y1; ++j) {
+    for (int i = tile.x0; i < tile.x1; ++i) {
+      const std::size_t px = frame.index(i, j);
+      const std::uint64_t seed = mix((static_cast<std::uint64_t>(pass) << 40) ^ px);
+      Vec3d sum{};
+      for (int k = 0; k < spp; ++k) {
+        const Vec2d o = pass == 0 && spp == 1 ? Vec2d{0, 0} : sample_offset(seed, k, spp);
+        PrimaryInfo info;
+        const bool first = pass == 0 && k == 0;
+        sum += tracer.trace_eye(camera.ray(i + o.x, j + o.y), stats, first ? &info : nullptr);
+        if (first) {
+          frame.ids[px] = info.object;
+          frame.normals[px] = Vec3f(info.normal);
+          frame.depth[px] = static_cast<float>(info.distance);
+        }
+      }
+      frame.color_sum[px] += sum;
+      frame.samples[px] += static_cast<std::uint32_t>(spp);
+    }
+  }
+}
+
+void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
+  std::atomic<int> next{0}, done{0};
+  std::mutex mutex;
+  std::condition_variable finished;
+  auto worker = [&](int w) {
+    for (int t; (t = next.fetch_add(1)) < tile_count;) {
+      fn(t, w);
+      if (done.fetch_add(1) + 1 == tile_count) {
+        std::lock_guard lock(mutex);
+        finished.notify_all();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < threads; ++w) pool.emplace_back(worker, w);
+  if (!progress) {
+    worker(0);
+  } else {
+    // The calling thread reports progress instead of taking tiles when there are helpers; with a
+    // single thread it must work, and reports between its tiles.
+    if (threads <= 1) {
+      for (int t; (t = next.fetch_add(1)) < tile_count;) {
+        fn(t, 0);
+        done.fetch_add(1);
+        progress(done.load(), tile_count);
+      }
+    } else {
+      std::unique_lock lock(mutex);
+      while (done.load() < tile_count) {
+        finished.wait_for(lock, std::chrono::milliseconds(100));
+        progress(done.load(), tile_count);
+      }
+    }
+  }
+  for (auto& t : pool) t.join();
+}
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+std::uint8_t to_byte(double c) { return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c, 0.0, 1.0))); }
+
+RenderResult render(const Scene& scene, const Accelerator& accel, const RenderOptions& options,
+                    const std::function<void(int, int)>& progress) {
+  RenderResult result;
+  result.threads = resolve_threads(options.threads);
+  const int w = scene.camera.width, h = scene.camera.height;
+  // SPD: the frustum is sampled at the (W+1)×(H+1) pixel corners, one ray each.
+  const int gw = options.spd ? w + 1 : w, gh = options.spd ? h + 1 : h;
+  const int spp = options.spd ? 1 : std::max(1, options.spp);
+  const RayCamera camera(scene.camera, gw, gh);
+  const Tracer tracer(scene, accel, options.max_depth, options.spd);
+  Frame grid(gw, gh);
+  const auto tiles = make_tiles(gw, gh);
+  std::vector<RayStats> per_worker(static_cast<std::size_t>(result.threads));
+  const auto start = std::chrono::steady_clock::now();
+  for_each_tile(
+      static_cast<int>(tiles.size()), result.threads,
+      [&](int t, int worker) { render_tile(tracer, camera, tiles[static_cast<std::size_t>(t)], spp, 0, grid, per_worker[static_cast<std::size_t>(worker)]); },
+      progress);
+  result.trace_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& s : per_worker) result.stats += s;
+  if (!options.spd) {
+    result.frame = std::move(grid);
+    return result;
+  }
+  // Each pixel averages its four corners; ids, normals and depth come from its lower-left corner.
+  Frame frame(w, h);
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const std::size_t px = frame.index(i, j), c = grid.index(i, j);
+      frame.color_sum[px] = grid.color(i, j) + grid.color(i + 1, j) + grid.color(i, j + 1) + grid.color(i + 1, j + 1);
+      frame.samples[px] = 4;
+      frame.ids[px] = grid.ids[c];
+      frame.normals[px] = grid.normals[c];
+      frame.depth[px] = grid.depth[c];
+    }
+  result.frame = std::move(frame);
+  return result;
+}
+
+}  // namespace cglab::raytrace

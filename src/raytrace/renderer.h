@@ -1,0 +1,71 @@
+// Rendering a whole image or one tile of it: eye rays per pixel (--spp N stratified samples, or
+// SPD's corner rays), Whitted tracing (tracer.h), and std::thread workers taking tiles from a
+// shared counter. The window lab renders tile by tile, the command line all at once.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "raytrace/camera.h"
+#include "raytrace/tracer.h"
+
+namespace cglab::raytrace {
+
+// Per-pixel accumulation, row 0 at the bottom (pixel (i, j) is index j·width + i).
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<Vec3d> color_sum;
+  std::vector<std::uint32_t> samples;
+  std::vector<std::uint32_t> ids;      // object seen by the pixel's first eye ray (0: none)
+  std::vector<Vec3f> normals;          // its facing unit normal
+  std::vector<float> depth;            // its distance from the eye (inf: none)
+  Frame() = default;
+  Frame(int w, int h);
+  std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i); }
+  // Mean of the samples so far (unclamped).
+  Vec3d color(int i, int j) const;
+};
+
+struct Tile {
+  int x0, y0, x1, y1;  // pixels [x0, x1) × [y0, y1)
+};
+std::vector<Tile> make_tiles(int width, int height, int size = 16);
+
+// The sub-pixel offset in [−0.5, 0.5)² of sample k of n for a pixel: the center for n = 1, a
+// jittered √n × √n grid when n is a square, else a jittered Latin hypercube (one sample per row
+// and per column stratum). `seed` varies the jitter between pixels and passes.
+Vec2d sample_offset(std::uint64_t seed, int k, int n);
+
+// Adds `spp` samples (pass `pass` of a progressive refinement: varying the jitter) to every pixel
+// of the tile. Pass 0 also records ids, normals and depth of the first sample.
+void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame, RayStats& stats);
+
+// Runs fn(tile_index, worker) for every tile on `threads` std::threads (tiles handed out through
+// an atomic counter), calling progress(done, total) from the calling thread about 10 times a second.
+void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn,
+                   const std::function<void(int, int)>& progress = {});
+
+struct RenderOptions {
+  int threads = 0;  // 0: all cores
+  int spp = 1;
+  bool spd = false;  // SPD testing procedure: (W+1)×(H+1) corner rays, 2×2 averaged into W×H
+  int max_depth = 5;
+};
+
+struct RenderResult {
+  Frame frame;  // W × H pixels (after SPD averaging)
+  RayStats stats;
+  double trace_seconds = 0;
+  int threads = 1;
+};
+
+int resolve_threads(int requested);
+
+RenderResult render(const Scene& scene, const Accelerator& accel, const RenderOptions& options,
+                    const std::function<void(int, int)>& progress = {});
+
+// round(255·clamp(c, 0, 1)) per channel: the contract's one clamp, at the end, no gamma.
+std::uint8_t to_byte(double c);
+
+}  // namespace cglab::raytrace

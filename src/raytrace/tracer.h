@@ -1,0 +1,58 @@
+// Whitted ray tracing with the contract's illumination equation (CONTRACTS.md "Shading"):
+//   color = ka·Ia + Σ visible lights Il·(kd·max(0, N·L) + ks·max(0, R·V)^shininess [N·L > 0])
+//           + reflect·(mirror ray) + transmit·(refracted ray; total internal reflection → mirror)
+// N faces the ray; a shadow ray is cast only where N·L > 0 (SPD-Readme.txt rule 10; the term is 0
+// otherwise anyway); the eye ray has depth 1 and a depth-5 ray spawns nothing. Counts every ray.
+#pragma once
+
+#include <cstdint>
+
+#include "raytrace/accelerator.h"
+#include "raytrace/scene.h"
+
+namespace cglab::raytrace {
+
+struct RayStats {
+  std::uint64_t eye_rays = 0, eye_hits = 0, reflect_rays = 0, refract_rays = 0, shadow_rays = 0;
+  std::uint64_t total() const { return eye_rays + reflect_rays + refract_rays + shadow_rays; }
+  RayStats& operator+=(const RayStats& o) {
+    eye_rays += o.eye_rays, eye_hits += o.eye_hits, reflect_rays += o.reflect_rays;
+    refract_rays += o.refract_rays, shadow_rays += o.shadow_rays;
+    return *this;
+  }
+};
+
+// What the eye ray of a sample saw, besides its color (for --ids and the lab's views).
+struct PrimaryInfo {
+  std::uint32_t object = 0;  // 0: background
+  Vec3d normal{};            // unit shading normal facing the eye (zero on background)
+  double distance = INFINITY;
+};
+
+// Moves a surface point off its surface along the (unit) normal n far enough that a ray leaving
+// it cannot hit the same surface again through rounding: a relative offset of the coordinates'
+// magnitude, so it works at any scene scale (2^-32 relative is ~10^7 double ulps).
+Vec3d offset_point(const Vec3d& p, const Vec3d& n);
+
+class Tracer {
+ public:
+  // spd_rules: SPD-Readme.txt rule 8 — every transmitter also spawns a mirror ray, even with a
+  // zero reflect weight (the SPD gears' glass has Ks = 0; its reflection rays are in the table).
+  Tracer(const Scene& scene, const Accelerator& accel, int max_depth = 5, bool spd_rules = false)
+      : scene_(scene), accel_(accel), max_depth_(max_depth), spd_rules_(spd_rules) {}
+
+  // The color of an eye ray (depth 1), counted as such; `info` may be null.
+  Vec3d trace_eye(const Ray& ray, RayStats& stats, PrimaryInfo* info = nullptr) const;
+  // The color along a ray of the given depth (secondary rays: misses give the background).
+  Vec3d trace(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info = nullptr) const;
+
+ private:
+  Vec3d shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, PrimaryInfo* info) const;
+
+  const Scene& scene_;
+  const Accelerator& accel_;
+  int max_depth_;
+  bool spd_rules_;
+};
+
+}  // namespace cglab::raytrace

@@ -1,0 +1,4 @@
+# Tests of src/raytrace (Assignment 4) and of `cglab raytrace render`.
+cglab_test(raytrace_tests
+  SOURCES primitives_test.cpp scene_parser_test.cpp render_test.cpp bvh_test.cpp spd_test.cpp
+  DEPS cglab::raytrace)

@@ -1,0 +1,141 @@
+// The BVH against brute force: on random scenes of spheres, triangles and cones (and a plane),
+// closest hits must be identical — same primitive, same t — and shadow queries must agree.
+#include <gtest/gtest.h>
+
+#include "core/rng.h"
+#include "raytrace/accelerator.h"
+#include "raytrace/polygon_triangulation.h"
+
+using namespace cglab;
+using namespace cglab::raytrace;
+
+namespace {
+
+Vec3d random_point(Rng& rng, double extent) { return {rng.uniform(-extent, extent), rng.uniform(-extent, extent), rng.uniform(-extent, extent)}; }
+
+Scene random_scene(std::uint64_t seed, int count) {
+  Rng rng(seed);
+  Scene s;
+  s.materials.push_back({});
+  for (int i = 0; i < count; ++i) {
+    const int kind = static_cast<int>(rng.integer(0, 2));
+    const Vec3d c = random_point(rng, 10);
+    const std::uint32_t id = ++s.object_count;
+    if (kind == 0) {
+      s.spheres.push_back({c, rng.uniform(0.05, 1.0), id, 0});
+    } else if (kind == 1) {
+      Triangle t{};
+      for (auto& v : t.v) v = c + random_point(rng, 1.0);
+      t.object = id;
+      s.triangles.push_back(t);
+    } else {
+      s.cones.push_back({c, rng.uniform(0.05, 0.5), c + random_point(rng, 1.5), rng.uniform(0.0, 0.5), id, 0});
+    }
+  }
+  s.planes.push_back({{0, 1, 0}, -12, ++s.object_count, 0});
+  return s;
+}
+
+}  // namespace
+
+TEST(raytrace_bvh, ClosestHitsEqualBruteForce) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Scene scene = random_scene(seed, 600);
+    const Accelerator accel(scene);
+    ASSERT_LE(accel.bvh().depth, 64);
+    Rng rng(seed + 100);
+    int hits = 0;
+    for (int k = 0; k < 3000; ++k) {
+      const Ray ray{random_point(rng, 14), random_point(rng, 1)};
+      const Hit a = accel.closest(ray), b = accel.closest_brute_force(ray);
+      ASSERT_EQ(a.primitive, b.primitive) << "seed " << seed << " ray " << k;
+      if (a.found()) {
+        ++hits;
+        EXPECT_EQ(a.t, b.t);
+        // Shadow query up to just before the closest hit is free; just past it is blocked.
+        EXPECT_FALSE(accel.occluded(ray, 0, a.t * (1 - 1e-9)));
+        EXPECT_TRUE(accel.occluded(ray, 0, a.t * (1 + 1e-9)));
+      } else {
+        EXPECT_FALSE(accel.occluded(ray, 0, INFINITY));
+      }
+    }
+    EXPECT_GT(hits, 500);  // the test exercises hits, not only misses
+  }
+}
+
+TEST(raytrace_bvh, EveryPrimitiveInExactlyOneLeafAndLeavesBounded) {
+  std::vector<Box> boxes;
+  Rng rng(7);
+  for (int i = 0; i < 5000; ++i) {
+    const Vec3d c = random_point(rng, 100);
+    boxes.push_back({c - Vec3d(0.5), c + Vec3d(0.5)});
+  }
+  for (int i = 0; i < 100; ++i) boxes.push_back({Vec3d(3.0), Vec3d(3.0)});  // coincident centroids
+  const Bvh bvh = build_bvh(boxes);
+  std::vector<int> seen(boxes.size(), 0);
+  for (std::size_t n = 0; n < bvh.nodes.size(); ++n) {
+    const BvhNode& node = bvh.nodes[n];
+    if (n == 1 || node.count == 0) continue;  // slot 1 is padding
+    EXPECT_LE(node.count, 8u);
+    for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+      const Box& b = boxes[bvh.order[i]];
+      ++seen[bvh.order[i]];
+      for (int k = 0; k < 3; ++k) {  // the leaf box contains its primitives
+        EXPECT_LE(node.lo[k], b.lo[static_cast<std::size_t>(k)]);
+        EXPECT_GE(node.hi[k], b.hi[static_cast<std::size_t>(k)]);
+      }
+    }
+  }
+  for (int s : seen) ASSERT_EQ(s, 1);
+}
+
+TEST(raytrace_triangulation, ConcavePolygonCoveredExactly) {
+  // A comb (concave, 12 vertices) in the plane z = 2, counter-clockwise about +z.
+  const std::vector<Vec2d> outline = {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+  std::vector<Vec3d> v;
+  for (const auto& p : outline) v.push_back({p.x, p.y, 2});
+  double shoelace = 0;
+  for (std::size_t i = 0; i < outline.size(); ++i) shoelace += cross(outline[i], outline[(i + 1) % outline.size()]);
+  shoelace /= 2;
+  ASSERT_DOUBLE_EQ(shoelace, 5 * 1 + 3 * 2);  // base strip + three teeth of 1×2
+
+  auto inside = [&](const Vec2d& q) {  // even-odd rule, independent of the clipper
+    bool in = false;
+    for (std::size_t i = 0, j = outline.size() - 1; i < outline.size(); j = i++) {
+      const Vec2d a = outline[i], b = outline[j];
+      if ((a.y > q.y) != (b.y > q.y) && q.x < (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x) in = !in;
+    }
+    return in;
+  };
+  const auto tris = triangulate_polygon(v);
+  EXPECT_EQ(tris.size(), outline.size() - 2);
+  double area = 0;
+  for (const auto& t : tris) {
+    const Vec3d n = cross(v[static_cast<std::size_t>(t[1])] - v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[2])] - v[static_cast<std::size_t>(t[0])]);
+    EXPECT_GT(n.z, 0);  // wound like the polygon
+    area += n.z / 2;
+    const Vec3d c = (v[static_cast<std::size_t>(t[0])] + v[static_cast<std::size_t>(t[1])] + v[static_cast<std::size_t>(t[2])]) / 3.0;
+    EXPECT_TRUE(inside({c.x, c.y})) << c.x << "," << c.y;
+  }
+  EXPECT_NEAR(area, shoelace, 1e-12);
+}
+
+TEST(raytrace_triangulation, ClockwiseTiltedAndDegenerateInputs) {
+  // Clockwise about +z in a tilted plane: still covered, wound clockwise like its input.
+  const std::vector<Vec3d> square = {{0, 0, 0}, {0, 1, 1}, {1, 1, 1}, {1, 0, 0}};
+  const auto tris = triangulate_polygon(square);
+  ASSERT_EQ(tris.size(), 2u);
+  const Vec3d polygon_normal = newell_normal(square);
+  for (const auto& t : tris)
+    EXPECT_GT(dot(cross(square[static_cast<std::size_t>(t[1])] - square[static_cast<std::size_t>(t[0])],
+                        square[static_cast<std::size_t>(t[2])] - square[static_cast<std::size_t>(t[0])]),
+                  polygon_normal),
+              0);
+  EXPECT_TRUE(triangulate_polygon(std::vector<Vec3d>{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}).empty());
+  // Repeated and collinear vertices.
+  const auto t2 = triangulate_polygon(std::vector<Vec3d>{{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}});
+  double area = 0;
+  const std::vector<Vec3d> pts = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+  for (const auto& t : t2) area += cross(pts[static_cast<std::size_t>(t[1])] - pts[static_cast<std::size_t>(t[0])], pts[static_cast<std::size_t>(t[2])] - pts[static_cast<std::size_t>(t[0])]).z / 2;
+  EXPECT_NEAR(area, 4, 1e-12);
+}

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "rotations/drift.h"
+#include "core/math/rotation_repair.h"
 
 namespace cglab::rotations {
 

@@ -27,7 +27,7 @@ class HelicopterFleet {
   void apply(const RotationInput& input);
   // Identity orientations, empty history.
   void reset();
-  // Re-orthonormalises / renormalises every stored rotation (drift.h).
+  // Re-orthonormalises / renormalises every stored rotation (core/math/rotation_repair.h).
   void repair();
 
   // Helicopters in spec order (0 = Euler, 1 = local matrix, 2 = world matrix, 3 = quaternion).

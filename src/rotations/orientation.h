@@ -34,7 +34,7 @@ class Orientation {
   // The modeling calls, in issue order, that place a helicopter with this orientation at
   // `position` (issued after glPushMatrix, under the view transform).
   virtual std::vector<GlCall> modeling_calls(const Vec3d& position) const = 0;
-  // How far the stored state has drifted from an exact rotation (0 = exact; see drift.h).
+  // How far the stored state has drifted from an exact rotation (0 = exact; core/math/rotation_repair.h).
   virtual double drift() const = 0;
   // Removes the drift (re-orthonormalise / renormalise); a no-op where none can accumulate.
   virtual void repair() = 0;

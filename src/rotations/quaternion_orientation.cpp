@@ -1,7 +1,7 @@
 // See quaternion_orientation.h.
 #include "rotations/quaternion_orientation.h"
 
-#include "rotations/drift.h"
+#include "core/math/rotation_repair.h"
 
 namespace cglab::rotations {
 
@@ -27,6 +27,6 @@ std::vector<GlCall> QuaternionOrientation::modeling_calls(const Vec3d& position)
 
 double QuaternionOrientation::drift() const { return unit_error(q_); }
 
-void QuaternionOrientation::repair() { q_ = normalize(q_); }
+void QuaternionOrientation::repair() { q_ = renormalized(q_); }
 
 }  // namespace cglab::rotations

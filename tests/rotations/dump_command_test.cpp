@@ -63,8 +63,9 @@ TEST(rotations_dump, FollowsTheContractForRandomInputs) {
     EXPECT_LT((local.topLeftCorner<3, 3>() - ref::local(steps)).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LT((world.topLeftCorner<3, 3>() - ref::world(steps)).cwiseAbs().maxCoeff(), 1e-12);
     for (const auto* m : {&local, &world}) {
-      EXPECT_EQ(m->topRightCorner<3, 1>(), Eigen::Vector3d::Zero()) << "stored orientations hold no position";
-      EXPECT_EQ(m->row(3), Eigen::RowVector4d(0, 0, 0, 1));
+      const Eigen::Vector3d column4 = m->topRightCorner<3, 1>();
+      EXPECT_EQ(column4, Eigen::Vector3d::Zero()) << "stored orientations hold no position";
+      EXPECT_EQ(m->row(3), (Eigen::RowVector4d(0, 0, 0, 1)));
     }
 
     ASSERT_EQ(h[3]["quaternion"].size(), 4u);

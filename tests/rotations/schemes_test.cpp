@@ -9,7 +9,6 @@
 #include "eigen_bridge.h"
 #include "reference_rotations.h"
 #include "core/error.h"
-#include "rotations/drift.h"
 #include "rotations/helicopter_fleet.h"
 
 namespace cglab::rotations {
@@ -201,8 +200,8 @@ TEST(rotations_drift, MeasuresAndRepairsNonOrthonormalMatrices) {
   EXPECT_NEAR(m.drift(), 1e-3, 1e-9);
   m.repair();
   EXPECT_LT(m.drift(), 1e-15);
-  EXPECT_NEAR(m.matrix()(0, 0), 1, 1e-15);
   EXPECT_NEAR(determinant(m.matrix().linear()), 1, 1e-15);
+  for (std::size_t i = 0; i < 16; ++i) EXPECT_NEAR(m.matrix().c[i], skewed.c[i], 1e-3) << "repair moves it only a little";
 
   QuaternionOrientation q;
   q.set_quaternion({0, 0, 2, 0});

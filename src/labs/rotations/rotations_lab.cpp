@@ -56,7 +56,7 @@ RotationsLab::RotationsLab() : fleet_(Vec2d{7.0, 6.0}) {
   controls_.action("orthonormalize", "o", "re-orthonormalise the matrices and renormalise the quaternion now",
                    [this] { fleet_.repair(); });
   controls_.action("random1000", "n", "apply 1000 random inputs (watch the drift readout)", [this] { apply_random_inputs(1000); });
-  controls_.boolean("reorthonormalize", &reorthonormalize_, "repair drift after every input (Gram-Schmidt / renormalise)");
+  controls_.boolean("reorthonormalize", &reorthonormalize_, "repair drift after every input (nearest rotation / renormalise)");
   controls_.boolean("local_axes", &local_axes_, "draw each helicopter's local axes");
   controls_.number("camera.azimuth", &azimuth_deg_, -180, 180, "orbit angle about the world y axis (degrees); drag to change");
   controls_.number("camera.elevation", &elevation_deg_, -89, 89, "orbit height angle (degrees); drag to change");

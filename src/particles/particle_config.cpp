@@ -103,6 +103,8 @@ const std::vector<Setting>& settings() {
       number("mass_spread", "mass uniform in mass*[1-s, 1+s) (default 0.5)", &P::mass_spread, 0, 0.999),
       integer("life_min", "shortest life of a re-emitted particle, in steps (default 150)", &P::life_min, 1, 1000000000),
       integer("life_max", "longest life, in steps (default 450)", &P::life_max, 1, 1000000000),
+      number("turbulence", "graduate feature: strength of the ABC-flow wind field added to wind (default 0 = off)", &P::turbulence, 0, kInf),
+      number("turbulence_scale", "length scale of the turbulent eddies (default 0.8)", &P::turbulence_scale, 0, kInf, true),
       boolean("push_out", "also move a bouncing particle onto the sphere's surface (default false)", &P::push_out),
   };
   return table;

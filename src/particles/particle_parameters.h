@@ -32,6 +32,9 @@ struct ParticleParameters {
   double near = 0.15;         // re-emit closer than this to the attractor
   double far = 20.0;          // re-emit farther than this from the origin
   bool push_out = false;      // on a collision also move p to the sphere's surface (off: contract)
+  // Graduate feature (wind_field.h): v_wind becomes v_wind + turbulence·ABC(p / turbulence_scale).
+  double turbulence = 0.0;
+  double turbulence_scale = 0.8;
   std::vector<Obstacle> obstacles = default_obstacles();
 
   // Emission ("random velocity, mass and life"): a particle is emitted exactly at the emitter with

@@ -5,6 +5,8 @@
 #include <cfloat>
 #include <cmath>
 
+#include "particles/wind_field.h"
+
 namespace cglab::particles {
 
 namespace {
@@ -22,18 +24,27 @@ struct Arrays {
   std::int32_t* __restrict life;
 };
 
-// Steps 1 and 2: forces from the old state, then explicit Euler.
+// Steps 1 and 2: forces from the old state, then explicit Euler. kTurbulent adds the graduate
+// feature's wind field (wind_field.h) to v_wind; without it the loop is exactly the contract's.
+template <bool kTurbulent>
 void integrate(const ParticleParameters& q, Arrays a, std::size_t n) {
   const double ax = q.attractor.x, ay = q.attractor.y, az = q.attractor.z;
-  const double wx = q.wind.x, wy = q.wind.y, wz = q.wind.z;
+  const double wind_x = q.wind.x, wind_y = q.wind.y, wind_z = q.wind.z;
   const double k1 = q.k1, k2 = q.k2, dt = q.dt;
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = ax - a.px[i], dy = ay - a.py[i], dz = az - a.pz[i];
     const double r2 = dx * dx + dy * dy + dz * dz;
     // k1·d/r² with d = (dx,dy,dz)/r is k1·(dx,dy,dz)/r³.
-    const double s = r2 > 0 ? k1 / (r2 * std::sqrt(r2)) : 0.0;
+    // Computed unconditionally and then selected, so the loop has no branch to vectorise around.
+    const double unguarded = k1 / (r2 * std::sqrt(r2));
+    const double s = r2 > 0 ? unguarded : 0.0;
     const double drag = k2 / a.mass[i];
     const double old_vx = a.vx[i], old_vy = a.vy[i], old_vz = a.vz[i];
+    double wx = wind_x, wy = wind_y, wz = wind_z;
+    if constexpr (kTurbulent) {
+      const Vec3d w = wind_at({wind_x, wind_y, wind_z}, q.turbulence, q.turbulence_scale, {a.px[i], a.py[i], a.pz[i]});
+      wx = w.x, wy = w.y, wz = w.z;
+    }
     const double accx = s * dx - drag * (old_vx - wx);
     const double accy = s * dy - drag * (old_vy - wy);
     const double accz = s * dz - drag * (old_vz - wz);
@@ -56,13 +67,15 @@ void collide(const Obstacle& o, double restitution, Arrays a, std::size_t n) {
     const double ex = a.px[i] - cx, ey = a.py[i] - cy, ez = a.pz[i] - cz;
     const double e2 = ex * ex + ey * ey + ez * ez;
     const double ve = a.vx[i] * ex + a.vy[i] * ey + a.vz[i] * ez;
-    const bool hit = e2 < r2 && ve < 0;
-    const double k = hit ? bounce * ve / e2 : 0.0;
+    const bool hit = (e2 < r2) & (ve < 0);
+    const double unguarded = bounce * ve / e2;
+    const double k = hit ? unguarded : 0.0;
     a.vx[i] -= k * ex;
     a.vy[i] -= k * ey;
     a.vz[i] -= k * ez;
     if constexpr (kPushOut) {
-      const double out = hit ? o.radius / std::sqrt(e2) - 1.0 : 0.0;
+      const double lift = o.radius / std::sqrt(e2) - 1.0;
+      const double out = hit ? lift : 0.0;
       a.px[i] += out * ex;
       a.py[i] += out * ey;
       a.pz[i] += out * ez;
@@ -82,7 +95,7 @@ void age(const ParticleParameters& q, Arrays a, std::size_t n, std::uint8_t* __r
     const double d2 = dx * dx + dy * dy + dz * dz;
     const double v2 = a.vx[i] * a.vx[i] + a.vy[i] * a.vy[i] + a.vz[i] * a.vz[i];
     // Written so that NaN compares false and so flags the particle: !(p2 <= far2), !(v2 <= max).
-    const bool gone = life <= 0 || !(p2 <= far2) || d2 < near2 || !(v2 <= DBL_MAX);
+    const bool gone = (life <= 0) | !(p2 <= far2) | (d2 < near2) | !(v2 <= DBL_MAX);
     flags[i] = gone ? 1 : 0;
   }
 }
@@ -96,7 +109,8 @@ void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin
     const std::size_t n = std::min(kBlock, end - b);
     const Arrays a{s.px.data() + b, s.py.data() + b, s.pz.data() + b, s.vx.data() + b,
                    s.vy.data() + b, s.vz.data() + b, s.mass.data() + b, s.life.data() + b};
-    integrate(q, a, n);
+    if (q.turbulence != 0) integrate<true>(q, a, n);
+    else integrate<false>(q, a, n);
     for (const Obstacle& o : q.obstacles) {
       if (q.push_out) collide<true>(o, q.restitution, a, n);
       else collide<false>(o, q.restitution, a, n);

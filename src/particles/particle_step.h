@@ -7,6 +7,7 @@
 //   3. for each obstacle in order, on the result of the previous one: where |p − c| < R and
 //      v·n < 0 (n = unit(p − c)), v ← v_t − c·v_n (= v − (1 + c)(v·n)n); p moves to the surface only
 //      in push-out mode;
+//   (with the graduate feature on, v_wind is the field of wind_field.h at the old p);
 //   4. life ← life − 1; a particle with life ≤ 0, farther than `far` from the origin, closer than
 //      `near` to the attractor — or whose state overflowed to inf/NaN under extreme parameters —
 //      is listed for re-emission (the caller re-emits in index order, so results do not depend on

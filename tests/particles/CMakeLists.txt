@@ -1,0 +1,3 @@
+cglab_test(particles_tests
+  SOURCES particle_step_test.cpp particle_system_test.cpp particle_files_test.cpp particles_command_test.cpp
+  DEPS cglab::particles)

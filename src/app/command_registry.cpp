@@ -10,6 +10,7 @@ int run_bench_command(std::span<const std::string> args);
 int run_raytrace_command(std::span<const std::string> args);
 int run_rotations_command(std::span<const std::string> args);
 int run_curve_command(std::span<const std::string> args);
+int run_raster_command(std::span<const std::string> args);
 int run_particles_command(std::span<const std::string> args);
 int run_raster_command(std::span<const std::string> args);
 

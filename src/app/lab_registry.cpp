@@ -1,13 +1,14 @@
 // The one list of labs. A lab whose create is nullptr is not built yet: the launcher shows it as
 // "coming" and the commands refuse it.
 #include "app/lab_registry.h"
+#include "labs/raster/raster_lab.h"
 #include "labs/rotations/rotations_lab.h"
 
 namespace cglab {
 
 namespace {
 const LabInfo kLabs[] = {
-    {"raster", "Scan conversion", "Three clicks make a smoothly colored triangle in a simulated frame buffer", nullptr},
+    {"raster", "Scan conversion", "Three clicks make a smoothly colored triangle in a simulated frame buffer", make_raster_lab},
     {"rotations", "Rotations", "Four helicopters: Euler angles, local matrix, world matrix, quaternion", make_rotations_lab},
     {"flight", "Flight", "Two helicopters with moving parts, follow camera, lights, textures, shadows", nullptr},
     {"raytrace", "Ray casting", "Whitted ray tracing of scene files and SPD scenes, BVH, threads", nullptr},

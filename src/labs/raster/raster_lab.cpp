@@ -1,0 +1,123 @@
+// See raster_lab.h. Controls, mouse input and the glDrawPixels of the frame buffer; the overlay is
+// in raster_lab_overlay.cpp, the panel in raster_lab_panel.cpp.
+#include "labs/raster/raster_lab.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/text_input.h"
+#include "gl/gl.h"
+
+namespace cglab {
+
+namespace {
+constexpr int kMaxZoom = 32;
+}  // namespace
+
+RasterLab::RasterLab() : canvas_(width_, height_) {
+  controls_.action_with_argument("click", "X,Y",
+                                 "a vertex at frame-buffer pixel (X, Y), y from the bottom (what a mouse click does); "
+                                 "the third makes the triangle",
+                                 [this](std::string_view argument) { click(argument); });
+  controls_.action("clear", "c", "erase every triangle and pending click", [this] { canvas_.clear(); });
+  controls_.action("undo", "u", "take back the pending clicks, or else the last triangle", [this] { canvas_.undo(); });
+  controls_.action("random", "r", "a triangle with random vertices inside the frame buffer", [this] { random_triangle(); });
+  controls_.action("zoom-in", "+", "twice the pixel zoom", [this] { zoom_ = std::min(kMaxZoom, zoom_ * 2); });
+  controls_.action("zoom-out", "-", "half the pixel zoom", [this] { zoom_ = std::max(1, zoom_ / 2); });
+  controls_.action("overlay", "o", "teaching overlay on/off", [this] { overlay_ = !overlay_; });
+  auto resize = [this] { canvas_.resize(width_, height_); };
+  controls_.integer("width", &width_, 2, 1024, "frame-buffer width in pixels (independent of the window)").changed(resize);
+  controls_.integer("height", &height_, 2, 1024, "frame-buffer height in pixels").changed(resize);
+  controls_.integer("zoom", &zoom_, 1, kMaxZoom, "window pixels per frame-buffer pixel (glPixelZoom)");
+  controls_.boolean("overlay", &overlay_, "show the last triangle's edges, scan lines, xL/xR and spans");
+  for (int k = 0; k < 3; ++k)
+    controls_.color("color" + std::to_string(k), &colors_[k],
+                    "color of vertex " + std::to_string(k) + " (click order) for the triangles made from now on");
+}
+
+raster::Vertex RasterLab::vertex(int x, int y, int index) const {
+  const Vec3f& c = colors_[index];
+  return {x, y, Vec3d(c.x * 255.0, c.y * 255.0, c.z * 255.0)};
+}
+
+void RasterLab::click(std::string_view argument) {
+  const auto parts = split_tokens(argument, ',');
+  std::optional<long long> x, y;
+  if (parts.size() == 2) {
+    x = parse_integer(parts[0], -raster::kMaxCoordinate, raster::kMaxCoordinate);
+    y = parse_integer(parts[1], -raster::kMaxCoordinate, raster::kMaxCoordinate);
+  }
+  if (!x || !y)
+    throw Error("click expects X,Y: two integers within +-" + std::to_string(raster::kMaxCoordinate) + ", not '" +
+                std::string(argument) + "'");
+  canvas_.click(vertex(int(*x), int(*y), int(canvas_.pending().size())));
+}
+
+void RasterLab::random_triangle() {
+  raster::Triangle t;
+  for (int k = 0; k < 3; ++k)
+    t[std::size_t(k)] = vertex(int(rng_.integer(0, width_ - 1)), int(rng_.integer(0, height_ - 1)), k);
+  canvas_.add(t);
+}
+
+RasterLab::Placement RasterLab::placement(int window_width, int window_height) const {
+  // Centered; a frame buffer larger than the window keeps its center in view.
+  return {(window_width - width_ * zoom_) / 2, (window_height - height_ * zoom_) / 2, zoom_};
+}
+
+void RasterLab::draw(int width, int height) {
+  window_width_ = width;
+  window_height_ = height;
+  glClearColor(0.16f, 0.17f, 0.19f, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const Placement where = placement(width, height);
+  const raster::FrameBuffer& frame = canvas_.frame();
+  {
+    gl::DebugGroup group("framebuffer");
+    // glWindowPos keeps the raster position valid even when the origin is off-screen.
+    glWindowPos2i(where.origin_x, where.origin_y);
+    glPixelZoom(float(where.zoom), float(where.zoom));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glDrawPixels(frame.width(), frame.height(), GL_RGB, GL_UNSIGNED_BYTE, frame.data());
+    glPixelZoom(1.f, 1.f);
+  }
+  draw_overlay(where, width, height);
+}
+
+bool RasterLab::mouse(const MouseEvent& event) {
+  if (event.type != MouseEvent::Type::Press && event.type != MouseEvent::Type::Move) return false;
+  const Placement where = placement(window_width_, window_height_);
+  // Window pixels (y from the bottom, as the app delivers them) to the frame-buffer pixel under them.
+  const int x = int(std::floor((event.x - where.origin_x) / where.zoom));
+  const int y = int(std::floor((event.y - where.origin_y) / where.zoom));
+  hover_x_ = x, hover_y_ = y;
+  hovering_ = x >= 0 && y >= 0 && x < width_ && y < height_;
+  if (event.type == MouseEvent::Type::Move) return false;
+  if (event.button == 1) {
+    controls_.invoke("undo");
+    return true;
+  }
+  if (event.button != 0) return false;
+  // Through the declared action, so the click is recorded and replays exactly.
+  controls_.invoke("click:" + std::to_string(x) + "," + std::to_string(y));
+  return true;
+}
+
+std::string RasterLab::status() const {
+  std::string s = std::to_string(canvas_.triangles().size()) + " triangles, next click is vertex " +
+                  std::to_string(canvas_.pending().size()) + " of 0-2; frame buffer " + std::to_string(width_) + "x" +
+                  std::to_string(height_) + " at zoom " + std::to_string(zoom_);
+  if (hovering_ && hover_x_ < canvas_.frame().width() && hover_y_ < canvas_.frame().height()) {
+    const raster::Rgb8 p = canvas_.frame().pixel(hover_x_, hover_y_);
+    char text[64];
+    std::snprintf(text, sizeof text, "; pixel (%d, %d) = %d %d %d", hover_x_, hover_y_, p[0], p[1], p[2]);
+    s += text;
+  }
+  return s;
+}
+
+std::unique_ptr<Lab> make_raster_lab() { return std::make_unique<RasterLab>(); }
+
+}  // namespace cglab

@@ -1,0 +1,99 @@
+// RasterLab's teaching overlay, drawn with GL lines over the frame buffer (it is annotation, not
+// triangle drawing): the frame-buffer border, the pending clicks, and for the last triangle its
+// edges — L02 orange, L01 and L12 blue — and on every visible scan line the exact intersections
+// xL and xR (ticks in their edge's color), the line between them, and the outline of the span of
+// pixels ⌈xL⌉ … ⌊xR⌋ that was set.
+#include <algorithm>
+
+#include "gl/gl.h"
+#include "labs/raster/raster_lab.h"
+
+namespace cglab {
+
+namespace {
+
+constexpr float kLongEdge[3] = {1.0f, 0.62f, 0.15f};
+constexpr float kShortEdges[3] = {0.35f, 0.75f, 1.0f};
+
+void color(const float (&rgb)[3], float alpha) { glColor4f(rgb[0], rgb[1], rgb[2], alpha); }
+
+}  // namespace
+
+void RasterLab::draw_overlay(const Placement& where, int window_width, int window_height) const {
+  gl::DebugGroup group("overlay");
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glOrtho(0, window_width, 0, window_height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+  glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_LINE_BIT | GL_CURRENT_BIT);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_TEXTURE_2D);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glLineWidth(1.f);
+  // Points in frame-buffer pixel units, pixel (x, y) centered on (x, y).
+  auto point = [&](double x, double y) { glVertex2d(where.window_x(x), where.window_y(y)); };
+
+  glBegin(GL_LINE_LOOP);  // the frame buffer's border, just outside its pixels
+  glColor4f(0.55f, 0.57f, 0.6f, 1.f);
+  point(-0.5 - 1.0 / where.zoom, -0.5 - 1.0 / where.zoom);
+  point(width_ - 0.5, -0.5 - 1.0 / where.zoom);
+  point(width_ - 0.5, height_ - 0.5);
+  point(-0.5 - 1.0 / where.zoom, height_ - 0.5);
+  glEnd();
+
+  const double arm = std::max(0.6, 4.0 / where.zoom);
+  glBegin(GL_LINES);  // pending clicks: crosses
+  glColor4f(1.f, 1.f, 0.3f, 1.f);
+  for (const raster::Vertex& v : canvas_.pending()) {
+    point(v.x - arm, v.y), point(v.x + arm, v.y);
+    point(v.x, v.y - arm), point(v.x, v.y + arm);
+  }
+  glEnd();
+
+  const auto& trace = canvas_.last_trace();
+  if (overlay_ && trace && !canvas_.triangles().empty()) {
+    const raster::Triangle& t = canvas_.triangles().back();
+    const raster::Vertex &v0 = t[std::size_t(trace->order[0])], &v1 = t[std::size_t(trace->order[1])],
+                         &v2 = t[std::size_t(trace->order[2])];
+    // Per scan line details only where pixels are large enough to tell them apart.
+    if (where.zoom >= 4) {
+      glBegin(GL_LINES);
+      for (const raster::TracedScanLine& line : trace->lines) {
+        const double y = line.y;
+        if (line.first <= line.last) {  // the span's outline
+          glColor4f(1.f, 1.f, 1.f, 0.45f);
+          const double l = line.first - 0.5, r = line.last + 0.5, b = y - 0.5, top = y + 0.5;
+          point(l, b), point(r, b), point(r, b), point(r, top), point(r, top), point(l, top), point(l, top), point(l, b);
+        }
+        glColor4f(1.f, 1.f, 1.f, 0.8f);  // the scan line between its two intersections
+        point(std::max(line.x_left, -1.0), y), point(std::min(line.x_right, double(width_)), y);
+        const double tick = 0.3;
+        color(trace->long_edge_left ? kLongEdge : kShortEdges, 1.f);
+        if (line.x_left >= -0.5) point(line.x_left, y - tick), point(line.x_left, y + tick);
+        color(trace->long_edge_left ? kShortEdges : kLongEdge, 1.f);
+        if (line.x_right <= width_ - 0.5) point(line.x_right, y - tick), point(line.x_right, y + tick);
+      }
+      glEnd();
+    }
+    glLineWidth(2.f);
+    glBegin(GL_LINES);
+    color(kShortEdges, 0.9f);
+    point(v0.x, v0.y), point(v1.x, v1.y);
+    point(v1.x, v1.y), point(v2.x, v2.y);
+    color(kLongEdge, 0.9f);
+    point(v0.x, v0.y), point(v2.x, v2.y);
+    glEnd();
+  }
+  glPopAttrib();
+  glPopMatrix();
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+}
+
+}  // namespace cglab

@@ -1,0 +1,124 @@
+// `cglab raster render` as CONTRACTS.md specifies it, run as a separate process (CGLAB_BINARY):
+// the PNG's pixels (row 0 at the top) against the exact closed-triangle rule and the vertex
+// colors, several triangles drawn in order, far-outside vertices, and one-line errors.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "core/image.h"
+#include "exact_coverage.h"
+
+namespace cglab::raster {
+namespace {
+
+struct Result {
+  int status;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& arguments) {
+  const std::string command = std::string(CGLAB_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, output};
+}
+
+std::string output_path(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("cglab-raster-cli-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+// Frame-buffer pixel (x, y from the bottom) of a PNG whose row 0 is the top row.
+std::array<int, 3> pixel(const Image& image, int x, int y) {
+  const std::uint8_t* p = image.at(x, image.height - 1 - y);
+  return {p[0], p[1], p[2]};
+}
+
+TEST(raster_cli, RendersOneTriangleByTheClosedTriangleRule) {
+  const std::string out = output_path("one.png");
+  const Result r = run("raster render --size 40x30 --tri 2,3,37,9,12,28 --colors 255,0,0,0,255,0,0,0,255 -o " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Image image = read_image(out);
+  ASSERT_EQ(image.width, 40);
+  ASSERT_EQ(image.height, 30);
+  const Vertex a{2, 3, {}}, b{37, 9, {}}, c{12, 28, {}};
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const auto p = pixel(image, x, y);
+      EXPECT_EQ(p[0] + p[1] + p[2] > 0, testing::inside_closed_triangle(a, b, c, x, y)) << x << "," << y;
+    }
+  // The vertices are pixel centers: each carries its own color exactly; y grows upward.
+  EXPECT_EQ(pixel(image, 2, 3), (std::array<int, 3>{255, 0, 0}));
+  EXPECT_EQ(pixel(image, 37, 9), (std::array<int, 3>{0, 255, 0}));
+  EXPECT_EQ(pixel(image, 12, 28), (std::array<int, 3>{0, 0, 255}));
+}
+
+TEST(raster_cli, DrawsRepeatedTrianglesInOrderAndClipsFarVertices) {
+  const std::string out = output_path("two.png");
+  // First a triangle covering the whole buffer from far away (white), then a small gray one on top;
+  const Result r = run("raster render --size 16x12 --tri=-1000000,-1000000,1000000,-1000000,0,1000000 "
+                       "--colors 255,255,255,255,255,255,255,255,255 --tri 3,3,9,3,3,9 --colors 80,80,80,80,80,80,80,80,80 -o " +
+                       out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Image image = read_image(out);
+  const Vertex a{3, 3, {}}, b{9, 3, {}}, c{3, 9, {}};
+  for (int y = 0; y < 12; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const int expected = testing::inside_closed_triangle(a, b, c, x, y) ? 80 : 255;
+      EXPECT_EQ(pixel(image, x, y), (std::array<int, 3>{expected, expected, expected})) << x << "," << y;
+    }
+}
+
+TEST(raster_cli, DefaultColorsAreRedGreenBlueOnBlack) {
+  const std::string out = output_path("default.png");
+  ASSERT_EQ(run("raster render --size 10x10 --tri 0,0,9,0,0,9 -o " + out).status, 0);
+  const Image image = read_image(out);
+  EXPECT_EQ(pixel(image, 0, 0), (std::array<int, 3>{255, 0, 0}));
+  EXPECT_EQ(pixel(image, 9, 0), (std::array<int, 3>{0, 255, 0}));
+  EXPECT_EQ(pixel(image, 0, 9), (std::array<int, 3>{0, 0, 255}));
+  EXPECT_EQ(pixel(image, 9, 9), (std::array<int, 3>{0, 0, 0}));
+}
+
+TEST(raster_cli, BadArgumentsAreOneLineErrors) {
+  const std::string out = output_path("bad.png");
+  const std::string tri = " --tri 0,0,5,0,0,5";
+  for (const std::string& bad :
+       {"raster render --size 8x8" + tri,                                    // no -o
+        "raster render --size 8x8 -o " + out,                                // no --tri
+        "raster render --size 8x8 --tri 0,0,5,0,0 -o " + out,                // five numbers
+        "raster render --size 8x8 --tri 0,0,5,0,0,5,1 -o " + out,            // seven
+        "raster render --size 8x8 --tri 0,0,5.5,0,0,5 -o " + out,            // not an integer
+        "raster render --size 8x8 --tri 0,0,5,,0,5 -o " + out,               // empty
+        "raster render --size 8x8 --tri 0,0,500000000,0,0,5 -o " + out,      // beyond the limit
+        "raster render --size 8x8" + tri + " --colors 0,0,0,0,0,0,0,0,256 -o " + out,  // color > 255
+        "raster render --size 8x8" + tri + " --colors 0,0,0 -o " + out,      // too few colors
+        "raster render --size 8x8" + tri + tri + " --colors 1,1,1,1,1,1,1,1,1 -o " + out,  // 2 tri, 1 colors
+        "raster render --size 0x8" + tri + " -o " + out,                     // bad size
+        "raster render --size 8" + tri + " -o " + out,
+        "raster draw --size 8x8" + tri + " -o " + out,                       // unknown action
+        "raster render --size 8x8" + tri + " --frobnicate -o " + out}) {
+    const Result r = run(bad);
+    EXPECT_NE(r.status, 0) << bad;
+    EXPECT_LT(r.status, 128) << bad;
+    EXPECT_EQ(r.output.rfind("cglab: ", 0), 0u) << bad << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << bad << ": " << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out));
+  const Result unwritable = run("raster render --size 8x8" + tri + " -o /nonexistent-dir/x.png");
+  EXPECT_NE(unwritable.status, 0);
+  EXPECT_EQ(std::count(unwritable.output.begin(), unwritable.output.end(), '\n'), 1) << unwritable.output;
+}
+
+}  // namespace
+}  // namespace cglab::raster

@@ -178,6 +178,21 @@ TEST(core_mat, frustum_and_look_at_match_glm) {
   }
 }
 
+TEST(core_mat, perspective_ortho_and_normal_matrix_match_glm_and_their_definition) {
+  RandomInputs in(18);
+  for (int i = 0; i < 2000; ++i) {
+    const double fovy = in.uniform(0.1, 3), aspect = in.uniform(0.2, 5), n = in.uniform(0.01, 2), f = n + in.uniform(0.5, 100);
+    ASSERT_LT(max_abs_diff(perspective(fovy, aspect, n, f), test::from_glm(glm::perspective(fovy, aspect, n, f))), 1e-12);
+    const double l = in.uniform(-9, -1), r = in.uniform(1, 9), b = in.uniform(-9, -1), t = in.uniform(1, 9);
+    ASSERT_LT(max_abs_diff(ortho(l, r, b, t, -n, f), test::from_glm(glm::ortho(l, r, b, t, -n, f))), 1e-12);
+    // A normal stays perpendicular to every tangent after any invertible transform.
+    const Mat4d m = in.mat4();
+    const Vec3d tangent = in.vec3(), normal = normalize(cross(tangent, in.vec3()));
+    const Vec3d moved_tangent = transform_direction(m, tangent), moved_normal = normal_matrix(m) * normal;
+    ASSERT_NEAR(dot(moved_tangent, moved_normal), 0, 1e-9 * length(moved_tangent) * length(moved_normal));
+  }
+}
+
 // The shadow matrix, checked point by point against intersecting the line light→p with the plane.
 TEST(core_mat, planar_shadow_lands_where_the_light_ray_meets_the_plane) {
   RandomInputs in(17);

@@ -182,6 +182,10 @@ template <typename T> constexpr Mat4<T> rigid_inverse(const Mat4<T>& a) {
   return m;
 }
 
+// Normals transform by the inverse transpose of the linear part (so they stay perpendicular to
+// surfaces under non-uniform scale); for a rotation it is the rotation itself.
+template <typename T> Mat3<T> normal_matrix(const Mat4<T>& m) { return transpose(inverse(m.linear())); }
+
 template <typename T> constexpr Mat4<T> translation(const Vec3<T>& t) {
   Mat4<T> m = Mat4<T>::identity();
   m.set_translation(t);
@@ -228,6 +232,19 @@ template <typename T> constexpr Mat4<T> frustum(T l, T r, T b, T t, T n, T f) {
                             {0, 2 * n / (t - b), (t + b) / (t - b), 0},
                             {0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)},
                             {0, 0, -1, 0});
+}
+// The matrix gluPerspective(fovy, aspect, n, f) multiplies on (fovy in radians here): the
+// symmetric frustum with top = n·tan(fovy/2), right = top·aspect.
+template <typename T> Mat4<T> perspective(T fovy, T aspect, T n, T f) {
+  const T t = n * std::tan(fovy / 2), r = t * aspect;
+  return frustum(-r, r, -t, t, n, f);
+}
+// The matrix glOrtho(l, r, b, t, n, f) multiplies onto the current matrix.
+template <typename T> constexpr Mat4<T> ortho(T l, T r, T b, T t, T n, T f) {
+  return Mat4<T>::from_rows({2 / (r - l), 0, 0, -(r + l) / (r - l)},
+                            {0, 2 / (t - b), 0, -(t + b) / (t - b)},
+                            {0, 0, -2 / (f - n), -(f + n) / (f - n)},
+                            {0, 0, 0, 1});
 }
 // The matrix gluLookAt(eye, center, up) multiplies onto the current matrix.
 template <typename T> Mat4<T> look_at(const Vec3<T>& eye, const Vec3<T>& center, const Vec3<T>& up) {

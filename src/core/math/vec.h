@@ -10,7 +10,10 @@
 //     the origin (the glRotatef convention);
 //   * angles are radians inside the library; degrees appear only at the UI, in glRotatef calls and
 //     in JSON (radians(), degrees() convert);
-//   * quaternions are (w, x, y, z) with w the scalar part.
+//   * quaternions are (w, x, y, z) with w the scalar part;
+//   * X-Y-Z fixed angles mean R = Rz·Ry·Rx, X-Y-Z Euler angles R = Rx·Ry·Rz — rotation.h defines
+//     these and the other rotation descriptions (angle-axis, exponential map) and converts between
+//     them; rotation_repair.h measures and repairs drift.
 #pragma once
 
 #include <algorithm>

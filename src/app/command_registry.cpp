@@ -7,6 +7,7 @@ int run_launch_command(std::span<const std::string> args);
 int run_gui_command(std::span<const std::string> args);
 int run_shot_command(std::span<const std::string> args);
 int run_bench_command(std::span<const std::string> args);
+int run_flight_command(std::span<const std::string> args);
 int run_raytrace_command(std::span<const std::string> args);
 int run_rotations_command(std::span<const std::string> args);
 int run_curve_command(std::span<const std::string> args);
@@ -20,6 +21,7 @@ const std::vector<Command>& commands() {
       {"gui", "open one lab in a window: cglab gui LAB", run_gui_command},
       {"shot", "render a lab headlessly to PNG: cglab shot LAB -o OUT.png", run_shot_command},
       {"raytrace", "ray trace a scene file or NFF scene: cglab raytrace render SCENE -o OUT.png", run_raytrace_command},
+      {"flight", "Lab 3 read-back: cglab flight dump --input \"heli0.yaw+ camera.follow\"", run_flight_command},
       {"bench", "run a fixed benchmark workload: cglab bench raster|raytrace|particles", run_bench_command},
       {"rotations", "Lab 2 read-back: cglab rotations dump --input \"+X +Y -Z\"", run_rotations_command},
       {"curve", "sample a closed Bezier curve: cglab curve sample FILE --steps K", run_curve_command},

@@ -1,6 +1,7 @@
 // The one list of labs. A lab whose create is nullptr is not built yet: the launcher shows it as
 // "coming" and the commands refuse it.
 #include "app/lab_registry.h"
+#include "labs/flight/flight_lab.h"
 #include "labs/raster/raster_lab.h"
 #include "labs/rotations/rotations_lab.h"
 
@@ -10,7 +11,7 @@ namespace {
 const LabInfo kLabs[] = {
     {"raster", "Scan conversion", "Three clicks make a smoothly colored triangle in a simulated frame buffer", make_raster_lab},
     {"rotations", "Rotations", "Four helicopters: Euler angles, local matrix, world matrix, quaternion", make_rotations_lab},
-    {"flight", "Flight", "Two helicopters with moving parts, follow camera, lights, textures, shadows", nullptr},
+    {"flight", "Flight", "Two helicopters with moving parts, follow camera, lights, textures, shadows", make_flight_lab},
     {"raytrace", "Ray casting", "Whitted ray tracing of scene files and SPD scenes, BVH, threads", nullptr},
     {"particles", "Particles and curves", "Emitter, attractor, bouncing obstacles, Bezier animation", nullptr},
 };

@@ -97,8 +97,10 @@ void draw_part(const ModelHandle& handle, std::size_t part, const DrawStyle& sty
     }
     if (style.materials) {
       helicopter::Material m = s.material;
-      m.ambient = tinted(m.ambient, style.tint);
-      m.diffuse = tinted(m.diffuse, style.tint);
+      if (s.texture != helicopter::TextureSlot::None) {
+        m.ambient = tinted(m.ambient, style.tint);
+        m.diffuse = tinted(m.diffuse, style.tint);
+      }
       apply_material(m);
     }
     draw(s.mesh);

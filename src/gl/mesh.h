@@ -49,7 +49,7 @@ void release(ModelHandle& handle);
 struct DrawStyle {
   bool materials = false;  // lit drawing: glMaterialfv per surface (else vertex colors, unlit)
   bool bare = false;       // positions only (shadow/stencil passes); overrides the above
-  Vec3f tint{1, 1, 1};     // multiplies the ambient and diffuse of every material (tell helicopters apart)
+  Vec3f tint{1, 1, 1};     // multiplies ambient and diffuse of the textured (livery) surfaces: tells helicopters apart
   // Texture object for a slot (0: untextured). Unset: no textures.
   std::function<GLuint(helicopter::TextureSlot)> texture;
 };

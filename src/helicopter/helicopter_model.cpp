@@ -38,12 +38,16 @@ Surface surface(const char* name, Mesh mesh, Vec3f color, float specular, float 
   return {name, colored(std::move(mesh), color), make_material(color, specular, shininess), texture};
 }
 
+// The textured (livery) surfaces are near-white so the texture and a per-helicopter tint
+// (gl::DrawStyle::tint) give their color under GL_MODULATE.
+Material livery() { return make_material({0.95f, 0.95f, 0.95f}, 0.6f, 40.f); }
+
 Part make_body() {
   Part body;
   body.name = "body";
   const SuperellipsoidShape fuselage{{0.75, 0.8, 1.6}, 0.7, 0.8, 0.25};
-  Surface hull{"fuselage", painted_fuselage(superellipsoid(fuselage, 48, 32), fuselage.radii.z),
-               make_material({0.95f, 0.95f, 0.95f}, 0.6f, 40.f), TextureSlot::Fuselage};
+  Surface hull{"fuselage", painted_fuselage(superellipsoid(fuselage, 48, 32), fuselage.radii.z), livery(),
+               TextureSlot::Fuselage};
   body.surfaces.push_back(std::move(hull));
 
   body.surfaces.push_back(surface("canopy",
@@ -51,8 +55,8 @@ Part make_body() {
                                                                        scale(Vec3d{0.62, 0.5, 0.72})),
                                   kGlass, 0.9f, 90.f));
   const SuperellipsoidShape boom{{0.17, 0.2, 1.4}, 1.0, 1.0, 0.45};
-  Mesh tail = transformed(superellipsoid(boom, 24, 16), translation(Vec3d{0, 0.25, 2.3}));
-  body.surfaces.push_back(surface("tail_boom", std::move(tail), kRed, 0.5f, 30.f));
+  Mesh tail = colored(transformed(superellipsoid(boom, 24, 16), translation(Vec3d{0, 0.25, 2.3})), kRed);
+  body.surfaces.push_back({"tail_boom", std::move(tail), livery(), TextureSlot::Fuselage});
 
   Mesh fins = transformed(box({0.06, 0.8, 0.5}), translation(Vec3d{0, 0.7, 3.5}));
   append(fins, transformed(box({0.9, 0.05, 0.3}), translation(Vec3d{0, 0.3, 3.25})));

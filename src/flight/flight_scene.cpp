@@ -1,0 +1,43 @@
+// See flight_scene.h.
+#include "flight/flight_scene.h"
+
+namespace cglab::flight {
+
+namespace {
+// Start poses: side by side above the ground, the second one turned a little toward the first.
+Mat4d start_pose(int k) {
+  return k == 0 ? translation(Vec3d{-2.5, 2.6, 0.5}) : translation(Vec3d{3.5, 3.2, -3.0}) * rotation_y(radians(25.0));
+}
+}  // namespace
+
+FlightScene::FlightScene(const helicopter::Model& model) : model_(&model) { reset(); }
+
+void FlightScene::reset() {
+  for (int k = 0; k < kHelicopters; ++k) helicopters[static_cast<std::size_t>(k)] = HelicopterState(*model_, start_pose(k));
+  camera = CameraState{};
+  light = LightState{};
+}
+
+void FlightScene::update(double dt) {
+  for (auto& h : helicopters) h.update(*model_, dt);
+}
+
+std::vector<SceneNode> FlightScene::graph() const {
+  std::vector<SceneNode> nodes;
+  nodes.push_back({"world", view(), -1, 0, {}});
+  for (int k = 0; k < kHelicopters; ++k) {
+    const HelicopterState& h = helicopters[static_cast<std::size_t>(k)];
+    const std::size_t first = nodes.size();  // this helicopter's body node; part i is node first + i
+    for (std::size_t i = 0; i < model_->parts.size(); ++i) {
+      const helicopter::Part& part = model_->parts[i];
+      const std::string path = part.parent < 0 ? helicopter_path(k) : helicopter_path(k) + "/" + part.path;
+      const Mat4d edge = part.parent < 0 ? h.pose : model_->edge_transform(i, h.angles_deg[i]);
+      const std::size_t parent = part.parent < 0 ? 0 : first + static_cast<std::size_t>(part.parent);
+      nodes[parent].children.push_back(nodes.size());
+      nodes.push_back({path, edge, k, i, {}});
+    }
+  }
+  return nodes;
+}
+
+}  // namespace cglab::flight

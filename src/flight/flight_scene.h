@@ -1,0 +1,51 @@
+// The whole flight scene of Assignment 3 — two helicopters, the follow camera, the light and the
+// ground — and its scene graph: a small node structure where every edge carries exactly one
+// transform (camera -> world: the viewing transform (T·C)⁻¹; world -> heliK: its pose;
+// part -> subpart: attachment·R(joint)). The lab draws it by walking the graph with
+// glPushMatrix / glMultMatrixf / glPopMatrix; paths are the dump's node paths (CONTRACTS.md).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "flight/follow_camera.h"
+#include "flight/helicopter_state.h"
+#include "flight/light_and_ground.h"
+#include "helicopter/helicopter_model.h"
+
+namespace cglab::flight {
+
+struct SceneNode {
+  std::string path;       // "world", "heli0", "heli0/door", "heli0/mast/rotor"
+  Mat4d edge;             // parent frame -> this node's frame (the one transform of the edge)
+  int helicopter = -1;    // -1 for the world
+  std::size_t part = 0;   // model part index (0: the body)
+  std::vector<std::size_t> children;  // indices into the node list
+};
+
+class FlightScene {
+ public:
+  static constexpr int kHelicopters = 2;
+
+  explicit FlightScene(const helicopter::Model& model);  // the model must outlive the scene
+  const helicopter::Model& model() const { return *model_; }
+
+  std::array<HelicopterState, kHelicopters> helicopters;
+  CameraState camera;
+  LightState light;
+  Ground ground;
+
+  void reset();  // start poses, camera, light
+  void update(double dt);
+  const HelicopterState& followed() const { return helicopters[static_cast<std::size_t>(camera.follows)]; }
+  Mat4d view() const { return view_matrix(camera, followed().pose); }
+  // nodes[0] is the world; each node's children come after it.
+  std::vector<SceneNode> graph() const;
+  static std::string helicopter_path(int k) { return "heli" + std::to_string(k); }
+
+ private:
+  const helicopter::Model* model_;
+};
+
+}  // namespace cglab::flight

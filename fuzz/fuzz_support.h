@@ -33,11 +33,12 @@ inline void require(bool condition, const std::string& what) {
 }
 
 // Runs one reader on one input. A refusal must be a cglab::Error; an InputError must name `file`
-// and a physical line from 0 (the file as a whole) to the input's last line.
+// and a physical line from 0 (the file as a whole) to the input's last line. True if accepted.
 template <class Read>
-void expect_success_or_refusal(std::string_view input, const std::string& file, Read&& read) {
+bool expect_success_or_refusal(std::string_view input, const std::string& file, Read&& read) {
   try {
     read();
+    return true;
   } catch (const InputError& e) {
     require(e.file() == file, "InputError names '" + e.file() + "' instead of '" + file + "'");
     long long lines = 1;
@@ -47,6 +48,7 @@ void expect_success_or_refusal(std::string_view input, const std::string& file, 
   } catch (const Error&) {
     // A refusal without a line (e.g. a value out of range): expected for bad input.
   }
+  return false;
 }
 
 // One file per fuzzing process, rewritten for every input, for readers that take a path.

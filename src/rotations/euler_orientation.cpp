@@ -8,7 +8,7 @@
 namespace cglab::rotations {
 
 const char* EulerOrientation::rule() const {
-  return "angle[axis] += ±15°; modeling = Rx(x)·Ry(y)·Rz(z) from three glRotatef calls";
+  return "angle[axis] += +-15 deg; modeling = Rx(x) * Ry(y) * Rz(z) from three glRotatef calls";
 }
 
 void EulerOrientation::apply(const RotationInput& input) {

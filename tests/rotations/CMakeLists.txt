@@ -4,3 +4,4 @@ cglab_test(rotations_schemes_tests SOURCES schemes_test.cpp DEPS cglab::rotation
 cglab_test(rotations_gl_tests SOURCES gl_readback_test.cpp DEPS cglab::labs Eigen3::Eigen)
 cglab_test(rotations_dump_tests SOURCES dump_command_test.cpp DEPS cglab::core Eigen3::Eigen)
 add_dependencies(rotations_dump_tests cglab)
+cglab_test(rotations_lab_tests SOURCES lab_test.cpp DEPS cglab::labs)

@@ -119,6 +119,7 @@ void RotationsLab::draw(int width, int height) {
   const double aspect = static_cast<double>(width) / std::max(1, height);
   const double top = kNear * std::tan(radians(kFieldOfViewDeg) / 2);
   glFrustum(-top * aspect, top * aspect, -top, top, kNear, kFar);
+  projection_ = gl::current_projection();
 
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();

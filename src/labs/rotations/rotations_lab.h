@@ -50,9 +50,11 @@ class RotationsLab final : public Lab {
   void apply_random_inputs(int count);
   void draw_helicopter() const;
   void input_menu_items();
+  void label_helicopters() const;
 
   rotations::HelicopterFleet fleet_;
   Readback readback_;
+  Mat4d projection_ = Mat4d::identity();  // as read back in the last draw(), for the panel's labels
   std::unique_ptr<helicopter::Model> model_;
   std::unique_ptr<gl::ModelHandle> model_handle_;
   std::vector<double> part_angles_;

@@ -29,6 +29,7 @@ void gl_calls(const std::vector<GlCall>& calls) {
   }
 }
 
+const char* const kLabels[] = {"1 Euler", "2 local matrix", "3 world matrix", "4 quaternion"};
 const char* const kTitles[] = {"1  Euler angles X-Y-Z  (origin)", "2  Local-axis matrix  (on X)",
                                "3  World-axis matrix  (on Y)", "4  Quaternion  (rectangle corner)"};
 
@@ -43,7 +44,24 @@ void RotationsLab::input_menu_items() {
   if (ImGui::MenuItem("re-orthonormalise now")) controls_.invoke("orthonormalize");
 }
 
+// Names the helicopters in the 3D view: each label sits above its helicopter, projected with the
+// matrices the last frame read back from GL (the viewport covers the whole window).
+void RotationsLab::label_helicopters() const {
+  const ImGuiIO& io = ImGui::GetIO();
+  ImDrawList* draw_list = ImGui::GetBackgroundDrawList();
+  for (std::size_t i = 0; i < rotations::HelicopterFleet::kCount; ++i) {
+    const Vec3d above = fleet_.position(i) + Vec3d{0, 2.9, 0};
+    const Vec4d clip = projection_ * (readback_.view * Vec4d(above, 1.0));
+    if (!(clip.w > 0)) continue;  // behind the camera
+    const double x = (clip.x / clip.w * 0.5 + 0.5) * io.DisplaySize.x;
+    const double y = (0.5 - clip.y / clip.w * 0.5) * io.DisplaySize.y;
+    const ImVec2 size = ImGui::CalcTextSize(kLabels[i]);
+    draw_list->AddText(ImVec2(static_cast<float>(x) - size.x / 2, static_cast<float>(y) - size.y), IM_COL32(25, 25, 35, 255), kLabels[i]);
+  }
+}
+
 void RotationsLab::panel() {
+  label_helicopters();
   // Right-click anywhere outside the ImGui windows: the six rotations as a menu.
   if (ImGui::BeginPopupContextVoid("rotations-menu")) {
     input_menu_items();
@@ -67,10 +85,12 @@ void RotationsLab::panel() {
         case 0: {
           const Vec3d& a = fleet_.euler().angles_degrees();
           ImGui::Text("stored angles (deg): x %.1f  y %.1f  z %.1f", a.x, a.y, a.z);
-          if (fleet_.euler().gimbal_locked())
-            ImGui::TextColored({0.85f, 0.3f, 0.f, 1.f},
-                               "GIMBAL LOCK: y = +-90 deg, so X and Z now turn about the same axis\n"
-                               "(try +X and +Z: same motion here, different on helicopter 2)");
+          if (fleet_.euler().gimbal_locked()) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.95f, 0.45f, 0.1f, 1.f));
+            ImGui::TextWrapped("GIMBAL LOCK: y = +-90 deg, so X and Z now turn this helicopter about the same axis "
+                               "(try +X and +Z: the same motion here, different motions on helicopter 2).");
+            ImGui::PopStyleColor();
+          }
           break;
         }
         case 1: ImGui::Text("stored orientation M:"); matrix_rows("stored", fleet_.local_matrix().matrix()); break;

@@ -3,6 +3,7 @@
 #include "app/lab_registry.h"
 #include "labs/flight/flight_lab.h"
 #include "labs/raster/raster_lab.h"
+#include "labs/raytrace/raytrace_lab.h"
 #include "labs/rotations/rotations_lab.h"
 
 namespace cglab {
@@ -12,7 +13,7 @@ const LabInfo kLabs[] = {
     {"raster", "Scan conversion", "Three clicks make a smoothly colored triangle in a simulated frame buffer", make_raster_lab},
     {"rotations", "Rotations", "Four helicopters: Euler angles, local matrix, world matrix, quaternion", make_rotations_lab},
     {"flight", "Flight", "Two helicopters with moving parts, follow camera, lights, textures, shadows", make_flight_lab},
-    {"raytrace", "Ray casting", "Whitted ray tracing of scene files and SPD scenes, BVH, threads", nullptr},
+    {"raytrace", "Ray casting", "Whitted ray tracing of scene files and SPD scenes, BVH, threads", make_raytrace_lab},
     {"particles", "Particles and curves", "Emitter, attractor, bouncing obstacles, Bezier animation", nullptr},
 };
 }  // namespace

@@ -1,0 +1,185 @@
+// `cglab bench raytrace` (CONTRACTS.md "Benchmarks", issue 7 item 9). Workload: n spheres with
+// centers uniform in the cube [−1, 1]³ (seeded), radius 0.4·n^(−1/3) (so every n has the same
+// optical depth, ~2.7 spheres per ray through the cube), seen from (0, 0, 3.5) toward the origin
+// through glFrustum(−0.45, 0.45, −0.45, 0.45, 1): 1024² eye rays, closest hit only.
+//   primary-10k-spheres        rays/s, threads 1 and all threads (tiles on std::thread)
+//   peer-embree-primary-10k-spheres   Embree 3 rtcIntersect1, one thread, the same rays and spheres
+//   primary-1k-spheres / primary-1m-spheres   single thread, 512² rays: the cost growth with n
+// Each figure is the best of 3 repetitions (the machine is shared); the note gives the spread.
+// --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+
+#include "app/bench.h"
+#include "core/rng.h"
+#include "raytrace/accelerator.h"
+#include "raytrace/camera.h"
+#include "raytrace/renderer.h"
+
+#ifdef CGLAB_HAVE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
+namespace cglab {
+
+namespace {
+
+using namespace raytrace;
+
+Scene sphere_cloud(int n, int resolution) {
+  Scene s;
+  s.materials.push_back({});
+  Rng rng(20061107);
+  const double r = 0.4 * std::cbrt(1.0 / n);
+  for (int i = 0; i < n; ++i)
+    s.spheres.push_back({{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}, r, ++s.object_count, 0});
+  s.camera.width = s.camera.height = resolution;
+  s.camera.left = s.camera.bottom = -0.45;
+  s.camera.right = s.camera.top = 0.45;
+  s.camera.near = 1;
+  s.camera.eye = {0, 0, 3.5};
+  s.camera.center = {0, 0, 0};
+  return s;
+}
+
+struct Timing {
+  double best_rays_per_second = 0, worst_rays_per_second = INFINITY;
+  std::uint64_t hits = 0;
+  void add(double rays, double seconds) {
+    best_rays_per_second = std::max(best_rays_per_second, rays / seconds);
+    worst_rays_per_second = std::min(worst_rays_per_second, rays / seconds);
+  }
+  std::string spread() const {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "spread %.1f%% over 3 runs", 100 * (best_rays_per_second / worst_rays_per_second - 1));
+    return buf;
+  }
+};
+
+template <typename F> double seconds_of(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+Timing time_ours(const Scene& scene, const Accelerator& accel, int threads) {
+  const RayCamera camera(scene.camera);
+  const int w = scene.camera.width, h = scene.camera.height;
+  const auto tiles = make_tiles(w, h, 32);
+  Timing timing;
+  for (int rep = 0; rep < 3; ++rep) {
+    std::vector<std::uint64_t> hits(static_cast<std::size_t>(threads), 0);
+    const double s = seconds_of([&] {
+      for_each_tile(static_cast<int>(tiles.size()), threads, [&](int t, int worker) {
+        const Tile& tile = tiles[static_cast<std::size_t>(t)];
+        std::uint64_t count = 0;
+        for (int j = tile.y0; j < tile.y1; ++j)
+          for (int i = tile.x0; i < tile.x1; ++i) count += accel.closest(camera.ray(i, j)).found();
+        hits[static_cast<std::size_t>(worker)] += count;
+      });
+    });
+    timing.add(static_cast<double>(w) * h, s);
+    timing.hits = 0;
+    for (auto c : hits) timing.hits += c;
+  }
+  return timing;
+}
+
+#ifdef CGLAB_HAVE_EMBREE
+// Embree's own sphere primitive (RTC_GEOMETRY_TYPE_SPHERE_POINT), one rtcIntersect1 per ray on
+// one thread: the single-ray API, the like-for-like peer of our closest-hit query.
+Timing time_embree(const Scene& scene) {
+  RTCDevice device = rtcNewDevice(nullptr);
+  RTCScene rtc_scene = rtcNewScene(device);
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
+                                                        scene.spheres.size()));
+  for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+    const Sphere& s = scene.spheres[i];
+    v[4 * i + 0] = static_cast<float>(s.center.x);
+    v[4 * i + 1] = static_cast<float>(s.center.y);
+    v[4 * i + 2] = static_cast<float>(s.center.z);
+    v[4 * i + 3] = static_cast<float>(s.radius);
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(rtc_scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(rtc_scene);
+  const RayCamera camera(scene.camera);
+  const int w = scene.camera.width, h = scene.camera.height;
+  Timing timing;
+  for (int rep = 0; rep < 3; ++rep) {
+    std::uint64_t hits = 0;
+    const double s = seconds_of([&] {
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      // Same tile order as ours, so both see the same ray coherence.
+      for (const Tile& tile : make_tiles(w, h, 32))
+        for (int j = tile.y0; j < tile.y1; ++j)
+          for (int i = tile.x0; i < tile.x1; ++i) {
+            const Ray ray = camera.ray(i, j);
+            RTCRayHit rh{};
+            rh.ray.org_x = static_cast<float>(ray.origin.x);
+            rh.ray.org_y = static_cast<float>(ray.origin.y);
+            rh.ray.org_z = static_cast<float>(ray.origin.z);
+            rh.ray.dir_x = static_cast<float>(ray.direction.x);
+            rh.ray.dir_y = static_cast<float>(ray.direction.y);
+            rh.ray.dir_z = static_cast<float>(ray.direction.z);
+            rh.ray.tnear = 0;
+            rh.ray.tfar = INFINITY;
+            rh.ray.mask = UINT32_MAX;
+            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rtcIntersect1(rtc_scene, &context, &rh);
+            hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+          }
+    });
+    timing.add(static_cast<double>(w) * h, s);
+    timing.hits = hits;
+  }
+  rtcReleaseScene(rtc_scene);
+  rtcReleaseDevice(device);
+  return timing;
+}
+#endif
+
+}  // namespace
+
+std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
+  std::vector<BenchResult> results;
+  const int all = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int resolution = options.quick ? 256 : 1024;
+  char note[256];
+
+  const Scene scene = sphere_cloud(10000, resolution);
+  const Accelerator accel(scene);
+  const Timing one = time_ours(scene, accel, 1);
+  const Timing many = time_ours(scene, accel, all);
+  std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
+  results.push_back({"primary-10k-spheres", 1, one.best_rays_per_second, "rays/s", note});
+  std::snprintf(note, sizeof note, "%.2fx of 1 thread; %s", many.best_rays_per_second / one.best_rays_per_second, many.spread().c_str());
+  results.push_back({"primary-10k-spheres", all, many.best_rays_per_second, "rays/s", note});
+#ifdef CGLAB_HAVE_EMBREE
+  const Timing embree = time_embree(scene);
+  std::snprintf(note, sizeof note, "ours/embree %.2f; %s; %llu hits (ours %llu)", one.best_rays_per_second / embree.best_rays_per_second,
+                embree.spread().c_str(), static_cast<unsigned long long>(embree.hits), static_cast<unsigned long long>(one.hits));
+  results.push_back({"peer-embree-primary-10k-spheres", 1, embree.best_rays_per_second, "rays/s", note});
+#endif
+
+  const int small = 1000, large = options.quick ? 100000 : 1000000, scaling_resolution = options.quick ? 128 : 512;
+  const Scene small_scene = sphere_cloud(small, scaling_resolution);
+  const Accelerator small_accel(small_scene);
+  const Timing small_timing = time_ours(small_scene, small_accel, 1);
+  const Scene large_scene = sphere_cloud(large, scaling_resolution);
+  const Accelerator large_accel(large_scene);
+  const Timing large_timing = time_ours(large_scene, large_accel, 1);
+  results.push_back({"primary-1k-spheres", 1, small_timing.best_rays_per_second, "rays/s", small_timing.spread()});
+  std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres; %s", small_timing.best_rays_per_second / large_timing.best_rays_per_second,
+                large_timing.spread().c_str());
+  results.push_back({options.quick ? "primary-100k-spheres" : "primary-1m-spheres", 1, large_timing.best_rays_per_second, "rays/s", note});
+  return results;
+}
+
+}  // namespace cglab

@@ -1,0 +1,138 @@
+// `cglab raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]`
+// (CONTRACTS.md "Ray casting"): renders a scene file or an NFF scene, with a progress bar on
+// stderr when it is a terminal and the ray statistics as JSON on stderr's last line.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "app/args.h"
+#include "core/image.h"
+#include "core/json.h"
+#include "raytrace/accelerator.h"
+#include "raytrace/renderer.h"
+#include "raytrace/scene_parser.h"
+
+namespace cglab {
+
+namespace {
+
+using namespace raytrace;
+
+// "[#####.....]  42%  ETA 12 s" redrawn in place; only called when stderr is a terminal.
+class ProgressBar {
+ public:
+  ProgressBar() : start_(std::chrono::steady_clock::now()) {}
+  void update(int done, int total) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double fraction = total > 0 ? static_cast<double>(done) / total : 1;
+    constexpr int kWidth = 40;
+    char bar[kWidth + 1];
+    for (int i = 0; i < kWidth; ++i) bar[i] = i < static_cast<int>(fraction * kWidth) ? '#' : '.';
+    bar[kWidth] = 0;
+    if (done > 0 && done < total)
+      std::fprintf(stderr, "\r[%s] %3d%%  ETA %.0f s   ", bar, static_cast<int>(100 * fraction), elapsed * (1 - fraction) / fraction);
+    else
+      std::fprintf(stderr, "\r[%s] %3d%%  %.1f s        ", bar, static_cast<int>(100 * fraction), elapsed);
+    std::fflush(stderr);
+  }
+  void finish() { std::fprintf(stderr, "\n"); }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+Image to_image(const Frame& frame) {
+  Image image(frame.width, frame.height, 3);
+  for (int j = 0; j < frame.height; ++j)
+    for (int i = 0; i < frame.width; ++i) {
+      const Vec3d c = frame.color(i, j);
+      std::uint8_t* p = image.at(i, frame.height - 1 - j);  // PNG row 0 is the top row, j = H − 1
+      p[0] = to_byte(c.x), p[1] = to_byte(c.y), p[2] = to_byte(c.z);
+    }
+  return image;
+}
+
+int render_command(std::span<const std::string> args) {
+  ArgParser parser("raytrace render", "raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]",
+                   "Ray trace a scene file (docs/raytrace-scenes.md) or an NFF scene (.nff) into a PNG.");
+  parser.positional("SCENE", "scene file, or .nff (Standard Procedural Databases)")
+      .option("-o", "OUT.png", "output image (written atomically)")
+      .option("--ids", "IDS.png", "also write object ids as a 16-bit grayscale PNG (0 = background)")
+      .option("--threads", "N", "worker threads (default: all cores)")
+      .option("--spp", "N", "stratified eye rays per pixel (default 1: the pixel center)")
+      .flag("--stats", "print ray statistics as one JSON object on stderr (its last line)")
+      .flag("--spd", "SPD testing procedure: corner rays averaged into pixels, depth 5 (SPD-Readme.txt)");
+  if (!parser.parse(args)) return 0;
+  if (!parser.has("-o")) parser.fail("missing -o OUT.png");
+  RenderOptions options;
+  options.threads = parser.get_int("--threads", 0, 1, 1024);
+  options.spp = parser.get_int("--spp", 1, 1, 65536);
+  options.spd = parser.has("--spd");
+  if (options.spd && parser.has("--spp")) parser.fail("--spd fixes the sampling (corner rays); it cannot be combined with --spp");
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scene scene = load_scene(*parser.positional_value("SCENE"));
+  for (const auto& w : scene.warnings) std::fprintf(stderr, "cglab: warning: %s\n", w.c_str());
+  if (parser.has("--ids") && scene.object_count > 65535)
+    throw Error("--ids holds at most 65535 objects; " + scene.source + " has " + std::to_string(scene.object_count));
+  const Accelerator accel(scene);
+  const double preprocess = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const bool tty = isatty(2);
+  ProgressBar bar;
+  const RenderResult result = render(scene, accel, options, tty ? std::function<void(int, int)>([&](int d, int t) { bar.update(d, t); })
+                                                               : std::function<void(int, int)>());
+  if (tty) bar.finish();
+
+  write_png(parser.get("-o"), to_image(result.frame));
+  if (parser.has("--ids")) {
+    const Frame& f = result.frame;
+    std::vector<std::uint16_t> ids(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height));
+    for (int j = 0; j < f.height; ++j)
+      for (int i = 0; i < f.width; ++i)
+        ids[static_cast<std::size_t>(f.height - 1 - j) * static_cast<std::size_t>(f.width) + static_cast<std::size_t>(i)] =
+            static_cast<std::uint16_t>(f.ids[f.index(i, j)]);
+    write_png_gray16(parser.get("--ids"), f.width, f.height, ids);
+  }
+  if (parser.has("--stats")) {
+    const RayStats& s = result.stats;
+    JsonWriter json;
+    json.begin_object()
+        .key("eye_rays").value(static_cast<long long>(s.eye_rays))
+        .key("eye_hits").value(static_cast<long long>(s.eye_hits))
+        .key("reflect_rays").value(static_cast<long long>(s.reflect_rays))
+        .key("refract_rays").value(static_cast<long long>(s.refract_rays))
+        .key("shadow_rays").value(static_cast<long long>(s.shadow_rays))
+        .key("rays").value(static_cast<long long>(s.total()))
+        .key("preprocess_seconds").value(preprocess)
+        .key("trace_seconds").value(result.trace_seconds)
+        .key("threads").value(result.threads)
+        .key("width").value(result.frame.width)
+        .key("height").value(result.frame.height)
+        .key("spp").value(options.spd ? 1 : options.spp)
+        .key("spd").value(options.spd)
+        .key("objects").value(static_cast<long long>(scene.object_count))
+        .key("primitives").value(accel.primitive_count())
+        .key("bvh_nodes").value(accel.bvh().nodes.size())
+        .key("bvh_depth").value(accel.bvh().depth)
+        .key("mrays_per_second").value(result.trace_seconds > 0 ? static_cast<double>(s.total()) / result.trace_seconds / 1e6 : 0.0)
+        .end_object();
+    std::fprintf(stderr, "%s\n", json.str().c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int run_raytrace_command(std::span<const std::string> args) {
+  if (!args.empty() && args[0] == "render") return render_command(args.subspan(1));
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::printf("usage: cglab raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]\n"
+                "  render   ray trace a scene file or NFF scene (see cglab raytrace render --help)\n");
+    return args.empty() ? 2 : 0;
+  }
+  throw UsageError("unknown raytrace subcommand '" + args[0] + "' (expected: render)");
+}
+
+}  // namespace cglab

@@ -1,0 +1,60 @@
+// RaytraceLab::panel(): the scene's lights and materials, editable (each change re-renders), and
+// what the renderer knows about the scene (objects, BVH, rays so far).
+#include <imgui.h>
+
+#include "labs/raytrace/raytrace_lab.h"
+
+namespace cglab {
+
+void RaytraceLab::panel() {
+  if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", error_.c_str());
+  if (!scene_) return;
+  const auto& bvh = accel_->bvh();
+  ImGui::Text("%u objects, %zu primitives; BVH %zu nodes, depth %d", scene_->object_count, accel_->primitive_count(), bvh.nodes.size(), bvh.depth);
+  ImGui::Text("rays so far: %llu eye, %llu reflect, %llu refract, %llu shadow", static_cast<unsigned long long>(total_stats_.eye_rays),
+              static_cast<unsigned long long>(total_stats_.reflect_rays), static_cast<unsigned long long>(total_stats_.refract_rays),
+              static_cast<unsigned long long>(total_stats_.shadow_rays));
+  bool changed = false;
+  if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
+    float ambient[3] = {static_cast<float>(scene_->ambient.x), static_cast<float>(scene_->ambient.y), static_cast<float>(scene_->ambient.z)};
+    if (ImGui::ColorEdit3("ambient Ia", ambient)) scene_->ambient = Vec3d(Vec3f(ambient[0], ambient[1], ambient[2])), changed = true;
+    for (std::size_t i = 0; i < scene_->lights.size(); ++i) {
+      auto& l = scene_->lights[i];
+      ImGui::PushID(static_cast<int>(i));
+      float p[3] = {static_cast<float>(l.position.x), static_cast<float>(l.position.y), static_cast<float>(l.position.z)};
+      float c[3] = {static_cast<float>(l.intensity.x), static_cast<float>(l.intensity.y), static_cast<float>(l.intensity.z)};
+      ImGui::Text("light %zu", i + 1);
+      if (ImGui::DragFloat3("position", p, 0.05f)) l.position = Vec3d(Vec3f(p[0], p[1], p[2])), changed = true;
+      if (ImGui::ColorEdit3("intensity", c)) l.intensity = Vec3d(Vec3f(c[0], c[1], c[2])), changed = true;
+      ImGui::PopID();
+    }
+  }
+  if (ImGui::CollapsingHeader("Materials")) {
+    for (std::size_t i = 0; i < scene_->materials.size(); ++i) {
+      auto& m = scene_->materials[i];
+      ImGui::PushID(1000 + static_cast<int>(i));
+      if (ImGui::TreeNode(m.name.c_str())) {
+        auto color = [&](const char* label, Vec3d& v) {
+          float c[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+          if (ImGui::ColorEdit3(label, c, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) v = Vec3d(Vec3f(c[0], c[1], c[2])), changed = true;
+        };
+        color("ka", m.ka);
+        color("kd", m.kd);
+        color("ks", m.ks);
+        auto number = [&](const char* label, double& v, float lo, float hi) {
+          float f = static_cast<float>(v);
+          if (ImGui::SliderFloat(label, &f, lo, hi)) v = f, changed = true;
+        };
+        number("shininess", m.shininess, 0, 500);
+        number("reflect", m.reflect, 0, 1);
+        number("transmit", m.transmit, 0, 1);
+        number("IOR", m.ior, 0.2f, 3);
+        ImGui::TreePop();
+      }
+      ImGui::PopID();
+    }
+  }
+  if (changed) restart();
+}
+
+}  // namespace cglab

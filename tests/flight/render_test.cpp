@@ -1,0 +1,230 @@
+// Pixel checks on headless renders of the flight lab (Assignment 3 Part II): shadows darker than
+// the lit ground exactly where the shadow matrix says; the stencil keeps overlapping shadows one
+// shade and keeps them on the ground; switching specular off only removes highlights; each light
+// term shows; lighting stays visible through the textures (GL_MODULATE).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/image.h"
+#include "flight/matrix_expect.h"
+#include "gl/gl.h"
+#include "gl/headless_context.h"
+#include "labs/flight/flight_lab.h"
+
+namespace cglab {
+namespace {
+
+constexpr int kWidth = 320, kHeight = 180;
+
+struct Frame {
+  Image image;
+  Mat4d projection, view;
+  double luminance(int x, int y) const {
+    const auto* p = image.at(x, y);
+    return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+  }
+  // Pixel (column, PNG row) where a world point lands, through the projection and the view GL used.
+  std::pair<int, int> pixel_of(const Vec3d& world) const {
+    const Vec4d clip = projection * (view * Vec4d(world, 1));
+    const double x = (clip.x / clip.w + 1) / 2 * kWidth, y = (clip.y / clip.w + 1) / 2 * kHeight;
+    return {static_cast<int>(std::floor(x)), kHeight - 1 - static_cast<int>(std::floor(y))};
+  }
+};
+
+class FlightRender : public ::testing::Test {
+ protected:
+  FlightRender() : context_(kWidth, kHeight) { lab_.setup(); }
+  ~FlightRender() override { lab_.teardown(); }
+  Frame render() {
+    glViewport(0, 0, kWidth, kHeight);
+    lab_.draw(kWidth, kHeight);
+    glFinish();
+    return {gl::read_pixels(kWidth, kHeight), gl::current_projection(), lab_.main_pass_nodes().front().modelview};
+  }
+  void set(const std::string& assignment) { lab_.controls().set(assignment); }
+  void act(const std::string& actions) { lab_.controls().invoke_all(actions); }
+  // Where the light projects a helicopter's body centre onto the ground.
+  Vec3d shadow_of_body(int k) const {
+    const Vec3d p = lab_.scene().helicopters[static_cast<std::size_t>(k)].pose.translation();
+    const Vec3d l = lab_.scene().light.position;
+    return l + (p - l) * (l.y / (l.y - p.y));
+  }
+
+  gl::HeadlessContext context_;
+  FlightLab lab_;
+};
+
+bool same_pixel(const Image& a, const Image& b, int x, int y, int tolerance = 0) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c])) > tolerance) return false;
+  return true;
+}
+
+TEST_F(FlightRender, flight_shadow_is_darker_than_the_lit_ground_where_the_light_projects_it) {
+  for (const char* light : {"", "light.x+ light.x+ light.x+ light.x+ light.z- light.z-"}) {
+    act(light);
+    const Frame with = render();
+    set("shadows=false");
+    const Frame without = render();
+    set("shadows=true");
+    for (int k = 0; k < 2; ++k) {
+      const auto [x, y] = with.pixel_of(shadow_of_body(k));
+      ASSERT_TRUE(x >= 0 && x < kWidth && y >= 0 && y < kHeight) << "shadow of heli" << k << " is off screen";
+      EXPECT_LT(with.luminance(x, y), 0.7 * without.luminance(x, y)) << "heli" << k << " at " << x << "," << y;
+      EXPECT_GT(without.luminance(x, y), 30) << "the ground there should be lit";
+    }
+  }
+}
+
+// Ratio of shadowed to unshadowed luminance over every pixel the shadows changed.
+struct ShadowShades {
+  int pixels = 0, darker_than_single = 0;
+  double min_ratio = 1, max_ratio = 0;
+};
+ShadowShades shades(const Frame& shadowed, const Frame& plain, double alpha) {
+  ShadowShades s;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const double before = plain.luminance(x, y), after = shadowed.luminance(x, y);
+      if (same_pixel(shadowed.image, plain.image, x, y, 1) || before < 40) continue;
+      const double ratio = after / before;
+      ++s.pixels;
+      s.min_ratio = std::min(s.min_ratio, ratio);
+      s.max_ratio = std::max(s.max_ratio, ratio);
+      if (ratio < (1 - alpha) * (1 - alpha / 2)) ++s.darker_than_single;  // well below one layer's shade
+    }
+  return s;
+}
+
+TEST_F(FlightRender, flight_stencil_prevents_double_darkening_where_shadows_overlap) {
+  // Move heli1 so its shadow falls across heli0's (and each helicopter's parts overlap anyway).
+  act("heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ "
+      "heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+");
+  const double alpha = 0.5;
+  set("shadows.alpha=0.5");
+  const Frame single = render();
+  set("shadows=false");
+  const Frame plain = render();
+  set("shadows=true");
+  set("shadows.stencil=false");
+  const Frame unstenciled = render();
+  const ShadowShades with = shades(single, plain, alpha), without = shades(unstenciled, plain, alpha);
+  ASSERT_GT(with.pixels, 500);
+  // Without the stencil the overlaps show as a second, darker shade: the scene does overlap.
+  EXPECT_GT(without.darker_than_single, 200);
+  // With it every shadowed pixel is darkened exactly once: one shade, (1 − alpha).
+  EXPECT_EQ(with.darker_than_single, 0);
+  EXPECT_GT(with.min_ratio, (1 - alpha) - 0.06);
+  EXPECT_LT(with.max_ratio, (1 - alpha) + 0.06);
+}
+
+TEST_F(FlightRender, flight_stencil_keeps_shadows_on_the_ground) {
+  // Fly heli0 toward the ground's +x edge and light it from the -x side, looking +x: its shadow
+  // falls past the edge, where only sky is behind.
+  std::string fly;
+  for (int i = 0; i < 18; ++i) fly += "heli0.yaw- ";
+  for (int i = 0; i < 28; ++i) fly += "heli0.forward+ ";
+  act(fly);
+  set("light.position=-6,9,0");
+  set("camera.azimuth=-90");
+  set("camera.elevation=40");
+  const Frame stenciled = render();
+  set("shadows=false");
+  const Frame plain = render();
+  set("shadows=true");
+  set("shadows.stencil=false");
+  const Frame spilled = render();
+  const auto* sky = plain.image.at(kWidth / 2, 0);  // the top row is background (nothing drawn) in this view
+  int sky_pixels = 0, darkened_sky_stenciled = 0, darkened_sky_spilled = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const auto* p = plain.image.at(x, y);
+      if (p[0] != sky[0] || p[1] != sky[1] || p[2] != sky[2]) continue;
+      ++sky_pixels;
+      if (!same_pixel(stenciled.image, plain.image, x, y)) ++darkened_sky_stenciled;
+      if (!same_pixel(spilled.image, plain.image, x, y)) ++darkened_sky_spilled;
+    }
+  ASSERT_GT(sky_pixels, 1000);
+  EXPECT_GT(darkened_sky_spilled, 100) << "the test view should make the shadow spill past the edge";
+  EXPECT_EQ(darkened_sky_stenciled, 0);
+}
+
+TEST_F(FlightRender, flight_specular_off_changes_only_highlight_pixels) {
+  const Frame lit = render();
+  act("light.specular");
+  const Frame matte = render();
+  int changed = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x)
+      for (int c = 0; c < 3; ++c) {
+        // The specular term only ever adds light: nothing may get brighter without it.
+        EXPECT_LE(int(matte.image.at(x, y)[c]), int(lit.image.at(x, y)[c]) + 1) << x << "," << y;
+        if (c == 0 && !same_pixel(lit.image, matte.image, x, y, 2)) ++changed;
+      }
+  const int total = kWidth * kHeight;
+  EXPECT_GT(changed, total / 1000) << "no visible highlights in the default view";
+  EXPECT_LT(changed, total / 4) << "specular changed far more than highlights";
+}
+
+TEST_F(FlightRender, flight_each_light_term_is_visible_and_all_off_leaves_lit_surfaces_black) {
+  const auto body = [this](const Frame& f) {
+    const auto [x, y] = f.pixel_of(lab_.scene().helicopters[0].pose.translation() + Vec3d{0, 0, 0.2});
+    EXPECT_TRUE(x >= 0 && x < kWidth && y >= 0 && y < kHeight);
+    return f.luminance(std::clamp(x, 0, kWidth - 1), std::clamp(y, 0, kHeight - 1));
+  };
+  const Frame all = render();
+  act("light.ambient");
+  const Frame no_ambient = render();
+  act("light.ambient light.diffuse");
+  const Frame no_diffuse = render();
+  act("light.diffuse light.specular light.ambient light.diffuse");  // now all three are off
+  const Frame none = render();
+  EXPECT_LT(body(no_ambient), body(all) - 5);
+  EXPECT_LT(body(no_diffuse), body(all) - 20);
+  EXPECT_EQ(body(none), 0);
+  // The ground, too, goes black; the sky and the unlit light marker stay.
+  const auto [gx, gy] = none.pixel_of({4, 0, 3});
+  ASSERT_TRUE(gx >= 0 && gx < kWidth && gy >= 0 && gy < kHeight);
+  EXPECT_EQ(none.luminance(gx, gy), 0);
+  EXPECT_GT(none.luminance(kWidth / 2, 0), 100);
+}
+
+TEST_F(FlightRender, flight_lighting_stays_visible_on_textured_surfaces) {
+  const Vec3d ground_point{4, 0, 3};  // lit, in view, in no shadow
+  const Frame textured = render();
+  act("light.diffuse");
+  const Frame textured_no_diffuse = render();
+  act("light.diffuse");
+  set("textures=false");
+  const Frame plain = render();
+  const auto [x, y] = textured.pixel_of(ground_point);
+  ASSERT_TRUE(x >= 0 && x < kWidth && y >= 0 && y < kHeight);
+  EXPECT_LT(textured_no_diffuse.luminance(x, y), 0.7 * textured.luminance(x, y));  // GL_MODULATE, not GL_REPLACE
+  // The texture changes the image (both textures are on screen).
+  int differ = 0;
+  for (int yy = 0; yy < kHeight; ++yy)
+    for (int xx = 0; xx < kWidth; ++xx) differ += !same_pixel(textured.image, plain.image, xx, yy, 3);
+  EXPECT_GT(differ, kWidth * kHeight / 10);
+}
+
+TEST_F(FlightRender, flight_main_pass_modelviews_are_read_back_once_per_node) {
+  act("heli0.door+ heli0.mast+");
+  render();
+  const auto& nodes = lab_.main_pass_nodes();
+  ASSERT_EQ(nodes.size(), 1 + 2 * lab_.scene().model().parts.size());
+  const auto graph = lab_.scene().graph();
+  // Read back from GL (floats) equals the graph's composition (doubles) along each path.
+  std::vector<Mat4d> total(graph.size());
+  total[0] = graph[0].edge;
+  for (std::size_t i = 0; i < graph.size(); ++i)
+    for (const std::size_t c : graph[i].children) total[c] = total[i] * graph[c].edge;
+  for (std::size_t i = 0; i < graph.size(); ++i) {
+    EXPECT_EQ(nodes[i].path, graph[i].path);
+    EXPECT_TRUE(flight_test::matrices_near(nodes[i].modelview, total[i], 2e-4)) << graph[i].path;
+  }
+}
+
+}  // namespace
+}  // namespace cglab

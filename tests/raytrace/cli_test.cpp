@@ -1,0 +1,90 @@
+// `cglab raytrace render` run as a separate process (CGLAB_BINARY), as CONTRACTS.md specifies it:
+// PNG output with row 0 at the top, --ids as 16-bit object ids, --stats JSON as stderr's last line,
+// FILE:LINE errors with a non-zero exit, and every example scene in scenes/ rendering.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/image.h"
+#include "curves/run_command.h"
+
+using cglab::testing::run_cglab;
+using cglab::testing::write_whole_file;
+
+namespace {
+
+std::string scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "cglab_raytrace_cli";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+// Sphere 1 straight ahead (upper half of the image), plane 2 as the floor (y = −1) below it.
+const char* kScene =
+    "image 9 7\n"
+    "frustum -1 1 -1 1 1\n"
+    "ambient 1 1 1\n"
+    "material red ka 1 0 0\n"
+    "material gray ka 0.5 0.5 0.5\n"
+    "sphere 0 0.5 -4 1 red\n"
+    "plane 0 1 0 -1 gray\n";
+
+}  // namespace
+
+TEST(raytrace_cli, RendersImageIdsAndStats) {
+  const std::string scene = scratch("ids.scene"), png = scratch("ids.png"), ids = scratch("ids16.png");
+  write_whole_file(scene, kScene);
+  const auto r = run_cglab("raytrace render '" + scene + "' -o '" + png + "' --ids '" + ids + "' --stats --threads 2", scratch("run1"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cglab::Image image = cglab::read_image(png);
+  ASSERT_EQ(image.width, 9);
+  ASSERT_EQ(image.height, 7);
+  int w = 0, h = 0;
+  const auto id = cglab::read_png_gray16(ids, &w, &h);
+  ASSERT_EQ(w, 9);
+  ASSERT_EQ(h, 7);
+  // Pixel (i, j) = (4, 4) (j from the bottom) looks along (0, 1/3, −1): it meets the sphere
+  // centered at y = 0.5, z = −4; in PNG rows that is row H − 1 − j = 2. Its color is ka·Ia = red.
+  EXPECT_EQ(id[2 * 9 + 4], 1);
+  EXPECT_EQ(image.at(4, 2)[0], 255);
+  EXPECT_EQ(image.at(4, 2)[1], 0);
+  // The bottom row (j = 0) looks down at 45°: the floor plane, id 2, gray round(127.5) = 128.
+  EXPECT_EQ(id[6 * 9 + 4], 2);
+  EXPECT_EQ(image.at(4, 6)[0], 128);
+  // The top corners look up and past everything: background 0.
+  EXPECT_EQ(id[0], 0);
+  EXPECT_EQ(image.at(0, 0)[0], 0);
+  // --stats: one JSON object, stderr's last line, with the contract's keys.
+  const std::string last = r.err.substr(r.err.rfind('{'));
+  for (const char* key : {"\"eye_rays\":63", "\"eye_hits\"", "\"reflect_rays\":0", "\"refract_rays\":0", "\"shadow_rays\":0", "\"rays\":63",
+                          "\"preprocess_seconds\"", "\"trace_seconds\"", "\"threads\":2"})
+    EXPECT_NE(last.find(key), std::string::npos) << key << " in " << last;
+}
+
+TEST(raytrace_cli, BadSceneIsRefusedWithFileAndLine) {
+  const std::string scene = scratch("bad.scene"), png = scratch("bad.png");
+  write_whole_file(scene, std::string(kScene) + "\n# comment\nsphere 0 0 0 -2 red\n");
+  std::filesystem::remove(png);
+  const auto r = run_cglab("raytrace render '" + scene + "' -o '" + png + "'", scratch("run2"));
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("cglab: " + scene + ":10: sphere radius must be > 0"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(png));
+  const auto missing = run_cglab("raytrace render '" + scratch("none.scene") + "' -o '" + png + "'", scratch("run3"));
+  EXPECT_NE(missing.status, 0);
+  EXPECT_LT(missing.status, 128);
+}
+
+TEST(raytrace_cli, ExampleScenesRenderWithSpp) {
+  for (const auto& entry : std::filesystem::directory_iterator(CGLAB_SOURCE_DIR "/scenes")) {
+    if (entry.path().extension() != ".scene") continue;
+    const std::string png = scratch(entry.path().stem().string() + ".png");
+    const auto r = run_cglab("raytrace render '" + entry.path().string() + "' -o '" + png + "' --spp 2 --stats", scratch("run4"));
+    ASSERT_EQ(r.status, 0) << entry.path() << ": " << r.err;
+    const cglab::Image image = cglab::read_image(png);
+    EXPECT_GT(image.width, 1);
+    // Not one flat color: something was hit and shaded.
+    bool varied = false;
+    for (std::size_t k = 3; k < image.pixels.size() && !varied; ++k) varied = image.pixels[k] != image.pixels[k % 3];
+    EXPECT_TRUE(varied) << entry.path();
+  }
+}

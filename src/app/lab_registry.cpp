@@ -4,6 +4,7 @@
 #include "labs/flight/flight_lab.h"
 #include "labs/raster/raster_lab.h"
 #include "labs/raytrace/raytrace_lab.h"
+#include "labs/particles/particles_lab.h"
 #include "labs/rotations/rotations_lab.h"
 
 namespace cglab {
@@ -14,7 +15,7 @@ const LabInfo kLabs[] = {
     {"rotations", "Rotations", "Four helicopters: Euler angles, local matrix, world matrix, quaternion", make_rotations_lab},
     {"flight", "Flight", "Two helicopters with moving parts, follow camera, lights, textures, shadows", make_flight_lab},
     {"raytrace", "Ray casting", "Whitted ray tracing of scene files and SPD scenes, BVH, threads", make_raytrace_lab},
-    {"particles", "Particles and curves", "Emitter, attractor, bouncing obstacles, Bezier animation", nullptr},
+    {"particles", "Particles and curves", "Emitter, attractor, bouncing obstacles, Bezier animation", make_particles_lab},
 };
 }  // namespace
 

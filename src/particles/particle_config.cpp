@@ -87,17 +87,17 @@ Setting boolean(const char* key, const char* help, bool ParticleParameters::*fie
 const std::vector<Setting>& settings() {
   using P = ParticleParameters;
   static const std::vector<Setting> table = {
-      number("dt", "time step of explicit Euler (default 0.01)", &P::dt, 0, kInf),
+      number("dt", "time step of explicit Euler (default 0.02)", &P::dt, 0, kInf),
       number("restitution", "restitution c of obstacle bounces, v <- v_t - c v_n (default 0.6)", &P::restitution, 0, 1e6),
-      number("k1", "attractor strength, a = k1 d / r^2 (default 12)", &P::k1, -kInf, kInf),
-      number("k2", "viscous drag, a = -(k2/m)(v - wind) (default 0.5)", &P::k2, 0, kInf),
+      number("k1", "attractor strength, a = k1 d / r^2 (default 30)", &P::k1, -kInf, kInf),
+      number("k2", "viscous drag, a = -(k2/m)(v - wind) (default 0.3)", &P::k2, 0, kInf),
       vector("wind", "wind velocity (default 0 0 0)", &P::wind),
       vector("attractor", "attractor position (default 2 1.5 0)", &P::attractor),
       vector("emitter", "emitter position (default -2 0 0)", &P::emitter),
       integer("count", "particles at the start, ignored with --state-in (default 10000)", &P::count, 0, 50000000),
-      number("near", "re-emit closer than this to the attractor (default 0.15)", &P::near, 0, kInf),
+      number("near", "re-emit closer than this to the attractor (default 0.25)", &P::near, 0, kInf),
       number("far", "re-emit farther than this from the origin (default 20)", &P::far, 0, kInf, true),
-      vector("velocity", "mean ejection velocity (default 1.5 3.5 0)", &P::velocity),
+      vector("velocity", "mean ejection velocity (default 2.5 3 0)", &P::velocity),
       number("velocity_spread", "ejection velocity = mean + uniform in a ball of this radius (default 1.2)", &P::velocity_spread, 0, kInf),
       number("mass", "mean mass of new particles (default 1)", &P::mass, 0, kInf, true),
       number("mass_spread", "mass uniform in mass*[1-s, 1+s) (default 0.5)", &P::mass_spread, 0, 0.999),

@@ -21,15 +21,15 @@ std::vector<Obstacle> default_obstacles();
 
 struct ParticleParameters {
   // Motion (the contract's keys).
-  double dt = 0.01;           // time step Δ of explicit Euler
+  double dt = 0.02;           // time step Δ of explicit Euler
   double restitution = 0.6;   // c in v ← v_t − c·v_n
-  double k1 = 12.0;           // attractor strength: a = k1·d/r²
-  double k2 = 0.5;            // viscous drag: a = −(k2/m)(v − v_wind)
+  double k1 = 30.0;           // attractor strength: a = k1·d/r²
+  double k2 = 0.3;            // viscous drag: a = −(k2/m)(v − v_wind)
   Vec3d wind{0.0, 0.0, 0.0};  // v_wind
   Vec3d attractor{2.0, 1.5, 0.0};
   Vec3d emitter{-2.0, 0.0, 0.0};
   long long count = 10000;    // particles emitted at the start (ignored with --state-in)
-  double near = 0.15;         // re-emit closer than this to the attractor
+  double near = 0.25;         // re-emit closer than this to the attractor
   double far = 20.0;          // re-emit farther than this from the origin
   bool push_out = false;      // on a collision also move p to the sphere's surface (off: contract)
   // Graduate feature (wind_field.h): v_wind becomes v_wind + turbulence·ABC(p / turbulence_scale).
@@ -43,7 +43,7 @@ struct ParticleParameters {
   //   life     = integer uniform in [life_min, life_max] steps.
   // The initial particles get life uniform in [1, life_max] instead, so that they do not all die
   // on the same step and the emitter settles into a steady stream.
-  Vec3d velocity{1.5, 3.5, 0.0};
+  Vec3d velocity{2.5, 3.0, 0.0};
   double velocity_spread = 1.2;
   double mass = 1.0;
   double mass_spread = 0.5;

@@ -113,5 +113,12 @@ TEST(particles_state_csv, RefusesBadFilesWithFileAndLine) {
   EXPECT_NE(state_error(h + "x,0,0,0,0,0,0,1,5\n").find("s.csv:2: expected an integer id"), std::string::npos);
 }
 
+TEST(particles_config, ShippedDefaultConfigSpellsOutTheDefaults) {
+  ParticleParameters read;
+  read.obstacles.clear();
+  read_config(std::string(CGLAB_SOURCE_DIR) + "/assets/particles/default.config", read);
+  EXPECT_EQ(format_config(read), format_config(ParticleParameters{}));
+}
+
 }  // namespace
 }  // namespace cglab::particles

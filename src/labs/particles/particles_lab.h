@@ -1,0 +1,125 @@
+// Lab 5's front-end (Assignment 5 Parts I and II): draws the particles library's system — motion-
+// blurred line segments (or points, or view-aligned billboards) colored by speed or age with a
+// legend, blending, lit spherical obstacles, the emitter and the attractor — and animates the
+// emitter, the attractor and k1 along the closed Bézier curve of a value-set file (direct or
+// forward differences, user-controlled t-increment), with the curve's inputs and control points
+// drawable. Everything the user can change is declared once in controls_; panel() adds the live
+// plots, the legend's numbers and the curve editor.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/math/mat.h"
+#include "curves/bezier_curve.h"
+#include "curves/curve_walker.h"
+#include "gl/gl.h"
+#include "labs/lab.h"
+#include "particles/particle_system.h"
+
+namespace cglab {
+
+class ParticlesLab final : public Lab {
+ public:
+  ParticlesLab();
+  ~ParticlesLab() override;
+
+  void setup() override;
+  void teardown() override;
+  void update(double dt) override;
+  void draw(int width, int height) override;
+  void panel() override;
+  bool mouse(const MouseEvent& event) override;
+  bool animating() const override { return !paused_; }
+  std::string status() const override;
+
+  static constexpr int kMaxObstacles = 6;
+  enum DrawMode { kLines = 0, kPoints = 1, kBillboards = 2 };
+  enum ColorMode { kBySpeed = 0, kByAge = 1 };
+
+ private:
+  void declare_controls();
+  void reset();
+  void simulate_frame();
+  void sync_parameters();
+  void load_curve(const std::string& path);
+  void save_curve(const std::string& path) const;
+  void rebuild_curve();
+  void apply_curve_value();
+  void record_statistics();
+
+  // Drawing pieces, each in its own debug group.
+  void draw_particles(const Mat4d& view);
+  void draw_obstacles();
+  void draw_markers();
+  void draw_curve_constraints();
+  void draw_legend(int width, int height);
+  void fill_colors();
+
+  Mat4d view_matrix() const;
+  Mat4d projection_matrix(int width, int height) const;
+  bool pick_obstacle(double x, double y);
+  bool ray_through(double x, double y, Vec3d* origin, Vec3d* direction) const;
+
+  std::unique_ptr<particles::ParticleSystem> system_;
+  std::uint64_t seed_ = 1;
+  int count_ = 20000;
+  int steps_per_frame_ = 1;
+  int threads_ = 0;
+  int warmup_steps_ = 300;
+  bool needs_warmup_ = true;
+  bool paused_ = false;
+  bool single_step_ = false;
+
+  // Obstacles as the panel edits them: the first obstacle_count_ are simulated.
+  int obstacle_count_ = 4;
+  std::array<particles::Obstacle, kMaxObstacles> obstacles_{};
+
+  // Drawing.
+  int draw_mode_ = kLines;
+  int color_mode_ = kBySpeed;
+  bool blending_ = true;
+  double point_size_ = 2.0;
+  double billboard_size_ = 0.04;
+  double speed_scale_ = 8.0;  // speed at the top of the legend
+  bool show_obstacles_ = true;
+
+  // Camera (orbit about the scene centre).
+  double azimuth_deg_ = 20, elevation_deg_ = 18, distance_ = 11;
+  bool orbiting_ = false, dragging_obstacle_ = false;
+  int dragged_ = -1;
+  double last_x_ = 0, last_y_ = 0;
+  Vec3d drag_offset_;
+  int viewport_w_ = 1280, viewport_h_ = 720;
+
+  // Bézier animation: columns 0-2 the emitter, 3-5 the attractor, 6 k1 (as many as the file has).
+  std::string curve_path_;
+  std::unique_ptr<curves::BezierCurve> curve_;
+  std::unique_ptr<curves::CurveWalker> walker_;
+  bool animate_curve_ = true;
+  bool show_curve_ = false;
+  double t_increment_ = 0.004;
+  int curve_method_ = 1;  // 0 direct, 1 forward differences
+  double forward_error_ = 0;  // |forward − direct| at the current sample, shown in the panel
+  std::string curve_message_;
+
+  // Per-frame buffers (client-side vertex arrays).
+  std::vector<float> previous_;   // 3 per particle: position before this frame's steps
+  std::vector<float> lines_;      // 6 per particle: previous, current
+  std::vector<unsigned char> colors_;  // 8 per particle: RGBA at both ends
+  std::vector<float> quads_;      // billboards: 4 corners × (xyz + uv)
+  std::vector<unsigned char> quad_colors_;
+  GLuint sprite_texture_ = 0;
+
+  // Live plots.
+  static constexpr int kHistory = 240;
+  std::array<float, kHistory> count_history_{}, speed_history_{}, energy_history_{};
+  int history_next_ = 0, history_size_ = 0;
+  double step_ms_ = 0;
+};
+
+std::unique_ptr<Lab> make_particles_lab();
+
+}  // namespace cglab

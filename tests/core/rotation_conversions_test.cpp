@@ -220,3 +220,34 @@ TEST(core_rotation, reparameterized_expmaps_describe_the_same_rotation_within_pi
 
 }  // namespace
 }  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// The labs store orientations in float: every conversion instantiates and round-trips there too,
+// to float precision, with the same singular cases.
+TEST(core_rotation, float_conversions_round_trip_to_float_precision) {
+  test::RandomInputs in(30);
+  auto max_diff = [](const Mat3f& a, const Mat3f& b) {
+    float worst = 0;
+    for (std::size_t i = 0; i < 9; ++i) worst = std::max(worst, std::abs(a.c[i] - b.c[i]));
+    return worst;
+  };
+  for (int i = 0; i < 2000; ++i) {
+    const Quatd qd = in.unit_quaternion();
+    const Quatf q(float(qd.w), float(qd.x), float(qd.y), float(qd.z));
+    const Mat3f r = to_matrix3(q);
+    ASSERT_LT(max_diff(to_matrix3(xyz_fixed_from_matrix(r)), r), 4e-6f);
+    ASSERT_LT(max_diff(to_matrix3(xyz_euler_from_matrix(r)), r), 4e-6f);
+    ASSERT_LT(max_diff(to_matrix3(axis_angle_from_matrix(r)), r), 4e-6f);
+    ASSERT_LT(max_diff(to_matrix3(expmap_from_matrix(r)), r), 4e-6f);
+    ASSERT_LT(max_diff(to_matrix3(to_quaternion(xyz_euler_from_quaternion(q))), r), 4e-6f);
+    ASSERT_LT(max_diff(to_matrix3(reparameterized(ExpMap<float>{to_expmap(q).v * -3.0f})), to_matrix3(ExpMap<float>{to_expmap(q).v * -3.0f})), 4e-5f);
+  }
+  const Mat3f lock = to_matrix3(XyzFixed<float>{0.3f, float(pi / 2), -0.2f});
+  EXPECT_LT(max_diff(to_matrix3(xyz_fixed_from_matrix(lock)), lock), 4e-6f);
+  EXPECT_EQ(to_matrix3(ExpMap<float>{}), Mat3f::identity());
+}
+
+}  // namespace
+}  // namespace cglab

@@ -14,3 +14,6 @@ if [ "${CGLAB_SKIP_ASAN:-0}" != "1" ]; then
   ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --preset asan
 fi
+if [ "${CGLAB_SKIP_FUZZ:-0}" != "1" ]; then
+  bash scripts/fuzz-smoke.sh  # every libFuzzer target a few seconds on its seeds (docs/hardening.md)
+fi

@@ -60,7 +60,7 @@ class RotationsLab final : public Lab {
   std::vector<double> part_angles_;
 
   // Parameters (controls()).
-  double azimuth_deg_ = 35, elevation_deg_ = 22, distance_ = 21;
+  double azimuth_deg_ = 35, elevation_deg_ = 22, distance_ = 19.5;
   bool reorthonormalize_ = false;
   bool local_axes_ = true;
 

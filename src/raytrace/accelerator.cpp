@@ -4,15 +4,22 @@
 
 #include <algorithm>
 
+#ifdef __SSE2__
+#include <immintrin.h>
+#endif
+
 #include "raytrace/primitives.h"
 
 namespace cglab::raytrace {
 
 namespace {
 
+// The ray in float for box tests, with each axis' near box side chosen by the direction's sign
+// (so no per-lane min/max, and an empty lane's inverted box can never be entered).
 struct FloatRay {
   float origin[3];
   float inverse[3];
+  bool negative[3];
   explicit FloatRay(const Ray& ray) {
     for (std::size_t k = 0; k < 3; ++k) {
       origin[k] = static_cast<float>(ray.origin[k]);
@@ -20,23 +27,51 @@ struct FloatRay {
       // A zero component would give 0·∞ = NaN at a slab boundary; a huge finite inverse gives the
       // same answer as the limit without NaN.
       inverse[k] = std::abs(d) > 1e-30 ? static_cast<float>(1.0 / d) : std::copysign(1e30f, static_cast<float>(d) + 0.0f);
+      negative[k] = inverse[k] < 0;
     }
   }
 };
 
-// Slab test; on a hit, *t_near is the entry distance (clamped to 0).
-inline bool hit_box(const BvhNode& n, const FloatRay& r, float t_max, float* t_near) {
-  float t0 = 0, t1 = t_max;
-  for (int k = 0; k < 3; ++k) {
-    const float a = (n.lo[k] - r.origin[k]) * r.inverse[k];
-    const float b = (n.hi[k] - r.origin[k]) * r.inverse[k];
-    t0 = std::max(t0, std::min(a, b));
-    t1 = std::min(t1, std::max(a, b));
+// Four slab tests at once; returns the lanes hit (bit k) and their entry distances.
+inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, float t_near[4]) {
+#ifdef __SSE2__
+  __m128 t0 = _mm_setzero_ps(), t1 = _mm_set1_ps(t_max);
+  for (int a = 0; a < 3; ++a) {
+    const __m128 o = _mm_set1_ps(r.origin[a]), inv = _mm_set1_ps(r.inverse[a]);
+    const __m128 near_side = _mm_load_ps(r.negative[a] ? n.hi[a] : n.lo[a]);
+    const __m128 far_side = _mm_load_ps(r.negative[a] ? n.lo[a] : n.hi[a]);
+    t0 = _mm_max_ps(t0, _mm_mul_ps(_mm_sub_ps(near_side, o), inv));
+    t1 = _mm_min_ps(t1, _mm_mul_ps(_mm_sub_ps(far_side, o), inv));
   }
-  *t_near = t0;
+  _mm_storeu_ps(t_near, t0);
   // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
-  return t0 <= t1 * 1.0000004f;
+  return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(t0, _mm_mul_ps(t1, _mm_set1_ps(1.0000004f)))));
+#else
+  float t0[4] = {0, 0, 0, 0}, t1[4] = {t_max, t_max, t_max, t_max};
+  for (int a = 0; a < 3; ++a) {
+    const float* near_side = r.negative[a] ? n.hi[a] : n.lo[a];
+    const float* far_side = r.negative[a] ? n.lo[a] : n.hi[a];
+    for (int k = 0; k < 4; ++k) {
+      t0[k] = std::max(t0[k], (near_side[k] - r.origin[a]) * r.inverse[a]);
+      t1[k] = std::min(t1[k], (far_side[k] - r.origin[a]) * r.inverse[a]);
+    }
+  }
+  unsigned mask = 0;
+  for (int k = 0; k < 4; ++k) {
+    t_near[k] = t0[k];
+    mask |= static_cast<unsigned>(t0[k] <= t1[k] * 1.0000004f) << k;
+  }
+  return mask;
+#endif
 }
+
+struct StackEntry {
+  std::uint32_t child, count;  // count 0: wide node `child`; else a leaf's primitive slots
+  float t_near;
+};
+// Depth is bounded (bvh.cpp halves past depth 48): log2(n) + 48 binary levels, three pending
+// lanes per wide level.
+constexpr int kStackSize = 512;
 
 float float_bound(double t) {
   if (!(t < 3e38)) return 3e38f;
@@ -76,6 +111,7 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
   for (std::uint32_t i = 0; i < scene.planes.size(); ++i) planes_.push_back(i);
 
   bvh_ = build_bvh(boxes, options);
+  wide_ = collapse_to_wide(bvh_);
   // Store the primitives in BVH order, so that a leaf's tests read consecutive memory.
   refs_.reserve(bvh_.order.size());
   for (std::uint32_t slot : bvh_.order) {
@@ -85,7 +121,8 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
       case kSphere: {
         const Sphere& s = scene.spheres[index];
         refs_.push_back(ref(kSphere, static_cast<std::uint32_t>(spheres_.size())));
-        spheres_.push_back({s.center, s.radius, index});
+        spheres_.push_back({s.center, s.radius});
+        sphere_source_.push_back(index);
         break;
       }
       case kTriangle: {
@@ -147,41 +184,33 @@ Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
   double limit = t_max;
   for (std::uint32_t p : planes_)
     if (test(ref(kPlane, p), ray, t_min, limit, &hit)) limit = hit.t;
-  if (bvh_.nodes.empty()) return hit;
+  if (wide_.nodes.empty()) return hit;
   const FloatRay fray(ray);
-  float t_near;
-  if (!hit_box(bvh_.nodes[0], fray, float_bound(limit), &t_near)) return hit;
-  std::uint32_t stack[128];
+  StackEntry stack[kStackSize];
   int top = 0;
-  std::uint32_t current = 0;
-  for (;;) {
-    const BvhNode& node = bvh_.nodes[current];
-    if (node.count > 0) {
-      for (std::uint32_t i = node.first, end = node.first + node.count; i < end; ++i)
+  stack[top++] = {0, 0, 0.0f};
+  while (top > 0) {
+    const StackEntry e = stack[--top];
+    const float bound = float_bound(limit);
+    if (e.t_near > bound) continue;  // entered beyond the closest hit found since it was pushed
+    if (e.count > 0) {
+      for (std::uint32_t i = e.child, end = e.child + e.count; i < end; ++i)
         if (test(refs_[i], ray, t_min, limit, &hit)) limit = hit.t;
-    } else {
-      const float bound = float_bound(limit);
-      float t_left, t_right;
-      const bool left = hit_box(bvh_.nodes[node.first], fray, bound, &t_left);
-      const bool right = hit_box(bvh_.nodes[node.first + 1], fray, bound, &t_right);
-      if (left && right) {
-        // Nearer child first; the farther one waits on the stack.
-        if (t_left <= t_right) {
-          stack[top++] = node.first + 1;
-          current = node.first;
-        } else {
-          stack[top++] = node.first;
-          current = node.first + 1;
-        }
-        continue;
-      }
-      if (left || right) {
-        current = left ? node.first : node.first + 1;
-        continue;
-      }
+      continue;
     }
-    if (top == 0) break;
-    current = stack[--top];
+    const WideNode& node = wide_.nodes[e.child];
+    float t_near[4];
+    unsigned mask = hit_lanes(node, fray, bound, t_near);
+    if (!mask) continue;
+    // Push the lanes hit farthest first, so that the nearest is taken next.
+    StackEntry* first = stack + top;
+    for (; mask; mask &= mask - 1) {
+      const int k = __builtin_ctz(mask);
+      const StackEntry entry{node.child[k], node.count[k], t_near[k]};
+      StackEntry* slot = stack + top++;
+      for (; slot > first && (slot - 1)->t_near < entry.t_near; --slot) *slot = *(slot - 1);
+      *slot = entry;
+    }
   }
   return hit;
 }
@@ -190,36 +219,27 @@ bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
   Hit hit;
   for (std::uint32_t p : planes_)
     if (test(ref(kPlane, p), ray, t_min, t_max, &hit)) return true;
-  if (bvh_.nodes.empty()) return false;
+  if (wide_.nodes.empty()) return false;
   const FloatRay fray(ray);
   const float bound = float_bound(t_max);
-  float t_near;
-  if (!hit_box(bvh_.nodes[0], fray, bound, &t_near)) return false;
-  std::uint32_t stack[128];
+  StackEntry stack[kStackSize];
   int top = 0;
-  std::uint32_t current = 0;
-  for (;;) {
-    const BvhNode& node = bvh_.nodes[current];
-    if (node.count > 0) {
-      for (std::uint32_t i = node.first, end = node.first + node.count; i < end; ++i)
+  stack[top++] = {0, 0, 0.0f};
+  while (top > 0) {
+    const StackEntry e = stack[--top];
+    if (e.count > 0) {
+      for (std::uint32_t i = e.child, end = e.child + e.count; i < end; ++i)
         if (test(refs_[i], ray, t_min, t_max, &hit)) return true;
-    } else {
-      float t_left, t_right;
-      const bool left = hit_box(bvh_.nodes[node.first], fray, bound, &t_left);
-      const bool right = hit_box(bvh_.nodes[node.first + 1], fray, bound, &t_right);
-      if (left && right) {
-        stack[top++] = node.first + 1;
-        current = node.first;
-        continue;
-      }
-      if (left || right) {
-        current = left ? node.first : node.first + 1;
-        continue;
-      }
+      continue;
     }
-    if (top == 0) return false;
-    current = stack[--top];
+    const WideNode& node = wide_.nodes[e.child];
+    float t_near[4];
+    for (unsigned mask = hit_lanes(node, fray, bound, t_near); mask; mask &= mask - 1) {
+      const int k = __builtin_ctz(mask);
+      stack[top++] = {node.child[k], node.count[k], t_near[k]};
+    }
   }
+  return false;
 }
 
 Hit Accelerator::closest_brute_force(const Ray& ray, double t_min, double t_max) const {
@@ -239,7 +259,7 @@ SurfacePoint Accelerator::surface(const Ray& ray, const Hit& hit) const {
   switch (hit.primitive >> kIndexBits) {
     case kSphere: {
       const SphereData& d = spheres_[index];
-      const Sphere& src = scene_.spheres[d.source];
+      const Sphere& src = scene_.spheres[sphere_source_[index]];
       const Vec3d n = normalize(s.position - d.center);
       // Project the point back onto the sphere: removes the error of o + t·d along the normal.
       s.position = d.center + n * d.radius;

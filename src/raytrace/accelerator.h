@@ -1,5 +1,5 @@
 // The geometry a renderer queries: every bounded primitive (spheres, triangles, cones) in one
-// binned-SAH BVH, the unbounded planes in a short list beside it (SPD-Readme.txt rule 11 allows
+// binned-SAH BVH (traversed in its 4-wide form, wide_bvh.h), the unbounded planes in a short list beside it (SPD-Readme.txt rule 11 allows
 // such a split; a plane has no box). Closest-hit and any-hit (shadow) queries, with counters.
 #pragma once
 
@@ -9,6 +9,7 @@
 #include "raytrace/bvh.h"
 #include "raytrace/ray.h"
 #include "raytrace/scene.h"
+#include "raytrace/wide_bvh.h"
 
 namespace cglab::raytrace {
 
@@ -42,10 +43,9 @@ class Accelerator {
   static constexpr std::uint32_t kIndexBits = 30;
   static std::uint32_t ref(Kind kind, std::uint32_t index) { return (static_cast<std::uint32_t>(kind) << kIndexBits) | index; }
 
-  struct SphereData {
+  struct SphereData {  // 32 bytes: two per cache line (the source index lives apart, used only on a hit)
     Vec3d center;
     double radius;
-    std::uint32_t source;
   };
   struct TriangleData {
     Vec3d v0, e1, e2;
@@ -61,8 +61,10 @@ class Accelerator {
 
   const Scene& scene_;
   Bvh bvh_;
+  WideBvh wide_;
   std::vector<std::uint32_t> refs_;  // BVH slot order
   std::vector<SphereData> spheres_;
+  std::vector<std::uint32_t> sphere_source_;  // index in scene.spheres, parallel to spheres_
   std::vector<TriangleData> triangles_;
   std::vector<ConeData> cones_;
   std::vector<std::uint32_t> planes_;  // indices into scene.planes

@@ -114,6 +114,10 @@ Bvh build_bvh(const std::vector<Box>& boxes, const BvhBuildOptions& options) {
       }
     }
 
+    // Past a fixed depth, halve instead of following the SAH: it bounds the depth (and so the
+    // traversal stacks) whatever the input, at log2(n) + kMaxSahDepth.
+    constexpr int kMaxSahDepth = 48;
+    if (task.depth >= kMaxSahDepth && count > static_cast<std::uint32_t>(options.max_leaf)) best_axis = -1;
     const double leaf_cost = box.area() * count;
     const double split_cost = options.traversal_cost * box.area() + best_cost;
     if (best_axis < 0 || (split_cost >= leaf_cost && count <= static_cast<std::uint32_t>(options.max_leaf))) {

@@ -1,12 +1,14 @@
 // `cglab bench raytrace` (CONTRACTS.md "Benchmarks", issue 7 item 9). Workload: n spheres with
 // centers uniform in the cube [−1, 1]³ (seeded), radius 0.4·n^(−1/3) (so every n has the same
-// optical depth, ~2.7 spheres per ray through the cube), seen from (0, 0, 3.5) toward the origin
+// packing density, 3.4 % of the cube's volume: the same local structure, finer), seen from (0, 0, 3.5) toward the origin
 // through glFrustum(−0.45, 0.45, −0.45, 0.45, 1): 1024² eye rays, closest hit only.
 //   primary-10k-spheres        rays/s, threads 1 and all threads (tiles on std::thread)
 //   peer-embree-primary-10k-spheres   Embree 3 rtcIntersect1, one thread, the same rays and spheres
-//   primary-1k-spheres / primary-1m-spheres   single thread, 512² rays: the cost growth with n
+//   primary-1k-spheres / primary-1m-spheres   single thread, same rays: the cost growth with n
+//   peer-embree-primary-1k-spheres / -1m-spheres   the same for Embree, as a yardstick
 // Each figure is the best of 3 repetitions (the machine is shared); the note gives the spread.
-// --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows.
+// --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows. Repetitions of compared
+// configurations alternate (see bench_raytrace).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -65,28 +67,26 @@ template <typename F> double seconds_of(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-Timing time_ours(const Scene& scene, const Accelerator& accel, int threads) {
+// One timed pass of closest-hit queries over the image, tiles on `threads` threads; counts hits.
+double trace_image_once(const Scene& scene, const Accelerator& accel, int threads, std::uint64_t* hit_count) {
   const RayCamera camera(scene.camera);
-  const int w = scene.camera.width, h = scene.camera.height;
-  const auto tiles = make_tiles(w, h, 32);
-  Timing timing;
-  for (int rep = 0; rep < 3; ++rep) {
-    std::vector<std::uint64_t> hits(static_cast<std::size_t>(threads), 0);
-    const double s = seconds_of([&] {
-      for_each_tile(static_cast<int>(tiles.size()), threads, [&](int t, int worker) {
-        const Tile& tile = tiles[static_cast<std::size_t>(t)];
-        std::uint64_t count = 0;
-        for (int j = tile.y0; j < tile.y1; ++j)
-          for (int i = tile.x0; i < tile.x1; ++i) count += accel.closest(camera.ray(i, j)).found();
-        hits[static_cast<std::size_t>(worker)] += count;
-      });
+  const auto tiles = make_tiles(scene.camera.width, scene.camera.height, 32);
+  std::vector<std::uint64_t> hits(static_cast<std::size_t>(threads), 0);
+  const double s = seconds_of([&] {
+    for_each_tile(static_cast<int>(tiles.size()), threads, [&](int t, int worker) {
+      const Tile& tile = tiles[static_cast<std::size_t>(t)];
+      std::uint64_t count = 0;
+      for (int j = tile.y0; j < tile.y1; ++j)
+        for (int i = tile.x0; i < tile.x1; ++i) count += accel.closest(camera.ray(i, j)).found();
+      hits[static_cast<std::size_t>(worker)] += count;
     });
-    timing.add(static_cast<double>(w) * h, s);
-    timing.hits = 0;
-    for (auto c : hits) timing.hits += c;
-  }
-  return timing;
+  });
+  *hit_count = 0;
+  for (auto c : hits) *hit_count += c;
+  return s;
 }
+
+double pixels(const Scene& scene) { return static_cast<double>(scene.camera.width) * scene.camera.height; }
 
 #ifdef CGLAB_HAVE_EMBREE
 // Embree's own sphere primitive (RTC_GEOMETRY_TYPE_SPHERE_POINT), one rtcIntersect1 per ray on
@@ -153,10 +153,15 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   const int resolution = options.quick ? 256 : 1024;
   char note[256];
 
+  // Repetitions alternate between the configurations compared (1 vs all threads, 1k vs 1M
+  // spheres), so that a change in the shared machine's load hits both sides of a ratio alike.
   const Scene scene = sphere_cloud(10000, resolution);
   const Accelerator accel(scene);
-  const Timing one = time_ours(scene, accel, 1);
-  const Timing many = time_ours(scene, accel, all);
+  Timing one, many;
+  for (int rep = 0; rep < 3; ++rep) {
+    one.add(pixels(scene), trace_image_once(scene, accel, 1, &one.hits));
+    many.add(pixels(scene), trace_image_once(scene, accel, all, &many.hits));
+  }
   std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
   results.push_back({"primary-10k-spheres", 1, one.best_rays_per_second, "rays/s", note});
   std::snprintf(note, sizeof note, "%.2fx of 1 thread; %s", many.best_rays_per_second / one.best_rays_per_second, many.spread().c_str());
@@ -168,17 +173,26 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   results.push_back({"peer-embree-primary-10k-spheres", 1, embree.best_rays_per_second, "rays/s", note});
 #endif
 
-  const int small = 1000, large = options.quick ? 100000 : 1000000, scaling_resolution = options.quick ? 128 : 512;
-  const Scene small_scene = sphere_cloud(small, scaling_resolution);
-  const Accelerator small_accel(small_scene);
-  const Timing small_timing = time_ours(small_scene, small_accel, 1);
-  const Scene large_scene = sphere_cloud(large, scaling_resolution);
-  const Accelerator large_accel(large_scene);
-  const Timing large_timing = time_ours(large_scene, large_accel, 1);
+  const int large = options.quick ? 100000 : 1000000;
+  const Scene small_scene = sphere_cloud(1000, resolution), large_scene = sphere_cloud(large, resolution);
+  const Accelerator small_accel(small_scene), large_accel(large_scene);
+  Timing small_timing, large_timing;
+  for (int rep = 0; rep < 3; ++rep) {
+    small_timing.add(pixels(small_scene), trace_image_once(small_scene, small_accel, 1, &small_timing.hits));
+    large_timing.add(pixels(large_scene), trace_image_once(large_scene, large_accel, 1, &large_timing.hits));
+  }
   results.push_back({"primary-1k-spheres", 1, small_timing.best_rays_per_second, "rays/s", small_timing.spread()});
   std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres; %s", small_timing.best_rays_per_second / large_timing.best_rays_per_second,
                 large_timing.spread().c_str());
   results.push_back({options.quick ? "primary-100k-spheres" : "primary-1m-spheres", 1, large_timing.best_rays_per_second, "rays/s", note});
+#ifdef CGLAB_HAVE_EMBREE
+  const Timing embree_small = time_embree(small_scene), embree_large = time_embree(large_scene);
+  results.push_back({"peer-embree-primary-1k-spheres", 1, embree_small.best_rays_per_second, "rays/s", embree_small.spread()});
+  std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres; %s", embree_small.best_rays_per_second / embree_large.best_rays_per_second,
+                embree_large.spread().c_str());
+  results.push_back({options.quick ? "peer-embree-primary-100k-spheres" : "peer-embree-primary-1m-spheres", 1, embree_large.best_rays_per_second,
+                     "rays/s", note});
+#endif
   return results;
 }
 

@@ -1,0 +1,82 @@
+// Collapsing the binary BVH into a 4-wide one (see wide_bvh.h): each wide node takes a binary
+// node's children and keeps opening the largest-area interior one until four are gathered.
+#include "raytrace/wide_bvh.h"
+
+#include <cmath>
+
+namespace cglab::raytrace {
+
+namespace {
+
+float node_area(const BvhNode& n) {
+  const float x = n.hi[0] - n.lo[0], y = n.hi[1] - n.lo[1], z = n.hi[2] - n.lo[2];
+  return x * y + y * z + z * x;
+}
+
+std::uint32_t collapse(const Bvh& bvh, std::uint32_t binary, WideBvh& out) {
+  const auto index = static_cast<std::uint32_t>(out.nodes.size());
+  out.nodes.emplace_back();
+  std::uint32_t lanes[4];
+  int used = 0;
+  const BvhNode& b = bvh.nodes[binary];
+  if (b.count > 0) {
+    lanes[used++] = binary;  // a leaf root: one leaf lane
+  } else {
+    lanes[used++] = b.first;
+    lanes[used++] = b.first + 1;
+    while (used < 4) {
+      int best = -1;
+      float best_area = -1;
+      for (int k = 0; k < used; ++k) {
+        const BvhNode& c = bvh.nodes[lanes[k]];
+        if (c.count == 0 && node_area(c) > best_area) best_area = node_area(c), best = k;
+      }
+      if (best < 0) break;
+      const std::uint32_t open = lanes[best];
+      lanes[best] = bvh.nodes[open].first;
+      lanes[used++] = bvh.nodes[open].first + 1;
+    }
+  }
+  WideNode node{};
+  for (int k = 0; k < 4; ++k) {
+    for (int a = 0; a < 3; ++a) {
+      node.lo[a][k] = INFINITY;
+      node.hi[a][k] = -INFINITY;
+    }
+    node.child[k] = 0;
+    node.count[k] = 0;
+  }
+  for (int k = 0; k < used; ++k) {
+    const BvhNode& c = bvh.nodes[lanes[k]];
+    for (int a = 0; a < 3; ++a) {
+      node.lo[a][k] = c.lo[a];
+      node.hi[a][k] = c.hi[a];
+    }
+    if (c.count > 0) {
+      node.child[k] = c.first;
+      node.count[k] = c.count;
+    }
+  }
+  out.nodes[index] = node;
+  // Children after the node is stored (recursion appends; depth is that of the binary tree / 2).
+  for (int k = 0; k < used; ++k) {
+    const BvhNode& c = bvh.nodes[lanes[k]];
+    if (c.count == 0) {
+      const std::uint32_t child = collapse(bvh, lanes[k], out);
+      out.nodes[index].child[k] = child;
+    }
+  }
+  return index;
+}
+
+}  // namespace
+
+WideBvh collapse_to_wide(const Bvh& bvh) {
+  WideBvh wide;
+  if (bvh.nodes.empty()) return wide;
+  wide.nodes.reserve(bvh.nodes.size() / 2 + 1);
+  collapse(bvh, 0, wide);
+  return wide;
+}
+
+}  // namespace cglab::raytrace

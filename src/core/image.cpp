@@ -179,6 +179,7 @@ Image read_ppm(const std::string& path) {
 
 Image read_image(const std::string& path) {
   bool is_png = false;
+  std::size_t file_size = 0;
   {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "cannot open image");
@@ -186,6 +187,9 @@ Image read_image(const std::string& path) {
     in.read(magic, 8);
     if (magic[0] == 'P' && (magic[1] == '3' || magic[1] == '6')) return read_ppm(path);
     is_png = std::memcmp(magic, "\x89PNG\r\n\x1a\n", 8) == 0;
+    in.clear();
+    in.seekg(0, std::ios::end);
+    file_size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
   }
   // Only PNG goes to stb_image: its other decoders (TGA has no signature at all) would turn any
   // stray file into a "texture" and widen what untrusted input can reach.
@@ -194,6 +198,12 @@ Image read_image(const std::string& path) {
   if (!stbi_info(path.c_str(), &w, &h, &n)) throw InputError(path, 0, std::string("cannot read image: ") + stbi_failure_reason());
   if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
     throw InputError(path, 0, "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
+  // stb_image allocates the whole decoded image before it inflates the pixel data, so a few bytes
+  // claiming 16384x16384 would cost a gigabyte. Deflate compresses at most 1032:1 and a PNG row
+  // holds at least a filter byte and one bit per pixel: a file too small for that is refused first.
+  const std::size_t least_raw_bytes = static_cast<std::size_t>(h) * (1 + (static_cast<std::size_t>(w) + 7) / 8);
+  if (least_raw_bytes > 1032 * file_size + 1024)
+    throw InputError(path, 0, "image data is truncated (" + std::to_string(w) + "x" + std::to_string(h) + " pixels in " + std::to_string(file_size) + " bytes)");
   const int channels = (n == 1 || n == 2) ? 3 : n;  // gray becomes RGB; alpha kept
   std::unique_ptr<unsigned char, decltype(&stbi_image_free)> data(stbi_load(path.c_str(), &w, &h, &n, channels), &stbi_image_free);
   if (!data) throw InputError(path, 0, std::string("cannot read image: ") + stbi_failure_reason());

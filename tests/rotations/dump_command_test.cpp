@@ -110,5 +110,20 @@ TEST(rotations_dump, BadInputIsAOneLineError) {
   }
 }
 
+TEST(rotations_shot, TakesTheSameActionNamesAndShowsTheTurn) {
+  const std::string base = scratch();
+  const auto actions = testing::run_cglab("shot rotations --list-actions", base);
+  ASSERT_EQ(actions.status, 0) << actions.err;
+  for (const char* name : {"+X\n", "-X\n", "+Y\n", "-Y\n", "+Z\n", "-Z\n"}) EXPECT_NE(actions.out.find(name), std::string::npos) << name;
+  const std::string still = base + "-still.png", turned = base + "-turned.png";
+  ASSERT_EQ(testing::run_cglab("shot rotations --size 96x64 -o '" + still + "'", base).status, 0);
+  ASSERT_EQ(testing::run_cglab("shot rotations --size 96x64 -o '" + turned + "' --input '+X +Y'", base).status, 0);
+  const std::string a = testing::read_whole_file(still), b = testing::read_whole_file(turned);
+  EXPECT_GT(a.size(), 100u);
+  EXPECT_NE(a, b) << "the inputs must change the picture";
+  std::remove(still.c_str());
+  std::remove(turned.c_str());
+}
+
 }  // namespace
 }  // namespace cglab

@@ -88,3 +88,23 @@ TEST(raytrace_cli, ExampleScenesRenderWithSpp) {
     EXPECT_TRUE(varied) << entry.path();
   }
 }
+
+TEST(raytrace_cli, LabShowsTheRendererImageThroughGlDrawPixels) {
+  // The lab fits the 200×150 image of part1-ids.scene into a 400×300 window at zoom 2; read back
+  // from GL, every 2×2 block must be the pixel `raytrace render` writes for the same scene.
+  const std::string scene = CGLAB_SOURCE_DIR "/scenes/part1-ids.scene";
+  const std::string shot = scratch("lab_shot.png"), render = scratch("lab_render.png");
+  const auto s = run_cglab("shot raytrace -o '" + shot + "' --size 400x300 --set scene=part1-ids.scene --set budget_ms=0 --set passes=1",
+                           scratch("run5"));
+  ASSERT_EQ(s.status, 0) << s.err;
+  const auto r = run_cglab("raytrace render '" + scene + "' -o '" + render + "'", scratch("run6"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cglab::Image a = cglab::read_image(shot), b = cglab::read_image(render);
+  ASSERT_EQ(a.width, 400);
+  ASSERT_EQ(b.width, 200);
+  int mismatches = 0;
+  for (int y = 0; y < b.height; ++y)
+    for (int x = 0; x < b.width; ++x)
+      for (int c = 0; c < 3; ++c) mismatches += a.at(2 * x + 1, 2 * y + 1)[c] != b.at(x, y)[c];
+  EXPECT_EQ(mismatches, 0);
+}

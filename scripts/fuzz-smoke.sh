@@ -9,6 +9,8 @@
 #   FUZZ_RUNS=1000000                    run this many inputs per target instead (the long runs)
 #   FUZZ_MAX_LEN=4096                    largest input tried, in bytes (default 4096)
 #   FUZZ_TIMEOUT=10                      seconds one input may take before it counts as a hang
+#   FUZZ_SEED=1                          libFuzzer's seed (default 1, so a CI smoke tries the same
+#                                        inputs every time; 0 picks a random one)
 #   FUZZ_BUILD=0                         skip the build (several runs sharing one build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -31,7 +33,7 @@ for name in "${names[@]}"; do
   # New inputs go to a scratch corpus; the checked-in seeds are only read.
   mkdir -p "$scratch/$name"
   log="$scratch/$name.log"
-  if "$bin/fuzz_$name" "${limit[@]}" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -max_len="${FUZZ_MAX_LEN:-4096}" -print_final_stats=1 \
+  if "$bin/fuzz_$name" "${limit[@]}" -timeout="${FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 -max_len="${FUZZ_MAX_LEN:-4096}" -print_final_stats=1 -seed="${FUZZ_SEED:-1}" \
       -artifact_prefix="$artifacts/$name-" "$scratch/$name" "fuzz/corpus/$name" >"$log" 2>&1; then
     runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
     echo "fuzz_$name: ok, $runs executions"

@@ -13,6 +13,11 @@ namespace {
 
 constexpr std::size_t kBlock = 256;
 
+// The passes are inlined into step_range, which is compiled twice (target_clones): for AVX2, with
+// 4-lane vectors, and for the baseline x86-64 (SSE2), chosen at load time by the CPU. Both run the
+// same IEEE operations in the same order (no FMA contraction), so they give the same bits.
+#define CGLAB_KERNEL [[gnu::always_inline]] inline
+
 struct Arrays {
   double* __restrict px;
   double* __restrict py;
@@ -27,7 +32,7 @@ struct Arrays {
 // Steps 1 and 2: forces from the old state, then explicit Euler. kTurbulent adds the graduate
 // feature's wind field (wind_field.h) to v_wind; without it the loop is exactly the contract's.
 template <bool kTurbulent>
-void integrate(const ParticleParameters& q, Arrays a, std::size_t n) {
+CGLAB_KERNEL void integrate(const ParticleParameters& q, Arrays a, std::size_t n) {
   const double ax = q.attractor.x, ay = q.attractor.y, az = q.attractor.z;
   const double wind_x = q.wind.x, wind_y = q.wind.y, wind_z = q.wind.z;
   const double k1 = q.k1, k2 = q.k2, dt = q.dt;
@@ -60,7 +65,7 @@ void integrate(const ParticleParameters& q, Arrays a, std::size_t n) {
 // Step 3 for one sphere. With e = p − c, n = e/|e|: v·n < 0 ⇔ v·e < 0, and
 // v_t − c·v_n = v − (1 + c)(v·e)e/|e|², which needs no square root.
 template <bool kPushOut>
-void collide(const Obstacle& o, double restitution, Arrays a, std::size_t n) {
+CGLAB_KERNEL void collide(const Obstacle& o, double restitution, Arrays a, std::size_t n) {
   const double cx = o.center.x, cy = o.center.y, cz = o.center.z;
   const double r2 = o.radius * o.radius, bounce = 1.0 + restitution;
   for (std::size_t i = 0; i < n; ++i) {
@@ -84,7 +89,7 @@ void collide(const Obstacle& o, double restitution, Arrays a, std::size_t n) {
 }
 
 // Step 4: lifetimes and the re-emission test, as one flag per particle.
-void age(const ParticleParameters& q, Arrays a, std::size_t n, std::uint8_t* __restrict flags) {
+CGLAB_KERNEL void age(const ParticleParameters& q, Arrays a, std::size_t n, std::uint8_t* __restrict flags) {
   const double ax = q.attractor.x, ay = q.attractor.y, az = q.attractor.z;
   const double far2 = q.far * q.far, near2 = q.near * q.near;
   for (std::size_t i = 0; i < n; ++i) {
@@ -102,6 +107,9 @@ void age(const ParticleParameters& q, Arrays a, std::size_t n, std::uint8_t* __r
 
 }  // namespace
 
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin, std::size_t end,
                 std::vector<std::uint32_t>& to_emit) {
   std::uint8_t flags[kBlock];

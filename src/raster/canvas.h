@@ -4,7 +4,6 @@
 // specified" (Assignment 1). Earlier triangles stay until cleared; undo and resizing redraw them.
 #pragma once
 
-#include <array>
 #include <optional>
 #include <vector>
 
@@ -12,8 +11,6 @@
 #include "raster/scan_convert.h"
 
 namespace cglab::raster {
-
-using Triangle = std::array<Vertex, 3>;
 
 class Canvas {
  public:

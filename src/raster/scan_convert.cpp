@@ -21,6 +21,11 @@ i64 floor_div(i64 a, i64 b) {
   return (a % b < 0) ? q - 1 : q;
 }
 
+std::int32_t floor_div32(std::int32_t a, std::int32_t b) {
+  const std::int32_t q = a / b;
+  return (a % b < 0) ? q - 1 : q;
+}
+
 // One edge's intersection with successive scan lines, the spec's DDA: at each line up, x grows by
 // the precomputed ratio dx/dy and the color by dC/dy. x is held exactly as whole + remainder/dy
 // (0 ≤ remainder < dy), the ratio likewise as whole_step + remainder_step/dy; the color in double.
@@ -37,7 +42,8 @@ class EdgeWalk {
     }
     dy_ = dy;
     inverse_dy_ = 1.0 / double(dy);
-    whole_step_ = floor_div(dx, dy);
+    // |dx|, dy ≤ 2·kMaxCoordinate fit 32 bits, whose division is the faster one.
+    whole_step_ = floor_div32(std::int32_t(dx), std::int32_t(dy));
     remainder_step_ = dx - whole_step_ * dy;
     const Vec3d color_change = b.color - a.color;
     color_step_ = color_change * inverse_dy_;
@@ -54,12 +60,11 @@ class EdgeWalk {
   }
 
   void next_line() {
-    whole_ += whole_step_;
     remainder_ += remainder_step_;
-    if (remainder_ >= dy_) {
-      remainder_ -= dy_;
-      ++whole_;
-    }
+    // The carry without a branch: it is as unpredictable as the edge's slope is irregular.
+    const bool carry = remainder_ >= dy_;
+    remainder_ -= carry ? dy_ : 0;
+    whole_ += whole_step_ + carry;
     color_ += color_step_;
   }
 
@@ -70,11 +75,13 @@ class EdgeWalk {
 
   // x(right) − x(left), with the whole parts subtracted exactly first (x may be near ±10^6).
   friend double distance(const EdgeWalk& left, const EdgeWalk& right) {
-    if (left.whole_ == right.whole_ && left.remainder_ * right.dy_ == right.remainder_ * left.dy_) return 0.0;
-    return double(right.whole_ - left.whole_) + (right.fraction() - left.fraction());
+    // Evaluated without branches (& not &&): near a vertex both outcomes are common.
+    const bool same = (left.whole_ == right.whole_) & (left.remainder_ * right.dy_ == right.remainder_ * left.dy_);
+    const double d = double(right.whole_ - left.whole_) + (right.fraction() - left.fraction());
+    return same ? 0.0 : d;
   }
-  // ⌈x⌉ − x.
-  double lead() const { return remainder_ == 0 ? 0.0 : 1.0 - fraction(); }
+  // ⌈x⌉ − x (fraction() is 0 exactly when the remainder is).
+  double lead() const { return double(remainder_ != 0) - fraction(); }
 
  private:
   double fraction() const { return double(remainder_) * inverse_dy_; }
@@ -83,6 +90,15 @@ class EdgeWalk {
   double inverse_dy_ = 0;
   Vec3d color_, color_step_;
 };
+
+// Puts the lower of two vertices first (the earlier one on a tie), with conditional moves rather
+// than branches: the order of random triangles is unpredictable.
+void order_by_y(const Vertex*& p, const Vertex*& q) {
+  const bool exchange = q->y < p->y;
+  const Vertex* low = exchange ? q : p;
+  q = exchange ? p : q;
+  p = low;
+}
 
 // One scan line's span as the walk sees it, before clipping.
 struct Span {
@@ -97,15 +113,24 @@ struct Span {
 // Sets the span's pixels that lie in the frame buffer; returns the first and last set (first > last:
 // none). ΔR = (R_R − R_L)/(xR − xL); the first pixel drawn gets R_L + (x_first − xL)·ΔR, which is
 // the spec's R_L + (⌈xL⌉ − xL)·ΔR when the span is not clipped on the left.
-std::pair<int, int> fill_clipped(FrameBuffer& frame, int y, const Span& span) {
+// `row` is the scan line's first byte, `width` the frame buffer's (passed rather than read from the
+// frame, which the byte stores could alias).
+inline std::pair<int, int> fill_clipped(std::uint8_t* row, int width, const Span& span) {
   const i64 first = std::max<i64>(span.first, 0);
-  const i64 last = std::min<i64>(span.last, frame.width() - 1);
+  const i64 last = std::min<i64>(span.last, width - 1);
   if (first > last) return {0, -1};
   // A zero width means xL = xR: at most one pixel, and no direction to interpolate in.
-  const Vec3d delta = span.width > 0 ? (span.right_color - span.left_color) * (1.0 / span.width) : Vec3d{};
-  const double offset = double(first - span.first) + span.lead;
+  const double per_x = span.width > 0 ? 1.0 / span.width : 0.0;
+  // x_first − xL ≤ xR − xL holds exactly; saying so keeps a one-pixel span whose width is a
+  // rounding-sized sliver from extrapolating beyond R_R.
+  const double offset = std::min(double(first - span.first) + span.lead, span.width);
+  Vec3d start, delta;
+  for (std::size_t c = 0; c < 3; ++c) {
+    delta[c] = (span.right_color[c] - span.left_color[c]) * per_x;
+    start[c] = span.left_color[c] + offset * delta[c];
+  }
   const int count = int(last - first + 1);
-  fill_span(frame.row(y) + first * 3, count, make_span_gradient(span.left_color + delta * offset, delta, count));
+  fill_span(row + first * 3, count, make_span_gradient(start, delta));
   return {int(first), int(last)};
 }
 
@@ -121,7 +146,7 @@ void draw_horizontal(FrameBuffer& frame, const Vertex* v[3], ScanTrace* trace) {
   if (v[1]->x < v[0]->x) std::swap(v[0], v[1]);
   const int y = v[0]->y;
   auto piece = [&](const Vertex& l, const Vertex& r) {
-    return fill_clipped(frame, y, {l.x, r.x, 0.0, double(r.x) - l.x, l.color, r.color});
+    return fill_clipped(frame.row(y), frame.width(), {l.x, r.x, 0.0, double(r.x) - l.x, l.color, r.color});
   };
   const auto low = piece(*v[0], *v[1]);
   const auto high = piece(*v[1], *v[2]);
@@ -129,19 +154,38 @@ void draw_horizontal(FrameBuffer& frame, const Vertex* v[3], ScanTrace* trace) {
   record(trace, y, 1, v[0]->x, v[2]->x, drawn);
 }
 
-}  // namespace
+// Coordinates within ±kMaxCoordinate, and colors in 0 … 255 (which makes every interpolated value
+// a convex combination of them, as span_fill.h requires; NaN fails too). Evaluated without
+// branches, since every triangle pays for it.
+bool acceptable(const Vertex& v) {
+  const auto within = [](double value, double low, double high) { return (value >= low) & (value <= high); };
+  return within(v.x, -kMaxCoordinate, kMaxCoordinate) & within(v.y, -kMaxCoordinate, kMaxCoordinate) &
+         within(v.color.x, 0, 255) & within(v.color.y, 0, 255) & within(v.color.z, 0, 255);
+}
 
-void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b, const Vertex& c, ScanTrace* trace) {
-  for (const Vertex* p : {&a, &b, &c})
+[[noreturn]] void refuse(const Vertex& a, const Vertex& b, const Vertex& c) {
+  for (const Vertex* p : {&a, &b, &c}) {
     if (std::abs(p->x) > kMaxCoordinate || std::abs(p->y) > kMaxCoordinate)
       throw Error("triangle vertex (" + std::to_string(p->x) + ", " + std::to_string(p->y) + ") is beyond ±" +
                   std::to_string(kMaxCoordinate));
+    if (!acceptable(*p))
+      throw Error("triangle vertex color (" + std::to_string(p->color.x) + ", " + std::to_string(p->color.y) + ", " +
+                  std::to_string(p->color.z) + ") is outside 0..255");
+  }
+  throw Error("unacceptable triangle");  // not reached: some vertex failed above
+}
+
+}  // namespace
+
+void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b, const Vertex& c, ScanTrace* trace) {
+  if (!acceptable(a) || !acceptable(b) || !acceptable(c)) [[unlikely]]
+    refuse(a, b, c);
 
   // Order by y by comparing and exchanging pointers; the vertices themselves never move.
   const Vertex* v[3] = {&a, &b, &c};
-  if (v[1]->y < v[0]->y) std::swap(v[0], v[1]);
-  if (v[2]->y < v[1]->y) std::swap(v[1], v[2]);
-  if (v[1]->y < v[0]->y) std::swap(v[0], v[1]);
+  order_by_y(v[0], v[1]);
+  order_by_y(v[1], v[2]);
+  order_by_y(v[0], v[1]);
   if (trace) {
     trace->lines.clear();
     const Vertex* input[3] = {&a, &b, &c};
@@ -163,12 +207,18 @@ void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b,
 
   const int y_first = std::max(v0.y, 0), y_last = std::min(v2.y, height - 1);
   EdgeWalk long_edge(v0, v2, y_first);
+  std::uint8_t* const pixels = frame.row(0);
+  const std::size_t stride = frame.row_bytes();
+  const int width = frame.width();
   auto walk = [&](EdgeWalk& short_edge, int half, int y_begin, int y_end) {
     const EdgeWalk& left = long_edge_left ? long_edge : short_edge;
     const EdgeWalk& right = long_edge_left ? short_edge : long_edge;
     for (int y = y_begin; y <= y_end; ++y) {
-      const Span span{left.ceil_x(), right.floor_x(), left.lead(), distance(left, right), left.color(), right.color()};
-      const auto drawn = fill_clipped(frame, y, span);
+      const i64 first = left.ceil_x(), last = right.floor_x();
+      std::pair<int, int> drawn{0, -1};
+      if (first <= last)  // the rest only for lines that hold a pixel center
+        drawn = fill_clipped(pixels + std::size_t(y) * stride, width,
+                             {first, last, left.lead(), distance(left, right), left.color(), right.color()});
       if (trace) record(trace, y, half, left.x(), right.x(), drawn);
       long_edge.next_line();
       short_edge.next_line();

@@ -31,6 +31,7 @@
 // span is clipped to the frame buffer before its inner loop (span_fill.h).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -47,6 +48,8 @@ struct Vertex {
   int x = 0, y = 0;  // frame-buffer pixel, y from the bottom
   Vec3d color;       // levels 0 … 255
 };
+
+using Triangle = std::array<Vertex, 3>;
 
 // What the teaching overlay shows for one visible scan line.
 struct TracedScanLine {

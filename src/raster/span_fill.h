@@ -19,12 +19,53 @@ struct SpanGradient {
 };
 
 // The gradient whose pixel i has color `first + i·step` (levels, i = 0 … count−1), rounded to the
-// nearest level. Values slightly outside [0, 255] — rounding in the edge walk — are clamped at the
-// span's ends, so the loop needs no clamp; the result stays within 1/4 level of the exact values
-// plus rounding for spans up to 16384 pixels.
-SpanGradient make_span_gradient(const Vec3d& first, const Vec3d& step, int count);
+// nearest level. Precondition: those values lie in [−1/8, 255 + 1/8] and count ≤ 16384 — the scan
+// converter's values are convex combinations of vertex colors in [0, 255], off by rounding only.
+// Then the fixed-point values (+0.5 bias, start and step truncated, at most one unit lost per
+// pixel, so at most 1/4 level over 16384 pixels) stay within [0, 256) and no clamp is needed.
+inline SpanGradient make_span_gradient(const Vec3d& first, const Vec3d& step);
 
 // Writes `count` ≥ 1 pixels (3·count bytes) at `out`.
-void fill_span(std::uint8_t* out, int count, const SpanGradient& gradient);
+inline void fill_span(std::uint8_t* out, int count, const SpanGradient& gradient);
+
+// Both are inline (below): small triangles have spans of a pixel or three, where a call and the
+// block set-up would cost more than the pixels.
+
+namespace span_detail {
+
+constexpr double kOne = 65536.0;  // 16.16 fixed point
+// Pixels per vectorised iteration: 16 RGB pixels are 48 bytes, three full 16-byte stores.
+constexpr int kBlock = 16;
+
+// The vectorised loop for spans of at least kBlock pixels (span_fill.cpp).
+void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient);
+
+}  // namespace span_detail
+
+inline SpanGradient make_span_gradient(const Vec3d& first, const Vec3d& step) {
+  using span_detail::kOne;
+  SpanGradient g{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    g.first[c] = static_cast<std::int32_t>(first[c] * kOne + 0.5 * kOne);
+    g.step[c] = static_cast<std::int32_t>(step[c] * kOne);
+  }
+  return g;
+}
+
+inline void fill_span(std::uint8_t* out, int count, const SpanGradient& gradient) {
+  if (count >= span_detail::kBlock) {
+    span_detail::fill_long_span(out, count, gradient);
+    return;
+  }
+  std::int32_t r = gradient.first[0], g = gradient.first[1], b = gradient.first[2];
+  for (int i = 0; i < count; ++i, out += 3) {
+    out[0] = static_cast<std::uint8_t>(r >> 16);
+    out[1] = static_cast<std::uint8_t>(g >> 16);
+    out[2] = static_cast<std::uint8_t>(b >> 16);
+    r += gradient.step[0];
+    g += gradient.step[1];
+    b += gradient.step[2];
+  }
+}
 
 }  // namespace cglab::raster

@@ -4,3 +4,4 @@ cglab_test(raster_tests
   DEPS cglab::raster)
 cglab_test(raster_cli_tests SOURCES raster_cli_test.cpp DEPS cglab::raster)
 add_dependencies(raster_cli_tests cglab)
+cglab_test(raster_lab_tests SOURCES raster_lab_test.cpp DEPS cglab::labs)

@@ -210,10 +210,13 @@ TEST(raster_random, TraceRecordsTheSpecsQuantities) {
   }
 }
 
-TEST(raster_random, RefusesCoordinatesBeyondTheLimit) {
+TEST(raster_random, RefusesCoordinatesBeyondTheLimitAndColorsOutsideTheRange) {
   FrameBuffer frame(4, 4);
   EXPECT_THROW(scan_convert_triangle(frame, {0, 0, {}}, {kMaxCoordinate + 1, 0, {}}, {0, 1, {}}), Error);
   EXPECT_NO_THROW(scan_convert_triangle(frame, {0, 0, {}}, {kMaxCoordinate, -kMaxCoordinate, {}}, {-kMaxCoordinate, kMaxCoordinate, {}}));
+  EXPECT_THROW(scan_convert_triangle(frame, {0, 0, {255.5, 0, 0}}, {3, 0, {}}, {0, 3, {}}), Error);
+  EXPECT_THROW(scan_convert_triangle(frame, {0, 0, {}}, {3, 0, {0, -1, 0}}, {0, 3, {}}), Error);
+  EXPECT_THROW(scan_convert_triangle(frame, {0, 0, {}}, {3, 0, {}}, {0, 3, {0, 0, std::nan("")}}), Error);
 }
 
 }  // namespace

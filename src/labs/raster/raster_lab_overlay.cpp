@@ -38,12 +38,16 @@ void RasterLab::draw_overlay(const Placement& where, int window_width, int windo
   // Points in frame-buffer pixel units, pixel (x, y) centered on (x, y).
   auto point = [&](double x, double y) { glVertex2d(where.window_x(x), where.window_y(y)); };
 
-  glBegin(GL_LINE_LOOP);  // the frame buffer's border, just outside its pixels
+  // The frame buffer's border through the centers of the window pixels just outside it, so that
+  // it never covers a frame-buffer pixel.
+  const double left = where.origin_x - 0.5, bottom = where.origin_y - 0.5;
+  const double right = where.origin_x + width_ * where.zoom + 0.5, top = where.origin_y + height_ * where.zoom + 0.5;
+  glBegin(GL_LINE_LOOP);
   glColor4f(0.55f, 0.57f, 0.6f, 1.f);
-  point(-0.5 - 1.0 / where.zoom, -0.5 - 1.0 / where.zoom);
-  point(width_ - 0.5, -0.5 - 1.0 / where.zoom);
-  point(width_ - 0.5, height_ - 0.5);
-  point(-0.5 - 1.0 / where.zoom, height_ - 0.5);
+  glVertex2d(left, bottom);
+  glVertex2d(right, bottom);
+  glVertex2d(right, top);
+  glVertex2d(left, top);
   glEnd();
 
   const double arm = std::max(0.6, 4.0 / where.zoom);

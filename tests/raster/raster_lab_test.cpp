@@ -1,0 +1,138 @@
+// The raster lab in a headless GL context: what glDrawPixels puts on screen is the frame buffer
+// that the scan converter fills for the same clicks (each pixel a zoom × zoom block), clicks and
+// mouse presses map window pixels to frame-buffer pixels and are recorded as `click:X,Y` actions,
+// the actions do what they say, and the frame buffer is drawn inside the `framebuffer` debug group.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "gl/gl.h"
+#include "gl/headless_context.h"
+#include "labs/raster/raster_lab.h"
+#include "raster/scan_convert.h"
+
+namespace cglab {
+namespace {
+
+// Window pixel (x, y from the bottom) of a read-back image whose row 0 is the top row.
+raster::Rgb8 window_pixel(const Image& image, int x, int y) {
+  const std::uint8_t* p = image.at(x, image.height - 1 - y);
+  return {p[0], p[1], p[2]};
+}
+
+Image render(Lab& lab, int width, int height) {
+  glViewport(0, 0, width, height);
+  lab.draw(width, height);
+  glFinish();
+  return gl::read_pixels(width, height);
+}
+
+// The frame buffer the lab should show for these triangles (red, green, blue in click order).
+raster::FrameBuffer expected(int width, int height, const std::vector<raster::Triangle>& triangles) {
+  raster::FrameBuffer frame(width, height);
+  for (const auto& t : triangles) scan_convert_triangle(frame, t[0], t[1], t[2]);
+  return frame;
+}
+
+raster::Triangle rgb_triangle(int x0, int y0, int x1, int y1, int x2, int y2) {
+  return {raster::Vertex{x0, y0, {255, 0, 0}}, raster::Vertex{x1, y1, {0, 255, 0}}, raster::Vertex{x2, y2, {0, 0, 255}}};
+}
+
+// Every window pixel over the frame buffer shows its frame-buffer pixel.
+void expect_shows(const Image& image, const raster::FrameBuffer& frame, int origin_x, int origin_y, int zoom) {
+  int mismatches = 0;
+  for (int y = 0; y < frame.height() * zoom; ++y)
+    for (int x = 0; x < frame.width() * zoom; ++x)
+      if (window_pixel(image, origin_x + x, origin_y + y) != frame.pixel(x / zoom, y / zoom)) ++mismatches;
+  EXPECT_EQ(mismatches, 0);
+}
+
+class raster_lab : public ::testing::Test {
+ protected:
+  gl::HeadlessContext context_{660, 500};
+  std::unique_ptr<Lab> lab_ = make_raster_lab();
+  void SetUp() override { lab_->setup(); }
+  void TearDown() override { lab_->teardown(); }
+};
+
+TEST_F(raster_lab, ShowsTheScanConvertedFrameBufferZoomed) {
+  Controls& controls = lab_->controls();
+  controls.set("overlay=false");
+  controls.invoke_all("click:3,4 click:70,12 click:30,57 click:-20,50 click:79,59 click:10,59");
+  const Image image = render(*lab_, 660, 500);
+  // 80 × 60 at zoom 8 is 640 × 480, centered in 660 × 500.
+  expect_shows(image, expected(80, 60, {rgb_triangle(3, 4, 70, 12, 30, 57), rgb_triangle(-20, 50, 79, 59, 10, 59)}), 10, 10, 8);
+  EXPECT_EQ(window_pixel(image, 5, 5), (raster::Rgb8{41, 43, 48}));  // the window around it is not the buffer
+}
+
+TEST_F(raster_lab, MousePressesBecomeRecordedClicks) {
+  Controls& controls = lab_->controls();
+  controls.set("overlay=false");
+  controls.set("zoom=4");
+  std::vector<std::string> events;
+  controls.set_observer([&](const std::string& e) { events.push_back(e); });
+  render(*lab_, 660, 500);  // the lab learns the window size; 320 × 240 now sits at (170, 130)
+  auto press = [&](double x, double y) {
+    MouseEvent e;
+    e.type = MouseEvent::Type::Press;
+    e.x = x, e.y = y;
+    EXPECT_TRUE(lab_->mouse(e));
+  };
+  press(170 + 5 * 4 + 1.5, 130 + 6 * 4 + 3.9);  // inside frame-buffer pixel (5, 6)
+  press(170 + 75 * 4, 130 + 10 * 4);            // the corner of pixel (75, 10)
+  press(170 + 40 * 4 + 2, 130 + 59 * 4 + 2);    // pixel (40, 59)
+  EXPECT_EQ(events, (std::vector<std::string>{"action click:5,6", "action click:75,10", "action click:40,59"}));
+  const Image image = render(*lab_, 660, 500);
+  expect_shows(image, expected(80, 60, {rgb_triangle(5, 6, 75, 10, 40, 59)}), 170, 130, 4);
+}
+
+TEST_F(raster_lab, ActionsClearUndoRandomZoomAndResize) {
+  Controls& controls = lab_->controls();
+  controls.set("overlay=false");
+  controls.set("width=20");
+  controls.set("height=10");
+  controls.set("zoom=2");
+  controls.invoke_all("click:0,0 click:19,0 click:0,9");
+  const raster::FrameBuffer one = expected(20, 10, {rgb_triangle(0, 0, 19, 0, 0, 9)});
+  expect_shows(render(*lab_, 660, 500), one, 310, 240, 2);
+  controls.invoke_all("click:19,9 click:5,9");  // two pending clicks, shown as crosses
+  controls.invoke("undo");  // takes back the pending clicks only
+  expect_shows(render(*lab_, 660, 500), one, 310, 240, 2);
+  controls.invoke("undo");  // then the triangle
+  const raster::FrameBuffer black(20, 10);
+  expect_shows(render(*lab_, 660, 500), black, 310, 240, 2);
+  controls.invoke("random");
+  controls.invoke("zoom-in");
+  const Image random = render(*lab_, 660, 500);
+  int lit = 0;
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 80; ++x) lit += window_pixel(random, 290 + x, 230 + y) != raster::Rgb8{0, 0, 0};
+  EXPECT_GT(lit, 0);
+  controls.invoke("clear");
+  expect_shows(render(*lab_, 660, 500), black, 290, 230, 4);
+  EXPECT_THROW(controls.invoke("click:1"), Error);
+  EXPECT_THROW(controls.invoke("click:1,x"), Error);
+}
+
+void GLAPIENTRY collect_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length, const GLchar* message, const void* user) {
+  if (type == GL_DEBUG_TYPE_PUSH_GROUP)
+    static_cast<std::vector<std::string>*>(const_cast<void*>(user))->emplace_back(message, std::size_t(length));
+}
+
+TEST_F(raster_lab, DrawsTheFrameBufferInItsDebugGroup) {
+  std::vector<std::string> groups;
+  glEnable(GL_DEBUG_OUTPUT);
+  glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+  glDebugMessageCallback(collect_group, &groups);
+  lab_->controls().invoke_all("click:3,4 click:70,12 click:30,57");
+  render(*lab_, 660, 500);
+  glDebugMessageCallback(nullptr, nullptr);
+  glDisable(GL_DEBUG_OUTPUT);
+  EXPECT_NE(std::find(groups.begin(), groups.end(), "framebuffer"), groups.end());
+}
+
+}  // namespace
+}  // namespace cglab

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -37,6 +38,9 @@ std::string asset_path(const std::string& relative) {
 }
 
 void vertex(const Vec3d& p) { glVertex3d(p.x, p.y, p.z); }
+
+// gl*Pointer's "pointer" into the bound buffer object: a byte offset.
+const void* buffer_offset(std::size_t bytes) { return reinterpret_cast<const void*>(static_cast<std::uintptr_t>(bytes)); }
 
 void sphere_at(const Vec3d& centre, double radius) {
   glPushMatrix();
@@ -143,7 +147,23 @@ void ParticlesLab::setup() {
   needs_warmup_ = true;
 }
 
-void ParticlesLab::teardown() { gl::release_texture(sprite_texture_); }
+void ParticlesLab::teardown() {
+  gl::release_texture(sprite_texture_);
+  for (auto& b : buffers_)
+    if (b.name) glDeleteBuffers(1, &b.name), b = {};
+}
+
+// Copies `bytes` into the buffer object (growing it only when needed) and leaves it bound to
+// GL_ARRAY_BUFFER for the next gl*Pointer call.
+void ParticlesLab::stream(StreamBuffer& buffer, const void* data, std::size_t bytes) {
+  if (!buffer.name) glGenBuffers(1, &buffer.name);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer.name);
+  if (bytes > buffer.capacity) {
+    buffer.capacity = bytes + bytes / 4;
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(buffer.capacity), nullptr, GL_STREAM_DRAW);
+  }
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), data);
+}
 
 void ParticlesLab::reset() {
   needs_warmup_ = true;
@@ -330,9 +350,11 @@ void ParticlesLab::draw_particles(const Mat4d& view) {
     glBindTexture(GL_TEXTURE_2D, sprite_texture_);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 5 * sizeof(float), quads_.data());
-    glTexCoordPointer(2, GL_FLOAT, 5 * sizeof(float), quads_.data() + 3);
-    glColorPointer(4, GL_UNSIGNED_BYTE, 0, quad_colors_.data());
+    stream(buffers_[2], quads_.data(), quads_.size() * sizeof(float));
+    glVertexPointer(3, GL_FLOAT, 5 * sizeof(float), buffer_offset(0));
+    glTexCoordPointer(2, GL_FLOAT, 5 * sizeof(float), buffer_offset(3 * sizeof(float)));
+    stream(buffers_[1], quad_colors_.data(), quad_colors_.size());
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, buffer_offset(0));
     glDrawArrays(GL_QUADS, 0, static_cast<GLsizei>(4 * n));
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glBindTexture(GL_TEXTURE_2D, 0);
@@ -343,18 +365,21 @@ void ParticlesLab::draw_particles(const Mat4d& view) {
       out[0] = previous_[3 * i], out[1] = previous_[3 * i + 1], out[2] = previous_[3 * i + 2];
       out[3] = static_cast<float>(s.px[i]), out[4] = static_cast<float>(s.py[i]), out[5] = static_cast<float>(s.pz[i]);
     }
-    if (draw_mode_ == kLines) {
-      glLineWidth(static_cast<float>(point_size_) * 0.6f);
-      glVertexPointer(3, GL_FLOAT, 0, lines_.data());
-      glColorPointer(4, GL_UNSIGNED_BYTE, 0, colors_.data());
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(2 * n));
-    } else {
+    // Each gl*Pointer call captures the buffer bound at that moment.
+    const bool heads_only = draw_mode_ == kPoints;
+    stream(buffers_[0], lines_.data(), lines_.size() * sizeof(float));
+    glVertexPointer(3, GL_FLOAT, heads_only ? 6 * sizeof(float) : 0, buffer_offset(heads_only ? 3 * sizeof(float) : 0));
+    stream(buffers_[1], colors_.data(), colors_.size());
+    glColorPointer(4, GL_UNSIGNED_BYTE, heads_only ? 8 : 0, buffer_offset(heads_only ? 4 : 0));
+    if (heads_only) {
       glPointSize(static_cast<float>(point_size_));
-      glVertexPointer(3, GL_FLOAT, 6 * sizeof(float), lines_.data() + 3);  // the heads only
-      glColorPointer(4, GL_UNSIGNED_BYTE, 8, colors_.data() + 4);
       glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(n));
+    } else {
+      glLineWidth(static_cast<float>(point_size_) * 0.6f);
+      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(2 * n));
     }
   }
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
   glPopAttrib();

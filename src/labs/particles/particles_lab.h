@@ -112,6 +112,14 @@ class ParticlesLab final : public Lab {
   std::vector<float> quads_;      // billboards: 4 corners × (xyz + uv)
   std::vector<unsigned char> quad_colors_;
   GLuint sprite_texture_ = 0;
+  // Vertex buffers the arrays are streamed into (glBufferSubData into storage kept between frames,
+  // so the driver neither reallocates nor page-faults fresh memory every frame).
+  struct StreamBuffer {
+    GLuint name = 0;
+    std::size_t capacity = 0;
+  };
+  std::array<StreamBuffer, 3> buffers_{};  // positions, colors, billboard corners
+  void stream(StreamBuffer& buffer, const void* data, std::size_t bytes);
 
   // Live plots.
   static constexpr int kHistory = 240;

@@ -124,7 +124,7 @@ void ParticlesLab::declare_controls() {
   controls_.action("curve.slower", "-", "halve the t-increment", [this] { t_increment_ = std::max(0.0005, t_increment_ / 2); });
   controls_.action("turbulence", "t", "graduate feature on/off: swirling ABC-flow wind field", [this] {
     auto& q = system_->parameters();
-    q.turbulence = q.turbulence > 0 ? 0.0 : 3.0;
+    q.turbulence = q.turbulence > 0 ? 0.0 : 6.0;
   });
   controls_.action_with_argument("curve.load", "PATH", "read a curve file (one set of values a line, n >= 3)",
                                  [this](std::string_view path) { load_curve(std::string(path)); });

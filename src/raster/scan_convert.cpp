@@ -21,6 +21,9 @@ i64 floor_div(i64 a, i64 b) {
   return (a % b < 0) ? q - 1 : q;
 }
 
+// A color as the span arithmetic holds it (span_fill.h).
+Levels levels(const Vec3d& c) { return Levels{float(c.x), float(c.y), float(c.z), 0.0f}; }
+
 std::int32_t floor_div32(std::int32_t a, std::int32_t b) {
   const std::int32_t q = a / b;
   return (a % b < 0) ? q - 1 : q;
@@ -28,13 +31,14 @@ std::int32_t floor_div32(std::int32_t a, std::int32_t b) {
 
 // One edge's intersection with successive scan lines, the spec's DDA: at each line up, x grows by
 // the precomputed ratio dx/dy and the color by dC/dy. x is held exactly as whole + remainder/dy
-// (0 ≤ remainder < dy), the ratio likewise as whole_step + remainder_step/dy; the color in double.
+// (0 ≤ remainder < dy), the ratio likewise as whole_step + remainder_step/dy; the color as three
+// floats in one vector (their rounding, even over 16384 lines, stays far below a level).
 class EdgeWalk {
  public:
   // The edge from `a` to `b` (a.y ≤ b.y) at scan line y, reached analytically rather than by
   // walking the lines before it. A horizontal edge is only asked for its own line: x = a.x and
   // a's color, with no ratio computed.
-  EdgeWalk(const Vertex& a, const Vertex& b, int y) : color_(a.color) {
+  EdgeWalk(const Vertex& a, const Vertex& b, int y) : color_(levels(a.color)) {
     const i64 dy = i64(b.y) - a.y, dx = i64(b.x) - a.x;
     if (dy == 0) {
       whole_ = a.x;
@@ -46,7 +50,7 @@ class EdgeWalk {
     whole_step_ = floor_div32(std::int32_t(dx), std::int32_t(dy));
     remainder_step_ = dx - whole_step_ * dy;
     const Vec3d color_change = b.color - a.color;
-    color_step_ = color_change * inverse_dy_;
+    color_step_ = levels(color_change * inverse_dy_);
     const i64 lines = i64(y) - a.y;
     if (lines == 0) {
       whole_ = a.x;
@@ -56,7 +60,7 @@ class EdgeWalk {
     const i64 q = floor_div(travel, dy);
     whole_ = a.x + q;
     remainder_ = travel - q * dy;
-    color_ = a.color + color_change * (double(lines) / double(dy));
+    color_ = levels(a.color + color_change * (double(lines) / double(dy)));
   }
 
   void next_line() {
@@ -71,14 +75,14 @@ class EdgeWalk {
   i64 ceil_x() const { return whole_ + (remainder_ != 0); }
   i64 floor_x() const { return whole_; }
   double x() const { return double(whole_) + fraction(); }
-  const Vec3d& color() const { return color_; }
+  Levels color() const { return color_; }
 
   // x(right) − x(left), with the whole parts subtracted exactly first (x may be near ±10^6).
   friend double distance(const EdgeWalk& left, const EdgeWalk& right) {
     // Evaluated without branches (& not &&): near a vertex both outcomes are common.
     const bool same = (left.whole_ == right.whole_) & (left.remainder_ * right.dy_ == right.remainder_ * left.dy_);
     const double d = double(right.whole_ - left.whole_) + (right.fraction() - left.fraction());
-    return same ? 0.0 : d;
+    return d * double(!same);  // a product, not a select, which GCC would compile to a branch
   }
   // ⌈x⌉ − x (fraction() is 0 exactly when the remainder is).
   double lead() const { return double(remainder_ != 0) - fraction(); }
@@ -88,17 +92,25 @@ class EdgeWalk {
 
   i64 whole_ = 0, remainder_ = 0, dy_ = 1, whole_step_ = 0, remainder_step_ = 0;
   double inverse_dy_ = 0;
-  Vec3d color_, color_step_;
+  Levels color_{}, color_step_{};
 };
 
-// Puts the lower of two vertices first (the earlier one on a tie), with conditional moves rather
-// than branches: the order of random triangles is unpredictable.
-void order_by_y(const Vertex*& p, const Vertex*& q) {
-  const bool exchange = q->y < p->y;
-  const Vertex* low = exchange ? q : p;
-  q = exchange ? p : q;
-  p = low;
-}
+// The y order of three vertices a, b, c (indices 0, 1, 2; ties keep the input order), looked up by
+// the three comparisons b < a, c < a, c < b as bits 0, 1, 2 — no branches, since the order of
+// random triangles is unpredictable. Impossible combinations (b < a ≤ c < b ...) map anywhere.
+constexpr std::array<std::array<int, 3>, 8> kYOrder = [] {
+  std::array<std::array<int, 3>, 8> table{};
+  for (int key = 0; key < 8; ++key) {
+    const bool b_a = key & 1, c_a = key & 2, c_b = key & 4;
+    // rank = how many vertices come before: those strictly lower, or equal and earlier.
+    const int rank[3] = {int(b_a) + int(c_a), int(!b_a) + int(c_b), int(!c_a) + int(!c_b)};
+    std::array<int, 3> order{0, 1, 2};
+    if (rank[0] != rank[1] && rank[1] != rank[2] && rank[0] != rank[2])
+      for (int k = 0; k < 3; ++k) order[std::size_t(rank[k])] = k;
+    table[std::size_t(key)] = order;
+  }
+  return table;
+}();
 
 // One scan line's span as the walk sees it, before clipping.
 struct Span {
@@ -106,8 +118,8 @@ struct Span {
   i64 last;           // ⌊xR⌋
   double lead;        // ⌈xL⌉ − xL
   double width;       // xR − xL; exactly 0 when the two coincide
-  Vec3d left_color;   // R_L (and G, B)
-  Vec3d right_color;  // R_R
+  Levels left_color;   // R_L (and G, B)
+  Levels right_color;  // R_R
 };
 
 // Sets the span's pixels that lie in the frame buffer; returns the first and last set (first > last:
@@ -120,17 +132,16 @@ inline std::pair<int, int> fill_clipped(std::uint8_t* row, int width, const Span
   const i64 last = std::min<i64>(span.last, width - 1);
   if (first > last) return {0, -1};
   // A zero width means xL = xR: at most one pixel, and no direction to interpolate in.
-  const double per_x = span.width > 0 ? 1.0 / span.width : 0.0;
+  const float per_x = span.width > 0 ? float(1.0 / span.width) : 0.0f;
   // x_first − xL ≤ xR − xL holds exactly; saying so keeps a one-pixel span whose width is a
   // rounding-sized sliver from extrapolating beyond R_R.
-  const double offset = std::min(double(first - span.first) + span.lead, span.width);
-  Vec3d start, delta;
-  for (std::size_t c = 0; c < 3; ++c) {
-    delta[c] = (span.right_color[c] - span.left_color[c]) * per_x;
-    start[c] = span.left_color[c] + offset * delta[c];
-  }
+  const float offset = float(std::min(double(first - span.first) + span.lead, span.width));
+  const Levels delta = (span.right_color - span.left_color) * per_x;
+  const Levels start = span.left_color + offset * delta;
   const int count = int(last - first + 1);
-  fill_span(row + first * 3, count, make_span_gradient(start, delta));
+  // A one-pixel span needs no step — and near a vertex its ΔR may be huge (a tiny xR − xL), too
+  // big for fixed point. From two pixels on xR − xL ≥ 1 and |ΔR| ≤ 255.
+  fill_span(row + first * 3, count, make_span_gradient(start, count > 1 ? delta : Levels{}));
   return {int(first), int(last)};
 }
 
@@ -146,7 +157,7 @@ void draw_horizontal(FrameBuffer& frame, const Vertex* v[3], ScanTrace* trace) {
   if (v[1]->x < v[0]->x) std::swap(v[0], v[1]);
   const int y = v[0]->y;
   auto piece = [&](const Vertex& l, const Vertex& r) {
-    return fill_clipped(frame.row(y), frame.width(), {l.x, r.x, 0.0, double(r.x) - l.x, l.color, r.color});
+    return fill_clipped(frame.row(y), frame.width(), {l.x, r.x, 0.0, double(r.x) - l.x, levels(l.color), levels(r.color)});
   };
   const auto low = piece(*v[0], *v[1]);
   const auto high = piece(*v[1], *v[2]);
@@ -182,14 +193,12 @@ void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b,
     refuse(a, b, c);
 
   // Order by y by comparing and exchanging pointers; the vertices themselves never move.
-  const Vertex* v[3] = {&a, &b, &c};
-  order_by_y(v[0], v[1]);
-  order_by_y(v[1], v[2]);
-  order_by_y(v[0], v[1]);
+  const Vertex* const input[3] = {&a, &b, &c};
+  const auto& order = kYOrder[std::size_t(int(b.y < a.y) | int(c.y < a.y) << 1 | int(c.y < b.y) << 2)];
+  const Vertex* v[3] = {input[order[0]], input[order[1]], input[order[2]]};
   if (trace) {
     trace->lines.clear();
-    const Vertex* input[3] = {&a, &b, &c};
-    for (int k = 0; k < 3; ++k) trace->order[k] = int(std::find(input, input + 3, v[k]) - input);
+    for (int k = 0; k < 3; ++k) trace->order[k] = order[std::size_t(k)];
   }
   const Vertex &v0 = *v[0], &v1 = *v[1], &v2 = *v[2];
   const int height = frame.height();
@@ -211,8 +220,9 @@ void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b,
   const std::size_t stride = frame.row_bytes();
   const int width = frame.width();
   auto walk = [&](EdgeWalk& short_edge, int half, int y_begin, int y_end) {
-    const EdgeWalk& left = long_edge_left ? long_edge : short_edge;
-    const EdgeWalk& right = long_edge_left ? short_edge : long_edge;
+    const EdgeWalk* const sides[2] = {&short_edge, &long_edge};  // picked by index: no branch
+    const EdgeWalk& left = *sides[int(long_edge_left)];
+    const EdgeWalk& right = *sides[int(!long_edge_left)];
     for (int y = y_begin; y <= y_end; ++y) {
       const i64 first = left.ceil_x(), last = right.floor_x();
       std::pair<int, int> drawn{0, -1};

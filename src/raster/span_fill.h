@@ -7,23 +7,29 @@
 
 #include <cstdint>
 
-#include "core/math/vec.h"
 
 namespace cglab::raster {
+
+// R, G, B (and an unused lane) in one SSE register: the per-scan-line color arithmetic is one
+// instruction for all three channels. GCC and clang vector extensions, lowered to scalar code
+// where a target has no vectors.
+using Levels = float __attribute__((vector_size(16)));
+using FixedLevels = std::int32_t __attribute__((vector_size(16)));
 
 // A span's colors in 16.16 fixed-point levels, pre-biased by +0.5 so that dropping the fraction
 // rounds to nearest. Every value first + i·step (0 ≤ i < count) lies in [0, 256·65536).
 struct SpanGradient {
-  std::int32_t first[3];
-  std::int32_t step[3];
+  FixedLevels first;
+  FixedLevels step;
 };
 
 // The gradient whose pixel i has color `first + i·step` (levels, i = 0 … count−1), rounded to the
-// nearest level. Precondition: those values lie in [−1/8, 255 + 1/8] and count ≤ 16384 — the scan
-// converter's values are convex combinations of vertex colors in [0, 255], off by rounding only.
-// Then the fixed-point values (+0.5 bias, start and step truncated, at most one unit lost per
-// pixel, so at most 1/4 level over 16384 pixels) stay within [0, 256) and no clamp is needed.
-inline SpanGradient make_span_gradient(const Vec3d& first, const Vec3d& step);
+// nearest level. Precondition: those values lie in [−1/8, 255 + 1/8], count ≤ 16384, and step is
+// 0 when count is 1 — the scan converter's values are convex combinations of vertex colors in
+// [0, 255], off by rounding only. Then the fixed-point values (+0.5 bias, start and step
+// truncated, at most one unit lost per pixel, so at most 1/4 level over 16384 pixels) stay within
+// [0, 256) and no clamp is needed.
+inline SpanGradient make_span_gradient(Levels first, Levels step);
 
 // Writes `count` ≥ 1 pixels (3·count bytes) at `out`.
 inline void fill_span(std::uint8_t* out, int count, const SpanGradient& gradient);
@@ -33,7 +39,7 @@ inline void fill_span(std::uint8_t* out, int count, const SpanGradient& gradient
 
 namespace span_detail {
 
-constexpr double kOne = 65536.0;  // 16.16 fixed point
+constexpr float kOne = 65536.0f;  // 16.16 fixed point
 // Pixels per vectorised iteration: 16 RGB pixels are 48 bytes, three full 16-byte stores.
 constexpr int kBlock = 16;
 
@@ -42,14 +48,9 @@ void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient);
 
 }  // namespace span_detail
 
-inline SpanGradient make_span_gradient(const Vec3d& first, const Vec3d& step) {
+inline SpanGradient make_span_gradient(Levels first, Levels step) {
   using span_detail::kOne;
-  SpanGradient g{};
-  for (std::size_t c = 0; c < 3; ++c) {
-    g.first[c] = static_cast<std::int32_t>(first[c] * kOne + 0.5 * kOne);
-    g.step[c] = static_cast<std::int32_t>(step[c] * kOne);
-  }
-  return g;
+  return {__builtin_convertvector(first * kOne + 0.5f * kOne, FixedLevels), __builtin_convertvector(step * kOne, FixedLevels)};
 }
 
 inline void fill_span(std::uint8_t* out, int count, const SpanGradient& gradient) {

@@ -6,10 +6,13 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "core/math/vec.h"
 #include "raster/span_fill.h"
 
 namespace cglab::raster {
 namespace {
+
+Levels levels(const Vec3d& c) { return Levels{float(c.x), float(c.y), float(c.z), 0.0f}; }
 
 TEST(raster_span, MatchesTheRoundedLinearFormula) {
   Rng rng(7);
@@ -19,7 +22,7 @@ TEST(raster_span, MatchesTheRoundedLinearFormula) {
       for (std::size_t c = 0; c < 3; ++c) first[c] = rng.uniform(0, 255), last[c] = rng.uniform(0, 255);
       const Vec3d step = count > 1 ? (last - first) / double(count - 1) : Vec3d{};
       std::vector<std::uint8_t> out(std::size_t(count) * 3 + 3, 77);
-      fill_span(out.data(), count, make_span_gradient(first, step));
+      fill_span(out.data(), count, make_span_gradient(levels(first), levels(step)));
       for (int i = 0; i < count; ++i)
         for (std::size_t c = 0; c < 3; ++c) {
           const double exact = first[c] + i * step[c];
@@ -32,11 +35,11 @@ TEST(raster_span, MatchesTheRoundedLinearFormula) {
 TEST(raster_span, RoundingHairsOutsideTheRangeDoNotWrapAround) {
   for (int count : {1, 2, 15, 16, 17, 1000, 16384}) {
     std::vector<std::uint8_t> out(std::size_t(count) * 3);
-    // Red falls from 255 + 1e-9 to −1e-9, green rises the other way, blue stays at 255 + 1e-9:
+    // Red falls from 255 + 1e-4 to −1e-4, green rises the other way, blue stays at 255 + 1e-4:
     // what the edge walk's rounding can produce at worst (the precondition allows 1/8 level).
-    const Vec3d first{255 + 1e-9, -1e-9, 255 + 1e-9};
-    const Vec3d step = count > 1 ? Vec3d{-255 - 2e-9, 255 + 2e-9, 0} / double(count - 1) : Vec3d{};
-    fill_span(out.data(), count, make_span_gradient(first, step));
+    const Vec3d first{255 + 1e-4, -1e-4, 255 + 1e-4};
+    const Vec3d step = count > 1 ? Vec3d{-255 - 2e-4, 255 + 2e-4, 0} / double(count - 1) : Vec3d{};
+    fill_span(out.data(), count, make_span_gradient(levels(first), levels(step)));
     EXPECT_EQ(out[0], 255);
     EXPECT_EQ(out[1], 0);
     for (int i = 0; i < count; ++i) ASSERT_EQ(out[std::size_t(i) * 3 + 2], 255);
@@ -55,7 +58,7 @@ TEST(raster_span, LongSpansStayWithinAQuarterLevelOfRounding) {
   const int count = 16384;
   std::vector<std::uint8_t> out(std::size_t(count) * 3);
   const Vec3d first{0.2, 254.9, 100.0}, step{255.0 / count, -254.0 / count, 1.0 / 3.0 / count};
-  fill_span(out.data(), count, make_span_gradient(first, step));
+  fill_span(out.data(), count, make_span_gradient(levels(first), levels(step)));
   for (int i = 0; i < count; ++i)
     for (std::size_t c = 0; c < 3; ++c) ASSERT_LE(std::abs(out[std::size_t(i) * 3 + c] - (first[c] + i * step[c])), 0.75);
 }

@@ -22,7 +22,7 @@ void draw_sphere(double radius);
 void draw_immediate(const helicopter::Mesh& mesh, bool with_colors);
 
 // A 2D texture from an RGB/RGBA/gray image (power-of-two sides expected by the labs), repeating,
-// trilinear-filtered with mipmaps. Returns the texture object; free with release_texture.
+// mipmapped (bilinear within the nearest level). Returns the texture object; free with release_texture.
 GLuint upload_texture(const Image& image);
 void release_texture(GLuint& texture);
 

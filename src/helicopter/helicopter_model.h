@@ -9,7 +9,8 @@
 //   fuselage   tapered superellipsoid (analytic normals, texture slot Fuselage) — the closed,
 //              nonplanar component without radial symmetry (three different radii, fatter nose);
 //   canopy     ellipsoid (superellipsoid with exponents 1), glassy blue, strongly specular;
-//   tail boom  thin tapered superellipsoid; fin, stabiliser, skid struts: boxes; skids: cylinders;
+//   tail boom  thin tapered superellipsoid (texture slot Fuselage too); fin, stabiliser, skid
+//              struts: boxes; skids: cylinders;
 //   door       box on a hinge at its front edge (joint about the body's y axis);
 //   mast       cylinder on a tilt joint (about x) on top of the body;
 //   rotor      (child of mast) flattened-ellipsoid hub and four box blades, one tip marked yellow,

@@ -174,6 +174,7 @@ TEST_F(FlightRender, flight_each_light_term_is_visible_and_all_off_leaves_lit_su
     EXPECT_TRUE(x >= 0 && x < kWidth && y >= 0 && y < kHeight);
     return f.luminance(std::clamp(x, 0, kWidth - 1), std::clamp(y, 0, kHeight - 1));
   };
+  set("axes=false");  // the body axes are drawn on top, right where we look
   const Frame all = render();
   act("light.ambient");
   const Frame no_ambient = render();

@@ -12,6 +12,7 @@ std::vector<BenchResult> bench_raster(const BenchOptions& options);
 std::vector<BenchResult> bench_raytrace(const BenchOptions& options);
 
 std::vector<BenchResult> bench_particles(const BenchOptions& options);
+std::vector<BenchResult> bench_flight(const BenchOptions& options);
 
 namespace {
 
@@ -24,6 +25,7 @@ struct Workload {
 // One line per workload, defined in commands/bench_<name>.cpp.
 const std::vector<Workload>& workloads() {
   static const std::vector<Workload> list = {
+      {"flight", "Lab 3 frame at 1280x720 on the GL driver: lighting, textures, stencil shadows (frames/s)", bench_flight},
       {"raster", "Assignment 1 scan conversion, 1000 large and 1M small triangles, vs llvmpipe on one thread", bench_raster},
       {"particles", "1M-particle update (4 obstacles) vs STREAM triad bandwidth", bench_particles},
       {"raytrace", "primary rays on 10k random spheres (1 thread, all threads), Embree 3 peer, 1k vs 1M spheres", bench_raytrace},

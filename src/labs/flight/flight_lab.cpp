@@ -274,9 +274,16 @@ void FlightLab::walk(const std::vector<flight::SceneNode>& nodes, std::size_t in
   } else {
     glEnable(GL_LIGHTING);
     gl::draw_part(model_handle_, node.part, helicopter_style(node.helicopter));
-    if (node.part == 0 ? show_axes_ : show_part_axes_) gl::draw_axes(node.part == 0 ? kBodyAxisLength : kPartAxisLength);
   }
   for (const std::size_t child : node.children) walk(nodes, child);
+  // A helicopter's axes come after its whole subtree (the children popped back to this frame)
+  // and ignore depth, so the axes of parts inside the body still show.
+  if (node.helicopter >= 0 && (node.part == 0 ? show_axes_ : show_part_axes_)) {
+    glPushAttrib(GL_ENABLE_BIT);
+    glDisable(GL_DEPTH_TEST);
+    gl::draw_axes(node.part == 0 ? kBodyAxisLength : kPartAxisLength);
+    glPopAttrib();
+  }
   glPopMatrix();
 }
 
@@ -322,6 +329,9 @@ void FlightLab::draw_ground(bool mark_stencil) {
 // (1 -> 2 on the first shadow fragment, later ones fail) and only where the ground is.
 void FlightLab::draw_shadows() {
   if (scene_.light.position.y <= scene_.ground.y) return;  // a light under the ground casts none on it
+  // A shadow is where the light's direct (diffuse and specular) part is blocked; with both
+  // switched off there is nothing to block, as with ambient light in the world.
+  if (!scene_.light.diffuse && !scene_.light.specular) return;
   gl::DebugGroup group("shadows");
   glPushAttrib(GL_ENABLE_BIT | GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glDisable(GL_LIGHTING);

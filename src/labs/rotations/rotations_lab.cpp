@@ -44,10 +44,11 @@ RotationsLab::RotationsLab() : fleet_(Vec2d{7.0, 6.0}) {
   for (const auto& input : rotations::all_inputs()) {
     const std::string name = input.name();
     // x/y/z turn positively, X/Y/Z (shifted) negatively.
-    const char letter = "xyz"[static_cast<int>(input.axis)];
-    const std::string key(1, input.sign > 0 ? letter : static_cast<char>(letter - 'a' + 'A'));
-    controls_.action(name, key, "turn every helicopter 15 degrees " + std::string(input.sign > 0 ? "counter-clockwise" : "clockwise") +
-                                    " about " + std::string(1, static_cast<char>(letter - 'a' + 'A')) + ", each in its own way",
+    const std::string axis = name.substr(1);  // "X"
+    const std::string key = input.sign > 0 ? std::string(1, "xyz"[static_cast<int>(input.axis)]) : axis;
+    controls_.action(name, key,
+                     "turn every helicopter 15 degrees " + std::string(input.sign > 0 ? "counter-clockwise" : "clockwise") +
+                         " about " + axis + " (looking down +" + axis + " toward the origin), each in its own way",
                      [this, input] { turn(input); });
   }
   controls_.action("reset", "r", "all four helicopters back to the identity orientation", [this] { fleet_.reset(); });

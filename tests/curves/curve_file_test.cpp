@@ -1,6 +1,8 @@
 // Curve file reading: values, comments, physical line numbers, and every refusal with FILE:LINE.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "curves/curve_file.h"
 
@@ -36,6 +38,17 @@ TEST(curves_file, RefusesBadFilesWithFileAndPhysicalLine) {
 TEST(curves_file, FormatRoundTripsExactly) {
   const ValueSets s = {{0.1, -1e-300}, {1.0 / 3, 2e10}, {5, 6}};
   EXPECT_EQ(parse_curve_text("r", format_curve_text(s, "x")), s);
+}
+
+TEST(curves_file, ShippedSampleHasSixSetsVaryingEveryDegreeOfFreedom) {
+  const ValueSets s = read_curve_file(std::string(CGLAB_SOURCE_DIR) + "/assets/curves/particles_animation.curve");
+  ASSERT_GE(s.size(), 6u);
+  ASSERT_EQ(s.front().size(), 7u);  // emitter xyz, attractor xyz, k1
+  for (std::size_t k = 0; k < 7; ++k) {
+    double lo = s[0][k], hi = s[0][k];
+    for (const auto& set : s) lo = std::min(lo, set[k]), hi = std::max(hi, set[k]);
+    EXPECT_GT(hi - lo, 0.5) << "column " << k;
+  }
 }
 
 }  // namespace

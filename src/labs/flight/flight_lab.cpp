@@ -337,7 +337,9 @@ void FlightLab::draw_shadows() {
   glDisable(GL_LIGHTING);
   glDisable(GL_TEXTURE_2D);
   glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);  // flattened triangles face either way
+  // Every mesh is closed, so the flattened triangles of either facing alone cover its whole
+  // shadow: culling one facing halves the shadow's fragments (it matters on llvmpipe).
+  glEnable(GL_CULL_FACE);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   if (stencil_) {

@@ -253,7 +253,8 @@ std::vector<std::string> render_gallery(const std::string& directory, int width,
     if (!info.create) continue;
     auto lab = info.create();
     lab->setup();
-    for (int frame = 0; frame < 30; ++frame) {
+    lab->controls().invoke_all(info.gallery_input);
+    for (int frame = 0; frame < info.gallery_frames; ++frame) {
       lab->update(1.0 / 60.0);
       glViewport(0, 0, width, height);
       lab->draw(width, height);

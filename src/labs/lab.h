@@ -48,6 +48,8 @@ struct LabInfo {
   const char* title;        // "Scan conversion"
   const char* description;  // one line for the launcher
   std::unique_ptr<Lab> (*create)();  // nullptr: not built yet, shown as "coming"
+  const char* gallery_input = "";    // actions that make the no-display gallery picture telling
+  int gallery_frames = 30;           // animation frames before the gallery picture
 };
 
 }  // namespace cglab

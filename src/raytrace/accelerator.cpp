@@ -32,46 +32,46 @@ struct FloatRay {
   }
 };
 
-// Four slab tests at once; returns the lanes hit (bit k) and their entry distances.
-inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, float t_near[4]) {
-#ifdef __SSE2__
-  __m128 t0 = _mm_setzero_ps(), t1 = _mm_set1_ps(t_max);
-  for (int a = 0; a < 3; ++a) {
-    const __m128 o = _mm_set1_ps(r.origin[a]), inv = _mm_set1_ps(r.inverse[a]);
-    const __m128 near_side = _mm_load_ps(r.negative[a] ? n.hi[a] : n.lo[a]);
-    const __m128 far_side = _mm_load_ps(r.negative[a] ? n.lo[a] : n.hi[a]);
-    t0 = _mm_max_ps(t0, _mm_mul_ps(_mm_sub_ps(near_side, o), inv));
-    t1 = _mm_min_ps(t1, _mm_mul_ps(_mm_sub_ps(far_side, o), inv));
-  }
-  _mm_storeu_ps(t_near, t0);
-  // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
-  return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(t0, _mm_mul_ps(t1, _mm_set1_ps(1.0000004f)))));
-#else
-  float t0[4] = {0, 0, 0, 0}, t1[4] = {t_max, t_max, t_max, t_max};
-  for (int a = 0; a < 3; ++a) {
-    const float* near_side = r.negative[a] ? n.hi[a] : n.lo[a];
-    const float* far_side = r.negative[a] ? n.lo[a] : n.hi[a];
-    for (int k = 0; k < 4; ++k) {
-      t0[k] = std::max(t0[k], (near_side[k] - r.origin[a]) * r.inverse[a]);
-      t1[k] = std::min(t1[k], (far_side[k] - r.origin[a]) * r.inverse[a]);
-    }
-  }
+// All lanes' slab tests, four at a time; returns the lanes hit (bit k) and their entry distances.
+inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, float t_near[kWideLanes]) {
   unsigned mask = 0;
-  for (int k = 0; k < 4; ++k) {
-    t_near[k] = t0[k];
-    mask |= static_cast<unsigned>(t0[k] <= t1[k] * 1.0000004f) << k;
+#ifdef __SSE2__
+  for (int half = 0; half < kWideLanes; half += 4) {
+    __m128 t0 = _mm_setzero_ps(), t1 = _mm_set1_ps(t_max);
+    for (int a = 0; a < 3; ++a) {
+      const __m128 o = _mm_set1_ps(r.origin[a]), inv = _mm_set1_ps(r.inverse[a]);
+      const __m128 near_side = _mm_load_ps((r.negative[a] ? n.hi[a] : n.lo[a]) + half);
+      const __m128 far_side = _mm_load_ps((r.negative[a] ? n.lo[a] : n.hi[a]) + half);
+      t0 = _mm_max_ps(t0, _mm_mul_ps(_mm_sub_ps(near_side, o), inv));
+      t1 = _mm_min_ps(t1, _mm_mul_ps(_mm_sub_ps(far_side, o), inv));
+    }
+    _mm_storeu_ps(t_near + half, t0);
+    // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
+    mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(t0, _mm_mul_ps(t1, _mm_set1_ps(1.0000004f))))) << half;
   }
-  return mask;
+#else
+  for (int k = 0; k < kWideLanes; ++k) {
+    float t0 = 0, t1 = t_max;
+    for (int a = 0; a < 3; ++a) {
+      const float* near_side = r.negative[a] ? n.hi[a] : n.lo[a];
+      const float* far_side = r.negative[a] ? n.lo[a] : n.hi[a];
+      t0 = std::max(t0, (near_side[k] - r.origin[a]) * r.inverse[a]);
+      t1 = std::min(t1, (far_side[k] - r.origin[a]) * r.inverse[a]);
+    }
+    t_near[k] = t0;
+    mask |= static_cast<unsigned>(t0 <= t1 * 1.0000004f) << k;
+  }
 #endif
+  return mask;
 }
 
 struct StackEntry {
   std::uint32_t child, count;  // count 0: wide node `child`; else a leaf's primitive slots
   float t_near;
 };
-// Depth is bounded (bvh.cpp halves past depth 48): log2(n) + 48 binary levels, three pending
-// lanes per wide level.
-constexpr int kStackSize = 512;
+// Depth is bounded (bvh.cpp halves past depth 48): log2(n) + 48 binary levels, at most seven
+// pending lanes per wide level.
+constexpr int kStackSize = 1024;
 
 float float_bound(double t) {
   if (!(t < 3e38)) return 3e38f;
@@ -199,7 +199,7 @@ Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
       continue;
     }
     const WideNode& node = wide_.nodes[e.child];
-    float t_near[4];
+    float t_near[kWideLanes];
     unsigned mask = hit_lanes(node, fray, bound, t_near);
     if (!mask) continue;
     // Push the lanes hit farthest first, so that the nearest is taken next.
@@ -233,7 +233,7 @@ bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
       continue;
     }
     const WideNode& node = wide_.nodes[e.child];
-    float t_near[4];
+    float t_near[kWideLanes];
     for (unsigned mask = hit_lanes(node, fray, bound, t_near); mask; mask &= mask - 1) {
       const int k = __builtin_ctz(mask);
       stack[top++] = {node.child[k], node.count[k], t_near[k]};

@@ -1,5 +1,5 @@
 // The geometry a renderer queries: every bounded primitive (spheres, triangles, cones) in one
-// binned-SAH BVH (traversed in its 4-wide form, wide_bvh.h), the unbounded planes in a short list beside it (SPD-Readme.txt rule 11 allows
+// binned-SAH BVH (traversed in its 8-wide form, wide_bvh.h), the unbounded planes in a short list beside it (SPD-Readme.txt rule 11 allows
 // such a split; a plane has no box). Closest-hit and any-hit (shadow) queries, with counters.
 #pragma once
 

@@ -1,5 +1,5 @@
-// Collapsing the binary BVH into a 4-wide one (see wide_bvh.h): each wide node takes a binary
-// node's children and keeps opening the largest-area interior one until four are gathered.
+// Collapsing the binary BVH into a wide one (see wide_bvh.h): each wide node takes a binary
+// node's children and keeps opening the largest-area interior one until kWideLanes are gathered.
 #include "raytrace/wide_bvh.h"
 
 #include <cmath>
@@ -16,7 +16,7 @@ float node_area(const BvhNode& n) {
 std::uint32_t collapse(const Bvh& bvh, std::uint32_t binary, WideBvh& out) {
   const auto index = static_cast<std::uint32_t>(out.nodes.size());
   out.nodes.emplace_back();
-  std::uint32_t lanes[4];
+  std::uint32_t lanes[kWideLanes];
   int used = 0;
   const BvhNode& b = bvh.nodes[binary];
   if (b.count > 0) {
@@ -24,7 +24,7 @@ std::uint32_t collapse(const Bvh& bvh, std::uint32_t binary, WideBvh& out) {
   } else {
     lanes[used++] = b.first;
     lanes[used++] = b.first + 1;
-    while (used < 4) {
+    while (used < kWideLanes) {
       int best = -1;
       float best_area = -1;
       for (int k = 0; k < used; ++k) {
@@ -38,7 +38,7 @@ std::uint32_t collapse(const Bvh& bvh, std::uint32_t binary, WideBvh& out) {
     }
   }
   WideNode node{};
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < kWideLanes; ++k) {
     for (int a = 0; a < 3; ++a) {
       node.lo[a][k] = INFINITY;
       node.hi[a][k] = -INFINITY;

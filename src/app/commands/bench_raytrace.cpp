@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <thread>
 
 #include "app/bench.h"
@@ -47,16 +48,30 @@ Scene sphere_cloud(int n, int resolution) {
   return s;
 }
 
+// CPU time of the calling thread: unlike wall time it does not count the time the shared
+// machine's other processes held the core, so single-thread ratios are steadier with it.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct Timing {
   double best_rays_per_second = 0, worst_rays_per_second = INFINITY;
+  double best_cpu_ns_per_ray = INFINITY;  // single-thread runs only
   std::uint64_t hits = 0;
-  void add(double rays, double seconds) {
+  void add(double rays, double seconds, double cpu_seconds = INFINITY) {
     best_rays_per_second = std::max(best_rays_per_second, rays / seconds);
     worst_rays_per_second = std::min(worst_rays_per_second, rays / seconds);
+    best_cpu_ns_per_ray = std::min(best_cpu_ns_per_ray, 1e9 * cpu_seconds / rays);
   }
   std::string spread() const {
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "spread %.1f%% over 3 runs", 100 * (best_rays_per_second / worst_rays_per_second - 1));
+    char buf[128];
+    if (std::isfinite(best_cpu_ns_per_ray))
+      std::snprintf(buf, sizeof buf, "spread %.1f%% over 3 runs; %.1f ns/ray of thread CPU time", 100 * (best_rays_per_second / worst_rays_per_second - 1),
+                    best_cpu_ns_per_ray);
+    else
+      std::snprintf(buf, sizeof buf, "spread %.1f%% over 3 runs", 100 * (best_rays_per_second / worst_rays_per_second - 1));
     return buf;
   }
 };
@@ -68,7 +83,8 @@ template <typename F> double seconds_of(F&& f) {
 }
 
 // One timed pass of closest-hit queries over the image, tiles on `threads` threads; counts hits.
-double trace_image_once(const Scene& scene, const Accelerator& accel, int threads, std::uint64_t* hit_count) {
+double trace_image_once(const Scene& scene, const Accelerator& accel, int threads, std::uint64_t* hit_count, double* cpu_seconds = nullptr) {
+  const double cpu0 = thread_cpu_seconds();
   const RayCamera camera(scene.camera);
   const auto tiles = make_tiles(scene.camera.width, scene.camera.height, 32);
   std::vector<std::uint64_t> hits(static_cast<std::size_t>(threads), 0);
@@ -83,6 +99,7 @@ double trace_image_once(const Scene& scene, const Accelerator& accel, int thread
   });
   *hit_count = 0;
   for (auto c : hits) *hit_count += c;
+  if (cpu_seconds) *cpu_seconds = thread_cpu_seconds() - cpu0;  // with threads = 1 the calling thread did all the work
   return s;
 }
 
@@ -113,6 +130,7 @@ Timing time_embree(const Scene& scene) {
   Timing timing;
   for (int rep = 0; rep < 3; ++rep) {
     std::uint64_t hits = 0;
+    const double cpu0 = thread_cpu_seconds();
     const double s = seconds_of([&] {
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
@@ -136,7 +154,7 @@ Timing time_embree(const Scene& scene) {
             hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
           }
     });
-    timing.add(static_cast<double>(w) * h, s);
+    timing.add(static_cast<double>(w) * h, s, thread_cpu_seconds() - cpu0);
     timing.hits = hits;
   }
   rtcReleaseScene(rtc_scene);
@@ -151,7 +169,7 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   std::vector<BenchResult> results;
   const int all = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int resolution = options.quick ? 256 : 1024;
-  char note[256];
+  char note[320];
 
   // Repetitions alternate between the configurations compared (1 vs all threads, 1k vs 1M
   // spheres), so that a change in the shared machine's load hits both sides of a ratio alike.
@@ -159,7 +177,9 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   const Accelerator accel(scene);
   Timing one, many;
   for (int rep = 0; rep < 3; ++rep) {
-    one.add(pixels(scene), trace_image_once(scene, accel, 1, &one.hits));
+    double cpu = 0;
+    const double wall = trace_image_once(scene, accel, 1, &one.hits, &cpu);
+    one.add(pixels(scene), wall, cpu);
     many.add(pixels(scene), trace_image_once(scene, accel, all, &many.hits));
   }
   std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
@@ -168,7 +188,8 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   results.push_back({"primary-10k-spheres", all, many.best_rays_per_second, "rays/s", note});
 #ifdef CGLAB_HAVE_EMBREE
   const Timing embree = time_embree(scene);
-  std::snprintf(note, sizeof note, "ours/embree %.2f; %s; %llu hits (ours %llu)", one.best_rays_per_second / embree.best_rays_per_second,
+  std::snprintf(note, sizeof note, "ours/embree %.2f (CPU time: %.2f); %s; %llu hits (ours %llu)", one.best_rays_per_second / embree.best_rays_per_second,
+                embree.best_cpu_ns_per_ray / one.best_cpu_ns_per_ray,
                 embree.spread().c_str(), static_cast<unsigned long long>(embree.hits), static_cast<unsigned long long>(one.hits));
   results.push_back({"peer-embree-primary-10k-spheres", 1, embree.best_rays_per_second, "rays/s", note});
 #endif
@@ -178,17 +199,22 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   const Accelerator small_accel(small_scene), large_accel(large_scene);
   Timing small_timing, large_timing;
   for (int rep = 0; rep < 3; ++rep) {
-    small_timing.add(pixels(small_scene), trace_image_once(small_scene, small_accel, 1, &small_timing.hits));
-    large_timing.add(pixels(large_scene), trace_image_once(large_scene, large_accel, 1, &large_timing.hits));
+    double cpu_small = 0, cpu_large = 0;
+    const double wall_small = trace_image_once(small_scene, small_accel, 1, &small_timing.hits, &cpu_small);
+    small_timing.add(pixels(small_scene), wall_small, cpu_small);
+    const double wall_large = trace_image_once(large_scene, large_accel, 1, &large_timing.hits, &cpu_large);
+    large_timing.add(pixels(large_scene), wall_large, cpu_large);
   }
   results.push_back({"primary-1k-spheres", 1, small_timing.best_rays_per_second, "rays/s", small_timing.spread()});
-  std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres; %s", small_timing.best_rays_per_second / large_timing.best_rays_per_second,
+  std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres (CPU time: %.2fx); %s",
+                small_timing.best_rays_per_second / large_timing.best_rays_per_second, large_timing.best_cpu_ns_per_ray / small_timing.best_cpu_ns_per_ray,
                 large_timing.spread().c_str());
   results.push_back({options.quick ? "primary-100k-spheres" : "primary-1m-spheres", 1, large_timing.best_rays_per_second, "rays/s", note});
 #ifdef CGLAB_HAVE_EMBREE
   const Timing embree_small = time_embree(small_scene), embree_large = time_embree(large_scene);
   results.push_back({"peer-embree-primary-1k-spheres", 1, embree_small.best_rays_per_second, "rays/s", embree_small.spread()});
-  std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres; %s", embree_small.best_rays_per_second / embree_large.best_rays_per_second,
+  std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres (CPU time: %.2fx); %s",
+                embree_small.best_rays_per_second / embree_large.best_rays_per_second, embree_large.best_cpu_ns_per_ray / embree_small.best_cpu_ns_per_ray,
                 embree_large.spread().c_str());
   results.push_back({options.quick ? "peer-embree-primary-100k-spheres" : "peer-embree-primary-1m-spheres", 1, embree_large.best_rays_per_second,
                      "rays/s", note});

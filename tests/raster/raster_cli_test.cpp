@@ -90,6 +90,25 @@ TEST(raster_cli, DefaultColorsAreRedGreenBlueOnBlack) {
   EXPECT_EQ(pixel(image, 9, 9), (std::array<int, 3>{0, 0, 0}));
 }
 
+// `cglab bench raster --quick --json` (CONTRACTS.md "Benchmarks"): the four results, threads 1,
+// positive throughputs in the contract's units.
+TEST(raster_cli, BenchReportsItsResultsAndThePeer) {
+  const Result r = run("bench raster --quick --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const std::string name :
+       {"large-triangles", "small-triangles", "peer-llvmpipe-large-triangles", "peer-llvmpipe-small-triangles"}) {
+    const std::size_t at = r.output.find("{\"name\":\"" + name + "\"");
+    ASSERT_NE(at, std::string::npos) << name << ": " << r.output;
+    const std::string entry = r.output.substr(at, r.output.find('}', at) - at);
+    EXPECT_NE(entry.find("\"threads\":1,"), std::string::npos) << entry;
+    const std::size_t value = entry.find("\"value\":");
+    ASSERT_NE(value, std::string::npos) << entry;
+    EXPECT_GT(std::stod(entry.substr(value + 8)), 0.0) << entry;
+    const char* unit = name.find("large") != std::string::npos ? "\"unit\":\"pixels/s\"" : "\"unit\":\"triangles/s\"";
+    EXPECT_NE(entry.find(unit), std::string::npos) << entry;
+  }
+}
+
 TEST(raster_cli, BadArgumentsAreOneLineErrors) {
   const std::string out = output_path("bad.png");
   const std::string tri = " --tri 0,0,5,0,0,5";

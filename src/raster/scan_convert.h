@@ -68,7 +68,8 @@ struct ScanTrace {
 };
 
 // Draws the triangle; with `trace`, also records each visible scan line (trace is overwritten).
-// Throws cglab::Error if a coordinate exceeds kMaxCoordinate in magnitude.
+// Throws cglab::Error if a coordinate exceeds kMaxCoordinate in magnitude or a color channel is
+// outside 0 … 255 (or NaN) — so nothing drawn can be NaN or wrap around.
 void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b, const Vertex& c,
                            ScanTrace* trace = nullptr);
 

@@ -58,7 +58,7 @@ double thread_cpu_seconds() {
 
 struct Timing {
   double best_rays_per_second = 0, worst_rays_per_second = INFINITY;
-  double best_cpu_ns_per_ray = INFINITY;  // single-thread runs only
+  double best_cpu_ns_per_ray = INFINITY;  // CPU time summed over the workers
   std::uint64_t hits = 0;
   void add(double rays, double seconds, double cpu_seconds = INFINITY) {
     best_rays_per_second = std::max(best_rays_per_second, rays / seconds);
@@ -68,7 +68,7 @@ struct Timing {
   std::string spread() const {
     char buf[128];
     if (std::isfinite(best_cpu_ns_per_ray))
-      std::snprintf(buf, sizeof buf, "spread %.1f%% over 3 runs; %.1f ns/ray of thread CPU time", 100 * (best_rays_per_second / worst_rays_per_second - 1),
+      std::snprintf(buf, sizeof buf, "spread %.1f%% over 3 runs; %.1f ns/ray of CPU time", 100 * (best_rays_per_second / worst_rays_per_second - 1),
                     best_cpu_ns_per_ray);
     else
       std::snprintf(buf, sizeof buf, "spread %.1f%% over 3 runs", 100 * (best_rays_per_second / worst_rays_per_second - 1));
@@ -83,23 +83,31 @@ template <typename F> double seconds_of(F&& f) {
 }
 
 // One timed pass of closest-hit queries over the image, tiles on `threads` threads; counts hits.
+// Also returns, in *cpu_seconds, the CPU time all workers spent on tiles (each tile timed on its
+// own thread's clock): equal totals for 1 and N threads mean the parallel version does no extra
+// work, so its speed-up is N wherever N cores are free (the shared build machine rarely has them).
 double trace_image_once(const Scene& scene, const Accelerator& accel, int threads, std::uint64_t* hit_count, double* cpu_seconds = nullptr) {
-  const double cpu0 = thread_cpu_seconds();
   const RayCamera camera(scene.camera);
   const auto tiles = make_tiles(scene.camera.width, scene.camera.height, 32);
   std::vector<std::uint64_t> hits(static_cast<std::size_t>(threads), 0);
+  std::vector<double> cpu(static_cast<std::size_t>(threads), 0.0);
   const double s = seconds_of([&] {
     for_each_tile(static_cast<int>(tiles.size()), threads, [&](int t, int worker) {
+      const double cpu0 = thread_cpu_seconds();
       const Tile& tile = tiles[static_cast<std::size_t>(t)];
       std::uint64_t count = 0;
       for (int j = tile.y0; j < tile.y1; ++j)
         for (int i = tile.x0; i < tile.x1; ++i) count += accel.closest(camera.ray(i, j)).found();
       hits[static_cast<std::size_t>(worker)] += count;
+      cpu[static_cast<std::size_t>(worker)] += thread_cpu_seconds() - cpu0;
     });
   });
   *hit_count = 0;
   for (auto c : hits) *hit_count += c;
-  if (cpu_seconds) *cpu_seconds = thread_cpu_seconds() - cpu0;  // with threads = 1 the calling thread did all the work
+  if (cpu_seconds) {
+    *cpu_seconds = 0;
+    for (double c : cpu) *cpu_seconds += c;
+  }
   return s;
 }
 
@@ -180,11 +188,14 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
     double cpu = 0;
     const double wall = trace_image_once(scene, accel, 1, &one.hits, &cpu);
     one.add(pixels(scene), wall, cpu);
-    many.add(pixels(scene), trace_image_once(scene, accel, all, &many.hits));
+    double cpu_many = 0;
+    const double wall_many = trace_image_once(scene, accel, all, &many.hits, &cpu_many);
+    many.add(pixels(scene), wall_many, cpu_many);
   }
   std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
   results.push_back({"primary-10k-spheres", 1, one.best_rays_per_second, "rays/s", note});
-  std::snprintf(note, sizeof note, "%.2fx of 1 thread; %s", many.best_rays_per_second / one.best_rays_per_second, many.spread().c_str());
+  std::snprintf(note, sizeof note, "%.2fx of 1 thread; CPU work per ray %.2fx that of 1 thread; %s", many.best_rays_per_second / one.best_rays_per_second,
+                many.best_cpu_ns_per_ray / one.best_cpu_ns_per_ray, many.spread().c_str());
   results.push_back({"primary-10k-spheres", all, many.best_rays_per_second, "rays/s", note});
 #ifdef CGLAB_HAVE_EMBREE
   const Timing embree = time_embree(scene);

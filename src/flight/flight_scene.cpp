@@ -1,6 +1,9 @@
 // See flight_scene.h.
 #include "flight/flight_scene.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace cglab::flight {
 
 namespace {
@@ -10,7 +13,28 @@ Mat4d start_pose(int k) {
 }
 }  // namespace
 
-FlightScene::FlightScene(const helicopter::Model& model) : model_(&model) { reset(); }
+FlightScene::FlightScene(const helicopter::Model& model) : model_(&model) {
+  for (const auto& part : model.parts) {
+    helicopter::Mesh all;
+    for (const auto& s : part.surfaces) helicopter::append(all, s.mesh);
+    part_bounds_.push_back(helicopter::bounds(all));
+  }
+  reset();
+}
+
+double FlightScene::highest_point(int k) const {
+  const HelicopterState& h = helicopters[static_cast<std::size_t>(k)];
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < model_->parts.size(); ++i) {
+    const Mat4d to_world = h.pose * model_->part_to_body(i, h.angles_deg);
+    const helicopter::Bounds& b = part_bounds_[i];
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3d p{corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y, corner & 4 ? b.max.z : b.min.z};
+      top = std::max(top, transform_point(to_world, p).y);
+    }
+  }
+  return top;
+}
 
 void FlightScene::reset() {
   for (int k = 0; k < kHelicopters; ++k) helicopters[static_cast<std::size_t>(k)] = HelicopterState(*model_, start_pose(k));

@@ -43,9 +43,14 @@ class FlightScene {
   // nodes[0] is the world; each node's children come after it.
   std::vector<SceneNode> graph() const;
   static std::string helicopter_path(int k) { return "heli" + std::to_string(k); }
+  // Highest world y of helicopter k's geometry (its parts' bounding boxes, posed): the planar
+  // shadow from the light is right only while the light is above all of it.
+  double highest_point(int k) const;
+  bool casts_ground_shadow(int k) const { return light.position.y > highest_point(k) && light.position.y > ground.y; }
 
  private:
   const helicopter::Model* model_;
+  std::vector<helicopter::Bounds> part_bounds_;  // per part, in its own frame (computed once)
 };
 
 }  // namespace cglab::flight

@@ -86,6 +86,26 @@ TEST(flight_scene, shadow_matrix_projects_along_light_rays_onto_the_ground) {
   }
 }
 
+TEST(flight_scene, highest_point_bounds_every_posed_vertex_and_gates_the_shadow) {
+  FlightScene scene(model());
+  scene.helicopters[1].roll(70);
+  scene.helicopters[1].move_part(model(), model().find("mast"), 15);
+  for (int k = 0; k < 2; ++k) {
+    const auto& h = scene.helicopters[static_cast<std::size_t>(k)];
+    double top = -1e9;  // brute force: every vertex through its part's transform
+    for (std::size_t i = 0; i < model().parts.size(); ++i)
+      for (const auto& s : model().parts[i].surfaces)
+        for (const auto& v : s.mesh.vertices)
+          top = std::max(top, transform_point(h.pose * model().part_to_body(i, h.angles_deg), Vec3d(v.position)).y);
+    EXPECT_GE(scene.highest_point(k), top - 1e-9);
+    EXPECT_LE(scene.highest_point(k), top + 0.6);  // boxes are loose only by part-sized margins
+    scene.light.position.y = top + 0.8;
+    EXPECT_TRUE(scene.casts_ground_shadow(k));
+    scene.light.position.y = top - 0.1;
+    EXPECT_FALSE(scene.casts_ground_shadow(k));
+  }
+}
+
 TEST(flight_scene, light_terms_switch_to_black) {
   LightState light;
   light.specular = false;

@@ -14,6 +14,7 @@
 
 #include <imgui.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -328,7 +329,6 @@ void FlightLab::draw_ground(bool mark_stencil) {
 // in front; no z-fighting with the ground); with the stencil, a pixel is darkened at most once
 // (1 -> 2 on the first shadow fragment, later ones fail) and only where the ground is.
 void FlightLab::draw_shadows() {
-  if (scene_.light.position.y <= scene_.ground.y) return;  // a light under the ground casts none on it
   // A shadow is where the light's direct (diffuse and specular) part is blocked; with both
   // switched off there is nothing to block, as with ambient light in the world.
   if (!scene_.light.diffuse && !scene_.light.specular) return;
@@ -352,7 +352,11 @@ void FlightLab::draw_shadows() {
   bare.bare = true;
   glPushMatrix();
   gl::mult_matrix(flight::shadow_matrix(scene_.light, scene_.ground));
-  for (const auto& h : scene_.helicopters) {
+  for (int k = 0; k < flight::FlightScene::kHelicopters; ++k) {
+    // A helicopter reaching up to the light or above it would be thrown onto the ground from
+    // behind the light (the projection's known failure): it casts no ground shadow then.
+    if (!scene_.casts_ground_shadow(k)) continue;
+    const auto& h = scene_.helicopters[static_cast<std::size_t>(k)];
     glPushMatrix();
     gl::mult_matrix(h.pose);
     gl::draw(model_handle_, h.angles_deg, bare);

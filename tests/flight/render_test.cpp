@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
 
 #include "core/image.h"
 #include "flight/matrix_expect.h"
@@ -225,6 +228,29 @@ TEST_F(FlightRender, flight_main_pass_modelviews_are_read_back_once_per_node) {
     EXPECT_EQ(nodes[i].path, graph[i].path);
     EXPECT_TRUE(flight_test::matrices_near(nodes[i].modelview, total[i], 2e-4)) << graph[i].path;
   }
+}
+
+// KHR_debug reports each glPushDebugGroup to the debug callback: collect the names pushed.
+void GLAPIENTRY record_group(GLenum /*source*/, GLenum type, GLuint /*id*/, GLenum /*severity*/, GLsizei length,
+                             const GLchar* message, const void* user) {
+  if (type != GL_DEBUG_TYPE_PUSH_GROUP) return;
+  auto* names = static_cast<std::vector<std::string>*>(const_cast<void*>(user));
+  names->emplace_back(message, length < 0 ? std::strlen(message) : static_cast<std::size_t>(length));
+}
+
+TEST_F(FlightRender, flight_debug_groups_name_world_helicopters_parts_and_shadows) {
+  std::vector<std::string> names;
+  glEnable(GL_DEBUG_OUTPUT);
+  glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+  glDebugMessageCallback(record_group, &names);
+  glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
+  render();
+  glDebugMessageCallback(nullptr, nullptr);
+  glDisable(GL_DEBUG_OUTPUT);
+  if (names.empty()) GTEST_SKIP() << "this GL does not report debug groups to the callback";
+  for (const auto& node : lab_.main_pass_nodes()) EXPECT_EQ(std::count(names.begin(), names.end(), node.path), 1) << node.path;
+  EXPECT_EQ(std::count(names.begin(), names.end(), "shadows"), 1);
+  EXPECT_EQ(names.front(), "world");
 }
 
 }  // namespace

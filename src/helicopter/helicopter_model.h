@@ -25,8 +25,10 @@
 //     Mat4d edge = model.edge_transform(i, angles[i]);  // parent frame -> part frame (identity for the body)
 //     for (const helicopter::Surface& s : part.surfaces) … s.mesh, s.material, s.texture …
 //   }
-//   gl/mesh.h: gl::ModelHandle handle = gl::upload(model); gl::draw(handle, angles) draws the whole
-//   helicopter with glPushMatrix/glMultMatrix/glPopMatrix per part at the current modelview.
+//   gl/mesh.h: gl::ModelHandle handle = gl::upload(model) (once, GL context current);
+//   gl::draw(handle, angles, gl::DrawStyle{}) draws the whole helicopter at the current modelview
+//   with glPushMatrix / one glMultMatrixf / glPopMatrix per part (DrawStyle: unlit vertex colors
+//   by default; materials, textures, tint or bare positions for shadows); gl::release(handle).
 #pragma once
 
 #include <span>

@@ -36,10 +36,10 @@ struct Frame {
   }
 };
 
-class FlightRender : public ::testing::Test {
+class flight_render : public ::testing::Test {
  protected:
-  FlightRender() : context_(kWidth, kHeight) { lab_.setup(); }
-  ~FlightRender() override { lab_.teardown(); }
+  flight_render() : context_(kWidth, kHeight) { lab_.setup(); }
+  ~flight_render() override { lab_.teardown(); }
   Frame render() {
     glViewport(0, 0, kWidth, kHeight);
     lab_.draw(kWidth, kHeight);
@@ -65,7 +65,7 @@ bool same_pixel(const Image& a, const Image& b, int x, int y, int tolerance = 0)
   return true;
 }
 
-TEST_F(FlightRender, flight_shadow_is_darker_than_the_lit_ground_where_the_light_projects_it) {
+TEST_F(flight_render, shadow_is_darker_than_the_lit_ground_where_the_light_projects_it) {
   for (const char* light : {"", "light.x+ light.x+ light.x+ light.x+ light.z- light.z-"}) {
     act(light);
     const Frame with = render();
@@ -101,7 +101,7 @@ ShadowShades shades(const Frame& shadowed, const Frame& plain, double alpha) {
   return s;
 }
 
-TEST_F(FlightRender, flight_stencil_prevents_double_darkening_where_shadows_overlap) {
+TEST_F(flight_render, stencil_prevents_double_darkening_where_shadows_overlap) {
   // Move heli1 so its shadow falls across heli0's (and each helicopter's parts overlap anyway).
   act("heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ "
       "heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+");
@@ -123,7 +123,7 @@ TEST_F(FlightRender, flight_stencil_prevents_double_darkening_where_shadows_over
   EXPECT_LT(with.max_ratio, (1 - alpha) + 0.06);
 }
 
-TEST_F(FlightRender, flight_stencil_keeps_shadows_on_the_ground) {
+TEST_F(flight_render, stencil_keeps_shadows_on_the_ground) {
   // Fly heli0 toward the ground's +x edge and light it from the -x side, looking +x: its shadow
   // falls past the edge, where only sky is behind.
   std::string fly;
@@ -154,7 +154,7 @@ TEST_F(FlightRender, flight_stencil_keeps_shadows_on_the_ground) {
   EXPECT_EQ(darkened_sky_stenciled, 0);
 }
 
-TEST_F(FlightRender, flight_specular_off_changes_only_highlight_pixels) {
+TEST_F(flight_render, specular_off_changes_only_highlight_pixels) {
   const Frame lit = render();
   act("light.specular");
   const Frame matte = render();
@@ -171,7 +171,7 @@ TEST_F(FlightRender, flight_specular_off_changes_only_highlight_pixels) {
   EXPECT_LT(changed, total / 4) << "specular changed far more than highlights";
 }
 
-TEST_F(FlightRender, flight_each_light_term_is_visible_and_all_off_leaves_lit_surfaces_black) {
+TEST_F(flight_render, each_light_term_is_visible_and_all_off_leaves_lit_surfaces_black) {
   const auto body = [this](const Frame& f) {
     const auto [x, y] = f.pixel_of(lab_.scene().helicopters[0].pose.translation() + Vec3d{0, 0, 0.2});
     EXPECT_TRUE(x >= 0 && x < kWidth && y >= 0 && y < kHeight);
@@ -195,7 +195,7 @@ TEST_F(FlightRender, flight_each_light_term_is_visible_and_all_off_leaves_lit_su
   EXPECT_GT(none.luminance(kWidth / 2, 0), 100);
 }
 
-TEST_F(FlightRender, flight_lighting_stays_visible_on_textured_surfaces) {
+TEST_F(flight_render, lighting_stays_visible_on_textured_surfaces) {
   const Vec3d ground_point{4, 0, 3};  // lit, in view, in no shadow
   const Frame textured = render();
   act("light.diffuse");
@@ -213,7 +213,7 @@ TEST_F(FlightRender, flight_lighting_stays_visible_on_textured_surfaces) {
   EXPECT_GT(differ, kWidth * kHeight / 10);
 }
 
-TEST_F(FlightRender, flight_main_pass_modelviews_are_read_back_once_per_node) {
+TEST_F(flight_render, main_pass_modelviews_are_read_back_once_per_node) {
   act("heli0.door+ heli0.mast+");
   render();
   const auto& nodes = lab_.main_pass_nodes();
@@ -238,7 +238,7 @@ void GLAPIENTRY record_group(GLenum /*source*/, GLenum type, GLuint /*id*/, GLen
   names->emplace_back(message, length < 0 ? std::strlen(message) : static_cast<std::size_t>(length));
 }
 
-TEST_F(FlightRender, flight_debug_groups_name_world_helicopters_parts_and_shadows) {
+TEST_F(flight_render, debug_groups_name_world_helicopters_parts_and_shadows) {
   std::vector<std::string> names;
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);

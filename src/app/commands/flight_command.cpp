@@ -63,8 +63,11 @@ int run_flight_command(std::span<const std::string> args) {
   const auto [width, height] = parser.get_size("--size", {640, 480}, 2, 8192);
 
   FlightLab lab;
-  if (parser.has("--list-actions")) {
-    for (const auto& a : lab.controls().actions()) std::printf("%s\n", a.name.c_str());
+  if (parser.has("--list-actions") || parser.has("--list-parameters")) {
+    if (parser.has("--list-actions"))
+      for (const auto& a : lab.controls().actions()) std::printf("%s\n", a.name.c_str());
+    if (parser.has("--list-parameters"))
+      for (const auto& p : lab.controls().parameters()) std::printf("%s=%s\t%s\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
     return 0;
   }
   gl::HeadlessContext context(width, height);

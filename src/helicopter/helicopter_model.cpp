@@ -46,12 +46,12 @@ Part make_body() {
   Part body;
   body.name = "body";
   const SuperellipsoidShape fuselage{{0.75, 0.8, 1.6}, 0.7, 0.8, 0.25};
-  Surface hull{"fuselage", painted_fuselage(superellipsoid(fuselage, 48, 32), fuselage.radii.z), livery(),
+  Surface hull{"fuselage", painted_fuselage(superellipsoid(fuselage, 36, 24), fuselage.radii.z), livery(),
                TextureSlot::Fuselage};
   body.surfaces.push_back(std::move(hull));
 
   body.surfaces.push_back(surface("canopy",
-                                  transformed(sphere(1.0, 32, 20), translation(Vec3d{0, 0.28, -0.95}) *
+                                  transformed(sphere(1.0, 24, 14), translation(Vec3d{0, 0.28, -0.95}) *
                                                                        scale(Vec3d{0.62, 0.5, 0.72})),
                                   kGlass, 0.9f, 90.f));
   const SuperellipsoidShape boom{{0.17, 0.2, 1.4}, 1.0, 1.0, 0.45};

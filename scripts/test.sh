@@ -11,7 +11,13 @@ ctest --preset release
 if [ "${CGLAB_SKIP_ASAN:-0}" != "1" ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan
-  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
+  # Mesa unloads its DRI driver when GLFW/GLX terminate; blocks that only the driver's globals
+  # still pointed to then look leaked (112 bytes, "<unknown module>" frames) although nothing was
+  # lost. With the driver kept loaded LeakSanitizer sees those references, and nothing of ours
+  # needs suppressing (docs/hardening.md).
+  mesa_driver=/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so
+  [ -f "$mesa_driver" ] || mesa_driver=""
+  LD_PRELOAD="$mesa_driver" ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --preset asan
 fi
 if [ "${CGLAB_SKIP_FUZZ:-0}" != "1" ]; then

@@ -190,6 +190,18 @@ Image read_image(const std::string& path) {
     in.clear();
     in.seekg(0, std::ios::end);
     file_size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
+    // stb_image reserves memory for a chunk's claimed length before reading it: walk the chunks
+    // first and refuse one that claims more bytes than the file holds.
+    for (std::size_t at = 8; is_png && at + 12 <= file_size;) {
+      unsigned char header[8];
+      in.seekg(static_cast<std::streamoff>(at));
+      in.read(reinterpret_cast<char*>(header), 8);
+      const std::size_t length = (std::size_t(header[0]) << 24) | (std::size_t(header[1]) << 16) | (std::size_t(header[2]) << 8) | header[3];
+      if (!in || length > file_size - at - 12)
+        throw InputError(path, 0, "PNG chunk at byte " + std::to_string(at) + " claims " + std::to_string(length) + " bytes; the file is truncated");
+      if (std::memcmp(header + 4, "IEND", 4) == 0) break;
+      at += 12 + length;
+    }
   }
   // Only PNG goes to stb_image: its other decoders (TGA has no signature at all) would turn any
   // stray file into a "texture" and widen what untrusted input can reach.

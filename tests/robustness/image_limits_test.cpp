@@ -45,6 +45,10 @@ TEST(robustness_images, TinyFilesClaimingHugeImagesAreRefusedAsTruncated) {
   const std::string ihdr("\x00\x00\x00\x0dIHDR\x00\x00\x40\x00\x00\x00\x40\x00\x08\x06\x00\x00\x00\x00\x00\x00\x00", 25);
   const std::string idat("\x00\x00\x00\x08IDAT\x78\x9c\x63\x00\x00\x00\x01\x00\x00\x00\x00\x00", 20);
   EXPECT_NE(refusal(std::string("\x89PNG\r\n\x1a\n", 8) + ihdr + idat).find("truncated"), std::string::npos);
+  // A 2 x 2 PNG whose IDAT chunk claims 1.9 GB (stb_image would reserve that much first).
+  const std::string small_ihdr("\x00\x00\x00\x0dIHDR\x00\x00\x00\x02\x00\x00\x00\x02\x08\x06\x00\x00\x00\x00\x00\x00\x00", 25);
+  const std::string huge_idat("\x72\xb6\x00\x1aIDAT\x78\x9c\x63\x60\x60\x00\x00\x00\x00", 17);
+  EXPECT_NE(refusal(std::string("\x89PNG\r\n\x1a\n", 8) + small_ihdr + huge_idat).find("truncated"), std::string::npos);
   EXPECT_NE(refusal("P6 16384 16384 255\n\x01\x02\x03").find("truncated"), std::string::npos);
   EXPECT_NE(refusal("P3 16384 16384 255\n1 2 3\n").find("truncated"), std::string::npos);
 }

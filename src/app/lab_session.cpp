@@ -1,9 +1,13 @@
 // See lab_session.h.
 #include "app/lab_session.h"
 
+#include <cstdio>
+
 #include "app/lab_registry.h"
 #include "core/atomic_file.h"
 #include "core/text_input.h"
+#include "gl/gl.h"
+#include "gl/headless_context.h"
 
 namespace cglab {
 
@@ -50,7 +54,8 @@ void add_lab_options(ArgParser& parser) {
       .option("--input", "\"ACTION ...\"", "apply the named input actions in order", true)
       .option("--replay", "FILE", "replay a recorded input file, event by event at its frames")
       .flag("--list-actions", "print the lab's action names, one a line, and exit")
-      .flag("--list-parameters", "print the lab's parameters (KEY=DEFAULT  help) and exit");
+      .flag("--list-parameters", "print the lab's parameters (KEY=DEFAULT  help) and exit")
+      .flag("--describe-markdown", "print the lab's keys, actions and parameters as Markdown tables and exit");
 }
 
 std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab) {
@@ -58,6 +63,43 @@ std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab) {
   for (const auto& list : parser.all("--input")) lab.controls().invoke_all(list);
   if (parser.has("--replay")) return read_replay(parser.get("--replay"));
   return {};
+}
+
+namespace {
+
+// Markdown tables of a lab's actions and parameters, for docs/controls.md (scripts/gen-docs.sh).
+void print_markdown(Lab& lab) {
+  std::printf("| key | action | what it does |\n|---|---|---|\n");
+  for (const auto& a : lab.controls().actions()) {
+    const std::string name = a.name + (a.argument.empty() ? "" : ":" + a.argument);
+    std::printf("| %s | `%s` | %s |\n", a.key.empty() ? "" : ("`" + a.key + "`").c_str(), name.c_str(), a.help.c_str());
+  }
+  std::printf("\n| parameter | default | what it sets |\n|---|---|---|\n");
+  for (const auto& p : lab.controls().parameters())
+    std::printf("| `%s` | `%s` | %s |\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
+}
+
+}  // namespace
+
+bool print_lab_lists(const ArgParser& parser, Lab& lab) {
+  const bool any = parser.has("--list-actions") || parser.has("--list-parameters") || parser.has("--describe-markdown");
+  if (parser.has("--describe-markdown")) print_markdown(lab);
+  if (parser.has("--list-actions"))
+    for (const auto& a : lab.controls().actions()) std::printf("%s\n", (a.name + (a.argument.empty() ? "" : ":" + a.argument)).c_str());
+  if (parser.has("--list-parameters"))
+    for (const auto& p : lab.controls().parameters()) std::printf("%s=%s\t%s\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
+  return any;
+}
+
+void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect) {
+  gl::HeadlessContext context(width, height);
+  lab.setup();
+  for (const auto& event : apply_lab_options(parser, lab)) apply_event(lab.controls(), event.event);
+  glViewport(0, 0, width, height);
+  lab.draw(width, height);
+  glFinish();
+  inspect();
+  lab.teardown();
 }
 
 }  // namespace cglab

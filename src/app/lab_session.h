@@ -2,6 +2,7 @@
 // recorder, and the fixed-step frame loop that `shot` uses.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,5 +31,15 @@ std::unique_ptr<Lab> create_lab(const std::string& name);
 void add_lab_options(ArgParser& parser);
 // Applies --set (all), then --input (in order). Replay events are returned for frame-wise use.
 std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab);
+
+// Handles --list-actions, --list-parameters and --describe-markdown: prints and returns true if
+// any was given (the command then exits 0).
+bool print_lab_lists(const ArgParser& parser, Lab& lab);
+
+// The one-frame dumps (`rotations dump`, `flight dump`): in a headless context of the given size,
+// sets the lab up, applies --set, --input and every --replay event in order (a dump is one frame,
+// and no animation step runs, so the state is exactly what the inputs made), draws one frame, and
+// calls `inspect` while the context is still current, before teardown.
+void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect);
 
 }  // namespace cglab

@@ -8,7 +8,6 @@
 #include "app/lab_session.h"
 #include "core/json.h"
 #include "gl/gl.h"
-#include "gl/headless_context.h"
 #include "labs/flight/flight_lab.h"
 
 namespace cglab {
@@ -63,23 +62,9 @@ int run_flight_command(std::span<const std::string> args) {
   const auto [width, height] = parser.get_size("--size", {640, 480}, 2, 8192);
 
   FlightLab lab;
-  if (parser.has("--list-actions") || parser.has("--list-parameters")) {
-    if (parser.has("--list-actions"))
-      for (const auto& a : lab.controls().actions()) std::printf("%s\n", a.name.c_str());
-    if (parser.has("--list-parameters"))
-      for (const auto& p : lab.controls().parameters()) std::printf("%s=%s\t%s\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
-    return 0;
-  }
-  gl::HeadlessContext context(width, height);
-  lab.setup();
-  // A dump is one frame, so a replay file's events all apply before it, in order; no animation
-  // step runs, so the state is exactly what the inputs made.
-  for (const auto& event : apply_lab_options(parser, lab)) apply_event(lab.controls(), event.event);
-  glViewport(0, 0, width, height);
-  lab.draw(width, height);
-  glFinish();
-  const Mat4d projection = gl::current_projection();
-  lab.teardown();
+  if (print_lab_lists(parser, lab)) return 0;
+  Mat4d projection;
+  render_single_frame(parser, lab, width, height, [&] { projection = gl::current_projection(); });
   std::printf("%s\n", dump_json(lab, projection).c_str());
   return 0;
 }

@@ -7,8 +7,6 @@
 #include "app/args.h"
 #include "app/lab_session.h"
 #include "core/json.h"
-#include "gl/gl.h"
-#include "gl/headless_context.h"
 #include "labs/rotations/rotations_lab.h"
 
 namespace cglab {
@@ -58,21 +56,8 @@ int run_rotations_command(std::span<const std::string> args) {
   const auto [width, height] = parser.get_size("--size", {640, 480}, 2, 8192);
 
   RotationsLab lab;
-  if (parser.has("--list-actions") || parser.has("--list-parameters")) {
-    if (parser.has("--list-actions"))
-      for (const auto& a : lab.controls().actions()) std::printf("%s\n", a.name.c_str());
-    if (parser.has("--list-parameters"))
-      for (const auto& p : lab.controls().parameters()) std::printf("%s=%s\t%s\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
-    return 0;
-  }
-  gl::HeadlessContext context(width, height);
-  lab.setup();
-  // A dump is one frame, so a replay file's events all apply before it, in order.
-  for (const auto& event : apply_lab_options(parser, lab)) apply_event(lab.controls(), event.event);
-  glViewport(0, 0, width, height);
-  lab.draw(width, height);
-  glFinish();
-  lab.teardown();
+  if (print_lab_lists(parser, lab)) return 0;
+  render_single_frame(parser, lab, width, height, [] {});
   std::printf("%s\n", dump_json(lab).c_str());
   return 0;
 }

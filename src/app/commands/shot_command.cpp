@@ -1,6 +1,5 @@
 // `cglab shot LAB -o OUT.png [--size WxH] [--input "..."] [--frames N]` — renders a lab headlessly
 // exactly as its window draws it (CONTRACTS.md).
-#include <chrono>
 #include <cstdio>
 
 #include "app/args.h"
@@ -11,30 +10,6 @@
 
 namespace cglab {
 
-namespace {
-
-// Markdown tables of a lab's actions and parameters, for docs/controls.md (scripts/gen-docs.sh).
-void print_markdown(Lab& lab) {
-  std::printf("| key | action | what it does |\n|---|---|---|\n");
-  for (const auto& a : lab.controls().actions()) {
-    const std::string name = a.name + (a.argument.empty() ? "" : ":" + a.argument);
-    std::printf("| %s | `%s` | %s |\n", a.key.empty() ? "" : ("`" + a.key + "`").c_str(), name.c_str(), a.help.c_str());
-  }
-  std::printf("\n| parameter | default | what it sets |\n|---|---|---|\n");
-  for (const auto& p : lab.controls().parameters())
-    std::printf("| `%s` | `%s` | %s |\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
-}
-
-int print_lists(const ArgParser& parser, Lab& lab) {
-  if (parser.has("--describe-markdown")) print_markdown(lab);
-  if (parser.has("--list-actions"))
-    for (const auto& a : lab.controls().actions()) std::printf("%s\n", (a.name + (a.argument.empty() ? "" : ":" + a.argument)).c_str());
-  if (parser.has("--list-parameters"))
-    for (const auto& p : lab.controls().parameters()) std::printf("%s=%s\t%s\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
-  return 0;
-}
-
-}  // namespace
 
 int run_shot_command(std::span<const std::string> args) {
   ArgParser parser("shot", "shot LAB -o OUT.png [--size WxH] [--input \"ACTION ...\"] [--frames N]",
@@ -42,12 +17,11 @@ int run_shot_command(std::span<const std::string> args) {
   parser.positional("LAB", "raster, rotations, flight, raytrace or particles")
       .option("-o", "OUT.png", "output PNG (written atomically)")
       .option("--size", "WxH", "framebuffer size (default 1280x720)")
-      .option("--frames", "N", "animation frames to run at 1/60 s each (default 1)")
-      .flag("--describe-markdown", "print the lab's keys, actions and parameters as Markdown tables and exit");
+      .option("--frames", "N", "animation frames to run at 1/60 s each (default 1)");
   add_lab_options(parser);
   if (!parser.parse(args)) return 0;
   const auto lab = create_lab(*parser.positional_value("LAB"));
-  if (parser.has("--list-actions") || parser.has("--list-parameters") || parser.has("--describe-markdown")) return print_lists(parser, *lab);
+  if (print_lab_lists(parser, *lab)) return 0;
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
   const auto [width, height] = parser.get_size("--size", {1280, 720}, 2, 8192);
   const int frames = parser.get_int("--frames", 1, 1, 1000000);

@@ -16,11 +16,11 @@ function(cglab_fuzzer name)
 endfunction()
 
 cglab_fuzzer(image SOURCES fuzz_image.cpp stb_image_instrumented.c DEPS cglab::core)
-# Third-party code: compiled with our sanitizers, but not held to our warning flags, nor to UBSan's
-# pointer-overflow check: stb_image computes `idata + 0` on a still-null buffer for an empty IDAT
-# chunk (stb_image.h:5130; well defined in C++, formally not in C, harmless), which would stop
-# every run. ASan and the other UBSan checks stay on for it.
-set_source_files_properties(stb_image_instrumented.c PROPERTIES COMPILE_OPTIONS "-w;-Wno-error;-fno-sanitize=pointer-overflow")
+# Third-party code: compiled with our sanitizers, but not held to our warning flags, nor to two
+# UBSan checks that an empty IDAT chunk trips in stb_image: `idata + 0` and memcpy(idata, src, 0)
+# on a still-null buffer (stb_image.h:5130 and 1663; formally undefined in C, harmless), which
+# would stop every run. ASan and the other UBSan checks stay on for it.
+set_source_files_properties(stb_image_instrumented.c PROPERTIES COMPILE_OPTIONS "-w;-Wno-error;-fno-sanitize=pointer-overflow,nonnull-attribute")
 cglab_fuzzer(text_input SOURCES fuzz_text_input.cpp DEPS cglab::core)
 cglab_fuzzer(controls SOURCES fuzz_controls.cpp DEPS cglab::core)
 # lab_session.cpp also holds the headless frame loop, hence cglab::gl (never called here).

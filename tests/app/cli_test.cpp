@@ -10,6 +10,7 @@
 
 #include "app/lab_session.h"
 #include "core/error.h"
+#include "support/run_command.h"
 
 namespace cglab {
 namespace {
@@ -19,14 +20,9 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-Result run(const std::string& arguments, const std::string& env = "env -u DISPLAY -u WAYLAND_DISPLAY ") {
-  const std::string command = env + std::string(CGLAB_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, output};
+Result run(const std::string& arguments, const std::string& prefix = "env -u DISPLAY -u WAYLAND_DISPLAY") {
+  const auto r = testing::run_cglab(arguments, ::testing::TempDir() + "app_cli", prefix);
+  return {r.status, r.out + r.err};
 }
 
 std::string temp_dir() {
@@ -68,7 +64,7 @@ TEST(AppCli, NoDisplayLauncherRendersAGallery) {
 TEST(AppCli, WindowRunsUnderXvfb) {
   if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
   const std::string shot = temp_dir() + "/window.png";
-  auto r = run("--frames 3 --screenshot " + shot, "xvfb-run -a -s '-screen 0 1024x768x24' ");
+  auto r = run("--frames 3 --screenshot " + shot, "xvfb-run -a -s '-screen 0 1024x768x24'");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(shot)) << r.output;
 }

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "curves/run_command.h"
+#include "support/run_command.h"
 #include "core/text_input.h"
 
 namespace cglab {

@@ -6,10 +6,10 @@
 #include <map>
 #include <set>
 
-#include "curves/run_command.h"
+#include "support/run_command.h"
 #include "flight/matrix_expect.h"
 #include "helicopter/helicopter_model.h"
-#include "rotations/json_reader.h"
+#include "support/json_reader.h"
 
 namespace cglab::flight {
 namespace {

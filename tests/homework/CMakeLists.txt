@@ -1,9 +1,9 @@
 # homework/ tests against hand-derived answers: the Solution, its JSON and text (homework_tests),
 # and the real `cglab homework` program (homework_cli_tests, which needs bin/cglab built).
 cglab_test(homework_tests
-  SOURCES homework_test.cpp homework_expected.cpp json_value.cpp
+  SOURCES homework_test.cpp homework_expected.cpp
   DEPS cglab::homework)
 cglab_test(homework_cli_tests
-  SOURCES homework_cli_test.cpp homework_expected.cpp json_value.cpp
+  SOURCES homework_cli_test.cpp homework_expected.cpp
   DEPS cglab::homework)
 add_dependencies(homework_cli_tests cglab)

@@ -11,6 +11,7 @@
 #include "homework/homework.h"
 #include "homework/homework_report.h"
 #include "homework_expected.h"
+#include "support/run_command.h"
 
 namespace cglab::homework {
 namespace {
@@ -18,16 +19,9 @@ namespace {
 using test::check_contract_json;
 
 std::string run(const std::string& args, int* status) {
-  const std::string command = std::string(CGLAB_BINARY) + " " + args + " 2>/dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {};
-  std::string out;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  const int raw = pclose(pipe);
-  *status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return out;
+  const auto r = cglab::testing::run_cglab(args, ::testing::TempDir() + "homework_cli");
+  *status = r.status;
+  return r.out;
 }
 
 TEST(homework_cli, json_output_parses_and_holds_the_answers) {

@@ -15,13 +15,13 @@
 #include "homework/homework.h"
 #include "homework/homework_report.h"
 #include "homework_expected.h"
-#include "json_value.h"
+#include "support/json_reader.h"
 
 namespace cglab::homework {
 namespace {
 
 using namespace cglab::homework::test;
-using cglab::test::JsonValue;
+using cglab::testing::Json;
 
 TEST(homework_solution, matches_the_hand_derived_answers) {
   const Expected e;
@@ -102,9 +102,9 @@ TEST(homework_json, has_the_contract_keys_and_the_hand_derived_values) {
 
 TEST(homework_json, numbers_round_trip_at_full_precision) {
   const Solution s = solve();
-  const JsonValue j = cglab::test::parse_json(to_json(s));
-  EXPECT_EQ(j["len_vA"].number(), s.len_vA);  // %.17g: bit-exact
-  EXPECT_EQ(j["rotation"]["quaternion"][0].number(), s.quaternion.w);
+  const Json j = cglab::testing::JsonParser::parse(to_json(s));
+  EXPECT_EQ(j["len_vA"].number, s.len_vA);  // %.17g: bit-exact
+  EXPECT_EQ(j["rotation"]["quaternion"][0].number, s.quaternion.w);
 }
 
 TEST(homework_text, shows_every_question_with_numbers_from_the_library) {

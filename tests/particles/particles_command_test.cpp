@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/rng.h"
-#include "curves/run_command.h"
+#include "support/run_command.h"
 #include "particles/state_csv.h"
 #include "reference_step.h"
 

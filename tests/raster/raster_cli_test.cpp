@@ -14,6 +14,7 @@
 
 #include "core/image.h"
 #include "exact_coverage.h"
+#include "support/run_command.h"
 
 namespace cglab::raster {
 namespace {
@@ -24,13 +25,8 @@ struct Result {
 };
 
 Result run(const std::string& arguments) {
-  const std::string command = std::string(CGLAB_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128, output};
+  const auto r = cglab::testing::run_cglab(arguments, ::testing::TempDir() + "raster_cli");
+  return {r.status, r.out + r.err};
 }
 
 std::string output_path(const std::string& name) {

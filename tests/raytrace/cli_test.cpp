@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "core/image.h"
-#include "curves/run_command.h"
+#include "support/run_command.h"
 
 using cglab::testing::run_cglab;
 using cglab::testing::write_whole_file;

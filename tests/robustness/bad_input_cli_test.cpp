@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <string>
 
-#include "curves/run_command.h"
+#include "support/run_command.h"
 
 namespace cglab {
 namespace {

@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "curves/run_command.h"
-#include "json_reader.h"
+#include "support/run_command.h"
+#include "support/json_reader.h"
 #include "reference_rotations.h"
 
 namespace cglab {

@@ -1,5 +1,5 @@
-// Test helper: runs a shell command (the built cglab, via CGLAB_BINARY) and captures its exit
-// status, stdout and stderr, for the command-line contract tests of curves and particles.
+// Test helper shared by every command-line test: runs the built cglab (CGLAB_BINARY) through the
+// shell and captures its exit status, stdout and stderr.
 #pragma once
 
 #include <sys/wait.h>
@@ -27,10 +27,11 @@ inline void write_whole_file(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-// `arguments` is appended to the cglab path as shell words (callers quote what needs quoting).
-inline CommandResult run_cglab(const std::string& arguments, const std::string& scratch) {
+// `arguments` is appended to the cglab path as shell words (callers quote what needs quoting);
+// `prefix` goes before it (an environment change such as "env -u DISPLAY", or "xvfb-run -a").
+inline CommandResult run_cglab(const std::string& arguments, const std::string& scratch, const std::string& prefix = "") {
   const std::string out_path = scratch + ".out", err_path = scratch + ".err";
-  const std::string command = std::string("'") + CGLAB_BINARY + "' " + arguments + " >'" + out_path + "' 2>'" + err_path + "'";
+  const std::string command = prefix + " '" + CGLAB_BINARY + "' " + arguments + " >'" + out_path + "' 2>'" + err_path + "'";
   const int raw = std::system(command.c_str());
   CommandResult result;
   result.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;

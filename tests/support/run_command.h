@@ -3,6 +3,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -29,8 +30,12 @@ inline void write_whole_file(const std::string& path, const std::string& text) {
 
 // `arguments` is appended to the cglab path as shell words (callers quote what needs quoting);
 // `prefix` goes before it (an environment change such as "env -u DISPLAY", or "xvfb-run -a").
+// `scratch` names the capture files; the process id and a counter are added, since CTest runs tests
+// (separate processes) in parallel and one test may run several commands.
 inline CommandResult run_cglab(const std::string& arguments, const std::string& scratch, const std::string& prefix = "") {
-  const std::string out_path = scratch + ".out", err_path = scratch + ".err";
+  static int counter = 0;
+  const std::string unique = scratch + "." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  const std::string out_path = unique + ".out", err_path = unique + ".err";
   const std::string command = prefix + " '" + CGLAB_BINARY + "' " + arguments + " >'" + out_path + "' 2>'" + err_path + "'";
   const int raw = std::system(command.c_str());
   CommandResult result;

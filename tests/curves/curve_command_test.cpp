@@ -1,5 +1,7 @@
 // `cglab curve sample` through the real binary (CONTRACTS.md "Curves"): CSV shape, forward vs
 // direct at K = 1000 within 1e-7 relative, the midpoints at t = 0, and FILE:LINE refusals.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,7 +29,7 @@ std::vector<std::vector<double>> parse_csv(const std::string& text, std::string*
 }
 
 TEST(curves_command, SamplesEverySegmentForwardWithin1e7OfDirect) {
-  const std::string file = ::testing::TempDir() + "curves_cli.curve";
+  const std::string file = ::testing::TempDir() + "curves_cli_" + std::to_string(::getpid()) + ".curve";
   testing::write_whole_file(file, "# x y\n0 0\n4 0\n4 4\n0 4\n");
   std::string header_f, header_d;
   const auto f = run_cglab("curve sample '" + file + "' --steps 1000", file);
@@ -50,7 +52,7 @@ TEST(curves_command, SamplesEverySegmentForwardWithin1e7OfDirect) {
 }
 
 TEST(curves_command, RefusesBadFilesAndUsage) {
-  const std::string file = ::testing::TempDir() + "curves_cli_bad.curve";
+  const std::string file = ::testing::TempDir() + "curves_cli_bad_" + std::to_string(::getpid()) + ".curve";
   testing::write_whole_file(file, "0 0\n\n4 0 1\n4 4\n");
   const auto r = run_cglab("curve sample '" + file + "' --steps 10", file);
   EXPECT_NE(r.status, 0);

@@ -1,6 +1,8 @@
 // `cglab particles run` through the real binary (CONTRACTS.md "Particles"): one step of a state
 // file against the independent reference, --set after --config, ids kept and count ignored with
 // --state-in, seeds reproducible byte for byte, and FILE:LINE refusals of bad inputs.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +19,7 @@ namespace {
 using cglab::testing::run_cglab;
 using cglab::testing::write_whole_file;
 
-std::string temp(const std::string& name) { return ::testing::TempDir() + "particles_cli_" + name; }
+std::string temp(const std::string& name) { return ::testing::TempDir() + "particles_cli_" + std::to_string(::getpid()) + "_" + name; }
 
 TEST(particles_command, OneStepOfAStateFileMatchesTheReference) {
   ParticleParameters q;

@@ -1,6 +1,8 @@
 // `cglab raytrace render` run as a separate process (CGLAB_BINARY), as CONTRACTS.md specifies it:
 // PNG output with row 0 at the top, --ids as 16-bit object ids, --stats JSON as stderr's last line,
 // FILE:LINE errors with a non-zero exit, and every example scene in scenes/ rendering.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,7 +16,7 @@ using cglab::testing::write_whole_file;
 namespace {
 
 std::string scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "cglab_raytrace_cli";
+  const auto dir = std::filesystem::temp_directory_path() / ("cglab_raytrace_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

@@ -10,6 +10,7 @@
 
 #include "app/lab_session.h"
 #include "core/error.h"
+#include "core/image.h"
 #include "support/run_command.h"
 
 namespace cglab {
@@ -67,6 +68,30 @@ TEST(AppCli, WindowRunsUnderXvfb) {
   auto r = run("--frames 3 --screenshot " + shot, "xvfb-run -a -s '-screen 0 1024x768x24'");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(shot)) << r.output;
+}
+
+// A session recorded in the real window replays headlessly to the same picture as applying the
+// same inputs directly: recording captures every action, replay applies them at their frames.
+TEST(AppReplay, RecordedWindowSessionReplaysToTheSamePicture) {
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const std::string dir = temp_dir();
+  const std::string recording = dir + "/session.replay";
+  auto recorded = run("gui raster --input 'random random click:5,5 click:70,8 click:30,50' --frames 2 --record " + recording,
+                      "xvfb-run -a -s '-screen 0 1024x768x24'");
+  ASSERT_EQ(recorded.status, 0) << recorded.output;
+  const auto events = read_replay(recording);
+  ASSERT_EQ(events.size(), 5u);
+  EXPECT_EQ(events[2].event, "action click:5,5");
+  const std::string replayed = dir + "/replayed.png", direct = dir + "/direct.png";
+  ASSERT_EQ(run("shot raster --size 320x240 --replay " + recording + " -o " + replayed).status, 0);
+  ASSERT_EQ(run("shot raster --size 320x240 --input 'random random click:5,5 click:70,8 click:30,50' -o " + direct).status, 0);
+  const Image a = read_image(replayed), b = read_image(direct);
+  EXPECT_EQ(a.pixels, b.pixels);
+  const Image empty = [&] {
+    EXPECT_EQ(run("shot raster --size 320x240 -o " + dir + "/empty.png").status, 0);
+    return read_image(dir + "/empty.png");
+  }();
+  EXPECT_NE(a.pixels, empty.pixels);  // the replay really drew something
 }
 
 TEST(AppReplay, RoundTripAndErrors) {

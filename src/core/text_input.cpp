@@ -40,8 +40,26 @@ std::optional<long long> parse_integer(std::string_view token, long long min, lo
 
 std::vector<std::string_view> split_tokens(std::string_view text, char separator) {
   std::vector<std::string_view> tokens;
+  auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; };
+  auto trim = [&](std::string_view field) {
+    while (!field.empty() && is_space(field.front())) field.remove_prefix(1);
+    while (!field.empty() && is_space(field.back())) field.remove_suffix(1);
+    return field;
+  };
+  if (separator) {
+    // Fields: every separator counts, so an empty field stays an (empty) token and is refused by
+    // whoever expects a value there, rather than silently shifting the fields after it.
+    if (trim(text).empty()) return tokens;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t end = text.find(separator, start);
+      tokens.push_back(trim(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start)));
+      if (end == std::string_view::npos) break;
+      start = end + 1;
+    }
+    return tokens;
+  }
   std::size_t i = 0;
-  auto is_space = [separator](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v' || (separator && c == separator); };
   while (i < text.size()) {
     while (i < text.size() && is_space(text[i])) ++i;
     const std::size_t start = i;

@@ -19,7 +19,9 @@ std::optional<double> parse_double(std::string_view token);
 // Parses a whole token as a decimal integer in [min, max]; nullopt otherwise.
 std::optional<long long> parse_integer(std::string_view token, long long min, long long max);
 
-// Splits on whitespace (space, tab, CR) — and on `separator` as well when it is non-zero.
+// With no separator: the whitespace-separated words. With a separator (',' for CSV and X,Y,Z
+// values): the fields between separators, each trimmed of surrounding whitespace, empty fields
+// kept ("1,,2" is three fields, the middle one empty); a blank text has no fields.
 std::vector<std::string_view> split_tokens(std::string_view text, char separator = 0);
 
 struct InputLine {

@@ -88,6 +88,8 @@ class SceneReader {
       const double d = num(line, 4, "plane offset D");
       const double len = length(n);
       if (!(len > 0) || !std::isfinite(len)) in_.fail(line.number, "plane normal must not be zero");
+      // n and D are scaled together; a tiny normal can push D/|n| past the largest double.
+      if (!std::isfinite(d / len)) in_.fail(line.number, "plane offset D divided by |n| is not a finite number");
       scene_.planes.push_back({n / len, d / len, next_object(line), material(line, 5)});
       return;
     }

@@ -67,6 +67,16 @@ TEST(TextInput, CsvSeparatorAndNulBytes) {
   EXPECT_THROW(binary.next(), InputError);
 }
 
+TEST(SplitTokens, SeparatedFieldsKeepEmptiesAndTrim) {
+  using V = std::vector<std::string_view>;
+  EXPECT_EQ(split_tokens("1,,2", ','), (V{"1", "", "2"}));
+  EXPECT_EQ(split_tokens(" 1 , 2 ,3 ", ','), (V{"1", "2", "3"}));
+  EXPECT_EQ(split_tokens("1,2,", ','), (V{"1", "2", ""}));
+  EXPECT_EQ(split_tokens("1 2,3", ','), (V{"1 2", "3"}));  // a space is not a separator here
+  EXPECT_TRUE(split_tokens("  \t ", ',').empty());
+  EXPECT_EQ(split_tokens("  a\tb  c ", 0), (V{"a", "b", "c"}));
+}
+
 TEST(TextInput, MissingFileIsAnInputError) {
   EXPECT_THROW(TextInput::open("/nonexistent/dir/file.txt"), InputError);
 }

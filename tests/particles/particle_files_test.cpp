@@ -111,6 +111,10 @@ TEST(particles_state_csv, RefusesBadFilesWithFileAndLine) {
   EXPECT_EQ(state_error(h + "0,0,0,0,0,0,1,5\n"), "s.csv:2: expected 9 comma-separated fields (id,px,py,pz,vx,vy,vz,mass,life), found 8");
   EXPECT_EQ(state_error(h + "3,0,0,0,0,0,0,1,5\n\n3,0,0,0,0,0,0,1,5\n"), "s.csv:4: particle id 3 appears twice");
   EXPECT_NE(state_error(h + "x,0,0,0,0,0,0,1,5\n").find("s.csv:2: expected an integer id"), std::string::npos);
+  // An empty field is a missing value, not a separator to skip (fields must not shift).
+  EXPECT_EQ(state_error(h + "0,1,2,3,,4,5,6,1,5\n"), "s.csv:2: expected 9 comma-separated fields (id,px,py,pz,vx,vy,vz,mass,life), found 10");
+  EXPECT_EQ(state_error(h + "0,1,2,,4,5,6,1,5\n"), "s.csv:2: expected pz (a finite number), found ''");
+  EXPECT_EQ(state_error(h + "0,1 2,3,4,5,6,7,1,5\n"), "s.csv:2: expected px (a finite number), found '1 2'");
 }
 
 TEST(particles_config, ShippedDefaultConfigSpellsOutTheDefaults) {

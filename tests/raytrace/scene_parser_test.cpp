@@ -110,6 +110,7 @@ TEST(raytrace_scene_parser, ErrorsNameFileAndLine) {
   expect_error(kHead + "sphere inf 0 0 1 m\n", 4, "finite number");
   expect_error(kHead + "sphere 1e999 0 0 1 m\n", 4, "finite number");
   expect_error(kHead + "plane 0 0 0 1 m\n", 4, "normal must not be zero");
+  expect_error(kHead + "plane 0 0 1e-300 -5e118 m\n", 4, "not a finite number");  // D/|n| overflows
   expect_error(kHead + "light 0 0 0 1 1\n", 4, "takes 6 values");
   expect_error(kHead + "lookat 1 1 1 1 1 1 0 1 0\n", 4, "must differ");
   expect_error(kHead + "lookat 0 0 0 0 1 0 0 1 0\n", 4, "not parallel");

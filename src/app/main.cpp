@@ -2,6 +2,7 @@
 // launcher window. Errors become one line on stderr: usage errors exit 2, bad input exits 1.
 #include <cstdio>
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
   } catch (const cglab::UsageError& e) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "cglab: out of memory (is a count or size in the input too large?)\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 1;

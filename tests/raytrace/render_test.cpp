@@ -7,23 +7,15 @@
 #include "raytrace/accelerator.h"
 #include "raytrace/renderer.h"
 #include "raytrace/scene_parser.h"
+#include "raytrace/scene_helpers.h"
 
 using namespace cglab;
 using namespace cglab::raytrace;
 
 namespace {
 
-Scene parse(const std::string& text) {
-  TextInput in = TextInput::from_string("t.scene", text);
-  return parse_scene(in);
-}
-
-RenderResult render_scene(const Scene& scene) {
-  const Accelerator accel(scene);
-  RenderOptions options;
-  options.threads = 1;
-  return render(scene, accel, options);
-}
+using cglab::raytrace::testing::parse;
+using cglab::raytrace::testing::render_scene;
 
 int byte(double c) { return static_cast<int>(std::lround(255 * std::clamp(c, 0.0, 1.0))); }
 

@@ -4,16 +4,14 @@
 
 #include "raytrace/nff_parser.h"
 #include "raytrace/scene_parser.h"
+#include "raytrace/scene_helpers.h"
 
 using namespace cglab;
 using namespace cglab::raytrace;
 
 namespace {
 
-Scene parse(const std::string& text) {
-  TextInput in = TextInput::from_string("s.scene", text);
-  return parse_scene(in);
-}
+Scene parse(const std::string& text) { return cglab::raytrace::testing::parse(text, "s.scene"); }
 
 // Expects the text to be refused at `line` with a message containing `fragment`.
 void expect_error(const std::string& text, int line, const std::string& fragment) {

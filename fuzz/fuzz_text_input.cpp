@@ -2,6 +2,7 @@
 // comments, tokens, and the strict number parsers, checked against the C library they refine.
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include "core/text_input.h"
 #include "fuzz_support.h"
@@ -43,7 +44,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       previous = line->number;
       fuzz::require(!line->tokens.empty(), "a line without tokens was returned");
       for (const std::string& token : line->tokens) {
-        fuzz::require(!token.empty() && token.find_first_of(" \t\r\n") == std::string::npos, "token holds whitespace");
+        fuzz::require(token.find('\n') == std::string::npos, "token holds a line break");
+        if (separator == '\0') {
+          fuzz::require(!token.empty() && token.find_first_of(" \t\r\f\v") == std::string::npos, "token holds whitespace");
+        } else {  // separated fields may be empty or hold inner spaces, but are trimmed
+          const char* space = " \t\r\f\v";
+          fuzz::require(token.empty() || (!std::strchr(space, token.front()) && !std::strchr(space, token.back())), "field not trimmed");
+        }
         fuzz::require(!comments || token.find('#') == std::string::npos, "token holds a comment");
         fuzz::require(separator == '\0' || token.find(separator) == std::string::npos, "token holds the separator");
         check_number_parsers(token);

@@ -31,6 +31,13 @@ struct SpanGradient {
 // [0, 256) and no clamp is needed.
 inline SpanGradient make_span_gradient(Levels first, Levels step);
 
+// The same in two steps, for a caller that interpolates colors already in fixed-point units:
+// to_span_units(c) = c·65536 + 32768 (the rounding bias carries through any interpolation whose
+// weights sum to 1), and span_gradient_from_units(first units, step units) = two conversions.
+// Scaling by a power of two costs floats no precision; the bias costs them one bit.
+inline Levels to_span_units(Levels levels);
+inline SpanGradient span_gradient_from_units(Levels first, Levels step);
+
 // Writes `count` ≥ 1 pixels (3·count bytes) at `out`.
 inline void fill_span(std::uint8_t* out, int count, const SpanGradient& gradient);
 
@@ -48,9 +55,17 @@ void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient);
 
 }  // namespace span_detail
 
-inline SpanGradient make_span_gradient(Levels first, Levels step) {
+inline Levels to_span_units(Levels levels) {
   using span_detail::kOne;
-  return {__builtin_convertvector(first * kOne + 0.5f * kOne, FixedLevels), __builtin_convertvector(step * kOne, FixedLevels)};
+  return levels * kOne + 0.5f * kOne;
+}
+
+inline SpanGradient span_gradient_from_units(Levels first, Levels step) {
+  return {__builtin_convertvector(first, FixedLevels), __builtin_convertvector(step, FixedLevels)};
+}
+
+inline SpanGradient make_span_gradient(Levels first, Levels step) {
+  return span_gradient_from_units(to_span_units(first), step * span_detail::kOne);
 }
 
 inline void fill_span(std::uint8_t* out, int count, const SpanGradient& gradient) {

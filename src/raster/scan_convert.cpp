@@ -52,7 +52,9 @@ struct EdgeWalk {
   // ⌈x⌉ − x.
   float lead() const { return float(remainder != 0) - float(remainder) * inverse_dy; }
   double x() const { return double(whole) + double(remainder) / double(dy); }
-  double slope() const { return double(whole_step) + double(remainder_step) / double(dy); }
+  // x and dx/dy to float precision in their fractions: enough to weigh colors, without a division.
+  double approximate_x() const { return double(whole) + double(float(remainder) * inverse_dy); }
+  double approximate_slope() const { return double(whole_step) + double(float(remainder_step) * inverse_dy); }
 };
 
 // The edge from `a` to `b` (a.y ≤ b.y) at scan line y ≥ a.y, reached analytically rather than by
@@ -172,8 +174,8 @@ struct TriangleWalk {
   int y_first, y_last;
 };
 
-// Either a or b, field by field — selects the compiler makes without branches or memory (the
-// orientation of random triangles is unpredictable).
+// Either a or b, field by field. (The compiler may branch on `first`; selecting by bit masks
+// instead was tried, and cost more instructions than the mispredictions it saved.)
 [[gnu::always_inline]] inline EdgeWalk pick(bool first, const EdgeWalk& a, const EdgeWalk& b) {
   EdgeWalk e;
   e.whole = first ? a.whole : b.whole;
@@ -188,14 +190,14 @@ struct TriangleWalk {
 }
 
 // Walks scan lines y_begin … y_end between `left` and `right`, leaving both past y_end.
-// xR − xL is carried along in double (exact at the start, then the two slopes' difference per
-// line): it only weighs colors, and saves the two fractions per line.
+// xR − xL is carried along in double (from the edges' positions at the start, then the two
+// slopes' difference per line): it only weighs colors, and saves two fractions per line.
 template <bool kClipX, bool kTrace>
 [[gnu::always_inline]] inline void walk_lines(const TriangleWalk& t, EdgeWalk& left, EdgeWalk& right, int half,
                                               int y_begin, int y_end) {
   const double width_scale = t.zero_area ? 0.0 : 1.0;  // a zero-area triangle's edges coincide
-  double span_width = width_scale * (right.x() - left.x());
-  const double width_step = width_scale * (right.slope() - left.slope());
+  double span_width = width_scale * (right.approximate_x() - left.approximate_x());
+  const double width_step = width_scale * (right.approximate_slope() - left.approximate_slope());
   std::uint8_t* row = t.pixels + std::size_t(y_begin) * t.stride;
   for (int y = y_begin; y <= y_end; ++y, row += t.stride) {
     const i32 first = left.ceil_x(), last = right.floor_x();
@@ -230,20 +232,28 @@ void walk_triangle(const TriangleWalk& t) {
   }
 }
 
-// Coordinates within ±kMaxCoordinate, and colors in 0 … 255 (which makes every interpolated value
-// a convex combination of them, as span_fill.h requires; NaN fails too).
-bool acceptable(const Vertex& v) {
-  const auto within = [](double value, double low, double high) { return (value >= low) & (value <= high); };
-  return within(v.x, -kMaxCoordinate, kMaxCoordinate) & within(v.y, -kMaxCoordinate, kMaxCoordinate) &
-         within(v.color.x, 0, 255) & within(v.color.y, 0, 255) & within(v.color.z, 0, 255);
+// Coordinates within ±kMaxCoordinate.
+bool coordinates_acceptable(const Vertex& v) {
+  // x ∈ [−k, k] ⇔ x + k ∈ [0, 2k]: one unsigned comparison (in unsigned arithmetic, which wraps).
+  const auto within = [](int value) { return std::uint32_t(value) + std::uint32_t(kMaxCoordinate) <= 2u * kMaxCoordinate; };
+  return int(within(v.x)) & int(within(v.y));  // & rather than &&: no branch
+}
+
+// Colors in 0 … 255 as the span arithmetic holds them, rounded to float (a value that fails here
+// fails in double too; NaN fails): every interpolated value is then a convex combination of them,
+// as span_fill.h requires.
+bool colors_acceptable(Levels c0, Levels c1, Levels c2) {
+  const auto ok = (c0 >= 0.0f) & (c0 <= 255.0f) & (c1 >= 0.0f) & (c1 <= 255.0f) & (c2 >= 0.0f) & (c2 <= 255.0f);
+  return (ok[0] & ok[1] & ok[2]) != 0;
 }
 
 [[noreturn]] void refuse(const Vertex& a, const Vertex& b, const Vertex& c) {
   for (const Vertex* p : {&a, &b, &c}) {
-    if (std::abs(p->x) > kMaxCoordinate || std::abs(p->y) > kMaxCoordinate)
+    if (!coordinates_acceptable(*p))
       throw Error("triangle vertex (" + std::to_string(p->x) + ", " + std::to_string(p->y) + ") is beyond ±" +
                   std::to_string(kMaxCoordinate));
-    if (!acceptable(*p))
+    const Levels color = levels(p->color);
+    if (!colors_acceptable(color, color, color))
       throw Error("triangle vertex color (" + std::to_string(p->color.x) + ", " + std::to_string(p->color.y) + ", " +
                   std::to_string(p->color.z) + ") is outside 0..255");
   }
@@ -253,7 +263,9 @@ bool acceptable(const Vertex& v) {
 }  // namespace
 
 void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b, const Vertex& c, ScanTrace* trace) {
-  if (!(acceptable(a) & acceptable(b) & acceptable(c))) [[unlikely]]
+  const Levels colors[3] = {levels(a.color), levels(b.color), levels(c.color)};
+  if (!(int(coordinates_acceptable(a)) & int(coordinates_acceptable(b)) & int(coordinates_acceptable(c)) &
+        int(colors_acceptable(colors[0], colors[1], colors[2])))) [[unlikely]]
     refuse(a, b, c);
 
   // Order by y by comparing and exchanging pointers; the vertices themselves never move.
@@ -287,7 +299,7 @@ void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b,
                           side == 0,
                           trace,
                           {&v0, &v1, &v2},
-                          {to_span_units(levels(v0.color)), to_span_units(levels(v1.color)), to_span_units(levels(v2.color))},
+                          {to_span_units(colors[order[0]]), to_span_units(colors[order[1]]), to_span_units(colors[order[2]])},
                           inverse_dy,
                           long_edge_left,
                           std::max(v0.y, 0),

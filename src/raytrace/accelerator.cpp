@@ -65,10 +65,6 @@ inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, flo
   return mask;
 }
 
-struct StackEntry {
-  std::uint32_t child, count;  // count 0: wide node `child`; else a leaf's primitive slots
-  float t_near;
-};
 // Depth is bounded (bvh.cpp halves past depth 48): log2(n) + 48 binary levels, at most seven
 // pending lanes per wide level.
 constexpr int kStackSize = 1024;
@@ -143,6 +139,25 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
         break;
     }
   }
+  tag_leaves();
+}
+
+// A leaf whose slots all hold one kind points at that kind's array: the kinds' arrays are filled
+// in slot order, so the leaf's primitives are consecutive there too.
+void Accelerator::tag_leaves() {
+  for (WideNode& node : wide_.nodes)
+    for (int k = 0; k < kWideLanes; ++k) {
+      const std::uint32_t count = node.meta[k] & WideNode::kCountMask;
+      if (count == 0) continue;
+      const std::uint32_t first = node.child[k];
+      const std::uint32_t kind = refs_[first] >> kIndexBits;
+      bool uniform = true;
+      for (std::uint32_t i = first + 1; i < first + count; ++i) uniform = uniform && (refs_[i] >> kIndexBits) == kind;
+      if (!uniform) continue;  // stays kMixedLeaf over refs_
+      const LeafTag tag = kind == kSphere ? kSphereLeaf : kind == kTriangle ? kTriangleLeaf : kConeLeaf;
+      node.child[k] = refs_[first] & ((1u << kIndexBits) - 1);
+      node.meta[k] = count | (static_cast<std::uint32_t>(tag) << WideNode::kTagShift);
+    }
 }
 
 inline bool Accelerator::test(std::uint32_t primitive, const Ray& ray, double t_min, double t_max, Hit* hit) const {
@@ -179,6 +194,60 @@ inline bool Accelerator::test(std::uint32_t primitive, const Ray& ray, double t_
   return true;
 }
 
+inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit, Hit* hit) const {
+  const std::uint32_t end = first + (meta & WideNode::kCountMask);
+  double t, u, v;
+  switch (meta >> WideNode::kTagShift) {
+    case kSphereLeaf:
+      for (std::uint32_t i = first; i < end; ++i)
+        if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, *limit, &t)) *limit = t, *hit = {t, ref(kSphere, i), 0, 0};
+      break;
+    case kTriangleLeaf:
+      for (std::uint32_t i = first; i < end; ++i) {
+        const TriangleData& d = triangles_[i];
+        if (intersect_triangle(d.v0, d.e1, d.e2, ray, t_min, *limit, &t, &u, &v)) *limit = t, *hit = {t, ref(kTriangle, i), u, v};
+      }
+      break;
+    case kConeLeaf:
+      for (std::uint32_t i = first; i < end; ++i) {
+        const ConeData& c = cones_[i];
+        if (intersect_cone(c.base, c.base_radius, c.axis, c.height, c.slope, ray, t_min, *limit, &t)) *limit = t, *hit = {t, ref(kCone, i), 0, 0};
+      }
+      break;
+    default:
+      for (std::uint32_t i = first; i < end; ++i)
+        if (test(refs_[i], ray, t_min, *limit, hit)) *limit = hit->t;
+      break;
+  }
+}
+
+inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double t_max) const {
+  const std::uint32_t end = first + (meta & WideNode::kCountMask);
+  double t, u, v;
+  switch (meta >> WideNode::kTagShift) {
+    case kSphereLeaf:
+      for (std::uint32_t i = first; i < end; ++i)
+        if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, t_max, &t)) return true;
+      return false;
+    case kTriangleLeaf:
+      for (std::uint32_t i = first; i < end; ++i)
+        if (intersect_triangle(triangles_[i].v0, triangles_[i].e1, triangles_[i].e2, ray, t_min, t_max, &t, &u, &v)) return true;
+      return false;
+    case kConeLeaf:
+      for (std::uint32_t i = first; i < end; ++i) {
+        const ConeData& c = cones_[i];
+        if (intersect_cone(c.base, c.base_radius, c.axis, c.height, c.slope, ray, t_min, t_max, &t)) return true;
+      }
+      return false;
+    default: {
+      Hit hit;
+      for (std::uint32_t i = first; i < end; ++i)
+        if (test(refs_[i], ray, t_min, t_max, &hit)) return true;
+      return false;
+    }
+  }
+}
+
 Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
   Hit hit;
   double limit = t_max;
@@ -188,31 +257,55 @@ Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
   const FloatRay fray(ray);
   StackEntry stack[kStackSize];
   int top = 0;
-  stack[top++] = {0, 0, 0.0f};
-  while (top > 0) {
-    const StackEntry e = stack[--top];
+  // The entry being visited is held apart from the stack: a node's nearest child is taken next
+  // without a push and a pop, and the one-lane and two-lane cases (most nodes) need no sorting.
+  StackEntry cur{0, 0, 0.0f};
+  for (;;) {
+    if (cur.meta != 0) {
+      leaf_closest(cur.child, cur.meta, ray, t_min, &limit, &hit);
+    } else {
+      const WideNode& node = wide_.nodes[cur.child];
+      float t_near[kWideLanes];
+      unsigned mask = hit_lanes(node, fray, float_bound(limit), t_near);
+      if (mask) {
+        const int k0 = __builtin_ctz(mask);
+        mask &= mask - 1;
+        StackEntry a{node.child[k0], node.meta[k0], t_near[k0]};
+        if (!mask) {
+          cur = a;
+          continue;
+        }
+        const int k1 = __builtin_ctz(mask);
+        mask &= mask - 1;
+        StackEntry b{node.child[k1], node.meta[k1], t_near[k1]};
+        if (b.t_near < a.t_near) std::swap(a, b);
+        if (!mask) {
+          stack[top++] = b;
+          cur = a;
+          continue;
+        }
+        // Three or more: push all, the farthest deepest, and take the nearest.
+        StackEntry* first = stack + top;
+        stack[top++] = b;
+        stack[top++] = a;
+        for (; mask; mask &= mask - 1) {
+          const int k = __builtin_ctz(mask);
+          const StackEntry entry{node.child[k], node.meta[k], t_near[k]};
+          StackEntry* slot = stack + top++;
+          for (; slot > first && (slot - 1)->t_near < entry.t_near; --slot) *slot = *(slot - 1);
+          *slot = entry;
+        }
+        cur = stack[--top];
+        continue;
+      }
+    }
+    // Next: the nearest pending entry not entered beyond the closest hit found since its push.
     const float bound = float_bound(limit);
-    if (e.t_near > bound) continue;  // entered beyond the closest hit found since it was pushed
-    if (e.count > 0) {
-      for (std::uint32_t i = e.child, end = e.child + e.count; i < end; ++i)
-        if (test(refs_[i], ray, t_min, limit, &hit)) limit = hit.t;
-      continue;
-    }
-    const WideNode& node = wide_.nodes[e.child];
-    float t_near[kWideLanes];
-    unsigned mask = hit_lanes(node, fray, bound, t_near);
-    if (!mask) continue;
-    // Push the lanes hit farthest first, so that the nearest is taken next.
-    StackEntry* first = stack + top;
-    for (; mask; mask &= mask - 1) {
-      const int k = __builtin_ctz(mask);
-      const StackEntry entry{node.child[k], node.count[k], t_near[k]};
-      StackEntry* slot = stack + top++;
-      for (; slot > first && (slot - 1)->t_near < entry.t_near; --slot) *slot = *(slot - 1);
-      *slot = entry;
-    }
+    do {
+      if (top == 0) return hit;
+      cur = stack[--top];
+    } while (cur.t_near > bound);
   }
-  return hit;
 }
 
 bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
@@ -227,16 +320,15 @@ bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
   stack[top++] = {0, 0, 0.0f};
   while (top > 0) {
     const StackEntry e = stack[--top];
-    if (e.count > 0) {
-      for (std::uint32_t i = e.child, end = e.child + e.count; i < end; ++i)
-        if (test(refs_[i], ray, t_min, t_max, &hit)) return true;
+    if (e.meta != 0) {
+      if (leaf_occluded(e.child, e.meta, ray, t_min, t_max)) return true;
       continue;
     }
     const WideNode& node = wide_.nodes[e.child];
     float t_near[kWideLanes];
     for (unsigned mask = hit_lanes(node, fray, bound, t_near); mask; mask &= mask - 1) {
       const int k = __builtin_ctz(mask);
-      stack[top++] = {node.child[k], node.count[k], t_near[k]};
+      stack[top++] = {node.child[k], node.meta[k], t_near[k]};
     }
   }
   return false;

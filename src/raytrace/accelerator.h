@@ -1,6 +1,9 @@
 // The geometry a renderer queries: every bounded primitive (spheres, triangles, cones) in one
-// binned-SAH BVH (traversed in its 8-wide form, wide_bvh.h), the unbounded planes in a short list beside it (SPD-Readme.txt rule 11 allows
-// such a split; a plane has no box). Closest-hit and any-hit (shadow) queries, with counters.
+// binned-SAH BVH (traversed in its compressed 8-wide form, wide_bvh.h), the unbounded planes in a
+// short list beside it (SPD-Readme.txt rule 11 allows such a split; a plane has no box).
+// Closest-hit and any-hit (shadow) queries. The primitives are stored per kind in leaf order, and
+// a leaf of one kind (nearly all) points straight at its first primitive's data: no index
+// indirection between the node and the primitive (one dependent memory fetch less per leaf).
 #pragma once
 
 #include <cstdint>
@@ -57,7 +60,18 @@ class Accelerator {
     std::uint32_t source;
   };
 
+  // Leaf tags in WideNode::meta: a leaf of one kind indexes that kind's array; a mixed one, refs_.
+  enum LeafTag : std::uint32_t { kMixedLeaf = 0, kSphereLeaf = 1, kTriangleLeaf = 2, kConeLeaf = 3 };
+
   bool test(std::uint32_t primitive, const Ray& ray, double t_min, double t_max, Hit* hit) const;
+  // Closest hit among a leaf's primitives in (t_min, *limit); lowers *limit.
+  void leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit, Hit* hit) const;
+  bool leaf_occluded(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double t_max) const;
+  void tag_leaves();
+  struct StackEntry {
+    std::uint32_t child, meta;  // meta 0: wide node `child`; else a leaf (WideNode::meta)
+    float t_near;
+  };
 
   const Scene& scene_;
   Bvh bvh_;

@@ -1,5 +1,7 @@
 // Collapsing the binary BVH into a wide one (see wide_bvh.h): each wide node takes a binary
 // node's children and keeps opening the largest-area interior one until kWideLanes are gathered.
+// A node's interior children are stored as one block (blocks in depth-first order), so that the
+// siblings a ray visits after the nearest one lie near it in memory.
 #include "raytrace/wide_bvh.h"
 
 #include <cmath>
@@ -13,9 +15,8 @@ float node_area(const BvhNode& n) {
   return x * y + y * z + z * x;
 }
 
-std::uint32_t collapse(const Bvh& bvh, std::uint32_t binary, WideBvh& out) {
-  const auto index = static_cast<std::uint32_t>(out.nodes.size());
-  out.nodes.emplace_back();
+// Fills out.nodes[index] from the binary subtree at `binary`, then its children.
+void collapse(const Bvh& bvh, std::uint32_t binary, std::uint32_t index, WideBvh& out) {
   std::uint32_t lanes[kWideLanes];
   int used = 0;
   const BvhNode& b = bvh.nodes[binary];
@@ -44,8 +45,10 @@ std::uint32_t collapse(const Bvh& bvh, std::uint32_t binary, WideBvh& out) {
       node.hi[a][k] = -INFINITY;
     }
     node.child[k] = 0;
-    node.count[k] = 0;
+    node.meta[k] = 0;
   }
+  auto next = static_cast<std::uint32_t>(out.nodes.size());
+  const std::uint32_t block = next;
   for (int k = 0; k < used; ++k) {
     const BvhNode& c = bvh.nodes[lanes[k]];
     for (int a = 0; a < 3; ++a) {
@@ -54,19 +57,15 @@ std::uint32_t collapse(const Bvh& bvh, std::uint32_t binary, WideBvh& out) {
     }
     if (c.count > 0) {
       node.child[k] = c.first;
-      node.count[k] = c.count;
+      node.meta[k] = c.count;
+    } else {
+      node.child[k] = next++;
     }
   }
   out.nodes[index] = node;
-  // Children after the node is stored (recursion appends; depth is that of the binary tree / 2).
-  for (int k = 0; k < used; ++k) {
-    const BvhNode& c = bvh.nodes[lanes[k]];
-    if (c.count == 0) {
-      const std::uint32_t child = collapse(bvh, lanes[k], out);
-      out.nodes[index].child[k] = child;
-    }
-  }
-  return index;
+  out.nodes.resize(next);  // the block of children, filled below (invalidates references)
+  for (int k = 0, child = 0; k < used; ++k)
+    if (bvh.nodes[lanes[k]].count == 0) collapse(bvh, lanes[k], block + static_cast<std::uint32_t>(child++), out);
 }
 
 }  // namespace
@@ -74,8 +73,9 @@ std::uint32_t collapse(const Bvh& bvh, std::uint32_t binary, WideBvh& out) {
 WideBvh collapse_to_wide(const Bvh& bvh) {
   WideBvh wide;
   if (bvh.nodes.empty()) return wide;
-  wide.nodes.reserve(bvh.nodes.size() / 2 + 1);
-  collapse(bvh, 0, wide);
+  wide.nodes.reserve(bvh.nodes.size() / 6 + 1);
+  wide.nodes.resize(1);
+  collapse(bvh, 0, 0, wide);
   return wide;
 }
 

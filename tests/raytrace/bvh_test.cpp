@@ -63,6 +63,66 @@ TEST(raytrace_bvh, ClosestHitsEqualBruteForce) {
   }
 }
 
+// Rays that graze: tangent to spheres (just inside and just outside the silhouette) and through
+// the corners and edges of BVH boxes, on a scene whose leaves are partly of one kind (traversed
+// without the slot indirection) and partly mixed (clusters of all three kinds, larger leaves).
+TEST(raytrace_bvh, GrazingRaysAndMixedLeavesEqualBruteForce) {
+  for (std::uint64_t seed : {11u, 12u}) {
+    Scene scene = random_scene(seed, 400);
+    Rng rng(seed + 7);
+    for (int cluster = 0; cluster < 40; ++cluster) {  // tight clusters: mixed leaves
+      const Vec3d c = random_point(rng, 9);
+      scene.spheres.push_back({c + random_point(rng, 0.2), rng.uniform(0.05, 0.3), ++scene.object_count, 0});
+      Triangle t{};
+      for (auto& v : t.v) v = c + random_point(rng, 0.3);
+      t.object = ++scene.object_count;
+      scene.triangles.push_back(t);
+      scene.cones.push_back({c + random_point(rng, 0.2), 0.1, c + random_point(rng, 0.4), 0.05, ++scene.object_count, 0});
+    }
+    for (const double traversal_cost : {1.0, 4.0}) {
+      const Accelerator accel(scene, {16, 8, traversal_cost});
+      std::vector<Ray> rays;
+      for (const Sphere& s : scene.spheres) {
+        const Vec3d origin = random_point(rng, 14);
+        const Vec3d to = s.center - origin;
+        Vec3d side = cross(to, random_point(rng, 1));
+        side = side / length(side);
+        for (const double f : {1 - 1e-12, 1 - 1e-7, 1 + 1e-12, 1 + 1e-7})
+          rays.push_back({origin, s.center + side * (s.radius * f) - origin});
+      }
+      const Bvh& bvh = accel.bvh();
+      for (std::size_t n = 0; n < bvh.nodes.size(); n += 3) {
+        if (n == 1) continue;  // padding
+        const BvhNode& b = bvh.nodes[n];
+        const Vec3d corner{rng.integer(0, 1) ? b.lo[0] : b.hi[0], rng.integer(0, 1) ? b.lo[1] : b.hi[1], rng.integer(0, 1) ? b.lo[2] : b.hi[2]};
+        const Vec3d edge{b.lo[0] + (b.hi[0] - b.lo[0]) * rng.uniform(0, 1), corner.y, corner.z};
+        const Vec3d origin = random_point(rng, 14);
+        rays.push_back({origin, corner - origin});
+        rays.push_back({origin, edge - origin});
+        // Axis-parallel through the corner (a zero direction component).
+        rays.push_back({Vec3d{corner.x, corner.y, 13.0}, Vec3d{0, 0, -1}});
+      }
+      int hits = 0;
+      for (std::size_t k = 0; k < rays.size(); ++k) {
+        const Ray& ray = rays[k];
+        const Hit a = accel.closest(ray), b = accel.closest_brute_force(ray);
+        ASSERT_EQ(a.primitive, b.primitive) << "seed " << seed << " ray " << k;
+        if (!a.found()) {
+          EXPECT_FALSE(accel.occluded(ray, 0, INFINITY));
+          continue;
+        }
+        ++hits;
+        EXPECT_EQ(a.t, b.t);
+        EXPECT_EQ(a.u, b.u);
+        EXPECT_EQ(a.v, b.v);
+        EXPECT_FALSE(accel.occluded(ray, 0, a.t * (1 - 1e-9)));
+        EXPECT_TRUE(accel.occluded(ray, 0, a.t * (1 + 1e-9)));
+      }
+      EXPECT_GT(hits, 300);
+    }
+  }
+}
+
 TEST(raytrace_bvh, EveryPrimitiveInExactlyOneLeafAndLeavesBounded) {
   std::vector<Box> boxes;
   Rng rng(7);

@@ -7,13 +7,23 @@
 //                          threads 1 and all;
 //   bytes-per-particle-step the bytes one particle-step must read and write (112), so that
 //                          bandwidth / bytes is the bound the update is compared with (the note).
-// --quick: 100,000 particles and 2 Mi-element triad arrays (numbers not comparable).
+//   lab-frame-100k-MODE    the particles lab's whole frame (update with its step, draw, glFinish)
+//                          at 100,000 particles, 1280×720, headless EGL on the current driver (Mesa
+//                          llvmpipe here), MODE = lines (the default), points, billboards: the
+//                          median ms per frame of 60 frames after 20 warm-up frames; the note
+//                          splits a frame (median of 15 more frames with glFinish between phases).
+//                          Target (issue 8): ≤ 16.7 ms, i.e. ≥ 60 frames/s.
+// --quick: 100,000 particles and 2 Mi-element triad arrays, 10 lab frames (numbers not comparable).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "app/bench.h"
+#include "gl/gl.h"
+#include "gl/headless_context.h"
+#include "labs/particles/particles_lab.h"
 #include "particles/particle_system.h"
 #include "particles/thread_pool.h"
 
@@ -66,6 +76,51 @@ double triad_bytes_per_second(std::size_t n, int threads, int runs) {
   return 3.0 * sizeof(double) * static_cast<double>(n) / best;
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// The lab's frame time per draw mode (see the header comment).
+void lab_frames(bool quick, std::vector<BenchResult>& results) {
+  constexpr int kWidth = 1280, kHeight = 720, kWarmUp = 20, kProfiled = 15;
+  const int frames = quick ? 10 : 60;
+  gl::HeadlessContext context(kWidth, kHeight);
+  for (const char* mode : {"lines", "points", "billboards"}) {
+    ParticlesLab lab;
+    lab.setup();
+    lab.controls().set("count=100000");
+    lab.controls().set(std::string("draw=") + mode);
+    const auto frame = [&lab] {
+      lab.update(1.0 / 60.0);
+      glViewport(0, 0, kWidth, kHeight);
+      lab.draw(kWidth, kHeight);
+      glFinish();
+    };
+    for (int i = 0; i < (quick ? 2 : kWarmUp); ++i) frame();
+    std::vector<double> ms;
+    for (int i = 0; i < frames; ++i) {
+      const auto start = Clock::now();
+      frame();
+      ms.push_back(1000.0 * seconds_since(start));
+    }
+    lab.set_profiling(true);
+    std::vector<double> simulate, scene, fill, particles, splat, legend;
+    for (int i = 0; i < (quick ? 3 : kProfiled); ++i) {
+      frame();
+      const auto& p = lab.profile();
+      simulate.push_back(p.simulate_ms), scene.push_back(p.scene_ms), fill.push_back(p.fill_ms);
+      particles.push_back(p.particles_ms), splat.push_back(p.splat_ms), legend.push_back(p.legend_ms);
+    }
+    const char* renderer = lab.status().find("cpu splat") != std::string::npos ? "cpu splat layer" : "gl primitives";
+    lab.teardown();
+    char note[256];
+    std::snprintf(note, sizeof note, "%.1f frames/s on %s; ms: step %.2f, scene %.2f, arrays %.2f, particles %.2f (cpu splat %.2f), legend %.2f",
+                  1000.0 / median(ms), renderer, median(simulate), median(scene), median(fill), median(particles), median(splat), median(legend));
+    results.push_back({std::string("lab-frame-100k-") + mode, 1, median(ms), "ms", note});
+  }
+}
+
 }  // namespace
 
 std::vector<BenchResult> bench_particles(const BenchOptions& options) {
@@ -87,6 +142,7 @@ std::vector<BenchResult> bench_particles(const BenchOptions& options) {
   results.push_back({"triad-bandwidth", 1, triad1, "bytes/s", "STREAM triad, 24 bytes per element"});
   if (all > 1) results.push_back({"triad-bandwidth", all, triad_all, "bytes/s", "STREAM triad, 24 bytes per element"});
   results.push_back({"bytes-per-particle-step", 1, bytes, "bytes", "7 doubles + life read, 6 doubles + life written"});
+  lab_frames(options.quick, results);
   return results;
 }
 

@@ -19,6 +19,26 @@
 
 namespace cglab {
 
+// Profiling (ParticlesLab::FrameProfile): finishes the GL work issued so far and charges the time
+// since the last lap to `slot`.
+class LapTimer {
+ public:
+  explicit LapTimer(bool on) : on_(on) {
+    if (on_) glFinish(), last_ = std::chrono::steady_clock::now();
+  }
+  void lap(double* slot, bool finish = true) {
+    if (!on_) return;
+    if (finish) glFinish();
+    const auto now = std::chrono::steady_clock::now();
+    *slot = std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point last_;
+};
+
 namespace {
 
 constexpr double kFieldOfViewDeg = 45, kNearPlane = 0.1, kFarPlane = 200;
@@ -105,6 +125,9 @@ void ParticlesLab::declare_controls() {
   controls_.number("billboard_size", &billboard_size_, 0.005, 0.3, "billboard side in world units").with_log_scale();
   controls_.number("speed_scale", &speed_scale_, 0.5, 40, "speed at the top of the color legend").with_log_scale();
   controls_.boolean("show_obstacles", &show_obstacles_, "draw the obstacles");
+  controls_.choice("renderer", &renderer_, {"auto", "gl", "cpu"},
+                   "who draws the particles: gl primitives (the reference), the cpu splat layer (fast on software GL), "
+                   "or auto: cpu above 16384 particles; cpu needs blend on");
   controls_.boolean("curve.animate", &animate_curve_, "move emitter, attractor and k1 along the Bezier curve");
   controls_.boolean("curve.show", &show_curve_, "draw the curve's input points, each segment's four control points and the curve");
   controls_.number("curve.increment", &t_increment_, 0.0005, 0.2, "t-increment per frame along each segment").with_log_scale();
@@ -144,11 +167,13 @@ void ParticlesLab::setup() {
       px[3] = static_cast<unsigned char>(std::lround(255 * a * a));
     }
   sprite_texture_ = gl::upload_texture(sprite);
+  sprite_mips_ = mip_chain(sprite);
   needs_warmup_ = true;
 }
 
 void ParticlesLab::teardown() {
   gl::release_texture(sprite_texture_);
+  if (layer_texture_) glDeleteTextures(1, &layer_texture_), layer_texture_ = 0, layer_w_ = layer_h_ = 0;
   for (auto& b : buffers_)
     if (b.name) glDeleteBuffers(1, &b.name), b = {};
 }
@@ -241,6 +266,7 @@ void ParticlesLab::update(double /*dt*/) {
 // One frame of the idle-style loop: move the animated elements, remember where every particle is
 // (the start of its motion-blur segment), step, and record the plots.
 void ParticlesLab::simulate_frame() {
+  const auto frame_start = std::chrono::steady_clock::now();
   if (animate_curve_ && walker_) {
     walker_->advance();
     apply_curve_value();
@@ -264,6 +290,7 @@ void ParticlesLab::simulate_frame() {
   }
   step_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   record_statistics();
+  if (profiling_) profile_.simulate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
 }
 
 void ParticlesLab::record_statistics() {
@@ -307,7 +334,7 @@ void ParticlesLab::fill_colors() {
   }
 }
 
-void ParticlesLab::draw_particles(const Mat4d& view) {
+void ParticlesLab::draw_particles(const Mat4d& view, LapTimer& timer) {
   gl::DebugGroup group("particles");
   const auto& s = system_->state();
   const std::size_t n = s.size();
@@ -317,19 +344,12 @@ void ParticlesLab::draw_particles(const Mat4d& view) {
     for (std::size_t i = 0; i < n; ++i)
       previous_[3 * i] = static_cast<float>(s.px[i]), previous_[3 * i + 1] = static_cast<float>(s.py[i]), previous_[3 * i + 2] = static_cast<float>(s.pz[i]);
   }
-  fill_colors();
-  glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_LINE_BIT | GL_POINT_BIT | GL_TEXTURE_BIT);
-  glDisable(GL_LIGHTING);
-  if (blending_) {
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE);  // additive: dense streams glow
-    glDepthMask(GL_FALSE);              // particles do not hide each other, only the scene hides them
-  } else {
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  if (splatting()) {
+    splat_particles(view, timer);
+    return;
   }
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
+  // The arrays first (CPU), then the GL calls.
+  fill_colors();
   if (draw_mode_ == kBillboards) {
     // View-aligned: the camera's right and up axes are the first two rows of the view rotation.
     const Vec3d right{view(0, 0), view(0, 1), view(0, 2)}, up{view(1, 0), view(1, 1), view(1, 2)};
@@ -346,6 +366,29 @@ void ParticlesLab::draw_particles(const Mat4d& view) {
         std::copy_n(&colors_[8 * i + 4], 4, &quad_colors_[16 * i + 4 * static_cast<std::size_t>(k)]);
       }
     }
+  } else {
+    lines_.resize(6 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      float* out = &lines_[6 * i];
+      out[0] = previous_[3 * i], out[1] = previous_[3 * i + 1], out[2] = previous_[3 * i + 2];
+      out[3] = static_cast<float>(s.px[i]), out[4] = static_cast<float>(s.py[i]), out[5] = static_cast<float>(s.pz[i]);
+    }
+  }
+  timer.lap(&profile_.fill_ms, false);
+
+  glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_LINE_BIT | GL_POINT_BIT | GL_TEXTURE_BIT);
+  glDisable(GL_LIGHTING);
+  if (blending_) {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE);  // additive: dense streams glow
+    glDepthMask(GL_FALSE);              // particles do not hide each other, only the scene hides them
+  } else {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  if (draw_mode_ == kBillboards) {
     glEnable(GL_TEXTURE_2D);
     glBindTexture(GL_TEXTURE_2D, sprite_texture_);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
@@ -359,12 +402,6 @@ void ParticlesLab::draw_particles(const Mat4d& view) {
     glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     glBindTexture(GL_TEXTURE_2D, 0);
   } else {
-    lines_.resize(6 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      float* out = &lines_[6 * i];
-      out[0] = previous_[3 * i], out[1] = previous_[3 * i + 1], out[2] = previous_[3 * i + 2];
-      out[3] = static_cast<float>(s.px[i]), out[4] = static_cast<float>(s.py[i]), out[5] = static_cast<float>(s.pz[i]);
-    }
     // Each gl*Pointer call captures the buffer bound at that moment.
     const bool heads_only = draw_mode_ == kPoints;
     stream(buffers_[0], lines_.data(), lines_.size() * sizeof(float));
@@ -382,6 +419,112 @@ void ParticlesLab::draw_particles(const Mat4d& view) {
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
+  glPopAttrib();
+  profile_.splat_ms = 0;
+  timer.lap(&profile_.particles_ms);
+}
+
+bool ParticlesLab::splatting() const {
+  if (!blending_) return false;
+  return renderer_ == kCpu || (renderer_ == kAuto && system_->state().size() > kSplatAbove);
+}
+
+// The CPU splat path (splat_layer.h): GL's depth after the scene, the particles rasterised into the
+// layer, the layer added onto the frame.
+void ParticlesLab::splat_particles(const Mat4d& view, LapTimer& timer) {
+  const auto& s = system_->state();
+  fill_colors();
+  timer.lap(&profile_.fill_ms, false);
+  const int w = viewport_w_, h = viewport_h_;
+  splat_.begin(w, h, projection_matrix(w, h) * view);
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+  glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, splat_.depth());
+  glPopClientAttrib();
+  const auto start = std::chrono::steady_clock::now();
+  if (draw_mode_ == kBillboards) {
+    const Vec3d right{view(0, 0), view(0, 1), view(0, 2)}, up{view(1, 0), view(1, 1), view(1, 2)};
+    splat_.sprites(s, colors_, right, up, billboard_size_, sprite_mips_);
+  } else if (draw_mode_ == kPoints) {
+    splat_.points(s, colors_, static_cast<float>(point_size_));
+  } else {
+    splat_.lines(previous_, s, colors_, static_cast<float>(point_size_) * 0.6f);
+  }
+  profile_.splat_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  composite_layer();
+  timer.lap(&profile_.particles_ms);
+}
+
+// Adds the splat layer onto the frame: one texture upload, then textured quads over the runs of
+// touched tiles with glBlendFunc(GL_ONE, GL_ONE) (the layer holds colour·alpha already).
+void ParticlesLab::composite_layer() {
+  const int w = splat_.width(), h = splat_.height();
+  if (w == 0 || h == 0) return;
+  glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_TEXTURE_BIT);
+  glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT | GL_CLIENT_VERTEX_ARRAY_BIT);
+  if (!layer_texture_) glGenTextures(1, &layer_texture_);
+  glBindTexture(GL_TEXTURE_2D, layer_texture_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  if (w != layer_w_ || h != layer_h_) {
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, splat_.pixels());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    layer_w_ = w, layer_h_ = h;
+  } else {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, splat_.pixels());
+  }
+  // One quad per horizontal run of touched tiles: (x, y, u, v) per corner, in pixels and texels.
+  tile_quads_.clear();
+  const float tile = SplatLayer::kTile, fw = static_cast<float>(w), fh = static_cast<float>(h);
+  for (int ty = 0; ty < splat_.tiles_y(); ++ty)
+    for (int tx = 0; tx < splat_.tiles_x();) {
+      if (!splat_.tile_touched(tx, ty)) {
+        ++tx;
+        continue;
+      }
+      const int run = tx;
+      while (tx < splat_.tiles_x() && splat_.tile_touched(tx, ty)) ++tx;
+      const float x0 = static_cast<float>(run) * tile, x1 = std::min(fw, static_cast<float>(tx) * tile);
+      const float y0 = static_cast<float>(ty) * tile, y1 = std::min(fh, static_cast<float>(ty + 1) * tile);
+      for (const auto& [x, y] : {std::pair{x0, y0}, std::pair{x1, y0}, std::pair{x1, y1}, std::pair{x0, y1}}) {
+        tile_quads_.insert(tile_quads_.end(), {x, y, x / fw, y / fh});
+      }
+    }
+  if (!tile_quads_.empty()) {
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    glOrtho(0, w, 0, h, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glLoadIdentity();
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 4 * sizeof(float), tile_quads_.data());
+    glTexCoordPointer(2, GL_FLOAT, 4 * sizeof(float), tile_quads_.data() + 2);
+    glDrawArrays(GL_QUADS, 0, static_cast<GLsizei>(tile_quads_.size() / 4));
+    glPopMatrix();
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glPopClientAttrib();
   glPopAttrib();
 }
 
@@ -515,6 +658,7 @@ void ParticlesLab::draw_legend(int width, int height) {
 
 void ParticlesLab::draw(int width, int height) {
   viewport_w_ = width, viewport_h_ = height;
+  LapTimer timer(profiling_);
   glClearColor(0.05f, 0.06f, 0.09f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -544,8 +688,10 @@ void ParticlesLab::draw(int width, int height) {
   draw_obstacles();
   draw_markers();
   draw_curve_constraints();
-  draw_particles(view);
+  timer.lap(&profile_.scene_ms);
+  draw_particles(view, timer);
   draw_legend(width, height);
+  timer.lap(&profile_.legend_ms);
 }
 
 bool ParticlesLab::ray_through(double x, double y, Vec3d* origin, Vec3d* direction) const {
@@ -618,8 +764,8 @@ bool ParticlesLab::mouse(const MouseEvent& event) {
 
 std::string ParticlesLab::status() const {
   char line[160];
-  std::snprintf(line, sizeof line, "%zu particles, %.2f ms per frame's steps (%d threads)%s%s", system_->state().size(), step_ms_,
-                system_->threads(), paused_ ? ", paused" : "", system_->parameters().turbulence > 0 ? ", turbulence on" : "");
+  std::snprintf(line, sizeof line, "%zu particles, %.2f ms per frame's steps (%d threads), %s%s%s", system_->state().size(), step_ms_,
+                system_->threads(), splatting() ? "cpu splat layer" : "gl primitives", paused_ ? ", paused" : "", system_->parameters().turbulence > 0 ? ", turbulence on" : "");
   return line;
 }
 

@@ -17,9 +17,12 @@
 #include "curves/curve_walker.h"
 #include "gl/gl.h"
 #include "labs/lab.h"
+#include "labs/particles/splat_layer.h"
 #include "particles/particle_system.h"
 
 namespace cglab {
+
+class LapTimer;  // particles_lab.cpp
 
 class ParticlesLab final : public Lab {
  public:
@@ -35,9 +38,28 @@ class ParticlesLab final : public Lab {
   bool animating() const override { return !paused_; }
   std::string status() const override;
 
+  // Where a frame's time goes (`cglab bench particles`, row lab-frame-*): with profiling on, draw()
+  // ends each phase with glFinish so that GL work is charged to the phase that issued it.
+  struct FrameProfile {
+    double simulate_ms = 0;   // update(): the frame's steps, motion-blur starts, statistics
+    double scene_ms = 0;      // clear, grid, obstacles, markers, curve (GL, finished)
+    double fill_ms = 0;       // the particles' vertex and color arrays (CPU)
+    double particles_ms = 0;  // upload and draw of the particles (GL, finished), splat included
+    double splat_ms = 0;      // of which the CPU splat renderer's rasterisation (0 on the GL path)
+    double legend_ms = 0;     // legend bar and numbers (GL, finished)
+  };
+  void set_profiling(bool on) { profiling_ = on; }
+  const FrameProfile& profile() const { return profile_; }
+
   static constexpr int kMaxObstacles = 6;
   enum DrawMode { kLines = 0, kPoints = 1, kBillboards = 2 };
   enum ColorMode { kBySpeed = 0, kByAge = 1 };
+  // Who draws the particles: GL primitives (the reference), the CPU splat layer (splat_layer.h),
+  // or automatically the splat layer above kSplatAbove particles. The splat layer draws only the
+  // additive blend; with blend off the particles always go through GL.
+  enum Renderer { kAuto = 0, kGl = 1, kCpu = 2 };
+  static constexpr std::size_t kSplatAbove = 16384;
+  bool splatting() const;
 
  private:
   void declare_controls();
@@ -51,12 +73,14 @@ class ParticlesLab final : public Lab {
   void record_statistics();
 
   // Drawing pieces, each in its own debug group.
-  void draw_particles(const Mat4d& view);
+  void draw_particles(const Mat4d& view, LapTimer& timer);
   void draw_obstacles();
   void draw_markers();
   void draw_curve_constraints();
   void draw_legend(int width, int height);
   void fill_colors();
+  void splat_particles(const Mat4d& view, LapTimer& timer);
+  void composite_layer();
 
   Mat4d view_matrix() const;
   Mat4d projection_matrix(int width, int height) const;
@@ -85,6 +109,7 @@ class ParticlesLab final : public Lab {
   double billboard_size_ = 0.04;
   double speed_scale_ = 8.0;  // speed at the top of the legend
   bool show_obstacles_ = true;
+  int renderer_ = kAuto;
 
   // Camera (orbit about the scene centre).
   double azimuth_deg_ = 20, elevation_deg_ = 18, distance_ = 11;
@@ -112,6 +137,12 @@ class ParticlesLab final : public Lab {
   std::vector<float> quads_;      // billboards: 4 corners × (xyz + uv)
   std::vector<unsigned char> quad_colors_;
   GLuint sprite_texture_ = 0;
+  std::vector<Image> sprite_mips_;  // the sprite's mip chain, for the splat layer's billboards
+  // The CPU splat renderer: its layer, the texture it is composited from, the tile quads.
+  SplatLayer splat_;
+  GLuint layer_texture_ = 0;
+  int layer_w_ = 0, layer_h_ = 0;
+  std::vector<float> tile_quads_;
   // Vertex buffers the arrays are streamed into (glBufferSubData into storage kept between frames,
   // so the driver neither reallocates nor page-faults fresh memory every frame).
   struct StreamBuffer {
@@ -126,6 +157,8 @@ class ParticlesLab final : public Lab {
   std::array<float, kHistory> count_history_{}, speed_history_{}, energy_history_{};
   int history_next_ = 0, history_size_ = 0;
   double step_ms_ = 0;
+  bool profiling_ = false;
+  FrameProfile profile_;
 };
 
 std::unique_ptr<Lab> make_particles_lab();

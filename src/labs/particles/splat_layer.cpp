@@ -1,0 +1,270 @@
+// See splat_layer.h.
+#include "labs/particles/splat_layer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cglab {
+
+namespace {
+
+Vec4f transform(const Mat4f& m, float x, float y, float z) {
+  const float* c = m.c.data();
+  return {c[0] * x + c[4] * y + c[8] * z + c[12], c[1] * x + c[5] * y + c[9] * z + c[13], c[2] * x + c[6] * y + c[10] * z + c[14],
+          c[3] * x + c[7] * y + c[11] * z + c[15]};
+}
+
+Vec4f lerp(const Vec4f& a, const Vec4f& b, float t) {
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z), a.w + t * (b.w - a.w)};
+}
+
+// Liang–Barsky against GL's six clip planes (−w ≤ x, y, z ≤ w): the parameter range of a → b
+// inside the view volume, false when none is.
+bool clip_segment(const Vec4f& a, const Vec4f& b, float* t0, float* t1) {
+  const float fa[6] = {a.w + a.x, a.w - a.x, a.w + a.y, a.w - a.y, a.w + a.z, a.w - a.z};
+  const float fb[6] = {b.w + b.x, b.w - b.x, b.w + b.y, b.w - b.y, b.w + b.z, b.w - b.z};
+  float lo = 0, hi = 1;
+  for (int k = 0; k < 6; ++k) {
+    if (fa[k] < 0 && fb[k] < 0) return false;
+    if (fa[k] < 0) lo = std::max(lo, fa[k] / (fa[k] - fb[k]));
+    else if (fb[k] < 0) hi = std::min(hi, fa[k] / (fa[k] - fb[k]));
+  }
+  if (!(lo <= hi)) return false;  // also rejects NaN
+  *t0 = lo, *t1 = hi;
+  return true;
+}
+
+// Pixel indices i whose centre i + 0.5 lies in [lo, hi), clamped to [0, n).
+void centre_range(float lo, float hi, int n, int* first, int* last) {
+  *first = std::max(0, static_cast<int>(std::ceil(lo - 0.5f)));
+  *last = std::min(n - 1, static_cast<int>(std::ceil(hi - 0.5f)) - 1);
+}
+
+}  // namespace
+
+void SplatLayer::begin(int width, int height, const Mat4d& clip_from_world) {
+  width_ = std::max(0, width), height_ = std::max(0, height);
+  tiles_x_ = (width_ + kTile - 1) / kTile, tiles_y_ = (height_ + kTile - 1) / kTile;
+  const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  rgba_.assign(4 * pixels, 0);
+  depth_.resize(pixels);
+  touched_.assign(static_cast<std::size_t>(tiles_x_ * tiles_y_), 0);
+  clip_ = clip_from_world.cast<float>();
+  fragments_ = 0;
+}
+
+// round(c·a / 255) for c, a in 0…255, exactly, in integers.
+inline int times_alpha(int c, int a) {
+  const int t = c * a + 128;
+  return (t + (t >> 8)) >> 8;
+}
+
+inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, int r, int g, int b, int a) {
+  const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
+  // GL_LESS against the 24-bit depth GL stored (the top 24 bits of the GL_UNSIGNED_INT readback).
+  if (!(z24 < (depth_[i] >> 8))) return;
+  // glBlendFunc(GL_SRC_ALPHA, GL_ONE) on RGBA8: dst + round(src·alpha), saturating.
+  std::uint8_t* p = &rgba_[4 * i];
+  p[0] = static_cast<std::uint8_t>(std::min(255, p[0] + times_alpha(r, a)));
+  p[1] = static_cast<std::uint8_t>(std::min(255, p[1] + times_alpha(g, a)));
+  p[2] = static_cast<std::uint8_t>(std::min(255, p[2] + times_alpha(b, a)));
+  p[3] = static_cast<std::uint8_t>(std::min(255, p[3] + times_alpha(a, a)));
+  touched_[static_cast<std::size_t>((y >> 5) * tiles_x_ + (x >> 5))] = 1;
+  ++fragments_;
+}
+
+namespace {
+// Window depth z ∈ [0, 1] as GL's 24-bit fixed point; a colour channel 0…255 (x ≥ 0) rounded.
+inline std::uint32_t depth24(float z) { return static_cast<std::uint32_t>(std::clamp(z, 0.0f, 1.0f) * 16777215.0f + 0.5f); }
+inline int channel(float x) { return static_cast<int>(x + 0.5f); }
+}  // namespace
+
+void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float width) {
+  float t0, t1;
+  if (!clip_segment(a, b, &t0, &t1)) return;
+  const Vec4f p = lerp(a, b, t0), q = lerp(a, b, t1);
+  // Window coordinates (glViewport(0, 0, width, height), glDepthRange(0, 1)).
+  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
+  const float x0 = (p.x / p.w + 1) * hw, y0 = (p.y / p.w + 1) * hh, z0 = 0.5f * (p.z / p.w + 1);
+  const float x1 = (q.x / q.w + 1) * hw, y1 = (q.y / q.w + 1) * hh, z1 = 0.5f * (q.z / q.w + 1);
+  float c0[4], dc[4];
+  for (int k = 0; k < 4; ++k) {
+    const float from = ca[k], to = cb[k];
+    c0[k] = from + t0 * (to - from);
+    dc[k] = from + t1 * (to - from) - c0[k];
+  }
+  // Non-antialiased wide lines: the width rounds to an integer ≥ 1 (as llvmpipe draws them).
+  const float dx = x1 - x0, dy = y1 - y0, half = 0.5f * std::max(1.0f, std::round(width));
+  // One fragment per pixel centre along the major axis, the end pixel excluded (GL's half-open
+  // rule: a zero-length segment draws nothing); `half` either side along the minor axis.
+  const bool x_major = std::abs(dx) >= std::abs(dy);
+  const float major0 = x_major ? x0 : y0, major1 = x_major ? x1 : y1, minor0 = x_major ? y0 : x0;
+  const float dmajor = x_major ? dx : dy, dminor = x_major ? dy : dx;
+  if (dmajor == 0) return;
+  const int major_n = x_major ? width_ : height_, minor_n = x_major ? height_ : width_;
+  int first, last;
+  if (dmajor > 0) centre_range(major0, major1, major_n, &first, &last);
+  else {
+    // Centres in (major1, major0]: the mirror image of the half-open range.
+    first = std::max(0, static_cast<int>(std::floor(major1 - 0.5f)) + 1);
+    last = std::min(major_n - 1, static_cast<int>(std::floor(major0 - 0.5f)));
+  }
+  const float inv = 1.0f / dmajor;
+  for (int i = first; i <= last; ++i) {
+    const float t = std::clamp((static_cast<float>(i) + 0.5f - major0) * inv, 0.0f, 1.0f);
+    const float m = minor0 + t * dminor, z = z0 + t * (z1 - z0);
+    const float r = c0[0] + t * dc[0], g = c0[1] + t * dc[1], bl = c0[2] + t * dc[2], al = c0[3] + t * dc[3];
+    int lo, hi;
+    centre_range(m - half, m + half, minor_n, &lo, &hi);
+    const std::uint32_t z24 = depth24(z);
+    const int ri = channel(r), gi = channel(g), bi = channel(bl), ai = channel(al);
+    for (int j = lo; j <= hi; ++j) {
+      if (x_major) fragment(i, j, z24, ri, gi, bi, ai);
+      else fragment(j, i, z24, ri, gi, bi, ai);
+    }
+  }
+}
+
+void SplatLayer::sort_by_tile() {
+  const std::size_t n = records_.size(), bins = static_cast<std::size_t>(tiles_x_ * tiles_y_) + 1;  // + off-screen
+  keys_.resize(n);
+  bin_start_.assign(bins + 1, 0);
+  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec4f& c = records_[i].a;
+    std::uint32_t key = static_cast<std::uint32_t>(bins - 1);
+    if (c.w > 0) {
+      const float x = (c.x / c.w + 1) * hw, y = (c.y / c.w + 1) * hh;
+      if (x >= 0 && y >= 0 && x < static_cast<float>(width_) && y < static_cast<float>(height_))
+        key = static_cast<std::uint32_t>((static_cast<int>(y) / kTile) * tiles_x_ + static_cast<int>(x) / kTile);
+    }
+    keys_[i] = key;
+    ++bin_start_[key + 1];
+  }
+  for (std::size_t k = 1; k <= bins; ++k) bin_start_[k] += bin_start_[k - 1];
+  // Scattered once (the stores stream), so that the rasterising pass reads them in order.
+  sorted_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) sorted_[bin_start_[keys_[i]]++] = records_[i];
+}
+
+void SplatLayer::lines(std::span<const float> tails, const particles::ParticleState& s, std::span<const std::uint8_t> colors, float width) {
+  const std::size_t n = std::min({s.size(), tails.size() / 3, colors.size() / 8});
+  records_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Record& r = records_[i];
+    r.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
+    r.b = transform(clip_, tails[3 * i], tails[3 * i + 1], tails[3 * i + 2]);
+    std::copy_n(&colors[8 * i], 8, r.color);
+  }
+  sort_by_tile();
+  for (const Record& r : sorted_) {
+    segment(r.b, r.a, r.color, r.color + 4, width);
+  }
+}
+
+void SplatLayer::points(const particles::ParticleState& s, std::span<const std::uint8_t> colors, float size) {
+  const std::size_t n = std::min(s.size(), colors.size() / 8);
+  records_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Record& r = records_[i];
+    r.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
+    std::copy_n(&colors[8 * i], 8, r.color);
+  }
+  sort_by_tile();
+  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_), half = 0.5f * std::max(1.0f, size);
+  for (const Record& r : sorted_) {
+    const Vec4f& c = r.a;
+    // A point is clipped by its vertex against the near and far planes; its square may overlap
+    // the viewport's edges.
+    if (!(c.w > 0) || !(-c.w <= c.z && c.z <= c.w)) continue;
+    const float x = (c.x / c.w + 1) * hw, y = (c.y / c.w + 1) * hh, z = 0.5f * (c.z / c.w + 1);
+    int x_lo, x_hi, y_lo, y_hi;
+    centre_range(x - half, x + half, width_, &x_lo, &x_hi);
+    centre_range(y - half, y + half, height_, &y_lo, &y_hi);
+    const std::uint8_t* col = r.color + 4;
+    const std::uint32_t z24 = depth24(z);
+    for (int py = y_lo; py <= y_hi; ++py)
+      for (int px = x_lo; px <= x_hi; ++px) fragment(px, py, z24, col[0], col[1], col[2], col[3]);
+  }
+}
+
+void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std::uint8_t> colors, const Vec3d& right, const Vec3d& up,
+                         double side, const std::vector<Image>& mips) {
+  if (mips.empty()) return;
+  const std::size_t n = std::min(s.size(), colors.size() / 8);
+  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
+  // The corners are p ± r ± u: in clip space c ± R ± U, with R and U the images of the offsets.
+  const Vec3f r(right * (side / 2)), u(up * (side / 2));
+  const float* m = clip_.c.data();
+  const Vec4f R{m[0] * r.x + m[4] * r.y + m[8] * r.z, m[1] * r.x + m[5] * r.y + m[9] * r.z, m[2] * r.x + m[6] * r.y + m[10] * r.z,
+                m[3] * r.x + m[7] * r.y + m[11] * r.z};
+  const Vec4f U{m[0] * u.x + m[4] * u.y + m[8] * u.z, m[1] * u.x + m[5] * u.y + m[9] * u.z, m[2] * u.x + m[6] * u.y + m[10] * u.z,
+                m[3] * u.x + m[7] * u.y + m[11] * u.z};
+  const int base = mips.front().width;
+  records_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Record& rec = records_[i];
+    rec.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
+    std::copy_n(&colors[8 * i], 8, rec.color);
+  }
+  sort_by_tile();
+  for (const Record& r : sorted_) {
+    const Vec4f& c = r.a;
+    // The quad faces the camera, so its corners share c.w (R.w = U.w = 0 for a view-aligned
+    // quad): it projects to a screen rectangle. Quads cut by the near or far plane are skipped.
+    const float w = c.w;
+    if (!(w > 0) || !(-w <= c.z && c.z <= w)) continue;
+    const float x = (c.x / w + 1) * hw, y = (c.y / w + 1) * hh, z = 0.5f * (c.z / w + 1);
+    const float ex = std::abs(R.x) / w * hw, ey = std::abs(U.y) / w * hh;  // half sides in pixels
+    if (!(ex > 0 && ey > 0)) continue;
+    int x_lo, x_hi, y_lo, y_hi;
+    centre_range(x - ex, x + ex, width_, &x_lo, &x_hi);
+    centre_range(y - ey, y + ey, height_, &y_lo, &y_hi);
+    if (x_lo > x_hi || y_lo > y_hi) continue;
+    // GL_LINEAR_MIPMAP_NEAREST: level ≈ round(log2(texels per pixel)), bilinear within it.
+    const float rho = static_cast<float>(base) / (2 * std::min(ex, ey));
+    const int level = rho <= 1 ? 0 : std::min(static_cast<int>(mips.size()) - 1, static_cast<int>(std::ceil(std::log2(rho) + 0.5f)) - 1);
+    const Image& tex = mips[static_cast<std::size_t>(level)];
+    const int tw = tex.width, th = tex.height;
+    const std::uint32_t z24 = depth24(z);
+    const std::uint8_t* col = r.color + 4;
+    for (int py = y_lo; py <= y_hi; ++py) {
+      const float v = (static_cast<float>(py) + 0.5f - (y - ey)) / (2 * ey) * static_cast<float>(th) - 0.5f;
+      const int v0 = static_cast<int>(std::floor(v));
+      const float fv = v - static_cast<float>(v0);
+      for (int px = x_lo; px <= x_hi; ++px) {
+        const float uu = (static_cast<float>(px) + 0.5f - (x - ex)) / (2 * ex) * static_cast<float>(tw) - 0.5f;
+        const int u0 = static_cast<int>(std::floor(uu));
+        const float fu = uu - static_cast<float>(u0);
+        // GL_REPEAT wrap; texture row 0 is the image's bottom row (gl::upload_texture flips).
+        auto alpha = [&](int tu, int tv) {
+          tu = ((tu % tw) + tw) % tw, tv = ((tv % th) + th) % th;
+          return static_cast<float>(tex.at(tu, th - 1 - tv)[3]);
+        };
+        const float t = (1 - fv) * ((1 - fu) * alpha(u0, v0) + fu * alpha(u0 + 1, v0)) + fv * ((1 - fu) * alpha(u0, v0 + 1) + fu * alpha(u0 + 1, v0 + 1));
+        // GL_MODULATE with a white sprite: colour unchanged, alpha · texel alpha.
+        fragment(px, py, z24, col[0], col[1], col[2], channel(static_cast<float>(col[3]) * t * (1.0f / 255.0f)));
+      }
+    }
+  }
+}
+
+std::vector<Image> mip_chain(const Image& base) {
+  std::vector<Image> chain{base};
+  while (chain.back().width > 1 || chain.back().height > 1) {
+    const Image& a = chain.back();
+    Image b(std::max(1, a.width / 2), std::max(1, a.height / 2), a.channels);
+    for (int y = 0; y < b.height; ++y)
+      for (int x = 0; x < b.width; ++x)
+        for (int k = 0; k < a.channels; ++k) {
+          const int x0 = std::min(2 * x, a.width - 1), x1 = std::min(2 * x + 1, a.width - 1);
+          const int y0 = std::min(2 * y, a.height - 1), y1 = std::min(2 * y + 1, a.height - 1);
+          const int sum = a.at(x0, y0)[k] + a.at(x1, y0)[k] + a.at(x0, y1)[k] + a.at(x1, y1)[k];
+          b.at(x, y)[k] = static_cast<std::uint8_t>((sum + 2) / 4);
+        }
+    chain.push_back(std::move(b));
+  }
+  return chain;
+}
+
+}  // namespace cglab

@@ -221,10 +221,14 @@ void RaytraceLab::update(double dt) {
   const auto start = std::chrono::steady_clock::now();
   render_some(budget_ms_ / 1000.0);
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The readout is the tracer's speed: rays per second spent tracing (not per frame, which also
+  // draws), averaged over about a second of frames, and shown from the first frame on.
   window_seconds_ += std::max(dt, spent);
+  if (window_rays_ > 0) window_trace_seconds_ += spent;
+  if (window_trace_seconds_ > 0 && (window_seconds_ >= 1.0 || mrays_per_second_ == 0))
+    mrays_per_second_ = static_cast<double>(window_rays_) / window_trace_seconds_ / 1e6;
   if (window_seconds_ >= 1.0) {
-    mrays_per_second_ = static_cast<double>(window_rays_) / window_seconds_ / 1e6;
-    window_seconds_ = 0;
+    window_seconds_ = window_trace_seconds_ = 0;
     window_rays_ = 0;
   }
 }

@@ -70,7 +70,7 @@ class RaytraceLab final : public Lab {
   bool pixels_dirty_ = true;
 
   // Throughput over the last second for the status line.
-  double window_seconds_ = 0;
+  double window_seconds_ = 0, window_trace_seconds_ = 0;
   std::uint64_t window_rays_ = 0;
   double mrays_per_second_ = 0;
   raytrace::RayStats total_stats_;

@@ -64,6 +64,8 @@ Vec2d sample_offset(std::uint64_t seed, int k, int n) {
 }
 
 void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame, RayStats& stats) {
+  // Counted locally and added once: the callers' per-worker RayStats may share a cache line.
+  RayStats local;
   for (int j = tile.y0; j < tile.y1; ++j) {
     for (int i = tile.x0; i < tile.x1; ++i) {
       const std::size_t px = frame.index(i, j);
@@ -73,7 +75,7 @@ void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile
         const Vec2d o = pass == 0 && spp == 1 ? Vec2d{0, 0} : sample_offset(seed, k, spp);
         PrimaryInfo info;
         const bool first = pass == 0 && k == 0;
-        sum += tracer.trace_eye(camera.ray(i + o.x, j + o.y), stats, first ? &info : nullptr);
+        sum += tracer.trace_eye(camera.ray(i + o.x, j + o.y), local, first ? &info : nullptr);
         if (first) {
           frame.ids[px] = info.object;
           frame.normals[px] = Vec3f(info.normal);
@@ -84,43 +86,125 @@ void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile
       frame.samples[px] += static_cast<std::uint32_t>(spp);
     }
   }
+  stats += local;
 }
 
-void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
-  std::atomic<int> next{0}, done{0};
-  std::mutex mutex;
-  std::condition_variable finished;
-  auto worker = [&](int w) {
-    for (int t; (t = next.fetch_add(1)) < tile_count;) {
-      fn(t, w);
-      if (done.fetch_add(1) + 1 == tile_count) {
-        std::lock_guard lock(mutex);
-        finished.notify_all();
+namespace {
+
+// Worker threads kept for the whole run of the program: a render (or the lab's batch of tiles
+// each frame) wakes them instead of starting threads. One job at a time; workers take tiles
+// from the job's counter (one atomic operation per tile, none per ray).
+class TilePool {
+ public:
+  static TilePool& instance() {
+    static TilePool pool;
+    return pool;
+  }
+
+  void run(int tile_count, int threads, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
+    // A job started from inside a job's tile runs on the calling worker alone.
+    if (inside_job_) return run_serially(tile_count, fn, progress);
+    std::lock_guard job_lock(job_mutex_);
+    const int helpers = std::max(0, threads - 1);
+    {
+      std::lock_guard lock(mutex_);
+      while (static_cast<int>(workers_.size()) < helpers) {
+        const int id = static_cast<int>(workers_.size()) + 1;
+        workers_.emplace_back([this, id] { work(id); });
+      }
+      fn_ = &fn;
+      tile_count_ = tile_count;
+      next_.store(0);
+      done_.store(0);
+      helpers_ = helpers;
+      running_ = helpers;
+      ++generation_;
+    }
+    wake_.notify_all();
+    if (!progress) {
+      take_tiles(0);
+    } else if (helpers == 0) {
+      run_serially(tile_count, fn, progress);
+    } else {
+      // The calling thread reports progress instead of taking tiles when there are helpers.
+      std::unique_lock lock(mutex_);
+      while (done_.load() < tile_count) {
+        finished_.wait_for(lock, std::chrono::milliseconds(100));
+        lock.unlock();
+        progress(done_.load(), tile_count);
+        lock.lock();
       }
     }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < threads; ++w) pool.emplace_back(worker, w);
-  if (!progress) {
-    worker(0);
-  } else {
-    // The calling thread reports progress instead of taking tiles when there are helpers; with a
-    // single thread it must work, and reports between its tiles.
-    if (threads <= 1) {
-      for (int t; (t = next.fetch_add(1)) < tile_count;) {
-        fn(t, 0);
-        done.fetch_add(1);
-        progress(done.load(), tile_count);
-      }
-    } else {
-      std::unique_lock lock(mutex);
-      while (done.load() < tile_count) {
-        finished.wait_for(lock, std::chrono::milliseconds(100));
-        progress(done.load(), tile_count);
-      }
+    std::unique_lock lock(mutex_);
+    finished_.wait(lock, [&] { return running_ == 0; });  // every helper is back: fn may go
+    fn_ = nullptr;
+  }
+
+  ~TilePool() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_all();
+    for (auto& t : workers_) t.join();
+  }
+
+ private:
+  void run_serially(int tile_count, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
+    for (int t = 0; t < tile_count; ++t) {
+      fn(t, 0);
+      if (progress) progress(t + 1, tile_count);
     }
   }
-  for (auto& t : pool) t.join();
+
+  void take_tiles(int worker) {
+    inside_job_ = true;
+    for (int t; (t = next_.fetch_add(1, std::memory_order_relaxed)) < tile_count_;) {
+      (*fn_)(t, worker);
+      if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == tile_count_) {
+        std::lock_guard lock(mutex_);
+        finished_.notify_all();
+      }
+    }
+    inside_job_ = false;
+  }
+
+  void work(int id) {
+    std::uint64_t seen = 0;
+    for (;;) {
+      {
+        std::unique_lock lock(mutex_);
+        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_) return;
+        seen = generation_;
+        if (id > helpers_) continue;  // this job asked for fewer threads
+      }
+      take_tiles(id);
+      std::lock_guard lock(mutex_);
+      if (--running_ == 0) finished_.notify_all();
+    }
+  }
+
+  std::mutex job_mutex_;  // one job at a time
+  std::mutex mutex_;
+  std::condition_variable wake_, finished_;
+  std::vector<std::thread> workers_;
+  const std::function<void(int, int)>* fn_ = nullptr;
+  int tile_count_ = 0, helpers_ = 0, running_ = 0;
+  std::uint64_t generation_ = 0;
+  bool stop_ = false;
+  alignas(64) std::atomic<int> next_{0};
+  alignas(64) std::atomic<int> done_{0};
+  static thread_local bool inside_job_;
+};
+
+thread_local bool TilePool::inside_job_ = false;
+
+}  // namespace
+
+void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
+  if (tile_count <= 0) return;
+  TilePool::instance().run(tile_count, std::max(1, threads), fn, progress);
 }
 
 int resolve_threads(int requested) {

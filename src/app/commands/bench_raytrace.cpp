@@ -2,17 +2,19 @@
 // centers uniform in the cube [−1, 1]³ (seeded), radius 0.4·n^(−1/3) (so every n has the same
 // packing density, 3.4 % of the cube's volume: the same local structure, finer), seen from (0, 0, 3.5) toward the origin
 // through glFrustum(−0.45, 0.45, −0.45, 0.45, 1): 1024² eye rays, closest hit only.
-//   primary-10k-spheres        rays/s, threads 1 and all threads (tiles on std::thread)
+//   primary-10k-spheres        rays/s, threads 1 and all threads (tiles on the renderer's thread pool)
 //   peer-embree-primary-10k-spheres   Embree 3 rtcIntersect1, one thread, the same rays and spheres
 //   primary-1k-spheres / primary-1m-spheres   single thread, same rays: the cost growth with n
 //   peer-embree-primary-1k-spheres / -1m-spheres   the same for Embree, as a yardstick
-// Each figure is the best of 3 repetitions (the machine is shared); the note gives the spread.
+// Each figure is the best of 3 repetitions (5 for the thread comparison; the machine is shared);
+// the note gives the spread, and the thread row its wall and CPU times and the load average.
 // --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows. Repetitions of compared
 // configurations alternate (see bench_raytrace).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <thread>
 
@@ -56,24 +58,41 @@ double thread_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct Timing {
   double best_rays_per_second = 0, worst_rays_per_second = INFINITY;
   double best_cpu_ns_per_ray = INFINITY;  // CPU time summed over the workers
+  double best_wall_seconds = INFINITY, best_cpu_seconds = INFINITY;
+  int runs = 0;
   std::uint64_t hits = 0;
   void add(double rays, double seconds, double cpu_seconds = INFINITY) {
+    ++runs;
     best_rays_per_second = std::max(best_rays_per_second, rays / seconds);
     worst_rays_per_second = std::min(worst_rays_per_second, rays / seconds);
     best_cpu_ns_per_ray = std::min(best_cpu_ns_per_ray, 1e9 * cpu_seconds / rays);
+    best_wall_seconds = std::min(best_wall_seconds, seconds);
+    best_cpu_seconds = std::min(best_cpu_seconds, cpu_seconds);
   }
   std::string spread() const {
     char buf[128];
     if (std::isfinite(best_cpu_ns_per_ray))
-      std::snprintf(buf, sizeof buf, "spread %.1f%% over 3 runs; %.1f ns/ray of CPU time", 100 * (best_rays_per_second / worst_rays_per_second - 1),
-                    best_cpu_ns_per_ray);
+      std::snprintf(buf, sizeof buf, "spread %.1f%% over %d runs; %.1f ns/ray of CPU time", 100 * (best_rays_per_second / worst_rays_per_second - 1),
+                    runs, best_cpu_ns_per_ray);
     else
-      std::snprintf(buf, sizeof buf, "spread %.1f%% over 3 runs", 100 * (best_rays_per_second / worst_rays_per_second - 1));
+      std::snprintf(buf, sizeof buf, "spread %.1f%% over %d runs", 100 * (best_rays_per_second / worst_rays_per_second - 1), runs);
     return buf;
   }
+};
+
+// Per-worker counters, one cache line each (workers on neighbouring slots must not share one).
+struct alignas(64) WorkerSlot {
+  std::uint64_t hits = 0;
+  double cpu_seconds = 0;
 };
 
 template <typename F> double seconds_of(F&& f) {
@@ -82,15 +101,18 @@ template <typename F> double seconds_of(F&& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// One timed pass of closest-hit queries over the image, tiles on `threads` threads; counts hits.
-// Also returns, in *cpu_seconds, the CPU time all workers spent on tiles (each tile timed on its
-// own thread's clock): equal totals for 1 and N threads mean the parallel version does no extra
-// work, so its speed-up is N wherever N cores are free (the shared build machine rarely has them).
-double trace_image_once(const Scene& scene, const Accelerator& accel, int threads, std::uint64_t* hit_count, double* cpu_seconds = nullptr) {
+// One timed pass of closest-hit queries over the image, tiles on `threads` threads (the
+// renderer's pool, for_each_tile); counts hits. Also returns, in *cpu_seconds, the CPU time all
+// workers spent on tiles (each tile timed on its own thread's clock): equal totals for 1 and N
+// threads mean the parallel version does no extra work, so its speed-up is N wherever N cores are
+// free (the shared build machine rarely has them), and *process_cpu the process's CPU time over
+// the pass (the tiles plus whatever the pool costs besides).
+double trace_image_once(const Scene& scene, const Accelerator& accel, int threads, std::uint64_t* hit_count, double* cpu_seconds = nullptr,
+                        double* process_cpu = nullptr) {
   const RayCamera camera(scene.camera);
   const auto tiles = make_tiles(scene.camera.width, scene.camera.height, 32);
-  std::vector<std::uint64_t> hits(static_cast<std::size_t>(threads), 0);
-  std::vector<double> cpu(static_cast<std::size_t>(threads), 0.0);
+  std::vector<WorkerSlot> slots(static_cast<std::size_t>(threads));
+  const double process0 = process_cpu_seconds();
   const double s = seconds_of([&] {
     for_each_tile(static_cast<int>(tiles.size()), threads, [&](int t, int worker) {
       const double cpu0 = thread_cpu_seconds();
@@ -98,15 +120,17 @@ double trace_image_once(const Scene& scene, const Accelerator& accel, int thread
       std::uint64_t count = 0;
       for (int j = tile.y0; j < tile.y1; ++j)
         for (int i = tile.x0; i < tile.x1; ++i) count += accel.closest(camera.ray(i, j)).found();
-      hits[static_cast<std::size_t>(worker)] += count;
-      cpu[static_cast<std::size_t>(worker)] += thread_cpu_seconds() - cpu0;
+      WorkerSlot& slot = slots[static_cast<std::size_t>(worker)];
+      slot.hits += count;
+      slot.cpu_seconds += thread_cpu_seconds() - cpu0;
     });
   });
+  if (process_cpu) *process_cpu = process_cpu_seconds() - process0;
   *hit_count = 0;
-  for (auto c : hits) *hit_count += c;
+  for (const auto& slot : slots) *hit_count += slot.hits;
   if (cpu_seconds) {
     *cpu_seconds = 0;
-    for (double c : cpu) *cpu_seconds += c;
+    for (const auto& slot : slots) *cpu_seconds += slot.cpu_seconds;
   }
   return s;
 }
@@ -177,25 +201,35 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   std::vector<BenchResult> results;
   const int all = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int resolution = options.quick ? 256 : 1024;
-  char note[320];
+  char note[512];
 
   // Repetitions alternate between the configurations compared (1 vs all threads, 1k vs 1M
   // spheres), so that a change in the shared machine's load hits both sides of a ratio alike.
   const Scene scene = sphere_cloud(10000, resolution);
   const Accelerator accel(scene);
   Timing one, many;
-  for (int rep = 0; rep < 3; ++rep) {
+  double load_before[1] = {-1}, load_after[1] = {-1};
+  if (getloadavg(load_before, 1) != 1) load_before[0] = -1;
+  double process_cpu_many = INFINITY;
+  for (int rep = 0; rep < 5; ++rep) {
     double cpu = 0;
     const double wall = trace_image_once(scene, accel, 1, &one.hits, &cpu);
     one.add(pixels(scene), wall, cpu);
-    double cpu_many = 0;
-    const double wall_many = trace_image_once(scene, accel, all, &many.hits, &cpu_many);
+    double cpu_many = 0, process_cpu = 0;
+    const double wall_many = trace_image_once(scene, accel, all, &many.hits, &cpu_many, &process_cpu);
     many.add(pixels(scene), wall_many, cpu_many);
+    process_cpu_many = std::min(process_cpu_many, process_cpu);
   }
+  if (getloadavg(load_after, 1) != 1) load_after[0] = -1;
   std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
   results.push_back({"primary-10k-spheres", 1, one.best_rays_per_second, "rays/s", note});
-  std::snprintf(note, sizeof note, "%.2fx of 1 thread; CPU work per ray %.2fx that of 1 thread; %s", many.best_rays_per_second / one.best_rays_per_second,
-                many.best_cpu_ns_per_ray / one.best_cpu_ns_per_ray, many.spread().c_str());
+  // The speed-up is the ratio of the best wall times of the same run; the CPU times tell a busy
+  // machine (wall ratio low, CPU times equal) from poor scaling (CPU time grows with threads).
+  std::snprintf(note, sizeof note,
+                "%.2fx of 1 thread (best wall %.1f ms vs %.1f ms); CPU time %.1f ms on tiles, %.1f ms in the process (1 thread: %.1f ms); "
+                "1-min load %.2f before, %.2f after; %s",
+                one.best_wall_seconds / many.best_wall_seconds, 1e3 * many.best_wall_seconds, 1e3 * one.best_wall_seconds,
+                1e3 * many.best_cpu_seconds, 1e3 * process_cpu_many, 1e3 * one.best_cpu_seconds, load_before[0], load_after[0], many.spread().c_str());
   results.push_back({"primary-10k-spheres", all, many.best_rays_per_second, "rays/s", note});
 #ifdef CGLAB_HAVE_EMBREE
   const Timing embree = time_embree(scene);

@@ -11,6 +11,7 @@
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 #include "labs/particles/particles_lab.h"
+#include "labs/particles/splat_layer.h"
 
 namespace cglab {
 namespace {
@@ -122,6 +123,119 @@ TEST_F(particles_lab, ParticlesDebugGroupWrapsTheParticles) {
   EXPECT_EQ(std::count(g_groups.begin(), g_groups.end(), "particles"), 3);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   lab->teardown();
+}
+
+// The CPU splat layer (splat_layer.h) against the GL reference, per draw mode, on the same
+// simulated frames. They cannot agree bit for bit — the layer rasterises a line's fragments at pixel
+// centres where llvmpipe snaps vertices to its sub-pixel grid and applies its diamond-exit rule, so
+// on short segments some fragments move to a neighbouring pixel and take a colour from another
+// point of the alpha ramp (same fragment count on average, but lines come out a few per cent
+// brighter: measured +6.4 % here, +2.7 % at 1280×720 and 100,000 particles); points and billboards
+// agree to < 1 %. The additive sums commute, so the picture as a whole must agree: mean brightness
+// within 10 %, and under 6 % of the pixels differing by more than 48 in any channel (measured:
+// lines 4.1 %, points and billboards < 0.5 %). A frame one step later fails the second bound.
+struct Comparison {
+  double mean_a = 0, mean_b = 0, far_fraction = 0;
+};
+Comparison compare(const Image& a, const Image& b) {
+  Comparison c;
+  std::size_t far = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      int worst = 0;
+      for (int k = 0; k < 3; ++k) {
+        c.mean_a += a.at(x, y)[k], c.mean_b += b.at(x, y)[k];
+        worst = std::max(worst, std::abs(a.at(x, y)[k] - b.at(x, y)[k]));
+      }
+      if (worst > 48) ++far;
+    }
+  c.mean_a /= 3.0 * kW * kH, c.mean_b /= 3.0 * kW * kH;
+  c.far_fraction = static_cast<double>(far) / (kW * kH);
+  return c;
+}
+
+Image render_with(const std::string& renderer, const std::string& mode, int frames) {
+  auto lab = make_particles_lab();
+  lab->setup();
+  for (const std::string& s : {std::string("count=20000"), std::string("warmup=100"), std::string("draw=") + mode,
+                               std::string("renderer=") + renderer})
+    lab->controls().set(s);
+  Image image = run_frames(*lab, frames).image;
+  lab->teardown();
+  return image;
+}
+
+TEST_F(particles_lab, SplatLayerMatchesTheGlReference) {
+  for (const std::string mode : {"lines", "points", "billboards"}) {
+    const Image gl = render_with("gl", mode, 4), cpu = render_with("cpu", mode, 4);
+    const Comparison c = compare(gl, cpu);
+    EXPECT_GT(c.mean_a, 12.0) << mode << ": the particles must show";  // background alone ≈ 6
+    EXPECT_NEAR(c.mean_b / c.mean_a, 1.0, 0.10) << mode;
+    EXPECT_LT(c.far_fraction, 0.06) << mode;
+    // The same comparison tells frames one step apart from each other.
+    const Comparison shifted = compare(gl, render_with("cpu", mode, 5));
+    EXPECT_GT(shifted.far_fraction, 2 * c.far_fraction + 0.002) << mode;
+  }
+}
+
+TEST_F(particles_lab, AutoRendererSplatsAboveTheThreshold) {
+  auto lab = make_particles_lab();
+  lab->setup();
+  lab->controls().set("warmup=0");
+  lab->controls().set("count=" + std::to_string(ParticlesLab::kSplatAbove));
+  run_frames(*lab, 1);
+  EXPECT_NE(lab->status().find("gl primitives"), std::string::npos) << lab->status();
+  lab->controls().set("count=" + std::to_string(ParticlesLab::kSplatAbove + 1));
+  run_frames(*lab, 1);
+  EXPECT_NE(lab->status().find("cpu splat"), std::string::npos) << lab->status();
+  lab->controls().set("blend=false");  // the layer only adds: other blending goes to GL
+  run_frames(*lab, 1);
+  EXPECT_NE(lab->status().find("gl primitives"), std::string::npos) << lab->status();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  lab->teardown();
+}
+
+// The layer on its own: GL's rules for one segment and one point, and the depth test.
+TEST(splat_layer, OneFragmentPerColumnHalfOpenAndDepthTested) {
+  SplatLayer layer;
+  const int w = 64, h = 16;
+  layer.begin(w, h, Mat4d::identity());  // clip = world: x, y ∈ [−1, 1] span the layer
+  std::fill(layer.depth(), layer.depth() + w * h, 0xFFFFFFFFu);  // cleared depth: 1.0
+  particles::ParticleState s;
+  s.resize(1);
+  // From pixel x = 8.5 to x = 40.5 on row 4 (y = 4.5): columns 8 … 39, the end pixel excluded.
+  const auto to_clip_x = [&](double px) { return px / w * 2 - 1; };
+  const auto to_clip_y = [&](double py) { return py / h * 2 - 1; };
+  s.set_position(0, {to_clip_x(40.5), to_clip_y(4.5), 0});
+  const std::vector<float> tail{static_cast<float>(to_clip_x(8.5)), static_cast<float>(to_clip_y(4.5)), 0.f};
+  const std::vector<std::uint8_t> colors{255, 0, 0, 255, 255, 0, 0, 255};
+  layer.lines(tail, s, colors, 1.0f);
+  EXPECT_EQ(layer.fragments(), 32u);
+  const auto red = [&](int x, int y) { return layer.pixels()[4 * (y * w + x)]; };
+  EXPECT_EQ(red(8, 4), 255);
+  EXPECT_EQ(red(39, 4), 255);
+  EXPECT_EQ(red(40, 4), 0);
+  EXPECT_EQ(red(20, 3) + red(20, 5), 0);
+  // Depth in front of the segment (z = 0 is window depth 0.5) on the left half hides it there.
+  layer.begin(w, h, Mat4d::identity());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) layer.depth()[y * w + x] = x < 24 ? 0x40000000u : 0xFFFFFFFFu;
+  layer.lines(tail, s, colors, 1.0f);
+  EXPECT_EQ(layer.fragments(), 16u);  // columns 24 … 39
+  EXPECT_EQ(red(20, 4), 0);
+  // A 2-pixel point covers the 2 × 2 pixels whose centres are within ±1 of it; additive, saturating.
+  layer.begin(w, h, Mat4d::identity());
+  std::fill(layer.depth(), layer.depth() + w * h, 0xFFFFFFFFu);
+  s.set_position(0, {to_clip_x(10.0), to_clip_y(6.0), 0});
+  const std::vector<std::uint8_t> half_red{0, 0, 0, 0, 200, 0, 0, 128};
+  layer.points(s, half_red, 2.0f);
+  EXPECT_EQ(layer.fragments(), 4u);
+  EXPECT_EQ(red(9, 5), 100);  // round(200 · 128 / 255)
+  EXPECT_EQ(red(10, 6), 100);
+  EXPECT_EQ(red(11, 6), 0);
+  layer.points(s, half_red, 2.0f);
+  layer.points(s, half_red, 2.0f);
+  EXPECT_EQ(red(9, 5), 255);
 }
 
 TEST_F(particles_lab, DeclaresTheContractKeysAndTheActions) {

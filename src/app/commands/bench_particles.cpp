@@ -82,7 +82,7 @@ double median(std::vector<double> v) {
 }
 
 // The lab's frame time per draw mode (see the header comment).
-void lab_frames(bool quick, std::vector<BenchResult>& results) {
+void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
   constexpr int kWidth = 1280, kHeight = 720, kWarmUp = 20, kProfiled = 15;
   const int frames = quick ? 10 : 60;
   gl::HeadlessContext context(kWidth, kHeight);
@@ -91,6 +91,7 @@ void lab_frames(bool quick, std::vector<BenchResult>& results) {
     lab.setup();
     lab.controls().set("count=100000");
     lab.controls().set(std::string("draw=") + mode);
+    lab.controls().set("threads=" + std::to_string(threads));  // the step, the colours and the splat bands
     const auto frame = [&lab] {
       lab.update(1.0 / 60.0);
       glViewport(0, 0, kWidth, kHeight);
@@ -117,7 +118,7 @@ void lab_frames(bool quick, std::vector<BenchResult>& results) {
     char note[256];
     std::snprintf(note, sizeof note, "%.1f frames/s on %s; ms: step %.2f, scene %.2f, arrays %.2f, particles %.2f (cpu splat %.2f), legend %.2f",
                   1000.0 / median(ms), renderer, median(simulate), median(scene), median(fill), median(particles), median(splat), median(legend));
-    results.push_back({std::string("lab-frame-100k-") + mode, 1, median(ms), "ms", note});
+    results.push_back({std::string("lab-frame-100k-") + mode, threads, median(ms), "ms", note});
   }
 }
 
@@ -142,7 +143,7 @@ std::vector<BenchResult> bench_particles(const BenchOptions& options) {
   results.push_back({"triad-bandwidth", 1, triad1, "bytes/s", "STREAM triad, 24 bytes per element"});
   if (all > 1) results.push_back({"triad-bandwidth", all, triad_all, "bytes/s", "STREAM triad, 24 bytes per element"});
   results.push_back({"bytes-per-particle-step", 1, bytes, "bytes", "7 doubles + life read, 6 doubles + life written"});
-  lab_frames(options.quick, results);
+  lab_frames(options.quick, all, results);
   return results;
 }
 

@@ -318,20 +318,34 @@ void ParticlesLab::fill_colors() {
   const auto& s = system_->state();
   const std::size_t n = s.size();
   colors_.resize(8 * n);
-  const double life_max = std::max(1, system_->parameters().life_max);
-  for (std::size_t i = 0; i < n; ++i) {
-    Rgba c;
-    if (color_mode_ == kBySpeed) {
-      const double speed = std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]);
-      c = speed_color(speed / speed_scale_);
-    } else {
-      c = age_color(1.0 - s.life[i] / life_max);
+  // The scale sampled at kColorSteps + 1 points (|error| < 1/kColorSteps of the ramp, under one
+  // colour unit): a table look-up per particle instead of the ramp's search and rounding.
+  constexpr int kColorSteps = 1024;
+  if (color_table_.size() != kColorSteps + 1 || color_table_mode_ != color_mode_) {
+    color_table_.resize(kColorSteps + 1);
+    for (int k = 0; k <= kColorSteps; ++k) {
+      const double f = static_cast<double>(k) / kColorSteps;
+      color_table_[static_cast<std::size_t>(k)] = color_mode_ == kBySpeed ? speed_color(f) : age_color(f);
     }
-    unsigned char* out = &colors_[8 * i];
-    // The tail of a motion-blur segment fades out; the head is the particle itself.
-    out[0] = c.r, out[1] = c.g, out[2] = c.b, out[3] = static_cast<unsigned char>(c.a / 4);
-    out[4] = c.r, out[5] = c.g, out[6] = c.b, out[7] = c.a;
+    color_table_mode_ = color_mode_;
   }
+  const double life_max = std::max(1, system_->parameters().life_max);
+  const double speed_to_index = kColorSteps / speed_scale_;
+  const bool by_speed = color_mode_ == kBySpeed;
+  constexpr std::size_t kChunk = 16384;
+  draw_pool().run((n + kChunk - 1) / kChunk, [&](std::size_t chunk) {
+    for (std::size_t i = chunk * kChunk; i < std::min(n, (chunk + 1) * kChunk); ++i) {
+      const double f = by_speed ? std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i]) * speed_to_index
+                                : (1.0 - s.life[i] / life_max) * kColorSteps;
+      // NaN and beyond the top → the top, as the ramp clamps.
+      const int k = f >= 0 ? (f < kColorSteps ? static_cast<int>(f + 0.5) : kColorSteps) : (f < 0 ? 0 : kColorSteps);
+      const Rgba c = color_table_[static_cast<std::size_t>(k)];
+      unsigned char* out = &colors_[8 * i];
+      // The tail of a motion-blur segment fades out; the head is the particle itself.
+      out[0] = c.r, out[1] = c.g, out[2] = c.b, out[3] = static_cast<unsigned char>(c.a / 4);
+      out[4] = c.r, out[5] = c.g, out[6] = c.b, out[7] = c.a;
+    }
+  });
 }
 
 void ParticlesLab::draw_particles(const Mat4d& view, LapTimer& timer) {
@@ -424,6 +438,12 @@ void ParticlesLab::draw_particles(const Mat4d& view, LapTimer& timer) {
   timer.lap(&profile_.particles_ms);
 }
 
+particles::ThreadPool& ParticlesLab::draw_pool() {
+  const int wanted = threads_ > 0 ? threads_ : particles::ThreadPool::hardware_threads();
+  if (!draw_pool_ || draw_pool_->size() != wanted) draw_pool_ = std::make_unique<particles::ThreadPool>(wanted);
+  return *draw_pool_;
+}
+
 bool ParticlesLab::splatting() const {
   if (!blending_) return false;
   return renderer_ == kCpu || (renderer_ == kAuto && system_->state().size() > kSplatAbove);
@@ -445,13 +465,14 @@ void ParticlesLab::splat_particles(const Mat4d& view, LapTimer& timer) {
   const auto start = std::chrono::steady_clock::now();
   if (draw_mode_ == kBillboards) {
     const Vec3d right{view(0, 0), view(0, 1), view(0, 2)}, up{view(1, 0), view(1, 1), view(1, 2)};
-    splat_.sprites(s, colors_, right, up, billboard_size_, sprite_mips_);
+    splat_.sprites(s, colors_, right, up, billboard_size_, sprite_mips_, &draw_pool());
   } else if (draw_mode_ == kPoints) {
-    splat_.points(s, colors_, static_cast<float>(point_size_));
+    splat_.points(s, colors_, static_cast<float>(point_size_), &draw_pool());
   } else {
-    splat_.lines(previous_, s, colors_, static_cast<float>(point_size_) * 0.6f);
+    splat_.lines(previous_, s, colors_, static_cast<float>(point_size_) * 0.6f, &draw_pool());
   }
   profile_.splat_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  profile_.fragments = splat_.fragments();
   composite_layer();
   timer.lap(&profile_.particles_ms);
 }

@@ -17,6 +17,7 @@
 #include "curves/curve_walker.h"
 #include "gl/gl.h"
 #include "labs/lab.h"
+#include "labs/particles/color_scale.h"
 #include "labs/particles/splat_layer.h"
 #include "particles/particle_system.h"
 
@@ -46,6 +47,7 @@ class ParticlesLab final : public Lab {
     double fill_ms = 0;       // the particles' vertex and color arrays (CPU)
     double particles_ms = 0;  // upload and draw of the particles (GL, finished), splat included
     double splat_ms = 0;      // of which the CPU splat renderer's rasterisation (0 on the GL path)
+    std::size_t fragments = 0;  // fragments the splat layer drew (passing the depth test)
     double legend_ms = 0;     // legend bar and numbers (GL, finished)
   };
   void set_profiling(bool on) { profiling_ = on; }
@@ -134,12 +136,16 @@ class ParticlesLab final : public Lab {
   std::vector<float> previous_;   // 3 per particle: position before this frame's steps
   std::vector<float> lines_;      // 6 per particle: previous, current
   std::vector<unsigned char> colors_;  // 8 per particle: RGBA at both ends
+  std::vector<Rgba> color_table_;      // the colour scale of color_table_mode_, sampled
+  int color_table_mode_ = -1;
   std::vector<float> quads_;      // billboards: 4 corners × (xyz + uv)
   std::vector<unsigned char> quad_colors_;
   GLuint sprite_texture_ = 0;
   std::vector<Image> sprite_mips_;  // the sprite's mip chain, for the splat layer's billboards
   // The CPU splat renderer: its layer, the texture it is composited from, the tile quads.
   SplatLayer splat_;
+  std::unique_ptr<particles::ThreadPool> draw_pool_;  // colours and splat bands, `threads` workers
+  particles::ThreadPool& draw_pool();
   GLuint layer_texture_ = 0;
   int layer_w_ = 0, layer_h_ = 0;
   std::vector<float> tile_quads_;

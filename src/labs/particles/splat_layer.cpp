@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace cglab {
 
@@ -59,7 +60,7 @@ inline int times_alpha(int c, int a) {
   return (t + (t >> 8)) >> 8;
 }
 
-inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, int r, int g, int b, int a) {
+inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, int r, int g, int b, int a, std::size_t& count) {
   const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
   // GL_LESS against the 24-bit depth GL stored (the top 24 bits of the GL_UNSIGNED_INT readback).
   if (!(z24 < (depth_[i] >> 8))) return;
@@ -69,17 +70,18 @@ inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, int r, int g, 
   p[1] = static_cast<std::uint8_t>(std::min(255, p[1] + times_alpha(g, a)));
   p[2] = static_cast<std::uint8_t>(std::min(255, p[2] + times_alpha(b, a)));
   p[3] = static_cast<std::uint8_t>(std::min(255, p[3] + times_alpha(a, a)));
-  touched_[static_cast<std::size_t>((y >> 5) * tiles_x_ + (x >> 5))] = 1;
-  ++fragments_;
+  touched_[static_cast<std::size_t>((y / kTile) * tiles_x_ + x / kTile)] = 1;
+  ++count;
 }
 
 namespace {
 // Window depth z ∈ [0, 1] as GL's 24-bit fixed point; a colour channel 0…255 (x ≥ 0) rounded.
 inline std::uint32_t depth24(float z) { return static_cast<std::uint32_t>(std::clamp(z, 0.0f, 1.0f) * 16777215.0f + 0.5f); }
-inline int channel(float x) { return static_cast<int>(x + 0.5f); }
+inline int channel(float x) { return static_cast<int>(std::clamp(x, 0.0f, 255.0f) + 0.5f); }
 }  // namespace
 
-void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float width) {
+void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float width, Band band,
+                         std::size_t& count) {
   float t0, t1;
   if (!clip_segment(a, b, &t0, &t1)) return;
   const Vec4f p = lerp(a, b, t0), q = lerp(a, b, t1);
@@ -95,8 +97,10 @@ void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca,
   }
   // Non-antialiased wide lines: the width rounds to an integer ≥ 1 (as llvmpipe draws them).
   const float dx = x1 - x0, dy = y1 - y0, half = 0.5f * std::max(1.0f, std::round(width));
-  // One fragment per pixel centre along the major axis, the end pixel excluded (GL's half-open
-  // rule: a zero-length segment draws nothing); `half` either side along the minor axis.
+  // One fragment per pixel centre along the major axis, centres in [start, end): the end pixel is
+  // excluded (a zero-length segment draws nothing) and on average as many fragments are drawn as
+  // llvmpipe's diamond-exit rasteriser draws (measured over random short segments: equal to 0.1 %).
+  // `half` either side along the minor axis.
   const bool x_major = std::abs(dx) >= std::abs(dy);
   const float major0 = x_major ? x0 : y0, major1 = x_major ? x1 : y1, minor0 = x_major ? y0 : x0;
   const float dmajor = x_major ? dx : dy, dminor = x_major ? dy : dx;
@@ -105,10 +109,12 @@ void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca,
   int first, last;
   if (dmajor > 0) centre_range(major0, major1, major_n, &first, &last);
   else {
-    // Centres in (major1, major0]: the mirror image of the half-open range.
+    // Centres in (end, start]: the mirror image of the half-open range.
     first = std::max(0, static_cast<int>(std::floor(major1 - 0.5f)) + 1);
     last = std::min(major_n - 1, static_cast<int>(std::floor(major0 - 0.5f)));
   }
+  // Only the band's rows: along the major axis when it is y, per column when it is x.
+  if (!x_major) first = std::max(first, band.y0), last = std::min(last, band.y1 - 1);
   const float inv = 1.0f / dmajor;
   for (int i = first; i <= last; ++i) {
     const float t = std::clamp((static_cast<float>(i) + 0.5f - major0) * inv, 0.0f, 1.0f);
@@ -116,118 +122,185 @@ void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca,
     const float r = c0[0] + t * dc[0], g = c0[1] + t * dc[1], bl = c0[2] + t * dc[2], al = c0[3] + t * dc[3];
     int lo, hi;
     centre_range(m - half, m + half, minor_n, &lo, &hi);
+    if (x_major) lo = std::max(lo, band.y0), hi = std::min(hi, band.y1 - 1);
     const std::uint32_t z24 = depth24(z);
     const int ri = channel(r), gi = channel(g), bi = channel(bl), ai = channel(al);
     for (int j = lo; j <= hi; ++j) {
-      if (x_major) fragment(i, j, z24, ri, gi, bi, ai);
-      else fragment(j, i, z24, ri, gi, bi, ai);
+      if (x_major) fragment(i, j, z24, ri, gi, bi, ai, count);
+      else fragment(j, i, z24, ri, gi, bi, ai, count);
     }
   }
 }
 
+// Records carry a conservative row range [y_lo, y_hi]. One shorter than a tile is binned by the
+// tile holding its first row (row-major), so it can reach at most into the next tile row; the rest
+// ("spanning": long, or cut by the near plane) go to a last bin that every band visits. Bands clip
+// every record to their rows.
 void SplatLayer::sort_by_tile() {
-  const std::size_t n = records_.size(), bins = static_cast<std::size_t>(tiles_x_ * tiles_y_) + 1;  // + off-screen
+  const std::size_t n = records_.size(), tiles = static_cast<std::size_t>(tiles_x_ * tiles_y_), bins = tiles + 1;
   keys_.resize(n);
   bin_start_.assign(bins + 1, 0);
-  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
+  const float hw = 0.5f * static_cast<float>(width_);
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec4f& c = records_[i].a;
-    std::uint32_t key = static_cast<std::uint32_t>(bins - 1);
-    if (c.w > 0) {
-      const float x = (c.x / c.w + 1) * hw, y = (c.y / c.w + 1) * hh;
-      if (x >= 0 && y >= 0 && x < static_cast<float>(width_) && y < static_cast<float>(height_))
-        key = static_cast<std::uint32_t>((static_cast<int>(y) / kTile) * tiles_x_ + static_cast<int>(x) / kTile);
+    const Record& r = records_[i];
+    std::uint32_t key = static_cast<std::uint32_t>(tiles);
+    if (r.y_lo > r.y_hi) key = static_cast<std::uint32_t>(bins);  // nothing to draw: dropped
+    else if (r.y_hi - r.y_lo < kTile && r.a.w > 0) {
+      const int tx = std::clamp(static_cast<int>((r.a.x / r.a.w + 1) * hw) / kTile, 0, tiles_x_ - 1);
+      key = static_cast<std::uint32_t>((r.y_lo / kTile) * tiles_x_ + tx);
     }
     keys_[i] = key;
-    ++bin_start_[key + 1];
+    if (key < bins) ++bin_start_[key + 1];
   }
   for (std::size_t k = 1; k <= bins; ++k) bin_start_[k] += bin_start_[k - 1];
   // Scattered once (the stores stream), so that the rasterising pass reads them in order.
-  sorted_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) sorted_[bin_start_[keys_[i]]++] = records_[i];
+  sorted_.resize(bin_start_[bins]);
+  std::vector<std::uint32_t>& next = keys_scratch_;
+  next.assign(bin_start_.begin(), bin_start_.end());
+  for (std::size_t i = 0; i < n; ++i)
+    if (keys_[i] < bins) sorted_[next[keys_[i]]++] = records_[i];
 }
 
-void SplatLayer::lines(std::span<const float> tails, const particles::ParticleState& s, std::span<const std::uint8_t> colors, float width) {
+void SplatLayer::raster(particles::ThreadPool* pool, const std::function<void(const Record&, Band, std::size_t&)>& draw) {
+  sort_by_tile();
+  constexpr int kBandTiles = 2;  // tile rows per task
+  const std::size_t tasks = static_cast<std::size_t>((tiles_y_ + kBandTiles - 1) / kBandTiles);
+  const std::size_t spanning_begin = bin_start_[static_cast<std::size_t>(tiles_x_ * tiles_y_)], spanning_end = sorted_.size();
+  std::vector<std::size_t> counts(tasks, 0);
+  const auto band_task = [&](std::size_t t) {
+    const int ty0 = static_cast<int>(t) * kBandTiles, ty1 = std::min(tiles_y_, ty0 + kBandTiles);
+    const Band band{ty0 * kTile, std::min(height_, ty1 * kTile)};
+    std::size_t count = 0;
+    // Short records starting in the tile row above may reach into this band.
+    const std::size_t begin = bin_start_[static_cast<std::size_t>(std::max(0, ty0 - 1) * tiles_x_)];
+    const std::size_t end = bin_start_[static_cast<std::size_t>(ty1 * tiles_x_)];
+    for (std::size_t k = begin; k < end; ++k) {
+      const Record& r = sorted_[k];
+      if (r.y_hi >= band.y0 && r.y_lo < band.y1) draw(r, band, count);
+    }
+    for (std::size_t k = spanning_begin; k < spanning_end; ++k) {
+      const Record& r = sorted_[k];
+      if (r.y_hi >= band.y0 && r.y_lo < band.y1) draw(r, band, count);
+    }
+    counts[t] = count;
+  };
+  if (pool) pool->run(tasks, band_task);
+  else
+    for (std::size_t t = 0; t < tasks; ++t) band_task(t);
+  for (const std::size_t c : counts) fragments_ += c;
+}
+
+namespace {
+// Conservative pixel rows of [lo, hi] widened by `margin`, clamped to [0, n − 1].
+void row_range(float lo, float hi, float margin, int n, std::int32_t* first, std::int32_t* last) {
+  if (!(lo <= hi)) {  // NaN
+    *first = 1, *last = 0;
+    return;
+  }
+  *first = static_cast<std::int32_t>(std::max(0.0f, std::floor(lo - margin)));
+  *last = static_cast<std::int32_t>(std::min(static_cast<float>(n - 1), std::ceil(hi + margin)));
+}
+bool in_depth_range(const Vec4f& c) { return c.w > 0 && -c.w <= c.z && c.z <= c.w; }
+}  // namespace
+
+void SplatLayer::lines(std::span<const float> tails, const particles::ParticleState& s, std::span<const std::uint8_t> colors, float width,
+                       particles::ThreadPool* pool) {
   const std::size_t n = std::min({s.size(), tails.size() / 3, colors.size() / 8});
+  const float hh = 0.5f * static_cast<float>(height_), margin = 1 + std::round(width);
   records_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Record& r = records_[i];
     r.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
     r.b = transform(clip_, tails[3 * i], tails[3 * i + 1], tails[3 * i + 2]);
     std::copy_n(&colors[8 * i], 8, r.color);
+    if (in_depth_range(r.a) && in_depth_range(r.b)) {
+      const float ya = (r.a.y / r.a.w + 1) * hh, yb = (r.b.y / r.b.w + 1) * hh;
+      row_range(std::min(ya, yb), std::max(ya, yb), margin, height_, &r.y_lo, &r.y_hi);
+    } else {
+      r.y_lo = 0, r.y_hi = height_ - 1;  // clipped by the near or far plane: spanning
+    }
   }
-  sort_by_tile();
-  for (const Record& r : sorted_) {
-    segment(r.b, r.a, r.color, r.color + 4, width);
-  }
+  raster(pool, [&](const Record& r, Band band, std::size_t& count) { segment(r.b, r.a, r.color, r.color + 4, width, band, count); });
 }
 
-void SplatLayer::points(const particles::ParticleState& s, std::span<const std::uint8_t> colors, float size) {
+void SplatLayer::points(const particles::ParticleState& s, std::span<const std::uint8_t> colors, float size, particles::ThreadPool* pool) {
   const std::size_t n = std::min(s.size(), colors.size() / 8);
+  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_), half = 0.5f * std::max(1.0f, size);
   records_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Record& r = records_[i];
     r.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
     std::copy_n(&colors[8 * i], 8, r.color);
-  }
-  sort_by_tile();
-  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_), half = 0.5f * std::max(1.0f, size);
-  for (const Record& r : sorted_) {
-    const Vec4f& c = r.a;
     // A point is clipped by its vertex against the near and far planes; its square may overlap
     // the viewport's edges.
-    if (!(c.w > 0) || !(-c.w <= c.z && c.z <= c.w)) continue;
-    const float x = (c.x / c.w + 1) * hw, y = (c.y / c.w + 1) * hh, z = 0.5f * (c.z / c.w + 1);
+    if (in_depth_range(r.a)) {
+      const float y = (r.a.y / r.a.w + 1) * hh;
+      row_range(y, y, half + 1, height_, &r.y_lo, &r.y_hi);
+    } else {
+      r.y_lo = 1, r.y_hi = 0;
+    }
+  }
+  raster(pool, [&](const Record& r, Band band, std::size_t& count) {
+    const Vec4f& c = r.a;
+    const float x = (c.x / c.w + 1) * hw, y = (c.y / c.w + 1) * hh;
     int x_lo, x_hi, y_lo, y_hi;
     centre_range(x - half, x + half, width_, &x_lo, &x_hi);
     centre_range(y - half, y + half, height_, &y_lo, &y_hi);
+    y_lo = std::max(y_lo, band.y0), y_hi = std::min(y_hi, band.y1 - 1);
     const std::uint8_t* col = r.color + 4;
-    const std::uint32_t z24 = depth24(z);
+    const std::uint32_t z24 = depth24(0.5f * (c.z / c.w + 1));
     for (int py = y_lo; py <= y_hi; ++py)
-      for (int px = x_lo; px <= x_hi; ++px) fragment(px, py, z24, col[0], col[1], col[2], col[3]);
-  }
+      for (int px = x_lo; px <= x_hi; ++px) fragment(px, py, z24, col[0], col[1], col[2], col[3], count);
+  });
 }
 
 void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std::uint8_t> colors, const Vec3d& right, const Vec3d& up,
-                         double side, const std::vector<Image>& mips) {
+                         double side, const std::vector<Image>& mips, particles::ThreadPool* pool) {
   if (mips.empty()) return;
   const std::size_t n = std::min(s.size(), colors.size() / 8);
   const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
   // The corners are p ± r ± u: in clip space c ± R ± U, with R and U the images of the offsets.
+  // The quad faces the camera, so its corners share c.w (R.w = U.w = 0): it projects to a screen
+  // rectangle. Quads whose centre is outside the near or far plane are skipped.
   const Vec3f r(right * (side / 2)), u(up * (side / 2));
   const float* m = clip_.c.data();
-  const Vec4f R{m[0] * r.x + m[4] * r.y + m[8] * r.z, m[1] * r.x + m[5] * r.y + m[9] * r.z, m[2] * r.x + m[6] * r.y + m[10] * r.z,
-                m[3] * r.x + m[7] * r.y + m[11] * r.z};
-  const Vec4f U{m[0] * u.x + m[4] * u.y + m[8] * u.z, m[1] * u.x + m[5] * u.y + m[9] * u.z, m[2] * u.x + m[6] * u.y + m[10] * u.z,
-                m[3] * u.x + m[7] * u.y + m[11] * u.z};
+  const float Rx = m[0] * r.x + m[4] * r.y + m[8] * r.z, Uy = m[1] * u.x + m[5] * u.y + m[9] * u.z;
   const int base = mips.front().width;
   records_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Record& rec = records_[i];
     rec.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
     std::copy_n(&colors[8 * i], 8, rec.color);
+    if (in_depth_range(rec.a)) {
+      const float y = (rec.a.y / rec.a.w + 1) * hh, ey = std::abs(Uy) / rec.a.w * hh;
+      row_range(y - ey, y + ey, 1, height_, &rec.y_lo, &rec.y_hi);
+    } else {
+      rec.y_lo = 1, rec.y_hi = 0;
+    }
   }
-  sort_by_tile();
-  for (const Record& r : sorted_) {
-    const Vec4f& c = r.a;
-    // The quad faces the camera, so its corners share c.w (R.w = U.w = 0 for a view-aligned
-    // quad): it projects to a screen rectangle. Quads cut by the near or far plane are skipped.
+  raster(pool, [&](const Record& rec, Band band, std::size_t& count) {
+    const Vec4f& c = rec.a;
     const float w = c.w;
-    if (!(w > 0) || !(-w <= c.z && c.z <= w)) continue;
     const float x = (c.x / w + 1) * hw, y = (c.y / w + 1) * hh, z = 0.5f * (c.z / w + 1);
-    const float ex = std::abs(R.x) / w * hw, ey = std::abs(U.y) / w * hh;  // half sides in pixels
-    if (!(ex > 0 && ey > 0)) continue;
+    const float ex = std::abs(Rx) / w * hw, ey = std::abs(Uy) / w * hh;  // half sides in pixels
+    if (!(ex > 0 && ey > 0)) return;
     int x_lo, x_hi, y_lo, y_hi;
     centre_range(x - ex, x + ex, width_, &x_lo, &x_hi);
     centre_range(y - ey, y + ey, height_, &y_lo, &y_hi);
-    if (x_lo > x_hi || y_lo > y_hi) continue;
+    y_lo = std::max(y_lo, band.y0), y_hi = std::min(y_hi, band.y1 - 1);
+    if (x_lo > x_hi || y_lo > y_hi) return;
     // GL_LINEAR_MIPMAP_NEAREST: level ≈ round(log2(texels per pixel)), bilinear within it.
     const float rho = static_cast<float>(base) / (2 * std::min(ex, ey));
     const int level = rho <= 1 ? 0 : std::min(static_cast<int>(mips.size()) - 1, static_cast<int>(std::ceil(std::log2(rho) + 0.5f)) - 1);
     const Image& tex = mips[static_cast<std::size_t>(level)];
     const int tw = tex.width, th = tex.height;
     const std::uint32_t z24 = depth24(z);
-    const std::uint8_t* col = r.color + 4;
+    const std::uint8_t* col = rec.color + 4;
+    // GL_REPEAT wrap; texture row 0 is the image's bottom row (gl::upload_texture flips).
+    const auto alpha = [&](int tu, int tv) {
+      tu = ((tu % tw) + tw) % tw, tv = ((tv % th) + th) % th;
+      return static_cast<float>(tex.at(tu, th - 1 - tv)[3]);
+    };
     for (int py = y_lo; py <= y_hi; ++py) {
       const float v = (static_cast<float>(py) + 0.5f - (y - ey)) / (2 * ey) * static_cast<float>(th) - 0.5f;
       const int v0 = static_cast<int>(std::floor(v));
@@ -236,17 +309,12 @@ void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std:
         const float uu = (static_cast<float>(px) + 0.5f - (x - ex)) / (2 * ex) * static_cast<float>(tw) - 0.5f;
         const int u0 = static_cast<int>(std::floor(uu));
         const float fu = uu - static_cast<float>(u0);
-        // GL_REPEAT wrap; texture row 0 is the image's bottom row (gl::upload_texture flips).
-        auto alpha = [&](int tu, int tv) {
-          tu = ((tu % tw) + tw) % tw, tv = ((tv % th) + th) % th;
-          return static_cast<float>(tex.at(tu, th - 1 - tv)[3]);
-        };
         const float t = (1 - fv) * ((1 - fu) * alpha(u0, v0) + fu * alpha(u0 + 1, v0)) + fv * ((1 - fu) * alpha(u0, v0 + 1) + fu * alpha(u0 + 1, v0 + 1));
         // GL_MODULATE with a white sprite: colour unchanged, alpha · texel alpha.
-        fragment(px, py, z24, col[0], col[1], col[2], channel(static_cast<float>(col[3]) * t * (1.0f / 255.0f)));
+        fragment(px, py, z24, col[0], col[1], col[2], channel(static_cast<float>(col[3]) * t * (1.0f / 255.0f)), count);
       }
     }
-  }
+  });
 }
 
 std::vector<Image> mip_chain(const Image& base) {

@@ -4,7 +4,7 @@
 // 100,000 particles that alone is 20–70 ms a frame. The particles are tiny (a segment of a few
 // pixels, a 2×2 point, a 3-pixel sprite), so the lab draws them itself instead:
 //   1. GL draws the scene (obstacles, markers, grid) as before;
-//   2. the lab reads GL's depth buffer back (depth() — one glReadPixels, GL_DEPTH_STENCIL);
+//   2. the lab reads GL's depth buffer back (depth() — one glReadPixels, GL_UNSIGNED_INT);
 //   3. this class projects every particle with the same modelview·projection GL uses, clips it,
 //      and rasterises it into an RGBA8 layer with GL's rules for that primitive (a line's one
 //      fragment per major-axis pixel centre, a point's square, a billboard's screen rectangle with
@@ -20,12 +20,14 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
 #include "core/image.h"
 #include "core/math/mat.h"
 #include "particles/particle_state.h"
+#include "particles/thread_pool.h"
 
 namespace cglab {
 
@@ -36,19 +38,22 @@ class SplatLayer {
   // Starts a frame: width × height pixels (row 0 at the bottom, as GL's), the world-to-clip matrix
   // (projection · modelview). Clears the layer; depth() must then be filled before drawing.
   void begin(int width, int height, const Mat4d& clip_from_world);
-  // GL_DEPTH_STENCIL / GL_UNSIGNED_INT_24_8 values (depth in the top 24 bits), width × height.
+  // glReadPixels(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT) values (24-bit depth in the top bits).
   std::uint32_t* depth() { return depth_.data(); }
 
   // Motion-blurred segments from tails[3i..3i+2] to the particle's position, colours[8i..8i+3] at
   // the tail and [8i+4..8i+7] at the head, `width` pixels wide (as glLineWidth, not smoothed).
-  void lines(std::span<const float> tails, const particles::ParticleState& state, std::span<const std::uint8_t> colors, float width);
+  // With a pool, horizontal bands of the layer are rasterised in parallel (each pixel belongs to
+  // one band, and saturating additions commute, so the layer does not depend on the split).
+  void lines(std::span<const float> tails, const particles::ParticleState& state, std::span<const std::uint8_t> colors, float width,
+             particles::ThreadPool* pool = nullptr);
   // Square points of side `size` pixels (as glPointSize) at the particles, the head colours.
-  void points(const particles::ParticleState& state, std::span<const std::uint8_t> colors, float size);
+  void points(const particles::ParticleState& state, std::span<const std::uint8_t> colors, float size, particles::ThreadPool* pool = nullptr);
   // View-aligned square billboards of side `side` world units textured with `sprite` (RGBA, its
   // mip chain as glGenerateMipmap makes it, sampled as GL_LINEAR_MIPMAP_NEAREST with GL_REPEAT,
   // modulating the head colour); right and up are the camera's axes in the world.
   void sprites(const particles::ParticleState& state, std::span<const std::uint8_t> colors, const Vec3d& right, const Vec3d& up,
-               double side, const std::vector<Image>& sprite_mips);
+               double side, const std::vector<Image>& sprite_mips, particles::ThreadPool* pool = nullptr);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -62,16 +67,25 @@ class SplatLayer {
 
  private:
   // One fragment at pixel (x, y) with 24-bit window depth z24 and colour (r, g, b, a) in 0…255.
-  void fragment(int x, int y, std::uint32_t z24, int r, int g, int b, int a);
-  void segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float width);
-  // A particle projected to clip space (b: the tail of a segment), with its colours.
+  // A band of rows [y0, y1) that one task owns.
+  struct Band {
+    int y0, y1;
+  };
+  void fragment(int x, int y, std::uint32_t z24, int r, int g, int b, int a, std::size_t& count);
+  void segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float width, Band band, std::size_t& count);
+  // A particle projected to clip space (b: the tail of a segment), with its colours and the rows
+  // it may touch (y_lo > y_hi: none).
   struct Record {
     Vec4f a, b;
+    std::int32_t y_lo, y_hi;
     std::uint8_t color[8];
   };
-  // Orders records_ by the screen tile of their clip position `a` (a counting sort into sorted_),
-  // so that rasterising them in that order touches the layer and the depth tile by tile instead
-  // of at random — on a 100,000-particle frame the difference between cache hits and misses.
+  // Sorts the records and calls draw(record, band, fragment count) for each band's records.
+  void raster(particles::ThreadPool* pool, const std::function<void(const Record&, Band, std::size_t&)>& draw);
+  // Orders records_ by screen tile (a counting sort into sorted_), so that rasterising them in that
+  // order touches the layer and the depth tile by tile instead of at random — on a 100,000-particle
+  // frame the difference between cache hits and misses — and so that each band's records are one
+  // contiguous run.
   void sort_by_tile();
 
   int width_ = 0, height_ = 0, tiles_x_ = 0, tiles_y_ = 0;
@@ -80,7 +94,7 @@ class SplatLayer {
   std::vector<std::uint32_t> depth_;
   std::vector<std::uint8_t> touched_;
   std::vector<Record> records_, sorted_;
-  std::vector<std::uint32_t> keys_, bin_start_;
+  std::vector<std::uint32_t> keys_, keys_scratch_, bin_start_;
   std::size_t fragments_ = 0;
 };
 

@@ -106,18 +106,21 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
       ms.push_back(1000.0 * seconds_since(start));
     }
     lab.set_profiling(true);
-    std::vector<double> simulate, scene, fill, particles, splat, legend;
+    std::vector<double> simulate, scene, fill, particles, splat, legend, fragments;
     for (int i = 0; i < (quick ? 3 : kProfiled); ++i) {
       frame();
       const auto& p = lab.profile();
       simulate.push_back(p.simulate_ms), scene.push_back(p.scene_ms), fill.push_back(p.fill_ms);
       particles.push_back(p.particles_ms), splat.push_back(p.splat_ms), legend.push_back(p.legend_ms);
+      fragments.push_back(double(p.fragments));
     }
     const char* renderer = lab.status().find("cpu splat") != std::string::npos ? "cpu splat layer" : "gl primitives";
     lab.teardown();
-    char note[256];
-    std::snprintf(note, sizeof note, "%.1f frames/s on %s; ms: step %.2f, scene %.2f, arrays %.2f, particles %.2f (cpu splat %.2f), legend %.2f",
-                  1000.0 / median(ms), renderer, median(simulate), median(scene), median(fill), median(particles), median(splat), median(legend));
+    char note[320];
+    std::snprintf(note, sizeof note,
+                  "%.1f frames/s on %s; ms: step %.2f, scene %.2f, arrays %.2f, particles %.2f (cpu splat %.2f, %.0f fragments), legend %.2f",
+                  1000.0 / median(ms), renderer, median(simulate), median(scene), median(fill), median(particles), median(splat),
+                  median(fragments), median(legend));
     results.push_back({std::string("lab-frame-100k-") + mode, threads, median(ms), "ms", note});
   }
 }

@@ -3,7 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace cglab {
 
@@ -60,18 +65,26 @@ inline int times_alpha(int c, int a) {
   return (t + (t >> 8)) >> 8;
 }
 
-inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, int r, int g, int b, int a, std::size_t& count) {
-  const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
-  // GL_LESS against the 24-bit depth GL stored (the top 24 bits of the GL_UNSIGNED_INT readback).
-  if (!(z24 < (depth_[i] >> 8))) return;
-  // glBlendFunc(GL_SRC_ALPHA, GL_ONE) on RGBA8: dst + round(src·alpha), saturating.
-  std::uint8_t* p = &rgba_[4 * i];
-  p[0] = static_cast<std::uint8_t>(std::min(255, p[0] + times_alpha(r, a)));
-  p[1] = static_cast<std::uint8_t>(std::min(255, p[1] + times_alpha(g, a)));
-  p[2] = static_cast<std::uint8_t>(std::min(255, p[2] + times_alpha(b, a)));
-  p[3] = static_cast<std::uint8_t>(std::min(255, p[3] + times_alpha(a, a)));
-  touched_[static_cast<std::size_t>((y / kTile) * tiles_x_ + x / kTile)] = 1;
-  ++count;
+// What one fragment adds under glBlendFunc(GL_SRC_ALPHA, GL_ONE): round(channel·alpha) for R, G,
+// B and A, packed little-endian as the layer stores them.
+inline std::uint32_t premultiplied(int r, int g, int b, int a) {
+  return static_cast<std::uint32_t>(times_alpha(r, a)) | static_cast<std::uint32_t>(times_alpha(g, a)) << 8 |
+         static_cast<std::uint32_t>(times_alpha(b, a)) << 16 | static_cast<std::uint32_t>(times_alpha(a, a)) << 24;
+}
+
+// The four bytes at p plus `add`, each saturating at 255 (RGBA8 blending).
+inline void add_saturated(std::uint8_t* p, std::uint32_t add) {
+  std::uint32_t dst;
+  std::memcpy(&dst, p, 4);
+#if defined(__SSE2__)
+  dst = static_cast<std::uint32_t>(_mm_cvtsi128_si32(
+      _mm_adds_epu8(_mm_cvtsi32_si128(static_cast<int>(dst)), _mm_cvtsi32_si128(static_cast<int>(add)))));
+#else
+  std::uint32_t sum = 0;
+  for (int k = 0; k < 32; k += 8) sum |= std::min(255u, ((dst >> k) & 255u) + ((add >> k) & 255u)) << k;
+  dst = sum;
+#endif
+  std::memcpy(p, &dst, 4);
 }
 
 namespace {
@@ -80,29 +93,48 @@ inline std::uint32_t depth24(float z) { return static_cast<std::uint32_t>(std::c
 inline int channel(float x) { return static_cast<int>(std::clamp(x, 0.0f, 255.0f) + 0.5f); }
 }  // namespace
 
+inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, std::uint32_t color, std::size_t& count) {
+  const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
+  // GL_LESS against the 24-bit depth GL stored (the top 24 bits of the GL_UNSIGNED_INT readback).
+  if (!(z24 < (depth_[i] >> 8))) return;
+  add_saturated(&rgba_[4 * i], color);
+  // Written only when it changes: bands on the two sides of a cache line of touched_ run on
+  // different threads, and a store per fragment would bounce that line between their cores.
+  std::uint8_t& touched = touched_[static_cast<std::size_t>((y / kTile) * tiles_x_ + x / kTile)];
+  if (!touched) touched = 1;
+  ++count;
+}
+
+
+SplatLayer::Color4 SplatLayer::color4(const std::uint8_t* c) {
+  return Color4{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), static_cast<float>(c[3])};
+}
+
 void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float width, Band band,
                          std::size_t& count) {
   float t0, t1;
   if (!clip_segment(a, b, &t0, &t1)) return;
   const Vec4f p = lerp(a, b, t0), q = lerp(a, b, t1);
-  // Window coordinates (glViewport(0, 0, width, height), glDepthRange(0, 1)).
-  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
-  const float x0 = (p.x / p.w + 1) * hw, y0 = (p.y / p.w + 1) * hh, z0 = 0.5f * (p.z / p.w + 1);
-  const float x1 = (q.x / q.w + 1) * hw, y1 = (q.y / q.w + 1) * hh, z1 = 0.5f * (q.z / q.w + 1);
-  float c0[4], dc[4];
-  for (int k = 0; k < 4; ++k) {
-    const float from = ca[k], to = cb[k];
-    c0[k] = from + t0 * (to - from);
-    dc[k] = from + t1 * (to - from) - c0[k];
-  }
+  const Color4 from = color4(ca), to = color4(cb);
+  window_segment(window(p), window(q), from + t0 * (to - from), from + t1 * (to - from), width, band, count);
+}
+
+Vec3f SplatLayer::window(const Vec4f& c) const {
+  // glViewport(0, 0, width, height), glDepthRange(0, 1).
+  const float inverse_w = 1.0f / c.w;
+  return {(c.x * inverse_w + 1) * (0.5f * static_cast<float>(width_)), (c.y * inverse_w + 1) * (0.5f * static_cast<float>(height_)),
+          0.5f * (c.z * inverse_w + 1)};
+}
+
+void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color4 c1, float width, Band band, std::size_t& count) {
   // Non-antialiased wide lines: the width rounds to an integer ≥ 1 (as llvmpipe draws them).
-  const float dx = x1 - x0, dy = y1 - y0, half = 0.5f * std::max(1.0f, std::round(width));
+  const float dx = q.x - p.x, dy = q.y - p.y, half = 0.5f * std::max(1.0f, std::round(width));
   // One fragment per pixel centre along the major axis, centres in [start, end): the end pixel is
   // excluded (a zero-length segment draws nothing) and on average as many fragments are drawn as
   // llvmpipe's diamond-exit rasteriser draws (measured over random short segments: equal to 0.1 %).
   // `half` either side along the minor axis.
   const bool x_major = std::abs(dx) >= std::abs(dy);
-  const float major0 = x_major ? x0 : y0, major1 = x_major ? x1 : y1, minor0 = x_major ? y0 : x0;
+  const float major0 = x_major ? p.x : p.y, major1 = x_major ? q.x : q.y, minor0 = x_major ? p.y : p.x;
   const float dmajor = x_major ? dx : dy, dminor = x_major ? dy : dx;
   if (dmajor == 0) return;
   const int major_n = x_major ? width_ : height_, minor_n = x_major ? height_ : width_;
@@ -115,19 +147,26 @@ void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca,
   }
   // Only the band's rows: along the major axis when it is y, per column when it is x.
   if (!x_major) first = std::max(first, band.y0), last = std::min(last, band.y1 - 1);
-  const float inv = 1.0f / dmajor;
-  for (int i = first; i <= last; ++i) {
-    const float t = std::clamp((static_cast<float>(i) + 0.5f - major0) * inv, 0.0f, 1.0f);
-    const float m = minor0 + t * dminor, z = z0 + t * (z1 - z0);
-    const float r = c0[0] + t * dc[0], g = c0[1] + t * dc[1], bl = c0[2] + t * dc[2], al = c0[3] + t * dc[3];
-    int lo, hi;
-    centre_range(m - half, m + half, minor_n, &lo, &hi);
-    if (x_major) lo = std::max(lo, band.y0), hi = std::min(hi, band.y1 - 1);
-    const std::uint32_t z24 = depth24(z);
-    const int ri = channel(r), gi = channel(g), bi = channel(bl), ai = channel(al);
+  if (first > last) return;
+  // Every attribute is linear along the major axis: evaluated at the first centre, then stepped.
+  // (Centres lie in [start, end), so t stays in [0, 1] up to rounding, which the clamps absorb.)
+  const float inverse = 1.0f / dmajor, t = (static_cast<float>(first) + 0.5f - major0) * inverse;
+  const float minor_step = dminor * inverse, depth_step = (q.z - p.z) * inverse;
+  float minor = minor0 + t * dminor - half, depth = p.z + t * (q.z - p.z);  // minor: the low edge
+  const Color4 color_step = (c1 - c0) * inverse;
+  Color4 color = c0 + t * (c1 - c0);
+  const int lo_limit = x_major ? band.y0 : 0, hi_limit = x_major ? band.y1 - 1 : minor_n - 1;
+  const int span = static_cast<int>(2 * half);  // pixels across: centres in [m − half, m + half)
+  for (int i = first; i <= last; ++i, minor += minor_step, depth += depth_step, color += color_step) {
+    // The first centre j + 0.5 ≥ minor, i.e. j = ⌈minor − 0.5⌉; `span` centres from there.
+    const int j0 = static_cast<int>(std::ceil(minor - 0.5f));
+    const int lo = std::max(j0, lo_limit), hi = std::min(j0 + span - 1, hi_limit);
+    if (lo > hi) continue;
+    const std::uint32_t packed = premultiplied(channel(color[0]), channel(color[1]), channel(color[2]), channel(color[3]));
+    const std::uint32_t z24 = depth24(depth);
     for (int j = lo; j <= hi; ++j) {
-      if (x_major) fragment(i, j, z24, ri, gi, bi, ai, count);
-      else fragment(j, i, z24, ri, gi, bi, ai, count);
+      if (x_major) fragment(i, j, z24, packed, count);
+      else fragment(j, i, z24, packed, count);
     }
   }
 }
@@ -146,7 +185,8 @@ void SplatLayer::sort_by_tile() {
     std::uint32_t key = static_cast<std::uint32_t>(tiles);
     if (r.y_lo > r.y_hi) key = static_cast<std::uint32_t>(bins);  // nothing to draw: dropped
     else if (r.y_hi - r.y_lo < kTile && r.a.w > 0) {
-      const int tx = std::clamp(static_cast<int>((r.a.x / r.a.w + 1) * hw) / kTile, 0, tiles_x_ - 1);
+      const float x = r.window ? r.a.x : (r.a.x / r.a.w + 1) * hw;
+      const int tx = std::clamp(static_cast<int>(x) / kTile, 0, tiles_x_ - 1);
       key = static_cast<std::uint32_t>((r.y_lo / kTile) * tiles_x_ + tx);
     }
     keys_[i] = key;
@@ -206,21 +246,37 @@ bool in_depth_range(const Vec4f& c) { return c.w > 0 && -c.w <= c.z && c.z <= c.
 void SplatLayer::lines(std::span<const float> tails, const particles::ParticleState& s, std::span<const std::uint8_t> colors, float width,
                        particles::ThreadPool* pool) {
   const std::size_t n = std::min({s.size(), tails.size() / 3, colors.size() / 8});
-  const float hh = 0.5f * static_cast<float>(height_), margin = 1 + std::round(width);
+  const float margin = 1 + std::round(width);
   records_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    Record& r = records_[i];
-    r.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
-    r.b = transform(clip_, tails[3 * i], tails[3 * i + 1], tails[3 * i + 2]);
-    std::copy_n(&colors[8 * i], 8, r.color);
-    if (in_depth_range(r.a) && in_depth_range(r.b)) {
-      const float ya = (r.a.y / r.a.w + 1) * hh, yb = (r.b.y / r.b.w + 1) * hh;
-      row_range(std::min(ya, yb), std::max(ya, yb), margin, height_, &r.y_lo, &r.y_hi);
-    } else {
-      r.y_lo = 0, r.y_hi = height_ - 1;  // clipped by the near or far plane: spanning
+  // Projected in parallel chunks (each record is its own); most segments lie between the near and
+  // far planes and are kept in window coordinates, so the rasteriser neither clips nor divides.
+  constexpr std::size_t kChunk = 8192;
+  const auto project = [&](std::size_t chunk) {
+    for (std::size_t i = chunk * kChunk; i < std::min(n, (chunk + 1) * kChunk); ++i) {
+      Record& r = records_[i];
+      r.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
+      r.b = transform(clip_, tails[3 * i], tails[3 * i + 1], tails[3 * i + 2]);
+      std::copy_n(&colors[8 * i], 8, r.color);
+      r.window = in_depth_range(r.a) && in_depth_range(r.b);
+      if (r.window) {
+        const Vec3f a = window(r.a), b = window(r.b);
+        r.a = {a.x, a.y, a.z, 1}, r.b = {b.x, b.y, b.z, 1};
+        row_range(std::min(a.y, b.y), std::max(a.y, b.y), margin, height_, &r.y_lo, &r.y_hi);
+      } else {
+        r.y_lo = 0, r.y_hi = height_ - 1;  // clipped by the near or far plane: spanning
+      }
     }
-  }
-  raster(pool, [&](const Record& r, Band band, std::size_t& count) { segment(r.b, r.a, r.color, r.color + 4, width, band, count); });
+  };
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  if (pool) pool->run(chunks, project);
+  else
+    for (std::size_t c = 0; c < chunks; ++c) project(c);
+  raster(pool, [&](const Record& r, Band band, std::size_t& count) {
+    if (r.window)
+      window_segment({r.b.x, r.b.y, r.b.z}, {r.a.x, r.a.y, r.a.z}, color4(r.color), color4(r.color + 4), width, band, count);
+    else
+      segment(r.b, r.a, r.color, r.color + 4, width, band, count);
+  });
 }
 
 void SplatLayer::points(const particles::ParticleState& s, std::span<const std::uint8_t> colors, float size, particles::ThreadPool* pool) {
@@ -249,8 +305,9 @@ void SplatLayer::points(const particles::ParticleState& s, std::span<const std::
     y_lo = std::max(y_lo, band.y0), y_hi = std::min(y_hi, band.y1 - 1);
     const std::uint8_t* col = r.color + 4;
     const std::uint32_t z24 = depth24(0.5f * (c.z / c.w + 1));
+    const std::uint32_t packed = premultiplied(col[0], col[1], col[2], col[3]);
     for (int py = y_lo; py <= y_hi; ++py)
-      for (int px = x_lo; px <= x_hi; ++px) fragment(px, py, z24, col[0], col[1], col[2], col[3], count);
+      for (int px = x_lo; px <= x_hi; ++px) fragment(px, py, z24, packed, count);
   });
 }
 
@@ -311,7 +368,7 @@ void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std:
         const float fu = uu - static_cast<float>(u0);
         const float t = (1 - fv) * ((1 - fu) * alpha(u0, v0) + fu * alpha(u0 + 1, v0)) + fv * ((1 - fu) * alpha(u0, v0 + 1) + fu * alpha(u0 + 1, v0 + 1));
         // GL_MODULATE with a white sprite: colour unchanged, alpha · texel alpha.
-        fragment(px, py, z24, col[0], col[1], col[2], channel(static_cast<float>(col[3]) * t * (1.0f / 255.0f)), count);
+        fragment(px, py, z24, premultiplied(col[0], col[1], col[2], channel(static_cast<float>(col[3]) * t * (1.0f / 255.0f))), count);
       }
     }
   });

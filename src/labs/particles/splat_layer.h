@@ -66,19 +66,27 @@ class SplatLayer {
   std::size_t fragments() const { return fragments_; }
 
  private:
-  // One fragment at pixel (x, y) with 24-bit window depth z24 and colour (r, g, b, a) in 0…255.
   // A band of rows [y0, y1) that one task owns.
   struct Band {
     int y0, y1;
   };
-  void fragment(int x, int y, std::uint32_t z24, int r, int g, int b, int a, std::size_t& count);
+  // R, G, B, A as floats 0…255 in one vector (GCC/clang vector extension).
+  using Color4 = float __attribute__((vector_size(16)));
+  // `color` is what the fragment adds: round(channel·alpha) for R, G, B, A, packed little-endian.
+  void fragment(int x, int y, std::uint32_t z24, std::uint32_t color, std::size_t& count);
+  // A segment in clip space: clipped to the view volume, then window_segment.
   void segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float width, Band band, std::size_t& count);
+  // A segment in window coordinates (x, y in pixels, z in [0, 1]) with colours at its two ends.
+  void window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color4 c1, float width, Band band, std::size_t& count);
+  Vec3f window(const Vec4f& clip) const;
+  static Color4 color4(const std::uint8_t* rgba);
   // A particle projected to clip space (b: the tail of a segment), with its colours and the rows
   // it may touch (y_lo > y_hi: none).
   struct Record {
-    Vec4f a, b;
+    Vec4f a, b;  // clip coordinates; with `window`, window coordinates (x, y, z, 1)
     std::int32_t y_lo, y_hi;
     std::uint8_t color[8];
+    bool window = false;  // projected already: within the near and far planes, nothing to clip
   };
   // Sorts the records and calls draw(record, band, fragment count) for each band's records.
   void raster(particles::ThreadPool* pool, const std::function<void(const Record&, Band, std::size_t&)>& draw);

@@ -87,6 +87,25 @@ inline void add_saturated(std::uint8_t* p, std::uint32_t add) {
   std::memcpy(p, &dst, 4);
 }
 
+// premultiplied() from interpolated float channels, four lanes at once: round(c · a/255) with c
+// and a clamped to 0…255 (as channel() then times_alpha() would round them, up to a unit where the
+// float product falls within rounding of a half).
+inline std::uint32_t premultiplied(SplatLayer::Color4 c) {
+  using Color4 = SplatLayer::Color4;
+  const Color4 zero{}, top = zero + 255.0f;
+  c = c < zero ? zero : c;  // vector selects: NaN stays and is caught below
+  c = c > top ? top : c;
+  const Color4 product = c * (c[3] * (1.0f / 255.0f)) + 0.5f;
+#if defined(__SSE2__)
+  const __m128i lanes = _mm_cvttps_epi32(__m128(product));  // 0 … 255 (NaN → 0x80000000, saturates to 0)
+  return static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(lanes, lanes), lanes)));
+#else
+  std::uint32_t packed = 0;
+  for (int k = 0; k < 4; ++k) packed |= static_cast<std::uint32_t>(product[k] >= 0 ? static_cast<int>(product[k]) : 0) << (8 * k);
+  return packed;
+#endif
+}
+
 namespace {
 // Window depth z ∈ [0, 1] as GL's 24-bit fixed point; a colour channel 0…255 (x ≥ 0) rounded.
 inline std::uint32_t depth24(float z) { return static_cast<std::uint32_t>(std::clamp(z, 0.0f, 1.0f) * 16777215.0f + 0.5f); }
@@ -100,23 +119,27 @@ inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, std::uint32_t 
   add_saturated(&rgba_[4 * i], color);
   // Written only when it changes: bands on the two sides of a cache line of touched_ run on
   // different threads, and a store per fragment would bounce that line between their cores.
-  std::uint8_t& touched = touched_[static_cast<std::size_t>((y / kTile) * tiles_x_ + x / kTile)];
+  // (x, y ≥ 0: unsigned shifts rather than signed divisions.)
+  std::uint8_t& touched = touched_[(static_cast<std::size_t>(y) / kTile) * static_cast<std::size_t>(tiles_x_) + static_cast<std::size_t>(x) / kTile];
   if (!touched) touched = 1;
   ++count;
 }
 
 
 SplatLayer::Color4 SplatLayer::color4(const std::uint8_t* c) {
-  return Color4{static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]), static_cast<float>(c[3])};
+  using Bytes = std::uint8_t __attribute__((vector_size(4)));
+  Bytes bytes;
+  std::memcpy(&bytes, c, 4);
+  return __builtin_convertvector(bytes, Color4);
 }
 
-void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float width, Band band,
+void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float half, Band band,
                          std::size_t& count) {
   float t0, t1;
   if (!clip_segment(a, b, &t0, &t1)) return;
   const Vec4f p = lerp(a, b, t0), q = lerp(a, b, t1);
   const Color4 from = color4(ca), to = color4(cb);
-  window_segment(window(p), window(q), from + t0 * (to - from), from + t1 * (to - from), width, band, count);
+  window_segment(window(p), window(q), from + t0 * (to - from), from + t1 * (to - from), half, band, count);
 }
 
 Vec3f SplatLayer::window(const Vec4f& c) const {
@@ -126,9 +149,8 @@ Vec3f SplatLayer::window(const Vec4f& c) const {
           0.5f * (c.z * inverse_w + 1)};
 }
 
-void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color4 c1, float width, Band band, std::size_t& count) {
-  // Non-antialiased wide lines: the width rounds to an integer ≥ 1 (as llvmpipe draws them).
-  const float dx = q.x - p.x, dy = q.y - p.y, half = 0.5f * std::max(1.0f, std::round(width));
+void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color4 c1, float half, Band band, std::size_t& count) {
+  const float dx = q.x - p.x, dy = q.y - p.y;
   // One fragment per pixel centre along the major axis, centres in [start, end): the end pixel is
   // excluded (a zero-length segment draws nothing) and on average as many fragments are drawn as
   // llvmpipe's diamond-exit rasteriser draws (measured over random short segments: equal to 0.1 %).
@@ -145,8 +167,19 @@ void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color
     first = std::max(0, static_cast<int>(std::floor(major1 - 0.5f)) + 1);
     last = std::min(major_n - 1, static_cast<int>(std::floor(major0 - 0.5f)));
   }
-  // Only the band's rows: along the major axis when it is y, per column when it is x.
-  if (!x_major) first = std::max(first, band.y0), last = std::min(last, band.y1 - 1);
+  // Only the band's rows: along the major axis when it is y; when it is x, the columns where the
+  // line passes within the band's rows (widened by the half width and a pixel: the exact rows are
+  // still clipped per column below) — a long segment crossing many bands costs each only its part.
+  if (!x_major) {
+    first = std::max(first, band.y0), last = std::min(last, band.y1 - 1);
+  } else if (dminor != 0) {
+    const float slope_inverse = dmajor / dminor;  // columns per row
+    float from = major0 + (static_cast<float>(band.y0) - half - 1 - minor0) * slope_inverse - 0.5f;
+    float to = major0 + (static_cast<float>(band.y1) + half + 1 - minor0) * slope_inverse - 0.5f;
+    if (from > to) std::swap(from, to);
+    first = std::max(first, static_cast<int>(std::floor(std::max(from, -1.0f))));
+    last = std::min(last, static_cast<int>(std::ceil(std::min(to, static_cast<float>(major_n)))));
+  }
   if (first > last) return;
   // Every attribute is linear along the major axis: evaluated at the first centre, then stepped.
   // (Centres lie in [start, end), so t stays in [0, 1] up to rounding, which the clamps absorb.)
@@ -162,7 +195,7 @@ void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color
     const int j0 = static_cast<int>(std::ceil(minor - 0.5f));
     const int lo = std::max(j0, lo_limit), hi = std::min(j0 + span - 1, hi_limit);
     if (lo > hi) continue;
-    const std::uint32_t packed = premultiplied(channel(color[0]), channel(color[1]), channel(color[2]), channel(color[3]));
+    const std::uint32_t packed = premultiplied(color);
     const std::uint32_t z24 = depth24(depth);
     for (int j = lo; j <= hi; ++j) {
       if (x_major) fragment(i, j, z24, packed, count);
@@ -175,34 +208,59 @@ void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color
 // tile holding its first row (row-major), so it can reach at most into the next tile row; the rest
 // ("spanning": long, or cut by the near plane) go to a last bin that every band visits. Bands clip
 // every record to their rows.
-void SplatLayer::sort_by_tile() {
+void SplatLayer::sort_by_tile(particles::ThreadPool* pool) {
   const std::size_t n = records_.size(), tiles = static_cast<std::size_t>(tiles_x_ * tiles_y_), bins = tiles + 1;
-  keys_.resize(n);
-  bin_start_.assign(bins + 1, 0);
   const float hw = 0.5f * static_cast<float>(width_);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Record& r = records_[i];
-    std::uint32_t key = static_cast<std::uint32_t>(tiles);
-    if (r.y_lo > r.y_hi) key = static_cast<std::uint32_t>(bins);  // nothing to draw: dropped
-    else if (r.y_hi - r.y_lo < kTile && r.a.w > 0) {
-      const float x = r.window ? r.a.x : (r.a.x / r.a.w + 1) * hw;
-      const int tx = std::clamp(static_cast<int>(x) / kTile, 0, tiles_x_ - 1);
-      key = static_cast<std::uint32_t>((r.y_lo / kTile) * tiles_x_ + tx);
+  // A parallel counting sort: each chunk of records keys and counts its own, the counts are summed
+  // into each chunk's start per bin (chunk order within a bin, so the order does not depend on the
+  // thread count), and each chunk scatters its records.
+  const std::size_t chunks = pool ? static_cast<std::size_t>(2 * pool->size()) : 1;
+  const std::size_t per_chunk = (n + chunks - 1) / chunks;
+  keys_.resize(n);
+  chunk_bins_.assign(chunks * (bins + 1), 0);
+  const auto run = [&](const auto& task) {
+    if (pool) pool->run(chunks, task);
+    else
+      for (std::size_t c = 0; c < chunks; ++c) task(c);
+  };
+  run([&](std::size_t c) {
+    std::uint32_t* count = &chunk_bins_[c * (bins + 1)];
+    for (std::size_t i = c * per_chunk; i < std::min(n, (c + 1) * per_chunk); ++i) {
+      const Record& r = records_[i];
+      std::uint32_t key = static_cast<std::uint32_t>(tiles);
+      if (r.y_lo > r.y_hi) key = static_cast<std::uint32_t>(bins);  // nothing to draw: dropped
+      else if (r.y_hi - r.y_lo < kTile && r.a.w > 0) {
+        const float x = r.window ? r.a.x : (r.a.x / r.a.w + 1) * hw;
+        const int tx = std::clamp(static_cast<int>(x) / kTile, 0, tiles_x_ - 1);
+        key = static_cast<std::uint32_t>((r.y_lo / kTile) * tiles_x_ + tx);
+      }
+      keys_[i] = key;
+      ++count[key];  // the drop bin is bins: counted in the last slot, never placed
     }
-    keys_[i] = key;
-    if (key < bins) ++bin_start_[key + 1];
+  });
+  bin_start_.assign(bins + 1, 0);
+  std::uint32_t total = 0;
+  for (std::size_t k = 0; k < bins; ++k) {
+    bin_start_[k] = total;
+    for (std::size_t c = 0; c < chunks; ++c) {
+      std::uint32_t& slot = chunk_bins_[c * (bins + 1) + k];
+      const std::uint32_t count = slot;
+      slot = total;  // now: where chunk c's records of bin k start
+      total += count;
+    }
   }
-  for (std::size_t k = 1; k <= bins; ++k) bin_start_[k] += bin_start_[k - 1];
-  // Scattered once (the stores stream), so that the rasterising pass reads them in order.
-  sorted_.resize(bin_start_[bins]);
-  std::vector<std::uint32_t>& next = keys_scratch_;
-  next.assign(bin_start_.begin(), bin_start_.end());
-  for (std::size_t i = 0; i < n; ++i)
-    if (keys_[i] < bins) sorted_[next[keys_[i]]++] = records_[i];
+  bin_start_[bins] = total;
+  sorted_.resize(total);
+  run([&](std::size_t c) {
+    std::uint32_t* next = &chunk_bins_[c * (bins + 1)];
+    for (std::size_t i = c * per_chunk; i < std::min(n, (c + 1) * per_chunk); ++i)
+      if (keys_[i] < bins) sorted_[next[keys_[i]]++] = records_[i];
+  });
 }
 
-void SplatLayer::raster(particles::ThreadPool* pool, const std::function<void(const Record&, Band, std::size_t&)>& draw) {
-  sort_by_tile();
+template <typename Draw>
+void SplatLayer::raster(particles::ThreadPool* pool, const Draw& draw) {
+  sort_by_tile(pool);
   constexpr int kBandTiles = 2;  // tile rows per task
   const std::size_t tasks = static_cast<std::size_t>((tiles_y_ + kBandTiles - 1) / kBandTiles);
   const std::size_t spanning_begin = bin_start_[static_cast<std::size_t>(tiles_x_ * tiles_y_)], spanning_end = sorted_.size();
@@ -246,7 +304,8 @@ bool in_depth_range(const Vec4f& c) { return c.w > 0 && -c.w <= c.z && c.z <= c.
 void SplatLayer::lines(std::span<const float> tails, const particles::ParticleState& s, std::span<const std::uint8_t> colors, float width,
                        particles::ThreadPool* pool) {
   const std::size_t n = std::min({s.size(), tails.size() / 3, colors.size() / 8});
-  const float margin = 1 + std::round(width);
+  // Non-antialiased wide lines: the width rounds to an integer ≥ 1 (as llvmpipe draws them).
+  const float half = 0.5f * std::max(1.0f, std::round(width)), margin = 1 + std::round(width);
   records_.resize(n);
   // Projected in parallel chunks (each record is its own); most segments lie between the near and
   // far planes and are kept in window coordinates, so the rasteriser neither clips nor divides.
@@ -273,9 +332,9 @@ void SplatLayer::lines(std::span<const float> tails, const particles::ParticleSt
     for (std::size_t c = 0; c < chunks; ++c) project(c);
   raster(pool, [&](const Record& r, Band band, std::size_t& count) {
     if (r.window)
-      window_segment({r.b.x, r.b.y, r.b.z}, {r.a.x, r.a.y, r.a.z}, color4(r.color), color4(r.color + 4), width, band, count);
+      window_segment({r.b.x, r.b.y, r.b.z}, {r.a.x, r.a.y, r.a.z}, color4(r.color), color4(r.color + 4), half, band, count);
     else
-      segment(r.b, r.a, r.color, r.color + 4, width, band, count);
+      segment(r.b, r.a, r.color, r.color + 4, half, band, count);
   });
 }
 

@@ -33,7 +33,9 @@ namespace cglab {
 
 class SplatLayer {
  public:
-  static constexpr int kTile = 32;  // composite granularity: only tiles holding a fragment are drawn
+  static constexpr int kTile = 32;
+  // R, G, B, A as floats 0…255 in one vector (GCC/clang vector extension).
+  using Color4 = float __attribute__((vector_size(16)));  // composite granularity: only tiles holding a fragment are drawn
 
   // Starts a frame: width × height pixels (row 0 at the bottom, as GL's), the world-to-clip matrix
   // (projection · modelview). Clears the layer; depth() must then be filled before drawing.
@@ -70,14 +72,13 @@ class SplatLayer {
   struct Band {
     int y0, y1;
   };
-  // R, G, B, A as floats 0…255 in one vector (GCC/clang vector extension).
-  using Color4 = float __attribute__((vector_size(16)));
   // `color` is what the fragment adds: round(channel·alpha) for R, G, B, A, packed little-endian.
   void fragment(int x, int y, std::uint32_t z24, std::uint32_t color, std::size_t& count);
   // A segment in clip space: clipped to the view volume, then window_segment.
-  void segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float width, Band band, std::size_t& count);
+  // `half`: half the line's width in pixels.
+  void segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float half, Band band, std::size_t& count);
   // A segment in window coordinates (x, y in pixels, z in [0, 1]) with colours at its two ends.
-  void window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color4 c1, float width, Band band, std::size_t& count);
+  void window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color4 c1, float half, Band band, std::size_t& count);
   Vec3f window(const Vec4f& clip) const;
   static Color4 color4(const std::uint8_t* rgba);
   // A particle projected to clip space (b: the tail of a segment), with its colours and the rows
@@ -89,12 +90,14 @@ class SplatLayer {
     bool window = false;  // projected already: within the near and far planes, nothing to clip
   };
   // Sorts the records and calls draw(record, band, fragment count) for each band's records.
-  void raster(particles::ThreadPool* pool, const std::function<void(const Record&, Band, std::size_t&)>& draw);
+  // (A template, defined and instantiated in the .cpp: the draw call per record is inlined.)
+  template <typename Draw>
+  void raster(particles::ThreadPool* pool, const Draw& draw);
   // Orders records_ by screen tile (a counting sort into sorted_), so that rasterising them in that
   // order touches the layer and the depth tile by tile instead of at random — on a 100,000-particle
   // frame the difference between cache hits and misses — and so that each band's records are one
   // contiguous run.
-  void sort_by_tile();
+  void sort_by_tile(particles::ThreadPool* pool);
 
   int width_ = 0, height_ = 0, tiles_x_ = 0, tiles_y_ = 0;
   Mat4f clip_;
@@ -102,7 +105,7 @@ class SplatLayer {
   std::vector<std::uint32_t> depth_;
   std::vector<std::uint8_t> touched_;
   std::vector<Record> records_, sorted_;
-  std::vector<std::uint32_t> keys_, keys_scratch_, bin_start_;
+  std::vector<std::uint32_t> keys_, chunk_bins_, bin_start_;
   std::size_t fragments_ = 0;
 };
 

@@ -289,6 +289,11 @@ void SplatLayer::raster(particles::ThreadPool* pool, const Draw& draw) {
 }
 
 namespace {
+struct AlphaPlane {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> alpha;
+};
+
 // Conservative pixel rows of [lo, hi] widened by `margin`, clamped to [0, n − 1].
 void row_range(float lo, float hi, float margin, int n, std::int32_t* first, std::int32_t* last) {
   if (!(lo <= hi)) {  // NaN
@@ -382,6 +387,16 @@ void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std:
   const float* m = clip_.c.data();
   const float Rx = m[0] * r.x + m[4] * r.y + m[8] * r.z, Uy = m[1] * u.x + m[5] * u.y + m[9] * u.z;
   const int base = mips.front().width;
+  // Each level's alpha, rows bottom-up as GL's texture rows (gl::upload_texture flips the image).
+  std::vector<AlphaPlane> planes;
+  for (const Image& mip : mips) {
+    AlphaPlane& plane = planes.emplace_back();
+    plane.width = mip.width, plane.height = mip.height;
+    plane.alpha.resize(static_cast<std::size_t>(mip.width) * static_cast<std::size_t>(mip.height));
+    for (int tv = 0; tv < mip.height; ++tv)
+      for (int tu = 0; tu < mip.width; ++tu)
+        plane.alpha[static_cast<std::size_t>(tv * mip.width + tu)] = mip.at(tu, mip.height - 1 - tv)[mip.channels - 1];
+  }
   records_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Record& rec = records_[i];
@@ -408,24 +423,28 @@ void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std:
     // GL_LINEAR_MIPMAP_NEAREST: level ≈ round(log2(texels per pixel)), bilinear within it.
     const float rho = static_cast<float>(base) / (2 * std::min(ex, ey));
     const int level = rho <= 1 ? 0 : std::min(static_cast<int>(mips.size()) - 1, static_cast<int>(std::ceil(std::log2(rho) + 0.5f)) - 1);
-    const Image& tex = mips[static_cast<std::size_t>(level)];
+    const AlphaPlane& tex = planes[static_cast<std::size_t>(level)];
     const int tw = tex.width, th = tex.height;
     const std::uint32_t z24 = depth24(z);
     const std::uint8_t* col = rec.color + 4;
-    // GL_REPEAT wrap; texture row 0 is the image's bottom row (gl::upload_texture flips).
-    const auto alpha = [&](int tu, int tv) {
-      tu = ((tu % tw) + tw) % tw, tv = ((tv % th) + th) % th;
-      return static_cast<float>(tex.at(tu, th - 1 - tv)[3]);
-    };
-    for (int py = y_lo; py <= y_hi; ++py) {
-      const float v = (static_cast<float>(py) + 0.5f - (y - ey)) / (2 * ey) * static_cast<float>(th) - 0.5f;
-      const int v0 = static_cast<int>(std::floor(v));
+    // Texel coordinates stepped per pixel: u = (px + ½ − left)·tw/(2·ex) − ½, likewise v. Within
+    // the sprite u, v ≥ −1, so ⌊u⌋ = int(u + 1) − 1; GL_REPEAT wraps them (a mask for the
+    // power-of-two sprites mip_chain makes, a modulo otherwise).
+    const float u_step = static_cast<float>(tw) / (2 * ex), v_step = static_cast<float>(th) / (2 * ey);
+    const float u_first = (static_cast<float>(x_lo) + 0.5f - (x - ex)) * u_step - 0.5f;
+    const auto wrap = [](int i, int n) { return (n & (n - 1)) == 0 ? i & (n - 1) : ((i % n) + n) % n; };
+    float v = (static_cast<float>(y_lo) + 0.5f - (y - ey)) * v_step - 0.5f;
+    for (int py = y_lo; py <= y_hi; ++py, v += v_step) {
+      const int v0 = static_cast<int>(v + 1.0f) - 1;
       const float fv = v - static_cast<float>(v0);
-      for (int px = x_lo; px <= x_hi; ++px) {
-        const float uu = (static_cast<float>(px) + 0.5f - (x - ex)) / (2 * ex) * static_cast<float>(tw) - 0.5f;
-        const int u0 = static_cast<int>(std::floor(uu));
-        const float fu = uu - static_cast<float>(u0);
-        const float t = (1 - fv) * ((1 - fu) * alpha(u0, v0) + fu * alpha(u0 + 1, v0)) + fv * ((1 - fu) * alpha(u0, v0 + 1) + fu * alpha(u0 + 1, v0 + 1));
+      const std::uint8_t* row0 = &tex.alpha[static_cast<std::size_t>(wrap(v0, th)) * static_cast<std::size_t>(tw)];
+      const std::uint8_t* row1 = &tex.alpha[static_cast<std::size_t>(wrap(v0 + 1, th)) * static_cast<std::size_t>(tw)];
+      float u = u_first;
+      for (int px = x_lo; px <= x_hi; ++px, u += u_step) {
+        const int u0 = static_cast<int>(u + 1.0f) - 1;
+        const float fu = u - static_cast<float>(u0);
+        const int a = wrap(u0, tw), b = wrap(u0 + 1, tw);
+        const float t = (1 - fv) * ((1 - fu) * row0[a] + fu * row0[b]) + fv * ((1 - fu) * row1[a] + fu * row1[b]);
         // GL_MODULATE with a white sprite: colour unchanged, alpha · texel alpha.
         fragment(px, py, z24, premultiplied(col[0], col[1], col[2], channel(static_cast<float>(col[3]) * t * (1.0f / 255.0f))), count);
       }

@@ -5,5 +5,7 @@ cglab_library(particles
   DEPS cglab::core Threads::Threads)
 # These let the compiler vectorise the update loops without changing a single result: sqrt
 # without errno (errno is never read), and no floating-point traps assumed (none are enabled), so a
-# division whose result a select then discards may be computed for every lane. No reassociation.
-target_compile_options(cglab_particles PRIVATE -fno-math-errno -fno-trapping-math)
+# division whose result a select then discards may be computed for every lane. No reassociation,
+# and no contraction into fused multiply-adds (GCC contracts by default in C++, and a clone built
+# for a target with FMA would then round differently from the others).
+target_compile_options(cglab_particles PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)

@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 namespace cglab::raytrace {
 
@@ -127,17 +129,26 @@ class TilePool {
       run_serially(tile_count, fn, progress);
     } else {
       // The calling thread reports progress instead of taking tiles when there are helpers.
+      // The last report is always (total, total).
       std::unique_lock lock(mutex_);
-      while (done_.load() < tile_count) {
-        finished_.wait_for(lock, std::chrono::milliseconds(100));
+      for (int done = 0; done < tile_count;) {
+        finished_.wait_for(lock, std::chrono::milliseconds(100), [&] { return done_.load() >= tile_count; });
+        done = done_.load();
         lock.unlock();
-        progress(done_.load(), tile_count);
+        try {
+          progress(done, tile_count);
+        } catch (...) {
+          lock.lock();
+          fail(std::current_exception());
+          break;
+        }
         lock.lock();
       }
     }
     std::unique_lock lock(mutex_);
     finished_.wait(lock, [&] { return running_ == 0; });  // every helper is back: fn may go
     fn_ = nullptr;
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
   }
 
   ~TilePool() {
@@ -150,23 +161,43 @@ class TilePool {
   }
 
  private:
+  struct InsideJob {  // marks the thread as running a tile for as long as it lives
+    bool outer = inside_job_;
+    InsideJob() { inside_job_ = true; }
+    ~InsideJob() { inside_job_ = outer; }
+  };
+
   void run_serially(int tile_count, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
+    const InsideJob inside;
     for (int t = 0; t < tile_count; ++t) {
       fn(t, 0);
       if (progress) progress(t + 1, tile_count);
     }
   }
 
+  void fail(std::exception_ptr error) {  // called with mutex_ held
+    if (!error_) error_ = std::move(error);
+    next_.store(tile_count_);
+    done_.store(tile_count_);
+    finished_.notify_all();
+  }
+
+  // A tile that throws ends the handing out of tiles; run() rethrows once every helper is back.
   void take_tiles(int worker) {
-    inside_job_ = true;
+    const InsideJob inside;
     for (int t; (t = next_.fetch_add(1, std::memory_order_relaxed)) < tile_count_;) {
-      (*fn_)(t, worker);
+      try {
+        (*fn_)(t, worker);
+      } catch (...) {
+        std::lock_guard lock(mutex_);
+        fail(std::current_exception());
+        break;
+      }
       if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == tile_count_) {
         std::lock_guard lock(mutex_);
         finished_.notify_all();
       }
     }
-    inside_job_ = false;
   }
 
   void work(int id) {
@@ -193,6 +224,7 @@ class TilePool {
   int tile_count_ = 0, helpers_ = 0, running_ = 0;
   std::uint64_t generation_ = 0;
   bool stop_ = false;
+  std::exception_ptr error_;
   alignas(64) std::atomic<int> next_{0};
   alignas(64) std::atomic<int> done_{0};
   static thread_local bool inside_job_;

@@ -2,7 +2,11 @@
 // expected value worked out by hand from CONTRACTS.md's formulas (not from the renderer).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <vector>
 
 #include "raytrace/accelerator.h"
 #include "raytrace/renderer.h"
@@ -170,4 +174,55 @@ TEST(raytrace_render, ThreadsGiveTheSameImage) {
   const RenderResult a = render(s, accel, one), b = render(s, accel, four);
   EXPECT_EQ(a.frame.color_sum, b.frame.color_sum);
   EXPECT_EQ(a.stats.total(), b.stats.total());
+}
+
+// The tile pool: every tile exactly once, worker ids in range, whatever the thread count from one
+// call to the next (the pool grows and shrinks its share), with and without progress reports, and
+// a call made from inside a tile (runs on that thread alone).
+TEST(raytrace_render, TilePoolRunsEveryTileOnceAcrossCalls) {
+  for (const int threads : {1, 3, 2, 8, 1, 4}) {
+    for (const bool with_progress : {false, true}) {
+      const int tiles = 97;
+      std::vector<std::atomic<int>> seen(tiles);
+      std::atomic<int> bad_worker{0};
+      int last_done = 0, reports = 0;
+      auto progress = [&](int done, int total) {
+        EXPECT_EQ(total, tiles);
+        EXPECT_GE(done, last_done);
+        last_done = done;
+        ++reports;
+      };
+      for_each_tile(
+          tiles, threads,
+          [&](int t, int worker) {
+            if (worker < 0 || worker >= threads) ++bad_worker;
+            ++seen[static_cast<std::size_t>(t)];
+            if (t == 5) {
+              std::atomic<int> inner{0};
+              for_each_tile(4, threads, [&](int, int w) { inner += w == 0 ? 1 : 100; });  // its own worker 0
+              EXPECT_EQ(inner.load(), 4);
+            }
+          },
+          with_progress ? std::function<void(int, int)>(progress) : std::function<void(int, int)>());
+      for (const auto& s : seen) ASSERT_EQ(s.load(), 1) << threads << " threads";
+      EXPECT_EQ(bad_worker.load(), 0);
+      if (with_progress) {
+        EXPECT_GT(reports, 0);
+        EXPECT_EQ(last_done, tiles);
+      }
+    }
+  }
+  for_each_tile(0, 2, [](int, int) { FAIL(); });
+}
+
+TEST(raytrace_render, TilePoolPassesOnAnExceptionAndKeepsWorking) {
+  for (const int threads : {1, 2, 4}) {
+    EXPECT_THROW(for_each_tile(50, threads, [](int t, int) {
+                   if (t == 17) throw std::runtime_error("tile 17");
+                 }),
+                 std::runtime_error);
+    std::atomic<int> count{0};
+    for_each_tile(50, threads, [&](int, int) { ++count; });
+    EXPECT_EQ(count.load(), 50);
+  }
 }

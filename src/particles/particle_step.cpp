@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 
 #include "particles/wind_field.h"
 
@@ -62,30 +63,56 @@ CGLAB_KERNEL void integrate(const ParticleParameters& q, Arrays a, std::size_t n
   }
 }
 
+// Calls visit(i) for each i < n with flags[i] set, skipping eight clear flags at a time (flags are
+// rare: a particle inside a sphere, or one to re-emit).
+template <typename Visit>
+CGLAB_KERNEL void for_each_set(const std::uint8_t* flags, std::size_t n, const Visit& visit) {
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, flags + i, 8);
+    if (word == 0) continue;
+    for (std::size_t k = i; k < i + 8; ++k)
+      if (flags[k]) visit(k);
+  }
+  for (; i < n; ++i)
+    if (flags[i]) visit(i);
+}
+
 // Step 3 for one sphere. With e = p − c, n = e/|e|: v·n < 0 ⇔ v·e < 0, and
-// v_t − c·v_n = v − (1 + c)(v·e)e/|e|², which needs no square root.
+// v_t − c·v_n = v − (1 + c)(v·e)e/|e|², which needs no square root. Few particles are inside a
+// sphere in any step, so the vectorised pass only finds them, without the division (which would
+// otherwise bound the whole step: four per particle), and the response is computed for those
+// alone — the same operations in the same order, so the same bits.
 template <bool kPushOut>
-CGLAB_KERNEL void collide(const Obstacle& o, double restitution, Arrays a, std::size_t n) {
+CGLAB_KERNEL void collide(const Obstacle& o, double restitution, Arrays a, std::size_t n, std::uint8_t* __restrict hits) {
   const double cx = o.center.x, cy = o.center.y, cz = o.center.z;
   const double r2 = o.radius * o.radius, bounce = 1.0 + restitution;
+  std::uint8_t any = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double ex = a.px[i] - cx, ey = a.py[i] - cy, ez = a.pz[i] - cz;
     const double e2 = ex * ex + ey * ey + ez * ez;
     const double ve = a.vx[i] * ex + a.vy[i] * ey + a.vz[i] * ez;
-    const bool hit = (e2 < r2) & (ve < 0);
-    const double unguarded = bounce * ve / e2;
-    const double k = hit ? unguarded : 0.0;
+    const std::uint8_t hit = (e2 < r2) & (ve < 0);
+    hits[i] = hit;
+    any |= hit;
+  }
+  if (!any) return;
+  for_each_set(hits, n, [&](std::size_t i) {
+    const double ex = a.px[i] - cx, ey = a.py[i] - cy, ez = a.pz[i] - cz;
+    const double e2 = ex * ex + ey * ey + ez * ez;
+    const double ve = a.vx[i] * ex + a.vy[i] * ey + a.vz[i] * ez;
+    const double k = bounce * ve / e2;
     a.vx[i] -= k * ex;
     a.vy[i] -= k * ey;
     a.vz[i] -= k * ez;
     if constexpr (kPushOut) {
-      const double lift = o.radius / std::sqrt(e2) - 1.0;
-      const double out = hit ? lift : 0.0;
+      const double out = o.radius / std::sqrt(e2) - 1.0;
       a.px[i] += out * ex;
       a.py[i] += out * ey;
       a.pz[i] += out * ez;
     }
-  }
+  });
 }
 
 // Step 4: lifetimes and the re-emission test, as one flag per particle.
@@ -112,7 +139,7 @@ __attribute__((target_clones("avx2", "default")))
 #endif
 void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin, std::size_t end,
                 std::vector<std::uint32_t>& to_emit) {
-  std::uint8_t flags[kBlock];
+  std::uint8_t flags[kBlock], hits[kBlock];
   for (std::size_t b = begin; b < end; b += kBlock) {
     const std::size_t n = std::min(kBlock, end - b);
     const Arrays a{s.px.data() + b, s.py.data() + b, s.pz.data() + b, s.vx.data() + b,
@@ -120,12 +147,11 @@ void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin
     if (q.turbulence != 0) integrate<true>(q, a, n);
     else integrate<false>(q, a, n);
     for (const Obstacle& o : q.obstacles) {
-      if (q.push_out) collide<true>(o, q.restitution, a, n);
-      else collide<false>(o, q.restitution, a, n);
+      if (q.push_out) collide<true>(o, q.restitution, a, n, hits);
+      else collide<false>(o, q.restitution, a, n, hits);
     }
     age(q, a, n, flags);
-    for (std::size_t i = 0; i < n; ++i)
-      if (flags[i]) to_emit.push_back(static_cast<std::uint32_t>(b + i));
+    for_each_set(flags, n, [&](std::size_t i) { to_emit.push_back(static_cast<std::uint32_t>(b + i)); });
   }
 }
 

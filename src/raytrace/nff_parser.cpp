@@ -2,6 +2,7 @@
 // polygon keeps the polygon's object id.
 #include "raytrace/nff_parser.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/image.h"
@@ -158,13 +159,18 @@ class NffReader {
     const auto count = parse_integer(text(t), 3, 1000000);
     if (!count) in_.fail(line_of(t), "expected a vertex count (an integer from 3 to 1000000), found '" + text(t) + "'");
     const auto n = static_cast<std::size_t>(*count);
-    std::vector<Vec3d> v(n), nv(n);
+    // Grown as the vertices are read, not sized from the count: a file claiming a million vertices
+    // and holding three costs what it holds before its error is reported.
+    std::vector<Vec3d> v, nv;
+    v.reserve(std::min<std::size_t>(n, 4096));
     for (std::size_t i = 0; i < n; ++i) {
-      v[i] = vec("vertex coordinate");
+      v.push_back(vec("vertex coordinate"));
       if (patch) {
         const int l = current_line();
-        nv[i] = normalize(vec("vertex normal"));
-        if (!(length_squared(nv[i]) > 0)) in_.fail(l, "vertex normal must not be zero");
+        nv.push_back(normalize(vec("vertex normal")));
+        if (!(length_squared(nv.back()) > 0)) in_.fail(l, "vertex normal must not be zero");
+      } else {
+        nv.emplace_back();
       }
     }
     const std::uint32_t object = ++scene_.object_count, mat = material(line);

@@ -23,12 +23,19 @@ class SceneReader {
       last_line = line->number;
       statement(*line);
     }
-    if (!have_image_) in_.fail(std::max(last_line, 1), "missing required 'image W H' statement");
-    if (!have_frustum_) in_.fail(std::max(last_line, 1), "missing required 'frustum L R B T N' statement");
+    if (image_line_ == 0) in_.fail(std::max(last_line, 1), "missing required 'image W H' statement");
+    if (frustum_line_ == 0) in_.fail(std::max(last_line, 1), "missing required 'frustum L R B T N' statement");
     return std::move(scene_);
   }
 
  private:
+  // A statement allowed once: `seen` is the line it was first given on (0: not yet).
+  void once(const InputLine& line, const char* keyword, int& seen) {
+    if (seen != 0)
+      in_.fail(line.number, std::string("second '") + keyword + "' statement (" + keyword + " was given on line " + std::to_string(seen) + ")");
+    seen = line.number;
+  }
+
   void expect_count(const InputLine& line, std::size_t numbers, const char* form) {
     if (line.tokens.size() != numbers + 1)
       in_.fail(line.number, "'" + line.tokens[0] + "' takes " + std::to_string(numbers) + " values (" + form + "), found " +
@@ -110,16 +117,14 @@ class SceneReader {
   }
 
   void image(const InputLine& line) {
-    if (have_image_) in_.fail(line.number, "second 'image' statement (image was given on line " + std::to_string(image_line_) + ")");
+    once(line, "image", image_line_);
     expect_count(line, 2, "W H");
     scene_.camera.width = static_cast<int>(in_.integer(line, 1, "image width W", 2, kMaxImageSide));
     scene_.camera.height = static_cast<int>(in_.integer(line, 2, "image height H", 2, kMaxImageSide));
-    have_image_ = true;
-    image_line_ = line.number;
   }
 
   void frustum(const InputLine& line) {
-    if (have_frustum_) in_.fail(line.number, "second 'frustum' statement (frustum was given on line " + std::to_string(frustum_line_) + ")");
+    once(line, "frustum", frustum_line_);
     expect_count(line, 5, "L R B T N");
     Camera& c = scene_.camera;
     c.left = num(line, 1, "frustum L");
@@ -130,20 +135,16 @@ class SceneReader {
     if (!(c.left != c.right)) in_.fail(line.number, "frustum L and R must differ");
     if (!(c.bottom != c.top)) in_.fail(line.number, "frustum B and T must differ");
     if (!(c.near > 0)) in_.fail(line.number, "frustum N (near distance) must be > 0");
-    have_frustum_ = true;
-    frustum_line_ = line.number;
   }
 
   void lookat(const InputLine& line) {
-    if (have_lookat_) in_.fail(line.number, "second 'lookat' statement (lookat was given on line " + std::to_string(lookat_line_) + ")");
+    once(line, "lookat", lookat_line_);
     expect_count(line, 9, "EX EY EZ CX CY CZ UX UY UZ");
     Camera& c = scene_.camera;
     c.eye = vec(line, 1, "lookat eye");
     c.center = vec(line, 4, "lookat center");
     c.up = vec(line, 7, "lookat up");
     validate_lookat(in_, line.number, c.eye, c.center, c.up);
-    have_lookat_ = true;
-    lookat_line_ = line.number;
   }
 
   void material_statement(const InputLine& line) {
@@ -200,8 +201,7 @@ class SceneReader {
 
   TextInput& in_;
   Scene scene_;
-  bool have_image_ = false, have_frustum_ = false, have_lookat_ = false;
-  int image_line_ = 0, frustum_line_ = 0, lookat_line_ = 0;
+  int image_line_ = 0, frustum_line_ = 0, lookat_line_ = 0;  // where each was given; 0: not yet
   std::map<std::string, std::uint32_t> material_index_;
   std::map<std::string, int> defined_line_;
 };

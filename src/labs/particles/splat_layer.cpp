@@ -306,35 +306,44 @@ void row_range(float lo, float hi, float margin, int n, std::int32_t* first, std
 bool in_depth_range(const Vec4f& c) { return c.w > 0 && -c.w <= c.z && c.z <= c.w; }
 }  // namespace
 
+template <typename Finish>
+void SplatLayer::project(std::size_t n, const particles::ParticleState& s, std::span<const std::uint8_t> colors,
+                         particles::ThreadPool* pool, const Finish& finish) {
+  records_.resize(n);
+  constexpr std::size_t kChunk = 8192;  // parallel chunks: each record is its own
+  const auto chunk_task = [&](std::size_t chunk) {
+    for (std::size_t i = chunk * kChunk; i < std::min(n, (chunk + 1) * kChunk); ++i) {
+      Record& r = records_[i];
+      r.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
+      std::copy_n(&colors[8 * i], 8, r.color);
+      r.window = false;
+      finish(i, r);
+    }
+  };
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  if (pool) pool->run(chunks, chunk_task);
+  else
+    for (std::size_t c = 0; c < chunks; ++c) chunk_task(c);
+}
+
 void SplatLayer::lines(std::span<const float> tails, const particles::ParticleState& s, std::span<const std::uint8_t> colors, float width,
                        particles::ThreadPool* pool) {
   const std::size_t n = std::min({s.size(), tails.size() / 3, colors.size() / 8});
   // Non-antialiased wide lines: the width rounds to an integer ≥ 1 (as llvmpipe draws them).
   const float half = 0.5f * std::max(1.0f, std::round(width)), margin = 1 + std::round(width);
-  records_.resize(n);
-  // Projected in parallel chunks (each record is its own); most segments lie between the near and
-  // far planes and are kept in window coordinates, so the rasteriser neither clips nor divides.
-  constexpr std::size_t kChunk = 8192;
-  const auto project = [&](std::size_t chunk) {
-    for (std::size_t i = chunk * kChunk; i < std::min(n, (chunk + 1) * kChunk); ++i) {
-      Record& r = records_[i];
-      r.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
-      r.b = transform(clip_, tails[3 * i], tails[3 * i + 1], tails[3 * i + 2]);
-      std::copy_n(&colors[8 * i], 8, r.color);
-      r.window = in_depth_range(r.a) && in_depth_range(r.b);
-      if (r.window) {
-        const Vec3f a = window(r.a), b = window(r.b);
-        r.a = {a.x, a.y, a.z, 1}, r.b = {b.x, b.y, b.z, 1};
-        row_range(std::min(a.y, b.y), std::max(a.y, b.y), margin, height_, &r.y_lo, &r.y_hi);
-      } else {
-        r.y_lo = 0, r.y_hi = height_ - 1;  // clipped by the near or far plane: spanning
-      }
+  // Most segments lie between the near and far planes and are kept in window coordinates, so the
+  // rasteriser neither clips nor divides.
+  project(n, s, colors, pool, [&](std::size_t i, Record& r) {
+    r.b = transform(clip_, tails[3 * i], tails[3 * i + 1], tails[3 * i + 2]);
+    r.window = in_depth_range(r.a) && in_depth_range(r.b);
+    if (r.window) {
+      const Vec3f a = window(r.a), b = window(r.b);
+      r.a = {a.x, a.y, a.z, 1}, r.b = {b.x, b.y, b.z, 1};
+      row_range(std::min(a.y, b.y), std::max(a.y, b.y), margin, height_, &r.y_lo, &r.y_hi);
+    } else {
+      r.y_lo = 0, r.y_hi = height_ - 1;  // clipped by the near or far plane: spanning
     }
-  };
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  if (pool) pool->run(chunks, project);
-  else
-    for (std::size_t c = 0; c < chunks; ++c) project(c);
+  });
   raster(pool, [&](const Record& r, Band band, std::size_t& count) {
     if (r.window)
       window_segment({r.b.x, r.b.y, r.b.z}, {r.a.x, r.a.y, r.a.z}, color4(r.color), color4(r.color + 4), half, band, count);
@@ -346,11 +355,7 @@ void SplatLayer::lines(std::span<const float> tails, const particles::ParticleSt
 void SplatLayer::points(const particles::ParticleState& s, std::span<const std::uint8_t> colors, float size, particles::ThreadPool* pool) {
   const std::size_t n = std::min(s.size(), colors.size() / 8);
   const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_), half = 0.5f * std::max(1.0f, size);
-  records_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    Record& r = records_[i];
-    r.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
-    std::copy_n(&colors[8 * i], 8, r.color);
+  project(n, s, colors, pool, [&](std::size_t, Record& r) {
     // A point is clipped by its vertex against the near and far planes; its square may overlap
     // the viewport's edges.
     if (in_depth_range(r.a)) {
@@ -359,7 +364,7 @@ void SplatLayer::points(const particles::ParticleState& s, std::span<const std::
     } else {
       r.y_lo = 1, r.y_hi = 0;
     }
-  }
+  });
   raster(pool, [&](const Record& r, Band band, std::size_t& count) {
     const Vec4f& c = r.a;
     const float x = (c.x / c.w + 1) * hw, y = (c.y / c.w + 1) * hh;
@@ -397,18 +402,14 @@ void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std:
       for (int tu = 0; tu < mip.width; ++tu)
         plane.alpha[static_cast<std::size_t>(tv * mip.width + tu)] = mip.at(tu, mip.height - 1 - tv)[mip.channels - 1];
   }
-  records_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    Record& rec = records_[i];
-    rec.a = transform(clip_, static_cast<float>(s.px[i]), static_cast<float>(s.py[i]), static_cast<float>(s.pz[i]));
-    std::copy_n(&colors[8 * i], 8, rec.color);
+  project(n, s, colors, pool, [&](std::size_t, Record& rec) {
     if (in_depth_range(rec.a)) {
       const float y = (rec.a.y / rec.a.w + 1) * hh, ey = std::abs(Uy) / rec.a.w * hh;
       row_range(y - ey, y + ey, 1, height_, &rec.y_lo, &rec.y_hi);
     } else {
       rec.y_lo = 1, rec.y_hi = 0;
     }
-  }
+  });
   raster(pool, [&](const Record& rec, Band band, std::size_t& count) {
     const Vec4f& c = rec.a;
     const float w = c.w;

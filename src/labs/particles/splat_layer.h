@@ -89,6 +89,11 @@ class SplatLayer {
     std::uint8_t color[8];
     bool window = false;  // projected already: within the near and far planes, nothing to clip
   };
+  // Fills records_ with n records in parallel chunks: each particle's clip-space position and
+  // colours, then finish(index, record) for the rest.
+  template <typename Finish>
+  void project(std::size_t n, const particles::ParticleState& s, std::span<const std::uint8_t> colors, particles::ThreadPool* pool,
+               const Finish& finish);
   // Sorts the records and calls draw(record, band, fragment count) for each band's records.
   // (A template, defined and instantiated in the .cpp: the draw call per record is inlined.)
   template <typename Draw>

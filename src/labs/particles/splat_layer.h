@@ -33,9 +33,9 @@ namespace cglab {
 
 class SplatLayer {
  public:
-  static constexpr int kTile = 32;
+  static constexpr int kTile = 32;  // composite granularity: only tiles holding a fragment are drawn
   // R, G, B, A as floats 0…255 in one vector (GCC/clang vector extension).
-  using Color4 = float __attribute__((vector_size(16)));  // composite granularity: only tiles holding a fragment are drawn
+  using Color4 = float __attribute__((vector_size(16)));
 
   // Starts a frame: width × height pixels (row 0 at the bottom, as GL's), the world-to-clip matrix
   // (projection · modelview). Clears the layer; depth() must then be filled before drawing.

@@ -644,7 +644,9 @@ void ParticlesLab::draw_legend(int width, int height) {
   glPushAttrib(GL_ENABLE_BIT | GL_LINE_BIT);
   glDisable(GL_LIGHTING);
   glDisable(GL_DEPTH_TEST);
-  const double x0 = width - 44, x1 = width - 24, y0 = height * 0.15, y1 = height * 0.85;
+  // On the left edge: in the window the parameter panel sits on the right (and the status box at
+  // the top left ends above 85 % of the height).
+  const double x0 = 24, x1 = 44, y0 = height * 0.15, y1 = height * 0.85;
   glBegin(GL_QUAD_STRIP);
   for (int k = 0; k <= 32; ++k) {
     const double f = k / 32.0;
@@ -664,11 +666,11 @@ void ParticlesLab::draw_legend(int width, int height) {
   for (int k = 0; k <= 4; ++k) {
     const double y = y0 + k / 4.0 * (y1 - y0);
     glBegin(GL_LINES);
-    glVertex2d(x0 - 6, y), glVertex2d(x0, y);
+    glVertex2d(x1, y), glVertex2d(x1 + 6, y);
     glEnd();
     const double value = color_mode_ == kBySpeed ? speed_scale_ * k / 4.0 : 100.0 * k / 4.0;
     std::snprintf(label, sizeof label, color_mode_ == kBySpeed ? "%.1f" : "%.0f", value);
-    draw_segment_text(label, x0 - 10, y - 6, 12, /*align_right=*/true);
+    draw_segment_text(label, x1 + 10, y - 6, 12, /*align_right=*/false);
   }
   glPopAttrib();
   glPopMatrix();

@@ -3,9 +3,31 @@
 
 #include <imgui.h>
 
+#include <map>
+#include <string>
+#include <vector>
+
 namespace cglab {
 
 namespace {
+
+// Buttons for the actions, wrapped to the panel's width; hovering one shows its help and key.
+void action_buttons(Controls& controls, const std::vector<const Action*>& actions) {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  bool first = true;
+  for (const Action* a : actions) {
+    const float width = ImGui::CalcTextSize(a->name.c_str()).x + 2 * style.FramePadding.x;
+    if (!first) {
+      const float next = ImGui::GetItemRectMax().x + style.ItemSpacing.x + width;
+      if (next <= right) ImGui::SameLine();
+    }
+    first = false;
+    if (ImGui::Button(a->name.c_str())) controls.invoke(a->name);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s%s%s", a->help.c_str(), a->key.empty() ? "" : "  [key: ", a->key.empty() ? "" : (a->key + "]").c_str());
+  }
+}
 
 bool parameter_widget(Parameter& p) {
   const char* label = p.key.c_str();
@@ -62,14 +84,31 @@ void draw_controls_panel(Controls& controls) {
     if (ImGui::Button("Reset parameters")) controls.reset_parameters();
   }
   if (!controls.actions().empty() && ImGui::CollapsingHeader("Actions", ImGuiTreeNodeFlags_DefaultOpen)) {
-    int in_row = 0;
+    // Actions named PREFIX.NAME with at least kGroup siblings (one helicopter's controls, say) go
+    // into a closed tree node per prefix; the rest are buttons in rows as wide as the panel.
+    constexpr int kGroup = 4;
+    std::map<std::string, std::vector<const Action*>> groups;
+    std::vector<const Action*> loose;
     for (const Action& a : controls.actions()) {
       if (!a.argument.empty()) continue;  // argument actions come from the mouse or the lab's own widgets
-      if (in_row > 0 && in_row % 4 != 0) ImGui::SameLine();
-      ++in_row;
-      if (ImGui::Button(a.name.c_str())) controls.invoke(a.name);
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s%s%s", a.help.c_str(), a.key.empty() ? "" : "  [key: ", a.key.empty() ? "" : (a.key + "]").c_str());
+      const auto dot = a.name.find('.');
+      if (dot != std::string::npos) groups[a.name.substr(0, dot)].push_back(&a);
+      else loose.push_back(&a);
     }
+    for (auto it = groups.begin(); it != groups.end();) {
+      if (it->second.size() >= kGroup) {
+        ++it;
+        continue;
+      }
+      loose.insert(loose.end(), it->second.begin(), it->second.end());
+      it = groups.erase(it);
+    }
+    action_buttons(controls, loose);
+    for (const auto& [prefix, actions] : groups)
+      if (ImGui::TreeNode(prefix.c_str())) {
+        action_buttons(controls, actions);
+        ImGui::TreePop();
+      }
   }
 }
 

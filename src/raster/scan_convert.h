@@ -28,7 +28,8 @@
 //
 // Clipping. Vertices may lie anywhere within ±kMaxCoordinate. The walk starts at the first visible
 // scan line (the DDA is advanced there analytically, invisible lines are never visited) and each
-// span is clipped to the frame buffer before its inner loop (span_fill.h).
+// span is clipped to the frame buffer before its inner loop (span_fill.h) — a test compiled out
+// for triangles whose three vertices lie within the columns, which their spans then do too.
 #pragma once
 
 #include <array>

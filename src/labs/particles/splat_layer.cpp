@@ -88,8 +88,8 @@ inline void add_saturated(std::uint8_t* p, std::uint32_t add) {
 }
 
 // premultiplied() from interpolated float channels, four lanes at once: round(c · a/255) with c
-// and a clamped to 0…255 (as channel() then times_alpha() would round them, up to a unit where the
-// float product falls within rounding of a half).
+// and a clamped to 0…255 (the integer version's result on rounded inputs, up to a unit where the
+// float product falls within rounding of a half). NaN adds nothing.
 inline std::uint32_t premultiplied(SplatLayer::Color4 c) {
   using Color4 = SplatLayer::Color4;
   const Color4 zero{}, top = zero + 255.0f;
@@ -107,9 +107,8 @@ inline std::uint32_t premultiplied(SplatLayer::Color4 c) {
 }
 
 namespace {
-// Window depth z ∈ [0, 1] as GL's 24-bit fixed point; a colour channel 0…255 (x ≥ 0) rounded.
+// Window depth z ∈ [0, 1] as GL's 24-bit fixed point.
 inline std::uint32_t depth24(float z) { return static_cast<std::uint32_t>(std::clamp(z, 0.0f, 1.0f) * 16777215.0f + 0.5f); }
-inline int channel(float x) { return static_cast<int>(std::clamp(x, 0.0f, 255.0f) + 0.5f); }
 }  // namespace
 
 inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, std::uint32_t color, std::size_t& count) {
@@ -427,7 +426,7 @@ void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std:
     const AlphaPlane& tex = planes[static_cast<std::size_t>(level)];
     const int tw = tex.width, th = tex.height;
     const std::uint32_t z24 = depth24(z);
-    const std::uint8_t* col = rec.color + 4;
+    const Color4 head = color4(rec.color + 4);
     // Texel coordinates stepped per pixel: u = (px + ½ − left)·tw/(2·ex) − ½, likewise v. Within
     // the sprite u, v ≥ −1, so ⌊u⌋ = int(u + 1) − 1; GL_REPEAT wraps them (a mask for the
     // power-of-two sprites mip_chain makes, a modulo otherwise).
@@ -447,7 +446,9 @@ void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std:
         const int a = wrap(u0, tw), b = wrap(u0 + 1, tw);
         const float t = (1 - fv) * ((1 - fu) * row0[a] + fu * row0[b]) + fv * ((1 - fu) * row1[a] + fu * row1[b]);
         // GL_MODULATE with a white sprite: colour unchanged, alpha · texel alpha.
-        fragment(px, py, z24, premultiplied(col[0], col[1], col[2], channel(static_cast<float>(col[3]) * t * (1.0f / 255.0f))), count);
+        Color4 c = head;
+        c[3] *= t * (1.0f / 255.0f);
+        fragment(px, py, z24, premultiplied(c), count);
       }
     }
   });

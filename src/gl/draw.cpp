@@ -76,6 +76,23 @@ void draw_sphere(double radius) {
   glPopMatrix();
 }
 
+PixelProjection::PixelProjection(int width, int height) {
+  glMatrixMode(GL_PROJECTION);
+  glPushMatrix();
+  glLoadIdentity();
+  glOrtho(0, width, 0, height, -1, 1);
+  glMatrixMode(GL_MODELVIEW);
+  glPushMatrix();
+  glLoadIdentity();
+}
+
+PixelProjection::~PixelProjection() {
+  glMatrixMode(GL_PROJECTION);
+  glPopMatrix();
+  glMatrixMode(GL_MODELVIEW);
+  glPopMatrix();
+}
+
 GLuint upload_texture(const Image& image) {
   const GLenum formats[] = {0, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_RGB, GL_RGBA};
   const GLenum format = image.channels >= 1 && image.channels <= 4 ? formats[image.channels] : GL_RGB;

@@ -21,6 +21,17 @@ void draw_sphere(double radius);
 // objects too small or too rarely drawn to deserve a display list.
 void draw_immediate(const helicopter::Mesh& mesh, bool with_colors);
 
+// For the life of the object, drawing is in window pixels: projection glOrtho(0, width, 0, height,
+// −1, 1) and an identity modelview, both pushed and popped again (the matrix mode is left at
+// GL_MODELVIEW). For overlays: legends, teaching marks, composited layers.
+class PixelProjection {
+ public:
+  PixelProjection(int width, int height);
+  ~PixelProjection();
+  PixelProjection(const PixelProjection&) = delete;
+  PixelProjection& operator=(const PixelProjection&) = delete;
+};
+
 // A 2D texture from an RGB/RGBA/gray image (power-of-two sides expected by the labs), repeating,
 // mipmapped (bilinear within the nearest level). Returns the texture object; free with release_texture.
 GLuint upload_texture(const Image& image);

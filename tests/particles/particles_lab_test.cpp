@@ -238,6 +238,60 @@ TEST(splat_layer, OneFragmentPerColumnHalfOpenAndDepthTested) {
   EXPECT_EQ(red(9, 5), 255);
 }
 
+// A segment leaving the view volume takes the clipping path: here its head lies beyond the far
+// plane (clip z = 3 > w = 1), so only the part up to z = w is drawn — a third of the way from the
+// tail, x = 8.5 + 32/3 = 19.17: the columns whose centres lie in [8.5, 19.17), 8 … 18.
+TEST(splat_layer, SegmentThroughTheFarPlaneIsClippedWhereItLeaves) {
+  SplatLayer layer;
+  const int w = 64, h = 16;
+  layer.begin(w, h, Mat4d::identity());
+  std::fill(layer.depth(), layer.depth() + w * h, 0xFFFFFFFFu);
+  particles::ParticleState s;
+  s.resize(1);
+  const auto to_clip_x = [&](double px) { return px / w * 2 - 1; };
+  const double y = 4.5 / h * 2 - 1;
+  s.set_position(0, {to_clip_x(40.5), y, 3.0});
+  const std::vector<float> tail{static_cast<float>(to_clip_x(8.5)), static_cast<float>(y), 0.f};
+  const std::vector<std::uint8_t> colors{255, 0, 0, 255, 255, 0, 0, 255};
+  layer.lines(tail, s, colors, 1.0f);
+  EXPECT_EQ(layer.fragments(), 11u);
+  const auto red = [&](int x) { return layer.pixels()[4 * (4 * w + x)]; };
+  EXPECT_EQ(red(8), 255);
+  EXPECT_EQ(red(18), 255);
+  EXPECT_EQ(red(19), 0);
+}
+
+// A long x-major segment crosses several bands of rows (each band is rasterised on its own, on the
+// pool's threads, and clips the segment to its columns): every column still gets exactly its one
+// fragment. From (10.3, 5.6) to (210.3, 205.6): y = x − 4.7, so column i (centre i + 0.5) lights
+// the row whose centre is within ½ of i − 4.2, row i − 5, for i = 10 … 209.
+TEST(splat_layer, LongSegmentAcrossBandsLightsOnePixelPerColumn) {
+  SplatLayer layer;
+  const int w = 256, h = 256;
+  layer.begin(w, h, Mat4d::identity());
+  std::fill(layer.depth(), layer.depth() + w * h, 0xFFFFFFFFu);
+  particles::ParticleState s;
+  s.resize(1);
+  const auto clip = [](double p, int n) { return p / n * 2 - 1; };
+  s.set_position(0, {clip(210.3, w), clip(205.6, h), 0});
+  const std::vector<float> tail{static_cast<float>(clip(10.3, w)), static_cast<float>(clip(5.6, h)), 0.f};
+  const std::vector<std::uint8_t> colors{0, 255, 0, 255, 0, 255, 0, 255};
+  particles::ThreadPool pool(2);
+  layer.lines(tail, s, colors, 1.0f, &pool);
+  EXPECT_EQ(layer.fragments(), 200u);
+  for (int x = 0; x < w; ++x) {
+    int lit = 0, row = -1;
+    for (int yy = 0; yy < h; ++yy)
+      if (layer.pixels()[4 * (yy * w + x) + 1] != 0) ++lit, row = yy;
+    if (x >= 10 && x <= 209) {
+      EXPECT_EQ(lit, 1) << "column " << x;
+      EXPECT_EQ(row, x - 5) << "column " << x;
+    } else {
+      EXPECT_EQ(lit, 0) << "column " << x;
+    }
+  }
+}
+
 TEST_F(particles_lab, DeclaresTheContractKeysAndTheActions) {
   auto lab = make_particles_lab();
   for (const char* key : {"dt", "restitution", "k1", "k2", "wind", "attractor", "emitter", "count", "near", "far"})

@@ -22,6 +22,14 @@ namespace {
 using cglab::raytrace::testing::parse;
 using cglab::raytrace::testing::render_scene;
 
+// Pixel (i, j) of two renders, compared as the 8-bit values a picture of them would hold.
+void expect_same_pixel(const RenderResult& a, const RenderResult& b, int i, int j) {
+  const Vec3d ca = a.frame.color(i, j), cb = b.frame.color(i, j);
+  EXPECT_EQ(to_byte(ca.x), to_byte(cb.x)) << "pixel " << i << "," << j;
+  EXPECT_EQ(to_byte(ca.y), to_byte(cb.y)) << "pixel " << i << "," << j;
+  EXPECT_EQ(to_byte(ca.z), to_byte(cb.z)) << "pixel " << i << "," << j;
+}
+
 void expect_no_nan(const RenderResult& r) {
   for (int j = 0; j < r.frame.height; ++j)
     for (int i = 0; i < r.frame.width; ++i) {
@@ -100,10 +108,7 @@ TEST(robustness_raytrace, CoincidentDuplicatesLeaveEveryPixelUnchanged) {
   int hits = 0;
   for (int j = 0; j < a.frame.height; ++j)
     for (int i = 0; i < a.frame.width; ++i) {
-      const Vec3d ca = a.frame.color(i, j), cb = b.frame.color(i, j);
-      EXPECT_EQ(to_byte(ca.x), to_byte(cb.x)) << "pixel " << i << "," << j;
-      EXPECT_EQ(to_byte(ca.y), to_byte(cb.y)) << "pixel " << i << "," << j;
-      EXPECT_EQ(to_byte(ca.z), to_byte(cb.z)) << "pixel " << i << "," << j;
+      expect_same_pixel(a, b, i, j);
       // The duplicate's id is its original's plus the object count of one copy.
       const std::uint32_t id_a = a.frame.ids[a.frame.index(i, j)], id_b = b.frame.ids[b.frame.index(i, j)];
       EXPECT_TRUE(id_b == id_a || (id_a != 0 && id_b == id_a + once.object_count)) << "pixel " << i << "," << j;
@@ -119,10 +124,7 @@ TEST(robustness_raytrace, TriangleLyingInAPlaneShadesLikeThePlane) {
   const RenderResult b = render_scene(parse(kHeader + plane + in_plane + "sphere 0 0 0 0.8 mirror\n"));
   for (int j = 0; j < a.frame.height; ++j)
     for (int i = 0; i < a.frame.width; ++i) {
-      const Vec3d ca = a.frame.color(i, j), cb = b.frame.color(i, j);
-      EXPECT_EQ(to_byte(ca.x), to_byte(cb.x)) << "pixel " << i << "," << j;
-      EXPECT_EQ(to_byte(ca.y), to_byte(cb.y)) << "pixel " << i << "," << j;
-      EXPECT_EQ(to_byte(ca.z), to_byte(cb.z)) << "pixel " << i << "," << j;
+      expect_same_pixel(a, b, i, j);
     }
 }
 

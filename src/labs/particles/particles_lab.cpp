@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "curves/curve_file.h"
 #include "gl/draw.h"
+#include "labs/orbit.h"
 #include "labs/particles/color_scale.h"
 #include "labs/particles/segment_text.h"
 
@@ -518,13 +519,7 @@ void ParticlesLab::composite_layer() {
       }
     }
   if (!tile_quads_.empty()) {
-    glMatrixMode(GL_PROJECTION);
-    glPushMatrix();
-    glLoadIdentity();
-    glOrtho(0, w, 0, h, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glPushMatrix();
-    glLoadIdentity();
+    const gl::PixelProjection pixels(w, h);
     glDisable(GL_LIGHTING);
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
@@ -539,10 +534,6 @@ void ParticlesLab::composite_layer() {
     glVertexPointer(2, GL_FLOAT, 4 * sizeof(float), tile_quads_.data());
     glTexCoordPointer(2, GL_FLOAT, 4 * sizeof(float), tile_quads_.data() + 2);
     glDrawArrays(GL_QUADS, 0, static_cast<GLsizei>(tile_quads_.size() / 4));
-    glPopMatrix();
-    glMatrixMode(GL_PROJECTION);
-    glPopMatrix();
-    glMatrixMode(GL_MODELVIEW);
   }
   glBindTexture(GL_TEXTURE_2D, 0);
   glPopClientAttrib();
@@ -634,13 +625,7 @@ void ParticlesLab::draw_curve_constraints() {
 
 void ParticlesLab::draw_legend(int width, int height) {
   gl::DebugGroup group("legend");
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glPushMatrix();
-  glLoadIdentity();
+  const gl::PixelProjection pixels(width, height);
   glPushAttrib(GL_ENABLE_BIT | GL_LINE_BIT);
   glDisable(GL_LIGHTING);
   glDisable(GL_DEPTH_TEST);
@@ -673,10 +658,6 @@ void ParticlesLab::draw_legend(int width, int height) {
     draw_segment_text(label, x1 + 10, y - 6, 12, /*align_right=*/false);
   }
   glPopAttrib();
-  glPopMatrix();
-  glMatrixMode(GL_PROJECTION);
-  glPopMatrix();
-  glMatrixMode(GL_MODELVIEW);
 }
 
 void ParticlesLab::draw(int width, int height) {
@@ -774,12 +755,11 @@ bool ParticlesLab::mouse(const MouseEvent& event) {
         return true;
       }
       if (!orbiting_) return false;
-      azimuth_deg_ = std::remainder(azimuth_deg_ - (event.x - last_x_) * 0.4, 360.0);
-      elevation_deg_ = std::clamp(elevation_deg_ - (event.y - last_y_) * 0.4, -89.0, 89.0);
+      orbit_by_drag(azimuth_deg_, elevation_deg_, event.x - last_x_, event.y - last_y_);
       last_x_ = event.x, last_y_ = event.y;
       return true;
     case MouseEvent::Type::Scroll:
-      distance_ = std::clamp(distance_ * std::pow(0.9, event.scroll), 2.0, 60.0);
+      distance_ = zoom_by_scroll(distance_, event.scroll, 2.0, 60.0);
       return true;
   }
   return false;

@@ -5,6 +5,7 @@
 // pixels ⌈xL⌉ … ⌊xR⌋ that was set.
 #include <algorithm>
 
+#include "gl/draw.h"
 #include "gl/gl.h"
 #include "labs/raster/raster_lab.h"
 
@@ -21,13 +22,7 @@ void color(const float (&rgb)[3], float alpha) { glColor4f(rgb[0], rgb[1], rgb[2
 
 void RasterLab::draw_overlay(const Placement& where, int window_width, int window_height) const {
   gl::DebugGroup group("overlay");
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  glLoadIdentity();
-  glOrtho(0, window_width, 0, window_height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glPushMatrix();
-  glLoadIdentity();
+  const gl::PixelProjection pixels(window_width, window_height);
   glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_LINE_BIT | GL_CURRENT_BIT);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_LIGHTING);
@@ -94,10 +89,6 @@ void RasterLab::draw_overlay(const Placement& where, int window_width, int windo
     glEnd();
   }
   glPopAttrib();
-  glPopMatrix();
-  glMatrixMode(GL_PROJECTION);
-  glPopMatrix();
-  glMatrixMode(GL_MODELVIEW);
 }
 
 }  // namespace cglab

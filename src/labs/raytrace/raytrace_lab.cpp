@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "gl/gl.h"
+#include "labs/orbit.h"
 #include "raytrace/scene_parser.h"
 
 namespace cglab {
@@ -366,7 +367,7 @@ bool RaytraceLab::mouse(const MouseEvent& event) {
       return true;
     }
     case MouseEvent::Type::Scroll:
-      controls_.set("camera.distance", format_number(std::clamp(distance_scale_ * std::pow(0.9, event.scroll), 0.05, 20.0)));
+      controls_.set("camera.distance", format_number(zoom_by_scroll(distance_scale_, event.scroll, 0.05, 20.0)));
       return true;
   }
   return false;

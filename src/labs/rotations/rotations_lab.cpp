@@ -10,6 +10,7 @@
 #include "gl/gl.h"
 #include "gl/mesh.h"
 #include "helicopter/helicopter_model.h"
+#include "labs/orbit.h"
 
 namespace cglab {
 
@@ -160,16 +161,13 @@ bool RotationsLab::mouse(const MouseEvent& event) {
       return true;
     case MouseEvent::Type::Move: {
       if (!dragging_) return false;
-      // The scene follows the hand: dragging right turns it to the right (the camera swings left),
-      // dragging up (y grows upward) tips its near side up (the camera sinks).
-      azimuth_deg_ = std::remainder(azimuth_deg_ - (event.x - last_x_) * 0.4, 360.0);
-      elevation_deg_ = std::clamp(elevation_deg_ - (event.y - last_y_) * 0.4, -89.0, 89.0);
+      orbit_by_drag(azimuth_deg_, elevation_deg_, event.x - last_x_, event.y - last_y_);
       last_x_ = event.x;
       last_y_ = event.y;
       return true;
     }
     case MouseEvent::Type::Scroll:
-      distance_ = std::clamp(distance_ * std::pow(0.9, event.scroll), 6.0, 120.0);
+      distance_ = zoom_by_scroll(distance_, event.scroll, 6.0, 120.0);
       return true;
   }
   return false;

@@ -4,3 +4,4 @@ cglab_test(raytrace_tests
   DEPS cglab::raytrace)
 cglab_test(raytrace_cli_tests SOURCES cli_test.cpp DEPS cglab::core)
 add_dependencies(raytrace_cli_tests cglab)
+cglab_test(raytrace_lab_tests SOURCES raytrace_lab_test.cpp DEPS cglab::labs)

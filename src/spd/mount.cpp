@@ -1,0 +1,9 @@
+// PLACEHOLDER: replaced by the real generator before this lands.
+#include "core/error.h"
+#include "spd/generators.h"
+
+namespace cglab::spd {
+
+void write_mount(NffWriter&, int) { throw Error("spd: mount is not written yet"); }
+
+}  // namespace cglab::spd

@@ -1,0 +1,46 @@
+// NFF output as Eric Haines' Standard Procedural Databases write it (SPD-NFF.TXT): one statement
+// per call, numbers in C's %g (six significant digits), so a generated scene reads like SPD's own
+// files line for line. Used by every generator in spd/.
+#pragma once
+
+#include <ostream>
+#include <span>
+
+#include "core/math/vec.h"
+
+namespace cglab::spd {
+
+struct Surface {
+  Vec3d color{1, 1, 1};
+  double kd = 1, ks = 0, shine = 0, transmittance = 0, ior = 1;
+};
+
+class NffWriter {
+ public:
+  explicit NffWriter(std::ostream& out) : out_(out) {}
+
+  // "b R G B"
+  void background(const Vec3d& color);
+  // "v", "from", "at", "up", "angle", "hither", "resolution" lines.
+  void view(const Vec3d& from, const Vec3d& at, const Vec3d& up, double angle_deg, double hither, int width, int height);
+  // "l X Y Z"
+  void light(const Vec3d& position);
+  // "f R G B Kd Ks Shine T ior"
+  void surface(const Surface& s);
+  // "s X Y Z R"
+  void sphere(const Vec3d& center, double radius);
+  // "c BX BY BZ BR AX AY AZ AR" (one line, as SPD's files have it)
+  void cone(const Vec3d& base, double base_radius, const Vec3d& apex, double apex_radius);
+  // "p N" then N vertex lines.
+  void polygon(std::span<const Vec3d> vertices);
+  // "pp N" then N "X Y Z NX NY NZ" lines.
+  void polygon_with_normals(std::span<const Vec3d> vertices, std::span<const Vec3d> normals);
+
+  std::ostream& stream() { return out_; }
+
+ private:
+  void numbers(std::span<const double> values);
+  std::ostream& out_;
+};
+
+}  // namespace cglab::spd

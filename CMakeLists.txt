@@ -29,6 +29,16 @@ foreach(lib IN LISTS CGLAB_LOGIC_LIBRARIES)
     add_subdirectory(src/${lib})
   endif()
 endforeach()
+# Shipped data: build/share/cglab/{assets,scenes} link to the source tree, so the build tree and an
+# installed prefix (PREFIX/bin/cglab, PREFIX/share/cglab/...) follow one rule: <exe>/../share/cglab
+# (src/core/data_paths.h).
+include(GNUInstallDirs)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/cglab)
+foreach(data_dir assets scenes)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${data_dir} ${CMAKE_BINARY_DIR}/share/cglab/${data_dir} SYMBOLIC)
+  install(DIRECTORY ${data_dir}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/cglab/${data_dir})
+endforeach()
+
 add_subdirectory(src/gl)
 add_subdirectory(src/labs)
 add_subdirectory(src/app)

@@ -14,6 +14,7 @@ int run_curve_command(std::span<const std::string> args);
 int run_particles_command(std::span<const std::string> args);
 int run_raster_command(std::span<const std::string> args);
 int run_homework_command(std::span<const std::string> args);
+int run_paths_command(std::span<const std::string> args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
@@ -28,6 +29,7 @@ const std::vector<Command>& commands() {
       {"raster", "scan-convert triangles to PNG: cglab raster render --size WxH --tri ... -o OUT.png", run_raster_command},
       {"particles", "run the particle simulation: cglab particles run [--config FILE] ...", run_particles_command},
       {"homework", "the written homework's worked answers: cglab homework [--json]", run_homework_command},
+      {"paths", "where cglab finds its assets and scenes: cglab paths [--json]", run_paths_command},
   };
   return list;
 }

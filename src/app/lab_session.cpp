@@ -2,9 +2,11 @@
 #include "app/lab_session.h"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "app/lab_registry.h"
 #include "core/atomic_file.h"
+#include "core/data_paths.h"
 #include "core/text_input.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
@@ -49,7 +51,23 @@ std::unique_ptr<Lab> create_lab(const std::string& name) {
   return info->create();
 }
 
+void add_scene_option(ArgParser& parser) {
+  parser.option("--scenes", "DIR", "also list the scene files of DIR (before the shipped ones; also $CGLAB_SCENES=DIR:DIR...)", true);
+}
+
+void apply_scene_option(const ArgParser& parser) {
+  if (!parser.has("--scenes")) return;
+  DataPathInputs inputs = process_data_path_inputs();
+  for (const auto& dir : parser.all("--scenes")) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) parser.fail("--scenes " + dir + ": not a folder");
+    inputs.extra_scene_dirs.emplace_back(dir);
+  }
+  set_data_paths(resolve_data_paths(inputs));
+}
+
 void add_lab_options(ArgParser& parser) {
+  add_scene_option(parser);
   parser.option("--set", "KEY=VALUE", "set a lab parameter before the first frame", true)
       .option("--input", "\"ACTION ...\"", "apply the named input actions in order", true)
       .option("--replay", "FILE", "replay a recorded input file, event by event at its frames")

@@ -27,8 +27,12 @@ void apply_event(Controls& controls, const std::string& event);
 // Creates the named lab or fails with a usage error listing the built labs.
 std::unique_ptr<Lab> create_lab(const std::string& name);
 
-// The lab-driving options every lab command shares: --set, --input, --replay, --record.
+// The lab-driving options every lab command shares: --set, --input, --replay, --scenes.
 void add_lab_options(ArgParser& parser);
+// --scenes DIR (repeatable): scene folders searched before the shipped ones (core/data_paths.h).
+// Call right after parsing, before the lab is created; a DIR that is not a folder is an error.
+void add_scene_option(ArgParser& parser);
+void apply_scene_option(const ArgParser& parser);
 // Applies --set (all), then --input (in order). Replay events are returned for frame-wise use.
 std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab);
 

@@ -1,3 +1,8 @@
 cglab_library(core
-  SOURCES atomic_file.cpp controls.cpp image.cpp json.cpp text_input.cpp
+  SOURCES atomic_file.cpp controls.cpp data_paths.cpp image.cpp json.cpp text_input.cpp
   DEPS PkgConfig::STB)
+# The data search rule (data_paths.cpp) knows the install prefix and this source tree as fallbacks.
+include(GNUInstallDirs)
+set_property(SOURCE data_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  CGLAB_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/cglab" CGLAB_DATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGLAB_VERSION="${PROJECT_VERSION}")

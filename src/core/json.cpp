@@ -59,6 +59,7 @@ JsonWriter& JsonWriter::value(double v) {
 }
 JsonWriter& JsonWriter::value(long long v) { separate(); out_ += std::to_string(v); return *this; }
 JsonWriter& JsonWriter::value(bool v) { separate(); out_ += v ? "true" : "false"; return *this; }
+JsonWriter& JsonWriter::null() { separate(); out_ += "null"; return *this; }
 JsonWriter& JsonWriter::value(std::string_view v) {
   separate();
   out_.push_back('"');

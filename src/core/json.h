@@ -23,6 +23,7 @@ class JsonWriter {
   JsonWriter& value(int v) { return value(static_cast<long long>(v)); }
   JsonWriter& value(std::size_t v) { return value(static_cast<long long>(v)); }
   JsonWriter& value(bool v);
+  JsonWriter& null();
   JsonWriter& value(std::string_view v);
   JsonWriter& value(const char* v) { return value(std::string_view(v)); }
   JsonWriter& value(const Vec3d& v);

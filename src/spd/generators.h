@@ -11,6 +11,10 @@
 
 namespace cglab::spd {
 
+// Bumped whenever a generator's output changes, so the scene cache (scene_cache.h) never serves a
+// scene an older generator wrote.
+constexpr int kGeneratorRevision = 1;
+
 struct Generator {
   std::string_view name;          // balls, gears, mount, rings, teapot, tetra, tree
   int default_size;               // the size of the files in SPD's distribution (teapot: 12)

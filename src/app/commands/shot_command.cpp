@@ -20,6 +20,7 @@ int run_shot_command(std::span<const std::string> args) {
       .option("--frames", "N", "animation frames to run at 1/60 s each (default 1)");
   add_lab_options(parser);
   if (!parser.parse(args)) return 0;
+  apply_scene_option(parser);
   const auto lab = create_lab(*parser.positional_value("LAB"));
   if (print_lab_lists(parser, *lab)) return 0;
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");

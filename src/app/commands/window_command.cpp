@@ -34,7 +34,9 @@ int run_launch_command(std::span<const std::string> args) {
                    "Open the launcher window listing every lab. With no display, render a gallery of every lab to PNG files.");
   add_window_options(parser);
   parser.option("--gallery", "DIR", "where the no-display gallery goes (default gallery/)");
+  add_scene_option(parser);
   if (!parser.parse(args)) return 0;
+  apply_scene_option(parser);
   if (!gl::Window::display_available()) {
     const std::string dir = parser.get("--gallery", "gallery");
     std::printf("cglab: no display (DISPLAY and WAYLAND_DISPLAY are unset), so no window can open.\n"
@@ -53,6 +55,7 @@ int run_gui_command(std::span<const std::string> args) {
   add_lab_options(parser);
   add_window_options(parser);
   if (!parser.parse(args)) return 0;
+  apply_scene_option(parser);
   ShellOptions options = shell_options(parser);
   options.initial_lab = *parser.positional_value("LAB");
   create_lab(options.initial_lab);  // fails early, before any window, on an unknown lab

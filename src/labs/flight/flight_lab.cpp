@@ -19,13 +19,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/data_paths.h"
 #include "core/error.h"
 #include "gl/draw.h"
 #include "helicopter/surfaces.h"
-
-#ifndef CGLAB_ASSET_DIR
-#define CGLAB_ASSET_DIR ""
-#endif
 
 namespace cglab {
 
@@ -36,19 +33,6 @@ constexpr double kAzimuthStep = 10, kElevationStep = 5, kDistanceStep = 1;
 constexpr double kWorldAxisLength = 3, kBodyAxisLength = 2.2, kPartAxisLength = 0.8;
 const Vec3f kSky{0.55f, 0.72f, 0.92f};
 const Vec3f kTints[flight::FlightScene::kHelicopters] = {{1.0f, 0.38f, 0.28f}, {0.35f, 0.6f, 1.0f}};
-
-// assets/ from $CGLAB_ASSETS, the source tree the program was built from, or next to build/bin.
-std::filesystem::path asset_path(const std::string& relative) {
-  std::vector<std::filesystem::path> roots;
-  if (const char* env = std::getenv("CGLAB_ASSETS")) roots.emplace_back(env);
-  if (*CGLAB_ASSET_DIR) roots.emplace_back(CGLAB_ASSET_DIR);
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) roots.push_back(exe.parent_path().parent_path().parent_path() / "assets");
-  for (const auto& root : roots)
-    if (std::filesystem::exists(root / relative)) return root / relative;
-  throw Error("cannot find assets/" + relative + " (set CGLAB_ASSETS to the assets folder)");
-}
 
 helicopter::Mesh make_ground_mesh(const flight::Ground& g) {
   helicopter::Mesh mesh = helicopter::parametric_grid(g.grid, g.grid, [&g](double u, double v) {
@@ -188,8 +172,8 @@ void FlightLab::declare_controls() {
 void FlightLab::setup() {
   model_handle_ = gl::upload(model_);
   ground_ = gl::upload(make_ground_mesh(scene_.ground));
-  fuselage_texture_ = gl::upload_texture(read_image(asset_path("textures/fuselage.png").string()));
-  ground_texture_ = gl::upload_texture(read_image(asset_path("textures/ground.png").string()));
+  fuselage_texture_ = gl::upload_texture(read_image(find_asset("textures/fuselage.png").string()));
+  ground_texture_ = gl::upload_texture(read_image(find_asset("textures/ground.png").string()));
 }
 
 void FlightLab::teardown() {

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "core/data_paths.h"
 #include "core/error.h"
 #include "curves/curve_file.h"
 #include "gl/draw.h"
@@ -45,19 +46,6 @@ namespace {
 constexpr double kFieldOfViewDeg = 45, kNearPlane = 0.1, kFarPlane = 200;
 const Vec3d kSceneCentre{0.0, 0.8, 0.0};
 
-// assets/ from $CGLAB_ASSETS, the source tree the program was built from, or next to build/bin.
-std::string asset_path(const std::string& relative) {
-  std::vector<std::filesystem::path> roots;
-  if (const char* env = std::getenv("CGLAB_ASSETS")) roots.emplace_back(env);
-  roots.emplace_back(CGLAB_ASSET_DIR);
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) roots.push_back(exe.parent_path().parent_path().parent_path() / "assets");
-  for (const auto& root : roots)
-    if (std::filesystem::exists(root / relative)) return (root / relative).string();
-  return {};
-}
-
 void vertex(const Vec3d& p) { glVertex3d(p.x, p.y, p.z); }
 
 // gl*Pointer's "pointer" into the bound buffer object: a byte offset.
@@ -84,7 +72,7 @@ ParticlesLab::ParticlesLab() {
   parameters.count = count_;
   system_ = std::make_unique<particles::ParticleSystem>(parameters, seed_, threads_);
   declare_controls();
-  curve_path_ = asset_path("curves/particles_animation.curve");
+  curve_path_ = locate_asset("curves/particles_animation.curve").value_or(std::filesystem::path()).string();
   if (!curve_path_.empty()) load_curve(curve_path_);
 }
 

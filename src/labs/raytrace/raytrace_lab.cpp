@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <set>
 
+#include "core/data_paths.h"
 #include "core/error.h"
 #include "gl/gl.h"
 #include "labs/orbit.h"
 #include "raytrace/scene_parser.h"
+#include "spd/scene_catalog.h"
 
 namespace cglab {
 
@@ -19,44 +21,6 @@ namespace fs = std::filesystem;
 using namespace raytrace;
 
 namespace {
-
-// scenes/ of the source tree (known at build time) or next to the executable's build tree
-// (build/bin/cglab → ../../scenes), and the shared SPD scenes beside the checkout.
-std::vector<fs::path> scene_directories() {
-  std::vector<fs::path> roots;
-#ifdef CGLAB_RAYTRACE_SOURCE_DIR
-  roots.emplace_back(CGLAB_RAYTRACE_SOURCE_DIR);
-#endif
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) roots.push_back(exe.parent_path().parent_path().parent_path());
-  std::vector<fs::path> dirs;
-  for (const auto& r : roots) {
-    dirs.push_back(r / "scenes");
-    dirs.push_back(r / ".." / "shared" / "scenes" / "spd");
-  }
-  return dirs;
-}
-
-std::vector<fs::path> find_scene_files() {
-  std::vector<fs::path> files;
-  std::set<fs::path> seen;
-  for (const auto& dir : scene_directories()) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
-    std::vector<fs::path> here;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      const auto ext = entry.path().extension();
-      if (ext == ".scene" || ext == ".nff") here.push_back(entry.path());
-    }
-    std::sort(here.begin(), here.end());
-    for (const auto& f : here) {
-      const fs::path canonical = fs::weakly_canonical(f, ec);
-      if (seen.insert(canonical).second) files.push_back(canonical);
-    }
-  }
-  return files;
-}
 
 std::array<std::uint8_t, 3> id_color(std::uint32_t id) {
   if (id == 0) return {0, 0, 0};
@@ -71,13 +35,13 @@ constexpr double kOrbitStep = 10;  // degrees per orbit action
 }  // namespace
 
 RaytraceLab::RaytraceLab() {
-  scene_files_ = find_scene_files();
-  for (const auto& f : scene_files_) scene_names_.push_back(f.stem().string() + f.extension().string());
+  scenes_ = spd::scene_catalog(data_paths().scene_dirs);
+  for (const auto& entry : scenes_) scene_names_.push_back(entry.name);
   if (scene_names_.empty()) scene_names_.push_back("(no scenes found)");
   for (std::size_t i = 0; i < scene_names_.size(); ++i)
     if (scene_names_[i] == "spheres.scene") scene_index_ = static_cast<int>(i);
 
-  controls_.choice("scene", &scene_index_, scene_names_, "scene file (scenes/ and ../shared/scenes/spd/)").changed([this] { load_selected(); });
+  controls_.choice("scene", &scene_index_, scene_names_, "scene: the files in the scene folders (`cglab paths` lists them), then the SPD scenes, generated on first use").changed([this] { load_selected(); });
   controls_.choice("view", &view_, {"color", "ids", "normals", "depth"}, "what the image shows").changed([this] { pixels_dirty_ = true; });
   auto orbit = [this] {
     apply_orbit();
@@ -120,12 +84,14 @@ RaytraceLab::RaytraceLab() {
 void RaytraceLab::setup() { load_selected(); }
 
 void RaytraceLab::load_selected() {
-  if (scene_files_.empty()) {
-    error_ = "no scene files found (looked in scenes/ and ../shared/scenes/spd/)";
+  if (scenes_.empty()) {
+    error_ = "no scenes found";
     return;
   }
-  const fs::path& file = scene_files_[static_cast<std::size_t>(std::clamp(scene_index_, 0, static_cast<int>(scene_files_.size()) - 1))];
+  const spd::SceneEntry& entry = scenes_[static_cast<std::size_t>(std::clamp(scene_index_, 0, static_cast<int>(scenes_.size()) - 1))];
+  fs::path file;
   try {
+    file = spd::scene_file(entry, data_paths().spd_cache_dir);
     auto scene = std::make_unique<Scene>(load_scene(file.string()));
     auto accel = std::make_unique<Accelerator>(*scene);
     accel_ = std::move(accel);  // the old accelerator refers to the old scene: replace it first
@@ -135,6 +101,7 @@ void RaytraceLab::load_selected() {
   } catch (const Error& e) {
     error_ = e.what();  // keep showing the previous scene
   }
+  loaded_file_ = file;
   std::error_code ec;
   loaded_time_ = fs::last_write_time(file, ec);
   apply_orbit();
@@ -213,10 +180,10 @@ void RaytraceLab::render_some(double budget_seconds) {
 
 void RaytraceLab::update(double dt) {
   reload_check_ += dt;
-  if (reload_check_ >= 0.5 && !scene_files_.empty()) {
+  if (reload_check_ >= 0.5 && !loaded_file_.empty()) {
     reload_check_ = 0;
     std::error_code ec;
-    const auto t = fs::last_write_time(scene_files_[static_cast<std::size_t>(scene_index_)], ec);
+    const auto t = fs::last_write_time(loaded_file_, ec);
     if (!ec && t != loaded_time_) load_selected();
   }
   const auto start = std::chrono::steady_clock::now();

@@ -1,7 +1,8 @@
 // Lab 4 (Assignment 4): the ray tracer in a window. The image of src/raytrace is shown through
 // glDrawPixels only (debug group `image`), refined progressively: tiles appear as they finish,
 // then more stratified samples per pixel accumulate while the lab is idle. The scene comes from
-// scenes/ and ../shared/scenes/spd/ and is reloaded when its file changes; the camera orbits the
+// the scene folders (core/data_paths.h) or one of the SPD generators (spd/scene_catalog.h) and is
+// reloaded when its file changes; the camera orbits the
 // look-at point (drag, wheel, or actions); views of color, object ids, normals and depth; a BVH
 // overlay (its top levels as GL lines in the same camera); Mrays/s in the status line.
 #pragma once
@@ -16,6 +17,7 @@
 #include "raytrace/accelerator.h"
 #include "raytrace/renderer.h"
 #include "raytrace/scene.h"
+#include "spd/scene_catalog.h"
 
 namespace cglab {
 
@@ -41,7 +43,8 @@ class RaytraceLab final : public Lab {
   void refresh_pixels();   // frame_ → the RGB8 pixels of the current view
   void draw_bvh_overlay(int x0, int y0, double zoom) const;
 
-  std::vector<std::filesystem::path> scene_files_;
+  std::vector<spd::SceneEntry> scenes_;
+  std::filesystem::path loaded_file_;  // the file read for the current scene (for reload on change)
   std::vector<std::string> scene_names_;
   int scene_index_ = 0;
   std::filesystem::file_time_type loaded_time_{};

@@ -1,0 +1,112 @@
+// Issue 13: cglab finds its data wherever it is — after `cmake --install` (PREFIX/bin/cglab with
+// PREFIX/share/cglab/{assets,scenes}), and as a binary copied away from any data (it falls back to
+// the source tree it was built from). Checked through `cglab paths --json` and real renders.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "support/json_reader.h"
+#include "support/run_command.h"
+
+namespace cglab {
+namespace {
+
+namespace fs = std::filesystem;
+using cglab::testing::Json;
+using cglab::testing::JsonParser;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "cglab-install-XXXXXX").string();
+    path = mkdtemp(pattern.data());
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+int run_shell(const std::string& command) {
+  const int raw = std::system(command.c_str());
+  return (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+}
+
+// A clean environment: no user overrides, and a private cache.
+std::string clean_env(const fs::path& home) {
+  return "env -u CGLAB_ASSETS -u CGLAB_SCENES -u XDG_CACHE_HOME HOME='" + home.string() + "' ";
+}
+
+Json paths_of(const fs::path& binary, const fs::path& home) {
+  const fs::path out = home / "paths.json";
+  EXPECT_EQ(run_shell(clean_env(home) + "'" + binary.string() + "' paths --json > '" + out.string() + "'"), 0);
+  return JsonParser::parse(cglab::testing::read_whole_file(out.string()));
+}
+
+std::vector<std::string> scene_names(const Json& paths) {
+  std::vector<std::string> names;
+  for (const auto& s : paths["scenes"].array) names.push_back(s["name"].string);
+  return names;
+}
+
+const std::vector<std::string> kListed = {"glass.scene", "mirrors.scene", "part1-ids.scene", "spheres.scene", "balls.nff", "gears.nff",
+                                          "mount.nff",   "rings.nff",     "teapot.nff",      "tetra.nff",     "tree.nff"};
+
+TEST(Install, InstalledCglabUsesItsOwnShareFolder) {
+  TempDir tmp;
+  const fs::path prefix = tmp.path / "prefix";
+  const fs::path build = fs::path(CGLAB_BINARY).parent_path().parent_path();
+  ASSERT_EQ(run_shell("'" CGLAB_CMAKE_COMMAND "' --install '" + build.string() + "' --prefix '" + prefix.string() + "' >/dev/null"), 0);
+  const fs::path installed = prefix / "bin" / "cglab";
+  ASSERT_TRUE(fs::is_regular_file(installed));
+  EXPECT_TRUE(fs::is_regular_file(prefix / "share/cglab/assets/textures/ground.png"));
+  EXPECT_TRUE(fs::is_regular_file(prefix / "share/cglab/scenes/spheres.scene"));
+
+  const Json paths = paths_of(installed, tmp.path);
+  const fs::path share = prefix / "share" / "cglab";
+  EXPECT_EQ(fs::path(paths["asset_roots"][0]["path"].string), share / "assets");
+  EXPECT_TRUE(paths["asset_roots"][0]["exists"].boolean);
+  EXPECT_EQ(fs::path(paths["scene_dirs"][0]["path"].string), share / "scenes");
+  EXPECT_EQ(scene_names(paths), kListed);
+  for (std::size_t i = 0; i < 4; ++i)  // the shipped scene files are the installed copies
+    EXPECT_EQ(fs::path(paths["scenes"][i]["file"].string).parent_path(), fs::weakly_canonical(share / "scenes"));
+  EXPECT_EQ(paths["spd_cache"].string.rfind((tmp.path / ".cache" / "cglab").string(), 0), 0u) << paths["spd_cache"].string;
+
+  // The installed binary renders the textured flight lab and a ray-traced scene.
+  EXPECT_EQ(run_shell(clean_env(tmp.path) + "'" + installed.string() + "' shot flight --size 320x240 -o '" + (tmp.path / "f.png").string() + "'"), 0);
+  EXPECT_EQ(run_shell(clean_env(tmp.path) + "'" + installed.string() + "' shot raytrace --size 320x240 -o '" + (tmp.path / "r.png").string() + "'"), 0);
+}
+
+TEST(Install, CopiedBinaryFallsBackToItsSourceTree) {
+  TempDir tmp;
+  const fs::path copy = tmp.path / "elsewhere" / "cglab";
+  fs::create_directories(copy.parent_path());
+  fs::copy_file(CGLAB_BINARY, copy);
+  const Json paths = paths_of(copy, tmp.path);
+  EXPECT_EQ(scene_names(paths), kListed);
+  EXPECT_EQ(fs::path(paths["scenes"][0]["file"].string), fs::weakly_canonical(CGLAB_SOURCE_DIR "/scenes/glass.scene"));
+}
+
+TEST(Install, ScenesOptionAndEnvironmentAddFolders) {
+  TempDir tmp;
+  fs::create_directories(tmp.path / "a");
+  fs::create_directories(tmp.path / "b");
+  cglab::testing::write_whole_file((tmp.path / "a" / "mine.scene").string(), "image 4 4\nfrustum -1 1 -1 1 1\n");
+  cglab::testing::write_whole_file((tmp.path / "b" / "theirs.nff").string(), "v\n");
+  const fs::path out = tmp.path / "paths.json";
+  ASSERT_EQ(run_shell("env CGLAB_SCENES='" + (tmp.path / "b").string() + "' HOME='" + tmp.path.string() + "' '" CGLAB_BINARY "' paths --json --scenes '" +
+                      (tmp.path / "a").string() + "' > '" + out.string() + "'"),
+            0);
+  const Json paths = JsonParser::parse(cglab::testing::read_whole_file(out.string()));
+  const auto names = scene_names(paths);
+  ASSERT_GE(names.size(), 2u);
+  EXPECT_EQ(names[0], "mine.scene");
+  EXPECT_EQ(names[1], "theirs.nff");
+  const auto bad = cglab::testing::run_cglab("paths --scenes '" + (tmp.path / "nope").string() + "'", (tmp.path / "x").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("not a folder"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace cglab

@@ -95,6 +95,10 @@ class Shell {
 
   void key_pressed(const std::string& key) {
     idle_frames_ = 0;
+    if (key == "Ctrl+Q") {  // quits from anywhere, even while a panel widget has the keyboard
+      window_.request_close();
+      return;
+    }
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureKeyboard || io.WantTextInput) return;
     if (key == "F1" || key == "?") { show_help_ = !show_help_; return; }
@@ -117,6 +121,10 @@ class Shell {
   void render_frame(double dt) {
     ImGui_ImplOpenGL2_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    // Tab belongs to the labs (flight: the other helicopter) unless a text field is being edited:
+    // ImGui would otherwise also move keyboard focus into the panel, where later keys edit sliders.
+    ImGuiIO& io = ImGui::GetIO();
+    if (!io.WantTextInput && io.KeyMap[ImGuiKey_Tab] >= 0) io.KeysDown[io.KeyMap[ImGuiKey_Tab]] = false;
     ImGui::NewFrame();
     const auto [width, height] = window_.framebuffer_size();
     glViewport(0, 0, width, height);
@@ -174,6 +182,8 @@ class Shell {
       ImGui::TextWrapped("%s%s", info.description, built ? "" : "  (coming)");
       ImGui::PopID();
     }
+    ImGui::Separator();
+    if (ImGui::Button("Quit  (Ctrl+Q)", ImVec2(180, 0))) window_.request_close();
     ImGui::End();
   }
 
@@ -213,7 +223,7 @@ class Shell {
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.9f);
     ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F12  screenshot to screenshots/    Esc  back to the launcher");
+    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F12  screenshot to screenshots/    Esc  back to the launcher    Ctrl+Q  quit");
     ImGui::Separator();
     if (lab_) {
       ImGui::Text("%s - keys and actions", find_lab(lab_name_)->title);

@@ -58,12 +58,19 @@ struct WindowCallbacks {
     Window* win = self(w);
     win->shift_ = (mods & GLFW_MOD_SHIFT) != 0;
     win->ctrl_ = (mods & GLFW_MOD_CONTROL) != 0;
-    if (action == GLFW_RELEASE) return;
-    if (const char* name = key_name(key); name && win->on_key) win->on_key(name);
+    if (action == GLFW_RELEASE || !win->on_key) return;
+    // Ctrl+letter produces no character event, so the shell's Ctrl shortcuts come from here.
+    if (win->ctrl_ && key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
+      win->on_key(std::string("Ctrl+") + static_cast<char>('A' + (key - GLFW_KEY_A)));
+      return;
+    }
+    if (const char* name = key_name(key)) win->on_key(name);
   }
   static void character(GLFWwindow* w, unsigned int codepoint) {
     Window* win = self(w);
-    if (codepoint < 128 && win->on_key) win->on_key(std::string(1, static_cast<char>(codepoint)));
+    if (!win->on_key || codepoint >= 128) return;
+    // The key tables name the space bar "Space" (a bare " " would be invisible in help and docs).
+    win->on_key(codepoint == ' ' ? std::string("Space") : std::string(1, static_cast<char>(codepoint)));
   }
   static void emit(GLFWwindow* w, MouseEvent e) {
     Window* win = self(w);

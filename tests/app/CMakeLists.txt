@@ -10,3 +10,6 @@ add_dependencies(app_cli_tests cglab)
 cglab_test(app_install_tests SOURCES install_test.cpp)
 target_compile_definitions(app_install_tests PRIVATE CGLAB_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(app_install_tests cglab)
+# The real window under Xvfb, driven with xdotool (skips without them).
+cglab_test(app_window_tests SOURCES window_keys_test.cpp)
+add_dependencies(app_window_tests cglab)

@@ -68,6 +68,28 @@ TEST_F(raster_lab, ShowsTheScanConvertedFrameBufferZoomed) {
   EXPECT_EQ(window_pixel(image, 5, 5), (raster::Rgb8{41, 43, 48}));  // the window around it is not the buffer
 }
 
+// A window too small for the zoom asked for shows the whole frame buffer at the largest zoom that
+// fits (issue 16: at 320 × 240 the 80 × 60 buffer at zoom 8 showed only its middle), and clicks
+// map through that zoom.
+TEST_F(raster_lab, SmallWindowFitsTheWholeFrameBuffer) {
+  Controls& controls = lab_->controls();
+  controls.set("overlay=false");
+  controls.invoke_all("click:0,0 click:79,0 click:0,59");
+  const raster::FrameBuffer frame = expected(80, 60, {rgb_triangle(0, 0, 79, 0, 0, 59)});
+  // 330 × 250: zoom 4 fits (320 × 240) with a 5-pixel margin; zoom 8 would not.
+  expect_shows(render(*lab_, 330, 250), frame, 5, 5, 4);
+  // 100 × 70: only zoom 1 fits.
+  expect_shows(render(*lab_, 100, 70), frame, 10, 5, 1);
+  std::vector<std::string> events;
+  controls.set_observer([&](const std::string& e) { events.push_back(e); });
+  render(*lab_, 330, 250);
+  MouseEvent e;
+  e.type = MouseEvent::Type::Press;
+  e.x = 5 + 79 * 4 + 2, e.y = 5 + 59 * 4 + 1;  // the top-right pixel at the fitted zoom 4
+  EXPECT_TRUE(lab_->mouse(e));
+  EXPECT_EQ(events, (std::vector<std::string>{"action click:79,59"}));
+}
+
 TEST_F(raster_lab, MousePressesBecomeRecordedClicks) {
   Controls& controls = lab_->controls();
   controls.set("overlay=false");

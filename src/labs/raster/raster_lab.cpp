@@ -63,8 +63,12 @@ void RasterLab::random_triangle() {
 }
 
 RasterLab::Placement RasterLab::placement(int window_width, int window_height) const {
-  // Centered; a frame buffer larger than the window keeps its center in view.
-  return {(window_width - width_ * zoom_) / 2, (window_height - height_ * zoom_) / 2, zoom_};
+  // The zoom asked for, or the largest whole zoom at which the frame buffer still fits the window
+  // (a small window shows the whole frame buffer, not a cropped middle); centered. Only a frame
+  // buffer larger than the window at zoom 1 is cropped, keeping its center in view.
+  const int fit = std::max(1, std::min(window_width / std::max(1, width_), window_height / std::max(1, height_)));
+  const int zoom = std::min(zoom_, fit);
+  return {(window_width - width_ * zoom) / 2, (window_height - height_ * zoom) / 2, zoom};
 }
 
 void RasterLab::draw(int width, int height) {
@@ -109,6 +113,8 @@ std::string RasterLab::status() const {
   std::string s = std::to_string(canvas_.triangles().size()) + " triangles, next click is vertex " +
                   std::to_string(canvas_.pending().size()) + " of 0-2; frame buffer " + std::to_string(width_) + "x" +
                   std::to_string(height_) + " at zoom " + std::to_string(zoom_);
+  if (const int shown = placement(window_width_, window_height_).zoom; window_width_ > 0 && shown != zoom_)
+    s += " (" + std::to_string(shown) + " to fit the window)";
   if (hovering_ && hover_x_ < canvas_.frame().width() && hover_y_ < canvas_.frame().height()) {
     const raster::Rgb8 p = canvas_.frame().pixel(hover_x_, hover_y_);
     char text[64];

@@ -1,12 +1,21 @@
 // NFF statements in SPD's own spelling (%g numbers, one statement per line).
 #include "spd/nff_writer.h"
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "core/error.h"
 
 namespace cglab::spd {
+
+double phong_exponent(double highlight_half_angle_degrees) {
+  // Written as SPD evaluates it (pi * degrees / 180), so the exponents print as in SPD's files.
+  const double angle = pi * highlight_half_angle_degrees / 180.0;
+  if (angle <= 0.0) return 100000.0;
+  if (angle >= pi / 2.0) return 1.0;
+  return std::log(0.5) / std::log(std::cos(angle));
+}
 
 void NffWriter::numbers(std::span<const double> values) {
   char buffer[32];

@@ -15,6 +15,11 @@ struct Surface {
   double kd = 1, ks = 0, shine = 0, transmittance = 0, ior = 1;
 };
 
+// SPD describes a highlight by the half angle (degrees) at which it falls to 50 %; NFF wants the
+// Phong exponent. SPD's own conversion: log(0.5) / log(cos(angle)), 100000 for angle <= 0 (no
+// visible highlight), 1 for angle >= 90 degrees.
+double phong_exponent(double highlight_half_angle_degrees);
+
 class NffWriter {
  public:
   explicit NffWriter(std::ostream& out) : out_(out) {}

@@ -6,8 +6,10 @@
 // gears.nff does, number for number.
 #include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "spd/generators.h"
 
 namespace cglab::spd {
@@ -79,6 +81,7 @@ Vec3d gear_color(int ix, int iy, int iz) {
 }  // namespace
 
 void write_gears(NffWriter& out, int size) {
+  if (size < 1) throw Error("spd gears: the size must be at least 1, not " + std::to_string(size));
   out.background({0.078, 0.361, 0.753});
   out.view({-1.1, -2.1, 2.6}, {0, 0, 0}, {0, 0, 1}, 45.0, 1.0, 512, 512);
   out.light({2.0, 4.0, 4.0});

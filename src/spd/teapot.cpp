@@ -7,7 +7,9 @@
 // the default size prints as SPD's own teapot.nff (size factor 12) does, number for number.
 #include <array>
 #include <cmath>
+#include <string>
 
+#include "core/error.h"
 #include "spd/generators.h"
 #include "spd/teapot_patches.h"
 
@@ -179,6 +181,7 @@ void write_checkerboard(NffWriter& out, int size) {
 }  // namespace
 
 void write_teapot(NffWriter& out, int size) {
+  if (size < 1) throw Error("spd teapot: the size must be at least 1, not " + std::to_string(size));
   out.background({0.078, 0.361, 0.753});
   out.view({4.86, 7.2, 5.4}, {0, 0, 0}, {0, 0, 1}, 45.0, 1.0, 512, 512);
   out.light({-3.1, 9.8, 12.1});

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/suggest.h"
 #include "core/text_input.h"
 
 namespace cglab {
@@ -27,6 +28,8 @@ ArgParser& ArgParser::positional(const std::string& name, const std::string& hel
 const ArgParser::Option* ArgParser::find(const std::string& name) const {
   for (const auto& o : options_)
     if (o.name == name) return &o;
+  // The long spelling of the output option, which every writing command declares as -o.
+  if (name == "--output") return find("-o");
   return nullptr;
 }
 
@@ -51,7 +54,11 @@ bool ArgParser::parse(std::span<const std::string> args) {
         inline_value = true;
       }
       const Option* o = find(arg);
-      if (!o) fail("unknown option '" + arg + "'");
+      if (!o) {
+        std::vector<std::string> names = {"--help"};
+        for (const auto& option : options_) names.push_back(option.name);
+        fail("unknown option '" + arg + "'" + did_you_mean(arg, names));
+      }
       if (!o->takes_value) {
         if (inline_value) fail("option '" + arg + "' takes no value");
         values_[o->name].push_back("");
@@ -124,7 +131,7 @@ std::string ArgParser::help_text() const {
   }
   os << "\noptions:\n";
   for (const auto& o : options_) {
-    std::string left = o.name + (o.takes_value ? " " + o.value_name : "");
+    std::string left = (o.name == "-o" ? "-o, --output" : o.name) + (o.takes_value ? " " + o.value_name : "");
     os << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << o.help << (o.repeatable ? " (repeatable)" : "") << "\n";
   }
   os << "  --help                show this help\n";

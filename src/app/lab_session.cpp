@@ -7,6 +7,7 @@
 #include "app/lab_registry.h"
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
+#include "core/suggest.h"
 #include "core/text_input.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
@@ -44,9 +45,10 @@ std::unique_ptr<Lab> create_lab(const std::string& name) {
   const LabInfo* info = find_lab(name);
   if (!info || !info->create) {
     std::string built;
+    std::vector<std::string> names;
     for (const auto& l : labs())
-      if (l.create) built += (built.empty() ? "" : ", ") + std::string(l.name);
-    throw UsageError("unknown lab '" + name + "'" + (info ? " (not built yet)" : "") + "; labs: " + (built.empty() ? "none yet" : built));
+      if (l.create) built += (built.empty() ? "" : ", ") + std::string(l.name), names.emplace_back(l.name);
+    throw UsageError("unknown lab '" + name + "'" + (info ? " (not built yet)" : did_you_mean(name, names)) + "; labs: " + (built.empty() ? "none yet" : built));
   }
   return info->create();
 }
@@ -77,8 +79,25 @@ void add_lab_options(ArgParser& parser) {
 }
 
 std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab) {
-  for (const auto& assignment : parser.all("--set")) lab.controls().set(assignment);
-  for (const auto& list : parser.all("--input")) lab.controls().invoke_all(list);
+  // A bad --set or --input is wrong usage (exit 2), like any other bad option.
+  for (const auto& assignment : parser.all("--set")) {
+    try {
+      lab.controls().set(assignment);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      parser.fail("--set " + assignment + ": " + e.what());
+    }
+  }
+  for (const auto& list : parser.all("--input")) {
+    try {
+      lab.controls().invoke_all(list);
+    } catch (const InputError&) {
+      throw;  // an action that read a file and found it wrong: bad input, not bad usage
+    } catch (const Error& e) {
+      parser.fail("--input: " + std::string(e.what()));
+    }
+  }
   if (parser.has("--replay")) return read_replay(parser.get("--replay"));
   return {};
 }

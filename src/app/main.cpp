@@ -9,6 +9,7 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/suggest.h"
 
 namespace {
 
@@ -42,7 +43,9 @@ int main(int argc, char** argv) {
     for (const auto& c : cglab::commands()) {
       if (name == c.name) return c.run(std::span<const std::string>(args).subspan(launcher ? 0 : 1));
     }
-    throw cglab::UsageError("unknown subcommand '" + name + "' (see 'cglab --help')");
+    std::vector<std::string> names;
+    for (const auto& c : cglab::commands()) names.emplace_back(c.name);
+    throw cglab::UsageError("unknown subcommand '" + name + "'" + cglab::did_you_mean(name, names) + " (see 'cglab --help')");
   } catch (const cglab::UsageError& e) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 2;

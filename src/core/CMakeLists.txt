@@ -1,5 +1,5 @@
 cglab_library(core
-  SOURCES atomic_file.cpp controls.cpp data_paths.cpp image.cpp json.cpp text_input.cpp
+  SOURCES atomic_file.cpp controls.cpp data_paths.cpp image.cpp json.cpp suggest.cpp text_input.cpp
   DEPS PkgConfig::STB)
 # The data search rule (data_paths.cpp) knows the install prefix and this source tree as fallbacks.
 include(GNUInstallDirs)

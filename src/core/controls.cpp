@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "core/suggest.h"
 #include "core/text_input.h"
 
 namespace cglab {
@@ -141,8 +142,9 @@ void Controls::set(std::string_view key, std::string_view value) {
   const Parameter* found = find_parameter(key);
   if (!found) {
     std::string known;
-    for (const auto& p : parameters_) known += (known.empty() ? "" : ", ") + p.key;
-    throw Error("unknown parameter '" + std::string(key) + "'" + (known.empty() ? "" : " (known: " + known + ")"));
+    std::vector<std::string> keys;
+    for (const auto& p : parameters_) known += (known.empty() ? "" : ", ") + p.key, keys.push_back(p.key);
+    throw Error("unknown parameter '" + std::string(key) + "'" + did_you_mean(key, keys) + (known.empty() ? "" : " (known: " + known + ")"));
   }
   const Parameter& p = *found;
   switch (p.kind) {
@@ -196,7 +198,11 @@ void Controls::invoke(std::string_view spec) {
   const std::string_view name = spec.substr(0, colon);
   const std::string_view argument = colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1);
   const Action* action = find_action(name);
-  if (!action) throw Error("unknown action '" + std::string(name) + "' (see --list-actions)");
+  if (!action) {
+    std::vector<std::string> names;
+    for (const auto& a : actions_) names.push_back(a.name);
+    throw Error("unknown action '" + std::string(name) + "'" + did_you_mean(name, names) + " (see --list-actions)");
+  }
   if (!action->argument.empty() && colon == std::string_view::npos)
     throw Error("action '" + action->name + "' needs an argument: " + action->name + ":" + action->argument);
   if (action->argument.empty() && colon != std::string_view::npos)

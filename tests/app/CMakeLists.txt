@@ -13,3 +13,6 @@ add_dependencies(app_install_tests cglab)
 # The real window under Xvfb, driven with xdotool (skips without them).
 cglab_test(app_window_tests SOURCES window_keys_test.cpp)
 add_dependencies(app_window_tests cglab)
+# Command-line conventions: usage errors, suggestions, option spellings.
+cglab_test(app_usage_tests SOURCES usage_test.cpp)
+add_dependencies(app_usage_tests cglab)

@@ -47,7 +47,15 @@ int run_particles_command(std::span<const std::string> args) {
 
   particles::ParticleParameters parameters;
   if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters);
-  for (const auto& assignment : parser.all("--set")) particles::apply_assignment(parameters, assignment);
+  for (const auto& assignment : parser.all("--set")) {
+    try {
+      particles::apply_assignment(parameters, assignment);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      parser.fail(e.what());  // wrong usage: exit 2 (the message already names the assignment)
+    }
+  }
   particles::validate(parameters);
   const std::string seed_text = parser.get("--seed", "1");
   const auto seed = parse_integer(seed_text, 0, std::numeric_limits<long long>::max());

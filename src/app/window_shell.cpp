@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/docked_panel.h"
 #include "app/lab_registry.h"
 #include "core/image.h"
 #include "gl/gl.h"
@@ -34,7 +35,9 @@ class Shell {
     ImGui_ImplOpenGL2_Init();
     window_.on_key = [this](const std::string& key) { key_pressed(key); };
     window_.on_mouse = [this](const MouseEvent& e) {
-      if (lab_ && !ImGui::GetIO().WantCaptureMouse) lab_->mouse(e);
+      // Only what happens over the view reaches the lab: not the panel, not an overlay window
+      // (WantCaptureMouse is last frame's answer, so the docked panel's area is checked too).
+      if (lab_ && !ImGui::GetIO().WantCaptureMouse && (e.x < view_width_ || e.type == MouseEvent::Type::Release)) lab_->mouse(e);
     };
     if (!options.initial_lab.empty()) {
       open_lab(options.initial_lab);
@@ -103,6 +106,7 @@ class Shell {
     if (io.WantCaptureKeyboard || io.WantTextInput) return;
     if (key == "F1" || key == "?") { show_help_ = !show_help_; return; }
     if (key == "F12") { screenshot_requested_ = true; return; }
+    if (key == "F2") { show_panel_ = !show_panel_; return; }
     if (key == "Escape") {
       if (show_help_) show_help_ = false;
       else close_lab();
@@ -129,9 +133,13 @@ class Shell {
     const auto [width, height] = window_.framebuffer_size();
     glViewport(0, 0, width, height);
     if (lab_) {
+      // The view gets the window left of the docked panel: nothing of it lies under the panel.
+      const DockLayout layout = dock_layout(width, height, show_panel_, panel_width_);
+      view_width_ = layout.view_width;
       lab_->update(dt);
-      lab_->draw(width, height);
-      lab_panel();
+      glViewport(0, 0, layout.view_width, layout.view_height);
+      lab_->draw(layout.view_width, layout.view_height);
+      if (show_panel_) panel_width_ = draw_docked_panel(*lab_, find_lab(lab_name_)->title, width, height, layout.panel_width, &message_);
     } else {
       glClearColor(0.11f, 0.12f, 0.14f, 1);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -187,20 +195,6 @@ class Shell {
     ImGui::End();
   }
 
-  void lab_panel() {
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - 10, vp->WorkPos.y + 10), ImGuiCond_FirstUseEver, ImVec2(1, 0));
-    ImGui::SetNextWindowSize(ImVec2(360, vp->WorkSize.y * 0.8f), ImGuiCond_FirstUseEver);
-    ImGui::Begin(find_lab(lab_name_)->title);
-    try {
-      draw_controls_panel(lab_->controls());
-      lab_->panel();
-    } catch (const std::exception& e) {
-      message_ = e.what();
-    }
-    ImGui::End();
-  }
-
   void stats_overlay() {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.55f);
@@ -223,7 +217,7 @@ class Shell {
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.9f);
     ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F12  screenshot to screenshots/    Esc  back to the launcher    Ctrl+Q  quit");
+    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F2  panel on/off    F12  screenshot to screenshots/    Esc  back to the launcher    Ctrl+Q  quit");
     ImGui::Separator();
     if (lab_) {
       ImGui::Text("%s - keys and actions", find_lab(lab_name_)->title);
@@ -242,6 +236,9 @@ class Shell {
   long long frame_ = 0;
   int idle_frames_ = 0;
   bool show_help_ = false;
+  bool show_panel_ = true;
+  int panel_width_ = kDefaultPanelWidth;
+  int view_width_ = 1 << 30;  // of the last frame, in framebuffer pixels
   bool screenshot_requested_ = false;
   std::string message_;
   std::array<float, 120> frame_times_{};

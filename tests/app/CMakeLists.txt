@@ -16,3 +16,7 @@ add_dependencies(app_window_tests cglab)
 # Command-line conventions: usage errors, suggestions, option spellings.
 cglab_test(app_usage_tests SOURCES usage_test.cpp)
 add_dependencies(app_usage_tests cglab)
+# `shot --panel`: the docked ImGui panel rendered headlessly (docked_panel.cpp compiled in for the layout rule).
+cglab_test(app_panel_tests SOURCES panel_shot_test.cpp ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp DEPS cglab::labs)
+target_include_directories(app_panel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_dependencies(app_panel_tests cglab)

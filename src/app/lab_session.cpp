@@ -1,7 +1,9 @@
 // See lab_session.h.
 #include "app/lab_session.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "app/lab_registry.h"
@@ -29,10 +31,34 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
   return events;
 }
 
+namespace {
+const char kReplayHeader[] = "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG]\n";
+}  // namespace
+
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events) {
-  std::string out = "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG]\n";
+  std::string out = kReplayHeader;
   for (const auto& e : events) out += std::to_string(e.frame) + " " + e.event + "\n";
   write_file_atomically(path, out);
+}
+
+ReplayRecorder::ReplayRecorder(const std::string& path) : path_(path) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_) throw Error(path + ": cannot write the recording: " + std::strerror(errno));
+  if (std::fputs(kReplayHeader, file_) < 0 || std::fflush(file_) != 0) {
+    const int error = errno;
+    std::fclose(file_);
+    throw Error(path + ": cannot write the recording: " + std::strerror(error));
+  }
+}
+
+ReplayRecorder::~ReplayRecorder() {
+  if (file_) std::fclose(file_);
+}
+
+void ReplayRecorder::record(const ReplayEvent& event) {
+  const std::string line = std::to_string(event.frame) + " " + event.event + "\n";
+  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
+    throw Error(path_ + ": cannot write the recording: " + std::strerror(errno));
 }
 
 void apply_event(Controls& controls, const std::string& event) {

@@ -2,6 +2,7 @@
 // recorder, and the fixed-step frame loop that `shot` uses.
 #pragma once
 
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <string>
@@ -21,6 +22,21 @@ struct ReplayEvent {
 // Reads a replay file (lines "FRAME set KEY=VALUE" / "FRAME action NAME"); FILE:LINE errors.
 std::vector<ReplayEvent> read_replay(const std::string& path);
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events);
+
+// `--record FILE`: writes each event as it happens, one flushed line each, so a session that is
+// killed keeps everything up to its last event (CONTRACTS "Window and headless panels").
+class ReplayRecorder {
+ public:
+  explicit ReplayRecorder(const std::string& path);  // truncates; throws cglab::Error naming the path
+  ~ReplayRecorder();
+  ReplayRecorder(const ReplayRecorder&) = delete;
+  ReplayRecorder& operator=(const ReplayRecorder&) = delete;
+  void record(const ReplayEvent& event);  // throws cglab::Error when the write fails
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+};
 // Applies one event to a lab's controls (throws cglab::Error on a bad one).
 void apply_event(Controls& controls, const std::string& event);
 

@@ -11,6 +11,7 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "app/docked_panel.h"
 #include "app/lab_registry.h"
@@ -33,6 +34,7 @@ class Shell {
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window_.native_handle(), true);
     ImGui_ImplOpenGL2_Init();
+    if (!options.record_path.empty()) recorder_.emplace(options.record_path);
     window_.on_key = [this](const std::string& key) { key_pressed(key); };
     window_.on_mouse = [this](const MouseEvent& e) {
       // Only what happens over the view reaches the lab: not the panel, not an overlay window
@@ -74,7 +76,6 @@ class Shell {
       }
       window_.swap_buffers();
     }
-    if (!options_.record_path.empty()) write_replay(options_.record_path, recorded_);
     return 0;
   }
 
@@ -84,7 +85,9 @@ class Shell {
     lab_ = create_lab(name);
     lab_name_ = name;
     lab_->setup();
-    lab_->controls().set_observer([this](const std::string& event) { recorded_.push_back({frame_, event}); });
+    lab_->controls().set_observer([this](const std::string& event) {
+      if (recorder_) recorder_->record({frame_, event});
+    });
     window_.set_title("cglab — " + std::string(find_lab(name)->title));
     idle_frames_ = 0;
   }
@@ -232,7 +235,7 @@ class Shell {
   gl::Window window_;
   std::unique_ptr<Lab> lab_;
   std::string lab_name_;
-  std::vector<ReplayEvent> recorded_;
+  std::optional<ReplayRecorder> recorder_;  // --record: every event written as it happens
   long long frame_ = 0;
   int idle_frames_ = 0;
   bool show_help_ = false;

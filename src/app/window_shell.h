@@ -15,7 +15,7 @@ struct ShellOptions {
   std::vector<std::string> set;     // --set KEY=VALUE for the initial lab
   std::vector<std::string> input;   // --input lists for the initial lab
   std::vector<ReplayEvent> replay;  // --replay events, by frame
-  std::string record_path;          // --record FILE: written when the window closes
+  std::string record_path;          // --record FILE: each event written as it happens
   long long max_frames = 0;         // --frames N: close after N frames (tests); 0 = run until closed
   std::string screenshot_path;      // --screenshot FILE: written after the last frame
   int width = 1280, height = 720;

@@ -26,7 +26,7 @@ struct Session {
 
 // Opens `cglab gui LAB`, waits for its window, types `keys` (xdotool key names, one call each,
 // so every key is its own press), then Ctrl+Q — which must close the window by itself.
-Session drive(const std::string& lab, const std::vector<std::string>& keys) {
+Session drive(const std::string& lab, const std::vector<std::string>& keys, bool kill_instead_of_quit = false) {
   const fs::path dir = fs::temp_directory_path() / ("cglab-keys-" + std::to_string(::getpid()) + "-" + lab);
   fs::create_directories(dir);
   const std::string record = (dir / "session.replay").string(), log = (dir / "log.txt").string();
@@ -34,7 +34,10 @@ Session drive(const std::string& lab, const std::vector<std::string>& keys) {
                        "wid=$(timeout 60 xdotool search --sync --onlyvisible --name cglab | head -n1); " +
                        "xdotool mousemove --window \"$wid\" 20 300; sleep 0.5; ";
   for (const auto& k : keys) script += "xdotool key --delay 60 " + k + "; sleep 0.15; ";
-  script += "xdotool key ctrl+q; timeout 60 sh -c \"while kill -0 $pid 2>/dev/null; do sleep 0.1; done\" || { kill $pid; exit 9; }; wait $pid";
+  if (kill_instead_of_quit)
+    script += "sleep 0.5; kill -9 $pid; wait $pid; exit 0";
+  else
+    script += "xdotool key ctrl+q; timeout 60 sh -c \"while kill -0 $pid 2>/dev/null; do sleep 0.1; done\" || { kill $pid; exit 9; }; wait $pid";
   const std::string command = "env -u WAYLAND_DISPLAY xvfb-run -a -s '-screen 0 1024x768x24' sh -c '" + [&] {
     std::string quoted;
     for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -74,6 +77,20 @@ TEST_F(WindowKeys, TabSelectsTheOtherHelicopterAndLeavesTheKeysToTheLab) {
   const Session s = drive("flight", {"Tab", "s", "Tab", "w", "minus"});
   ASSERT_EQ(s.status, 0) << s.log;
   const std::vector<std::string> expected = {"action select", "action pitch+", "action select", "action pitch-", "action camera.distance+"};
+  EXPECT_EQ(s.events, expected) << s.log;
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// --record writes each event as it happens: a session killed with SIGKILL (no chance to save)
+// keeps every event up to its last.
+TEST_F(WindowKeys, RecordingSurvivesAKilledSession) {
+  const Session s = drive("flight", {"Tab", "s"}, true);
+  const std::vector<std::string> expected = {"action select", "action pitch+"};
   EXPECT_EQ(s.events, expected) << s.log;
 }
 

@@ -112,16 +112,34 @@ class Shell {
     if (key == "F2") { show_panel_ = !show_panel_; return; }
     if (key == "Escape") {
       if (show_help_) show_help_ = false;
-      else close_lab();
+      else if (lab_) close_lab();
+      else window_.request_close();  // Esc in the launcher quits
       return;
     }
-    if (!lab_) return;
+    if (!lab_) {
+      launcher_key(key);
+      return;
+    }
     if (const Action* a = lab_->controls().find_action_by_key(key)) {
       try {
         lab_->controls().invoke(a->name);
       } catch (const std::exception& e) {
         message_ = e.what();
       }
+    }
+  }
+
+  // The launcher from the keyboard: 1–5 open a lab, Up/Down choose one, Enter opens it.
+  void launcher_key(const std::string& key) {
+    const auto list = labs();
+    const int count = static_cast<int>(list.size());
+    if (key.size() == 1 && key[0] >= '1' && key[0] < '1' + count) {
+      const LabInfo& info = list[static_cast<std::size_t>(key[0] - '1')];
+      if (info.create) open_lab(info.name);
+    } else if (key == "Down" || key == "Up") {
+      launcher_choice_ = (launcher_choice_ + (key == "Down" ? 1 : count - 1)) % count;
+    } else if (key == "Enter" && list[static_cast<std::size_t>(launcher_choice_)].create) {
+      open_lab(list[static_cast<std::size_t>(launcher_choice_)].name);
     }
   }
 
@@ -181,13 +199,19 @@ class Shell {
     ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.45f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(620, 0));
     ImGui::Begin("cglab - a computer-graphics lab", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
-    ImGui::TextWrapped("Choose a lab. Each follows one programming assignment of the course; F1 shows its keys, Esc comes back here.");
+    ImGui::TextWrapped("Choose a lab (click, 1-5, or Up/Down and Enter). Each follows one programming assignment of the course; "
+                       "F1 shows its keys, Esc comes back here; Esc here or Ctrl+Q quits.");
     ImGui::Separator();
+    int index = 0;
     for (const LabInfo& info : labs()) {
       ImGui::PushID(info.name);
       const bool built = info.create != nullptr;
+      const bool chosen = index == launcher_choice_;
       if (!built) ImGui::BeginDisabled();
-      if (ImGui::Button(info.title, ImVec2(180, 0))) open_lab(info.name);
+      if (chosen) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      const std::string label = std::to_string(++index) + "  " + info.title;
+      if (ImGui::Button(label.c_str(), ImVec2(180, 0))) open_lab(info.name);
+      if (chosen) ImGui::PopStyleColor();
       if (!built) ImGui::EndDisabled();
       ImGui::SameLine();
       ImGui::TextWrapped("%s%s", info.description, built ? "" : "  (coming)");
@@ -240,6 +264,7 @@ class Shell {
   int idle_frames_ = 0;
   bool show_help_ = false;
   bool show_panel_ = true;
+  int launcher_choice_ = 0;
   int panel_width_ = kDefaultPanelWidth;
   int view_width_ = 1 << 30;  // of the last frame, in framebuffer pixels
   bool screenshot_requested_ = false;

@@ -26,18 +26,22 @@ struct Session {
 
 // Opens `cglab gui LAB`, waits for its window, types `keys` (xdotool key names, one call each,
 // so every key is its own press), then Ctrl+Q — which must close the window by itself.
-Session drive(const std::string& lab, const std::vector<std::string>& keys, bool kill_instead_of_quit = false) {
-  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-" + std::to_string(::getpid()) + "-" + lab);
+enum class Ending { kCtrlQ, kKill, kByItself };
+
+// `lab` empty: the launcher.
+Session drive(const std::string& lab, const std::vector<std::string>& keys, Ending ending = Ending::kCtrlQ) {
+  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-" + std::to_string(::getpid()) + "-" + (lab.empty() ? "launcher" : lab));
   fs::create_directories(dir);
   const std::string record = (dir / "session.replay").string(), log = (dir / "log.txt").string();
-  std::string script = "'" CGLAB_BINARY "' gui " + lab + " --size 900x600 --record '" + record + "' & pid=$!; " +
+  std::string script = "'" CGLAB_BINARY "' " + (lab.empty() ? std::string() : "gui " + lab) + " --size 900x600 --record '" + record + "' & pid=$!; " +
                        "wid=$(timeout 60 xdotool search --sync --onlyvisible --name cglab | head -n1); " +
                        "xdotool mousemove --window \"$wid\" 20 300; sleep 0.5; ";
   for (const auto& k : keys) script += "xdotool key --delay 60 " + k + "; sleep 0.15; ";
-  if (kill_instead_of_quit)
+  if (ending == Ending::kKill)
     script += "sleep 0.5; kill -9 $pid; wait $pid; exit 0";
   else
-    script += "xdotool key ctrl+q; timeout 60 sh -c \"while kill -0 $pid 2>/dev/null; do sleep 0.1; done\" || { kill $pid; exit 9; }; wait $pid";
+    script += std::string(ending == Ending::kCtrlQ ? "xdotool key ctrl+q; " : "") +
+              "timeout 60 sh -c \"while kill -0 $pid 2>/dev/null; do sleep 0.1; done\" || { kill $pid; exit 9; }; wait $pid";
   const std::string command = "env -u WAYLAND_DISPLAY xvfb-run -a -s '-screen 0 1024x768x24' sh -c '" + [&] {
     std::string quoted;
     for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -89,8 +93,23 @@ namespace {
 // --record writes each event as it happens: a session killed with SIGKILL (no chance to save)
 // keeps every event up to its last.
 TEST_F(WindowKeys, RecordingSurvivesAKilledSession) {
-  const Session s = drive("flight", {"Tab", "s"}, true);
+  const Session s = drive("flight", {"Tab", "s"}, Ending::kKill);
   const std::vector<std::string> expected = {"action select", "action pitch+"};
+  EXPECT_EQ(s.events, expected) << s.log;
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// The launcher from the keyboard: 2 opens the rotations lab, x turns the helicopters, Esc goes
+// back, Down Down Enter opens the flight lab, Esc and Esc again quit.
+TEST_F(WindowKeys, LauncherOpensLabsByNumberAndArrowsAndEscQuits) {
+  const Session s = drive("", {"2", "x", "Escape", "Down", "Down", "Return", "Tab", "Escape", "Escape"}, Ending::kByItself);
+  ASSERT_EQ(s.status, 0) << "Esc in the launcher did not quit\n" << s.log;
+  const std::vector<std::string> expected = {"action +X", "action select"};
   EXPECT_EQ(s.events, expected) << s.log;
 }
 

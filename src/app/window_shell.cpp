@@ -5,7 +5,9 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl2.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -60,14 +62,13 @@ class Shell {
     std::size_t next_replay = 0;
     while (!window_.should_close()) {
       const bool busy = (lab_ && lab_->animating()) || next_replay < options_.replay.size() || options_.max_frames > 0;
-      window_.process_events(!busy && idle_frames_ > 2);
+      waiting_ = !busy && idle_frames_ > 2;
+      window_.process_events(waiting_);
       while (next_replay < options_.replay.size() && options_.replay[next_replay].frame <= frame_ && lab_)
         apply_event(lab_->controls(), options_.replay[next_replay++].event);
       const double now = window_.time();
       const double dt = now - last;
       last = now;
-      frame_times_[frame_count_ % frame_times_.size()] = static_cast<float>(dt * 1000.0);
-      ++frame_count_;
       render_frame(dt);
       ++frame_;
       if (options_.max_frames > 0 && frame_ >= options_.max_frames) {
@@ -75,6 +76,10 @@ class Shell {
         window_.request_close();
       }
       window_.swap_buffers();
+      // The readout's frame time is the work of a frame (update, draw, panel, swap), not the time
+      // spent waiting for the next event while the lab is idle.
+      frame_times_[frame_count_ % frame_times_.size()] = static_cast<float>((window_.time() - now) * 1000.0);
+      ++frame_count_;
     }
     return 0;
   }
@@ -228,15 +233,30 @@ class Shell {
     ImGui::Begin("##stats", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                                           ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::Text("%.0f fps  %.2f ms/frame   F1 help  F12 screenshot%s", io.Framerate, 1000.0f / (io.Framerate > 0 ? io.Framerate : 1),
-                lab_ ? "  Esc launcher" : "");
-    ImGui::PlotLines("##frametimes", frame_times_.data(), static_cast<int>(frame_times_.size()),
-                     static_cast<int>(frame_count_ % frame_times_.size()), "frame time (ms)", 0.0f, 50.0f, ImVec2(300, 40));
+    const std::size_t n = std::min(frame_count_, frame_times_.size());
+    float latest = n ? frame_times_[(frame_count_ - 1) % frame_times_.size()] : 0.0f, worst = 1.0f;
+    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, frame_times_[i]);
+    if (waiting_)
+      ImGui::Text("idle (waiting for input)  last frame %.2f ms   F1 help  F12 screenshot%s", latest, lab_ ? "  Esc launcher" : "  Esc quit");
+    else
+      ImGui::Text("%.0f fps  %.2f ms/frame work   F1 help  F12 screenshot%s", io.Framerate, latest, lab_ ? "  Esc launcher" : "  Esc quit");
+    // Scaled to the slowest frame shown, so both a 2 ms and a 200 ms lab read clearly.
+    char scale[48];
+    std::snprintf(scale, sizeof scale, "frame work, 0-%.0f ms", std::ceil(worst * 1.25f));
+    ImGui::PlotLines("##frametimes", frame_times_.data(), static_cast<int>(n), n < frame_times_.size() ? 0 : static_cast<int>(frame_count_ % frame_times_.size()),
+                     scale, 0.0f, std::ceil(worst * 1.25f), ImVec2(300, 40));
     if (lab_) {
       const std::string status = lab_->status();
       if (!status.empty()) ImGui::TextUnformatted(status.c_str());
     }
-    if (!message_.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%s", message_.c_str());
+    // Messages (saved screenshots, errors from actions) stay 4 s, then fade out over 1 s.
+    if (message_ != shown_message_) shown_message_ = message_, message_since_ = window_.time();
+    const double age = window_.time() - message_since_;
+    if (!message_.empty() && age < 5.0) {
+      const float alpha = static_cast<float>(std::clamp(5.0 - age, 0.0, 1.0));
+      ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, alpha), "%s", message_.c_str());
+      idle_frames_ = 0;  // keep drawing until the message has faded
+    }
     ImGui::End();
   }
 
@@ -268,7 +288,9 @@ class Shell {
   int panel_width_ = kDefaultPanelWidth;
   int view_width_ = 1 << 30;  // of the last frame, in framebuffer pixels
   bool screenshot_requested_ = false;
-  std::string message_;
+  std::string message_, shown_message_;
+  double message_since_ = 0;
+  bool waiting_ = false;  // this frame waited for an event (the lab is idle)
   std::array<float, 120> frame_times_{};
   std::size_t frame_count_ = 0;
 };

@@ -29,7 +29,8 @@ int run_shot_command(std::span<const std::string> args) {
   const auto lab = create_lab(lab_name);
   if (print_lab_lists(parser, *lab)) return 0;
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
-  const auto [width, height] = parser.get_size("--size", {1280, 720}, 2, 8192);
+  const auto size = parser.get_size("--size", {1280, 720}, 2, 8192);
+  const int width = size.first, height = size.second;  // plain variables: lambdas capture them (clang 14)
   const int frames = parser.get_int("--frames", 1, 1, 1000000);
 
   gl::HeadlessContext context(width, height);

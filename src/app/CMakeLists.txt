@@ -4,6 +4,7 @@ file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp 
 add_executable(cglab ${CGLAB_APP_SOURCES})
 target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)
 target_link_libraries(cglab PRIVATE cglab::homework)  # `cglab homework` (no lab front-end to bring it in)
+target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd` and the SPD rows of `cglab bench raytrace`
 target_include_directories(cglab PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)

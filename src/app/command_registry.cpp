@@ -14,6 +14,7 @@ int run_curve_command(std::span<const std::string> args);
 int run_particles_command(std::span<const std::string> args);
 int run_raster_command(std::span<const std::string> args);
 int run_homework_command(std::span<const std::string> args);
+int run_spd_command(std::span<const std::string> args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
@@ -27,6 +28,7 @@ const std::vector<Command>& commands() {
       {"curve", "sample a closed Bezier curve: cglab curve sample FILE --steps K", run_curve_command},
       {"raster", "scan-convert triangles to PNG: cglab raster render --size WxH --tri ... -o OUT.png", run_raster_command},
       {"particles", "run the particle simulation: cglab particles run [--config FILE] ...", run_particles_command},
+      {"spd", "write a Standard Procedural Databases scene in NFF: cglab spd NAME [--size N] [-o FILE.nff]", run_spd_command},
       {"homework", "the written homework's worked answers: cglab homework [--json]", run_homework_command},
   };
   return list;

@@ -1,17 +1,20 @@
-// The list of SPD generators (PLACEHOLDER sizes: the spd engineer fixes them).
+// The list of SPD generators with SPD's default size factors (those of the files in SPD's
+// distribution and of SPD-Readme.txt's statistics; teapot at 12, as in the table) and the sizes
+// we accept: from 1 to where a scene reaches roughly 10^5–10^6 primitives (mount: 7, the
+// largest its grid hash allows).
 #include "spd/generators.h"
 
 namespace cglab::spd {
 
 std::span<const Generator> generators() {
   static const Generator list[] = {
-      {"balls", 4, 1, 6, "sphereflake: spheres on spheres", write_balls},
-      {"gears", 4, 1, 6, "interlocking gears", write_gears},
-      {"mount", 6, 1, 8, "fractal mountain with glass spheres", write_mount},
-      {"rings", 7, 1, 10, "rings of spheres and cylinders", write_rings},
-      {"teapot", 12, 1, 40, "the Utah teapot as polygonal patches", write_teapot},
-      {"tetra", 6, 1, 8, "recursive tetrahedra", write_tetra},
-      {"tree", 12, 1, 14, "a branching tree of cones and spheres", write_tree},
+      {"balls", 4, 1, 6, "sphereflake: (9^(N+1)-1)/8 mirrored spheres on spheres, a floor, 3 lights", write_balls},
+      {"gears", 4, 1, 6, "interlocking gears, some of them glass: polygons, 5 lights", write_gears},
+      {"mount", 6, 1, 7, "fractal mountain, 2*4^N triangles, with 4 glass spheres, 1 light", write_mount},
+      {"rings", 7, 1, 15, "pyramid of rings: 5N(N+1)(2N+1) spheres and as many cylinders, a wall, 3 lights", write_rings},
+      {"teapot", 12, 1, 40, "the Utah teapot as polygonal patches on a checkerboard, 2 lights", write_teapot},
+      {"tetra", 6, 1, 8, "recursive tetrahedra (Sierpinski pyramid), 4^N triangles, 1 light", write_tetra},
+      {"tree", 11, 1, 16, "Aono-Kunii tree: 2^(N+1)-1 cones and spheres, a field, 7 lights", write_tree},
   };
   return list;
 }

@@ -1,12 +1,21 @@
 // NFF statements in SPD's own spelling (%g numbers, one statement per line).
 #include "spd/nff_writer.h"
 
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "core/error.h"
+#include "spd/spd_math.h"
 
 namespace cglab::spd {
+
+double shine_from_half_angle(double half_angle_degrees) {
+  const double radians = kSpdPi * half_angle_degrees / 180.0;
+  if (radians <= 0.0) return 100000.0;  // no visible highlight: a very sharp one
+  if (radians >= kSpdPi / 2.0) return 1.0;
+  return std::log(0.5) / std::log(std::cos(radians));
+}
 
 void NffWriter::numbers(std::span<const double> values) {
   char buffer[32];

@@ -10,6 +10,10 @@
 
 namespace cglab::spd {
 
+// NFF's Shine from SPD's description of a highlight: the half angle (degrees) at which it falls to
+// 50 % (lib_output_color): log 0.5 / log cos(angle); 0° (no highlight) is 100000, ≥ 90° is 1.
+double shine_from_half_angle(double half_angle_degrees);
+
 struct Surface {
   Vec3d color{1, 1, 1};
   double kd = 1, ks = 0, shine = 0, transmittance = 0, ior = 1;

@@ -13,6 +13,7 @@ struct BenchResult {
   double value = 0;
   std::string unit;   // "pixels/s"
   std::string note;   // free text for the human-readable table (ratio to a peer, …)
+  long long objects = -1;  // the scene's object count, for rows over scene sizes (JSON "objects"); −1: none
 };
 
 struct BenchOptions {

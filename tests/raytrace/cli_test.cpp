@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/image.h"
+#include "support/json_reader.h"
 #include "support/run_command.h"
 
 using cglab::testing::run_cglab;
@@ -109,4 +110,32 @@ TEST(raytrace_cli, LabShowsTheRendererImageThroughGlDrawPixels) {
     for (int x = 0; x < b.width; ++x)
       for (int c = 0; c < 3; ++c) mismatches += a.at(2 * x + 1, 2 * y + 1)[c] != b.at(x, y)[c];
   EXPECT_EQ(mismatches, 0);
+}
+
+// `cglab bench raytrace --quick --json` (issue 13 item 5): one row per SPD balls size factor 2 … 5,
+// rays/s on one thread, with the scene's object count — (9^(N+1) − 1)/8 spheres plus the floor.
+TEST(raytrace_cli, BenchHasSpdBallsRowsWithTheirObjectCounts) {
+  const auto r = run_cglab("bench raytrace --quick --json", scratch("bench"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cglab::testing::Json json = cglab::testing::JsonParser::parse(r.out);
+  long long spheres = 1 + 9;  // size 1: the root and its 9 children
+  for (int size = 2; size <= 5; ++size) {
+    spheres = spheres * 9 + 1;  // one more generation under every sphere, then the root again
+    const std::string name = "spd-balls-" + std::to_string(size);
+    bool found = false;
+    for (const auto& row : json["results"].array) {
+      if (row["name"].string != name) continue;
+      found = true;
+      EXPECT_EQ(row["threads"].number, 1);
+      EXPECT_EQ(row["unit"].string, "rays/s");
+      EXPECT_GT(row["value"].number, 0);
+      EXPECT_EQ(row["objects"].number, static_cast<double>(spheres + 1)) << name;
+    }
+    EXPECT_TRUE(found) << name << " missing in " << r.out;
+  }
+  for (const auto& row : json["results"].array) {
+    if (row["name"].string.rfind("spd-", 0) != 0) {
+      EXPECT_FALSE(row.has("objects")) << row["name"].string;
+    }
+  }
 }

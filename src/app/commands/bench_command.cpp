@@ -28,7 +28,7 @@ const std::vector<Workload>& workloads() {
       {"flight", "Lab 3 frame at 1280x720 on the GL driver: lighting, textures, stencil shadows (frames/s)", bench_flight},
       {"raster", "Assignment 1 scan conversion, 1000 large and 1M small triangles, vs llvmpipe on one thread", bench_raster},
       {"particles", "1M-particle update (4 obstacles) vs STREAM triad bandwidth", bench_particles},
-      {"raytrace", "primary rays on 10k random spheres (1 thread, all threads), Embree 3 peer, 1k vs 1M spheres", bench_raytrace},
+      {"raytrace", "primary rays on 10k random spheres (1 thread, all threads), Embree 3 peer, 1k vs 1M spheres; SPD balls sizes 2-5 (rays/s vs objects)", bench_raytrace},
   };
   return list;
 }
@@ -57,8 +57,11 @@ int run_bench_command(std::span<const std::string> args) {
   if (parser.has("--json")) {
     JsonWriter json;
     json.begin_object().key("results").begin_array();
-    for (const auto& r : results)
-      json.begin_object().key("name").value(r.name).key("threads").value(r.threads).key("value").value(r.value).key("unit").value(r.unit).end_object();
+    for (const auto& r : results) {
+      json.begin_object().key("name").value(r.name).key("threads").value(r.threads).key("value").value(r.value).key("unit").value(r.unit);
+      if (r.objects >= 0) json.key("objects").value(r.objects);
+      json.end_object();
+    }
     json.end_array().end_object();
     std::printf("%s\n", json.str().c_str());
   } else {

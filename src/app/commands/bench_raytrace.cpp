@@ -8,7 +8,11 @@
 //   peer-embree-primary-1k-spheres / -1m-spheres   the same for Embree, as a yardstick
 // Each figure is the best of 3 repetitions (5 for the thread comparison; the machine is shared);
 // the note gives the spread, and the thread row its wall and CPU times and the load average.
-// --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows. Repetitions of compared
+//   spd-balls-2 … spd-balls-5   SPD's sphereflake at size factors 2 … 5 (92 … 66431 objects),
+//     generated in memory (spd/), rendered by SPD's testing procedure (--spd: 513² corner rays,
+//     reflections and shadows, depth 5) on one thread: all rays traced per second, against the
+//     object count ("objects" in --json) — the scaling figure with SPD's own scene
+// --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows, 64² pixels for the SPD rows. Repetitions of compared
 // configurations alternate (see bench_raytrace).
 #include <algorithm>
 #include <chrono>
@@ -18,11 +22,16 @@
 #include <ctime>
 #include <thread>
 
+#include <sstream>
+
 #include "app/bench.h"
 #include "core/rng.h"
+#include "core/text_input.h"
 #include "raytrace/accelerator.h"
 #include "raytrace/camera.h"
+#include "raytrace/nff_parser.h"
 #include "raytrace/renderer.h"
+#include "spd/generators.h"
 
 #ifdef CGLAB_HAVE_EMBREE
 #include <embree3/rtcore.h>
@@ -195,6 +204,42 @@ Timing time_embree(const Scene& scene) {
 }
 #endif
 
+// SPD's balls at `size`, written by spd/ and read back by the NFF parser, as `cglab spd balls
+// --size N | cglab raytrace render` would.
+Scene spd_balls(int size) {
+  std::ostringstream text;
+  spd::NffWriter writer(text);
+  spd::write_balls(writer, size);
+  TextInput input = TextInput::from_string("balls-" + std::to_string(size) + ".nff", text.str());
+  return parse_nff(input);
+}
+
+// The spd-balls-N rows: best of 2 full SPD renders on one thread each.
+void bench_spd_balls(const BenchOptions& options, std::vector<BenchResult>& results) {
+  for (int size = 2; size <= 5; ++size) {
+    Scene scene = spd_balls(size);
+    if (options.quick) scene.camera.width = scene.camera.height = 64;
+    const Accelerator accel(scene);
+    RenderOptions render_options;
+    render_options.spd = true;
+    render_options.threads = 1;
+    Timing timing;
+    std::uint64_t rays = 0;
+    for (int rep = 0; rep < 2; ++rep) {
+      const double cpu0 = thread_cpu_seconds();
+      const RenderResult r = render(scene, accel, render_options);
+      rays = r.stats.total();
+      timing.add(static_cast<double>(rays), r.trace_seconds, thread_cpu_seconds() - cpu0);
+    }
+    char note[256];
+    std::snprintf(note, sizeof note, "%u objects (spheres and the floor), %llu rays per image; %s", scene.object_count,
+                  static_cast<unsigned long long>(rays), timing.spread().c_str());
+    BenchResult row{"spd-balls-" + std::to_string(size), 1, timing.best_rays_per_second, "rays/s", note};
+    row.objects = scene.object_count;
+    results.push_back(row);
+  }
+}
+
 }  // namespace
 
 std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
@@ -264,6 +309,7 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   results.push_back({options.quick ? "peer-embree-primary-100k-spheres" : "peer-embree-primary-1m-spheres", 1, embree_large.best_rays_per_second,
                      "rays/s", note});
 #endif
+  bench_spd_balls(options, results);
   return results;
 }
 

@@ -224,7 +224,7 @@ TEST(spd_generators, SizesOutsideMountsHashAreRefused) {
 }
 
 // The project's NFF reader loads every generated scene with the primitives the counts promise.
-TEST(spd_generators, EveryScenLoadsInTheNffParser) {
+TEST(spd_generators, EverySceneLoadsInTheNffParser) {
   struct Expect {
     const char* name;
     std::size_t spheres, cones, polygons;
@@ -259,4 +259,5 @@ TEST_P(SpdReference, EqualsSpdsOwnFile) {
          << " vs " << theirs.size() << ")";
 }
 
-INSTANTIATE_TEST_SUITE_P(spd, SpdReference, ::testing::Values("balls", "tetra", "rings", "tree", "mount"));
+INSTANTIATE_TEST_SUITE_P(spd, SpdReference, ::testing::Values("balls", "tetra", "rings", "tree", "mount"),
+                         [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });

@@ -11,7 +11,9 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
+#include "app/docked_panel.h"
 #include "app/lab_registry.h"
 #include "core/image.h"
 #include "gl/gl.h"
@@ -32,9 +34,12 @@ class Shell {
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window_.native_handle(), true);
     ImGui_ImplOpenGL2_Init();
+    if (!options.record_path.empty()) recorder_.emplace(options.record_path);
     window_.on_key = [this](const std::string& key) { key_pressed(key); };
     window_.on_mouse = [this](const MouseEvent& e) {
-      if (lab_ && !ImGui::GetIO().WantCaptureMouse) lab_->mouse(e);
+      // Only what happens over the view reaches the lab: not the panel, not an overlay window
+      // (WantCaptureMouse is last frame's answer, so the docked panel's area is checked too).
+      if (lab_ && !ImGui::GetIO().WantCaptureMouse && (e.x < view_width_ || e.type == MouseEvent::Type::Release)) lab_->mouse(e);
     };
     if (!options.initial_lab.empty()) {
       open_lab(options.initial_lab);
@@ -71,7 +76,6 @@ class Shell {
       }
       window_.swap_buffers();
     }
-    if (!options_.record_path.empty()) write_replay(options_.record_path, recorded_);
     return 0;
   }
 
@@ -81,7 +85,9 @@ class Shell {
     lab_ = create_lab(name);
     lab_name_ = name;
     lab_->setup();
-    lab_->controls().set_observer([this](const std::string& event) { recorded_.push_back({frame_, event}); });
+    lab_->controls().set_observer([this](const std::string& event) {
+      if (recorder_) recorder_->record({frame_, event});
+    });
     window_.set_title("cglab — " + std::string(find_lab(name)->title));
     idle_frames_ = 0;
   }
@@ -95,10 +101,15 @@ class Shell {
 
   void key_pressed(const std::string& key) {
     idle_frames_ = 0;
+    if (key == "Ctrl+Q") {  // quits from anywhere, even while a panel widget has the keyboard
+      window_.request_close();
+      return;
+    }
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureKeyboard || io.WantTextInput) return;
     if (key == "F1" || key == "?") { show_help_ = !show_help_; return; }
     if (key == "F12") { screenshot_requested_ = true; return; }
+    if (key == "F2") { show_panel_ = !show_panel_; return; }
     if (key == "Escape") {
       if (show_help_) show_help_ = false;
       else close_lab();
@@ -117,13 +128,21 @@ class Shell {
   void render_frame(double dt) {
     ImGui_ImplOpenGL2_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    // Tab belongs to the labs (flight: the other helicopter) unless a text field is being edited:
+    // ImGui would otherwise also move keyboard focus into the panel, where later keys edit sliders.
+    ImGuiIO& io = ImGui::GetIO();
+    if (!io.WantTextInput && io.KeyMap[ImGuiKey_Tab] >= 0) io.KeysDown[io.KeyMap[ImGuiKey_Tab]] = false;
     ImGui::NewFrame();
     const auto [width, height] = window_.framebuffer_size();
     glViewport(0, 0, width, height);
     if (lab_) {
+      // The view gets the window left of the docked panel: nothing of it lies under the panel.
+      const DockLayout layout = dock_layout(width, height, show_panel_, panel_width_);
+      view_width_ = layout.view_width;
       lab_->update(dt);
-      lab_->draw(width, height);
-      lab_panel();
+      glViewport(0, 0, layout.view_width, layout.view_height);
+      lab_->draw(layout.view_width, layout.view_height);
+      if (show_panel_) panel_width_ = draw_docked_panel(*lab_, find_lab(lab_name_)->title, width, height, layout.panel_width, &message_);
     } else {
       glClearColor(0.11f, 0.12f, 0.14f, 1);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -174,20 +193,8 @@ class Shell {
       ImGui::TextWrapped("%s%s", info.description, built ? "" : "  (coming)");
       ImGui::PopID();
     }
-    ImGui::End();
-  }
-
-  void lab_panel() {
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - 10, vp->WorkPos.y + 10), ImGuiCond_FirstUseEver, ImVec2(1, 0));
-    ImGui::SetNextWindowSize(ImVec2(360, vp->WorkSize.y * 0.8f), ImGuiCond_FirstUseEver);
-    ImGui::Begin(find_lab(lab_name_)->title);
-    try {
-      draw_controls_panel(lab_->controls());
-      lab_->panel();
-    } catch (const std::exception& e) {
-      message_ = e.what();
-    }
+    ImGui::Separator();
+    if (ImGui::Button("Quit  (Ctrl+Q)", ImVec2(180, 0))) window_.request_close();
     ImGui::End();
   }
 
@@ -213,7 +220,7 @@ class Shell {
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.9f);
     ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F12  screenshot to screenshots/    Esc  back to the launcher");
+    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F2  panel on/off    F12  screenshot to screenshots/    Esc  back to the launcher    Ctrl+Q  quit");
     ImGui::Separator();
     if (lab_) {
       ImGui::Text("%s - keys and actions", find_lab(lab_name_)->title);
@@ -228,10 +235,13 @@ class Shell {
   gl::Window window_;
   std::unique_ptr<Lab> lab_;
   std::string lab_name_;
-  std::vector<ReplayEvent> recorded_;
+  std::optional<ReplayRecorder> recorder_;  // --record: every event written as it happens
   long long frame_ = 0;
   int idle_frames_ = 0;
   bool show_help_ = false;
+  bool show_panel_ = true;
+  int panel_width_ = kDefaultPanelWidth;
+  int view_width_ = 1 << 30;  // of the last frame, in framebuffer pixels
   bool screenshot_requested_ = false;
   std::string message_;
   std::array<float, 120> frame_times_{};

@@ -24,7 +24,7 @@ ChildDirections child_directions() {
   for (Vec4d& v : trio) v = tilt * v;
   ChildDirections out;
   for (int set = 0; set < 3; ++set) {
-    const Mat4d turn = rotation_z(set * 2.0 * kSpdPi / 3.0);
+    const Mat4d turn = rotation_z(set * 2.0 * pi / 3.0);
     for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(set * 3 + k)] = turn * trio[static_cast<std::size_t>(k)];
   }
   return out;
@@ -37,7 +37,7 @@ void write_flake(NffWriter& out, const ChildDirections& children, int depth, con
   // The rotation taking +z to this sphere's direction (children are laid out about +z).
   Mat4d to_direction = Mat4d::identity();
   if (direction.z <= -0.9999) {
-    to_direction = rotation_y(kSpdPi);
+    to_direction = rotation_y(pi);
   } else if (direction.z < 0.9999) {
     const Vec3d z_axis{0.0, 0.0, 1.0};
     to_direction = spd_axis_rotation(normalize(cross(z_axis, direction.xyz())), std::acos(dot(z_axis, direction.xyz())));
@@ -59,10 +59,10 @@ void write_balls(NffWriter& out, int size) {
   out.light({4, 3, 2});
   out.light({1, -4, 4});
   out.light({-3, 1, 5});
-  out.surface({{1.0, 0.75, 0.33}, 0.8, 0.0, shine_from_half_angle(0), 0.0, 1.0});
+  out.surface({{1.0, 0.75, 0.33}, 0.8, 0.0, phong_exponent(0), 0.0, 1.0});
   const std::array<Vec3d, 4> floor = {Vec3d{12, 12, -0.5}, Vec3d{-12, 12, -0.5}, Vec3d{-12, -12, -0.5}, Vec3d{12, -12, -0.5}};
   out.polygon(floor);
-  out.surface({{1.0, 0.9, 0.7}, 0.5, 0.5, shine_from_half_angle(37), 0.0, 1.0});
+  out.surface({{1.0, 0.9, 0.7}, 0.5, 0.5, phong_exponent(37), 0.0, 1.0});
   write_flake(out, child_directions(), size, {0, 0, 0, 0.5}, {0, 0, 1, 1.0 / 3.0});
 }
 

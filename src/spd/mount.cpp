@@ -81,7 +81,7 @@ void write_glass_spheres(NffWriter& out, const Vec4d& center) {
   const Vec3d top{0.0, 0.0, center.w * std::sqrt(3.0 / 2.0)};
   out.sphere(center.xyz() + top, center.w);
   const Vec3d first = spd_transform_vector(spd_axis_rotation(normalize(Vec3d{1.0, 1.0, 0.0}), std::acos(-1.0 / 3.0)), top);
-  for (int k = 0; k < 3; ++k) out.sphere(spd_transform_vector(rotation_z(k * 2.0 * kSpdPi / 3.0), first) + center.xyz(), center.w);
+  for (int k = 0; k < 3; ++k) out.sphere(spd_transform_vector(rotation_z(k * 2.0 * pi / 3.0), first) + center.xyz(), center.w);
 }
 
 }  // namespace
@@ -91,9 +91,9 @@ void write_mount(NffWriter& out, int size) {
   out.background({0.078, 0.361, 0.753});
   out.view({-1.6, 1.6, 1.7}, {0, 0, 0}, {0, 0, 1}, 45, 0.01, 512, 512);
   out.light({-100, -100, 100});
-  out.surface({{1, 1, 1}, 0.1, 0.1, shine_from_half_angle(6.7), 0.9, 1.5});
+  out.surface({{1, 1, 1}, 0.1, 0.1, phong_exponent(6.7), 0.9, 1.5});
   write_glass_spheres(out, {-0.8, 0.8, 1.0, 0.17});
-  out.surface({{0.5, 0.45, 0.35}, 1.0, 0.0, shine_from_half_angle(0), 0.0, 0.0});
+  out.surface({{0.5, 0.45, 0.35}, 1.0, 0.0, phong_exponent(0), 0.0, 0.0});
   const int cells = 1 << size;
   // Each halving of the cells scales the displacement by this (from the fractal dimension).
   const double ratio = 2.0 / std::exp(std::log(2.0) / (kFractalDimension - 1.0));

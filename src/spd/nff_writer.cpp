@@ -6,15 +6,15 @@
 #include <vector>
 
 #include "core/error.h"
-#include "spd/spd_math.h"
 
 namespace cglab::spd {
 
-double shine_from_half_angle(double half_angle_degrees) {
-  const double radians = kSpdPi * half_angle_degrees / 180.0;
-  if (radians <= 0.0) return 100000.0;  // no visible highlight: a very sharp one
-  if (radians >= kSpdPi / 2.0) return 1.0;
-  return std::log(0.5) / std::log(std::cos(radians));
+double phong_exponent(double highlight_half_angle_degrees) {
+  // Written as SPD evaluates it (pi * degrees / 180), so the exponents print as in SPD's files.
+  const double angle = pi * highlight_half_angle_degrees / 180.0;
+  if (angle <= 0.0) return 100000.0;
+  if (angle >= pi / 2.0) return 1.0;
+  return std::log(0.5) / std::log(std::cos(angle));
 }
 
 void NffWriter::numbers(std::span<const double> values) {

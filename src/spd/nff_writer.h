@@ -10,14 +10,15 @@
 
 namespace cglab::spd {
 
-// NFF's Shine from SPD's description of a highlight: the half angle (degrees) at which it falls to
-// 50 % (lib_output_color): log 0.5 / log cos(angle); 0° (no highlight) is 100000, ≥ 90° is 1.
-double shine_from_half_angle(double half_angle_degrees);
-
 struct Surface {
   Vec3d color{1, 1, 1};
   double kd = 1, ks = 0, shine = 0, transmittance = 0, ior = 1;
 };
+
+// SPD describes a highlight by the half angle (degrees) at which it falls to 50 %; NFF wants the
+// Phong exponent. SPD's own conversion: log(0.5) / log(cos(angle)), 100000 for angle <= 0 (no
+// visible highlight), 1 for angle >= 90 degrees.
+double phong_exponent(double highlight_half_angle_degrees);
 
 class NffWriter {
  public:

@@ -22,10 +22,10 @@ std::array<Vec3d, 30> ring_points() {
   std::array<Vec3d, 30> p;
   const double scale = 1.0 / (1.0 + kRadius);
   for (int k = 0; k < 5; ++k)
-    p[static_cast<std::size_t>(k)] = {scale * std::cos(k * 2.0 * kSpdPi / 5.0), scale * std::sin(k * 2.0 * kSpdPi / 5.0), 0.0};
-  const Mat4d tilt = rotation_x(2.0 * std::acos(std::cos(kSpdPi / 3.0) / std::sin(kSpdPi / 5.0)));
+    p[static_cast<std::size_t>(k)] = {scale * std::cos(k * 2.0 * pi / 5.0), scale * std::sin(k * 2.0 * pi / 5.0), 0.0};
+  const Mat4d tilt = rotation_x(2.0 * std::acos(std::cos(pi / 3.0) / std::sin(pi / 5.0)));
   for (int pentagon = 1; pentagon < 6; ++pentagon) {
-    const Mat4d turn = rotation_z(kSpdPi * (2.0 * (pentagon - 1) + 1.0) / 5.0);
+    const Mat4d turn = rotation_z(pi * (2.0 * (pentagon - 1) + 1.0) / 5.0);
     for (int k = 0; k < 5; ++k)
       p[static_cast<std::size_t>(5 * pentagon + k)] = transform_point(turn, transform_point(tilt, p[static_cast<std::size_t>(k)]));
   }
@@ -36,7 +36,7 @@ std::array<Vec3d, 30> ring_points() {
 
 void write_rings(NffWriter& out, int size) {
   // Layers 1 apart in x and z, 1/sin(22.5°) apart in y, so each layer just fills the 45° view.
-  const double spread = 1.0 / std::sin(kSpdPi / 8.0);
+  const double spread = 1.0 / std::sin(pi / 8.0);
   const double y_step = spread, xz_step = 1.0;
   const Vec3d from{-1.0, -spread, 0.5};
   out.background({0.078, 0.361, 0.753});
@@ -45,16 +45,16 @@ void write_rings(NffWriter& out, int size) {
   out.light({-4.0, -spread, 1.0});
   out.light({2.0, -spread, -4.0});
 
-  out.surface({{1, 1, 1}, 1.0, 0.0, shine_from_half_angle(0), 0.0, 0.0});
+  out.surface({{1, 1, 1}, 1.0, 0.0, phong_exponent(0), 0.0, 0.0});
   const double wall_y = y_step * (size + 1);
-  const double wall_half = 1.01 * (wall_y - from.y) * std::tan(kSpdPi / 8.0);  // the 45° view + 1 %
+  const double wall_half = 1.01 * (wall_y - from.y) * std::tan(pi / 8.0);  // the 45° view + 1 %
   const std::array<Vec3d, 4> wall = {Vec3d{wall_half + from.x, wall_y, wall_half + from.z}, Vec3d{-wall_half + from.x, wall_y, wall_half + from.z},
                                      Vec3d{-wall_half + from.x, wall_y, -wall_half + from.z}, Vec3d{wall_half + from.x, wall_y, -wall_half + from.z}};
   out.polygon(wall);
 
   // Red, green, blue and their complements, one per ring.
   const std::array<Vec3d, 6> ring_colors = {Vec3d{1, 0, 0}, Vec3d{0, 1, 0}, Vec3d{0, 0, 1}, Vec3d{0, 1, 1}, Vec3d{1, 0, 1}, Vec3d{1, 1, 0}};
-  const double shine = shine_from_half_angle(37);
+  const double shine = phong_exponent(37);
   const std::array<Vec3d, 30> points = ring_points();
   for (int layer = 0; layer < size; ++layer) {
     for (int row = 0; row <= layer; ++row) {

@@ -13,8 +13,7 @@
 
 namespace cglab::spd {
 
-// SPD's PI (def.h), the constant its generators' angles were computed with.
-inline constexpr double kSpdPi = 3.141592653589793;
+// (SPD's PI, 3.141592653589793 in def.h, is the same double as core's pi, which the generators use.)
 
 // Rotation by `angle` radians about a unit axis, with SPD's formula (x² + (1 − x²)·cos … ).
 inline Mat4d spd_axis_rotation(const Vec3d& axis, double angle) {

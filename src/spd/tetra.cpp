@@ -39,7 +39,7 @@ void write_tetra(NffWriter& out, int size) {
   out.background({0.078, 0.361, 0.753});
   out.view({1.022846, -3.177154, -2.174512}, {-0.004103, -0.004103, 0.216539}, {-0.816497, -0.816497, 0.816497}, 45, 1, 512, 512);
   out.light({2, -18, -5});
-  out.surface({{1.0, 0.2, 0.2}, 1.0, 0.0, shine_from_half_angle(0), 0.0, 0.0});
+  out.surface({{1.0, 0.2, 0.2}, 1.0, 0.0, phong_exponent(0), 0.0, 0.0});
   write_tetra(out, size, {0, 0, 0}, 1.0);
 }
 

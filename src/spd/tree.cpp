@@ -19,7 +19,7 @@ constexpr double kWidthHeightRatio = 0.15;   // a branch's base radius relative 
 // A branch's frame relative to its parent's: turn about x by the branching angle, then about z by
 // the divergence, then shrink and move to the parent's tip (z = 1).
 Mat4d branch_frame(double branch_angle_degrees, double divergence_degrees, double contraction) {
-  const Mat4d turned = rotation_z(divergence_degrees * kSpdPi / 180.0) * rotation_x(branch_angle_degrees * kSpdPi / 180.0);
+  const Mat4d turned = rotation_z(divergence_degrees * pi / 180.0) * rotation_x(branch_angle_degrees * pi / 180.0);
   Mat4d shrink_and_move = Mat4d::identity();
   shrink_and_move(0, 0) = shrink_and_move(1, 1) = shrink_and_move(2, 2) = contraction;
   shrink_and_move(2, 3) = 1.0;
@@ -44,10 +44,10 @@ void write_tree(NffWriter& out, int size) {
   for (const Vec3d& light : {Vec3d{-5, 5, 50}, Vec3d{30, -30, 30}, Vec3d{-40, -30, 20}, Vec3d{10, 30, 40}, Vec3d{-30, 40, 10}, Vec3d{50, 25, 20},
                              Vec3d{-10, -60, 30}})
     out.light(light);
-  out.surface({{0.2, 0.7, 0.2}, 1.0, 0.0, shine_from_half_angle(0), 0.0, 0.0});
+  out.surface({{0.2, 0.7, 0.2}, 1.0, 0.0, phong_exponent(0), 0.0, 0.0});
   const std::array<Vec3d, 4> field = {Vec3d{50, 50, 0}, Vec3d{-50, 50, 0}, Vec3d{-50, -50, 0}, Vec3d{50, -50, 0}};
   out.polygon(field);
-  out.surface({{0.55, 0.4, 0.2}, 1.0, 0.0, shine_from_half_angle(0), 0.0, 0.0});
+  out.surface({{0.55, 0.4, 0.2}, 1.0, 0.0, phong_exponent(0), 0.0, 0.0});
   const std::array<Mat4d, 2> branches = {branch_frame(40.0, 90.0, 0.65), branch_frame(25.0, 140.0 + 90.0, 0.70)};
   grow(out, branches, Mat4d::identity(), 1.0, size);
 }

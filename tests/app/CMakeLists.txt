@@ -6,3 +6,17 @@ cglab_test(app_cli_tests
   DEPS cglab::labs)
 target_include_directories(app_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(app_cli_tests cglab)
+# Installation and the data search path (issue 13): runs `cmake --install` of this build tree.
+cglab_test(app_install_tests SOURCES install_test.cpp)
+target_compile_definitions(app_install_tests PRIVATE CGLAB_CMAKE_COMMAND="${CMAKE_COMMAND}")
+add_dependencies(app_install_tests cglab)
+# The real window under Xvfb, driven with xdotool (skips without them).
+cglab_test(app_window_tests SOURCES window_keys_test.cpp)
+add_dependencies(app_window_tests cglab)
+# Command-line conventions: usage errors, suggestions, option spellings.
+cglab_test(app_usage_tests SOURCES usage_test.cpp)
+add_dependencies(app_usage_tests cglab)
+# `shot --panel`: the docked ImGui panel rendered headlessly (docked_panel.cpp compiled in for the layout rule).
+cglab_test(app_panel_tests SOURCES panel_shot_test.cpp ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp DEPS cglab::labs)
+target_include_directories(app_panel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_dependencies(app_panel_tests cglab)

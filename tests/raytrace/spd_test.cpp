@@ -2,7 +2,7 @@
 // (--spd) must count eye hits, reflection, refraction and shadow rays within 10 % of the table.
 // The scenes are generated in memory by spd/ (our SPD generators, issue 13), so this runs in a
 // bare clone; only the check that SPD's own file renders the same needs ../shared and skips
-// without it. Each scene is about 1.4 M rays (tetra 0.3 M); the table is quoted in
+// without it. Each scene is about 1.4 M rays (tetra 0.3 M, gears 3 M); the table is quoted in
 // docs/raytrace-scenes.md.
 #include <gtest/gtest.h>
 
@@ -59,9 +59,9 @@ TEST_P(SpdStatistics, CountsMatchPublishedTable) {
   expect_within_10_percent(r.stats.shadow_rays, p.shadow, std::string(p.name) + " shadow rays");
 }
 
-// gears and teapot join when their generators land (issue 13, the other half of spd/).
 INSTANTIATE_TEST_SUITE_P(raytrace_spd, SpdStatistics,
-                         ::testing::Values(Published{"balls", 263169, 175095, 0, 954368}, Published{"mount", 173125, 354769, 354769, 412922},
+                         ::testing::Values(Published{"balls", 263169, 175095, 0, 954368}, Published{"gears", 245086, 304643, 207564, 2246955},
+                                           Published{"mount", 173125, 354769, 354769, 412922}, Published{"teapot", 161120, 225248, 0, 407656},
                                            Published{"rings", 263169, 315236, 0, 1085002}, Published{"tetra", 49788, 0, 0, 46112},
                                            Published{"tree", 169836, 0, 0, 1097419}),
                          [](const ::testing::TestParamInfo<Published>& info) { return std::string(info.param.name); });

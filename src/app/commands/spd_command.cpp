@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 #include "app/args.h"
 #include "core/atomic_file.h"
+#include "core/suggest.h"
 #include "spd/generators.h"
 
 namespace cglab {
@@ -65,7 +67,11 @@ int run_spd_command(std::span<const std::string> args) {
     return 0;
   }
   const spd::Generator* generator = spd::find_generator(*name);
-  if (!generator) parser.fail("unknown SPD scene '" + *name + "' (scenes: " + generator_names() + ")");
+  if (!generator) {
+    std::vector<std::string> names;
+    for (const auto& g : spd::generators()) names.emplace_back(g.name);
+    parser.fail("unknown SPD scene '" + *name + "'" + did_you_mean(*name, names) + " (scenes: " + generator_names() + ")");
+  }
   const int size = parser.get_int("--size", generator->default_size, generator->min_size, generator->max_size);
 
   std::ostringstream text;

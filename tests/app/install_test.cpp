@@ -108,5 +108,23 @@ TEST(Install, ScenesOptionAndEnvironmentAddFolders) {
   EXPECT_NE(bad.err.find("not a folder"), std::string::npos) << bad.err;
 }
 
+// Choosing an SPD scene in the ray-casting lab generates it into the cache on first use — the
+// same text `cglab spd NAME` prints — and renders it.
+TEST(Install, LabGeneratesAnSpdSceneIntoTheCacheOnFirstUse) {
+  TempDir tmp;
+  const std::string env = "env XDG_CACHE_HOME='" + (tmp.path / "cache").string() + "' ";
+  const fs::path balls = tmp.path / "balls.png", spheres = tmp.path / "spheres.png";
+  ASSERT_EQ(run_shell(env + "'" CGLAB_BINARY "' shot raytrace --size 96x96 --set scene=balls.nff -o '" + balls.string() + "'"), 0);
+  ASSERT_EQ(run_shell(env + "'" CGLAB_BINARY "' shot raytrace --size 96x96 --set scene=spheres.scene -o '" + spheres.string() + "'"), 0);
+  std::vector<fs::path> cached;
+  for (const auto& entry : fs::recursive_directory_iterator(tmp.path / "cache" / "cglab"))  // (Mesa keeps its own cache there too)
+    if (entry.is_regular_file()) cached.push_back(entry.path());
+  ASSERT_EQ(cached.size(), 1u);
+  EXPECT_EQ(cached[0].filename(), fs::path("balls.nff"));
+  ASSERT_EQ(run_shell("'" CGLAB_BINARY "' spd balls -o '" + (tmp.path / "printed.nff").string() + "'"), 0);
+  EXPECT_EQ(cglab::testing::read_whole_file(cached[0].string()), cglab::testing::read_whole_file((tmp.path / "printed.nff").string()));
+  EXPECT_NE(cglab::testing::read_whole_file(balls.string()), cglab::testing::read_whole_file(spheres.string()));
+}
+
 }  // namespace
 }  // namespace cglab

@@ -137,6 +137,10 @@ void print_markdown(Lab& lab) {
     const std::string name = a.name + (a.argument.empty() ? "" : ":" + a.argument);
     std::printf("| %s | `%s` | %s |\n", a.key.empty() ? "" : ("`" + a.key + "`").c_str(), name.c_str(), a.help.c_str());
   }
+  if (!lab.controls().mouse_bindings().empty()) {
+    std::printf("\n| mouse | what it does |\n|---|---|\n");
+    for (const auto& m : lab.controls().mouse_bindings()) std::printf("| %s | %s |\n", m.gesture.c_str(), m.help.c_str());
+  }
   std::printf("\n| parameter | default | what it sets |\n|---|---|---|\n");
   for (const auto& p : lab.controls().parameters())
     std::printf("| `%s` | `%s` | %s |\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());

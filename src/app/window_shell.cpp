@@ -263,6 +263,9 @@ class Shell {
   void help_overlay() {
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.9f);
+    // Never taller or wider than the window: the help scrolls instead (flight's list is long).
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(display.x * 0.92f, display.y * 0.9f));
     ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F2  panel on/off    F12  screenshot to screenshots/    Esc  back to the launcher    Ctrl+Q  quit");
     ImGui::Separator();

@@ -49,6 +49,12 @@ struct Action {
   std::function<void(std::string_view argument)> run;
 };
 
+// What a mouse gesture does in the lab's view ("left-drag", "orbit the camera"), for the help
+// overlay and docs/controls.md; the lab's mouse() implements it.
+struct MouseBinding {
+  std::string gesture, help;
+};
+
 class Controls {
  public:
   // Declaring. The variable's current value becomes the default.
@@ -62,7 +68,10 @@ class Controls {
   Action& action_with_argument(std::string name, std::string argument, std::string help,
                                std::function<void(std::string_view)> run);
 
+  void mouse(std::string gesture, std::string help) { mouse_.push_back({std::move(gesture), std::move(help)}); }
+
   const std::vector<Parameter>& parameters() const { return parameters_; }
+  const std::vector<MouseBinding>& mouse_bindings() const { return mouse_; }
   const std::vector<Action>& actions() const { return actions_; }
   const Parameter* find_parameter(std::string_view key) const;
   const Action* find_action(std::string_view name) const;
@@ -89,6 +98,7 @@ class Controls {
   Parameter& add(Parameter p);
   std::vector<Parameter> parameters_;
   std::vector<Action> actions_;
+  std::vector<MouseBinding> mouse_;
   std::function<void(const std::string&)> observer_;
 };
 

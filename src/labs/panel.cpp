@@ -3,6 +3,7 @@
 
 #include <imgui.h>
 
+#include <cctype>
 #include <map>
 #include <string>
 #include <vector>
@@ -113,17 +114,68 @@ void draw_controls_panel(Controls& controls) {
 }
 
 void draw_key_help(const Controls& controls) {
-  if (ImGui::BeginTable("keys", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
-    for (const Action& a : controls.actions()) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(a.key.empty() ? "-" : a.key.c_str());
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(a.name.c_str());
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(a.help.c_str());
-    }
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+  auto row = [](const std::string& left, const std::string& middle, const std::string& right) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(left.c_str());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(middle.c_str());
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(right.c_str());
+  };
+  ImGui::TextUnformatted("Keys");
+  if (ImGui::BeginTable("keys", 3, flags)) {
+    for (const Action& a : controls.actions())
+      if (!a.key.empty()) row(a.key, a.name, a.help);
     ImGui::EndTable();
+  }
+  if (!controls.mouse_bindings().empty()) {
+    ImGui::Spacing();
+    ImGui::TextUnformatted("Mouse (over the view)");
+    if (ImGui::BeginTable("mouse", 2, flags)) {
+      for (const MouseBinding& m : controls.mouse_bindings()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(m.gesture.c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(m.help.c_str());
+      }
+      ImGui::EndTable();
+    }
+  }
+  // Actions without a key are panel buttons and --input names; the per-instance ones (heli0.x,
+  // heli1.x) are listed once as heliK.x.
+  std::vector<std::pair<std::string, std::string>> unkeyed;
+  std::map<std::string, std::string> instances;  // "heliK.pitch+" -> "0, 1"
+  for (const Action& a : controls.actions()) {
+    if (!a.key.empty()) continue;
+    const std::string name = a.name + (a.argument.empty() ? "" : ":" + a.argument);
+    const auto dot = name.find('.');
+    std::size_t digits = dot;
+    while (digits != std::string::npos && digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
+    if (dot != std::string::npos && digits < dot && digits > 0) {
+      const std::string general = name.substr(0, digits) + "K" + name.substr(dot);
+      auto [it, fresh] = instances.emplace(general, name.substr(digits, dot - digits));
+      if (fresh) unkeyed.emplace_back(general, a.help);
+      else it->second += ", " + name.substr(digits, dot - digits);
+      continue;
+    }
+    unkeyed.emplace_back(name, a.help);
+  }
+  if (!unkeyed.empty() && ImGui::TreeNode("actions without a key (panel buttons, --input NAME)")) {
+    if (ImGui::BeginTable("unkeyed", 2, flags)) {
+      for (const auto& [name, help] : unkeyed) {
+        const auto it = instances.find(name);
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted((it == instances.end() ? name : name + "  (K = " + it->second + ")").c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(help.c_str());
+      }
+      ImGui::EndTable();
+    }
+    ImGui::TreePop();
   }
 }
 

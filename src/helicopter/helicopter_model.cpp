@@ -39,7 +39,7 @@ Surface surface(const char* name, Mesh mesh, Vec3f color, float specular, float 
 }
 
 // The textured (livery) surfaces are near-white so the texture and a per-helicopter tint
-// (gl::DrawStyle::tint) give their color under GL_MODULATE.
+// (ModelDrawStyle::tint, labs/model_drawing.h) give their color under GL_MODULATE.
 Material livery() { return make_material({0.95f, 0.95f, 0.95f}, 0.7f, 24.f); }
 
 Part make_body() {

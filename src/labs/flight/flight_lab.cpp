@@ -170,14 +170,14 @@ void FlightLab::declare_controls() {
 }
 
 void FlightLab::setup() {
-  model_handle_ = gl::upload(model_);
+  model_handle_ = upload_model(model_);
   ground_ = gl::upload(make_ground_mesh(scene_.ground));
   fuselage_texture_ = gl::upload_texture(read_image(find_asset("textures/fuselage.png").string()));
   ground_texture_ = gl::upload_texture(read_image(find_asset("textures/ground.png").string()));
 }
 
 void FlightLab::teardown() {
-  gl::release(model_handle_);
+  release_model(model_handle_);
   gl::release(ground_);
   gl::release_texture(fuselage_texture_);
   gl::release_texture(ground_texture_);
@@ -199,8 +199,8 @@ std::string FlightLab::status() const {
   return line;
 }
 
-gl::DrawStyle FlightLab::helicopter_style(int k) const {
-  gl::DrawStyle style;
+ModelDrawStyle FlightLab::helicopter_style(int k) const {
+  ModelDrawStyle style;
   style.materials = true;
   style.tint = kTints[k];
   if (textures_) {
@@ -258,7 +258,7 @@ void FlightLab::walk(const std::vector<flight::SceneNode>& nodes, std::size_t in
     draw_world_contents();
   } else {
     glEnable(GL_LIGHTING);
-    gl::draw_part(model_handle_, node.part, helicopter_style(node.helicopter));
+    draw_model_part(model_handle_, node.part, helicopter_style(node.helicopter));
   }
   for (const std::size_t child : node.children) walk(nodes, child);
   // A helicopter's axes come after its whole subtree (the children popped back to this frame)
@@ -332,7 +332,7 @@ void FlightLab::draw_shadows() {
     glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
   }
   glColor4f(0.f, 0.f, 0.f, static_cast<float>(shadow_alpha_));
-  gl::DrawStyle bare;
+  ModelDrawStyle bare;
   bare.bare = true;
   glPushMatrix();
   gl::mult_matrix(flight::shadow_matrix(scene_.light, scene_.ground));
@@ -343,7 +343,7 @@ void FlightLab::draw_shadows() {
     const auto& h = scene_.helicopters[static_cast<std::size_t>(k)];
     glPushMatrix();
     gl::mult_matrix(h.pose);
-    gl::draw(model_handle_, h.angles_deg, bare);
+    draw_model(model_handle_, h.angles_deg, bare);
     glPopMatrix();
   }
   glPopMatrix();

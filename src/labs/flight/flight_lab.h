@@ -10,6 +10,7 @@
 #include "flight/flight_scene.h"
 #include "gl/mesh.h"
 #include "labs/lab.h"
+#include "labs/model_drawing.h"
 
 namespace cglab {
 
@@ -42,7 +43,7 @@ class FlightLab : public Lab {
   void draw_ground(bool mark_stencil);
   void draw_shadows();
   void draw_light_marker();
-  gl::DrawStyle helicopter_style(int k) const;
+  ModelDrawStyle helicopter_style(int k) const;
 
   helicopter::Model model_;
   flight::FlightScene scene_;
@@ -55,7 +56,7 @@ class FlightLab : public Lab {
   double shadow_alpha_ = 0.5;
   double fovy_deg_ = 55;
 
-  gl::ModelHandle model_handle_;
+  ModelHandle model_handle_;
   gl::MeshHandle ground_;
   GLuint fuselage_texture_ = 0, ground_texture_ = 0;
   std::vector<NodeRecord> main_pass_nodes_;

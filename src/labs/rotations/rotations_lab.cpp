@@ -8,8 +8,8 @@
 #include "core/rng.h"
 #include "gl/draw.h"
 #include "gl/gl.h"
-#include "gl/mesh.h"
 #include "helicopter/helicopter_model.h"
+#include "labs/model_drawing.h"
 #include "labs/orbit.h"
 
 namespace cglab {
@@ -70,12 +70,12 @@ RotationsLab::~RotationsLab() = default;
 
 void RotationsLab::setup() {
   model_ = std::make_unique<helicopter::Model>(helicopter::make_helicopter_model());
-  model_handle_ = std::make_unique<gl::ModelHandle>(gl::upload(*model_));
+  model_handle_ = std::make_unique<ModelHandle>(upload_model(*model_));
   part_angles_ = model_->rest_angles();
 }
 
 void RotationsLab::teardown() {
-  if (model_handle_) gl::release(*model_handle_);
+  if (model_handle_) release_model(*model_handle_);
   model_handle_.reset();
 }
 
@@ -105,8 +105,8 @@ Mat4d RotationsLab::view_matrix() const {
 // The one drawing function every helicopter uses (the spec: "place helicopter drawing steps into a
 // function"): the shared model at the current modelview, unlit, in its vertex colors.
 void RotationsLab::draw_helicopter() const {
-  gl::DrawStyle style;
-  gl::draw(*model_handle_, part_angles_, style);
+  ModelDrawStyle style;
+  draw_model(*model_handle_, part_angles_, style);
 }
 
 void RotationsLab::draw(int width, int height) {

@@ -17,9 +17,7 @@ namespace cglab {
 namespace helicopter {
 struct Model;
 }
-namespace gl {
 struct ModelHandle;
-}
 
 class RotationsLab final : public Lab {
  public:
@@ -56,7 +54,7 @@ class RotationsLab final : public Lab {
   Readback readback_;
   Mat4d projection_ = Mat4d::identity();  // as read back in the last draw(), for the panel's labels
   std::unique_ptr<helicopter::Model> model_;
-  std::unique_ptr<gl::ModelHandle> model_handle_;
+  std::unique_ptr<ModelHandle> model_handle_;
   std::vector<double> part_angles_;
 
   // Parameters (controls()).

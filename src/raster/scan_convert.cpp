@@ -1,4 +1,6 @@
 // Assignment 1's triangle scan conversion (see scan_convert.h for the rules and their exactness).
+// Read scan_convert_reference.cpp first: the same algorithm plainly, in doubles, as the spec words
+// it; this file is that algorithm made fast and is tested to set exactly the same pixels.
 #include "raster/scan_convert.h"
 
 #include <algorithm>

@@ -27,6 +27,13 @@ inline bool inside_closed_triangle(const Vertex& a, const Vertex& b, const Verte
          py <= std::max({a.y, b.y, c.y});
 }
 
+// The affine function of the vertex colors at the pixel center (barycentric weights from the exact
+// integer edge functions; only for triangles with area).
+inline double affine_color(const Vertex& a, const Vertex& b, const Vertex& c, int channel, int x, int y) {
+  const long double w0 = edge_function(b, c, x, y), w1 = edge_function(c, a, x, y), w2 = edge_function(a, b, x, y);
+  return double((w0 * a.color[channel] + w1 * b.color[channel] + w2 * c.color[channel]) / (w0 + w1 + w2));
+}
+
 // The frame buffer as text, top row first: '#' for a pixel that is not black, '.' otherwise;
 // one line per row, each ending in '\n'.
 inline std::string ascii(const FrameBuffer& frame) {

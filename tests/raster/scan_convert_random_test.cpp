@@ -59,14 +59,6 @@ Triangle random_triangle(Rng& rng) {
 
 std::int64_t twice_area(const Triangle& t) { return edge_function(t.v[0], t.v[1], t.v[2].x, t.v[2].y); }
 
-// The affine function of the vertex colors at the pixel center (barycentric weights from the exact
-// integer edge functions; only for triangles with area).
-double affine_color(const Triangle& t, int channel, int x, int y) {
-  const long double w0 = edge_function(t.v[1], t.v[2], x, y), w1 = edge_function(t.v[2], t.v[0], x, y),
-                    w2 = edge_function(t.v[0], t.v[1], x, y);
-  return double((w0 * t.v[0].color[channel] + w1 * t.v[1].color[channel] + w2 * t.v[2].color[channel]) / (w0 + w1 + w2));
-}
-
 TEST(raster_random, CoverageIsExactlyTheClosedTriangleAndColorsAreAffine) {
   Rng rng(20061212);
   int triangles_with_pixels = 0, degenerate = 0, far = 0;
@@ -88,7 +80,7 @@ TEST(raster_random, CoverageIsExactlyTheClosedTriangleAndColorsAreAffine) {
         ++covered;
         if (!has_area) continue;
         for (int c = 0; c < 3; ++c) {
-          const double error = std::abs(p[c] - affine_color(t, c, x, y));
+          const double error = std::abs(p[c] - testing::affine_color(t.v[0], t.v[1], t.v[2], c, x, y));
           worst_color_error = std::max(worst_color_error, error);
           ASSERT_LE(error, 1.0) << "triangle " << n << " pixel " << x << "," << y << " channel " << c;
         }

@@ -13,7 +13,8 @@
 //      is listed for re-emission (the caller re-emits in index order, so results do not depend on
 //      how the range was split among threads).
 // The loops run over blocks of particles held in L1 cache, branch-free, so the compiler vectorises
-// each pass (forces + Euler, one pass per obstacle, lifetimes).
+// each pass (forces + Euler, one pass per obstacle, lifetimes). Read particle_step_reference.h
+// first: the same step for one particle, written plainly; the tests hold this one equal to it.
 #pragma once
 
 #include <cstddef>

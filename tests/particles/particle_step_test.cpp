@@ -7,15 +7,12 @@
 
 #include "core/rng.h"
 #include "particles/particle_step.h"
+#include "particles/particle_step_reference.h"
 #include "particles/particle_system.h"
 #include "particles/wind_field.h"
-#include "reference_step.h"
 
 namespace cglab::particles {
 namespace {
-
-using testing::ReferenceParticle;
-using testing::reference_step;
 
 ParticleState state_of(const std::vector<ReferenceParticle>& ps) {
   ParticleState s;
@@ -202,6 +199,40 @@ TEST(particles_lifetime, ReEmittedParticlesStartAtTheEmitterWithRandomisedVeloci
   }
   // Every initial life is at most 9, so every particle has been re-emitted at least once.
   EXPECT_GE(emitted, 2000u);
+}
+
+
+// The reference step (src/particles/particle_step_reference.h) in every mode against the fast one:
+// push-out on, the particle at the attractor, and the re-emission decision — on 4000 particles,
+// a quarter of them due for re-emission by life, distance from the origin or from the attractor.
+TEST(ParticleStepReference, EqualsTheFastStepWithPushOutAndReemission) {
+  ParticleParameters q = scene();
+  q.push_out = true, q.near = 0.3, q.far = 2.5;
+  Rng rng(515);
+  std::vector<ReferenceParticle> ps;
+  for (int i = 0; i < 4000; ++i)
+    ps.push_back({{rng.uniform(-2, 2.5), rng.uniform(-1.5, 2.5), rng.uniform(-1.5, 1.5)},
+                  {rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)}, rng.uniform(0.5, 2.0),
+                  static_cast<int>(rng.integer(1, 4))});
+  ps[7].p = q.attractor;  // no direction to the attractor: no attractor force
+  ParticleState s = state_of(ps);
+  std::vector<std::uint32_t> emit;
+  step_range(q, s, 0, s.size(), emit);
+  std::vector<std::uint32_t> expected_emit;
+  int pushed = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const ReferenceParticle e = reference_step(q, ps[i]);
+    ASSERT_TRUE(std::isfinite(e.v.x)) << i;
+    if (!(e.p == ps[i].p + q.dt * ps[i].v)) ++pushed;
+    expect_near_relative(s.position(i), e.p, 1e-12, "position " + std::to_string(i));
+    expect_near_relative(s.velocity(i), e.v, 1e-12, "velocity " + std::to_string(i));
+    EXPECT_EQ(s.life[i], e.life);
+    if (due_for_reemission(q, e)) expected_emit.push_back(static_cast<std::uint32_t>(i));
+  }
+  EXPECT_EQ(emit, expected_emit);
+  EXPECT_GT(pushed, 200);
+  EXPECT_GT(expected_emit.size(), 1000u);
+  EXPECT_LT(expected_emit.size(), 3500u);
 }
 
 }  // namespace

@@ -10,8 +10,8 @@
 
 #include "core/rng.h"
 #include "support/run_command.h"
+#include "particles/particle_step_reference.h"
 #include "particles/state_csv.h"
-#include "reference_step.h"
 
 namespace cglab::particles {
 namespace {
@@ -31,7 +31,7 @@ TEST(particles_command, OneStepOfAStateFileMatchesTheReference) {
                    "# a test scene\ndt 0.1\nrestitution 0.25\nk1 2\nk2 0.4\nwind 1 0 -0.5\nattractor 0.5 3 0\n"
                    "near 0.01\nfar 100\nobstacle 0 0 0 1.5\nobstacle 1 0 0 0.8\n");
   Rng rng(5);
-  std::vector<testing::ReferenceParticle> ps;
+  std::vector<ReferenceParticle> ps;
   std::string csv = std::string(kStateCsvHeader) + "\n";
   for (int i = 0; i < 50; ++i) {
     ps.push_back({{rng.uniform(-1, 2), rng.uniform(-1, 1), rng.uniform(-1, 1)},
@@ -49,7 +49,7 @@ TEST(particles_command, OneStepOfAStateFileMatchesTheReference) {
   const ParticleState s = read_state_csv(out);
   ASSERT_EQ(s.size(), ps.size());  // count ignored
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    const auto e = testing::reference_step(q, ps[i]);
+    const auto e = reference_step(q, ps[i]);
     EXPECT_EQ(s.id[i], static_cast<std::int64_t>(1000 - i));
     for (std::size_t k = 0; k < 3; ++k) {
       EXPECT_NEAR(s.position(i)[k], e.p[k], 1e-12 * std::max(1.0, std::abs(e.p[k])));

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The layering of docs/architecture.md ("Enforced layers"), checked on every #include under src/
 # (issue 15, item 5): core <- logic libraries <- gl <- labs <- app. CTest runs it as
-# layering.IncludesFollowTheLayers; tests/layering/check_layers_test.sh plants violations in a
+# Layering.IncludesFollowTheLayers; tests/layering/check_layers_test.sh plants violations in a
 # fixture tree to show it catches each rule.
 #
 #   bash scripts/check-layers.sh [REPO_ROOT] [--allow-list FILE]
@@ -156,7 +156,7 @@ done
 while IFS= read -r entry; do
   [ -z "$entry" ] && continue
   if [[ "$used_allow_entries" != *"|$entry|"* ]]; then
-    report "scripts/check-layers.sh" "allow-list entry '$entry' matches no include any more: remove it"
+    report "${allow_list_file:-scripts/check-layers.sh}" "allow-list entry '$entry' matches no include any more: remove it"
   fi
 done <<< "$allow_list"
 

@@ -137,8 +137,9 @@ template <bool kClipX>
   return {first, last};
 }
 
-void record(ScanTrace* trace, int y, int half, double x_left, double x_right, std::pair<int, int> drawn) {
-  if (trace) trace->lines.push_back({y, half, x_left, x_right, drawn.first, drawn.second});
+void record(ScanTrace* trace, int y, int half, double x_left, double x_right, std::pair<int, int> drawn, int ceil_x_left,
+            int floor_x_right) {
+  if (trace) trace->lines.push_back({y, half, x_left, x_right, drawn.first, drawn.second, ceil_x_left, floor_x_right});
 }
 
 // y0 = y1 = y2: "the second half should just draw one line" — the whole segment from the least to
@@ -156,7 +157,7 @@ void draw_horizontal(FrameBuffer& frame, const Vertex* v[3], ScanTrace* trace) {
   const auto low = piece(*v[0], *v[1]);
   const auto high = piece(*v[1], *v[2]);
   const std::pair<int, int> drawn = low.first <= low.second ? std::pair{low.first, std::max(low.second, high.second)} : high;
-  record(trace, y, 1, v[0]->x, v[2]->x, drawn);
+  record(trace, y, 1, v[0]->x, v[2]->x, drawn, v[0]->x, v[2]->x);
 }
 
 // A non-horizontal triangle ready to walk: its y-sorted vertices, their colors in span units, 1/dy
@@ -204,7 +205,7 @@ template <bool kClipX, bool kTrace>
     std::pair<int, int> drawn{0, -1};
     if (first <= last)  // the rest only for lines that hold a pixel center
       drawn = fill_clipped<kClipX>(row, t.width, {first, last, left.lead(), float(span_width), left.color, right.color});
-    if constexpr (kTrace) record(t.trace, y, half, left.x(), right.x(), drawn);
+    if constexpr (kTrace) record(t.trace, y, half, left.x(), right.x(), drawn, first, last);
     left.next_line();
     right.next_line();
     span_width += width_step;

@@ -60,6 +60,8 @@ struct TracedScanLine {
   double x_right = 0;
   int first = 0;       // pixels set: first … last, clipped to the frame buffer; first > last: none
   int last = -1;
+  int ceil_x_left = 0;     // ⌈xL⌉ and ⌊xR⌋ exactly, before clipping (ceil_x_left > floor_x_right:
+  int floor_x_right = -1;  // no pixel center on the line)
 };
 
 struct ScanTrace {

@@ -2,6 +2,6 @@
 cglab_test(raster_tests
   SOURCES scan_convert_ascii_test.cpp scan_convert_random_test.cpp span_fill_test.cpp
   DEPS cglab::raster)
-cglab_test(raster_cli_tests SOURCES raster_cli_test.cpp DEPS cglab::raster)
+cglab_test(raster_cli_tests SOURCES raster_cli_test.cpp raster_trace_test.cpp DEPS cglab::raster)
 add_dependencies(raster_cli_tests cglab)
 cglab_test(raster_lab_tests SOURCES raster_lab_test.cpp DEPS cglab::labs)

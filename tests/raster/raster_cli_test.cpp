@@ -14,32 +14,15 @@
 
 #include "core/image.h"
 #include "exact_coverage.h"
-#include "support/run_command.h"
+#include "raster_cli_support.h"
 
 namespace cglab::raster {
 namespace {
 
-struct Result {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-Result run(const std::string& arguments) {
-  const auto r = cglab::testing::run_cglab(arguments, ::testing::TempDir() + "raster_cli");
-  return {r.status, r.out + r.err};
-}
-
-std::string output_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("cglab-raster-cli-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
-
-// Frame-buffer pixel (x, y from the bottom) of a PNG whose row 0 is the top row.
-std::array<int, 3> pixel(const Image& image, int x, int y) {
-  const std::uint8_t* p = image.at(x, image.height - 1 - y);
-  return {p[0], p[1], p[2]};
-}
+using testing::output_path;
+using testing::pixel;
+using testing::Result;
+using testing::run;
 
 TEST(raster_cli, RendersOneTriangleByTheClosedTriangleRule) {
   const std::string out = output_path("one.png");

@@ -1,14 +1,18 @@
 // `cglab raster render --size WxH --tri X0,Y0,X1,Y1,X2,Y2 --colors R0,G0,B0,R1,G1,B1,R2,G2,B2 -o OUT.png`
 // (CONTRACTS.md "Raster"): scan-converts triangles into a black simulated frame buffer with the
 // Assignment 1 algorithm (raster/scan_convert.h), in the order given, and writes it as a PNG.
+// `cglab raster trace` (same options, one triangle; CONTRACTS.md "Raster step-through", issue 18):
+// the algorithm's values on every scan line it visits, as JSON (raster/scan_trace.h).
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "app/args.h"
+#include "core/json.h"
 #include "core/text_input.h"
 #include "raster/frame_buffer.h"
 #include "raster/scan_convert.h"
+#include "raster/scan_trace.h"
 
 namespace cglab {
 
@@ -36,42 +40,80 @@ std::vector<int> integer_list(const ArgParser& parser, const std::string& option
   return values;
 }
 
-}  // namespace
-
-int run_raster_command(std::span<const std::string> args) {
-  ArgParser parser("raster",
-                   "raster render --size WxH --tri X0,Y0,X1,Y1,X2,Y2 [--colors R0,G0,B0,R1,G1,B1,R2,G2,B2] ... -o OUT.png",
-                   "Scan-convert smoothly shaded triangles into a simulated frame buffer (Assignment 1) and write\n"
-                   "a PNG. Vertices are integer pixels, x from the left and y from the BOTTOM, anywhere within\n"
-                   "+-" + std::to_string(raster::kMaxCoordinate) + " (clipped); colors 0-255. The k-th --colors goes with the k-th --tri;\n"
-                   "without --colors every triangle is red, green, blue. Background black; drawn in order.");
-  parser.positional("ACTION", "render")
-      .option("--size", "WxH", "frame buffer size (default 256x256)")
-      .option("--tri", "X0,Y0,X1,Y1,X2,Y2", "a triangle's three vertices", true)
-      .option("--colors", "R0,G0,B0,R1,G1,B1,R2,G2,B2", "its vertex colors", true)
-      .option("-o", "OUT.png", "output PNG (written atomically)");
-  if (!parser.parse(args)) return 0;
-  if (*parser.positional_value("ACTION") != "render")
-    parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: render)");
-  if (!parser.has("-o")) parser.fail("missing -o OUT.png");
-  const auto [width, height] = parser.get_size("--size", {256, 256}, 1, kMaxImageSide);
+// The triangles of --tri/--colors (the k-th --colors goes with the k-th --tri; none: red, green, blue).
+std::vector<raster::Triangle> parse_triangles(const ArgParser& parser) {
   const auto& triangles = parser.all("--tri");
   const auto& colors = parser.all("--colors");
   if (triangles.empty()) parser.fail("missing --tri X0,Y0,X1,Y1,X2,Y2");
   if (!colors.empty() && colors.size() != triangles.size())
     parser.fail(std::to_string(triangles.size()) + " --tri but " + std::to_string(colors.size()) +
                 " --colors (give one --colors per --tri, or none)");
-
-  raster::FrameBuffer frame(width, height);
+  std::vector<raster::Triangle> result;
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     const auto xy = integer_list(parser, "--tri", triangles[t], 6, -raster::kMaxCoordinate, raster::kMaxCoordinate);
     const auto rgb = colors.empty() ? std::vector<int>{255, 0, 0, 0, 255, 0, 0, 0, 255}
                                     : integer_list(parser, "--colors", colors[t], 9, 0, 255);
-    raster::Vertex v[3];
+    raster::Triangle triangle;
     for (std::size_t k = 0; k < 3; ++k)
-      v[k] = {xy[2 * k], xy[2 * k + 1], Vec3d(double(rgb[3 * k]), double(rgb[3 * k + 1]), double(rgb[3 * k + 2]))};
-    raster::scan_convert_triangle(frame, v[0], v[1], v[2]);
+      triangle[k] = {xy[2 * k], xy[2 * k + 1], Vec3d(double(rgb[3 * k]), double(rgb[3 * k + 1]), double(rgb[3 * k + 2]))};
+    result.push_back(triangle);
   }
+  return result;
+}
+
+// `raster trace` (CONTRACTS.md "Raster step-through"): the running values of every scan line the
+// algorithm visits inside the frame buffer, as JSON on stdout (raster/scan_trace.h).
+void print_trace(int width, int height, const raster::Triangle& triangle) {
+  JsonWriter json;
+  json.begin_object().key("lines").begin_array();
+  for (const raster::ScanLineValues& line : raster::trace_scan_lines(width, height, triangle[0], triangle[1], triangle[2])) {
+    json.begin_object()
+        .key("y").value(line.y)
+        .key("edge_left").value(raster::edge_name(line.edge_left))
+        .key("xL").value(line.x_left)
+        .key("xR").value(line.x_right)
+        .key("first").value(line.first)
+        .key("last").value(line.last)
+        .key("color_L").value(line.color_left)
+        .key("color_R").value(line.color_right)
+        .key("delta").value(line.delta)
+        .key("start").value(line.start)
+        .end_object();
+  }
+  json.end_array().end_object();
+  std::printf("%s\n", json.str().c_str());
+}
+
+}  // namespace
+
+int run_raster_command(std::span<const std::string> args) {
+  ArgParser parser("raster",
+                   "raster render --size WxH --tri X0,Y0,X1,Y1,X2,Y2 [--colors R0,G0,B0,R1,G1,B1,R2,G2,B2] ... -o OUT.png\n"
+                   "       cglab raster trace --size WxH --tri X0,Y0,X1,Y1,X2,Y2 [--colors R0,G0,B0,R1,G1,B1,R2,G2,B2]",
+                   "render: scan-convert smoothly shaded triangles into a simulated frame buffer (Assignment 1) and\n"
+                   "write a PNG. Vertices are integer pixels, x from the left and y from the BOTTOM, anywhere within\n"
+                   "+-" + std::to_string(raster::kMaxCoordinate) + " (clipped); colors 0-255. The k-th --colors goes with the k-th --tri;\n"
+                   "without --colors every triangle is red, green, blue. Background black; drawn in order.\n"
+                   "trace: for one triangle, print as JSON the algorithm's values on every scan line it visits\n"
+                   "inside the frame buffer (left edge, xL, xR, first and last pixel, edge colors, delta, start).");
+  parser.positional("ACTION", "render or trace")
+      .option("--size", "WxH", "frame buffer size (default 256x256)")
+      .option("--tri", "X0,Y0,X1,Y1,X2,Y2", "a triangle's three vertices (trace: exactly one)", true)
+      .option("--colors", "R0,G0,B0,R1,G1,B1,R2,G2,B2", "its vertex colors", true)
+      .option("-o", "OUT.png", "output PNG (render; written atomically)");
+  if (!parser.parse(args)) return 0;
+  const std::string action = *parser.positional_value("ACTION");
+  if (action != "render" && action != "trace") parser.fail("unknown action '" + action + "' (expected: render or trace)");
+  const auto [width, height] = parser.get_size("--size", {256, 256}, 1, kMaxImageSide);
+  if (action == "trace") {
+    if (parser.has("-o")) parser.fail("trace prints JSON on stdout; -o is for render");
+    if (parser.all("--tri").size() > 1) parser.fail("trace takes exactly one --tri");
+    print_trace(width, height, parse_triangles(parser).front());
+    return 0;
+  }
+  if (!parser.has("-o")) parser.fail("missing -o OUT.png");
+  raster::FrameBuffer frame(width, height);
+  for (const raster::Triangle& v : parse_triangles(parser)) raster::scan_convert_triangle(frame, v[0], v[1], v[2]);
   write_png(parser.get("-o"), frame.to_image());
   return 0;
 }

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+
+#include "raytrace/ray_explanation.h"
 
 namespace cglab::raytrace {
 
@@ -17,13 +20,49 @@ Vec3d Tracer::trace_eye(const Ray& ray, RayStats& stats, PrimaryInfo* info) cons
 }
 
 Vec3d Tracer::trace(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info) const {
-  const Hit hit = accel_.closest(ray, 0.0, INFINITY);
-  if (!hit.found()) return scene_.background;
-  if (depth == 1) ++stats.eye_hits;
-  return shade(ray, hit, depth, stats, info);
+  return trace_ray<false>(ray, depth, stats, info, nullptr);
 }
 
-Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, PrimaryInfo* info) const {
+Vec3d Tracer::explain_eye(const Ray& ray, RayNode& root, RayStats& stats) const {
+  ++stats.eye_rays;
+  root.kind = RayKind::eye;
+  root.depth = 1;
+  root.ray = ray;
+  return trace_ray<true>(ray, 1, stats, nullptr, &root);
+}
+
+namespace {
+
+// A child node of the tree being recorded, its ray set before it is traced.
+std::shared_ptr<RayNode> child_node(RayKind kind, int depth, const Ray& ray) {
+  auto node = std::make_shared<RayNode>();
+  node->kind = kind;
+  node->depth = depth;
+  node->ray = ray;
+  return node;
+}
+
+}  // namespace
+
+template <bool kExplain>
+Vec3d Tracer::trace_ray(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info, RayNode* node) const {
+  const Hit hit = accel_.closest(ray, 0.0, INFINITY);
+  if (!hit.found()) {
+    if constexpr (kExplain) node->color = scene_.background;
+    return scene_.background;
+  }
+  if (depth == 1) ++stats.eye_hits;
+  if constexpr (kExplain) {
+    const Vec3d color = shade<true>(ray, hit, depth, stats, info, node);
+    node->color = color;
+    return color;
+  } else {
+    return shade<false>(ray, hit, depth, stats, info, nullptr);
+  }
+}
+
+template <bool kExplain>
+Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, PrimaryInfo* info, RayNode* node) const {
   const SurfacePoint sp = accel_.surface(ray, hit);
   const Material& m = scene_.materials[sp.material];
   // Face the normals toward the ray; the geometric one decides which side the ray came from
@@ -42,20 +81,39 @@ Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, 
   }
 
   Vec3d color = m.ka * scene_.ambient;
+  if constexpr (kExplain) {
+    node->hit = true;
+    node->object = sp.object;
+    node->t = hit.t;
+    node->point = p;
+    node->normal = n;
+    node->ambient = color;
+  }
   const Vec3d shadow_origin = offset_point(p, ng);
   for (const Light& light : scene_.lights) {
+    LightTerm* term = nullptr;
+    if constexpr (kExplain) {
+      term = &node->lights.emplace_back();
+      term->index = int(&light - scene_.lights.data());
+    }
     const Vec3d to_light = light.position - p;
     const double n_dot = dot(n, to_light);
     if (!(n_dot > 0)) continue;  // surface faces away: no shadow ray, no contribution
     ++stats.shadow_rays;
     // The light sits at t = 1 on this ray; objects strictly between count.
     const Ray shadow{shadow_origin, light.position - shadow_origin};
+    if constexpr (kExplain) term->facing = true, term->shadow_ray = shadow;
     if (accel_.occluded(shadow, 0.0, 1.0)) continue;
     const Vec3d l = normalize(to_light);
     const double nl = dot(n, l);
     const Vec3d r = n * (2 * nl) - l;
     const double rv = std::max(0.0, dot(r, v));
     color += light.intensity * (m.kd * nl + m.ks * std::pow(rv, m.shininess));
+    if constexpr (kExplain) {
+      term->visible = true;
+      term->diffuse = light.intensity * (m.kd * nl);
+      term->specular = light.intensity * (m.ks * std::pow(rv, m.shininess));
+    }
   }
 
   if (depth >= max_depth_) return color;
@@ -79,11 +137,26 @@ Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, 
   const double mirror_weight = m.reflect + (total_internal ? m.transmit : 0);
   if (mirror_weight > 0 || (spd_rules_ && transmits)) {
     ++stats.reflect_rays;
-    color += trace({offset_point(p, ng), mirror_dir}, depth + 1, stats) * mirror_weight;
+    const Ray mirror{offset_point(p, ng), mirror_dir};
+    if constexpr (kExplain) {
+      const auto child = child_node(RayKind::reflect, depth + 1, mirror);
+      color += trace_ray<true>(mirror, depth + 1, stats, nullptr, child.get()) * mirror_weight;
+      if (reflects || !total_internal) node->reflect = SecondaryRay{Vec3d(m.reflect), child, false};
+      if (total_internal) node->transmit = SecondaryRay{Vec3d(m.transmit), child, true};
+    } else {
+      color += trace_ray<false>(mirror, depth + 1, stats, nullptr, nullptr) * mirror_weight;
+    }
   }
   if (transmits && !total_internal) {
     ++stats.refract_rays;
-    color += trace({offset_point(p, -ng), refracted_dir}, depth + 1, stats) * m.transmit;
+    const Ray refracted{offset_point(p, -ng), refracted_dir};
+    if constexpr (kExplain) {
+      const auto child = child_node(RayKind::refract, depth + 1, refracted);
+      color += trace_ray<true>(refracted, depth + 1, stats, nullptr, child.get()) * m.transmit;
+      node->transmit = SecondaryRay{Vec3d(m.transmit), child, false};
+    } else {
+      color += trace_ray<false>(refracted, depth + 1, stats, nullptr, nullptr) * m.transmit;
+    }
   }
   return color;
 }

@@ -3,6 +3,9 @@
 //           + reflect·(mirror ray) + transmit·(refracted ray; total internal reflection → mirror)
 // N faces the ray; a shadow ray is cast only where N·L > 0 (SPD-Readme.txt rule 10; the term is 0
 // otherwise anyway); the eye ray has depth 1 and a depth-5 ray spawns nothing. Counts every ray.
+// One implementation serves the render and the pixel inspector (issue 18): a template flag
+// records the ray tree (ray_explanation.h) and is false — the recording compiled out — on the
+// render's path.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +14,8 @@
 #include "raytrace/scene.h"
 
 namespace cglab::raytrace {
+
+struct RayNode;
 
 struct RayStats {
   std::uint64_t eye_rays = 0, eye_hits = 0, reflect_rays = 0, refract_rays = 0, shadow_rays = 0;
@@ -45,9 +50,16 @@ class Tracer {
   Vec3d trace_eye(const Ray& ray, RayStats& stats, PrimaryInfo* info = nullptr) const;
   // The color along a ray of the given depth (secondary rays: misses give the background).
   Vec3d trace(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info = nullptr) const;
+  // trace_eye, recording the ray tree into `root` (its kind, depth and ray are set here): the
+  // same arithmetic, so the color returned is the one trace_eye returns.
+  Vec3d explain_eye(const Ray& ray, RayNode& root, RayStats& stats) const;
 
  private:
-  Vec3d shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, PrimaryInfo* info) const;
+  // kExplain: record into *node (whose kind, depth and ray the caller has set).
+  template <bool kExplain>
+  Vec3d trace_ray(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info, RayNode* node) const;
+  template <bool kExplain>
+  Vec3d shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, PrimaryInfo* info, RayNode* node) const;
 
   const Scene& scene_;
   const Accelerator& accel_;

@@ -36,10 +36,11 @@ PixelExplanation explain_pixel(const Scene& scene, const Accelerator& accel, int
   result.samples.resize(static_cast<std::size_t>(spp));
   // The same sum and mean as render_tile and Frame::color, in the same order.
   const std::size_t pixel_index = static_cast<std::size_t>(j) * static_cast<std::size_t>(c.width) + static_cast<std::size_t>(i);
+  const std::uint64_t seed = pixel_seed(pixel_index, 0);
   Vec3d sum{};
   RayStats stats;
   for (int k = 0; k < spp; ++k) {
-    const Vec2d o = pixel_sample_offset(pixel_index, 0, k, spp);
+    const Vec2d o = pixel_sample_offset(seed, 0, k, spp);
     sum += tracer.explain_eye(camera.ray(i + o.x, j + o.y), result.samples[static_cast<std::size_t>(k)], stats);
   }
   result.color = (Vec3d{} + sum) / static_cast<double>(spp);

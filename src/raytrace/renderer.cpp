@@ -65,9 +65,10 @@ Vec2d sample_offset(std::uint64_t seed, int k, int n) {
   return {(k + jx) / n - 0.5, (row + jy) / n - 0.5};
 }
 
-Vec2d pixel_sample_offset(std::size_t pixel_index, int pass, int k, int spp) {
-  if (pass == 0 && spp == 1) return {0, 0};
-  return sample_offset(mix((static_cast<std::uint64_t>(pass) << 40) ^ pixel_index), k, spp);
+std::uint64_t pixel_seed(std::size_t pixel_index, int pass) { return mix((static_cast<std::uint64_t>(pass) << 40) ^ pixel_index); }
+
+Vec2d pixel_sample_offset(std::uint64_t seed, int pass, int k, int spp) {
+  return pass == 0 && spp == 1 ? Vec2d{0, 0} : sample_offset(seed, k, spp);
 }
 
 void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame, RayStats& stats) {
@@ -76,9 +77,12 @@ void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile
   for (int j = tile.y0; j < tile.y1; ++j) {
     for (int i = tile.x0; i < tile.x1; ++i) {
       const std::size_t px = frame.index(i, j);
+      const std::uint64_t seed = pixel_seed(px, pass);
       Vec3d sum{};
       for (int k = 0; k < spp; ++k) {
-        const Vec2d o = pixel_sample_offset(px, pass, k, spp);
+        // pixel_sample_offset's rule, written out: calling it here (even inlined) changes how
+        // GCC 12 allocates this loop's registers, about 40 instructions more per pixel.
+        const Vec2d o = pass == 0 && spp == 1 ? Vec2d{0, 0} : sample_offset(seed, k, spp);
         PrimaryInfo info;
         const bool first = pass == 0 && k == 0;
         sum += tracer.trace_eye(camera.ray(i + o.x, j + o.y), local, first ? &info : nullptr);

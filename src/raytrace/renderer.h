@@ -37,9 +37,11 @@ std::vector<Tile> make_tiles(int width, int height, int size = 16);
 // and per column stratum). `seed` varies the jitter between pixels and passes.
 Vec2d sample_offset(std::uint64_t seed, int k, int n);
 
-// The sub-pixel offset of eye ray k of `spp` for the pixel at `pixel_index` (Frame::index) in
-// progressive pass `pass`: the center for one sample in pass 0, else sample_offset's pattern.
-Vec2d pixel_sample_offset(std::size_t pixel_index, int pass, int k, int spp);
+// The jitter seed of the pixel at `pixel_index` (Frame::index) in progressive pass `pass`.
+std::uint64_t pixel_seed(std::size_t pixel_index, int pass);
+// The sub-pixel offset of eye ray k of `spp` for a pixel in pass `pass` (seed: pixel_seed): the
+// center for one sample in pass 0, else sample_offset's pattern. What render_tile casts.
+Vec2d pixel_sample_offset(std::uint64_t seed, int pass, int k, int spp);
 
 // Adds `spp` samples (pass `pass` of a progressive refinement: varying the jitter) to every pixel
 // of the tile. Pass 0 also records ids, normals and depth of the first sample.

@@ -41,6 +41,13 @@ void Canvas::clear() {
   redraw();
 }
 
+FrameBuffer Canvas::frame_before_last() const {
+  FrameBuffer frame(frame_.width(), frame_.height());
+  for (std::size_t k = 0; k + 1 < triangles_.size(); ++k)
+    scan_convert_triangle(frame, triangles_[k][0], triangles_[k][1], triangles_[k][2]);
+  return frame;
+}
+
 void Canvas::redraw() {
   frame_.clear();
   last_trace_.reset();

@@ -32,6 +32,8 @@ class Canvas {
   const std::vector<Vertex>& pending() const { return pending_; }
   // What the scan converter did for the last triangle (for the teaching overlay); none after clear.
   const std::optional<ScanTrace>& last_trace() const { return last_trace_; }
+  // The frame buffer as it was before the last triangle was drawn (for stepping through it).
+  FrameBuffer frame_before_last() const;
 
  private:
   void redraw();

@@ -48,6 +48,7 @@ std::vector<ScanLineValues> trace_scan_lines(int width, int height, const Vertex
     const bool first_half = traced.half == 0;
     const Edge short_edge = first_half ? Edge::L01 : Edge::L12;
     line.edge_left = trace.long_edge_left ? Edge::L02 : short_edge;
+    line.edge_right = trace.long_edge_left ? short_edge : Edge::L02;
     if (v0.y == v2.y) {
       // All on one line: the segment from the leftmost to the rightmost vertex, in the order
       // scan_convert's horizontal case takes them (stable by x within the y order).

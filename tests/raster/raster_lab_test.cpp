@@ -13,6 +13,7 @@
 #include "gl/headless_context.h"
 #include "labs/raster/raster_lab.h"
 #include "raster/scan_convert.h"
+#include "exact_coverage.h"
 
 namespace cglab {
 namespace {
@@ -109,6 +110,81 @@ TEST_F(raster_lab, MousePressesBecomeRecordedClicks) {
   EXPECT_EQ(events, (std::vector<std::string>{"action click:5,6", "action click:75,10", "action click:40,59"}));
   const Image image = render(*lab_, 660, 500);
   expect_shows(image, expected(80, 60, {rgb_triangle(5, 6, 75, 10, 40, 59)}), 170, 130, 4);
+}
+
+// Step mode (issue 18): the window shows the last triangle's pixels up to the current step — after
+// k line steps exactly the lines y0 … y0 + k − 1, a pixel step back takes off the last pixel,
+// earlier triangles stay whole — and leaving step mode shows the whole frame buffer again.
+TEST_F(raster_lab, StepModeShowsTheScanConversionUpToTheCurrentStep) {
+  Controls& controls = lab_->controls();
+  controls.set("overlay=false");
+  controls.set("width=20");
+  controls.set("height=10");
+  controls.set("zoom=2");
+  const raster::Triangle first = rgb_triangle(0, 6, 19, 6, 19, 9), last = rgb_triangle(1, 1, 18, 3, 6, 8);
+  controls.invoke_all("click:0,6 click:19,6 click:19,9 click:1,1 click:18,3 click:6,8");
+  const raster::FrameBuffer whole = expected(20, 10, {first, last});
+  // The frame buffer with the last triangle's pixels on lines below `below_y`, and up to x_end on line below_y.
+  auto partial = [&](int below_y, int x_end) {
+    raster::FrameBuffer frame = expected(20, 10, {first});
+    for (int y = 0; y < 10; ++y)
+      for (int x = 0; x < 20; ++x)
+        if ((y < below_y || (y == below_y && x <= x_end)) && raster::testing::inside_closed_triangle(last[0], last[1], last[2], x, y))
+          frame.set_pixel(x, y, whole.pixel(x, y));
+    return frame;
+  };
+  controls.invoke_all("step.line+ step.line+ step.line+");  // lines 1, 2, 3
+  {
+    SCOPED_TRACE("check 1");
+    expect_shows(render(*lab_, 660, 500), partial(4, -1), 310, 240, 2);
+  }
+  EXPECT_NE(lab_->status().find("step "), std::string::npos) << lab_->status();
+  controls.invoke("step.pixel-");  // the last pixel of line 3 taken back
+  int last_x = -1;
+  for (int x = 0; x < 20; ++x)
+    if (raster::testing::inside_closed_triangle(last[0], last[1], last[2], x, 3)) last_x = x;
+  {
+    SCOPED_TRACE("check 2");
+    expect_shows(render(*lab_, 660, 500), partial(3, last_x - 1), 310, 240, 2);
+  }
+  controls.invoke_all("step.pixel+ step.pixel+ step.pixel+");  // line 3's last pixel, line 4's own step, its first pixel
+  int first_x = 20;
+  for (int x = 19; x >= 0; --x)
+    if (raster::testing::inside_closed_triangle(last[0], last[1], last[2], x, 4)) first_x = x;
+  {
+    SCOPED_TRACE("check 3");
+    expect_shows(render(*lab_, 660, 500), partial(4, first_x), 310, 240, 2);
+  }
+  controls.invoke("step.line-");  // back to the end of line 3
+  {
+    SCOPED_TRACE("check 4");
+    expect_shows(render(*lab_, 660, 500), partial(4, -1), 310, 240, 2);
+  }
+  controls.invoke("step.start");
+  {
+    SCOPED_TRACE("check 5");
+    expect_shows(render(*lab_, 660, 500), expected(20, 10, {first}), 310, 240, 2);
+  }
+  controls.invoke("step.end");
+  {
+    SCOPED_TRACE("check 6");
+    expect_shows(render(*lab_, 660, 500), whole, 310, 240, 2);
+  }
+  controls.invoke("step.start");
+  controls.invoke("step");  // off: the whole frame buffer
+  {
+    SCOPED_TRACE("check 7");
+    expect_shows(render(*lab_, 660, 500), whole, 310, 240, 2);
+  }
+  // A new triangle restarts the steps.
+  controls.invoke_all("step click:2,2 click:9,2 click:2,7 step.line+");
+  const raster::Triangle third = rgb_triangle(2, 2, 9, 2, 2, 7);
+  raster::FrameBuffer one_line = whole;
+  for (int x = 2; x <= 9; ++x) one_line.set_pixel(x, 2, expected(20, 10, {first, last, third}).pixel(x, 2));
+  {
+    SCOPED_TRACE("check 8");
+    expect_shows(render(*lab_, 660, 500), one_line, 310, 240, 2);
+  }
 }
 
 TEST_F(raster_lab, ActionsClearUndoRandomZoomAndResize) {

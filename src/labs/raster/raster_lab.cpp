@@ -27,6 +27,21 @@ RasterLab::RasterLab() : canvas_(width_, height_) {
   controls_.action("zoom-in", "+", "twice the pixel zoom", [this] { zoom_ = std::min(kMaxZoom, zoom_ * 2); });
   controls_.action("zoom-out", "-", "half the pixel zoom", [this] { zoom_ = std::max(1, zoom_ / 2); });
   controls_.action("overlay", "o", "teaching overlay on/off", [this] { overlay_ = !overlay_; });
+  controls_.action("step", "s", "step mode on/off: the last triangle's scan conversion one scan line or pixel at a time",
+                   [this] { step_mode_ = !step_mode_, steps_done_ = 0; });
+  using raster::ScanSteps;
+  controls_.action("step.pixel+", "Right", "step mode: the next step (a scan line's values, then each pixel of its span)",
+                   [this] { step([](const ScanSteps&, std::size_t done) { return done + 1; }); });
+  controls_.action("step.pixel-", "Left", "step mode: one step back",
+                   [this] { step([](const ScanSteps&, std::size_t done) { return done > 0 ? done - 1 : 0; }); });
+  controls_.action("step.line+", "Up", "step mode: to the end of the scan line (of the next one at a line's end)",
+                   [this] { step([](const ScanSteps& s, std::size_t done) { return s.next_line_step(done); }); });
+  controls_.action("step.line-", "Down", "step mode: back to before the scan line (the previous one at a line's end)",
+                   [this] { step([](const ScanSteps& s, std::size_t done) { return s.line_step_before(done); }); });
+  controls_.action("step.start", "Home", "step mode: back to the first step",
+                   [this] { step([](const ScanSteps&, std::size_t) { return std::size_t(0); }); });
+  controls_.action("step.end", "End", "step mode: to the last step (the whole triangle)",
+                   [this] { step([](const ScanSteps& s, std::size_t) { return s.steps().size(); }); });
   auto resize = [this] { canvas_.resize(width_, height_); };
   controls_.integer("width", &width_, 2, 1024, "frame-buffer width in pixels (independent of the window)").changed(resize);
   controls_.integer("height", &height_, 2, 1024, "frame-buffer height in pixels").changed(resize);
@@ -62,6 +77,40 @@ void RasterLab::random_triangle() {
   canvas_.add(t);
 }
 
+void RasterLab::sync_steps() {
+  if (!step_mode_ || canvas_.triangles().empty()) {
+    steps_.reset();
+    stepped_triangle_.reset();
+    return;
+  }
+  const raster::Triangle& last = canvas_.triangles().back();
+  const auto same_vertex = [](const raster::Vertex& a, const raster::Vertex& b) {
+    return a.x == b.x && a.y == b.y && a.color.x == b.color.x && a.color.y == b.color.y && a.color.z == b.color.z;
+  };
+  const bool unchanged = steps_ && stepped_triangle_ && stepped_count_ == canvas_.triangles().size() &&
+                         stepped_width_ == canvas_.frame().width() && stepped_height_ == canvas_.frame().height() &&
+                         same_vertex((*stepped_triangle_)[0], last[0]) && same_vertex((*stepped_triangle_)[1], last[1]) &&
+                         same_vertex((*stepped_triangle_)[2], last[2]);
+  if (unchanged) return;
+  steps_.emplace(canvas_.frame_before_last(), last);
+  stepped_triangle_ = last;
+  stepped_count_ = canvas_.triangles().size();
+  stepped_width_ = canvas_.frame().width();
+  stepped_height_ = canvas_.frame().height();
+  steps_done_ = 0;
+}
+
+void RasterLab::step(const std::function<std::size_t(const raster::ScanSteps&, std::size_t)>& next) {
+  if (!step_mode_) step_mode_ = true, steps_done_ = 0;
+  sync_steps();
+  if (steps_) steps_done_ = std::min(next(*steps_, steps_done_), steps_->steps().size());
+}
+
+const raster::ScanSteps::Step* RasterLab::current_step() const {
+  if (!step_mode_ || !steps_ || steps_done_ == 0) return nullptr;
+  return &steps_->steps()[steps_done_ - 1];
+}
+
 RasterLab::Placement RasterLab::placement(int window_width, int window_height) const {
   // The zoom asked for, or the largest whole zoom at which the frame buffer still fits the window
   // (a small window shows the whole frame buffer, not a cropped middle); centered. Only a frame
@@ -77,7 +126,10 @@ void RasterLab::draw(int width, int height) {
   glClearColor(0.16f, 0.17f, 0.19f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const Placement where = placement(width, height);
-  const raster::FrameBuffer& frame = canvas_.frame();
+  sync_steps();
+  std::optional<raster::FrameBuffer> stepped;
+  if (steps_) stepped = steps_->frame_after(steps_done_);
+  const raster::FrameBuffer& frame = stepped ? *stepped : canvas_.frame();
   {
     gl::DebugGroup group("framebuffer");
     // glWindowPos keeps the raster position valid even when the origin is off-screen.
@@ -115,6 +167,10 @@ std::string RasterLab::status() const {
                   std::to_string(height_) + " at zoom " + std::to_string(zoom_);
   if (const int shown = placement(window_width_, window_height_).zoom; window_width_ > 0 && shown != zoom_)
     s += " (" + std::to_string(shown) + " to fit the window)";
+  if (step_mode_) {
+    s += steps_ ? "; step " + std::to_string(steps_done_) + " of " + std::to_string(steps_->steps().size())
+                : std::string("; step mode: no triangle yet");
+  }
   if (hovering_ && hover_x_ < canvas_.frame().width() && hover_y_ < canvas_.frame().height()) {
     const raster::Rgb8 p = canvas_.frame().pixel(hover_x_, hover_y_);
     char text[64];

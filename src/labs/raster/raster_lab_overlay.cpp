@@ -2,7 +2,8 @@
 // triangle drawing): the frame-buffer border, the pending clicks, and for the last triangle its
 // edges — L02 orange, L01 and L12 blue — and on every visible scan line the exact intersections
 // xL and xR (ticks in their edge's color), the line between them, and the outline of the span of
-// pixels ⌈xL⌉ … ⌊xR⌋ that was set.
+// pixels ⌈xL⌉ … ⌊xR⌋ that was set. In step mode only the lines reached so far, the current line
+// and pixel outlined in yellow.
 #include <algorithm>
 
 #include "gl/draw.h"
@@ -59,10 +60,14 @@ void RasterLab::draw_overlay(const Placement& where, int window_width, int windo
     const raster::Triangle& t = canvas_.triangles().back();
     const raster::Vertex &v0 = t[std::size_t(trace->order[0])], &v1 = t[std::size_t(trace->order[1])],
                          &v2 = t[std::size_t(trace->order[2])];
+    // Step mode: the lines up to the current step's (steps_ lists the same lines as the trace).
+    const raster::ScanSteps::Step* current = current_step();
+    const std::size_t lines_shown = !steps_ ? trace->lines.size() : current ? current->line + 1 : 0;
     // Per scan line details only where pixels are large enough to tell them apart.
     if (where.zoom >= 4) {
       glBegin(GL_LINES);
-      for (const raster::TracedScanLine& line : trace->lines) {
+      for (std::size_t index = 0; index < std::min(lines_shown, trace->lines.size()); ++index) {
+        const raster::TracedScanLine& line = trace->lines[index];
         const double y = line.y;
         if (line.first <= line.last) {  // the span's outline
           glColor4f(1.f, 1.f, 1.f, 0.45f);
@@ -77,6 +82,17 @@ void RasterLab::draw_overlay(const Placement& where, int window_width, int windo
         color(trace->long_edge_left ? kShortEdges : kLongEdge, 1.f);
         if (line.x_right <= width_ - 0.5) point(line.x_right, y - tick), point(line.x_right, y + tick);
       }
+      glEnd();
+    }
+    if (current) {  // the current line, and the current pixel
+      const double y = steps_->lines()[current->line].y;
+      glLineWidth(2.f);
+      glBegin(GL_LINES);
+      glColor4f(1.f, 0.9f, 0.2f, 0.9f);
+      const double l = current->x == raster::ScanSteps::kLineStart ? -0.5 : current->x - 0.5;
+      const double r = current->x == raster::ScanSteps::kLineStart ? width_ - 0.5 : current->x + 0.5;
+      point(l, y - 0.5), point(r, y - 0.5), point(r, y - 0.5), point(r, y + 0.5);
+      point(r, y + 0.5), point(l, y + 0.5), point(l, y + 0.5), point(l, y - 0.5);
       glEnd();
     }
     glLineWidth(2.f);

@@ -25,6 +25,14 @@ void Canvas::add(const Triangle& triangle) {
   last_trace_ = std::move(trace);
 }
 
+bool Canvas::move_last_vertex(std::size_t index, int x, int y) {
+  if (triangles_.empty() || index > 2) return false;
+  Vertex& v = triangles_.back()[index];
+  v.x = x, v.y = y;
+  redraw();
+  return true;
+}
+
 void Canvas::undo() {
   if (!pending_.empty()) {
     pending_.clear();

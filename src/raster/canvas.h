@@ -23,6 +23,9 @@ class Canvas {
   // Returns true when it did.
   bool click(const Vertex& vertex);
   void add(const Triangle& triangle);
+  // Moves vertex `index` (0-2, click order) of the last triangle, keeping its color, and redraws.
+  // Returns false when there is no triangle or the index is out of range.
+  bool move_last_vertex(std::size_t index, int x, int y);
   // Takes back the pending clicks if there are any, else the last triangle.
   void undo();
   void clear();

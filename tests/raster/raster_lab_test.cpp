@@ -187,6 +187,48 @@ TEST_F(raster_lab, StepModeShowsTheScanConversionUpToTheCurrentStep) {
   }
 }
 
+// Step mode: dragging a vertex of the last triangle moves it through the recorded `move` action
+// (the scan lines reached are kept, now of the moved triangle), a press elsewhere still adds a click.
+TEST_F(raster_lab, StepModeDragsVerticesThroughRecordedMoves) {
+  Controls& controls = lab_->controls();
+  controls.set("overlay=false");
+  controls.set("width=20");
+  controls.set("height=10");
+  controls.set("zoom=2");
+  EXPECT_THROW(controls.invoke("move:0,1,1"), Error);  // no triangle yet
+  controls.invoke_all("click:1,1 click:18,3 click:6,8 step.line+ step.line+");
+  std::vector<std::string> events;
+  controls.set_observer([&](const std::string& e) { events.push_back(e); });
+  render(*lab_, 660, 500);  // 40 × 20 window pixels at (310, 240)
+  auto event = [&](MouseEvent::Type type, int x, int y) {
+    MouseEvent e;
+    e.type = type;
+    e.x = 310 + x * 2 + 1, e.y = 240 + y * 2 + 1;
+    return lab_->mouse(e);
+  };
+  EXPECT_TRUE(event(MouseEvent::Type::Press, 18, 3));  // grabs vertex 1
+  EXPECT_TRUE(event(MouseEvent::Type::Move, 17, 3));
+  EXPECT_TRUE(event(MouseEvent::Type::Move, 15, 1));
+  EXPECT_TRUE(event(MouseEvent::Type::Release, 15, 1));
+  EXPECT_FALSE(event(MouseEvent::Type::Move, 12, 1));  // released: no more moves
+  EXPECT_EQ(events, (std::vector<std::string>{"action move:1,17,3", "action move:1,15,1"}));
+  // Two line steps are kept: the moved triangle's lines 1 and 2.
+  const raster::Triangle moved = rgb_triangle(1, 1, 15, 1, 6, 8);
+  const raster::FrameBuffer whole = expected(20, 10, {moved});
+  raster::FrameBuffer two_lines(20, 10);
+  for (int y = 1; y <= 2; ++y)
+    for (int x = 0; x < 20; ++x)
+      if (raster::testing::inside_closed_triangle(moved[0], moved[1], moved[2], x, y)) two_lines.set_pixel(x, y, whole.pixel(x, y));
+  expect_shows(render(*lab_, 660, 500), two_lines, 310, 240, 2);
+  controls.invoke("step.end");
+  expect_shows(render(*lab_, 660, 500), whole, 310, 240, 2);
+  events.clear();
+  EXPECT_TRUE(event(MouseEvent::Type::Press, 3, 7));  // not a vertex: a click
+  EXPECT_EQ(events, (std::vector<std::string>{"action click:3,7"}));
+  EXPECT_THROW(controls.invoke("move:3,1,1"), Error);
+  EXPECT_THROW(controls.invoke("move:1,1"), Error);
+}
+
 TEST_F(raster_lab, ActionsClearUndoRandomZoomAndResize) {
   Controls& controls = lab_->controls();
   controls.set("overlay=false");

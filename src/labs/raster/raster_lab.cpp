@@ -21,6 +21,10 @@ RasterLab::RasterLab() : canvas_(width_, height_) {
                                  "a vertex at frame-buffer pixel (X, Y), y from the bottom (what a mouse click does); "
                                  "the third makes the triangle",
                                  [this](std::string_view argument) { click(argument); });
+  controls_.action_with_argument("move", "K,X,Y",
+                                 "vertex K (0-2, click order) of the last triangle to pixel (X, Y), its color kept "
+                                 "(what dragging a vertex does in step mode)",
+                                 [this](std::string_view argument) { move_vertex(argument); });
   controls_.action("clear", "c", "erase every triangle and pending click", [this] { canvas_.clear(); });
   controls_.action("undo", "u", "take back the pending clicks, or else the last triangle", [this] { canvas_.undo(); });
   controls_.action("random", "r", "a triangle with random vertices inside the frame buffer", [this] { random_triangle(); });
@@ -70,6 +74,20 @@ void RasterLab::click(std::string_view argument) {
   canvas_.click(vertex(int(*x), int(*y), int(canvas_.pending().size())));
 }
 
+void RasterLab::move_vertex(std::string_view argument) {
+  const auto parts = split_tokens(argument, ',');
+  std::optional<long long> k, x, y;
+  if (parts.size() == 3) {
+    k = parse_integer(parts[0], 0, 2);
+    x = parse_integer(parts[1], -raster::kMaxCoordinate, raster::kMaxCoordinate);
+    y = parse_integer(parts[2], -raster::kMaxCoordinate, raster::kMaxCoordinate);
+  }
+  if (!k || !x || !y)
+    throw Error("move expects K,X,Y: a vertex 0-2 and two integers within +-" + std::to_string(raster::kMaxCoordinate) +
+                ", not '" + std::string(argument) + "'");
+  if (!canvas_.move_last_vertex(std::size_t(*k), int(*x), int(*y))) throw Error("move: there is no triangle yet");
+}
+
 void RasterLab::random_triangle() {
   raster::Triangle t;
   for (int k = 0; k < 3; ++k)
@@ -92,12 +110,20 @@ void RasterLab::sync_steps() {
                          same_vertex((*stepped_triangle_)[0], last[0]) && same_vertex((*stepped_triangle_)[1], last[1]) &&
                          same_vertex((*stepped_triangle_)[2], last[2]);
   if (unchanged) return;
+  // A dragged vertex keeps the number of scan lines reached (their lines then complete); a new
+  // triangle or frame-buffer size starts at step 0.
+  const bool moved = steps_ && stepped_count_ == canvas_.triangles().size() && stepped_width_ == canvas_.frame().width() &&
+                     stepped_height_ == canvas_.frame().height();
+  std::size_t lines_reached = 0;
+  if (moved)
+    for (std::size_t k = 0; k < steps_done_; ++k) lines_reached += steps_->steps()[k].x == raster::ScanSteps::kLineStart;
   steps_.emplace(canvas_.frame_before_last(), last);
   stepped_triangle_ = last;
   stepped_count_ = canvas_.triangles().size();
   stepped_width_ = canvas_.frame().width();
   stepped_height_ = canvas_.frame().height();
   steps_done_ = 0;
+  for (std::size_t line = 0; line < lines_reached; ++line) steps_done_ = steps_->next_line_step(steps_done_);
 }
 
 void RasterLab::step(const std::function<std::size_t(const raster::ScanSteps&, std::size_t)>& next) {
@@ -143,6 +169,10 @@ void RasterLab::draw(int width, int height) {
 }
 
 bool RasterLab::mouse(const MouseEvent& event) {
+  if (event.type == MouseEvent::Type::Release && dragged_vertex_) {
+    dragged_vertex_.reset();
+    return true;
+  }
   if (event.type != MouseEvent::Type::Press && event.type != MouseEvent::Type::Move) return false;
   const Placement where = placement(window_width_, window_height_);
   // Window pixels (y from the bottom, as the app delivers them) to the frame-buffer pixel under them.
@@ -150,7 +180,22 @@ bool RasterLab::mouse(const MouseEvent& event) {
   const int y = int(std::floor((event.y - where.origin_y) / where.zoom));
   hover_x_ = x, hover_y_ = y;
   hovering_ = x >= 0 && y >= 0 && x < width_ && y < height_;
-  if (event.type == MouseEvent::Type::Move) return false;
+  if (event.type == MouseEvent::Type::Move) {
+    if (!dragged_vertex_ || canvas_.triangles().empty()) return false;
+    const raster::Vertex& v = canvas_.triangles().back()[*dragged_vertex_];
+    if (v.x != x || v.y != y)  // through the declared action, so the drag is recorded and replays
+      controls_.invoke("move:" + std::to_string(*dragged_vertex_) + "," + std::to_string(x) + "," + std::to_string(y));
+    return true;
+  }
+  // In step mode a press on a vertex of the last triangle grabs it instead of adding a click.
+  if (event.button == 0 && step_mode_ && !canvas_.triangles().empty() && canvas_.pending().empty()) {
+    const raster::Triangle& t = canvas_.triangles().back();
+    for (std::size_t k = 0; k < 3; ++k)
+      if (t[k].x == x && t[k].y == y) {
+        dragged_vertex_ = k;
+        return true;
+      }
+  }
   if (event.button == 1) {
     controls_.invoke("undo");
     return true;

@@ -39,6 +39,7 @@ class RasterLab final : public Lab {
   Placement placement(int window_width, int window_height) const;
 
   void click(std::string_view argument);
+  void move_vertex(std::string_view argument);
   void random_triangle();
   raster::Vertex vertex(int x, int y, int index) const;
   void draw_overlay(const Placement& where, int window_width, int window_height) const;
@@ -59,6 +60,7 @@ class RasterLab final : public Lab {
   int window_width_ = 0, window_height_ = 0;  // of the last draw, for mapping clicks
   int hover_x_ = 0, hover_y_ = 0;
   bool hovering_ = false;
+  std::optional<std::size_t> dragged_vertex_;  // step mode: the last triangle's vertex being dragged
   bool step_mode_ = false;
   std::size_t steps_done_ = 0;
   std::optional<raster::ScanSteps> steps_;

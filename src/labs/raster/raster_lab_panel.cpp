@@ -13,8 +13,8 @@ void RasterLab::step_panel() const {
     ImGui::TextDisabled("Step mode: draw a triangle first.");
     return;
   }
-  ImGui::Text("Step mode: step %zu of %zu (Right/Left: one step, Up/Down: one scan line).", steps_done_,
-              steps_->steps().size());
+  ImGui::Text("Step %zu of %zu", steps_done_, steps_->steps().size());
+  ImGui::TextDisabled("Right/Left: a step, Up/Down: a scan line");
   const raster::ScanSteps::Step* current = current_step();
   if (!current) {
     ImGui::TextDisabled("Nothing drawn yet: the next step is the first scan line.");
@@ -23,22 +23,24 @@ void RasterLab::step_panel() const {
   const raster::ScanLineValues& line = steps_->lines()[current->line];
   const char* left = raster::edge_name(line.edge_left);
   const char* right = raster::edge_name(line.edge_right);
-  ImGui::Text("Scan line y = %d, between %s (left) and %s (right)", line.y, left, right);
+  ImGui::Text("Scan line y = %d: left %s, right %s", line.y, left, right);
   if (current->line > 0) {
     const raster::ScanLineValues& below = steps_->lines()[current->line - 1];
     if (below.edge_left != line.edge_left || below.edge_right != line.edge_right)
-      ImGui::TextColored(ImVec4(1.f, 0.9f, 0.2f, 1.f), "y = y1: L01 is no longer tracked; L12 starts here.");
+      ImGui::TextColored(ImVec4(1.f, 0.9f, 0.2f, 1.f), "y = y1: L01 ends here, L12 begins.");
   }
   ImGui::Text("xL = %.6f   xR = %.6f", line.x_left, line.x_right);
   ImGui::Text("ceil(xL) = %d   floor(xR) = %d%s", line.first, line.last, line.first > line.last ? "   (no pixel)" : "");
-  ImGui::Text("R_L G_L B_L = %.4f %.4f %.4f", line.color_left.x, line.color_left.y, line.color_left.z);
-  ImGui::Text("R_R G_R B_R = %.4f %.4f %.4f", line.color_right.x, line.color_right.y, line.color_right.z);
-  ImGui::Text("delta R G B = %.4f %.4f %.4f", line.delta.x, line.delta.y, line.delta.z);
-  ImGui::Text("R = R_L + (ceil(xL) - xL) * delta = %.4f %.4f %.4f", line.start.x, line.start.y, line.start.z);
+  ImGui::Text("R_L G_L B_L = %.3f %.3f %.3f", line.color_left.x, line.color_left.y, line.color_left.z);
+  ImGui::Text("R_R G_R B_R = %.3f %.3f %.3f", line.color_right.x, line.color_right.y, line.color_right.z);
+  ImGui::Text("delta R G B = %.3f %.3f %.3f", line.delta.x, line.delta.y, line.delta.z);
+  ImGui::Text("R = R_L + (ceil(xL) - xL) * delta");
+  ImGui::Text("  = %.4f %.4f %.4f", line.start.x, line.start.y, line.start.z);
   if (current->x != raster::ScanSteps::kLineStart) {
     const Vec3d c = raster::ScanSteps::color_at(line, current->x);
     const raster::Rgb8 p = steps_->after().pixel(current->x, line.y);
-    ImGui::Text("pixel (%d, %d): R G B = %.4f %.4f %.4f, stored %d %d %d", current->x, line.y, c.x, c.y, c.z, p[0], p[1], p[2]);
+    ImGui::Text("pixel (%d, %d): R G B = %.3f %.3f %.3f", current->x, line.y, c.x, c.y, c.z);
+    ImGui::Text("  stored %d %d %d", p[0], p[1], p[2]);
   }
 }
 

@@ -25,6 +25,14 @@ void Canvas::add(const Triangle& triangle) {
   last_trace_ = std::move(trace);
 }
 
+bool Canvas::move_last_vertex(std::size_t index, int x, int y) {
+  if (triangles_.empty() || index > 2) return false;
+  Vertex& v = triangles_.back()[index];
+  v.x = x, v.y = y;
+  redraw();
+  return true;
+}
+
 void Canvas::undo() {
   if (!pending_.empty()) {
     pending_.clear();
@@ -39,6 +47,13 @@ void Canvas::clear() {
   pending_.clear();
   triangles_.clear();
   redraw();
+}
+
+FrameBuffer Canvas::frame_before_last() const {
+  FrameBuffer frame(frame_.width(), frame_.height());
+  for (std::size_t k = 0; k + 1 < triangles_.size(); ++k)
+    scan_convert_triangle(frame, triangles_[k][0], triangles_[k][1], triangles_[k][2]);
+  return frame;
 }
 
 void Canvas::redraw() {

@@ -65,15 +65,23 @@ Vec2d sample_offset(std::uint64_t seed, int k, int n) {
   return {(k + jx) / n - 0.5, (row + jy) / n - 0.5};
 }
 
+std::uint64_t pixel_seed(std::size_t pixel_index, int pass) { return mix((static_cast<std::uint64_t>(pass) << 40) ^ pixel_index); }
+
+Vec2d pixel_sample_offset(std::uint64_t seed, int pass, int k, int spp) {
+  return pass == 0 && spp == 1 ? Vec2d{0, 0} : sample_offset(seed, k, spp);
+}
+
 void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame, RayStats& stats) {
   // Counted locally and added once: the callers' per-worker RayStats may share a cache line.
   RayStats local;
   for (int j = tile.y0; j < tile.y1; ++j) {
     for (int i = tile.x0; i < tile.x1; ++i) {
       const std::size_t px = frame.index(i, j);
-      const std::uint64_t seed = mix((static_cast<std::uint64_t>(pass) << 40) ^ px);
+      const std::uint64_t seed = pixel_seed(px, pass);
       Vec3d sum{};
       for (int k = 0; k < spp; ++k) {
+        // pixel_sample_offset's rule, written out: calling it here (even inlined) changes how
+        // GCC 12 allocates this loop's registers, about 40 instructions more per pixel.
         const Vec2d o = pass == 0 && spp == 1 ? Vec2d{0, 0} : sample_offset(seed, k, spp);
         PrimaryInfo info;
         const bool first = pass == 0 && k == 0;

@@ -88,6 +88,34 @@ TEST(raster_cli, DefaultColorsAreRedGreenBlueOnBlack) {
 
 // `cglab bench raster --quick --json` (CONTRACTS.md "Benchmarks"): the four results, threads 1,
 // positive throughputs in the contract's units.
+// Issue 17: the lab's first frame is the assignment's own glDrawPixels output, nothing drawn over
+// it — every window pixel of `cglab shot raster` is either the pixel `cglab raster render` writes
+// for the same triangle (as an 8 × 8 block: 80 × 60 at zoom 8 is 640 × 480, centered in 660 × 500)
+// or the window's clear color. The teaching overlay is one action (key o) away.
+TEST(raster_cli, ShotShowsOnlyTheFrameBufferUntilTheOverlayIsAsked) {
+  const std::string tri = "3,4,70,12,30,57", clicks = "click:3,4 click:70,12 click:30,57";
+  const std::string reference = output_path("lab_reference.png");
+  ASSERT_EQ(run("raster render --size 80x60 --tri " + tri + " --colors 255,0,0,0,255,0,0,0,255 -o " + reference).status, 0);
+  const Image frame = read_image(reference);
+  const auto differing_pixels = [&](const std::string& input) {
+    const std::string shot = output_path("lab_shot.png");
+    const Result r = run("shot raster --size 660x500 -o " + shot + " --input '" + input + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    const Image image = read_image(shot);
+    EXPECT_EQ(image.width, 660);
+    int differing = 0;
+    for (int y = 0; y < 500; ++y)
+      for (int x = 0; x < 660; ++x) {
+        const bool inside = x >= 10 && x < 650 && y >= 10 && y < 490;
+        const auto expected = inside ? pixel(frame, (x - 10) / 8, (y - 10) / 8) : std::array<int, 3>{41, 43, 48};
+        differing += pixel(image, x, y) != expected;
+      }
+    return differing;
+  };
+  EXPECT_EQ(differing_pixels(clicks), 0);
+  EXPECT_GT(differing_pixels("overlay " + clicks), 1000);  // border, edges, scan-line ticks and spans
+}
+
 TEST(raster_cli, BenchReportsItsResultsAndThePeer) {
   const Result r = run("bench raster --quick --json");
   ASSERT_EQ(r.status, 0) << r.output;

@@ -31,7 +31,7 @@ RasterLab::RasterLab() : canvas_(width_, height_) {
   controls_.integer("width", &width_, 2, 1024, "frame-buffer width in pixels (independent of the window)").changed(resize);
   controls_.integer("height", &height_, 2, 1024, "frame-buffer height in pixels").changed(resize);
   controls_.integer("zoom", &zoom_, 1, kMaxZoom, "window pixels per frame-buffer pixel (glPixelZoom)");
-  controls_.boolean("overlay", &overlay_, "show the last triangle's edges, scan lines, xL/xR and spans");
+  controls_.boolean("overlay", &overlay_, "GL lines over the frame buffer (off by default: the assignment draws with glDrawPixels only): the border, the last triangle's edges, scan lines, xL/xR and spans");
   for (int k = 0; k < 3; ++k)
     controls_.color("color" + std::to_string(k), &colors_[k],
                     "color of vertex " + std::to_string(k) + " (click order) for the triangles made from now on");

@@ -1,8 +1,9 @@
 // Lab 1 (Assignment 1): scan conversion into a simulated frame buffer. Three clicks give a
 // triangle's vertices; raster/ scan-converts it, smoothly shaded, into a frame buffer that is shown
 // with glDrawPixels only (zoomed with glPixelZoom so single pixels can be seen) — no GL triangle
-// is ever drawn. A teaching overlay (GL lines on top) shows, for the last triangle, its edges L01,
-// L12, L02, every scan line's exact intersections xL and xR, and the span of pixels set.
+// is ever drawn. A teaching overlay (GL lines on top; off by default so that the first frame is the
+// assignment's own glDrawPixels output, `o` toggles it — issue 17) shows, for the last triangle,
+// its edges L01, L12, L02, every scan line's exact intersections xL and xR, and the span of pixels set.
 #pragma once
 
 #include <memory>
@@ -39,7 +40,7 @@ class RasterLab final : public Lab {
 
   int width_ = 80, height_ = 60, zoom_ = 8;  // before canvas_, which is made with this size
   raster::Canvas canvas_;
-  bool overlay_ = true;
+  bool overlay_ = false;
   Vec3f colors_[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   Rng rng_{20060912};
   int window_width_ = 0, window_height_ = 0;  // of the last draw, for mapping clicks

@@ -1,8 +1,9 @@
 // RasterLab's teaching overlay, drawn with GL lines over the frame buffer (it is annotation, not
-// triangle drawing): the frame-buffer border, the pending clicks, and for the last triangle its
+// triangle drawing; off by default, key `o`, issue 17): the frame-buffer border and, for the last triangle, its
 // edges — L02 orange, L01 and L12 blue — and on every visible scan line the exact intersections
 // xL and xR (ticks in their edge's color), the line between them, and the outline of the span of
-// pixels ⌈xL⌉ … ⌊xR⌋ that was set.
+// pixels ⌈xL⌉ … ⌊xR⌋ that was set. The crosses of pending clicks are input feedback, not overlay:
+// they show with the overlay off too, and only until the third click makes the triangle.
 #include <algorithm>
 
 #include "gl/draw.h"
@@ -35,15 +36,17 @@ void RasterLab::draw_overlay(const Placement& where, int window_width, int windo
 
   // The frame buffer's border through the centers of the window pixels just outside it, so that
   // it never covers a frame-buffer pixel.
-  const double left = where.origin_x - 0.5, bottom = where.origin_y - 0.5;
-  const double right = where.origin_x + width_ * where.zoom + 0.5, top = where.origin_y + height_ * where.zoom + 0.5;
-  glBegin(GL_LINE_LOOP);
-  glColor4f(0.55f, 0.57f, 0.6f, 1.f);
-  glVertex2d(left, bottom);
-  glVertex2d(right, bottom);
-  glVertex2d(right, top);
-  glVertex2d(left, top);
-  glEnd();
+  if (overlay_) {
+    const double left = where.origin_x - 0.5, bottom = where.origin_y - 0.5;
+    const double right = where.origin_x + width_ * where.zoom + 0.5, top = where.origin_y + height_ * where.zoom + 0.5;
+    glBegin(GL_LINE_LOOP);
+    glColor4f(0.55f, 0.57f, 0.6f, 1.f);
+    glVertex2d(left, bottom);
+    glVertex2d(right, bottom);
+    glVertex2d(right, top);
+    glVertex2d(left, top);
+    glEnd();
+  }
 
   const double arm = std::max(0.6, 4.0 / where.zoom);
   glBegin(GL_LINES);  // pending clicks: crosses

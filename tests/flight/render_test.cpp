@@ -253,5 +253,36 @@ TEST_F(flight_render, debug_groups_name_world_helicopters_parts_and_shadows) {
   EXPECT_EQ(names.front(), "world");
 }
 
+int differing_pixels(const Image& a, const Image& b) {
+  int n = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) n += !same_pixel(a, b, x, y);
+  return n;
+}
+
+// Issue 17: the axes toggles have keys (b: world and body axes, B: every subpart's axes), no key
+// of the lab acts twice, and a toggle pressed twice gives back the same picture.
+TEST_F(flight_render, keys_b_and_shift_b_toggle_the_body_and_subpart_axes) {
+  std::vector<std::string> keys;
+  for (const Action& a : lab_.controls().actions())
+    if (!a.key.empty()) keys.push_back(a.key);
+  std::sort(keys.begin(), keys.end());
+  EXPECT_EQ(std::adjacent_find(keys.begin(), keys.end()), keys.end()) << "a key bound to two actions";
+  const Action* body_axes = lab_.controls().find_action_by_key("b");
+  const Action* part_axes = lab_.controls().find_action_by_key("B");
+  ASSERT_TRUE(body_axes && part_axes);
+  const auto value = [this](const char* key) { return lab_.controls().find_parameter(key)->value(); };
+  const Frame start = render();
+  EXPECT_EQ(value("axes.parts"), "false");
+  act(part_axes->name);
+  EXPECT_EQ(value("axes.parts"), "true");
+  EXPECT_GT(differing_pixels(render().image, start.image), 50);
+  act(part_axes->name);
+  EXPECT_EQ(differing_pixels(render().image, start.image), 0);
+  act(body_axes->name);
+  EXPECT_EQ(value("axes"), "false");
+  EXPECT_GT(differing_pixels(render().image, start.image), 50);
+}
+
 }  // namespace
 }  // namespace cglab

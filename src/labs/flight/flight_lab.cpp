@@ -183,6 +183,9 @@ void FlightLab::declare_controls() {
   c.action("light.diffuse", "2", "switch the light's diffuse term", [this] { scene_.light.diffuse = !scene_.light.diffuse; });
   c.action("light.specular", "3", "switch the light's specular term", [this] { scene_.light.specular = !scene_.light.specular; });
   c.action("reset", "r", "start poses, camera and light", [this] { scene_.reset(); controlled_ = 0; });
+  // Axes: b for the world and body axes, shift+b (B) for the finer level, every subpart's axes.
+  c.action("axes.toggle", "b", "show or hide the world and helicopter body axes", [this] { show_axes_ = !show_axes_; });
+  c.action("axes.parts.toggle", "B", "show or hide every subpart's local axes", [this] { show_part_axes_ = !show_part_axes_; });
 }
 
 void FlightLab::setup() {

@@ -1,5 +1,17 @@
 // cglab's entry point: dispatches to a subcommand (app/commands/) or, with no arguments, opens the
 // launcher window. Errors become one line on stderr: usage errors exit 2, bad input exits 1.
+//
+// Credits (app/credits.h; `cglab --version` prints them):
+// - GLFW 3.3 (zlib license): the window, OpenGL context and input of the labs
+// - Dear ImGui 1.86 by Omar Cornut (MIT): the labs' panels and the launcher
+// - stb_image and stb_image_write by Sean Barrett (public domain / MIT): PNG reading and writing
+// - Mesa 3D (MIT), at run time: OpenGL through llvmpipe and EGL's surfaceless platform (headless shots)
+// - GoogleTest (BSD-3-Clause), development only: the tests
+// - Google Benchmark (Apache-2.0), development only: cglab bench and bench/
+// - Embree 3 by Intel (Apache-2.0), only as a peer measured by cglab bench raytrace when installed
+// - Standard Procedural Databases by Eric Haines (CC0 / MIT): the SPD scenes and the generators of src/spd
+// - Utah teapot by Martin Newell (1975): the Bezier patches of the SPD teapot scene
+// - Textures: none from outside; assets/textures/make_textures.py draws them
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -8,6 +20,7 @@
 
 #include "app/args.h"
 #include "app/commands.h"
+#include "app/credits.h"
 #include "core/error.h"
 
 namespace {
@@ -20,7 +33,7 @@ void print_help() {
       "subcommands:\n",
       CGLAB_VERSION);
   for (const auto& c : cglab::commands()) std::printf("  %-12s %s\n", c.name, c.summary);
-  std::printf("\n  --help       this help; 'cglab SUBCOMMAND --help' for one subcommand\n  --version    print the version\n");
+  std::printf("\n  --help       this help; 'cglab SUBCOMMAND --help' for one subcommand\n  --version    print the version and the credits\n");
 }
 
 }  // namespace
@@ -33,7 +46,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (!args.empty() && args[0] == "--version") {
-      std::printf("cglab %s\n", CGLAB_VERSION);
+      std::printf("cglab %s\ncredits:\n", CGLAB_VERSION);
+      for (const char* line : cglab::kCredits) std::printf("  %s\n", line);
       return 0;
     }
     // No subcommand, or options only: the launcher, which owns those options.

@@ -2,11 +2,14 @@
 // Xvfb when xvfb-run is installed, the no-display gallery, and record/replay files.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/lab_session.h"
 #include "core/error.h"
@@ -40,6 +43,28 @@ TEST(AppCli, HelpAndVersion) {
   EXPECT_EQ(version.status, 0);
   EXPECT_EQ(version.output.rfind("cglab ", 0), 0u);
   EXPECT_EQ(run("shot --help").status, 0);
+}
+
+// Issue 17 / the spec's credits: `cglab --version` names every outside tool and data set the
+// issue lists, one line each, and the README and main.cpp's header comment carry the same lines.
+TEST(AppCli, VersionCreditsEveryToolAndDataSetOneLineEach) {
+  const auto version = run("--version");
+  ASSERT_EQ(version.status, 0);
+  std::vector<std::string> lines;
+  std::istringstream in(version.output);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("  ", 0) == 0) lines.push_back(line.substr(2));
+  for (const char* name : {"GLFW", "Dear ImGui", "stb_image", "Mesa", "GoogleTest", "Google Benchmark", "Embree", "Eric Haines",
+                           "Utah teapot", "Textures"}) {
+    const auto count = std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(name) != std::string::npos; });
+    EXPECT_EQ(count, 1) << name;
+  }
+  const std::string readme = cglab::testing::read_whole_file(CGLAB_SOURCE_DIR "/README.md");
+  const std::string main_cpp = cglab::testing::read_whole_file(CGLAB_SOURCE_DIR "/src/app/main.cpp");
+  for (const auto& line : lines) {
+    EXPECT_NE(readme.find("\n- " + line + "\n"), std::string::npos) << "README lacks: " << line;
+    EXPECT_NE(main_cpp.find("\n// - " + line + "\n"), std::string::npos) << "main.cpp's header lacks: " << line;
+  }
 }
 
 TEST(AppCli, UnknownThingsAreOneLineUsageErrors) {

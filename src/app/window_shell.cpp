@@ -253,6 +253,7 @@ std::vector<std::string> render_gallery(const std::string& directory, int width,
     if (!info.create) continue;
     auto lab = info.create();
     lab->setup();
+    lab->set_offline(true);
     lab->controls().invoke_all(info.gallery_input);
     for (int frame = 0; frame < info.gallery_frames; ++frame) {
       lab->update(1.0 / 60.0);

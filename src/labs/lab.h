@@ -37,6 +37,11 @@ class Lab {
   virtual bool animating() const { return false; }
   // One line shown in the status bar of the window ("3 triangles", "12.4 Mrays/s").
   virtual std::string status() const { return {}; }
+  // Headless pictures (`cglab shot`, the no-display gallery) call this before the first update:
+  // work a window spreads over frames by the wall clock (the ray tracer's progressive passes) is
+  // then done completely and the same way every time, so the picture depends on neither timing
+  // nor the frame count (issue 17).
+  virtual void set_offline(bool /*offline*/) {}
 
  protected:
   Controls controls_;

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/image.h"
 #include "support/run_command.h"
@@ -109,4 +111,35 @@ TEST(raytrace_cli, LabShowsTheRendererImageThroughGlDrawPixels) {
     for (int x = 0; x < b.width; ++x)
       for (int c = 0; c < 3; ++c) mismatches += a.at(2 * x + 1, 2 * y + 1)[c] != b.at(x, y)[c];
   EXPECT_EQ(mismatches, 0);
+}
+
+// Issue 17: `cglab shot raytrace` shows the lab's first pass complete, whatever --frames and on
+// every run — byte-identical PNGs for 1 and 5 frames, and at the scene's own size (zoom 1) the very
+// pixels `cglab raytrace render` writes at --spp 1 (one ray per pixel center). The default
+// budget_ms (30 ms a frame) stays set: the shot must not depend on it.
+TEST(raytrace_cli, ShotRendersTheFirstPassCompletelyForAnyFrameCount) {
+  const std::string scene = CGLAB_SOURCE_DIR "/scenes/spheres.scene";
+  const std::string render = scratch("pass_render.png");
+  const auto r = run_cglab("raytrace render '" + scene + "' -o '" + render + "'", scratch("run7"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cglab::Image reference = cglab::read_image(render);
+  ASSERT_EQ(reference.width, 320);
+  ASSERT_EQ(reference.height, 240);
+  std::vector<std::string> bytes;
+  for (const char* frames : {"1", "5", "1"}) {
+    const std::string shot = scratch(std::string("pass_shot_") + frames + ".png");
+    const auto s = run_cglab("shot raytrace -o '" + shot + "' --size 320x240 --set scene=spheres.scene --set threads=2 --frames " + frames,
+                             scratch("run8"));
+    ASSERT_EQ(s.status, 0) << s.err;
+    bytes.push_back(cglab::testing::read_whole_file(shot));
+    const cglab::Image image = cglab::read_image(shot);
+    ASSERT_EQ(image.width, 320);
+    int mismatches = 0;
+    for (int y = 0; y < 240; ++y)
+      for (int x = 0; x < 320; ++x)
+        for (int c = 0; c < 3; ++c) mismatches += image.at(x, y)[c] != reference.at(x, y)[c];
+    EXPECT_EQ(mismatches, 0) << "--frames " << frames;
+  }
+  EXPECT_EQ(bytes[0], bytes[1]);
+  EXPECT_EQ(bytes[0], bytes[2]);
 }

@@ -28,6 +28,7 @@ int run_shot_command(std::span<const std::string> args) {
 
   gl::HeadlessContext context(width, height);
   lab->setup();
+  lab->set_offline(true);
   const auto replay = apply_lab_options(parser, *lab);
   std::size_t next_event = 0;
   for (int frame = 0; frame < frames; ++frame) {

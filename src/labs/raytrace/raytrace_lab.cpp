@@ -86,9 +86,9 @@ RaytraceLab::RaytraceLab() {
   controls_.number("camera.azimuth", &azimuth_, -180, 180, "orbit about the up vector through the look-at point (degrees)").changed(orbit);
   controls_.number("camera.elevation", &elevation_, -85, 85, "orbit up/down (degrees)").changed(orbit);
   controls_.number("camera.distance", &distance_scale_, 0.05, 20, "eye distance relative to the file's").with_log_scale().changed(orbit);
-  controls_.integer("passes", &max_passes_, 1, 1024, "refinement passes: the first casts one ray per pixel center, each further one 4 stratified samples");
+  controls_.integer("passes", &max_passes_, 1, 1024, "refinement passes: the first casts one ray per pixel center, each further one 4 stratified samples (cglab shot: the first pass, complete)");
   controls_.integer("threads", &threads_, 0, 256, "render threads (0: all cores)");
-  controls_.number("budget_ms", &budget_ms_, 0, 1000, "render time per frame in ms (0: a whole pass per frame)");
+  controls_.number("budget_ms", &budget_ms_, 0, 1000, "render time per frame in ms (0: a whole pass per frame; cglab shot ignores it)");
   controls_.integer("scale", &scale_percent_, 5, 200, "render size in percent of the scene's image size").changed([this] { restart(); });
   controls_.boolean("bvh", &bvh_overlay_, "draw the top levels of the BVH over the image");
   controls_.integer("bvh.levels", &bvh_levels_, 1, 16, "BVH levels drawn by the overlay");
@@ -201,7 +201,7 @@ void RaytraceLab::render_some(double budget_seconds) {
     pixels_dirty_ = true;
     if (next_tile_ == tiles_.size()) {
       next_tile_ = 0;
-      if (++pass_ >= max_passes_) {
+      if (++pass_ >= passes()) {
         done_ = true;
         return;
       }
@@ -220,7 +220,7 @@ void RaytraceLab::update(double dt) {
     if (!ec && t != loaded_time_) load_selected();
   }
   const auto start = std::chrono::steady_clock::now();
-  render_some(budget_ms_ / 1000.0);
+  render_some(offline_ ? 0.0 : budget_ms_ / 1000.0);  // 0: until the pass is complete
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The readout is the tracer's speed: rays per second spent tracing (not per frame, which also
   // draws), averaged over about a second of frames, and shown from the first frame on.
@@ -377,7 +377,7 @@ std::string RaytraceLab::status() const {
   if (!scene_) return error_.empty() ? "no scene" : error_;
   char text[256];
   std::snprintf(text, sizeof text, "%s: %u objects, %dx%d, pass %d/%d%s, %.2f Mrays/s", scene_names_[static_cast<std::size_t>(scene_index_)].c_str(),
-                scene_->object_count, frame_.width, frame_.height, std::min(pass_ + 1, max_passes_), max_passes_, done_ ? " (done)" : "",
+                scene_->object_count, frame_.width, frame_.height, std::min(pass_ + 1, passes()), passes(), done_ ? " (done)" : "",
                 mrays_per_second_);
   return error_.empty() ? text : std::string(text) + " | " + error_;
 }

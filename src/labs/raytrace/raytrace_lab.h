@@ -30,6 +30,10 @@ class RaytraceLab final : public Lab {
   bool mouse(const MouseEvent& event) override;
   bool animating() const override;
   std::string status() const override;
+  // Offline (cglab shot): each update that finds the image unfinished renders its first pass — one
+  // ray per pixel center, the picture of `cglab raytrace render --spp 1` — completely, regardless
+  // of budget_ms, and the refinement passes are left to the window.
+  void set_offline(bool offline) override { offline_ = offline; }
 
  private:
   enum View { kColor = 0, kIds, kNormals, kDepth };
@@ -38,6 +42,7 @@ class RaytraceLab final : public Lab {
   void restart();          // the camera or the scene changed: render again from the first pass
   void apply_orbit();      // camera_ = file camera orbited by azimuth/elevation/distance
   void render_some(double budget_seconds);
+  int passes() const { return offline_ ? 1 : max_passes_; }  // the passes this image gets
   void refresh_pixels();   // frame_ → the RGB8 pixels of the current view
   void draw_bvh_overlay(int x0, int y0, double zoom) const;
 
@@ -57,6 +62,7 @@ class RaytraceLab final : public Lab {
   int max_passes_ = 16;  // pass 0: one ray per pixel center; each further pass adds 4 samples
   int threads_ = 0;
   double budget_ms_ = 30;
+  bool offline_ = false;
   int scale_percent_ = 100;  // render size relative to the scene's image
   bool bvh_overlay_ = false;
   int bvh_levels_ = 3;

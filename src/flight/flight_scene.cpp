@@ -22,18 +22,36 @@ FlightScene::FlightScene(const helicopter::Model& model) : model_(&model) {
   reset();
 }
 
-double FlightScene::highest_point(int k) const {
+std::pair<double, double> FlightScene::height_range(int k) const {
   const HelicopterState& h = helicopters[static_cast<std::size_t>(k)];
-  double top = -std::numeric_limits<double>::infinity();
+  double bottom = std::numeric_limits<double>::infinity(), top = -bottom;
   for (std::size_t i = 0; i < model_->parts.size(); ++i) {
     const Mat4d to_world = h.pose * model_->part_to_body(i, h.angles_deg);
     const helicopter::Bounds& b = part_bounds_[i];
     for (int corner = 0; corner < 8; ++corner) {
       const Vec3d p{corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y, corner & 4 ? b.max.z : b.min.z};
-      top = std::max(top, transform_point(to_world, p).y);
+      const double y = transform_point(to_world, p).y;
+      bottom = std::min(bottom, y);
+      top = std::max(top, y);
     }
   }
-  return top;
+  return {bottom, top};
+}
+
+void FlightScene::keep_above_ground(int k) {
+  HelicopterState& h = helicopters[static_cast<std::size_t>(k)];
+  const double lift = ground.y + kGroundClearance - lowest_point(k);
+  if (lift > 0) h.pose = translation(Vec3d{0, lift, 0}) * h.pose;
+}
+
+void FlightScene::fly(int k, void (HelicopterState::*motion)(double), double amount) {
+  (helicopters[static_cast<std::size_t>(k)].*motion)(amount);
+  keep_above_ground(k);
+}
+
+void FlightScene::move_part(int k, std::size_t part, double degrees) {
+  helicopters[static_cast<std::size_t>(k)].move_part(*model_, part, degrees);
+  keep_above_ground(k);
 }
 
 void FlightScene::reset() {
@@ -43,7 +61,10 @@ void FlightScene::reset() {
 }
 
 void FlightScene::update(double dt) {
-  for (auto& h : helicopters) h.update(*model_, dt);
+  for (int k = 0; k < kHelicopters; ++k) {
+    helicopters[static_cast<std::size_t>(k)].update(*model_, dt);  // spinning rotors reach lower, too
+    keep_above_ground(k);
+  }
 }
 
 std::vector<SceneNode> FlightScene::graph() const {

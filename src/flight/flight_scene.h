@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "flight/follow_camera.h"
@@ -38,6 +39,14 @@ class FlightScene {
 
   void reset();  // start poses, camera, light
   void update(double dt);
+  // Every change of a helicopter goes through these three (the lab's actions and update()), and
+  // each ends with keep_above_ground: flying into the ground stops at it (issue 17).
+  void fly(int k, void (HelicopterState::*motion)(double), double amount);
+  void move_part(int k, std::size_t part, double degrees);
+  // Lifts helicopter k straight up, where needed, until its lowest point is kGroundClearance above
+  // the ground; no helicopter, model or pose, goes below ground.y (CONTRACTS.md, Flight).
+  void keep_above_ground(int k);
+  static constexpr double kGroundClearance = 0.02;
   const HelicopterState& followed() const { return helicopters[static_cast<std::size_t>(camera.follows)]; }
   Mat4d view() const { return view_matrix(camera, followed().pose); }
   // nodes[0] is the world; each node's children come after it.
@@ -45,10 +54,14 @@ class FlightScene {
   static std::string helicopter_path(int k) { return "heli" + std::to_string(k); }
   // Highest world y of helicopter k's geometry (its parts' bounding boxes, posed): the planar
   // shadow from the light is right only while the light is above all of it.
-  double highest_point(int k) const;
+  double highest_point(int k) const { return height_range(k).second; }
+  // Lowest world y of helicopter k's geometry, the same way (the boxes' corners: never above the
+  // lowest vertex, so a clearance kept from it holds for every vertex).
+  double lowest_point(int k) const { return height_range(k).first; }
   bool casts_ground_shadow(int k) const { return light.position.y > highest_point(k) && light.position.y > ground.y; }
 
  private:
+  std::pair<double, double> height_range(int k) const;  // (lowest, highest) world y of the posed boxes
   const helicopter::Model* model_;
   std::vector<helicopter::Bounds> part_bounds_;  // per part, in its own frame (computed once)
 };

@@ -3,6 +3,8 @@
 // and the model's attachments; and every required action changing exactly what it names.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -219,6 +221,47 @@ TEST(flight_dump, every_required_action_changes_what_it_names) {
       EXPECT_EQ(light[key].boolean, i == t ? !light0[key].boolean : light0[key].boolean) << key;
     }
     expect_nodes_compose(d);
+  }
+}
+
+// Lowest world y over every vertex of helicopter k's model, posed from the dump's own pose and
+// joint angles (each part at its parent's frame · attachment · R(axis, angle)).
+double lowest_vertex_y(const Dump& d, int k) {
+  std::vector<Mat4d> to_world(model().parts.size());
+  double lowest = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < model().parts.size(); ++p) {
+    const helicopter::Part& part = model().parts[p];
+    to_world[p] = part.parent < 0 ? d.pose(k)
+                                  : to_world[static_cast<std::size_t>(part.parent)] * part.attachment *
+                                        Mat4d::from_linear(rotation3_axis_angle(part.joint.axis, radians(d.angle(k, part.path))));
+    for (const auto& surface : part.surfaces)
+      for (const auto& v : surface.mesh.vertices) lowest = std::min(lowest, transform_point(to_world[p], Vec3d(v.position)).y);
+  }
+  return lowest;
+}
+
+std::string repeated(const std::string& action, int times) {
+  std::string out;
+  for (int i = 0; i < times; ++i) out += action + " ";
+  return out;
+}
+
+// Issue 17 / CONTRACTS.md: the dump gives ground_y, and flying down into the ground stops there —
+// at 45 degrees, nose straight down, with the door and mast turned on the ground — with every vertex of the model (and so
+// the pose) above ground_y, yet close to it (the helicopter did come down).
+TEST(flight_dump, flying_into_the_ground_stops_with_the_whole_model_above_it) {
+  const std::string inputs = repeated("heli0.pitch-", 9) + repeated("heli0.forward+", 60) +            // 45 degrees nose down
+                             repeated("heli1.pitch-", 18) + repeated("heli1.roll+", 9) +               // nose straight down, turned
+                             repeated("heli1.forward+", 30) + repeated("heli1.door+", 6) + repeated("heli1.mast-", 4) +
+                             repeated("heli1.forward+", 30);
+  const Dump d = dump(inputs);
+  ASSERT_TRUE(d.json["ground_y"].type == Json::Type::Number) << "no ground_y in the dump";
+  const double ground = d.json["ground_y"].number;
+  for (int k = 0; k < 2; ++k) {
+    const double lowest = lowest_vertex_y(d, k);
+    EXPECT_GE(lowest, ground) << "heli" << k;
+    EXPECT_LT(lowest, ground + 0.5) << "heli" << k << " never reached the ground";
+    EXPECT_GE(d.pose(k)(1, 3), ground) << "heli" << k;
   }
 }
 

@@ -39,6 +39,7 @@ std::string dump_json(const FlightLab& lab, const Mat4d& projection) {
     json.end_array().end_object();
   }
   json.end_array();
+  json.key("ground_y").value(scene.ground.y);
   json.key("nodes").begin_array();
   for (const auto& n : lab.main_pass_nodes()) json.begin_object().key("path").value(n.path).key("modelview").value(n.modelview).end_object();
   json.end_array().end_object();

@@ -114,10 +114,10 @@ void FlightLab::declare_controls() {
       const auto turn = a.turn;
       c.action(std::string(a.name) + suffix, sign > 0 ? a.key_plus : a.key_minus,
                std::string(a.what) + " (controlled helicopter)",
-               [this, turn, step] { (scene_.helicopters[static_cast<std::size_t>(controlled_)].*turn)(step); });
+               [this, turn, step] { scene_.fly(controlled_, turn, step); });
       for (int k = 0; k < flight::FlightScene::kHelicopters; ++k)
         c.action(flight::FlightScene::helicopter_path(k) + "." + a.name + suffix, "", std::string(a.what) + ", helicopter " + std::to_string(k),
-                 [this, turn, step, k] { (scene_.helicopters[static_cast<std::size_t>(k)].*turn)(step); });
+                 [this, turn, step, k] { scene_.fly(k, turn, step); });
     }
   c.action("select", "Tab", "fly the other helicopter", [this] { controlled_ = (controlled_ + 1) % flight::FlightScene::kHelicopters; });
 
@@ -140,10 +140,10 @@ void FlightLab::declare_controls() {
       const std::string suffix = sign > 0 ? "+" : "-";
       const std::string what = "turn " + part.path + (part.joint.continuous ? " (spins)" : " (limited joint)");
       c.action(part.name + suffix, keys ? (sign > 0 ? keys->plus : keys->minus) : "", what + ", controlled helicopter",
-               [this, p, step, sign] { scene_.helicopters[static_cast<std::size_t>(controlled_)].move_part(model_, p, sign * step); });
+               [this, p, step, sign] { scene_.move_part(controlled_, p, sign * step); });
       for (int k = 0; k < flight::FlightScene::kHelicopters; ++k)
         c.action(flight::FlightScene::helicopter_path(k) + "." + part.name + suffix, "", what + ", helicopter " + std::to_string(k),
-                 [this, p, step, sign, k] { scene_.helicopters[static_cast<std::size_t>(k)].move_part(model_, p, sign * step); });
+                 [this, p, step, sign, k] { scene_.move_part(k, p, sign * step); });
     }
   }
   c.action("rotors", "p", "start/stop the rotors of the controlled helicopter", [this] {

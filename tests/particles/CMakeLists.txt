@@ -1,4 +1,5 @@
 cglab_test(particles_tests
   SOURCES particle_step_test.cpp particle_system_test.cpp particle_files_test.cpp particles_command_test.cpp
+          curve_animation_test.cpp
   DEPS cglab::particles)
 cglab_test(particles_lab_tests SOURCES particles_lab_test.cpp DEPS cglab::labs)

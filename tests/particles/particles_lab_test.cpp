@@ -292,6 +292,32 @@ TEST(splat_layer, LongSegmentAcrossBandsLightsOnePixelPerColumn) {
   }
 }
 
+// Issue 17: k1 is a live control while the curve animates it. The curve's 7th column scales the
+// user's k1: after F frames the walker is at t = F/250 of segment 0 (curve.increment 0.004), where
+// the contract's segment gives c(t) from the asset's first three k1 values (30, 15, 45), and the
+// simulated k1 is k1 · c(t) / mean|c_i| (mean of 30 15 45 25 40 20). k1 = 0 and k1 = 80 then
+// simulate, and draw, differently.
+TEST_F(particles_lab, CurveScalesTheUsersK1SoTheControlStaysLive) {
+  constexpr int kFrames = 30;
+  const double t = kFrames / 250.0, s = 1 - t;
+  const double m0 = (30 + 15) / 2.0, m1 = (15 + 45) / 2.0;
+  const double c = s * s * s * m0 + 3 * s * s * t * (m0 / 3 + 2 * 15 / 3.0) + 3 * s * t * t * (m1 / 3 + 2 * 15 / 3.0) + t * t * t * m1;
+  const double mean = (30 + 15 + 45 + 25 + 40 + 20) / 6.0;
+  std::vector<Image> images;
+  for (const double k1 : {0.0, 80.0}) {
+    auto lab = make_particles_lab();
+    lab->setup();
+    for (const std::string& a : {std::string("count=3000"), std::string("warmup=50"), std::string("renderer=gl"),
+                                 "k1=" + std::to_string(k1)})
+      lab->controls().set(a);
+    images.push_back(run_frames(*lab, kFrames).image);
+    EXPECT_NEAR(static_cast<ParticlesLab&>(*lab).system().parameters().k1, k1 * c / mean, 1e-9) << "k1=" << k1;
+    EXPECT_EQ(lab->controls().find_parameter("k1")->value(), format_number(k1));  // the control keeps the user's value
+    lab->teardown();
+  }
+  EXPECT_NE(images[0].pixels, images[1].pixels);
+}
+
 TEST_F(particles_lab, DeclaresTheContractKeysAndTheActions) {
   auto lab = make_particles_lab();
   for (const char* key : {"dt", "restitution", "k1", "k2", "wind", "attractor", "emitter", "count", "near", "far"})

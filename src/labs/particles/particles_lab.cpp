@@ -13,6 +13,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "curves/curve_file.h"
+#include "particles/curve_animation.h"
 #include "gl/draw.h"
 #include "labs/orbit.h"
 #include "labs/particles/color_scale.h"
@@ -70,10 +71,6 @@ void sphere_at(const Vec3d& centre, double radius) {
   glPopMatrix();
 }
 
-Vec3d column_vector(std::span<const double> values, std::size_t first) {
-  return {values[first], values[first + 1], values[first + 2]};
-}
-
 }  // namespace
 
 ParticlesLab::ParticlesLab() {
@@ -95,7 +92,9 @@ void ParticlesLab::declare_controls() {
   // The contract's parameters, named as `cglab particles run --set` names them.
   controls_.number("dt", &p.dt, 0.0005, 0.05, "time step of explicit Euler").with_log_scale();
   controls_.number("restitution", &p.restitution, 0, 1, "bounce c: v <- v_t - c v_n when a particle moves into an obstacle");
-  controls_.number("k1", &p.k1, -40, 80, "attractor strength (a = k1 d / r^2); animated by the curve's 7th column");
+  controls_.number("k1", &k1_, -40, 80,
+                   "attractor strength (a = k1 d / r^2); with curve.animate the curve's 7th column scales it, "
+                   "k1 x c(t) / mean|c|: over a loop it averages this value, and 0 switches the attractor off");
   controls_.number("k2", &p.k2, 0, 5, "viscous drag toward the wind velocity");
   controls_.vector3("wind", &p.wind, -6, 6, "wind velocity");
   controls_.vector3("attractor", &p.attractor, -6, 6, "attractor position; animated by the curve's columns 4-6");
@@ -129,7 +128,7 @@ void ParticlesLab::declare_controls() {
   controls_.choice("renderer", &renderer_, {"auto", "gl", "cpu"},
                    "who draws the particles: gl primitives (the reference), the cpu splat layer (fast on software GL), "
                    "or auto: cpu above 16384 particles; cpu needs blend on");
-  controls_.boolean("curve.animate", &animate_curve_, "move emitter, attractor and k1 along the Bezier curve");
+  controls_.boolean("curve.animate", &animate_curve_, "move emitter and attractor along the Bezier curve, and scale k1 by it");
   controls_.boolean("curve.show", &show_curve_, "draw the curve's input points, each segment's four control points and the curve");
   controls_.number("curve.increment", &t_increment_, 0.0005, 0.2, "t-increment per frame along each segment").with_log_scale();
   controls_.choice("curve.method", &curve_method_, {"direct", "forward"}, "direct: T*M_B*G_B; forward: forward differences (11.2.9)");
@@ -220,6 +219,7 @@ void ParticlesLab::save_curve(const std::string& path) const {
 // After the input points change (editor, load): new segments, and the walker keeps its place.
 void ParticlesLab::rebuild_curve() {
   curve_ = std::make_unique<curves::BezierCurve>(curve_->points());
+  k1_reference_ = particles::k1_curve_reference(curve_->points());
   const auto method = curve_method_ ? curves::Method::Forward : curves::Method::Direct;
   if (!walker_) walker_ = std::make_unique<curves::CurveWalker>(*curve_, curves::steps_for_increment(t_increment_), method);
   else walker_->restart(*curve_, curves::steps_for_increment(t_increment_), method);
@@ -227,10 +227,7 @@ void ParticlesLab::rebuild_curve() {
 
 void ParticlesLab::apply_curve_value() {
   const auto v = walker_->value();
-  auto& q = system_->parameters();
-  q.emitter = column_vector(v, 0);
-  if (v.size() >= 6) q.attractor = column_vector(v, 3);
-  if (v.size() >= 7) q.k1 = v[6];
+  particles::apply_curve_sample(v, k1_reference_, k1_, system_->parameters());
   // The switch's point: both methods at the same (segment, t) differ only by rounding.
   const auto direct = curve_->evaluate(walker_->segment(), walker_->t());
   forward_error_ = 0;
@@ -239,6 +236,7 @@ void ParticlesLab::apply_curve_value() {
 
 void ParticlesLab::sync_parameters() {
   auto& q = system_->parameters();
+  q.k1 = k1_;  // the animation, when on, scales it again before the frame's steps
   q.obstacles.assign(obstacles_.begin(), obstacles_.begin() + obstacle_count_);
   q.life_max = std::max(q.life_max, q.life_min);
   system_->set_threads(threads_);
@@ -599,24 +597,24 @@ void ParticlesLab::draw_curve_constraints() {
   for (std::size_t first = 0; first + 3 <= std::min<std::size_t>(dim, 6); first += 3) {
     const bool emitter = first == 0;
     glColor3f(1, 1, 1);
-    for (const auto& p : curve_->points()) sphere_at(column_vector(p, first), 0.06);  // inputs
+    for (const auto& p : curve_->points()) sphere_at(particles::column_vector(p, first), 0.06);  // inputs
     for (std::size_t s = 0; s < curve_->segment_count(); ++s) {
       const auto g = curve_->geometry(s);
       glColor3f(0.5f, 0.5f, 0.55f);  // the control polygon
       glLineWidth(1.f);
       glBegin(GL_LINE_STRIP);
-      for (const auto& row : g) vertex(column_vector(row, first));
+      for (const auto& row : g) vertex(particles::column_vector(row, first));
       glEnd();
       glColor3f(1.0f, 0.85f, 0.2f);  // P1, P4: the midpoints the curve passes through
-      sphere_at(column_vector(g[0], first), 0.035);
+      sphere_at(particles::column_vector(g[0], first), 0.035);
       glColor3f(0.2f, 0.85f, 1.0f);  // P2, P3: the tangent handles
-      sphere_at(column_vector(g[1], first), 0.03);
-      sphere_at(column_vector(g[2], first), 0.03);
+      sphere_at(particles::column_vector(g[1], first), 0.03);
+      sphere_at(particles::column_vector(g[2], first), 0.03);
       if (emitter) glColor3f(0.3f, 1.0f, 0.45f);
       else glColor3f(1.0f, 0.5f, 0.2f);
       glLineWidth(2.f);
       glBegin(GL_LINE_STRIP);
-      for (int j = 0; j <= 40; ++j) vertex(column_vector(curve_->evaluate(s, j / 40.0), first));
+      for (int j = 0; j <= 40; ++j) vertex(particles::column_vector(curve_->evaluate(s, j / 40.0), first));
       glEnd();
     }
   }

@@ -1,9 +1,9 @@
 // Lab 5's front-end (Assignment 5 Parts I and II): draws the particles library's system — motion-
 // blurred line segments (or points, or view-aligned billboards) colored by speed or age with a
 // legend, blending, lit spherical obstacles, the emitter and the attractor — and animates the
-// emitter, the attractor and k1 along the closed Bézier curve of a value-set file (direct or
-// forward differences, user-controlled t-increment), with the curve's inputs and control points
-// drawable. Everything the user can change is declared once in controls_; panel() adds the live
+// emitter and the attractor along the closed Bézier curve of a value-set file (direct or forward
+// differences, user-controlled t-increment), the curve's 7th column scaling the user's k1
+// (particles/curve_animation.h), with the curve's inputs and control points drawable. Everything the user can change is declared once in controls_; panel() adds the live
 // plots, the legend's numbers and the curve editor.
 #pragma once
 
@@ -62,6 +62,7 @@ class ParticlesLab final : public Lab {
   enum Renderer { kAuto = 0, kGl = 1, kCpu = 2 };
   static constexpr std::size_t kSplatAbove = 16384;
   bool splatting() const;
+  const particles::ParticleSystem& system() const { return *system_; }  // what is simulated (tests)
 
  private:
   void declare_controls();
@@ -121,7 +122,10 @@ class ParticlesLab final : public Lab {
   Vec3d drag_offset_;
   int viewport_w_ = 1280, viewport_h_ = 720;
 
-  // Bézier animation: columns 0-2 the emitter, 3-5 the attractor, 6 k1 (as many as the file has).
+  // Bézier animation: columns 0-2 the emitter, 3-5 the attractor, 6 a factor on the user's k1_
+  // (particles/curve_animation.h; as many columns as the file has).
+  double k1_ = particles::ParticleParameters{}.k1;  // the user's k1 (the control); simulated: scaled
+  double k1_reference_ = 1;                          // mean |column 6| of the curve's input sets
   std::string curve_path_;
   std::unique_ptr<curves::BezierCurve> curve_;
   std::unique_ptr<curves::CurveWalker> walker_;

@@ -50,7 +50,10 @@ void ParticlesLab::panel() {
               walker_->steps_per_segment());
   ImGui::Text("%s; |forward - direct| = %.3g", curve_method_ ? "forward differences" : "direct T*M_B*G_B", forward_error_);
   ImGui::TextWrapped("columns: emitter x y z%s%s", curve_->dimension() >= 6 ? " | attractor x y z" : "",
-                     curve_->dimension() >= 7 ? " | k1" : "");
+                     curve_->dimension() >= 7 ? " | k1 factor" : "");
+  if (curve_->dimension() >= 7 && animate_curve_)
+    ImGui::TextWrapped("k1 = your k1 %.3g x curve %.3g / mean %.3g = %.3g (the curve scales your k1; its loop average is yours)", k1_,
+                       walker_->value()[6], k1_reference_, system_->parameters().k1);
   if (!curve_message_.empty()) ImGui::TextWrapped("%s", curve_message_.c_str());
 
   if (ImGui::TreeNode("Curve editor")) {

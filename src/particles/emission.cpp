@@ -31,6 +31,7 @@ ParticleState emit_initial(const ParticleParameters& p, Rng& rng, std::size_t co
   for (std::size_t i = 0; i < count; ++i) {
     s.id[i] = static_cast<std::int64_t>(i);
     emit_particle(p, rng, s, i, 1);
+    s.set_position(i, p.emitter + p.start_radius * uniform_in_ball(rng));
   }
   return s;
 }

@@ -98,6 +98,8 @@ const std::vector<Setting>& settings() {
       number("near", "re-emit closer than this to the attractor (default 0.25)", &P::near, 0, kInf),
       number("far", "re-emit farther than this from the origin (default 20)", &P::far, 0, kInf, true),
       vector("velocity", "mean ejection velocity (default 2.5 3 0)", &P::velocity),
+      number("start_radius", "the initial particles start uniformly in a ball of this radius around the emitter; re-emission is at the emitter (default 1)",
+             &P::start_radius, 0, kInf),
       number("velocity_spread", "ejection velocity = mean + uniform in a ball of this radius (default 1.2)", &P::velocity_spread, 0, kInf),
       number("mass", "mean mass of new particles (default 1)", &P::mass, 0, kInf, true),
       number("mass_spread", "mass uniform in mass*[1-s, 1+s) (default 0.5)", &P::mass_spread, 0, 0.999),

@@ -42,7 +42,10 @@ struct ParticleParameters {
   //   mass     = `mass` · uniform[1 − mass_spread, 1 + mass_spread),
   //   life     = integer uniform in [life_min, life_max] steps.
   // The initial particles get life uniform in [1, life_max] instead, so that they do not all die
-  // on the same step and the emitter settles into a steady stream.
+  // on the same step and the emitter settles into a steady stream, and they start spread out
+  // ("reasonable randomized p", issue 17): uniformly in the ball of radius `start_radius` around
+  // the emitter (0: at the emitter). Re-emission is always exactly at the emitter.
+  double start_radius = 1.0;
   Vec3d velocity{2.5, 3.0, 0.0};
   double velocity_spread = 1.2;
   double mass = 1.0;

@@ -1,8 +1,12 @@
 // The whole system: seeds reproducible byte for byte (and independent of the thread count),
-// different seeds differ, extreme parameters stay finite, and resizing keeps particles.
+// different seeds differ, extreme parameters stay finite, resizing keeps particles, the initial
+// particles are uniform in the start ball and re-emission is at the emitter.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 #include "particles/particle_system.h"
 #include "particles/state_csv.h"
@@ -67,6 +71,64 @@ TEST(particles_system, ResizeKeepsExistingParticlesAndGivesNewIds) {
   EXPECT_EQ(system.state().position(14), q.emitter);
   system.resize(4);
   EXPECT_EQ(system.state().size(), 4u);
+}
+
+// Kolmogorov–Smirnov distance between the sample (sorted here) and the uniform distribution on [0, 1].
+double ks_distance_from_uniform(std::vector<double> sample) {
+  std::sort(sample.begin(), sample.end());
+  const double n = static_cast<double>(sample.size());
+  double d = 0;
+  for (std::size_t i = 0; i < sample.size(); ++i)
+    d = std::max({d, std::abs(static_cast<double>(i + 1) / n - sample[i]), std::abs(sample[i] - static_cast<double>(i) / n)});
+  return d;
+}
+
+// Issue 17: the initial particles are uniform in the ball of radius start_radius around the
+// emitter. For a uniform ball, (r/R)³ is uniform on [0, 1], and the direction is uniform on the
+// sphere: its z component uniform on [−1, 1] (Archimedes) and its azimuth uniform, independent of r.
+// KS bound 1.95/√n is the 0.1 % critical value; the seed is fixed, so the test is deterministic.
+TEST(particles_system, InitialPositionsAreUniformInTheStartBallAroundTheEmitter) {
+  ParticleParameters q;
+  q.count = 100000;
+  q.start_radius = 1.5;
+  q.emitter = {1, -2, 0.5};
+  const ParticleSystem system(q, 5);
+  const ParticleState& s = system.state();
+  ASSERT_EQ(s.size(), 100000u);
+  std::vector<double> radius_cubed, z, azimuth;
+  Vec3d direction_sum;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec3d d = s.position(i) - q.emitter;
+    const double r = length(d);
+    ASSERT_LE(r, q.start_radius * (1 + 1e-12)) << i;
+    ASSERT_GT(r, 0) << i;
+    radius_cubed.push_back(std::pow(r / q.start_radius, 3));
+    z.push_back((d.z / r + 1) / 2);
+    azimuth.push_back((std::atan2(d.y, d.x) + std::numbers::pi) / (2 * std::numbers::pi));
+    direction_sum += d / r;
+  }
+  const double bound = 1.95 / std::sqrt(100000.0);
+  EXPECT_LT(ks_distance_from_uniform(radius_cubed), bound);
+  EXPECT_LT(ks_distance_from_uniform(z), bound);
+  EXPECT_LT(ks_distance_from_uniform(azimuth), bound);
+  // Each component of a uniform direction has variance 1/3: the mean of n is within 5 sd of 0.
+  EXPECT_LT(length(direction_sum / 100000.0), 5 * std::sqrt(1.0 / (3 * 100000.0)));
+}
+
+TEST(particles_system, StartRadiusZeroStartsAtTheEmitterAndReEmissionIsAlwaysThere) {
+  ParticleParameters q;
+  q.count = 1000;
+  q.start_radius = 0;
+  const ParticleSystem at_emitter(q, 9);
+  for (std::size_t i = 0; i < at_emitter.state().size(); ++i) ASSERT_EQ(at_emitter.state().position(i), q.emitter) << i;
+  // Spread start, but every particle lives one step: all are re-emitted exactly at the emitter.
+  q.start_radius = 2;
+  q.life_min = q.life_max = 1;
+  ParticleSystem system(q, 9);
+  EXPECT_NE(system.state().position(0), q.emitter);
+  system.step();
+  ASSERT_EQ(system.last_emitted().size(), 1000u);
+  for (std::size_t i = 0; i < system.state().size(); ++i) ASSERT_EQ(system.state().position(i), q.emitter) << i;
 }
 
 TEST(particles_system, StatisticsMatchTheirDefinitions) {

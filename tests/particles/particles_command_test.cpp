@@ -71,6 +71,30 @@ TEST(particles_command, SeedsAreReproducibleByteForByte) {
   EXPECT_EQ(std::count(a.out.begin(), a.out.end(), '\n'), 2001);
 }
 
+// Issue 17: `--steps 0` shows the initial state spread around the emitter (default start_radius 1),
+// reproducibly for a seed; `--set start_radius=0` puts every particle on the emitter.
+TEST(particles_command, InitialStateIsSpreadAroundTheEmitterReproducibly) {
+  const std::string scratch = temp("start"), csv = temp("start.csv");
+  const std::string args = "particles run --set count=500 --set emitter=1,2,3 --steps 0 --seed 4";
+  const auto a = run_cglab(args, scratch), b = run_cglab(args, scratch), zero = run_cglab(args + " --set start_radius=0", scratch);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(zero.status, 0) << zero.err;
+  EXPECT_EQ(a.out, b.out);
+  write_whole_file(csv, a.out);
+  const ParticleState spread = read_state_csv(csv);
+  write_whole_file(csv, zero.out);
+  const ParticleState at_emitter = read_state_csv(csv);
+  ASSERT_EQ(spread.size(), 500u);
+  ASSERT_EQ(at_emitter.size(), 500u);
+  double farthest = 0;
+  for (std::size_t i = 0; i < spread.size(); ++i) {
+    farthest = std::max(farthest, length(spread.position(i) - Vec3d(1, 2, 3)));
+    EXPECT_EQ(at_emitter.position(i), Vec3d(1, 2, 3));
+  }
+  EXPECT_LE(farthest, 1.0);
+  EXPECT_GT(farthest, 0.9);  // of 500 uniform points in the unit ball, P(all within 0.9) = 0.729^500
+}
+
 TEST(particles_command, RefusesBadFilesWithFileAndLine) {
   const std::string state = temp("bad.csv"), config = temp("bad.cfg"), scratch = temp("bad");
   write_whole_file(state, std::string(kStateCsvHeader) + "\n0,0,0,0,0,0,0,1,5\n1,0,0,0,0,0,0,0,5\n");

@@ -24,12 +24,13 @@ class particles_lab : public ::testing::Test {
   gl::HeadlessContext context_;
 };
 
-// One particle flying along +x at constant velocity: no forces, no obstacles, no re-emission.
+// One particle flying along +x at constant velocity from the emitter (start_radius=0): no forces,
+// no obstacles, no re-emission.
 std::unique_ptr<Lab> single_particle_lab(const std::string& draw, double dt, double speed) {
   auto lab = make_particles_lab();
   lab->setup();
   for (const std::string& s : {std::string("curve.animate=false"), std::string("obstacles=0"), std::string("count=1"),
-                               std::string("warmup=0"), std::string("k1=0"), std::string("k2=0"), std::string("velocity_spread=0"),
+                               std::string("warmup=0"), std::string("k1=0"), std::string("k2=0"), std::string("velocity_spread=0"), std::string("start_radius=0"),
                                std::string("blend=false"), std::string("point_size=6"), std::string("emitter=-1,0.8,0"),
                                std::string("draw=") + draw, std::string("dt=") + std::to_string(dt),
                                std::string("velocity=") + std::to_string(speed) + ",0,0"})

@@ -100,6 +100,7 @@ void ParticlesLab::declare_controls() {
   controls_.vector3("attractor", &p.attractor, -6, 6, "attractor position; animated by the curve's columns 4-6");
   controls_.vector3("emitter", &p.emitter, -6, 6, "emitter position; animated by the curve's columns 1-3");
   controls_.vector3("velocity", &p.velocity, -20, 20, "mean ejection velocity of new particles");
+  controls_.number("start_radius", &p.start_radius, 0, 5, "at reset the particles start uniformly in a ball of this radius around the emitter (re-emission: at the emitter)");
   controls_.number("velocity_spread", &p.velocity_spread, 0, 5, "ejection velocity spread (radius of a uniform ball)");
   controls_.number("mass", &p.mass, 0.05, 10, "mean mass of new particles (heavier ones feel less drag)").with_log_scale();
   controls_.integer("count", &count_, 0, 1000000, "number of particles");

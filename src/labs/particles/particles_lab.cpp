@@ -94,7 +94,7 @@ void ParticlesLab::declare_controls() {
   controls_.number("restitution", &p.restitution, 0, 1, "bounce c: v <- v_t - c v_n when a particle moves into an obstacle");
   controls_.number("k1", &k1_, -40, 80,
                    "attractor strength (a = k1 d / r^2); with curve.animate the curve's 7th column scales it, "
-                   "k1 x c(t) / mean|c|: over a loop it averages this value, and 0 switches the attractor off");
+                   "k1 x c(t) / mean abs(c): over a loop it averages this value, and 0 switches the attractor off");
   controls_.number("k2", &p.k2, 0, 5, "viscous drag toward the wind velocity");
   controls_.vector3("wind", &p.wind, -6, 6, "wind velocity");
   controls_.vector3("attractor", &p.attractor, -6, 6, "attractor position; animated by the curve's columns 4-6");

@@ -22,7 +22,11 @@ double k1_curve_reference(const std::vector<std::vector<double>>& input_sets) {
 void apply_curve_sample(std::span<const double> sample, double k1_reference, double user_k1, ParticleParameters& parameters) {
   if (sample.size() >= 3) parameters.emitter = column_vector(sample, 0);
   if (sample.size() >= 6) parameters.attractor = column_vector(sample, 3);
-  parameters.k1 = sample.size() > kK1Column ? user_k1 * sample[kK1Column] / k1_reference : user_k1;
+  parameters.k1 = animated_k1(sample, k1_reference, user_k1);
+}
+
+double animated_k1(std::span<const double> sample, double k1_reference, double user_k1) {
+  return sample.size() > kK1Column ? user_k1 * sample[kK1Column] / k1_reference : user_k1;
 }
 
 }  // namespace cglab::particles

@@ -23,6 +23,10 @@ Vec3d column_vector(std::span<const double> values, std::size_t first);
 // sets have no 7th column, and when it is all zero (then the factor c(t)/1 is 0: the attractor off).
 double k1_curve_reference(const std::vector<std::vector<double>>& input_sets);
 
+// The simulated k1 for one curve sample: user_k1 · sample[6] / k1_reference, or user_k1 without a
+// 7th column.
+double animated_k1(std::span<const double> sample, double k1_reference, double user_k1);
+
 // Sets `parameters`' emitter (and the attractor and k1 where the sample has those columns) from one
 // curve sample; k1 = user_k1 without a 7th column.
 void apply_curve_sample(std::span<const double> sample, double k1_reference, double user_k1, ParticleParameters& parameters);

@@ -237,7 +237,8 @@ void ParticlesLab::apply_curve_value() {
 
 void ParticlesLab::sync_parameters() {
   auto& q = system_->parameters();
-  q.k1 = k1_;  // the animation, when on, scales it again before the frame's steps
+  // The control's k1, scaled by the curve's current sample while it animates (paused too).
+  q.k1 = animate_curve_ && walker_ ? particles::animated_k1(walker_->value(), k1_reference_, k1_) : k1_;
   q.obstacles.assign(obstacles_.begin(), obstacles_.begin() + obstacle_count_);
   q.life_max = std::max(q.life_max, q.life_min);
   system_->set_threads(threads_);

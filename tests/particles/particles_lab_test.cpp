@@ -24,12 +24,13 @@ class particles_lab : public ::testing::Test {
   gl::HeadlessContext context_;
 };
 
-// One particle flying along +x at constant velocity: no forces, no obstacles, no re-emission.
+// One particle flying along +x at constant velocity from the emitter (start_radius=0): no forces,
+// no obstacles, no re-emission.
 std::unique_ptr<Lab> single_particle_lab(const std::string& draw, double dt, double speed) {
   auto lab = make_particles_lab();
   lab->setup();
   for (const std::string& s : {std::string("curve.animate=false"), std::string("obstacles=0"), std::string("count=1"),
-                               std::string("warmup=0"), std::string("k1=0"), std::string("k2=0"), std::string("velocity_spread=0"),
+                               std::string("warmup=0"), std::string("k1=0"), std::string("k2=0"), std::string("velocity_spread=0"), std::string("start_radius=0"),
                                std::string("blend=false"), std::string("point_size=6"), std::string("emitter=-1,0.8,0"),
                                std::string("draw=") + draw, std::string("dt=") + std::to_string(dt),
                                std::string("velocity=") + std::to_string(speed) + ",0,0"})
@@ -290,6 +291,32 @@ TEST(splat_layer, LongSegmentAcrossBandsLightsOnePixelPerColumn) {
       EXPECT_EQ(lit, 0) << "column " << x;
     }
   }
+}
+
+// Issue 17: k1 is a live control while the curve animates it. The curve's 7th column scales the
+// user's k1: after F frames the walker is at t = F/250 of segment 0 (curve.increment 0.004), where
+// the contract's segment gives c(t) from the asset's first three k1 values (30, 15, 45), and the
+// simulated k1 is k1 · c(t) / mean|c_i| (mean of 30 15 45 25 40 20). k1 = 0 and k1 = 80 then
+// simulate, and draw, differently.
+TEST_F(particles_lab, CurveScalesTheUsersK1SoTheControlStaysLive) {
+  constexpr int kFrames = 30;
+  const double t = kFrames / 250.0, s = 1 - t;
+  const double m0 = (30 + 15) / 2.0, m1 = (15 + 45) / 2.0;
+  const double c = s * s * s * m0 + 3 * s * s * t * (m0 / 3 + 2 * 15 / 3.0) + 3 * s * t * t * (m1 / 3 + 2 * 15 / 3.0) + t * t * t * m1;
+  const double mean = (30 + 15 + 45 + 25 + 40 + 20) / 6.0;
+  std::vector<Image> images;
+  for (const double k1 : {0.0, 80.0}) {
+    auto lab = make_particles_lab();
+    lab->setup();
+    for (const std::string& a : {std::string("count=3000"), std::string("warmup=50"), std::string("renderer=gl"),
+                                 "k1=" + std::to_string(k1)})
+      lab->controls().set(a);
+    images.push_back(run_frames(*lab, kFrames).image);
+    EXPECT_NEAR(static_cast<ParticlesLab&>(*lab).system().parameters().k1, k1 * c / mean, 1e-9) << "k1=" << k1;
+    EXPECT_EQ(lab->controls().find_parameter("k1")->value(), format_number(k1));  // the control keeps the user's value
+    lab->teardown();
+  }
+  EXPECT_NE(images[0].pixels, images[1].pixels);
 }
 
 TEST_F(particles_lab, DeclaresTheContractKeysAndTheActions) {

@@ -16,6 +16,10 @@
 
 namespace cglab::particles {
 
+// The lab's default t-increment per frame along each segment (`curve.increment`), which
+// `cglab particles run --curve` uses per step too.
+inline constexpr double kDefaultCurveIncrement = 0.004;
+
 // Three consecutive columns of a sample (or input set) as a point: the emitter's (0), the attractor's (3).
 Vec3d column_vector(std::span<const double> values, std::size_t first);
 

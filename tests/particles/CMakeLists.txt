@@ -3,3 +3,4 @@ cglab_test(particles_tests
           curve_animation_test.cpp
   DEPS cglab::particles)
 cglab_test(particles_lab_tests SOURCES particles_lab_test.cpp DEPS cglab::labs)
+add_dependencies(particles_lab_tests cglab)

@@ -12,6 +12,8 @@
 #include "gl/headless_context.h"
 #include "labs/particles/particles_lab.h"
 #include "labs/particles/splat_layer.h"
+#include "particles/state_csv.h"
+#include "support/run_command.h"
 
 namespace cglab {
 namespace {
@@ -325,6 +327,40 @@ TEST_F(particles_lab, DeclaresTheContractKeysAndTheActions) {
     EXPECT_NE(lab->controls().find_parameter(key), nullptr) << key;
   for (const char* action : {"pause", "step", "reset", "curve.toggle", "curve.switch"})
     EXPECT_NE(lab->controls().find_action(action), nullptr) << action;
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// `cglab particles run --curve FILE` runs the lab's Bézier animation exactly (issue 15 item 2,
+// CONTRACTS "Particles and the curve"): the lab, with no warm-up so that both start from the
+// first emission, after F frames of one step each holds the same particles, bit for bit, as the
+// command after F steps with the same curve, seed and count.
+TEST_F(particles_lab, CurveRunOfTheCommandIsTheLabsAnimation) {
+  auto lab = make_particles_lab();
+  lab->setup();
+  for (const char* s : {"warmup=0", "count=500", "steps_per_frame=1", "k1=40"}) lab->controls().set(s);
+  constexpr int kFrames = 120;
+  for (int i = 0; i < kFrames; ++i) lab->update(1.0 / 60.0);
+  const particles::ParticleState& in_lab = static_cast<ParticlesLab&>(*lab).system().state();
+  const auto r = cglab::testing::run_cglab("particles run --curve '" CGLAB_SOURCE_DIR "/assets/curves/particles_animation.curve' --set count=500 --set k1=40 --steps " +
+                                        std::to_string(kFrames),
+                                    ::testing::TempDir() + "curve_run");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const particles::ParticleState from_cli = particles::parse_state_csv("stdout", r.out);
+  ASSERT_EQ(from_cli.size(), in_lab.size());
+  int differing = 0;
+  for (std::size_t i = 0; i < in_lab.size(); ++i)
+    differing += from_cli.px[i] != in_lab.px[i] || from_cli.py[i] != in_lab.py[i] || from_cli.pz[i] != in_lab.pz[i] ||
+                 from_cli.vx[i] != in_lab.vx[i] || from_cli.life[i] != in_lab.life[i];
+  EXPECT_EQ(differing, 0);
+  // The animation matters: without --curve the command's particles are elsewhere.
+  const auto still = cglab::testing::run_cglab("particles run --set count=500 --set k1=40 --steps " + std::to_string(kFrames), ::testing::TempDir() + "curve_run");
+  ASSERT_EQ(still.status, 0);
+  EXPECT_NE(still.out, r.out);
 }
 
 }  // namespace

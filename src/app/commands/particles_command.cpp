@@ -3,11 +3,16 @@
 // simulation headlessly and writes the final state CSV (to --state-out, atomically, or stdout).
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "app/args.h"
+#include "curves/bezier_curve.h"
+#include "curves/curve_file.h"
+#include "curves/curve_walker.h"
 #include "core/atomic_file.h"
 #include "core/text_input.h"
+#include "particles/curve_animation.h"
 #include "particles/particle_config.h"
 #include "particles/particle_system.h"
 #include "particles/state_csv.h"
@@ -31,7 +36,7 @@ std::string keys_help() {
 
 int run_particles_command(std::span<const std::string> args) {
   ArgParser parser("particles",
-                   "particles run [--config FILE] [--set KEY=VALUE ...] [--seed N] [--steps N] [--state-in CSV] [--state-out CSV]",
+                   "particles run [--config FILE] [--set KEY=VALUE ...] [--seed N] [--steps N] [--state-in CSV] [--state-out CSV] [--curve FILE]",
                    "Run the particle system for N steps (contract order: forces, Euler, obstacles, lifetimes and\n"
                    "re-emission) and write the state CSV id,px,py,pz,vx,vy,vz,mass,life (%.17g).\n" + keys_help());
   parser.positional("ACTION", "run")
@@ -41,7 +46,10 @@ int run_particles_command(std::span<const std::string> args) {
       .option("--steps", "N", "steps to run (default 1)")
       .option("--state-in", "CSV", "simulate exactly these particles (count is ignored)")
       .option("--state-out", "CSV", "write the final state here (atomically) instead of stdout")
-      .option("--threads", "N", "worker threads (default 1; 0 = all cores; the result does not depend on it)");
+      .option("--threads", "N", "worker threads (default 1; 0 = all cores; the result does not depend on it)")
+      .option("--curve", "FILE", "animate emitter, attractor and k1 along this Bezier curve file, as the lab does: before each step the curve advances one t-increment and its sample sets them (k1 scaled by the curve)")
+      .option("--curve-increment", "T", "with --curve: t-increment per step along each segment (the lab's curve.increment, default 0.004)")
+      .option("--curve-method", "direct|forward", "with --curve: evaluation by the matrix form or forward differences (default forward, as the lab)");
   if (!parser.parse(args)) return 0;
   if (*parser.positional_value("ACTION") != "run") parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: run)");
 
@@ -68,9 +76,36 @@ int run_particles_command(std::span<const std::string> args) {
     initial = particles::read_state_csv(parser.get("--state-in"));
     parameters.count = 0;  // exactly the file's particles are simulated
   }
+  // The lab's Bezier animation (Assignment 5 Part II): the curve's current sample sets the emitter,
+  // the attractor and (scaling the user's k1) k1 before the first emission and before every step.
+  std::optional<curves::BezierCurve> curve;
+  std::optional<curves::CurveWalker> walker;
+  double k1_reference = 1;
+  const double user_k1 = parameters.k1;
+  if (parser.has("--curve")) {
+    const std::string path = parser.get("--curve");
+    auto sets = curves::read_curve_file(path);
+    if (sets.front().size() < 3) throw Error(path + ": a curve for the particles needs at least 3 values a line (the emitter x y z)");
+    curve.emplace(std::move(sets));
+    const double increment = parser.get_double("--curve-increment", particles::kDefaultCurveIncrement);
+    if (!(increment > 0 && increment <= 1)) parser.fail("--curve-increment expects a number in (0, 1]");
+    const std::string method = parser.get("--curve-method", "forward");
+    if (method != "direct" && method != "forward") parser.fail("--curve-method expects direct or forward, found '" + method + "'");
+    walker.emplace(*curve, curves::steps_for_increment(increment), method == "direct" ? curves::Method::Direct : curves::Method::Forward);
+    k1_reference = particles::k1_curve_reference(curve->points());
+    particles::apply_curve_sample(walker->value(), k1_reference, user_k1, parameters);
+  } else if (parser.has("--curve-increment") || parser.has("--curve-method")) {
+    parser.fail("--curve-increment and --curve-method need --curve");
+  }
   particles::ParticleSystem system(parameters, static_cast<std::uint64_t>(*seed), threads);
   if (parser.has("--state-in")) system.set_state(std::move(initial));
-  for (int i = 0; i < steps; ++i) system.step();
+  for (int i = 0; i < steps; ++i) {
+    if (walker) {
+      walker->advance();
+      particles::apply_curve_sample(walker->value(), k1_reference, user_k1, system.parameters());
+    }
+    system.step();
+  }
 
   const std::string csv = particles::format_state_csv(system.state());
   if (parser.has("--state-out")) {

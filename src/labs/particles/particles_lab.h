@@ -19,6 +19,7 @@
 #include "labs/lab.h"
 #include "labs/particles/color_scale.h"
 #include "labs/particles/splat_layer.h"
+#include "particles/curve_animation.h"
 #include "particles/particle_system.h"
 
 namespace cglab {
@@ -131,7 +132,7 @@ class ParticlesLab final : public Lab {
   std::unique_ptr<curves::CurveWalker> walker_;
   bool animate_curve_ = true;
   bool show_curve_ = false;
-  double t_increment_ = 0.004;
+  double t_increment_ = particles::kDefaultCurveIncrement;
   int curve_method_ = 1;  // 0 direct, 1 forward differences
   double forward_error_ = 0;  // |forward − direct| at the current sample, shown in the panel
   std::string curve_message_;

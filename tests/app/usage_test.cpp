@@ -51,3 +51,23 @@ TEST(Usage, OutputIsTheLongSpellingOfO) {
 
 }  // namespace
 }  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// Every lab takes mouse input, so every lab tells its users what the mouse does (F1 and
+// docs/controls.md are generated from these declarations).
+TEST(Usage, EveryLabDeclaresItsMouseGestures) {
+  for (const char* lab : {"raster", "rotations", "flight", "raytrace", "particles"}) {
+    SCOPED_TRACE(lab);
+    const auto r = cglab::testing::run_cglab(std::string("shot ") + lab + " --describe-markdown",
+                                             (std::filesystem::temp_directory_path() / "cglab-mouse").string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto table = r.out.find("| mouse | what it does |");
+    ASSERT_NE(table, std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("drag", table), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace cglab

@@ -104,6 +104,8 @@ void FlightLab::declare_controls() {
                  [this, turn, step, k] { scene_.fly(k, turn, step); });
     }
   c.action("select", "Tab", "fly the other helicopter", [this] { controlled_ = (controlled_ + 1) % flight::FlightScene::kHelicopters; });
+  c.mouse("left-drag", "turn the follow camera about the helicopter (azimuth and elevation)");
+  c.mouse("wheel", "camera distance");
 
   // Subparts: one +/- pair per movable part of the model, for each helicopter.
   struct PartKeys {

@@ -128,6 +128,9 @@ void ParticlesLab::declare_controls() {
   controls_.action("pause", "Space", "pause or resume the simulation", [this] { paused_ = !paused_; });
   controls_.action("step", ".", "advance exactly one frame's steps (also while paused)", [this] { single_step_ = true; });
   controls_.action("reset", "r", "re-emit every particle (same seed) and restart the curve", [this] { reset(); });
+  controls_.mouse("left-drag", "orbit the camera");
+  controls_.mouse("wheel", "move the camera closer or farther");
+  controls_.mouse("shift + left-drag on an obstacle", "move the obstacle in the plane facing the camera");
   controls_.action("mode", "m", "cycle lines / points / billboards", [this] { draw_mode_ = (draw_mode_ + 1) % 3; });
   controls_.action("colors", "c", "switch coloring by speed / age", [this] { color_mode_ = 1 - color_mode_; });
   controls_.action("curve.toggle", "b", "show or hide the curve's inputs and control points", [this] { show_curve_ = !show_curve_; });

@@ -31,6 +31,10 @@ RasterLab::RasterLab() : canvas_(width_, height_) {
   controls_.action("zoom-in", "+", "twice the pixel zoom", [this] { zoom_ = std::min(kMaxZoom, zoom_ * 2); });
   controls_.action("zoom-out", "-", "half the pixel zoom", [this] { zoom_ = std::max(1, zoom_ / 2); });
   controls_.action("overlay", "o", "teaching overlay on/off", [this] { overlay_ = !overlay_; });
+  controls_.mouse("left click", "a vertex at the frame-buffer pixel under the cursor; the third makes the triangle");
+  controls_.mouse("right click", "undo: the pending clicks, or else the last triangle");
+  controls_.mouse("left-drag a vertex (step mode)", "move that vertex of the last triangle");
+  controls_.mouse("hover", "the status line shows the frame-buffer pixel and its value");
   controls_.action("step", "s", "step mode on/off: the last triangle's scan conversion one scan line or pixel at a time",
                    [this] { step_mode_ = !step_mode_, steps_done_ = 0; });
   using raster::ScanSteps;

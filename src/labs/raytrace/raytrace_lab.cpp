@@ -79,6 +79,8 @@ RaytraceLab::RaytraceLab() {
   });
   controls_.action("next-view", "v", "cycle color / ids / normals / depth", [this] { controls_.set("view", std::to_string((view_ + 1) % 4)); });
   controls_.action("toggle-bvh", "b", "BVH overlay on/off", [this] { bvh_overlay_ = !bvh_overlay_; });
+  controls_.mouse("left-drag", "orbit the eye about the look-at point (re-renders progressively)");
+  controls_.mouse("wheel", "move the eye closer or farther");
 }
 
 void RaytraceLab::setup() { load_selected(); }

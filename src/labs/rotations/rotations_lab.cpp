@@ -53,6 +53,9 @@ RotationsLab::RotationsLab() : fleet_(Vec2d{7.0, 6.0}) {
                      [this, input] { turn(input); });
   }
   controls_.action("reset", "r", "all four helicopters back to the identity orientation", [this] { fleet_.reset(); });
+  controls_.mouse("left-drag", "orbit the camera about the four helicopters");
+  controls_.mouse("wheel", "move the camera closer or farther");
+  controls_.mouse("right click", "the menu of the six rotations");
   controls_.action("gimbal", "g", "gimbal-lock demo: reset, then +Y six times (Euler Y = 90 deg); now try +X and +Z",
                    [this] { demonstrate_gimbal_lock(); });
   controls_.action("orthonormalize", "o", "re-orthonormalise the matrices and renormalise the quaternion now",

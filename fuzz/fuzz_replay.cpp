@@ -1,7 +1,8 @@
 // Fuzz target for replay files (`--replay FILE`, app/lab_session.h): read_replay on arbitrary
-// bytes, then every event applied to a lab's controls as the frame loop does. Frames must come
-// out non-decreasing and every event must be a "set ..." or "action ..." the controls either
-// apply or refuse with a cglab::Error.
+// bytes, validate_replay, then every event applied to a lab's controls as the frame loop does.
+// Frames must come out non-decreasing, every event must be a "set ..." or "action ..." the
+// controls either apply or refuse with a cglab::Error, and none that validation accepted may be
+// refused.
 #include "app/lab_session.h"
 #include "fuzz_support.h"
 
@@ -25,6 +26,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     controls.vector3("wind", &wind, -100, 100, "wind");
     controls.action("clear", "c", "clear", [&] { clicks = 0; });
     controls.action_with_argument("click", "X,Y", "a click", [&](std::string_view) { ++clicks; });
+    // Validation is all-or-nothing before the first frame: when it passes, every event applies.
+    bool valid = true;
+    try {
+      validate_replay(path, events, controls, {false, -1});
+    } catch (const InputError& e) {
+      fuzz::require(e.file() == path && e.line() >= 1, "validate_replay names no line of the replay");
+      valid = false;
+    }
     long long previous = 0;
     for (const ReplayEvent& e : events) {
       fuzz::require(e.frame >= previous, "replay frames decrease");
@@ -35,7 +44,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       } catch (const InputError&) {
         fuzz::violated("apply_event threw an InputError (it has no file to name)");
       } catch (const Error&) {
-        // An unknown parameter or action, or a bad value: refused.
+        fuzz::require(!valid, "an event that validate_replay accepted was refused when applied");
       }
     }
   });

@@ -1,10 +1,14 @@
 // See lab_session.h.
 #include "app/lab_session.h"
 
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 #include "app/lab_registry.h"
-#include "core/atomic_file.h"
+#include "core/output_file.h"
 #include "core/text_input.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
@@ -21,7 +25,7 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
     const long long frame = in.integer(*line, 0, "a frame number", 0, 1LL << 40);
     if (frame < last_frame) in.fail(line->number, "frame numbers must not decrease");
     last_frame = frame;
-    events.push_back({frame, line->tokens[1] + " " + line->tokens[2]});
+    events.push_back({frame, line->tokens[1] + " " + line->tokens[2], line->number});
   }
   return events;
 }
@@ -29,13 +33,67 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events) {
   std::string out = "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG]\n";
   for (const auto& e : events) out += std::to_string(e.frame) + " " + e.event + "\n";
-  write_file_atomically(path, out);
+  write_output_file(path, out);
 }
 
 void apply_event(Controls& controls, const std::string& event) {
   if (event.rfind("set ", 0) == 0) controls.set(std::string_view(event).substr(4));
   else if (event.rfind("action ", 0) == 0) controls.invoke(std::string_view(event).substr(7));
   else throw Error("bad recorded event '" + event + "'");
+}
+
+namespace {
+
+void check_replayed_action(const Action& action, std::string_view argument, const ReplayRules& rules) {
+  const std::string path(argument);
+  if (action.file_output) {
+    if (!rules.allow_writes)
+      throw Error("action '" + action.name + "' writes a file; a replay may run it only with --allow-writes");
+    check_output_path(path);
+  }
+  if (action.file_input) {
+    // Only a regular file: a FIFO would block the replay forever, a device never ends.
+    struct stat info {};
+    if (::stat(path.c_str(), &info) != 0) throw Error("action '" + action.name + "': " + path + ": " + std::strerror(errno));
+    if (!S_ISREG(info.st_mode)) throw Error("action '" + action.name + "': " + path + " is not a regular file");
+  }
+}
+
+}  // namespace
+
+void validate_replay(const std::string& path, const std::vector<ReplayEvent>& events, const Controls& controls, const ReplayRules& rules) {
+  for (const ReplayEvent& e : events) {
+    try {
+      if (rules.frames >= 0 && e.frame >= rules.frames)
+        throw Error("frame " + std::to_string(e.frame) + " is never drawn (frames 0 to " + std::to_string(rules.frames - 1) +
+                    " are; see --frames)");
+      const std::string_view event(e.event);
+      if (event.rfind("set ", 0) == 0) {
+        controls.check_set(event.substr(4));
+      } else if (event.rfind("action ", 0) == 0) {
+        const std::string_view spec = event.substr(7);
+        const Action& action = controls.check_invoke(spec);
+        const auto colon = spec.find(':');
+        check_replayed_action(action, colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1), rules);
+      } else {
+        throw Error("bad recorded event '" + e.event + "'");
+      }
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& error) {
+      throw InputError(path, e.line, error.what());
+    }
+  }
+}
+
+void apply_replay_event(const std::string& path, Controls& controls, const ReplayEvent& event) {
+  try {
+    apply_event(controls, event.event);
+  } catch (const InputError&) {
+    throw;  // names its own file (a curve file the action read, say)
+  } catch (const Error& error) {
+    throw InputError(path, event.line, error.what());
+  }
 }
 
 std::unique_ptr<Lab> create_lab(const std::string& name) {
@@ -52,17 +110,26 @@ std::unique_ptr<Lab> create_lab(const std::string& name) {
 void add_lab_options(ArgParser& parser) {
   parser.option("--set", "KEY=VALUE", "set a lab parameter before the first frame", true)
       .option("--input", "\"ACTION ...\"", "apply the named input actions in order", true)
-      .option("--replay", "FILE", "replay a recorded input file, event by event at its frames")
+      .option("--replay", "FILE", "replay a recorded input file, event by event at its frames (checked whole first)")
+      .flag("--allow-writes", "let --replay run actions that write files (curve.save); refused without it")
       .flag("--list-actions", "print the lab's action names, one a line, and exit")
       .flag("--list-parameters", "print the lab's parameters (KEY=DEFAULT  help) and exit")
       .flag("--describe-markdown", "print the lab's keys, actions and parameters as Markdown tables and exit");
 }
 
-std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab) {
+std::vector<ReplayEvent> read_validated_replay(const ArgParser& parser, Lab& lab, long long frames) {
+  if (!parser.has("--replay")) return {};
+  const std::string path = parser.get("--replay");
+  std::vector<ReplayEvent> events = read_replay(path);
+  validate_replay(path, events, lab.controls(), {parser.has("--allow-writes"), frames});
+  return events;
+}
+
+std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, long long frames) {
+  std::vector<ReplayEvent> replay = read_validated_replay(parser, lab, frames);
   for (const auto& assignment : parser.all("--set")) lab.controls().set(assignment);
   for (const auto& list : parser.all("--input")) lab.controls().invoke_all(list);
-  if (parser.has("--replay")) return read_replay(parser.get("--replay"));
-  return {};
+  return replay;
 }
 
 namespace {
@@ -94,7 +161,7 @@ bool print_lab_lists(const ArgParser& parser, Lab& lab) {
 void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect) {
   gl::HeadlessContext context(width, height);
   lab.setup();
-  for (const auto& event : apply_lab_options(parser, lab)) apply_event(lab.controls(), event.event);
+  for (const auto& event : apply_lab_options(parser, lab, -1)) apply_replay_event(parser.get("--replay"), lab.controls(), event);
   glViewport(0, 0, width, height);
   lab.draw(width, height);
   glFinish();

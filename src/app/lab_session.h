@@ -1,5 +1,7 @@
 // Driving a lab the same way in a window and headlessly: applying --set/--input/--replay, the
-// recorder, and the fixed-step frame loop that `shot` uses.
+// recorder, and the fixed-step frame loop that `shot` uses. A replay is data, not a script: every
+// event is checked against the lab's controls before the first frame, and actions that write files
+// run from a replay only with --allow-writes (CONTRACTS.md "Window and headless panels", issue 14).
 #pragma once
 
 #include <functional>
@@ -16,6 +18,7 @@ namespace cglab {
 struct ReplayEvent {
   long long frame = 0;
   std::string event;
+  int line = 0;  // in the replay file; 0 for a recorded event
 };
 
 // Reads a replay file (lines "FRAME set KEY=VALUE" / "FRAME action NAME"); FILE:LINE errors.
@@ -24,13 +27,28 @@ void write_replay(const std::string& path, const std::vector<ReplayEvent>& event
 // Applies one event to a lab's controls (throws cglab::Error on a bad one).
 void apply_event(Controls& controls, const std::string& event);
 
+struct ReplayRules {
+  bool allow_writes = false;  // --allow-writes: actions declared writes_file() may run
+  long long frames = -1;      // frames the run draws (0 … frames-1); -1 when it has no last frame
+};
+// Checks every event of a replay file without applying any: the parameter or action exists, the
+// value is valid, the action's argument is given as declared, a file-writing action is allowed
+// (and its folder writable), a file-reading action names a regular file, and the frame is drawn.
+// The first failure is an InputError at the event's line of `path`.
+void validate_replay(const std::string& path, const std::vector<ReplayEvent>& events, const Controls& controls, const ReplayRules& rules);
+// apply_event for a replayed event: a failure is an InputError at the event's line of `path`.
+void apply_replay_event(const std::string& path, Controls& controls, const ReplayEvent& event);
+
 // Creates the named lab or fails with a usage error listing the built labs.
 std::unique_ptr<Lab> create_lab(const std::string& name);
 
-// The lab-driving options every lab command shares: --set, --input, --replay, --record.
+// The lab-driving options every lab command shares: --set, --input, --replay, --allow-writes.
 void add_lab_options(ArgParser& parser);
-// Applies --set (all), then --input (in order). Replay events are returned for frame-wise use.
-std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab);
+// Reads and validates --replay for `lab` (nothing when it is absent); `frames` as in ReplayRules.
+std::vector<ReplayEvent> read_validated_replay(const ArgParser& parser, Lab& lab, long long frames);
+// Validates --replay, then applies --set (all), then --input (in order). Replay events are
+// returned for frame-wise use (apply_replay_event with parser.get("--replay")).
+std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, long long frames);
 
 // Handles --list-actions, --list-parameters and --describe-markdown: prints and returns true if
 // any was given (the command then exits 0).

@@ -1,5 +1,6 @@
 // cglab's entry point: dispatches to a subcommand (app/commands/) or, with no arguments, opens the
-// launcher window. Errors become one line on stderr: usage errors exit 2, bad input exits 1.
+// launcher window. Errors become one line on stderr: usage errors exit 2, bad input exits 1, and so
+// does a failed write to stdout, found when stdout is flushed and closed after the command.
 #include <cstdio>
 #include <exception>
 #include <new>
@@ -9,6 +10,7 @@
 #include "app/args.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/standard_output.h"
 
 namespace {
 
@@ -23,10 +25,7 @@ void print_help() {
   std::printf("\n  --help       this help; 'cglab SUBCOMMAND --help' for one subcommand\n  --version    print the version\n");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
+int run(const std::vector<std::string>& args) {
   try {
     if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
       print_help();
@@ -53,4 +52,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cglab::prepare_standard_output();
+  const int status = run(std::vector<std::string>(argv + 1, argv + argc));
+  try {
+    cglab::close_standard_output();
+  } catch (const std::exception& e) {
+    // A command that failed has said why in its one line; stdout's state then adds nothing.
+    if (status == 0) std::fprintf(stderr, "cglab: %s\n", e.what());
+    return 1;
+  }
+  return status;
 }

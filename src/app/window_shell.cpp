@@ -57,7 +57,7 @@ class Shell {
       const bool busy = (lab_ && lab_->animating()) || next_replay < options_.replay.size() || options_.max_frames > 0;
       window_.process_events(!busy && idle_frames_ > 2);
       while (next_replay < options_.replay.size() && options_.replay[next_replay].frame <= frame_ && lab_)
-        apply_event(lab_->controls(), options_.replay[next_replay++].event);
+        apply_replay_event(options_.replay_path, lab_->controls(), options_.replay[next_replay++]);
       const double now = window_.time();
       const double dt = now - last;
       last = now;

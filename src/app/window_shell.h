@@ -14,7 +14,8 @@ struct ShellOptions {
   std::string initial_lab;          // empty: start in the launcher
   std::vector<std::string> set;     // --set KEY=VALUE for the initial lab
   std::vector<std::string> input;   // --input lists for the initial lab
-  std::vector<ReplayEvent> replay;  // --replay events, by frame
+  std::vector<ReplayEvent> replay;  // --replay events, by frame, validated (lab_session.h)
+  std::string replay_path;          // the file they came from, for FILE:LINE
   std::string record_path;          // --record FILE: written when the window closes
   long long max_frames = 0;         // --frames N: close after N frames (tests); 0 = run until closed
   std::string screenshot_path;      // --screenshot FILE: written after the last frame

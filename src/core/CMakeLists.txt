@@ -1,3 +1,3 @@
 cglab_library(core
-  SOURCES atomic_file.cpp controls.cpp image.cpp json.cpp text_input.cpp
+  SOURCES controls.cpp image.cpp json.cpp output_file.cpp standard_output.cpp temporary_files.cpp text_input.cpp
   DEPS PkgConfig::STB)

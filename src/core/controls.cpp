@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <utility>
 
 #include "core/error.h"
 #include "core/text_input.h"
@@ -131,39 +132,72 @@ const Action* Controls::find_action_by_key(std::string_view key) const {
   return nullptr;
 }
 
-void Controls::set(std::string_view assignment) {
+namespace {
+
+std::pair<std::string_view, std::string_view> split_assignment(std::string_view assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos || eq == 0) throw Error("expected KEY=VALUE, found '" + std::string(assignment) + "'");
-  set(assignment.substr(0, eq), assignment.substr(eq + 1));
+  return {assignment.substr(0, eq), assignment.substr(eq + 1)};
 }
 
-void Controls::set(std::string_view key, std::string_view value) {
+}  // namespace
+
+void Controls::set(std::string_view assignment) {
+  const auto [key, value] = split_assignment(assignment);
+  set(key, value);
+}
+
+void Controls::check_set(std::string_view assignment) const {
+  const auto [key, value] = split_assignment(assignment);
+  assign(parameter_named(key), value, false);
+}
+
+const Parameter& Controls::parameter_named(std::string_view key) const {
   const Parameter* found = find_parameter(key);
   if (!found) {
     std::string known;
     for (const auto& p : parameters_) known += (known.empty() ? "" : ", ") + p.key;
     throw Error("unknown parameter '" + std::string(key) + "'" + (known.empty() ? "" : " (known: " + known + ")"));
   }
-  const Parameter& p = *found;
+  return *found;
+}
+
+void Controls::set(std::string_view key, std::string_view value) {
+  const Parameter& p = parameter_named(key);
+  assign(p, value, true);
+  notify_changed(p);
+}
+
+void Controls::assign(const Parameter& p, std::string_view value, bool store) {
   switch (p.kind) {
-    case ParameterKind::Number: *p.number = parse_in_range(p, value, value); break;
+    case ParameterKind::Number: {
+      const double v = parse_in_range(p, value, value);
+      if (store) *p.number = v;
+      break;
+    }
     case ParameterKind::Integer: {
       const auto v = parse_integer(value, static_cast<long long>(p.min), static_cast<long long>(p.max));
       if (!v) bad_value(p, value, "an integer from " + format_short(p.min) + " to " + format_short(p.max));
-      *p.integer = static_cast<int>(*v);
+      if (store) *p.integer = static_cast<int>(*v);
       break;
     }
     case ParameterKind::Boolean: {
       const std::string v = lower(value);
-      if (v == "true" || v == "on" || v == "1" || v == "yes") *p.boolean = true;
-      else if (v == "false" || v == "off" || v == "0" || v == "no") *p.boolean = false;
+      bool b = false;
+      if (v == "true" || v == "on" || v == "1" || v == "yes") b = true;
+      else if (v == "false" || v == "off" || v == "0" || v == "no") b = false;
       else bad_value(p, value, "true or false");
+      if (store) *p.boolean = b;
       break;
     }
-    case ParameterKind::Vector3: *p.vector = parse_vector(p, value); break;
+    case ParameterKind::Vector3: {
+      const Vec3d v = parse_vector(p, value);
+      if (store) *p.vector = v;
+      break;
+    }
     case ParameterKind::Color: {
       const Vec3d c = parse_vector(p, value);
-      *p.color = Vec3f(c);
+      if (store) *p.color = Vec3f(c);
       break;
     }
     case ParameterKind::Choice: {
@@ -179,11 +213,10 @@ void Controls::set(std::string_view key, std::string_view value) {
         for (const auto& o : p.options) names += (names.empty() ? "" : "|") + o;
         bad_value(p, value, "one of " + names);
       }
-      *p.choice = index;
+      if (store) *p.choice = index;
       break;
     }
   }
-  notify_changed(p);
 }
 
 void Controls::notify_changed(const Parameter& parameter) {
@@ -191,17 +224,22 @@ void Controls::notify_changed(const Parameter& parameter) {
   if (observer_) observer_("set " + parameter.key + "=" + parameter.value());
 }
 
-void Controls::invoke(std::string_view spec) {
+const Action& Controls::check_invoke(std::string_view spec) const {
   const auto colon = spec.find(':');
   const std::string_view name = spec.substr(0, colon);
-  const std::string_view argument = colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1);
   const Action* action = find_action(name);
   if (!action) throw Error("unknown action '" + std::string(name) + "' (see --list-actions)");
   if (!action->argument.empty() && colon == std::string_view::npos)
     throw Error("action '" + action->name + "' needs an argument: " + action->name + ":" + action->argument);
   if (action->argument.empty() && colon != std::string_view::npos)
     throw Error("action '" + action->name + "' takes no argument");
-  action->run(argument);
+  return *action;
+}
+
+void Controls::invoke(std::string_view spec) {
+  const Action& action = check_invoke(spec);
+  const auto colon = spec.find(':');
+  action.run(colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1));
   if (observer_) observer_("action " + std::string(spec));
 }
 

@@ -47,6 +47,13 @@ struct Action {
                       // "Tab", "Backspace", "Delete", "Home", "End", "F2" … "F11"); empty for none
   std::string argument;  // non-empty if the action takes one, describing it: "X,Y"
   std::function<void(std::string_view argument)> run;
+  // What the action does outside the lab, declared with it: a replay may not write files unless
+  // the user allows it (--allow-writes), and the file an action reads must be a regular one.
+  bool file_output = false;  // its argument names a file it writes
+  bool file_input = false;   // its argument names a file it reads
+
+  Action& writes_file() { file_output = true; return *this; }
+  Action& reads_file() { file_input = true; return *this; }
 };
 
 class Controls {
@@ -77,6 +84,10 @@ class Controls {
   void invoke(std::string_view spec);
   // Invokes each whitespace-separated action of a list in order ("+X +Y -Z").
   void invoke_all(std::string_view list);
+  // The same checks as set() and invoke(), changing nothing and running nothing (replay
+  // validation): throw the same errors; check_invoke returns the action that would run.
+  void check_set(std::string_view assignment) const;
+  const Action& check_invoke(std::string_view spec) const;
   // Tells the observer (the recorder) about a change made outside set() — by a panel widget.
   void notify_changed(const Parameter& parameter);
   void reset_parameters();
@@ -87,6 +98,9 @@ class Controls {
 
  private:
   Parameter& add(Parameter p);
+  const Parameter& parameter_named(std::string_view key) const;
+  // Parses `value` for `p`; stores it only when `store` (check_set parses alone).
+  static void assign(const Parameter& p, std::string_view value, bool store);
   std::vector<Parameter> parameters_;
   std::vector<Action> actions_;
   std::function<void(const std::string&)> observer_;

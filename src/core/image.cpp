@@ -10,8 +10,8 @@
 #include <fstream>
 #include <memory>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "core/text_input.h"
 
 // Exported by Debian's libstb but declared in stb_image_write.h only inside its implementation.
@@ -70,6 +70,7 @@ void check_size(const std::string& path, int width, int height) {
 }  // namespace
 
 std::string encode_png(const Image& image) {
+  check_size("PNG", image.width, image.height);
   // stb tries all five PNG filters on every row by default; the Sub filter alone encodes rendered
   // frames 4-5x faster (40 ms instead of 185 ms at 1280x720) at about the same size.
   stbi_write_force_png_filter = 1;
@@ -82,12 +83,17 @@ std::string encode_png(const Image& image) {
 
 void write_png(const std::string& path, const Image& image) {
   check_size(path, image.width, image.height);
-  write_file_atomically(path, encode_png(image));
+  write_output_file(path, encode_png(image));
+}
+
+void write_png_gray16(const std::string& path, int width, int height, const std::vector<std::uint16_t>& values) {
+  check_size(path, width, height);
+  write_output_file(path, encode_png_gray16(width, height, values));
 }
 
 // stb_image_write has no 16-bit PNG; the format is simple enough to write here with stb's deflate.
-void write_png_gray16(const std::string& path, int width, int height, const std::vector<std::uint16_t>& values) {
-  check_size(path, width, height);
+std::string encode_png_gray16(int width, int height, const std::vector<std::uint16_t>& values) {
+  check_size("16-bit PNG", width, height);
   std::vector<std::uint8_t> raw;
   raw.reserve(static_cast<std::size_t>(height) * (1 + 2 * static_cast<std::size_t>(width)));
   for (int y = 0; y < height; ++y) {
@@ -101,7 +107,7 @@ void write_png_gray16(const std::string& path, int width, int height, const std:
   int compressed_size = 0;
   std::unique_ptr<unsigned char, decltype(&free)> compressed(
       stbi_zlib_compress(raw.data(), static_cast<int>(raw.size()), &compressed_size, 8), &free);
-  if (!compressed) throw Error(path + ": PNG compression failed");
+  if (!compressed) throw Error("16-bit PNG compression failed");
   std::string png("\x89PNG\r\n\x1a\n", 8);
   std::string header;
   put_u32(header, static_cast<std::uint32_t>(width));
@@ -110,7 +116,7 @@ void write_png_gray16(const std::string& path, int width, int height, const std:
   put_chunk(png, "IHDR", header);
   put_chunk(png, "IDAT", std::string(reinterpret_cast<const char*>(compressed.get()), static_cast<std::size_t>(compressed_size)));
   put_chunk(png, "IEND", "");
-  write_file_atomically(path, png);
+  return png;
 }
 
 Image read_ppm(const std::string& path) {

@@ -27,10 +27,13 @@ struct Image {
 // The largest image cglab will allocate (per side); bigger sizes are refused with a message.
 constexpr int kMaxImageSide = 16384;
 
+// Written through the output writer (core/output_file.h).
 void write_png(const std::string& path, const Image& image);
 // 16-bit grayscale PNG (object ids); values row 0 at the top.
 void write_png_gray16(const std::string& path, int width, int height, const std::vector<std::uint16_t>& values);
+// The PNG bytes, for a command that writes several outputs as one set (OutputFiles).
 std::string encode_png(const Image& image);
+std::string encode_png_gray16(int width, int height, const std::vector<std::uint16_t>& values);
 
 // Reads PNG (through stb_image) or PPM P3/P6, chosen by the file's signature; anything else, and any
 // malformed or oversized image, is refused with an InputError naming the file.

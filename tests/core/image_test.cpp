@@ -1,4 +1,4 @@
-// Image I/O: PNG round trips (8-bit and 16-bit), PPM P3/P6 reading, atomic writes.
+// Image I/O: PNG round trips (8-bit and 16-bit), PPM P3/P6 reading.
 #include "core/image.h"
 
 #include <gtest/gtest.h>
@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace cglab {
@@ -80,22 +79,6 @@ TEST(Ppm, RefusesBrokenFilesWithLineNumbers) {
   write_raw(path, "P6 4 4 255\nabc");
   EXPECT_THROW(read_image(path), InputError);  // truncated
   std::filesystem::remove(path);
-}
-
-TEST(AtomicFile, ReplacesWholeAndLeavesNoTemporaries) {
-  const auto dir = std::filesystem::path(temp_path("dir"));
-  std::filesystem::create_directories(dir);
-  const auto path = (dir / "out.txt").string();
-  write_file_atomically(path, "first");
-  write_file_atomically(path, "second version");
-  std::ifstream in(path);
-  std::string contents((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_EQ(contents, "second version");
-  int files = 0;
-  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 1);
-  EXPECT_THROW(write_file_atomically((dir / "missing" / "x.txt").string(), "x"), Error);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/args.h"
+#include "core/standard_output.h"
 #include "curves/bezier_curve.h"
 #include "curves/curve_file.h"
 #include "curves/forward_differences.h"
@@ -63,12 +64,12 @@ int run_curve_command(std::span<const std::string> args) {
       }
     }
     if (out.size() > (std::size_t(1) << 22)) {
-      std::fwrite(out.data(), 1, out.size(), stdout);
+      write_standard_output(out);  // stops at the first failed write, not after all of them
       out.clear();
     }
   }
-  std::fwrite(out.data(), 1, out.size(), stdout);
-  return std::fflush(stdout) == 0 ? 0 : 1;
+  write_standard_output(out);
+  return 0;
 }
 
 }  // namespace cglab

@@ -1,8 +1,7 @@
 // `cglab homework [--json]` (CONTRACTS.md, "Homework"): the written homework's worked answers,
 // or the contract's JSON object. The solving and the wording live in src/homework/.
-#include <cstdio>
-
 #include "app/args.h"
+#include "core/standard_output.h"
 #include "homework/homework.h"
 #include "homework/homework_report.h"
 
@@ -15,8 +14,8 @@ int run_homework_command(std::span<const std::string> args) {
   if (!parser.parse(args)) return 0;
   const homework::Solution solution = homework::solve();
   const std::string out = parser.has("--json") ? homework::to_json(solution) + "\n" : homework::worked_text(solution);
-  std::fwrite(out.data(), 1, out.size(), stdout);
-  return std::fflush(stdout) == 0 ? 0 : 1;
+  write_standard_output(out);
+  return 0;
 }
 
 }  // namespace cglab

@@ -3,10 +3,12 @@
 // simulation headlessly and writes the final state CSV (to --state-out, atomically, or stdout).
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "app/args.h"
-#include "core/atomic_file.h"
+#include "core/output_file.h"
+#include "core/standard_output.h"
 #include "core/text_input.h"
 #include "particles/particle_config.h"
 #include "particles/particle_system.h"
@@ -40,10 +42,13 @@ int run_particles_command(std::span<const std::string> args) {
       .option("--seed", "N", "seed of the emission generator (default 1)")
       .option("--steps", "N", "steps to run (default 1)")
       .option("--state-in", "CSV", "simulate exactly these particles (count is ignored)")
-      .option("--state-out", "CSV", "write the final state here (atomically) instead of stdout")
+      .option("--state-out", "CSV", "write the final state here (atomically; folder checked first) instead of stdout")
       .option("--threads", "N", "worker threads (default 1; 0 = all cores; the result does not depend on it)");
   if (!parser.parse(args)) return 0;
   if (*parser.positional_value("ACTION") != "run") parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: run)");
+
+  std::optional<OutputFiles> state_out;  // checked now, before any simulation
+  if (parser.has("--state-out")) state_out.emplace().add(parser.get("--state-out"));
 
   particles::ParticleParameters parameters;
   if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters);
@@ -65,12 +70,13 @@ int run_particles_command(std::span<const std::string> args) {
   for (int i = 0; i < steps; ++i) system.step();
 
   const std::string csv = particles::format_state_csv(system.state());
-  if (parser.has("--state-out")) {
-    write_file_atomically(parser.get("--state-out"), csv);
+  if (state_out) {
+    state_out->stage(0, csv);
+    state_out->commit();
     return 0;
   }
-  std::fwrite(csv.data(), 1, csv.size(), stdout);
-  return std::fflush(stdout) == 0 ? 0 : 1;
+  write_standard_output(csv);
+  return 0;
 }
 
 }  // namespace cglab

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/args.h"
+#include "core/output_file.h"
 #include "core/text_input.h"
 #include "raster/frame_buffer.h"
 #include "raster/scan_convert.h"
@@ -54,6 +55,8 @@ int run_raster_command(std::span<const std::string> args) {
   if (*parser.positional_value("ACTION") != "render")
     parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: render)");
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
+  OutputFiles outputs;
+  const OutputFiles::Id png = outputs.add(parser.get("-o"));
   const auto [width, height] = parser.get_size("--size", {256, 256}, 1, kMaxImageSide);
   const auto& triangles = parser.all("--tri");
   const auto& colors = parser.all("--colors");
@@ -72,7 +75,8 @@ int run_raster_command(std::span<const std::string> args) {
       v[k] = {xy[2 * k], xy[2 * k + 1], Vec3d(double(rgb[3 * k]), double(rgb[3 * k + 1]), double(rgb[3 * k + 2]))};
     raster::scan_convert_triangle(frame, v[0], v[1], v[2]);
   }
-  write_png(parser.get("-o"), frame.to_image());
+  outputs.stage(png, encode_png(frame.to_image()));
+  outputs.commit();
   return 0;
 }
 

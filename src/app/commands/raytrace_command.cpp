@@ -9,6 +9,7 @@
 #include "app/args.h"
 #include "core/image.h"
 #include "core/json.h"
+#include "core/output_file.h"
 #include "raytrace/accelerator.h"
 #include "raytrace/renderer.h"
 #include "raytrace/scene_parser.h"
@@ -57,8 +58,8 @@ int render_command(std::span<const std::string> args) {
   ArgParser parser("raytrace render", "raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]",
                    "Ray trace a scene file (docs/raytrace-scenes.md) or an NFF scene (.nff) into a PNG.");
   parser.positional("SCENE", "scene file, or .nff (Standard Procedural Databases)")
-      .option("-o", "OUT.png", "output image (written atomically)")
-      .option("--ids", "IDS.png", "also write object ids as a 16-bit grayscale PNG (0 = background)")
+      .option("-o", "OUT.png", "output image (written atomically; folder checked first)")
+      .option("--ids", "IDS.png", "also write object ids as a 16-bit grayscale PNG (0 = background); both files or neither are written")
       .option("--threads", "N", "worker threads (default: all cores)")
       .option("--spp", "N", "stratified eye rays per pixel (default 1: the pixel center)")
       .flag("--stats", "print ray statistics as one JSON object on stderr (its last line)")
@@ -70,6 +71,10 @@ int render_command(std::span<const std::string> args) {
   options.spp = parser.get_int("--spp", 1, 1, 65536);
   options.spd = parser.has("--spd");
   if (options.spd && parser.has("--spp")) parser.fail("--spd fixes the sampling (corner rays); it cannot be combined with --spp");
+  // Both outputs are checked before the scene is read, and written as one set: both or neither.
+  OutputFiles outputs;
+  const OutputFiles::Id color_png = outputs.add(parser.get("-o"));
+  const OutputFiles::Id ids_png = parser.has("--ids") ? outputs.add(parser.get("--ids")) : color_png;
 
   const auto t0 = std::chrono::steady_clock::now();
   const Scene scene = load_scene(*parser.positional_value("SCENE"));
@@ -85,7 +90,7 @@ int render_command(std::span<const std::string> args) {
                                                                : std::function<void(int, int)>());
   if (tty) bar.finish();
 
-  write_png(parser.get("-o"), to_image(result.frame));
+  outputs.stage(color_png, encode_png(to_image(result.frame)));
   if (parser.has("--ids")) {
     const Frame& f = result.frame;
     std::vector<std::uint16_t> ids(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height));
@@ -93,8 +98,9 @@ int render_command(std::span<const std::string> args) {
       for (int i = 0; i < f.width; ++i)
         ids[static_cast<std::size_t>(f.height - 1 - j) * static_cast<std::size_t>(f.width) + static_cast<std::size_t>(i)] =
             static_cast<std::uint16_t>(f.ids[f.index(i, j)]);
-    write_png_gray16(parser.get("--ids"), f.width, f.height, ids);
+    outputs.stage(ids_png, encode_png_gray16(f.width, f.height, ids));
   }
+  outputs.commit();
   if (parser.has("--stats")) {
     const RayStats& s = result.stats;
     JsonWriter json;

@@ -4,6 +4,7 @@
 
 #include "app/args.h"
 #include "app/lab_session.h"
+#include "core/output_file.h"
 #include "core/image.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
@@ -23,15 +24,17 @@ int run_shot_command(std::span<const std::string> args) {
   const auto lab = create_lab(*parser.positional_value("LAB"));
   if (print_lab_lists(parser, *lab)) return 0;
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
+  OutputFiles outputs;
+  const OutputFiles::Id png = outputs.add(parser.get("-o"));
   const auto [width, height] = parser.get_size("--size", {1280, 720}, 2, 8192);
   const int frames = parser.get_int("--frames", 1, 1, 1000000);
 
   gl::HeadlessContext context(width, height);
   lab->setup();
-  const auto replay = apply_lab_options(parser, *lab);
+  const auto replay = apply_lab_options(parser, *lab, frames);
   std::size_t next_event = 0;
   for (int frame = 0; frame < frames; ++frame) {
-    while (next_event < replay.size() && replay[next_event].frame <= frame) apply_event(lab->controls(), replay[next_event++].event);
+    while (next_event < replay.size() && replay[next_event].frame <= frame) apply_replay_event(parser.get("--replay"), lab->controls(), replay[next_event++]);
     lab->update(1.0 / 60.0);
     glViewport(0, 0, width, height);
     lab->draw(width, height);
@@ -39,7 +42,8 @@ int run_shot_command(std::span<const std::string> args) {
   glFinish();
   const Image image = gl::read_pixels(width, height);
   lab->teardown();
-  write_png(parser.get("-o"), image);
+  outputs.stage(png, encode_png(image));
+  outputs.commit();
   return 0;
 }
 

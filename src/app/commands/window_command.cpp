@@ -5,6 +5,7 @@
 #include "app/args.h"
 #include "app/lab_session.h"
 #include "app/window_shell.h"
+#include "core/output_file.h"
 #include "gl/window.h"
 
 namespace cglab {
@@ -24,6 +25,9 @@ ShellOptions shell_options(const ArgParser& parser) {
   options.record_path = parser.get("--record");
   options.max_frames = parser.get_int("--frames", 0, 1, 100000000);
   options.screenshot_path = parser.get("--screenshot");
+  // Checked now, not when the window closes after the session they are meant to keep.
+  if (!options.record_path.empty()) check_output_path(options.record_path);
+  if (!options.screenshot_path.empty()) check_output_path(options.screenshot_path);
   return options;
 }
 
@@ -55,10 +59,11 @@ int run_gui_command(std::span<const std::string> args) {
   if (!parser.parse(args)) return 0;
   ShellOptions options = shell_options(parser);
   options.initial_lab = *parser.positional_value("LAB");
-  create_lab(options.initial_lab);  // fails early, before any window, on an unknown lab
+  const auto lab = create_lab(options.initial_lab);  // fails early, before any window, on an unknown lab
   options.set = parser.all("--set");
   options.input = parser.all("--input");
-  if (parser.has("--replay")) options.replay = read_replay(parser.get("--replay"));
+  options.replay = read_validated_replay(parser, *lab, options.max_frames > 0 ? options.max_frames : -1);
+  options.replay_path = parser.get("--replay");
   if (!gl::Window::display_available()) throw Error("no display (DISPLAY is unset): use 'cglab shot " + options.initial_lab + " -o FILE.png' to render headlessly");
   return run_window_shell(options);
 }

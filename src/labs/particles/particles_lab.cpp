@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "core/atomic_file.h"
+#include "core/output_file.h"
 #include "core/error.h"
 #include "curves/curve_file.h"
 #include "gl/draw.h"
@@ -151,9 +151,11 @@ void ParticlesLab::declare_controls() {
     q.turbulence = q.turbulence > 0 ? 0.0 : 6.0;
   });
   controls_.action_with_argument("curve.load", "PATH", "read a curve file (one set of values a line, n >= 3)",
-                                 [this](std::string_view path) { load_curve(std::string(path)); });
+                                 [this](std::string_view path) { load_curve(std::string(path)); })
+      .reads_file();
   controls_.action_with_argument("curve.save", "PATH", "write the (edited) curve to a file",
-                                 [this](std::string_view path) { save_curve(std::string(path)); });
+                                 [this](std::string_view path) { save_curve(std::string(path)); })
+      .writes_file();
 }
 
 void ParticlesLab::setup() {
@@ -214,7 +216,7 @@ void ParticlesLab::load_curve(const std::string& path) {
 
 void ParticlesLab::save_curve(const std::string& path) const {
   if (!curve_) return;
-  write_file_atomically(path, curves::format_curve_text(curve_->points(), "particles lab curve: emitter x y z | attractor x y z | k1"));
+  write_output_file(path, curves::format_curve_text(curve_->points(), "particles lab curve: emitter x y z | attractor x y z | k1"));
 }
 
 // After the input points change (editor, load): new segments, and the walker keeps its place.

@@ -42,8 +42,13 @@ void apply_replay_event(const std::string& path, Controls& controls, const Repla
 // Creates the named lab or fails with a usage error listing the built labs.
 std::unique_ptr<Lab> create_lab(const std::string& name);
 
-// The lab-driving options every lab command shares: --set, --input, --replay, --allow-writes.
+// The lab-driving options every lab command shares: --set, --input, --replay, --allow-writes,
+// --scenes.
 void add_lab_options(ArgParser& parser);
+// --scenes DIR (repeatable): scene folders searched before the shipped ones (core/data_paths.h).
+// Call right after parsing, before the lab is created; a DIR that is not a folder is an error.
+void add_scene_option(ArgParser& parser);
+void apply_scene_option(const ArgParser& parser);
 // Reads and validates --replay for `lab` (nothing when it is absent); `frames` as in ReplayRules.
 std::vector<ReplayEvent> read_validated_replay(const ArgParser& parser, Lab& lab, long long frames);
 // Validates --replay, then applies --set (all), then --input (in order). Replay events are

@@ -16,6 +16,7 @@
 #include "core/controls.h"
 #include "core/error.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace cglab {
 namespace {
@@ -27,17 +28,12 @@ using testing::write_whole_file;
 class Replay : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cglab-replay-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
     controls_.number("dt", &dt_, 0.001, 1, "time step");
     controls_.action("go", "g", "go", [this] { ++runs_; });
     controls_.action_with_argument("save", "PATH", "write a file", [this](std::string_view) { ++runs_; }).writes_file();
     controls_.action_with_argument("load", "PATH", "read a file", [this](std::string_view) { ++runs_; }).reads_file();
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  std::string at(const std::string& name) const { return folder_.at(name); }
 
   // The InputError validate_replay throws for `text` (a replay file), or "" when it accepts it.
   std::string refusal(const std::string& text, ReplayRules rules = {}) {
@@ -55,7 +51,8 @@ class Replay : public ::testing::Test {
     return testing::run_cglab(arguments, at("run"), "env -u DISPLAY -u WAYLAND_DISPLAY timeout 60");
   }
 
-  fs::path dir_;
+  testing::ScratchFolder folder_{"cglab-replay"};
+  const fs::path& dir_ = folder_.path();
   Controls controls_;
   double dt_ = 0.01;
   int runs_ = 0;

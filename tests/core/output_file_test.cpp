@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace cglab {
 namespace {
@@ -28,30 +29,16 @@ using testing::write_whole_file;
 
 class OutputFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cglab-output-file-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string at(const std::string& name) const { return (dir_ / name).string(); }
-  int entries() const {
-    int n = 0;
-    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir_)) ++n;
-    return n;
-  }
-  bool any_temporary() const {
-    for (const auto& e : fs::directory_iterator(dir_))
-      if (e.path().filename().string().find(".tmp-") != std::string::npos) return true;
-    return false;
-  }
+  std::string at(const std::string& name) const { return folder_.at(name); }
+  int entries() const { return static_cast<int>(folder_.names().size()); }
+  bool any_temporary() const { return folder_.any_temporary(); }
   static mode_t mode_of(const std::string& path) {
     struct stat info {};
     EXPECT_EQ(::stat(path.c_str(), &info), 0) << path;
     return info.st_mode & 07777;
   }
-  fs::path dir_;
+  testing::ScratchFolder folder_{"cglab-output-file"};
+  const fs::path& dir_ = folder_.path();
 };
 
 TEST_F(OutputFile, ReplacesWholeAndLeavesNoTemporaries) {

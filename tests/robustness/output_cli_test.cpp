@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 extern char** environ;
 
@@ -33,28 +34,13 @@ using testing::write_whole_file;
 
 class OutputCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cglab-output-cli-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  std::string at(const std::string& name) const { return folder_.at(name); }
   testing::CommandResult cglab(const std::string& arguments) const { return run_cglab(arguments, at("run")); }
-  std::vector<std::string> names() const {
-    std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(dir_)) out.push_back(e.path().filename().string());
-    std::sort(out.begin(), out.end());
-    return out;
-  }
-  bool any_temporary() const {
-    for (const auto& name : names())
-      if (name.find(".tmp-") != std::string::npos) return true;
-    return false;
-  }
+  std::vector<std::string> names() const { return folder_.names(); }
+  bool any_temporary() const { return folder_.any_temporary(); }
   static std::string scene(const std::string& name) { return std::string("'") + CGLAB_SOURCE_DIR + "/scenes/" + name + "'"; }
-  fs::path dir_;
+  testing::ScratchFolder folder_{"cglab-output-cli"};
+  const fs::path& dir_ = folder_.path();
 };
 
 TEST_F(OutputCli, AMissingFolderIsRefusedBeforeTheInputIsRead) {

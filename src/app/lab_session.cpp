@@ -32,11 +32,23 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
   return events;
 }
 
+namespace {
+
+constexpr std::string_view kReplayHeader = "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG]\n";
+
+std::string replay_line(const ReplayEvent& e) { return std::to_string(e.frame) + " " + e.event + "\n"; }
+
+}  // namespace
+
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events) {
-  std::string out = "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG]\n";
-  for (const auto& e : events) out += std::to_string(e.frame) + " " + e.event + "\n";
+  std::string out(kReplayHeader);
+  for (const auto& e : events) out += replay_line(e);
   write_output_file(path, out);
 }
+
+ReplayRecorder::ReplayRecorder(const std::string& path) : file_(path) { file_.append(kReplayHeader); }
+
+void ReplayRecorder::record(const ReplayEvent& event) { file_.append(replay_line(event)); }
 
 void apply_event(Controls& controls, const std::string& event) {
   if (event.rfind("set ", 0) == 0) controls.set(std::string_view(event).substr(4));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/args.h"
+#include "core/output_file.h"
 #include "labs/lab.h"
 
 namespace cglab {
@@ -24,6 +25,16 @@ struct ReplayEvent {
 // Reads a replay file (lines "FRAME set KEY=VALUE" / "FRAME action NAME"); FILE:LINE errors.
 std::vector<ReplayEvent> read_replay(const std::string& path);
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events);
+// `--record FILE`: the same format, written event by event as they happen, so that a session
+// killed mid-way keeps what it recorded (CONTRACTS.md "Window and headless panels").
+class ReplayRecorder {
+ public:
+  explicit ReplayRecorder(const std::string& path);  // checks, truncates and writes the header
+  void record(const ReplayEvent& event);
+
+ private:
+  AppendingOutput file_;
+};
 // Applies one event to a lab's controls (throws cglab::Error on a bad one).
 void apply_event(Controls& controls, const std::string& event);
 

@@ -11,6 +11,7 @@
 #include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "app/lab_registry.h"
 #include "core/image.h"
@@ -26,6 +27,7 @@ namespace {
 class Shell {
  public:
   explicit Shell(const ShellOptions& options) : options_(options), window_(options.width, options.height, "cglab") {
+    if (!options.record_path.empty()) recorder_.emplace(options.record_path);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
@@ -71,7 +73,6 @@ class Shell {
       }
       window_.swap_buffers();
     }
-    if (!options_.record_path.empty()) write_replay(options_.record_path, recorded_);
     return 0;
   }
 
@@ -81,7 +82,9 @@ class Shell {
     lab_ = create_lab(name);
     lab_name_ = name;
     lab_->setup();
-    lab_->controls().set_observer([this](const std::string& event) { recorded_.push_back({frame_, event}); });
+    lab_->controls().set_observer([this](const std::string& event) {
+      if (recorder_) recorder_->record({frame_, event});
+    });
     window_.set_title("cglab — " + std::string(find_lab(name)->title));
     idle_frames_ = 0;
   }
@@ -238,7 +241,7 @@ class Shell {
   gl::Window window_;
   std::unique_ptr<Lab> lab_;
   std::string lab_name_;
-  std::vector<ReplayEvent> recorded_;
+  std::optional<ReplayRecorder> recorder_;  // --record: written as events happen
   long long frame_ = 0;
   int idle_frames_ = 0;
   bool show_help_ = false;

@@ -16,7 +16,7 @@ struct ShellOptions {
   std::vector<std::string> input;   // --input lists for the initial lab
   std::vector<ReplayEvent> replay;  // --replay events, by frame, validated (lab_session.h)
   std::string replay_path;          // the file they came from, for FILE:LINE
-  std::string record_path;          // --record FILE: written when the window closes
+  std::string record_path;          // --record FILE: written event by event as they happen
   long long max_frames = 0;         // --frames N: close after N frames (tests); 0 = run until closed
   std::string screenshot_path;      // --screenshot FILE: written after the last frame
   int width = 1280, height = 720;

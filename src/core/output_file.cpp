@@ -243,6 +243,19 @@ void OutputFiles::discard_temporaries() noexcept {
   }
 }
 
+AppendingOutput::AppendingOutput(const std::string& path) : path_(path) {
+  const Target target = resolve(path);
+  // The resolved file, so that a dangling symlink's target is created where the link points.
+  fd_ = ::open(target.file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOCTTY | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw Error(path + ": cannot open: " + std::strerror(errno));
+}
+
+AppendingOutput::~AppendingOutput() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void AppendingOutput::append(std::string_view bytes) { write_all(fd_, bytes, path_); }
+
 void write_output_file(const std::string& path, std::string_view contents) {
   const Target target = resolve(path);
   if (target.in_place) {

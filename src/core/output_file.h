@@ -8,6 +8,9 @@
 //   replaced and the link is kept. An existing file keeps its permission bits (and, where the
 //   process may, its owner); a new one gets 0666 less the umask.
 // - In place for anything else: a device node or FIFO is opened and written, never replaced.
+// - As it happens, for a log: AppendingOutput (a recording that must survive a kill) writes into
+//   the target itself, each append at once, with the same checks, links, devices and modes, and
+//   is not atomic by design.
 // - All or nothing for a set: OutputFiles writes every temporary first and renames them only at
 //   commit(); a set refuses the same file twice (by path after following links, and by device and
 //   inode when it exists). Temporaries are removed on failure and on SIGINT/SIGTERM/SIGHUP
@@ -56,5 +59,21 @@ class OutputFiles {
 
 // A set of one: check, stage, commit.
 void write_output_file(const std::string& path, std::string_view contents);
+
+// An output that grows as events happen: checked and opened (truncated, through any symlink, in
+// place for a device or FIFO) when constructed; each append() is one write(2), so what was
+// appended is in the file even if the process is killed right after.
+class AppendingOutput {
+ public:
+  explicit AppendingOutput(const std::string& path);
+  ~AppendingOutput();
+  AppendingOutput(const AppendingOutput&) = delete;
+  AppendingOutput& operator=(const AppendingOutput&) = delete;
+  void append(std::string_view bytes);  // throws cglab::Error naming the path
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+};
 
 }  // namespace cglab

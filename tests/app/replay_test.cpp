@@ -162,5 +162,21 @@ TEST_F(Replay, GuiValidatesTheReplayBeforeItLooksForADisplay) {
   EXPECT_EQ(r.err, "cglab: " + replay + ":1: action 'curve.save' writes a file; a replay may run it only with --allow-writes\n");
 }
 
+TEST_F(Replay, ARecordingIsCheckedBeforeTheWindowAndKeptWhenTheWindowIsKilled) {
+  const auto refused = cglab("gui raster --record '" + at("nope/session.replay") + "'");
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_EQ(refused.err, "cglab: " + at("nope/session.replay") + ": cannot write: the folder '" + at("nope") + "' does not exist\n");
+  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  // No --frames: the window would run until closed; it is killed (SIGKILL, no cleanup at all).
+  const std::string recording = at("session.replay");
+  const auto killed = testing::run_cglab("gui raster --size 320x240 --input 'random click:5,5' --record '" + recording + "'", at("run"),
+                                         "xvfb-run -a -s '-screen 0 1024x768x24' timeout -s KILL 15");
+  EXPECT_NE(killed.status, 0);
+  const auto events = read_replay(recording);
+  ASSERT_EQ(events.size(), 2u) << read_whole_file(recording);
+  EXPECT_EQ(events[0].event, "action random");
+  EXPECT_EQ(events[1].event, "action click:5,5");
+}
+
 }  // namespace
 }  // namespace cglab

@@ -14,7 +14,7 @@ namespace {
 
 void add_window_options(ArgParser& parser) {
   parser.option("--size", "WxH", "initial window size (default 1280x720)")
-      .option("--record", "FILE", "record every input action and parameter change to FILE")
+      .option("--record", "FILE", "record every input action and parameter change to FILE, as they happen")
       .option("--frames", "N", "close after N frames (for scripted runs and tests)")
       .option("--screenshot", "FILE", "with --frames: save the last frame to FILE");
 }

@@ -4,6 +4,7 @@
 // run from a replay only with --allow-writes (CONTRACTS.md "Window and headless panels", issue 14).
 #pragma once
 
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <string>
@@ -25,12 +26,13 @@ struct ReplayEvent {
 // Reads a replay file (lines "FRAME set KEY=VALUE" / "FRAME action NAME"); FILE:LINE errors.
 std::vector<ReplayEvent> read_replay(const std::string& path);
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events);
-// `--record FILE`: the same format, written event by event as they happen, so that a session
-// killed mid-way keeps what it recorded (CONTRACTS.md "Window and headless panels").
+// `--record FILE`: writes each event as it happens, one write(2) a line through the output
+// writer (core/output_file.h, AppendingOutput), so a session that is killed keeps everything up to
+// its last event (CONTRACTS.md "Window and headless panels").
 class ReplayRecorder {
  public:
-  explicit ReplayRecorder(const std::string& path);  // checks, truncates and writes the header
-  void record(const ReplayEvent& event);
+  explicit ReplayRecorder(const std::string& path);  // checks, truncates, writes the header; throws cglab::Error naming the path
+  void record(const ReplayEvent& event);             // throws cglab::Error when the write fails
 
  private:
   AppendingOutput file_;

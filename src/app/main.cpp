@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/standard_output.h"
+#include "core/suggest.h"
 
 namespace {
 
@@ -41,7 +42,9 @@ int run(const std::vector<std::string>& args) {
     for (const auto& c : cglab::commands()) {
       if (name == c.name) return c.run(std::span<const std::string>(args).subspan(launcher ? 0 : 1));
     }
-    throw cglab::UsageError("unknown subcommand '" + name + "' (see 'cglab --help')");
+    std::vector<std::string> names;
+    for (const auto& c : cglab::commands()) names.emplace_back(c.name);
+    throw cglab::UsageError("unknown subcommand '" + name + "'" + cglab::did_you_mean(name, names) + " (see 'cglab --help')");
   } catch (const cglab::UsageError& e) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 2;

@@ -5,7 +5,9 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl2.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -13,6 +15,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/docked_panel.h"
 #include "app/lab_registry.h"
 #include "core/image.h"
 #include "gl/gl.h"
@@ -34,9 +37,12 @@ class Shell {
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window_.native_handle(), true);
     ImGui_ImplOpenGL2_Init();
+    if (!options.record_path.empty()) recorder_.emplace(options.record_path);
     window_.on_key = [this](const std::string& key) { key_pressed(key); };
     window_.on_mouse = [this](const MouseEvent& e) {
-      if (lab_ && !ImGui::GetIO().WantCaptureMouse) lab_->mouse(e);
+      // Only what happens over the view reaches the lab: not the panel, not an overlay window
+      // (WantCaptureMouse is last frame's answer, so the docked panel's area is checked too).
+      if (lab_ && !ImGui::GetIO().WantCaptureMouse && (e.x < view_width_ || e.type == MouseEvent::Type::Release)) lab_->mouse(e);
     };
     if (!options.initial_lab.empty()) {
       open_lab(options.initial_lab);
@@ -57,14 +63,13 @@ class Shell {
     std::size_t next_replay = 0;
     while (!window_.should_close()) {
       const bool busy = (lab_ && lab_->animating()) || next_replay < options_.replay.size() || options_.max_frames > 0;
-      window_.process_events(!busy && idle_frames_ > 2);
+      waiting_ = !busy && idle_frames_ > 2;
+      window_.process_events(waiting_);
       while (next_replay < options_.replay.size() && options_.replay[next_replay].frame <= frame_ && lab_)
         apply_replay_event(options_.replay_path, lab_->controls(), options_.replay[next_replay++]);
       const double now = window_.time();
       const double dt = now - last;
       last = now;
-      frame_times_[frame_count_ % frame_times_.size()] = static_cast<float>(dt * 1000.0);
-      ++frame_count_;
       render_frame(dt);
       ++frame_;
       if (options_.max_frames > 0 && frame_ >= options_.max_frames) {
@@ -72,6 +77,10 @@ class Shell {
         window_.request_close();
       }
       window_.swap_buffers();
+      // The readout's frame time is the work of a frame (update, draw, panel, swap), not the time
+      // spent waiting for the next event while the lab is idle.
+      frame_times_[frame_count_ % frame_times_.size()] = static_cast<float>((window_.time() - now) * 1000.0);
+      ++frame_count_;
     }
     return 0;
   }
@@ -106,18 +115,37 @@ class Shell {
     if (io.WantCaptureKeyboard || io.WantTextInput) return;
     if (key == "F1" || key == "?") { show_help_ = !show_help_; return; }
     if (key == "F12") { screenshot_requested_ = true; return; }
+    if (key == "F2") { show_panel_ = !show_panel_; return; }
     if (key == "Escape") {
       if (show_help_) show_help_ = false;
-      else close_lab();
+      else if (lab_) close_lab();
+      else window_.request_close();  // Esc in the launcher quits
       return;
     }
-    if (!lab_) return;
+    if (!lab_) {
+      launcher_key(key);
+      return;
+    }
     if (const Action* a = lab_->controls().find_action_by_key(key)) {
       try {
         lab_->controls().invoke(a->name);
       } catch (const std::exception& e) {
         message_ = e.what();
       }
+    }
+  }
+
+  // The launcher from the keyboard: 1–5 open a lab, Up/Down choose one, Enter opens it.
+  void launcher_key(const std::string& key) {
+    const auto list = labs();
+    const int count = static_cast<int>(list.size());
+    if (key.size() == 1 && key[0] >= '1' && key[0] < '1' + count) {
+      const LabInfo& info = list[static_cast<std::size_t>(key[0] - '1')];
+      if (info.create) open_lab(info.name);
+    } else if (key == "Down" || key == "Up") {
+      launcher_choice_ = (launcher_choice_ + (key == "Down" ? 1 : count - 1)) % count;
+    } else if (key == "Enter" && list[static_cast<std::size_t>(launcher_choice_)].create) {
+      open_lab(list[static_cast<std::size_t>(launcher_choice_)].name);
     }
   }
 
@@ -132,9 +160,13 @@ class Shell {
     const auto [width, height] = window_.framebuffer_size();
     glViewport(0, 0, width, height);
     if (lab_) {
+      // The view gets the window left of the docked panel: nothing of it lies under the panel.
+      const DockLayout layout = dock_layout(width, height, show_panel_, panel_width_);
+      view_width_ = layout.view_width;
       lab_->update(dt);
-      lab_->draw(width, height);
-      lab_panel();
+      glViewport(0, 0, layout.view_width, layout.view_height);
+      lab_->draw(layout.view_width, layout.view_height);
+      if (show_panel_) panel_width_ = draw_docked_panel(*lab_, find_lab(lab_name_)->title, width, height, layout.panel_width, &message_);
     } else {
       glClearColor(0.11f, 0.12f, 0.14f, 1);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -173,13 +205,19 @@ class Shell {
     ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.45f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(620, 0));
     ImGui::Begin("cglab - a computer-graphics lab", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
-    ImGui::TextWrapped("Choose a lab. Each follows one programming assignment of the course; F1 shows its keys, Esc comes back here.");
+    ImGui::TextWrapped("Choose a lab (click, 1-5, or Up/Down and Enter). Each follows one programming assignment of the course; "
+                       "F1 shows its keys, Esc comes back here; Esc here or Ctrl+Q quits.");
     ImGui::Separator();
+    int index = 0;
     for (const LabInfo& info : labs()) {
       ImGui::PushID(info.name);
       const bool built = info.create != nullptr;
+      const bool chosen = index == launcher_choice_;
       if (!built) ImGui::BeginDisabled();
-      if (ImGui::Button(info.title, ImVec2(180, 0))) open_lab(info.name);
+      if (chosen) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      const std::string label = std::to_string(++index) + "  " + info.title;
+      if (ImGui::Button(label.c_str(), ImVec2(180, 0))) open_lab(info.name);
+      if (chosen) ImGui::PopStyleColor();
       if (!built) ImGui::EndDisabled();
       ImGui::SameLine();
       ImGui::TextWrapped("%s%s", info.description, built ? "" : "  (coming)");
@@ -190,35 +228,36 @@ class Shell {
     ImGui::End();
   }
 
-  void lab_panel() {
-    const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x - 10, vp->WorkPos.y + 10), ImGuiCond_FirstUseEver, ImVec2(1, 0));
-    ImGui::SetNextWindowSize(ImVec2(360, vp->WorkSize.y * 0.8f), ImGuiCond_FirstUseEver);
-    ImGui::Begin(find_lab(lab_name_)->title);
-    try {
-      draw_controls_panel(lab_->controls());
-      lab_->panel();
-    } catch (const std::exception& e) {
-      message_ = e.what();
-    }
-    ImGui::End();
-  }
-
   void stats_overlay() {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.55f);
     ImGui::Begin("##stats", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                                           ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::Text("%.0f fps  %.2f ms/frame   F1 help  F12 screenshot%s", io.Framerate, 1000.0f / (io.Framerate > 0 ? io.Framerate : 1),
-                lab_ ? "  Esc launcher" : "");
-    ImGui::PlotLines("##frametimes", frame_times_.data(), static_cast<int>(frame_times_.size()),
-                     static_cast<int>(frame_count_ % frame_times_.size()), "frame time (ms)", 0.0f, 50.0f, ImVec2(300, 40));
+    const std::size_t n = std::min(frame_count_, frame_times_.size());
+    float latest = n ? frame_times_[(frame_count_ - 1) % frame_times_.size()] : 0.0f, worst = 1.0f;
+    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, frame_times_[i]);
+    if (waiting_)
+      ImGui::Text("idle (waiting for input)  last frame %.2f ms   F1 help  F12 screenshot%s", latest, lab_ ? "  Esc launcher" : "  Esc quit");
+    else
+      ImGui::Text("%.0f fps  %.2f ms/frame work   F1 help  F12 screenshot%s", io.Framerate, latest, lab_ ? "  Esc launcher" : "  Esc quit");
+    // Scaled to the slowest frame shown, so both a 2 ms and a 200 ms lab read clearly.
+    char scale[48];
+    std::snprintf(scale, sizeof scale, "frame work, 0-%.0f ms", std::ceil(worst * 1.25f));
+    ImGui::PlotLines("##frametimes", frame_times_.data(), static_cast<int>(n), n < frame_times_.size() ? 0 : static_cast<int>(frame_count_ % frame_times_.size()),
+                     scale, 0.0f, std::ceil(worst * 1.25f), ImVec2(300, 40));
     if (lab_) {
       const std::string status = lab_->status();
       if (!status.empty()) ImGui::TextUnformatted(status.c_str());
     }
-    if (!message_.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, 1), "%s", message_.c_str());
+    // Messages (saved screenshots, errors from actions) stay 4 s, then fade out over 1 s.
+    if (message_ != shown_message_) shown_message_ = message_, message_since_ = window_.time();
+    const double age = window_.time() - message_since_;
+    if (!message_.empty() && age < 5.0) {
+      const float alpha = static_cast<float>(std::clamp(5.0 - age, 0.0, 1.0));
+      ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, alpha), "%s", message_.c_str());
+      idle_frames_ = 0;  // keep drawing until the message has faded
+    }
     ImGui::End();
   }
 
@@ -226,7 +265,7 @@ class Shell {
     ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.9f);
     ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F12  screenshot to screenshots/    Esc  back to the launcher    Ctrl+Q  quit");
+    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F2  panel on/off    F12  screenshot to screenshots/    Esc  back to the launcher    Ctrl+Q  quit");
     ImGui::Separator();
     if (lab_) {
       ImGui::Text("%s - keys and actions", find_lab(lab_name_)->title);
@@ -241,12 +280,18 @@ class Shell {
   gl::Window window_;
   std::unique_ptr<Lab> lab_;
   std::string lab_name_;
-  std::optional<ReplayRecorder> recorder_;  // --record: written as events happen
+  std::optional<ReplayRecorder> recorder_;  // --record: every event written as it happens
   long long frame_ = 0;
   int idle_frames_ = 0;
   bool show_help_ = false;
+  bool show_panel_ = true;
+  int launcher_choice_ = 0;
+  int panel_width_ = kDefaultPanelWidth;
+  int view_width_ = 1 << 30;  // of the last frame, in framebuffer pixels
   bool screenshot_requested_ = false;
-  std::string message_;
+  std::string message_, shown_message_;
+  double message_since_ = 0;
+  bool waiting_ = false;  // this frame waited for an event (the lab is idle)
   std::array<float, 120> frame_times_{};
   std::size_t frame_count_ = 0;
 };

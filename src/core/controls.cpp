@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/suggest.h"
 #include "core/text_input.h"
 
 namespace cglab {
@@ -156,8 +157,9 @@ const Parameter& Controls::parameter_named(std::string_view key) const {
   const Parameter* found = find_parameter(key);
   if (!found) {
     std::string known;
-    for (const auto& p : parameters_) known += (known.empty() ? "" : ", ") + p.key;
-    throw Error("unknown parameter '" + std::string(key) + "'" + (known.empty() ? "" : " (known: " + known + ")"));
+    std::vector<std::string> keys;
+    for (const auto& p : parameters_) known += (known.empty() ? "" : ", ") + p.key, keys.push_back(p.key);
+    throw Error("unknown parameter '" + std::string(key) + "'" + did_you_mean(key, keys) + (known.empty() ? "" : " (known: " + known + ")"));
   }
   return *found;
 }
@@ -228,7 +230,11 @@ const Action& Controls::check_invoke(std::string_view spec) const {
   const auto colon = spec.find(':');
   const std::string_view name = spec.substr(0, colon);
   const Action* action = find_action(name);
-  if (!action) throw Error("unknown action '" + std::string(name) + "' (see --list-actions)");
+  if (!action) {
+    std::vector<std::string> names;
+    for (const auto& a : actions_) names.push_back(a.name);
+    throw Error("unknown action '" + std::string(name) + "'" + did_you_mean(name, names) + " (see --list-actions)");
+  }
   if (!action->argument.empty() && colon == std::string_view::npos)
     throw Error("action '" + action->name + "' needs an argument: " + action->name + ":" + action->argument);
   if (action->argument.empty() && colon != std::string_view::npos)

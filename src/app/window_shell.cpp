@@ -30,7 +30,6 @@ namespace {
 class Shell {
  public:
   explicit Shell(const ShellOptions& options) : options_(options), window_(options.width, options.height, "cglab") {
-    if (!options.record_path.empty()) recorder_.emplace(options.record_path);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder

@@ -190,6 +190,9 @@ TEST(OutputCliStdout, AFullStandardOutputIsAnErrorForEveryCommandThatPrints) {
       "curve sample " + curve + " --steps 10",
       "curve sample " + curve + " --steps 100000",  // streamed in chunks
       "particles run --steps 2",
+      "spd tetra",
+      "spd",
+      "paths",
   };
   const std::string err = (fs::temp_directory_path() / ("cglab-full-" + std::to_string(::getpid()) + ".err")).string();
   for (const std::string& command : commands) {

@@ -32,7 +32,8 @@ int run_shot_command(std::span<const std::string> args) {
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
   OutputFiles outputs;
   const OutputFiles::Id png = outputs.add(parser.get("-o"));
-  const auto [width, height] = parser.get_size("--size", {1280, 720}, 2, 8192);
+  const auto size = parser.get_size("--size", {1280, 720}, 2, 8192);
+  const int width = size.first, height = size.second;  // plain variables: lambdas capture them (clang 14)
   const int frames = parser.get_int("--frames", 1, 1, 1000000);
 
   gl::HeadlessContext context(width, height);

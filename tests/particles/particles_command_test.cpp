@@ -10,8 +10,8 @@
 
 #include "core/rng.h"
 #include "support/run_command.h"
+#include "particles/particle_step_reference.h"
 #include "particles/state_csv.h"
-#include "reference_step.h"
 
 namespace cglab::particles {
 namespace {
@@ -31,7 +31,7 @@ TEST(particles_command, OneStepOfAStateFileMatchesTheReference) {
                    "# a test scene\ndt 0.1\nrestitution 0.25\nk1 2\nk2 0.4\nwind 1 0 -0.5\nattractor 0.5 3 0\n"
                    "near 0.01\nfar 100\nobstacle 0 0 0 1.5\nobstacle 1 0 0 0.8\n");
   Rng rng(5);
-  std::vector<testing::ReferenceParticle> ps;
+  std::vector<ReferenceParticle> ps;
   std::string csv = std::string(kStateCsvHeader) + "\n";
   for (int i = 0; i < 50; ++i) {
     ps.push_back({{rng.uniform(-1, 2), rng.uniform(-1, 1), rng.uniform(-1, 1)},
@@ -49,7 +49,7 @@ TEST(particles_command, OneStepOfAStateFileMatchesTheReference) {
   const ParticleState s = read_state_csv(out);
   ASSERT_EQ(s.size(), ps.size());  // count ignored
   for (std::size_t i = 0; i < ps.size(); ++i) {
-    const auto e = testing::reference_step(q, ps[i]);
+    const auto e = reference_step(q, ps[i]);
     EXPECT_EQ(s.id[i], static_cast<std::int64_t>(1000 - i));
     for (std::size_t k = 0; k < 3; ++k) {
       EXPECT_NEAR(s.position(i)[k], e.p[k], 1e-12 * std::max(1.0, std::abs(e.p[k])));
@@ -69,6 +69,30 @@ TEST(particles_command, SeedsAreReproducibleByteForByte) {
   EXPECT_EQ(a.out, b.out);
   EXPECT_NE(a.out, c.out);
   EXPECT_EQ(std::count(a.out.begin(), a.out.end(), '\n'), 2001);
+}
+
+// Issue 17: `--steps 0` shows the initial state spread around the emitter (default start_radius 1),
+// reproducibly for a seed; `--set start_radius=0` puts every particle on the emitter.
+TEST(particles_command, InitialStateIsSpreadAroundTheEmitterReproducibly) {
+  const std::string scratch = temp("start"), csv = temp("start.csv");
+  const std::string args = "particles run --set count=500 --set emitter=1,2,3 --steps 0 --seed 4";
+  const auto a = run_cglab(args, scratch), b = run_cglab(args, scratch), zero = run_cglab(args + " --set start_radius=0", scratch);
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(zero.status, 0) << zero.err;
+  EXPECT_EQ(a.out, b.out);
+  write_whole_file(csv, a.out);
+  const ParticleState spread = read_state_csv(csv);
+  write_whole_file(csv, zero.out);
+  const ParticleState at_emitter = read_state_csv(csv);
+  ASSERT_EQ(spread.size(), 500u);
+  ASSERT_EQ(at_emitter.size(), 500u);
+  double farthest = 0;
+  for (std::size_t i = 0; i < spread.size(); ++i) {
+    farthest = std::max(farthest, length(spread.position(i) - Vec3d(1, 2, 3)));
+    EXPECT_EQ(at_emitter.position(i), Vec3d(1, 2, 3));
+  }
+  EXPECT_LE(farthest, 1.0);
+  EXPECT_GT(farthest, 0.9);  // of 500 uniform points in the unit ball, P(all within 0.9) = 0.729^500
 }
 
 TEST(particles_command, RefusesBadFilesWithFileAndLine) {

@@ -14,32 +14,15 @@
 
 #include "core/image.h"
 #include "exact_coverage.h"
-#include "support/run_command.h"
+#include "raster_cli_support.h"
 
 namespace cglab::raster {
 namespace {
 
-struct Result {
-  int status;
-  std::string output;  // stdout and stderr together
-};
-
-Result run(const std::string& arguments) {
-  const auto r = cglab::testing::run_cglab(arguments, ::testing::TempDir() + "raster_cli");
-  return {r.status, r.out + r.err};
-}
-
-std::string output_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("cglab-raster-cli-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
-
-// Frame-buffer pixel (x, y from the bottom) of a PNG whose row 0 is the top row.
-std::array<int, 3> pixel(const Image& image, int x, int y) {
-  const std::uint8_t* p = image.at(x, image.height - 1 - y);
-  return {p[0], p[1], p[2]};
-}
+using testing::output_path;
+using testing::pixel;
+using testing::Result;
+using testing::run;
 
 TEST(raster_cli, RendersOneTriangleByTheClosedTriangleRule) {
   const std::string out = output_path("one.png");
@@ -88,6 +71,34 @@ TEST(raster_cli, DefaultColorsAreRedGreenBlueOnBlack) {
 
 // `cglab bench raster --quick --json` (CONTRACTS.md "Benchmarks"): the four results, threads 1,
 // positive throughputs in the contract's units.
+// Issue 17: the lab's first frame is the assignment's own glDrawPixels output, nothing drawn over
+// it — every window pixel of `cglab shot raster` is either the pixel `cglab raster render` writes
+// for the same triangle (as an 8 × 8 block: 80 × 60 at zoom 8 is 640 × 480, centered in 660 × 500)
+// or the window's clear color. The teaching overlay is one action (key o) away.
+TEST(raster_cli, ShotShowsOnlyTheFrameBufferUntilTheOverlayIsAsked) {
+  const std::string tri = "3,4,70,12,30,57", clicks = "click:3,4 click:70,12 click:30,57";
+  const std::string reference = output_path("lab_reference.png");
+  ASSERT_EQ(run("raster render --size 80x60 --tri " + tri + " --colors 255,0,0,0,255,0,0,0,255 -o " + reference).status, 0);
+  const Image frame = read_image(reference);
+  const auto differing_pixels = [&](const std::string& input) {
+    const std::string shot = output_path("lab_shot.png");
+    const Result r = run("shot raster --size 660x500 -o " + shot + " --input '" + input + "'");
+    EXPECT_EQ(r.status, 0) << r.output;
+    const Image image = read_image(shot);
+    EXPECT_EQ(image.width, 660);
+    int differing = 0;
+    for (int y = 0; y < 500; ++y)
+      for (int x = 0; x < 660; ++x) {
+        const bool inside = x >= 10 && x < 650 && y >= 10 && y < 490;
+        const auto expected = inside ? pixel(frame, (x - 10) / 8, (y - 10) / 8) : std::array<int, 3>{41, 43, 48};
+        differing += pixel(image, x, y) != expected;
+      }
+    return differing;
+  };
+  EXPECT_EQ(differing_pixels(clicks), 0);
+  EXPECT_GT(differing_pixels("overlay " + clicks), 1000);  // border, edges, scan-line ticks and spans
+}
+
 TEST(raster_cli, BenchReportsItsResultsAndThePeer) {
   const Result r = run("bench raster --quick --json");
   ASSERT_EQ(r.status, 0) << r.output;

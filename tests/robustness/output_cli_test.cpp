@@ -190,6 +190,8 @@ TEST(OutputCliStdout, AFullStandardOutputIsAnErrorForEveryCommandThatPrints) {
       "curve sample " + curve + " --steps 10",
       "curve sample " + curve + " --steps 100000",  // streamed in chunks
       "particles run --steps 2",
+      "raster trace --size 8x8 --tri 0,0,7,0,0,7",
+      "raytrace explain '" + std::string(CGLAB_SOURCE_DIR) + "/scenes/glass.scene' --pixel 160,120",
       "spd tetra",
       "spd",
       "paths",

@@ -98,10 +98,10 @@ void FlightLab::declare_controls() {
       const auto turn = a.turn;
       c.action(std::string(a.name) + suffix, sign > 0 ? a.key_plus : a.key_minus,
                std::string(a.what) + " (controlled helicopter)",
-               [this, turn, step] { (scene_.helicopters[static_cast<std::size_t>(controlled_)].*turn)(step); });
+               [this, turn, step] { scene_.fly(controlled_, turn, step); });
       for (int k = 0; k < flight::FlightScene::kHelicopters; ++k)
         c.action(flight::FlightScene::helicopter_path(k) + "." + a.name + suffix, "", std::string(a.what) + ", helicopter " + std::to_string(k),
-                 [this, turn, step, k] { (scene_.helicopters[static_cast<std::size_t>(k)].*turn)(step); });
+                 [this, turn, step, k] { scene_.fly(k, turn, step); });
     }
   c.action("select", "Tab", "fly the other helicopter", [this] { controlled_ = (controlled_ + 1) % flight::FlightScene::kHelicopters; });
 
@@ -124,10 +124,10 @@ void FlightLab::declare_controls() {
       const std::string suffix = sign > 0 ? "+" : "-";
       const std::string what = "turn " + part.path + (part.joint.continuous ? " (spins)" : " (limited joint)");
       c.action(part.name + suffix, keys ? (sign > 0 ? keys->plus : keys->minus) : "", what + ", controlled helicopter",
-               [this, p, step, sign] { scene_.helicopters[static_cast<std::size_t>(controlled_)].move_part(model_, p, sign * step); });
+               [this, p, step, sign] { scene_.move_part(controlled_, p, sign * step); });
       for (int k = 0; k < flight::FlightScene::kHelicopters; ++k)
         c.action(flight::FlightScene::helicopter_path(k) + "." + part.name + suffix, "", what + ", helicopter " + std::to_string(k),
-                 [this, p, step, sign, k] { scene_.helicopters[static_cast<std::size_t>(k)].move_part(model_, p, sign * step); });
+                 [this, p, step, sign, k] { scene_.move_part(k, p, sign * step); });
     }
   }
   c.action("rotors", "p", "start/stop the rotors of the controlled helicopter", [this] {
@@ -167,17 +167,20 @@ void FlightLab::declare_controls() {
   c.action("light.diffuse", "2", "switch the light's diffuse term", [this] { scene_.light.diffuse = !scene_.light.diffuse; });
   c.action("light.specular", "3", "switch the light's specular term", [this] { scene_.light.specular = !scene_.light.specular; });
   c.action("reset", "r", "start poses, camera and light", [this] { scene_.reset(); controlled_ = 0; });
+  // Axes: b for the world and body axes, shift+b (B) for the finer level, every subpart's axes.
+  c.action("axes.toggle", "b", "show or hide the world and helicopter body axes", [this] { show_axes_ = !show_axes_; });
+  c.action("axes.parts.toggle", "B", "show or hide every subpart's local axes", [this] { show_part_axes_ = !show_part_axes_; });
 }
 
 void FlightLab::setup() {
-  model_handle_ = gl::upload(model_);
+  model_handle_ = upload_model(model_);
   ground_ = gl::upload(make_ground_mesh(scene_.ground));
   fuselage_texture_ = gl::upload_texture(read_image(find_asset("textures/fuselage.png").string()));
   ground_texture_ = gl::upload_texture(read_image(find_asset("textures/ground.png").string()));
 }
 
 void FlightLab::teardown() {
-  gl::release(model_handle_);
+  release_model(model_handle_);
   gl::release(ground_);
   gl::release_texture(fuselage_texture_);
   gl::release_texture(ground_texture_);
@@ -199,8 +202,8 @@ std::string FlightLab::status() const {
   return line;
 }
 
-gl::DrawStyle FlightLab::helicopter_style(int k) const {
-  gl::DrawStyle style;
+ModelDrawStyle FlightLab::helicopter_style(int k) const {
+  ModelDrawStyle style;
   style.materials = true;
   style.tint = kTints[k];
   if (textures_) {
@@ -258,7 +261,7 @@ void FlightLab::walk(const std::vector<flight::SceneNode>& nodes, std::size_t in
     draw_world_contents();
   } else {
     glEnable(GL_LIGHTING);
-    gl::draw_part(model_handle_, node.part, helicopter_style(node.helicopter));
+    draw_model_part(model_handle_, node.part, helicopter_style(node.helicopter));
   }
   for (const std::size_t child : node.children) walk(nodes, child);
   // A helicopter's axes come after its whole subtree (the children popped back to this frame)
@@ -332,7 +335,7 @@ void FlightLab::draw_shadows() {
     glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
   }
   glColor4f(0.f, 0.f, 0.f, static_cast<float>(shadow_alpha_));
-  gl::DrawStyle bare;
+  ModelDrawStyle bare;
   bare.bare = true;
   glPushMatrix();
   gl::mult_matrix(flight::shadow_matrix(scene_.light, scene_.ground));
@@ -343,7 +346,7 @@ void FlightLab::draw_shadows() {
     const auto& h = scene_.helicopters[static_cast<std::size_t>(k)];
     glPushMatrix();
     gl::mult_matrix(h.pose);
-    gl::draw(model_handle_, h.angles_deg, bare);
+    draw_model(model_handle_, h.angles_deg, bare);
     glPopMatrix();
   }
   glPopMatrix();

@@ -21,17 +21,36 @@ RasterLab::RasterLab() : canvas_(width_, height_) {
                                  "a vertex at frame-buffer pixel (X, Y), y from the bottom (what a mouse click does); "
                                  "the third makes the triangle",
                                  [this](std::string_view argument) { click(argument); });
+  controls_.action_with_argument("move", "K,X,Y",
+                                 "vertex K (0-2, click order) of the last triangle to pixel (X, Y), its color kept "
+                                 "(what dragging a vertex does in step mode)",
+                                 [this](std::string_view argument) { move_vertex(argument); });
   controls_.action("clear", "c", "erase every triangle and pending click", [this] { canvas_.clear(); });
   controls_.action("undo", "u", "take back the pending clicks, or else the last triangle", [this] { canvas_.undo(); });
   controls_.action("random", "r", "a triangle with random vertices inside the frame buffer", [this] { random_triangle(); });
   controls_.action("zoom-in", "+", "twice the pixel zoom", [this] { zoom_ = std::min(kMaxZoom, zoom_ * 2); });
   controls_.action("zoom-out", "-", "half the pixel zoom", [this] { zoom_ = std::max(1, zoom_ / 2); });
   controls_.action("overlay", "o", "teaching overlay on/off", [this] { overlay_ = !overlay_; });
+  controls_.action("step", "s", "step mode on/off: the last triangle's scan conversion one scan line or pixel at a time",
+                   [this] { step_mode_ = !step_mode_, steps_done_ = 0; });
+  using raster::ScanSteps;
+  controls_.action("step.pixel+", "Right", "step mode: the next step (a scan line's values, then each pixel of its span)",
+                   [this] { step([](const ScanSteps&, std::size_t done) { return done + 1; }); });
+  controls_.action("step.pixel-", "Left", "step mode: one step back",
+                   [this] { step([](const ScanSteps&, std::size_t done) { return done > 0 ? done - 1 : 0; }); });
+  controls_.action("step.line+", "Up", "step mode: to the end of the scan line (of the next one at a line's end)",
+                   [this] { step([](const ScanSteps& s, std::size_t done) { return s.next_line_step(done); }); });
+  controls_.action("step.line-", "Down", "step mode: back to before the scan line (the previous one at a line's end)",
+                   [this] { step([](const ScanSteps& s, std::size_t done) { return s.line_step_before(done); }); });
+  controls_.action("step.start", "Home", "step mode: back to the first step",
+                   [this] { step([](const ScanSteps&, std::size_t) { return std::size_t(0); }); });
+  controls_.action("step.end", "End", "step mode: to the last step (the whole triangle)",
+                   [this] { step([](const ScanSteps& s, std::size_t) { return s.steps().size(); }); });
   auto resize = [this] { canvas_.resize(width_, height_); };
   controls_.integer("width", &width_, 2, 1024, "frame-buffer width in pixels (independent of the window)").changed(resize);
   controls_.integer("height", &height_, 2, 1024, "frame-buffer height in pixels").changed(resize);
   controls_.integer("zoom", &zoom_, 1, kMaxZoom, "window pixels per frame-buffer pixel (glPixelZoom)");
-  controls_.boolean("overlay", &overlay_, "show the last triangle's edges, scan lines, xL/xR and spans");
+  controls_.boolean("overlay", &overlay_, "GL lines over the frame buffer (off by default: the assignment draws with glDrawPixels only): the border, the last triangle's edges, scan lines, xL/xR and spans");
   for (int k = 0; k < 3; ++k)
     controls_.color("color" + std::to_string(k), &colors_[k],
                     "color of vertex " + std::to_string(k) + " (click order) for the triangles made from now on");
@@ -55,11 +74,67 @@ void RasterLab::click(std::string_view argument) {
   canvas_.click(vertex(int(*x), int(*y), int(canvas_.pending().size())));
 }
 
+void RasterLab::move_vertex(std::string_view argument) {
+  const auto parts = split_tokens(argument, ',');
+  std::optional<long long> k, x, y;
+  if (parts.size() == 3) {
+    k = parse_integer(parts[0], 0, 2);
+    x = parse_integer(parts[1], -raster::kMaxCoordinate, raster::kMaxCoordinate);
+    y = parse_integer(parts[2], -raster::kMaxCoordinate, raster::kMaxCoordinate);
+  }
+  if (!k || !x || !y)
+    throw Error("move expects K,X,Y: a vertex 0-2 and two integers within +-" + std::to_string(raster::kMaxCoordinate) +
+                ", not '" + std::string(argument) + "'");
+  if (!canvas_.move_last_vertex(std::size_t(*k), int(*x), int(*y))) throw Error("move: there is no triangle yet");
+}
+
 void RasterLab::random_triangle() {
   raster::Triangle t;
   for (int k = 0; k < 3; ++k)
     t[std::size_t(k)] = vertex(int(rng_.integer(0, width_ - 1)), int(rng_.integer(0, height_ - 1)), k);
   canvas_.add(t);
+}
+
+void RasterLab::sync_steps() {
+  if (!step_mode_ || canvas_.triangles().empty()) {
+    steps_.reset();
+    stepped_triangle_.reset();
+    return;
+  }
+  const raster::Triangle& last = canvas_.triangles().back();
+  const auto same_vertex = [](const raster::Vertex& a, const raster::Vertex& b) {
+    return a.x == b.x && a.y == b.y && a.color.x == b.color.x && a.color.y == b.color.y && a.color.z == b.color.z;
+  };
+  const bool unchanged = steps_ && stepped_triangle_ && stepped_count_ == canvas_.triangles().size() &&
+                         stepped_width_ == canvas_.frame().width() && stepped_height_ == canvas_.frame().height() &&
+                         same_vertex((*stepped_triangle_)[0], last[0]) && same_vertex((*stepped_triangle_)[1], last[1]) &&
+                         same_vertex((*stepped_triangle_)[2], last[2]);
+  if (unchanged) return;
+  // A dragged vertex keeps the number of scan lines reached (their lines then complete); a new
+  // triangle or frame-buffer size starts at step 0.
+  const bool moved = steps_ && stepped_count_ == canvas_.triangles().size() && stepped_width_ == canvas_.frame().width() &&
+                     stepped_height_ == canvas_.frame().height();
+  std::size_t lines_reached = 0;
+  if (moved)
+    for (std::size_t k = 0; k < steps_done_; ++k) lines_reached += steps_->steps()[k].x == raster::ScanSteps::kLineStart;
+  steps_.emplace(canvas_.frame_before_last(), last);
+  stepped_triangle_ = last;
+  stepped_count_ = canvas_.triangles().size();
+  stepped_width_ = canvas_.frame().width();
+  stepped_height_ = canvas_.frame().height();
+  steps_done_ = 0;
+  for (std::size_t line = 0; line < lines_reached; ++line) steps_done_ = steps_->next_line_step(steps_done_);
+}
+
+void RasterLab::step(const std::function<std::size_t(const raster::ScanSteps&, std::size_t)>& next) {
+  if (!step_mode_) step_mode_ = true, steps_done_ = 0;
+  sync_steps();
+  if (steps_) steps_done_ = std::min(next(*steps_, steps_done_), steps_->steps().size());
+}
+
+const raster::ScanSteps::Step* RasterLab::current_step() const {
+  if (!step_mode_ || !steps_ || steps_done_ == 0) return nullptr;
+  return &steps_->steps()[steps_done_ - 1];
 }
 
 RasterLab::Placement RasterLab::placement(int window_width, int window_height) const {
@@ -77,7 +152,10 @@ void RasterLab::draw(int width, int height) {
   glClearColor(0.16f, 0.17f, 0.19f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const Placement where = placement(width, height);
-  const raster::FrameBuffer& frame = canvas_.frame();
+  sync_steps();
+  std::optional<raster::FrameBuffer> stepped;
+  if (steps_) stepped = steps_->frame_after(steps_done_);
+  const raster::FrameBuffer& frame = stepped ? *stepped : canvas_.frame();
   {
     gl::DebugGroup group("framebuffer");
     // glWindowPos keeps the raster position valid even when the origin is off-screen.
@@ -91,6 +169,10 @@ void RasterLab::draw(int width, int height) {
 }
 
 bool RasterLab::mouse(const MouseEvent& event) {
+  if (event.type == MouseEvent::Type::Release && dragged_vertex_) {
+    dragged_vertex_.reset();
+    return true;
+  }
   if (event.type != MouseEvent::Type::Press && event.type != MouseEvent::Type::Move) return false;
   const Placement where = placement(window_width_, window_height_);
   // Window pixels (y from the bottom, as the app delivers them) to the frame-buffer pixel under them.
@@ -98,7 +180,22 @@ bool RasterLab::mouse(const MouseEvent& event) {
   const int y = int(std::floor((event.y - where.origin_y) / where.zoom));
   hover_x_ = x, hover_y_ = y;
   hovering_ = x >= 0 && y >= 0 && x < width_ && y < height_;
-  if (event.type == MouseEvent::Type::Move) return false;
+  if (event.type == MouseEvent::Type::Move) {
+    if (!dragged_vertex_ || canvas_.triangles().empty()) return false;
+    const raster::Vertex& v = canvas_.triangles().back()[*dragged_vertex_];
+    if (v.x != x || v.y != y)  // through the declared action, so the drag is recorded and replays
+      controls_.invoke("move:" + std::to_string(*dragged_vertex_) + "," + std::to_string(x) + "," + std::to_string(y));
+    return true;
+  }
+  // In step mode a press on a vertex of the last triangle grabs it instead of adding a click.
+  if (event.button == 0 && step_mode_ && !canvas_.triangles().empty() && canvas_.pending().empty()) {
+    const raster::Triangle& t = canvas_.triangles().back();
+    for (std::size_t k = 0; k < 3; ++k)
+      if (t[k].x == x && t[k].y == y) {
+        dragged_vertex_ = k;
+        return true;
+      }
+  }
   if (event.button == 1) {
     controls_.invoke("undo");
     return true;
@@ -115,6 +212,10 @@ std::string RasterLab::status() const {
                   std::to_string(height_) + " at zoom " + std::to_string(zoom_);
   if (const int shown = placement(window_width_, window_height_).zoom; window_width_ > 0 && shown != zoom_)
     s += " (" + std::to_string(shown) + " to fit the window)";
+  if (step_mode_) {
+    s += steps_ ? "; step " + std::to_string(steps_done_) + " of " + std::to_string(steps_->steps().size())
+                : std::string("; step mode: no triangle yet");
+  }
   if (hovering_ && hover_x_ < canvas_.frame().width() && hover_y_ < canvas_.frame().height()) {
     const raster::Rgb8 p = canvas_.frame().pixel(hover_x_, hover_y_);
     char text[64];

@@ -1,5 +1,7 @@
 // Driving a lab the same way in a window and headlessly: applying --set/--input/--replay, the
-// recorder, and the fixed-step frame loop that `shot` uses.
+// recorder, and the fixed-step frame loop that `shot` uses. A replay is data, not a script: every
+// event is checked against the lab's controls before the first frame, and actions that write files
+// run from a replay only with --allow-writes (CONTRACTS.md "Window and headless panels", issue 14).
 #pragma once
 
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "app/args.h"
+#include "core/output_file.h"
 #include "labs/lab.h"
 
 namespace cglab {
@@ -17,40 +20,53 @@ namespace cglab {
 struct ReplayEvent {
   long long frame = 0;
   std::string event;
+  int line = 0;  // in the replay file; 0 for a recorded event
 };
 
 // Reads a replay file (lines "FRAME set KEY=VALUE" / "FRAME action NAME"); FILE:LINE errors.
 std::vector<ReplayEvent> read_replay(const std::string& path);
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events);
-
-// `--record FILE`: writes each event as it happens, one flushed line each, so a session that is
-// killed keeps everything up to its last event (CONTRACTS "Window and headless panels").
+// `--record FILE`: writes each event as it happens, one write(2) a line through the output
+// writer (core/output_file.h, AppendingOutput), so a session that is killed keeps everything up to
+// its last event (CONTRACTS.md "Window and headless panels").
 class ReplayRecorder {
  public:
-  explicit ReplayRecorder(const std::string& path);  // truncates; throws cglab::Error naming the path
-  ~ReplayRecorder();
-  ReplayRecorder(const ReplayRecorder&) = delete;
-  ReplayRecorder& operator=(const ReplayRecorder&) = delete;
-  void record(const ReplayEvent& event);  // throws cglab::Error when the write fails
+  explicit ReplayRecorder(const std::string& path);  // checks, truncates, writes the header; throws cglab::Error naming the path
+  void record(const ReplayEvent& event);             // throws cglab::Error when the write fails
 
  private:
-  std::string path_;
-  std::FILE* file_ = nullptr;
+  AppendingOutput file_;
 };
 // Applies one event to a lab's controls (throws cglab::Error on a bad one).
 void apply_event(Controls& controls, const std::string& event);
 
+struct ReplayRules {
+  bool allow_writes = false;  // --allow-writes: actions declared writes_file() may run
+  long long frames = -1;      // frames the run draws (0 … frames-1); -1 when it has no last frame
+};
+// Checks every event of a replay file without applying any: the parameter or action exists, the
+// value is valid, the action's argument is given as declared, a file-writing action is allowed
+// (and its folder writable), a file-reading action names a regular file, and the frame is drawn.
+// The first failure is an InputError at the event's line of `path`.
+void validate_replay(const std::string& path, const std::vector<ReplayEvent>& events, const Controls& controls, const ReplayRules& rules);
+// apply_event for a replayed event: a failure is an InputError at the event's line of `path`.
+void apply_replay_event(const std::string& path, Controls& controls, const ReplayEvent& event);
+
 // Creates the named lab or fails with a usage error listing the built labs.
 std::unique_ptr<Lab> create_lab(const std::string& name);
 
-// The lab-driving options every lab command shares: --set, --input, --replay, --scenes.
+// The lab-driving options every lab command shares: --set, --input, --replay, --allow-writes,
+// --scenes.
 void add_lab_options(ArgParser& parser);
 // --scenes DIR (repeatable): scene folders searched before the shipped ones (core/data_paths.h).
 // Call right after parsing, before the lab is created; a DIR that is not a folder is an error.
 void add_scene_option(ArgParser& parser);
 void apply_scene_option(const ArgParser& parser);
-// Applies --set (all), then --input (in order). Replay events are returned for frame-wise use.
-std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab);
+// Reads and validates --replay for `lab` (nothing when it is absent); `frames` as in ReplayRules.
+std::vector<ReplayEvent> read_validated_replay(const ArgParser& parser, Lab& lab, long long frames);
+// Validates --replay, then applies --set (all), then --input (in order). Replay events are
+// returned for frame-wise use (apply_replay_event with parser.get("--replay")).
+std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, long long frames);
 
 // Handles --list-actions, --list-parameters and --describe-markdown: prints and returns true if
 // any was given (the command then exits 0).

@@ -3,8 +3,8 @@
 
 #include <sstream>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/output_file.h"
 
 namespace cglab::spd {
 
@@ -20,7 +20,7 @@ fs::path cached_scene(const Generator& generator, const fs::path& cache_dir) {
   std::ostringstream text;
   NffWriter writer(text);
   generator.write(writer, generator.default_size);
-  write_file_atomically(file.string(), text.str());
+  write_output_file(file.string(), text.str());
   return file;
 }
 

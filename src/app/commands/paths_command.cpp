@@ -9,6 +9,7 @@
 #include "app/lab_session.h"
 #include "core/data_paths.h"
 #include "core/json.h"
+#include "core/standard_output.h"
 #include "spd/scene_catalog.h"
 
 namespace cglab {
@@ -65,8 +66,8 @@ int run_paths_command(std::span<const std::string> args) {
     for (const auto& s : scenes)
       out += "  " + s.name + "  " + (s.file.empty() ? "(SPD " + std::string(s.generator->name) + ", generated on first use)" : s.file.string()) + "\n";
   }
-  std::fwrite(out.data(), 1, out.size(), stdout);
-  return std::fflush(stdout) == 0 ? 0 : 1;
+  write_standard_output(out);
+  return 0;
 }
 
 }  // namespace cglab

@@ -9,6 +9,7 @@
 
 #include "app/args.h"
 #include "core/json.h"
+#include "core/output_file.h"
 #include "core/text_input.h"
 #include "raster/frame_buffer.h"
 #include "raster/scan_convert.h"
@@ -112,9 +113,12 @@ int run_raster_command(std::span<const std::string> args) {
     return 0;
   }
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
+  OutputFiles outputs;
+  const OutputFiles::Id png = outputs.add(parser.get("-o"));  // checked before any drawing
   raster::FrameBuffer frame(width, height);
   for (const raster::Triangle& v : parse_triangles(parser)) raster::scan_convert_triangle(frame, v[0], v[1], v[2]);
-  write_png(parser.get("-o"), frame.to_image());
+  outputs.stage(png, encode_png(frame.to_image()));
+  outputs.commit();
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include "app/args.h"
 #include "app/lab_session.h"
 #include "app/window_shell.h"
+#include "core/output_file.h"
 #include "gl/window.h"
 
 namespace cglab {
@@ -13,7 +14,7 @@ namespace {
 
 void add_window_options(ArgParser& parser) {
   parser.option("--size", "WxH", "initial window size (default 1280x720)")
-      .option("--record", "FILE", "record every input action and parameter change to FILE")
+      .option("--record", "FILE", "record every input action and parameter change to FILE, as they happen")
       .option("--frames", "N", "close after N frames (for scripted runs and tests)")
       .option("--screenshot", "FILE", "with --frames: save the last frame to FILE");
 }
@@ -24,6 +25,9 @@ ShellOptions shell_options(const ArgParser& parser) {
   options.record_path = parser.get("--record");
   options.max_frames = parser.get_int("--frames", 0, 1, 100000000);
   options.screenshot_path = parser.get("--screenshot");
+  // Checked now, not when the window closes after the session they are meant to keep.
+  if (!options.record_path.empty()) check_output_path(options.record_path);
+  if (!options.screenshot_path.empty()) check_output_path(options.screenshot_path);
   return options;
 }
 
@@ -58,10 +62,11 @@ int run_gui_command(std::span<const std::string> args) {
   apply_scene_option(parser);
   ShellOptions options = shell_options(parser);
   options.initial_lab = *parser.positional_value("LAB");
-  create_lab(options.initial_lab);  // fails early, before any window, on an unknown lab
+  const auto lab = create_lab(options.initial_lab);  // fails early, before any window, on an unknown lab
   options.set = parser.all("--set");
   options.input = parser.all("--input");
-  if (parser.has("--replay")) options.replay = read_replay(parser.get("--replay"));
+  options.replay = read_validated_replay(parser, *lab, options.max_frames > 0 ? options.max_frames : -1);
+  options.replay_path = parser.get("--replay");
   if (!gl::Window::display_available()) throw Error("no display (DISPLAY is unset): use 'cglab shot " + options.initial_lab + " -o FILE.png' to render headlessly");
   return run_window_shell(options);
 }

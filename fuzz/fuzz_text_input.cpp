@@ -43,7 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fuzz::require(line->number > previous && line->number <= physical_lines, "line numbers not increasing within the file");
       previous = line->number;
       fuzz::require(!line->tokens.empty(), "a line without tokens was returned");
-      for (const std::string& token : line->tokens) {
+      for (const std::string_view view : line->tokens) {
+        const std::string token(view);
         fuzz::require(token.find('\n') == std::string::npos, "token holds a line break");
         if (separator == '\0') {
           fuzz::require(!token.empty() && token.find_first_of(" \t\r\f\v") == std::string::npos, "token holds whitespace");

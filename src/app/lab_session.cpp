@@ -21,7 +21,7 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
     const long long frame = in.integer(*line, 0, "a frame number", 0, 1LL << 40);
     if (frame < last_frame) in.fail(line->number, "frame numbers must not decrease");
     last_frame = frame;
-    events.push_back({frame, line->tokens[1] + " " + line->tokens[2]});
+    events.push_back({frame, std::string(line->tokens[1]) + " " + std::string(line->tokens[2])});
   }
   return events;
 }

@@ -44,13 +44,14 @@ int main(int argc, char** argv) {
     }
     throw cglab::UsageError("unknown subcommand '" + name + "' (see 'cglab --help')");
   } catch (const cglab::UsageError& e) {
-    std::fprintf(stderr, "cglab: %s\n", e.what());
+    std::fprintf(stderr, "cglab: %s\n", cglab::escape_for_message(e.what()).c_str());
     return 2;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "cglab: out of memory (is a count or size in the input too large?)\n");
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "cglab: %s\n", e.what());
+    // Escaped (issue 14): a message may quote a command-line argument or an input's bytes.
+    std::fprintf(stderr, "cglab: %s\n", cglab::escape_for_message(e.what()).c_str());
     return 1;
   }
 }

@@ -1,3 +1,3 @@
 cglab_library(core
-  SOURCES atomic_file.cpp controls.cpp image.cpp json.cpp text_input.cpp
+  SOURCES atomic_file.cpp controls.cpp error.cpp image.cpp input_file.cpp json.cpp text_input.cpp
   DEPS PkgConfig::STB)

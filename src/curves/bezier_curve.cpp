@@ -1,6 +1,7 @@
 // See bezier_curve.h.
 #include "curves/bezier_curve.h"
 
+#include <cmath>
 #include <string>
 
 #include "core/error.h"
@@ -11,8 +12,11 @@ BezierCurve::BezierCurve(ValueSets points) : points_(std::move(points)) {
   if (points_.size() < 3) throw Error("a Bezier curve needs at least 3 sets of values, found " + std::to_string(points_.size()));
   const std::size_t dim = points_.front().size();
   if (dim == 0) throw Error("a Bezier curve needs at least one value per set");
-  for (const auto& p : points_)
+  for (const auto& p : points_) {
     if (p.size() != dim) throw Error("every set of a Bezier curve needs the same number of values");
+    for (double v : p)
+      if (!(std::abs(v) <= kMaxCurveValue)) throw Error("a Bezier curve's values must be finite and at most 1e300 in magnitude");
+  }
 
   const std::size_t n = points_.size();
   geometry_.resize(n);

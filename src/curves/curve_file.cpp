@@ -1,6 +1,8 @@
 // See curve_file.h.
 #include "curves/curve_file.h"
 
+#include <cmath>
+
 #include "core/controls.h"
 #include "core/text_input.h"
 
@@ -19,7 +21,12 @@ ValueSets read_sets(TextInput& in) {
                                 std::to_string(first_line) + "), found " + std::to_string(line->tokens.size()));
     if (sets.empty()) first_line = line->number;
     std::vector<double> values(line->tokens.size());
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = in.number(*line, i, "a value");
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      values[i] = in.number(*line, i, "a value");
+      if (!(std::abs(values[i]) <= kMaxCurveValue))
+        in.fail(line->number, "value " + std::string(line->tokens[i]) + " is too large for a curve (at most 1e300" +
+                                  " in magnitude, so that its cubic coefficients and samples stay finite)");
+    }
     sets.push_back(std::move(values));
   }
   if (sets.size() < 3)
@@ -27,15 +34,25 @@ ValueSets read_sets(TextInput& in) {
   return sets;
 }
 
+// One set a line; 4096 values a set is far beyond any curve's dimension.
+TextLimits curve_limits() {
+  TextLimits limits;
+  limits.max_bytes = std::size_t(64) << 20;
+  limits.max_line_bytes = std::size_t(1) << 20;
+  limits.max_tokens = 4096;
+  limits.stdin_mode = InputFile::Stdin::allowed;
+  return limits;
+}
+
 }  // namespace
 
 ValueSets read_curve_file(const std::string& path) {
-  TextInput in = TextInput::open(path, std::size_t(64) << 20);
+  TextInput in = TextInput::open(path, curve_limits());
   return read_sets(in);
 }
 
 ValueSets parse_curve_text(const std::string& name, const std::string& text) {
-  TextInput in = TextInput::from_string(name, text);
+  TextInput in = TextInput::from_string(name, text, curve_limits());
   return read_sets(in);
 }
 

@@ -11,6 +11,12 @@ namespace cglab::curves {
 // The n sets of values p_0 … p_(n-1), each of the same dimension (at least 1).
 using ValueSets = std::vector<std::vector<double>>;
 
+// The largest magnitude a curve value may have (issue 14, "never print a non-finite number"): a
+// segment's cubic coefficients are sums of up to 8 control values and forward differences add a
+// few more, so 1e300 leaves every intermediate finite; 1e308 would sample as nan.
+inline constexpr double kMaxCurveValue = 1e300;
+
+// "-" is standard input.
 ValueSets read_curve_file(const std::string& path);
 // The same, from text in memory (the lab's editor and the tests); `name` appears in errors.
 ValueSets parse_curve_text(const std::string& name, const std::string& text);

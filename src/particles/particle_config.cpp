@@ -1,6 +1,7 @@
 // See particle_config.h.
 #include "particles/particle_config.h"
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <limits>
@@ -18,29 +19,29 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // One key: its documentation, and how to store its value tokens.
 struct Setting {
   SettingInfo info;
-  std::function<void(ParticleParameters&, std::span<const std::string>)> apply;
+  std::function<void(ParticleParameters&, std::span<const std::string_view>)> apply;
   std::function<std::string(const ParticleParameters&)> format;
 };
 
-double number_in(const std::string& key, const std::string& token, double lo, double hi, bool lo_open) {
+double number_in(const std::string& key, std::string_view token, double lo, double hi, bool lo_open) {
   const auto v = parse_double(token);
-  if (!v) throw Error(key + ": expected a finite number, found '" + token + "'");
+  if (!v) throw Error(key + ": expected a finite number, found " + quote_token(token));
   if (*v < lo || *v > hi || (lo_open && *v == lo)) {
     std::string range = lo_open ? "> " + format_number(lo) : ">= " + format_number(lo);
     if (hi != kInf) range += " and <= " + format_number(hi);
-    throw Error(key + ": expected a number " + range + ", found '" + token + "'");
+    throw Error(key + ": expected a number " + range + ", found " + quote_token(token));
   }
   return *v;
 }
 
-void expect_count(const std::string& key, std::span<const std::string> values, std::size_t n, const char* what) {
+void expect_count(const std::string& key, std::span<const std::string_view> values, std::size_t n, const char* what) {
   if (values.size() != n)
     throw Error(key + ": expected " + what + ", found " + std::to_string(values.size()) + " value" + (values.size() == 1 ? "" : "s"));
 }
 
 Setting number(const char* key, const char* help, double ParticleParameters::*field, double lo, double hi, bool lo_open = false) {
   return {{key, "N", help},
-          [=](ParticleParameters& p, std::span<const std::string> v) {
+          [=](ParticleParameters& p, std::span<const std::string_view> v) {
             expect_count(key, v, 1, "one number");
             p.*field = number_in(key, v[0], lo, hi, lo_open);
           },
@@ -49,7 +50,7 @@ Setting number(const char* key, const char* help, double ParticleParameters::*fi
 
 Setting vector(const char* key, const char* help, Vec3d ParticleParameters::*field) {
   return {{key, "X Y Z", help},
-          [=](ParticleParameters& p, std::span<const std::string> v) {
+          [=](ParticleParameters& p, std::span<const std::string_view> v) {
             expect_count(key, v, 3, "three numbers X Y Z");
             Vec3d out;
             for (std::size_t i = 0; i < 3; ++i) out[i] = number_in(key, v[i], -kInf, kInf, false);
@@ -64,10 +65,10 @@ Setting vector(const char* key, const char* help, Vec3d ParticleParameters::*fie
 template <typename Int>
 Setting integer(const char* key, const char* help, Int ParticleParameters::*field, long long lo, long long hi) {
   return {{key, "N", help},
-          [=](ParticleParameters& p, std::span<const std::string> v) {
+          [=](ParticleParameters& p, std::span<const std::string_view> v) {
             expect_count(key, v, 1, "one integer");
             const auto n = parse_integer(v[0], lo, hi);
-            if (!n) throw Error(std::string(key) + ": expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found '" + v[0] + "'");
+            if (!n) throw Error(std::string(key) + ": expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " + quote_token(v[0]));
             p.*field = static_cast<Int>(*n);
           },
           [=](const ParticleParameters& p) { return std::to_string(p.*field); }};
@@ -75,11 +76,11 @@ Setting integer(const char* key, const char* help, Int ParticleParameters::*fiel
 
 Setting boolean(const char* key, const char* help, bool ParticleParameters::*field) {
   return {{key, "true|false", help},
-          [=](ParticleParameters& p, std::span<const std::string> v) {
+          [=](ParticleParameters& p, std::span<const std::string_view> v) {
             expect_count(key, v, 1, "true or false");
             if (v[0] == "true" || v[0] == "on" || v[0] == "1") p.*field = true;
             else if (v[0] == "false" || v[0] == "off" || v[0] == "0") p.*field = false;
-            else throw Error(std::string(key) + ": expected true or false, found '" + v[0] + "'");
+            else throw Error(std::string(key) + ": expected true or false, found " + quote_token(v[0]));
           },
           [=](const ParticleParameters& p) { return std::string(p.*field ? "true" : "false"); }};
 }
@@ -116,7 +117,7 @@ const Setting* find_setting(std::string_view key) {
   return nullptr;
 }
 
-Obstacle parse_obstacle(std::span<const std::string> v) {
+Obstacle parse_obstacle(std::span<const std::string_view> v) {
   expect_count("obstacle", v, 4, "four numbers CX CY CZ R");
   Obstacle o;
   for (std::size_t i = 0; i < 3; ++i) o.center[i] = number_in("obstacle", v[i], -kInf, kInf, false);
@@ -124,11 +125,19 @@ Obstacle parse_obstacle(std::span<const std::string> v) {
   return o;
 }
 
-void read_lines(TextInput& in, ParticleParameters& p) {
+void record_origin(SettingOrigins* origins, std::string_view key, SettingOrigins::Origin origin) {
+  if (!origins) return;
+  origin.order = ++origins->settings_read;
+  auto it = origins->by_key.find(key);
+  if (it == origins->by_key.end()) origins->by_key.emplace(std::string(key), std::move(origin));
+  else it->second = std::move(origin);
+}
+
+void read_lines(TextInput& in, ParticleParameters& p, SettingOrigins* origins) {
   bool replaced_obstacles = false;
   while (auto line = in.next()) {
-    const std::string& key = line->tokens[0];
-    const std::span<const std::string> values(line->tokens.data() + 1, line->tokens.size() - 1);
+    const std::string_view key = line->tokens[0];
+    const std::span<const std::string_view> values(line->tokens.data() + 1, line->tokens.size() - 1);
     try {
       if (key == "obstacle") {
         if (!replaced_obstacles) p.obstacles.clear(), replaced_obstacles = true;
@@ -141,7 +150,18 @@ void read_lines(TextInput& in, ParticleParameters& p) {
     } catch (const Error& e) {
       in.fail(line->number, e.what());
     }
+    record_origin(origins, key, {in.name(), line->number, {}, 0});
   }
+}
+
+// A config line holds a key and at most four values (obstacle CX CY CZ R).
+TextLimits config_limits() {
+  TextLimits limits;
+  limits.max_bytes = std::size_t(16) << 20;
+  limits.max_line_bytes = std::size_t(64) << 10;
+  limits.max_tokens = 8;
+  limits.stdin_mode = InputFile::Stdin::allowed;
+  return limits;
 }
 
 }  // namespace
@@ -155,20 +175,20 @@ std::span<const SettingInfo> setting_keys() {
   return infos;
 }
 
-void apply_setting(ParticleParameters& p, std::string_view key, std::span<const std::string> values) {
+void apply_setting(ParticleParameters& p, std::string_view key, std::span<const std::string_view> values) {
   const Setting* s = find_setting(key);
   if (!s) {
     std::string keys;
     for (const auto& k : settings()) keys += (keys.empty() ? "" : ", ") + std::string(k.info.key);
-    throw Error("unknown key '" + std::string(key) + "' (keys: " + keys + ", obstacle)");
+    throw Error("unknown key " + quote_token(key) + " (keys: " + keys + ", obstacle)");
   }
   s->apply(p, values);
 }
 
-void apply_assignment(ParticleParameters& p, std::string_view assignment) {
+void apply_assignment(ParticleParameters& p, std::string_view assignment, SettingOrigins* origins) {
   const auto eq = assignment.find('=');
-  if (eq == std::string_view::npos) throw Error("--set: expected KEY=VALUE, found '" + std::string(assignment) + "'");
-  std::vector<std::string> values;
+  if (eq == std::string_view::npos) throw Error("--set: expected KEY=VALUE, found " + quote_token(assignment));
+  std::vector<std::string_view> values;
   const std::string_view value = assignment.substr(eq + 1);
   // Split on commas keeping empty fields, so "1,,2" is refused rather than read as two numbers.
   std::size_t start = 0;
@@ -183,21 +203,42 @@ void apply_assignment(ParticleParameters& p, std::string_view assignment) {
   } catch (const Error& e) {
     throw Error(std::string("--set ") + std::string(assignment) + ": " + e.what());
   }
+  record_origin(origins, assignment.substr(0, eq), {{}, 0, std::string(assignment), 0});
 }
 
-void read_config(const std::string& path, ParticleParameters& p) {
-  TextInput in = TextInput::open(path, std::size_t(16) << 20);
-  read_lines(in, p);
+void read_config(const std::string& path, ParticleParameters& p, SettingOrigins* origins) {
+  TextInput in = TextInput::open(path, config_limits());
+  read_lines(in, p, origins);
 }
 
-void parse_config_text(const std::string& name, const std::string& text, ParticleParameters& p) {
-  TextInput in = TextInput::from_string(name, text);
-  read_lines(in, p);
+void parse_config_text(const std::string& name, const std::string& text, ParticleParameters& p, SettingOrigins* origins) {
+  TextInput in = TextInput::from_string(name, text, config_limits());
+  read_lines(in, p, origins);
 }
 
-void validate(const ParticleParameters& p) {
+void validate(const ParticleParameters& p, const SettingOrigins* origins) {
+  // Refuses `message`, about keys a and b, where the one given last was given.
+  const auto refuse = [&](const char* a, const char* b, const std::string& message) {
+    const SettingOrigins::Origin* last = nullptr;
+    if (origins) {
+      for (const char* key : {a, b}) {
+        const auto it = origins->by_key.find(std::string_view(key));
+        if (it != origins->by_key.end() && (!last || it->second.order > last->order)) last = &it->second;
+      }
+    }
+    if (last && !last->file.empty()) throw InputError(last->file, last->line, message);
+    if (last) throw Error("--set " + last->assignment + ": " + message);
+    throw Error(message);
+  };
   if (p.life_min > p.life_max)
-    throw Error("life_min (" + std::to_string(p.life_min) + ") must not exceed life_max (" + std::to_string(p.life_max) + ")");
+    refuse("life_min", "life_max", "life_min (" + std::to_string(p.life_min) + ") must not exceed life_max (" + std::to_string(p.life_max) + ")");
+  for (std::size_t k = 0; k < 3; ++k)
+    if (!std::isfinite(std::abs(p.velocity[k]) + p.velocity_spread))
+      refuse("velocity", "velocity_spread", "velocity (" + format_number(p.velocity[k]) + ") plus velocity_spread (" +
+                                                format_number(p.velocity_spread) + ") overflows: a particle would be emitted with an infinite velocity");
+  if (!std::isfinite(p.mass * (1 + p.mass_spread)))
+    refuse("mass", "mass_spread", "mass (" + format_number(p.mass) + ") times 1 + mass_spread (" + format_number(p.mass_spread) +
+                                      ") overflows: a particle would be emitted with an infinite mass");
 }
 
 std::string format_config(const ParticleParameters& p) {

@@ -4,6 +4,7 @@
 // keys serves both, so they accept exactly the same names, ranges and errors.
 #pragma once
 
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
@@ -23,16 +24,35 @@ std::span<const SettingInfo> setting_keys();
 
 // Applies `key` with its value tokens; throws cglab::Error with a one-line message if the key is
 // unknown or a value is missing, extra, not finite or out of range.
-void apply_setting(ParticleParameters& parameters, std::string_view key, std::span<const std::string> values);
+void apply_setting(ParticleParameters& parameters, std::string_view key, std::span<const std::string_view> values);
+
+// Where each key got its value (a config's FILE:LINE or a --set assignment), so that an error
+// involving several keys names the one given last (issue 14: `life_min > life_max` in a config
+// says FILE:LINE of the later key).
+struct SettingOrigins {
+  struct Origin {
+    std::string file;        // empty: from --set
+    int line = 0;
+    std::string assignment;  // the --set KEY=VALUE
+    long long order = 0;     // when it was set, counting every setting read
+  };
+  std::map<std::string, Origin, std::less<>> by_key;
+  long long settings_read = 0;
+};
+
 // `KEY=VALUE`, vectors as X,Y,Z.
-void apply_assignment(ParticleParameters& parameters, std::string_view assignment);
+void apply_assignment(ParticleParameters& parameters, std::string_view assignment, SettingOrigins* origins = nullptr);
 
-// Reads a config file over `parameters`; errors are InputError(FILE, LINE).
-void read_config(const std::string& path, ParticleParameters& parameters);
-void parse_config_text(const std::string& name, const std::string& text, ParticleParameters& parameters);
+// Reads a config file over `parameters`; errors are InputError(FILE, LINE). "-" is standard input.
+void read_config(const std::string& path, ParticleParameters& parameters, SettingOrigins* origins = nullptr);
+void parse_config_text(const std::string& name, const std::string& text, ParticleParameters& parameters,
+                       SettingOrigins* origins = nullptr);
 
-// Checks what involves several keys (life_min <= life_max); throws cglab::Error.
-void validate(const ParticleParameters& parameters);
+// Checks what involves several keys: life_min <= life_max, and that emission cannot overflow
+// (|velocity| + velocity_spread and mass·(1 + mass_spread) finite, so no particle is ever born with
+// an infinite velocity or mass). Throws InputError at the FILE:LINE of the key given last when
+// that came from a config, else cglab::Error naming the --set assignment.
+void validate(const ParticleParameters& parameters, const SettingOrigins* origins = nullptr);
 
 // The parameters as a config file that read_config reads back to the same values.
 std::string format_config(const ParticleParameters& parameters);

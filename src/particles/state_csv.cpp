@@ -18,8 +18,8 @@ ParticleState read_state(TextInput& in) {
   if (!header) in.fail(1, std::string("missing header line '") + kStateCsvHeader + "'");
   {
     std::string joined;
-    for (const auto& t : header->tokens) joined += (joined.empty() ? "" : ",") + t;
-    if (joined != kStateCsvHeader) in.fail(header->number, std::string("expected the header '") + kStateCsvHeader + "', found '" + header->text + "'");
+    for (const auto& t : header->tokens) (joined += joined.empty() ? "" : ",") += t;
+    if (joined != kStateCsvHeader) in.fail(header->number, std::string("expected the header '") + kStateCsvHeader + "', found " + quote_token(header->text));
   }
   std::unordered_set<std::int64_t> ids;
   while (auto line = in.next(',')) {
@@ -30,7 +30,7 @@ ParticleState read_state(TextInput& in) {
     const double px = in.number(*line, 1, "px"), py = in.number(*line, 2, "py"), pz = in.number(*line, 3, "pz");
     const double vx = in.number(*line, 4, "vx"), vy = in.number(*line, 5, "vy"), vz = in.number(*line, 6, "vz");
     const double mass = in.number(*line, 7, "mass");
-    if (!(mass > 0)) in.fail(line->number, "mass must be > 0, found '" + line->tokens[7] + "'");
+    if (!(mass > 0)) in.fail(line->number, "mass must be > 0, found " + quote_token(line->tokens[7]));
     const auto life = in.integer(*line, 8, "life", 1, std::numeric_limits<std::int32_t>::max());
     s.id.push_back(id);
     s.px.push_back(px), s.py.push_back(py), s.pz.push_back(pz);
@@ -48,15 +48,26 @@ void append_number(std::string& out, double v) {
   out.append(buffer, r.ptr);
 }
 
+// A line is nine numbers: a kilobyte is generous (%.17g takes at most 24 bytes a number), and ten
+// fields are enough to say "expected 9".
+TextLimits state_csv_limits() {
+  TextLimits limits;
+  limits.max_bytes = std::size_t(4) << 30;
+  limits.max_line_bytes = 4096;
+  limits.max_tokens = 10;
+  limits.comment = '#';
+  return limits;
+}
+
 }  // namespace
 
 ParticleState read_state_csv(const std::string& path) {
-  TextInput in = TextInput::open(path, std::size_t(4) << 30);
+  TextInput in = TextInput::open(path, state_csv_limits());
   return read_state(in);
 }
 
 ParticleState parse_state_csv(const std::string& name, const std::string& text) {
-  TextInput in = TextInput::from_string(name, text);
+  TextInput in = TextInput::from_string(name, text, state_csv_limits());
   return read_state(in);
 }
 

@@ -1,4 +1,4 @@
-// NFF reader (see nff_parser.h). Polygons are triangulated by ear clipping; every triangle of one
+// NFF reader (see nff_parser.h). Polygons are triangulated (polygon_triangulation.h); every triangle of one
 // polygon keeps the polygon's object id.
 #include "raytrace/nff_parser.h"
 
@@ -17,53 +17,71 @@ class NffReader {
  public:
   // NFF is a stream of entities whose fields may share a line or spread over several (the SPD
   // generators write `c` and `p` both ways), so the reader walks tokens, keeping each one's line.
-  explicit NffReader(TextInput& input) : in_(input) {
-    scene_.source = input.name();
-    while (auto line = in_.next()) {
-      lines_.push_back(std::move(*line));
-      for (std::size_t i = 0; i < lines_.back().tokens.size(); ++i) tokens_.push_back({lines_.size() - 1, i});
-    }
-  }
+  // It streams: only the current line is held, and its tokens are found as they are taken.
+  explicit NffReader(TextInput& input) : in_(input) { scene_.source = input.name(); }
 
   Scene read() {
-    while (position_ < tokens_.size()) entity();
+    while (fetch()) entity();
     if (!have_view_) in_.fail(last_line(), "missing 'v' (viewpoint) entity");
     finish_lights();
     return std::move(scene_);
   }
 
  private:
-  struct TokenRef {
-    std::size_t line, index;
+  // A token is valid until the next take() or at_number(), which may read the next line.
+  struct Token {
+    std::string_view text;
+    int line;
   };
-  int last_line() const { return lines_.empty() ? 1 : lines_.back().number; }
-  const std::string& text(const TokenRef& t) const { return lines_[t.line].tokens[t.index]; }
-  int line_of(const TokenRef& t) const { return lines_[t.line].number; }
-  bool at_number() const { return position_ < tokens_.size() && parse_double(text(tokens_[position_])).has_value(); }
-  const TokenRef& take(const char* what) {
-    if (position_ >= tokens_.size()) in_.fail(last_line(), std::string("unexpected end of file: expected ") + what);
-    return tokens_[position_++];
+  int last_line() const { return last_line_ == 0 ? 1 : last_line_; }
+  // Moves to the next token, reading lines as needed; false at end of file.
+  bool fetch() {
+    for (;;) {
+      if (line_) {
+        const std::string_view rest = line_->text;
+        while (column_ < rest.size() && is_blank(rest[column_])) ++column_;
+        if (column_ < rest.size()) return true;
+      }
+      line_ = in_.next_text();
+      column_ = 0;
+      if (!line_) return false;
+      last_line_ = line_->number;
+    }
+  }
+  static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+  std::string_view peek() const {
+    const std::string_view rest = line_->text;
+    std::size_t end = column_;
+    while (end < rest.size() && !is_blank(rest[end])) ++end;
+    return rest.substr(column_, end - column_);
+  }
+  bool at_number() { return fetch() && parse_double(peek()).has_value(); }
+  Token take(const char* what) {
+    if (!fetch()) in_.fail(last_line(), std::string("unexpected end of file: expected ") + what);
+    const Token t{peek(), line_->number};
+    column_ += t.text.size();
+    return t;
   }
   double number(const char* what) {
-    const TokenRef& t = take(what);
-    const auto v = parse_double(text(t));
-    if (!v) in_.fail(line_of(t), std::string("expected ") + what + " (a finite number), found '" + text(t) + "'");
+    const Token t = take(what);
+    const auto v = parse_double(t.text);
+    if (!v) in_.fail(t.line, std::string("expected ") + what + " (a finite number), found " + quote_token(t.text));
     return *v;
   }
   Vec3d vec(const char* what) {
     const double x = number(what), y = number(what);
     return {x, y, number(what)};
   }
-  int current_line() const { return position_ < tokens_.size() ? line_of(tokens_[position_]) : last_line(); }
+  int current_line() { return fetch() ? line_->number : last_line(); }
   std::uint32_t material(int line) {
     if (scene_.materials.empty()) in_.fail(line, "object before any 'f' (fill color) entity");
     return static_cast<std::uint32_t>(scene_.materials.size() - 1);
   }
 
   void entity() {
-    const TokenRef& t = take("an entity");
-    const std::string& key = text(t);
-    const int line = line_of(t);
+    const Token t = take("an entity");
+    const std::string_view key = t.text;  // compared before anything else is taken
+    const int line = t.line;
     if (key == "v") return view(line);
     if (key == "b") {
       scene_.background = vec("background color");
@@ -86,7 +104,7 @@ class NffReader {
     }
     if (key == "c") return cone(line);
     if (key == "p" || key == "pp") return polygon(line, key == "pp");
-    in_.fail(line, "unknown NFF entity '" + key + "' (expected v, b, l, f, c, s, p or pp)");
+    in_.fail(line, "unknown NFF entity " + quote_token(key) + " (expected v, b, l, f, c, s, p or pp)");
   }
 
   void view(int line) {
@@ -94,9 +112,9 @@ class NffReader {
     Camera& c = scene_.camera;
     double angle = 0;
     for (const char* name : {"from", "at", "up", "angle", "hither", "resolution"}) {
-      const TokenRef& t = take(name);
-      const int l = line_of(t);
-      if (text(t) != name) in_.fail(l, std::string("expected '") + name + "' in the viewpoint entity, found '" + text(t) + "'");
+      const Token t = take(name);
+      const int l = t.line;
+      if (t.text != name) in_.fail(l, std::string("expected '") + name + "' in the viewpoint entity, found " + quote_token(t.text));
       const std::string key = name;
       if (key == "from" || key == "at" || key == "up") {
         (key == "from" ? c.eye : key == "at" ? c.center : c.up) = vec(name);
@@ -155,9 +173,9 @@ class NffReader {
   }
 
   void polygon(int line, bool patch) {
-    const TokenRef& t = take("vertex count");
-    const auto count = parse_integer(text(t), 3, 1000000);
-    if (!count) in_.fail(line_of(t), "expected a vertex count (an integer from 3 to 1000000), found '" + text(t) + "'");
+    const Token t = take("vertex count");
+    const auto count = parse_integer(t.text, 3, 1000000);
+    if (!count) in_.fail(t.line, "expected a vertex count (an integer from 3 to 1000000), found " + quote_token(t.text));
     const auto n = static_cast<std::size_t>(*count);
     // Grown as the vertices are read, not sized from the count: a file claiming a million vertices
     // and holding three costs what it holds before its error is reported.
@@ -174,7 +192,14 @@ class NffReader {
       }
     }
     const std::uint32_t object = ++scene_.object_count, mat = material(line);
-    const auto triangles = triangulate_polygon(v);
+    std::vector<std::array<int, 3>> triangles;
+    try {
+      triangles = triangulate_polygon(v);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      in_.fail(line, e.what());
+    }
     if (triangles.empty())
       scene_.warnings.push_back(in_.name() + ":" + std::to_string(line) + ": degenerate polygon (zero area) is never hit");
     for (const auto& tri_index : triangles) {
@@ -200,9 +225,9 @@ class NffReader {
 
   TextInput& in_;
   Scene scene_;
-  std::vector<InputLine> lines_;
-  std::vector<TokenRef> tokens_;
-  std::size_t position_ = 0;
+  const InputLine* line_ = nullptr;  // the line being read, nullptr before the first
+  std::size_t column_ = 0;            // where its next token starts
+  int last_line_ = 0;
   bool have_view_ = false;
 };
 
@@ -211,7 +236,12 @@ class NffReader {
 Scene parse_nff(TextInput& input) { return NffReader(input).read(); }
 
 Scene read_nff_file(const std::string& path) {
-  TextInput input = TextInput::open(path, std::size_t(512) << 20);
+  TextLimits limits;
+  limits.max_bytes = std::size_t(512) << 20;
+  // An entity may sit on one line (a polygon of 10^6 vertices takes some 50 MB); the reader never
+  // splits a line into a token list, so a long line costs only its own bytes.
+  limits.max_line_bytes = std::size_t(64) << 20;
+  TextInput input = TextInput::open(path, limits);
   return parse_nff(input);
 }
 

@@ -1,5 +1,6 @@
 // Triangulation of planar polygons, convex or concave (NFF `p` and `pp` entities: the SPD gears
-// have 144-vertex concave faces), by ear clipping in the polygon's own plane.
+// have 144-vertex concave faces), in the polygon's own plane: a fan for a convex polygon, ear
+// clipping for the others, in O(n·r) for n vertices of which r are reflex (issue 14).
 #pragma once
 
 #include <array>
@@ -15,7 +16,9 @@ Vec3d newell_normal(std::span<const Vec3d> vertices);
 
 // Triangles (indices into vertices) covering the polygon, each wound like the polygon. Polygons
 // with repeated or collinear vertices are handled; a self-intersecting one still gets a cover of
-// its vertices (the best an ear clipper can do). Degenerate (zero-area) polygons give none.
+// its vertices (the best an ear clipper can do). Degenerate (zero-area) polygons give none. A
+// polygon whose ear clipping would take more than about 256 operations per vertex + 10^8 (only
+// a self-overlapping one can) throws cglab::Error instead, so no polygon takes long.
 std::vector<std::array<int, 3>> triangulate_polygon(std::span<const Vec3d> vertices);
 
 }  // namespace cglab::raytrace

@@ -38,7 +38,7 @@ class SceneReader {
 
   void expect_count(const InputLine& line, std::size_t numbers, const char* form) {
     if (line.tokens.size() != numbers + 1)
-      in_.fail(line.number, "'" + line.tokens[0] + "' takes " + std::to_string(numbers) + " values (" + form + "), found " +
+      in_.fail(line.number, quote_token(line.tokens[0]) + " takes " + std::to_string(numbers) + " values (" + form + "), found " +
                                 std::to_string(line.tokens.size() - 1));
   }
   double num(const InputLine& line, std::size_t index, const char* what) { return in_.number(line, index, what); }
@@ -52,7 +52,7 @@ class SceneReader {
   }
   std::uint32_t material(const InputLine& line, std::size_t index) {
     const auto it = material_index_.find(line.tokens[index]);
-    if (it == material_index_.end()) in_.fail(line.number, "undefined material '" + line.tokens[index] + "' (define it with 'material' first)");
+    if (it == material_index_.end()) in_.fail(line.number, "undefined material " + quote_token(line.tokens[index]) + " (define it with 'material' first)");
     return it->second;
   }
   std::uint32_t next_object(const InputLine& line) {
@@ -61,7 +61,7 @@ class SceneReader {
   }
 
   void statement(const InputLine& line) {
-    const std::string& key = line.tokens[0];
+    const std::string_view key = line.tokens[0];
     if (key == "image") return image(line);
     if (key == "frustum") return frustum(line);
     if (key == "lookat") return lookat(line);
@@ -112,8 +112,8 @@ class SceneReader {
       scene_.triangles.push_back(t);
       return;
     }
-    in_.fail(line.number, "unknown keyword '" + key +
-                              "' (expected image, frustum, lookat, background, ambient, light, material, sphere, plane or triangle)");
+    in_.fail(line.number, "unknown keyword " + quote_token(key) +
+                              " (expected image, frustum, lookat, background, ambient, light, material, sphere, plane or triangle)");
   }
 
   void image(const InputLine& line) {
@@ -149,7 +149,7 @@ class SceneReader {
 
   void material_statement(const InputLine& line) {
     if (line.tokens.size() < 2) in_.fail(line.number, "'material' needs a NAME");
-    const std::string& name = line.tokens[1];
+    const std::string name(line.tokens[1]);
     if (const auto it = defined_line_.find(name); it != defined_line_.end())
       in_.fail(line.number, "material '" + name + "' redefined (first defined on line " + std::to_string(it->second) + ")");
     Material m;
@@ -164,10 +164,10 @@ class SceneReader {
       for (std::size_t j = 1; j <= count; ++j)
         if (!parse_double(line.tokens[i + j]))
           in_.fail(line.number, "material key '" + k + "' takes " + std::to_string(count) + " number" + (count > 1 ? "s" : "") +
-                                    ", found '" + line.tokens[i + j] + "'");
+                                    ", found " + quote_token(line.tokens[i + j]));
     };
     while (i < line.tokens.size()) {
-      const std::string k = line.tokens[i];
+      const std::string k(line.tokens[i]);
       if (k == "ka" || k == "kd" || k == "ks") {
         take(3, k);
         const Vec3d c = color(line, i + 1, ("material " + k).c_str());
@@ -191,7 +191,7 @@ class SceneReader {
         if (!(m.ior > 0)) in_.fail(line.number, "index of refraction must be > 0");
         i += 3;
       } else {
-        in_.fail(line.number, "unknown material key '" + k + "' (expected ka, kd, ks, shininess, reflect or transmit)");
+        in_.fail(line.number, "unknown material key " + quote_token(k) + " (expected ka, kd, ks, shininess, reflect or transmit)");
       }
     }
     defined_line_[name] = line.number;
@@ -202,7 +202,7 @@ class SceneReader {
   TextInput& in_;
   Scene scene_;
   int image_line_ = 0, frustum_line_ = 0, lookat_line_ = 0;  // where each was given; 0: not yet
-  std::map<std::string, std::uint32_t> material_index_;
+  std::map<std::string, std::uint32_t, std::less<>> material_index_;
   std::map<std::string, int> defined_line_;
 };
 
@@ -222,8 +222,21 @@ void validate_lookat(const TextInput& input, int line, const Vec3d& eye, const V
 
 Scene parse_scene(TextInput& input) { return SceneReader(input).read(); }
 
+namespace {
+
+TextLimits scene_file_limits() {
+  TextLimits limits;
+  limits.max_bytes = std::size_t(256) << 20;
+  limits.max_line_bytes = std::size_t(1) << 20;
+  limits.max_tokens = 64;  // the longest statement, a material with every key, has 21
+  limits.stdin_mode = InputFile::Stdin::allowed;
+  return limits;
+}
+
+}  // namespace
+
 Scene read_scene_file(const std::string& path) {
-  TextInput input = TextInput::open(path, std::size_t(256) << 20);
+  TextInput input = TextInput::open(path, scene_file_limits());
   return parse_scene(input);
 }
 

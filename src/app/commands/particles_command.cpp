@@ -46,9 +46,10 @@ int run_particles_command(std::span<const std::string> args) {
   if (*parser.positional_value("ACTION") != "run") parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: run)");
 
   particles::ParticleParameters parameters;
-  if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters);
-  for (const auto& assignment : parser.all("--set")) particles::apply_assignment(parameters, assignment);
-  particles::validate(parameters);
+  particles::SettingOrigins origins;
+  if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters, &origins);
+  for (const auto& assignment : parser.all("--set")) particles::apply_assignment(parameters, assignment, &origins);
+  particles::validate(parameters, &origins);
   const std::string seed_text = parser.get("--seed", "1");
   const auto seed = parse_integer(seed_text, 0, std::numeric_limits<long long>::max());
   if (!seed) parser.fail("--seed: expected a non-negative integer, found '" + seed_text + "'");

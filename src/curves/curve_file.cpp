@@ -35,19 +35,19 @@ ValueSets read_sets(TextInput& in) {
 }
 
 // One set a line; 4096 values a set is far beyond any curve's dimension.
-TextLimits curve_limits() {
+TextLimits curve_limits(InputFile::Stdin stdin_mode = InputFile::Stdin::refused) {
   TextLimits limits;
   limits.max_bytes = std::size_t(64) << 20;
   limits.max_line_bytes = std::size_t(1) << 20;
   limits.max_tokens = 4096;
-  limits.stdin_mode = InputFile::Stdin::allowed;
+  limits.stdin_mode = stdin_mode;
   return limits;
 }
 
 }  // namespace
 
-ValueSets read_curve_file(const std::string& path) {
-  TextInput in = TextInput::open(path, curve_limits());
+ValueSets read_curve_file(const std::string& path, InputFile::Stdin stdin_mode) {
+  TextInput in = TextInput::open(path, curve_limits(stdin_mode));
   return read_sets(in);
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/input_file.h"
+
 namespace cglab::curves {
 
 // The n sets of values p_0 … p_(n-1), each of the same dimension (at least 1).
@@ -16,8 +18,9 @@ using ValueSets = std::vector<std::vector<double>>;
 // few more, so 1e300 leaves every intermediate finite; 1e308 would sample as nan.
 inline constexpr double kMaxCurveValue = 1e300;
 
-// "-" is standard input.
-ValueSets read_curve_file(const std::string& path);
+// With InputFile::Stdin::allowed (the command line's choice, never a lab's or a replay's), "-"
+// is standard input.
+ValueSets read_curve_file(const std::string& path, InputFile::Stdin stdin_mode = InputFile::Stdin::refused);
 // The same, from text in memory (the lab's editor and the tests); `name` appears in errors.
 ValueSets parse_curve_text(const std::string& name, const std::string& text);
 // The file format back: one set a line, numbers as %.17g, so reading it gives the same values.

@@ -155,12 +155,12 @@ void read_lines(TextInput& in, ParticleParameters& p, SettingOrigins* origins) {
 }
 
 // A config line holds a key and at most four values (obstacle CX CY CZ R).
-TextLimits config_limits() {
+TextLimits config_limits(InputFile::Stdin stdin_mode = InputFile::Stdin::refused) {
   TextLimits limits;
   limits.max_bytes = std::size_t(16) << 20;
   limits.max_line_bytes = std::size_t(64) << 10;
   limits.max_tokens = 8;
-  limits.stdin_mode = InputFile::Stdin::allowed;
+  limits.stdin_mode = stdin_mode;
   return limits;
 }
 
@@ -206,8 +206,8 @@ void apply_assignment(ParticleParameters& p, std::string_view assignment, Settin
   record_origin(origins, assignment.substr(0, eq), {{}, 0, std::string(assignment), 0});
 }
 
-void read_config(const std::string& path, ParticleParameters& p, SettingOrigins* origins) {
-  TextInput in = TextInput::open(path, config_limits());
+void read_config(const std::string& path, ParticleParameters& p, SettingOrigins* origins, InputFile::Stdin stdin_mode) {
+  TextInput in = TextInput::open(path, config_limits(stdin_mode));
   read_lines(in, p, origins);
 }
 

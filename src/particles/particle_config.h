@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input_file.h"
 #include "particles/particle_parameters.h"
 
 namespace cglab::particles {
@@ -43,8 +44,10 @@ struct SettingOrigins {
 // `KEY=VALUE`, vectors as X,Y,Z.
 void apply_assignment(ParticleParameters& parameters, std::string_view assignment, SettingOrigins* origins = nullptr);
 
-// Reads a config file over `parameters`; errors are InputError(FILE, LINE). "-" is standard input.
-void read_config(const std::string& path, ParticleParameters& parameters, SettingOrigins* origins = nullptr);
+// Reads a config file over `parameters`; errors are InputError(FILE, LINE). With
+// InputFile::Stdin::allowed (the command line's choice), "-" is standard input.
+void read_config(const std::string& path, ParticleParameters& parameters, SettingOrigins* origins = nullptr,
+                 InputFile::Stdin stdin_mode = InputFile::Stdin::refused);
 void parse_config_text(const std::string& name, const std::string& text, ParticleParameters& parameters,
                        SettingOrigins* origins = nullptr);
 

@@ -224,22 +224,24 @@ Scene parse_scene(TextInput& input) { return SceneReader(input).read(); }
 
 namespace {
 
-TextLimits scene_file_limits() {
+TextLimits scene_file_limits(InputFile::Stdin stdin_mode) {
   TextLimits limits;
   limits.max_bytes = std::size_t(256) << 20;
   limits.max_line_bytes = std::size_t(1) << 20;
   limits.max_tokens = 64;  // the longest statement, a material with every key, has 21
-  limits.stdin_mode = InputFile::Stdin::allowed;
+  limits.stdin_mode = stdin_mode;
   return limits;
 }
 
 }  // namespace
 
-Scene read_scene_file(const std::string& path) {
-  TextInput input = TextInput::open(path, scene_file_limits());
+Scene read_scene_file(const std::string& path, InputFile::Stdin stdin_mode) {
+  TextInput input = TextInput::open(path, scene_file_limits(stdin_mode));
   return parse_scene(input);
 }
 
-Scene load_scene(const std::string& path) { return ends_with(path, ".nff") ? read_nff_file(path) : read_scene_file(path); }
+Scene load_scene(const std::string& path, InputFile::Stdin stdin_mode) {
+  return ends_with(path, ".nff") ? read_nff_file(path) : read_scene_file(path, stdin_mode);
+}
 
 }  // namespace cglab::raytrace

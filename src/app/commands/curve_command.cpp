@@ -33,7 +33,7 @@ int run_curve_command(std::span<const std::string> args) {
                    "n >= 3) at t = j/K, j = 0..K, on every segment; prints CSV segment,t,v0,v1,...\n"
                    "forward (default): forward differences restarted at every segment; direct: T*M_B*G_B.");
   parser.positional("ACTION", "sample")
-      .positional("FILE", "the curve file")
+      .positional("FILE", "the curve file (- for standard input)")
       .option("--steps", "K", "steps per segment (1 to 10000000)")
       .option("--method", "direct|forward", "evaluation method (default forward)");
   if (!parser.parse(args)) return 0;
@@ -44,7 +44,7 @@ int run_curve_command(std::span<const std::string> args) {
   if (method != "direct" && method != "forward") parser.fail("--method must be direct or forward, not '" + method + "'");
   const auto file = *parser.positional_value("FILE");
 
-  const curves::BezierCurve curve(curves::read_curve_file(file));
+  const curves::BezierCurve curve(curves::read_curve_file(file, InputFile::Stdin::allowed));
   std::string out = "segment,t";
   for (std::size_t k = 0; k < curve.dimension(); ++k) out += ",v" + std::to_string(k);
   out += '\n';

@@ -35,7 +35,7 @@ int run_particles_command(std::span<const std::string> args) {
                    "Run the particle system for N steps (contract order: forces, Euler, obstacles, lifetimes and\n"
                    "re-emission) and write the state CSV id,px,py,pz,vx,vy,vz,mass,life (%.17g).\n" + keys_help());
   parser.positional("ACTION", "run")
-      .option("--config", "FILE", "config file of KEY VALUE... and obstacle CX CY CZ R lines")
+      .option("--config", "FILE", "config file of KEY VALUE... and obstacle CX CY CZ R lines (- for standard input)")
       .option("--set", "KEY=VALUE", "set one key after --config", true)
       .option("--seed", "N", "seed of the emission generator (default 1)")
       .option("--steps", "N", "steps to run (default 1)")
@@ -47,7 +47,7 @@ int run_particles_command(std::span<const std::string> args) {
 
   particles::ParticleParameters parameters;
   particles::SettingOrigins origins;
-  if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters, &origins);
+  if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters, &origins, InputFile::Stdin::allowed);
   for (const auto& assignment : parser.all("--set")) particles::apply_assignment(parameters, assignment, &origins);
   particles::validate(parameters, &origins);
   const std::string seed_text = parser.get("--seed", "1");

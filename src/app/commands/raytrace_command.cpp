@@ -56,7 +56,7 @@ Image to_image(const Frame& frame) {
 int render_command(std::span<const std::string> args) {
   ArgParser parser("raytrace render", "raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]",
                    "Ray trace a scene file (docs/raytrace-scenes.md) or an NFF scene (.nff) into a PNG.");
-  parser.positional("SCENE", "scene file, or .nff (Standard Procedural Databases)")
+  parser.positional("SCENE", "scene file, or .nff (Standard Procedural Databases); - reads a scene file from standard input")
       .option("-o", "OUT.png", "output image (written atomically)")
       .option("--ids", "IDS.png", "also write object ids as a 16-bit grayscale PNG (0 = background)")
       .option("--threads", "N", "worker threads (default: all cores)")
@@ -72,7 +72,7 @@ int render_command(std::span<const std::string> args) {
   if (options.spd && parser.has("--spp")) parser.fail("--spd fixes the sampling (corner rays); it cannot be combined with --spp");
 
   const auto t0 = std::chrono::steady_clock::now();
-  const Scene scene = load_scene(*parser.positional_value("SCENE"));
+  const Scene scene = load_scene(*parser.positional_value("SCENE"), InputFile::Stdin::allowed);
   for (const auto& w : scene.warnings) std::fprintf(stderr, "cglab: warning: %s\n", w.c_str());
   if (parser.has("--ids") && scene.object_count > 65535)
     throw Error("--ids holds at most 65535 objects; " + scene.source + " has " + std::to_string(scene.object_count));

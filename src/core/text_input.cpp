@@ -1,10 +1,10 @@
 // Line reading and strict number parsing for every input file (see text_input.h).
 #include "core/text_input.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <algorithm>
 #include <cstring>
 #include <sstream>
 
@@ -159,7 +159,7 @@ bool TextInput::read_physical_line(std::string_view& raw) {
     if (n == 0) at_end_of_file_ = true;
     end_ += n;
     bytes_read_ += n;
-    if (bytes_read_ > limits_.max_bytes)  // only standard input gets here: a file's size was checked
+    if (bytes_read_ > limits_.max_bytes)  // standard input, or a file that grew after it was opened
       fail(line_number_ + 1, "input is too large (more than " + std::to_string(limits_.max_bytes) + " bytes, the limit for this kind of file)");
   }
   if (raw.size() > limits_.max_line_bytes) refuse_long_line();

@@ -67,7 +67,7 @@ class EarClipper {
       if (!convex(i)) add_blocker(i);
     // Bounded work (about a second at worst): a simple polygon needs a few ear tests per vertex,
     // each seeing the few blockers near it; beyond this it is pathological.
-    budget_ = 256 * static_cast<double>(m) + 5e7;
+    budget_ = 512 * static_cast<double>(m) + 2e7;
   }
 
   Triangles run() {

@@ -17,8 +17,8 @@ Vec3d newell_normal(std::span<const Vec3d> vertices);
 // Triangles (indices into vertices) covering the polygon, each wound like the polygon. Polygons
 // with repeated or collinear vertices are handled; a self-intersecting one still gets a cover of
 // its vertices (the best an ear clipper can do). Degenerate (zero-area) polygons give none. A
-// polygon whose ear clipping would take more than about 256 operations per vertex + 10^8 (only
-// a self-overlapping one can) throws cglab::Error instead, so no polygon takes long.
+// polygon whose ear clipping would take more than about 512 operations per vertex + 2·10^7 (a
+// self-overlapping one, or a huge spiky one) throws cglab::Error instead, so none takes long.
 std::vector<std::array<int, 3>> triangulate_polygon(std::span<const Vec3d> vertices);
 
 }  // namespace cglab::raytrace

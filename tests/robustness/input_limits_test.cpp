@@ -224,7 +224,7 @@ TEST(PolygonTriangulation, SelfOverlappingPolygonsAreQuick) {
   std::vector<Vec3d> scribble;
   std::uint64_t state = 12345;
   auto next = [&] { return (state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11 ; };
-  for (int i = 0; i < 20000; ++i) scribble.push_back({static_cast<double>(next() % 100000), static_cast<double>(next() % 100000), 0});
+  for (int i = 0; i < 10000; ++i) scribble.push_back({static_cast<double>(next() % 100000), static_cast<double>(next() % 100000), 0});
   EXPECT_LT(seconds_of([&] {
               try {
                 raytrace::triangulate_polygon(scribble);

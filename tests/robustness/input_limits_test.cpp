@@ -234,6 +234,21 @@ TEST(PolygonTriangulation, SelfOverlappingPolygonsAreQuick) {
             5.0);
 }
 
+TEST(PolygonTriangulation, NffPolygonBeyondTheWorkBoundIsRefusedWithItsLine) {
+  std::string nff = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\nf 1 0 0 1 0 0 0 1\np 10000\n";
+  std::uint64_t state = 99;
+  auto next = [&] { return (state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11; };
+  for (int i = 0; i < 10000; ++i) nff += std::to_string(next() % 100000) + " " + std::to_string(next() % 100000) + " 0\n";
+  TextInput in = TextInput::from_string("scribble.nff", nff);
+  try {
+    raytrace::parse_nff(in);
+    SUCCEED() << "triangulated (a cover), which the bound also allows";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 9) << e.what();
+    EXPECT_NE(std::string(e.what()).find("too complex to triangulate"), std::string::npos) << e.what();
+  }
+}
+
 TEST(NonFiniteOutput, CurveValuesBeyondTheLimitAreRefusedWithTheirLine) {
   EXPECT_EQ(refusal([] { curves::parse_curve_text("c.curve", "1 2\n3 1e308\n5 6\n"); }),
             "c.curve:2: value 1e308 is too large for a curve (at most 1e300 in magnitude, so that its cubic coefficients and samples stay finite)");

@@ -1,10 +1,15 @@
 // See lab_session.h.
 #include "app/lab_session.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 
 #include "app/lab_registry.h"
 #include "core/atomic_file.h"
+#include "core/data_paths.h"
+#include "core/suggest.h"
 #include "core/text_input.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
@@ -26,10 +31,34 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
   return events;
 }
 
+namespace {
+const char kReplayHeader[] = "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG]\n";
+}  // namespace
+
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events) {
-  std::string out = "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG]\n";
+  std::string out = kReplayHeader;
   for (const auto& e : events) out += std::to_string(e.frame) + " " + e.event + "\n";
   write_file_atomically(path, out);
+}
+
+ReplayRecorder::ReplayRecorder(const std::string& path) : path_(path) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_) throw Error(path + ": cannot write the recording: " + std::strerror(errno));
+  if (std::fputs(kReplayHeader, file_) < 0 || std::fflush(file_) != 0) {
+    const int error = errno;
+    std::fclose(file_);
+    throw Error(path + ": cannot write the recording: " + std::strerror(error));
+  }
+}
+
+ReplayRecorder::~ReplayRecorder() {
+  if (file_) std::fclose(file_);
+}
+
+void ReplayRecorder::record(const ReplayEvent& event) {
+  const std::string line = std::to_string(event.frame) + " " + event.event + "\n";
+  if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
+    throw Error(path_ + ": cannot write the recording: " + std::strerror(errno));
 }
 
 void apply_event(Controls& controls, const std::string& event) {
@@ -42,14 +71,31 @@ std::unique_ptr<Lab> create_lab(const std::string& name) {
   const LabInfo* info = find_lab(name);
   if (!info || !info->create) {
     std::string built;
+    std::vector<std::string> names;
     for (const auto& l : labs())
-      if (l.create) built += (built.empty() ? "" : ", ") + std::string(l.name);
-    throw UsageError("unknown lab '" + name + "'" + (info ? " (not built yet)" : "") + "; labs: " + (built.empty() ? "none yet" : built));
+      if (l.create) built += (built.empty() ? "" : ", ") + std::string(l.name), names.emplace_back(l.name);
+    throw UsageError("unknown lab '" + name + "'" + (info ? " (not built yet)" : did_you_mean(name, names)) + "; labs: " + (built.empty() ? "none yet" : built));
   }
   return info->create();
 }
 
+void add_scene_option(ArgParser& parser) {
+  parser.option("--scenes", "DIR", "also list the scene files of DIR (before the shipped ones; also $CGLAB_SCENES=DIR:DIR...)", true);
+}
+
+void apply_scene_option(const ArgParser& parser) {
+  if (!parser.has("--scenes")) return;
+  DataPathInputs inputs = process_data_path_inputs();
+  for (const auto& dir : parser.all("--scenes")) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) parser.fail("--scenes " + dir + ": not a folder");
+    inputs.extra_scene_dirs.emplace_back(dir);
+  }
+  set_data_paths(resolve_data_paths(inputs));
+}
+
 void add_lab_options(ArgParser& parser) {
+  add_scene_option(parser);
   parser.option("--set", "KEY=VALUE", "set a lab parameter before the first frame", true)
       .option("--input", "\"ACTION ...\"", "apply the named input actions in order", true)
       .option("--replay", "FILE", "replay a recorded input file, event by event at its frames")
@@ -59,8 +105,25 @@ void add_lab_options(ArgParser& parser) {
 }
 
 std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab) {
-  for (const auto& assignment : parser.all("--set")) lab.controls().set(assignment);
-  for (const auto& list : parser.all("--input")) lab.controls().invoke_all(list);
+  // A bad --set or --input is wrong usage (exit 2), like any other bad option.
+  for (const auto& assignment : parser.all("--set")) {
+    try {
+      lab.controls().set(assignment);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      parser.fail("--set " + assignment + ": " + e.what());
+    }
+  }
+  for (const auto& list : parser.all("--input")) {
+    try {
+      lab.controls().invoke_all(list);
+    } catch (const InputError&) {
+      throw;  // an action that read a file and found it wrong: bad input, not bad usage
+    } catch (const Error& e) {
+      parser.fail("--input: " + std::string(e.what()));
+    }
+  }
   if (parser.has("--replay")) return read_replay(parser.get("--replay"));
   return {};
 }
@@ -73,6 +136,10 @@ void print_markdown(Lab& lab) {
   for (const auto& a : lab.controls().actions()) {
     const std::string name = a.name + (a.argument.empty() ? "" : ":" + a.argument);
     std::printf("| %s | `%s` | %s |\n", a.key.empty() ? "" : ("`" + a.key + "`").c_str(), name.c_str(), a.help.c_str());
+  }
+  if (!lab.controls().mouse_bindings().empty()) {
+    std::printf("\n| mouse | what it does |\n|---|---|\n");
+    for (const auto& m : lab.controls().mouse_bindings()) std::printf("| %s | %s |\n", m.gesture.c_str(), m.help.c_str());
   }
   std::printf("\n| parameter | default | what it sets |\n|---|---|---|\n");
   for (const auto& p : lab.controls().parameters())

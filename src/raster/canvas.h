@@ -23,6 +23,9 @@ class Canvas {
   // Returns true when it did.
   bool click(const Vertex& vertex);
   void add(const Triangle& triangle);
+  // Moves vertex `index` (0-2, click order) of the last triangle, keeping its color, and redraws.
+  // Returns false when there is no triangle or the index is out of range.
+  bool move_last_vertex(std::size_t index, int x, int y);
   // Takes back the pending clicks if there are any, else the last triangle.
   void undo();
   void clear();
@@ -32,6 +35,8 @@ class Canvas {
   const std::vector<Vertex>& pending() const { return pending_; }
   // What the scan converter did for the last triangle (for the teaching overlay); none after clear.
   const std::optional<ScanTrace>& last_trace() const { return last_trace_; }
+  // The frame buffer as it was before the last triangle was drawn (for stepping through it).
+  FrameBuffer frame_before_last() const;
 
  private:
   void redraw();

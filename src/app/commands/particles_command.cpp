@@ -48,7 +48,15 @@ int run_particles_command(std::span<const std::string> args) {
   particles::ParticleParameters parameters;
   particles::SettingOrigins origins;
   if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters, &origins, InputFile::Stdin::allowed);
-  for (const auto& assignment : parser.all("--set")) particles::apply_assignment(parameters, assignment, &origins);
+  for (const auto& assignment : parser.all("--set")) {
+    try {
+      particles::apply_assignment(parameters, assignment, &origins);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      parser.fail(e.what());  // wrong usage: exit 2 (the message already names the assignment)
+    }
+  }
   particles::validate(parameters, &origins);
   const std::string seed_text = parser.get("--seed", "1");
   const auto seed = parse_integer(seed_text, 0, std::numeric_limits<long long>::max());

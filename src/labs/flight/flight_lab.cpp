@@ -19,13 +19,10 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "core/data_paths.h"
 #include "core/error.h"
 #include "gl/draw.h"
 #include "helicopter/surfaces.h"
-
-#ifndef CGLAB_ASSET_DIR
-#define CGLAB_ASSET_DIR ""
-#endif
 
 namespace cglab {
 
@@ -36,19 +33,6 @@ constexpr double kAzimuthStep = 10, kElevationStep = 5, kDistanceStep = 1;
 constexpr double kWorldAxisLength = 3, kBodyAxisLength = 2.2, kPartAxisLength = 0.8;
 const Vec3f kSky{0.55f, 0.72f, 0.92f};
 const Vec3f kTints[flight::FlightScene::kHelicopters] = {{1.0f, 0.38f, 0.28f}, {0.35f, 0.6f, 1.0f}};
-
-// assets/ from $CGLAB_ASSETS, the source tree the program was built from, or next to build/bin.
-std::filesystem::path asset_path(const std::string& relative) {
-  std::vector<std::filesystem::path> roots;
-  if (const char* env = std::getenv("CGLAB_ASSETS")) roots.emplace_back(env);
-  if (*CGLAB_ASSET_DIR) roots.emplace_back(CGLAB_ASSET_DIR);
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) roots.push_back(exe.parent_path().parent_path().parent_path() / "assets");
-  for (const auto& root : roots)
-    if (std::filesystem::exists(root / relative)) return root / relative;
-  throw Error("cannot find assets/" + relative + " (set CGLAB_ASSETS to the assets folder)");
-}
 
 helicopter::Mesh make_ground_mesh(const flight::Ground& g) {
   helicopter::Mesh mesh = helicopter::parametric_grid(g.grid, g.grid, [&g](double u, double v) {
@@ -186,14 +170,14 @@ void FlightLab::declare_controls() {
 }
 
 void FlightLab::setup() {
-  model_handle_ = gl::upload(model_);
+  model_handle_ = upload_model(model_);
   ground_ = gl::upload(make_ground_mesh(scene_.ground));
-  fuselage_texture_ = gl::upload_texture(read_image(asset_path("textures/fuselage.png").string()));
-  ground_texture_ = gl::upload_texture(read_image(asset_path("textures/ground.png").string()));
+  fuselage_texture_ = gl::upload_texture(read_image(find_asset("textures/fuselage.png").string()));
+  ground_texture_ = gl::upload_texture(read_image(find_asset("textures/ground.png").string()));
 }
 
 void FlightLab::teardown() {
-  gl::release(model_handle_);
+  release_model(model_handle_);
   gl::release(ground_);
   gl::release_texture(fuselage_texture_);
   gl::release_texture(ground_texture_);
@@ -215,8 +199,8 @@ std::string FlightLab::status() const {
   return line;
 }
 
-gl::DrawStyle FlightLab::helicopter_style(int k) const {
-  gl::DrawStyle style;
+ModelDrawStyle FlightLab::helicopter_style(int k) const {
+  ModelDrawStyle style;
   style.materials = true;
   style.tint = kTints[k];
   if (textures_) {
@@ -274,7 +258,7 @@ void FlightLab::walk(const std::vector<flight::SceneNode>& nodes, std::size_t in
     draw_world_contents();
   } else {
     glEnable(GL_LIGHTING);
-    gl::draw_part(model_handle_, node.part, helicopter_style(node.helicopter));
+    draw_model_part(model_handle_, node.part, helicopter_style(node.helicopter));
   }
   for (const std::size_t child : node.children) walk(nodes, child);
   // A helicopter's axes come after its whole subtree (the children popped back to this frame)
@@ -348,7 +332,7 @@ void FlightLab::draw_shadows() {
     glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
   }
   glColor4f(0.f, 0.f, 0.f, static_cast<float>(shadow_alpha_));
-  gl::DrawStyle bare;
+  ModelDrawStyle bare;
   bare.bare = true;
   glPushMatrix();
   gl::mult_matrix(flight::shadow_matrix(scene_.light, scene_.ground));
@@ -359,7 +343,7 @@ void FlightLab::draw_shadows() {
     const auto& h = scene_.helicopters[static_cast<std::size_t>(k)];
     glPushMatrix();
     gl::mult_matrix(h.pose);
-    gl::draw(model_handle_, h.angles_deg, bare);
+    draw_model(model_handle_, h.angles_deg, bare);
     glPopMatrix();
   }
   glPopMatrix();

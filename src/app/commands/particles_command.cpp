@@ -41,7 +41,7 @@ int run_particles_command(std::span<const std::string> args) {
                    "Run the particle system for N steps (contract order: forces, Euler, obstacles, lifetimes and\n"
                    "re-emission) and write the state CSV id,px,py,pz,vx,vy,vz,mass,life (%.17g).\n" + keys_help());
   parser.positional("ACTION", "run")
-      .option("--config", "FILE", "config file of KEY VALUE... and obstacle CX CY CZ R lines")
+      .option("--config", "FILE", "config file of KEY VALUE... and obstacle CX CY CZ R lines (- for standard input)")
       .option("--set", "KEY=VALUE", "set one key after --config", true)
       .option("--seed", "N", "seed of the emission generator (default 1)")
       .option("--steps", "N", "steps to run (default 1)")
@@ -58,17 +58,18 @@ int run_particles_command(std::span<const std::string> args) {
   if (parser.has("--state-out")) state_out.emplace().add(parser.get("--state-out"));
 
   particles::ParticleParameters parameters;
-  if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters);
+  particles::SettingOrigins origins;
+  if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters, &origins, InputFile::Stdin::allowed);
   for (const auto& assignment : parser.all("--set")) {
     try {
-      particles::apply_assignment(parameters, assignment);
+      particles::apply_assignment(parameters, assignment, &origins);
     } catch (const InputError&) {
       throw;
     } catch (const Error& e) {
       parser.fail(e.what());  // wrong usage: exit 2 (the message already names the assignment)
     }
   }
-  particles::validate(parameters);
+  particles::validate(parameters, &origins);
   const std::string seed_text = parser.get("--seed", "1");
   const auto seed = parse_integer(seed_text, 0, std::numeric_limits<long long>::max());
   if (!seed) parser.fail("--seed: expected a non-negative integer, found '" + seed_text + "'");

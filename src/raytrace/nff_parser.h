@@ -1,4 +1,4 @@
-// Reader for Eric Haines' Neutral File Format (../shared/scenes/spd/SPD-NFF.TXT), the format of
+// Reader for Eric Haines' Neutral File Format (SPD-NFF.TXT of the SPD distribution), the format of
 // the Standard Procedural Databases: v (from/at/up/angle/hither/resolution), b, l, f, c, s, p, pp.
 #pragma once
 

@@ -2,13 +2,12 @@
 // generators' published descriptions (teeth per gear, patches × grid), the geometry they describe
 // (tooth radii, gear grid, face orientation, checkerboard), the teapot's vertices and normals
 // against a second evaluation of the Bézier patches (Bernstein polynomials, not the generator's
-// power basis), loading through the project's NFF parser, and, where ../shared is present, SPD's
-// own files line for line.
+// power basis), and loading through the project's NFF parser. (The byte-for-byte comparison with
+// SPD's own files, skipped in a bare clone, is generators_test.cpp's SpdReference, for all seven.)
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -18,76 +17,17 @@
 #include "core/text_input.h"
 #include "raytrace/nff_parser.h"
 #include "spd/generators.h"
+#include "spd/nff_statements.h"
 #include "spd/teapot_patches.h"
 
 using namespace cglab;
-using cglab::spd::NffWriter;
 
 namespace {
 
-// A generated scene read back statement by statement (the test's own small NFF reader: it keeps
-// each polygon's vertices, which the ray tracer's parser triangulates away).
-struct Polygon {
-  std::vector<Vec3d> vertices, normals;  // normals only for pp
-  int surface = -1;                      // index into surfaces
-};
-
-struct Statements {
-  std::map<std::string, int> counts;  // by keyword: b v l f s c p pp
-  std::vector<std::string> view;      // the lines after "v"
-  std::vector<std::vector<double>> surfaces;
-  std::vector<Polygon> polygons, patches;  // p, pp
-
-  int count(const std::string& key) const {
-    const auto found = counts.find(key);
-    return found == counts.end() ? 0 : found->second;
-  }
-};
-
-std::vector<double> numbers_of(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<double> values;
-  double v;
-  while (in >> v) values.push_back(v);
-  return values;
-}
-
-Statements read_statements(const std::string& text) {
-  Statements result;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key.empty()) continue;
-    ++result.counts[key];
-    const std::string rest = line.substr(key.size());
-    if (key == "v") {
-      for (int i = 0; i < 6 && std::getline(in, line); ++i) result.view.push_back(line);
-    } else if (key == "f") {
-      result.surfaces.push_back(numbers_of(rest));
-    } else if (key == "p" || key == "pp") {
-      const int n = std::stoi(rest);
-      Polygon polygon;
-      polygon.surface = static_cast<int>(result.surfaces.size()) - 1;
-      for (int i = 0; i < n && std::getline(in, line); ++i) {
-        const std::vector<double> v = numbers_of(line);
-        polygon.vertices.push_back({v.at(0), v.at(1), v.at(2)});
-        if (key == "pp") polygon.normals.push_back({v.at(3), v.at(4), v.at(5)});
-      }
-      (key == "p" ? result.polygons : result.patches).push_back(polygon);
-    }
-  }
-  return result;
-}
-
-std::string generate(void (*write)(NffWriter&, int), int size) {
-  std::ostringstream text;
-  NffWriter writer(text);
-  write(writer, size);
-  return text.str();
-}
+using cglab::testing::generate_spd;
+using cglab::testing::read_statements;
+using Statements = cglab::testing::NffStatements;
+using Polygon = cglab::testing::NffPolygon;
 
 Vec3d cross_product(const Vec3d& a, const Vec3d& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -120,7 +60,7 @@ double gear_radius(int n) { return 1.0 / (n - (n - 1) * 0.05); }
 
 TEST(spd_gears, StatementCountsFollowFromToothCount) {
   for (int n = 1; n <= 4; ++n) {
-    const Statements s = read_statements(generate(spd::write_gears, n));
+    const Statements s = read_statements(generate_spd("gears", n));
     const int gears = n * n * n;
     // per gear: a top and a bottom face, and one side rectangle per outline edge (4 per tooth)
     EXPECT_EQ(s.count("p"), 1 + gears * (2 + 4 * teeth)) << "size " << n;
@@ -131,12 +71,12 @@ TEST(spd_gears, StatementCountsFollowFromToothCount) {
     EXPECT_EQ(s.count("pp") + s.count("s") + s.count("c"), 0);
   }
   // SPD's table: 9345 polygons at the default size 4.
-  EXPECT_EQ(read_statements(generate(spd::write_gears, 4)).count("p"), 9345);
+  EXPECT_EQ(read_statements(generate_spd("gears", 4)).count("p"), 9345);
 }
 
 TEST(spd_gears, GearsAreToothedOutlinesOnTheDescribedGrid) {
   for (const int n : {2, 4}) {
-    const Statements s = read_statements(generate(spd::write_gears, n));
+    const Statements s = read_statements(generate_spd("gears", n));
     const double radius = gear_radius(n);
     const double thickness = std::min(0.1, 1.0 / (2.0 * n));
     ASSERT_EQ(s.polygons.size(), std::size_t(1 + n * n * n * (2 + 4 * teeth)));
@@ -198,7 +138,7 @@ int teapot_triangles(int s) { return 32 * 2 * s * s - 8 * s; }
 
 TEST(spd_teapot, StatementCountsFollowFromPatchGrid) {
   for (const int s : {1, 2, 3, 5, 12}) {
-    const Statements st = read_statements(generate(spd::write_teapot, s));
+    const Statements st = read_statements(generate_spd("teapot", s));
     EXPECT_EQ(st.count("pp"), teapot_triangles(s)) << "size " << s;
     EXPECT_EQ(st.count("p"), s * s) << "size " << s << ": one checkerboard square per patch cell";
     EXPECT_EQ(st.count("f"), 3);
@@ -244,7 +184,7 @@ bool at_cusp(const Vec3d& p) { return std::fabs(p.x) <= 1e-4 && std::fabs(p.y) <
 
 TEST(spd_teapot, VerticesAndNormalsMatchDirectBernsteinEvaluation) {
   for (const int size : {3, 12}) {
-    const Statements st = read_statements(generate(spd::write_teapot, size));
+    const Statements st = read_statements(generate_spd("teapot", size));
     std::size_t emitted = 0;
     for (int patch = 0; patch < 32; ++patch) {
       for (int i = 0; i < size; ++i) {
@@ -282,7 +222,7 @@ TEST(spd_teapot, VerticesAndNormalsMatchDirectBernsteinEvaluation) {
 }
 
 TEST(spd_teapot, NormalsAreUnitAndFaceTheWayTheTrianglesWind) {
-  const Statements st = read_statements(generate(spd::write_teapot, 12));
+  const Statements st = read_statements(generate_spd("teapot", 12));
   ASSERT_EQ(st.patches.size(), 9120u);
   int against_winding = 0;
   for (const Polygon& p : st.patches) {
@@ -297,7 +237,7 @@ TEST(spd_teapot, NormalsAreUnitAndFaceTheWayTheTrianglesWind) {
 
 TEST(spd_teapot, CheckerboardAlternatesOverTheSquare) {
   const int size = 4;
-  const Statements st = read_statements(generate(spd::write_teapot, size));
+  const Statements st = read_statements(generate_spd("teapot", size));
   ASSERT_EQ(st.polygons.size(), std::size_t(size * size));
   double area = 0;
   for (const Polygon& p : st.polygons) {
@@ -313,14 +253,14 @@ TEST(spd_teapot, CheckerboardAlternatesOverTheSquare) {
 }
 
 TEST(spd_generators, RefuseSizesBelowOne) {
-  EXPECT_THROW(generate(spd::write_gears, 0), Error);
-  EXPECT_THROW(generate(spd::write_teapot, -3), Error);
+  EXPECT_THROW(generate_spd("gears", 0), Error);
+  EXPECT_THROW(generate_spd("teapot", -3), Error);
 }
 
 // ---------------------------------------------------------------- loading and SPD's own files
 
 TEST(spd_generators, GearsAndTeapotLoadInTheNffParser) {
-  auto gears_input = TextInput::from_string("gears.nff", generate(spd::write_gears, 4));
+  auto gears_input = TextInput::from_string("gears.nff", generate_spd("gears", 4));
   const raytrace::Scene gears = raytrace::parse_nff(gears_input);
   EXPECT_EQ(gears.lights.size(), 5u);
   EXPECT_EQ(gears.object_count, 9345u);
@@ -328,49 +268,12 @@ TEST(spd_generators, GearsAndTeapotLoadInTheNffParser) {
   EXPECT_EQ(gears.triangles.size(), 2u + 64u * (2u * 142u + 144u * 2u));
   EXPECT_TRUE(gears.warnings.empty()) << gears.warnings.front();
 
-  auto teapot_input = TextInput::from_string("teapot.nff", generate(spd::write_teapot, 12));
+  auto teapot_input = TextInput::from_string("teapot.nff", generate_spd("teapot", 12));
   const raytrace::Scene teapot = raytrace::parse_nff(teapot_input);
   EXPECT_EQ(teapot.lights.size(), 2u);
   EXPECT_EQ(teapot.object_count, 9264u);
   EXPECT_EQ(teapot.triangles.size(), 9120u + 2u * 144u);
   EXPECT_TRUE(teapot.warnings.empty()) << teapot.warnings.front();
-}
-
-std::string spd_reference(const std::string& name) {
-  std::ifstream in(CGLAB_SOURCE_DIR "/../shared/scenes/spd/" + name);
-  if (!in) return {};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Line by line, so a failure names the first line that differs.
-void expect_same_lines(const std::string& generated, const std::string& reference, const std::string& name) {
-  std::istringstream a(generated), b(reference);
-  std::string line_a, line_b;
-  int line = 0, differing = 0;
-  while (true) {
-    const bool more_a = static_cast<bool>(std::getline(a, line_a));
-    const bool more_b = static_cast<bool>(std::getline(b, line_b));
-    if (!more_a && !more_b) break;
-    ++line;
-    if (line_a != line_b || more_a != more_b) {
-      if (differing++ < 5) ADD_FAILURE() << name << ":" << line << ": generated '" << line_a << "', SPD '" << line_b << "'";
-    }
-  }
-  EXPECT_EQ(differing, 0) << name << ": lines that differ from SPD's file";
-}
-
-TEST(spd_reference, GearsAtTheDefaultSizeIsSpdsOwnFile) {
-  const std::string reference = spd_reference("gears.nff");
-  if (reference.empty()) GTEST_SKIP() << "../shared/scenes/spd/gears.nff is not beside the source tree (a bare clone)";
-  expect_same_lines(generate(spd::write_gears, 4), reference, "gears.nff");
-}
-
-TEST(spd_reference, TeapotAtSizeTwelveIsSpdsOwnFile) {
-  const std::string reference = spd_reference("teapot.nff");
-  if (reference.empty()) GTEST_SKIP() << "../shared/scenes/spd/teapot.nff is not beside the source tree (a bare clone)";
-  expect_same_lines(generate(spd::write_teapot, 12), reference, "teapot.nff");
 }
 
 }  // namespace

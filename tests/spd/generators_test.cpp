@@ -11,9 +11,9 @@
 #include "core/text_input.h"
 #include "raytrace/nff_parser.h"
 #include "spd/generators.h"
+#include "spd/nff_statements.h"
 #include "support/run_command.h"
 #include "support/spd_reference.h"
-#include "spd/nff_statements.h"
 
 using namespace cglab;
 using cglab::testing::generate_spd;
@@ -108,19 +108,19 @@ TEST(spd_generators, TetraKeepsTheSurfaceAreaAndWindsOutward) {
     // Four half-size copies have the area of the original: always that of the tetrahedron with
     // edge 2√2 (four equilateral triangles).
     double area = 0;
-    for (const auto& t : st.polygons) area += triangle_area(t);
+    for (const auto& t : st.polygons) area += triangle_area(t.vertices);
     EXPECT_NEAR(area, 4 * std::sqrt(3.0) / 4 * 8, 1e-6 * area) << n;
     // Each group of four triangles is one small tetrahedron; every face's normal (counter-
     // clockwise winding) points away from that tetrahedron's center.
     for (std::size_t k = 0; k + 3 < st.polygons.size(); k += 4) {
       std::set<std::tuple<double, double, double>> corners;
       for (std::size_t i = k; i < k + 4; ++i)
-        for (const Vec3d& v : st.polygons[i]) corners.insert({v.x, v.y, v.z});
+        for (const Vec3d& v : st.polygons[i].vertices) corners.insert({v.x, v.y, v.z});
       ASSERT_EQ(corners.size(), 4u);
       Vec3d center{};
       for (const auto& [x, y, z] : corners) center = center + Vec3d{x, y, z} * 0.25;
       for (std::size_t i = k; i < k + 4; ++i) {
-        const auto& t = st.polygons[i];
+        const auto& t = st.polygons[i].vertices;
         EXPECT_GT(dot(cross(t[1] - t[0], t[2] - t[0]), (t[0] + t[1] + t[2]) * (1.0 / 3) - center), 0) << "face " << i;
       }
     }
@@ -193,7 +193,8 @@ TEST(spd_generators, MountCoversTheSquareAndItsGlassSpheresTouch) {
     // The triangles tile [−1, 1]² (projected area 4), on the grid of 2^n cells a side; the four
     // outer corners stay at height 0.
     double area = 0;
-    for (const auto& t : st.polygons) {
+    for (const auto& polygon : st.polygons) {
+      const auto& t = polygon.vertices;
       ASSERT_EQ(t.size(), 3u);
       area += 0.5 * std::abs(cross(Vec2d{t[1].x - t[0].x, t[1].y - t[0].y}, Vec2d{t[2].x - t[0].x, t[2].y - t[0].y}));
       for (const Vec3d& v : t) {
@@ -259,5 +260,5 @@ TEST_P(SpdReference, EqualsSpdsOwnFile) {
          << " vs " << theirs.size() << ")";
 }
 
-INSTANTIATE_TEST_SUITE_P(spd, SpdReference, ::testing::Values("balls", "tetra", "rings", "tree", "mount"),
+INSTANTIATE_TEST_SUITE_P(spd, SpdReference, ::testing::Values("balls", "gears", "mount", "rings", "teapot", "tetra", "tree"),
                          [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });

@@ -1,6 +1,6 @@
 // Test helper for the SPD generators: reads NFF text into its statements (a second, minimal reader
-// written for the tests, independent of raytrace/nff_parser) so tests can count `l f s p pp c` and
-// look at every sphere, cone and polygon.
+// written for the tests, independent of raytrace/nff_parser, which triangulates polygons away) so
+// tests can count `l f s p pp c` and look at every surface, sphere, cone, polygon and patch.
 #pragma once
 
 #include <map>
@@ -24,12 +24,18 @@ struct NffCone {
   double apex_radius;
 };
 
+struct NffPolygon {
+  std::vector<Vec3d> vertices, normals;  // normals only for pp
+  int surface = -1;                      // index into NffStatements::surfaces (the last f before it)
+};
+
 struct NffStatements {
   std::map<std::string, int> counts;  // "l" → 3, "s" → 7381, …
   std::string view;                   // the "v" line and the six lines after it, verbatim
+  std::vector<std::vector<double>> surfaces;  // each f line's numbers
   std::vector<NffSphere> spheres;
   std::vector<NffCone> cones;
-  std::vector<std::vector<Vec3d>> polygons;  // p (and pp, positions only)
+  std::vector<NffPolygon> polygons, patches;  // p, pp
   int count(const std::string& keyword) const {
     const auto it = counts.find(keyword);
     return it == counts.end() ? 0 : it->second;
@@ -57,17 +63,26 @@ inline NffStatements read_statements(const std::string& text) {
       NffCone c{};
       words >> c.base.x >> c.base.y >> c.base.z >> c.base_radius >> c.apex.x >> c.apex.y >> c.apex.z >> c.apex_radius;
       r.cones.push_back(c);
+    } else if (keyword == "f") {
+      std::vector<double> values;
+      for (double v; words >> v;) values.push_back(v);
+      r.surfaces.push_back(values);
     } else if (keyword == "p" || keyword == "pp") {
       int n = 0;
       words >> n;
-      std::vector<Vec3d> vertices;
+      NffPolygon polygon;
+      polygon.surface = static_cast<int>(r.surfaces.size()) - 1;
       for (int k = 0; k < n && std::getline(in, line); ++k) {
         std::istringstream v(line);
-        Vec3d p;
+        Vec3d p, normal;
         v >> p.x >> p.y >> p.z;
-        vertices.push_back(p);
+        polygon.vertices.push_back(p);
+        if (keyword == "pp") {
+          v >> normal.x >> normal.y >> normal.z;
+          polygon.normals.push_back(normal);
+        }
       }
-      r.polygons.push_back(vertices);
+      (keyword == "p" ? r.polygons : r.patches).push_back(polygon);
     }
   }
   return r;

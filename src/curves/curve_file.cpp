@@ -36,12 +36,7 @@ ValueSets read_sets(TextInput& in) {
 
 // One set a line; 4096 values a set is far beyond any curve's dimension.
 TextLimits curve_limits(InputFile::Stdin stdin_mode = InputFile::Stdin::refused) {
-  TextLimits limits;
-  limits.max_bytes = std::size_t(64) << 20;
-  limits.max_line_bytes = std::size_t(1) << 20;
-  limits.max_tokens = 4096;
-  limits.stdin_mode = stdin_mode;
-  return limits;
+  return {.max_bytes = std::size_t(64) << 20, .max_line_bytes = std::size_t(1) << 20, .max_tokens = 4096, .stdin_mode = stdin_mode};
 }
 
 }  // namespace

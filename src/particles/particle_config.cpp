@@ -158,12 +158,7 @@ void read_lines(TextInput& in, ParticleParameters& p, SettingOrigins* origins) {
 
 // A config line holds a key and at most four values (obstacle CX CY CZ R).
 TextLimits config_limits(InputFile::Stdin stdin_mode = InputFile::Stdin::refused) {
-  TextLimits limits;
-  limits.max_bytes = std::size_t(16) << 20;
-  limits.max_line_bytes = std::size_t(64) << 10;
-  limits.max_tokens = 8;
-  limits.stdin_mode = stdin_mode;
-  return limits;
+  return {.max_bytes = std::size_t(16) << 20, .max_line_bytes = std::size_t(64) << 10, .max_tokens = 8, .stdin_mode = stdin_mode};
 }
 
 }  // namespace

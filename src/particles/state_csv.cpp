@@ -51,12 +51,7 @@ void append_number(std::string& out, double v) {
 // A line is nine numbers: a kilobyte is generous (%.17g takes at most 24 bytes a number), and ten
 // fields are enough to say "expected 9".
 TextLimits state_csv_limits() {
-  TextLimits limits;
-  limits.max_bytes = std::size_t(4) << 30;
-  limits.max_line_bytes = 4096;
-  limits.max_tokens = 10;
-  limits.comment = '#';
-  return limits;
+  return {.max_bytes = std::size_t(4) << 30, .max_line_bytes = 4096, .max_tokens = 10, .comment = '#'};
 }
 
 }  // namespace

@@ -225,12 +225,8 @@ Scene parse_scene(TextInput& input) { return SceneReader(input).read(); }
 namespace {
 
 TextLimits scene_file_limits(InputFile::Stdin stdin_mode) {
-  TextLimits limits;
-  limits.max_bytes = std::size_t(256) << 20;
-  limits.max_line_bytes = std::size_t(1) << 20;
-  limits.max_tokens = 64;  // the longest statement, a material with every key, has 21
-  limits.stdin_mode = stdin_mode;
-  return limits;
+  // The longest statement, a material with every key, has 21 tokens.
+  return {.max_bytes = std::size_t(256) << 20, .max_line_bytes = std::size_t(1) << 20, .max_tokens = 64, .stdin_mode = stdin_mode};
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace cglab {
 namespace {
@@ -22,16 +23,11 @@ using testing::write_whole_file;
 
 class HostileCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("cglab-hostile-cli-" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return scratch_.at(name); }
   testing::CommandResult run(const std::string& arguments, const std::string& prefix = "") {
     return run_cglab(arguments, path("run"), prefix);
   }
-  std::filesystem::path dir_;
+  testing::ScratchFolder scratch_{"cglab-hostile-cli"};
 };
 
 TEST_F(HostileCli, NonRegularInputsAreRefusedAtOnceByKind) {
@@ -44,7 +40,7 @@ TEST_F(HostileCli, NonRegularInputsAreRefusedAtOnceByKind) {
       {"raytrace render '" + fifo + "' -o '" + path("o.png") + "'", fifo, "not a regular file (a FIFO)"},
       {"curve sample '" + fifo + "' --steps 2", fifo, "not a regular file (a FIFO)"},
       {"particles run --config '" + fifo + "' --steps 1", fifo, "not a regular file (a FIFO)"},
-      {"particles run --state-in '" + dir_.string() + "' --steps 1", dir_.string(), "not a regular file (a directory)"},
+      {"particles run --state-in '" + scratch_.path().string() + "' --steps 1", scratch_.path().string(), "not a regular file (a directory)"},
       {"curve sample /dev/urandom --steps 2", "/dev/urandom", "not a regular file (a character device)"},
       {"raytrace render '" + path("missing.scene") + "' -o '" + path("o.png") + "'", path("missing.scene"),
        "cannot open: No such file or directory"},

@@ -27,19 +27,15 @@
 #include "raytrace/nff_parser.h"
 #include "raytrace/polygon_triangulation.h"
 #include "raytrace/scene_parser.h"
+#include "support/scratch_folder.h"
 
 namespace cglab {
 namespace {
 
 class InputLimits : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("cglab-input-limits-" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::filesystem::path dir_;
+  std::string path(const std::string& name) const { return scratch_.at(name); }
+  testing::ScratchFolder scratch_{"cglab-input-limits"};
 };
 
 // The message of the InputError `read` throws ("" if none).
@@ -76,7 +72,7 @@ TEST_F(InputLimits, FifoDirectoryAndDevicesAreRefusedAtOnceByKind) {
   // No writer ever opens the FIFO: reading it would block forever.
   EXPECT_EQ(refusal([&] { raytrace::read_scene_file(fifo); }), fifo + ": not a regular file (a FIFO)");
   EXPECT_EQ(refusal([&] { read_image(fifo); }), fifo + ": not a regular file (a FIFO)");
-  EXPECT_EQ(refusal([&] { curves::read_curve_file(dir_.string()); }), dir_.string() + ": not a regular file (a directory)");
+  EXPECT_EQ(refusal([&] { curves::read_curve_file(scratch_.path().string()); }), scratch_.path().string() + ": not a regular file (a directory)");
   EXPECT_EQ(refusal([&] { particles::read_state_csv("/dev/urandom"); }), "/dev/urandom: not a regular file (a character device)");
   EXPECT_EQ(refusal([&] { TextInput::open("/dev/zero"); }), "/dev/zero: not a regular file (a character device)");
 }

@@ -3,29 +3,17 @@
 #include "spd/scene_catalog.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 
 #include "spd/scene_cache.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace cglab::spd {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "cglab-catalog-XXXXXX").string();
-    path = mkdtemp(pattern.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 void touch(const fs::path& p) { std::ofstream(p) << "# scene\n"; }
 
@@ -36,8 +24,8 @@ std::vector<std::string> names(const std::vector<SceneEntry>& entries) {
 }
 
 TEST(SceneCatalog, FilesByFolderThenTheSpdGeneratorsWithoutDuplicateNames) {
-  TempDir tmp;
-  const fs::path first = tmp.path / "first", second = tmp.path / "second";
+  const cglab::testing::ScratchFolder tmp("cglab-catalog");
+  const fs::path first = tmp.path() / "first", second = tmp.path() / "second";
   fs::create_directories(first / "sub.scene");  // a folder with a scene's extension is not a scene
   fs::create_directories(second);
   touch(first / "zeta.scene");
@@ -46,7 +34,7 @@ TEST(SceneCatalog, FilesByFolderThenTheSpdGeneratorsWithoutDuplicateNames) {
   touch(second / "alpha.nff");  // same name as the first folder's: the first wins
   touch(second / "balls.nff");  // same name as a generator's: the file wins
   touch(second / "beta.scene");
-  const auto entries = scene_catalog({first, tmp.path / "missing", second, first});
+  const auto entries = scene_catalog({first, tmp.path() / "missing", second, first});
   const std::vector<std::string> expected = {"alpha.nff", "zeta.scene", "balls.nff", "beta.scene", "gears.nff",
                                              "mount.nff", "rings.nff",  "teapot.nff", "tetra.nff", "tree.nff"};
   EXPECT_EQ(names(entries), expected);
@@ -73,29 +61,29 @@ void write_one_sphere(NffWriter& out, int size) {
 }
 
 TEST(SceneCache, GeneratesOnFirstUseOnlyAtTheDefaultSize) {
-  TempDir tmp;
+  const cglab::testing::ScratchFolder tmp("cglab-catalog");
   const Generator fake{"fake", 4, 1, 8, "one sphere", write_one_sphere};
   g_writes = 0;
-  const fs::path file = cached_scene(fake, tmp.path / "cache");
+  const fs::path file = cached_scene(fake, tmp.path() / "cache");
   EXPECT_EQ(file.filename(), fs::path("fake.nff"));
-  EXPECT_EQ(file.parent_path().parent_path(), tmp.path / "cache");
+  EXPECT_EQ(file.parent_path().parent_path(), tmp.path() / "cache");
   EXPECT_EQ(cglab::testing::read_whole_file(file.string()), "s 0 0.5 -2 1\n");
-  EXPECT_EQ(cached_scene(fake, tmp.path / "cache"), file);
+  EXPECT_EQ(cached_scene(fake, tmp.path() / "cache"), file);
   EXPECT_EQ(g_writes, 1);  // the second call read the cache
   const SceneEntry entry{"fake.nff", {}, &fake};
-  EXPECT_EQ(scene_file(entry, tmp.path / "cache"), file);
+  EXPECT_EQ(scene_file(entry, tmp.path() / "cache"), file);
   EXPECT_EQ(g_writes, 1);
 }
 
 TEST(SceneCache, AnUnusableCacheFolderIsAClearError) {
-  TempDir tmp;
-  touch(tmp.path / "blocked");  // a file where the cache folder would go
+  const cglab::testing::ScratchFolder tmp("cglab-catalog");
+  touch(tmp.path() / "blocked");  // a file where the cache folder would go
   const Generator fake{"fake", 4, 1, 8, "one sphere", write_one_sphere};
   try {
-    cached_scene(fake, tmp.path / "blocked");
+    cached_scene(fake, tmp.path() / "blocked");
     FAIL() << "expected an error";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find((tmp.path / "blocked").string()), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find((tmp.path() / "blocked").string()), std::string::npos) << e.what();
   }
 }
 

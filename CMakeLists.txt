@@ -15,12 +15,19 @@ option(CGLAB_FUZZ "Build libFuzzer targets (clang only)" OFF)
 
 include(cmake/cglab.cmake)
 
-find_package(PkgConfig REQUIRED)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
-find_package(glfw3 3.3 REQUIRED)
-find_package(Threads REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+if(EMSCRIPTEN)
+  # The browser build (scripts/web.sh): the same libraries, the web's GL/GLFW/ImGui, no tests.
+  set(CGLAB_TESTS OFF)
+  set(CGLAB_BENCH OFF)
+  include(cmake/web.cmake)
+else()
+  find_package(PkgConfig REQUIRED)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+  find_package(glfw3 3.3 REQUIRED)
+  find_package(Threads REQUIRED)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
 
 # Logic libraries (no GL). Each folder owns its CMakeLists.txt.
 set(CGLAB_LOGIC_LIBRARIES core homework raster rotations helicopter flight raytrace particles curves spd)
@@ -41,7 +48,11 @@ endforeach()
 
 add_subdirectory(src/gl)
 add_subdirectory(src/labs)
-add_subdirectory(src/app)
+if(EMSCRIPTEN)
+  add_subdirectory(src/web)  # the page replaces app/main.cpp (docs/architecture.md)
+else()
+  add_subdirectory(src/app)
+endif()
 
 if(CGLAB_TESTS)
   enable_testing()

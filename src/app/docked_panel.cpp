@@ -2,7 +2,9 @@
 #include "app/docked_panel.h"
 
 #include <imgui.h>
+#ifndef __EMSCRIPTEN__
 #include <imgui_impl_opengl2.h>
+#endif
 
 #include <algorithm>
 
@@ -35,6 +37,7 @@ int draw_docked_panel(Lab& lab, const std::string& title, int width, int height,
   return resized;
 }
 
+#ifndef __EMSCRIPTEN__
 HeadlessImGui::HeadlessImGui() {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -65,5 +68,6 @@ void HeadlessImGui::end(bool draw) {
   glViewport(0, 0, static_cast<int>(ImGui::GetIO().DisplaySize.x), static_cast<int>(ImGui::GetIO().DisplaySize.y));
   ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
 }
+#endif
 
 }  // namespace cglab

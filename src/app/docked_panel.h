@@ -25,6 +25,7 @@ DockLayout dock_layout(int width, int height, bool panel_shown, int preferred_wi
 // resize by the user; an exception from a widget becomes *message.
 int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message);
 
+#ifndef __EMSCRIPTEN__  // the browser has no `shot --panel` (its panel is the page's own ImGui)
 // Dear ImGui on the current GL context with no window system (the EGL pbuffer): its OpenGL2
 // renderer and no input, for `shot --panel`. One per process at a time.
 class HeadlessImGui {
@@ -50,5 +51,6 @@ class HeadlessImGui {
   void end(bool draw);
   bool warmed_up_ = false;
 };
+#endif
 
 }  // namespace cglab

@@ -211,6 +211,16 @@ bool print_lab_lists(const ArgParser& parser, Lab& lab) {
   return any;
 }
 
+void render_offline_frames(Lab& lab, int frames, int width, int height, const std::vector<ReplayEvent>& replay, const std::string& replay_path) {
+  std::size_t next_event = 0;
+  for (int frame = 0; frame < frames; ++frame) {
+    while (next_event < replay.size() && replay[next_event].frame <= frame) apply_replay_event(replay_path, lab.controls(), replay[next_event++]);
+    lab.update(1.0 / 60.0);
+    glViewport(0, 0, width, height);
+    lab.draw(width, height);
+  }
+}
+
 void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect) {
   gl::HeadlessContext context(width, height);
   lab.setup();

@@ -72,6 +72,11 @@ std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, lo
 // any was given (the command then exits 0).
 bool print_lab_lists(const ArgParser& parser, Lab& lab);
 
+// The frames `cglab shot` (and the browser's `&shot=1` page) renders: `frames` steps of
+// update(1/60 s) then draw(width, height), replay events applied at their frames. The lab has been
+// set up, set offline and given --set/--input.
+void render_offline_frames(Lab& lab, int frames, int width, int height, const std::vector<ReplayEvent>& replay, const std::string& replay_path);
+
 // The one-frame dumps (`rotations dump`, `flight dump`): in a headless context of the given size,
 // sets the lab up, applies --set, --input and every --replay event in order (a dump is one frame,
 // and no animation step runs, so the state is exactly what the inputs made), draws one frame, and

@@ -9,6 +9,9 @@
 #endif
 #include <GL/gl.h>
 #include <GL/glext.h>
+#ifdef __EMSCRIPTEN__
+#include "gl/web/legacy_gl.h"  // WebGL 2 has no legacy GL: the same calls, shimmed (issue 20)
+#endif
 
 #include <string>
 

@@ -105,8 +105,12 @@ bool Window::display_available() {
 
 Window::Window(int width, int height, const std::string& title) {
   if (!glfwInit()) throw Error("cannot initialise GLFW (no display?)");
+#ifdef __EMSCRIPTEN__
+  glfwWindowHint(GLFW_ALPHA_BITS, 0);  // WebGL 2 on the page's canvas; alpha would let the page show through
+#else
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);  // any version, compatibility profile: legacy GL
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
+#endif
   glfwWindowHint(GLFW_DEPTH_BITS, 24);
   glfwWindowHint(GLFW_STENCIL_BITS, 8);
   glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <unordered_set>
 
@@ -44,8 +45,14 @@ ParticleState read_state(TextInput& in) {
 // %.17g, as std::to_chars in general format with precision 17 is specified to produce.
 void append_number(std::string& out, double v) {
   char buffer[40];
+#ifdef __EMSCRIPTEN__
+  // Emscripten 3.1.6's libc++ has no floating-point std::to_chars (the browser build, issue 20).
+  const int n = std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  out.append(buffer, static_cast<std::size_t>(n));
+#else
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, 17);
   out.append(buffer, r.ptr);
+#endif
 }
 
 // A line is nine numbers: a kilobyte is generous (%.17g takes at most 24 bytes a number), and ten

@@ -43,13 +43,7 @@ int run_shot_command(std::span<const std::string> args) {
   lab->setup();
   lab->set_offline(true);
   const auto replay = apply_lab_options(parser, *lab, frames);
-  std::size_t next_event = 0;
-  for (int frame = 0; frame < frames; ++frame) {
-    while (next_event < replay.size() && replay[next_event].frame <= frame) apply_replay_event(parser.get("--replay"), lab->controls(), replay[next_event++]);
-    lab->update(1.0 / 60.0);
-    glViewport(0, 0, layout.view_width, layout.view_height);
-    lab->draw(layout.view_width, layout.view_height);
-  }
+  render_offline_frames(*lab, frames, layout.view_width, layout.view_height, replay, parser.get("--replay"));
   if (imgui) {
     std::string message;
     imgui->render(width, height, [&] { draw_docked_panel(*lab, find_lab(lab_name)->title, width, height, layout.panel_width, &message); });

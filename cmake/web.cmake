@@ -1,0 +1,45 @@
+# The browser build (issue 20, CONTRACTS.md "Browser build"): under Emscripten the desktop
+# packages are replaced by what the web offers — GLFW and WebGL 2 from Emscripten's ports, stb's
+# headers from Debian's libstb-dev compiled here (Debian ships the implementation only as a .so),
+# and Dear ImGui built from the sources of Debian's imgui source package (CGLAB_IMGUI_SOURCE_DIR,
+# fetched by scripts/web.sh). The targets keep the desktop names, so src/*/CMakeLists.txt link the
+# same libraries in both builds.
+set(CGLAB_IMGUI_SOURCE_DIR "" CACHE PATH "Dear ImGui sources (imgui.cpp, backends/), the version of libimgui-dev")
+if(NOT EXISTS ${CGLAB_IMGUI_SOURCE_DIR}/imgui.cpp)
+  message(FATAL_ERROR "CGLAB_IMGUI_SOURCE_DIR='${CGLAB_IMGUI_SOURCE_DIR}' holds no imgui.cpp (scripts/web.sh fetches it)")
+endif()
+set(CGLAB_WEB_THREADS ON CACHE BOOL "Build with -pthread (needs COOP/COEP headers where it is served)")
+
+# Threads are a compile-and-link flag for every object under Emscripten (shared memory).
+if(CGLAB_WEB_THREADS)
+  add_compile_options(-pthread)
+  add_link_options(-pthread)
+endif()
+# Exceptions carry cglab's error messages (cglab::Error) and are off by default in Emscripten.
+add_compile_options(-fexceptions)
+add_link_options(-fexceptions)
+find_package(Threads REQUIRED)
+
+# GL and the window: Emscripten's GLFW 3 on a WebGL 2 context. The legacy calls the labs make are
+# emulated by cglab's own shims (src/gl/web/), not by LEGACY_GL_EMULATION.
+add_library(cglab_web_gl INTERFACE)
+target_link_options(cglab_web_gl INTERFACE -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2)
+add_library(OpenGL::GL ALIAS cglab_web_gl)
+add_library(OpenGL::EGL ALIAS cglab_web_gl)
+add_library(glfw ALIAS cglab_web_gl)
+
+# stb: Debian's headers; the implementation compiled once here.
+find_path(CGLAB_STB_INCLUDE_DIR stb_image.h PATHS /usr/include/stb NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+add_library(cglab_web_stb STATIC ${PROJECT_SOURCE_DIR}/src/web/stb_implementation.c)
+target_include_directories(cglab_web_stb SYSTEM PUBLIC ${CGLAB_STB_INCLUDE_DIR})
+add_library(PkgConfig::STB ALIAS cglab_web_stb)
+
+# Dear ImGui with its GLFW and OpenGL 3 (WebGL 2 / GLSL ES 3.00) backends.
+set(IMGUI_INCLUDEDIR ${CGLAB_IMGUI_SOURCE_DIR})
+add_library(cglab_web_imgui STATIC
+  ${CGLAB_IMGUI_SOURCE_DIR}/imgui.cpp ${CGLAB_IMGUI_SOURCE_DIR}/imgui_draw.cpp ${CGLAB_IMGUI_SOURCE_DIR}/imgui_tables.cpp
+  ${CGLAB_IMGUI_SOURCE_DIR}/imgui_widgets.cpp ${CGLAB_IMGUI_SOURCE_DIR}/imgui_demo.cpp
+  ${CGLAB_IMGUI_SOURCE_DIR}/backends/imgui_impl_glfw.cpp ${CGLAB_IMGUI_SOURCE_DIR}/backends/imgui_impl_opengl3.cpp)
+target_include_directories(cglab_web_imgui SYSTEM PUBLIC ${CGLAB_IMGUI_SOURCE_DIR} ${CGLAB_IMGUI_SOURCE_DIR}/backends)
+target_link_libraries(cglab_web_imgui PUBLIC cglab_web_gl)
+add_library(PkgConfig::IMGUI ALIAS cglab_web_imgui)

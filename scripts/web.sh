@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Builds cglab for the browser into build-web/ (issue 20; CONTRACTS.md "Browser build"):
+# index.html, cglab.js + cglab.wasm (+ worker, preloaded data) with threads, and cglab-single.*
+# without them for pages served without COOP/COEP. Installs what it needs from Debian 12 (like
+# install-deps.sh): emscripten 3.1.6 and, for tests/web, chromium; Dear ImGui's sources come from
+# Debian's imgui source package, the version of libimgui-dev, fetched with a private deb-src list
+# (the system's apt sources are not touched). Nothing is downloaded from anywhere else.
+#   CGLAB_WEB_SINGLE=0  skip the single-threaded variant (halves the build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+
+need=(emscripten chromium cmake ninja-build libstb-dev libimgui-dev xz-utils)
+missing=()
+for p in "${need[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "web: installing ${missing[*]}" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get -o DPkg::Lock::Timeout=600 update -qq
+  $sudo apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# Dear ImGui sources: Debian's source package of the installed libimgui-dev (1.86+ds-1 on Debian 12).
+imgui_version=$(dpkg-query -W -f='${source:Version}' libimgui-dev)
+upstream=${imgui_version%%+*}
+upstream=${upstream%%-*}
+deps=$root/build-web/_deps
+imgui_dir=$deps/imgui-$upstream
+if [ ! -f "$imgui_dir/imgui.cpp" ]; then
+  mkdir -p "$deps/apt/lists/partial" "$deps/apt/cache/archives/partial" "$deps/download"
+  cat > "$deps/apt/sources.list" <<SOURCES
+deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://deb.debian.org/debian bookworm main
+SOURCES
+  apt_private=(-o Dir::Etc::SourceList="$deps/apt/sources.list" -o Dir::Etc::SourceParts=/dev/null
+               -o Dir::State::Lists="$deps/apt/lists" -o Dir::Cache="$deps/apt/cache" -o Debug::NoLocking=1
+               -o APT::Sandbox::User=root)
+  echo "web: fetching Dear ImGui $imgui_version sources (Debian source package imgui)" >&2
+  apt-get "${apt_private[@]}" update -qq
+  (cd "$deps/download" && apt-get "${apt_private[@]}" source --download-only -qq "imgui=$imgui_version" >/dev/null 2>&1)
+  orig=$(ls "$deps/download"/imgui_*.orig.tar.* | head -1)
+  mkdir -p "$imgui_dir"
+  tar -xf "$orig" -C "$imgui_dir" --strip-components=1
+fi
+
+export NODE_PATH=/usr/share/nodejs
+build() {  # build DIR THREADS
+  emcmake cmake --preset web -B "$1" -DCGLAB_IMGUI_SOURCE_DIR="$imgui_dir" -DCGLAB_WEB_THREADS="$2" >/dev/null
+  cmake --build "$1" --target cglab -j "${CGLAB_WEB_JOBS:-2}"
+}
+start=$(date +%s)
+build build-web ON
+if [ "${CGLAB_WEB_SINGLE:-1}" != "0" ]; then
+  build build-web/single OFF
+  for f in build-web/single/cglab.js build-web/single/cglab.wasm build-web/single/cglab.data; do
+    cp "$f" "build-web/cglab-single.${f##*.}"
+  done
+  # The single-threaded loader names its own wasm and data files.
+  sed -i 's/cglab\.wasm/cglab-single.wasm/g; s/cglab\.data/cglab-single.data/g' build-web/cglab-single.js
+fi
+echo "web: build-web/index.html ready in $(( $(date +%s) - start )) s; serve it with: python3 scripts/serve-web.py" >&2

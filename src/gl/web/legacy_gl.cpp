@@ -1,0 +1,790 @@
+// See legacy_gl.h: the state legacy GL keeps, and every draw turned into one WebGL draw of plain
+// vertices through the fixed-function program. Client arrays (and buffer objects, whose contents
+// are mirrored here), immediate mode and display lists all become a list of whole vertices first;
+// quads become triangles, wide lines become screen-space quads, glDrawPixels a textured quad.
+#define CGLAB_WEB_GL_IMPLEMENTATION
+#include "gl/web/legacy_gl.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <vector>
+
+#include "core/math/mat.h"
+#include "gl/web/fixed_function_program.h"
+
+namespace cglab::gl::web {
+namespace {
+
+constexpr double kDegrees = 3.14159265358979323846 / 180.0;
+
+// One vertex with every attribute, as the program reads it.
+struct Vertex {
+  Vec4f position{0, 0, 0, 1};
+  Vec4f color{1, 1, 1, 1};
+  Vec3f normal{0, 0, 1};
+  Vec2f texcoord{0, 0};
+};
+// Which attributes came with the vertices; the others take the current value at draw time (a
+// display list of bare positions drawn in the colour set just before glCallList).
+enum AttributeBits : unsigned { kHasColor = 1, kHasNormal = 2, kHasTexCoord = 4 };
+
+struct ClientArray {
+  bool enabled = false;
+  GLint size = 4;
+  GLenum type = GL_FLOAT;
+  GLsizei stride = 0;
+  const void* pointer = nullptr;
+  GLuint buffer = 0;  // the GL_ARRAY_BUFFER bound at the glXxxPointer call
+};
+struct ClientState {
+  ClientArray vertex, normal, color, texcoord;
+};
+
+// Real WebGL state the attribute stacks save.
+struct RealState {
+  bool depth_test, cull_face, blend, stencil_test, scissor_test;
+  GLint blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha, depth_func;
+  GLboolean depth_mask;
+  GLint stencil_func, stencil_ref, stencil_value_mask, stencil_fail, stencil_pass_depth_fail, stencil_pass_depth_pass, stencil_writemask;
+  GLfloat clear_color[4];
+};
+
+struct State {
+  // GL_ENABLE_BIT (our part)
+  bool lighting = false, texture_2d = false, color_material = false, normalize = false, rescale_normal = false;
+  // GL_CURRENT_BIT
+  Vertex current;
+  // GL_LIGHTING_BIT
+  Light lights[kLights];
+  Material material;
+  Vec4f scene_ambient{0.2f, 0.2f, 0.2f, 1};
+  bool local_viewer = false, separate_specular = false;
+  GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  // GL_LINE_BIT, GL_POINT_BIT
+  float line_width = 1, point_size = 1;
+  // GL_TEXTURE_BIT
+  GLint texture_env_mode = GL_MODULATE;
+  GLuint texture = 0;
+  // GL_PIXEL_MODE_BIT / GL_CURRENT_BIT (raster position)
+  float zoom_x = 1, zoom_y = 1;
+  int raster_x = 0, raster_y = 0;
+};
+
+struct Batch {  // one recorded draw of a display list
+  GLenum mode;
+  std::vector<Vertex> vertices;
+  unsigned attributes;
+};
+
+struct Context {
+  State state;
+  ClientState client;
+  std::vector<Mat4d> modelview{Mat4d::identity()}, projection{Mat4d::identity()}, texture_matrix{Mat4d::identity()};
+  GLenum matrix_mode = GL_MODELVIEW;
+  struct SavedAttrib { GLbitfield mask; State state; RealState real; };
+  std::vector<SavedAttrib> attrib_stack;
+  struct SavedClient { GLbitfield mask; ClientState client; GLint pixel_store[8]; };
+  std::vector<SavedClient> client_stack;
+  // immediate mode
+  bool in_begin = false;
+  GLenum begin_mode = GL_TRIANGLES;
+  std::vector<Vertex> immediate;
+  // display lists
+  std::map<GLuint, std::vector<Batch>> lists;
+  GLuint next_list = 1, compiling = 0;
+  // buffer objects' contents, mirrored so client arrays may point into them
+  GLuint array_buffer = 0;
+  std::map<GLuint, std::vector<unsigned char>> buffers;
+  std::map<GLuint, bool> texture_has_alpha;
+  // WebGL objects of our own
+  GLuint vertex_array = 0, stream = 0, pixel_texture = 0;
+};
+
+Context& context() {
+  static Context c;
+  return c;
+}
+
+std::vector<Mat4d>& matrix_stack() {
+  Context& c = context();
+  return c.matrix_mode == GL_PROJECTION ? c.projection : (c.matrix_mode == GL_TEXTURE ? c.texture_matrix : c.modelview);
+}
+Mat4d& current_matrix() { return matrix_stack().back(); }
+void multiply(const Mat4d& m) { current_matrix() = current_matrix() * m; }
+
+Vec4f rgba(const GLfloat* v) { return {v[0], v[1], v[2], v[3]}; }
+
+// --- turning arrays into vertices ---------------------------------------------------------------
+
+std::size_t type_size(GLenum type) {
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_DOUBLE: return 8;
+    default: return 4;
+  }
+}
+
+// Element `index` of an array as up to four floats; colours of integer type are normalised.
+void fetch(const ClientArray& a, std::size_t index, float* out, bool normalized) {
+  const unsigned char* base = static_cast<const unsigned char*>(a.pointer);
+  if (a.buffer) {
+    auto& data = context().buffers[a.buffer];
+    base = data.data() + reinterpret_cast<std::uintptr_t>(a.pointer);
+  }
+  const std::size_t stride = a.stride ? static_cast<std::size_t>(a.stride) : type_size(a.type) * static_cast<std::size_t>(a.size);
+  const unsigned char* p = base + stride * index;
+  for (int i = 0; i < a.size; ++i) {
+    float v = 0;
+    switch (a.type) {
+      case GL_FLOAT: { float f; std::memcpy(&f, p + 4 * i, 4); v = f; break; }
+      case GL_DOUBLE: { double d; std::memcpy(&d, p + 8 * i, 8); v = static_cast<float>(d); break; }
+      case GL_UNSIGNED_BYTE: v = normalized ? p[i] / 255.0f : p[i]; break;
+      case GL_BYTE: v = normalized ? static_cast<std::int8_t>(p[i]) / 127.0f : static_cast<std::int8_t>(p[i]); break;
+      case GL_UNSIGNED_SHORT: { std::uint16_t s; std::memcpy(&s, p + 2 * i, 2); v = normalized ? s / 65535.0f : s; break; }
+      case GL_SHORT: { std::int16_t s; std::memcpy(&s, p + 2 * i, 2); v = normalized ? s / 32767.0f : s; break; }
+      case GL_INT: { std::int32_t s; std::memcpy(&s, p + 4 * i, 4); v = static_cast<float>(s); break; }
+      default: { std::uint32_t s; std::memcpy(&s, p + 4 * i, 4); v = static_cast<float>(s); break; }
+    }
+    out[i] = v;
+  }
+}
+
+Vertex array_vertex(std::size_t index) {
+  const Context& c = context();
+  Vertex v = c.state.current;
+  float f[4] = {0, 0, 0, 1};
+  fetch(c.client.vertex, index, f, false);
+  v.position = {f[0], f[1], c.client.vertex.size > 2 ? f[2] : 0.0f, c.client.vertex.size > 3 ? f[3] : 1.0f};
+  if (c.client.color.enabled) {
+    float k[4] = {0, 0, 0, 1};
+    fetch(c.client.color, index, k, true);
+    v.color = {k[0], k[1], k[2], k[3]};
+  }
+  if (c.client.normal.enabled) {
+    float n[4] = {};
+    ClientArray normals = c.client.normal;
+    normals.size = 3;
+    fetch(normals, index, n, true);
+    v.normal = {n[0], n[1], n[2]};
+  }
+  if (c.client.texcoord.enabled) {
+    float t[4] = {};
+    fetch(c.client.texcoord, index, t, false);
+    v.texcoord = {t[0], t[1]};
+  }
+  return v;
+}
+
+unsigned array_attributes() {
+  const ClientState& c = context().client;
+  return (c.color.enabled ? kHasColor : 0u) | (c.normal.enabled ? kHasNormal : 0u) | (c.texcoord.enabled ? kHasTexCoord : 0u);
+}
+
+// --- primitives WebGL lacks ---------------------------------------------------------------------
+
+// GL_QUADS → triangles, GL_QUAD_STRIP → a triangle strip (same vertex order), GL_POLYGON → a fan;
+// line strips and loops → separate lines when they are to be widened.
+GLenum to_webgl(GLenum mode, std::vector<Vertex>& v, bool lines_as_pairs) {
+  if (mode == GL_QUADS) {
+    std::vector<Vertex> out;
+    out.reserve(v.size() / 4 * 6);
+    for (std::size_t q = 0; q + 3 < v.size(); q += 4)
+      for (const std::size_t k : {0, 1, 2, 0, 2, 3}) out.push_back(v[q + k]);
+    v.swap(out);
+    return GL_TRIANGLES;
+  }
+  if (mode == GL_QUAD_STRIP) return GL_TRIANGLE_STRIP;
+  if (mode == GL_POLYGON) return GL_TRIANGLE_FAN;
+  if (lines_as_pairs && (mode == GL_LINE_STRIP || mode == GL_LINE_LOOP) && v.size() >= 2) {
+    std::vector<Vertex> out;
+    for (std::size_t i = 0; i + 1 < v.size(); ++i) out.push_back(v[i]), out.push_back(v[i + 1]);
+    if (mode == GL_LINE_LOOP) out.push_back(v.back()), out.push_back(v.front());
+    v.swap(out);
+    return GL_LINES;
+  }
+  return mode;
+}
+
+bool is_line(GLenum mode) { return mode == GL_LINES || mode == GL_LINE_STRIP || mode == GL_LINE_LOOP; }
+
+// WebGL draws lines one pixel wide only: a wider line becomes a quad `width` pixels across in
+// window space, made in clip space (so the program then runs with identity matrices).
+void widen_lines(std::vector<Vertex>& v, float width, const Mat4d& mvp, int viewport_width, int viewport_height) {
+  std::vector<Vertex> out;
+  out.reserve(v.size() * 3);
+  for (std::size_t i = 0; i + 1 < v.size(); i += 2) {
+    Vertex a = v[i], b = v[i + 1];
+    const Vec4d pa = mvp * Vec4d(a.position.x, a.position.y, a.position.z, a.position.w);
+    const Vec4d pb = mvp * Vec4d(b.position.x, b.position.y, b.position.z, b.position.w);
+    if (pa.w <= 0 || pb.w <= 0) continue;  // behind the eye: not worth clipping for overlays
+    const double ax = pa.x / pa.w * viewport_width / 2, ay = pa.y / pa.w * viewport_height / 2;
+    const double bx = pb.x / pb.w * viewport_width / 2, by = pb.y / pb.w * viewport_height / 2;
+    // GL's (and Mesa's) non-antialiased wide line: the segment moved by half the width along
+    // the minor axis — vertically for an x-major line, horizontally otherwise (NDC offsets).
+    const bool x_major = std::abs(bx - ax) >= std::abs(by - ay);
+    if (ax == bx && ay == by) continue;
+    const double ox = x_major ? 0.0 : double(width) / viewport_width, oy = x_major ? double(width) / viewport_height : 0.0;
+    auto at = [](const Vertex& base, const Vec4d& p, double sx, double sy) {
+      Vertex r = base;
+      r.position = Vec4f(static_cast<float>(p.x + sx * p.w), static_cast<float>(p.y + sy * p.w), static_cast<float>(p.z), static_cast<float>(p.w));
+      return r;
+    };
+    const Vertex a0 = at(a, pa, ox, oy), a1 = at(a, pa, -ox, -oy), b0 = at(b, pb, ox, oy), b1 = at(b, pb, -ox, -oy);
+    for (const Vertex* q : {&a0, &a1, &b1, &a0, &b1, &b0}) out.push_back(*q);
+  }
+  v.swap(out);
+}
+
+void viewport_size(int& width, int& height) {
+  GLint viewport[4] = {0, 0, 1, 1};
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  width = viewport[2] > 0 ? viewport[2] : 1, height = viewport[3] > 0 ? viewport[3] : 1;
+}
+
+FixedFunctionInputs program_inputs() {
+  const Context& c = context();
+  const State& s = c.state;
+  FixedFunctionInputs in;
+  in.modelview = c.modelview.back().cast<float>();
+  in.projection = c.projection.back().cast<float>();
+  in.lighting = s.lighting;
+  in.color_material = s.color_material && (s.color_material_mode == GL_AMBIENT_AND_DIFFUSE);
+  in.local_viewer = s.local_viewer, in.separate_specular = s.separate_specular;
+  in.normal_mode = s.normalize ? 2 : (s.rescale_normal ? 1 : 0);
+  in.scene_ambient = s.scene_ambient;
+  in.material = s.material;
+  if (s.color_material && s.color_material_mode == GL_DIFFUSE) in.material.diffuse = s.current.color;
+  in.lights = s.lights;
+  if (s.texture_2d && s.texture) {
+    in.texture = s.texture_env_mode == GL_REPLACE ? TextureMode::kReplace : TextureMode::kModulate;
+    const auto alpha = c.texture_has_alpha.find(s.texture);
+    in.texture_has_alpha = alpha == c.texture_has_alpha.end() || alpha->second;
+  }
+  in.point_size = s.point_size;
+  return in;
+}
+
+void ensure_objects() {
+  Context& c = context();
+  if (c.vertex_array) return;
+  glGenVertexArrays(1, &c.vertex_array);
+  glGenBuffers(1, &c.stream);
+  glGenTextures(1, &c.pixel_texture);
+}
+
+// Uploads and draws plain vertices with the program already in use; attributes not in
+// `attributes` take the current values.
+void submit(GLenum mode, const std::vector<Vertex>& v, unsigned attributes) {
+  if (v.empty()) return;
+  Context& c = context();
+  ensure_objects();
+  glBindVertexArray(c.vertex_array);
+  glBindBuffer(GL_ARRAY_BUFFER, c.stream);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(v.size() * sizeof(Vertex)), v.data(), GL_STREAM_DRAW);
+  const auto offset = [](std::size_t bytes) { return reinterpret_cast<const void*>(bytes); };
+  glEnableVertexAttribArray(kPosition);
+  glVertexAttribPointer(kPosition, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(offsetof(Vertex, position)));
+  const Vertex& now = c.state.current;
+  const auto attribute = [&](GLuint location, bool given, int size, std::size_t at, const float* value) {
+    if (given) {
+      glEnableVertexAttribArray(location);
+      glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(at));
+    } else {
+      glDisableVertexAttribArray(location);
+      glVertexAttrib4f(location, value[0], size > 1 ? value[1] : 0.f, size > 2 ? value[2] : 0.f, size > 3 ? value[3] : 1.f);
+    }
+  };
+  attribute(kColor, attributes & kHasColor, 4, offsetof(Vertex, color), &now.color.x);
+  attribute(kNormal, attributes & kHasNormal, 3, offsetof(Vertex, normal), &now.normal.x);
+  attribute(kTexCoord, attributes & kHasTexCoord, 2, offsetof(Vertex, texcoord), &now.texcoord.x);
+  glDrawArrays(mode, 0, static_cast<GLsizei>(v.size()));
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, c.array_buffer);
+  glUseProgram(0);
+}
+
+void draw_vertices(GLenum mode, std::vector<Vertex> v, unsigned attributes) {
+  Context& c = context();
+  if (c.compiling) {
+    c.lists[c.compiling].push_back({mode, std::move(v), attributes});
+    return;
+  }
+  const bool wide = is_line(mode) && c.state.line_width > 1.5f;
+  const GLenum webgl_mode = to_webgl(mode, v, wide);
+  FixedFunctionInputs inputs = program_inputs();
+  if (wide) {
+    int w = 1, h = 1;
+    viewport_size(w, h);
+    widen_lines(v, c.state.line_width, c.projection.back() * c.modelview.back(), w, h);
+    inputs.modelview = inputs.projection = Mat4f::identity();
+    inputs.lighting = false;
+    use_fixed_function_program(inputs);
+    submit(GL_TRIANGLES, v, attributes);
+    return;
+  }
+  use_fixed_function_program(inputs);
+  submit(webgl_mode, v, attributes);
+}
+
+template <typename Index> std::vector<Vertex> gather_indexed(GLsizei count, const void* indices) {
+  std::vector<Vertex> v;
+  v.reserve(static_cast<std::size_t>(count));
+  const unsigned char* bytes = static_cast<const unsigned char*>(indices);
+  for (GLsizei i = 0; i < count; ++i) {
+    Index k;
+    std::memcpy(&k, bytes + sizeof(Index) * static_cast<std::size_t>(i), sizeof(Index));
+    v.push_back(array_vertex(k));
+  }
+  return v;
+}
+
+bool is_real_cap(GLenum cap) {
+  switch (cap) {
+    case GL_DEPTH_TEST: case GL_CULL_FACE: case GL_BLEND: case GL_STENCIL_TEST: case GL_SCISSOR_TEST:
+    case GL_POLYGON_OFFSET_FILL: case GL_DITHER: return true;
+    default: return false;
+  }
+}
+
+void set_cap(GLenum cap, bool on) {
+  State& s = context().state;
+  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kLights) { s.lights[cap - GL_LIGHT0].enabled = on; return; }
+  switch (cap) {
+    case GL_LIGHTING: s.lighting = on; return;
+    case GL_TEXTURE_2D: s.texture_2d = on; return;
+    case GL_COLOR_MATERIAL: s.color_material = on; return;
+    case GL_NORMALIZE: s.normalize = on; return;
+    case GL_RESCALE_NORMAL: s.rescale_normal = on; return;
+    default: break;
+  }
+  if (is_real_cap(cap)) on ? glEnable(cap) : glDisable(cap);
+  // Other legacy capabilities (smoothing, alpha test …) have no WebGL counterpart: ignored.
+}
+
+RealState read_real_state() {
+  RealState r{};
+  r.depth_test = glIsEnabled(GL_DEPTH_TEST), r.cull_face = glIsEnabled(GL_CULL_FACE), r.blend = glIsEnabled(GL_BLEND);
+  r.stencil_test = glIsEnabled(GL_STENCIL_TEST), r.scissor_test = glIsEnabled(GL_SCISSOR_TEST);
+  glGetIntegerv(GL_BLEND_SRC_RGB, &r.blend_src_rgb), glGetIntegerv(GL_BLEND_DST_RGB, &r.blend_dst_rgb);
+  glGetIntegerv(GL_BLEND_SRC_ALPHA, &r.blend_src_alpha), glGetIntegerv(GL_BLEND_DST_ALPHA, &r.blend_dst_alpha);
+  glGetIntegerv(GL_DEPTH_FUNC, &r.depth_func);
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &r.depth_mask);
+  glGetIntegerv(GL_STENCIL_FUNC, &r.stencil_func), glGetIntegerv(GL_STENCIL_REF, &r.stencil_ref);
+  glGetIntegerv(GL_STENCIL_VALUE_MASK, &r.stencil_value_mask), glGetIntegerv(GL_STENCIL_FAIL, &r.stencil_fail);
+  glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &r.stencil_pass_depth_fail), glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &r.stencil_pass_depth_pass);
+  glGetIntegerv(GL_STENCIL_WRITEMASK, &r.stencil_writemask);
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, r.clear_color);
+  return r;
+}
+
+void enable_real(GLenum cap, bool on) { on ? glEnable(cap) : glDisable(cap); }
+
+constexpr GLenum kPixelStore[8] = {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS,
+                                   GL_PACK_ALIGNMENT,   GL_PACK_ROW_LENGTH,   GL_PACK_SKIP_PIXELS,   GL_PACK_SKIP_ROWS};
+
+}  // namespace
+}  // namespace cglab::gl::web
+
+using namespace cglab;
+using namespace cglab::gl::web;
+
+// --- capabilities -------------------------------------------------------------------------------
+void cglab_web_glEnable(GLenum cap) { set_cap(cap, true); }
+void cglab_web_glDisable(GLenum cap) { set_cap(cap, false); }
+GLboolean cglab_web_glIsEnabled(GLenum cap) {
+  const State& s = context().state;
+  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kLights) return s.lights[cap - GL_LIGHT0].enabled;
+  switch (cap) {
+    case GL_LIGHTING: return s.lighting;
+    case GL_TEXTURE_2D: return s.texture_2d;
+    case GL_COLOR_MATERIAL: return s.color_material;
+    case GL_NORMALIZE: return s.normalize;
+    case GL_RESCALE_NORMAL: return s.rescale_normal;
+    default: return is_real_cap(cap) ? glIsEnabled(cap) : GL_FALSE;
+  }
+}
+
+// --- immediate mode -----------------------------------------------------------------------------
+void cglab_web_glBegin(GLenum mode) {
+  Context& c = context();
+  c.in_begin = true, c.begin_mode = mode;
+  c.immediate.clear();
+}
+void cglab_web_glEnd() {
+  Context& c = context();
+  c.in_begin = false;
+  draw_vertices(c.begin_mode, std::move(c.immediate), kHasColor | kHasNormal | kHasTexCoord);
+  c.immediate = {};
+}
+namespace {
+void vertex(float x, float y, float z) {
+  Context& c = context();
+  Vertex v = c.state.current;
+  v.position = {x, y, z, 1};
+  if (c.in_begin) c.immediate.push_back(v);
+}
+}  // namespace
+void cglab_web_glVertex2d(GLdouble x, GLdouble y) { vertex(static_cast<float>(x), static_cast<float>(y), 0); }
+void cglab_web_glVertex2f(GLfloat x, GLfloat y) { vertex(x, y, 0); }
+void cglab_web_glVertex2i(GLint x, GLint y) { vertex(static_cast<float>(x), static_cast<float>(y), 0); }
+void cglab_web_glVertex3d(GLdouble x, GLdouble y, GLdouble z) { vertex(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)); }
+void cglab_web_glVertex3f(GLfloat x, GLfloat y, GLfloat z) { vertex(x, y, z); }
+void cglab_web_glVertex3fv(const GLfloat* v) { vertex(v[0], v[1], v[2]); }
+void cglab_web_glVertex3dv(const GLdouble* v) { cglab_web_glVertex3d(v[0], v[1], v[2]); }
+void cglab_web_glColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { context().state.current.color = {r, g, b, a}; }
+void cglab_web_glColor3f(GLfloat r, GLfloat g, GLfloat b) { cglab_web_glColor4f(r, g, b, 1); }
+void cglab_web_glColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) { cglab_web_glColor4f(r / 255.f, g / 255.f, b / 255.f, a / 255.f); }
+void cglab_web_glColor3ub(GLubyte r, GLubyte g, GLubyte b) { cglab_web_glColor4ub(r, g, b, 255); }
+void cglab_web_glColor3fv(const GLfloat* v) { cglab_web_glColor4f(v[0], v[1], v[2], 1); }
+void cglab_web_glColor4fv(const GLfloat* v) { cglab_web_glColor4f(v[0], v[1], v[2], v[3]); }
+void cglab_web_glNormal3f(GLfloat x, GLfloat y, GLfloat z) { context().state.current.normal = {x, y, z}; }
+void cglab_web_glNormal3d(GLdouble x, GLdouble y, GLdouble z) { cglab_web_glNormal3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)); }
+void cglab_web_glTexCoord2f(GLfloat s, GLfloat t) { context().state.current.texcoord = {s, t}; }
+void cglab_web_glTexCoord2d(GLdouble s, GLdouble t) { cglab_web_glTexCoord2f(static_cast<float>(s), static_cast<float>(t)); }
+
+// --- matrices -----------------------------------------------------------------------------------
+void cglab_web_glMatrixMode(GLenum mode) { context().matrix_mode = mode; }
+void cglab_web_glLoadIdentity() { current_matrix() = Mat4d::identity(); }
+void cglab_web_glPushMatrix() { matrix_stack().push_back(current_matrix()); }
+void cglab_web_glPopMatrix() {
+  if (matrix_stack().size() > 1) matrix_stack().pop_back();
+}
+void cglab_web_glLoadMatrixf(const GLfloat* m) { current_matrix() = Mat4f::from_column_major(m).cast<double>(); }
+void cglab_web_glLoadMatrixd(const GLdouble* m) { current_matrix() = Mat4d::from_column_major(m); }
+void cglab_web_glMultMatrixf(const GLfloat* m) { multiply(Mat4f::from_column_major(m).cast<double>()); }
+void cglab_web_glMultMatrixd(const GLdouble* m) { multiply(Mat4d::from_column_major(m)); }
+void cglab_web_glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { multiply(frustum(l, r, b, t, n, f)); }
+void cglab_web_glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { multiply(ortho(l, r, b, t, n, f)); }
+void cglab_web_glTranslated(GLdouble x, GLdouble y, GLdouble z) { multiply(translation(Vec3d{x, y, z})); }
+void cglab_web_glTranslatef(GLfloat x, GLfloat y, GLfloat z) { cglab_web_glTranslated(x, y, z); }
+void cglab_web_glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z) { multiply(rotation_axis_angle(Vec3d{x, y, z}, angle * kDegrees)); }
+void cglab_web_glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) { cglab_web_glRotated(angle, x, y, z); }
+void cglab_web_glScaled(GLdouble x, GLdouble y, GLdouble z) { multiply(scale(Vec3d{x, y, z})); }
+void cglab_web_glScalef(GLfloat x, GLfloat y, GLfloat z) { cglab_web_glScaled(x, y, z); }
+
+void cglab_web_glGetDoublev(GLenum name, GLdouble* out) {
+  const Context& c = context();
+  const Mat4d* m = name == GL_MODELVIEW_MATRIX ? &c.modelview.back() : (name == GL_PROJECTION_MATRIX ? &c.projection.back() : nullptr);
+  if (m) {
+    for (std::size_t i = 0; i < 16; ++i) out[i] = m->c[i];
+    return;
+  }
+  GLfloat f[16] = {};
+  cglab_web_glGetFloatv(name, f);
+  for (int i = 0; i < 4; ++i) out[i] = f[i];
+}
+void cglab_web_glGetFloatv(GLenum name, GLfloat* out) {
+  const Context& c = context();
+  const State& s = c.state;
+  switch (name) {
+    case GL_MODELVIEW_MATRIX: case GL_PROJECTION_MATRIX: {
+      const Mat4d& m = name == GL_MODELVIEW_MATRIX ? c.modelview.back() : c.projection.back();
+      for (std::size_t i = 0; i < 16; ++i) out[i] = static_cast<float>(m.c[i]);
+      return;
+    }
+    case GL_CURRENT_COLOR: std::memcpy(out, &s.current.color, sizeof(float) * 4); return;
+    case GL_LINE_WIDTH: *out = s.line_width; return;
+    case GL_POINT_SIZE: *out = s.point_size; return;
+    default: glGetFloatv(name, out);
+  }
+}
+
+// --- lighting -----------------------------------------------------------------------------------
+void cglab_web_glLightfv(GLenum light, GLenum name, const GLfloat* v) {
+  if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kLights) return;
+  Context& c = context();
+  Light& l = c.state.lights[light - GL_LIGHT0];
+  const Mat4d& mv = c.modelview.back();
+  switch (name) {
+    case GL_AMBIENT: l.ambient = rgba(v); break;
+    case GL_DIFFUSE: l.diffuse = rgba(v); break;
+    case GL_SPECULAR: l.specular = rgba(v); break;
+    case GL_POSITION: {  // stored in eye coordinates, as GL does
+      const Vec4d p = mv * Vec4d(v[0], v[1], v[2], v[3]);
+      l.eye_position = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z), static_cast<float>(p.w)};
+      break;
+    }
+    case GL_SPOT_DIRECTION: l.eye_spot_direction = Vec3f(transform_direction(mv, Vec3d(v[0], v[1], v[2]))); break;
+    default: cglab_web_glLightf(light, name, v[0]);
+  }
+}
+void cglab_web_glLightf(GLenum light, GLenum name, GLfloat v) {
+  if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kLights) return;
+  Light& l = context().state.lights[light - GL_LIGHT0];
+  switch (name) {
+    case GL_CONSTANT_ATTENUATION: l.attenuation.x = v; break;
+    case GL_LINEAR_ATTENUATION: l.attenuation.y = v; break;
+    case GL_QUADRATIC_ATTENUATION: l.attenuation.z = v; break;
+    case GL_SPOT_EXPONENT: l.spot_exponent = v; break;
+    case GL_SPOT_CUTOFF: l.spot_cutoff = v; break;
+    default: break;
+  }
+}
+void cglab_web_glLightModelfv(GLenum name, const GLfloat* v) {
+  State& s = context().state;
+  if (name == GL_LIGHT_MODEL_AMBIENT) s.scene_ambient = rgba(v);
+  else cglab_web_glLightModeli(name, static_cast<GLint>(v[0]));
+}
+void cglab_web_glLightModeli(GLenum name, GLint v) {
+  State& s = context().state;
+  if (name == GL_LIGHT_MODEL_LOCAL_VIEWER) s.local_viewer = v != 0;
+  else if (name == GL_LIGHT_MODEL_COLOR_CONTROL) s.separate_specular = v == GL_SEPARATE_SPECULAR_COLOR;
+}
+void cglab_web_glMaterialfv(GLenum /*face: front and back are one here*/, GLenum name, const GLfloat* v) {
+  Material& m = context().state.material;
+  switch (name) {
+    case GL_AMBIENT: m.ambient = rgba(v); break;
+    case GL_DIFFUSE: m.diffuse = rgba(v); break;
+    case GL_AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = rgba(v); break;
+    case GL_SPECULAR: m.specular = rgba(v); break;
+    case GL_EMISSION: m.emission = rgba(v); break;
+    case GL_SHININESS: m.shininess = v[0]; break;
+    default: break;
+  }
+}
+void cglab_web_glMaterialf(GLenum face, GLenum name, GLfloat v) { cglab_web_glMaterialfv(face, name, &v); }
+void cglab_web_glColorMaterial(GLenum, GLenum mode) { context().state.color_material_mode = mode; }
+void cglab_web_glShadeModel(GLenum) {}  // every lab shades smoothly, WebGL's only interpolation
+void cglab_web_glTexEnvi(GLenum, GLenum name, GLint v) {
+  if (name == GL_TEXTURE_ENV_MODE) context().state.texture_env_mode = v;
+}
+void cglab_web_glPointSize(GLfloat size) { context().state.point_size = size; }
+void cglab_web_glLineWidth(GLfloat width) { context().state.line_width = width; }
+
+// --- client arrays ------------------------------------------------------------------------------
+namespace {
+ClientArray* client_array(GLenum array) {
+  ClientState& c = context().client;
+  switch (array) {
+    case GL_VERTEX_ARRAY: return &c.vertex;
+    case GL_NORMAL_ARRAY: return &c.normal;
+    case GL_COLOR_ARRAY: return &c.color;
+    case GL_TEXTURE_COORD_ARRAY: return &c.texcoord;
+    default: return nullptr;
+  }
+}
+void set_pointer(ClientArray& a, GLint size, GLenum type, GLsizei stride, const void* p) {
+  a.size = size, a.type = type, a.stride = stride, a.pointer = p, a.buffer = context().array_buffer;
+}
+}  // namespace
+void cglab_web_glEnableClientState(GLenum array) {
+  if (ClientArray* a = client_array(array)) a->enabled = true;
+}
+void cglab_web_glDisableClientState(GLenum array) {
+  if (ClientArray* a = client_array(array)) a->enabled = false;
+}
+void cglab_web_glVertexPointer(GLint size, GLenum type, GLsizei stride, const void* p) { set_pointer(context().client.vertex, size, type, stride, p); }
+void cglab_web_glNormalPointer(GLenum type, GLsizei stride, const void* p) { set_pointer(context().client.normal, 3, type, stride, p); }
+void cglab_web_glColorPointer(GLint size, GLenum type, GLsizei stride, const void* p) { set_pointer(context().client.color, size, type, stride, p); }
+void cglab_web_glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* p) { set_pointer(context().client.texcoord, size, type, stride, p); }
+
+void cglab_web_glDrawArrays(GLenum mode, GLint first, GLsizei count) {
+  if (!context().client.vertex.enabled || count <= 0) return;
+  std::vector<Vertex> v;
+  v.reserve(static_cast<std::size_t>(count));
+  for (GLsizei i = 0; i < count; ++i) v.push_back(array_vertex(static_cast<std::size_t>(first + i)));
+  draw_vertices(mode, std::move(v), array_attributes());
+}
+void cglab_web_glDrawElements(GLenum mode, GLsizei count, GLenum type, const void* indices) {
+  if (!context().client.vertex.enabled || count <= 0) return;
+  std::vector<Vertex> v = type == GL_UNSIGNED_INT     ? gather_indexed<std::uint32_t>(count, indices)
+                          : type == GL_UNSIGNED_SHORT ? gather_indexed<std::uint16_t>(count, indices)
+                                                      : gather_indexed<std::uint8_t>(count, indices);
+  draw_vertices(mode, std::move(v), array_attributes());
+}
+
+// --- buffer objects: WebGL's, with a copy of GL_ARRAY_BUFFER contents for client arrays ---------
+void cglab_web_glBindBuffer(GLenum target, GLuint buffer) {
+  if (target == GL_ARRAY_BUFFER) context().array_buffer = buffer;
+  glBindBuffer(target, buffer);
+}
+void cglab_web_glBufferData(GLenum target, GLsizeiptr size, const void* data, GLenum usage) {
+  Context& c = context();
+  if (target == GL_ARRAY_BUFFER && c.array_buffer) {
+    auto& copy = c.buffers[c.array_buffer];
+    copy.assign(static_cast<std::size_t>(size), 0);
+    if (data) std::memcpy(copy.data(), data, static_cast<std::size_t>(size));
+    return;  // the labs' arrays are drawn from the copy; WebGL never needs this buffer
+  }
+  glBufferData(target, size, data, usage);
+}
+void cglab_web_glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) {
+  Context& c = context();
+  if (target == GL_ARRAY_BUFFER && c.array_buffer) {
+    auto& copy = c.buffers[c.array_buffer];
+    if (copy.size() < static_cast<std::size_t>(offset + size)) copy.resize(static_cast<std::size_t>(offset + size));
+    std::memcpy(copy.data() + offset, data, static_cast<std::size_t>(size));
+    return;
+  }
+  glBufferSubData(target, offset, size, data);
+}
+void cglab_web_glDeleteBuffers(GLsizei n, const GLuint* buffers) {
+  for (GLsizei i = 0; i < n; ++i) context().buffers.erase(buffers[i]);
+  glDeleteBuffers(n, buffers);
+}
+
+// --- attribute stacks ---------------------------------------------------------------------------
+void cglab_web_glPushAttrib(GLbitfield mask) { context().attrib_stack.push_back({mask, context().state, read_real_state()}); }
+void cglab_web_glPopAttrib() {
+  Context& c = context();
+  if (c.attrib_stack.empty()) return;
+  const auto saved = c.attrib_stack.back();
+  c.attrib_stack.pop_back();
+  State& s = c.state;
+  const State& o = saved.state;
+  const RealState& r = saved.real;
+  const GLbitfield m = saved.mask;
+  if (m & GL_ENABLE_BIT) {
+    s.lighting = o.lighting, s.texture_2d = o.texture_2d, s.color_material = o.color_material;
+    s.normalize = o.normalize, s.rescale_normal = o.rescale_normal;
+    for (int i = 0; i < kLights; ++i) s.lights[i].enabled = o.lights[i].enabled;
+    enable_real(GL_DEPTH_TEST, r.depth_test), enable_real(GL_CULL_FACE, r.cull_face), enable_real(GL_BLEND, r.blend);
+    enable_real(GL_STENCIL_TEST, r.stencil_test), enable_real(GL_SCISSOR_TEST, r.scissor_test);
+  }
+  if (m & GL_CURRENT_BIT) s.current = o.current, s.raster_x = o.raster_x, s.raster_y = o.raster_y;
+  if (m & GL_LIGHTING_BIT) {
+    for (int i = 0; i < kLights; ++i) {
+      const bool enabled = s.lights[i].enabled;
+      s.lights[i] = o.lights[i];
+      s.lights[i].enabled = (m & GL_ENABLE_BIT) ? o.lights[i].enabled : enabled;
+    }
+    s.lighting = o.lighting, s.color_material = o.color_material;
+    s.material = o.material, s.scene_ambient = o.scene_ambient, s.local_viewer = o.local_viewer;
+    s.separate_specular = o.separate_specular, s.color_material_mode = o.color_material_mode;
+  }
+  if (m & GL_LINE_BIT) s.line_width = o.line_width;
+  if (m & GL_POINT_BIT) s.point_size = o.point_size;
+  if (m & GL_PIXEL_MODE_BIT) s.zoom_x = o.zoom_x, s.zoom_y = o.zoom_y;
+  if (m & GL_TEXTURE_BIT) {
+    s.texture_env_mode = o.texture_env_mode, s.texture = o.texture;
+    glBindTexture(GL_TEXTURE_2D, s.texture);
+  }
+  if (m & GL_COLOR_BUFFER_BIT) {
+    enable_real(GL_BLEND, r.blend);
+    glBlendFuncSeparate(static_cast<GLenum>(r.blend_src_rgb), static_cast<GLenum>(r.blend_dst_rgb), static_cast<GLenum>(r.blend_src_alpha),
+                        static_cast<GLenum>(r.blend_dst_alpha));
+    glClearColor(r.clear_color[0], r.clear_color[1], r.clear_color[2], r.clear_color[3]);
+  }
+  if (m & GL_DEPTH_BUFFER_BIT) {
+    enable_real(GL_DEPTH_TEST, r.depth_test);
+    glDepthFunc(static_cast<GLenum>(r.depth_func));
+    glDepthMask(r.depth_mask);
+  }
+  if (m & GL_STENCIL_BUFFER_BIT) {
+    enable_real(GL_STENCIL_TEST, r.stencil_test);
+    glStencilFunc(static_cast<GLenum>(r.stencil_func), r.stencil_ref, static_cast<GLuint>(r.stencil_value_mask));
+    glStencilOp(static_cast<GLenum>(r.stencil_fail), static_cast<GLenum>(r.stencil_pass_depth_fail), static_cast<GLenum>(r.stencil_pass_depth_pass));
+    glStencilMask(static_cast<GLuint>(r.stencil_writemask));
+  }
+}
+void cglab_web_glPushClientAttrib(GLbitfield mask) {
+  Context& c = context();
+  Context::SavedClient saved{mask, c.client, {}};
+  for (int i = 0; i < 8; ++i) glGetIntegerv(kPixelStore[i], &saved.pixel_store[i]);
+  c.client_stack.push_back(saved);
+}
+void cglab_web_glPopClientAttrib() {
+  Context& c = context();
+  if (c.client_stack.empty()) return;
+  const auto saved = c.client_stack.back();
+  c.client_stack.pop_back();
+  if (saved.mask & GL_CLIENT_VERTEX_ARRAY_BIT) c.client = saved.client;
+  if (saved.mask & GL_CLIENT_PIXEL_STORE_BIT)
+    for (int i = 0; i < 8; ++i) glPixelStorei(kPixelStore[i], saved.pixel_store[i]);
+}
+
+// --- display lists: the draws they hold, as vertices ---------------------------------------------
+GLuint cglab_web_glGenLists(GLsizei range) {
+  Context& c = context();
+  const GLuint first = c.next_list;
+  c.next_list += static_cast<GLuint>(range);
+  return first;
+}
+void cglab_web_glNewList(GLuint list, GLenum) {
+  context().lists[list].clear();
+  context().compiling = list;
+}
+void cglab_web_glEndList() { context().compiling = 0; }
+void cglab_web_glCallList(GLuint list) {
+  Context& c = context();
+  const auto found = c.lists.find(list);
+  if (found == c.lists.end()) return;
+  for (const Batch& b : found->second) draw_vertices(b.mode, b.vertices, b.attributes);
+}
+void cglab_web_glDeleteLists(GLuint list, GLsizei range) {
+  for (GLsizei i = 0; i < range; ++i) context().lists.erase(list + static_cast<GLuint>(i));
+}
+
+// --- pixels ---------------------------------------------------------------------------------------
+void cglab_web_glWindowPos2i(GLint x, GLint y) { context().state.raster_x = x, context().state.raster_y = y; }
+void cglab_web_glPixelZoom(GLfloat x, GLfloat y) { context().state.zoom_x = x, context().state.zoom_y = y; }
+
+// A textured quad covering exactly the pixels glDrawPixels would write: nearest texels at the
+// raster position, width·zoom by height·zoom window pixels, at window depth 0.
+void cglab_web_glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels) {
+  Context& c = context();
+  if (width <= 0 || height <= 0) return;
+  ensure_objects();
+  glBindTexture(GL_TEXTURE_2D, c.pixel_texture);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(format), width, height, 0, format, type, pixels);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  int vw = 1, vh = 1;
+  viewport_size(vw, vh);
+  const float x0 = static_cast<float>(c.state.raster_x), y0 = static_cast<float>(c.state.raster_y);
+  const float x1 = x0 + static_cast<float>(width) * c.state.zoom_x, y1 = y0 + static_cast<float>(height) * c.state.zoom_y;
+  FixedFunctionInputs inputs;
+  inputs.projection = ortho(0.0f, static_cast<float>(vw), 0.0f, static_cast<float>(vh), -1.0f, 1.0f);
+  inputs.texture = TextureMode::kReplaceColor;
+  use_fixed_function_program(inputs);
+  std::vector<Vertex> quad(6);
+  const float corners[6][4] = {{x0, y0, 0, 0}, {x1, y0, 1, 0}, {x1, y1, 1, 1}, {x0, y0, 0, 0}, {x1, y1, 1, 1}, {x0, y1, 0, 1}};
+  for (int i = 0; i < 6; ++i) {
+    quad[static_cast<std::size_t>(i)].position = {corners[i][0], corners[i][1], 1, 1};  // eye z 1: window depth 0
+    quad[static_cast<std::size_t>(i)].texcoord = {corners[i][2], corners[i][3]};
+  }
+  submit(GL_TRIANGLES, quad, kHasTexCoord);
+  glBindTexture(GL_TEXTURE_2D, c.state.texture);
+}
+
+// WebGL reads RGBA only (GL_RGB is implementation-dependent): read that, then pack as asked.
+void cglab_web_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, void* pixels) {
+  if (format != GL_RGB || type != GL_UNSIGNED_BYTE) {
+    glReadPixels(x, y, width, height, format, type, pixels);
+    return;
+  }
+  std::vector<unsigned char> rgba(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  GLint alignment = 4;
+  glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glPixelStorei(GL_PACK_ALIGNMENT, alignment);
+  const std::size_t row = (static_cast<std::size_t>(width) * 3 + static_cast<std::size_t>(alignment) - 1) / static_cast<std::size_t>(alignment) * static_cast<std::size_t>(alignment);
+  auto* out = static_cast<unsigned char*>(pixels);
+  for (GLsizei j = 0; j < height; ++j)
+    for (GLsizei i = 0; i < width; ++i)
+      for (int k = 0; k < 3; ++k)
+        out[static_cast<std::size_t>(j) * row + static_cast<std::size_t>(i) * 3 + static_cast<std::size_t>(k)] =
+            rgba[(static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4 + static_cast<std::size_t>(k)];
+}
+
+// --- textures: the binding and whether a texture has alpha (for GL_REPLACE) ------------------------
+void cglab_web_glBindTexture(GLenum target, GLuint texture) {
+  if (target == GL_TEXTURE_2D) context().state.texture = texture;
+  glBindTexture(target, texture);
+}
+void cglab_web_glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height, GLint border, GLenum format,
+                            GLenum type, const void* pixels) {
+  if (target == GL_TEXTURE_2D && level == 0) context().texture_has_alpha[context().state.texture] = format == GL_RGBA || format == GL_LUMINANCE_ALPHA || format == GL_ALPHA;
+  glTexImage2D(target, level, internal_format, width, height, border, format, type, pixels);
+}
+
+void cglab_web_glDepthRange(GLdouble n, GLdouble f) { glDepthRangef(static_cast<float>(n), static_cast<float>(f)); }
+// Debug groups are for apitrace and RenderDoc on the desktop; WebGL has none.
+void cglab_web_glPushDebugGroup(GLenum, GLuint, GLsizei, const GLchar*) {}
+void cglab_web_glPopDebugGroup() {}

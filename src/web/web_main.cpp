@@ -1,0 +1,72 @@
+// The page's entry point (issue 20, CONTRACTS.md "Browser build"). index.html turns its URL
+// `?lab=LAB&size=WxH&frames=N&set=K=V,...&input=A+B&shot=1` into these arguments:
+//   [LAB] [--size WxH] [--frames N] [--set K=V]... [--input "A B"]... [--shot]
+// With --frames or --shot the page renders what `cglab shot LAB --size WxH --frames N` renders
+// (the same frames through app/lab_session.h's render_offline_frames) and stops; otherwise it opens
+// the interactive page (web_shell.h) on that lab or on the launcher.
+#include <emscripten.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/args.h"
+#include "app/lab_session.h"
+#include "core/error.h"
+#include "gl/gl.h"
+#include "gl/headless_context.h"
+#include "web/web_shell.h"
+
+namespace {
+
+EM_JS(void, page_done, (int ok, const char* text), {
+  if (typeof Module.cglabDone === 'function') Module.cglabDone(ok !== 0, UTF8ToString(text));
+});
+
+void render_shot(const cglab::ArgParser& parser) {
+  const auto [width, height] = parser.get_size("--size", {1280, 720}, 2, 8192);
+  const int frames = parser.get_int("--frames", 1, 1, 1000000);
+  const auto lab = cglab::create_lab(parser.positional_value("LAB").value_or(""));
+  static cglab::gl::HeadlessContext context(width, height);  // the canvas keeps the picture
+  lab->setup();
+  lab->set_offline(true);
+  const auto replay = cglab::apply_lab_options(parser, *lab, frames);
+  cglab::render_offline_frames(*lab, frames, width, height, replay, parser.get("--replay"));
+  glFinish();
+  lab->teardown();
+}
+
+int run(const std::vector<std::string>& args) {
+  cglab::ArgParser parser("index.html", "index.html?lab=LAB&size=WxH&frames=N&set=K=V,...&input=A+B&shot=1",
+                          "cglab in the browser: the launcher, a lab, or one lab's shot.");
+  parser.positional("LAB", "raster, rotations, flight, raytrace or particles", false)
+      .option("--size", "WxH", "canvas size (default 1280x720)")
+      .option("--frames", "N", "render N frames at 1/60 s each, as `cglab shot` does, and stop")
+      .flag("--shot", "render like `cglab shot` (1 frame unless --frames) and show only the canvas");
+  cglab::add_lab_options(parser);
+  parser.parse(args);
+  if (parser.has("--shot") || parser.has("--frames")) {
+    render_shot(parser);
+    return 0;
+  }
+  cglab::web::PageOptions options;
+  options.lab = parser.positional_value("LAB").value_or("");
+  options.set = parser.all("--set");
+  options.input = parser.all("--input");
+  std::tie(options.width, options.height) = parser.get_size("--size", {1280, 720}, 2, 8192);
+  cglab::web::start_web_shell(options);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    run(std::vector<std::string>(argv + 1, argv + argc));
+    page_done(1, "");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cglab: %s\n", e.what());
+    page_done(0, e.what());
+  }
+  return 0;
+}

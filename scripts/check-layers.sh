@@ -67,8 +67,9 @@ for dir in "$src"/*/; do
   name="$(basename "$dir")"
   libraries="$libraries $name"
   links["$name"]=" $(links_of "$name" | tr '\n' ' ') "
-  if ! is_logic "$name" && [[ " gl labs app " != *" $name "* ]]; then
-    report "src/$name" "in no layer: add it to CGLAB_LOGIC_LIBRARIES in CMakeLists.txt (or to gl/labs/app here)"
+  # web/ is the app's browser front-end (issue 20): the app's layer and rules.
+  if ! is_logic "$name" && [[ " gl labs app web " != *" $name "* ]]; then
+    report "src/$name" "in no layer: add it to CGLAB_LOGIC_LIBRARIES in CMakeLists.txt (or to gl/labs/app/web here)"
   fi
 done
 is_library() { [[ " $libraries " == *" $1 "* ]]; }
@@ -133,7 +134,7 @@ while IFS= read -r hit; do
     elif [[ "$header" =~ ^labs/([^/]+)/ ]] && [ "${BASH_REMATCH[1]}" != "$lab_folder" ]; then
       report "$where" "includes \"$header\": a lab includes only labs/*.h and its own folder, not another lab's"
     fi
-  elif [ "$layer" == app ]; then
+  elif [ "$layer" == app ] || [ "$layer" == web ]; then
     if [[ "$header" == labs/*/* ]] && [ "$relative" != app/lab_registry.cpp ]; then
       report "$where" "includes \"$header\": the app knows a concrete lab only through app/lab_registry.cpp (labs/*.h are fine)"
     fi

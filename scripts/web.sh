@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Builds cglab for the browser into build-web/ (issue 20; CONTRACTS.md "Browser build"):
-# index.html, cglab.js + cglab.wasm (+ worker, preloaded data) with threads, and cglab-single.*
-# without them for pages served without COOP/COEP. Installs what it needs from Debian 12 (like
+# index.html, cglab.js + cglab.wasm (+ worker, preloaded data) with threads, and with
+# CGLAB_WEB_SINGLE=1 also cglab-single.* without them, for pages served without COOP/COEP. Installs what it needs from Debian 12 (like
 # install-deps.sh): emscripten 3.1.6 and, for tests/web, chromium; Dear ImGui's sources come from
 # Debian's imgui source package, the version of libimgui-dev, fetched with a private deb-src list
 # (the system's apt sources are not touched). Nothing is downloaded from anywhere else.
-#   CGLAB_WEB_SINGLE=0  skip the single-threaded variant (halves the build)
+#   CGLAB_WEB_SINGLE=1  also build the single-threaded variant (compiles everything a second time)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -53,7 +53,7 @@ build() {  # build DIR THREADS
 }
 start=$(date +%s)
 build build-web ON
-if [ "${CGLAB_WEB_SINGLE:-1}" != "0" ]; then
+if [ "${CGLAB_WEB_SINGLE:-0}" = "1" ]; then
   build build-web/single OFF
   for f in build-web/single/cglab.js build-web/single/cglab.wasm build-web/single/cglab.data; do
     cp "$f" "build-web/cglab-single.${f##*.}"

@@ -15,8 +15,8 @@ set(CGLAB_WEB_DATA_DIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/cglab)
 target_link_options(cglab PRIVATE
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=268435456 -sEXIT_RUNTIME=0 -sENVIRONMENT=web,worker
   -sEXPORTED_RUNTIME_METHODS=callMain -sINVOKE_RUN=0
-  --preload-file ${PROJECT_SOURCE_DIR}/assets@${CGLAB_WEB_DATA_DIR}/assets
-  --preload-file ${PROJECT_SOURCE_DIR}/scenes@${CGLAB_WEB_DATA_DIR}/scenes)
+  "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/assets@${CGLAB_WEB_DATA_DIR}/assets"
+  "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/scenes@${CGLAB_WEB_DATA_DIR}/scenes")
 if(CGLAB_WEB_THREADS)
   # Workers ready before main (the ray tracer's and the particles' pools, one each per core) start
   # without waiting for the page's event loop, which a blocked main thread never returns to.

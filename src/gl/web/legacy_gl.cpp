@@ -5,6 +5,7 @@
 #define CGLAB_WEB_GL_IMPLEMENTATION
 #include "gl/web/legacy_gl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -754,6 +755,15 @@ void cglab_web_glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum
 
 // WebGL reads RGBA only (GL_RGB is implementation-dependent): read that, then pack as asked.
 void cglab_web_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, void* pixels) {
+  if (format == GL_DEPTH_COMPONENT) {
+    // WebGL cannot read depth back: every pixel reads as the far plane, so what is drawn against
+    // it (the particles' CPU splat layer) is never hidden by the scene — the one known difference.
+    const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    if (type == GL_FLOAT) std::fill_n(static_cast<float*>(pixels), n, 1.0f);
+    else if (type == GL_UNSIGNED_SHORT) std::fill_n(static_cast<std::uint16_t*>(pixels), n, std::uint16_t(0xFFFF));
+    else std::fill_n(static_cast<std::uint32_t*>(pixels), n, 0xFFFFFFFFu);
+    return;
+  }
   if (format != GL_RGB || type != GL_UNSIGNED_BYTE) {
     glReadPixels(x, y, width, height, format, type, pixels);
     return;

@@ -94,8 +94,13 @@ void RasterLab::move_vertex(std::string_view argument) {
 
 void RasterLab::random_triangle() {
   raster::Triangle t;
-  for (int k = 0; k < 3; ++k)
-    t[std::size_t(k)] = vertex(int(rng_.integer(0, width_ - 1)), int(rng_.integer(0, height_ - 1)), k);
+  for (int k = 0; k < 3; ++k) {
+    // y, then x, in two statements: the order of a call's arguments is unspecified (g++ and clang,
+    // so the desktop and the browser, drew different triangles from the same seed).
+    const int y = int(rng_.integer(0, height_ - 1));
+    const int x = int(rng_.integer(0, width_ - 1));
+    t[std::size_t(k)] = vertex(x, y, k);
+  }
   canvas_.add(t);
 }
 

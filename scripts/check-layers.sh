@@ -128,7 +128,13 @@ while IFS= read -r hit; do
   elif [ "$layer" == labs ]; then
     lab_folder=""
     [[ "$relative" =~ ^labs/([^/]+)/ ]] && lab_folder="${BASH_REMATCH[1]}"
-    if [ "$target" == app ]; then
+    model=false
+    [[ "$relative" =~ ^labs/(lab_context|lab_model)\. || "$relative" =~ ^labs/[^/]+/model/ ]] && model=true
+    if $model && { $graphics || [ "$target" == gl ]; }; then
+      report "$where" "includes \"$header\": a lab model (labs/lab_model.*, labs/lab_context.*, labs/LAB/model/) is GL-free: no GL, EGL, GLFW, ImGui or gl/"
+    elif $model && [[ "$header" == labs/* ]] && ! [[ "$header" =~ ^labs/(lab_context|lab_model)\.h$ || "$header" == "labs/$lab_folder/model/"* ]]; then
+      report "$where" "includes \"$header\": a lab model includes only labs/lab_model.h, labs/lab_context.h and its own model/ folder"
+    elif [ "$target" == app ]; then
       report "$where" "includes \"$header\": labs/ never includes app/"
     elif [[ "$header" =~ ^labs/([^/]+)/ ]] && [ "${BASH_REMATCH[1]}" != "$lab_folder" ]; then
       report "$where" "includes \"$header\": a lab includes only labs/*.h and its own folder, not another lab's"

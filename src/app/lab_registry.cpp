@@ -1,21 +1,30 @@
-// The one list of labs. A lab whose create is nullptr is not built yet: the launcher shows it as
-// "coming" and the commands refuse it.
+// The one list of labs: adding a lab is a folder under src/labs/ plus one entry here.
 #include "app/lab_registry.h"
-#include "labs/raster/raster_lab.h"
-#include "labs/raytrace/raytrace_lab.h"
 #include "labs/flight/flight_lab.h"
 #include "labs/particles/particles_lab.h"
+#include "labs/raster/raster_lab.h"
+#include "labs/raytrace/raytrace_lab.h"
 #include "labs/rotations/rotations_lab.h"
 
 namespace cglab {
 
 namespace {
 const LabInfo kLabs[] = {
-    {"raster", "Scan conversion", "Three clicks make a smoothly colored triangle in a simulated frame buffer", make_raster_lab, "random random random"},
-    {"rotations", "Rotations", "Four helicopters: Euler angles, local matrix, world matrix, quaternion", make_rotations_lab, "+X +Y +Y -Z"},
-    {"flight", "Flight", "Two helicopters with moving parts, follow camera, lights, textures, shadows", make_flight_lab},
-    {"raytrace", "Ray casting", "Whitted ray tracing of scene files and SPD scenes, BVH, threads", make_raytrace_lab},
-    {"particles", "Particles and curves", "Emitter, attractor, bouncing obstacles, Bezier animation", make_particles_lab, "", 240},
+    {.name = "raster", .title = "Scan conversion",
+     .description = "Three clicks make a smoothly colored triangle in a simulated frame buffer",
+     .create = make_raster_lab, .gallery_input = "random random random"},
+    {.name = "rotations", .title = "Rotations",
+     .description = "Four helicopters: Euler angles, local matrix, world matrix, quaternion",
+     .create = make_rotations_lab, .gallery_input = "+X +Y +Y -Z"},
+    {.name = "flight", .title = "Flight",
+     .description = "Two helicopters with moving parts, follow camera, lights, textures, shadows",
+     .create = make_flight_lab},
+    {.name = "raytrace", .title = "Ray casting",
+     .description = "Whitted ray tracing of scene files and SPD scenes, BVH, threads",
+     .create = make_raytrace_lab},
+    {.name = "particles", .title = "Particles and curves",
+     .description = "Emitter, attractor, bouncing obstacles, Bezier animation",
+     .create = make_particles_lab, .gallery_frames = 240},
 };
 }  // namespace
 

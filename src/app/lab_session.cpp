@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "app/lab_registry.h"
 #include "core/data_paths.h"
 #include "core/output_file.h"
+#include "core/profiler.h"
 #include "core/suggest.h"
 #include "core/text_input.h"
 #include "gl/gl.h"
@@ -120,7 +122,16 @@ std::unique_ptr<Lab> create_lab(const std::string& name) {
       if (l.create) built += (built.empty() ? "" : ", ") + std::string(l.name), names.emplace_back(l.name);
     throw UsageError("unknown lab '" + name + "'" + (info ? " (not built yet)" : did_you_mean(name, names)) + "; labs: " + (built.empty() ? "none yet" : built));
   }
-  return info->create();
+  return info->create(app_lab_context());
+}
+
+LabContext app_lab_context() {
+  static Profiler profiler;
+  LabContext context;
+  context.paths = data_paths();
+  context.profiler = &profiler;
+  context.now = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  return context;
 }
 
 void add_scene_option(ArgParser& parser) {

@@ -54,6 +54,9 @@ void apply_replay_event(const std::string& path, Controls& controls, const Repla
 
 // Creates the named lab or fails with a usage error listing the built labs.
 std::unique_ptr<Lab> create_lab(const std::string& name);
+// What the app hands every lab it creates (labs/lab_context.h): the process's data paths (as set
+// after --scenes), its profiler and the steady clock.
+LabContext app_lab_context();
 
 // The lab-driving options every lab command shares: --set, --input, --replay, --allow-writes,
 // --scenes.

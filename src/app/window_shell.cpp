@@ -311,7 +311,7 @@ std::vector<std::string> render_gallery(const std::string& directory, int width,
   gl::HeadlessContext context(width, height);
   for (const LabInfo& info : labs()) {
     if (!info.create) continue;
-    auto lab = info.create();
+    auto lab = info.create(app_lab_context());
     lab->setup();
     lab->set_offline(true);
     lab->controls().invoke_all(info.gallery_input);

@@ -103,18 +103,22 @@ void set_data_paths(DataPaths paths) {
   g_paths = std::move(paths);
 }
 
-std::optional<fs::path> locate_asset(const std::string& relative) {
-  for (const auto& root : data_paths().asset_roots) {
+std::optional<fs::path> locate_asset(const std::string& relative) { return locate_asset(data_paths(), relative); }
+
+fs::path find_asset(const std::string& relative) { return find_asset(data_paths(), relative); }
+
+std::optional<fs::path> locate_asset(const DataPaths& paths, const std::string& relative) {
+  for (const auto& root : paths.asset_roots) {
     std::error_code ec;
     if (fs::is_regular_file(root / relative, ec)) return root / relative;
   }
   return std::nullopt;
 }
 
-fs::path find_asset(const std::string& relative) {
-  if (auto found = locate_asset(relative)) return *found;
+fs::path find_asset(const DataPaths& paths, const std::string& relative) {
+  if (auto found = locate_asset(paths, relative)) return *found;
   std::string looked;
-  for (const auto& root : data_paths().asset_roots) looked += (looked.empty() ? "" : ", ") + root.string();
+  for (const auto& root : paths.asset_roots) looked += (looked.empty() ? "" : ", ") + root.string();
   throw Error("cannot find assets/" + relative + " (looked in " + looked + "; set CGLAB_ASSETS to the assets folder)");
 }
 

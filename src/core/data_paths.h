@@ -44,6 +44,10 @@ DataPathInputs process_data_path_inputs();
 const DataPaths& data_paths();
 void set_data_paths(DataPaths paths);
 
+// The first of `paths`' asset roots holding `relative`, or nullopt. The one asset finder: the
+// overloads without `paths` use the process-wide paths, LabContext its own.
+std::optional<std::filesystem::path> locate_asset(const DataPaths& paths, const std::string& relative);
+std::filesystem::path find_asset(const DataPaths& paths, const std::string& relative);
 // The first asset root holding `relative`, or nullopt.
 std::optional<std::filesystem::path> locate_asset(const std::string& relative);
 // The first asset root holding `relative` (e.g. "textures/ground.png"); throws cglab::Error naming

@@ -1,11 +1,14 @@
-# labs/ — one thin front-end per lab, each in its own folder adding its sources to cglab_labs:
-#   target_sources(cglab_labs PRIVATE my_lab.cpp)
-#   target_link_libraries(cglab_labs PUBLIC cglab::mylogic)
-file(GLOB CGLAB_LABS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-cglab_library(labs SOURCES ${CGLAB_LABS_SOURCES} DEPS cglab::gl PkgConfig::IMGUI)
+# labs/ — one lab per folder: a GL-free model and a view that draws it (docs/architecture.md).
+#
+# cglab::lab_model is the GL-free half every lab model builds on (LabContext, LabModel); a lab's
+# folder adds, in its own CMakeLists.txt,
+#   cglab_library(mylab_model SOURCES model/my_model.cpp DEPS cglab::lab_model cglab::mylogic)
+#   target_sources(cglab_labs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/my_view.cpp)
+#   target_link_libraries(cglab_labs PUBLIC cglab::mylab_model)
+# scripts/check-layers.sh keeps lab_context.*, lab_model.* and every LAB/model/ folder GL-free.
+cglab_library(lab_model SOURCES lab_context.cpp DEPS cglab::core)
+cglab_library(labs SOURCES model_drawing.cpp panel.cpp DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI)
 target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)
 foreach(lab raster rotations flight raytrace particles)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lab}/CMakeLists.txt)
-    add_subdirectory(${lab})
-  endif()
+  add_subdirectory(${lab})
 endforeach()

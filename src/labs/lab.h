@@ -1,15 +1,22 @@
-// The one small interface every lab implements. The app owns the window (or the headless
-// context), calls setup() once with a current GL context, then per frame: update(dt), draw(), and
-// — in a window — panel() inside the lab's ImGui window. Everything the user can change or do is
-// declared once in controls() (core/controls.h); the panel, keys, --set, --input, --list-actions
-// and record/replay are all generated from it.
+// The one small interface the app drives every lab through. The app owns the window (or the
+// headless context), calls setup() once with a current GL context, then per frame: update(dt),
+// draw(), and — in a window — panel() inside the lab's ImGui window. Everything the user can change
+// or do is declared once in controls() (core/controls.h); the panel, keys, --set, --input,
+// --list-actions and record/replay are all generated from it.
+//
+// A lab is a GL-free model (labs/lab_model.h) and a view that draws it (labs/lab_view.h), joined
+// by ModelViewLab below; the app sees only this interface and the registration list (LabInfo).
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "core/controls.h"
+#include "core/json.h"
 #include "core/mouse_event.h"
+#include "labs/lab_context.h"
+#include "labs/lab_model.h"
+#include "labs/lab_view.h"
 
 namespace cglab {
 
@@ -24,7 +31,7 @@ class Lab {
   virtual void setup() {}
   // Frees GL resources while the context is still current.
   virtual void teardown() {}
-  Controls& controls() { return controls_; }
+  virtual Controls& controls() { return controls_; }
   // Advances animation by dt seconds. Headless shots use dt = 1/60 per frame.
   virtual void update(double /*dt*/) {}
   // Draws the whole frame into the current framebuffer (viewport width × height, already set).
@@ -42,9 +49,40 @@ class Lab {
   // then done completely and the same way every time, so the picture depends on neither timing
   // nor the frame count (issue 17).
   virtual void set_offline(bool /*offline*/) {}
+  // The lab's state for the dumps, as members of the JSON object being written (model first, then
+  // what the view read back from GL).
+  virtual void inspect(JsonWriter& /*json*/) const {}
+  // The GL-free model, or null for a lab not split yet.
+  virtual LabModel* model() { return nullptr; }
 
  protected:
   Controls controls_;
+};
+
+// A lab made of a model and the view that draws it: every call goes to the half it belongs to.
+class ModelViewLab final : public Lab {
+ public:
+  ModelViewLab(std::unique_ptr<LabModel> model, std::unique_ptr<LabView> view)
+      : model_(std::move(model)), view_(std::move(view)) {}
+  void setup() override { view_->setup(); }
+  void teardown() override { view_->teardown(); }
+  Controls& controls() override { return model_->controls(); }
+  void update(double dt) override { model_->update(dt); }
+  void draw(int width, int height) override { view_->draw(width, height); }
+  void panel() override { view_->panel(); }
+  bool mouse(const MouseEvent& event) override { return view_->mouse(event); }
+  bool animating() const override { return model_->animating(); }
+  std::string status() const override { return model_->status(); }
+  void set_offline(bool offline) override { model_->set_offline(offline); }
+  void inspect(JsonWriter& json) const override {
+    model_->inspect(json);
+    view_->inspect(json);
+  }
+  LabModel* model() override { return model_.get(); }
+
+ private:
+  std::unique_ptr<LabModel> model_;
+  std::unique_ptr<LabView> view_;  // after model_: destroyed first, as it refers to the model
 };
 
 // One entry of the registration list (app/lab_registry.cpp).
@@ -52,7 +90,10 @@ struct LabInfo {
   const char* name;         // "raster"
   const char* title;        // "Scan conversion"
   const char* description;  // one line for the launcher
-  std::unique_ptr<Lab> (*create)();  // nullptr: not built yet, shown as "coming"
+  // The whole lab (model and view) for a window or a headless shot; a GL context is current.
+  std::unique_ptr<Lab> (*create)(const LabContext& context);
+  // The model alone, for GL-free users (tests, dumps that need no picture); null if not split yet.
+  std::unique_ptr<LabModel> (*create_model)(const LabContext& context) = nullptr;
   const char* gallery_input = "";    // actions that make the no-display gallery picture telling
   int gallery_frames = 30;           // animation frames before the gallery picture
 };

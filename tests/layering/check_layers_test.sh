@@ -32,6 +32,9 @@ make_fixture() {  # DIR
   printf '#include "gl/g.h"\n#include "flight/f.h"\n' > "$d/src/labs/lab.h"
   printf '#include "labs/lab.h"\n#include "labs/one/one_panel.h"\n#include <imgui.h>\n#include "raster/r.h"\n' > "$d/src/labs/one/one_lab.h"
   printf '#include "labs/lab.h"\n' > "$d/src/labs/two/two_lab.h"
+  mkdir -p "$d/src/labs/one/model"
+  printf '#include "labs/lab_model.h"\n#include "labs/one/model/one_model.h"\n#include "raster/r.h"\n' > "$d/src/labs/one/model/one_model.cpp"
+  printf '#include "labs/lab_context.h"\n' > "$d/src/labs/lab_model.h"
   printf '#include "labs/one/one_lab.h"\n#include "labs/two/two_lab.h"\n' > "$d/src/app/lab_registry.cpp"
   printf '#include "labs/lab.h"\n#include "raster/r.h"\n#include <GLFW/glfw3.h>\n' > "$d/src/app/commands/main.cpp"
   : > "$d/empty_allow_list"
@@ -84,6 +87,11 @@ planted GlWalksTheModel src/gl/g.cpp '#include "helicopter/model.h"' "gl/ includ
 planted GlIncludesImgui src/gl/g.cpp '#include <imgui.h>' "nothing below labs/ knows about ImGui"
 planted LabsIncludeApp src/labs/one/one_lab.h '#include "app/commands.h"' "labs/ never includes app/"
 planted LabIncludesAnotherLab src/labs/one/one_lab.h '#include "labs/two/two_lab.h"' "not another lab's"
+planted ModelIncludesGl src/labs/one/model/one_model.cpp '#include <GL/gl.h>' "a lab model (labs/lab_model.*, labs/lab_context.*, labs/LAB/model/) is GL-free"
+planted ModelIncludesImgui src/labs/lab_model.h '#include <imgui.h>' "is GL-free"
+planted ModelIncludesGlLibrary src/labs/one/model/one_model.cpp '#include "gl/g.h"' "is GL-free"
+planted ModelIncludesItsView src/labs/one/model/one_model.cpp '#include "labs/one/one_lab.h"' "a lab model includes only labs/lab_model.h, labs/lab_context.h and its own model/ folder"
+planted ModelIncludesLabInterface src/labs/one/model/one_model.cpp '#include "labs/lab.h"' "its own model/ folder"
 planted AppIncludesConcreteLab src/app/commands/main.cpp '#include "labs/one/one_lab.h"' "only through app/lab_registry.cpp"
 
 # CMake honesty: an include without its link, a link without an include.

@@ -14,6 +14,7 @@
 #include "labs/particles/splat_layer.h"
 #include "particles/state_csv.h"
 #include "support/run_command.h"
+#include "support/test_lab_context.h"
 
 namespace cglab {
 namespace {
@@ -29,7 +30,7 @@ class particles_lab : public ::testing::Test {
 // One particle flying along +x at constant velocity from the emitter (start_radius=0): no forces,
 // no obstacles, no re-emission.
 std::unique_ptr<Lab> single_particle_lab(const std::string& draw, double dt, double speed) {
-  auto lab = make_particles_lab();
+  auto lab = make_particles_lab(test_lab_context());
   lab->setup();
   for (const std::string& s : {std::string("curve.animate=false"), std::string("obstacles=0"), std::string("count=1"),
                                std::string("warmup=0"), std::string("k1=0"), std::string("k2=0"), std::string("velocity_spread=0"), std::string("start_radius=0"),
@@ -108,7 +109,7 @@ void GLAPIENTRY record_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length
 }
 
 TEST_F(particles_lab, ParticlesDebugGroupWrapsTheParticles) {
-  auto lab = make_particles_lab();
+  auto lab = make_particles_lab(test_lab_context());
   lab->setup();
   lab->controls().set("count=100");
   lab->controls().set("warmup=0");
@@ -158,7 +159,7 @@ Comparison compare(const Image& a, const Image& b) {
 }
 
 Image render_with(const std::string& renderer, const std::string& mode, int frames) {
-  auto lab = make_particles_lab();
+  auto lab = make_particles_lab(test_lab_context());
   lab->setup();
   for (const std::string& s : {std::string("count=20000"), std::string("warmup=100"), std::string("draw=") + mode,
                                std::string("renderer=") + renderer})
@@ -182,7 +183,7 @@ TEST_F(particles_lab, SplatLayerMatchesTheGlReference) {
 }
 
 TEST_F(particles_lab, AutoRendererSplatsAboveTheThreshold) {
-  auto lab = make_particles_lab();
+  auto lab = make_particles_lab(test_lab_context());
   lab->setup();
   lab->controls().set("warmup=0");
   lab->controls().set("count=" + std::to_string(ParticlesLab::kSplatAbove));
@@ -308,7 +309,7 @@ TEST_F(particles_lab, CurveScalesTheUsersK1SoTheControlStaysLive) {
   const double mean = (30 + 15 + 45 + 25 + 40 + 20) / 6.0;
   std::vector<Image> images;
   for (const double k1 : {0.0, 80.0}) {
-    auto lab = make_particles_lab();
+    auto lab = make_particles_lab(test_lab_context());
     lab->setup();
     for (const std::string& a : {std::string("count=3000"), std::string("warmup=50"), std::string("renderer=gl"),
                                  "k1=" + std::to_string(k1)})
@@ -322,7 +323,7 @@ TEST_F(particles_lab, CurveScalesTheUsersK1SoTheControlStaysLive) {
 }
 
 TEST_F(particles_lab, DeclaresTheContractKeysAndTheActions) {
-  auto lab = make_particles_lab();
+  auto lab = make_particles_lab(test_lab_context());
   for (const char* key : {"dt", "restitution", "k1", "k2", "wind", "attractor", "emitter", "count", "near", "far"})
     EXPECT_NE(lab->controls().find_parameter(key), nullptr) << key;
   for (const char* action : {"pause", "step", "reset", "curve.toggle", "curve.switch"})
@@ -340,7 +341,7 @@ namespace {
 // first emission, after F frames of one step each holds the same particles, bit for bit, as the
 // command after F steps with the same curve, seed and count.
 TEST_F(particles_lab, CurveRunOfTheCommandIsTheLabsAnimation) {
-  auto lab = make_particles_lab();
+  auto lab = make_particles_lab(test_lab_context());
   lab->setup();
   for (const char* s : {"warmup=0", "count=500", "steps_per_frame=1", "k1=40"}) lab->controls().set(s);
   constexpr int kFrames = 120;

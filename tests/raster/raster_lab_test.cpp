@@ -14,6 +14,7 @@
 #include "labs/raster/raster_lab.h"
 #include "raster/scan_convert.h"
 #include "exact_coverage.h"
+#include "support/test_lab_context.h"
 
 namespace cglab {
 namespace {
@@ -54,7 +55,7 @@ void expect_shows(const Image& image, const raster::FrameBuffer& frame, int orig
 class raster_lab : public ::testing::Test {
  protected:
   gl::HeadlessContext context_{660, 500};
-  std::unique_ptr<Lab> lab_ = make_raster_lab();
+  std::unique_ptr<Lab> lab_ = make_raster_lab(test_lab_context());
   void SetUp() override { lab_->setup(); }
   void TearDown() override { lab_->teardown(); }
 };

@@ -8,6 +8,7 @@
 
 #include "gl/headless_context.h"
 #include "labs/raytrace/raytrace_lab.h"
+#include "support/test_lab_context.h"
 
 namespace cglab {
 namespace {
@@ -21,7 +22,7 @@ double readout(const std::string& status) {
 
 TEST(raytrace_lab, RateReadoutIsShownFromTheFirstFrame) {
   gl::HeadlessContext context(320, 240);
-  auto lab = make_raytrace_lab();
+  auto lab = make_raytrace_lab(test_lab_context());
   lab->setup();
   lab->controls().set("scene=spheres.scene");
   lab->controls().set("budget_ms=0");  // one whole pass per frame

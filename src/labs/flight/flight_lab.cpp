@@ -412,6 +412,6 @@ bool FlightLab::mouse(const MouseEvent& e) {
   return false;
 }
 
-std::unique_ptr<Lab> make_flight_lab() { return std::make_unique<FlightLab>(); }
+std::unique_ptr<Lab> make_flight_lab(const LabContext& /*context*/) { return std::make_unique<FlightLab>(); }
 
 }  // namespace cglab

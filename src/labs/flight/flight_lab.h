@@ -64,6 +64,6 @@ class FlightLab : public Lab {
   double drag_x_ = 0, drag_y_ = 0;
 };
 
-std::unique_ptr<Lab> make_flight_lab();
+std::unique_ptr<Lab> make_flight_lab(const LabContext& context);
 
 }  // namespace cglab

@@ -765,6 +765,6 @@ std::string ParticlesLab::status() const {
   return line;
 }
 
-std::unique_ptr<Lab> make_particles_lab() { return std::make_unique<ParticlesLab>(); }
+std::unique_ptr<Lab> make_particles_lab(const LabContext& /*context*/) { return std::make_unique<ParticlesLab>(); }
 
 }  // namespace cglab

@@ -172,6 +172,6 @@ class ParticlesLab final : public Lab {
   FrameProfile profile_;
 };
 
-std::unique_ptr<Lab> make_particles_lab();
+std::unique_ptr<Lab> make_particles_lab(const LabContext& context);
 
 }  // namespace cglab

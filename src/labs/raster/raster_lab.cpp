@@ -229,6 +229,6 @@ std::string RasterLab::status() const {
   return s;
 }
 
-std::unique_ptr<Lab> make_raster_lab() { return std::make_unique<RasterLab>(); }
+std::unique_ptr<Lab> make_raster_lab(const LabContext& /*context*/) { return std::make_unique<RasterLab>(); }
 
 }  // namespace cglab

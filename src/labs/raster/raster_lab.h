@@ -70,6 +70,6 @@ class RasterLab final : public Lab {
   int stepped_width_ = 0, stepped_height_ = 0;
 };
 
-std::unique_ptr<Lab> make_raster_lab();
+std::unique_ptr<Lab> make_raster_lab(const LabContext& context);
 
 }  // namespace cglab

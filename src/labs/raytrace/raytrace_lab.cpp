@@ -351,6 +351,6 @@ std::string RaytraceLab::status() const {
   return error_.empty() ? text : std::string(text) + " | " + error_;
 }
 
-std::unique_ptr<Lab> make_raytrace_lab() { return std::make_unique<RaytraceLab>(); }
+std::unique_ptr<Lab> make_raytrace_lab(const LabContext& /*context*/) { return std::make_unique<RaytraceLab>(); }
 
 }  // namespace cglab

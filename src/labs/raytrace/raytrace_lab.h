@@ -88,6 +88,6 @@ class RaytraceLab final : public Lab {
   double drag_x_ = 0, drag_y_ = 0;
 };
 
-std::unique_ptr<Lab> make_raytrace_lab();
+std::unique_ptr<Lab> make_raytrace_lab(const LabContext& context);
 
 }  // namespace cglab

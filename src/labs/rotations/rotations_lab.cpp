@@ -183,6 +183,6 @@ std::string RotationsLab::status() const {
   return line;
 }
 
-std::unique_ptr<Lab> make_rotations_lab() { return std::make_unique<RotationsLab>(); }
+std::unique_ptr<Lab> make_rotations_lab(const LabContext& /*context*/) { return std::make_unique<RotationsLab>(); }
 
 }  // namespace cglab

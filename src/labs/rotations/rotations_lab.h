@@ -68,6 +68,6 @@ class RotationsLab final : public Lab {
   unsigned random_batches_ = 0;  // seeds successive random-input batches differently
 };
 
-std::unique_ptr<Lab> make_rotations_lab();
+std::unique_ptr<Lab> make_rotations_lab(const LabContext& context);
 
 }  // namespace cglab

@@ -16,7 +16,7 @@
 #include "curves/curve_file.h"
 #include "particles/curve_animation.h"
 #include "gl/draw.h"
-#include "labs/orbit.h"
+#include "core/math/orbit.h"
 #include "labs/particles/color_scale.h"
 #include "labs/particles/segment_text.h"
 

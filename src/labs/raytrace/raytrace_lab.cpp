@@ -11,7 +11,7 @@
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "gl/gl.h"
-#include "labs/orbit.h"
+#include "core/math/orbit.h"
 #include "raytrace/scene_parser.h"
 #include "spd/scene_catalog.h"
 

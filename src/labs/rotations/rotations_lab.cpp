@@ -10,7 +10,7 @@
 #include "gl/gl.h"
 #include "helicopter/helicopter_model.h"
 #include "labs/model_drawing.h"
-#include "labs/orbit.h"
+#include "core/math/orbit.h"
 
 namespace cglab {
 

@@ -25,9 +25,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 # Logic libraries (no GL). Each folder owns its CMakeLists.txt.
 set(CGLAB_LOGIC_LIBRARIES core homework raster rotations helicopter flight raytrace particles curves spd)
 foreach(lib IN LISTS CGLAB_LOGIC_LIBRARIES)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${lib}/CMakeLists.txt)
-    add_subdirectory(src/${lib})
-  endif()
+  add_subdirectory(src/${lib})
 endforeach()
 # Shipped data: build/share/cglab/{assets,scenes} link to the source tree, so the build tree and an
 # installed prefix (PREFIX/bin/cglab, PREFIX/share/cglab/...) follow one rule: <exe>/../share/cglab
@@ -50,11 +48,11 @@ if(CGLAB_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(CGLAB_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(CGLAB_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
 
-if(CGLAB_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+if(CGLAB_FUZZ)
   add_subdirectory(fuzz)
 endif()

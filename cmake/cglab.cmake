@@ -20,24 +20,49 @@ function(cglab_target_options target)
   endif()
 endfunction()
 
-# cglab_library(NAME SOURCES... [DEPS ...]) — a static library under src/NAME, included as "NAME/file.h".
+# cglab_expose(TARGET SCOPE [HEADERS file...]) — gives TARGET an include folder of its own that
+# holds only its source folder (or only the listed headers of it), under its path below src/: a
+# file can then include "x/..." only from a library it links, directly or through a library that
+# links it publicly. A wrong include fails to compile (issue 15 item 5); scripts/check-layers.sh
+# adds the rules a compiler cannot see (no GL in logic libraries, link only what you include).
+function(cglab_expose target scope)
+  cmake_parse_arguments(ARG "" "" "HEADERS" ${ARGN})
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  set(root ${CMAKE_BINARY_DIR}/include/${target})
+  file(REMOVE_RECURSE ${root})
+  if(ARG_HEADERS)
+    foreach(header IN LISTS ARG_HEADERS)
+      get_filename_component(parent ${root}/${folder}/${header} DIRECTORY)
+      file(MAKE_DIRECTORY ${parent})
+      file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${header} ${root}/${folder}/${header} SYMBOLIC)
+    endforeach()
+  else()
+    get_filename_component(parent ${root}/${folder} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${root}/${folder} SYMBOLIC)
+  endif()
+  target_include_directories(${target} ${scope} ${root})
+endfunction()
+
+# cglab_library(NAME SOURCES... [DEPS ...] [HEADERS ...]) — a static library in its folder under
+# src/, included as "FOLDER/file.h"; it exposes only its own headers (all of its folder, or HEADERS).
 function(cglab_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;HEADERS" ${ARGN})
   add_library(cglab_${name} STATIC ${ARG_SOURCES})
   add_library(cglab::${name} ALIAS cglab_${name})
-  target_include_directories(cglab_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  cglab_expose(cglab_${name} PUBLIC HEADERS ${ARG_HEADERS})
   target_link_libraries(cglab_${name} PUBLIC ${ARG_DEPS})
   cglab_target_options(cglab_${name})
 endfunction()
 
 # cglab_test(NAME SOURCES... [DEPS ...]) — one GoogleTest executable registered with CTest.
 function(cglab_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     CGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGLAB_BINARY="$<TARGET_FILE_DIR:${name}>/cglab")
   cglab_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

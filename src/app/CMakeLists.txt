@@ -5,7 +5,7 @@ add_executable(cglab ${CGLAB_APP_SOURCES})
 target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)
 target_link_libraries(cglab PRIVATE cglab::homework)  # `cglab homework` (no lab front-end to bring it in)
 target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd` and the SPD rows of `cglab bench raytrace`
-target_include_directories(cglab PRIVATE ${PROJECT_SOURCE_DIR}/src)
+cglab_expose(cglab PRIVATE)  # its own app/ headers; everything else through the libraries it links
 target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)
 if(TARGET benchmark::benchmark)

@@ -16,6 +16,7 @@ int run_raster_command(std::span<const std::string> args);
 int run_homework_command(std::span<const std::string> args);
 int run_spd_command(std::span<const std::string> args);
 int run_paths_command(std::span<const std::string> args);
+int run_labs_command(std::span<const std::string> args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
@@ -32,6 +33,7 @@ const std::vector<Command>& commands() {
       {"spd", "write a Standard Procedural Databases scene in NFF: cglab spd NAME [--size N] [-o FILE.nff]", run_spd_command},
       {"homework", "the written homework's worked answers: cglab homework [--json]", run_homework_command},
       {"paths", "where cglab finds its assets and scenes: cglab paths [--json]", run_paths_command},
+      {"labs", "list the labs (name, title, one line): cglab labs [--json]", run_labs_command},
   };
   return list;
 }

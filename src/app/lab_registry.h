@@ -10,7 +10,7 @@
 namespace cglab {
 
 std::span<const LabInfo> labs();
-// nullptr if no lab has that name; throws UsageError listing the names when `required`.
+// nullptr if no lab has that name (app/lab_session.h's create_lab turns that into a usage error).
 const LabInfo* find_lab(std::string_view name);
 
 }  // namespace cglab

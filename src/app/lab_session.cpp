@@ -115,12 +115,11 @@ void apply_replay_event(const std::string& path, Controls& controls, const Repla
 
 std::unique_ptr<Lab> create_lab(const std::string& name) {
   const LabInfo* info = find_lab(name);
-  if (!info || !info->create) {
-    std::string built;
+  if (!info) {
+    std::string list;
     std::vector<std::string> names;
-    for (const auto& l : labs())
-      if (l.create) built += (built.empty() ? "" : ", ") + std::string(l.name), names.emplace_back(l.name);
-    throw UsageError("unknown lab '" + name + "'" + (info ? " (not built yet)" : did_you_mean(name, names)) + "; labs: " + (built.empty() ? "none yet" : built));
+    for (const auto& l : labs()) list += (list.empty() ? "" : ", ") + std::string(l.name), names.emplace_back(l.name);
+    throw UsageError("unknown lab '" + name + "'" + did_you_mean(name, names) + "; labs: " + list);
   }
   return info->create(app_lab_context());
 }

@@ -6,9 +6,13 @@
 #   target_sources(cglab_labs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/my_view.cpp)
 #   target_link_libraries(cglab_labs PUBLIC cglab::mylab_model)
 # scripts/check-layers.sh keeps lab_context.*, lab_model.* and every LAB/model/ folder GL-free.
-cglab_library(lab_model SOURCES lab_context.cpp DEPS cglab::core)
+cglab_library(lab_model SOURCES lab_context.cpp DEPS cglab::core HEADERS lab_context.h lab_model.h)
 cglab_library(labs SOURCES model_drawing.cpp panel.cpp DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI)
 target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)
-foreach(lab raster rotations flight raytrace particles)
-  add_subdirectory(${lab})
+# Every folder here with a CMakeLists.txt is a lab (its registration line is in app/lab_registry.cpp).
+file(GLOB CGLAB_LAB_FOLDERS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(folder IN LISTS CGLAB_LAB_FOLDERS)
+  if(EXISTS ${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
 endforeach()

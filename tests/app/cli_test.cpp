@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "core/error.h"
 #include "core/image.h"
@@ -83,8 +84,19 @@ TEST(AppCli, NoDisplayLauncherRendersAGallery) {
   auto r = run("--gallery " + dir);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
-  EXPECT_TRUE(std::filesystem::exists(dir));
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) EXPECT_EQ(entry.path().extension(), ".png");
+  // One picture per lab, each showing something (not one flat color).
+  ASSERT_TRUE(std::filesystem::is_directory(dir));
+  std::size_t pictures = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().extension(), ".png") << entry.path();
+    const Image image = read_image(entry.path().string());
+    EXPECT_GT(image.width, 0);
+    bool varies = false;
+    for (std::size_t i = 0; i < image.pixels.size() && !varies; ++i) varies = image.pixels[i] != image.pixels[i % static_cast<std::size_t>(image.channels)];
+    EXPECT_TRUE(varies) << entry.path() << " is one flat color";
+    ++pictures;
+  }
+  EXPECT_EQ(pictures, labs().size());
 }
 
 TEST(AppCli, WindowRunsUnderXvfb) {

@@ -12,7 +12,7 @@ namespace {
 const LabInfo kLabs[] = {
     {.name = "raster", .title = "Scan conversion",
      .description = "Three clicks make a smoothly colored triangle in a simulated frame buffer",
-     .create = make_raster_lab, .gallery_input = "random random random"},
+     .create = make_raster_lab, .create_model = make_raster_model, .gallery_input = "random random random"},
     {.name = "rotations", .title = "Rotations",
      .description = "Four helicopters: Euler angles, local matrix, world matrix, quaternion",
      .create = make_rotations_lab, .gallery_input = "+X +Y +Y -Z"},

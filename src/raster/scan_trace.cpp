@@ -70,4 +70,19 @@ std::vector<ScanLineValues> trace_scan_lines(int width, int height, const Vertex
   return lines;
 }
 
+void write_json(JsonWriter& json, const ScanLineValues& line) {
+  json.begin_object()
+      .key("y").value(line.y)
+      .key("edge_left").value(edge_name(line.edge_left))
+      .key("xL").value(line.x_left)
+      .key("xR").value(line.x_right)
+      .key("first").value(line.first)
+      .key("last").value(line.last)
+      .key("color_L").value(line.color_left)
+      .key("color_R").value(line.color_right)
+      .key("delta").value(line.delta)
+      .key("start").value(line.start)
+      .end_object();
+}
+
 }  // namespace cglab::raster

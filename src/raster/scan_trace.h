@@ -19,6 +19,7 @@
 
 #include <vector>
 
+#include "core/json.h"
 #include "core/math/vec.h"
 #include "raster/scan_convert.h"
 
@@ -40,5 +41,9 @@ struct ScanLineValues {
 // Scan-converts the triangle into a black width × height frame buffer and returns the values of
 // every scan line the algorithm visits inside it, bottom to top. Throws like scan_convert_triangle.
 std::vector<ScanLineValues> trace_scan_lines(int width, int height, const Vertex& a, const Vertex& b, const Vertex& c);
+
+// One line as the contract's object {"y", "edge_left", "xL", "xR", "first", "last", "color_L",
+// "color_R", "delta", "start"} (`cglab raster trace`, and the raster lab's dump in step mode).
+void write_json(JsonWriter& json, const ScanLineValues& line);
 
 }  // namespace cglab::raster

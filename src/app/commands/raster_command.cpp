@@ -67,20 +67,8 @@ std::vector<raster::Triangle> parse_triangles(const ArgParser& parser) {
 void print_trace(int width, int height, const raster::Triangle& triangle) {
   JsonWriter json;
   json.begin_object().key("lines").begin_array();
-  for (const raster::ScanLineValues& line : raster::trace_scan_lines(width, height, triangle[0], triangle[1], triangle[2])) {
-    json.begin_object()
-        .key("y").value(line.y)
-        .key("edge_left").value(raster::edge_name(line.edge_left))
-        .key("xL").value(line.x_left)
-        .key("xR").value(line.x_right)
-        .key("first").value(line.first)
-        .key("last").value(line.last)
-        .key("color_L").value(line.color_left)
-        .key("color_R").value(line.color_right)
-        .key("delta").value(line.delta)
-        .key("start").value(line.start)
-        .end_object();
-  }
+  for (const raster::ScanLineValues& line : raster::trace_scan_lines(width, height, triangle[0], triangle[1], triangle[2]))
+    raster::write_json(json, line);
   json.end_array().end_object();
   std::printf("%s\n", json.str().c_str());
 }

@@ -1,31 +1,32 @@
-// RasterLab::panel(): the numbers behind the overlay — the last triangle's vertices in y order,
+// RasterView::panel(): the numbers behind the overlay — the last triangle's vertices in y order,
 // which side L02 is on, and every visible scan line's xL, xR and span, so a student can check the
 // ⌈xL⌉ … ⌊xR⌋ rule line by line; in step mode, the current step's running values.
 #include <imgui.h>
 
-#include "labs/raster/raster_lab.h"
+#include "labs/raster/raster_view.h"
 
 namespace cglab {
 
-void RasterLab::step_panel() const {
+void RasterView::step_panel() const {
   ImGui::Separator();
-  if (!steps_) {
+  const auto& steps = model_.steps();
+  if (!steps) {
     ImGui::TextDisabled("Step mode: draw a triangle first.");
     return;
   }
-  ImGui::Text("Step %zu of %zu", steps_done_, steps_->steps().size());
+  ImGui::Text("Step %zu of %zu", model_.steps_done(), steps->steps().size());
   ImGui::TextDisabled("Right/Left: a step, Up/Down: a scan line");
-  const raster::ScanSteps::Step* current = current_step();
+  const raster::ScanSteps::Step* current = model_.current_step();
   if (!current) {
     ImGui::TextDisabled("Nothing drawn yet: the next step is the first scan line.");
     return;
   }
-  const raster::ScanLineValues& line = steps_->lines()[current->line];
+  const raster::ScanLineValues& line = steps->lines()[current->line];
   const char* left = raster::edge_name(line.edge_left);
   const char* right = raster::edge_name(line.edge_right);
   ImGui::Text("Scan line y = %d: left %s, right %s", line.y, left, right);
   if (current->line > 0) {
-    const raster::ScanLineValues& below = steps_->lines()[current->line - 1];
+    const raster::ScanLineValues& below = steps->lines()[current->line - 1];
     if (below.edge_left != line.edge_left || below.edge_right != line.edge_right)
       ImGui::TextColored(ImVec4(1.f, 0.9f, 0.2f, 1.f), "y = y1: L01 ends here, L12 begins.");
   }
@@ -38,22 +39,23 @@ void RasterLab::step_panel() const {
   ImGui::Text("  = %.4f %.4f %.4f", line.start.x, line.start.y, line.start.z);
   if (current->x != raster::ScanSteps::kLineStart) {
     const Vec3d c = raster::ScanSteps::color_at(line, current->x);
-    const raster::Rgb8 p = steps_->after().pixel(current->x, line.y);
+    const raster::Rgb8 p = steps->after().pixel(current->x, line.y);
     ImGui::Text("pixel (%d, %d): R G B = %.3f %.3f %.3f", current->x, line.y, c.x, c.y, c.z);
     ImGui::Text("  stored %d %d %d", p[0], p[1], p[2]);
   }
 }
 
-void RasterLab::panel() {
+void RasterView::panel() {
   ImGui::TextWrapped("Click three times in the frame buffer: each click is a vertex (colors above, in click order). "
                      "Right click: undo.");
-  if (step_mode_) step_panel();
-  const auto& trace = canvas_.last_trace();
-  if (!trace || canvas_.triangles().empty()) {
+  if (model_.step_mode()) step_panel();
+  const raster::Canvas& canvas = model_.canvas();
+  const auto& trace = canvas.last_trace();
+  if (!trace || canvas.triangles().empty()) {
     ImGui::TextDisabled("No triangle yet.");
     return;
   }
-  const raster::Triangle& t = canvas_.triangles().back();
+  const raster::Triangle& t = canvas.triangles().back();
   ImGui::Separator();
   ImGui::Text("Last triangle, sorted by y:");
   for (int k = 0; k < 3; ++k) {

@@ -1,4 +1,4 @@
-// RasterLab's teaching overlay, drawn with GL lines over the frame buffer (it is annotation, not
+// RasterView's teaching overlay, drawn with GL lines over the frame buffer (it is annotation, not
 // triangle drawing; off by default, key `o`, issue 17): the frame-buffer border and, for the last triangle, its
 // edges — L02 orange, L01 and L12 blue — and on every visible scan line the exact intersections
 // xL and xR (ticks in their edge's color), the line between them, and the outline of the span of
@@ -9,7 +9,7 @@
 
 #include "gl/draw.h"
 #include "gl/gl.h"
-#include "labs/raster/raster_lab.h"
+#include "labs/raster/raster_view.h"
 
 namespace cglab {
 
@@ -22,8 +22,11 @@ void color(const float (&rgb)[3], float alpha) { glColor4f(rgb[0], rgb[1], rgb[2
 
 }  // namespace
 
-void RasterLab::draw_overlay(const Placement& where, int window_width, int window_height) const {
+void RasterView::draw_overlay(const Placement& where, int window_width, int window_height) const {
   gl::DebugGroup group("overlay");
+  const raster::Canvas& canvas = model_.canvas();
+  const bool overlay = model_.overlay();
+  const int width = model_.width();
   const gl::PixelProjection pixels(window_width, window_height);
   glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_LINE_BIT | GL_CURRENT_BIT);
   glDisable(GL_DEPTH_TEST);
@@ -37,9 +40,9 @@ void RasterLab::draw_overlay(const Placement& where, int window_width, int windo
 
   // The frame buffer's border through the centers of the window pixels just outside it, so that
   // it never covers a frame-buffer pixel.
-  if (overlay_) {
+  if (overlay) {
     const double left = where.origin_x - 0.5, bottom = where.origin_y - 0.5;
-    const double right = where.origin_x + width_ * where.zoom + 0.5, top = where.origin_y + height_ * where.zoom + 0.5;
+    const double right = where.origin_x + width * where.zoom + 0.5, top = where.origin_y + model_.height() * where.zoom + 0.5;
     glBegin(GL_LINE_LOOP);
     glColor4f(0.55f, 0.57f, 0.6f, 1.f);
     glVertex2d(left, bottom);
@@ -52,20 +55,21 @@ void RasterLab::draw_overlay(const Placement& where, int window_width, int windo
   const double arm = std::max(0.6, 4.0 / where.zoom);
   glBegin(GL_LINES);  // pending clicks: crosses
   glColor4f(1.f, 1.f, 0.3f, 1.f);
-  for (const raster::Vertex& v : canvas_.pending()) {
+  for (const raster::Vertex& v : canvas.pending()) {
     point(v.x - arm, v.y), point(v.x + arm, v.y);
     point(v.x, v.y - arm), point(v.x, v.y + arm);
   }
   glEnd();
 
-  const auto& trace = canvas_.last_trace();
-  if (overlay_ && trace && !canvas_.triangles().empty()) {
-    const raster::Triangle& t = canvas_.triangles().back();
+  const auto& trace = canvas.last_trace();
+  if (overlay && trace && !canvas.triangles().empty()) {
+    const raster::Triangle& t = canvas.triangles().back();
     const raster::Vertex &v0 = t[std::size_t(trace->order[0])], &v1 = t[std::size_t(trace->order[1])],
                          &v2 = t[std::size_t(trace->order[2])];
-    // Step mode: the lines up to the current step's (steps_ lists the same lines as the trace).
-    const raster::ScanSteps::Step* current = current_step();
-    const std::size_t lines_shown = !steps_ ? trace->lines.size() : current ? current->line + 1 : 0;
+    // Step mode: the lines up to the current step's (the steps list the same lines as the trace).
+    const raster::ScanSteps::Step* current = model_.current_step();
+    const auto& steps = model_.steps();
+    const std::size_t lines_shown = !steps ? trace->lines.size() : current ? current->line + 1 : 0;
     // Per scan line details only where pixels are large enough to tell them apart.
     if (where.zoom >= 4) {
       glBegin(GL_LINES);
@@ -78,22 +82,22 @@ void RasterLab::draw_overlay(const Placement& where, int window_width, int windo
           point(l, b), point(r, b), point(r, b), point(r, top), point(r, top), point(l, top), point(l, top), point(l, b);
         }
         glColor4f(1.f, 1.f, 1.f, 0.8f);  // the scan line between its two intersections
-        point(std::max(line.x_left, -1.0), y), point(std::min(line.x_right, double(width_)), y);
+        point(std::max(line.x_left, -1.0), y), point(std::min(line.x_right, double(width)), y);
         const double tick = 0.3;
         color(trace->long_edge_left ? kLongEdge : kShortEdges, 1.f);
         if (line.x_left >= -0.5) point(line.x_left, y - tick), point(line.x_left, y + tick);
         color(trace->long_edge_left ? kShortEdges : kLongEdge, 1.f);
-        if (line.x_right <= width_ - 0.5) point(line.x_right, y - tick), point(line.x_right, y + tick);
+        if (line.x_right <= width - 0.5) point(line.x_right, y - tick), point(line.x_right, y + tick);
       }
       glEnd();
     }
     if (current) {  // the current line, and the current pixel
-      const double y = steps_->lines()[current->line].y;
+      const double y = steps->lines()[current->line].y;
       glLineWidth(2.f);
       glBegin(GL_LINES);
       glColor4f(1.f, 0.9f, 0.2f, 0.9f);
       const double l = current->x == raster::ScanSteps::kLineStart ? -0.5 : current->x - 0.5;
-      const double r = current->x == raster::ScanSteps::kLineStart ? width_ - 0.5 : current->x + 0.5;
+      const double r = current->x == raster::ScanSteps::kLineStart ? width - 0.5 : current->x + 0.5;
       point(l, y - 0.5), point(r, y - 0.5), point(r, y - 0.5), point(r, y + 0.5);
       point(r, y + 0.5), point(l, y + 0.5), point(l, y + 0.5), point(l, y - 0.5);
       glEnd();

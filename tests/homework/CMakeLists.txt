@@ -1,8 +1,9 @@
 # homework/ tests against hand-derived answers: the Solution, its JSON and text (homework_tests),
 # and the real `cglab homework` program (homework_cli_tests, which needs bin/cglab built).
+find_package(glm REQUIRED)  # GLM's lookAt: the figure test's oracle for the view
 cglab_test(homework_tests
-  SOURCES homework_test.cpp homework_expected.cpp
-  DEPS cglab::homework)
+  SOURCES homework_test.cpp homework_expected.cpp homework_figure_test.cpp
+  DEPS cglab::homework glm::glm)
 cglab_test(homework_cli_tests
   SOURCES homework_cli_test.cpp homework_expected.cpp
   DEPS cglab::homework)

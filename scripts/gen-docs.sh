@@ -25,7 +25,9 @@ for f in "$tmp"/*.png; do
   if command -v convert >/dev/null; then convert "$f" -resize 640x360 "docs/screenshots/$(basename "$f")"; else cp "$f" docs/screenshots/; fi
 done
 rm -rf "$tmp"
-# The raster lab's step mode (issue 18), part way through a triangle, with its panel.
-"$bin" shot raster --panel --size 1280x720 --input "click:6,4 click:72,18 click:28,54 $(printf 'step.line+ %.0s' {1..15})step.pixel+ step.pixel+" \
+# The raster lab's step mode (issue 18), part way through a triangle, on the pixel grid, with its panel.
+"$bin" shot raster --panel --size 1280x720 --input "click:6,4 click:72,18 click:28,54 overlay $(printf 'step.line+ %.0s' {1..15})step.pixel+ step.pixel+" \
   -o docs/screenshots/raster-step.png
+# The written homework's figure (issue 18 item 5), drawn without GL.
+"$bin" homework --figure docs/screenshots/homework.png -q
 echo "wrote docs/controls.md and docs/screenshots/"

@@ -258,6 +258,27 @@ TEST_F(raster_lab, ActionsClearUndoRandomZoomAndResize) {
   EXPECT_THROW(controls.invoke("click:1,x"), Error);
 }
 
+// Step mode with the overlay (issue 18: stepping "on a pixel grid"): faint lines on the pixel
+// boundaries over black pixels far from the triangle; without step mode those pixels stay black.
+TEST_F(raster_lab, StepModeOverlayDrawsThePixelGrid) {
+  Controls& controls = lab_->controls();
+  controls.set("width=20");
+  controls.set("height=10");
+  controls.set("zoom=8");
+  controls.invoke_all("overlay click:1,1 click:5,1 click:1,4");
+  // 160 × 80 at (250, 210); frame-buffer pixel (15, 7) is black, its left boundary at window x 250 + 15·8.
+  const auto column_lit = [&](const Image& image, int window_x) {
+    int lit = 0;
+    for (int y = 210 + 7 * 8 + 1; y < 210 + 8 * 8 - 1; ++y) lit += window_pixel(image, window_x, y) != raster::Rgb8{0, 0, 0};
+    return lit;
+  };
+  EXPECT_EQ(column_lit(render(*lab_, 660, 500), 250 + 15 * 8), 0);
+  controls.invoke("step");
+  const Image stepping = render(*lab_, 660, 500);
+  EXPECT_GT(column_lit(stepping, 250 + 15 * 8) + column_lit(stepping, 250 + 15 * 8 - 1), 4);
+  EXPECT_EQ(column_lit(stepping, 250 + 15 * 8 + 4), 0);  // the middle of the pixel stays black
+}
+
 void GLAPIENTRY collect_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length, const GLchar* message, const void* user) {
   if (type == GL_DEBUG_TYPE_PUSH_GROUP)
     static_cast<std::vector<std::string>*>(const_cast<void*>(user))->emplace_back(message, std::size_t(length));

@@ -2,8 +2,8 @@
 // triangle drawing; off by default, key `o`, issue 17): the frame-buffer border and, for the last triangle, its
 // edges — L02 orange, L01 and L12 blue — and on every visible scan line the exact intersections
 // xL and xR (ticks in their edge's color), the line between them, and the outline of the span of
-// pixels ⌈xL⌉ … ⌊xR⌋ that was set. In step mode only the lines reached so far, the current line
-// and pixel outlined in yellow. The crosses of pending clicks are input feedback, not overlay:
+// pixels ⌈xL⌉ … ⌊xR⌋ that was set. In step mode the pixel grid, only the lines reached so far,
+// and the current line and pixel outlined in yellow. The crosses of pending clicks are input feedback, not overlay:
 // they show with the overlay off too, and only until the third click makes the triangle.
 #include <algorithm>
 
@@ -49,6 +49,16 @@ void RasterView::draw_overlay(const Placement& where, int window_width, int wind
     glVertex2d(right, bottom);
     glVertex2d(right, top);
     glVertex2d(left, top);
+    glEnd();
+  }
+
+  // Step mode: the pixel grid, so that a step's pixel and a span's ⌈xL⌉ … ⌊xR⌋ can be counted.
+  if (overlay && model_.steps() && where.zoom >= 4) {
+    const int height = model_.height();
+    glBegin(GL_LINES);
+    glColor4f(1.f, 1.f, 1.f, 0.1f);
+    for (int x = 0; x <= width; ++x) point(x - 0.5, -0.5), point(x - 0.5, height - 0.5);
+    for (int y = 0; y <= height; ++y) point(-0.5, y - 0.5), point(width - 0.5, y - 0.5);
     glEnd();
   }
 

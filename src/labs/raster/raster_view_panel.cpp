@@ -15,7 +15,14 @@ void RasterView::step_panel() const {
     return;
   }
   ImGui::Text("Step %zu of %zu", model_.steps_done(), steps->steps().size());
-  ImGui::TextDisabled("Right/Left: a step, Up/Down: a scan line");
+  ImGui::TextDisabled("Right/Left: a step, Up/Down: a line, Home/End");
+  if (!model_.overlay()) ImGui::TextDisabled("o: show the step on the pixel grid");
+  // Which edge is tracked where: L02 on every line, L01 below y1, L12 from y1 on.
+  if (const auto& trace = model_.canvas().last_trace(); trace && !model_.canvas().triangles().empty()) {
+    const raster::Triangle& t = model_.canvas().triangles().back();
+    const int y0 = t[std::size_t(trace->order[0])].y, y1 = t[std::size_t(trace->order[1])].y, y2 = t[std::size_t(trace->order[2])].y;
+    ImGui::Text("L02 on y = %d..%d; L01 on %d..%d, L12 on %d..%d", y0, y2, y0, y1 - 1, y1, y2);
+  }
   const raster::ScanSteps::Step* current = model_.current_step();
   if (!current) {
     ImGui::TextDisabled("Nothing drawn yet: the next step is the first scan line.");

@@ -1,6 +1,6 @@
 # Tests of src/raster (scan conversion), the raster lab and `cglab raster render` / `bench raster`.
 cglab_test(raster_tests
-  SOURCES scan_convert_ascii_test.cpp scan_convert_random_test.cpp scan_convert_reference_test.cpp scan_steps_test.cpp span_fill_test.cpp
+  SOURCES scan_convert_ascii_test.cpp scan_convert_random_test.cpp scan_convert_reference_test.cpp scan_steps_test.cpp sketch_test.cpp span_fill_test.cpp
   DEPS cglab::raster)
 cglab_test(raster_cli_tests SOURCES raster_cli_test.cpp raster_trace_test.cpp DEPS cglab::raster)
 add_dependencies(raster_cli_tests cglab)

@@ -24,8 +24,9 @@ int run_homework_command(std::span<const std::string> args) {
                    "2. the translation T: the triangle before (gray), the arrow -P1 from P1 to the origin (yellow),\n"
                    "the translated triangle; 3. the rotation R: the translated triangle (gray), the turn about y\n"
                    "laying P0' on the +z axis (cyan arc), the rotated triangle. The triangle of each step is orange,\n"
-                   "its normal a magenta arrow from its centroid; the axes x red, y green, z blue (negative halves\n"
-                   "dashed). Drawn without GL, with the scan converter of Assignment 1.");
+                   "its normal a magenta arrow from its centroid (in panel 1 the other candidate, vB x vA, dark and\n"
+                   "dashed, behind the triangle); the digits 0 1 2 number the corners P0 P1 P2; the axes x red, y green,\n"
+                   "z blue (negative halves dashed). Drawn without GL, with the scan converter of Assignment 1.");
   parser.flag("--json", "print one JSON object (keys as CONTRACTS.md lists them) instead of the worked text")
       .flag("--questions", "print the questions only, without the answers (for instructors)")
       .option("--figure", "OUT.png", "draw the figure into a PNG (written atomically) instead of printing")

@@ -21,7 +21,7 @@ const LabInfo kLabs[] = {
      .create = make_flight_lab},
     {.name = "raytrace", .title = "Ray casting",
      .description = "Whitted ray tracing of scene files and SPD scenes, BVH, threads",
-     .create = make_raytrace_lab},
+     .create = make_raytrace_lab, .create_model = make_raytrace_model},
     {.name = "particles", .title = "Particles and curves",
      .description = "Emitter, attractor, bouncing obstacles, Bezier animation",
      .create = make_particles_lab, .gallery_frames = 240},

@@ -22,7 +22,10 @@ double readout(const std::string& status) {
 
 TEST(raytrace_lab, RateReadoutIsShownFromTheFirstFrame) {
   gl::HeadlessContext context(320, 240);
-  auto lab = make_raytrace_lab(test_lab_context());
+  // The readout divides by tracing time on the context's clock: this test needs one that moves.
+  LabContext lab_context = test_lab_context();
+  lab_context.now = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  auto lab = make_raytrace_lab(lab_context);
   lab->setup();
   lab->controls().set("scene=spheres.scene");
   lab->controls().set("budget_ms=0");  // one whole pass per frame

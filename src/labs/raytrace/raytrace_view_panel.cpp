@@ -1,25 +1,32 @@
-// RaytraceLab::panel(): the scene's lights and materials, editable (each change re-renders), and
-// what the renderer knows about the scene (objects, BVH, rays so far).
+// RaytraceView::panel(): the scene's lights and materials, editable (each change re-renders), what
+// the renderer knows about the scene (objects, BVH, rays so far), then the pixel inspector.
 #include <imgui.h>
 
-#include "labs/raytrace/raytrace_lab.h"
+#include "labs/raytrace/raytrace_view.h"
 
 namespace cglab {
 
-void RaytraceLab::panel() {
-  if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", error_.c_str());
-  if (!scene_) return;
-  const auto& bvh = accel_->bvh();
-  ImGui::Text("%u objects, %zu primitives; BVH %zu nodes, depth %d", scene_->object_count, accel_->primitive_count(), bvh.nodes.size(), bvh.depth);
-  ImGui::Text("rays so far: %llu eye, %llu reflect, %llu refract, %llu shadow", static_cast<unsigned long long>(total_stats_.eye_rays),
-              static_cast<unsigned long long>(total_stats_.reflect_rays), static_cast<unsigned long long>(total_stats_.refract_rays),
-              static_cast<unsigned long long>(total_stats_.shadow_rays));
+void RaytraceView::panel() {
+  if (!model_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", model_.error().c_str());
+  if (!model_.scene()) return;
+  panel_inspector();
+  panel_scene_editor();
+}
+
+void RaytraceView::panel_scene_editor() {
+  raytrace::Scene& scene = *model_.scene();
+  const auto& bvh = model_.accelerator()->bvh();
+  const raytrace::RayStats& stats = model_.total_stats();
+  ImGui::Text("%u objects, %zu primitives; BVH %zu nodes, depth %d", scene.object_count, model_.accelerator()->primitive_count(), bvh.nodes.size(), bvh.depth);
+  ImGui::Text("rays so far: %llu eye, %llu reflect, %llu refract, %llu shadow", static_cast<unsigned long long>(stats.eye_rays),
+              static_cast<unsigned long long>(stats.reflect_rays), static_cast<unsigned long long>(stats.refract_rays),
+              static_cast<unsigned long long>(stats.shadow_rays));
   bool changed = false;
   if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
-    float ambient[3] = {static_cast<float>(scene_->ambient.x), static_cast<float>(scene_->ambient.y), static_cast<float>(scene_->ambient.z)};
-    if (ImGui::ColorEdit3("ambient Ia", ambient)) scene_->ambient = Vec3d(Vec3f(ambient[0], ambient[1], ambient[2])), changed = true;
-    for (std::size_t i = 0; i < scene_->lights.size(); ++i) {
-      auto& l = scene_->lights[i];
+    float ambient[3] = {static_cast<float>(scene.ambient.x), static_cast<float>(scene.ambient.y), static_cast<float>(scene.ambient.z)};
+    if (ImGui::ColorEdit3("ambient Ia", ambient)) scene.ambient = Vec3d(Vec3f(ambient[0], ambient[1], ambient[2])), changed = true;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+      auto& l = scene.lights[i];
       ImGui::PushID(static_cast<int>(i));
       float p[3] = {static_cast<float>(l.position.x), static_cast<float>(l.position.y), static_cast<float>(l.position.z)};
       float c[3] = {static_cast<float>(l.intensity.x), static_cast<float>(l.intensity.y), static_cast<float>(l.intensity.z)};
@@ -30,8 +37,8 @@ void RaytraceLab::panel() {
     }
   }
   if (ImGui::CollapsingHeader("Materials")) {
-    for (std::size_t i = 0; i < scene_->materials.size(); ++i) {
-      auto& m = scene_->materials[i];
+    for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+      auto& m = scene.materials[i];
       ImGui::PushID(1000 + static_cast<int>(i));
       if (ImGui::TreeNode(m.name.c_str())) {
         auto color = [&](const char* label, Vec3d& v) {
@@ -54,7 +61,7 @@ void RaytraceLab::panel() {
       ImGui::PopID();
     }
   }
-  if (changed) restart();
+  if (changed) model_.scene_edited();
 }
 
 }  // namespace cglab

@@ -1,0 +1,225 @@
+// See raytrace_model.h. The controls, scene discovery and loading, the orbit, the scheduling of
+// the progressive render per update, the readout and the dump.
+#include "labs/raytrace/model/raytrace_model.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/math/orbit.h"
+#include "core/text_input.h"
+#include "raytrace/renderer.h"
+#include "raytrace/scene_parser.h"
+
+namespace cglab {
+
+namespace fs = std::filesystem;
+using namespace raytrace;
+
+namespace {
+
+constexpr double kOrbitStep = 10;          // degrees per orbit action
+constexpr double kMaxElevation = 85;       // degrees: the camera.elevation range
+constexpr double kMinDistance = 0.05, kMaxDistance = 20;
+
+}  // namespace
+
+RaytraceModel::RaytraceModel(LabContext context) : LabModel(std::move(context)) {
+  scenes_ = spd::scene_catalog(context_.paths.scene_dirs);
+  for (const auto& entry : scenes_) scene_names_.push_back(entry.name);
+  if (scene_names_.empty()) scene_names_.push_back("(no scenes found)");
+  for (std::size_t i = 0; i < scene_names_.size(); ++i)
+    if (scene_names_[i] == "spheres.scene") scene_index_ = static_cast<int>(i);
+  declare_controls();
+  load_selected();
+}
+
+void RaytraceModel::declare_controls() {
+  controls_.choice("scene", &scene_index_, scene_names_, "scene: the files in the scene folders (`cglab paths` lists them), then the SPD scenes, generated on first use").changed([this] { load_selected(); });
+  controls_.choice("view", &view_, {"color", "ids", "normals", "depth"}, "what the image shows").changed([this] { image_dirty_ = true; });
+  auto orbit = [this] { restart(); };
+  controls_.number("camera.azimuth", &azimuth_, -180, 180, "orbit about the up vector through the look-at point (degrees)").changed(orbit);
+  controls_.number("camera.elevation", &elevation_, -kMaxElevation, kMaxElevation, "orbit up/down (degrees)").changed(orbit);
+  controls_.number("camera.distance", &distance_scale_, kMinDistance, kMaxDistance, "eye distance relative to the file's").with_log_scale().changed(orbit);
+  controls_.integer("passes", &max_passes_, 1, 1024, "refinement passes: the first casts one ray per pixel center, each further one 4 stratified samples (cglab shot: the first pass, complete)");
+  controls_.integer("threads", &threads_, 0, 256, "render threads (0: all cores)");
+  controls_.number("budget_ms", &budget_ms_, 0, 1000, "render time per frame in ms (0: a whole pass per frame; cglab shot ignores it)");
+  controls_.integer("scale", &scale_percent_, 5, 200, "render size in percent of the scene's image size").changed([this] { restart(); });
+  controls_.boolean("bvh", &bvh_overlay_, "draw the top levels of the BVH over the image");
+  controls_.integer("bvh.levels", &bvh_levels_, 1, 16, "BVH levels drawn by the overlay");
+  controls_.boolean("inspector", &inspector_on_, "pixel inspector: a click shows the pixel's ray tree and its illumination terms (dragging orbits when off)").changed([this] {
+    if (!inspector_on_) inspector_.clear();
+  });
+
+  controls_.action("reload", "r", "read the scene file again", [this] { load_selected(); });
+  auto step_scene = [this](int d) {
+    const int n = static_cast<int>(scene_names_.size());
+    controls_.set("scene", std::to_string(((scene_index_ + d) % n + n) % n));
+  };
+  controls_.action("next-scene", "n", "the next scene file", [step_scene] { step_scene(1); });
+  controls_.action("prev-scene", "p", "the previous scene file", [step_scene] { step_scene(-1); });
+  auto nudge = [this](const char* key, double value) { controls_.set(key, format_number(value)); };
+  controls_.action("orbit-left", "Left", "orbit 10 degrees left", [this, nudge] { nudge("camera.azimuth", std::max(-180.0, azimuth_ - kOrbitStep)); });
+  controls_.action("orbit-right", "Right", "orbit 10 degrees right", [this, nudge] { nudge("camera.azimuth", std::min(180.0, azimuth_ + kOrbitStep)); });
+  controls_.action("orbit-up", "Up", "orbit 10 degrees up", [this, nudge] { nudge("camera.elevation", std::min(kMaxElevation, elevation_ + kOrbitStep)); });
+  controls_.action("orbit-down", "Down", "orbit 10 degrees down", [this, nudge] { nudge("camera.elevation", std::max(-kMaxElevation, elevation_ - kOrbitStep)); });
+  controls_.action("zoom-in", "+", "move the eye 20% closer", [this, nudge] { nudge("camera.distance", std::max(kMinDistance, distance_scale_ / 1.25)); });
+  controls_.action("zoom-out", "-", "move the eye 25% farther", [this, nudge] { nudge("camera.distance", std::min(kMaxDistance, distance_scale_ * 1.25)); });
+  controls_.action("reset-camera", "Home", "the scene file's own camera", [this] {
+    azimuth_ = elevation_ = 0;
+    distance_scale_ = 1;
+    restart();
+  });
+  controls_.action("next-view", "v", "cycle color / ids / normals / depth", [this] { controls_.set("view", std::to_string((view_ + 1) % 4)); });
+  controls_.action("toggle-bvh", "b", "BVH overlay on/off", [this] { bvh_overlay_ = !bvh_overlay_; });
+  controls_.action("toggle-inspector", "i", "pixel inspector on/off (then click a pixel)", [this] { controls_.set("inspector", inspector_on_ ? "off" : "on"); });
+  controls_.action_with_argument("inspect", "I,J", "inspect pixel (I, J) of the image (I from the left, J from the bottom), as `cglab raytrace explain --pixel I,J`",
+                                 [this](std::string_view argument) {
+                                   const auto fields = split_tokens(argument, ',');
+                                   const auto i = fields.size() == 2 ? parse_integer(fields[0], 0, 1 << 20) : std::nullopt;
+                                   const auto j = fields.size() == 2 ? parse_integer(fields[1], 0, 1 << 20) : std::nullopt;
+                                   if (!i || !j) throw Error("inspect expects two comma-separated integers I,J (0 or more), found '" + std::string(argument) + "'");
+                                   inspect_pixel(static_cast<int>(*i), static_cast<int>(*j));
+                                 });
+  controls_.mouse("left-drag", "orbit the eye about the look-at point (re-renders progressively); with the inspector on, a click picks the pixel to explain");
+  controls_.mouse("wheel", "move the eye closer or farther");
+}
+
+void RaytraceModel::load_selected() {
+  if (scenes_.empty()) {
+    error_ = "no scenes found";
+    return;
+  }
+  const spd::SceneEntry& entry = scenes_[static_cast<std::size_t>(std::clamp(scene_index_, 0, static_cast<int>(scenes_.size()) - 1))];
+  fs::path file;
+  try {
+    file = spd::scene_file(entry, context_.paths.spd_cache_dir);
+    auto scene = std::make_unique<Scene>(load_scene(file.string()));
+    auto accel = std::make_unique<Accelerator>(*scene);
+    accel_ = std::move(accel);  // the old accelerator refers to the old scene: replace it first
+    scene_ = std::move(scene);
+    file_camera_ = scene_->camera;
+    error_.clear();
+  } catch (const Error& e) {
+    error_ = e.what();  // keep showing the previous scene
+  }
+  loaded_file_ = file;
+  std::error_code ec;
+  loaded_time_ = fs::last_write_time(file, ec);
+  restart();
+}
+
+void RaytraceModel::apply_orbit() {
+  const Camera& f = file_camera_;
+  Camera c = f;
+  // Unorbited, the eye is the file's bit for bit: the lab's pixels and explanations are then the
+  // command line's exactly (`raytrace render`, `raytrace explain`).
+  if (azimuth_ != 0 || elevation_ != 0 || distance_scale_ != 1)
+    c.eye = orbit_eye(f.center, f.up, f.eye - f.center, azimuth_, elevation_, distance_scale_, kMaxElevation);
+  c.width = std::max(2, f.width * scale_percent_ / 100);
+  c.height = std::max(2, f.height * scale_percent_ / 100);
+  scene_->camera = c;
+}
+
+void RaytraceModel::restart() {
+  if (!scene_) return;
+  apply_orbit();
+  render_.restart(scene_->camera.width, scene_->camera.height);
+  image_dirty_ = true;
+  inspector_.refresh(*scene_, *accel_);
+}
+
+void RaytraceModel::update(double dt) {
+  reload_check_ += dt;
+  if (reload_check_ >= 0.5 && !loaded_file_.empty()) {
+    reload_check_ = 0;
+    std::error_code ec;
+    const auto t = fs::last_write_time(loaded_file_, ec);
+    if (!ec && t != loaded_time_) load_selected();
+  }
+  if (!scene_ || render_.done()) {
+    measure_rate(dt, 0, 0);
+    return;
+  }
+  const double start = context_.seconds();
+  ProgressiveRender::Budget budget;
+  budget.passes = passes();
+  budget.threads = resolve_threads(threads_);
+  budget.seconds = offline_ ? 0.0 : budget_ms_ / 1000.0;  // 0: until the pass is complete
+  budget.clock = [this] { return context_.seconds(); };
+  const RayStats stats = render_.advance(Tracer(*scene_, *accel_), RayCamera(scene_->camera), budget);
+  total_stats_ += stats;
+  image_dirty_ = true;
+  measure_rate(dt, context_.seconds() - start, stats.total());
+}
+
+void RaytraceModel::measure_rate(double dt, double spent, std::uint64_t rays) {
+  // The readout is the tracer's speed: rays per second spent tracing (not per frame, which also
+  // draws), averaged over about a second of frames, and shown from the first frame on.
+  window_rays_ += rays;
+  window_seconds_ += std::max(dt, spent);
+  if (window_rays_ > 0) window_trace_seconds_ += spent;
+  if (window_trace_seconds_ > 0 && (window_seconds_ >= 1.0 || mrays_per_second_ == 0))
+    mrays_per_second_ = static_cast<double>(window_rays_) / window_trace_seconds_ / 1e6;
+  if (window_seconds_ >= 1.0) {
+    window_seconds_ = window_trace_seconds_ = 0;
+    window_rays_ = 0;
+  }
+}
+
+const std::vector<std::uint8_t>& RaytraceModel::image() {
+  if (image_dirty_) {
+    image_ = raytrace_image(render_.frame(), static_cast<RaytraceImageView>(view_));
+    image_dirty_ = false;
+  }
+  return image_;
+}
+
+void RaytraceModel::orbit_by_drag(double dx, double dy) {
+  double azimuth = azimuth_, elevation = elevation_;
+  cglab::orbit_by_drag(azimuth, elevation, dx, dy, kMaxElevation);
+  controls_.set("camera.azimuth", format_number(azimuth));
+  controls_.set("camera.elevation", format_number(elevation));
+}
+
+void RaytraceModel::zoom_by_scroll(double notches) {
+  controls_.set("camera.distance", format_number(cglab::zoom_by_scroll(distance_scale_, notches, kMinDistance, kMaxDistance)));
+}
+
+void RaytraceModel::inspect_pixel(int i, int j) {
+  if (!scene_) throw Error("inspect: no scene loaded");
+  inspector_.pick(*scene_, *accel_, i, j);
+  inspector_on_ = true;
+}
+
+std::vector<RaySegment> RaytraceModel::inspected_segments() const {
+  if (!inspected() || !scene_) return {};
+  const Camera& c = scene_->camera;
+  return ray_tree_segments(inspected()->samples.front(), 100 * length(c.eye - c.center));
+}
+
+std::string RaytraceModel::status() const {
+  if (!scene_) return error_.empty() ? "no scene" : error_;
+  const Frame& frame = render_.frame();
+  char text[256];
+  std::snprintf(text, sizeof text, "%s: %u objects, %dx%d, pass %d/%d%s, %.2f Mrays/s", scene_names_[static_cast<std::size_t>(scene_index_)].c_str(),
+                scene_->object_count, frame.width, frame.height, std::min(render_.pass() + 1, passes()), passes(), render_.done() ? " (done)" : "",
+                mrays_per_second_);
+  return error_.empty() ? text : std::string(text) + " | " + error_;
+}
+
+void RaytraceModel::inspect(JsonWriter& json) const {
+  json.key("scene").value(scene_names_[static_cast<std::size_t>(scene_index_)]);
+  if (!scene_) return;
+  const Camera& c = scene_->camera;
+  json.key("camera").begin_object().key("eye").value(c.eye).key("center").value(c.center).key("up").value(c.up).end_object();
+  json.key("size").begin_array().value(c.width).value(c.height).end_array();
+  json.key("pass").value(render_.pass()).key("passes").value(passes()).key("done").value(render_.done());
+  json.key("inspector");
+  if (inspected())
+    write_json(json, *inspected());
+  else
+    json.null();
+}
+
+}  // namespace cglab

@@ -1,0 +1,105 @@
+// Lab 4 (Assignment 4), the GL-free half (issue 15 item 1): the scene — a file of the scene
+// folders or an SPD generator (spd/scene_catalog.h), reloaded when its file changes — the orbit
+// camera (core/math/orbit.h), the progressive render (raytrace/progressive_render.h) within a time
+// budget from the context's clock, the image of the chosen view, the Mrays/s readout and the pixel
+// inspector (issue 18 item 2). The view (labs/raytrace/raytrace_view.h) only draws it.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "labs/lab_model.h"
+#include "labs/raytrace/model/pixel_inspector.h"
+#include "labs/raytrace/model/raytrace_image.h"
+#include "raytrace/accelerator.h"
+#include "raytrace/progressive_render.h"
+#include "raytrace/scene.h"
+#include "spd/scene_catalog.h"
+
+namespace cglab {
+
+class RaytraceModel final : public LabModel {
+ public:
+  explicit RaytraceModel(LabContext context);
+
+  void update(double dt) override;
+  bool animating() const override { return scene_ && !render_.done(); }
+  std::string status() const override;
+  // Offline (cglab shot): each update that finds the image unfinished renders its first pass — one
+  // ray per pixel center, the picture of `cglab raytrace render --spp 1` — completely, regardless
+  // of budget_ms, and the refinement passes are left to the window.
+  void set_offline(bool offline) override { offline_ = offline; }
+  void inspect(JsonWriter& json) const override;
+
+  // The scene as loaded, with the orbited camera (null until one loaded); the panel edits its
+  // lights and materials in place and then calls scene_edited().
+  raytrace::Scene* scene() { return scene_.get(); }
+  const raytrace::Scene* scene() const { return scene_.get(); }
+  const raytrace::Accelerator* accelerator() const { return accel_.get(); }
+  void scene_edited() { restart(); }
+  const std::string& error() const { return error_; }
+
+  const raytrace::Frame& frame() const { return render_.frame(); }
+  // The RGB8 image of the chosen view (rows bottom-up), made again only after the frame changed.
+  const std::vector<std::uint8_t>& image();
+  const raytrace::RayStats& total_stats() const { return total_stats_; }
+  bool bvh_overlay() const { return bvh_overlay_; }
+  int bvh_levels() const { return bvh_levels_; }
+
+  // Mouse gestures, in window pixels (y up): orbit by the one rule, zoom by wheel notches.
+  void orbit_by_drag(double dx, double dy);
+  void zoom_by_scroll(double notches);
+
+  // The pixel inspector: on, a click picks a pixel (image pixels, j from the bottom).
+  bool inspector_on() const { return inspector_on_; }
+  void inspect_pixel(int i, int j);
+  const std::optional<raytrace::PixelExplanation>& inspected() const { return inspector_.explanation(); }
+  // The picked pixel's ray tree as segments; misses drawn 100 eye distances long.
+  std::vector<RaySegment> inspected_segments() const;
+
+ private:
+  void declare_controls();
+  void load_selected();
+  void restart();      // the camera or the scene changed: render again from the first pass
+  void apply_orbit();  // scene camera = file camera orbited by azimuth/elevation/distance, scaled
+  int passes() const { return offline_ ? 1 : max_passes_; }  // the passes this image gets
+  void measure_rate(double dt, double spent, std::uint64_t rays);
+
+  std::vector<spd::SceneEntry> scenes_;
+  std::vector<std::string> scene_names_;
+  int scene_index_ = 0;
+  std::filesystem::path loaded_file_;  // the file read for the current scene (for reload on change)
+  std::filesystem::file_time_type loaded_time_{};
+  double reload_check_ = 0;
+  std::string error_;
+
+  std::unique_ptr<raytrace::Scene> scene_;
+  std::unique_ptr<raytrace::Accelerator> accel_;
+  raytrace::Camera file_camera_;
+  double azimuth_ = 0, elevation_ = 0, distance_scale_ = 1;
+
+  int view_ = 0;  // RaytraceImageView
+  int max_passes_ = 16;  // pass 0: one ray per pixel center; each further pass adds 4 samples
+  int threads_ = 0;
+  double budget_ms_ = 30;
+  bool offline_ = false;
+  int scale_percent_ = 100;  // render size relative to the scene's image
+  bool bvh_overlay_ = false;
+  int bvh_levels_ = 3;
+  bool inspector_on_ = false;
+
+  raytrace::ProgressiveRender render_;
+  std::vector<std::uint8_t> image_;
+  bool image_dirty_ = true;
+  PixelInspector inspector_;
+
+  // Throughput over the last second for the status line.
+  double window_seconds_ = 0, window_trace_seconds_ = 0;
+  std::uint64_t window_rays_ = 0;
+  double mrays_per_second_ = 0;
+  raytrace::RayStats total_stats_;
+};
+
+}  // namespace cglab

@@ -1,0 +1,72 @@
+// RaytraceView::panel_inspector(): the inspected pixel's illumination equation term by term
+// (issue 18 item 2; CONTRACTS.md "Ray inspector"): per ray, ambient ka·Ia, each light's diffuse
+// and specular or why it gives nothing, the reflect and transmit weights times their rays'
+// colors (total internal reflection marked), and the sum — the numbers of `raytrace explain`.
+#include <imgui.h>
+
+#include "labs/raytrace/raytrace_view.h"
+
+namespace cglab {
+
+using namespace raytrace;
+
+namespace {
+
+void text_vector(const char* label, const Vec3d& v) { ImGui::Text("%s (%.4f, %.4f, %.4f)", label, v.x, v.y, v.z); }
+
+void node_terms(const RayNode& node);
+
+void secondary_terms(const char* name, const SecondaryRay& secondary) {
+  const Vec3d product = secondary.weight * secondary.ray->color;
+  ImGui::Text("+ %s%s: weight (%.3f, %.3f, %.3f) x color (%.4f, %.4f, %.4f) = (%.4f, %.4f, %.4f)", name,
+              secondary.total_internal_reflection ? " (total internal reflection: the mirror ray)" : "", secondary.weight.x, secondary.weight.y,
+              secondary.weight.z, secondary.ray->color.x, secondary.ray->color.y, secondary.ray->color.z, product.x, product.y, product.z);
+  node_terms(*secondary.ray);
+}
+
+void node_terms(const RayNode& node) {
+  const char* kind = ray_kind_name(node.kind);
+  const bool open = node.hit ? ImGui::TreeNodeEx(&node, ImGuiTreeNodeFlags_DefaultOpen, "%s ray, depth %d: object %u at t = %.4f", kind, node.depth,
+                                                 static_cast<unsigned>(node.object), node.t)
+                             : ImGui::TreeNodeEx(&node, ImGuiTreeNodeFlags_DefaultOpen, "%s ray, depth %d: miss", kind, node.depth);
+  if (!open) return;
+  if (!node.hit) {
+    text_vector("background", node.color);
+    ImGui::TreePop();
+    return;
+  }
+  text_vector("point", node.point);
+  text_vector("normal N", node.normal);
+  text_vector("  ambient ka*Ia", node.ambient);
+  for (const LightTerm& light : node.lights) {
+    if (!light.facing)
+      ImGui::Text("+ light %d: N.L <= 0, faces away (no shadow ray)", light.index + 1);
+    else if (!light.visible)
+      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "+ light %d: shadowed (the shadow ray hits an object)", light.index + 1);
+    else
+      ImGui::Text("+ light %d: diffuse Il*kd*(N.L) (%.4f, %.4f, %.4f) + specular Il*ks*(R.V)^n (%.4f, %.4f, %.4f)", light.index + 1, light.diffuse.x,
+                  light.diffuse.y, light.diffuse.z, light.specular.x, light.specular.y, light.specular.z);
+  }
+  if (node.reflect) secondary_terms("reflect", *node.reflect);
+  if (node.transmit) secondary_terms("transmit", *node.transmit);
+  text_vector("= color", node.color);
+  ImGui::TreePop();
+}
+
+}  // namespace
+
+void RaytraceView::panel_inspector() const {
+  if (!model_.inspector_on()) return;
+  if (!ImGui::CollapsingHeader("Pixel inspector", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const auto& explanation = model_.inspected();
+  if (!explanation) {
+    ImGui::TextWrapped("Click a pixel of the image (or action inspect:I,J).");
+    return;
+  }
+  ImGui::Text("pixel (%d, %d): value (%d, %d, %d) = round(255 clamp(color))", explanation->i, explanation->j, explanation->value[0], explanation->value[1],
+              explanation->value[2]);
+  ImGui::TextWrapped("color = ka*Ia + sum over visible lights (diffuse + specular) + reflect*color(R) + transmit*color(T)");
+  node_terms(explanation->samples.front());
+}
+
+}  // namespace cglab

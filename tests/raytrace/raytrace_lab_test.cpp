@@ -1,12 +1,16 @@
-// The ray-casting lab's Mrays/s readout (labs/raytrace): shown from the first frame, as the rate
-// the tracer achieved — never below the rays of that frame divided by the frame's whole time.
+// The ray-casting lab (labs/raytrace) in a headless GL context: the Mrays/s readout is shown from
+// the first frame, as the rate the tracer achieved — never below the rays of that frame divided by
+// the frame's whole time; and with the pixel inspector on, a click on the fitted image explains the
+// image pixel under the pointer and frames it on screen (issue 18 item 2).
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdio>
 #include <string>
 
+#include "gl/gl.h"
 #include "gl/headless_context.h"
+#include "labs/raytrace/model/raytrace_model.h"
 #include "labs/raytrace/raytrace_lab.h"
 #include "support/test_lab_context.h"
 
@@ -43,6 +47,41 @@ TEST(raytrace_lab, RateReadoutIsShownFromTheFirstFrame) {
   const double rate = readout(status);
   EXPECT_GT(rate, 0.0) << status;
   EXPECT_GE(rate * 1.0001, width * height / frame_seconds / 1e6) << status;
+  lab->teardown();
+}
+
+TEST(raytrace_lab, InspectorClickExplainsThePixelUnderThePointer) {
+  const int width = 700, height = 480;  // spheres.scene is 320 × 240: zoom 2, 30 pixels of margin left and right
+  gl::HeadlessContext context(width, height);
+  auto lab = make_raytrace_lab(test_lab_context());
+  lab->setup();
+  lab->controls().set("scene=spheres.scene");
+  lab->controls().invoke("toggle-inspector");
+  lab->set_offline(true);
+  lab->update(1.0 / 60);
+  lab->draw(width, height);
+  auto* model = dynamic_cast<RaytraceModel*>(lab->model());
+  ASSERT_NE(model, nullptr);
+  EXPECT_FALSE(model->inspected());
+  MouseEvent press;
+  press.type = MouseEvent::Type::Press;
+  press.x = 30 + 2 * 100 + 1.5, press.y = 2 * 70 + 0.5;  // inside image pixel (100, 70)
+  EXPECT_TRUE(lab->mouse(press));
+  ASSERT_TRUE(model->inspected());
+  EXPECT_EQ(model->inspected()->i, 100);
+  EXPECT_EQ(model->inspected()->j, 70);
+  glViewport(0, 0, width, height);
+  lab->draw(width, height);
+  glFinish();
+  const Image image = gl::read_pixels(width, height);
+  // The pixel's frame: a magenta square 8 window pixels wide about its center (231, 141).
+  int magenta = 0;
+  for (int y = 135; y <= 147; ++y)
+    for (int x = 225; x <= 237; ++x) {
+      const std::uint8_t* p = image.at(x, height - 1 - y);
+      magenta += p[0] > 200 && p[1] < 120 && p[2] > 200;
+    }
+  EXPECT_GE(magenta, 20);
   lab->teardown();
 }
 

@@ -29,3 +29,5 @@ rm -rf "$tmp"
 "$bin" shot raster --panel --size 1280x720 --input "click:6,4 click:72,18 click:28,54 $(printf 'step.line+ %.0s' {1..15})step.pixel+ step.pixel+" \
   -o docs/screenshots/raster-step.png
 echo "wrote docs/controls.md and docs/screenshots/"
+# The ray-tracing lab's pixel inspector (issue 18): a pixel of the glass sphere, its ray tree and terms.
+"$bin" shot raytrace --panel --size 1280x1000 --set scene=glass.scene --input "inspect:150,150" -o docs/screenshots/raytrace-inspector.png

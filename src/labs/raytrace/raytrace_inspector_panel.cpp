@@ -14,12 +14,25 @@ namespace {
 
 void text_vector(const char* label, const Vec3d& v) { ImGui::Text("%s (%.4f, %.4f, %.4f)", label, v.x, v.y, v.z); }
 
+// The segment colors of RaytraceView::draw_ray_tree, as a legend.
+void legend() {
+  ImGui::TextColored(ImVec4(1, 0.3f, 1, 1), "[] pixel");
+  ImGui::SameLine();
+  ImGui::TextColored(ImVec4(0.3f, 0.9f, 1, 1), "reflect");
+  ImGui::SameLine();
+  ImGui::TextColored(ImVec4(0.4f, 1, 0.4f, 1), "refract");
+  ImGui::SameLine();
+  ImGui::TextColored(ImVec4(1, 0.9f, 0.2f, 1), "shadow: lit");
+  ImGui::SameLine();
+  ImGui::TextColored(ImVec4(1, 0.25f, 0.2f, 1), "blocked");
+}
+
 void node_terms(const RayNode& node);
 
 void secondary_terms(const char* name, const SecondaryRay& secondary) {
   const Vec3d product = secondary.weight * secondary.ray->color;
-  ImGui::Text("+ %s%s: weight (%.3f, %.3f, %.3f) x color (%.4f, %.4f, %.4f) = (%.4f, %.4f, %.4f)", name,
-              secondary.total_internal_reflection ? " (total internal reflection: the mirror ray)" : "", secondary.weight.x, secondary.weight.y,
+  ImGui::TextWrapped("+ %s%s: weight (%.3f, %.3f, %.3f) x color (%.4f, %.4f, %.4f) = (%.4f, %.4f, %.4f)", name,
+              secondary.total_internal_reflection ? " (TOTAL INTERNAL REFLECTION: the mirror ray)" : "", secondary.weight.x, secondary.weight.y,
               secondary.weight.z, secondary.ray->color.x, secondary.ray->color.y, secondary.ray->color.z, product.x, product.y, product.z);
   node_terms(*secondary.ray);
 }
@@ -37,14 +50,14 @@ void node_terms(const RayNode& node) {
   }
   text_vector("point", node.point);
   text_vector("normal N", node.normal);
-  text_vector("  ambient ka*Ia", node.ambient);
+  text_vector("  ambient", node.ambient);
   for (const LightTerm& light : node.lights) {
     if (!light.facing)
-      ImGui::Text("+ light %d: N.L <= 0, faces away (no shadow ray)", light.index + 1);
+      ImGui::Text("+ light %d: faces away, N.L <= 0 (0)", light.index + 1);
     else if (!light.visible)
-      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "+ light %d: shadowed (the shadow ray hits an object)", light.index + 1);
+      ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "+ light %d: shadowed (0)", light.index + 1);
     else
-      ImGui::Text("+ light %d: diffuse Il*kd*(N.L) (%.4f, %.4f, %.4f) + specular Il*ks*(R.V)^n (%.4f, %.4f, %.4f)", light.index + 1, light.diffuse.x,
+      ImGui::TextWrapped("+ light %d: diffuse (%.4f, %.4f, %.4f) + specular (%.4f, %.4f, %.4f)", light.index + 1, light.diffuse.x,
                   light.diffuse.y, light.diffuse.z, light.specular.x, light.specular.y, light.specular.z);
   }
   if (node.reflect) secondary_terms("reflect", *node.reflect);
@@ -63,9 +76,10 @@ void RaytraceView::panel_inspector() const {
     ImGui::TextWrapped("Click a pixel of the image (or action inspect:I,J).");
     return;
   }
-  ImGui::Text("pixel (%d, %d): value (%d, %d, %d) = round(255 clamp(color))", explanation->i, explanation->j, explanation->value[0], explanation->value[1],
-              explanation->value[2]);
-  ImGui::TextWrapped("color = ka*Ia + sum over visible lights (diffuse + specular) + reflect*color(R) + transmit*color(T)");
+  ImGui::TextWrapped("pixel (%d, %d): value (%d, %d, %d) = round(255 clamp(color)), as `cglab raytrace explain --pixel %d,%d`", explanation->i, explanation->j,
+                     explanation->value[0], explanation->value[1], explanation->value[2], explanation->i, explanation->j);
+  ImGui::TextWrapped("color = ambient ka*Ia + sum of visible lights [diffuse Il*kd*(N.L) + specular Il*ks*(R.V)^n] + kr*color(reflect) + kt*color(transmit)");
+  legend();
   node_terms(explanation->samples.front());
 }
 

@@ -81,7 +81,8 @@ void RaytraceModel::declare_controls() {
                                    if (!i || !j) throw Error("inspect expects two comma-separated integers I,J (0 or more), found '" + std::string(argument) + "'");
                                    inspect_pixel(static_cast<int>(*i), static_cast<int>(*j));
                                  });
-  controls_.mouse("left-drag", "orbit the eye about the look-at point (re-renders progressively); with the inspector on, a click picks the pixel to explain");
+  controls_.mouse("left-drag", "orbit the eye about the look-at point (re-renders progressively); inspector on: scrub the inspected pixel");
+  controls_.mouse("left-click", "inspector on: explain the pixel under the pointer (ray tree over the image, terms in the panel)");
   controls_.mouse("wheel", "move the eye closer or farther");
 }
 

@@ -34,7 +34,9 @@ void secondary_terms(const char* name, const SecondaryRay& secondary) {
   ImGui::TextWrapped("+ %s%s: weight (%.3f, %.3f, %.3f) x color (%.4f, %.4f, %.4f) = (%.4f, %.4f, %.4f)", name,
               secondary.total_internal_reflection ? " (TOTAL INTERNAL REFLECTION: the mirror ray)" : "", secondary.weight.x, secondary.weight.y,
               secondary.weight.z, secondary.ray->color.x, secondary.ray->color.y, secondary.ray->color.z, product.x, product.y, product.z);
+  ImGui::PushID(name);  // under total internal reflection both entries hold the same node
   node_terms(*secondary.ray);
+  ImGui::PopID();
 }
 
 void node_terms(const RayNode& node) {
@@ -80,6 +82,10 @@ void RaytraceView::panel_inspector() const {
                      explanation->value[0], explanation->value[1], explanation->value[2], explanation->i, explanation->j);
   ImGui::TextWrapped("color = ambient ka*Ia + sum of visible lights [diffuse Il*kd*(N.L) + specular Il*ks*(R.V)^n] + kr*color(reflect) + kt*color(transmit)");
   legend();
+  const raytrace::Frame& frame = model_.frame();
+  if (frame.samples[frame.index(explanation->i, explanation->j)] > 1)
+    ImGui::TextWrapped("(the pixel-center ray of the first pass; the refinement passes have since averaged in %u jittered samples)",
+                       frame.samples[frame.index(explanation->i, explanation->j)] - 1);
   node_terms(explanation->samples.front());
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "gl/gl.h"
@@ -158,7 +159,8 @@ void RaytraceView::pick(double x, double y) {
   const int j = static_cast<int>(std::floor((y - layout_.y0) / layout_.zoom));
   const Frame& frame = model_.frame();
   if (i < 0 || j < 0 || i >= frame.width || j >= frame.height) return;  // outside the image: keep the pick
-  model_.inspect_pixel(i, j);
+  // Through the action, so that a recording replays the pick.
+  model_.controls().invoke("inspect:" + std::to_string(i) + "," + std::to_string(j));
 }
 
 bool RaytraceView::mouse(const MouseEvent& event) {

@@ -31,3 +31,5 @@ rm -rf "$tmp"
 # The written homework's figure (issue 18 item 5), drawn without GL.
 "$bin" homework --figure docs/screenshots/homework.png -q
 echo "wrote docs/controls.md and docs/screenshots/"
+# The ray-tracing lab's pixel inspector (issue 18): a pixel of the glass sphere, its ray tree and terms.
+"$bin" shot raytrace --panel --size 1280x1000 --set scene=glass.scene --input "inspect:150,150" -o docs/screenshots/raytrace-inspector.png

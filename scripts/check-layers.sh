@@ -29,7 +29,6 @@ src="$root/src"
 # callbacks / inspect()). Remove an entry together with its include.
 default_allow_list="
 app/commands/flight_command.cpp labs/flight/flight_lab.h
-app/commands/rotations_command.cpp labs/rotations/rotations_lab.h
 app/commands/bench_flight.cpp labs/flight/flight_lab.h
 app/commands/bench_particles.cpp labs/particles/particles_lab.h
 "

@@ -15,7 +15,7 @@ const LabInfo kLabs[] = {
      .create = make_raster_lab, .gallery_input = "random random random"},
     {.name = "rotations", .title = "Rotations",
      .description = "Four helicopters: Euler angles, local matrix, world matrix, quaternion",
-     .create = make_rotations_lab, .gallery_input = "+X +Y +Y -Z"},
+     .create = make_rotations_lab, .create_model = make_rotations_model, .gallery_input = "+X +Y +Y -Z"},
     {.name = "flight", .title = "Flight",
      .description = "Two helicopters with moving parts, follow camera, lights, textures, shadows",
      .create = make_flight_lab},

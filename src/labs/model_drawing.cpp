@@ -1,18 +1,25 @@
 // See model_drawing.h.
 #include "labs/model_drawing.h"
 
+#include <cstdio>
+
 namespace cglab {
 
 namespace {
 
 Vec4f tinted(const Vec4f& c, const Vec3f& t) { return {c.x * t.x, c.y * t.y, c.z * t.z, c.w}; }
 
-void draw_subtree(const ModelHandle& handle, std::size_t part, std::span<const double> angles, const ModelDrawStyle& style) {
-  glPushMatrix();
-  gl::mult_matrix(handle.model->edge_transform(part, angles[part]));
+void draw_subtree(const ModelHandle& handle, std::size_t part, std::span<const double> angles, const ModelDrawStyle& style,
+                  TracedStack& stack, const std::string& prefix) {
+  const helicopter::Part& p = handle.model->parts[part];
+  stack.push();
+  char text[96];
+  std::snprintf(text, sizeof text, "glMultMatrixf(attachment * R(%.1f deg))", angles[part]);
+  stack.mult(handle.model->edge_transform(part, angles[part]), text);
+  if (stack.trace()) stack.node(prefix + "/" + (p.path.empty() ? p.name : p.path));
   draw_model_part(handle, part, style);
-  for (const std::size_t child : handle.children[part]) draw_subtree(handle, child, angles, style);
-  glPopMatrix();
+  for (const std::size_t child : handle.children[part]) draw_subtree(handle, child, angles, style, stack, prefix);
+  stack.pop();
 }
 
 }  // namespace
@@ -61,7 +68,49 @@ void draw_model_part(const ModelHandle& handle, std::size_t part, const ModelDra
 }
 
 void draw_model(const ModelHandle& handle, std::span<const double> angles, const ModelDrawStyle& style) {
-  draw_subtree(handle, 0, angles, style);
+  TracedStack untraced;
+  draw_subtree(handle, 0, angles, style, untraced, "");
+}
+
+void draw_model(const ModelHandle& handle, std::span<const double> angles, const ModelDrawStyle& style, TracedStack& stack,
+                const std::string& prefix) {
+  draw_subtree(handle, 0, angles, style, stack, prefix);
+}
+
+void TracedStack::load_identity() {
+  glLoadIdentity();
+  if (trace_) trace_->load("glLoadIdentity()", Mat4d::identity());
+}
+
+void TracedStack::push() {
+  glPushMatrix();
+  if (trace_) trace_->push();
+}
+
+void TracedStack::pop() {
+  glPopMatrix();
+  if (trace_) trace_->pop();
+}
+
+void TracedStack::mult(const Mat4d& matrix, std::string text) {
+  gl::mult_matrix(matrix);
+  if (trace_) trace_->transform(std::move(text), matrix);
+}
+
+void TracedStack::translate(const Vec3d& offset) {
+  glTranslatef(static_cast<float>(offset.x), static_cast<float>(offset.y), static_cast<float>(offset.z));
+  if (!trace_) return;
+  char text[96];
+  std::snprintf(text, sizeof text, "glTranslatef(%g, %g, %g)", offset.x, offset.y, offset.z);
+  trace_->transform(text, translation(offset));
+}
+
+void TracedStack::issued(std::string text, const Mat4d& effect) {
+  if (trace_) trace_->transform(std::move(text), effect);
+}
+
+void TracedStack::node(std::string name) {
+  if (trace_) trace_->node(std::move(name), gl::current_modelview());
 }
 
 }  // namespace cglab

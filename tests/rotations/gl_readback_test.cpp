@@ -2,7 +2,8 @@
 // from GL (glGetFloatv(GL_MODELVIEW_MATRIX), just before its geometry) equals the view times its
 // independently composed modeling transform, for random input sequences; helicopters 2 and 4 agree
 // in GL too; the read-back positions form the rectangle; and the KHR_debug groups named in
-// CONTRACTS.md open in order.
+// CONTRACTS.md open in order. The view's matrix-stack trace (the panel's tree, issue 18 item 3)
+// agrees with GL at every node and with the independent composition at each helicopter.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -11,8 +12,9 @@
 #include "eigen_bridge.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
-#include "labs/rotations/rotations_lab.h"
+#include "labs/rotations/rotations_view.h"
 #include "reference_rotations.h"
+#include "support/test_lab_context.h"
 
 namespace cglab {
 namespace {
@@ -28,24 +30,25 @@ constexpr double kFloatTolerance = 2e-5;
 
 class rotations_gl : public ::testing::Test {
  protected:
-  rotations_gl() : context_(kWidth, kHeight) { lab_.setup(); }
-  ~rotations_gl() override { lab_.teardown(); }
+  rotations_gl() : context_(kWidth, kHeight), lab_(test_lab_context()), view_(lab_) { view_.setup(); }
+  ~rotations_gl() override { view_.teardown(); }
   void draw_after(const std::vector<ref::Step>& steps) {
     lab_.controls().invoke("reset");
     lab_.controls().invoke_all(ref::names(steps));
     glViewport(0, 0, kWidth, kHeight);
-    lab_.draw(kWidth, kHeight);
+    view_.draw(kWidth, kHeight);
     glFinish();
   }
   gl::HeadlessContext context_;
-  RotationsLab lab_;
+  RotationsModel lab_;
+  RotationsView view_;
 };
 
 TEST_F(rotations_gl, ReadBackModelviewsEqualIndependentlyComposedRotations) {
   for (unsigned seed = 1; seed <= 25; ++seed) {
     const auto steps = ref::random_steps(seed, static_cast<int>(seed * 3 % 41));
     draw_after(steps);
-    const auto& rb = lab_.readback();
+    const auto& rb = view_.readback();
     const Eigen::Matrix4d view = to_eigen(rb.view);
     EXPECT_LT(max_difference(view, to_eigen(lab_.view_matrix())), kFloatTolerance);
     const Eigen::Matrix3d expected[4] = {ref::euler(steps), ref::local(steps), ref::world(steps), ref::quaternion(steps)};
@@ -61,21 +64,21 @@ TEST_F(rotations_gl, ReadBackModelviewsEqualIndependentlyComposedRotations) {
 TEST_F(rotations_gl, LocalMatrixAndQuaternionHelicoptersTurnAlikeInGl) {
   for (unsigned seed = 50; seed < 60; ++seed) {
     draw_after(ref::random_steps(seed, 30));
-    const auto& rb = lab_.readback();
+    const auto& rb = view_.readback();
     // Same orientation: equal linear parts of the modelview (view·T·R has linear part Rv·R).
     EXPECT_LT(max_difference(to_eigen(rb.modelviews[1]).topLeftCorner<3, 3>(), to_eigen(rb.modelviews[3]).topLeftCorner<3, 3>()),
               kFloatTolerance);
   }
   // …while the Euler helicopter parts company with them after +Y then +X.
   draw_after({{1, 1}, {0, 1}});
-  EXPECT_GT(max_difference(to_eigen(lab_.readback().modelviews[0]).topLeftCorner<3, 3>(),
-                           to_eigen(lab_.readback().modelviews[1]).topLeftCorner<3, 3>()),
+  EXPECT_GT(max_difference(to_eigen(view_.readback().modelviews[0]).topLeftCorner<3, 3>(),
+                           to_eigen(view_.readback().modelviews[1]).topLeftCorner<3, 3>()),
             0.05);
 }
 
 TEST_F(rotations_gl, ReadBackPositionsFormARectangle) {
   draw_after(ref::random_steps(9, 17));
-  const auto& rb = lab_.readback();
+  const auto& rb = view_.readback();
   const Eigen::Matrix4d view_inverse = to_eigen(rb.view).inverse();
   Eigen::Vector3d p[4];
   for (std::size_t i = 0; i < 4; ++i) p[i] = (view_inverse * to_eigen(rb.modelviews[i])).topRightCorner<3, 1>();
@@ -85,6 +88,64 @@ TEST_F(rotations_gl, ReadBackPositionsFormARectangle) {
   EXPECT_LT(std::abs(p[2].x()), 1e-4) << "helicopter 3 on another axis";
   EXPECT_LT(std::abs((p[1] - p[0]).dot(p[2] - p[0])), 1e-3) << "right angle at helicopter 1";
   EXPECT_LT((p[3] - (p[1] + p[2] - p[0])).norm(), 1e-4) << "helicopter 4 completes the rectangle";
+}
+
+TEST_F(rotations_gl, MatrixStackTraceAgreesWithGlAtEveryNode) {
+  const auto steps = ref::random_steps(7, 11);
+  draw_after(steps);
+  const MatrixStackTrace& trace = view_.trace();
+  EXPECT_TRUE(trace.balanced());
+  int nodes = 0;
+  for (const auto& step : trace.steps()) {
+    if (step.kind != MatrixStackTrace::Step::Kind::Node) continue;
+    ++nodes;
+    ASSERT_TRUE(step.gl_modelview.has_value()) << step.text;
+    EXPECT_LT(max_difference(to_eigen(step.modelview), to_eigen(*step.gl_modelview)), kFloatTolerance) << step.text;
+  }
+  EXPECT_GT(nodes, 5 * 4) << "the world axes, four helicopters and every part of each";
+  // At each helicopter's node the trace holds view · placed(position, rotation), as composed by
+  // the Eigen reference — not only what GL said.
+  const Eigen::Matrix3d expected[4] = {ref::euler(steps), ref::local(steps), ref::world(steps), ref::quaternion(steps)};
+  const char* names[4] = {"heli:euler", "heli:local-matrix", "heli:world-matrix", "heli:quaternion"};
+  const Eigen::Matrix4d view = to_eigen(lab_.view_matrix());
+  for (std::size_t i = 0; i < 4; ++i) {
+    const int at = trace.find_node(names[i]);
+    ASSERT_GE(at, 0) << names[i];
+    const auto& step = trace.steps()[static_cast<std::size_t>(at)];
+    EXPECT_EQ(step.depth, 2) << "one push below the view";
+    EXPECT_LT(max_difference(to_eigen(step.modelview), view * ref::placed(to_eigen(lab_.fleet().position(i)), expected[i])), 1e-9)
+        << names[i];
+  }
+  // Each push opens a level the matching pop closes: depth goes back to 1 after each helicopter.
+  int depth = 1;
+  for (const auto& step : trace.steps()) {
+    if (step.kind == MatrixStackTrace::Step::Kind::Push) {
+      EXPECT_EQ(step.depth, ++depth);
+    } else if (step.kind == MatrixStackTrace::Step::Kind::Pop) {
+      EXPECT_EQ(step.depth, --depth);
+    }
+  }
+  EXPECT_EQ(depth, 1);
+}
+
+TEST(matrix_stack_trace, ComposesLikeGlAndRecordsUnderflow) {
+  MatrixStackTrace trace;
+  const Mat4d a = translation(Vec3d{1, 2, 3}), b = rotation_y(0.3), c = rotation_x(-1.1);
+  trace.load("load", a);
+  trace.push();
+  trace.transform("b", b);
+  trace.transform("c", c);
+  trace.node("inner");
+  trace.pop();
+  trace.node("outer");
+  EXPECT_TRUE(trace.balanced());
+  // Calls multiply onto the right: the inner node sees a·b·c, in Eigen as in GL's definition.
+  const Eigen::Matrix4d want = to_eigen(a) * to_eigen(b) * to_eigen(c);
+  EXPECT_LT(max_difference(to_eigen(trace.steps()[static_cast<std::size_t>(trace.find_node("inner"))].modelview), want), 1e-15);
+  EXPECT_EQ(trace.steps()[static_cast<std::size_t>(trace.find_node("outer"))].modelview, a);
+  trace.pop();
+  EXPECT_FALSE(trace.balanced()) << "a pop with only the bottom matrix left is GL's underflow";
+  EXPECT_EQ(trace.top(), a);
 }
 
 std::vector<std::string> g_groups;

@@ -5,41 +5,11 @@
 #include <cstdio>
 
 #include "app/args.h"
+#include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "core/json.h"
-#include "labs/rotations/rotations_lab.h"
 
 namespace cglab {
-
-namespace {
-
-std::string dump_json(const RotationsLab& lab) {
-  const auto& fleet = lab.fleet();
-  const auto& readback = lab.readback();
-  JsonWriter json;
-  json.begin_object().key("inputs").begin_array();
-  for (const auto& input : fleet.history()) json.value(input.name());
-  json.end_array();
-  json.key("view").value(readback.view);
-  json.key("helicopters").begin_array();
-  for (std::size_t i = 0; i < rotations::HelicopterFleet::kCount; ++i) {
-    json.begin_object().key("scheme").value(fleet.orientation(i).scheme()).key("modelview").value(readback.modelviews[i]);
-    switch (i) {
-      case 0: json.key("angles_deg").value(fleet.euler().angles_degrees()); break;
-      case 1: json.key("matrix").value(fleet.local_matrix().matrix()); break;
-      case 2: json.key("matrix").value(fleet.world_matrix().matrix()); break;
-      case 3: json.key("quaternion").value(fleet.quaternion().quaternion()); break;
-      default: break;
-    }
-    json.key("position").value(fleet.position(i));
-    json.key("drift").value(fleet.orientation(i).drift());
-    json.end_object();
-  }
-  json.end_array().end_object();
-  return json.str();
-}
-
-}  // namespace
 
 int run_rotations_command(std::span<const std::string> args) {
   ArgParser parser("rotations", "rotations dump --input \"+X +Y -Z ...\" [--json] [--size WxH]",
@@ -55,10 +25,16 @@ int run_rotations_command(std::span<const std::string> args) {
   if (*parser.positional_value("SUBCOMMAND") != "dump") parser.fail("unknown rotations subcommand '" + *parser.positional_value("SUBCOMMAND") + "' (expected dump)");
   const auto [width, height] = parser.get_size("--size", {640, 480}, 2, 8192);
 
-  RotationsLab lab;
-  if (print_lab_lists(parser, lab)) return 0;
-  render_single_frame(parser, lab, width, height, [] {});
-  std::printf("%s\n", dump_json(lab).c_str());
+  const auto lab = create_lab("rotations");
+  if (print_lab_lists(parser, *lab)) return 0;
+  JsonWriter json;
+  // The lab writes its state: the model's inputs, then the view's GL read-backs (CONTRACTS.md).
+  render_single_frame(parser, *lab, width, height, [&] {
+    json.begin_object();
+    lab->inspect(json);
+    json.end_object();
+  });
+  std::printf("%s\n", json.str().c_str());
   return 0;
 }
 

@@ -28,8 +28,6 @@ src="$root/src"
 # by the app outside the registry; issue 15 item 4 replaces them with registry hooks (LabInfo
 # callbacks / inspect()). Remove an entry together with its include.
 default_allow_list="
-app/commands/flight_command.cpp labs/flight/flight_lab.h
-app/commands/bench_flight.cpp labs/flight/flight_lab.h
 app/commands/bench_particles.cpp labs/particles/particles_lab.h
 "
 raw_allow_list="$default_allow_list"

@@ -18,7 +18,7 @@ const LabInfo kLabs[] = {
      .create = make_rotations_lab, .create_model = make_rotations_model, .gallery_input = "+X +Y +Y -Z"},
     {.name = "flight", .title = "Flight",
      .description = "Two helicopters with moving parts, follow camera, lights, textures, shadows",
-     .create = make_flight_lab},
+     .create = make_flight_lab, .create_model = make_flight_model},
     {.name = "raytrace", .title = "Ray casting",
      .description = "Whitted ray tracing of scene files and SPD scenes, BVH, threads",
      .create = make_raytrace_lab},

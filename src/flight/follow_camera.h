@@ -28,6 +28,20 @@ Mat4d camera_frame(const CameraState& camera, const Mat4d& followed_pose);
 // (T·C)⁻¹ — the viewing transform.
 Mat4d view_matrix(const CameraState& camera, const Mat4d& followed_pose);
 
+// Both readings of the spec's follow camera, for the teaching view (issue 18 item 3): C's three
+// factors, and for each reading of T — the helicopter's position only (translate-only, the
+// default) and its whole pose (chase, the implementation note's reading) — T, T·C, the viewing
+// transform (T·C)⁻¹ and where the eye is in the world.
+struct CameraReadings {
+  Mat4d Rd, Re, Td, C;
+  struct Reading {
+    Mat4d T, TC, view;
+    Vec3d eye;
+  };
+  Reading translate_only, chase;
+};
+CameraReadings camera_readings(const CameraState& camera, const Mat4d& followed_pose);
+
 // glFrustum arguments for a vertical field of view and the window's aspect ratio (width/height).
 struct Frustum {
   double left, right, bottom, top, near, far;

@@ -51,6 +51,36 @@ TEST(flight_camera, translates_with_the_helicopter_but_does_not_turn_with_it) {
   EXPECT_TRUE(matrices_near(view_matrix(c, pose) * pose * camera_offset(c), Mat4d::identity(), 1e-12));
 }
 
+// The teaching view's two readings (issue 18 item 3): the factors are Rd, Re, Td by their
+// definitions; translate-only puts the eye at the position plus the spherical offset in world
+// axes, chase at the pose applied to that offset (so it turns with the helicopter); each view is
+// the inverse of its T·C, and the one drawn is the one `chase` selects.
+TEST(flight_camera, both_readings_place_the_eye_as_their_definitions_say) {
+  CameraState c;
+  c.azimuth_deg = -70;
+  c.elevation_deg = 25;
+  c.distance = 9;
+  const Mat4d pose = flight_test::rows(0, 0, 1, 2, 0, 1, 0, 3, -1, 0, 0, -4);  // yawed 90 deg, at (2, 3, -4)
+  const CameraReadings r = camera_readings(c, pose);
+  EXPECT_TRUE(matrices_near(r.Rd, flight_test::about_y(-70), 1e-12));
+  EXPECT_TRUE(matrices_near(r.Re, flight_test::about_x(-25), 1e-12));
+  EXPECT_TRUE(matrices_near(r.Td, flight_test::rows(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 9), 1e-12));
+  EXPECT_TRUE(matrices_near(r.C, r.Rd * r.Re * r.Td, 1e-12));
+  const double a = radians(-70.0), e = radians(25.0);
+  const Vec3d offset{9 * std::cos(e) * std::sin(a), 9 * std::sin(e), 9 * std::cos(e) * std::cos(a)};
+  const Vec3d p{2, 3, -4};
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.translate_only.eye[static_cast<std::size_t>(i)], (p + offset)[static_cast<std::size_t>(i)], 1e-12);
+  const Vec3d turned{offset.z, offset.y, -offset.x};  // the pose's linear part applied to the offset
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.chase.eye[static_cast<std::size_t>(i)], (p + turned)[static_cast<std::size_t>(i)], 1e-12);
+  EXPECT_TRUE(matrices_near(r.translate_only.T, flight_test::rows(1, 0, 0, 2, 0, 1, 0, 3, 0, 0, 1, -4), 0));
+  EXPECT_TRUE(matrices_near(r.chase.T, pose, 0));
+  for (const auto* reading : {&r.translate_only, &r.chase})
+    EXPECT_TRUE(matrices_near(reading->view * reading->TC, Mat4d::identity(), 1e-12));
+  EXPECT_TRUE(matrices_near(r.translate_only.view, view_matrix(c, pose), 0));
+  c.chase = true;
+  EXPECT_TRUE(matrices_near(r.chase.view, view_matrix(c, pose), 0));
+}
+
 TEST(flight_camera, clamp_keeps_elevation_and_distance_in_range) {
   CameraState c;
   c.elevation_deg = 120;

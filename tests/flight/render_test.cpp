@@ -1,10 +1,14 @@
 // Pixel checks on headless renders of the flight lab (Assignment 3 Part II): shadows darker than
 // the lit ground exactly where the shadow matrix says; the stencil keeps overlapping shadows one
 // shade and keeps them on the ground; switching specular off only removes highlights; each light
-// term shows; lighting stays visible through the textures (GL_MODULATE).
+// term shows; lighting stays visible through the textures (GL_MODULATE). The teaching views
+// (issue 18 item 3): the matrix-stack trace agrees with GL at every node, main and shadow pass;
+// the stencil view shows 2 exactly where the shadows darken the ground, and leaves the picture
+// alone when off.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -14,7 +18,8 @@
 #include "flight/matrix_expect.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
-#include "labs/flight/flight_lab.h"
+#include "labs/flight/flight_view.h"
+#include "support/test_lab_context.h"
 
 namespace cglab {
 namespace {
@@ -38,13 +43,13 @@ struct Frame {
 
 class flight_render : public ::testing::Test {
  protected:
-  flight_render() : context_(kWidth, kHeight) { lab_.setup(); }
-  ~flight_render() override { lab_.teardown(); }
+  flight_render() : context_(kWidth, kHeight) { view_.setup(); }
+  ~flight_render() override { view_.teardown(); }
   Frame render() {
     glViewport(0, 0, kWidth, kHeight);
-    lab_.draw(kWidth, kHeight);
+    view_.draw(kWidth, kHeight);
     glFinish();
-    return {gl::read_pixels(kWidth, kHeight), gl::current_projection(), lab_.main_pass_nodes().front().modelview};
+    return {gl::read_pixels(kWidth, kHeight), view_.projection(), view_.main_pass_nodes().front().modelview};
   }
   void set(const std::string& assignment) { lab_.controls().set(assignment); }
   void act(const std::string& actions) { lab_.controls().invoke_all(actions); }
@@ -56,7 +61,8 @@ class flight_render : public ::testing::Test {
   }
 
   gl::HeadlessContext context_;
-  FlightLab lab_;
+  FlightModel lab_{test_lab_context()};
+  FlightView view_{lab_};
 };
 
 bool same_pixel(const Image& a, const Image& b, int x, int y, int tolerance = 0) {
@@ -216,7 +222,7 @@ TEST_F(flight_render, lighting_stays_visible_on_textured_surfaces) {
 TEST_F(flight_render, main_pass_modelviews_are_read_back_once_per_node) {
   act("heli0.door+ heli0.mast+");
   render();
-  const auto& nodes = lab_.main_pass_nodes();
+  const auto& nodes = view_.main_pass_nodes();
   ASSERT_EQ(nodes.size(), 1 + 2 * lab_.scene().model().parts.size());
   const auto graph = lab_.scene().graph();
   // Read back from GL (floats) equals the graph's composition (doubles) along each path.
@@ -248,9 +254,94 @@ TEST_F(flight_render, debug_groups_name_world_helicopters_parts_and_shadows) {
   glDebugMessageCallback(nullptr, nullptr);
   glDisable(GL_DEBUG_OUTPUT);
   if (names.empty()) GTEST_SKIP() << "this GL does not report debug groups to the callback";
-  for (const auto& node : lab_.main_pass_nodes()) EXPECT_EQ(std::count(names.begin(), names.end(), node.path), 1) << node.path;
+  for (const auto& node : view_.main_pass_nodes()) EXPECT_EQ(std::count(names.begin(), names.end(), node.path), 1) << node.path;
   EXPECT_EQ(std::count(names.begin(), names.end(), "shadows"), 1);
   EXPECT_EQ(names.front(), "world");
+}
+
+TEST_F(flight_render, matrix_stack_trace_agrees_with_gl_at_every_node_of_both_passes) {
+  act("heli0.door+ heli1.mast+ heli1.rotor+");
+  render();
+  const MatrixStackTrace& trace = view_.trace();
+  EXPECT_TRUE(trace.balanced());
+  int nodes = 0, shadow_nodes = 0;
+  for (const auto& step : trace.steps()) {
+    if (step.kind != MatrixStackTrace::Step::Kind::Node) continue;
+    ++nodes;
+    shadow_nodes += step.text.rfind("shadow:", 0) == 0;
+    ASSERT_TRUE(step.gl_modelview.has_value()) << step.text;
+    EXPECT_TRUE(flight_test::matrices_near(step.modelview, *step.gl_modelview, 2e-4)) << step.text;
+  }
+  const std::size_t parts = lab_.scene().model().parts.size();
+  EXPECT_EQ(shadow_nodes, static_cast<int>(2 * parts)) << "both helicopters cast a shadow in the default scene";
+  EXPECT_EQ(nodes, static_cast<int>(1 + 2 * parts + 1 + 2 * parts)) << "world, the main pass, the light, the shadow pass";
+  // Every main-pass node of the trace is the node the dump reads back, in the same order.
+  std::vector<std::string> traced;
+  for (const auto& step : trace.steps())
+    if (step.kind == MatrixStackTrace::Step::Kind::Node && step.text.rfind("shadow:", 0) != 0 && step.text != "light") traced.push_back(step.text);
+  std::vector<std::string> dumped;
+  for (const auto& n : view_.main_pass_nodes()) dumped.push_back(n.path);
+  EXPECT_EQ(traced, dumped);
+  // The shadow pass's body node: view · S · pose, from the scene's own pieces (not from the trace).
+  const auto& h = lab_.scene().helicopters[1];
+  const int at = trace.find_node("shadow:heli1/body");
+  ASSERT_GE(at, 0);
+  const Mat4d want = lab_.scene().view() * flight::shadow_matrix(lab_.scene().light, lab_.scene().ground) * h.pose;
+  EXPECT_TRUE(flight_test::matrices_near(trace.steps()[static_cast<std::size_t>(at)].modelview, want, 1e-9));
+}
+
+TEST_F(flight_render, stencil_view_shows_two_exactly_where_the_shadows_darken_the_ground) {
+  set("axes=false");
+  const Frame shadowed = render();
+  set("shadows=false");
+  const Frame plain = render();
+  set("shadows=true");
+  set("view.stencil=full");
+  const Frame stencil = render();
+  const auto color_of = [](unsigned v) {
+    const Vec3f c = FlightView::stencil_color(v);
+    return std::array<int, 3>{int(c.x * 255 + 0.5f), int(c.y * 255 + 0.5f), int(c.z * 255 + 0.5f)};
+  };
+  const auto is = [&](int x, int y, unsigned v) {
+    const auto want = color_of(v);
+    const auto* p = stencil.image.at(x, y);
+    return p[0] == want[0] && p[1] == want[1] && p[2] == want[2];
+  };
+  int twos = 0, darkened_not_two = 0, two_not_darkened = 0, unknown = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const bool darkened = shadowed.luminance(x, y) < plain.luminance(x, y) - 3;
+      if (is(x, y, 2)) {
+        ++twos;
+        two_not_darkened += !darkened;
+      } else if (is(x, y, 0) || is(x, y, 1)) {
+        darkened_not_two += darkened;
+      } else {
+        ++unknown;
+      }
+    }
+  EXPECT_EQ(unknown, 0) << "every pixel of the full stencil view is a stencil color";
+  EXPECT_GT(twos, 500);
+  // Only the stencilled shadow pass darkens: every darkened pixel holds 2.
+  EXPECT_EQ(darkened_not_two, 0);
+  // A 2 that is not darker lies under a helicopter or the light marker, drawn after the shadows.
+  EXPECT_LT(two_not_darkened, twos / 5);
+  // The corner view covers the bottom-left third only; the rest is the picture as before.
+  set("view.stencil=corner");
+  const Frame corner = render();
+  int changed_outside = 0;
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const bool inside = x < kWidth / 3 && y >= kHeight - kHeight / 3;
+      if (!inside) changed_outside += !same_pixel(corner.image, shadowed.image, x, y);
+    }
+  EXPECT_EQ(changed_outside, 0);
+  set("view.stencil=off");
+  int changed = 0;
+  const Frame off = render();
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) changed += !same_pixel(off.image, shadowed.image, x, y);
+  EXPECT_EQ(changed, 0);
 }
 
 int differing_pixels(const Image& a, const Image& b) {

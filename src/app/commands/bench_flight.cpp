@@ -8,8 +8,8 @@
 
 #include "app/bench.h"
 #include "gl/gl.h"
+#include "app/lab_session.h"
 #include "gl/headless_context.h"
-#include "labs/flight/flight_lab.h"
 
 namespace cglab {
 
@@ -17,7 +17,8 @@ std::vector<BenchResult> bench_flight(const BenchOptions& options) {
   constexpr int kWidth = 1280, kHeight = 720, kWarmUp = 20;
   const int frames = options.quick ? 40 : 200;
   gl::HeadlessContext context(kWidth, kHeight);
-  FlightLab lab;
+  const auto lab_pointer = create_lab("flight");
+  Lab& lab = *lab_pointer;
   lab.setup();
   const auto frame = [&lab] {
     lab.update(1.0 / 60.0);

@@ -1,0 +1,108 @@
+// FlightView::panel(): the flight lab's panel — light switches, which helicopter flies, subpart
+// angles, the modelview at each node as GL read it back — and the teaching views of issue 18
+// item 3: the live matrix-stack tree (k), the follow camera's C = Rd·Re·Td and T in both readings
+// of the spec beside the picture (f), the shadow projection matrix and the stencil view's legend (v).
+#include <imgui.h>
+
+#include "labs/flight/flight_view.h"
+#include "labs/matrix_stack_panel.h"
+
+namespace cglab {
+
+namespace {
+
+// A collapsing header that shows a boolean parameter of the model and sets it when clicked, so
+// the key, --set and the panel are one switch.
+bool parameter_header(Controls& controls, const char* title, bool shown, const char* toggle) {
+  ImGui::SetNextItemOpen(shown, ImGuiCond_Always);
+  const bool open = ImGui::CollapsingHeader(title);
+  if (open != shown) controls.invoke(toggle);
+  return open;
+}
+
+void reading_rows(const char* title, const flight::CameraReadings::Reading& r, bool drawn) {
+  if (drawn)
+    ImGui::TextColored(ImVec4(0.4f, 1.f, 0.5f, 1.f), "%s  <- drawn", title);
+  else
+    ImGui::TextDisabled("%s", title);
+  ImGui::Text("T:");
+  matrix_text(r.T);
+  ImGui::Text("view = (T*C)^-1, eye at (%.2f, %.2f, %.2f):", r.eye.x, r.eye.y, r.eye.z);
+  matrix_text(r.view);
+}
+
+}  // namespace
+
+void FlightView::panel() {
+  const flight::FlightScene& scene = model_.scene();
+  const helicopter::Model& model = model_.helicopter_model();
+  const auto& l = scene.light;
+  ImGui::Text("light: ambient %s, diffuse %s, specular %s", l.ambient ? "on" : "off", l.diffuse ? "on" : "off", l.specular ? "on" : "off");
+  ImGui::Text("keys fly heli%d; camera follows heli%d", model_.controlled(), scene.camera.follows);
+  const auto& h = scene.helicopters[static_cast<std::size_t>(model_.controlled())];
+  for (std::size_t p = 1; p < model.parts.size(); ++p)
+    if (model.parts[p].joint.movable()) ImGui::Text("  %-12s %7.1f deg", model.parts[p].path.c_str(), h.angles_deg[p]);
+  if (ImGui::TreeNode("modelview at each node (read back from GL)")) {
+    for (const auto& n : main_pass_nodes_) {
+      ImGui::Text("%s", n.path.c_str());
+      matrix_text(n.modelview);
+    }
+    ImGui::TreePop();
+  }
+  Controls& controls = model_.controls();
+  if (parameter_header(controls, "Matrix stack of the last frame (k)", model_.show_stack(), "view.stack.toggle"))
+    matrix_stack_tree(trace_, selected_step_, flight::FlightScene::helicopter_path(scene.camera.follows));
+  if (parameter_header(controls, "Follow camera C = Rd*Re*Td and T (f)", model_.show_camera(), "view.camera.toggle"))
+    ImGui::TextWrapped("The matrices are in a window beside the picture.");
+  shadow_section();
+  if (model_.show_camera()) camera_window();
+}
+
+// Beside the picture (top left of the view): C's factors and both readings of T.
+void FlightView::camera_window() {
+  const flight::FlightScene& scene = model_.scene();
+  const flight::CameraReadings r = flight::camera_readings(scene.camera, scene.followed().pose);
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.82f);
+  ImGui::Begin("Follow camera", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  const auto& c = scene.camera;
+  ImGui::Text("C = Rd*Re*Td  (azimuth %.1f, elevation %.1f, distance %.2f)", c.azimuth_deg, c.elevation_deg, c.distance);
+  if (ImGui::BeginTable("factors", 2)) {
+    const std::pair<const char*, const Mat4d*> factors[] = {{"Rd (about y)", &r.Rd}, {"Re (about x, -elevation)", &r.Re},
+                                                            {"Td (along z)", &r.Td}, {"C", &r.C}};
+    for (const auto& [name, m] : factors) {
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", name);
+      matrix_text(*m);
+    }
+    ImGui::EndTable();
+  }
+  if (ImGui::BeginTable("readings", 2)) {
+    ImGui::TableNextColumn();
+    reading_rows("translate-only: T = position", r.translate_only, !c.chase);
+    ImGui::TableNextColumn();
+    reading_rows("chase: T = whole pose", r.chase, c.chase);
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+void FlightView::shadow_section() {
+  if (!ImGui::CollapsingHeader("Shadow projection and stencil (v)")) return;
+  const flight::FlightScene& scene = model_.scene();
+  const Vec3d& lp = scene.light.position;
+  ImGui::TextWrapped("S projects from the light (%.2f, %.2f, %.2f) onto the ground y = %.2f; the shadow pass draws "
+                     "view * S * pose * parts, flat and translucent:", lp.x, lp.y, lp.z, scene.ground.y);
+  matrix_text(flight::shadow_matrix(scene.light, scene.ground));
+  ImGui::TextWrapped("Stencil: the ground writes 1; a shadow fragment passes only where the stencil is 1 and "
+                     "increments it, so each pixel darkens once and only on the ground.");
+  const char* meaning[] = {"0 nothing (sky, helicopters)", "1 ground, lit", "2 ground, shadowed once", "3+ darkened again"};
+  for (unsigned v = 0; v < 4; ++v) {
+    const Vec3f c = stencil_color(v);
+    ImGui::ColorButton(meaning[v], ImVec4(c.x, c.y, c.z, 1.f), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+    ImGui::SameLine();
+    ImGui::Text("%s", meaning[v]);
+  }
+}
+
+}  // namespace cglab

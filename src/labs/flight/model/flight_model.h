@@ -1,0 +1,72 @@
+// The GL-free half of Lab 3 (Assignment 3 Parts I and II, issue 15): two hierarchical helicopters
+// with moving subparts (flight::FlightScene), the follow camera, the switchable point light, the
+// display switches (axes, textures, shadows, stencil, field of view) and the teaching views'
+// switches (issue 18 item 3) — every control, the state, update, and the model's part of
+// `cglab flight dump`. The view (flight_view.h) draws it with legacy GL.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "flight/flight_scene.h"
+#include "helicopter/helicopter_model.h"
+#include "labs/lab_model.h"
+
+namespace cglab {
+
+class FlightModel final : public LabModel {
+ public:
+  explicit FlightModel(LabContext context);
+
+  void update(double dt) override;
+  bool animating() const override;
+  std::string status() const override;
+  // `flight dump` (CONTRACTS.md, Flight) begins with the camera (follows, angles, distance, chase,
+  // C and T); the view then adds the projection it set, inspect_scene(), and the node modelviews.
+  void inspect(JsonWriter& json) const override;
+  // The light, the helicopters' poses and subpart angles, and ground_y, as dump members.
+  void inspect_scene(JsonWriter& json) const;
+
+  const flight::FlightScene& scene() const { return scene_; }
+  const helicopter::Model& helicopter_model() const { return model_; }
+  int controlled() const { return controlled_; }
+  // The follow camera under a mouse drag of (dx, dy) window pixels (0.4°/px) and wheel notches.
+  void drag_camera(double dx, double dy);
+  void zoom_camera(double notches);
+
+  // Display switches (controls()).
+  bool show_axes() const { return show_axes_; }
+  bool show_part_axes() const { return show_part_axes_; }
+  bool textures() const { return textures_; }
+  bool shadows() const { return shadows_; }
+  bool stencil() const { return stencil_; }
+  double shadow_alpha() const { return shadow_alpha_; }
+  double fovy_deg() const { return fovy_deg_; }
+  // Teaching views.
+  bool show_stack() const { return show_stack_; }
+  bool show_camera() const { return show_camera_; }
+  enum StencilView { kStencilOff = 0, kStencilCorner = 1, kStencilFull = 2 };
+  int stencil_view() const { return stencil_view_; }
+
+ private:
+  void declare_controls();
+
+  helicopter::Model model_;
+  flight::FlightScene scene_;
+  int controlled_ = 0;           // which helicopter the keys fly
+  bool show_axes_ = true;        // world and body axes
+  bool show_part_axes_ = false;  // every subpart's axes as well
+  bool textures_ = true;
+  bool shadows_ = true;
+  bool stencil_ = true;          // off: see the double darkening and spill the stencil prevents
+  double shadow_alpha_ = 0.5;
+  double fovy_deg_ = 55;
+  bool show_stack_ = false;
+  bool show_camera_ = false;
+  int stencil_view_ = kStencilOff;
+};
+
+// The model alone, for GL-free users (the registry's create_model, tests).
+std::unique_ptr<LabModel> make_flight_model(const LabContext& context);
+
+}  // namespace cglab

@@ -51,7 +51,7 @@ void matrix_text(const Mat4d& m) {
   for (int r = 0; r < 4; ++r) ImGui::Text("  [% 8.3f % 8.3f % 8.3f % 8.3f]", m(r, 0), m(r, 1), m(r, 2), m(r, 3));
 }
 
-void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::string& default_node) {
+void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::string& default_node, float height) {
   const auto& steps = trace.steps();
   if (steps.empty()) {
     ImGui::TextDisabled("(no frame drawn yet)");
@@ -61,7 +61,7 @@ void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::
   ImGui::TextWrapped("%zu steps, %s. Pick a row:", steps.size(),
                      trace.balanced() ? "every push popped" : "UNBALANCED: a push without its pop, or a pop too many");
   selected_step(steps[static_cast<std::size_t>(selected)]);
-  ImGui::BeginChild("matrix-stack", ImVec2(0, 260), true);
+  ImGui::BeginChild("matrix-stack", ImVec2(0, height), true);
   // open[d]: whether the tree level opened by the push at depth d is shown (ImGui::TreeNode).
   std::vector<bool> open{true};
   for (std::size_t i = 0; i < steps.size(); ++i) {

@@ -51,7 +51,8 @@ class FlightView final : public LabView {
   void draw_shadows();
   void draw_light_marker();
   void draw_stencil_view(int width, int height);
-  void camera_window();
+  float stack_window();  // returns the x where the next window beside the picture may start
+  void camera_window(float x);
   void shadow_section();
   void mouse_drag(double x, double y);
   ModelDrawStyle helicopter_style(int k) const;
@@ -64,6 +65,7 @@ class FlightView final : public LabView {
   Mat4d projection_ = Mat4d::identity();
   MatrixStackTrace trace_;
   TracedStack stack_{&trace_};
+  int view_height_ = 0;    // of the last draw(): the windows beside the picture fit in it
   int selected_step_ = -1;  // the panel's selected row of the matrix-stack tree
   bool dragging_ = false;
   double drag_x_ = 0, drag_y_ = 0;

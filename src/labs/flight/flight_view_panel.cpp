@@ -4,6 +4,8 @@
 // of the spec beside the picture (f), the shadow projection matrix and the stencil view's legend (v).
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "labs/flight/flight_view.h"
 #include "labs/matrix_stack_panel.h"
 
@@ -51,18 +53,33 @@ void FlightView::panel() {
   }
   Controls& controls = model_.controls();
   if (parameter_header(controls, "Matrix stack of the last frame (k)", model_.show_stack(), "view.stack.toggle"))
-    matrix_stack_tree(trace_, selected_step_, flight::FlightScene::helicopter_path(scene.camera.follows));
+    ImGui::TextWrapped("The tree is in a window at the left of the picture.");
   if (parameter_header(controls, "Follow camera C = Rd*Re*Td and T (f)", model_.show_camera(), "view.camera.toggle"))
     ImGui::TextWrapped("The matrices are in a window beside the picture.");
   shadow_section();
-  if (model_.show_camera()) camera_window();
+  float x = 8;
+  if (model_.show_stack()) x = stack_window();
+  if (model_.show_camera()) camera_window(x);
 }
 
-// Beside the picture (top left of the view): C's factors and both readings of T.
-void FlightView::camera_window() {
+// At the left of the picture, its full height: the matrix stack of the last frame as a tree.
+float FlightView::stack_window() {
+  constexpr float kWidth = 400;
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kWidth, static_cast<float>(std::max(200, view_height_ - 16))), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("Matrix stack (k)", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  matrix_stack_tree(trace_, selected_step_, flight::FlightScene::helicopter_path(model_.scene().camera.follows), 0);
+  ImGui::End();
+  return 8 + kWidth + 8;
+}
+
+// Beside the picture (top left of the view, right of the stack tree if shown): C's factors and
+// both readings of T.
+void FlightView::camera_window(float x) {
   const flight::FlightScene& scene = model_.scene();
   const flight::CameraReadings r = flight::camera_readings(scene.camera, scene.followed().pose);
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(x, 8), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.82f);
   ImGui::Begin("Follow camera", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
   const auto& c = scene.camera;

@@ -56,6 +56,8 @@ void RotationsView::teardown() {
 }
 
 void RotationsView::draw(int width, int height) {
+  view_width_ = width;
+  view_height_ = height;
   glClearColor(0.93f, 0.94f, 0.96f, 1.f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);

@@ -50,6 +50,7 @@ class RotationsView final : public LabView {
   MatrixStackTrace trace_;
   int selected_step_ = -1;                // the panel's selected node of the tree
   Mat4d projection_ = Mat4d::identity();  // as read back in the last draw(), for the panel's labels
+  int view_width_ = 1, view_height_ = 1;  // of the last draw(): the view is the window's left part
   std::unique_ptr<helicopter::Model> helicopter_;
   std::unique_ptr<ModelHandle> model_handle_;
   std::vector<double> part_angles_;

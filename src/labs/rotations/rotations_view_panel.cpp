@@ -4,6 +4,7 @@
 // right-click menu with the six rotations (Assignment 2, "menu selection").
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -47,16 +48,19 @@ void RotationsView::input_menu_items() {
 }
 
 // Names the helicopters in the 3D view: each label sits above its helicopter, projected with the
-// matrices the last frame read back from GL (the viewport covers the whole window).
+// matrices the last frame read back from GL, in the view's viewport (the window's left part: the
+// docked panel takes the rest).
 void RotationsView::label_helicopters() const {
-  const ImGuiIO& io = ImGui::GetIO();
+  const ImGuiIO& io = ImGui::GetIO();  // ImGui works in points; the viewport is in pixels
+  const double width = view_width_ / std::max(1e-6f, io.DisplayFramebufferScale.x);
+  const double height = view_height_ / std::max(1e-6f, io.DisplayFramebufferScale.y);
   ImDrawList* draw_list = ImGui::GetBackgroundDrawList();
   for (std::size_t i = 0; i < rotations::HelicopterFleet::kCount; ++i) {
     const Vec3d above = model_.fleet().position(i) + Vec3d{0, 2.9, 0};
     const Vec4d clip = projection_ * (readback_.view * Vec4d(above, 1.0));
     if (!(clip.w > 0)) continue;  // behind the camera
-    const double x = (clip.x / clip.w * 0.5 + 0.5) * io.DisplaySize.x;
-    const double y = (0.5 - clip.y / clip.w * 0.5) * io.DisplaySize.y;
+    const double x = (clip.x / clip.w * 0.5 + 0.5) * width;
+    const double y = (0.5 - clip.y / clip.w * 0.5) * height;
     const ImVec2 size = ImGui::CalcTextSize(kLabels[i]);
     draw_list->AddText(ImVec2(static_cast<float>(x) - size.x / 2, static_cast<float>(y) - size.y), IM_COL32(25, 25, 35, 255), kLabels[i]);
   }

@@ -28,4 +28,10 @@ rm -rf "$tmp"
 # The raster lab's step mode (issue 18), part way through a triangle, with its panel.
 "$bin" shot raster --panel --size 1280x720 --input "click:6,4 click:72,18 click:28,54 $(printf 'step.line+ %.0s' {1..15})step.pixel+ step.pixel+" \
   -o docs/screenshots/raster-step.png
+# The rotations and flight labs' teaching views (issue 18 item 3): the matrix-stack tree, the
+# follow camera's matrices in both readings, the stencil buffer as an image.
+"$bin" shot rotations --panel --size 1280x720 --set view.stack=true --input "+X +Y -Z" -o docs/screenshots/rotations-stack.png
+"$bin" shot flight --panel --size 1280x720 --set view.stack=true --input "heli0.door+ heli0.door+" -o docs/screenshots/flight-stack.png
+"$bin" shot flight --panel --size 1280x720 --set view.camera=true --input "heli0.yaw+ heli0.yaw+ heli0.yaw+" -o docs/screenshots/flight-camera.png
+"$bin" shot flight --size 1280x720 --set view.stencil=corner -o docs/screenshots/flight-stencil.png
 echo "wrote docs/controls.md and docs/screenshots/"

@@ -47,8 +47,11 @@ void selected_step(const Step& step) {
 
 }  // namespace
 
-void matrix_text(const Mat4d& m) {
-  for (int r = 0; r < 4; ++r) ImGui::Text("  [% 8.3f % 8.3f % 8.3f % 8.3f]", m(r, 0), m(r, 1), m(r, 2), m(r, 3));
+void matrix_text(const Mat4d& m, bool compact) {
+  // + 0.0 turns a negative zero into a positive one: "-0.000" would read as a sign that is not there.
+  for (int r = 0; r < 4; ++r)
+    ImGui::Text(compact ? " [% 5.2f % 5.2f % 5.2f % 6.2f]" : "  [% 8.3f % 8.3f % 8.3f % 8.3f]", m(r, 0) + 0.0, m(r, 1) + 0.0, m(r, 2) + 0.0,
+                m(r, 3) + 0.0);
 }
 
 void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::string& default_node, float height) {

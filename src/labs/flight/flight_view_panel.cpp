@@ -24,13 +24,14 @@ bool parameter_header(Controls& controls, const char* title, bool shown, const c
 
 void reading_rows(const char* title, const flight::CameraReadings::Reading& r, bool drawn) {
   if (drawn)
-    ImGui::TextColored(ImVec4(0.4f, 1.f, 0.5f, 1.f), "%s  <- drawn", title);
+    ImGui::TextColored(ImVec4(0.4f, 1.f, 0.5f, 1.f), "%s (drawn)", title);
   else
     ImGui::TextDisabled("%s", title);
   ImGui::Text("T:");
-  matrix_text(r.T);
-  ImGui::Text("view = (T*C)^-1, eye at (%.2f, %.2f, %.2f):", r.eye.x, r.eye.y, r.eye.z);
-  matrix_text(r.view);
+  matrix_text(r.T, true);
+  ImGui::Text("eye at (%.2f, %.2f, %.2f)", r.eye.x, r.eye.y, r.eye.z);
+  ImGui::Text("view = (T*C)^-1:");
+  matrix_text(r.view, true);
 }
 
 }  // namespace
@@ -83,22 +84,22 @@ void FlightView::camera_window(float x) {
   ImGui::SetNextWindowBgAlpha(0.82f);
   ImGui::Begin("Follow camera", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
   const auto& c = scene.camera;
-  ImGui::Text("C = Rd*Re*Td  (azimuth %.1f, elevation %.1f, distance %.2f)", c.azimuth_deg, c.elevation_deg, c.distance);
+  ImGui::Text("C = Rd*Re*Td: az %.1f, el %.1f, dist %.2f", c.azimuth_deg, c.elevation_deg, c.distance);
   if (ImGui::BeginTable("factors", 2)) {
-    const std::pair<const char*, const Mat4d*> factors[] = {{"Rd (about y)", &r.Rd}, {"Re (about x, -elevation)", &r.Re},
-                                                            {"Td (along z)", &r.Td}, {"C", &r.C}};
+    const std::pair<const char*, const Mat4d*> factors[] = {{"Rd (y, azimuth)", &r.Rd}, {"Re (x, -elevation)", &r.Re},
+                                                            {"Td (z, distance)", &r.Td}, {"C", &r.C}};
     for (const auto& [name, m] : factors) {
       ImGui::TableNextColumn();
       ImGui::Text("%s", name);
-      matrix_text(*m);
+      matrix_text(*m, true);
     }
     ImGui::EndTable();
   }
   if (ImGui::BeginTable("readings", 2)) {
     ImGui::TableNextColumn();
-    reading_rows("translate-only: T = position", r.translate_only, !c.chase);
+    reading_rows("translate: T = position", r.translate_only, !c.chase);
     ImGui::TableNextColumn();
-    reading_rows("chase: T = whole pose", r.chase, c.chase);
+    reading_rows("chase: T = pose", r.chase, c.chase);
     ImGui::EndTable();
   }
   ImGui::End();

@@ -179,4 +179,11 @@ void draw_key_help(const Controls& controls) {
   }
 }
 
+bool parameter_header(Controls& controls, const char* title, bool shown, const char* toggle) {
+  ImGui::SetNextItemOpen(shown, ImGuiCond_Always);
+  const bool open = ImGui::CollapsingHeader(title);
+  if (open != shown) controls.invoke(toggle);
+  return open;
+}
+
 }  // namespace cglab

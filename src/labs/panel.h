@@ -9,5 +9,9 @@ namespace cglab {
 void draw_controls_panel(Controls& controls);
 // Key names as Action::key spells them, for the help overlay and buttons' tooltips.
 void draw_key_help(const Controls& controls);
+// A collapsing header that is a boolean parameter's switch: open exactly while `shown`, and a
+// click invokes the `toggle` action (so the key, --set, a recording and the panel are one switch).
+// Returns whether it is open.
+bool parameter_header(Controls& controls, const char* title, bool shown, const char* toggle);
 
 }  // namespace cglab

@@ -8,19 +8,11 @@
 
 #include "labs/flight/flight_view.h"
 #include "labs/matrix_stack_panel.h"
+#include "labs/panel.h"
 
 namespace cglab {
 
 namespace {
-
-// A collapsing header that shows a boolean parameter of the model and sets it when clicked, so
-// the key, --set and the panel are one switch.
-bool parameter_header(Controls& controls, const char* title, bool shown, const char* toggle) {
-  ImGui::SetNextItemOpen(shown, ImGuiCond_Always);
-  const bool open = ImGui::CollapsingHeader(title);
-  if (open != shown) controls.invoke(toggle);
-  return open;
-}
 
 void reading_rows(const char* title, const flight::CameraReadings::Reading& r, bool drawn) {
   if (drawn)
@@ -105,8 +97,13 @@ void FlightView::camera_window(float x) {
   ImGui::End();
 }
 
+// Open while the stencil view is on (v): the matrix and the stencil's meaning beside its picture.
 void FlightView::shadow_section() {
-  if (!ImGui::CollapsingHeader("Shadow projection and stencil (v)")) return;
+  const bool stencil_shown = model_.stencil_view() != FlightModel::kStencilOff;
+  ImGui::SetNextItemOpen(stencil_shown, ImGuiCond_Always);
+  const bool open = ImGui::CollapsingHeader("Shadow projection and stencil (v)");
+  if (open != stencil_shown) model_.controls().set(open ? "view.stencil=corner" : "view.stencil=off");
+  if (!open) return;
   const flight::FlightScene& scene = model_.scene();
   const Vec3d& lp = scene.light.position;
   ImGui::TextWrapped("S projects from the light (%.2f, %.2f, %.2f) onto the ground y = %.2f; the shadow pass draws "

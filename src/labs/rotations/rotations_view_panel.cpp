@@ -9,6 +9,7 @@
 #include <string>
 
 #include "labs/matrix_stack_panel.h"
+#include "labs/panel.h"
 #include "labs/rotations/rotations_view.h"
 
 namespace cglab {
@@ -17,17 +18,11 @@ namespace {
 
 using rotations::GlCall;
 
-void matrix_rows(const char* id, const Mat4d& m) {
-  ImGui::PushID(id);
-  for (int r = 0; r < 4; ++r) ImGui::Text("  [% 8.4f % 8.4f % 8.4f % 8.4f]", m(r, 0), m(r, 1), m(r, 2), m(r, 3));
-  ImGui::PopID();
-}
-
 void gl_calls(const std::vector<GlCall>& calls) {
   ImGui::TextDisabled("GL calls (after glPushMatrix, under the view):");
   for (const GlCall& call : calls) {
     ImGui::BulletText("%s", call.text().c_str());
-    if (call.op == GlCall::Op::MultMatrix) matrix_rows("M", call.matrix);
+    if (call.op == GlCall::Op::MultMatrix) matrix_text(call.matrix);
   }
 }
 
@@ -86,13 +81,8 @@ void RotationsView::panel() {
                        100 * model_.turn_fraction());
   ImGui::TextDisabled("right-click the scene for the rotation menu; drag to orbit, scroll to zoom");
 
-  ImGui::SetNextItemOpen(model_.show_stack(), ImGuiCond_Always);
-  if (ImGui::CollapsingHeader("Matrix stack of the last frame (k)")) {
-    if (!model_.show_stack()) model_.controls().invoke("view.stack.toggle");
+  if (parameter_header(model_.controls(), "Matrix stack of the last frame (k)", model_.show_stack(), "view.stack.toggle"))
     matrix_stack_tree(trace_, selected_step_, "heli:euler");
-  } else if (model_.show_stack()) {
-    model_.controls().invoke("view.stack.toggle");
-  }
 
   for (std::size_t i = 0; i < rotations::HelicopterFleet::kCount; ++i) helicopter_section(i);
 }
@@ -115,8 +105,8 @@ void RotationsView::helicopter_section(std::size_t i) {
         }
         break;
       }
-      case 1: ImGui::Text("stored orientation M:"); matrix_rows("stored", fleet.local_matrix().matrix()); break;
-      case 2: ImGui::Text("stored orientation M (no position in it):"); matrix_rows("stored", fleet.world_matrix().matrix()); break;
+      case 1: ImGui::Text("stored orientation M:"); matrix_text(fleet.local_matrix().matrix()); break;
+      case 2: ImGui::Text("stored orientation M (no position in it):"); matrix_text(fleet.world_matrix().matrix()); break;
       case 3: {
         const Quatd& q = fleet.quaternion().quaternion();
         const auto aa = fleet.quaternion().axis_angle_degrees();
@@ -129,7 +119,7 @@ void RotationsView::helicopter_section(std::size_t i) {
     gl_calls(fleet.modeling_calls(i));
     ImGui::Text("drift %.3e", o.drift());
     if (ImGui::TreeNode("modelview read back from GL")) {
-      matrix_rows("mv", readback_.modelviews[i]);
+      matrix_text(readback_.modelviews[i]);
       ImGui::TreePop();
     }
   }

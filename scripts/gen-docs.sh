@@ -30,6 +30,12 @@ rm -rf "$tmp"
   -o docs/screenshots/raster-step.png
 # The written homework's figure (issue 18 item 5), drawn without GL.
 "$bin" homework --figure docs/screenshots/homework.png -q
+# The rotations and flight labs' teaching views (issue 18 item 3): the matrix-stack tree, the
+# follow camera's matrices in both readings, the stencil buffer as an image.
+"$bin" shot rotations --panel --size 1280x720 --set view.stack=true --input "+X +Y -Z" -o docs/screenshots/rotations-stack.png
+"$bin" shot flight --panel --size 1280x720 --set view.stack=true --input "heli0.door+ heli0.door+" -o docs/screenshots/flight-stack.png
+"$bin" shot flight --panel --size 1280x720 --set view.camera=true --input "heli0.yaw+ heli0.yaw+ heli0.yaw+" -o docs/screenshots/flight-camera.png
+"$bin" shot flight --size 1280x720 --set view.stencil=corner -o docs/screenshots/flight-stencil.png
 echo "wrote docs/controls.md and docs/screenshots/"
 # The ray-tracing lab's pixel inspector (issue 18): a pixel of the glass sphere, its ray tree and terms.
 "$bin" shot raytrace --panel --size 1280x1000 --set scene=glass.scene --input "inspect:150,150" -o docs/screenshots/raytrace-inspector.png

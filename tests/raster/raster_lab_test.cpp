@@ -14,6 +14,7 @@
 #include "labs/raster/raster_lab.h"
 #include "raster/scan_convert.h"
 #include "exact_coverage.h"
+#include "support/test_lab_context.h"
 
 namespace cglab {
 namespace {
@@ -54,7 +55,7 @@ void expect_shows(const Image& image, const raster::FrameBuffer& frame, int orig
 class raster_lab : public ::testing::Test {
  protected:
   gl::HeadlessContext context_{660, 500};
-  std::unique_ptr<Lab> lab_ = make_raster_lab();
+  std::unique_ptr<Lab> lab_ = make_raster_lab(test_lab_context());
   void SetUp() override { lab_->setup(); }
   void TearDown() override { lab_->teardown(); }
 };
@@ -255,6 +256,27 @@ TEST_F(raster_lab, ActionsClearUndoRandomZoomAndResize) {
   expect_shows(render(*lab_, 660, 500), black, 290, 230, 4);
   EXPECT_THROW(controls.invoke("click:1"), Error);
   EXPECT_THROW(controls.invoke("click:1,x"), Error);
+}
+
+// Step mode with the overlay (issue 18: stepping "on a pixel grid"): faint lines on the pixel
+// boundaries over black pixels far from the triangle; without step mode those pixels stay black.
+TEST_F(raster_lab, StepModeOverlayDrawsThePixelGrid) {
+  Controls& controls = lab_->controls();
+  controls.set("width=20");
+  controls.set("height=10");
+  controls.set("zoom=8");
+  controls.invoke_all("overlay click:1,1 click:5,1 click:1,4");
+  // 160 × 80 at (250, 210); frame-buffer pixel (15, 7) is black, its left boundary at window x 250 + 15·8.
+  const auto column_lit = [&](const Image& image, int window_x) {
+    int lit = 0;
+    for (int y = 210 + 7 * 8 + 1; y < 210 + 8 * 8 - 1; ++y) lit += window_pixel(image, window_x, y) != raster::Rgb8{0, 0, 0};
+    return lit;
+  };
+  EXPECT_EQ(column_lit(render(*lab_, 660, 500), 250 + 15 * 8), 0);
+  controls.invoke("step");
+  const Image stepping = render(*lab_, 660, 500);
+  EXPECT_GT(column_lit(stepping, 250 + 15 * 8) + column_lit(stepping, 250 + 15 * 8 - 1), 4);
+  EXPECT_EQ(column_lit(stepping, 250 + 15 * 8 + 4), 0);  // the middle of the pixel stays black
 }
 
 void GLAPIENTRY collect_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length, const GLchar* message, const void* user) {

@@ -16,7 +16,7 @@
 #include "curves/curve_file.h"
 #include "particles/curve_animation.h"
 #include "gl/draw.h"
-#include "labs/orbit.h"
+#include "core/math/orbit.h"
 #include "labs/particles/color_scale.h"
 #include "labs/particles/segment_text.h"
 
@@ -765,6 +765,6 @@ std::string ParticlesLab::status() const {
   return line;
 }
 
-std::unique_ptr<Lab> make_particles_lab() { return std::make_unique<ParticlesLab>(); }
+std::unique_ptr<Lab> make_particles_lab(const LabContext& /*context*/) { return std::make_unique<ParticlesLab>(); }
 
 }  // namespace cglab

@@ -23,7 +23,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 # Logic libraries (no GL). Each folder owns its CMakeLists.txt.
-set(CGLAB_LOGIC_LIBRARIES core homework raster rotations helicopter flight raytrace particles curves spd)
+set(CGLAB_LOGIC_LIBRARIES core homework raster rotations helicopter flight raytrace particles splat curves spd)
 foreach(lib IN LISTS CGLAB_LOGIC_LIBRARIES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${lib}/CMakeLists.txt)
     add_subdirectory(src/${lib})

@@ -31,7 +31,6 @@ default_allow_list="
 app/commands/flight_command.cpp labs/flight/flight_lab.h
 app/commands/rotations_command.cpp labs/rotations/rotations_lab.h
 app/commands/bench_flight.cpp labs/flight/flight_lab.h
-app/commands/bench_particles.cpp labs/particles/particles_lab.h
 "
 raw_allow_list="$default_allow_list"
 [ -n "$allow_list_file" ] && raw_allow_list="$(cat "$allow_list_file")"

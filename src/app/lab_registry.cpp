@@ -24,7 +24,7 @@ const LabInfo kLabs[] = {
      .create = make_raytrace_lab},
     {.name = "particles", .title = "Particles and curves",
      .description = "Emitter, attractor, bouncing obstacles, Bezier animation",
-     .create = make_particles_lab, .gallery_frames = 240},
+     .create = make_particles_lab, .create_model = make_particles_model, .gallery_frames = 240},
 };
 }  // namespace
 

@@ -344,4 +344,22 @@ std::vector<std::uint16_t> read_png_gray16(const std::string& path, int* width, 
   return std::vector<std::uint16_t>(pixels.get(), pixels.get() + static_cast<std::size_t>(*width) * *height);
 }
 
+std::vector<Image> mip_chain(const Image& base) {
+  std::vector<Image> chain{base};
+  while (chain.back().width > 1 || chain.back().height > 1) {
+    const Image& a = chain.back();
+    Image b(std::max(1, a.width / 2), std::max(1, a.height / 2), a.channels);
+    for (int y = 0; y < b.height; ++y)
+      for (int x = 0; x < b.width; ++x)
+        for (int k = 0; k < a.channels; ++k) {
+          const int x0 = std::min(2 * x, a.width - 1), x1 = std::min(2 * x + 1, a.width - 1);
+          const int y0 = std::min(2 * y, a.height - 1), y1 = std::min(2 * y + 1, a.height - 1);
+          const int sum = a.at(x0, y0)[k] + a.at(x1, y0)[k] + a.at(x0, y1)[k] + a.at(x1, y1)[k];
+          b.at(x, y)[k] = static_cast<std::uint8_t>((sum + 2) / 4);
+        }
+    chain.push_back(std::move(b));
+  }
+  return chain;
+}
+
 }  // namespace cglab

@@ -42,4 +42,9 @@ Image read_ppm(const std::string& path);
 // 16-bit grayscale reading, for tests of --ids output.
 std::vector<std::uint16_t> read_png_gray16(const std::string& path, int* width, int* height);
 
+// The mip chain glGenerateMipmap builds for a power-of-two image (2×2 box filter, rounded), down to
+// 1×1: the particles' billboard sprite sampled by the CPU splat layer (splat/splat_layer.h) as GL
+// samples the texture it uploads.
+std::vector<Image> mip_chain(const Image& base);
+
 }  // namespace cglab

@@ -19,6 +19,8 @@ class ForwardDifferences {
   void start(const FourRows& coefficients, int steps);
   // The value at the current step j (t = j/K).
   std::span<const double> value() const { return f_; }
+  // Δf, Δ²f and Δ³f at the current step (order 1, 2, 3): the table's other columns.
+  std::span<const double> difference(int order) const { return order == 1 ? d1_ : order == 2 ? d2_ : d3_; }
   int step() const { return step_; }
   int steps() const { return steps_; }
   // Moves to step j + 1; once step() == steps() the segment is done.

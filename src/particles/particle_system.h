@@ -39,6 +39,9 @@ class ParticleSystem {
 
   void set_threads(int threads);
   int threads() const { return pool_->size(); }
+  // The workers the step runs on, lent to the lab for its per-particle drawing work (colours, the
+  // splat layer's bands) between steps: one set of threads for the whole lab.
+  ThreadPool& pool() { return *pool_; }
 
  private:
   ParticleParameters parameters_;

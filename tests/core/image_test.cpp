@@ -51,6 +51,23 @@ TEST(Image, FlipPutsBottomRowOnTop) {
   EXPECT_EQ(f.at(0, 1)[0], 10);
 }
 
+// glGenerateMipmap's 2×2 box filter, rounded half up, worked out by hand on a 4×2 gray image:
+// level 1 averages each 2×2 block, level 2 (1×1) the 2×1 level clamped at the edge.
+TEST(Image, MipChainAveragesTwoByTwoBlocksDownToOnePixel) {
+  Image base(4, 2, 1);
+  const int values[2][4] = {{0, 10, 200, 201}, {3, 4, 255, 255}};
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 4; ++x) base.at(x, y)[0] = static_cast<std::uint8_t>(values[y][x]);
+  const auto chain = mip_chain(base);
+  ASSERT_EQ(chain.size(), 3u);
+  EXPECT_EQ(chain[1].width, 2);
+  EXPECT_EQ(chain[1].height, 1);
+  EXPECT_EQ(chain[1].at(0, 0)[0], 4);    // (0 + 10 + 3 + 4) / 4 = 4.25
+  EXPECT_EQ(chain[1].at(1, 0)[0], 228);  // (200 + 201 + 255 + 255) / 4 = 227.75
+  EXPECT_EQ(chain[2].width, 1);
+  EXPECT_EQ(chain[2].at(0, 0)[0], 116);  // (4 + 228 + 4 + 228) / 4 = 116
+}
+
 TEST(Ppm, ReadsAsciiAndBinaryWithComments) {
   const auto p3 = temp_path("a.ppm");
   write_raw(p3, "P3\n# a comment\n2 1\n255\n255 0 0   0 128 255\n");

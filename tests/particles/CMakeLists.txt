@@ -4,3 +4,6 @@ cglab_test(particles_tests
   DEPS cglab::particles)
 cglab_test(particles_lab_tests SOURCES particles_lab_test.cpp DEPS cglab::labs)
 add_dependencies(particles_lab_tests cglab)
+# The lab's model, GL-free (no EGL, no cglab::gl): its teaching views' numbers and the CLI twin.
+cglab_test(particles_model_tests SOURCES particles_model_test.cpp DEPS cglab::particles_model)
+add_dependencies(particles_model_tests cglab)

@@ -17,13 +17,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
 #include "app/bench.h"
+#include "app/lab_registry.h"
+#include "app/lab_session.h"
+#include "core/json.h"
+#include "core/profiler.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
-#include "labs/particles/particles_lab.h"
 #include "particles/particle_system.h"
 #include "particles/thread_pool.h"
 
@@ -81,22 +85,42 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// The fragments the lab's splat layer drew in its last frame, from its dump (the view's
+// "splat_fragments").
+double splat_fragments(const Lab& lab) {
+  JsonWriter json;
+  json.begin_object();
+  lab.inspect(json);
+  json.end_object();
+  const std::string& text = json.str();
+  const std::string key = "\"splat_fragments\":";
+  const std::size_t at = text.find(key);
+  return at == std::string::npos ? 0.0 : std::strtod(text.c_str() + at + key.size(), nullptr);
+}
+
 // The lab's frame time per draw mode (see the header comment).
 void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
   constexpr int kWidth = 1280, kHeight = 720, kWarmUp = 20, kProfiled = 15;
   const int frames = quick ? 10 : 60;
   gl::HeadlessContext context(kWidth, kHeight);
   for (const char* mode : {"lines", "points", "billboards"}) {
-    ParticlesLab lab;
+    // The lab through the registry, profiled by a profiler of the bench's own (disabled until the
+    // profiled frames), as the app hands one to every lab.
+    Profiler profiler;
+    LabContext lab_context = app_lab_context();
+    lab_context.profiler = &profiler;
+    const auto lab_holder = find_lab("particles")->create(lab_context);
+    Lab& lab = *lab_holder;
     lab.setup();
     lab.controls().set("count=100000");
     lab.controls().set(std::string("draw=") + mode);
     lab.controls().set("threads=" + std::to_string(threads));  // the step, the colours and the splat bands
-    const auto frame = [&lab] {
+    const auto frame = [&lab, &profiler] {
       lab.update(1.0 / 60.0);
       glViewport(0, 0, kWidth, kHeight);
       lab.draw(kWidth, kHeight);
       glFinish();
+      profiler.end_frame();
     };
     for (int i = 0; i < (quick ? 2 : kWarmUp); ++i) frame();
     std::vector<double> ms;
@@ -105,14 +129,17 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
       frame();
       ms.push_back(1000.0 * seconds_since(start));
     }
-    lab.set_profiling(true);
+    profiler.set_enabled(true);
     std::vector<double> simulate, scene, fill, particles, splat, legend, fragments;
+    const auto last_ms = [&profiler](const char* section) {
+      const Profiler::Section* s = profiler.find(section);
+      return s != nullptr ? s->last_ms : 0.0;
+    };
     for (int i = 0; i < (quick ? 3 : kProfiled); ++i) {
       frame();
-      const auto& p = lab.profile();
-      simulate.push_back(p.simulate_ms), scene.push_back(p.scene_ms), fill.push_back(p.fill_ms);
-      particles.push_back(p.particles_ms), splat.push_back(p.splat_ms), legend.push_back(p.legend_ms);
-      fragments.push_back(double(p.fragments));
+      simulate.push_back(last_ms("simulate")), scene.push_back(last_ms("scene")), fill.push_back(last_ms("fill"));
+      particles.push_back(last_ms("particles")), splat.push_back(last_ms("splat")), legend.push_back(last_ms("legend"));
+      fragments.push_back(splat_fragments(lab));
     }
     const char* renderer = lab.status().find("cpu splat") != std::string::npos ? "cpu splat layer" : "gl primitives";
     lab.teardown();

@@ -1,5 +1,5 @@
 // The particles lab's CPU "splat" renderer (issue 8, "≥ 60 fps with 100,000 particles on Mesa
-// llvmpipe"): on a software GL, every GL_LINES / GL_POINTS / GL_QUADS primitive pays a fixed setup
+// llvmpipe"; a GL-free library of its own since issue 15 item 2): on a software GL, every GL_LINES / GL_POINTS / GL_QUADS primitive pays a fixed setup
 // and binning cost (≈0.2–0.4 µs on llvmpipe) that no vertex format or state change removes, and at
 // 100,000 particles that alone is 20–70 ms a frame. The particles are tiny (a segment of a few
 // pixels, a 2×2 point, a 3-pixel sprite), so the lab draws them itself instead:
@@ -113,9 +113,5 @@ class SplatLayer {
   std::vector<std::uint32_t> keys_, chunk_bins_, bin_start_;
   std::size_t fragments_ = 0;
 };
-
-// The mip chain glGenerateMipmap builds for a power-of-two RGBA image (2×2 box filter, rounded),
-// down to 1×1.
-std::vector<Image> mip_chain(const Image& base);
 
 }  // namespace cglab

@@ -1,0 +1,1 @@
+cglab_test(splat_tests SOURCES splat_layer_test.cpp DEPS cglab::splat)

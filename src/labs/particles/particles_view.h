@@ -50,6 +50,7 @@ class ParticlesView final : public LabView {
   // Teaching views (particles_view_explain.cpp).
   void draw_inspected_particle();
   void draw_construction();
+  void panel_teaching();
   void panel_inspector();
   void panel_construction();
   void panel_curve();

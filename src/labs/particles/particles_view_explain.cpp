@@ -101,8 +101,8 @@ void ParticlesView::draw_construction() {
   const float colors[4][3] = {{0.6f, 0.6f, 0.65f}, {0.2f, 0.85f, 1.f}, {1.f, 0.35f, 1.f}, {1.f, 1.f, 1.f}};
   for (std::size_t first = 0; first + 3 <= std::min<std::size_t>(curve->dimension(), 6); first += 3) {
     // The spec's construction of the control points: the inputs p_i, p_(i+1), p_(i+2) (orange), the
-    // midpoints m_i, m_(i+1) the segment joins (yellow), and P2, P3 two thirds of the way from each
-    // midpoint toward p_(i+1) (the legs m → p_(i+1), dim).
+    // midpoints m_i, m_(i+1) the segment joins (yellow); P2 and P3 (level 0 below) lie two thirds of
+    // the way from each midpoint toward p_(i+1), on these lines.
     const Vec3d p0 = particles::column_vector(curve->points()[segment], first);
     const Vec3d p1 = particles::column_vector(curve->points()[(segment + 1) % n], first);
     const Vec3d p2 = particles::column_vector(curve->points()[(segment + 2) % n], first);
@@ -138,20 +138,36 @@ void ParticlesView::draw_construction() {
   }
 }
 
-void ParticlesView::panel_inspector() {
+// The numbers in a window of their own over the view's lower left, so that they are in sight (and
+// in `cglab shot --panel` pictures) beside what they explain, whatever the panel's scroll.
+void ParticlesView::panel_teaching() {
   ImGui::Separator();
-  ImGui::TextUnformatted("Particle inspector (right-click a particle, or i)");
-  const auto e = model_.explanation();
-  if (!e) {
-    ImGui::TextWrapped("no particle inspected: right-click one, press i for one about to bounce, or set inspect.particle");
-    return;
+  ImGui::TextWrapped("Teaching views: right-click a particle (or press i for one about to bounce) to see its forces, "
+                     "its last bounce and its trail; press e for the curve's construction.");
+  const bool inspecting = model_.explanation().has_value();
+  const bool constructing = model_.show_construction() && model_.curve() != nullptr;
+  if (!inspecting && !constructing) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float height = std::min((inspecting ? 330.f : 0.f) + (constructing ? 430.f : 0.f), std::max(100.f, display.y - 20));
+  ImGui::SetNextWindowPos(ImVec2(60, std::max(0.f, display.y - height - 10)), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(560, height), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  if (ImGui::Begin("Particles: why", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+    if (inspecting) panel_inspector();
+    if (constructing) panel_construction();
   }
+  ImGui::End();
+}
+
+void ParticlesView::panel_inspector() {
+  const auto e = model_.explanation();
+  if (!e) return;
   const auto& inspector = model_.inspector();
   const auto& s = model_.system().state();
   const auto& q = model_.system().parameters();
   const auto i = static_cast<std::size_t>(inspector.index());
   const double m = s.mass[i];
-  ImGui::Text("particle %d: life %d steps, mass m = %.4f, re-emitted %d times since picked", inspector.index(), s.life[i], m,
+  ImGui::Text("Particle %d: life %d steps, mass m = %.4f, re-emitted %d times since picked", inspector.index(), s.life[i], m,
               inspector.reemissions());
   text_vector("p", s.position(i));
   text_vector("v", s.velocity(i));
@@ -164,7 +180,7 @@ void ParticlesView::panel_inspector() {
   if (const auto& b = inspector.last_bounce()) {
     ImGui::Text("last bounce %d steps ago, obstacle %d:", inspector.steps_since_bounce(), b->obstacle);
     text_vector("n", b->normal);
-    text_vector("v", b->v_in);
+    text_vector("v (arriving)", b->v_in);
     text_vector("v_n = (v.n)n", b->v_n);
     text_vector("v_t = v - v_n", b->v_t);
     ImGui::Text("restitution c = %.4g", b->restitution);
@@ -179,13 +195,17 @@ void ParticlesView::panel_construction() {
   const curves::BezierCurve* curve = model_.curve();
   const curves::CurveWalker* walker = model_.walker();
   if (!model_.show_construction() || curve == nullptr || walker == nullptr) return;
-  ImGui::Separator();
+  if (model_.explanation()) ImGui::Separator();
   const std::size_t segment = walker->segment();
   const double t = walker->t();
   ImGui::Text("Construction: segment %zu, t = %d/%d = %.4f (emitter columns x y z)", segment, walker->step(), walker->steps_per_segment(), t);
   ImGui::Text("T = [t^3 t^2 t 1] = [%.5f %.5f %.5f 1]", t * t * t, t * t, t);
   const auto g = curve->geometry(segment);
   const auto& c = curve->coefficients(segment);
+  const auto& p1 = curve->points()[(segment + 1) % curve->segment_count()];
+  ImGui::Text("p_i+1 = (%.4f, %.4f, %.4f); G_B's rows from it and the midpoints m:", p1[0], p1[1], p1[2]);
+  const char* formulas[4] = {"P1 = m_i = (p_i + p_i+1)/2", "P2 = m_i/3 + 2 p_i+1/3", "P3 = m_i+1/3 + 2 p_i+1/3", "P4 = m_i+1"};
+  for (std::size_t r = 0; r < 4; ++r) ImGui::Text("%-26s = (%.4f, %.4f, %.4f)", formulas[r], g[r][0], g[r][1], g[r][2]);
   if (ImGui::BeginTable("monomial", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("M_B");
     ImGui::TableSetupColumn("G_B (P1..P4)");

@@ -41,9 +41,8 @@ void ParticlesView::panel() {
   if (model_.appearance().color_by == static_cast<int>(ColorBy::Speed))
     ImGui::TextWrapped("Color = speed |v|: blue 0 ... red %.3g (speed_scale) and above.", model_.appearance().speed_scale);
   else ImGui::TextWrapped("Color = age, %% of the longest life used: white-yellow newborn ... dim red at 100%% (fading out).");
-  panel_inspector();
   panel_curve();
-  panel_construction();
+  panel_teaching();
 }
 
 void ParticlesView::panel_curve() {

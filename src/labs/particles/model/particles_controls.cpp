@@ -80,8 +80,9 @@ void ParticlesModel::declare_controls() {
   controls_.action("curve.explain", "e", "show or hide the curve's construction at the current t (teaching view)",
                    [this] { show_construction_ = !show_construction_; });
   controls_.action("inspect.pick", "i", "inspect the first particle about to bounce off an obstacle (teaching view)", [this] {
-    inspected_ = ParticleInspector::about_to_bounce(system_->parameters(), system_->state());
-    inspector_.follow(inspected_);
+    // Before the first frame the particles are not where the warm-up will put them: pick then.
+    if (needs_warmup_) pick_bouncing_ = true;
+    else pick_bouncing();
   });
   controls_.action("inspect.clear", "I", "stop inspecting a particle", [this] { inspector_.follow(inspected_ = -1); });
   controls_.action("turbulence", "t", "graduate feature on/off: swirling ABC-flow wind field", [this] {

@@ -102,6 +102,7 @@ void ParticlesModel::update(double /*dt*/) {
     for (int i = 0; i < warmup_steps_; ++i) system_->step();
     tails_.clear();
     inspector_.follow(inspector_.index());  // the particles it followed were re-emitted
+    if (pick_bouncing_) pick_bouncing(), pick_bouncing_ = false;
   }
   if (!paused_ || single_step_) {
     single_step_ = false;
@@ -196,6 +197,11 @@ void ParticlesModel::drag_obstacle(const Ray& ray) {
   const Vec3d anchor = s.center - drag_offset_;
   const double denom = dot(ray.direction, normal);
   if (std::abs(denom) > 1e-9) s.center = ray.origin + ray.direction * (dot(anchor - ray.origin, normal) / denom) + drag_offset_;
+}
+
+void ParticlesModel::pick_bouncing() {
+  inspected_ = ParticleInspector::about_to_bounce(system_->parameters(), system_->state());
+  inspector_.follow(inspected_);
 }
 
 void ParticlesModel::pick_particle(const Ray& ray, double max_angle) {

@@ -116,6 +116,7 @@ class ParticlesModel final : public LabModel {
   void apply_curve_value();
   void record_statistics();
   void ensure_tails();
+  void pick_bouncing();
   curves::Method curve_method() const { return curve_method_ ? curves::Method::Forward : curves::Method::Direct; }
 
   std::unique_ptr<particles::ParticleSystem> system_;
@@ -155,6 +156,7 @@ class ParticlesModel final : public LabModel {
 
   ParticleInspector inspector_;
   int inspected_ = -1;  // the inspect.particle control; follows inspector_ when picked otherwise
+  bool pick_bouncing_ = false;  // inspect.pick asked before the warm-up
 
   History history_;
   double step_ms_ = 0;

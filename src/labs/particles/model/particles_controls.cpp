@@ -55,7 +55,7 @@ void ParticlesModel::declare_controls() {
   controls_.number("curve.increment", &t_increment_, 0.0005, 0.2, "t-increment per frame along each segment").with_log_scale();
   controls_.choice("curve.method", &curve_method_, {"direct", "forward"}, "direct: T*M_B*G_B; forward: forward differences (11.2.9)");
   controls_.boolean("curve.construction", &show_construction_,
-                    "teaching view: de Casteljau's construction at the current t drawn on the segment, and in the panel "
+                    "teaching view: de Casteljau's construction at the current t drawn on the segment, and in a window "
                     "T*M_B*G_B and the forward-differences table beside direct evaluation");
   controls_.integer("inspect.particle", &inspected_, -1, 1000000, "teaching view: the particle whose forces, last bounce and trail are shown (-1 none)")
       .changed([this] { inspector_.follow(inspected_); });

@@ -14,18 +14,33 @@
 namespace cglab {
 namespace {
 
+// Starts a frame whose clip space is the world (x, y ∈ [−1, 1] span the layer) over a cleared
+// depth buffer (1.0 everywhere).
+void begin_cleared(SplatLayer& layer, int w, int h) {
+  layer.begin(w, h, Mat4d::identity());
+  std::fill(layer.depth(), layer.depth() + w * h, 0xFFFFFFFFu);
+}
+
+// Clip coordinate of a window coordinate (pixels) along a side of n pixels.
+double to_clip(double pixel, int n) { return pixel / n * 2 - 1; }
+
+// One particle at clip position p.
+particles::ParticleState particle_at(const Vec3d& p) {
+  particles::ParticleState s;
+  s.resize(1);
+  s.set_position(0, p);
+  return s;
+}
+
 // The layer on its own: GL's rules for one segment and one point, and the depth test.
 TEST(SplatLayer, OneFragmentPerColumnHalfOpenAndDepthTested) {
   SplatLayer layer;
   const int w = 64, h = 16;
-  layer.begin(w, h, Mat4d::identity());  // clip = world: x, y ∈ [−1, 1] span the layer
-  std::fill(layer.depth(), layer.depth() + w * h, 0xFFFFFFFFu);  // cleared depth: 1.0
-  particles::ParticleState s;
-  s.resize(1);
+  begin_cleared(layer, w, h);
   // From pixel x = 8.5 to x = 40.5 on row 4 (y = 4.5): columns 8 … 39, the end pixel excluded.
-  const auto to_clip_x = [&](double px) { return px / w * 2 - 1; };
-  const auto to_clip_y = [&](double py) { return py / h * 2 - 1; };
-  s.set_position(0, {to_clip_x(40.5), to_clip_y(4.5), 0});
+  const auto to_clip_x = [&](double px) { return to_clip(px, w); };
+  const auto to_clip_y = [&](double py) { return to_clip(py, h); };
+  particles::ParticleState s = particle_at({to_clip_x(40.5), to_clip_y(4.5), 0});
   const std::vector<float> tail{static_cast<float>(to_clip_x(8.5)), static_cast<float>(to_clip_y(4.5)), 0.f};
   const std::vector<std::uint8_t> colors{255, 0, 0, 255, 255, 0, 0, 255};
   layer.lines(tail, s, colors, 1.0f);
@@ -43,8 +58,7 @@ TEST(SplatLayer, OneFragmentPerColumnHalfOpenAndDepthTested) {
   EXPECT_EQ(layer.fragments(), 16u);  // columns 24 … 39
   EXPECT_EQ(red(20, 4), 0);
   // A 2-pixel point covers the 2 × 2 pixels whose centres are within ±1 of it; additive, saturating.
-  layer.begin(w, h, Mat4d::identity());
-  std::fill(layer.depth(), layer.depth() + w * h, 0xFFFFFFFFu);
+  begin_cleared(layer, w, h);
   s.set_position(0, {to_clip_x(10.0), to_clip_y(6.0), 0});
   const std::vector<std::uint8_t> half_red{0, 0, 0, 0, 200, 0, 0, 128};
   layer.points(s, half_red, 2.0f);
@@ -63,14 +77,10 @@ TEST(SplatLayer, OneFragmentPerColumnHalfOpenAndDepthTested) {
 TEST(SplatLayer, SegmentThroughTheFarPlaneIsClippedWhereItLeaves) {
   SplatLayer layer;
   const int w = 64, h = 16;
-  layer.begin(w, h, Mat4d::identity());
-  std::fill(layer.depth(), layer.depth() + w * h, 0xFFFFFFFFu);
-  particles::ParticleState s;
-  s.resize(1);
-  const auto to_clip_x = [&](double px) { return px / w * 2 - 1; };
-  const double y = 4.5 / h * 2 - 1;
-  s.set_position(0, {to_clip_x(40.5), y, 3.0});
-  const std::vector<float> tail{static_cast<float>(to_clip_x(8.5)), static_cast<float>(y), 0.f};
+  begin_cleared(layer, w, h);
+  const double y = to_clip(4.5, h);
+  const particles::ParticleState s = particle_at({to_clip(40.5, w), y, 3.0});
+  const std::vector<float> tail{static_cast<float>(to_clip(8.5, w)), static_cast<float>(y), 0.f};
   const std::vector<std::uint8_t> colors{255, 0, 0, 255, 255, 0, 0, 255};
   layer.lines(tail, s, colors, 1.0f);
   EXPECT_EQ(layer.fragments(), 11u);
@@ -87,13 +97,9 @@ TEST(SplatLayer, SegmentThroughTheFarPlaneIsClippedWhereItLeaves) {
 TEST(SplatLayer, LongSegmentAcrossBandsLightsOnePixelPerColumn) {
   SplatLayer layer;
   const int w = 256, h = 256;
-  layer.begin(w, h, Mat4d::identity());
-  std::fill(layer.depth(), layer.depth() + w * h, 0xFFFFFFFFu);
-  particles::ParticleState s;
-  s.resize(1);
-  const auto clip = [](double p, int n) { return p / n * 2 - 1; };
-  s.set_position(0, {clip(210.3, w), clip(205.6, h), 0});
-  const std::vector<float> tail{static_cast<float>(clip(10.3, w)), static_cast<float>(clip(5.6, h)), 0.f};
+  begin_cleared(layer, w, h);
+  const particles::ParticleState s = particle_at({to_clip(210.3, w), to_clip(205.6, h), 0});
+  const std::vector<float> tail{static_cast<float>(to_clip(10.3, w)), static_cast<float>(to_clip(5.6, h)), 0.f};
   const std::vector<std::uint8_t> colors{0, 255, 0, 255, 0, 255, 0, 255};
   particles::ThreadPool pool(2);
   layer.lines(tail, s, colors, 1.0f, &pool);

@@ -1,7 +1,37 @@
 # app/ — main, command line, launcher window, shot, bench, homework. Subcommands live one per file
 # in commands/ and are listed in command_registry.cpp.
 file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(cglab ${CGLAB_APP_SOURCES})
+# cglab_embed_about(OUTPUT LABS_DIR): generates OUTPUT, the lab_about() table (app/lab_about.h)
+# holding the text of every LABS_DIR/<lab>/about.md. CMake re-runs when one of them changes or
+# one is added (the glob is CONFIGURE_DEPENDS). Raw string literals in pieces of at most 8000
+# bytes (compilers' literal limits), with a delimiter no Markdown text contains.
+function(cglab_embed_about output labs_dir)
+  file(GLOB abouts CONFIGURE_DEPENDS ${labs_dir}/*/about.md)
+  set(entries "")
+  foreach(about ${abouts})
+    get_filename_component(folder ${about} DIRECTORY)
+    get_filename_component(lab ${folder} NAME)
+    file(READ ${about} text)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${about})
+    string(LENGTH "${text}" length)
+    set(pieces "")
+    set(offset 0)
+    while(offset LESS length)
+      string(SUBSTRING "${text}" ${offset} 8000 piece)
+      string(APPEND pieces "R\"cglab_about(${piece})cglab_about\"\n")
+      math(EXPR offset "${offset} + 8000")
+    endwhile()
+    if(pieces STREQUAL "")
+      set(pieces "\"\"")
+    endif()
+    string(APPEND entries "    {\"${lab}\", ${pieces}},\n")
+  endforeach()
+  set(CGLAB_ABOUT_GLOB "${labs_dir}/*/about.md")
+  set(CGLAB_ABOUT_ENTRIES "${entries}")
+  configure_file(${PROJECT_SOURCE_DIR}/src/app/lab_about.cpp.in ${output} @ONLY)
+endfunction()
+cglab_embed_about(${CMAKE_CURRENT_BINARY_DIR}/lab_about.cpp ${PROJECT_SOURCE_DIR}/src/labs)
+add_executable(cglab ${CGLAB_APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/lab_about.cpp)
 target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)
 target_link_libraries(cglab PRIVATE cglab::homework)  # `cglab homework` (no lab front-end to bring it in)
 target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd` and the SPD rows of `cglab bench raytrace`

@@ -19,11 +19,41 @@ DockLayout dock_layout(int width, int height, bool panel_shown, int preferred_wi
   return layout;
 }
 
-int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message) {
+float overlay_width(float view_width) { return std::max(40.0f, view_width - 2 * kOverlayMargin); }
+
+namespace {
+
+void menu_bar(PanelMenu& menu) {
+  if (!ImGui::BeginMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    menu.save_image = ImGui::MenuItem("Save image (the view)", "Ctrl+S");
+    menu.screenshot = ImGui::MenuItem("Screenshot (the window)", "F12");
+    ImGui::Separator();
+    menu.launcher = ImGui::MenuItem("Back to the launcher", "Esc");
+    menu.quit = ImGui::MenuItem("Quit", "Ctrl+Q");
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    menu.toggle_panel = ImGui::MenuItem("Hide the panel", "F2");
+    menu.help = ImGui::MenuItem("Help: keys and mouse", "F1");
+    ImGui::EndMenu();
+  }
+  ImGui::EndMenuBar();
+}
+
+}  // namespace
+
+int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message, PanelMenu* menu) {
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width), 0), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(panel_width), static_cast<float>(height)), ImGuiCond_Always);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(160, static_cast<float>(height)), ImVec2(static_cast<float>(width) * 0.8f, static_cast<float>(height)));
-  ImGui::Begin(title.c_str(), nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+  // The user may resize it between 160 pixels and the layout's 45 %; below ~355 pixels of window
+  // 45 % is less than 160, and the rule wins (the panel never reaches over the view).
+  const float widest = static_cast<float>(dock_layout(width, height, true, width).panel_width);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(160.0f, widest), static_cast<float>(height)), ImVec2(widest, static_cast<float>(height)));
+  ImGui::Begin(title.c_str(), nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_MenuBar);
+  PanelMenu choices;
+  menu_bar(choices);
+  if (menu) *menu = choices;
   try {
     draw_controls_panel(lab.controls());
     lab.panel();
@@ -50,12 +80,30 @@ HeadlessImGui::~HeadlessImGui() {
   ImGui::DestroyContext();
 }
 
-void HeadlessImGui::begin(int width, int height) {
+void PanelPointer::feed() {
+  bool changed_button = false;
+  while (!queue_.empty()) {
+    const PanelMouse& m = queue_.front();
+    const bool presses = m.type != PanelMouse::Type::Move;
+    if (presses && changed_button) break;  // the next frame's
+    changed_button = changed_button || presses;
+    x_ = m.x, y_ = m.y, active_ = true;
+    if (presses) down_ = m.type == PanelMouse::Type::Press;
+    queue_.pop_front();
+  }
+  if (!active_) return;
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2(x_, y_);
+  io.MouseDown[0] = down_;
+}
+
+void HeadlessImGui::begin(int width, int height, PanelPointer* pointer) {
   ImGuiIO& io = ImGui::GetIO();
   io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
   io.DisplayFramebufferScale = ImVec2(1, 1);
   io.DeltaTime = 1.0f / 60.0f;  // the shot's fixed step
   ImGui_ImplOpenGL2_NewFrame();
+  if (pointer) pointer->feed();
   ImGui::NewFrame();
 }
 

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -13,8 +14,7 @@
 #include "core/output_file.h"
 #include "core/suggest.h"
 #include "core/text_input.h"
-#include "gl/gl.h"
-#include "gl/headless_context.h"
+#include "core/user_folders.h"
 
 namespace cglab {
 
@@ -23,23 +23,58 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
   std::vector<ReplayEvent> events;
   long long last_frame = 0;
   while (auto line = in.next()) {
-    if (line->tokens.size() != 3 || (line->tokens[1] != "set" && line->tokens[1] != "action"))
-      in.fail(line->number, "expected 'FRAME set KEY=VALUE' or 'FRAME action NAME'");
+    const auto& t = line->tokens;
+    const bool change = t.size() >= 3 && (t[1] == "set" || t[1] == "action") && (t.size() == 3 || (t.size() == 4 && t[3] == "panel"));
+    const bool mouse = t.size() == 4 && t[1] == "panel";
+    if (!change && !mouse) in.fail(line->number, "expected 'FRAME set KEY=VALUE', 'FRAME action NAME' or 'FRAME panel press|release|move X,Y'");
     const long long frame = in.integer(*line, 0, "a frame number", 0, 1LL << 40);
     if (frame < last_frame) in.fail(line->number, "frame numbers must not decrease");
     last_frame = frame;
-    events.push_back({frame, std::string(line->tokens[1]) + " " + std::string(line->tokens[2]), line->number});
+    std::string event = std::string(t[1]) + " " + std::string(t[2]) + (mouse ? " " + std::string(t[3]) : "");
+    if (mouse) {
+      try {
+        parse_panel_mouse(event);
+      } catch (const Error& e) {
+        in.fail(line->number, e.what());
+      }
+    }
+    events.push_back({frame, std::move(event), line->number, change && t.size() == 4});
   }
   return events;
 }
 
 namespace {
 
-constexpr std::string_view kReplayHeader = "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG]\n";
+constexpr std::string_view kReplayHeader =
+    "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG] | FRAME panel press|release|move X,Y (a trailing 'panel': made by the panel)\n";
 
-std::string replay_line(const ReplayEvent& e) { return std::to_string(e.frame) + " " + e.event + "\n"; }
+std::string replay_line(const ReplayEvent& e) { return std::to_string(e.frame) + " " + e.event + (e.from_panel ? " panel" : "") + "\n"; }
 
 }  // namespace
+
+bool is_panel_mouse(const ReplayEvent& event) { return event.event.rfind("panel ", 0) == 0; }
+
+PanelMouse parse_panel_mouse(std::string_view event) {
+  const auto tokens = split_tokens(event);
+  PanelMouse mouse;
+  if (tokens.size() != 3 || tokens[0] != "panel") throw Error("expected 'panel press|release|move X,Y'");
+  if (tokens[1] == "press") mouse.type = PanelMouse::Type::Press;
+  else if (tokens[1] == "release") mouse.type = PanelMouse::Type::Release;
+  else if (tokens[1] == "move") mouse.type = PanelMouse::Type::Move;
+  else throw Error("panel mouse event '" + std::string(tokens[1]) + "': expected press, release or move");
+  const auto xy = split_tokens(tokens[2], ',');
+  const auto x = xy.size() == 2 ? parse_double(xy[0]) : std::nullopt, y = xy.size() == 2 ? parse_double(xy[1]) : std::nullopt;
+  if (!x || !y || std::abs(*x) > 1e6 || std::abs(*y) > 1e6) throw Error("panel mouse position '" + std::string(tokens[2]) + "': expected X,Y in pixels");
+  mouse.x = static_cast<float>(*x), mouse.y = static_cast<float>(*y);
+  return mouse;
+}
+
+std::string format_panel_mouse(const PanelMouse& mouse) {
+  const char* kind = mouse.type == PanelMouse::Type::Press ? "press" : mouse.type == PanelMouse::Type::Release ? "release" : "move";
+  char position[64];
+  std::snprintf(position, sizeof position, "%.1f,%.1f", static_cast<double>(mouse.x), static_cast<double>(mouse.y));
+  return std::string("panel ") + kind + " " + position;
+}
 
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events) {
   std::string out(kReplayHeader);
@@ -65,6 +100,7 @@ void check_replayed_action(const Action& action, std::string_view argument, cons
     if (!rules.allow_writes)
       throw Error("action '" + action.name + "' writes a file; a replay may run it only with --allow-writes");
     check_output_path(path);
+    refuse_shipped_target(path);
   }
   if (action.file_input) {
     // Only a regular file: a FIFO would block the replay forever, a device never ends.
@@ -83,7 +119,9 @@ void validate_replay(const std::string& path, const std::vector<ReplayEvent>& ev
         throw Error("frame " + std::to_string(e.frame) + " is never drawn (frames 0 to " + std::to_string(rules.frames - 1) +
                     " are; see --frames)");
       const std::string_view event(e.event);
-      if (event.rfind("set ", 0) == 0) {
+      if (is_panel_mouse(e)) {
+        parse_panel_mouse(event);
+      } else if (event.rfind("set ", 0) == 0) {
         controls.check_set(event.substr(4));
       } else if (event.rfind("action ", 0) == 0) {
         const std::string_view spec = event.substr(7);
@@ -211,15 +249,5 @@ bool print_lab_lists(const ArgParser& parser, Lab& lab) {
   return any;
 }
 
-void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect) {
-  gl::HeadlessContext context(width, height);
-  lab.setup();
-  for (const auto& event : apply_lab_options(parser, lab, -1)) apply_replay_event(parser.get("--replay"), lab.controls(), event);
-  glViewport(0, 0, width, height);
-  lab.draw(width, height);
-  glFinish();
-  inspect();
-  lab.teardown();
-}
 
 }  // namespace cglab

@@ -16,14 +16,31 @@
 
 namespace cglab {
 
-// One recorded or replayed event: at frame `frame`, either "set KEY=VALUE" or "action NAME[:ARG]".
+// One recorded or replayed event: at frame `frame`, "set KEY=VALUE", "action NAME[:ARG]", or a
+// mouse event over the docked panel, "panel press|release|move X,Y" (ImGui's coordinates: pixels
+// from the window's top-left corner). A set or action the panel made is written with a trailing
+// " panel" (`from_panel`): a run with a panel replays the click that made it and skips it, a run
+// without one (a dump, a plain shot) applies it and skips the clicks — one recording, both ways.
 struct ReplayEvent {
   long long frame = 0;
   std::string event;
   int line = 0;  // in the replay file; 0 for a recorded event
+  bool from_panel = false;
 };
 
-// Reads a replay file (lines "FRAME set KEY=VALUE" / "FRAME action NAME"); FILE:LINE errors.
+// A mouse event at panel coordinates, parsed from a ReplayEvent's "panel KIND X,Y".
+struct PanelMouse {
+  enum class Type { Move, Press, Release };
+  Type type = Type::Move;
+  float x = 0, y = 0;
+};
+bool is_panel_mouse(const ReplayEvent& event);
+// Throws cglab::Error on a malformed one.
+PanelMouse parse_panel_mouse(std::string_view event);
+std::string format_panel_mouse(const PanelMouse& mouse);
+
+// Reads a replay file (lines "FRAME set KEY=VALUE [panel]" / "FRAME action NAME [panel]" /
+// "FRAME panel KIND X,Y"); FILE:LINE errors.
 std::vector<ReplayEvent> read_replay(const std::string& path);
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events);
 // `--record FILE`: writes each event as it happens, one write(2) a line through the output
@@ -72,10 +89,5 @@ std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, lo
 // any was given (the command then exits 0).
 bool print_lab_lists(const ArgParser& parser, Lab& lab);
 
-// The one-frame dumps (`rotations dump`, `flight dump`): in a headless context of the given size,
-// sets the lab up, applies --set, --input and every --replay event in order (a dump is one frame,
-// and no animation step runs, so the state is exactly what the inputs made), draws one frame, and
-// calls `inspect` while the context is still current, before teardown.
-void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect);
 
 }  // namespace cglab

@@ -12,11 +12,16 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 
 #include "app/docked_panel.h"
+#include "app/lab_about.h"
+#include "app/lab_frames.h"
 #include "app/lab_registry.h"
+#include "core/user_folders.h"
+#include "app/window_settings.h"
 #include "core/image.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
@@ -27,31 +32,47 @@ namespace cglab {
 
 namespace {
 
+// One lab opened in this run: kept alive when the student goes back to the launcher, so its
+// triangles, poses and settings are there again when it is reopened (issue 16 item 5).
+struct OpenedLab {
+  std::unique_ptr<Lab> lab;
+  std::unique_ptr<LabFrames> frames;
+};
+
 class Shell {
  public:
-  explicit Shell(const ShellOptions& options) : options_(options), window_(options.width, options.height, "cglab") {
+  explicit Shell(const ShellOptions& options)
+      // A scripted run (--frames) neither reads nor writes the remembered layout: its pictures must
+      // not depend on how the user last left the window, nor change it.
+      : options_(options), settings_path_(options.max_frames > 0 ? std::string() : default_window_settings_path()),
+        settings_(settings_path_.empty() ? WindowSettings{} : load_window_settings(settings_path_)),
+        window_(options.size_given ? options.width : settings_.width, options.size_given ? options.height : settings_.height, "cglab") {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder (window.conf keeps the layout)
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window_.native_handle(), true);
     ImGui_ImplOpenGL2_Init();
+    show_panel_ = settings_.panel_shown;
+    panel_width_ = settings_.panel_width;
+    set_panel_memory(&settings_.open_sections);
     if (!options.record_path.empty()) recorder_.emplace(options.record_path);
     window_.on_key = [this](const std::string& key) { key_pressed(key); };
-    window_.on_mouse = [this](const MouseEvent& e) {
-      // Only what happens over the view reaches the lab: not the panel, not an overlay window
-      // (WantCaptureMouse is last frame's answer, so the docked panel's area is checked too).
-      if (lab_ && !ImGui::GetIO().WantCaptureMouse && (e.x < view_width_ || e.type == MouseEvent::Type::Release)) lab_->mouse(e);
-    };
+    window_.on_mouse = [this](const MouseEvent& e) { mouse(e); };
     if (!options.initial_lab.empty()) {
-      open_lab(options.initial_lab);
+      open_lab(options.initial_lab, options.replay, options.replay_path);
       for (const auto& s : options.set) lab_->controls().set(s);
       for (const auto& list : options.input) lab_->controls().invoke_all(list);
     }
   }
 
   ~Shell() {
-    close_lab();
+    for (auto& [name, opened] : opened_) opened.lab->teardown();
+    const auto [width, height] = window_.framebuffer_size();
+    settings_.width = width, settings_.height = height;
+    settings_.panel_width = panel_width_, settings_.panel_shown = show_panel_;
+    if (!settings_path_.empty()) save_window_settings(settings_path_, settings_);
+    set_panel_memory(nullptr);
     ImGui_ImplOpenGL2_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
@@ -59,13 +80,11 @@ class Shell {
 
   int run() {
     double last = window_.time();
-    std::size_t next_replay = 0;
     while (!window_.should_close()) {
-      const bool busy = (lab_ && lab_->animating()) || next_replay < options_.replay.size() || options_.max_frames > 0;
+      const bool busy = (lab_ && lab_->animating()) || (frames_ && frames_->replay_pending()) || options_.max_frames > 0;
       waiting_ = !busy && idle_frames_ > 2;
       window_.process_events(waiting_);
-      while (next_replay < options_.replay.size() && options_.replay[next_replay].frame <= frame_ && lab_)
-        apply_replay_event(options_.replay_path, lab_->controls(), options_.replay[next_replay++]);
+      if (frames_) frames_->begin(frame_, &pointer_);
       const double now = window_.time();
       const double dt = now - last;
       last = now;
@@ -85,23 +104,49 @@ class Shell {
   }
 
  private:
-  void open_lab(const std::string& name) {
-    close_lab();
-    lab_ = create_lab(name);
+  void open_lab(const std::string& name, std::vector<ReplayEvent> replay = {}, const std::string& replay_path = {}) {
+    auto found = opened_.find(name);
+    if (found == opened_.end()) {
+      OpenedLab opened{create_lab(name), nullptr};
+      opened.lab->setup();
+      opened.frames = std::make_unique<LabFrames>(*opened.lab, std::move(replay), replay_path, true);
+      if (recorder_) opened.frames->record_to(&*recorder_, &frame_);
+      found = opened_.emplace(name, std::move(opened)).first;
+    }
+    lab_ = found->second.lab.get();
+    frames_ = found->second.frames.get();
     lab_name_ = name;
-    lab_->setup();
-    lab_->controls().set_observer([this](const std::string& event) {
-      if (recorder_) recorder_->record({frame_, event});
-    });
     window_.set_title("cglab — " + std::string(find_lab(name)->title));
     idle_frames_ = 0;
   }
+  // Back to the launcher; the lab stays as it is, for when it is opened again.
   void close_lab() {
-    if (!lab_) return;
-    lab_->teardown();
-    lab_.reset();
+    lab_ = nullptr;
+    frames_ = nullptr;
     lab_name_.clear();
     window_.set_title("cglab");
+  }
+
+  void mouse(const MouseEvent& e) {
+    idle_frames_ = 0;
+    // Only what happens over the view reaches the lab: not the panel, not an overlay window
+    // (WantCaptureMouse is last frame's answer, so the docked panel's area is checked too).
+    const bool over_view = !ImGui::GetIO().WantCaptureMouse && e.x < view_width_;
+    if (lab_ && (over_view || e.type == MouseEvent::Type::Release)) lab_->mouse(e);
+    // Over the panel, the left button's presses, releases and drags are recorded at panel
+    // coordinates (ImGui's: y down from the window's top), so a replay can press the same button.
+    if (!frames_ || over_view || e.button != 0 || e.type == MouseEvent::Type::Scroll) return;
+    if (e.type == MouseEvent::Type::Move && !left_down_over_panel_) return;
+    if (e.type == MouseEvent::Type::Press) left_down_over_panel_ = true;
+    if (e.type == MouseEvent::Type::Release) left_down_over_panel_ = false;
+    const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+    const auto [width, height] = window_.framebuffer_size();
+    PanelMouse m;
+    m.type = e.type == MouseEvent::Type::Press ? PanelMouse::Type::Press : e.type == MouseEvent::Type::Release ? PanelMouse::Type::Release : PanelMouse::Type::Move;
+    m.x = static_cast<float>(e.x) / std::max(scale.x, 1e-3f);
+    m.y = static_cast<float>(height - e.y) / std::max(scale.y, 1e-3f);
+    (void)width;
+    frames_->record_panel_mouse(m);
   }
 
   void key_pressed(const std::string& key) {
@@ -114,6 +159,7 @@ class Shell {
     if (io.WantCaptureKeyboard || io.WantTextInput) return;
     if (key == "F1" || key == "?") { show_help_ = !show_help_; return; }
     if (key == "F12") { screenshot_requested_ = true; return; }
+    if (key == "Ctrl+S") { save_view_requested_ = lab_ != nullptr; return; }
     if (key == "F2") { show_panel_ = !show_panel_; return; }
     if (key == "Escape") {
       if (show_help_) show_help_ = false;
@@ -151,6 +197,7 @@ class Shell {
   void render_frame(double dt) {
     ImGui_ImplOpenGL2_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    pointer_.feed();  // replayed panel clicks (none: the real mouse)
     // Tab belongs to the labs (flight: the other helicopter) unless a text field is being edited:
     // ImGui would otherwise also move keyboard focus into the panel, where later keys edit sliders.
     ImGuiIO& io = ImGui::GetIO();
@@ -162,11 +209,16 @@ class Shell {
       // The view gets the window left of the docked panel: nothing of it lies under the panel.
       const DockLayout layout = dock_layout(width, height, show_panel_, panel_width_);
       view_width_ = layout.view_width;
-      lab_->update(dt);
-      glViewport(0, 0, layout.view_width, layout.view_height);
-      lab_->draw(layout.view_width, layout.view_height);
-      if (show_panel_) panel_width_ = draw_docked_panel(*lab_, find_lab(lab_name_)->title, width, height, layout.panel_width, &message_);
+      frames_->step(dt, layout);
+      if (save_view_requested_) save_view(layout);
+      if (show_panel_) {
+        set_panel_scope(lab_name_);
+        PanelMenu menu;
+        panel_width_ = frames_->panel(find_lab(lab_name_)->title, width, height, layout.panel_width, &message_, &menu);
+        menu_chosen(menu);
+      }
     } else {
+      view_width_ = width;
       glClearColor(0.11f, 0.12f, 0.14f, 1);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
       launcher();
@@ -180,12 +232,45 @@ class Shell {
     if (screenshot_requested_) {
       screenshot_requested_ = false;
       std::filesystem::create_directories("screenshots");
-      char stamp[32];
-      const std::time_t t = std::time(nullptr);
-      std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
-      save_screenshot("screenshots/cglab-" + (lab_ ? lab_name_ : std::string("launcher")) + "-" + stamp + ".png");
+      save_screenshot("screenshots/cglab-" + (lab_ ? lab_name_ : std::string("launcher")) + "-" + time_stamp() + ".png");
     }
     ++idle_frames_;
+  }
+
+  // The panel's menu: the same requests as the keys (a saved image is read next frame, before the
+  // panel is drawn over the view).
+  void menu_chosen(const PanelMenu& menu) {
+    if (menu.save_image) save_view_requested_ = true;
+    if (menu.screenshot) screenshot_requested_ = true;
+    if (menu.toggle_panel) show_panel_ = false;
+    if (menu.help) show_help_ = true;
+    if (menu.quit) window_.request_close();
+    if (menu.launcher) close_lab();
+  }
+
+  static std::string time_stamp() {
+    char stamp[32];
+    const std::time_t t = std::time(nullptr);
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+    return stamp;
+  }
+
+  // "Save image": the lab's view alone, at the framebuffer's full resolution, read before the
+  // panel and overlays are drawn over the frame; into pictures_folder() (user_folders.h).
+  void save_view(const DockLayout& layout) {
+    save_view_requested_ = false;
+    try {
+      const std::filesystem::path folder = pictures_folder();
+      std::filesystem::create_directories(folder);
+      std::string path = (folder / ("cglab-" + lab_name_ + "-" + time_stamp() + ".png")).string();
+      for (int n = 2; std::filesystem::exists(path); ++n) path = (folder / ("cglab-" + lab_name_ + "-" + time_stamp() + "-" + std::to_string(n) + ".png")).string();
+      glFinish();
+      write_png(path, gl::read_pixels(layout.view_width, layout.view_height));
+      message_ = "image saved to " + path;
+    } catch (const std::exception& e) {
+      message_ = std::string("image not saved: ") + e.what();
+    }
+    std::fprintf(stderr, "cglab: %s\n", message_.c_str());
   }
 
   void save_screenshot(const std::string& path) {
@@ -228,7 +313,10 @@ class Shell {
   }
 
   void stats_overlay() {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
+    // Over the view only, never reaching under the panel: as wide as the view allows (docked_panel.h).
+    const float wide = overlay_width(view_width_ / std::max(ImGui::GetIO().DisplayFramebufferScale.x, 1e-3f));
+    ImGui::SetNextWindowPos(ImVec2(kOverlayMargin, kOverlayMargin), ImGuiCond_Always);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(wide, ImGui::GetIO().DisplaySize.y));
     ImGui::SetNextWindowBgAlpha(0.55f);
     ImGui::Begin("##stats", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                                           ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
@@ -236,27 +324,31 @@ class Shell {
     const std::size_t n = std::min(frame_count_, frame_times_.size());
     float latest = n ? frame_times_[(frame_count_ - 1) % frame_times_.size()] : 0.0f, worst = 1.0f;
     for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, frame_times_[i]);
+    ImGui::PushTextWrapPos(wide - 2 * ImGui::GetStyle().WindowPadding.x);
     if (waiting_)
-      ImGui::Text("idle (waiting for input)  last frame %.2f ms   F1 help  F12 screenshot%s", latest, lab_ ? "  Esc launcher" : "  Esc quit");
+      ImGui::TextWrapped("idle (waiting for input)  last frame %.2f ms   F1 help  F12 screenshot%s", latest, lab_ ? "  Esc launcher" : "  Esc quit");
     else
-      ImGui::Text("%.0f fps  %.2f ms/frame work   F1 help  F12 screenshot%s", io.Framerate, latest, lab_ ? "  Esc launcher" : "  Esc quit");
+      ImGui::TextWrapped("%.0f fps  %.2f ms/frame work   F1 help  F12 screenshot%s", io.Framerate, latest, lab_ ? "  Esc launcher" : "  Esc quit");
     // Scaled to the slowest frame shown, so both a 2 ms and a 200 ms lab read clearly.
     char scale[48];
     std::snprintf(scale, sizeof scale, "frame work, 0-%.0f ms", std::ceil(worst * 1.25f));
     ImGui::PlotLines("##frametimes", frame_times_.data(), static_cast<int>(n), n < frame_times_.size() ? 0 : static_cast<int>(frame_count_ % frame_times_.size()),
-                     scale, 0.0f, std::ceil(worst * 1.25f), ImVec2(300, 40));
+                     scale, 0.0f, std::ceil(worst * 1.25f), ImVec2(std::min(300.0f, wide - 2 * ImGui::GetStyle().WindowPadding.x), 40));
     if (lab_) {
       const std::string status = lab_->status();
-      if (!status.empty()) ImGui::TextUnformatted(status.c_str());
+      if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
     }
     // Messages (saved screenshots, errors from actions) stay 4 s, then fade out over 1 s.
     if (message_ != shown_message_) shown_message_ = message_, message_since_ = window_.time();
     const double age = window_.time() - message_since_;
     if (!message_.empty() && age < 5.0) {
       const float alpha = static_cast<float>(std::clamp(5.0 - age, 0.0, 1.0));
-      ImGui::TextColored(ImVec4(1, 0.8f, 0.4f, alpha), "%s", message_.c_str());
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.4f, alpha));
+      ImGui::TextWrapped("%s", message_.c_str());
+      ImGui::PopStyleColor();
       idle_frames_ = 0;  // keep drawing until the message has faded
     }
+    ImGui::PopTextWrapPos();
     ImGui::End();
   }
 
@@ -267,21 +359,41 @@ class Shell {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(display.x * 0.92f, display.y * 0.9f));
     ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F2  panel on/off    F12  screenshot to screenshots/    Esc  back to the launcher    Ctrl+Q  quit");
+    ImGui::TextWrapped("Global keys:  F1 / ?  this help    F2  panel on/off    Ctrl+S  save the view as an image (to %s)    F12  screenshot of the window "
+                       "to screenshots/    Esc  back to the launcher    Ctrl+Q  quit",
+                       pictures_folder().string().c_str());
     ImGui::Separator();
-    if (lab_) {
-      ImGui::Text("%s - keys and actions", find_lab(lab_name_)->title);
-      draw_key_help(lab_->controls());
-    } else {
-      ImGui::TextUnformatted("Click a lab in the launcher to open it.");
+    if (!lab_) {
+      ImGui::TextUnformatted("Click a lab in the launcher (or press 1-5) to open it.");
+    } else if (ImGui::BeginTabBar("help")) {
+      if (ImGui::BeginTabItem("Keys and mouse")) {
+        ImGui::Text("%s - keys and actions", find_lab(lab_name_)->title);
+        draw_key_help(lab_->controls());
+        ImGui::EndTabItem();
+      }
+      const std::string_view about = lab_about(lab_name_);
+      if (!about.empty() && ImGui::BeginTabItem("About this assignment")) {
+        ImGui::PushTextWrapPos(std::min(display.x * 0.85f, 900.0f));
+        ImGui::TextUnformatted(about.data(), about.data() + about.size());
+        ImGui::PopTextWrapPos();
+        ImGui::EndTabItem();
+      }
+      ImGui::EndTabBar();
     }
     ImGui::End();
   }
 
   ShellOptions options_;
+  std::string settings_path_;
+  WindowSettings settings_;
   gl::Window window_;
-  std::unique_ptr<Lab> lab_;
+  std::map<std::string, OpenedLab> opened_;
+  Lab* lab_ = nullptr;            // the one shown, of opened_; null in the launcher
+  LabFrames* frames_ = nullptr;   // its frame loop
   std::string lab_name_;
+  PanelPointer pointer_;
+  bool left_down_over_panel_ = false;
+  bool save_view_requested_ = false;
   std::optional<ReplayRecorder> recorder_;  // --record: every event written as it happens
   long long frame_ = 0;
   int idle_frames_ = 0;
@@ -315,12 +427,10 @@ std::vector<std::string> render_gallery(const std::string& directory, int width,
     lab->setup();
     lab->set_offline(true);
     lab->controls().invoke_all(info.gallery_input);
-    for (int frame = 0; frame < info.gallery_frames; ++frame) {
-      lab->update(1.0 / 60.0);
-      glViewport(0, 0, width, height);
-      lab->draw(width, height);
-    }
-    glFinish();
+    LabFrames frames(*lab, {}, {}, false);
+    HeadlessRun run;
+    run.width = width, run.height = height, run.frames = info.gallery_frames;
+    run_headless_frames(run, frames);
     const std::string path = directory + "/" + info.name + ".png";
     write_png(path, gl::read_pixels(width, height));
     lab->teardown();

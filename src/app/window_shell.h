@@ -1,6 +1,9 @@
-// The interactive shell: one resizable window holding the launcher and whichever lab is open,
-// Dear ImGui panels generated from the lab's controls, global keys (F1/? help, F12 screenshot,
-// Esc back to the launcher), an FPS / frame-time readout, and input record/replay.
+// The interactive shell: one resizable window holding the launcher and whichever lab is open (each
+// lab opened stays alive until the window closes, so reopening it finds it as it was left), the
+// Dear ImGui panel generated from the lab's controls docked beside its view, global keys (F1/?
+// help, F2 panel, Ctrl+S save the view, F12 screenshot, Esc back to the launcher, Ctrl+Q quit), a
+// work-time readout, input record/replay (panel clicks included), and the window's size and
+// panel layout remembered between runs (window_settings.h).
 #pragma once
 
 #include <string>
@@ -20,6 +23,7 @@ struct ShellOptions {
   long long max_frames = 0;         // --frames N: close after N frames (tests); 0 = run until closed
   std::string screenshot_path;      // --screenshot FILE: written after the last frame
   int width = 1280, height = 720;
+  bool size_given = false;          // --size: else the size the window had when last closed (window_settings.h)
 };
 
 int run_window_shell(const ShellOptions& options);

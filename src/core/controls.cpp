@@ -1,6 +1,7 @@
 // Parameter parsing/formatting and action dispatch (see controls.h).
 #include "core/controls.h"
 
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <utility>
@@ -8,6 +9,7 @@
 #include "core/error.h"
 #include "core/suggest.h"
 #include "core/text_input.h"
+#include "core/user_folders.h"
 
 namespace cglab {
 
@@ -15,6 +17,20 @@ std::string format_number(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return buffer;
+}
+
+std::string readable_name(std::string_view name) {
+  std::string out;
+  for (char c : name) {
+    if (c == '.' || c == '_' || c == '-') {
+      if (!out.empty() && out.back() != ' ') out += ' ';
+    } else if (c != '+') {
+      out += c;
+    }
+  }
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  if (!out.empty()) out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
+  return out.empty() ? std::string(name) : out;
 }
 
 namespace {
@@ -106,14 +122,14 @@ Parameter& Controls::choice(std::string key, int* value, std::vector<std::string
 
 Action& Controls::action(std::string name, std::string key, std::string help, std::function<void()> run) {
   if (find_action(name)) throw Error("action '" + name + "' declared twice");
-  actions_.push_back(Action{std::move(name), std::move(help), std::move(key), {}, [run = std::move(run)](std::string_view) { run(); }});
+  actions_.push_back(Action{std::move(name), std::move(help), std::move(key), {}, [run = std::move(run)](std::string_view) { run(); }, false, false, {}, {}});
   return actions_.back();
 }
 
 Action& Controls::action_with_argument(std::string name, std::string argument, std::string help,
                                        std::function<void(std::string_view)> run) {
   if (find_action(name)) throw Error("action '" + name + "' declared twice");
-  actions_.push_back(Action{std::move(name), std::move(help), {}, std::move(argument), std::move(run)});
+  actions_.push_back(Action{std::move(name), std::move(help), {}, std::move(argument), std::move(run), false, false, {}, {}});
   return actions_.back();
 }
 
@@ -245,7 +261,10 @@ const Action& Controls::check_invoke(std::string_view spec) const {
 void Controls::invoke(std::string_view spec) {
   const Action& action = check_invoke(spec);
   const auto colon = spec.find(':');
-  action.run(colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1));
+  const std::string_view argument = colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1);
+  // What cglab ships is never overwritten, whoever asks (the panel's Save As…, --input, a replay).
+  if (action.file_output) refuse_shipped_target(std::string(argument));
+  action.run(argument);
   if (observer_) observer_("action " + std::string(spec));
 }
 

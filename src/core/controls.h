@@ -33,9 +33,15 @@ struct Parameter {
   bool logarithmic = false;      // slider hint for ranges spanning decades
   std::string default_value;     // formatted at declaration time; reset() restores it
   std::function<void()> on_change;  // called after any change made through Controls
+  std::string label;                // the panel's label; empty: readable_name(key)
+  std::function<bool()> shown;      // the panel shows the row only while this says so (null: always)
 
   Parameter& with_log_scale() { logarithmic = true; return *this; }
   Parameter& changed(std::function<void()> f) { on_change = std::move(f); return *this; }
+  Parameter& labelled(std::string text) { label = std::move(text); return *this; }
+  // A row that means nothing now (obstacle 4's radius while there are 3) is hidden in the panel;
+  // --set still reaches it.
+  Parameter& shown_when(std::function<bool()> f) { shown = std::move(f); return *this; }
   std::string value() const;  // formatted as `--set` accepts it
 };
 
@@ -51,9 +57,18 @@ struct Action {
   // the user allows it (--allow-writes), and the file an action reads must be a regular one.
   bool file_output = false;  // its argument names a file it writes
   bool file_input = false;   // its argument names a file it reads
+  std::string label;         // the panel's label; empty: readable_name(name)
+  // A file action the panel offers through its file chooser ("Open curve…"): the file name
+  // extensions it lists (".txt"); the chooser calls the action with the path chosen, so the
+  // window, --input NAME:PATH and replays all go through run().
+  std::vector<std::string> extensions;
 
   Action& writes_file() { file_output = true; return *this; }
   Action& reads_file() { file_input = true; return *this; }
+  Action& labelled(std::string text) { label = std::move(text); return *this; }
+  // Declares the action (taking a PATH argument) as the panel's Open… (reads_file) or Save As…
+  // (writes_file) for files ending in one of `file_extensions`.
+  Action& file_chooser(std::vector<std::string> file_extensions) { extensions = std::move(file_extensions); return *this; }
 };
 
 // What a mouse gesture does in the lab's view ("left-drag", "orbit the camera"), for the help
@@ -115,6 +130,10 @@ class Controls {
   std::vector<MouseBinding> mouse_;
   std::function<void(const std::string&)> observer_;
 };
+
+// A key or action name as people read it: "camera.azimuth+" -> "Camera azimuth", "curve.load" ->
+// "Curve load", "start_radius" -> "Start radius" (the sign of a +/- pair is the panel's arrows).
+std::string readable_name(std::string_view name);
 
 // "%.17g"-formatting used everywhere a number is printed for a machine (CONTRACTS.md).
 std::string format_number(double value);

@@ -3,35 +3,118 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cstring>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
+
+#include "core/data_paths.h"
+#include "core/error.h"
+#include "core/user_folders.h"
 
 namespace cglab {
 
 namespace {
 
-// Buttons for the actions, wrapped to the panel's width; hovering one shows its help and key.
-void action_buttons(Controls& controls, const std::vector<const Action*>& actions) {
+std::map<std::string, bool>* g_memory = nullptr;
+std::string g_scope;
+std::vector<PanelItem>* g_items = nullptr;
+
+void log_item(const std::string& id) {
+  if (!g_items || !ImGui::IsItemVisible()) return;
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  // Where a click is sure to land: the middle, and inside the panel's visible part.
+  const ImVec2 clip_lo = ImGui::GetWindowPos(), clip_hi(clip_lo.x + ImGui::GetWindowWidth(), clip_lo.y + ImGui::GetWindowHeight());
+  if (lo.y < clip_lo.y || hi.y > clip_hi.y) return;
+  g_items->push_back({id, (lo.x + hi.x) / 2, (lo.y + hi.y) / 2});
+}
+
+template <typename Widget> bool remembered(const char* label, bool default_open, Widget widget) {
+  if (!g_memory) return widget(label, default_open);
+  const std::string key = g_scope + "/" + label;
+  const auto found = g_memory->find(key);
+  ImGui::SetNextItemOpen(found == g_memory->end() ? default_open : found->second, ImGuiCond_Once);
+  const bool open = widget(label, default_open);
+  (*g_memory)[key] = open;
+  return open;
+}
+
+std::string key_text(const Action& a) { return a.key.empty() ? std::string("no key") : "key " + a.key; }
+
+void action_tooltip(const Action& a) {
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n[%s]   --input %s", a.help.c_str(), key_text(a).c_str(), a.name.c_str());
+}
+
+// The sign of a +/- pair's member ("pitch+" -> '+', "+X" -> '+'), 0 for none.
+char sign_of(const std::string& name) {
+  if (name.size() < 2) return 0;
+  if (name.back() == '+' || name.back() == '-') return name.back();
+  if (name.front() == '+' || name.front() == '-') return name.front();
+  return 0;
+}
+std::string unsigned_name(const std::string& name) {
+  return name.back() == '+' || name.back() == '-' ? name.substr(0, name.size() - 1) : name.substr(1);
+}
+
+std::string shown_label(const Action& a, std::size_t prefix) {
+  return a.label.empty() ? readable_name(std::string_view(a.name).substr(prefix)) : a.label;
+}
+
+// One row of a +/- pair: "Azimuth  [<] [>]", the minus member on the left.
+void pair_row(Controls& controls, const Action& minus, const Action& plus, std::size_t prefix) {
+  ImGui::PushID(plus.name.c_str());
+  if (ImGui::ArrowButton("minus", ImGuiDir_Left)) controls.invoke(minus.name);
+  log_item(minus.name);
+  action_tooltip(minus);
+  ImGui::SameLine(0, 2);
+  if (ImGui::ArrowButton("plus", ImGuiDir_Right)) controls.invoke(plus.name);
+  log_item(plus.name);
+  action_tooltip(plus);
+  ImGui::SameLine();
+  const std::string label = plus.label.empty() ? readable_name(unsigned_name(plus.name.substr(prefix))) : plus.label;
+  ImGui::TextUnformatted(label.c_str());
+  ImGui::PopID();
+}
+
+// Buttons for the actions, wrapped to the panel's width; +/- pairs as arrow rows first. `prefix`:
+// characters of the group's name ("heli0.") left out of the labels.
+void action_buttons(Controls& controls, const std::vector<const Action*>& actions, std::size_t prefix = 0) {
+  std::map<std::string, std::pair<const Action*, const Action*>> pairs;  // unsigned name -> (minus, plus)
+  for (const Action* a : actions)
+    if (const char sign = sign_of(a->name)) (sign == '-' ? pairs[unsigned_name(a->name)].first : pairs[unsigned_name(a->name)].second) = a;
+  std::vector<const Action*> singles;
+  for (const Action* a : actions) {
+    const char sign = sign_of(a->name);
+    const auto found = sign ? pairs.find(unsigned_name(a->name)) : pairs.end();
+    const bool paired = found != pairs.end() && found->second.first && found->second.second;
+    if (!paired) singles.push_back(a);
+    else if (sign == '+') pair_row(controls, *found->second.first, *found->second.second, prefix);
+  }
   const ImGuiStyle& style = ImGui::GetStyle();
   const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
   bool first = true;
-  for (const Action* a : actions) {
-    const float width = ImGui::CalcTextSize(a->name.c_str()).x + 2 * style.FramePadding.x;
+  for (const Action* a : singles) {
+    const std::string label = shown_label(*a, prefix);
+    const float width = ImGui::CalcTextSize(label.c_str()).x + 2 * style.FramePadding.x;
     if (!first) {
       const float next = ImGui::GetItemRectMax().x + style.ItemSpacing.x + width;
       if (next <= right) ImGui::SameLine();
     }
     first = false;
-    if (ImGui::Button(a->name.c_str())) controls.invoke(a->name);
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s%s%s", a->help.c_str(), a->key.empty() ? "" : "  [key: ", a->key.empty() ? "" : (a->key + "]").c_str());
+    ImGui::PushID(a->name.c_str());
+    if (ImGui::Button(label.c_str())) controls.invoke(a->name);
+    log_item(a->name);
+    action_tooltip(*a);
+    ImGui::PopID();
   }
 }
 
 bool parameter_widget(Parameter& p) {
-  const char* label = p.key.c_str();
+  const std::string text = p.label.empty() ? readable_name(p.key) : p.label;
+  const char* label = text.c_str();
   switch (p.kind) {
     case ParameterKind::Number: {
       const ImGuiSliderFlags flags = p.logarithmic ? ImGuiSliderFlags_Logarithmic : 0;
@@ -39,7 +122,10 @@ bool parameter_widget(Parameter& p) {
     }
     case ParameterKind::Integer: {
       int lo = static_cast<int>(p.min), hi = static_cast<int>(p.max);
-      return ImGui::SliderInt(label, p.integer, lo, hi, "%d", p.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+      // A count over decades (particles: 0 to a million) on a linear slider jumps by thousands
+      // per pixel; on a log one every decade gets its share (Ctrl+click types an exact value).
+      const bool log_scale = p.logarithmic || (hi >= 1000 && hi / std::max(lo, 1) >= 1000);
+      return ImGui::SliderInt(label, p.integer, lo, hi, "%d", log_scale ? ImGuiSliderFlags_Logarithmic : 0);
     }
     case ParameterKind::Boolean: return ImGui::Checkbox(label, p.boolean);
     case ParameterKind::Vector3: {
@@ -69,29 +155,200 @@ bool parameter_widget(Parameter& p) {
   return false;
 }
 
+// ---- the file chooser -------------------------------------------------------------------------
+
+namespace fs = std::filesystem;
+
+struct Chooser {
+  std::string action;       // the action it is open for
+  fs::path folder;
+  char name[1024] = {};
+  std::string error;
+  fs::path listed;          // the folder `entries` lists
+  std::vector<std::pair<std::string, bool>> entries;  // name, is a folder
+};
+Chooser g_chooser;
+
+bool matches(const std::string& name, const std::vector<std::string>& extensions) {
+  if (extensions.empty()) return true;
+  for (const auto& e : extensions)
+    if (name.size() >= e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0) return true;
+  return false;
+}
+
+void list_folder(Chooser& c, const Action& action) {
+  if (c.listed == c.folder) return;
+  c.listed = c.folder;
+  c.entries.clear();
+  std::error_code ec;
+  for (fs::directory_iterator it(c.folder, ec), end; !ec && it != end && c.entries.size() < 5000; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.empty() || name[0] == '.') continue;
+    const bool folder = it->is_directory(ec);
+    if (folder || matches(name, action.extensions)) c.entries.emplace_back(name, folder);
+  }
+  std::sort(c.entries.begin(), c.entries.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
+  if (ec) c.error = c.folder.string() + ": " + ec.message();
+}
+
+// Tab in the path field: completes the name typed so far to the longest prefix its matches share.
+int complete_path(ImGuiInputTextCallbackData* data) {
+  auto& c = *static_cast<Chooser*>(data->UserData);
+  const std::string typed(data->Buf, static_cast<std::size_t>(data->BufTextLen));
+  std::string common;
+  bool any = false, folder = false;
+  for (const auto& [name, is_folder] : c.entries) {
+    if (name.rfind(typed, 0) != 0) continue;
+    if (!any) common = name, folder = is_folder, any = true;
+    else {
+      std::size_t n = 0;
+      while (n < common.size() && n < name.size() && common[n] == name[n]) ++n;
+      common.resize(n), folder = false;
+    }
+  }
+  if (!any || common.size() <= typed.size()) return 0;
+  data->DeleteChars(0, data->BufTextLen);
+  data->InsertChars(0, common.c_str());
+  if (folder) c.folder /= common, data->DeleteChars(0, data->BufTextLen);  // a whole folder name: go in
+  return 0;
+}
+
+void chooser_popup(Controls& controls, const Action& action) {
+  Chooser& c = g_chooser;
+  const bool saving = action.file_output;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowSize(ImVec2(std::min(560.0f, display.x * 0.95f), std::min(420.0f, display.y * 0.9f)), ImGuiCond_Appearing);
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  const std::string title = (saving ? "Save as##" : "Open##") + action.name;
+  if (!ImGui::BeginPopupModal(title.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+  list_folder(c, action);
+  ImGui::TextWrapped("%s", action.help.c_str());
+  if (ImGui::Button("Up")) c.folder = c.folder.has_parent_path() && c.folder.parent_path() != c.folder ? c.folder.parent_path() : c.folder;
+  ImGui::SameLine();
+  if (ImGui::Button("Your folder")) c.folder = user_files_folder();
+  if (!saving) {
+    ImGui::SameLine();
+    if (ImGui::Button("Shipped files") && !data_paths().asset_roots.empty()) c.folder = data_paths().asset_roots.front();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Current folder")) c.folder = fs::current_path();
+  ImGui::TextWrapped("%s", c.folder.string().c_str());
+  const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + ImGui::GetTextLineHeightWithSpacing() * (c.error.empty() ? 0 : 2);
+  if (ImGui::BeginChild("entries", ImVec2(0, -footer), true)) {
+    for (const auto& [name, folder] : c.entries) {
+      const std::string shown = folder ? name + "/" : name;
+      if (ImGui::Selectable(shown.c_str(), !folder && name == c.name)) {
+        if (folder) c.folder /= name;
+        else std::snprintf(c.name, sizeof c.name, "%s", name.c_str());
+      }
+    }
+  }
+  ImGui::EndChild();
+  bool confirm = ImGui::InputText("file (Tab completes)", c.name, sizeof c.name,
+                                  ImGuiInputTextFlags_CallbackCompletion | ImGuiInputTextFlags_EnterReturnsTrue, complete_path, &c);
+  if (!c.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", c.error.c_str());
+  confirm |= ImGui::Button(saving ? "Save" : "Open");
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+  if (confirm && c.name[0]) {
+    fs::path path = fs::path(c.name).is_absolute() ? fs::path(c.name) : c.folder / c.name;
+    if (saving && !action.extensions.empty() && !matches(path.filename().string(), action.extensions)) path += action.extensions.front();
+    try {
+      if (saving) fs::create_directories(path.parent_path());
+      controls.invoke(action.name + ":" + path.string());
+      c.error.clear();
+      ImGui::CloseCurrentPopup();
+    } catch (const std::exception& e) {
+      c.error = e.what();
+    }
+  }
+  ImGui::EndPopup();
+}
+
 }  // namespace
 
+static void draw_sections(Controls& controls);
+
+void set_panel_memory(std::map<std::string, bool>* open_sections) { g_memory = open_sections; }
+void set_panel_scope(const std::string& scope) { g_scope = scope; }
+
+bool panel_section(const char* label, bool default_open) {
+  return remembered(label, default_open, [](const char* l, bool open) { return ImGui::CollapsingHeader(l, open ? ImGuiTreeNodeFlags_DefaultOpen : 0); });
+}
+bool panel_tree(const char* label) {
+  return remembered(label, false, [](const char* l, bool) {
+    const bool open = ImGui::TreeNode(l);
+    log_item(std::string("tree:") + l);
+    return open;
+  });
+}
+
+void set_panel_item_log(std::vector<PanelItem>* items) { g_items = items; }
+
+void file_chooser_button(Controls& controls, const Action& action) {
+  ImGui::PushID(action.name.c_str());
+  const std::string label = action.label.empty() ? readable_name(action.name) + "..." : action.label;
+  if (ImGui::Button(label.c_str())) {
+    Chooser& c = g_chooser;
+    if (c.action != action.name) {
+      c = Chooser{};
+      c.action = action.name;
+      std::error_code ec;
+      c.folder = fs::exists(user_files_folder(), ec) || action.file_output ? user_files_folder() : fs::current_path(ec);
+    }
+    c.listed.clear();
+    c.error.clear();
+    ImGui::OpenPopup(((action.file_output ? "Save as##" : "Open##") + action.name).c_str());
+  }
+  log_item("file:" + action.name);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s\n%s a file (%s)   --input %s:PATH", action.help.c_str(), action.file_output ? "Saves" : "Opens", key_text(action).c_str(), action.name.c_str());
+  chooser_popup(controls, action);
+  ImGui::PopID();
+}
+
 void draw_controls_panel(Controls& controls) {
-  if (!controls.parameters().empty() && ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
+  // Widgets take 55 % of the panel, their labels the rest (readable, not cut at 360 pixels).
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+  draw_sections(controls);
+  ImGui::PopItemWidth();
+}
+
+static void draw_sections(Controls& controls) {
+  if (!controls.parameters().empty() && panel_section("Parameters")) {
     // Parameters are edited in place through their pointers; Controls is told afterwards so
     // on_change hooks and the recorder see panel edits exactly like --set.
     for (const Parameter& p : controls.parameters()) {
+      if (p.shown && !p.shown()) continue;
       Parameter& editable = const_cast<Parameter&>(p);
       ImGui::PushID(p.key.c_str());
       if (parameter_widget(editable)) controls.notify_changed(p);
-      if (ImGui::IsItemHovered() && !p.help.empty()) ImGui::SetTooltip("%s", p.help.c_str());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s\n[no key]   --set %s=%s   (Ctrl+click to type a value)", p.help.c_str(), p.key.c_str(), p.value().c_str());
       ImGui::PopID();
     }
     if (ImGui::Button("Reset parameters")) controls.reset_parameters();
+    log_item("reset-parameters");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("every parameter back to its default\n[no key]");
   }
-  if (!controls.actions().empty() && ImGui::CollapsingHeader("Actions", ImGuiTreeNodeFlags_DefaultOpen)) {
+  std::vector<const Action*> files;
+  for (const Action& a : controls.actions())
+    if (!a.extensions.empty()) files.push_back(&a);
+  if (!files.empty() && panel_section("Files")) {
+    for (const Action* a : files) {
+      file_chooser_button(controls, *a);
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
+  }
+  if (!controls.actions().empty() && panel_section("Actions")) {
     // Actions named PREFIX.NAME with at least kGroup siblings (one helicopter's controls, say) go
     // into a closed tree node per prefix; the rest are buttons in rows as wide as the panel.
     constexpr int kGroup = 4;
     std::map<std::string, std::vector<const Action*>> groups;
     std::vector<const Action*> loose;
     for (const Action& a : controls.actions()) {
-      if (!a.argument.empty()) continue;  // argument actions come from the mouse or the lab's own widgets
+      if (!a.argument.empty()) continue;  // argument actions come from the mouse, the file chooser or the lab's own widgets
       const auto dot = a.name.find('.');
       if (dot != std::string::npos) groups[a.name.substr(0, dot)].push_back(&a);
       else loose.push_back(&a);
@@ -106,8 +363,8 @@ void draw_controls_panel(Controls& controls) {
     }
     action_buttons(controls, loose);
     for (const auto& [prefix, actions] : groups)
-      if (ImGui::TreeNode(prefix.c_str())) {
-        action_buttons(controls, actions);
+      if (panel_tree(prefix.c_str())) {
+        action_buttons(controls, actions, prefix.size() + 1);
         ImGui::TreePop();
       }
   }

@@ -1,6 +1,13 @@
-// The ImGui panel generated from a lab's Controls: one widget per parameter, one button per
-// action (with its key), a reset button. Labs add their own widgets in Lab::panel().
+// The ImGui panel generated from a lab's Controls (issue 16 item 3): one widget per parameter
+// with a readable label (booleans as checkboxes, choices as combos, wide integer ranges on a log
+// slider, inactive rows hidden), one button per action — a +/- pair as one row of arrow buttons —
+// each with a tooltip giving its help and its key, the file actions as Open…/Save As… buttons of
+// a small built-in file chooser, and a reset button. Labs add their own widgets in Lab::panel().
 #pragma once
+
+#include <map>
+#include <string>
+#include <vector>
 
 #include "core/controls.h"
 
@@ -9,5 +16,31 @@ namespace cglab {
 void draw_controls_panel(Controls& controls);
 // Key names as Action::key spells them, for the help overlay and buttons' tooltips.
 void draw_key_help(const Controls& controls);
+
+// Panel sections (collapsing headers, tree nodes) remembered across runs: the window points this
+// at its settings (window_settings.h), keyed "SCOPE/LABEL", the scope being the lab shown. Null:
+// sections open as declared and nothing is remembered.
+void set_panel_memory(std::map<std::string, bool>* open_sections);
+void set_panel_scope(const std::string& scope);
+// ImGui::CollapsingHeader / ImGui::TreeNode that remember whether they are open. Labs may use them
+// for their own sections.
+bool panel_section(const char* label, bool default_open = true);
+bool panel_tree(const char* label);
+
+// Where the panel drew each of its buttons, for scripted clicks (`cglab shot --panel-items`):
+// "ACTION" for an action's button ("ACTION" of a +/- pair's arrow too), "tree:LABEL" for a group,
+// "file:ACTION" for a file chooser's button, "reset-parameters" for Reset parameters; the centre in panel
+// coordinates. Only items on screen are logged; null logs nothing.
+struct PanelItem {
+  std::string id;
+  float x = 0, y = 0;
+};
+void set_panel_item_log(std::vector<PanelItem>* items);
+
+// The file chooser of one file action (Action::file_chooser), as a modal popup: a folder listing
+// (folders, then the files with the action's extensions), a path field that completes with Tab,
+// and Open/Save. Saving starts in the user's folder (core/user_folders.h); the chosen path is
+// given to controls.invoke("NAME:PATH"), so a shipped file is refused as everywhere else.
+void file_chooser_button(Controls& controls, const Action& action);
 
 }  // namespace cglab

@@ -42,7 +42,7 @@ Session drive(const std::string& lab, const std::vector<std::string>& keys, Endi
   else
     script += std::string(ending == Ending::kCtrlQ ? "xdotool key ctrl+q; " : "") +
               "timeout 60 sh -c \"while kill -0 $pid 2>/dev/null; do sleep 0.1; done\" || { kill $pid; exit 9; }; wait $pid";
-  const std::string command = "env -u WAYLAND_DISPLAY xvfb-run -a -s '-screen 0 1024x768x24' sh -c '" + [&] {
+  const std::string command = "env -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + (dir / "config").string() + "' xvfb-run -a -s '-screen 0 1024x768x24' sh -c '" + [&] {
     std::string quoted;
     for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return quoted;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/args.h"
+#include "app/lab_frames.h"
 #include "app/lab_session.h"
 #include "core/json.h"
 #include "labs/rotations/rotations_lab.h"

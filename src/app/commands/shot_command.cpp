@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "app/args.h"
-#include "app/docked_panel.h"
+#include "app/lab_frames.h"
 #include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "core/output_file.h"
@@ -22,7 +22,9 @@ int run_shot_command(std::span<const std::string> args) {
       .option("-o", "OUT.png", "output PNG (written atomically)")
       .option("--size", "WxH", "framebuffer size (default 1280x720)")
       .option("--frames", "N", "animation frames to run at 1/60 s each (default 1)")
-      .flag("--panel", "draw the lab's panel docked at the right, as the window does (the view gets the rest)");
+      .flag("--panel", "draw the lab's panel docked at the right, as the window does (the view gets the rest); replayed panel clicks act")
+      .option("--record", "FILE", "record the changes the run makes (those of replayed panel clicks included)")
+      .option("--panel-items", "FILE", "with --panel: write where the last frame's panel drew each button, 'ID X,Y' a line (for scripted clicks)");
   add_lab_options(parser);
   if (!parser.parse(args)) return 0;
   apply_scene_option(parser);
@@ -36,28 +38,34 @@ int run_shot_command(std::span<const std::string> args) {
   const int width = size.first, height = size.second;  // plain variables: lambdas capture them (clang 14)
   const int frames = parser.get_int("--frames", 1, 1, 1000000);
 
+  std::optional<ReplayRecorder> recorder;
+  if (parser.has("--record")) recorder.emplace(parser.get("--record"));
+  if (parser.has("--panel-items") && !parser.has("--panel")) parser.fail("--panel-items needs --panel");
+  const bool list_items = parser.has("--panel-items");
+  const OutputFiles::Id items_file = list_items ? outputs.add(parser.get("--panel-items")) : OutputFiles::Id{};
+  std::vector<PanelItem> items;
+
   gl::HeadlessContext context(width, height);
-  const DockLayout layout = dock_layout(width, height, parser.has("--panel"));
-  std::optional<HeadlessImGui> imgui;
-  if (parser.has("--panel")) imgui.emplace();
   lab->setup();
   lab->set_offline(true);
-  const auto replay = apply_lab_options(parser, *lab, frames);
-  std::size_t next_event = 0;
-  for (int frame = 0; frame < frames; ++frame) {
-    while (next_event < replay.size() && replay[next_event].frame <= frame) apply_replay_event(parser.get("--replay"), lab->controls(), replay[next_event++]);
-    lab->update(1.0 / 60.0);
-    glViewport(0, 0, layout.view_width, layout.view_height);
-    lab->draw(layout.view_width, layout.view_height);
-  }
-  if (imgui) {
-    std::string message;
-    imgui->render(width, height, [&] { draw_docked_panel(*lab, find_lab(lab_name)->title, width, height, layout.panel_width, &message); });
-  }
-  glFinish();
+  HeadlessRun run;
+  run.width = width, run.height = height, run.frames = frames, run.panel = parser.has("--panel"), run.title = find_lab(lab_name)->title;
+  LabFrames lab_frames(*lab, apply_lab_options(parser, *lab, frames), parser.get("--replay"), run.panel);
+  if (recorder) lab_frames.record_to(&*recorder, nullptr);
+  if (list_items) run.items = &items;
+  run_headless_frames(run, lab_frames);
   const Image image = gl::read_pixels(width, height);
   lab->teardown();
   outputs.stage(png, encode_png(image));
+  if (list_items) {
+    std::string listing = "# cglab shot --panel-items: ID X,Y (the centre of each button, panel coordinates)\n";
+    char position[64];
+    for (const PanelItem& item : items) {
+      std::snprintf(position, sizeof position, " %.1f,%.1f\n", static_cast<double>(item.x), static_cast<double>(item.y));
+      listing += item.id + position;
+    }
+    outputs.stage(items_file, listing);
+  }
   outputs.commit();
   return 0;
 }

@@ -13,7 +13,7 @@ namespace cglab {
 namespace {
 
 void add_window_options(ArgParser& parser) {
-  parser.option("--size", "WxH", "initial window size (default 1280x720)")
+  parser.option("--size", "WxH", "initial window size (default: the size it had when last closed, first 1280x720)")
       .option("--record", "FILE", "record every input action and parameter change to FILE, as they happen")
       .option("--frames", "N", "close after N frames (for scripted runs and tests)")
       .option("--screenshot", "FILE", "with --frames: save the last frame to FILE");
@@ -22,6 +22,7 @@ void add_window_options(ArgParser& parser) {
 ShellOptions shell_options(const ArgParser& parser) {
   ShellOptions options;
   std::tie(options.width, options.height) = parser.get_size("--size", {1280, 720}, 64, 8192);
+  options.size_given = parser.has("--size");
   options.record_path = parser.get("--record");
   options.max_frames = parser.get_int("--frames", 0, 1, 100000000);
   options.screenshot_path = parser.get("--screenshot");

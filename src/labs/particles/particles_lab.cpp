@@ -100,8 +100,9 @@ void ParticlesLab::declare_controls() {
   controls_.integer("obstacles", &obstacle_count_, 0, kMaxObstacles, "number of spherical obstacles (shift-drag one to move it)");
   for (int i = 0; i < kMaxObstacles; ++i) {
     const std::string name = "obstacle" + std::to_string(i);
-    controls_.vector3(name + ".center", &obstacles_[static_cast<std::size_t>(i)].center, -6, 6, "centre of obstacle " + std::to_string(i));
-    controls_.number(name + ".radius", &obstacles_[static_cast<std::size_t>(i)].radius, 0.05, 3, "radius of obstacle " + std::to_string(i));
+    const auto in_use = [this, i] { return i < obstacle_count_; };
+    controls_.vector3(name + ".center", &obstacles_[static_cast<std::size_t>(i)].center, -6, 6, "centre of obstacle " + std::to_string(i)).shown_when(in_use);
+    controls_.number(name + ".radius", &obstacles_[static_cast<std::size_t>(i)].radius, 0.05, 3, "radius of obstacle " + std::to_string(i)).shown_when(in_use);
   }
   controls_.integer("steps_per_frame", &steps_per_frame_, 1, 20, "simulation steps per drawn frame");
   controls_.integer("threads", &threads_, 0, 64, "worker threads of the update (0 = all cores)");
@@ -143,10 +144,12 @@ void ParticlesLab::declare_controls() {
   });
   controls_.action_with_argument("curve.load", "PATH", "read a curve file (one set of values a line, n >= 3)",
                                  [this](std::string_view path) { load_curve(std::string(path)); })
-      .reads_file();
+      .reads_file()
+      .file_chooser({".curve", ".txt"}).labelled("Open curve...");
   controls_.action_with_argument("curve.save", "PATH", "write the (edited) curve to a file",
                                  [this](std::string_view path) { save_curve(std::string(path)); })
-      .writes_file();
+      .writes_file()
+      .file_chooser({".curve", ".txt"}).labelled("Save curve as...");
 }
 
 void ParticlesLab::setup() {

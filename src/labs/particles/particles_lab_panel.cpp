@@ -76,7 +76,7 @@ void ParticlesLab::panel() {
     }
     if (ImGui::Button("save")) {
       try {
-        save_curve(curve_path_);
+        controls_.invoke("curve.save:" + curve_path_);  // through the action: a shipped file is refused
         curve_message_ = "saved " + curve_path_;
       } catch (const Error& e) {
         curve_message_ = e.what();

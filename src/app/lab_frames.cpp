@@ -1,0 +1,92 @@
+// See lab_frames.h.
+#include "app/lab_frames.h"
+
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <utility>
+
+#include "gl/gl.h"
+#include "gl/headless_context.h"
+
+namespace cglab {
+
+LabFrames::LabFrames(Lab& lab, std::vector<ReplayEvent> replay, std::string replay_path, bool with_panel)
+    : lab_(lab), replay_(std::move(replay)), replay_path_(std::move(replay_path)), with_panel_(with_panel) {}
+
+void LabFrames::record_to(ReplayRecorder* recorder, const long long* clock) {
+  recorder_ = recorder, clock_ = clock;
+  lab_.controls().set_observer([this](const std::string& event) { record(event); });
+}
+
+void LabFrames::record(const std::string& event) {
+  if (!recorder_) return;
+  ReplayEvent e{clock_ ? *clock_ : frame_, event, 0, in_panel_};
+  recorder_->record(e);
+}
+
+void LabFrames::record_panel_mouse(const PanelMouse& mouse) {
+  const bool was = std::exchange(in_panel_, false);
+  record(format_panel_mouse(mouse));
+  in_panel_ = was;
+}
+
+void LabFrames::begin(long long frame, PanelPointer* pointer) {
+  frame_ = frame;
+  for (; next_ < replay_.size() && replay_[next_].frame <= frame; ++next_) {
+    const ReplayEvent& e = replay_[next_];
+    if (is_panel_mouse(e)) {
+      if (with_panel_ && pointer) pointer->push(parse_panel_mouse(e.event));
+    } else if (!(with_panel_ && e.from_panel)) {
+      apply_replay_event(replay_path_, lab_.controls(), e);
+    }
+  }
+}
+
+void LabFrames::step(double dt, const DockLayout& layout) {
+  if (dt >= 0) lab_.update(dt);
+  glViewport(0, 0, layout.view_width, layout.view_height);
+  lab_.draw(layout.view_width, layout.view_height);
+}
+
+int LabFrames::panel(const std::string& title, int width, int height, int panel_width, std::string* message, PanelMenu* menu) {
+  in_panel_ = true;
+  const int resized = draw_docked_panel(lab_, title, width, height, panel_width, message, menu);
+  in_panel_ = false;
+  return resized;
+}
+
+void run_headless_frames(const HeadlessRun& run, LabFrames& frames) {
+  const DockLayout layout = dock_layout(run.width, run.height, run.panel);
+  std::optional<HeadlessImGui> imgui;
+  PanelPointer pointer;
+  if (run.panel) imgui.emplace();
+  set_panel_item_log(run.items);
+  std::string message;
+  for (long long frame = 0; frame < run.frames; ++frame) {
+    frames.begin(frame, &pointer);
+    frames.step(run.update ? 1.0 / 60.0 : -1.0, layout);
+    if (!imgui) continue;
+    imgui->render(run.width, run.height, [&] {
+      if (run.items) run.items->clear();  // the frame drawn last is the one listed
+      frames.panel(run.title, run.width, run.height, layout.panel_width, &message);
+    }, &pointer);
+  }
+  set_panel_item_log(nullptr);
+  glFinish();
+  if (!message.empty()) std::fprintf(stderr, "cglab: panel: %s\n", message.c_str());
+}
+
+void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect) {
+  gl::HeadlessContext context(width, height);
+  lab.setup();
+  LabFrames frames(lab, apply_lab_options(parser, lab, -1), parser.get("--replay"), false);
+  frames.begin(std::numeric_limits<long long>::max(), nullptr);
+  HeadlessRun run;
+  run.width = width, run.height = height, run.update = false;
+  run_headless_frames(run, frames);
+  inspect();
+  lab.teardown();
+}
+
+}  // namespace cglab

@@ -30,6 +30,7 @@ const ArgParser::Option* ArgParser::find(const std::string& name) const {
     if (o.name == name) return &o;
   // The long spelling of the output option, which every writing command declares as -o.
   if (name == "--output") return find("-o");
+  if (name == "--quiet") return find("-q");
   return nullptr;
 }
 
@@ -131,11 +132,24 @@ std::string ArgParser::help_text() const {
   }
   os << "\noptions:\n";
   for (const auto& o : options_) {
-    std::string left = (o.name == "-o" ? "-o, --output" : o.name) + (o.takes_value ? " " + o.value_name : "");
+    std::string left = (o.name == "-o" ? "-o, --output" : o.name == "-q" ? "-q, --quiet" : o.name) + (o.takes_value ? " " + o.value_name : "");
     os << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << o.help << (o.repeatable ? " (repeatable)" : "") << "\n";
   }
   os << "  --help                show this help\n";
   return os.str();
+}
+
+}  // namespace cglab
+
+namespace cglab {
+
+void add_quiet_option(ArgParser& parser) { parser.flag("-q", "do not say where the output was written"); }
+
+void report_written(const ArgParser& parser, const std::vector<std::string>& paths) {
+  if (parser.has("-q")) return;
+  std::string list;
+  for (const auto& path : paths) list += (list.empty() ? "" : ", ") + path;
+  std::fprintf(stderr, "cglab: wrote %s\n", escape_for_message(list).c_str());
 }
 
 }  // namespace cglab

@@ -58,4 +58,9 @@ class ArgParser {
   std::map<std::string, std::string> positional_values_;
 };
 
+// Commands that write files say where, one line on stderr ("cglab: wrote OUT.png"), unless given
+// -q / --quiet (issue 16 item 7).
+void add_quiet_option(ArgParser& parser);
+void report_written(const ArgParser& parser, const std::vector<std::string>& paths);
+
 }  // namespace cglab

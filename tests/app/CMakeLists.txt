@@ -11,7 +11,7 @@ cglab_test(app_install_tests SOURCES install_test.cpp)
 target_compile_definitions(app_install_tests PRIVATE CGLAB_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(app_install_tests cglab)
 # The real window under Xvfb, driven with xdotool (skips without them).
-cglab_test(app_window_tests SOURCES window_keys_test.cpp)
+cglab_test(app_window_tests SOURCES window_keys_test.cpp DEPS cglab::core)
 add_dependencies(app_window_tests cglab)
 # Command-line conventions: usage errors, suggestions, option spellings.
 cglab_test(app_usage_tests SOURCES usage_test.cpp)

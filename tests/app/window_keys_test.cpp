@@ -4,11 +4,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/image.h"
 #include "support/run_command.h"
 
 namespace cglab {
@@ -24,25 +27,38 @@ struct Session {
   std::string log;
 };
 
-// Opens `cglab gui LAB`, waits for its window, types `keys` (xdotool key names, one call each,
-// so every key is its own press), then Ctrl+Q — which must close the window by itself.
+// Opens cglab with `arguments`, waits for its window, types `keys` (xdotool key names, one call
+// each, so every key is its own press), then Ctrl+Q — which must close the window by itself.
 enum class Ending { kCtrlQ, kKill, kByItself };
 
-// `lab` empty: the launcher.
-Session drive(const std::string& lab, const std::vector<std::string>& keys, Ending ending = Ending::kCtrlQ) {
-  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-" + std::to_string(::getpid()) + "-" + (lab.empty() ? "launcher" : lab));
+struct Drive {
+  std::string arguments;          // "gui raster", "" for the launcher
+  std::vector<std::string> keys;
+  Ending ending = Ending::kCtrlQ;
+  fs::path home;                  // XDG_CONFIG_HOME and XDG_PICTURES_DIR live here; empty: a fresh folder
+  std::string size = "900x600";   // --size; empty: none (the remembered size)
+  double pause = 0.15;            // seconds after each key
+};
+
+Session drive(const Drive& d) {
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   fs::create_directories(dir);
+  const fs::path home = d.home.empty() ? dir : d.home;
   const std::string record = (dir / "session.replay").string(), log = (dir / "log.txt").string();
-  std::string script = "'" CGLAB_BINARY "' " + (lab.empty() ? std::string() : "gui " + lab) + " --size 900x600 --record '" + record + "' & pid=$!; " +
+  std::string script = "'" CGLAB_BINARY "' " + d.arguments + (d.size.empty() ? "" : " --size " + d.size) + " --record '" + record + "' & pid=$!; " +
                        "wid=$(timeout 60 xdotool search --sync --onlyvisible --name cglab | head -n1); " +
                        "xdotool mousemove --window \"$wid\" 20 300; sleep 0.5; ";
-  for (const auto& k : keys) script += "xdotool key --delay 60 " + k + "; sleep 0.15; ";
-  if (ending == Ending::kKill)
+  char pause[32];
+  std::snprintf(pause, sizeof pause, "%.2f", d.pause);
+  for (const auto& k : d.keys) script += "xdotool key --delay 60 " + k + "; sleep " + pause + "; ";
+  if (d.ending == Ending::kKill)
     script += "sleep 0.5; kill -9 $pid; wait $pid; exit 0";
   else
-    script += std::string(ending == Ending::kCtrlQ ? "xdotool key ctrl+q; " : "") +
+    script += std::string(d.ending == Ending::kCtrlQ ? "xdotool key ctrl+q; " : "") +
               "timeout 60 sh -c \"while kill -0 $pid 2>/dev/null; do sleep 0.1; done\" || { kill $pid; exit 9; }; wait $pid";
-  const std::string command = "env -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + (dir / "config").string() + "' xvfb-run -a -s '-screen 0 1024x768x24' sh -c '" + [&] {
+  const std::string command = "env -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + (home / "config").string() + "' XDG_PICTURES_DIR='" +
+                              (home / "pictures").string() + "' xvfb-run -a -s '-screen 0 1400x900x24' sh -c '" + [&] {
     std::string quoted;
     for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
     return quoted;
@@ -59,6 +75,15 @@ Session drive(const std::string& lab, const std::vector<std::string>& keys, Endi
   }
   fs::remove_all(dir);
   return s;
+}
+
+// `lab` empty: the launcher.
+Session drive(const std::string& lab, const std::vector<std::string>& keys, Ending ending = Ending::kCtrlQ) {
+  Drive d;
+  d.arguments = lab.empty() ? std::string() : "gui " + lab;
+  d.keys = keys;
+  d.ending = ending;
+  return drive(d);
 }
 
 class WindowKeys : public ::testing::Test {
@@ -111,6 +136,139 @@ TEST_F(WindowKeys, LauncherOpensLabsByNumberAndArrowsAndEscQuits) {
   ASSERT_EQ(s.status, 0) << "Esc in the launcher did not quit\n" << s.log;
   const std::vector<std::string> expected = {"action +X", "action select"};
   EXPECT_EQ(s.events, expected) << s.log;
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// The key table `--describe-markdown` prints: every (key, action) of the lab, in declaration order.
+std::vector<std::pair<std::string, std::string>> declared_keys(const std::string& lab) {
+  const auto r = cglab::testing::run_cglab("shot " + lab + " --describe-markdown", (fs::temp_directory_path() / "cglab-keys-describe").string());
+  std::vector<std::pair<std::string, std::string>> keys;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line) && !line.empty();) {
+    // | `k` | `name` | help |
+    if (line.rfind("| `", 0) != 0) continue;
+    const auto key_end = line.find("` |", 3);
+    const auto name_start = line.find("| `", key_end) + 3;
+    const auto name_end = line.find('`', name_start);
+    keys.emplace_back(line.substr(3, key_end - 3), line.substr(name_start, name_end - name_start));
+  }
+  return keys;
+}
+
+// Action::key spelling -> the X keysym xdotool types.
+std::string keysym(const std::string& key) {
+  static const std::vector<std::pair<std::string, std::string>> names = {
+      {"+", "plus"}, {"-", "minus"}, {".", "period"}, {",", "comma"}, {"/", "slash"}, {"=", "equal"}, {"[", "bracketleft"},
+      {"]", "bracketright"}, {"<", "less"}, {">", "greater"}, {"*", "asterisk"}, {"Space", "space"}, {"PageUp", "Prior"},
+      {"PageDown", "Next"}, {"Enter", "Return"}, {"Backspace", "BackSpace"}};
+  for (const auto& [spelled, sym] : names)
+    if (key == spelled) return sym;
+  return key;
+}
+
+// Every key of every lab's key table, typed through the X server into GLFW's key path, acts: the
+// recording holds each key's action, in order — one window per lab, closed with Ctrl+Q.
+TEST_F(WindowKeys, EveryDeclaredKeyOfEveryLabActsAndCtrlQQuitsEveryLab) {
+  for (const char* lab : {"raster", "rotations", "flight", "raytrace", "particles"}) {
+    SCOPED_TRACE(lab);
+    std::vector<std::string> keys, expected;
+    for (const auto& [key, action] : declared_keys(lab)) {
+      keys.push_back("'" + keysym(key) + "'");
+      expected.push_back("action " + action);
+    }
+    ASSERT_GE(keys.size(), 5u) << "no key table for " << lab;
+    Drive d;
+    d.arguments = std::string("gui ") + lab;
+    d.keys = keys;
+    d.pause = 0.1;
+    const Session s = drive(d);
+    EXPECT_EQ(s.status, 0) << "Ctrl+Q did not close the " << lab << " lab\n" << s.log;
+    std::vector<std::string> actions;  // the sets an action makes through Controls are left out
+    for (const auto& e : s.events)
+      if (e.rfind("action ", 0) == 0) actions.push_back(e);
+    EXPECT_EQ(actions, expected) << s.log;
+  }
+}
+
+std::vector<fs::path> pictures(const fs::path& home) {
+  std::vector<fs::path> found;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(home / "pictures" / "cglab", ec)) found.push_back(entry.path());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// Esc and reopening a lab finds it as it was left; Ctrl+S saves the view alone (not the panel) at
+// the window's resolution into $XDG_PICTURES_DIR/cglab and says where.
+TEST_F(WindowKeys, ALabKeepsItsStateAcrossEscAndCtrlSSavesTheViewAlone) {
+  const fs::path home = fs::temp_directory_path() / ("cglab-keys-state-" + std::to_string(::getpid()));
+  fs::create_directories(home);
+  Drive d;
+  d.home = home;
+  d.keys = {"1", "r", "r", "ctrl+s", "Escape", "1", "ctrl+s"};
+  d.pause = 0.4;
+  const Session s = drive(d);
+  ASSERT_EQ(s.status, 0) << s.log;
+  const auto saved = pictures(home);
+  ASSERT_EQ(saved.size(), 2u) << s.log;
+  EXPECT_NE(s.log.find("image saved to " + (home / "pictures" / "cglab").string()), std::string::npos) << s.log;
+  const Image before = read_image(saved[0].string()), after = read_image(saved[1].string());
+  EXPECT_EQ(before.width, 900 - 360) << "the view alone: the window less the docked panel";
+  EXPECT_EQ(before.height, 600);
+  EXPECT_EQ(before.pixels, after.pixels) << "the triangles drawn before Esc are gone after reopening";
+  // ... and they are there at all: a fresh raster lab's view is another picture.
+  fs::remove_all(home / "pictures");
+  Drive fresh;
+  fresh.home = home;
+  fresh.arguments = "gui raster";
+  fresh.keys = {"ctrl+s"};
+  fresh.pause = 0.4;
+  ASSERT_EQ(drive(fresh).status, 0);
+  const auto fresh_saved = pictures(home);
+  ASSERT_EQ(fresh_saved.size(), 1u);
+  EXPECT_NE(read_image(fresh_saved[0].string()).pixels, before.pixels);
+  fs::remove_all(home);
+}
+
+// The window's size and the panel's state are remembered in $XDG_CONFIG_HOME/cglab/window.conf; a
+// corrupt file costs one warning line and the defaults, never the session.
+TEST_F(WindowKeys, WindowSizeAndPanelAreRememberedAndACorruptFileIsIgnored) {
+  const fs::path home = fs::temp_directory_path() / ("cglab-keys-settings-" + std::to_string(::getpid()));
+  fs::create_directories(home);
+  const fs::path conf = home / "config" / "cglab" / "window.conf";
+  Drive first;
+  first.home = home, first.arguments = "gui raster", first.size = "700x450", first.keys = {"F2"};
+  ASSERT_EQ(drive(first).status, 0);
+  const std::string written = cglab::testing::read_whole_file(conf.string());
+  EXPECT_NE(written.find("width 700\n"), std::string::npos) << written;
+  EXPECT_NE(written.find("height 450\n"), std::string::npos) << written;
+  EXPECT_NE(written.find("panel_shown 0\n"), std::string::npos) << written;
+  // Reopened without --size: 700x450 again, and no panel, so the saved view is the whole window.
+  Drive second;
+  second.home = home, second.arguments = "gui raster", second.size = "", second.keys = {"ctrl+s"}, second.pause = 0.4;
+  ASSERT_EQ(drive(second).status, 0);
+  const auto saved = pictures(home);
+  ASSERT_EQ(saved.size(), 1u);
+  const Image view = read_image(saved[0].string());
+  EXPECT_EQ(view.width, 700);
+  EXPECT_EQ(view.height, 450);
+  cglab::testing::write_whole_file(conf.string(), "width banana\n\x01\x02 junk\n");
+  Drive third;
+  third.home = home, third.arguments = "gui raster";
+  const Session s = drive(third);
+  EXPECT_EQ(s.status, 0) << s.log;
+  int warnings = 0;
+  std::istringstream lines(s.log);
+  for (std::string line; std::getline(lines, line);) warnings += line.find("warning") != std::string::npos;
+  EXPECT_EQ(warnings, 1) << s.log;
+  EXPECT_NE(s.log.find("window.conf"), std::string::npos) << s.log;
+  EXPECT_NE(cglab::testing::read_whole_file(conf.string()).find("width 900\n"), std::string::npos) << "rewritten whole at exit";
+  fs::remove_all(home);
 }
 
 }  // namespace

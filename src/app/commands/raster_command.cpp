@@ -102,6 +102,7 @@ int run_raster_command(std::span<const std::string> args) {
       .option("--tri", "X0,Y0,X1,Y1,X2,Y2", "a triangle's three vertices (trace: exactly one)", true)
       .option("--colors", "R0,G0,B0,R1,G1,B1,R2,G2,B2", "its vertex colors", true)
       .option("-o", "OUT.png", "output PNG (render; written atomically)");
+  add_quiet_option(parser);
   if (!parser.parse(args)) return 0;
   const std::string action = *parser.positional_value("ACTION");
   if (action != "render" && action != "trace") parser.fail("unknown action '" + action + "' (expected: render or trace)");
@@ -119,6 +120,7 @@ int run_raster_command(std::span<const std::string> args) {
   for (const raster::Triangle& v : parse_triangles(parser)) raster::scan_convert_triangle(frame, v[0], v[1], v[2]);
   outputs.stage(png, encode_png(frame.to_image()));
   outputs.commit();
+  report_written(parser, {parser.get("-o")});
   return 0;
 }
 

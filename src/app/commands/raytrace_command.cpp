@@ -64,6 +64,7 @@ int render_command(std::span<const std::string> args) {
       .option("--spp", "N", "stratified eye rays per pixel (default 1: the pixel center)")
       .flag("--stats", "print ray statistics as one JSON object on stderr (its last line)")
       .flag("--spd", "SPD testing procedure: corner rays averaged into pixels, depth 5 (SPD-Readme.txt)");
+  add_quiet_option(parser);
   if (!parser.parse(args)) return 0;
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
   RenderOptions options;
@@ -101,6 +102,7 @@ int render_command(std::span<const std::string> args) {
     outputs.stage(ids_png, encode_png_gray16(f.width, f.height, ids));
   }
   outputs.commit();
+  report_written(parser, parser.has("--ids") ? std::vector<std::string>{parser.get("-o"), parser.get("--ids")} : std::vector<std::string>{parser.get("-o")});
   if (parser.has("--stats")) {
     const RayStats& s = result.stats;
     JsonWriter json;

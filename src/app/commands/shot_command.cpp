@@ -26,6 +26,7 @@ int run_shot_command(std::span<const std::string> args) {
       .option("--record", "FILE", "record the changes the run makes (those of replayed panel clicks included)")
       .option("--panel-items", "FILE", "with --panel: write where the last frame's panel drew each button, 'ID X,Y' a line (for scripted clicks)");
   add_lab_options(parser);
+  add_quiet_option(parser);
   if (!parser.parse(args)) return 0;
   apply_scene_option(parser);
   const std::string lab_name = *parser.positional_value("LAB");
@@ -67,6 +68,7 @@ int run_shot_command(std::span<const std::string> args) {
     outputs.stage(items_file, listing);
   }
   outputs.commit();
+  report_written(parser, list_items ? std::vector<std::string>{parser.get("-o"), parser.get("--panel-items")} : std::vector<std::string>{parser.get("-o")});
   return 0;
 }
 

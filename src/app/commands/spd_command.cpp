@@ -50,6 +50,7 @@ int run_spd_command(std::span<const std::string> args) {
   parser.positional("NAME", "the scene: " + generator_names(), false)
       .option("--size", "N", "SPD size factor (range per scene: see `cglab spd`)")
       .option("-o", "FILE.nff", "output file (written atomically; default: stdout)");
+  add_quiet_option(parser);
   if (!parser.parse(args)) return 0;
   const auto name = parser.positional_value("NAME");
   if (!name) {
@@ -75,6 +76,7 @@ int run_spd_command(std::span<const std::string> args) {
   if (output) {
     output->stage(0, text.str());
     output->commit();
+    report_written(parser, {parser.get("-o")});
   } else {
     write_standard_output(text.str());
   }

@@ -3,28 +3,23 @@
 file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
 # cglab_embed_about(OUTPUT LABS_DIR): generates OUTPUT, the lab_about() table (app/lab_about.h)
 # holding the text of every LABS_DIR/<lab>/about.md. CMake re-runs when one of them changes or
-# one is added (the glob is CONFIGURE_DEPENDS). Raw string literals in pieces of at most 8000
-# bytes (compilers' literal limits), with a delimiter no Markdown text contains.
+# one is added (the glob is CONFIGURE_DEPENDS). Each line becomes an escaped string literal (not a
+# raw one: a backslash ending a line would draw a compiler warning there).
 function(cglab_embed_about output labs_dir)
   file(GLOB abouts CONFIGURE_DEPENDS ${labs_dir}/*/about.md)
   set(entries "")
   foreach(about ${abouts})
     get_filename_component(folder ${about} DIRECTORY)
     get_filename_component(lab ${folder} NAME)
-    file(READ ${about} text)
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${about})
-    string(LENGTH "${text}" length)
-    set(pieces "")
-    set(offset 0)
-    while(offset LESS length)
-      string(SUBSTRING "${text}" ${offset} 8000 piece)
-      string(APPEND pieces "R\"cglab_about(${piece})cglab_about\"\n")
-      math(EXPR offset "${offset} + 8000")
-    endwhile()
-    if(pieces STREQUAL "")
-      set(pieces "\"\"")
-    endif()
-    string(APPEND entries "    {\"${lab}\", ${pieces}},\n")
+    file(READ ${about} text HEX)
+    # Byte by byte from hex, so that no character of the text means anything to CMake.
+    string(REGEX REPLACE "([0-9a-f][0-9a-f])" "\\\\x\\1" escaped "${text}")
+    # Hex escapes run on while hex digits follow, so each byte is its own literal piece; a new
+    # line of source after each newline byte keeps the generated file readable.
+    string(REPLACE "\\x" "\"\"\\x" escaped "${escaped}")
+    string(REPLACE "\\x0a" "\\x0a\"\n\"" escaped "${escaped}")
+    string(APPEND entries "    {\"${lab}\", \"${escaped}\"},\n")
   endforeach()
   set(CGLAB_ABOUT_GLOB "${labs_dir}/*/about.md")
   set(CGLAB_ABOUT_ENTRIES "${entries}")

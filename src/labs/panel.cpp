@@ -65,7 +65,7 @@ std::string shown_label(const Action& a, std::size_t prefix) {
 
 // One row of a +/- pair: "Azimuth  [<] [>]", the minus member on the left.
 void pair_row(Controls& controls, const Action& minus, const Action& plus, std::size_t prefix) {
-  ImGui::PushID(plus.name.c_str());
+  ImGui::PushID(&plus);
   if (ImGui::ArrowButton("minus", ImGuiDir_Left)) controls.invoke(minus.name);
   log_item(minus.name);
   action_tooltip(minus);
@@ -104,7 +104,7 @@ void action_buttons(Controls& controls, const std::vector<const Action*>& action
       if (next <= right) ImGui::SameLine();
     }
     first = false;
-    ImGui::PushID(a->name.c_str());
+    ImGui::PushID(a);  // not the name alone: a parameter may share it (particles' turbulence)
     if (ImGui::Button(label.c_str())) controls.invoke(a->name);
     log_item(a->name);
     action_tooltip(*a);

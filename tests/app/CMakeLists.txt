@@ -17,6 +17,12 @@ add_dependencies(app_window_tests cglab)
 cglab_test(app_usage_tests SOURCES usage_test.cpp)
 add_dependencies(app_usage_tests cglab)
 # `shot --panel`: the docked ImGui panel rendered headlessly (docked_panel.cpp compiled in for the layout rule).
-cglab_test(app_panel_tests SOURCES panel_shot_test.cpp ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp DEPS cglab::labs)
+cglab_test(app_panel_tests SOURCES panel_shot_test.cpp panel_click_test.cpp ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp DEPS cglab::labs)
 target_include_directories(app_panel_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(app_panel_tests cglab)
+# The about.md embedding (app/lab_about.h) on fixture labs: alpha (quotes, delimiters, CMake syntax),
+# beta (longer than one literal piece), gamma (none).
+cglab_embed_about(${CMAKE_CURRENT_BINARY_DIR}/fixture_lab_about.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/labs)
+cglab_test(app_about_tests SOURCES about_test.cpp ${CMAKE_CURRENT_BINARY_DIR}/fixture_lab_about.cpp)
+target_include_directories(app_about_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(app_about_tests PRIVATE CGLAB_FIXTURE_LABS="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/labs")

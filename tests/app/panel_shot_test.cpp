@@ -39,9 +39,10 @@ class PanelShot : public ::testing::TestWithParam<const char*> {
 TEST_P(PanelShot, ViewShrinksToTheRestAndThePanelIsDrawn) {
   const std::string lab = GetParam();
   const std::string input = lab == std::string("raster") ? "--input 'random random random'" : "";
-  for (const Size size : {Size{1280, 720}, Size{800, 500}}) {
+  for (const Size size : {Size{1280, 720}, Size{800, 500}, Size{320, 240}}) {
     SCOPED_TRACE(std::to_string(size.width) + "x" + std::to_string(size.height));
-    // The rule in words: 360 pixels, at most 45 % of the width.
+    // The rule in words: 360 pixels, at most 45 % of the width (at 320 pixels: 144, less than the
+    // 160 a user may shrink it to — the rule wins, nothing of the panel lies over the view).
     const int panel_width = std::min(360, size.width * 45 / 100);
     EXPECT_EQ(dock_layout(size.width, size.height, true).panel_width, panel_width);
     const int view_width = size.width - panel_width;
@@ -61,7 +62,7 @@ TEST_P(PanelShot, ViewShrinksToTheRestAndThePanelIsDrawn) {
         const std::uint8_t* p = with_panel.at(x, y);
         colours.insert(std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]);
       }
-    EXPECT_GT(colours.size(), 20u);
+    EXPECT_GT(colours.size(), size.width < 400 ? 8u : 20u);
   }
 }
 
@@ -83,6 +84,26 @@ TEST(PanelShotEveryLab, EveryLabRendersItsPanelAtSmallSizes) {
       EXPECT_TRUE(fs::is_regular_file(out));
     }
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// The layout rule at every width from a tiny window to 4K: the panel at most 45 %, the view the
+// rest, and the readout overlay inside the view.
+TEST(DockLayout, PanelAtMost45PercentAndTheOverlayInsideTheView) {
+  for (int width = 64; width <= 3840; width += 7) {
+    const DockLayout layout = dock_layout(width, 480, true);
+    EXPECT_LE(layout.panel_width * 100, width * 45) << width;
+    EXPECT_EQ(layout.view_width + layout.panel_width, width) << width;
+    if (layout.view_width > 2 * kOverlayMargin + 40) {
+      EXPECT_LE(kOverlayMargin + overlay_width(static_cast<float>(layout.view_width)), layout.view_width) << width;
+    }
+    EXPECT_EQ(dock_layout(width, 480, false).view_width, width);
+  }
 }
 
 }  // namespace

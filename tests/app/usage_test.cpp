@@ -3,7 +3,10 @@
 // --output is -o's long spelling.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
+#include <vector>
 
 #include "support/run_command.h"
 
@@ -67,6 +70,71 @@ TEST(Usage, EveryLabDeclaresItsMouseGestures) {
     ASSERT_NE(table, std::string::npos) << r.out;
     EXPECT_NE(r.out.find("drag", table), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// A successful render says where it wrote, in one line on stderr; -q / --quiet says nothing.
+TEST(Usage, RendersSayWhereTheyWroteUnlessQuiet) {
+  const auto dir = std::filesystem::temp_directory_path() / ("cglab-usage-wrote-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string out = (dir / "r.png").string(), scratch = (dir / "s").string();
+  const std::string renders[] = {"shot raster --size 64x48", "raster render --tri 1,1,30,2,10,40", "raytrace render '" CGLAB_SOURCE_DIR "/scenes/spheres.scene'"};
+  for (const std::string& render : renders) {
+    SCOPED_TRACE(render);
+    const auto said = cglab::testing::run_cglab(render + " -o '" + out + "'", scratch);
+    ASSERT_EQ(said.status, 0) << said.err;
+    EXPECT_EQ(said.err, "cglab: wrote " + out + "\n");
+    for (const char* quiet : {"-q", "--quiet"}) {
+      const auto silent = cglab::testing::run_cglab(render + " " + quiet + " -o '" + out + "'", scratch);
+      EXPECT_EQ(silent.status, 0) << silent.err;
+      EXPECT_EQ(silent.err, "");
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// No help text sends a reader to a file a clone of the repository lacks.
+TEST(Usage, NoHelpCitesFilesACloneLacks) {
+  const std::string scratch = (std::filesystem::temp_directory_path() / "cglab-usage-help").string();
+  const auto top = cglab::testing::run_cglab("--help", scratch);
+  std::vector<std::string> commands;
+  std::istringstream lines(top.out);
+  bool listing = false;
+  for (std::string line; std::getline(lines, line);) {
+    if (line == "subcommands:") listing = true;
+    else if (listing && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != '-' && line[2] != ' ') commands.push_back(line.substr(2, line.find(' ', 2) - 2));
+  }
+  ASSERT_GE(commands.size(), 8u) << top.out;
+  for (const std::string& command : commands) {
+    SCOPED_TRACE(command);
+    const auto help = cglab::testing::run_cglab(command + " --help", scratch);
+    for (const char* absent : {"CONTRACTS.md", "../shared", "/work/shared"}) EXPECT_EQ(help.out.find(absent), std::string::npos) << help.out;
+  }
+}
+
+// What cglab ships is never overwritten: a save into the shipped assets is refused, by name.
+TEST(Usage, SavingIntoTheShippedAssetsIsRefused) {
+  const std::string shipped = CGLAB_SOURCE_DIR "/assets/curves/particles_animation.curve";
+  const std::string before = cglab::testing::read_whole_file(shipped);
+  const auto dir = std::filesystem::temp_directory_path() / ("cglab-usage-shipped-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto r = cglab::testing::run_cglab("shot particles --size 64x48 --input 'curve.save:" + shipped + "' -o '" + (dir / "p.png").string() + "'",
+                                           (dir / "s").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("shipped data"), std::string::npos) << r.err;
+  EXPECT_EQ(cglab::testing::read_whole_file(shipped), before);
+  // The user's own folder is fine.
+  const std::string mine = (dir / "mine.curve").string();
+  const auto ok = cglab::testing::run_cglab("shot particles --size 64x48 --input 'curve.save:" + mine + "' -o '" + (dir / "p.png").string() + "'",
+                                            (dir / "s").string());
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(cglab::testing::read_whole_file(mine).empty(), false);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -122,6 +122,19 @@ bool parameter_widget(Parameter& p) {
     }
     case ParameterKind::Integer: {
       int lo = static_cast<int>(p.min), hi = static_cast<int>(p.max);
+      // A choice among a few numbers (flight's `controlled` helicopter, `camera.follows`) is a row
+      // of radio buttons, not a slider a click can land anywhere on.
+      if (hi - lo <= 3) {
+        bool changed = false;
+        for (int v = lo; v <= hi; ++v) {
+          ImGui::PushID(v);
+          changed |= ImGui::RadioButton(std::to_string(v).c_str(), p.integer, v);
+          ImGui::PopID();
+          ImGui::SameLine();
+        }
+        ImGui::TextUnformatted(label);
+        return changed;
+      }
       // A count over decades (particles: 0 to a million) on a linear slider jumps by thousands
       // per pixel; on a log one every decade gets its share (Ctrl+click types an exact value).
       const bool log_scale = p.logarithmic || (hi >= 1000 && hi / std::max(lo, 1) >= 1000);

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "core/data_paths.h"
 #include "core/error.h"
 
 namespace cglab {
@@ -108,6 +111,39 @@ TEST(FormatNumber, SeventeenDigitsRoundTrip) {
   const double values[] = {0.1, 1.0 / 3.0, -2.5e-300, 6.02214076e23, 0.0};
   for (double v : values) EXPECT_EQ(std::stod(format_number(v)), v);
   EXPECT_EQ(format_number(0.1), "0.10000000000000001");
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// The panel's labels, read by people: separators become spaces, the sign of a +/- pair goes.
+TEST(ReadableName, SpellsKeysAndActionsAsWords) {
+  EXPECT_EQ(readable_name("camera.azimuth+"), "Camera azimuth");
+  EXPECT_EQ(readable_name("camera.azimuth-"), "Camera azimuth");
+  EXPECT_EQ(readable_name("start_radius"), "Start radius");
+  EXPECT_EQ(readable_name("+X"), "X");
+  EXPECT_EQ(readable_name("next-scene"), "Next scene");
+  EXPECT_EQ(readable_name("heli0.tail_rotor+"), "Heli0 tail rotor");
+  EXPECT_EQ(readable_name("+"), "+");  // nothing left: the name itself
+}
+
+// A save through Controls never reaches cglab's shipped data, whoever invokes it.
+TEST(ControlsFiles, SavingIntoShippedDataIsRefusedBeforeTheActionRuns) {
+  Controls controls;
+  bool ran = false;
+  controls.action_with_argument("thing.save", "PATH", "save", [&](std::string_view) { ran = true; }).writes_file().file_chooser({".txt"});
+  const DataPaths& paths = data_paths();
+  ASSERT_FALSE(paths.asset_roots.empty());
+  const std::string shipped = (paths.asset_roots.front() / "curves" / "x.txt").string();
+  if (!std::filesystem::exists(paths.asset_roots.front())) GTEST_SKIP() << "no shipped assets folder here";
+  EXPECT_THROW(controls.invoke("thing.save:" + shipped), Error);
+  EXPECT_FALSE(ran);
+  controls.invoke("thing.save:" + (std::filesystem::temp_directory_path() / "mine.txt").string());
+  EXPECT_TRUE(ran);
+  EXPECT_EQ(controls.find_action("thing.save")->extensions, std::vector<std::string>{".txt"});
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ bin=build/bin/cglab
   echo "Keys work in the window; every action also works as \`--input \"ACTION ...\"\` and every parameter as"
   echo "\`--set KEY=VALUE\` with \`cglab gui\` and \`cglab shot\`."
   cat docs/controls-window.md
-  for lab in raster rotations flight raytrace particles; do
+  for lab in $("$bin" labs | cut -f1); do
     echo
     echo "## $lab"
     echo
@@ -26,7 +26,17 @@ for f in "$tmp"/*.png; do
   if command -v convert >/dev/null; then convert "$f" -resize 640x360 "docs/screenshots/$(basename "$f")"; else cp "$f" docs/screenshots/; fi
 done
 rm -rf "$tmp"
-# The raster lab's step mode (issue 18), part way through a triangle, with its panel.
-"$bin" shot raster --panel --size 1280x720 --input "click:6,4 click:72,18 click:28,54 $(printf 'step.line+ %.0s' {1..15})step.pixel+ step.pixel+" \
+# The raster lab's step mode (issue 18), part way through a triangle, on the pixel grid, with its panel.
+"$bin" shot raster --panel --size 1280x720 --input "click:6,4 click:72,18 click:28,54 overlay $(printf 'step.line+ %.0s' {1..15})step.pixel+ step.pixel+" \
   -o docs/screenshots/raster-step.png
+# The written homework's figure (issue 18 item 5), drawn without GL.
+"$bin" homework --figure docs/screenshots/homework.png -q
+# The rotations and flight labs' teaching views (issue 18 item 3): the matrix-stack tree, the
+# follow camera's matrices in both readings, the stencil buffer as an image.
+"$bin" shot rotations --panel --size 1280x720 --set view.stack=true --input "+X +Y -Z" -o docs/screenshots/rotations-stack.png
+"$bin" shot flight --panel --size 1280x720 --set view.stack=true --input "heli0.door+ heli0.door+" -o docs/screenshots/flight-stack.png
+"$bin" shot flight --panel --size 1280x720 --set view.camera=true --input "heli0.yaw+ heli0.yaw+ heli0.yaw+" -o docs/screenshots/flight-camera.png
+"$bin" shot flight --size 1280x720 --set view.stencil=corner -o docs/screenshots/flight-stencil.png
 echo "wrote docs/controls.md and docs/screenshots/"
+# The ray-tracing lab's pixel inspector (issue 18): a pixel of the glass sphere, its ray tree and terms.
+"$bin" shot raytrace --panel --size 1280x1000 --set scene=glass.scene --input "inspect:150,150" -o docs/screenshots/raytrace-inspector.png

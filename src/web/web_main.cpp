@@ -2,7 +2,7 @@
 // `?lab=LAB&size=WxH&frames=N&set=K=V,...&input=A+B&shot=1` into these arguments:
 //   [LAB] [--size WxH] [--frames N] [--set K=V]... [--input "A B"]... [--shot]
 // With --frames or --shot the page renders what `cglab shot LAB --size WxH --frames N` renders
-// (the same frames through app/lab_session.h's render_offline_frames) and stops; otherwise it opens
+// (the same frames through app/lab_frames.h's run_headless_frames, as `cglab shot`) and stops; otherwise it opens
 // the interactive page (web_shell.h) on that lab or on the launcher.
 #include <emscripten.h>
 
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/args.h"
+#include "app/lab_frames.h"
 #include "app/lab_session.h"
 #include "core/error.h"
 #include "gl/gl.h"
@@ -30,9 +31,10 @@ void render_shot(const cglab::ArgParser& parser) {
   static cglab::gl::HeadlessContext context(width, height);  // the canvas keeps the picture
   lab->setup();
   lab->set_offline(true);
-  const auto replay = cglab::apply_lab_options(parser, *lab, frames);
-  cglab::render_offline_frames(*lab, frames, width, height, replay, parser.get("--replay"));
-  glFinish();
+  cglab::LabFrames lab_frames(*lab, cglab::apply_lab_options(parser, *lab, frames), parser.get("--replay"), false);
+  cglab::HeadlessRun run;
+  run.width = width, run.height = height, run.frames = frames;
+  cglab::run_headless_frames(run, lab_frames);
   lab->teardown();
 }
 

@@ -27,7 +27,7 @@ int run_homework_command(std::span<const std::string> args) {
                    "its normal a magenta arrow from its centroid (in panel 1 the other candidate, vB x vA, dark and\n"
                    "dashed, behind the triangle); the digits 0 1 2 number the corners P0 P1 P2; the axes x red, y green,\n"
                    "z blue (negative halves dashed). Drawn without GL, with the scan converter of Assignment 1.");
-  parser.flag("--json", "print one JSON object (keys as CONTRACTS.md lists them) instead of the worked text")
+  parser.flag("--json", "print one JSON object (keys as the worked text names them) instead of the worked text")
       .flag("--questions", "print the questions only, without the answers (for instructors)")
       .option("--figure", "OUT.png", "draw the figure into a PNG (written atomically) instead of printing")
       .option("--size", "WxH", "the figure's size (default " + std::to_string(homework::kFigureWidth) + "x" +

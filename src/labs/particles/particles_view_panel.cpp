@@ -82,7 +82,7 @@ void ParticlesView::panel_curve() {
     if (changed) model_.set_curve_points(std::move(points));
     if (ImGui::Button("save")) {
       try {
-        model_.save_curve(model_.curve_path());
+        model_.controls().invoke("curve.save:" + model_.curve_path());  // through the action: a shipped file is refused
         model_.set_curve_message("saved " + model_.curve_path());
       } catch (const Error& e) {
         model_.set_curve_message(e.what());

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#ifdef __SSE2__
+#if defined(__AVX2__) && defined(__FMA__)
 #include <immintrin.h>
 #endif
 
@@ -17,8 +17,8 @@ namespace {
 // The ray in float for box tests, with each axis' near box side chosen by the direction's sign
 // (so no per-lane min/max, and an empty lane's inverted box can never be entered).
 struct FloatRay {
-  float origin[3];
-  float inverse[3];
+  float origin[4];
+  float inverse[4];
   bool negative[3];
   explicit FloatRay(const Ray& ray) {
     for (std::size_t k = 0; k < 3; ++k) {
@@ -29,40 +29,50 @@ struct FloatRay {
       inverse[k] = std::abs(d) > 1e-30 ? static_cast<float>(1.0 / d) : std::copysign(1e30f, static_cast<float>(d) + 0.0f);
       negative[k] = inverse[k] < 0;
     }
+    origin[3] = 0;
+    inverse[3] = 1;
   }
 };
 
-// All lanes' slab tests, four at a time; returns the lanes hit (bit k) and their entry distances.
+// All lanes' slab tests; returns the lanes hit (bit k) and their entry distances. A plane at grid
+// value q lies at distance (origin + q·scale − o)/d = q·(scale/d) + (origin − o)/d: one multiply-add
+// per plane and lane after two per axis and node.
 inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, float t_near[kWideLanes]) {
-  unsigned mask = 0;
-#ifdef __SSE2__
-  for (int half = 0; half < kWideLanes; half += 4) {
-    __m128 t0 = _mm_setzero_ps(), t1 = _mm_set1_ps(t_max);
-    for (int a = 0; a < 3; ++a) {
-      const __m128 o = _mm_set1_ps(r.origin[a]), inv = _mm_set1_ps(r.inverse[a]);
-      const __m128 near_side = _mm_load_ps((r.negative[a] ? n.hi[a] : n.lo[a]) + half);
-      const __m128 far_side = _mm_load_ps((r.negative[a] ? n.lo[a] : n.hi[a]) + half);
-      t0 = _mm_max_ps(t0, _mm_mul_ps(_mm_sub_ps(near_side, o), inv));
-      t1 = _mm_min_ps(t1, _mm_mul_ps(_mm_sub_ps(far_side, o), inv));
-    }
-    _mm_storeu_ps(t_near + half, t0);
-    // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
-    mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(t0, _mm_mul_ps(t1, _mm_set1_ps(1.0000004f))))) << half;
+  float a[3], b[3];
+  for (int k = 0; k < 3; ++k) {
+    a[k] = n.scale[k] * r.inverse[k];
+    b[k] = (n.origin[k] - r.origin[k]) * r.inverse[k];
   }
+#if defined(__AVX2__) && defined(__FMA__)
+  __m256 t0 = _mm256_setzero_ps(), t1 = _mm256_set1_ps(t_max);
+  for (int k = 0; k < 3; ++k) {
+    const std::uint8_t* near_side = r.negative[k] ? n.hi[k] : n.lo[k];
+    const std::uint8_t* far_side = r.negative[k] ? n.lo[k] : n.hi[k];
+    const __m256 q_near = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(near_side))));
+    const __m256 q_far = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(far_side))));
+    const __m256 ak = _mm256_set1_ps(a[k]), bk = _mm256_set1_ps(b[k]);
+    t0 = _mm256_max_ps(t0, _mm256_fmadd_ps(q_near, ak, bk));
+    t1 = _mm256_min_ps(t1, _mm256_fmadd_ps(q_far, ak, bk));
+  }
+  _mm256_storeu_ps(t_near, t0);
+  // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
+  const auto inside = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000004f)), _CMP_LE_OQ)));
+  return inside & n.valid;
 #else
-  for (int k = 0; k < kWideLanes; ++k) {
+  unsigned mask = 0;
+  for (int lane = 0; lane < kWideLanes; ++lane) {
     float t0 = 0, t1 = t_max;
-    for (int a = 0; a < 3; ++a) {
-      const float* near_side = r.negative[a] ? n.hi[a] : n.lo[a];
-      const float* far_side = r.negative[a] ? n.lo[a] : n.hi[a];
-      t0 = std::max(t0, (near_side[k] - r.origin[a]) * r.inverse[a]);
-      t1 = std::min(t1, (far_side[k] - r.origin[a]) * r.inverse[a]);
+    for (int k = 0; k < 3; ++k) {
+      const float q_near = r.negative[k] ? n.hi[k][lane] : n.lo[k][lane];
+      const float q_far = r.negative[k] ? n.lo[k][lane] : n.hi[k][lane];
+      t0 = std::max(t0, q_near * a[k] + b[k]);
+      t1 = std::min(t1, q_far * a[k] + b[k]);
     }
-    t_near[k] = t0;
-    mask |= static_cast<unsigned>(t0 <= t1 * 1.0000004f) << k;
+    t_near[lane] = t0;
+    mask |= static_cast<unsigned>(t0 <= t1 * 1.0000004f) << lane;
   }
+  return mask & n.valid;
 #endif
-  return mask;
 }
 
 // Depth is bounded (bvh.cpp halves past depth 48): log2(n) + 48 binary levels, at most seven
@@ -106,7 +116,10 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
   }
   for (std::uint32_t i = 0; i < scene.planes.size(); ++i) planes_.push_back(i);
 
-  bvh_ = build_bvh(boxes, options);
+  // A wide node's lane counts a leaf in six bits.
+  BvhBuildOptions capped = options;
+  capped.max_leaf = std::clamp(options.max_leaf, 1, static_cast<int>(WideNode::kCountMask));
+  bvh_ = build_bvh(boxes, capped);
   wide_ = collapse_to_wide(bvh_);
   // Store the primitives in BVH order, so that a leaf's tests read consecutive memory.
   refs_.reserve(bvh_.order.size());
@@ -156,7 +169,7 @@ void Accelerator::tag_leaves() {
       if (!uniform) continue;  // stays kMixedLeaf over refs_
       const LeafTag tag = kind == kSphere ? kSphereLeaf : kind == kTriangle ? kTriangleLeaf : kConeLeaf;
       node.child[k] = refs_[first] & ((1u << kIndexBits) - 1);
-      node.meta[k] = count | (static_cast<std::uint32_t>(tag) << WideNode::kTagShift);
+      node.meta[k] = static_cast<std::uint8_t>(count | (static_cast<std::uint32_t>(tag) << WideNode::kTagShift));
     }
 }
 
@@ -248,7 +261,14 @@ inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, 
   }
 }
 
-Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
+Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const { return closest_impl<false>(ray, t_min, t_max, nullptr); }
+
+Hit Accelerator::closest_counted(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const {
+  return closest_impl<true>(ray, t_min, t_max, counts);
+}
+
+template <bool kCount>
+Hit Accelerator::closest_impl(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const {
   Hit hit;
   double limit = t_max;
   for (std::uint32_t p : planes_)
@@ -262,8 +282,10 @@ Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
   StackEntry cur{0, 0, 0.0f};
   for (;;) {
     if (cur.meta != 0) {
+      if constexpr (kCount) counts->primitives += cur.meta & WideNode::kCountMask;
       leaf_closest(cur.child, cur.meta, ray, t_min, &limit, &hit);
     } else {
+      if constexpr (kCount) ++counts->nodes;
       const WideNode& node = wide_.nodes[cur.child];
       float t_near[kWideLanes];
       unsigned mask = hit_lanes(node, fray, float_bound(limit), t_near);
@@ -280,17 +302,20 @@ Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
         StackEntry b{node.child[k1], node.meta[k1], t_near[k1]};
         if (b.t_near < a.t_near) std::swap(a, b);
         if (!mask) {
+          prefetch(b);
           stack[top++] = b;
           cur = a;
           continue;
         }
         // Three or more: push all, the farthest deepest, and take the nearest.
         StackEntry* first = stack + top;
+        prefetch(b);
         stack[top++] = b;
         stack[top++] = a;
         for (; mask; mask &= mask - 1) {
           const int k = __builtin_ctz(mask);
           const StackEntry entry{node.child[k], node.meta[k], t_near[k]};
+          prefetch(entry);
           StackEntry* slot = stack + top++;
           for (; slot > first && (slot - 1)->t_near < entry.t_near; --slot) *slot = *(slot - 1);
           *slot = entry;
@@ -332,6 +357,18 @@ bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
     }
   }
   return false;
+}
+
+// Starts fetching what a pushed entry will read if it is popped: at 10⁶ primitives most of that
+// is outside the caches, and the fetch then overlaps the nearer subtree's traversal.
+inline void Accelerator::prefetch(const StackEntry& entry) const {
+  if (entry.meta == 0) {
+    const char* node = reinterpret_cast<const char*>(&wide_.nodes[entry.child]);
+    __builtin_prefetch(node);
+    __builtin_prefetch(node + 64);
+  } else if ((entry.meta >> WideNode::kTagShift) == kSphereLeaf) {
+    __builtin_prefetch(&spheres_[entry.child]);
+  }
 }
 
 Hit Accelerator::closest_brute_force(const Ray& ray, double t_min, double t_max) const {

@@ -25,12 +25,20 @@ struct SurfacePoint {
   std::uint32_t material = 0;
 };
 
+// Work per query, for the benchmark's per-ray breakdown: wide nodes whose lanes were tested, and
+// primitive tests.
+struct TraversalCounts {
+  std::uint64_t nodes = 0, primitives = 0;
+};
+
 class Accelerator {
  public:
   explicit Accelerator(const Scene& scene, const BvhBuildOptions& options = {});
 
   // Closest hit with t in (t_min, t_max).
   Hit closest(const Ray& ray, double t_min = 0, double t_max = INFINITY) const;
+  // closest(), counting its work into *counts.
+  Hit closest_counted(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const;
   // True if anything lies on the ray with t in (t_min, t_max).
   bool occluded(const Ray& ray, double t_min, double t_max) const;
   SurfacePoint surface(const Ray& ray, const Hit& hit) const;
@@ -65,6 +73,8 @@ class Accelerator {
 
   bool test(std::uint32_t primitive, const Ray& ray, double t_min, double t_max, Hit* hit) const;
   // Closest hit among a leaf's primitives in (t_min, *limit); lowers *limit.
+  template <bool kCount>
+  Hit closest_impl(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const;
   void leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit, Hit* hit) const;
   bool leaf_occluded(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double t_max) const;
   void tag_leaves();
@@ -72,15 +82,16 @@ class Accelerator {
     std::uint32_t child, meta;  // meta 0: wide node `child`; else a leaf (WideNode::meta)
     float t_near;
   };
+  void prefetch(const StackEntry& entry) const;
 
   const Scene& scene_;
   Bvh bvh_;
   WideBvh wide_;
   std::vector<std::uint32_t> refs_;  // BVH slot order
-  std::vector<SphereData> spheres_;
+  std::vector<SphereData, HugePageAllocator<SphereData>> spheres_;
   std::vector<std::uint32_t> sphere_source_;  // index in scene.spheres, parallel to spheres_
-  std::vector<TriangleData> triangles_;
-  std::vector<ConeData> cones_;
+  std::vector<TriangleData, HugePageAllocator<TriangleData>> triangles_;
+  std::vector<ConeData, HugePageAllocator<ConeData>> cones_;
   std::vector<std::uint32_t> planes_;  // indices into scene.planes
 };
 

@@ -1,10 +1,13 @@
 // Collapsing the binary BVH into a wide one (see wide_bvh.h): each wide node takes a binary
-// node's children and keeps opening the largest-area interior one until kWideLanes are gathered.
-// A node's interior children are stored as one block (blocks in depth-first order), so that the
-// siblings a ray visits after the nearest one lie near it in memory.
+// node's children and keeps opening the largest-area interior one until kWideLanes are gathered,
+// then quantises the gathered boxes. A node's interior children are stored as one block (blocks
+// in depth-first order), so that the siblings a ray visits after the nearest one lie near it in
+// memory.
 #include "raytrace/wide_bvh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace cglab::raytrace {
 
@@ -13,6 +16,28 @@ namespace {
 float node_area(const BvhNode& n) {
   const float x = n.hi[0] - n.lo[0], y = n.hi[1] - n.lo[1], z = n.hi[2] - n.lo[2];
   return x * y + y * z + z * x;
+}
+
+// The node's grid on one axis: origin the lowest child coordinate, the step the smallest power of
+// two at which 255 steps reach the highest (at least 2^-120, which keeps a flat axis' step a
+// normal float). Each child plane is rounded outward to the grid; the grid points are exact in
+// double (a float plus a multiple of a power of two of at most 8 bits), so the rounding is exact.
+void quantise_axis(const BvhNode* const* lanes, int used, int axis, WideNode& node) {
+  float lo = INFINITY, hi = -INFINITY;
+  for (int k = 0; k < used; ++k) lo = std::min(lo, lanes[k]->lo[axis]), hi = std::max(hi, lanes[k]->hi[axis]);
+  const double extent = static_cast<double>(hi) - lo;
+  int exponent = -120;
+  if (extent > 0) exponent = std::max(exponent, static_cast<int>(std::ceil(std::log2(extent / 255))));
+  while (std::ldexp(255.0, exponent) < extent) ++exponent;  // log2's rounding
+  const double step = std::ldexp(1.0, exponent);
+  node.origin[axis] = lo;
+  node.scale[axis] = static_cast<float>(step);
+  for (int k = 0; k < used; ++k) {
+    const double q_lo = std::floor((static_cast<double>(lanes[k]->lo[axis]) - lo) / step);
+    const double q_hi = std::ceil((static_cast<double>(lanes[k]->hi[axis]) - lo) / step);
+    node.lo[axis][k] = static_cast<std::uint8_t>(std::clamp(q_lo, 0.0, 255.0));
+    node.hi[axis][k] = static_cast<std::uint8_t>(std::clamp(q_hi, 0.0, 255.0));
+  }
 }
 
 // Fills out.nodes[index] from the binary subtree at `binary`, then its children.
@@ -39,25 +64,20 @@ void collapse(const Bvh& bvh, std::uint32_t binary, std::uint32_t index, WideBvh
     }
   }
   WideNode node{};
-  for (int k = 0; k < kWideLanes; ++k) {
-    for (int a = 0; a < 3; ++a) {
-      node.lo[a][k] = INFINITY;
-      node.hi[a][k] = -INFINITY;
-    }
-    node.child[k] = 0;
-    node.meta[k] = 0;
-  }
+  const BvhNode* boxes[kWideLanes];
+  for (int k = 0; k < used; ++k) boxes[k] = &bvh.nodes[lanes[k]];
+  for (int a = 0; a < 3; ++a) quantise_axis(boxes, used, a, node);
+  node.origin[3] = 0;
+  node.scale[3] = 1;
   auto next = static_cast<std::uint32_t>(out.nodes.size());
   const std::uint32_t block = next;
   for (int k = 0; k < used; ++k) {
-    const BvhNode& c = bvh.nodes[lanes[k]];
-    for (int a = 0; a < 3; ++a) {
-      node.lo[a][k] = c.lo[a];
-      node.hi[a][k] = c.hi[a];
-    }
+    const BvhNode& c = *boxes[k];
+    node.valid = static_cast<std::uint8_t>(node.valid | (1u << k));
     if (c.count > 0) {
+      if (c.count > WideNode::kCountMask) throw std::logic_error("collapse_to_wide: a leaf holds more than 63 primitives");
       node.child[k] = c.first;
-      node.meta[k] = c.count;
+      node.meta[k] = static_cast<std::uint8_t>(c.count);
     } else {
       node.child[k] = next++;
     }

@@ -59,6 +59,28 @@ Scene sphere_cloud(int n, int resolution) {
   return s;
 }
 
+// Issue 19's workload: n spheres with centers uniform in [−10, 10]³ and radii uniform in
+// [0.05, 0.4]·(10⁴/n)^(1/3) (about 4.8 optical depths through the cube at every n: nearly every
+// ray hits), seen from (0, 0, 25) through glFrustum(−0.45, 0.45, −0.45, 0.45, 1), whose view at
+// the cube's near face lies inside it.
+Scene dense_cloud(int n, int resolution) {
+  Scene s;
+  s.materials.push_back({});
+  Rng rng(19);
+  const double scale = std::cbrt(1e4 / n);
+  for (int i = 0; i < n; ++i) {
+    const Vec3d center{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)};
+    s.spheres.push_back({center, rng.uniform(0.05, 0.4) * scale, ++s.object_count, 0});
+  }
+  s.camera.width = s.camera.height = resolution;
+  s.camera.left = s.camera.bottom = -0.45;
+  s.camera.right = s.camera.top = 0.45;
+  s.camera.near = 1;
+  s.camera.eye = {0, 0, 25};
+  s.camera.center = {0, 0, 0};
+  return s;
+}
+
 // CPU time of the calling thread: unlike wall time it does not count the time the shared
 // machine's other processes held the core, so single-thread ratios are steadier with it.
 double thread_cpu_seconds() {
@@ -148,34 +170,42 @@ double pixels(const Scene& scene) { return static_cast<double>(scene.camera.widt
 
 #ifdef CGLAB_HAVE_EMBREE
 // Embree's own sphere primitive (RTC_GEOMETRY_TYPE_SPHERE_POINT), one rtcIntersect1 per ray on
-// one thread: the single-ray API, the like-for-like peer of our closest-hit query.
-Timing time_embree(const Scene& scene) {
-  RTCDevice device = rtcNewDevice(nullptr);
-  RTCScene rtc_scene = rtcNewScene(device);
-  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
-                                                        scene.spheres.size()));
-  for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-    const Sphere& s = scene.spheres[i];
-    v[4 * i + 0] = static_cast<float>(s.center.x);
-    v[4 * i + 1] = static_cast<float>(s.center.y);
-    v[4 * i + 2] = static_cast<float>(s.center.z);
-    v[4 * i + 3] = static_cast<float>(s.radius);
+// one thread: the single-ray API, the like-for-like peer of our closest-hit query. Built once,
+// traced per call, so that its passes can alternate with ours.
+class EmbreePeer {
+ public:
+  explicit EmbreePeer(const Scene& scene) : scene_(scene), device_(rtcNewDevice(nullptr)), rtc_scene_(rtcNewScene(device_)) {
+    RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
+                                                          scene.spheres.size()));
+    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+      const Sphere& s = scene.spheres[i];
+      v[4 * i + 0] = static_cast<float>(s.center.x);
+      v[4 * i + 1] = static_cast<float>(s.center.y);
+      v[4 * i + 2] = static_cast<float>(s.center.z);
+      v[4 * i + 3] = static_cast<float>(s.radius);
+    }
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(rtc_scene_, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(rtc_scene_);
   }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(rtc_scene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(rtc_scene);
-  const RayCamera camera(scene.camera);
-  const int w = scene.camera.width, h = scene.camera.height;
-  Timing timing;
-  for (int rep = 0; rep < 3; ++rep) {
+  ~EmbreePeer() {
+    rtcReleaseScene(rtc_scene_);
+    rtcReleaseDevice(device_);
+  }
+  EmbreePeer(const EmbreePeer&) = delete;
+  EmbreePeer& operator=(const EmbreePeer&) = delete;
+
+  // One pass over the image (same tile order as ours, so both see the same ray coherence).
+  void trace_once(Timing& timing) const {
+    const RayCamera camera(scene_.camera);
+    const int w = scene_.camera.width, h = scene_.camera.height;
     std::uint64_t hits = 0;
     const double cpu0 = thread_cpu_seconds();
     const double s = seconds_of([&] {
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
-      // Same tile order as ours, so both see the same ray coherence.
       for (const Tile& tile : make_tiles(w, h, 32))
         for (int j = tile.y0; j < tile.y1; ++j)
           for (int i = tile.x0; i < tile.x1; ++i) {
@@ -191,15 +221,24 @@ Timing time_embree(const Scene& scene) {
             rh.ray.tfar = INFINITY;
             rh.ray.mask = UINT32_MAX;
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rtcIntersect1(rtc_scene, &context, &rh);
+            rtcIntersect1(rtc_scene_, &context, &rh);
             hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
           }
     });
     timing.add(static_cast<double>(w) * h, s, thread_cpu_seconds() - cpu0);
     timing.hits = hits;
   }
-  rtcReleaseScene(rtc_scene);
-  rtcReleaseDevice(device);
+
+ private:
+  const Scene& scene_;
+  RTCDevice device_;
+  RTCScene rtc_scene_;
+};
+
+Timing time_embree(const Scene& scene) {
+  const EmbreePeer peer(scene);
+  Timing timing;
+  for (int rep = 0; rep < 3; ++rep) peer.trace_once(timing);
   return timing;
 }
 #endif
@@ -240,6 +279,72 @@ void bench_spd_balls(const BenchOptions& options, std::vector<BenchResult>& resu
   }
 }
 
+struct TraversalStats {
+  double nodes = 0, primitives = 0;  // per ray
+};
+
+// Node visits and primitive tests per eye ray over the whole image (an untimed counting pass).
+TraversalStats traversal_stats(const Scene& scene, const Accelerator& accel) {
+  const RayCamera camera(scene.camera);
+  TraversalCounts counts;
+  for (int j = 0; j < scene.camera.height; ++j)
+    for (int i = 0; i < scene.camera.width; ++i) accel.closest_counted(camera.ray(i, j), 0, INFINITY, &counts);
+  const double n = pixels(scene);
+  return {static_cast<double>(counts.nodes) / n, static_cast<double>(counts.primitives) / n};
+}
+
+double load_average() {
+  double load[1] = {-1};
+  return getloadavg(load, 1) == 1 ? load[0] : -1;
+}
+
+// Issue 19's rows: dense-1k … dense-1m-spheres, ours on one thread with, where Embree is built in,
+// its rtcIntersect1 passes alternating with ours (best of 3 each) and the ratio in our row.
+void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& results) {
+  const int resolution = options.quick ? 256 : 1024;
+  const int sizes[] = {1000, 10000, 100000, 1000000};
+  const char* names[] = {"1k", "10k", "100k", "1m"};
+  for (int k = 0; k < 4; ++k) {
+    if (options.quick && sizes[k] > 100000) break;
+    const Scene scene = dense_cloud(sizes[k], resolution);
+    const Accelerator accel(scene);
+    const double load_before = load_average();
+    Timing ours;
+#ifdef CGLAB_HAVE_EMBREE
+    const EmbreePeer peer(scene);
+    Timing embree;
+#endif
+    for (int rep = 0; rep < 3; ++rep) {
+      double cpu = 0;
+      const double wall = trace_image_once(scene, accel, 1, &ours.hits, &cpu);
+      ours.add(pixels(scene), wall, cpu);
+#ifdef CGLAB_HAVE_EMBREE
+      peer.trace_once(embree);
+#endif
+    }
+    const TraversalStats visits = traversal_stats(scene, accel);
+    char note[512];
+    int used = std::snprintf(note, sizeof note, "%.1f ns/ray, %.2f node visits, %.2f sphere tests per ray; %llu hits; %s; 1-min load %.2f before, %.2f after",
+                             1e9 / ours.best_rays_per_second, visits.nodes, visits.primitives, static_cast<unsigned long long>(ours.hits),
+                             ours.spread().c_str(), load_before, load_average());
+#ifdef CGLAB_HAVE_EMBREE
+    std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used), "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits)",
+                  ours.best_rays_per_second / embree.best_rays_per_second, embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray,
+                  1e9 / embree.best_rays_per_second, static_cast<unsigned long long>(embree.hits));
+#else
+    (void)used;
+#endif
+    BenchResult row{std::string("dense-") + names[k] + "-spheres", 1, ours.best_rays_per_second, "rays/s", note};
+    row.objects = sizes[k];
+    results.push_back(row);
+#ifdef CGLAB_HAVE_EMBREE
+    BenchResult peer_row{std::string("peer-embree-dense-") + names[k] + "-spheres", 1, embree.best_rays_per_second, "rays/s", embree.spread()};
+    peer_row.objects = sizes[k];
+    results.push_back(peer_row);
+#endif
+  }
+}
+
 }  // namespace
 
 std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
@@ -267,6 +372,7 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   }
   if (getloadavg(load_after, 1) != 1) load_after[0] = -1;
   std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
+  bench_dense_spheres(options, results);
   results.push_back({"primary-10k-spheres", 1, one.best_rays_per_second, "rays/s", note});
   // The speed-up is the ratio of the best wall times of the same run; the CPU times tell a busy
   // machine (wall ratio low, CPU times equal) from poor scaling (CPU time grows with threads).

@@ -1,20 +1,32 @@
 # app/ — main, command line, launcher window, shot, bench, homework. Subcommands live one per file
 # in commands/ and are listed in command_registry.cpp.
 file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+# The benchmark workloads (commands/bench_*.cpp) are their own program, cglab-bench, sharing
+# main.cpp and the argument parser: the shipped cglab links no benchmark peer (issue 15 item 5),
+# and `cglab bench` runs the sibling cglab-bench (commands/benchmark_launcher.cpp).
+file(GLOB CGLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/bench_*.cpp)
+list(REMOVE_ITEM CGLAB_APP_SOURCES ${CGLAB_BENCH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/bench_registry.cpp)
 add_executable(cglab ${CGLAB_APP_SOURCES})
 target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)
 target_link_libraries(cglab PRIVATE cglab::homework)  # `cglab homework` (no lab front-end to bring it in)
-target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd` and the SPD rows of `cglab bench raytrace`
+target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd`
 target_include_directories(cglab PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)
-if(TARGET benchmark::benchmark)
-  target_link_libraries(cglab PRIVATE benchmark::benchmark)
-endif()
+install(TARGETS cglab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(cglab-bench ${CGLAB_BENCH_SOURCES} bench_registry.cpp main.cpp args.cpp)
+target_link_libraries(cglab-bench PRIVATE cglab::labs cglab::spd Threads::Threads)
+target_include_directories(cglab-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(cglab-bench PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
+cglab_target_options(cglab-bench)
 # Embree 3 is a benchmark peer of `cglab bench raytrace` only; the renderer never links it.
 find_package(embree 3 QUIET)
 if(TARGET embree)
-  target_link_libraries(cglab PRIVATE embree)
-  target_compile_definitions(cglab PRIVATE CGLAB_HAVE_EMBREE=1)
+  target_link_libraries(cglab-bench PRIVATE embree)
+  target_compile_definitions(cglab-bench PRIVATE CGLAB_HAVE_EMBREE=1)
 endif()
-install(TARGETS cglab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Building cglab builds its benchmarks too, so `cglab bench` works in every build tree (and the
+# tests that run it need nothing more); installing them is opt-in: --component bench.
+add_dependencies(cglab cglab-bench)
+install(TARGETS cglab-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bench EXCLUDE_FROM_ALL)

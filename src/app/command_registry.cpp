@@ -6,7 +6,7 @@ namespace cglab {
 int run_launch_command(std::span<const std::string> args);
 int run_gui_command(std::span<const std::string> args);
 int run_shot_command(std::span<const std::string> args);
-int run_bench_command(std::span<const std::string> args);
+int run_bench_launcher(std::span<const std::string> args);
 int run_flight_command(std::span<const std::string> args);
 int run_raytrace_command(std::span<const std::string> args);
 int run_rotations_command(std::span<const std::string> args);
@@ -24,7 +24,7 @@ const std::vector<Command>& commands() {
       {"shot", "render a lab headlessly to PNG: cglab shot LAB -o OUT.png", run_shot_command},
       {"raytrace", "ray trace a scene file or NFF scene: cglab raytrace render SCENE -o OUT.png", run_raytrace_command},
       {"flight", "Lab 3 read-back: cglab flight dump --input \"heli0.yaw+ camera.follow\"", run_flight_command},
-      {"bench", "run a fixed benchmark workload: cglab bench raster|raytrace|particles", run_bench_command},
+      {"bench", "run a fixed benchmark workload: cglab bench raster|raytrace|particles (runs cglab-bench)", run_bench_launcher},
       {"rotations", "Lab 2 read-back: cglab rotations dump --input \"+X +Y -Z\"", run_rotations_command},
       {"curve", "sample a closed Bezier curve: cglab curve sample FILE --steps K", run_curve_command},
       {"raster", "scan-convert triangles to PNG: cglab raster render --size WxH --tri ... -o OUT.png", run_raster_command},

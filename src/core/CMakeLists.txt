@@ -1,6 +1,6 @@
 cglab_library(core
-  SOURCES controls.cpp data_paths.cpp error.cpp image.cpp input_file.cpp json.cpp output_file.cpp standard_output.cpp suggest.cpp temporary_files.cpp text_input.cpp
-  DEPS PkgConfig::STB)
+  SOURCES controls.cpp data_paths.cpp error.cpp image.cpp input_file.cpp json.cpp output_file.cpp standard_output.cpp suggest.cpp temporary_files.cpp text_input.cpp thread_pool.cpp
+  DEPS PkgConfig::STB Threads::Threads)
 # The data search rule (data_paths.cpp) knows the install prefix and this source tree as fallbacks.
 include(GNUInstallDirs)
 set_property(SOURCE data_paths.cpp APPEND PROPERTY COMPILE_DEFINITIONS

@@ -1,7 +1,7 @@
 # particles/ — the particle simulation: emission, forces, obstacles, lifetimes, threads (no GL).
 cglab_library(particles
   SOURCES particle_parameters.cpp particle_state.cpp emission.cpp particle_step.cpp particle_system.cpp
-          thread_pool.cpp particle_config.cpp state_csv.cpp curve_animation.cpp
+          particle_config.cpp state_csv.cpp curve_animation.cpp
   DEPS cglab::core Threads::Threads)
 # These let the compiler vectorise the update loops without changing a single result: sqrt
 # without errno (errno is never read), and no floating-point traps assumed (none are enabled), so a

@@ -31,7 +31,7 @@ void ParticleSystem::resize(std::size_t count) {
 }
 
 void ParticleSystem::set_threads(int threads) {
-  if (threads == pool_->size() || (threads <= 0 && pool_->size() == ThreadPool::hardware_threads())) return;
+  if (threads == pool_->size() || (threads <= 0 && pool_->size() == hardware_threads())) return;
   pool_ = std::make_unique<ThreadPool>(threads);
 }
 

@@ -12,7 +12,7 @@
 #include "core/rng.h"
 #include "particles/particle_parameters.h"
 #include "particles/particle_state.h"
-#include "particles/thread_pool.h"
+#include "core/thread_pool.h"
 
 namespace cglab::particles {
 

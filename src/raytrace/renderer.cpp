@@ -2,14 +2,11 @@
 #include "raytrace/renderer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <utility>
+
+#include "core/thread_pool.h"
 
 namespace cglab::raytrace {
 
@@ -99,157 +96,18 @@ void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile
   stats += local;
 }
 
-namespace {
-
-// Worker threads kept for the whole run of the program: a render (or the lab's batch of tiles
-// each frame) wakes them instead of starting threads. One job at a time; workers take tiles
-// from the job's counter (one atomic operation per tile, none per ray).
-class TilePool {
- public:
-  static TilePool& instance() {
-    static TilePool pool;
-    return pool;
-  }
-
-  void run(int tile_count, int threads, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
-    // A job started from inside a job's tile runs on the calling worker alone.
-    if (inside_job_) return run_serially(tile_count, fn, progress);
-    std::lock_guard job_lock(job_mutex_);
-    const int helpers = std::max(0, threads - 1);
-    {
-      std::lock_guard lock(mutex_);
-      while (static_cast<int>(workers_.size()) < helpers) {
-        const int id = static_cast<int>(workers_.size()) + 1;
-        workers_.emplace_back([this, id] { work(id); });
-      }
-      fn_ = &fn;
-      tile_count_ = tile_count;
-      next_.store(0);
-      done_.store(0);
-      helpers_ = helpers;
-      running_ = helpers;
-      ++generation_;
-    }
-    wake_.notify_all();
-    if (!progress) {
-      take_tiles(0);
-    } else if (helpers == 0) {
-      run_serially(tile_count, fn, progress);
-    } else {
-      // The calling thread reports progress instead of taking tiles when there are helpers.
-      // The last report is always (total, total).
-      std::unique_lock lock(mutex_);
-      for (int done = 0; done < tile_count;) {
-        finished_.wait_for(lock, std::chrono::milliseconds(100), [&] { return done_.load() >= tile_count; });
-        done = done_.load();
-        lock.unlock();
-        try {
-          progress(done, tile_count);
-        } catch (...) {
-          lock.lock();
-          fail(std::current_exception());
-          break;
-        }
-        lock.lock();
-      }
-    }
-    std::unique_lock lock(mutex_);
-    finished_.wait(lock, [&] { return running_ == 0; });  // every helper is back: fn may go
-    fn_ = nullptr;
-    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
-  }
-
-  ~TilePool() {
-    {
-      std::lock_guard lock(mutex_);
-      stop_ = true;
-    }
-    wake_.notify_all();
-    for (auto& t : workers_) t.join();
-  }
-
- private:
-  struct InsideJob {  // marks the thread as running a tile for as long as it lives
-    bool outer = inside_job_;
-    InsideJob() { inside_job_ = true; }
-    ~InsideJob() { inside_job_ = outer; }
-  };
-
-  void run_serially(int tile_count, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
-    const InsideJob inside;
-    for (int t = 0; t < tile_count; ++t) {
-      fn(t, 0);
-      if (progress) progress(t + 1, tile_count);
-    }
-  }
-
-  void fail(std::exception_ptr error) {  // called with mutex_ held
-    if (!error_) error_ = std::move(error);
-    next_.store(tile_count_);
-    done_.store(tile_count_);
-    finished_.notify_all();
-  }
-
-  // A tile that throws ends the handing out of tiles; run() rethrows once every helper is back.
-  void take_tiles(int worker) {
-    const InsideJob inside;
-    for (int t; (t = next_.fetch_add(1, std::memory_order_relaxed)) < tile_count_;) {
-      try {
-        (*fn_)(t, worker);
-      } catch (...) {
-        std::lock_guard lock(mutex_);
-        fail(std::current_exception());
-        break;
-      }
-      if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == tile_count_) {
-        std::lock_guard lock(mutex_);
-        finished_.notify_all();
-      }
-    }
-  }
-
-  void work(int id) {
-    std::uint64_t seen = 0;
-    for (;;) {
-      {
-        std::unique_lock lock(mutex_);
-        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-        if (stop_) return;
-        seen = generation_;
-        if (id > helpers_) continue;  // this job asked for fewer threads
-      }
-      take_tiles(id);
-      std::lock_guard lock(mutex_);
-      if (--running_ == 0) finished_.notify_all();
-    }
-  }
-
-  std::mutex job_mutex_;  // one job at a time
-  std::mutex mutex_;
-  std::condition_variable wake_, finished_;
-  std::vector<std::thread> workers_;
-  const std::function<void(int, int)>* fn_ = nullptr;
-  int tile_count_ = 0, helpers_ = 0, running_ = 0;
-  std::uint64_t generation_ = 0;
-  bool stop_ = false;
-  std::exception_ptr error_;
-  alignas(64) std::atomic<int> next_{0};
-  alignas(64) std::atomic<int> done_{0};
-  static thread_local bool inside_job_;
-};
-
-thread_local bool TilePool::inside_job_ = false;
-
-}  // namespace
-
+// The program's pool (core/thread_pool.h), grown to the most threads any render asked for and
+// kept for the program's run: the lab renders a batch of tiles every frame.
 void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
   if (tile_count <= 0) return;
-  TilePool::instance().run(tile_count, std::max(1, threads), fn, progress);
+  static ThreadPool pool(1);
+  threads = std::max(1, threads);
+  pool.grow(threads);
+  pool.for_each(tile_count, fn, progress, threads);
 }
 
 int resolve_threads(int requested) {
-  if (requested > 0) return requested;
-  return std::max(1u, std::thread::hardware_concurrency());
+  return requested > 0 ? requested : hardware_threads();
 }
 
 std::uint8_t to_byte(double c) { return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c, 0.0, 1.0))); }

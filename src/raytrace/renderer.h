@@ -1,6 +1,6 @@
 // Rendering a whole image or one tile of it: eye rays per pixel (--spp N stratified samples, or
-// SPD's corner rays), Whitted tracing (tracer.h), and a pool of worker threads (kept for the
-// program's run) taking tiles from a shared counter. The window lab renders tile by tile, the command line all at once.
+// SPD's corner rays), Whitted tracing (tracer.h), and tiles spread over the program's thread
+// pool (core/thread_pool.h, kept for the program's run). The window lab renders tile by tile, the command line all at once.
 #pragma once
 
 #include <cstdint>
@@ -48,8 +48,8 @@ Vec2d pixel_sample_offset(std::uint64_t seed, int pass, int k, int spp);
 void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame, RayStats& stats);
 
 // Runs fn(tile_index, worker) for every tile on `threads` threads — the caller and threads of a
-// pool kept between calls — tiles handed out through an atomic counter (one atomic operation per
-// tile); worker is in [0, threads). Calls progress(done, total) from the calling thread about 10
+// pool kept between calls (ThreadPool::for_each) — tiles handed out through an atomic counter
+// (one atomic operation per tile), in tile order; worker is in [0, threads). Calls progress(done, total) from the calling thread about 10
 // times a second. Calls are serialized; one made from inside fn runs on its thread alone.
 void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn,
                    const std::function<void(int, int)>& progress = {});

@@ -279,7 +279,7 @@ TEST(splat_layer, LongSegmentAcrossBandsLightsOnePixelPerColumn) {
   s.set_position(0, {clip(210.3, w), clip(205.6, h), 0});
   const std::vector<float> tail{static_cast<float>(clip(10.3, w)), static_cast<float>(clip(5.6, h)), 0.f};
   const std::vector<std::uint8_t> colors{0, 255, 0, 255, 0, 255, 0, 255};
-  particles::ThreadPool pool(2);
+  ThreadPool pool(2);
   layer.lines(tail, s, colors, 1.0f, &pool);
   EXPECT_EQ(layer.fragments(), 200u);
   for (int x = 0; x < w; ++x) {

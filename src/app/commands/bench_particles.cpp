@@ -25,7 +25,7 @@
 #include "gl/headless_context.h"
 #include "labs/particles/particles_lab.h"
 #include "particles/particle_system.h"
-#include "particles/thread_pool.h"
+#include "core/thread_pool.h"
 
 namespace cglab {
 
@@ -52,7 +52,7 @@ double particle_steps_per_second(std::size_t count, int threads, int steps, int 
 double triad_bytes_per_second(std::size_t n, int threads, int runs) {
   // Plain arrays, not vectors, so that the first touch happens in the (parallel) initialisation.
   std::unique_ptr<double[]> a(new double[n]), b(new double[n]), c(new double[n]);
-  particles::ThreadPool pool(threads);
+  ThreadPool pool(threads);
   constexpr std::size_t kChunk = 1 << 16;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   double* __restrict pa = a.get();
@@ -130,7 +130,7 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
 std::vector<BenchResult> bench_particles(const BenchOptions& options) {
   const std::size_t count = options.quick ? 100000 : 1000000;
   const std::size_t triad_n = options.quick ? (std::size_t(1) << 21) : (std::size_t(1) << 24);
-  const int all = options.threads > 0 ? options.threads : particles::ThreadPool::hardware_threads();
+  const int all = options.threads > 0 ? options.threads : hardware_threads();
   const double bytes = static_cast<double>(particles::kBytesPerParticleStep);
 
   std::vector<BenchResult> results;

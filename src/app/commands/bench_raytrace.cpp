@@ -20,13 +20,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <thread>
 
 #include <sstream>
 
 #include "app/bench.h"
 #include "core/rng.h"
 #include "core/text_input.h"
+#include "core/thread_pool.h"
 #include "raytrace/accelerator.h"
 #include "raytrace/camera.h"
 #include "raytrace/nff_parser.h"
@@ -334,13 +334,9 @@ void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& 
 #else
     (void)used;
 #endif
-    BenchResult row{std::string("dense-") + names[k] + "-spheres", 1, ours.best_rays_per_second, "rays/s", note};
-    row.objects = sizes[k];
-    results.push_back(row);
+    results.push_back({std::string("dense-") + names[k] + "-spheres", 1, ours.best_rays_per_second, "rays/s", note});
 #ifdef CGLAB_HAVE_EMBREE
-    BenchResult peer_row{std::string("peer-embree-dense-") + names[k] + "-spheres", 1, embree.best_rays_per_second, "rays/s", embree.spread()};
-    peer_row.objects = sizes[k];
-    results.push_back(peer_row);
+    results.push_back({std::string("peer-embree-dense-") + names[k] + "-spheres", 1, embree.best_rays_per_second, "rays/s", embree.spread()});
 #endif
   }
 }
@@ -349,7 +345,7 @@ void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& 
 
 std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   std::vector<BenchResult> results;
-  const int all = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int all = options.threads > 0 ? options.threads : hardware_threads();
   const int resolution = options.quick ? 256 : 1024;
   char note[512];
 

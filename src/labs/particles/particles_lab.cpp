@@ -432,9 +432,9 @@ void ParticlesLab::draw_particles(const Mat4d& view, LapTimer& timer) {
   timer.lap(&profile_.particles_ms);
 }
 
-particles::ThreadPool& ParticlesLab::draw_pool() {
-  const int wanted = threads_ > 0 ? threads_ : particles::ThreadPool::hardware_threads();
-  if (!draw_pool_ || draw_pool_->size() != wanted) draw_pool_ = std::make_unique<particles::ThreadPool>(wanted);
+ThreadPool& ParticlesLab::draw_pool() {
+  const int wanted = threads_ > 0 ? threads_ : hardware_threads();
+  if (!draw_pool_ || draw_pool_->size() != wanted) draw_pool_ = std::make_unique<ThreadPool>(wanted);
   return *draw_pool_;
 }
 

@@ -149,8 +149,8 @@ class ParticlesLab final : public Lab {
   std::vector<Image> sprite_mips_;  // the sprite's mip chain, for the splat layer's billboards
   // The CPU splat renderer: its layer, the texture it is composited from, the tile quads.
   SplatLayer splat_;
-  std::unique_ptr<particles::ThreadPool> draw_pool_;  // colours and splat bands, `threads` workers
-  particles::ThreadPool& draw_pool();
+  std::unique_ptr<ThreadPool> draw_pool_;  // colours and splat bands, `threads` workers
+  ThreadPool& draw_pool();
   GLuint layer_texture_ = 0;
   int layer_w_ = 0, layer_h_ = 0;
   std::vector<float> tile_quads_;

@@ -207,7 +207,7 @@ void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color
 // tile holding its first row (row-major), so it can reach at most into the next tile row; the rest
 // ("spanning": long, or cut by the near plane) go to a last bin that every band visits. Bands clip
 // every record to their rows.
-void SplatLayer::sort_by_tile(particles::ThreadPool* pool) {
+void SplatLayer::sort_by_tile(ThreadPool* pool) {
   const std::size_t n = records_.size(), tiles = static_cast<std::size_t>(tiles_x_ * tiles_y_), bins = tiles + 1;
   const float hw = 0.5f * static_cast<float>(width_);
   // A parallel counting sort: each chunk of records keys and counts its own, the counts are summed
@@ -258,7 +258,7 @@ void SplatLayer::sort_by_tile(particles::ThreadPool* pool) {
 }
 
 template <typename Draw>
-void SplatLayer::raster(particles::ThreadPool* pool, const Draw& draw) {
+void SplatLayer::raster(ThreadPool* pool, const Draw& draw) {
   sort_by_tile(pool);
   constexpr int kBandTiles = 2;  // tile rows per task
   const std::size_t tasks = static_cast<std::size_t>((tiles_y_ + kBandTiles - 1) / kBandTiles);
@@ -307,7 +307,7 @@ bool in_depth_range(const Vec4f& c) { return c.w > 0 && -c.w <= c.z && c.z <= c.
 
 template <typename Finish>
 void SplatLayer::project(std::size_t n, const particles::ParticleState& s, std::span<const std::uint8_t> colors,
-                         particles::ThreadPool* pool, const Finish& finish) {
+                         ThreadPool* pool, const Finish& finish) {
   records_.resize(n);
   constexpr std::size_t kChunk = 8192;  // parallel chunks: each record is its own
   const auto chunk_task = [&](std::size_t chunk) {
@@ -326,7 +326,7 @@ void SplatLayer::project(std::size_t n, const particles::ParticleState& s, std::
 }
 
 void SplatLayer::lines(std::span<const float> tails, const particles::ParticleState& s, std::span<const std::uint8_t> colors, float width,
-                       particles::ThreadPool* pool) {
+                       ThreadPool* pool) {
   const std::size_t n = std::min({s.size(), tails.size() / 3, colors.size() / 8});
   // Non-antialiased wide lines: the width rounds to an integer ≥ 1 (as llvmpipe draws them).
   const float half = 0.5f * std::max(1.0f, std::round(width)), margin = 1 + std::round(width);
@@ -351,7 +351,7 @@ void SplatLayer::lines(std::span<const float> tails, const particles::ParticleSt
   });
 }
 
-void SplatLayer::points(const particles::ParticleState& s, std::span<const std::uint8_t> colors, float size, particles::ThreadPool* pool) {
+void SplatLayer::points(const particles::ParticleState& s, std::span<const std::uint8_t> colors, float size, ThreadPool* pool) {
   const std::size_t n = std::min(s.size(), colors.size() / 8);
   const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_), half = 0.5f * std::max(1.0f, size);
   project(n, s, colors, pool, [&](std::size_t, Record& r) {
@@ -380,7 +380,7 @@ void SplatLayer::points(const particles::ParticleState& s, std::span<const std::
 }
 
 void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std::uint8_t> colors, const Vec3d& right, const Vec3d& up,
-                         double side, const std::vector<Image>& mips, particles::ThreadPool* pool) {
+                         double side, const std::vector<Image>& mips, ThreadPool* pool) {
   if (mips.empty()) return;
   const std::size_t n = std::min(s.size(), colors.size() / 8);
   const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);

@@ -27,7 +27,7 @@
 #include "core/image.h"
 #include "core/math/mat.h"
 #include "particles/particle_state.h"
-#include "particles/thread_pool.h"
+#include "core/thread_pool.h"
 
 namespace cglab {
 
@@ -48,14 +48,14 @@ class SplatLayer {
   // With a pool, horizontal bands of the layer are rasterised in parallel (each pixel belongs to
   // one band, and saturating additions commute, so the layer does not depend on the split).
   void lines(std::span<const float> tails, const particles::ParticleState& state, std::span<const std::uint8_t> colors, float width,
-             particles::ThreadPool* pool = nullptr);
+             ThreadPool* pool = nullptr);
   // Square points of side `size` pixels (as glPointSize) at the particles, the head colours.
-  void points(const particles::ParticleState& state, std::span<const std::uint8_t> colors, float size, particles::ThreadPool* pool = nullptr);
+  void points(const particles::ParticleState& state, std::span<const std::uint8_t> colors, float size, ThreadPool* pool = nullptr);
   // View-aligned square billboards of side `side` world units textured with `sprite` (RGBA, its
   // mip chain as glGenerateMipmap makes it, sampled as GL_LINEAR_MIPMAP_NEAREST with GL_REPEAT,
   // modulating the head colour); right and up are the camera's axes in the world.
   void sprites(const particles::ParticleState& state, std::span<const std::uint8_t> colors, const Vec3d& right, const Vec3d& up,
-               double side, const std::vector<Image>& sprite_mips, particles::ThreadPool* pool = nullptr);
+               double side, const std::vector<Image>& sprite_mips, ThreadPool* pool = nullptr);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -92,17 +92,17 @@ class SplatLayer {
   // Fills records_ with n records in parallel chunks: each particle's clip-space position and
   // colours, then finish(index, record) for the rest.
   template <typename Finish>
-  void project(std::size_t n, const particles::ParticleState& s, std::span<const std::uint8_t> colors, particles::ThreadPool* pool,
+  void project(std::size_t n, const particles::ParticleState& s, std::span<const std::uint8_t> colors, ThreadPool* pool,
                const Finish& finish);
   // Sorts the records and calls draw(record, band, fragment count) for each band's records.
   // (A template, defined and instantiated in the .cpp: the draw call per record is inlined.)
   template <typename Draw>
-  void raster(particles::ThreadPool* pool, const Draw& draw);
+  void raster(ThreadPool* pool, const Draw& draw);
   // Orders records_ by screen tile (a counting sort into sorted_), so that rasterising them in that
   // order touches the layer and the depth tile by tile instead of at random — on a 100,000-particle
   // frame the difference between cache hits and misses — and so that each band's records are one
   // contiguous run.
-  void sort_by_tile(particles::ThreadPool* pool);
+  void sort_by_tile(ThreadPool* pool);
 
   int width_ = 0, height_ = 0, tiles_x_ = 0, tiles_y_ = 0;
   Mat4f clip_;

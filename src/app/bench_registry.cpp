@@ -1,0 +1,17 @@
+// cglab-bench's one subcommand (issue 15 item 5): the benchmarks are their own program, so that the
+// shipped cglab links neither Embree nor any other peer. It shares cglab's main (main.cpp) and
+// argument parser; `cglab bench ARGS` runs `cglab-bench bench ARGS` (commands/benchmark_launcher.cpp).
+#include "app/commands.h"
+
+namespace cglab {
+
+int run_bench_command(std::span<const std::string> args);
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"bench", "run a fixed benchmark workload: cglab-bench bench raster|raytrace|particles|flight", run_bench_command},
+  };
+  return list;
+}
+
+}  // namespace cglab

@@ -2,6 +2,10 @@
 // closest hits must be identical — same primitive, same t — and shadow queries must agree.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+#include <utility>
+
 #include "core/rng.h"
 #include "raytrace/accelerator.h"
 #include "raytrace/polygon_triangulation.h"
@@ -198,4 +202,120 @@ TEST(raytrace_triangulation, ClockwiseTiltedAndDegenerateInputs) {
   const std::vector<Vec3d> pts = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
   for (const auto& t : t2) area += cross(pts[static_cast<std::size_t>(t[1])] - pts[static_cast<std::size_t>(t[0])], pts[static_cast<std::size_t>(t[2])] - pts[static_cast<std::size_t>(t[0])]).z / 2;
   EXPECT_NEAR(area, 4, 1e-12);
+}
+
+namespace {
+
+// Issue 19's kind of scene: many spheres of varied radii, packed so that most rays hit.
+Scene dense_spheres(std::uint64_t seed, int count) {
+  Rng rng(seed);
+  Scene s;
+  s.materials.push_back({});
+  const double scale = std::cbrt(1e4 / count);
+  for (int i = 0; i < count; ++i) s.spheres.push_back({random_point(rng, 10), rng.uniform(0.05, 0.4) * scale, ++s.object_count, 0});
+  return s;
+}
+
+// What any ray query must answer, by testing every primitive.
+void expect_same_as_brute_force(const Accelerator& accel, const Ray& ray, double t_min, double t_max, const std::string& what) {
+  const Hit a = accel.closest(ray, t_min, t_max), b = accel.closest_brute_force(ray, t_min, t_max);
+  ASSERT_EQ(a.primitive, b.primitive) << what;
+  if (a.found()) {
+    EXPECT_EQ(a.t, b.t) << what;
+    EXPECT_GT(a.t, t_min) << what;
+    EXPECT_LT(a.t, t_max) << what;
+  }
+  EXPECT_EQ(accel.occluded(ray, t_min, t_max), b.found()) << what;
+}
+
+}  // namespace
+
+// The quantised wide traversal against brute force on dense sphere clouds (10³ to 3·10⁴ spheres):
+// random rays, rays starting inside spheres, rays grazing silhouettes from inside and outside,
+// and t_min/t_max windows that cut the ray before, inside and after its first hits.
+TEST(raytrace_bvh, DenseSpheresEqualBruteForceWithEdgeCases) {
+  for (const int count : {1000, 30000}) {
+    const Scene scene = dense_spheres(static_cast<std::uint64_t>(count), count);
+    const Accelerator accel(scene);
+    Rng rng(static_cast<std::uint64_t>(count) + 5);
+    int hits = 0;
+    for (int k = 0; k < 400; ++k) {
+      const Vec3d origin = random_point(rng, 14);
+      const Ray ray{origin, random_point(rng, 10) - origin};  // toward the cloud: most rays hit
+      expect_same_as_brute_force(accel, ray, 0, INFINITY, "random ray " + std::to_string(k));
+      hits += accel.closest(ray).found();
+      // A window around the first hit's distance: before it, across it, and past it.
+      const Hit first = accel.closest_brute_force(ray);
+      if (first.found()) {
+        for (const auto& [lo, hi] : {std::pair{0.0, first.t * 0.999}, std::pair{first.t * 0.999, first.t * 1.001},
+                                     std::pair{first.t * 1.001, first.t * 3}, std::pair{first.t, double{INFINITY}}})
+          expect_same_as_brute_force(accel, ray, lo, hi, "window ray " + std::to_string(k));
+      }
+    }
+    EXPECT_GT(hits, 200);
+    for (int k = 0; k < 300; ++k) {
+      const Sphere& s = scene.spheres[static_cast<std::size_t>(rng.integer(0, count - 1))];
+      // From inside: the nearest hit is this sphere's far side or something inside it.
+      const Vec3d inside = s.center + random_point(rng, s.radius * 0.5);
+      expect_same_as_brute_force(accel, {inside, random_point(rng, 1)}, 0, INFINITY, "inside ray " + std::to_string(k));
+      // Grazing: tangent just inside and just outside the silhouette, from near and from afar.
+      const Vec3d origin = s.center + random_point(rng, k % 2 ? 2.0 : 30.0);
+      const Vec3d to = s.center - origin;
+      Vec3d side = cross(to, random_point(rng, 1));
+      side = side / length(side);
+      for (const double f : {1 - 1e-9, 1 + 1e-9}) {
+        const Ray graze{origin, s.center + side * (s.radius * f) - origin};
+        expect_same_as_brute_force(accel, graze, 0, INFINITY, "grazing ray " + std::to_string(k));
+        expect_same_as_brute_force(accel, graze, 0.5, 0.9, "grazing ray in a window " + std::to_string(k));
+      }
+    }
+  }
+}
+
+// Every primitive lies inside the quantised box of its leaf lane and of every lane above it:
+// the rounding to the 8-bit grids is outward everywhere (a child node's grid may reach a little
+// past its parent's lane box, which is harmless: only the primitives must be inside).
+TEST(raytrace_bvh, QuantisedWideBoxesContainTheirPrimitives) {
+  std::vector<Box> boxes;
+  Rng rng(23);
+  for (int i = 0; i < 20000; ++i) {
+    const Vec3d c = random_point(rng, 1000) * (i % 3 == 0 ? 1e-3 : 1.0);  // two scales in one tree
+    const Vec3d h{rng.uniform(0, 2), rng.uniform(0, 2), i % 7 == 0 ? 0.0 : rng.uniform(0, 2)};  // some flat boxes
+    boxes.push_back({c - h, c + h});
+  }
+  const Bvh bvh = build_bvh(boxes);
+  const WideBvh wide = collapse_to_wide(bvh);
+  auto lane_box = [&](const WideNode& n, int k) {
+    Box b;
+    for (std::size_t a = 0; a < 3; ++a) {
+      b.lo[a] = static_cast<double>(n.origin[a]) + n.lo[a][k] * static_cast<double>(n.scale[a]);
+      b.hi[a] = static_cast<double>(n.origin[a]) + n.hi[a][k] * static_cast<double>(n.scale[a]);
+    }
+    return b;
+  };
+  auto contains = [](const Box& outer, const Box& inner) {
+    for (std::size_t a = 0; a < 3; ++a)
+      if (!(outer.lo[a] <= inner.lo[a] && inner.hi[a] <= outer.hi[a])) return false;
+    return true;
+  };
+  // Depth first, carrying the intersection of the lane boxes on the way down.
+  std::vector<std::pair<std::uint32_t, Box>> stack{{0u, Box{Vec3d(-INFINITY), Vec3d(INFINITY)}}};
+  std::size_t primitives = 0;
+  while (!stack.empty()) {
+    const auto [index, above] = stack.back();
+    stack.pop_back();
+    const WideNode& n = wide.nodes[index];
+    for (int k = 0; k < kWideLanes; ++k) {
+      if (!(n.valid >> k & 1)) continue;
+      const Box lane = lane_box(n, k);
+      const Box both{max(above.lo, lane.lo), min(above.hi, lane.hi)};
+      if (n.meta[k] == 0) {
+        stack.push_back({n.child[k], both});
+        continue;
+      }
+      for (std::uint32_t i = n.child[k]; i < n.child[k] + (n.meta[k] & WideNode::kCountMask); ++i, ++primitives)
+        ASSERT_TRUE(contains(both, boxes[bvh.order[i]])) << "primitive slot " << i;
+    }
+  }
+  EXPECT_EQ(primitives, boxes.size());
 }

@@ -19,11 +19,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <ctime>
 
 #include <sstream>
 
 #include "app/bench.h"
+#include "core/data_paths.h"
+#include "core/error.h"
+#include "core/math/mat.h"
 #include "core/rng.h"
 #include "core/text_input.h"
 #include "core/thread_pool.h"
@@ -31,6 +35,7 @@
 #include "raytrace/camera.h"
 #include "raytrace/nff_parser.h"
 #include "raytrace/renderer.h"
+#include "raytrace/scene_parser.h"
 #include "spd/generators.h"
 
 #ifdef CGLAB_HAVE_EMBREE
@@ -175,19 +180,31 @@ double pixels(const Scene& scene) { return static_cast<double>(scene.camera.widt
 class EmbreePeer {
  public:
   explicit EmbreePeer(const Scene& scene) : scene_(scene), device_(rtcNewDevice(nullptr)), rtc_scene_(rtcNewScene(device_)) {
-    RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
-                                                          scene.spheres.size()));
-    for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-      const Sphere& s = scene.spheres[i];
-      v[4 * i + 0] = static_cast<float>(s.center.x);
-      v[4 * i + 1] = static_cast<float>(s.center.y);
-      v[4 * i + 2] = static_cast<float>(s.center.z);
-      v[4 * i + 3] = static_cast<float>(s.radius);
+    if (!scene.spheres.empty()) {
+      RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
+                                                            scene.spheres.size()));
+      for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        const Sphere& s = scene.spheres[i];
+        v[4 * i + 0] = static_cast<float>(s.center.x);
+        v[4 * i + 1] = static_cast<float>(s.center.y);
+        v[4 * i + 2] = static_cast<float>(s.center.z);
+        v[4 * i + 3] = static_cast<float>(s.radius);
+      }
+      attach(geometry);
     }
-    rtcCommitGeometry(geometry);
-    rtcAttachGeometry(rtc_scene_, geometry);
-    rtcReleaseGeometry(geometry);
+    if (!scene.triangles.empty()) {  // Embree's own triangle mesh (RTC_GEOMETRY_TYPE_TRIANGLE)
+      const std::size_t n = scene.triangles.size();
+      RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
+      auto* index = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t c = 0; c < 3; ++c) {
+          for (std::size_t a = 0; a < 3; ++a) v[9 * i + 3 * c + a] = static_cast<float>(scene.triangles[i].v[c][a]);
+          index[3 * i + c] = static_cast<unsigned>(3 * i + c);
+        }
+      attach(geometry);
+    }
     rtcCommitScene(rtc_scene_);
   }
   ~EmbreePeer() {
@@ -230,6 +247,12 @@ class EmbreePeer {
   }
 
  private:
+  void attach(RTCGeometry geometry) {
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(rtc_scene_, geometry);
+    rtcReleaseGeometry(geometry);
+  }
+
   const Scene& scene_;
   RTCDevice device_;
   RTCScene rtc_scene_;
@@ -298,46 +321,129 @@ double load_average() {
   return getloadavg(load, 1) == 1 ? load[0] : -1;
 }
 
-// Issue 19's rows: dense-1k … dense-1m-spheres, ours on one thread with, where Embree is built in,
-// its rtcIntersect1 passes alternating with ours (best of 3 each) and the ratio in our row.
+// One scene's primary rays on one thread, ours and, where Embree is built in, its rtcIntersect1
+// passes alternating with ours (best of 3 each): our row with the per-ray breakdown and the ratio,
+// then Embree's row.
+void compare_with_embree(const std::string& name, const Scene& scene, std::vector<BenchResult>& results) {
+  const Accelerator accel(scene);
+  const double load_before = load_average();
+  Timing ours;
+#ifdef CGLAB_HAVE_EMBREE
+  const EmbreePeer peer(scene);
+  Timing embree;
+#endif
+  for (int rep = 0; rep < 3; ++rep) {
+    double cpu = 0;
+    const double wall = trace_image_once(scene, accel, 1, &ours.hits, &cpu);
+    ours.add(pixels(scene), wall, cpu);
+#ifdef CGLAB_HAVE_EMBREE
+    peer.trace_once(embree);
+#endif
+  }
+  const TraversalStats visits = traversal_stats(scene, accel);
+  char note[512];
+  int used = std::snprintf(note, sizeof note, "%.1f ns/ray, %.2f node visits, %.2f primitive tests per ray; %llu hits; %s; 1-min load %.2f before, %.2f after",
+                           1e9 / ours.best_rays_per_second, visits.nodes, visits.primitives, static_cast<unsigned long long>(ours.hits),
+                           ours.spread().c_str(), load_before, load_average());
+#ifdef CGLAB_HAVE_EMBREE
+  std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used), "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits)",
+                ours.best_rays_per_second / embree.best_rays_per_second, embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray,
+                1e9 / embree.best_rays_per_second, static_cast<unsigned long long>(embree.hits));
+#else
+  (void)used;
+#endif
+  results.push_back({name, 1, ours.best_rays_per_second, "rays/s", note});
+#ifdef CGLAB_HAVE_EMBREE
+  results.push_back({"peer-embree-" + name, 1, embree.best_rays_per_second, "rays/s", embree.spread()});
+#endif
+}
+
+// Issue 19's rows: dense-1k … dense-1m-spheres (--quick: 256², up to 10⁵).
 void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& results) {
   const int resolution = options.quick ? 256 : 1024;
   const int sizes[] = {1000, 10000, 100000, 1000000};
   const char* names[] = {"1k", "10k", "100k", "1m"};
   for (int k = 0; k < 4; ++k) {
     if (options.quick && sizes[k] > 100000) break;
-    const Scene scene = dense_cloud(sizes[k], resolution);
+    compare_with_embree(std::string("dense-") + names[k] + "-spheres", dense_cloud(sizes[k], resolution), results);
+  }
+}
+
+// Issue 19 item 2: the SPD triangle scenes at their distributed size (teapot, gears, tetra, mount),
+// generated in memory (spd/), their triangles only (the polygons triangulated as the renderer
+// does; mount's spheres and the floors left out, so that Embree's triangle mesh holds the same
+// geometry), primary rays through the scene's own view at 512² (--quick: 64²).
+void bench_spd_triangles(const BenchOptions& options, std::vector<BenchResult>& results) {
+  for (const char* name : {"teapot", "gears", "tetra", "mount"}) {
+    const spd::Generator* generator = spd::find_generator(name);
+    std::ostringstream text;
+    spd::NffWriter writer(text);
+    generator->write(writer, generator->default_size);
+    TextInput input = TextInput::from_string(std::string(name) + ".nff", text.str());
+    Scene scene = parse_nff(input);
+    scene.spheres.clear();
+    scene.planes.clear();
+    scene.cones.clear();
+    scene.camera.width = scene.camera.height = options.quick ? 64 : 512;
+    compare_with_embree("spd-" + std::string(name) + "-triangles", scene, results);
+  }
+}
+
+// The first existing `file` in the scene folders (core/data_paths.h), as the lab finds it.
+std::string find_scene_file(const std::string& file) {
+  for (const auto& dir : data_paths().scene_dirs)
+    if (std::filesystem::exists(dir / file)) return (dir / file).string();
+  throw Error("bench raytrace: no " + file + " in the scene folders (see 'cglab paths')");
+}
+
+// Issue 19 item 3: the ray-tracing lab's first full-resolution pass after an orbit, rendered the
+// way src/labs/raytrace renders it — render_tile over 16-pixel tiles, one eye ray per pixel center
+// (pass 0), shadows and mirror and refracted rays to depth 5, batches of two tiles per thread per
+// for_each_tile call — at 640×480 (the example scenes' 320×240 at the lab's scale 200 %) on 2
+// threads, the eye turned 30° about the up axis; best of 5 (--quick: 160×120). Each scene's
+// accelerator is built before the clock starts, as the lab keeps it across an orbit. The tiles go
+// in raster order: the lab's center-out order changes when tiles appear, not the work.
+void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>& results) {
+  const int threads = 2;
+  for (const char* name : {"spheres", "mirrors", "glass"}) {
+    Scene scene = load_scene(find_scene_file(std::string(name) + ".scene"));
+    Camera& c = scene.camera;
+    c.eye = c.center + rotation3_axis_angle(normalize(c.up), radians(30.0)) * (c.eye - c.center);
+    c.width = options.quick ? 160 : 640;
+    c.height = options.quick ? 120 : 480;
     const Accelerator accel(scene);
+    const Tracer tracer(scene, accel);
+    const RayCamera camera(c);
+    const auto tiles = make_tiles(c.width, c.height, 16);
     const double load_before = load_average();
-    Timing ours;
-#ifdef CGLAB_HAVE_EMBREE
-    const EmbreePeer peer(scene);
-    Timing embree;
-#endif
-    for (int rep = 0; rep < 3; ++rep) {
-      double cpu = 0;
-      const double wall = trace_image_once(scene, accel, 1, &ours.hits, &cpu);
-      ours.add(pixels(scene), wall, cpu);
-#ifdef CGLAB_HAVE_EMBREE
-      peer.trace_once(embree);
-#endif
+    Timing timing;
+    RayStats pass_stats;
+    for (int rep = 0; rep < 5; ++rep) {
+      Frame frame(c.width, c.height);
+      std::vector<RayStats> stats(static_cast<std::size_t>(threads));
+      const double cpu0 = process_cpu_seconds();
+      const double seconds = seconds_of([&] {
+        for (std::size_t next = 0; next < tiles.size();) {
+          const std::size_t batch = std::min(tiles.size() - next, static_cast<std::size_t>(threads) * 2);
+          for_each_tile(static_cast<int>(batch), threads, [&](int t, int worker) {
+            render_tile(tracer, camera, tiles[next + static_cast<std::size_t>(t)], 1, 0, frame, stats[static_cast<std::size_t>(worker)]);
+          });
+          next += batch;
+        }
+      });
+      pass_stats = {};
+      for (const auto& s : stats) pass_stats += s;
+      timing.add(static_cast<double>(pass_stats.total()), seconds, process_cpu_seconds() - cpu0);
     }
-    const TraversalStats visits = traversal_stats(scene, accel);
-    char note[512];
-    int used = std::snprintf(note, sizeof note, "%.1f ns/ray, %.2f node visits, %.2f sphere tests per ray; %llu hits; %s; 1-min load %.2f before, %.2f after",
-                             1e9 / ours.best_rays_per_second, visits.nodes, visits.primitives, static_cast<unsigned long long>(ours.hits),
-                             ours.spread().c_str(), load_before, load_average());
-#ifdef CGLAB_HAVE_EMBREE
-    std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used), "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits)",
-                  ours.best_rays_per_second / embree.best_rays_per_second, embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray,
-                  1e9 / embree.best_rays_per_second, static_cast<unsigned long long>(embree.hits));
-#else
-    (void)used;
-#endif
-    results.push_back({std::string("dense-") + names[k] + "-spheres", 1, ours.best_rays_per_second, "rays/s", note});
-#ifdef CGLAB_HAVE_EMBREE
-    results.push_back({std::string("peer-embree-dense-") + names[k] + "-spheres", 1, embree.best_rays_per_second, "rays/s", embree.spread()});
-#endif
+    char note[384];
+    std::snprintf(note, sizeof note,
+                  "first pass %dx%d after a 30-degree orbit: %llu rays (%llu eye, %llu shadow, %llu reflected, %llu refracted), %.1f Mrays/s, "
+                  "CPU %.1f ms; target <= 100 ms; 1-min load %.2f before, %.2f after",
+                  c.width, c.height, static_cast<unsigned long long>(pass_stats.total()), static_cast<unsigned long long>(pass_stats.eye_rays),
+                  static_cast<unsigned long long>(pass_stats.shadow_rays), static_cast<unsigned long long>(pass_stats.reflect_rays),
+                  static_cast<unsigned long long>(pass_stats.refract_rays), timing.best_rays_per_second / 1e6, 1e3 * timing.best_cpu_seconds,
+                  load_before, load_average());
+    results.push_back({std::string("lab-first-pass-") + name, threads, 1e3 * timing.best_wall_seconds, "ms", note});
   }
 }
 
@@ -369,6 +475,8 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   if (getloadavg(load_after, 1) != 1) load_after[0] = -1;
   std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
   bench_dense_spheres(options, results);
+  bench_spd_triangles(options, results);
+  bench_lab_first_pass(options, results);
   results.push_back({"primary-10k-spheres", 1, one.best_rays_per_second, "rays/s", note});
   // The speed-up is the ratio of the best wall times of the same run; the CPU times tell a busy
   // machine (wall ratio low, CPU times equal) from poor scaling (CPU time grows with threads).

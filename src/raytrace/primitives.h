@@ -48,19 +48,23 @@ inline bool intersect_plane(const Vec3d& normal, double offset, const Ray& ray, 
 }
 
 // Möller–Trumbore with e1 = v1 − v0, e2 = v2 − v0; two-sided. (u, v) are the barycentrics of v1, v2.
+// The barycentric tests compare the numerators u·det and v·det with det (sign folded in), so a
+// miss — nearly every test in a leaf — costs no division; only a candidate hit divides.
 inline bool intersect_triangle(const Vec3d& v0, const Vec3d& e1, const Vec3d& e2, const Ray& ray, double t_min, double t_max,
                                double* t_out, double* u_out, double* v_out) {
   const Vec3d p = cross(ray.direction, e2);
   const double det = dot(e1, p);
   if (det == 0) return false;
-  const double inv = 1.0 / det;
+  const double sign = det > 0 ? 1.0 : -1.0, size = std::abs(det);
   const Vec3d s = ray.origin - v0;
-  const double u = dot(s, p) * inv;
-  if (u < 0 || u > 1) return false;
+  const double u_det = dot(s, p) * sign;
+  if (u_det < 0 || u_det > size) return false;
   const Vec3d q = cross(s, e1);
-  const double v = dot(ray.direction, q) * inv;
-  if (v < 0 || u + v > 1) return false;
+  const double v_det = dot(ray.direction, q) * sign;
+  if (v_det < 0 || u_det + v_det > size) return false;
+  const double inv = 1.0 / det;
   const double t = dot(e2, q) * inv;
+  const double u = u_det * sign * inv, v = v_det * sign * inv;
   if (!(t > t_min && t < t_max)) return false;
   *t_out = t;
   *u_out = u;

@@ -27,7 +27,7 @@
 #include "app/bench.h"
 #include "core/data_paths.h"
 #include "core/error.h"
-#include "core/math/mat.h"
+#include "core/math/orbit.h"
 #include "core/rng.h"
 #include "core/text_input.h"
 #include "core/thread_pool.h"
@@ -400,7 +400,7 @@ std::string find_scene_file(const std::string& file) {
 // way src/labs/raytrace renders it — render_tile over 16-pixel tiles, one eye ray per pixel center
 // (pass 0), shadows and mirror and refracted rays to depth 5, batches of two tiles per thread per
 // for_each_tile call — at 640×480 (the example scenes' 320×240 at the lab's scale 200 %) on 2
-// threads, the eye turned 30° about the up axis; best of 5 (--quick: 160×120). Each scene's
+// threads, the eye orbited 30° in azimuth and 10° in elevation; best of 5 (--quick: 160×120). Each scene's
 // accelerator is built before the clock starts, as the lab keeps it across an orbit. The tiles go
 // in raster order: the lab's center-out order changes when tiles appear, not the work.
 void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>& results) {
@@ -408,7 +408,7 @@ void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>&
   for (const char* name : {"spheres", "mirrors", "glass"}) {
     Scene scene = load_scene(find_scene_file(std::string(name) + ".scene"));
     Camera& c = scene.camera;
-    c.eye = c.center + rotation3_axis_angle(normalize(c.up), radians(30.0)) * (c.eye - c.center);
+    c.eye = orbit_eye(c.center, c.up, c.eye - c.center, 30.0, 10.0);  // the lab's orbit (core/math/orbit.h), as after a drag
     c.width = options.quick ? 160 : 640;
     c.height = options.quick ? 120 : 480;
     const Accelerator accel(scene);
@@ -437,7 +437,7 @@ void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>&
     }
     char note[384];
     std::snprintf(note, sizeof note,
-                  "first pass %dx%d after a 30-degree orbit: %llu rays (%llu eye, %llu shadow, %llu reflected, %llu refracted), %.1f Mrays/s, "
+                  "first pass %dx%d after an orbit (30, 10 degrees): %llu rays (%llu eye, %llu shadow, %llu reflected, %llu refracted), %.1f Mrays/s, "
                   "CPU %.1f ms; target <= 100 ms; 1-min load %.2f before, %.2f after",
                   c.width, c.height, static_cast<unsigned long long>(pass_stats.total()), static_cast<unsigned long long>(pass_stats.eye_rays),
                   static_cast<unsigned long long>(pass_stats.shadow_rays), static_cast<unsigned long long>(pass_stats.reflect_rays),

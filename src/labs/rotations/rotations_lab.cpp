@@ -10,7 +10,7 @@
 #include "gl/gl.h"
 #include "helicopter/helicopter_model.h"
 #include "labs/model_drawing.h"
-#include "labs/orbit.h"
+#include "core/math/orbit.h"
 
 namespace cglab {
 
@@ -183,6 +183,6 @@ std::string RotationsLab::status() const {
   return line;
 }
 
-std::unique_ptr<Lab> make_rotations_lab() { return std::make_unique<RotationsLab>(); }
+std::unique_ptr<Lab> make_rotations_lab(const LabContext& /*context*/) { return std::make_unique<RotationsLab>(); }
 
 }  // namespace cglab

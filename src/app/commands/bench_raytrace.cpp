@@ -12,8 +12,13 @@
 //     generated in memory (spd/), rendered by SPD's testing procedure (--spd: 513² corner rays,
 //     reflections and shadows, depth 5) on one thread: all rays traced per second, against the
 //     object count ("objects" in --json) — the scaling figure with SPD's own scene
+// Issue 19, each ours against Embree on one thread, passes alternating, the ratio and the per-ray
+// breakdown (node visits, primitive tests) in our row's note:
+//   dense-1k-spheres … dense-1m-spheres   dense random clouds (dense_cloud), nearly every ray hits
+//   spd-teapot|gears|tetra|mount-triangles   SPD's triangle scenes against Embree's triangle mesh
+//   lab-first-pass-spheres|mirrors|glass   the ray-tracing lab's first 640x480 pass on 2 threads (ms)
 // --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows, 64² pixels for the SPD rows. Repetitions of compared
-// configurations alternate (see bench_raytrace).
+// configurations alternate (see bench_raytrace). Built into cglab-bench, not cglab (src/app/CMakeLists.txt).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -10,14 +10,14 @@ add_executable(cglab ${CGLAB_APP_SOURCES})
 target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)
 target_link_libraries(cglab PRIVATE cglab::homework)  # `cglab homework` (no lab front-end to bring it in)
 target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd`
-target_include_directories(cglab PRIVATE ${PROJECT_SOURCE_DIR}/src)
+cglab_expose(cglab PRIVATE)  # its own app/ headers; everything else through the libraries it links
 target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)
 install(TARGETS cglab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(cglab-bench ${CGLAB_BENCH_SOURCES} bench_registry.cpp main.cpp args.cpp)
 target_link_libraries(cglab-bench PRIVATE cglab::labs cglab::spd Threads::Threads)
-target_include_directories(cglab-bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
+cglab_expose(cglab-bench PRIVATE)
 target_compile_definitions(cglab-bench PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab-bench)
 # Embree 3 is a benchmark peer of `cglab bench raytrace` only; the renderer never links it.

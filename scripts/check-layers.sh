@@ -28,9 +28,6 @@ src="$root/src"
 # by the app outside the registry; issue 15 item 4 replaces them with registry hooks (LabInfo
 # callbacks / inspect()). Remove an entry together with its include.
 default_allow_list="
-app/commands/flight_command.cpp labs/flight/flight_lab.h
-app/commands/rotations_command.cpp labs/rotations/rotations_lab.h
-app/commands/bench_flight.cpp labs/flight/flight_lab.h
 app/commands/bench_particles.cpp labs/particles/particles_lab.h
 "
 raw_allow_list="$default_allow_list"
@@ -67,8 +64,9 @@ for dir in "$src"/*/; do
   name="$(basename "$dir")"
   libraries="$libraries $name"
   links["$name"]=" $(links_of "$name" | tr '\n' ' ') "
-  if ! is_logic "$name" && [[ " gl labs app " != *" $name "* ]]; then
-    report "src/$name" "in no layer: add it to CGLAB_LOGIC_LIBRARIES in CMakeLists.txt (or to gl/labs/app here)"
+  # web/ is the app's browser front-end (issue 20): the app's layer and rules.
+  if ! is_logic "$name" && [[ " gl labs app web " != *" $name "* ]]; then
+    report "src/$name" "in no layer: add it to CGLAB_LOGIC_LIBRARIES in CMakeLists.txt (or to gl/labs/app/web here)"
   fi
 done
 is_library() { [[ " $libraries " == *" $1 "* ]]; }
@@ -139,7 +137,7 @@ while IFS= read -r hit; do
     elif [[ "$header" =~ ^labs/([^/]+)/ ]] && [ "${BASH_REMATCH[1]}" != "$lab_folder" ]; then
       report "$where" "includes \"$header\": a lab includes only labs/*.h and its own folder, not another lab's"
     fi
-  elif [ "$layer" == app ]; then
+  elif [ "$layer" == app ] || [ "$layer" == web ]; then
     if [[ "$header" == labs/*/* ]] && [ "$relative" != app/lab_registry.cpp ]; then
       report "$where" "includes \"$header\": the app knows a concrete lab only through app/lab_registry.cpp (labs/*.h are fine)"
     fi

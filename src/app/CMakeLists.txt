@@ -15,7 +15,8 @@ target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)
 install(TARGETS cglab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(cglab-bench ${CGLAB_BENCH_SOURCES} bench_registry.cpp main.cpp args.cpp)
+# bench flight and bench particles reach their lab through the registry (lab_session, lab_registry).
+add_executable(cglab-bench ${CGLAB_BENCH_SOURCES} bench_registry.cpp main.cpp args.cpp lab_session.cpp lab_registry.cpp)
 target_link_libraries(cglab-bench PRIVATE cglab::labs cglab::spd Threads::Threads)
 cglab_expose(cglab-bench PRIVATE)
 target_compile_definitions(cglab-bench PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,11 @@
 # app/ — main, command line, launcher window, shot, bench, homework. Subcommands live one per file
 # in commands/ and are listed in command_registry.cpp.
 file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+# The benchmark workloads (commands/bench_*.cpp) are their own program, cglab-bench, sharing
+# main.cpp and the argument parser: the shipped cglab links no benchmark peer (issue 15 item 5),
+# and `cglab bench` runs the sibling cglab-bench (commands/benchmark_launcher.cpp).
+file(GLOB CGLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/bench_*.cpp)
+list(REMOVE_ITEM CGLAB_APP_SOURCES ${CGLAB_BENCH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/bench_registry.cpp)
 # cglab_embed_about(OUTPUT LABS_DIR): generates OUTPUT, the lab_about() table (app/lab_about.h)
 # holding the text of every LABS_DIR/<lab>/about.md. CMake re-runs when one of them changes or
 # one is added (the glob is CONFIGURE_DEPENDS). Each line becomes an escaped string literal (not a
@@ -29,17 +34,25 @@ cglab_embed_about(${CMAKE_CURRENT_BINARY_DIR}/lab_about.cpp ${PROJECT_SOURCE_DIR
 add_executable(cglab ${CGLAB_APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/lab_about.cpp)
 target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)
 target_link_libraries(cglab PRIVATE cglab::homework)  # `cglab homework` (no lab front-end to bring it in)
-target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd` and the SPD rows of `cglab bench raytrace`
+target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd`
 cglab_expose(cglab PRIVATE)  # its own app/ headers; everything else through the libraries it links
 target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)
-if(TARGET benchmark::benchmark)
-  target_link_libraries(cglab PRIVATE benchmark::benchmark)
-endif()
+install(TARGETS cglab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# bench flight and bench particles reach their lab through the registry (lab_session, lab_registry).
+add_executable(cglab-bench ${CGLAB_BENCH_SOURCES} bench_registry.cpp main.cpp args.cpp lab_session.cpp lab_registry.cpp)
+target_link_libraries(cglab-bench PRIVATE cglab::labs cglab::spd Threads::Threads)
+cglab_expose(cglab-bench PRIVATE)
+target_compile_definitions(cglab-bench PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
+cglab_target_options(cglab-bench)
 # Embree 3 is a benchmark peer of `cglab bench raytrace` only; the renderer never links it.
 find_package(embree 3 QUIET)
 if(TARGET embree)
-  target_link_libraries(cglab PRIVATE embree)
-  target_compile_definitions(cglab PRIVATE CGLAB_HAVE_EMBREE=1)
+  target_link_libraries(cglab-bench PRIVATE embree)
+  target_compile_definitions(cglab-bench PRIVATE CGLAB_HAVE_EMBREE=1)
 endif()
-install(TARGETS cglab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Building cglab builds its benchmarks too, so `cglab bench` works in every build tree (and the
+# tests that run it need nothing more); installing them is opt-in: --component bench.
+add_dependencies(cglab cglab-bench)
+install(TARGETS cglab-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bench EXCLUDE_FROM_ALL)

@@ -179,7 +179,7 @@ TEST(raytrace_render, ThreadsGiveTheSameImage) {
 // The tile pool: every tile exactly once, worker ids in range, whatever the thread count from one
 // call to the next (the pool grows and shrinks its share), with and without progress reports, and
 // a call made from inside a tile (runs on that thread alone).
-TEST(raytrace_render, TilePoolRunsEveryTileOnceAcrossCalls) {
+TEST(raytrace_render, ForEachTileRunsEveryTileOnceAcrossCalls) {
   for (const int threads : {1, 3, 2, 8, 1, 4}) {
     for (const bool with_progress : {false, true}) {
       const int tiles = 97;
@@ -215,7 +215,7 @@ TEST(raytrace_render, TilePoolRunsEveryTileOnceAcrossCalls) {
   for_each_tile(0, 2, [](int, int) { FAIL(); });
 }
 
-TEST(raytrace_render, TilePoolPassesOnAnExceptionAndKeepsWorking) {
+TEST(raytrace_render, ForEachTilePassesOnAnExceptionAndKeepsWorking) {
   for (const int threads : {1, 2, 4}) {
     EXPECT_THROW(for_each_tile(50, threads, [](int t, int) {
                    if (t == 17) throw std::runtime_error("tile 17");

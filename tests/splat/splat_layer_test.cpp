@@ -8,7 +8,7 @@
 
 #include "core/math/mat.h"
 #include "particles/particle_state.h"
-#include "particles/thread_pool.h"
+#include "core/thread_pool.h"
 #include "splat/splat_layer.h"
 
 namespace cglab {
@@ -101,7 +101,7 @@ TEST(SplatLayer, LongSegmentAcrossBandsLightsOnePixelPerColumn) {
   const particles::ParticleState s = particle_at({to_clip(210.3, w), to_clip(205.6, h), 0});
   const std::vector<float> tail{static_cast<float>(to_clip(10.3, w)), static_cast<float>(to_clip(5.6, h)), 0.f};
   const std::vector<std::uint8_t> colors{0, 255, 0, 255, 0, 255, 0, 255};
-  particles::ThreadPool pool(2);
+  ThreadPool pool(2);
   layer.lines(tail, s, colors, 1.0f, &pool);
   EXPECT_EQ(layer.fragments(), 200u);
   for (int x = 0; x < w; ++x) {

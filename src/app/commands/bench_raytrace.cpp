@@ -12,25 +12,35 @@
 //     generated in memory (spd/), rendered by SPD's testing procedure (--spd: 513² corner rays,
 //     reflections and shadows, depth 5) on one thread: all rays traced per second, against the
 //     object count ("objects" in --json) — the scaling figure with SPD's own scene
+// Issue 19, each ours against Embree on one thread, passes alternating, the ratio and the per-ray
+// breakdown (node visits, primitive tests) in our row's note:
+//   dense-1k-spheres … dense-1m-spheres   dense random clouds (dense_cloud), nearly every ray hits
+//   spd-teapot|gears|tetra|mount-triangles   SPD's triangle scenes against Embree's triangle mesh
+//   lab-first-pass-spheres|mirrors|glass   the ray-tracing lab's first 640x480 pass on 2 threads (ms)
 // --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows, 64² pixels for the SPD rows. Repetitions of compared
-// configurations alternate (see bench_raytrace).
+// configurations alternate (see bench_raytrace). Built into cglab-bench, not cglab (src/app/CMakeLists.txt).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <ctime>
-#include <thread>
 
 #include <sstream>
 
 #include "app/bench.h"
+#include "core/data_paths.h"
+#include "core/error.h"
+#include "core/math/orbit.h"
 #include "core/rng.h"
 #include "core/text_input.h"
+#include "core/thread_pool.h"
 #include "raytrace/accelerator.h"
 #include "raytrace/camera.h"
 #include "raytrace/nff_parser.h"
 #include "raytrace/renderer.h"
+#include "raytrace/scene_parser.h"
 #include "spd/generators.h"
 
 #ifdef CGLAB_HAVE_EMBREE
@@ -55,6 +65,28 @@ Scene sphere_cloud(int n, int resolution) {
   s.camera.right = s.camera.top = 0.45;
   s.camera.near = 1;
   s.camera.eye = {0, 0, 3.5};
+  s.camera.center = {0, 0, 0};
+  return s;
+}
+
+// Issue 19's workload: n spheres with centers uniform in [−10, 10]³ and radii uniform in
+// [0.05, 0.4]·(10⁴/n)^(1/3) (about 4.8 optical depths through the cube at every n: nearly every
+// ray hits), seen from (0, 0, 25) through glFrustum(−0.45, 0.45, −0.45, 0.45, 1), whose view at
+// the cube's near face lies inside it.
+Scene dense_cloud(int n, int resolution) {
+  Scene s;
+  s.materials.push_back({});
+  Rng rng(19);
+  const double scale = std::cbrt(1e4 / n);
+  for (int i = 0; i < n; ++i) {
+    const Vec3d center{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)};
+    s.spheres.push_back({center, rng.uniform(0.05, 0.4) * scale, ++s.object_count, 0});
+  }
+  s.camera.width = s.camera.height = resolution;
+  s.camera.left = s.camera.bottom = -0.45;
+  s.camera.right = s.camera.top = 0.45;
+  s.camera.near = 1;
+  s.camera.eye = {0, 0, 25};
   s.camera.center = {0, 0, 0};
   return s;
 }
@@ -148,34 +180,54 @@ double pixels(const Scene& scene) { return static_cast<double>(scene.camera.widt
 
 #ifdef CGLAB_HAVE_EMBREE
 // Embree's own sphere primitive (RTC_GEOMETRY_TYPE_SPHERE_POINT), one rtcIntersect1 per ray on
-// one thread: the single-ray API, the like-for-like peer of our closest-hit query.
-Timing time_embree(const Scene& scene) {
-  RTCDevice device = rtcNewDevice(nullptr);
-  RTCScene rtc_scene = rtcNewScene(device);
-  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
-                                                        scene.spheres.size()));
-  for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
-    const Sphere& s = scene.spheres[i];
-    v[4 * i + 0] = static_cast<float>(s.center.x);
-    v[4 * i + 1] = static_cast<float>(s.center.y);
-    v[4 * i + 2] = static_cast<float>(s.center.z);
-    v[4 * i + 3] = static_cast<float>(s.radius);
+// one thread: the single-ray API, the like-for-like peer of our closest-hit query. Built once,
+// traced per call, so that its passes can alternate with ours.
+class EmbreePeer {
+ public:
+  explicit EmbreePeer(const Scene& scene) : scene_(scene), device_(rtcNewDevice(nullptr)), rtc_scene_(rtcNewScene(device_)) {
+    if (!scene.spheres.empty()) {
+      RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
+                                                            scene.spheres.size()));
+      for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
+        const Sphere& s = scene.spheres[i];
+        v[4 * i + 0] = static_cast<float>(s.center.x);
+        v[4 * i + 1] = static_cast<float>(s.center.y);
+        v[4 * i + 2] = static_cast<float>(s.center.z);
+        v[4 * i + 3] = static_cast<float>(s.radius);
+      }
+      attach(geometry);
+    }
+    if (!scene.triangles.empty()) {  // Embree's own triangle mesh (RTC_GEOMETRY_TYPE_TRIANGLE)
+      const std::size_t n = scene.triangles.size();
+      RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
+      auto* index = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t c = 0; c < 3; ++c) {
+          for (std::size_t a = 0; a < 3; ++a) v[9 * i + 3 * c + a] = static_cast<float>(scene.triangles[i].v[c][a]);
+          index[3 * i + c] = static_cast<unsigned>(3 * i + c);
+        }
+      attach(geometry);
+    }
+    rtcCommitScene(rtc_scene_);
   }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(rtc_scene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(rtc_scene);
-  const RayCamera camera(scene.camera);
-  const int w = scene.camera.width, h = scene.camera.height;
-  Timing timing;
-  for (int rep = 0; rep < 3; ++rep) {
+  ~EmbreePeer() {
+    rtcReleaseScene(rtc_scene_);
+    rtcReleaseDevice(device_);
+  }
+  EmbreePeer(const EmbreePeer&) = delete;
+  EmbreePeer& operator=(const EmbreePeer&) = delete;
+
+  // One pass over the image (same tile order as ours, so both see the same ray coherence).
+  void trace_once(Timing& timing) const {
+    const RayCamera camera(scene_.camera);
+    const int w = scene_.camera.width, h = scene_.camera.height;
     std::uint64_t hits = 0;
     const double cpu0 = thread_cpu_seconds();
     const double s = seconds_of([&] {
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
-      // Same tile order as ours, so both see the same ray coherence.
       for (const Tile& tile : make_tiles(w, h, 32))
         for (int j = tile.y0; j < tile.y1; ++j)
           for (int i = tile.x0; i < tile.x1; ++i) {
@@ -191,15 +243,30 @@ Timing time_embree(const Scene& scene) {
             rh.ray.tfar = INFINITY;
             rh.ray.mask = UINT32_MAX;
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rtcIntersect1(rtc_scene, &context, &rh);
+            rtcIntersect1(rtc_scene_, &context, &rh);
             hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
           }
     });
     timing.add(static_cast<double>(w) * h, s, thread_cpu_seconds() - cpu0);
     timing.hits = hits;
   }
-  rtcReleaseScene(rtc_scene);
-  rtcReleaseDevice(device);
+
+ private:
+  void attach(RTCGeometry geometry) {
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(rtc_scene_, geometry);
+    rtcReleaseGeometry(geometry);
+  }
+
+  const Scene& scene_;
+  RTCDevice device_;
+  RTCScene rtc_scene_;
+};
+
+Timing time_embree(const Scene& scene) {
+  const EmbreePeer peer(scene);
+  Timing timing;
+  for (int rep = 0; rep < 3; ++rep) peer.trace_once(timing);
   return timing;
 }
 #endif
@@ -240,11 +307,156 @@ void bench_spd_balls(const BenchOptions& options, std::vector<BenchResult>& resu
   }
 }
 
+struct TraversalStats {
+  double nodes = 0, primitives = 0;  // per ray
+};
+
+// Node visits and primitive tests per eye ray over the whole image (an untimed counting pass).
+TraversalStats traversal_stats(const Scene& scene, const Accelerator& accel) {
+  const RayCamera camera(scene.camera);
+  TraversalCounts counts;
+  for (int j = 0; j < scene.camera.height; ++j)
+    for (int i = 0; i < scene.camera.width; ++i) accel.closest_counted(camera.ray(i, j), 0, INFINITY, &counts);
+  const double n = pixels(scene);
+  return {static_cast<double>(counts.nodes) / n, static_cast<double>(counts.primitives) / n};
+}
+
+double load_average() {
+  double load[1] = {-1};
+  return getloadavg(load, 1) == 1 ? load[0] : -1;
+}
+
+// One scene's primary rays on one thread, ours and, where Embree is built in, its rtcIntersect1
+// passes alternating with ours (best of 3 each): our row with the per-ray breakdown and the ratio,
+// then Embree's row.
+void compare_with_embree(const std::string& name, const Scene& scene, std::vector<BenchResult>& results) {
+  const Accelerator accel(scene);
+  const double load_before = load_average();
+  Timing ours;
+#ifdef CGLAB_HAVE_EMBREE
+  const EmbreePeer peer(scene);
+  Timing embree;
+#endif
+  for (int rep = 0; rep < 3; ++rep) {
+    double cpu = 0;
+    const double wall = trace_image_once(scene, accel, 1, &ours.hits, &cpu);
+    ours.add(pixels(scene), wall, cpu);
+#ifdef CGLAB_HAVE_EMBREE
+    peer.trace_once(embree);
+#endif
+  }
+  const TraversalStats visits = traversal_stats(scene, accel);
+  char note[512];
+  int used = std::snprintf(note, sizeof note, "%.1f ns/ray, %.2f node visits, %.2f primitive tests per ray; %llu hits; %s; 1-min load %.2f before, %.2f after",
+                           1e9 / ours.best_rays_per_second, visits.nodes, visits.primitives, static_cast<unsigned long long>(ours.hits),
+                           ours.spread().c_str(), load_before, load_average());
+#ifdef CGLAB_HAVE_EMBREE
+  std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used), "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits)",
+                ours.best_rays_per_second / embree.best_rays_per_second, embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray,
+                1e9 / embree.best_rays_per_second, static_cast<unsigned long long>(embree.hits));
+#else
+  (void)used;
+#endif
+  results.push_back({name, 1, ours.best_rays_per_second, "rays/s", note});
+#ifdef CGLAB_HAVE_EMBREE
+  results.push_back({"peer-embree-" + name, 1, embree.best_rays_per_second, "rays/s", embree.spread()});
+#endif
+}
+
+// Issue 19's rows: dense-1k … dense-1m-spheres (--quick: 256², up to 10⁵).
+void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& results) {
+  const int resolution = options.quick ? 256 : 1024;
+  const int sizes[] = {1000, 10000, 100000, 1000000};
+  const char* names[] = {"1k", "10k", "100k", "1m"};
+  for (int k = 0; k < 4; ++k) {
+    if (options.quick && sizes[k] > 100000) break;
+    compare_with_embree(std::string("dense-") + names[k] + "-spheres", dense_cloud(sizes[k], resolution), results);
+  }
+}
+
+// Issue 19 item 2: the SPD triangle scenes at their distributed size (teapot, gears, tetra, mount),
+// generated in memory (spd/), their triangles only (the polygons triangulated as the renderer
+// does; mount's spheres and the floors left out, so that Embree's triangle mesh holds the same
+// geometry), primary rays through the scene's own view at 512² (--quick: 64²).
+void bench_spd_triangles(const BenchOptions& options, std::vector<BenchResult>& results) {
+  for (const char* name : {"teapot", "gears", "tetra", "mount"}) {
+    const spd::Generator* generator = spd::find_generator(name);
+    std::ostringstream text;
+    spd::NffWriter writer(text);
+    generator->write(writer, generator->default_size);
+    TextInput input = TextInput::from_string(std::string(name) + ".nff", text.str());
+    Scene scene = parse_nff(input);
+    scene.spheres.clear();
+    scene.planes.clear();
+    scene.cones.clear();
+    scene.camera.width = scene.camera.height = options.quick ? 64 : 512;
+    compare_with_embree("spd-" + std::string(name) + "-triangles", scene, results);
+  }
+}
+
+// The first existing `file` in the scene folders (core/data_paths.h), as the lab finds it.
+std::string find_scene_file(const std::string& file) {
+  for (const auto& dir : data_paths().scene_dirs)
+    if (std::filesystem::exists(dir / file)) return (dir / file).string();
+  throw Error("bench raytrace: no " + file + " in the scene folders (see 'cglab paths')");
+}
+
+// Issue 19 item 3: the ray-tracing lab's first full-resolution pass after an orbit, rendered the
+// way src/labs/raytrace renders it — render_tile over 16-pixel tiles, one eye ray per pixel center
+// (pass 0), shadows and mirror and refracted rays to depth 5, batches of two tiles per thread per
+// for_each_tile call — at 640×480 (the example scenes' 320×240 at the lab's scale 200 %) on 2
+// threads, the eye orbited 30° in azimuth and 10° in elevation; best of 5 (--quick: 160×120). Each scene's
+// accelerator is built before the clock starts, as the lab keeps it across an orbit. The tiles go
+// in raster order: the lab's center-out order changes when tiles appear, not the work.
+void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>& results) {
+  const int threads = 2;
+  for (const char* name : {"spheres", "mirrors", "glass"}) {
+    Scene scene = load_scene(find_scene_file(std::string(name) + ".scene"));
+    Camera& c = scene.camera;
+    c.eye = orbit_eye(c.center, c.up, c.eye - c.center, 30.0, 10.0);  // the lab's orbit (core/math/orbit.h), as after a drag
+    c.width = options.quick ? 160 : 640;
+    c.height = options.quick ? 120 : 480;
+    const Accelerator accel(scene);
+    const Tracer tracer(scene, accel);
+    const RayCamera camera(c);
+    const auto tiles = make_tiles(c.width, c.height, 16);
+    const double load_before = load_average();
+    Timing timing;
+    RayStats pass_stats;
+    for (int rep = 0; rep < 5; ++rep) {
+      Frame frame(c.width, c.height);
+      std::vector<RayStats> stats(static_cast<std::size_t>(threads));
+      const double cpu0 = process_cpu_seconds();
+      const double seconds = seconds_of([&] {
+        for (std::size_t next = 0; next < tiles.size();) {
+          const std::size_t batch = std::min(tiles.size() - next, static_cast<std::size_t>(threads) * 2);
+          for_each_tile(static_cast<int>(batch), threads, [&](int t, int worker) {
+            render_tile(tracer, camera, tiles[next + static_cast<std::size_t>(t)], 1, 0, frame, stats[static_cast<std::size_t>(worker)]);
+          });
+          next += batch;
+        }
+      });
+      pass_stats = {};
+      for (const auto& s : stats) pass_stats += s;
+      timing.add(static_cast<double>(pass_stats.total()), seconds, process_cpu_seconds() - cpu0);
+    }
+    char note[384];
+    std::snprintf(note, sizeof note,
+                  "first pass %dx%d after an orbit (30, 10 degrees): %llu rays (%llu eye, %llu shadow, %llu reflected, %llu refracted), %.1f Mrays/s, "
+                  "CPU %.1f ms; target <= 100 ms; 1-min load %.2f before, %.2f after",
+                  c.width, c.height, static_cast<unsigned long long>(pass_stats.total()), static_cast<unsigned long long>(pass_stats.eye_rays),
+                  static_cast<unsigned long long>(pass_stats.shadow_rays), static_cast<unsigned long long>(pass_stats.reflect_rays),
+                  static_cast<unsigned long long>(pass_stats.refract_rays), timing.best_rays_per_second / 1e6, 1e3 * timing.best_cpu_seconds,
+                  load_before, load_average());
+    results.push_back({std::string("lab-first-pass-") + name, threads, 1e3 * timing.best_wall_seconds, "ms", note});
+  }
+}
+
 }  // namespace
 
 std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   std::vector<BenchResult> results;
-  const int all = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int all = options.threads > 0 ? options.threads : hardware_threads();
   const int resolution = options.quick ? 256 : 1024;
   char note[512];
 
@@ -267,6 +479,9 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   }
   if (getloadavg(load_after, 1) != 1) load_after[0] = -1;
   std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
+  bench_dense_spheres(options, results);
+  bench_spd_triangles(options, results);
+  bench_lab_first_pass(options, results);
   results.push_back({"primary-10k-spheres", 1, one.best_rays_per_second, "rays/s", note});
   // The speed-up is the ratio of the best wall times of the same run; the CPU times tell a busy
   // machine (wall ratio low, CPU times equal) from poor scaling (CPU time grows with threads).

@@ -120,7 +120,7 @@ void ParticlesView::splat_particles(const Mat4d& view, LapTimer& timer) {
   glPopClientAttrib();
   const auto start = std::chrono::steady_clock::now();
   // The simulation's worker threads draw the bands (the lab runs one set of threads).
-  particles::ThreadPool* pool = &model_.pool();
+  ThreadPool* pool = &model_.pool();
   if (look.draw_mode == ParticlesModel::kBillboards) {
     const Vec3d right{view(0, 0), view(0, 1), view(0, 2)}, up{view(1, 0), view(1, 1), view(1, 2)};
     splat_.sprites(s, colors_, right, up, look.billboard_size, sprite_mips_, pool);

@@ -11,7 +11,7 @@ int ParticleColors::index(double f) {
   return f >= 0 ? (f < kSteps ? static_cast<int>(f + 0.5) : kSteps) : (f < 0 ? 0 : kSteps);
 }
 
-void ParticleColors::fill(const particles::ParticleState& s, ColorBy by, double speed_scale, int life_max, particles::ThreadPool* pool,
+void ParticleColors::fill(const particles::ParticleState& s, ColorBy by, double speed_scale, int life_max, ThreadPool* pool,
                           std::vector<std::uint8_t>& out) {
   const std::size_t n = s.size();
   out.resize(8 * n);

@@ -9,7 +9,7 @@
 
 #include "labs/particles/model/color_scale.h"
 #include "particles/particle_state.h"
-#include "particles/thread_pool.h"
+#include "core/thread_pool.h"
 
 namespace cglab {
 
@@ -23,7 +23,7 @@ class ParticleColors {
 
   // out[8i … 8i+7]: tail RGBA (alpha / 4), head RGBA. speed_scale: the speed at the top of the
   // scale; life_max: the longest life (age = 1 − life/life_max). Chunks run on `pool` if given.
-  void fill(const particles::ParticleState& state, ColorBy by, double speed_scale, int life_max, particles::ThreadPool* pool,
+  void fill(const particles::ParticleState& state, ColorBy by, double speed_scale, int life_max, ThreadPool* pool,
             std::vector<std::uint8_t>& out);
   // The table entry a value f ∈ [0, 1] of the scale maps to (NaN and beyond the top: the top).
   static int index(double f_times_steps);

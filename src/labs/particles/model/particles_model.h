@@ -61,7 +61,7 @@ class ParticlesModel final : public LabModel {
   // RGBA bytes per particle (particle_colors.h) on the simulation's threads.
   void fill_colors(std::vector<std::uint8_t>& out);
   // The simulation's worker threads, lent to the view's per-particle work between steps.
-  particles::ThreadPool& pool() { return system_->pool(); }
+  ThreadPool& pool() { return system_->pool(); }
 
   // Camera and picking. The view turns window points into rays (ParticlesCamera::ray_through).
   ParticlesCamera& camera() { return camera_; }

@@ -8,6 +8,7 @@ export EGL_PLATFORM=surfaceless
 cmake --preset release >/dev/null
 cmake --build --preset release
 ctest --preset release
+bash scripts/check-style.sh build
 if [ "${CGLAB_SKIP_ASAN:-0}" != "1" ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan

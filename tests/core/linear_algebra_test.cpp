@@ -13,7 +13,7 @@ using test::max_abs_diff;
 using test::RandomInputs;
 using test::to_eigen;
 
-TEST(core_vec, dot_cross_length_follow_their_definitions) {
+TEST(CoreVec, DotCrossLengthFollowTheirDefinitions) {
   const Vec3d a{1, 2, 3}, b{-4, 5, 0.5};
   EXPECT_DOUBLE_EQ(dot(a, b), -4 + 10 + 1.5);
   EXPECT_EQ(cross(a, b), Vec3d(2 * 0.5 - 3 * 5, 3 * -4 - 1 * 0.5, 1 * 5 - 2 * -4));
@@ -22,14 +22,14 @@ TEST(core_vec, dot_cross_length_follow_their_definitions) {
   EXPECT_EQ(lerp(Vec3d(0, 0, 0), Vec3d(2, 4, 8), 0.25), Vec3d(0.5, 1, 2));
 }
 
-TEST(core_vec, normalize_of_zero_and_nonfinite_is_zero) {
+TEST(CoreVec, NormalizeOfZeroAndNonfiniteIsZero) {
   EXPECT_EQ(normalize(Vec3d{}), Vec3d{});
   EXPECT_EQ(normalize(Vec3d(std::numeric_limits<double>::infinity(), 0, 0)), Vec3d{});
   EXPECT_EQ(normalize(Vec3d(std::nan(""), 1, 0)), Vec3d{});
 }
 
 // sqrt(v·v) underflows to 0 below ~1e-154 and overflows above ~1e154; the rescaled path must not.
-TEST(core_vec, length_and_normalize_survive_extreme_magnitudes) {
+TEST(CoreVec, LengthAndNormalizeSurviveExtremeMagnitudes) {
   EXPECT_DOUBLE_EQ(length(Vec3d(3e-200, 4e-200, 0)), 5e-200);
   EXPECT_DOUBLE_EQ(length(Vec3d(3e200, 0, 4e200)), 5e200);
   for (double s : {1e-320, 1e-300, 1e-170, 1.0, 1e170, 1e300}) {
@@ -40,7 +40,7 @@ TEST(core_vec, length_and_normalize_survive_extreme_magnitudes) {
   }
 }
 
-TEST(core_mat, products_match_eigen_on_random_inputs) {
+TEST(CoreMat, ProductsMatchEigenOnRandomInputs) {
   RandomInputs in(11);
   for (int i = 0; i < 3000; ++i) {
     const Mat4d a = in.mat4(), b = in.mat4();
@@ -55,7 +55,7 @@ TEST(core_mat, products_match_eigen_on_random_inputs) {
   }
 }
 
-TEST(core_mat, column_major_storage_is_what_gl_expects) {
+TEST(CoreMat, ColumnMajorStorageIsWhatGlExpects) {
   const Mat4d t = translation(Vec3d(5, 6, 7));
   EXPECT_EQ(t.data()[12], 5);  // glLoadMatrix reads the translation from elements 12, 13, 14
   EXPECT_EQ(t.data()[13], 6);
@@ -69,7 +69,7 @@ double relative_inverse_error(const Mat4d& ours, const Eigen::Matrix4d& theirs) 
   return max_abs_diff(ours, theirs) / theirs.cwiseAbs().maxCoeff();
 }
 
-TEST(core_mat, determinant_and_inverse_match_eigen_on_random_matrices) {
+TEST(CoreMat, DeterminantAndInverseMatchEigenOnRandomMatrices) {
   RandomInputs in(12);
   for (int i = 0; i < 5000; ++i) {
     const Mat4d a = in.mat4();
@@ -93,7 +93,7 @@ TEST(core_mat, determinant_and_inverse_match_eigen_on_random_matrices) {
 
 // Every single-entry position of the 4×4 cofactor formula matters: a matrix that is the identity
 // except for one entry exercises each of the 16 output formulas against the exact answer.
-TEST(core_mat, inverse_is_exact_on_elementary_matrices) {
+TEST(CoreMat, InverseIsExactOnElementaryMatrices) {
   for (int r = 0; r < 4; ++r)
     for (int k = 0; k < 4; ++k) {
       Mat4d a = Mat4d::identity();
@@ -106,7 +106,7 @@ TEST(core_mat, inverse_is_exact_on_elementary_matrices) {
     }
 }
 
-TEST(core_mat, inverse_accepts_strong_scaling_and_refuses_singular_matrices) {
+TEST(CoreMat, InverseAcceptsStrongScalingAndRefusesSingularMatrices) {
   // Scale-independent test: diag(1e6, 1, 1, 1e-6) is perfectly conditioned column by column.
   bool ok = false;
   const Mat4d d = scale(Vec3d(1e6, 1, 1e-6));
@@ -141,7 +141,7 @@ TEST(core_mat, inverse_accepts_strong_scaling_and_refuses_singular_matrices) {
   EXPECT_FALSE(ok);
 }
 
-TEST(core_mat, rigid_inverse_equals_general_inverse_for_rigid_transforms) {
+TEST(CoreMat, RigidInverseEqualsGeneralInverseForRigidTransforms) {
   RandomInputs in(14);
   for (int i = 0; i < 2000; ++i) {
     const Mat4d m = translation(in.vec3(-50, 50)) * rotation_axis_angle(in.unit_vec3(), in.uniform(-4, 4));
@@ -149,7 +149,7 @@ TEST(core_mat, rigid_inverse_equals_general_inverse_for_rigid_transforms) {
   }
 }
 
-TEST(core_mat, axis_rotations_match_eigen_angle_axis) {
+TEST(CoreMat, AxisRotationsMatchEigenAngleAxis) {
   RandomInputs in(15);
   for (int i = 0; i < 2000; ++i) {
     const double a = in.uniform(-7, 7);
@@ -164,7 +164,7 @@ TEST(core_mat, axis_rotations_match_eigen_angle_axis) {
   EXPECT_EQ(rotation3_axis_angle(Vec3d{}, 1.0), Mat3d::identity());
 }
 
-TEST(core_mat, frustum_and_look_at_match_glm) {
+TEST(CoreMat, FrustumAndLookAtMatchGlm) {
   RandomInputs in(16);
   for (int i = 0; i < 2000; ++i) {
     const double l = in.uniform(-3, -0.1), r = in.uniform(0.1, 3), b = in.uniform(-3, -0.1), t = in.uniform(0.1, 3);
@@ -178,7 +178,7 @@ TEST(core_mat, frustum_and_look_at_match_glm) {
   }
 }
 
-TEST(core_mat, perspective_ortho_and_normal_matrix_match_glm_and_their_definition) {
+TEST(CoreMat, PerspectiveOrthoAndNormalMatrixMatchGlmAndTheirDefinition) {
   RandomInputs in(18);
   for (int i = 0; i < 2000; ++i) {
     const double fovy = in.uniform(0.1, 3), aspect = in.uniform(0.2, 5), n = in.uniform(0.01, 2), f = n + in.uniform(0.5, 100);
@@ -194,7 +194,7 @@ TEST(core_mat, perspective_ortho_and_normal_matrix_match_glm_and_their_definitio
 }
 
 // The shadow matrix, checked point by point against intersecting the line light→p with the plane.
-TEST(core_mat, planar_shadow_lands_where_the_light_ray_meets_the_plane) {
+TEST(CoreMat, PlanarShadowLandsWhereTheLightRayMeetsThePlane) {
   RandomInputs in(17);
   for (int i = 0; i < 2000; ++i) {
     const Vec3d n = in.unit_vec3();

@@ -12,7 +12,7 @@ using test::RandomInputs;
 using test::rotation_distance;
 using test::to_eigen;
 
-TEST(core_quaternion, product_rotation_and_matrix_match_eigen) {
+TEST(CoreQuaternion, ProductRotationAndMatrixMatchEigen) {
   RandomInputs in(31);
   for (int i = 0; i < 5000; ++i) {
     const Quatd a = in.unit_quaternion(), b = in.unit_quaternion();
@@ -32,7 +32,7 @@ TEST(core_quaternion, product_rotation_and_matrix_match_eigen) {
   }
 }
 
-TEST(core_quaternion, axis_angle_matches_eigen_and_handles_zero_axis_and_angle) {
+TEST(CoreQuaternion, AxisAngleMatchesEigenAndHandlesZeroAxisAndAngle) {
   RandomInputs in(32);
   for (int i = 0; i < 3000; ++i) {
     const Vec3d u = in.unit_vec3();
@@ -55,7 +55,7 @@ TEST(core_quaternion, axis_angle_matches_eigen_and_handles_zero_axis_and_angle) 
   EXPECT_EQ(normalize(Quatd(0, 0, 0, 0)), Quatd::identity());
 }
 
-TEST(core_quaternion, slerp_matches_eigen_and_turns_at_constant_speed) {
+TEST(CoreQuaternion, SlerpMatchesEigenAndTurnsAtConstantSpeed) {
   RandomInputs in(33);
   for (int i = 0; i < 3000; ++i) {
     const Quatd a = in.unit_quaternion(), b = in.unit_quaternion();
@@ -71,7 +71,7 @@ TEST(core_quaternion, slerp_matches_eigen_and_turns_at_constant_speed) {
   }
 }
 
-TEST(core_quaternion, slerp_between_nearly_equal_rotations_stays_unit_and_exact) {
+TEST(CoreQuaternion, SlerpBetweenNearlyEqualRotationsStaysUnitAndExact) {
   const Quatd a = Quatd::from_axis_angle({1, 2, 3}, 0.7);
   for (double gap : {1e-4, 1e-8, 1e-12, 1e-15, 0.0}) {
     const Quatd b = a * Quatd::from_axis_angle({0, 1, 0}, gap);

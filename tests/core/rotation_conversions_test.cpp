@@ -19,7 +19,7 @@ const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY()
 
 Mat3d glm_to_mat3(const glm::dmat4& g) { return test::from_glm(g).linear(); }
 
-TEST(core_rotation, angle_sets_compose_as_documented) {
+TEST(CoreRotation, AngleSetsComposeAsDocumented) {
   RandomInputs in(21);
   for (int i = 0; i < 3000; ++i) {
     const double x = in.uniform(-4, 4), y = in.uniform(-4, 4), z = in.uniform(-4, 4);
@@ -39,7 +39,7 @@ TEST(core_rotation, angle_sets_compose_as_documented) {
 
 // Inside the canonical ranges (y strictly inside ±90°) the angles are unique, so extraction must
 // give back exactly the angles the matrix was built from.
-TEST(core_rotation, angle_extraction_returns_the_generating_angles) {
+TEST(CoreRotation, AngleExtractionReturnsTheGeneratingAngles) {
   RandomInputs in(22);
   for (int i = 0; i < 5000; ++i) {
     const double x = in.uniform(-3.14, 3.14), y = in.uniform(-1.57, 1.57), z = in.uniform(-3.14, 3.14);
@@ -62,7 +62,7 @@ TEST(core_rotation, angle_extraction_returns_the_generating_angles) {
 
 // Any rotation (random quaternion) survives matrix → angles → matrix; and our angles rebuild the
 // same matrix as GLM's own extraction does (its angles may differ by the usual (x+π, π−y, z+π)).
-TEST(core_rotation, angle_round_trips_on_arbitrary_rotations_agree_with_glm) {
+TEST(CoreRotation, AngleRoundTripsOnArbitraryRotationsAgreeWithGlm) {
   RandomInputs in(23);
   for (int i = 0; i < 5000; ++i) {
     const Mat3d r = to_matrix3(in.unit_quaternion());
@@ -78,7 +78,7 @@ TEST(core_rotation, angle_round_trips_on_arbitrary_rotations_agree_with_glm) {
   }
 }
 
-TEST(core_rotation, gimbal_lock_puts_the_whole_turn_in_x) {
+TEST(CoreRotation, GimbalLockPutsTheWholeTurnInX) {
   RandomInputs in(24);
   for (int i = 0; i < 2000; ++i) {
     const double x = in.uniform(-3, 3), z = in.uniform(-3, 3);
@@ -101,7 +101,7 @@ TEST(core_rotation, gimbal_lock_puts_the_whole_turn_in_x) {
 
 // Just off the lock the naive formulas (x from r21/r22, z from r10/r00 separately) lose digits as
 // 1/cos y; the extraction removes x exactly before reading z, so the matrix still round-trips.
-TEST(core_rotation, near_gimbal_lock_the_matrix_round_trips_to_rounding) {
+TEST(CoreRotation, NearGimbalLockTheMatrixRoundTripsToRounding) {
   RandomInputs in(25);
   for (int i = 0; i < 2000; ++i) {
     const double x = in.uniform(-3, 3), z = in.uniform(-3, 3);
@@ -116,7 +116,7 @@ TEST(core_rotation, near_gimbal_lock_the_matrix_round_trips_to_rounding) {
   }
 }
 
-TEST(core_rotation, identity_converts_to_zero_everywhere) {
+TEST(CoreRotation, IdentityConvertsToZeroEverywhere) {
   const Mat3d i = Mat3d::identity();
   const XyzFixedd f = xyz_fixed_from_matrix(i);
   EXPECT_EQ(f.x, 0.0);
@@ -135,7 +135,7 @@ TEST(core_rotation, identity_converts_to_zero_everywhere) {
   EXPECT_EQ(to_axis_angle(ExpMapd{}).angle, 0.0);
 }
 
-TEST(core_rotation, axis_angle_and_expmap_match_eigen_on_random_rotations) {
+TEST(CoreRotation, AxisAngleAndExpmapMatchEigenOnRandomRotations) {
   RandomInputs in(26);
   for (int i = 0; i < 5000; ++i) {
     const Vec3d u = in.unit_vec3();
@@ -162,7 +162,7 @@ TEST(core_rotation, axis_angle_and_expmap_match_eigen_on_random_rotations) {
 
 // At 180° the matrix is symmetric, so the axis cannot come from its antisymmetric part; both ±u
 // are right, and the angle must be π (never NaN, never a wrong axis).
-TEST(core_rotation, half_turns_keep_their_axis) {
+TEST(CoreRotation, HalfTurnsKeepTheirAxis) {
   RandomInputs in(27);
   std::vector<Vec3d> axes = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, normalize(Vec3d(1, 1, 0)), normalize(Vec3d(1, -1, 1))};
   for (int i = 0; i < 2000; ++i) axes.push_back(in.unit_vec3());
@@ -184,7 +184,7 @@ TEST(core_rotation, half_turns_keep_their_axis) {
 
 // Tiny exponential maps: the matrix must equal Rodrigues' series I + (1 − θ²/6)[v]× + (1/2 − θ²/24)[v]×²
 // (exact to rounding for θ = |v| ≤ 1e-6), which a formula dividing by |v| would get wrong.
-TEST(core_rotation, tiny_exponential_maps_are_accurate) {
+TEST(CoreRotation, TinyExponentialMapsAreAccurate) {
   RandomInputs in(28);
   for (int i = 0; i < 2000; ++i) {
     const Vec3d u = in.unit_vec3();
@@ -203,7 +203,7 @@ TEST(core_rotation, tiny_exponential_maps_are_accurate) {
   }
 }
 
-TEST(core_rotation, reparameterized_expmaps_describe_the_same_rotation_within_pi) {
+TEST(CoreRotation, ReparameterizedExpmapsDescribeTheSameRotationWithinPi) {
   RandomInputs in(29);
   for (int i = 0; i < 3000; ++i) {
     const Vec3d u = in.unit_vec3();
@@ -226,7 +226,7 @@ namespace {
 
 // The labs store orientations in float: every conversion instantiates and round-trips there too,
 // to float precision, with the same singular cases.
-TEST(core_rotation, float_conversions_round_trip_to_float_precision) {
+TEST(CoreRotation, FloatConversionsRoundTripToFloatPrecision) {
   test::RandomInputs in(30);
   auto max_diff = [](const Mat3f& a, const Mat3f& b) {
     float worst = 0;

@@ -16,7 +16,7 @@ Eigen::Matrix3d svd_polar_factor(const Mat3d& m) {
   return svd.matrixU() * svd.matrixV().transpose();
 }
 
-TEST(core_rotation_repair, orthonormality_error_matches_its_definition) {
+TEST(CoreRotationRepair, OrthonormalityErrorMatchesItsDefinition) {
   RandomInputs in(41);
   for (int i = 0; i < 2000; ++i) {
     const Mat3d m = in.mat3(-2, 2);
@@ -32,7 +32,7 @@ TEST(core_rotation_repair, orthonormality_error_matches_its_definition) {
   EXPECT_DOUBLE_EQ(unit_error(Quatd(0.6, 0, 0.8, 0)), 0);
 }
 
-TEST(core_rotation_repair, nearest_rotation_is_the_svd_polar_factor) {
+TEST(CoreRotationRepair, NearestRotationIsTheSvdPolarFactor) {
   RandomInputs in(42);
   for (double noise : {1e-9, 1e-5, 1e-2, 0.3}) {
     for (int i = 0; i < 1000; ++i) {
@@ -46,7 +46,7 @@ TEST(core_rotation_repair, nearest_rotation_is_the_svd_polar_factor) {
   }
 }
 
-TEST(core_rotation_repair, gram_schmidt_keeps_x_and_makes_a_proper_rotation) {
+TEST(CoreRotationRepair, GramSchmidtKeepsXAndMakesAProperRotation) {
   RandomInputs in(43);
   for (int i = 0; i < 2000; ++i) {
     const Mat3d m = in.mat3(-3, 3);
@@ -66,7 +66,7 @@ TEST(core_rotation_repair, gram_schmidt_keeps_x_and_makes_a_proper_rotation) {
 
 // 100 000 small rotations accumulated in float drift visibly; one repair brings the matrix back to
 // float rounding, keeps the translation, and stays close to the exact (double) orientation.
-TEST(core_rotation_repair, accumulated_float_drift_is_measured_and_repaired) {
+TEST(CoreRotationRepair, AccumulatedFloatDriftIsMeasuredAndRepaired) {
   const Mat4f step = rotation_axis_angle(Vec3f(0.3f, 1, 0.2f), 0.01f);
   Mat4f pose = translation(Vec3f(1, 2, 3));
   Quatf q = Quatf::identity();

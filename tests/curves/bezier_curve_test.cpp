@@ -44,7 +44,7 @@ double max_abs(const ValueSets& sets) {
   return m;
 }
 
-TEST(curves_bezier, MonomialFormEqualsDeCasteljauOfTheSpecControlPoints) {
+TEST(CurvesBezier, MonomialFormEqualsDeCasteljauOfTheSpecControlPoints) {
   const ValueSets p = random_sets(7, 6, 5, 3.0, 0.0);
   const BezierCurve curve(p);
   ASSERT_EQ(curve.segment_count(), 6u);
@@ -55,7 +55,7 @@ TEST(curves_bezier, MonomialFormEqualsDeCasteljauOfTheSpecControlPoints) {
     }
 }
 
-TEST(curves_bezier, GeometryRowsAreTheSpecsConstruction) {
+TEST(CurvesBezier, GeometryRowsAreTheSpecsConstruction) {
   const ValueSets p = {{0, 0}, {3, 0}, {3, 6}};
   const BezierCurve curve(p);
   // Segment 0: m0 = (1.5, 0), p1 = (3, 0), m1 = (3, 3).
@@ -68,7 +68,7 @@ TEST(curves_bezier, GeometryRowsAreTheSpecsConstruction) {
   EXPECT_EQ(g[3], (std::vector<double>{3, 3}));
 }
 
-TEST(curves_bezier, PassesThroughEveryMidpointAndIsC1AtTheJoints) {
+TEST(CurvesBezier, PassesThroughEveryMidpointAndIsC1AtTheJoints) {
   const ValueSets p = random_sets(11, 7, 3, 5.0, 1.0);
   const BezierCurve curve(p);
   const std::size_t n = p.size();
@@ -88,12 +88,12 @@ TEST(curves_bezier, PassesThroughEveryMidpointAndIsC1AtTheJoints) {
   }
 }
 
-TEST(curves_bezier, RefusesFewerThanThreeSetsOrRaggedSets) {
+TEST(CurvesBezier, RefusesFewerThanThreeSetsOrRaggedSets) {
   EXPECT_THROW(BezierCurve(ValueSets{{1}, {2}}), cglab::Error);
   EXPECT_THROW(BezierCurve(ValueSets{{1, 2}, {2, 3}, {4}}), cglab::Error);
 }
 
-TEST(curves_forward_differences, MatchDirectEvaluationWithin1e9Relative) {
+TEST(CurvesForwardDifferences, MatchDirectEvaluationWithin1e9Relative) {
   for (double offset : {0.0, 1e3, -1e6}) {
     const ValueSets p = random_sets(3, 8, 4, 10.0, offset);
     const BezierCurve curve(p);
@@ -114,7 +114,7 @@ TEST(curves_forward_differences, MatchDirectEvaluationWithin1e9Relative) {
   }
 }
 
-TEST(curves_forward_differences, ReproduceACubicExactlyRepresentable) {
+TEST(CurvesForwardDifferences, ReproduceACubicExactlyRepresentable) {
   // f(t) = 8t³ - 4t² + 2t + 1 at K = 4: every difference is a dyadic rational, so exact.
   FourRows c = {std::vector<double>{8}, std::vector<double>{-4}, std::vector<double>{2}, std::vector<double>{1}};
   ForwardDifferences fd;
@@ -126,7 +126,7 @@ TEST(curves_forward_differences, ReproduceACubicExactlyRepresentable) {
   }
 }
 
-TEST(curves_walker, LoopsThroughEverySegmentAndBothMethodsAgree) {
+TEST(CurvesWalker, LoopsThroughEverySegmentAndBothMethodsAgree) {
   const ValueSets p = random_sets(5, 4, 2, 2.0, 0.0);
   const BezierCurve curve(p);
   CurveWalker forward(curve, 10, Method::Forward), direct(curve, 10, Method::Direct);

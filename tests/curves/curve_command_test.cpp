@@ -28,7 +28,7 @@ std::vector<std::vector<double>> parse_csv(const std::string& text, std::string*
   return rows;
 }
 
-TEST(curves_command, SamplesEverySegmentForwardWithin1e7OfDirect) {
+TEST(CurvesCommand, SamplesEverySegmentForwardWithin1e7OfDirect) {
   const std::string file = ::testing::TempDir() + "curves_cli_" + std::to_string(::getpid()) + ".curve";
   testing::write_whole_file(file, "# x y\n0 0\n4 0\n4 4\n0 4\n");
   std::string header_f, header_d;
@@ -51,7 +51,7 @@ TEST(curves_command, SamplesEverySegmentForwardWithin1e7OfDirect) {
   EXPECT_EQ(rd[1001][3], 2.0);
 }
 
-TEST(curves_command, RefusesBadFilesAndUsage) {
+TEST(CurvesCommand, RefusesBadFilesAndUsage) {
   const std::string file = ::testing::TempDir() + "curves_cli_bad_" + std::to_string(::getpid()) + ".curve";
   testing::write_whole_file(file, "0 0\n\n4 0 1\n4 4\n");
   const auto r = run_cglab("curve sample '" + file + "' --steps 10", file);

@@ -90,7 +90,7 @@ void expect_nodes_compose(const Dump& d) {
   EXPECT_EQ(d.order.front(), "world");
 }
 
-TEST(flight_dump, default_frame_nodes_compose_as_the_contract_says) {
+TEST(FlightDump, DefaultFrameNodesComposeAsTheContractSays) {
   const Dump d = dump("");
   expect_nodes_compose(d);
   EXPECT_EQ(d.camera("follows"), 0);
@@ -99,7 +99,7 @@ TEST(flight_dump, default_frame_nodes_compose_as_the_contract_says) {
   EXPECT_TRUE(matrices_near(c * d.nodes.at("heli0"), Mat4d::identity(), kGlTolerance));
 }
 
-TEST(flight_dump, nodes_compose_after_flying_both_and_following_the_second) {
+TEST(FlightDump, NodesComposeAfterFlyingBothAndFollowingTheSecond) {
   expect_nodes_compose(dump("heli0.yaw+ heli0.yaw+ heli0.pitch+ heli0.forward+ heli1.roll- heli1.forward+ heli1.forward+ "
                             "heli1.pitch- heli1.door+ heli1.mast+ heli1.rotor+ heli0.tail_rotor- camera.follow "
                             "camera.azimuth+ camera.elevation- camera.distance+"));
@@ -107,7 +107,7 @@ TEST(flight_dump, nodes_compose_after_flying_both_and_following_the_second) {
                             "camera.azimuth- camera.elevation+ camera.distance-"));
 }
 
-TEST(flight_dump, chase_camera_turns_with_the_helicopter) {
+TEST(FlightDump, ChaseCameraTurnsWithTheHelicopter) {
   const auto result = testing::run_cglab("flight dump --size 96x64 --set camera.chase=true --input 'heli0.yaw+ heli0.pitch+'",
                                          ::testing::TempDir() + "flight_chase");
   ASSERT_EQ(result.status, 0) << result.err;
@@ -127,7 +127,7 @@ double angle_change(double before, double after) {
   return d;
 }
 
-TEST(flight_dump, every_required_action_changes_what_it_names) {
+TEST(FlightDump, EveryRequiredActionChangesWhatItNames) {
   const std::vector<std::string> pose_actions = {"pitch+", "pitch-", "yaw+", "yaw-", "roll+", "roll-", "forward+", "forward-"};
   const std::vector<std::string> camera_actions = {"camera.azimuth+", "camera.azimuth-", "camera.elevation+", "camera.elevation-",
                                                    "camera.distance+", "camera.distance-", "camera.follow"};
@@ -249,7 +249,7 @@ std::string repeated(const std::string& action, int times) {
 // Issue 17 / CONTRACTS.md: the dump gives ground_y, and flying down into the ground stops there —
 // at 45 degrees, nose straight down, with the door and mast turned on the ground — with every vertex of the model (and so
 // the pose) above ground_y, yet close to it (the helicopter did come down).
-TEST(flight_dump, flying_into_the_ground_stops_with_the_whole_model_above_it) {
+TEST(FlightDump, FlyingIntoTheGroundStopsWithTheWholeModelAboveIt) {
   const std::string inputs = repeated("heli0.pitch-", 9) + repeated("heli0.forward+", 60) +            // 45 degrees nose down
                              repeated("heli1.pitch-", 18) + repeated("heli1.roll+", 9) +               // nose straight down, turned
                              repeated("heli1.forward+", 30) + repeated("heli1.door+", 6) + repeated("heli1.mast-", 4) +
@@ -265,7 +265,7 @@ TEST(flight_dump, flying_into_the_ground_stops_with_the_whole_model_above_it) {
   }
 }
 
-TEST(flight_dump, list_actions_names_every_required_action) {
+TEST(FlightDump, ListActionsNamesEveryRequiredAction) {
   const auto result = testing::run_cglab("flight dump --list-actions", ::testing::TempDir() + "flight_list");
   ASSERT_EQ(result.status, 0) << result.err;
   std::set<std::string> names;
@@ -290,7 +290,7 @@ TEST(flight_dump, list_actions_names_every_required_action) {
   EXPECT_EQ(shot.out, result.out);
 }
 
-TEST(flight_dump, unknown_action_is_refused_with_a_message) {
+TEST(FlightDump, UnknownActionIsRefusedWithAMessage) {
   const auto result = testing::run_cglab("flight dump --input 'heli0.pitch+ heli7.loop'", ::testing::TempDir() + "flight_bad");
   EXPECT_GT(result.status, 0);
   EXPECT_LT(result.status, 128);

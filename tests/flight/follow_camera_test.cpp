@@ -10,7 +10,7 @@ namespace {
 
 using flight_test::matrices_near;
 
-TEST(flight_camera, offset_is_rd_re_td) {
+TEST(FlightCamera, OffsetIsRdReTd) {
   for (const double az : {0.0, 35.0, -120.0})
     for (const double el : {0.0, 18.0, -40.0, 80.0}) {
       CameraState c;
@@ -21,7 +21,7 @@ TEST(flight_camera, offset_is_rd_re_td) {
     }
 }
 
-TEST(flight_camera, camera_sits_on_its_sphere_and_looks_at_the_helicopter) {
+TEST(FlightCamera, CameraSitsOnItsSphereAndLooksAtTheHelicopter) {
   CameraState c;
   c.azimuth_deg = 50;
   c.elevation_deg = 30;
@@ -38,7 +38,7 @@ TEST(flight_camera, camera_sits_on_its_sphere_and_looks_at_the_helicopter) {
   EXPECT_NEAR(m(1, 0), 0, 1e-12);
 }
 
-TEST(flight_camera, translates_with_the_helicopter_but_does_not_turn_with_it) {
+TEST(FlightCamera, TranslatesWithTheHelicopterButDoesNotTurnWithIt) {
   CameraState c;
   const Mat4d pose = flight_test::moved(1, 2, 3) * flight_test::about_y(40) * flight_test::about_x(10);
   const Mat4d view = view_matrix(c, pose);
@@ -55,7 +55,7 @@ TEST(flight_camera, translates_with_the_helicopter_but_does_not_turn_with_it) {
 // definitions; translate-only puts the eye at the position plus the spherical offset in world
 // axes, chase at the pose applied to that offset (so it turns with the helicopter); each view is
 // the inverse of its T·C, and the one drawn is the one `chase` selects.
-TEST(flight_camera, both_readings_place_the_eye_as_their_definitions_say) {
+TEST(FlightCamera, BothReadingsPlaceTheEyeAsTheirDefinitionsSay) {
   CameraState c;
   c.azimuth_deg = -70;
   c.elevation_deg = 25;
@@ -81,7 +81,7 @@ TEST(flight_camera, both_readings_place_the_eye_as_their_definitions_say) {
   EXPECT_TRUE(matrices_near(r.chase.view, view_matrix(c, pose), 0));
 }
 
-TEST(flight_camera, clamp_keeps_elevation_and_distance_in_range) {
+TEST(FlightCamera, ClampKeepsElevationAndDistanceInRange) {
   CameraState c;
   c.elevation_deg = 120;
   c.distance = -4;
@@ -92,7 +92,7 @@ TEST(flight_camera, clamp_keeps_elevation_and_distance_in_range) {
   EXPECT_NEAR(c.azimuth_deg, 5, 1e-12);
 }
 
-TEST(flight_camera, perspective_follows_the_aspect_ratio) {
+TEST(FlightCamera, PerspectiveFollowsTheAspectRatio) {
   const Frustum f = perspective(60, 16.0 / 9.0, 0.5, 100);
   EXPECT_NEAR(f.top, 0.5 * std::tan(radians(30.0)), 1e-15);
   EXPECT_NEAR(f.bottom, -f.top, 1e-15);

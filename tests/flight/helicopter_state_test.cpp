@@ -16,7 +16,7 @@ const helicopter::Model& model() {
   return m;
 }
 
-TEST(flight_helicopter, turns_post_multiply_about_local_axes) {
+TEST(FlightHelicopter, TurnsPostMultiplyAboutLocalAxes) {
   HelicopterState h(model(), flight_test::moved(1, 2, 3));
   Mat4d expected = flight_test::moved(1, 2, 3);
   h.yaw(90);
@@ -28,7 +28,7 @@ TEST(flight_helicopter, turns_post_multiply_about_local_axes) {
   EXPECT_TRUE(matrices_near(h.pose, expected, 1e-12));
 }
 
-TEST(flight_helicopter, pitch_up_raises_the_nose_and_yaw_left_turns_it_left) {
+TEST(FlightHelicopter, PitchUpRaisesTheNoseAndYawLeftTurnsItLeft) {
   HelicopterState h(model(), Mat4d::identity());
   h.pitch(10);
   const Vec3d nose = -Vec3d{h.pose(0, 2), h.pose(1, 2), h.pose(2, 2)};
@@ -39,7 +39,7 @@ TEST(flight_helicopter, pitch_up_raises_the_nose_and_yaw_left_turns_it_left) {
   EXPECT_LT(heading.x, -0.1);  // left of a nose pointing along −z is −x
 }
 
-TEST(flight_helicopter, forward_moves_along_the_current_nose) {
+TEST(FlightHelicopter, ForwardMovesAlongTheCurrentNose) {
   HelicopterState h(model(), flight_test::moved(0, 3, 0));
   h.yaw(30);
   h.pitch(-15);
@@ -51,7 +51,7 @@ TEST(flight_helicopter, forward_moves_along_the_current_nose) {
   EXPECT_NEAR(distance(h.pose.translation(), before), 0, 1e-12);
 }
 
-TEST(flight_helicopter, thousands_of_turns_stay_rigid) {
+TEST(FlightHelicopter, ThousandsOfTurnsStayRigid) {
   HelicopterState h(model(), Mat4d::identity());
   Rng rng(7);
   for (int i = 0; i < 5000; ++i) {
@@ -67,13 +67,13 @@ TEST(flight_helicopter, thousands_of_turns_stay_rigid) {
   EXPECT_NEAR(determinant(r), 1.0, 1e-12);
 }
 
-TEST(flight_helicopter, a_full_circle_of_yaws_comes_back) {
+TEST(FlightHelicopter, AFullCircleOfYawsComesBack) {
   HelicopterState h(model(), flight_test::moved(4, 5, 6));
   for (int i = 0; i < 72; ++i) h.yaw(5);
   EXPECT_TRUE(matrices_near(h.pose, flight_test::moved(4, 5, 6), 1e-9));
 }
 
-TEST(flight_helicopter, subparts_move_within_limits_and_rotors_spin_when_animated) {
+TEST(FlightHelicopter, SubpartsMoveWithinLimitsAndRotorsSpinWhenAnimated) {
   HelicopterState h(model(), Mat4d::identity());
   const std::size_t door = model().find("door"), rotor = model().find("rotor"), tail = model().find("tail_rotor");
   for (int i = 0; i < 20; ++i) h.move_part(model(), door, 15);

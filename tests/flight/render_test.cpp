@@ -41,10 +41,10 @@ struct Frame {
   }
 };
 
-class flight_render : public ::testing::Test {
+class FlightRender : public ::testing::Test {
  protected:
-  flight_render() : context_(kWidth, kHeight) { view_.setup(); }
-  ~flight_render() override { view_.teardown(); }
+  FlightRender() : context_(kWidth, kHeight) { view_.setup(); }
+  ~FlightRender() override { view_.teardown(); }
   Frame render() {
     glViewport(0, 0, kWidth, kHeight);
     view_.draw(kWidth, kHeight);
@@ -71,7 +71,7 @@ bool same_pixel(const Image& a, const Image& b, int x, int y, int tolerance = 0)
   return true;
 }
 
-TEST_F(flight_render, shadow_is_darker_than_the_lit_ground_where_the_light_projects_it) {
+TEST_F(FlightRender, ShadowIsDarkerThanTheLitGroundWhereTheLightProjectsIt) {
   for (const char* light : {"", "light.x+ light.x+ light.x+ light.x+ light.z- light.z-"}) {
     act(light);
     const Frame with = render();
@@ -107,7 +107,7 @@ ShadowShades shades(const Frame& shadowed, const Frame& plain, double alpha) {
   return s;
 }
 
-TEST_F(flight_render, stencil_prevents_double_darkening_where_shadows_overlap) {
+TEST_F(FlightRender, StencilPreventsDoubleDarkeningWhereShadowsOverlap) {
   // Move heli1 so its shadow falls across heli0's (and each helicopter's parts overlap anyway).
   act("heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ "
       "heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+");
@@ -129,7 +129,7 @@ TEST_F(flight_render, stencil_prevents_double_darkening_where_shadows_overlap) {
   EXPECT_LT(with.max_ratio, (1 - alpha) + 0.06);
 }
 
-TEST_F(flight_render, stencil_keeps_shadows_on_the_ground) {
+TEST_F(FlightRender, StencilKeepsShadowsOnTheGround) {
   // Fly heli0 toward the ground's +x edge and light it from the -x side, looking +x: its shadow
   // falls past the edge, where only sky is behind.
   std::string fly;
@@ -160,7 +160,7 @@ TEST_F(flight_render, stencil_keeps_shadows_on_the_ground) {
   EXPECT_EQ(darkened_sky_stenciled, 0);
 }
 
-TEST_F(flight_render, specular_off_changes_only_highlight_pixels) {
+TEST_F(FlightRender, SpecularOffChangesOnlyHighlightPixels) {
   const Frame lit = render();
   act("light.specular");
   const Frame matte = render();
@@ -177,7 +177,7 @@ TEST_F(flight_render, specular_off_changes_only_highlight_pixels) {
   EXPECT_LT(changed, total / 4) << "specular changed far more than highlights";
 }
 
-TEST_F(flight_render, each_light_term_is_visible_and_all_off_leaves_lit_surfaces_black) {
+TEST_F(FlightRender, EachLightTermIsVisibleAndAllOffLeavesLitSurfacesBlack) {
   const auto body = [this](const Frame& f) {
     const auto [x, y] = f.pixel_of(lab_.scene().helicopters[0].pose.translation() + Vec3d{0, 0, 0.2});
     EXPECT_TRUE(x >= 0 && x < kWidth && y >= 0 && y < kHeight);
@@ -201,7 +201,7 @@ TEST_F(flight_render, each_light_term_is_visible_and_all_off_leaves_lit_surfaces
   EXPECT_GT(none.luminance(kWidth / 2, 0), 100);
 }
 
-TEST_F(flight_render, lighting_stays_visible_on_textured_surfaces) {
+TEST_F(FlightRender, LightingStaysVisibleOnTexturedSurfaces) {
   const Vec3d ground_point{4, 0, 3};  // lit, in view, in no shadow
   const Frame textured = render();
   act("light.diffuse");
@@ -219,7 +219,7 @@ TEST_F(flight_render, lighting_stays_visible_on_textured_surfaces) {
   EXPECT_GT(differ, kWidth * kHeight / 10);
 }
 
-TEST_F(flight_render, main_pass_modelviews_are_read_back_once_per_node) {
+TEST_F(FlightRender, MainPassModelviewsAreReadBackOncePerNode) {
   act("heli0.door+ heli0.mast+");
   render();
   const auto& nodes = view_.main_pass_nodes();
@@ -244,7 +244,7 @@ void GLAPIENTRY record_group(GLenum /*source*/, GLenum type, GLuint /*id*/, GLen
   names->emplace_back(message, length < 0 ? std::strlen(message) : static_cast<std::size_t>(length));
 }
 
-TEST_F(flight_render, debug_groups_name_world_helicopters_parts_and_shadows) {
+TEST_F(FlightRender, DebugGroupsNameWorldHelicoptersPartsAndShadows) {
   std::vector<std::string> names;
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
@@ -259,7 +259,7 @@ TEST_F(flight_render, debug_groups_name_world_helicopters_parts_and_shadows) {
   EXPECT_EQ(names.front(), "world");
 }
 
-TEST_F(flight_render, matrix_stack_trace_agrees_with_gl_at_every_node_of_both_passes) {
+TEST_F(FlightRender, MatrixStackTraceAgreesWithGlAtEveryNodeOfBothPasses) {
   act("heli0.door+ heli1.mast+ heli1.rotor+");
   render();
   const MatrixStackTrace& trace = view_.trace();
@@ -290,7 +290,7 @@ TEST_F(flight_render, matrix_stack_trace_agrees_with_gl_at_every_node_of_both_pa
   EXPECT_TRUE(flight_test::matrices_near(trace.steps()[static_cast<std::size_t>(at)].modelview, want, 1e-9));
 }
 
-TEST_F(flight_render, stencil_view_shows_two_exactly_where_the_shadows_darken_the_ground) {
+TEST_F(FlightRender, StencilViewShowsTwoExactlyWhereTheShadowsDarkenTheGround) {
   set("axes=false");
   const Frame shadowed = render();
   set("shadows=false");
@@ -353,7 +353,7 @@ int differing_pixels(const Image& a, const Image& b) {
 
 // Issue 17: the axes toggles have keys (b: world and body axes, B: every subpart's axes), no key
 // of the lab acts twice, and a toggle pressed twice gives back the same picture.
-TEST_F(flight_render, keys_b_and_shift_b_toggle_the_body_and_subpart_axes) {
+TEST_F(FlightRender, KeysBAndShiftBToggleTheBodyAndSubpartAxes) {
   std::vector<std::string> keys;
   for (const Action& a : lab_.controls().actions())
     if (!a.key.empty()) keys.push_back(a.key);

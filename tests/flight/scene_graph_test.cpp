@@ -31,7 +31,7 @@ std::map<std::string, Mat4d> accumulated(const std::vector<SceneNode>& nodes) {
   return out;
 }
 
-TEST(flight_scene, graph_has_the_contract_paths_and_one_transform_per_edge) {
+TEST(FlightScene, GraphHasTheContractPathsAndOneTransformPerEdge) {
   FlightScene scene(model());
   scene.helicopters[0].yaw(30);
   scene.helicopters[1].move_part(model(), model().find("door"), 45);
@@ -56,7 +56,7 @@ TEST(flight_scene, graph_has_the_contract_paths_and_one_transform_per_edge) {
   EXPECT_TRUE(matrices_near(m.at("heli1/door"), view * scene.helicopters[1].pose * door.attachment * flight_test::about_y(45), 1e-12));
 }
 
-TEST(flight_scene, followed_body_is_seen_at_c_inverse_times_its_rotation) {
+TEST(FlightScene, FollowedBodyIsSeenAtCInverseTimesItsRotation) {
   FlightScene scene(model());
   scene.helicopters[1].pitch(25);
   scene.helicopters[1].roll(-40);
@@ -70,7 +70,7 @@ TEST(flight_scene, followed_body_is_seen_at_c_inverse_times_its_rotation) {
   EXPECT_TRUE(matrices_near(c * accumulated(scene.graph()).at("heli1"), Mat4d::identity(), 1e-12));
 }
 
-TEST(flight_scene, shadow_matrix_projects_along_light_rays_onto_the_ground) {
+TEST(FlightScene, ShadowMatrixProjectsAlongLightRaysOntoTheGround) {
   LightState light;
   light.position = {2, 9, -1};
   Ground ground;
@@ -86,7 +86,7 @@ TEST(flight_scene, shadow_matrix_projects_along_light_rays_onto_the_ground) {
   }
 }
 
-TEST(flight_scene, highest_point_bounds_every_posed_vertex_and_gates_the_shadow) {
+TEST(FlightScene, HighestPointBoundsEveryPosedVertexAndGatesTheShadow) {
   FlightScene scene(model());
   scene.helicopters[1].roll(70);
   scene.helicopters[1].move_part(model(), model().find("mast"), 15);
@@ -106,7 +106,7 @@ TEST(flight_scene, highest_point_bounds_every_posed_vertex_and_gates_the_shadow)
   }
 }
 
-TEST(flight_scene, light_terms_switch_to_black) {
+TEST(FlightScene, LightTermsSwitchToBlack) {
   LightState light;
   light.specular = false;
   EXPECT_EQ(light.specular_rgba().x, 0.f);
@@ -115,7 +115,7 @@ TEST(flight_scene, light_terms_switch_to_black) {
   EXPECT_EQ(light.ambient_rgba().w, 1.f);
 }
 
-TEST(flight_scene, reset_restores_the_start) {
+TEST(FlightScene, ResetRestoresTheStart) {
   FlightScene scene(model());
   const Mat4d start = scene.helicopters[0].pose;
   scene.helicopters[0].forward(3);

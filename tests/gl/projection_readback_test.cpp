@@ -18,7 +18,7 @@ void expect_float_equal(const Mat4d& gl_matrix, const Mat4d& ours, const char* w
       ASSERT_NEAR(gl_matrix(r, k), ours(r, k), 4e-7 * std::max(1.0, std::abs(ours(r, k)))) << what << " case " << i << " at " << r << "," << k;
 }
 
-TEST(core_gl_projection, frustum_and_look_at_equal_mesas_glFrustum_and_gluLookAt) {
+TEST(CoreGlProjection, FrustumAndLookAtEqualMesasGlFrustumAndGluLookAt) {
   gl::HeadlessContext context(16, 16);
   context.make_current();
   Rng rng(5);

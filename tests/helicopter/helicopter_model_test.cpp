@@ -14,7 +14,7 @@ const Model& model() {
   return m;
 }
 
-TEST(helicopter_model, body_is_first_and_parents_come_before_children) {
+TEST(HelicopterModel, BodyIsFirstAndParentsComeBeforeChildren) {
   const Model& m = model();
   ASSERT_GE(m.parts.size(), 4u);
   EXPECT_EQ(m.parts[0].parent, -1);
@@ -28,7 +28,7 @@ TEST(helicopter_model, body_is_first_and_parents_come_before_children) {
   EXPECT_EQ(m.find("nothing"), m.parts.size());
 }
 
-TEST(helicopter_model, at_least_three_movable_subparts_two_rotating_each_off_the_body_origin) {
+TEST(HelicopterModel, AtLeastThreeMovableSubpartsTwoRotatingEachOffTheBodyOrigin) {
   const Model& m = model();
   int movable = 0;
   for (std::size_t i = 1; i < m.parts.size(); ++i) {
@@ -39,7 +39,7 @@ TEST(helicopter_model, at_least_three_movable_subparts_two_rotating_each_off_the
   EXPECT_GE(movable, 3);
 }
 
-TEST(helicopter_model, part_to_body_composes_the_edges) {
+TEST(HelicopterModel, PartToBodyComposesTheEdges) {
   const Model& m = model();
   std::vector<double> angles = m.rest_angles();
   const std::size_t rotor = m.find("rotor"), mast = m.find("mast");
@@ -52,7 +52,7 @@ TEST(helicopter_model, part_to_body_composes_the_edges) {
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(got(r, c), expected(r, c), 1e-12);
 }
 
-TEST(helicopter_model, opening_the_door_swings_its_back_edge_outward) {
+TEST(HelicopterModel, OpeningTheDoorSwingsItsBackEdgeOutward) {
   const Model& m = model();
   const std::size_t door = m.find("door");
   std::vector<double> angles = m.rest_angles();
@@ -64,7 +64,7 @@ TEST(helicopter_model, opening_the_door_swings_its_back_edge_outward) {
   EXPECT_GT(open_x, closed_x + 0.5 * b.max.z);
 }
 
-TEST(helicopter_model, joint_limits_clamp_and_rotors_wrap) {
+TEST(HelicopterModel, JointLimitsClampAndRotorsWrap) {
   const Model& m = model();
   EXPECT_EQ(m.parts[m.find("door")].joint.limit(500), m.parts[m.find("door")].joint.max_deg);
   EXPECT_EQ(m.parts[m.find("door")].joint.limit(-5), m.parts[m.find("door")].joint.min_deg);
@@ -72,7 +72,7 @@ TEST(helicopter_model, joint_limits_clamp_and_rotors_wrap) {
   EXPECT_DOUBLE_EQ(m.parts[m.find("rotor")].joint.limit(-30), 330);
 }
 
-TEST(helicopter_model, fuselage_has_no_radial_symmetry_and_the_nose_points_to_minus_z) {
+TEST(HelicopterModel, FuselageHasNoRadialSymmetryAndTheNosePointsToMinusZ) {
   const Surface& hull = model().parts[0].surfaces[0];
   const Bounds b = bounds(hull.mesh);
   const Vec3f extent = b.max - b.min;
@@ -95,7 +95,7 @@ TEST(helicopter_model, fuselage_has_no_radial_symmetry_and_the_nose_points_to_mi
   EXPECT_EQ(hull.texture, TextureSlot::Fuselage);
 }
 
-TEST(helicopter_model, materials_differ_between_parts) {
+TEST(HelicopterModel, MaterialsDifferBetweenParts) {
   std::set<std::tuple<float, float, float>> diffuse;
   for (const auto& p : model().parts)
     for (const auto& s : p.surfaces) diffuse.insert({s.material.diffuse.x, s.material.diffuse.y, s.material.diffuse.z});

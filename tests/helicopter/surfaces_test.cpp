@@ -28,13 +28,13 @@ double volume(const Mesh& m, const Vec3d& o = {}) {
   return v;
 }
 
-TEST(helicopter_surfaces, superellipsoid_points_lie_on_the_implicit_surface) {
+TEST(HelicopterSurfaces, SuperellipsoidPointsLieOnTheImplicitSurface) {
   const SuperellipsoidShape s{{0.75, 0.8, 1.6}, 0.7, 0.8, 0};
   for (double u = 0.01; u < 1; u += 0.07)
     for (double v = 0.02; v < 1; v += 0.06) EXPECT_NEAR(implicit(s, superellipsoid_point(s, u, v).position), 1.0, 1e-9);
 }
 
-TEST(helicopter_surfaces, superellipsoid_normals_match_the_numerical_gradient) {
+TEST(HelicopterSurfaces, SuperellipsoidNormalsMatchTheNumericalGradient) {
   const SuperellipsoidShape s{{0.75, 0.8, 1.6}, 0.7, 0.8, 0};
   const double h = 1e-6;
   for (double u = 0.03; u < 1; u += 0.09)
@@ -48,7 +48,7 @@ TEST(helicopter_surfaces, superellipsoid_normals_match_the_numerical_gradient) {
     }
 }
 
-TEST(helicopter_surfaces, tapered_normals_are_perpendicular_to_finite_difference_tangents) {
+TEST(HelicopterSurfaces, TaperedNormalsArePerpendicularToFiniteDifferenceTangents) {
   const SuperellipsoidShape s{{0.75, 0.8, 1.6}, 0.7, 0.8, 0.25};
   const double h = 1e-6;
   for (double u = 0.03; u < 1; u += 0.09)
@@ -64,7 +64,7 @@ TEST(helicopter_surfaces, tapered_normals_are_perpendicular_to_finite_difference
     }
 }
 
-TEST(helicopter_surfaces, closed_meshes_enclose_their_analytic_volume_with_outward_winding) {
+TEST(HelicopterSurfaces, ClosedMeshesEncloseTheirAnalyticVolumeWithOutwardWinding) {
   const double r = 0.7;
   const Mesh ball = sphere(r, 64, 48);
   EXPECT_NEAR(volume(ball), 4.0 / 3.0 * pi * r * r * r, 0.01 * 4.0 / 3.0 * pi * r * r * r);
@@ -77,7 +77,7 @@ TEST(helicopter_surfaces, closed_meshes_enclose_their_analytic_volume_with_outwa
   EXPECT_NEAR(volume(tube, {-1, 4, 2}), volume(tube), 1e-4);
 }
 
-TEST(helicopter_surfaces, normals_are_unit_and_smooth_within_polygons) {
+TEST(HelicopterSurfaces, NormalsAreUnitAndSmoothWithinPolygons) {
   const Mesh m = superellipsoid({{0.75, 0.8, 1.6}, 0.7, 0.8, 0.25}, 48, 32);
   for (const auto& v : m.vertices) EXPECT_NEAR(length(Vec3d(v.normal)), 1.0, 1e-6);
   std::size_t smooth = 0;
@@ -90,7 +90,7 @@ TEST(helicopter_surfaces, normals_are_unit_and_smooth_within_polygons) {
   EXPECT_EQ(smooth, m.triangle_count());
 }
 
-TEST(helicopter_surfaces, texture_coordinates_cover_the_unit_square) {
+TEST(HelicopterSurfaces, TextureCoordinatesCoverTheUnitSquare) {
   const Mesh m = sphere(1, 16, 8);
   const Bounds b = bounds(m);
   EXPECT_NEAR(b.max.x, 1, 1e-6);
@@ -102,7 +102,7 @@ TEST(helicopter_surfaces, texture_coordinates_cover_the_unit_square) {
   EXPECT_EQ(umin, 0.f); EXPECT_EQ(umax, 1.f); EXPECT_EQ(vmin, 0.f); EXPECT_EQ(vmax, 1.f);
 }
 
-TEST(helicopter_surfaces, transformed_mirror_keeps_outward_winding) {
+TEST(HelicopterSurfaces, TransformedMirrorKeepsOutwardWinding) {
   const Mesh m = transformed(box({1, 2, 3}), scale(Vec3d{-1, 1, 1}));
   EXPECT_NEAR(volume(m), 6.0, 1e-6);
   for (const auto& v : m.vertices) EXPECT_NEAR(length(Vec3d(v.normal)), 1.0, 1e-6);

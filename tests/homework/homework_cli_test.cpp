@@ -28,14 +28,14 @@ std::string run(const std::string& args, int* status) {
   return r.out;
 }
 
-TEST(homework_cli, json_output_parses_and_holds_the_answers) {
+TEST(HomeworkCli, JsonOutputParsesAndHoldsTheAnswers) {
   int status = -1;
   const std::string out = run("homework --json", &status);
   ASSERT_EQ(status, 0);
   check_contract_json(out);
 }
 
-TEST(homework_cli, text_help_and_bad_flags) {
+TEST(HomeworkCli, TextHelpAndBadFlags) {
   int status = -1;
   const std::string text = run("homework", &status);
   EXPECT_EQ(status, 0);
@@ -48,7 +48,7 @@ TEST(homework_cli, text_help_and_bad_flags) {
 
 // Every question of the spec's written homework, by its own words, and none of the answers (the
 // hand-derived numbers of homework_expected.h as the worked text prints them).
-TEST(homework_cli, questions_without_answers) {
+TEST(HomeworkCli, QuestionsWithoutAnswers) {
   int status = -1;
   const std::string text = run("homework --questions", &status);
   ASSERT_EQ(status, 0);
@@ -68,7 +68,7 @@ TEST(homework_cli, questions_without_answers) {
   EXPECT_EQ(text.find("vA = (12"), std::string::npos);
 }
 
-TEST(homework_cli, figure_is_written_atomically_and_said) {
+TEST(HomeworkCli, FigureIsWrittenAtomicallyAndSaid) {
   const cglab::testing::ScratchFolder dir("homework_figure");
   const auto written = cglab::testing::run_cglab("homework --figure '" + dir.at("f.png") + "'", dir.at("run"));
   ASSERT_EQ(written.status, 0) << written.err;

@@ -23,7 +23,7 @@ namespace {
 using namespace cglab::homework::test;
 using cglab::testing::Json;
 
-TEST(homework_solution, matches_the_hand_derived_answers) {
+TEST(HomeworkSolution, MatchesTheHandDerivedAnswers) {
   const Expected e;
   const Solution s = solve();
   expect_vec(s.vA, e.vA, "vA");
@@ -63,7 +63,7 @@ TEST(homework_solution, matches_the_hand_derived_answers) {
 
 // The solver is general: for any triangle with P0, P1 at one height (the homework's premise) the
 // normal faces +z and is perpendicular, P1 goes to the origin and P0 onto the positive z axis.
-TEST(homework_solution, holds_for_other_triangles_with_a_level_bottom_edge) {
+TEST(HomeworkSolution, HoldsForOtherTrianglesWithALevelBottomEdge) {
   Rng rng(7);
   for (int i = 0; i < 1000; ++i) {
     const double y = rng.uniform(-5, 5);
@@ -86,13 +86,13 @@ TEST(homework_solution, holds_for_other_triangles_with_a_level_bottom_edge) {
   }
 }
 
-TEST(homework_solution, refuses_points_outside_the_premise) {
+TEST(HomeworkSolution, RefusesPointsOutsideThePremise) {
   EXPECT_THROW(solve({Vec3d(0, 0, 0), Vec3d(1, 1, 1), Vec3d(2, 2, 2)}), Error);  // degenerate
   EXPECT_THROW(solve({Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(0, 0, 1)}), Error);  // edge-on to the reader
   EXPECT_THROW(solve({Vec3d(8, 3, 3), Vec3d(20, 4, -3), Vec3d(8, 12, 3)}), Error);  // P0, P1 at different y
 }
 
-TEST(homework_json, has_the_contract_keys_and_the_hand_derived_values) {
+TEST(HomeworkJson, HasTheContractKeysAndTheHandDerivedValues) {
   const std::string text = to_json(solve());
   check_contract_json(text);
   // A negative zero (the y of vA × vB is (−6)·0 − 12·0 = −0) is printed as 0.
@@ -100,14 +100,14 @@ TEST(homework_json, has_the_contract_keys_and_the_hand_derived_values) {
   EXPECT_EQ(text.find("-0]"), std::string::npos) << text;
 }
 
-TEST(homework_json, numbers_round_trip_at_full_precision) {
+TEST(HomeworkJson, NumbersRoundTripAtFullPrecision) {
   const Solution s = solve();
   const Json j = cglab::testing::JsonParser::parse(to_json(s));
   EXPECT_EQ(j["len_vA"].number, s.len_vA);  // %.17g: bit-exact
   EXPECT_EQ(j["rotation"]["quaternion"][0].number, s.quaternion.w);
 }
 
-TEST(homework_text, shows_every_question_with_numbers_from_the_library) {
+TEST(HomeworkText, ShowsEveryQuestionWithNumbersFromTheLibrary) {
   const std::string text = worked_text(solve());
   for (const char* q : {"1)", "2)", "3)", "4)", "5)", "6)", "7)", "8)", "9)"}) EXPECT_NE(text.find(std::string("\n") + q), std::string::npos) << q;
   for (const char* part : {"a)", "b)", "c)", "d)", "e)"}) EXPECT_NE(text.find(std::string("\n   ") + part), std::string::npos) << part;

@@ -26,13 +26,13 @@ double column6(const std::vector<std::vector<double>>& sets, std::size_t i, doub
 const std::vector<std::vector<double>> kSets = {
     {-2, 0, 0, 2, 1, 0, 10}, {-1, 1, 1, 1, 2, -1, 40}, {0, 0, 2, -1, 1, -2, 25}, {1, 1, 1, -2, 0, 0, 5}};
 
-TEST(particles_curve_animation, ReferenceIsTheMeanMagnitudeOfTheK1Column) {
+TEST(ParticlesCurveAnimation, ReferenceIsTheMeanMagnitudeOfTheK1Column) {
   EXPECT_DOUBLE_EQ(k1_curve_reference(kSets), (10 + 40 + 25 + 5) / 4.0);
   EXPECT_DOUBLE_EQ(k1_curve_reference({{1, 2, 3, 4, 5, 6, -6}, {1, 2, 3, 4, 5, 6, 2}, {1, 2, 3, 4, 5, 6, 1}}), 3.0);
   EXPECT_DOUBLE_EQ(k1_curve_reference({{1, 2, 3}, {4, 5, 6}, {7, 8, 9}}), 1.0);  // no k1 column
 }
 
-TEST(particles_curve_animation, SampleMovesEmitterAndAttractorAndScalesTheUsersK1) {
+TEST(ParticlesCurveAnimation, SampleMovesEmitterAndAttractorAndScalesTheUsersK1) {
   ParticleParameters p;
   const std::vector<double> sample{1, 2, 3, 4, 5, 6, 30};
   apply_curve_sample(sample, 20, 80, p);
@@ -52,7 +52,7 @@ TEST(particles_curve_animation, SampleMovesEmitterAndAttractorAndScalesTheUsersK
   EXPECT_EQ(q.k1, 12.0);
 }
 
-TEST(particles_curve_animation, AnimatedK1AveragesTheUsersK1OverOneLoop) {
+TEST(ParticlesCurveAnimation, AnimatedK1AveragesTheUsersK1OverOneLoop) {
   const double reference = k1_curve_reference(kSets), user = 55;
   double integral = 0, low = INFINITY, high = -INFINITY;
   constexpr int kSteps = 2000;  // Simpson's rule per segment: exact for cubics

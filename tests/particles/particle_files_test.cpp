@@ -28,7 +28,7 @@ std::string state_error(const std::string& text) {
   return "no error";
 }
 
-TEST(particles_config, ReadsKeysVectorsAndReplacesTheDefaultObstacles) {
+TEST(ParticlesConfig, ReadsKeysVectorsAndReplacesTheDefaultObstacles) {
   ParticleParameters q;
   parse_config_text("p.cfg", "# scene\ndt 0.5\nwind 0.5 0 -1\n\ncount 7\nobstacle 1 2 3 4\nobstacle 0 0 0 0.5 # small\npush_out true\n", q);
   EXPECT_EQ(q.dt, 0.5);
@@ -43,7 +43,7 @@ TEST(particles_config, ReadsKeysVectorsAndReplacesTheDefaultObstacles) {
   EXPECT_EQ(untouched.obstacles.size(), default_obstacles().size());
 }
 
-TEST(particles_config, SetAssignmentsUseCommaVectors) {
+TEST(ParticlesConfig, SetAssignmentsUseCommaVectors) {
   ParticleParameters q;
   apply_assignment(q, "attractor=1,-2,3.5");
   apply_assignment(q, "near=0.25");
@@ -58,7 +58,7 @@ TEST(particles_config, SetAssignmentsUseCommaVectors) {
   EXPECT_THROW(apply_assignment(q, "far=0"), Error);
 }
 
-TEST(particles_config, RefusesBadLinesWithFileAndLine) {
+TEST(ParticlesConfig, RefusesBadLinesWithFileAndLine) {
   EXPECT_EQ(config_error("dt 0.1\n\nwind 1 2\n"), "p.cfg:3: wind: expected three numbers X Y Z, found 2 values");
   EXPECT_EQ(config_error("# c\nk1 nan\n"), "p.cfg:2: k1: expected a finite number, found 'nan'");
   EXPECT_EQ(config_error("k2 1e999\n"), "p.cfg:1: k2: expected a finite number, found '1e999'");
@@ -68,7 +68,7 @@ TEST(particles_config, RefusesBadLinesWithFileAndLine) {
   EXPECT_EQ(config_error("count -3\n"), "p.cfg:1: count: expected an integer from 0 to 50000000, found '-3'");
 }
 
-TEST(particles_config, FormatReadsBackToTheSameParameters) {
+TEST(ParticlesConfig, FormatReadsBackToTheSameParameters) {
   ParticleParameters q;
   q.dt = 1.0 / 3, q.wind = {0.1, 0.2, 0.3}, q.obstacles = {{{1, 1, 1}, 0.1}}, q.push_out = true;
   ParticleParameters r;
@@ -78,7 +78,7 @@ TEST(particles_config, FormatReadsBackToTheSameParameters) {
   EXPECT_EQ(r.dt, q.dt);
 }
 
-TEST(particles_state_csv, RoundTripsExactly) {
+TEST(ParticlesStateCsv, RoundTripsExactly) {
   ParticleState s;
   s.resize(2);
   s.id = {5, -2};
@@ -98,7 +98,7 @@ TEST(particles_state_csv, RoundTripsExactly) {
   EXPECT_EQ(format_state_csv(r), text);
 }
 
-TEST(particles_state_csv, RefusesBadFilesWithFileAndLine) {
+TEST(ParticlesStateCsv, RefusesBadFilesWithFileAndLine) {
   const std::string h = "id,px,py,pz,vx,vy,vz,mass,life\n";
   EXPECT_EQ(state_error(""), "s.csv:1: missing header line 'id,px,py,pz,vx,vy,vz,mass,life'");
   EXPECT_EQ(state_error("id,px,py\n"), "s.csv:1: expected the header 'id,px,py,pz,vx,vy,vz,mass,life', found 'id,px,py'");
@@ -117,7 +117,7 @@ TEST(particles_state_csv, RefusesBadFilesWithFileAndLine) {
   EXPECT_EQ(state_error(h + "0,1 2,3,4,5,6,7,1,5\n"), "s.csv:2: expected px (a finite number), found '1 2'");
 }
 
-TEST(particles_config, ShippedDefaultConfigSpellsOutTheDefaults) {
+TEST(ParticlesConfig, ShippedDefaultConfigSpellsOutTheDefaults) {
   ParticleParameters read;
   read.obstacles.clear();
   read_config(std::string(CGLAB_SOURCE_DIR) + "/assets/particles/default.config", read);

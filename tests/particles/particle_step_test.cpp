@@ -43,7 +43,7 @@ ParticleParameters scene() {
   return q;
 }
 
-TEST(particles_step, MatchesAnIndependentComputationInContractOrder) {
+TEST(ParticlesStep, MatchesAnIndependentComputationInContractOrder) {
   const ParticleParameters q = scene();
   Rng rng(42);
   std::vector<ReferenceParticle> ps;
@@ -71,7 +71,7 @@ TEST(particles_step, MatchesAnIndependentComputationInContractOrder) {
   EXPECT_GT(bounced, 50);  // the obstacles were exercised, not just the free flight
 }
 
-TEST(particles_step, TurbulentWindFieldIsDivergenceFreeAndDrivesTheDrag) {
+TEST(ParticlesStep, TurbulentWindFieldIsDivergenceFreeAndDrivesTheDrag) {
   // Central differences of the ABC flow: ∂u/∂x + ∂v/∂y + ∂w/∂z = 0 everywhere.
   Rng rng(8);
   for (int i = 0; i < 50; ++i) {
@@ -104,7 +104,7 @@ ParticleParameters collision_only(double restitution) {
   return q;
 }
 
-TEST(particles_collision, InwardVelocityInsideIsBouncedAsVtMinusCVn) {
+TEST(ParticlesCollision, InwardVelocityInsideIsBouncedAsVtMinusCVn) {
   const ParticleParameters q = collision_only(0.5);
   // At (1, 0, 0) inside the sphere: n = +x; v = (-2, 3, 1) moves inward.
   ParticleState s = state_of({{{1, 0, 0}, {-2, 3, 1}, 1, 10}});
@@ -114,7 +114,7 @@ TEST(particles_collision, InwardVelocityInsideIsBouncedAsVtMinusCVn) {
   EXPECT_EQ(s.position(0), Vec3d(1, 0, 0));   // p unchanged without push-out
 }
 
-TEST(particles_collision, OutwardVelocityInsideAndInwardOutsideAreLeftAlone) {
+TEST(ParticlesCollision, OutwardVelocityInsideAndInwardOutsideAreLeftAlone) {
   const ParticleParameters q = collision_only(0.5);
   ParticleState s = state_of({{{1, 0, 0}, {2, 3, 1}, 1, 10},      // inside, moving out: no sticking
                               {{0, 1.5, 0}, {0.5, 0, 0}, 1, 10},  // inside, tangential (v·n = 0)
@@ -126,7 +126,7 @@ TEST(particles_collision, OutwardVelocityInsideAndInwardOutsideAreLeftAlone) {
   EXPECT_EQ(s.velocity(2), Vec3d(-2, 0, 0));
 }
 
-TEST(particles_collision, ZeroRestitutionStopsTheNormalMotionAndNeverSticks) {
+TEST(ParticlesCollision, ZeroRestitutionStopsTheNormalMotionAndNeverSticks) {
   ParticleParameters q = collision_only(0.0);
   q.dt = 0.1;
   // Falling into the sphere: the first step lands inside and keeps only v_t; from there the
@@ -142,7 +142,7 @@ TEST(particles_collision, ZeroRestitutionStopsTheNormalMotionAndNeverSticks) {
   EXPECT_EQ(s.velocity(0), v1);
 }
 
-TEST(particles_collision, PushOutMovesTheParticleToTheSurface) {
+TEST(ParticlesCollision, PushOutMovesTheParticleToTheSurface) {
   ParticleParameters q = collision_only(1.0);
   q.push_out = true;
   ParticleState s = state_of({{{0, -1, 0}, {0, 2, 0}, 1, 10}, {{0, -1, 0}, {0, -2, 0}, 1, 10}});
@@ -153,7 +153,7 @@ TEST(particles_collision, PushOutMovesTheParticleToTheSurface) {
   EXPECT_EQ(s.position(1), Vec3d(0, -1, 0));  // moving out: left inside, untouched
 }
 
-TEST(particles_lifetime, DecrementsOncePerStepAndListsLifeZeroFarAndNear) {
+TEST(ParticlesLifetime, DecrementsOncePerStepAndListsLifeZeroFarAndNear) {
   ParticleParameters q = collision_only(0.5);
   q.obstacles.clear();
   q.attractor = {5, 0, 0};
@@ -170,7 +170,7 @@ TEST(particles_lifetime, DecrementsOncePerStepAndListsLifeZeroFarAndNear) {
   EXPECT_EQ(s.life[4], 8);
 }
 
-TEST(particles_lifetime, ReEmittedParticlesStartAtTheEmitterWithRandomisedVelocityMassAndLife) {
+TEST(ParticlesLifetime, ReEmittedParticlesStartAtTheEmitterWithRandomisedVelocityMassAndLife) {
   ParticleParameters q;
   q.count = 2000;
   q.life_min = 5, q.life_max = 9;

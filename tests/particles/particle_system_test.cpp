@@ -20,7 +20,7 @@ std::string run(const ParticleParameters& q, std::uint64_t seed, int threads, in
   return format_state_csv(system.state());
 }
 
-TEST(particles_system, SameSeedGivesTheSameBytesWhateverTheThreadCount) {
+TEST(ParticlesSystem, SameSeedGivesTheSameBytesWhateverTheThreadCount) {
   ParticleParameters q;
   q.count = 3 * static_cast<long long>(kChunkParticles) + 123;  // several parallel chunks
   q.life_min = 5, q.life_max = 30;                              // plenty of re-emission
@@ -37,7 +37,7 @@ bool all_finite(const ParticleState& s) {
   return true;
 }
 
-TEST(particles_system, ExtremeParametersStayFinite) {
+TEST(ParticlesSystem, ExtremeParametersStayFinite) {
   ParticleParameters base;
   base.count = 500;
   std::vector<ParticleParameters> cases(6, base);
@@ -58,7 +58,7 @@ TEST(particles_system, ExtremeParametersStayFinite) {
   }
 }
 
-TEST(particles_system, ResizeKeepsExistingParticlesAndGivesNewIds) {
+TEST(ParticlesSystem, ResizeKeepsExistingParticlesAndGivesNewIds) {
   ParticleParameters q;
   q.count = 10;
   ParticleSystem system(q, 1);
@@ -87,7 +87,7 @@ double ks_distance_from_uniform(std::vector<double> sample) {
 // emitter. For a uniform ball, (r/R)³ is uniform on [0, 1], and the direction is uniform on the
 // sphere: its z component uniform on [−1, 1] (Archimedes) and its azimuth uniform, independent of r.
 // KS bound 1.95/√n is the 0.1 % critical value; the seed is fixed, so the test is deterministic.
-TEST(particles_system, InitialPositionsAreUniformInTheStartBallAroundTheEmitter) {
+TEST(ParticlesSystem, InitialPositionsAreUniformInTheStartBallAroundTheEmitter) {
   ParticleParameters q;
   q.count = 100000;
   q.start_radius = 1.5;
@@ -115,7 +115,7 @@ TEST(particles_system, InitialPositionsAreUniformInTheStartBallAroundTheEmitter)
   EXPECT_LT(length(direction_sum / 100000.0), 5 * std::sqrt(1.0 / (3 * 100000.0)));
 }
 
-TEST(particles_system, StartRadiusZeroStartsAtTheEmitterAndReEmissionIsAlwaysThere) {
+TEST(ParticlesSystem, StartRadiusZeroStartsAtTheEmitterAndReEmissionIsAlwaysThere) {
   ParticleParameters q;
   q.count = 1000;
   q.start_radius = 0;
@@ -131,7 +131,7 @@ TEST(particles_system, StartRadiusZeroStartsAtTheEmitterAndReEmissionIsAlwaysThe
   for (std::size_t i = 0; i < system.state().size(); ++i) ASSERT_EQ(system.state().position(i), q.emitter) << i;
 }
 
-TEST(particles_system, StatisticsMatchTheirDefinitions) {
+TEST(ParticlesSystem, StatisticsMatchTheirDefinitions) {
   ParticleState s;
   s.resize(2);
   s.set_velocity(0, {3, 4, 0}), s.mass[0] = 2;

@@ -21,7 +21,7 @@ using cglab::testing::write_whole_file;
 
 std::string temp(const std::string& name) { return ::testing::TempDir() + "particles_cli_" + std::to_string(::getpid()) + "_" + name; }
 
-TEST(particles_command, OneStepOfAStateFileMatchesTheReference) {
+TEST(ParticlesCommand, OneStepOfAStateFileMatchesTheReference) {
   ParticleParameters q;
   q.dt = 0.05, q.restitution = 0.25, q.k1 = 2, q.k2 = 0.4, q.wind = {1, 0, -0.5}, q.attractor = {0.5, 3, 0};
   q.near = 0.01, q.far = 100;
@@ -60,7 +60,7 @@ TEST(particles_command, OneStepOfAStateFileMatchesTheReference) {
   }
 }
 
-TEST(particles_command, SeedsAreReproducibleByteForByte) {
+TEST(ParticlesCommand, SeedsAreReproducibleByteForByte) {
   const std::string scratch = temp("seed");
   const std::string args = "particles run --set count=2000 --set life_min=3 --set life_max=20 --steps 40";
   const auto a = run_cglab(args + " --seed 12", scratch), b = run_cglab(args + " --seed 12 --threads 2", scratch);
@@ -73,7 +73,7 @@ TEST(particles_command, SeedsAreReproducibleByteForByte) {
 
 // Issue 17: `--steps 0` shows the initial state spread around the emitter (default start_radius 1),
 // reproducibly for a seed; `--set start_radius=0` puts every particle on the emitter.
-TEST(particles_command, InitialStateIsSpreadAroundTheEmitterReproducibly) {
+TEST(ParticlesCommand, InitialStateIsSpreadAroundTheEmitterReproducibly) {
   const std::string scratch = temp("start"), csv = temp("start.csv");
   const std::string args = "particles run --set count=500 --set emitter=1,2,3 --steps 0 --seed 4";
   const auto a = run_cglab(args, scratch), b = run_cglab(args, scratch), zero = run_cglab(args + " --set start_radius=0", scratch);
@@ -95,7 +95,7 @@ TEST(particles_command, InitialStateIsSpreadAroundTheEmitterReproducibly) {
   EXPECT_GT(farthest, 0.9);  // of 500 uniform points in the unit ball, P(all within 0.9) = 0.729^500
 }
 
-TEST(particles_command, RefusesBadFilesWithFileAndLine) {
+TEST(ParticlesCommand, RefusesBadFilesWithFileAndLine) {
   const std::string state = temp("bad.csv"), config = temp("bad.cfg"), scratch = temp("bad");
   write_whole_file(state, std::string(kStateCsvHeader) + "\n0,0,0,0,0,0,0,1,5\n1,0,0,0,0,0,0,0,5\n");
   auto r = run_cglab("particles run --state-in '" + state + "'", scratch);

@@ -19,9 +19,9 @@ namespace {
 
 constexpr int kW = 320, kH = 240;
 
-class particles_lab : public ::testing::Test {
+class ParticlesLab : public ::testing::Test {
  protected:
-  particles_lab() : context_(kW, kH) {}
+  ParticlesLab() : context_(kW, kH) {}
   gl::HeadlessContext context_;
 };
 
@@ -77,7 +77,7 @@ int brightest_near(const Image& image, std::pair<int, int> at, int r) {
   return best;
 }
 
-TEST_F(particles_lab, DrawsTheParticleWhereTheSimulationPutIt) {
+TEST_F(ParticlesLab, DrawsTheParticleWhereTheSimulationPutIt) {
   auto lab = single_particle_lab("points", 0.02, 3.0);
   const Frame f = run_frames(*lab, 30);
   // 30 explicit Euler steps at constant velocity: p = e + 30·dt·v.
@@ -88,7 +88,7 @@ TEST_F(particles_lab, DrawsTheParticleWhereTheSimulationPutIt) {
   lab->teardown();
 }
 
-TEST_F(particles_lab, LinesModeDrawsTheMotionBlurSegmentPointsModeDoesNot) {
+TEST_F(ParticlesLab, LinesModeDrawsTheMotionBlurSegmentPointsModeDoesNot) {
   // dt·v = 1 unit per frame: the segment of the last step runs from x = 1 to x = 2.
   for (const std::string mode : {"lines", "points"}) {
     auto lab = single_particle_lab(mode, 0.05, 20.0);
@@ -106,7 +106,7 @@ void GLAPIENTRY record_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length
   if (type == GL_DEBUG_TYPE_PUSH_GROUP) g_groups.emplace_back(message, length >= 0 ? static_cast<std::size_t>(length) : std::string(message).size());
 }
 
-TEST_F(particles_lab, ParticlesDebugGroupWrapsTheParticles) {
+TEST_F(ParticlesLab, ParticlesDebugGroupWrapsTheParticles) {
   auto lab = make_particles_lab(test_lab_context());
   lab->setup();
   lab->controls().set("count=100");
@@ -167,7 +167,7 @@ Image render_with(const std::string& renderer, const std::string& mode, int fram
   return image;
 }
 
-TEST_F(particles_lab, SplatLayerMatchesTheGlReference) {
+TEST_F(ParticlesLab, SplatLayerMatchesTheGlReference) {
   for (const std::string mode : {"lines", "points", "billboards"}) {
     const Image gl = render_with("gl", mode, 4), cpu = render_with("cpu", mode, 4);
     const Comparison c = compare(gl, cpu);
@@ -180,7 +180,7 @@ TEST_F(particles_lab, SplatLayerMatchesTheGlReference) {
   }
 }
 
-TEST_F(particles_lab, AutoRendererSplatsAboveTheThreshold) {
+TEST_F(ParticlesLab, AutoRendererSplatsAboveTheThreshold) {
   auto lab = make_particles_lab(test_lab_context());
   lab->setup();
   lab->controls().set("warmup=0");
@@ -202,7 +202,7 @@ TEST_F(particles_lab, AutoRendererSplatsAboveTheThreshold) {
 // the contract's segment gives c(t) from the asset's first three k1 values (30, 15, 45), and the
 // simulated k1 is k1 · c(t) / mean|c_i| (mean of 30 15 45 25 40 20). k1 = 0 and k1 = 80 then
 // simulate, and draw, differently.
-TEST_F(particles_lab, CurveScalesTheUsersK1SoTheControlStaysLive) {
+TEST_F(ParticlesLab, CurveScalesTheUsersK1SoTheControlStaysLive) {
   constexpr int kFrames = 30;
   const double t = kFrames / 250.0, s = 1 - t;
   const double m0 = (30 + 15) / 2.0, m1 = (15 + 45) / 2.0;
@@ -223,7 +223,7 @@ TEST_F(particles_lab, CurveScalesTheUsersK1SoTheControlStaysLive) {
   EXPECT_NE(images[0].pixels, images[1].pixels);
 }
 
-TEST_F(particles_lab, DeclaresTheContractKeysAndTheActions) {
+TEST_F(ParticlesLab, DeclaresTheContractKeysAndTheActions) {
   auto lab = make_particles_lab(test_lab_context());
   for (const char* key : {"dt", "restitution", "k1", "k2", "wind", "attractor", "emitter", "count", "near", "far"})
     EXPECT_NE(lab->controls().find_parameter(key), nullptr) << key;

@@ -24,7 +24,7 @@ using testing::pixel;
 using testing::Result;
 using testing::run;
 
-TEST(raster_cli, RendersOneTriangleByTheClosedTriangleRule) {
+TEST(RasterCli, RendersOneTriangleByTheClosedTriangleRule) {
   const std::string out = output_path("one.png");
   const Result r = run("raster render --size 40x30 --tri 2,3,37,9,12,28 --colors 255,0,0,0,255,0,0,0,255 -o " + out);
   ASSERT_EQ(r.status, 0) << r.output;
@@ -43,7 +43,7 @@ TEST(raster_cli, RendersOneTriangleByTheClosedTriangleRule) {
   EXPECT_EQ(pixel(image, 12, 28), (std::array<int, 3>{0, 0, 255}));
 }
 
-TEST(raster_cli, DrawsRepeatedTrianglesInOrderAndClipsFarVertices) {
+TEST(RasterCli, DrawsRepeatedTrianglesInOrderAndClipsFarVertices) {
   const std::string out = output_path("two.png");
   // First a triangle covering the whole buffer from far away (white), then a small gray one on top;
   const Result r = run("raster render --size 16x12 --tri=-1000000,-1000000,1000000,-1000000,0,1000000 "
@@ -59,7 +59,7 @@ TEST(raster_cli, DrawsRepeatedTrianglesInOrderAndClipsFarVertices) {
     }
 }
 
-TEST(raster_cli, DefaultColorsAreRedGreenBlueOnBlack) {
+TEST(RasterCli, DefaultColorsAreRedGreenBlueOnBlack) {
   const std::string out = output_path("default.png");
   ASSERT_EQ(run("raster render --size 10x10 --tri 0,0,9,0,0,9 -o " + out).status, 0);
   const Image image = read_image(out);
@@ -75,7 +75,7 @@ TEST(raster_cli, DefaultColorsAreRedGreenBlueOnBlack) {
 // it — every window pixel of `cglab shot raster` is either the pixel `cglab raster render` writes
 // for the same triangle (as an 8 × 8 block: 80 × 60 at zoom 8 is 640 × 480, centered in 660 × 500)
 // or the window's clear color. The teaching overlay is one action (key o) away.
-TEST(raster_cli, ShotShowsOnlyTheFrameBufferUntilTheOverlayIsAsked) {
+TEST(RasterCli, ShotShowsOnlyTheFrameBufferUntilTheOverlayIsAsked) {
   const std::string tri = "3,4,70,12,30,57", clicks = "click:3,4 click:70,12 click:30,57";
   const std::string reference = output_path("lab_reference.png");
   ASSERT_EQ(run("raster render --size 80x60 --tri " + tri + " --colors 255,0,0,0,255,0,0,0,255 -o " + reference).status, 0);
@@ -99,7 +99,7 @@ TEST(raster_cli, ShotShowsOnlyTheFrameBufferUntilTheOverlayIsAsked) {
   EXPECT_GT(differing_pixels("overlay " + clicks), 1000);  // border, edges, scan-line ticks and spans
 }
 
-TEST(raster_cli, BenchReportsItsResultsAndThePeer) {
+TEST(RasterCli, BenchReportsItsResultsAndThePeer) {
   const Result r = run("bench raster --quick --json");
   ASSERT_EQ(r.status, 0) << r.output;
   for (const std::string name :
@@ -116,7 +116,7 @@ TEST(raster_cli, BenchReportsItsResultsAndThePeer) {
   }
 }
 
-TEST(raster_cli, BadArgumentsAreOneLineErrors) {
+TEST(RasterCli, BadArgumentsAreOneLineErrors) {
   const std::string out = output_path("bad.png");
   const std::string tri = " --tri 0,0,5,0,0,5";
   for (const std::string& bad :

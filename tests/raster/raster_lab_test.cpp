@@ -52,7 +52,7 @@ void expect_shows(const Image& image, const raster::FrameBuffer& frame, int orig
   EXPECT_EQ(mismatches, 0);
 }
 
-class raster_lab : public ::testing::Test {
+class RasterLab : public ::testing::Test {
  protected:
   gl::HeadlessContext context_{660, 500};
   std::unique_ptr<Lab> lab_ = make_raster_lab(test_lab_context());
@@ -60,7 +60,7 @@ class raster_lab : public ::testing::Test {
   void TearDown() override { lab_->teardown(); }
 };
 
-TEST_F(raster_lab, ShowsTheScanConvertedFrameBufferZoomed) {
+TEST_F(RasterLab, ShowsTheScanConvertedFrameBufferZoomed) {
   Controls& controls = lab_->controls();
   controls.set("overlay=false");
   controls.invoke_all("click:3,4 click:70,12 click:30,57 click:-20,50 click:79,59 click:10,59");
@@ -73,7 +73,7 @@ TEST_F(raster_lab, ShowsTheScanConvertedFrameBufferZoomed) {
 // A window too small for the zoom asked for shows the whole frame buffer at the largest zoom that
 // fits (issue 16: at 320 × 240 the 80 × 60 buffer at zoom 8 showed only its middle), and clicks
 // map through that zoom.
-TEST_F(raster_lab, SmallWindowFitsTheWholeFrameBuffer) {
+TEST_F(RasterLab, SmallWindowFitsTheWholeFrameBuffer) {
   Controls& controls = lab_->controls();
   controls.set("overlay=false");
   controls.invoke_all("click:0,0 click:79,0 click:0,59");
@@ -92,7 +92,7 @@ TEST_F(raster_lab, SmallWindowFitsTheWholeFrameBuffer) {
   EXPECT_EQ(events, (std::vector<std::string>{"action click:79,59"}));
 }
 
-TEST_F(raster_lab, MousePressesBecomeRecordedClicks) {
+TEST_F(RasterLab, MousePressesBecomeRecordedClicks) {
   Controls& controls = lab_->controls();
   controls.set("overlay=false");
   controls.set("zoom=4");
@@ -116,7 +116,7 @@ TEST_F(raster_lab, MousePressesBecomeRecordedClicks) {
 // Step mode (issue 18): the window shows the last triangle's pixels up to the current step — after
 // k line steps exactly the lines y0 … y0 + k − 1, a pixel step back takes off the last pixel,
 // earlier triangles stay whole — and leaving step mode shows the whole frame buffer again.
-TEST_F(raster_lab, StepModeShowsTheScanConversionUpToTheCurrentStep) {
+TEST_F(RasterLab, StepModeShowsTheScanConversionUpToTheCurrentStep) {
   Controls& controls = lab_->controls();
   controls.set("overlay=false");
   controls.set("width=20");
@@ -190,7 +190,7 @@ TEST_F(raster_lab, StepModeShowsTheScanConversionUpToTheCurrentStep) {
 
 // Step mode: dragging a vertex of the last triangle moves it through the recorded `move` action
 // (the scan lines reached are kept, now of the moved triangle), a press elsewhere still adds a click.
-TEST_F(raster_lab, StepModeDragsVerticesThroughRecordedMoves) {
+TEST_F(RasterLab, StepModeDragsVerticesThroughRecordedMoves) {
   Controls& controls = lab_->controls();
   controls.set("overlay=false");
   controls.set("width=20");
@@ -230,7 +230,7 @@ TEST_F(raster_lab, StepModeDragsVerticesThroughRecordedMoves) {
   EXPECT_THROW(controls.invoke("move:1,1"), Error);
 }
 
-TEST_F(raster_lab, ActionsClearUndoRandomZoomAndResize) {
+TEST_F(RasterLab, ActionsClearUndoRandomZoomAndResize) {
   Controls& controls = lab_->controls();
   controls.set("overlay=false");
   controls.set("width=20");
@@ -260,7 +260,7 @@ TEST_F(raster_lab, ActionsClearUndoRandomZoomAndResize) {
 
 // Step mode with the overlay (issue 18: stepping "on a pixel grid"): faint lines on the pixel
 // boundaries over black pixels far from the triangle; without step mode those pixels stay black.
-TEST_F(raster_lab, StepModeOverlayDrawsThePixelGrid) {
+TEST_F(RasterLab, StepModeOverlayDrawsThePixelGrid) {
   Controls& controls = lab_->controls();
   controls.set("width=20");
   controls.set("height=10");
@@ -284,7 +284,7 @@ void GLAPIENTRY collect_group(GLenum, GLenum type, GLuint, GLenum, GLsizei lengt
     static_cast<std::vector<std::string>*>(const_cast<void*>(user))->emplace_back(message, std::size_t(length));
 }
 
-TEST_F(raster_lab, DrawsTheFrameBufferInItsDebugGroup) {
+TEST_F(RasterLab, DrawsTheFrameBufferInItsDebugGroup) {
   std::vector<std::string> groups;
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);

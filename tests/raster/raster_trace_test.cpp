@@ -134,7 +134,7 @@ Json trace(const Case& c) {
   return JsonParser::parse(r.output);
 }
 
-TEST(raster_trace, EveryLineMatchesTheVertexData) {
+TEST(RasterTrace, EveryLineMatchesTheVertexData) {
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
     const Json json = trace(c);
@@ -171,7 +171,7 @@ TEST(raster_trace, EveryLineMatchesTheVertexData) {
 
 // The traced spans are exactly the pixels `raster render` sets, and each pixel's color is the
 // span's start plus Δ per pixel (within the one level of rounding to bytes).
-TEST(raster_trace, SpansAgreeWithTheRenderedPixels) {
+TEST(RasterTrace, SpansAgreeWithTheRenderedPixels) {
   for (const Case& c : cases()) {
     SCOPED_TRACE(c.name);
     const Json json = trace(c);
@@ -208,7 +208,7 @@ TEST(raster_trace, SpansAgreeWithTheRenderedPixels) {
   }
 }
 
-TEST(raster_trace, NumbersHaveSeventeenSignificantDigits) {
+TEST(RasterTrace, NumbersHaveSeventeenSignificantDigits) {
   // L02 from (0,0) to (1,3) meets line 1 at x = 1/3, L01 toward (4,3) at 4/3.
   const Result r = run("raster trace --size 8x8 --tri 0,0,4,3,1,3");
   ASSERT_EQ(r.status, 0) << r.output;
@@ -216,7 +216,7 @@ TEST(raster_trace, NumbersHaveSeventeenSignificantDigits) {
   EXPECT_NE(r.output.find("\"xR\":1.3333333333333333"), std::string::npos) << r.output;
 }
 
-TEST(raster_trace, DefaultColorsAreRedGreenBlue) {
+TEST(RasterTrace, DefaultColorsAreRedGreenBlue) {
   const Json json = JsonParser::parse(run("raster trace --size 4x4 --tri 0,0,3,0,0,3").output);
   const Json& bottom = json["lines"][0];
   expect_color(bottom["color_L"], {255, 0, 0}, "color_L");
@@ -224,7 +224,7 @@ TEST(raster_trace, DefaultColorsAreRedGreenBlue) {
   expect_color(json["lines"][3]["color_L"], {0, 0, 255}, "top");
 }
 
-TEST(raster_trace, BadArgumentsAreOneLineErrors) {
+TEST(RasterTrace, BadArgumentsAreOneLineErrors) {
   const std::string tri = " --tri 0,0,5,0,0,5";
   for (const std::string& bad : {std::string("raster trace --size 8x8"),            // no --tri
                                  "raster trace --size 8x8" + tri + tri,             // two triangles

@@ -20,7 +20,7 @@ std::string draw(int width, int height, Vertex a, Vertex b, Vertex c) {
 
 Vertex at(int x, int y) { return {x, y, {}}; }
 
-TEST(raster_ascii, FlatBottomSkipsTheFirstHalf) {
+TEST(RasterAscii, FlatBottomSkipsTheFirstHalf) {
   // y0 = y1 = 0: edges x = y and x = 6 − y; the apex line y = 3 holds the single pixel x = 3.
   EXPECT_EQ(draw(8, 5, at(0, 0), at(6, 0), at(3, 3)),
             "........\n"
@@ -30,7 +30,7 @@ TEST(raster_ascii, FlatBottomSkipsTheFirstHalf) {
             "#######.\n");
 }
 
-TEST(raster_ascii, FlatTopDrawsItsTopEdgeAsOneLine) {
+TEST(RasterAscii, FlatTopDrawsItsTopEdgeAsOneLine) {
   // y1 = y2 = 4: the second half is the single line y = 4 from x1 to x2.
   EXPECT_EQ(draw(8, 5, at(0, 4), at(3, 1), at(6, 4)),
             "#######.\n"
@@ -40,7 +40,7 @@ TEST(raster_ascii, FlatTopDrawsItsTopEdgeAsOneLine) {
             "........\n");
 }
 
-TEST(raster_ascii, MiddleVertexLeftOfTheLongEdge) {
+TEST(RasterAscii, MiddleVertexLeftOfTheLongEdge) {
   // L02: x = 1 + y (right). L01: x = 1 − y/2, L12: x = 5(y − 2)/2 (left).
   // y = 1: ⌈0.5⌉ … 2; y = 3: ⌈2.5⌉ … 4.
   EXPECT_EQ(draw(7, 5, at(1, 0), at(0, 2), at(5, 4)),
@@ -51,7 +51,7 @@ TEST(raster_ascii, MiddleVertexLeftOfTheLongEdge) {
             ".#.....\n");
 }
 
-TEST(raster_ascii, MiddleVertexRightOfTheLongEdgeIsTheMirrorImage) {
+TEST(RasterAscii, MiddleVertexRightOfTheLongEdgeIsTheMirrorImage) {
   // The previous triangle mirrored by x → 6 − x: now L02 is the left edge.
   EXPECT_EQ(draw(7, 5, at(5, 0), at(6, 2), at(1, 4)),
             ".#.....\n"
@@ -61,7 +61,7 @@ TEST(raster_ascii, MiddleVertexRightOfTheLongEdgeIsTheMirrorImage) {
             ".....#.\n");
 }
 
-TEST(raster_ascii, SliverLeavesLinesWithoutPixelCenters) {
+TEST(RasterAscii, SliverLeavesLinesWithoutPixelCenters) {
   // L02: x = 7y/3 (left), L01: x = 8y/3 (right). y = 1: ⌈2.33⌉ = 3 > ⌊2.67⌋ = 2, nothing;
   // y = 2: ⌈4.67⌉ … ⌊5.33⌋ = 5; y = 3 is the flat top from 7 to 8.
   EXPECT_EQ(draw(9, 4, at(0, 0), at(8, 3), at(7, 3)),
@@ -71,7 +71,7 @@ TEST(raster_ascii, SliverLeavesLinesWithoutPixelCenters) {
             "#........\n");
 }
 
-TEST(raster_ascii, CollinearPointsSetOnlyThePixelsOnTheSegment) {
+TEST(RasterAscii, CollinearPointsSetOnlyThePixelsOnTheSegment) {
   // x = y/3: the segment passes through pixel centers only at y = 0, 3, 6.
   EXPECT_EQ(draw(4, 8, at(0, 0), at(2, 6), at(1, 3)),
             "....\n"
@@ -90,7 +90,7 @@ TEST(raster_ascii, CollinearPointsSetOnlyThePixelsOnTheSegment) {
             "#.......\n");
 }
 
-TEST(raster_ascii, HorizontalCollinearDrawsOneLineFromLeastToGreatestX) {
+TEST(RasterAscii, HorizontalCollinearDrawsOneLineFromLeastToGreatestX) {
   // y0 = y1 = y2: the middle vertex in y order (input order here) is not the middle in x.
   EXPECT_EQ(draw(8, 3, at(5, 1), at(1, 1), at(3, 1)),
             "........\n"
@@ -98,14 +98,14 @@ TEST(raster_ascii, HorizontalCollinearDrawsOneLineFromLeastToGreatestX) {
             "........\n");
 }
 
-TEST(raster_ascii, ThreeCoincidentPointsSetOnePixel) {
+TEST(RasterAscii, ThreeCoincidentPointsSetOnePixel) {
   EXPECT_EQ(draw(4, 3, at(2, 1), at(2, 1), at(2, 1)),
             "....\n"
             "..#.\n"
             "....\n");
 }
 
-TEST(raster_ascii, FarOutsideVerticesClipExactly) {
+TEST(RasterAscii, FarOutsideVerticesClipExactly) {
   // L02 runs from (1 − 10^6, −10^6) to (10^6 + 4, 10^6 + 3): x = y + 1 exactly, even after the walk
   // jumped 10^6 lines to reach y = 0. Vertex 1 is far to the upper left.
   EXPECT_EQ(draw(6, 4, at(1 - 1000000, -1000000), at(-1000000, 1000000), at(1000004, 1000003)),
@@ -115,7 +115,7 @@ TEST(raster_ascii, FarOutsideVerticesClipExactly) {
             "##....\n");
 }
 
-TEST(raster_ascii, PartlyBelowAndRightOfTheFrameBuffer) {
+TEST(RasterAscii, PartlyBelowAndRightOfTheFrameBuffer) {
   // Flat bottom at y = −4; edges x = (y + 4)/2 and x = 8 − y. Lines y < 0 are never visited and
   // x ≥ 6 is clipped.
   EXPECT_EQ(draw(6, 4, at(0, -4), at(4, 4), at(12, -4)),
@@ -125,7 +125,7 @@ TEST(raster_ascii, PartlyBelowAndRightOfTheFrameBuffer) {
             "..####\n");
 }
 
-TEST(raster_ascii, EntirelyOutsideDrawsNothing) {
+TEST(RasterAscii, EntirelyOutsideDrawsNothing) {
   EXPECT_EQ(draw(4, 3, at(-5, -5), at(-1, -9), at(-3, 2)), "....\n....\n....\n");
   EXPECT_EQ(draw(4, 3, at(0, 3), at(3, 3), at(2, 900000)), "....\n....\n....\n");
   EXPECT_EQ(draw(4, 3, at(4, 0), at(9, 2), at(4, 2)), "....\n....\n....\n");

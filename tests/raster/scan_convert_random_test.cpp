@@ -59,7 +59,7 @@ Triangle random_triangle(Rng& rng) {
 
 std::int64_t twice_area(const Triangle& t) { return edge_function(t.v[0], t.v[1], t.v[2].x, t.v[2].y); }
 
-TEST(raster_random, CoverageIsExactlyTheClosedTriangleAndColorsAreAffine) {
+TEST(RasterRandom, CoverageIsExactlyTheClosedTriangleAndColorsAreAffine) {
   Rng rng(20061212);
   int triangles_with_pixels = 0, degenerate = 0, far = 0;
   double worst_color_error = 0;
@@ -100,7 +100,7 @@ TEST(raster_random, CoverageIsExactlyTheClosedTriangleAndColorsAreAffine) {
 
 // Zero-area triangles have no affine color; the scan converter interpolates along the segment
 // through the middle vertex (y order, x order when horizontal) — checked here from positions alone.
-TEST(raster_random, CollinearTrianglesInterpolateAlongTheSegment) {
+TEST(RasterRandom, CollinearTrianglesInterpolateAlongTheSegment) {
   Rng rng(415);
   int pixels = 0;
   for (int n = 0; n < 500; ++n) {
@@ -134,7 +134,7 @@ TEST(raster_random, CollinearTrianglesInterpolateAlongTheSegment) {
 // What the inclusive rule ⌈xL⌉ … ⌊xR⌋ does on an edge shared by two triangles: a pixel whose
 // center lies exactly on the shared edge is set by both (so the triangle drawn later decides its
 // color), every other pixel by at most one, and nothing between them is left out.
-TEST(raster_random, SharedEdgePixelsAreDrawnByBothTriangles) {
+TEST(RasterRandom, SharedEdgePixelsAreDrawnByBothTriangles) {
   Rng rng(2006);
   int on_edge = 0;
   for (int n = 0; n < 400; ++n) {
@@ -168,7 +168,7 @@ TEST(raster_random, SharedEdgePixelsAreDrawnByBothTriangles) {
   EXPECT_GT(on_edge, 200);
 }
 
-TEST(raster_random, OnlyVisibleScanLinesAreWalked) {
+TEST(RasterRandom, OnlyVisibleScanLinesAreWalked) {
   FrameBuffer frame(16, 12);
   ScanTrace trace;
   scan_convert_triangle(frame, {-1000000, -1000000, {255, 0, 0}}, {1000000, -999999, {0, 255, 0}},
@@ -181,7 +181,7 @@ TEST(raster_random, OnlyVisibleScanLinesAreWalked) {
   }
 }
 
-TEST(raster_random, TraceRecordsTheSpecsQuantities) {
+TEST(RasterRandom, TraceRecordsTheSpecsQuantities) {
   // The triangle of raster_ascii.MiddleVertexLeftOfTheLongEdge: L02 x = 1 + y on the right.
   FrameBuffer frame(7, 5);
   ScanTrace trace;
@@ -202,7 +202,7 @@ TEST(raster_random, TraceRecordsTheSpecsQuantities) {
   }
 }
 
-TEST(raster_random, RefusesCoordinatesBeyondTheLimitAndColorsOutsideTheRange) {
+TEST(RasterRandom, RefusesCoordinatesBeyondTheLimitAndColorsOutsideTheRange) {
   FrameBuffer frame(4, 4);
   EXPECT_THROW(scan_convert_triangle(frame, {0, 0, {}}, {kMaxCoordinate + 1, 0, {}}, {0, 1, {}}), Error);
   EXPECT_NO_THROW(scan_convert_triangle(frame, {0, 0, {}}, {kMaxCoordinate, -kMaxCoordinate, {}}, {-kMaxCoordinate, kMaxCoordinate, {}}));

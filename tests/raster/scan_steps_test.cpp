@@ -34,7 +34,7 @@ int lit(const FrameBuffer& frame) {
   return count;
 }
 
-TEST(scan_steps, PixelsAppearInScanOrderOneStepEach) {
+TEST(ScanSteps, PixelsAppearInScanOrderOneStepEach) {
   const FrameBuffer black(32, 24);
   const ScanSteps steps(black, kTriangle);
   const auto order = pixels_in_scan_order(kTriangle, 32, 24);
@@ -66,7 +66,7 @@ TEST(scan_steps, PixelsAppearInScanOrderOneStepEach) {
     for (int x = 0; x < 32; ++x) EXPECT_EQ(all.pixel(x, y), drawn.pixel(x, y)) << x << "," << y;
 }
 
-TEST(scan_steps, EarlierTrianglesStayAndLaterPixelsOverwrite) {
+TEST(ScanSteps, EarlierTrianglesStayAndLaterPixelsOverwrite) {
   FrameBuffer before(32, 24);
   before.clear({7, 8, 9});
   const ScanSteps steps(before, kTriangle);
@@ -82,7 +82,7 @@ TEST(scan_steps, EarlierTrianglesStayAndLaterPixelsOverwrite) {
   EXPECT_GT(changed, 0);
 }
 
-TEST(scan_steps, LineSteppingEndsAtLineEnds) {
+TEST(ScanSteps, LineSteppingEndsAtLineEnds) {
   const FrameBuffer black(32, 24);
   const ScanSteps steps(black, kTriangle);
   const auto order = pixels_in_scan_order(kTriangle, 32, 24);
@@ -104,7 +104,7 @@ TEST(scan_steps, LineSteppingEndsAtLineEnds) {
   EXPECT_EQ(steps.line_step_before(1), 0u);
 }
 
-TEST(scan_steps, RunningColorIsThePixelsColor) {
+TEST(ScanSteps, RunningColorIsThePixelsColor) {
   const FrameBuffer black(32, 24);
   const ScanSteps steps(black, kTriangle);
   for (const ScanSteps::Step& step : steps.steps()) {
@@ -118,7 +118,7 @@ TEST(scan_steps, RunningColorIsThePixelsColor) {
   }
 }
 
-TEST(scan_steps, ClippedSpansStepOnlyVisiblePixels) {
+TEST(ScanSteps, ClippedSpansStepOnlyVisiblePixels) {
   const FrameBuffer black(10, 8);
   const Triangle far{Vertex{-50, -40, {255, 255, 255}}, Vertex{60, 3, {255, 255, 255}}, Vertex{4, 70, {255, 255, 255}}};
   const ScanSteps steps(black, far);

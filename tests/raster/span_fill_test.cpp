@@ -14,7 +14,7 @@ namespace {
 
 Levels levels(const Vec3d& c) { return Levels{float(c.x), float(c.y), float(c.z), 0.0f}; }
 
-TEST(raster_span, MatchesTheRoundedLinearFormula) {
+TEST(RasterSpan, MatchesTheRoundedLinearFormula) {
   Rng rng(7);
   for (int count = 1; count <= 200; ++count)
     for (int trial = 0; trial < 20; ++trial) {
@@ -32,7 +32,7 @@ TEST(raster_span, MatchesTheRoundedLinearFormula) {
     }
 }
 
-TEST(raster_span, RoundingHairsOutsideTheRangeDoNotWrapAround) {
+TEST(RasterSpan, RoundingHairsOutsideTheRangeDoNotWrapAround) {
   for (int count : {1, 2, 15, 16, 17, 1000, 16384}) {
     std::vector<std::uint8_t> out(std::size_t(count) * 3);
     // Red falls from 255 + 1e-4 to −1e-4, green rises the other way, blue stays at 255 + 1e-4:
@@ -54,7 +54,7 @@ TEST(raster_span, RoundingHairsOutsideTheRangeDoNotWrapAround) {
   }
 }
 
-TEST(raster_span, LongSpansStayWithinAQuarterLevelOfRounding) {
+TEST(RasterSpan, LongSpansStayWithinAQuarterLevelOfRounding) {
   const int count = 16384;
   std::vector<std::uint8_t> out(std::size_t(count) * 3);
   const Vec3d first{0.2, 254.9, 100.0}, step{255.0 / count, -254.0 / count, 1.0 / 3.0 / count};

@@ -42,7 +42,7 @@ Scene random_scene(std::uint64_t seed, int count) {
 
 }  // namespace
 
-TEST(raytrace_bvh, ClosestHitsEqualBruteForce) {
+TEST(RaytraceBvh, ClosestHitsEqualBruteForce) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const Scene scene = random_scene(seed, 600);
     const Accelerator accel(scene);
@@ -70,7 +70,7 @@ TEST(raytrace_bvh, ClosestHitsEqualBruteForce) {
 // Rays that graze: tangent to spheres (just inside and just outside the silhouette) and through
 // the corners and edges of BVH boxes, on a scene whose leaves are partly of one kind (traversed
 // without the slot indirection) and partly mixed (clusters of all three kinds, larger leaves).
-TEST(raytrace_bvh, GrazingRaysAndMixedLeavesEqualBruteForce) {
+TEST(RaytraceBvh, GrazingRaysAndMixedLeavesEqualBruteForce) {
   for (std::uint64_t seed : {11u, 12u}) {
     Scene scene = random_scene(seed, 400);
     Rng rng(seed + 7);
@@ -127,7 +127,7 @@ TEST(raytrace_bvh, GrazingRaysAndMixedLeavesEqualBruteForce) {
   }
 }
 
-TEST(raytrace_bvh, EveryPrimitiveInExactlyOneLeafAndLeavesBounded) {
+TEST(RaytraceBvh, EveryPrimitiveInExactlyOneLeafAndLeavesBounded) {
   std::vector<Box> boxes;
   Rng rng(7);
   for (int i = 0; i < 5000; ++i) {
@@ -153,7 +153,7 @@ TEST(raytrace_bvh, EveryPrimitiveInExactlyOneLeafAndLeavesBounded) {
   for (int s : seen) ASSERT_EQ(s, 1);
 }
 
-TEST(raytrace_triangulation, ConcavePolygonCoveredExactly) {
+TEST(RaytraceTriangulation, ConcavePolygonCoveredExactly) {
   // A comb (concave, 12 vertices) in the plane z = 2, counter-clockwise about +z.
   const std::vector<Vec2d> outline = {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
   std::vector<Vec3d> v;
@@ -184,7 +184,7 @@ TEST(raytrace_triangulation, ConcavePolygonCoveredExactly) {
   EXPECT_NEAR(area, shoelace, 1e-12);
 }
 
-TEST(raytrace_triangulation, ClockwiseTiltedAndDegenerateInputs) {
+TEST(RaytraceTriangulation, ClockwiseTiltedAndDegenerateInputs) {
   // Clockwise about +z in a tilted plane: still covered, wound clockwise like its input.
   const std::vector<Vec3d> square = {{0, 0, 0}, {0, 1, 1}, {1, 1, 1}, {1, 0, 0}};
   const auto tris = triangulate_polygon(square);
@@ -233,7 +233,7 @@ void expect_same_as_brute_force(const Accelerator& accel, const Ray& ray, double
 // The quantised wide traversal against brute force on dense sphere clouds (10³ to 3·10⁴ spheres):
 // random rays, rays starting inside spheres, rays grazing silhouettes from inside and outside,
 // and t_min/t_max windows that cut the ray before, inside and after its first hits.
-TEST(raytrace_bvh, DenseSpheresEqualBruteForceWithEdgeCases) {
+TEST(RaytraceBvh, DenseSpheresEqualBruteForceWithEdgeCases) {
   for (const int count : {1000, 30000}) {
     const Scene scene = dense_spheres(static_cast<std::uint64_t>(count), count);
     const Accelerator accel(scene);
@@ -275,7 +275,7 @@ TEST(raytrace_bvh, DenseSpheresEqualBruteForceWithEdgeCases) {
 // Every primitive lies inside the quantised box of its leaf lane and of every lane above it:
 // the rounding to the 8-bit grids is outward everywhere (a child node's grid may reach a little
 // past its parent's lane box, which is harmless: only the primitives must be inside).
-TEST(raytrace_bvh, QuantisedWideBoxesContainTheirPrimitives) {
+TEST(RaytraceBvh, QuantisedWideBoxesContainTheirPrimitives) {
   std::vector<Box> boxes;
   Rng rng(23);
   for (int i = 0; i < 20000; ++i) {

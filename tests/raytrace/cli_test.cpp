@@ -36,7 +36,7 @@ const char* kScene =
 
 }  // namespace
 
-TEST(raytrace_cli, RendersImageIdsAndStats) {
+TEST(RaytraceCli, RendersImageIdsAndStats) {
   const std::string scene = scratch("ids.scene"), png = scratch("ids.png"), ids = scratch("ids16.png");
   write_whole_file(scene, kScene);
   const auto r = run_cglab("raytrace render '" + scene + "' -o '" + png + "' --ids '" + ids + "' --stats --threads 2", scratch("run1"));
@@ -66,7 +66,7 @@ TEST(raytrace_cli, RendersImageIdsAndStats) {
     EXPECT_NE(last.find(key), std::string::npos) << key << " in " << last;
 }
 
-TEST(raytrace_cli, BadSceneIsRefusedWithFileAndLine) {
+TEST(RaytraceCli, BadSceneIsRefusedWithFileAndLine) {
   const std::string scene = scratch("bad.scene"), png = scratch("bad.png");
   write_whole_file(scene, std::string(kScene) + "\n# comment\nsphere 0 0 0 -2 red\n");
   std::filesystem::remove(png);
@@ -79,7 +79,7 @@ TEST(raytrace_cli, BadSceneIsRefusedWithFileAndLine) {
   EXPECT_LT(missing.status, 128);
 }
 
-TEST(raytrace_cli, ExampleScenesRenderWithSpp) {
+TEST(RaytraceCli, ExampleScenesRenderWithSpp) {
   for (const auto& entry : std::filesystem::directory_iterator(CGLAB_SOURCE_DIR "/scenes")) {
     if (entry.path().extension() != ".scene") continue;
     const std::string png = scratch(entry.path().stem().string() + ".png");
@@ -94,7 +94,7 @@ TEST(raytrace_cli, ExampleScenesRenderWithSpp) {
   }
 }
 
-TEST(raytrace_cli, LabShowsTheRendererImageThroughGlDrawPixels) {
+TEST(RaytraceCli, LabShowsTheRendererImageThroughGlDrawPixels) {
   // The lab fits the 200×150 image of part1-ids.scene into a 400×300 window at zoom 2; read back
   // from GL, every 2×2 block must be the pixel `raytrace render` writes for the same scene.
   const std::string scene = CGLAB_SOURCE_DIR "/scenes/part1-ids.scene";
@@ -118,7 +118,7 @@ TEST(raytrace_cli, LabShowsTheRendererImageThroughGlDrawPixels) {
 // every run — byte-identical PNGs for 1 and 5 frames, and at the scene's own size (zoom 1) the very
 // pixels `cglab raytrace render` writes at --spp 1 (one ray per pixel center). The default
 // budget_ms (30 ms a frame) stays set: the shot must not depend on it.
-TEST(raytrace_cli, ShotRendersTheFirstPassCompletelyForAnyFrameCount) {
+TEST(RaytraceCli, ShotRendersTheFirstPassCompletelyForAnyFrameCount) {
   const std::string scene = CGLAB_SOURCE_DIR "/scenes/spheres.scene";
   const std::string render = scratch("pass_render.png");
   const auto r = run_cglab("raytrace render '" + scene + "' -o '" + render + "'", scratch("run7"));
@@ -147,7 +147,7 @@ TEST(raytrace_cli, ShotRendersTheFirstPassCompletelyForAnyFrameCount) {
 
 // `cglab bench raytrace --quick --json` (issue 13 item 5): one row per SPD balls size factor 2 … 5,
 // rays/s on one thread, with the scene's object count — (9^(N+1) − 1)/8 spheres plus the floor.
-TEST(raytrace_cli, BenchHasSpdBallsRowsWithTheirObjectCounts) {
+TEST(RaytraceCli, BenchHasSpdBallsRowsWithTheirObjectCounts) {
   const auto r = run_cglab("bench raytrace --quick --json", scratch("bench"));
   ASSERT_EQ(r.status, 0) << r.err;
   const cglab::testing::Json json = cglab::testing::JsonParser::parse(r.out);

@@ -178,7 +178,7 @@ void check_against_render(const std::string& scene, bool mirrors_or_glass) {
   }
 }
 
-TEST(raytrace_explain, EqualsTheRenderOnEveryExampleScene) {
+TEST(RaytraceExplain, EqualsTheRenderOnEveryExampleScene) {
   int scenes = 0;
   for (const auto& entry : std::filesystem::directory_iterator(CGLAB_SOURCE_DIR "/scenes")) {
     if (entry.path().extension() != ".scene") continue;
@@ -189,7 +189,7 @@ TEST(raytrace_explain, EqualsTheRenderOnEveryExampleScene) {
   EXPECT_GE(scenes, 4);
 }
 
-TEST(raytrace_explain, EqualsTheRenderOnAnNffScene) {
+TEST(RaytraceExplain, EqualsTheRenderOnAnNffScene) {
   const std::string scene = scratch("small.nff");
   write_whole_file(scene,
                    "v\nfrom 0 0.5 5\nat 0 0 0\nup 0 1 0\nangle 40\nhither 1\nresolution 40 30\n"
@@ -204,7 +204,7 @@ TEST(raytrace_explain, EqualsTheRenderOnAnNffScene) {
   check_against_render(scene, true);
 }
 
-TEST(raytrace_explain, MoreSamplesAverageAsTheRenderDoes) {
+TEST(RaytraceExplain, MoreSamplesAverageAsTheRenderDoes) {
   const std::string scene = CGLAB_SOURCE_DIR "/scenes/glass.scene", png = scratch("spp4.png");
   ASSERT_EQ(run_cglab("raytrace render '" + scene + "' -o '" + png + "' --spp 4", scratch("spp")).status, 0);
   const cglab::Image image = cglab::read_image(png);
@@ -227,7 +227,7 @@ std::string camera(const std::string& eye, const std::string& center) {
 
 // A floor point straight below a sphere: light 0 above the sphere is shadowed, light 1 off to the
 // side is visible, with the terms of the equation computed here.
-TEST(raytrace_explain, ShadowedAndLitTermsAreTheEquations) {
+TEST(RaytraceExplain, ShadowedAndLitTermsAreTheEquations) {
   const std::string scene = scratch("shadow.scene");
   write_whole_file(scene, camera("0 2 4", "0 0 0") +
                               "ambient 0.2 0.3 0.4\n"
@@ -266,7 +266,7 @@ TEST(raytrace_explain, ShadowedAndLitTermsAreTheEquations) {
 
 // An eye ray meets a glass sphere (IOR 1.5) at 30° incidence: the refracted ray obeys
 // sin θt = sin θi / 1.5 and bends toward the normal, into the sphere.
-TEST(raytrace_explain, RefractionFollowsSnellsLaw) {
+TEST(RaytraceExplain, RefractionFollowsSnellsLaw) {
   const std::string scene = scratch("snell.scene");
   write_whole_file(scene, camera("0 0.5 5", "0 0.5 0") +
                               "material glass ks 0.5 0.5 0.5 reflect 0.1 transmit 0.8 1.5\n"
@@ -301,7 +301,7 @@ TEST(raytrace_explain, RefractionFollowsSnellsLaw) {
 // A ray inside a glass sphere meets its surface at a grazing angle, sin θ = 0.9 > 1/1.5: total
 // internal reflection. The transmitted share follows the mirror ray, at every bounce (each
 // meets the surface at the same angle) until depth 5.
-TEST(raytrace_explain, TotalInternalReflectionGoesToTheMirrorRay) {
+TEST(RaytraceExplain, TotalInternalReflectionGoesToTheMirrorRay) {
   const std::string scene = scratch("tir.scene");
   write_whole_file(scene, camera("0 0.9 0", "0 0.9 -1") +
                               "ambient 0.1 0.1 0.1\nlight 0 0 5  1 1 1\n"
@@ -340,7 +340,7 @@ TEST(raytrace_explain, TotalInternalReflectionGoesToTheMirrorRay) {
   check_node(json["ray"], "eye", 1, facts(scene), "tir");
 }
 
-TEST(raytrace_explain, BadArgumentsAreOneLineErrors) {
+TEST(RaytraceExplain, BadArgumentsAreOneLineErrors) {
   const std::string scene = CGLAB_SOURCE_DIR "/scenes/spheres.scene", broken = scratch("broken.scene");
   write_whole_file(broken, "image 4 4\nfrustum -1 1 -1 1 1\nsphere 0 0 -3 1 nothing\n");
   for (const std::string& bad : {"raytrace explain '" + scene + "'", "raytrace explain '" + scene + "' --pixel 3",

@@ -8,20 +8,20 @@
 using namespace cglab;
 using namespace cglab::raytrace;
 
-TEST(raytrace_primitives, SphereHitFromOutsideGivesNearRoot) {
+TEST(RaytracePrimitives, SphereHitFromOutsideGivesNearRoot) {
   // Unit sphere at (0,0,-5), ray from the origin along −z with |d| = 2: surface at z = −4 → t = 2.
   double t = 0;
   ASSERT_TRUE(intersect_sphere({0, 0, -5}, 1, {{0, 0, 0}, {0, 0, -2}}, 0, INFINITY, &t));
   EXPECT_DOUBLE_EQ(t, 2.0);
 }
 
-TEST(raytrace_primitives, SphereFromInsideGivesFarRoot) {
+TEST(RaytracePrimitives, SphereFromInsideGivesFarRoot) {
   double t = 0;
   ASSERT_TRUE(intersect_sphere({0, 0, 0}, 3, {{1, 0, 0}, {1, 0, 0}}, 0, INFINITY, &t));
   EXPECT_DOUBLE_EQ(t, 2.0);
 }
 
-TEST(raytrace_primitives, SphereMissAndRange) {
+TEST(RaytracePrimitives, SphereMissAndRange) {
   double t = 0;
   // Tangent plus a hair: the center is 2.0001 from the line, the radius 2.
   EXPECT_FALSE(intersect_sphere({0, 2.0001, -5}, 2, {{0, 0, 0}, {0, 0, -1}}, 0, INFINITY, &t));
@@ -33,14 +33,14 @@ TEST(raytrace_primitives, SphereMissAndRange) {
   EXPECT_FALSE(intersect_sphere({0, 0, -5}, 1, {{0, 0, 0}, {0, 0, -1}}, 0, 3.9, &t));
 }
 
-TEST(raytrace_primitives, SphereOffAxisAnalyticRoot) {
+TEST(RaytracePrimitives, SphereOffAxisAnalyticRoot) {
   // Line x = 0.6, sphere radius 1 at the origin: hits z = ±0.8.
   double t = 0;
   ASSERT_TRUE(intersect_sphere({0, 0, 0}, 1, {{0.6, 0, 10}, {0, 0, -1}}, 0, INFINITY, &t));
   EXPECT_NEAR(t, 10 - 0.8, 1e-12);
 }
 
-TEST(raytrace_primitives, FarSmallSphereSilhouetteIsExact) {
+TEST(RaytracePrimitives, FarSmallSphereSilhouetteIsExact) {
   // Ray Tracing Gems ch. 7's case: a small sphere far away. A ray passing at distance 0.999·r from
   // the center must hit and at 1.001·r must miss; b² − 4ac in double loses this at 10^8.
   const double r = 1.0, far = 1e8;
@@ -52,7 +52,7 @@ TEST(raytrace_primitives, FarSmallSphereSilhouetteIsExact) {
   EXPECT_FALSE(intersect_sphere(c, r, ray_at(1.001 * r), 0, INFINITY, &t));
 }
 
-TEST(raytrace_primitives, PlaneAnalytic) {
+TEST(RaytracePrimitives, PlaneAnalytic) {
   // Plane y = −1 (n = (0,1,0), D = −1), ray from (0,1,0) along (0,−1,1): t = 2.
   double t = 0;
   ASSERT_TRUE(intersect_plane({0, 1, 0}, -1, {{0, 1, 0}, {0, -1, 1}}, 0, INFINITY, &t));
@@ -61,7 +61,7 @@ TEST(raytrace_primitives, PlaneAnalytic) {
   EXPECT_FALSE(intersect_plane({0, 1, 0}, -1, {{0, 1, 0}, {0, 1, 0}}, 0, INFINITY, &t));  // away
 }
 
-TEST(raytrace_primitives, TriangleBarycentricsAndEdges) {
+TEST(RaytracePrimitives, TriangleBarycentricsAndEdges) {
   const Vec3d v0{0, 0, 0}, v1{2, 0, 0}, v2{0, 2, 0};
   double t, u, v;
   ASSERT_TRUE(intersect_triangle(v0, v1 - v0, v2 - v0, {{0.5, 0.5, 3}, {0, 0, -1}}, 0, INFINITY, &t, &u, &v));
@@ -75,7 +75,7 @@ TEST(raytrace_primitives, TriangleBarycentricsAndEdges) {
   EXPECT_FALSE(intersect_triangle(v0, v1 - v0, v2 - v0, {{-0.0001, 1.0, 3}, {0, 0, -1}}, 0, INFINITY, &t, &u, &v));
 }
 
-TEST(raytrace_primitives, CylinderAnalytic) {
+TEST(RaytracePrimitives, CylinderAnalytic) {
   // Cylinder of radius 1 around the z axis, z ∈ [0, 4]. Ray along −x at height 2, from x = 5.
   const Vec3d base{0, 0, 0}, axis{0, 0, 1};
   double t = 0;
@@ -90,7 +90,7 @@ TEST(raytrace_primitives, CylinderAnalytic) {
   EXPECT_FALSE(intersect_cone(base, 1, axis, 4, 0, {{0, 0, 10}, {0, 0, -1}}, 0, INFINITY, &t));
 }
 
-TEST(raytrace_primitives, ConeAnalytic) {
+TEST(RaytracePrimitives, ConeAnalytic) {
   // Cone from radius 2 at z = 0 to radius 0 at z = 2 (slope −1). At height 1 the radius is 1, so a
   // ray along −x at z = 1 from x = 5 hits at x = 1 (t = 4) with normal (1, 0, 1)/√2.
   const Vec3d base{0, 0, 0}, axis{0, 0, 1};

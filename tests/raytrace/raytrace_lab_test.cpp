@@ -24,7 +24,7 @@ double readout(const std::string& status) {
   return std::stod(status.substr(start + 1, unit - start - 1));
 }
 
-TEST(raytrace_lab, RateReadoutIsShownFromTheFirstFrame) {
+TEST(RaytraceLab, RateReadoutIsShownFromTheFirstFrame) {
   gl::HeadlessContext context(320, 240);
   // The readout divides by tracing time on the context's clock: this test needs one that moves.
   LabContext lab_context = test_lab_context();
@@ -50,7 +50,7 @@ TEST(raytrace_lab, RateReadoutIsShownFromTheFirstFrame) {
   lab->teardown();
 }
 
-TEST(raytrace_lab, InspectorClickExplainsThePixelUnderThePointer) {
+TEST(RaytraceLab, InspectorClickExplainsThePixelUnderThePointer) {
   const int width = 700, height = 480;  // spheres.scene is 320 × 240: zoom 2, 30 pixels of margin left and right
   gl::HeadlessContext context(width, height);
   auto lab = make_raytrace_lab(test_lab_context());

@@ -34,7 +34,7 @@ const std::string kCamera = "image 3 3\nfrustum -1 1 -1 1 1\n";
 
 }  // namespace
 
-TEST(raytrace_camera, PixelMappingAxisAligned) {
+TEST(RaytraceCamera, PixelMappingAxisAligned) {
   Camera c;
   c.width = 5, c.height = 3;
   c.left = -2, c.right = 2, c.bottom = -1, c.top = 0.5, c.near = 1.5;
@@ -50,7 +50,7 @@ TEST(raytrace_camera, PixelMappingAxisAligned) {
     }
 }
 
-TEST(raytrace_camera, PixelMappingInLookatFrame) {
+TEST(RaytraceCamera, PixelMappingInLookatFrame) {
   // Looking along +x with z up: f = x, s = f × U = −y, u = s × f = z, so a camera-space point
   // (x, y, −N) is the world direction (N, −x, y).
   Camera c;
@@ -67,7 +67,7 @@ TEST(raytrace_camera, PixelMappingInLookatFrame) {
   EXPECT_NEAR(r.direction.z, -2, 1e-15);
 }
 
-TEST(raytrace_shading, AmbientDiffuseSpecularByHand) {
+TEST(RaytraceShading, AmbientDiffuseSpecularByHand) {
   // Center ray (0,0,−1) hits the unit sphere at (0,0,−2): N = V = (0,0,1). The light at (2,3,4)
   // gives L = (2,3,6)/7, N·L = 6/7, R = 2(N·L)N − L = (−2,−3,6)/7, R·V = 6/7.
   const Scene s = parse(kCamera + "ambient 0.5 0.4 0.3\nlight 2 3 4 1 0.8 0.6\n"
@@ -86,7 +86,7 @@ TEST(raytrace_shading, AmbientDiffuseSpecularByHand) {
   EXPECT_EQ(r.frame.ids[r.frame.index(1, 1)], 1u);
 }
 
-TEST(raytrace_shading, LightBehindSurfaceAddsNothingAndCastsNoShadowRay) {
+TEST(RaytraceShading, LightBehindSurfaceAddsNothingAndCastsNoShadowRay) {
   const Scene s = parse(kCamera + "ambient 1 1 1\nlight 0 0 -10 1 1 1\nmaterial m ka 0.25 0.25 0.25 kd 1 1 1 ks 1 1 1\n"
                                   "sphere 0 0 -3 1 m\n");
   const RenderResult r = render_scene(s);
@@ -94,7 +94,7 @@ TEST(raytrace_shading, LightBehindSurfaceAddsNothingAndCastsNoShadowRay) {
   EXPECT_EQ(r.stats.shadow_rays, 0u);
 }
 
-TEST(raytrace_shading, ShadowRayBlockedByAnyObjectEvenTransmitting) {
+TEST(RaytraceShading, ShadowRayBlockedByAnyObjectEvenTransmitting) {
   // The light straight above the hit point along N; a small glass sphere between them.
   const Scene s = parse(kCamera + "ambient 1 1 1\nlight 0 0 10 1 1 1\n"
                                   "material m ka 0.1 0.1 0.1 kd 0.5 0.5 0.5\nmaterial glass transmit 1 1\n"
@@ -105,7 +105,7 @@ TEST(raytrace_shading, ShadowRayBlockedByAnyObjectEvenTransmitting) {
   EXPECT_NEAR(render_scene(lit).frame.color(1, 1).x, 0.1 + 0.5, 1e-12);  // N·L = 1
 }
 
-TEST(raytrace_shading, MirrorRayMissingReturnsBackground) {
+TEST(RaytraceShading, MirrorRayMissingReturnsBackground) {
   // The mirror ray of the center pixel goes back along +z and misses: reflect · background.
   const Scene s = parse(kCamera + "background 0.2 0.4 0.6\nmaterial mirror reflect 0.5\nsphere 0 0 -3 1 mirror\n");
   const RenderResult r = render_scene(s);
@@ -114,14 +114,14 @@ TEST(raytrace_shading, MirrorRayMissingReturnsBackground) {
   EXPECT_NEAR(c.z, 0.3, 1e-15);
 }
 
-TEST(raytrace_shading, RefractionThroughSphereWithUnitIor) {
+TEST(RaytraceShading, RefractionThroughSphereWithUnitIor) {
   // IOR 1: straight through. c = ka·Ia + t·(inner hit: ka·Ia + t·background).
   const Scene s = parse(kCamera + "background 1 1 1\nambient 1 1 1\nmaterial g ka 0.1 0.1 0.1 transmit 0.5 1\nsphere 0 0 -3 1 g\n");
   const RenderResult r = render_scene(s);
   EXPECT_NEAR(r.frame.color(1, 1).x, 0.1 + 0.5 * (0.1 + 0.5 * 1.0), 1e-12);
 }
 
-TEST(raytrace_shading, TotalInternalReflectionGoesToMirrorUntilDepthFive) {
+TEST(RaytraceShading, TotalInternalReflectionGoesToMirrorUntilDepthFive) {
   // Eye inside a unit sphere of IOR 2 at (0.9,0,0), looking along +y: sin θi = 0.9, sin θt = 1.8,
   // so total internal reflection; in a sphere every chord repeats the angle, so each of the
   // depths 1…5 adds only ka·Ia and the depth-5 ray spawns nothing: 5 × 0.1 and 4 mirror rays.
@@ -136,14 +136,14 @@ TEST(raytrace_shading, TotalInternalReflectionGoesToMirrorUntilDepthFive) {
   EXPECT_EQ(stats.refract_rays, 0u);
 }
 
-TEST(raytrace_shading, ClampOnceAtTheEnd) {
+TEST(RaytraceShading, ClampOnceAtTheEnd) {
   // ka·Ia = 3 on red clamps to 255; 0.5 on green stores round(127.5) = 128.
   const Scene s = parse(kCamera + "ambient 1 1 1\nmaterial m ka 3 0.5 0\nsphere 0 0 -3 1 m\n");
   const RenderResult r = render_scene(s);
   EXPECT_EQ(pixel(r, 1, 1), (std::array<int, 3>{255, 128, 0}));
 }
 
-TEST(raytrace_render, StratifiedSamplesStayInsideThePixel) {
+TEST(RaytraceRender, StratifiedSamplesStayInsideThePixel) {
   for (int n : {2, 3, 4, 5, 9, 16}) {
     std::vector<int> column(static_cast<std::size_t>(n), 0), row(static_cast<std::size_t>(n), 0);
     for (int k = 0; k < n; ++k) {
@@ -164,7 +164,7 @@ TEST(raytrace_render, StratifiedSamplesStayInsideThePixel) {
   EXPECT_EQ(sample_offset(1, 0, 1), Vec2d(0, 0));
 }
 
-TEST(raytrace_render, ThreadsGiveTheSameImage) {
+TEST(RaytraceRender, ThreadsGiveTheSameImage) {
   const Scene s = parse("image 40 30\nfrustum -1 1 -0.75 0.75 1\nambient 0.2 0.2 0.2\nlight 3 3 3 1 1 1\n"
                         "material m ka 1 0 0 kd 0.5 0.5 0.5 reflect 0.3\nsphere 0 0 -3 1 m\nsphere 1 0.5 -4 1 m\nplane 0 1 0 -1 m\n");
   const Accelerator accel(s);
@@ -179,7 +179,7 @@ TEST(raytrace_render, ThreadsGiveTheSameImage) {
 // The tile pool: every tile exactly once, worker ids in range, whatever the thread count from one
 // call to the next (the pool grows and shrinks its share), with and without progress reports, and
 // a call made from inside a tile (runs on that thread alone).
-TEST(raytrace_render, ForEachTileRunsEveryTileOnceAcrossCalls) {
+TEST(RaytraceRender, ForEachTileRunsEveryTileOnceAcrossCalls) {
   for (const int threads : {1, 3, 2, 8, 1, 4}) {
     for (const bool with_progress : {false, true}) {
       const int tiles = 97;
@@ -215,7 +215,7 @@ TEST(raytrace_render, ForEachTileRunsEveryTileOnceAcrossCalls) {
   for_each_tile(0, 2, [](int, int) { FAIL(); });
 }
 
-TEST(raytrace_render, ForEachTilePassesOnAnExceptionAndKeepsWorking) {
+TEST(RaytraceRender, ForEachTilePassesOnAnExceptionAndKeepsWorking) {
   for (const int threads : {1, 2, 4}) {
     EXPECT_THROW(for_each_tile(50, threads, [](int t, int) {
                    if (t == 17) throw std::runtime_error("tile 17");

@@ -29,7 +29,7 @@ const std::string kHead = "image 4 3\nfrustum -1 1 -1 1 1\nmaterial m kd 1 1 1\n
 
 }  // namespace
 
-TEST(raytrace_scene_parser, ReadsEveryStatement) {
+TEST(RaytraceSceneParser, ReadsEveryStatement) {
   const Scene s = parse(
       "# a comment line\n"
       "image 64 48   # trailing comment\n"
@@ -71,7 +71,7 @@ TEST(raytrace_scene_parser, ReadsEveryStatement) {
   EXPECT_EQ(s.object_count, 3u);
 }
 
-TEST(raytrace_scene_parser, DefaultsWithoutOptionalStatements) {
+TEST(RaytraceSceneParser, DefaultsWithoutOptionalStatements) {
   const Scene s = parse("image 2 2\nfrustum -1 1 -1 1 1\n");
   EXPECT_EQ(s.camera.eye, Vec3d(0, 0, 0));
   EXPECT_EQ(s.camera.center, Vec3d(0, 0, -1));
@@ -80,14 +80,14 @@ TEST(raytrace_scene_parser, DefaultsWithoutOptionalStatements) {
   EXPECT_EQ(s.ambient, Vec3d(0, 0, 0));
 }
 
-TEST(raytrace_scene_parser, DegenerateTriangleIsAcceptedWithWarning) {
+TEST(RaytraceSceneParser, DegenerateTriangleIsAcceptedWithWarning) {
   const Scene s = parse(kHead + "triangle 0 0 0 1 1 1 2 2 2 m\n");
   ASSERT_EQ(s.warnings.size(), 1u);
   EXPECT_NE(s.warnings[0].find("s.scene:4:"), std::string::npos);
   EXPECT_EQ(s.object_count, 1u);
 }
 
-TEST(raytrace_scene_parser, ErrorsNameFileAndLine) {
+TEST(RaytraceSceneParser, ErrorsNameFileAndLine) {
   expect_error(kHead + "cube 1 2 3\n", 4, "unknown keyword 'cube'");
   expect_error(kHead + "sphere 0 0 0 m\n", 4, "takes 5 values");
   expect_error(kHead + "sphere 0 0 0 1 2 m\n", 4, "takes 5 values");
@@ -122,7 +122,7 @@ TEST(raytrace_scene_parser, ErrorsNameFileAndLine) {
   expect_error("# c\n\nimage 4 3\n  # c\nfrustum -1 1 -1 1 1\n\nbogus\n", 7, "unknown keyword");
 }
 
-TEST(raytrace_nff_parser, ReadsEntitiesAndMapsTheView) {
+TEST(RaytraceNffParser, ReadsEntitiesAndMapsTheView) {
   TextInput in = TextInput::from_string("t.nff",
                                         "b 0.1 0.2 0.3\n"
                                         "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 90\nhither 1\nresolution 11 11\n"
@@ -155,7 +155,7 @@ TEST(raytrace_nff_parser, ReadsEntitiesAndMapsTheView) {
   EXPECT_EQ(s.object_count, 4u);
 }
 
-TEST(raytrace_nff_parser, ErrorsNameFileAndLine) {
+TEST(RaytraceNffParser, ErrorsNameFileAndLine) {
   const std::string view = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\n";
   auto expect_nff_error = [](const std::string& text, int line, const std::string& fragment) {
     TextInput in = TextInput::from_string("t.nff", text);

@@ -59,7 +59,7 @@ TEST_P(SpdStatistics, CountsMatchPublishedTable) {
   expect_within_10_percent(r.stats.shadow_rays, p.shadow, std::string(p.name) + " shadow rays");
 }
 
-INSTANTIATE_TEST_SUITE_P(raytrace_spd, SpdStatistics,
+INSTANTIATE_TEST_SUITE_P(RaytraceSpd, SpdStatistics,
                          ::testing::Values(Published{"balls", 263169, 175095, 0, 954368}, Published{"gears", 245086, 304643, 207564, 2246955},
                                            Published{"mount", 173125, 354769, 354769, 412922}, Published{"teapot", 161120, 225248, 0, 407656},
                                            Published{"rings", 263169, 315236, 0, 1085002}, Published{"tetra", 49788, 0, 0, 46112},
@@ -67,7 +67,7 @@ INSTANTIATE_TEST_SUITE_P(raytrace_spd, SpdStatistics,
                          [](const ::testing::TestParamInfo<Published>& info) { return std::string(info.param.name); });
 
 // SPD's own tetra.nff, read from ../shared, loads and renders exactly like the generated one.
-TEST(raytrace_spd, SpdsOwnTetraFileRendersLikeTheGeneratedScene) {
+TEST(RaytraceSpd, SpdsOwnTetraFileRendersLikeTheGeneratedScene) {
   const auto path = cglab::testing::spd_reference_file("tetra");
   if (!path) GTEST_SKIP() << cglab::testing::kNoSpdReference;
   const Scene theirs = read_nff_file(*path), ours = generated_scene("tetra");

@@ -32,7 +32,7 @@ std::string replace_all(std::string text, const std::string& from, const std::st
   return text;
 }
 
-TEST(robustness_cli, EveryReaderRefusesBadInputWithFileLineAndLeavesOutputsAlone) {
+TEST(RobustnessCli, EveryReaderRefusesBadInputWithFileLineAndLeavesOutputsAlone) {
   const std::string csv_header = "id,px,py,pz,vx,vy,vz,mass,life\n";
   const BadInput cases[] = {
       {"zero-radius.scene", "image 4 4\nfrustum -1 1 -1 1 1\nmaterial m kd 1 1 1\n\nsphere 0 0 -3 0 m\n", 5, "raytrace render IN -o OUT"},

@@ -10,7 +10,7 @@
 namespace cglab {
 namespace {
 
-TEST(robustness_controls, ValuesOnAwkwardRangeBoundsRoundTrip) {
+TEST(RobustnessControls, ValuesOnAwkwardRangeBoundsRoundTrip) {
   const double third = 1.0 / 3.0, two_thirds = 2.0 / 3.0;
   double low = third, high = two_thirds, tiny = 1e-300;
   Vec3d v{third, two_thirds, third};

@@ -39,7 +39,7 @@ std::string refusal(const std::string& bytes) {
   return {};
 }
 
-TEST(robustness_images, TinyFilesClaimingHugeImagesAreRefusedAsTruncated) {
+TEST(RobustnessImages, TinyFilesClaimingHugeImagesAreRefusedAsTruncated) {
   // A PNG: signature, IHDR of 16384 x 16384 RGBA (CRCs are not what stb_image checks first), and
   // a few bytes of zlib data.
   const std::string ihdr("\x00\x00\x00\x0dIHDR\x00\x00\x40\x00\x00\x00\x40\x00\x08\x06\x00\x00\x00\x00\x00\x00\x00", 25);
@@ -53,7 +53,7 @@ TEST(robustness_images, TinyFilesClaimingHugeImagesAreRefusedAsTruncated) {
   EXPECT_NE(refusal("P3 16384 16384 255\n1 2 3\n").find("truncated"), std::string::npos);
 }
 
-TEST(robustness_images, OnlyPngAndPpmAreRead) {
+TEST(RobustnessImages, OnlyPngAndPpmAreRead) {
   EXPECT_NE(refusal("BM\x46\x00\x00\x00\x00\x00\x00\x00\x36\x00\x00\x00\x28\x00\x00\x00").find("not a PNG or PPM"), std::string::npos);
   EXPECT_NE(refusal(std::string("\x00\x00\x02\x00\x00\x00\x00\x00\x00\x00\x00\x00\x01\x00\x01\x00\x18\x00\x10\x20\x30", 21))
                 .find("not a PNG or PPM"),
@@ -62,7 +62,7 @@ TEST(robustness_images, OnlyPngAndPpmAreRead) {
   EXPECT_NE(refusal("").find("not a PNG or PPM"), std::string::npos);
 }
 
-TEST(robustness_images, HighlyCompressedLegitimatePngIsRead) {
+TEST(RobustnessImages, HighlyCompressedLegitimatePngIsRead) {
   Image flat(4096, 1024, 3);  // all black: deflate's best case
   const std::string path = scratch("flat.png");
   write_png(path, flat);

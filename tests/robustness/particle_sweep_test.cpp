@@ -34,7 +34,7 @@ void expect_finite_run(ParticleParameters parameters, const std::string& what) {
   }
 }
 
-TEST(robustness_particles, HugeTimeStepStaysFinite) {
+TEST(RobustnessParticles, HugeTimeStepStaysFinite) {
   ParticleParameters p;
   p.dt = 1e6;
   expect_finite_run(p, "dt = 1e6");
@@ -42,7 +42,7 @@ TEST(robustness_particles, HugeTimeStepStaysFinite) {
   expect_finite_run(p, "dt = 1e300");
 }
 
-TEST(robustness_particles, HugeAttractorStrengthStaysFinite) {
+TEST(RobustnessParticles, HugeAttractorStrengthStaysFinite) {
   ParticleParameters p;
   p.k1 = 1e300;
   expect_finite_run(p, "k1 = 1e300");
@@ -53,7 +53,7 @@ TEST(robustness_particles, HugeAttractorStrengthStaysFinite) {
   expect_finite_run(p, "k1 = 1e12, near = 0");
 }
 
-TEST(robustness_particles, ObstacleContainingTheEmitterStaysFinite) {
+TEST(RobustnessParticles, ObstacleContainingTheEmitterStaysFinite) {
   ParticleParameters p;
   p.obstacles = {{p.emitter, 1.0}, {p.emitter, 1e-300}, {p.emitter + Vec3d(0.1, 0, 0), 1e6}};
   expect_finite_run(p, "obstacles around the emitter");
@@ -61,7 +61,7 @@ TEST(robustness_particles, ObstacleContainingTheEmitterStaysFinite) {
   expect_finite_run(p, "obstacles around the emitter, push-out");
 }
 
-TEST(robustness_particles, EverythingExtremeAtOnceStaysFinite) {
+TEST(RobustnessParticles, EverythingExtremeAtOnceStaysFinite) {
   ParticleParameters p;
   p.dt = 1e3;
   p.k1 = 1e200;

@@ -31,7 +31,7 @@ int coordinate(Rng& rng, int size) {
 
 Vertex random_vertex(Rng& rng) { return {coordinate(rng, kWidth), coordinate(rng, kHeight), {}}; }
 
-TEST(robustness_raster, HundredThousandHugeRandomTrianglesCoverExactlyTheirPixels) {
+TEST(RobustnessRaster, HundredThousandHugeRandomTrianglesCoverExactlyTheirPixels) {
   Rng rng(20261213);
   FrameBuffer frame(kWidth, kHeight);
   long long inside_samples = 0, outside_samples = 0;
@@ -71,7 +71,7 @@ TEST(robustness_raster, HundredThousandHugeRandomTrianglesCoverExactlyTheirPixel
   EXPECT_GT(outside_samples, kTriangles);
 }
 
-TEST(robustness_raster, RefusesCoordinatesBeyondItsLimitInsteadOfOverflowing) {
+TEST(RobustnessRaster, RefusesCoordinatesBeyondItsLimitInsteadOfOverflowing) {
   FrameBuffer frame(8, 8);
   const Vertex a{0, 0, {255, 255, 255}}, b{kMaxCoordinate + 1, 0, {255, 255, 255}}, c{0, 5, {255, 255, 255}};
   EXPECT_THROW(scan_convert_triangle(frame, a, b, c), Error);

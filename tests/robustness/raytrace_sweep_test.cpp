@@ -44,7 +44,7 @@ const std::string kHeader =
     "material mirror kd 0.1 0.1 0.1 ks 0.8 0.8 0.8 shininess 100 reflect 0.6\n"
     "material glass kd 0.05 0.05 0.05 transmit 0.8 1.5 reflect 0.1\n";
 
-TEST(robustness_raytrace, ZeroAndNegativeRadiusSpheresAreRefusedWithTheirLine) {
+TEST(RobustnessRaytrace, ZeroAndNegativeRadiusSpheresAreRefusedWithTheirLine) {
   for (const std::string radius : {"0", "-0", "0.0e10", "-1", "-1e-300"}) {
     try {
       parse("image 4 4\nfrustum -1 1 -1 1 1\nmaterial m\n\n# a comment line\nsphere 0 0 -3 " + radius + " m\n");
@@ -58,7 +58,7 @@ TEST(robustness_raytrace, ZeroAndNegativeRadiusSpheresAreRefusedWithTheirLine) {
   EXPECT_THROW(parse_nff(nff), InputError);
 }
 
-TEST(robustness_raytrace, DegenerateTrianglesAreWarnedAboutAndNeverHit) {
+TEST(RobustnessRaytrace, DegenerateTrianglesAreWarnedAboutAndNeverHit) {
   const Scene scene = parse(kHeader +
                             "background 0.2 0.3 0.4\n"
                             "triangle -1 -1 0  0 0 0  1 1 0 red\n"          // collinear
@@ -78,7 +78,7 @@ TEST(robustness_raytrace, DegenerateTrianglesAreWarnedAboutAndNeverHit) {
     }
 }
 
-TEST(robustness_raytrace, TinyAndHugeObjectsRenderWithoutNan) {
+TEST(RobustnessRaytrace, TinyAndHugeObjectsRenderWithoutNan) {
   for (const std::string objects : {
            "sphere 0 0 0 1e-300 red\nsphere 0 0 0 1e-150 mirror\n",
            "sphere 0 0 -1e150 1e150 red\n",
@@ -93,7 +93,7 @@ TEST(robustness_raytrace, TinyAndHugeObjectsRenderWithoutNan) {
   }
 }
 
-TEST(robustness_raytrace, CoincidentDuplicatesLeaveEveryPixelUnchanged) {
+TEST(RobustnessRaytrace, CoincidentDuplicatesLeaveEveryPixelUnchanged) {
   const std::string objects =
       "sphere 0 0 0 1 red\n"
       "sphere 1.5 0.2 -1 0.6 mirror\n"
@@ -117,7 +117,7 @@ TEST(robustness_raytrace, CoincidentDuplicatesLeaveEveryPixelUnchanged) {
   EXPECT_GT(hits, a.frame.width * a.frame.height / 4);  // the scene is really in view
 }
 
-TEST(robustness_raytrace, TriangleLyingInAPlaneShadesLikeThePlane) {
+TEST(RobustnessRaytrace, TriangleLyingInAPlaneShadesLikeThePlane) {
   const std::string plane = "plane 0 1 0 -1 red\n";
   const std::string in_plane = "triangle -50 -1 -50  50 -1 -50  0 -1 50 red\n";  // covers the visible floor
   const RenderResult a = render_scene(parse(kHeader + plane + "sphere 0 0 0 0.8 mirror\n"));

@@ -39,7 +39,7 @@ Json dump(const std::string& inputs, const std::string& extra = "--json") {
   return JsonParser::parse(result.out);
 }
 
-TEST(rotations_dump, FollowsTheContractForRandomInputs) {
+TEST(RotationsDump, FollowsTheContractForRandomInputs) {
   for (unsigned seed : {2u, 5u, 13u}) {
     const auto steps = ref::random_steps(seed, 12);
     const Json j = dump(ref::names(steps));
@@ -91,14 +91,14 @@ TEST(rotations_dump, FollowsTheContractForRandomInputs) {
   }
 }
 
-TEST(rotations_dump, NoInputsIsTheIdentityAndJsonIsTheDefault) {
+TEST(RotationsDump, NoInputsIsTheIdentityAndJsonIsTheDefault) {
   const Json j = dump("", "");
   EXPECT_EQ(j["inputs"].size(), 0u);
   EXPECT_EQ(j["helicopters"][3]["quaternion"][0].number, 1.0);
   EXPECT_EQ(matrix(j["helicopters"][1]["matrix"]), Eigen::Matrix4d::Identity());
 }
 
-TEST(rotations_dump, BadInputIsAOneLineError) {
+TEST(RotationsDump, BadInputIsAOneLineError) {
   for (const char* bad : {"rotations dump --input '+W'", "rotations dump --input '+X 15'", "rotations frobnicate",
                           "rotations dump --size 0x0"}) {
     const auto r = testing::run_cglab(bad, scratch());
@@ -110,7 +110,7 @@ TEST(rotations_dump, BadInputIsAOneLineError) {
   }
 }
 
-TEST(rotations_shot, TakesTheSameActionNamesAndShowsTheTurn) {
+TEST(RotationsShot, TakesTheSameActionNamesAndShowsTheTurn) {
   const std::string base = scratch();
   const auto actions = testing::run_cglab("shot rotations --list-actions", base);
   ASSERT_EQ(actions.status, 0) << actions.err;

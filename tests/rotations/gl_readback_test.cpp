@@ -28,10 +28,10 @@ constexpr int kWidth = 160, kHeight = 120;
 // GL keeps matrices in float; entries here reach ~30 (the view's translation).
 constexpr double kFloatTolerance = 2e-5;
 
-class rotations_gl : public ::testing::Test {
+class RotationsGl : public ::testing::Test {
  protected:
-  rotations_gl() : context_(kWidth, kHeight), lab_(test_lab_context()), view_(lab_) { view_.setup(); }
-  ~rotations_gl() override { view_.teardown(); }
+  RotationsGl() : context_(kWidth, kHeight), lab_(test_lab_context()), view_(lab_) { view_.setup(); }
+  ~RotationsGl() override { view_.teardown(); }
   void draw_after(const std::vector<ref::Step>& steps) {
     lab_.controls().invoke("reset");
     lab_.controls().invoke_all(ref::names(steps));
@@ -44,7 +44,7 @@ class rotations_gl : public ::testing::Test {
   RotationsView view_;
 };
 
-TEST_F(rotations_gl, ReadBackModelviewsEqualIndependentlyComposedRotations) {
+TEST_F(RotationsGl, ReadBackModelviewsEqualIndependentlyComposedRotations) {
   for (unsigned seed = 1; seed <= 25; ++seed) {
     const auto steps = ref::random_steps(seed, static_cast<int>(seed * 3 % 41));
     draw_after(steps);
@@ -61,7 +61,7 @@ TEST_F(rotations_gl, ReadBackModelviewsEqualIndependentlyComposedRotations) {
   }
 }
 
-TEST_F(rotations_gl, LocalMatrixAndQuaternionHelicoptersTurnAlikeInGl) {
+TEST_F(RotationsGl, LocalMatrixAndQuaternionHelicoptersTurnAlikeInGl) {
   for (unsigned seed = 50; seed < 60; ++seed) {
     draw_after(ref::random_steps(seed, 30));
     const auto& rb = view_.readback();
@@ -76,7 +76,7 @@ TEST_F(rotations_gl, LocalMatrixAndQuaternionHelicoptersTurnAlikeInGl) {
             0.05);
 }
 
-TEST_F(rotations_gl, ReadBackPositionsFormARectangle) {
+TEST_F(RotationsGl, ReadBackPositionsFormARectangle) {
   draw_after(ref::random_steps(9, 17));
   const auto& rb = view_.readback();
   const Eigen::Matrix4d view_inverse = to_eigen(rb.view).inverse();
@@ -90,7 +90,7 @@ TEST_F(rotations_gl, ReadBackPositionsFormARectangle) {
   EXPECT_LT((p[3] - (p[1] + p[2] - p[0])).norm(), 1e-4) << "helicopter 4 completes the rectangle";
 }
 
-TEST_F(rotations_gl, MatrixStackTraceAgreesWithGlAtEveryNode) {
+TEST_F(RotationsGl, MatrixStackTraceAgreesWithGlAtEveryNode) {
   const auto steps = ref::random_steps(7, 11);
   draw_after(steps);
   const MatrixStackTrace& trace = view_.trace();
@@ -128,7 +128,7 @@ TEST_F(rotations_gl, MatrixStackTraceAgreesWithGlAtEveryNode) {
   EXPECT_EQ(depth, 1);
 }
 
-TEST(matrix_stack_trace, ComposesLikeGlAndRecordsUnderflow) {
+TEST(MatrixStackTrace, ComposesLikeGlAndRecordsUnderflow) {
   MatrixStackTrace trace;
   const Mat4d a = translation(Vec3d{1, 2, 3}), b = rotation_y(0.3), c = rotation_x(-1.1);
   trace.load("load", a);
@@ -153,7 +153,7 @@ void GLAPIENTRY record_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length
   if (type == GL_DEBUG_TYPE_PUSH_GROUP) g_groups.emplace_back(message, length >= 0 ? static_cast<std::size_t>(length) : std::string(message).size());
 }
 
-TEST_F(rotations_gl, DebugGroupsNameEachHelicopterInOrder) {
+TEST_F(RotationsGl, DebugGroupsNameEachHelicopterInOrder) {
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
   glDebugMessageCallback(record_group, nullptr);

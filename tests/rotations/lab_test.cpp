@@ -9,7 +9,7 @@
 namespace cglab {
 namespace {
 
-TEST(rotations_lab, DraggingOrbitsTheCameraAndScrollingZooms) {
+TEST(RotationsLab, DraggingOrbitsTheCameraAndScrollingZooms) {
   const auto lab = make_rotations_lab(test_lab_context());
   ASSERT_NE(lab->model(), nullptr);
   const auto& model = dynamic_cast<const RotationsModel&>(*lab->model());

@@ -20,7 +20,7 @@ namespace ref = rotations::reference;
 using rotations::test_support::max_difference;
 using rotations::test_support::to_eigen;
 
-TEST(rotations_lab, DeclaresTheSixInputsWithKeys) {
+TEST(RotationsLab, DeclaresTheSixInputsWithKeys) {
   RotationsModel lab(test_lab_context());
   const std::pair<const char*, const char*> expected[] = {{"+X", "x"}, {"-X", "X"}, {"+Y", "y"}, {"-Y", "Y"}, {"+Z", "z"}, {"-Z", "Z"}};
   for (const auto& [name, key] : expected) {
@@ -32,7 +32,7 @@ TEST(rotations_lab, DeclaresTheSixInputsWithKeys) {
   EXPECT_THROW(lab.controls().invoke("+W"), Error);
 }
 
-TEST(rotations_lab, InputsTurnAllFourAndResetUndoesThem) {
+TEST(RotationsLab, InputsTurnAllFourAndResetUndoesThem) {
   RotationsModel lab(test_lab_context());
   lab.controls().invoke_all("+X -Y +Z +Z");
   EXPECT_EQ(lab.fleet().history().size(), 4u);
@@ -46,7 +46,7 @@ TEST(rotations_lab, InputsTurnAllFourAndResetUndoesThem) {
   EXPECT_EQ(lab.fleet().world_matrix().matrix(), Mat4d::identity());
 }
 
-TEST(rotations_lab, GimbalDemoPutsTheEulerYAngleAtNinetyDegrees) {
+TEST(RotationsLab, GimbalDemoPutsTheEulerYAngleAtNinetyDegrees) {
   RotationsModel lab(test_lab_context());
   lab.controls().invoke_all("+X +X gimbal");
   EXPECT_EQ(lab.fleet().euler().angles_degrees(), (Vec3d{0, 90, 0})) << "the demo starts from a reset";
@@ -54,7 +54,7 @@ TEST(rotations_lab, GimbalDemoPutsTheEulerYAngleAtNinetyDegrees) {
   EXPECT_NE(lab.status().find("gimbal lock"), std::string::npos);
 }
 
-TEST(rotations_lab, ReorthonormalizingKeepsDriftAtRoundOff) {
+TEST(RotationsLab, ReorthonormalizingKeepsDriftAtRoundOff) {
   RotationsModel drifting(test_lab_context()), repaired(test_lab_context());
   repaired.controls().set("reorthonormalize=true");
   drifting.controls().invoke("random1000");
@@ -71,7 +71,7 @@ TEST(rotations_lab, ReorthonormalizingKeepsDriftAtRoundOff) {
     EXPECT_NEAR(drifting.fleet().local_matrix().matrix().c[i], repaired.fleet().local_matrix().matrix().c[i], 1e-11);
 }
 
-TEST(rotations_lab, OrbitingKeepsLookingAtTheCentreAndZoomingMovesCloser) {
+TEST(RotationsLab, OrbitingKeepsLookingAtTheCentreAndZoomingMovesCloser) {
   RotationsModel lab(test_lab_context());
   const Mat4d before = lab.view_matrix();
   const Vec3d centre = (lab.fleet().position(0) + lab.fleet().position(3)) * 0.5;
@@ -87,7 +87,7 @@ TEST(rotations_lab, OrbitingKeepsLookingAtTheCentreAndZoomingMovesCloser) {
   EXPECT_NEAR(length(transform_point(lab.view_matrix(), centre)), distance_before * 0.81, 1e-9);
 }
 
-TEST(rotations_lab, InspectWritesTheInputsInOrder) {
+TEST(RotationsLab, InspectWritesTheInputsInOrder) {
   RotationsModel lab(test_lab_context());
   lab.controls().invoke_all("+X -Y +Z");
   JsonWriter json;
@@ -102,7 +102,7 @@ Eigen::Matrix3d displayed(const RotationsModel& lab, std::size_t i) {
   return to_eigen(rotations::compose(lab.display_calls(i))).topLeftCorner<3, 3>();
 }
 
-TEST(rotations_lab, AnimatedTurnShowsEachSchemesHalfStepHalfWay) {
+TEST(RotationsLab, AnimatedTurnShowsEachSchemesHalfStepHalfWay) {
   RotationsModel lab(test_lab_context());
   lab.controls().invoke_all("+Y +Z");
   lab.controls().set("animate=true");
@@ -132,7 +132,7 @@ TEST(rotations_lab, AnimatedTurnShowsEachSchemesHalfStepHalfWay) {
   for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(rotations::compose(lab.display_calls(i)), rotations::compose(lab.fleet().modeling_calls(i)));
 }
 
-TEST(rotations_lab, HeadlessPicturesAndUnanimatedTurnsShowTheStoredState) {
+TEST(RotationsLab, HeadlessPicturesAndUnanimatedTurnsShowTheStoredState) {
   RotationsModel lab(test_lab_context());
   lab.controls().invoke("+X");
   EXPECT_FALSE(lab.animating()) << "the animation is off by default";

@@ -25,7 +25,7 @@ void apply_all(HelicopterFleet& fleet, const std::vector<ref::Step>& steps) {
   }
 }
 
-TEST(rotations_input, NamesParseAndRoundTrip) {
+TEST(RotationsInput, NamesParseAndRoundTrip) {
   for (const auto& input : all_inputs()) {
     const auto parsed = parse_input(input.name());
     ASSERT_TRUE(parsed.has_value()) << input.name();
@@ -35,7 +35,7 @@ TEST(rotations_input, NamesParseAndRoundTrip) {
   for (const char* bad : {"", "X", "+W", "*X", "+XX", "++"}) EXPECT_FALSE(parse_input(bad).has_value()) << bad;
 }
 
-TEST(rotations_input, PlusIsCounterClockwiseLookingDownTheAxis) {
+TEST(RotationsInput, PlusIsCounterClockwiseLookingDownTheAxis) {
   // Looking down +Z toward the origin, counter-clockwise carries +X toward +Y; likewise Y→Z about X
   // and Z→X about Y.
   const Vec3d moved_x = transform_direction(input_matrix(*parse_input("+Z")), Vec3d{1, 0, 0});
@@ -47,7 +47,7 @@ TEST(rotations_input, PlusIsCounterClockwiseLookingDownTheAxis) {
   EXPECT_NEAR(std::acos(moved_x.x) * 180 / M_PI, 15.0, 1e-12);
 }
 
-TEST(rotations_schemes, CallListsBuildTheIndependentlyComposedModelingMatrices) {
+TEST(RotationsSchemes, CallListsBuildTheIndependentlyComposedModelingMatrices) {
   for (unsigned seed = 1; seed <= 40; ++seed) {
     const auto steps = ref::random_steps(seed, 1 + static_cast<int>(seed % 23));
     HelicopterFleet fleet;
@@ -63,7 +63,7 @@ TEST(rotations_schemes, CallListsBuildTheIndependentlyComposedModelingMatrices) 
   }
 }
 
-TEST(rotations_schemes, LocalMatrixAndQuaternionAlwaysAgree) {
+TEST(RotationsSchemes, LocalMatrixAndQuaternionAlwaysAgree) {
   for (unsigned seed = 100; seed < 140; ++seed) {
     HelicopterFleet fleet;
     const auto steps = ref::random_steps(seed, 60);
@@ -76,7 +76,7 @@ TEST(rotations_schemes, LocalMatrixAndQuaternionAlwaysAgree) {
   }
 }
 
-TEST(rotations_schemes, EulerDiffersFromLocalAfterNonCommutingInputs) {
+TEST(RotationsSchemes, EulerDiffersFromLocalAfterNonCommutingInputs) {
   HelicopterFleet fleet;
   apply_all(fleet, {{1, 1}, {0, 1}});  // +Y then +X: Euler builds Rx·Ry, the local matrix Ry·Rx
   EXPECT_GT((to_eigen(fleet.euler().rotation()) - to_eigen(fleet.local_matrix().rotation())).cwiseAbs().maxCoeff(), 0.01);
@@ -90,7 +90,7 @@ TEST(rotations_schemes, EulerDiffersFromLocalAfterNonCommutingInputs) {
   EXPECT_LT((to_eigen(ordered.euler().rotation()) - to_eigen(ordered.local_matrix().rotation())).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-TEST(rotations_schemes, EulerAnglesAreTheRunningSumsOfTheInputs) {
+TEST(RotationsSchemes, EulerAnglesAreTheRunningSumsOfTheInputs) {
   HelicopterFleet fleet;
   const auto steps = ref::random_steps(7, 50);
   apply_all(fleet, steps);
@@ -102,7 +102,7 @@ TEST(rotations_schemes, EulerAnglesAreTheRunningSumsOfTheInputs) {
   EXPECT_EQ(a.z, sums[2]);
 }
 
-TEST(rotations_schemes, PositionsFormARectangleStartingAtTheOriginAndTheXAxis) {
+TEST(RotationsSchemes, PositionsFormARectangleStartingAtTheOriginAndTheXAxis) {
   HelicopterFleet fleet({7, 5});
   const Eigen::Vector3d p1 = to_eigen(fleet.position(0)), p2 = to_eigen(fleet.position(1)),
                         p3 = to_eigen(fleet.position(2)), p4 = to_eigen(fleet.position(3));
@@ -118,7 +118,7 @@ TEST(rotations_schemes, PositionsFormARectangleStartingAtTheOriginAndTheXAxis) {
   EXPECT_THROW(HelicopterFleet(Vec2d{0, 5}), Error);
 }
 
-TEST(rotations_schemes, EachSchemeUsesOnlyTheGlCallsTheAssignmentAllows) {
+TEST(RotationsSchemes, EachSchemeUsesOnlyTheGlCallsTheAssignmentAllows) {
   HelicopterFleet fleet;
   apply_all(fleet, ref::random_steps(3, 9));
   using Op = GlCall::Op;
@@ -152,7 +152,7 @@ TEST(rotations_schemes, EachSchemeUsesOnlyTheGlCallsTheAssignmentAllows) {
   EXPECT_EQ(quat[1].text().rfind("glRotatef(", 0), 0u);
 }
 
-TEST(rotations_schemes, QuaternionStartsAtOneAndUsesTheLectureUpdates) {
+TEST(RotationsSchemes, QuaternionStartsAtOneAndUsesTheLectureUpdates) {
   QuaternionOrientation q;
   EXPECT_EQ(q.quaternion(), (Quatd{1, 0, 0, 0}));
   const double c = std::cos(7.5 * M_PI / 180), s = std::sin(7.5 * M_PI / 180);
@@ -172,7 +172,7 @@ TEST(rotations_schemes, QuaternionStartsAtOneAndUsesTheLectureUpdates) {
   EXPECT_EQ(length(q.axis_angle_degrees().axis), 1);
 }
 
-TEST(rotations_schemes, GimbalLockMakesXAndZTheSameTurnForTheEulerHelicopter) {
+TEST(RotationsSchemes, GimbalLockMakesXAndZTheSameTurnForTheEulerHelicopter) {
   HelicopterFleet locked_x, locked_z;
   for (int i = 0; i < 6; ++i) {
     locked_x.apply(*parse_input("+Y"));
@@ -192,7 +192,7 @@ TEST(rotations_schemes, GimbalLockMakesXAndZTheSameTurnForTheEulerHelicopter) {
   EXPECT_FALSE(free.euler().gimbal_locked());
 }
 
-TEST(rotations_drift, MeasuresAndRepairsNonOrthonormalMatrices) {
+TEST(RotationsDrift, MeasuresAndRepairsNonOrthonormalMatrices) {
   LocalMatrixOrientation m;
   Mat4d skewed = Mat4d::identity();
   skewed(0, 1) = 1e-3;  // column y leans toward x
@@ -212,7 +212,7 @@ TEST(rotations_drift, MeasuresAndRepairsNonOrthonormalMatrices) {
   EXPECT_LT((to_eigen(q.rotation()) - before).cwiseAbs().maxCoeff(), 1e-15) << "renormalising keeps the orientation";
 }
 
-TEST(rotations_drift, StaysSmallOverManyInputsAndRepairKeepsOrientation) {
+TEST(RotationsDrift, StaysSmallOverManyInputsAndRepairKeepsOrientation) {
   HelicopterFleet fleet;
   const auto steps = ref::random_steps(11, 5000);
   apply_all(fleet, steps);

@@ -27,7 +27,7 @@ std::string scratch(const std::string& name) {
 
 }  // namespace
 
-TEST(spd_cli, WritesTheSceneToStdoutAndToAFile) {
+TEST(SpdCli, WritesTheSceneToStdoutAndToAFile) {
   const auto r = run_cglab("spd balls --size 2", scratch("stdout"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, generate_spd("balls", 2));
@@ -40,7 +40,7 @@ TEST(spd_cli, WritesTheSceneToStdoutAndToAFile) {
   EXPECT_EQ(read_whole_file(file), generate_spd("tree", 11));  // the default size is SPD's
 }
 
-TEST(spd_cli, WithoutNameListsTheSevenAndTheirSizes) {
+TEST(SpdCli, WithoutNameListsTheSevenAndTheirSizes) {
   const auto r = run_cglab("spd", scratch("list"));
   ASSERT_EQ(r.status, 0) << r.err;
   for (const auto& g : cglab::spd::generators()) {
@@ -53,7 +53,7 @@ TEST(spd_cli, WithoutNameListsTheSevenAndTheirSizes) {
   EXPECT_NE(help.out.find("balls 4 (1..6)"), std::string::npos) << help.out;
 }
 
-TEST(spd_cli, BadInputIsReportedNotCrashed) {
+TEST(SpdCli, BadInputIsReportedNotCrashed) {
   const auto unknown = run_cglab("spd sphereflake", scratch("unknown"));
   EXPECT_EQ(unknown.status, 2);
   for (const auto& g : cglab::spd::generators()) EXPECT_NE(unknown.err.find(std::string(g.name)), std::string::npos) << g.name;

@@ -58,7 +58,7 @@ constexpr int teeth = 36;
 // spaced 1.9 R apart, fill [-1, 1]: R = 1 / (n − (n − 1) · 0.05).
 double gear_radius(int n) { return 1.0 / (n - (n - 1) * 0.05); }
 
-TEST(spd_gears, StatementCountsFollowFromToothCount) {
+TEST(SpdGears, StatementCountsFollowFromToothCount) {
   for (int n = 1; n <= 4; ++n) {
     const Statements s = read_statements(generate_spd("gears", n));
     const int gears = n * n * n;
@@ -74,7 +74,7 @@ TEST(spd_gears, StatementCountsFollowFromToothCount) {
   EXPECT_EQ(read_statements(generate_spd("gears", 4)).count("p"), 9345);
 }
 
-TEST(spd_gears, GearsAreToothedOutlinesOnTheDescribedGrid) {
+TEST(SpdGears, GearsAreToothedOutlinesOnTheDescribedGrid) {
   for (const int n : {2, 4}) {
     const Statements s = read_statements(generate_spd("gears", n));
     const double radius = gear_radius(n);
@@ -136,7 +136,7 @@ TEST(spd_gears, GearsAreToothedOutlinesOnTheDescribedGrid) {
 // first-half triangles of that row (two corners on the point) are dropped: 64 s² − 8 s.
 int teapot_triangles(int s) { return 32 * 2 * s * s - 8 * s; }
 
-TEST(spd_teapot, StatementCountsFollowFromPatchGrid) {
+TEST(SpdTeapot, StatementCountsFollowFromPatchGrid) {
   for (const int s : {1, 2, 3, 5, 12}) {
     const Statements st = read_statements(generate_spd("teapot", s));
     EXPECT_EQ(st.count("pp"), teapot_triangles(s)) << "size " << s;
@@ -182,7 +182,7 @@ BernsteinPoint bernstein(int patch, double s, double t) {
 
 bool at_cusp(const Vec3d& p) { return std::fabs(p.x) <= 1e-4 && std::fabs(p.y) <= 1e-4; }
 
-TEST(spd_teapot, VerticesAndNormalsMatchDirectBernsteinEvaluation) {
+TEST(SpdTeapot, VerticesAndNormalsMatchDirectBernsteinEvaluation) {
   for (const int size : {3, 12}) {
     const Statements st = read_statements(generate_spd("teapot", size));
     std::size_t emitted = 0;
@@ -221,7 +221,7 @@ TEST(spd_teapot, VerticesAndNormalsMatchDirectBernsteinEvaluation) {
   }
 }
 
-TEST(spd_teapot, NormalsAreUnitAndFaceTheWayTheTrianglesWind) {
+TEST(SpdTeapot, NormalsAreUnitAndFaceTheWayTheTrianglesWind) {
   const Statements st = read_statements(generate_spd("teapot", 12));
   ASSERT_EQ(st.patches.size(), 9120u);
   int against_winding = 0;
@@ -235,7 +235,7 @@ TEST(spd_teapot, NormalsAreUnitAndFaceTheWayTheTrianglesWind) {
   EXPECT_EQ(against_winding, 0) << "vertex normals on the other side of their triangle";
 }
 
-TEST(spd_teapot, CheckerboardAlternatesOverTheSquare) {
+TEST(SpdTeapot, CheckerboardAlternatesOverTheSquare) {
   const int size = 4;
   const Statements st = read_statements(generate_spd("teapot", size));
   ASSERT_EQ(st.polygons.size(), std::size_t(size * size));
@@ -252,14 +252,14 @@ TEST(spd_teapot, CheckerboardAlternatesOverTheSquare) {
   EXPECT_NEAR(area, 64.0, 1e-3);
 }
 
-TEST(spd_generators, RefuseSizesBelowOne) {
+TEST(SpdGenerators, RefuseSizesBelowOne) {
   EXPECT_THROW(generate_spd("gears", 0), Error);
   EXPECT_THROW(generate_spd("teapot", -3), Error);
 }
 
 // ---------------------------------------------------------------- loading and SPD's own files
 
-TEST(spd_generators, GearsAndTeapotLoadInTheNffParser) {
+TEST(SpdGenerators, GearsAndTeapotLoadInTheNffParser) {
   auto gears_input = TextInput::from_string("gears.nff", generate_spd("gears", 4));
   const raytrace::Scene gears = raytrace::parse_nff(gears_input);
   EXPECT_EQ(gears.lights.size(), 5u);

@@ -57,7 +57,7 @@ double triangle_area(const std::vector<Vec3d>& t) { return 0.5 * length(cross(t[
 
 }  // namespace
 
-TEST(spd_generators, ListHasTheSevenWithSpdDefaultSizes) {
+TEST(SpdGenerators, ListHasTheSevenWithSpdDefaultSizes) {
   // SPD's defaults (the sizes of its distributed files and of SPD-Readme.txt's table).
   const std::map<std::string, int> defaults = {{"balls", 4}, {"gears", 4}, {"mount", 6}, {"rings", 7}, {"teapot", 12}, {"tetra", 6}, {"tree", 11}};
   ASSERT_EQ(spd::generators().size(), defaults.size());
@@ -72,7 +72,7 @@ TEST(spd_generators, ListHasTheSevenWithSpdDefaultSizes) {
   EXPECT_EQ(spd::find_generator("sphereflake"), nullptr);
 }
 
-TEST(spd_generators, BallsCountsFollowTheGeometricSeries) {
+TEST(SpdGenerators, BallsCountsFollowTheGeometricSeries) {
   for (int n = 1; n <= 4; ++n) {
     const NffStatements st = read_statements(generate_spd("balls", n));
     expect_counts(st, {3, 2, (power(9, n + 1) - 1) / 8, 1, 0, 0}, "balls size " + std::to_string(n));
@@ -80,7 +80,7 @@ TEST(spd_generators, BallsCountsFollowTheGeometricSeries) {
   EXPECT_EQ(read_statements(generate_spd("balls", 4)).view, view_block("2.1 1.3 1.7", "0 0 0", "0 0 1", "0.01"));
 }
 
-TEST(spd_generators, BallsChildrenTouchAParentThreeTimesTheirSize) {
+TEST(SpdGenerators, BallsChildrenTouchAParentThreeTimesTheirSize) {
   const NffStatements st = read_statements(generate_spd("balls", 2));
   // Level k has 9^k spheres of radius 0.5 / 3^k, each touching (center distance r + 3r) one of
   // level k − 1; %g keeps six digits, hence the tolerance.
@@ -101,7 +101,7 @@ TEST(spd_generators, BallsChildrenTouchAParentThreeTimesTheirSize) {
   EXPECT_EQ(per_level, (std::map<int, int>{{0, 1}, {1, 9}, {2, 81}}));
 }
 
-TEST(spd_generators, TetraKeepsTheSurfaceAreaAndWindsOutward) {
+TEST(SpdGenerators, TetraKeepsTheSurfaceAreaAndWindsOutward) {
   for (int n = 1; n <= 5; ++n) {
     const NffStatements st = read_statements(generate_spd("tetra", n));
     expect_counts(st, {1, 1, 0, power(4, n), 0, 0}, "tetra size " + std::to_string(n));
@@ -129,7 +129,7 @@ TEST(spd_generators, TetraKeepsTheSurfaceAreaAndWindsOutward) {
             view_block("1.02285 -3.17715 -2.17451", "-0.004103 -0.004103 0.216539", "-0.816497 -0.816497 0.816497", "1"));
 }
 
-TEST(spd_generators, RingsCountsAndRingsOfEqualSegments) {
+TEST(SpdGenerators, RingsCountsAndRingsOfEqualSegments) {
   for (int n = 1; n <= 7; n += 2) {
     const NffStatements st = read_statements(generate_spd("rings", n));
     const long long objects = static_cast<long long>(n) * (n + 1) * (2 * n + 1) / 6;  // Σ d², d = 1 … n
@@ -151,7 +151,7 @@ TEST(spd_generators, RingsCountsAndRingsOfEqualSegments) {
             view_block(("-1 " + y + " 0.5").c_str(), ("-1 " + g(-spread + 1) + " 0.5").c_str(), "0 0 1", "1"));
 }
 
-TEST(spd_generators, TreeBranchesShrinkByTheDiameterRatio) {
+TEST(SpdGenerators, TreeBranchesShrinkByTheDiameterRatio) {
   for (int n = 1; n <= 8; ++n) {
     const NffStatements st = read_statements(generate_spd("tree", n));
     expect_counts(st, {7, 2, power(2, n + 1) - 1, 1, 0, power(2, n + 1) - 1}, "tree size " + std::to_string(n));
@@ -186,7 +186,7 @@ TEST(spd_generators, TreeBranchesShrinkByTheDiameterRatio) {
   EXPECT_EQ(st.view, view_block("4.5 0.4 2", "0 0 1.5", "0 0 1", "1"));
 }
 
-TEST(spd_generators, MountCoversTheSquareAndItsGlassSpheresTouch) {
+TEST(SpdGenerators, MountCoversTheSquareAndItsGlassSpheresTouch) {
   for (int n = 1; n <= 6; ++n) {
     const NffStatements st = read_statements(generate_spd("mount", n));
     expect_counts(st, {1, 2, 4, power(2, 2 * n + 1), 0, 0}, "mount size " + std::to_string(n));
@@ -217,7 +217,7 @@ TEST(spd_generators, MountCoversTheSquareAndItsGlassSpheresTouch) {
   EXPECT_EQ(st.view, view_block("-1.6 1.6 1.7", "0 0 0", "0 0 1", "0.01"));
 }
 
-TEST(spd_generators, SizesOutsideMountsHashAreRefused) {
+TEST(SpdGenerators, SizesOutsideMountsHashAreRefused) {
   std::ostringstream sink;
   spd::NffWriter writer(sink);
   EXPECT_THROW(spd::write_mount(writer, 8), Error);
@@ -225,7 +225,7 @@ TEST(spd_generators, SizesOutsideMountsHashAreRefused) {
 }
 
 // The project's NFF reader loads every generated scene with the primitives the counts promise.
-TEST(spd_generators, EverySceneLoadsInTheNffParser) {
+TEST(SpdGenerators, EverySceneLoadsInTheNffParser) {
   struct Expect {
     const char* name;
     std::size_t spheres, cones, polygons;

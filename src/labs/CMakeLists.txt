@@ -7,7 +7,7 @@
 #   target_link_libraries(cglab_labs PUBLIC cglab::mylab_model)
 # scripts/check-layers.sh keeps lab_context.*, lab_model.* and every LAB/model/ folder GL-free.
 cglab_library(lab_model SOURCES lab_context.cpp DEPS cglab::core HEADERS lab_context.h lab_model.h)
-cglab_library(labs SOURCES matrix_stack_panel.cpp matrix_stack_trace.cpp model_drawing.cpp panel.cpp DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI)
+cglab_library(labs SOURCES file_chooser.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp model_drawing.cpp panel.cpp DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI)
 target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)
 # Every folder here with a CMakeLists.txt is a lab (its registration line is in app/lab_registry.cpp).
 file(GLOB CGLAB_LAB_FOLDERS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -45,6 +45,10 @@ void set_panel_item_log(std::vector<PanelItem>* items);
 // (folders, then the files with the action's extensions), a path field that completes with Tab,
 // and Open/Save. Saving starts in the user's folder (core/user_folders.h); the chosen path is
 // given to controls.invoke("NAME:PATH"), so a shipped file is refused as everywhere else.
-void file_chooser_button(Controls& controls, const Action& action);
+void file_chooser_button(Controls& controls, const Action& action);  // labs/file_chooser.cpp
+// Records where the widget just drawn lies, for the replayable click log (set_panel_item_log).
+void log_panel_item(const std::string& id);
+// "key X", or "no key" for an action without one (tooltips).
+std::string key_text(const Action& action);
 
 }  // namespace cglab

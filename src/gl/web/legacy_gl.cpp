@@ -341,6 +341,17 @@ void cglab_web_glDeleteLists(GLuint list, GLsizei range) {
 
 // --- pixels ---------------------------------------------------------------------------------------
 void cglab_web_glWindowPos2i(GLint x, GLint y) { context().state.raster_x = x, context().state.raster_y = y; }
+// An object-space point's raster position: through the modelview and the projection, then the
+// viewport (the flight lab's stencil view sets it under glOrtho).
+void cglab_web_glRasterPos2i(GLint x, GLint y) {
+  Context& c = context();
+  const Vec4d clip = c.projection.back() * (c.modelview.back() * Vec4d{static_cast<double>(x), static_cast<double>(y), 0, 1});
+  if (!(clip.w != 0)) return;
+  GLint viewport[4] = {0, 0, 1, 1};
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  c.state.raster_x = static_cast<int>(std::lround(viewport[0] + (clip.x / clip.w + 1) * 0.5 * viewport[2]));
+  c.state.raster_y = static_cast<int>(std::lround(viewport[1] + (clip.y / clip.w + 1) * 0.5 * viewport[3]));
+}
 void cglab_web_glPixelZoom(GLfloat x, GLfloat y) { context().state.zoom_x = x, context().state.zoom_y = y; }
 
 // A textured quad covering exactly the pixels glDrawPixels would write: nearest texels at the

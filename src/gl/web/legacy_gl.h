@@ -88,6 +88,7 @@
   X(void, glCallList, (GLuint list), (list)) \
   X(void, glDeleteLists, (GLuint list, GLsizei range), (list, range)) \
   X(void, glWindowPos2i, (GLint x, GLint y), (x, y)) \
+  X(void, glRasterPos2i, (GLint x, GLint y), (x, y)) \
   X(void, glPixelZoom, (GLfloat x, GLfloat y), (x, y)) \
   X(void, glDrawPixels, (GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels), (width, height, format, type, pixels)) \
   X(void, glReadPixels, (GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, void* pixels), (x, y, width, height, format, type, pixels)) \
@@ -178,6 +179,7 @@ CGLAB_WEB_GL_SHIMS(CGLAB_WEB_GL_DECLARE)
 #define glCallList cglab_web_glCallList
 #define glDeleteLists cglab_web_glDeleteLists
 #define glWindowPos2i cglab_web_glWindowPos2i
+#define glRasterPos2i cglab_web_glRasterPos2i
 #define glPixelZoom cglab_web_glPixelZoom
 #define glDrawPixels cglab_web_glDrawPixels
 #define glReadPixels cglab_web_glReadPixels

@@ -6,6 +6,8 @@
 #include <optional>
 #include <utility>
 
+#include "core/json.h"
+#include "core/standard_output.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 
@@ -91,6 +93,28 @@ void render_single_frame(const ArgParser& parser, Lab& lab, int width, int heigh
   run_headless_frames(run, frames);
   inspect();
   lab.teardown();
+}
+
+int run_lab_dump(ArgParser& parser, std::span<const std::string> args, const std::string& lab_name) {
+  parser.positional("SUBCOMMAND", "dump")
+      .flag("--json", "print JSON (the only format; accepted for the contract's spelling)")
+      .option("--size", "WxH", "offscreen framebuffer size (default 640x480)");
+  add_lab_options(parser);
+  if (!parser.parse(args)) return 0;
+  if (*parser.positional_value("SUBCOMMAND") != "dump")
+    parser.fail("unknown " + lab_name + " subcommand '" + *parser.positional_value("SUBCOMMAND") + "' (expected dump)");
+  const auto [width, height] = parser.get_size("--size", {640, 480}, 2, 8192);
+  const auto lab = create_lab(lab_name);
+  if (print_lab_lists(parser, *lab)) return 0;
+  JsonWriter json;
+  // The lab writes its state: its model's part, then what its view read back from GL.
+  render_single_frame(parser, *lab, width, height, [&] {
+    json.begin_object();
+    lab->inspect(json);
+    json.end_object();
+  });
+  write_standard_output(json.str() + "\n");
+  return 0;
 }
 
 }  // namespace cglab

@@ -62,4 +62,9 @@ void run_headless_frames(const HeadlessRun& run, LabFrames& frames);
 // calls `inspect` while the context is still current, before teardown.
 void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect);
 
+// `cglab LAB dump [--json] [--size WxH]` with the lab options (CONTRACTS.md, "Rotations" and
+// "Flight"): parses `args` with `parser`, renders one frame of the lab as render_single_frame does
+// and prints the lab's Lab::inspect as one JSON object on stdout (a failed write is an error).
+int run_lab_dump(ArgParser& parser, std::span<const std::string> args, const std::string& lab_name);
+
 }  // namespace cglab

@@ -138,7 +138,7 @@ template <typename Index> std::vector<Vertex> gather_indexed(GLsizei count, cons
 bool is_real_cap(GLenum cap);
 void set_cap(GLenum cap, bool on);
 RealState read_real_state();
-void enable_real(GLenum cap, bool on) { on ? glEnable(cap) : glDisable(cap); }
+inline void enable_real(GLenum cap, bool on) { on ? glEnable(cap) : glDisable(cap); }
 
 constexpr GLenum kPixelStore[8] = {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS,
                                    GL_PACK_ALIGNMENT,   GL_PACK_ROW_LENGTH,   GL_PACK_SKIP_PIXELS,   GL_PACK_SKIP_ROWS};

@@ -196,12 +196,13 @@ async function main() {
         report(`keys ${lab} (${chosen.map((a) => a.key + ' → ' + a.name).join(', ')})`, chosen.length > 0, chosen.length ? '' : 'no keyed action');
         // A click in the docked panel (right 360 px) changes a parameter or runs an action.
         const parameters = listOf(lab, '--list-parameters'), actions = listOf(lab, '--list-actions');
-        // Below the panel's title bar and its "Parameters" header (which a click would fold): the
-        // first widgets, whose left part a click changes (a slider jumps, a box toggles).
+        // Below the panel's title bar, its menu bar and its "Parameters" header (which a click would
+        // fold, at y ≈ 55): the first widgets, whose left part a click changes (a slider jumps, a box
+        // toggles).
         const canvas = await page.evaluate(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return { x: r.x, y: r.y }; });
         const before = (await events(page)).length;
         let got = [];
-        for (let y = 52; y < 400 && got.length === 0; y += 6) {
+        for (let y = 72; y < 400 && got.length === 0; y += 6) {
           await page.mouse.click(canvas.x + 1280 - 360 + 30, canvas.y + y, { delay: 120 });
           await frames(page, 3);
           got = (await events(page)).slice(before);

@@ -27,7 +27,9 @@ void quantise_axis(const BvhNode* const* lanes, int used, int axis, WideNode& no
   for (int k = 0; k < used; ++k) lo = std::min(lo, lanes[k]->lo[axis]), hi = std::max(hi, lanes[k]->hi[axis]);
   const double extent = static_cast<double>(hi) - lo;
   int exponent = -120;
-  if (extent > 0) exponent = std::max(exponent, static_cast<int>(std::ceil(std::log2(extent / 255))));
+  // An infinite extent (a box reaching infinity) is left to the loop, which stops where 255 steps
+  // overflow to infinity too: no out-of-range float-to-int conversion.
+  if (extent > 0 && std::isfinite(extent)) exponent = std::max(exponent, static_cast<int>(std::ceil(std::log2(extent / 255))));
   while (std::ldexp(255.0, exponent) < extent) ++exponent;  // log2's rounding
   const double step = std::ldexp(1.0, exponent);
   node.origin[axis] = lo;
@@ -35,8 +37,10 @@ void quantise_axis(const BvhNode* const* lanes, int used, int axis, WideNode& no
   for (int k = 0; k < used; ++k) {
     const double q_lo = std::floor((static_cast<double>(lanes[k]->lo[axis]) - lo) / step);
     const double q_hi = std::ceil((static_cast<double>(lanes[k]->hi[axis]) - lo) / step);
-    node.lo[axis][k] = static_cast<std::uint8_t>(std::clamp(q_lo, 0.0, 255.0));
-    node.hi[axis][k] = static_cast<std::uint8_t>(std::clamp(q_hi, 0.0, 255.0));
+    // A plane at infinity on an infinite grid gives NaN: the lane then spans the whole node, which
+    // can only cost box tests, never a hit.
+    node.lo[axis][k] = static_cast<std::uint8_t>(std::isnan(q_lo) ? 0.0 : std::clamp(q_lo, 0.0, 255.0));
+    node.hi[axis][k] = static_cast<std::uint8_t>(std::isnan(q_hi) ? 255.0 : std::clamp(q_hi, 0.0, 255.0));
   }
 }
 

@@ -41,8 +41,9 @@ TEST(Orbit, EyeKeepsDistanceAddsElevationAndTurnsAboutUp) {
 TEST(Orbit, DragTurnsAtTheOneRateAndStopsShortOfThePoles) {
   double a = 10, e = 0;
   orbit_by_drag(a, e, 25, -50);
-  EXPECT_DOUBLE_EQ(a, 10 - 25 * kOrbitDegreesPerPixel);
-  EXPECT_DOUBLE_EQ(e, 50 * kOrbitDegreesPerPixel);
+  // Within rounding: 0.4 is not exact, and a compiler may fuse the multiply and subtract.
+  EXPECT_NEAR(a, 10 - 25 * kOrbitDegreesPerPixel, 1e-12);
+  EXPECT_NEAR(e, 50 * kOrbitDegreesPerPixel, 1e-12);
   orbit_by_drag(a, e, 0, -1000);
   EXPECT_DOUBLE_EQ(e, 89.0);
   EXPECT_DOUBLE_EQ(zoom_by_scroll(10, 2, 1, 100), 8.1);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "gl/draw.h"
 #include "gl/gl.h"
 #include "labs/flight/flight_view.h"
 
@@ -42,21 +43,13 @@ void FlightView::draw_stencil_view(int width, int height) {
   glDisable(GL_TEXTURE_2D);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_BLEND);
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  glLoadIdentity();
-  glOrtho(0, width, 0, height, -1, 1);
-  glMatrixMode(GL_MODELVIEW);
-  glPushMatrix();
-  glLoadIdentity();
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelZoom(1, 1);
-  glRasterPos2i(0, 0);
-  glDrawPixels(w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
-  glPopMatrix();
-  glMatrixMode(GL_PROJECTION);
-  glPopMatrix();
-  glMatrixMode(GL_MODELVIEW);
+  {
+    const gl::PixelProjection pixels(width, height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelZoom(1, 1);
+    glRasterPos2i(0, 0);
+    glDrawPixels(w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  }
   glPopAttrib();
   glPopClientAttrib();
 }

@@ -12,7 +12,8 @@ namespace cglab {
 namespace {
 
 template <typename T> Mat4<T> sample_matrix(T seed) {
-  return (translation(Vec3<T>(seed, 2, 3)) * rotation_axis_angle(Vec3<T>(1, seed, 3), T(0.7)) * scale(Vec3<T>(1, 2, seed)));
+  return (translation(Vec3<T>(seed, 2, 3)) * rotation_axis_angle(Vec3<T>(1, seed, 3), T(0.7)) *
+          scale(Vec3<T>(1, 2, seed)));
 }
 
 template <typename T> void mat4_times_mat4(benchmark::State& state) {
@@ -37,7 +38,8 @@ template <typename T> void mat4_times_vec4(benchmark::State& state) {
 }
 
 template <typename T> void quat_times_quat(benchmark::State& state) {
-  Quaternion<T> a = Quaternion<T>::from_axis_angle({1, 2, 3}, T(0.3)), b = Quaternion<T>::from_axis_angle({-1, 0, 2}, T(1.1));
+  Quaternion<T> a = Quaternion<T>::from_axis_angle({1, 2, 3}, T(0.3)),
+                b = Quaternion<T>::from_axis_angle({-1, 0, 2}, T(1.1));
   for (auto _ : state) {
     benchmark::DoNotOptimize(a);
     benchmark::DoNotOptimize(b);

@@ -35,18 +35,25 @@ double read_double(const std::uint8_t* data) {
 void check_ranges(const Controls& controls) {
   for (const Parameter& p : controls.parameters()) {
     switch (p.kind) {
-      case ParameterKind::Number: fuzz::require(*p.number >= p.min && *p.number <= p.max, p.key + " out of range"); break;
-      case ParameterKind::Integer: fuzz::require(*p.integer >= p.min && *p.integer <= p.max, p.key + " out of range"); break;
+      case ParameterKind::Number:
+        fuzz::require(*p.number >= p.min && *p.number <= p.max, p.key + " out of range");
+        break;
+      case ParameterKind::Integer:
+        fuzz::require(*p.integer >= p.min && *p.integer <= p.max, p.key + " out of range");
+        break;
       case ParameterKind::Vector3:
-        for (double c : {p.vector->x, p.vector->y, p.vector->z}) fuzz::require(c >= p.min && c <= p.max, p.key + " out of range");
+        for (double c : {p.vector->x, p.vector->y, p.vector->z})
+          fuzz::require(c >= p.min && c <= p.max, p.key + " out of range");
         break;
       case ParameterKind::Color:
         for (float c : {p.color->x, p.color->y, p.color->z}) fuzz::require(c >= 0 && c <= 1, p.key + " out of range");
         break;
       case ParameterKind::Choice:
-        fuzz::require(*p.choice >= 0 && static_cast<std::size_t>(*p.choice) < p.options.size(), p.key + " out of range");
+        fuzz::require(*p.choice >= 0 && static_cast<std::size_t>(*p.choice) < p.options.size(),
+                      p.key + " out of range");
         break;
-      case ParameterKind::Boolean: break;
+      case ParameterKind::Boolean:
+        break;
     }
   }
 }
@@ -80,7 +87,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   controls.color("tint", &s.tint, "a color");
   controls.choice("mode", &s.mode, {"fill", "wire", "points"}, "a choice");
   controls.action("jump", "j", "an action", [&] { ++s.jumps; });
-  controls.action_with_argument("goto", "X,Y", "an action with an argument", [&](std::string_view a) { s.last_goto = a; });
+  controls.action_with_argument("goto", "X,Y", "an action with an argument",
+                                [&](std::string_view a) { s.last_goto = a; });
   check_ranges(controls);
   check_round_trip(controls);
 
@@ -92,8 +100,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string_view command = commands.substr(start, end - start);
     start = end + 1;
     try {
-      if (!command.empty() && command[0] == '!') controls.invoke(command.substr(1));
-      else controls.set(command);
+      if (!command.empty() && command[0] == '!')
+        controls.invoke(command.substr(1));
+      else
+        controls.set(command);
     } catch (const Error&) {
       // Refused: the state must still be valid.
     }

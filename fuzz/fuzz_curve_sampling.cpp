@@ -18,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int steps = 1 + data[0] % 16;  // the first byte picks --steps
   const std::string_view text = fuzz::as_text(data + 1, size - 1);
   curves::ValueSets sets;
-  if (!fuzz::expect_success_or_refusal(text, "fuzz.curve", [&] { sets = curves::parse_curve_text("fuzz.curve", std::string(text)); }))
+  if (!fuzz::expect_success_or_refusal(text, "fuzz.curve",
+                                       [&] { sets = curves::parse_curve_text("fuzz.curve", std::string(text)); }))
     return 0;
   const curves::BezierCurve curve(sets);
   const std::size_t dimension = curve.dimension();
@@ -36,8 +37,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fuzz::require(std::isfinite(value[k]) && std::isfinite(forward[k]), "a curve sample is not finite");
         // Both methods round: allow a few units of the largest magnitude involved.
         const double slack = 64 * 2.3e-16 * std::max({std::abs(lo[k]), std::abs(hi[k]), 1e-300}) * (1 + steps);
-        fuzz::require(value[k] >= lo[k] - slack && value[k] <= hi[k] + slack, "a direct sample lies outside the values' box");
-        fuzz::require(forward[k] >= lo[k] - slack * steps && forward[k] <= hi[k] + slack * steps, "a forward-difference sample lies outside the values' box");
+        fuzz::require(value[k] >= lo[k] - slack && value[k] <= hi[k] + slack,
+                      "a direct sample lies outside the values' box");
+        fuzz::require(forward[k] >= lo[k] - slack * steps && forward[k] <= hi[k] + slack * steps,
+                      "a forward-difference sample lies outside the values' box");
       }
       if (j < steps) differences.advance();
     }

@@ -15,13 +15,17 @@ namespace {
 bool finite(const Vec3d& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 void check(const ParticleParameters& p) {
-  fuzz::require(std::isfinite(p.dt) && p.dt >= 0 && std::isfinite(p.k1) && std::isfinite(p.k2) && std::isfinite(p.restitution),
-                "non-finite or negative constant accepted");
-  fuzz::require(finite(p.wind) && finite(p.attractor) && finite(p.emitter) && finite(p.velocity), "non-finite vector accepted");
-  fuzz::require(std::isfinite(p.near) && std::isfinite(p.far) && std::isfinite(p.mass) && p.mass > 0, "bad distance or mass accepted");
+  fuzz::require(
+      std::isfinite(p.dt) && p.dt >= 0 && std::isfinite(p.k1) && std::isfinite(p.k2) && std::isfinite(p.restitution),
+      "non-finite or negative constant accepted");
+  fuzz::require(finite(p.wind) && finite(p.attractor) && finite(p.emitter) && finite(p.velocity),
+                "non-finite vector accepted");
+  fuzz::require(std::isfinite(p.near) && std::isfinite(p.far) && std::isfinite(p.mass) && p.mass > 0,
+                "bad distance or mass accepted");
   fuzz::require(p.count >= 0 && p.life_min >= 1 && p.life_max >= 1, "bad count or life accepted");
   for (const Obstacle& o : p.obstacles)
-    fuzz::require(finite(o.center) && std::isfinite(o.radius) && o.radius > 0, "obstacle with a radius <= 0 or non-finite values");
+    fuzz::require(finite(o.center) && std::isfinite(o.radius) && o.radius > 0,
+                  "obstacle with a radius <= 0 or non-finite values");
 }
 
 }  // namespace
@@ -44,7 +48,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       check(parameters);
       start = end + 1;
     }
-  } else if (!fuzz::expect_success_or_refusal(text, "fuzz.config", [&] { parse_config_text("fuzz.config", std::string(text), parameters); })) {
+  } else if (!fuzz::expect_success_or_refusal(
+                 text, "fuzz.config", [&] { parse_config_text("fuzz.config", std::string(text), parameters); })) {
     return 0;  // refused: the command exits, the half-read parameters are never used
   }
   check(parameters);

@@ -18,7 +18,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int steps = data[0] % 8;  // the first byte picks --steps
   const std::string_view text = fuzz::as_text(data + 1, size - 1);
   ParticleParameters parameters;
-  if (!fuzz::expect_success_or_refusal(text, "fuzz.config", [&] { parse_config_text("fuzz.config", std::string(text), parameters); }))
+  if (!fuzz::expect_success_or_refusal(text, "fuzz.config",
+                                       [&] { parse_config_text("fuzz.config", std::string(text), parameters); }))
     return 0;
   try {
     validate(parameters);

@@ -38,7 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const ReplayEvent& e : events) {
       fuzz::require(e.frame >= previous, "replay frames decrease");
       previous = e.frame;
-      fuzz::require(e.event.rfind("set ", 0) == 0 || e.event.rfind("action ", 0) == 0, "unexpected event '" + e.event + "'");
+      fuzz::require(e.event.rfind("set ", 0) == 0 || e.event.rfind("action ", 0) == 0,
+                    "unexpected event '" + e.event + "'");
       try {
         apply_event(controls, e.event);
       } catch (const InputError&) {

@@ -1,5 +1,5 @@
-// Fuzz target for the contract's scene files (raytrace/scene_parser.h): the reader on arbitrary text must give a scene within
-// the format's rules or refuse it with FILE:LINE; a scene it gives is traced (scene_checks.h).
+// Fuzz target for the contract's scene files (raytrace/scene_parser.h): the reader on arbitrary text must give a scene
+// within the format's rules or refuse it with FILE:LINE; a scene it gives is traced (scene_checks.h).
 #include "raytrace/scene_parser.h"
 #include "scene_checks.h"
 

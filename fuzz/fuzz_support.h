@@ -34,8 +34,7 @@ inline void require(bool condition, const std::string& what) {
 
 // Runs one reader on one input. A refusal must be a cglab::Error; an InputError must name `file`
 // and a physical line from 0 (the file as a whole) to the input's last line. True if accepted.
-template <class Read>
-bool expect_success_or_refusal(std::string_view input, const std::string& file, Read&& read) {
+template <class Read> bool expect_success_or_refusal(std::string_view input, const std::string& file, Read&& read) {
   try {
     read();
     return true;
@@ -43,8 +42,9 @@ bool expect_success_or_refusal(std::string_view input, const std::string& file, 
     require(e.file() == file, "InputError names '" + e.file() + "' instead of '" + file + "'");
     long long lines = 1;
     for (char c : input) lines += c == '\n';
-    require(e.line() >= 0 && e.line() <= lines, "InputError line " + std::to_string(e.line()) + " outside the input's " +
-                                                    std::to_string(lines) + " lines: " + e.what());
+    require(e.line() >= 0 && e.line() <= lines, "InputError line " + std::to_string(e.line()) +
+                                                    " outside the input's " + std::to_string(lines) +
+                                                    " lines: " + e.what());
   } catch (const Error&) {
     // A refusal without a line (e.g. a value out of range): expected for bad input.
   }

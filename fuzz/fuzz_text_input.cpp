@@ -21,7 +21,8 @@ void check_number_parsers(const std::string& token) {
   }
   if (const auto value = parse_integer(token, -1000, 1000000)) {
     fuzz::require(*value >= -1000 && *value <= 1000000, "parse_integer out of its range on '" + token + "'");
-    fuzz::require(std::strtoll(token.c_str(), nullptr, 10) == *value, "parse_integer disagrees with strtoll on '" + token + "'");
+    fuzz::require(std::strtoll(token.c_str(), nullptr, 10) == *value,
+                  "parse_integer disagrees with strtoll on '" + token + "'");
   }
 }
 
@@ -40,17 +41,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     int previous = 0;
     bool refused_once = false;
     while (const auto line = input.next(separator)) {
-      fuzz::require(line->number > previous && line->number <= physical_lines, "line numbers not increasing within the file");
+      fuzz::require(line->number > previous && line->number <= physical_lines,
+                    "line numbers not increasing within the file");
       previous = line->number;
       fuzz::require(!line->tokens.empty(), "a line without tokens was returned");
       for (const std::string_view view : line->tokens) {
         const std::string token(view);
         fuzz::require(token.find('\n') == std::string::npos, "token holds a line break");
         if (separator == '\0') {
-          fuzz::require(!token.empty() && token.find_first_of(" \t\r\f\v") == std::string::npos, "token holds whitespace");
+          fuzz::require(!token.empty() && token.find_first_of(" \t\r\f\v") == std::string::npos,
+                        "token holds whitespace");
         } else {  // separated fields may be empty or hold inner spaces, but are trimmed
           const char* space = " \t\r\f\v";
-          fuzz::require(token.empty() || (!std::strchr(space, token.front()) && !std::strchr(space, token.back())), "field not trimmed");
+          fuzz::require(token.empty() || (!std::strchr(space, token.front()) && !std::strchr(space, token.back())),
+                        "field not trimmed");
         }
         fuzz::require(!comments || token.find('#') == std::string::npos, "token holds a comment");
         fuzz::require(separator == '\0' || token.find(separator) == std::string::npos, "token holds the separator");

@@ -18,22 +18,26 @@ inline bool finite(const Vec3d& v) { return std::isfinite(v.x) && std::isfinite(
 
 inline void check_scene(const raytrace::Scene& scene) {
   const raytrace::Camera& c = scene.camera;
-  require(c.width >= 2 && c.height >= 2 && c.width <= kMaxImageSide && c.height <= kMaxImageSide, "raster size out of range");
-  require(std::isfinite(c.left) && std::isfinite(c.right) && std::isfinite(c.bottom) && std::isfinite(c.top), "frustum not finite");
+  require(c.width >= 2 && c.height >= 2 && c.width <= kMaxImageSide && c.height <= kMaxImageSide,
+          "raster size out of range");
+  require(std::isfinite(c.left) && std::isfinite(c.right) && std::isfinite(c.bottom) && std::isfinite(c.top),
+          "frustum not finite");
   require(c.near > 0 && std::isfinite(c.near), "near distance not positive");
   require(finite(c.eye) && finite(c.center) && finite(c.up), "camera not finite");
   require(finite(scene.background) && finite(scene.ambient), "background or ambient not finite");
   for (const auto& l : scene.lights) require(finite(l.position) && finite(l.intensity), "light not finite");
   for (const auto& m : scene.materials)
     require(finite(m.ka) && finite(m.kd) && finite(m.ks) && std::isfinite(m.shininess) && m.shininess >= 0 &&
-                std::isfinite(m.reflect) && m.reflect >= 0 && std::isfinite(m.transmit) && m.transmit >= 0 && std::isfinite(m.ior),
+                std::isfinite(m.reflect) && m.reflect >= 0 && std::isfinite(m.transmit) && m.transmit >= 0 &&
+                std::isfinite(m.ior),
             "material '" + m.name + "' has a non-finite or negative coefficient");
   auto check_ids = [&](std::uint32_t object, std::uint32_t material) {
     require(object >= 1 && object <= scene.object_count, "object id out of range");
     require(material < scene.materials.size(), "material index out of range");
   };
   for (const auto& s : scene.spheres) {
-    require(finite(s.center) && s.radius > 0 && std::isfinite(s.radius), "sphere with a radius <= 0 or non-finite values");
+    require(finite(s.center) && s.radius > 0 && std::isfinite(s.radius),
+            "sphere with a radius <= 0 or non-finite values");
     check_ids(s.object, s.material);
   }
   for (const auto& p : scene.planes) {
@@ -46,7 +50,8 @@ inline void check_scene(const raytrace::Scene& scene) {
     check_ids(t.object, t.material);
   }
   for (const auto& k : scene.cones) {
-    require(finite(k.base) && finite(k.apex) && std::isfinite(k.base_radius) && std::isfinite(k.apex_radius), "cone not finite");
+    require(finite(k.base) && finite(k.apex) && std::isfinite(k.base_radius) && std::isfinite(k.apex_radius),
+            "cone not finite");
     check_ids(k.object, k.material);
   }
 }

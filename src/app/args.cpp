@@ -16,7 +16,8 @@ ArgParser& ArgParser::flag(const std::string& name, const std::string& help) {
   options_.push_back({name, {}, help, false, false});
   return *this;
 }
-ArgParser& ArgParser::option(const std::string& name, const std::string& value_name, const std::string& help, bool repeatable) {
+ArgParser& ArgParser::option(const std::string& name, const std::string& value_name, const std::string& help,
+                             bool repeatable) {
   options_.push_back({name, value_name, help, true, repeatable});
   return *this;
 }
@@ -101,7 +102,9 @@ std::optional<std::string> ArgParser::positional_value(const std::string& name) 
 int ArgParser::get_int(const std::string& name, int fallback, int min, int max) const {
   if (!has(name)) return fallback;
   const auto v = parse_integer(get(name), min, max);
-  if (!v) fail(name + " expects an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", found '" + get(name) + "'");
+  if (!v)
+    fail(name + " expects an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", found '" +
+         get(name) + "'");
   return static_cast<int>(*v);
 }
 double ArgParser::get_double(const std::string& name, double fallback) const {
@@ -119,7 +122,9 @@ std::pair<int, int> ArgParser::get_size(const std::string& name, std::pair<int, 
     w = parse_integer(s.substr(0, x), min, max);
     h = parse_integer(s.substr(x + 1), min, max);
   }
-  if (!w || !h) fail(name + " expects WxH with each from " + std::to_string(min) + " to " + std::to_string(max) + ", found '" + s + "'");
+  if (!w || !h)
+    fail(name + " expects WxH with each from " + std::to_string(min) + " to " + std::to_string(max) + ", found '" + s +
+         "'");
   return {static_cast<int>(*w), static_cast<int>(*h)};
 }
 
@@ -128,12 +133,17 @@ std::string ArgParser::help_text() const {
   os << "usage: cglab " << usage_ << "\n\n" << description_ << "\n";
   if (!positionals_.empty()) {
     os << "\narguments:\n";
-    for (const auto& p : positionals_) os << "  " << p.name << std::string(p.name.size() < 22 ? 22 - p.name.size() : 1, ' ') << p.help << "\n";
+    for (const auto& p : positionals_)
+      os << "  " << p.name << std::string(p.name.size() < 22 ? 22 - p.name.size() : 1, ' ') << p.help << "\n";
   }
   os << "\noptions:\n";
   for (const auto& o : options_) {
-    std::string left = (o.name == "-o" ? "-o, --output" : o.name == "-q" ? "-q, --quiet" : o.name) + (o.takes_value ? " " + o.value_name : "");
-    os << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << o.help << (o.repeatable ? " (repeatable)" : "") << "\n";
+    std::string left = (o.name == "-o"   ? "-o, --output"
+                        : o.name == "-q" ? "-q, --quiet"
+                                         : o.name) +
+                       (o.takes_value ? " " + o.value_name : "");
+    os << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << o.help
+       << (o.repeatable ? " (repeatable)" : "") << "\n";
   }
   os << "  --help                show this help\n";
   return os.str();

@@ -22,7 +22,8 @@ class ArgParser {
  public:
   ArgParser(std::string command, std::string usage, std::string description);
   ArgParser& flag(const std::string& name, const std::string& help);
-  ArgParser& option(const std::string& name, const std::string& value_name, const std::string& help, bool repeatable = false);
+  ArgParser& option(const std::string& name, const std::string& value_name, const std::string& help,
+                    bool repeatable = false);
   ArgParser& positional(const std::string& name, const std::string& help, bool required = true);
 
   // Returns false when --help was given (help printed to stdout; the caller returns 0).
@@ -39,7 +40,8 @@ class ArgParser {
   int get_int(const std::string& name, int fallback, int min, int max) const;
   double get_double(const std::string& name, double fallback) const;
   // "WxH" with both in [min, max].
-  std::pair<int, int> get_size(const std::string& name, std::pair<int, int> fallback, int min = 1, int max = 16384) const;
+  std::pair<int, int> get_size(const std::string& name, std::pair<int, int> fallback, int min = 1,
+                               int max = 16384) const;
 
  private:
   struct Option {

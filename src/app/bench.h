@@ -8,16 +8,16 @@
 namespace cglab {
 
 struct BenchResult {
-  std::string name;   // "large-triangles", "peer-llvmpipe-large-triangles"
+  std::string name;  // "large-triangles", "peer-llvmpipe-large-triangles"
   int threads = 1;
   double value = 0;
-  std::string unit;   // "pixels/s"
-  std::string note;   // free text for the human-readable table (ratio to a peer, …)
+  std::string unit;        // "pixels/s"
+  std::string note;        // free text for the human-readable table (ratio to a peer, …)
   long long objects = -1;  // the scene's object count, for rows over scene sizes (JSON "objects"); −1: none
 };
 
 struct BenchOptions {
-  int threads = 0;  // --threads N; 0 = the workload's default (usually: 1 and all cores)
+  int threads = 0;     // --threads N; 0 = the workload's default (usually: 1 and all cores)
   bool quick = false;  // --quick: a smaller workload for tests (documented per workload)
 };
 

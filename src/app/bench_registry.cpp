@@ -9,7 +9,8 @@ int run_bench_command(std::span<const std::string> args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
-      {"bench", "run a fixed benchmark workload: cglab-bench bench raster|raytrace|particles|flight", run_bench_command},
+      {"bench", "run a fixed benchmark workload: cglab-bench bench raster|raytrace|particles|flight",
+       run_bench_command},
   };
   return list;
 }

@@ -9,8 +9,8 @@
 namespace cglab {
 
 struct Command {
-  const char* name;     // "shot", "raster"
-  const char* summary;  // one line for `cglab --help`
+  const char* name;                               // "shot", "raster"
+  const char* summary;                            // one line for `cglab --help`
   int (*run)(std::span<const std::string> args);  // args after the name; returns the exit status
 };
 

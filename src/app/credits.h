@@ -14,7 +14,8 @@ inline constexpr const char* kCredits[] = {
     "Google Benchmark (Apache-2.0), development only: cglab bench and bench/",
     "Embree 3 by Intel (Apache-2.0), only as a peer measured by cglab bench raytrace when installed",
     "Standard Procedural Databases by Eric Haines (CC0 / MIT): the SPD scenes and the generators of src/spd",
-    "Utah teapot by Martin Newell (1975, public domain), bottom patches by Frank Crow: the Bezier patches of src/spd/teapot_patches.h",
+    "Utah teapot by Martin Newell (1975, public domain), bottom patches by Frank Crow: the Bezier patches of "
+    "src/spd/teapot_patches.h",
     "Textures: none from outside; assets/textures/make_textures.py draws them",
 };
 

@@ -45,14 +45,18 @@ void menu_bar(PanelMenu& menu) {
 
 }  // namespace
 
-int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message, PanelMenu* menu) {
+int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message,
+                      PanelMenu* menu) {
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width), 0), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(panel_width), static_cast<float>(height)), ImGuiCond_Always);
   // The user may resize it between 160 pixels and the layout's 45 %; below ~355 pixels of window
   // 45 % is less than 160, and the rule wins (the panel never reaches over the view).
   const float widest = static_cast<float>(dock_layout(width, height, true, width).panel_width);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(160.0f, widest), static_cast<float>(height)), ImVec2(widest, static_cast<float>(height)));
-  ImGui::Begin(title.c_str(), nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_MenuBar);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(160.0f, widest), static_cast<float>(height)),
+                                      ImVec2(widest, static_cast<float>(height)));
+  ImGui::Begin(title.c_str(), nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_MenuBar);
   PanelMenu choices;
   menu_bar(choices);
   if (menu) *menu = choices;

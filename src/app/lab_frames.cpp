@@ -51,7 +51,8 @@ void LabFrames::step(double dt, const DockLayout& layout) {
   lab_.draw(layout.view_width, layout.view_height);
 }
 
-int LabFrames::panel(const std::string& title, int width, int height, int panel_width, std::string* message, PanelMenu* menu) {
+int LabFrames::panel(const std::string& title, int width, int height, int panel_width, std::string* message,
+                     PanelMenu* menu) {
   in_panel_ = true;
   const int resized = draw_docked_panel(lab_, title, width, height, panel_width, message, menu);
   in_panel_ = false;
@@ -72,10 +73,13 @@ void run_headless_frames(const HeadlessRun& run, LabFrames& frames) {
     frames.step(run.update ? 1.0 / 60.0 : -1.0, layout);
 #ifndef __EMSCRIPTEN__
     if (!imgui) continue;
-    imgui->render(run.width, run.height, [&] {
-      if (run.items) run.items->clear();  // the frame drawn last is the one listed
-      frames.panel(run.title, run.width, run.height, layout.panel_width, &message);
-    }, &pointer);
+    imgui->render(
+        run.width, run.height,
+        [&] {
+          if (run.items) run.items->clear();  // the frame drawn last is the one listed
+          frames.panel(run.title, run.width, run.height, layout.panel_width, &message);
+        },
+        &pointer);
 #endif
   }
   set_panel_item_log(nullptr);
@@ -83,7 +87,8 @@ void run_headless_frames(const HeadlessRun& run, LabFrames& frames) {
   if (!message.empty()) std::fprintf(stderr, "cglab: panel: %s\n", message.c_str());
 }
 
-void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect) {
+void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height,
+                         const std::function<void()>& inspect) {
   gl::HeadlessContext context(width, height);
   lab.setup();
   LabFrames frames(lab, apply_lab_options(parser, lab, -1), parser.get("--replay"), false);

@@ -30,7 +30,8 @@ class LabFrames {
   // The lab's update(dt) (none when dt < 0), then its draw into the view of `layout`.
   void step(double dt, const DockLayout& layout);
   // draw_docked_panel; the changes it makes are the panel's.
-  int panel(const std::string& title, int width, int height, int panel_width, std::string* message, PanelMenu* menu = nullptr);
+  int panel(const std::string& title, int width, int height, int panel_width, std::string* message,
+            PanelMenu* menu = nullptr);
 
  private:
   void record(const std::string& event);
@@ -47,10 +48,10 @@ class LabFrames {
 
 struct HeadlessRun {
   int width = 1280, height = 720;
-  long long frames = 1;  // frames 0 … frames-1
-  bool update = true;    // false: draw without an animation step (the one-frame dumps)
-  bool panel = false;    // draw the docked panel each frame (`shot --panel`)
-  std::string title;     // the panel's title
+  long long frames = 1;                     // frames 0 … frames-1
+  bool update = true;                       // false: draw without an animation step (the one-frame dumps)
+  bool panel = false;                       // draw the docked panel each frame (`shot --panel`)
+  std::string title;                        // the panel's title
   std::vector<PanelItem>* items = nullptr;  // where the last frame's panel drew its buttons (labs/panel.h)
 };
 // Runs the frames in the current (headless) context; the last frame is left in the framebuffer.
@@ -60,7 +61,8 @@ void run_headless_frames(const HeadlessRun& run, LabFrames& frames);
 // sets the lab up, applies --set, --input and every --replay event in order (a dump is one frame,
 // and no animation step runs, so the state is exactly what the inputs made), draws one frame, and
 // calls `inspect` while the context is still current, before teardown.
-void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height, const std::function<void()>& inspect);
+void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height,
+                         const std::function<void()>& inspect);
 
 // `cglab LAB dump [--json] [--size WxH]` with the lab options (CONTRACTS.md, "Rotations" and
 // "Flight"): parses `args` with `parser`, renders one frame of the lab as render_single_frame does

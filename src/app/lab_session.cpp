@@ -26,9 +26,12 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
   long long last_frame = 0;
   while (auto line = in.next()) {
     const auto& t = line->tokens;
-    const bool change = t.size() >= 3 && (t[1] == "set" || t[1] == "action") && (t.size() == 3 || (t.size() == 4 && t[3] == "panel"));
+    const bool change =
+        t.size() >= 3 && (t[1] == "set" || t[1] == "action") && (t.size() == 3 || (t.size() == 4 && t[3] == "panel"));
     const bool mouse = t.size() == 4 && t[1] == "panel";
-    if (!change && !mouse) in.fail(line->number, "expected 'FRAME set KEY=VALUE', 'FRAME action NAME' or 'FRAME panel press|release|move X,Y'");
+    if (!change && !mouse)
+      in.fail(line->number,
+              "expected 'FRAME set KEY=VALUE', 'FRAME action NAME' or 'FRAME panel press|release|move X,Y'");
     const long long frame = in.integer(*line, 0, "a frame number", 0, 1LL << 40);
     if (frame < last_frame) in.fail(line->number, "frame numbers must not decrease");
     last_frame = frame;
@@ -48,9 +51,12 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
 namespace {
 
 constexpr std::string_view kReplayHeader =
-    "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG] | FRAME panel press|release|move X,Y (a trailing 'panel': made by the panel)\n";
+    "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG] | FRAME panel press|release|move X,Y (a "
+    "trailing 'panel': made by the panel)\n";
 
-std::string replay_line(const ReplayEvent& e) { return std::to_string(e.frame) + " " + e.event + (e.from_panel ? " panel" : "") + "\n"; }
+std::string replay_line(const ReplayEvent& e) {
+  return std::to_string(e.frame) + " " + e.event + (e.from_panel ? " panel" : "") + "\n";
+}
 
 }  // namespace
 
@@ -60,19 +66,27 @@ PanelMouse parse_panel_mouse(std::string_view event) {
   const auto tokens = split_tokens(event);
   PanelMouse mouse;
   if (tokens.size() != 3 || tokens[0] != "panel") throw Error("expected 'panel press|release|move X,Y'");
-  if (tokens[1] == "press") mouse.type = PanelMouse::Type::Press;
-  else if (tokens[1] == "release") mouse.type = PanelMouse::Type::Release;
-  else if (tokens[1] == "move") mouse.type = PanelMouse::Type::Move;
-  else throw Error("panel mouse event '" + std::string(tokens[1]) + "': expected press, release or move");
+  if (tokens[1] == "press")
+    mouse.type = PanelMouse::Type::Press;
+  else if (tokens[1] == "release")
+    mouse.type = PanelMouse::Type::Release;
+  else if (tokens[1] == "move")
+    mouse.type = PanelMouse::Type::Move;
+  else
+    throw Error("panel mouse event '" + std::string(tokens[1]) + "': expected press, release or move");
   const auto xy = split_tokens(tokens[2], ',');
-  const auto x = xy.size() == 2 ? parse_double(xy[0]) : std::nullopt, y = xy.size() == 2 ? parse_double(xy[1]) : std::nullopt;
-  if (!x || !y || std::abs(*x) > 1e6 || std::abs(*y) > 1e6) throw Error("panel mouse position '" + std::string(tokens[2]) + "': expected X,Y in pixels");
+  const auto x = xy.size() == 2 ? parse_double(xy[0]) : std::nullopt,
+             y = xy.size() == 2 ? parse_double(xy[1]) : std::nullopt;
+  if (!x || !y || std::abs(*x) > 1e6 || std::abs(*y) > 1e6)
+    throw Error("panel mouse position '" + std::string(tokens[2]) + "': expected X,Y in pixels");
   mouse.x = static_cast<float>(*x), mouse.y = static_cast<float>(*y);
   return mouse;
 }
 
 std::string format_panel_mouse(const PanelMouse& mouse) {
-  const char* kind = mouse.type == PanelMouse::Type::Press ? "press" : mouse.type == PanelMouse::Type::Release ? "release" : "move";
+  const char* kind = mouse.type == PanelMouse::Type::Press     ? "press"
+                     : mouse.type == PanelMouse::Type::Release ? "release"
+                                                               : "move";
   char position[64];
   std::snprintf(position, sizeof position, "%.1f,%.1f", static_cast<double>(mouse.x), static_cast<double>(mouse.y));
   return std::string("panel ") + kind + " " + position;
@@ -89,9 +103,12 @@ ReplayRecorder::ReplayRecorder(const std::string& path) : file_(path) { file_.ap
 void ReplayRecorder::record(const ReplayEvent& event) { file_.append(replay_line(event)); }
 
 void apply_event(Controls& controls, const std::string& event) {
-  if (event.rfind("set ", 0) == 0) controls.set(std::string_view(event).substr(4));
-  else if (event.rfind("action ", 0) == 0) controls.invoke(std::string_view(event).substr(7));
-  else throw Error("bad recorded event '" + event + "'");
+  if (event.rfind("set ", 0) == 0)
+    controls.set(std::string_view(event).substr(4));
+  else if (event.rfind("action ", 0) == 0)
+    controls.invoke(std::string_view(event).substr(7));
+  else
+    throw Error("bad recorded event '" + event + "'");
 }
 
 namespace {
@@ -107,19 +124,21 @@ void check_replayed_action(const Action& action, std::string_view argument, cons
   if (action.file_input) {
     // Only a regular file: a FIFO would block the replay forever, a device never ends.
     struct stat info {};
-    if (::stat(path.c_str(), &info) != 0) throw Error("action '" + action.name + "': " + path + ": " + std::strerror(errno));
+    if (::stat(path.c_str(), &info) != 0)
+      throw Error("action '" + action.name + "': " + path + ": " + std::strerror(errno));
     if (!S_ISREG(info.st_mode)) throw Error("action '" + action.name + "': " + path + " is not a regular file");
   }
 }
 
 }  // namespace
 
-void validate_replay(const std::string& path, const std::vector<ReplayEvent>& events, const Controls& controls, const ReplayRules& rules) {
+void validate_replay(const std::string& path, const std::vector<ReplayEvent>& events, const Controls& controls,
+                     const ReplayRules& rules) {
   for (const ReplayEvent& e : events) {
     try {
       if (rules.frames >= 0 && e.frame >= rules.frames)
-        throw Error("frame " + std::to_string(e.frame) + " is never drawn (frames 0 to " + std::to_string(rules.frames - 1) +
-                    " are; see --frames)");
+        throw Error("frame " + std::to_string(e.frame) + " is never drawn (frames 0 to " +
+                    std::to_string(rules.frames - 1) + " are; see --frames)");
       const std::string_view event(e.event);
       if (is_panel_mouse(e)) {
         parse_panel_mouse(event);
@@ -129,7 +148,8 @@ void validate_replay(const std::string& path, const std::vector<ReplayEvent>& ev
         const std::string_view spec = event.substr(7);
         const Action& action = controls.check_invoke(spec);
         const auto colon = spec.find(':');
-        check_replayed_action(action, colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1), rules);
+        check_replayed_action(action, colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1),
+                              rules);
       } else {
         throw Error("bad recorded event '" + e.event + "'");
       }
@@ -167,12 +187,15 @@ LabContext app_lab_context() {
   LabContext context;
   context.paths = data_paths();
   context.profiler = &profiler;
-  context.now = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  context.now = [] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  };
   return context;
 }
 
 void add_scene_option(ArgParser& parser) {
-  parser.option("--scenes", "DIR", "also list the scene files of DIR (before the shipped ones; also $CGLAB_SCENES=DIR:DIR...)", true);
+  parser.option("--scenes", "DIR",
+                "also list the scene files of DIR (before the shipped ones; also $CGLAB_SCENES=DIR:DIR...)", true);
 }
 
 void apply_scene_option(const ArgParser& parser) {
@@ -240,7 +263,8 @@ void print_markdown(Lab& lab) {
   }
   if (!lab.controls().mouse_bindings().empty()) {
     std::printf("\n| mouse | what it does |\n|---|---|\n");
-    for (const auto& m : lab.controls().mouse_bindings()) std::printf("| %s | %s |\n", m.gesture.c_str(), m.help.c_str());
+    for (const auto& m : lab.controls().mouse_bindings())
+      std::printf("| %s | %s |\n", m.gesture.c_str(), m.help.c_str());
   }
   std::printf("\n| parameter | default | what it sets |\n|---|---|---|\n");
   for (const auto& p : lab.controls().parameters())
@@ -253,11 +277,12 @@ bool print_lab_lists(const ArgParser& parser, Lab& lab) {
   const bool any = parser.has("--list-actions") || parser.has("--list-parameters") || parser.has("--describe-markdown");
   if (parser.has("--describe-markdown")) print_markdown(lab);
   if (parser.has("--list-actions"))
-    for (const auto& a : lab.controls().actions()) std::printf("%s\n", (a.name + (a.argument.empty() ? "" : ":" + a.argument)).c_str());
+    for (const auto& a : lab.controls().actions())
+      std::printf("%s\n", (a.name + (a.argument.empty() ? "" : ":" + a.argument)).c_str());
   if (parser.has("--list-parameters"))
-    for (const auto& p : lab.controls().parameters()) std::printf("%s=%s\t%s\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
+    for (const auto& p : lab.controls().parameters())
+      std::printf("%s=%s\t%s\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
   return any;
 }
-
 
 }  // namespace cglab

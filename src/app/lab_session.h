@@ -48,8 +48,9 @@ void write_replay(const std::string& path, const std::vector<ReplayEvent>& event
 // its last event (CONTRACTS.md "Window and headless panels").
 class ReplayRecorder {
  public:
-  explicit ReplayRecorder(const std::string& path);  // checks, truncates, writes the header; throws cglab::Error naming the path
-  void record(const ReplayEvent& event);             // throws cglab::Error when the write fails
+  explicit ReplayRecorder(
+      const std::string& path);           // checks, truncates, writes the header; throws cglab::Error naming the path
+  void record(const ReplayEvent& event);  // throws cglab::Error when the write fails
 
  private:
   AppendingOutput file_;
@@ -65,7 +66,8 @@ struct ReplayRules {
 // value is valid, the action's argument is given as declared, a file-writing action is allowed
 // (and its folder writable), a file-reading action names a regular file, and the frame is drawn.
 // The first failure is an InputError at the event's line of `path`.
-void validate_replay(const std::string& path, const std::vector<ReplayEvent>& events, const Controls& controls, const ReplayRules& rules);
+void validate_replay(const std::string& path, const std::vector<ReplayEvent>& events, const Controls& controls,
+                     const ReplayRules& rules);
 // apply_event for a replayed event: a failure is an InputError at the event's line of `path`.
 void apply_replay_event(const std::string& path, Controls& controls, const ReplayEvent& event);
 
@@ -91,6 +93,5 @@ std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, lo
 // Handles --list-actions, --list-parameters and --describe-markdown: prints and returns true if
 // any was given (the command then exits 0).
 bool print_lab_lists(const ArgParser& parser, Lab& lab);
-
 
 }  // namespace cglab

@@ -11,7 +11,8 @@
 // - Google Benchmark (Apache-2.0), development only: cglab bench and bench/
 // - Embree 3 by Intel (Apache-2.0), only as a peer measured by cglab bench raytrace when installed
 // - Standard Procedural Databases by Eric Haines (CC0 / MIT): the SPD scenes and the generators of src/spd
-// - Utah teapot by Martin Newell (1975, public domain), bottom patches by Frank Crow: the Bezier patches of src/spd/teapot_patches.h
+// - Utah teapot by Martin Newell (1975, public domain), bottom patches by Frank Crow: the Bezier patches of
+// src/spd/teapot_patches.h
 // - Textures: none from outside; assets/textures/make_textures.py draws them
 #include <cstdio>
 #include <exception>
@@ -36,7 +37,9 @@ void print_help() {
       "subcommands:\n",
       CGLAB_VERSION);
   for (const auto& c : cglab::commands()) std::printf("  %-12s %s\n", c.name, c.summary);
-  std::printf("\n  --help       this help; 'cglab SUBCOMMAND --help' for one subcommand\n  --version    print the version and the credits\n");
+  std::printf(
+      "\n  --help       this help; 'cglab SUBCOMMAND --help' for one subcommand\n  --version    print the version and "
+      "the credits\n");
 }
 
 int run(const std::vector<std::string>& args) {
@@ -58,7 +61,8 @@ int run(const std::vector<std::string>& args) {
     }
     std::vector<std::string> names;
     for (const auto& c : cglab::commands()) names.emplace_back(c.name);
-    throw cglab::UsageError("unknown subcommand '" + name + "'" + cglab::did_you_mean(name, names) + " (see 'cglab --help')");
+    throw cglab::UsageError("unknown subcommand '" + name + "'" + cglab::did_you_mean(name, names) +
+                            " (see 'cglab --help')");
   } catch (const cglab::UsageError& e) {
     std::fprintf(stderr, "cglab: %s\n", cglab::escape_for_message(e.what()).c_str());
     return 2;

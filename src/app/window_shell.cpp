@@ -7,8 +7,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -20,9 +20,9 @@
 #include "app/lab_about.h"
 #include "app/lab_frames.h"
 #include "app/lab_registry.h"
-#include "core/user_folders.h"
 #include "app/window_settings.h"
 #include "core/image.h"
+#include "core/user_folders.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 #include "gl/window.h"
@@ -44,9 +44,11 @@ class Shell {
   explicit Shell(const ShellOptions& options)
       // A scripted run (--frames) neither reads nor writes the remembered layout: its pictures must
       // not depend on how the user last left the window, nor change it.
-      : options_(options), settings_path_(options.max_frames > 0 ? std::string() : default_window_settings_path()),
+      : options_(options),
+        settings_path_(options.max_frames > 0 ? std::string() : default_window_settings_path()),
         settings_(settings_path_.empty() ? WindowSettings{} : load_window_settings(settings_path_)),
-        window_(options.size_given ? options.width : settings_.width, options.size_given ? options.height : settings_.height, "cglab") {
+        window_(options.size_given ? options.width : settings_.width,
+                options.size_given ? options.height : settings_.height, "cglab") {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder (window.conf keeps the layout)
@@ -81,7 +83,8 @@ class Shell {
   int run() {
     double last = window_.time();
     while (!window_.should_close()) {
-      const bool busy = (lab_ && lab_->animating()) || (frames_ && frames_->replay_pending()) || options_.max_frames > 0;
+      const bool busy =
+          (lab_ && lab_->animating()) || (frames_ && frames_->replay_pending()) || options_.max_frames > 0;
       waiting_ = !busy && idle_frames_ > 2;
       window_.process_events(waiting_);
       if (frames_) frames_->begin(frame_, &pointer_);
@@ -142,7 +145,9 @@ class Shell {
     const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
     const auto [width, height] = window_.framebuffer_size();
     PanelMouse m;
-    m.type = e.type == MouseEvent::Type::Press ? PanelMouse::Type::Press : e.type == MouseEvent::Type::Release ? PanelMouse::Type::Release : PanelMouse::Type::Move;
+    m.type = e.type == MouseEvent::Type::Press     ? PanelMouse::Type::Press
+             : e.type == MouseEvent::Type::Release ? PanelMouse::Type::Release
+                                                   : PanelMouse::Type::Move;
     m.x = static_cast<float>(e.x) / std::max(scale.x, 1e-3f);
     m.y = static_cast<float>(height - e.y) / std::max(scale.y, 1e-3f);
     (void)width;
@@ -157,14 +162,29 @@ class Shell {
     }
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureKeyboard || io.WantTextInput) return;
-    if (key == "F1" || key == "?") { show_help_ = !show_help_; return; }
-    if (key == "F12") { screenshot_requested_ = true; return; }
-    if (key == "Ctrl+S") { save_view_requested_ = lab_ != nullptr; return; }
-    if (key == "F2") { show_panel_ = !show_panel_; return; }
+    if (key == "F1" || key == "?") {
+      show_help_ = !show_help_;
+      return;
+    }
+    if (key == "F12") {
+      screenshot_requested_ = true;
+      return;
+    }
+    if (key == "Ctrl+S") {
+      save_view_requested_ = lab_ != nullptr;
+      return;
+    }
+    if (key == "F2") {
+      show_panel_ = !show_panel_;
+      return;
+    }
     if (key == "Escape") {
-      if (show_help_) show_help_ = false;
-      else if (lab_) close_lab();
-      else window_.request_close();  // Esc in the launcher quits
+      if (show_help_)
+        show_help_ = false;
+      else if (lab_)
+        close_lab();
+      else
+        window_.request_close();  // Esc in the launcher quits
       return;
     }
     if (!lab_) {
@@ -232,7 +252,8 @@ class Shell {
     if (screenshot_requested_) {
       screenshot_requested_ = false;
       std::filesystem::create_directories("screenshots");
-      save_screenshot("screenshots/cglab-" + (lab_ ? lab_name_ : std::string("launcher")) + "-" + time_stamp() + ".png");
+      save_screenshot("screenshots/cglab-" + (lab_ ? lab_name_ : std::string("launcher")) + "-" + time_stamp() +
+                      ".png");
     }
     ++idle_frames_;
   }
@@ -263,7 +284,8 @@ class Shell {
       const std::filesystem::path folder = pictures_folder();
       std::filesystem::create_directories(folder);
       std::string path = (folder / ("cglab-" + lab_name_ + "-" + time_stamp() + ".png")).string();
-      for (int n = 2; std::filesystem::exists(path); ++n) path = (folder / ("cglab-" + lab_name_ + "-" + time_stamp() + "-" + std::to_string(n) + ".png")).string();
+      for (int n = 2; std::filesystem::exists(path); ++n)
+        path = (folder / ("cglab-" + lab_name_ + "-" + time_stamp() + "-" + std::to_string(n) + ".png")).string();
       glFinish();
       write_png(path, gl::read_pixels(layout.view_width, layout.view_height));
       message_ = "image saved to " + path;
@@ -286,11 +308,14 @@ class Shell {
 
   void launcher() {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.45f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.45f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(620, 0));
-    ImGui::Begin("cglab - a computer-graphics lab", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
-    ImGui::TextWrapped("Choose a lab (click, 1-5, or Up/Down and Enter). Each follows one programming assignment of the course; "
-                       "F1 shows its keys, Esc comes back here; Esc here or Ctrl+Q quits.");
+    ImGui::Begin("cglab - a computer-graphics lab", nullptr,
+                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
+    ImGui::TextWrapped(
+        "Choose a lab (click, 1-5, or Up/Down and Enter). Each follows one programming assignment of the course; "
+        "F1 shows its keys, Esc comes back here; Esc here or Ctrl+Q quits.");
     ImGui::Separator();
     int index = 0;
     for (const LabInfo& info : labs()) {
@@ -318,22 +343,27 @@ class Shell {
     ImGui::SetNextWindowPos(ImVec2(kOverlayMargin, kOverlayMargin), ImGuiCond_Always);
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(wide, ImGui::GetIO().DisplaySize.y));
     ImGui::SetNextWindowBgAlpha(0.55f);
-    ImGui::Begin("##stats", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
-                                          ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
+    ImGui::Begin("##stats", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
     const ImGuiIO& io = ImGui::GetIO();
     const std::size_t n = std::min(frame_count_, frame_times_.size());
     float latest = n ? frame_times_[(frame_count_ - 1) % frame_times_.size()] : 0.0f, worst = 1.0f;
     for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, frame_times_[i]);
     ImGui::PushTextWrapPos(wide - 2 * ImGui::GetStyle().WindowPadding.x);
     if (waiting_)
-      ImGui::TextWrapped("idle (waiting for input)  last frame %.2f ms   F1 help  F12 screenshot%s", latest, lab_ ? "  Esc launcher" : "  Esc quit");
+      ImGui::TextWrapped("idle (waiting for input)  last frame %.2f ms   F1 help  F12 screenshot%s", latest,
+                         lab_ ? "  Esc launcher" : "  Esc quit");
     else
-      ImGui::TextWrapped("%.0f fps  %.2f ms/frame work   F1 help  F12 screenshot%s", io.Framerate, latest, lab_ ? "  Esc launcher" : "  Esc quit");
+      ImGui::TextWrapped("%.0f fps  %.2f ms/frame work   F1 help  F12 screenshot%s", io.Framerate, latest,
+                         lab_ ? "  Esc launcher" : "  Esc quit");
     // Scaled to the slowest frame shown, so both a 2 ms and a 200 ms lab read clearly.
     char scale[48];
     std::snprintf(scale, sizeof scale, "frame work, 0-%.0f ms", std::ceil(worst * 1.25f));
-    ImGui::PlotLines("##frametimes", frame_times_.data(), static_cast<int>(n), n < frame_times_.size() ? 0 : static_cast<int>(frame_count_ % frame_times_.size()),
-                     scale, 0.0f, std::ceil(worst * 1.25f), ImVec2(std::min(300.0f, wide - 2 * ImGui::GetStyle().WindowPadding.x), 40));
+    ImGui::PlotLines("##frametimes", frame_times_.data(), static_cast<int>(n),
+                     n < frame_times_.size() ? 0 : static_cast<int>(frame_count_ % frame_times_.size()), scale, 0.0f,
+                     std::ceil(worst * 1.25f),
+                     ImVec2(std::min(300.0f, wide - 2 * ImGui::GetStyle().WindowPadding.x), 40));
     if (lab_) {
       const std::string status = lab_->status();
       if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
@@ -353,15 +383,19 @@ class Shell {
   }
 
   void help_overlay() {
-    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowBgAlpha(0.9f);
     // Never taller or wider than the window: the help scrolls instead (flight's list is long).
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(display.x * 0.92f, display.y * 0.9f));
-    ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::TextWrapped("Global keys:  F1 / ?  this help    F2  panel on/off    Ctrl+S  save the view as an image (to %s)    F12  screenshot of the window "
-                       "to screenshots/    Esc  back to the launcher    Ctrl+Q  quit",
-                       pictures_folder().string().c_str());
+    ImGui::Begin("Help (F1 or ? to close)", &show_help_,
+                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::TextWrapped(
+        "Global keys:  F1 / ?  this help    F2  panel on/off    Ctrl+S  save the view as an image (to %s)    F12  "
+        "screenshot of the window "
+        "to screenshots/    Esc  back to the launcher    Ctrl+Q  quit",
+        pictures_folder().string().c_str());
     ImGui::Separator();
     if (!lab_) {
       ImGui::TextUnformatted("Click a lab in the launcher (or press 1-5) to open it.");
@@ -388,8 +422,8 @@ class Shell {
   WindowSettings settings_;
   gl::Window window_;
   std::map<std::string, OpenedLab> opened_;
-  Lab* lab_ = nullptr;            // the one shown, of opened_; null in the launcher
-  LabFrames* frames_ = nullptr;   // its frame loop
+  Lab* lab_ = nullptr;           // the one shown, of opened_; null in the launcher
+  LabFrames* frames_ = nullptr;  // its frame loop
   std::string lab_name_;
   PanelPointer pointer_;
   bool left_down_over_panel_ = false;

@@ -23,7 +23,7 @@ struct ShellOptions {
   long long max_frames = 0;         // --frames N: close after N frames (tests); 0 = run until closed
   std::string screenshot_path;      // --screenshot FILE: written after the last frame
   int width = 1280, height = 720;
-  bool size_given = false;          // --size: else the size the window had when last closed (window_settings.h)
+  bool size_given = false;  // --size: else the size the window had when last closed (window_settings.h)
 };
 
 int run_window_shell(const ShellOptions& options);

@@ -58,7 +58,8 @@ std::string lower(std::string_view s) {
 double parse_in_range(const Parameter& p, std::string_view token, std::string_view whole) {
   const auto v = parse_double(token);
   if (!v) bad_value(p, whole, "a finite number");
-  if (*v < p.min || *v > p.max) bad_value(p, whole, "a value from " + format_short(p.min) + " to " + format_short(p.max));
+  if (*v < p.min || *v > p.max)
+    bad_value(p, whole, "a value from " + format_short(p.min) + " to " + format_short(p.max));
   return *v;
 }
 
@@ -72,12 +73,18 @@ Vec3d parse_vector(const Parameter& p, std::string_view value) {
 
 std::string Parameter::value() const {
   switch (kind) {
-    case ParameterKind::Number: return format_short(*number);
-    case ParameterKind::Integer: return std::to_string(*integer);
-    case ParameterKind::Boolean: return *boolean ? "true" : "false";
-    case ParameterKind::Vector3: return format_short(vector->x) + "," + format_short(vector->y) + "," + format_short(vector->z);
-    case ParameterKind::Color: return format_short(color->x) + "," + format_short(color->y) + "," + format_short(color->z);
-    case ParameterKind::Choice: return options.at(static_cast<std::size_t>(*choice));
+    case ParameterKind::Number:
+      return format_short(*number);
+    case ParameterKind::Integer:
+      return std::to_string(*integer);
+    case ParameterKind::Boolean:
+      return *boolean ? "true" : "false";
+    case ParameterKind::Vector3:
+      return format_short(vector->x) + "," + format_short(vector->y) + "," + format_short(vector->z);
+    case ParameterKind::Color:
+      return format_short(color->x) + "," + format_short(color->y) + "," + format_short(color->z);
+    case ParameterKind::Choice:
+      return options.at(static_cast<std::size_t>(*choice));
   }
   return {};
 }
@@ -91,12 +98,14 @@ Parameter& Controls::add(Parameter p) {
 
 Parameter& Controls::number(std::string key, double* value, double min, double max, std::string help) {
   Parameter p;
-  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Number, p.number = value, p.min = min, p.max = max;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Number, p.number = value, p.min = min,
+  p.max = max;
   return add(std::move(p));
 }
 Parameter& Controls::integer(std::string key, int* value, int min, int max, std::string help) {
   Parameter p;
-  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Integer, p.integer = value, p.min = min, p.max = max;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Integer, p.integer = value, p.min = min,
+  p.max = max;
   return add(std::move(p));
 }
 Parameter& Controls::boolean(std::string key, bool* value, std::string help) {
@@ -106,30 +115,42 @@ Parameter& Controls::boolean(std::string key, bool* value, std::string help) {
 }
 Parameter& Controls::vector3(std::string key, Vec3d* value, double min, double max, std::string help) {
   Parameter p;
-  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Vector3, p.vector = value, p.min = min, p.max = max;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Vector3, p.vector = value, p.min = min,
+  p.max = max;
   return add(std::move(p));
 }
 Parameter& Controls::color(std::string key, Vec3f* value, std::string help) {
   Parameter p;
-  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Color, p.color = value, p.min = 0, p.max = 1;
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Color, p.color = value, p.min = 0,
+  p.max = 1;
   return add(std::move(p));
 }
 Parameter& Controls::choice(std::string key, int* value, std::vector<std::string> options, std::string help) {
   Parameter p;
-  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Choice, p.choice = value, p.options = std::move(options);
+  p.key = std::move(key), p.help = std::move(help), p.kind = ParameterKind::Choice, p.choice = value,
+  p.options = std::move(options);
   return add(std::move(p));
 }
 
 Action& Controls::action(std::string name, std::string key, std::string help, std::function<void()> run) {
   if (find_action(name)) throw Error("action '" + name + "' declared twice");
-  actions_.push_back(Action{std::move(name), std::move(help), std::move(key), {}, [run = std::move(run)](std::string_view) { run(); }, false, false, {}, {}});
+  actions_.push_back(Action{std::move(name),
+                            std::move(help),
+                            std::move(key),
+                            {},
+                            [run = std::move(run)](std::string_view) { run(); },
+                            false,
+                            false,
+                            {},
+                            {}});
   return actions_.back();
 }
 
 Action& Controls::action_with_argument(std::string name, std::string argument, std::string help,
                                        std::function<void(std::string_view)> run) {
   if (find_action(name)) throw Error("action '" + name + "' declared twice");
-  actions_.push_back(Action{std::move(name), std::move(help), {}, std::move(argument), std::move(run), false, false, {}, {}});
+  actions_.push_back(
+      Action{std::move(name), std::move(help), {}, std::move(argument), std::move(run), false, false, {}, {}});
   return actions_.back();
 }
 
@@ -153,7 +174,8 @@ namespace {
 
 std::pair<std::string_view, std::string_view> split_assignment(std::string_view assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string_view::npos || eq == 0) throw Error("expected KEY=VALUE, found '" + std::string(assignment) + "'");
+  if (eq == std::string_view::npos || eq == 0)
+    throw Error("expected KEY=VALUE, found '" + std::string(assignment) + "'");
   return {assignment.substr(0, eq), assignment.substr(eq + 1)};
 }
 
@@ -175,7 +197,8 @@ const Parameter& Controls::parameter_named(std::string_view key) const {
     std::string known;
     std::vector<std::string> keys;
     for (const auto& p : parameters_) known += (known.empty() ? "" : ", ") + p.key, keys.push_back(p.key);
-    throw Error("unknown parameter '" + std::string(key) + "'" + did_you_mean(key, keys) + (known.empty() ? "" : " (known: " + known + ")"));
+    throw Error("unknown parameter '" + std::string(key) + "'" + did_you_mean(key, keys) +
+                (known.empty() ? "" : " (known: " + known + ")"));
   }
   return *found;
 }
@@ -202,9 +225,12 @@ void Controls::assign(const Parameter& p, std::string_view value, bool store) {
     case ParameterKind::Boolean: {
       const std::string v = lower(value);
       bool b = false;
-      if (v == "true" || v == "on" || v == "1" || v == "yes") b = true;
-      else if (v == "false" || v == "off" || v == "0" || v == "no") b = false;
-      else bad_value(p, value, "true or false");
+      if (v == "true" || v == "on" || v == "1" || v == "yes")
+        b = true;
+      else if (v == "false" || v == "off" || v == "0" || v == "no")
+        b = false;
+      else
+        bad_value(p, value, "true or false");
       if (store) *p.boolean = b;
       break;
     }

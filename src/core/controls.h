@@ -18,8 +18,8 @@ namespace cglab {
 enum class ParameterKind { Number, Integer, Boolean, Vector3, Color, Choice };
 
 struct Parameter {
-  std::string key;    // as typed on the command line: "dt", "light.ambient"
-  std::string help;   // one line, shown as the panel tooltip and in --help
+  std::string key;   // as typed on the command line: "dt", "light.ambient"
+  std::string help;  // one line, shown as the panel tooltip and in --help
   ParameterKind kind = ParameterKind::Number;
   // The lab's own variable; exactly the member matching `kind` is set.
   double* number = nullptr;
@@ -29,28 +29,40 @@ struct Parameter {
   Vec3f* color = nullptr;  // linear RGB in [0, 1]
   int* choice = nullptr;   // index into options
   std::vector<std::string> options;
-  double min = 0, max = 0;       // range for numbers, integers and vector components
-  bool logarithmic = false;      // slider hint for ranges spanning decades
-  std::string default_value;     // formatted at declaration time; reset() restores it
+  double min = 0, max = 0;          // range for numbers, integers and vector components
+  bool logarithmic = false;         // slider hint for ranges spanning decades
+  std::string default_value;        // formatted at declaration time; reset() restores it
   std::function<void()> on_change;  // called after any change made through Controls
   std::string label;                // the panel's label; empty: readable_name(key)
   std::function<bool()> shown;      // the panel shows the row only while this says so (null: always)
 
-  Parameter& with_log_scale() { logarithmic = true; return *this; }
-  Parameter& changed(std::function<void()> f) { on_change = std::move(f); return *this; }
-  Parameter& labelled(std::string text) { label = std::move(text); return *this; }
+  Parameter& with_log_scale() {
+    logarithmic = true;
+    return *this;
+  }
+  Parameter& changed(std::function<void()> f) {
+    on_change = std::move(f);
+    return *this;
+  }
+  Parameter& labelled(std::string text) {
+    label = std::move(text);
+    return *this;
+  }
   // A row that means nothing now (obstacle 4's radius while there are 3) is hidden in the panel;
   // --set still reaches it.
-  Parameter& shown_when(std::function<bool()> f) { shown = std::move(f); return *this; }
+  Parameter& shown_when(std::function<bool()> f) {
+    shown = std::move(f);
+    return *this;
+  }
   std::string value() const;  // formatted as `--set` accepts it
 };
 
 struct Action {
-  std::string name;   // "+X", "heli0.pitch+", "clear"
+  std::string name;  // "+X", "heli0.pitch+", "clear"
   std::string help;
-  std::string key;    // default key: one printable character ("x", "X", "+") or a named key
-                      // ("Left", "Right", "Up", "Down", "PageUp", "PageDown", "Space", "Enter",
-                      // "Tab", "Backspace", "Delete", "Home", "End", "F2" … "F11"); empty for none
+  std::string key;       // default key: one printable character ("x", "X", "+") or a named key
+                         // ("Left", "Right", "Up", "Down", "PageUp", "PageDown", "Space", "Enter",
+                         // "Tab", "Backspace", "Delete", "Home", "End", "F2" … "F11"); empty for none
   std::string argument;  // non-empty if the action takes one, describing it: "X,Y"
   std::function<void(std::string_view argument)> run;
   // What the action does outside the lab, declared with it: a replay may not write files unless
@@ -63,12 +75,24 @@ struct Action {
   // window, --input NAME:PATH and replays all go through run().
   std::vector<std::string> extensions;
 
-  Action& writes_file() { file_output = true; return *this; }
-  Action& reads_file() { file_input = true; return *this; }
-  Action& labelled(std::string text) { label = std::move(text); return *this; }
+  Action& writes_file() {
+    file_output = true;
+    return *this;
+  }
+  Action& reads_file() {
+    file_input = true;
+    return *this;
+  }
+  Action& labelled(std::string text) {
+    label = std::move(text);
+    return *this;
+  }
   // Declares the action (taking a PATH argument) as the panel's Open… (reads_file) or Save As…
   // (writes_file) for files ending in one of `file_extensions`.
-  Action& file_chooser(std::vector<std::string> file_extensions) { extensions = std::move(file_extensions); return *this; }
+  Action& file_chooser(std::vector<std::string> file_extensions) {
+    extensions = std::move(file_extensions);
+    return *this;
+  }
 };
 
 // What a mouse gesture does in the lab's view ("left-drag", "orbit the camera"), for the help

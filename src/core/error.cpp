@@ -14,10 +14,14 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
   const std::uint8_t b0 = byte(i);
   std::size_t n = 0;
   std::uint8_t lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
-  if (b0 >= 0xC2 && b0 <= 0xDF) n = 2;
-  else if (b0 >= 0xE0 && b0 <= 0xEF) n = 3, lo = b0 == 0xE0 ? 0xA0 : 0x80, hi = b0 == 0xED ? 0x9F : 0xBF;
-  else if (b0 >= 0xF0 && b0 <= 0xF4) n = 4, lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
-  else return 0;
+  if (b0 >= 0xC2 && b0 <= 0xDF)
+    n = 2;
+  else if (b0 >= 0xE0 && b0 <= 0xEF)
+    n = 3, lo = b0 == 0xE0 ? 0xA0 : 0x80, hi = b0 == 0xED ? 0x9F : 0xBF;
+  else if (b0 >= 0xF0 && b0 <= 0xF4)
+    n = 4, lo = b0 == 0xF0 ? 0x90 : 0x80, hi = b0 == 0xF4 ? 0x8F : 0xBF;
+  else
+    return 0;
   if (i + n > text.size()) return 0;
   if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
   for (std::size_t k = 2; k < n; ++k)
@@ -50,7 +54,8 @@ std::string escape_for_message(std::string_view text) {
 }
 
 InputError::InputError(std::string file, int line, const std::string& message)
-    : Error(escape_for_message(file) + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + escape_for_message(message)),
+    : Error(escape_for_message(file) + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
+            escape_for_message(message)),
       file_(std::move(file)),
       line_(line),
       message_(escape_for_message(message)) {}

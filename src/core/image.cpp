@@ -27,7 +27,8 @@ Image Image::flipped_vertically() const {
   Image out(width, height, channels);
   const std::size_t row = static_cast<std::size_t>(width) * channels;
   for (int y = 0; y < height; ++y)
-    std::memcpy(&out.pixels[static_cast<std::size_t>(height - 1 - y) * row], &pixels[static_cast<std::size_t>(y) * row], row);
+    std::memcpy(&out.pixels[static_cast<std::size_t>(height - 1 - y) * row], &pixels[static_cast<std::size_t>(y) * row],
+                row);
   return out;
 }
 
@@ -66,8 +67,8 @@ void put_chunk(std::string& out, const char type[4], const std::string& body) {
 
 void check_size(const std::string& path, int width, int height) {
   if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
-    throw Error(path + ": image size " + std::to_string(width) + "x" + std::to_string(height) + " is out of range (1.." +
-                std::to_string(kMaxImageSide) + " per side)");
+    throw Error(path + ": image size " + std::to_string(width) + "x" + std::to_string(height) +
+                " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
 }
 
 }  // namespace
@@ -79,7 +80,8 @@ std::string encode_png(const Image& image) {
   stbi_write_force_png_filter = 1;
   std::string out;
   const int stride = image.width * image.channels;
-  if (!stbi_write_png_to_func(append_to_string, &out, image.width, image.height, image.channels, image.pixels.data(), stride))
+  if (!stbi_write_png_to_func(append_to_string, &out, image.width, image.height, image.channels, image.pixels.data(),
+                              stride))
     throw Error("PNG encoding failed");
   return out;
 }
@@ -117,7 +119,8 @@ std::string encode_png_gray16(int width, int height, const std::vector<std::uint
   put_u32(header, static_cast<std::uint32_t>(height));
   header += std::string("\x10\x00\x00\x00\x00", 5);  // bit depth 16, gray, deflate, no filter, no interlace
   put_chunk(png, "IHDR", header);
-  put_chunk(png, "IDAT", std::string(reinterpret_cast<const char*>(compressed.get()), static_cast<std::size_t>(compressed_size)));
+  put_chunk(png, "IDAT",
+            std::string(reinterpret_cast<const char*>(compressed.get()), static_cast<std::size_t>(compressed_size)));
   put_chunk(png, "IEND", "");
   return png;
 }
@@ -142,7 +145,9 @@ class ByteReader {
   // The first `count` bytes of the file, without taking them (fewer if the file is shorter).
   std::string_view head(std::size_t count) {
     while (length_ - position_ < count && !at_end_) {
-      if (position_ > 0) std::memmove(buffer_.data(), buffer_.data() + position_, length_ - position_), length_ -= position_, position_ = 0;
+      if (position_ > 0)
+        std::memmove(buffer_.data(), buffer_.data() + position_, length_ - position_), length_ -= position_,
+            position_ = 0;
       const std::size_t n = file_.read_some(buffer_.data() + length_, buffer_.size() - length_);
       if (n == 0) at_end_ = true;
       length_ += n;
@@ -202,11 +207,15 @@ Image read_ppm_from(InputFile& file, ByteReader& in) {
     return token;
   };
   const std::string magic = next_token();
-  if (magic != "P3" && magic != "P6") throw InputError(path, line, "not a PPM image (expected P3 or P6, found " + quote_token(magic.substr(0, 8)) + ")");
+  if (magic != "P3" && magic != "P6")
+    throw InputError(path, line, "not a PPM image (expected P3 or P6, found " + quote_token(magic.substr(0, 8)) + ")");
   auto header_int = [&](const char* what, long long lo, long long hi) {
     const std::string t = next_token();
     const auto v = parse_integer(t, lo, hi);
-    if (!v) throw InputError(path, line, std::string("expected ") + what + " (" + std::to_string(lo) + ".." + std::to_string(hi) + "), found " + quote_token(t.substr(0, 16)));
+    if (!v)
+      throw InputError(path, line,
+                       std::string("expected ") + what + " (" + std::to_string(lo) + ".." + std::to_string(hi) +
+                           "), found " + quote_token(t.substr(0, 16)));
     return static_cast<int>(*v);
   };
   const int width = header_int("width", 1, kMaxImageSide);
@@ -217,12 +226,16 @@ Image read_ppm_from(InputFile& file, ByteReader& in) {
   // (P3), so a header claiming 16384x16384 in a few bytes allocates nothing big; and only the
   // pixels are read, so bytes after them (padding, a second image) cost nothing: they are ignored.
   std::vector<std::uint8_t> pixels;
-  auto scale = [maxval](unsigned v) { return static_cast<std::uint8_t>((v * 255u + static_cast<unsigned>(maxval) / 2) / static_cast<unsigned>(maxval)); };
+  auto scale = [maxval](unsigned v) {
+    return static_cast<std::uint8_t>((v * 255u + static_cast<unsigned>(maxval) / 2) / static_cast<unsigned>(maxval));
+  };
   if (magic == "P6") {
     in.get();  // the single whitespace byte after maxval
     const std::size_t bytes_per = maxval < 256 ? 1 : 2;
     const std::size_t needed = count * bytes_per;
-    const auto truncated = [&] { return InputError(path, line, "pixel data is truncated (" + std::to_string(needed) + " bytes expected)"); };
+    const auto truncated = [&] {
+      return InputError(path, line, "pixel data is truncated (" + std::to_string(needed) + " bytes expected)");
+    };
     if (file.size() && *file.size() < in.offset() + needed) throw truncated();
     std::vector<std::uint8_t> raw(needed);
     if (in.read(raw.data(), needed) != needed) throw truncated();
@@ -242,12 +255,16 @@ Image read_ppm_from(InputFile& file, ByteReader& in) {
     }
   } else {
     const std::uint64_t left = file.size() ? *file.size() - std::min<std::uint64_t>(*file.size(), in.offset()) : 0;
-    pixels.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(count, left / 2 + 1)));  // a sample takes a digit and a separator
+    pixels.reserve(static_cast<std::size_t>(
+        std::min<std::uint64_t>(count, left / 2 + 1)));  // a sample takes a digit and a separator
     for (std::size_t i = 0; i < count; ++i) {
       const std::string t = next_token();
       if (t.empty()) throw InputError(path, line, "pixel data is truncated");
       const auto v = parse_integer(t, 0, maxval);
-      if (!v) throw InputError(path, line, "expected a sample from 0 to " + std::to_string(maxval) + ", found " + quote_token(t.substr(0, 16)));
+      if (!v)
+        throw InputError(
+            path, line,
+            "expected a sample from 0 to " + std::to_string(maxval) + ", found " + quote_token(t.substr(0, 16)));
       pixels.push_back(scale(static_cast<unsigned>(*v)));
     }
   }
@@ -273,7 +290,8 @@ constexpr std::string_view kPngSignature = "\x89PNG\r\n\x1a\n";
 std::string read_checked_png(InputFile& file, ByteReader& in) {
   const std::string& path = file.name();
   const std::uint64_t size = file.size().value_or(0);
-  if (size > static_cast<std::uint64_t>(INT_MAX)) throw InputError(path, 0, "PNG file is too large (" + std::to_string(size) + " bytes)");
+  if (size > static_cast<std::uint64_t>(INT_MAX))
+    throw InputError(path, 0, "PNG file is too large (" + std::to_string(size) + " bytes)");
   std::string data(static_cast<std::size_t>(size), '\0');
   const std::size_t got = in.read(reinterpret_cast<std::uint8_t*>(data.data()), data.size());
   data.resize(got);
@@ -283,7 +301,9 @@ std::string read_checked_png(InputFile& file, ByteReader& in) {
   for (std::size_t at = 8; at + 12 <= data.size();) {
     const std::size_t length = read_u32(data, at);
     if (length > data.size() - at - 12)
-      throw InputError(path, 0, "PNG chunk at byte " + std::to_string(at) + " claims " + std::to_string(length) + " bytes; the file is truncated");
+      throw InputError(path, 0,
+                       "PNG chunk at byte " + std::to_string(at) + " claims " + std::to_string(length) +
+                           " bytes; the file is truncated");
     if (data.compare(at + 4, 4, "IDAT") == 0) idat_bytes += length;
     if (data.compare(at + 4, 4, "IEND") == 0) break;
     at += 12 + length;
@@ -291,15 +311,18 @@ std::string read_checked_png(InputFile& file, ByteReader& in) {
   const std::uint32_t w = read_u32(data, 16), h = read_u32(data, 20);
   const unsigned depth = static_cast<unsigned char>(data[24]), color_type = static_cast<unsigned char>(data[25]);
   if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
-    throw InputError(path, 0, "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range (1.." + std::to_string(kMaxImageSide) + " per side)");
+    throw InputError(path, 0,
+                     "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range (1.." +
+                         std::to_string(kMaxImageSide) + " per side)");
   const unsigned channels = color_type == 2 ? 3 : color_type == 4 ? 2 : color_type == 6 ? 4 : 1;  // 0 gray, 3 palette
   const std::uint64_t bits = std::uint64_t(w) * h * channels * std::max(1u, std::min(depth, 16u));
   const std::uint64_t least_raw_bytes = (bits + 7) / 8;
   if (least_raw_bytes > 1032 * idat_bytes + 1024)
-    throw InputError(path, 0, "image data is truncated (" + std::to_string(w) + "x" + std::to_string(h) + " pixels of " +
-                                  std::to_string(channels * depth) + " bits need at least " + std::to_string(least_raw_bytes) +
-                                  " bytes; " + std::to_string(idat_bytes) + " compressed bytes give at most " +
-                                  std::to_string(1032 * idat_bytes + 1024) + ")");
+    throw InputError(path, 0,
+                     "image data is truncated (" + std::to_string(w) + "x" + std::to_string(h) + " pixels of " +
+                         std::to_string(channels * depth) + " bits need at least " + std::to_string(least_raw_bytes) +
+                         " bytes; " + std::to_string(idat_bytes) + " compressed bytes give at most " +
+                         std::to_string(1032 * idat_bytes + 1024) + ")");
   return data;
 }
 
@@ -323,9 +346,11 @@ Image read_image(const std::string& path) {
   const auto* bytes = reinterpret_cast<const stbi_uc*>(data.data());
   const int length = static_cast<int>(data.size());
   int w = 0, h = 0, n = 0;
-  if (!stbi_info_from_memory(bytes, length, &w, &h, &n)) throw InputError(path, 0, std::string("cannot read image: ") + stbi_failure_reason());
+  if (!stbi_info_from_memory(bytes, length, &w, &h, &n))
+    throw InputError(path, 0, std::string("cannot read image: ") + stbi_failure_reason());
   const int channels = (n == 1 || n == 2) ? 3 : n;  // gray becomes RGB; alpha kept
-  std::unique_ptr<unsigned char, decltype(&stbi_image_free)> pixels(stbi_load_from_memory(bytes, length, &w, &h, &n, channels), &stbi_image_free);
+  std::unique_ptr<unsigned char, decltype(&stbi_image_free)> pixels(
+      stbi_load_from_memory(bytes, length, &w, &h, &n, channels), &stbi_image_free);
   if (!pixels) throw InputError(path, 0, std::string("cannot read image: ") + stbi_failure_reason());
   Image image(w, h, channels);
   std::memcpy(image.pixels.data(), pixels.get(), image.pixels.size());
@@ -339,7 +364,9 @@ std::vector<std::uint16_t> read_png_gray16(const std::string& path, int* width, 
   const std::string data = read_checked_png(file, in);
   int n = 0;
   std::unique_ptr<stbi_us, decltype(&stbi_image_free)> pixels(
-      stbi_load_16_from_memory(reinterpret_cast<const stbi_uc*>(data.data()), static_cast<int>(data.size()), width, height, &n, 1), &stbi_image_free);
+      stbi_load_16_from_memory(reinterpret_cast<const stbi_uc*>(data.data()), static_cast<int>(data.size()), width,
+                               height, &n, 1),
+      &stbi_image_free);
   if (!pixels) throw InputError(path, 0, std::string("cannot read image: ") + stbi_failure_reason());
   return std::vector<std::uint16_t>(pixels.get(), pixels.get() + static_cast<std::size_t>(*width) * *height);
 }

@@ -40,7 +40,9 @@ InputFile::InputFile(std::string name, int descriptor, bool owned, std::optional
     : name_(std::move(name)), descriptor_(descriptor), owned_(owned), size_(size) {}
 
 InputFile::InputFile(InputFile&& other) noexcept
-    : name_(std::move(other.name_)), descriptor_(std::exchange(other.descriptor_, -1)), owned_(std::exchange(other.owned_, false)),
+    : name_(std::move(other.name_)),
+      descriptor_(std::exchange(other.descriptor_, -1)),
+      owned_(std::exchange(other.owned_, false)),
       size_(other.size_) {}
 
 InputFile& InputFile::operator=(InputFile&& other) noexcept {

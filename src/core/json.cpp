@@ -11,11 +11,21 @@ std::string json_escape(std::string_view s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buffer[8];
@@ -40,10 +50,28 @@ void JsonWriter::separate() {
   }
 }
 
-JsonWriter& JsonWriter::begin_object() { separate(); out_ += "{"; first_.push_back(true); return *this; }
-JsonWriter& JsonWriter::end_object() { out_ += "}"; first_.pop_back(); return *this; }
-JsonWriter& JsonWriter::begin_array() { separate(); out_ += "["; first_.push_back(true); return *this; }
-JsonWriter& JsonWriter::end_array() { out_ += "]"; first_.pop_back(); return *this; }
+JsonWriter& JsonWriter::begin_object() {
+  separate();
+  out_ += "{";
+  first_.push_back(true);
+  return *this;
+}
+JsonWriter& JsonWriter::end_object() {
+  out_ += "}";
+  first_.pop_back();
+  return *this;
+}
+JsonWriter& JsonWriter::begin_array() {
+  separate();
+  out_ += "[";
+  first_.push_back(true);
+  return *this;
+}
+JsonWriter& JsonWriter::end_array() {
+  out_ += "]";
+  first_.pop_back();
+  return *this;
+}
 JsonWriter& JsonWriter::key(std::string_view k) {
   separate();
   out_.push_back('"');
@@ -57,9 +85,21 @@ JsonWriter& JsonWriter::value(double v) {
   out_ += std::isfinite(v) ? format_number(v) : "null";
   return *this;
 }
-JsonWriter& JsonWriter::value(long long v) { separate(); out_ += std::to_string(v); return *this; }
-JsonWriter& JsonWriter::value(bool v) { separate(); out_ += v ? "true" : "false"; return *this; }
-JsonWriter& JsonWriter::null() { separate(); out_ += "null"; return *this; }
+JsonWriter& JsonWriter::value(long long v) {
+  separate();
+  out_ += std::to_string(v);
+  return *this;
+}
+JsonWriter& JsonWriter::value(bool v) {
+  separate();
+  out_ += v ? "true" : "false";
+  return *this;
+}
+JsonWriter& JsonWriter::null() {
+  separate();
+  out_ += "null";
+  return *this;
+}
 JsonWriter& JsonWriter::value(std::string_view v) {
   separate();
   out_.push_back('"');
@@ -77,7 +117,9 @@ JsonWriter& JsonWriter::value(const Mat4d& m) {
   }
   return end_array();
 }
-JsonWriter& JsonWriter::value(const Quatd& q) { return begin_array().value(q.w).value(q.x).value(q.y).value(q.z).end_array(); }
+JsonWriter& JsonWriter::value(const Quatd& q) {
+  return begin_array().value(q.w).value(q.x).value(q.y).value(q.z).end_array();
+}
 JsonWriter& JsonWriter::value(const std::vector<double>& v) {
   begin_array();
   for (double x : v) value(x);

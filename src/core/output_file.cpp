@@ -22,7 +22,9 @@ namespace {
 // Symlink chains longer than this are refused, as the kernel refuses them (ELOOP).
 constexpr int kMaxSymlinkHops = 40;
 
-[[noreturn]] void refuse(const std::string& path, const std::string& why) { throw Error(path + ": cannot write: " + why); }
+[[noreturn]] void refuse(const std::string& path, const std::string& why) {
+  throw Error(path + ": cannot write: " + why);
+}
 [[noreturn]] void refuse_errno(const std::string& path, const std::string& what, int error_number) {
   refuse(path, what + std::strerror(error_number));
 }
@@ -34,9 +36,9 @@ std::string folder_of(const std::string& file) {
 
 // The file the bytes of `path` go to, and what it is now.
 struct Target {
-  std::string file;          // symlinks followed; absolute only where realpath made it so
+  std::string file;  // symlinks followed; absolute only where realpath made it so
   bool exists = false;
-  bool in_place = false;     // exists and is neither a regular file nor a directory
+  bool in_place = false;  // exists and is neither a regular file nor a directory
   struct stat info {};
 };
 
@@ -48,7 +50,8 @@ void check_folder(const std::string& path, const std::string& file) {
     refuse_errno(path, "the folder '" + folder + "': ", errno);
   }
   if (!S_ISDIR(info.st_mode)) refuse(path, "'" + folder + "' is not a folder");
-  if (::access(folder.c_str(), W_OK | X_OK) != 0) refuse_errno(path, "the folder '" + folder + "' is not writable: ", errno);
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    refuse_errno(path, "the folder '" + folder + "' is not writable: ", errno);
 }
 
 Target resolve(const std::string& path) {
@@ -197,7 +200,8 @@ void OutputFiles::stage(Id id, std::string_view contents) {
   }
   // mkstemp makes 0600 files: give the output the mode (and owner) of the file it replaces, or a
   // new file's usual mode.
-  if (::fchmod(fd, target.exists ? (target.info.st_mode & 07777) : new_file_mode()) != 0) fail("cannot set the file mode", errno);
+  if (::fchmod(fd, target.exists ? (target.info.st_mode & 07777) : new_file_mode()) != 0)
+    fail("cannot set the file mode", errno);
   if (target.exists && (target.info.st_uid != ::geteuid() || target.info.st_gid != ::getegid())) {
     if (::fchown(fd, target.info.st_uid, target.info.st_gid) != 0) {
       // Not ours to give away (not root): the new file is the writer's, like any file it creates.

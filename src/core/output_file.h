@@ -45,13 +45,13 @@ class OutputFiles {
 
  private:
   struct Output {
-    std::string path;         // as given
-    std::string target;       // the file the bytes go to (symlinks followed)
-    bool in_place = false;    // a device node or FIFO
+    std::string path;       // as given
+    std::string target;     // the file the bytes go to (symlinks followed)
+    bool in_place = false;  // a device node or FIFO
     bool staged = false;
-    std::string pending;      // in-place bytes, held until commit
-    std::string temporary;    // beside `target`
-    int slot = -1;            // temporary_files.h registration
+    std::string pending;    // in-place bytes, held until commit
+    std::string temporary;  // beside `target`
+    int slot = -1;          // temporary_files.h registration
   };
   void discard_temporaries() noexcept;
   std::vector<Output> outputs_;

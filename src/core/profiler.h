@@ -14,8 +14,8 @@ class Profiler {
  public:
   struct Section {
     std::string name;
-    double last_ms = 0;   // this section's total in the last finished frame
-    double mean_ms = 0;   // exponential mean over frames (weight 1/16), 0 before the first frame
+    double last_ms = 0;    // this section's total in the last finished frame
+    double mean_ms = 0;    // exponential mean over frames (weight 1/16), 0 before the first frame
     long long frames = 0;  // finished frames in which the section ran
   };
 
@@ -27,7 +27,10 @@ class Profiler {
   void add(std::string_view name, double milliseconds);
   // Closes the frame in progress: every section that ran gets its last_ms and mean_ms updated.
   void end_frame();
-  void clear() { sections_.clear(); running_.clear(); }
+  void clear() {
+    sections_.clear();
+    running_.clear();
+  }
   // In the order the sections first ran.
   const std::vector<Section>& sections() const { return sections_; }
   const Section* find(std::string_view name) const;
@@ -41,7 +44,8 @@ class Profiler {
     }
     ~Scope() {
       if (profiler_ != nullptr)
-        profiler_->add(name_, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count());
+        profiler_->add(name_,
+                       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count());
     }
     Scope(const Scope&) = delete;
     Scope& operator=(const Scope&) = delete;

@@ -39,7 +39,8 @@ class Rng {
     if (span == 0) return static_cast<std::int64_t>(next());
     const std::uint64_t limit = UINT64_MAX - UINT64_MAX % span;
     std::uint64_t r;
-    do r = next(); while (r >= limit);
+    do r = next();
+    while (r >= limit);
     return lo + static_cast<std::int64_t>(r % span);
   }
 

@@ -64,9 +64,7 @@ TerminationSignalsBlocked::TerminationSignalsBlocked() {
   pthread_sigmask(SIG_BLOCK, &set, &saved_);
 }
 
-TerminationSignalsBlocked::~TerminationSignalsBlocked() {
-  pthread_sigmask(SIG_SETMASK, &saved_, nullptr);
-}
+TerminationSignalsBlocked::~TerminationSignalsBlocked() { pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
 
 int register_temporary(const std::string& path) {
   static std::once_flag installed;

@@ -100,8 +100,9 @@ TextInput::TextInput(std::string name, const TextLimits& limits) : name_(std::mo
 TextInput TextInput::open(const std::string& path, const TextLimits& limits) {
   InputFile file = InputFile::open(path, limits.stdin_mode);
   if (file.size() && *file.size() > limits.max_bytes)
-    throw InputError(file.name(), 0, "file is too large (" + std::to_string(*file.size()) + " bytes; the limit for this kind of file is " +
-                                         std::to_string(limits.max_bytes) + ")");
+    throw InputError(file.name(), 0,
+                     "file is too large (" + std::to_string(*file.size()) +
+                         " bytes; the limit for this kind of file is " + std::to_string(limits.max_bytes) + ")");
   TextInput input(file.name(), limits);
   input.file_.emplace(std::move(file));
   return input;
@@ -130,7 +131,8 @@ TextInput TextInput::from_string(std::string name, std::string contents, char co
 
 bool TextInput::read_physical_line(std::string_view& raw) {
   const auto refuse_long_line = [&] {
-    fail(line_number_ + 1, "line is longer than " + std::to_string(limits_.max_line_bytes) + " bytes (the limit for this kind of file)");
+    fail(line_number_ + 1,
+         "line is longer than " + std::to_string(limits_.max_line_bytes) + " bytes (the limit for this kind of file)");
   };
   std::size_t scanned = begin_;  // no '\n' in buffer_[begin_, scanned)
   for (;;) {
@@ -160,7 +162,8 @@ bool TextInput::read_physical_line(std::string_view& raw) {
     end_ += n;
     bytes_read_ += n;
     if (bytes_read_ > limits_.max_bytes)  // standard input, or a file that grew after it was opened
-      fail(line_number_ + 1, "input is too large (more than " + std::to_string(limits_.max_bytes) + " bytes, the limit for this kind of file)");
+      fail(line_number_ + 1, "input is too large (more than " + std::to_string(limits_.max_bytes) +
+                                 " bytes, the limit for this kind of file)");
   }
   if (raw.size() > limits_.max_line_bytes) refuse_long_line();
   ++line_number_;
@@ -170,7 +173,8 @@ bool TextInput::read_physical_line(std::string_view& raw) {
 const InputLine* TextInput::next_line(bool split, char separator) {
   std::string_view raw;
   while (read_physical_line(raw)) {
-    if (line_number_ == 1 && raw.substr(0, kByteOrderMark.size()) == kByteOrderMark) raw.remove_prefix(kByteOrderMark.size());
+    if (line_number_ == 1 && raw.substr(0, kByteOrderMark.size()) == kByteOrderMark)
+      raw.remove_prefix(kByteOrderMark.size());
     if (std::memchr(raw.data(), '\0', raw.size())) fail(line_number_, "unexpected NUL byte (is this a text file?)");
     if (limits_.comment) {
       const auto hash = raw.find(limits_.comment);
@@ -202,16 +206,19 @@ void TextInput::fail(int line, const std::string& message) const { throw InputEr
 double TextInput::number(const InputLine& line, std::size_t index, const char* what) const {
   if (index >= line.tokens.size()) fail(line.number, std::string("expected ") + what + ", found end of line");
   const auto value = parse_double(line.tokens[index]);
-  if (!value) fail(line.number, std::string("expected ") + what + " (a finite number), found " + quote_token(line.tokens[index]));
+  if (!value)
+    fail(line.number, std::string("expected ") + what + " (a finite number), found " + quote_token(line.tokens[index]));
   return *value;
 }
 
-long long TextInput::integer(const InputLine& line, std::size_t index, const char* what, long long min, long long max) const {
+long long TextInput::integer(const InputLine& line, std::size_t index, const char* what, long long min,
+                             long long max) const {
   if (index >= line.tokens.size()) fail(line.number, std::string("expected ") + what + ", found end of line");
   const auto value = parse_integer(line.tokens[index], min, max);
   if (!value) {
     std::ostringstream os;
-    os << "expected " << what << " (an integer from " << min << " to " << max << "), found " << quote_token(line.tokens[index]);
+    os << "expected " << what << " (an integer from " << min << " to " << max << "), found "
+       << quote_token(line.tokens[index]);
     fail(line.number, os.str());
   }
   return *value;

@@ -39,16 +39,16 @@ std::string quote_token(std::string_view token);
 // What one kind of file may hold. A line or a file beyond these is refused with its FILE:LINE
 // before anything is built from it.
 struct TextLimits {
-  std::size_t max_bytes = std::size_t(1) << 30;       // the whole file
-  std::size_t max_line_bytes = std::size_t(1) << 20;  // one physical line, comment included
+  std::size_t max_bytes = std::size_t(1) << 30;                      // the whole file
+  std::size_t max_line_bytes = std::size_t(1) << 20;                 // one physical line, comment included
   std::size_t max_tokens = std::numeric_limits<std::size_t>::max();  // tokens of one line
-  char comment = '#';                                 // '\0': no comments (CSV)
-  InputFile::Stdin stdin_mode = InputFile::Stdin::refused;  // "-" reads standard input
+  char comment = '#';                                                // '\0': no comments (CSV)
+  InputFile::Stdin stdin_mode = InputFile::Stdin::refused;           // "-" reads standard input
 };
 
 struct InputLine {
-  int number = 0;                       // physical, 1-based
-  std::string_view text;                // without the comment and trailing whitespace
+  int number = 0;                        // physical, 1-based
+  std::string_view text;                 // without the comment and trailing whitespace
   std::vector<std::string_view> tokens;  // views into text
 };
 
@@ -81,8 +81,8 @@ class TextInput {
 
   std::string name_;
   TextLimits limits_;
-  std::optional<InputFile> file_;  // absent for from_string
-  std::vector<char> buffer_;       // holds the current line and what was read after it
+  std::optional<InputFile> file_;    // absent for from_string
+  std::vector<char> buffer_;         // holds the current line and what was read after it
   std::size_t begin_ = 0, end_ = 0;  // the unread bytes are buffer_[begin_, end_)
   std::uint64_t bytes_read_ = 0;
   bool at_end_of_file_ = false;

@@ -58,8 +58,8 @@ bool inside_shipped_data(const fs::path& path) {
 
 void refuse_shipped_target(const fs::path& path) {
   if (inside_shipped_data(path))
-    throw Error(path.string() + ": is inside cglab's shipped data, which a save never overwrites; save into " + user_files_folder().string() +
-                " (or any folder of yours) instead");
+    throw Error(path.string() + ": is inside cglab's shipped data, which a save never overwrites; save into " +
+                user_files_folder().string() + " (or any folder of yours) instead");
 }
 
 }  // namespace cglab

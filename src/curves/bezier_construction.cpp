@@ -22,7 +22,8 @@ Construction de_casteljau(const FourRows& geometry, double t) {
   return c;
 }
 
-std::vector<ForwardDifferenceRow> forward_difference_table(const BezierCurve& curve, std::size_t segment, int steps, int first, int last) {
+std::vector<ForwardDifferenceRow> forward_difference_table(const BezierCurve& curve, std::size_t segment, int steps,
+                                                           int first, int last) {
   std::vector<ForwardDifferenceRow> rows;
   ForwardDifferences walk;
   walk.start(curve.coefficients(segment), steps);
@@ -33,9 +34,12 @@ std::vector<ForwardDifferenceRow> forward_difference_table(const BezierCurve& cu
     row.step = j;
     row.t = static_cast<double>(j) / walk.steps();
     row.forward.assign(walk.value().begin(), walk.value().end());
-    for (int order = 1; order <= 3; ++order) row.deltas[static_cast<std::size_t>(order - 1)].assign(walk.difference(order).begin(), walk.difference(order).end());
+    for (int order = 1; order <= 3; ++order)
+      row.deltas[static_cast<std::size_t>(order - 1)].assign(walk.difference(order).begin(),
+                                                             walk.difference(order).end());
     row.direct = curve.evaluate(segment, row.t);
-    for (std::size_t k = 0; k < row.direct.size(); ++k) row.difference = std::max(row.difference, std::abs(row.forward[k] - row.direct[k]));
+    for (std::size_t k = 0; k < row.direct.size(); ++k)
+      row.difference = std::max(row.difference, std::abs(row.forward[k] - row.direct[k]));
     rows.push_back(std::move(row));
   }
   return rows;

@@ -26,13 +26,14 @@ Construction de_casteljau(const FourRows& geometry, double t);
 struct ForwardDifferenceRow {
   int step = 0;  // j: t = j/K
   double t = 0;
-  std::vector<double> forward;                 // f_j by forward differences
+  std::vector<double> forward;                // f_j by forward differences
   std::array<std::vector<double>, 3> deltas;  // Δf_j, Δ²f_j, Δ³f_j
-  std::vector<double> direct;                  // T·M_B·G_B at t
-  double difference = 0;                       // max over the columns of |forward − direct|
+  std::vector<double> direct;                 // T·M_B·G_B at t
+  double difference = 0;                      // max over the columns of |forward − direct|
 };
 
 // Rows first … last (clamped to 0 … steps) of segment `segment` walked in `steps` steps.
-std::vector<ForwardDifferenceRow> forward_difference_table(const BezierCurve& curve, std::size_t segment, int steps, int first, int last);
+std::vector<ForwardDifferenceRow> forward_difference_table(const BezierCurve& curve, std::size_t segment, int steps,
+                                                           int first, int last);
 
 }  // namespace cglab::curves

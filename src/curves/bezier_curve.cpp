@@ -9,13 +9,15 @@
 namespace cglab::curves {
 
 BezierCurve::BezierCurve(ValueSets points) : points_(std::move(points)) {
-  if (points_.size() < 3) throw Error("a Bezier curve needs at least 3 sets of values, found " + std::to_string(points_.size()));
+  if (points_.size() < 3)
+    throw Error("a Bezier curve needs at least 3 sets of values, found " + std::to_string(points_.size()));
   const std::size_t dim = points_.front().size();
   if (dim == 0) throw Error("a Bezier curve needs at least one value per set");
   for (const auto& p : points_) {
     if (p.size() != dim) throw Error("every set of a Bezier curve needs the same number of values");
     for (double v : p)
-      if (!(std::abs(v) <= kMaxCurveValue)) throw Error("a Bezier curve's values must be finite and at most 1e300 in magnitude");
+      if (!(std::abs(v) <= kMaxCurveValue))
+        throw Error("a Bezier curve's values must be finite and at most 1e300 in magnitude");
   }
 
   const std::size_t n = points_.size();
@@ -52,7 +54,8 @@ std::vector<double> BezierCurve::midpoint(std::size_t i) const {
 void BezierCurve::evaluate(std::size_t segment, double t, std::span<double> out) const {
   const FourRows& c = coefficients_[segment];
   const double T[4] = {t * t * t, t * t, t, 1.0};
-  for (std::size_t k = 0; k < out.size(); ++k) out[k] = T[0] * c[0][k] + T[1] * c[1][k] + T[2] * c[2][k] + T[3] * c[3][k];
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = T[0] * c[0][k] + T[1] * c[1][k] + T[2] * c[2][k] + T[3] * c[3][k];
 }
 
 std::vector<double> BezierCurve::evaluate(std::size_t segment, double t) const {

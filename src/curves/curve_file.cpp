@@ -30,13 +30,17 @@ ValueSets read_sets(TextInput& in) {
     sets.push_back(std::move(values));
   }
   if (sets.size() < 3)
-    in.fail(last_line == 0 ? 1 : last_line, "a curve needs at least 3 sets of values (one a line), found " + std::to_string(sets.size()));
+    in.fail(last_line == 0 ? 1 : last_line,
+            "a curve needs at least 3 sets of values (one a line), found " + std::to_string(sets.size()));
   return sets;
 }
 
 // One set a line; 4096 values a set is far beyond any curve's dimension.
 TextLimits curve_limits(InputFile::Stdin stdin_mode = InputFile::Stdin::refused) {
-  return {.max_bytes = std::size_t(64) << 20, .max_line_bytes = std::size_t(1) << 20, .max_tokens = 4096, .stdin_mode = stdin_mode};
+  return {.max_bytes = std::size_t(64) << 20,
+          .max_line_bytes = std::size_t(1) << 20,
+          .max_tokens = 4096,
+          .stdin_mode = stdin_mode};
 }
 
 }  // namespace

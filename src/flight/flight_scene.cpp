@@ -55,7 +55,8 @@ void FlightScene::move_part(int k, std::size_t part, double degrees) {
 }
 
 void FlightScene::reset() {
-  for (int k = 0; k < kHelicopters; ++k) helicopters[static_cast<std::size_t>(k)] = HelicopterState(*model_, start_pose(k));
+  for (int k = 0; k < kHelicopters; ++k)
+    helicopters[static_cast<std::size_t>(k)] = HelicopterState(*model_, start_pose(k));
   camera = CameraState{};
   light = LightState{};
 }

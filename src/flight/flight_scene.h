@@ -18,10 +18,10 @@
 namespace cglab::flight {
 
 struct SceneNode {
-  std::string path;       // "world", "heli0", "heli0/door", "heli0/mast/rotor"
-  Mat4d edge;             // parent frame -> this node's frame (the one transform of the edge)
-  int helicopter = -1;    // -1 for the world
-  std::size_t part = 0;   // model part index (0: the body)
+  std::string path;                   // "world", "heli0", "heli0/door", "heli0/mast/rotor"
+  Mat4d edge;                         // parent frame -> this node's frame (the one transform of the edge)
+  int helicopter = -1;                // -1 for the world
+  std::size_t part = 0;               // model part index (0: the body)
   std::vector<std::size_t> children;  // indices into the node list
 };
 

@@ -13,7 +13,8 @@ void CameraState::clamp() {
 }
 
 Mat4d camera_offset(const CameraState& c) {
-  return rotation_y(radians(c.azimuth_deg)) * rotation_x(radians(-c.elevation_deg)) * translation(Vec3d{0, 0, c.distance});
+  return rotation_y(radians(c.azimuth_deg)) * rotation_x(radians(-c.elevation_deg)) *
+         translation(Vec3d{0, 0, c.distance});
 }
 
 Mat4d camera_frame(const CameraState& c, const Mat4d& followed_pose) {

@@ -15,7 +15,7 @@ struct HelicopterState {
   Mat4d pose = Mat4d::identity();  // helicopter frame -> world
   std::vector<double> angles_deg;  // one per model part (helicopter::Model::rest_angles())
   bool rotors_spinning = true;
-  double rotor_speed_dps = 360;    // main rotor, degrees per second; the tail rotor turns 3× faster
+  double rotor_speed_dps = 360;  // main rotor, degrees per second; the tail rotor turns 3× faster
 
   HelicopterState() = default;
   HelicopterState(const helicopter::Model& model, const Mat4d& start_pose);

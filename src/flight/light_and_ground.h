@@ -24,8 +24,8 @@ struct LightState {
 struct Ground {
   double y = 0;
   double half_size = 16;
-  int grid = 48;               // quads per side: fixed-function lighting is per vertex
-  double texture_repeats = 8;  // image repeats per side
+  int grid = 48;                        // quads per side: fixed-function lighting is per vertex
+  double texture_repeats = 8;           // image repeats per side
   bool contains(const Vec3d& p) const;  // p's (x, z) within the square
 };
 

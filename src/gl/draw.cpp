@@ -70,7 +70,7 @@ void draw_sphere(double radius) {
   glPushMatrix();
   glScaled(radius, radius, radius);  // uniform scale of a unit sphere: normals stay unit under lighting
   glPushAttrib(GL_ENABLE_BIT);
-  glEnable(GL_RESCALE_NORMAL);        // … once GL rescales them back (cheaper than GL_NORMALIZE)
+  glEnable(GL_RESCALE_NORMAL);  // … once GL rescales them back (cheaper than GL_NORMALIZE)
   draw_immediate(unit, false);
   glPopAttrib();
   glPopMatrix();

@@ -34,8 +34,14 @@ class DebugGroup {
 // glGetFloatv(GL_MODELVIEW_MATRIX / GL_PROJECTION_MATRIX) as our column-major matrix.
 Mat4d current_modelview();
 Mat4d current_projection();
-inline void load_matrix(const Mat4d& m) { const Mat4f f = m.cast<float>(); glLoadMatrixf(f.data()); }
-inline void mult_matrix(const Mat4d& m) { const Mat4f f = m.cast<float>(); glMultMatrixf(f.data()); }
+inline void load_matrix(const Mat4d& m) {
+  const Mat4f f = m.cast<float>();
+  glLoadMatrixf(f.data());
+}
+inline void mult_matrix(const Mat4d& m) {
+  const Mat4f f = m.cast<float>();
+  glMultMatrixf(f.data());
+}
 
 // Reads the current framebuffer's color as an RGB image, row 0 at the top (ready for PNG).
 Image read_pixels(int width, int height);

@@ -23,18 +23,34 @@ std::string egl_error(const char* what) {
 }
 }  // namespace
 
-HeadlessContext::HeadlessContext(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
+HeadlessContext::HeadlessContext(int width, int height)
+    : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   auto get_platform_display =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (!get_platform_display) throw Error("headless OpenGL: eglGetPlatformDisplayEXT is not available (install Mesa's libegl1-mesa)");
+  if (!get_platform_display)
+    throw Error("headless OpenGL: eglGetPlatformDisplayEXT is not available (install Mesa's libegl1-mesa)");
   impl_->display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (impl_->display == EGL_NO_DISPLAY) throw Error(egl_error("no surfaceless Mesa display"));
   EGLint major = 0, minor = 0;
   if (!eglInitialize(impl_->display, &major, &minor)) throw Error(egl_error("eglInitialize failed"));
   if (!eglBindAPI(EGL_OPENGL_API)) throw Error(egl_error("desktop OpenGL is not available through EGL"));
-  const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                      EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                      EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8, EGL_NONE};
+  const EGLint config_attributes[] = {EGL_SURFACE_TYPE,
+                                      EGL_PBUFFER_BIT,
+                                      EGL_RENDERABLE_TYPE,
+                                      EGL_OPENGL_BIT,
+                                      EGL_RED_SIZE,
+                                      8,
+                                      EGL_GREEN_SIZE,
+                                      8,
+                                      EGL_BLUE_SIZE,
+                                      8,
+                                      EGL_ALPHA_SIZE,
+                                      8,
+                                      EGL_DEPTH_SIZE,
+                                      24,
+                                      EGL_STENCIL_SIZE,
+                                      8,
+                                      EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
   if (!eglChooseConfig(impl_->display, config_attributes, &config, 1, &count) || count < 1)
@@ -42,7 +58,8 @@ HeadlessContext::HeadlessContext(int width, int height) : impl_(std::make_unique
   const EGLint surface_attributes[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
   impl_->surface = eglCreatePbufferSurface(impl_->display, config, surface_attributes);
   if (impl_->surface == EGL_NO_SURFACE) throw Error(egl_error("cannot create a pbuffer surface"));
-  const EGLint context_attributes[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+  const EGLint context_attributes[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+                                       EGL_NONE};
   impl_->context = eglCreateContext(impl_->display, config, EGL_NO_CONTEXT, context_attributes);
   if (impl_->context == EGL_NO_CONTEXT) throw Error(egl_error("cannot create a compatibility-profile context"));
   make_current();

@@ -13,32 +13,59 @@ namespace {
 
 const char* key_name(int key) {
   switch (key) {
-    case GLFW_KEY_ESCAPE: return "Escape";
-    case GLFW_KEY_ENTER: case GLFW_KEY_KP_ENTER: return "Enter";
-    case GLFW_KEY_TAB: return "Tab";
-    case GLFW_KEY_BACKSPACE: return "Backspace";
-    case GLFW_KEY_DELETE: return "Delete";
-    case GLFW_KEY_LEFT: return "Left";
-    case GLFW_KEY_RIGHT: return "Right";
-    case GLFW_KEY_UP: return "Up";
-    case GLFW_KEY_DOWN: return "Down";
-    case GLFW_KEY_PAGE_UP: return "PageUp";
-    case GLFW_KEY_PAGE_DOWN: return "PageDown";
-    case GLFW_KEY_HOME: return "Home";
-    case GLFW_KEY_END: return "End";
-    case GLFW_KEY_F1: return "F1";
-    case GLFW_KEY_F2: return "F2";
-    case GLFW_KEY_F3: return "F3";
-    case GLFW_KEY_F4: return "F4";
-    case GLFW_KEY_F5: return "F5";
-    case GLFW_KEY_F6: return "F6";
-    case GLFW_KEY_F7: return "F7";
-    case GLFW_KEY_F8: return "F8";
-    case GLFW_KEY_F9: return "F9";
-    case GLFW_KEY_F10: return "F10";
-    case GLFW_KEY_F11: return "F11";
-    case GLFW_KEY_F12: return "F12";
-    default: return nullptr;  // printable keys arrive through the character callback
+    case GLFW_KEY_ESCAPE:
+      return "Escape";
+    case GLFW_KEY_ENTER:
+    case GLFW_KEY_KP_ENTER:
+      return "Enter";
+    case GLFW_KEY_TAB:
+      return "Tab";
+    case GLFW_KEY_BACKSPACE:
+      return "Backspace";
+    case GLFW_KEY_DELETE:
+      return "Delete";
+    case GLFW_KEY_LEFT:
+      return "Left";
+    case GLFW_KEY_RIGHT:
+      return "Right";
+    case GLFW_KEY_UP:
+      return "Up";
+    case GLFW_KEY_DOWN:
+      return "Down";
+    case GLFW_KEY_PAGE_UP:
+      return "PageUp";
+    case GLFW_KEY_PAGE_DOWN:
+      return "PageDown";
+    case GLFW_KEY_HOME:
+      return "Home";
+    case GLFW_KEY_END:
+      return "End";
+    case GLFW_KEY_F1:
+      return "F1";
+    case GLFW_KEY_F2:
+      return "F2";
+    case GLFW_KEY_F3:
+      return "F3";
+    case GLFW_KEY_F4:
+      return "F4";
+    case GLFW_KEY_F5:
+      return "F5";
+    case GLFW_KEY_F6:
+      return "F6";
+    case GLFW_KEY_F7:
+      return "F7";
+    case GLFW_KEY_F8:
+      return "F8";
+    case GLFW_KEY_F9:
+      return "F9";
+    case GLFW_KEY_F10:
+      return "F10";
+    case GLFW_KEY_F11:
+      return "F11";
+    case GLFW_KEY_F12:
+      return "F12";
+    default:
+      return nullptr;  // printable keys arrive through the character callback
   }
 }
 
@@ -139,8 +166,10 @@ Window::~Window() {
 bool Window::should_close() const { return glfwWindowShouldClose(window_); }
 void Window::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void Window::process_events(bool wait, double timeout) {
-  if (wait) glfwWaitEventsTimeout(timeout);
-  else glfwPollEvents();
+  if (wait)
+    glfwWaitEventsTimeout(timeout);
+  else
+    glfwPollEvents();
 }
 void Window::swap_buffers() { glfwSwapBuffers(window_); }
 std::pair<int, int> Window::framebuffer_size() const {

@@ -50,10 +50,9 @@ Part make_body() {
                TextureSlot::Fuselage};
   body.surfaces.push_back(std::move(hull));
 
-  body.surfaces.push_back(surface("canopy",
-                                  transformed(sphere(1.0, 24, 14), translation(Vec3d{0, 0.28, -0.95}) *
-                                                                       scale(Vec3d{0.62, 0.5, 0.72})),
-                                  kGlass, 0.9f, 90.f));
+  body.surfaces.push_back(surface(
+      "canopy", transformed(sphere(1.0, 24, 14), translation(Vec3d{0, 0.28, -0.95}) * scale(Vec3d{0.62, 0.5, 0.72})),
+      kGlass, 0.9f, 90.f));
   const SuperellipsoidShape boom{{0.17, 0.2, 1.4}, 1.0, 1.0, 0.45};
   Mesh tail = colored(transformed(superellipsoid(boom, 24, 16), translation(Vec3d{0, 0.25, 2.3})), kRed);
   body.surfaces.push_back({"tail_boom", std::move(tail), livery(), TextureSlot::Fuselage});
@@ -64,7 +63,8 @@ Part make_body() {
 
   Mesh gear;
   for (const double side : {-1.0, 1.0}) {
-    append(gear, transformed(cylinder(0.05, 2.6, 12), rotated_then_moved(rotation_x(pi / 2), {side * 0.62, -1.05, -1.4})));
+    append(gear,
+           transformed(cylinder(0.05, 2.6, 12), rotated_then_moved(rotation_x(pi / 2), {side * 0.62, -1.05, -1.4})));
     for (const double z : {-0.7, 0.7})
       append(gear, transformed(box({0.06, 0.4, 0.06}), translation(Vec3d{side * 0.55, -0.85, z})));
   }
@@ -77,9 +77,9 @@ Part make_door() {
   door.name = "door";
   door.parent = 0;
   door.attachment = translation(Vec3d{0.80, 0.0, -0.45});  // hinge line at the door's front edge
-  door.joint = {{0, 1, 0}, 0, 100, false, 0};  // opens outward (positive angle swings +x)
-  door.surfaces.push_back(surface("door", transformed(box({0.05, 0.6, 0.75}), translation(Vec3d{0.025, 0.02, 0.375})),
-                                  kDoor, 0.4f, 30.f));
+  door.joint = {{0, 1, 0}, 0, 100, false, 0};              // opens outward (positive angle swings +x)
+  door.surfaces.push_back(
+      surface("door", transformed(box({0.05, 0.6, 0.75}), translation(Vec3d{0.025, 0.02, 0.375})), kDoor, 0.4f, 30.f));
   return door;
 }
 
@@ -88,7 +88,7 @@ Part make_mast() {
   mast.name = "mast";
   mast.parent = 0;
   mast.attachment = translation(Vec3d{0, 0.76, 0.1});  // on the roof, behind the canopy
-  mast.joint = {{1, 0, 0}, -15, 15, false, 0};           // tilts the rotor plane forward/back
+  mast.joint = {{1, 0, 0}, -15, 15, false, 0};         // tilts the rotor plane forward/back
   mast.surfaces.push_back(surface("mast", cylinder(0.07, 0.4, 16), kMetal, 0.8f, 70.f));
   return mast;
 }
@@ -99,7 +99,7 @@ Part make_rotor(int mast_index) {
   rotor.parent = mast_index;
   rotor.attachment = translation(Vec3d{0, 0.4, 0});  // top of the mast
   rotor.joint = {{0, 1, 0}, 0, 0, true, 0};
-  rotor.surfaces.push_back(surface("hub", superellipsoid({{0.17, 0.17, 0.09}, 1, 1, 0}, 20, 12) , kMetal, 0.8f, 70.f));
+  rotor.surfaces.push_back(surface("hub", superellipsoid({{0.17, 0.17, 0.09}, 1, 1, 0}, 20, 12), kMetal, 0.8f, 70.f));
   // superellipsoid's polar axis is z: turn the flattened hub so it is flat in the rotor plane.
   rotor.surfaces.back().mesh = transformed(rotor.surfaces.back().mesh, rotation_x(pi / 2));
   Mesh blades, tips;
@@ -119,7 +119,8 @@ Part make_tail_rotor() {
   rotor.parent = 0;
   rotor.attachment = translation(Vec3d{0.1, 0.75, 3.5});  // right side of the fin
   rotor.joint = {{1, 0, 0}, 0, 0, true, 0};
-  rotor.surfaces.push_back(surface("tail_hub", transformed(cylinder(0.06, 0.08, 12), rotation_z(-pi / 2)), kMetal, 0.8f, 70.f));
+  rotor.surfaces.push_back(
+      surface("tail_hub", transformed(cylinder(0.06, 0.08, 12), rotation_z(-pi / 2)), kMetal, 0.8f, 70.f));
   Mesh blades = transformed(box({0.02, 0.9, 0.1}), translation(Vec3d{0.05, 0, 0}));
   Mesh tip = transformed(box({0.025, 0.12, 0.11}), translation(Vec3d{0.05, 0.4, 0}));
   rotor.surfaces.push_back(surface("tail_blades", std::move(blades), kDark, 0.5f, 40.f));

@@ -43,7 +43,7 @@ namespace cglab::helicopter {
 // One revolute degree of freedom: the part turns by `angle` about `axis` (its own frame) after
 // being placed by its attachment.
 struct Joint {
-  Vec3d axis{0, 1, 0};  // unit axis in the joint frame
+  Vec3d axis{0, 1, 0};              // unit axis in the joint frame
   double min_deg = 0, max_deg = 0;  // limits; ignored when continuous
   bool continuous = false;          // spins freely (rotors); angles wrap to [0, 360)
   double rest_deg = 0;
@@ -53,9 +53,9 @@ struct Joint {
 };
 
 struct Part {
-  std::string name;  // "door", "mast", "rotor", "tail_rotor"; the body is "body"
-  std::string path;  // nested path below the helicopter: "door", "mast/rotor"; "" for the body
-  int parent = -1;   // index into Model::parts; -1 for the body
+  std::string name;                      // "door", "mast", "rotor", "tail_rotor"; the body is "body"
+  std::string path;                      // nested path below the helicopter: "door", "mast/rotor"; "" for the body
+  int parent = -1;                       // index into Model::parts; -1 for the body
   Mat4d attachment = Mat4d::identity();  // parent frame -> joint frame (constant; origin ≠ parent's)
   Joint joint;
   std::vector<Surface> surfaces;  // geometry in the part's own frame

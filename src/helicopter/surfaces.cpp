@@ -25,8 +25,10 @@ void add_oriented_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::ui
   const Vec3d face = cross(Vec3d(vb.position - va.position), Vec3d(vc.position - va.position));
   if (length_squared(face) < 1e-14) return;  // collapsed at a pole
   const Vec3d vertex_normals = Vec3d(va.normal + vb.normal + vc.normal);
-  if (dot(face, vertex_normals) >= 0) mesh.indices.insert(mesh.indices.end(), {a, b, c});
-  else mesh.indices.insert(mesh.indices.end(), {a, c, b});
+  if (dot(face, vertex_normals) >= 0)
+    mesh.indices.insert(mesh.indices.end(), {a, b, c});
+  else
+    mesh.indices.insert(mesh.indices.end(), {a, c, b});
 }
 
 // A flat quad p0 p1 p2 p3 (in order around its edge) with one normal.
@@ -102,7 +104,8 @@ Mesh cylinder(double radius, double height, int slices) {
                                           0.5 + 0.5 * std::cos(theta), 0.5 + 0.5 * std::sin(theta)));
     }
     for (int i = 0; i < slices; ++i)
-      add_oriented_triangle(mesh, center, center + 1 + static_cast<std::uint32_t>(i), center + 2 + static_cast<std::uint32_t>(i));
+      add_oriented_triangle(mesh, center, center + 1 + static_cast<std::uint32_t>(i),
+                            center + 2 + static_cast<std::uint32_t>(i));
   }
   return mesh;
 }

@@ -29,10 +29,10 @@ struct SurfacePoint {
 Mesh parametric_grid(int nu, int nv, const std::function<SurfacePoint(double u, double v)>& f);
 
 struct SuperellipsoidShape {
-  Vec3d radii{1, 1, 1};     // a (x), b (y), c (z: the polar axis)
-  double exponent_ns = 1;   // e1: between the poles (1 round, < 1 boxier, > 1 pinched)
-  double exponent_ew = 1;   // e2: around the polar axis
-  double taper = 0;         // |taper| < 1: cross-section scaled by 1 − taper·z/c (nose end fatter)
+  Vec3d radii{1, 1, 1};    // a (x), b (y), c (z: the polar axis)
+  double exponent_ns = 1;  // e1: between the poles (1 round, < 1 boxier, > 1 pinched)
+  double exponent_ew = 1;  // e2: around the polar axis
+  double taper = 0;        // |taper| < 1: cross-section scaled by 1 − taper·z/c (nose end fatter)
 };
 // The analytic surface point at longitude u and latitude v (both in [0,1]).
 SurfacePoint superellipsoid_point(const SuperellipsoidShape& shape, double u, double v);

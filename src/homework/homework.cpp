@@ -30,7 +30,8 @@ Solution solve(const Points& p) {
 
   s.vA_cross_vB = cross(s.vA, s.vB);
   if (!(length(s.vA_cross_vB) > 0)) throw Error("homework: the triangle is degenerate (vA and vB are parallel)");
-  if (dot(s.vA_cross_vB, toward_reader) == 0) throw Error("homework: the triangle is seen edge-on; no normal points toward the reader");
+  if (dot(s.vA_cross_vB, toward_reader) == 0)
+    throw Error("homework: the triangle is seen edge-on; no normal points toward the reader");
   s.n_is_vA_cross_vB = dot(s.vA_cross_vB, toward_reader) > 0;
   s.n = s.n_is_vA_cross_vB ? s.vA_cross_vB : cross(s.vB, s.vA);
 
@@ -47,7 +48,8 @@ Solution solve(const Points& p) {
   s.translated = transformed(s.T, p);
 
   const Vec3d edge = s.translated[0] - s.translated[1];  // P0' − P1' = P0', since P1' is the origin
-  if (edge.y != 0) throw Error("homework: P0 and P1 differ in y, so no rotation about y lays the bottom edge on the z axis");
+  if (edge.y != 0)
+    throw Error("homework: P0 and P1 differ in y, so no rotation about y lays the bottom edge on the z axis");
   s.angle = std::atan2(-edge.x, edge.z);
   s.edge_tangent = edge.z != 0 ? -edge.x / edge.z : 0;
   s.alternative_angle = s.angle > 0 ? s.angle - pi : s.angle + pi;

@@ -52,14 +52,14 @@ struct Solution {
   //    lift P0' out of the plane first). Ry(θ) turns +z toward +x, so P0' at angle atan2(x, z) from
   //    +z reaches +z for θ = atan2(−x, z): the smallest such turn, sending P0' to the POSITIVE z
   //    axis. (θ − 180° would send it to the negative z axis instead; θ ± 360° are the same turn.)
-  double edge_tangent = 0;           // −x / z of P0': θ = atan(edge_tangent) when z > 0
-  double angle = 0;                  // θ, radians, about +y
-  double alternative_angle = 0;      // θ − π (or θ + π), the turn to the negative z axis
-  Mat4d R;                           // a) homogeneous rotation
-  XyzFixedd xyz_fixed;               // b) read back from R
-  AxisAngled axis_angle;             // c) read back from R
-  ExpMapd expmap;                    // d) read back from R
-  Quatd quaternion;                  // e) read back from R
+  double edge_tangent = 0;       // −x / z of P0': θ = atan(edge_tangent) when z > 0
+  double angle = 0;              // θ, radians, about +y
+  double alternative_angle = 0;  // θ − π (or θ + π), the turn to the negative z axis
+  Mat4d R;                       // a) homogeneous rotation
+  XyzFixedd xyz_fixed;           // b) read back from R
+  AxisAngled axis_angle;         // c) read back from R
+  ExpMapd expmap;                // d) read back from R
+  Quatd quaternion;              // e) read back from R
 
   // 8) R applied to the translated points: R·T·P
   Points rotated;

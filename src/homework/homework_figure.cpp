@@ -57,7 +57,8 @@ void draw_axes(raster::Sketch& sketch, const PanelProjection& at, const Pens& pe
   for (int k = 0; k < 3; ++k) {
     Vec3d axis(0, 0, 0);
     axis[std::size_t(k)] = kAxisLength;
-    const raster::Rgb8 dim{std::uint8_t(kAxisColors[k][0] / 2), std::uint8_t(kAxisColors[k][1] / 2), std::uint8_t(kAxisColors[k][2] / 2)};
+    const raster::Rgb8 dim{std::uint8_t(kAxisColors[k][0] / 2), std::uint8_t(kAxisColors[k][1] / 2),
+                           std::uint8_t(kAxisColors[k][2] / 2)};
     sketch.polyline({at(origin), at(-axis * 0.5)}, pens.thin, dim, pens.head * 0.5);  // the negative half, dashed
     sketch.arrow(at(origin), at(axis), pens.thin, pens.head, kAxisColors[k]);
   }
@@ -115,8 +116,9 @@ void draw_rotation(raster::Sketch& sketch, const PanelProjection& at, const Pens
 
 Image draw_figure(const Solution& s, int width, int height) {
   if (width < kFigureMinWidth || height < kFigureMinHeight)
-    throw Error("homework figure: " + std::to_string(width) + "x" + std::to_string(height) + " is too small (at least " +
-                std::to_string(kFigureMinWidth) + "x" + std::to_string(kFigureMinHeight) + ")");
+    throw Error("homework figure: " + std::to_string(width) + "x" + std::to_string(height) +
+                " is too small (at least " + std::to_string(kFigureMinWidth) + "x" + std::to_string(kFigureMinHeight) +
+                ")");
   raster::FrameBuffer frame(width, height);
   frame.clear(kBackground);
   raster::Sketch sketch(frame);
@@ -126,8 +128,8 @@ Image draw_figure(const Solution& s, int width, int height) {
     const Pens pens(at.scale());
     draw_axes(sketch, at, pens);
     draw_reader(sketch, at, pens);
-    sketch.digits({std::floor(panel * width / 3.0) + 2 * pens.digit, height - 7.0 * pens.digit}, std::to_string(panel + 1),
-                  pens.digit, kLabelColor);
+    sketch.digits({std::floor(panel * width / 3.0) + 2 * pens.digit, height - 7.0 * pens.digit},
+                  std::to_string(panel + 1), pens.digit, kLabelColor);
     if (panel == 0) {
       // Question 2's other candidate first, dashed: behind the triangle, away from the reader.
       draw_normal(sketch, at, pens, s.p, -s.n, kAwayColor, pens.head * 0.4);

@@ -24,16 +24,16 @@
 namespace cglab::homework {
 
 inline constexpr Vec3d kFigureEye{-0.55, 0.5, 1.0};
-inline constexpr double kFigureSpan = 34;  // world units across a panel's shorter side
+inline constexpr double kFigureSpan = 34;             // world units across a panel's shorter side
 inline constexpr Vec3d kFigureCenter{4.2, 3.2, 0.7};  // shown at each panel's center
 inline constexpr double kAxisLength = 16;
 inline constexpr double kNormalLength = 7;  // the drawn normal: centroid + kNormalLength · n/|n|
 
 // The legend (`cglab homework --help` describes it in words).
 inline constexpr raster::Rgb8 kBackground{24, 26, 30};
-inline constexpr raster::Rgb8 kTriangleColor{235, 160, 50};  // the triangle of the panel's step
-inline constexpr raster::Rgb8 kEarlierColor{92, 94, 104};     // the triangle before the step
-inline constexpr raster::Rgb8 kNormalColor{230, 60, 220};     // n, from the centroid
+inline constexpr raster::Rgb8 kTriangleColor{235, 160, 50};     // the triangle of the panel's step
+inline constexpr raster::Rgb8 kEarlierColor{92, 94, 104};       // the triangle before the step
+inline constexpr raster::Rgb8 kNormalColor{230, 60, 220};       // n, from the centroid
 inline constexpr raster::Rgb8 kTranslationColor{250, 230, 60};  // T: −P1, from P1 to the origin
 inline constexpr raster::Rgb8 kRotationColor{60, 220, 230};     // R: θ about y, P0' to +z
 inline constexpr raster::Rgb8 kAxisColors[3] = {{220, 70, 60}, {70, 200, 80}, {80, 120, 255}};  // x, y, z

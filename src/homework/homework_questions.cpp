@@ -19,7 +19,9 @@ std::string questions_text() {
   const Points p = homework_triangle();
   return "CMPS 415/515, Written Homework\n"
          "\n"
-         "Consider the triangle with vertices P0 = " + point(p[0]) + ", P1 = " + point(p[1]) + ", P2 = " + point(p[2]) + ".\n"
+         "Consider the triangle with vertices P0 = " +
+         point(p[0]) + ", P1 = " + point(p[1]) + ", P2 = " + point(p[2]) +
+         ".\n"
          "\n"
          "1) Compute the vectors vA = P1 - P0 and vB = P2 - P0 and their lengths.\n"
          "2) Use a cross product of these to find a vector n that is normal (perpendicular) to the triangle\n"

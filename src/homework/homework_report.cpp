@@ -47,38 +47,41 @@ void matrix(std::string& out, const Mat4d& m, const char* indent) {
 
 // <before>P0<after> = (x, y, z) for the three points, e.g. P0' or T*R*P0.
 void points(std::string& out, const char* before, const char* after, const Points& p) {
-  for (int i = 0; i < 3; ++i) say(out, "   %sP%d%s = %s\n", before, i, after, vec(p[static_cast<std::size_t>(i)]).c_str());
+  for (int i = 0; i < 3; ++i)
+    say(out, "   %sP%d%s = %s\n", before, i, after, vec(p[static_cast<std::size_t>(i)]).c_str());
 }
 
 void question1(std::string& out, const Solution& s) {
   const auto& p = s.p;
   say(out, "1) Edge vectors and their lengths\n");
-  say(out, "   vA = P1 - P0 = (%s - %s, %s - %s, %s - %s) = %s\n", num(p[1].x).c_str(), num(p[0].x).c_str(), num(p[1].y).c_str(),
-      num(p[0].y).c_str(), num(p[1].z).c_str(), num(p[0].z).c_str(), vec(s.vA).c_str());
-  say(out, "   |vA| = sqrt(%s² + %s² + %s²) = sqrt(%s) = %s\n", term(s.vA.x).c_str(), term(s.vA.y).c_str(), term(s.vA.z).c_str(),
-      num(s.len2_vA).c_str(), num(s.len_vA).c_str());
-  say(out, "   vB = P2 - P0 = (%s - %s, %s - %s, %s - %s) = %s\n", num(p[2].x).c_str(), num(p[0].x).c_str(), num(p[2].y).c_str(),
-      num(p[0].y).c_str(), num(p[2].z).c_str(), num(p[0].z).c_str(), vec(s.vB).c_str());
-  say(out, "   |vB| = sqrt(%s² + %s² + %s²) = sqrt(%s) = %s\n\n", term(s.vB.x).c_str(), term(s.vB.y).c_str(), term(s.vB.z).c_str(),
-      num(s.len2_vB).c_str(), num(s.len_vB).c_str());
+  say(out, "   vA = P1 - P0 = (%s - %s, %s - %s, %s - %s) = %s\n", num(p[1].x).c_str(), num(p[0].x).c_str(),
+      num(p[1].y).c_str(), num(p[0].y).c_str(), num(p[1].z).c_str(), num(p[0].z).c_str(), vec(s.vA).c_str());
+  say(out, "   |vA| = sqrt(%s² + %s² + %s²) = sqrt(%s) = %s\n", term(s.vA.x).c_str(), term(s.vA.y).c_str(),
+      term(s.vA.z).c_str(), num(s.len2_vA).c_str(), num(s.len_vA).c_str());
+  say(out, "   vB = P2 - P0 = (%s - %s, %s - %s, %s - %s) = %s\n", num(p[2].x).c_str(), num(p[0].x).c_str(),
+      num(p[2].y).c_str(), num(p[0].y).c_str(), num(p[2].z).c_str(), num(p[0].z).c_str(), vec(s.vB).c_str());
+  say(out, "   |vB| = sqrt(%s² + %s² + %s²) = sqrt(%s) = %s\n\n", term(s.vB.x).c_str(), term(s.vB.y).c_str(),
+      term(s.vB.z).c_str(), num(s.len2_vB).c_str(), num(s.len_vB).c_str());
 }
 
 void question2(std::string& out, const Solution& s) {
   const Vec3d a = s.vA, b = s.vB, c = s.vA_cross_vB;
   say(out, "2) A normal pointing toward the reader\n");
   say(out, "   vA x vB = (yA*zB - zA*yB, zA*xB - xA*zB, xA*yB - yA*xB)\n");
-  say(out, "           = (%s*%s - %s*%s, %s*%s - %s*%s, %s*%s - %s*%s) = %s\n", term(a.y).c_str(), term(b.z).c_str(), term(a.z).c_str(),
-      term(b.y).c_str(), term(a.z).c_str(), term(b.x).c_str(), term(a.x).c_str(), term(b.z).c_str(), term(a.x).c_str(), term(b.y).c_str(),
-      term(a.y).c_str(), term(b.x).c_str(), vec(c).c_str());
+  say(out, "           = (%s*%s - %s*%s, %s*%s - %s*%s, %s*%s - %s*%s) = %s\n", term(a.y).c_str(), term(b.z).c_str(),
+      term(a.z).c_str(), term(b.y).c_str(), term(a.z).c_str(), term(b.x).c_str(), term(a.x).c_str(), term(b.z).c_str(),
+      term(a.x).c_str(), term(b.y).c_str(), term(a.y).c_str(), term(b.x).c_str(), vec(c).c_str());
   say(out, "   vB x vA = -(vA x vB) = %s is the other candidate.\n", vec(-c).c_str());
-  say(out, "   Which one points toward the reader? The homework's figure is not reproduced, so we assume the\n"
-           "   conventional figure (and OpenGL's default view): x to the right, y up, z out of the page toward\n"
-           "   the reader, who looks along -z. \"Toward the reader\" is then the direction %s, and the normal\n"
-           "   we want is the one with a positive z.\n",
+  say(out,
+      "   Which one points toward the reader? The homework's figure is not reproduced, so we assume the\n"
+      "   conventional figure (and OpenGL's default view): x to the right, y up, z out of the page toward\n"
+      "   the reader, who looks along -z. \"Toward the reader\" is then the direction %s, and the normal\n"
+      "   we want is the one with a positive z.\n",
       vec(toward_reader).c_str());
-  say(out, "   Seen from the reader, the z of vA x vB (%s) is the 2D cross product of the projected edges: it is\n"
-           "   %s, so P0 -> P1 -> P2 runs %s on the page, and by the right-hand rule\n"
-           "   vA x vB points %s the reader.\n",
+  say(out,
+      "   Seen from the reader, the z of vA x vB (%s) is the 2D cross product of the projected edges: it is\n"
+      "   %s, so P0 -> P1 -> P2 runs %s on the page, and by the right-hand rule\n"
+      "   vA x vB points %s the reader.\n",
       num(c.z).c_str(), c.z > 0 ? "positive" : "negative", c.z > 0 ? "counter-clockwise" : "clockwise",
       c.z > 0 ? "toward" : "away from");
   say(out, "   n = %s = %s\n", s.n_is_vA_cross_vB ? "vA x vB" : "vB x vA", vec(s.n).c_str());
@@ -88,8 +91,8 @@ void question2(std::string& out, const Solution& s) {
 void question3(std::string& out, const Solution& s) {
   say(out, "3) Perpendicularity\n");
   for (const auto& [name, v, d] : {std::tuple{"vA", s.vA, s.dot_n_vA}, std::tuple{"vB", s.vB, s.dot_n_vB}})
-    say(out, "   n . %s = %s*%s + %s*%s + %s*%s = %s\n", name, term(s.n.x).c_str(), term(v.x).c_str(), term(s.n.y).c_str(),
-        term(v.y).c_str(), term(s.n.z).c_str(), term(v.z).c_str(), num(d).c_str());
+    say(out, "   n . %s = %s*%s + %s*%s + %s*%s = %s\n", name, term(s.n.x).c_str(), term(v.x).c_str(),
+        term(s.n.y).c_str(), term(v.y).c_str(), term(s.n.z).c_str(), term(v.z).c_str(), num(d).c_str());
   say(out, "   Both dot products are %s, so n is perpendicular to vA and to vB (and to the triangle).\n\n",
       s.dot_n_vA == 0 && s.dot_n_vB == 0 ? "exactly 0" : "0 to rounding");
 }
@@ -114,30 +117,38 @@ void questions5_6(std::string& out, const Solution& s) {
 void question7(std::string& out, const Solution& s) {
   const Vec3d e = s.translated[0];
   say(out, "7) A rotation laying the bottom edge P0'-P1' on the Z axis\n");
-  say(out, "   P1' is the origin and P0' = %s has y = 0: the edge lies in the y = 0 plane, so a rotation\n"
-           "   about the y axis (which keeps y = 0 and the origin fixed) can swing it onto the z axis.\n",
+  say(out,
+      "   P1' is the origin and P0' = %s has y = 0: the edge lies in the y = 0 plane, so a rotation\n"
+      "   about the y axis (which keeps y = 0 and the origin fixed) can swing it onto the z axis.\n",
       vec(e).c_str());
-  say(out, "   Top view (y pointing at you): P0' sits at (x, z) = (%s, %s). Ry(t) maps (x, z) to\n"
-           "   (x cos t + z sin t, -x sin t + z cos t); the new x is 0 when tan t = -x/z = %s.\n",
+  say(out,
+      "   Top view (y pointing at you): P0' sits at (x, z) = (%s, %s). Ry(t) maps (x, z) to\n"
+      "   (x cos t + z sin t, -x sin t + z cos t); the new x is 0 when tan t = -x/z = %s.\n",
       num(e.x).c_str(), num(e.z).c_str(), num(s.edge_tangent).c_str());
-  say(out, "   We choose t = atan2(-x, z) = atan2(%s, %s) = atan(%s) = %s = %s rad, counter-clockwise\n"
-           "   looking down +y: the smallest turn, and it sends P0' to the POSITIVE z axis:\n",
+  say(out,
+      "   We choose t = atan2(-x, z) = atan2(%s, %s) = atan(%s) = %s = %s rad, counter-clockwise\n"
+      "   looking down +y: the smallest turn, and it sends P0' to the POSITIVE z axis:\n",
       num(-e.x).c_str(), num(e.z).c_str(), num(s.edge_tangent).c_str(), deg(s.angle).c_str(), num(s.angle).c_str());
-  say(out, "   R * P0' = %s (distance |vA| = %s from the origin, as it must be).\n", vec(s.rotated[0]).c_str(), num(s.len_vA).c_str());
-  say(out, "   Alternatives: t = %s sends P0' to the negative z axis, %s; adding 360° to\n"
-           "   either gives the same rotation; turns about other axes can lay the edge on Z too, but not as one\n"
-           "   turn in this top view.\n",
+  say(out, "   R * P0' = %s (distance |vA| = %s from the origin, as it must be).\n", vec(s.rotated[0]).c_str(),
+      num(s.len_vA).c_str());
+  say(out,
+      "   Alternatives: t = %s sends P0' to the negative z axis, %s; adding 360° to\n"
+      "   either gives the same rotation; turns about other axes can lay the edge on Z too, but not as one\n"
+      "   turn in this top view.\n",
       deg(s.alternative_angle).c_str(), vec(transform_point(rotation_y(s.alternative_angle), e)).c_str());
   say(out, "   a) homogeneous transform R = Ry(%s) =\n", deg(s.angle).c_str());
   matrix(out, s.R, "        ");
   const Vec3d f = degrees(s.xyz_fixed);
-  say(out, "   b) X-Y-Z fixed angles (rotate about world X, then world Y, then world Z: R = Rz*Ry*Rx):\n"
-           "      about X %s, about Y %s, about Z %s\n",
+  say(out,
+      "   b) X-Y-Z fixed angles (rotate about world X, then world Y, then world Z: R = Rz*Ry*Rx):\n"
+      "      about X %s, about Y %s, about Z %s\n",
       (num(f.x) + "°").c_str(), (num(f.y) + "°").c_str(), (num(f.z) + "°").c_str());
-  say(out, "   c) angle-axis: unit axis %s, angle %s\n", vec(s.axis_angle.axis).c_str(), deg(s.axis_angle.angle).c_str());
+  say(out, "   c) angle-axis: unit axis %s, angle %s\n", vec(s.axis_angle.axis).c_str(),
+      deg(s.axis_angle.angle).c_str());
   say(out, "   d) exponential map: angle (radians) times unit axis = %s\n", vec(s.expmap.v).c_str());
-  say(out, "   e) quaternion (w, x, y, z) = (cos(t/2), sin(t/2) * axis) = (%s, %s, %s, %s)\n\n", num(s.quaternion.w).c_str(),
-      num(s.quaternion.x).c_str(), num(s.quaternion.y).c_str(), num(s.quaternion.z).c_str());
+  say(out, "   e) quaternion (w, x, y, z) = (cos(t/2), sin(t/2) * axis) = (%s, %s, %s, %s)\n\n",
+      num(s.quaternion.w).c_str(), num(s.quaternion.x).c_str(), num(s.quaternion.y).c_str(),
+      num(s.quaternion.z).c_str());
 }
 
 void questions8_9(std::string& out, const Solution& s) {
@@ -147,11 +158,13 @@ void questions8_9(std::string& out, const Solution& s) {
   say(out, "9) Rotation applied before the translation: T * R * P\n");
   points(out, "T*R*", "", s.rotate_then_translate);
   const Vec3d offset = s.rotate_then_translate[1] - s.rotated[1];
-  say(out, "   R now turns the triangle about the world y axis through the origin instead of about P1, and the\n"
-           "   translation by -P1 afterwards no longer brings P1 to the origin (T*R*P1 = %s).\n",
+  say(out,
+      "   R now turns the triangle about the world y axis through the origin instead of about P1, and the\n"
+      "   translation by -P1 afterwards no longer brings P1 to the origin (T*R*P1 = %s).\n",
       vec(s.rotate_then_translate[1]).c_str());
-  say(out, "   The shape and its orientation are the same as in 8) (the edge is still parallel to z), but every\n"
-           "   point is shifted by T*R*P - R*T*P = %s, so the edge does not lie on the z axis.\n",
+  say(out,
+      "   The shape and its orientation are the same as in 8) (the edge is still parallel to z), but every\n"
+      "   point is shifted by T*R*P - R*T*P = %s, so the edge does not lie on the z axis.\n",
       vec(offset).c_str());
 }
 
@@ -159,7 +172,8 @@ void questions8_9(std::string& out, const Solution& s) {
 
 std::string worked_text(const Solution& s) {
   std::string out;
-  say(out, "Written homework: triangle P0 = %s, P1 = %s, P2 = %s\n", vec(s.p[0]).c_str(), vec(s.p[1]).c_str(), vec(s.p[2]).c_str());
+  say(out, "Written homework: triangle P0 = %s, P1 = %s, P2 = %s\n", vec(s.p[0]).c_str(), vec(s.p[1]).c_str(),
+      vec(s.p[2]).c_str());
   say(out, "(every number below is computed by cglab's math library at run time; angles in degrees)\n\n");
   question1(out, s);
   question2(out, s);

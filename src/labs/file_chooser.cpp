@@ -23,11 +23,11 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Chooser {
-  std::string action;       // the action it is open for
+  std::string action;  // the action it is open for
   fs::path folder;
   char name[1024] = {};
   std::string error;
-  fs::path listed;          // the folder `entries` lists
+  fs::path listed;                                    // the folder `entries` lists
   std::vector<std::pair<std::string, bool>> entries;  // name, is a folder
 };
 Chooser g_chooser;
@@ -50,7 +50,8 @@ void list_folder(Chooser& c, const Action& action) {
     const bool folder = it->is_directory(ec);
     if (folder || matches(name, action.extensions)) c.entries.emplace_back(name, folder);
   }
-  std::sort(c.entries.begin(), c.entries.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
+  std::sort(c.entries.begin(), c.entries.end(),
+            [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
   if (ec) c.error = c.folder.string() + ": " + ec.message();
 }
 
@@ -62,7 +63,8 @@ int complete_path(ImGuiInputTextCallbackData* data) {
   bool any = false, folder = false;
   for (const auto& [name, is_folder] : c.entries) {
     if (name.rfind(typed, 0) != 0) continue;
-    if (!any) common = name, folder = is_folder, any = true;
+    if (!any)
+      common = name, folder = is_folder, any = true;
     else {
       std::size_t n = 0;
       while (n < common.size() && n < name.size() && common[n] == name[n]) ++n;
@@ -80,42 +82,50 @@ void chooser_popup(Controls& controls, const Action& action) {
   Chooser& c = g_chooser;
   const bool saving = action.file_output;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowSize(ImVec2(std::min(560.0f, display.x * 0.95f), std::min(420.0f, display.y * 0.9f)), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(std::min(560.0f, display.x * 0.95f), std::min(420.0f, display.y * 0.9f)),
+                           ImGuiCond_Appearing);
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   const std::string title = (saving ? "Save as##" : "Open##") + action.name;
   if (!ImGui::BeginPopupModal(title.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
   list_folder(c, action);
   ImGui::TextWrapped("%s", action.help.c_str());
-  if (ImGui::Button("Up")) c.folder = c.folder.has_parent_path() && c.folder.parent_path() != c.folder ? c.folder.parent_path() : c.folder;
+  if (ImGui::Button("Up"))
+    c.folder = c.folder.has_parent_path() && c.folder.parent_path() != c.folder ? c.folder.parent_path() : c.folder;
   ImGui::SameLine();
   if (ImGui::Button("Your folder")) c.folder = user_files_folder();
   if (!saving) {
     ImGui::SameLine();
-    if (ImGui::Button("Shipped files") && !data_paths().asset_roots.empty()) c.folder = data_paths().asset_roots.front();
+    if (ImGui::Button("Shipped files") && !data_paths().asset_roots.empty())
+      c.folder = data_paths().asset_roots.front();
   }
   ImGui::SameLine();
   if (ImGui::Button("Current folder")) c.folder = fs::current_path();
   ImGui::TextWrapped("%s", c.folder.string().c_str());
-  const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + ImGui::GetTextLineHeightWithSpacing() * (c.error.empty() ? 0 : 2);
+  const float footer =
+      ImGui::GetFrameHeightWithSpacing() * 2 + ImGui::GetTextLineHeightWithSpacing() * (c.error.empty() ? 0 : 2);
   if (ImGui::BeginChild("entries", ImVec2(0, -footer), true)) {
     for (const auto& [name, folder] : c.entries) {
       const std::string shown = folder ? name + "/" : name;
       if (ImGui::Selectable(shown.c_str(), !folder && name == c.name)) {
-        if (folder) c.folder /= name;
-        else std::snprintf(c.name, sizeof c.name, "%s", name.c_str());
+        if (folder)
+          c.folder /= name;
+        else
+          std::snprintf(c.name, sizeof c.name, "%s", name.c_str());
       }
     }
   }
   ImGui::EndChild();
   bool confirm = ImGui::InputText("file (Tab completes)", c.name, sizeof c.name,
-                                  ImGuiInputTextFlags_CallbackCompletion | ImGuiInputTextFlags_EnterReturnsTrue, complete_path, &c);
+                                  ImGuiInputTextFlags_CallbackCompletion | ImGuiInputTextFlags_EnterReturnsTrue,
+                                  complete_path, &c);
   if (!c.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", c.error.c_str());
   confirm |= ImGui::Button(saving ? "Save" : "Open");
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
   if (confirm && c.name[0]) {
     fs::path path = fs::path(c.name).is_absolute() ? fs::path(c.name) : c.folder / c.name;
-    if (saving && !action.extensions.empty() && !matches(path.filename().string(), action.extensions)) path += action.extensions.front();
+    if (saving && !action.extensions.empty() && !matches(path.filename().string(), action.extensions))
+      path += action.extensions.front();
     try {
       if (saving) fs::create_directories(path.parent_path());
       controls.invoke(action.name + ":" + path.string());
@@ -147,7 +157,8 @@ void file_chooser_button(Controls& controls, const Action& action) {
   }
   log_panel_item("file:" + action.name);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s\n%s a file (%s)   --input %s:PATH", action.help.c_str(), action.file_output ? "Saves" : "Opens", key_text(action).c_str(), action.name.c_str());
+    ImGui::SetTooltip("%s\n%s a file (%s)   --input %s:PATH", action.help.c_str(),
+                      action.file_output ? "Saves" : "Opens", key_text(action).c_str(), action.name.c_str());
   chooser_popup(controls, action);
   ImGui::PopID();
 }

@@ -94,8 +94,8 @@ struct LabInfo {
   std::unique_ptr<Lab> (*create)(const LabContext& context);
   // The model alone, for GL-free users (tests, dumps that need no picture); null if not split yet.
   std::unique_ptr<LabModel> (*create_model)(const LabContext& context) = nullptr;
-  const char* gallery_input = "";    // actions that make the no-display gallery picture telling
-  int gallery_frames = 30;           // animation frames before the gallery picture
+  const char* gallery_input = "";  // actions that make the no-display gallery picture telling
+  int gallery_frames = 30;         // animation frames before the gallery picture
 };
 
 }  // namespace cglab

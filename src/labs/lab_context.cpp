@@ -7,6 +7,8 @@ std::optional<std::filesystem::path> LabContext::locate_asset(const std::string&
   return cglab::locate_asset(paths, relative);
 }
 
-std::filesystem::path LabContext::find_asset(const std::string& relative) const { return cglab::find_asset(paths, relative); }
+std::filesystem::path LabContext::find_asset(const std::string& relative) const {
+  return cglab::find_asset(paths, relative);
+}
 
 }  // namespace cglab

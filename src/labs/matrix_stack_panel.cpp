@@ -33,7 +33,8 @@ void selected_step(const Step& step) {
       ImGui::Text("modelview at %s (depth %d), composed:", step.text.c_str(), step.depth);
       matrix_text(step.modelview);
       if (step.gl_modelview) {
-        ImGui::Text("read back from GL (glGetFloatv), largest difference %.1e:", largest_difference(step.modelview, *step.gl_modelview));
+        ImGui::Text("read back from GL (glGetFloatv), largest difference %.1e:",
+                    largest_difference(step.modelview, *step.gl_modelview));
         matrix_text(*step.gl_modelview);
       }
       break;
@@ -50,8 +51,8 @@ void selected_step(const Step& step) {
 void matrix_text(const Mat4d& m, bool compact) {
   // + 0.0 turns a negative zero into a positive one: "-0.000" would read as a sign that is not there.
   for (int r = 0; r < 4; ++r)
-    ImGui::Text(compact ? " [% 5.2f % 5.2f % 5.2f % 6.2f]" : "  [% 8.3f % 8.3f % 8.3f % 8.3f]", m(r, 0) + 0.0, m(r, 1) + 0.0, m(r, 2) + 0.0,
-                m(r, 3) + 0.0);
+    ImGui::Text(compact ? " [% 5.2f % 5.2f % 5.2f % 6.2f]" : "  [% 8.3f % 8.3f % 8.3f % 8.3f]", m(r, 0) + 0.0,
+                m(r, 1) + 0.0, m(r, 2) + 0.0, m(r, 3) + 0.0);
 }
 
 void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::string& default_node, float height) {
@@ -110,7 +111,8 @@ void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::
   }
   // A trace cut short (a frame with an unmatched push) still closes every tree level it opened.
   for (std::size_t d = open.size(); d > 1; --d)
-    if (open[d - 1] && std::all_of(open.begin(), open.begin() + static_cast<long>(d - 1), [](bool b) { return b; })) ImGui::TreePop();
+    if (open[d - 1] && std::all_of(open.begin(), open.begin() + static_cast<long>(d - 1), [](bool b) { return b; }))
+      ImGui::TreePop();
   ImGui::EndChild();
 }
 

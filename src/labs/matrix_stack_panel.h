@@ -16,6 +16,7 @@ namespace cglab {
 void matrix_text(const Mat4d& m, bool compact = false);
 // `selected` is the picked step's index (the view keeps it); -1 picks `default_node`'s step. The
 // tree scrolls in a region `height` points high (0: the rest of the window).
-void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::string& default_node, float height = 260);
+void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::string& default_node,
+                       float height = 260);
 
 }  // namespace cglab

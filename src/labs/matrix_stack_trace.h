@@ -21,9 +21,9 @@ class MatrixStackTrace {
   struct Step {
     enum class Kind { Load, Push, Pop, Transform, Node };
     Kind kind = Kind::Node;
-    int depth = 0;                    // stack depth after this step (1: only the bottom matrix)
-    std::string text;                 // "glRotatef(15, 1, 0, 0)", "heli0/door", "glPushMatrix()"
-    Mat4d matrix = Mat4d::identity(); // Load, Transform: the matrix loaded or multiplied on
+    int depth = 0;                        // stack depth after this step (1: only the bottom matrix)
+    std::string text;                     // "glRotatef(15, 1, 0, 0)", "heli0/door", "glPushMatrix()"
+    Mat4d matrix = Mat4d::identity();     // Load, Transform: the matrix loaded or multiplied on
     Mat4d modelview = Mat4d::identity();  // the top of the stack after this step
     std::optional<Mat4d> gl_modelview;    // Node: what GL held there, when the view read it back
   };

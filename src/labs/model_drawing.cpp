@@ -9,8 +9,8 @@ namespace {
 
 Vec4f tinted(const Vec4f& c, const Vec3f& t) { return {c.x * t.x, c.y * t.y, c.z * t.z, c.w}; }
 
-void draw_subtree(const ModelHandle& handle, std::size_t part, std::span<const double> angles, const ModelDrawStyle& style,
-                  TracedStack& stack, const std::string& prefix) {
+void draw_subtree(const ModelHandle& handle, std::size_t part, std::span<const double> angles,
+                  const ModelDrawStyle& style, TracedStack& stack, const std::string& prefix) {
   const helicopter::Part& p = handle.model->parts[part];
   stack.push();
   char text[96];
@@ -30,7 +30,8 @@ ModelHandle upload_model(const helicopter::Model& model) {
   handle.parts.resize(model.parts.size());
   handle.children.resize(model.parts.size());
   for (std::size_t i = 0; i < model.parts.size(); ++i) {
-    for (const auto& s : model.parts[i].surfaces) handle.parts[i].push_back({gl::upload(s.mesh), s.material, s.texture});
+    for (const auto& s : model.parts[i].surfaces)
+      handle.parts[i].push_back({gl::upload(s.mesh), s.material, s.texture});
     if (model.parts[i].parent >= 0) handle.children[static_cast<std::size_t>(model.parts[i].parent)].push_back(i);
   }
   return handle;
@@ -72,8 +73,8 @@ void draw_model(const ModelHandle& handle, std::span<const double> angles, const
   draw_subtree(handle, 0, angles, style, untraced, "");
 }
 
-void draw_model(const ModelHandle& handle, std::span<const double> angles, const ModelDrawStyle& style, TracedStack& stack,
-                const std::string& prefix) {
+void draw_model(const ModelHandle& handle, std::span<const double> angles, const ModelDrawStyle& style,
+                TracedStack& stack, const std::string& prefix) {
   draw_subtree(handle, 0, angles, style, stack, prefix);
 }
 

@@ -50,11 +50,11 @@ class TracedStack {
  public:
   explicit TracedStack(MatrixStackTrace* trace = nullptr) : trace_(trace) {}
   MatrixStackTrace* trace() const { return trace_; }
-  void load_identity();                                             // glLoadIdentity
-  void push();                                                      // glPushMatrix
-  void pop();                                                       // glPopMatrix
+  void load_identity();                                                   // glLoadIdentity
+  void push();                                                            // glPushMatrix
+  void pop();                                                             // glPopMatrix
   void mult(const Mat4d& matrix, std::string text = "glMultMatrixf(M)");  // glMultMatrixf
-  void translate(const Vec3d& offset);                              // glTranslatef
+  void translate(const Vec3d& offset);                                    // glTranslatef
   // Records a transform the caller has just issued to GL itself (e.g. a scheme's glRotatef).
   void issued(std::string text, const Mat4d& effect);
   void node(std::string name);
@@ -70,7 +70,7 @@ void draw_model_part(const ModelHandle& handle, std::size_t part, const ModelDra
 // angle (degrees) per part, as Model::rest_angles(). With a traced stack, each part is a node
 // named `prefix` + "/" + its path ("body" for the body).
 void draw_model(const ModelHandle& handle, std::span<const double> angles, const ModelDrawStyle& style);
-void draw_model(const ModelHandle& handle, std::span<const double> angles, const ModelDrawStyle& style, TracedStack& stack,
-                const std::string& prefix);
+void draw_model(const ModelHandle& handle, std::span<const double> angles, const ModelDrawStyle& style,
+                TracedStack& stack, const std::string& prefix);
 
 }  // namespace cglab

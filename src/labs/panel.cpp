@@ -27,7 +27,8 @@ void log_item(const std::string& id) {
   if (!g_items || !ImGui::IsItemVisible()) return;
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
   // Where a click is sure to land: the middle, and inside the panel's visible part.
-  const ImVec2 clip_lo = ImGui::GetWindowPos(), clip_hi(clip_lo.x + ImGui::GetWindowWidth(), clip_lo.y + ImGui::GetWindowHeight());
+  const ImVec2 clip_lo = ImGui::GetWindowPos(),
+               clip_hi(clip_lo.x + ImGui::GetWindowWidth(), clip_lo.y + ImGui::GetWindowHeight());
   if (lo.y < clip_lo.y || hi.y > clip_hi.y) return;
   g_items->push_back({id, (lo.x + hi.x) / 2, (lo.y + hi.y) / 2});
 }
@@ -42,9 +43,9 @@ template <typename Widget> bool remembered(const char* label, bool default_open,
   return open;
 }
 
-
 void action_tooltip(const Action& a) {
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n[%s]   --input %s", a.help.c_str(), key_text(a).c_str(), a.name.c_str());
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s\n[%s]   --input %s", a.help.c_str(), key_text(a).c_str(), a.name.c_str());
 }
 
 // The sign of a +/- pair's member ("pitch+" -> '+', "+X" -> '+'), 0 for none.
@@ -83,14 +84,17 @@ void pair_row(Controls& controls, const Action& minus, const Action& plus, std::
 void action_buttons(Controls& controls, const std::vector<const Action*>& actions, std::size_t prefix = 0) {
   std::map<std::string, std::pair<const Action*, const Action*>> pairs;  // unsigned name -> (minus, plus)
   for (const Action* a : actions)
-    if (const char sign = sign_of(a->name)) (sign == '-' ? pairs[unsigned_name(a->name)].first : pairs[unsigned_name(a->name)].second) = a;
+    if (const char sign = sign_of(a->name))
+      (sign == '-' ? pairs[unsigned_name(a->name)].first : pairs[unsigned_name(a->name)].second) = a;
   std::vector<const Action*> singles;
   for (const Action* a : actions) {
     const char sign = sign_of(a->name);
     const auto found = sign ? pairs.find(unsigned_name(a->name)) : pairs.end();
     const bool paired = found != pairs.end() && found->second.first && found->second.second;
-    if (!paired) singles.push_back(a);
-    else if (sign == '+') pair_row(controls, *found->second.first, *found->second.second, prefix);
+    if (!paired)
+      singles.push_back(a);
+    else if (sign == '+')
+      pair_row(controls, *found->second.first, *found->second.second, prefix);
   }
   const ImGuiStyle& style = ImGui::GetStyle();
   const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
@@ -139,7 +143,8 @@ bool parameter_widget(Parameter& p) {
       const bool log_scale = p.logarithmic || (hi >= 1000 && hi / std::max(lo, 1) >= 1000);
       return ImGui::SliderInt(label, p.integer, lo, hi, "%d", log_scale ? ImGuiSliderFlags_Logarithmic : 0);
     }
-    case ParameterKind::Boolean: return ImGui::Checkbox(label, p.boolean);
+    case ParameterKind::Boolean:
+      return ImGui::Checkbox(label, p.boolean);
     case ParameterKind::Vector3: {
       double v[3] = {p.vector->x, p.vector->y, p.vector->z};
       const float speed = static_cast<float>((p.max - p.min) / 500.0);
@@ -149,7 +154,8 @@ bool parameter_widget(Parameter& p) {
       }
       return false;
     }
-    case ParameterKind::Color: return ImGui::ColorEdit3(label, &p.color->x);
+    case ParameterKind::Color:
+      return ImGui::ColorEdit3(label, &p.color->x);
     case ParameterKind::Choice: {
       bool changed = false;
       if (ImGui::BeginCombo(label, p.options[static_cast<std::size_t>(*p.choice)].c_str())) {
@@ -175,7 +181,9 @@ void set_panel_memory(std::map<std::string, bool>* open_sections) { g_memory = o
 void set_panel_scope(const std::string& scope) { g_scope = scope; }
 
 bool panel_section(const char* label, bool default_open) {
-  return remembered(label, default_open, [](const char* l, bool open) { return ImGui::CollapsingHeader(l, open ? ImGuiTreeNodeFlags_DefaultOpen : 0); });
+  return remembered(label, default_open, [](const char* l, bool open) {
+    return ImGui::CollapsingHeader(l, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+  });
 }
 bool panel_tree(const char* label) {
   return remembered(label, false, [](const char* l, bool) {
@@ -206,7 +214,8 @@ static void draw_sections(Controls& controls) {
       ImGui::PushID(p.key.c_str());
       if (parameter_widget(editable)) controls.notify_changed(p);
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\n[no key]   --set %s=%s   (Ctrl+click to type a value)", p.help.c_str(), p.key.c_str(), p.value().c_str());
+        ImGui::SetTooltip("%s\n[no key]   --set %s=%s   (Ctrl+click to type a value)", p.help.c_str(), p.key.c_str(),
+                          p.value().c_str());
       ImGui::PopID();
     }
     if (ImGui::Button("Reset parameters")) controls.reset_parameters();
@@ -230,10 +239,13 @@ static void draw_sections(Controls& controls) {
     std::map<std::string, std::vector<const Action*>> groups;
     std::vector<const Action*> loose;
     for (const Action& a : controls.actions()) {
-      if (!a.argument.empty()) continue;  // argument actions come from the mouse, the file chooser or the lab's own widgets
+      if (!a.argument.empty())
+        continue;  // argument actions come from the mouse, the file chooser or the lab's own widgets
       const auto dot = a.name.find('.');
-      if (dot != std::string::npos) groups[a.name.substr(0, dot)].push_back(&a);
-      else loose.push_back(&a);
+      if (dot != std::string::npos)
+        groups[a.name.substr(0, dot)].push_back(&a);
+      else
+        loose.push_back(&a);
     }
     for (auto it = groups.begin(); it != groups.end();) {
       if (it->second.size() >= kGroup) {
@@ -292,12 +304,15 @@ void draw_key_help(const Controls& controls) {
     const std::string name = a.name + (a.argument.empty() ? "" : ":" + a.argument);
     const auto dot = name.find('.');
     std::size_t digits = dot;
-    while (digits != std::string::npos && digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1]))) --digits;
+    while (digits != std::string::npos && digits > 0 && std::isdigit(static_cast<unsigned char>(name[digits - 1])))
+      --digits;
     if (dot != std::string::npos && digits < dot && digits > 0) {
       const std::string general = name.substr(0, digits) + "K" + name.substr(dot);
       auto [it, fresh] = instances.emplace(general, name.substr(digits, dot - digits));
-      if (fresh) unkeyed.emplace_back(general, a.help);
-      else it->second += ", " + name.substr(digits, dot - digits);
+      if (fresh)
+        unkeyed.emplace_back(general, a.help);
+      else
+        it->second += ", " + name.substr(digits, dot - digits);
       continue;
     }
     unkeyed.emplace_back(name, a.help);

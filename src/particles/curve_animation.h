@@ -33,6 +33,7 @@ double animated_k1(std::span<const double> sample, double k1_reference, double u
 
 // Sets `parameters`' emitter (and the attractor and k1 where the sample has those columns) from one
 // curve sample; k1 = user_k1 without a 7th column.
-void apply_curve_sample(std::span<const double> sample, double k1_reference, double user_k1, ParticleParameters& parameters);
+void apply_curve_sample(std::span<const double> sample, double k1_reference, double user_k1,
+                        ParticleParameters& parameters);
 
 }  // namespace cglab::particles

@@ -36,10 +36,12 @@ double number_in(const std::string& key, std::string_view token, double lo, doub
 
 void expect_count(const std::string& key, std::span<const std::string_view> values, std::size_t n, const char* what) {
   if (values.size() != n)
-    throw Error(key + ": expected " + what + ", found " + std::to_string(values.size()) + " value" + (values.size() == 1 ? "" : "s"));
+    throw Error(key + ": expected " + what + ", found " + std::to_string(values.size()) + " value" +
+                (values.size() == 1 ? "" : "s"));
 }
 
-Setting number(const char* key, const char* help, double ParticleParameters::*field, double lo, double hi, bool lo_open = false) {
+Setting number(const char* key, const char* help, double ParticleParameters::*field, double lo, double hi,
+               bool lo_open = false) {
   return {{key, "N", help},
           [=](ParticleParameters& p, std::span<const std::string_view> v) {
             expect_count(key, v, 1, "one number");
@@ -68,7 +70,9 @@ Setting integer(const char* key, const char* help, Int ParticleParameters::*fiel
           [=](ParticleParameters& p, std::span<const std::string_view> v) {
             expect_count(key, v, 1, "one integer");
             const auto n = parse_integer(v[0], lo, hi);
-            if (!n) throw Error(std::string(key) + ": expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", found " + quote_token(v[0]));
+            if (!n)
+              throw Error(std::string(key) + ": expected an integer from " + std::to_string(lo) + " to " +
+                          std::to_string(hi) + ", found " + quote_token(v[0]));
             p.*field = static_cast<Int>(*n);
           },
           [=](const ParticleParameters& p) { return std::to_string(p.*field); }};
@@ -78,9 +82,12 @@ Setting boolean(const char* key, const char* help, bool ParticleParameters::*fie
   return {{key, "true|false", help},
           [=](ParticleParameters& p, std::span<const std::string_view> v) {
             expect_count(key, v, 1, "true or false");
-            if (v[0] == "true" || v[0] == "on" || v[0] == "1") p.*field = true;
-            else if (v[0] == "false" || v[0] == "off" || v[0] == "0") p.*field = false;
-            else throw Error(std::string(key) + ": expected true or false, found " + quote_token(v[0]));
+            if (v[0] == "true" || v[0] == "on" || v[0] == "1")
+              p.*field = true;
+            else if (v[0] == "false" || v[0] == "off" || v[0] == "0")
+              p.*field = false;
+            else
+              throw Error(std::string(key) + ": expected true or false, found " + quote_token(v[0]));
           },
           [=](const ParticleParameters& p) { return std::string(p.*field ? "true" : "false"); }};
 }
@@ -89,7 +96,8 @@ const std::vector<Setting>& settings() {
   using P = ParticleParameters;
   static const std::vector<Setting> table = {
       number("dt", "time step of explicit Euler (default 0.02)", &P::dt, 0, kInf),
-      number("restitution", "restitution c of obstacle bounces, v <- v_t - c v_n (default 0.6)", &P::restitution, 0, 1e6),
+      number("restitution", "restitution c of obstacle bounces, v <- v_t - c v_n (default 0.6)", &P::restitution, 0,
+             1e6),
       number("k1", "attractor strength, a = k1 d / r^2 (default 30)", &P::k1, -kInf, kInf),
       number("k2", "viscous drag, a = -(k2/m)(v - wind) (default 0.3)", &P::k2, 0, kInf),
       vector("wind", "wind velocity (default 0 0 0)", &P::wind),
@@ -99,15 +107,21 @@ const std::vector<Setting>& settings() {
       number("near", "re-emit closer than this to the attractor (default 0.25)", &P::near, 0, kInf),
       number("far", "re-emit farther than this from the origin (default 20)", &P::far, 0, kInf, true),
       vector("velocity", "mean ejection velocity (default 2.5 3 0)", &P::velocity),
-      number("start_radius", "the initial particles start uniformly in a ball of this radius around the emitter; re-emission is at the emitter (default 1)",
+      number("start_radius",
+             "the initial particles start uniformly in a ball of this radius around the emitter; re-emission is at the "
+             "emitter (default 1)",
              &P::start_radius, 0, kInf),
-      number("velocity_spread", "ejection velocity = mean + uniform in a ball of this radius (default 1.2)", &P::velocity_spread, 0, kInf),
+      number("velocity_spread", "ejection velocity = mean + uniform in a ball of this radius (default 1.2)",
+             &P::velocity_spread, 0, kInf),
       number("mass", "mean mass of new particles (default 1)", &P::mass, 0, kInf, true),
       number("mass_spread", "mass uniform in mass*[1-s, 1+s) (default 0.5)", &P::mass_spread, 0, 0.999),
-      integer("life_min", "shortest life of a re-emitted particle, in steps (default 150)", &P::life_min, 1, 1000000000),
+      integer("life_min", "shortest life of a re-emitted particle, in steps (default 150)", &P::life_min, 1,
+              1000000000),
       integer("life_max", "longest life, in steps (default 450)", &P::life_max, 1, 1000000000),
-      number("turbulence", "graduate feature: strength of the ABC-flow wind field added to wind (default 0 = off)", &P::turbulence, 0, kInf),
-      number("turbulence_scale", "length scale of the turbulent eddies (default 0.8)", &P::turbulence_scale, 0, kInf, true),
+      number("turbulence", "graduate feature: strength of the ABC-flow wind field added to wind (default 0 = off)",
+             &P::turbulence, 0, kInf),
+      number("turbulence_scale", "length scale of the turbulent eddies (default 0.8)", &P::turbulence_scale, 0, kInf,
+             true),
       boolean("push_out", "also move a bouncing particle onto the sphere's surface (default false)", &P::push_out),
   };
   return table;
@@ -131,8 +145,10 @@ void record_origin(SettingOrigins* origins, std::string_view key, SettingOrigins
   if (!origins) return;
   origin.order = ++origins->settings_read;
   auto it = origins->by_key.find(key);
-  if (it == origins->by_key.end()) origins->by_key.emplace(std::string(key), std::move(origin));
-  else it->second = std::move(origin);
+  if (it == origins->by_key.end())
+    origins->by_key.emplace(std::string(key), std::move(origin));
+  else
+    it->second = std::move(origin);
 }
 
 void read_lines(TextInput& in, ParticleParameters& p, SettingOrigins* origins) {
@@ -158,7 +174,10 @@ void read_lines(TextInput& in, ParticleParameters& p, SettingOrigins* origins) {
 
 // A config line holds a key and at most four values (obstacle CX CY CZ R).
 TextLimits config_limits(InputFile::Stdin stdin_mode = InputFile::Stdin::refused) {
-  return {.max_bytes = std::size_t(16) << 20, .max_line_bytes = std::size_t(64) << 10, .max_tokens = 8, .stdin_mode = stdin_mode};
+  return {.max_bytes = std::size_t(16) << 20,
+          .max_line_bytes = std::size_t(64) << 10,
+          .max_tokens = 8,
+          .stdin_mode = stdin_mode};
 }
 
 }  // namespace
@@ -208,7 +227,8 @@ void read_config(const std::string& path, ParticleParameters& p, SettingOrigins*
   read_lines(in, p, origins);
 }
 
-void parse_config_text(const std::string& name, const std::string& text, ParticleParameters& p, SettingOrigins* origins) {
+void parse_config_text(const std::string& name, const std::string& text, ParticleParameters& p,
+                       SettingOrigins* origins) {
   TextInput in = TextInput::from_string(name, text, config_limits());
   read_lines(in, p, origins);
 }
@@ -228,21 +248,27 @@ void validate(const ParticleParameters& p, const SettingOrigins* origins) {
     throw Error(message);
   };
   if (p.life_min > p.life_max)
-    refuse("life_min", "life_max", "life_min (" + std::to_string(p.life_min) + ") must not exceed life_max (" + std::to_string(p.life_max) + ")");
+    refuse(
+        "life_min", "life_max",
+        "life_min (" + std::to_string(p.life_min) + ") must not exceed life_max (" + std::to_string(p.life_max) + ")");
   for (std::size_t k = 0; k < 3; ++k)
     if (!std::isfinite(std::abs(p.velocity[k]) + p.velocity_spread))
-      refuse("velocity", "velocity_spread", "velocity (" + format_number(p.velocity[k]) + ") plus velocity_spread (" +
-                                                format_number(p.velocity_spread) + ") overflows: a particle would be emitted with an infinite velocity");
+      refuse("velocity", "velocity_spread",
+             "velocity (" + format_number(p.velocity[k]) + ") plus velocity_spread (" +
+                 format_number(p.velocity_spread) +
+                 ") overflows: a particle would be emitted with an infinite velocity");
   if (!std::isfinite(p.mass * (1 + p.mass_spread)))
-    refuse("mass", "mass_spread", "mass (" + format_number(p.mass) + ") times 1 + mass_spread (" + format_number(p.mass_spread) +
-                                      ") overflows: a particle would be emitted with an infinite mass");
+    refuse("mass", "mass_spread",
+           "mass (" + format_number(p.mass) + ") times 1 + mass_spread (" + format_number(p.mass_spread) +
+               ") overflows: a particle would be emitted with an infinite mass");
 }
 
 std::string format_config(const ParticleParameters& p) {
   std::string out = "# cglab particles config: KEY VALUE... lines and obstacle CX CY CZ R lines\n";
   for (const auto& s : settings()) out += std::string(s.info.key) + " " + s.format(p) + "\n";
   for (const auto& o : p.obstacles)
-    out += "obstacle " + format_number(o.center.x) + " " + format_number(o.center.y) + " " + format_number(o.center.z) + " " + format_number(o.radius) + "\n";
+    out += "obstacle " + format_number(o.center.x) + " " + format_number(o.center.y) + " " + format_number(o.center.z) +
+           " " + format_number(o.radius) + "\n";
   return out;
 }
 

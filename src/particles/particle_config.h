@@ -32,7 +32,7 @@ void apply_setting(ParticleParameters& parameters, std::string_view key, std::sp
 // says FILE:LINE of the later key).
 struct SettingOrigins {
   struct Origin {
-    std::string file;        // empty: from --set
+    std::string file;  // empty: from --set
     int line = 0;
     std::string assignment;  // the --set KEY=VALUE
     long long order = 0;     // when it was set, counting every setting read

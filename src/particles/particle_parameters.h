@@ -28,10 +28,10 @@ struct ParticleParameters {
   Vec3d wind{0.0, 0.0, 0.0};  // v_wind
   Vec3d attractor{2.0, 1.5, 0.0};
   Vec3d emitter{-2.0, 0.0, 0.0};
-  long long count = 10000;    // particles emitted at the start (ignored with --state-in)
-  double near = 0.25;         // re-emit closer than this to the attractor
-  double far = 20.0;          // re-emit farther than this from the origin
-  bool push_out = false;      // on a collision also move p to the sphere's surface (off: contract)
+  long long count = 10000;  // particles emitted at the start (ignored with --state-in)
+  double near = 0.25;       // re-emit closer than this to the attractor
+  double far = 20.0;        // re-emit farther than this from the origin
+  bool push_out = false;    // on a collision also move p to the sphere's surface (off: contract)
   // Graduate feature (wind_field.h): v_wind becomes v_wind + turbulence·ABC(p / turbulence_scale).
   double turbulence = 0.0;
   double turbulence_scale = 0.8;

@@ -32,8 +32,7 @@ struct Arrays {
 
 // Steps 1 and 2: forces from the old state, then explicit Euler. kTurbulent adds the graduate
 // feature's wind field (wind_field.h) to v_wind; without it the loop is exactly the contract's.
-template <bool kTurbulent>
-CGLAB_KERNEL void integrate(const ParticleParameters& q, Arrays a, std::size_t n) {
+template <bool kTurbulent> CGLAB_KERNEL void integrate(const ParticleParameters& q, Arrays a, std::size_t n) {
   const double ax = q.attractor.x, ay = q.attractor.y, az = q.attractor.z;
   const double wind_x = q.wind.x, wind_y = q.wind.y, wind_z = q.wind.z;
   const double k1 = q.k1, k2 = q.k2, dt = q.dt;
@@ -65,8 +64,7 @@ CGLAB_KERNEL void integrate(const ParticleParameters& q, Arrays a, std::size_t n
 
 // Calls visit(i) for each i < n with flags[i] set, skipping eight clear flags at a time (flags are
 // rare: a particle inside a sphere, or one to re-emit).
-template <typename Visit>
-CGLAB_KERNEL void for_each_set(const std::uint8_t* flags, std::size_t n, const Visit& visit) {
+template <typename Visit> CGLAB_KERNEL void for_each_set(const std::uint8_t* flags, std::size_t n, const Visit& visit) {
   std::size_t i = 0;
   for (; i + 8 <= n; i += 8) {
     std::uint64_t word;
@@ -84,8 +82,8 @@ CGLAB_KERNEL void for_each_set(const std::uint8_t* flags, std::size_t n, const V
 // sphere in any step, so the vectorised pass only finds them, without the division (which would
 // otherwise bound the whole step: four per particle), and the response is computed for those
 // alone — the same operations in the same order, so the same bits.
-template <bool kPushOut>
-CGLAB_KERNEL void collide(const Obstacle& o, double restitution, Arrays a, std::size_t n, std::uint8_t* __restrict hits) {
+template <bool kPushOut> CGLAB_KERNEL void collide(const Obstacle& o, double restitution, Arrays a, std::size_t n,
+                                                   std::uint8_t* __restrict hits) {
   const double cx = o.center.x, cy = o.center.y, cz = o.center.z;
   const double r2 = o.radius * o.radius, bounce = 1.0 + restitution;
   std::uint8_t any = 0;
@@ -144,13 +142,17 @@ void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin
   std::uint8_t flags[kBlock], hits[kBlock];
   for (std::size_t b = begin; b < end; b += kBlock) {
     const std::size_t n = std::min(kBlock, end - b);
-    const Arrays a{s.px.data() + b, s.py.data() + b, s.pz.data() + b, s.vx.data() + b,
+    const Arrays a{s.px.data() + b, s.py.data() + b, s.pz.data() + b,   s.vx.data() + b,
                    s.vy.data() + b, s.vz.data() + b, s.mass.data() + b, s.life.data() + b};
-    if (q.turbulence != 0) integrate<true>(q, a, n);
-    else integrate<false>(q, a, n);
+    if (q.turbulence != 0)
+      integrate<true>(q, a, n);
+    else
+      integrate<false>(q, a, n);
     for (const Obstacle& o : q.obstacles) {
-      if (q.push_out) collide<true>(o, q.restitution, a, n, hits);
-      else collide<false>(o, q.restitution, a, n, hits);
+      if (q.push_out)
+        collide<true>(o, q.restitution, a, n, hits);
+      else
+        collide<false>(o, q.restitution, a, n, hits);
     }
     age(q, a, n, flags);
     for_each_set(flags, n, [&](std::size_t i) { to_emit.push_back(static_cast<std::uint32_t>(b + i)); });

@@ -37,13 +37,13 @@ struct Bounce {
 
 // One step of one particle with everything it computed on the way.
 struct StepExplanation {
-  Vec3d to_attractor;  // attractor − p
-  double r = 0;        // |attractor − p|
-  Vec3d attraction;    // k1·m·d/r² (0 at the attractor)
-  Vec3d wind;          // v_wind at p (with the turbulent field when on)
-  Vec3d drag;          // −k2·(v − v_wind)
-  Vec3d force;         // attraction + drag
-  Vec3d acceleration;  // force / m
+  Vec3d to_attractor;           // attractor − p
+  double r = 0;                 // |attractor − p|
+  Vec3d attraction;             // k1·m·d/r² (0 at the attractor)
+  Vec3d wind;                   // v_wind at p (with the turbulent field when on)
+  Vec3d drag;                   // −k2·(v − v_wind)
+  Vec3d force;                  // attraction + drag
+  Vec3d acceleration;           // force / m
   std::vector<Bounce> bounces;  // in obstacle order
   ReferenceParticle after;      // the stepped particle (life − 1, not re-emitted)
 };

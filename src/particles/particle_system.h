@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "core/thread_pool.h"
 #include "particles/particle_parameters.h"
 #include "particles/particle_state.h"
-#include "core/thread_pool.h"
 
 namespace cglab::particles {
 

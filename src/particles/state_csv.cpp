@@ -20,13 +20,17 @@ ParticleState read_state(TextInput& in) {
   {
     std::string joined;
     for (const auto& t : header->tokens) (joined += joined.empty() ? "" : ",") += t;
-    if (joined != kStateCsvHeader) in.fail(header->number, std::string("expected the header '") + kStateCsvHeader + "', found " + quote_token(header->text));
+    if (joined != kStateCsvHeader)
+      in.fail(header->number,
+              std::string("expected the header '") + kStateCsvHeader + "', found " + quote_token(header->text));
   }
   std::unordered_set<std::int64_t> ids;
   while (auto line = in.next(',')) {
     if (line->tokens.size() != 9)
-      in.fail(line->number, "expected 9 comma-separated fields (" + std::string(kStateCsvHeader) + "), found " + std::to_string(line->tokens.size()));
-    const std::int64_t id = in.integer(*line, 0, "an integer id", std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
+      in.fail(line->number, "expected 9 comma-separated fields (" + std::string(kStateCsvHeader) + "), found " +
+                                std::to_string(line->tokens.size()));
+    const std::int64_t id = in.integer(*line, 0, "an integer id", std::numeric_limits<long long>::min(),
+                                       std::numeric_limits<long long>::max());
     if (!ids.insert(id).second) in.fail(line->number, "particle id " + std::to_string(id) + " appears twice");
     const double px = in.number(*line, 1, "px"), py = in.number(*line, 2, "py"), pz = in.number(*line, 3, "pz");
     const double vx = in.number(*line, 4, "vx"), vy = in.number(*line, 5, "vy"), vz = in.number(*line, 6, "vz");

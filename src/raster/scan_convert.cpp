@@ -19,8 +19,7 @@ using i64 = std::int64_t;
 using i32 = std::int32_t;
 
 // ⌊a / b⌋ for b > 0 (C++ division truncates toward zero).
-template <typename Int>
-Int floor_div(Int a, Int b) {
+template <typename Int> Int floor_div(Int a, Int b) {
   const Int q = a / b;
   return (a % b < 0) ? q - 1 : q;
 }
@@ -139,8 +138,8 @@ template <bool kClipX>
   return {first, last};
 }
 
-void record(ScanTrace* trace, int y, int half, double x_left, double x_right, std::pair<int, int> drawn, int ceil_x_left,
-            int floor_x_right) {
+void record(ScanTrace* trace, int y, int half, double x_left, double x_right, std::pair<int, int> drawn,
+            int ceil_x_left, int floor_x_right) {
   if (trace) trace->lines.push_back({y, half, x_left, x_right, drawn.first, drawn.second, ceil_x_left, floor_x_right});
 }
 
@@ -152,13 +151,14 @@ void draw_horizontal(FrameBuffer& frame, const Vertex* v[3], ScanTrace* trace) {
   if (v[1]->x < v[0]->x) std::swap(v[0], v[1]);
   const int y = v[0]->y;
   auto piece = [&](const Vertex& l, const Vertex& r) {
-    return fill_clipped<true>(frame.row(y), frame.width(),
-                              {l.x, r.x, 0.0f, float(i64(r.x) - l.x), to_span_units(levels(l.color)),
-                               to_span_units(levels(r.color))});
+    return fill_clipped<true>(
+        frame.row(y), frame.width(),
+        {l.x, r.x, 0.0f, float(i64(r.x) - l.x), to_span_units(levels(l.color)), to_span_units(levels(r.color))});
   };
   const auto low = piece(*v[0], *v[1]);
   const auto high = piece(*v[1], *v[2]);
-  const std::pair<int, int> drawn = low.first <= low.second ? std::pair{low.first, std::max(low.second, high.second)} : high;
+  const std::pair<int, int> drawn =
+      low.first <= low.second ? std::pair{low.first, std::max(low.second, high.second)} : high;
   record(trace, y, 1, v[0]->x, v[2]->x, drawn, v[0]->x, v[2]->x);
 }
 
@@ -195,9 +195,9 @@ struct TriangleWalk {
 // Walks scan lines y_begin … y_end between `left` and `right`, leaving both past y_end.
 // xR − xL is carried along in double (from the edges' positions at the start, then the two
 // slopes' difference per line): it only weighs colors, and saves two fractions per line.
-template <bool kClipX, bool kTrace>
-[[gnu::always_inline]] inline void walk_lines(const TriangleWalk& t, EdgeWalk& left, EdgeWalk& right, int half,
-                                              int y_begin, int y_end) {
+template <bool kClipX, bool kTrace> [[gnu::always_inline]] inline void walk_lines(const TriangleWalk& t, EdgeWalk& left,
+                                                                                  EdgeWalk& right, int half,
+                                                                                  int y_begin, int y_end) {
   const double width_scale = t.zero_area ? 0.0 : 1.0;  // a zero-area triangle's edges coincide
   double span_width = width_scale * (right.approximate_x() - left.approximate_x());
   const double width_step = width_scale * (right.approximate_slope() - left.approximate_slope());
@@ -206,7 +206,8 @@ template <bool kClipX, bool kTrace>
     const i32 first = left.ceil_x(), last = right.floor_x();
     std::pair<int, int> drawn{0, -1};
     if (first <= last)  // the rest only for lines that hold a pixel center
-      drawn = fill_clipped<kClipX>(row, t.width, {first, last, left.lead(), float(span_width), left.color, right.color});
+      drawn =
+          fill_clipped<kClipX>(row, t.width, {first, last, left.lead(), float(span_width), left.color, right.color});
     if constexpr (kTrace) record(t.trace, y, half, left.x(), right.x(), drawn, first, last);
     left.next_line();
     right.next_line();
@@ -214,8 +215,7 @@ template <bool kClipX, bool kTrace>
   }
 }
 
-template <bool kClipX, bool kTrace>
-void walk_triangle(const TriangleWalk& t) {
+template <bool kClipX, bool kTrace> void walk_triangle(const TriangleWalk& t) {
   const Vertex &v0 = *t.v[0], &v1 = *t.v[1], &v2 = *t.v[2];
   const bool long_left = t.long_edge_left;
   EdgeWalk long_edge = start_edge(v0, v2, t.color[0], t.color[2], t.inverse_dy[0], t.y_first);
@@ -238,7 +238,9 @@ void walk_triangle(const TriangleWalk& t) {
 // Coordinates within ±kMaxCoordinate.
 bool coordinates_acceptable(const Vertex& v) {
   // x ∈ [−k, k] ⇔ x + k ∈ [0, 2k]: one unsigned comparison (in unsigned arithmetic, which wraps).
-  const auto within = [](int value) { return std::uint32_t(value) + std::uint32_t(kMaxCoordinate) <= 2u * kMaxCoordinate; };
+  const auto within = [](int value) {
+    return std::uint32_t(value) + std::uint32_t(kMaxCoordinate) <= 2u * kMaxCoordinate;
+  };
   return int(within(v.x)) & int(within(v.y));  // & rather than &&: no branch
 }
 
@@ -296,17 +298,18 @@ void scan_convert_triangle(FrameBuffer& frame, const Vertex& a, const Vertex& b,
   // The three edges' 1/dy in one vector division (a horizontal edge divides by 1 and is not used).
   const Levels dys{float(v2.y - v0.y), float(v1.y - v0.y), float(v2.y - v1.y), 1.0f};
   const Levels inverse_dy = 1.0f / (dys - __builtin_convertvector(dys == 0.0f, Levels));  // true is −1
-  const TriangleWalk walk{frame.row(0),
-                          frame.row_bytes(),
-                          frame.width(),
-                          side == 0,
-                          trace,
-                          {&v0, &v1, &v2},
-                          {to_span_units(colors[order[0]]), to_span_units(colors[order[1]]), to_span_units(colors[order[2]])},
-                          inverse_dy,
-                          long_edge_left,
-                          std::max(v0.y, 0),
-                          std::min(v2.y, height - 1)};
+  const TriangleWalk walk{
+      frame.row(0),
+      frame.row_bytes(),
+      frame.width(),
+      side == 0,
+      trace,
+      {&v0, &v1, &v2},
+      {to_span_units(colors[order[0]]), to_span_units(colors[order[1]]), to_span_units(colors[order[2]])},
+      inverse_dy,
+      long_edge_left,
+      std::max(v0.y, 0),
+      std::min(v2.y, height - 1)};
   // Clipping in x only where a vertex lies outside the columns (a triangle is their convex hull).
   const bool clip_x = std::min({v0.x, v1.x, v2.x}) < 0 || std::max({v0.x, v1.x, v2.x}) >= frame.width();
   if (trace)

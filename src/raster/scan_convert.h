@@ -55,18 +55,18 @@ using Triangle = std::array<Vertex, 3>;
 // What the teaching overlay shows for one visible scan line.
 struct TracedScanLine {
   int y = 0;
-  int half = 0;        // 0: between L01 and L02; 1: between L12 and L02
-  double x_left = 0;   // xL and xR (exact up to double rounding; not clipped)
+  int half = 0;       // 0: between L01 and L02; 1: between L12 and L02
+  double x_left = 0;  // xL and xR (exact up to double rounding; not clipped)
   double x_right = 0;
-  int first = 0;       // pixels set: first … last, clipped to the frame buffer; first > last: none
+  int first = 0;  // pixels set: first … last, clipped to the frame buffer; first > last: none
   int last = -1;
   int ceil_x_left = 0;     // ⌈xL⌉ and ⌊xR⌋ exactly, before clipping (ceil_x_left > floor_x_right:
   int floor_x_right = -1;  // no pixel center on the line)
 };
 
 struct ScanTrace {
-  int order[3] = {0, 1, 2};  // input indices of the y-sorted vertices 0, 1, 2
-  bool long_edge_left = false;  // L02 is the left edge (vertex 1 lies right of it)
+  int order[3] = {0, 1, 2};           // input indices of the y-sorted vertices 0, 1, 2
+  bool long_edge_left = false;        // L02 is the left edge (vertex 1 lies right of it)
   std::vector<TracedScanLine> lines;  // visible scan lines, bottom to top
 };
 

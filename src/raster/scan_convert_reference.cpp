@@ -83,7 +83,8 @@ void scan_convert_triangle_reference(FrameBuffer& frame, const Vertex& a, const 
 
   // "cases with L02 to the left of L01 and L12": vertex 1 right of L02 (seen upward) puts L02
   // left. A zero-area triangle keeps L02 right, so its colors come from the edges through vertex 1.
-  const long long side = (long long)(v[2].x - v[0].x) * (v[1].y - v[0].y) - (long long)(v[2].y - v[0].y) * (v[1].x - v[0].x);
+  const long long side =
+      (long long)(v[2].x - v[0].x) * (v[1].y - v[0].y) - (long long)(v[2].y - v[0].y) * (v[1].x - v[0].x);
   const bool long_edge_left = side < 0;
   Edge long_edge = start_edge(v[0], v[2]);
 

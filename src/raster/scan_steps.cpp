@@ -41,6 +41,8 @@ std::size_t ScanSteps::line_step_before(std::size_t at) const {
   return 0;
 }
 
-Vec3d ScanSteps::color_at(const ScanLineValues& line, int x) { return line.start + line.delta * double(x - line.first); }
+Vec3d ScanSteps::color_at(const ScanLineValues& line, int x) {
+  return line.start + line.delta * double(x - line.first);
+}
 
 }  // namespace cglab::raster

@@ -20,9 +20,12 @@ Vec3d edge_color(const Vertex& a, const Vertex& b, int y) {
 
 const char* edge_name(Edge edge) {
   switch (edge) {
-    case Edge::L01: return "L01";
-    case Edge::L02: return "L02";
-    case Edge::L12: return "L12";
+    case Edge::L01:
+      return "L01";
+    case Edge::L02:
+      return "L02";
+    case Edge::L12:
+      return "L12";
   }
   return "?";
 }
@@ -72,16 +75,26 @@ std::vector<ScanLineValues> trace_scan_lines(int width, int height, const Vertex
 
 void write_json(JsonWriter& json, const ScanLineValues& line) {
   json.begin_object()
-      .key("y").value(line.y)
-      .key("edge_left").value(edge_name(line.edge_left))
-      .key("xL").value(line.x_left)
-      .key("xR").value(line.x_right)
-      .key("first").value(line.first)
-      .key("last").value(line.last)
-      .key("color_L").value(line.color_left)
-      .key("color_R").value(line.color_right)
-      .key("delta").value(line.delta)
-      .key("start").value(line.start)
+      .key("y")
+      .value(line.y)
+      .key("edge_left")
+      .value(edge_name(line.edge_left))
+      .key("xL")
+      .value(line.x_left)
+      .key("xR")
+      .value(line.x_right)
+      .key("first")
+      .value(line.first)
+      .key("last")
+      .value(line.last)
+      .key("color_L")
+      .value(line.color_left)
+      .key("color_R")
+      .value(line.color_right)
+      .key("delta")
+      .value(line.delta)
+      .key("start")
+      .value(line.start)
       .end_object();
 }
 

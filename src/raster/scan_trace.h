@@ -31,11 +31,11 @@ const char* edge_name(Edge edge);
 struct ScanLineValues {
   int y = 0;
   Edge edge_left = Edge::L02, edge_right = Edge::L01;  // the two edges the line lies between
-  double x_left = 0, x_right = 0;  // edge intersections, not clipped; x_left ≤ x_right
-  int first = 0, last = -1;        // ⌈xL⌉ and ⌊xR⌋, not clipped (first > last: no pixel)
-  Vec3d color_left, color_right;   // R_L, R_R (and G, B) at xL, xR; levels 0 … 255
-  Vec3d delta;                     // ΔR per pixel to the right
-  Vec3d start;                     // the color at pixel `first`
+  double x_left = 0, x_right = 0;                      // edge intersections, not clipped; x_left ≤ x_right
+  int first = 0, last = -1;                            // ⌈xL⌉ and ⌊xR⌋, not clipped (first > last: no pixel)
+  Vec3d color_left, color_right;                       // R_L, R_R (and G, B) at xL, xR; levels 0 … 255
+  Vec3d delta;                                         // ΔR per pixel to the right
+  Vec3d start;                                         // the color at pixel `first`
 };
 
 // Scan-converts the triangle into a black width × height frame buffer and returns the values of

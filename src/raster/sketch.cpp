@@ -25,7 +25,8 @@ int pixel(double value) {
 
 void Sketch::triangle(Vec2d a, Vec2d b, Vec2d c, Rgb8 color) {
   const Vec3d rgb(color[0], color[1], color[2]);
-  scan_convert_triangle(frame_, {pixel(a.x), pixel(a.y), rgb}, {pixel(b.x), pixel(b.y), rgb}, {pixel(c.x), pixel(c.y), rgb});
+  scan_convert_triangle(frame_, {pixel(a.x), pixel(a.y), rgb}, {pixel(b.x), pixel(b.y), rgb},
+                        {pixel(c.x), pixel(c.y), rgb});
 }
 
 void Sketch::disk(Vec2d center, double radius, Rgb8 color) {
@@ -91,9 +92,9 @@ void Sketch::polyline(const std::vector<Vec2d>& points, double width, Rgb8 color
 
 void Sketch::digits(Vec2d corner, std::string_view text, int size, Rgb8 color) {
   // Rows top to bottom, bit 2 the left column.
-  static constexpr unsigned char kFont[10][5] = {
-      {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1},
-      {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}};
+  static constexpr unsigned char kFont[10][5] = {{7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7},
+                                                 {5, 5, 7, 1, 1}, {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1},
+                                                 {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7}};
   const int left = pixel(corner.x), bottom = pixel(corner.y);
   for (std::size_t k = 0; k < text.size(); ++k) {
     if (text[k] < '0' || text[k] > '9') continue;

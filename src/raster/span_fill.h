@@ -7,7 +7,6 @@
 
 #include <cstdint>
 
-
 namespace cglab::raster {
 
 // R, G, B (and an unused lane) in one SSE register: the per-scan-line color arithmetic is one

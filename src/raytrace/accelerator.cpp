@@ -26,7 +26,8 @@ struct FloatRay {
       const double d = ray.direction[k];
       // A zero component would give 0·∞ = NaN at a slab boundary; a huge finite inverse gives the
       // same answer as the limit without NaN.
-      inverse[k] = std::abs(d) > 1e-30 ? static_cast<float>(1.0 / d) : std::copysign(1e30f, static_cast<float>(d) + 0.0f);
+      inverse[k] =
+          std::abs(d) > 1e-30 ? static_cast<float>(1.0 / d) : std::copysign(1e30f, static_cast<float>(d) + 0.0f);
       negative[k] = inverse[k] < 0;
     }
     origin[3] = 0;
@@ -48,15 +49,18 @@ inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, flo
   for (int k = 0; k < 3; ++k) {
     const std::uint8_t* near_side = r.negative[k] ? n.hi[k] : n.lo[k];
     const std::uint8_t* far_side = r.negative[k] ? n.lo[k] : n.hi[k];
-    const __m256 q_near = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(near_side))));
-    const __m256 q_far = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(far_side))));
+    const __m256 q_near =
+        _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(near_side))));
+    const __m256 q_far =
+        _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(far_side))));
     const __m256 ak = _mm256_set1_ps(a[k]), bk = _mm256_set1_ps(b[k]);
     t0 = _mm256_max_ps(t0, _mm256_fmadd_ps(q_near, ak, bk));
     t1 = _mm256_min_ps(t1, _mm256_fmadd_ps(q_far, ak, bk));
   }
   _mm256_storeu_ps(t_near, t0);
   // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
-  const auto inside = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000004f)), _CMP_LE_OQ)));
+  const auto inside = static_cast<unsigned>(
+      _mm256_movemask_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000004f)), _CMP_LE_OQ)));
   return inside & n.valid;
 #else
   unsigned mask = 0;
@@ -207,24 +211,28 @@ inline bool Accelerator::test(std::uint32_t primitive, const Ray& ray, double t_
   return true;
 }
 
-inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit, Hit* hit) const {
+inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min,
+                                      double* limit, Hit* hit) const {
   const std::uint32_t end = first + (meta & WideNode::kCountMask);
   double t, u, v;
   switch (meta >> WideNode::kTagShift) {
     case kSphereLeaf:
       for (std::uint32_t i = first; i < end; ++i)
-        if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, *limit, &t)) *limit = t, *hit = {t, ref(kSphere, i), 0, 0};
+        if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, *limit, &t))
+          *limit = t, *hit = {t, ref(kSphere, i), 0, 0};
       break;
     case kTriangleLeaf:
       for (std::uint32_t i = first; i < end; ++i) {
         const TriangleData& d = triangles_[i];
-        if (intersect_triangle(d.v0, d.e1, d.e2, ray, t_min, *limit, &t, &u, &v)) *limit = t, *hit = {t, ref(kTriangle, i), u, v};
+        if (intersect_triangle(d.v0, d.e1, d.e2, ray, t_min, *limit, &t, &u, &v))
+          *limit = t, *hit = {t, ref(kTriangle, i), u, v};
       }
       break;
     case kConeLeaf:
       for (std::uint32_t i = first; i < end; ++i) {
         const ConeData& c = cones_[i];
-        if (intersect_cone(c.base, c.base_radius, c.axis, c.height, c.slope, ray, t_min, *limit, &t)) *limit = t, *hit = {t, ref(kCone, i), 0, 0};
+        if (intersect_cone(c.base, c.base_radius, c.axis, c.height, c.slope, ray, t_min, *limit, &t))
+          *limit = t, *hit = {t, ref(kCone, i), 0, 0};
       }
       break;
     default:
@@ -234,7 +242,8 @@ inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, c
   }
 }
 
-inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double t_max) const {
+inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min,
+                                       double t_max) const {
   const std::uint32_t end = first + (meta & WideNode::kCountMask);
   double t, u, v;
   switch (meta >> WideNode::kTagShift) {
@@ -244,7 +253,8 @@ inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, 
       return false;
     case kTriangleLeaf:
       for (std::uint32_t i = first; i < end; ++i)
-        if (intersect_triangle(triangles_[i].v0, triangles_[i].e1, triangles_[i].e2, ray, t_min, t_max, &t, &u, &v)) return true;
+        if (intersect_triangle(triangles_[i].v0, triangles_[i].e1, triangles_[i].e2, ray, t_min, t_max, &t, &u, &v))
+          return true;
       return false;
     case kConeLeaf:
       for (std::uint32_t i = first; i < end; ++i) {
@@ -261,7 +271,9 @@ inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, 
   }
 }
 
-Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const { return closest_impl<false>(ray, t_min, t_max, nullptr); }
+Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
+  return closest_impl<false>(ray, t_min, t_max, nullptr);
+}
 
 Hit Accelerator::closest_counted(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const {
   return closest_impl<true>(ray, t_min, t_max, counts);

@@ -52,7 +52,9 @@ class Accelerator {
  private:
   enum Kind : std::uint32_t { kSphere = 0, kTriangle = 1, kCone = 2, kPlane = 3 };
   static constexpr std::uint32_t kIndexBits = 30;
-  static std::uint32_t ref(Kind kind, std::uint32_t index) { return (static_cast<std::uint32_t>(kind) << kIndexBits) | index; }
+  static std::uint32_t ref(Kind kind, std::uint32_t index) {
+    return (static_cast<std::uint32_t>(kind) << kIndexBits) | index;
+  }
 
   struct SphereData {  // 32 bytes: two per cache line (the source index lives apart, used only on a hit)
     Vec3d center;
@@ -73,9 +75,9 @@ class Accelerator {
 
   bool test(std::uint32_t primitive, const Ray& ray, double t_min, double t_max, Hit* hit) const;
   // Closest hit among a leaf's primitives in (t_min, *limit); lowers *limit.
-  template <bool kCount>
-  Hit closest_impl(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const;
-  void leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit, Hit* hit) const;
+  template <bool kCount> Hit closest_impl(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const;
+  void leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit,
+                    Hit* hit) const;
   bool leaf_occluded(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double t_max) const;
   void tag_leaves();
   struct StackEntry {

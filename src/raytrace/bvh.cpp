@@ -65,7 +65,8 @@ Bvh build_bvh(const std::vector<Box>& boxes, const BvhBuildOptions& options) {
     for (int k = 0; k < 3; ++k) {
       // Pad by a relative hair beyond float rounding: the traversal's float ray differs from the
       // double ray by a relative 2^-24, and a box must never lose a primitive's silhouette to it.
-      const double pad = 1e-6 * std::max(std::abs(box.lo[static_cast<std::size_t>(k)]), std::abs(box.hi[static_cast<std::size_t>(k)]));
+      const double pad =
+          1e-6 * std::max(std::abs(box.lo[static_cast<std::size_t>(k)]), std::abs(box.hi[static_cast<std::size_t>(k)]));
       node.lo[k] = round_down(box.lo[static_cast<std::size_t>(k)] - pad);
       node.hi[k] = round_up(box.hi[static_cast<std::size_t>(k)] + pad);
     }
@@ -139,9 +140,12 @@ Bvh build_bvh(const std::vector<Box>& boxes, const BvhBuildOptions& options) {
       const double lo = cbox.lo[a], scale = bins / (cbox.hi[a] - cbox.lo[a]);
       auto* first = bvh.order.data() + task.begin;
       auto* last = bvh.order.data() + task.end;
-      mid = static_cast<std::uint32_t>(std::partition(first, last, [&](std::uint32_t p) {
-                                         return std::min(bins - 1, static_cast<int>((centroids[p][a] - lo) * scale)) <= best_split;
-                                       }) - bvh.order.data());
+      mid = static_cast<std::uint32_t>(
+          std::partition(first, last,
+                         [&](std::uint32_t p) {
+                           return std::min(bins - 1, static_cast<int>((centroids[p][a] - lo) * scale)) <= best_split;
+                         }) -
+          bvh.order.data());
       if (mid == task.begin || mid == task.end) mid = task.begin + count / 2;
     }
     const auto left = static_cast<std::uint32_t>(bvh.nodes.size());

@@ -33,9 +33,9 @@ struct alignas(32) BvhNode {
 };
 
 struct Bvh {
-  std::vector<BvhNode> nodes;          // nodes[0] is the root
-  std::vector<std::uint32_t> order;    // slot → input primitive index
-  int depth = 0;                       // longest root-to-leaf path
+  std::vector<BvhNode> nodes;        // nodes[0] is the root
+  std::vector<std::uint32_t> order;  // slot → input primitive index
+  int depth = 0;                     // longest root-to-leaf path
 };
 
 struct BvhBuildOptions {

@@ -114,7 +114,8 @@ class NffReader {
     for (const char* name : {"from", "at", "up", "angle", "hither", "resolution"}) {
       const Token t = take(name);
       const int l = t.line;
-      if (t.text != name) in_.fail(l, std::string("expected '") + name + "' in the viewpoint entity, found " + quote_token(t.text));
+      if (t.text != name)
+        in_.fail(l, std::string("expected '") + name + "' in the viewpoint entity, found " + quote_token(t.text));
       const std::string key = name;
       if (key == "from" || key == "at" || key == "up") {
         (key == "from" ? c.eye : key == "at" ? c.center : c.up) = vec(name);
@@ -144,7 +145,8 @@ class NffReader {
     const Vec3d rgb = vec("fill color");
     const double kd = number("Kd"), ks = number("Ks"), shine = number("Shine");
     const double t = number("T"), ior = number("index of refraction");
-    if (rgb.x < 0 || rgb.y < 0 || rgb.z < 0 || kd < 0 || ks < 0 || t < 0) in_.fail(line, "colors and coefficients must not be negative");
+    if (rgb.x < 0 || rgb.y < 0 || rgb.z < 0 || kd < 0 || ks < 0 || t < 0)
+      in_.fail(line, "colors and coefficients must not be negative");
     if (shine < 0) in_.fail(line, "Shine must not be negative");
     if (t > 0 && !(ior > 0)) in_.fail(line, "index of refraction must be > 0 for a transmitter");
     Material m;
@@ -175,7 +177,8 @@ class NffReader {
   void polygon(int line, bool patch) {
     const Token t = take("vertex count");
     const auto count = parse_integer(t.text, 3, 1000000);
-    if (!count) in_.fail(t.line, "expected a vertex count (an integer from 3 to 1000000), found " + quote_token(t.text));
+    if (!count)
+      in_.fail(t.line, "expected a vertex count (an integer from 3 to 1000000), found " + quote_token(t.text));
     const auto n = static_cast<std::size_t>(*count);
     // Grown as the vertices are read, not sized from the count: a file claiming a million vertices
     // and holding three costs what it holds before its error is reported.
@@ -201,7 +204,8 @@ class NffReader {
       in_.fail(line, e.what());
     }
     if (triangles.empty())
-      scene_.warnings.push_back(in_.name() + ":" + std::to_string(line) + ": degenerate polygon (zero area) is never hit");
+      scene_.warnings.push_back(in_.name() + ":" + std::to_string(line) +
+                                ": degenerate polygon (zero area) is never hit");
     for (const auto& tri_index : triangles) {
       Triangle tri{};
       for (std::size_t k = 0; k < 3; ++k) {
@@ -226,7 +230,7 @@ class NffReader {
   TextInput& in_;
   Scene scene_;
   const InputLine* line_ = nullptr;  // the line being read, nullptr before the first
-  std::size_t column_ = 0;            // where its next token starts
+  std::size_t column_ = 0;           // where its next token starts
   int last_line_ = 0;
   bool have_view_ = false;
 };

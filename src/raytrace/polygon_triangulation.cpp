@@ -43,7 +43,8 @@ using Triangles = std::vector<std::array<int, 3>>;
 bool turns_left_everywhere(const std::vector<Vec2d>& p, const std::vector<int>& ring) {
   const std::size_t m = ring.size();
   for (std::size_t i = 0; i < m; ++i)
-    if (orient(p[static_cast<std::size_t>(ring[(i + m - 1) % m])], p[static_cast<std::size_t>(ring[i])], p[static_cast<std::size_t>(ring[(i + 1) % m])]) < 0)
+    if (orient(p[static_cast<std::size_t>(ring[(i + m - 1) % m])], p[static_cast<std::size_t>(ring[i])],
+               p[static_cast<std::size_t>(ring[(i + 1) % m])]) < 0)
       return false;
   return true;
 }
@@ -58,7 +59,9 @@ class EarClipper {
     next_.resize(m), prev_.resize(m), cell_of_.assign(m, 0), cell_slot_.assign(m, kNone), list_slot_.assign(m, kNone);
     for (std::size_t i = 0; i < m; ++i) next_[i] = (i + 1) % m, prev_[i] = (i + m - 1) % m;
     lo_ = hi_ = at(0);
-    for (std::size_t i = 0; i < m; ++i) lo_ = {std::min(lo_.x, at(i).x), std::min(lo_.y, at(i).y)}, hi_ = {std::max(hi_.x, at(i).x), std::max(hi_.y, at(i).y)};
+    for (std::size_t i = 0; i < m; ++i)
+      lo_ = {std::min(lo_.x, at(i).x), std::min(lo_.y, at(i).y)},
+      hi_ = {std::max(hi_.x, at(i).x), std::max(hi_.y, at(i).y)};
     std::size_t reflex = 0;
     for (std::size_t i = 0; i < m; ++i) reflex += !convex(i);
     side_ = std::clamp<std::size_t>(static_cast<std::size_t>(std::sqrt(static_cast<double>(reflex))), 1, 1024);
@@ -74,7 +77,9 @@ class EarClipper {
     Triangles out;
     std::size_t ear = 0, failures = 0;
     while (count_ > 3) {
-      if (!(budget_ > 0)) throw Error("polygon of " + std::to_string(ring_.size()) + " vertices is too complex to triangulate (does it overlap itself?)");
+      if (!(budget_ > 0))
+        throw Error("polygon of " + std::to_string(ring_.size()) +
+                    " vertices is too complex to triangulate (does it overlap itself?)");
       budget_ -= 4;  // (the weights follow measured costs: a cell row's extent is 8, a blocker test 2)
       const std::size_t a = prev_[ear], c = next_[ear];
       const double o = orient(at(a), at(ear), at(c));
@@ -131,8 +136,10 @@ class EarClipper {
     if (list_slot_[i] != kNone) remove_blocker(i);
     for (std::size_t k : {a, c}) {
       const bool is_blocker = list_slot_[k] != kNone, now_convex = convex(k);
-      if (is_blocker && now_convex) remove_blocker(k);
-      else if (!is_blocker && !now_convex) add_blocker(k);
+      if (is_blocker && now_convex)
+        remove_blocker(k);
+      else if (!is_blocker && !now_convex)
+        add_blocker(k);
     }
   }
   bool blocks(std::size_t q, std::size_t a, std::size_t b, std::size_t c) const {
@@ -145,8 +152,10 @@ class EarClipper {
   bool blocked(std::size_t a, std::size_t b, std::size_t c) {
     if (blockers_.empty()) return false;
     const Vec2d &pa = at(a), &pb = at(b), &pc = at(c);
-    const std::size_t x0 = cell(std::min({pa.x, pb.x, pc.x}), lo_.x, hi_.x), x1 = cell(std::max({pa.x, pb.x, pc.x}), lo_.x, hi_.x);
-    const std::size_t y0 = cell(std::min({pa.y, pb.y, pc.y}), lo_.y, hi_.y), y1 = cell(std::max({pa.y, pb.y, pc.y}), lo_.y, hi_.y);
+    const std::size_t x0 = cell(std::min({pa.x, pb.x, pc.x}), lo_.x, hi_.x),
+                      x1 = cell(std::max({pa.x, pb.x, pc.x}), lo_.x, hi_.x);
+    const std::size_t y0 = cell(std::min({pa.y, pb.y, pc.y}), lo_.y, hi_.y),
+                      y1 = cell(std::max({pa.y, pb.y, pc.y}), lo_.y, hi_.y);
     if ((x1 - x0 + 1) * (y1 - y0 + 1) > blockers_.size()) {  // a big ear: fewer blockers than cells
       budget_ -= 2 * static_cast<double>(blockers_.size());
       for (std::size_t q : blockers_)
@@ -157,7 +166,8 @@ class EarClipper {
     // side for rounding): a long thin ear visits a strip of cells, not its whole bounding box.
     const double row_height = (hi_.y - lo_.y) / static_cast<double>(side_);
     for (std::size_t y = y0; y <= y1; ++y) {
-      const double band_lo = lo_.y + (static_cast<double>(y) - 0.01) * row_height, band_hi = lo_.y + (static_cast<double>(y) + 1.01) * row_height;
+      const double band_lo = lo_.y + (static_cast<double>(y) - 0.01) * row_height,
+                   band_hi = lo_.y + (static_cast<double>(y) + 1.01) * row_height;
       double x_lo = INFINITY, x_hi = -INFINITY;
       const Vec2d* corner[3] = {&pa, &pb, &pc};
       for (int k = 0; k < 3; ++k) {
@@ -170,8 +180,9 @@ class EarClipper {
           }
       }
       std::size_t from = x0, to = x1;
-      if (x_lo <= x_hi) from = std::max(x0, cell(x_lo, lo_.x, hi_.x) - std::min<std::size_t>(1, cell(x_lo, lo_.x, hi_.x))),
-                        to = std::min(x1, cell(x_hi, lo_.x, hi_.x) + 1);
+      if (x_lo <= x_hi)
+        from = std::max(x0, cell(x_lo, lo_.x, hi_.x) - std::min<std::size_t>(1, cell(x_lo, lo_.x, hi_.x))),
+        to = std::min(x1, cell(x_hi, lo_.x, hi_.x) + 1);
       budget_ -= 8;
       for (std::size_t x = from; x <= to; ++x) {
         const auto& list = cells_[y * side_ + x];
@@ -223,14 +234,17 @@ std::vector<std::array<int, 3>> triangulate_polygon(std::span<const Vec3d> verti
   std::vector<Vec2d> p(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     const Vec3d& q = vertices[static_cast<std::size_t>(i)];
-    p[static_cast<std::size_t>(i)] = {q[static_cast<std::size_t>(u)], flip ? -q[static_cast<std::size_t>(w)] : q[static_cast<std::size_t>(w)]};
+    p[static_cast<std::size_t>(i)] = {q[static_cast<std::size_t>(u)],
+                                      flip ? -q[static_cast<std::size_t>(w)] : q[static_cast<std::size_t>(w)]};
   }
 
   // Remaining polygon as a list of vertex indices, without consecutive duplicates.
   std::vector<int> ring;
   for (int i = 0; i < n; ++i)
-    if (ring.empty() || !(p[static_cast<std::size_t>(ring.back())] == p[static_cast<std::size_t>(i)])) ring.push_back(i);
-  while (ring.size() > 1 && p[static_cast<std::size_t>(ring.front())] == p[static_cast<std::size_t>(ring.back())]) ring.pop_back();
+    if (ring.empty() || !(p[static_cast<std::size_t>(ring.back())] == p[static_cast<std::size_t>(i)]))
+      ring.push_back(i);
+  while (ring.size() > 1 && p[static_cast<std::size_t>(ring.front())] == p[static_cast<std::size_t>(ring.back())])
+    ring.pop_back();
   if (ring.size() < 3) return out;
 
   if (turns_left_everywhere(p, ring)) {
@@ -242,7 +256,8 @@ std::vector<std::array<int, 3>> triangulate_polygon(std::span<const Vec3d> verti
     const Vec2d& apex = p[static_cast<std::size_t>(ring[m - 1])];
     for (std::size_t i = 0; i + 2 < m; ++i) {
       const int b = ring[i], c = ring[i + 1];
-      if (orient(apex, p[static_cast<std::size_t>(b)], p[static_cast<std::size_t>(c)]) > 0) out.push_back({ring[m - 1], b, c});
+      if (orient(apex, p[static_cast<std::size_t>(b)], p[static_cast<std::size_t>(c)]) > 0)
+        out.push_back({ring[m - 1], b, c});
     }
     return out;
   }

@@ -13,7 +13,8 @@ namespace cglab::raytrace {
 // computed as r² − |f − (f·d/d·d) d|² (a squared distance from the center to the line) instead of
 // b² − 4ac, which cancels catastrophically for far spheres; and the two roots come from
 // q = b' + sign(b')·√(a·Δ): t0 = c/q, t1 = q/a, so neither suffers cancellation.
-inline bool intersect_sphere(const Vec3d& center, double radius, const Ray& ray, double t_min, double t_max, double* t_out) {
+inline bool intersect_sphere(const Vec3d& center, double radius, const Ray& ray, double t_min, double t_max,
+                             double* t_out) {
   const Vec3d f = ray.origin - center;
   const double a = dot(ray.direction, ray.direction);
   const double b = -dot(f, ray.direction);  // b' = −f·d
@@ -38,7 +39,8 @@ inline bool intersect_sphere(const Vec3d& center, double radius, const Ray& ray,
 }
 
 // Points p with n·p = offset (n unit). A ray in the plane or parallel to it misses.
-inline bool intersect_plane(const Vec3d& normal, double offset, const Ray& ray, double t_min, double t_max, double* t_out) {
+inline bool intersect_plane(const Vec3d& normal, double offset, const Ray& ray, double t_min, double t_max,
+                            double* t_out) {
   const double denom = dot(normal, ray.direction);
   if (denom == 0) return false;
   const double t = (offset - dot(normal, ray.origin)) / denom;
@@ -50,8 +52,8 @@ inline bool intersect_plane(const Vec3d& normal, double offset, const Ray& ray, 
 // Möller–Trumbore with e1 = v1 − v0, e2 = v2 − v0; two-sided. (u, v) are the barycentrics of v1, v2.
 // The barycentric tests compare the numerators u·det and v·det with det (sign folded in), so a
 // miss — nearly every test in a leaf — costs no division; only a candidate hit divides.
-inline bool intersect_triangle(const Vec3d& v0, const Vec3d& e1, const Vec3d& e2, const Ray& ray, double t_min, double t_max,
-                               double* t_out, double* u_out, double* v_out) {
+inline bool intersect_triangle(const Vec3d& v0, const Vec3d& e1, const Vec3d& e2, const Ray& ray, double t_min,
+                               double t_max, double* t_out, double* u_out, double* v_out) {
   const Vec3d p = cross(ray.direction, e2);
   const double det = dot(e1, p);
   if (det == 0) return false;
@@ -75,8 +77,8 @@ inline bool intersect_triangle(const Vec3d& v0, const Vec3d& e1, const Vec3d& e2
 // Open cone (or cylinder) between the disk (base, base_radius) and the disk (apex, apex_radius),
 // both perpendicular to the axis. Points with |perp|² = r(s)², r(s) = rb + k·s, s ∈ [0, h] along
 // the unit axis w: a quadratic in t, solved without cancellation.
-inline bool intersect_cone(const Vec3d& base, double base_radius, const Vec3d& axis, double height, double slope, const Ray& ray,
-                           double t_min, double t_max, double* t_out) {
+inline bool intersect_cone(const Vec3d& base, double base_radius, const Vec3d& axis, double height, double slope,
+                           const Ray& ray, double t_min, double t_max, double* t_out) {
   const Vec3d co = ray.origin - base;
   const double dw = dot(ray.direction, axis), cw = dot(co, axis);
   const Vec3d dp = ray.direction - axis * dw, cp = co - axis * cw;

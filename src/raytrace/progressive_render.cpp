@@ -11,8 +11,11 @@ void ProgressiveRender::restart(int width, int height) {
   frame_ = Frame(width, height);
   tiles_ = make_tiles(width, height, kTileSize);
   const double cx = width / 2.0, cy = height / 2.0;
-  const auto distance = [cx, cy](const Tile& t) { return std::hypot((t.x0 + t.x1) / 2.0 - cx, (t.y0 + t.y1) / 2.0 - cy); };
-  std::stable_sort(tiles_.begin(), tiles_.end(), [&](const Tile& a, const Tile& b) { return distance(a) < distance(b); });
+  const auto distance = [cx, cy](const Tile& t) {
+    return std::hypot((t.x0 + t.x1) / 2.0 - cx, (t.y0 + t.y1) / 2.0 - cy);
+  };
+  std::stable_sort(tiles_.begin(), tiles_.end(),
+                   [&](const Tile& a, const Tile& b) { return distance(a) < distance(b); });
   pass_ = 0;
   next_tile_ = 0;
   done_ = tiles_.empty();
@@ -30,7 +33,8 @@ RayStats ProgressiveRender::advance(const Tracer& tracer, const RayCamera& camer
     const int spp = pass_ == 0 ? 1 : kRefinementSamples;
     std::vector<RayStats> stats(static_cast<std::size_t>(threads));
     for_each_tile(static_cast<int>(batch), threads, [&](int t, int worker) {
-      render_tile(tracer, camera, tiles_[next_tile_ + static_cast<std::size_t>(t)], spp, pass_, frame_, stats[static_cast<std::size_t>(worker)]);
+      render_tile(tracer, camera, tiles_[next_tile_ + static_cast<std::size_t>(t)], spp, pass_, frame_,
+                  stats[static_cast<std::size_t>(worker)]);
     });
     for (const RayStats& s : stats) total += s;
     next_tile_ += batch;

@@ -25,9 +25,9 @@ class ProgressiveRender {
   void restart(int width, int height);
 
   struct Budget {
-    int passes = 1;         // the passes the image gets in all (at least 1)
-    int threads = 1;        // render threads (resolved: at least 1)
-    double seconds = 0;     // > 0: stop after the batch that used it up; 0: after the pass that was current
+    int passes = 1;                 // the passes the image gets in all (at least 1)
+    int threads = 1;                // render threads (resolved: at least 1)
+    double seconds = 0;             // > 0: stop after the batch that used it up; 0: after the pass that was current
     std::function<double()> clock;  // seconds on a monotonic clock (used only when seconds > 0)
   };
   // Renders batches of tiles (2 per thread) until the budget is spent or the image is done.

@@ -13,9 +13,12 @@ namespace cglab::raytrace {
 
 const char* ray_kind_name(RayKind kind) {
   switch (kind) {
-    case RayKind::eye: return "eye";
-    case RayKind::reflect: return "reflect";
-    case RayKind::refract: return "refract";
+    case RayKind::eye:
+      return "eye";
+    case RayKind::reflect:
+      return "reflect";
+    case RayKind::refract:
+      return "refract";
   }
   return "?";
 }
@@ -23,8 +26,8 @@ const char* ray_kind_name(RayKind kind) {
 PixelExplanation explain_pixel(const Scene& scene, const Accelerator& accel, int i, int j, int spp) {
   const Camera& c = scene.camera;
   if (i < 0 || i >= c.width || j < 0 || j >= c.height)
-    throw Error("pixel (" + std::to_string(i) + ", " + std::to_string(j) + ") is outside the " + std::to_string(c.width) + "x" +
-                std::to_string(c.height) + " image of " + scene.source);
+    throw Error("pixel (" + std::to_string(i) + ", " + std::to_string(j) + ") is outside the " +
+                std::to_string(c.width) + "x" + std::to_string(c.height) + " image of " + scene.source);
   if (spp < 1) throw Error("--spp must be at least 1");
   // As render() sets up a render without SPD rules: the camera on the W × H grid, depth 5.
   const RenderOptions defaults;
@@ -35,7 +38,8 @@ PixelExplanation explain_pixel(const Scene& scene, const Accelerator& accel, int
   result.j = j;
   result.samples.resize(static_cast<std::size_t>(spp));
   // The same sum and mean as render_tile and Frame::color, in the same order.
-  const std::size_t pixel_index = static_cast<std::size_t>(j) * static_cast<std::size_t>(c.width) + static_cast<std::size_t>(i);
+  const std::size_t pixel_index =
+      static_cast<std::size_t>(j) * static_cast<std::size_t>(c.width) + static_cast<std::size_t>(i);
   const std::uint64_t seed = pixel_seed(pixel_index, 0);
   Vec3d sum{};
   RayStats stats;
@@ -69,17 +73,25 @@ void write_secondary(JsonWriter& json, const std::optional<SecondaryRay>& second
 
 void write_json(JsonWriter& json, const RayNode& node) {
   json.begin_object()
-      .key("kind").value(ray_kind_name(node.kind))
-      .key("depth").value(node.depth)
-      .key("origin").value(node.ray.origin)
-      .key("direction").value(node.ray.direction)
+      .key("kind")
+      .value(ray_kind_name(node.kind))
+      .key("depth")
+      .value(node.depth)
+      .key("origin")
+      .value(node.ray.origin)
+      .key("direction")
+      .value(node.ray.direction)
       .key("hit");
   if (node.hit) {
     json.begin_object()
-        .key("id").value(static_cast<long long>(node.object))
-        .key("t").value(node.t)
-        .key("point").value(node.point)
-        .key("normal").value(node.normal)
+        .key("id")
+        .value(static_cast<long long>(node.object))
+        .key("t")
+        .value(node.t)
+        .key("point")
+        .value(node.point)
+        .key("normal")
+        .value(node.normal)
         .end_object();
   } else {
     json.null();
@@ -87,11 +99,16 @@ void write_json(JsonWriter& json, const RayNode& node) {
   json.key("ambient").value(node.ambient).key("lights").begin_array();
   for (const LightTerm& light : node.lights) {
     json.begin_object()
-        .key("index").value(light.index)
-        .key("visible").value(light.visible)
-        .key("diffuse").value(light.diffuse)
-        .key("specular").value(light.specular)
-        .key("facing").value(light.facing)
+        .key("index")
+        .value(light.index)
+        .key("visible")
+        .value(light.visible)
+        .key("diffuse")
+        .value(light.diffuse)
+        .key("specular")
+        .value(light.specular)
+        .key("facing")
+        .value(light.facing)
         .key("shadow_ray");
     if (light.facing)
       write_ray(json, light.shadow_ray);
@@ -109,9 +126,15 @@ void write_json(JsonWriter& json, const RayNode& node) {
 void write_json(JsonWriter& json, const PixelExplanation& explanation) {
   const auto clamped = [](double c) { return std::clamp(c, 0.0, 1.0); };
   json.begin_object()
-      .key("pixel").begin_array().value(explanation.i).value(explanation.j).end_array()
-      .key("color").value(Vec3d(clamped(explanation.color.x), clamped(explanation.color.y), clamped(explanation.color.z)))
-      .key("value").begin_array();
+      .key("pixel")
+      .begin_array()
+      .value(explanation.i)
+      .value(explanation.j)
+      .end_array()
+      .key("color")
+      .value(Vec3d(clamped(explanation.color.x), clamped(explanation.color.y), clamped(explanation.color.z)))
+      .key("value")
+      .begin_array();
   for (const std::uint8_t v : explanation.value) json.value(static_cast<int>(v));
   json.end_array().key("spp").value(explanation.samples.size()).key("ray");
   write_json(json, explanation.samples.front());

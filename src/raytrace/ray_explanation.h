@@ -34,18 +34,18 @@ enum class RayKind { eye, reflect, refract };
 const char* ray_kind_name(RayKind kind);
 
 struct LightTerm {
-  int index = 0;           // 0-based, in file order
-  bool facing = false;     // N·L > 0: only then is a shadow ray cast (else the surface itself occludes)
-  bool visible = false;    // facing and no object between the point and the light
-  Ray shadow_ray{};        // when facing: from the offset point, the light at t = 1
+  int index = 0;                // 0-based, in file order
+  bool facing = false;          // N·L > 0: only then is a shadow ray cast (else the surface itself occludes)
+  bool visible = false;         // facing and no object between the point and the light
+  Ray shadow_ray{};             // when facing: from the offset point, the light at t = 1
   Vec3d diffuse{}, specular{};  // Il·kd·max(0, N·L) and Il·ks·max(0, R·V)^shininess; 0 unless visible
 };
 
 struct RayNode;
 
 struct SecondaryRay {
-  Vec3d weight{};                        // the material's reflect or transmit coefficient, per channel
-  std::shared_ptr<const RayNode> ray;    // shared: under total internal reflection both entries hold the mirror ray
+  Vec3d weight{};                          // the material's reflect or transmit coefficient, per channel
+  std::shared_ptr<const RayNode> ray;      // shared: under total internal reflection both entries hold the mirror ray
   bool total_internal_reflection = false;  // transmit only
 };
 
@@ -53,7 +53,7 @@ struct RayNode {
   RayKind kind = RayKind::eye;
   int depth = 1;  // the eye ray is 1
   Ray ray{};
-  bool hit = false;  // false: a miss, colored by the background
+  bool hit = false;          // false: a miss, colored by the background
   std::uint32_t object = 0;  // the --ids id (1-based, file order)
   double t = 0;              // along ray.direction (not normalized)
   Vec3d point{}, normal{};   // the normal unit and facing the ray
@@ -65,9 +65,9 @@ struct RayNode {
 
 struct PixelExplanation {
   int i = 0, j = 0;
-  Vec3d color{};                     // the pixel's color: the mean of its samples, unclamped
+  Vec3d color{};                        // the pixel's color: the mean of its samples, unclamped
   std::array<std::uint8_t, 3> value{};  // as stored: round(255·clamp(color, 0, 1))
-  std::vector<RayNode> samples;      // one ray tree per eye ray (--spp)
+  std::vector<RayNode> samples;         // one ray tree per eye ray (--spp)
 };
 
 // Explains pixel (i, j), i from the left and j from the bottom, exactly as `raytrace render`

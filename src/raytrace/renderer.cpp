@@ -27,7 +27,8 @@ Vec3d Frame::color(int i, int j) const {
 std::vector<Tile> make_tiles(int width, int height, int size) {
   std::vector<Tile> tiles;
   for (int y = 0; y < height; y += size)
-    for (int x = 0; x < width; x += size) tiles.push_back({x, y, std::min(width, x + size), std::min(height, y + size)});
+    for (int x = 0; x < width; x += size)
+      tiles.push_back({x, y, std::min(width, x + size), std::min(height, y + size)});
   return tiles;
 }
 
@@ -62,13 +63,16 @@ Vec2d sample_offset(std::uint64_t seed, int k, int n) {
   return {(k + jx) / n - 0.5, (row + jy) / n - 0.5};
 }
 
-std::uint64_t pixel_seed(std::size_t pixel_index, int pass) { return mix((static_cast<std::uint64_t>(pass) << 40) ^ pixel_index); }
+std::uint64_t pixel_seed(std::size_t pixel_index, int pass) {
+  return mix((static_cast<std::uint64_t>(pass) << 40) ^ pixel_index);
+}
 
 Vec2d pixel_sample_offset(std::uint64_t seed, int pass, int k, int spp) {
   return pass == 0 && spp == 1 ? Vec2d{0, 0} : sample_offset(seed, k, spp);
 }
 
-void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame, RayStats& stats) {
+void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame,
+                 RayStats& stats) {
   // Counted locally and added once: the callers' per-worker RayStats may share a cache line.
   RayStats local;
   for (int j = tile.y0; j < tile.y1; ++j) {
@@ -98,7 +102,8 @@ void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile
 
 // The program's pool (core/thread_pool.h), grown to the most threads any render asked for and
 // kept for the program's run: the lab renders a batch of tiles every frame.
-void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn, const std::function<void(int, int)>& progress) {
+void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn,
+                   const std::function<void(int, int)>& progress) {
   if (tile_count <= 0) return;
   static ThreadPool pool(1);
   threads = std::max(1, threads);
@@ -106,9 +111,7 @@ void for_each_tile(int tile_count, int threads, const std::function<void(int, in
   pool.for_each(tile_count, fn, progress, threads);
 }
 
-int resolve_threads(int requested) {
-  return requested > 0 ? requested : hardware_threads();
-}
+int resolve_threads(int requested) { return requested > 0 ? requested : hardware_threads(); }
 
 std::uint8_t to_byte(double c) { return static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(c, 0.0, 1.0))); }
 
@@ -128,7 +131,10 @@ RenderResult render(const Scene& scene, const Accelerator& accel, const RenderOp
   const auto start = std::chrono::steady_clock::now();
   for_each_tile(
       static_cast<int>(tiles.size()), result.threads,
-      [&](int t, int worker) { render_tile(tracer, camera, tiles[static_cast<std::size_t>(t)], spp, 0, grid, per_worker[static_cast<std::size_t>(worker)]); },
+      [&](int t, int worker) {
+        render_tile(tracer, camera, tiles[static_cast<std::size_t>(t)], spp, 0, grid,
+                    per_worker[static_cast<std::size_t>(worker)]);
+      },
       progress);
   result.trace_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const auto& s : per_worker) result.stats += s;

@@ -1,6 +1,7 @@
 // Rendering a whole image or one tile of it: eye rays per pixel (--spp N stratified samples, or
 // SPD's corner rays), Whitted tracing (tracer.h), and tiles spread over the program's thread
-// pool (core/thread_pool.h, kept for the program's run). The window lab renders tile by tile, the command line all at once.
+// pool (core/thread_pool.h, kept for the program's run). The window lab renders tile by tile, the command line all at
+// once.
 #pragma once
 
 #include <cstdint>
@@ -17,12 +18,14 @@ struct Frame {
   int width = 0, height = 0;
   std::vector<Vec3d> color_sum;
   std::vector<std::uint32_t> samples;
-  std::vector<std::uint32_t> ids;      // object seen by the pixel's first eye ray (0: none)
-  std::vector<Vec3f> normals;          // its facing unit normal
-  std::vector<float> depth;            // its distance from the eye (inf: none)
+  std::vector<std::uint32_t> ids;  // object seen by the pixel's first eye ray (0: none)
+  std::vector<Vec3f> normals;      // its facing unit normal
+  std::vector<float> depth;        // its distance from the eye (inf: none)
   Frame() = default;
   Frame(int w, int h);
-  std::size_t index(int i, int j) const { return static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i); }
+  std::size_t index(int i, int j) const {
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i);
+  }
   // Mean of the samples so far (unclamped).
   Vec3d color(int i, int j) const;
 };
@@ -45,12 +48,13 @@ Vec2d pixel_sample_offset(std::uint64_t seed, int pass, int k, int spp);
 
 // Adds `spp` samples (pass `pass` of a progressive refinement: varying the jitter) to every pixel
 // of the tile. Pass 0 also records ids, normals and depth of the first sample.
-void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame, RayStats& stats);
+void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame,
+                 RayStats& stats);
 
 // Runs fn(tile_index, worker) for every tile on `threads` threads — the caller and threads of a
 // pool kept between calls (ThreadPool::for_each) — tiles handed out through an atomic counter
-// (one atomic operation per tile), in tile order; worker is in [0, threads). Calls progress(done, total) from the calling thread about 10
-// times a second. Calls are serialized; one made from inside fn runs on its thread alone.
+// (one atomic operation per tile), in tile order; worker is in [0, threads). Calls progress(done, total) from the
+// calling thread about 10 times a second. Calls are serialized; one made from inside fn runs on its thread alone.
 void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn,
                    const std::function<void(int, int)>& progress = {});
 

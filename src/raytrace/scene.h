@@ -42,14 +42,14 @@ struct Sphere {
 };
 
 struct Plane {
-  Vec3d normal;  // unit
-  double offset; // points p with normal·p = offset
+  Vec3d normal;   // unit
+  double offset;  // points p with normal·p = offset
   std::uint32_t object, material;
 };
 
 struct Triangle {
   Vec3d v[3];
-  Vec3d n[3];          // per-vertex shading normals (unit); used only when smooth
+  Vec3d n[3];  // per-vertex shading normals (unit); used only when smooth
   bool smooth = false;
   std::uint32_t object, material;
 };

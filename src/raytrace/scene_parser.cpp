@@ -32,14 +32,15 @@ class SceneReader {
   // A statement allowed once: `seen` is the line it was first given on (0: not yet).
   void once(const InputLine& line, const char* keyword, int& seen) {
     if (seen != 0)
-      in_.fail(line.number, std::string("second '") + keyword + "' statement (" + keyword + " was given on line " + std::to_string(seen) + ")");
+      in_.fail(line.number, std::string("second '") + keyword + "' statement (" + keyword + " was given on line " +
+                                std::to_string(seen) + ")");
     seen = line.number;
   }
 
   void expect_count(const InputLine& line, std::size_t numbers, const char* form) {
     if (line.tokens.size() != numbers + 1)
-      in_.fail(line.number, quote_token(line.tokens[0]) + " takes " + std::to_string(numbers) + " values (" + form + "), found " +
-                                std::to_string(line.tokens.size() - 1));
+      in_.fail(line.number, quote_token(line.tokens[0]) + " takes " + std::to_string(numbers) + " values (" + form +
+                                "), found " + std::to_string(line.tokens.size() - 1));
   }
   double num(const InputLine& line, std::size_t index, const char* what) { return in_.number(line, index, what); }
   Vec3d vec(const InputLine& line, std::size_t index, const char* what) {
@@ -52,7 +53,9 @@ class SceneReader {
   }
   std::uint32_t material(const InputLine& line, std::size_t index) {
     const auto it = material_index_.find(line.tokens[index]);
-    if (it == material_index_.end()) in_.fail(line.number, "undefined material " + quote_token(line.tokens[index]) + " (define it with 'material' first)");
+    if (it == material_index_.end())
+      in_.fail(line.number,
+               "undefined material " + quote_token(line.tokens[index]) + " (define it with 'material' first)");
     return it->second;
   }
   std::uint32_t next_object(const InputLine& line) {
@@ -108,12 +111,14 @@ class SceneReader {
       t.material = material(line, 10);
       const Vec3d n = cross(t.v[1] - t.v[0], t.v[2] - t.v[0]);
       if (!(length_squared(n) > 0))
-        scene_.warnings.push_back(in_.name() + ":" + std::to_string(line.number) + ": degenerate triangle (zero area) is never hit");
+        scene_.warnings.push_back(in_.name() + ":" + std::to_string(line.number) +
+                                  ": degenerate triangle (zero area) is never hit");
       scene_.triangles.push_back(t);
       return;
     }
-    in_.fail(line.number, "unknown keyword " + quote_token(key) +
-                              " (expected image, frustum, lookat, background, ambient, light, material, sphere, plane or triangle)");
+    in_.fail(line.number,
+             "unknown keyword " + quote_token(key) +
+                 " (expected image, frustum, lookat, background, ambient, light, material, sphere, plane or triangle)");
   }
 
   void image(const InputLine& line) {
@@ -151,7 +156,8 @@ class SceneReader {
     if (line.tokens.size() < 2) in_.fail(line.number, "'material' needs a NAME");
     const std::string name(line.tokens[1]);
     if (const auto it = defined_line_.find(name); it != defined_line_.end())
-      in_.fail(line.number, "material '" + name + "' redefined (first defined on line " + std::to_string(it->second) + ")");
+      in_.fail(line.number,
+               "material '" + name + "' redefined (first defined on line " + std::to_string(it->second) + ")");
     Material m;
     m.name = name;
     std::map<std::string, bool> seen;
@@ -160,11 +166,12 @@ class SceneReader {
       if (seen[k]) in_.fail(line.number, "material key '" + k + "' given twice");
       seen[k] = true;
       if (i + count >= line.tokens.size())
-        in_.fail(line.number, "material key '" + k + "' takes " + std::to_string(count) + " value" + (count > 1 ? "s" : ""));
+        in_.fail(line.number,
+                 "material key '" + k + "' takes " + std::to_string(count) + " value" + (count > 1 ? "s" : ""));
       for (std::size_t j = 1; j <= count; ++j)
         if (!parse_double(line.tokens[i + j]))
-          in_.fail(line.number, "material key '" + k + "' takes " + std::to_string(count) + " number" + (count > 1 ? "s" : "") +
-                                    ", found " + quote_token(line.tokens[i + j]));
+          in_.fail(line.number, "material key '" + k + "' takes " + std::to_string(count) + " number" +
+                                    (count > 1 ? "s" : "") + ", found " + quote_token(line.tokens[i + j]));
     };
     while (i < line.tokens.size()) {
       const std::string k(line.tokens[i]);
@@ -191,7 +198,8 @@ class SceneReader {
         if (!(m.ior > 0)) in_.fail(line.number, "index of refraction must be > 0");
         i += 3;
       } else {
-        in_.fail(line.number, "unknown material key " + quote_token(k) + " (expected ka, kd, ks, shininess, reflect or transmit)");
+        in_.fail(line.number,
+                 "unknown material key " + quote_token(k) + " (expected ka, kd, ks, shininess, reflect or transmit)");
       }
     }
     defined_line_[name] = line.number;
@@ -208,7 +216,8 @@ class SceneReader {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   if (s.size() < suffix.size()) return false;
-  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) { return std::tolower(a) == std::tolower(b); });
+  return std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                    [](char a, char b) { return std::tolower(a) == std::tolower(b); });
 }
 
 }  // namespace
@@ -226,7 +235,10 @@ namespace {
 
 TextLimits scene_file_limits(InputFile::Stdin stdin_mode) {
   // The longest statement, a material with every key, has 21 tokens.
-  return {.max_bytes = std::size_t(256) << 20, .max_line_bytes = std::size_t(1) << 20, .max_tokens = 64, .stdin_mode = stdin_mode};
+  return {.max_bytes = std::size_t(256) << 20,
+          .max_line_bytes = std::size_t(1) << 20,
+          .max_tokens = 64,
+          .stdin_mode = stdin_mode};
 }
 
 }  // namespace

@@ -42,8 +42,8 @@ Vec3d Tracer::trace_ray(const Ray& ray, int depth, RayStats& stats, PrimaryInfo*
   }
 }
 
-template <bool kExplain>
-Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, PrimaryInfo* info, RayNode* node) const {
+template <bool kExplain> Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats,
+                                             PrimaryInfo* info, RayNode* node) const {
   const SurfacePoint sp = accel_.surface(ray, hit);
   const Material& m = scene_.materials[sp.material];
   // Face the normals toward the ray; the geometric one decides which side the ray came from

@@ -29,7 +29,8 @@ void quantise_axis(const BvhNode* const* lanes, int used, int axis, WideNode& no
   int exponent = -120;
   // An infinite extent (a box reaching infinity) is left to the loop, which stops where 255 steps
   // overflow to infinity too: no out-of-range float-to-int conversion.
-  if (extent > 0 && std::isfinite(extent)) exponent = std::max(exponent, static_cast<int>(std::ceil(std::log2(extent / 255))));
+  if (extent > 0 && std::isfinite(extent))
+    exponent = std::max(exponent, static_cast<int>(std::ceil(std::log2(extent / 255))));
   while (std::ldexp(255.0, exponent) < extent) ++exponent;  // log2's rounding
   const double step = std::ldexp(1.0, exponent);
   node.origin[axis] = lo;
@@ -79,7 +80,8 @@ void collapse(const Bvh& bvh, std::uint32_t binary, std::uint32_t index, WideBvh
     const BvhNode& c = *boxes[k];
     node.valid = static_cast<std::uint8_t>(node.valid | (1u << k));
     if (c.count > 0) {
-      if (c.count > WideNode::kCountMask) throw std::logic_error("collapse_to_wide: a leaf holds more than 63 primitives");
+      if (c.count > WideNode::kCountMask)
+        throw std::logic_error("collapse_to_wide: a leaf holds more than 63 primitives");
       node.child[k] = c.first;
       node.meta[k] = static_cast<std::uint8_t>(c.count);
     } else {

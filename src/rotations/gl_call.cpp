@@ -45,9 +45,12 @@ std::string GlCall::text() const {
 
 Mat4d GlCall::effect() const {
   switch (op) {
-    case Op::Translate: return translation(vector);
-    case Op::Rotate: return rotation_axis_angle(vector, cglab::radians(degrees));
-    case Op::MultMatrix: return matrix;
+    case Op::Translate:
+      return translation(vector);
+    case Op::Rotate:
+      return rotation_axis_angle(vector, cglab::radians(degrees));
+    case Op::MultMatrix:
+      return matrix;
   }
   return Mat4d::identity();
 }

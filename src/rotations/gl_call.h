@@ -14,9 +14,9 @@ namespace cglab::rotations {
 struct GlCall {
   enum class Op { Translate, Rotate, MultMatrix };
   Op op = Op::Translate;
-  Vec3d vector{};        // Translate: the offset; Rotate: the axis
-  double degrees = 0;    // Rotate only: the angle, as glRotatef takes it
-  Mat4d matrix{};        // MultMatrix only: the matrix in mathematical order
+  Vec3d vector{};      // Translate: the offset; Rotate: the axis
+  double degrees = 0;  // Rotate only: the angle, as glRotatef takes it
+  Mat4d matrix{};      // MultMatrix only: the matrix in mathematical order
 
   static GlCall translate(const Vec3d& offset);
   static GlCall rotate(double degrees, const Vec3d& axis);

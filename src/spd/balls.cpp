@@ -31,7 +31,8 @@ ChildDirections child_directions() {
 }
 
 // center.w is the radius, direction.w the child-to-parent radius ratio (1/3).
-void write_flake(NffWriter& out, const ChildDirections& children, int depth, const Vec4d& center, const Vec4d& direction) {
+void write_flake(NffWriter& out, const ChildDirections& children, int depth, const Vec4d& center,
+                 const Vec4d& direction) {
   out.sphere(center.xyz(), center.w);
   if (depth == 0) return;
   // The rotation taking +z to this sphere's direction (children are laid out about +z).
@@ -40,13 +41,16 @@ void write_flake(NffWriter& out, const ChildDirections& children, int depth, con
     to_direction = rotation_y(pi);
   } else if (direction.z < 0.9999) {
     const Vec3d z_axis{0.0, 0.0, 1.0};
-    to_direction = spd_axis_rotation(normalize(cross(z_axis, direction.xyz())), std::acos(dot(z_axis, direction.xyz())));
+    to_direction =
+        spd_axis_rotation(normalize(cross(z_axis, direction.xyz())), std::acos(dot(z_axis, direction.xyz())));
   }
   const double offset = center.w * (1.0 + direction.w);  // parent radius + child radius
   for (const Vec4d& child_direction : children) {
     const Vec4d turned = to_direction * child_direction;
-    const Vec4d child{turned.x * offset + center.x, turned.y * offset + center.y, turned.z * offset + center.z, center.w * direction.w};
-    const Vec4d next{(child.x - center.x) / offset, (child.y - center.y) / offset, (child.z - center.z) / offset, direction.w};
+    const Vec4d child{turned.x * offset + center.x, turned.y * offset + center.y, turned.z * offset + center.z,
+                      center.w * direction.w};
+    const Vec4d next{(child.x - center.x) / offset, (child.y - center.y) / offset, (child.z - center.z) / offset,
+                     direction.w};
     write_flake(out, children, depth - 1, child, next);
   }
 }
@@ -60,7 +64,8 @@ void write_balls(NffWriter& out, int size) {
   out.light({1, -4, 4});
   out.light({-3, 1, 5});
   out.surface({{1.0, 0.75, 0.33}, 0.8, 0.0, phong_exponent(0), 0.0, 1.0});
-  const std::array<Vec3d, 4> floor = {Vec3d{12, 12, -0.5}, Vec3d{-12, 12, -0.5}, Vec3d{-12, -12, -0.5}, Vec3d{12, -12, -0.5}};
+  const std::array<Vec3d, 4> floor = {Vec3d{12, 12, -0.5}, Vec3d{-12, 12, -0.5}, Vec3d{-12, -12, -0.5},
+                                      Vec3d{12, -12, -0.5}};
   out.polygon(floor);
   out.surface({{1.0, 0.9, 0.7}, 0.5, 0.5, phong_exponent(37), 0.0, 1.0});
   write_flake(out, child_directions(), size, {0, 0, 0, 0.5}, {0, 0, 1, 1.0 / 3.0});

@@ -16,10 +16,10 @@ namespace cglab::spd {
 constexpr int kGeneratorRevision = 1;
 
 struct Generator {
-  std::string_view name;          // balls, gears, mount, rings, teapot, tetra, tree
-  int default_size;               // the size of the files in SPD's distribution (teapot: 12)
-  int min_size, max_size;         // the sizes accepted (bounded so the output stays reasonable)
-  std::string_view description;   // one line for --help
+  std::string_view name;         // balls, gears, mount, rings, teapot, tetra, tree
+  int default_size;              // the size of the files in SPD's distribution (teapot: 12)
+  int min_size, max_size;        // the sizes accepted (bounded so the output stays reasonable)
+  std::string_view description;  // one line for --help
   void (*write)(NffWriter& out, int size);
 };
 

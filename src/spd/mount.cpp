@@ -45,7 +45,7 @@ double gauss(long seed) {
 struct Mountain {
   NffWriter& out;
   int size;
-  double cells;      // 2^size, as SPD's fnum_pts
+  double cells;  // 2^size, as SPD's fnum_pts
   double roughness;
 
   double displacement(int x, int y) const { return gauss(kMountainNumber + grid_hash(x, y, size)); }
@@ -55,9 +55,12 @@ struct Mountain {
   // triangles once it is one cell.
   void grow(int width, int x, int y, double ll, double lr, double ur, double ul) const {
     if (width == 1) {
-      const double left = kCorner + static_cast<double>(x) * kWidth / cells, right = kCorner + static_cast<double>(x + 1) * kWidth / cells;
-      const double lower = kCorner + static_cast<double>(y) * kWidth / cells, upper = kCorner + static_cast<double>(y + 1) * kWidth / cells;
-      const std::array<Vec3d, 4> corner = {Vec3d{left, lower, ll}, Vec3d{right, lower, lr}, Vec3d{right, upper, ur}, Vec3d{left, upper, ul}};
+      const double left = kCorner + static_cast<double>(x) * kWidth / cells,
+                   right = kCorner + static_cast<double>(x + 1) * kWidth / cells;
+      const double lower = kCorner + static_cast<double>(y) * kWidth / cells,
+                   upper = kCorner + static_cast<double>(y + 1) * kWidth / cells;
+      const std::array<Vec3d, 4> corner = {Vec3d{left, lower, ll}, Vec3d{right, lower, lr}, Vec3d{right, upper, ur},
+                                           Vec3d{left, upper, ul}};
       out.polygon(std::array<Vec3d, 3>{corner[0], corner[1], corner[2]});
       out.polygon(std::array<Vec3d, 3>{corner[2], corner[3], corner[0]});
       return;
@@ -80,14 +83,17 @@ struct Mountain {
 void write_glass_spheres(NffWriter& out, const Vec4d& center) {
   const Vec3d top{0.0, 0.0, center.w * std::sqrt(3.0 / 2.0)};
   out.sphere(center.xyz() + top, center.w);
-  const Vec3d first = spd_transform_vector(spd_axis_rotation(normalize(Vec3d{1.0, 1.0, 0.0}), std::acos(-1.0 / 3.0)), top);
-  for (int k = 0; k < 3; ++k) out.sphere(spd_transform_vector(rotation_z(k * 2.0 * pi / 3.0), first) + center.xyz(), center.w);
+  const Vec3d first =
+      spd_transform_vector(spd_axis_rotation(normalize(Vec3d{1.0, 1.0, 0.0}), std::acos(-1.0 / 3.0)), top);
+  for (int k = 0; k < 3; ++k)
+    out.sphere(spd_transform_vector(rotation_z(k * 2.0 * pi / 3.0), first) + center.xyz(), center.w);
 }
 
 }  // namespace
 
 void write_mount(NffWriter& out, int size) {
-  if (size < 1 || size > 7) throw Error("spd: mount's size factor must be 1 to 7 (SPD's grid hash), got " + std::to_string(size));
+  if (size < 1 || size > 7)
+    throw Error("spd: mount's size factor must be 1 to 7 (SPD's grid hash), got " + std::to_string(size));
   out.background({0.078, 0.361, 0.753});
   out.view({-1.6, 1.6, 1.7}, {0, 0, 0}, {0, 0, 1}, 45, 0.01, 512, 512);
   out.light({-100, -100, 100});

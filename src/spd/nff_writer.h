@@ -27,7 +27,8 @@ class NffWriter {
   // "b R G B"
   void background(const Vec3d& color);
   // "v", "from", "at", "up", "angle", "hither", "resolution" lines.
-  void view(const Vec3d& from, const Vec3d& at, const Vec3d& up, double angle_deg, double hither, int width, int height);
+  void view(const Vec3d& from, const Vec3d& at, const Vec3d& up, double angle_deg, double hither, int width,
+            int height);
   // "l X Y Z"
   void light(const Vec3d& position);
   // "f R G B Kd Ks Shine T ior"

@@ -27,7 +27,8 @@ std::array<Vec3d, 30> ring_points() {
   for (int pentagon = 1; pentagon < 6; ++pentagon) {
     const Mat4d turn = rotation_z(pi * (2.0 * (pentagon - 1) + 1.0) / 5.0);
     for (int k = 0; k < 5; ++k)
-      p[static_cast<std::size_t>(5 * pentagon + k)] = transform_point(turn, transform_point(tilt, p[static_cast<std::size_t>(k)]));
+      p[static_cast<std::size_t>(5 * pentagon + k)] =
+          transform_point(turn, transform_point(tilt, p[static_cast<std::size_t>(k)]));
   }
   return p;
 }
@@ -48,12 +49,14 @@ void write_rings(NffWriter& out, int size) {
   out.surface({{1, 1, 1}, 1.0, 0.0, phong_exponent(0), 0.0, 0.0});
   const double wall_y = y_step * (size + 1);
   const double wall_half = 1.01 * (wall_y - from.y) * std::tan(pi / 8.0);  // the 45° view + 1 %
-  const std::array<Vec3d, 4> wall = {Vec3d{wall_half + from.x, wall_y, wall_half + from.z}, Vec3d{-wall_half + from.x, wall_y, wall_half + from.z},
-                                     Vec3d{-wall_half + from.x, wall_y, -wall_half + from.z}, Vec3d{wall_half + from.x, wall_y, -wall_half + from.z}};
+  const std::array<Vec3d, 4> wall = {
+      Vec3d{wall_half + from.x, wall_y, wall_half + from.z}, Vec3d{-wall_half + from.x, wall_y, wall_half + from.z},
+      Vec3d{-wall_half + from.x, wall_y, -wall_half + from.z}, Vec3d{wall_half + from.x, wall_y, -wall_half + from.z}};
   out.polygon(wall);
 
   // Red, green, blue and their complements, one per ring.
-  const std::array<Vec3d, 6> ring_colors = {Vec3d{1, 0, 0}, Vec3d{0, 1, 0}, Vec3d{0, 0, 1}, Vec3d{0, 1, 1}, Vec3d{1, 0, 1}, Vec3d{1, 1, 0}};
+  const std::array<Vec3d, 6> ring_colors = {Vec3d{1, 0, 0}, Vec3d{0, 1, 0}, Vec3d{0, 0, 1},
+                                            Vec3d{0, 1, 1}, Vec3d{1, 0, 1}, Vec3d{1, 1, 0}};
   const double shine = phong_exponent(37);
   const std::array<Vec3d, 30> points = ring_points();
   for (int layer = 0; layer < size; ++layer) {

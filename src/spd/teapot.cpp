@@ -20,7 +20,8 @@ using Matrix4 = std::array<std::array<double, 4>, 4>;
 using Row4 = std::array<double, 4>;
 
 // The cubic Bézier basis in power form (symmetric, so it is its own transpose).
-constexpr Matrix4 bezier_basis = {{{-1.0, 3.0, -3.0, 1.0}, {3.0, -6.0, 3.0, 0.0}, {-3.0, 3.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}}};
+constexpr Matrix4 bezier_basis = {
+    {{-1.0, 3.0, -3.0, 1.0}, {3.0, -6.0, 3.0, 0.0}, {-3.0, 3.0, 0.0, 0.0}, {1.0, 0.0, 0.0, 0.0}}};
 
 Matrix4 multiply(const Matrix4& a, const Matrix4& b) {
   Matrix4 product{};

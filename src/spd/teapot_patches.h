@@ -9,6 +9,8 @@
 
 namespace cglab::spd::teapot {
 
+// The published tables, row for row:
+// clang-format off
 constexpr int patch_count = 32;
 constexpr int vertex_count = 290;
 
@@ -130,4 +132,5 @@ inline constexpr std::array<double, 3> vertices[vertex_count] = {
     {0.84, -1.5, 0.075}, {1.5, -0.84, 0.075},
 };
 
+// clang-format on
 }  // namespace cglab::spd::teapot

@@ -13,8 +13,8 @@ namespace cglab::spd {
 
 namespace {
 
-constexpr double kBranchDiameter = 0.67;     // a child's width (and scale) relative to its parent
-constexpr double kWidthHeightRatio = 0.15;   // a branch's base radius relative to its length
+constexpr double kBranchDiameter = 0.67;    // a child's width (and scale) relative to its parent
+constexpr double kWidthHeightRatio = 0.15;  // a branch's base radius relative to its length
 
 // A branch's frame relative to its parent's: turn about x by the branching angle, then about z by
 // the divergence, then shrink and move to the parent's tip (z = 1).
@@ -41,8 +41,8 @@ void grow(NffWriter& out, const std::array<Mat4d, 2>& branches, const Mat4d& fra
 void write_tree(NffWriter& out, int size) {
   out.background({0.078, 0.361, 0.753});
   out.view({4.5, 0.4, 2.0}, {0.0, 0.0, 1.5}, {0, 0, 1}, 45, 1, 512, 512);
-  for (const Vec3d& light : {Vec3d{-5, 5, 50}, Vec3d{30, -30, 30}, Vec3d{-40, -30, 20}, Vec3d{10, 30, 40}, Vec3d{-30, 40, 10}, Vec3d{50, 25, 20},
-                             Vec3d{-10, -60, 30}})
+  for (const Vec3d& light : {Vec3d{-5, 5, 50}, Vec3d{30, -30, 30}, Vec3d{-40, -30, 20}, Vec3d{10, 30, 40},
+                             Vec3d{-30, 40, 10}, Vec3d{50, 25, 20}, Vec3d{-10, -60, 30}})
     out.light(light);
   out.surface({{0.2, 0.7, 0.2}, 1.0, 0.0, phong_exponent(0), 0.0, 0.0});
   const std::array<Vec3d, 4> field = {Vec3d{50, 50, 0}, Vec3d{-50, 50, 0}, Vec3d{-50, -50, 0}, Vec3d{50, -50, 0}};

@@ -16,8 +16,8 @@ namespace {
 
 Vec4f transform(const Mat4f& m, float x, float y, float z) {
   const float* c = m.c.data();
-  return {c[0] * x + c[4] * y + c[8] * z + c[12], c[1] * x + c[5] * y + c[9] * z + c[13], c[2] * x + c[6] * y + c[10] * z + c[14],
-          c[3] * x + c[7] * y + c[11] * z + c[15]};
+  return {c[0] * x + c[4] * y + c[8] * z + c[12], c[1] * x + c[5] * y + c[9] * z + c[13],
+          c[2] * x + c[6] * y + c[10] * z + c[14], c[3] * x + c[7] * y + c[11] * z + c[15]};
 }
 
 Vec4f lerp(const Vec4f& a, const Vec4f& b, float t) {
@@ -32,8 +32,10 @@ bool clip_segment(const Vec4f& a, const Vec4f& b, float* t0, float* t1) {
   float lo = 0, hi = 1;
   for (int k = 0; k < 6; ++k) {
     if (fa[k] < 0 && fb[k] < 0) return false;
-    if (fa[k] < 0) lo = std::max(lo, fa[k] / (fa[k] - fb[k]));
-    else if (fb[k] < 0) hi = std::min(hi, fa[k] / (fa[k] - fb[k]));
+    if (fa[k] < 0)
+      lo = std::max(lo, fa[k] / (fa[k] - fb[k]));
+    else if (fb[k] < 0)
+      hi = std::min(hi, fa[k] / (fa[k] - fb[k]));
   }
   if (!(lo <= hi)) return false;  // also rejects NaN
   *t0 = lo, *t1 = hi;
@@ -101,14 +103,17 @@ inline std::uint32_t premultiplied(SplatLayer::Color4 c) {
   return static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(lanes, lanes), lanes)));
 #else
   std::uint32_t packed = 0;
-  for (int k = 0; k < 4; ++k) packed |= static_cast<std::uint32_t>(product[k] >= 0 ? static_cast<int>(product[k]) : 0) << (8 * k);
+  for (int k = 0; k < 4; ++k)
+    packed |= static_cast<std::uint32_t>(product[k] >= 0 ? static_cast<int>(product[k]) : 0) << (8 * k);
   return packed;
 #endif
 }
 
 namespace {
 // Window depth z ∈ [0, 1] as GL's 24-bit fixed point.
-inline std::uint32_t depth24(float z) { return static_cast<std::uint32_t>(std::clamp(z, 0.0f, 1.0f) * 16777215.0f + 0.5f); }
+inline std::uint32_t depth24(float z) {
+  return static_cast<std::uint32_t>(std::clamp(z, 0.0f, 1.0f) * 16777215.0f + 0.5f);
+}
 }  // namespace
 
 inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, std::uint32_t color, std::size_t& count) {
@@ -119,11 +124,11 @@ inline void SplatLayer::fragment(int x, int y, std::uint32_t z24, std::uint32_t 
   // Written only when it changes: bands on the two sides of a cache line of touched_ run on
   // different threads, and a store per fragment would bounce that line between their cores.
   // (x, y ≥ 0: unsigned shifts rather than signed divisions.)
-  std::uint8_t& touched = touched_[(static_cast<std::size_t>(y) / kTile) * static_cast<std::size_t>(tiles_x_) + static_cast<std::size_t>(x) / kTile];
+  std::uint8_t& touched = touched_[(static_cast<std::size_t>(y) / kTile) * static_cast<std::size_t>(tiles_x_) +
+                                   static_cast<std::size_t>(x) / kTile];
   if (!touched) touched = 1;
   ++count;
 }
-
 
 SplatLayer::Color4 SplatLayer::color4(const std::uint8_t* c) {
   using Bytes = std::uint8_t __attribute__((vector_size(4)));
@@ -132,8 +137,8 @@ SplatLayer::Color4 SplatLayer::color4(const std::uint8_t* c) {
   return __builtin_convertvector(bytes, Color4);
 }
 
-void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float half, Band band,
-                         std::size_t& count) {
+void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float half,
+                         Band band, std::size_t& count) {
   float t0, t1;
   if (!clip_segment(a, b, &t0, &t1)) return;
   const Vec4f p = lerp(a, b, t0), q = lerp(a, b, t1);
@@ -144,11 +149,12 @@ void SplatLayer::segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca,
 Vec3f SplatLayer::window(const Vec4f& c) const {
   // glViewport(0, 0, width, height), glDepthRange(0, 1).
   const float inverse_w = 1.0f / c.w;
-  return {(c.x * inverse_w + 1) * (0.5f * static_cast<float>(width_)), (c.y * inverse_w + 1) * (0.5f * static_cast<float>(height_)),
-          0.5f * (c.z * inverse_w + 1)};
+  return {(c.x * inverse_w + 1) * (0.5f * static_cast<float>(width_)),
+          (c.y * inverse_w + 1) * (0.5f * static_cast<float>(height_)), 0.5f * (c.z * inverse_w + 1)};
 }
 
-void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color4 c1, float half, Band band, std::size_t& count) {
+void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color4 c1, float half, Band band,
+                                std::size_t& count) {
   const float dx = q.x - p.x, dy = q.y - p.y;
   // One fragment per pixel centre along the major axis, centres in [start, end): the end pixel is
   // excluded (a zero-length segment draws nothing) and on average as many fragments are drawn as
@@ -160,7 +166,8 @@ void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color
   if (dmajor == 0) return;
   const int major_n = x_major ? width_ : height_, minor_n = x_major ? height_ : width_;
   int first, last;
-  if (dmajor > 0) centre_range(major0, major1, major_n, &first, &last);
+  if (dmajor > 0)
+    centre_range(major0, major1, major_n, &first, &last);
   else {
     // Centres in (end, start]: the mirror image of the half-open range.
     first = std::max(0, static_cast<int>(std::floor(major1 - 0.5f)) + 1);
@@ -197,8 +204,10 @@ void SplatLayer::window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color
     const std::uint32_t packed = premultiplied(color);
     const std::uint32_t z24 = depth24(depth);
     for (int j = lo; j <= hi; ++j) {
-      if (x_major) fragment(i, j, z24, packed, count);
-      else fragment(j, i, z24, packed, count);
+      if (x_major)
+        fragment(i, j, z24, packed, count);
+      else
+        fragment(j, i, z24, packed, count);
     }
   }
 }
@@ -218,7 +227,8 @@ void SplatLayer::sort_by_tile(ThreadPool* pool) {
   keys_.resize(n);
   chunk_bins_.assign(chunks * (bins + 1), 0);
   const auto run = [&](const auto& task) {
-    if (pool) pool->run(chunks, task);
+    if (pool)
+      pool->run(chunks, task);
     else
       for (std::size_t c = 0; c < chunks; ++c) task(c);
   };
@@ -227,7 +237,8 @@ void SplatLayer::sort_by_tile(ThreadPool* pool) {
     for (std::size_t i = c * per_chunk; i < std::min(n, (c + 1) * per_chunk); ++i) {
       const Record& r = records_[i];
       std::uint32_t key = static_cast<std::uint32_t>(tiles);
-      if (r.y_lo > r.y_hi) key = static_cast<std::uint32_t>(bins);  // nothing to draw: dropped
+      if (r.y_lo > r.y_hi)
+        key = static_cast<std::uint32_t>(bins);  // nothing to draw: dropped
       else if (r.y_hi - r.y_lo < kTile && r.a.w > 0) {
         const float x = r.window ? r.a.x : (r.a.x / r.a.w + 1) * hw;
         const int tx = std::clamp(static_cast<int>(x) / kTile, 0, tiles_x_ - 1);
@@ -257,12 +268,12 @@ void SplatLayer::sort_by_tile(ThreadPool* pool) {
   });
 }
 
-template <typename Draw>
-void SplatLayer::raster(ThreadPool* pool, const Draw& draw) {
+template <typename Draw> void SplatLayer::raster(ThreadPool* pool, const Draw& draw) {
   sort_by_tile(pool);
   constexpr int kBandTiles = 2;  // tile rows per task
   const std::size_t tasks = static_cast<std::size_t>((tiles_y_ + kBandTiles - 1) / kBandTiles);
-  const std::size_t spanning_begin = bin_start_[static_cast<std::size_t>(tiles_x_ * tiles_y_)], spanning_end = sorted_.size();
+  const std::size_t spanning_begin = bin_start_[static_cast<std::size_t>(tiles_x_ * tiles_y_)],
+                    spanning_end = sorted_.size();
   std::vector<std::size_t> counts(tasks, 0);
   const auto band_task = [&](std::size_t t) {
     const int ty0 = static_cast<int>(t) * kBandTiles, ty1 = std::min(tiles_y_, ty0 + kBandTiles);
@@ -281,7 +292,8 @@ void SplatLayer::raster(ThreadPool* pool, const Draw& draw) {
     }
     counts[t] = count;
   };
-  if (pool) pool->run(tasks, band_task);
+  if (pool)
+    pool->run(tasks, band_task);
   else
     for (std::size_t t = 0; t < tasks; ++t) band_task(t);
   for (const std::size_t c : counts) fragments_ += c;
@@ -305,9 +317,9 @@ void row_range(float lo, float hi, float margin, int n, std::int32_t* first, std
 bool in_depth_range(const Vec4f& c) { return c.w > 0 && -c.w <= c.z && c.z <= c.w; }
 }  // namespace
 
-template <typename Finish>
-void SplatLayer::project(std::size_t n, const particles::ParticleState& s, std::span<const std::uint8_t> colors,
-                         ThreadPool* pool, const Finish& finish) {
+template <typename Finish> void SplatLayer::project(std::size_t n, const particles::ParticleState& s,
+                                                    std::span<const std::uint8_t> colors, ThreadPool* pool,
+                                                    const Finish& finish) {
   records_.resize(n);
   constexpr std::size_t kChunk = 8192;  // parallel chunks: each record is its own
   const auto chunk_task = [&](std::size_t chunk) {
@@ -320,13 +332,14 @@ void SplatLayer::project(std::size_t n, const particles::ParticleState& s, std::
     }
   };
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  if (pool) pool->run(chunks, chunk_task);
+  if (pool)
+    pool->run(chunks, chunk_task);
   else
     for (std::size_t c = 0; c < chunks; ++c) chunk_task(c);
 }
 
-void SplatLayer::lines(std::span<const float> tails, const particles::ParticleState& s, std::span<const std::uint8_t> colors, float width,
-                       ThreadPool* pool) {
+void SplatLayer::lines(std::span<const float> tails, const particles::ParticleState& s,
+                       std::span<const std::uint8_t> colors, float width, ThreadPool* pool) {
   const std::size_t n = std::min({s.size(), tails.size() / 3, colors.size() / 8});
   // Non-antialiased wide lines: the width rounds to an integer ≥ 1 (as llvmpipe draws them).
   const float half = 0.5f * std::max(1.0f, std::round(width)), margin = 1 + std::round(width);
@@ -345,15 +358,18 @@ void SplatLayer::lines(std::span<const float> tails, const particles::ParticleSt
   });
   raster(pool, [&](const Record& r, Band band, std::size_t& count) {
     if (r.window)
-      window_segment({r.b.x, r.b.y, r.b.z}, {r.a.x, r.a.y, r.a.z}, color4(r.color), color4(r.color + 4), half, band, count);
+      window_segment({r.b.x, r.b.y, r.b.z}, {r.a.x, r.a.y, r.a.z}, color4(r.color), color4(r.color + 4), half, band,
+                     count);
     else
       segment(r.b, r.a, r.color, r.color + 4, half, band, count);
   });
 }
 
-void SplatLayer::points(const particles::ParticleState& s, std::span<const std::uint8_t> colors, float size, ThreadPool* pool) {
+void SplatLayer::points(const particles::ParticleState& s, std::span<const std::uint8_t> colors, float size,
+                        ThreadPool* pool) {
   const std::size_t n = std::min(s.size(), colors.size() / 8);
-  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_), half = 0.5f * std::max(1.0f, size);
+  const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_),
+              half = 0.5f * std::max(1.0f, size);
   project(n, s, colors, pool, [&](std::size_t, Record& r) {
     // A point is clipped by its vertex against the near and far planes; its square may overlap
     // the viewport's edges.
@@ -379,8 +395,8 @@ void SplatLayer::points(const particles::ParticleState& s, std::span<const std::
   });
 }
 
-void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std::uint8_t> colors, const Vec3d& right, const Vec3d& up,
-                         double side, const std::vector<Image>& mips, ThreadPool* pool) {
+void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std::uint8_t> colors, const Vec3d& right,
+                         const Vec3d& up, double side, const std::vector<Image>& mips, ThreadPool* pool) {
   if (mips.empty()) return;
   const std::size_t n = std::min(s.size(), colors.size() / 8);
   const float hw = 0.5f * static_cast<float>(width_), hh = 0.5f * static_cast<float>(height_);
@@ -422,7 +438,9 @@ void SplatLayer::sprites(const particles::ParticleState& s, std::span<const std:
     if (x_lo > x_hi || y_lo > y_hi) return;
     // GL_LINEAR_MIPMAP_NEAREST: level ≈ round(log2(texels per pixel)), bilinear within it.
     const float rho = static_cast<float>(base) / (2 * std::min(ex, ey));
-    const int level = rho <= 1 ? 0 : std::min(static_cast<int>(mips.size()) - 1, static_cast<int>(std::ceil(std::log2(rho) + 0.5f)) - 1);
+    const int level =
+        rho <= 1 ? 0
+                 : std::min(static_cast<int>(mips.size()) - 1, static_cast<int>(std::ceil(std::log2(rho) + 0.5f)) - 1);
     const AlphaPlane& tex = planes[static_cast<std::size_t>(level)];
     const int tw = tex.width, th = tex.height;
     const std::uint32_t z24 = depth24(z);

@@ -1,7 +1,7 @@
 // The particles lab's CPU "splat" renderer (issue 8, "≥ 60 fps with 100,000 particles on Mesa
-// llvmpipe"; a GL-free library of its own since issue 15 item 2): on a software GL, every GL_LINES / GL_POINTS / GL_QUADS primitive pays a fixed setup
-// and binning cost (≈0.2–0.4 µs on llvmpipe) that no vertex format or state change removes, and at
-// 100,000 particles that alone is 20–70 ms a frame. The particles are tiny (a segment of a few
+// llvmpipe"; a GL-free library of its own since issue 15 item 2): on a software GL, every GL_LINES / GL_POINTS /
+// GL_QUADS primitive pays a fixed setup and binning cost (≈0.2–0.4 µs on llvmpipe) that no vertex format or state
+// change removes, and at 100,000 particles that alone is 20–70 ms a frame. The particles are tiny (a segment of a few
 // pixels, a 2×2 point, a 3-pixel sprite), so the lab draws them itself instead:
 //   1. GL draws the scene (obstacles, markers, grid) as before;
 //   2. the lab reads GL's depth buffer back (depth() — one glReadPixels, GL_UNSIGNED_INT);
@@ -26,8 +26,8 @@
 
 #include "core/image.h"
 #include "core/math/mat.h"
-#include "particles/particle_state.h"
 #include "core/thread_pool.h"
+#include "particles/particle_state.h"
 
 namespace cglab {
 
@@ -47,15 +47,16 @@ class SplatLayer {
   // the tail and [8i+4..8i+7] at the head, `width` pixels wide (as glLineWidth, not smoothed).
   // With a pool, horizontal bands of the layer are rasterised in parallel (each pixel belongs to
   // one band, and saturating additions commute, so the layer does not depend on the split).
-  void lines(std::span<const float> tails, const particles::ParticleState& state, std::span<const std::uint8_t> colors, float width,
-             ThreadPool* pool = nullptr);
+  void lines(std::span<const float> tails, const particles::ParticleState& state, std::span<const std::uint8_t> colors,
+             float width, ThreadPool* pool = nullptr);
   // Square points of side `size` pixels (as glPointSize) at the particles, the head colours.
-  void points(const particles::ParticleState& state, std::span<const std::uint8_t> colors, float size, ThreadPool* pool = nullptr);
+  void points(const particles::ParticleState& state, std::span<const std::uint8_t> colors, float size,
+              ThreadPool* pool = nullptr);
   // View-aligned square billboards of side `side` world units textured with `sprite` (RGBA, its
   // mip chain as glGenerateMipmap makes it, sampled as GL_LINEAR_MIPMAP_NEAREST with GL_REPEAT,
   // modulating the head colour); right and up are the camera's axes in the world.
-  void sprites(const particles::ParticleState& state, std::span<const std::uint8_t> colors, const Vec3d& right, const Vec3d& up,
-               double side, const std::vector<Image>& sprite_mips, ThreadPool* pool = nullptr);
+  void sprites(const particles::ParticleState& state, std::span<const std::uint8_t> colors, const Vec3d& right,
+               const Vec3d& up, double side, const std::vector<Image>& sprite_mips, ThreadPool* pool = nullptr);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -76,7 +77,8 @@ class SplatLayer {
   void fragment(int x, int y, std::uint32_t z24, std::uint32_t color, std::size_t& count);
   // A segment in clip space: clipped to the view volume, then window_segment.
   // `half`: half the line's width in pixels.
-  void segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float half, Band band, std::size_t& count);
+  void segment(const Vec4f& a, const Vec4f& b, const std::uint8_t* ca, const std::uint8_t* cb, float half, Band band,
+               std::size_t& count);
   // A segment in window coordinates (x, y in pixels, z in [0, 1]) with colours at its two ends.
   void window_segment(const Vec3f& p, const Vec3f& q, Color4 c0, Color4 c1, float half, Band band, std::size_t& count);
   Vec3f window(const Vec4f& clip) const;
@@ -91,13 +93,11 @@ class SplatLayer {
   };
   // Fills records_ with n records in parallel chunks: each particle's clip-space position and
   // colours, then finish(index, record) for the rest.
-  template <typename Finish>
-  void project(std::size_t n, const particles::ParticleState& s, std::span<const std::uint8_t> colors, ThreadPool* pool,
-               const Finish& finish);
+  template <typename Finish> void project(std::size_t n, const particles::ParticleState& s,
+                                          std::span<const std::uint8_t> colors, ThreadPool* pool, const Finish& finish);
   // Sorts the records and calls draw(record, band, fragment count) for each band's records.
   // (A template, defined and instantiated in the .cpp: the draw call per record is inlined.)
-  template <typename Draw>
-  void raster(ThreadPool* pool, const Draw& draw);
+  template <typename Draw> void raster(ThreadPool* pool, const Draw& draw);
   // Orders records_ by screen tile (a counting sort into sorted_), so that rasterising them in that
   // order touches the layer and the depth tile by tile instead of at random — on a 100,000-particle
   // frame the difference between cache hits and misses — and so that each band's records are one

@@ -21,7 +21,7 @@
 namespace {
 
 EM_JS(void, page_done, (int ok, const char* text), {
-  if (typeof Module.cglabDone === 'function') Module.cglabDone(ok !== 0, UTF8ToString(text));
+  if (typeof Module.cglabDone == = 'function') Module.cglabDone(ok != = 0, UTF8ToString(text));
 });
 
 void render_shot(const cglab::ArgParser& parser) {

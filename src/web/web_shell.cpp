@@ -22,7 +22,7 @@ namespace cglab::web {
 namespace {
 
 EM_JS(void, report_to_page, (const char* kind, const char* text), {
-  if (typeof Module.cglabReport === 'function') Module.cglabReport(UTF8ToString(kind), UTF8ToString(text));
+  if (typeof Module.cglabReport == = 'function') Module.cglabReport(UTF8ToString(kind), UTF8ToString(text));
 });
 
 class WebShell {
@@ -36,7 +36,8 @@ class WebShell {
     ImGui_ImplOpenGL3_Init("#version 300 es");
     window_.on_key = [this](const std::string& key) { key_pressed(key); };
     window_.on_mouse = [this](const MouseEvent& e) {
-      if (lab_ && !ImGui::GetIO().WantCaptureMouse && (e.x < view_width_ || e.type == MouseEvent::Type::Release)) lab_->mouse(e);
+      if (lab_ && !ImGui::GetIO().WantCaptureMouse && (e.x < view_width_ || e.type == MouseEvent::Type::Release))
+        lab_->mouse(e);
     };
     if (!options.lab.empty()) {
       open_lab(options.lab);
@@ -54,7 +55,8 @@ class WebShell {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
-    if (!io.WantTextInput && io.KeyMap[ImGuiKey_Tab] >= 0) io.KeysDown[io.KeyMap[ImGuiKey_Tab]] = false;  // Tab is the labs'
+    if (!io.WantTextInput && io.KeyMap[ImGuiKey_Tab] >= 0)
+      io.KeysDown[io.KeyMap[ImGuiKey_Tab]] = false;  // Tab is the labs'
     ImGui::NewFrame();
     const auto [width, height] = window_.framebuffer_size();
     glViewport(0, 0, width, height);
@@ -68,7 +70,9 @@ class WebShell {
       } catch (const std::exception& e) {
         message_ = e.what();
       }
-      if (show_panel_) panel_width_ = draw_docked_panel(*lab_, find_lab(lab_name_)->title, width, height, layout.panel_width, &message_);
+      if (show_panel_)
+        panel_width_ =
+            draw_docked_panel(*lab_, find_lab(lab_name_)->title, width, height, layout.panel_width, &message_);
     } else {
       glClearColor(0.11f, 0.12f, 0.14f, 1);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -106,16 +110,26 @@ class WebShell {
   void key_pressed(const std::string& key) {
     const ImGuiIO& io = ImGui::GetIO();
     if (io.WantCaptureKeyboard || io.WantTextInput) return;
-    if (key == "F1" || key == "?") { show_help_ = !show_help_; return; }
-    if (key == "F2") { show_panel_ = !show_panel_; return; }
+    if (key == "F1" || key == "?") {
+      show_help_ = !show_help_;
+      return;
+    }
+    if (key == "F2") {
+      show_panel_ = !show_panel_;
+      return;
+    }
     if (key == "Escape") {
-      if (show_help_) show_help_ = false;
-      else close_lab();
+      if (show_help_)
+        show_help_ = false;
+      else
+        close_lab();
       return;
     }
     try {
-      if (!lab_) launcher_key(key);
-      else if (const Action* a = lab_->controls().find_action_by_key(key)) lab_->controls().invoke(a->name);
+      if (!lab_)
+        launcher_key(key);
+      else if (const Action* a = lab_->controls().find_action_by_key(key))
+        lab_->controls().invoke(a->name);
     } catch (const std::exception& e) {
       message_ = e.what();
     }
@@ -125,7 +139,8 @@ class WebShell {
     const auto list = labs();
     const int count = static_cast<int>(list.size());
     if (key.size() == 1 && key[0] >= '1' && key[0] < '1' + count) {
-      if (list[static_cast<std::size_t>(key[0] - '1')].create) open_lab(list[static_cast<std::size_t>(key[0] - '1')].name);
+      if (list[static_cast<std::size_t>(key[0] - '1')].create)
+        open_lab(list[static_cast<std::size_t>(key[0] - '1')].name);
     } else if (key == "Down" || key == "Up") {
       choice_ = (choice_ + (key == "Down" ? 1 : count - 1)) % count;
     } else if (key == "Enter" && list[static_cast<std::size_t>(choice_)].create) {
@@ -135,9 +150,11 @@ class WebShell {
 
   void launcher() {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.45f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.45f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(620, 0));
-    ImGui::Begin("cglab - a computer-graphics lab", nullptr, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
+    ImGui::Begin("cglab - a computer-graphics lab", nullptr,
+                 ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
     ImGui::TextWrapped("Choose a lab (click, 1-5, or Up/Down and Enter). F1 shows its keys, Esc comes back here.");
     ImGui::Separator();
     int index = 0;
@@ -158,8 +175,9 @@ class WebShell {
   void status_line(const ImGuiIO& io) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.55f);
-    ImGui::Begin("##stats", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
-                                          ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
+    ImGui::Begin("##stats", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
     ImGui::Text("%.0f fps   F1 help  F2 panel%s", io.Framerate, lab_ ? "  Esc launcher" : "");
     if (lab_) {
       const std::string status = lab_->status();
@@ -173,11 +191,14 @@ class WebShell {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(display.x * 0.92f, display.y * 0.9f));
-    ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::Begin("Help (F1 or ? to close)", &show_help_,
+                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
     ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F2  panel on/off    Esc  back to the launcher");
     ImGui::Separator();
-    if (lab_) draw_key_help(lab_->controls());
-    else ImGui::TextUnformatted("Click a lab in the launcher to open it.");
+    if (lab_)
+      draw_key_help(lab_->controls());
+    else
+      ImGui::TextUnformatted("Click a lab in the launcher to open it.");
     ImGui::End();
   }
 

@@ -55,9 +55,10 @@ TEST(AppCli, VersionCreditsEveryToolAndDataSetOneLineEach) {
   std::istringstream in(version.output);
   for (std::string line; std::getline(in, line);)
     if (line.rfind("  ", 0) == 0) lines.push_back(line.substr(2));
-  for (const char* name : {"GLFW", "Dear ImGui", "stb_image", "Mesa", "GoogleTest", "Google Benchmark", "Embree", "Eric Haines",
-                           "Utah teapot", "Textures"}) {
-    const auto count = std::count_if(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(name) != std::string::npos; });
+  for (const char* name : {"GLFW", "Dear ImGui", "stb_image", "Mesa", "GoogleTest", "Google Benchmark", "Embree",
+                           "Eric Haines", "Utah teapot", "Textures"}) {
+    const auto count = std::count_if(lines.begin(), lines.end(),
+                                     [&](const std::string& l) { return l.find(name) != std::string::npos; });
     EXPECT_EQ(count, 1) << name;
   }
   const std::string readme = cglab::testing::read_whole_file(CGLAB_SOURCE_DIR "/README.md");
@@ -92,7 +93,8 @@ TEST(AppCli, NoDisplayLauncherRendersAGallery) {
     const Image image = read_image(entry.path().string());
     EXPECT_GT(image.width, 0);
     bool varies = false;
-    for (std::size_t i = 0; i < image.pixels.size() && !varies; ++i) varies = image.pixels[i] != image.pixels[i % static_cast<std::size_t>(image.channels)];
+    for (std::size_t i = 0; i < image.pixels.size() && !varies; ++i)
+      varies = image.pixels[i] != image.pixels[i % static_cast<std::size_t>(image.channels)];
     EXPECT_TRUE(varies) << entry.path() << " is one flat color";
     ++pictures;
   }
@@ -113,15 +115,18 @@ TEST(AppReplay, RecordedWindowSessionReplaysToTheSamePicture) {
   if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
   const std::string dir = temp_dir();
   const std::string recording = dir + "/session.replay";
-  auto recorded = run("gui raster --input 'random random click:5,5 click:70,8 click:30,50' --frames 2 --record " + recording,
-                      "xvfb-run -a -s '-screen 0 1024x768x24'");
+  auto recorded =
+      run("gui raster --input 'random random click:5,5 click:70,8 click:30,50' --frames 2 --record " + recording,
+          "xvfb-run -a -s '-screen 0 1024x768x24'");
   ASSERT_EQ(recorded.status, 0) << recorded.output;
   const auto events = read_replay(recording);
   ASSERT_EQ(events.size(), 5u);
   EXPECT_EQ(events[2].event, "action click:5,5");
   const std::string replayed = dir + "/replayed.png", direct = dir + "/direct.png";
   ASSERT_EQ(run("shot raster --size 320x240 --replay " + recording + " -o " + replayed).status, 0);
-  ASSERT_EQ(run("shot raster --size 320x240 --input 'random random click:5,5 click:70,8 click:30,50' -o " + direct).status, 0);
+  ASSERT_EQ(
+      run("shot raster --size 320x240 --input 'random random click:5,5 click:70,8 click:30,50' -o " + direct).status,
+      0);
   const Image a = read_image(replayed), b = read_image(direct);
   EXPECT_EQ(a.pixels, b.pixels);
   const Image empty = [&] {

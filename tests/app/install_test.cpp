@@ -38,14 +38,17 @@ std::vector<std::string> scene_names(const Json& paths) {
   return names;
 }
 
-const std::vector<std::string> kListed = {"glass.scene", "mirrors.scene", "part1-ids.scene", "spheres.scene", "balls.nff", "gears.nff",
-                                          "mount.nff",   "rings.nff",     "teapot.nff",      "tetra.nff",     "tree.nff"};
+const std::vector<std::string> kListed = {"glass.scene", "mirrors.scene", "part1-ids.scene", "spheres.scene",
+                                          "balls.nff",   "gears.nff",     "mount.nff",       "rings.nff",
+                                          "teapot.nff",  "tetra.nff",     "tree.nff"};
 
 TEST(Install, InstalledCglabUsesItsOwnShareFolder) {
   const cglab::testing::ScratchFolder tmp("cglab-install");
   const fs::path prefix = tmp.path() / "prefix";
   const fs::path build = fs::path(CGLAB_BINARY).parent_path().parent_path();
-  ASSERT_EQ(run_shell("'" CGLAB_CMAKE_COMMAND "' --install '" + build.string() + "' --prefix '" + prefix.string() + "' >/dev/null"), 0);
+  ASSERT_EQ(run_shell("'" CGLAB_CMAKE_COMMAND "' --install '" + build.string() + "' --prefix '" + prefix.string() +
+                      "' >/dev/null"),
+            0);
   const fs::path installed = prefix / "bin" / "cglab";
   ASSERT_TRUE(fs::is_regular_file(installed));
   EXPECT_TRUE(fs::is_regular_file(prefix / "share/cglab/assets/textures/ground.png"));
@@ -59,11 +62,16 @@ TEST(Install, InstalledCglabUsesItsOwnShareFolder) {
   EXPECT_EQ(scene_names(paths), kListed);
   for (std::size_t i = 0; i < 4; ++i)  // the shipped scene files are the installed copies
     EXPECT_EQ(fs::path(paths["scenes"][i]["file"].string).parent_path(), fs::weakly_canonical(share / "scenes"));
-  EXPECT_EQ(paths["spd_cache"].string.rfind((tmp.path() / ".cache" / "cglab").string(), 0), 0u) << paths["spd_cache"].string;
+  EXPECT_EQ(paths["spd_cache"].string.rfind((tmp.path() / ".cache" / "cglab").string(), 0), 0u)
+      << paths["spd_cache"].string;
 
   // The installed binary renders the textured flight lab and a ray-traced scene.
-  EXPECT_EQ(run_shell(clean_env(tmp.path()) + "'" + installed.string() + "' shot flight --size 320x240 -o '" + (tmp.path() / "f.png").string() + "'"), 0);
-  EXPECT_EQ(run_shell(clean_env(tmp.path()) + "'" + installed.string() + "' shot raytrace --size 320x240 -o '" + (tmp.path() / "r.png").string() + "'"), 0);
+  EXPECT_EQ(run_shell(clean_env(tmp.path()) + "'" + installed.string() + "' shot flight --size 320x240 -o '" +
+                      (tmp.path() / "f.png").string() + "'"),
+            0);
+  EXPECT_EQ(run_shell(clean_env(tmp.path()) + "'" + installed.string() + "' shot raytrace --size 320x240 -o '" +
+                      (tmp.path() / "r.png").string() + "'"),
+            0);
 }
 
 TEST(Install, CopiedBinaryFallsBackToItsSourceTree) {
@@ -83,15 +91,17 @@ TEST(Install, ScenesOptionAndEnvironmentAddFolders) {
   cglab::testing::write_whole_file((tmp.path() / "a" / "mine.scene").string(), "image 4 4\nfrustum -1 1 -1 1 1\n");
   cglab::testing::write_whole_file((tmp.path() / "b" / "theirs.nff").string(), "v\n");
   const fs::path out = tmp.path() / "paths.json";
-  ASSERT_EQ(run_shell("env CGLAB_SCENES='" + (tmp.path() / "b").string() + "' HOME='" + tmp.path().string() + "' '" CGLAB_BINARY "' paths --json --scenes '" +
-                      (tmp.path() / "a").string() + "' > '" + out.string() + "'"),
+  ASSERT_EQ(run_shell("env CGLAB_SCENES='" + (tmp.path() / "b").string() + "' HOME='" + tmp.path().string() +
+                      "' '" CGLAB_BINARY "' paths --json --scenes '" + (tmp.path() / "a").string() + "' > '" +
+                      out.string() + "'"),
             0);
   const Json paths = JsonParser::parse(cglab::testing::read_whole_file(out.string()));
   const auto names = scene_names(paths);
   ASSERT_GE(names.size(), 2u);
   EXPECT_EQ(names[0], "mine.scene");
   EXPECT_EQ(names[1], "theirs.nff");
-  const auto bad = cglab::testing::run_cglab("paths --scenes '" + (tmp.path() / "nope").string() + "'", (tmp.path() / "x").string());
+  const auto bad =
+      cglab::testing::run_cglab("paths --scenes '" + (tmp.path() / "nope").string() + "'", (tmp.path() / "x").string());
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("not a folder"), std::string::npos) << bad.err;
 }
@@ -102,15 +112,21 @@ TEST(Install, LabGeneratesAnSpdSceneIntoTheCacheOnFirstUse) {
   const cglab::testing::ScratchFolder tmp("cglab-install");
   const std::string env = "env XDG_CACHE_HOME='" + (tmp.path() / "cache").string() + "' ";
   const fs::path balls = tmp.path() / "balls.png", spheres = tmp.path() / "spheres.png";
-  ASSERT_EQ(run_shell(env + "'" CGLAB_BINARY "' shot raytrace --size 96x96 --set scene=balls.nff -o '" + balls.string() + "'"), 0);
-  ASSERT_EQ(run_shell(env + "'" CGLAB_BINARY "' shot raytrace --size 96x96 --set scene=spheres.scene -o '" + spheres.string() + "'"), 0);
+  ASSERT_EQ(run_shell(env + "'" CGLAB_BINARY "' shot raytrace --size 96x96 --set scene=balls.nff -o '" +
+                      balls.string() + "'"),
+            0);
+  ASSERT_EQ(run_shell(env + "'" CGLAB_BINARY "' shot raytrace --size 96x96 --set scene=spheres.scene -o '" +
+                      spheres.string() + "'"),
+            0);
   std::vector<fs::path> cached;
-  for (const auto& entry : fs::recursive_directory_iterator(tmp.path() / "cache" / "cglab"))  // (Mesa keeps its own cache there too)
+  for (const auto& entry :
+       fs::recursive_directory_iterator(tmp.path() / "cache" / "cglab"))  // (Mesa keeps its own cache there too)
     if (entry.is_regular_file()) cached.push_back(entry.path());
   ASSERT_EQ(cached.size(), 1u);
   EXPECT_EQ(cached[0].filename(), fs::path("balls.nff"));
   ASSERT_EQ(run_shell("'" CGLAB_BINARY "' spd balls -o '" + (tmp.path() / "printed.nff").string() + "'"), 0);
-  EXPECT_EQ(cglab::testing::read_whole_file(cached[0].string()), cglab::testing::read_whole_file((tmp.path() / "printed.nff").string()));
+  EXPECT_EQ(cglab::testing::read_whole_file(cached[0].string()),
+            cglab::testing::read_whole_file((tmp.path() / "printed.nff").string()));
   EXPECT_NE(cglab::testing::read_whole_file(balls.string()), cglab::testing::read_whole_file(spheres.string()));
 }
 

@@ -73,12 +73,13 @@ TEST_P(PanelClicks, EveryPanelButtonActsWhenClickedHeadlessly) {
   shot(std::string(kSize) + " --panel --panel-items " + at("items1") + " -o " + at("a.png"));
   std::vector<Item> trees;
   for (const Item& item : items(at("items1")))
-    if (item.id.rfind("tree:", 0) == 0) trees.insert(trees.begin(), item);  // the last first: opening one moves those below
+    if (item.id.rfind("tree:", 0) == 0)
+      trees.insert(trees.begin(), item);  // the last first: opening one moves those below
   const std::string open_trees = clicks(trees, 1);
   cglab::testing::write_whole_file(at("trees.replay"), open_trees);
   const long long after_trees = 1 + 2 * static_cast<long long>(trees.size());
-  shot(std::string(kSize) + " --panel --frames " + std::to_string(after_trees + 1) + " --replay " + at("trees.replay") + " --panel-items " +
-       at("items2") + " -o " + at("b.png"));
+  shot(std::string(kSize) + " --panel --frames " + std::to_string(after_trees + 1) + " --replay " + at("trees.replay") +
+       " --panel-items " + at("items2") + " -o " + at("b.png"));
 
   // Every action button of the opened panel, each clicked once.
   const auto declared = cglab::testing::run_cglab("shot " + lab + " --list-actions", at("run")).out;
@@ -99,8 +100,8 @@ TEST_P(PanelClicks, EveryPanelButtonActsWhenClickedHeadlessly) {
 
   cglab::testing::write_whole_file(at("all.replay"), open_trees + clicks(buttons, after_trees));
   const long long frames = after_trees + 2 * static_cast<long long>(buttons.size()) + 1;
-  shot(std::string(kSize) + " --panel --frames " + std::to_string(frames) + " --replay " + at("all.replay") + " --record " + at("rec") + " -o " +
-       at("c.png"));
+  shot(std::string(kSize) + " --panel --frames " + std::to_string(frames) + " --replay " + at("all.replay") +
+       " --record " + at("rec") + " -o " + at("c.png"));
   std::vector<std::string> expected, acted;
   for (const Item& b : buttons) expected.push_back("action " + b.id + " panel");
   for (const std::string& e : recorded(at("rec")))
@@ -108,7 +109,8 @@ TEST_P(PanelClicks, EveryPanelButtonActsWhenClickedHeadlessly) {
   EXPECT_EQ(acted, expected);
 }
 
-INSTANTIATE_TEST_SUITE_P(Labs, PanelClicks, ::testing::Values("raster", "rotations", "flight", "raytrace", "particles"));
+INSTANTIATE_TEST_SUITE_P(Labs, PanelClicks,
+                         ::testing::Values("raster", "rotations", "flight", "raytrace", "particles"));
 
 // A recording made by panel clicks replays two ways to the same picture: with a panel the clicks
 // act (and the changes recorded from them are skipped), without one the changes apply.
@@ -116,25 +118,35 @@ TEST(PanelClicksReplay, ClicksAndTheirRecordedChangesMakeTheSamePicture) {
   const fs::path dir = fs::temp_directory_path() / ("cglab-clicks-replay-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const auto path = [&](const std::string& name) { return (dir / name).string(); };
-  ASSERT_EQ(cglab::testing::run_cglab("shot raster --size 800x700 --panel --panel-items " + path("items") + " -o " + path("a.png"), path("run")).status, 0);
+  ASSERT_EQ(
+      cglab::testing::run_cglab(
+          "shot raster --size 800x700 --panel --panel-items " + path("items") + " -o " + path("a.png"), path("run"))
+          .status,
+      0);
   std::string random_at;
   std::istringstream lines(cglab::testing::read_whole_file(path("items")));
   for (std::string line; std::getline(lines, line);)
     if (line.rfind("random ", 0) == 0) random_at = line.substr(7);
   ASSERT_FALSE(random_at.empty()) << "no 'random' button listed";
-  cglab::testing::write_whole_file(path("clicks"), "1 panel press " + random_at + "\n2 panel release " + random_at + "\n4 panel press " + random_at +
-                                                       "\n5 panel release " + random_at +
-                                                       "\n6 panel move 798,698\n");  // off the button: its tooltip would cover the view
-  const auto clicked = cglab::testing::run_cglab(
-      "shot raster --size 800x700 --panel --frames 7 --replay " + path("clicks") + " --record " + path("rec") + " -o " + path("clicked.png"), path("run"));
+  cglab::testing::write_whole_file(
+      path("clicks"), "1 panel press " + random_at + "\n2 panel release " + random_at + "\n4 panel press " + random_at +
+                          "\n5 panel release " + random_at +
+                          "\n6 panel move 798,698\n");  // off the button: its tooltip would cover the view
+  const auto clicked =
+      cglab::testing::run_cglab("shot raster --size 800x700 --panel --frames 7 --replay " + path("clicks") +
+                                    " --record " + path("rec") + " -o " + path("clicked.png"),
+                                path("run"));
   ASSERT_EQ(clicked.status, 0) << clicked.err;
   const std::string rec = cglab::testing::read_whole_file(path("rec"));
   EXPECT_NE(rec.find("2 action random panel\n"), std::string::npos) << rec;
   // The view beside the panel: 800 - 360 = 440 wide. The recording replayed there without a panel.
-  const auto replayed = cglab::testing::run_cglab("shot raster --size 440x700 --frames 7 --replay " + path("rec") + " -o " + path("replayed.png"), path("run"));
+  const auto replayed = cglab::testing::run_cglab(
+      "shot raster --size 440x700 --frames 7 --replay " + path("rec") + " -o " + path("replayed.png"), path("run"));
   ASSERT_EQ(replayed.status, 0) << replayed.err;
-  const auto untouched = cglab::testing::run_cglab("shot raster --size 440x700 --frames 7 -o " + path("untouched.png"), path("run"));
-  const Image with_panel = read_image(path("clicked.png")), without = read_image(path("replayed.png")), none = read_image(path("untouched.png"));
+  const auto untouched =
+      cglab::testing::run_cglab("shot raster --size 440x700 --frames 7 -o " + path("untouched.png"), path("run"));
+  const Image with_panel = read_image(path("clicked.png")), without = read_image(path("replayed.png")),
+              none = read_image(path("untouched.png"));
   int differing = 0, changed = 0;
   for (int y = 0; y < 700; ++y)
     for (int x = 0; x < 440; ++x) {

@@ -28,8 +28,9 @@ class PanelShot : public ::testing::TestWithParam<const char*> {
   void TearDown() override { fs::remove_all(dir_); }
   Image shot(const std::string& lab, Size size, bool panel, const std::string& extra = "") {
     const fs::path out = dir_ / (lab + std::to_string(size.width) + (panel ? "p" : "") + ".png");
-    const auto r = cglab::testing::run_cglab("shot " + lab + " --size " + std::to_string(size.width) + "x" + std::to_string(size.height) +
-                                                 (panel ? " --panel" : "") + " " + extra + " -o '" + out.string() + "'",
+    const auto r = cglab::testing::run_cglab("shot " + lab + " --size " + std::to_string(size.width) + "x" +
+                                                 std::to_string(size.height) + (panel ? " --panel" : "") + " " + extra +
+                                                 " -o '" + out.string() + "'",
                                              (dir_ / "run").string());
     EXPECT_EQ(r.status, 0) << r.err;
     return read_image(out.string());
@@ -78,8 +79,9 @@ TEST(PanelShotEveryLab, EveryLabRendersItsPanelAtSmallSizes) {
     for (const char* size : {"800x500", "320x240"}) {
       SCOPED_TRACE(std::string(lab) + " " + size);
       const fs::path out = dir / (std::string(lab) + size + ".png");
-      const auto r = cglab::testing::run_cglab(std::string("shot ") + lab + " --panel --size " + size + " -o '" + out.string() + "'",
-                                               (dir / "run").string());
+      const auto r = cglab::testing::run_cglab(
+          std::string("shot ") + lab + " --panel --size " + size + " -o '" + out.string() + "'",
+          (dir / "run").string());
       EXPECT_EQ(r.status, 0) << r.err;
       EXPECT_TRUE(fs::is_regular_file(out));
     }

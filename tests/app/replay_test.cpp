@@ -60,7 +60,8 @@ class Replay : public ::testing::Test {
 
 TEST_F(Replay, EveryEventIsCheckedAtItsLineWithoutRunningAny) {
   EXPECT_EQ(refusal("0 action go\n0 set dt=0.5\n"), "");
-  EXPECT_EQ(refusal("0 action go\n# a comment\n7 action no-such-action\n"), "3: unknown action 'no-such-action' (see --list-actions)");
+  EXPECT_EQ(refusal("0 action go\n# a comment\n7 action no-such-action\n"),
+            "3: unknown action 'no-such-action' (see --list-actions)");
   EXPECT_EQ(refusal("0 set dt=5\n").substr(0, 19), "1: parameter 'dt': ");
   EXPECT_EQ(refusal("0 set nothing=1\n").substr(0, 30), "1: unknown parameter 'nothing'");
   EXPECT_EQ(refusal("0 action go:now\n"), "1: action 'go' takes no argument");
@@ -71,7 +72,8 @@ TEST_F(Replay, EveryEventIsCheckedAtItsLineWithoutRunningAny) {
 
 TEST_F(Replay, EventsAfterTheLastFrameAreRefused) {
   EXPECT_EQ(refusal("0 action go\n9 action go\n", {false, 10}), "");
-  EXPECT_EQ(refusal("0 action go\n10 action go\n", {false, 10}), "2: frame 10 is never drawn (frames 0 to 9 are; see --frames)");
+  EXPECT_EQ(refusal("0 action go\n10 action go\n", {false, 10}),
+            "2: frame 10 is never drawn (frames 0 to 9 are; see --frames)");
   EXPECT_EQ(refusal("1000000 action go\n", {false, -1}), "");  // a window without --frames has no last frame
 }
 
@@ -88,9 +90,12 @@ TEST_F(Replay, FileReadingActionsNeedARegularFile) {
   ASSERT_EQ(::mkfifo(at("pipe").c_str(), 0644), 0);
   write_whole_file(at("file.txt"), "x");
   EXPECT_EQ(refusal("0 action load:" + at("file.txt") + "\n"), "");
-  EXPECT_EQ(refusal("0 action load:" + at("pipe") + "\n"), "1: action 'load': " + at("pipe") + " is not a regular file");
-  EXPECT_EQ(refusal("0 action load:" + at("missing") + "\n"), "1: action 'load': " + at("missing") + ": No such file or directory");
-  EXPECT_EQ(refusal("0 action load:" + dir_.string() + "\n"), "1: action 'load': " + dir_.string() + " is not a regular file");
+  EXPECT_EQ(refusal("0 action load:" + at("pipe") + "\n"),
+            "1: action 'load': " + at("pipe") + " is not a regular file");
+  EXPECT_EQ(refusal("0 action load:" + at("missing") + "\n"),
+            "1: action 'load': " + at("missing") + ": No such file or directory");
+  EXPECT_EQ(refusal("0 action load:" + dir_.string() + "\n"),
+            "1: action 'load': " + dir_.string() + " is not a regular file");
 }
 
 TEST_F(Replay, ApplyingAReplayedEventNamesItsLine) {
@@ -110,7 +115,8 @@ TEST_F(Replay, ShotRefusesACurveSaveFromAReplayUnlessAllowed) {
   write_whole_file(replay, "# tries to write a file\n0 action curve.save:" + curve + "\n");
   auto refused = cglab("shot particles --size 64x48 --replay '" + replay + "' -o '" + png + "'");
   EXPECT_EQ(refused.status, 1);
-  EXPECT_EQ(refused.err, "cglab: " + replay + ":2: action 'curve.save' writes a file; a replay may run it only with --allow-writes\n");
+  EXPECT_EQ(refused.err, "cglab: " + replay +
+                             ":2: action 'curve.save' writes a file; a replay may run it only with --allow-writes\n");
   EXPECT_FALSE(fs::exists(curve));
   EXPECT_FALSE(fs::exists(png));
   auto allowed = cglab("shot particles --size 64x48 --replay '" + replay + "' --allow-writes -o '" + png + "'");
@@ -130,8 +136,10 @@ TEST_F(Replay, ShotRefusesACurveSaveFromAReplayUnlessAllowed) {
 TEST_F(Replay, ShotValidatesTheWholeReplayBeforeTheFirstFrame) {
   const std::string replay = at("bad.replay"), png = at("shot.png");
   for (const auto& [text, message] : {
-           std::pair<std::string, std::string>{"0 action +X\n5 action no-such-action\n", ":2: unknown action 'no-such-action'"},
-           {"0 action +X\n0 set camera.elevation=500\n", ":2: parameter 'camera.elevation': expected a value from -89 to 89"},
+           std::pair<std::string, std::string>{"0 action +X\n5 action no-such-action\n",
+                                               ":2: unknown action 'no-such-action'"},
+           {"0 action +X\n0 set camera.elevation=500\n",
+            ":2: parameter 'camera.elevation': expected a value from -89 to 89"},
            {"0 action +X\n50 action +Y\n", ":2: frame 50 is never drawn (frames 0 to 9 are; see --frames)"},
        }) {
     SCOPED_TRACE(text);
@@ -159,14 +167,16 @@ TEST_F(Replay, GuiValidatesTheReplayBeforeItLooksForADisplay) {
   write_whole_file(replay, "0 action curve.save:" + at("x.curve") + "\n");
   const auto r = cglab("gui particles --replay '" + replay + "'");
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, "cglab: " + replay + ":1: action 'curve.save' writes a file; a replay may run it only with --allow-writes\n");
+  EXPECT_EQ(r.err, "cglab: " + replay +
+                       ":1: action 'curve.save' writes a file; a replay may run it only with --allow-writes\n");
 }
 
 TEST_F(Replay, ARecordingPathIsCheckedBeforeTheWindow) {
   // (That a killed window keeps its recording is app_window_tests' WindowKeys test.)
   const auto refused = cglab("gui raster --record '" + at("nope/session.replay") + "'");
   EXPECT_EQ(refused.status, 1);
-  EXPECT_EQ(refused.err, "cglab: " + at("nope/session.replay") + ": cannot write: the folder '" + at("nope") + "' does not exist\n");
+  EXPECT_EQ(refused.err,
+            "cglab: " + at("nope/session.replay") + ": cannot write: the folder '" + at("nope") + "' does not exist\n");
 }
 
 }  // namespace

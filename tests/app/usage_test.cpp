@@ -83,7 +83,8 @@ TEST(Usage, RendersSayWhereTheyWroteUnlessQuiet) {
   const auto dir = std::filesystem::temp_directory_path() / ("cglab-usage-wrote-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string out = (dir / "r.png").string(), scratch = (dir / "s").string();
-  const std::string renders[] = {"shot raster --size 64x48", "raster render --tri 1,1,30,2,10,40", "raytrace render '" CGLAB_SOURCE_DIR "/scenes/spheres.scene'"};
+  const std::string renders[] = {"shot raster --size 64x48", "raster render --tri 1,1,30,2,10,40",
+                                 "raytrace render '" CGLAB_SOURCE_DIR "/scenes/spheres.scene'"};
   for (const std::string& render : renders) {
     SCOPED_TRACE(render);
     const auto said = cglab::testing::run_cglab(render + " -o '" + out + "'", scratch);
@@ -106,14 +107,17 @@ TEST(Usage, NoHelpCitesFilesACloneLacks) {
   std::istringstream lines(top.out);
   bool listing = false;
   for (std::string line; std::getline(lines, line);) {
-    if (line == "subcommands:") listing = true;
-    else if (listing && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != '-' && line[2] != ' ') commands.push_back(line.substr(2, line.find(' ', 2) - 2));
+    if (line == "subcommands:")
+      listing = true;
+    else if (listing && line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != '-' && line[2] != ' ')
+      commands.push_back(line.substr(2, line.find(' ', 2) - 2));
   }
   ASSERT_GE(commands.size(), 8u) << top.out;
   for (const std::string& command : commands) {
     SCOPED_TRACE(command);
     const auto help = cglab::testing::run_cglab(command + " --help", scratch);
-    for (const char* absent : {"CONTRACTS.md", "../shared", "/work/shared"}) EXPECT_EQ(help.out.find(absent), std::string::npos) << help.out;
+    for (const char* absent : {"CONTRACTS.md", "../shared", "/work/shared"})
+      EXPECT_EQ(help.out.find(absent), std::string::npos) << help.out;
   }
 }
 
@@ -123,15 +127,17 @@ TEST(Usage, SavingIntoTheShippedAssetsIsRefused) {
   const std::string before = cglab::testing::read_whole_file(shipped);
   const auto dir = std::filesystem::temp_directory_path() / ("cglab-usage-shipped-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  const auto r = cglab::testing::run_cglab("shot particles --size 64x48 --input 'curve.save:" + shipped + "' -o '" + (dir / "p.png").string() + "'",
-                                           (dir / "s").string());
+  const auto r = cglab::testing::run_cglab(
+      "shot particles --size 64x48 --input 'curve.save:" + shipped + "' -o '" + (dir / "p.png").string() + "'",
+      (dir / "s").string());
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("shipped data"), std::string::npos) << r.err;
   EXPECT_EQ(cglab::testing::read_whole_file(shipped), before);
   // The user's own folder is fine.
   const std::string mine = (dir / "mine.curve").string();
-  const auto ok = cglab::testing::run_cglab("shot particles --size 64x48 --input 'curve.save:" + mine + "' -o '" + (dir / "p.png").string() + "'",
-                                            (dir / "s").string());
+  const auto ok = cglab::testing::run_cglab(
+      "shot particles --size 64x48 --input 'curve.save:" + mine + "' -o '" + (dir / "p.png").string() + "'",
+      (dir / "s").string());
   EXPECT_EQ(ok.status, 0) << ok.err;
   EXPECT_EQ(cglab::testing::read_whole_file(mine).empty(), false);
   std::filesystem::remove_all(dir);

@@ -19,7 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool have(const char* tool) { return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0; }
+bool have(const char* tool) {
+  return std::system((std::string("command -v ") + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
 
 struct Session {
   int status = -1;
@@ -32,21 +34,23 @@ struct Session {
 enum class Ending { kCtrlQ, kKill, kByItself };
 
 struct Drive {
-  std::string arguments;          // "gui raster", "" for the launcher
+  std::string arguments;  // "gui raster", "" for the launcher
   std::vector<std::string> keys;
   Ending ending = Ending::kCtrlQ;
-  fs::path home;                  // XDG_CONFIG_HOME and XDG_PICTURES_DIR live here; empty: a fresh folder
-  std::string size = "900x600";   // --size; empty: none (the remembered size)
-  double pause = 0.15;            // seconds after each key
+  fs::path home;                 // XDG_CONFIG_HOME and XDG_PICTURES_DIR live here; empty: a fresh folder
+  std::string size = "900x600";  // --size; empty: none (the remembered size)
+  double pause = 0.15;           // seconds after each key
 };
 
 Session drive(const Drive& d) {
   static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  const fs::path dir =
+      fs::temp_directory_path() / ("cglab-keys-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   fs::create_directories(dir);
   const fs::path home = d.home.empty() ? dir : d.home;
   const std::string record = (dir / "session.replay").string(), log = (dir / "log.txt").string();
-  std::string script = "'" CGLAB_BINARY "' " + d.arguments + (d.size.empty() ? "" : " --size " + d.size) + " --record '" + record + "' & pid=$!; " +
+  std::string script = "'" CGLAB_BINARY "' " + d.arguments + (d.size.empty() ? "" : " --size " + d.size) +
+                       " --record '" + record + "' & pid=$!; " +
                        "wid=$(timeout 60 xdotool search --sync --onlyvisible --name cglab | head -n1); " +
                        "xdotool mousemove --window \"$wid\" 20 300; sleep 0.5; ";
   char pause[32];
@@ -55,14 +59,18 @@ Session drive(const Drive& d) {
   if (d.ending == Ending::kKill)
     script += "sleep 0.5; kill -9 $pid; wait $pid; exit 0";
   else
-    script += std::string(d.ending == Ending::kCtrlQ ? "xdotool key ctrl+q; " : "") +
-              "timeout 60 sh -c \"while kill -0 $pid 2>/dev/null; do sleep 0.1; done\" || { kill $pid; exit 9; }; wait $pid";
-  const std::string command = "env -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + (home / "config").string() + "' XDG_PICTURES_DIR='" +
-                              (home / "pictures").string() + "' xvfb-run -a -s '-screen 0 1400x900x24' sh -c '" + [&] {
-    std::string quoted;
-    for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted;
-  }() + "' >'" + log + "' 2>&1";
+    script +=
+        std::string(d.ending == Ending::kCtrlQ ? "xdotool key ctrl+q; " : "") +
+        "timeout 60 sh -c \"while kill -0 $pid 2>/dev/null; do sleep 0.1; done\" || { kill $pid; exit 9; }; wait $pid";
+  const std::string command = "env -u WAYLAND_DISPLAY XDG_CONFIG_HOME='" + (home / "config").string() +
+                              "' XDG_PICTURES_DIR='" + (home / "pictures").string() +
+                              "' xvfb-run -a -s '-screen 0 1400x900x24' sh -c '" +
+                              [&] {
+                                std::string quoted;
+                                for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+                                return quoted;
+                              }() +
+                              "' >'" + log + "' 2>&1";
   Session s;
   const int raw = std::system(command.c_str());
   s.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
@@ -89,7 +97,8 @@ Session drive(const std::string& lab, const std::vector<std::string>& keys, Endi
 class WindowKeys : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!have("xvfb-run") || !have("xdotool")) GTEST_SKIP() << "needs xvfb-run and xdotool (apt-get install xvfb xdotool)";
+    if (!have("xvfb-run") || !have("xdotool"))
+      GTEST_SKIP() << "needs xvfb-run and xdotool (apt-get install xvfb xdotool)";
   }
 };
 
@@ -105,7 +114,8 @@ TEST_F(WindowKeys, SpacePausesParticlesAndCtrlQQuits) {
 TEST_F(WindowKeys, TabSelectsTheOtherHelicopterAndLeavesTheKeysToTheLab) {
   const Session s = drive("flight", {"Tab", "s", "Tab", "w", "minus"});
   ASSERT_EQ(s.status, 0) << s.log;
-  const std::vector<std::string> expected = {"action select", "action pitch+", "action select", "action pitch-", "action camera.distance+"};
+  const std::vector<std::string> expected = {"action select", "action pitch+", "action select", "action pitch-",
+                                             "action camera.distance+"};
   EXPECT_EQ(s.events, expected) << s.log;
 }
 
@@ -132,7 +142,8 @@ namespace {
 // The launcher from the keyboard: 2 opens the rotations lab, x turns the helicopters, Esc goes
 // back, Down Down Enter opens the flight lab, Esc and Esc again quit.
 TEST_F(WindowKeys, LauncherOpensLabsByNumberAndArrowsAndEscQuits) {
-  const Session s = drive("", {"2", "x", "Escape", "Down", "Down", "Return", "Tab", "Escape", "Escape"}, Ending::kByItself);
+  const Session s =
+      drive("", {"2", "x", "Escape", "Down", "Down", "Return", "Tab", "Escape", "Escape"}, Ending::kByItself);
   ASSERT_EQ(s.status, 0) << "Esc in the launcher did not quit\n" << s.log;
   const std::vector<std::string> expected = {"action +X", "action select"};
   EXPECT_EQ(s.events, expected) << s.log;
@@ -146,7 +157,8 @@ namespace {
 
 // The key table `--describe-markdown` prints: every (key, action) of the lab, in declaration order.
 std::vector<std::pair<std::string, std::string>> declared_keys(const std::string& lab) {
-  const auto r = cglab::testing::run_cglab("shot " + lab + " --describe-markdown", (fs::temp_directory_path() / "cglab-keys-describe").string());
+  const auto r = cglab::testing::run_cglab("shot " + lab + " --describe-markdown",
+                                           (fs::temp_directory_path() / "cglab-keys-describe").string());
   std::vector<std::pair<std::string, std::string>> keys;
   std::istringstream lines(r.out);
   for (std::string line; std::getline(lines, line) && !line.empty();) {
@@ -163,9 +175,10 @@ std::vector<std::pair<std::string, std::string>> declared_keys(const std::string
 // Action::key spelling -> the X keysym xdotool types.
 std::string keysym(const std::string& key) {
   static const std::vector<std::pair<std::string, std::string>> names = {
-      {"+", "plus"}, {"-", "minus"}, {".", "period"}, {",", "comma"}, {"/", "slash"}, {"=", "equal"}, {"[", "bracketleft"},
-      {"]", "bracketright"}, {"<", "less"}, {">", "greater"}, {"*", "asterisk"}, {"Space", "space"}, {"PageUp", "Prior"},
-      {"PageDown", "Next"}, {"Enter", "Return"}, {"Backspace", "BackSpace"}};
+      {"+", "plus"},       {"-", "minus"},       {".", "period"},      {",", "comma"},
+      {"/", "slash"},      {"=", "equal"},       {"[", "bracketleft"}, {"]", "bracketright"},
+      {"<", "less"},       {">", "greater"},     {"*", "asterisk"},    {"Space", "space"},
+      {"PageUp", "Prior"}, {"PageDown", "Next"}, {"Enter", "Return"},  {"Backspace", "BackSpace"}};
   for (const auto& [spelled, sym] : names)
     if (key == spelled) return sym;
   return key;
@@ -267,7 +280,8 @@ TEST_F(WindowKeys, WindowSizeAndPanelAreRememberedAndACorruptFileIsIgnored) {
   for (std::string line; std::getline(lines, line);) warnings += line.find("warning") != std::string::npos;
   EXPECT_EQ(warnings, 1) << s.log;
   EXPECT_NE(s.log.find("window.conf"), std::string::npos) << s.log;
-  EXPECT_NE(cglab::testing::read_whole_file(conf.string()).find("width 900\n"), std::string::npos) << "rewritten whole at exit";
+  EXPECT_NE(cglab::testing::read_whole_file(conf.string()).find("width 900\n"), std::string::npos)
+      << "rewritten whole at exit";
   fs::remove_all(home);
 }
 

@@ -28,7 +28,8 @@ struct Fixture : ::testing::Test {
     c.color("tint", &tint, "color");
     c.choice("mode", &mode, {"lines", "points"}, "drawing");
     c.action("step", "s", "single step", [this] { log.push_back("step"); });
-    c.action_with_argument("click", "X,Y", "a click", [this](std::string_view a) { log.push_back("click " + std::string(a)); });
+    c.action_with_argument("click", "X,Y", "a click",
+                           [this](std::string_view a) { log.push_back("click " + std::string(a)); });
   }
 };
 
@@ -50,7 +51,7 @@ TEST_F(Fixture, SetParsesEveryKind) {
 }
 
 TEST_F(Fixture, SetRefusesBadValuesWithoutChangingThem) {
-  EXPECT_THROW(c.set("dt=2"), Error);          // out of range
+  EXPECT_THROW(c.set("dt=2"), Error);  // out of range
   EXPECT_THROW(c.set("dt=nan"), Error);
   EXPECT_THROW(c.set("dt=1e999"), Error);
   EXPECT_THROW(c.set("count=1.5"), Error);
@@ -134,7 +135,9 @@ TEST(ReadableName, SpellsKeysAndActionsAsWords) {
 TEST(ControlsFiles, SavingIntoShippedDataIsRefusedBeforeTheActionRuns) {
   Controls controls;
   bool ran = false;
-  controls.action_with_argument("thing.save", "PATH", "save", [&](std::string_view) { ran = true; }).writes_file().file_chooser({".txt"});
+  controls.action_with_argument("thing.save", "PATH", "save", [&](std::string_view) { ran = true; })
+      .writes_file()
+      .file_chooser({".txt"});
   const DataPaths& paths = data_paths();
   ASSERT_FALSE(paths.asset_roots.empty());
   const std::string shipped = (paths.asset_roots.front() / "curves" / "x.txt").string();

@@ -22,8 +22,10 @@ DataPathInputs typical() {
 
 TEST(DataPaths, ShippedDataBesideTheExecutableThenPrefixThenSource) {
   const DataPaths p = resolve_data_paths(typical());
-  const std::vector<fs::path> scenes = {"/opt/cglab/share/cglab/scenes", "/usr/local/share/cglab/scenes", "/src/cglab/scenes"};
-  const std::vector<fs::path> assets = {"/opt/cglab/share/cglab/assets", "/usr/local/share/cglab/assets", "/src/cglab/assets"};
+  const std::vector<fs::path> scenes = {"/opt/cglab/share/cglab/scenes", "/usr/local/share/cglab/scenes",
+                                        "/src/cglab/scenes"};
+  const std::vector<fs::path> assets = {"/opt/cglab/share/cglab/assets", "/usr/local/share/cglab/assets",
+                                        "/src/cglab/assets"};
   EXPECT_EQ(p.scene_dirs, scenes);
   EXPECT_EQ(p.asset_roots, assets);
 }
@@ -43,7 +45,7 @@ TEST(DataPaths, UserSceneFoldersComeFirstOptionsBeforeEnvironment) {
 
 TEST(DataPaths, AssetsEnvironmentFirstAndNoFolderTwice) {
   DataPathInputs in = typical();
-  in.assets_env = "/src/cglab/assets/";  // the same folder as the source tree's, spelled differently
+  in.assets_env = "/src/cglab/assets/";                   // the same folder as the source tree's, spelled differently
   in.install_data_dir = "/opt/cglab/bin/../share/cglab";  // the same as beside the executable
   const DataPaths p = resolve_data_paths(in);
   const std::vector<fs::path> assets = {"/src/cglab/assets", "/opt/cglab/share/cglab/assets"};

@@ -15,9 +15,7 @@ std::string temp_path(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("cglab-test-" + std::to_string(::getpid()) + "-" + name)).string();
 }
 
-void write_raw(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
+void write_raw(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
 TEST(Image, PngRoundTripIsExact) {
   Image img(5, 3, 3);

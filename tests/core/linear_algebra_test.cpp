@@ -157,7 +157,8 @@ TEST(CoreMat, AxisRotationsMatchEigenAngleAxis) {
     ASSERT_LT(max_abs_diff(rotation3_x(a), Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix()), 1e-15);
     ASSERT_LT(max_abs_diff(rotation3_y(a), Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix()), 1e-15);
     ASSERT_LT(max_abs_diff(rotation3_z(a), Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix()), 1e-15);
-    ASSERT_LT(max_abs_diff(rotation3_axis_angle(u * 3.0, a), Eigen::AngleAxisd(a, to_eigen(u)).toRotationMatrix()), 1e-15);
+    ASSERT_LT(max_abs_diff(rotation3_axis_angle(u * 3.0, a), Eigen::AngleAxisd(a, to_eigen(u)).toRotationMatrix()),
+              1e-15);
   }
   // Counter-clockwise looking down the axis toward the origin: +90° about z takes x to y.
   EXPECT_LT(max_abs_diff(transform_point(rotation_z(radians(90.0)), Vec3d(1, 0, 0)), Vec3d(0, 1, 0)), 1e-16);
@@ -181,8 +182,10 @@ TEST(CoreMat, FrustumAndLookAtMatchGlm) {
 TEST(CoreMat, PerspectiveOrthoAndNormalMatrixMatchGlmAndTheirDefinition) {
   RandomInputs in(18);
   for (int i = 0; i < 2000; ++i) {
-    const double fovy = in.uniform(0.1, 3), aspect = in.uniform(0.2, 5), n = in.uniform(0.01, 2), f = n + in.uniform(0.5, 100);
-    ASSERT_LT(max_abs_diff(perspective(fovy, aspect, n, f), test::from_glm(glm::perspective(fovy, aspect, n, f))), 1e-12);
+    const double fovy = in.uniform(0.1, 3), aspect = in.uniform(0.2, 5), n = in.uniform(0.01, 2),
+                 f = n + in.uniform(0.5, 100);
+    ASSERT_LT(max_abs_diff(perspective(fovy, aspect, n, f), test::from_glm(glm::perspective(fovy, aspect, n, f))),
+              1e-12);
     const double l = in.uniform(-9, -1), r = in.uniform(1, 9), b = in.uniform(-9, -1), t = in.uniform(1, 9);
     ASSERT_LT(max_abs_diff(ortho(l, r, b, t, -n, f), test::from_glm(glm::ortho(l, r, b, t, -n, f))), 1e-12);
     // A normal stays perpendicular to every tangent after any invertible transform.
@@ -199,7 +202,7 @@ TEST(CoreMat, PlanarShadowLandsWhereTheLightRayMeetsThePlane) {
   for (int i = 0; i < 2000; ++i) {
     const Vec3d n = in.unit_vec3();
     const double d = in.uniform(-3, 3);
-    const Vec3d light = n * (d + in.uniform(5, 10)) + in.vec3();  // on the positive side of the plane
+    const Vec3d light = n * (d + in.uniform(5, 10)) + in.vec3();    // on the positive side of the plane
     const Vec3d p = n * (d + in.uniform(0.1, 4)) + in.vec3(-3, 3);  // between plane and light (mostly)
     const Vec3d dir = p - light;
     if (std::abs(dot(n, dir)) < 1e-3) continue;

@@ -57,7 +57,9 @@ inline double max_abs_diff(const Mat3d& a, const Eigen::Matrix3d& e) { return ma
 inline double max_abs_diff(const Mat4d& a, const Mat4d& b) { return max_abs_diff(a, b, 4, 4); }
 inline double max_abs_diff(const Mat3d& a, const Mat3d& b) { return max_abs_diff(a, b, 3, 3); }
 inline double max_abs_diff(const Vec3d& a, const Vec3d& b) { return max_abs_component(a - b); }
-inline double max_abs_diff(const Vec3d& a, const Eigen::Vector3d& b) { return max_abs_diff(a, Vec3d(b.x(), b.y(), b.z())); }
+inline double max_abs_diff(const Vec3d& a, const Eigen::Vector3d& b) {
+  return max_abs_diff(a, Vec3d(b.x(), b.y(), b.z()));
+}
 // q and −q are the same rotation: the distance to the nearer of the two.
 inline double rotation_distance(const Quatd& a, const Quatd& b) {
   const Vec4d va{a.w, a.x, a.y, a.z}, vb{b.w, b.x, b.y, b.z};
@@ -69,7 +71,9 @@ class RandomInputs {
   explicit RandomInputs(std::uint64_t seed) : rng_(seed) {}
   double uniform(double lo, double hi) { return rng_.uniform(lo, hi); }
   Vec3d vec3(double lo = -1, double hi = 1) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
-  Vec4d vec4(double lo = -1, double hi = 1) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
+  Vec4d vec4(double lo = -1, double hi = 1) {
+    return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)};
+  }
   // A direction uniform on the sphere (rejection from the cube).
   Vec3d unit_vec3() {
     for (;;) {

@@ -15,7 +15,8 @@ TEST(Orbit, EyeMatchesTheClosedFormForYUp) {
     for (double e : {-80.0, -10.0, 0.0, 45.0, 88.0}) {
       const Vec3d eye = orbit_eye(center, {0, 1, 0}, {0, 0, 5}, a, e, 2.0);
       const double ar = radians(a), er = radians(e);
-      const Vec3d expected = center + Vec3d{std::cos(er) * std::sin(ar), std::sin(er), std::cos(er) * std::cos(ar)} * 10.0;
+      const Vec3d expected =
+          center + Vec3d{std::cos(er) * std::sin(ar), std::sin(er), std::cos(er) * std::cos(ar)} * 10.0;
       EXPECT_NEAR(length(eye - expected), 0.0, 1e-12) << a << " " << e;
     }
 }

@@ -5,8 +5,8 @@
 // termination signal leaves no temporary behind.
 #include "core/output_file.h"
 
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>

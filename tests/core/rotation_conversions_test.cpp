@@ -14,7 +14,9 @@ using test::RandomInputs;
 using test::rotation_distance;
 using test::to_eigen;
 
-Eigen::Matrix3d eigen_rotation(double angle, const Eigen::Vector3d& axis) { return Eigen::AngleAxisd(angle, axis).toRotationMatrix(); }
+Eigen::Matrix3d eigen_rotation(double angle, const Eigen::Vector3d& axis) {
+  return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+}
 const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(), Z = Eigen::Vector3d::UnitZ();
 
 Mat3d glm_to_mat3(const glm::dmat4& g) { return test::from_glm(g).linear(); }
@@ -164,7 +166,8 @@ TEST(CoreRotation, AxisAngleAndExpmapMatchEigenOnRandomRotations) {
 // are right, and the angle must be π (never NaN, never a wrong axis).
 TEST(CoreRotation, HalfTurnsKeepTheirAxis) {
   RandomInputs in(27);
-  std::vector<Vec3d> axes = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, normalize(Vec3d(1, 1, 0)), normalize(Vec3d(1, -1, 1))};
+  std::vector<Vec3d> axes = {
+      {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, normalize(Vec3d(1, 1, 0)), normalize(Vec3d(1, -1, 1))};
   for (int i = 0; i < 2000; ++i) axes.push_back(in.unit_vec3());
   for (const Vec3d& u : axes) {
     for (double angle : {pi, pi - 1e-9, pi - 1e-6}) {
@@ -192,11 +195,13 @@ TEST(CoreRotation, TinyExponentialMapsAreAccurate) {
       const Vec3d v = u * theta;
       Eigen::Matrix3d k;
       k << 0, -v.z, v.y, v.z, 0, -v.x, -v.y, v.x, 0;
-      const Eigen::Matrix3d series = Eigen::Matrix3d::Identity() + (1 - theta * theta / 6) * k + (0.5 - theta * theta / 24) * k * k;
+      const Eigen::Matrix3d series =
+          Eigen::Matrix3d::Identity() + (1 - theta * theta / 6) * k + (0.5 - theta * theta / 24) * k * k;
       const Mat3d r = to_matrix3(ExpMapd{v});
       // Off the diagonal relative to θ: those terms are of size θ, far below any absolute tolerance.
       for (int row = 0; row < 3; ++row)
-        for (int col = 0; col < 3; ++col) ASSERT_NEAR(r(row, col), series(row, col), row == col ? 3e-16 : theta * 1e-14);
+        for (int col = 0; col < 3; ++col)
+          ASSERT_NEAR(r(row, col), series(row, col), row == col ? 3e-16 : theta * 1e-14);
       const Vec3d back = to_expmap(to_quaternion(ExpMapd{v})).v;
       ASSERT_LT(max_abs_diff(back, v), theta * 1e-12);
     }
@@ -242,7 +247,9 @@ TEST(CoreRotation, FloatConversionsRoundTripToFloatPrecision) {
     ASSERT_LT(max_diff(to_matrix3(axis_angle_from_matrix(r)), r), 4e-6f);
     ASSERT_LT(max_diff(to_matrix3(expmap_from_matrix(r)), r), 4e-6f);
     ASSERT_LT(max_diff(to_matrix3(to_quaternion(xyz_euler_from_quaternion(q))), r), 4e-6f);
-    ASSERT_LT(max_diff(to_matrix3(reparameterized(ExpMap<float>{to_expmap(q).v * -3.0f})), to_matrix3(ExpMap<float>{to_expmap(q).v * -3.0f})), 4e-5f);
+    ASSERT_LT(max_diff(to_matrix3(reparameterized(ExpMap<float>{to_expmap(q).v * -3.0f})),
+                       to_matrix3(ExpMap<float>{to_expmap(q).v * -3.0f})),
+              4e-5f);
   }
   const Mat3f lock = to_matrix3(XyzFixed<float>{0.3f, float(pi / 2), -0.2f});
   EXPECT_LT(max_diff(to_matrix3(xyz_fixed_from_matrix(lock)), lock), 4e-6f);

@@ -21,7 +21,8 @@ TEST(CoreRotationRepair, OrthonormalityErrorMatchesItsDefinition) {
   for (int i = 0; i < 2000; ++i) {
     const Mat3d m = in.mat3(-2, 2);
     const Eigen::Matrix3d e = to_eigen(m);
-    ASSERT_NEAR(orthonormality_error(m), (e.transpose() * e - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-13);
+    ASSERT_NEAR(orthonormality_error(m), (e.transpose() * e - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
+                1e-13);
     ASSERT_LT(orthonormality_error(rotation3_axis_angle(in.unit_vec3(), in.uniform(-4, 4))), 4e-15);
   }
   Mat4d m = rotation_x(0.3);

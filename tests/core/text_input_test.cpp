@@ -81,15 +81,13 @@ TEST(SplitTokens, SeparatedFieldsKeepEmptiesAndTrim) {
   EXPECT_EQ(split_tokens("  a\tb  c ", 0), (V{"a", "b", "c"}));
 }
 
-TEST(TextInput, MissingFileIsAnInputError) {
-  EXPECT_THROW(TextInput::open("/nonexistent/dir/file.txt"), InputError);
-}
-
+TEST(TextInput, MissingFileIsAnInputError) { EXPECT_THROW(TextInput::open("/nonexistent/dir/file.txt"), InputError); }
 
 TEST(TextInput, StreamsLinesAcrossReadChunksWithTheirNumbers) {
   // 200000 lines (about 2.6 MB: many 64 kB reads, lines split across them), checked against the
   // numbers that were written.
-  const std::string path = (std::filesystem::temp_directory_path() / ("cglab-stream-" + std::to_string(getpid()) + ".txt")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("cglab-stream-" + std::to_string(getpid()) + ".txt")).string();
   {
     std::ofstream out(path, std::ios::binary);
     for (int i = 1; i <= 200000; ++i) out << i << " " << 2 * i << (i % 7 == 0 ? "  # note\r\n" : "\n");
@@ -131,10 +129,14 @@ TEST(TextInput, ByteOrderMarkIsSkippedOnlyAtTheStart) {
 }
 
 TEST(InputError, LineZeroIsTheWholeFileAndEchoesAreEscaped) {
-  EXPECT_EQ(std::string(InputError("f.scene", 0, "cannot open: No such file or directory").what()), "f.scene: cannot open: No such file or directory");
-  EXPECT_EQ(std::string(InputError("f.scene", 3, "found 'a\x1b[0m\x7f\xff\xc3\xa9'").what()), "f.scene:3: found 'a\\x1B[0m\\x7F\\xFF\xc3\xa9'");
-  EXPECT_EQ(escape_for_message("\xe2\x82\xac ok\t\xc0\xaf"), "\xe2\x82\xac ok\\x09\\xC0\\xAF");  // euro sign kept; tab, overlong '/' escaped
-  EXPECT_EQ(escape_for_message(escape_for_message("\x01\xed\xa0\x80")), "\\x01\\xED\\xA0\\x80");  // idempotent; a surrogate is not UTF-8
+  EXPECT_EQ(std::string(InputError("f.scene", 0, "cannot open: No such file or directory").what()),
+            "f.scene: cannot open: No such file or directory");
+  EXPECT_EQ(std::string(InputError("f.scene", 3, "found 'a\x1b[0m\x7f\xff\xc3\xa9'").what()),
+            "f.scene:3: found 'a\\x1B[0m\\x7F\\xFF\xc3\xa9'");
+  EXPECT_EQ(escape_for_message("\xe2\x82\xac ok\t\xc0\xaf"),
+            "\xe2\x82\xac ok\\x09\\xC0\\xAF");  // euro sign kept; tab, overlong '/' escaped
+  EXPECT_EQ(escape_for_message(escape_for_message("\x01\xed\xa0\x80")),
+            "\\x01\\xED\\xA0\\x80");  // idempotent; a surrogate is not UTF-8
   EXPECT_EQ(quote_token(std::string(100, 'z')), "'" + std::string(40, 'z') + "\u2026' (100 bytes)");
 }
 

@@ -23,7 +23,8 @@ TEST(ThreadPool, EveryTaskRunsOnceOnAnyThreadCount) {
     for (const int tasks : {1, 2, 7, 1000}) {
       std::vector<std::atomic<int>> seen(static_cast<std::size_t>(tasks));
       pool.run(static_cast<std::size_t>(tasks), [&](std::size_t t) { ++seen[t]; });
-      for (int t = 0; t < tasks; ++t) ASSERT_EQ(seen[static_cast<std::size_t>(t)].load(), 1) << threads << " threads, task " << t;
+      for (int t = 0; t < tasks; ++t)
+        ASSERT_EQ(seen[static_cast<std::size_t>(t)].load(), 1) << threads << " threads, task " << t;
     }
   }
 }
@@ -67,9 +68,10 @@ TEST(ThreadPool, NestedJobRunsOnItsThreadAsWorkerZero) {
 
 TEST(ThreadPool, ErrorReachesTheCallerAndThePoolStaysUsable) {
   ThreadPool pool(2);
-  EXPECT_THROW(pool.for_each(100, [](int t, int) {
-    if (t == 17) throw std::runtime_error("tile 17");
-  }),
+  EXPECT_THROW(pool.for_each(100,
+                             [](int t, int) {
+                               if (t == 17) throw std::runtime_error("tile 17");
+                             }),
                std::runtime_error);
   std::atomic<int> count{0};
   pool.for_each(100, [&](int, int) { ++count; });

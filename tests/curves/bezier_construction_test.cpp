@@ -17,7 +17,8 @@ const ValueSets kInputs = {{0, 0, 1}, {4, 0, -2}, {4, 6, 3}, {-1, 5, 0.5}};
 // Bernstein form of a cubic with control rows g: Σ C(3,k) t^k (1−t)^(3−k) g_k.
 double bernstein(const FourRows& g, std::size_t column, double t) {
   const double s = 1 - t;
-  return s * s * s * g[0][column] + 3 * s * s * t * g[1][column] + 3 * s * t * t * g[2][column] + t * t * t * g[3][column];
+  return s * s * s * g[0][column] + 3 * s * s * t * g[1][column] + 3 * s * t * t * g[2][column] +
+         t * t * t * g[3][column];
 }
 
 TEST(BezierConstruction, LastLevelIsTheCurvePointAndEachLevelHasOneFewerPoint) {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "support/run_command.h"
 #include "core/text_input.h"
+#include "support/run_command.h"
 
 namespace cglab {
 namespace {
@@ -44,7 +44,8 @@ TEST(CurvesCommand, SamplesEverySegmentForwardWithin1e7OfDirect) {
   for (std::size_t i = 0; i < rf.size(); ++i) {
     EXPECT_EQ(rf[i][0], static_cast<double>(i / 1001));
     EXPECT_EQ(rf[i][1], static_cast<double>(i % 1001) / 1000);
-    for (std::size_t k = 2; k < 4; ++k) EXPECT_LE(std::abs(rf[i][k] - rd[i][k]), 1e-7 * std::max(1.0, std::abs(rd[i][k])));
+    for (std::size_t k = 2; k < 4; ++k)
+      EXPECT_LE(std::abs(rf[i][k] - rd[i][k]), 1e-7 * std::max(1.0, std::abs(rd[i][k])));
   }
   // t = 0 of segment 1 is m_1 = ((4,0) + (4,4)) / 2.
   EXPECT_EQ(rd[1001][2], 4.0);

@@ -8,10 +8,10 @@
 #include <map>
 #include <set>
 
-#include "support/run_command.h"
 #include "flight/matrix_expect.h"
 #include "helicopter/helicopter_model.h"
 #include "support/json_reader.h"
+#include "support/run_command.h"
 
 namespace cglab::flight {
 namespace {
@@ -47,7 +47,8 @@ struct Dump {
 };
 
 Dump dump(const std::string& inputs) {
-  const auto result = testing::run_cglab("flight dump --size 96x64 --input '" + inputs + "'", ::testing::TempDir() + "flight_dump");
+  const auto result =
+      testing::run_cglab("flight dump --size 96x64 --input '" + inputs + "'", ::testing::TempDir() + "flight_dump");
   EXPECT_EQ(result.status, 0) << result.err;
   Dump d;
   d.json = testing::JsonParser::parse(result.out);
@@ -78,7 +79,9 @@ void expect_nodes_compose(const Dump& d) {
       const std::string path = heli + "/" + part.path;
       ASSERT_EQ(d.nodes.count(path), 1u) << path;
       const Mat4d joint = Mat4d::from_linear(rotation3_axis_angle(part.joint.axis, radians(d.angle(k, part.path))));
-      EXPECT_TRUE(matrices_near(d.nodes.at(path), d.nodes.at(parent_path(path)) * part.attachment * joint, kGlTolerance)) << path;
+      EXPECT_TRUE(
+          matrices_near(d.nodes.at(path), d.nodes.at(parent_path(path)) * part.attachment * joint, kGlTolerance))
+          << path;
       // A subpart's origin is not its body's origin.
       EXPECT_GT(distance(d.nodes.at(path).translation(), d.nodes.at(heli).translation()), 0.3) << path;
     }
@@ -100,19 +103,23 @@ TEST(FlightDump, DefaultFrameNodesComposeAsTheContractSays) {
 }
 
 TEST(FlightDump, NodesComposeAfterFlyingBothAndFollowingTheSecond) {
-  expect_nodes_compose(dump("heli0.yaw+ heli0.yaw+ heli0.pitch+ heli0.forward+ heli1.roll- heli1.forward+ heli1.forward+ "
-                            "heli1.pitch- heli1.door+ heli1.mast+ heli1.rotor+ heli0.tail_rotor- camera.follow "
-                            "camera.azimuth+ camera.elevation- camera.distance+"));
-  expect_nodes_compose(dump("heli0.roll+ heli0.roll+ heli0.yaw- heli0.mast- heli0.rotor+ heli0.rotor+ camera.azimuth- "
-                            "camera.azimuth- camera.elevation+ camera.distance-"));
+  expect_nodes_compose(
+      dump("heli0.yaw+ heli0.yaw+ heli0.pitch+ heli0.forward+ heli1.roll- heli1.forward+ heli1.forward+ "
+           "heli1.pitch- heli1.door+ heli1.mast+ heli1.rotor+ heli0.tail_rotor- camera.follow "
+           "camera.azimuth+ camera.elevation- camera.distance+"));
+  expect_nodes_compose(
+      dump("heli0.roll+ heli0.roll+ heli0.yaw- heli0.mast- heli0.rotor+ heli0.rotor+ camera.azimuth- "
+           "camera.azimuth- camera.elevation+ camera.distance-"));
 }
 
 TEST(FlightDump, ChaseCameraTurnsWithTheHelicopter) {
-  const auto result = testing::run_cglab("flight dump --size 96x64 --set camera.chase=true --input 'heli0.yaw+ heli0.pitch+'",
-                                         ::testing::TempDir() + "flight_chase");
+  const auto result =
+      testing::run_cglab("flight dump --size 96x64 --set camera.chase=true --input 'heli0.yaw+ heli0.pitch+'",
+                         ::testing::TempDir() + "flight_chase");
   ASSERT_EQ(result.status, 0) << result.err;
   const Json j = testing::JsonParser::parse(result.out);
-  const Mat4d c = flight_test::camera_c(j["camera"]["azimuth_deg"].number, j["camera"]["elevation_deg"].number, j["camera"]["distance"].number);
+  const Mat4d c = flight_test::camera_c(j["camera"]["azimuth_deg"].number, j["camera"]["elevation_deg"].number,
+                                        j["camera"]["distance"].number);
   for (const auto& n : j["nodes"].array)
     if (n["path"].string == "heli0") {
       EXPECT_TRUE(matrices_near(c * matrix(n["modelview"]), Mat4d::identity(), kGlTolerance));
@@ -128,9 +135,11 @@ double angle_change(double before, double after) {
 }
 
 TEST(FlightDump, EveryRequiredActionChangesWhatItNames) {
-  const std::vector<std::string> pose_actions = {"pitch+", "pitch-", "yaw+", "yaw-", "roll+", "roll-", "forward+", "forward-"};
-  const std::vector<std::string> camera_actions = {"camera.azimuth+", "camera.azimuth-", "camera.elevation+", "camera.elevation-",
-                                                   "camera.distance+", "camera.distance-", "camera.follow"};
+  const std::vector<std::string> pose_actions = {"pitch+", "pitch-", "yaw+",     "yaw-",
+                                                 "roll+",  "roll-",  "forward+", "forward-"};
+  const std::vector<std::string> camera_actions = {"camera.azimuth+",   "camera.azimuth-",  "camera.elevation+",
+                                                   "camera.elevation-", "camera.distance+", "camera.distance-",
+                                                   "camera.follow"};
   const std::vector<std::string> light_moves = {"light.x+", "light.x-", "light.y+", "light.y-", "light.z+", "light.z-"};
   const std::vector<std::string> toggles = {"light.ambient", "light.diffuse", "light.specular"};
   std::vector<std::string> part_names;
@@ -201,7 +210,8 @@ TEST(FlightDump, EveryRequiredActionChangesWhatItNames) {
         EXPECT_GT(sign * (d.camera(key.c_str()) - base.camera(key.c_str())), 1e-6) << a;
       }
     } else {
-      for (const char* key : {"azimuth_deg", "elevation_deg", "distance", "follows"}) EXPECT_EQ(d.camera(key), base.camera(key));
+      for (const char* key : {"azimuth_deg", "elevation_deg", "distance", "follows"})
+        EXPECT_EQ(d.camera(key), base.camera(key));
     }
     // Light moves along one world axis; toggles flip one term.
     const Json& light = d.json["light"];
@@ -209,7 +219,8 @@ TEST(FlightDump, EveryRequiredActionChangesWhatItNames) {
     for (std::size_t axis = 0; axis < 3; ++axis) {
       const double change = light["position"][axis].number - light0["position"][axis].number;
       double expected_sign = 0;
-      if (i < light_moves.size() && light_moves[i][6] == "xyz"[axis]) expected_sign = light_moves[i].back() == '+' ? 1 : -1;
+      if (i < light_moves.size() && light_moves[i][6] == "xyz"[axis])
+        expected_sign = light_moves[i].back() == '+' ? 1 : -1;
       if (expected_sign == 0) {
         EXPECT_EQ(change, 0) << axis;
       } else {
@@ -231,11 +242,13 @@ double lowest_vertex_y(const Dump& d, int k) {
   double lowest = std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < model().parts.size(); ++p) {
     const helicopter::Part& part = model().parts[p];
-    to_world[p] = part.parent < 0 ? d.pose(k)
-                                  : to_world[static_cast<std::size_t>(part.parent)] * part.attachment *
-                                        Mat4d::from_linear(rotation3_axis_angle(part.joint.axis, radians(d.angle(k, part.path))));
+    to_world[p] = part.parent < 0
+                      ? d.pose(k)
+                      : to_world[static_cast<std::size_t>(part.parent)] * part.attachment *
+                            Mat4d::from_linear(rotation3_axis_angle(part.joint.axis, radians(d.angle(k, part.path))));
     for (const auto& surface : part.surfaces)
-      for (const auto& v : surface.mesh.vertices) lowest = std::min(lowest, transform_point(to_world[p], Vec3d(v.position)).y);
+      for (const auto& v : surface.mesh.vertices)
+        lowest = std::min(lowest, transform_point(to_world[p], Vec3d(v.position)).y);
   }
   return lowest;
 }
@@ -247,11 +260,11 @@ std::string repeated(const std::string& action, int times) {
 }
 
 // Issue 17 / CONTRACTS.md: the dump gives ground_y, and flying down into the ground stops there —
-// at 45 degrees, nose straight down, with the door and mast turned on the ground — with every vertex of the model (and so
-// the pose) above ground_y, yet close to it (the helicopter did come down).
+// at 45 degrees, nose straight down, with the door and mast turned on the ground — with every vertex of the model (and
+// so the pose) above ground_y, yet close to it (the helicopter did come down).
 TEST(FlightDump, FlyingIntoTheGroundStopsWithTheWholeModelAboveIt) {
-  const std::string inputs = repeated("heli0.pitch-", 9) + repeated("heli0.forward+", 60) +            // 45 degrees nose down
-                             repeated("heli1.pitch-", 18) + repeated("heli1.roll+", 9) +               // nose straight down, turned
+  const std::string inputs = repeated("heli0.pitch-", 9) + repeated("heli0.forward+", 60) +  // 45 degrees nose down
+                             repeated("heli1.pitch-", 18) + repeated("heli1.roll+", 9) +  // nose straight down, turned
                              repeated("heli1.forward+", 30) + repeated("heli1.door+", 6) + repeated("heli1.mast-", 4) +
                              repeated("heli1.forward+", 30);
   const Dump d = dump(inputs);
@@ -276,10 +289,10 @@ TEST(FlightDump, ListActionsNamesEveryRequiredAction) {
     if (end == std::string::npos) break;
     start = end + 1;
   }
-  std::vector<std::string> required = {"camera.azimuth+", "camera.azimuth-", "camera.elevation+", "camera.elevation-",
-                                       "camera.distance+", "camera.distance-", "camera.follow", "light.x+", "light.x-",
-                                       "light.y+", "light.y-", "light.z+", "light.z-", "light.ambient", "light.diffuse",
-                                       "light.specular"};
+  std::vector<std::string> required = {"camera.azimuth+",  "camera.azimuth-",  "camera.elevation+", "camera.elevation-",
+                                       "camera.distance+", "camera.distance-", "camera.follow",     "light.x+",
+                                       "light.x-",         "light.y+",         "light.y-",          "light.z+",
+                                       "light.z-",         "light.ambient",    "light.diffuse",     "light.specular"};
   for (const char* k : {"heli0", "heli1"})
     for (const char* a : {"pitch+", "pitch-", "yaw+", "yaw-", "roll+", "roll-", "forward+", "forward-"})
       required.push_back(std::string(k) + "." + a);
@@ -291,7 +304,8 @@ TEST(FlightDump, ListActionsNamesEveryRequiredAction) {
 }
 
 TEST(FlightDump, UnknownActionIsRefusedWithAMessage) {
-  const auto result = testing::run_cglab("flight dump --input 'heli0.pitch+ heli7.loop'", ::testing::TempDir() + "flight_bad");
+  const auto result =
+      testing::run_cglab("flight dump --input 'heli0.pitch+ heli7.loop'", ::testing::TempDir() + "flight_bad");
   EXPECT_GT(result.status, 0);
   EXPECT_LT(result.status, 128);
   EXPECT_NE(result.err.find("heli7.loop"), std::string::npos) << result.err;

@@ -42,8 +42,9 @@ TEST(FlightCamera, TranslatesWithTheHelicopterButDoesNotTurnWithIt) {
   CameraState c;
   const Mat4d pose = flight_test::moved(1, 2, 3) * flight_test::about_y(40) * flight_test::about_x(10);
   const Mat4d view = view_matrix(c, pose);
-  EXPECT_TRUE(matrices_near(view * flight_test::position_only(pose) * flight_test::camera_c(c.azimuth_deg, c.elevation_deg, c.distance),
-                            Mat4d::identity(), 1e-12));
+  EXPECT_TRUE(matrices_near(
+      view * flight_test::position_only(pose) * flight_test::camera_c(c.azimuth_deg, c.elevation_deg, c.distance),
+      Mat4d::identity(), 1e-12));
   // The same view whatever the helicopter's orientation.
   EXPECT_TRUE(matrices_near(view, view_matrix(c, flight_test::position_only(pose)), 1e-12));
   // Chasing, it turns as well: the body is then seen at exactly C⁻¹.
@@ -69,9 +70,11 @@ TEST(FlightCamera, BothReadingsPlaceTheEyeAsTheirDefinitionsSay) {
   const double a = radians(-70.0), e = radians(25.0);
   const Vec3d offset{9 * std::cos(e) * std::sin(a), 9 * std::sin(e), 9 * std::cos(e) * std::cos(a)};
   const Vec3d p{2, 3, -4};
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.translate_only.eye[static_cast<std::size_t>(i)], (p + offset)[static_cast<std::size_t>(i)], 1e-12);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(r.translate_only.eye[static_cast<std::size_t>(i)], (p + offset)[static_cast<std::size_t>(i)], 1e-12);
   const Vec3d turned{offset.z, offset.y, -offset.x};  // the pose's linear part applied to the offset
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.chase.eye[static_cast<std::size_t>(i)], (p + turned)[static_cast<std::size_t>(i)], 1e-12);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(r.chase.eye[static_cast<std::size_t>(i)], (p + turned)[static_cast<std::size_t>(i)], 1e-12);
   EXPECT_TRUE(matrices_near(r.translate_only.T, flight_test::rows(1, 0, 0, 2, 0, 1, 0, 3, 0, 0, 1, -4), 0));
   EXPECT_TRUE(matrices_near(r.chase.T, pose, 0));
   for (const auto* reading : {&r.translate_only, &r.chase})

@@ -57,9 +57,15 @@ TEST(FlightHelicopter, ThousandsOfTurnsStayRigid) {
   for (int i = 0; i < 5000; ++i) {
     const double a = rng.uniform(-10.0, 10.0);
     switch (i % 3) {
-      case 0: h.pitch(a); break;
-      case 1: h.yaw(a); break;
-      default: h.roll(a); break;
+      case 0:
+        h.pitch(a);
+        break;
+      case 1:
+        h.yaw(a);
+        break;
+      default:
+        h.roll(a);
+        break;
     }
   }
   const Mat3d r = h.pose.linear();

@@ -26,10 +26,10 @@ Mat4d matrix(const testing::Json& j) {
 
 TEST(FlightModel, DeclaresTheContractsActionsAndNoKeyTwice) {
   FlightModel model(test_lab_context());
-  std::vector<std::string> required = {"camera.azimuth+", "camera.azimuth-", "camera.elevation+", "camera.elevation-",
-                                       "camera.distance+", "camera.distance-", "camera.follow", "light.x+", "light.x-",
-                                       "light.y+", "light.y-", "light.z+", "light.z-", "light.ambient", "light.diffuse",
-                                       "light.specular"};
+  std::vector<std::string> required = {"camera.azimuth+",  "camera.azimuth-",  "camera.elevation+", "camera.elevation-",
+                                       "camera.distance+", "camera.distance-", "camera.follow",     "light.x+",
+                                       "light.x-",         "light.y+",         "light.y-",          "light.z+",
+                                       "light.z-",         "light.ambient",    "light.diffuse",     "light.specular"};
   for (const char* k : {"heli0", "heli1"})
     for (const char* a : {"pitch", "yaw", "roll", "forward"})
       for (const char* sign : {"+", "-"}) required.push_back(std::string(k) + "." + a + sign);
@@ -39,7 +39,8 @@ TEST(FlightModel, DeclaresTheContractsActionsAndNoKeyTwice) {
     if (!a.key.empty()) keys.push_back(a.key);
   std::sort(keys.begin(), keys.end());
   EXPECT_EQ(std::adjacent_find(keys.begin(), keys.end()), keys.end()) << "a key bound to two actions";
-  const std::pair<const char*, const char*> views[] = {{"k", "view.stack.toggle"}, {"f", "view.camera.toggle"}, {"v", "view.stencil.next"}};
+  const std::pair<const char*, const char*> views[] = {
+      {"k", "view.stack.toggle"}, {"f", "view.camera.toggle"}, {"v", "view.stencil.next"}};
   for (const auto& [key, name] : views) {
     const Action* a = model.controls().find_action_by_key(key);
     ASSERT_NE(a, nullptr) << key;

@@ -110,7 +110,8 @@ ShadowShades shades(const Frame& shadowed, const Frame& plain, double alpha) {
 TEST_F(FlightRender, StencilPreventsDoubleDarkeningWhereShadowsOverlap) {
   // Move heli1 so its shadow falls across heli0's (and each helicopter's parts overlap anyway).
   act("heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ heli1.yaw+ "
-      "heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+");
+      "heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ heli1.forward+ "
+      "heli1.forward+");
   const double alpha = 0.5;
   set("shadows.alpha=0.5");
   const Frame single = render();
@@ -254,7 +255,8 @@ TEST_F(FlightRender, DebugGroupsNameWorldHelicoptersPartsAndShadows) {
   glDebugMessageCallback(nullptr, nullptr);
   glDisable(GL_DEBUG_OUTPUT);
   if (names.empty()) GTEST_SKIP() << "this GL does not report debug groups to the callback";
-  for (const auto& node : view_.main_pass_nodes()) EXPECT_EQ(std::count(names.begin(), names.end(), node.path), 1) << node.path;
+  for (const auto& node : view_.main_pass_nodes())
+    EXPECT_EQ(std::count(names.begin(), names.end(), node.path), 1) << node.path;
   EXPECT_EQ(std::count(names.begin(), names.end(), "shadows"), 1);
   EXPECT_EQ(names.front(), "world");
 }
@@ -274,11 +276,13 @@ TEST_F(FlightRender, MatrixStackTraceAgreesWithGlAtEveryNodeOfBothPasses) {
   }
   const std::size_t parts = lab_.scene().model().parts.size();
   EXPECT_EQ(shadow_nodes, static_cast<int>(2 * parts)) << "both helicopters cast a shadow in the default scene";
-  EXPECT_EQ(nodes, static_cast<int>(1 + 2 * parts + 1 + 2 * parts)) << "world, the main pass, the light, the shadow pass";
+  EXPECT_EQ(nodes, static_cast<int>(1 + 2 * parts + 1 + 2 * parts))
+      << "world, the main pass, the light, the shadow pass";
   // Every main-pass node of the trace is the node the dump reads back, in the same order.
   std::vector<std::string> traced;
   for (const auto& step : trace.steps())
-    if (step.kind == MatrixStackTrace::Step::Kind::Node && step.text.rfind("shadow:", 0) != 0 && step.text != "light") traced.push_back(step.text);
+    if (step.kind == MatrixStackTrace::Step::Kind::Node && step.text.rfind("shadow:", 0) != 0 && step.text != "light")
+      traced.push_back(step.text);
   std::vector<std::string> dumped;
   for (const auto& n : view_.main_pass_nodes()) dumped.push_back(n.path);
   EXPECT_EQ(traced, dumped);

@@ -41,7 +41,8 @@ TEST(FlightScene, GraphHasTheContractPathsAndOneTransformPerEdge) {
   ASSERT_EQ(nodes[0].path, "world");
   ASSERT_EQ(nodes.size(), 1 + 2 * model().parts.size());
   const auto m = accumulated(nodes);
-  for (const char* path : {"world", "heli0", "heli1", "heli0/door", "heli1/mast", "heli1/mast/rotor", "heli0/tail_rotor"})
+  for (const char* path :
+       {"world", "heli0", "heli1", "heli0/door", "heli1/mast", "heli1/mast/rotor", "heli0/tail_rotor"})
     EXPECT_EQ(m.count(path), 1u) << path;
   const Mat4d view = scene.view();
   EXPECT_TRUE(matrices_near(m.at("world"), view, 0));
@@ -49,11 +50,12 @@ TEST(FlightScene, GraphHasTheContractPathsAndOneTransformPerEdge) {
   // heli1/mast/rotor = heli1 · T(mast) · Rx(10°) · T(rotor) · Ry(77°), written out.
   const auto& mast = model().parts[model().find("mast")];
   const auto& rotor = model().parts[model().find("rotor")];
-  const Mat4d expected = view * scene.helicopters[1].pose * mast.attachment * flight_test::about_x(10) * rotor.attachment *
-                         flight_test::about_y(77);
+  const Mat4d expected = view * scene.helicopters[1].pose * mast.attachment * flight_test::about_x(10) *
+                         rotor.attachment * flight_test::about_y(77);
   EXPECT_TRUE(matrices_near(m.at("heli1/mast/rotor"), expected, 1e-12));
   const auto& door = model().parts[model().find("door")];
-  EXPECT_TRUE(matrices_near(m.at("heli1/door"), view * scene.helicopters[1].pose * door.attachment * flight_test::about_y(45), 1e-12));
+  EXPECT_TRUE(matrices_near(m.at("heli1/door"),
+                            view * scene.helicopters[1].pose * door.attachment * flight_test::about_y(45), 1e-12));
 }
 
 TEST(FlightScene, FollowedBodyIsSeenAtCInverseTimesItsRotation) {
@@ -65,7 +67,8 @@ TEST(FlightScene, FollowedBodyIsSeenAtCInverseTimesItsRotation) {
   const Mat4d c = flight_test::camera_c(scene.camera.azimuth_deg, scene.camera.elevation_deg, scene.camera.distance);
   const Mat4d rotation_only = Mat4d::from_linear(scene.helicopters[1].pose.linear());
   EXPECT_TRUE(matrices_near(c * m.at("heli1"), rotation_only, 1e-12));
-  EXPECT_TRUE(matrices_near(m.at("world") * flight_test::position_only(scene.helicopters[1].pose) * c, Mat4d::identity(), 1e-12));
+  EXPECT_TRUE(matrices_near(m.at("world") * flight_test::position_only(scene.helicopters[1].pose) * c,
+                            Mat4d::identity(), 1e-12));
   scene.camera.chase = true;
   EXPECT_TRUE(matrices_near(c * accumulated(scene.graph()).at("heli1"), Mat4d::identity(), 1e-12));
 }

@@ -15,7 +15,8 @@ namespace {
 void expect_float_equal(const Mat4d& gl_matrix, const Mat4d& ours, const char* what, int i) {
   for (int r = 0; r < 4; ++r)
     for (int k = 0; k < 4; ++k)
-      ASSERT_NEAR(gl_matrix(r, k), ours(r, k), 4e-7 * std::max(1.0, std::abs(ours(r, k)))) << what << " case " << i << " at " << r << "," << k;
+      ASSERT_NEAR(gl_matrix(r, k), ours(r, k), 4e-7 * std::max(1.0, std::abs(ours(r, k))))
+          << what << " case " << i << " at " << r << "," << k;
 }
 
 TEST(CoreGlProjection, FrustumAndLookAtEqualMesasGlFrustumAndGluLookAt) {
@@ -42,7 +43,8 @@ TEST(CoreGlProjection, FrustumAndLookAtEqualMesasGlFrustumAndGluLookAt) {
     const Mat4d ours = look_at(eye, center, up);
     for (int row = 0; row < 4; ++row)
       for (int k = 0; k < 4; ++k)
-        ASSERT_NEAR(gl_view(row, k), ours(row, k), (k == 3 ? 4e-6 * length(eye) : 0) + 2e-6) << "gluLookAt case " << i << " at " << row << "," << k;
+        ASSERT_NEAR(gl_view(row, k), ours(row, k), (k == 3 ? 4e-6 * length(eye) : 0) + 2e-6)
+            << "gluLookAt case " << i << " at " << row << "," << k;
   }
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }

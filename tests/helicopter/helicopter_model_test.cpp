@@ -45,8 +45,8 @@ TEST(HelicopterModel, PartToBodyComposesTheEdges) {
   const std::size_t rotor = m.find("rotor"), mast = m.find("mast");
   angles[mast] = 10;
   angles[rotor] = 33;
-  const Mat4d expected = m.parts[mast].attachment * rotation_x(radians(10.0)) * m.parts[rotor].attachment *
-                         rotation_y(radians(33.0));
+  const Mat4d expected =
+      m.parts[mast].attachment * rotation_x(radians(10.0)) * m.parts[rotor].attachment * rotation_y(radians(33.0));
   const Mat4d got = m.part_to_body(rotor, angles);
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(got(r, c), expected(r, c), 1e-12);

@@ -54,8 +54,10 @@ TEST(HelicopterSurfaces, TaperedNormalsArePerpendicularToFiniteDifferenceTangent
   for (double u = 0.03; u < 1; u += 0.09)
     for (double v = 0.1; v < 0.95; v += 0.1) {
       const Vec3d n = normalize(superellipsoid_point(s, u, v).normal);
-      const Vec3d du = normalize(superellipsoid_point(s, u + h, v).position - superellipsoid_point(s, u - h, v).position);
-      const Vec3d dv = normalize(superellipsoid_point(s, u, v + h).position - superellipsoid_point(s, u, v - h).position);
+      const Vec3d du =
+          normalize(superellipsoid_point(s, u + h, v).position - superellipsoid_point(s, u - h, v).position);
+      const Vec3d dv =
+          normalize(superellipsoid_point(s, u, v + h).position - superellipsoid_point(s, u, v - h).position);
       EXPECT_NEAR(dot(n, du), 0, 1e-5);
       EXPECT_NEAR(dot(n, dv), 0, 1e-5);
       // Outward: away from the polar axis at mid-latitudes.
@@ -96,10 +98,15 @@ TEST(HelicopterSurfaces, TextureCoordinatesCoverTheUnitSquare) {
   EXPECT_NEAR(b.max.x, 1, 1e-6);
   float umin = 1, umax = 0, vmin = 1, vmax = 0;
   for (const auto& v : m.vertices) {
-    umin = std::min(umin, v.uv.x); umax = std::max(umax, v.uv.x);
-    vmin = std::min(vmin, v.uv.y); vmax = std::max(vmax, v.uv.y);
+    umin = std::min(umin, v.uv.x);
+    umax = std::max(umax, v.uv.x);
+    vmin = std::min(vmin, v.uv.y);
+    vmax = std::max(vmax, v.uv.y);
   }
-  EXPECT_EQ(umin, 0.f); EXPECT_EQ(umax, 1.f); EXPECT_EQ(vmin, 0.f); EXPECT_EQ(vmax, 1.f);
+  EXPECT_EQ(umin, 0.f);
+  EXPECT_EQ(umax, 1.f);
+  EXPECT_EQ(vmin, 0.f);
+  EXPECT_EQ(vmax, 1.f);
 }
 
 TEST(HelicopterSurfaces, TransformedMirrorKeepsOutwardWinding) {

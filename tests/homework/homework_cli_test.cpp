@@ -54,16 +54,18 @@ TEST(HomeworkCli, QuestionsWithoutAnswers) {
   ASSERT_EQ(status, 0);
   for (const char* question :
        {"P0 = (8, 3, 3), P1 = (20, 3, -3), P2 = (8, 12, 3)", "1) Compute the vectors vA = P1 - P0 and vB = P2 - P0",
-        "2) Use a cross product", "pointing toward the reader", "3) Show that n is perpendicular", "4) Normalize n, vA, and vB",
-        "5) Assume coordinates are extended to homogeneous coordinates", "(T * P1) lies on the origin",
-        "6) Apply the transform to all three points", "7) Describe a rotation", "fall on the Z axis",
-        "a) a homogeneous transform (16 numbers)", "b) X-Y-Z fixed axis angles", "c) an equivalent angle-axis",
-        "d) an exponential map", "e) a quaternion (4 numbers)", "8) Apply the rotation to the three translated points",
+        "2) Use a cross product", "pointing toward the reader", "3) Show that n is perpendicular",
+        "4) Normalize n, vA, and vB", "5) Assume coordinates are extended to homogeneous coordinates",
+        "(T * P1) lies on the origin", "6) Apply the transform to all three points", "7) Describe a rotation",
+        "fall on the Z axis", "a) a homogeneous transform (16 numbers)", "b) X-Y-Z fixed axis angles",
+        "c) an equivalent angle-axis", "d) an exponential map", "e) a quaternion (4 numbers)",
+        "8) Apply the rotation to the three translated points",
         "9) What would have happened if the rotation had been applied before the translation"})
     EXPECT_NE(text.find(question), std::string::npos) << question;
   // |vA| = √180, n = (54, 0, 108), n̂ = (0.447…, 0, 0.894…), T's −20, P0' = (−12, 0, 6), θ = 63.43°,
   // 6√5 = 13.416…, cos θ/2 = 0.8506…, T·R·P0's x = 14/√5 − 20 = −13.739…
-  for (const char* answer : {"13.416", "54", "108", "0.447", "0.894", "-20", "-12", "63.43", "26.56", "0.850", "-13.73", "sqrt"})
+  for (const char* answer :
+       {"13.416", "54", "108", "0.447", "0.894", "-20", "-12", "63.43", "26.56", "0.850", "-13.73", "sqrt"})
     EXPECT_EQ(text.find(answer), std::string::npos) << answer;
   EXPECT_EQ(text.find("vA = (12"), std::string::npos);
 }
@@ -78,7 +80,8 @@ TEST(HomeworkCli, FigureIsWrittenAtomicallyAndSaid) {
   EXPECT_EQ(image.width, kFigureWidth);
   EXPECT_EQ(image.height, kFigureHeight);
   EXPECT_EQ(image.pixels, draw_figure(solve()).pixels);
-  const auto quiet = cglab::testing::run_cglab("homework --figure '" + dir.at("g.png") + "' --size 300x100 -q", dir.at("run"));
+  const auto quiet =
+      cglab::testing::run_cglab("homework --figure '" + dir.at("g.png") + "' --size 300x100 -q", dir.at("run"));
   ASSERT_EQ(quiet.status, 0) << quiet.err;
   EXPECT_EQ(quiet.err, "");
   EXPECT_EQ(read_image(dir.at("g.png")).width, 300);
@@ -88,7 +91,8 @@ TEST(HomeworkCli, FigureIsWrittenAtomicallyAndSaid) {
   EXPECT_NE(folder.err.find("cglab: "), std::string::npos);
   const auto missing = cglab::testing::run_cglab("homework --figure '" + dir.at("no/f.png") + "'", dir.at("run"));
   EXPECT_EQ(missing.status, 1);
-  for (const char* bad : {"--json --figure x.png", "--questions --json", "--size 300x100", "-q", "--figure x.png --size 10x100"})
+  for (const char* bad :
+       {"--json --figure x.png", "--questions --json", "--size 300x100", "-q", "--figure x.png --size 10x100"})
     EXPECT_EQ(cglab::testing::run_cglab(std::string("homework ") + bad, dir.at("run")).status, 2) << bad;
 }
 

@@ -20,7 +20,8 @@ void expect_matrix(const Json& m, const Mat4d& want, const char* what) {
   ASSERT_EQ(m.array.size(), 4u) << what;
   for (std::size_t r = 0; r < 4; ++r) {
     ASSERT_EQ(m[r].array.size(), 4u) << what;
-    for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(m[r][k].number, want(int(r), int(k)), tol) << what << " " << r << "," << k;
+    for (std::size_t k = 0; k < 4; ++k)
+      EXPECT_NEAR(m[r][k].number, want(int(r), int(k)), tol) << what << " " << r << "," << k;
   }
 }
 
@@ -36,8 +37,9 @@ void check_contract_json(const std::string& text) {
   const Expected e;
   std::set<std::string> keys;
   for (const auto& [k, v] : j.object) keys.insert(k);
-  EXPECT_EQ(keys, (std::set<std::string>{"vA", "vB", "len_vA", "len_vB", "n", "dot_n_vA", "dot_n_vB", "n_unit", "vA_unit",
-                                         "vB_unit", "T", "translated", "rotation", "rotated", "rotate_then_translate"}));
+  EXPECT_EQ(keys,
+            (std::set<std::string>{"vA", "vB", "len_vA", "len_vB", "n", "dot_n_vA", "dot_n_vB", "n_unit", "vA_unit",
+                                   "vB_unit", "T", "translated", "rotation", "rotated", "rotate_then_translate"}));
   expect_vec(as_vec(j["vA"]), e.vA, "vA");
   expect_vec(as_vec(j["vB"]), e.vB, "vB");
   EXPECT_NEAR(j["len_vA"].number, e.len_vA, tol);
@@ -53,7 +55,8 @@ void check_contract_json(const std::string& text) {
   const Json& rot = j["rotation"];
   std::set<std::string> rotation_keys;
   for (const auto& [k, v] : rot.object) rotation_keys.insert(k);
-  EXPECT_EQ(rotation_keys, (std::set<std::string>{"matrix", "xyz_fixed_deg", "axis", "angle_deg", "expmap", "quaternion"}));
+  EXPECT_EQ(rotation_keys,
+            (std::set<std::string>{"matrix", "xyz_fixed_deg", "axis", "angle_deg", "expmap", "quaternion"}));
   expect_matrix(rot["matrix"], e.R, "rotation.matrix");
   expect_vec(as_vec(rot["xyz_fixed_deg"]), {0, e.angle_deg, 0}, "xyz_fixed_deg");
   expect_vec(as_vec(rot["axis"]), {0, 1, 0}, "axis");

@@ -20,7 +20,8 @@ using test::Expected;
 // The layout of homework_figure.h, with GLM's view matrix: panel k's pixel of world point p, y
 // from the bottom.
 glm::dvec2 figure_pixel(int panel, int width, int height, const Vec3d& p) {
-  const glm::dmat4 view = glm::lookAt(glm::dvec3(kFigureEye.x, kFigureEye.y, kFigureEye.z), glm::dvec3(0), glm::dvec3(0, 1, 0));
+  const glm::dmat4 view =
+      glm::lookAt(glm::dvec3(kFigureEye.x, kFigureEye.y, kFigureEye.z), glm::dvec3(0), glm::dvec3(0, 1, 0));
   const glm::dvec4 q = view * glm::dvec4(p.x - kFigureCenter.x, p.y - kFigureCenter.y, p.z - kFigureCenter.z, 0.0);
   const double scale = std::min(width / 3.0, double(height)) / kFigureSpan;
   return {(panel + 0.5) * width / 3.0 + scale * q.x, height / 2.0 + scale * q.y};
@@ -67,7 +68,8 @@ TEST_P(HomeworkFigure, DrawsTheStepsWhereTheGeometrySays) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, HomeworkFigure,
-                         ::testing::Values(std::pair{kFigureWidth, kFigureHeight}, std::pair{900, 500}, std::pair{360, 120}));
+                         ::testing::Values(std::pair{kFigureWidth, kFigureHeight}, std::pair{900, 500},
+                                           std::pair{360, 120}));
 
 // The normal drawn is the one toward the reader: it has a positive z, and in the figure's view its
 // tip is nearer the viewer than the triangle's centroid.

@@ -87,8 +87,8 @@ TEST(HomeworkSolution, HoldsForOtherTrianglesWithALevelBottomEdge) {
 }
 
 TEST(HomeworkSolution, RefusesPointsOutsideThePremise) {
-  EXPECT_THROW(solve({Vec3d(0, 0, 0), Vec3d(1, 1, 1), Vec3d(2, 2, 2)}), Error);  // degenerate
-  EXPECT_THROW(solve({Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(0, 0, 1)}), Error);  // edge-on to the reader
+  EXPECT_THROW(solve({Vec3d(0, 0, 0), Vec3d(1, 1, 1), Vec3d(2, 2, 2)}), Error);     // degenerate
+  EXPECT_THROW(solve({Vec3d(0, 0, 0), Vec3d(1, 0, 0), Vec3d(0, 0, 1)}), Error);     // edge-on to the reader
   EXPECT_THROW(solve({Vec3d(8, 3, 3), Vec3d(20, 4, -3), Vec3d(8, 12, 3)}), Error);  // P0, P1 at different y
 }
 
@@ -109,12 +109,15 @@ TEST(HomeworkJson, NumbersRoundTripAtFullPrecision) {
 
 TEST(HomeworkText, ShowsEveryQuestionWithNumbersFromTheLibrary) {
   const std::string text = worked_text(solve());
-  for (const char* q : {"1)", "2)", "3)", "4)", "5)", "6)", "7)", "8)", "9)"}) EXPECT_NE(text.find(std::string("\n") + q), std::string::npos) << q;
-  for (const char* part : {"a)", "b)", "c)", "d)", "e)"}) EXPECT_NE(text.find(std::string("\n   ") + part), std::string::npos) << part;
+  for (const char* q : {"1)", "2)", "3)", "4)", "5)", "6)", "7)", "8)", "9)"})
+    EXPECT_NE(text.find(std::string("\n") + q), std::string::npos) << q;
+  for (const char* part : {"a)", "b)", "c)", "d)", "e)"})
+    EXPECT_NE(text.find(std::string("\n   ") + part), std::string::npos) << part;
   char angle[32];
   std::snprintf(angle, sizeof angle, "%.6g°", 63.43494882292201);
-  for (const std::string& s : {std::string("sqrt(180)"), std::string("(54, 0, 108)"), std::string(angle), std::string("toward the reader"),
-                               std::string("(-12, 0, 6)"), std::string("POSITIVE z axis"), std::string("negative z axis")})
+  for (const std::string& s :
+       {std::string("sqrt(180)"), std::string("(54, 0, 108)"), std::string(angle), std::string("toward the reader"),
+        std::string("(-12, 0, 6)"), std::string("POSITIVE z axis"), std::string("negative z axis")})
     EXPECT_NE(text.find(s), std::string::npos) << s;
 }
 

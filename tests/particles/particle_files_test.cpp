@@ -30,7 +30,9 @@ std::string state_error(const std::string& text) {
 
 TEST(ParticlesConfig, ReadsKeysVectorsAndReplacesTheDefaultObstacles) {
   ParticleParameters q;
-  parse_config_text("p.cfg", "# scene\ndt 0.5\nwind 0.5 0 -1\n\ncount 7\nobstacle 1 2 3 4\nobstacle 0 0 0 0.5 # small\npush_out true\n", q);
+  parse_config_text(
+      "p.cfg",
+      "# scene\ndt 0.5\nwind 0.5 0 -1\n\ncount 7\nobstacle 1 2 3 4\nobstacle 0 0 0 0.5 # small\npush_out true\n", q);
   EXPECT_EQ(q.dt, 0.5);
   EXPECT_EQ(q.wind, Vec3d(0.5, 0, -1));
   EXPECT_EQ(q.count, 7);
@@ -101,18 +103,22 @@ TEST(ParticlesStateCsv, RoundTripsExactly) {
 TEST(ParticlesStateCsv, RefusesBadFilesWithFileAndLine) {
   const std::string h = "id,px,py,pz,vx,vy,vz,mass,life\n";
   EXPECT_EQ(state_error(""), "s.csv:1: missing header line 'id,px,py,pz,vx,vy,vz,mass,life'");
-  EXPECT_EQ(state_error("id,px,py\n"), "s.csv:1: expected the header 'id,px,py,pz,vx,vy,vz,mass,life', found 'id,px,py'");
+  EXPECT_EQ(state_error("id,px,py\n"),
+            "s.csv:1: expected the header 'id,px,py,pz,vx,vy,vz,mass,life', found 'id,px,py'");
   EXPECT_EQ(state_error(h + "0,0,0,0,0,0,0,1,5\n1,0,0,0,0,0,0,0,5\n"), "s.csv:3: mass must be > 0, found '0'");
   EXPECT_EQ(state_error(h + "0,0,0,0,0,0,0,-1,5\n"), "s.csv:2: mass must be > 0, found '-1'");
-  EXPECT_NE(state_error(h + "0,0,0,0,0,0,0,1,0\n").find("s.csv:2: expected life (an integer from 1"), std::string::npos);
+  EXPECT_NE(state_error(h + "0,0,0,0,0,0,0,1,0\n").find("s.csv:2: expected life (an integer from 1"),
+            std::string::npos);
   EXPECT_NE(state_error(h + "0,0,0,0,0,0,0,1,2.5\n").find("s.csv:2: expected life"), std::string::npos);
   EXPECT_EQ(state_error(h + "# note\n0,0,inf,0,0,0,0,1,5\n"), "s.csv:3: expected py (a finite number), found 'inf'");
   EXPECT_EQ(state_error(h + "0,0,0,0,nan,0,0,1,5\n"), "s.csv:2: expected vx (a finite number), found 'nan'");
-  EXPECT_EQ(state_error(h + "0,0,0,0,0,0,1,5\n"), "s.csv:2: expected 9 comma-separated fields (id,px,py,pz,vx,vy,vz,mass,life), found 8");
+  EXPECT_EQ(state_error(h + "0,0,0,0,0,0,1,5\n"),
+            "s.csv:2: expected 9 comma-separated fields (id,px,py,pz,vx,vy,vz,mass,life), found 8");
   EXPECT_EQ(state_error(h + "3,0,0,0,0,0,0,1,5\n\n3,0,0,0,0,0,0,1,5\n"), "s.csv:4: particle id 3 appears twice");
   EXPECT_NE(state_error(h + "x,0,0,0,0,0,0,1,5\n").find("s.csv:2: expected an integer id"), std::string::npos);
   // An empty field is a missing value, not a separator to skip (fields must not shift).
-  EXPECT_EQ(state_error(h + "0,1,2,3,,4,5,6,1,5\n"), "s.csv:2: expected 9 comma-separated fields (id,px,py,pz,vx,vy,vz,mass,life), found 10");
+  EXPECT_EQ(state_error(h + "0,1,2,3,,4,5,6,1,5\n"),
+            "s.csv:2: expected 9 comma-separated fields (id,px,py,pz,vx,vy,vz,mass,life), found 10");
   EXPECT_EQ(state_error(h + "0,1,2,,4,5,6,1,5\n"), "s.csv:2: expected pz (a finite number), found ''");
   EXPECT_EQ(state_error(h + "0,1 2,3,4,5,6,7,1,5\n"), "s.csv:2: expected px (a finite number), found '1 2'");
 }

@@ -28,7 +28,8 @@ ParticleState state_of(const std::vector<ReferenceParticle>& ps) {
 }
 
 void expect_near_relative(const Vec3d& a, const Vec3d& b, double tolerance, const std::string& what) {
-  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], tolerance * std::max(1.0, std::abs(b[k]))) << what << " component " << k;
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NEAR(a[k], b[k], tolerance * std::max(1.0, std::abs(b[k]))) << what << " component " << k;
 }
 
 ParticleParameters scene() {
@@ -50,7 +51,8 @@ TEST(ParticlesStep, MatchesAnIndependentComputationInContractOrder) {
   for (int i = 0; i < 600; ++i)  // more than one block of the loop, with a ragged tail
     ps.push_back({{rng.uniform(-1.5, 2), rng.uniform(-1.2, 1.2), rng.uniform(-1.2, 1.2)},
                   {rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)},
-                  rng.uniform(0.5, 2.0), static_cast<int>(rng.integer(50, 60))});
+                  rng.uniform(0.5, 2.0),
+                  static_cast<int>(rng.integer(50, 60))});
   ParticleState s = state_of(ps);
   int bounced = 0;
   for (int step = 0; step < 5; ++step) {
@@ -60,7 +62,9 @@ TEST(ParticlesStep, MatchesAnIndependentComputationInContractOrder) {
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const ReferenceParticle before = ps[i];
       ps[i] = reference_step(q, ps[i]);
-      const Vec3d free_v = before.v + q.dt * ((q.k1 * normalize(q.attractor - before.p) / length_squared(q.attractor - before.p)) - (q.k2 / before.mass) * (before.v - q.wind));
+      const Vec3d free_v =
+          before.v + q.dt * ((q.k1 * normalize(q.attractor - before.p) / length_squared(q.attractor - before.p)) -
+                             (q.k2 / before.mass) * (before.v - q.wind));
       if (!(ps[i].v == free_v)) ++bounced;
       expect_near_relative(s.position(i), ps[i].p, 1e-12, "position");
       expect_near_relative(s.velocity(i), ps[i].v, 1e-12, "velocity");
@@ -76,8 +80,9 @@ TEST(ParticlesStep, TurbulentWindFieldIsDivergenceFreeAndDrivesTheDrag) {
   Rng rng(8);
   for (int i = 0; i < 50; ++i) {
     const double x = rng.uniform(-9, 9), y = rng.uniform(-9, 9), z = rng.uniform(-9, 9), h = 1e-5;
-    const double div = (abc_flow(x + h, y, z).x - abc_flow(x - h, y, z).x + abc_flow(x, y + h, z).y - abc_flow(x, y - h, z).y +
-                        abc_flow(x, y, z + h).z - abc_flow(x, y, z - h).z) / (2 * h);
+    const double div = (abc_flow(x + h, y, z).x - abc_flow(x - h, y, z).x + abc_flow(x, y + h, z).y -
+                        abc_flow(x, y - h, z).y + abc_flow(x, y, z + h).z - abc_flow(x, y, z - h).z) /
+                       (2 * h);
     EXPECT_NEAR(div, 0.0, 1e-8);
   }
   ParticleParameters q = scene();
@@ -111,7 +116,7 @@ TEST(ParticlesCollision, InwardVelocityInsideIsBouncedAsVtMinusCVn) {
   std::vector<std::uint32_t> emit;
   step_range(q, s, 0, 1, emit);
   EXPECT_EQ(s.velocity(0), Vec3d(1, 3, 1));  // v_t = (0,3,1), v_n = (-2,0,0): v_t - 0.5 v_n
-  EXPECT_EQ(s.position(0), Vec3d(1, 0, 0));   // p unchanged without push-out
+  EXPECT_EQ(s.position(0), Vec3d(1, 0, 0));  // p unchanged without push-out
 }
 
 TEST(ParticlesCollision, OutwardVelocityInsideAndInwardOutsideAreLeftAlone) {
@@ -159,10 +164,10 @@ TEST(ParticlesLifetime, DecrementsOncePerStepAndListsLifeZeroFarAndNear) {
   q.attractor = {5, 0, 0};
   q.near = 0.5, q.far = 10;
   ParticleState s = state_of({{{0, 0, 0}, {0, 0, 0}, 1, 3},
-                              {{0, 0, 0}, {0, 0, 0}, 1, 1},     // life reaches 0
-                              {{10.5, 0, 0}, {0, 0, 0}, 1, 9},  // farther than far
-                              {{5.2, 0.1, 0}, {0, 0, 0}, 1, 9}, // closer than near
-                              {{9.9, 0, 0}, {0, 0, 0}, 1, 9}}); // inside far, outside near
+                              {{0, 0, 0}, {0, 0, 0}, 1, 1},      // life reaches 0
+                              {{10.5, 0, 0}, {0, 0, 0}, 1, 9},   // farther than far
+                              {{5.2, 0.1, 0}, {0, 0, 0}, 1, 9},  // closer than near
+                              {{9.9, 0, 0}, {0, 0, 0}, 1, 9}});  // inside far, outside near
   std::vector<std::uint32_t> emit;
   step_range(q, s, 0, s.size(), emit);
   EXPECT_EQ(emit, (std::vector<std::uint32_t>{1, 2, 3}));
@@ -194,13 +199,13 @@ TEST(ParticlesLifetime, ReEmittedParticlesStartAtTheEmitterWithRandomisedVelocit
     }
     for (std::size_t i = 0; i < s.size(); ++i)
       if (s.life[i] != life_before[i] - 1) {
-        EXPECT_TRUE(std::binary_search(system.last_emitted().begin(), system.last_emitted().end(), static_cast<std::uint32_t>(i)));
+        EXPECT_TRUE(std::binary_search(system.last_emitted().begin(), system.last_emitted().end(),
+                                       static_cast<std::uint32_t>(i)));
       }
   }
   // Every initial life is at most 9, so every particle has been re-emitted at least once.
   EXPECT_GE(emitted, 2000u);
 }
-
 
 // The reference step (src/particles/particle_step_reference.h) in every mode against the fast one:
 // push-out on, the particle at the attractor, and the re-emission decision — on 4000 particles,
@@ -212,7 +217,8 @@ TEST(ParticleStepReference, EqualsTheFastStepWithPushOutAndReemission) {
   std::vector<ReferenceParticle> ps;
   for (int i = 0; i < 4000; ++i)
     ps.push_back({{rng.uniform(-2, 2.5), rng.uniform(-1.5, 2.5), rng.uniform(-1.5, 1.5)},
-                  {rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)}, rng.uniform(0.5, 2.0),
+                  {rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)},
+                  rng.uniform(0.5, 2.0),
                   static_cast<int>(rng.integer(1, 4))});
   ps[7].p = q.attractor;  // no direction to the attractor: no attractor force
   ParticleState s = state_of(ps);

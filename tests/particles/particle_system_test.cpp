@@ -33,7 +33,8 @@ TEST(ParticlesSystem, SameSeedGivesTheSameBytesWhateverTheThreadCount) {
 
 bool all_finite(const ParticleState& s) {
   for (std::size_t i = 0; i < s.size(); ++i)
-    if (!is_finite(s.position(i)) || !is_finite(s.velocity(i)) || !std::isfinite(s.mass[i]) || s.life[i] < 1) return false;
+    if (!is_finite(s.position(i)) || !is_finite(s.velocity(i)) || !std::isfinite(s.mass[i]) || s.life[i] < 1)
+      return false;
   return true;
 }
 
@@ -79,7 +80,8 @@ double ks_distance_from_uniform(std::vector<double> sample) {
   const double n = static_cast<double>(sample.size());
   double d = 0;
   for (std::size_t i = 0; i < sample.size(); ++i)
-    d = std::max({d, std::abs(static_cast<double>(i + 1) / n - sample[i]), std::abs(sample[i] - static_cast<double>(i) / n)});
+    d = std::max(
+        {d, std::abs(static_cast<double>(i + 1) / n - sample[i]), std::abs(sample[i] - static_cast<double>(i) / n)});
   return d;
 }
 

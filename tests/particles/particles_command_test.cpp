@@ -9,9 +9,9 @@
 #include <cmath>
 
 #include "core/rng.h"
-#include "support/run_command.h"
 #include "particles/particle_step_reference.h"
 #include "particles/state_csv.h"
+#include "support/run_command.h"
 
 namespace cglab::particles {
 namespace {
@@ -19,7 +19,9 @@ namespace {
 using cglab::testing::run_cglab;
 using cglab::testing::write_whole_file;
 
-std::string temp(const std::string& name) { return ::testing::TempDir() + "particles_cli_" + std::to_string(::getpid()) + "_" + name; }
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "particles_cli_" + std::to_string(::getpid()) + "_" + name;
+}
 
 TEST(ParticlesCommand, OneStepOfAStateFileMatchesTheReference) {
   ParticleParameters q;
@@ -35,16 +37,20 @@ TEST(ParticlesCommand, OneStepOfAStateFileMatchesTheReference) {
   std::string csv = std::string(kStateCsvHeader) + "\n";
   for (int i = 0; i < 50; ++i) {
     ps.push_back({{rng.uniform(-1, 2), rng.uniform(-1, 1), rng.uniform(-1, 1)},
-                  {rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)}, rng.uniform(0.5, 3), 40 + i});
+                  {rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)},
+                  rng.uniform(0.5, 3),
+                  40 + i});
     char line[400];
-    std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", 1000 - i, ps.back().p.x, ps.back().p.y,
-                  ps.back().p.z, ps.back().v.x, ps.back().v.y, ps.back().v.z, ps.back().mass, ps.back().life);
+    std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", 1000 - i, ps.back().p.x,
+                  ps.back().p.y, ps.back().p.z, ps.back().v.x, ps.back().v.y, ps.back().v.z, ps.back().mass,
+                  ps.back().life);
     csv += line;
   }
   write_whole_file(in, csv);
-  const auto r = run_cglab("particles run --config '" + config + "' --set dt=0.05 --set count=3 --steps 1 --state-in '" + in +
-                               "' --state-out '" + out + "'",
-                           out);
+  const auto r =
+      run_cglab("particles run --config '" + config + "' --set dt=0.05 --set count=3 --steps 1 --state-in '" + in +
+                    "' --state-out '" + out + "'",
+                out);
   ASSERT_EQ(r.status, 0) << r.err;
   const ParticleState s = read_state_csv(out);
   ASSERT_EQ(s.size(), ps.size());  // count ignored
@@ -76,7 +82,8 @@ TEST(ParticlesCommand, SeedsAreReproducibleByteForByte) {
 TEST(ParticlesCommand, InitialStateIsSpreadAroundTheEmitterReproducibly) {
   const std::string scratch = temp("start"), csv = temp("start.csv");
   const std::string args = "particles run --set count=500 --set emitter=1,2,3 --steps 0 --seed 4";
-  const auto a = run_cglab(args, scratch), b = run_cglab(args, scratch), zero = run_cglab(args + " --set start_radius=0", scratch);
+  const auto a = run_cglab(args, scratch), b = run_cglab(args, scratch),
+             zero = run_cglab(args + " --set start_radius=0", scratch);
   ASSERT_EQ(a.status, 0) << a.err;
   ASSERT_EQ(zero.status, 0) << zero.err;
   EXPECT_EQ(a.out, b.out);

@@ -30,11 +30,12 @@ class ParticlesLab : public ::testing::Test {
 std::unique_ptr<Lab> single_particle_lab(const std::string& draw, double dt, double speed) {
   auto lab = make_particles_lab(test_lab_context());
   lab->setup();
-  for (const std::string& s : {std::string("curve.animate=false"), std::string("obstacles=0"), std::string("count=1"),
-                               std::string("warmup=0"), std::string("k1=0"), std::string("k2=0"), std::string("velocity_spread=0"), std::string("start_radius=0"),
-                               std::string("blend=false"), std::string("point_size=6"), std::string("emitter=-1,0.8,0"),
-                               std::string("draw=") + draw, std::string("dt=") + std::to_string(dt),
-                               std::string("velocity=") + std::to_string(speed) + ",0,0"})
+  for (const std::string& s :
+       {std::string("curve.animate=false"), std::string("obstacles=0"), std::string("count=1"), std::string("warmup=0"),
+        std::string("k1=0"), std::string("k2=0"), std::string("velocity_spread=0"), std::string("start_radius=0"),
+        std::string("blend=false"), std::string("point_size=6"), std::string("emitter=-1,0.8,0"),
+        std::string("draw=") + draw, std::string("dt=") + std::to_string(dt),
+        std::string("velocity=") + std::to_string(speed) + ",0,0"})
     lab->controls().set(s);
   return lab;
 }
@@ -95,15 +96,18 @@ TEST_F(ParticlesLab, LinesModeDrawsTheMotionBlurSegmentPointsModeDoesNot) {
     const Frame f = run_frames(*lab, 3);  // after 3 steps: x = -1 + 3 = 2
     const int middle = brightest_near(f.image, project(f, {1.5, 0.8, 0}), 1);
     EXPECT_GT(brightest_near(f.image, project(f, {2.0, 0.8, 0}), 2), 150) << mode;
-    if (mode == "lines") EXPECT_GT(middle, 100);
-    else EXPECT_LT(middle, 100);
+    if (mode == "lines")
+      EXPECT_GT(middle, 100);
+    else
+      EXPECT_LT(middle, 100);
     lab->teardown();
   }
 }
 
 std::vector<std::string> g_groups;
 void GLAPIENTRY record_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length, const GLchar* message, const void*) {
-  if (type == GL_DEBUG_TYPE_PUSH_GROUP) g_groups.emplace_back(message, length >= 0 ? static_cast<std::size_t>(length) : std::string(message).size());
+  if (type == GL_DEBUG_TYPE_PUSH_GROUP)
+    g_groups.emplace_back(message, length >= 0 ? static_cast<std::size_t>(length) : std::string(message).size());
 }
 
 TEST_F(ParticlesLab, ParticlesDebugGroupWrapsTheParticles) {
@@ -206,17 +210,19 @@ TEST_F(ParticlesLab, CurveScalesTheUsersK1SoTheControlStaysLive) {
   constexpr int kFrames = 30;
   const double t = kFrames / 250.0, s = 1 - t;
   const double m0 = (30 + 15) / 2.0, m1 = (15 + 45) / 2.0;
-  const double c = s * s * s * m0 + 3 * s * s * t * (m0 / 3 + 2 * 15 / 3.0) + 3 * s * t * t * (m1 / 3 + 2 * 15 / 3.0) + t * t * t * m1;
+  const double c = s * s * s * m0 + 3 * s * s * t * (m0 / 3 + 2 * 15 / 3.0) + 3 * s * t * t * (m1 / 3 + 2 * 15 / 3.0) +
+                   t * t * t * m1;
   const double mean = (30 + 15 + 45 + 25 + 40 + 20) / 6.0;
   std::vector<Image> images;
   for (const double k1 : {0.0, 80.0}) {
     auto lab = make_particles_lab(test_lab_context());
     lab->setup();
-    for (const std::string& a : {std::string("count=3000"), std::string("warmup=50"), std::string("renderer=gl"),
-                                 "k1=" + std::to_string(k1)})
+    for (const std::string& a :
+         {std::string("count=3000"), std::string("warmup=50"), std::string("renderer=gl"), "k1=" + std::to_string(k1)})
       lab->controls().set(a);
     images.push_back(run_frames(*lab, kFrames).image);
-    EXPECT_NEAR(static_cast<ParticlesModel&>(*lab->model()).system().parameters().k1, k1 * c / mean, 1e-9) << "k1=" << k1;
+    EXPECT_NEAR(static_cast<ParticlesModel&>(*lab->model()).system().parameters().k1, k1 * c / mean, 1e-9)
+        << "k1=" << k1;
     EXPECT_EQ(lab->controls().find_parameter("k1")->value(), format_number(k1));  // the control keeps the user's value
     lab->teardown();
   }

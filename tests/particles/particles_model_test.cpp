@@ -126,7 +126,7 @@ TEST(ParticlesModel, PicksTheParticleNearestTheRay) {
   s.resize(3);
   s.set_position(0, {0, 0, -5});
   s.set_position(1, {0.3, 0, -5});
-  s.set_position(2, {0.01, 0.02, 5});  // behind the ray's origin
+  s.set_position(2, {0.01, 0.02, 5});                                            // behind the ray's origin
   const Ray ray{{0, 0, 0}, {0.3 / std::sqrt(25.09), 0, -5 / std::sqrt(25.09)}};  // straight at particle 1
   EXPECT_EQ(ParticleInspector::pick(s, ray, 0.01), 1);
   const Ray between{{0, 0, 0}, normalize(Vec3d{0.15, 0, -5})};
@@ -162,7 +162,9 @@ TEST(ParticleColors, TableMatchesTheRampWithinOneUnit) {
   particles::ParticleState s;
   s.resize(2000);
   Rng rng(7);
-  for (std::size_t i = 0; i < s.size(); ++i) s.set_velocity(i, {rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-6, 6)}), s.life[i] = static_cast<int>(i % 450);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    s.set_velocity(i, {rng.uniform(-6, 6), rng.uniform(-6, 6), rng.uniform(-6, 6)}),
+        s.life[i] = static_cast<int>(i % 450);
   ParticleColors colors;
   std::vector<std::uint8_t> out;
   for (const ColorBy by : {ColorBy::Speed, ColorBy::Age}) {
@@ -202,10 +204,11 @@ TEST(ParticlesModel, CurveRunOfTheCommandIsTheLabsAnimation) {
   constexpr int kFrames = 120;
   for (int i = 0; i < kFrames; ++i) model->update(1.0 / 60.0);
   const particles::ParticleState& in_lab = model->system().state();
-  const auto r = cglab::testing::run_cglab("particles run --curve '" CGLAB_SOURCE_DIR
-                                           "/assets/curves/particles_animation.curve' --set count=500 --set k1=40 --steps " +
-                                               std::to_string(kFrames),
-                                           ::testing::TempDir() + "curve_run");
+  const auto r =
+      cglab::testing::run_cglab("particles run --curve '" CGLAB_SOURCE_DIR
+                                "/assets/curves/particles_animation.curve' --set count=500 --set k1=40 --steps " +
+                                    std::to_string(kFrames),
+                                ::testing::TempDir() + "curve_run");
   ASSERT_EQ(r.status, 0) << r.err;
   const particles::ParticleState from_cli = particles::parse_state_csv("stdout", r.out);
   ASSERT_EQ(from_cli.size(), in_lab.size());
@@ -215,8 +218,9 @@ TEST(ParticlesModel, CurveRunOfTheCommandIsTheLabsAnimation) {
                  from_cli.vx[i] != in_lab.vx[i] || from_cli.life[i] != in_lab.life[i];
   EXPECT_EQ(differing, 0);
   // The animation matters: without --curve the command's particles are elsewhere.
-  const auto still = cglab::testing::run_cglab("particles run --set count=500 --set k1=40 --steps " + std::to_string(kFrames),
-                                               ::testing::TempDir() + "curve_run");
+  const auto still =
+      cglab::testing::run_cglab("particles run --set count=500 --set k1=40 --steps " + std::to_string(kFrames),
+                                ::testing::TempDir() + "curve_run");
   ASSERT_EQ(still.status, 0);
   EXPECT_NE(still.out, r.out);
 }

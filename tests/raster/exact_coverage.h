@@ -19,8 +19,10 @@ inline std::int64_t edge_function(const Vertex& a, const Vertex& b, std::int64_t
 
 // The pixel center (px, py) lies in the closed triangle (for zero area: on the segment the three
 // points span, which the bounding box test completes).
-inline bool inside_closed_triangle(const Vertex& a, const Vertex& b, const Vertex& c, std::int64_t px, std::int64_t py) {
-  const std::int64_t e0 = edge_function(a, b, px, py), e1 = edge_function(b, c, px, py), e2 = edge_function(c, a, px, py);
+inline bool inside_closed_triangle(const Vertex& a, const Vertex& b, const Vertex& c, std::int64_t px,
+                                   std::int64_t py) {
+  const std::int64_t e0 = edge_function(a, b, px, py), e1 = edge_function(b, c, px, py),
+                     e2 = edge_function(c, a, px, py);
   const bool all_nonnegative = e0 >= 0 && e1 >= 0 && e2 >= 0, all_nonpositive = e0 <= 0 && e1 <= 0 && e2 <= 0;
   if (!all_nonnegative && !all_nonpositive) return false;
   return px >= std::min({a.x, b.x, c.x}) && px <= std::max({a.x, b.x, c.x}) && py >= std::min({a.y, b.y, c.y}) &&

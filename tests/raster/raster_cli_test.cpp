@@ -46,9 +46,10 @@ TEST(RasterCli, RendersOneTriangleByTheClosedTriangleRule) {
 TEST(RasterCli, DrawsRepeatedTrianglesInOrderAndClipsFarVertices) {
   const std::string out = output_path("two.png");
   // First a triangle covering the whole buffer from far away (white), then a small gray one on top;
-  const Result r = run("raster render --size 16x12 --tri=-1000000,-1000000,1000000,-1000000,0,1000000 "
-                       "--colors 255,255,255,255,255,255,255,255,255 --tri 3,3,9,3,3,9 --colors 80,80,80,80,80,80,80,80,80 -o " +
-                       out);
+  const Result r =
+      run("raster render --size 16x12 --tri=-1000000,-1000000,1000000,-1000000,0,1000000 "
+          "--colors 255,255,255,255,255,255,255,255,255 --tri 3,3,9,3,3,9 --colors 80,80,80,80,80,80,80,80,80 -o " +
+          out);
   ASSERT_EQ(r.status, 0) << r.output;
   const Image image = read_image(out);
   const Vertex a{3, 3, {}}, b{9, 3, {}}, c{3, 9, {}};
@@ -78,7 +79,8 @@ TEST(RasterCli, DefaultColorsAreRedGreenBlueOnBlack) {
 TEST(RasterCli, ShotShowsOnlyTheFrameBufferUntilTheOverlayIsAsked) {
   const std::string tri = "3,4,70,12,30,57", clicks = "click:3,4 click:70,12 click:30,57";
   const std::string reference = output_path("lab_reference.png");
-  ASSERT_EQ(run("raster render --size 80x60 --tri " + tri + " --colors 255,0,0,0,255,0,0,0,255 -o " + reference).status, 0);
+  ASSERT_EQ(run("raster render --size 80x60 --tri " + tri + " --colors 255,0,0,0,255,0,0,0,255 -o " + reference).status,
+            0);
   const Image frame = read_image(reference);
   const auto differing_pixels = [&](const std::string& input) {
     const std::string shot = output_path("lab_shot.png");
@@ -120,19 +122,19 @@ TEST(RasterCli, BadArgumentsAreOneLineErrors) {
   const std::string out = output_path("bad.png");
   const std::string tri = " --tri 0,0,5,0,0,5";
   for (const std::string& bad :
-       {"raster render --size 8x8" + tri,                                    // no -o
-        "raster render --size 8x8 -o " + out,                                // no --tri
-        "raster render --size 8x8 --tri 0,0,5,0,0 -o " + out,                // five numbers
-        "raster render --size 8x8 --tri 0,0,5,0,0,5,1 -o " + out,            // seven
-        "raster render --size 8x8 --tri 0,0,5.5,0,0,5 -o " + out,            // not an integer
-        "raster render --size 8x8 --tri 0,0,5,,0,5 -o " + out,               // empty
-        "raster render --size 8x8 --tri 0,0,500000000,0,0,5 -o " + out,      // beyond the limit
-        "raster render --size 8x8" + tri + " --colors 0,0,0,0,0,0,0,0,256 -o " + out,  // color > 255
-        "raster render --size 8x8" + tri + " --colors 0,0,0 -o " + out,      // too few colors
+       {"raster render --size 8x8" + tri,                                                  // no -o
+        "raster render --size 8x8 -o " + out,                                              // no --tri
+        "raster render --size 8x8 --tri 0,0,5,0,0 -o " + out,                              // five numbers
+        "raster render --size 8x8 --tri 0,0,5,0,0,5,1 -o " + out,                          // seven
+        "raster render --size 8x8 --tri 0,0,5.5,0,0,5 -o " + out,                          // not an integer
+        "raster render --size 8x8 --tri 0,0,5,,0,5 -o " + out,                             // empty
+        "raster render --size 8x8 --tri 0,0,500000000,0,0,5 -o " + out,                    // beyond the limit
+        "raster render --size 8x8" + tri + " --colors 0,0,0,0,0,0,0,0,256 -o " + out,      // color > 255
+        "raster render --size 8x8" + tri + " --colors 0,0,0 -o " + out,                    // too few colors
         "raster render --size 8x8" + tri + tri + " --colors 1,1,1,1,1,1,1,1,1 -o " + out,  // 2 tri, 1 colors
-        "raster render --size 0x8" + tri + " -o " + out,                     // bad size
+        "raster render --size 0x8" + tri + " -o " + out,                                   // bad size
         "raster render --size 8" + tri + " -o " + out,
-        "raster draw --size 8x8" + tri + " -o " + out,                       // unknown action
+        "raster draw --size 8x8" + tri + " -o " + out,  // unknown action
         "raster render --size 8x8" + tri + " --frobnicate -o " + out}) {
     const Result r = run(bad);
     EXPECT_NE(r.status, 0) << bad;

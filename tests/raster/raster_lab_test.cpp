@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "core/error.h"
+#include "exact_coverage.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 #include "labs/raster/raster_lab.h"
 #include "raster/scan_convert.h"
-#include "exact_coverage.h"
 #include "support/test_lab_context.h"
 
 namespace cglab {
@@ -40,7 +40,8 @@ raster::FrameBuffer expected(int width, int height, const std::vector<raster::Tr
 }
 
 raster::Triangle rgb_triangle(int x0, int y0, int x1, int y1, int x2, int y2) {
-  return {raster::Vertex{x0, y0, {255, 0, 0}}, raster::Vertex{x1, y1, {0, 255, 0}}, raster::Vertex{x2, y2, {0, 0, 255}}};
+  return {raster::Vertex{x0, y0, {255, 0, 0}}, raster::Vertex{x1, y1, {0, 255, 0}},
+          raster::Vertex{x2, y2, {0, 0, 255}}};
 }
 
 // Every window pixel over the frame buffer shows its frame-buffer pixel.
@@ -66,7 +67,8 @@ TEST_F(RasterLab, ShowsTheScanConvertedFrameBufferZoomed) {
   controls.invoke_all("click:3,4 click:70,12 click:30,57 click:-20,50 click:79,59 click:10,59");
   const Image image = render(*lab_, 660, 500);
   // 80 × 60 at zoom 8 is 640 × 480, centered in 660 × 500.
-  expect_shows(image, expected(80, 60, {rgb_triangle(3, 4, 70, 12, 30, 57), rgb_triangle(-20, 50, 79, 59, 10, 59)}), 10, 10, 8);
+  expect_shows(image, expected(80, 60, {rgb_triangle(3, 4, 70, 12, 30, 57), rgb_triangle(-20, 50, 79, 59, 10, 59)}), 10,
+               10, 8);
   EXPECT_EQ(window_pixel(image, 5, 5), (raster::Rgb8{41, 43, 48}));  // the window around it is not the buffer
 }
 
@@ -130,7 +132,8 @@ TEST_F(RasterLab, StepModeShowsTheScanConversionUpToTheCurrentStep) {
     raster::FrameBuffer frame = expected(20, 10, {first});
     for (int y = 0; y < 10; ++y)
       for (int x = 0; x < 20; ++x)
-        if ((y < below_y || (y == below_y && x <= x_end)) && raster::testing::inside_closed_triangle(last[0], last[1], last[2], x, y))
+        if ((y < below_y || (y == below_y && x <= x_end)) &&
+            raster::testing::inside_closed_triangle(last[0], last[1], last[2], x, y))
           frame.set_pixel(x, y, whole.pixel(x, y));
     return frame;
   };
@@ -148,7 +151,8 @@ TEST_F(RasterLab, StepModeShowsTheScanConversionUpToTheCurrentStep) {
     SCOPED_TRACE("check 2");
     expect_shows(render(*lab_, 660, 500), partial(3, last_x - 1), 310, 240, 2);
   }
-  controls.invoke_all("step.pixel+ step.pixel+ step.pixel+");  // line 3's last pixel, line 4's own step, its first pixel
+  controls.invoke_all(
+      "step.pixel+ step.pixel+ step.pixel+");  // line 3's last pixel, line 4's own step, its first pixel
   int first_x = 20;
   for (int x = 19; x >= 0; --x)
     if (raster::testing::inside_closed_triangle(last[0], last[1], last[2], x, 4)) first_x = x;
@@ -219,7 +223,8 @@ TEST_F(RasterLab, StepModeDragsVerticesThroughRecordedMoves) {
   raster::FrameBuffer two_lines(20, 10);
   for (int y = 1; y <= 2; ++y)
     for (int x = 0; x < 20; ++x)
-      if (raster::testing::inside_closed_triangle(moved[0], moved[1], moved[2], x, y)) two_lines.set_pixel(x, y, whole.pixel(x, y));
+      if (raster::testing::inside_closed_triangle(moved[0], moved[1], moved[2], x, y))
+        two_lines.set_pixel(x, y, whole.pixel(x, y));
   expect_shows(render(*lab_, 660, 500), two_lines, 310, 240, 2);
   controls.invoke("step.end");
   expect_shows(render(*lab_, 660, 500), whole, 310, 240, 2);
@@ -240,7 +245,7 @@ TEST_F(RasterLab, ActionsClearUndoRandomZoomAndResize) {
   const raster::FrameBuffer one = expected(20, 10, {rgb_triangle(0, 0, 19, 0, 0, 9)});
   expect_shows(render(*lab_, 660, 500), one, 310, 240, 2);
   controls.invoke_all("click:19,9 click:5,9");  // two pending clicks, shown as crosses
-  controls.invoke("undo");  // takes back the pending clicks only
+  controls.invoke("undo");                      // takes back the pending clicks only
   expect_shows(render(*lab_, 660, 500), one, 310, 240, 2);
   controls.invoke("undo");  // then the triangle
   const raster::FrameBuffer black(20, 10);
@@ -269,7 +274,8 @@ TEST_F(RasterLab, StepModeOverlayDrawsThePixelGrid) {
   // 160 × 80 at (250, 210); frame-buffer pixel (15, 7) is black, its left boundary at window x 250 + 15·8.
   const auto column_lit = [&](const Image& image, int window_x) {
     int lit = 0;
-    for (int y = 210 + 7 * 8 + 1; y < 210 + 8 * 8 - 1; ++y) lit += window_pixel(image, window_x, y) != raster::Rgb8{0, 0, 0};
+    for (int y = 210 + 7 * 8 + 1; y < 210 + 8 * 8 - 1; ++y)
+      lit += window_pixel(image, window_x, y) != raster::Rgb8{0, 0, 0};
     return lit;
   };
   EXPECT_EQ(column_lit(render(*lab_, 660, 500), 250 + 15 * 8), 0);
@@ -279,7 +285,8 @@ TEST_F(RasterLab, StepModeOverlayDrawsThePixelGrid) {
   EXPECT_EQ(column_lit(stepping, 250 + 15 * 8 + 4), 0);  // the middle of the pixel stays black
 }
 
-void GLAPIENTRY collect_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length, const GLchar* message, const void* user) {
+void GLAPIENTRY collect_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length, const GLchar* message,
+                              const void* user) {
   if (type == GL_DEBUG_TYPE_PUSH_GROUP)
     static_cast<std::vector<std::string>*>(const_cast<void*>(user))->emplace_back(message, std::size_t(length));
 }

@@ -23,7 +23,8 @@ using raster::testing::affine_color;
 using raster::testing::inside_closed_triangle;
 
 raster::Triangle rgb_triangle(int x0, int y0, int x1, int y1, int x2, int y2) {
-  return {raster::Vertex{x0, y0, {255, 0, 0}}, raster::Vertex{x1, y1, {0, 255, 0}}, raster::Vertex{x2, y2, {0, 0, 255}}};
+  return {raster::Vertex{x0, y0, {255, 0, 0}}, raster::Vertex{x1, y1, {0, 255, 0}},
+          raster::Vertex{x2, y2, {0, 0, 255}}};
 }
 
 // The pixels of `triangle` on the lines y < below_y (and x ≤ x_end on line below_y) are lit, no other.
@@ -31,7 +32,8 @@ int coverage_mismatches(const raster::FrameBuffer& frame, const raster::Triangle
   int mismatches = 0;
   for (int y = 0; y < frame.height(); ++y)
     for (int x = 0; x < frame.width(); ++x) {
-      const bool expected = (y < below_y || (y == below_y && x <= x_end)) && inside_closed_triangle(t[0], t[1], t[2], x, y);
+      const bool expected =
+          (y < below_y || (y == below_y && x <= x_end)) && inside_closed_triangle(t[0], t[1], t[2], x, y);
       mismatches += expected != (frame.pixel(x, y) != raster::Rgb8{0, 0, 0});
     }
   return mismatches;
@@ -136,7 +138,9 @@ TEST_F(RasterModelTest, StepModeShowsTheLinesReached) {
 TEST_F(RasterModelTest, DumpsTheStepValuesTheSpecDefines) {
   controls_.invoke_all("click:1,1 click:18,3 click:6,8");
   // Sorted by y: v0 = (1, 1) red, v1 = (18, 3) green, v2 = (6, 8) blue; v1 lies right of L02.
-  const auto x_on = [](double ax, double ay, double bx, double by, double y) { return ax + (y - ay) * (bx - ax) / (by - ay); };
+  const auto x_on = [](double ax, double ay, double bx, double by, double y) {
+    return ax + (y - ay) * (bx - ax) / (by - ay);
+  };
   const raster::Triangle t = rgb_triangle(1, 1, 18, 3, 6, 8);
   for (int line = 1; line <= 8; ++line) {
     controls_.invoke("step.line+");  // to the end of the next scan line
@@ -161,7 +165,8 @@ TEST_F(RasterModelTest, DumpsTheStepValuesTheSpecDefines) {
     const testing::Json& pixel = state["step"]["pixel"];
     EXPECT_EQ(pixel["x"].number, std::floor(x_right)) << line;
     for (std::size_t c = 0; c < 3; ++c)
-      EXPECT_NEAR(pixel["color"][c].number, affine_color(t[0], t[1], t[2], int(c), int(std::floor(x_right)), line), 1e-9);
+      EXPECT_NEAR(pixel["color"][c].number, affine_color(t[0], t[1], t[2], int(c), int(std::floor(x_right)), line),
+                  1e-9);
   }
   EXPECT_EQ(dump(model_)["step"]["done"].number, dump(model_)["step"]["of"].number);
   controls_.invoke("step.start");

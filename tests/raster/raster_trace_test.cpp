@@ -77,7 +77,8 @@ std::vector<ExpectedLine> expected_lines(const Case& c) {
     if (y_begin > y_end) return lines;
     std::array<Point, 3> by_x = v;
     std::stable_sort(by_x.begin(), by_x.end(), [](const Point& p, const Point& q) { return p.x < q.x; });
-    lines.push_back({v[0].y, "L12", double(by_x[0].x), double(by_x[2].x), by_x[0].x, by_x[2].x, by_x[0].color, by_x[2].color});
+    lines.push_back(
+        {v[0].y, "L12", double(by_x[0].x), double(by_x[2].x), by_x[0].x, by_x[2].x, by_x[0].color, by_x[2].color});
     return lines;
   }
   // L02 is left of vertex 1 when its x at y1 is less than x1 (both scaled by y2 − y0 > 0).
@@ -89,8 +90,12 @@ std::vector<ExpectedLine> expected_lines(const Case& c) {
     const EdgePoint short_edge = first_half ? on_edge(v[0], v[1], y) : on_edge(v[1], v[2], y);
     const EdgePoint& l = long_left ? long_edge : short_edge;
     const EdgePoint& r = long_left ? short_edge : long_edge;
-    lines.push_back({y, long_left ? "L02" : first_half ? "L01" : "L12", l.x(), r.x(), ceil_div(l.numerator, l.denominator),
-                     floor_div(r.numerator, r.denominator), l.color, r.color});
+    lines.push_back({y,
+                     long_left    ? "L02"
+                     : first_half ? "L01"
+                                  : "L12",
+                     l.x(), r.x(), ceil_div(l.numerator, l.denominator), floor_div(r.numerator, r.denominator), l.color,
+                     r.color});
   }
   return lines;
 }
@@ -99,7 +104,8 @@ std::string vertex_arguments(const Case& c) {
   std::string tri = " --tri=", colors = " --colors ";
   for (int k = 0; k < 3; ++k) {
     tri += (k ? "," : "") + std::to_string(c.v[std::size_t(k)].x) + "," + std::to_string(c.v[std::size_t(k)].y);
-    for (int ch = 0; ch < 3; ++ch) colors += (k || ch ? "," : "") + std::to_string(int(c.v[std::size_t(k)].color[std::size_t(ch)]));
+    for (int ch = 0; ch < 3; ++ch)
+      colors += (k || ch ? "," : "") + std::to_string(int(c.v[std::size_t(k)].color[std::size_t(ch)]));
   }
   return " --size " + std::to_string(c.width) + "x" + std::to_string(c.height) + tri + colors;
 }
@@ -226,13 +232,13 @@ TEST(RasterTrace, DefaultColorsAreRedGreenBlue) {
 
 TEST(RasterTrace, BadArgumentsAreOneLineErrors) {
   const std::string tri = " --tri 0,0,5,0,0,5";
-  for (const std::string& bad : {std::string("raster trace --size 8x8"),            // no --tri
-                                 "raster trace --size 8x8" + tri + tri,             // two triangles
-                                 "raster trace --size 8x8" + tri + " -o x.png",     // -o is for render
-                                 std::string("raster trace --size 8x8 --tri 0,0,5,0,0"),  // five numbers
-                                 "raster trace --size 8x8" + tri + " --colors 1,2,3",
-                                 std::string("raster trace --size 8x8 --tri 0,0,500000000,0,0,5"),
-                                 "raster trace --size 8x0" + tri}) {
+  for (const std::string& bad :
+       {std::string("raster trace --size 8x8"),                  // no --tri
+        "raster trace --size 8x8" + tri + tri,                   // two triangles
+        "raster trace --size 8x8" + tri + " -o x.png",           // -o is for render
+        std::string("raster trace --size 8x8 --tri 0,0,5,0,0"),  // five numbers
+        "raster trace --size 8x8" + tri + " --colors 1,2,3",
+        std::string("raster trace --size 8x8 --tri 0,0,500000000,0,0,5"), "raster trace --size 8x0" + tri}) {
     const Result r = run(bad);
     EXPECT_NE(r.status, 0) << bad;
     EXPECT_LT(r.status, 128) << bad;

@@ -28,9 +28,9 @@ struct Triangle {
 
 int coordinate(Rng& rng, int size) {
   const double kind = rng.uniform();
-  if (kind < 0.6) return int(rng.integer(-8, size + 8));   // in or near the frame buffer
+  if (kind < 0.6) return int(rng.integer(-8, size + 8));       // in or near the frame buffer
   if (kind < 0.8) return int(rng.integer(-1000000, 1000000));  // far away
-  return int(rng.integer(-60, size + 60));                  // edges crossing the borders
+  return int(rng.integer(-60, size + 60));                     // edges crossing the borders
 }
 
 // G in 128 … 255 for every vertex makes every covered pixel non-black, so coverage can be read
@@ -205,7 +205,8 @@ TEST(RasterRandom, TraceRecordsTheSpecsQuantities) {
 TEST(RasterRandom, RefusesCoordinatesBeyondTheLimitAndColorsOutsideTheRange) {
   FrameBuffer frame(4, 4);
   EXPECT_THROW(scan_convert_triangle(frame, {0, 0, {}}, {kMaxCoordinate + 1, 0, {}}, {0, 1, {}}), Error);
-  EXPECT_NO_THROW(scan_convert_triangle(frame, {0, 0, {}}, {kMaxCoordinate, -kMaxCoordinate, {}}, {-kMaxCoordinate, kMaxCoordinate, {}}));
+  EXPECT_NO_THROW(scan_convert_triangle(frame, {0, 0, {}}, {kMaxCoordinate, -kMaxCoordinate, {}},
+                                        {-kMaxCoordinate, kMaxCoordinate, {}}));
   EXPECT_THROW(scan_convert_triangle(frame, {0, 0, {255.5, 0, 0}}, {3, 0, {}}, {0, 3, {}}), Error);
   EXPECT_THROW(scan_convert_triangle(frame, {0, 0, {}}, {3, 0, {0, -1, 0}}, {0, 3, {}}), Error);
   EXPECT_THROW(scan_convert_triangle(frame, {0, 0, {}}, {3, 0, {}}, {0, 3, {0, 0, std::nan("")}}), Error);

@@ -31,13 +31,14 @@ constexpr int kWidth = 48, kHeight = 40;
 
 int coordinate(Rng& rng, int size) {
   const double kind = rng.uniform();
-  if (kind < 0.6) return int(rng.integer(-8, size + 8));  // in or near the frame buffer
-  if (kind < 0.85) return int(rng.integer(-60, size + 60));  // edges crossing the borders
+  if (kind < 0.6) return int(rng.integer(-8, size + 8));                       // in or near the frame buffer
+  if (kind < 0.85) return int(rng.integer(-60, size + 60));                    // edges crossing the borders
   return int(rng.integer(-kReferenceMaxCoordinate, kReferenceMaxCoordinate));  // far off screen
 }
 
 Vec3d random_color(Rng& rng) {
-  if (rng.uniform() < 0.5) return {double(rng.integer(0, 255)), double(rng.integer(0, 255)), double(rng.integer(0, 255))};
+  if (rng.uniform() < 0.5)
+    return {double(rng.integer(0, 255)), double(rng.integer(0, 255)), double(rng.integer(0, 255))};
   return {255 * rng.uniform(), 255 * rng.uniform(), 255 * rng.uniform()};  // not whole levels
 }
 
@@ -69,11 +70,12 @@ std::array<Vertex, 3> random_triangle(Rng& rng) {
 // when it differs from the background in either (no color is both).
 struct Drawing {
   FrameBuffer on_black{kWidth, kHeight}, on_white{kWidth, kHeight};
-  bool set(int x, int y) const { return on_black.pixel(x, y) != Rgb8{0, 0, 0} || on_white.pixel(x, y) != Rgb8{255, 255, 255}; }
+  bool set(int x, int y) const {
+    return on_black.pixel(x, y) != Rgb8{0, 0, 0} || on_white.pixel(x, y) != Rgb8{255, 255, 255};
+  }
 };
 
-template <typename Draw>
-Drawing draw(const std::array<Vertex, 3>& v, Draw scan_convert) {
+template <typename Draw> Drawing draw(const std::array<Vertex, 3>& v, Draw scan_convert) {
   Drawing d;
   d.on_white.clear({255, 255, 255});
   scan_convert(d.on_black, v[0], v[1], v[2]);
@@ -95,14 +97,16 @@ TEST(ScanConvertReference, SetsTheSamePixelsAsTheFastPathAndTheExactOracle) {
     for (int y = 0; y < kHeight; ++y)
       for (int x = 0; x < kWidth; ++x) {
         const bool inside = inside_closed_triangle(v[0], v[1], v[2], x, y);
-        ASSERT_EQ(reference.set(x, y), inside) << "triangle " << n << " (" << v[0].x << "," << v[0].y << ") (" << v[1].x
-                                               << "," << v[1].y << ") (" << v[2].x << "," << v[2].y << ") pixel " << x << "," << y;
+        ASSERT_EQ(reference.set(x, y), inside)
+            << "triangle " << n << " (" << v[0].x << "," << v[0].y << ") (" << v[1].x << "," << v[1].y << ") ("
+            << v[2].x << "," << v[2].y << ") pixel " << x << "," << y;
         ASSERT_EQ(fast_path.set(x, y), inside) << "triangle " << n << " pixel " << x << "," << y;
         if (!inside) continue;
         ++covered;
         const Rgb8 r = reference.on_black.pixel(x, y), f = fast_path.on_black.pixel(x, y);
         for (int c = 0; c < 3; ++c) {
-          ASSERT_LE(std::abs(int(r[c]) - int(f[c])), 1) << "triangle " << n << " pixel " << x << "," << y << " channel " << c;
+          ASSERT_LE(std::abs(int(r[c]) - int(f[c])), 1)
+              << "triangle " << n << " pixel " << x << "," << y << " channel " << c;
           one_level_apart += r[c] != f[c];
           if (has_area) {
             const double error = std::abs(r[c] - testing::affine_color(v[0], v[1], v[2], c, x, y));
@@ -115,8 +119,10 @@ TEST(ScanConvertReference, SetsTheSamePixelsAsTheFastPathAndTheExactOracle) {
     if (covered == 0) continue;
     ++with_pixels;
     degenerate += !has_area;
-    clipped += std::any_of(v.begin(), v.end(), [](const Vertex& p) { return p.x < 0 || p.y < 0 || p.x >= kWidth || p.y >= kHeight; });
-    far += std::any_of(v.begin(), v.end(), [](const Vertex& p) { return std::abs(p.x) > 1000 || std::abs(p.y) > 1000; });
+    clipped += std::any_of(v.begin(), v.end(),
+                           [](const Vertex& p) { return p.x < 0 || p.y < 0 || p.x >= kWidth || p.y >= kHeight; });
+    far +=
+        std::any_of(v.begin(), v.end(), [](const Vertex& p) { return std::abs(p.x) > 1000 || std::abs(p.y) > 1000; });
   }
   // The mix exercised what it is meant to, and the two agree almost everywhere to the level.
   EXPECT_GT(with_pixels, 3000);
@@ -125,9 +131,10 @@ TEST(ScanConvertReference, SetsTheSamePixelsAsTheFastPathAndTheExactOracle) {
   EXPECT_GT(with_pixels - clipped, 500);
   EXPECT_GT(far, 500);
   EXPECT_LT(one_level_apart, pixels * 3 / 1000) << one_level_apart << " of " << pixels * 3 << " channels";
-  std::printf("%d triangles with pixels (%d zero-area, %d clipped, %d far), %d pixels; %d channels one level apart; "
-              "reference vs affine color: worst %.4f levels\n",
-              with_pixels, degenerate, clipped, far, pixels, one_level_apart, worst_affine_error);
+  std::printf(
+      "%d triangles with pixels (%d zero-area, %d clipped, %d far), %d pixels; %d channels one level apart; "
+      "reference vs affine color: worst %.4f levels\n",
+      with_pixels, degenerate, clipped, far, pixels, one_level_apart, worst_affine_error);
 }
 
 // The spec's worked quantities on one triangle: L02 from (0,0) to (2,4) on the left, L01 to (4,2)
@@ -145,7 +152,8 @@ TEST(ScanConvertReference, FollowsTheSpecsFormulasOnOneTriangle) {
 
 TEST(ScanConvertReference, RefusesCoordinatesBeyondItsRange) {
   FrameBuffer frame(4, 4);
-  EXPECT_THROW(scan_convert_triangle_reference(frame, {0, 0, {}}, {kReferenceMaxCoordinate + 1, 0, {}}, {0, 1, {}}), Error);
+  EXPECT_THROW(scan_convert_triangle_reference(frame, {0, 0, {}}, {kReferenceMaxCoordinate + 1, 0, {}}, {0, 1, {}}),
+               Error);
   EXPECT_NO_THROW(scan_convert_triangle_reference(frame, {0, 0, {}}, {kReferenceMaxCoordinate, 0, {}}, {0, 1, {}}));
 }
 

@@ -97,9 +97,11 @@ TEST(ScanSteps, LineSteppingEndsAtLineEnds) {
   EXPECT_EQ(steps.next_line_step(done), steps.steps().size());
   // Back: each step undoes one line, from the middle of one it goes to that line's start.
   std::size_t back = steps.line_step_before(done);
-  EXPECT_EQ(lit(steps.frame_after(back)), std::count_if(order.begin(), order.end(), [](auto p) { return p.second <= 21; }));
+  EXPECT_EQ(lit(steps.frame_after(back)),
+            std::count_if(order.begin(), order.end(), [](auto p) { return p.second <= 21; }));
   back = steps.line_step_before(back + 2);  // two steps into line 22: back to its start
-  EXPECT_EQ(lit(steps.frame_after(back)), std::count_if(order.begin(), order.end(), [](auto p) { return p.second <= 21; }));
+  EXPECT_EQ(lit(steps.frame_after(back)),
+            std::count_if(order.begin(), order.end(), [](auto p) { return p.second <= 21; }));
   EXPECT_EQ(steps.line_step_before(0), 0u);
   EXPECT_EQ(steps.line_step_before(1), 0u);
 }

@@ -25,7 +25,8 @@ double distance_to_segment(double px, double py, Vec2d a, Vec2d b) {
 }
 
 // Pixels that must be inked (distance < inner) and must not be (distance > outer).
-void expect_band(const FrameBuffer& frame, const std::function<double(int, int)>& distance, double inner, double outer) {
+void expect_band(const FrameBuffer& frame, const std::function<double(int, int)>& distance, double inner,
+                 double outer) {
   int missing = 0, extra = 0;
   for (int y = 0; y < frame.height(); ++y)
     for (int x = 0; x < frame.width(); ++x) {
@@ -38,13 +39,15 @@ void expect_band(const FrameBuffer& frame, const std::function<double(int, int)>
 }
 
 TEST(Sketch, ThickLinesCoverTheirBand) {
-  for (const auto& [a, b, width] : {std::tuple{Vec2d(5, 7), Vec2d(90, 40), 6.0}, std::tuple{Vec2d(50, 3), Vec2d(52, 60), 4.0},
-                                    std::tuple{Vec2d(10.4, 50.6), Vec2d(80.2, 50.6), 3.0}}) {
+  for (const auto& [a, b, width] :
+       {std::tuple{Vec2d(5, 7), Vec2d(90, 40), 6.0}, std::tuple{Vec2d(50, 3), Vec2d(52, 60), 4.0},
+        std::tuple{Vec2d(10.4, 50.6), Vec2d(80.2, 50.6), 3.0}}) {
     FrameBuffer frame(100, 64);
     Sketch(frame).line(a, b, width, kInk);
     const Vec2d from = a, to = b;  // copies for the lambda (clang 14: no captured bindings)
     // Rounding each corner to a pixel moves an edge by at most √2/2.
-    expect_band(frame, [&](int x, int y) { return distance_to_segment(x, y, from, to); }, width / 2 - 0.75, width / 2 + 0.75);
+    expect_band(
+        frame, [&](int x, int y) { return distance_to_segment(x, y, from, to); }, width / 2 - 0.75, width / 2 + 0.75);
   }
 }
 
@@ -52,7 +55,8 @@ TEST(Sketch, DisksCoverTheirCircle) {
   FrameBuffer frame(64, 64);
   Sketch(frame).disk({30.3, 33.8}, 12, kInk);
   // The 24-gon lies between 12·cos(7.5°) and 12 from the center, corners rounded by √2/2.
-  expect_band(frame, [](int x, int y) { return std::hypot(x - 30.3, y - 33.8); }, 12 * std::cos(pi / 24) - 0.75, 12.75);
+  expect_band(
+      frame, [](int x, int y) { return std::hypot(x - 30.3, y - 33.8); }, 12 * std::cos(pi / 24) - 0.75, 12.75);
 }
 
 TEST(Sketch, ArrowsEndExactlyAtTheirTipAndThinLinesAtTheirEnds) {
@@ -92,7 +96,8 @@ TEST(Sketch, DigitsAreTheGlyphsBlockByBlock) {
         for (int dx = 0; dx < 2; ++dx) {
           const int y = 2 + (4 - row) * 2 + dy;
           EXPECT_EQ(inked(frame, 1 + column * 2 + dx, y), one[row][std::size_t(column)] == '#') << row << "," << column;
-          EXPECT_EQ(inked(frame, 1 + (8 + column) * 2 + dx, y), seven[row][std::size_t(column)] == '#') << row << "," << column;
+          EXPECT_EQ(inked(frame, 1 + (8 + column) * 2 + dx, y), seven[row][std::size_t(column)] == '#')
+              << row << "," << column;
           EXPECT_FALSE(inked(frame, 1 + (4 + column) * 2 + dx, y));
         }
   FrameBuffer small(3, 3);

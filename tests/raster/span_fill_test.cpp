@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "core/rng.h"
 #include "core/math/vec.h"
+#include "core/rng.h"
 #include "raster/span_fill.h"
 
 namespace cglab::raster {
@@ -60,7 +60,8 @@ TEST(RasterSpan, LongSpansStayWithinAQuarterLevelOfRounding) {
   const Vec3d first{0.2, 254.9, 100.0}, step{255.0 / count, -254.0 / count, 1.0 / 3.0 / count};
   fill_span(out.data(), count, make_span_gradient(levels(first), levels(step)));
   for (int i = 0; i < count; ++i)
-    for (std::size_t c = 0; c < 3; ++c) ASSERT_LE(std::abs(out[std::size_t(i) * 3 + c] - (first[c] + i * step[c])), 0.75);
+    for (std::size_t c = 0; c < 3; ++c)
+      ASSERT_LE(std::abs(out[std::size_t(i) * 3 + c] - (first[c] + i * step[c])), 0.75);
 }
 
 }  // namespace

@@ -15,7 +15,9 @@ using namespace cglab::raytrace;
 
 namespace {
 
-Vec3d random_point(Rng& rng, double extent) { return {rng.uniform(-extent, extent), rng.uniform(-extent, extent), rng.uniform(-extent, extent)}; }
+Vec3d random_point(Rng& rng, double extent) {
+  return {rng.uniform(-extent, extent), rng.uniform(-extent, extent), rng.uniform(-extent, extent)};
+}
 
 Scene random_scene(std::uint64_t seed, int count) {
   Rng rng(seed);
@@ -81,7 +83,8 @@ TEST(RaytraceBvh, GrazingRaysAndMixedLeavesEqualBruteForce) {
       for (auto& v : t.v) v = c + random_point(rng, 0.3);
       t.object = ++scene.object_count;
       scene.triangles.push_back(t);
-      scene.cones.push_back({c + random_point(rng, 0.2), 0.1, c + random_point(rng, 0.4), 0.05, ++scene.object_count, 0});
+      scene.cones.push_back(
+          {c + random_point(rng, 0.2), 0.1, c + random_point(rng, 0.4), 0.05, ++scene.object_count, 0});
     }
     for (const double traversal_cost : {1.0, 4.0}) {
       const Accelerator accel(scene, {16, 8, traversal_cost});
@@ -98,7 +101,8 @@ TEST(RaytraceBvh, GrazingRaysAndMixedLeavesEqualBruteForce) {
       for (std::size_t n = 0; n < bvh.nodes.size(); n += 3) {
         if (n == 1) continue;  // padding
         const BvhNode& b = bvh.nodes[n];
-        const Vec3d corner{rng.integer(0, 1) ? b.lo[0] : b.hi[0], rng.integer(0, 1) ? b.lo[1] : b.hi[1], rng.integer(0, 1) ? b.lo[2] : b.hi[2]};
+        const Vec3d corner{rng.integer(0, 1) ? b.lo[0] : b.hi[0], rng.integer(0, 1) ? b.lo[1] : b.hi[1],
+                           rng.integer(0, 1) ? b.lo[2] : b.hi[2]};
         const Vec3d edge{b.lo[0] + (b.hi[0] - b.lo[0]) * rng.uniform(0, 1), corner.y, corner.z};
         const Vec3d origin = random_point(rng, 14);
         rays.push_back({origin, corner - origin});
@@ -155,7 +159,8 @@ TEST(RaytraceBvh, EveryPrimitiveInExactlyOneLeafAndLeavesBounded) {
 
 TEST(RaytraceTriangulation, ConcavePolygonCoveredExactly) {
   // A comb (concave, 12 vertices) in the plane z = 2, counter-clockwise about +z.
-  const std::vector<Vec2d> outline = {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+  const std::vector<Vec2d> outline = {{0, 0}, {5, 0}, {5, 3}, {4, 3}, {4, 1}, {3, 1},
+                                      {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
   std::vector<Vec3d> v;
   for (const auto& p : outline) v.push_back({p.x, p.y, 2});
   double shoelace = 0;
@@ -175,10 +180,13 @@ TEST(RaytraceTriangulation, ConcavePolygonCoveredExactly) {
   EXPECT_EQ(tris.size(), outline.size() - 2);
   double area = 0;
   for (const auto& t : tris) {
-    const Vec3d n = cross(v[static_cast<std::size_t>(t[1])] - v[static_cast<std::size_t>(t[0])], v[static_cast<std::size_t>(t[2])] - v[static_cast<std::size_t>(t[0])]);
+    const Vec3d n = cross(v[static_cast<std::size_t>(t[1])] - v[static_cast<std::size_t>(t[0])],
+                          v[static_cast<std::size_t>(t[2])] - v[static_cast<std::size_t>(t[0])]);
     EXPECT_GT(n.z, 0);  // wound like the polygon
     area += n.z / 2;
-    const Vec3d c = (v[static_cast<std::size_t>(t[0])] + v[static_cast<std::size_t>(t[1])] + v[static_cast<std::size_t>(t[2])]) / 3.0;
+    const Vec3d c =
+        (v[static_cast<std::size_t>(t[0])] + v[static_cast<std::size_t>(t[1])] + v[static_cast<std::size_t>(t[2])]) /
+        3.0;
     EXPECT_TRUE(inside({c.x, c.y})) << c.x << "," << c.y;
   }
   EXPECT_NEAR(area, shoelace, 1e-12);
@@ -197,10 +205,15 @@ TEST(RaytraceTriangulation, ClockwiseTiltedAndDegenerateInputs) {
               0);
   EXPECT_TRUE(triangulate_polygon(std::vector<Vec3d>{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}).empty());
   // Repeated and collinear vertices.
-  const auto t2 = triangulate_polygon(std::vector<Vec3d>{{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}});
+  const auto t2 =
+      triangulate_polygon(std::vector<Vec3d>{{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}});
   double area = 0;
   const std::vector<Vec3d> pts = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
-  for (const auto& t : t2) area += cross(pts[static_cast<std::size_t>(t[1])] - pts[static_cast<std::size_t>(t[0])], pts[static_cast<std::size_t>(t[2])] - pts[static_cast<std::size_t>(t[0])]).z / 2;
+  for (const auto& t : t2)
+    area += cross(pts[static_cast<std::size_t>(t[1])] - pts[static_cast<std::size_t>(t[0])],
+                  pts[static_cast<std::size_t>(t[2])] - pts[static_cast<std::size_t>(t[0])])
+                .z /
+            2;
   EXPECT_NEAR(area, 4, 1e-12);
 }
 
@@ -212,12 +225,14 @@ Scene dense_spheres(std::uint64_t seed, int count) {
   Scene s;
   s.materials.push_back({});
   const double scale = std::cbrt(1e4 / count);
-  for (int i = 0; i < count; ++i) s.spheres.push_back({random_point(rng, 10), rng.uniform(0.05, 0.4) * scale, ++s.object_count, 0});
+  for (int i = 0; i < count; ++i)
+    s.spheres.push_back({random_point(rng, 10), rng.uniform(0.05, 0.4) * scale, ++s.object_count, 0});
   return s;
 }
 
 // What any ray query must answer, by testing every primitive.
-void expect_same_as_brute_force(const Accelerator& accel, const Ray& ray, double t_min, double t_max, const std::string& what) {
+void expect_same_as_brute_force(const Accelerator& accel, const Ray& ray, double t_min, double t_max,
+                                const std::string& what) {
   const Hit a = accel.closest(ray, t_min, t_max), b = accel.closest_brute_force(ray, t_min, t_max);
   ASSERT_EQ(a.primitive, b.primitive) << what;
   if (a.found()) {

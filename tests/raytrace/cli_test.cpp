@@ -39,7 +39,8 @@ const char* kScene =
 TEST(RaytraceCli, RendersImageIdsAndStats) {
   const std::string scene = scratch("ids.scene"), png = scratch("ids.png"), ids = scratch("ids16.png");
   write_whole_file(scene, kScene);
-  const auto r = run_cglab("raytrace render '" + scene + "' -o '" + png + "' --ids '" + ids + "' --stats --threads 2", scratch("run1"));
+  const auto r = run_cglab("raytrace render '" + scene + "' -o '" + png + "' --ids '" + ids + "' --stats --threads 2",
+                           scratch("run1"));
   ASSERT_EQ(r.status, 0) << r.err;
   const cglab::Image image = cglab::read_image(png);
   ASSERT_EQ(image.width, 9);
@@ -61,8 +62,9 @@ TEST(RaytraceCli, RendersImageIdsAndStats) {
   EXPECT_EQ(image.at(0, 0)[0], 0);
   // --stats: one JSON object, stderr's last line, with the contract's keys.
   const std::string last = r.err.substr(r.err.rfind('{'));
-  for (const char* key : {"\"eye_rays\":63", "\"eye_hits\"", "\"reflect_rays\":0", "\"refract_rays\":0", "\"shadow_rays\":0", "\"rays\":63",
-                          "\"preprocess_seconds\"", "\"trace_seconds\"", "\"threads\":2"})
+  for (const char* key :
+       {"\"eye_rays\":63", "\"eye_hits\"", "\"reflect_rays\":0", "\"refract_rays\":0", "\"shadow_rays\":0",
+        "\"rays\":63", "\"preprocess_seconds\"", "\"trace_seconds\"", "\"threads\":2"})
     EXPECT_NE(last.find(key), std::string::npos) << key << " in " << last;
 }
 
@@ -83,7 +85,8 @@ TEST(RaytraceCli, ExampleScenesRenderWithSpp) {
   for (const auto& entry : std::filesystem::directory_iterator(CGLAB_SOURCE_DIR "/scenes")) {
     if (entry.path().extension() != ".scene") continue;
     const std::string png = scratch(entry.path().stem().string() + ".png");
-    const auto r = run_cglab("raytrace render '" + entry.path().string() + "' -o '" + png + "' --spp 2 --stats", scratch("run4"));
+    const auto r =
+        run_cglab("raytrace render '" + entry.path().string() + "' -o '" + png + "' --spp 2 --stats", scratch("run4"));
     ASSERT_EQ(r.status, 0) << entry.path() << ": " << r.err;
     const cglab::Image image = cglab::read_image(png);
     EXPECT_GT(image.width, 1);
@@ -99,8 +102,9 @@ TEST(RaytraceCli, LabShowsTheRendererImageThroughGlDrawPixels) {
   // from GL, every 2×2 block must be the pixel `raytrace render` writes for the same scene.
   const std::string scene = CGLAB_SOURCE_DIR "/scenes/part1-ids.scene";
   const std::string shot = scratch("lab_shot.png"), render = scratch("lab_render.png");
-  const auto s = run_cglab("shot raytrace -o '" + shot + "' --size 400x300 --set scene=part1-ids.scene --set budget_ms=0 --set passes=1",
-                           scratch("run5"));
+  const auto s = run_cglab(
+      "shot raytrace -o '" + shot + "' --size 400x300 --set scene=part1-ids.scene --set budget_ms=0 --set passes=1",
+      scratch("run5"));
   ASSERT_EQ(s.status, 0) << s.err;
   const auto r = run_cglab("raytrace render '" + scene + "' -o '" + render + "'", scratch("run6"));
   ASSERT_EQ(r.status, 0) << r.err;
@@ -129,8 +133,9 @@ TEST(RaytraceCli, ShotRendersTheFirstPassCompletelyForAnyFrameCount) {
   std::vector<std::string> bytes;
   for (const char* frames : {"1", "5", "1"}) {
     const std::string shot = scratch(std::string("pass_shot_") + frames + ".png");
-    const auto s = run_cglab("shot raytrace -o '" + shot + "' --size 320x240 --set scene=spheres.scene --set threads=2 --frames " + frames,
-                             scratch("run8"));
+    const auto s = run_cglab(
+        "shot raytrace -o '" + shot + "' --size 320x240 --set scene=spheres.scene --set threads=2 --frames " + frames,
+        scratch("run8"));
     ASSERT_EQ(s.status, 0) << s.err;
     bytes.push_back(cglab::testing::read_whole_file(shot));
     const cglab::Image image = cglab::read_image(shot);

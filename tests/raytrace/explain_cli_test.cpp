@@ -53,8 +53,9 @@ void expect_near(V3 actual, V3 expected, double tolerance, const std::string& wh
 }
 
 Json explain(const std::string& scene, int i, int j, const std::string& extra = "") {
-  const auto r = run_cglab("raytrace explain '" + scene + "' --pixel " + std::to_string(i) + "," + std::to_string(j) + extra,
-                           scratch("explain"));
+  const auto r =
+      run_cglab("raytrace explain '" + scene + "' --pixel " + std::to_string(i) + "," + std::to_string(j) + extra,
+                scratch("explain"));
   EXPECT_EQ(r.status, 0) << r.err;
   return JsonParser::parse(r.out);
 }
@@ -81,7 +82,8 @@ SceneFacts facts(const std::string& path) {
 
 // Checks one node and its subtree: the contract's structure, the geometry of its hit, and its
 // color as the sum of its terms. Returns the number of nodes.
-int check_node(const Json& node, const std::string& kind, int depth, const SceneFacts& scene, const std::string& where) {
+int check_node(const Json& node, const std::string& kind, int depth, const SceneFacts& scene,
+               const std::string& where) {
   SCOPED_TRACE(where);
   EXPECT_EQ(node["kind"].string, kind);
   EXPECT_EQ(node["depth"].number, depth);
@@ -253,11 +255,13 @@ TEST(RaytraceExplain, ShadowedAndLitTermsAreTheEquations) {
   const V3 intensity{0.5, 0.6, 0.7};
   const double n_dot_l = 0.6, r_dot_v = 1.2 / std::sqrt(20.0);
   expect_near(vec(side["diffuse"]), scale(mul(intensity, {0.8, 0.4, 0.2}), n_dot_l), 1e-12, "Il·kd·N·L");
-  expect_near(vec(side["specular"]), scale(mul(intensity, {0.5, 0.25, 1}), std::pow(r_dot_v, 3)), 1e-12, "Il·ks·(R·V)^n");
+  expect_near(vec(side["specular"]), scale(mul(intensity, {0.5, 0.25, 1}), std::pow(r_dot_v, 3)), 1e-12,
+              "Il·ks·(R·V)^n");
   // The shadow rays end at their lights.
-  expect_near(add(vec(above["shadow_ray"]["origin"]), vec(above["shadow_ray"]["direction"])), {0, 5, 0}, 1e-12, "shadow ray 0");
+  expect_near(add(vec(above["shadow_ray"]["origin"]), vec(above["shadow_ray"]["direction"])), {0, 5, 0}, 1e-12,
+              "shadow ray 0");
   const V3 expected = add({0.1, 0.15, 0.2}, add(scale(mul(intensity, {0.8, 0.4, 0.2}), n_dot_l),
-                                                 scale(mul(intensity, {0.5, 0.25, 1}), std::pow(r_dot_v, 3))));
+                                                scale(mul(intensity, {0.5, 0.25, 1}), std::pow(r_dot_v, 3))));
   expect_near(vec(ray["color"]), expected, 1e-12, "the pixel's color");
   for (std::size_t c = 0; c < 3; ++c) EXPECT_EQ(json["value"][c].number, byte(expected[c]));
   EXPECT_EQ(ray["reflect"].type, Json::Type::Null);
@@ -303,10 +307,11 @@ TEST(RaytraceExplain, RefractionFollowsSnellsLaw) {
 // meets the surface at the same angle) until depth 5.
 TEST(RaytraceExplain, TotalInternalReflectionGoesToTheMirrorRay) {
   const std::string scene = scratch("tir.scene");
-  write_whole_file(scene, camera("0 0.9 0", "0 0.9 -1") +
-                              "ambient 0.1 0.1 0.1\nlight 0 0 5  1 1 1\n"
-                              "material glass ka 0.1 0.2 0.3 ks 0.4 0.4 0.4 shininess 10 reflect 0.05 transmit 0.9 1.5\n"
-                              "sphere 0 0 0 1 glass\n");
+  write_whole_file(scene,
+                   camera("0 0.9 0", "0 0.9 -1") +
+                       "ambient 0.1 0.1 0.1\nlight 0 0 5  1 1 1\n"
+                       "material glass ka 0.1 0.2 0.3 ks 0.4 0.4 0.4 shininess 10 reflect 0.05 transmit 0.9 1.5\n"
+                       "sphere 0 0 0 1 glass\n");
   const Json json = explain(scene, 2, 2);
   const Json* node = &json["ray"];
   const double cos_i = std::sqrt(1 - 0.81);
@@ -343,10 +348,11 @@ TEST(RaytraceExplain, TotalInternalReflectionGoesToTheMirrorRay) {
 TEST(RaytraceExplain, BadArgumentsAreOneLineErrors) {
   const std::string scene = CGLAB_SOURCE_DIR "/scenes/spheres.scene", broken = scratch("broken.scene");
   write_whole_file(broken, "image 4 4\nfrustum -1 1 -1 1 1\nsphere 0 0 -3 1 nothing\n");
-  for (const std::string& bad : {"raytrace explain '" + scene + "'", "raytrace explain '" + scene + "' --pixel 3",
-                                 "raytrace explain '" + scene + "' --pixel 3,x", "raytrace explain '" + scene + "' --pixel -1,0",
-                                 "raytrace explain '" + scene + "' --pixel 100000,0", "raytrace explain '" + scene + "' --pixel 0,240",
-                                 "raytrace explain '" + scene + "' --pixel 0,0 --spp 0", "raytrace explain '" + broken + "' --pixel 0,0"}) {
+  for (const std::string& bad :
+       {"raytrace explain '" + scene + "'", "raytrace explain '" + scene + "' --pixel 3",
+        "raytrace explain '" + scene + "' --pixel 3,x", "raytrace explain '" + scene + "' --pixel -1,0",
+        "raytrace explain '" + scene + "' --pixel 100000,0", "raytrace explain '" + scene + "' --pixel 0,240",
+        "raytrace explain '" + scene + "' --pixel 0,0 --spp 0", "raytrace explain '" + broken + "' --pixel 0,0"}) {
     const auto r = run_cglab(bad, scratch("bad"));
     EXPECT_NE(r.status, 0) << bad;
     EXPECT_LT(r.status, 128) << bad;

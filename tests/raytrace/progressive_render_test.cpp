@@ -13,7 +13,8 @@ namespace cglab::raytrace {
 namespace {
 
 const char* kScene =
-    "image 70 50\nfrustum -0.4 0.4 -0.3 0.3 1\nlookat 0 0 5  0 0 0  0 1 0\nbackground 0.1 0.2 0.3\nambient 0.2 0.2 0.2\n"
+    "image 70 50\nfrustum -0.4 0.4 -0.3 0.3 1\nlookat 0 0 5  0 0 0  0 1 0\nbackground 0.1 0.2 0.3\nambient 0.2 0.2 "
+    "0.2\n"
     "light 3 4 5  0.9 0.9 0.9\nmaterial shiny ka 0.2 0.1 0.1 kd 0.6 0.2 0.2 ks 0.5 0.5 0.5 shininess 40 reflect 0.3\n"
     "material glass ka 0 0 0 ks 0.5 0.5 0.5 shininess 100 transmit 0.8 1.5\n"
     "sphere -0.6 0 0  0.7 shiny\nsphere 0.7 0.1 1  0.5 glass\nplane 0 1 0  -0.7 shiny\n";
@@ -42,7 +43,8 @@ TEST(ProgressiveRender, FirstPassIsTheOneSampleRender) {
       ASSERT_EQ(a.x, b.x) << i << "," << j;
       ASSERT_EQ(a.y, b.y);
       ASSERT_EQ(a.z, b.z);
-      ASSERT_EQ(progressive.frame().ids[progressive.frame().index(i, j)], reference.frame.ids[reference.frame.index(i, j)]);
+      ASSERT_EQ(progressive.frame().ids[progressive.frame().index(i, j)],
+                reference.frame.ids[reference.frame.index(i, j)]);
     }
 }
 
@@ -57,7 +59,8 @@ TEST(ProgressiveRender, EachLaterPassAddsFourSamplesAndThreadsChangeNothing) {
   for (int pass = 1; pass <= 3; ++pass) {
     one.advance(tracer, camera, passes_budget(3, 1));
     many.advance(tracer, camera, passes_budget(3, 5));
-    for (std::size_t k = 0; k < one.frame().samples.size(); ++k) ASSERT_EQ(one.frame().samples[k], 1u + 4u * static_cast<unsigned>(pass - 1));
+    for (std::size_t k = 0; k < one.frame().samples.size(); ++k)
+      ASSERT_EQ(one.frame().samples[k], 1u + 4u * static_cast<unsigned>(pass - 1));
   }
   EXPECT_TRUE(one.done());
   EXPECT_EQ(one.pass(), 3);

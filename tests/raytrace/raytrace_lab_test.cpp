@@ -28,7 +28,9 @@ TEST(RaytraceLab, RateReadoutIsShownFromTheFirstFrame) {
   gl::HeadlessContext context(320, 240);
   // The readout divides by tracing time on the context's clock: this test needs one that moves.
   LabContext lab_context = test_lab_context();
-  lab_context.now = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  lab_context.now = [] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  };
   auto lab = make_raytrace_lab(lab_context);
   lab->setup();
   lab->controls().set("scene=spheres.scene");
@@ -42,7 +44,8 @@ TEST(RaytraceLab, RateReadoutIsShownFromTheFirstFrame) {
   // "NAME: N objects, WxH, pass P/M, R Mrays/s": exactly one pass was traced, at least one ray per
   // pixel; the readout divides by tracing time only, which lies within the frame.
   int width = 0, height = 0, pass = 0, passes = 0;
-  ASSERT_EQ(std::sscanf(status.c_str(), "%*[^:]: %*u objects, %dx%d, pass %d/%d", &width, &height, &pass, &passes), 4) << status;
+  ASSERT_EQ(std::sscanf(status.c_str(), "%*[^:]: %*u objects, %dx%d, pass %d/%d", &width, &height, &pass, &passes), 4)
+      << status;
   EXPECT_EQ(pass, 2) << status;
   const double rate = readout(status);
   EXPECT_GT(rate, 0.0) << status;

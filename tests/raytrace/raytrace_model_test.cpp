@@ -29,7 +29,8 @@ Vec3d sum_of_terms(const RayNode& node) {
   Vec3d sum = node.ambient;
   for (const auto& light : node.lights) {
     if (!light.visible) {
-      EXPECT_EQ(length_squared(light.diffuse) + length_squared(light.specular), 0.0) << "a shadowed light gives nothing";
+      EXPECT_EQ(length_squared(light.diffuse) + length_squared(light.specular), 0.0)
+          << "a shadowed light gives nothing";
     }
     sum += light.diffuse + light.specular;
   }
@@ -47,7 +48,8 @@ std::string explanation_json(const raytrace::PixelExplanation& explanation) {
 
 TEST(RaytraceModel, ScenesComeFromTheContextsFolders) {
   testing::ScratchFolder folder("raytrace-model");
-  std::ofstream(folder.path() / "aaa-own.scene") << "image 20 10\nfrustum -1 1 -0.5 0.5 1\nlookat 0 0 3  0 0 0  0 1 0\nmaterial m kd 1 0 0\nsphere 0 0 0 1 m\n";
+  std::ofstream(folder.path() / "aaa-own.scene")
+      << "image 20 10\nfrustum -1 1 -0.5 0.5 1\nlookat 0 0 3  0 0 0  0 1 0\nmaterial m kd 1 0 0\nsphere 0 0 0 1 m\n";
   LabContext context = test_lab_context();
   context.paths.scene_dirs = {folder.path()};
   RaytraceModel model(context);
@@ -71,12 +73,12 @@ TEST(RaytraceModel, DragOrbitsAtPointFourDegreesPerPixel) {
   const raytrace::Camera& turned = model.scene()->camera;
   const Vec3d up = normalize(file.up);
   const Vec3d a = file.eye - file.center, b = turned.eye - turned.center;
-  EXPECT_NEAR(length(b), length(a), 1e-9);            // orbits, keeps the distance
-  EXPECT_NEAR(dot(b, up), dot(a, up), 1e-9);           // about the up axis: same height
+  EXPECT_NEAR(length(b), length(a), 1e-9);    // orbits, keeps the distance
+  EXPECT_NEAR(dot(b, up), dot(a, up), 1e-9);  // about the up axis: same height
   const Vec3d fa = a - up * dot(a, up), fb = b - up * dot(b, up);
   EXPECT_NEAR(std::acos(dot(fa, fb) / (length(fa) * length(fb))) * 180 / M_PI, 10.0, 1e-9);
-  EXPECT_LT(dot(cross(fa, fb), up), 0.0);             // clockwise seen from above: azimuth −10°
-  model.orbit_by_drag(0, -1000);  // far down: clamped at the elevation limit
+  EXPECT_LT(dot(cross(fa, fb), up), 0.0);  // clockwise seen from above: azimuth −10°
+  model.orbit_by_drag(0, -1000);           // far down: clamped at the elevation limit
   EXPECT_DOUBLE_EQ(std::stod(model.controls().find_parameter("camera.elevation")->value()), 85.0);
 }
 
@@ -97,7 +99,8 @@ TEST(RaytraceModel, OfflineUpdateRendersTheOneSamplePicture) {
     for (int i = 0; i < reference.frame.width; ++i) {
       const Vec3d c = reference.frame.color(i, j);
       const std::size_t k = reference.frame.index(i, j) * 3;
-      mismatches += image[k] != raytrace::to_byte(c.x) || image[k + 1] != raytrace::to_byte(c.y) || image[k + 2] != raytrace::to_byte(c.z);
+      mismatches += image[k] != raytrace::to_byte(c.x) || image[k + 1] != raytrace::to_byte(c.y) ||
+                    image[k + 2] != raytrace::to_byte(c.z);
     }
   EXPECT_EQ(mismatches, 0);
 }
@@ -109,17 +112,20 @@ TEST(RaytraceModel, InspectedPixelIsTheCommandLinesExplanationAndTheRenderedPixe
   model.update(1.0 / 60);
   const std::string file = std::string(CGLAB_SOURCE_DIR) + "/scenes/glass.scene";
   // Through the glass sphere (refraction, reflection), the dense sphere, the wall, floor, sky.
-  for (const auto& [i, j] : std::vector<std::pair<int, int>>{{160, 120}, {160, 150}, {235, 95}, {250, 90}, {40, 130}, {300, 20}, {10, 230}}) {
+  for (const auto& [i, j] : std::vector<std::pair<int, int>>{
+           {160, 120}, {160, 150}, {235, 95}, {250, 90}, {40, 130}, {300, 20}, {10, 230}}) {
     model.controls().invoke("inspect:" + std::to_string(i) + "," + std::to_string(j));
     ASSERT_TRUE(model.inspected());
     EXPECT_TRUE(model.inspector_on());
     const auto& explanation = *model.inspected();
-    const auto cli = testing::run_cglab("raytrace explain '" + file + "' --pixel " + std::to_string(i) + "," + std::to_string(j),
-                                        (std::filesystem::temp_directory_path() / "cglab_raytrace_model_explain").string());
+    const auto cli =
+        testing::run_cglab("raytrace explain '" + file + "' --pixel " + std::to_string(i) + "," + std::to_string(j),
+                           (std::filesystem::temp_directory_path() / "cglab_raytrace_model_explain").string());
     ASSERT_EQ(cli.status, 0) << cli.err;
     EXPECT_EQ(explanation_json(explanation) + "\n", cli.out) << "pixel " << i << "," << j;
     const std::size_t k = model.frame().index(i, j) * 3;
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(model.image()[k + static_cast<std::size_t>(c)], explanation.value[static_cast<std::size_t>(c)]);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(model.image()[k + static_cast<std::size_t>(c)], explanation.value[static_cast<std::size_t>(c)]);
     const Vec3d rendered = model.frame().color(i, j);
     const Vec3d terms = sum_of_terms(explanation.samples.front());
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(terms[c], rendered[c], 1e-12) << "pixel " << i << "," << j;

@@ -10,8 +10,8 @@
 
 #include "raytrace/accelerator.h"
 #include "raytrace/renderer.h"
-#include "raytrace/scene_parser.h"
 #include "raytrace/scene_helpers.h"
+#include "raytrace/scene_parser.h"
 
 using namespace cglab;
 using namespace cglab::raytrace;
@@ -70,9 +70,10 @@ TEST(RaytraceCamera, PixelMappingInLookatFrame) {
 TEST(RaytraceShading, AmbientDiffuseSpecularByHand) {
   // Center ray (0,0,−1) hits the unit sphere at (0,0,−2): N = V = (0,0,1). The light at (2,3,4)
   // gives L = (2,3,6)/7, N·L = 6/7, R = 2(N·L)N − L = (−2,−3,6)/7, R·V = 6/7.
-  const Scene s = parse(kCamera + "ambient 0.5 0.4 0.3\nlight 2 3 4 1 0.8 0.6\n"
-                                  "material m ka 0.2 0.2 0.2 kd 0.5 0.25 0.1 ks 0.3 0.3 0.3 shininess 10\n"
-                                  "sphere 0 0 -3 1 m\n");
+  const Scene s = parse(kCamera +
+                        "ambient 0.5 0.4 0.3\nlight 2 3 4 1 0.8 0.6\n"
+                        "material m ka 0.2 0.2 0.2 kd 0.5 0.25 0.1 ks 0.3 0.3 0.3 shininess 10\n"
+                        "sphere 0 0 -3 1 m\n");
   const RenderResult r = render_scene(s);
   const double nl = 6.0 / 7.0, rv_s = std::pow(6.0 / 7.0, 10);
   const double expected[3] = {0.2 * 0.5 + 1.0 * (0.5 * nl + 0.3 * rv_s), 0.2 * 0.4 + 0.8 * (0.25 * nl + 0.3 * rv_s),
@@ -87,8 +88,9 @@ TEST(RaytraceShading, AmbientDiffuseSpecularByHand) {
 }
 
 TEST(RaytraceShading, LightBehindSurfaceAddsNothingAndCastsNoShadowRay) {
-  const Scene s = parse(kCamera + "ambient 1 1 1\nlight 0 0 -10 1 1 1\nmaterial m ka 0.25 0.25 0.25 kd 1 1 1 ks 1 1 1\n"
-                                  "sphere 0 0 -3 1 m\n");
+  const Scene s = parse(kCamera +
+                        "ambient 1 1 1\nlight 0 0 -10 1 1 1\nmaterial m ka 0.25 0.25 0.25 kd 1 1 1 ks 1 1 1\n"
+                        "sphere 0 0 -3 1 m\n");
   const RenderResult r = render_scene(s);
   EXPECT_NEAR(r.frame.color(1, 1).x, 0.25, 1e-15);
   EXPECT_EQ(r.stats.shadow_rays, 0u);
@@ -96,12 +98,14 @@ TEST(RaytraceShading, LightBehindSurfaceAddsNothingAndCastsNoShadowRay) {
 
 TEST(RaytraceShading, ShadowRayBlockedByAnyObjectEvenTransmitting) {
   // The light straight above the hit point along N; a small glass sphere between them.
-  const Scene s = parse(kCamera + "ambient 1 1 1\nlight 0 0 10 1 1 1\n"
-                                  "material m ka 0.1 0.1 0.1 kd 0.5 0.5 0.5\nmaterial glass transmit 1 1\n"
-                                  "sphere 0 0 -3 1 m\nsphere 0 0 5 0.1 glass\n");
+  const Scene s = parse(kCamera +
+                        "ambient 1 1 1\nlight 0 0 10 1 1 1\n"
+                        "material m ka 0.1 0.1 0.1 kd 0.5 0.5 0.5\nmaterial glass transmit 1 1\n"
+                        "sphere 0 0 -3 1 m\nsphere 0 0 5 0.1 glass\n");
   const RenderResult r = render_scene(s);
   EXPECT_NEAR(r.frame.color(1, 1).x, 0.1, 1e-12);
-  const Scene lit = parse(kCamera + "ambient 1 1 1\nlight 0 0 10 1 1 1\nmaterial m ka 0.1 0.1 0.1 kd 0.5 0.5 0.5\nsphere 0 0 -3 1 m\n");
+  const Scene lit = parse(
+      kCamera + "ambient 1 1 1\nlight 0 0 10 1 1 1\nmaterial m ka 0.1 0.1 0.1 kd 0.5 0.5 0.5\nsphere 0 0 -3 1 m\n");
   EXPECT_NEAR(render_scene(lit).frame.color(1, 1).x, 0.1 + 0.5, 1e-12);  // N·L = 1
 }
 
@@ -116,7 +120,8 @@ TEST(RaytraceShading, MirrorRayMissingReturnsBackground) {
 
 TEST(RaytraceShading, RefractionThroughSphereWithUnitIor) {
   // IOR 1: straight through. c = ka·Ia + t·(inner hit: ka·Ia + t·background).
-  const Scene s = parse(kCamera + "background 1 1 1\nambient 1 1 1\nmaterial g ka 0.1 0.1 0.1 transmit 0.5 1\nsphere 0 0 -3 1 g\n");
+  const Scene s =
+      parse(kCamera + "background 1 1 1\nambient 1 1 1\nmaterial g ka 0.1 0.1 0.1 transmit 0.5 1\nsphere 0 0 -3 1 g\n");
   const RenderResult r = render_scene(s);
   EXPECT_NEAR(r.frame.color(1, 1).x, 0.1 + 0.5 * (0.1 + 0.5 * 1.0), 1e-12);
 }
@@ -125,8 +130,9 @@ TEST(RaytraceShading, TotalInternalReflectionGoesToMirrorUntilDepthFive) {
   // Eye inside a unit sphere of IOR 2 at (0.9,0,0), looking along +y: sin θi = 0.9, sin θt = 1.8,
   // so total internal reflection; in a sphere every chord repeats the angle, so each of the
   // depths 1…5 adds only ka·Ia and the depth-5 ray spawns nothing: 5 × 0.1 and 4 mirror rays.
-  const Scene s = parse("image 3 3\nfrustum -0.001 0.001 -0.001 0.001 1\nlookat 0.9 0 0 0.9 1 0 0 0 1\n"
-                        "ambient 1 1 1\nmaterial g ka 0.1 0.1 0.1 transmit 1 2\nsphere 0 0 0 1 g\n");
+  const Scene s = parse(
+      "image 3 3\nfrustum -0.001 0.001 -0.001 0.001 1\nlookat 0.9 0 0 0.9 1 0 0 0 1\n"
+      "ambient 1 1 1\nmaterial g ka 0.1 0.1 0.1 transmit 1 2\nsphere 0 0 0 1 g\n");
   const Accelerator accel(s);
   const Tracer tracer(s, accel);
   RayStats stats;
@@ -165,8 +171,9 @@ TEST(RaytraceRender, StratifiedSamplesStayInsideThePixel) {
 }
 
 TEST(RaytraceRender, ThreadsGiveTheSameImage) {
-  const Scene s = parse("image 40 30\nfrustum -1 1 -0.75 0.75 1\nambient 0.2 0.2 0.2\nlight 3 3 3 1 1 1\n"
-                        "material m ka 1 0 0 kd 0.5 0.5 0.5 reflect 0.3\nsphere 0 0 -3 1 m\nsphere 1 0.5 -4 1 m\nplane 0 1 0 -1 m\n");
+  const Scene s = parse(
+      "image 40 30\nfrustum -1 1 -0.75 0.75 1\nambient 0.2 0.2 0.2\nlight 3 3 3 1 1 1\n"
+      "material m ka 1 0 0 kd 0.5 0.5 0.5 reflect 0.3\nsphere 0 0 -3 1 m\nsphere 1 0.5 -4 1 m\nplane 0 1 0 -1 m\n");
   const Accelerator accel(s);
   RenderOptions one, four;
   one.threads = 1;
@@ -217,9 +224,10 @@ TEST(RaytraceRender, ForEachTileRunsEveryTileOnceAcrossCalls) {
 
 TEST(RaytraceRender, ForEachTilePassesOnAnExceptionAndKeepsWorking) {
   for (const int threads : {1, 2, 4}) {
-    EXPECT_THROW(for_each_tile(50, threads, [](int t, int) {
-                   if (t == 17) throw std::runtime_error("tile 17");
-                 }),
+    EXPECT_THROW(for_each_tile(50, threads,
+                               [](int t, int) {
+                                 if (t == 17) throw std::runtime_error("tile 17");
+                               }),
                  std::runtime_error);
     std::atomic<int> count{0};
     for_each_tile(50, threads, [&](int, int) { ++count; });

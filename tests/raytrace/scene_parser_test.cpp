@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "raytrace/nff_parser.h"
-#include "raytrace/scene_parser.h"
 #include "raytrace/scene_helpers.h"
+#include "raytrace/scene_parser.h"
 
 using namespace cglab;
 using namespace cglab::raytrace;

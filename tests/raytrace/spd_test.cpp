@@ -32,7 +32,8 @@ void expect_within_10_percent(std::uint64_t measured, double published, const st
 }
 
 Scene generated_scene(const char* name) {
-  TextInput input = TextInput::from_string(std::string(name) + ".nff", cglab::testing::generate_spd(name, spd::find_generator(name)->default_size));
+  TextInput input = TextInput::from_string(std::string(name) + ".nff",
+                                           cglab::testing::generate_spd(name, spd::find_generator(name)->default_size));
   return parse_nff(input);
 }
 
@@ -60,9 +61,12 @@ TEST_P(SpdStatistics, CountsMatchPublishedTable) {
 }
 
 INSTANTIATE_TEST_SUITE_P(RaytraceSpd, SpdStatistics,
-                         ::testing::Values(Published{"balls", 263169, 175095, 0, 954368}, Published{"gears", 245086, 304643, 207564, 2246955},
-                                           Published{"mount", 173125, 354769, 354769, 412922}, Published{"teapot", 161120, 225248, 0, 407656},
-                                           Published{"rings", 263169, 315236, 0, 1085002}, Published{"tetra", 49788, 0, 0, 46112},
+                         ::testing::Values(Published{"balls", 263169, 175095, 0, 954368},
+                                           Published{"gears", 245086, 304643, 207564, 2246955},
+                                           Published{"mount", 173125, 354769, 354769, 412922},
+                                           Published{"teapot", 161120, 225248, 0, 407656},
+                                           Published{"rings", 263169, 315236, 0, 1085002},
+                                           Published{"tetra", 49788, 0, 0, 46112},
                                            Published{"tree", 169836, 0, 0, 1097419}),
                          [](const ::testing::TestParamInfo<Published>& info) { return std::string(info.param.name); });
 

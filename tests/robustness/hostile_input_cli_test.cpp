@@ -40,7 +40,8 @@ TEST_F(HostileCli, NonRegularInputsAreRefusedAtOnceByKind) {
       {"raytrace render '" + fifo + "' -o '" + path("o.png") + "'", fifo, "not a regular file (a FIFO)"},
       {"curve sample '" + fifo + "' --steps 2", fifo, "not a regular file (a FIFO)"},
       {"particles run --config '" + fifo + "' --steps 1", fifo, "not a regular file (a FIFO)"},
-      {"particles run --state-in '" + scratch_.path().string() + "' --steps 1", scratch_.path().string(), "not a regular file (a directory)"},
+      {"particles run --state-in '" + scratch_.path().string() + "' --steps 1", scratch_.path().string(),
+       "not a regular file (a directory)"},
       {"curve sample /dev/urandom --steps 2", "/dev/urandom", "not a regular file (a character device)"},
       {"raytrace render '" + path("missing.scene") + "' -o '" + path("o.png") + "'", path("missing.scene"),
        "cannot open: No such file or directory"},
@@ -90,17 +91,23 @@ TEST_F(HostileCli, EchoedInputIsEscaped) {
 
 TEST_F(HostileCli, ByteOrderMarkIsAccepted) {
   const std::string curve = path("bom.curve");
-  write_whole_file(curve, "\xEF\xBB\xBF" "0 0\n4 0\n4 4\n");
+  write_whole_file(curve,
+                   "\xEF\xBB\xBF"
+                   "0 0\n4 0\n4 4\n");
   const auto r = run("curve sample '" + curve + "' --steps 1");
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
 TEST_F(HostileCli, OverflowingVelocityIsRefusedBeforeAnyStateIsWritten) {
   const std::string out = path("state.csv");
-  const auto r = run("particles run --set velocity=1e308,0,0 --set velocity_spread=1e308 --steps 1 --set count=10 --state-out '" + out + "'");
+  const auto r =
+      run("particles run --set velocity=1e308,0,0 --set velocity_spread=1e308 --steps 1 --set count=10 --state-out '" +
+          out + "'");
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(r.err, "cglab: --set velocity_spread=1e308: velocity (1e+308) plus velocity_spread (1e+308) overflows: a particle would be "
-                   "emitted with an infinite velocity\n");
+  EXPECT_EQ(r.err,
+            "cglab: --set velocity_spread=1e308: velocity (1e+308) plus velocity_spread (1e+308) overflows: a particle "
+            "would be "
+            "emitted with an infinite velocity\n");
   EXPECT_FALSE(std::filesystem::exists(out));
   // A constant curve of 1e308 is refused with its line instead of printing nan.
   write_whole_file(path("big.curve"), "1e308\n1e308\n1e308\n");

@@ -18,7 +18,8 @@ namespace cglab {
 namespace {
 
 std::string scratch(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("cglab-robustness-" + std::to_string(getpid()) + "-" + name)).string();
+  return (std::filesystem::temp_directory_path() / ("cglab-robustness-" + std::to_string(getpid()) + "-" + name))
+      .string();
 }
 
 void write_raw(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
@@ -42,11 +43,13 @@ std::string refusal(const std::string& bytes) {
 TEST(RobustnessImages, TinyFilesClaimingHugeImagesAreRefusedAsTruncated) {
   // A PNG: signature, IHDR of 16384 x 16384 RGBA (CRCs are not what stb_image checks first), and
   // a few bytes of zlib data.
-  const std::string ihdr("\x00\x00\x00\x0dIHDR\x00\x00\x40\x00\x00\x00\x40\x00\x08\x06\x00\x00\x00\x00\x00\x00\x00", 25);
+  const std::string ihdr("\x00\x00\x00\x0dIHDR\x00\x00\x40\x00\x00\x00\x40\x00\x08\x06\x00\x00\x00\x00\x00\x00\x00",
+                         25);
   const std::string idat("\x00\x00\x00\x08IDAT\x78\x9c\x63\x00\x00\x00\x01\x00\x00\x00\x00\x00", 20);
   EXPECT_NE(refusal(std::string("\x89PNG\r\n\x1a\n", 8) + ihdr + idat).find("truncated"), std::string::npos);
   // A 2 x 2 PNG whose IDAT chunk claims 1.9 GB (stb_image would reserve that much first).
-  const std::string small_ihdr("\x00\x00\x00\x0dIHDR\x00\x00\x00\x02\x00\x00\x00\x02\x08\x06\x00\x00\x00\x00\x00\x00\x00", 25);
+  const std::string small_ihdr(
+      "\x00\x00\x00\x0dIHDR\x00\x00\x00\x02\x00\x00\x00\x02\x08\x06\x00\x00\x00\x00\x00\x00\x00", 25);
   const std::string huge_idat("\x72\xb6\x00\x1aIDAT\x78\x9c\x63\x60\x60\x00\x00\x00\x00", 17);
   EXPECT_NE(refusal(std::string("\x89PNG\r\n\x1a\n", 8) + small_ihdr + huge_idat).find("truncated"), std::string::npos);
   EXPECT_NE(refusal("P6 16384 16384 255\n\x01\x02\x03").find("truncated"), std::string::npos);
@@ -54,10 +57,12 @@ TEST(RobustnessImages, TinyFilesClaimingHugeImagesAreRefusedAsTruncated) {
 }
 
 TEST(RobustnessImages, OnlyPngAndPpmAreRead) {
-  EXPECT_NE(refusal("BM\x46\x00\x00\x00\x00\x00\x00\x00\x36\x00\x00\x00\x28\x00\x00\x00").find("not a PNG or PPM"), std::string::npos);
-  EXPECT_NE(refusal(std::string("\x00\x00\x02\x00\x00\x00\x00\x00\x00\x00\x00\x00\x01\x00\x01\x00\x18\x00\x10\x20\x30", 21))
-                .find("not a PNG or PPM"),
-            std::string::npos);  // a valid 1x1 TGA: stb_image would read it, and so almost any bytes
+  EXPECT_NE(refusal("BM\x46\x00\x00\x00\x00\x00\x00\x00\x36\x00\x00\x00\x28\x00\x00\x00").find("not a PNG or PPM"),
+            std::string::npos);
+  EXPECT_NE(
+      refusal(std::string("\x00\x00\x02\x00\x00\x00\x00\x00\x00\x00\x00\x00\x01\x00\x01\x00\x18\x00\x10\x20\x30", 21))
+          .find("not a PNG or PPM"),
+      std::string::npos);  // a valid 1x1 TGA: stb_image would read it, and so almost any bytes
   EXPECT_NE(refusal("P5 1 1 255\n\x07").find("not a PNG or PPM"), std::string::npos);
   EXPECT_NE(refusal("").find("not a PNG or PPM"), std::string::npos);
 }

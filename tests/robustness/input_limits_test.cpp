@@ -39,8 +39,7 @@ class InputLimits : public ::testing::Test {
 };
 
 // The message of the InputError `read` throws ("" if none).
-template <class Read>
-std::string refusal(Read&& read) {
+template <class Read> std::string refusal(Read&& read) {
   try {
     read();
   } catch (const InputError& e) {
@@ -57,7 +56,8 @@ long peak_rss_kb() {
 
 // A file of `line_bytes` bytes of "1 " on one line after `prefix`, written in pieces (the test
 // itself must not hold it).
-void write_long_line(const std::string& file, const std::string& prefix, std::size_t line_bytes, const std::string& unit) {
+void write_long_line(const std::string& file, const std::string& prefix, std::size_t line_bytes,
+                     const std::string& unit) {
   std::ofstream out(file, std::ios::binary);
   out << prefix;
   std::string piece;
@@ -72,8 +72,10 @@ TEST_F(InputLimits, FifoDirectoryAndDevicesAreRefusedAtOnceByKind) {
   // No writer ever opens the FIFO: reading it would block forever.
   EXPECT_EQ(refusal([&] { raytrace::read_scene_file(fifo); }), fifo + ": not a regular file (a FIFO)");
   EXPECT_EQ(refusal([&] { read_image(fifo); }), fifo + ": not a regular file (a FIFO)");
-  EXPECT_EQ(refusal([&] { curves::read_curve_file(scratch_.path().string()); }), scratch_.path().string() + ": not a regular file (a directory)");
-  EXPECT_EQ(refusal([&] { particles::read_state_csv("/dev/urandom"); }), "/dev/urandom: not a regular file (a character device)");
+  EXPECT_EQ(refusal([&] { curves::read_curve_file(scratch_.path().string()); }),
+            scratch_.path().string() + ": not a regular file (a directory)");
+  EXPECT_EQ(refusal([&] { particles::read_state_csv("/dev/urandom"); }),
+            "/dev/urandom: not a regular file (a character device)");
   EXPECT_EQ(refusal([&] { TextInput::open("/dev/zero"); }), "/dev/zero: not a regular file (a character device)");
 }
 
@@ -88,7 +90,8 @@ TEST_F(InputLimits, TwentyMegabyteOneLineScenesAndCsvAreRefusedInLittleMemory) {
   write_long_line(scene, "image ", 20u << 20, "1 ");
   write_long_line(csv, std::string(particles::kStateCsvHeader) + "\n", 20u << 20, ",");
   const long before = peak_rss_kb();
-  EXPECT_NE(refusal([&] { raytrace::read_scene_file(scene); }).find(scene + ":1: line is longer than"), std::string::npos);
+  EXPECT_NE(refusal([&] { raytrace::read_scene_file(scene); }).find(scene + ":1: line is longer than"),
+            std::string::npos);
   EXPECT_NE(refusal([&] { particles::read_state_csv(csv); }).find(csv + ":2: line is longer than"), std::string::npos);
   EXPECT_NE(refusal([&] { curves::read_curve_file(scene); }).find(":1: line is longer than"), std::string::npos);
   // The old reader held the file, the line and a std::string per token: over 700 MB here.
@@ -100,7 +103,8 @@ TEST_F(InputLimits, TokenCountsAreBoundedByWhatAStatementHolds) {
   for (int i = 0; i < 100; ++i) line += " 1";
   const std::string scene = path("many.scene");
   std::ofstream(scene, std::ios::binary) << "image 4 4\n" << line << "\n";
-  EXPECT_EQ(refusal([&] { raytrace::read_scene_file(scene); }), scene + ":2: more than 64 values on one line (the most this kind of file has on a line)");
+  EXPECT_EQ(refusal([&] { raytrace::read_scene_file(scene); }),
+            scene + ":2: more than 64 values on one line (the most this kind of file has on a line)");
 }
 
 TEST_F(InputLimits, PpmPaddedToTwoGigabytesReadsOnlyItsPixels) {
@@ -148,7 +152,8 @@ double shoelace(const std::vector<Vec3d>& v) {
 double triangle_area(const std::vector<Vec3d>& v, const std::vector<std::array<int, 3>>& tris) {
   double a = 0;
   for (const auto& t : tris) {
-    const Vec3d &p = v[static_cast<std::size_t>(t[0])], &q = v[static_cast<std::size_t>(t[1])], &r = v[static_cast<std::size_t>(t[2])];
+    const Vec3d &p = v[static_cast<std::size_t>(t[0])], &q = v[static_cast<std::size_t>(t[1])],
+                &r = v[static_cast<std::size_t>(t[2])];
     a += cross(q - p, r - p).z / 2;
   }
   return a;
@@ -164,14 +169,14 @@ bool inside(const std::vector<Vec3d>& v, double x, double y) {
 std::vector<Vec3d> star(std::size_t n, double inner, double turns = 1) {
   std::vector<Vec3d> v;
   for (std::size_t i = 0; i < n; ++i) {
-    const double a = 2 * std::numbers::pi * turns * static_cast<double>(i) / static_cast<double>(n), r = i % 2 ? inner : 1.0;
+    const double a = 2 * std::numbers::pi * turns * static_cast<double>(i) / static_cast<double>(n),
+                 r = i % 2 ? inner : 1.0;
     v.push_back({r * std::cos(a), r * std::sin(a), 0});
   }
   return v;
 }
 
-template <class F>
-double seconds_of(F&& f) {
+template <class F> double seconds_of(F&& f) {
   const auto start = std::chrono::steady_clock::now();
   f();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -187,7 +192,9 @@ TEST(PolygonTriangulation, HundredThousandVerticesConvexAndStarInUnderFiveSecond
     EXPECT_NEAR(triangle_area(v, tris), shoelace(v), 1e-9 * std::abs(shoelace(v)));
     for (std::size_t k = 0; k < tris.size(); k += 997) {  // a sample: every triangle's centroid inside
       const auto& t = tris[k];
-      const Vec3d c = (v[static_cast<std::size_t>(t[0])] + v[static_cast<std::size_t>(t[1])] + v[static_cast<std::size_t>(t[2])]) / 3.0;
+      const Vec3d c =
+          (v[static_cast<std::size_t>(t[0])] + v[static_cast<std::size_t>(t[1])] + v[static_cast<std::size_t>(t[2])]) /
+          3.0;
       EXPECT_TRUE(inside(v, c.x, c.y)) << k;
     }
   }
@@ -196,15 +203,21 @@ TEST(PolygonTriangulation, HundredThousandVerticesConvexAndStarInUnderFiveSecond
 TEST(PolygonTriangulation, CombsAndSpiralsCoveredExactly) {
   // A comb with 2000 teeth (concave; 4002 vertices) and a square spiral corridor.
   std::vector<Vec3d> comb = {{0, 0, 0}, {2000, 0, 0}};
-  for (int i = 1999; i >= 0; --i) comb.insert(comb.end(), {{i + 1.0, 3, 0}, {i + 0.5, 3, 0}, {i + 0.5, 1, 0}, {i + 0.0, 1, 0}});
+  for (int i = 1999; i >= 0; --i)
+    comb.insert(comb.end(), {{i + 1.0, 3, 0}, {i + 0.5, 3, 0}, {i + 0.5, 1, 0}, {i + 0.0, 1, 0}});
   comb.pop_back();  // (0, 1) lies on the closing edge
   std::vector<std::array<int, 3>> tris;
   EXPECT_LT(seconds_of([&] { tris = raytrace::triangulate_polygon(comb); }), 5.0);
   EXPECT_NEAR(triangle_area(comb, tris), shoelace(comb), 1e-9 * shoelace(comb));
   for (const auto& t : tris) {
-    const Vec3d c = (comb[static_cast<std::size_t>(t[0])] + comb[static_cast<std::size_t>(t[1])] + comb[static_cast<std::size_t>(t[2])]) / 3.0;
+    const Vec3d c = (comb[static_cast<std::size_t>(t[0])] + comb[static_cast<std::size_t>(t[1])] +
+                     comb[static_cast<std::size_t>(t[2])]) /
+                    3.0;
     ASSERT_TRUE(inside(comb, c.x, c.y)) << c.x << "," << c.y;
-    ASSERT_GT(cross(comb[static_cast<std::size_t>(t[1])] - comb[static_cast<std::size_t>(t[0])], comb[static_cast<std::size_t>(t[2])] - comb[static_cast<std::size_t>(t[0])]).z, 0);
+    ASSERT_GT(cross(comb[static_cast<std::size_t>(t[1])] - comb[static_cast<std::size_t>(t[0])],
+                    comb[static_cast<std::size_t>(t[2])] - comb[static_cast<std::size_t>(t[0])])
+                  .z,
+              0);
   }
 }
 
@@ -219,8 +232,9 @@ TEST(PolygonTriangulation, SelfOverlappingPolygonsAreQuick) {
   // Random vertices (a polygon crossing itself everywhere): triangulated or refused, quickly.
   std::vector<Vec3d> scribble;
   std::uint64_t state = 12345;
-  auto next = [&] { return (state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11 ; };
-  for (int i = 0; i < 10000; ++i) scribble.push_back({static_cast<double>(next() % 100000), static_cast<double>(next() % 100000), 0});
+  auto next = [&] { return (state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11; };
+  for (int i = 0; i < 10000; ++i)
+    scribble.push_back({static_cast<double>(next() % 100000), static_cast<double>(next() % 100000), 0});
   EXPECT_LT(seconds_of([&] {
               try {
                 raytrace::triangulate_polygon(scribble);
@@ -231,10 +245,12 @@ TEST(PolygonTriangulation, SelfOverlappingPolygonsAreQuick) {
 }
 
 TEST(PolygonTriangulation, NffPolygonBeyondTheWorkBoundIsRefusedWithItsLine) {
-  std::string nff = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\nf 1 0 0 1 0 0 0 1\np 10000\n";
+  std::string nff =
+      "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\nf 1 0 0 1 0 0 0 1\np 10000\n";
   std::uint64_t state = 99;
   auto next = [&] { return (state = state * 6364136223846793005ull + 1442695040888963407ull) >> 11; };
-  for (int i = 0; i < 10000; ++i) nff += std::to_string(next() % 100000) + " " + std::to_string(next() % 100000) + " 0\n";
+  for (int i = 0; i < 10000; ++i)
+    nff += std::to_string(next() % 100000) + " " + std::to_string(next() % 100000) + " 0\n";
   TextInput in = TextInput::from_string("scribble.nff", nff);
   try {
     raytrace::parse_nff(in);
@@ -247,7 +263,8 @@ TEST(PolygonTriangulation, NffPolygonBeyondTheWorkBoundIsRefusedWithItsLine) {
 
 TEST(NonFiniteOutput, CurveValuesBeyondTheLimitAreRefusedWithTheirLine) {
   EXPECT_EQ(refusal([] { curves::parse_curve_text("c.curve", "1 2\n3 1e308\n5 6\n"); }),
-            "c.curve:2: value 1e308 is too large for a curve (at most 1e300 in magnitude, so that its cubic coefficients and samples stay finite)");
+            "c.curve:2: value 1e308 is too large for a curve (at most 1e300 in magnitude, so that its cubic "
+            "coefficients and samples stay finite)");
   // At the limit, a constant curve samples to its constant exactly, both ways.
   const curves::BezierCurve curve(curves::parse_curve_text("c.curve", "-1e300\n-1e300\n-1e300\n"));
   curves::ForwardDifferences differences;
@@ -265,11 +282,14 @@ TEST(NonFiniteOutput, ParticleEmissionThatWouldOverflowIsRefusedNamingTheLaterKe
   particles::ParticleParameters p;
   particles::SettingOrigins origins;
   particles::parse_config_text("p.config", "velocity 1e308 0 0\n# spread next\nvelocity_spread 1e308\n", p, &origins);
-  EXPECT_NE(refusal([&] { particles::validate(p, &origins); }).find("p.config:3: velocity (1e+308) plus velocity_spread"), std::string::npos);
+  EXPECT_NE(
+      refusal([&] { particles::validate(p, &origins); }).find("p.config:3: velocity (1e+308) plus velocity_spread"),
+      std::string::npos);
   particles::ParticleParameters q;
   particles::SettingOrigins q_origins;
   particles::parse_config_text("q.config", "life_min 500\n\nlife_max 100\n", q, &q_origins);
-  EXPECT_EQ(refusal([&] { particles::validate(q, &q_origins); }), "q.config:3: life_min (500) must not exceed life_max (100)");
+  EXPECT_EQ(refusal([&] { particles::validate(q, &q_origins); }),
+            "q.config:3: life_min (500) must not exceed life_max (100)");
   particles::apply_assignment(q, "life_min=300", &q_origins);  // given after the file: named as --set
   try {
     particles::validate(q, &q_origins);
@@ -295,7 +315,8 @@ TEST(NonFiniteOutput, ParticlesFlyingPastAnyFarLimitAreReemittedNotInfinite) {
     system.step();
     const auto& s = system.state();
     for (std::size_t i = 0; i < s.size(); ++i)
-      ASSERT_TRUE(std::isfinite(s.px[i]) && std::isfinite(s.py[i]) && std::isfinite(s.pz[i])) << "step " << step << " particle " << i;
+      ASSERT_TRUE(std::isfinite(s.px[i]) && std::isfinite(s.py[i]) && std::isfinite(s.pz[i]))
+          << "step " << step << " particle " << i;
   }
 }
 
@@ -305,13 +326,17 @@ TEST_F(InputLimits, ByteOrderMarkAndEscapedEchoes) {
   particles::ParticleParameters p;
   particles::parse_config_text("b.config", bom + "dt 0.5\n", p);
   EXPECT_EQ(p.dt, 0.5);
-  EXPECT_EQ(particles::parse_state_csv("b.csv", bom + std::string(particles::kStateCsvHeader) + "\n0,1,2,3,4,5,6,1,9\n").size(), 1u);
+  EXPECT_EQ(particles::parse_state_csv("b.csv", bom + std::string(particles::kStateCsvHeader) + "\n0,1,2,3,4,5,6,1,9\n")
+                .size(),
+            1u);
   // An escape sequence and a stray byte in a keyword come back as \xNN, never raw.
   const std::string message = refusal([] {
     TextInput in = TextInput::from_string("e.scene", "\x1b[2J\xff\n");
     raytrace::parse_scene(in);
   });
-  EXPECT_EQ(message, "e.scene:1: unknown keyword '\\x1B[2J\\xFF' (expected image, frustum, lookat, background, ambient, light, material, sphere, plane or triangle)");
+  EXPECT_EQ(message,
+            "e.scene:1: unknown keyword '\\x1B[2J\\xFF' (expected image, frustum, lookat, background, ambient, light, "
+            "material, sphere, plane or triangle)");
 }
 
 }  // namespace

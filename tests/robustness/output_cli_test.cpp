@@ -38,7 +38,9 @@ class OutputCli : public ::testing::Test {
   testing::CommandResult cglab(const std::string& arguments) const { return run_cglab(arguments, at("run")); }
   std::vector<std::string> names() const { return folder_.names(); }
   bool any_temporary() const { return folder_.any_temporary(); }
-  static std::string scene(const std::string& name) { return std::string("'") + CGLAB_SOURCE_DIR + "/scenes/" + name + "'"; }
+  static std::string scene(const std::string& name) {
+    return std::string("'") + CGLAB_SOURCE_DIR + "/scenes/" + name + "'";
+  }
   testing::ScratchFolder folder_{"cglab-output-cli"};
   const fs::path& dir_ = folder_.path();
 };
@@ -48,10 +50,11 @@ TEST_F(OutputCli, AMissingFolderIsRefusedBeforeTheInputIsRead) {
   write_whole_file(at("broken.scene"), "image 4 4\nsphere nonsense\n");
   const auto result = cglab("raytrace render '" + at("broken.scene") + "' -o '" + at("nope/x.png") + "'");
   EXPECT_EQ(result.status, 1);
-  EXPECT_EQ(result.err, "cglab: " + at("nope/x.png") + ": cannot write: the folder '" + at("nope") + "' does not exist\n");
-  for (const std::string& arguments :
-       {std::string("raster render --size 8x8 --tri 0,0,7,0,0,7 -o OUT"), "particles run --config '" + at("broken.scene") + "' --state-out OUT",
-        "shot raster --replay '" + at("broken.scene") + "' -o OUT"}) {
+  EXPECT_EQ(result.err,
+            "cglab: " + at("nope/x.png") + ": cannot write: the folder '" + at("nope") + "' does not exist\n");
+  for (const std::string& arguments : {std::string("raster render --size 8x8 --tri 0,0,7,0,0,7 -o OUT"),
+                                       "particles run --config '" + at("broken.scene") + "' --state-out OUT",
+                                       "shot raster --replay '" + at("broken.scene") + "' -o OUT"}) {
     SCOPED_TRACE(arguments);
     std::string command = arguments;
     command.replace(command.find("OUT"), 3, "'" + at("nope/out") + "'");
@@ -64,7 +67,8 @@ TEST_F(OutputCli, AMissingFolderIsRefusedBeforeTheInputIsRead) {
 TEST_F(OutputCli, AMissingFolderIsRefusedBeforeRendering) {
   // Many seconds of work at 256 rays a pixel through glass; refused at once.
   const auto start = std::chrono::steady_clock::now();
-  const auto result = cglab("raytrace render " + scene("glass.scene") + " --spp 256 --threads 1 -o '" + at("nope/x.png") + "'");
+  const auto result =
+      cglab("raytrace render " + scene("glass.scene") + " --spp 256 --threads 1 -o '" + at("nope/x.png") + "'");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(result.status, 1) << result.err;
   EXPECT_LT(seconds, 3.0);
@@ -73,7 +77,8 @@ TEST_F(OutputCli, AMissingFolderIsRefusedBeforeRendering) {
 
 TEST_F(OutputCli, IdsIntoAMissingFolderLeavesTheMainOutputUntouched) {
   write_whole_file(at("main.png"), "the previous image");
-  const auto result = cglab("raytrace render " + scene("part1-ids.scene") + " -o '" + at("main.png") + "' --ids '" + at("nope/ids.png") + "'");
+  const auto result = cglab("raytrace render " + scene("part1-ids.scene") + " -o '" + at("main.png") + "' --ids '" +
+                            at("nope/ids.png") + "'");
   EXPECT_EQ(result.status, 1);
   EXPECT_NE(result.err.find(at("nope/ids.png") + ": cannot write"), std::string::npos) << result.err;
   EXPECT_EQ(read_whole_file(at("main.png")), "the previous image");
@@ -84,7 +89,8 @@ TEST_F(OutputCli, TheSameFileTwiceIsRefused) {
   fs::create_symlink("x.png", at("alias.png"));
   for (const std::string& ids : {at("x.png"), dir_.string() + "/./x.png", at("alias.png")}) {
     SCOPED_TRACE(ids);
-    const auto result = cglab("raytrace render " + scene("part1-ids.scene") + " -o '" + at("x.png") + "' --ids '" + ids + "'");
+    const auto result =
+        cglab("raytrace render " + scene("part1-ids.scene") + " -o '" + at("x.png") + "' --ids '" + ids + "'");
     EXPECT_EQ(result.status, 1);
     EXPECT_NE(result.err.find("it is the same file as the output " + at("x.png")), std::string::npos) << result.err;
     EXPECT_FALSE(fs::exists(at("x.png")));
@@ -92,7 +98,8 @@ TEST_F(OutputCli, TheSameFileTwiceIsRefused) {
 }
 
 TEST_F(OutputCli, BothOutputsAreWritten) {
-  const auto result = cglab("raytrace render " + scene("part1-ids.scene") + " -o '" + at("x.png") + "' --ids '" + at("ids.png") + "'");
+  const auto result =
+      cglab("raytrace render " + scene("part1-ids.scene") + " -o '" + at("x.png") + "' --ids '" + at("ids.png") + "'");
   EXPECT_EQ(result.status, 0) << result.err;
   EXPECT_EQ(names(), (std::vector<std::string>{"ids.png", "x.png"}));
   EXPECT_EQ(read_whole_file(at("x.png")).substr(1, 3), "PNG");
@@ -134,8 +141,8 @@ TEST_F(OutputCli, ASignalWhileWritingLeavesNoTemporary) {
   ASSERT_EQ(::mkfifo(at("pipe").c_str(), 0644), 0);
   for (const int signal_number : {SIGTERM, SIGINT}) {
     SCOPED_TRACE(signal_number);
-    const pid_t pid = spawn_cglab({"raytrace", "render", std::string(CGLAB_SOURCE_DIR) + "/scenes/part1-ids.scene", "-o", at("pipe"),
-                                   "--ids", at("ids.png")});
+    const pid_t pid = spawn_cglab({"raytrace", "render", std::string(CGLAB_SOURCE_DIR) + "/scenes/part1-ids.scene",
+                                   "-o", at("pipe"), "--ids", at("ids.png")});
     ASSERT_GT(pid, 0);
     bool staged = false;
     int status = 0;
@@ -199,7 +206,8 @@ TEST(OutputCliStdout, AFullStandardOutputIsAnErrorForEveryCommandThatPrints) {
   const std::string err = (fs::temp_directory_path() / ("cglab-full-" + std::to_string(::getpid()) + ".err")).string();
   for (const std::string& command : commands) {
     SCOPED_TRACE(command);
-    const std::string line = "env -u DISPLAY -u WAYLAND_DISPLAY '" + std::string(CGLAB_BINARY) + "' " + command + " >/dev/full 2>'" + err + "'";
+    const std::string line = "env -u DISPLAY -u WAYLAND_DISPLAY '" + std::string(CGLAB_BINARY) + "' " + command +
+                             " >/dev/full 2>'" + err + "'";
     const int raw = std::system(line.c_str());
     ASSERT_TRUE(WIFEXITED(raw));
     EXPECT_EQ(WEXITSTATUS(raw), 1);
@@ -209,7 +217,8 @@ TEST(OutputCliStdout, AFullStandardOutputIsAnErrorForEveryCommandThatPrints) {
 }
 
 TEST(OutputCliStdout, AClosedStandardOutputIsAnError) {
-  const std::string err = (fs::temp_directory_path() / ("cglab-closed-" + std::to_string(::getpid()) + ".err")).string();
+  const std::string err =
+      (fs::temp_directory_path() / ("cglab-closed-" + std::to_string(::getpid()) + ".err")).string();
   const int raw = std::system(("'" + std::string(CGLAB_BINARY) + "' homework >&- 2>'" + err + "'").c_str());
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 1);

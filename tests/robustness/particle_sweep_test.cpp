@@ -24,10 +24,11 @@ void expect_finite_run(ParticleParameters parameters, const std::string& what) {
     const ParticleState& s = system.state();
     ASSERT_EQ(s.size(), kParticles) << what;
     for (std::size_t i = 0; i < s.size(); ++i) {
-      const bool finite = std::isfinite(s.px[i]) && std::isfinite(s.py[i]) && std::isfinite(s.pz[i]) && std::isfinite(s.vx[i]) &&
-                          std::isfinite(s.vy[i]) && std::isfinite(s.vz[i]);
-      ASSERT_TRUE(finite) << what << ": particle " << i << " after step " << step + 1 << " at (" << s.px[i] << ", " << s.py[i] << ", "
-                          << s.pz[i] << ") velocity (" << s.vx[i] << ", " << s.vy[i] << ", " << s.vz[i] << ")";
+      const bool finite = std::isfinite(s.px[i]) && std::isfinite(s.py[i]) && std::isfinite(s.pz[i]) &&
+                          std::isfinite(s.vx[i]) && std::isfinite(s.vy[i]) && std::isfinite(s.vz[i]);
+      ASSERT_TRUE(finite) << what << ": particle " << i << " after step " << step + 1 << " at (" << s.px[i] << ", "
+                          << s.py[i] << ", " << s.pz[i] << ") velocity (" << s.vx[i] << ", " << s.vy[i] << ", "
+                          << s.vz[i] << ")";
       ASSERT_TRUE(s.mass[i] > 0 && std::isfinite(s.mass[i])) << what << ": mass " << s.mass[i];
       ASSERT_GE(s.life[i], 1) << what;
     }

@@ -38,10 +38,11 @@ TEST(RobustnessRaster, HundredThousandHugeRandomTrianglesCoverExactlyTheirPixels
   for (int t = 0; t < kTriangles; ++t) {
     Vertex v[3] = {random_vertex(rng), random_vertex(rng), random_vertex(rng)};
     if (t % 50 == 0) v[2] = {v[0].x + (v[1].x - v[0].x) / 2, v[0].y + (v[1].y - v[0].y) / 2, {}};  // collinear
-    if (t % 97 == 0) v[1] = v[0];                                                                   // coincident
+    if (t % 97 == 0) v[1] = v[0];                                                                  // coincident
     // A flat color whose green differs from the previous triangle's by 100 levels: a pixel
     // this triangle set is told apart from one it left alone, within rounding.
-    const Vec3d color{static_cast<double>(t % 256), static_cast<double>(t % 2 ? 200 : 100), static_cast<double>((t * 7) % 256)};
+    const Vec3d color{static_cast<double>(t % 256), static_cast<double>(t % 2 ? 200 : 100),
+                      static_cast<double>((t * 7) % 256)};
     for (Vertex& x : v) x.color = color;
     std::array<std::array<int, 2>, kSamplesPerTriangle> at{};
     std::array<Rgb8, kSamplesPerTriangle> before{};
@@ -57,12 +58,13 @@ TEST(RobustnessRaster, HundredThousandHugeRandomTrianglesCoverExactlyTheirPixels
         ++inside_samples;
         for (int c = 0; c < 3; ++c)
           ASSERT_LE(std::abs(after[c] - static_cast<int>(color[c])), 1)
-              << "triangle " << t << " (" << v[0].x << "," << v[0].y << ") (" << v[1].x << "," << v[1].y << ") (" << v[2].x << ","
-              << v[2].y << ") pixel " << x << "," << y;
+              << "triangle " << t << " (" << v[0].x << "," << v[0].y << ") (" << v[1].x << "," << v[1].y << ") ("
+              << v[2].x << "," << v[2].y << ") pixel " << x << "," << y;
       } else {
         ++outside_samples;
-        ASSERT_EQ(after, before[s]) << "triangle " << t << " (" << v[0].x << "," << v[0].y << ") (" << v[1].x << "," << v[1].y << ") ("
-                                    << v[2].x << "," << v[2].y << ") set pixel " << x << "," << y << " outside it";
+        ASSERT_EQ(after, before[s]) << "triangle " << t << " (" << v[0].x << "," << v[0].y << ") (" << v[1].x << ","
+                                    << v[1].y << ") (" << v[2].x << "," << v[2].y << ") set pixel " << x << "," << y
+                                    << " outside it";
       }
     }
   }

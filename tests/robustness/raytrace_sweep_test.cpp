@@ -11,8 +11,8 @@
 #include "raytrace/accelerator.h"
 #include "raytrace/nff_parser.h"
 #include "raytrace/renderer.h"
-#include "raytrace/scene_parser.h"
 #include "raytrace/scene_helpers.h"
+#include "raytrace/scene_parser.h"
 
 using namespace cglab;
 using namespace cglab::raytrace;
@@ -39,7 +39,8 @@ void expect_no_nan(const RenderResult& r) {
 }
 
 const std::string kHeader =
-    "image 24 24\nfrustum -1 1 -1 1 1\nlookat 0 1 6  0 0 0  0 1 0\nambient 0.1 0.1 0.1\nlight 4 6 5 1 1 1\nlight -5 3 2 0.5 0.5 0.5\n"
+    "image 24 24\nfrustum -1 1 -1 1 1\nlookat 0 1 6  0 0 0  0 1 0\nambient 0.1 0.1 0.1\nlight 4 6 5 1 1 1\nlight -5 3 "
+    "2 0.5 0.5 0.5\n"
     "material red ka 1 0 0 kd 0.7 0.1 0.1 ks 0.5 0.5 0.5 shininess 30\n"
     "material mirror kd 0.1 0.1 0.1 ks 0.8 0.8 0.8 shininess 100 reflect 0.6\n"
     "material glass kd 0.05 0.05 0.05 transmit 0.8 1.5 reflect 0.1\n";
@@ -54,17 +55,18 @@ TEST(RobustnessRaytrace, ZeroAndNegativeRadiusSpheresAreRefusedWithTheirLine) {
       EXPECT_EQ(e.line(), 6) << e.what();
     }
   }
-  TextInput nff = TextInput::from_string("t.nff", "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\nhither 1\nresolution 4 4\nf 1 0 0 1 0 1 0 1\ns 0 0 0 0\n");
+  TextInput nff = TextInput::from_string(
+      "t.nff", "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\nhither 1\nresolution 4 4\nf 1 0 0 1 0 1 0 1\ns 0 0 0 0\n");
   EXPECT_THROW(parse_nff(nff), InputError);
 }
 
 TEST(RobustnessRaytrace, DegenerateTrianglesAreWarnedAboutAndNeverHit) {
   const Scene scene = parse(kHeader +
                             "background 0.2 0.3 0.4\n"
-                            "triangle -1 -1 0  0 0 0  1 1 0 red\n"          // collinear
-                            "triangle 0 0 0  0 0 0  1 1 1 red\n"            // two vertices coincide
+                            "triangle -1 -1 0  0 0 0  1 1 0 red\n"            // collinear
+                            "triangle 0 0 0  0 0 0  1 1 1 red\n"              // two vertices coincide
                             "triangle 0.5 0.5 0  0.5 0.5 0  0.5 0.5 0 red\n"  // a point
-                            "triangle -2 0 0  2 0 0  0 0 0 mirror\n");       // collinear, facing the eye edge-on
+                            "triangle -2 0 0  2 0 0  0 0 0 mirror\n");        // collinear, facing the eye edge-on
   EXPECT_EQ(scene.warnings.size(), 4u);
   const RenderResult r = render_scene(scene);
   expect_no_nan(r);
@@ -80,12 +82,12 @@ TEST(RobustnessRaytrace, DegenerateTrianglesAreWarnedAboutAndNeverHit) {
 
 TEST(RobustnessRaytrace, TinyAndHugeObjectsRenderWithoutNan) {
   for (const std::string objects : {
-           "sphere 0 0 0 1e-300 red\nsphere 0 0 0 1e-150 mirror\n",
-           "sphere 0 0 -1e150 1e150 red\n",
+           "sphere 0 0 0 1e-300 red\nsphere 0 0 0 1e-150 mirror\n", "sphere 0 0 -1e150 1e150 red\n",
            "sphere 0 0 0 1e100 glass\nsphere 0 0 0 1 mirror\n",  // the camera inside a huge glass sphere
-           "triangle 0 0 0  1e-300 0 0  0 1e-300 0 red\n",      // a sliver of subnormal size
+           "triangle 0 0 0  1e-300 0 0  0 1e-300 0 red\n",       // a sliver of subnormal size
            "triangle -1e150 -1 -1e150  1e150 -1 -1e150  0 -1 1e150 mirror\nsphere 0 0 0 1 red\n",
-           "triangle -1 -1 0  1 -1 0  0 1 1e-17 red\ntriangle -1 -1 0  1 -1 0  0 1 -1e-17 mirror\n",  // nearly coplanar pair
+           "triangle -1 -1 0  1 -1 0  0 1 1e-17 red\ntriangle -1 -1 0  1 -1 0  0 1 -1e-17 mirror\n",  // nearly coplanar
+                                                                                                      // pair
        }) {
     const RenderResult r = render_scene(parse(kHeader + objects));
     SCOPED_TRACE(objects);

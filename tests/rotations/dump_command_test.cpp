@@ -8,9 +8,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "support/run_command.h"
-#include "support/json_reader.h"
 #include "reference_rotations.h"
+#include "support/json_reader.h"
+#include "support/run_command.h"
 
 namespace cglab {
 namespace {
@@ -46,8 +46,11 @@ TEST(RotationsDump, FollowsTheContractForRandomInputs) {
     ASSERT_EQ(j["inputs"].size(), steps.size());
     for (std::size_t k = 0; k < steps.size(); ++k) EXPECT_EQ(j["inputs"][k].string, ref::name(steps[k]));
     const Eigen::Matrix4d view = matrix(j["view"]);
-    EXPECT_LT((view.topLeftCorner<3, 3>().transpose() * view.topLeftCorner<3, 3>() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
-              1e-5) << "the view is a rigid camera transform";
+    EXPECT_LT((view.topLeftCorner<3, 3>().transpose() * view.topLeftCorner<3, 3>() - Eigen::Matrix3d::Identity())
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-5)
+        << "the view is a rigid camera transform";
 
     const Json& h = j["helicopters"];
     ASSERT_EQ(h.size(), 4u);
@@ -73,7 +76,8 @@ TEST(RotationsDump, FollowsTheContractForRandomInputs) {
     for (const auto& s : steps) q_ref = q_ref * Eigen::Quaterniond(ref::turn(s));
     const Eigen::Vector4d q(h[3]["quaternion"][0].number, h[3]["quaternion"][1].number, h[3]["quaternion"][2].number,
                             h[3]["quaternion"][3].number);
-    EXPECT_LT((q - Eigen::Vector4d(q_ref.w(), q_ref.x(), q_ref.y(), q_ref.z())).cwiseAbs().maxCoeff(), 1e-12) << "[w, x, y, z]";
+    EXPECT_LT((q - Eigen::Vector4d(q_ref.w(), q_ref.x(), q_ref.y(), q_ref.z())).cwiseAbs().maxCoeff(), 1e-12)
+        << "[w, x, y, z]";
 
     // Each modelview is view · T(position) · R with the positions forming the rectangle.
     const Eigen::Matrix3d rotations[4] = {ref::euler(steps), ref::local(steps), ref::world(steps), ref::local(steps)};
@@ -114,7 +118,8 @@ TEST(RotationsShot, TakesTheSameActionNamesAndShowsTheTurn) {
   const std::string base = scratch();
   const auto actions = testing::run_cglab("shot rotations --list-actions", base);
   ASSERT_EQ(actions.status, 0) << actions.err;
-  for (const char* name : {"+X\n", "-X\n", "+Y\n", "-Y\n", "+Z\n", "-Z\n"}) EXPECT_NE(actions.out.find(name), std::string::npos) << name;
+  for (const char* name : {"+X\n", "-X\n", "+Y\n", "-Y\n", "+Z\n", "-Z\n"})
+    EXPECT_NE(actions.out.find(name), std::string::npos) << name;
   const std::string still = base + "-still.png", turned = base + "-turned.png";
   ASSERT_EQ(testing::run_cglab("shot rotations --size 96x64 -o '" + still + "'", base).status, 0);
   ASSERT_EQ(testing::run_cglab("shot rotations --size 96x64 -o '" + turned + "' --input '+X +Y'", base).status, 0);

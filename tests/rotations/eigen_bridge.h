@@ -18,6 +18,8 @@ inline Eigen::Matrix3d to_eigen(const Mat3d& m) { return to_eigen(Mat4d::from_li
 inline Eigen::Vector3d to_eigen(const Vec3d& v) { return {v.x, v.y, v.z}; }
 
 // Largest absolute element difference.
-template <typename A, typename B> double max_difference(const A& a, const B& b) { return (a - b).cwiseAbs().maxCoeff(); }
+template <typename A, typename B> double max_difference(const A& a, const B& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
 
 }  // namespace cglab::rotations::test_support

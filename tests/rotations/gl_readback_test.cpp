@@ -51,12 +51,15 @@ TEST_F(RotationsGl, ReadBackModelviewsEqualIndependentlyComposedRotations) {
     const auto& rb = view_.readback();
     const Eigen::Matrix4d view = to_eigen(rb.view);
     EXPECT_LT(max_difference(view, to_eigen(lab_.view_matrix())), kFloatTolerance);
-    const Eigen::Matrix3d expected[4] = {ref::euler(steps), ref::local(steps), ref::world(steps), ref::quaternion(steps)};
+    const Eigen::Matrix3d expected[4] = {ref::euler(steps), ref::local(steps), ref::world(steps),
+                                         ref::quaternion(steps)};
     for (std::size_t i = 0; i < 4; ++i) {
       const Eigen::Matrix4d want = view * ref::placed(to_eigen(lab_.fleet().position(i)), expected[i]);
       const Eigen::Matrix4d got = to_eigen(rb.modelviews[i]);
       EXPECT_LT(max_difference(got, want), kFloatTolerance)
-          << lab_.fleet().orientation(i).scheme() << " after " << ref::names(steps) << "\nGL:\n" << got << "\nwant:\n" << want;
+          << lab_.fleet().orientation(i).scheme() << " after " << ref::names(steps) << "\nGL:\n"
+          << got << "\nwant:\n"
+          << want;
     }
   }
 }
@@ -66,7 +69,8 @@ TEST_F(RotationsGl, LocalMatrixAndQuaternionHelicoptersTurnAlikeInGl) {
     draw_after(ref::random_steps(seed, 30));
     const auto& rb = view_.readback();
     // Same orientation: equal linear parts of the modelview (view·T·R has linear part Rv·R).
-    EXPECT_LT(max_difference(to_eigen(rb.modelviews[1]).topLeftCorner<3, 3>(), to_eigen(rb.modelviews[3]).topLeftCorner<3, 3>()),
+    EXPECT_LT(max_difference(to_eigen(rb.modelviews[1]).topLeftCorner<3, 3>(),
+                             to_eigen(rb.modelviews[3]).topLeftCorner<3, 3>()),
               kFloatTolerance);
   }
   // …while the Euler helicopter parts company with them after +Y then +X.
@@ -113,7 +117,9 @@ TEST_F(RotationsGl, MatrixStackTraceAgreesWithGlAtEveryNode) {
     ASSERT_GE(at, 0) << names[i];
     const auto& step = trace.steps()[static_cast<std::size_t>(at)];
     EXPECT_EQ(step.depth, 2) << "one push below the view";
-    EXPECT_LT(max_difference(to_eigen(step.modelview), view * ref::placed(to_eigen(lab_.fleet().position(i)), expected[i])), 1e-9)
+    EXPECT_LT(
+        max_difference(to_eigen(step.modelview), view * ref::placed(to_eigen(lab_.fleet().position(i)), expected[i])),
+        1e-9)
         << names[i];
   }
   // Each push opens a level the matching pop closes: depth goes back to 1 after each helicopter.
@@ -141,7 +147,8 @@ TEST(MatrixStackTrace, ComposesLikeGlAndRecordsUnderflow) {
   EXPECT_TRUE(trace.balanced());
   // Calls multiply onto the right: the inner node sees a·b·c, in Eigen as in GL's definition.
   const Eigen::Matrix4d want = to_eigen(a) * to_eigen(b) * to_eigen(c);
-  EXPECT_LT(max_difference(to_eigen(trace.steps()[static_cast<std::size_t>(trace.find_node("inner"))].modelview), want), 1e-15);
+  EXPECT_LT(max_difference(to_eigen(trace.steps()[static_cast<std::size_t>(trace.find_node("inner"))].modelview), want),
+            1e-15);
   EXPECT_EQ(trace.steps()[static_cast<std::size_t>(trace.find_node("outer"))].modelview, a);
   trace.pop();
   EXPECT_FALSE(trace.balanced()) << "a pop with only the bottom matrix left is GL's underflow";
@@ -150,7 +157,8 @@ TEST(MatrixStackTrace, ComposesLikeGlAndRecordsUnderflow) {
 
 std::vector<std::string> g_groups;
 void GLAPIENTRY record_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length, const GLchar* message, const void*) {
-  if (type == GL_DEBUG_TYPE_PUSH_GROUP) g_groups.emplace_back(message, length >= 0 ? static_cast<std::size_t>(length) : std::string(message).size());
+  if (type == GL_DEBUG_TYPE_PUSH_GROUP)
+    g_groups.emplace_back(message, length >= 0 ? static_cast<std::size_t>(length) : std::string(message).size());
 }
 
 TEST_F(RotationsGl, DebugGroupsNameEachHelicopterInOrder) {
@@ -165,7 +173,8 @@ TEST_F(RotationsGl, DebugGroupsNameEachHelicopterInOrder) {
   std::vector<std::string> helicopters;
   for (const auto& g : g_groups)
     if (g.rfind("heli:", 0) == 0) helicopters.push_back(g);
-  EXPECT_EQ(helicopters, (std::vector<std::string>{"heli:euler", "heli:local-matrix", "heli:world-matrix", "heli:quaternion"}));
+  EXPECT_EQ(helicopters,
+            (std::vector<std::string>{"heli:euler", "heli:local-matrix", "heli:world-matrix", "heli:quaternion"}));
 }
 
 }  // namespace

@@ -22,13 +22,15 @@ using rotations::test_support::to_eigen;
 
 TEST(RotationsLab, DeclaresTheSixInputsWithKeys) {
   RotationsModel lab(test_lab_context());
-  const std::pair<const char*, const char*> expected[] = {{"+X", "x"}, {"-X", "X"}, {"+Y", "y"}, {"-Y", "Y"}, {"+Z", "z"}, {"-Z", "Z"}};
+  const std::pair<const char*, const char*> expected[] = {{"+X", "x"}, {"-X", "X"}, {"+Y", "y"},
+                                                          {"-Y", "Y"}, {"+Z", "z"}, {"-Z", "Z"}};
   for (const auto& [name, key] : expected) {
     const Action* a = lab.controls().find_action(name);
     ASSERT_NE(a, nullptr) << name;
     EXPECT_EQ(a->key, key) << name;
   }
-  for (const char* name : {"reset", "gimbal", "orthonormalize", "random1000"}) EXPECT_NE(lab.controls().find_action(name), nullptr) << name;
+  for (const char* name : {"reset", "gimbal", "orthonormalize", "random1000"})
+    EXPECT_NE(lab.controls().find_action(name), nullptr) << name;
   EXPECT_THROW(lab.controls().invoke("+W"), Error);
 }
 
@@ -113,10 +115,12 @@ TEST(RotationsLab, AnimatedTurnShowsEachSchemesHalfStepHalfWay) {
   after.push_back({0, -1});
   // The stored state took the exact step at once.
   EXPECT_EQ(lab.fleet().euler().angles_degrees(), (Vec3d{-15, 15, 15}));
-  EXPECT_LT(max_difference(to_eigen(lab.fleet().local_matrix().matrix()).topLeftCorner<3, 3>(), ref::local(after)), 1e-12);
+  EXPECT_LT(max_difference(to_eigen(lab.fleet().local_matrix().matrix()).topLeftCorner<3, 3>(), ref::local(after)),
+            1e-12);
   ASSERT_TRUE(lab.animating());
   // At the start the picture still shows the state before the turn…
-  const Eigen::Matrix3d start[4] = {ref::euler(before), ref::local(before), ref::world(before), ref::quaternion(before)};
+  const Eigen::Matrix3d start[4] = {ref::euler(before), ref::local(before), ref::world(before),
+                                    ref::quaternion(before)};
   for (std::size_t i = 0; i < 4; ++i) EXPECT_LT(max_difference(displayed(lab, i), start[i]), 1e-9) << i;
   // …half-way (the easing is symmetric) each scheme's own half step…
   lab.update(RotationsModel::kTurnSeconds / 2);
@@ -129,7 +133,8 @@ TEST(RotationsLab, AnimatedTurnShowsEachSchemesHalfStepHalfWay) {
   // …and at the end exactly the stored state's calls.
   lab.update(RotationsModel::kTurnSeconds / 2);
   EXPECT_FALSE(lab.animating());
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(rotations::compose(lab.display_calls(i)), rotations::compose(lab.fleet().modeling_calls(i)));
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(rotations::compose(lab.display_calls(i)), rotations::compose(lab.fleet().modeling_calls(i)));
 }
 
 TEST(RotationsLab, HeadlessPicturesAndUnanimatedTurnsShowTheStoredState) {
@@ -140,7 +145,8 @@ TEST(RotationsLab, HeadlessPicturesAndUnanimatedTurnsShowTheStoredState) {
   lab.set_offline(true);
   lab.controls().invoke("+Y");
   EXPECT_FALSE(lab.animating()) << "headless shots show the stored state";
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(rotations::compose(lab.display_calls(i)), rotations::compose(lab.fleet().modeling_calls(i)));
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(rotations::compose(lab.display_calls(i)), rotations::compose(lab.fleet().modeling_calls(i)));
   const Action* toggle = lab.controls().find_action("animate.toggle");
   ASSERT_NE(toggle, nullptr);
   EXPECT_EQ(toggle->key, "m");

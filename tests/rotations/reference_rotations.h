@@ -11,12 +11,14 @@
 namespace cglab::rotations::reference {
 
 struct Step {
-  int axis;      // 0 = X, 1 = Y, 2 = Z
-  double sign;   // +1 counter-clockwise looking down the axis toward the origin, -1 the other way
+  int axis;     // 0 = X, 1 = Y, 2 = Z
+  double sign;  // +1 counter-clockwise looking down the axis toward the origin, -1 the other way
 };
 
 inline Eigen::Vector3d unit_axis(int axis) { return Eigen::Vector3d::Unit(axis); }
-inline Eigen::AngleAxisd turn(const Step& s) { return Eigen::AngleAxisd(s.sign * 15.0 * M_PI / 180.0, unit_axis(s.axis)); }
+inline Eigen::AngleAxisd turn(const Step& s) {
+  return Eigen::AngleAxisd(s.sign * 15.0 * M_PI / 180.0, unit_axis(s.axis));
+}
 
 inline Eigen::Matrix4d placed(const Eigen::Vector3d& position, const Eigen::Matrix3d& r) {
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
@@ -30,7 +32,8 @@ inline Eigen::Matrix3d euler(const std::vector<Step>& steps) {
   double angle[3] = {0, 0, 0};
   for (const auto& s : steps) angle[s.axis] += s.sign * 15.0 * M_PI / 180.0;
   return (Eigen::AngleAxisd(angle[0], unit_axis(0)) * Eigen::AngleAxisd(angle[1], unit_axis(1)) *
-          Eigen::AngleAxisd(angle[2], unit_axis(2))).toRotationMatrix();
+          Eigen::AngleAxisd(angle[2], unit_axis(2)))
+      .toRotationMatrix();
 }
 // Helicopters 2 (and 4): each turn about the current local axes — R1·R2·…·Rn.
 inline Eigen::Matrix3d local(const std::vector<Step>& steps) {

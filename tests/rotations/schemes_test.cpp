@@ -6,9 +6,9 @@
 
 #include <cmath>
 
+#include "core/error.h"
 #include "eigen_bridge.h"
 #include "reference_rotations.h"
-#include "core/error.h"
 #include "rotations/helicopter_fleet.h"
 
 namespace cglab::rotations {
@@ -52,12 +52,15 @@ TEST(RotationsSchemes, CallListsBuildTheIndependentlyComposedModelingMatrices) {
     const auto steps = ref::random_steps(seed, 1 + static_cast<int>(seed % 23));
     HelicopterFleet fleet;
     apply_all(fleet, steps);
-    const Eigen::Matrix3d expected[4] = {ref::euler(steps), ref::local(steps), ref::world(steps), ref::quaternion(steps)};
+    const Eigen::Matrix3d expected[4] = {ref::euler(steps), ref::local(steps), ref::world(steps),
+                                         ref::quaternion(steps)};
     for (std::size_t i = 0; i < 4; ++i) {
       const Eigen::Matrix4d want = ref::placed(to_eigen(fleet.position(i)), expected[i]);
       const Eigen::Matrix4d got = to_eigen(compose(fleet.modeling_calls(i)));
       EXPECT_LT((got - want).cwiseAbs().maxCoeff(), 1e-12)
-          << fleet.orientation(i).scheme() << " after " << ref::names(steps) << "\n" << got << "\nwant\n" << want;
+          << fleet.orientation(i).scheme() << " after " << ref::names(steps) << "\n"
+          << got << "\nwant\n"
+          << want;
       EXPECT_LT((to_eigen(fleet.orientation(i).rotation()) - expected[i]).cwiseAbs().maxCoeff(), 1e-12);
     }
   }
@@ -79,15 +82,19 @@ TEST(RotationsSchemes, LocalMatrixAndQuaternionAlwaysAgree) {
 TEST(RotationsSchemes, EulerDiffersFromLocalAfterNonCommutingInputs) {
   HelicopterFleet fleet;
   apply_all(fleet, {{1, 1}, {0, 1}});  // +Y then +X: Euler builds Rx·Ry, the local matrix Ry·Rx
-  EXPECT_GT((to_eigen(fleet.euler().rotation()) - to_eigen(fleet.local_matrix().rotation())).cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_GT((to_eigen(fleet.euler().rotation()) - to_eigen(fleet.local_matrix().rotation())).cwiseAbs().maxCoeff(),
+            0.01);
   // …and the world matrix differs from the local one as soon as two inputs do not commute.
-  EXPECT_GT((to_eigen(fleet.world_matrix().rotation()) - to_eigen(fleet.local_matrix().rotation())).cwiseAbs().maxCoeff(), 0.01);
+  EXPECT_GT(
+      (to_eigen(fleet.world_matrix().rotation()) - to_eigen(fleet.local_matrix().rotation())).cwiseAbs().maxCoeff(),
+      0.01);
 
   // Inputs arriving in X, Y, Z order are exactly the intrinsic X-Y-Z Euler sequence, so there the
   // Euler and local-matrix helicopters coincide — the reason the stored angles are "X-Y-Z Euler".
   HelicopterFleet ordered;
   apply_all(ordered, {{0, 1}, {0, 1}, {1, -1}, {2, 1}});
-  EXPECT_LT((to_eigen(ordered.euler().rotation()) - to_eigen(ordered.local_matrix().rotation())).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((to_eigen(ordered.euler().rotation()) - to_eigen(ordered.local_matrix().rotation())).cwiseAbs().maxCoeff(),
+            1e-12);
 }
 
 TEST(RotationsSchemes, EulerAnglesAreTheRunningSumsOfTheInputs) {
@@ -183,9 +190,13 @@ TEST(RotationsSchemes, GimbalLockMakesXAndZTheSameTurnForTheEulerHelicopter) {
   locked_z.apply(*parse_input("+Z"));
   // Different stored angles, same orientation: one degree of freedom is lost.
   EXPECT_NE(locked_x.euler().angles_degrees(), locked_z.euler().angles_degrees());
-  EXPECT_LT((to_eigen(locked_x.euler().rotation()) - to_eigen(locked_z.euler().rotation())).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((to_eigen(locked_x.euler().rotation()) - to_eigen(locked_z.euler().rotation())).cwiseAbs().maxCoeff(),
+            1e-12);
   // The local-matrix helicopter keeps all three: there +X and +Z still differ.
-  EXPECT_GT((to_eigen(locked_x.local_matrix().rotation()) - to_eigen(locked_z.local_matrix().rotation())).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_GT((to_eigen(locked_x.local_matrix().rotation()) - to_eigen(locked_z.local_matrix().rotation()))
+                .cwiseAbs()
+                .maxCoeff(),
+            0.1);
 
   HelicopterFleet free;
   free.apply(*parse_input("+Y"));
@@ -201,7 +212,8 @@ TEST(RotationsDrift, MeasuresAndRepairsNonOrthonormalMatrices) {
   m.repair();
   EXPECT_LT(m.drift(), 1e-15);
   EXPECT_NEAR(determinant(m.matrix().linear()), 1, 1e-15);
-  for (std::size_t i = 0; i < 16; ++i) EXPECT_NEAR(m.matrix().c[i], skewed.c[i], 1e-3) << "repair moves it only a little";
+  for (std::size_t i = 0; i < 16; ++i)
+    EXPECT_NEAR(m.matrix().c[i], skewed.c[i], 1e-3) << "repair moves it only a little";
 
   QuaternionOrientation q;
   q.set_quaternion({0, 0, 2, 0});

@@ -56,7 +56,8 @@ TEST(SpdCli, WithoutNameListsTheSevenAndTheirSizes) {
 TEST(SpdCli, BadInputIsReportedNotCrashed) {
   const auto unknown = run_cglab("spd sphereflake", scratch("unknown"));
   EXPECT_EQ(unknown.status, 2);
-  for (const auto& g : cglab::spd::generators()) EXPECT_NE(unknown.err.find(std::string(g.name)), std::string::npos) << g.name;
+  for (const auto& g : cglab::spd::generators())
+    EXPECT_NE(unknown.err.find(std::string(g.name)), std::string::npos) << g.name;
   const auto typo = run_cglab("spd bals", scratch("typo"));
   EXPECT_EQ(typo.status, 2);
   EXPECT_NE(typo.err.find("did you mean 'balls'?"), std::string::npos) << typo.err;

@@ -39,7 +39,8 @@ double length_of(const Vec3d& a) { return std::sqrt(dot_product(a, a)); }
 double printed_tolerance(double value) { return 1e-5 * std::max(1.0, std::fabs(value)); }
 
 void expect_printed_near(const Vec3d& printed, const Vec3d& exact, const std::string& what) {
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(printed[i], exact[i], printed_tolerance(exact[i])) << what << " [" << i << "]";
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(printed[i], exact[i], printed_tolerance(exact[i])) << what << " [" << i << "]";
 }
 
 // The area vector of a planar polygon (Newell's formula): its direction is the side the polygon
@@ -112,7 +113,8 @@ TEST(SpdGears, GearsAreToothedOutlinesOnTheDescribedGrid) {
             EXPECT_NEAR(r.vertices[0].z - r.vertices[1].z, thickness, 2e-5) << gear;
             // outward: the side's area vector points away from the gear's axis
             const Vec3d mid = (r.vertices[0] + r.vertices[2]) * 0.5 - center;
-            EXPECT_GT(area_vector(r.vertices).x * mid.x + area_vector(r.vertices).y * mid.y, 0.0) << gear << " side " << side;
+            EXPECT_GT(area_vector(r.vertices).x * mid.x + area_vector(r.vertices).y * mid.y, 0.0)
+                << gear << " side " << side;
           }
           // SPD: every gear whose (4 ix + 2 iy + iz) is a multiple of 5 is glass (T 0.8, ior 1.1)
           const std::vector<double>& f = s.surfaces.at(top.surface);
@@ -245,7 +247,8 @@ TEST(SpdTeapot, CheckerboardAlternatesOverTheSquare) {
     EXPECT_NEAR(a.z, 4.0, 1e-4) << "each square is 2 × 2 and faces up";
     area += a.z;
     const Vec3d center = (p.vertices[0] + p.vertices[2]) * 0.5;
-    const int cell_x = static_cast<int>(std::floor((center.x + 4) / 2)), cell_y = static_cast<int>(std::floor((center.y + 4) / 2));
+    const int cell_x = static_cast<int>(std::floor((center.x + 4) / 2)),
+              cell_y = static_cast<int>(std::floor((center.y + 4) / 2));
     const double grey = st.surfaces.at(p.surface).at(0);
     EXPECT_EQ(grey, (cell_x + cell_y) % 2 ? 1.0 : 0.5) << "white where the cell's index sum is odd";
   }

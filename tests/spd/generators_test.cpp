@@ -44,7 +44,8 @@ void expect_counts(const NffStatements& st, const Counts& want, const std::strin
 }
 
 std::string view_block(const char* from, const char* at, const char* up, const char* hither) {
-  return std::string("v\nfrom ") + from + "\nat " + at + "\nup " + up + "\nangle 45\nhither " + hither + "\nresolution 512 512\n";
+  return std::string("v\nfrom ") + from + "\nat " + at + "\nup " + up + "\nangle 45\nhither " + hither +
+         "\nresolution 512 512\n";
 }
 
 std::string g(double x) {
@@ -59,7 +60,8 @@ double triangle_area(const std::vector<Vec3d>& t) { return 0.5 * length(cross(t[
 
 TEST(SpdGenerators, ListHasTheSevenWithSpdDefaultSizes) {
   // SPD's defaults (the sizes of its distributed files and of SPD-Readme.txt's table).
-  const std::map<std::string, int> defaults = {{"balls", 4}, {"gears", 4}, {"mount", 6}, {"rings", 7}, {"teapot", 12}, {"tetra", 6}, {"tree", 11}};
+  const std::map<std::string, int> defaults = {{"balls", 4},   {"gears", 4}, {"mount", 6}, {"rings", 7},
+                                               {"teapot", 12}, {"tetra", 6}, {"tree", 11}};
   ASSERT_EQ(spd::generators().size(), defaults.size());
   for (const auto& [name, size] : defaults) {
     const spd::Generator* gen = spd::find_generator(name);
@@ -95,7 +97,8 @@ TEST(SpdGenerators, BallsChildrenTouchAParentThreeTimesTheirSize) {
     }
     int parents = 0;
     for (const auto& p : st.spheres)
-      if (std::abs(p.radius - 3 * s.radius) < 1e-5 && std::abs(distance(p.center, s.center) - 4 * s.radius) < 1e-5) ++parents;
+      if (std::abs(p.radius - 3 * s.radius) < 1e-5 && std::abs(distance(p.center, s.center) - 4 * s.radius) < 1e-5)
+        ++parents;
     EXPECT_EQ(parents, 1) << "sphere at " << s.center.x << " " << s.center.y << " " << s.center.z;
   }
   EXPECT_EQ(per_level, (std::map<int, int>{{0, 1}, {1, 9}, {2, 81}}));
@@ -125,8 +128,9 @@ TEST(SpdGenerators, TetraKeepsTheSurfaceAreaAndWindsOutward) {
       }
     }
   }
-  EXPECT_EQ(read_statements(generate_spd("tetra", 6)).view,
-            view_block("1.02285 -3.17715 -2.17451", "-0.004103 -0.004103 0.216539", "-0.816497 -0.816497 0.816497", "1"));
+  EXPECT_EQ(
+      read_statements(generate_spd("tetra", 6)).view,
+      view_block("1.02285 -3.17715 -2.17451", "-0.004103 -0.004103 0.216539", "-0.816497 -0.816497 0.816497", "1"));
 }
 
 TEST(SpdGenerators, RingsCountsAndRingsOfEqualSegments) {
@@ -212,7 +216,8 @@ TEST(SpdGenerators, MountCoversTheSquareAndItsGlassSpheresTouch) {
   ASSERT_EQ(st.spheres.size(), 4u);
   for (std::size_t a = 0; a < 4; ++a) {
     EXPECT_EQ(st.spheres[a].radius, 0.17);
-    for (std::size_t b = a + 1; b < 4; ++b) EXPECT_NEAR(distance(st.spheres[a].center, st.spheres[b].center), 0.34, 1e-5);
+    for (std::size_t b = a + 1; b < 4; ++b)
+      EXPECT_NEAR(distance(st.spheres[a].center, st.spheres[b].center), 0.34, 1e-5);
   }
   EXPECT_EQ(st.view, view_block("-1.6 1.6 1.7", "0 0 0", "0 0 1", "0.01"));
 }
@@ -230,9 +235,10 @@ TEST(SpdGenerators, EverySceneLoadsInTheNffParser) {
     const char* name;
     std::size_t spheres, cones, polygons;
   };
-  for (const Expect& e : {Expect{"balls", 7381, 0, 1}, Expect{"tetra", 0, 0, 4096}, Expect{"rings", 4200, 4200, 1}, Expect{"tree", 4095, 4095, 1},
-                          Expect{"mount", 4, 0, 8192}}) {
-    TextInput input = TextInput::from_string(std::string(e.name) + ".nff", generate_spd(e.name, spd::find_generator(e.name)->default_size));
+  for (const Expect& e : {Expect{"balls", 7381, 0, 1}, Expect{"tetra", 0, 0, 4096}, Expect{"rings", 4200, 4200, 1},
+                          Expect{"tree", 4095, 4095, 1}, Expect{"mount", 4, 0, 8192}}) {
+    TextInput input = TextInput::from_string(std::string(e.name) + ".nff",
+                                             generate_spd(e.name, spd::find_generator(e.name)->default_size));
     const raytrace::Scene scene = raytrace::parse_nff(input);
     EXPECT_EQ(scene.spheres.size(), e.spheres) << e.name;
     EXPECT_EQ(scene.cones.size(), e.cones) << e.name;
@@ -256,9 +262,10 @@ TEST_P(SpdReference, EqualsSpdsOwnFile) {
   std::string la, lb;
   int line = 1;
   while (std::getline(a, la) && std::getline(b, lb) && la == lb) ++line;
-  FAIL() << GetParam() << ".nff differs from SPD's at line " << line << ": ours '" << la << "', SPD's '" << lb << "' (sizes " << ours.size()
-         << " vs " << theirs.size() << ")";
+  FAIL() << GetParam() << ".nff differs from SPD's at line " << line << ": ours '" << la << "', SPD's '" << lb
+         << "' (sizes " << ours.size() << " vs " << theirs.size() << ")";
 }
 
-INSTANTIATE_TEST_SUITE_P(spd, SpdReference, ::testing::Values("balls", "gears", "mount", "rings", "teapot", "tetra", "tree"),
+INSTANTIATE_TEST_SUITE_P(spd, SpdReference,
+                         ::testing::Values("balls", "gears", "mount", "rings", "teapot", "tetra", "tree"),
                          [](const ::testing::TestParamInfo<const char*>& info) { return std::string(info.param); });

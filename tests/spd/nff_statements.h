@@ -30,8 +30,8 @@ struct NffPolygon {
 };
 
 struct NffStatements {
-  std::map<std::string, int> counts;  // "l" → 3, "s" → 7381, …
-  std::string view;                   // the "v" line and the six lines after it, verbatim
+  std::map<std::string, int> counts;          // "l" → 3, "s" → 7381, …
+  std::string view;                           // the "v" line and the six lines after it, verbatim
   std::vector<std::vector<double>> surfaces;  // each f line's numbers
   std::vector<NffSphere> spheres;
   std::vector<NffCone> cones;

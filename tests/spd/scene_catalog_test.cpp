@@ -35,8 +35,8 @@ TEST(SceneCatalog, FilesByFolderThenTheSpdGeneratorsWithoutDuplicateNames) {
   touch(second / "balls.nff");  // same name as a generator's: the file wins
   touch(second / "beta.scene");
   const auto entries = scene_catalog({first, tmp.path() / "missing", second, first});
-  const std::vector<std::string> expected = {"alpha.nff", "zeta.scene", "balls.nff", "beta.scene", "gears.nff",
-                                             "mount.nff", "rings.nff",  "teapot.nff", "tetra.nff", "tree.nff"};
+  const std::vector<std::string> expected = {"alpha.nff", "zeta.scene", "balls.nff",  "beta.scene", "gears.nff",
+                                             "mount.nff", "rings.nff",  "teapot.nff", "tetra.nff",  "tree.nff"};
   EXPECT_EQ(names(entries), expected);
   EXPECT_EQ(entries[0].file, fs::weakly_canonical(first / "alpha.nff"));
   EXPECT_EQ(entries[2].file, fs::weakly_canonical(second / "balls.nff"));
@@ -50,7 +50,8 @@ TEST(SceneCatalog, FilesByFolderThenTheSpdGeneratorsWithoutDuplicateNames) {
 
 TEST(SceneCatalog, EveryGeneratorIsListedWithNoSceneFolders) {
   const auto entries = scene_catalog({});
-  const std::vector<std::string> expected = {"balls.nff", "gears.nff", "mount.nff", "rings.nff", "teapot.nff", "tetra.nff", "tree.nff"};
+  const std::vector<std::string> expected = {"balls.nff",  "gears.nff", "mount.nff", "rings.nff",
+                                             "teapot.nff", "tetra.nff", "tree.nff"};
   EXPECT_EQ(names(entries), expected);
 }
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/math/mat.h"
-#include "particles/particle_state.h"
 #include "core/thread_pool.h"
+#include "particles/particle_state.h"
 #include "splat/splat_layer.h"
 
 namespace cglab {

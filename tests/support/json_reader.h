@@ -54,10 +54,15 @@ class JsonParser {
   }
   bool consume(char c) {
     skip_space();
-    if (at_ < s_.size() && s_[at_] == c) { ++at_; return true; }
+    if (at_ < s_.size() && s_[at_] == c) {
+      ++at_;
+      return true;
+    }
     return false;
   }
-  void expect(char c) { if (!consume(c)) fail(std::string("expected '") + c + "'"); }
+  void expect(char c) {
+    if (!consume(c)) fail(std::string("expected '") + c + "'");
+  }
   bool literal(const char* word) {
     const std::string w(word);
     if (s_.compare(at_, w.size(), w) != 0) return false;

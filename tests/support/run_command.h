@@ -32,11 +32,13 @@ inline void write_whole_file(const std::string& path, const std::string& text) {
 // `prefix` goes before it (an environment change such as "env -u DISPLAY", or "xvfb-run -a").
 // `scratch` names the capture files; the process id and a counter are added, since CTest runs tests
 // (separate processes) in parallel and one test may run several commands.
-inline CommandResult run_cglab(const std::string& arguments, const std::string& scratch, const std::string& prefix = "") {
+inline CommandResult run_cglab(const std::string& arguments, const std::string& scratch,
+                               const std::string& prefix = "") {
   static int counter = 0;
   const std::string unique = scratch + "." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   const std::string out_path = unique + ".out", err_path = unique + ".err";
-  const std::string command = prefix + " '" + CGLAB_BINARY + "' " + arguments + " >'" + out_path + "' 2>'" + err_path + "'";
+  const std::string command =
+      prefix + " '" + CGLAB_BINARY + "' " + arguments + " >'" + out_path + "' 2>'" + err_path + "'";
   const int raw = std::system(command.c_str());
   CommandResult result;
   result.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;

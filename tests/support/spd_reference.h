@@ -13,7 +13,8 @@ inline constexpr const char* kNoSpdReference =
 
 // The path of SPD's own NAME.nff, or nullopt when it is not there.
 inline std::optional<std::string> spd_reference_file(const std::string& name) {
-  const std::filesystem::path path = std::filesystem::path(CGLAB_SOURCE_DIR) / ".." / "shared" / "scenes" / "spd" / (name + ".nff");
+  const std::filesystem::path path =
+      std::filesystem::path(CGLAB_SOURCE_DIR) / ".." / "shared" / "scenes" / "spd" / (name + ".nff");
   if (!std::filesystem::is_regular_file(path)) return std::nullopt;
   return path.string();
 }

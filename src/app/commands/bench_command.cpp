@@ -25,10 +25,15 @@ struct Workload {
 // One line per workload, defined in commands/bench_<name>.cpp.
 const std::vector<Workload>& workloads() {
   static const std::vector<Workload> list = {
-      {"flight", "Lab 3 frame at 1280x720 on the GL driver: lighting, textures, stencil shadows (frames/s)", bench_flight},
-      {"raster", "Assignment 1 scan conversion, 1000 large and 1M small triangles, vs llvmpipe on one thread", bench_raster},
+      {"flight", "Lab 3 frame at 1280x720 on the GL driver: lighting, textures, stencil shadows (frames/s)",
+       bench_flight},
+      {"raster", "Assignment 1 scan conversion, 1000 large and 1M small triangles, vs llvmpipe on one thread",
+       bench_raster},
       {"particles", "1M-particle update (4 obstacles) vs STREAM triad bandwidth", bench_particles},
-      {"raytrace", "primary rays on 10k random spheres (1 thread, all threads), Embree 3 peer, 1k vs 1M spheres; SPD balls sizes 2-5 (rays/s vs objects)", bench_raytrace},
+      {"raytrace",
+       "primary rays on 10k random spheres (1 thread, all threads), Embree 3 peer, 1k vs 1M spheres; SPD balls sizes "
+       "2-5 (rays/s vs objects)",
+       bench_raytrace},
   };
   return list;
 }
@@ -38,7 +43,8 @@ const std::vector<Workload>& workloads() {
 int run_bench_command(std::span<const std::string> args) {
   std::string names;
   for (const auto& w : workloads()) names += (names.empty() ? "" : "|") + std::string(w.name);
-  ArgParser parser("bench", "bench " + (names.empty() ? std::string("WORKLOAD") : names) + " [--json] [--threads N] [--quick]",
+  ArgParser parser("bench",
+                   "bench " + (names.empty() ? std::string("WORKLOAD") : names) + " [--json] [--threads N] [--quick]",
                    "Run a fixed, documented workload and print its throughput (README, 'Benchmarks').");
   parser.positional("WORKLOAD", "which workload to run")
       .flag("--json", "print {\"results\": [...]} instead of a table")
@@ -49,7 +55,8 @@ int run_bench_command(std::span<const std::string> args) {
   const Workload* workload = nullptr;
   for (const auto& w : workloads())
     if (name == w.name) workload = &w;
-  if (!workload) parser.fail("unknown workload '" + name + "' (workloads: " + (names.empty() ? "none yet" : names) + ")");
+  if (!workload)
+    parser.fail("unknown workload '" + name + "' (workloads: " + (names.empty() ? "none yet" : names) + ")");
   BenchOptions options;
   options.threads = parser.get_int("--threads", 0, 1, 1024);
   options.quick = parser.has("--quick");
@@ -58,7 +65,15 @@ int run_bench_command(std::span<const std::string> args) {
     JsonWriter json;
     json.begin_object().key("results").begin_array();
     for (const auto& r : results) {
-      json.begin_object().key("name").value(r.name).key("threads").value(r.threads).key("value").value(r.value).key("unit").value(r.unit);
+      json.begin_object()
+          .key("name")
+          .value(r.name)
+          .key("threads")
+          .value(r.threads)
+          .key("value")
+          .value(r.value)
+          .key("unit")
+          .value(r.unit);
       if (r.objects >= 0) json.key("objects").value(r.objects);
       json.end_object();
     }
@@ -67,7 +82,8 @@ int run_bench_command(std::span<const std::string> args) {
   } else {
     std::printf("%-40s %7s %16s  %s\n", "workload", "threads", "value", "unit");
     for (const auto& r : results)
-      std::printf("%-40s %7d %16.6g  %s%s%s\n", r.name.c_str(), r.threads, r.value, r.unit.c_str(), r.note.empty() ? "" : "   ", r.note.c_str());
+      std::printf("%-40s %7d %16.6g  %s%s%s\n", r.name.c_str(), r.threads, r.value, r.unit.c_str(),
+                  r.note.empty() ? "" : "   ", r.note.c_str());
   }
   return 0;
 }

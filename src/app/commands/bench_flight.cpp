@@ -7,8 +7,8 @@
 #include <ctime>
 
 #include "app/bench.h"
-#include "gl/gl.h"
 #include "app/lab_session.h"
+#include "gl/gl.h"
 #include "gl/headless_context.h"
 
 namespace cglab {
@@ -36,7 +36,8 @@ std::vector<BenchResult> bench_flight(const BenchOptions& options) {
   const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   lab.teardown();
   const double fps = frames / seconds;
-  return {{"frames-1280x720", 1, fps, "frames/s", std::to_string(1000.0 / fps) + " ms/frame on " + gl::renderer_description()},
+  return {{"frames-1280x720", 1, fps, "frames/s",
+           std::to_string(1000.0 / fps) + " ms/frame on " + gl::renderer_description()},
           {"cpu-per-frame-1280x720", 1, 1000.0 * cpu_seconds / frames, "ms", "CPU time of all threads per frame"}};
 }
 

@@ -26,10 +26,10 @@
 #include "app/lab_session.h"
 #include "core/json.h"
 #include "core/profiler.h"
+#include "core/thread_pool.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 #include "particles/particle_system.h"
-#include "core/thread_pool.h"
 
 namespace cglab {
 
@@ -63,7 +63,8 @@ double triad_bytes_per_second(std::size_t n, int threads, int runs) {
   const double* __restrict pb = b.get();
   const double* __restrict pc = c.get();
   pool.run(chunks, [&](std::size_t k) {
-    for (std::size_t i = k * kChunk; i < std::min(n, (k + 1) * kChunk); ++i) a[i] = 0, b[i] = 1.0 + i % 7, c[i] = 2.0 - i % 5;
+    for (std::size_t i = k * kChunk; i < std::min(n, (k + 1) * kChunk); ++i)
+      a[i] = 0, b[i] = 1.0 + i % 7, c[i] = 2.0 - i % 5;
   });
   const double scalar = 3.0;
   double best = 1e300;
@@ -145,9 +146,10 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
     lab.teardown();
     char note[320];
     std::snprintf(note, sizeof note,
-                  "%.1f frames/s on %s; ms: step %.2f, scene %.2f, arrays %.2f, particles %.2f (cpu splat %.2f, %.0f fragments), legend %.2f",
-                  1000.0 / median(ms), renderer, median(simulate), median(scene), median(fill), median(particles), median(splat),
-                  median(fragments), median(legend));
+                  "%.1f frames/s on %s; ms: step %.2f, scene %.2f, arrays %.2f, particles %.2f (cpu splat %.2f, %.0f "
+                  "fragments), legend %.2f",
+                  1000.0 / median(ms), renderer, median(simulate), median(scene), median(fill), median(particles),
+                  median(splat), median(fragments), median(legend));
     results.push_back({std::string("lab-frame-100k-") + mode, threads, median(ms), "ms", note});
   }
 }

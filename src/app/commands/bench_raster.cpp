@@ -45,12 +45,14 @@ double thread_seconds() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-Vec3d random_color(Rng& rng) { return {double(rng.integer(0, 255)), double(rng.integer(0, 255)), double(rng.integer(0, 255))}; }
+Vec3d random_color(Rng& rng) {
+  return {double(rng.integer(0, 255)), double(rng.integer(0, 255)), double(rng.integer(0, 255))};
+}
 
 // Pixel centers in the closed triangle, by Pick's theorem: A + B/2 + 1 (A area, B boundary points).
 long long lattice_points(const Triangle& t) {
-  const long long twice_area = std::llabs((long long)(t[1].x - t[0].x) * (t[2].y - t[0].y) -
-                                          (long long)(t[2].x - t[0].x) * (t[1].y - t[0].y));
+  const long long twice_area =
+      std::llabs((long long)(t[1].x - t[0].x) * (t[2].y - t[0].y) - (long long)(t[2].x - t[0].x) * (t[1].y - t[0].y));
   long long boundary = 0;
   for (int k = 0; k < 3; ++k) {
     const Vertex &a = t[std::size_t(k)], &b = t[std::size_t((k + 1) % 3)];
@@ -71,10 +73,18 @@ Workload large_triangles(Rng& rng, int count) {
     const int apex = int(rng.integer(0, m));
     Triangle t;
     switch (rng.integer(0, 3)) {  // base on the bottom, top, left or right side
-      case 0: t = {Vertex{0, 0, {}}, Vertex{m, 0, {}}, Vertex{apex, m, {}}}; break;
-      case 1: t = {Vertex{0, m, {}}, Vertex{apex, 0, {}}, Vertex{m, m, {}}}; break;
-      case 2: t = {Vertex{0, 0, {}}, Vertex{m, apex, {}}, Vertex{0, m, {}}}; break;
-      default: t = {Vertex{m, 0, {}}, Vertex{m, m, {}}, Vertex{0, apex, {}}}; break;
+      case 0:
+        t = {Vertex{0, 0, {}}, Vertex{m, 0, {}}, Vertex{apex, m, {}}};
+        break;
+      case 1:
+        t = {Vertex{0, m, {}}, Vertex{apex, 0, {}}, Vertex{m, m, {}}};
+        break;
+      case 2:
+        t = {Vertex{0, 0, {}}, Vertex{m, apex, {}}, Vertex{0, m, {}}};
+        break;
+      default:
+        t = {Vertex{m, 0, {}}, Vertex{m, m, {}}, Vertex{0, apex, {}}};
+        break;
     }
     for (Vertex& v : t) v.color = random_color(rng);
     w.pixels += lattice_points(t);

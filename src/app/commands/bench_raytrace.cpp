@@ -1,7 +1,7 @@
 // `cglab bench raytrace` (CONTRACTS.md "Benchmarks", issue 7 item 9). Workload: n spheres with
 // centers uniform in the cube [−1, 1]³ (seeded), radius 0.4·n^(−1/3) (so every n has the same
-// packing density, 3.4 % of the cube's volume: the same local structure, finer), seen from (0, 0, 3.5) toward the origin
-// through glFrustum(−0.45, 0.45, −0.45, 0.45, 1): 1024² eye rays, closest hit only.
+// packing density, 3.4 % of the cube's volume: the same local structure, finer), seen from (0, 0, 3.5) toward the
+// origin through glFrustum(−0.45, 0.45, −0.45, 0.45, 1): 1024² eye rays, closest hit only.
 //   primary-10k-spheres        rays/s, threads 1 and all threads (tiles on the renderer's thread pool)
 //   peer-embree-primary-10k-spheres   Embree 3 rtcIntersect1, one thread, the same rays and spheres
 //   primary-1k-spheres / primary-1m-spheres   single thread, same rays: the cost growth with n
@@ -24,8 +24,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <ctime>
+#include <filesystem>
 
 #include <sstream>
 
@@ -122,10 +122,11 @@ struct Timing {
   std::string spread() const {
     char buf[128];
     if (std::isfinite(best_cpu_ns_per_ray))
-      std::snprintf(buf, sizeof buf, "spread %.1f%% over %d runs; %.1f ns/ray of CPU time", 100 * (best_rays_per_second / worst_rays_per_second - 1),
-                    runs, best_cpu_ns_per_ray);
+      std::snprintf(buf, sizeof buf, "spread %.1f%% over %d runs; %.1f ns/ray of CPU time",
+                    100 * (best_rays_per_second / worst_rays_per_second - 1), runs, best_cpu_ns_per_ray);
     else
-      std::snprintf(buf, sizeof buf, "spread %.1f%% over %d runs", 100 * (best_rays_per_second / worst_rays_per_second - 1), runs);
+      std::snprintf(buf, sizeof buf, "spread %.1f%% over %d runs",
+                    100 * (best_rays_per_second / worst_rays_per_second - 1), runs);
     return buf;
   }
 };
@@ -148,8 +149,8 @@ template <typename F> double seconds_of(F&& f) {
 // threads mean the parallel version does no extra work, so its speed-up is N wherever N cores are
 // free (the shared build machine rarely has them), and *process_cpu the process's CPU time over
 // the pass (the tiles plus whatever the pool costs besides).
-double trace_image_once(const Scene& scene, const Accelerator& accel, int threads, std::uint64_t* hit_count, double* cpu_seconds = nullptr,
-                        double* process_cpu = nullptr) {
+double trace_image_once(const Scene& scene, const Accelerator& accel, int threads, std::uint64_t* hit_count,
+                        double* cpu_seconds = nullptr, double* process_cpu = nullptr) {
   const RayCamera camera(scene.camera);
   const auto tiles = make_tiles(scene.camera.width, scene.camera.height, 32);
   std::vector<WorkerSlot> slots(static_cast<std::size_t>(threads));
@@ -184,11 +185,12 @@ double pixels(const Scene& scene) { return static_cast<double>(scene.camera.widt
 // traced per call, so that its passes can alternate with ours.
 class EmbreePeer {
  public:
-  explicit EmbreePeer(const Scene& scene) : scene_(scene), device_(rtcNewDevice(nullptr)), rtc_scene_(rtcNewScene(device_)) {
+  explicit EmbreePeer(const Scene& scene)
+      : scene_(scene), device_(rtcNewDevice(nullptr)), rtc_scene_(rtcNewScene(device_)) {
     if (!scene.spheres.empty()) {
       RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float),
-                                                            scene.spheres.size()));
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4,
+                                                            4 * sizeof(float), scene.spheres.size()));
       for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
         const Sphere& s = scene.spheres[i];
         v[4 * i + 0] = static_cast<float>(s.center.x);
@@ -201,8 +203,10 @@ class EmbreePeer {
     if (!scene.triangles.empty()) {  // Embree's own triangle mesh (RTC_GEOMETRY_TYPE_TRIANGLE)
       const std::size_t n = scene.triangles.size();
       RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
-      auto* index = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
+      auto* v = static_cast<float*>(
+          rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
+      auto* index = static_cast<unsigned*>(
+          rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t c = 0; c < 3; ++c) {
           for (std::size_t a = 0; a < 3; ++a) v[9 * i + 3 * c + a] = static_cast<float>(scene.triangles[i].v[c][a]);
@@ -347,13 +351,17 @@ void compare_with_embree(const std::string& name, const Scene& scene, std::vecto
   }
   const TraversalStats visits = traversal_stats(scene, accel);
   char note[512];
-  int used = std::snprintf(note, sizeof note, "%.1f ns/ray, %.2f node visits, %.2f primitive tests per ray; %llu hits; %s; 1-min load %.2f before, %.2f after",
-                           1e9 / ours.best_rays_per_second, visits.nodes, visits.primitives, static_cast<unsigned long long>(ours.hits),
-                           ours.spread().c_str(), load_before, load_average());
+  int used = std::snprintf(
+      note, sizeof note,
+      "%.1f ns/ray, %.2f node visits, %.2f primitive tests per ray; %llu hits; %s; 1-min load %.2f before, %.2f after",
+      1e9 / ours.best_rays_per_second, visits.nodes, visits.primitives, static_cast<unsigned long long>(ours.hits),
+      ours.spread().c_str(), load_before, load_average());
 #ifdef CGLAB_HAVE_EMBREE
-  std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used), "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits)",
-                ours.best_rays_per_second / embree.best_rays_per_second, embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray,
-                1e9 / embree.best_rays_per_second, static_cast<unsigned long long>(embree.hits));
+  std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used),
+                "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits)",
+                ours.best_rays_per_second / embree.best_rays_per_second,
+                embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray, 1e9 / embree.best_rays_per_second,
+                static_cast<unsigned long long>(embree.hits));
 #else
   (void)used;
 #endif
@@ -413,7 +421,8 @@ void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>&
   for (const char* name : {"spheres", "mirrors", "glass"}) {
     Scene scene = load_scene(find_scene_file(std::string(name) + ".scene"));
     Camera& c = scene.camera;
-    c.eye = orbit_eye(c.center, c.up, c.eye - c.center, 30.0, 10.0);  // the lab's orbit (core/math/orbit.h), as after a drag
+    c.eye = orbit_eye(c.center, c.up, c.eye - c.center, 30.0,
+                      10.0);  // the lab's orbit (core/math/orbit.h), as after a drag
     c.width = options.quick ? 160 : 640;
     c.height = options.quick ? 120 : 480;
     const Accelerator accel(scene);
@@ -431,7 +440,8 @@ void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>&
         for (std::size_t next = 0; next < tiles.size();) {
           const std::size_t batch = std::min(tiles.size() - next, static_cast<std::size_t>(threads) * 2);
           for_each_tile(static_cast<int>(batch), threads, [&](int t, int worker) {
-            render_tile(tracer, camera, tiles[next + static_cast<std::size_t>(t)], 1, 0, frame, stats[static_cast<std::size_t>(worker)]);
+            render_tile(tracer, camera, tiles[next + static_cast<std::size_t>(t)], 1, 0, frame,
+                        stats[static_cast<std::size_t>(worker)]);
           });
           next += batch;
         }
@@ -442,12 +452,15 @@ void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>&
     }
     char note[384];
     std::snprintf(note, sizeof note,
-                  "first pass %dx%d after an orbit (30, 10 degrees): %llu rays (%llu eye, %llu shadow, %llu reflected, %llu refracted), %.1f Mrays/s, "
+                  "first pass %dx%d after an orbit (30, 10 degrees): %llu rays (%llu eye, %llu shadow, %llu reflected, "
+                  "%llu refracted), %.1f Mrays/s, "
                   "CPU %.1f ms; target <= 100 ms; 1-min load %.2f before, %.2f after",
-                  c.width, c.height, static_cast<unsigned long long>(pass_stats.total()), static_cast<unsigned long long>(pass_stats.eye_rays),
-                  static_cast<unsigned long long>(pass_stats.shadow_rays), static_cast<unsigned long long>(pass_stats.reflect_rays),
-                  static_cast<unsigned long long>(pass_stats.refract_rays), timing.best_rays_per_second / 1e6, 1e3 * timing.best_cpu_seconds,
-                  load_before, load_average());
+                  c.width, c.height, static_cast<unsigned long long>(pass_stats.total()),
+                  static_cast<unsigned long long>(pass_stats.eye_rays),
+                  static_cast<unsigned long long>(pass_stats.shadow_rays),
+                  static_cast<unsigned long long>(pass_stats.reflect_rays),
+                  static_cast<unsigned long long>(pass_stats.refract_rays), timing.best_rays_per_second / 1e6,
+                  1e3 * timing.best_cpu_seconds, load_before, load_average());
     results.push_back({std::string("lab-first-pass-") + name, threads, 1e3 * timing.best_wall_seconds, "ms", note});
   }
 }
@@ -486,16 +499,19 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   // The speed-up is the ratio of the best wall times of the same run; the CPU times tell a busy
   // machine (wall ratio low, CPU times equal) from poor scaling (CPU time grows with threads).
   std::snprintf(note, sizeof note,
-                "%.2fx of 1 thread (best wall %.1f ms vs %.1f ms); CPU time %.1f ms on tiles, %.1f ms in the process (1 thread: %.1f ms); "
+                "%.2fx of 1 thread (best wall %.1f ms vs %.1f ms); CPU time %.1f ms on tiles, %.1f ms in the process "
+                "(1 thread: %.1f ms); "
                 "1-min load %.2f before, %.2f after; %s",
-                one.best_wall_seconds / many.best_wall_seconds, 1e3 * many.best_wall_seconds, 1e3 * one.best_wall_seconds,
-                1e3 * many.best_cpu_seconds, 1e3 * process_cpu_many, 1e3 * one.best_cpu_seconds, load_before[0], load_after[0], many.spread().c_str());
+                one.best_wall_seconds / many.best_wall_seconds, 1e3 * many.best_wall_seconds,
+                1e3 * one.best_wall_seconds, 1e3 * many.best_cpu_seconds, 1e3 * process_cpu_many,
+                1e3 * one.best_cpu_seconds, load_before[0], load_after[0], many.spread().c_str());
   results.push_back({"primary-10k-spheres", all, many.best_rays_per_second, "rays/s", note});
 #ifdef CGLAB_HAVE_EMBREE
   const Timing embree = time_embree(scene);
-  std::snprintf(note, sizeof note, "ours/embree %.2f (CPU time: %.2f); %s; %llu hits (ours %llu)", one.best_rays_per_second / embree.best_rays_per_second,
-                embree.best_cpu_ns_per_ray / one.best_cpu_ns_per_ray,
-                embree.spread().c_str(), static_cast<unsigned long long>(embree.hits), static_cast<unsigned long long>(one.hits));
+  std::snprintf(note, sizeof note, "ours/embree %.2f (CPU time: %.2f); %s; %llu hits (ours %llu)",
+                one.best_rays_per_second / embree.best_rays_per_second,
+                embree.best_cpu_ns_per_ray / one.best_cpu_ns_per_ray, embree.spread().c_str(),
+                static_cast<unsigned long long>(embree.hits), static_cast<unsigned long long>(one.hits));
   results.push_back({"peer-embree-primary-10k-spheres", 1, embree.best_rays_per_second, "rays/s", note});
 #endif
 
@@ -512,17 +528,19 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   }
   results.push_back({"primary-1k-spheres", 1, small_timing.best_rays_per_second, "rays/s", small_timing.spread()});
   std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres (CPU time: %.2fx); %s",
-                small_timing.best_rays_per_second / large_timing.best_rays_per_second, large_timing.best_cpu_ns_per_ray / small_timing.best_cpu_ns_per_ray,
-                large_timing.spread().c_str());
-  results.push_back({options.quick ? "primary-100k-spheres" : "primary-1m-spheres", 1, large_timing.best_rays_per_second, "rays/s", note});
+                small_timing.best_rays_per_second / large_timing.best_rays_per_second,
+                large_timing.best_cpu_ns_per_ray / small_timing.best_cpu_ns_per_ray, large_timing.spread().c_str());
+  results.push_back({options.quick ? "primary-100k-spheres" : "primary-1m-spheres", 1,
+                     large_timing.best_rays_per_second, "rays/s", note});
 #ifdef CGLAB_HAVE_EMBREE
   const Timing embree_small = time_embree(small_scene), embree_large = time_embree(large_scene);
-  results.push_back({"peer-embree-primary-1k-spheres", 1, embree_small.best_rays_per_second, "rays/s", embree_small.spread()});
+  results.push_back(
+      {"peer-embree-primary-1k-spheres", 1, embree_small.best_rays_per_second, "rays/s", embree_small.spread()});
   std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres (CPU time: %.2fx); %s",
-                embree_small.best_rays_per_second / embree_large.best_rays_per_second, embree_large.best_cpu_ns_per_ray / embree_small.best_cpu_ns_per_ray,
-                embree_large.spread().c_str());
-  results.push_back({options.quick ? "peer-embree-primary-100k-spheres" : "peer-embree-primary-1m-spheres", 1, embree_large.best_rays_per_second,
-                     "rays/s", note});
+                embree_small.best_rays_per_second / embree_large.best_rays_per_second,
+                embree_large.best_cpu_ns_per_ray / embree_small.best_cpu_ns_per_ray, embree_large.spread().c_str());
+  results.push_back({options.quick ? "peer-embree-primary-100k-spheres" : "peer-embree-primary-1m-spheres", 1,
+                     embree_large.best_rays_per_second, "rays/s", note});
 #endif
   bench_spd_balls(options, results);
   return results;

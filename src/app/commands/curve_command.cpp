@@ -38,11 +38,13 @@ int run_curve_command(std::span<const std::string> args) {
       .option("--steps", "K", "steps per segment (1 to 10000000)")
       .option("--method", "direct|forward", "evaluation method (default forward)");
   if (!parser.parse(args)) return 0;
-  if (*parser.positional_value("ACTION") != "sample") parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: sample)");
+  if (*parser.positional_value("ACTION") != "sample")
+    parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: sample)");
   if (!parser.has("--steps")) parser.fail("missing --steps K");
   const int steps = parser.get_int("--steps", 0, 1, 10000000);
   const std::string method = parser.get("--method", "forward");
-  if (method != "direct" && method != "forward") parser.fail("--method must be direct or forward, not '" + method + "'");
+  if (method != "direct" && method != "forward")
+    parser.fail("--method must be direct or forward, not '" + method + "'");
   const auto file = *parser.positional_value("FILE");
 
   const curves::BezierCurve curve(curves::read_curve_file(file, InputFile::Stdin::allowed));

@@ -17,7 +17,14 @@ int run_labs_command(std::span<const std::string> args) {
     JsonWriter json;
     json.begin_array();
     for (const LabInfo& lab : labs())
-      json.begin_object().key("name").value(lab.name).key("title").value(lab.title).key("description").value(lab.description).end_object();
+      json.begin_object()
+          .key("name")
+          .value(lab.name)
+          .key("title")
+          .value(lab.title)
+          .key("description")
+          .value(lab.description)
+          .end_object();
     out = json.end_array().str() + "\n";
   } else {
     for (const LabInfo& lab : labs()) out += std::string(lab.name) + "\t" + lab.title + "\t" + lab.description + "\n";

@@ -9,10 +9,10 @@
 #include "app/args.h"
 #include "core/output_file.h"
 #include "core/standard_output.h"
+#include "core/text_input.h"
 #include "curves/bezier_curve.h"
 #include "curves/curve_file.h"
 #include "curves/curve_walker.h"
-#include "core/text_input.h"
 #include "particles/curve_animation.h"
 #include "particles/particle_config.h"
 #include "particles/particle_system.h"
@@ -37,9 +37,11 @@ std::string keys_help() {
 
 int run_particles_command(std::span<const std::string> args) {
   ArgParser parser("particles",
-                   "particles run [--config FILE] [--set KEY=VALUE ...] [--seed N] [--steps N] [--state-in CSV] [--state-out CSV] [--curve FILE]",
+                   "particles run [--config FILE] [--set KEY=VALUE ...] [--seed N] [--steps N] [--state-in CSV] "
+                   "[--state-out CSV] [--curve FILE]",
                    "Run the particle system for N steps (contract order: forces, Euler, obstacles, lifetimes and\n"
-                   "re-emission) and write the state CSV id,px,py,pz,vx,vy,vz,mass,life (%.17g).\n" + keys_help());
+                   "re-emission) and write the state CSV id,px,py,pz,vx,vy,vz,mass,life (%.17g).\n" +
+                       keys_help());
   parser.positional("ACTION", "run")
       .option("--config", "FILE", "config file of KEY VALUE... and obstacle CX CY CZ R lines (- for standard input)")
       .option("--set", "KEY=VALUE", "set one key after --config", true)
@@ -48,18 +50,24 @@ int run_particles_command(std::span<const std::string> args) {
       .option("--state-in", "CSV", "simulate exactly these particles (count is ignored)")
       .option("--state-out", "CSV", "write the final state here (atomically; folder checked first) instead of stdout")
       .option("--threads", "N", "worker threads (default 1; 0 = all cores; the result does not depend on it)")
-      .option("--curve", "FILE", "animate emitter, attractor and k1 along this Bezier curve file, as the lab does: before each step the curve advances one t-increment and its sample sets them (k1 scaled by the curve)")
-      .option("--curve-increment", "T", "with --curve: t-increment per step along each segment (the lab's curve.increment, default 0.004)")
-      .option("--curve-method", "direct|forward", "with --curve: evaluation by the matrix form or forward differences (default forward, as the lab)");
+      .option("--curve", "FILE",
+              "animate emitter, attractor and k1 along this Bezier curve file, as the lab does: before each step the "
+              "curve advances one t-increment and its sample sets them (k1 scaled by the curve)")
+      .option("--curve-increment", "T",
+              "with --curve: t-increment per step along each segment (the lab's curve.increment, default 0.004)")
+      .option("--curve-method", "direct|forward",
+              "with --curve: evaluation by the matrix form or forward differences (default forward, as the lab)");
   if (!parser.parse(args)) return 0;
-  if (*parser.positional_value("ACTION") != "run") parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: run)");
+  if (*parser.positional_value("ACTION") != "run")
+    parser.fail("unknown action '" + *parser.positional_value("ACTION") + "' (expected: run)");
 
   std::optional<OutputFiles> state_out;  // checked now, before any simulation
   if (parser.has("--state-out")) state_out.emplace().add(parser.get("--state-out"));
 
   particles::ParticleParameters parameters;
   particles::SettingOrigins origins;
-  if (parser.has("--config")) particles::read_config(parser.get("--config"), parameters, &origins, InputFile::Stdin::allowed);
+  if (parser.has("--config"))
+    particles::read_config(parser.get("--config"), parameters, &origins, InputFile::Stdin::allowed);
   for (const auto& assignment : parser.all("--set")) {
     try {
       particles::apply_assignment(parameters, assignment, &origins);
@@ -90,13 +98,16 @@ int run_particles_command(std::span<const std::string> args) {
   if (parser.has("--curve")) {
     const std::string path = parser.get("--curve");
     auto sets = curves::read_curve_file(path);
-    if (sets.front().size() < 3) throw Error(path + ": a curve for the particles needs at least 3 values a line (the emitter x y z)");
+    if (sets.front().size() < 3)
+      throw Error(path + ": a curve for the particles needs at least 3 values a line (the emitter x y z)");
     curve.emplace(std::move(sets));
     const double increment = parser.get_double("--curve-increment", particles::kDefaultCurveIncrement);
     if (!(increment > 0 && increment <= 1)) parser.fail("--curve-increment expects a number in (0, 1]");
     const std::string method = parser.get("--curve-method", "forward");
-    if (method != "direct" && method != "forward") parser.fail("--curve-method expects direct or forward, found '" + method + "'");
-    walker.emplace(*curve, curves::steps_for_increment(increment), method == "direct" ? curves::Method::Direct : curves::Method::Forward);
+    if (method != "direct" && method != "forward")
+      parser.fail("--curve-method expects direct or forward, found '" + method + "'");
+    walker.emplace(*curve, curves::steps_for_increment(increment),
+                   method == "direct" ? curves::Method::Direct : curves::Method::Forward);
     k1_reference = particles::k1_curve_reference(curve->points());
     particles::apply_curve_sample(walker->value(), k1_reference, user_k1, parameters);
   } else if (parser.has("--curve-increment") || parser.has("--curve-method")) {

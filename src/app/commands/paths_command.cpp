@@ -23,7 +23,8 @@ bool is_folder(const std::filesystem::path& p) {
 
 void folder_list(JsonWriter& json, const std::vector<std::filesystem::path>& dirs) {
   json.begin_array();
-  for (const auto& d : dirs) json.begin_object().key("path").value(d.string()).key("exists").value(is_folder(d)).end_object();
+  for (const auto& d : dirs)
+    json.begin_object().key("path").value(d.string()).key("exists").value(is_folder(d)).end_object();
   json.end_array();
 }
 
@@ -49,9 +50,15 @@ int run_paths_command(std::span<const std::string> args) {
     json.key("spd_cache").value(paths.spd_cache_dir.string()).key("scenes").begin_array();
     for (const auto& s : scenes) {
       json.begin_object().key("name").value(s.name).key("file");
-      if (s.file.empty()) json.null(); else json.value(s.file.string());
+      if (s.file.empty())
+        json.null();
+      else
+        json.value(s.file.string());
       json.key("generator");
-      if (s.generator) json.value(s.generator->name); else json.null();
+      if (s.generator)
+        json.value(s.generator->name);
+      else
+        json.null();
       json.end_object();
     }
     out = json.end_array().end_object().str() + "\n";
@@ -64,7 +71,10 @@ int run_paths_command(std::span<const std::string> args) {
     section("scene folders", paths.scene_dirs);
     out += "SPD scene cache:\n  " + paths.spd_cache_dir.string() + "\nscenes the ray-casting lab lists:\n";
     for (const auto& s : scenes)
-      out += "  " + s.name + "  " + (s.file.empty() ? "(SPD " + std::string(s.generator->name) + ", generated on first use)" : s.file.string()) + "\n";
+      out +=
+          "  " + s.name + "  " +
+          (s.file.empty() ? "(SPD " + std::string(s.generator->name) + ", generated on first use)" : s.file.string()) +
+          "\n";
   }
   write_standard_output(out);
   return 0;

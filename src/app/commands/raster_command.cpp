@@ -29,8 +29,8 @@ std::vector<int> integer_list(const ArgParser& parser, const std::string& option
     const std::string token = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const auto value = parse_integer(token, min, max);
     if (!value)
-      parser.fail(option + " expects " + std::to_string(count) + " comma-separated integers from " + std::to_string(min) +
-                  " to " + std::to_string(max) + ", found '" + token + "' in '" + text + "'");
+      parser.fail(option + " expects " + std::to_string(count) + " comma-separated integers from " +
+                  std::to_string(min) + " to " + std::to_string(max) + ", found '" + token + "' in '" + text + "'");
     values.push_back(int(*value));
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -56,7 +56,8 @@ std::vector<raster::Triangle> parse_triangles(const ArgParser& parser) {
                                     : integer_list(parser, "--colors", colors[t], 9, 0, 255);
     raster::Triangle triangle;
     for (std::size_t k = 0; k < 3; ++k)
-      triangle[k] = {xy[2 * k], xy[2 * k + 1], Vec3d(double(rgb[3 * k]), double(rgb[3 * k + 1]), double(rgb[3 * k + 2]))};
+      triangle[k] = {xy[2 * k], xy[2 * k + 1],
+                     Vec3d(double(rgb[3 * k]), double(rgb[3 * k + 1]), double(rgb[3 * k + 2]))};
     result.push_back(triangle);
   }
   return result;
@@ -67,7 +68,8 @@ std::vector<raster::Triangle> parse_triangles(const ArgParser& parser) {
 void print_trace(int width, int height, const raster::Triangle& triangle) {
   JsonWriter json;
   json.begin_object().key("lines").begin_array();
-  for (const raster::ScanLineValues& line : raster::trace_scan_lines(width, height, triangle[0], triangle[1], triangle[2]))
+  for (const raster::ScanLineValues& line :
+       raster::trace_scan_lines(width, height, triangle[0], triangle[1], triangle[2]))
     raster::write_json(json, line);
   json.end_array().end_object();
   std::printf("%s\n", json.str().c_str());
@@ -76,15 +78,18 @@ void print_trace(int width, int height, const raster::Triangle& triangle) {
 }  // namespace
 
 int run_raster_command(std::span<const std::string> args) {
-  ArgParser parser("raster",
-                   "raster render --size WxH --tri X0,Y0,X1,Y1,X2,Y2 [--colors R0,G0,B0,R1,G1,B1,R2,G2,B2] ... -o OUT.png\n"
-                   "       cglab raster trace --size WxH --tri X0,Y0,X1,Y1,X2,Y2 [--colors R0,G0,B0,R1,G1,B1,R2,G2,B2]",
-                   "render: scan-convert smoothly shaded triangles into a simulated frame buffer (Assignment 1) and\n"
-                   "write a PNG. Vertices are integer pixels, x from the left and y from the BOTTOM, anywhere within\n"
-                   "+-" + std::to_string(raster::kMaxCoordinate) + " (clipped); colors 0-255. The k-th --colors goes with the k-th --tri;\n"
-                   "without --colors every triangle is red, green, blue. Background black; drawn in order.\n"
-                   "trace: for one triangle, print as JSON the algorithm's values on every scan line it visits\n"
-                   "inside the frame buffer (left edge, xL, xR, first and last pixel, edge colors, delta, start).");
+  ArgParser parser(
+      "raster",
+      "raster render --size WxH --tri X0,Y0,X1,Y1,X2,Y2 [--colors R0,G0,B0,R1,G1,B1,R2,G2,B2] ... -o OUT.png\n"
+      "       cglab raster trace --size WxH --tri X0,Y0,X1,Y1,X2,Y2 [--colors R0,G0,B0,R1,G1,B1,R2,G2,B2]",
+      "render: scan-convert smoothly shaded triangles into a simulated frame buffer (Assignment 1) and\n"
+      "write a PNG. Vertices are integer pixels, x from the left and y from the BOTTOM, anywhere within\n"
+      "+-" +
+          std::to_string(raster::kMaxCoordinate) +
+          " (clipped); colors 0-255. The k-th --colors goes with the k-th --tri;\n"
+          "without --colors every triangle is red, green, blue. Background black; drawn in order.\n"
+          "trace: for one triangle, print as JSON the algorithm's values on every scan line it visits\n"
+          "inside the frame buffer (left edge, xL, xR, first and last pixel, edge colors, delta, start).");
   parser.positional("ACTION", "render or trace")
       .option("--size", "WxH", "frame buffer size (default 256x256)")
       .option("--tri", "X0,Y0,X1,Y1,X2,Y2", "a triangle's three vertices (trace: exactly one)", true)
@@ -93,7 +98,8 @@ int run_raster_command(std::span<const std::string> args) {
   add_quiet_option(parser);
   if (!parser.parse(args)) return 0;
   const std::string action = *parser.positional_value("ACTION");
-  if (action != "render" && action != "trace") parser.fail("unknown action '" + action + "' (expected: render or trace)");
+  if (action != "render" && action != "trace")
+    parser.fail("unknown action '" + action + "' (expected: render or trace)");
   const auto [width, height] = parser.get_size("--size", {256, 256}, 1, kMaxImageSide);
   if (action == "trace") {
     if (parser.has("-o")) parser.fail("trace prints JSON on stdout; -o is for render");

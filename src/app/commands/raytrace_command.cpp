@@ -32,7 +32,8 @@ class ProgressBar {
     for (int i = 0; i < kWidth; ++i) bar[i] = i < static_cast<int>(fraction * kWidth) ? '#' : '.';
     bar[kWidth] = 0;
     if (done > 0 && done < total)
-      std::fprintf(stderr, "\r[%s] %3d%%  ETA %.0f s   ", bar, static_cast<int>(100 * fraction), elapsed * (1 - fraction) / fraction);
+      std::fprintf(stderr, "\r[%s] %3d%%  ETA %.0f s   ", bar, static_cast<int>(100 * fraction),
+                   elapsed * (1 - fraction) / fraction);
     else
       std::fprintf(stderr, "\r[%s] %3d%%  %.1f s        ", bar, static_cast<int>(100 * fraction), elapsed);
     std::fflush(stderr);
@@ -55,11 +56,15 @@ Image to_image(const Frame& frame) {
 }
 
 int render_command(std::span<const std::string> args) {
-  ArgParser parser("raytrace render", "raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]",
+  ArgParser parser("raytrace render",
+                   "raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]",
                    "Ray trace a scene file (docs/raytrace-scenes.md) or an NFF scene (.nff) into a PNG.");
-  parser.positional("SCENE", "scene file, or .nff (Standard Procedural Databases); - reads a scene file from standard input")
+  parser
+      .positional("SCENE",
+                  "scene file, or .nff (Standard Procedural Databases); - reads a scene file from standard input")
       .option("-o", "OUT.png", "output image (written atomically; folder checked first)")
-      .option("--ids", "IDS.png", "also write object ids as a 16-bit grayscale PNG (0 = background); both files or neither are written")
+      .option("--ids", "IDS.png",
+              "also write object ids as a 16-bit grayscale PNG (0 = background); both files or neither are written")
       .option("--threads", "N", "worker threads (default: all cores)")
       .option("--spp", "N", "stratified eye rays per pixel (default 1: the pixel center)")
       .flag("--stats", "print ray statistics as one JSON object on stderr (its last line)")
@@ -71,7 +76,8 @@ int render_command(std::span<const std::string> args) {
   options.threads = parser.get_int("--threads", 0, 1, 1024);
   options.spp = parser.get_int("--spp", 1, 1, 65536);
   options.spd = parser.has("--spd");
-  if (options.spd && parser.has("--spp")) parser.fail("--spd fixes the sampling (corner rays); it cannot be combined with --spp");
+  if (options.spd && parser.has("--spp"))
+    parser.fail("--spd fixes the sampling (corner rays); it cannot be combined with --spp");
   // Both outputs are checked before the scene is read, and written as one set: both or neither.
   OutputFiles outputs;
   const OutputFiles::Id color_png = outputs.add(parser.get("-o"));
@@ -87,8 +93,9 @@ int render_command(std::span<const std::string> args) {
 
   const bool tty = isatty(2);
   ProgressBar bar;
-  const RenderResult result = render(scene, accel, options, tty ? std::function<void(int, int)>([&](int d, int t) { bar.update(d, t); })
-                                                               : std::function<void(int, int)>());
+  const RenderResult result = render(
+      scene, accel, options,
+      tty ? std::function<void(int, int)>([&](int d, int t) { bar.update(d, t); }) : std::function<void(int, int)>());
   if (tty) bar.finish();
 
   outputs.stage(color_png, encode_png(to_image(result.frame)));
@@ -97,34 +104,53 @@ int render_command(std::span<const std::string> args) {
     std::vector<std::uint16_t> ids(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height));
     for (int j = 0; j < f.height; ++j)
       for (int i = 0; i < f.width; ++i)
-        ids[static_cast<std::size_t>(f.height - 1 - j) * static_cast<std::size_t>(f.width) + static_cast<std::size_t>(i)] =
-            static_cast<std::uint16_t>(f.ids[f.index(i, j)]);
+        ids[static_cast<std::size_t>(f.height - 1 - j) * static_cast<std::size_t>(f.width) +
+            static_cast<std::size_t>(i)] = static_cast<std::uint16_t>(f.ids[f.index(i, j)]);
     outputs.stage(ids_png, encode_png_gray16(f.width, f.height, ids));
   }
   outputs.commit();
-  report_written(parser, parser.has("--ids") ? std::vector<std::string>{parser.get("-o"), parser.get("--ids")} : std::vector<std::string>{parser.get("-o")});
+  report_written(parser, parser.has("--ids") ? std::vector<std::string>{parser.get("-o"), parser.get("--ids")}
+                                             : std::vector<std::string>{parser.get("-o")});
   if (parser.has("--stats")) {
     const RayStats& s = result.stats;
     JsonWriter json;
     json.begin_object()
-        .key("eye_rays").value(static_cast<long long>(s.eye_rays))
-        .key("eye_hits").value(static_cast<long long>(s.eye_hits))
-        .key("reflect_rays").value(static_cast<long long>(s.reflect_rays))
-        .key("refract_rays").value(static_cast<long long>(s.refract_rays))
-        .key("shadow_rays").value(static_cast<long long>(s.shadow_rays))
-        .key("rays").value(static_cast<long long>(s.total()))
-        .key("preprocess_seconds").value(preprocess)
-        .key("trace_seconds").value(result.trace_seconds)
-        .key("threads").value(result.threads)
-        .key("width").value(result.frame.width)
-        .key("height").value(result.frame.height)
-        .key("spp").value(options.spd ? 1 : options.spp)
-        .key("spd").value(options.spd)
-        .key("objects").value(static_cast<long long>(scene.object_count))
-        .key("primitives").value(accel.primitive_count())
-        .key("bvh_nodes").value(accel.bvh().nodes.size())
-        .key("bvh_depth").value(accel.bvh().depth)
-        .key("mrays_per_second").value(result.trace_seconds > 0 ? static_cast<double>(s.total()) / result.trace_seconds / 1e6 : 0.0)
+        .key("eye_rays")
+        .value(static_cast<long long>(s.eye_rays))
+        .key("eye_hits")
+        .value(static_cast<long long>(s.eye_hits))
+        .key("reflect_rays")
+        .value(static_cast<long long>(s.reflect_rays))
+        .key("refract_rays")
+        .value(static_cast<long long>(s.refract_rays))
+        .key("shadow_rays")
+        .value(static_cast<long long>(s.shadow_rays))
+        .key("rays")
+        .value(static_cast<long long>(s.total()))
+        .key("preprocess_seconds")
+        .value(preprocess)
+        .key("trace_seconds")
+        .value(result.trace_seconds)
+        .key("threads")
+        .value(result.threads)
+        .key("width")
+        .value(result.frame.width)
+        .key("height")
+        .value(result.frame.height)
+        .key("spp")
+        .value(options.spd ? 1 : options.spp)
+        .key("spd")
+        .value(options.spd)
+        .key("objects")
+        .value(static_cast<long long>(scene.object_count))
+        .key("primitives")
+        .value(accel.primitive_count())
+        .key("bvh_nodes")
+        .value(accel.bvh().nodes.size())
+        .key("bvh_depth")
+        .value(accel.bvh().depth)
+        .key("mrays_per_second")
+        .value(result.trace_seconds > 0 ? static_cast<double>(s.total()) / result.trace_seconds / 1e6 : 0.0)
         .end_object();
     std::fprintf(stderr, "%s\n", json.str().c_str());
   }
@@ -139,9 +165,10 @@ int run_raytrace_command(std::span<const std::string> args) {
   if (!args.empty() && args[0] == "render") return render_command(args.subspan(1));
   if (!args.empty() && args[0] == "explain") return run_raytrace_explain_command(args.subspan(1));
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::printf("usage: cglab raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]\n"
-                "  render   ray trace a scene file or NFF scene (see cglab raytrace render --help)\n"
-                "  explain  one pixel's ray tree and illumination terms as JSON (cglab raytrace explain --help)\n");
+    std::printf(
+        "usage: cglab raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]\n"
+        "  render   ray trace a scene file or NFF scene (see cglab raytrace render --help)\n"
+        "  explain  one pixel's ray tree and illumination terms as JSON (cglab raytrace explain --help)\n");
     return args.empty() ? 2 : 0;
   }
   throw UsageError("unknown raytrace subcommand '" + args[0] + "' (expected: render or explain)");

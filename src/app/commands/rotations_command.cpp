@@ -8,11 +8,12 @@
 namespace cglab {
 
 int run_rotations_command(std::span<const std::string> args) {
-  ArgParser parser("rotations", "rotations dump --input \"+X +Y -Z ...\" [--json] [--size WxH]",
-                   "Render one frame of the rotations lab offscreen after the inputs (each 15 degrees about X, Y or Z;\n"
-                   "+ is counter-clockwise looking down the axis toward the origin) and print JSON: the inputs, the\n"
-                   "view matrix, and per helicopter its scheme, stored state and GL modelview read back just before\n"
-                   "its geometry.");
+  ArgParser parser(
+      "rotations", "rotations dump --input \"+X +Y -Z ...\" [--json] [--size WxH]",
+      "Render one frame of the rotations lab offscreen after the inputs (each 15 degrees about X, Y or Z;\n"
+      "+ is counter-clockwise looking down the axis toward the origin) and print JSON: the inputs, the\n"
+      "view matrix, and per helicopter its scheme, stored state and GL modelview read back just before\n"
+      "its geometry.");
   return run_lab_dump(parser, args, "rotations");
 }
 

@@ -7,13 +7,12 @@
 #include "app/lab_frames.h"
 #include "app/lab_registry.h"
 #include "app/lab_session.h"
-#include "core/output_file.h"
 #include "core/image.h"
+#include "core/output_file.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 
 namespace cglab {
-
 
 int run_shot_command(std::span<const std::string> args) {
   ArgParser parser("shot", "shot LAB -o OUT.png [--size WxH] [--input \"ACTION ...\"] [--frames N]",
@@ -22,9 +21,13 @@ int run_shot_command(std::span<const std::string> args) {
       .option("-o", "OUT.png", "output PNG (written atomically)")
       .option("--size", "WxH", "framebuffer size (default 1280x720)")
       .option("--frames", "N", "animation frames to run at 1/60 s each (default 1)")
-      .flag("--panel", "draw the lab's panel docked at the right, as the window does (the view gets the rest); replayed panel clicks act")
+      .flag("--panel",
+            "draw the lab's panel docked at the right, as the window does (the view gets the rest); replayed panel "
+            "clicks act")
       .option("--record", "FILE", "record the changes the run makes (those of replayed panel clicks included)")
-      .option("--panel-items", "FILE", "with --panel: write where the last frame's panel drew each button, 'ID X,Y' a line (for scripted clicks)");
+      .option(
+          "--panel-items", "FILE",
+          "with --panel: write where the last frame's panel drew each button, 'ID X,Y' a line (for scripted clicks)");
   add_lab_options(parser);
   add_quiet_option(parser);
   if (!parser.parse(args)) return 0;
@@ -50,7 +53,8 @@ int run_shot_command(std::span<const std::string> args) {
   lab->setup();
   lab->set_offline(true);
   HeadlessRun run;
-  run.width = width, run.height = height, run.frames = frames, run.panel = parser.has("--panel"), run.title = find_lab(lab_name)->title;
+  run.width = width, run.height = height, run.frames = frames, run.panel = parser.has("--panel"),
+  run.title = find_lab(lab_name)->title;
   LabFrames lab_frames(*lab, apply_lab_options(parser, *lab, frames), parser.get("--replay"), run.panel);
   if (recorder) lab_frames.record_to(&*recorder, nullptr);
   if (list_items) run.items = &items;
@@ -62,13 +66,15 @@ int run_shot_command(std::span<const std::string> args) {
     std::string listing = "# cglab shot --panel-items: ID X,Y (the centre of each button, panel coordinates)\n";
     char position[64];
     for (const PanelItem& item : items) {
-      std::snprintf(position, sizeof position, " %.1f,%.1f\n", static_cast<double>(item.x), static_cast<double>(item.y));
+      std::snprintf(position, sizeof position, " %.1f,%.1f\n", static_cast<double>(item.x),
+                    static_cast<double>(item.y));
       listing += item.id + position;
     }
     outputs.stage(items_file, listing);
   }
   outputs.commit();
-  report_written(parser, list_items ? std::vector<std::string>{parser.get("-o"), parser.get("--panel-items")} : std::vector<std::string>{parser.get("-o")});
+  report_written(parser, list_items ? std::vector<std::string>{parser.get("-o"), parser.get("--panel-items")}
+                                    : std::vector<std::string>{parser.get("-o")});
   return 0;
 }
 

@@ -26,8 +26,8 @@ std::string generator_names() {
 std::string generator_sizes() {
   std::string sizes;
   for (const auto& g : spd::generators())
-    sizes += (sizes.empty() ? "" : ", ") + std::string(g.name) + " " + std::to_string(g.default_size) + " (" + std::to_string(g.min_size) + ".." +
-             std::to_string(g.max_size) + ")";
+    sizes += (sizes.empty() ? "" : ", ") + std::string(g.name) + " " + std::to_string(g.default_size) + " (" +
+             std::to_string(g.min_size) + ".." + std::to_string(g.max_size) + ")";
   return sizes;
 }
 
@@ -43,10 +43,12 @@ void list_generators() {
 }  // namespace
 
 int run_spd_command(std::span<const std::string> args) {
-  ArgParser parser("spd", "spd [NAME [--size N] [-o FILE.nff]]",
-                   "Write a Standard Procedural Databases scene (Eric Haines' SPD 3.14, our own generators) in NFF: to stdout, "
-                   "or atomically to FILE with -o. --size is SPD's size factor; the default is the size of SPD's own files and "
-                   "statistics: " + generator_sizes() + ". Without NAME, list the generators and what each scene is.");
+  ArgParser parser(
+      "spd", "spd [NAME [--size N] [-o FILE.nff]]",
+      "Write a Standard Procedural Databases scene (Eric Haines' SPD 3.14, our own generators) in NFF: to stdout, "
+      "or atomically to FILE with -o. --size is SPD's size factor; the default is the size of SPD's own files and "
+      "statistics: " +
+          generator_sizes() + ". Without NAME, list the generators and what each scene is.");
   parser.positional("NAME", "the scene: " + generator_names(), false)
       .option("--size", "N", "SPD size factor (range per scene: see `cglab spd`)")
       .option("-o", "FILE.nff", "output file (written atomically; default: stdout)");
@@ -62,7 +64,8 @@ int run_spd_command(std::span<const std::string> args) {
   if (!generator) {
     std::vector<std::string> names;
     for (const auto& g : spd::generators()) names.emplace_back(g.name);
-    parser.fail("unknown SPD scene '" + *name + "'" + did_you_mean(*name, names) + " (scenes: " + generator_names() + ")");
+    parser.fail("unknown SPD scene '" + *name + "'" + did_you_mean(*name, names) + " (scenes: " + generator_names() +
+                ")");
   }
   const int size = parser.get_int("--size", generator->default_size, generator->min_size, generator->max_size);
   std::optional<OutputFiles> output;  // checked before the scene is generated

@@ -35,8 +35,9 @@ ShellOptions shell_options(const ArgParser& parser) {
 }  // namespace
 
 int run_launch_command(std::span<const std::string> args) {
-  ArgParser parser("launch", "[launch] [--size WxH] [--gallery DIR]",
-                   "Open the launcher window listing every lab. With no display, render a gallery of every lab to PNG files.");
+  ArgParser parser(
+      "launch", "[launch] [--size WxH] [--gallery DIR]",
+      "Open the launcher window listing every lab. With no display, render a gallery of every lab to PNG files.");
   add_window_options(parser);
   parser.option("--gallery", "DIR", "where the no-display gallery goes (default gallery/)");
   add_scene_option(parser);
@@ -44,8 +45,10 @@ int run_launch_command(std::span<const std::string> args) {
   apply_scene_option(parser);
   if (!gl::Window::display_available()) {
     const std::string dir = parser.get("--gallery", "gallery");
-    std::printf("cglab: no display (DISPLAY and WAYLAND_DISPLAY are unset), so no window can open.\n"
-                "Rendering every lab headlessly instead, into %s/:\n", dir.c_str());
+    std::printf(
+        "cglab: no display (DISPLAY and WAYLAND_DISPLAY are unset), so no window can open.\n"
+        "Rendering every lab headlessly instead, into %s/:\n",
+        dir.c_str());
     for (const auto& path : render_gallery(dir, 1280, 720)) std::printf("  %s\n", path.c_str());
     std::printf("Open them with any image viewer; run 'cglab shot LAB -o FILE.png --input \"...\"' for more.\n");
     return 0;
@@ -68,7 +71,9 @@ int run_gui_command(std::span<const std::string> args) {
   options.input = parser.all("--input");
   options.replay = read_validated_replay(parser, *lab, options.max_frames > 0 ? options.max_frames : -1);
   options.replay_path = parser.get("--replay");
-  if (!gl::Window::display_available()) throw Error("no display (DISPLAY is unset): use 'cglab shot " + options.initial_lab + " -o FILE.png' to render headlessly");
+  if (!gl::Window::display_available())
+    throw Error("no display (DISPLAY is unset): use 'cglab shot " + options.initial_lab +
+                " -o FILE.png' to render headlessly");
   return run_window_shell(options);
 }
 

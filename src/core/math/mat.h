@@ -30,7 +30,11 @@ template <typename T> struct Mat3 {
   }
   constexpr Vec3<T> column(int k) const { return {(*this)(0, k), (*this)(1, k), (*this)(2, k)}; }
   constexpr Vec3<T> row(int r) const { return {(*this)(r, 0), (*this)(r, 1), (*this)(r, 2)}; }
-  constexpr void set_column(int k, const Vec3<T>& v) { (*this)(0, k) = v.x; (*this)(1, k) = v.y; (*this)(2, k) = v.z; }
+  constexpr void set_column(int k, const Vec3<T>& v) {
+    (*this)(0, k) = v.x;
+    (*this)(1, k) = v.y;
+    (*this)(2, k) = v.z;
+  }
   const T* data() const { return c.data(); }
 };
 
@@ -47,7 +51,10 @@ template <typename T> struct Mat4 {
     Mat4 m;
     for (int k = 0; k < 4; ++k) {
       const auto kk = static_cast<std::size_t>(k);
-      m(0, k) = r0[kk]; m(1, k) = r1[kk]; m(2, k) = r2[kk]; m(3, k) = r3[kk];
+      m(0, k) = r0[kk];
+      m(1, k) = r1[kk];
+      m(2, k) = r2[kk];
+      m(3, k) = r3[kk];
     }
     return m;
   }
@@ -72,10 +79,17 @@ template <typename T> struct Mat4 {
   constexpr Vec4<T> column(int k) const { return {(*this)(0, k), (*this)(1, k), (*this)(2, k), (*this)(3, k)}; }
   constexpr Vec4<T> row(int r) const { return {(*this)(r, 0), (*this)(r, 1), (*this)(r, 2), (*this)(r, 3)}; }
   constexpr void set_column(int k, const Vec4<T>& v) {
-    (*this)(0, k) = v.x; (*this)(1, k) = v.y; (*this)(2, k) = v.z; (*this)(3, k) = v.w;
+    (*this)(0, k) = v.x;
+    (*this)(1, k) = v.y;
+    (*this)(2, k) = v.z;
+    (*this)(3, k) = v.w;
   }
   constexpr Vec3<T> translation() const { return {(*this)(0, 3), (*this)(1, 3), (*this)(2, 3)}; }
-  constexpr void set_translation(const Vec3<T>& t) { (*this)(0, 3) = t.x; (*this)(1, 3) = t.y; (*this)(2, 3) = t.z; }
+  constexpr void set_translation(const Vec3<T>& t) {
+    (*this)(0, 3) = t.x;
+    (*this)(1, 3) = t.y;
+    (*this)(2, 3) = t.z;
+  }
   const T* data() const { return c.data(); }
   template <typename U> constexpr Mat4<U> cast() const {
     Mat4<U> m;
@@ -134,8 +148,7 @@ template <typename T> constexpr Mat4<T> operator*(const Mat4<T>& a, const Mat4<T
 }
 template <typename T> constexpr Vec4<T> operator*(const Mat4<T>& a, const Vec4<T>& v) {
   Vec4<T> out;
-  for (std::size_t r = 0; r < 4; ++r)
-    out[r] = a.c[r] * v.x + a.c[4 + r] * v.y + a.c[8 + r] * v.z + a.c[12 + r] * v.w;
+  for (std::size_t r = 0; r < 4; ++r) out[r] = a.c[r] * v.x + a.c[4 + r] * v.y + a.c[8 + r] * v.z + a.c[12 + r] * v.w;
   return out;
 }
 template <typename T> constexpr Mat4<T>& operator*=(Mat4<T>& a, const Mat4<T>& b) { return a = a * b; }
@@ -193,7 +206,9 @@ template <typename T> constexpr Mat4<T> translation(const Vec3<T>& t) {
 }
 template <typename T> constexpr Mat4<T> scale(const Vec3<T>& s) {
   Mat4<T> m = Mat4<T>::identity();
-  m(0, 0) = s.x; m(1, 1) = s.y; m(2, 2) = s.z;
+  m(0, 0) = s.x;
+  m(1, 1) = s.y;
+  m(2, 2) = s.z;
   return m;
 }
 
@@ -228,10 +243,8 @@ template <typename T> Mat4<T> rotation_axis_angle(const Vec3<T>& axis, T a) {
 
 // The matrix glFrustum(l, r, b, t, n, f) multiplies onto the current matrix.
 template <typename T> constexpr Mat4<T> frustum(T l, T r, T b, T t, T n, T f) {
-  return Mat4<T>::from_rows({2 * n / (r - l), 0, (r + l) / (r - l), 0},
-                            {0, 2 * n / (t - b), (t + b) / (t - b), 0},
-                            {0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)},
-                            {0, 0, -1, 0});
+  return Mat4<T>::from_rows({2 * n / (r - l), 0, (r + l) / (r - l), 0}, {0, 2 * n / (t - b), (t + b) / (t - b), 0},
+                            {0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)}, {0, 0, -1, 0});
 }
 // The matrix gluPerspective(fovy, aspect, n, f) multiplies on (fovy in radians here): the
 // symmetric frustum with top = n·tan(fovy/2), right = top·aspect.
@@ -241,10 +254,8 @@ template <typename T> Mat4<T> perspective(T fovy, T aspect, T n, T f) {
 }
 // The matrix glOrtho(l, r, b, t, n, f) multiplies onto the current matrix.
 template <typename T> constexpr Mat4<T> ortho(T l, T r, T b, T t, T n, T f) {
-  return Mat4<T>::from_rows({2 / (r - l), 0, 0, -(r + l) / (r - l)},
-                            {0, 2 / (t - b), 0, -(t + b) / (t - b)},
-                            {0, 0, -2 / (f - n), -(f + n) / (f - n)},
-                            {0, 0, 0, 1});
+  return Mat4<T>::from_rows({2 / (r - l), 0, 0, -(r + l) / (r - l)}, {0, 2 / (t - b), 0, -(t + b) / (t - b)},
+                            {0, 0, -2 / (f - n), -(f + n) / (f - n)}, {0, 0, 0, 1});
 }
 // The matrix gluLookAt(eye, center, up) multiplies onto the current matrix.
 template <typename T> Mat4<T> look_at(const Vec3<T>& eye, const Vec3<T>& center, const Vec3<T>& up) {

@@ -16,7 +16,8 @@ inline constexpr double kOrbitDegreesPerPixel = 0.4;
 
 // Dragging by (dx, dy) pixels (y up): right turns the scene right (the camera swings left), up tips
 // its near side up (the camera sinks). Elevation kept within ±max_elevation_deg, off the poles.
-inline void orbit_by_drag(double& azimuth_deg, double& elevation_deg, double dx, double dy, double max_elevation_deg = 89.0) {
+inline void orbit_by_drag(double& azimuth_deg, double& elevation_deg, double dx, double dy,
+                          double max_elevation_deg = 89.0) {
   azimuth_deg = std::remainder(azimuth_deg - dx * kOrbitDegreesPerPixel, 360.0);
   elevation_deg = std::clamp(elevation_deg - dy * kOrbitDegreesPerPixel, -max_elevation_deg, max_elevation_deg);
 }

@@ -33,7 +33,9 @@ template <typename T> constexpr Quaternion<T> operator*(const Quaternion<T>& a, 
   return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
-template <typename T> constexpr Quaternion<T> operator*(const Quaternion<T>& a, T s) { return {a.w * s, a.x * s, a.y * s, a.z * s}; }
+template <typename T> constexpr Quaternion<T> operator*(const Quaternion<T>& a, T s) {
+  return {a.w * s, a.x * s, a.y * s, a.z * s};
+}
 template <typename T> constexpr Quaternion<T> operator+(const Quaternion<T>& a, const Quaternion<T>& b) {
   return {a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z};
 }
@@ -86,7 +88,9 @@ template <typename T> constexpr Mat3<T> to_matrix3(const Quaternion<T>& q) {
                             {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
                             {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)});
 }
-template <typename T> constexpr Mat4<T> to_matrix4(const Quaternion<T>& q) { return Mat4<T>::from_linear(to_matrix3(q)); }
+template <typename T> constexpr Mat4<T> to_matrix4(const Quaternion<T>& q) {
+  return Mat4<T>::from_linear(to_matrix3(q));
+}
 
 // Angle-axis of a unit quaternion: angle in [0, π] after choosing the w ≥ 0 representative, axis
 // unit. At angle 0 the axis is arbitrary; (1, 0, 0) is returned. atan2 keeps it accurate near 0

@@ -26,8 +26,8 @@
 //
 // Function names, by direction (R a matrix, q a quaternion):
 //   to_matrix3 / to_matrix4 (any description)     xyz_fixed_from_matrix(R)   xyz_euler_from_matrix(R)
-//   to_quaternion (any description, R included)   axis_angle_from_matrix(R)  expmap_from_matrix(R)  from_matrix(R) (quat.h)
-//   xyz_fixed_from_quaternion(q)  xyz_euler_from_quaternion(q)  to_axis_angle(q) (quat.h)  to_expmap(q)
+//   to_quaternion (any description, R included)   axis_angle_from_matrix(R)  expmap_from_matrix(R)  from_matrix(R)
+//   (quat.h) xyz_fixed_from_quaternion(q)  xyz_euler_from_quaternion(q)  to_axis_angle(q) (quat.h)  to_expmap(q)
 //   to_expmap(AxisAngle)  to_axis_angle(ExpMap)   reparameterized(ExpMap)
 #pragma once
 
@@ -55,13 +55,19 @@ using AxisAngled = AxisAngle<double>;
 
 // ---- to the matrix -------------------------------------------------------------------------------
 
-template <typename T> Mat3<T> to_matrix3(const XyzFixed<T>& a) { return rotation3_z(a.z) * rotation3_y(a.y) * rotation3_x(a.x); }
-template <typename T> Mat3<T> to_matrix3(const XyzEuler<T>& a) { return rotation3_x(a.x) * rotation3_y(a.y) * rotation3_z(a.z); }
+template <typename T> Mat3<T> to_matrix3(const XyzFixed<T>& a) {
+  return rotation3_z(a.z) * rotation3_y(a.y) * rotation3_x(a.x);
+}
+template <typename T> Mat3<T> to_matrix3(const XyzEuler<T>& a) {
+  return rotation3_x(a.x) * rotation3_y(a.y) * rotation3_z(a.z);
+}
 template <typename T> Mat3<T> to_matrix3(const AxisAngle<T>& a) { return rotation3_axis_angle(a.axis, a.angle); }
 
 // ---- to the quaternion ---------------------------------------------------------------------------
 
-template <typename T> Quaternion<T> to_quaternion(const AxisAngle<T>& a) { return Quaternion<T>::from_axis_angle(a.axis, a.angle); }
+template <typename T> Quaternion<T> to_quaternion(const AxisAngle<T>& a) {
+  return Quaternion<T>::from_axis_angle(a.axis, a.angle);
+}
 template <typename T> Quaternion<T> to_quaternion(const XyzFixed<T>& a) {
   return Quaternion<T>::from_axis_angle({0, 0, 1}, a.z) * Quaternion<T>::from_axis_angle({0, 1, 0}, a.y) *
          Quaternion<T>::from_axis_angle({1, 0, 0}, a.x);
@@ -149,8 +155,12 @@ template <typename T> ExpMap<T> reparameterized(const ExpMap<T>& e) {
 
 // ---- from the quaternion -------------------------------------------------------------------------
 
-template <typename T> XyzFixed<T> xyz_fixed_from_quaternion(const Quaternion<T>& q) { return xyz_fixed_from_matrix(to_matrix3(normalize(q))); }
-template <typename T> XyzEuler<T> xyz_euler_from_quaternion(const Quaternion<T>& q) { return xyz_euler_from_matrix(to_matrix3(normalize(q))); }
+template <typename T> XyzFixed<T> xyz_fixed_from_quaternion(const Quaternion<T>& q) {
+  return xyz_fixed_from_matrix(to_matrix3(normalize(q)));
+}
+template <typename T> XyzEuler<T> xyz_euler_from_quaternion(const Quaternion<T>& q) {
+  return xyz_euler_from_matrix(to_matrix3(normalize(q)));
+}
 
 // ---- degrees, for the UI and JSON ----------------------------------------------------------------
 

@@ -73,17 +73,23 @@ using Vec4d = Vec4<double>;
   template <typename T> constexpr V<T> operator*(T s, const V<T>& a) { return MAP2S(*); }          \
   template <typename T> constexpr V<T> operator/(const V<T>& a, T s) { return MAP2S(/); }          \
   template <typename T> constexpr V<T> operator-(const V<T>& a) { return a * T(-1); }              \
-  template <typename T> constexpr V<T>& operator+=(V<T>& a, const V<T>& b) { return a = a + b; }  \
-  template <typename T> constexpr V<T>& operator-=(V<T>& a, const V<T>& b) { return a = a - b; }  \
-  template <typename T> constexpr V<T>& operator*=(V<T>& a, T s) { return a = a * s; }            \
+  template <typename T> constexpr V<T>& operator+=(V<T>& a, const V<T>& b) { return a = a + b; }   \
+  template <typename T> constexpr V<T>& operator-=(V<T>& a, const V<T>& b) { return a = a - b; }   \
+  template <typename T> constexpr V<T>& operator*=(V<T>& a, T s) { return a = a * s; }             \
   template <typename T> constexpr V<T>& operator/=(V<T>& a, T s) { return a = a / s; }
 
-#define CGLAB_MAP2_2(op) {a.x op b.x, a.y op b.y}
-#define CGLAB_MAP2S_2(op) {a.x op s, a.y op s}
-#define CGLAB_MAP2_3(op) {a.x op b.x, a.y op b.y, a.z op b.z}
-#define CGLAB_MAP2S_3(op) {a.x op s, a.y op s, a.z op s}
-#define CGLAB_MAP2_4(op) {a.x op b.x, a.y op b.y, a.z op b.z, a.w op b.w}
-#define CGLAB_MAP2S_4(op) {a.x op s, a.y op s, a.z op s, a.w op s}
+#define CGLAB_MAP2_2(op) \
+  { a.x op b.x, a.y op b.y }
+#define CGLAB_MAP2S_2(op) \
+  { a.x op s, a.y op s }
+#define CGLAB_MAP2_3(op) \
+  { a.x op b.x, a.y op b.y, a.z op b.z }
+#define CGLAB_MAP2S_3(op) \
+  { a.x op s, a.y op s, a.z op s }
+#define CGLAB_MAP2_4(op) \
+  { a.x op b.x, a.y op b.y, a.z op b.z, a.w op b.w }
+#define CGLAB_MAP2S_4(op) \
+  { a.x op s, a.y op s, a.z op s, a.w op s }
 CGLAB_VEC_OPS(Vec2, CGLAB_MAP2_2, CGLAB_MAP2S_2)
 CGLAB_VEC_OPS(Vec3, CGLAB_MAP2_3, CGLAB_MAP2S_3)
 CGLAB_VEC_OPS(Vec4, CGLAB_MAP2_4, CGLAB_MAP2S_4)
@@ -96,14 +102,18 @@ CGLAB_VEC_OPS(Vec4, CGLAB_MAP2_4, CGLAB_MAP2S_4)
 #undef CGLAB_MAP2S_4
 
 template <typename T> constexpr bool operator==(const Vec2<T>& a, const Vec2<T>& b) { return a.x == b.x && a.y == b.y; }
-template <typename T> constexpr bool operator==(const Vec3<T>& a, const Vec3<T>& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+template <typename T> constexpr bool operator==(const Vec3<T>& a, const Vec3<T>& b) {
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
 template <typename T> constexpr bool operator==(const Vec4<T>& a, const Vec4<T>& b) {
   return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
 }
 
 template <typename T> constexpr T dot(const Vec2<T>& a, const Vec2<T>& b) { return a.x * b.x + a.y * b.y; }
 template <typename T> constexpr T dot(const Vec3<T>& a, const Vec3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-template <typename T> constexpr T dot(const Vec4<T>& a, const Vec4<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w; }
+template <typename T> constexpr T dot(const Vec4<T>& a, const Vec4<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
+}
 
 template <typename T> constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -155,6 +165,8 @@ template <typename T> constexpr Vec3<T> min(const Vec3<T>& a, const Vec3<T>& b) 
 template <typename T> constexpr Vec3<T> max(const Vec3<T>& a, const Vec3<T>& b) {
   return {std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)};
 }
-template <typename T> bool is_finite(const Vec3<T>& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+template <typename T> bool is_finite(const Vec3<T>& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 }  // namespace cglab

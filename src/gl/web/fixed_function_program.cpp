@@ -123,8 +123,9 @@ struct Program {
   GLint modelview, projection, normal_matrix, normal_mode, normal_scale, lighting, color_material, local_viewer,
       separate_specular, scene_ambient, ambient, diffuse, specular, emission, shininess, point_size, texture_mode,
       texture_has_alpha, texture;
-  GLint light_on[kLights], light_position[kLights], light_ambient[kLights], light_diffuse[kLights], light_specular[kLights],
-      light_attenuation[kLights], spot_direction[kLights], spot_exponent[kLights], spot_cos_cutoff[kLights];
+  GLint light_on[kLights], light_position[kLights], light_ambient[kLights], light_diffuse[kLights],
+      light_specular[kLights], light_attenuation[kLights], spot_direction[kLights], spot_exponent[kLights],
+      spot_cos_cutoff[kLights];
 };
 
 GLint element(GLuint program, const char* name, int i) {
@@ -134,7 +135,8 @@ GLint element(GLuint program, const char* name, int i) {
 Program build() {
   Program p;
   p.id = glCreateProgram();
-  const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader), fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader),
+               fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
   glAttachShader(p.id, vertex);
   glAttachShader(p.id, fragment);
   glLinkProgram(p.id);
@@ -146,15 +148,19 @@ Program build() {
   const auto at = [&](const char* name) { return glGetUniformLocation(p.id, name); };
   p.modelview = at("u_modelview"), p.projection = at("u_projection"), p.normal_matrix = at("u_normal_matrix");
   p.normal_mode = at("u_normal_mode"), p.normal_scale = at("u_normal_scale"), p.lighting = at("u_lighting");
-  p.color_material = at("u_color_material"), p.local_viewer = at("u_local_viewer"), p.separate_specular = at("u_separate_specular");
-  p.scene_ambient = at("u_scene_ambient"), p.ambient = at("u_ambient"), p.diffuse = at("u_diffuse"), p.specular = at("u_specular");
+  p.color_material = at("u_color_material"), p.local_viewer = at("u_local_viewer"),
+  p.separate_specular = at("u_separate_specular");
+  p.scene_ambient = at("u_scene_ambient"), p.ambient = at("u_ambient"), p.diffuse = at("u_diffuse"),
+  p.specular = at("u_specular");
   p.emission = at("u_emission"), p.shininess = at("u_shininess"), p.point_size = at("u_point_size");
   p.texture_mode = at("u_texture_mode"), p.texture_has_alpha = at("u_texture_has_alpha"), p.texture = at("u_texture");
   for (int i = 0; i < kLights; ++i) {
     p.light_on[i] = element(p.id, "u_light_on", i), p.light_position[i] = element(p.id, "u_light_position", i);
     p.light_ambient[i] = element(p.id, "u_light_ambient", i), p.light_diffuse[i] = element(p.id, "u_light_diffuse", i);
-    p.light_specular[i] = element(p.id, "u_light_specular", i), p.light_attenuation[i] = element(p.id, "u_light_attenuation", i);
-    p.spot_direction[i] = element(p.id, "u_spot_direction", i), p.spot_exponent[i] = element(p.id, "u_spot_exponent", i);
+    p.light_specular[i] = element(p.id, "u_light_specular", i),
+    p.light_attenuation[i] = element(p.id, "u_light_attenuation", i);
+    p.spot_direction[i] = element(p.id, "u_spot_direction", i),
+    p.spot_exponent[i] = element(p.id, "u_spot_exponent", i);
     p.spot_cos_cutoff[i] = element(p.id, "u_spot_cos_cutoff", i);
   }
   return p;

@@ -15,7 +15,7 @@
 
 namespace cglab::gl::web {
 
-inline constexpr int kLights = 4;           // GL_LIGHT0 … GL_LIGHT3 (the labs use GL_LIGHT0)
+inline constexpr int kLights = 4;  // GL_LIGHT0 … GL_LIGHT3 (the labs use GL_LIGHT0)
 enum Attribute : GLuint { kPosition = 0, kColor = 1, kNormal = 2, kTexCoord = 3 };
 enum class TextureMode : int { kNone = 0, kModulate = 1, kReplace = 2, kReplaceColor = 3 };
 

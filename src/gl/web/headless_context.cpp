@@ -13,7 +13,8 @@ struct HeadlessContext::Impl {
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
 };
 
-HeadlessContext::HeadlessContext(int width, int height) : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
+HeadlessContext::HeadlessContext(int width, int height)
+    : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   emscripten_set_canvas_element_size("#canvas", width, height);
   EmscriptenWebGLContextAttributes attributes;
   emscripten_webgl_init_context_attributes(&attributes);

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 using namespace cglab;
 using namespace cglab::gl::web;
 using namespace cglab::gl::web::detail;
@@ -19,12 +18,18 @@ GLboolean cglab_web_glIsEnabled(GLenum cap) {
   const State& s = context().state;
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kLights) return s.lights[cap - GL_LIGHT0].enabled;
   switch (cap) {
-    case GL_LIGHTING: return s.lighting;
-    case GL_TEXTURE_2D: return s.texture_2d;
-    case GL_COLOR_MATERIAL: return s.color_material;
-    case GL_NORMALIZE: return s.normalize;
-    case GL_RESCALE_NORMAL: return s.rescale_normal;
-    default: return is_real_cap(cap) ? glIsEnabled(cap) : GL_FALSE;
+    case GL_LIGHTING:
+      return s.lighting;
+    case GL_TEXTURE_2D:
+      return s.texture_2d;
+    case GL_COLOR_MATERIAL:
+      return s.color_material;
+    case GL_NORMALIZE:
+      return s.normalize;
+    case GL_RESCALE_NORMAL:
+      return s.rescale_normal;
+    default:
+      return is_real_cap(cap) ? glIsEnabled(cap) : GL_FALSE;
   }
 }
 
@@ -51,20 +56,28 @@ void vertex(float x, float y, float z) {
 void cglab_web_glVertex2d(GLdouble x, GLdouble y) { vertex(static_cast<float>(x), static_cast<float>(y), 0); }
 void cglab_web_glVertex2f(GLfloat x, GLfloat y) { vertex(x, y, 0); }
 void cglab_web_glVertex2i(GLint x, GLint y) { vertex(static_cast<float>(x), static_cast<float>(y), 0); }
-void cglab_web_glVertex3d(GLdouble x, GLdouble y, GLdouble z) { vertex(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)); }
+void cglab_web_glVertex3d(GLdouble x, GLdouble y, GLdouble z) {
+  vertex(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+}
 void cglab_web_glVertex3f(GLfloat x, GLfloat y, GLfloat z) { vertex(x, y, z); }
 void cglab_web_glVertex3fv(const GLfloat* v) { vertex(v[0], v[1], v[2]); }
 void cglab_web_glVertex3dv(const GLdouble* v) { cglab_web_glVertex3d(v[0], v[1], v[2]); }
 void cglab_web_glColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { context().state.current.color = {r, g, b, a}; }
 void cglab_web_glColor3f(GLfloat r, GLfloat g, GLfloat b) { cglab_web_glColor4f(r, g, b, 1); }
-void cglab_web_glColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) { cglab_web_glColor4f(r / 255.f, g / 255.f, b / 255.f, a / 255.f); }
+void cglab_web_glColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) {
+  cglab_web_glColor4f(r / 255.f, g / 255.f, b / 255.f, a / 255.f);
+}
 void cglab_web_glColor3ub(GLubyte r, GLubyte g, GLubyte b) { cglab_web_glColor4ub(r, g, b, 255); }
 void cglab_web_glColor3fv(const GLfloat* v) { cglab_web_glColor4f(v[0], v[1], v[2], 1); }
 void cglab_web_glColor4fv(const GLfloat* v) { cglab_web_glColor4f(v[0], v[1], v[2], v[3]); }
 void cglab_web_glNormal3f(GLfloat x, GLfloat y, GLfloat z) { context().state.current.normal = {x, y, z}; }
-void cglab_web_glNormal3d(GLdouble x, GLdouble y, GLdouble z) { cglab_web_glNormal3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)); }
+void cglab_web_glNormal3d(GLdouble x, GLdouble y, GLdouble z) {
+  cglab_web_glNormal3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+}
 void cglab_web_glTexCoord2f(GLfloat s, GLfloat t) { context().state.current.texcoord = {s, t}; }
-void cglab_web_glTexCoord2d(GLdouble s, GLdouble t) { cglab_web_glTexCoord2f(static_cast<float>(s), static_cast<float>(t)); }
+void cglab_web_glTexCoord2d(GLdouble s, GLdouble t) {
+  cglab_web_glTexCoord2f(static_cast<float>(s), static_cast<float>(t));
+}
 
 // --- matrices -----------------------------------------------------------------------------------
 void cglab_web_glMatrixMode(GLenum mode) { context().matrix_mode = mode; }
@@ -77,18 +90,25 @@ void cglab_web_glLoadMatrixf(const GLfloat* m) { current_matrix() = Mat4f::from_
 void cglab_web_glLoadMatrixd(const GLdouble* m) { current_matrix() = Mat4d::from_column_major(m); }
 void cglab_web_glMultMatrixf(const GLfloat* m) { multiply(Mat4f::from_column_major(m).cast<double>()); }
 void cglab_web_glMultMatrixd(const GLdouble* m) { multiply(Mat4d::from_column_major(m)); }
-void cglab_web_glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { multiply(frustum(l, r, b, t, n, f)); }
-void cglab_web_glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) { multiply(ortho(l, r, b, t, n, f)); }
+void cglab_web_glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  multiply(frustum(l, r, b, t, n, f));
+}
+void cglab_web_glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  multiply(ortho(l, r, b, t, n, f));
+}
 void cglab_web_glTranslated(GLdouble x, GLdouble y, GLdouble z) { multiply(translation(Vec3d{x, y, z})); }
 void cglab_web_glTranslatef(GLfloat x, GLfloat y, GLfloat z) { cglab_web_glTranslated(x, y, z); }
-void cglab_web_glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z) { multiply(rotation_axis_angle(Vec3d{x, y, z}, angle * kDegrees)); }
+void cglab_web_glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z) {
+  multiply(rotation_axis_angle(Vec3d{x, y, z}, angle * kDegrees));
+}
 void cglab_web_glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) { cglab_web_glRotated(angle, x, y, z); }
 void cglab_web_glScaled(GLdouble x, GLdouble y, GLdouble z) { multiply(scale(Vec3d{x, y, z})); }
 void cglab_web_glScalef(GLfloat x, GLfloat y, GLfloat z) { cglab_web_glScaled(x, y, z); }
 
 void cglab_web_glGetDoublev(GLenum name, GLdouble* out) {
   const Context& c = context();
-  const Mat4d* m = name == GL_MODELVIEW_MATRIX ? &c.modelview.back() : (name == GL_PROJECTION_MATRIX ? &c.projection.back() : nullptr);
+  const Mat4d* m = name == GL_MODELVIEW_MATRIX ? &c.modelview.back()
+                                               : (name == GL_PROJECTION_MATRIX ? &c.projection.back() : nullptr);
   if (m) {
     for (std::size_t i = 0; i < 16; ++i) out[i] = m->c[i];
     return;
@@ -101,15 +121,23 @@ void cglab_web_glGetFloatv(GLenum name, GLfloat* out) {
   const Context& c = context();
   const State& s = c.state;
   switch (name) {
-    case GL_MODELVIEW_MATRIX: case GL_PROJECTION_MATRIX: {
+    case GL_MODELVIEW_MATRIX:
+    case GL_PROJECTION_MATRIX: {
       const Mat4d& m = name == GL_MODELVIEW_MATRIX ? c.modelview.back() : c.projection.back();
       for (std::size_t i = 0; i < 16; ++i) out[i] = static_cast<float>(m.c[i]);
       return;
     }
-    case GL_CURRENT_COLOR: std::memcpy(out, &s.current.color, sizeof(float) * 4); return;
-    case GL_LINE_WIDTH: *out = s.line_width; return;
-    case GL_POINT_SIZE: *out = s.point_size; return;
-    default: glGetFloatv(name, out);
+    case GL_CURRENT_COLOR:
+      std::memcpy(out, &s.current.color, sizeof(float) * 4);
+      return;
+    case GL_LINE_WIDTH:
+      *out = s.line_width;
+      return;
+    case GL_POINT_SIZE:
+      *out = s.point_size;
+      return;
+    default:
+      glGetFloatv(name, out);
   }
 }
 
@@ -120,50 +148,88 @@ void cglab_web_glLightfv(GLenum light, GLenum name, const GLfloat* v) {
   Light& l = c.state.lights[light - GL_LIGHT0];
   const Mat4d& mv = c.modelview.back();
   switch (name) {
-    case GL_AMBIENT: l.ambient = rgba(v); break;
-    case GL_DIFFUSE: l.diffuse = rgba(v); break;
-    case GL_SPECULAR: l.specular = rgba(v); break;
+    case GL_AMBIENT:
+      l.ambient = rgba(v);
+      break;
+    case GL_DIFFUSE:
+      l.diffuse = rgba(v);
+      break;
+    case GL_SPECULAR:
+      l.specular = rgba(v);
+      break;
     case GL_POSITION: {  // stored in eye coordinates, as GL does
       const Vec4d p = mv * Vec4d(v[0], v[1], v[2], v[3]);
-      l.eye_position = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z), static_cast<float>(p.w)};
+      l.eye_position = {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z),
+                        static_cast<float>(p.w)};
       break;
     }
-    case GL_SPOT_DIRECTION: l.eye_spot_direction = Vec3f(transform_direction(mv, Vec3d(v[0], v[1], v[2]))); break;
-    default: cglab_web_glLightf(light, name, v[0]);
+    case GL_SPOT_DIRECTION:
+      l.eye_spot_direction = Vec3f(transform_direction(mv, Vec3d(v[0], v[1], v[2])));
+      break;
+    default:
+      cglab_web_glLightf(light, name, v[0]);
   }
 }
 void cglab_web_glLightf(GLenum light, GLenum name, GLfloat v) {
   if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kLights) return;
   Light& l = context().state.lights[light - GL_LIGHT0];
   switch (name) {
-    case GL_CONSTANT_ATTENUATION: l.attenuation.x = v; break;
-    case GL_LINEAR_ATTENUATION: l.attenuation.y = v; break;
-    case GL_QUADRATIC_ATTENUATION: l.attenuation.z = v; break;
-    case GL_SPOT_EXPONENT: l.spot_exponent = v; break;
-    case GL_SPOT_CUTOFF: l.spot_cutoff = v; break;
-    default: break;
+    case GL_CONSTANT_ATTENUATION:
+      l.attenuation.x = v;
+      break;
+    case GL_LINEAR_ATTENUATION:
+      l.attenuation.y = v;
+      break;
+    case GL_QUADRATIC_ATTENUATION:
+      l.attenuation.z = v;
+      break;
+    case GL_SPOT_EXPONENT:
+      l.spot_exponent = v;
+      break;
+    case GL_SPOT_CUTOFF:
+      l.spot_cutoff = v;
+      break;
+    default:
+      break;
   }
 }
 void cglab_web_glLightModelfv(GLenum name, const GLfloat* v) {
   State& s = context().state;
-  if (name == GL_LIGHT_MODEL_AMBIENT) s.scene_ambient = rgba(v);
-  else cglab_web_glLightModeli(name, static_cast<GLint>(v[0]));
+  if (name == GL_LIGHT_MODEL_AMBIENT)
+    s.scene_ambient = rgba(v);
+  else
+    cglab_web_glLightModeli(name, static_cast<GLint>(v[0]));
 }
 void cglab_web_glLightModeli(GLenum name, GLint v) {
   State& s = context().state;
-  if (name == GL_LIGHT_MODEL_LOCAL_VIEWER) s.local_viewer = v != 0;
-  else if (name == GL_LIGHT_MODEL_COLOR_CONTROL) s.separate_specular = v == GL_SEPARATE_SPECULAR_COLOR;
+  if (name == GL_LIGHT_MODEL_LOCAL_VIEWER)
+    s.local_viewer = v != 0;
+  else if (name == GL_LIGHT_MODEL_COLOR_CONTROL)
+    s.separate_specular = v == GL_SEPARATE_SPECULAR_COLOR;
 }
 void cglab_web_glMaterialfv(GLenum /*face: front and back are one here*/, GLenum name, const GLfloat* v) {
   Material& m = context().state.material;
   switch (name) {
-    case GL_AMBIENT: m.ambient = rgba(v); break;
-    case GL_DIFFUSE: m.diffuse = rgba(v); break;
-    case GL_AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = rgba(v); break;
-    case GL_SPECULAR: m.specular = rgba(v); break;
-    case GL_EMISSION: m.emission = rgba(v); break;
-    case GL_SHININESS: m.shininess = v[0]; break;
-    default: break;
+    case GL_AMBIENT:
+      m.ambient = rgba(v);
+      break;
+    case GL_DIFFUSE:
+      m.diffuse = rgba(v);
+      break;
+    case GL_AMBIENT_AND_DIFFUSE:
+      m.ambient = m.diffuse = rgba(v);
+      break;
+    case GL_SPECULAR:
+      m.specular = rgba(v);
+      break;
+    case GL_EMISSION:
+      m.emission = rgba(v);
+      break;
+    case GL_SHININESS:
+      m.shininess = v[0];
+      break;
+    default:
+      break;
   }
 }
 void cglab_web_glMaterialf(GLenum face, GLenum name, GLfloat v) { cglab_web_glMaterialfv(face, name, &v); }
@@ -180,11 +246,16 @@ namespace {
 ClientArray* client_array(GLenum array) {
   ClientState& c = context().client;
   switch (array) {
-    case GL_VERTEX_ARRAY: return &c.vertex;
-    case GL_NORMAL_ARRAY: return &c.normal;
-    case GL_COLOR_ARRAY: return &c.color;
-    case GL_TEXTURE_COORD_ARRAY: return &c.texcoord;
-    default: return nullptr;
+    case GL_VERTEX_ARRAY:
+      return &c.vertex;
+    case GL_NORMAL_ARRAY:
+      return &c.normal;
+    case GL_COLOR_ARRAY:
+      return &c.color;
+    case GL_TEXTURE_COORD_ARRAY:
+      return &c.texcoord;
+    default:
+      return nullptr;
   }
 }
 void set_pointer(ClientArray& a, GLint size, GLenum type, GLsizei stride, const void* p) {
@@ -197,10 +268,18 @@ void cglab_web_glEnableClientState(GLenum array) {
 void cglab_web_glDisableClientState(GLenum array) {
   if (ClientArray* a = client_array(array)) a->enabled = false;
 }
-void cglab_web_glVertexPointer(GLint size, GLenum type, GLsizei stride, const void* p) { set_pointer(context().client.vertex, size, type, stride, p); }
-void cglab_web_glNormalPointer(GLenum type, GLsizei stride, const void* p) { set_pointer(context().client.normal, 3, type, stride, p); }
-void cglab_web_glColorPointer(GLint size, GLenum type, GLsizei stride, const void* p) { set_pointer(context().client.color, size, type, stride, p); }
-void cglab_web_glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* p) { set_pointer(context().client.texcoord, size, type, stride, p); }
+void cglab_web_glVertexPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
+  set_pointer(context().client.vertex, size, type, stride, p);
+}
+void cglab_web_glNormalPointer(GLenum type, GLsizei stride, const void* p) {
+  set_pointer(context().client.normal, 3, type, stride, p);
+}
+void cglab_web_glColorPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
+  set_pointer(context().client.color, size, type, stride, p);
+}
+void cglab_web_glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void* p) {
+  set_pointer(context().client.texcoord, size, type, stride, p);
+}
 
 void cglab_web_glDrawArrays(GLenum mode, GLint first, GLsizei count) {
   if (!context().client.vertex.enabled || count <= 0) return;
@@ -248,7 +327,9 @@ void cglab_web_glDeleteBuffers(GLsizei n, const GLuint* buffers) {
 }
 
 // --- attribute stacks ---------------------------------------------------------------------------
-void cglab_web_glPushAttrib(GLbitfield mask) { context().attrib_stack.push_back({mask, context().state, read_real_state()}); }
+void cglab_web_glPushAttrib(GLbitfield mask) {
+  context().attrib_stack.push_back({mask, context().state, read_real_state()});
+}
 void cglab_web_glPopAttrib() {
   Context& c = context();
   if (c.attrib_stack.empty()) return;
@@ -285,8 +366,8 @@ void cglab_web_glPopAttrib() {
   }
   if (m & GL_COLOR_BUFFER_BIT) {
     enable_real(GL_BLEND, r.blend);
-    glBlendFuncSeparate(static_cast<GLenum>(r.blend_src_rgb), static_cast<GLenum>(r.blend_dst_rgb), static_cast<GLenum>(r.blend_src_alpha),
-                        static_cast<GLenum>(r.blend_dst_alpha));
+    glBlendFuncSeparate(static_cast<GLenum>(r.blend_src_rgb), static_cast<GLenum>(r.blend_dst_rgb),
+                        static_cast<GLenum>(r.blend_src_alpha), static_cast<GLenum>(r.blend_dst_alpha));
     glClearColor(r.clear_color[0], r.clear_color[1], r.clear_color[2], r.clear_color[3]);
   }
   if (m & GL_DEPTH_BUFFER_BIT) {
@@ -297,7 +378,8 @@ void cglab_web_glPopAttrib() {
   if (m & GL_STENCIL_BUFFER_BIT) {
     enable_real(GL_STENCIL_TEST, r.stencil_test);
     glStencilFunc(static_cast<GLenum>(r.stencil_func), r.stencil_ref, static_cast<GLuint>(r.stencil_value_mask));
-    glStencilOp(static_cast<GLenum>(r.stencil_fail), static_cast<GLenum>(r.stencil_pass_depth_fail), static_cast<GLenum>(r.stencil_pass_depth_pass));
+    glStencilOp(static_cast<GLenum>(r.stencil_fail), static_cast<GLenum>(r.stencil_pass_depth_fail),
+                static_cast<GLenum>(r.stencil_pass_depth_pass));
     glStencilMask(static_cast<GLuint>(r.stencil_writemask));
   }
 }
@@ -345,7 +427,8 @@ void cglab_web_glWindowPos2i(GLint x, GLint y) { context().state.raster_x = x, c
 // viewport (the flight lab's stencil view sets it under glOrtho).
 void cglab_web_glRasterPos2i(GLint x, GLint y) {
   Context& c = context();
-  const Vec4d clip = c.projection.back() * (c.modelview.back() * Vec4d{static_cast<double>(x), static_cast<double>(y), 0, 1});
+  const Vec4d clip =
+      c.projection.back() * (c.modelview.back() * Vec4d{static_cast<double>(x), static_cast<double>(y), 0, 1});
   if (!(clip.w != 0)) return;
   GLint viewport[4] = {0, 0, 1, 1};
   glGetIntegerv(GL_VIEWPORT, viewport);
@@ -369,13 +452,15 @@ void cglab_web_glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum
   int vw = 1, vh = 1;
   viewport_size(vw, vh);
   const float x0 = static_cast<float>(c.state.raster_x), y0 = static_cast<float>(c.state.raster_y);
-  const float x1 = x0 + static_cast<float>(width) * c.state.zoom_x, y1 = y0 + static_cast<float>(height) * c.state.zoom_y;
+  const float x1 = x0 + static_cast<float>(width) * c.state.zoom_x,
+              y1 = y0 + static_cast<float>(height) * c.state.zoom_y;
   FixedFunctionInputs inputs;
   inputs.projection = ortho(0.0f, static_cast<float>(vw), 0.0f, static_cast<float>(vh), -1.0f, 1.0f);
   inputs.texture = TextureMode::kReplaceColor;
   use_fixed_function_program(inputs);
   std::vector<Vertex> quad(6);
-  const float corners[6][4] = {{x0, y0, 0, 0}, {x1, y0, 1, 0}, {x1, y1, 1, 1}, {x0, y0, 0, 0}, {x1, y1, 1, 1}, {x0, y1, 0, 1}};
+  const float corners[6][4] = {{x0, y0, 0, 0}, {x1, y0, 1, 0}, {x1, y1, 1, 1},
+                               {x0, y0, 0, 0}, {x1, y1, 1, 1}, {x0, y1, 0, 1}};
   for (int i = 0; i < 6; ++i) {
     quad[static_cast<std::size_t>(i)].position = {corners[i][0], corners[i][1], 1, 1};  // eye z 1: window depth 0
     quad[static_cast<std::size_t>(i)].texcoord = {corners[i][2], corners[i][3]};
@@ -390,9 +475,12 @@ void cglab_web_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLe
     // WebGL cannot read depth back: every pixel reads as the far plane, so what is drawn against
     // it (the particles' CPU splat layer) is never hidden by the scene — the one known difference.
     const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    if (type == GL_FLOAT) std::fill_n(static_cast<float*>(pixels), n, 1.0f);
-    else if (type == GL_UNSIGNED_SHORT) std::fill_n(static_cast<std::uint16_t*>(pixels), n, std::uint16_t(0xFFFF));
-    else std::fill_n(static_cast<std::uint32_t*>(pixels), n, 0xFFFFFFFFu);
+    if (type == GL_FLOAT)
+      std::fill_n(static_cast<float*>(pixels), n, 1.0f);
+    else if (type == GL_UNSIGNED_SHORT)
+      std::fill_n(static_cast<std::uint16_t*>(pixels), n, std::uint16_t(0xFFFF));
+    else
+      std::fill_n(static_cast<std::uint32_t*>(pixels), n, 0xFFFFFFFFu);
     return;
   }
   if (format != GL_RGB || type != GL_UNSIGNED_BYTE) {
@@ -405,13 +493,15 @@ void cglab_web_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLe
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   glPixelStorei(GL_PACK_ALIGNMENT, alignment);
-  const std::size_t row = (static_cast<std::size_t>(width) * 3 + static_cast<std::size_t>(alignment) - 1) / static_cast<std::size_t>(alignment) * static_cast<std::size_t>(alignment);
+  const std::size_t row = (static_cast<std::size_t>(width) * 3 + static_cast<std::size_t>(alignment) - 1) /
+                          static_cast<std::size_t>(alignment) * static_cast<std::size_t>(alignment);
   auto* out = static_cast<unsigned char*>(pixels);
   for (GLsizei j = 0; j < height; ++j)
     for (GLsizei i = 0; i < width; ++i)
       for (int k = 0; k < 3; ++k)
         out[static_cast<std::size_t>(j) * row + static_cast<std::size_t>(i) * 3 + static_cast<std::size_t>(k)] =
-            rgba[(static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4 + static_cast<std::size_t>(k)];
+            rgba[(static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)) * 4 +
+                 static_cast<std::size_t>(k)];
 }
 
 // --- textures: the binding and whether a texture has alpha (for GL_REPLACE) ------------------------
@@ -419,9 +509,11 @@ void cglab_web_glBindTexture(GLenum target, GLuint texture) {
   if (target == GL_TEXTURE_2D) context().state.texture = texture;
   glBindTexture(target, texture);
 }
-void cglab_web_glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height, GLint border, GLenum format,
-                            GLenum type, const void* pixels) {
-  if (target == GL_TEXTURE_2D && level == 0) context().texture_has_alpha[context().state.texture] = format == GL_RGBA || format == GL_LUMINANCE_ALPHA || format == GL_ALPHA;
+void cglab_web_glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
+                            GLint border, GLenum format, GLenum type, const void* pixels) {
+  if (target == GL_TEXTURE_2D && level == 0)
+    context().texture_has_alpha[context().state.texture] =
+        format == GL_RGBA || format == GL_LUMINANCE_ALPHA || format == GL_ALPHA;
   glTexImage2D(target, level, internal_format, width, height, border, format, type, pixels);
 }
 

@@ -23,10 +23,16 @@ std::vector<Mat4d>& matrix_stack() {
 
 std::size_t type_size(GLenum type) {
   switch (type) {
-    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
-    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
-    case GL_DOUBLE: return 8;
-    default: return 4;
+    case GL_BYTE:
+    case GL_UNSIGNED_BYTE:
+      return 1;
+    case GL_SHORT:
+    case GL_UNSIGNED_SHORT:
+      return 2;
+    case GL_DOUBLE:
+      return 8;
+    default:
+      return 4;
   }
 }
 
@@ -37,19 +43,54 @@ void fetch(const ClientArray& a, std::size_t index, float* out, bool normalized)
     auto& data = context().buffers[a.buffer];
     base = data.data() + reinterpret_cast<std::uintptr_t>(a.pointer);
   }
-  const std::size_t stride = a.stride ? static_cast<std::size_t>(a.stride) : type_size(a.type) * static_cast<std::size_t>(a.size);
+  const std::size_t stride =
+      a.stride ? static_cast<std::size_t>(a.stride) : type_size(a.type) * static_cast<std::size_t>(a.size);
   const unsigned char* p = base + stride * index;
   for (int i = 0; i < a.size; ++i) {
     float v = 0;
     switch (a.type) {
-      case GL_FLOAT: { float f; std::memcpy(&f, p + 4 * i, 4); v = f; break; }
-      case GL_DOUBLE: { double d; std::memcpy(&d, p + 8 * i, 8); v = static_cast<float>(d); break; }
-      case GL_UNSIGNED_BYTE: v = normalized ? p[i] / 255.0f : p[i]; break;
-      case GL_BYTE: v = normalized ? static_cast<std::int8_t>(p[i]) / 127.0f : static_cast<std::int8_t>(p[i]); break;
-      case GL_UNSIGNED_SHORT: { std::uint16_t s; std::memcpy(&s, p + 2 * i, 2); v = normalized ? s / 65535.0f : s; break; }
-      case GL_SHORT: { std::int16_t s; std::memcpy(&s, p + 2 * i, 2); v = normalized ? s / 32767.0f : s; break; }
-      case GL_INT: { std::int32_t s; std::memcpy(&s, p + 4 * i, 4); v = static_cast<float>(s); break; }
-      default: { std::uint32_t s; std::memcpy(&s, p + 4 * i, 4); v = static_cast<float>(s); break; }
+      case GL_FLOAT: {
+        float f;
+        std::memcpy(&f, p + 4 * i, 4);
+        v = f;
+        break;
+      }
+      case GL_DOUBLE: {
+        double d;
+        std::memcpy(&d, p + 8 * i, 8);
+        v = static_cast<float>(d);
+        break;
+      }
+      case GL_UNSIGNED_BYTE:
+        v = normalized ? p[i] / 255.0f : p[i];
+        break;
+      case GL_BYTE:
+        v = normalized ? static_cast<std::int8_t>(p[i]) / 127.0f : static_cast<std::int8_t>(p[i]);
+        break;
+      case GL_UNSIGNED_SHORT: {
+        std::uint16_t s;
+        std::memcpy(&s, p + 2 * i, 2);
+        v = normalized ? s / 65535.0f : s;
+        break;
+      }
+      case GL_SHORT: {
+        std::int16_t s;
+        std::memcpy(&s, p + 2 * i, 2);
+        v = normalized ? s / 32767.0f : s;
+        break;
+      }
+      case GL_INT: {
+        std::int32_t s;
+        std::memcpy(&s, p + 4 * i, 4);
+        v = static_cast<float>(s);
+        break;
+      }
+      default: {
+        std::uint32_t s;
+        std::memcpy(&s, p + 4 * i, 4);
+        v = static_cast<float>(s);
+        break;
+      }
     }
     out[i] = v;
   }
@@ -83,7 +124,8 @@ Vertex array_vertex(std::size_t index) {
 
 unsigned array_attributes() {
   const ClientState& c = context().client;
-  return (c.color.enabled ? kHasColor : 0u) | (c.normal.enabled ? kHasNormal : 0u) | (c.texcoord.enabled ? kHasTexCoord : 0u);
+  return (c.color.enabled ? kHasColor : 0u) | (c.normal.enabled ? kHasNormal : 0u) |
+         (c.texcoord.enabled ? kHasTexCoord : 0u);
 }
 
 // --- primitives WebGL lacks ---------------------------------------------------------------------
@@ -129,10 +171,12 @@ void widen_lines(std::vector<Vertex>& v, float width, const Mat4d& mvp, int view
     // the minor axis — vertically for an x-major line, horizontally otherwise (NDC offsets).
     const bool x_major = std::abs(bx - ax) >= std::abs(by - ay);
     if (ax == bx && ay == by) continue;
-    const double ox = x_major ? 0.0 : double(width) / viewport_width, oy = x_major ? double(width) / viewport_height : 0.0;
+    const double ox = x_major ? 0.0 : double(width) / viewport_width,
+                 oy = x_major ? double(width) / viewport_height : 0.0;
     auto at = [](const Vertex& base, const Vec4d& p, double sx, double sy) {
       Vertex r = base;
-      r.position = Vec4f(static_cast<float>(p.x + sx * p.w), static_cast<float>(p.y + sy * p.w), static_cast<float>(p.z), static_cast<float>(p.w));
+      r.position = Vec4f(static_cast<float>(p.x + sx * p.w), static_cast<float>(p.y + sy * p.w),
+                         static_cast<float>(p.z), static_cast<float>(p.w));
       return r;
     };
     const Vertex a0 = at(a, pa, ox, oy), a1 = at(a, pa, -ox, -oy), b0 = at(b, pb, ox, oy), b1 = at(b, pb, -ox, -oy);
@@ -197,7 +241,8 @@ void submit(GLenum mode, const std::vector<Vertex>& v, unsigned attributes) {
       glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Vertex), offset(at));
     } else {
       glDisableVertexAttribArray(location);
-      glVertexAttrib4f(location, value[0], size > 1 ? value[1] : 0.f, size > 2 ? value[2] : 0.f, size > 3 ? value[3] : 1.f);
+      glVertexAttrib4f(location, value[0], size > 1 ? value[1] : 0.f, size > 2 ? value[2] : 0.f,
+                       size > 3 ? value[3] : 1.f);
     }
   };
   attribute(kColor, attributes & kHasColor, 4, offsetof(Vertex, color), &now.color.x);
@@ -234,22 +279,43 @@ void draw_vertices(GLenum mode, std::vector<Vertex> v, unsigned attributes) {
 
 bool is_real_cap(GLenum cap) {
   switch (cap) {
-    case GL_DEPTH_TEST: case GL_CULL_FACE: case GL_BLEND: case GL_STENCIL_TEST: case GL_SCISSOR_TEST:
-    case GL_POLYGON_OFFSET_FILL: case GL_DITHER: return true;
-    default: return false;
+    case GL_DEPTH_TEST:
+    case GL_CULL_FACE:
+    case GL_BLEND:
+    case GL_STENCIL_TEST:
+    case GL_SCISSOR_TEST:
+    case GL_POLYGON_OFFSET_FILL:
+    case GL_DITHER:
+      return true;
+    default:
+      return false;
   }
 }
 
 void set_cap(GLenum cap, bool on) {
   State& s = context().state;
-  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kLights) { s.lights[cap - GL_LIGHT0].enabled = on; return; }
+  if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kLights) {
+    s.lights[cap - GL_LIGHT0].enabled = on;
+    return;
+  }
   switch (cap) {
-    case GL_LIGHTING: s.lighting = on; return;
-    case GL_TEXTURE_2D: s.texture_2d = on; return;
-    case GL_COLOR_MATERIAL: s.color_material = on; return;
-    case GL_NORMALIZE: s.normalize = on; return;
-    case GL_RESCALE_NORMAL: s.rescale_normal = on; return;
-    default: break;
+    case GL_LIGHTING:
+      s.lighting = on;
+      return;
+    case GL_TEXTURE_2D:
+      s.texture_2d = on;
+      return;
+    case GL_COLOR_MATERIAL:
+      s.color_material = on;
+      return;
+    case GL_NORMALIZE:
+      s.normalize = on;
+      return;
+    case GL_RESCALE_NORMAL:
+      s.rescale_normal = on;
+      return;
+    default:
+      break;
   }
   if (is_real_cap(cap)) on ? glEnable(cap) : glDisable(cap);
   // Other legacy capabilities (smoothing, alpha test …) have no WebGL counterpart: ignored.
@@ -265,11 +331,11 @@ RealState read_real_state() {
   glGetBooleanv(GL_DEPTH_WRITEMASK, &r.depth_mask);
   glGetIntegerv(GL_STENCIL_FUNC, &r.stencil_func), glGetIntegerv(GL_STENCIL_REF, &r.stencil_ref);
   glGetIntegerv(GL_STENCIL_VALUE_MASK, &r.stencil_value_mask), glGetIntegerv(GL_STENCIL_FAIL, &r.stencil_fail);
-  glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &r.stencil_pass_depth_fail), glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &r.stencil_pass_depth_pass);
+  glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &r.stencil_pass_depth_fail),
+      glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &r.stencil_pass_depth_pass);
   glGetIntegerv(GL_STENCIL_WRITEMASK, &r.stencil_writemask);
   glGetFloatv(GL_COLOR_CLEAR_VALUE, r.clear_color);
   return r;
 }
-
 
 }  // namespace cglab::gl::web::detail

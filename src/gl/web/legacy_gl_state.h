@@ -49,7 +49,8 @@ struct RealState {
   bool depth_test, cull_face, blend, stencil_test, scissor_test;
   GLint blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha, depth_func;
   GLboolean depth_mask;
-  GLint stencil_func, stencil_ref, stencil_value_mask, stencil_fail, stencil_pass_depth_fail, stencil_pass_depth_pass, stencil_writemask;
+  GLint stencil_func, stencil_ref, stencil_value_mask, stencil_fail, stencil_pass_depth_fail, stencil_pass_depth_pass,
+      stencil_writemask;
   GLfloat clear_color[4];
 };
 
@@ -85,9 +86,17 @@ struct Context {
   ClientState client;
   std::vector<Mat4d> modelview{Mat4d::identity()}, projection{Mat4d::identity()}, texture_matrix{Mat4d::identity()};
   GLenum matrix_mode = GL_MODELVIEW;
-  struct SavedAttrib { GLbitfield mask; State state; RealState real; };
+  struct SavedAttrib {
+    GLbitfield mask;
+    State state;
+    RealState real;
+  };
   std::vector<SavedAttrib> attrib_stack;
-  struct SavedClient { GLbitfield mask; ClientState client; GLint pixel_store[8]; };
+  struct SavedClient {
+    GLbitfield mask;
+    ClientState client;
+    GLint pixel_store[8];
+  };
   std::vector<SavedClient> client_stack;
   // immediate mode
   bool in_begin = false;
@@ -140,7 +149,8 @@ void set_cap(GLenum cap, bool on);
 RealState read_real_state();
 inline void enable_real(GLenum cap, bool on) { on ? glEnable(cap) : glDisable(cap); }
 
-constexpr GLenum kPixelStore[8] = {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS,
-                                   GL_PACK_ALIGNMENT,   GL_PACK_ROW_LENGTH,   GL_PACK_SKIP_PIXELS,   GL_PACK_SKIP_ROWS};
+constexpr GLenum kPixelStore[8] = {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS,
+                                   GL_UNPACK_SKIP_ROWS, GL_PACK_ALIGNMENT,    GL_PACK_ROW_LENGTH,
+                                   GL_PACK_SKIP_PIXELS, GL_PACK_SKIP_ROWS};
 
 }  // namespace cglab::gl::web::detail

@@ -13,10 +13,14 @@ namespace cglab {
 
 Vec3f FlightView::stencil_color(unsigned value) {
   switch (value) {
-    case 0: return {0.08f, 0.08f, 0.12f};
-    case 1: return {0.25f, 0.65f, 0.35f};
-    case 2: return {0.98f, 0.62f, 0.12f};
-    default: return {0.95f, 0.15f, 0.15f};
+    case 0:
+      return {0.08f, 0.08f, 0.12f};
+    case 1:
+      return {0.25f, 0.65f, 0.35f};
+    case 2:
+      return {0.98f, 0.62f, 0.12f};
+    default:
+      return {0.95f, 0.15f, 0.15f};
   }
 }
 
@@ -31,8 +35,10 @@ void FlightView::draw_stencil_view(int width, int height) {
   std::vector<unsigned char> rgb(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const Vec3f c = stencil_color(stencil[static_cast<std::size_t>(y * step) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x * step)]);
-      unsigned char* out = &rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3];
+      const Vec3f c = stencil_color(stencil[static_cast<std::size_t>(y * step) * static_cast<std::size_t>(width) +
+                                            static_cast<std::size_t>(x * step)]);
+      unsigned char* out =
+          &rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 3];
       out[0] = static_cast<unsigned char>(c.x * 255 + 0.5f);
       out[1] = static_cast<unsigned char>(c.y * 255 + 0.5f);
       out[2] = static_cast<unsigned char>(c.z * 255 + 0.5f);

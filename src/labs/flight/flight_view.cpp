@@ -34,7 +34,8 @@ const Vec3f kTints[flight::FlightScene::kHelicopters] = {{1.0f, 0.38f, 0.28f}, {
 
 helicopter::Mesh make_ground_mesh(const flight::Ground& g) {
   helicopter::Mesh mesh = helicopter::parametric_grid(g.grid, g.grid, [&g](double u, double v) {
-    return helicopter::SurfacePoint{{-g.half_size + 2 * g.half_size * u, g.y, g.half_size - 2 * g.half_size * v}, {0, 1, 0}};
+    return helicopter::SurfacePoint{{-g.half_size + 2 * g.half_size * u, g.y, g.half_size - 2 * g.half_size * v},
+                                    {0, 1, 0}};
   });
   for (auto& vertex : mesh.vertices) vertex.uv = vertex.uv * static_cast<float>(g.texture_repeats);
   return mesh;
@@ -75,7 +76,9 @@ ModelDrawStyle FlightView::helicopter_style(int k) const {
   style.tint = kTints[k];
   if (model_.textures()) {
     const GLuint texture = fuselage_texture_;
-    style.texture = [texture](helicopter::TextureSlot slot) { return slot == helicopter::TextureSlot::Fuselage ? texture : 0u; };
+    style.texture = [texture](helicopter::TextureSlot slot) {
+      return slot == helicopter::TextureSlot::Fuselage ? texture : 0u;
+    };
   }
   return style;
 }
@@ -128,7 +131,8 @@ void FlightView::walk(const std::vector<flight::SceneNode>& nodes, std::size_t i
   gl::DebugGroup group(node.path);
   stack_.push();
   stack_.mult(node.edge, node.helicopter < 0 ? "glMultMatrixf((T*C)^-1)  the viewing transform"
-                                            : node.part == 0 ? "glMultMatrixf(pose)" : "glMultMatrixf(attachment * R(joint))");
+                         : node.part == 0    ? "glMultMatrixf(pose)"
+                                             : "glMultMatrixf(attachment * R(joint))");
   main_pass_nodes_.push_back({node.path, gl::current_modelview()});
   stack_.node(node.path);
   if (node.helicopter < 0) {
@@ -213,7 +217,8 @@ void FlightView::draw_shadows() {
   ModelDrawStyle bare;
   bare.bare = true;
   stack_.push();
-  stack_.mult(flight::shadow_matrix(scene.light, scene.ground), "glMultMatrixf(S)  the shadow projection onto the ground");
+  stack_.mult(flight::shadow_matrix(scene.light, scene.ground),
+              "glMultMatrixf(S)  the shadow projection onto the ground");
   for (int k = 0; k < flight::FlightScene::kHelicopters; ++k) {
     // A helicopter reaching up to the light or above it would be thrown onto the ground from
     // behind the light (the projection's known failure): it casts no ground shadow then.
@@ -242,7 +247,6 @@ void FlightView::draw_light_marker() {
   stack_.pop();
   glPopAttrib();
 }
-
 
 void FlightView::mouse_drag(double x, double y) {
   model_.drag_camera(x - drag_x_, y - drag_y_);
@@ -276,7 +280,8 @@ void FlightView::inspect(JsonWriter& json) const {
   json.key("projection").value(projection_);
   model_.inspect_scene(json);
   json.key("nodes").begin_array();
-  for (const auto& n : main_pass_nodes_) json.begin_object().key("path").value(n.path).key("modelview").value(n.modelview).end_object();
+  for (const auto& n : main_pass_nodes_)
+    json.begin_object().key("path").value(n.path).key("modelview").value(n.modelview).end_object();
   json.end_array();
 }
 

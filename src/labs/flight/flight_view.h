@@ -65,7 +65,7 @@ class FlightView final : public LabView {
   Mat4d projection_ = Mat4d::identity();
   MatrixStackTrace trace_;
   TracedStack stack_{&trace_};
-  int view_height_ = 0;    // of the last draw(): the windows beside the picture fit in it
+  int view_height_ = 0;     // of the last draw(): the windows beside the picture fit in it
   int selected_step_ = -1;  // the panel's selected row of the matrix-stack tree
   bool dragging_ = false;
   double drag_x_ = 0, drag_y_ = 0;

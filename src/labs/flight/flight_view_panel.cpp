@@ -32,7 +32,8 @@ void FlightView::panel() {
   const flight::FlightScene& scene = model_.scene();
   const helicopter::Model& model = model_.helicopter_model();
   const auto& l = scene.light;
-  ImGui::Text("light: ambient %s, diffuse %s, specular %s", l.ambient ? "on" : "off", l.diffuse ? "on" : "off", l.specular ? "on" : "off");
+  ImGui::Text("light: ambient %s, diffuse %s, specular %s", l.ambient ? "on" : "off", l.diffuse ? "on" : "off",
+              l.specular ? "on" : "off");
   ImGui::Text("keys fly heli%d; camera follows heli%d", model_.controlled(), scene.camera.follows);
   const auto& h = scene.helicopters[static_cast<std::size_t>(model_.controlled())];
   for (std::size_t p = 1; p < model.parts.size(); ++p)
@@ -74,12 +75,14 @@ void FlightView::camera_window(float x) {
   const flight::CameraReadings r = flight::camera_readings(scene.camera, scene.followed().pose);
   ImGui::SetNextWindowPos(ImVec2(x, 8), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.82f);
-  ImGui::Begin("Follow camera", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::Begin(
+      "Follow camera", nullptr,
+      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
   const auto& c = scene.camera;
   ImGui::Text("C = Rd*Re*Td: az %.1f, el %.1f, dist %.2f", c.azimuth_deg, c.elevation_deg, c.distance);
   if (ImGui::BeginTable("factors", 2)) {
-    const std::pair<const char*, const Mat4d*> factors[] = {{"Rd (y, azimuth)", &r.Rd}, {"Re (x, -elevation)", &r.Re},
-                                                            {"Td (z, distance)", &r.Td}, {"C", &r.C}};
+    const std::pair<const char*, const Mat4d*> factors[] = {
+        {"Rd (y, azimuth)", &r.Rd}, {"Re (x, -elevation)", &r.Re}, {"Td (z, distance)", &r.Td}, {"C", &r.C}};
     for (const auto& [name, m] : factors) {
       ImGui::TableNextColumn();
       ImGui::Text("%s", name);
@@ -106,12 +109,16 @@ void FlightView::shadow_section() {
   if (!open) return;
   const flight::FlightScene& scene = model_.scene();
   const Vec3d& lp = scene.light.position;
-  ImGui::TextWrapped("S projects from the light (%.2f, %.2f, %.2f) onto the ground y = %.2f; the shadow pass draws "
-                     "view * S * pose * parts, flat and translucent:", lp.x, lp.y, lp.z, scene.ground.y);
+  ImGui::TextWrapped(
+      "S projects from the light (%.2f, %.2f, %.2f) onto the ground y = %.2f; the shadow pass draws "
+      "view * S * pose * parts, flat and translucent:",
+      lp.x, lp.y, lp.z, scene.ground.y);
   matrix_text(flight::shadow_matrix(scene.light, scene.ground));
-  ImGui::TextWrapped("Stencil: the ground writes 1; a shadow fragment passes only where the stencil is 1 and "
-                     "increments it, so each pixel darkens once and only on the ground.");
-  const char* meaning[] = {"0 nothing (sky, helicopters)", "1 ground, lit", "2 ground, shadowed once", "3+ darkened again"};
+  ImGui::TextWrapped(
+      "Stencil: the ground writes 1; a shadow fragment passes only where the stencil is 1 and "
+      "increments it, so each pixel darkens once and only on the ground.");
+  const char* meaning[] = {"0 nothing (sky, helicopters)", "1 ground, lit", "2 ground, shadowed once",
+                           "3+ darkened again"};
   for (unsigned v = 0; v < 4; ++v) {
     const Vec3f c = stencil_color(v);
     ImGui::ColorButton(meaning[v], ImVec4(c.x, c.y, c.z, 1.f), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));

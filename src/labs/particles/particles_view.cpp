@@ -50,8 +50,10 @@ void ParticlesView::draw_obstacles() {
   glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40.f);
   for (int i = 0; i < model_.obstacle_count(); ++i) {
     const auto& o = model_.obstacle(i);
-    if (i == model_.dragged_obstacle()) glColor3f(0.95f, 0.75f, 0.35f);
-    else glColor3f(0.42f, 0.48f, 0.58f);
+    if (i == model_.dragged_obstacle())
+      glColor3f(0.95f, 0.75f, 0.35f);
+    else
+      glColor3f(0.42f, 0.48f, 0.58f);
     sphere_at(o.center, o.radius);
   }
   glPopAttrib();
@@ -79,8 +81,10 @@ void ParticlesView::draw_markers() {
   {
     gl::DebugGroup group("attractor");
     // Size grows with |k1|, color says attract (warm) or repel (cold).
-    if (q.k1 >= 0) glColor3f(1.0f, 0.45f, 0.15f);
-    else glColor3f(0.3f, 0.6f, 1.0f);
+    if (q.k1 >= 0)
+      glColor3f(1.0f, 0.45f, 0.15f);
+    else
+      glColor3f(0.3f, 0.6f, 1.0f);
     sphere_at(q.attractor, 0.08 + 0.006 * std::min(40.0, std::abs(q.k1)));
   }
   glPopAttrib();
@@ -110,8 +114,10 @@ void ParticlesView::draw_curve_constraints() {
       glColor3f(0.2f, 0.85f, 1.0f);  // P2, P3: the tangent handles
       sphere_at(particles::column_vector(g[1], first), 0.03);
       sphere_at(particles::column_vector(g[2], first), 0.03);
-      if (emitter) glColor3f(0.3f, 1.0f, 0.45f);
-      else glColor3f(1.0f, 0.5f, 0.2f);
+      if (emitter)
+        glColor3f(0.3f, 1.0f, 0.45f);
+      else
+        glColor3f(1.0f, 0.5f, 0.2f);
       glLineWidth(2.f);
       glBegin(GL_LINE_STRIP);
       for (int j = 0; j <= 40; ++j) vertex(particles::column_vector(curve->evaluate(s, j / 40.0), first));
@@ -172,7 +178,8 @@ void ParticlesView::draw(int width, int height) {
   const Mat4d view = model_.camera().view_matrix();
   gl::load_matrix(view);
   // The light sits up and to the side of the camera, fixed in the world.
-  const float light_position[] = {4.f, 8.f, 6.f, 1.f}, ambient[] = {0.25f, 0.25f, 0.28f, 1.f}, diffuse[] = {0.9f, 0.9f, 0.85f, 1.f};
+  const float light_position[] = {4.f, 8.f, 6.f, 1.f}, ambient[] = {0.25f, 0.25f, 0.28f, 1.f},
+              diffuse[] = {0.9f, 0.9f, 0.85f, 1.f};
   glLightfv(GL_LIGHT0, GL_POSITION, light_position);
   glLightfv(GL_LIGHT0, GL_AMBIENT, ambient);
   glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
@@ -200,20 +207,25 @@ void ParticlesView::draw(int width, int height) {
   timer.lap("legend");
 }
 
-bool ParticlesView::ray_at(double x, double y, Ray* ray) const { return model_.camera().ray_through(x, y, viewport_w_, viewport_h_, ray); }
+bool ParticlesView::ray_at(double x, double y, Ray* ray) const {
+  return model_.camera().ray_through(x, y, viewport_w_, viewport_h_, ray);
+}
 
 bool ParticlesView::mouse(const MouseEvent& event) {
   Ray ray;
   switch (event.type) {
     case MouseEvent::Type::Press:
       if (event.button == 1) {  // right: inspect the particle under the cursor (within 6 pixels)
-        if (ray_at(event.x, event.y, &ray)) model_.pick_particle(ray, 6 * ParticlesCamera::radians_per_pixel(viewport_h_));
+        if (ray_at(event.x, event.y, &ray))
+          model_.pick_particle(ray, 6 * ParticlesCamera::radians_per_pixel(viewport_h_));
         return true;
       }
       if (event.button != 0) return false;
       last_x_ = event.x, last_y_ = event.y;
-      if (event.shift && ray_at(event.x, event.y, &ray) && model_.begin_obstacle_drag(ray)) dragging_obstacle_ = true;
-      else orbiting_ = true;
+      if (event.shift && ray_at(event.x, event.y, &ray) && model_.begin_obstacle_drag(ray))
+        dragging_obstacle_ = true;
+      else
+        orbiting_ = true;
       return true;
     case MouseEvent::Type::Release:
       if (event.button != 0) return event.button == 1;

@@ -62,9 +62,9 @@ class ParticlesView final : public LabView {
   double last_x_ = 0, last_y_ = 0;
 
   // Per-frame buffers (client-side vertex arrays).
-  std::vector<float> lines_;               // 6 per particle: tail, head
-  std::vector<std::uint8_t> colors_;       // 8 per particle: RGBA at both ends
-  std::vector<float> quads_;               // billboards: 4 corners × (xyz + uv)
+  std::vector<float> lines_;          // 6 per particle: tail, head
+  std::vector<std::uint8_t> colors_;  // 8 per particle: RGBA at both ends
+  std::vector<float> quads_;          // billboards: 4 corners × (xyz + uv)
   std::vector<std::uint8_t> quad_colors_;
   GLuint sprite_texture_ = 0;
   std::vector<Image> sprite_mips_;  // the sprite's mip chain, for the splat layer's billboards

@@ -47,7 +47,9 @@ struct Overlay {
   Overlay& operator=(const Overlay&) = delete;
 };
 
-void text_vector(const char* label, const Vec3d& v) { ImGui::Text("%-14s (%8.4f, %8.4f, %8.4f)", label, v.x, v.y, v.z); }
+void text_vector(const char* label, const Vec3d& v) {
+  ImGui::Text("%-14s (%8.4f, %8.4f, %8.4f)", label, v.x, v.y, v.z);
+}
 
 }  // namespace
 
@@ -75,7 +77,8 @@ void ParticlesView::draw_inspected_particle() {
   vertex(p);
   glEnd();
   // Forces to one scale: the largest 0.8 world units long.
-  const double largest = std::max({length(explained->attraction), length(explained->drag), length(explained->force), 1e-12});
+  const double largest =
+      std::max({length(explained->attraction), length(explained->drag), length(explained->force), 1e-12});
   const double scale = 0.8 / largest;
   arrow(p, explained->attraction * scale, 1.f, 0.55f, 0.1f);
   arrow(p, explained->drag * scale, 0.2f, 0.9f, 1.f);
@@ -142,13 +145,15 @@ void ParticlesView::draw_construction() {
 // in `cglab shot --panel` pictures) beside what they explain, whatever the panel's scroll.
 void ParticlesView::panel_teaching() {
   ImGui::Separator();
-  ImGui::TextWrapped("Teaching views: right-click a particle (or press i for one about to bounce) to see its forces, "
-                     "its last bounce and its trail; press e for the curve's construction.");
+  ImGui::TextWrapped(
+      "Teaching views: right-click a particle (or press i for one about to bounce) to see its forces, "
+      "its last bounce and its trail; press e for the curve's construction.");
   const bool inspecting = model_.explanation().has_value();
   const bool constructing = model_.show_construction() && model_.curve() != nullptr;
   if (!inspecting && !constructing) return;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float height = std::min((inspecting ? 330.f : 0.f) + (constructing ? 430.f : 0.f), std::max(100.f, display.y - 20));
+  const float height =
+      std::min((inspecting ? 330.f : 0.f) + (constructing ? 430.f : 0.f), std::max(100.f, display.y - 20));
   ImGui::SetNextWindowPos(ImVec2(60, std::max(0.f, display.y - height - 10)), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(560, height), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.85f);
@@ -167,11 +172,12 @@ void ParticlesView::panel_inspector() {
   const auto& q = model_.system().parameters();
   const auto i = static_cast<std::size_t>(inspector.index());
   const double m = s.mass[i];
-  ImGui::Text("Particle %d: life %d steps, mass m = %.4f, re-emitted %d times since picked", inspector.index(), s.life[i], m,
-              inspector.reemissions());
+  ImGui::Text("Particle %d: life %d steps, mass m = %.4f, re-emitted %d times since picked", inspector.index(),
+              s.life[i], m, inspector.reemissions());
   text_vector("p", s.position(i));
   text_vector("v", s.velocity(i));
-  ImGui::Text("attractor: k1 = %.4g, r = |a - p| = %.4f, k1*m/r^2 = %.4f", q.k1, e->r, e->r > 0 ? q.k1 * m / (e->r * e->r) : 0.0);
+  ImGui::Text("attractor: k1 = %.4g, r = |a - p| = %.4f, k1*m/r^2 = %.4f", q.k1, e->r,
+              e->r > 0 ? q.k1 * m / (e->r * e->r) : 0.0);
   text_vector("k1*m*d/r^2", e->attraction);
   ImGui::Text("drag: k2 = %.4g, v_wind = (%.3f, %.3f, %.3f)", q.k2, e->wind.x, e->wind.y, e->wind.z);
   text_vector("-k2(v - v_wind)", e->drag);
@@ -198,13 +204,15 @@ void ParticlesView::panel_construction() {
   if (model_.explanation()) ImGui::Separator();
   const std::size_t segment = walker->segment();
   const double t = walker->t();
-  ImGui::Text("Construction: segment %zu, t = %d/%d = %.4f (emitter columns x y z)", segment, walker->step(), walker->steps_per_segment(), t);
+  ImGui::Text("Construction: segment %zu, t = %d/%d = %.4f (emitter columns x y z)", segment, walker->step(),
+              walker->steps_per_segment(), t);
   ImGui::Text("T = [t^3 t^2 t 1] = [%.5f %.5f %.5f 1]", t * t * t, t * t, t);
   const auto g = curve->geometry(segment);
   const auto& c = curve->coefficients(segment);
   const auto& p1 = curve->points()[(segment + 1) % curve->segment_count()];
   ImGui::Text("p_i+1 = (%.4f, %.4f, %.4f); G_B's rows from it and the midpoints m:", p1[0], p1[1], p1[2]);
-  const char* formulas[4] = {"P1 = m_i = (p_i + p_i+1)/2", "P2 = m_i/3 + 2 p_i+1/3", "P3 = m_i+1/3 + 2 p_i+1/3", "P4 = m_i+1"};
+  const char* formulas[4] = {"P1 = m_i = (p_i + p_i+1)/2", "P2 = m_i/3 + 2 p_i+1/3", "P3 = m_i+1/3 + 2 p_i+1/3",
+                             "P4 = m_i+1"};
   for (std::size_t r = 0; r < 4; ++r) ImGui::Text("%-26s = (%.4f, %.4f, %.4f)", formulas[r], g[r][0], g[r][1], g[r][2]);
   if (ImGui::BeginTable("monomial", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
     ImGui::TableSetupColumn("M_B");

@@ -18,7 +18,8 @@ namespace {
 void plot(const char* label, const std::array<float, 240>& values, int next, int size, const char* format) {
   // Unroll the ring buffer oldest-first.
   std::array<float, 240> ordered{};
-  for (int i = 0; i < size; ++i) ordered[static_cast<std::size_t>(i)] = values[static_cast<std::size_t>((next - size + i + 240) % 240)];
+  for (int i = 0; i < size; ++i)
+    ordered[static_cast<std::size_t>(i)] = values[static_cast<std::size_t>((next - size + i + 240) % 240)];
   char overlay[64];
   std::snprintf(overlay, sizeof overlay, format, size ? ordered[static_cast<std::size_t>(size - 1)] : 0.f);
   ImGui::PlotLines(label, ordered.data(), size, 0, overlay, FLT_MAX, FLT_MAX, ImVec2(0, 50));
@@ -39,8 +40,11 @@ void ParticlesView::panel() {
   ImGui::Separator();
   ImGui::TextUnformatted("Legend");
   if (model_.appearance().color_by == static_cast<int>(ColorBy::Speed))
-    ImGui::TextWrapped("Color = speed |v|: blue 0 ... red %.3g (speed_scale) and above.", model_.appearance().speed_scale);
-  else ImGui::TextWrapped("Color = age, %% of the longest life used: white-yellow newborn ... dim red at 100%% (fading out).");
+    ImGui::TextWrapped("Color = speed |v|: blue 0 ... red %.3g (speed_scale) and above.",
+                       model_.appearance().speed_scale);
+  else
+    ImGui::TextWrapped(
+        "Color = age, %% of the longest life used: white-yellow newborn ... dim red at 100%% (fading out).");
   panel_curve();
   panel_teaching();
 }
@@ -55,14 +59,16 @@ void ParticlesView::panel_curve() {
     return;
   }
   ImGui::TextWrapped("%s", model_.curve_path().c_str());
-  ImGui::Text("segment %zu of %zu, t = %.4f (%d steps a segment)", walker->segment() + 1, curve->segment_count(), walker->t(),
-              walker->steps_per_segment());
-  ImGui::Text("%s; |forward - direct| = %.3g", model_.forward_method() ? "forward differences" : "direct T*M_B*G_B", model_.forward_error());
+  ImGui::Text("segment %zu of %zu, t = %.4f (%d steps a segment)", walker->segment() + 1, curve->segment_count(),
+              walker->t(), walker->steps_per_segment());
+  ImGui::Text("%s; |forward - direct| = %.3g", model_.forward_method() ? "forward differences" : "direct T*M_B*G_B",
+              model_.forward_error());
   ImGui::TextWrapped("columns: emitter x y z%s%s", curve->dimension() >= 6 ? " | attractor x y z" : "",
                      curve->dimension() >= 7 ? " | k1 factor" : "");
   if (curve->dimension() >= 7 && model_.animate_curve())
-    ImGui::TextWrapped("k1 = your k1 %.3g x curve %.3g / mean %.3g = %.3g (the curve scales your k1; its loop average is yours)",
-                       model_.user_k1(), walker->value()[6], model_.k1_reference(), model_.system().parameters().k1);
+    ImGui::TextWrapped(
+        "k1 = your k1 %.3g x curve %.3g / mean %.3g = %.3g (the curve scales your k1; its loop average is yours)",
+        model_.user_k1(), walker->value()[6], model_.k1_reference(), model_.system().parameters().k1);
   if (!model_.curve_message().empty()) ImGui::TextWrapped("%s", model_.curve_message().c_str());
 
   if (ImGui::TreeNode("Curve editor")) {
@@ -71,7 +77,8 @@ void ParticlesView::panel_curve() {
     for (std::size_t i = 0; i < points.size(); ++i) {
       ImGui::PushID(static_cast<int>(i));
       const int dim = static_cast<int>(points[i].size());
-      changed |= ImGui::DragScalarN("##set", ImGuiDataType_Double, points[i].data(), std::min(dim, 7), 0.02f, nullptr, nullptr, "%.2f");
+      changed |= ImGui::DragScalarN("##set", ImGuiDataType_Double, points[i].data(), std::min(dim, 7), 0.02f, nullptr,
+                                    nullptr, "%.2f");
       ImGui::SameLine();
       ImGui::Text("p%zu", i);
       ImGui::PopID();

@@ -12,7 +12,9 @@ namespace cglab {
 namespace {
 
 // gl*Pointer's "pointer" into the bound buffer object: a byte offset.
-const void* buffer_offset(std::size_t bytes) { return reinterpret_cast<const void*>(static_cast<std::uintptr_t>(bytes)); }
+const void* buffer_offset(std::size_t bytes) {
+  return reinterpret_cast<const void*>(static_cast<std::uintptr_t>(bytes));
+}
 
 }  // namespace
 
@@ -41,7 +43,8 @@ void ParticlesView::draw_particles(const Mat4d& view, LapTimer& timer) {
       for (int k = 0; k < 4; ++k) {
         const Vec3f q = p + r * corner[k][0] + u * corner[k][1];
         float* out = &quads_[20 * i + 5 * static_cast<std::size_t>(k)];
-        out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = 0.5f * (corner[k][0] + 1), out[4] = 0.5f * (corner[k][1] + 1);
+        out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = 0.5f * (corner[k][0] + 1),
+        out[4] = 0.5f * (corner[k][1] + 1);
         std::copy_n(&colors_[8 * i + 4], 4, &quad_colors_[16 * i + 4 * static_cast<std::size_t>(k)]);
       }
     }

@@ -13,7 +13,8 @@ RasterView::Placement RasterView::placement(int frame_width, int frame_height, i
                                             int window_height) {
   // A small window shows the whole frame buffer, not a cropped middle. Only a frame buffer larger
   // than the window at zoom 1 is cropped, keeping its center in view.
-  const int fit = std::max(1, std::min(window_width / std::max(1, frame_width), window_height / std::max(1, frame_height)));
+  const int fit =
+      std::max(1, std::min(window_width / std::max(1, frame_width), window_height / std::max(1, frame_height)));
   const int shown = std::min(zoom, fit);
   return {(window_width - frame_width * shown) / 2, (window_height - frame_height * shown) / 2, shown};
 }

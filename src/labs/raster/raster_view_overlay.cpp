@@ -42,7 +42,8 @@ void RasterView::draw_overlay(const Placement& where, int window_width, int wind
   // it never covers a frame-buffer pixel.
   if (overlay) {
     const double left = where.origin_x - 0.5, bottom = where.origin_y - 0.5;
-    const double right = where.origin_x + width * where.zoom + 0.5, top = where.origin_y + model_.height() * where.zoom + 0.5;
+    const double right = where.origin_x + width * where.zoom + 0.5,
+                 top = where.origin_y + model_.height() * where.zoom + 0.5;
     glBegin(GL_LINE_LOOP);
     glColor4f(0.55f, 0.57f, 0.6f, 1.f);
     glVertex2d(left, bottom);
@@ -89,7 +90,8 @@ void RasterView::draw_overlay(const Placement& where, int window_width, int wind
         if (line.first <= line.last) {  // the span's outline
           glColor4f(1.f, 1.f, 1.f, 0.45f);
           const double l = line.first - 0.5, r = line.last + 0.5, b = y - 0.5, top = y + 0.5;
-          point(l, b), point(r, b), point(r, b), point(r, top), point(r, top), point(l, top), point(l, top), point(l, b);
+          point(l, b), point(r, b), point(r, b), point(r, top), point(r, top), point(l, top), point(l, top),
+              point(l, b);
         }
         glColor4f(1.f, 1.f, 1.f, 0.8f);  // the scan line between its two intersections
         point(std::max(line.x_left, -1.0), y), point(std::min(line.x_right, double(width)), y);

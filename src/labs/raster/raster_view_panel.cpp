@@ -20,7 +20,8 @@ void RasterView::step_panel() const {
   // Which edge is tracked where: L02 on every line, L01 below y1, L12 from y1 on.
   if (const auto& trace = model_.canvas().last_trace(); trace && !model_.canvas().triangles().empty()) {
     const raster::Triangle& t = model_.canvas().triangles().back();
-    const int y0 = t[std::size_t(trace->order[0])].y, y1 = t[std::size_t(trace->order[1])].y, y2 = t[std::size_t(trace->order[2])].y;
+    const int y0 = t[std::size_t(trace->order[0])].y, y1 = t[std::size_t(trace->order[1])].y,
+              y2 = t[std::size_t(trace->order[2])].y;
     ImGui::Text("L02 on y = %d..%d; L01 on %d..%d, L12 on %d..%d", y0, y2, y0, y1 - 1, y1, y2);
   }
   const raster::ScanSteps::Step* current = model_.current_step();
@@ -53,8 +54,9 @@ void RasterView::step_panel() const {
 }
 
 void RasterView::panel() {
-  ImGui::TextWrapped("Click three times in the frame buffer: each click is a vertex (colors above, in click order). "
-                     "Right click: undo.");
+  ImGui::TextWrapped(
+      "Click three times in the frame buffer: each click is a vertex (colors above, in click order). "
+      "Right click: undo.");
   if (model_.step_mode()) step_panel();
   const raster::Canvas& canvas = model_.canvas();
   const auto& trace = canvas.last_trace();

@@ -32,8 +32,9 @@ void node_terms(const RayNode& node);
 void secondary_terms(const char* name, const SecondaryRay& secondary) {
   const Vec3d product = secondary.weight * secondary.ray->color;
   ImGui::TextWrapped("+ %s%s: weight (%.3f, %.3f, %.3f) x color (%.4f, %.4f, %.4f) = (%.4f, %.4f, %.4f)", name,
-              secondary.total_internal_reflection ? " (TOTAL INTERNAL REFLECTION: the mirror ray)" : "", secondary.weight.x, secondary.weight.y,
-              secondary.weight.z, secondary.ray->color.x, secondary.ray->color.y, secondary.ray->color.z, product.x, product.y, product.z);
+                     secondary.total_internal_reflection ? " (TOTAL INTERNAL REFLECTION: the mirror ray)" : "",
+                     secondary.weight.x, secondary.weight.y, secondary.weight.z, secondary.ray->color.x,
+                     secondary.ray->color.y, secondary.ray->color.z, product.x, product.y, product.z);
   ImGui::PushID(name);  // under total internal reflection both entries hold the same node
   node_terms(*secondary.ray);
   ImGui::PopID();
@@ -41,9 +42,10 @@ void secondary_terms(const char* name, const SecondaryRay& secondary) {
 
 void node_terms(const RayNode& node) {
   const char* kind = ray_kind_name(node.kind);
-  const bool open = node.hit ? ImGui::TreeNodeEx(&node, ImGuiTreeNodeFlags_DefaultOpen, "%s ray, depth %d: object %u at t = %.4f", kind, node.depth,
-                                                 static_cast<unsigned>(node.object), node.t)
-                             : ImGui::TreeNodeEx(&node, ImGuiTreeNodeFlags_DefaultOpen, "%s ray, depth %d: miss", kind, node.depth);
+  const bool open =
+      node.hit ? ImGui::TreeNodeEx(&node, ImGuiTreeNodeFlags_DefaultOpen, "%s ray, depth %d: object %u at t = %.4f",
+                                   kind, node.depth, static_cast<unsigned>(node.object), node.t)
+               : ImGui::TreeNodeEx(&node, ImGuiTreeNodeFlags_DefaultOpen, "%s ray, depth %d: miss", kind, node.depth);
   if (!open) return;
   if (!node.hit) {
     text_vector("background", node.color);
@@ -59,8 +61,9 @@ void node_terms(const RayNode& node) {
     else if (!light.visible)
       ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "+ light %d: shadowed (0)", light.index + 1);
     else
-      ImGui::TextWrapped("+ light %d: diffuse (%.4f, %.4f, %.4f) + specular (%.4f, %.4f, %.4f)", light.index + 1, light.diffuse.x,
-                  light.diffuse.y, light.diffuse.z, light.specular.x, light.specular.y, light.specular.z);
+      ImGui::TextWrapped("+ light %d: diffuse (%.4f, %.4f, %.4f) + specular (%.4f, %.4f, %.4f)", light.index + 1,
+                         light.diffuse.x, light.diffuse.y, light.diffuse.z, light.specular.x, light.specular.y,
+                         light.specular.z);
   }
   if (node.reflect) secondary_terms("reflect", *node.reflect);
   if (node.transmit) secondary_terms("transmit", *node.transmit);
@@ -78,14 +81,19 @@ void RaytraceView::panel_inspector() const {
     ImGui::TextWrapped("Click a pixel of the image (or action inspect:I,J).");
     return;
   }
-  ImGui::TextWrapped("pixel (%d, %d): value (%d, %d, %d) = round(255 clamp(color)), as `cglab raytrace explain --pixel %d,%d`", explanation->i, explanation->j,
-                     explanation->value[0], explanation->value[1], explanation->value[2], explanation->i, explanation->j);
-  ImGui::TextWrapped("color = ambient ka*Ia + sum of visible lights [diffuse Il*kd*(N.L) + specular Il*ks*(R.V)^n] + kr*color(reflect) + kt*color(transmit)");
+  ImGui::TextWrapped(
+      "pixel (%d, %d): value (%d, %d, %d) = round(255 clamp(color)), as `cglab raytrace explain --pixel %d,%d`",
+      explanation->i, explanation->j, explanation->value[0], explanation->value[1], explanation->value[2],
+      explanation->i, explanation->j);
+  ImGui::TextWrapped(
+      "color = ambient ka*Ia + sum of visible lights [diffuse Il*kd*(N.L) + specular Il*ks*(R.V)^n] + "
+      "kr*color(reflect) + kt*color(transmit)");
   legend();
   const raytrace::Frame& frame = model_.frame();
   if (frame.samples[frame.index(explanation->i, explanation->j)] > 1)
-    ImGui::TextWrapped("(the pixel-center ray of the first pass; the refinement passes have since averaged in %u jittered samples)",
-                       frame.samples[frame.index(explanation->i, explanation->j)] - 1);
+    ImGui::TextWrapped(
+        "(the pixel-center ray of the first pass; the refinement passes have since averaged in %u jittered samples)",
+        frame.samples[frame.index(explanation->i, explanation->j)] - 1);
   node_terms(explanation->samples.front());
 }
 

@@ -12,6 +12,8 @@ std::unique_ptr<Lab> make_raytrace_lab(const LabContext& context) {
   return std::make_unique<ModelViewLab>(std::move(model), std::move(view));
 }
 
-std::unique_ptr<LabModel> make_raytrace_model(const LabContext& context) { return std::make_unique<RaytraceModel>(context); }
+std::unique_ptr<LabModel> make_raytrace_model(const LabContext& context) {
+  return std::make_unique<RaytraceModel>(context);
+}
 
 }  // namespace cglab

@@ -21,7 +21,8 @@ void RaytraceView::draw(int width, int height) {
   const std::vector<std::uint8_t>& pixels = model_.image();
   // Fit the image to the window, centered.
   const double zoom = std::min(static_cast<double>(width) / frame.width, static_cast<double>(height) / frame.height);
-  layout_ = {static_cast<int>((width - frame.width * zoom) / 2), static_cast<int>((height - frame.height * zoom) / 2), zoom};
+  layout_ = {static_cast<int>((width - frame.width * zoom) / 2), static_cast<int>((height - frame.height * zoom) / 2),
+             zoom};
   {
     gl::DebugGroup group("image");
     glWindowPos2i(layout_.x0, layout_.y0);
@@ -38,7 +39,8 @@ void RaytraceView::draw(int width, int height) {
 void RaytraceView::begin_scene_camera() const {
   const Frame& frame = model_.frame();
   const Camera& c = model_.scene()->camera;
-  glViewport(layout_.x0, layout_.y0, static_cast<int>(frame.width * layout_.zoom), static_cast<int>(frame.height * layout_.zoom));
+  glViewport(layout_.x0, layout_.y0, static_cast<int>(frame.width * layout_.zoom),
+             static_cast<int>(frame.height * layout_.zoom));
   // Our frustum spans the outer pixel centers; GL's spans the viewport edges: widen by half a pixel.
   const double dx = (c.right - c.left) / (c.width - 1) / 2, dy = (c.top - c.bottom) / (c.height - 1) / 2;
   glMatrixMode(GL_PROJECTION);
@@ -102,11 +104,21 @@ void RaytraceView::draw_ray_tree() const {
   begin_scene_camera();
   const auto color = [](RaySegment::Kind kind) {
     switch (kind) {
-      case RaySegment::Kind::eye: glColor3f(1, 1, 1); break;
-      case RaySegment::Kind::reflect: glColor3f(0.3f, 0.9f, 1); break;
-      case RaySegment::Kind::refract: glColor3f(0.4f, 1, 0.4f); break;
-      case RaySegment::Kind::shadow_lit: glColor3f(1, 0.9f, 0.2f); break;
-      case RaySegment::Kind::shadow_blocked: glColor3f(1, 0.25f, 0.2f); break;
+      case RaySegment::Kind::eye:
+        glColor3f(1, 1, 1);
+        break;
+      case RaySegment::Kind::reflect:
+        glColor3f(0.3f, 0.9f, 1);
+        break;
+      case RaySegment::Kind::refract:
+        glColor3f(0.4f, 1, 0.4f);
+        break;
+      case RaySegment::Kind::shadow_lit:
+        glColor3f(1, 0.9f, 0.2f);
+        break;
+      case RaySegment::Kind::shadow_blocked:
+        glColor3f(1, 0.25f, 0.2f);
+        break;
     }
   };
   glLineWidth(2);

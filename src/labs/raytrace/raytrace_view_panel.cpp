@@ -17,19 +17,24 @@ void RaytraceView::panel_scene_editor() {
   raytrace::Scene& scene = *model_.scene();
   const auto& bvh = model_.accelerator()->bvh();
   const raytrace::RayStats& stats = model_.total_stats();
-  ImGui::Text("%u objects, %zu primitives; BVH %zu nodes, depth %d", scene.object_count, model_.accelerator()->primitive_count(), bvh.nodes.size(), bvh.depth);
-  ImGui::Text("rays so far: %llu eye, %llu reflect, %llu refract, %llu shadow", static_cast<unsigned long long>(stats.eye_rays),
-              static_cast<unsigned long long>(stats.reflect_rays), static_cast<unsigned long long>(stats.refract_rays),
-              static_cast<unsigned long long>(stats.shadow_rays));
+  ImGui::Text("%u objects, %zu primitives; BVH %zu nodes, depth %d", scene.object_count,
+              model_.accelerator()->primitive_count(), bvh.nodes.size(), bvh.depth);
+  ImGui::Text("rays so far: %llu eye, %llu reflect, %llu refract, %llu shadow",
+              static_cast<unsigned long long>(stats.eye_rays), static_cast<unsigned long long>(stats.reflect_rays),
+              static_cast<unsigned long long>(stats.refract_rays), static_cast<unsigned long long>(stats.shadow_rays));
   bool changed = false;
   if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) {
-    float ambient[3] = {static_cast<float>(scene.ambient.x), static_cast<float>(scene.ambient.y), static_cast<float>(scene.ambient.z)};
-    if (ImGui::ColorEdit3("ambient Ia", ambient)) scene.ambient = Vec3d(Vec3f(ambient[0], ambient[1], ambient[2])), changed = true;
+    float ambient[3] = {static_cast<float>(scene.ambient.x), static_cast<float>(scene.ambient.y),
+                        static_cast<float>(scene.ambient.z)};
+    if (ImGui::ColorEdit3("ambient Ia", ambient))
+      scene.ambient = Vec3d(Vec3f(ambient[0], ambient[1], ambient[2])), changed = true;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
       auto& l = scene.lights[i];
       ImGui::PushID(static_cast<int>(i));
-      float p[3] = {static_cast<float>(l.position.x), static_cast<float>(l.position.y), static_cast<float>(l.position.z)};
-      float c[3] = {static_cast<float>(l.intensity.x), static_cast<float>(l.intensity.y), static_cast<float>(l.intensity.z)};
+      float p[3] = {static_cast<float>(l.position.x), static_cast<float>(l.position.y),
+                    static_cast<float>(l.position.z)};
+      float c[3] = {static_cast<float>(l.intensity.x), static_cast<float>(l.intensity.y),
+                    static_cast<float>(l.intensity.z)};
       ImGui::Text("light %zu", i + 1);
       if (ImGui::DragFloat3("position", p, 0.05f)) l.position = Vec3d(Vec3f(p[0], p[1], p[2])), changed = true;
       if (ImGui::ColorEdit3("intensity", c)) l.intensity = Vec3d(Vec3f(c[0], c[1], c[2])), changed = true;
@@ -43,7 +48,8 @@ void RaytraceView::panel_scene_editor() {
       if (ImGui::TreeNode(m.name.c_str())) {
         auto color = [&](const char* label, Vec3d& v) {
           float c[3] = {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
-          if (ImGui::ColorEdit3(label, c, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) v = Vec3d(Vec3f(c[0], c[1], c[2])), changed = true;
+          if (ImGui::ColorEdit3(label, c, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR))
+            v = Vec3d(Vec3f(c[0], c[1], c[2])), changed = true;
         };
         color("ka", m.ka);
         color("kd", m.kd);

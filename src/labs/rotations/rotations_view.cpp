@@ -20,13 +20,16 @@ using rotations::GlCall;
 void issue(const GlCall& call, TracedStack& stack) {
   switch (call.op) {
     case GlCall::Op::Translate:
-      glTranslatef(static_cast<float>(call.vector.x), static_cast<float>(call.vector.y), static_cast<float>(call.vector.z));
+      glTranslatef(static_cast<float>(call.vector.x), static_cast<float>(call.vector.y),
+                   static_cast<float>(call.vector.z));
       break;
     case GlCall::Op::Rotate:
       glRotatef(static_cast<float>(call.degrees), static_cast<float>(call.vector.x), static_cast<float>(call.vector.y),
                 static_cast<float>(call.vector.z));
       break;
-    case GlCall::Op::MultMatrix: gl::mult_matrix(call.matrix); break;
+    case GlCall::Op::MultMatrix:
+      gl::mult_matrix(call.matrix);
+      break;
   }
   stack.issued(call.text(), call.effect());
 }
@@ -135,7 +138,11 @@ void RotationsView::inspect(JsonWriter& json) const {
   json.key("view").value(readback_.view);
   json.key("helicopters").begin_array();
   for (std::size_t i = 0; i < rotations::HelicopterFleet::kCount; ++i) {
-    json.begin_object().key("scheme").value(fleet.orientation(i).scheme()).key("modelview").value(readback_.modelviews[i]);
+    json.begin_object()
+        .key("scheme")
+        .value(fleet.orientation(i).scheme())
+        .key("modelview")
+        .value(readback_.modelviews[i]);
     model_.stored_state(json, i);
     json.end_object();
   }

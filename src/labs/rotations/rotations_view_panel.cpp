@@ -57,7 +57,8 @@ void RotationsView::label_helicopters() const {
     const double x = (clip.x / clip.w * 0.5 + 0.5) * width;
     const double y = (0.5 - clip.y / clip.w * 0.5) * height;
     const ImVec2 size = ImGui::CalcTextSize(kLabels[i]);
-    draw_list->AddText(ImVec2(static_cast<float>(x) - size.x / 2, static_cast<float>(y) - size.y), IM_COL32(25, 25, 35, 255), kLabels[i]);
+    draw_list->AddText(ImVec2(static_cast<float>(x) - size.x / 2, static_cast<float>(y) - size.y),
+                       IM_COL32(25, 25, 35, 255), kLabels[i]);
   }
 }
 
@@ -77,11 +78,13 @@ void RotationsView::panel() {
   ImGui::Text("%zu inputs since reset%s %s", history.size(), history.size() > shown ? ", last:" : ":", recent.c_str());
   ImGui::Text("worst drift from an exact rotation: %.3e", fleet.worst_drift());
   if (model_.animating())
-    ImGui::TextColored(ImVec4(0.3f, 0.8f, 1.f, 1.f), "animating the last turn: %.0f%% (the stored state already took the whole step)",
+    ImGui::TextColored(ImVec4(0.3f, 0.8f, 1.f, 1.f),
+                       "animating the last turn: %.0f%% (the stored state already took the whole step)",
                        100 * model_.turn_fraction());
   ImGui::TextDisabled("right-click the scene for the rotation menu; drag to orbit, scroll to zoom");
 
-  if (parameter_header(model_.controls(), "Matrix stack of the last frame (k)", model_.show_stack(), "view.stack.toggle"))
+  if (parameter_header(model_.controls(), "Matrix stack of the last frame (k)", model_.show_stack(),
+                       "view.stack.toggle"))
     matrix_stack_tree(trace_, selected_step_, "heli:euler");
 
   for (std::size_t i = 0; i < rotations::HelicopterFleet::kCount; ++i) helicopter_section(i);
@@ -99,14 +102,21 @@ void RotationsView::helicopter_section(std::size_t i) {
         ImGui::Text("stored angles (deg): x %.1f  y %.1f  z %.1f", a.x, a.y, a.z);
         if (fleet.euler().gimbal_locked()) {
           ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.95f, 0.45f, 0.1f, 1.f));
-          ImGui::TextWrapped("GIMBAL LOCK: y = +-90 deg, so X and Z now turn this helicopter about the same axis "
-                             "(try +X and +Z: the same motion here, different motions on helicopter 2).");
+          ImGui::TextWrapped(
+              "GIMBAL LOCK: y = +-90 deg, so X and Z now turn this helicopter about the same axis "
+              "(try +X and +Z: the same motion here, different motions on helicopter 2).");
           ImGui::PopStyleColor();
         }
         break;
       }
-      case 1: ImGui::Text("stored orientation M:"); matrix_text(fleet.local_matrix().matrix()); break;
-      case 2: ImGui::Text("stored orientation M (no position in it):"); matrix_text(fleet.world_matrix().matrix()); break;
+      case 1:
+        ImGui::Text("stored orientation M:");
+        matrix_text(fleet.local_matrix().matrix());
+        break;
+      case 2:
+        ImGui::Text("stored orientation M (no position in it):");
+        matrix_text(fleet.world_matrix().matrix());
+        break;
       case 3: {
         const Quatd& q = fleet.quaternion().quaternion();
         const auto aa = fleet.quaternion().axis_angle_degrees();
@@ -114,7 +124,8 @@ void RotationsView::helicopter_section(std::size_t i) {
         ImGui::Text("angle-axis: %.3f deg about (%.4f, %.4f, %.4f)", aa.angle, aa.axis.x, aa.axis.y, aa.axis.z);
         break;
       }
-      default: break;
+      default:
+        break;
     }
     gl_calls(fleet.modeling_calls(i));
     ImGui::Text("drift %.3e", o.drift());

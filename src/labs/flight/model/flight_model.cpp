@@ -22,11 +22,12 @@ void FlightModel::declare_controls() {
   auto& cam = scene_.camera;
   c.integer("controlled", &controlled_, 0, flight::FlightScene::kHelicopters - 1, "which helicopter the keys fly");
   c.number("camera.azimuth", &cam.azimuth_deg, -360, 360, "camera azimuth about the followed helicopter (degrees)");
-  c.number("camera.elevation", &cam.elevation_deg, flight::CameraState::kMinElevation, flight::CameraState::kMaxElevation,
-           "camera elevation above the helicopter (degrees)");
+  c.number("camera.elevation", &cam.elevation_deg, flight::CameraState::kMinElevation,
+           flight::CameraState::kMaxElevation, "camera elevation above the helicopter (degrees)");
   c.number("camera.distance", &cam.distance, flight::CameraState::kMinDistance, flight::CameraState::kMaxDistance,
            "camera distance from the helicopter");
-  c.integer("camera.follows", &cam.follows, 0, flight::FlightScene::kHelicopters - 1, "which helicopter the camera follows");
+  c.integer("camera.follows", &cam.follows, 0, flight::FlightScene::kHelicopters - 1,
+            "which helicopter the camera follows");
   c.boolean("camera.chase", &cam.chase, "the camera also turns with the helicopter (off: it only translates with it)");
   c.vector3("light.position", &scene_.light.position, -30, 30, "point light position in world coordinates");
   c.boolean("axes", &show_axes_, "draw the world and helicopter body axes");
@@ -61,10 +62,12 @@ void FlightModel::declare_controls() {
                std::string(a.what) + " (controlled helicopter)",
                [this, turn, step] { scene_.fly(controlled_, turn, step); });
       for (int k = 0; k < flight::FlightScene::kHelicopters; ++k)
-        c.action(flight::FlightScene::helicopter_path(k) + "." + a.name + suffix, "", std::string(a.what) + ", helicopter " + std::to_string(k),
+        c.action(flight::FlightScene::helicopter_path(k) + "." + a.name + suffix, "",
+                 std::string(a.what) + ", helicopter " + std::to_string(k),
                  [this, turn, step, k] { scene_.fly(k, turn, step); });
     }
-  c.action("select", "Tab", "fly the other helicopter", [this] { controlled_ = (controlled_ + 1) % flight::FlightScene::kHelicopters; });
+  c.action("select", "Tab", "fly the other helicopter",
+           [this] { controlled_ = (controlled_ + 1) % flight::FlightScene::kHelicopters; });
   c.mouse("left-drag", "turn the follow camera about the helicopter (azimuth and elevation)");
   c.mouse("wheel", "camera distance");
 
@@ -75,7 +78,8 @@ void FlightModel::declare_controls() {
     const char* minus;
     double step;
   };
-  const PartKeys part_keys[] = {{"door", "o", "O", 15}, {"mast", "t", "T", 5}, {"rotor", "u", "U", 15}, {"tail_rotor", "i", "I", 15}};
+  const PartKeys part_keys[] = {
+      {"door", "o", "O", 15}, {"mast", "t", "T", 5}, {"rotor", "u", "U", 15}, {"tail_rotor", "i", "I", 15}};
   for (std::size_t p = 1; p < model_.parts.size(); ++p) {
     const helicopter::Part& part = model_.parts[p];
     if (!part.joint.movable()) continue;
@@ -89,7 +93,8 @@ void FlightModel::declare_controls() {
       c.action(part.name + suffix, keys ? (sign > 0 ? keys->plus : keys->minus) : "", what + ", controlled helicopter",
                [this, p, step, sign] { scene_.move_part(controlled_, p, sign * step); });
       for (int k = 0; k < flight::FlightScene::kHelicopters; ++k)
-        c.action(flight::FlightScene::helicopter_path(k) + "." + part.name + suffix, "", what + ", helicopter " + std::to_string(k),
+        c.action(flight::FlightScene::helicopter_path(k) + "." + part.name + suffix, "",
+                 what + ", helicopter " + std::to_string(k),
                  [this, p, step, sign, k] { scene_.move_part(k, p, sign * step); });
     }
   }
@@ -98,8 +103,11 @@ void FlightModel::declare_controls() {
     h.rotors_spinning = !h.rotors_spinning;
   });
   for (int k = 0; k < flight::FlightScene::kHelicopters; ++k)
-    c.action(flight::FlightScene::helicopter_path(k) + ".rotors", "", "start/stop helicopter " + std::to_string(k) + "'s rotors",
-             [this, k] { auto& h = scene_.helicopters[static_cast<std::size_t>(k)]; h.rotors_spinning = !h.rotors_spinning; });
+    c.action(flight::FlightScene::helicopter_path(k) + ".rotors", "",
+             "start/stop helicopter " + std::to_string(k) + "'s rotors", [this, k] {
+               auto& h = scene_.helicopters[static_cast<std::size_t>(k)];
+               h.rotors_spinning = !h.rotors_spinning;
+             });
 
   // Camera.
   const auto camera_step = [this](double flight::CameraState::*field, double step) {
@@ -108,12 +116,17 @@ void FlightModel::declare_controls() {
       scene_.camera.clamp();
     };
   };
-  c.action("camera.azimuth+", "Right", "orbit the camera (azimuth +)", camera_step(&flight::CameraState::azimuth_deg, kAzimuthStep));
-  c.action("camera.azimuth-", "Left", "orbit the camera (azimuth -)", camera_step(&flight::CameraState::azimuth_deg, -kAzimuthStep));
-  c.action("camera.elevation+", "PageUp", "raise the camera", camera_step(&flight::CameraState::elevation_deg, kElevationStep));
-  c.action("camera.elevation-", "PageDown", "lower the camera", camera_step(&flight::CameraState::elevation_deg, -kElevationStep));
+  c.action("camera.azimuth+", "Right", "orbit the camera (azimuth +)",
+           camera_step(&flight::CameraState::azimuth_deg, kAzimuthStep));
+  c.action("camera.azimuth-", "Left", "orbit the camera (azimuth -)",
+           camera_step(&flight::CameraState::azimuth_deg, -kAzimuthStep));
+  c.action("camera.elevation+", "PageUp", "raise the camera",
+           camera_step(&flight::CameraState::elevation_deg, kElevationStep));
+  c.action("camera.elevation-", "PageDown", "lower the camera",
+           camera_step(&flight::CameraState::elevation_deg, -kElevationStep));
   c.action("camera.distance+", "-", "move the camera away", camera_step(&flight::CameraState::distance, kDistanceStep));
-  c.action("camera.distance-", "+", "move the camera closer", camera_step(&flight::CameraState::distance, -kDistanceStep));
+  c.action("camera.distance-", "+", "move the camera closer",
+           camera_step(&flight::CameraState::distance, -kDistanceStep));
   c.action("camera.follow", "c", "follow the other helicopter",
            [this] { scene_.camera.follows = (scene_.camera.follows + 1) % flight::FlightScene::kHelicopters; });
 
@@ -122,26 +135,38 @@ void FlightModel::declare_controls() {
   for (std::size_t axis = 0; axis < 3; ++axis)
     for (const int sign : {1, -1}) {
       const std::string name = std::string("light.") + axis_names[axis] + (sign > 0 ? "+" : "-");
-      const std::string key = sign > 0 ? std::string(1, static_cast<char>('x' + axis)) : std::string(1, static_cast<char>('X' + axis));
+      const std::string key =
+          sign > 0 ? std::string(1, static_cast<char>('x' + axis)) : std::string(1, static_cast<char>('X' + axis));
       c.action(name, key, std::string("move the light along world ") + axis_names[axis],
                [this, axis, sign] { scene_.light.position[axis] += sign * flight::LightState::kStep; });
     }
-  c.action("light.ambient", "1", "switch the light's ambient term", [this] { scene_.light.ambient = !scene_.light.ambient; });
-  c.action("light.diffuse", "2", "switch the light's diffuse term", [this] { scene_.light.diffuse = !scene_.light.diffuse; });
-  c.action("light.specular", "3", "switch the light's specular term", [this] { scene_.light.specular = !scene_.light.specular; });
-  c.action("reset", "r", "start poses, camera and light", [this] { scene_.reset(); controlled_ = 0; });
+  c.action("light.ambient", "1", "switch the light's ambient term",
+           [this] { scene_.light.ambient = !scene_.light.ambient; });
+  c.action("light.diffuse", "2", "switch the light's diffuse term",
+           [this] { scene_.light.diffuse = !scene_.light.diffuse; });
+  c.action("light.specular", "3", "switch the light's specular term",
+           [this] { scene_.light.specular = !scene_.light.specular; });
+  c.action("reset", "r", "start poses, camera and light", [this] {
+    scene_.reset();
+    controlled_ = 0;
+  });
   // Axes: b for the world and body axes, shift+b (B) for the finer level, every subpart's axes.
   c.action("axes.toggle", "b", "show or hide the world and helicopter body axes", [this] { show_axes_ = !show_axes_; });
-  c.action("axes.parts.toggle", "B", "show or hide every subpart's local axes", [this] { show_part_axes_ = !show_part_axes_; });
+  c.action("axes.parts.toggle", "B", "show or hide every subpart's local axes",
+           [this] { show_part_axes_ = !show_part_axes_; });
 
   // Teaching views (issue 18 item 3): each a parameter for --set and a key.
-  c.boolean("view.stack", &show_stack_, "show the matrix stack of the last frame as a tree (push, pop, each transform and its matrix)");
+  c.boolean("view.stack", &show_stack_,
+            "show the matrix stack of the last frame as a tree (push, pop, each transform and its matrix)");
   c.action("view.stack.toggle", "k", "show or hide the matrix-stack tree", [this] { show_stack_ = !show_stack_; });
-  c.boolean("view.camera", &show_camera_, "show the follow camera's C = Rd*Re*Td and T, in both readings, beside the picture");
-  c.action("view.camera.toggle", "f", "show or hide the follow camera's matrices", [this] { show_camera_ = !show_camera_; });
+  c.boolean("view.camera", &show_camera_,
+            "show the follow camera's C = Rd*Re*Td and T, in both readings, beside the picture");
+  c.action("view.camera.toggle", "f", "show or hide the follow camera's matrices",
+           [this] { show_camera_ = !show_camera_; });
   c.choice("view.stencil", &stencil_view_, {"off", "corner", "full"},
            "show the stencil buffer as an image (0 nothing, 1 ground, 2 shadowed), in a corner or over the whole view");
-  c.action("view.stencil.next", "v", "stencil-buffer view: off, corner, full", [this] { stencil_view_ = (stencil_view_ + 1) % 3; });
+  c.action("view.stencil.next", "v", "stencil-buffer view: off, corner, full",
+           [this] { stencil_view_ = (stencil_view_ + 1) % 3; });
 }
 
 void FlightModel::update(double dt) { scene_.update(dt); }
@@ -155,7 +180,8 @@ bool FlightModel::animating() const {
 std::string FlightModel::status() const {
   char line[160];
   const Vec3d p = scene_.helicopters[static_cast<std::size_t>(controlled_)].pose.translation();
-  std::snprintf(line, sizeof line, "flying heli%d at (%.1f, %.1f, %.1f), camera follows heli%d, %zu triangles per helicopter", controlled_,
+  std::snprintf(line, sizeof line,
+                "flying heli%d at (%.1f, %.1f, %.1f), camera follows heli%d, %zu triangles per helicopter", controlled_,
                 p.x, p.y, p.z, scene_.camera.follows, model_.triangle_count());
   return line;
 }
@@ -174,7 +200,12 @@ void FlightModel::zoom_camera(double notches) {
 void FlightModel::inspect(JsonWriter& json) const {
   const auto& cam = scene_.camera;
   json.key("camera").begin_object();
-  json.key("follows").value(cam.follows).key("azimuth_deg").value(cam.azimuth_deg).key("elevation_deg").value(cam.elevation_deg);
+  json.key("follows")
+      .value(cam.follows)
+      .key("azimuth_deg")
+      .value(cam.azimuth_deg)
+      .key("elevation_deg")
+      .value(cam.elevation_deg);
   json.key("distance").value(cam.distance).key("chase").value(cam.chase);
   json.key("C").value(flight::camera_offset(cam));
   json.key("T").value(flight::camera_frame(cam, scene_.followed().pose));
@@ -187,16 +218,32 @@ void FlightModel::inspect_scene(JsonWriter& json) const {
   json.key("diffuse").value(light.diffuse).key("specular").value(light.specular).end_object();
   json.key("helicopters").begin_array();
   for (const auto& h : scene_.helicopters) {
-    json.begin_object().key("pose").value(h.pose).key("rotors_spinning").value(h.rotors_spinning).key("parts").begin_array();
+    json.begin_object()
+        .key("pose")
+        .value(h.pose)
+        .key("rotors_spinning")
+        .value(h.rotors_spinning)
+        .key("parts")
+        .begin_array();
     for (std::size_t p = 1; p < model_.parts.size(); ++p)
-      json.begin_object().key("path").value(model_.parts[p].path).key("angle_deg").value(h.angles_deg[p])
-          .key("attachment").value(model_.parts[p].attachment).key("axis").value(model_.parts[p].joint.axis).end_object();
+      json.begin_object()
+          .key("path")
+          .value(model_.parts[p].path)
+          .key("angle_deg")
+          .value(h.angles_deg[p])
+          .key("attachment")
+          .value(model_.parts[p].attachment)
+          .key("axis")
+          .value(model_.parts[p].joint.axis)
+          .end_object();
     json.end_array().end_object();
   }
   json.end_array();
   json.key("ground_y").value(scene_.ground.y);
 }
 
-std::unique_ptr<LabModel> make_flight_model(const LabContext& context) { return std::make_unique<FlightModel>(context); }
+std::unique_ptr<LabModel> make_flight_model(const LabContext& context) {
+  return std::make_unique<FlightModel>(context);
+}
 
 }  // namespace cglab

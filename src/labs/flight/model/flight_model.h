@@ -58,7 +58,7 @@ class FlightModel final : public LabModel {
   bool show_part_axes_ = false;  // every subpart's axes as well
   bool textures_ = true;
   bool shadows_ = true;
-  bool stencil_ = true;          // off: see the double darkening and spill the stencil prevents
+  bool stencil_ = true;  // off: see the double darkening and spill the stencil prevents
   double shadow_alpha_ = 0.5;
   double fovy_deg_ = 55;
   bool show_stack_ = false;

@@ -30,16 +30,20 @@ template <std::size_t N> Rgba ramp(const Stop (&stops)[N], double f) {
 }  // namespace color_scale_detail
 
 inline Rgba speed_color(double f) {
-  static const color_scale_detail::Stop stops[] = {
-      {0.0, 0.15, 0.25, 0.95, 0.85}, {0.25, 0.1, 0.8, 1.0, 0.9}, {0.5, 0.25, 0.95, 0.35, 0.95},
-      {0.75, 1.0, 0.85, 0.15, 1.0}, {1.0, 1.0, 0.2, 0.1, 1.0}};
+  static const color_scale_detail::Stop stops[] = {{0.0, 0.15, 0.25, 0.95, 0.85},
+                                                   {0.25, 0.1, 0.8, 1.0, 0.9},
+                                                   {0.5, 0.25, 0.95, 0.35, 0.95},
+                                                   {0.75, 1.0, 0.85, 0.15, 1.0},
+                                                   {1.0, 1.0, 0.2, 0.1, 1.0}};
   return color_scale_detail::ramp(stops, f);
 }
 
 // f = fraction of the maximum life already used (0 newborn, 1 about to die).
 inline Rgba age_color(double f) {
-  static const color_scale_detail::Stop stops[] = {
-      {0.0, 1.0, 1.0, 0.85, 1.0}, {0.3, 1.0, 0.8, 0.25, 0.95}, {0.65, 0.95, 0.35, 0.1, 0.75}, {1.0, 0.45, 0.05, 0.05, 0.25}};
+  static const color_scale_detail::Stop stops[] = {{0.0, 1.0, 1.0, 0.85, 1.0},
+                                                   {0.3, 1.0, 0.8, 0.25, 0.95},
+                                                   {0.65, 0.95, 0.35, 0.1, 0.75},
+                                                   {1.0, 0.45, 0.05, 0.05, 0.25}};
   return color_scale_detail::ramp(stops, f);
 }
 

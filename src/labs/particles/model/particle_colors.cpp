@@ -11,8 +11,8 @@ int ParticleColors::index(double f) {
   return f >= 0 ? (f < kSteps ? static_cast<int>(f + 0.5) : kSteps) : (f < 0 ? 0 : kSteps);
 }
 
-void ParticleColors::fill(const particles::ParticleState& s, ColorBy by, double speed_scale, int life_max, ThreadPool* pool,
-                          std::vector<std::uint8_t>& out) {
+void ParticleColors::fill(const particles::ParticleState& s, ColorBy by, double speed_scale, int life_max,
+                          ThreadPool* pool, std::vector<std::uint8_t>& out) {
   const std::size_t n = s.size();
   out.resize(8 * n);
   const bool by_speed = by == ColorBy::Speed;
@@ -39,7 +39,8 @@ void ParticleColors::fill(const particles::ParticleState& s, ColorBy by, double 
     }
   };
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  if (pool != nullptr) pool->run(chunks, chunk);
+  if (pool != nullptr)
+    pool->run(chunks, chunk);
   else
     for (std::size_t c = 0; c < chunks; ++c) chunk(c);
 }

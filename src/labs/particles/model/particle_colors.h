@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/thread_pool.h"
 #include "labs/particles/model/color_scale.h"
 #include "particles/particle_state.h"
-#include "core/thread_pool.h"
 
 namespace cglab {
 

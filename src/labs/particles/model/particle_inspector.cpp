@@ -19,9 +19,11 @@ int ParticleInspector::pick(const particles::ParticleState& state, const Ray& ra
   return best;
 }
 
-int ParticleInspector::about_to_bounce(const particles::ParticleParameters& parameters, const particles::ParticleState& state) {
+int ParticleInspector::about_to_bounce(const particles::ParticleParameters& parameters,
+                                       const particles::ParticleState& state) {
   for (std::size_t i = 0; i < state.size(); ++i)
-    if (!particles::explain_step(parameters, particles::reference_particle(state, i)).bounces.empty()) return static_cast<int>(i);
+    if (!particles::explain_step(parameters, particles::reference_particle(state, i)).bounces.empty())
+      return static_cast<int>(i);
   return -1;
 }
 

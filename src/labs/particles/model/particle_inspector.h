@@ -29,7 +29,9 @@ class ParticleInspector {
   // Follows particle `index` (-1: none) from now: the trail and the last bounce start afresh.
   void follow(int index);
   int index() const { return index_; }
-  bool following(const particles::ParticleState& state) const { return index_ >= 0 && static_cast<std::size_t>(index_) < state.size(); }
+  bool following(const particles::ParticleState& state) const {
+    return index_ >= 0 && static_cast<std::size_t>(index_) < state.size();
+  }
 
   // Around each simulation step: before() with the state and parameters the step will use (its
   // bounces are recorded), after() with the stepped state and the re-emitted indices.

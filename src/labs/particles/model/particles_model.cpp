@@ -17,7 +17,8 @@ namespace cglab {
 ParticlesModel::ParticlesModel(LabContext context) : LabModel(std::move(context)) {
   const auto defaults = particles::default_obstacles();
   for (std::size_t i = 0; i < obstacles_.size(); ++i)
-    obstacles_[i] = i < defaults.size() ? defaults[i] : particles::Obstacle{{-2.0 + 0.8 * static_cast<double>(i), -1.2, 1.5}, 0.4};
+    obstacles_[i] =
+        i < defaults.size() ? defaults[i] : particles::Obstacle{{-2.0 + 0.8 * static_cast<double>(i), -1.2, 1.5}, 0.4};
   particles::ParticleParameters parameters;
   parameters.count = count_;
   system_ = std::make_unique<particles::ParticleSystem>(parameters, seed_, threads_);
@@ -29,7 +30,9 @@ ParticlesModel::ParticlesModel(LabContext context) : LabModel(std::move(context)
 
 ParticlesModel::~ParticlesModel() = default;
 
-std::unique_ptr<LabModel> make_particles_model(const LabContext& context) { return std::make_unique<ParticlesModel>(context); }
+std::unique_ptr<LabModel> make_particles_model(const LabContext& context) {
+  return std::make_unique<ParticlesModel>(context);
+}
 
 void ParticlesModel::reset() {
   needs_warmup_ = true;
@@ -40,7 +43,8 @@ void ParticlesModel::reset() {
 void ParticlesModel::load_curve(const std::string& path) {
   try {
     auto sets = curves::read_curve_file(path);
-    if (sets.front().size() < 3) throw Error(path + ": a curve for this lab needs at least 3 values a line (the emitter x y z)");
+    if (sets.front().size() < 3)
+      throw Error(path + ": a curve for this lab needs at least 3 values a line (the emitter x y z)");
     curve_ = std::make_unique<curves::BezierCurve>(std::move(sets));
     curve_path_ = path;
     walker_.reset();
@@ -54,7 +58,8 @@ void ParticlesModel::load_curve(const std::string& path) {
 
 void ParticlesModel::save_curve(const std::string& path) const {
   if (!curve_) return;
-  write_output_file(path, curves::format_curve_text(curve_->points(), "particles lab curve: emitter x y z | attractor x y z | k1"));
+  write_output_file(
+      path, curves::format_curve_text(curve_->points(), "particles lab curve: emitter x y z | attractor x y z | k1"));
 }
 
 void ParticlesModel::set_curve_points(curves::ValueSets points) {
@@ -66,8 +71,10 @@ void ParticlesModel::set_curve_points(curves::ValueSets points) {
 void ParticlesModel::rebuild_curve() {
   curve_ = std::make_unique<curves::BezierCurve>(curve_->points());
   k1_reference_ = particles::k1_curve_reference(curve_->points());
-  if (!walker_) walker_ = std::make_unique<curves::CurveWalker>(*curve_, curves::steps_for_increment(t_increment_), curve_method());
-  else walker_->restart(*curve_, curves::steps_for_increment(t_increment_), curve_method());
+  if (!walker_)
+    walker_ = std::make_unique<curves::CurveWalker>(*curve_, curves::steps_for_increment(t_increment_), curve_method());
+  else
+    walker_->restart(*curve_, curves::steps_for_increment(t_increment_), curve_method());
 }
 
 void ParticlesModel::apply_curve_value() {
@@ -88,7 +95,8 @@ void ParticlesModel::sync_parameters() {
   system_->set_threads(threads_);
   if (curve_ && walker_) {
     const int steps = curves::steps_for_increment(t_increment_);
-    if (curve_method() != walker_->method() || steps != walker_->steps_per_segment()) walker_->restart(*curve_, steps, curve_method());
+    if (curve_method() != walker_->method() || steps != walker_->steps_per_segment())
+      walker_->restart(*curve_, steps, curve_method());
   }
   if (static_cast<std::size_t>(count_) != system_->state().size()) system_->resize(static_cast<std::size_t>(count_));
 }
@@ -118,7 +126,8 @@ void ParticlesModel::ensure_tails() {
   if (tails_.size() == 3 * n) return;
   tails_.resize(3 * n);
   for (std::size_t i = 0; i < n; ++i)
-    tails_[3 * i] = static_cast<float>(s.px[i]), tails_[3 * i + 1] = static_cast<float>(s.py[i]), tails_[3 * i + 2] = static_cast<float>(s.pz[i]);
+    tails_[3 * i] = static_cast<float>(s.px[i]), tails_[3 * i + 1] = static_cast<float>(s.py[i]),
+               tails_[3 * i + 2] = static_cast<float>(s.pz[i]);
 }
 
 // One frame of the idle-style loop: move the animated elements, remember where every particle is
@@ -163,8 +172,8 @@ void ParticlesModel::record_statistics() {
 }
 
 void ParticlesModel::fill_colors(std::vector<std::uint8_t>& out) {
-  colors_.fill(system_->state(), static_cast<ColorBy>(appearance_.color_by), appearance_.speed_scale, system_->parameters().life_max,
-               &system_->pool(), out);
+  colors_.fill(system_->state(), static_cast<ColorBy>(appearance_.color_by), appearance_.speed_scale,
+               system_->parameters().life_max, &system_->pool(), out);
 }
 
 bool ParticlesModel::splatting() const {
@@ -196,7 +205,8 @@ void ParticlesModel::drag_obstacle(const Ray& ray) {
   const Vec3d normal{view(2, 0), view(2, 1), view(2, 2)};
   const Vec3d anchor = s.center - drag_offset_;
   const double denom = dot(ray.direction, normal);
-  if (std::abs(denom) > 1e-9) s.center = ray.origin + ray.direction * (dot(anchor - ray.origin, normal) / denom) + drag_offset_;
+  if (std::abs(denom) > 1e-9)
+    s.center = ray.origin + ray.direction * (dot(anchor - ray.origin, normal) / denom) + drag_offset_;
 }
 
 void ParticlesModel::pick_bouncing() {
@@ -211,8 +221,9 @@ void ParticlesModel::pick_particle(const Ray& ray, double max_angle) {
 
 std::string ParticlesModel::status() const {
   char line[160];
-  std::snprintf(line, sizeof line, "%zu particles, %.2f ms per frame's steps (%d threads), %s%s%s", system_->state().size(), step_ms_,
-                system_->threads(), splatting() ? "cpu splat layer" : "gl primitives", paused_ ? ", paused" : "",
+  std::snprintf(line, sizeof line, "%zu particles, %.2f ms per frame's steps (%d threads), %s%s%s",
+                system_->state().size(), step_ms_, system_->threads(),
+                splatting() ? "cpu splat layer" : "gl primitives", paused_ ? ", paused" : "",
                 system_->parameters().turbulence > 0 ? ", turbulence on" : "");
   return line;
 }
@@ -221,7 +232,8 @@ void ParticlesModel::inspect(JsonWriter& json) const {
   const auto& q = system_->parameters();
   json.key("particles").value(system_->state().size());
   json.key("k1").value(q.k1).key("emitter").value(q.emitter).key("attractor").value(q.attractor);
-  if (walker_) json.key("curve").begin_object().key("segment").value(walker_->segment()).key("t").value(walker_->t()).end_object();
+  if (walker_)
+    json.key("curve").begin_object().key("segment").value(walker_->segment()).key("t").value(walker_->t()).end_object();
   const auto e = explanation();
   if (!e) return;
   const auto i = static_cast<std::size_t>(inspector_.index());
@@ -230,7 +242,15 @@ void ParticlesModel::inspect(JsonWriter& json) const {
   json.key("attraction").value(e->attraction).key("drag").value(e->drag).key("force").value(e->force);
   if (const auto& b = inspector_.last_bounce()) {
     json.key("last_bounce").begin_object().key("obstacle").value(b->obstacle).key("normal").value(b->normal);
-    json.key("v_n").value(b->v_n).key("v_t").value(b->v_t).key("v_out").value(b->v_out).key("restitution").value(b->restitution).end_object();
+    json.key("v_n")
+        .value(b->v_n)
+        .key("v_t")
+        .value(b->v_t)
+        .key("v_out")
+        .value(b->v_out)
+        .key("restitution")
+        .value(b->restitution)
+        .end_object();
   }
   json.end_object();
 }

@@ -78,7 +78,9 @@ class ParticlesModel final : public LabModel {
   // The particle inspector (issue 18 item 4).
   void pick_particle(const Ray& ray, double max_angle);
   const ParticleInspector& inspector() const { return inspector_; }
-  std::optional<particles::StepExplanation> explanation() const { return inspector_.explain(system_->parameters(), system_->state()); }
+  std::optional<particles::StepExplanation> explanation() const {
+    return inspector_.explain(system_->parameters(), system_->state());
+  }
 
   // The Bézier animation (columns 0-2 the emitter, 3-5 the attractor, 6 a factor on k1).
   const curves::BezierCurve* curve() const { return curve_.get(); }
@@ -142,7 +144,7 @@ class ParticlesModel final : public LabModel {
 
   // The Bézier animation (particles/curve_animation.h).
   double k1_ = particles::ParticleParameters{}.k1;  // the user's k1 (the control); simulated: scaled
-  double k1_reference_ = 1;                          // mean |column 6| of the curve's input sets
+  double k1_reference_ = 1;                         // mean |column 6| of the curve's input sets
   std::string curve_path_;
   std::unique_ptr<curves::BezierCurve> curve_;
   std::unique_ptr<curves::CurveWalker> walker_;
@@ -155,7 +157,7 @@ class ParticlesModel final : public LabModel {
   std::string curve_message_;
 
   ParticleInspector inspector_;
-  int inspected_ = -1;  // the inspect.particle control; follows inspector_ when picked otherwise
+  int inspected_ = -1;          // the inspect.particle control; follows inspector_ when picked otherwise
   bool pick_bouncing_ = false;  // inspect.pick asked before the warm-up
 
   History history_;

@@ -35,8 +35,10 @@ RasterModel::RasterModel(LabContext context) : LabModel(std::move(context)), can
                                  "(what dragging a vertex does in step mode)",
                                  [this](std::string_view argument) { move_vertex(argument), sync_steps(); });
   controls_.action("clear", "c", "erase every triangle and pending click", synced([this] { canvas_.clear(); }));
-  controls_.action("undo", "u", "take back the pending clicks, or else the last triangle", synced([this] { canvas_.undo(); }));
-  controls_.action("random", "r", "a triangle with random vertices inside the frame buffer", synced([this] { random_triangle(); }));
+  controls_.action("undo", "u", "take back the pending clicks, or else the last triangle",
+                   synced([this] { canvas_.undo(); }));
+  controls_.action("random", "r", "a triangle with random vertices inside the frame buffer",
+                   synced([this] { random_triangle(); }));
   controls_.action("zoom-in", "+", "twice the pixel zoom", [this] { zoom_ = std::min(kMaxZoom, zoom_ * 2); });
   controls_.action("zoom-out", "-", "half the pixel zoom", [this] { zoom_ = std::max(1, zoom_ / 2); });
   controls_.action("overlay", "o", "teaching overlay on/off", [this] { overlay_ = !overlay_; });
@@ -44,10 +46,12 @@ RasterModel::RasterModel(LabContext context) : LabModel(std::move(context)), can
   controls_.mouse("right click", "undo: the pending clicks, or else the last triangle");
   controls_.mouse("left-drag a vertex (step mode)", "move that vertex of the last triangle");
   controls_.mouse("hover", "the status line shows the frame-buffer pixel and its value");
-  controls_.action("step", "s", "step mode on/off: the last triangle's scan conversion one scan line or pixel at a time",
+  controls_.action("step", "s",
+                   "step mode on/off: the last triangle's scan conversion one scan line or pixel at a time",
                    synced([this] { step_mode_ = !step_mode_, steps_done_ = 0; }));
   using raster::ScanSteps;
-  controls_.action("step.pixel+", "Right", "step mode: the next step (a scan line's values, then each pixel of its span)",
+  controls_.action("step.pixel+", "Right",
+                   "step mode: the next step (a scan line's values, then each pixel of its span)",
                    [this] { step([](const ScanSteps&, std::size_t done) { return done + 1; }); });
   controls_.action("step.pixel-", "Left", "step mode: one step back",
                    [this] { step([](const ScanSteps&, std::size_t done) { return done > 0 ? done - 1 : 0; }); });
@@ -60,10 +64,13 @@ RasterModel::RasterModel(LabContext context) : LabModel(std::move(context)), can
   controls_.action("step.end", "End", "step mode: to the last step (the whole triangle)",
                    [this] { step([](const ScanSteps& s, std::size_t) { return s.steps().size(); }); });
   const auto resize = synced([this] { canvas_.resize(width_, height_); });
-  controls_.integer("width", &width_, 2, 1024, "frame-buffer width in pixels (independent of the window)").changed(resize);
+  controls_.integer("width", &width_, 2, 1024, "frame-buffer width in pixels (independent of the window)")
+      .changed(resize);
   controls_.integer("height", &height_, 2, 1024, "frame-buffer height in pixels").changed(resize);
   controls_.integer("zoom", &zoom_, 1, kMaxZoom, "window pixels per frame-buffer pixel (glPixelZoom)");
-  controls_.boolean("overlay", &overlay_, "GL lines over the frame buffer (off by default: the assignment draws with glDrawPixels only): the border, the last triangle's edges, scan lines, xL/xR and spans");
+  controls_.boolean("overlay", &overlay_,
+                    "GL lines over the frame buffer (off by default: the assignment draws with glDrawPixels only): the "
+                    "border, the last triangle's edges, scan lines, xL/xR and spans");
   for (int k = 0; k < 3; ++k)
     controls_.color("color" + std::to_string(k), &colors_[k],
                     "color of vertex " + std::to_string(k) + " (click order) for the triangles made from now on");
@@ -131,7 +138,8 @@ void RasterModel::sync_steps() {
   // triangle or frame-buffer size starts at step 0.
   std::size_t lines_reached = 0;
   if (same_frame)
-    for (std::size_t k = 0; k < steps_done_; ++k) lines_reached += steps_->steps()[k].x == raster::ScanSteps::kLineStart;
+    for (std::size_t k = 0; k < steps_done_; ++k)
+      lines_reached += steps_->steps()[k].x == raster::ScanSteps::kLineStart;
   steps_.emplace(canvas_.frame_before_last(), last);
   stepped_triangle_ = last;
   stepped_count_ = canvas_.triangles().size();
@@ -152,7 +160,9 @@ const raster::ScanSteps::Step* RasterModel::current_step() const {
   return &steps_->steps()[steps_done_ - 1];
 }
 
-raster::FrameBuffer RasterModel::shown_frame() const { return steps_ ? steps_->frame_after(steps_done_) : canvas_.frame(); }
+raster::FrameBuffer RasterModel::shown_frame() const {
+  return steps_ ? steps_->frame_after(steps_done_) : canvas_.frame();
+}
 
 bool RasterModel::press(int x, int y, int button) {
   // In step mode a press on a vertex of the last triangle grabs it instead of adding a click.
@@ -237,13 +247,17 @@ void RasterModel::inspect(JsonWriter& json) const {
       json.null();
     else
       json.begin_object()
-          .key("x").value(current->x)
-          .key("color").value(raster::ScanSteps::color_at(steps_->lines()[current->line], current->x))
+          .key("x")
+          .value(current->x)
+          .key("color")
+          .value(raster::ScanSteps::color_at(steps_->lines()[current->line], current->x))
           .end_object();
   }
   json.end_object();
 }
 
-std::unique_ptr<LabModel> make_raster_model(const LabContext& context) { return std::make_unique<RasterModel>(context); }
+std::unique_ptr<LabModel> make_raster_model(const LabContext& context) {
+  return std::make_unique<RasterModel>(context);
+}
 
 }  // namespace cglab

@@ -45,7 +45,8 @@ std::vector<std::uint8_t> raytrace_image(const raytrace::Frame& frame, RaytraceI
         }
         case RaytraceImageView::normals: {
           const Vec3f n = frame.normals[k];
-          if (length_squared(n) > 0) p[0] = to_byte(0.5 * (n.x + 1)), p[1] = to_byte(0.5 * (n.y + 1)), p[2] = to_byte(0.5 * (n.z + 1));
+          if (length_squared(n) > 0)
+            p[0] = to_byte(0.5 * (n.x + 1)), p[1] = to_byte(0.5 * (n.y + 1)), p[2] = to_byte(0.5 * (n.z + 1));
           break;
         }
         case RaytraceImageView::depth: {

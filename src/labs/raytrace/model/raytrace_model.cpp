@@ -18,8 +18,8 @@ using namespace raytrace;
 
 namespace {
 
-constexpr double kOrbitStep = 10;          // degrees per orbit action
-constexpr double kMaxElevation = 85;       // degrees: the camera.elevation range
+constexpr double kOrbitStep = 10;     // degrees per orbit action
+constexpr double kMaxElevation = 85;  // degrees: the camera.elevation range
 constexpr double kMinDistance = 0.05, kMaxDistance = 20;
 
 }  // namespace
@@ -35,21 +35,41 @@ RaytraceModel::RaytraceModel(LabContext context) : LabModel(std::move(context)) 
 }
 
 void RaytraceModel::declare_controls() {
-  controls_.choice("scene", &scene_index_, scene_names_, "scene: the files in the scene folders (`cglab paths` lists them), then the SPD scenes, generated on first use").changed([this] { load_selected(); });
-  controls_.choice("view", &view_, {"color", "ids", "normals", "depth"}, "what the image shows").changed([this] { image_dirty_ = true; });
+  controls_
+      .choice("scene", &scene_index_, scene_names_,
+              "scene: the files in the scene folders (`cglab paths` lists them), then the SPD scenes, generated on "
+              "first use")
+      .changed([this] { load_selected(); });
+  controls_.choice("view", &view_, {"color", "ids", "normals", "depth"}, "what the image shows").changed([this] {
+    image_dirty_ = true;
+  });
   auto orbit = [this] { restart(); };
-  controls_.number("camera.azimuth", &azimuth_, -180, 180, "orbit about the up vector through the look-at point (degrees)").changed(orbit);
-  controls_.number("camera.elevation", &elevation_, -kMaxElevation, kMaxElevation, "orbit up/down (degrees)").changed(orbit);
-  controls_.number("camera.distance", &distance_scale_, kMinDistance, kMaxDistance, "eye distance relative to the file's").with_log_scale().changed(orbit);
-  controls_.integer("passes", &max_passes_, 1, 1024, "refinement passes: the first casts one ray per pixel center, each further one 4 stratified samples (cglab shot: the first pass, complete)");
+  controls_
+      .number("camera.azimuth", &azimuth_, -180, 180, "orbit about the up vector through the look-at point (degrees)")
+      .changed(orbit);
+  controls_.number("camera.elevation", &elevation_, -kMaxElevation, kMaxElevation, "orbit up/down (degrees)")
+      .changed(orbit);
+  controls_
+      .number("camera.distance", &distance_scale_, kMinDistance, kMaxDistance, "eye distance relative to the file's")
+      .with_log_scale()
+      .changed(orbit);
+  controls_.integer("passes", &max_passes_, 1, 1024,
+                    "refinement passes: the first casts one ray per pixel center, each further one 4 stratified "
+                    "samples (cglab shot: the first pass, complete)");
   controls_.integer("threads", &threads_, 0, 256, "render threads (0: all cores)");
-  controls_.number("budget_ms", &budget_ms_, 0, 1000, "render time per frame in ms (0: a whole pass per frame; cglab shot ignores it)");
-  controls_.integer("scale", &scale_percent_, 5, 200, "render size in percent of the scene's image size").changed([this] { restart(); });
+  controls_.number("budget_ms", &budget_ms_, 0, 1000,
+                   "render time per frame in ms (0: a whole pass per frame; cglab shot ignores it)");
+  controls_.integer("scale", &scale_percent_, 5, 200, "render size in percent of the scene's image size")
+      .changed([this] { restart(); });
   controls_.boolean("bvh", &bvh_overlay_, "draw the top levels of the BVH over the image");
   controls_.integer("bvh.levels", &bvh_levels_, 1, 16, "BVH levels drawn by the overlay");
-  controls_.boolean("inspector", &inspector_on_, "pixel inspector: a click shows the pixel's ray tree and its illumination terms (dragging orbits when off)").changed([this] {
-    if (!inspector_on_) inspector_.clear();
-  });
+  controls_
+      .boolean(
+          "inspector", &inspector_on_,
+          "pixel inspector: a click shows the pixel's ray tree and its illumination terms (dragging orbits when off)")
+      .changed([this] {
+        if (!inspector_on_) inspector_.clear();
+      });
 
   controls_.action("reload", "r", "read the scene file again", [this] { load_selected(); });
   auto step_scene = [this](int d) {
@@ -59,30 +79,45 @@ void RaytraceModel::declare_controls() {
   controls_.action("next-scene", "n", "the next scene file", [step_scene] { step_scene(1); });
   controls_.action("prev-scene", "p", "the previous scene file", [step_scene] { step_scene(-1); });
   auto nudge = [this](const char* key, double value) { controls_.set(key, format_number(value)); };
-  controls_.action("orbit-left", "Left", "orbit 10 degrees left", [this, nudge] { nudge("camera.azimuth", std::max(-180.0, azimuth_ - kOrbitStep)); });
-  controls_.action("orbit-right", "Right", "orbit 10 degrees right", [this, nudge] { nudge("camera.azimuth", std::min(180.0, azimuth_ + kOrbitStep)); });
-  controls_.action("orbit-up", "Up", "orbit 10 degrees up", [this, nudge] { nudge("camera.elevation", std::min(kMaxElevation, elevation_ + kOrbitStep)); });
-  controls_.action("orbit-down", "Down", "orbit 10 degrees down", [this, nudge] { nudge("camera.elevation", std::max(-kMaxElevation, elevation_ - kOrbitStep)); });
-  controls_.action("zoom-in", "+", "move the eye 20% closer", [this, nudge] { nudge("camera.distance", std::max(kMinDistance, distance_scale_ / 1.25)); });
-  controls_.action("zoom-out", "-", "move the eye 25% farther", [this, nudge] { nudge("camera.distance", std::min(kMaxDistance, distance_scale_ * 1.25)); });
+  controls_.action("orbit-left", "Left", "orbit 10 degrees left",
+                   [this, nudge] { nudge("camera.azimuth", std::max(-180.0, azimuth_ - kOrbitStep)); });
+  controls_.action("orbit-right", "Right", "orbit 10 degrees right",
+                   [this, nudge] { nudge("camera.azimuth", std::min(180.0, azimuth_ + kOrbitStep)); });
+  controls_.action("orbit-up", "Up", "orbit 10 degrees up",
+                   [this, nudge] { nudge("camera.elevation", std::min(kMaxElevation, elevation_ + kOrbitStep)); });
+  controls_.action("orbit-down", "Down", "orbit 10 degrees down",
+                   [this, nudge] { nudge("camera.elevation", std::max(-kMaxElevation, elevation_ - kOrbitStep)); });
+  controls_.action("zoom-in", "+", "move the eye 20% closer",
+                   [this, nudge] { nudge("camera.distance", std::max(kMinDistance, distance_scale_ / 1.25)); });
+  controls_.action("zoom-out", "-", "move the eye 25% farther",
+                   [this, nudge] { nudge("camera.distance", std::min(kMaxDistance, distance_scale_ * 1.25)); });
   controls_.action("reset-camera", "Home", "the scene file's own camera", [this] {
     azimuth_ = elevation_ = 0;
     distance_scale_ = 1;
     restart();
   });
-  controls_.action("next-view", "v", "cycle color / ids / normals / depth", [this] { controls_.set("view", std::to_string((view_ + 1) % 4)); });
+  controls_.action("next-view", "v", "cycle color / ids / normals / depth",
+                   [this] { controls_.set("view", std::to_string((view_ + 1) % 4)); });
   controls_.action("toggle-bvh", "b", "BVH overlay on/off", [this] { bvh_overlay_ = !bvh_overlay_; });
-  controls_.action("toggle-inspector", "i", "pixel inspector on/off (then click a pixel)", [this] { controls_.set("inspector", inspector_on_ ? "off" : "on"); });
-  controls_.action_with_argument("inspect", "I,J", "inspect pixel (I, J) of the image (I from the left, J from the bottom), as `cglab raytrace explain --pixel I,J`",
-                                 [this](std::string_view argument) {
-                                   const auto fields = split_tokens(argument, ',');
-                                   const auto i = fields.size() == 2 ? parse_integer(fields[0], 0, 1 << 20) : std::nullopt;
-                                   const auto j = fields.size() == 2 ? parse_integer(fields[1], 0, 1 << 20) : std::nullopt;
-                                   if (!i || !j) throw Error("inspect expects two comma-separated integers I,J (0 or more), found '" + std::string(argument) + "'");
-                                   inspect_pixel(static_cast<int>(*i), static_cast<int>(*j));
-                                 });
-  controls_.mouse("left-drag", "orbit the eye about the look-at point (re-renders progressively); inspector on: scrub the inspected pixel");
-  controls_.mouse("left-click", "inspector on: explain the pixel under the pointer (ray tree over the image, terms in the panel)");
+  controls_.action("toggle-inspector", "i", "pixel inspector on/off (then click a pixel)",
+                   [this] { controls_.set("inspector", inspector_on_ ? "off" : "on"); });
+  controls_.action_with_argument(
+      "inspect", "I,J",
+      "inspect pixel (I, J) of the image (I from the left, J from the bottom), as `cglab raytrace explain --pixel I,J`",
+      [this](std::string_view argument) {
+        const auto fields = split_tokens(argument, ',');
+        const auto i = fields.size() == 2 ? parse_integer(fields[0], 0, 1 << 20) : std::nullopt;
+        const auto j = fields.size() == 2 ? parse_integer(fields[1], 0, 1 << 20) : std::nullopt;
+        if (!i || !j)
+          throw Error("inspect expects two comma-separated integers I,J (0 or more), found '" + std::string(argument) +
+                      "'");
+        inspect_pixel(static_cast<int>(*i), static_cast<int>(*j));
+      });
+  controls_.mouse(
+      "left-drag",
+      "orbit the eye about the look-at point (re-renders progressively); inspector on: scrub the inspected pixel");
+  controls_.mouse("left-click",
+                  "inspector on: explain the pixel under the pointer (ray tree over the image, terms in the panel)");
   controls_.mouse("wheel", "move the eye closer or farther");
 }
 
@@ -91,7 +126,8 @@ void RaytraceModel::load_selected() {
     error_ = "no scenes found";
     return;
   }
-  const spd::SceneEntry& entry = scenes_[static_cast<std::size_t>(std::clamp(scene_index_, 0, static_cast<int>(scenes_.size()) - 1))];
+  const spd::SceneEntry& entry =
+      scenes_[static_cast<std::size_t>(std::clamp(scene_index_, 0, static_cast<int>(scenes_.size()) - 1))];
   fs::path file;
   try {
     file = spd::scene_file(entry, context_.paths.spd_cache_dir);
@@ -184,7 +220,8 @@ void RaytraceModel::orbit_by_drag(double dx, double dy) {
 }
 
 void RaytraceModel::zoom_by_scroll(double notches) {
-  controls_.set("camera.distance", format_number(cglab::zoom_by_scroll(distance_scale_, notches, kMinDistance, kMaxDistance)));
+  controls_.set("camera.distance",
+                format_number(cglab::zoom_by_scroll(distance_scale_, notches, kMinDistance, kMaxDistance)));
 }
 
 void RaytraceModel::inspect_pixel(int i, int j) {
@@ -203,8 +240,9 @@ std::string RaytraceModel::status() const {
   if (!scene_) return error_.empty() ? "no scene" : error_;
   const Frame& frame = render_.frame();
   char text[256];
-  std::snprintf(text, sizeof text, "%s: %u objects, %dx%d, pass %d/%d%s, %.2f Mrays/s", scene_names_[static_cast<std::size_t>(scene_index_)].c_str(),
-                scene_->object_count, frame.width, frame.height, std::min(render_.pass() + 1, passes()), passes(), render_.done() ? " (done)" : "",
+  std::snprintf(text, sizeof text, "%s: %u objects, %dx%d, pass %d/%d%s, %.2f Mrays/s",
+                scene_names_[static_cast<std::size_t>(scene_index_)].c_str(), scene_->object_count, frame.width,
+                frame.height, std::min(render_.pass() + 1, passes()), passes(), render_.done() ? " (done)" : "",
                 mrays_per_second_);
   return error_.empty() ? text : std::string(text) + " | " + error_;
 }
@@ -213,7 +251,15 @@ void RaytraceModel::inspect(JsonWriter& json) const {
   json.key("scene").value(scene_names_[static_cast<std::size_t>(scene_index_)]);
   if (!scene_) return;
   const Camera& c = scene_->camera;
-  json.key("camera").begin_object().key("eye").value(c.eye).key("center").value(c.center).key("up").value(c.up).end_object();
+  json.key("camera")
+      .begin_object()
+      .key("eye")
+      .value(c.eye)
+      .key("center")
+      .value(c.center)
+      .key("up")
+      .value(c.up)
+      .end_object();
   json.key("size").begin_array().value(c.width).value(c.height).end_array();
   json.key("pass").value(render_.pass()).key("passes").value(passes()).key("done").value(render_.done());
   json.key("inspector");

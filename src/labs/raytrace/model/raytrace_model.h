@@ -80,7 +80,7 @@ class RaytraceModel final : public LabModel {
   raytrace::Camera file_camera_;
   double azimuth_ = 0, elevation_ = 0, distance_scale_ = 1;
 
-  int view_ = 0;  // RaytraceImageView
+  int view_ = 0;         // RaytraceImageView
   int max_passes_ = 16;  // pass 0: one ray per pixel center; each further pass adds 4 samples
   int threads_ = 0;
   double budget_ms_ = 30;

@@ -12,7 +12,9 @@ namespace cglab {
 
 using rotations::GlCall;
 
-RotationsModel::RotationsModel(LabContext context) : LabModel(std::move(context)), fleet_(Vec2d{7.0, 6.0}) { declare_controls(); }
+RotationsModel::RotationsModel(LabContext context) : LabModel(std::move(context)), fleet_(Vec2d{7.0, 6.0}) {
+  declare_controls();
+}
 
 void RotationsModel::declare_controls() {
   for (const auto& input : rotations::all_inputs()) {
@@ -21,13 +23,18 @@ void RotationsModel::declare_controls() {
     const std::string axis = name.substr(1);  // "X"
     const std::string key = input.sign > 0 ? std::string(1, "xyz"[static_cast<int>(input.axis)]) : axis;
     controls_.action(name, key,
-                     "turn every helicopter 15 degrees " + std::string(input.sign > 0 ? "counter-clockwise" : "clockwise") +
-                         " about " + axis + " (looking down +" + axis + " toward the origin), each in its own way",
+                     "turn every helicopter 15 degrees " +
+                         std::string(input.sign > 0 ? "counter-clockwise" : "clockwise") + " about " + axis +
+                         " (looking down +" + axis + " toward the origin), each in its own way",
                      [this, input] {
                        turn_animation_.reset();
                        if (animate_turns_ && !offline_)
-                         turn_animation_ = TurnAnimation{input, fleet_.euler(), fleet_.local_matrix().matrix(),
-                                                         fleet_.world_matrix().matrix(), fleet_.quaternion().quaternion(), 0.0};
+                         turn_animation_ = TurnAnimation{input,
+                                                         fleet_.euler(),
+                                                         fleet_.local_matrix().matrix(),
+                                                         fleet_.world_matrix().matrix(),
+                                                         fleet_.quaternion().quaternion(),
+                                                         0.0};
                        turn(input);
                      });
   }
@@ -42,18 +49,24 @@ void RotationsModel::declare_controls() {
                    [this] { demonstrate_gimbal_lock(); });
   controls_.action("orthonormalize", "o", "re-orthonormalise the matrices and renormalise the quaternion now",
                    [this] { fleet_.repair(); });
-  controls_.action("random1000", "n", "apply 1000 random inputs (watch the drift readout)", [this] { apply_random_inputs(1000); });
-  controls_.boolean("reorthonormalize", &reorthonormalize_, "repair drift after every input (nearest rotation / renormalise)");
+  controls_.action("random1000", "n", "apply 1000 random inputs (watch the drift readout)",
+                   [this] { apply_random_inputs(1000); });
+  controls_.boolean("reorthonormalize", &reorthonormalize_,
+                    "repair drift after every input (nearest rotation / renormalise)");
   controls_.boolean("local_axes", &local_axes_, "draw each helicopter's local axes");
-  controls_.number("camera.azimuth", &azimuth_deg_, -180, 180, "orbit angle about the world y axis (degrees); drag to change");
+  controls_.number("camera.azimuth", &azimuth_deg_, -180, 180,
+                   "orbit angle about the world y axis (degrees); drag to change");
   controls_.number("camera.elevation", &elevation_deg_, -89, 89, "orbit height angle (degrees); drag to change");
   controls_.number("camera.distance", &distance_, 6, 120, "distance from the rectangle's centre; scroll to change")
       .with_log_scale();
   // Teaching views (issue 18 item 3).
-  controls_.boolean("view.stack", &show_stack_, "show the matrix stack of the last frame as a tree (push, pop, each call and its matrix)");
-  controls_.action("view.stack.toggle", "k", "show or hide the matrix-stack tree", [this] { show_stack_ = !show_stack_; });
+  controls_.boolean("view.stack", &show_stack_,
+                    "show the matrix stack of the last frame as a tree (push, pop, each call and its matrix)");
+  controls_.action("view.stack.toggle", "k", "show or hide the matrix-stack tree",
+                   [this] { show_stack_ = !show_stack_; });
   controls_.boolean("animate", &animate_turns_,
-                    "animate each 15 degree turn on screen (display only: the stored state takes the exact step at once; off in headless shots)");
+                    "animate each 15 degree turn on screen (display only: the stored state takes the exact step at "
+                    "once; off in headless shots)");
   controls_.action("animate.toggle", "m", "switch the turn animation on or off", [this] {
     animate_turns_ = !animate_turns_;
     turn_animation_.reset();
@@ -154,11 +167,20 @@ void RotationsModel::inspect(JsonWriter& json) const {
 
 void RotationsModel::stored_state(JsonWriter& json, std::size_t i) const {
   switch (i) {
-    case 0: json.key("angles_deg").value(fleet_.euler().angles_degrees()); break;
-    case 1: json.key("matrix").value(fleet_.local_matrix().matrix()); break;
-    case 2: json.key("matrix").value(fleet_.world_matrix().matrix()); break;
-    case 3: json.key("quaternion").value(fleet_.quaternion().quaternion()); break;
-    default: break;
+    case 0:
+      json.key("angles_deg").value(fleet_.euler().angles_degrees());
+      break;
+    case 1:
+      json.key("matrix").value(fleet_.local_matrix().matrix());
+      break;
+    case 2:
+      json.key("matrix").value(fleet_.world_matrix().matrix());
+      break;
+    case 3:
+      json.key("quaternion").value(fleet_.quaternion().quaternion());
+      break;
+    default:
+      break;
   }
   json.key("position").value(fleet_.position(i));
   json.key("drift").value(fleet_.orientation(i).drift());
@@ -167,5 +189,7 @@ void RotationsModel::stored_state(JsonWriter& json, std::size_t i) const {
 }  // namespace cglab
 
 namespace cglab {
-std::unique_ptr<LabModel> make_rotations_model(const LabContext& context) { return std::make_unique<RotationsModel>(context); }
+std::unique_ptr<LabModel> make_rotations_model(const LabContext& context) {
+  return std::make_unique<RotationsModel>(context);
+}
 }  // namespace cglab

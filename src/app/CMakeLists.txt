@@ -6,6 +6,16 @@ file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp 
 # and `cglab bench` runs the sibling cglab-bench (commands/benchmark_launcher.cpp).
 file(GLOB CGLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/bench_*.cpp)
 list(REMOVE_ITEM CGLAB_APP_SOURCES ${CGLAB_BENCH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/bench_registry.cpp)
+# What both programs and the app's tests share is compiled once: the argument parser, and the lab
+# registry and sessions that bench flight and bench particles reach their lab through. Each
+# program adds main.cpp and its own command table (command_registry.cpp or bench_registry.cpp).
+set(CGLAB_APP_SHARED_SOURCES args.cpp lab_session.cpp lab_registry.cpp)
+list(TRANSFORM CGLAB_APP_SHARED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE shared_paths)
+list(REMOVE_ITEM CGLAB_APP_SOURCES ${shared_paths})
+add_library(cglab_app_shared STATIC ${CGLAB_APP_SHARED_SOURCES})
+target_link_libraries(cglab_app_shared PUBLIC cglab::labs Threads::Threads)
+cglab_expose(cglab_app_shared PUBLIC)
+cglab_target_options(cglab_app_shared)
 # cglab_embed_about(OUTPUT LABS_DIR): generates OUTPUT, the lab_about() table (app/lab_about.h)
 # holding the text of every LABS_DIR/<lab>/about.md. CMake re-runs when one of them changes or
 # one is added (the glob is CONFIGURE_DEPENDS). Each line becomes an escaped string literal (not a
@@ -32,7 +42,7 @@ function(cglab_embed_about output labs_dir)
 endfunction()
 cglab_embed_about(${CMAKE_CURRENT_BINARY_DIR}/lab_about.cpp ${PROJECT_SOURCE_DIR}/src/labs)
 add_executable(cglab ${CGLAB_APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/lab_about.cpp)
-target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)
+target_link_libraries(cglab PRIVATE cglab_app_shared)
 target_link_libraries(cglab PRIVATE cglab::homework)  # `cglab homework` (no lab front-end to bring it in)
 target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd`
 cglab_expose(cglab PRIVATE)  # its own app/ headers; everything else through the libraries it links
@@ -40,9 +50,8 @@ target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)
 install(TARGETS cglab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# bench flight and bench particles reach their lab through the registry (lab_session, lab_registry).
-add_executable(cglab-bench ${CGLAB_BENCH_SOURCES} bench_registry.cpp main.cpp args.cpp lab_session.cpp lab_registry.cpp)
-target_link_libraries(cglab-bench PRIVATE cglab::labs cglab::spd Threads::Threads)
+add_executable(cglab-bench ${CGLAB_BENCH_SOURCES} bench_registry.cpp main.cpp)
+target_link_libraries(cglab-bench PRIVATE cglab_app_shared cglab::spd)
 cglab_expose(cglab-bench PRIVATE)
 target_compile_definitions(cglab-bench PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab-bench)

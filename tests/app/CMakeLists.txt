@@ -1,9 +1,5 @@
-# The app's own sources are compiled into the test too (lab_session, args), not through a library,
-# since app/ is the top layer.
-cglab_test(app_cli_tests
-  SOURCES cli_test.cpp replay_test.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_session.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_registry.cpp
-          ${PROJECT_SOURCE_DIR}/src/app/args.cpp
-  DEPS cglab::labs)
+# The app's shared part (lab_session, lab_registry, args: cglab_app_shared) is linked as the programs link it.
+cglab_test(app_cli_tests SOURCES cli_test.cpp replay_test.cpp DEPS cglab_app_shared)
 target_include_directories(app_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(app_cli_tests cglab)
 # Installation and the data search path (issue 13): runs `cmake --install` of this build tree.

@@ -2,8 +2,9 @@
 // --list-actions and record/replay all come from them (core/controls.h).
 #include "labs/flight/model/flight_model.h"
 
-#include <cmath>
 #include <cstdio>
+
+#include "core/math/orbit.h"
 
 namespace cglab {
 
@@ -187,14 +188,15 @@ std::string FlightModel::status() const {
 }
 
 void FlightModel::drag_camera(double dx, double dy) {
-  scene_.camera.azimuth_deg -= 0.4 * dx;
-  scene_.camera.elevation_deg -= 0.4 * dy;
-  scene_.camera.clamp();
+  auto& cam = scene_.camera;
+  orbit_by_drag(cam.azimuth_deg, cam.elevation_deg, dx, dy, flight::CameraState::kMaxElevation);
+  cam.clamp();
 }
 
 void FlightModel::zoom_camera(double notches) {
-  scene_.camera.distance *= std::pow(0.9, notches);
-  scene_.camera.clamp();
+  auto& cam = scene_.camera;
+  cam.distance =
+      zoom_by_scroll(cam.distance, notches, flight::CameraState::kMinDistance, flight::CameraState::kMaxDistance);
 }
 
 void FlightModel::inspect(JsonWriter& json) const {

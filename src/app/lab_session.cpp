@@ -16,6 +16,7 @@
 #include "core/profiler.h"
 #include "core/suggest.h"
 #include "core/text_input.h"
+#include "core/thread_pool.h"
 #include "core/user_folders.h"
 
 namespace cglab {
@@ -187,6 +188,7 @@ LabContext app_lab_context() {
   LabContext context;
   context.paths = data_paths();
   context.profiler = &profiler;
+  context.pool = &shared_thread_pool();
   context.now = [] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   };

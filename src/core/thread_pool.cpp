@@ -16,6 +16,11 @@ int hardware_threads() {
   return n == 0 ? 1 : static_cast<int>(n);
 }
 
+ThreadPool& shared_thread_pool() {
+  static ThreadPool pool(1);
+  return pool;
+}
+
 // Marks the thread as running a task for as long as it lives.
 struct ThreadPool::InsideJob {
   bool outer = inside_job;

@@ -23,6 +23,11 @@ namespace cglab {
 // else takes a thread count from its caller.
 int hardware_threads();
 
+class ThreadPool;
+// The program's pool: the app hands it to every lab (LabContext::pool) and the renderer's tiles
+// run on it. It starts with the calling thread alone; a job that wants more threads grows it.
+ThreadPool& shared_thread_pool();
+
 class ThreadPool {
  public:
   using Task = std::function<void(int task, int worker)>;

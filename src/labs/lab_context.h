@@ -19,7 +19,8 @@ class Profiler;    // core/profiler.h
 struct LabContext {
   // Asset roots, scene folders in search order and the generated-scene cache (core/data_paths.h).
   DataPaths paths;
-  // The app's one thread pool (null: run on the calling thread). Results never depend on its size.
+  // The app's one thread pool, shared_thread_pool() (null: a lab uses the calling thread or threads of
+  // its own). Results never depend on its size.
   ThreadPool* pool = nullptr;
   // Section timings for the panel and `cglab bench` (null: not profiling).
   Profiler* profiler = nullptr;

@@ -8,8 +8,11 @@
 
 namespace cglab::particles {
 
-ParticleSystem::ParticleSystem(const ParticleParameters& parameters, std::uint64_t seed, int threads)
-    : parameters_(parameters), rng_(seed), pool_(std::make_unique<ThreadPool>(threads)) {
+ParticleSystem::ParticleSystem(const ParticleParameters& parameters, std::uint64_t seed, int threads, ThreadPool* pool)
+    : parameters_(parameters), rng_(seed) {
+  if (!pool) own_pool_ = std::make_unique<ThreadPool>(1);
+  pool_ = pool ? pool : own_pool_.get();
+  set_threads(threads);
   state_ = emit_initial(parameters_, rng_, static_cast<std::size_t>(parameters_.count));
 }
 
@@ -31,18 +34,22 @@ void ParticleSystem::resize(std::size_t count) {
 }
 
 void ParticleSystem::set_threads(int threads) {
-  if (threads == pool_->size() || (threads <= 0 && pool_->size() == hardware_threads())) return;
-  pool_ = std::make_unique<ThreadPool>(threads);
+  threads_ = threads <= 0 ? hardware_threads() : threads;
+  pool_->grow(threads_);
 }
 
 void ParticleSystem::step() {
   const std::size_t n = state_.size();
   const std::size_t chunks = (n + kChunkParticles - 1) / kChunkParticles;
   if (chunk_emits_.size() < chunks) chunk_emits_.resize(chunks);
-  pool_->run(chunks, [&](std::size_t c) {
-    chunk_emits_[c].clear();
-    step_range(parameters_, state_, c * kChunkParticles, std::min(n, (c + 1) * kChunkParticles), chunk_emits_[c]);
-  });
+  pool_->for_each(
+      static_cast<int>(chunks),
+      [&](int task, int) {
+        const auto c = static_cast<std::size_t>(task);
+        chunk_emits_[c].clear();
+        step_range(parameters_, state_, c * kChunkParticles, std::min(n, (c + 1) * kChunkParticles), chunk_emits_[c]);
+      },
+      {}, threads_);
   emitted_.clear();
   for (std::size_t c = 0; c < chunks; ++c)
     for (const std::uint32_t i : chunk_emits_[c]) {

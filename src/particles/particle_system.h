@@ -19,7 +19,9 @@ namespace cglab::particles {
 class ParticleSystem {
  public:
   // Starts with parameters.count freshly emitted particles. threads: 1 = inline, 0 = all cores.
-  ParticleSystem(const ParticleParameters& parameters, std::uint64_t seed, int threads = 1);
+  // The steps run on `pool` (the program's, lent by the caller and grown to `threads`) or, when
+  // it is null, on a pool of the system's own.
+  ParticleSystem(const ParticleParameters& parameters, std::uint64_t seed, int threads = 1, ThreadPool* pool = nullptr);
 
   ParticleParameters& parameters() { return parameters_; }
   const ParticleParameters& parameters() const { return parameters_; }
@@ -38,7 +40,7 @@ class ParticleSystem {
   std::span<const std::uint32_t> last_emitted() const { return emitted_; }
 
   void set_threads(int threads);
-  int threads() const { return pool_->size(); }
+  int threads() const { return threads_; }
   // The workers the step runs on, lent to the lab for its per-particle drawing work (colours, the
   // splat layer's bands) between steps: one set of threads for the whole lab.
   ThreadPool& pool() { return *pool_; }
@@ -47,7 +49,9 @@ class ParticleSystem {
   ParticleParameters parameters_;
   ParticleState state_;
   Rng rng_;
-  std::unique_ptr<ThreadPool> pool_;
+  std::unique_ptr<ThreadPool> own_pool_;  // only when no pool was lent
+  ThreadPool* pool_ = nullptr;
+  int threads_ = 1;  // a step's threads, the caller's included (the pool may hold more)
   std::vector<std::vector<std::uint32_t>> chunk_emits_;
   std::vector<std::uint32_t> emitted_;
 };

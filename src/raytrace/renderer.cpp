@@ -105,7 +105,7 @@ void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile
 void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn,
                    const std::function<void(int, int)>& progress) {
   if (tile_count <= 0) return;
-  static ThreadPool pool(1);
+  ThreadPool& pool = shared_thread_pool();
   threads = std::max(1, threads);
   pool.grow(threads);
   pool.for_each(tile_count, fn, progress, threads);

@@ -21,7 +21,7 @@ ParticlesModel::ParticlesModel(LabContext context) : LabModel(std::move(context)
         i < defaults.size() ? defaults[i] : particles::Obstacle{{-2.0 + 0.8 * static_cast<double>(i), -1.2, 1.5}, 0.4};
   particles::ParticleParameters parameters;
   parameters.count = count_;
-  system_ = std::make_unique<particles::ParticleSystem>(parameters, seed_, threads_);
+  system_ = std::make_unique<particles::ParticleSystem>(parameters, seed_, threads_, context_.pool);
   declare_controls();
   curve_path_ = context_.locate_asset("curves/particles_animation.curve").value_or(std::filesystem::path()).string();
   if (!curve_path_.empty()) load_curve(curve_path_);

@@ -10,9 +10,8 @@ cglab_library(lab_model SOURCES lab_context.cpp DEPS cglab::core HEADERS lab_con
 cglab_library(labs SOURCES file_chooser.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp model_drawing.cpp panel.cpp DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI)
 target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)
 # Every folder here with a CMakeLists.txt is a lab (its registration line is in app/lab_registry.cpp).
-file(GLOB CGLAB_LAB_FOLDERS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(folder IN LISTS CGLAB_LAB_FOLDERS)
-  if(EXISTS ${folder}/CMakeLists.txt)
-    add_subdirectory(${folder})
-  endif()
+file(GLOB CGLAB_LAB_LIST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+foreach(list_file IN LISTS CGLAB_LAB_LIST_FILES)
+  get_filename_component(folder ${list_file} DIRECTORY)
+  add_subdirectory(${folder})
 endforeach()

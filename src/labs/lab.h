@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "core/controls.h"
 #include "core/json.h"
@@ -52,7 +53,7 @@ class Lab {
   // The lab's state for the dumps, as members of the JSON object being written (model first, then
   // what the view read back from GL).
   virtual void inspect(JsonWriter& /*json*/) const {}
-  // The GL-free model, or null for a lab not split yet.
+  // The GL-free model (every lab has one; null only for a Lab that is not a ModelViewLab, as in tests).
   virtual LabModel* model() { return nullptr; }
 
  protected:
@@ -85,6 +86,13 @@ class ModelViewLab final : public Lab {
   std::unique_ptr<LabView> view_;  // after model_: destroyed first, as it refers to the model
 };
 
+// The one way a lab is put together: its model made from the context, and the view that draws it.
+template <typename Model, typename View> std::unique_ptr<Lab> make_model_view_lab(const LabContext& context) {
+  auto model = std::make_unique<Model>(context);
+  auto view = std::make_unique<View>(*model);
+  return std::make_unique<ModelViewLab>(std::move(model), std::move(view));
+}
+
 // One entry of the registration list (app/lab_registry.cpp).
 struct LabInfo {
   const char* name;         // "raster"
@@ -92,7 +100,7 @@ struct LabInfo {
   const char* description;  // one line for the launcher
   // The whole lab (model and view) for a window or a headless shot; a GL context is current.
   std::unique_ptr<Lab> (*create)(const LabContext& context);
-  // The model alone, for GL-free users (tests, dumps that need no picture); null if not split yet.
+  // The model alone, for GL-free users (tests, dumps that need no picture).
   std::unique_ptr<LabModel> (*create_model)(const LabContext& context) = nullptr;
   const char* gallery_input = "";  // actions that make the no-display gallery picture telling
   int gallery_frames = 30;         // animation frames before the gallery picture

@@ -286,9 +286,7 @@ void FlightView::inspect(JsonWriter& json) const {
 }
 
 std::unique_ptr<Lab> make_flight_lab(const LabContext& context) {
-  auto model = std::make_unique<FlightModel>(context);
-  auto view = std::make_unique<FlightView>(*model);
-  return std::make_unique<ModelViewLab>(std::move(model), std::move(view));
+  return make_model_view_lab<FlightModel, FlightView>(context);
 }
 
 }  // namespace cglab

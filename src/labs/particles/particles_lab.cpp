@@ -7,9 +7,7 @@
 namespace cglab {
 
 std::unique_ptr<Lab> make_particles_lab(const LabContext& context) {
-  auto model = std::make_unique<ParticlesModel>(context);
-  auto view = std::make_unique<ParticlesView>(*model);
-  return std::make_unique<ModelViewLab>(std::move(model), std::move(view));
+  return make_model_view_lab<ParticlesModel, ParticlesView>(context);
 }
 
 }  // namespace cglab

@@ -6,9 +6,7 @@
 namespace cglab {
 
 std::unique_ptr<Lab> make_raster_lab(const LabContext& context) {
-  auto model = std::make_unique<RasterModel>(context);
-  auto view = std::make_unique<RasterView>(*model);
-  return std::make_unique<ModelViewLab>(std::move(model), std::move(view));
+  return make_model_view_lab<RasterModel, RasterView>(context);
 }
 
 }  // namespace cglab

@@ -7,9 +7,7 @@
 namespace cglab {
 
 std::unique_ptr<Lab> make_raytrace_lab(const LabContext& context) {
-  auto model = std::make_unique<RaytraceModel>(context);
-  auto view = std::make_unique<RaytraceView>(*model);
-  return std::make_unique<ModelViewLab>(std::move(model), std::move(view));
+  return make_model_view_lab<RaytraceModel, RaytraceView>(context);
 }
 
 std::unique_ptr<LabModel> make_raytrace_model(const LabContext& context) {

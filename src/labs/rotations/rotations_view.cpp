@@ -150,9 +150,7 @@ void RotationsView::inspect(JsonWriter& json) const {
 }
 
 std::unique_ptr<Lab> make_rotations_lab(const LabContext& context) {
-  auto model = std::make_unique<RotationsModel>(context);
-  auto view = std::make_unique<RotationsView>(*model);
-  return std::make_unique<ModelViewLab>(std::move(model), std::move(view));
+  return make_model_view_lab<RotationsModel, RotationsView>(context);
 }
 
 }  // namespace cglab

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/thread_pool.h"
 #include "particles/particle_system.h"
 #include "particles/state_csv.h"
 
@@ -29,6 +30,26 @@ TEST(ParticlesSystem, SameSeedGivesTheSameBytesWhateverTheThreadCount) {
   EXPECT_EQ(one, run(q, 77, 3, 25));
   EXPECT_EQ(one, run(q, 77, 0, 25));
   EXPECT_NE(one, run(q, 78, 1, 25));
+}
+
+// The lab's system runs on the app's pool (LabContext::pool): lent a pool, it grows it to the
+// threads asked for, starts none of its own, gives the same bytes, and a smaller thread count
+// later uses fewer of the pool's threads without shrinking it.
+TEST(ParticlesSystem, LentPoolGrowsToTheThreadsAskedAndGivesTheSameBytes) {
+  ParticleParameters q;
+  q.count = 2 * static_cast<long long>(kChunkParticles) + 7;
+  q.life_min = 5, q.life_max = 30;
+  ThreadPool pool(1);
+  ParticleSystem system(q, 91, 3, &pool);
+  EXPECT_EQ(pool.size(), 3);
+  EXPECT_EQ(system.threads(), 3);
+  EXPECT_EQ(&system.pool(), &pool);
+  for (int i = 0; i < 10; ++i) system.step();
+  system.set_threads(1);
+  EXPECT_EQ(system.threads(), 1);
+  EXPECT_EQ(pool.size(), 3);
+  for (int i = 0; i < 10; ++i) system.step();
+  EXPECT_EQ(format_state_csv(system.state()), run(q, 91, 1, 20));
 }
 
 bool all_finite(const ParticleState& s) {

@@ -60,7 +60,10 @@ class Shell {
     set_panel_memory(&settings_.open_sections);
     if (!options.record_path.empty()) recorder_.emplace(options.record_path);
     window_.on_key = [this](const std::string& key) { key_pressed(key); };
-    window_.on_mouse = [this](const MouseEvent& e) { mouse(e); };
+    window_.on_mouse = [this](const MouseEvent& e) {
+      idle_frames_ = 0;
+      pending_mouse_.push_back(e);
+    };
     if (!options.initial_lab.empty()) {
       open_lab(options.initial_lab, options.replay, options.replay_path);
       for (const auto& s : options.set) lab_->controls().set(s);
@@ -130,10 +133,18 @@ class Shell {
     window_.set_title("cglab");
   }
 
+  // The mouse events of this frame, routed after ImGui::NewFrame(): only then does WantCaptureMouse
+  // say what the pointer is over now. Routed as they arrive, a click right after the pointer left
+  // the panel went to the panel (last frame's answer) and was lost to the view — as happens
+  // whenever the move and the press come in one batch of events (a quick hand, a tablet, xdotool).
+  void route_mouse() {
+    for (const MouseEvent& e : pending_mouse_) mouse(e);
+    pending_mouse_.clear();
+  }
+
   void mouse(const MouseEvent& e) {
-    idle_frames_ = 0;
     // Only what happens over the view reaches the lab: not the panel, not an overlay window
-    // (WantCaptureMouse is last frame's answer, so the docked panel's area is checked too).
+    // (the docked panel's area is checked too, for a panel ImGui does not report as hovered).
     const bool over_view = !ImGui::GetIO().WantCaptureMouse && e.x < view_width_;
     if (lab_ && (over_view || e.type == MouseEvent::Type::Release)) lab_->mouse(e);
     // Over the panel, the left button's presses, releases and drags are recorded at panel
@@ -225,10 +236,11 @@ class Shell {
     ImGui::NewFrame();
     const auto [width, height] = window_.framebuffer_size();
     glViewport(0, 0, width, height);
+    // The view gets the window left of the docked panel: nothing of it lies under the panel.
+    const DockLayout layout = dock_layout(width, height, show_panel_, panel_width_);
+    view_width_ = lab_ ? layout.view_width : width;
+    route_mouse();
     if (lab_) {
-      // The view gets the window left of the docked panel: nothing of it lies under the panel.
-      const DockLayout layout = dock_layout(width, height, show_panel_, panel_width_);
-      view_width_ = layout.view_width;
       frames_->step(dt, layout);
       if (save_view_requested_) save_view(layout);
       if (show_panel_) {
@@ -238,7 +250,6 @@ class Shell {
         menu_chosen(menu);
       }
     } else {
-      view_width_ = width;
       glClearColor(0.11f, 0.12f, 0.14f, 1);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
       launcher();
@@ -427,6 +438,7 @@ class Shell {
   std::string lab_name_;
   PanelPointer pointer_;
   bool left_down_over_panel_ = false;
+  std::vector<MouseEvent> pending_mouse_;  // this frame's, until route_mouse()
   bool save_view_requested_ = false;
   std::optional<ReplayRecorder> recorder_;  // --record: every event written as it happens
   long long frame_ = 0;
@@ -435,7 +447,7 @@ class Shell {
   bool show_panel_ = true;
   int launcher_choice_ = 0;
   int panel_width_ = kDefaultPanelWidth;
-  int view_width_ = 1 << 30;  // of the last frame, in framebuffer pixels
+  int view_width_ = 1 << 30;  // of this frame, in framebuffer pixels
   bool screenshot_requested_ = false;
   std::string message_, shown_message_;
   double message_since_ = 0;

@@ -30,7 +30,8 @@ struct Session {
 };
 
 // Opens cglab with `arguments`, waits for its window, types `keys` (xdotool key names, one call
-// each, so every key is its own press), then Ctrl+Q — which must close the window by itself.
+// each, so every key is its own press; "click X Y" moves the pointer to window pixel (X, Y) and
+// clicks the left button in one go), then Ctrl+Q — which must close the window by itself.
 enum class Ending { kCtrlQ, kKill, kByItself };
 
 struct Drive {
@@ -55,7 +56,10 @@ Session drive(const Drive& d) {
                        "xdotool mousemove --window \"$wid\" 20 300; sleep 0.5; ";
   char pause[32];
   std::snprintf(pause, sizeof pause, "%.2f", d.pause);
-  for (const auto& k : d.keys) script += "xdotool key --delay 60 " + k + "; sleep " + pause + "; ";
+  for (const auto& k : d.keys)
+    script += (k.rfind("click ", 0) == 0 ? "xdotool mousemove --window \"$wid\" " + k.substr(6) + " click 1"
+                                         : "xdotool key --delay 60 " + k) +
+              "; sleep " + pause + "; ";
   if (d.ending == Ending::kKill)
     script += "sleep 0.5; kill -9 $pid; wait $pid; exit 0";
   else
@@ -283,6 +287,40 @@ TEST_F(WindowKeys, WindowSizeAndPanelAreRememberedAndACorruptFileIsIgnored) {
   EXPECT_NE(cglab::testing::read_whole_file(conf.string()).find("width 900\n"), std::string::npos)
       << "rewritten whole at exit";
   fs::remove_all(home);
+}
+
+// The mouse as a student uses it: a panel button clicked where the panel drew it (the headless
+// panel's --panel-items at the same size) acts once, and a click in the frame buffer right after
+// it — the move and the press in one batch of events, so ImGui's last answer still says "over the
+// panel" — is a vertex, as are the two after it; a click on the panel is never one.
+TEST_F(WindowKeys, PanelButtonsActAndAClickRightAfterThePanelReachesTheView) {
+  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-mouse-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto shot = cglab::testing::run_cglab("shot raster --panel --size 900x600 -o '" + (dir / "p.png").string() +
+                                                  "' --panel-items '" + (dir / "items.txt").string() + "'",
+                                              (dir / "shot").string(), "env EGL_PLATFORM=surfaceless");
+  ASSERT_EQ(shot.status, 0) << shot.err;
+  std::string random_at;
+  std::istringstream items(cglab::testing::read_whole_file((dir / "items.txt").string()));
+  for (std::string line; std::getline(items, line);)
+    if (line.rfind("random ", 0) == 0) random_at = line.substr(7);
+  fs::remove_all(dir);
+  ASSERT_FALSE(random_at.empty()) << "the raster panel draws a Random button";
+  const auto comma = random_at.find(',');
+  const int x = static_cast<int>(std::stod(random_at.substr(0, comma)));
+  const int y = static_cast<int>(std::stod(random_at.substr(comma + 1)));
+  Drive d;
+  d.arguments = "gui raster";
+  d.keys = {"click " + std::to_string(x) + " " + std::to_string(y), "click 200 300", "click 450 420", "click 300 150",
+            "click 700 300"};
+  d.pause = 0.3;
+  const Session s = drive(d);
+  ASSERT_EQ(s.status, 0) << s.log;
+  std::vector<std::string> actions;
+  for (const auto& e : s.events)
+    if (e.rfind("action ", 0) == 0) actions.push_back(e.substr(0, e.find(':')));
+  const std::vector<std::string> expected = {"action random panel", "action click", "action click", "action click"};
+  EXPECT_EQ(actions, expected) << s.log;
 }
 
 }  // namespace

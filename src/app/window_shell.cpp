@@ -20,6 +20,7 @@
 #include "app/lab_about.h"
 #include "app/lab_frames.h"
 #include "app/lab_registry.h"
+#include "app/mouse_routing.h"
 #include "app/window_settings.h"
 #include "core/image.h"
 #include "core/user_folders.h"
@@ -133,20 +134,16 @@ class Shell {
     window_.set_title("cglab");
   }
 
-  // The mouse events of this frame, routed after ImGui::NewFrame(): only then does WantCaptureMouse
-  // say what the pointer is over now. Routed as they arrive, a click right after the pointer left
-  // the panel went to the panel (last frame's answer) and was lost to the view — as happens
-  // whenever the move and the press come in one batch of events (a quick hand, a tablet, xdotool).
+  // This frame's mouse events, routed now that ImGui has seen the pointer (app/mouse_routing.h).
   void route_mouse() {
     for (const MouseEvent& e : pending_mouse_) mouse(e);
     pending_mouse_.clear();
   }
 
   void mouse(const MouseEvent& e) {
-    // Only what happens over the view reaches the lab: not the panel, not an overlay window
-    // (the docked panel's area is checked too, for a panel ImGui does not report as hovered).
-    const bool over_view = !ImGui::GetIO().WantCaptureMouse && e.x < view_width_;
-    if (lab_ && (over_view || e.type == MouseEvent::Type::Release)) lab_->mouse(e);
+    const bool wants = ImGui::GetIO().WantCaptureMouse;
+    const bool over_view = mouse_over_view(e, wants, view_width_);
+    if (lab_ && mouse_reaches_view(e, wants, view_width_)) lab_->mouse(e);
     // Over the panel, the left button's presses, releases and drags are recorded at panel
     // coordinates (ImGui's: y down from the window's top), so a replay can press the same button.
     if (!frames_ || over_view || e.button != 0 || e.type == MouseEvent::Type::Scroll) return;

@@ -9,10 +9,12 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "app/docked_panel.h"
 #include "app/lab_registry.h"
 #include "app/lab_session.h"
+#include "app/mouse_routing.h"
 #include "gl/gl.h"
 #include "gl/window.h"
 #include "labs/panel.h"
@@ -35,10 +37,7 @@ class WebShell {
     ImGui_ImplGlfw_InitForOpenGL(window_.native_handle(), true);
     ImGui_ImplOpenGL3_Init("#version 300 es");
     window_.on_key = [this](const std::string& key) { key_pressed(key); };
-    window_.on_mouse = [this](const MouseEvent& e) {
-      if (lab_ && !ImGui::GetIO().WantCaptureMouse && (e.x < view_width_ || e.type == MouseEvent::Type::Release))
-        lab_->mouse(e);
-    };
+    window_.on_mouse = [this](const MouseEvent& e) { pending_mouse_.push_back(e); };
     if (!options.lab.empty()) {
       open_lab(options.lab);
       for (const auto& s : options.set) lab_->controls().set(s);
@@ -60,9 +59,13 @@ class WebShell {
     ImGui::NewFrame();
     const auto [width, height] = window_.framebuffer_size();
     glViewport(0, 0, width, height);
+    const DockLayout layout = dock_layout(width, height, show_panel_, panel_width_);
+    view_width_ = lab_ ? layout.view_width : width;
+    // This frame's mouse events, routed now that ImGui has seen the pointer (app/mouse_routing.h).
+    for (const MouseEvent& e : pending_mouse_)
+      if (lab_ && mouse_reaches_view(e, ImGui::GetIO().WantCaptureMouse, view_width_)) lab_->mouse(e);
+    pending_mouse_.clear();
     if (lab_) {
-      const DockLayout layout = dock_layout(width, height, show_panel_, panel_width_);
-      view_width_ = layout.view_width;
       try {
         lab_->update(dt);
         glViewport(0, 0, layout.view_width, layout.view_height);
@@ -207,6 +210,7 @@ class WebShell {
   std::string lab_name_, message_, reported_;
   bool show_help_ = false, show_panel_ = true;
   int choice_ = 0, panel_width_ = kDefaultPanelWidth, view_width_ = 1 << 30;
+  std::vector<MouseEvent> pending_mouse_;
   double last_ = 0;
 };
 

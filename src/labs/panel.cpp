@@ -143,8 +143,11 @@ bool parameter_widget(Parameter& p) {
       const bool log_scale = p.logarithmic || (hi >= 1000 && hi / std::max(lo, 1) >= 1000);
       return ImGui::SliderInt(label, p.integer, lo, hi, "%d", log_scale ? ImGuiSliderFlags_Logarithmic : 0);
     }
-    case ParameterKind::Boolean:
-      return ImGui::Checkbox(label, p.boolean);
+    case ParameterKind::Boolean: {
+      const bool changed = ImGui::Checkbox(label, p.boolean);
+      log_item("set:" + p.key);  // a click anywhere on it toggles it, so a script can click it too
+      return changed;
+    }
     case ParameterKind::Vector3: {
       double v[3] = {p.vector->x, p.vector->y, p.vector->z};
       const float speed = static_cast<float>((p.max - p.min) / 500.0);

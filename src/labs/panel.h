@@ -33,8 +33,9 @@ bool panel_tree(const char* label);
 
 // Where the panel drew each of its buttons, for scripted clicks (`cglab shot --panel-items`):
 // "ACTION" for an action's button ("ACTION" of a +/- pair's arrow too), "tree:LABEL" for a group,
-// "file:ACTION" for a file chooser's button, "reset-parameters" for Reset parameters; the centre in panel
-// coordinates. Only items on screen are logged; null logs nothing.
+// "file:ACTION" for a file chooser's button, "reset-parameters" for Reset parameters, "set:KEY" for a
+// boolean parameter's checkbox; the centre in panel coordinates. Only items on screen are logged;
+// null logs nothing.
 struct PanelItem {
   std::string id;
   float x = 0, y = 0;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -107,6 +108,30 @@ TEST_P(PanelClicks, EveryPanelButtonActsWhenClickedHeadlessly) {
   for (const std::string& e : recorded(at("rec")))
     if (e.rfind("action ", 0) == 0) acted.push_back(e);
   EXPECT_EQ(acted, expected);
+
+  // Every boolean parameter's checkbox, each clicked once, turns it to the other value.
+  std::map<std::string, std::string> booleans;  // KEY -> its value now
+  std::istringstream parameters(cglab::testing::run_cglab("shot " + lab + " --list-parameters", at("run")).out);
+  for (std::string line; std::getline(parameters, line);) {
+    const std::string setting = line.substr(0, line.find('\t'));
+    const auto equals = setting.find('=');
+    const std::string value = setting.substr(equals + 1);
+    if (value == "true" || value == "false") booleans[setting.substr(0, equals)] = value;
+  }
+  std::vector<Item> boxes;
+  for (const Item& item : items(at("items2")))
+    if (item.id.rfind("set:", 0) == 0 && booleans.count(item.id.substr(4))) boxes.push_back(item);
+  EXPECT_EQ(boxes.size(), booleans.size()) << "a checkbox for every boolean parameter";
+  cglab::testing::write_whole_file(at("boxes.replay"), open_trees + clicks(boxes, after_trees));
+  shot(std::string(kSize) + " --panel --frames " + std::to_string(after_trees + 2 * boxes.size() + 1) + " --replay " +
+       at("boxes.replay") + " --record " + at("rec2") + " -o " + at("d.png"));
+  std::vector<std::string> toggled, wanted;
+  for (const Item& b : boxes)
+    wanted.push_back("set " + b.id.substr(4) + "=" + (booleans[b.id.substr(4)] == "true" ? "false" : "true") +
+                     " panel");
+  for (const std::string& e : recorded(at("rec2")))
+    if (e.rfind("set ", 0) == 0) toggled.push_back(e);
+  EXPECT_EQ(toggled, wanted);
 }
 
 INSTANTIATE_TEST_SUITE_P(Labs, PanelClicks,

@@ -8,6 +8,7 @@
 // CHROMIUM (default /usr/bin/chromium), CGLAB_WEB_OUT (where PNGs of each comparison go).
 import { execFileSync, spawn } from 'node:child_process';
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import puppeteer from 'puppeteer-core';
 
@@ -110,8 +111,19 @@ function keyedActions(lab) {
   return actions;
 }
 
-function listOf(lab, flag) {
-  return execFileSync(cglab, ['shot', lab, flag], { encoding: 'utf8' }).split('\n').filter(Boolean).map((l) => l.split(/[=\t:]/)[0]);
+// Where the native panel draws its buttons and checkboxes at WxH: [{id, x, y}] (`shot --panel-items`).
+function panelItems(lab, width, height) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cglab-items-'));
+  try {
+    execFileSync(cglab, ['shot', lab, '--panel', '--size', `${width}x${height}`, '-q', '-o', path.join(dir, 'p.png'), '--panel-items', path.join(dir, 'items.txt')]);
+    return fs.readFileSync(path.join(dir, 'items.txt'), 'utf8').split('\n').filter((l) => l && !l.startsWith('#')).map((l) => {
+      const [id, at] = l.split(' ');
+      const [x, y] = at.split(',').map(Number);
+      return { id, x, y };
+    });
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
 }
 
 async function openInteractive(browser, url, lab) {
@@ -194,22 +206,20 @@ async function main() {
           await frames(page, 2);
         }
         report(`keys ${lab} (${chosen.map((a) => a.key + ' → ' + a.name).join(', ')})`, chosen.length > 0, chosen.length ? '' : 'no keyed action');
-        // A click in the docked panel (right 360 px) changes a parameter or runs an action.
-        const parameters = listOf(lab, '--list-parameters'), actions = listOf(lab, '--list-actions');
-        // Below the panel's title bar, its menu bar and its "Parameters" header (which a click would
-        // fold, at y ≈ 55): the first widgets, whose left part a click changes (a slider jumps, a box
-        // toggles).
+        // A click on the docked panel's first checkbox toggles its parameter: where the native
+        // `shot --panel --panel-items` drew it at the same size (the page's panel is the same code).
+        const box = panelItems(lab, 1280, 720).find((item) => item.id.startsWith('set:'));
+        if (!box) throw new Error('the native panel lists no checkbox');
+        const key = box.id.slice(4);
+        const initial = execFileSync(cglab, ['shot', lab, '--list-parameters'], { encoding: 'utf8' })
+          .split('\n').find((l) => l.startsWith(key + '='))?.split('\t')[0].slice(key.length + 1);
+        const toggled = `set ${key}=${initial === 'true' ? 'false' : 'true'}`;
         const canvas = await page.evaluate(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return { x: r.x, y: r.y }; });
         const before = (await events(page)).length;
-        let got = [];
-        for (let y = 72; y < 400 && got.length === 0; y += 6) {
-          await page.mouse.click(canvas.x + 1280 - 360 + 30, canvas.y + y, { delay: 120 });
-          await frames(page, 3);
-          got = (await events(page)).slice(before);
-        }
-        const valid = got.length > 0 && got.every((e) => (e.startsWith('set ') && parameters.includes(e.slice(4).split('=')[0])) ||
-                                                         (e.startsWith('action ') && actions.includes(e.slice(7).split(':')[0])));
-        report(`panel click ${lab}`, valid, JSON.stringify(got));
+        await page.mouse.click(canvas.x + box.x, canvas.y + box.y, { delay: 120 });
+        await frames(page, 3);
+        const got = (await events(page)).slice(before);
+        report(`panel click ${lab} (${key} at ${box.x},${box.y})`, got.some((e) => e.startsWith(toggled)), `expected "${toggled}", got ${JSON.stringify(got)}`);
         await page.close();
       } catch (e) {
         report(`keys and panel ${lab}`, false, e.message);

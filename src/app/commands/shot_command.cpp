@@ -25,9 +25,9 @@ int run_shot_command(std::span<const std::string> args) {
             "draw the lab's panel docked at the right, as the window does (the view gets the rest); replayed panel "
             "clicks act")
       .option("--record", "FILE", "record the changes the run makes (those of replayed panel clicks included)")
-      .option(
-          "--panel-items", "FILE",
-          "with --panel: write where the last frame's panel drew each button, 'ID X,Y' a line (for scripted clicks)");
+      .option("--panel-items", "FILE",
+              "with --panel: write where the last frame's panel drew each button and checkbox, 'ID X,Y' a line (for "
+              "scripted clicks)");
   add_lab_options(parser);
   add_quiet_option(parser);
   if (!parser.parse(args)) return 0;
@@ -63,7 +63,8 @@ int run_shot_command(std::span<const std::string> args) {
   lab->teardown();
   outputs.stage(png, encode_png(image));
   if (list_items) {
-    std::string listing = "# cglab shot --panel-items: ID X,Y (the centre of each button, panel coordinates)\n";
+    std::string listing =
+        "# cglab shot --panel-items: ID X,Y (the centre of each button and checkbox, panel coordinates)\n";
     char position[64];
     for (const PanelItem& item : items) {
       std::snprintf(position, sizeof position, " %.1f,%.1f\n", static_cast<double>(item.x),

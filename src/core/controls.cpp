@@ -33,17 +33,17 @@ std::string readable_name(std::string_view name) {
   return out.empty() ? std::string(name) : out;
 }
 
-namespace {
-
-std::string format_short(double value) {
+std::string format_short_number(double value) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.9g", value);
-  // Short for people but exact: a value nine digits do not give back is printed in full, so that
-  // a recorded "set KEY=VALUE" replays to the same value and a value on a range's bound (1/3, say)
-  // is not formatted just outside the range and then refused.
+  // Exact: a value nine digits do not give back is printed in full, so that a recorded
+  // "set KEY=VALUE" replays to the same value and a value on a range's bound (1/3, say) is not
+  // formatted just outside the range and then refused.
   if (std::strtod(buffer, nullptr) != value) std::snprintf(buffer, sizeof buffer, "%.17g", value);
   return buffer;
 }
+
+namespace {
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -59,7 +59,7 @@ double parse_in_range(const Parameter& p, std::string_view token, std::string_vi
   const auto v = parse_double(token);
   if (!v) bad_value(p, whole, "a finite number");
   if (*v < p.min || *v > p.max)
-    bad_value(p, whole, "a value from " + format_short(p.min) + " to " + format_short(p.max));
+    bad_value(p, whole, "a value from " + format_short_number(p.min) + " to " + format_short_number(p.max));
   return *v;
 }
 
@@ -74,15 +74,16 @@ Vec3d parse_vector(const Parameter& p, std::string_view value) {
 std::string Parameter::value() const {
   switch (kind) {
     case ParameterKind::Number:
-      return format_short(*number);
+      return format_short_number(*number);
     case ParameterKind::Integer:
       return std::to_string(*integer);
     case ParameterKind::Boolean:
       return *boolean ? "true" : "false";
     case ParameterKind::Vector3:
-      return format_short(vector->x) + "," + format_short(vector->y) + "," + format_short(vector->z);
+      return format_short_number(vector->x) + "," + format_short_number(vector->y) + "," +
+             format_short_number(vector->z);
     case ParameterKind::Color:
-      return format_short(color->x) + "," + format_short(color->y) + "," + format_short(color->z);
+      return format_short_number(color->x) + "," + format_short_number(color->y) + "," + format_short_number(color->z);
     case ParameterKind::Choice:
       return options.at(static_cast<std::size_t>(*choice));
   }
@@ -142,6 +143,7 @@ Action& Controls::action(std::string name, std::string key, std::string help, st
                             false,
                             false,
                             {},
+                            {},
                             {}});
   return actions_.back();
 }
@@ -150,8 +152,36 @@ Action& Controls::action_with_argument(std::string name, std::string argument, s
                                        std::function<void(std::string_view)> run) {
   if (find_action(name)) throw Error("action '" + name + "' declared twice");
   actions_.push_back(
-      Action{std::move(name), std::move(help), {}, std::move(argument), std::move(run), false, false, {}, {}});
+      Action{std::move(name), std::move(help), {}, std::move(argument), std::move(run), false, false, {}, {}, {}});
   return actions_.back();
+}
+
+Action& Controls::chooser(std::string name, std::string key, std::string file_action) {
+  const Action* target = find_action(file_action);
+  if (!target || target->extensions.empty())
+    throw Error("action '" + name + "': '" + file_action + "' is not a file action with a chooser");
+  // Copied before the new action is added: adding may move `target`.
+  std::string help = (target->file_output ? "choose where to save: " : "choose a file to open: ") + target->help;
+  std::string label = target->label;
+  Action& a = action(std::move(name), std::move(key), std::move(help), [] {});
+  a.label = std::move(label);
+  a.opens_chooser_of = std::move(file_action);
+  return a;
+}
+
+const Action* Controls::find_chooser_of(std::string_view file_action) const {
+  for (const auto& a : actions_)
+    if (a.opens_chooser_of == file_action) return &a;
+  return nullptr;
+}
+
+void Controls::set_choice_options(std::string_view key, std::vector<std::string> options) {
+  const Parameter& found = parameter_named(key);  // unknown: the usual error
+  Parameter& p = parameters_[static_cast<std::size_t>(&found - parameters_.data())];
+  if (p.kind != ParameterKind::Choice || options.empty())
+    throw Error("parameter '" + p.key + "': not a choice, or no options");
+  p.options = std::move(options);
+  if (*p.choice >= static_cast<int>(p.options.size())) *p.choice = 0;
 }
 
 const Parameter* Controls::find_parameter(std::string_view key) const {
@@ -218,7 +248,8 @@ void Controls::assign(const Parameter& p, std::string_view value, bool store) {
     }
     case ParameterKind::Integer: {
       const auto v = parse_integer(value, static_cast<long long>(p.min), static_cast<long long>(p.max));
-      if (!v) bad_value(p, value, "an integer from " + format_short(p.min) + " to " + format_short(p.max));
+      if (!v)
+        bad_value(p, value, "an integer from " + format_short_number(p.min) + " to " + format_short_number(p.max));
       if (store) *p.integer = static_cast<int>(*v);
       break;
     }
@@ -290,6 +321,7 @@ void Controls::invoke(std::string_view spec) {
   const std::string_view argument = colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1);
   // What cglab ships is never overwritten, whoever asks (the panel's Save As…, --input, a replay).
   if (action.file_output) refuse_shipped_target(std::string(argument));
+  if (!action.opens_chooser_of.empty()) chooser_request_ = action.opens_chooser_of;
   action.run(argument);
   if (observer_) observer_("action " + std::string(spec));
 }

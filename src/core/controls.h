@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -74,6 +75,9 @@ struct Action {
   // extensions it lists (".txt"); the chooser calls the action with the path chosen, so the
   // window, --input NAME:PATH and replays all go through run().
   std::vector<std::string> extensions;
+  // A chooser action (Controls::chooser): the file action whose chooser it opens. It takes no
+  // argument and changes nothing itself, so a key can open a file dialog.
+  std::string opens_chooser_of;
 
   Action& writes_file() {
     file_output = true;
@@ -114,6 +118,15 @@ class Controls {
   Action& action_with_argument(std::string name, std::string argument, std::string help,
                                std::function<void(std::string_view)> run);
 
+  // The action NAME on KEY that opens the file chooser of `file_action` (declared before it with
+  // file_chooser()): "o" in the ray-tracing lab opens its Open scene… dialog. It runs like any
+  // action (window key path, --input, replays); the panel then shows the chooser, and the path
+  // chosen there runs `file_action`.
+  Action& chooser(std::string name, std::string key, std::string file_action);
+  // The file action whose chooser a chooser action asked for since the last call, once (the
+  // panel opens it); empty when none did.
+  std::string take_chooser_request() { return std::exchange(chooser_request_, {}); }
+
   void mouse(std::string gesture, std::string help) { mouse_.push_back({std::move(gesture), std::move(help)}); }
 
   const std::vector<Parameter>& parameters() const { return parameters_; }
@@ -122,6 +135,11 @@ class Controls {
   const Parameter* find_parameter(std::string_view key) const;
   const Action* find_action(std::string_view name) const;
   const Action* find_action_by_key(std::string_view key) const;
+  // The chooser action that opens `file_action`'s chooser, or null.
+  const Action* find_chooser_of(std::string_view file_action) const;
+  // A choice whose options grow while the lab runs (the ray-tracing lab's scene list after an
+  // Open scene…): replaces the options of choice `key`; its value keeps its index.
+  void set_choice_options(std::string_view key, std::vector<std::string> options);
 
   // Driving. Both throw cglab::Error with a one-line message on an unknown name or bad value.
   // `assignment` is "KEY=VALUE"; vectors and colors as "X,Y,Z", booleans as true/false/on/off/1/0,
@@ -153,6 +171,7 @@ class Controls {
   std::vector<Action> actions_;
   std::vector<MouseBinding> mouse_;
   std::function<void(const std::string&)> observer_;
+  std::string chooser_request_;
 };
 
 // A key or action name as people read it: "camera.azimuth+" -> "Camera azimuth", "curve.load" ->
@@ -161,5 +180,9 @@ std::string readable_name(std::string_view name);
 
 // "%.17g"-formatting used everywhere a number is printed for a machine (CONTRACTS.md).
 std::string format_number(double value);
+// Short for people but exact: "%.9g" when that reads back to `value`, else "%.17g" (0.6, not
+// 0.59999999999999998) — for what people read and a program reads back (Parameter::value(),
+// particle configs).
+std::string format_short_number(double value);
 
 }  // namespace cglab

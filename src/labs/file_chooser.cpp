@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/data_paths.h"
@@ -23,7 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Chooser {
-  std::string action;  // the action it is open for
+  std::string action;     // the action it is open for
+  bool open_now = false;  // asked for this frame (its button or its chooser action's key)
   fs::path folder;
   char name[1024] = {};
   std::string error;
@@ -39,6 +41,26 @@ bool matches(const std::string& name, const std::vector<std::string>& extensions
   return false;
 }
 
+bool holds_match(const fs::path& folder, const std::vector<std::string>& extensions) {
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec) && matches(it->path().filename().string(), extensions)) return true;
+  return false;
+}
+
+// "Shipped files": the first shipped folder holding such files — the scene folders for scenes,
+// assets/curves for curves, assets/particles for configs — else the first asset root.
+fs::path shipped_folder(const Action& action) {
+  std::vector<fs::path> candidates = data_paths().scene_dirs;
+  std::error_code ec;
+  for (const fs::path& root : data_paths().asset_roots)
+    for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec))
+      if (it->is_directory(ec)) candidates.push_back(it->path());
+  for (const fs::path& folder : candidates)
+    if (holds_match(folder, action.extensions)) return folder;
+  return data_paths().asset_roots.empty() ? fs::current_path(ec) : data_paths().asset_roots.front();
+}
+
 void list_folder(Chooser& c, const Action& action) {
   if (c.listed == c.folder) return;
   c.listed = c.folder;
@@ -52,7 +74,8 @@ void list_folder(Chooser& c, const Action& action) {
   }
   std::sort(c.entries.begin(), c.entries.end(),
             [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
-  if (ec) c.error = c.folder.string() + ": " + ec.message();
+  // A Save's folder that does not exist yet is made when saving (the user's folder on first use).
+  if (ec && !(action.file_output && !fs::exists(c.folder))) c.error = c.folder.string() + ": " + ec.message();
 }
 
 // Tab in the path field: completes the name typed so far to the longest prefix its matches share.
@@ -78,6 +101,13 @@ int complete_path(ImGuiInputTextCallbackData* data) {
   return 0;
 }
 
+// "Open scene##open-scene": the button's words, the action's name keeping popups apart.
+std::string popup_title(const Action& action) {
+  std::string words = action.label.empty() ? (action.file_output ? "Save as" : "Open") : action.label;
+  while (!words.empty() && words.back() == '.') words.pop_back();
+  return words + "##" + action.name;
+}
+
 void chooser_popup(Controls& controls, const Action& action) {
   Chooser& c = g_chooser;
   const bool saving = action.file_output;
@@ -85,8 +115,7 @@ void chooser_popup(Controls& controls, const Action& action) {
   ImGui::SetNextWindowSize(ImVec2(std::min(560.0f, display.x * 0.95f), std::min(420.0f, display.y * 0.9f)),
                            ImGuiCond_Appearing);
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  const std::string title = (saving ? "Save as##" : "Open##") + action.name;
-  if (!ImGui::BeginPopupModal(title.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+  if (!ImGui::BeginPopupModal(popup_title(action).c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
   list_folder(c, action);
   ImGui::TextWrapped("%s", action.help.c_str());
   if (ImGui::Button("Up"))
@@ -95,8 +124,7 @@ void chooser_popup(Controls& controls, const Action& action) {
   if (ImGui::Button("Your folder")) c.folder = user_files_folder();
   if (!saving) {
     ImGui::SameLine();
-    if (ImGui::Button("Shipped files") && !data_paths().asset_roots.empty())
-      c.folder = data_paths().asset_roots.front();
+    if (ImGui::Button("Shipped files")) c.folder = shipped_folder(action);
   }
   ImGui::SameLine();
   if (ImGui::Button("Current folder")) c.folder = fs::current_path();
@@ -115,6 +143,8 @@ void chooser_popup(Controls& controls, const Action& action) {
     }
   }
   ImGui::EndChild();
+  // Opened, the path field has the keyboard: a name can be typed at once (lab keys wait meanwhile).
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
   bool confirm = ImGui::InputText("file (Tab completes)", c.name, sizeof c.name,
                                   ImGuiInputTextFlags_CallbackCompletion | ImGuiInputTextFlags_EnterReturnsTrue,
                                   complete_path, &c);
@@ -138,29 +168,55 @@ void chooser_popup(Controls& controls, const Action& action) {
   ImGui::EndPopup();
 }
 
+// Points the chooser at `action`; it opens when draw_file_chooser runs next.
+void open_chooser(const Action& action) {
+  Chooser& c = g_chooser;
+  if (c.action != action.name) {
+    c = Chooser{};
+    c.action = action.name;
+    std::error_code ec;
+    c.folder = fs::exists(user_files_folder(), ec) || action.file_output ? user_files_folder() : fs::current_path(ec);
+  }
+  c.listed.clear();
+  c.error.clear();
+  c.open_now = true;
+}
+
 }  // namespace
+
+std::string file_button_label(const Action& action) {
+  return action.label.empty() ? readable_name(action.name) + "..." : action.label;
+}
 
 void file_chooser_button(Controls& controls, const Action& action) {
   ImGui::PushID(action.name.c_str());
-  const std::string label = action.label.empty() ? readable_name(action.name) + "..." : action.label;
+  const std::string label = file_button_label(action);
+  // With a chooser action (a key for this dialog) the button is that action's, so a click is
+  // recorded and replayed like the key; the chooser then opens from its request.
+  const Action* opener = controls.find_chooser_of(action.name);
   if (ImGui::Button(label.c_str())) {
-    Chooser& c = g_chooser;
-    if (c.action != action.name) {
-      c = Chooser{};
-      c.action = action.name;
-      std::error_code ec;
-      c.folder = fs::exists(user_files_folder(), ec) || action.file_output ? user_files_folder() : fs::current_path(ec);
-    }
-    c.listed.clear();
-    c.error.clear();
-    ImGui::OpenPopup(((action.file_output ? "Save as##" : "Open##") + action.name).c_str());
+    if (opener)
+      controls.invoke(opener->name);
+    else
+      open_chooser(action);
   }
   log_panel_item("file:" + action.name);
+  if (opener) log_panel_item(opener->name);
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s\n%s a file (%s)   --input %s:PATH", action.help.c_str(),
-                      action.file_output ? "Saves" : "Opens", key_text(action).c_str(), action.name.c_str());
-  chooser_popup(controls, action);
+    ImGui::SetTooltip("%s\n%s a file [%s]   --input %s:PATH", action.help.c_str(),
+                      action.file_output ? "Saves" : "Opens", key_text(opener ? *opener : action).c_str(),
+                      action.name.c_str());
   ImGui::PopID();
+}
+
+void draw_file_chooser(Controls& controls) {
+  if (const std::string asked = controls.take_chooser_request(); !asked.empty())
+    if (const Action* action = controls.find_action(asked)) open_chooser(*action);
+  Chooser& c = g_chooser;
+  const Action* action = c.action.empty() ? nullptr : controls.find_action(c.action);
+  if (!action) return;  // another lab's chooser
+  if (std::exchange(c.open_now, false)) ImGui::OpenPopup(popup_title(*action).c_str());
+  chooser_popup(controls, *action);
 }
 
 }  // namespace cglab

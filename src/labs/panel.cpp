@@ -63,6 +63,16 @@ std::string shown_label(const Action& a, std::size_t prefix) {
   return a.label.empty() ? readable_name(std::string_view(a.name).substr(prefix)) : a.label;
 }
 
+// Buttons in rows as wide as the panel: the button `label` goes on the row of the one before it
+// when it fits there.
+void wrap_row(const std::string& label, bool first) {
+  if (first) return;
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  const float width = ImGui::CalcTextSize(label.c_str()).x + 2 * style.FramePadding.x;
+  if (ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
 // One row of a +/- pair: "Azimuth  [<] [>]", the minus member on the left.
 void pair_row(Controls& controls, const Action& minus, const Action& plus, std::size_t prefix) {
   ImGui::PushID(&plus);
@@ -96,16 +106,10 @@ void action_buttons(Controls& controls, const std::vector<const Action*>& action
     else if (sign == '+')
       pair_row(controls, *found->second.first, *found->second.second, prefix);
   }
-  const ImGuiStyle& style = ImGui::GetStyle();
-  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
   bool first = true;
   for (const Action* a : singles) {
     const std::string label = shown_label(*a, prefix);
-    const float width = ImGui::CalcTextSize(label.c_str()).x + 2 * style.FramePadding.x;
-    if (!first) {
-      const float next = ImGui::GetItemRectMax().x + style.ItemSpacing.x + width;
-      if (next <= right) ImGui::SameLine();
-    }
+    wrap_row(label, first);
     first = false;
     ImGui::PushID(a);  // not the name alone: a parameter may share it (particles' turbulence)
     if (ImGui::Button(label.c_str())) controls.invoke(a->name);
@@ -201,6 +205,7 @@ void draw_controls_panel(Controls& controls) {
   // Widgets take 55 % of the panel, their labels the rest (readable, not cut at 360 pixels).
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
   draw_sections(controls);
+  draw_file_chooser(controls);
   ImGui::PopItemWidth();
 }
 
@@ -227,10 +232,9 @@ static void draw_sections(Controls& controls) {
     if (!a.extensions.empty()) files.push_back(&a);
   if (!files.empty() && panel_section("Files")) {
     for (const Action* a : files) {
+      wrap_row(file_button_label(*a), a == files.front());
       file_chooser_button(controls, *a);
-      ImGui::SameLine();
     }
-    ImGui::NewLine();
   }
   if (!controls.actions().empty() && panel_section("Actions")) {
     // Actions named PREFIX.NAME with at least kGroup siblings (one helicopter's controls, say) go
@@ -239,8 +243,9 @@ static void draw_sections(Controls& controls) {
     std::map<std::string, std::vector<const Action*>> groups;
     std::vector<const Action*> loose;
     for (const Action& a : controls.actions()) {
-      if (!a.argument.empty())
-        continue;  // argument actions come from the mouse, the file chooser or the lab's own widgets
+      if (!a.argument.empty() || !a.opens_chooser_of.empty())
+        continue;  // argument actions come from the mouse, the file chooser or the lab's own widgets; a
+                   // chooser action's button is its file action's, under Files
       const auto dot = a.name.find('.');
       if (dot != std::string::npos)
         groups[a.name.substr(0, dot)].push_back(&a);

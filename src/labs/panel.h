@@ -45,7 +45,13 @@ void set_panel_item_log(std::vector<PanelItem>* items);
 // (folders, then the files with the action's extensions), a path field that completes with Tab,
 // and Open/Save. Saving starts in the user's folder (core/user_folders.h); the chosen path is
 // given to controls.invoke("NAME:PATH"), so a shipped file is refused as everywhere else.
+// With a chooser action (Controls::chooser) the button is that action's: a click invokes it (logged
+// under its name too), and the chooser opens from the request as the action's key opens it.
 void file_chooser_button(Controls& controls, const Action& action);  // labs/file_chooser.cpp
+std::string file_button_label(const Action& action);                 // its words: "Open scene..."
+// The open chooser's popup, and the one a chooser action asked for; draw_controls_panel calls it
+// each frame whatever sections are open.
+void draw_file_chooser(Controls& controls);
 // Records where the widget just drawn lies, for the replayable click log (set_panel_item_log).
 void log_panel_item(const std::string& id);
 // "key X", or "no key" for an action without one (tooltips).

@@ -87,8 +87,15 @@ TEST_P(PanelClicks, EveryPanelButtonActsWhenClickedHeadlessly) {
   std::istringstream names(declared);
   for (std::string name; std::getline(names, name);) actions.insert(name);
   std::vector<Item> buttons;
-  for (const Item& item : items(at("items2")))
+  std::set<std::string> dialog_buttons;  // "file:" items: each opens a modal file chooser
+  for (const Item& item : items(at("items2"))) {
     if (actions.count(item.id)) buttons.push_back(item);
+    if (item.id.rfind("file:", 0) == 0) dialog_buttons.insert(item.position);
+  }
+  // A button that opens a file chooser (the ray-tracing lab's Open scene…, whose key is an action)
+  // is clicked last: its modal dialog takes every click after it.
+  std::stable_partition(buttons.begin(), buttons.end(),
+                        [&](const Item& b) { return !dialog_buttons.count(b.position); });
   // Every declared action without an argument has a button (argument actions are the mouse's and
   // the file chooser's).
   std::set<std::string> with_buttons;

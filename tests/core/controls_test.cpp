@@ -151,3 +151,58 @@ TEST(ControlsFiles, SavingIntoShippedDataIsRefusedBeforeTheActionRuns) {
 
 }  // namespace
 }  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// A key for a file dialog: the chooser action takes no argument, runs nothing of the lab, and
+// leaves one request for the panel; it must name a file action with a chooser.
+TEST(ControlsFiles, ChooserActionAsksForItsFileActionsChooserOnce) {
+  Controls controls;
+  std::string opened;
+  controls.action_with_argument("thing.open", "PATH", "read a thing", [&](std::string_view p) { opened = p; })
+      .reads_file()
+      .file_chooser({".thing"})
+      .labelled("Open thing...");
+  const Action& key = controls.chooser("choose-thing", "o", "thing.open");
+  EXPECT_EQ(key.key, "o");
+  EXPECT_TRUE(key.argument.empty());
+  EXPECT_EQ(key.label, "Open thing...");
+  EXPECT_NE(key.help.find("read a thing"), std::string::npos);
+  EXPECT_EQ(controls.find_chooser_of("thing.open"), controls.find_action("choose-thing"));
+  EXPECT_EQ(controls.find_chooser_of("choose-thing"), nullptr);
+  std::vector<std::string> events;
+  controls.set_observer([&](const std::string& e) { events.push_back(e); });
+  EXPECT_EQ(controls.take_chooser_request(), "");
+  controls.invoke(controls.find_action_by_key("o")->name);
+  EXPECT_EQ(controls.take_chooser_request(), "thing.open");
+  EXPECT_EQ(controls.take_chooser_request(), "");
+  EXPECT_TRUE(opened.empty());
+  EXPECT_EQ(events, std::vector<std::string>{"action choose-thing"});  // recorded like any key
+  controls.action("plain", "p", "no file", [] {});
+  EXPECT_THROW(controls.chooser("choose-plain", "q", "plain"), Error);
+  EXPECT_THROW(controls.chooser("choose-none", "q", "missing"), Error);
+}
+
+// A choice whose list grows (the ray-tracing lab's scenes after Open scene…): --set takes the new
+// option by name, the value keeps its index.
+TEST(ControlsChoice, OptionsCanGrowAndKeepTheChoice) {
+  Controls controls;
+  int index = 1;
+  controls.choice("scene", &index, {"a", "b"}, "scene");
+  controls.set_choice_options("scene", {"a", "b", "c"});
+  EXPECT_EQ(controls.find_parameter("scene")->value(), "b");
+  controls.set("scene=c");
+  EXPECT_EQ(index, 2);
+  EXPECT_THROW(controls.set_choice_options("nope", {"x"}), Error);
+  EXPECT_THROW(controls.set_choice_options("scene", {}), Error);
+}
+
+TEST(FormatShortNumber, ShortWhereNineDigitsGiveItBack) {
+  EXPECT_EQ(format_short_number(0.6), "0.6");
+  EXPECT_EQ(format_short_number(0.1 + 0.2), "0.30000000000000004");
+  for (double v : {0.1, 1.0 / 3.0, -2.5e-300, 6.02214076e23, 0.0, 0.8}) EXPECT_EQ(std::stod(format_short_number(v)), v);
+}
+
+}  // namespace
+}  // namespace cglab

@@ -1,17 +1,22 @@
 // The ray-casting lab (labs/raytrace) in a headless GL context: the Mrays/s readout is shown from
 // the first frame, as the rate the tracer achieved — never below the rays of that frame divided by
 // the frame's whole time; and with the pixel inspector on, a click on the fitted image explains the
-// image pixel under the pointer and frames it on screen (issue 18 item 2).
+// image pixel under the pointer and frames it on screen (issue 18 item 2); Open scene… with a file
+// that does not parse leaves the picture as it was and says why (issue 16 item 5).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
+#include "core/error.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 #include "labs/raytrace/model/raytrace_model.h"
 #include "labs/raytrace/raytrace_lab.h"
+#include "support/scratch_folder.h"
 #include "support/test_lab_context.h"
 
 namespace cglab {
@@ -85,6 +90,34 @@ TEST(RaytraceLab, InspectorClickExplainsThePixelUnderThePointer) {
       magenta += p[0] > 200 && p[1] < 120 && p[2] > 200;
     }
   EXPECT_GE(magenta, 20);
+  lab->teardown();
+}
+
+TEST(RaytraceLab, OpenSceneWithABadFileKeepsThePictureAndSaysWhy) {
+  const int width = 400, height = 300;
+  gl::HeadlessContext context(width, height);
+  auto lab = make_raytrace_lab(test_lab_context());
+  lab->setup();
+  lab->controls().set("scene=spheres.scene");
+  lab->set_offline(true);
+  const auto picture = [&] {
+    lab->update(1.0 / 60);
+    glViewport(0, 0, width, height);
+    lab->draw(width, height);
+    glFinish();
+    return gl::read_pixels(width, height);
+  };
+  const Image before = picture();
+  const std::string status = lab->status();
+  testing::ScratchFolder folder("raytrace-lab-open");
+  const std::string bad = folder.at("bad.scene");
+  std::ofstream(bad) << "image 8 8\nfrustum -1 1 -1 1 1\nmaterial m kd 1 1 1\nsphere 0 0 -3 -1 m\n";
+  EXPECT_THROW(lab->controls().invoke("open-scene:" + bad), InputError);
+  EXPECT_NE(lab->status().find("| cglab: " + bad + ":4: "), std::string::npos) << lab->status();
+  EXPECT_EQ(lab->status().rfind(status.substr(0, status.find(',')), 0), 0u) << lab->status();  // same scene
+  const Image after = picture();
+  ASSERT_GT(std::count_if(before.pixels.begin(), before.pixels.end(), [](std::uint8_t v) { return v > 0; }), 0);
+  EXPECT_TRUE(after.pixels == before.pixels) << "the picture changed";
   lab->teardown();
 }
 

@@ -113,6 +113,16 @@ void RaytraceModel::declare_controls() {
                       "'");
         inspect_pixel(static_cast<int>(*i), static_cast<int>(*j));
       });
+  controls_
+      .action_with_argument("open-scene", "PATH",
+                            "read a scene file (.scene or NFF) into the scene list and render it; one that does not "
+                            "parse leaves the scene as it was",
+                            [this](std::string_view path) { open_scene(std::string(path)); })
+      .reads_file()
+      .file_chooser({".scene", ".nff"})
+      .labelled("Open scene...");
+  // The last key declared: the dialog it opens takes the keyboard (for the path) until closed.
+  controls_.chooser("choose-scene", "o", "open-scene");
   controls_.mouse(
       "left-drag",
       "orbit the eye about the look-at point (re-renders progressively); inspector on: scrub the inspected pixel");
@@ -131,19 +141,53 @@ void RaytraceModel::load_selected() {
   fs::path file;
   try {
     file = spd::scene_file(entry, context_.paths.spd_cache_dir);
-    auto scene = std::make_unique<Scene>(load_scene(file.string()));
-    auto accel = std::make_unique<Accelerator>(*scene);
-    accel_ = std::move(accel);  // the old accelerator refers to the old scene: replace it first
-    scene_ = std::move(scene);
-    file_camera_ = scene_->camera;
-    error_.clear();
+    adopt(std::make_unique<Scene>(load_scene(file.string())), file);
   } catch (const Error& e) {
-    error_ = e.what();  // keep showing the previous scene
+    error_ = std::string("cglab: ") + e.what();  // keep showing the previous scene
+    loaded_file_ = file;                         // and read it again once it changes
+    std::error_code ec;
+    loaded_time_ = fs::last_write_time(file, ec);
+    restart();
   }
+}
+
+void RaytraceModel::adopt(std::unique_ptr<Scene> scene, const fs::path& file) {
+  auto accel = std::make_unique<Accelerator>(*scene);
+  accel_ = std::move(accel);  // the old accelerator refers to the old scene: replace it first
+  scene_ = std::move(scene);
+  file_camera_ = scene_->camera;
+  error_.clear();
   loaded_file_ = file;
   std::error_code ec;
   loaded_time_ = fs::last_write_time(file, ec);
   restart();
+}
+
+void RaytraceModel::open_scene(const std::string& path) {
+  std::unique_ptr<Scene> scene;
+  try {
+    scene = std::make_unique<Scene>(load_scene(path));
+  } catch (const Error& e) {
+    error_ = std::string("cglab: ") + e.what();
+    throw;
+  }
+  // The list holds each file once: a file already listed (by its canonical path) is selected.
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(fs::absolute(path), ec);
+  int index = -1;
+  for (std::size_t i = 0; i < scenes_.size() && index < 0; ++i)
+    if (!scenes_[i].file.empty() && fs::weakly_canonical(scenes_[i].file, ec) == canonical) index = static_cast<int>(i);
+  if (index < 0) {
+    if (scenes_.empty()) scene_names_.clear();  // the "(no scenes found)" placeholder
+    std::string name = canonical.filename().string();
+    if (std::find(scene_names_.begin(), scene_names_.end(), name) != scene_names_.end()) name = canonical.string();
+    scenes_.push_back({name, canonical, nullptr});
+    scene_names_.push_back(name);
+    controls_.set_choice_options("scene", scene_names_);
+    index = static_cast<int>(scenes_.size()) - 1;
+  }
+  scene_index_ = index;
+  adopt(std::move(scene), canonical);
 }
 
 void RaytraceModel::apply_orbit() {

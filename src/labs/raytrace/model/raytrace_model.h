@@ -39,7 +39,13 @@ class RaytraceModel final : public LabModel {
   const raytrace::Scene* scene() const { return scene_.get(); }
   const raytrace::Accelerator* accelerator() const { return accel_.get(); }
   void scene_edited() { restart(); }
+  // The last scene file that did not parse, as `cglab: FILE:LINE: message`; empty after one did.
   const std::string& error() const { return error_; }
+  // Open scene… (the `open-scene:PATH` action, key o through its chooser): reads a .scene or NFF
+  // file; parsed, it joins the scene list (or selects its entry there), becomes the scene and the
+  // render starts again from its first pass. A file that does not parse leaves the scene as it
+  // was: error() says why, and the Error is rethrown for the chooser and the command line.
+  void open_scene(const std::string& path);
 
   const raytrace::Frame& frame() const { return render_.frame(); }
   // The RGB8 image of the chosen view (rows bottom-up), made again only after the frame changed.
@@ -62,6 +68,8 @@ class RaytraceModel final : public LabModel {
  private:
   void declare_controls();
   void load_selected();
+  // Makes `scene`, read from `file`, the current scene.
+  void adopt(std::unique_ptr<raytrace::Scene> scene, const std::filesystem::path& file);
   void restart();      // the camera or the scene changed: render again from the first pass
   void apply_orbit();  // scene camera = file camera orbited by azimuth/elevation/distance, scaled
   int passes() const { return offline_ ? 1 : max_passes_; }  // the passes this image gets

@@ -8,6 +8,7 @@
 
 #include "core/controls.h"
 #include "core/error.h"
+#include "core/suggest.h"
 #include "core/text_input.h"
 
 namespace cglab::particles {
@@ -47,7 +48,7 @@ Setting number(const char* key, const char* help, double ParticleParameters::*fi
             expect_count(key, v, 1, "one number");
             p.*field = number_in(key, v[0], lo, hi, lo_open);
           },
-          [=](const ParticleParameters& p) { return format_number(p.*field); }};
+          [=](const ParticleParameters& p) { return format_short_number(p.*field); }};
 }
 
 Setting vector(const char* key, const char* help, Vec3d ParticleParameters::*field) {
@@ -60,7 +61,7 @@ Setting vector(const char* key, const char* help, Vec3d ParticleParameters::*fie
           },
           [=](const ParticleParameters& p) {
             const Vec3d& v = p.*field;
-            return format_number(v.x) + " " + format_number(v.y) + " " + format_number(v.z);
+            return format_short_number(v.x) + " " + format_short_number(v.y) + " " + format_short_number(v.z);
           }};
 }
 
@@ -158,8 +159,12 @@ void read_lines(TextInput& in, ParticleParameters& p, SettingOrigins* origins) {
     const std::span<const std::string_view> values(line->tokens.data() + 1, line->tokens.size() - 1);
     try {
       if (key == "obstacle") {
-        if (!replaced_obstacles) p.obstacles.clear(), replaced_obstacles = true;
+        if (!replaced_obstacles) {
+          p.obstacles.clear(), replaced_obstacles = true;
+          if (origins) origins->obstacle_lines.clear();
+        }
         p.obstacles.push_back(parse_obstacle(values));
+        if (origins) origins->obstacle_lines.push_back(line->number);
       } else {
         apply_setting(p, key, values);
       }
@@ -195,10 +200,22 @@ void apply_setting(ParticleParameters& p, std::string_view key, std::span<const 
   const Setting* s = find_setting(key);
   if (!s) {
     std::string keys;
-    for (const auto& k : settings()) keys += (keys.empty() ? "" : ", ") + std::string(k.info.key);
-    throw Error("unknown key " + quote_token(key) + " (keys: " + keys + ", obstacle)");
+    std::vector<std::string> names;
+    for (const auto& k : settings())
+      keys += (keys.empty() ? "" : ", ") + std::string(k.info.key), names.push_back(k.info.key);
+    names.push_back("obstacle");
+    throw Error("unknown key " + quote_token(key) + did_you_mean(key, names) + " (keys: " + keys + ", obstacle)");
   }
   s->apply(p, values);
+}
+
+std::string format_setting(const ParticleParameters& p, std::string_view key) {
+  const Setting* s = find_setting(key);
+  if (!s) throw Error("unknown key " + quote_token(key));
+  std::string text = s->format(p);
+  for (char& c : text)
+    if (c == ' ') c = ',';
+  return text;
 }
 
 void apply_assignment(ParticleParameters& p, std::string_view assignment, SettingOrigins* origins) {
@@ -267,8 +284,8 @@ std::string format_config(const ParticleParameters& p) {
   std::string out = "# cglab particles config: KEY VALUE... lines and obstacle CX CY CZ R lines\n";
   for (const auto& s : settings()) out += std::string(s.info.key) + " " + s.format(p) + "\n";
   for (const auto& o : p.obstacles)
-    out += "obstacle " + format_number(o.center.x) + " " + format_number(o.center.y) + " " + format_number(o.center.z) +
-           " " + format_number(o.radius) + "\n";
+    out += "obstacle " + format_short_number(o.center.x) + " " + format_short_number(o.center.y) + " " +
+           format_short_number(o.center.z) + " " + format_short_number(o.radius) + "\n";
   return out;
 }
 

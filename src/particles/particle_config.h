@@ -39,6 +39,7 @@ struct SettingOrigins {
   };
   std::map<std::string, Origin, std::less<>> by_key;
   long long settings_read = 0;
+  std::vector<int> obstacle_lines;  // a config's obstacle lines, one per obstacle it gave, in order
 };
 
 // `KEY=VALUE`, vectors as X,Y,Z.
@@ -59,5 +60,8 @@ void validate(const ParticleParameters& parameters, const SettingOrigins* origin
 
 // The parameters as a config file that read_config reads back to the same values.
 std::string format_config(const ParticleParameters& parameters);
+// KEY's value in `parameters` as --set spells it (vectors X,Y,Z, numbers %.17g); throws
+// cglab::Error for an unknown key.
+std::string format_setting(const ParticleParameters& parameters, std::string_view key);
 
 }  // namespace cglab::particles

@@ -51,6 +51,24 @@ class Replay : public ::testing::Test {
     return testing::run_cglab(arguments, at("run"), "env -u DISPLAY -u WAYLAND_DISPLAY timeout 60");
   }
 
+  // A particles shot replaying `text`, whose line `line` runs `action` writing `target`: refused
+  // without --allow-writes (nothing written, no picture), run with it.
+  void expect_write_refused_unless_allowed(const std::string& text, int line, const std::string& action,
+                                           const std::string& target) const {
+    const std::string replay = at("save.replay"), png = at("shot.png");
+    write_whole_file(replay, text);
+    auto refused = cglab("shot particles --size 64x48 --replay '" + replay + "' -o '" + png + "'");
+    EXPECT_EQ(refused.status, 1);
+    EXPECT_EQ(refused.err, "cglab: " + replay + ":" + std::to_string(line) + ": action '" + action +
+                               "' writes a file; a replay may run it only with --allow-writes\n");
+    EXPECT_FALSE(fs::exists(target));
+    EXPECT_FALSE(fs::exists(png));
+    auto allowed = cglab("shot particles --size 64x48 --replay '" + replay + "' --allow-writes -o '" + png + "'");
+    EXPECT_EQ(allowed.status, 0) << allowed.err;
+    EXPECT_TRUE(fs::exists(target));
+    EXPECT_TRUE(fs::exists(png));
+  }
+
   testing::ScratchFolder folder_{"cglab-replay"};
   const fs::path& dir_ = folder_.path();
   Controls controls_;
@@ -111,16 +129,9 @@ TEST_F(Replay, ApplyingAReplayedEventNamesItsLine) {
 }
 
 TEST_F(Replay, ShotRefusesACurveSaveFromAReplayUnlessAllowed) {
-  const std::string curve = at("saved.curve"), replay = at("save.replay"), png = at("shot.png");
-  write_whole_file(replay, "# tries to write a file\n0 action curve.save:" + curve + "\n");
-  auto refused = cglab("shot particles --size 64x48 --replay '" + replay + "' -o '" + png + "'");
-  EXPECT_EQ(refused.status, 1);
-  EXPECT_EQ(refused.err, "cglab: " + replay +
-                             ":2: action 'curve.save' writes a file; a replay may run it only with --allow-writes\n");
-  EXPECT_FALSE(fs::exists(curve));
-  EXPECT_FALSE(fs::exists(png));
-  auto allowed = cglab("shot particles --size 64x48 --replay '" + replay + "' --allow-writes -o '" + png + "'");
-  EXPECT_EQ(allowed.status, 0) << allowed.err;
+  const std::string curve = at("saved.curve");
+  expect_write_refused_unless_allowed("# tries to write a file\n0 action curve.save:" + curve + "\n", 2, "curve.save",
+                                      curve);
   // The saved curve is the lab's curve: the asset's points, one set a line.
   std::ifstream asset(std::string(CGLAB_SOURCE_DIR) + "/assets/curves/particles_animation.curve"), saved(curve);
   auto data_lines = [](std::ifstream& in) {
@@ -130,7 +141,16 @@ TEST_F(Replay, ShotRefusesACurveSaveFromAReplayUnlessAllowed) {
     return n;
   };
   EXPECT_EQ(data_lines(saved), data_lines(asset));
-  EXPECT_TRUE(fs::exists(png));
+}
+
+// The particles lab's Save config as… writes a file: refused from a replay unless allowed; its
+// Open config… only reads, and replays without permission.
+TEST_F(Replay, ShotRefusesAConfigSaveFromAReplayUnlessAllowed) {
+  const std::string config = at("saved.config"), replay = at("load.replay");
+  expect_write_refused_unless_allowed("0 action config.save:" + config + "\n", 1, "config.save", config);
+  write_whole_file(replay, "0 action config.load:" + config + "\n");
+  auto opened = cglab("shot particles --size 64x48 --replay '" + replay + "' -o '" + at("opened.png") + "'");
+  EXPECT_EQ(opened.status, 0) << opened.err;
 }
 
 TEST_F(Replay, ShotValidatesTheWholeReplayBeforeTheFirstFrame) {

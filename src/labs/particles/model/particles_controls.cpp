@@ -131,6 +131,21 @@ void ParticlesModel::declare_controls() {
       .writes_file()
       .file_chooser({".curve", ".txt"})
       .labelled("Save curve as...");
+  controls_
+      .action_with_argument("config.load", "PATH",
+                            "read a particle config (KEY VALUE... and obstacle CX CY CZ R lines, as particles run "
+                            "--config) over the simulation's parameters, and emit the particles again",
+                            [this](std::string_view path) { load_config(std::string(path)); })
+      .reads_file()
+      .file_chooser({".config"})
+      .labelled("Open config...");
+  controls_
+      .action_with_argument("config.save", "PATH",
+                            "write the simulation's parameters and obstacles as a particle config",
+                            [this](std::string_view path) { save_config(std::string(path)); })
+      .writes_file()
+      .file_chooser({".config"})
+      .labelled("Save config as...");
 }
 
 }  // namespace cglab

@@ -82,6 +82,16 @@ class ParticlesModel final : public LabModel {
     return inspector_.explain(system_->parameters(), system_->state());
   }
 
+  // The lab's simulation parameters as a particle config (CONTRACTS.md "Particles",
+  // particles/particle_config.h — what `cglab particles run --config` reads): the user's k1 (not
+  // the curve's scaling of it), count and the obstacles in use. Open config… reads one over them,
+  // all or nothing: a bad line, a value outside the lab's range (its slider's, --set's) or more
+  // than kMaxObstacles obstacles throws InputError(FILE, LINE) and changes nothing; read, the
+  // particles are emitted again. Save config as… writes them (atomically).
+  particles::ParticleParameters config_parameters() const;
+  void load_config(const std::string& path);
+  void save_config(const std::string& path) const;
+
   // The Bézier animation (columns 0-2 the emitter, 3-5 the attractor, 6 a factor on k1).
   const curves::BezierCurve* curve() const { return curve_.get(); }
   const curves::CurveWalker* walker() const { return walker_.get(); }

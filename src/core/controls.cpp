@@ -161,8 +161,9 @@ Action& Controls::chooser(std::string name, std::string key, std::string file_ac
   if (!target || target->extensions.empty())
     throw Error("action '" + name + "': '" + file_action + "' is not a file action with a chooser");
   // Copied before the new action is added: adding may move `target`.
-  std::string help = (target->file_output ? "choose where to save: " : "choose a file to open: ") + target->help;
   std::string label = target->label;
+  std::string help = (label.empty() ? readable_name(file_action) + "..." : label) +
+                     " (a file chooser; the file chosen runs " + file_action + ":" + target->argument + ")";
   Action& a = action(std::move(name), std::move(key), std::move(help), [] {});
   a.label = std::move(label);
   a.opens_chooser_of = std::move(file_action);

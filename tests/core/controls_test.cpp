@@ -168,7 +168,7 @@ TEST(ControlsFiles, ChooserActionAsksForItsFileActionsChooserOnce) {
   EXPECT_EQ(key.key, "o");
   EXPECT_TRUE(key.argument.empty());
   EXPECT_EQ(key.label, "Open thing...");
-  EXPECT_NE(key.help.find("read a thing"), std::string::npos);
+  EXPECT_EQ(key.help, "Open thing... (a file chooser; the file chosen runs thing.open:PATH)");
   EXPECT_EQ(controls.find_chooser_of("thing.open"), controls.find_action("choose-thing"));
   EXPECT_EQ(controls.find_chooser_of("choose-thing"), nullptr);
   std::vector<std::string> events;

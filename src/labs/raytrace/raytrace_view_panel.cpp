@@ -7,7 +7,11 @@
 namespace cglab {
 
 void RaytraceView::panel() {
-  if (!model_.error().empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.3f, 1), "%s", model_.error().c_str());
+  if (!model_.error().empty()) {  // wrapped: the whole `cglab: FILE:LINE: message`, however narrow the panel
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.3f, 1));
+    ImGui::TextWrapped("%s", model_.error().c_str());
+    ImGui::PopStyleColor();
+  }
   if (!model_.scene()) return;
   panel_inspector();
   panel_scene_editor();

@@ -216,7 +216,7 @@ void add_lab_options(ArgParser& parser) {
   parser.option("--set", "KEY=VALUE", "set a lab parameter before the first frame", true)
       .option("--input", "\"ACTION ...\"", "apply the named input actions in order", true)
       .option("--replay", "FILE", "replay a recorded input file, event by event at its frames (checked whole first)")
-      .flag("--allow-writes", "let --replay run actions that write files (curve.save); refused without it")
+      .flag("--allow-writes", "let --replay run actions that write files (curve.save, config.save); refused without it")
       .flag("--list-actions", "print the lab's action names, one a line, and exit")
       .flag("--list-parameters", "print the lab's parameters (KEY=DEFAULT  help) and exit")
       .flag("--describe-markdown", "print the lab's keys, actions and parameters as Markdown tables and exit");

@@ -20,9 +20,12 @@
 
 namespace {
 
+// The body is JavaScript: clang-format would split its === and !==.
+// clang-format off
 EM_JS(void, page_done, (int ok, const char* text), {
-  if (typeof Module.cglabDone == = 'function') Module.cglabDone(ok != = 0, UTF8ToString(text));
+  if (typeof Module.cglabDone === 'function') Module.cglabDone(ok !== 0, UTF8ToString(text));
 });
+// clang-format on
 
 void render_shot(const cglab::ArgParser& parser) {
   const auto [width, height] = parser.get_size("--size", {1280, 720}, 2, 8192);

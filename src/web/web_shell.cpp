@@ -23,9 +23,12 @@ namespace cglab::web {
 
 namespace {
 
+// The body is JavaScript: clang-format would split its === and !==.
+// clang-format off
 EM_JS(void, report_to_page, (const char* kind, const char* text), {
-  if (typeof Module.cglabReport == = 'function') Module.cglabReport(UTF8ToString(kind), UTF8ToString(text));
+  if (typeof Module.cglabReport === 'function') Module.cglabReport(UTF8ToString(kind), UTF8ToString(text));
 });
+// clang-format on
 
 class WebShell {
  public:

@@ -238,7 +238,11 @@ class Shell {
     view_width_ = lab_ ? layout.view_width : width;
     route_mouse();
     if (lab_) {
-      frames_->step(dt, layout);
+      try {  // a lab that fails mid-frame says why in the panel; the session goes on (as in the page)
+        frames_->step(dt, layout);
+      } catch (const std::exception& e) {
+        message_ = e.what();
+      }
       if (save_view_requested_) save_view(layout);
       if (show_panel_) {
         set_panel_scope(lab_name_);

@@ -1,6 +1,7 @@
 // The one list of labs: adding a lab is a folder under src/labs/ plus one entry here.
 #include "app/lab_registry.h"
 #include "labs/flight/flight_lab.h"
+#include "labs/homework/homework_lab.h"
 #include "labs/particles/particles_lab.h"
 #include "labs/raster/raster_lab.h"
 #include "labs/raytrace/raytrace_lab.h"
@@ -38,6 +39,12 @@ const LabInfo kLabs[] = {
      .create = make_particles_lab,
      .create_model = make_particles_model,
      .gallery_frames = 240},
+    {.name = "homework",
+     .title = "Written homework",
+     .description = "The triangle, its normal, the translation T and rotation R, with the worked answers",
+     .create = make_homework_lab,
+     .create_model = make_homework_model,
+     .gallery_frames = 1},
 };
 }  // namespace
 

@@ -13,6 +13,9 @@ namespace cglab::homework {
 
 using Points = std::array<Vec3d, 3>;
 
+// Questions 1–9 (question 7's parts a–e are one question).
+inline constexpr std::size_t kQuestionCount = 9;
+
 // P0 = (8, 3, 3), P1 = (20, 3, −3), P2 = (8, 12, 3), as the homework gives them.
 Points homework_triangle();
 

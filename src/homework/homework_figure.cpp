@@ -15,15 +15,26 @@ namespace cglab::homework {
 
 namespace {
 
-// World point → figure pixel for one panel (the header's layout).
+// Where slot j of the header's layout lies, in pixels (y from the bottom).
+struct Slot {
+  double left, bottom, width, height;
+};
+
+Slot slot(int j, int count, int width, int height) {
+  const double w = width, h = height;
+  if (std::min(w / count, h) >= std::min(w, h / count)) return {j * w / count, 0, w / count, h};
+  return {0, h - (j + 1) * h / count, w, h / count};
+}
+
+// World point → figure pixel for one slot (the header's layout).
 class PanelProjection {
  public:
-  PanelProjection(int panel, int width, int height)
-      : view_(look_at(kFigureEye, Vec3d(0, 0, 0), Vec3d(0, 1, 0)).linear()),
+  PanelProjection(const Slot& slot, const FigureOptions& options)
+      : view_(look_at(options.eye, Vec3d(0, 0, 0), Vec3d(0, 1, 0)).linear()),
         center_(kFigureCenter),
-        pixel_x_((panel + 0.5) * width / 3.0),
-        pixel_y_(height / 2.0),
-        scale_(std::min(width / 3.0, double(height)) / kFigureSpan) {}
+        pixel_x_(slot.left + slot.width / 2),
+        pixel_y_(slot.bottom + slot.height / 2),
+        scale_(std::min(slot.width, slot.height) / options.span) {}
   Vec2d operator()(const Vec3d& p) const {
     const Vec3d q = view_ * (p - center_);
     return {pixel_x_ + scale_ * q.x, pixel_y_ + scale_ * q.y};
@@ -114,47 +125,65 @@ void draw_rotation(raster::Sketch& sketch, const PanelProjection& at, const Pens
 
 }  // namespace
 
-Image draw_figure(const Solution& s, int width, int height) {
+raster::FrameBuffer render_figure(const Solution& s, int width, int height, const FigureOptions& options) {
   if (width < kFigureMinWidth || height < kFigureMinHeight)
     throw Error("homework figure: " + std::to_string(width) + "x" + std::to_string(height) +
                 " is too small (at least " + std::to_string(kFigureMinWidth) + "x" + std::to_string(kFigureMinHeight) +
                 ")");
+  if (options.step < -1 || options.step > 2)
+    throw Error("homework figure: step " + std::to_string(options.step) + " is not one of -1 (all), 0, 1, 2");
+  if (!(options.span > 0)) throw Error("homework figure: the span must be positive");
   raster::FrameBuffer frame(width, height);
   frame.clear(kBackground);
   raster::Sketch sketch(frame);
   const Vec3d n_rotated = s.R.linear() * s.n;
-  for (int panel = 0; panel < 3; ++panel) {
-    const PanelProjection at(panel, width, height);
+  const int count = options.step < 0 ? 3 : 1;
+  for (int j = 0; j < count; ++j) {
+    const int panel = options.step < 0 ? j : options.step;
+    const Slot where = slot(j, count, width, height);
+    const PanelProjection at(where, options);
     const Pens pens(at.scale());
-    draw_axes(sketch, at, pens);
-    draw_reader(sketch, at, pens);
-    sketch.digits({std::floor(panel * width / 3.0) + 2 * pens.digit, height - 7.0 * pens.digit},
+    if (options.axes) {
+      draw_axes(sketch, at, pens);
+      draw_reader(sketch, at, pens);
+    }
+    sketch.digits({std::floor(where.left) + 2 * pens.digit, where.bottom + where.height - 7.0 * pens.digit},
                   std::to_string(panel + 1), pens.digit, kLabelColor);
     if (panel == 0) {
       // Question 2's other candidate first, dashed: behind the triangle, away from the reader.
-      draw_normal(sketch, at, pens, s.p, -s.n, kAwayColor, pens.head * 0.4);
+      if (options.normals) draw_normal(sketch, at, pens, s.p, -s.n, kAwayColor, pens.head * 0.4);
       draw_triangle(sketch, at, s.p, kTriangleColor);
-      draw_normal(sketch, at, pens, s.p, s.n);
+      if (options.normals) draw_normal(sketch, at, pens, s.p, s.n);
       draw_vertex_numbers(sketch, at, pens, s.p);
     } else if (panel == 1) {
       draw_triangle(sketch, at, s.p, kEarlierColor);
       sketch.arrow(at(s.p[1]), at(s.translated[1]), pens.thick, pens.head, kTranslationColor);
       draw_triangle(sketch, at, s.translated, kTriangleColor);
-      draw_normal(sketch, at, pens, s.translated, s.n);
+      if (options.normals) draw_normal(sketch, at, pens, s.translated, s.n);
       draw_vertex_numbers(sketch, at, pens, s.translated);
     } else {
       draw_triangle(sketch, at, s.translated, kEarlierColor);
       draw_triangle(sketch, at, s.rotated, kTriangleColor);
       draw_rotation(sketch, at, pens, s);  // in front: the arc lies on the reader's side of P'''s plane
-      draw_normal(sketch, at, pens, s.rotated, n_rotated);
+      if (options.normals) draw_normal(sketch, at, pens, s.rotated, n_rotated);
       draw_vertex_numbers(sketch, at, pens, s.rotated);
     }
   }
-  for (int panel = 1; panel < 3; ++panel) {  // separators
-    const double x = std::floor(panel * width / 3.0) - 0.5;
-    sketch.line({x, 0}, {x, double(height)}, 1, {60, 62, 70});
+  for (int j = 1; j < count; ++j) {  // separators
+    const Slot where = slot(j, count, width, height);
+    if (where.bottom == 0) {
+      const double x = std::floor(where.left) - 0.5;
+      sketch.line({x, 0}, {x, double(height)}, 1, {60, 62, 70});
+    } else {
+      const double y = std::floor(where.bottom + where.height) - 0.5;
+      sketch.line({0, y}, {double(width), y}, 1, {60, 62, 70});
+    }
   }
-  return frame.to_image();
+  return frame;
+}
+
+Image draw_figure(const Solution& s, int width, int height, const FigureOptions& options) {
+  return render_figure(s, width, height, options).to_image();
 }
 
 }  // namespace cglab::homework

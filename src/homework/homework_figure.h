@@ -1,5 +1,5 @@
-// The written homework as a picture (issue 18 item 5, `cglab homework --figure OUT.png`): three
-// panels side by side, each the same view of the same world axes, drawn without GL
+// The written homework as a picture (issue 18 item 5, `cglab homework --figure OUT.png`, and the
+// homework lab's view): three panels, each the same view of the same world axes, drawn without GL
 // (raster/sketch.h, i.e. Assignment 1's scan converter):
 //   1. the triangle P0 P1 P2 and its normal n (questions 1–4);
 //   2. the translation T (questions 5–6): the triangle before (gray), the arrow −P1 from P1 to the
@@ -8,12 +8,16 @@
 //      P0' to the +z axis (an arc), and the rotated triangle P'' with its normal R·n.
 // The view looks from the reader's side (from −x, +y, +z toward the origin, y up), so the normal
 // "toward the reader" (+z, homework.h) comes out of the triangle toward the viewer; an eye marks
-// where the reader is, beyond the +z axis.
+// where the reader is, beyond the +z axis. FigureOptions picks one panel alone, hides the normals
+// or the axes, and turns the view (the lab's orbit); the defaults are the CLI's figure.
 //
-// Layout (fixed, so tests can re-derive any pixel): in a W × H image, panel k (0, 1, 2) is the
-// columns [k·W/3, (k+1)·W/3); with (u, v) the first two coordinates of p − kFigureCenter in
-// the view basis of gluLookAt(kFigureEye, origin, +y) (orthographic), p is drawn at pixel
-// ((k + ½)·W/3 + s·u, H/2 + s·v), y from the bottom, with s = min(W/3, H) / kFigureSpan.
+// Layout (fixed, so tests can re-derive any pixel): a W × H image holds N slots (N = 3, or 1 for
+// one step alone), side by side in columns when min(W/N, H) ≥ min(W, H/N), else stacked in rows
+// (slot 0 at the top). A slot of w × h pixels centred at pixel (cx, cy) (y from the bottom) shows
+// world point p at (cx + s·u, cy + s·v), with (u, v) the first two coordinates of p − kFigureCenter
+// in the view basis of gluLookAt(options.eye, origin, +y) (orthographic) and
+// s = min(w, h) / options.span. Columns: slot j is [j·W/N, (j+1)·W/N) × [0, H), rows: [0, W) ×
+// [H − (j+1)·H/N, H − j·H/N).
 #pragma once
 
 #include "core/image.h"
@@ -41,8 +45,22 @@ inline constexpr raster::Rgb8 kAxisColors[3] = {{220, 70, 60}, {70, 200, 80}, {8
 inline constexpr int kFigureWidth = 1200, kFigureHeight = 400;  // the default size
 inline constexpr int kFigureMinWidth = 90, kFigureMinHeight = 30;
 
-// The figure for a solved homework (row 0 at the top, as a PNG). Throws cglab::Error for a size
-// below kFigureMinWidth × kFigureMinHeight.
-Image draw_figure(const Solution& solution, int width = kFigureWidth, int height = kFigureHeight);
+struct FigureOptions {
+  int step = -1;              // -1: the three panels; 0, 1, 2: that panel alone, over the whole image
+  bool normals = true;        // n from the centroid (and, in panel 1, the rejected candidate −n, dashed)
+  bool axes = true;           // the world axes and the reader's eye
+  Vec3d eye = kFigureEye;     // the view direction (orthographic: only the direction counts)
+  double span = kFigureSpan;  // world units across a slot's shorter side
+  bool operator==(const FigureOptions&) const = default;
+};
+
+// The figure for a solved homework in the frame buffer's order (row 0 at the bottom, what
+// glDrawPixels reads). Throws cglab::Error for a size below kFigureMinWidth × kFigureMinHeight,
+// a step outside −1…2 or a span that is not positive.
+raster::FrameBuffer render_figure(const Solution& solution, int width, int height, const FigureOptions& options = {});
+
+// The same as an image (row 0 at the top, as a PNG).
+Image draw_figure(const Solution& solution, int width = kFigureWidth, int height = kFigureHeight,
+                  const FigureOptions& options = {});
 
 }  // namespace cglab::homework

@@ -104,11 +104,14 @@ void question4(std::string& out, const Solution& s) {
   say(out, "   vB/|vB| = %s/%s = %s\n\n", vec(s.vB).c_str(), num(s.len_vB).c_str(), vec(s.vB_unit).c_str());
 }
 
-void questions5_6(std::string& out, const Solution& s) {
+void question5(std::string& out, const Solution& s) {
   say(out, "5) Translation taking P1 to the origin: translate by -P1 = %s\n", vec(-s.p[1]).c_str());
   say(out, "   T =\n");
   matrix(out, s.T, "     ");
   say(out, "   check: T * P1 = %s\n\n", vec(s.translated[1]).c_str());
+}
+
+void question6(std::string& out, const Solution& s) {
   say(out, "6) Translated points P' = T * P (W = 1)\n");
   points(out, "", "'", s.translated);
   out += "\n";
@@ -151,10 +154,13 @@ void question7(std::string& out, const Solution& s) {
       num(s.quaternion.z).c_str());
 }
 
-void questions8_9(std::string& out, const Solution& s) {
+void question8(std::string& out, const Solution& s) {
   say(out, "8) The rotation applied to the translated points: P'' = R * P' = R * T * P\n");
   points(out, "", "''", s.rotated);
   say(out, "   P0'' and P1'' both lie on the z axis: the bottom edge now falls on Z.\n\n");
+}
+
+void question9(std::string& out, const Solution& s) {
   say(out, "9) Rotation applied before the translation: T * R * P\n");
   points(out, "T*R*", "", s.rotate_then_translate);
   const Vec3d offset = s.rotate_then_translate[1] - s.rotated[1];
@@ -170,18 +176,21 @@ void questions8_9(std::string& out, const Solution& s) {
 
 }  // namespace
 
+std::array<std::string, kQuestionCount> worked_answers(const Solution& s) {
+  using Writer = void (*)(std::string&, const Solution&);
+  constexpr Writer writers[kQuestionCount] = {question1, question2, question3, question4, question5,
+                                              question6, question7, question8, question9};
+  std::array<std::string, kQuestionCount> answers;
+  for (std::size_t k = 0; k < answers.size(); ++k) writers[k](answers[k], s);
+  return answers;
+}
+
 std::string worked_text(const Solution& s) {
   std::string out;
   say(out, "Written homework: triangle P0 = %s, P1 = %s, P2 = %s\n", vec(s.p[0]).c_str(), vec(s.p[1]).c_str(),
       vec(s.p[2]).c_str());
   say(out, "(every number below is computed by cglab's math library at run time; angles in degrees)\n\n");
-  question1(out, s);
-  question2(out, s);
-  question3(out, s);
-  question4(out, s);
-  questions5_6(out, s);
-  question7(out, s);
-  questions8_9(out, s);
+  for (const std::string& answer : worked_answers(s)) out += answer;
   return out;
 }
 

@@ -1,0 +1,57 @@
+// See homework_view.h. The figure through glDrawPixels and the mouse; the panel is in
+// homework_view_panel.cpp.
+#include "labs/homework/homework_view.h"
+
+#include "gl/gl.h"
+#include "labs/homework/homework_lab.h"
+
+namespace cglab {
+
+void HomeworkView::draw(int width, int height) {
+  const raster::Rgb8 background = homework::kBackground;
+  glClearColor(background[0] / 255.f, background[1] / 255.f, background[2] / 255.f, 1.f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // A view smaller than the figure's least size (a tiny window beside the panel) stays blank.
+  if (width < homework::kFigureMinWidth || height < homework::kFigureMinHeight) return;
+  const homework::FigureOptions options = model_.figure_options();
+  if (!cached_ || cached_->width != width || cached_->height != height || !(cached_->options == options))
+    cached_.emplace(Cached{width, height, options, model_.figure(width, height)});
+  gl::DebugGroup group("homework-figure");
+  glWindowPos2i(0, 0);
+  glPixelZoom(1.f, 1.f);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glDrawPixels(width, height, GL_RGB, GL_UNSIGNED_BYTE, cached_->frame.data());
+}
+
+bool HomeworkView::mouse(const MouseEvent& event) {
+  switch (event.type) {
+    case MouseEvent::Type::Press:
+      if (event.button != 0) return false;
+      dragging_ = true;
+      last_x_ = event.x;
+      last_y_ = event.y;
+      return true;
+    case MouseEvent::Type::Release:
+      if (event.button != 0 || !dragging_) return false;
+      dragging_ = false;
+      return true;
+    case MouseEvent::Type::Move:
+      if (!dragging_) return false;
+      model_.orbit(event.x - last_x_, event.y - last_y_);
+      last_x_ = event.x;
+      last_y_ = event.y;
+      return true;
+    case MouseEvent::Type::Scroll:
+      model_.zoom(event.scroll);
+      return true;
+  }
+  return false;
+}
+
+std::unique_ptr<Lab> make_homework_lab(const LabContext& context) {
+  auto model = std::make_unique<HomeworkModel>(context);
+  auto view = std::make_unique<HomeworkView>(*model);
+  return std::make_unique<ModelViewLab>(std::move(model), std::move(view));
+}
+
+}  // namespace cglab

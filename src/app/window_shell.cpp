@@ -20,6 +20,7 @@
 #include "app/lab_about.h"
 #include "app/lab_frames.h"
 #include "app/lab_registry.h"
+#include "app/launcher_input.h"
 #include "app/mouse_routing.h"
 #include "app/window_settings.h"
 #include "core/image.h"
@@ -186,17 +187,15 @@ class Shell {
       show_panel_ = !show_panel_;
       return;
     }
-    if (key == "Escape") {
+    if (key == "Escape" && (show_help_ || lab_)) {
       if (show_help_)
         show_help_ = false;
-      else if (lab_)
-        close_lab();
       else
-        window_.request_close();  // Esc in the launcher quits
+        close_lab();
       return;
     }
     if (!lab_) {
-      launcher_key(key);
+      launcher_key(key);  // Esc in the launcher quits
       return;
     }
     if (const Action* a = lab_->controls().find_action_by_key(key)) {
@@ -208,17 +207,22 @@ class Shell {
     }
   }
 
-  // The launcher from the keyboard: 1–5 open a lab, Up/Down choose one, Enter opens it.
+  // The launcher from the keyboard (app/launcher_input.h): a number opens a lab, Up/Down choose one,
+  // Enter opens it, Esc quits.
   void launcher_key(const std::string& key) {
-    const auto list = labs();
-    const int count = static_cast<int>(list.size());
-    if (key.size() == 1 && key[0] >= '1' && key[0] < '1' + count) {
-      const LabInfo& info = list[static_cast<std::size_t>(key[0] - '1')];
-      if (info.create) open_lab(info.name);
-    } else if (key == "Down" || key == "Up") {
-      launcher_choice_ = (launcher_choice_ + (key == "Down" ? 1 : count - 1)) % count;
-    } else if (key == "Enter" && list[static_cast<std::size_t>(launcher_choice_)].create) {
-      open_lab(list[static_cast<std::size_t>(launcher_choice_)].name);
+    const LauncherAction action = launcher_action(key, labs().size(), launcher_choice_);
+    switch (action.kind) {
+      case LauncherAction::Kind::Open:
+        open_lab(labs()[action.lab].name);
+        break;
+      case LauncherAction::Kind::Select:
+        launcher_choice_ = action.lab;
+        break;
+      case LauncherAction::Kind::Quit:
+        window_.request_close();
+        break;
+      case LauncherAction::Kind::Nothing:
+        break;
     }
   }
 
@@ -322,22 +326,20 @@ class Shell {
     ImGui::Begin("cglab - a computer-graphics lab", nullptr,
                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
     ImGui::TextWrapped(
-        "Choose a lab (click, 1-5, or Up/Down and Enter). Each follows one programming assignment of the course; "
-        "F1 shows its keys, Esc comes back here; Esc here or Ctrl+Q quits.");
+        "Choose a lab (click, %s, or Up/Down and Enter). Each follows one programming assignment of the course; "
+        "F1 shows its keys, Esc comes back here; Esc here or Ctrl+Q quits.",
+        launcher_number_keys(labs().size()).c_str());
     ImGui::Separator();
-    int index = 0;
+    std::size_t index = 0;
     for (const LabInfo& info : labs()) {
       ImGui::PushID(info.name);
-      const bool built = info.create != nullptr;
       const bool chosen = index == launcher_choice_;
-      if (!built) ImGui::BeginDisabled();
       if (chosen) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
       const std::string label = std::to_string(++index) + "  " + info.title;
       if (ImGui::Button(label.c_str(), ImVec2(180, 0))) open_lab(info.name);
       if (chosen) ImGui::PopStyleColor();
-      if (!built) ImGui::EndDisabled();
       ImGui::SameLine();
-      ImGui::TextWrapped("%s%s", info.description, built ? "" : "  (coming)");
+      ImGui::TextWrapped("%s", info.description);
       ImGui::PopID();
     }
     ImGui::Separator();
@@ -406,7 +408,7 @@ class Shell {
         pictures_folder().string().c_str());
     ImGui::Separator();
     if (!lab_) {
-      ImGui::TextUnformatted("Click a lab in the launcher (or press 1-5) to open it.");
+      ImGui::Text("Click a lab in the launcher (or press %s) to open it.", launcher_number_keys(labs().size()).c_str());
     } else if (ImGui::BeginTabBar("help")) {
       if (ImGui::BeginTabItem("Keys and mouse")) {
         ImGui::Text("%s - keys and actions", find_lab(lab_name_)->title);
@@ -442,7 +444,7 @@ class Shell {
   int idle_frames_ = 0;
   bool show_help_ = false;
   bool show_panel_ = true;
-  int launcher_choice_ = 0;
+  std::size_t launcher_choice_ = 0;
   int panel_width_ = kDefaultPanelWidth;
   int view_width_ = 1 << 30;  // of this frame, in framebuffer pixels
   bool screenshot_requested_ = false;

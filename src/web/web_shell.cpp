@@ -14,6 +14,7 @@
 #include "app/docked_panel.h"
 #include "app/lab_registry.h"
 #include "app/lab_session.h"
+#include "app/launcher_input.h"
 #include "app/mouse_routing.h"
 #include "gl/gl.h"
 #include "gl/window.h"
@@ -141,17 +142,13 @@ class WebShell {
     }
   }
 
+  // The desktop launcher's keys (app/launcher_input.h), less Esc's quit: a page is closed by its tab.
   void launcher_key(const std::string& key) {
-    const auto list = labs();
-    const int count = static_cast<int>(list.size());
-    if (key.size() == 1 && key[0] >= '1' && key[0] < '1' + count) {
-      if (list[static_cast<std::size_t>(key[0] - '1')].create)
-        open_lab(list[static_cast<std::size_t>(key[0] - '1')].name);
-    } else if (key == "Down" || key == "Up") {
-      choice_ = (choice_ + (key == "Down" ? 1 : count - 1)) % count;
-    } else if (key == "Enter" && list[static_cast<std::size_t>(choice_)].create) {
-      open_lab(list[static_cast<std::size_t>(choice_)].name);
-    }
+    const LauncherAction action = launcher_action(key, labs().size(), choice_);
+    if (action.kind == LauncherAction::Kind::Open)
+      open_lab(labs()[action.lab].name);
+    else if (action.kind == LauncherAction::Kind::Select)
+      choice_ = action.lab;
   }
 
   void launcher() {
@@ -161,15 +158,16 @@ class WebShell {
     ImGui::SetNextWindowSize(ImVec2(620, 0));
     ImGui::Begin("cglab - a computer-graphics lab", nullptr,
                  ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
-    ImGui::TextWrapped("Choose a lab (click, 1-5, or Up/Down and Enter). F1 shows its keys, Esc comes back here.");
+    ImGui::TextWrapped("Choose a lab (click, %s, or Up/Down and Enter). F1 shows its keys, Esc comes back here.",
+                       launcher_number_keys(labs().size()).c_str());
     ImGui::Separator();
-    int index = 0;
+    std::size_t index = 0;
     for (const LabInfo& info : labs()) {
       ImGui::PushID(info.name);
       const bool chosen = index == choice_;
       if (chosen) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
       const std::string label = std::to_string(++index) + "  " + info.title;
-      if (ImGui::Button(label.c_str(), ImVec2(180, 0)) && info.create) open_lab(info.name);
+      if (ImGui::Button(label.c_str(), ImVec2(180, 0))) open_lab(info.name);
       if (chosen) ImGui::PopStyleColor();
       ImGui::SameLine();
       ImGui::TextWrapped("%s", info.description);
@@ -212,7 +210,8 @@ class WebShell {
   std::unique_ptr<Lab> lab_;
   std::string lab_name_, message_, reported_;
   bool show_help_ = false, show_panel_ = true;
-  int choice_ = 0, panel_width_ = kDefaultPanelWidth, view_width_ = 1 << 30;
+  std::size_t choice_ = 0;  // the launcher's selected lab
+  int panel_width_ = kDefaultPanelWidth, view_width_ = 1 << 30;
   std::vector<MouseEvent> pending_mouse_;
   double last_ = 0;
 };

@@ -22,3 +22,6 @@ cglab_embed_about(${CMAKE_CURRENT_BINARY_DIR}/fixture_lab_about.cpp ${CMAKE_CURR
 cglab_test(app_about_tests SOURCES about_test.cpp ${CMAKE_CURRENT_BINARY_DIR}/fixture_lab_about.cpp)
 target_include_directories(app_about_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(app_about_tests PRIVATE CGLAB_FIXTURE_LABS="${CMAKE_CURRENT_SOURCE_DIR}/fixtures/labs")
+# The launcher's keyboard, shared by the window and the page (app/launcher_input.cpp compiled in).
+cglab_test(app_launcher_tests SOURCES launcher_input_test.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp)
+target_include_directories(app_launcher_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

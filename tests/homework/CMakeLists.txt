@@ -8,3 +8,10 @@ cglab_test(homework_cli_tests
   SOURCES homework_cli_test.cpp homework_expected.cpp
   DEPS cglab::homework)
 add_dependencies(homework_cli_tests cglab)
+# The homework lab: its model without GL, and its picture through the real `cglab shot` (the
+# docked panel's layout rule compiled in, as app_panel_tests does).
+cglab_test(homework_lab_tests
+  SOURCES homework_lab_model_test.cpp homework_lab_shot_test.cpp ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp
+  DEPS cglab::labs glm::glm)
+target_include_directories(homework_lab_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+add_dependencies(homework_lab_tests cglab)

@@ -89,3 +89,59 @@ TEST(HomeworkFigureView, RefusesASizeTooSmall) {
 
 }  // namespace
 }  // namespace cglab::homework
+
+namespace cglab::homework {
+namespace {
+
+// FigureOptions (the homework lab's switches): one step alone fills the image, a tall image stacks
+// the three panels in rows, and the normals and axes are drawn only when asked for — each checked
+// at pixels the documented layout gives, computed here with GLM.
+glm::dvec2 slot_pixel(int slot, int count, bool columns, double w, double h, const Vec3d& p) {
+  const double slot_w = columns ? w / count : w, slot_h = columns ? h : h / count;
+  const double cx = columns ? (slot + 0.5) * slot_w : w / 2, cy = columns ? h / 2 : h - (slot + 0.5) * slot_h;
+  const glm::dmat4 view =
+      glm::lookAt(glm::dvec3(kFigureEye.x, kFigureEye.y, kFigureEye.z), glm::dvec3(0), glm::dvec3(0, 1, 0));
+  const glm::dvec4 q = view * glm::dvec4(p.x - kFigureCenter.x, p.y - kFigureCenter.y, p.z - kFigureCenter.z, 0.0);
+  const double scale = std::min(slot_w, slot_h) / kFigureSpan;
+  return {cx + scale * q.x, cy + scale * q.y};
+}
+
+TEST(HomeworkFigureOptions, OneStepAloneFillsTheImage) {
+  const Expected e;
+  FigureOptions options;
+  options.step = 2;
+  const Image image = draw_figure(solve(), 600, 400, options);
+  for (const Vec3d& corner : e.rotated)
+    EXPECT_EQ(color_at(image, slot_pixel(0, 1, true, 600, 400, corner)), kTriangleColor);
+  EXPECT_EQ(color_at(image, slot_pixel(0, 1, true, 600, 400, e.translated[2])), kEarlierColor);
+  EXPECT_EQ(color_at(image, slot_pixel(0, 1, true, 600, 400, Vec3d(0, 0, 3 * test::r5))), kRotationColor);
+  options.step = 3;
+  EXPECT_THROW(draw_figure(solve(), 600, 400, options), Error);
+}
+
+TEST(HomeworkFigureOptions, ATallImageStacksThePanelsInRows) {
+  const Expected e;
+  const Points shown[3] = {{Vec3d(8, 3, 3), Vec3d(20, 3, -3), Vec3d(8, 12, 3)}, e.translated, e.rotated};
+  const Image image = draw_figure(solve(), 300, 800);  // columns: 100 px a panel, rows: 266
+  for (int panel = 0; panel < 3; ++panel)
+    for (const Vec3d& corner : shown[panel])
+      EXPECT_EQ(color_at(image, slot_pixel(panel, 3, false, 300, 800, corner)), kTriangleColor) << panel;
+}
+
+TEST(HomeworkFigureOptions, NormalsAndAxesOnlyWhenAsked) {
+  const Expected e;
+  const Vec3d tip = (Vec3d(8, 3, 3) + Vec3d(20, 3, -3) + Vec3d(8, 12, 3)) / 3.0 + e.n_unit * kNormalLength;
+  const Vec3d y_axis_end(0, kAxisLength - 1, 0);
+  FigureOptions options;
+  options.step = 0;
+  const Image both = draw_figure(solve(), 500, 500, options);
+  EXPECT_EQ(color_at(both, slot_pixel(0, 1, true, 500, 500, tip)), kNormalColor);
+  EXPECT_EQ(color_at(both, slot_pixel(0, 1, true, 500, 500, y_axis_end)), kAxisColors[1]);
+  options.normals = options.axes = false;
+  const Image neither = draw_figure(solve(), 500, 500, options);
+  EXPECT_EQ(color_at(neither, slot_pixel(0, 1, true, 500, 500, tip)), kBackground);
+  EXPECT_EQ(color_at(neither, slot_pixel(0, 1, true, 500, 500, y_axis_end)), kBackground);
+}
+
+}  // namespace
+}  // namespace cglab::homework

@@ -29,8 +29,11 @@ rm -rf "$tmp"
 # The raster lab's step mode (issue 18), part way through a triangle, on the pixel grid, with its panel.
 "$bin" shot raster --panel --size 1280x720 --input "click:6,4 click:72,18 click:28,54 overlay $(printf 'step.line+ %.0s' {1..15})step.pixel+ step.pixel+" \
   -o docs/screenshots/raster-step.png
-# The written homework's figure (issue 18 item 5), drawn without GL.
+# The written homework's figure (issue 18 item 5), drawn without GL; it replaces the gallery's
+# homework.png (the lab's own picture is the same figure). The homework lab with its panel of
+# questions and answers, on the step R:
 "$bin" homework --figure docs/screenshots/homework.png -q
+"$bin" shot homework --panel --size 1280x720 --input "show.rotated" -o docs/screenshots/homework-lab.png
 # The rotations and flight labs' teaching views (issue 18 item 3): the matrix-stack tree, the
 # follow camera's matrices in both readings, the stencil buffer as an image.
 "$bin" shot rotations --panel --size 1280x720 --set view.stack=true --input "+X +Y -Z" -o docs/screenshots/rotations-stack.png

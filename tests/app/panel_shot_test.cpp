@@ -10,6 +10,7 @@
 
 #include "app/docked_panel.h"
 #include "core/image.h"
+#include "support/registered_labs.h"
 #include "support/run_command.h"
 
 namespace cglab {
@@ -67,21 +68,22 @@ TEST_P(PanelShot, ViewShrinksToTheRestAndThePanelIsDrawn) {
   }
 }
 
-// Raster and flight draw deterministically and entirely with GL. (The rotations lab labels its
-// helicopters through ImGui, so its labels come with the panel; the ray tracer's progressive
-// passes and the particles are compared in their own tests.)
-INSTANTIATE_TEST_SUITE_P(Labs, PanelShot, ::testing::Values("raster", "flight"));
+// Raster and flight draw deterministically and entirely with GL, homework with one glDrawPixels of
+// its CPU figure. (The rotations lab labels its helicopters through ImGui, so its labels come with
+// the panel; the ray tracer's progressive passes and the particles are compared in their own tests.)
+INSTANTIATE_TEST_SUITE_P(Labs, PanelShot, ::testing::Values("raster", "flight", "homework"));
 
 TEST(PanelShotEveryLab, EveryLabRendersItsPanelAtSmallSizes) {
   const fs::path dir = fs::temp_directory_path() / ("cglab-panel-all-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  for (const char* lab : {"raster", "rotations", "flight", "raytrace", "particles"})
+  const auto names = cglab::testing::registered_labs((dir / "labs").string());
+  ASSERT_GE(names.size(), 6u);
+  for (const std::string& lab : names)
     for (const char* size : {"800x500", "320x240"}) {
-      SCOPED_TRACE(std::string(lab) + " " + size);
-      const fs::path out = dir / (std::string(lab) + size + ".png");
-      const auto r = cglab::testing::run_cglab(
-          std::string("shot ") + lab + " --panel --size " + size + " -o '" + out.string() + "'",
-          (dir / "run").string());
+      SCOPED_TRACE(lab + " " + size);
+      const fs::path out = dir / (lab + size + ".png");
+      const auto r = cglab::testing::run_cglab("shot " + lab + " --panel --size " + size + " -o '" + out.string() + "'",
+                                               (dir / "run").string());
       EXPECT_EQ(r.status, 0) << r.err;
       EXPECT_TRUE(fs::is_regular_file(out));
     }

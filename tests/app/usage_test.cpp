@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "support/registered_labs.h"
 #include "support/run_command.h"
 
 namespace cglab {
@@ -61,9 +62,12 @@ namespace {
 // Every lab takes mouse input, so every lab tells its users what the mouse does (F1 and
 // docs/controls.md are generated from these declarations).
 TEST(Usage, EveryLabDeclaresItsMouseGestures) {
-  for (const char* lab : {"raster", "rotations", "flight", "raytrace", "particles"}) {
+  const auto names =
+      cglab::testing::registered_labs((std::filesystem::temp_directory_path() / "cglab-mouse-labs").string());
+  ASSERT_GE(names.size(), 6u);
+  for (const std::string& lab : names) {
     SCOPED_TRACE(lab);
-    const auto r = cglab::testing::run_cglab(std::string("shot ") + lab + " --describe-markdown",
+    const auto r = cglab::testing::run_cglab("shot " + lab + " --describe-markdown",
                                              (std::filesystem::temp_directory_path() / "cglab-mouse").string());
     ASSERT_EQ(r.status, 0) << r.err;
     const auto table = r.out.find("| mouse | what it does |");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "support/registered_labs.h"
 #include "support/run_command.h"
 
 namespace cglab {
@@ -153,6 +154,16 @@ TEST_F(WindowKeys, LauncherOpensLabsByNumberAndArrowsAndEscQuits) {
   EXPECT_EQ(s.events, expected) << s.log;
 }
 
+// Every lab has its number key, the sixth included (app/launcher_input.h): 6 opens the homework
+// lab, Right shows its next step; Esc, then Up from the first lab wraps to the last, Enter opens
+// it again, where n toggles the normals.
+TEST_F(WindowKeys, LauncherNumbersReachTheSixthLabAndUpWrapsToIt) {
+  const Session s = drive("", {"6", "Right", "Escape", "Up", "Return", "n", "Escape", "Escape"}, Ending::kByItself);
+  ASSERT_EQ(s.status, 0) << "Esc in the launcher did not quit\n" << s.log;
+  const std::vector<std::string> expected = {"action step.next", "action normals.toggle"};
+  EXPECT_EQ(s.events, expected) << s.log;
+}
+
 }  // namespace
 }  // namespace cglab
 
@@ -191,7 +202,9 @@ std::string keysym(const std::string& key) {
 // Every key of every lab's key table, typed through the X server into GLFW's key path, acts: the
 // recording holds each key's action, in order — one window per lab, closed with Ctrl+Q.
 TEST_F(WindowKeys, EveryDeclaredKeyOfEveryLabActsAndCtrlQQuitsEveryLab) {
-  for (const char* lab : {"raster", "rotations", "flight", "raytrace", "particles"}) {
+  const auto names = cglab::testing::registered_labs((fs::temp_directory_path() / "cglab-keys-labs").string());
+  ASSERT_GE(names.size(), 6u);
+  for (const std::string& lab : names) {
     SCOPED_TRACE(lab);
     std::vector<std::string> keys, expected;
     for (const auto& [key, action] : declared_keys(lab)) {
@@ -200,7 +213,7 @@ TEST_F(WindowKeys, EveryDeclaredKeyOfEveryLabActsAndCtrlQQuitsEveryLab) {
     }
     ASSERT_GE(keys.size(), 5u) << "no key table for " << lab;
     Drive d;
-    d.arguments = std::string("gui ") + lab;
+    d.arguments = "gui " + lab;
     d.keys = keys;
     d.pause = 0.1;
     const Session s = drive(d);

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "homework_expected.h"
+#include "labs/homework/homework_lab.h"
 #include "labs/homework/model/homework_model.h"
 #include "support/json_reader.h"
 #include "support/test_lab_context.h"
@@ -103,6 +104,8 @@ TEST(HomeworkLabModel, QuestionsAndAnswersAreTheHomeworksInOrder) {
   EXPECT_NE(model.worked_answers()[1].find("(54, 0, 108)"), std::string::npos) << model.worked_answers()[1];
   model.controls().invoke("show.translated");
   EXPECT_NE(model.status().find("(-20, -3, 3)"), std::string::npos) << model.status();
+  model.controls().invoke("show.rotated");  // P0'' = (0, 0, 6√5 ≈ 13.42), its x round-off shown as 0
+  EXPECT_NE(model.status().find("(0, 0, 13.42)"), std::string::npos) << model.status();
 }
 
 TEST(HomeworkLabModel, TheDumpHoldsTheShownTriangle) {
@@ -128,6 +131,30 @@ TEST(HomeworkLabModel, TheDumpHoldsTheShownTriangle) {
   model.inspect(all);
   all.end_object();
   EXPECT_EQ(testing::JsonParser::parse(all.str())["triangles"].array.size(), 3u);
+}
+
+// The view's mouse (labs/orbit_drag.h) reaches the model: a left drag of 50 pixels to the left
+// turns the view 20° about y, the wheel zooms, the right button is not the view's. No GL is needed
+// for input.
+TEST(HomeworkLabView, LeftDragOrbitsAndTheWheelZooms) {
+  const auto lab = make_homework_lab(test_lab_context());
+  auto& model = dynamic_cast<HomeworkModel&>(*lab->model());
+  auto event = [](MouseEvent::Type type, double x, double y, int button = 0) {
+    MouseEvent e;
+    e.type = type, e.x = x, e.y = y, e.button = button;
+    return e;
+  };
+  EXPECT_FALSE(lab->mouse(event(MouseEvent::Type::Press, 100, 100, 1)));
+  EXPECT_FALSE(lab->mouse(event(MouseEvent::Type::Move, 50, 100))) << "no drag without a left press";
+  EXPECT_TRUE(lab->mouse(event(MouseEvent::Type::Press, 100, 100)));
+  EXPECT_TRUE(lab->mouse(event(MouseEvent::Type::Move, 70, 100)));
+  EXPECT_TRUE(lab->mouse(event(MouseEvent::Type::Move, 50, 100)));
+  EXPECT_TRUE(lab->mouse(event(MouseEvent::Type::Release, 50, 100)));
+  EXPECT_NEAR(model.controls().find_parameter("camera.azimuth")->number[0], 20, 1e-12);
+  MouseEvent wheel = event(MouseEvent::Type::Scroll, 0, 0);
+  wheel.scroll = 1;
+  EXPECT_TRUE(lab->mouse(wheel));
+  EXPECT_NEAR(model.figure_options().span, homework::kFigureSpan * 0.9, 1e-9);
 }
 
 }  // namespace

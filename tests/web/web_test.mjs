@@ -30,6 +30,8 @@ const shots = [
   { lab: 'raytrace' },
   { lab: 'particles', frames: 60 },
   { lab: 'particles' },
+  { lab: 'homework' },
+  { lab: 'homework', input: 'show.rotated' },
 ];
 const size = { width: 640, height: 480 };
 
@@ -190,7 +192,26 @@ async function main() {
       report('launcher keys (2 opens rotations, Esc returns)', false, e.message);
     }
 
-    for (const lab of ['raster', 'rotations', 'flight', 'raytrace', 'particles']) {
+    // Every registered lab, in the launcher's order (`cglab labs --json`).
+    const registered = JSON.parse(execFileSync(cglab, ['labs', '--json'], { encoding: 'utf8' })).map((l) => l.name);
+    // The last lab has its number key too (app/launcher_input.h: 1-9 for the first nine).
+    try {
+      const last = registered.length;
+      const page = await browser.newPage();
+      await page.setViewport({ width: 1300, height: 800, deviceScaleFactor: 1 });
+      await page.goto(url + '?size=1280x720');
+      await loaded(page);
+      await page.focus('#canvas');
+      await frames(page, 3);
+      await page.keyboard.type(String(last));
+      await page.waitForFunction((name) => document.body.dataset.lab === name, { timeout: 20000 }, registered[last - 1]);
+      report(`launcher key ${last} opens ${registered[last - 1]}`, true);
+      await page.close();
+    } catch (e) {
+      report('launcher key of the last lab', false, e.message);
+    }
+
+    for (const lab of registered) {
       // A key bound to an action invokes it through Controls.
       const chosen = keyedActions(lab).filter((a) => a.key.length === 1 || namedKeys[a.key]).slice(0, 2);
       try {

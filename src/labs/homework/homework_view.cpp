@@ -24,28 +24,8 @@ void HomeworkView::draw(int width, int height) {
 }
 
 bool HomeworkView::mouse(const MouseEvent& event) {
-  switch (event.type) {
-    case MouseEvent::Type::Press:
-      if (event.button != 0) return false;
-      dragging_ = true;
-      last_x_ = event.x;
-      last_y_ = event.y;
-      return true;
-    case MouseEvent::Type::Release:
-      if (event.button != 0 || !dragging_) return false;
-      dragging_ = false;
-      return true;
-    case MouseEvent::Type::Move:
-      if (!dragging_) return false;
-      model_.orbit(event.x - last_x_, event.y - last_y_);
-      last_x_ = event.x;
-      last_y_ = event.y;
-      return true;
-    case MouseEvent::Type::Scroll:
-      model_.zoom(event.scroll);
-      return true;
-  }
-  return false;
+  return drag_.handle(
+      event, [this](double dx, double dy) { model_.orbit(dx, dy); }, [this](double notches) { model_.zoom(notches); });
 }
 
 std::unique_ptr<Lab> make_homework_lab(const LabContext& context) {

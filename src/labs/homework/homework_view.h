@@ -10,6 +10,7 @@
 #include "homework/homework_figure.h"
 #include "labs/homework/model/homework_model.h"
 #include "labs/lab_view.h"
+#include "labs/orbit_drag.h"
 #include "raster/frame_buffer.h"
 
 namespace cglab {
@@ -34,8 +35,7 @@ class HomeworkView final : public LabView {
   HomeworkModel& model_;
   std::optional<Cached> cached_;
   int shown_step_ = -1;  // the step the panel last opened its questions for
-  bool dragging_ = false;
-  double last_x_ = 0, last_y_ = 0;
+  OrbitDrag drag_;
 };
 
 }  // namespace cglab

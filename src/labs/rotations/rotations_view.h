@@ -12,6 +12,7 @@
 #include "labs/lab_view.h"
 #include "labs/matrix_stack_trace.h"
 #include "labs/model_drawing.h"
+#include "labs/orbit_drag.h"
 #include "labs/rotations/model/rotations_model.h"
 
 namespace cglab {
@@ -54,8 +55,7 @@ class RotationsView final : public LabView {
   std::unique_ptr<helicopter::Model> helicopter_;
   std::unique_ptr<ModelHandle> model_handle_;
   std::vector<double> part_angles_;
-  bool dragging_ = false;
-  double last_x_ = 0, last_y_ = 0;
+  OrbitDrag drag_;
 };
 
 }  // namespace cglab

@@ -1,6 +1,7 @@
 // See homework_model.h.
 #include "labs/homework/model/homework_model.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iterator>
 #include <vector>
@@ -15,9 +16,12 @@ namespace {
 
 constexpr const char* kStepNames[HomeworkModel::kStepCount] = {"all", "triangle", "translated", "rotated"};
 
+// Four digits for the status line; round-off residue (|x| < 1e-9 where the exact answer is 0,
+// e.g. P0'' 's x) prints as 0, as the worked text does.
 std::string point(const Vec3d& p) {
+  const auto tidy = [](double x) { return std::abs(x) < 1e-9 ? 0.0 : x + 0.0; };
   char text[96];
-  std::snprintf(text, sizeof text, "(%.4g, %.4g, %.4g)", p.x + 0.0, p.y + 0.0, p.z + 0.0);
+  std::snprintf(text, sizeof text, "(%.4g, %.4g, %.4g)", tidy(p.x), tidy(p.y), tidy(p.z));
   return text;
 }
 

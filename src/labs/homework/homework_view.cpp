@@ -16,7 +16,7 @@ void HomeworkView::draw(int width, int height) {
   const homework::FigureOptions options = model_.figure_options();
   if (!cached_ || cached_->width != width || cached_->height != height || !(cached_->options == options))
     cached_.emplace(Cached{width, height, options, model_.figure(width, height)});
-  gl::DebugGroup group("homework-figure");
+  gl::DebugGroup group("figure");  // the glDrawPixels of the figure
   glWindowPos2i(0, 0);
   glPixelZoom(1.f, 1.f);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

@@ -29,9 +29,7 @@ bool HomeworkView::mouse(const MouseEvent& event) {
 }
 
 std::unique_ptr<Lab> make_homework_lab(const LabContext& context) {
-  auto model = std::make_unique<HomeworkModel>(context);
-  auto view = std::make_unique<HomeworkView>(*model);
-  return std::make_unique<ModelViewLab>(std::move(model), std::move(view));
+  return make_model_view_lab<HomeworkModel, HomeworkView>(context);
 }
 
 }  // namespace cglab

@@ -174,41 +174,28 @@ async function main() {
       }
     }
 
-    // The launcher's keys: 2 opens the second lab, Esc comes back.
-    try {
-      const page = await browser.newPage();
-      await page.setViewport({ width: 1300, height: 800, deviceScaleFactor: 1 });
-      await page.goto(url + '?size=1280x720');
-      await loaded(page);
-      await page.focus('#canvas');
-      await frames(page, 3);
-      await page.keyboard.type('2');
-      await page.waitForFunction(() => document.body.dataset.lab === 'rotations', { timeout: 20000 });
-      await page.keyboard.press('Escape');
-      await page.waitForFunction(() => document.body.dataset.lab === '', { timeout: 20000 });
-      report('launcher keys (2 opens rotations, Esc returns)', true);
-      await page.close();
-    } catch (e) {
-      report('launcher keys (2 opens rotations, Esc returns)', false, e.message);
-    }
-
     // Every registered lab, in the launcher's order (`cglab labs --json`).
     const registered = JSON.parse(execFileSync(cglab, ['labs', '--json'], { encoding: 'utf8' })).map((l) => l.name);
-    // The last lab has its number key too (app/launcher_input.h: 1-9 for the first nine).
-    try {
-      const last = registered.length;
-      const page = await browser.newPage();
-      await page.setViewport({ width: 1300, height: 800, deviceScaleFactor: 1 });
-      await page.goto(url + '?size=1280x720');
-      await loaded(page);
-      await page.focus('#canvas');
-      await frames(page, 3);
-      await page.keyboard.type(String(last));
-      await page.waitForFunction((name) => document.body.dataset.lab === name, { timeout: 20000 }, registered[last - 1]);
-      report(`launcher key ${last} opens ${registered[last - 1]}`, true);
-      await page.close();
-    } catch (e) {
-      report('launcher key of the last lab', false, e.message);
+    // The launcher's keys (app/launcher_input.h): 2 opens the second lab and the last lab's number
+    // the last one (1-9 for the first nine), Esc comes back.
+    for (const number of [2, Math.min(registered.length, 9)]) {
+      const name = `launcher keys (${number} opens ${registered[number - 1]}, Esc returns)`;
+      try {
+        const page = await browser.newPage();
+        await page.setViewport({ width: 1300, height: 800, deviceScaleFactor: 1 });
+        await page.goto(url + '?size=1280x720');
+        await loaded(page);
+        await page.focus('#canvas');
+        await frames(page, 3);
+        await page.keyboard.type(String(number));
+        await page.waitForFunction((lab) => document.body.dataset.lab === lab, { timeout: 20000 }, registered[number - 1]);
+        await page.keyboard.press('Escape');
+        await page.waitForFunction(() => document.body.dataset.lab === '', { timeout: 20000 });
+        report(name, true);
+        await page.close();
+      } catch (e) {
+        report(name, false, e.message);
+      }
     }
 
     for (const lab of registered) {

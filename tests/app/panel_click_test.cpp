@@ -142,7 +142,7 @@ TEST_P(PanelClicks, EveryPanelButtonActsWhenClickedHeadlessly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Labs, PanelClicks,
-                         ::testing::Values("raster", "rotations", "flight", "raytrace", "particles"));
+                         ::testing::Values("raster", "rotations", "flight", "raytrace", "particles", "homework"));
 
 // A recording made by panel clicks replays two ways to the same picture: with a panel the clicks
 // act (and the changes recorded from them are skipped), without one the changes apply.

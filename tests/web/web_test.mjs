@@ -30,6 +30,8 @@ const shots = [
   { lab: 'raytrace' },
   { lab: 'particles', frames: 60 },
   { lab: 'particles' },
+  { lab: 'homework' },
+  { lab: 'homework', input: 'show.rotated' },
 ];
 const size = { width: 640, height: 480 };
 
@@ -172,25 +174,31 @@ async function main() {
       }
     }
 
-    // The launcher's keys: 2 opens the second lab, Esc comes back.
-    try {
-      const page = await browser.newPage();
-      await page.setViewport({ width: 1300, height: 800, deviceScaleFactor: 1 });
-      await page.goto(url + '?size=1280x720');
-      await loaded(page);
-      await page.focus('#canvas');
-      await frames(page, 3);
-      await page.keyboard.type('2');
-      await page.waitForFunction(() => document.body.dataset.lab === 'rotations', { timeout: 20000 });
-      await page.keyboard.press('Escape');
-      await page.waitForFunction(() => document.body.dataset.lab === '', { timeout: 20000 });
-      report('launcher keys (2 opens rotations, Esc returns)', true);
-      await page.close();
-    } catch (e) {
-      report('launcher keys (2 opens rotations, Esc returns)', false, e.message);
+    // Every registered lab, in the launcher's order (`cglab labs --json`).
+    const registered = JSON.parse(execFileSync(cglab, ['labs', '--json'], { encoding: 'utf8' })).map((l) => l.name);
+    // The launcher's keys (app/launcher_input.h): 2 opens the second lab and the last lab's number
+    // the last one (1-9 for the first nine), Esc comes back.
+    for (const number of [2, Math.min(registered.length, 9)]) {
+      const name = `launcher keys (${number} opens ${registered[number - 1]}, Esc returns)`;
+      try {
+        const page = await browser.newPage();
+        await page.setViewport({ width: 1300, height: 800, deviceScaleFactor: 1 });
+        await page.goto(url + '?size=1280x720');
+        await loaded(page);
+        await page.focus('#canvas');
+        await frames(page, 3);
+        await page.keyboard.type(String(number));
+        await page.waitForFunction((lab) => document.body.dataset.lab === lab, { timeout: 20000 }, registered[number - 1]);
+        await page.keyboard.press('Escape');
+        await page.waitForFunction(() => document.body.dataset.lab === '', { timeout: 20000 });
+        report(name, true);
+        await page.close();
+      } catch (e) {
+        report(name, false, e.message);
+      }
     }
 
-    for (const lab of ['raster', 'rotations', 'flight', 'raytrace', 'particles']) {
+    for (const lab of registered) {
       // A key bound to an action invokes it through Controls.
       const chosen = keyedActions(lab).filter((a) => a.key.length === 1 || namedKeys[a.key]).slice(0, 2);
       try {

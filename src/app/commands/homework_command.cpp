@@ -27,7 +27,9 @@ int run_homework_command(std::span<const std::string> args) {
       "laying P0' on the +z axis (cyan arc), the rotated triangle. The triangle of each step is orange,\n"
       "its normal a magenta arrow from its centroid (in panel 1 the other candidate, vB x vA, dark and\n"
       "dashed, behind the triangle); the digits 0 1 2 number the corners P0 P1 P2; the axes x red, y green,\n"
-      "z blue (negative halves dashed). Drawn without GL, with the scan converter of Assignment 1.");
+      "z blue (negative halves dashed). The panels sit side by side, or one above the other when the\n"
+      "image is tall (min(W/3, H) < min(W, H/3)). Drawn without GL, with the scan converter of Assignment 1;\n"
+      "`cglab gui homework` shows the same figure live, one step at a time.");
   parser.flag("--json", "print one JSON object (keys as the worked text names them) instead of the worked text")
       .flag("--questions", "print the questions only, without the answers (for instructors)")
       .option("--figure", "OUT.png", "draw the figure into a PNG (written atomically) instead of printing")

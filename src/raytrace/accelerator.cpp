@@ -35,10 +35,24 @@ struct FloatRay {
   }
 };
 
+// The lanes' entry distances. With AVX2 they stay in a register and a lane is read by a permute:
+// storing the vector and loading one float back stalls on store forwarding (measured on Zen 5).
+#if defined(__AVX2__) && defined(__FMA__)
+struct NearDistances {
+  __m256 v;
+  float operator[](int k) const { return _mm256_cvtss_f32(_mm256_permutevar8x32_ps(v, _mm256_set1_epi32(k))); }
+};
+#else
+struct NearDistances {
+  float v[kWideLanes];
+  float operator[](int k) const { return v[k]; }
+};
+#endif
+
 // All lanes' slab tests; returns the lanes hit (bit k) and their entry distances. A plane at grid
 // value q lies at distance (origin + q·scale − o)/d = q·(scale/d) + (origin − o)/d: one multiply-add
 // per plane and lane after two per axis and node.
-inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, float t_near[kWideLanes]) {
+inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, NearDistances& t_near) {
   float a[3], b[3];
   for (int k = 0; k < 3; ++k) {
     a[k] = n.scale[k] * r.inverse[k];
@@ -57,7 +71,7 @@ inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, flo
     t0 = _mm256_max_ps(t0, _mm256_fmadd_ps(q_near, ak, bk));
     t1 = _mm256_min_ps(t1, _mm256_fmadd_ps(q_far, ak, bk));
   }
-  _mm256_storeu_ps(t_near, t0);
+  t_near.v = t0;
   // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
   const auto inside = static_cast<unsigned>(
       _mm256_movemask_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000004f)), _CMP_LE_OQ)));
@@ -72,7 +86,7 @@ inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, flo
       t0 = std::max(t0, q_near * a[k] + b[k]);
       t1 = std::min(t1, q_far * a[k] + b[k]);
     }
-    t_near[lane] = t0;
+    t_near.v[lane] = t0;
     mask |= static_cast<unsigned>(t0 <= t1 * 1.0000004f) << lane;
   }
   return mask & n.valid;
@@ -299,7 +313,7 @@ Hit Accelerator::closest_impl(const Ray& ray, double t_min, double t_max, Traver
     } else {
       if constexpr (kCount) ++counts->nodes;
       const WideNode& node = wide_.nodes[cur.child];
-      float t_near[kWideLanes];
+      NearDistances t_near;
       unsigned mask = hit_lanes(node, fray, float_bound(limit), t_near);
       if (mask) {
         const int k0 = __builtin_ctz(mask);
@@ -362,7 +376,7 @@ bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
       continue;
     }
     const WideNode& node = wide_.nodes[e.child];
-    float t_near[kWideLanes];
+    NearDistances t_near;
     for (unsigned mask = hit_lanes(node, fray, bound, t_near); mask; mask &= mask - 1) {
       const int k = __builtin_ctz(mask);
       stack[top++] = {node.child[k], node.meta[k], t_near[k]};

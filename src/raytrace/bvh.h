@@ -39,7 +39,7 @@ struct Bvh {
 };
 
 struct BvhBuildOptions {
-  int bins = 16;
+  int bins = 32;
   int max_leaf = 8;             // leaves never hold more (unless all centroids coincide)
   double traversal_cost = 1.0;  // relative to one primitive test
 };

@@ -26,6 +26,8 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <functional>
+#include <initializer_list>
 
 #include <sstream>
 
@@ -178,6 +180,32 @@ double trace_image_once(const Scene& scene, const Accelerator& accel, int thread
 }
 
 double pixels(const Scene& scene) { return static_cast<double>(scene.camera.width) * scene.camera.height; }
+
+// One configuration of a comparison: a scene's eye rays on its accelerator on `threads` threads.
+struct TracePasses {
+  TracePasses(const Scene& s, const Accelerator& a, int n = 1) : scene(s), accel(a), threads(n) {}
+  const Scene& scene;
+  const Accelerator& accel;
+  int threads;
+  Timing timing;
+  double best_process_cpu_seconds = INFINITY;  // the process's CPU time over the pass
+};
+
+// `reps` rounds of one timed pass of each configuration in turn (then `between`, e.g. a peer's
+// pass, if given): the repetitions alternate, so that a change in the shared machine's load hits
+// every side of a ratio alike.
+void alternate_passes(int reps, std::initializer_list<TracePasses*> configurations,
+                      const std::function<void()>& between = {}) {
+  for (int rep = 0; rep < reps; ++rep) {
+    for (TracePasses* c : configurations) {
+      double cpu = 0, process_cpu = 0;
+      const double wall = trace_image_once(c->scene, c->accel, c->threads, &c->timing.hits, &cpu, &process_cpu);
+      c->timing.add(pixels(c->scene), wall, cpu);
+      c->best_process_cpu_seconds = std::min(c->best_process_cpu_seconds, process_cpu);
+    }
+    if (between) between();
+  }
+}
 
 #ifdef CGLAB_HAVE_EMBREE
 // Embree's own sphere primitive (RTC_GEOMETRY_TYPE_SPHERE_POINT), one rtcIntersect1 per ray on
@@ -336,19 +364,15 @@ double load_average() {
 void compare_with_embree(const std::string& name, const Scene& scene, std::vector<BenchResult>& results) {
   const Accelerator accel(scene);
   const double load_before = load_average();
-  Timing ours;
+  TracePasses passes(scene, accel);
 #ifdef CGLAB_HAVE_EMBREE
   const EmbreePeer peer(scene);
   Timing embree;
+  alternate_passes(3, {&passes}, [&] { peer.trace_once(embree); });
+#else
+  alternate_passes(3, {&passes});
 #endif
-  for (int rep = 0; rep < 3; ++rep) {
-    double cpu = 0;
-    const double wall = trace_image_once(scene, accel, 1, &ours.hits, &cpu);
-    ours.add(pixels(scene), wall, cpu);
-#ifdef CGLAB_HAVE_EMBREE
-    peer.trace_once(embree);
-#endif
-  }
+  const Timing& ours = passes.timing;
   const TraversalStats visits = traversal_stats(scene, accel);
   char note[512];
   int used = std::snprintf(
@@ -477,20 +501,11 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   // spheres), so that a change in the shared machine's load hits both sides of a ratio alike.
   const Scene scene = sphere_cloud(10000, resolution);
   const Accelerator accel(scene);
-  Timing one, many;
-  double load_before[1] = {-1}, load_after[1] = {-1};
-  if (getloadavg(load_before, 1) != 1) load_before[0] = -1;
-  double process_cpu_many = INFINITY;
-  for (int rep = 0; rep < 5; ++rep) {
-    double cpu = 0;
-    const double wall = trace_image_once(scene, accel, 1, &one.hits, &cpu);
-    one.add(pixels(scene), wall, cpu);
-    double cpu_many = 0, process_cpu = 0;
-    const double wall_many = trace_image_once(scene, accel, all, &many.hits, &cpu_many, &process_cpu);
-    many.add(pixels(scene), wall_many, cpu_many);
-    process_cpu_many = std::min(process_cpu_many, process_cpu);
-  }
-  if (getloadavg(load_after, 1) != 1) load_after[0] = -1;
+  const double load_before = load_average();
+  TracePasses one_thread(scene, accel, 1), all_threads(scene, accel, all);
+  alternate_passes(5, {&one_thread, &all_threads});
+  const double load_after = load_average();
+  const Timing &one = one_thread.timing, &many = all_threads.timing;
   std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
   bench_dense_spheres(options, results);
   bench_spd_triangles(options, results);
@@ -503,8 +518,8 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
                 "(1 thread: %.1f ms); "
                 "1-min load %.2f before, %.2f after; %s",
                 one.best_wall_seconds / many.best_wall_seconds, 1e3 * many.best_wall_seconds,
-                1e3 * one.best_wall_seconds, 1e3 * many.best_cpu_seconds, 1e3 * process_cpu_many,
-                1e3 * one.best_cpu_seconds, load_before[0], load_after[0], many.spread().c_str());
+                1e3 * one.best_wall_seconds, 1e3 * many.best_cpu_seconds, 1e3 * all_threads.best_process_cpu_seconds,
+                1e3 * one.best_cpu_seconds, load_before, load_after, many.spread().c_str());
   results.push_back({"primary-10k-spheres", all, many.best_rays_per_second, "rays/s", note});
 #ifdef CGLAB_HAVE_EMBREE
   const Timing embree = time_embree(scene);
@@ -518,14 +533,9 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   const int large = options.quick ? 100000 : 1000000;
   const Scene small_scene = sphere_cloud(1000, resolution), large_scene = sphere_cloud(large, resolution);
   const Accelerator small_accel(small_scene), large_accel(large_scene);
-  Timing small_timing, large_timing;
-  for (int rep = 0; rep < 3; ++rep) {
-    double cpu_small = 0, cpu_large = 0;
-    const double wall_small = trace_image_once(small_scene, small_accel, 1, &small_timing.hits, &cpu_small);
-    small_timing.add(pixels(small_scene), wall_small, cpu_small);
-    const double wall_large = trace_image_once(large_scene, large_accel, 1, &large_timing.hits, &cpu_large);
-    large_timing.add(pixels(large_scene), wall_large, cpu_large);
-  }
+  TracePasses small_passes(small_scene, small_accel), large_passes(large_scene, large_accel);
+  alternate_passes(3, {&small_passes, &large_passes});
+  const Timing &small_timing = small_passes.timing, &large_timing = large_passes.timing;
   results.push_back({"primary-1k-spheres", 1, small_timing.best_rays_per_second, "rays/s", small_timing.spread()});
   std::snprintf(note, sizeof note, "time per ray %.2fx that of 1k spheres (CPU time: %.2fx); %s",
                 small_timing.best_rays_per_second / large_timing.best_rays_per_second,

@@ -78,6 +78,10 @@ class Accelerator {
   template <bool kCount> Hit closest_impl(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const;
   void leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit,
                     Hit* hit) const;
+  // The four-wide sphere leaf tests (AVX2 builds), the same answers as the scalar loops.
+  void leaf_spheres_closest(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min, double* limit,
+                            Hit* hit) const;
+  bool leaf_spheres_occluded(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min, double t_max) const;
   bool leaf_occluded(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double t_max) const;
   void tag_leaves();
   struct StackEntry {

@@ -334,3 +334,28 @@ TEST(RaytraceBvh, QuantisedWideBoxesContainTheirPrimitives) {
   }
   EXPECT_EQ(primitives, boxes.size());
 }
+
+// Leaves of 1 to 9 spheres (a tight cluster builds one or two leaves; with AVX2 they are tested
+// four at a time, the last group masked): every sphere's hit, from outside and from inside, along
+// the cluster (all spheres on the ray) and grazing each, as brute force finds it.
+TEST(RaytraceBvh, SphereLeavesOfEveryLengthEqualBruteForce) {
+  for (int count = 1; count <= 9; ++count) {
+    Scene scene;
+    scene.materials.push_back({});
+    Rng rng(static_cast<std::uint64_t>(100 + count));
+    for (int i = 0; i < count; ++i)
+      scene.spheres.push_back(
+          {Vec3d(0.3 * i, 0.05 * i, 0) + random_point(rng, 0.01), 0.2 + 0.01 * i, ++scene.object_count, 0});
+    const Accelerator accel(scene);
+    expect_same_as_brute_force(accel, {{-5, 0.2, 0}, {1, 0, 0}}, 0, INFINITY, "along the cluster");
+    expect_same_as_brute_force(accel, {{5, 0.2, 0}, {-1, 0, 0}}, 0, INFINITY, "along, backwards");
+    for (const Sphere& s : scene.spheres) {
+      const std::string what = std::to_string(count) + " spheres, object " + std::to_string(s.object);
+      expect_same_as_brute_force(accel, {s.center + Vec3d(0, 0, 4), {0, 0, -1}}, 0, INFINITY, what);
+      expect_same_as_brute_force(accel, {s.center, {0.3, 1, 0.2}}, 0, INFINITY, what + " from its centre");
+      for (const double f : {1 - 1e-9, 1 + 1e-9})
+        expect_same_as_brute_force(accel, {s.center + Vec3d(s.radius * f, 0, 4), {0, 0, -1}}, 0, INFINITY,
+                                   what + " grazing");
+    }
+  }
+}

@@ -9,6 +9,7 @@
 #endif
 
 #include "raytrace/primitives.h"
+#include "raytrace/primitives4.h"
 
 namespace cglab::raytrace {
 
@@ -138,10 +139,12 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
   BvhBuildOptions capped = options;
   capped.max_leaf = std::clamp(options.max_leaf, 1, static_cast<int>(WideNode::kCountMask));
 #if defined(__AVX2__) && defined(__FMA__)
-  // The SAH's unit is one primitive test. Four-wide, a sphere test costs about a third of a wide
-  // node visit (measured: dense clouds of 10^3..10^6 spheres are fastest at 3, with leaves of 3-4
-  // spheres instead of 1-2), so a tree of spheres alone weighs its node visits three times more.
-  if (scene.triangles.empty() && scene.cones.empty()) capped.traversal_cost *= 3;
+  // The SAH's unit is one primitive test. Four-wide, a sphere or triangle test costs about a third
+  // of a wide node visit (measured: dense clouds of 10^3..10^6 spheres and the SPD triangle scenes
+  // are fastest at 2-3, with leaves of 3-4 instead of 1-2), so a tree of spheres alone or of
+  // triangles alone weighs its node visits three times more. (Mixed trees keep the unit weight:
+  // bigger leaves there mix kinds, and a mixed leaf is tested one primitive at a time.)
+  if (scene.cones.empty() && (scene.spheres.empty() || scene.triangles.empty())) capped.traversal_cost *= 3;
 #endif
   bvh_ = build_bvh(boxes, capped);
   wide_ = collapse_to_wide(bvh_);
@@ -176,6 +179,20 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
         break;
     }
   }
+#if defined(__AVX2__) && defined(__FMA__)
+  // The triangles again, one array per coordinate of v0, e1, e2 (each padded by three for the
+  // four-wide test's reads past a leaf's end).
+  triangle_stride_ = triangles_.size() + 3;
+  triangle_lanes_.assign(9 * triangle_stride_, 0.0);
+  for (std::size_t i = 0; i < triangles_.size(); ++i) {
+    const TriangleData& d = triangles_[i];
+    for (std::size_t a = 0; a < 3; ++a) {
+      triangle_lanes_[a * triangle_stride_ + i] = d.v0[a];
+      triangle_lanes_[(3 + a) * triangle_stride_ + i] = d.e1[a];
+      triangle_lanes_[(6 + a) * triangle_stride_ + i] = d.e2[a];
+    }
+  }
+#endif
   // Padding for the four-wide sphere test's reads past a leaf's end (never a hit: masked off).
   for (int k = 0; k < 3; ++k) spheres_.push_back({Vec3d(0), 0});
   tag_leaves();
@@ -236,63 +253,9 @@ inline bool Accelerator::test(std::uint32_t primitive, const Ray& ray, double t_
 #if defined(__AVX2__) && defined(__FMA__)
 namespace {
 
-// intersect_sphere on four spheres at once, operation for operation in the same order (no
-// contraction, IEEE division and square root), so that each lane's roots are bit for bit the
-// scalar ones. Reads four consecutive spheres (32 bytes each: centre, radius); `lanes` masks off
-// those past a leaf's end.
-struct SphereTest4 {
-  __m256d ox, oy, oz, dx, dy, dz, a, lo;
-  SphereTest4(const Ray& ray, double t_min)
-      : ox(_mm256_set1_pd(ray.origin.x)),
-        oy(_mm256_set1_pd(ray.origin.y)),
-        oz(_mm256_set1_pd(ray.origin.z)),
-        dx(_mm256_set1_pd(ray.direction.x)),
-        dy(_mm256_set1_pd(ray.direction.y)),
-        dz(_mm256_set1_pd(ray.direction.z)),
-        a(_mm256_set1_pd(dot(ray.direction, ray.direction))),
-        lo(_mm256_set1_pd(t_min)) {}
-
-  // The lanes with a root in (t_min, t_max); t[k] is lane k's smaller such root.
-  unsigned roots(const double* p, unsigned lanes, double t_max, double t[4]) const {
-    const __m256d sign_bit = _mm256_set1_pd(-0.0), zero = _mm256_setzero_pd();
-    const __m256d s0 = _mm256_loadu_pd(p), s1 = _mm256_loadu_pd(p + 4), s2 = _mm256_loadu_pd(p + 8),
-                  s3 = _mm256_loadu_pd(p + 12);
-    const __m256d u0 = _mm256_unpacklo_pd(s0, s1), u1 = _mm256_unpackhi_pd(s0, s1);  // x0 x1 z0 z1 / y0 y1 r0 r1
-    const __m256d u2 = _mm256_unpacklo_pd(s2, s3), u3 = _mm256_unpackhi_pd(s2, s3);
-    const __m256d cx = _mm256_permute2f128_pd(u0, u2, 0x20), cz = _mm256_permute2f128_pd(u0, u2, 0x31);
-    const __m256d cy = _mm256_permute2f128_pd(u1, u3, 0x20), r = _mm256_permute2f128_pd(u1, u3, 0x31);
-    const __m256d fx = _mm256_sub_pd(ox, cx), fy = _mm256_sub_pd(oy, cy), fz = _mm256_sub_pd(oz, cz);
-    const __m256d fd =
-        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(fx, dx), _mm256_mul_pd(fy, dy)), _mm256_mul_pd(fz, dz));
-    const __m256d b = _mm256_xor_pd(fd, sign_bit);
-    const __m256d ba = _mm256_div_pd(b, a);
-    const __m256d lx = _mm256_add_pd(fx, _mm256_mul_pd(dx, ba)), ly = _mm256_add_pd(fy, _mm256_mul_pd(dy, ba)),
-                  lz = _mm256_add_pd(fz, _mm256_mul_pd(dz, ba));
-    const __m256d r2 = _mm256_mul_pd(r, r);
-    const __m256d ll =
-        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(lx, lx), _mm256_mul_pd(ly, ly)), _mm256_mul_pd(lz, lz));
-    const __m256d disc = _mm256_sub_pd(r2, ll);
-    // The scalar test returns early only for disc < 0 (a NaN goes on, and fails below).
-    unsigned found = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(disc, zero, _CMP_NLT_UQ))) & lanes;
-    if (!found) return 0;
-    const __m256d ff =
-        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(fx, fx), _mm256_mul_pd(fy, fy)), _mm256_mul_pd(fz, fz));
-    const __m256d c = _mm256_sub_pd(ff, r2);
-    const __m256d root = _mm256_sqrt_pd(_mm256_mul_pd(a, disc));
-    const __m256d q = _mm256_add_pd(b, _mm256_or_pd(_mm256_andnot_pd(sign_bit, root), _mm256_and_pd(sign_bit, b)));
-    const __m256d q_zero = _mm256_cmp_pd(q, zero, _CMP_EQ_OQ);
-    const __m256d t0 = _mm256_blendv_pd(_mm256_div_pd(c, q), zero, q_zero);
-    const __m256d t1 = _mm256_blendv_pd(_mm256_div_pd(q, a), zero, q_zero);
-    const __m256d swap = _mm256_cmp_pd(t0, t1, _CMP_GT_OQ);
-    const __m256d near = _mm256_blendv_pd(t0, t1, swap), far = _mm256_blendv_pd(t1, t0, swap);
-    const __m256d hi = _mm256_set1_pd(t_max);
-    const __m256d near_in = _mm256_and_pd(_mm256_cmp_pd(near, lo, _CMP_GT_OQ), _mm256_cmp_pd(near, hi, _CMP_LT_OQ));
-    const __m256d far_in = _mm256_and_pd(_mm256_cmp_pd(far, lo, _CMP_GT_OQ), _mm256_cmp_pd(far, hi, _CMP_LT_OQ));
-    found &= static_cast<unsigned>(_mm256_movemask_pd(_mm256_or_pd(near_in, far_in)));
-    if (found) _mm256_storeu_pd(t, _mm256_blendv_pd(far, near, near_in));
-    return found;
-  }
-};
+// Leaves of one or two primitives are tested one by one: the four-wide test costs more there
+// (measured on the lab's small scenes and 10^3 spheres).
+constexpr std::uint32_t kFourWideFrom = 3;
 
 unsigned first_lanes(std::uint32_t i, std::uint32_t end) { return (1u << std::min(4u, end - i)) - 1; }
 
@@ -313,6 +276,28 @@ inline void Accelerator::leaf_spheres_closest(std::uint32_t first, std::uint32_t
   }
 }
 
+inline void Accelerator::leaf_triangles_closest(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
+                                                double* limit, Hit* hit) const {
+  const TriangleTest4 test4(ray, t_min);
+  for (std::uint32_t i = first; i < end; i += 4) {
+    double t[4], u[4], v[4];
+    for (unsigned found = test4.hits(&triangle_lanes_[i], triangle_stride_, first_lanes(i, end), *limit, t, u, v);
+         found; found &= found - 1) {
+      const int k = __builtin_ctz(found);
+      if (t[k] < *limit) *limit = t[k], *hit = {t[k], ref(kTriangle, i + static_cast<std::uint32_t>(k)), u[k], v[k]};
+    }
+  }
+}
+
+inline bool Accelerator::leaf_triangles_occluded(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
+                                                 double t_max) const {
+  const TriangleTest4 test4(ray, t_min);
+  double t[4], u[4], v[4];
+  for (std::uint32_t i = first; i < end; i += 4)
+    if (test4.hits(&triangle_lanes_[i], triangle_stride_, first_lanes(i, end), t_max, t, u, v)) return true;
+  return false;
+}
+
 inline bool Accelerator::leaf_spheres_occluded(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
                                                double t_max) const {
   const SphereTest4 test4(ray, t_min);
@@ -330,14 +315,22 @@ inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, c
   switch (meta >> WideNode::kTagShift) {
     case kSphereLeaf:
 #if defined(__AVX2__) && defined(__FMA__)
-      leaf_spheres_closest(first, end, ray, t_min, limit, hit);
-#else
+      if (end - first >= kFourWideFrom) {
+        leaf_spheres_closest(first, end, ray, t_min, limit, hit);
+        break;
+      }
+#endif
       for (std::uint32_t i = first; i < end; ++i)
         if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, *limit, &t))
           *limit = t, *hit = {t, ref(kSphere, i), 0, 0};
-#endif
       break;
     case kTriangleLeaf:
+#if defined(__AVX2__) && defined(__FMA__)
+      if (end - first >= kFourWideFrom) {
+        leaf_triangles_closest(first, end, ray, t_min, limit, hit);
+        break;
+      }
+#endif
       for (std::uint32_t i = first; i < end; ++i) {
         const TriangleData& d = triangles_[i];
         if (intersect_triangle(d.v0, d.e1, d.e2, ray, t_min, *limit, &t, &u, &v))
@@ -365,13 +358,15 @@ inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, 
   switch (meta >> WideNode::kTagShift) {
     case kSphereLeaf:
 #if defined(__AVX2__) && defined(__FMA__)
-      return leaf_spheres_occluded(first, end, ray, t_min, t_max);
-#else
+      if (end - first >= kFourWideFrom) return leaf_spheres_occluded(first, end, ray, t_min, t_max);
+#endif
       for (std::uint32_t i = first; i < end; ++i)
         if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, t_max, &t)) return true;
       return false;
-#endif
     case kTriangleLeaf:
+#if defined(__AVX2__) && defined(__FMA__)
+      if (end - first >= kFourWideFrom) return leaf_triangles_occluded(first, end, ray, t_min, t_max);
+#endif
       for (std::uint32_t i = first; i < end; ++i)
         if (intersect_triangle(triangles_[i].v0, triangles_[i].e1, triangles_[i].e2, ray, t_min, t_max, &t, &u, &v))
           return true;

@@ -81,6 +81,10 @@ class Accelerator {
   // The four-wide sphere leaf tests (AVX2 builds), the same answers as the scalar loops.
   void leaf_spheres_closest(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min, double* limit,
                             Hit* hit) const;
+  void leaf_triangles_closest(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min, double* limit,
+                              Hit* hit) const;
+  bool leaf_triangles_occluded(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
+                               double t_max) const;
   bool leaf_spheres_occluded(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min, double t_max) const;
   bool leaf_occluded(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double t_max) const;
   void tag_leaves();
@@ -98,6 +102,9 @@ class Accelerator {
   std::vector<std::uint32_t> sphere_source_;  // index in scene.spheres, parallel to spheres_
   std::vector<TriangleData, HugePageAllocator<TriangleData>> triangles_;
   std::vector<ConeData, HugePageAllocator<ConeData>> cones_;
+  // AVX2 builds: triangles_' v0, e1, e2 as nine coordinate arrays of triangle_stride_ each.
+  std::vector<double, HugePageAllocator<double>> triangle_lanes_;
+  std::size_t triangle_stride_ = 0;
   std::vector<std::uint32_t> planes_;  // indices into scene.planes
 };
 

@@ -237,6 +237,8 @@ void expect_same_as_brute_force(const Accelerator& accel, const Ray& ray, double
   ASSERT_EQ(a.primitive, b.primitive) << what;
   if (a.found()) {
     EXPECT_EQ(a.t, b.t) << what;
+    EXPECT_EQ(a.u, b.u) << what;  // a triangle's barycentrics (0 for other kinds)
+    EXPECT_EQ(a.v, b.v) << what;
     EXPECT_GT(a.t, t_min) << what;
     EXPECT_LT(a.t, t_max) << what;
   }
@@ -356,6 +358,37 @@ TEST(RaytraceBvh, SphereLeavesOfEveryLengthEqualBruteForce) {
       for (const double f : {1 - 1e-9, 1 + 1e-9})
         expect_same_as_brute_force(accel, {s.center + Vec3d(s.radius * f, 0, 4), {0, 0, -1}}, 0, INFINITY,
                                    what + " grazing");
+    }
+  }
+}
+
+// Leaves of 1 to 9 triangles (a small stack of tilted, overlapping triangles; with AVX2 tested four
+// at a time): rays through each triangle's centroid from both sides, near its edges, and through
+// the whole stack, as brute force finds them (same triangle, same t).
+TEST(RaytraceBvh, TriangleLeavesOfEveryLengthEqualBruteForce) {
+  for (int count = 1; count <= 9; ++count) {
+    Scene scene;
+    scene.materials.push_back({});
+    Rng rng(static_cast<std::uint64_t>(200 + count));
+    for (int i = 0; i < count; ++i) {
+      Triangle t{};
+      const Vec3d c(0.1 * i, 0, 0.2 * i);
+      for (auto& v : t.v) v = c + random_point(rng, 1.0);
+      t.object = ++scene.object_count;
+      scene.triangles.push_back(t);
+    }
+    const Accelerator accel(scene);
+    expect_same_as_brute_force(accel, {{0.4, 0, -5}, {0.01, 0.02, 1}}, 0, INFINITY, "through the stack");
+    for (const Triangle& t : scene.triangles) {
+      const std::string what = std::to_string(count) + " triangles, object " + std::to_string(t.object);
+      const Vec3d centroid = (t.v[0] + t.v[1] + t.v[2]) / 3.0;
+      const Vec3d normal = cross(t.v[1] - t.v[0], t.v[2] - t.v[0]);
+      expect_same_as_brute_force(accel, {centroid + normal * 3.0, normal * -1.0}, 0, INFINITY, what + " front");
+      expect_same_as_brute_force(accel, {centroid - normal * 3.0, normal}, 0, INFINITY, what + " back");
+      for (const double f : {0.999999, 1.000001}) {  // just inside and just outside vertex 0's corner
+        const Vec3d near_corner = centroid + (t.v[0] - centroid) * f;
+        expect_same_as_brute_force(accel, {near_corner + normal * 3.0, normal * -1.0}, 0, INFINITY, what + " corner");
+      }
     }
   }
 }

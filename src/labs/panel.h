@@ -33,8 +33,9 @@ bool panel_tree(const char* label);
 
 // Where the panel drew each of its buttons, for scripted clicks (`cglab shot --panel-items`):
 // "ACTION" for an action's button ("ACTION" of a +/- pair's arrow too), "tree:LABEL" for a group,
-// "file:ACTION" for a file chooser's button, "reset-parameters" for Reset parameters; the centre in panel
-// coordinates. Only items on screen are logged; null logs nothing.
+// "file:ACTION" for a file chooser's button, "reset-parameters" for Reset parameters, "set:KEY" for a
+// boolean parameter's checkbox; the centre in panel coordinates. Only items on screen are logged;
+// null logs nothing.
 struct PanelItem {
   std::string id;
   float x = 0, y = 0;
@@ -45,7 +46,13 @@ void set_panel_item_log(std::vector<PanelItem>* items);
 // (folders, then the files with the action's extensions), a path field that completes with Tab,
 // and Open/Save. Saving starts in the user's folder (core/user_folders.h); the chosen path is
 // given to controls.invoke("NAME:PATH"), so a shipped file is refused as everywhere else.
+// With a chooser action (Controls::chooser) the button is that action's: a click invokes it (logged
+// under its name too), and the chooser opens from the request as the action's key opens it.
 void file_chooser_button(Controls& controls, const Action& action);  // labs/file_chooser.cpp
+std::string file_button_label(const Action& action);                 // its words: "Open scene..."
+// The open chooser's popup, and the one a chooser action asked for; draw_controls_panel calls it
+// each frame whatever sections are open.
+void draw_file_chooser(Controls& controls);
 // Records where the widget just drawn lies, for the replayable click log (set_panel_item_log).
 void log_panel_item(const std::string& id);
 // "key X", or "no key" for an action without one (tooltips).

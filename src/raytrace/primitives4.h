@@ -14,21 +14,27 @@
 
 namespace cglab::raytrace {
 
-// intersect_sphere on four spheres at once, operation for operation in the same order (no
-// contraction, IEEE division and square root), so that each lane's roots are bit for bit the
-// scalar ones. Reads four consecutive spheres (32 bytes each: centre, radius); `lanes` masks off
-// those past a leaf's end.
-struct SphereTest4 {
-  __m256d ox, oy, oz, dx, dy, dz, a, lo;
-  SphereTest4(const Ray& ray, double t_min)
+// The ray's origin, direction and t_min in all four lanes.
+struct RayLanes4 {
+  __m256d ox, oy, oz, dx, dy, dz, lo;
+  RayLanes4(const Ray& ray, double t_min)
       : ox(_mm256_set1_pd(ray.origin.x)),
         oy(_mm256_set1_pd(ray.origin.y)),
         oz(_mm256_set1_pd(ray.origin.z)),
         dx(_mm256_set1_pd(ray.direction.x)),
         dy(_mm256_set1_pd(ray.direction.y)),
         dz(_mm256_set1_pd(ray.direction.z)),
-        a(_mm256_set1_pd(dot(ray.direction, ray.direction))),
         lo(_mm256_set1_pd(t_min)) {}
+};
+
+// intersect_sphere on four spheres at once, operation for operation in the same order (no
+// contraction, IEEE division and square root), so that each lane's roots are bit for bit the
+// scalar ones. Reads four consecutive spheres (32 bytes each: centre, radius); `lanes` masks off
+// those past a leaf's end.
+struct SphereTest4 : RayLanes4 {
+  __m256d a;
+  SphereTest4(const Ray& ray, double t_min)
+      : RayLanes4(ray, t_min), a(_mm256_set1_pd(dot(ray.direction, ray.direction))) {}
 
   // The lanes with a root in (t_min, t_max); t[k] is lane k's smaller such root.
   unsigned roots(const double* p, unsigned lanes, double t_max, double t[4]) const {
@@ -75,16 +81,8 @@ struct SphereTest4 {
 // intersect_triangle (Möller–Trumbore) on four triangles at once, likewise operation for
 // operation: the same t, u, v bits and the same rejections (a NaN passes where the scalar's
 // comparisons let it pass). `p` points at the first triangle's v0.x in the coordinate arrays.
-struct TriangleTest4 {
-  __m256d ox, oy, oz, dx, dy, dz, lo;
-  TriangleTest4(const Ray& ray, double t_min)
-      : ox(_mm256_set1_pd(ray.origin.x)),
-        oy(_mm256_set1_pd(ray.origin.y)),
-        oz(_mm256_set1_pd(ray.origin.z)),
-        dx(_mm256_set1_pd(ray.direction.x)),
-        dy(_mm256_set1_pd(ray.direction.y)),
-        dz(_mm256_set1_pd(ray.direction.z)),
-        lo(_mm256_set1_pd(t_min)) {}
+struct TriangleTest4 : RayLanes4 {
+  using RayLanes4::RayLanes4;
 
   static __m256d dot(__m256d ax, __m256d ay, __m256d az, __m256d bx, __m256d by, __m256d bz) {
     return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(ax, bx), _mm256_mul_pd(ay, by)), _mm256_mul_pd(az, bz));

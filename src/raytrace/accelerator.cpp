@@ -9,6 +9,7 @@
 #endif
 
 #include "raytrace/primitives.h"
+#include "raytrace/primitives4.h"
 
 namespace cglab::raytrace {
 
@@ -35,10 +36,24 @@ struct FloatRay {
   }
 };
 
+// The lanes' entry distances. With AVX2 they stay in a register and a lane is read by a permute:
+// storing the vector and loading one float back stalls on store forwarding (measured on Zen 5).
+#if defined(__AVX2__) && defined(__FMA__)
+struct NearDistances {
+  __m256 v;
+  float operator[](int k) const { return _mm256_cvtss_f32(_mm256_permutevar8x32_ps(v, _mm256_set1_epi32(k))); }
+};
+#else
+struct NearDistances {
+  float v[kWideLanes];
+  float operator[](int k) const { return v[k]; }
+};
+#endif
+
 // All lanes' slab tests; returns the lanes hit (bit k) and their entry distances. A plane at grid
 // value q lies at distance (origin + q·scale − o)/d = q·(scale/d) + (origin − o)/d: one multiply-add
 // per plane and lane after two per axis and node.
-inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, float t_near[kWideLanes]) {
+inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, NearDistances& t_near) {
   float a[3], b[3];
   for (int k = 0; k < 3; ++k) {
     a[k] = n.scale[k] * r.inverse[k];
@@ -57,7 +72,7 @@ inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, flo
     t0 = _mm256_max_ps(t0, _mm256_fmadd_ps(q_near, ak, bk));
     t1 = _mm256_min_ps(t1, _mm256_fmadd_ps(q_far, ak, bk));
   }
-  _mm256_storeu_ps(t_near, t0);
+  t_near.v = t0;
   // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
   const auto inside = static_cast<unsigned>(
       _mm256_movemask_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000004f)), _CMP_LE_OQ)));
@@ -72,7 +87,7 @@ inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, flo
       t0 = std::max(t0, q_near * a[k] + b[k]);
       t1 = std::min(t1, q_far * a[k] + b[k]);
     }
-    t_near[lane] = t0;
+    t_near.v[lane] = t0;
     mask |= static_cast<unsigned>(t0 <= t1 * 1.0000004f) << lane;
   }
   return mask & n.valid;
@@ -123,6 +138,14 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
   // A wide node's lane counts a leaf in six bits.
   BvhBuildOptions capped = options;
   capped.max_leaf = std::clamp(options.max_leaf, 1, static_cast<int>(WideNode::kCountMask));
+#if defined(__AVX2__) && defined(__FMA__)
+  // The SAH's unit is one primitive test. Four-wide, a sphere or triangle test costs about a third
+  // of a wide node visit (measured: dense clouds of 10^3..10^6 spheres and the SPD triangle scenes
+  // are fastest at 2-3, with leaves of 3-4 instead of 1-2), so a tree of spheres alone or of
+  // triangles alone weighs its node visits three times more. (Mixed trees keep the unit weight:
+  // bigger leaves there mix kinds, and a mixed leaf is tested one primitive at a time.)
+  if (scene.cones.empty() && (scene.spheres.empty() || scene.triangles.empty())) capped.traversal_cost *= 3;
+#endif
   bvh_ = build_bvh(boxes, capped);
   wide_ = collapse_to_wide(bvh_);
   // Store the primitives in BVH order, so that a leaf's tests read consecutive memory.
@@ -156,6 +179,22 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
         break;
     }
   }
+#if defined(__AVX2__) && defined(__FMA__)
+  // The triangles again, one array per coordinate of v0, e1, e2 (each padded by three for the
+  // four-wide test's reads past a leaf's end).
+  triangle_stride_ = triangles_.size() + 3;
+  triangle_lanes_.assign(9 * triangle_stride_, 0.0);
+  for (std::size_t i = 0; i < triangles_.size(); ++i) {
+    const TriangleData& d = triangles_[i];
+    for (std::size_t a = 0; a < 3; ++a) {
+      triangle_lanes_[a * triangle_stride_ + i] = d.v0[a];
+      triangle_lanes_[(3 + a) * triangle_stride_ + i] = d.e1[a];
+      triangle_lanes_[(6 + a) * triangle_stride_ + i] = d.e2[a];
+    }
+  }
+#endif
+  // Padding for the four-wide sphere test's reads past a leaf's end (never a hit: masked off).
+  for (int k = 0; k < 3; ++k) spheres_.push_back({Vec3d(0), 0});
   tag_leaves();
 }
 
@@ -211,17 +250,87 @@ inline bool Accelerator::test(std::uint32_t primitive, const Ray& ray, double t_
   return true;
 }
 
+#if defined(__AVX2__) && defined(__FMA__)
+namespace {
+
+// Leaves of one or two primitives are tested one by one: the four-wide test costs more there
+// (measured on the lab's small scenes and 10^3 spheres).
+constexpr std::uint32_t kFourWideFrom = 3;
+
+unsigned first_lanes(std::uint32_t i, std::uint32_t end) { return (1u << std::min(4u, end - i)) - 1; }
+
+}  // namespace
+
+// The lanes are accepted in order against the running limit, exactly as the scalar loop would: a
+// lane's root below the group's starting limit is the scalar's root if it is below the running one.
+inline void Accelerator::leaf_spheres_closest(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
+                                              double* limit, Hit* hit) const {
+  const SphereTest4 test4(ray, t_min);
+  for (std::uint32_t i = first; i < end; i += 4) {
+    double t[4];
+    for (unsigned found = test4.roots(&spheres_[i].center.x, first_lanes(i, end), *limit, t); found;
+         found &= found - 1) {
+      const int k = __builtin_ctz(found);
+      if (t[k] < *limit) *limit = t[k], *hit = {t[k], ref(kSphere, i + static_cast<std::uint32_t>(k)), 0, 0};
+    }
+  }
+}
+
+inline void Accelerator::leaf_triangles_closest(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
+                                                double* limit, Hit* hit) const {
+  const TriangleTest4 test4(ray, t_min);
+  for (std::uint32_t i = first; i < end; i += 4) {
+    double t[4], u[4], v[4];
+    for (unsigned found = test4.hits(&triangle_lanes_[i], triangle_stride_, first_lanes(i, end), *limit, t, u, v);
+         found; found &= found - 1) {
+      const int k = __builtin_ctz(found);
+      if (t[k] < *limit) *limit = t[k], *hit = {t[k], ref(kTriangle, i + static_cast<std::uint32_t>(k)), u[k], v[k]};
+    }
+  }
+}
+
+inline bool Accelerator::leaf_triangles_occluded(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
+                                                 double t_max) const {
+  const TriangleTest4 test4(ray, t_min);
+  double t[4], u[4], v[4];
+  for (std::uint32_t i = first; i < end; i += 4)
+    if (test4.hits(&triangle_lanes_[i], triangle_stride_, first_lanes(i, end), t_max, t, u, v)) return true;
+  return false;
+}
+
+inline bool Accelerator::leaf_spheres_occluded(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
+                                               double t_max) const {
+  const SphereTest4 test4(ray, t_min);
+  double t[4];
+  for (std::uint32_t i = first; i < end; i += 4)
+    if (test4.roots(&spheres_[i].center.x, first_lanes(i, end), t_max, t)) return true;
+  return false;
+}
+#endif
+
 inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min,
                                       double* limit, Hit* hit) const {
   const std::uint32_t end = first + (meta & WideNode::kCountMask);
   double t, u, v;
   switch (meta >> WideNode::kTagShift) {
     case kSphereLeaf:
+#if defined(__AVX2__) && defined(__FMA__)
+      if (end - first >= kFourWideFrom) {
+        leaf_spheres_closest(first, end, ray, t_min, limit, hit);
+        break;
+      }
+#endif
       for (std::uint32_t i = first; i < end; ++i)
         if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, *limit, &t))
           *limit = t, *hit = {t, ref(kSphere, i), 0, 0};
       break;
     case kTriangleLeaf:
+#if defined(__AVX2__) && defined(__FMA__)
+      if (end - first >= kFourWideFrom) {
+        leaf_triangles_closest(first, end, ray, t_min, limit, hit);
+        break;
+      }
+#endif
       for (std::uint32_t i = first; i < end; ++i) {
         const TriangleData& d = triangles_[i];
         if (intersect_triangle(d.v0, d.e1, d.e2, ray, t_min, *limit, &t, &u, &v))
@@ -248,10 +357,16 @@ inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, 
   double t, u, v;
   switch (meta >> WideNode::kTagShift) {
     case kSphereLeaf:
+#if defined(__AVX2__) && defined(__FMA__)
+      if (end - first >= kFourWideFrom) return leaf_spheres_occluded(first, end, ray, t_min, t_max);
+#endif
       for (std::uint32_t i = first; i < end; ++i)
         if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, t_max, &t)) return true;
       return false;
     case kTriangleLeaf:
+#if defined(__AVX2__) && defined(__FMA__)
+      if (end - first >= kFourWideFrom) return leaf_triangles_occluded(first, end, ray, t_min, t_max);
+#endif
       for (std::uint32_t i = first; i < end; ++i)
         if (intersect_triangle(triangles_[i].v0, triangles_[i].e1, triangles_[i].e2, ray, t_min, t_max, &t, &u, &v))
           return true;
@@ -299,7 +414,7 @@ Hit Accelerator::closest_impl(const Ray& ray, double t_min, double t_max, Traver
     } else {
       if constexpr (kCount) ++counts->nodes;
       const WideNode& node = wide_.nodes[cur.child];
-      float t_near[kWideLanes];
+      NearDistances t_near;
       unsigned mask = hit_lanes(node, fray, float_bound(limit), t_near);
       if (mask) {
         const int k0 = __builtin_ctz(mask);
@@ -362,7 +477,7 @@ bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
       continue;
     }
     const WideNode& node = wide_.nodes[e.child];
-    float t_near[kWideLanes];
+    NearDistances t_near;
     for (unsigned mask = hit_lanes(node, fray, bound, t_near); mask; mask &= mask - 1) {
       const int k = __builtin_ctz(mask);
       stack[top++] = {node.child[k], node.meta[k], t_near[k]};

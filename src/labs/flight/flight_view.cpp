@@ -248,32 +248,10 @@ void FlightView::draw_light_marker() {
   glPopAttrib();
 }
 
-void FlightView::mouse_drag(double x, double y) {
-  model_.drag_camera(x - drag_x_, y - drag_y_);
-  drag_x_ = x;
-  drag_y_ = y;
-}
-
 bool FlightView::mouse(const MouseEvent& e) {
-  switch (e.type) {
-    case MouseEvent::Type::Press:
-      if (e.button != 0) return false;
-      dragging_ = true;
-      drag_x_ = e.x;
-      drag_y_ = e.y;
-      return true;
-    case MouseEvent::Type::Release:
-      dragging_ = false;
-      return e.button == 0;
-    case MouseEvent::Type::Move:
-      if (!dragging_) return false;
-      mouse_drag(e.x, e.y);
-      return true;
-    case MouseEvent::Type::Scroll:
-      model_.zoom_camera(e.scroll);
-      return true;
-  }
-  return false;
+  return orbit_drag_.handle(
+      e, [this](double dx, double dy) { model_.drag_camera(dx, dy); },
+      [this](double notches) { model_.zoom_camera(notches); });
 }
 
 void FlightView::inspect(JsonWriter& json) const {

@@ -13,6 +13,7 @@
 #include "labs/lab_view.h"
 #include "labs/matrix_stack_trace.h"
 #include "labs/model_drawing.h"
+#include "labs/orbit_drag.h"
 
 namespace cglab {
 
@@ -54,7 +55,6 @@ class FlightView final : public LabView {
   float stack_window();  // returns the x where the next window beside the picture may start
   void camera_window(float x);
   void shadow_section();
-  void mouse_drag(double x, double y);
   ModelDrawStyle helicopter_style(int k) const;
 
   FlightModel& model_;
@@ -67,8 +67,7 @@ class FlightView final : public LabView {
   TracedStack stack_{&trace_};
   int view_height_ = 0;     // of the last draw(): the windows beside the picture fit in it
   int selected_step_ = -1;  // the panel's selected row of the matrix-stack tree
-  bool dragging_ = false;
-  double drag_x_ = 0, drag_y_ = 0;
+  OrbitDrag orbit_drag_;    // left drag turns the follow camera, the wheel zooms
 };
 
 }  // namespace cglab

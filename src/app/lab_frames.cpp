@@ -87,6 +87,22 @@ void run_headless_frames(const HeadlessRun& run, LabFrames& frames) {
   if (!message.empty()) std::fprintf(stderr, "cglab: panel: %s\n", message.c_str());
 }
 
+OpenedLabs::~OpenedLabs() {
+  for (auto& [name, opened] : opened_) opened.lab->teardown();
+}
+
+OpenedLabs::Opened& OpenedLabs::open(const std::string& name, std::vector<ReplayEvent> replay,
+                                     const std::string& replay_path, const std::function<void(Opened&)>& first_time) {
+  auto found = opened_.find(name);
+  if (found != opened_.end()) return found->second;
+  Opened opened{create_lab(name), nullptr};
+  opened.lab->setup();
+  opened.frames = std::make_unique<LabFrames>(*opened.lab, std::move(replay), replay_path, true);
+  Opened& stored = opened_.emplace(name, std::move(opened)).first->second;
+  if (first_time) first_time(stored);
+  return stored;
+}
+
 void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height,
                          const std::function<void()>& inspect) {
   gl::HeadlessContext context(width, height);

@@ -5,6 +5,9 @@
 // at panel coordinates are fed, so a recorded click on a panel button acts headlessly too.
 #pragma once
 
+#include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,6 +59,28 @@ struct HeadlessRun {
 };
 // Runs the frames in the current (headless) context; the last frame is left in the framebuffer.
 void run_headless_frames(const HeadlessRun& run, LabFrames& frames);
+
+// The labs a shell (the window, the page) has opened in this run, each with its frame loop: kept
+// alive when the student goes back to the launcher, so its triangles, poses and settings are there
+// again when it is reopened (issue 16 item 5). Set up in the shell's GL context; torn down with it.
+class OpenedLabs {
+ public:
+  struct Opened {
+    std::unique_ptr<Lab> lab;
+    std::unique_ptr<LabFrames> frames;
+  };
+  OpenedLabs() = default;
+  OpenedLabs(const OpenedLabs&) = delete;
+  OpenedLabs& operator=(const OpenedLabs&) = delete;
+  ~OpenedLabs();
+  // The lab `name`: made, set up and given `replay` (a frame loop with a panel) the first time it is
+  // asked for, when `first_time` is also called (to record it, to observe its controls).
+  Opened& open(const std::string& name, std::vector<ReplayEvent> replay = {}, const std::string& replay_path = {},
+               const std::function<void(Opened&)>& first_time = {});
+
+ private:
+  std::map<std::string, Opened> opened_;
+};
 
 // The one-frame dumps (`rotations dump`, `flight dump`): in a headless context of the given size,
 // sets the lab up, applies --set, --input and every --replay event in order (a dump is one frame,

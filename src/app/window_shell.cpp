@@ -34,13 +34,6 @@ namespace cglab {
 
 namespace {
 
-// One lab opened in this run: kept alive when the student goes back to the launcher, so its
-// triangles, poses and settings are there again when it is reopened (issue 16 item 5).
-struct OpenedLab {
-  std::unique_ptr<Lab> lab;
-  std::unique_ptr<LabFrames> frames;
-};
-
 class Shell {
  public:
   explicit Shell(const ShellOptions& options)
@@ -74,7 +67,7 @@ class Shell {
   }
 
   ~Shell() {
-    for (auto& [name, opened] : opened_) opened.lab->teardown();
+    opened_.reset();  // the labs' teardown, while the GL context is still current
     const auto [width, height] = window_.framebuffer_size();
     settings_.width = width, settings_.height = height;
     settings_.panel_width = panel_width_, settings_.panel_shown = show_panel_;
@@ -113,16 +106,11 @@ class Shell {
 
  private:
   void open_lab(const std::string& name, std::vector<ReplayEvent> replay = {}, const std::string& replay_path = {}) {
-    auto found = opened_.find(name);
-    if (found == opened_.end()) {
-      OpenedLab opened{create_lab(name), nullptr};
-      opened.lab->setup();
-      opened.frames = std::make_unique<LabFrames>(*opened.lab, std::move(replay), replay_path, true);
-      if (recorder_) opened.frames->record_to(&*recorder_, &frame_);
-      found = opened_.emplace(name, std::move(opened)).first;
-    }
-    lab_ = found->second.lab.get();
-    frames_ = found->second.frames.get();
+    OpenedLabs::Opened& opened = opened_->open(name, std::move(replay), replay_path, [this](OpenedLabs::Opened& o) {
+      if (recorder_) o.frames->record_to(&*recorder_, &frame_);
+    });
+    lab_ = opened.lab.get();
+    frames_ = opened.frames.get();
     lab_name_ = name;
     window_.set_title("cglab — " + std::string(find_lab(name)->title));
     idle_frames_ = 0;
@@ -435,7 +423,7 @@ class Shell {
   std::string settings_path_;
   WindowSettings settings_;
   gl::Window window_;
-  std::map<std::string, OpenedLab> opened_;
+  std::optional<OpenedLabs> opened_{std::in_place};
   Lab* lab_ = nullptr;           // the one shown, of opened_; null in the launcher
   LabFrames* frames_ = nullptr;  // its frame loop
   std::string lab_name_;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/docked_panel.h"
+#include "app/lab_frames.h"
 #include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "app/launcher_input.h"
@@ -71,15 +72,12 @@ class WebShell {
     pending_mouse_.clear();
     if (lab_) {
       try {
-        lab_->update(dt);
-        glViewport(0, 0, layout.view_width, layout.view_height);
-        lab_->draw(layout.view_width, layout.view_height);
+        frames_->step(dt, layout);
       } catch (const std::exception& e) {
         message_ = e.what();
       }
       if (show_panel_)
-        panel_width_ =
-            draw_docked_panel(*lab_, find_lab(lab_name_)->title, width, height, layout.panel_width, &message_);
+        panel_width_ = frames_->panel(find_lab(lab_name_)->title, width, height, layout.panel_width, &message_);
     } else {
       glClearColor(0.11f, 0.12f, 0.14f, 1);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
@@ -95,19 +93,22 @@ class WebShell {
   }
 
  private:
+  // A lab reopened from the launcher is as it was left (app/lab_frames.h, OpenedLabs).
   void open_lab(const std::string& name) {
     close_lab();
-    lab_ = create_lab(name);
+    OpenedLabs::Opened& opened = opened_.open(name, {}, {}, [](OpenedLabs::Opened& o) {
+      // Every change through Controls — panel, key or URL — reaches the page too (tests/web read it).
+      o.lab->controls().set_observer([](const std::string& event) { report_to_page("event", event.c_str()); });
+    });
+    lab_ = opened.lab.get();
+    frames_ = opened.frames.get();
     lab_name_ = name;
-    lab_->setup();
-    // Every change through Controls — panel, key or URL — reaches the page too (tests/web read it).
-    lab_->controls().set_observer([](const std::string& event) { report_to_page("event", event.c_str()); });
     report_to_page("lab", name.c_str());
   }
   void close_lab() {
     if (!lab_) return;
-    lab_->teardown();
-    lab_.reset();
+    lab_ = nullptr;
+    frames_ = nullptr;
     lab_name_.clear();
     report_to_page("lab", "");
   }
@@ -207,7 +208,9 @@ class WebShell {
   }
 
   gl::Window window_;
-  std::unique_ptr<Lab> lab_;
+  OpenedLabs opened_;            // torn down before the window's context goes
+  Lab* lab_ = nullptr;           // the one shown, of opened_; null in the launcher
+  LabFrames* frames_ = nullptr;  // its frame loop
   std::string lab_name_, message_, reported_;
   bool show_help_ = false, show_panel_ = true;
   std::size_t choice_ = 0;  // the launcher's selected lab

@@ -19,6 +19,9 @@ struct BenchResult {
 struct BenchOptions {
   int threads = 0;     // --threads N; 0 = the workload's default (usually: 1 and all cores)
   bool quick = false;  // --quick: a smaller workload for tests (documented per workload)
+  std::string only;    // --only SUBSTRING: just the rows whose name contains it ("": all)
+  // Whether the row `name` is wanted; a workload skips the work of rows nobody asked for.
+  bool wants(const std::string& name) const { return only.empty() || name.find(only) != std::string::npos; }
 };
 
 using BenchFunction = std::vector<BenchResult> (*)(const BenchOptions& options);

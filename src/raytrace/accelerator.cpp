@@ -10,89 +10,11 @@
 
 #include "raytrace/primitives.h"
 #include "raytrace/primitives4.h"
+#include "raytrace/wide_box_test.h"
 
 namespace cglab::raytrace {
 
 namespace {
-
-// The ray in float for box tests, with each axis' near box side chosen by the direction's sign
-// (so no per-lane min/max, and an empty lane's inverted box can never be entered).
-struct FloatRay {
-  float origin[4];
-  float inverse[4];
-  bool negative[3];
-  explicit FloatRay(const Ray& ray) {
-    for (std::size_t k = 0; k < 3; ++k) {
-      origin[k] = static_cast<float>(ray.origin[k]);
-      const double d = ray.direction[k];
-      // A zero component would give 0·∞ = NaN at a slab boundary; a huge finite inverse gives the
-      // same answer as the limit without NaN.
-      inverse[k] =
-          std::abs(d) > 1e-30 ? static_cast<float>(1.0 / d) : std::copysign(1e30f, static_cast<float>(d) + 0.0f);
-      negative[k] = inverse[k] < 0;
-    }
-    origin[3] = 0;
-    inverse[3] = 1;
-  }
-};
-
-// The lanes' entry distances. With AVX2 they stay in a register and a lane is read by a permute:
-// storing the vector and loading one float back stalls on store forwarding (measured on Zen 5).
-#if defined(__AVX2__) && defined(__FMA__)
-struct NearDistances {
-  __m256 v;
-  float operator[](int k) const { return _mm256_cvtss_f32(_mm256_permutevar8x32_ps(v, _mm256_set1_epi32(k))); }
-};
-#else
-struct NearDistances {
-  float v[kWideLanes];
-  float operator[](int k) const { return v[k]; }
-};
-#endif
-
-// All lanes' slab tests; returns the lanes hit (bit k) and their entry distances. A plane at grid
-// value q lies at distance (origin + q·scale − o)/d = q·(scale/d) + (origin − o)/d: one multiply-add
-// per plane and lane after two per axis and node.
-inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, NearDistances& t_near) {
-  float a[3], b[3];
-  for (int k = 0; k < 3; ++k) {
-    a[k] = n.scale[k] * r.inverse[k];
-    b[k] = (n.origin[k] - r.origin[k]) * r.inverse[k];
-  }
-#if defined(__AVX2__) && defined(__FMA__)
-  __m256 t0 = _mm256_setzero_ps(), t1 = _mm256_set1_ps(t_max);
-  for (int k = 0; k < 3; ++k) {
-    const std::uint8_t* near_side = r.negative[k] ? n.hi[k] : n.lo[k];
-    const std::uint8_t* far_side = r.negative[k] ? n.lo[k] : n.hi[k];
-    const __m256 q_near =
-        _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(near_side))));
-    const __m256 q_far =
-        _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(far_side))));
-    const __m256 ak = _mm256_set1_ps(a[k]), bk = _mm256_set1_ps(b[k]);
-    t0 = _mm256_max_ps(t0, _mm256_fmadd_ps(q_near, ak, bk));
-    t1 = _mm256_min_ps(t1, _mm256_fmadd_ps(q_far, ak, bk));
-  }
-  t_near.v = t0;
-  // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
-  const auto inside = static_cast<unsigned>(
-      _mm256_movemask_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000004f)), _CMP_LE_OQ)));
-  return inside & n.valid;
-#else
-  unsigned mask = 0;
-  for (int lane = 0; lane < kWideLanes; ++lane) {
-    float t0 = 0, t1 = t_max;
-    for (int k = 0; k < 3; ++k) {
-      const float q_near = r.negative[k] ? n.hi[k][lane] : n.lo[k][lane];
-      const float q_far = r.negative[k] ? n.lo[k][lane] : n.hi[k][lane];
-      t0 = std::max(t0, q_near * a[k] + b[k]);
-      t1 = std::min(t1, q_far * a[k] + b[k]);
-    }
-    t_near.v[lane] = t0;
-    mask |= static_cast<unsigned>(t0 <= t1 * 1.0000004f) << lane;
-  }
-  return mask & n.valid;
-#endif
-}
 
 // Depth is bounded (bvh.cpp halves past depth 48): log2(n) + 48 binary levels, at most seven
 // pending lanes per wide level.
@@ -147,7 +69,12 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
   if (scene.cones.empty() && (scene.spheres.empty() || scene.triangles.empty())) capped.traversal_cost *= 3;
 #endif
   bvh_ = build_bvh(boxes, capped);
-  wide_ = collapse_to_wide(bvh_);
+  // Float lane boxes take the 8-bit decode off each visit's critical path, for 192 bytes more per
+  // wide node. Measured (issue 19's rows, CPU time per ray): 9-17 % less on the SPD triangle scenes
+  // and on 10^4 to 10^6 dense spheres (10^6: about 0.6 M binary nodes, 10 %), 10^3 within the
+  // noise. Past the default limit (over 10^7 primitives, not measured) the compressed nodes alone
+  // keep the footprint down.
+  wide_ = collapse_to_wide(bvh_, bvh_.nodes.size() <= options.float_boxes_up_to);
   // Store the primitives in BVH order, so that a leaf's tests read consecutive memory.
   refs_.reserve(bvh_.order.size());
   for (std::uint32_t slot : bvh_.order) {
@@ -387,14 +314,24 @@ inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, 
 }
 
 Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
-  return closest_impl<false>(ray, t_min, t_max, nullptr);
+  return wide_.boxes.empty() ? closest_impl<false, false>(ray, t_min, t_max, nullptr)
+                             : closest_impl<false, true>(ray, t_min, t_max, nullptr);
 }
 
 Hit Accelerator::closest_counted(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const {
-  return closest_impl<true>(ray, t_min, t_max, counts);
+  return wide_.boxes.empty() ? closest_impl<true, false>(ray, t_min, t_max, counts)
+                             : closest_impl<true, true>(ray, t_min, t_max, counts);
 }
 
-template <bool kCount>
+// The lanes of wide node `index` that the ray enters before t_max, on its float boxes or its
+// quantised ones.
+template <bool kFloatBoxes>
+inline unsigned Accelerator::visit(std::uint32_t index, const FloatRay& ray, float t_max, NearDistances& t_near) const {
+  if constexpr (kFloatBoxes) return hit_lanes(wide_.boxes[index], wide_.nodes[index], ray, t_max, t_near);
+  return hit_lanes(wide_.nodes[index], ray, t_max, t_near);
+}
+
+template <bool kCount, bool kFloatBoxes>
 Hit Accelerator::closest_impl(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const {
   Hit hit;
   double limit = t_max;
@@ -415,7 +352,7 @@ Hit Accelerator::closest_impl(const Ray& ray, double t_min, double t_max, Traver
       if constexpr (kCount) ++counts->nodes;
       const WideNode& node = wide_.nodes[cur.child];
       NearDistances t_near;
-      unsigned mask = hit_lanes(node, fray, float_bound(limit), t_near);
+      unsigned mask = visit<kFloatBoxes>(cur.child, fray, float_bound(limit), t_near);
       if (mask) {
         const int k0 = __builtin_ctz(mask);
         mask &= mask - 1;
@@ -461,6 +398,10 @@ Hit Accelerator::closest_impl(const Ray& ray, double t_min, double t_max, Traver
 }
 
 bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
+  return wide_.boxes.empty() ? occluded_impl<false>(ray, t_min, t_max) : occluded_impl<true>(ray, t_min, t_max);
+}
+
+template <bool kFloatBoxes> bool Accelerator::occluded_impl(const Ray& ray, double t_min, double t_max) const {
   Hit hit;
   for (std::uint32_t p : planes_)
     if (test(ref(kPlane, p), ray, t_min, t_max, &hit)) return true;
@@ -478,7 +419,7 @@ bool Accelerator::occluded(const Ray& ray, double t_min, double t_max) const {
     }
     const WideNode& node = wide_.nodes[e.child];
     NearDistances t_near;
-    for (unsigned mask = hit_lanes(node, fray, bound, t_near); mask; mask &= mask - 1) {
+    for (unsigned mask = visit<kFloatBoxes>(e.child, fray, bound, t_near); mask; mask &= mask - 1) {
       const int k = __builtin_ctz(mask);
       stack[top++] = {node.child[k], node.meta[k], t_near[k]};
     }

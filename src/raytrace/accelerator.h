@@ -1,5 +1,6 @@
 // The geometry a renderer queries: every bounded primitive (spheres, triangles, cones) in one
-// binned-SAH BVH (traversed in its compressed 8-wide form, wide_bvh.h), the unbounded planes in a
+// binned-SAH BVH (traversed in its 8-wide form, wide_bvh.h, on float lane boxes where the tree keeps
+// them, else on the quantised ones), the unbounded planes in a
 // short list beside it (SPD-Readme.txt rule 11 allows such a split; a plane has no box).
 // Closest-hit and any-hit (shadow) queries. The primitives are stored per kind in leaf order, and
 // a leaf of one kind (nearly all) points straight at its first primitive's data: no index
@@ -12,6 +13,7 @@
 #include "raytrace/bvh.h"
 #include "raytrace/ray.h"
 #include "raytrace/scene.h"
+#include "raytrace/wide_box_test.h"
 #include "raytrace/wide_bvh.h"
 
 namespace cglab::raytrace {
@@ -75,7 +77,11 @@ class Accelerator {
 
   bool test(std::uint32_t primitive, const Ray& ray, double t_min, double t_max, Hit* hit) const;
   // Closest hit among a leaf's primitives in (t_min, *limit); lowers *limit.
-  template <bool kCount> Hit closest_impl(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const;
+  template <bool kCount, bool kFloatBoxes>
+  Hit closest_impl(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const;
+  template <bool kFloatBoxes> bool occluded_impl(const Ray& ray, double t_min, double t_max) const;
+  template <bool kFloatBoxes>
+  unsigned visit(std::uint32_t index, const FloatRay& ray, float t_max, NearDistances& t_near) const;
   void leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit,
                     Hit* hit) const;
   // The four-wide sphere leaf tests (AVX2 builds), the same answers as the scalar loops.

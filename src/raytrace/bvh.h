@@ -4,6 +4,7 @@
 // line holds both children tested at an interior node.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct BvhBuildOptions {
   int bins = 32;
   int max_leaf = 8;             // leaves never hold more (unless all centroids coincide)
   double traversal_cost = 1.0;  // relative to one primitive test
+  // The accelerator's wide tree keeps float lane boxes (WideBvh::boxes) and traverses on them up
+  // to this many binary nodes, on the quantised boxes above it (accelerator.cpp says why).
+  std::size_t float_boxes_up_to = std::size_t{1} << 23;
 };
 
 // Builds over the given primitive boxes. An empty input gives a tree with no nodes.

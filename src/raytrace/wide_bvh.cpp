@@ -90,17 +90,27 @@ void collapse(const Bvh& bvh, std::uint32_t binary, std::uint32_t index, WideBvh
   }
   out.nodes[index] = node;
   out.nodes.resize(next);  // the block of children, filled below (invalidates references)
+  if (!out.boxes.empty()) {
+    out.boxes.resize(next);
+    WideBoxes& wide_boxes = out.boxes[index];
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < kWideLanes; ++k) {
+        wide_boxes.lo[a][k] = k < used ? boxes[k]->lo[a] : INFINITY;
+        wide_boxes.hi[a][k] = k < used ? boxes[k]->hi[a] : -INFINITY;
+      }
+  }
   for (int k = 0, child = 0; k < used; ++k)
     if (bvh.nodes[lanes[k]].count == 0) collapse(bvh, lanes[k], block + static_cast<std::uint32_t>(child++), out);
 }
 
 }  // namespace
 
-WideBvh collapse_to_wide(const Bvh& bvh) {
+WideBvh collapse_to_wide(const Bvh& bvh, bool float_boxes) {
   WideBvh wide;
   if (bvh.nodes.empty()) return wide;
   wide.nodes.reserve(bvh.nodes.size() / 6 + 1);
   wide.nodes.resize(1);
+  if (float_boxes) wide.boxes.resize(1);
   collapse(bvh, 0, 0, wide);
   return wide;
 }

@@ -34,12 +34,22 @@ struct alignas(128) WideNode {
 
 static_assert(sizeof(WideNode) == 128, "a wide node is two cache lines");
 
+// A node's lane boxes uncompressed: the binary tree's float boxes (an unused lane: empty, inverted).
+struct alignas(64) WideBoxes {
+  float lo[3][kWideLanes];
+  float hi[3][kWideLanes];
+};
+
 struct WideBvh {
   std::vector<WideNode, HugePageAllocator<WideNode>> nodes;  // nodes[0] is the root
+  // Empty, or nodes' lane boxes in float (parallel to nodes): a tree small enough for the caches
+  // is traversed on these, without decoding the quantised boxes on each visit.
+  std::vector<WideBoxes, HugePageAllocator<WideBoxes>> boxes;
 };
 
 // Leaf lanes get child = the first primitive slot of the binary tree (bvh.order), tag 0. The
 // binary tree's leaves must hold at most WideNode::kCountMask primitives (BvhBuildOptions::max_leaf).
-WideBvh collapse_to_wide(const Bvh& bvh);
+// With float_boxes, also fills WideBvh::boxes.
+WideBvh collapse_to_wide(const Bvh& bvh, bool float_boxes = false);
 
 }  // namespace cglab::raytrace

@@ -247,13 +247,16 @@ void expect_same_as_brute_force(const Accelerator& accel, const Ray& ray, double
 
 }  // namespace
 
-// The quantised wide traversal against brute force on dense sphere clouds (10³ to 3·10⁴ spheres):
-// random rays, rays starting inside spheres, rays grazing silhouettes from inside and outside,
-// and t_min/t_max windows that cut the ray before, inside and after its first hits.
+// The wide traversal, on float lane boxes and on the quantised ones, against brute force on dense
+// sphere clouds (10³ to 3·10⁴ spheres): random rays, rays starting inside spheres, rays grazing
+// silhouettes from inside and outside, and t_min/t_max windows that cut the ray before, inside and
+// after its first hits.
 TEST(RaytraceBvh, DenseSpheresEqualBruteForceWithEdgeCases) {
-  for (const int count : {1000, 30000}) {
+  for (const auto& [count, float_boxes] : {std::pair{1000, true}, {30000, true}, {1000, false}, {30000, false}}) {
+    BvhBuildOptions options;
+    if (!float_boxes) options.float_boxes_up_to = 0;  // the quantised boxes only
     const Scene scene = dense_spheres(static_cast<std::uint64_t>(count), count);
-    const Accelerator accel(scene);
+    const Accelerator accel(scene, options);
     Rng rng(static_cast<std::uint64_t>(count) + 5);
     int hits = 0;
     for (int k = 0; k < 400; ++k) {
@@ -291,8 +294,9 @@ TEST(RaytraceBvh, DenseSpheresEqualBruteForceWithEdgeCases) {
 
 // Every primitive lies inside the quantised box of its leaf lane and of every lane above it:
 // the rounding to the 8-bit grids is outward everywhere (a child node's grid may reach a little
-// past its parent's lane box, which is harmless: only the primitives must be inside).
-TEST(RaytraceBvh, QuantisedWideBoxesContainTheirPrimitives) {
+// past its parent's lane box, which is harmless: only the primitives must be inside). Likewise
+// the float lane boxes (WideBvh::boxes), which must also be parallel to the nodes.
+TEST(RaytraceBvh, QuantisedAndFloatWideBoxesContainTheirPrimitives) {
   std::vector<Box> boxes;
   Rng rng(23);
   for (int i = 0; i < 20000; ++i) {
@@ -301,12 +305,17 @@ TEST(RaytraceBvh, QuantisedWideBoxesContainTheirPrimitives) {
     boxes.push_back({c - h, c + h});
   }
   const Bvh bvh = build_bvh(boxes);
-  const WideBvh wide = collapse_to_wide(bvh);
-  auto lane_box = [&](const WideNode& n, int k) {
+  const WideBvh wide = collapse_to_wide(bvh, true);
+  ASSERT_EQ(wide.boxes.size(), wide.nodes.size());
+  ASSERT_EQ(collapse_to_wide(bvh).boxes.size(), 0u);
+  auto lane_box = [&](std::uint32_t index, int k, bool float_boxes) {
+    const WideNode& n = wide.nodes[index];
     Box b;
     for (std::size_t a = 0; a < 3; ++a) {
-      b.lo[a] = static_cast<double>(n.origin[a]) + n.lo[a][k] * static_cast<double>(n.scale[a]);
-      b.hi[a] = static_cast<double>(n.origin[a]) + n.hi[a][k] * static_cast<double>(n.scale[a]);
+      b.lo[a] = float_boxes ? wide.boxes[index].lo[a][k]
+                            : static_cast<double>(n.origin[a]) + n.lo[a][k] * static_cast<double>(n.scale[a]);
+      b.hi[a] = float_boxes ? wide.boxes[index].hi[a][k]
+                            : static_cast<double>(n.origin[a]) + n.hi[a][k] * static_cast<double>(n.scale[a]);
     }
     return b;
   };
@@ -316,25 +325,27 @@ TEST(RaytraceBvh, QuantisedWideBoxesContainTheirPrimitives) {
     return true;
   };
   // Depth first, carrying the intersection of the lane boxes on the way down.
-  std::vector<std::pair<std::uint32_t, Box>> stack{{0u, Box{Vec3d(-INFINITY), Vec3d(INFINITY)}}};
-  std::size_t primitives = 0;
-  while (!stack.empty()) {
-    const auto [index, above] = stack.back();
-    stack.pop_back();
-    const WideNode& n = wide.nodes[index];
-    for (int k = 0; k < kWideLanes; ++k) {
-      if (!(n.valid >> k & 1)) continue;
-      const Box lane = lane_box(n, k);
-      const Box both{max(above.lo, lane.lo), min(above.hi, lane.hi)};
-      if (n.meta[k] == 0) {
-        stack.push_back({n.child[k], both});
-        continue;
+  for (const bool float_boxes : {false, true}) {
+    std::vector<std::pair<std::uint32_t, Box>> stack{{0u, Box{Vec3d(-INFINITY), Vec3d(INFINITY)}}};
+    std::size_t primitives = 0;
+    while (!stack.empty()) {
+      const auto [index, above] = stack.back();
+      stack.pop_back();
+      const WideNode& n = wide.nodes[index];
+      for (int k = 0; k < kWideLanes; ++k) {
+        if (!(n.valid >> k & 1)) continue;
+        const Box lane = lane_box(index, k, float_boxes);
+        const Box both{max(above.lo, lane.lo), min(above.hi, lane.hi)};
+        if (n.meta[k] == 0) {
+          stack.push_back({n.child[k], both});
+          continue;
+        }
+        for (std::uint32_t i = n.child[k]; i < n.child[k] + (n.meta[k] & WideNode::kCountMask); ++i, ++primitives)
+          ASSERT_TRUE(contains(both, boxes[bvh.order[i]])) << "primitive slot " << i;
       }
-      for (std::uint32_t i = n.child[k]; i < n.child[k] + (n.meta[k] & WideNode::kCountMask); ++i, ++primitives)
-        ASSERT_TRUE(contains(both, boxes[bvh.order[i]])) << "primitive slot " << i;
     }
+    EXPECT_EQ(primitives, boxes.size());
   }
-  EXPECT_EQ(primitives, boxes.size());
 }
 
 // Leaves of 1 to 9 spheres (a tight cluster builds one or two leaves; with AVX2 they are tested

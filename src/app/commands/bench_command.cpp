@@ -44,12 +44,14 @@ int run_bench_command(std::span<const std::string> args) {
   std::string names;
   for (const auto& w : workloads()) names += (names.empty() ? "" : "|") + std::string(w.name);
   ArgParser parser("bench",
-                   "bench " + (names.empty() ? std::string("WORKLOAD") : names) + " [--json] [--threads N] [--quick]",
+                   "bench " + (names.empty() ? std::string("WORKLOAD") : names) +
+                       " [--json] [--threads N] [--quick] [--only SUBSTRING]",
                    "Run a fixed, documented workload and print its throughput (README, 'Benchmarks').");
   parser.positional("WORKLOAD", "which workload to run")
       .flag("--json", "print {\"results\": [...]} instead of a table")
       .option("--threads", "N", "worker threads for the multi-threaded rows (default: all cores)")
-      .flag("--quick", "a small version of the workload (for tests; numbers are not comparable)");
+      .flag("--quick", "a small version of the workload (for tests; numbers are not comparable)")
+      .option("--only", "SUBSTRING", "just the rows whose name contains SUBSTRING (and their peers' rows)");
   if (!parser.parse(args)) return 0;
   const std::string name = *parser.positional_value("WORKLOAD");
   const Workload* workload = nullptr;
@@ -60,7 +62,12 @@ int run_bench_command(std::span<const std::string> args) {
   BenchOptions options;
   options.threads = parser.get_int("--threads", 0, 1, 1024);
   options.quick = parser.has("--quick");
-  const auto results = workload->run(options);
+  if (parser.has("--only")) options.only = parser.get("--only");
+  auto results = workload->run(options);
+  // Workloads skip the rows they can; the rest are dropped here (a peer's row goes with its own).
+  std::erase_if(results, [&](const BenchResult& r) {
+    return !options.wants(r.name.starts_with("peer-") ? r.name.substr(r.name.find('-', 5) + 1) : r.name);
+  });
   if (parser.has("--json")) {
     JsonWriter json;
     json.begin_object().key("results").begin_array();

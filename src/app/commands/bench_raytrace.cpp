@@ -18,7 +18,8 @@
 //   spd-teapot|gears|tetra|mount-triangles   SPD's triangle scenes against Embree's triangle mesh
 //   lab-first-pass-spheres|mirrors|glass   the ray-tracing lab's first 640x480 pass on 2 threads (ms)
 // --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows, 64² pixels for the SPD rows. Repetitions of compared
-// configurations alternate (see bench_raytrace). Built into cglab-bench, not cglab (src/app/CMakeLists.txt).
+// configurations alternate (see bench_raytrace). --only SUBSTRING runs
+// just the groups of rows whose names contain it. Built into cglab-bench, not cglab (src/app/CMakeLists.txt).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -316,6 +317,7 @@ Scene spd_balls(int size) {
 // The spd-balls-N rows: best of 2 full SPD renders on one thread each.
 void bench_spd_balls(const BenchOptions& options, std::vector<BenchResult>& results) {
   for (int size = 2; size <= 5; ++size) {
+    if (!options.wants("spd-balls-" + std::to_string(size))) continue;
     Scene scene = spd_balls(size);
     if (options.quick) scene.camera.width = scene.camera.height = 64;
     const Accelerator accel(scene);
@@ -402,7 +404,8 @@ void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& 
   const char* names[] = {"1k", "10k", "100k", "1m"};
   for (int k = 0; k < 4; ++k) {
     if (options.quick && sizes[k] > 100000) break;
-    compare_with_embree(std::string("dense-") + names[k] + "-spheres", dense_cloud(sizes[k], resolution), results);
+    if (options.wants(std::string("dense-") + names[k] + "-spheres"))
+      compare_with_embree(std::string("dense-") + names[k] + "-spheres", dense_cloud(sizes[k], resolution), results);
   }
 }
 
@@ -412,6 +415,7 @@ void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& 
 // geometry), primary rays through the scene's own view at 512² (--quick: 64²).
 void bench_spd_triangles(const BenchOptions& options, std::vector<BenchResult>& results) {
   for (const char* name : {"teapot", "gears", "tetra", "mount"}) {
+    if (!options.wants("spd-" + std::string(name) + "-triangles")) continue;
     const spd::Generator* generator = spd::find_generator(name);
     std::ostringstream text;
     spd::NffWriter writer(text);
@@ -443,6 +447,7 @@ std::string find_scene_file(const std::string& file) {
 void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>& results) {
   const int threads = 2;
   for (const char* name : {"spheres", "mirrors", "glass"}) {
+    if (!options.wants(std::string("lab-first-pass-") + name)) continue;
     Scene scene = load_scene(find_scene_file(std::string(name) + ".scene"));
     Camera& c = scene.camera;
     c.eye = orbit_eye(c.center, c.up, c.eye - c.center, 30.0,
@@ -489,14 +494,11 @@ void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>&
   }
 }
 
-}  // namespace
-
-std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
-  std::vector<BenchResult> results;
+// primary-10k-spheres on 1 and all threads, and Embree's on one.
+void bench_primary_10k(const BenchOptions& options, std::vector<BenchResult>& results) {
   const int all = options.threads > 0 ? options.threads : hardware_threads();
   const int resolution = options.quick ? 256 : 1024;
   char note[512];
-
   // Repetitions alternate between the configurations compared (1 vs all threads, 1k vs 1M
   // spheres), so that a change in the shared machine's load hits both sides of a ratio alike.
   const Scene scene = sphere_cloud(10000, resolution);
@@ -507,9 +509,6 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   const double load_after = load_average();
   const Timing &one = one_thread.timing, &many = all_threads.timing;
   std::snprintf(note, sizeof note, "%s; %llu hits", one.spread().c_str(), static_cast<unsigned long long>(one.hits));
-  bench_dense_spheres(options, results);
-  bench_spd_triangles(options, results);
-  bench_lab_first_pass(options, results);
   results.push_back({"primary-10k-spheres", 1, one.best_rays_per_second, "rays/s", note});
   // The speed-up is the ratio of the best wall times of the same run; the CPU times tell a busy
   // machine (wall ratio low, CPU times equal) from poor scaling (CPU time grows with threads).
@@ -529,7 +528,12 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
                 static_cast<unsigned long long>(embree.hits), static_cast<unsigned long long>(one.hits));
   results.push_back({"peer-embree-primary-10k-spheres", 1, embree.best_rays_per_second, "rays/s", note});
 #endif
+}
 
+// primary-1k-spheres against primary-1m-spheres (--quick: 100k), ours and Embree's.
+void bench_primary_scaling(const BenchOptions& options, std::vector<BenchResult>& results) {
+  const int resolution = options.quick ? 256 : 1024;
+  char note[512];
   const int large = options.quick ? 100000 : 1000000;
   const Scene small_scene = sphere_cloud(1000, resolution), large_scene = sphere_cloud(large, resolution);
   const Accelerator small_accel(small_scene), large_accel(large_scene);
@@ -552,6 +556,18 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   results.push_back({options.quick ? "peer-embree-primary-100k-spheres" : "peer-embree-primary-1m-spheres", 1,
                      embree_large.best_rays_per_second, "rays/s", note});
 #endif
+}
+
+}  // namespace
+
+std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
+  std::vector<BenchResult> results;  // --only: each group runs only if one of its rows is wanted
+  bench_dense_spheres(options, results);
+  bench_spd_triangles(options, results);
+  bench_lab_first_pass(options, results);
+  if (options.wants("primary-10k-spheres")) bench_primary_10k(options, results);
+  const std::string large_row = options.quick ? "primary-100k-spheres" : "primary-1m-spheres";
+  if (options.wants("primary-1k-spheres") || options.wants(large_row)) bench_primary_scaling(options, results);
   bench_spd_balls(options, results);
   return results;
 }

@@ -177,3 +177,18 @@ TEST(RaytraceCli, BenchHasSpdBallsRowsWithTheirObjectCounts) {
     }
   }
 }
+
+// `--only SUBSTRING` keeps just the rows whose names contain it, with their peers' rows: tetra's
+// row and (where Embree is built in) Embree's, none of the other scenes'.
+TEST(RaytraceCli, BenchOnlyRunsTheRowsNamed) {
+  const auto r = run_cglab("bench raytrace --quick --json --only spd-tetra", scratch("bench-only"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cglab::testing::Json json = cglab::testing::JsonParser::parse(r.out);
+  bool ours = false;
+  for (const auto& row : json["results"].array) {
+    const std::string& name = row["name"].string;
+    ours = ours || name == "spd-tetra-triangles";
+    EXPECT_TRUE(name == "spd-tetra-triangles" || name == "peer-embree-spd-tetra-triangles") << name;
+  }
+  EXPECT_TRUE(ours) << r.out;
+}

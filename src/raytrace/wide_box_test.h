@@ -52,9 +52,39 @@ struct NearDistances {
 };
 #endif
 
-// All lanes' slab tests; returns the lanes hit (bit k) and their entry distances. A plane at grid
-// value q lies at distance (origin + q·scale − o)/d = q·(scale/d) + (origin − o)/d: one multiply-add
-// per plane and lane after two per axis and node.
+// The slab test over all lanes, given each lane's distance to a plane: planes(k, near) for axis k's
+// near (or far) side, all lanes at once (AVX2), or planes(k, lane, near) one lane at a time. Returns
+// the lanes entered before t_max (bit k, masked by valid) and their entry distances.
+template <typename Planes>
+inline unsigned slab_lanes(const Planes& planes, float t_max, unsigned valid, NearDistances& t_near) {
+#if defined(__AVX2__) && defined(__FMA__)
+  __m256 t0 = _mm256_setzero_ps(), t1 = _mm256_set1_ps(t_max);
+  for (int k = 0; k < 3; ++k) {
+    t0 = _mm256_max_ps(t0, planes(k, true));
+    t1 = _mm256_min_ps(t1, planes(k, false));
+  }
+  t_near.v = t0;
+  // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
+  const auto inside = static_cast<unsigned>(
+      _mm256_movemask_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000004f)), _CMP_LE_OQ)));
+  return inside & valid;
+#else
+  unsigned mask = 0;
+  for (int lane = 0; lane < kWideLanes; ++lane) {
+    float t0 = 0, t1 = t_max;
+    for (int k = 0; k < 3; ++k) {
+      t0 = std::max(t0, planes(k, lane, true));
+      t1 = std::min(t1, planes(k, lane, false));
+    }
+    t_near.v[lane] = t0;
+    mask |= static_cast<unsigned>(t0 <= t1 * 1.0000004f) << lane;
+  }
+  return mask & valid;
+#endif
+}
+
+// The quantised boxes. A plane at grid value q lies at distance (origin + q·scale − o)/d =
+// q·(scale/d) + (origin − o)/d: one multiply-add per plane and lane after two per axis and node.
 inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, NearDistances& t_near) {
   float a[3], b[3];
   for (int k = 0; k < 3; ++k) {
@@ -62,71 +92,34 @@ inline unsigned hit_lanes(const WideNode& n, const FloatRay& r, float t_max, Nea
     b[k] = (n.origin[k] - r.origin[k]) * r.inverse[k];
   }
 #if defined(__AVX2__) && defined(__FMA__)
-  __m256 t0 = _mm256_setzero_ps(), t1 = _mm256_set1_ps(t_max);
-  for (int k = 0; k < 3; ++k) {
-    const std::uint8_t* near_side = r.negative[k] ? n.hi[k] : n.lo[k];
-    const std::uint8_t* far_side = r.negative[k] ? n.lo[k] : n.hi[k];
-    const __m256 q_near =
-        _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(near_side))));
-    const __m256 q_far =
-        _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(far_side))));
-    const __m256 ak = _mm256_set1_ps(a[k]), bk = _mm256_set1_ps(b[k]);
-    t0 = _mm256_max_ps(t0, _mm256_fmadd_ps(q_near, ak, bk));
-    t1 = _mm256_min_ps(t1, _mm256_fmadd_ps(q_far, ak, bk));
-  }
-  t_near.v = t0;
-  // Slack of a few float ulps (PBRT's 1 + 2γ₃) so a grazing ray never slips between slabs.
-  const auto inside = static_cast<unsigned>(
-      _mm256_movemask_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000004f)), _CMP_LE_OQ)));
-  return inside & n.valid;
+  const auto planes = [&](int k, bool near) {
+    const std::uint8_t* side = r.negative[k] == near ? n.hi[k] : n.lo[k];
+    const __m256 q = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(side))));
+    return _mm256_fmadd_ps(q, _mm256_set1_ps(a[k]), _mm256_set1_ps(b[k]));
+  };
 #else
-  unsigned mask = 0;
-  for (int lane = 0; lane < kWideLanes; ++lane) {
-    float t0 = 0, t1 = t_max;
-    for (int k = 0; k < 3; ++k) {
-      const float q_near = r.negative[k] ? n.hi[k][lane] : n.lo[k][lane];
-      const float q_far = r.negative[k] ? n.lo[k][lane] : n.hi[k][lane];
-      t0 = std::max(t0, q_near * a[k] + b[k]);
-      t1 = std::min(t1, q_far * a[k] + b[k]);
-    }
-    t_near.v[lane] = t0;
-    mask |= static_cast<unsigned>(t0 <= t1 * 1.0000004f) << lane;
-  }
-  return mask & n.valid;
+  const auto planes = [&](int k, int lane, bool near) {
+    const float q = r.negative[k] == near ? n.hi[k][lane] : n.lo[k][lane];
+    return q * a[k] + b[k];
+  };
 #endif
+  return slab_lanes(planes, t_max, n.valid, t_near);
 }
 
-// The same test on the node's float boxes: t = (plane − o)/d as a subtraction and a multiply.
+// The float boxes: t = (plane − o)/d as a subtraction and a multiply.
 inline unsigned hit_lanes(const WideBoxes& boxes, const WideNode& n, const FloatRay& r, float t_max,
                           NearDistances& t_near) {
 #if defined(__AVX2__) && defined(__FMA__)
-  __m256 t0 = _mm256_setzero_ps(), t1 = _mm256_set1_ps(t_max);
-  for (int k = 0; k < 3; ++k) {
-    const __m256 near_side = _mm256_load_ps(r.negative[k] ? boxes.hi[k] : boxes.lo[k]);
-    const __m256 far_side = _mm256_load_ps(r.negative[k] ? boxes.lo[k] : boxes.hi[k]);
-    const __m256 ok = _mm256_set1_ps(r.origin[k]), ik = _mm256_set1_ps(r.inverse[k]);
-    t0 = _mm256_max_ps(t0, _mm256_mul_ps(_mm256_sub_ps(near_side, ok), ik));
-    t1 = _mm256_min_ps(t1, _mm256_mul_ps(_mm256_sub_ps(far_side, ok), ik));
-  }
-  t_near.v = t0;
-  const auto inside = static_cast<unsigned>(
-      _mm256_movemask_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000004f)), _CMP_LE_OQ)));
-  return inside & n.valid;
+  const auto planes = [&](int k, bool near) {
+    const __m256 side = _mm256_load_ps(r.negative[k] == near ? boxes.hi[k] : boxes.lo[k]);
+    return _mm256_mul_ps(_mm256_sub_ps(side, _mm256_set1_ps(r.origin[k])), _mm256_set1_ps(r.inverse[k]));
+  };
 #else
-  unsigned mask = 0;
-  for (int lane = 0; lane < kWideLanes; ++lane) {
-    float t0 = 0, t1 = t_max;
-    for (int k = 0; k < 3; ++k) {
-      const float near_side = r.negative[k] ? boxes.hi[k][lane] : boxes.lo[k][lane];
-      const float far_side = r.negative[k] ? boxes.lo[k][lane] : boxes.hi[k][lane];
-      t0 = std::max(t0, (near_side - r.origin[k]) * r.inverse[k]);
-      t1 = std::min(t1, (far_side - r.origin[k]) * r.inverse[k]);
-    }
-    t_near.v[lane] = t0;
-    mask |= static_cast<unsigned>(t0 <= t1 * 1.0000004f) << lane;
-  }
-  return mask & n.valid;
+  const auto planes = [&](int k, int lane, bool near) {
+    return ((r.negative[k] == near ? boxes.hi[k][lane] : boxes.lo[k][lane]) - r.origin[k]) * r.inverse[k];
+  };
 #endif
+  return slab_lanes(planes, t_max, n.valid, t_near);
 }
 
 }  // namespace cglab::raytrace

@@ -111,11 +111,7 @@ TEST(HomeworkLabModel, QuestionsAndAnswersAreTheHomeworksInOrder) {
 TEST(HomeworkLabModel, TheDumpHoldsTheShownTriangle) {
   HomeworkModel model(test_lab_context());
   model.controls().invoke_all("show.rotated normals.toggle");
-  JsonWriter json;
-  json.begin_object();
-  model.inspect(json);
-  json.end_object();
-  const testing::Json dump = testing::JsonParser::parse(json.str());
+  const testing::Json dump = testing::JsonParser::parse(inspected_json(model));
   EXPECT_EQ(dump["step"].string, "rotated");
   EXPECT_FALSE(dump["normals"].boolean);
   ASSERT_EQ(dump["triangles"].array.size(), 1u);

@@ -187,12 +187,9 @@ TEST(ParticlesModel, IsRegisteredAndDumpsTheInspectedParticle) {
   model->controls().set("count=50");
   model->controls().set("inspect.particle=3");
   model->update(1.0 / 60);
-  JsonWriter json;
-  json.begin_object();
-  model->inspect(json);
-  json.end_object();
-  EXPECT_NE(json.str().find("\"particles\":50"), std::string::npos) << json.str();
-  EXPECT_NE(json.str().find("\"inspected\":{\"index\":3"), std::string::npos) << json.str();
+  const std::string dump = inspected_json(*model);
+  EXPECT_NE(dump.find("\"particles\":50"), std::string::npos) << dump;
+  EXPECT_NE(dump.find("\"inspected\":{\"index\":3"), std::string::npos) << dump;
 }
 
 // `cglab particles run --curve FILE` runs the lab's Bézier animation exactly (issue 15 item 2,

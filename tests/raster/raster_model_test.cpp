@@ -39,13 +39,7 @@ int coverage_mismatches(const raster::FrameBuffer& frame, const raster::Triangle
   return mismatches;
 }
 
-testing::Json dump(const RasterModel& model) {
-  JsonWriter json;
-  json.begin_object();
-  model.inspect(json);
-  json.end_object();
-  return testing::JsonParser::parse(json.str());
-}
+testing::Json dump(const RasterModel& model) { return testing::JsonParser::parse(inspected_json(model)); }
 
 class RasterModelTest : public ::testing::Test {
  protected:

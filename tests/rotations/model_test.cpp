@@ -92,11 +92,7 @@ TEST(RotationsLab, OrbitingKeepsLookingAtTheCentreAndZoomingMovesCloser) {
 TEST(RotationsLab, InspectWritesTheInputsInOrder) {
   RotationsModel lab(test_lab_context());
   lab.controls().invoke_all("+X -Y +Z");
-  JsonWriter json;
-  json.begin_object();
-  lab.inspect(json);
-  json.end_object();
-  EXPECT_EQ(json.str(), R"({"inputs":["+X","-Y","+Z"]})");
+  EXPECT_EQ(inspected_json(lab), R"({"inputs":["+X","-Y","+Z"]})");
 }
 
 // Helicopter i's rotation as its display calls build it (no position: the calls' linear part).

@@ -2,8 +2,12 @@
 // the source tree), no thread pool, no profiler, and a clock that never moves.
 #pragma once
 
+#include <string>
+
 #include "core/data_paths.h"
+#include "core/json.h"
 #include "labs/lab_context.h"
+#include "labs/lab_model.h"
 
 namespace cglab {
 
@@ -12,6 +16,15 @@ inline LabContext test_lab_context() {
   context.paths = data_paths();
   context.now = [] { return 0.0; };
   return context;
+}
+
+// The model's dump members as one JSON object, as the dumps write them.
+inline std::string inspected_json(const LabModel& model) {
+  JsonWriter json;
+  json.begin_object();
+  model.inspect(json);
+  json.end_object();
+  return json.str();
 }
 
 }  // namespace cglab

@@ -15,6 +15,14 @@ option(CGLAB_FUZZ "Build libFuzzer targets (clang only)" OFF)
 
 include(cmake/cglab.cmake)
 
+# ccache, when installed, caches compiles across build folders and worktrees (set base_dir in its
+# config to share them); the build is the same without it.
+find_program(CGLAB_CCACHE ccache)
+if(CGLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER AND NOT EMSCRIPTEN)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CGLAB_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CGLAB_CCACHE})
+endif()
+
 if(EMSCRIPTEN)
   # The browser build (scripts/web.sh): the same libraries, the web's GL/GLFW/ImGui, no tests.
   set(CGLAB_TESTS OFF)

@@ -4,13 +4,19 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/memory_budget.h"
 #include "core/suggest.h"
 #include "core/text_input.h"
 
 namespace cglab {
 
 ArgParser::ArgParser(std::string command, std::string usage, std::string description)
-    : command_(std::move(command)), usage_(std::move(usage)), description_(std::move(description)) {}
+    : command_(std::move(command)), usage_(std::move(usage)), description_(std::move(description)) {
+  // Every command has the one memory budget (core/memory_budget.h); help lists it last.
+  option("--max-memory", "SIZE",
+         "memory budget: work estimated to need more is refused, exit 2 (default: the smaller of 4G and half of "
+         "physical memory, or CGLAB_MAX_MEMORY; e.g. 512M, 16G)");
+}
 
 ArgParser& ArgParser::flag(const std::string& name, const std::string& help) {
   options_.push_back({name, {}, help, false, false});
@@ -59,27 +65,32 @@ bool ArgParser::parse(std::span<const std::string> args) {
       if (!o) {
         std::vector<std::string> names = {"--help"};
         for (const auto& option : options_) names.push_back(option.name);
-        fail("unknown option '" + arg + "'" + did_you_mean(arg, names));
+        fail("unknown option " + quote_token(arg) + did_you_mean(arg, names));
       }
       if (!o->takes_value) {
-        if (inline_value) fail("option '" + arg + "' takes no value");
+        if (inline_value) fail("option " + quote_token(arg) + " takes no value");
         values_[o->name].push_back("");
         continue;
       }
       if (!inline_value) {
-        if (i + 1 >= args.size()) fail("option '" + arg + "' needs a value " + o->value_name);
+        if (i + 1 >= args.size()) fail("option " + quote_token(arg) + " needs a value " + o->value_name);
         value = args[++i];
       }
       auto& list = values_[o->name];
-      if (!o->repeatable && !list.empty()) fail("option '" + arg + "' given twice");
+      if (!o->repeatable && !list.empty()) fail("option " + quote_token(arg) + " given twice");
       list.push_back(value);
       continue;
     }
-    if (next_positional >= positionals_.size()) fail("unexpected argument '" + arg + "'");
+    if (next_positional >= positionals_.size()) fail("unexpected argument " + quote_token(arg));
     positional_values_[positionals_[next_positional++].name] = arg;
   }
   for (std::size_t p = next_positional; p < positionals_.size(); ++p)
     if (positionals_[p].required) fail("missing " + positionals_[p].name);
+  if (has("--max-memory")) {
+    const auto bytes = parse_memory_size(get("--max-memory"));
+    if (!bytes) fail("--max-memory expects a size such as 512M or 8G, found " + quote_token(get("--max-memory")));
+    set_memory_budget(*bytes);
+  }
   return true;
 }
 
@@ -103,14 +114,14 @@ int ArgParser::get_int(const std::string& name, int fallback, int min, int max) 
   if (!has(name)) return fallback;
   const auto v = parse_integer(get(name), min, max);
   if (!v)
-    fail(name + " expects an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", found '" +
-         get(name) + "'");
+    fail(name + " expects an integer from " + std::to_string(min) + " to " + std::to_string(max) + ", found " +
+         quote_token(get(name)));
   return static_cast<int>(*v);
 }
 double ArgParser::get_double(const std::string& name, double fallback) const {
   if (!has(name)) return fallback;
   const auto v = parse_double(get(name));
-  if (!v) fail(name + " expects a finite number, found '" + get(name) + "'");
+  if (!v) fail(name + " expects a finite number, found " + quote_token(get(name)));
   return *v;
 }
 std::pair<int, int> ArgParser::get_size(const std::string& name, std::pair<int, int> fallback, int min, int max) const {
@@ -123,8 +134,8 @@ std::pair<int, int> ArgParser::get_size(const std::string& name, std::pair<int, 
     h = parse_integer(s.substr(x + 1), min, max);
   }
   if (!w || !h)
-    fail(name + " expects WxH with each from " + std::to_string(min) + " to " + std::to_string(max) + ", found '" + s +
-         "'");
+    fail(name + " expects WxH with each from " + std::to_string(min) + " to " + std::to_string(max) + ", found " +
+         quote_token(s));
   return {static_cast<int>(*w), static_cast<int>(*h)};
 }
 
@@ -137,14 +148,17 @@ std::string ArgParser::help_text() const {
       os << "  " << p.name << std::string(p.name.size() < 22 ? 22 - p.name.size() : 1, ' ') << p.help << "\n";
   }
   os << "\noptions:\n";
-  for (const auto& o : options_) {
+  const auto print = [&os](const Option& o) {
     std::string left = (o.name == "-o"   ? "-o, --output"
                         : o.name == "-q" ? "-q, --quiet"
                                          : o.name) +
                        (o.takes_value ? " " + o.value_name : "");
     os << "  " << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ') << o.help
        << (o.repeatable ? " (repeatable)" : "") << "\n";
-  }
+  };
+  for (const auto& o : options_)
+    if (o.name != "--max-memory") print(o);
+  print(*find("--max-memory"));
   os << "  --help                show this help\n";
   return os.str();
 }

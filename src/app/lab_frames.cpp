@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/json.h"
+#include "core/progress.h"
 #include "core/standard_output.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
@@ -68,7 +69,9 @@ void run_headless_frames(const HeadlessRun& run, LabFrames& frames) {
 #endif
   set_panel_item_log(run.items);
   std::string message;
+  Progress progress("rendering", "frames", static_cast<std::uint64_t>(run.frames));  // only past 2 s
   for (long long frame = 0; frame < run.frames; ++frame) {
+    progress.update(static_cast<std::uint64_t>(frame));
     frames.begin(frame, &pointer);
     frames.step(run.update ? 1.0 / 60.0 : -1.0, layout);
 #ifndef __EMSCRIPTEN__

@@ -239,7 +239,7 @@ std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, lo
     } catch (const InputError&) {
       throw;
     } catch (const Error& e) {
-      parser.fail("--set " + assignment + ": " + e.what());
+      parser.fail("--set " + quote_token(assignment) + ": " + e.what());
     }
   }
   for (const auto& list : parser.all("--input")) {

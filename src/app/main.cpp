@@ -23,6 +23,7 @@
 #include "app/commands.h"
 #include "app/credits.h"
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "core/standard_output.h"
 #include "core/suggest.h"
 
@@ -60,9 +61,12 @@ int run(const std::vector<std::string>& args) {
     }
     std::vector<std::string> names;
     for (const auto& c : cglab::commands()) names.emplace_back(c.name);
-    throw cglab::UsageError("unknown subcommand '" + name + "'" + cglab::did_you_mean(name, names) +
+    throw cglab::UsageError("unknown subcommand " + cglab::quote_token(name) + cglab::did_you_mean(name, names) +
                             " (see 'cglab --help')");
   } catch (const cglab::UsageError& e) {
+    std::fprintf(stderr, "cglab: %s\n", cglab::escape_for_message(e.what()).c_str());
+    return 2;
+  } catch (const cglab::MemoryBudgetError& e) {  // over the memory budget (core/memory_budget.h)
     std::fprintf(stderr, "cglab: %s\n", cglab::escape_for_message(e.what()).c_str());
     return 2;
   } catch (const std::bad_alloc&) {

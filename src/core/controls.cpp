@@ -52,7 +52,7 @@ std::string lower(std::string_view s) {
 }
 
 [[noreturn]] void bad_value(const Parameter& p, std::string_view value, const std::string& expected) {
-  throw Error("parameter '" + p.key + "': expected " + expected + ", found '" + std::string(value) + "'");
+  throw Error("parameter '" + p.key + "': expected " + expected + ", found " + quote_token(value));
 }
 
 double parse_in_range(const Parameter& p, std::string_view token, std::string_view whole) {
@@ -205,8 +205,7 @@ namespace {
 
 std::pair<std::string_view, std::string_view> split_assignment(std::string_view assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string_view::npos || eq == 0)
-    throw Error("expected KEY=VALUE, found '" + std::string(assignment) + "'");
+  if (eq == std::string_view::npos || eq == 0) throw Error("expected KEY=VALUE, found " + quote_token(assignment));
   return {assignment.substr(0, eq), assignment.substr(eq + 1)};
 }
 
@@ -228,7 +227,7 @@ const Parameter& Controls::parameter_named(std::string_view key) const {
     std::string known;
     std::vector<std::string> keys;
     for (const auto& p : parameters_) known += (known.empty() ? "" : ", ") + p.key, keys.push_back(p.key);
-    throw Error("unknown parameter '" + std::string(key) + "'" + did_you_mean(key, keys) +
+    throw Error("unknown parameter " + quote_token(key) + did_you_mean(key, keys) +
                 (known.empty() ? "" : " (known: " + known + ")"));
   }
   return *found;
@@ -307,7 +306,7 @@ const Action& Controls::check_invoke(std::string_view spec) const {
   if (!action) {
     std::vector<std::string> names;
     for (const auto& a : actions_) names.push_back(a.name);
-    throw Error("unknown action '" + std::string(name) + "'" + did_you_mean(name, names) + " (see --list-actions)");
+    throw Error("unknown action " + quote_token(name) + did_you_mean(name, names) + " (see --list-actions)");
   }
   if (!action->argument.empty() && colon == std::string_view::npos)
     throw Error("action '" + action->name + "' needs an argument: " + action->name + ":" + action->argument);

@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "core/error.h"
+#include "core/user_folders.h"
 
 #ifndef CGLAB_INSTALL_DATA_DIR
 #define CGLAB_INSTALL_DATA_DIR ""
@@ -69,11 +70,12 @@ DataPaths resolve_data_paths(const DataPathInputs& in) {
   // The cache is versioned: a newer cglab whose generators changed never reads an older file.
   const std::string leaf = std::string("spd-") + CGLAB_VERSION;
   if (!in.xdg_cache_home.empty() && fs::path(in.xdg_cache_home).is_absolute())
-    out.spd_cache_dir = fs::path(in.xdg_cache_home) / "cglab" / leaf;
+    out.spd_cache_root = fs::path(in.xdg_cache_home) / "cglab";
   else if (!in.home.empty())
-    out.spd_cache_dir = fs::path(in.home) / ".cache" / "cglab" / leaf;
+    out.spd_cache_root = fs::path(in.home) / ".cache" / "cglab";
   else
-    out.spd_cache_dir = fs::temp_directory_path() / ("cglab-" + in.user_id) / leaf;
+    out.spd_cache_root = fs::temp_directory_path() / ("cglab-" + in.user_id);
+  out.spd_cache_dir = out.spd_cache_root / leaf;
   return out;
 }
 
@@ -87,7 +89,7 @@ DataPathInputs process_data_path_inputs() {
   in.install_data_dir = CGLAB_INSTALL_DATA_DIR;
   in.source_dir = CGLAB_DATA_SOURCE_DIR;
   in.xdg_cache_home = env_or_empty("XDG_CACHE_HOME");
-  in.home = env_or_empty("HOME");
+  in.home = home_folder();
   in.user_id = std::to_string(static_cast<unsigned long>(getuid()));
   return in;
 }

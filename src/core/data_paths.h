@@ -32,6 +32,9 @@ struct DataPaths {
   std::vector<std::filesystem::path> scene_dirs;   // in search order, existing or not
   std::vector<std::filesystem::path> asset_roots;  // in search order, existing or not
   std::filesystem::path spd_cache_dir;             // generated SPD scenes (created on first use)
+  // The first level of spd_cache_dir that is cglab's own ($XDG_CACHE_HOME/cglab, ~/.cache/cglab or
+  // $TMPDIR/cglab-UID): from there down, the cache's folders are private (core/private_folder.h).
+  std::filesystem::path spd_cache_root;
 };
 
 DataPaths resolve_data_paths(const DataPathInputs& inputs);

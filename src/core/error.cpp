@@ -29,6 +29,16 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
   return n;
 }
 
+// True for the well-formed character text[i, i + n) that must be escaped all the same: it does
+// not show as itself but reorders, hides or breaks the text around it (error.h lists them).
+bool invisible_control(std::string_view text, std::size_t i, std::size_t n) {
+  const auto byte = [&](std::size_t k) { return static_cast<std::uint8_t>(text[i + k]); };
+  if (n == 2) return (byte(0) == 0xC2 && byte(1) <= 0x9F) || (byte(0) == 0xD8 && byte(1) == 0x9C);
+  if (n != 3 || byte(0) != 0xE2) return false;
+  if (byte(1) == 0x80) return byte(2) == 0x8E || byte(2) == 0x8F || (byte(2) >= 0xA8 && byte(2) <= 0xAE);
+  return byte(1) == 0x81 && byte(2) >= 0xA6 && byte(2) <= 0xA9;
+}
+
 }  // namespace
 
 std::string escape_for_message(std::string_view text) {
@@ -40,7 +50,7 @@ std::string escape_for_message(std::string_view text) {
     if (c >= 0x20 && c < 0x7F) {
       out += static_cast<char>(c);
       ++i;
-    } else if (const std::size_t n = c >= 0x80 ? utf8_length(text, i) : 0; n > 0) {
+    } else if (const std::size_t n = c >= 0x80 ? utf8_length(text, i) : 0; n > 0 && !invisible_control(text, i, n)) {
       out.append(text.substr(i, n));
       i += n;
     } else {
@@ -51,6 +61,15 @@ std::string escape_for_message(std::string_view text) {
     }
   }
   return out;
+}
+
+std::string quote_token(std::string_view token) {
+  constexpr std::size_t kShown = 40;
+  if (token.size() <= kShown) return "'" + escape_for_message(token) + "'";
+  // Cut before a character that would not fit whole (a UTF-8 continuation byte is 10xxxxxx).
+  std::size_t cut = kShown;
+  while (cut > 0 && (static_cast<std::uint8_t>(token[cut]) & 0xC0) == 0x80) --cut;
+  return "'" + escape_for_message(token.substr(0, cut)) + "\u2026' (" + std::to_string(token.size()) + " bytes)";
 }
 
 InputError::InputError(std::string file, int line, const std::string& message)

@@ -12,8 +12,17 @@
 namespace cglab {
 
 // `text` with every byte that is not printable ASCII or part of a well-formed UTF-8 character
-// (control characters, ESC, DEL, stray or overlong UTF-8 bytes) written as \xNN. Idempotent.
+// (control characters, ESC, DEL, stray or overlong UTF-8 bytes) written as \xNN, and so are the
+// bytes of the UTF-8 characters that would reorder, hide or break the line around them: C1
+// controls (U+0080…U+009F), the bidirectional marks, embeddings, overrides and isolates (U+061C,
+// U+200E, U+200F, U+202A…U+202E, U+2066…U+2069) and the line and paragraph separators (U+2028,
+// U+2029). Idempotent.
 std::string escape_for_message(std::string_view text);
+
+// The one way a message quotes what an input said: 'TOKEN', cut to its first 40 bytes (at a
+// character boundary; "…" and the token's size mark a cut, `'1111…' (1048576 bytes)`) and escaped
+// as escape_for_message does, so that a megabyte of junk makes a one-line message.
+std::string quote_token(std::string_view token);
 
 class Error : public std::runtime_error {
  public:

@@ -16,18 +16,8 @@ namespace cglab {
 
 namespace {
 
-// What a non-regular file is, for "not a regular file (…)".
-const char* kind_of(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a plain file";
-}
-
 [[noreturn]] void refuse_type(const std::string& path, mode_t mode) {
-  throw InputError(path, 0, std::string("not a regular file (") + kind_of(mode) + ")");
+  throw InputError(path, 0, std::string("not a regular file (") + file_kind_name(mode) + ")");
 }
 
 [[noreturn]] void refuse_errno(const std::string& path, const char* what, int error) {
@@ -35,6 +25,16 @@ const char* kind_of(mode_t mode) {
 }
 
 }  // namespace
+
+const char* file_kind_name(unsigned mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISLNK(mode)) return "a symbolic link";
+  return "not a plain file";
+}
 
 InputFile::InputFile(std::string name, int descriptor, bool owned, std::optional<std::uint64_t> size)
     : name_(std::move(name)), descriptor_(descriptor), owned_(owned), size_(size) {}
@@ -64,14 +64,19 @@ void InputFile::close() noexcept {
   owned_ = false;
 }
 
-InputFile InputFile::open(const std::string& path, Stdin stdin_mode) {
+InputFile InputFile::open(const std::string& path, Stdin stdin_mode, Links links) {
   if (path == "-" && stdin_mode == Stdin::allowed) return InputFile(kStdinName, STDIN_FILENO, false, std::nullopt);
   if (path.empty()) throw InputError("(empty path)", 0, "cannot open: No such file or directory");
   struct stat before {};
-  if (::stat(path.c_str(), &before) != 0) refuse_errno(path, "cannot open", errno);
+  const bool follow = links == Links::followed;
+  if ((follow ? ::stat(path.c_str(), &before) : ::lstat(path.c_str(), &before)) != 0)
+    refuse_errno(path, "cannot open", errno);
   if (!S_ISREG(before.st_mode)) refuse_type(path, before.st_mode);
-  const int descriptor = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (descriptor < 0) refuse_errno(path, "cannot open", errno);
+  const int descriptor = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY | (follow ? 0 : O_NOFOLLOW));
+  if (descriptor < 0) {
+    if (errno == ELOOP && !follow) refuse_type(path, S_IFLNK);  // a link swapped in after lstat
+    refuse_errno(path, "cannot open", errno);
+  }
   InputFile file(path, descriptor, true, std::nullopt);
   struct stat after {};
   if (::fstat(descriptor, &after) != 0) refuse_errno(path, "cannot open", errno);

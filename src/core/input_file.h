@@ -12,9 +12,17 @@
 
 namespace cglab {
 
+// What a file that is not a regular one is, for "not a regular file (a FIFO)": "a directory",
+// "a FIFO", "a character device", "a block device", "a socket", "a symbolic link".
+const char* file_kind_name(unsigned mode);
+
 class InputFile {
  public:
   enum class Stdin { refused, allowed };
+  // Whether a symbolic link at the path is followed. The files cglab finds on its own in its
+  // private folders (the SPD cache, docs/hardening.md "Files cglab opens on its own") are never
+  // links: Links::refused opens them with O_NOFOLLOW and names a link as "not a regular file".
+  enum class Links { followed, refused };
   // The name standard input gets in messages.
   static constexpr const char* kStdinName = "<stdin>";
 
@@ -22,7 +30,7 @@ class InputFile {
   // ("not a regular file (a FIFO)"), and again on the open descriptor: the open itself is
   // non-blocking, so a FIFO swapped in between cannot block it, and what is read is what was
   // checked. With Stdin::allowed, "-" is standard input (whatever it is: the user chose it).
-  static InputFile open(const std::string& path, Stdin stdin_mode = Stdin::refused);
+  static InputFile open(const std::string& path, Stdin stdin_mode = Stdin::refused, Links links = Links::followed);
 
   InputFile(InputFile&& other) noexcept;
   InputFile& operator=(InputFile&& other) noexcept;

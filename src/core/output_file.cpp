@@ -147,6 +147,18 @@ mode_t new_file_mode() {
   return 0666 & ~mask;
 }
 
+// An own file (write_own_file) must be a regular file or missing, looked at with or without
+// following links.
+void check_own_file(const std::string& path, InputFile::Links links) {
+  struct stat info {};
+  const bool follow = links == InputFile::Links::followed;
+  if ((follow ? ::stat(path.c_str(), &info) : ::lstat(path.c_str(), &info)) == 0) {
+    if (!S_ISREG(info.st_mode)) refuse(path, std::string("not a regular file (") + file_kind_name(info.st_mode) + ")");
+  } else if (errno != ENOENT) {
+    refuse_errno(path, "", errno);
+  }
+}
+
 }  // namespace
 
 void check_output_path(const std::string& path) { resolve(path); }
@@ -165,11 +177,21 @@ OutputFiles::Id OutputFiles::add(const std::string& path) {
   return outputs_.size() - 1;
 }
 
+OutputFiles::Id OutputFiles::add_own_file(const std::string& path, InputFile::Links links) {
+  check_own_file(path, links);
+  const Id id = add(path);
+  outputs_[id].own_file = true;
+  outputs_[id].links = links;
+  return id;
+}
+
 void OutputFiles::stage(Id id, std::string_view contents) {
   Output& output = outputs_.at(id);
   if (output.staged) throw std::logic_error("output staged twice: " + output.path);
   // Minutes may have passed since add(): look again.
+  if (output.own_file) check_own_file(output.path, output.links);
   const Target target = resolve(output.path);
+  if (output.own_file && target.in_place) refuse(output.path, "not a regular file");
   output.target = target.file;
   if (target.in_place) {
     output.in_place = true;
@@ -227,6 +249,7 @@ void OutputFiles::commit() {
       write_in_place(output.path, output.target, output.pending);
       output.pending = std::string();
     }
+  const TerminationSignalsBlocked blocked;  // every rename, then the signal
   for (Output& output : outputs_) {
     if (output.in_place) continue;
     if (::rename(output.temporary.c_str(), output.target.c_str()) != 0)
@@ -269,6 +292,12 @@ void write_output_file(const std::string& path, std::string_view contents) {
   }
   OutputFiles outputs;
   outputs.stage(outputs.add(path), contents);
+  outputs.commit();
+}
+
+void write_own_file(const std::string& path, std::string_view contents, InputFile::Links links) {
+  OutputFiles outputs;
+  outputs.stage(outputs.add_own_file(path, links), contents);
   outputs.commit();
 }
 

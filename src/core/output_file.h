@@ -22,6 +22,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/input_file.h"
+
 namespace cglab {
 
 // Throws cglab::Error ("PATH: cannot write: ...") when `path` cannot be written.
@@ -37,10 +39,14 @@ class OutputFiles {
 
   // Checks `path` (as check_output_path) and that it is not a file already in the set.
   Id add(const std::string& path);
+  // As add(), for a file cglab writes on its own (write_own_file): only a regular file or a
+  // missing one is accepted, now and when it is staged.
+  Id add_own_file(const std::string& path, InputFile::Links links);
   // Writes the output's bytes to its temporary now (for a device or FIFO: keeps them for commit).
   void stage(Id id, std::string_view contents);
-  // Writes device/FIFO outputs in place, then renames every temporary over its target. Every added
-  // output must have been staged.
+  // Writes device/FIFO outputs in place, then renames every temporary over its target with
+  // SIGINT, SIGTERM and SIGHUP blocked, so that a signal cannot split the set (a new -o beside an
+  // old --ids): it takes effect once every rename is done. Every added output must have been staged.
   void commit();
 
  private:
@@ -48,6 +54,8 @@ class OutputFiles {
     std::string path;       // as given
     std::string target;     // the file the bytes go to (symlinks followed)
     bool in_place = false;  // a device node or FIFO
+    bool own_file = false;  // add_own_file: a regular file or nothing
+    InputFile::Links links = InputFile::Links::followed;
     bool staged = false;
     std::string pending;    // in-place bytes, held until commit
     std::string temporary;  // beside `target`
@@ -59,6 +67,14 @@ class OutputFiles {
 
 // A set of one: check, stage, commit.
 void write_output_file(const std::string& path, std::string_view contents);
+
+// A file cglab writes on its own, unasked (window.conf, the SPD scene cache; docs/hardening.md
+// "Files cglab opens on its own"): a regular file or nothing may be there. A FIFO, a device or a
+// directory — and with Links::refused a symbolic link — is refused ("not a regular file (a FIFO)"),
+// never written in place, so that no write the user did not ask for can block or go where a link
+// points. The bytes go to a new temporary (mkstemp: O_CREAT|O_EXCL, which never follows a link),
+// renamed over the target as every output is.
+void write_own_file(const std::string& path, std::string_view contents, InputFile::Links links);
 
 // An output that grows as events happen: checked and opened (truncated, through any symlink, in
 // place for a device or FIFO) when constructed; each append() is one write(2), so what was

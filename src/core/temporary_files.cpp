@@ -27,8 +27,19 @@ std::mutex slots_mutex;  // between threads that register; never taken by the ha
 struct sigaction previous_actions[3];
 
 static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler reads these flags");
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads these counters");
+
+// While TerminationSignalsBlocked is alive anywhere: a signal that another thread (a pool worker,
+// a driver's thread) takes is held here and raised again when the last one ends.
+std::atomic<int> deferring{0};
+std::atomic<int> deferred_signal{0};
 
 void remove_temporaries_and_reraise(int signal_number) {
+  if (deferring.load() > 0) {
+    deferred_signal.store(signal_number);
+    // The block may have ended meanwhile; if so, whoever takes the signal first handles it.
+    if (deferring.load() > 0 || deferred_signal.exchange(0) == 0) return;
+  }
   for (Slot& slot : slots)
     if (slot.used.load(std::memory_order_acquire)) ::unlink(slot.path);
   for (int i = 0; i < 3; ++i)
@@ -62,9 +73,15 @@ sigset_t termination_signals() {
 TerminationSignalsBlocked::TerminationSignalsBlocked() {
   const sigset_t set = termination_signals();
   pthread_sigmask(SIG_BLOCK, &set, &saved_);
+  deferring.fetch_add(1);
 }
 
-TerminationSignalsBlocked::~TerminationSignalsBlocked() { pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
+TerminationSignalsBlocked::~TerminationSignalsBlocked() {
+  const bool last = deferring.fetch_sub(1) == 1;
+  pthread_sigmask(SIG_SETMASK, &saved_, nullptr);  // a signal pending for this thread comes now
+  if (last)
+    if (const int held = deferred_signal.exchange(0)) ::raise(held);
+}
 
 int register_temporary(const std::string& path) {
   static std::once_flag installed;

@@ -10,8 +10,10 @@
 
 namespace cglab {
 
-// While alive, blocks SIGINT, SIGTERM and SIGHUP in the calling thread, so that creating a
-// temporary and registering it cannot be split by a signal.
+// While alive, blocks SIGINT, SIGTERM and SIGHUP in the calling thread, and holds one that another
+// thread takes (the signal is process-wide: a pool worker may be the one that receives it) until
+// the block ends, so that creating a temporary and registering it, or the renames of a commit,
+// cannot be split by a signal.
 class TerminationSignalsBlocked {
  public:
   TerminationSignalsBlocked();

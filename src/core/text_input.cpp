@@ -89,16 +89,10 @@ std::vector<std::string_view> split_tokens(std::string_view text, char separator
   return tokens;
 }
 
-std::string quote_token(std::string_view token) {
-  constexpr std::size_t kShown = 40;
-  if (token.size() <= kShown) return "'" + std::string(token) + "'";
-  return "'" + std::string(token.substr(0, kShown)) + "\u2026' (" + std::to_string(token.size()) + " bytes)";
-}
-
 TextInput::TextInput(std::string name, const TextLimits& limits) : name_(std::move(name)), limits_(limits) {}
 
 TextInput TextInput::open(const std::string& path, const TextLimits& limits) {
-  InputFile file = InputFile::open(path, limits.stdin_mode);
+  InputFile file = InputFile::open(path, limits.stdin_mode, limits.links);
   if (file.size() && *file.size() > limits.max_bytes)
     throw InputError(file.name(), 0,
                      "file is too large (" + std::to_string(*file.size()) +

@@ -32,10 +32,6 @@ std::optional<long long> parse_integer(std::string_view token, long long min, lo
 // kept ("1,,2" is three fields, the middle one empty); a blank text has no fields.
 std::vector<std::string_view> split_tokens(std::string_view text, char separator = 0);
 
-// A token as a message quotes it: 'TOKEN', cut to its first 40 bytes ("…" marks a cut), so that
-// a megabyte of junk makes a one-line message. (Escaping is InputError's.)
-std::string quote_token(std::string_view token);
-
 // What one kind of file may hold. A line or a file beyond these is refused with its FILE:LINE
 // before anything is built from it.
 struct TextLimits {
@@ -44,6 +40,7 @@ struct TextLimits {
   std::size_t max_tokens = std::numeric_limits<std::size_t>::max();  // tokens of one line
   char comment = '#';                                                // '\0': no comments (CSV)
   InputFile::Stdin stdin_mode = InputFile::Stdin::refused;           // "-" reads standard input
+  InputFile::Links links = InputFile::Links::followed;               // a symbolic link at the path
 };
 
 struct InputLine {

@@ -1,6 +1,9 @@
 // See user_folders.h.
 #include "core/user_folders.h"
 
+#include <pwd.h>
+#include <unistd.h>
+
 #include <cstdlib>
 
 #include "core/data_paths.h"
@@ -18,7 +21,7 @@ std::string environment(const char* name) {
 }
 
 fs::path home_or_current(const char* below) {
-  const std::string home = environment("HOME");
+  const std::string home = home_folder();
   return home.empty() ? fs::path(".") : fs::path(home) / below;
 }
 
@@ -35,6 +38,14 @@ bool inside(const fs::path& path, const fs::path& folder) {
 }
 
 }  // namespace
+
+std::string home_folder() {
+  const std::string home = environment("HOME");
+  if (!home.empty()) return home;
+  // No $HOME (a cron job, `env -i`): the home the password database gives, as getpwuid(3) advises.
+  const passwd* entry = ::getpwuid(::getuid());
+  return entry && entry->pw_dir && entry->pw_dir[0] == '/' ? entry->pw_dir : "";
+}
 
 fs::path settings_folder() {
   const std::string xdg = environment("XDG_CONFIG_HOME");

@@ -1,8 +1,10 @@
 // Where the window keeps what belongs to the user, never to cglab's shipped data (issue 16 item 5):
 // - settings: $XDG_CONFIG_HOME/cglab/ (default ~/.config/cglab/), window.conf (window_settings.h);
 // - saved images ("Save image", Ctrl+S): $XDG_PICTURES_DIR/cglab/ when XDG_PICTURES_DIR is set,
-//   else ~/cglab/ (created on first use), else the current folder when there is no $HOME;
-// - saved files (Save As… of curves, configs): ~/cglab/, else the current folder.
+//   else ~/cglab/ (created on first use);
+// - saved files (Save As… of curves, configs): ~/cglab/.
+// ~ is $HOME, or the password database's home when HOME is unset (home_folder()); only when
+// neither exists do these fall back to the current folder.
 // Saving into a shipped asset folder or the scene folder beside it (core/data_paths.h) is refused, so a Save never
 // overwrites what a clone or an installation ships.
 #pragma once
@@ -12,6 +14,8 @@
 
 namespace cglab {
 
+// $HOME, else the user's home from the password database, else "".
+std::string home_folder();
 std::filesystem::path settings_folder();
 std::filesystem::path pictures_folder();
 std::filesystem::path user_files_folder();

@@ -220,7 +220,13 @@ static void draw_sections(Controls& controls) {
       if (p.shown && !p.shown()) continue;
       Parameter& editable = const_cast<Parameter&>(p);
       ImGui::PushID(p.key.c_str());
-      if (parameter_widget(editable)) controls.notify_changed(p);
+      try {
+        // A change the lab refuses (a scene that does not load) throws: the ID stack stays balanced.
+        if (parameter_widget(editable)) controls.notify_changed(p);
+      } catch (...) {
+        ImGui::PopID();
+        throw;
+      }
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s\n[no key]   --set %s=%s   (Ctrl+click to type a value)", p.help.c_str(), p.key.c_str(),
                           p.value().c_str());

@@ -16,6 +16,13 @@ struct Obstacle {
   double radius = 1;
 };
 
+// The most particles a run holds (`count`, and the rows of a state CSV).
+constexpr long long kMaxParticleCount = 50000000;
+// What one particle costs at most, for the memory budget (core/memory_budget.h): its state and
+// emission bookkeeping while it is simulated (kParticleBytes), and its line of the state CSV
+// written at the end (kParticleCsvBytes: nine %.17g fields and the string's growth).
+constexpr std::uint64_t kParticleBytes = 96, kParticleCsvBytes = 200;
+
 // The four spheres of the default scene (and of `cglab bench particles`).
 std::vector<Obstacle> default_obstacles();
 

@@ -7,11 +7,16 @@
 #include <limits>
 #include <unordered_set>
 
+#include "core/memory_budget.h"
 #include "core/text_input.h"
+#include "particles/particle_parameters.h"
 
 namespace cglab::particles {
 
 namespace {
+
+// An id in the reader's duplicate check: the hash node and its bucket.
+constexpr std::uint64_t kIdSetBytes = 48;
 
 ParticleState read_state(TextInput& in) {
   ParticleState s;
@@ -25,7 +30,16 @@ ParticleState read_state(TextInput& in) {
               std::string("expected the header '") + kStateCsvHeader + "', found " + quote_token(header->text));
   }
   std::unordered_set<std::int64_t> ids;
+  std::size_t next_budget_check = std::size_t(1) << 16;
   while (auto line = in.next(',')) {
+    if (s.id.size() >= static_cast<std::size_t>(kMaxParticleCount))
+      in.fail(line->number, "more than " + std::to_string(kMaxParticleCount) + " particles (the count limit)");
+    if (s.id.size() == next_budget_check) {
+      // The arrays double as they grow: what the next doubling, the id set and the run need.
+      check_memory(memory_product(2 * s.id.size(), kParticleBytes + kIdSetBytes + kParticleCsvBytes),
+                   "a state of more than " + std::to_string(s.id.size()) + " particles (" + in.name() + ")");
+      next_budget_check *= 2;
+    }
     if (line->tokens.size() != 9)
       in.fail(line->number, "expected 9 comma-separated fields (" + std::string(kStateCsvHeader) + "), found " +
                                 std::to_string(line->tokens.size()));

@@ -8,6 +8,7 @@
 #include <immintrin.h>
 #endif
 
+#include "core/memory_budget.h"
 #include "raytrace/primitives.h"
 #include "raytrace/primitives4.h"
 #include "raytrace/wide_box_test.h"
@@ -28,6 +29,9 @@ float float_bound(double t) {
 }  // namespace
 
 Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : scene_(scene) {
+  const std::uint64_t primitives = scene.spheres.size() + scene.triangles.size() + scene.cones.size();
+  check_memory(memory_product(primitives, kAcceleratorBytesPerPrimitive),
+               "the acceleration structure of " + std::to_string(primitives) + " primitives");
   std::vector<Box> boxes;
   std::vector<std::uint32_t> input_refs;
   boxes.reserve(scene.spheres.size() + scene.triangles.size() + scene.cones.size());

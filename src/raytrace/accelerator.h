@@ -33,6 +33,11 @@ struct TraversalCounts {
   std::uint64_t nodes = 0, primitives = 0;
 };
 
+// What the build and the structure cost per primitive at most, for the memory budget
+// (core/memory_budget.h): the boxes, references and centroids of the build, its bins and the BVH's
+// nodes and packed primitive data.
+constexpr std::uint64_t kAcceleratorBytesPerPrimitive = 320;
+
 class Accelerator {
  public:
   explicit Accelerator(const Scene& scene, const BvhBuildOptions& options = {});

@@ -239,13 +239,26 @@ class NffReader {
 
 Scene parse_nff(TextInput& input) { return NffReader(input).read(); }
 
-Scene read_nff_file(const std::string& path) {
+namespace {
+
+TextLimits nff_limits() {
   TextLimits limits;
   limits.max_bytes = std::size_t(512) << 20;
   // An entity may sit on one line (a polygon of 10^6 vertices takes some 50 MB); the reader never
   // splits a line into a token list, so a long line costs only its own bytes.
   limits.max_line_bytes = std::size_t(64) << 20;
-  TextInput input = TextInput::open(path, limits);
+  return limits;
+}
+
+}  // namespace
+
+Scene read_nff_file(const std::string& path) {
+  TextInput input = TextInput::open(path, nff_limits());
+  return parse_nff(input);
+}
+
+Scene parse_nff_text(const std::string& name, std::string text) {
+  TextInput input = TextInput::from_string(name, std::move(text), nff_limits());
   return parse_nff(input);
 }
 

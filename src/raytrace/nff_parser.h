@@ -16,5 +16,8 @@ namespace cglab::raytrace {
 // angle spanning the centers of the outer pixel rows and columns).
 Scene parse_nff(TextInput& input);
 Scene read_nff_file(const std::string& path);
+// NFF text already in memory (the SPD scene cache, checked before it is parsed), named `name` in
+// messages, with the limits of read_nff_file.
+Scene parse_nff_text(const std::string& name, std::string text);
 
 }  // namespace cglab::raytrace

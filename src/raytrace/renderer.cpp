@@ -2,6 +2,7 @@
 #include "raytrace/renderer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <utility>
@@ -129,13 +130,14 @@ RenderResult render(const Scene& scene, const Accelerator& accel, const RenderOp
   const auto tiles = make_tiles(gw, gh);
   std::vector<RayStats> per_worker(static_cast<std::size_t>(result.threads));
   const auto start = std::chrono::steady_clock::now();
-  for_each_tile(
-      static_cast<int>(tiles.size()), result.threads,
-      [&](int t, int worker) {
-        render_tile(tracer, camera, tiles[static_cast<std::size_t>(t)], spp, 0, grid,
-                    per_worker[static_cast<std::size_t>(worker)]);
-      },
-      progress);
+  const int tile_count = static_cast<int>(tiles.size());
+  std::atomic<int> tiles_done{0};
+  for_each_tile(tile_count, result.threads, [&](int t, int worker) {
+    render_tile(tracer, camera, tiles[static_cast<std::size_t>(t)], spp, 0, grid,
+                per_worker[static_cast<std::size_t>(worker)]);
+    const int done = ++tiles_done;
+    if (progress && worker == 0) progress(done, tile_count);  // worker 0 is the calling thread
+  });
   result.trace_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const auto& s : per_worker) result.stats += s;
   if (!options.spd) {

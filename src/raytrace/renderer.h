@@ -13,6 +13,10 @@
 
 namespace cglab::raytrace {
 
+// What rendering costs per pixel at most, for the memory budget (core/memory_budget.h): a Frame's
+// 48 bytes, the RGB8 picture made of it and the PNG being encoded.
+constexpr std::uint64_t kRenderBytesPerPixel = 64;
+
 // Per-pixel accumulation, row 0 at the bottom (pixel (i, j) is index j·width + i).
 struct Frame {
   int width = 0, height = 0;
@@ -74,6 +78,8 @@ struct RenderResult {
 
 int resolve_threads(int requested);
 
+// `progress(done, total)` (tiles) is called by the calling thread after each tile it rendered
+// itself: the caller works as every worker does, so reporting costs no thread.
 RenderResult render(const Scene& scene, const Accelerator& accel, const RenderOptions& options,
                     const std::function<void(int, int)>& progress = {});
 

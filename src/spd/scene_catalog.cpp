@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <set>
 
-#include "spd/scene_cache.h"
-
 namespace cglab::spd {
 
 namespace fs = std::filesystem;
@@ -35,11 +33,6 @@ std::vector<SceneEntry> scene_catalog(const std::vector<fs::path>& scene_dirs) {
     if (seen_names.insert(name).second) entries.push_back({name, {}, &g});
   }
   return entries;
-}
-
-fs::path scene_file(const SceneEntry& entry, const fs::path& cache_dir) {
-  if (!entry.file.empty() || entry.generator == nullptr) return entry.file;
-  return cached_scene(*entry.generator, cache_dir);
 }
 
 }  // namespace cglab::spd

@@ -20,7 +20,4 @@ struct SceneEntry {
 
 std::vector<SceneEntry> scene_catalog(const std::vector<std::filesystem::path>& scene_dirs);
 
-// The file to read for an entry: its own, or the generated one in cache_dir (made if missing).
-std::filesystem::path scene_file(const SceneEntry& entry, const std::filesystem::path& cache_dir);
-
 }  // namespace cglab::spd

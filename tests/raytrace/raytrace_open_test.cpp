@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "labs/raytrace/model/raytrace_model.h"
 #include "raytrace/scene_parser.h"
 #include "support/scratch_folder.h"
@@ -125,6 +126,76 @@ TEST(RaytraceOpenScene, KeyAsksThePanelForTheChooser) {
   EXPECT_TRUE(open->file_input);
   EXPECT_FALSE(open->file_output);
   EXPECT_EQ(open->extensions, (std::vector<std::string>{".scene", ".nff"}));
+}
+
+// Choosing a listed scene that does not load (--set scene=, the panel, a replay) leaves the scene
+// shown *and selected*: the `scene` parameter, the status and the dump never claim the broken one,
+// and the error is rethrown so that a headless run fails (docs/hardening.md). Before, the old scene
+// stayed but the selection moved to the broken one and nothing was thrown.
+TEST(RaytraceOpenScene, ABrokenSceneChosenFromTheListKeepsTheLastGoodOneSelected) {
+  testing::ScratchFolder folder("raytrace-open");
+  std::ofstream(folder.at("a.scene")) << kTwoSpheres;
+  std::ofstream(folder.at("b.scene")) << "image 8 8\nfrustum -1 1 -1 1 1\nmaterial m kd 1 1 1\nsphere 0 0 0 -1 m\n";
+  LabContext context = test_lab_context();
+  context.paths.scene_dirs.insert(context.paths.scene_dirs.begin(), folder.path());
+  RaytraceModel model(context);
+  model.set_offline(true);
+  model.controls().set("scene", "a.scene");
+  ASSERT_TRUE(model.error().empty()) << model.error();
+  try {
+    model.controls().set("scene", "b.scene");
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), folder.at("b.scene"));
+    EXPECT_EQ(e.line(), 4);
+  }
+  EXPECT_EQ(model.controls().find_parameter("scene")->value(), "a.scene");
+  EXPECT_EQ(model.scene()->object_count, 2u);
+  EXPECT_NE(model.error().find("b.scene:4:"), std::string::npos) << model.error();
+  model.update(1.0 / 60);
+  EXPECT_EQ(model.status().rfind("a.scene: 2 objects", 0), 0u) << model.status();
+  EXPECT_NE(inspected_json(model).find("\"scene\":\"a.scene\""), std::string::npos) << inspected_json(model);
+  // n (next-scene) reaches it the same way; a good scene then clears the error.
+  EXPECT_THROW(model.controls().invoke("next-scene"), InputError);
+  EXPECT_EQ(model.controls().find_parameter("scene")->value(), "a.scene");
+  std::ofstream(folder.at("b.scene")) << kTwoSpheres;
+  model.controls().set("scene", "b.scene");
+  EXPECT_TRUE(model.error().empty()) << model.error();
+  EXPECT_EQ(model.controls().find_parameter("scene")->value(), "b.scene");
+}
+
+// A render larger than the memory budget (core/memory_budget.h): refused offline, with the
+// estimate and the flag; in a window the scale is lowered until it fits.
+TEST(RaytraceOpenScene, TheRenderSizeFollowsTheMemoryBudget) {
+  testing::ScratchFolder folder("raytrace-open");
+  std::ofstream(folder.at("wide.scene")) << "image 600 600\nfrustum -1 1 -1 1 1\n";
+  const std::uint64_t saved_budget = memory_budget();
+  set_memory_budget(std::uint64_t(64) << 20);  // 600x600 at 64 bytes a pixel is 22 MiB; at 200 % 88 MiB
+  {
+    RaytraceModel model(test_lab_context());
+    model.set_offline(true);
+    model.controls().invoke("open-scene:" + folder.at("wide.scene"));
+    try {
+      model.controls().set("scale", "200");
+      ADD_FAILURE() << "expected a MemoryBudgetError";
+    } catch (const MemoryBudgetError& e) {
+      EXPECT_NE(std::string(e.what()).find("a 1200x1200 render needs about 88 MiB, over the memory budget of 64 MiB "
+                                           "(raise it with --max-memory SIZE or CGLAB_MAX_MEMORY)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  {
+    RaytraceModel model(test_lab_context());
+    model.controls().invoke("open-scene:" + folder.at("wide.scene"));
+    model.controls().set("scale", "200");
+    // The largest scale s with (6 s)^2 · 64 bytes within 64 MiB: 6 s <= 1024, s = 170.
+    EXPECT_EQ(model.controls().find_parameter("scale")->value(), "170");
+    EXPECT_EQ(model.scene()->camera.width, 1020);
+    EXPECT_NE(model.status().find("scale 200% lowered to 170% by the memory budget"), std::string::npos)
+        << model.status();
+  }
+  set_memory_budget(saved_budget);
 }
 
 }  // namespace

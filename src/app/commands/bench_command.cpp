@@ -58,7 +58,7 @@ int run_bench_command(std::span<const std::string> args) {
   for (const auto& w : workloads())
     if (name == w.name) workload = &w;
   if (!workload)
-    parser.fail("unknown workload '" + name + "' (workloads: " + (names.empty() ? "none yet" : names) + ")");
+    parser.fail("unknown workload " + quote_token(name) + " (workloads: " + (names.empty() ? "none yet" : names) + ")");
   BenchOptions options;
   options.threads = parser.get_int("--threads", 0, 1, 1024);
   options.quick = parser.has("--quick");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/args.h"
+#include "core/progress.h"
 #include "core/standard_output.h"
 #include "curves/bezier_curve.h"
 #include "curves/curve_file.h"
@@ -44,7 +45,7 @@ int run_curve_command(std::span<const std::string> args) {
   const int steps = parser.get_int("--steps", 0, 1, 10000000);
   const std::string method = parser.get("--method", "forward");
   if (method != "direct" && method != "forward")
-    parser.fail("--method must be direct or forward, not '" + method + "'");
+    parser.fail("--method must be direct or forward, not " + quote_token(method));
   const auto file = *parser.positional_value("FILE");
 
   const curves::BezierCurve curve(curves::read_curve_file(file, InputFile::Stdin::allowed));
@@ -53,6 +54,13 @@ int run_curve_command(std::span<const std::string> args) {
   out += '\n';
   std::vector<double> value(curve.dimension());
   curves::ForwardDifferences differences;
+  // Streamed: at most kChunk bytes of CSV are held, whatever K is (10^7 steps of one segment are
+  // gigabytes of text).
+  constexpr std::size_t kChunk = std::size_t(1) << 22;
+  const std::uint64_t rows =
+      static_cast<std::uint64_t>(curve.segment_count()) * (static_cast<std::uint64_t>(steps) + 1);
+  Progress progress("curve sample", "samples", rows);
+  std::uint64_t written = 0;
   for (std::size_t s = 0; s < curve.segment_count(); ++s) {
     if (method == "forward") differences.start(curve.coefficients(s), steps);
     for (int j = 0; j <= steps; ++j) {
@@ -64,11 +72,13 @@ int run_curve_command(std::span<const std::string> args) {
         curve.evaluate(s, t, value);
         append_row(out, s, t, value);
       }
+      if (out.size() > kChunk) {
+        write_standard_output(out);  // stops at the first failed write, not after all of them
+        out.clear();
+        progress.update(written + static_cast<std::uint64_t>(j));
+      }
     }
-    if (out.size() > (std::size_t(1) << 22)) {
-      write_standard_output(out);  // stops at the first failed write, not after all of them
-      out.clear();
-    }
+    written += static_cast<std::uint64_t>(steps) + 1;
   }
   write_standard_output(out);
   return 0;

@@ -7,7 +7,9 @@
 #include <string>
 
 #include "app/args.h"
+#include "core/memory_budget.h"
 #include "core/output_file.h"
+#include "core/progress.h"
 #include "core/standard_output.h"
 #include "core/text_input.h"
 #include "curves/bezier_curve.h"
@@ -80,7 +82,7 @@ int run_particles_command(std::span<const std::string> args) {
   particles::validate(parameters, &origins);
   const std::string seed_text = parser.get("--seed", "1");
   const auto seed = parse_integer(seed_text, 0, std::numeric_limits<long long>::max());
-  if (!seed) parser.fail("--seed: expected a non-negative integer, found '" + seed_text + "'");
+  if (!seed) parser.fail("--seed: expected a non-negative integer, found " + quote_token(seed_text));
   const int steps = parser.get_int("--steps", 1, 0, 1000000000);
   const int threads = parser.get_int("--threads", 1, 0, 1024);
 
@@ -105,7 +107,7 @@ int run_particles_command(std::span<const std::string> args) {
     if (!(increment > 0 && increment <= 1)) parser.fail("--curve-increment expects a number in (0, 1]");
     const std::string method = parser.get("--curve-method", "forward");
     if (method != "direct" && method != "forward")
-      parser.fail("--curve-method expects direct or forward, found '" + method + "'");
+      parser.fail("--curve-method expects direct or forward, found " + quote_token(method));
     walker.emplace(*curve, curves::steps_for_increment(increment),
                    method == "direct" ? curves::Method::Direct : curves::Method::Forward);
     k1_reference = particles::k1_curve_reference(curve->points());
@@ -113,9 +115,15 @@ int run_particles_command(std::span<const std::string> args) {
   } else if (parser.has("--curve-increment") || parser.has("--curve-method")) {
     parser.fail("--curve-increment and --curve-method need --curve");
   }
+  const std::uint64_t particle_count =
+      parser.has("--state-in") ? initial.size() : static_cast<std::uint64_t>(parameters.count);
+  check_memory(memory_product(particle_count, particles::kParticleBytes + particles::kParticleCsvBytes),
+               "a run of " + std::to_string(particle_count) + " particles");
   particles::ParticleSystem system(parameters, static_cast<std::uint64_t>(*seed), threads);
   if (parser.has("--state-in")) system.set_state(std::move(initial));
+  Progress progress("particles run", "steps", static_cast<std::uint64_t>(steps));
   for (int i = 0; i < steps; ++i) {
+    progress.update(static_cast<std::uint64_t>(i));
     if (walker) {
       walker->advance();
       particles::apply_curve_sample(walker->value(), k1_reference, user_k1, system.parameters());

@@ -30,14 +30,15 @@ std::vector<int> integer_list(const ArgParser& parser, const std::string& option
     const auto value = parse_integer(token, min, max);
     if (!value)
       parser.fail(option + " expects " + std::to_string(count) + " comma-separated integers from " +
-                  std::to_string(min) + " to " + std::to_string(max) + ", found '" + token + "' in '" + text + "'");
+                  std::to_string(min) + " to " + std::to_string(max) + ", found " + quote_token(token) + " in " +
+                  quote_token(text));
     values.push_back(int(*value));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   if (values.size() != count)
     parser.fail(option + " expects " + std::to_string(count) + " comma-separated integers, found " +
-                std::to_string(values.size()) + " in '" + text + "'");
+                std::to_string(values.size()) + " in " + quote_token(text));
   return values;
 }
 
@@ -99,7 +100,7 @@ int run_raster_command(std::span<const std::string> args) {
   if (!parser.parse(args)) return 0;
   const std::string action = *parser.positional_value("ACTION");
   if (action != "render" && action != "trace")
-    parser.fail("unknown action '" + action + "' (expected: render or trace)");
+    parser.fail("unknown action " + quote_token(action) + " (expected: render or trace)");
   const auto [width, height] = parser.get_size("--size", {256, 256}, 1, kMaxImageSide);
   if (action == "trace") {
     if (parser.has("-o")) parser.fail("trace prints JSON on stdout; -o is for render");

@@ -1,15 +1,18 @@
 // `cglab raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]`
-// (CONTRACTS.md "Ray casting"): renders a scene file or an NFF scene, with a progress bar on
-// stderr when it is a terminal and the ray statistics as JSON on stderr's last line.
+// (CONTRACTS.md "Ray casting"): renders a scene file or an NFF scene, with its progress on
+// stderr past 2 s (core/progress.h) and the ray statistics as JSON on stderr's last line.
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "app/args.h"
 #include "core/image.h"
 #include "core/json.h"
+#include "core/memory_budget.h"
 #include "core/output_file.h"
+#include "core/progress.h"
 #include "raytrace/accelerator.h"
 #include "raytrace/renderer.h"
 #include "raytrace/scene_parser.h"
@@ -19,30 +22,6 @@ namespace cglab {
 namespace {
 
 using namespace raytrace;
-
-// "[#####.....]  42%  ETA 12 s" redrawn in place; only called when stderr is a terminal.
-class ProgressBar {
- public:
-  ProgressBar() : start_(std::chrono::steady_clock::now()) {}
-  void update(int done, int total) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double fraction = total > 0 ? static_cast<double>(done) / total : 1;
-    constexpr int kWidth = 40;
-    char bar[kWidth + 1];
-    for (int i = 0; i < kWidth; ++i) bar[i] = i < static_cast<int>(fraction * kWidth) ? '#' : '.';
-    bar[kWidth] = 0;
-    if (done > 0 && done < total)
-      std::fprintf(stderr, "\r[%s] %3d%%  ETA %.0f s   ", bar, static_cast<int>(100 * fraction),
-                   elapsed * (1 - fraction) / fraction);
-    else
-      std::fprintf(stderr, "\r[%s] %3d%%  %.1f s        ", bar, static_cast<int>(100 * fraction), elapsed);
-    std::fflush(stderr);
-  }
-  void finish() { std::fprintf(stderr, "\n"); }
-
- private:
-  std::chrono::steady_clock::time_point start_;
-};
 
 Image to_image(const Frame& frame) {
   Image image(frame.width, frame.height, 3);
@@ -85,18 +64,25 @@ int render_command(std::span<const std::string> args) {
 
   const auto t0 = std::chrono::steady_clock::now();
   const Scene scene = load_scene(*parser.positional_value("SCENE"), InputFile::Stdin::allowed);
+  {
+    const int w = scene.camera.width + (options.spd ? 1 : 0), h = scene.camera.height + (options.spd ? 1 : 0);
+    check_memory(memory_product(memory_product(static_cast<std::uint64_t>(w), static_cast<std::uint64_t>(h)),
+                                kRenderBytesPerPixel * (options.spd ? 2 : 1)),
+                 "a " + std::to_string(scene.camera.width) + "x" + std::to_string(scene.camera.height) + " render of " +
+                     scene.source);
+  }
   for (const auto& w : scene.warnings) std::fprintf(stderr, "cglab: warning: %s\n", w.c_str());
   if (parser.has("--ids") && scene.object_count > 65535)
     throw Error("--ids holds at most 65535 objects; " + scene.source + " has " + std::to_string(scene.object_count));
   const Accelerator accel(scene);
   const double preprocess = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  const bool tty = isatty(2);
-  ProgressBar bar;
-  const RenderResult result = render(
-      scene, accel, options,
-      tty ? std::function<void(int, int)>([&](int d, int t) { bar.update(d, t); }) : std::function<void(int, int)>());
-  if (tty) bar.finish();
+  std::optional<Progress> progress;  // docs/hardening.md "Long jobs say how far they are"
+  const RenderResult result = render(scene, accel, options, [&progress](int done, int total) {
+    if (!progress) progress.emplace("raytrace render", "tiles", static_cast<std::uint64_t>(total));
+    progress->update(static_cast<std::uint64_t>(done));
+  });
+  progress.reset();
 
   outputs.stage(color_png, encode_png(to_image(result.frame)));
   if (parser.has("--ids")) {
@@ -171,7 +157,7 @@ int run_raytrace_command(std::span<const std::string> args) {
         "  explain  one pixel's ray tree and illumination terms as JSON (cglab raytrace explain --help)\n");
     return args.empty() ? 2 : 0;
   }
-  throw UsageError("unknown raytrace subcommand '" + args[0] + "' (expected: render or explain)");
+  throw UsageError("unknown raytrace subcommand " + quote_token(args[0]) + " (expected: render or explain)");
 }
 
 }  // namespace cglab

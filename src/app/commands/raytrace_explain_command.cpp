@@ -30,7 +30,8 @@ int run_raytrace_explain_command(std::span<const std::string> args) {
   const auto fields = split_tokens(pixel, ',');
   const auto i = fields.size() == 2 ? parse_integer(fields[0], 0, kMaxImageSide) : std::nullopt;
   const auto j = fields.size() == 2 ? parse_integer(fields[1], 0, kMaxImageSide) : std::nullopt;
-  if (!i || !j) parser.fail("--pixel expects two comma-separated integers I,J (0 or more), found '" + pixel + "'");
+  if (!i || !j)
+    parser.fail("--pixel expects two comma-separated integers I,J (0 or more), found " + quote_token(pixel));
 
   const raytrace::Scene scene = raytrace::load_scene(*parser.positional_value("SCENE"));
   for (const auto& w : scene.warnings) std::fprintf(stderr, "cglab: warning: %s\n", w.c_str());

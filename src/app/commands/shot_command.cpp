@@ -8,6 +8,7 @@
 #include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "core/image.h"
+#include "core/memory_budget.h"
 #include "core/output_file.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
@@ -41,6 +42,9 @@ int run_shot_command(std::span<const std::string> args) {
   const auto size = parser.get_size("--size", {1280, 720}, 2, 8192);
   const int width = size.first, height = size.second;  // plain variables: lambdas capture them (clang 14)
   const int frames = parser.get_int("--frames", 1, 1, 1000000);
+  check_memory(
+      memory_product(static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height), kFrameBytesPerPixel),
+      "a " + std::to_string(width) + "x" + std::to_string(height) + " shot");
 
   std::optional<ReplayRecorder> recorder;
   if (parser.has("--record")) recorder.emplace(parser.get("--record"));

@@ -64,8 +64,8 @@ int run_spd_command(std::span<const std::string> args) {
   if (!generator) {
     std::vector<std::string> names;
     for (const auto& g : spd::generators()) names.emplace_back(g.name);
-    parser.fail("unknown SPD scene '" + *name + "'" + did_you_mean(*name, names) + " (scenes: " + generator_names() +
-                ")");
+    parser.fail("unknown SPD scene " + quote_token(*name) + did_you_mean(*name, names) +
+                " (scenes: " + generator_names() + ")");
   }
   const int size = parser.get_int("--size", generator->default_size, generator->min_size, generator->max_size);
   std::optional<OutputFiles> output;  // checked before the scene is generated

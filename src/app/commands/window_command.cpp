@@ -4,7 +4,9 @@
 
 #include "app/args.h"
 #include "app/lab_session.h"
+#include "app/window_settings.h"
 #include "app/window_shell.h"
+#include "core/memory_budget.h"
 #include "core/output_file.h"
 #include "gl/window.h"
 
@@ -21,8 +23,11 @@ void add_window_options(ArgParser& parser) {
 
 ShellOptions shell_options(const ArgParser& parser) {
   ShellOptions options;
-  std::tie(options.width, options.height) = parser.get_size("--size", {1280, 720}, 64, 8192);
+  std::tie(options.width, options.height) = parser.get_size("--size", {1280, 720}, 64, kMaxWindowSide);
   options.size_given = parser.has("--size");
+  check_memory(memory_product(static_cast<std::uint64_t>(options.width) * static_cast<std::uint64_t>(options.height),
+                              kFrameBytesPerPixel),
+               "a " + std::to_string(options.width) + "x" + std::to_string(options.height) + " window");
   options.record_path = parser.get("--record");
   options.max_frames = parser.get_int("--frames", 0, 1, 100000000);
   options.screenshot_path = parser.get("--screenshot");

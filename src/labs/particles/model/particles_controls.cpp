@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <string>
 
+#include "core/memory_budget.h"
 #include "labs/particles/model/particles_model.h"
+#include "particles/particle_parameters.h"
 
 namespace cglab {
 
@@ -28,7 +30,10 @@ void ParticlesModel::declare_controls() {
   controls_.number("velocity_spread", &p.velocity_spread, 0, 5, "ejection velocity spread (radius of a uniform ball)");
   controls_.number("mass", &p.mass, 0.05, 10, "mean mass of new particles (heavier ones feel less drag)")
       .with_log_scale();
-  controls_.integer("count", &count_, 0, 1000000, "number of particles");
+  // The slider reaches what the memory budget allows (core/memory_budget.h), at most 10^6.
+  const auto most =
+      std::min<std::uint64_t>(1000000, memory_budget_count(particles::kParticleBytes + particles::kParticleCsvBytes));
+  controls_.integer("count", &count_, 0, static_cast<int>(most), "number of particles");
   controls_.number("near", &p.near, 0, 2, "re-emit particles closer than this to the attractor");
   controls_.number("far", &p.far, 1, 100, "re-emit particles farther than this from the origin");
   controls_.boolean("push_out", &p.push_out, "also move a bouncing particle onto the obstacle's surface");

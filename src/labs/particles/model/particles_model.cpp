@@ -51,8 +51,10 @@ void ParticlesModel::load_curve(const std::string& path) {
     rebuild_curve();
     curve_message_ = "loaded " + path;
   } catch (const Error& e) {
+    // The curve shown stays; the panel says why, and a command or replay that asked for this curve
+    // fails (docs/hardening.md: a requested state that could not be reached is an error).
     curve_message_ = e.what();
-    if (!curve_) throw;  // nothing to fall back on: let the command report it
+    throw;
   }
 }
 

@@ -104,7 +104,7 @@ void RasterModel::move_vertex(std::string_view argument) {
   }
   if (!k || !x || !y)
     throw Error("move expects K,X,Y: a vertex 0-2 and two integers within +-" + std::to_string(raster::kMaxCoordinate) +
-                ", not '" + std::string(argument) + "'");
+                ", not " + quote_token(std::string(argument)));
   if (!canvas_.move_last_vertex(std::size_t(*k), int(*x), int(*y))) throw Error("move: there is no triangle yet");
 }
 

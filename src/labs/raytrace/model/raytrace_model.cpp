@@ -7,9 +7,12 @@
 
 #include "core/error.h"
 #include "core/math/orbit.h"
+#include "core/memory_budget.h"
 #include "core/text_input.h"
+#include "raytrace/nff_parser.h"
 #include "raytrace/renderer.h"
 #include "raytrace/scene_parser.h"
+#include "spd/scene_cache.h"
 
 namespace cglab {
 
@@ -31,7 +34,7 @@ RaytraceModel::RaytraceModel(LabContext context) : LabModel(std::move(context)) 
   for (std::size_t i = 0; i < scene_names_.size(); ++i)
     if (scene_names_[i] == "spheres.scene") scene_index_ = static_cast<int>(i);
   declare_controls();
-  load_selected();
+  load_selected(Failure::kept);  // the window opens with the error shown; a command sets its own scene
 }
 
 void RaytraceModel::declare_controls() {
@@ -39,7 +42,7 @@ void RaytraceModel::declare_controls() {
       .choice("scene", &scene_index_, scene_names_,
               "scene: the files in the scene folders (`cglab paths` lists them), then the SPD scenes, generated on "
               "first use")
-      .changed([this] { load_selected(); });
+      .changed([this] { load_selected(Failure::rethrown); });
   controls_.choice("view", &view_, {"color", "ids", "normals", "depth"}, "what the image shows").changed([this] {
     image_dirty_ = true;
   });
@@ -71,7 +74,7 @@ void RaytraceModel::declare_controls() {
         if (!inspector_on_) inspector_.clear();
       });
 
-  controls_.action("reload", "r", "read the scene file again", [this] { load_selected(); });
+  controls_.action("reload", "r", "read the scene file again", [this] { load_selected(Failure::rethrown); });
   auto step_scene = [this](int d) {
     const int n = static_cast<int>(scene_names_.size());
     controls_.set("scene", std::to_string(((scene_index_ + d) % n + n) % n));
@@ -109,8 +112,7 @@ void RaytraceModel::declare_controls() {
         const auto i = fields.size() == 2 ? parse_integer(fields[0], 0, 1 << 20) : std::nullopt;
         const auto j = fields.size() == 2 ? parse_integer(fields[1], 0, 1 << 20) : std::nullopt;
         if (!i || !j)
-          throw Error("inspect expects two comma-separated integers I,J (0 or more), found '" + std::string(argument) +
-                      "'");
+          throw Error("inspect expects two comma-separated integers I,J (0 or more), found " + quote_token(argument));
         inspect_pixel(static_cast<int>(*i), static_cast<int>(*j));
       });
   controls_
@@ -131,27 +133,52 @@ void RaytraceModel::declare_controls() {
   controls_.mouse("wheel", "move the eye closer or farther");
 }
 
-void RaytraceModel::load_selected() {
+std::unique_ptr<Scene> RaytraceModel::read_entry(const spd::SceneEntry& entry, fs::path& file) const {
+  if (!entry.file.empty() || entry.generator == nullptr) {
+    file = entry.file;
+    return std::make_unique<Scene>(load_scene(file.string()));
+  }
+  spd::CachedScene cached;
+  try {
+    cached = spd::cached_scene(*entry.generator, context_.paths.spd_cache_dir, context_.paths.spd_cache_root);
+  } catch (const InputError&) {
+    throw;
+  } catch (const MemoryBudgetError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError(entry.name, 0, e.what());  // bad input (the cache), not bad usage
+  }
+  file = cached.file;
+  return std::make_unique<Scene>(parse_nff_text(file.string(), std::move(cached.text)));
+}
+
+void RaytraceModel::load_selected(Failure failure) {
   if (scenes_.empty()) {
     error_ = "no scenes found";
     return;
   }
-  const spd::SceneEntry& entry =
-      scenes_[static_cast<std::size_t>(std::clamp(scene_index_, 0, static_cast<int>(scenes_.size()) - 1))];
+  const int chosen = std::clamp(scene_index_, 0, static_cast<int>(scenes_.size()) - 1);
   fs::path file;
   try {
-    file = spd::scene_file(entry, context_.paths.spd_cache_dir);
-    adopt(std::make_unique<Scene>(load_scene(file.string())), file);
+    std::unique_ptr<Scene> scene = read_entry(scenes_[static_cast<std::size_t>(chosen)], file);
+    adopt(std::move(scene), file);
+    loaded_index_ = chosen;
   } catch (const Error& e) {
     error_ = std::string("cglab: ") + e.what();  // keep showing the previous scene
-    loaded_file_ = file;                         // and read it again once it changes
-    std::error_code ec;
-    loaded_time_ = fs::last_write_time(file, ec);
-    restart();
+    if (chosen == loaded_index_ || loaded_index_ < 0) {
+      // The scene shown (or none yet) failed to reload: read it again once its file changes.
+      loaded_file_ = file;
+      std::error_code ec;
+      loaded_time_ = fs::last_write_time(file, ec);
+    } else {
+      scene_index_ = loaded_index_;  // the selection stays with the scene shown
+    }
+    if (failure == Failure::rethrown) throw;
   }
 }
 
 void RaytraceModel::adopt(std::unique_ptr<Scene> scene, const fs::path& file) {
+  fit_render_to_budget(scene->camera);  // before anything of the old scene is replaced
   auto accel = std::make_unique<Accelerator>(*scene);
   accel_ = std::move(accel);  // the old accelerator refers to the old scene: replace it first
   scene_ = std::move(scene);
@@ -186,8 +213,26 @@ void RaytraceModel::open_scene(const std::string& path) {
     controls_.set_choice_options("scene", scene_names_);
     index = static_cast<int>(scenes_.size()) - 1;
   }
-  scene_index_ = index;
   adopt(std::move(scene), canonical);
+  scene_index_ = loaded_index_ = index;
+}
+
+void RaytraceModel::fit_render_to_budget(const Camera& camera) {
+  const auto bytes = [&camera](int percent) {
+    const auto side = [percent](int size) { return static_cast<std::uint64_t>(std::max(2, size * percent / 100)); };
+    return memory_product(memory_product(side(camera.width), side(camera.height)), kRenderBytesPerPixel);
+  };
+  if (bytes(scale_percent_) <= memory_budget()) return;
+  const auto size = [&camera](int percent) {
+    return std::to_string(std::max(2, camera.width * percent / 100)) + "x" +
+           std::to_string(std::max(2, camera.height * percent / 100));
+  };
+  if (offline_) check_memory(bytes(scale_percent_), "a " + size(scale_percent_) + " render");
+  const int requested = scale_percent_;
+  while (scale_percent_ > 5 && bytes(scale_percent_) > memory_budget()) --scale_percent_;
+  check_memory(bytes(scale_percent_), "a " + size(scale_percent_) + " render");  // not even at 5 %
+  budget_note_ = "scale " + std::to_string(requested) + "% lowered to " + std::to_string(scale_percent_) +
+                 "% by the memory budget (--max-memory)";
 }
 
 void RaytraceModel::apply_orbit() {
@@ -204,6 +249,7 @@ void RaytraceModel::apply_orbit() {
 
 void RaytraceModel::restart() {
   if (!scene_) return;
+  fit_render_to_budget(file_camera_);
   apply_orbit();
   render_.restart(scene_->camera.width, scene_->camera.height);
   image_dirty_ = true;
@@ -216,7 +262,7 @@ void RaytraceModel::update(double dt) {
     reload_check_ = 0;
     std::error_code ec;
     const auto t = fs::last_write_time(loaded_file_, ec);
-    if (!ec && t != loaded_time_) load_selected();
+    if (!ec && t != loaded_time_) load_selected(Failure::kept);  // the error is shown; the frame goes on
   }
   if (!scene_ || render_.done()) {
     measure_rate(dt, 0, 0);
@@ -288,7 +334,9 @@ std::string RaytraceModel::status() const {
                 scene_names_[static_cast<std::size_t>(scene_index_)].c_str(), scene_->object_count, frame.width,
                 frame.height, std::min(render_.pass() + 1, passes()), passes(), render_.done() ? " (done)" : "",
                 mrays_per_second_);
-  return error_.empty() ? text : std::string(text) + " | " + error_;
+  std::string line = text;
+  if (!budget_note_.empty()) line += " | " + budget_note_;
+  return error_.empty() ? line : line + " | " + error_;
 }
 
 void RaytraceModel::inspect(JsonWriter& json) const {

@@ -41,6 +41,10 @@ class RaytraceModel final : public LabModel {
   void scene_edited() { restart(); }
   // The last scene file that did not parse, as `cglab: FILE:LINE: message`; empty after one did.
   const std::string& error() const { return error_; }
+  // Choosing a scene (`--set scene=`, the panel, n/p, a replay) or reloading it reads its file; one
+  // that does not load leaves the last good scene shown *and selected* (scene() and the `scene`
+  // parameter agree), error() says why, and the Error is rethrown, so that a headless run whose
+  // requested scene could not be reached fails (docs/hardening.md) and the window shows it.
   // Open scene… (the `open-scene:PATH` action, key o through its chooser): reads a .scene or NFF
   // file; parsed, it joins the scene list (or selects its entry there), becomes the scene and the
   // render starts again from its first pass. A file that does not parse leaves the scene as it
@@ -67,7 +71,15 @@ class RaytraceModel final : public LabModel {
 
  private:
   void declare_controls();
-  void load_selected();
+  // Loads the selected scene; on failure restores the selection of the scene still shown and, with
+  // Failure::rethrown, throws (an InputError naming the file).
+  enum class Failure { kept, rethrown };
+  void load_selected(Failure failure);
+  // The scene file of an entry, read (an SPD scene through its cache, spd/scene_cache.h).
+  std::unique_ptr<raytrace::Scene> read_entry(const spd::SceneEntry& entry, std::filesystem::path& file) const;
+  // The render size for `camera` at the scale must fit the memory budget: offline (cglab shot) a
+  // larger one is refused (MemoryBudgetError); in a window the scale is lowered until it fits.
+  void fit_render_to_budget(const raytrace::Camera& camera);
   // Makes `scene`, read from `file`, the current scene.
   void adopt(std::unique_ptr<raytrace::Scene> scene, const std::filesystem::path& file);
   void restart();      // the camera or the scene changed: render again from the first pass
@@ -78,6 +90,7 @@ class RaytraceModel final : public LabModel {
   std::vector<spd::SceneEntry> scenes_;
   std::vector<std::string> scene_names_;
   int scene_index_ = 0;
+  int loaded_index_ = -1;              // the entry whose scene is shown (-1: none yet)
   std::filesystem::path loaded_file_;  // the file read for the current scene (for reload on change)
   std::filesystem::file_time_type loaded_time_{};
   double reload_check_ = 0;
@@ -94,6 +107,7 @@ class RaytraceModel final : public LabModel {
   double budget_ms_ = 30;
   bool offline_ = false;
   int scale_percent_ = 100;  // render size relative to the scene's image
+  std::string budget_note_;  // why the scale was lowered, for the status line
   bool bvh_overlay_ = false;
   int bvh_levels_ = 3;
   bool inspector_on_ = false;

@@ -156,6 +156,9 @@ void save_window_settings(const std::string& path, const WindowSettings& setting
   }
 }
 
-std::string default_window_settings_path() { return (settings_folder() / "window.conf").string(); }
+std::string default_window_settings_path() {
+  const std::filesystem::path folder = settings_folder();
+  return folder.empty() ? std::string() : (folder / "window.conf").string();  // no home: none kept
+}
 
 }  // namespace cglab

@@ -34,6 +34,7 @@ WindowSettings load_window_settings(const std::string& path);
 // Merges `settings` into the file at `path` as it is now (see above) and writes it atomically,
 // creating its folder (private); a failure is one warning line, never an exception.
 void save_window_settings(const std::string& path, const WindowSettings& settings);
+// settings_folder()/window.conf; empty when there is no home to keep it in (then none is kept).
 std::string default_window_settings_path();
 
 // `width` × `height` scaled down (keeping the aspect) to fit kMaxWindowSide and the memory budget.

@@ -24,6 +24,7 @@
 #include "app/mouse_routing.h"
 #include "app/window_settings.h"
 #include "core/image.h"
+#include "core/output_file.h"
 #include "core/user_folders.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
@@ -291,7 +292,9 @@ class Shell {
       for (int n = 2; std::filesystem::exists(path); ++n)
         path = (folder / ("cglab-" + lab_name_ + "-" + time_stamp() + "-" + std::to_string(n) + ".png")).string();
       glFinish();
-      write_png(path, gl::read_pixels(layout.view_width, layout.view_height));
+      // A file cglab names itself: a regular file or nothing (core/output_file.h, write_own_file).
+      write_own_file(path, encode_png(gl::read_pixels(layout.view_width, layout.view_height)),
+                     InputFile::Links::refused);
       message_ = "image saved to " + path;
     } catch (const std::exception& e) {
       message_ = std::string("image not saved: ") + e.what();

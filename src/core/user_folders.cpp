@@ -49,7 +49,9 @@ std::string home_folder() {
 
 fs::path settings_folder() {
   const std::string xdg = environment("XDG_CONFIG_HOME");
-  return xdg.empty() ? home_or_current(".config") / "cglab" : fs::path(xdg) / "cglab";
+  if (!xdg.empty()) return fs::path(xdg) / "cglab";
+  const std::string home = home_folder();
+  return home.empty() ? fs::path() : fs::path(home) / ".config" / "cglab";  // no home: nothing kept
 }
 
 fs::path pictures_folder() {

@@ -4,7 +4,9 @@
 //   else ~/cglab/ (created on first use);
 // - saved files (Save As… of curves, configs): ~/cglab/.
 // ~ is $HOME, or the password database's home when HOME is unset (home_folder()); only when
-// neither exists do these fall back to the current folder.
+// neither exists do saved images and files fall back to the current folder, and settings are
+// not kept at all (settings_folder() is empty: nothing is written into the current folder).
+// The settings folder is private (core/private_folder.h).
 // Saving into a shipped asset folder or the scene folder beside it (core/data_paths.h) is refused, so a Save never
 // overwrites what a clone or an installation ships.
 #pragma once

@@ -125,8 +125,11 @@ TEST(Install, LabGeneratesAnSpdSceneIntoTheCacheOnFirstUse) {
   ASSERT_EQ(cached.size(), 1u);
   EXPECT_EQ(cached[0].filename(), fs::path("balls.nff"));
   ASSERT_EQ(run_shell("'" CGLAB_BINARY "' spd balls -o '" + (tmp.path() / "printed.nff").string() + "'"), 0);
-  EXPECT_EQ(cglab::testing::read_whole_file(cached[0].string()),
-            cglab::testing::read_whole_file((tmp.path() / "printed.nff").string()));
+  // The cache entry is that text after its first line, which names the generator and holds the
+  // hash of the rest (spd/scene_cache.h).
+  const std::string entry = cglab::testing::read_whole_file(cached[0].string());
+  EXPECT_EQ(entry.rfind("# cglab SPD cache: balls size 4 ", 0), 0u) << entry.substr(0, 80);
+  EXPECT_EQ(entry.substr(entry.find('\n') + 1), cglab::testing::read_whole_file((tmp.path() / "printed.nff").string()));
   EXPECT_NE(cglab::testing::read_whole_file(balls.string()), cglab::testing::read_whole_file(spheres.string()));
 }
 

@@ -4,6 +4,7 @@
 // escaped.
 #include <gtest/gtest.h>
 
+#include <pwd.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -15,15 +16,20 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
+#include <optional>
 #include <random>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "app/window_settings.h"
 #include "core/error.h"
 #include "core/memory_budget.h"
 #include "core/output_file.h"
 #include "core/progress.h"
+#include "core/user_folders.h"
 #include "support/run_command.h"
 #include "support/scratch_folder.h"
 
@@ -114,6 +120,44 @@ TEST(WindowConf, TheSizeIsClampedToTheWindowLimitAndTheMemoryBudget) {
   EXPECT_NEAR(static_cast<double>(read.width) / read.height, 2.0, 0.01);
   EXPECT_GE(read.width, 1440);
   set_memory_budget(saved);
+}
+
+// Sets environment variables for the life of the object (nullptr: unset), then puts them back.
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(std::initializer_list<std::pair<const char*, const char*>> values) {
+    for (const auto& [name, value] : values) {
+      const char* old = std::getenv(name);
+      saved_.emplace_back(name, old ? std::optional<std::string>(old) : std::nullopt);
+      if (value)
+        ::setenv(name, value, 1);
+      else
+        ::unsetenv(name);
+    }
+  }
+  ~ScopedEnvironment() {
+    for (const auto& [name, value] : saved_)
+      if (value)
+        ::setenv(name.c_str(), value->c_str(), 1);
+      else
+        ::unsetenv(name.c_str());
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
+};
+
+// With HOME unset, the user's folders are those of the password database's home (before: ./cglab/
+// for saved images and ./cglab/window.conf, in whatever folder the program was started from).
+TEST(UserFolders, WithoutHomeThePasswordDatabasesHomeIsUsed) {
+  const passwd* entry = ::getpwuid(::getuid());
+  ASSERT_NE(entry, nullptr);
+  const std::string home = entry->pw_dir;
+  const ScopedEnvironment environment{{"HOME", nullptr}, {"XDG_CONFIG_HOME", nullptr}, {"XDG_PICTURES_DIR", nullptr}};
+  EXPECT_EQ(settings_folder(), fs::path(home) / ".config" / "cglab");
+  EXPECT_EQ(default_window_settings_path(), home + "/.config/cglab/window.conf");
+  EXPECT_EQ(pictures_folder(), fs::path(home) / "cglab");
+  EXPECT_EQ(user_files_folder(), fs::path(home) / "cglab");
 }
 
 // A commit of two outputs killed at random moments: both files are always of one generation.

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
+#include "core/memory_budget.h"
 #include "core/rng.h"
 #include "labs/particles/model/particle_colors.h"
 #include "labs/particles/model/particles_model.h"
@@ -220,6 +222,19 @@ TEST(ParticlesModel, CurveRunOfTheCommandIsTheLabsAnimation) {
                                 ::testing::TempDir() + "curve_run");
   ASSERT_EQ(still.status, 0);
   EXPECT_NE(still.out, r.out);
+}
+
+// The count slider ends where the memory budget does (core/memory_budget.h): 296 bytes a
+// particle (its state and its state-CSV line), at most 10^6; before, 10^6 whatever the budget.
+TEST(ParticlesModel, TheCountSliderEndsAtTheMemoryBudget) {
+  const std::uint64_t saved = memory_budget();
+  set_memory_budget(std::uint64_t(1) << 20);
+  const auto model = model_with({});
+  EXPECT_EQ(model->controls().find_parameter("count")->max, (1 << 20) / 296);
+  EXPECT_THROW(model->controls().set("count", "4000"), Error);
+  set_memory_budget(std::uint64_t(1) << 40);
+  EXPECT_EQ(model_with({})->controls().find_parameter("count")->max, 1000000);
+  set_memory_budget(saved);
 }
 
 }  // namespace

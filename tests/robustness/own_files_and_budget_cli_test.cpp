@@ -230,12 +230,12 @@ TEST_F(OwnFilesAndBudgetCli, EchoedTokensAreCutAndEscapedInOnePlace) {
 }
 
 TEST_F(OwnFilesAndBudgetCli, LongJobsSayHowFarTheyAreOnStderr) {
-  // Long enough to pass the 2 s of silence on any machine (some 5·10^8 particle-steps).
-  const auto r = run("particles run --set count=1000000 --steps 500 --state-out /dev/null");
+  // Long enough to pass the 2 s of silence on any machine (10^9 particle-steps, 7 s of CPU here).
+  const auto r = run("particles run --set count=1000000 --steps 1000 --state-out /dev/null");
   ASSERT_EQ(r.status, 0) << r.err;
   // Not a terminal: whole lines, each with the share done and what is left.
   EXPECT_EQ(r.err.rfind("cglab: particles run: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(" of 500 steps), "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" of 1000 steps), "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(" left\n"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find('\r'), std::string::npos);
 }

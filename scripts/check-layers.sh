@@ -33,10 +33,11 @@ raw_allow_list="$default_allow_list"
 [ -n "$allow_list_file" ] && raw_allow_list="$(cat "$allow_list_file")"
 allow_list="$(printf '%s\n' "$raw_allow_list" | sed 's/#.*//; s/^[[:space:]]*//; s/[[:space:]]*$//; /^$/d')"
 
-# gl/ draws plain data: it may include core/ and the helicopter's mesh data (Mesh, Material,
-# surface generators), never the helicopter model itself — the walk of its parts is labs/'
+# gl/ draws plain data: it includes and links only core/ and geometry/ (Mesh, Material, surface
+# generators), never a model it would walk — the walk of the helicopter's parts is labs/'
 # (labs/model_drawing.h).
-gl_may_include="core/ gl/ helicopter/mesh.h helicopter/surfaces.h"
+gl_may_include="core/ gl/ geometry/"
+gl_may_link="core geometry"
 
 # Comments stripped, a CMake file on one line.
 cmake_text() { sed 's/#.*//' "$1" | tr '\n' ' '; }
@@ -143,6 +144,14 @@ while IFS= read -r hit; do
   fi
 done < <(grep -rnE --include='*.h' --include='*.hpp' --include='*.cpp' --include='*.cc' --include='*.inl' \
            '^[[:space:]]*#[[:space:]]*include' "$src" | sort -t: -k1,1 -k2,2n)
+
+# gl/ links nothing but what it may include.
+for dep in ${links[gl]:-}; do
+  if [[ " $gl_may_link " != *" $dep "* ]]; then
+    line="$(grep -n "cglab::$dep" "$src/gl/CMakeLists.txt" | head -1 | cut -d: -f1)"
+    report "src/gl/CMakeLists.txt:$line" "links cglab::$dep: gl/ links only cglab::core and cglab::geometry"
+  fi
+done
 
 # The other direction: a logic library links only what it includes (honest CMake targets).
 for name in $libraries; do

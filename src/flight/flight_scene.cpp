@@ -15,9 +15,9 @@ Mat4d start_pose(int k) {
 
 FlightScene::FlightScene(const helicopter::Model& model) : model_(&model) {
   for (const auto& part : model.parts) {
-    helicopter::Mesh all;
-    for (const auto& s : part.surfaces) helicopter::append(all, s.mesh);
-    part_bounds_.push_back(helicopter::bounds(all));
+    geometry::Mesh all;
+    for (const auto& s : part.surfaces) geometry::append(all, s.mesh);
+    part_bounds_.push_back(geometry::bounds(all));
   }
   reset();
 }
@@ -27,7 +27,7 @@ std::pair<double, double> FlightScene::height_range(int k) const {
   double bottom = std::numeric_limits<double>::infinity(), top = -bottom;
   for (std::size_t i = 0; i < model_->parts.size(); ++i) {
     const Mat4d to_world = h.pose * model_->part_to_body(i, h.angles_deg);
-    const helicopter::Bounds& b = part_bounds_[i];
+    const geometry::Bounds& b = part_bounds_[i];
     for (int corner = 0; corner < 8; ++corner) {
       const Vec3d p{corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y, corner & 4 ? b.max.z : b.min.z};
       const double y = transform_point(to_world, p).y;

@@ -13,6 +13,7 @@
 #include "flight/follow_camera.h"
 #include "flight/helicopter_state.h"
 #include "flight/light_and_ground.h"
+#include "geometry/mesh.h"
 #include "helicopter/helicopter_model.h"
 
 namespace cglab::flight {
@@ -63,7 +64,7 @@ class FlightScene {
  private:
   std::pair<double, double> height_range(int k) const;  // (lowest, highest) world y of the posed boxes
   const helicopter::Model* model_;
-  std::vector<helicopter::Bounds> part_bounds_;  // per part, in its own frame (computed once)
+  std::vector<geometry::Bounds> part_bounds_;  // per part, in its own frame (computed once)
 };
 
 }  // namespace cglab::flight

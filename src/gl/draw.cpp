@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "helicopter/surfaces.h"
+#include "geometry/surfaces.h"
 
 namespace cglab::gl {
 
@@ -53,7 +53,7 @@ void draw_axes(double length, float line_width) {
   glPopAttrib();
 }
 
-void draw_immediate(const helicopter::Mesh& mesh, bool with_colors) {
+void draw_immediate(const geometry::Mesh& mesh, bool with_colors) {
   glBegin(GL_TRIANGLES);
   for (const auto i : mesh.indices) {
     const auto& v = mesh.vertices[i];
@@ -66,7 +66,7 @@ void draw_immediate(const helicopter::Mesh& mesh, bool with_colors) {
 }
 
 void draw_sphere(double radius) {
-  static const helicopter::Mesh unit = helicopter::sphere(1.0, 20, 12);
+  static const geometry::Mesh unit = geometry::sphere(1.0, 20, 12);
   glPushMatrix();
   glScaled(radius, radius, radius);  // uniform scale of a unit sphere: normals stay unit under lighting
   glPushAttrib(GL_ENABLE_BIT);

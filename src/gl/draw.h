@@ -4,8 +4,8 @@
 #pragma once
 
 #include "core/image.h"
+#include "geometry/mesh.h"
 #include "gl/gl.h"
-#include "helicopter/mesh.h"
 
 namespace cglab::gl {
 
@@ -19,7 +19,7 @@ void draw_sphere(double radius);
 
 // A mesh drawn with glBegin/glEnd (normals, texture coordinates; colors only if asked) — for
 // objects too small or too rarely drawn to deserve a display list.
-void draw_immediate(const helicopter::Mesh& mesh, bool with_colors);
+void draw_immediate(const geometry::Mesh& mesh, bool with_colors);
 
 // For the life of the object, drawing is in window pixels: projection glOrtho(0, width, 0, height,
 // −1, 1) and an identity modelview, both pushed and popped again (the matrix mode is left at

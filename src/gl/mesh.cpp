@@ -5,20 +5,20 @@ namespace cglab::gl {
 
 namespace {
 
-GLuint compile(const helicopter::Mesh& mesh, bool attributes) {
+GLuint compile(const geometry::Mesh& mesh, bool attributes) {
   const GLuint list = glGenLists(1);
-  const GLsizei stride = sizeof(helicopter::Vertex);
+  const GLsizei stride = sizeof(geometry::Vertex);
   const auto* base = reinterpret_cast<const char*>(mesh.vertices.data());
   glPushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
   glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(3, GL_FLOAT, stride, base + offsetof(helicopter::Vertex, position));
+  glVertexPointer(3, GL_FLOAT, stride, base + offsetof(geometry::Vertex, position));
   if (attributes) {
     glEnableClientState(GL_NORMAL_ARRAY);
-    glNormalPointer(GL_FLOAT, stride, base + offsetof(helicopter::Vertex, normal));
+    glNormalPointer(GL_FLOAT, stride, base + offsetof(geometry::Vertex, normal));
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glTexCoordPointer(2, GL_FLOAT, stride, base + offsetof(helicopter::Vertex, uv));
+    glTexCoordPointer(2, GL_FLOAT, stride, base + offsetof(geometry::Vertex, uv));
     glEnableClientState(GL_COLOR_ARRAY);
-    glColorPointer(3, GL_FLOAT, stride, base + offsetof(helicopter::Vertex, color));
+    glColorPointer(3, GL_FLOAT, stride, base + offsetof(geometry::Vertex, color));
   }
   glNewList(list, GL_COMPILE);
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, mesh.indices.data());
@@ -34,7 +34,7 @@ void set_material(GLenum name, const Vec4f& v) {
 
 }  // namespace
 
-MeshHandle upload(const helicopter::Mesh& mesh) {
+MeshHandle upload(const geometry::Mesh& mesh) {
   return {compile(mesh, true), compile(mesh, false), mesh.triangle_count()};
 }
 
@@ -47,7 +47,7 @@ void release(MeshHandle& mesh) {
   mesh = {};
 }
 
-void apply_material(const helicopter::Material& m) {
+void apply_material(const geometry::Material& m) {
   set_material(GL_AMBIENT, m.ambient);
   set_material(GL_DIFFUSE, m.diffuse);
   set_material(GL_SPECULAR, m.specular);

@@ -1,4 +1,4 @@
-// Meshes on the GPU: plain mesh data (helicopter/mesh.h) compiled once into display lists (vertex
+// Meshes on the GPU: plain mesh data (geometry/mesh.h) compiled once into display lists (vertex
 // arrays captured by glDrawElements at compile time), and materials through glMaterialfv. Generic:
 // the walk of the helicopter model's part hierarchy is labs/model_drawing.h's. Geometry is never
 // rebuilt per frame.
@@ -6,8 +6,8 @@
 
 #include <cstddef>
 
+#include "geometry/mesh.h"
 #include "gl/gl.h"
-#include "helicopter/mesh.h"
 
 namespace cglab::gl {
 
@@ -19,12 +19,12 @@ struct MeshHandle {
   std::size_t triangles = 0;
 };
 
-MeshHandle upload(const helicopter::Mesh& mesh);
+MeshHandle upload(const geometry::Mesh& mesh);
 void draw(const MeshHandle& mesh);
 void draw_bare(const MeshHandle& mesh);
 void release(MeshHandle& mesh);
 
 // glMaterialfv(GL_FRONT_AND_BACK, …) for ambient, diffuse, specular, emission and shininess.
-void apply_material(const helicopter::Material& material);
+void apply_material(const geometry::Material& material);
 
 }  // namespace cglab::gl

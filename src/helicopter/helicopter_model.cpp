@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "helicopter/surfaces.h"
+#include "geometry/surfaces.h"
 
 namespace cglab::helicopter {
 
 namespace {
+
+using namespace geometry;  // the model is made of geometry/ meshes and surfaces throughout
 
 constexpr Vec3f kRed{0.80f, 0.12f, 0.08f};
 constexpr Vec3f kNoseYellow{0.95f, 0.80f, 0.10f};

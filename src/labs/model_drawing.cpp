@@ -56,8 +56,8 @@ void draw_model_part(const ModelHandle& handle, std::size_t part, const ModelDra
       glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);  // lighting stays visible
     }
     if (style.materials) {
-      helicopter::Material m = s.material;
-      if (s.texture != helicopter::TextureSlot::None) {
+      geometry::Material m = s.material;
+      if (s.texture != geometry::TextureSlot::None) {
         m.ambient = tinted(m.ambient, style.tint);
         m.diffuse = tinted(m.diffuse, style.tint);
       }

@@ -22,8 +22,8 @@ namespace cglab {
 // The helicopter's surfaces uploaded, part by part (indices match model.parts).
 struct SurfaceHandle {
   gl::MeshHandle mesh;
-  helicopter::Material material;
-  helicopter::TextureSlot texture = helicopter::TextureSlot::None;
+  geometry::Material material;
+  geometry::TextureSlot texture = geometry::TextureSlot::None;
 };
 struct ModelHandle {
   const helicopter::Model* model = nullptr;  // must outlive the handle
@@ -40,7 +40,7 @@ struct ModelDrawStyle {
   bool bare = false;       // positions only (shadow/stencil passes); overrides the above
   Vec3f tint{1, 1, 1};     // multiplies ambient and diffuse of the textured (livery) surfaces: tells helicopters apart
   // Texture object for a slot (0: untextured). Unset: no textures.
-  std::function<GLuint(helicopter::TextureSlot)> texture;
+  std::function<GLuint(geometry::TextureSlot)> texture;
 };
 
 // The modelview-stack calls of a view, each issued to GL and, when a trace is given, recorded there

@@ -1,1 +1,1 @@
-cglab_test(helicopter_tests SOURCES helicopter_model_test.cpp surfaces_test.cpp DEPS cglab::helicopter)
+cglab_test(helicopter_tests SOURCES helicopter_model_test.cpp DEPS cglab::helicopter)

@@ -9,6 +9,8 @@
 namespace cglab::helicopter {
 namespace {
 
+using namespace geometry;  // the model's meshes and surfaces
+
 const Model& model() {
   static const Model m = make_helicopter_model();
   return m;

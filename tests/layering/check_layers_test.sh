@@ -10,25 +10,28 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 failures=0
 
-# The clean fixture: three logic libraries (flight links helicopter and includes it), gl, two labs, app.
+# The clean fixture: four logic libraries (flight links helicopter and includes it; helicopter and
+# gl use geometry's mesh), gl, two labs, app.
 make_fixture() {  # DIR
   local d="$1"
-  mkdir -p "$d"/src/{core/math,helicopter,flight,raster,gl,labs/one,labs/two,app/commands}
+  mkdir -p "$d"/src/{core/math,geometry,helicopter,flight,raster,gl,labs/one,labs/two,app/commands}
   echo 'set(CGLAB_LOGIC_LIBRARIES core raster  # comment
-        helicopter flight)' > "$d/CMakeLists.txt"
+        geometry helicopter flight)' > "$d/CMakeLists.txt"
   echo 'cglab_library(core SOURCES a.cpp DEPS PkgConfig::STB)' > "$d/src/core/CMakeLists.txt"
   printf '#include <vector>\n#include "core/math/v.h"\n#include <sys/stat.h>\n' > "$d/src/core/a.h"
   printf '#pragma once\n' > "$d/src/core/math/v.h"
-  echo 'cglab_library(helicopter SOURCES m.cpp DEPS cglab::core)  # not cglab::flight' > "$d/src/helicopter/CMakeLists.txt"
-  printf '#include "core/a.h"\n' > "$d/src/helicopter/model.h"
-  printf '#include "core/a.h"\n' > "$d/src/helicopter/mesh.h"
+  echo 'cglab_library(geometry SOURCES m.cpp DEPS cglab::core)' > "$d/src/geometry/CMakeLists.txt"
+  printf '#include "core/a.h"\n' > "$d/src/geometry/mesh.h"
+  echo 'cglab_library(helicopter SOURCES m.cpp DEPS cglab::core cglab::geometry)  # not cglab::flight' > "$d/src/helicopter/CMakeLists.txt"
+  printf '#include "core/a.h"\n#include "geometry/mesh.h"\n' > "$d/src/helicopter/model.h"
+  echo 'cglab_library(gl SOURCES g.cpp DEPS cglab::core cglab::geometry OpenGL::GL)' > "$d/src/gl/CMakeLists.txt"
   printf 'cglab_library(flight SOURCES f.cpp\n  DEPS cglab::core\n       cglab::helicopter)\n' > "$d/src/flight/CMakeLists.txt"
   printf '#include "flight/f.h"\n#include "helicopter/model.h"\n// #include <GL/gl.h> in a comment is no include\n' > "$d/src/flight/f.cpp"
   printf '#include "core/a.h"\n' > "$d/src/flight/f.h"
   echo 'cglab_library(raster SOURCES r.cpp DEPS cglab::core)' > "$d/src/raster/CMakeLists.txt"
   printf '#include "raster/r.h"\n#include "local.h"\n#include <immintrin.h>\n' > "$d/src/raster/r.cpp"
   printf '#include "core/a.h"\n' > "$d/src/raster/r.h"
-  printf '#include <GL/gl.h>\n#include <EGL/egl.h>\n#include "core/a.h"\n#include "helicopter/mesh.h"\n' > "$d/src/gl/g.cpp"
+  printf '#include <GL/gl.h>\n#include <EGL/egl.h>\n#include "core/a.h"\n#include "geometry/mesh.h"\n' > "$d/src/gl/g.cpp"
   printf '#include "gl/g.h"\n#include "flight/f.h"\n' > "$d/src/labs/lab.h"
   printf '#include "labs/lab.h"\n#include "labs/one/one_panel.h"\n#include <imgui.h>\n#include "raster/r.h"\n' > "$d/src/labs/one/one_lab.h"
   printf '#include "labs/lab.h"\n' > "$d/src/labs/two/two_lab.h"
@@ -76,7 +79,7 @@ planted LogicIncludesGl src/raster/r.cpp '#include <GL/gl.h>' "a logic library n
 planted LogicIncludesImgui src/flight/f.h '#  include <imgui.h>' "a logic library never includes GL, EGL, GLFW or ImGui"
 planted LogicIncludesEgl src/core/a.h '#include <EGL/egl.h>' "a logic library never includes GL, EGL, GLFW or ImGui"
 planted LogicIncludesGlLibrary src/raster/r.h '#include "gl/g.h"' "a logic library never includes gl/, labs/ or app/"
-planted LogicIncludesLabs src/helicopter/mesh.h '#include "labs/lab.h"' "a logic library never includes gl/, labs/ or app/"
+planted LogicIncludesLabs src/geometry/mesh.h '#include "labs/lab.h"' "a logic library never includes gl/, labs/ or app/"
 planted LogicIncludesApp src/flight/f.cpp '#include "app/commands.h"' "a logic library never includes gl/, labs/ or app/"
 planted CoreIncludesLogic src/core/a.h '#include "raster/r.h"' "core/ includes no other cglab library"
 planted LogicIncludesUnlinked src/raster/r.cpp '#include "helicopter/model.h"' "src/raster/CMakeLists.txt does not link cglab::helicopter"
@@ -84,6 +87,7 @@ planted LogicIncludesItsDependent src/helicopter/model.h '#include "flight/f.h"'
 planted GlIncludesLabs src/gl/g.h '#include "labs/lab.h"' "gl/ includes only"
 planted GlIncludesApp src/gl/g.cpp '#include "app/commands.h"' "gl/ includes only"
 planted GlWalksTheModel src/gl/g.cpp '#include "helicopter/model.h"' "gl/ includes only"
+planted GlIncludesALogicLibrary src/gl/g.cpp '#include "flight/f.h"' "gl/ includes only core/ gl/ geometry/"
 planted GlIncludesImgui src/gl/g.cpp '#include <imgui.h>' "nothing below labs/ knows about ImGui"
 planted LabsIncludeApp src/labs/one/one_lab.h '#include "app/commands.h"' "labs/ never includes app/"
 planted LabIncludesAnotherLab src/labs/one/one_lab.h '#include "labs/two/two_lab.h"' "not another lab's"
@@ -101,6 +105,11 @@ check UnlinkedInclude 1 'src/flight/f.cpp:2: includes "helicopter/model.h": src/
 d="$work/LinkWithoutInclude"; make_fixture "$d"
 echo 'cglab_library(raster SOURCES r.cpp DEPS cglab::core cglab::helicopter)' > "$d/src/raster/CMakeLists.txt"
 check LinkWithoutInclude 1 "src/raster/CMakeLists.txt:1: links cglab::helicopter, but no file in src/raster includes helicopter/" "$d" --allow-list "$d/empty_allow_list"
+
+# gl/ links nothing but core and geometry.
+d="$work/GlLinksALogicLibrary"; make_fixture "$d"
+echo 'cglab_library(gl SOURCES g.cpp DEPS cglab::core cglab::geometry cglab::helicopter)' > "$d/src/gl/CMakeLists.txt"
+check GlLinksALogicLibrary 1 "src/gl/CMakeLists.txt:1: links cglab::helicopter: gl/ links only cglab::core and cglab::geometry" "$d" --allow-list "$d/empty_allow_list"
 
 # A folder in no layer.
 d="$work/FolderInNoLayer"; make_fixture "$d"

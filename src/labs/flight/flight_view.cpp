@@ -20,8 +20,8 @@
 #include <cstdio>
 
 #include "core/image.h"
+#include "geometry/surfaces.h"
 #include "gl/draw.h"
-#include "helicopter/surfaces.h"
 #include "labs/flight/flight_lab.h"
 
 namespace cglab {
@@ -32,17 +32,17 @@ constexpr double kWorldAxisLength = 3, kBodyAxisLength = 2.2, kPartAxisLength = 
 const Vec3f kSky{0.55f, 0.72f, 0.92f};
 const Vec3f kTints[flight::FlightScene::kHelicopters] = {{1.0f, 0.38f, 0.28f}, {0.35f, 0.6f, 1.0f}};
 
-helicopter::Mesh make_ground_mesh(const flight::Ground& g) {
-  helicopter::Mesh mesh = helicopter::parametric_grid(g.grid, g.grid, [&g](double u, double v) {
-    return helicopter::SurfacePoint{{-g.half_size + 2 * g.half_size * u, g.y, g.half_size - 2 * g.half_size * v},
-                                    {0, 1, 0}};
+geometry::Mesh make_ground_mesh(const flight::Ground& g) {
+  geometry::Mesh mesh = geometry::parametric_grid(g.grid, g.grid, [&g](double u, double v) {
+    return geometry::SurfacePoint{{-g.half_size + 2 * g.half_size * u, g.y, g.half_size - 2 * g.half_size * v},
+                                  {0, 1, 0}};
   });
   for (auto& vertex : mesh.vertices) vertex.uv = vertex.uv * static_cast<float>(g.texture_repeats);
   return mesh;
 }
 
-const helicopter::Material& ground_material() {
-  static const helicopter::Material m = helicopter::make_material({0.92f, 0.95f, 0.80f}, 0.25f, 12.f, 0.45f);
+const geometry::Material& ground_material() {
+  static const geometry::Material m = geometry::make_material({0.92f, 0.95f, 0.80f}, 0.25f, 12.f, 0.45f);
   return m;
 }
 
@@ -76,8 +76,8 @@ ModelDrawStyle FlightView::helicopter_style(int k) const {
   style.tint = kTints[k];
   if (model_.textures()) {
     const GLuint texture = fuselage_texture_;
-    style.texture = [texture](helicopter::TextureSlot slot) {
-      return slot == helicopter::TextureSlot::Fuselage ? texture : 0u;
+    style.texture = [texture](geometry::TextureSlot slot) {
+      return slot == geometry::TextureSlot::Fuselage ? texture : 0u;
     };
   }
   return style;

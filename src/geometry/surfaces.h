@@ -13,9 +13,9 @@
 
 #include <functional>
 
-#include "helicopter/mesh.h"
+#include "geometry/mesh.h"
 
-namespace cglab::helicopter {
+namespace cglab::geometry {
 
 // A point of a parametric surface with its (not necessarily unit) normal.
 struct SurfacePoint {
@@ -44,4 +44,4 @@ Mesh cylinder(double radius, double height, int slices);
 // Axis-aligned closed box centred at the origin.
 Mesh box(const Vec3d& size);
 
-}  // namespace cglab::helicopter
+}  // namespace cglab::geometry

@@ -8,7 +8,7 @@
 
 #include "core/math/mat.h"
 
-namespace cglab::helicopter {
+namespace cglab::geometry {
 
 struct Vertex {
   Vec3f position;
@@ -60,4 +60,4 @@ struct Bounds {
 };
 Bounds bounds(const Mesh& mesh);
 
-}  // namespace cglab::helicopter
+}  // namespace cglab::geometry

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "helicopter/surfaces.h"
+#include "geometry/surfaces.h"
 
-namespace cglab::helicopter {
+namespace cglab::geometry {
 namespace {
 
 double implicit(const SuperellipsoidShape& s, const Vec3d& p) {
@@ -116,4 +116,4 @@ TEST(HelicopterSurfaces, TransformedMirrorKeepsOutwardWinding) {
 }
 
 }  // namespace
-}  // namespace cglab::helicopter
+}  // namespace cglab::geometry

@@ -1,9 +1,9 @@
 // See surfaces.h.
-#include "helicopter/surfaces.h"
+#include "geometry/surfaces.h"
 
 #include <cmath>
 
-namespace cglab::helicopter {
+namespace cglab::geometry {
 
 namespace {
 
@@ -130,4 +130,4 @@ Mesh box(const Vec3d& size) {
   return mesh;
 }
 
-}  // namespace cglab::helicopter
+}  // namespace cglab::geometry

@@ -1,9 +1,9 @@
 // See mesh.h.
-#include "helicopter/mesh.h"
+#include "geometry/mesh.h"
 
 #include <algorithm>
 
-namespace cglab::helicopter {
+namespace cglab::geometry {
 
 Material make_material(Vec3f color, float specular, float shininess, float ambient_fraction) {
   Material m;
@@ -49,4 +49,4 @@ Bounds bounds(const Mesh& mesh) {
   return b;
 }
 
-}  // namespace cglab::helicopter
+}  // namespace cglab::geometry

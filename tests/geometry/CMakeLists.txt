@@ -1,0 +1,1 @@
+cglab_test(geometry_tests SOURCES surfaces_test.cpp DEPS cglab::geometry)

@@ -54,12 +54,15 @@ class FlightScene {
   std::vector<SceneNode> graph() const;
   static std::string helicopter_path(int k) { return "heli" + std::to_string(k); }
   // Highest world y of helicopter k's geometry (its parts' bounding boxes, posed): the planar
-  // shadow from the light is right only while the light is above all of it.
+  // shadow from the light is whole only while the light is above all of it.
   double highest_point(int k) const { return height_range(k).second; }
   // Lowest world y of helicopter k's geometry, the same way (the boxes' corners: never above the
   // lowest vertex, so a clearance kept from it holds for every vertex).
   double lowest_point(int k) const { return height_range(k).first; }
-  bool casts_ground_shadow(int k) const { return light.position.y > highest_point(k) && light.position.y > ground.y; }
+  // Whether any of helicopter k can cast a ground shadow: the light is above the ground and above
+  // its lowest point. Only the part below the light's height casts it (the view clips the
+  // shadow pass there).
+  bool casts_ground_shadow(int k) const { return light.position.y > lowest_point(k) && light.position.y > ground.y; }
 
  private:
   std::pair<double, double> height_range(int k) const;  // (lowest, highest) world y of the posed boxes

@@ -294,6 +294,45 @@ TEST_F(FlightRender, MatrixStackTraceAgreesWithGlAtEveryNodeOfBothPasses) {
   EXPECT_TRUE(flight_test::matrices_near(trace.steps()[static_cast<std::size_t>(at)].modelview, want, 1e-9));
 }
 
+// Pixels whose stencil is 2 (ground darkened by a shadow), read back from GL after a frame.
+int shadowed_stencil_pixels() {
+  std::vector<unsigned char> stencil(static_cast<std::size_t>(kWidth) * kHeight);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, kWidth, kHeight, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, stencil.data());
+  return static_cast<int>(std::count(stencil.begin(), stencil.end(), 2));
+}
+
+// The light lowered through the helicopters' height: only the parts below it cast a shadow, so
+// the shadowed area shrinks step by step instead of vanishing at once when the light first
+// reaches a helicopter's top, and is gone only once the light is below every helicopter.
+TEST_F(FlightRender, ShadowShrinksGraduallyAsTheLightSinksThroughTheHelicopters) {
+  const flight::FlightScene& scene = lab_.scene();
+  const double top = std::max(scene.highest_point(0), scene.highest_point(1));
+  const double bottom = std::min(scene.lowest_point(0), scene.lowest_point(1));
+  // Above a body's centre the light has a large part of that helicopter below it; lower down only
+  // the skids are, and their shadow is thrown far, off the ground in view.
+  const double lowest_centre =
+      std::min(scene.helicopters[0].pose.translation().y, scene.helicopters[1].pose.translation().y);
+  std::vector<std::pair<double, int>> sweep;  // (light y, stencil 2 count)
+  for (double y = top + 0.3; y > bottom - 0.3; y -= 0.1) {
+    set("light.position=1," + std::to_string(y) + ",3.5");
+    render();
+    sweep.emplace_back(y, shadowed_stencil_pixels());
+  }
+  ASSERT_GT(sweep.front().second, 1000) << "the light above both helicopters: both shadows";
+  int steps_down = 0, previous = sweep.front().second;
+  for (const auto& [y, count] : sweep) {
+    if (y > lowest_centre) {
+      EXPECT_GT(count, 100) << "light at y = " << y << ", above a helicopter's centre";
+    } else if (y < bottom - 0.05) {
+      EXPECT_EQ(count, 0) << "light at y = " << y << ", below every helicopter";
+    }
+    steps_down += count < previous;
+    previous = count;
+  }
+  EXPECT_GE(steps_down, 10) << "the shadow falls in many steps, not at once";
+}
+
 TEST_F(FlightRender, StencilViewShowsTwoExactlyWhereTheShadowsDarkenTheGround) {
   set("axes=false");
   const Frame shadowed = render();

@@ -89,22 +89,29 @@ TEST(FlightScene, ShadowMatrixProjectsAlongLightRaysOntoTheGround) {
   }
 }
 
-TEST(FlightScene, HighestPointBoundsEveryPosedVertexAndGatesTheShadow) {
+TEST(FlightScene, HeightRangeBoundsEveryPosedVertexAndTheLowestGatesTheShadow) {
   FlightScene scene(model());
   scene.helicopters[1].roll(70);
   scene.helicopters[1].move_part(model(), model().find("mast"), 15);
   for (int k = 0; k < 2; ++k) {
     const auto& h = scene.helicopters[static_cast<std::size_t>(k)];
-    double top = -1e9;  // brute force: every vertex through its part's transform
+    double top = -1e9, bottom = 1e9;  // brute force: every vertex through its part's transform
     for (std::size_t i = 0; i < model().parts.size(); ++i)
       for (const auto& s : model().parts[i].surfaces)
-        for (const auto& v : s.mesh.vertices)
-          top = std::max(top, transform_point(h.pose * model().part_to_body(i, h.angles_deg), Vec3d(v.position)).y);
+        for (const auto& v : s.mesh.vertices) {
+          const double y = transform_point(h.pose * model().part_to_body(i, h.angles_deg), Vec3d(v.position)).y;
+          top = std::max(top, y);
+          bottom = std::min(bottom, y);
+        }
     EXPECT_GE(scene.highest_point(k), top - 1e-9);
     EXPECT_LE(scene.highest_point(k), top + 0.6);  // boxes are loose only by part-sized margins
+    EXPECT_LE(scene.lowest_point(k), bottom + 1e-9);
     scene.light.position.y = top + 0.8;
     EXPECT_TRUE(scene.casts_ground_shadow(k));
-    scene.light.position.y = top - 0.1;
+    // The light inside the helicopter's height: the part below it still casts a shadow.
+    scene.light.position.y = (top + bottom) / 2;
+    EXPECT_TRUE(scene.casts_ground_shadow(k));
+    scene.light.position.y = scene.lowest_point(k) - 0.1;
     EXPECT_FALSE(scene.casts_ground_shadow(k));
   }
 }

@@ -28,6 +28,9 @@ uniform bool u_light_on[LIGHTS];
 uniform vec4 u_light_position[LIGHTS], u_light_ambient[LIGHTS], u_light_diffuse[LIGHTS], u_light_specular[LIGHTS];
 uniform vec3 u_light_attenuation[LIGHTS], u_spot_direction[LIGHTS];
 uniform float u_spot_exponent[LIGHTS], u_spot_cos_cutoff[LIGHTS];
+uniform bool u_clip;
+uniform vec4 u_clip_plane;
+out float v_clip;
 out vec4 v_primary;
 out vec4 v_secondary;
 out vec2 v_texcoord;
@@ -35,6 +38,7 @@ void main() {
   vec4 eye = u_modelview * a_position;
   gl_Position = u_projection * eye;
   gl_PointSize = u_point_size;
+  v_clip = u_clip ? dot(u_clip_plane, eye) : 1.0;
   v_texcoord = a_texcoord.xy;
   v_secondary = vec4(0.0);
   if (!u_lighting) { v_primary = a_color; return; }
@@ -89,8 +93,10 @@ uniform sampler2D u_texture;
 in vec4 v_primary;
 in vec4 v_secondary;
 in vec2 v_texcoord;
+in float v_clip;
 out vec4 fragment;
 void main() {
+  if (v_clip < 0.0) discard;
   vec4 c = v_primary;
   if (u_texture_mode == 1) {
     c *= texture(u_texture, v_texcoord);
@@ -122,7 +128,7 @@ struct Program {
   GLuint id = 0;
   GLint modelview, projection, normal_matrix, normal_mode, normal_scale, lighting, color_material, local_viewer,
       separate_specular, scene_ambient, ambient, diffuse, specular, emission, shininess, point_size, texture_mode,
-      texture_has_alpha, texture;
+      texture_has_alpha, texture, clip, clip_plane;
   GLint light_on[kLights], light_position[kLights], light_ambient[kLights], light_diffuse[kLights],
       light_specular[kLights], light_attenuation[kLights], spot_direction[kLights], spot_exponent[kLights],
       spot_cos_cutoff[kLights];
@@ -154,6 +160,7 @@ Program build() {
   p.specular = at("u_specular");
   p.emission = at("u_emission"), p.shininess = at("u_shininess"), p.point_size = at("u_point_size");
   p.texture_mode = at("u_texture_mode"), p.texture_has_alpha = at("u_texture_has_alpha"), p.texture = at("u_texture");
+  p.clip = at("u_clip"), p.clip_plane = at("u_clip_plane");
   for (int i = 0; i < kLights; ++i) {
     p.light_on[i] = element(p.id, "u_light_on", i), p.light_position[i] = element(p.id, "u_light_position", i);
     p.light_ambient[i] = element(p.id, "u_light_ambient", i), p.light_diffuse[i] = element(p.id, "u_light_diffuse", i);
@@ -179,6 +186,8 @@ void use_fixed_function_program(const FixedFunctionInputs& in) {
   glUniform1i(p.texture_mode, static_cast<int>(in.texture));
   glUniform1i(p.texture_has_alpha, in.texture_has_alpha);
   glUniform1i(p.texture, 0);
+  glUniform1i(p.clip, in.clip);
+  set(p.clip_plane, in.clip_plane);
   glUniform1i(p.lighting, in.lighting);
   if (!in.lighting) return;
   const Mat3f normal = normal_matrix(in.modelview);

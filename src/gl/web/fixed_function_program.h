@@ -1,7 +1,9 @@
 // The browser's fixed-function pipeline as one GLSL ES 3.00 program (issue 20 item 3): per-vertex
 // (Gouraud) lighting with GL 1.x's equation — emission, scene ambient, per light ambient, diffuse
 // and Blinn-Phong specular with point-light attenuation and spots, local or infinite viewer,
-// separate specular colour, GL_COLOR_MATERIAL — then GL_MODULATE / GL_REPLACE texturing. The
+// separate specular colour, GL_COLOR_MATERIAL — then GL_MODULATE / GL_REPLACE texturing, and one
+// user clip plane (WebGL has no clip distances: the plane's value is interpolated and the
+// fragments behind it are discarded, the same set as clipping the primitive). The
 // legacy-GL shims (legacy_gl.cpp) fill its uniforms from the state the labs set.
 #pragma once
 
@@ -44,6 +46,8 @@ struct FixedFunctionInputs {
   TextureMode texture = TextureMode::kNone;
   bool texture_has_alpha = true;  // GL_REPLACE keeps the fragment's alpha for RGB / luminance textures
   float point_size = 1;
+  bool clip = false;             // GL_CLIP_PLANE0: keep fragments with clip_plane · eye ≥ 0
+  Vec4f clip_plane{0, 0, 0, 1};  // in eye coordinates
 };
 
 // Compiles the program on first use (a context is current) and makes it current with `inputs`.

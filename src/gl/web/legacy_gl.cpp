@@ -141,6 +141,16 @@ void cglab_web_glGetFloatv(GLenum name, GLfloat* out) {
   }
 }
 
+// --- user clip plane (GL_CLIP_PLANE0 only: the flight lab's shadow pass) ------------------------
+void cglab_web_glClipPlane(GLenum plane, const GLdouble* equation) {
+  if (plane != GL_CLIP_PLANE0) return;
+  // Stored in eye coordinates, as GL does: the plane times the inverse of the current modelview.
+  const Vec4d eye =
+      transpose(inverse(context().modelview.back())) * Vec4d(equation[0], equation[1], equation[2], equation[3]);
+  context().state.clip_plane0_eye = {static_cast<float>(eye.x), static_cast<float>(eye.y), static_cast<float>(eye.z),
+                                     static_cast<float>(eye.w)};
+}
+
 // --- lighting -----------------------------------------------------------------------------------
 void cglab_web_glLightfv(GLenum light, GLenum name, const GLfloat* v) {
   if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kLights) return;
@@ -341,7 +351,7 @@ void cglab_web_glPopAttrib() {
   const GLbitfield m = saved.mask;
   if (m & GL_ENABLE_BIT) {
     s.lighting = o.lighting, s.texture_2d = o.texture_2d, s.color_material = o.color_material;
-    s.normalize = o.normalize, s.rescale_normal = o.rescale_normal;
+    s.normalize = o.normalize, s.rescale_normal = o.rescale_normal, s.clip_plane0 = o.clip_plane0;
     for (int i = 0; i < kLights; ++i) s.lights[i].enabled = o.lights[i].enabled;
     enable_real(GL_DEPTH_TEST, r.depth_test), enable_real(GL_CULL_FACE, r.cull_face), enable_real(GL_BLEND, r.blend);
     enable_real(GL_STENCIL_TEST, r.stencil_test), enable_real(GL_SCISSOR_TEST, r.scissor_test);

@@ -59,6 +59,7 @@
   X(void, glScaled, (GLdouble x, GLdouble y, GLdouble z), (x, y, z)) \
   X(void, glGetFloatv, (GLenum name, GLfloat* out), (name, out)) \
   X(void, glGetDoublev, (GLenum name, GLdouble* out), (name, out)) \
+  X(void, glClipPlane, (GLenum plane, const GLdouble* equation), (plane, equation)) \
   X(void, glLightfv, (GLenum light, GLenum name, const GLfloat* v), (light, name, v)) \
   X(void, glLightf, (GLenum light, GLenum name, GLfloat v), (light, name, v)) \
   X(void, glLightModelfv, (GLenum name, const GLfloat* v), (name, v)) \
@@ -150,6 +151,7 @@ CGLAB_WEB_GL_SHIMS(CGLAB_WEB_GL_DECLARE)
 #define glScaled cglab_web_glScaled
 #define glGetFloatv cglab_web_glGetFloatv
 #define glGetDoublev cglab_web_glGetDoublev
+#define glClipPlane cglab_web_glClipPlane
 #define glLightfv cglab_web_glLightfv
 #define glLightf cglab_web_glLightf
 #define glLightModelfv cglab_web_glLightModelfv

@@ -211,6 +211,8 @@ FixedFunctionInputs program_inputs() {
     in.texture_has_alpha = alpha == c.texture_has_alpha.end() || alpha->second;
   }
   in.point_size = s.point_size;
+  in.clip = s.clip_plane0;
+  in.clip_plane = s.clip_plane0_eye;
   return in;
 }
 
@@ -313,6 +315,9 @@ void set_cap(GLenum cap, bool on) {
       return;
     case GL_RESCALE_NORMAL:
       s.rescale_normal = on;
+      return;
+    case GL_CLIP_PLANE0:
+      s.clip_plane0 = on;
       return;
     default:
       break;

@@ -57,6 +57,9 @@ struct RealState {
 struct State {
   // GL_ENABLE_BIT (our part)
   bool lighting = false, texture_2d = false, color_material = false, normalize = false, rescale_normal = false;
+  bool clip_plane0 = false;
+  // GL_TRANSFORM_BIT (our part): GL_CLIP_PLANE0 in eye coordinates
+  Vec4f clip_plane0_eye{0, 0, 0, 0};
   // GL_CURRENT_BIT
   Vertex current;
   // GL_LIGHTING_BIT

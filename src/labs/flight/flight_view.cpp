@@ -216,12 +216,19 @@ void FlightView::draw_shadows() {
   glColor4f(0.f, 0.f, 0.f, static_cast<float>(model_.shadow_alpha()));
   ModelDrawStyle bare;
   bare.bare = true;
+  // Only what lies below the light casts a shadow: S gives a point at height y the homogeneous
+  // w = light.y − y, negative above the light, where the projection would throw it onto the ground
+  // from behind the light. The user clip plane w ≥ 0 cuts those parts away (set under the affine
+  // viewing transform, whose inverse keeps the plane (0, 0, 0, 1) as it is), so a helicopter the
+  // light's height passes through keeps the shadow of its lower part.
+  const GLdouble below_the_light[4] = {0, 0, 0, 1};
+  glClipPlane(GL_CLIP_PLANE0, below_the_light);
+  glEnable(GL_CLIP_PLANE0);
   stack_.push();
   stack_.mult(flight::shadow_matrix(scene.light, scene.ground),
               "glMultMatrixf(S)  the shadow projection onto the ground");
   for (int k = 0; k < flight::FlightScene::kHelicopters; ++k) {
-    // A helicopter reaching up to the light or above it would be thrown onto the ground from
-    // behind the light (the projection's known failure): it casts no ground shadow then.
+    // Wholly above the light (or the light below the ground): no shadow can be.
     if (!scene.casts_ground_shadow(k)) continue;
     const auto& h = scene.helicopters[static_cast<std::size_t>(k)];
     stack_.push();

@@ -40,6 +40,15 @@ rm -rf "$tmp"
 "$bin" shot flight --panel --size 1280x720 --set view.stack=true --input "heli0.door+ heli0.door+" -o docs/screenshots/flight-stack.png
 "$bin" shot flight --panel --size 1280x720 --set view.camera=true --input "heli0.yaw+ heli0.yaw+ heli0.yaw+" -o docs/screenshots/flight-camera.png
 "$bin" shot flight --size 1280x720 --set view.stencil=corner -o docs/screenshots/flight-stencil.png
+# The light low, at y = 4.2, inside the blue helicopter's height: only its part below the light
+# casts a shadow; and the glassy canopy close up. Each at 1280x720 and at 400x300.
+for size in 1280x720 400x300; do
+  suffix=""
+  [ "$size" = 1280x720 ] || suffix="-$size"
+  "$bin" shot flight --size "$size" --set light.position=1,4.2,3.5 -o "docs/screenshots/flight-low-light$suffix.png" -q
+  "$bin" shot flight --size "$size" --set camera.distance=6 --set camera.elevation=20 --set camera.azimuth=130 \
+    -o "docs/screenshots/flight-canopy$suffix.png" -q
+done
 echo "wrote docs/controls.md and docs/screenshots/"
 # The ray-tracing lab's pixel inspector (issue 18): a pixel of the glass sphere, its ray tree and terms.
 "$bin" shot raytrace --panel --size 1280x1000 --set scene=glass.scene --input "inspect:150,150" -o docs/screenshots/raytrace-inspector.png

@@ -52,8 +52,10 @@ Part make_body() {
                TextureSlot::Fuselage};
   body.surfaces.push_back(std::move(hull));
 
+  // The canopy bulges out of the upper front of the fuselage (about a third of it outside, the
+  // rest sunk into the body so it sits on it): the glassy blue bubble is seen from every side.
   body.surfaces.push_back(surface(
-      "canopy", transformed(sphere(1.0, 24, 14), translation(Vec3d{0, 0.28, -0.95}) * scale(Vec3d{0.62, 0.5, 0.72})),
+      "canopy", transformed(sphere(1.0, 24, 14), translation(Vec3d{0, 0.5, -1.1}) * scale(Vec3d{0.6, 0.5, 0.75})),
       kGlass, 0.9f, 90.f));
   const SuperellipsoidShape boom{{0.17, 0.2, 1.4}, 1.0, 1.0, 0.45};
   Mesh tail = colored(transformed(superellipsoid(boom, 24, 16), translation(Vec3d{0, 0.25, 2.3})), kRed);

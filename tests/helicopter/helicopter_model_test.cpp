@@ -2,7 +2,9 @@
 // and the shape requirements of Assignments 2 and 3, checked by independent geometry.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
+#include <string>
 
 #include "helicopter/helicopter_model.h"
 
@@ -95,6 +97,36 @@ TEST(HelicopterModel, FuselageHasNoRadialSymmetryAndTheNosePointsToMinusZ) {
   }
   EXPECT_GT(length(Vec3d(nose_color - tail_color)), 0.3);
   EXPECT_EQ(hull.texture, TextureSlot::Fuselage);
+}
+
+// The fuselage's own implicit equation, written out here (radii 0.75, 0.8, 1.6; exponents 0.7
+// between the poles, 0.8 around the z axis; taper 0.25 toward −z): > 1 outside the body.
+double fuselage_implicit(const Vec3d& p) {
+  const double t = 1 - 0.25 * p.z / 1.6;  // the taper, undone
+  const double xy = std::pow(std::abs(p.x / t / 0.75), 2 / 0.8) + std::pow(std::abs(p.y / t / 0.8), 2 / 0.8);
+  return std::pow(xy, 0.8 / 0.7) + std::pow(std::abs(p.z / 1.6), 2 / 0.7);
+}
+
+TEST(HelicopterModel, TheGlassyCanopyBulgesOutOfTheFuselage) {
+  const Part& body = model().parts[0];
+  const Surface* canopy = nullptr;
+  for (const auto& s : body.surfaces)
+    if (std::string(s.name) == "canopy") canopy = &s;
+  ASSERT_NE(canopy, nullptr);
+  int outside = 0, above_the_body = 0;
+  for (const auto& v : canopy->mesh.vertices) {
+    const Vec3d p(v.position);
+    outside += fuselage_implicit(p) > 1.02;
+    above_the_body += p.y > 0.86;  // the fuselage's top (y radius 0.8 widened by the taper near the nose)
+  }
+  const auto n = static_cast<double>(canopy->mesh.vertices.size());
+  EXPECT_GT(outside / n, 0.25) << "most of the canopy must not hide inside the fuselage";
+  EXPECT_LT(outside / n, 0.75) << "the canopy sits on the body, not in the air";
+  EXPECT_GT(above_the_body, 0) << "the canopy shows above the fuselage";
+  // Glassy blue and strongly specular, as the model's description says.
+  EXPECT_GT(canopy->material.diffuse.z, canopy->material.diffuse.x + 0.3f);
+  EXPECT_GE(canopy->material.specular.x, 0.8f);
+  EXPECT_GE(canopy->material.shininess, 64.f);
 }
 
 TEST(HelicopterModel, MaterialsDifferBetweenParts) {

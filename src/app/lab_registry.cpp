@@ -50,6 +50,15 @@ const LabInfo kLabs[] = {
 
 std::span<const LabInfo> labs() { return kLabs; }
 
+std::string lab_names_in_words() {
+  std::string words;
+  for (std::size_t i = 0; i < std::size(kLabs); ++i) {
+    if (i > 0) words += i + 1 == std::size(kLabs) ? " or " : ", ";
+    words += kLabs[i].name;
+  }
+  return words;
+}
+
 const LabInfo* find_lab(std::string_view name) {
   for (const auto& lab : kLabs)
     if (lab.name == name) return &lab;

@@ -303,7 +303,7 @@ class Shell {
     const auto [width, height] = window_.framebuffer_size();
     try {
       write_png(path, gl::read_pixels(width, height));
-      message_ = "saved " + path;
+      message_ = "saved " + std::filesystem::absolute(path).string();  // wherever the window was started from
     } catch (const std::exception& e) {
       message_ = e.what();
     }

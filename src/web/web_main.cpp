@@ -12,6 +12,7 @@
 
 #include "app/args.h"
 #include "app/lab_frames.h"
+#include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "core/error.h"
 #include "gl/gl.h"
@@ -44,7 +45,7 @@ void render_shot(const cglab::ArgParser& parser) {
 int run(const std::vector<std::string>& args) {
   cglab::ArgParser parser("index.html", "index.html?lab=LAB&size=WxH&frames=N&set=K=V,...&input=A+B&shot=1",
                           "cglab in the browser: the launcher, a lab, or one lab's shot.");
-  parser.positional("LAB", "raster, rotations, flight, raytrace or particles", false)
+  parser.positional("LAB", cglab::lab_names_in_words(), false)
       .option("--size", "WxH", "canvas size (default 1280x720)")
       .option("--frames", "N", "render N frames at 1/60 s each, as `cglab shot` does, and stop")
       .flag("--shot", "render like `cglab shot` (1 frame unless --frames) and show only the canvas");

@@ -15,6 +15,7 @@
 #include "app/lab_session.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "support/registered_labs.h"
 #include "support/run_command.h"
 
 namespace cglab {
@@ -44,6 +45,22 @@ TEST(AppCli, HelpAndVersion) {
   EXPECT_EQ(version.status, 0);
   EXPECT_EQ(version.output.rfind("cglab ", 0), 0u);
   EXPECT_EQ(run("shot --help").status, 0);
+}
+
+// Every help text that names the labs names every registered one (homework included).
+TEST(AppCli, HelpTextsListEveryRegisteredLab) {
+  const std::vector<std::string> names = testing::registered_labs(::testing::TempDir() + "app_cli");
+  ASSERT_GE(names.size(), 6u);
+  for (const char* command : {"shot --help", "gui --help"}) {
+    const Result help = run(command);
+    EXPECT_EQ(help.status, 0) << command;
+    std::istringstream lines(help.output);
+    std::string lab_line;
+    for (std::string line; std::getline(lines, line);)
+      if (line.find("  LAB ") == 0) lab_line = line;
+    ASSERT_FALSE(lab_line.empty()) << command << " has no LAB argument line:\n" << help.output;
+    for (const auto& name : names) EXPECT_NE(lab_line.find(name), std::string::npos) << command << " omits " << name;
+  }
 }
 
 // Issue 17 / the spec's credits: `cglab --version` names every outside tool and data set the

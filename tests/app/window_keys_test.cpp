@@ -42,6 +42,7 @@ struct Drive {
   fs::path home;                 // XDG_CONFIG_HOME and XDG_PICTURES_DIR live here; empty: a fresh folder
   std::string size = "900x600";  // --size; empty: none (the remembered size)
   double pause = 0.15;           // seconds after each key
+  fs::path cwd;                  // the folder cglab starts in; empty: the test's own
 };
 
 Session drive(const Drive& d) {
@@ -51,8 +52,9 @@ Session drive(const Drive& d) {
   fs::create_directories(dir);
   const fs::path home = d.home.empty() ? dir : d.home;
   const std::string record = (dir / "session.replay").string(), log = (dir / "log.txt").string();
-  std::string script = "'" CGLAB_BINARY "' " + d.arguments + (d.size.empty() ? "" : " --size " + d.size) +
-                       " --record '" + record + "' & pid=$!; " +
+  std::string script = (d.cwd.empty() ? std::string() : "cd '" + d.cwd.string() + "' && ") + "'" CGLAB_BINARY "' " +
+                       d.arguments + (d.size.empty() ? "" : " --size " + d.size) + " --record '" + record +
+                       "' & pid=$!; " +
                        "wid=$(timeout 60 xdotool search --sync --onlyvisible --name cglab | head -n1); " +
                        "xdotool mousemove --window \"$wid\" 20 300; sleep 0.5; ";
   char pause[32];
@@ -262,6 +264,28 @@ TEST_F(WindowKeys, ALabKeepsItsStateAcrossEscAndCtrlSSavesTheViewAlone) {
   const auto fresh_saved = pictures(home);
   ASSERT_EQ(fresh_saved.size(), 1u);
   EXPECT_NE(read_image(fresh_saved[0].string()).pixels, before.pixels);
+  fs::remove_all(home);
+}
+
+// F12 saves the whole window into screenshots/ of the folder cglab was started in, and says where
+// with an absolute path (the user need not know which folder that was).
+TEST_F(WindowKeys, F12SaysTheAbsolutePathOfTheScreenshot) {
+  const fs::path home = fs::temp_directory_path() / ("cglab-keys-f12-" + std::to_string(::getpid()));
+  fs::create_directories(home);
+  Drive d;
+  d.home = home;
+  d.cwd = home;
+  d.arguments = "gui raster";
+  d.keys = {"F12"};
+  d.pause = 0.4;
+  const Session s = drive(d);
+  ASSERT_EQ(s.status, 0) << s.log;
+  const std::string said = "saved " + (home / "screenshots" / "cglab-raster-").string();
+  const auto at = s.log.find(said);
+  ASSERT_NE(at, std::string::npos) << s.log;
+  const std::string path = s.log.substr(at + 6, s.log.find('\n', at) - at - 6);
+  EXPECT_TRUE(fs::path(path).is_absolute()) << path;
+  EXPECT_TRUE(fs::exists(path)) << path;
   fs::remove_all(home);
 }
 

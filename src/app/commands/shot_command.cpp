@@ -17,7 +17,7 @@ namespace cglab {
 int run_shot_command(std::span<const std::string> args) {
   ArgParser parser("shot", "shot LAB -o OUT.png [--size WxH] [--input \"ACTION ...\"] [--frames N]",
                    "Render LAB headlessly (EGL, no display) after applying inputs, and write a PNG.");
-  parser.positional("LAB", "raster, rotations, flight, raytrace or particles")
+  parser.positional("LAB", lab_names_in_words())
       .option("-o", "OUT.png", "output PNG (written atomically)")
       .option("--size", "WxH", "framebuffer size (default 1280x720)")
       .option("--frames", "N", "animation frames to run at 1/60 s each (default 1)")

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/args.h"
+#include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "app/window_shell.h"
 #include "core/output_file.h"
@@ -59,7 +60,7 @@ int run_launch_command(std::span<const std::string> args) {
 int run_gui_command(std::span<const std::string> args) {
   ArgParser parser("gui", "gui LAB [--set KEY=VALUE] [--input \"ACTION ...\"] [--replay FILE] [--record FILE]",
                    "Open one lab in a window (Esc returns to the launcher).");
-  parser.positional("LAB", "raster, rotations, flight, raytrace or particles");
+  parser.positional("LAB", lab_names_in_words());
   add_lab_options(parser);
   add_window_options(parser);
   if (!parser.parse(args)) return 0;

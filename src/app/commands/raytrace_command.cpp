@@ -160,18 +160,21 @@ int render_command(std::span<const std::string> args) {
 }  // namespace
 
 int run_raytrace_explain_command(std::span<const std::string> args);  // raytrace_explain_command.cpp
+int run_raytrace_ray_command(std::span<const std::string> args);      // raytrace_ray_command.cpp
 
 int run_raytrace_command(std::span<const std::string> args) {
   if (!args.empty() && args[0] == "render") return render_command(args.subspan(1));
   if (!args.empty() && args[0] == "explain") return run_raytrace_explain_command(args.subspan(1));
+  if (!args.empty() && args[0] == "ray") return run_raytrace_ray_command(args.subspan(1));
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::printf(
         "usage: cglab raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]\n"
         "  render   ray trace a scene file or NFF scene (see cglab raytrace render --help)\n"
-        "  explain  one pixel's ray tree and illumination terms as JSON (cglab raytrace explain --help)\n");
+        "  explain  one pixel's ray tree and illumination terms as JSON (cglab raytrace explain --help)\n"
+        "  ray      one ray you give: each object's discriminant, roots and hit (cglab raytrace ray --help)\n");
     return args.empty() ? 2 : 0;
   }
-  throw UsageError("unknown raytrace subcommand '" + args[0] + "' (expected: render or explain)");
+  throw UsageError("unknown raytrace subcommand '" + args[0] + "' (expected: render, explain or ray)");
 }
 
 }  // namespace cglab

@@ -52,3 +52,6 @@ done
 echo "wrote docs/controls.md and docs/screenshots/"
 # The ray-tracing lab's pixel inspector (issue 18): a pixel of the glass sphere, its ray tree and terms.
 "$bin" shot raytrace --panel --size 1280x1000 --set scene=glass.scene --input "inspect:150,150" -o docs/screenshots/raytrace-inspector.png
+# A ray the user typed (Assignment 4 Part I (1)), cast from the panel: drawn to its hit, its equations listed.
+"$bin" shot raytrace --panel --size 1280x720 --set ray.origin=3,2.8,3 --set ray.direction=-3.2,-1.6,-3.2 --input cast-ray \
+  -o docs/screenshots/raytrace-cast-ray.png -q

@@ -93,6 +93,43 @@ TEST(RaytraceLab, InspectorClickExplainsThePixelUnderThePointer) {
   lab->teardown();
 }
 
+// The cast ray is drawn over the image in the scene camera: yellow from its origin to its hit.
+TEST(RaytraceLab, CastRayIsDrawnFromItsOriginToItsHit) {
+  const int width = 640, height = 480;  // spheres.scene, 320 × 240, at zoom 2 exactly
+  gl::HeadlessContext context(width, height);
+  auto lab = make_raytrace_lab(test_lab_context());
+  lab->setup();
+  lab->controls().set("scene=spheres.scene");
+  lab->set_offline(true);
+  lab->update(1.0 / 60);
+  const auto yellow_pixels = [&] {
+    glViewport(0, 0, width, height);
+    lab->draw(width, height);
+    glFinish();
+    const Image image = gl::read_pixels(width, height);
+    int n = 0;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        const std::uint8_t* p = image.at(x, y);
+        n += p[0] > 220 && p[1] > 180 && p[1] < 240 && p[2] < 60;
+      }
+    return n;
+  };
+  const int before = yellow_pixels();
+  // From the left of the red sphere down onto the floor at (1.2, 0, −0.6): t = 1 on y = 0.
+  lab->controls().set("ray.origin=-3,2.5,3");
+  lab->controls().set("ray.direction=4.2,-2.5,-3.6");
+  lab->controls().invoke("cast-ray");
+  auto* model = dynamic_cast<RaytraceModel*>(lab->model());
+  ASSERT_NE(model, nullptr);
+  ASSERT_TRUE(model->user_ray() && model->user_ray()->hit);
+  const int after = yellow_pixels();
+  EXPECT_GT(after, before + 200) << "a 2-pixel yellow line across much of the view";
+  lab->controls().invoke("clear-ray");
+  EXPECT_EQ(yellow_pixels(), before);
+  lab->teardown();
+}
+
 TEST(RaytraceLab, OpenSceneWithABadFileKeepsThePictureAndSaysWhy) {
   const int width = 400, height = 300;
   gl::HeadlessContext context(width, height);

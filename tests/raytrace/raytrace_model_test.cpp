@@ -186,5 +186,52 @@ TEST(RaytraceModel, InspectRejectsBadPixels) {
   EXPECT_FALSE(model.inspected());
 }
 
+// The panel's "cast a ray" (Assignment 4 Part I (1)): ray.origin and ray.direction are the
+// lab's parameters and cast-ray its action, so they record and replay like any other; the cast
+// ray's equations are those of the textbook, worked here for the green sphere of spheres.scene
+// (centre (0, 1, −1), R = 1), and exactly what `cglab raytrace ray` prints for the same ray.
+TEST(RaytraceModel, CastRayGivesTheTextbookRootsAndTheCommandsOutput) {
+  RaytraceModel model(test_lab_context());
+  model.controls().set("scene=spheres.scene");
+  EXPECT_NE(model.controls().find_parameter("ray.origin"), nullptr);
+  EXPECT_NE(model.controls().find_parameter("ray.direction"), nullptr);
+  EXPECT_EQ(inspected_json(model).find("user_ray"), std::string::npos) << "nothing cast yet";
+  model.controls().set("ray.origin=0,1,6");
+  model.controls().set("ray.direction=0,0,-2");
+  model.controls().invoke("cast-ray");
+  ASSERT_TRUE(model.user_ray());
+  // o − c = (0, 0, 7): A = d·d = 4, B = 2 d·(o − c) = −28, C = 49 − 1 = 48; B² − 4AC = 16;
+  // t = (28 ∓ 4) / 8 = 3, 4.
+  const auto& objects = model.user_ray()->objects;
+  ASSERT_EQ(objects.size(), 4u);
+  EXPECT_EQ(objects[1].kind, "sphere");
+  EXPECT_DOUBLE_EQ(*objects[1].discriminant, 16);
+  ASSERT_EQ(objects[1].roots.size(), 2u);
+  EXPECT_DOUBLE_EQ(objects[1].roots[0], 3);
+  EXPECT_DOUBLE_EQ(objects[1].roots[1], 4);
+  ASSERT_TRUE(model.user_ray()->hit);
+  EXPECT_EQ(model.user_ray()->hit->id, 2u);
+  EXPECT_DOUBLE_EQ(model.user_ray()->hit->t, 3);
+  EXPECT_NEAR(distance(model.user_ray()->hit->normal, Vec3d{0, 0, 1}), 0, 1e-12);
+
+  const std::string scenes = std::string(CGLAB_SOURCE_DIR) + "/scenes/spheres.scene";
+  const auto cli = testing::run_cglab("raytrace ray '" + scenes + "' --origin 0,1,6 --direction 0,0,-2 --json",
+                                      (std::filesystem::temp_directory_path() / "cglab_raytrace_model_ray").string());
+  ASSERT_EQ(cli.status, 0) << cli.err;
+  JsonWriter json;
+  raytrace::write_json(json, *model.user_ray());
+  EXPECT_EQ(json.str() + "\n", cli.out);
+  EXPECT_NE(inspected_json(model).find("\"user_ray\":" + json.str()), std::string::npos);
+
+  // A changed origin casts again; a zero direction is refused by cast-ray; clear-ray takes it away.
+  model.controls().set("ray.origin=0,1,4");
+  EXPECT_DOUBLE_EQ(model.user_ray()->hit->t, 2);
+  model.controls().invoke("clear-ray");
+  EXPECT_FALSE(model.user_ray());
+  model.controls().set("ray.direction=0,0,0");
+  EXPECT_THROW(model.controls().invoke("cast-ray"), Error);
+  EXPECT_FALSE(model.user_ray());
+}
+
 }  // namespace
 }  // namespace cglab

@@ -33,7 +33,40 @@ void RaytraceView::draw(int width, int height) {
   }
   if (model_.bvh_overlay()) draw_bvh_overlay();
   if (model_.inspected()) draw_ray_tree();
+  if (model_.user_ray()) draw_user_ray();
   glViewport(0, 0, width, height);
+}
+
+// The cast ray in the scene camera: yellow from its origin to its hit (a dot there, the hit's
+// normal in cyan), or on for 100 eye distances when it hits nothing.
+void RaytraceView::draw_user_ray() const {
+  gl::DebugGroup group("user-ray");
+  const UserRay& ray = *model_.user_ray();
+  const Camera& c = model_.scene()->camera;
+  const double scale = length(c.eye - c.center);
+  const Vec3d end = ray.hit ? ray.hit->point : ray.origin + normalize(ray.direction) * (100 * scale);
+  begin_scene_camera();
+  glLineWidth(2);
+  glBegin(GL_LINES);
+  glColor3f(1, 0.85f, 0.1f);
+  glVertex3d(ray.origin.x, ray.origin.y, ray.origin.z);
+  glVertex3d(end.x, end.y, end.z);
+  if (ray.hit) {
+    const Vec3d tip = end + ray.hit->normal * (0.15 * scale);
+    glColor3f(0.2f, 0.9f, 1);
+    glVertex3d(end.x, end.y, end.z);
+    glVertex3d(tip.x, tip.y, tip.z);
+  }
+  glEnd();
+  glLineWidth(1);
+  glPointSize(7);
+  glBegin(GL_POINTS);
+  glColor3f(1, 0.85f, 0.1f);
+  glVertex3d(ray.origin.x, ray.origin.y, ray.origin.z);
+  if (ray.hit) glVertex3d(end.x, end.y, end.z);
+  glEnd();
+  glPointSize(1);
+  end_scene_camera();
 }
 
 void RaytraceView::begin_scene_camera() const {

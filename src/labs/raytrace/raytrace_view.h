@@ -1,6 +1,7 @@
 // Lab 4's drawing half (issue 15 item 1): the model's image through glDrawPixels only (debug group
 // `image`), fitted to the window; over it, in the same camera as GL lines, the top levels of the
-// BVH (group `bvh`) and the inspected pixel's ray tree (group `ray-tree`, issue 18 item 2); the
+// BVH (group `bvh`), the inspected pixel's ray tree (group `ray-tree`) and the ray the user cast
+// (group `user-ray`); the
 // panel's scene editor and illumination terms; window mouse → image pixels and orbit gestures.
 #pragma once
 
@@ -28,9 +29,11 @@ class RaytraceView final : public LabView {
   void end_scene_camera() const;
   void draw_bvh_overlay() const;
   void draw_ray_tree() const;
+  void draw_user_ray() const;
   void pick(double x, double y);  // inspector: window pixel → image pixel → model
   void panel_scene_editor();      // raytrace_view_panel.cpp
   void panel_inspector() const;   // raytrace_inspector_panel.cpp
+  void panel_user_ray() const;    // raytrace_view_panel.cpp
 
   RaytraceModel& model_;
   Layout layout_;

@@ -1,6 +1,9 @@
 // RaytraceView::panel(): the scene's lights and materials, editable (each change re-renders), what
-// the renderer knows about the scene (objects, BVH, rays so far), then the pixel inspector.
+// the renderer knows about the scene (objects, BVH, rays so far), the pixel inspector and the cast
+// ray's equations.
 #include <imgui.h>
+
+#include <string>
 
 #include "labs/raytrace/raytrace_view.h"
 
@@ -14,7 +17,19 @@ void RaytraceView::panel() {
   }
   if (!model_.scene()) return;
   panel_inspector();
+  panel_user_ray();
   panel_scene_editor();
+}
+
+// The cast ray's equation per object, as `cglab raytrace ray` prints it (ray.origin, ray.direction
+// and cast-ray themselves are generated controls).
+void RaytraceView::panel_user_ray() const {
+  if (!model_.user_ray()) return;
+  if (!ImGui::CollapsingHeader("Cast ray", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const std::string text = raytrace::describe(*model_.user_ray());
+  std::size_t start = 0;
+  for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+    ImGui::TextWrapped("%s", text.substr(start, end - start).c_str());
 }
 
 void RaytraceView::panel_scene_editor() {

@@ -121,6 +121,22 @@ void RaytraceModel::declare_controls() {
       .reads_file()
       .file_chooser({".scene", ".nff"})
       .labelled("Open scene...");
+  constexpr double kRayRange = 1e4;
+  const auto recast = [this] {  // a zero direction takes the ray away (only cast-ray itself refuses it)
+    if (user_ray_ && ray_direction_ == Vec3d{0, 0, 0}) user_ray_.reset();
+    if (user_ray_) cast_user_ray();
+  };
+  controls_.vector3("ray.origin", &ray_origin_, -kRayRange, kRayRange, "origin o of the ray cast-ray casts")
+      .changed(recast);
+  controls_
+      .vector3("ray.direction", &ray_direction_, -kRayRange, kRayRange,
+               "direction d of the ray cast-ray casts (not normalised: roots are in units of d)")
+      .changed(recast);
+  controls_.action("cast-ray", "c",
+                   "cast the ray o + t d of ray.origin and ray.direction: each object's discriminant, roots and "
+                   "hit, as `cglab raytrace ray`, and draw it",
+                   [this] { cast_user_ray(); });
+  controls_.action("clear-ray", "", "take the cast ray away", [this] { user_ray_.reset(); });
   // The last key declared: the dialog it opens takes the keyboard (for the path) until closed.
   controls_.chooser("choose-scene", "o", "open-scene");
   controls_.mouse(
@@ -160,6 +176,7 @@ void RaytraceModel::adopt(std::unique_ptr<Scene> scene, const fs::path& file) {
   loaded_file_ = file;
   std::error_code ec;
   loaded_time_ = fs::last_write_time(file, ec);
+  if (user_ray_) cast_user_ray();
   restart();
 }
 
@@ -280,6 +297,11 @@ std::vector<RaySegment> RaytraceModel::inspected_segments() const {
   return ray_tree_segments(inspected()->samples.front(), 100 * length(c.eye - c.center));
 }
 
+void RaytraceModel::cast_user_ray() {
+  if (ray_direction_ == Vec3d{0, 0, 0}) throw Error("cast-ray: ray.direction must not be zero");
+  if (scene_) user_ray_ = raytrace::cast_user_ray(*scene_, ray_origin_, ray_direction_);
+}
+
 std::string RaytraceModel::status() const {
   if (!scene_) return error_.empty() ? "no scene" : error_;
   const Frame& frame = render_.frame();
@@ -311,6 +333,10 @@ void RaytraceModel::inspect(JsonWriter& json) const {
     write_json(json, *inspected());
   else
     json.null();
+  if (user_ray_) {
+    json.key("user_ray");
+    write_json(json, *user_ray_);
+  }
 }
 
 }  // namespace cglab

@@ -16,6 +16,7 @@
 #include "raytrace/accelerator.h"
 #include "raytrace/progressive_render.h"
 #include "raytrace/scene.h"
+#include "raytrace/user_ray.h"
 #include "spd/scene_catalog.h"
 
 namespace cglab {
@@ -65,6 +66,11 @@ class RaytraceModel final : public LabModel {
   // The picked pixel's ray tree as segments; misses drawn 100 eye distances long.
   std::vector<RaySegment> inspected_segments() const;
 
+  // A ray the user types (Assignment 4 Part I (1)): `ray.origin` and `ray.direction`, cast by the
+  // `cast-ray` action exactly as `cglab raytrace ray` casts it (raytrace/user_ray.h); cast again
+  // when either changes or another scene loads, until `clear-ray`.
+  const std::optional<raytrace::UserRay>& user_ray() const { return user_ray_; }
+
  private:
   void declare_controls();
   void load_selected();
@@ -74,6 +80,7 @@ class RaytraceModel final : public LabModel {
   void apply_orbit();  // scene camera = file camera orbited by azimuth/elevation/distance, scaled
   int passes() const { return offline_ ? 1 : max_passes_; }  // the passes this image gets
   void measure_rate(double dt, double spent, std::uint64_t rays);
+  void cast_user_ray();
 
   std::vector<spd::SceneEntry> scenes_;
   std::vector<std::string> scene_names_;
@@ -102,6 +109,8 @@ class RaytraceModel final : public LabModel {
   std::vector<std::uint8_t> image_;
   bool image_dirty_ = true;
   PixelInspector inspector_;
+  Vec3d ray_origin_{0, 1, 6}, ray_direction_{0, 0, -1};
+  std::optional<raytrace::UserRay> user_ray_;
 
   // Throughput over the last second for the status line.
   double window_seconds_ = 0, window_trace_seconds_ = 0;

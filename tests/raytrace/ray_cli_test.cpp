@@ -20,19 +20,26 @@
 
 #include "support/json_reader.h"
 #include "support/run_command.h"
+#include "support/scratch_folder.h"
 
 namespace {
 
-using cglab::testing::Json;
-using cglab::testing::JsonParser;
-using cglab::testing::run_cglab;
-using cglab::testing::write_whole_file;
+namespace testing = cglab::testing;
+using testing::Json;
+using testing::JsonParser;
 using V3 = std::array<double, 3>;
 
-std::string scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("cglab_raytrace_ray_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+// A file of this test's own scratch folder.
+std::string file_in(const testing::ScratchFolder& folder, const char* name) { return (folder.path() / name).string(); }
+
+// Writes a scene file there: a camera and one material `m`, then `objects`; returns its path.
+std::string scene_file(const testing::ScratchFolder& folder, const char* name, const std::string& objects) {
+  const std::string path = file_in(folder, name);
+  testing::write_whole_file(path,
+                            "image 64 48\nfrustum -0.4 0.4 -0.3 0.3 1\nlookat 0 0 8  0 0 0  0 1 0\n"
+                            "material m ka 0.2 0.2 0.2 kd 0.5 0.5 0.5\n" +
+                                objects);
+  return path;
 }
 
 V3 sub(V3 a, V3 b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -78,12 +85,11 @@ std::vector<double> triangle_root(const std::array<V3, 3>& v, V3 o, V3 d) {
 double tolerance(double magnitude) { return 1e-9 * std::max(1.0, std::abs(magnitude)); }
 
 TEST(RaytraceRayCli, RandomRaysAgainstTheTextbookEquations) {
+  const testing::ScratchFolder folder("cglab-raytrace-ray");
   std::mt19937 rng(4150515);
   std::uniform_real_distribution<double> coordinate(-3, 3), radius(0.3, 1.2), scale(0.2, 3);
   std::vector<TestSphere> spheres;
-  std::string scene =
-      "image 64 48\nfrustum -0.4 0.4 -0.3 0.3 1\nlookat 0 0 8  0 0 0  0 1 0\nlight 4 6 5  1 1 1\n"
-      "material m ka 0.2 0.2 0.2 kd 0.5 0.5 0.5\n";
+  std::string scene = "light 4 6 5  1 1 1\n";
   for (int i = 0; i < 6; ++i) {
     spheres.push_back({{coordinate(rng), coordinate(rng), coordinate(rng)}, radius(rng)});
     scene += "sphere " + std::to_string(spheres.back().center[0]) + " " + std::to_string(spheres.back().center[1]) +
@@ -97,8 +103,7 @@ TEST(RaytraceRayCli, RandomRaysAgainstTheTextbookEquations) {
   scene += "plane 0 1 0 -3.5 m\n";  // id 7: y = −3.5
   const std::array<V3, 3> triangle{V3{-4, -2, -4}, V3{4, -2, -4}, V3{0, 4, -4}};
   scene += "triangle -4 -2 -4  4 -2 -4  0 4 -4 m\n";  // id 8
-  const std::string path = scratch("random.scene");
-  write_whole_file(path, scene);
+  const std::string path = scene_file(folder, "random.scene", scene);
 
   int hits = 0, misses = 0, sphere_roots = 0;
   for (int r = 0; r < 30; ++r) {
@@ -112,8 +117,9 @@ TEST(RaytraceRayCli, RandomRaysAgainstTheTextbookEquations) {
     } else {
       d = {coordinate(rng), coordinate(rng), coordinate(rng)};
     }
-    const auto result = run_cglab(
-        "raytrace ray '" + path + "' --origin " + text(o) + " --direction " + text(d) + " --json", scratch("run"));
+    const auto result =
+        testing::run_cglab("raytrace ray '" + path + "' --origin " + text(o) + " --direction " + text(d) + " --json",
+                           file_in(folder, "run"));
     ASSERT_EQ(result.status, 0) << result.err;
     const Json json = JsonParser::parse(result.out);
     for (int i = 0; i < 3; ++i) {
@@ -187,13 +193,11 @@ TEST(RaytraceRayCli, RandomRaysAgainstTheTextbookEquations) {
 }
 
 TEST(RaytraceRayCli, FromInsideASphereTheHitIsTheSecondRootAndTextModeSaysSo) {
-  const std::string path = scratch("inside.scene");
-  write_whole_file(path,
-                   "image 64 48\nfrustum -0.4 0.4 -0.3 0.3 1\nlookat 0 0 8  0 0 0  0 1 0\n"
-                   "material m ka 0.2 0.2 0.2 kd 0.5 0.5 0.5\nsphere 0 0 0 2 m\nsphere 0 0 10 1 m\n");
+  const testing::ScratchFolder folder("cglab-raytrace-ray");
+  const std::string path = scene_file(folder, "inside.scene", "sphere 0 0 0 2 m\nsphere 0 0 10 1 m\n");
   // o = 0, d = (0, 0, 0.5): A = 0.25, B = 0, C = −4; discriminant 4; roots ∓4; behind: 9 ± 1 → 18, 22.
   const auto json_run =
-      run_cglab("raytrace ray '" + path + "' --origin 0,0,0 --direction 0,0,0.5 --json", scratch("r"));
+      testing::run_cglab("raytrace ray '" + path + "' --origin 0,0,0 --direction 0,0,0.5 --json", file_in(folder, "r"));
   ASSERT_EQ(json_run.status, 0) << json_run.err;
   const Json json = JsonParser::parse(json_run.out);
   EXPECT_DOUBLE_EQ(json["objects"][0]["discriminant"].number, 4);
@@ -204,33 +208,34 @@ TEST(RaytraceRayCli, FromInsideASphereTheHitIsTheSecondRootAndTextModeSaysSo) {
   EXPECT_EQ(json["hit"]["id"].number, 1);
   EXPECT_DOUBLE_EQ(json["hit"]["t"].number, 4);
   EXPECT_DOUBLE_EQ(vec(json["hit"]["normal"])[2], 1);
-  const auto text_run = run_cglab("raytrace ray '" + path + "' --origin 0,0,0 --direction 0,0,0.5", scratch("r"));
+  const auto text_run =
+      testing::run_cglab("raytrace ray '" + path + "' --origin 0,0,0 --direction 0,0,0.5", file_in(folder, "r"));
   ASSERT_EQ(text_run.status, 0) << text_run.err;
   for (const char* line : {"object 1 (sphere): discriminant B^2 - 4AC = 4, roots t = -4, 4; hit at t = 4",
                            "object 2 (sphere): discriminant B^2 - 4AC = 1, roots t = 18, 22; hit at t = 18",
                            "closest hit: object 1 at t = 4, point (0, 0, 2), normal (0, 0, 1)"})
     EXPECT_NE(text_run.out.find(line), std::string::npos) << line << "\n" << text_run.out;
   // Pointed away: both spheres' roots are behind or missed; no hit.
-  const auto away = run_cglab("raytrace ray '" + path + "' --origin 0,0,5 --direction 0,1,0 --json", scratch("r"));
+  const auto away =
+      testing::run_cglab("raytrace ray '" + path + "' --origin 0,0,5 --direction 0,1,0 --json", file_in(folder, "r"));
   ASSERT_EQ(away.status, 0) << away.err;
   EXPECT_EQ(JsonParser::parse(away.out)["hit"].type, Json::Type::Null);
 }
 
 TEST(RaytraceRayCli, BadRaysAreUsageErrorsAndABadSceneNamesItsLine) {
-  const std::string path = scratch("one.scene");
-  write_whole_file(path,
-                   "image 64 48\nfrustum -0.4 0.4 -0.3 0.3 1\nlookat 0 0 8  0 0 0  0 1 0\n"
-                   "material m ka 0.2 0.2 0.2 kd 0.5 0.5 0.5\nsphere 0 0 0 1 m\n");
+  const testing::ScratchFolder folder("cglab-raytrace-ray");
+  const std::string path = scene_file(folder, "one.scene", "sphere 0 0 0 1 m\n");
   for (const char* arguments :
        {"--origin 0,0,5", "--direction 0,0,-1", "--origin 0,0 --direction 0,0,-1", "--origin 0,0,5 --direction 0,0,0",
         "--origin 0,0,x --direction 0,0,-1", "--origin 0,0,5 --direction 0,nan,-1"}) {
-    const auto r = run_cglab("raytrace ray '" + path + "' " + arguments, scratch("e"));
+    const auto r = testing::run_cglab("raytrace ray '" + path + "' " + arguments, file_in(folder, "e"));
     EXPECT_EQ(r.status, 2) << arguments << ": " << r.err;
     EXPECT_EQ(r.err.rfind("cglab: ", 0), 0u) << r.err;
   }
-  const std::string bad = scratch("bad.scene");
-  write_whole_file(bad, "image 64 48\nsphere 0 0 0 oops m\n");
-  const auto r = run_cglab("raytrace ray '" + bad + "' --origin 0,0,5 --direction 0,0,-1", scratch("e"));
+  const std::string bad = file_in(folder, "bad.scene");
+  testing::write_whole_file(bad, "image 64 48\nsphere 0 0 0 oops m\n");
+  const auto r =
+      testing::run_cglab("raytrace ray '" + bad + "' --origin 0,0,5 --direction 0,0,-1", file_in(folder, "e"));
   EXPECT_EQ(r.status, 1) << r.err;
   EXPECT_NE(r.err.find("bad.scene:2:"), std::string::npos) << r.err;
 }

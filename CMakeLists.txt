@@ -38,7 +38,7 @@ else()
 endif()
 
 # Logic libraries (no GL). Each folder owns its CMakeLists.txt.
-set(CGLAB_LOGIC_LIBRARIES core homework raster rotations helicopter flight raytrace particles splat curves spd)
+set(CGLAB_LOGIC_LIBRARIES core homework raster rotations helicopter flight raytrace particles splat curves spd video)
 foreach(lib IN LISTS CGLAB_LOGIC_LIBRARIES)
   add_subdirectory(src/${lib})
 endforeach()

@@ -8,7 +8,7 @@ packages=(
   libglfw3-dev libimgui-dev libstb-dev
   libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglx-mesa0
   libgtest-dev libgmock-dev libbenchmark-dev libglm-dev libeigen3-dev libembree-dev libglu1-mesa-dev
-  xvfb xauth xdotool ccache
+  xvfb xauth xdotool ccache ffmpeg
 )
 
 missing=()

@@ -35,6 +35,7 @@ else()
   find_package(Threads REQUIRED)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(MD4C REQUIRED IMPORTED_TARGET md4c)
 endif()
 
 # Logic libraries (no GL). Each folder owns its CMakeLists.txt.

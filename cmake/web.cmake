@@ -43,3 +43,13 @@ add_library(cglab_web_imgui STATIC
 target_include_directories(cglab_web_imgui SYSTEM PUBLIC ${CGLAB_IMGUI_SOURCE_DIR} ${CGLAB_IMGUI_SOURCE_DIR}/backends)
 target_link_libraries(cglab_web_imgui PUBLIC cglab_web_gl)
 add_library(PkgConfig::IMGUI ALIAS cglab_web_imgui)
+
+# md4c, the about pages' Markdown parser, from the sources of Debian's md4c source package
+# (CGLAB_MD4C_SOURCE_DIR, fetched by scripts/web.sh), the version of libmd4c-dev.
+set(CGLAB_MD4C_SOURCE_DIR "" CACHE PATH "md4c sources (src/md4c.c), the version of libmd4c-dev")
+if(NOT EXISTS ${CGLAB_MD4C_SOURCE_DIR}/src/md4c.c)
+  message(FATAL_ERROR "CGLAB_MD4C_SOURCE_DIR='${CGLAB_MD4C_SOURCE_DIR}' holds no src/md4c.c (scripts/web.sh fetches it)")
+endif()
+add_library(cglab_web_md4c STATIC ${CGLAB_MD4C_SOURCE_DIR}/src/md4c.c)
+target_include_directories(cglab_web_md4c SYSTEM PUBLIC ${CGLAB_MD4C_SOURCE_DIR}/src)
+add_library(PkgConfig::MD4C ALIAS cglab_web_md4c)

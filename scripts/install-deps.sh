@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build g++ clang-14 clang-tidy-14 clang-format-14 libclang-rt-14-dev pkg-config
-  libglfw3-dev libimgui-dev libstb-dev
+  libglfw3-dev libimgui-dev libstb-dev libmd4c-dev fonts-dejavu-core
   libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0 libglx-mesa0
   libgtest-dev libgmock-dev libbenchmark-dev libglm-dev libeigen3-dev libembree-dev libglu1-mesa-dev
   xvfb xauth xdotool ccache ffmpeg

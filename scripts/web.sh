@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 
-need=(emscripten chromium cmake ninja-build libstb-dev libimgui-dev xz-utils)
+need=(emscripten chromium cmake ninja-build libstb-dev libimgui-dev libmd4c-dev fonts-dejavu-core xz-utils)
 missing=()
 for p in "${need[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -30,7 +30,11 @@ upstream=${imgui_version%%+*}
 upstream=${upstream%%-*}
 deps=$root/build-web/_deps
 imgui_dir=$deps/imgui-$upstream
-if [ ! -f "$imgui_dir/imgui.cpp" ]; then
+md4c_version=$(dpkg-query -W -f='${source:Version}' libmd4c-dev)
+md4c_upstream=${md4c_version%%-*}
+md4c_dir=$deps/md4c-$md4c_upstream
+# fetch_source PACKAGE VERSION DIR: the upstream sources of Debian's source package, unpacked.
+fetch_source() {
   mkdir -p "$deps/apt/lists/partial" "$deps/apt/cache/archives/partial" "$deps/download"
   cat > "$deps/apt/sources.list" <<SOURCES
 deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://deb.debian.org/debian bookworm main
@@ -38,17 +42,21 @@ SOURCES
   apt_private=(-o Dir::Etc::SourceList="$deps/apt/sources.list" -o Dir::Etc::SourceParts=/dev/null
                -o Dir::State::Lists="$deps/apt/lists" -o Dir::Cache="$deps/apt/cache" -o Debug::NoLocking=1
                -o APT::Sandbox::User=root)
-  echo "web: fetching Dear ImGui $imgui_version sources (Debian source package imgui)" >&2
-  apt-get "${apt_private[@]}" update -qq
-  (cd "$deps/download" && apt-get "${apt_private[@]}" source --download-only -qq "imgui=$imgui_version" >/dev/null 2>&1)
-  orig=$(ls "$deps/download"/imgui_*.orig.tar.* | head -1)
-  mkdir -p "$imgui_dir"
-  tar -xf "$orig" -C "$imgui_dir" --strip-components=1
-fi
+  echo "web: fetching $1 $2 sources (Debian source package $1)" >&2
+  [ -f "$deps/apt/updated" ] || { apt-get "${apt_private[@]}" update -qq && touch "$deps/apt/updated"; }
+  (cd "$deps/download" && apt-get "${apt_private[@]}" source --download-only -qq "$1=$2" >/dev/null 2>&1)
+  orig=$(ls "$deps/download"/"$1"_*.orig.tar.* | head -1)
+  mkdir -p "$3"
+  tar -xf "$orig" -C "$3" --strip-components=1
+}
+# Dear ImGui and md4c (the about pages' Markdown parser) are compiled for the page from the sources
+# of the Debian packages the desktop build links.
+[ -f "$imgui_dir/imgui.cpp" ] || fetch_source imgui "$imgui_version" "$imgui_dir"
+[ -f "$md4c_dir/src/md4c.c" ] || fetch_source md4c "$md4c_version" "$md4c_dir"
 
 export NODE_PATH=/usr/share/nodejs
 build() {  # build DIR THREADS
-  emcmake cmake --preset web -B "$1" -DCGLAB_IMGUI_SOURCE_DIR="$imgui_dir" -DCGLAB_WEB_THREADS="$2" >/dev/null
+  emcmake cmake --preset web -B "$1" -DCGLAB_IMGUI_SOURCE_DIR="$imgui_dir" -DCGLAB_MD4C_SOURCE_DIR="$md4c_dir" -DCGLAB_WEB_THREADS="$2" >/dev/null
   cmake --build "$1" --target cglab -j "${CGLAB_WEB_JOBS:-2}"
 }
 start=$(date +%s)

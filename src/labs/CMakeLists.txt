@@ -7,7 +7,15 @@
 #   target_link_libraries(cglab_labs PUBLIC cglab::mylab_model)
 # scripts/check-layers.sh keeps lab_context.*, lab_model.* and every LAB/model/ folder GL-free.
 cglab_library(lab_model SOURCES lab_context.cpp DEPS cglab::core HEADERS lab_context.h lab_model.h)
-cglab_library(labs SOURCES file_chooser.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp model_drawing.cpp panel.cpp DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI)
+# The UI's fonts, embedded from Debian's fonts-dejavu-core (labs/ui_fonts.h).
+foreach(font DejaVuSans DejaVuSans-Bold DejaVuSansMono)
+  find_file(CGLAB_FONT_${font} ${font}.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+endforeach()
+cglab_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp embedded_font_sans=${CGLAB_FONT_DejaVuSans}
+  embedded_font_sans_bold=${CGLAB_FONT_DejaVuSans-Bold} embedded_font_mono=${CGLAB_FONT_DejaVuSansMono})
+cglab_library(labs SOURCES file_chooser.cpp markdown_document.cpp markdown_view.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp
+  model_drawing.cpp panel.cpp ui_fonts.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp
+  DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI PkgConfig::MD4C)
 target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)
 # Every folder here with a CMakeLists.txt is a lab (its registration line is in app/lab_registry.cpp).
 file(GLOB CGLAB_LAB_LIST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

@@ -1,0 +1,29 @@
+// The fonts every panel, overlay and help page is drawn in: DejaVu Sans (regular and bold) and
+// DejaVu Sans Mono from Debian's fonts-dejavu-core, embedded in the binary (the page and a copied
+// binary have them too), with the glyphs the labs print — Latin-1, Greek, arrows, math operators,
+// ⌈ ⌉ ⌊ ⌋, super- and subscripts — instead of Dear ImGui's ASCII-only built-in font.
+#pragma once
+
+struct ImFont;
+
+namespace cglab {
+
+struct UiFonts {
+  ImFont* regular = nullptr;  // the default font of the context
+  ImFont* bold = nullptr;
+  ImFont* mono = nullptr;
+  ImFont* heading = nullptr;  // bold, larger: headings of the about pages
+};
+
+// The text size in pixels at content scale 1.
+constexpr float kUiFontSize = 15.0f;
+
+// Adds the fonts, at kUiFontSize × content_scale, to the current ImGui context's atlas and makes
+// the regular one the default; the renderer backend uploads the atlas at its next frame. Call once
+// per context, before its first frame.
+void install_ui_fonts(float content_scale = 1.0f);
+// The current context's fonts; each is the context's default font when install_ui_fonts was not
+// called for it.
+UiFonts ui_fonts();
+
+}  // namespace cglab

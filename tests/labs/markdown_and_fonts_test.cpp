@@ -116,6 +116,7 @@ class UiFontsTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the test's folder
     install_ui_fonts(1.0f);
     unsigned char* pixels;
     int width, height;

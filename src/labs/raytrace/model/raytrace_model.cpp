@@ -159,8 +159,6 @@ std::unique_ptr<Scene> RaytraceModel::read_entry(const spd::SceneEntry& entry, f
     cached = spd::cached_scene(*entry.generator, context_.paths.spd_cache_dir, context_.paths.spd_cache_root);
   } catch (const InputError&) {
     throw;
-  } catch (const MemoryBudgetError&) {
-    throw;
   } catch (const Error& e) {
     throw InputError(entry.name, 0, e.what());  // bad input (the cache), not bad usage
   }

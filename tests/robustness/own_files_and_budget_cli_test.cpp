@@ -170,6 +170,11 @@ TEST_F(OwnFilesAndBudgetCli, WorkOverTheMemoryBudgetIsRefusedBeforeItAllocates) 
   EXPECT_EQ(scaled.status, 2) << scaled.err;
   EXPECT_NE(scaled.err.find("a 1200x1200 render needs about 88 MiB"), std::string::npos) << scaled.err;
   EXPECT_EQ(read_whole_file(out), "previous picture");
+  // The raster frame buffer: 1024² at 12 bytes a pixel is 12 MiB.
+  const auto raster =
+      run("raster render --size 1024x1024 --tri 0,0,9,0,0,9 -o '" + path("r.png") + "' --max-memory 4M");
+  EXPECT_EQ(raster.status, 2) << raster.err;
+  EXPECT_NE(raster.err.find("a 1024x1024 frame buffer needs about 12 MiB"), std::string::npos) << raster.err;
   // Particles: 5·10^7 took 10.7 GB before.
   const auto particles = run("particles run --set count=50000000 --steps 1");
   EXPECT_EQ(particles.status, 2) << particles.err;

@@ -9,6 +9,7 @@
 
 #include "app/args.h"
 #include "core/json.h"
+#include "core/memory_budget.h"
 #include "core/output_file.h"
 #include "core/text_input.h"
 #include "raster/frame_buffer.h"
@@ -111,6 +112,11 @@ int run_raster_command(std::span<const std::string> args) {
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
   OutputFiles outputs;
   const OutputFiles::Id png = outputs.add(parser.get("-o"));  // checked before any drawing
+  // The frame buffer, the image made of it and the PNG being encoded: 3 + 3 + 6 bytes a pixel.
+  constexpr std::uint64_t kRenderBytesPerPixel = 12;
+  check_memory(
+      memory_product(static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height), kRenderBytesPerPixel),
+      "a " + std::to_string(width) + "x" + std::to_string(height) + " frame buffer");
   raster::FrameBuffer frame(width, height);
   for (const raster::Triangle& v : parse_triangles(parser)) raster::scan_convert_triangle(frame, v[0], v[1], v[2]);
   outputs.stage(png, encode_png(frame.to_image()));

@@ -37,15 +37,15 @@ else()
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 endif()
 
+include(GNUInstallDirs)
 # Logic libraries (no GL). Each folder owns its CMakeLists.txt.
-set(CGLAB_LOGIC_LIBRARIES core homework raster rotations helicopter flight raytrace particles splat curves spd)
+set(CGLAB_LOGIC_LIBRARIES core homework raster rotations helicopter flight raytrace particles splat curves spd exercise)
 foreach(lib IN LISTS CGLAB_LOGIC_LIBRARIES)
   add_subdirectory(src/${lib})
 endforeach()
 # Shipped data: build/share/cglab/{assets,scenes} link to the source tree, so the build tree and an
 # installed prefix (PREFIX/bin/cglab, PREFIX/share/cglab/...) follow one rule: <exe>/../share/cglab
 # (src/core/data_paths.h).
-include(GNUInstallDirs)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/cglab)
 foreach(data_dir assets scenes)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${data_dir} ${CMAKE_BINARY_DIR}/share/cglab/${data_dir} SYMBOLIC)

@@ -17,6 +17,8 @@ int run_homework_command(std::span<const std::string> args);
 int run_spd_command(std::span<const std::string> args);
 int run_paths_command(std::span<const std::string> args);
 int run_labs_command(std::span<const std::string> args);
+int run_exercise_command(std::span<const std::string> args);
+int run_grade_command(std::span<const std::string> args);
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
@@ -37,6 +39,8 @@ const std::vector<Command>& commands() {
       {"homework", "the written homework's worked answers: cglab homework [--json]", run_homework_command},
       {"paths", "where cglab finds its assets and scenes: cglab paths [--json]", run_paths_command},
       {"labs", "list the labs (name, title, one line): cglab labs [--json]", run_labs_command},
+      {"exercise", "write a lab's starter project for students: cglab exercise init LAB DIR", run_exercise_command},
+      {"grade", "grade a student's library: cglab grade LAB --student LIB.so [--json results.json]", run_grade_command},
   };
   return list;
 }

@@ -13,7 +13,7 @@ set(CGLAB_APP_SHARED_SOURCES args.cpp lab_session.cpp lab_registry.cpp)
 list(TRANSFORM CGLAB_APP_SHARED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE shared_paths)
 list(REMOVE_ITEM CGLAB_APP_SOURCES ${shared_paths})
 add_library(cglab_app_shared STATIC ${CGLAB_APP_SHARED_SOURCES})
-target_link_libraries(cglab_app_shared PUBLIC cglab::labs Threads::Threads)
+target_link_libraries(cglab_app_shared PUBLIC cglab::labs cglab::exercise Threads::Threads)
 cglab_expose(cglab_app_shared PUBLIC)
 cglab_target_options(cglab_app_shared)
 # cglab_embed_about(OUTPUT LABS_DIR): generates OUTPUT, the lab_about() table (app/lab_about.h)
@@ -45,7 +45,6 @@ add_executable(cglab ${CGLAB_APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/lab_about.
 target_link_libraries(cglab PRIVATE cglab_app_shared)
 target_link_libraries(cglab PRIVATE cglab::homework)  # `cglab homework` (no lab front-end to bring it in)
 target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd`
-target_link_libraries(cglab PRIVATE cglab::exercise)  # `cglab exercise`, `cglab grade`
 add_dependencies(cglab cglab-exercise-runner)  # the child process that runs students' libraries
 cglab_expose(cglab PRIVATE)  # its own app/ headers; everything else through the libraries it links
 target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")

@@ -92,10 +92,11 @@ OpenedLabs::~OpenedLabs() {
 }
 
 OpenedLabs::Opened& OpenedLabs::open(const std::string& name, std::vector<ReplayEvent> replay,
-                                     const std::string& replay_path, const std::function<void(Opened&)>& first_time) {
+                                     const std::string& replay_path, const std::function<void(Opened&)>& first_time,
+                                     const LabContext* context) {
   auto found = opened_.find(name);
   if (found != opened_.end()) return found->second;
-  Opened opened{create_lab(name), nullptr};
+  Opened opened{create_lab(name, context ? *context : app_lab_context()), nullptr};
   opened.lab->setup();
   opened.frames = std::make_unique<LabFrames>(*opened.lab, std::move(replay), replay_path, true);
   Opened& stored = opened_.emplace(name, std::move(opened)).first->second;

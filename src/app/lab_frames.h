@@ -75,8 +75,9 @@ class OpenedLabs {
   ~OpenedLabs();
   // The lab `name`: made, set up and given `replay` (a frame loop with a panel) the first time it is
   // asked for, when `first_time` is also called (to record it, to observe its controls).
+  // `context`: what the lab is made with (null: app_lab_context()).
   Opened& open(const std::string& name, std::vector<ReplayEvent> replay = {}, const std::string& replay_path = {},
-               const std::function<void(Opened&)>& first_time = {});
+               const std::function<void(Opened&)>& first_time = {}, const LabContext* context = nullptr);
 
  private:
   std::map<std::string, Opened> opened_;

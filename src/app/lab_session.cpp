@@ -18,6 +18,7 @@
 #include "core/text_input.h"
 #include "core/thread_pool.h"
 #include "core/user_folders.h"
+#include "exercise/student_library.h"
 
 namespace cglab {
 
@@ -172,7 +173,9 @@ void apply_replay_event(const std::string& path, Controls& controls, const Repla
   }
 }
 
-std::unique_ptr<Lab> create_lab(const std::string& name) {
+std::unique_ptr<Lab> create_lab(const std::string& name) { return create_lab(name, app_lab_context()); }
+
+std::unique_ptr<Lab> create_lab(const std::string& name, LabContext context) {
   const LabInfo* info = find_lab(name);
   if (!info) {
     std::string list;
@@ -180,7 +183,7 @@ std::unique_ptr<Lab> create_lab(const std::string& name) {
     for (const auto& l : labs()) list += (list.empty() ? "" : ", ") + std::string(l.name), names.emplace_back(l.name);
     throw UsageError("unknown lab '" + name + "'" + did_you_mean(name, names) + "; labs: " + list);
   }
-  return info->create(app_lab_context());
+  return info->create(std::move(context));
 }
 
 LabContext app_lab_context() {
@@ -192,6 +195,28 @@ LabContext app_lab_context() {
   context.now = [] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   };
+  return context;
+}
+
+void add_student_option(ArgParser& parser) {
+  parser.option("--student", "LIB.so",
+                "run the lab with a student's functions (cglab exercise init; --set view=reference|student|difference; "
+                "docs/exercises.md); raster so far");
+}
+
+LabContext app_lab_context(const ArgParser& parser, const std::string& lab) {
+  LabContext context = app_lab_context();
+  if (!parser.has("--student")) return context;
+  // The labs whose models run a student's library so far; the others are graded by `cglab grade`.
+  if (lab != "raster")
+    parser.fail("--student: the " + lab + " lab does not run students' code yet; grade it with 'cglab grade " + lab +
+                " --student LIB.so'");
+  const std::string library = parser.get("--student");
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(library, error)) parser.fail("--student " + library + ": no such file");
+  // A path with a slash, so that loading it never searches the library path.
+  context.student_library = library.find('/') == std::string::npos ? "./" + library : library;
+  context.student_runner = exercise::default_runner_path();
   return context;
 }
 
@@ -217,6 +242,7 @@ void add_lab_options(ArgParser& parser) {
       .option("--input", "\"ACTION ...\"", "apply the named input actions in order", true)
       .option("--replay", "FILE", "replay a recorded input file, event by event at its frames (checked whole first)")
       .flag("--allow-writes", "let --replay run actions that write files (curve.save, config.save); refused without it")
+
       .flag("--list-actions", "print the lab's action names, one a line, and exit")
       .flag("--list-parameters", "print the lab's parameters (KEY=DEFAULT  help) and exit")
       .flag("--describe-markdown", "print the lab's keys, actions and parameters as Markdown tables and exit");

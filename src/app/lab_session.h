@@ -73,9 +73,14 @@ void apply_replay_event(const std::string& path, Controls& controls, const Repla
 
 // Creates the named lab or fails with a usage error listing the built labs.
 std::unique_ptr<Lab> create_lab(const std::string& name);
+std::unique_ptr<Lab> create_lab(const std::string& name, LabContext context);
 // What the app hands every lab it creates (labs/lab_context.h): the process's data paths (as set
 // after --scenes), its profiler and the steady clock.
 LabContext app_lab_context();
+// --student LIB.so (gui and shot): the lab runs with a student's library (docs/exercises.md).
+void add_student_option(ArgParser& parser);
+// app_lab_context() with --student's library (checked to be a file, and `lab` to run one).
+LabContext app_lab_context(const ArgParser& parser, const std::string& lab);
 
 // The lab-driving options every lab command shares: --set, --input, --replay, --allow-writes,
 // --scenes.

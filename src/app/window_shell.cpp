@@ -106,9 +106,13 @@ class Shell {
 
  private:
   void open_lab(const std::string& name, std::vector<ReplayEvent> replay = {}, const std::string& replay_path = {}) {
-    OpenedLabs::Opened& opened = opened_->open(name, std::move(replay), replay_path, [this](OpenedLabs::Opened& o) {
-      if (recorder_) o.frames->record_to(&*recorder_, &frame_);
-    });
+    const bool initial = name == options_.initial_lab && options_.initial_context;
+    OpenedLabs::Opened& opened = opened_->open(
+        name, std::move(replay), replay_path,
+        [this](OpenedLabs::Opened& o) {
+          if (recorder_) o.frames->record_to(&*recorder_, &frame_);
+        },
+        initial ? &*options_.initial_context : nullptr);
     lab_ = opened.lab.get();
     frames_ = opened.frames.get();
     lab_name_ = name;

@@ -6,6 +6,7 @@
 // panel layout remembered between runs (window_settings.h).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ struct ShellOptions {
   std::string screenshot_path;      // --screenshot FILE: written after the last frame
   int width = 1280, height = 720;
   bool size_given = false;  // --size: else the size the window had when last closed (window_settings.h)
+  // What the initial lab is made with (--student LIB.so); none: app_lab_context().
+  std::optional<LabContext> initial_context;
 };
 
 int run_window_shell(const ShellOptions& options);

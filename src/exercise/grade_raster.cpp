@@ -1,111 +1,25 @@
-// The raster battery (Assignment 1): a triangle is drawn by the student's scan_convert_triangle
-// and by cglab's scan conversion; coverage must be exact (the pixels ⌈xL⌉ … ⌊xR⌋ of every scan
-// line, raster/scan_trace.h) and every colour within one level of the reference
-// (raster/scan_convert_reference.h). The first scan line, bottom to top, where they part is the
-// report: which pixels the student covered, which the rule gives, and the rule's numbers.
+// The raster battery (Assignment 1): triangles drawn by the student's scan_convert_triangle and
+// compared with cglab's scan conversion by raster_exercise.h (coverage exact, colours within one
+// level); the first scan line, bottom to top, where they part is the report.
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "exercise/grader.h"
+#include "exercise/raster_exercise.h"
 #include "raster/scan_convert_reference.h"
-#include "raster/scan_trace.h"
 
 namespace cglab::exercise {
 namespace {
 
 constexpr int kMaxSide = 1024;
 
-std::string span_text(const std::vector<int>& xs) {
-  if (xs.empty()) return "nothing";
-  std::string out = "x=";
-  std::size_t i = 0;
-  while (i < xs.size()) {
-    std::size_t j = i;
-    while (j + 1 < xs.size() && xs[j + 1] == xs[j] + 1) ++j;
-    if (i > 0) out += ",";
-    out += std::to_string(xs[i]) + ".." + std::to_string(xs[j]);
-    i = j + 1;
-  }
-  return out;
-}
-
-int level(double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 255.0))); }
-
-std::string rgb_text(const int rgb[3]) {
-  return "(" + std::to_string(rgb[0]) + "," + std::to_string(rgb[1]) + "," + std::to_string(rgb[2]) + ")";
-}
-
 void check_triangle(StudentCalls& student, int width, int height, const raster::Triangle& t) {
-  std::vector<double> arguments = {double(width), double(height)};
-  for (const auto& v : t)
-    arguments.insert(arguments.end(), {double(v.x), double(v.y), v.color.x, v.color.y, v.color.z});
-  const std::vector<double> out = student.call("scan_convert_triangle", std::move(arguments));
-  if (out.empty() || out[0] != 0)
+  const StudentFrame frame =
+      student_frame(width, height, student.call("scan_convert_triangle", scan_convert_arguments(width, height, t)));
+  if (frame.overflow)
     throw CaseFailure{"scan_convert_triangle called set_pixel more than 4 times per pixel of the frame buffer"};
-  // The student's frame: the last colour set at each pixel.
-  const std::size_t pixels = std::size_t(width) * std::size_t(height);
-  std::vector<char> covered(pixels, 0);
-  std::vector<double> color(pixels * 3, 0.0);
-  for (std::size_t k = 1; k + 5 <= out.size(); k += 5) {
-    if (!(out[k] >= 0 && out[k] < width && out[k + 1] >= 0 && out[k + 1] < height)) continue;
-    const std::size_t at = std::size_t(out[k + 1]) * std::size_t(width) + std::size_t(out[k]);
-    covered[at] = 1;
-    for (int c = 0; c < 3; ++c) color[at * 3 + std::size_t(c)] = out[k + 2 + std::size_t(c)];
-  }
-  const auto lines = raster::trace_scan_lines(width, height, t[0], t[1], t[2]);
-  raster::FrameBuffer reference(width, height);
-  raster::scan_convert_triangle_reference(reference, t[0], t[1], t[2]);
-  std::size_t next_line = 0;
-  for (int y = 0; y < height; ++y) {
-    const raster::ScanLineValues* line = nullptr;
-    while (next_line < lines.size() && lines[next_line].y < y) ++next_line;
-    if (next_line < lines.size() && lines[next_line].y == y) line = &lines[next_line];
-    std::vector<int> student_xs, rule_xs;
-    for (int x = 0; x < width; ++x)
-      if (covered[std::size_t(y) * std::size_t(width) + std::size_t(x)]) student_xs.push_back(x);
-    if (line)
-      for (int x = std::max(line->first, 0); x <= std::min(line->last, width - 1); ++x) rule_xs.push_back(x);
-    const std::string where = "scan line y=" + std::to_string(y);
-    if (student_xs != rule_xs) {
-      std::string why;
-      if (!line) {
-        why = "the triangle does not reach this line";
-      } else if (rule_xs.empty()) {
-        why = "no pixel center lies in ceil(xL)..floor(xR) = ceil(" + number_text(line->x_left) + ")..floor(" +
-              number_text(line->x_right) + ")";
-      } else if (student_xs.empty() || student_xs.front() != rule_xs.front()) {
-        why = "ceil(xL)=ceil(" + number_text(line->x_left) + ")=" + std::to_string(line->first);
-      } else if (student_xs.back() != rule_xs.back()) {
-        why = "floor(xR)=floor(" + number_text(line->x_right) + ")=" + std::to_string(line->last);
-      } else {
-        why = "every pixel from ceil(xL) to floor(xR)";
-      }
-      throw CaseFailure{where + " covers " + span_text(student_xs) + ", the rule gives " +
-                        (rule_xs.empty() ? std::string("nothing") : span_text(rule_xs).substr(2)) + ": " + why};
-    }
-    for (int x : rule_xs) {
-      const std::size_t at = std::size_t(y) * std::size_t(width) + std::size_t(x);
-      const auto expected = reference.pixel(x, y);
-      int got[3], want[3];
-      bool differs = false;
-      for (int c = 0; c < 3; ++c) {
-        got[c] = level(color[at * 3 + std::size_t(c)]);
-        want[c] = expected[std::size_t(c)];
-        differs = differs || std::abs(got[c] - want[c]) > 1;
-      }
-      if (differs) {
-        const double start[3] = {line->start.x, line->start.y, line->start.z};
-        const double delta[3] = {line->delta.x, line->delta.y, line->delta.z};
-        const double left[3] = {line->color_left.x, line->color_left.y, line->color_left.z};
-        throw CaseFailure{"pixel (" + std::to_string(x) + "," + std::to_string(y) + ") has colour " + rgb_text(got) +
-                          ", the rule gives " + rgb_text(want) + " (within 1): R_L=" + vector_text(left, 3) +
-                          " at xL=" + number_text(line->x_left) + ", the span starts at " + vector_text(start, 3) +
-                          " at x=ceil(xL)=" + std::to_string(line->first) + " and adds dR=" + vector_text(delta, 3) +
-                          " per pixel"};
-      }
-    }
-  }
+  if (const auto divergence = first_divergence(frame, t)) throw CaseFailure{divergence->message};
 }
 
 raster::Vertex vertex(int x, int y, double r, double g, double b) { return {x, y, Vec3d{r, g, b}}; }

@@ -27,6 +27,11 @@ struct LabContext {
   // Seconds on a monotonic clock. Work that a window spreads over frames by the clock (progressive
   // ray tracing) asks this, so a test can hand a lab a clock that never moves.
   std::function<double()> now;
+  // A student's library of the lab's exercises (`--student LIB.so`, docs/exercises.md; empty:
+  // none) and the program that runs it in a child process (cglab-exercise-runner). A lab that has
+  // exercises uses the student's functions where the library has them, its own elsewhere.
+  std::string student_library;
+  std::string student_runner;
 
   // The first asset root holding `relative` (e.g. "curves/default.txt"), or nullopt.
   std::optional<std::filesystem::path> locate_asset(const std::string& relative) const;

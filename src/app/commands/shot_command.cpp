@@ -29,11 +29,12 @@ int run_shot_command(std::span<const std::string> args) {
               "with --panel: write where the last frame's panel drew each button and checkbox, 'ID X,Y' a line (for "
               "scripted clicks)");
   add_lab_options(parser);
+  add_student_option(parser);
   add_quiet_option(parser);
   if (!parser.parse(args)) return 0;
   apply_scene_option(parser);
   const std::string lab_name = *parser.positional_value("LAB");
-  const auto lab = create_lab(lab_name);
+  const auto lab = create_lab(lab_name, app_lab_context(parser, lab_name));
   if (print_lab_lists(parser, *lab)) return 0;
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
   OutputFiles outputs;

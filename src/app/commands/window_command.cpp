@@ -61,12 +61,16 @@ int run_gui_command(std::span<const std::string> args) {
                    "Open one lab in a window (Esc returns to the launcher).");
   parser.positional("LAB", "raster, rotations, flight, raytrace or particles");
   add_lab_options(parser);
+  add_student_option(parser);
   add_window_options(parser);
   if (!parser.parse(args)) return 0;
   apply_scene_option(parser);
   ShellOptions options = shell_options(parser);
   options.initial_lab = *parser.positional_value("LAB");
-  const auto lab = create_lab(options.initial_lab);  // fails early, before any window, on an unknown lab
+  if (parser.has("--student")) options.initial_context = app_lab_context(parser, options.initial_lab);
+  // Fails early, before any window, on an unknown lab; made as the window will make it (a replay
+  // may set the student's view).
+  const auto lab = create_lab(options.initial_lab, options.initial_context.value_or(app_lab_context()));
   options.set = parser.all("--set");
   options.input = parser.all("--input");
   options.replay = read_validated_replay(parser, *lab, options.max_frames > 0 ? options.max_frames : -1);

@@ -34,6 +34,7 @@ class RasterView final : public LabView {
  private:
   void draw_overlay(const Placement& where, int window_width, int window_height) const;
   void step_panel() const;
+  void student_panel() const;
 
   RasterModel& model_;
   int window_width_ = 0, window_height_ = 0;  // of the last draw, for mapping clicks

@@ -53,10 +53,47 @@ void RasterView::step_panel() const {
   }
 }
 
+// With --student: whose scan conversion the student view draws, and the first divergence with
+// the rule's values on its scan line and both pixels.
+void RasterView::student_panel() const {
+  ImGui::Separator();
+  ImGui::TextWrapped("Student library: %s", model_.context().student_library.c_str());
+  for (const auto& note : model_.student_notes()) ImGui::TextWrapped("- %s", note.c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped(
+      "view: reference / student / difference (red: only the rule covers, green: only yours, "
+      "yellow: colours differ)");
+  ImGui::PopStyleColor();
+  const auto& divergence = model_.divergence();
+  if (!divergence) {
+    if (model_.student_compared() > 0)
+      ImGui::TextColored(ImVec4(0.5f, 1.f, 0.5f, 1.f), "Your code agrees with the rule on all %zu triangles it drew.",
+                         model_.student_compared());
+    else
+      ImGui::TextDisabled("No triangle drawn by your code yet.");
+    return;
+  }
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.9f, 0.2f, 1.f));
+  ImGui::TextWrapped("First divergence: triangle %zu, pixel (%d, %d) (the ring)", divergence->triangle + 1,
+                     divergence->at.x, divergence->at.y);
+  ImGui::PopStyleColor();
+  ImGui::TextWrapped("%s", divergence->at.message.c_str());
+  const raster::Triangle& t = model_.canvas().triangles()[divergence->triangle];
+  const int w = model_.canvas().frame().width(), h = model_.canvas().frame().height();
+  for (const raster::ScanLineValues& line : raster::trace_scan_lines(w, h, t[0], t[1], t[2])) {
+    if (line.y != divergence->at.y) continue;
+    ImGui::Text("rule on y = %d: xL = %.4f, xR = %.4f", line.y, line.x_left, line.x_right);
+    ImGui::Text("  ceil(xL) = %d, floor(xR) = %d", line.first, line.last);
+    ImGui::TextWrapped("  start R G B = %.2f %.2f %.2f, delta = %.2f %.2f %.2f", line.start.x, line.start.y,
+                       line.start.z, line.delta.x, line.delta.y, line.delta.z);
+  }
+}
+
 void RasterView::panel() {
   ImGui::TextWrapped(
       "Click three times in the frame buffer: each click is a vertex (colors above, in click order). "
       "Right click: undo.");
+  if (model_.has_student()) student_panel();
   if (model_.step_mode()) step_panel();
   const raster::Canvas& canvas = model_.canvas();
   const auto& trace = canvas.last_trace();

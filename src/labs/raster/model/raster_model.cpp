@@ -74,6 +74,15 @@ RasterModel::RasterModel(LabContext context) : LabModel(std::move(context)), can
   for (int k = 0; k < 3; ++k)
     controls_.color("color" + std::to_string(k), &colors_[k],
                     "color of vertex " + std::to_string(k) + " (click order) for the triangles made from now on");
+  if (!this->context().student_library.empty()) {
+    student_ = std::make_unique<exercise::StudentLibrary>(exercise::StudentOptions{
+        exercise::Lab::raster, this->context().student_library, this->context().student_runner, 1024});
+    controls_.choice("view", &view_, {"reference", "student", "difference"},
+                     "with --student: cglab's scan conversion, the student's, or where they differ (red: only the "
+                     "rule covers a pixel, green: only the student's code, yellow: colours differ; the ring marks "
+                     "the first divergence)");
+    sync_student();
+  }
 }
 
 raster::Vertex RasterModel::vertex(int x, int y, int index) const {
@@ -123,6 +132,7 @@ void RasterModel::random_triangle() {
 void RasterModel::update(double /*dt*/) { sync_steps(); }
 
 void RasterModel::sync_steps() {
+  sync_student();
   if (!step_mode_ || canvas_.triangles().empty()) {
     steps_.reset();
     stepped_triangle_.reset();
@@ -161,6 +171,7 @@ const raster::ScanSteps::Step* RasterModel::current_step() const {
 }
 
 raster::FrameBuffer RasterModel::shown_frame() const {
+  if (student_ && student_frame_ && view() != View::reference) return student_view_frame();
   return steps_ ? steps_->frame_after(steps_done_) : canvas_.frame();
 }
 
@@ -211,6 +222,13 @@ std::string RasterModel::status() const {
     s += steps_ ? "; step " + std::to_string(steps_done_) + " of " + std::to_string(steps_->steps().size())
                 : std::string("; step mode: no triangle yet");
   }
+  if (student_) {
+    static const char* const names[] = {"reference", "student", "difference"};
+    s += std::string("; view ") + names[view_] + "; ";
+    s += divergence_ ? "triangle " + std::to_string(divergence_->triangle + 1) + ": " + divergence_->at.message
+         : student_compared_ > 0 ? std::string("the student's code agrees with the rule")
+                                 : std::string("no triangle drawn by the student's code");
+  }
   if (hovering_ && hover_x_ < canvas_.frame().width() && hover_y_ < canvas_.frame().height()) {
     const raster::Rgb8 p = canvas_.frame().pixel(hover_x_, hover_y_);
     char text[64];
@@ -236,6 +254,26 @@ void RasterModel::inspect(JsonWriter& json) const {
   for (const raster::Vertex& v : canvas_.pending()) point(v.x, v.y);
   json.end_array();
   json.key("step_mode").value(step_mode_);
+  if (student_) {
+    json.key("student").begin_object().key("library").value(context().student_library);
+    json.key("functions").begin_array();
+    for (const auto& note : student_notes_) json.value(note);
+    json.end_array().key("divergence");
+    if (divergence_)
+      json.begin_object()
+          .key("triangle")
+          .value(divergence_->triangle)
+          .key("x")
+          .value(divergence_->at.x)
+          .key("y")
+          .value(divergence_->at.y)
+          .key("message")
+          .value(divergence_->at.message)
+          .end_object();
+    else
+      json.null();
+    json.end_object();
+  }
   if (!steps_) return;
   // The step mode's position: steps done of all, and the current line's values and pixel.
   json.key("step").begin_object().key("done").value(steps_done_).key("of").value(steps_->steps().size());

@@ -16,6 +16,8 @@
 #include <string_view>
 
 #include "core/rng.h"
+#include "exercise/raster_exercise.h"
+#include "exercise/student_library.h"
 #include "labs/lab_model.h"
 #include "raster/canvas.h"
 #include "raster/scan_steps.h"
@@ -59,6 +61,25 @@ class RasterModel final : public LabModel {
   const raster::ScanSteps::Step* current_step() const;
   raster::FrameBuffer shown_frame() const;
 
+  // With a student's library (LabContext::student_library, docs/exercises.md): the view shows the
+  // reference (cglab's scan conversion), the student's scan_convert_triangle, or the difference
+  // (dim where they agree; red: only the rule covers the pixel, green: only the student's code,
+  // yellow: the colours differ by more than one level), with a ring at the first divergence.
+  enum class View { reference, student, difference };
+  bool has_student() const { return student_ != nullptr; }
+  View view() const { return static_cast<View>(view_); }
+  // Per exercise function, whose the student view draws with and why ("yours", "cglab's: yours
+  // is not implemented").
+  const std::vector<std::string>& student_notes() const { return student_notes_; }
+  // The first triangle, scan line and pixel where the student's code departs from the rule.
+  struct Divergence {
+    std::size_t triangle = 0;  // 0-based, in drawing order
+    exercise::RasterDivergence at;
+  };
+  const std::optional<Divergence>& divergence() const { return divergence_; }
+  // How many triangles the student's code drew (the others are cglab's).
+  std::size_t student_compared() const { return student_compared_; }
+
   static constexpr int kMaxZoom = 32;
 
  private:
@@ -70,6 +91,10 @@ class RasterModel final : public LabModel {
   void sync_steps();
   // Turns step mode on (at step 0) if it is off, then moves to step `next(steps, done)`.
   void step(const std::function<std::size_t(const raster::ScanSteps&, std::size_t)>& next);
+  // (Re)draws every triangle with the student's code when the triangles or the size changed.
+  void sync_student();
+  // The student's frame buffer, or the difference, with the divergence ring (view() decides).
+  raster::FrameBuffer student_view_frame() const;
 
   int width_ = 80, height_ = 60, zoom_ = 8;  // before canvas_, which is made with this size
   raster::Canvas canvas_;
@@ -86,6 +111,16 @@ class RasterModel final : public LabModel {
   std::optional<raster::Triangle> stepped_triangle_;  // what steps_ was made for, and at which size
   std::size_t stepped_count_ = 0;
   int stepped_width_ = 0, stepped_height_ = 0;
+  std::unique_ptr<exercise::StudentLibrary> student_;
+  int view_ = int(View::student);
+  std::vector<std::string> student_notes_;
+  std::optional<Divergence> divergence_;
+  std::size_t student_compared_ = 0;
+  std::string student_broken_;                       // non-empty once the student's code crashed or hung: why
+  std::vector<raster::Triangle> student_triangles_;  // what the student frame was drawn for
+  int student_width_ = 0, student_height_ = 0;
+  std::optional<raster::FrameBuffer> student_frame_;
+  std::vector<char> student_covered_, reference_covered_;
 };
 
 // The model alone, for GL-free users (tests, dumps); LabInfo::create_model.

@@ -6,26 +6,11 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "student_matrix.h"
+
 #ifndef BUG
 #define BUG 0
 #endif
-
-static const double kPi = 3.14159265358979323846;
-
-static void identity(cglab_mat4* m) {
-  memset(m, 0, sizeof *m);
-  for (int i = 0; i < 4; ++i) m->m[i][i] = 1;
-}
-
-static void multiply(const cglab_mat4* a, const cglab_mat4* b, cglab_mat4* out) {
-  cglab_mat4 r;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      r.m[i][j] = 0;
-      for (int k = 0; k < 4; ++k) r.m[i][j] += a->m[i][k] * b->m[k][j];
-    }
-  *out = r;
-}
 
 static cglab_status follow_camera(const cglab_camera* camera, const cglab_mat4* pose, cglab_mat4* C, cglab_mat4* T) {
   cglab_mat4 rd, re, td;

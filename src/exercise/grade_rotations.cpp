@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "exercise/grader.h"
+#include "exercise/rotations_exercise.h"
 #include "rotations/euler_orientation.h"
 #include "rotations/local_matrix_orientation.h"
 #include "rotations/quaternion_orientation.h"
@@ -19,8 +20,7 @@ namespace {
 
 using rotations::RotationInput;
 
-constexpr double kTolerance = 1e-6;
-const char* const kSchemes[] = {"euler", "local-matrix", "world-matrix", "quaternion"};
+constexpr double kTolerance = kRotationTolerance;
 
 std::string sequence_text(const std::vector<RotationInput>& inputs) {
   std::string out;
@@ -28,71 +28,18 @@ std::string sequence_text(const std::vector<RotationInput>& inputs) {
   return out;
 }
 
-std::unique_ptr<rotations::Orientation> reference_scheme(const std::string& scheme) {
-  if (scheme == "euler") return std::make_unique<rotations::EulerOrientation>();
-  if (scheme == "local-matrix") return std::make_unique<rotations::LocalMatrixOrientation>();
-  if (scheme == "world-matrix") return std::make_unique<rotations::WorldMatrixOrientation>();
-  return std::make_unique<rotations::QuaternionOrientation>();
-}
-
-// The reference's stored state as the student's function holds it.
-std::vector<double> reference_state(const rotations::Orientation& o) {
-  if (auto* e = dynamic_cast<const rotations::EulerOrientation*>(&o)) {
-    const Vec3d a = e->angles_degrees();
-    return {a.x, a.y, a.z};
-  }
-  if (auto* q = dynamic_cast<const rotations::QuaternionOrientation*>(&o)) {
-    const Quatd v = q->quaternion();
-    return {v.w, v.x, v.y, v.z};
-  }
-  std::vector<double> m;
-  put_matrix(m, dynamic_cast<const rotations::MatrixOrientation&>(o).matrix());
-  return m;
-}
-
-std::string state_mismatch(const std::string& scheme, const std::vector<double>& got, const std::vector<double>& want) {
-  bool same = got.size() == want.size();
-  for (std::size_t i = 0; same && i < got.size(); ++i) same = close_enough(got[i], want[i], kTolerance);
-  if (same) return {};
-  if (scheme == "local-matrix" || scheme == "world-matrix")
-    return "the matrix's " + matrix_mismatch(get_matrix(got, 0), get_matrix(want, 0), kTolerance);
-  const char* what = scheme == "euler" ? "the angles are " : "q is ";
-  return what + vector_text(got.data(), int(got.size())) + ", the rule gives " +
-         vector_text(want.data(), int(want.size()));
-}
-
-const char* apply_function(const std::string& scheme) {
-  if (scheme == "euler") return "euler_apply";
-  if (scheme == "local-matrix") return "local_matrix_apply";
-  if (scheme == "world-matrix") return "world_matrix_apply";
-  return "quaternion_apply";
-}
-
-Mat4d gl_matrix_of_rotate(double angle_deg, const Vec3d& axis) {
-  return rotations::GlCall::rotate(angle_deg, axis).effect();
-}
-
 // The matrix GL ends up with from the student's GL function for this state (all in math order).
 Mat4d student_gl_matrix(StudentCalls& student, const std::string& scheme, const std::vector<double>& state) {
-  if (scheme == "euler") return get_matrix(student.call("euler_matrix", state), 0);
-  if (scheme == "quaternion") {
-    const auto out = student.call("quaternion_to_rotate", state);
-    return gl_matrix_of_rotate(out[0], Vec3d{out[1], out[2], out[3]});
-  }
-  const auto gl = student.call("matrix_to_gl", state);
-  return Mat4d::from_column_major(gl.data());
+  return gl_matrix_from_answer(scheme, student.call(rotation_gl_function(scheme), state));
 }
 
 void check_sequence(StudentCalls& student, const std::string& scheme, const std::vector<RotationInput>& inputs) {
-  auto reference = reference_scheme(scheme);
-  std::vector<double> state = reference_state(*reference);
+  auto reference = make_orientation(scheme);
+  std::vector<double> state = rotation_state(*reference);
   for (std::size_t k = 0; k < inputs.size(); ++k) {
-    std::vector<double> arguments = state;
-    arguments.push_back(double(static_cast<int>(inputs[k].axis)));
-    arguments.push_back(double(inputs[k].sign));
-    state = student.call(apply_function(scheme), std::move(arguments));
+    state = student.call(rotation_apply_function(scheme), rotation_apply_arguments(state, inputs[k]));
     reference->apply(inputs[k]);
-    const std::string mismatch = state_mismatch(scheme, state, reference_state(*reference));
+    const std::string mismatch = rotation_state_mismatch(scheme, state, rotation_state(*reference));
     if (!mismatch.empty())
       throw CaseFailure{scheme + ": after input " + std::to_string(k + 1) + " (" + inputs[k].name() + ") of " +
                         sequence_text(inputs) + ", " + mismatch};
@@ -148,14 +95,14 @@ void spec_cases(std::vector<GradeCase>& cases) {
       {"toward gimbal lock", "+Y +Y +Y +Y +Y +Y +X +Z"},
       {"a full turn about X", "+X +X +X +X +X +X +X +X +X +X +X +X +X +X +X +X +X +X +X +X +X +X +X +X"},
   };
-  for (const char* scheme : kSchemes)
+  for (const std::string& scheme : rotation_schemes())
     for (const auto& s : sequences)
       add_sequence(cases, std::string(scheme) + ": " + s[1] + " (" + s[0] + ")", scheme, parse_sequence(s[1]));
 }
 
 void random_cases(std::vector<GradeCase>& cases, Rng& rng) {
   const auto& inputs = rotations::all_inputs();
-  for (const char* scheme : kSchemes) {
+  for (const std::string& scheme : rotation_schemes()) {
     for (int i = 1; i <= 3; ++i) {
       std::vector<RotationInput> sequence;
       for (int k = 0; k < 12; ++k) sequence.push_back(inputs[std::size_t(rng.integer(0, 5))]);
@@ -181,7 +128,7 @@ bool file_case(std::vector<GradeCase>& cases, const CaseLine& line) {
     const std::string scheme(line.line.tokens[1]);
     std::vector<std::string> schemes;
     if (scheme == "all")
-      schemes.assign(std::begin(kSchemes), std::end(kSchemes));
+      schemes = rotation_schemes();
     else if (scheme == "euler" || scheme == "local-matrix" || scheme == "world-matrix" || scheme == "quaternion")
       schemes = {scheme};
     else

@@ -22,7 +22,8 @@ foreach(behavior 1 2 3 4)
   list(APPEND CGLAB_STUDENT_LIBRARIES student_misbehaving_${behavior})
 endforeach()
 
-cglab_test(exercise_tests SOURCES exercise_test.cpp starter_test.cpp raster_lab_student_test.cpp DEPS cglab::exercise cglab::raster_model)
+cglab_test(exercise_tests SOURCES exercise_test.cpp starter_test.cpp raster_lab_student_test.cpp rotations_lab_student_test.cpp
+           DEPS cglab::exercise cglab::raster_model cglab::rotations_model)
 target_compile_definitions(exercise_tests PRIVATE CGLAB_STUDENT_DIR="${CGLAB_STUDENT_DIR}"
   CGLAB_CMAKE_COMMAND="${CMAKE_COMMAND}" CGLAB_BUILD_DIR="${CMAKE_BINARY_DIR}"
   CGLAB_RUNNER="$<TARGET_FILE:cglab-exercise-runner>")

@@ -104,6 +104,16 @@ void RotationsView::draw(int width, int height) {
       glPopAttrib();
     }
     stack.pop();
+    // The difference view: cglab's local axes where the student's transform departs from them.
+    if (const auto reference = model_.reference_calls_where_different(i); !reference.empty()) {
+      stack.push();
+      for (const GlCall& call : reference) issue(call, stack);
+      glPushAttrib(GL_ENABLE_BIT);
+      glDisable(GL_DEPTH_TEST);
+      gl::draw_axes(kLocalAxisLength * 1.5f, 1.f);
+      glPopAttrib();
+      stack.pop();
+    }
   }
 }
 

@@ -45,6 +45,7 @@ class RotationsView final : public LabView {
   void input_menu_items();
   void label_helicopters() const;
   void helicopter_section(std::size_t i);
+  void student_section() const;
 
   RotationsModel& model_;
   Readback readback_;

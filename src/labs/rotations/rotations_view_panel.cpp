@@ -82,12 +82,32 @@ void RotationsView::panel() {
                        "animating the last turn: %.0f%% (the stored state already took the whole step)",
                        100 * model_.turn_fraction());
   ImGui::TextDisabled("right-click the scene for the rotation menu; drag to orbit, scroll to zoom");
+  if (model_.has_student()) student_section();
 
   if (parameter_header(model_.controls(), "Matrix stack of the last frame (k)", model_.show_stack(),
                        "view.stack.toggle"))
     matrix_stack_tree(trace_, selected_step_, "heli:euler");
 
   for (std::size_t i = 0; i < rotations::HelicopterFleet::kCount; ++i) helicopter_section(i);
+}
+
+// With --student: whose functions each helicopter turns by, and the first input whose state departs.
+void RotationsView::student_section() const {
+  ImGui::Separator();
+  ImGui::TextWrapped("Student library: %s", model_.context().student_library.c_str());
+  for (const auto& note : model_.student_notes()) ImGui::TextWrapped("- %s", note.c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped(
+      "view: reference / student / difference (the student's helicopters; cglab's local axes, thin, "
+      "beside each one that departs)");
+  ImGui::PopStyleColor();
+  if (const auto& divergence = model_.divergence()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.9f, 0.2f, 1.f));
+    ImGui::TextWrapped("First divergence at input %zu: %s", divergence->step, divergence->message.c_str());
+    ImGui::PopStyleColor();
+  } else {
+    ImGui::TextColored(ImVec4(0.5f, 1.f, 0.5f, 1.f), "Your functions agree with the rule on every input so far.");
+  }
 }
 
 void RotationsView::helicopter_section(std::size_t i) {

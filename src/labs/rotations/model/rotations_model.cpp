@@ -14,6 +14,14 @@ using rotations::GlCall;
 
 RotationsModel::RotationsModel(LabContext context) : LabModel(std::move(context)), fleet_(Vec2d{7.0, 6.0}) {
   declare_controls();
+  if (!this->context().student_library.empty()) {
+    student_ = std::make_unique<exercise::StudentLibrary>(exercise::StudentOptions{
+        exercise::Lab::rotations, this->context().student_library, this->context().student_runner, 1024});
+    controls_.choice("view", &view_, {"reference", "student", "difference"},
+                     "with --student: the helicopters as cglab turns them, as the student's functions do, or the "
+                     "student's with cglab's local axes beside each one that departs");
+    sync_student();
+  }
 }
 
 void RotationsModel::declare_controls() {
@@ -92,6 +100,7 @@ void RotationsModel::apply_random_inputs(int count) {
 }
 
 void RotationsModel::update(double dt) {
+  sync_student();
   if (!turn_animation_) return;
   turn_animation_->seconds += dt;
   if (turn_animation_->seconds >= kTurnSeconds) turn_animation_.reset();
@@ -109,6 +118,8 @@ double RotationsModel::turn_fraction() const {
 }
 
 std::vector<GlCall> RotationsModel::display_calls(std::size_t i) const {
+  if (student_ && view() != View::reference && student_gl_[i])
+    return {rotations::GlCall::translate(fleet_.position(i)), rotations::GlCall::mult_matrix(*student_gl_[i])};
   if (!turn_animation_) return fleet_.modeling_calls(i);
   const TurnAnimation& a = *turn_animation_;
   const double f = turn_fraction();

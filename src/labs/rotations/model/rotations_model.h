@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/math/mat.h"
+#include "exercise/student_library.h"
 #include "labs/lab_model.h"
 #include "rotations/helicopter_fleet.h"
 
@@ -46,6 +47,24 @@ class RotationsModel final : public LabModel {
   void orbit(double dx, double dy);
   void zoom(double notches);
 
+  // With a student's library (LabContext::student_library, docs/exercises.md): every input also
+  // goes through the student's four apply functions, and the view draws each helicopter with the
+  // matrix the student's GL function gives (student), or that and, where it departs, the
+  // reference's local axes beside it (difference). The first input whose state departs is kept.
+  enum class View { reference, student, difference };
+  bool has_student() const { return student_ != nullptr; }
+  View view() const { return static_cast<View>(view_); }
+  const std::vector<std::string>& student_notes() const { return student_notes_; }
+  struct Divergence {
+    std::size_t step = 0;  // 1-based input; history().size() for the GL matrix after all of them
+    std::string scheme;
+    std::string message;
+  };
+  const std::optional<Divergence>& divergence() const { return divergence_; }
+  // The difference view: the reference's modeling calls for helicopter i where the student's
+  // matrix departs from them (the view draws its axes there too); else none.
+  std::vector<rotations::GlCall> reference_calls_where_different(std::size_t i) const;
+
   bool local_axes() const { return local_axes_; }
   bool show_stack() const { return show_stack_; }
   static constexpr double kTurnSeconds = 0.3;  // one animated 15° turn
@@ -55,6 +74,8 @@ class RotationsModel final : public LabModel {
   void turn(const rotations::RotationInput& input);
   void demonstrate_gimbal_lock();
   void apply_random_inputs(int count);
+  // Runs the inputs so far through the student's functions when they changed (model/rotations_student.cpp).
+  void sync_student();
 
   // The stored states before the last input, kept only while its turn is animated.
   struct TurnAnimation {
@@ -66,6 +87,13 @@ class RotationsModel final : public LabModel {
   };
 
   rotations::HelicopterFleet fleet_;
+  std::unique_ptr<exercise::StudentLibrary> student_;
+  int view_ = int(View::student);
+  std::vector<std::string> student_notes_;
+  std::optional<Divergence> divergence_;
+  std::optional<std::vector<rotations::RotationInput>> student_history_;  // what the student states are for
+  std::array<std::optional<Mat4d>, 4> student_gl_;  // per helicopter: the student's modeling matrix
+  std::string student_broken_;                      // once the student's code crashed or hung: why
   std::optional<TurnAnimation> turn_animation_;
   double azimuth_deg_ = 35, elevation_deg_ = 22, distance_ = 19.5;
   bool reorthonormalize_ = false;

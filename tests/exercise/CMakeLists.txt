@@ -1,6 +1,6 @@
 # The exercises and the grader (docs/exercises.md): students' libraries written in C from the
 # spec — for every lab a correct one (BUG=0) and three with one mistake each (BUG=1..3) — and
-# raster libraries that crash, hang, return NaN or exit; each a shared library the tests grade.
+# raster libraries that crash, hang, return NaN, exit or throw; each a shared library the tests grade.
 set(CGLAB_STUDENT_DIR ${CMAKE_CURRENT_BINARY_DIR}/students)
 set(CGLAB_STUDENT_LIBRARIES "")
 function(cglab_student_library name source)
@@ -21,6 +21,9 @@ foreach(behavior 1 2 3 4)
   cglab_student_library(student_misbehaving_${behavior} misbehaving_student.c BEHAVIOR=${behavior})
   list(APPEND CGLAB_STUDENT_LIBRARIES student_misbehaving_${behavior})
 endforeach()
+cglab_student_library(student_misbehaving_5 throwing_student.cpp)
+target_link_libraries(student_misbehaving_5 PRIVATE stdc++)
+list(APPEND CGLAB_STUDENT_LIBRARIES student_misbehaving_5)
 
 cglab_test(exercise_tests SOURCES exercise_test.cpp starter_test.cpp raster_lab_student_test.cpp rotations_lab_student_test.cpp
            DEPS cglab::exercise cglab::raster_model cglab::rotations_model)

@@ -222,7 +222,9 @@ INSTANTIATE_TEST_SUITE_P(Raster, MisbehavingStudents,
                          ::testing::Values(Misbehaving{1, "Crash", "scan_convert_triangle: crashed (signal 11"},
                                            Misbehaving{2, "Hang", "scan_convert_triangle: did not finish in time"},
                                            Misbehaving{3, "NaN", "scan_convert_triangle returned NaN"},
-                                           Misbehaving{4, "Exit", "scan_convert_triangle: exited with status 3"}),
+                                           Misbehaving{4, "Exit", "scan_convert_triangle: exited with status 3"},
+                                           Misbehaving{5, "Throw",
+                                                       "scan_convert_triangle: threw an exception: vertex "}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Grade, ALibraryOfAnotherLabGradesZeroWithTheReason) {

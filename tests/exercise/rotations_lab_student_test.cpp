@@ -7,17 +7,10 @@
 #include <string>
 
 #include "labs/rotations/model/rotations_model.h"
-#include "support/test_lab_context.h"
+#include "student_context.h"
 
 namespace cglab {
 namespace {
-
-LabContext student_context(const std::string& library) {
-  LabContext context = test_lab_context();
-  context.student_library = std::string(CGLAB_STUDENT_DIR) + "/" + library;
-  context.student_runner = CGLAB_RUNNER;
-  return context;
-}
 
 TEST(RotationsLabStudent, ACorrectStudentsHelicoptersAreDrawnWithItsMatricesAndAgree) {
   RotationsModel model(student_context("libstudent_rotations_0.so"));

@@ -14,7 +14,7 @@ exercise::Lab exercise_lab(const ArgParser& parser, const std::string& name) {
   if (const auto lab = exercise::parse_lab(name)) return *lab;
   std::vector<std::string> names;
   for (const auto lab : exercise::all_labs()) names.emplace_back(exercise::lab_name(lab));
-  parser.fail("unknown lab '" + name + "'" + did_you_mean(name, names) +
+  parser.fail("unknown lab " + quote_token(name) + did_you_mean(name, names) +
               "; labs with exercises: " + exercise::lab_names());
 }
 

@@ -39,7 +39,7 @@ int run_grade_command(std::span<const std::string> args) {
   } else {
     std::vector<std::string> names;
     for (const auto l : exercise::all_labs()) names.emplace_back(exercise::lab_name(l));
-    parser.fail("unknown lab '" + lab + "'" + did_you_mean(lab, names) +
+    parser.fail("unknown lab " + quote_token(lab) + did_you_mean(lab, names) +
                 "; labs with exercises: " + exercise::lab_names());
   }
   if (!parser.has("--student")) parser.fail("missing --student LIB.so");

@@ -6,10 +6,11 @@ file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp 
 # and `cglab bench` runs the sibling cglab-bench (commands/benchmark_launcher.cpp).
 file(GLOB CGLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/bench_*.cpp)
 list(REMOVE_ITEM CGLAB_APP_SOURCES ${CGLAB_BENCH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/bench_registry.cpp)
-# What both programs and the app's tests share is compiled once: the argument parser, and the lab
-# registry and sessions that bench flight and bench particles reach their lab through. Each
-# program adds main.cpp and its own command table (command_registry.cpp or bench_registry.cpp).
-set(CGLAB_APP_SHARED_SOURCES args.cpp lab_session.cpp lab_registry.cpp)
+# What both programs and the app's tests share is compiled once: the argument parser, the lab
+# registry and sessions, and the lab host (with the docked panel it draws) that every frame of a
+# lab — the window's, shot's, the benches' — goes through. Each program adds main.cpp and its own
+# command table (command_registry.cpp or bench_registry.cpp).
+set(CGLAB_APP_SHARED_SOURCES args.cpp lab_session.cpp lab_registry.cpp lab_host.cpp docked_panel.cpp)
 list(TRANSFORM CGLAB_APP_SHARED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE shared_paths)
 list(REMOVE_ITEM CGLAB_APP_SOURCES ${shared_paths})
 add_library(cglab_app_shared STATIC ${CGLAB_APP_SHARED_SOURCES})

@@ -3,6 +3,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -27,16 +28,21 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
   long long last_frame = 0;
   while (auto line = in.next()) {
     const auto& t = line->tokens;
+    if (!events.empty() && is_replay_end(events.back()))
+      in.fail(line->number, "nothing may follow the recording's end (line " + std::to_string(events.back().line) + ")");
     const bool change =
         t.size() >= 3 && (t[1] == "set" || t[1] == "action") && (t.size() == 3 || (t.size() == 4 && t[3] == "panel"));
     const bool mouse = t.size() == 4 && t[1] == "panel";
-    if (!change && !mouse)
+    const bool end = t.size() == 2 && t[1] == "end";
+    if (!change && !mouse && !end)
       in.fail(line->number,
-              "expected 'FRAME set KEY=VALUE', 'FRAME action NAME' or 'FRAME panel press|release|move X,Y'");
+              "expected 'FRAME set KEY=VALUE', 'FRAME action NAME', 'FRAME panel press|release|move X,Y' or 'FRAME "
+              "end'");
     const long long frame = in.integer(*line, 0, "a frame number", 0, 1LL << 40);
     if (frame < last_frame) in.fail(line->number, "frame numbers must not decrease");
     last_frame = frame;
-    std::string event = std::string(t[1]) + " " + std::string(t[2]) + (mouse ? " " + std::string(t[3]) : "");
+    std::string event = end ? std::string("end")
+                            : std::string(t[1]) + " " + std::string(t[2]) + (mouse ? " " + std::string(t[3]) : "");
     if (mouse) {
       try {
         parse_panel_mouse(event);
@@ -49,11 +55,17 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
   return events;
 }
 
+bool is_replay_end(const ReplayEvent& event) { return event.event == "end"; }
+
+long long replay_last_frame(const std::vector<ReplayEvent>& events) {
+  return events.empty() ? 0 : events.back().frame;  // frames never decrease; the end comes last
+}
+
 namespace {
 
 constexpr std::string_view kReplayHeader =
     "# cglab input recording: FRAME set KEY=VALUE | FRAME action NAME[:ARG] | FRAME panel press|release|move X,Y (a "
-    "trailing 'panel': made by the panel)\n";
+    "trailing 'panel': made by the panel) | FRAME end (the last frame drawn)\n";
 
 std::string replay_line(const ReplayEvent& e) {
   return std::to_string(e.frame) + " " + e.event + (e.from_panel ? " panel" : "") + "\n";
@@ -101,7 +113,15 @@ void write_replay(const std::string& path, const std::vector<ReplayEvent>& event
 
 ReplayRecorder::ReplayRecorder(const std::string& path) : file_(path) { file_.append(kReplayHeader); }
 
-void ReplayRecorder::record(const ReplayEvent& event) { file_.append(replay_line(event)); }
+void ReplayRecorder::record(const ReplayEvent& event) {
+  file_.append(replay_line(event));
+  last_event_frame_ = std::max(last_event_frame_, event.frame);
+}
+
+void ReplayRecorder::finish(long long last_frame) {
+  file_.append(std::to_string(std::max(last_frame, last_event_frame_)) + " end\n");
+  file_.sync();
+}
 
 void apply_event(Controls& controls, const std::string& event) {
   if (event.rfind("set ", 0) == 0)
@@ -136,6 +156,7 @@ void check_replayed_action(const Action& action, std::string_view argument, cons
 void validate_replay(const std::string& path, const std::vector<ReplayEvent>& events, const Controls& controls,
                      const ReplayRules& rules) {
   for (const ReplayEvent& e : events) {
+    if (is_replay_end(e)) continue;  // with --frames the run may stop before it, or go on after it
     try {
       if (rules.frames >= 0 && e.frame >= rules.frames)
         throw Error("frame " + std::to_string(e.frame) + " is never drawn (frames 0 to " +
@@ -183,6 +204,12 @@ std::unique_ptr<Lab> create_lab(const std::string& name) {
   return info->create(app_lab_context());
 }
 
+std::unique_ptr<LabModel> create_lab_model(const std::string& name) {
+  const LabInfo* info = find_lab(name);
+  if (!info) create_lab(name);  // the usage error
+  return info->create_model(app_lab_context());
+}
+
 LabContext app_lab_context() {
   static Profiler profiler;
   LabContext context;
@@ -222,20 +249,46 @@ void add_lab_options(ArgParser& parser) {
       .flag("--describe-markdown", "print the lab's keys, actions and parameters as Markdown tables and exit");
 }
 
-std::vector<ReplayEvent> read_validated_replay(const ArgParser& parser, Lab& lab, long long frames) {
+std::vector<ReplayEvent> read_validated_replay(const ArgParser& parser, const Controls& controls, long long frames) {
   if (!parser.has("--replay")) return {};
   const std::string path = parser.get("--replay");
   std::vector<ReplayEvent> events = read_replay(path);
-  validate_replay(path, events, lab.controls(), {parser.has("--allow-writes"), frames});
+  validate_replay(path, events, controls, {parser.has("--allow-writes"), frames});
   return events;
 }
 
+void check_record_path(const ArgParser& parser, const std::vector<std::string>& others,
+                       const std::vector<ReplayEvent>& replay) {
+  if (!parser.has("--record")) return;
+  const std::string record = parser.get("--record");
+  const auto refuse_same = [&](const std::string& other, const std::string& what) {
+    if (!other.empty() && same_file(record, other))
+      parser.fail("--record " + record + ": it is the same file as " + what + " " + other);
+  };
+  for (const auto& other : others) refuse_same(other, "the output");
+  if (parser.has("--replay")) refuse_same(parser.get("--replay"), "the replay");
+  // The files the run's actions read or write (open-scene:FILE, curve.save:FILE, ...).
+  const auto refuse_argument = [&](std::string_view spec) {
+    const auto colon = spec.find(':');
+    if (colon != std::string_view::npos) refuse_same(std::string(spec.substr(colon + 1)), "the action's file");
+  };
+  for (const auto& list : parser.all("--input"))
+    for (std::string_view spec : split_tokens(list)) refuse_argument(spec);
+  for (const ReplayEvent& e : replay)
+    if (e.event.rfind("action ", 0) == 0) refuse_argument(std::string_view(e.event).substr(7));
+}
+
 std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, long long frames) {
-  std::vector<ReplayEvent> replay = read_validated_replay(parser, lab, frames);
+  std::vector<ReplayEvent> replay = read_validated_replay(parser, lab.controls(), frames);
+  apply_set_and_input(parser, lab.controls());
+  return replay;
+}
+
+void apply_set_and_input(const ArgParser& parser, Controls& controls) {
   // A bad --set or --input is wrong usage (exit 2), like any other bad option.
   for (const auto& assignment : parser.all("--set")) {
     try {
-      lab.controls().set(assignment);
+      controls.set(assignment);
     } catch (const InputError&) {
       throw;
     } catch (const Error& e) {
@@ -244,45 +297,44 @@ std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, lo
   }
   for (const auto& list : parser.all("--input")) {
     try {
-      lab.controls().invoke_all(list);
+      controls.invoke_all(list);
     } catch (const InputError&) {
       throw;  // an action that read a file and found it wrong: bad input, not bad usage
     } catch (const Error& e) {
       parser.fail("--input: " + std::string(e.what()));
     }
   }
-  return replay;
 }
 
 namespace {
 
 // Markdown tables of a lab's actions and parameters, for docs/controls.md (scripts/gen-docs.sh).
-void print_markdown(Lab& lab) {
+void print_markdown(const Controls& controls) {
   std::printf("| key | action | what it does |\n|---|---|---|\n");
-  for (const auto& a : lab.controls().actions()) {
+  for (const auto& a : controls.actions()) {
     const std::string name = a.name + (a.argument.empty() ? "" : ":" + a.argument);
     std::printf("| %s | `%s` | %s |\n", a.key.empty() ? "" : ("`" + a.key + "`").c_str(), name.c_str(), a.help.c_str());
   }
-  if (!lab.controls().mouse_bindings().empty()) {
+  if (!controls.mouse_bindings().empty()) {
     std::printf("\n| mouse | what it does |\n|---|---|\n");
-    for (const auto& m : lab.controls().mouse_bindings())
+    for (const auto& m : controls.mouse_bindings())
       std::printf("| %s | %s |\n", m.gesture.c_str(), m.help.c_str());
   }
   std::printf("\n| parameter | default | what it sets |\n|---|---|---|\n");
-  for (const auto& p : lab.controls().parameters())
+  for (const auto& p : controls.parameters())
     std::printf("| `%s` | `%s` | %s |\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
 }
 
 }  // namespace
 
-bool print_lab_lists(const ArgParser& parser, Lab& lab) {
+bool print_lab_lists(const ArgParser& parser, const Controls& controls) {
   const bool any = parser.has("--list-actions") || parser.has("--list-parameters") || parser.has("--describe-markdown");
-  if (parser.has("--describe-markdown")) print_markdown(lab);
+  if (parser.has("--describe-markdown")) print_markdown(controls);
   if (parser.has("--list-actions"))
-    for (const auto& a : lab.controls().actions())
+    for (const auto& a : controls.actions())
       std::printf("%s\n", (a.name + (a.argument.empty() ? "" : ":" + a.argument)).c_str());
   if (parser.has("--list-parameters"))
-    for (const auto& p : lab.controls().parameters())
+    for (const auto& p : controls.parameters())
       std::printf("%s=%s\t%s\n", p.key.c_str(), p.default_value.c_str(), p.help.c_str());
   return any;
 }

@@ -39,21 +39,31 @@ bool is_panel_mouse(const ReplayEvent& event);
 PanelMouse parse_panel_mouse(std::string_view event);
 std::string format_panel_mouse(const PanelMouse& mouse);
 
+// The last line of a recording, "FRAME end": the session's last frame (a replay without --frames
+// runs through it). A recording cut short (the process killed) has none; its last event is its end.
+bool is_replay_end(const ReplayEvent& event);
+// The last frame a replay reaches: its end, else its last event's frame (0 for none).
+long long replay_last_frame(const std::vector<ReplayEvent>& events);
+
 // Reads a replay file (lines "FRAME set KEY=VALUE [panel]" / "FRAME action NAME [panel]" /
-// "FRAME panel KIND X,Y"); FILE:LINE errors.
+// "FRAME panel KIND X,Y", and a last "FRAME end"); FILE:LINE errors.
 std::vector<ReplayEvent> read_replay(const std::string& path);
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events);
 // `--record FILE`: writes each event as it happens, one write(2) a line through the output
-// writer (core/output_file.h, AppendingOutput), so a session that is killed keeps everything up to
-// its last event (CONTRACTS.md "Window and headless panels").
+// writer (core/output_file.h, AppendingOutput: the file is this run's alone while it records), so
+// a session that is killed keeps everything up to its last event (docs/controls-window.md).
 class ReplayRecorder {
  public:
   explicit ReplayRecorder(
       const std::string& path);           // checks, truncates, writes the header; throws cglab::Error naming the path
   void record(const ReplayEvent& event);  // throws cglab::Error when the write fails
+  // The session is over after drawing frame `last_frame`: writes the end line (at the later of
+  // that frame and the last event's) and makes the file durable.
+  void finish(long long last_frame);
 
  private:
   AppendingOutput file_;
+  long long last_event_frame_ = 0;
 };
 // Applies one event to a lab's controls (throws cglab::Error on a bad one).
 void apply_event(Controls& controls, const std::string& event);
@@ -71,8 +81,10 @@ void validate_replay(const std::string& path, const std::vector<ReplayEvent>& ev
 // apply_event for a replayed event: a failure is an InputError at the event's line of `path`.
 void apply_replay_event(const std::string& path, Controls& controls, const ReplayEvent& event);
 
-// Creates the named lab or fails with a usage error listing the built labs.
+// Creates the named lab or fails with a usage error listing the built labs. The lab's view needs
+// a current GL context (LabHost makes one in its surface's); the model alone needs none.
 std::unique_ptr<Lab> create_lab(const std::string& name);
+std::unique_ptr<LabModel> create_lab_model(const std::string& name);
 // What the app hands every lab it creates (labs/lab_context.h): the process's data paths (as set
 // after --scenes), its profiler and the steady clock.
 LabContext app_lab_context();
@@ -84,14 +96,21 @@ void add_lab_options(ArgParser& parser);
 // Call right after parsing, before the lab is created; a DIR that is not a folder is an error.
 void add_scene_option(ArgParser& parser);
 void apply_scene_option(const ArgParser& parser);
-// Reads and validates --replay for `lab` (nothing when it is absent); `frames` as in ReplayRules.
-std::vector<ReplayEvent> read_validated_replay(const ArgParser& parser, Lab& lab, long long frames);
+// Reads and validates --replay for a lab's `controls` (nothing when it is absent); `frames` as in
+// ReplayRules.
+std::vector<ReplayEvent> read_validated_replay(const ArgParser& parser, const Controls& controls, long long frames);
+// `--record FILE` may name no other file of the run (docs/hardening.md): not `others` (its
+// outputs), not --replay, not a file an --input or replayed action names. A usage error (exit 2).
+void check_record_path(const ArgParser& parser, const std::vector<std::string>& others,
+                       const std::vector<ReplayEvent>& replay);
+// Applies --set (all), then --input (in order); a bad one is a usage error.
+void apply_set_and_input(const ArgParser& parser, Controls& controls);
 // Validates --replay, then applies --set (all), then --input (in order). Replay events are
 // returned for frame-wise use (apply_replay_event with parser.get("--replay")).
 std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, long long frames);
 
 // Handles --list-actions, --list-parameters and --describe-markdown: prints and returns true if
 // any was given (the command then exits 0).
-bool print_lab_lists(const ArgParser& parser, Lab& lab);
+bool print_lab_lists(const ArgParser& parser, const Controls& controls);
 
 }  // namespace cglab

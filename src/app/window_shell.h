@@ -22,6 +22,8 @@ struct ShellOptions {
   std::string record_path;          // --record FILE: each event written as it happens
   long long max_frames = 0;         // --frames N: close after N frames (tests); 0 = run until closed
   std::string screenshot_path;      // --screenshot FILE: written after the last frame
+  std::string inspect_path;         // --inspect FILE: the lab's state (its dump's JSON) at exit
+  bool fixed_step = false;          // --fixed-step: 1/60 s a frame and offline work, as `shot` does
   int width = 1280, height = 720;
   bool size_given = false;  // --size: else the size the window had when last closed (window_settings.h)
 };

@@ -236,8 +236,10 @@ const Parameter& Controls::parameter_named(std::string_view key) const {
 
 void Controls::set(std::string_view key, std::string_view value) {
   const Parameter& p = parameter_named(key);
+  if (muted_) return assign(p, value, false);
+  const Nesting nesting(depth_);
   assign(p, value, true);
-  notify_changed(p);
+  changed(p, nesting.outermost);
 }
 
 void Controls::assign(const Parameter& p, std::string_view value, bool store) {
@@ -296,8 +298,15 @@ void Controls::assign(const Parameter& p, std::string_view value, bool store) {
 }
 
 void Controls::notify_changed(const Parameter& parameter) {
+  if (muted_) return;
+  const Nesting nesting(depth_);
+  changed(parameter, nesting.outermost);
+}
+
+void Controls::changed(const Parameter& parameter, bool outermost) {
   if (parameter.on_change) parameter.on_change();
-  if (observer_) observer_("set " + parameter.key + "=" + parameter.value());
+  // The value after on_change (which may clamp it) is the one a replay must set.
+  if (outermost && observer_) observer_("set " + parameter.key + "=" + parameter.value());
 }
 
 const Action& Controls::check_invoke(std::string_view spec) const {
@@ -322,9 +331,25 @@ void Controls::invoke(std::string_view spec) {
   const std::string_view argument = colon == std::string_view::npos ? std::string_view{} : spec.substr(colon + 1);
   // What cglab ships is never overwritten, whoever asks (the panel's Save As…, --input, a replay).
   if (action.file_output) refuse_shipped_target(std::string(argument));
+  if (muted_) return;
   if (!action.opens_chooser_of.empty()) chooser_request_ = action.opens_chooser_of;
+  const Nesting nesting(depth_);
   action.run(argument);
-  if (observer_) observer_("action " + std::string(spec));
+  // What the action changed through these controls while it ran is its own doing: the action is
+  // the one event (a replay running it again makes those changes again).
+  if (nesting.outermost && observer_) observer_("action " + std::string(spec));
+}
+
+std::vector<std::string> Controls::values() const {
+  std::vector<std::string> values;
+  values.reserve(parameters_.size());
+  for (const auto& p : parameters_) values.push_back(p.value());
+  return values;
+}
+
+void Controls::restore_values(const std::vector<std::string>& values) {
+  for (std::size_t i = 0; i < parameters_.size() && i < values.size(); ++i)
+    if (parameters_[i].value() != values[i]) assign(parameters_[i], values[i], true);
 }
 
 void Controls::invoke_all(std::string_view list) {

@@ -158,15 +158,40 @@ class Controls {
   void notify_changed(const Parameter& parameter);
   void reset_parameters();
 
-  // Every successful set/invoke is reported as it would be written in a replay file:
-  // "set KEY=VALUE" or "action NAME[:ARG]".
+  // Every successful set/invoke the user made is reported as it would be written in a replay
+  // file: "set KEY=VALUE" or "action NAME[:ARG]". A change made while another set or invoke runs
+  // (an action that sets a parameter, an on_change that runs an action) is part of that outer
+  // event and is not reported: replaying the outer event makes it again, so it happens once.
   void set_observer(std::function<void(const std::string& event)> observer) { observer_ = std::move(observer); }
+
+  // Muted, set(), invoke() and notify_changed() check what they are given as always, but change,
+  // run and report nothing: a replay that carries the panel's recorded changes feeds the panel
+  // its recorded clicks for their look alone (app/lab_host.h).
+  void set_muted(bool muted) { muted_ = muted; }
+  bool muted() const { return muted_; }
+  // Every parameter's value() in declaration order, and the silent way back to them (no on_change,
+  // nothing reported): what a muted panel's widgets wrote into the variables is undone with it.
+  std::vector<std::string> values() const;
+  void restore_values(const std::vector<std::string>& values);
 
  private:
   Parameter& add(Parameter p);
   const Parameter& parameter_named(std::string_view key) const;
   // Parses `value` for `p`; stores it only when `store` (check_set parses alone).
   static void assign(const Parameter& p, std::string_view value, bool store);
+  // on_change, then the observer for an outermost change.
+  void changed(const Parameter& parameter, bool outermost);
+  // Counts the sets and invokes running now; `outermost` for the one that began at depth 0.
+  struct Nesting {
+    explicit Nesting(int& depth) : depth_(depth), outermost(depth == 0) { ++depth_; }
+    ~Nesting() { --depth_; }
+    Nesting(const Nesting&) = delete;
+    Nesting& operator=(const Nesting&) = delete;
+    int& depth_;
+    const bool outermost;
+  };
+  int depth_ = 0;
+  bool muted_ = false;
   std::vector<Parameter> parameters_;
   std::vector<Action> actions_;
   std::vector<MouseBinding> mouse_;

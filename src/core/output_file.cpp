@@ -2,6 +2,7 @@
 #include "core/output_file.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -151,6 +152,17 @@ mode_t new_file_mode() {
 
 void check_output_path(const std::string& path) { resolve(path); }
 
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(a, b, ec) && !ec) return true;  // both exist: device and inode
+  const auto name = [](const std::string& path) {
+    std::error_code ignored;
+    std::string canonical = std::filesystem::weakly_canonical(path, ignored).string();
+    return canonical.empty() ? std::filesystem::absolute(path, ignored).lexically_normal().string() : canonical;
+  };
+  return name(a) == name(b);
+}
+
 OutputFiles::~OutputFiles() { discard_temporaries(); }
 
 OutputFiles::Id OutputFiles::add(const std::string& path) {
@@ -249,9 +261,32 @@ void OutputFiles::discard_temporaries() noexcept {
 
 AppendingOutput::AppendingOutput(const std::string& path) : path_(path) {
   const Target target = resolve(path);
-  // The resolved file, so that a dangling symlink's target is created where the link points.
-  fd_ = ::open(target.file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOCTTY | O_CLOEXEC, 0666);
+  // The resolved file, so that a dangling symlink's target is created where the link points. Not
+  // truncated by open(): only once the lock says no other run is writing it.
+  fd_ = ::open(target.file.c_str(), O_WRONLY | O_CREAT | O_NOCTTY | O_CLOEXEC, 0666);
   if (fd_ < 0) throw Error(path + ": cannot open: " + std::strerror(errno));
+  struct stat info {};
+  if (::fstat(fd_, &info) == 0 && S_ISREG(info.st_mode)) {
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int error = errno;
+      ::close(fd_);
+      fd_ = -1;
+      if (error == EWOULDBLOCK) refuse(path, "another cglab run is recording into it");
+      refuse_errno(path, "cannot lock: ", error);
+    }
+    if (::ftruncate(fd_, 0) != 0) {
+      const int error = errno;
+      ::close(fd_);
+      fd_ = -1;
+      refuse_errno(path, "cannot truncate: ", error);
+    }
+  }
+}
+
+void AppendingOutput::sync() {
+  struct stat info {};
+  if (::fstat(fd_, &info) == 0 && S_ISREG(info.st_mode) && ::fsync(fd_) != 0)
+    throw Error(path_ + ": fsync failed: " + std::strerror(errno));
 }
 
 AppendingOutput::~AppendingOutput() {

@@ -60,9 +60,16 @@ class OutputFiles {
 // A set of one: check, stage, commit.
 void write_output_file(const std::string& path, std::string_view contents);
 
-// An output that grows as events happen: checked and opened (truncated, through any symlink, in
-// place for a device or FIFO) when constructed; each append() is one write(2), so what was
-// appended is in the file even if the process is killed right after.
+// Whether two paths name one file: the same canonical name (links followed, a missing file by
+// the name it would get), or the same device and inode (a hard link). For the checks that a run's
+// files are distinct (`--record` beside its replay and outputs).
+bool same_file(const std::string& a, const std::string& b);
+
+// An output that grows as events happen: checked and opened (through any symlink, in place for a
+// device or FIFO) when constructed; each append() is one write(2), so what was appended is in the
+// file even if the process is killed right after. A regular file is this output's alone while it
+// is open (an exclusive lock, taken before it is truncated): a second run recording into it is
+// refused, and the first run's file stays whole.
 class AppendingOutput {
  public:
   explicit AppendingOutput(const std::string& path);
@@ -70,6 +77,7 @@ class AppendingOutput {
   AppendingOutput(const AppendingOutput&) = delete;
   AppendingOutput& operator=(const AppendingOutput&) = delete;
   void append(std::string_view bytes);  // throws cglab::Error naming the path
+  void sync();                          // fsync: complete on disk (a regular file)
 
  private:
   std::string path_;

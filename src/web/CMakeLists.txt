@@ -2,7 +2,7 @@
 # drive a lab the same way everywhere (registry, --set/--input/replay, the docked panel, arguments).
 set(CGLAB_WEB_APP_SOURCES
   ${PROJECT_SOURCE_DIR}/src/app/args.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_registry.cpp
-  ${PROJECT_SOURCE_DIR}/src/app/lab_session.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_frames.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/lab_session.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_host.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_shell.cpp
   ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp)
 add_executable(cglab web_main.cpp web_shell.cpp ${CGLAB_WEB_APP_SOURCES})
 target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)

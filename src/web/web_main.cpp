@@ -2,7 +2,7 @@
 // `?lab=LAB&size=WxH&frames=N&set=K=V,...&input=A+B&shot=1` into these arguments:
 //   [LAB] [--size WxH] [--frames N] [--set K=V]... [--input "A B"]... [--shot]
 // With --frames or --shot the page renders what `cglab shot LAB --size WxH --frames N` renders
-// (the same frames through app/lab_frames.h's run_headless_frames, as `cglab shot`) and stops; otherwise it opens
+// (the same frames through app/lab_host.h's run_headless_frames, as `cglab shot`) and stops; otherwise it opens
 // the interactive page (web_shell.h) on that lab or on the launcher.
 #include <emscripten.h>
 
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/args.h"
-#include "app/lab_frames.h"
+#include "app/lab_host.h"
 #include "app/lab_session.h"
 #include "core/error.h"
 #include "gl/gl.h"
@@ -30,15 +30,15 @@ EM_JS(void, page_done, (int ok, const char* text), {
 void render_shot(const cglab::ArgParser& parser) {
   const auto [width, height] = parser.get_size("--size", {1280, 720}, 2, 8192);
   const int frames = parser.get_int("--frames", 1, 1, 1000000);
-  const auto lab = cglab::create_lab(parser.positional_value("LAB").value_or(""));
-  static cglab::gl::HeadlessContext context(width, height);  // the canvas keeps the picture
-  lab->setup();
-  lab->set_offline(true);
-  cglab::LabFrames lab_frames(*lab, cglab::apply_lab_options(parser, *lab, frames), parser.get("--replay"), false);
+  const std::string lab_name = parser.positional_value("LAB").value_or("");
+  cglab::create_lab_model(lab_name);                         // an unknown lab fails before the canvas is made
+  static cglab::gl::HeadlessContext surface(width, height);  // the canvas keeps the picture
+  cglab::LabHost host(lab_name, false);
+  host.lab().set_offline(true);
+  host.play(cglab::apply_lab_options(parser, host.lab(), frames), parser.get("--replay"));
   cglab::HeadlessRun run;
   run.width = width, run.height = height, run.frames = frames;
-  cglab::run_headless_frames(run, lab_frames);
-  lab->teardown();
+  cglab::run_headless_frames(run, host);
 }
 
 int run(const std::vector<std::string>& args) {

@@ -120,8 +120,10 @@ TEST(AppReplay, RecordedWindowSessionReplaysToTheSamePicture) {
           "xvfb-run -a -s '-screen 0 1024x768x24'");
   ASSERT_EQ(recorded.status, 0) << recorded.output;
   const auto events = read_replay(recording);
-  ASSERT_EQ(events.size(), 5u);
+  ASSERT_EQ(events.size(), 6u);
   EXPECT_EQ(events[2].event, "action click:5,5");
+  EXPECT_EQ(events[5].event, "end");  // the session's last frame, 1
+  EXPECT_EQ(events[5].frame, 1);
   const std::string replayed = dir + "/replayed.png", direct = dir + "/direct.png";
   ASSERT_EQ(run("shot raster --size 320x240 --replay " + recording + " -o " + replayed).status, 0);
   ASSERT_EQ(

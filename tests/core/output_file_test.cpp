@@ -182,3 +182,51 @@ TEST_F(OutputFile, ATerminationSignalRemovesTheTemporaries) {
 
 }  // namespace
 }  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// A recording (AppendingOutput) is its run's alone: a second one into the same file — another
+// run, or a link to it — is refused before it truncates anything, and the first one's lines stay
+// whole; once the first is closed the file may be recorded into again.
+TEST(AppendingOutputLock, ASecondRecorderIntoTheSameFileIsRefusedAndTheFirstKeepsItsLines) {
+  testing::ScratchFolder folder("cglab-appending-lock");
+  const std::string path = folder.at("session.replay"), link = folder.at("link.replay");
+  fs::create_symlink(path, link);
+  {
+    AppendingOutput first(path);
+    first.append("0 action a\n");
+    for (const std::string& other : {path, link}) {
+      try {
+        AppendingOutput second(other);
+        ADD_FAILURE() << "a second recorder into " << other << " was not refused";
+      } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("another cglab run is recording into it"), std::string::npos) << e.what();
+      }
+    }
+    first.append("1 action b\n");
+    first.sync();
+    EXPECT_EQ(read_whole_file(path), "0 action a\n1 action b\n");
+  }
+  AppendingOutput again(path);
+  again.append("0 action c\n");
+  EXPECT_EQ(read_whole_file(path), "0 action c\n");
+}
+
+// Two names of one file: the same path spelled two ways, a symlink, a hard link; a missing file by
+// the name it would get.
+TEST(SameFile, TellsOneFileByAnyOfItsNames) {
+  testing::ScratchFolder folder("cglab-same-file");
+  const std::string a = folder.at("a.txt");
+  write_whole_file(a, "x");
+  fs::create_symlink(a, folder.at("sym.txt"));
+  fs::create_hard_link(a, folder.at("hard.txt"));
+  EXPECT_TRUE(same_file(a, folder.path().string() + "/./a.txt"));
+  EXPECT_TRUE(same_file(a, folder.at("sym.txt")));
+  EXPECT_TRUE(same_file(a, folder.at("hard.txt")));
+  EXPECT_TRUE(same_file(folder.at("new.txt"), folder.path().string() + "/sub/../new.txt"));
+  EXPECT_FALSE(same_file(a, folder.at("new.txt")));
+}
+
+}  // namespace
+}  // namespace cglab

@@ -7,7 +7,7 @@
 #include <ctime>
 
 #include "app/bench.h"
-#include "app/lab_session.h"
+#include "app/lab_host.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 
@@ -16,14 +16,10 @@ namespace cglab {
 std::vector<BenchResult> bench_flight(const BenchOptions& options) {
   constexpr int kWidth = 1280, kHeight = 720, kWarmUp = 20;
   const int frames = options.quick ? 40 : 200;
-  gl::HeadlessContext context(kWidth, kHeight);
-  const auto lab_pointer = create_lab("flight");
-  Lab& lab = *lab_pointer;
-  lab.setup();
-  const auto frame = [&lab] {
-    lab.update(1.0 / 60.0);
-    glViewport(0, 0, kWidth, kHeight);
-    lab.draw(kWidth, kHeight);
+  gl::HeadlessContext surface(kWidth, kHeight);
+  LabHost host("flight", false);
+  const auto frame = [&host] {
+    host.step(1.0 / 60.0, dock_layout(kWidth, kHeight, false));
     glFinish();
   };
   for (int i = 0; i < kWarmUp; ++i) frame();
@@ -34,7 +30,6 @@ std::vector<BenchResult> bench_flight(const BenchOptions& options) {
   // Process CPU time, all threads (llvmpipe rasterises on worker threads): on a shared, loaded
   // machine this says more about the frame's cost than the wall clock does.
   const double cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-  lab.teardown();
   const double fps = frames / seconds;
   return {{"frames-1280x720", 1, fps, "frames/s",
            std::to_string(1000.0 / fps) + " ms/frame on " + gl::renderer_description()},

@@ -23,6 +23,7 @@
 
 #include "app/bench.h"
 #include "app/lab_registry.h"
+#include "app/lab_host.h"
 #include "app/lab_session.h"
 #include "core/json.h"
 #include "core/profiler.h"
@@ -110,16 +111,13 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
     Profiler profiler;
     LabContext lab_context = app_lab_context();
     lab_context.profiler = &profiler;
-    const auto lab_holder = find_lab("particles")->create(lab_context);
-    Lab& lab = *lab_holder;
-    lab.setup();
+    LabHost host(*find_lab("particles"), lab_context, false);
+    Lab& lab = host.lab();
     lab.controls().set("count=100000");
     lab.controls().set(std::string("draw=") + mode);
     lab.controls().set("threads=" + std::to_string(threads));  // the step, the colours and the splat bands
-    const auto frame = [&lab, &profiler] {
-      lab.update(1.0 / 60.0);
-      glViewport(0, 0, kWidth, kHeight);
-      lab.draw(kWidth, kHeight);
+    const auto frame = [&host, &profiler] {
+      host.step(1.0 / 60.0, dock_layout(kWidth, kHeight, false));
       glFinish();
       profiler.end_frame();
     };
@@ -143,7 +141,6 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
       fragments.push_back(splat_fragments(lab));
     }
     const char* renderer = lab.status().find("cpu splat") != std::string::npos ? "cpu splat layer" : "gl primitives";
-    lab.teardown();
     char note[320];
     std::snprintf(note, sizeof note,
                   "%.1f frames/s on %s; ms: step %.2f, scene %.2f, arrays %.2f, particles %.2f (cpu splat %.2f, %.0f "

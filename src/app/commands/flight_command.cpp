@@ -3,7 +3,7 @@
 // helicopters' poses and subpart angles, and every scene-graph node's modelview as read back from
 // GL (glGetFloatv) when that node was drawn in the main pass. JSON with or without --json.
 #include "app/args.h"
-#include "app/lab_frames.h"
+#include "app/lab_host.h"
 
 namespace cglab {
 

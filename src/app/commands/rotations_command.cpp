@@ -3,7 +3,7 @@
 // view matrix and each helicopter's stored state with its modelview read back from GL just before
 // its geometry. The output is JSON with or without --json (the contract's only format).
 #include "app/args.h"
-#include "app/lab_frames.h"
+#include "app/lab_host.h"
 
 namespace cglab {
 

@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "app/args.h"
-#include "app/lab_frames.h"
+#include "app/lab_host.h"
 #include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "core/image.h"
@@ -20,11 +20,13 @@ int run_shot_command(std::span<const std::string> args) {
   parser.positional("LAB", "raster, rotations, flight, raytrace or particles")
       .option("-o", "OUT.png", "output PNG (written atomically)")
       .option("--size", "WxH", "framebuffer size (default 1280x720)")
-      .option("--frames", "N", "animation frames to run at 1/60 s each (default 1)")
+      .option("--frames", "N",
+              "animation frames to run at 1/60 s each (default 1; with --replay, through the recording's last frame)")
       .flag("--panel",
             "draw the lab's panel docked at the right, as the window does (the view gets the rest); replayed panel "
             "clicks act")
       .option("--record", "FILE", "record the changes the run makes (those of replayed panel clicks included)")
+      .option("--inspect", "FILE", "also write the lab's state after the last frame as JSON (what the dumps print)")
       .option("--panel-items", "FILE",
               "with --panel: write where the last frame's panel drew each button and checkbox, 'ID X,Y' a line (for "
               "scripted clicks)");
@@ -33,34 +35,45 @@ int run_shot_command(std::span<const std::string> args) {
   if (!parser.parse(args)) return 0;
   apply_scene_option(parser);
   const std::string lab_name = *parser.positional_value("LAB");
-  const auto lab = create_lab(lab_name);
-  if (print_lab_lists(parser, *lab)) return 0;
+  {
+    // The lab's controls alone (its model, no GL) answer the lists and check the replay, before
+    // any surface is made.
+    const auto model = create_lab_model(lab_name);
+    if (print_lab_lists(parser, model->controls())) return 0;
+  }
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
   OutputFiles outputs;
   const OutputFiles::Id png = outputs.add(parser.get("-o"));
   const auto size = parser.get_size("--size", {1280, 720}, 2, 8192);
   const int width = size.first, height = size.second;  // plain variables: lambdas capture them (clang 14)
-  const int frames = parser.get_int("--frames", 1, 1, 1000000);
+  const long long given_frames = parser.has("--frames") ? parser.get_int("--frames", 1, 1, 1000000) : -1;
+  std::vector<ReplayEvent> replay = read_validated_replay(parser, create_lab_model(lab_name)->controls(), given_frames);
+  // Without --frames: one frame, or a replay's frames through its last (its end line).
+  const long long frames = given_frames > 0 ? given_frames : parser.has("--replay") ? replay_last_frame(replay) + 1 : 1;
 
-  std::optional<ReplayRecorder> recorder;
-  if (parser.has("--record")) recorder.emplace(parser.get("--record"));
   if (parser.has("--panel-items") && !parser.has("--panel")) parser.fail("--panel-items needs --panel");
   const bool list_items = parser.has("--panel-items");
   const OutputFiles::Id items_file = list_items ? outputs.add(parser.get("--panel-items")) : OutputFiles::Id{};
+  const bool inspect = parser.has("--inspect");
+  const OutputFiles::Id inspect_file = inspect ? outputs.add(parser.get("--inspect")) : OutputFiles::Id{};
+  check_record_path(parser, {parser.get("-o"), parser.get("--panel-items"), parser.get("--inspect")}, replay);
+  std::optional<ReplayRecorder> recorder;
+  if (parser.has("--record")) recorder.emplace(parser.get("--record"));
   std::vector<PanelItem> items;
 
-  gl::HeadlessContext context(width, height);
-  lab->setup();
-  lab->set_offline(true);
+  gl::HeadlessContext surface(width, height);
   HeadlessRun run;
-  run.width = width, run.height = height, run.frames = frames, run.panel = parser.has("--panel"),
-  run.title = find_lab(lab_name)->title;
-  LabFrames lab_frames(*lab, apply_lab_options(parser, *lab, frames), parser.get("--replay"), run.panel);
-  if (recorder) lab_frames.record_to(&*recorder, nullptr);
+  run.width = width, run.height = height, run.frames = frames, run.panel = parser.has("--panel");
+  LabHost host(lab_name, run.panel);
+  host.lab().set_offline(true);
+  apply_set_and_input(parser, host.lab().controls());
+  host.play(std::move(replay), parser.get("--replay"));
+  if (recorder) host.record_to(&*recorder, nullptr);
   if (list_items) run.items = &items;
-  run_headless_frames(run, lab_frames);
+  run_headless_frames(run, host);
   const Image image = gl::read_pixels(width, height);
-  lab->teardown();
+  if (inspect) outputs.stage(inspect_file, host.inspect_json());
+  if (recorder) recorder->finish(frames - 1);
   outputs.stage(png, encode_png(image));
   if (list_items) {
     std::string listing =
@@ -74,8 +87,10 @@ int run_shot_command(std::span<const std::string> args) {
     outputs.stage(items_file, listing);
   }
   outputs.commit();
-  report_written(parser, list_items ? std::vector<std::string>{parser.get("-o"), parser.get("--panel-items")}
-                                    : std::vector<std::string>{parser.get("-o")});
+  std::vector<std::string> written = {parser.get("-o")};
+  if (list_items) written.push_back(parser.get("--panel-items"));
+  if (inspect) written.push_back(parser.get("--inspect"));
+  report_written(parser, written);
   return 0;
 }
 

@@ -16,7 +16,11 @@ void add_window_options(ArgParser& parser) {
   parser.option("--size", "WxH", "initial window size (default: the size it had when last closed, first 1280x720)")
       .option("--record", "FILE", "record every input action and parameter change to FILE, as they happen")
       .option("--frames", "N", "close after N frames (for scripted runs and tests)")
-      .option("--screenshot", "FILE", "with --frames: save the last frame to FILE");
+      .option("--screenshot", "FILE", "with --frames: save the last frame to FILE")
+      .option("--inspect", "FILE", "when the window closes, write the open lab's state as JSON (what the dumps print)")
+      .flag("--fixed-step",
+            "advance the lab 1/60 s a frame and do its work offline, as `cglab shot` does (not by the wall clock), "
+            "so that a recording replays exactly");
 }
 
 ShellOptions shell_options(const ArgParser& parser) {
@@ -26,9 +30,12 @@ ShellOptions shell_options(const ArgParser& parser) {
   options.record_path = parser.get("--record");
   options.max_frames = parser.get_int("--frames", 0, 1, 100000000);
   options.screenshot_path = parser.get("--screenshot");
+  options.inspect_path = parser.get("--inspect");
+  options.fixed_step = parser.has("--fixed-step");
   // Checked now, not when the window closes after the session they are meant to keep.
   if (!options.record_path.empty()) check_output_path(options.record_path);
   if (!options.screenshot_path.empty()) check_output_path(options.screenshot_path);
+  if (!options.inspect_path.empty()) check_output_path(options.inspect_path);
   return options;
 }
 
@@ -43,6 +50,7 @@ int run_launch_command(std::span<const std::string> args) {
   add_scene_option(parser);
   if (!parser.parse(args)) return 0;
   apply_scene_option(parser);
+  check_record_path(parser, {parser.get("--screenshot"), parser.get("--inspect")}, {});
   if (!gl::Window::display_available()) {
     const std::string dir = parser.get("--gallery", "gallery");
     std::printf(
@@ -66,11 +74,13 @@ int run_gui_command(std::span<const std::string> args) {
   apply_scene_option(parser);
   ShellOptions options = shell_options(parser);
   options.initial_lab = *parser.positional_value("LAB");
-  const auto lab = create_lab(options.initial_lab);  // fails early, before any window, on an unknown lab
+  // The lab's controls alone (its model: no GL yet) check it all before any window.
+  const auto model = create_lab_model(options.initial_lab);
   options.set = parser.all("--set");
   options.input = parser.all("--input");
-  options.replay = read_validated_replay(parser, *lab, options.max_frames > 0 ? options.max_frames : -1);
+  options.replay = read_validated_replay(parser, model->controls(), options.max_frames > 0 ? options.max_frames : -1);
   options.replay_path = parser.get("--replay");
+  check_record_path(parser, {options.screenshot_path, options.inspect_path}, options.replay);
   if (!gl::Window::display_available())
     throw Error("no display (DISPLAY is unset): use 'cglab shot " + options.initial_lab +
                 " -o FILE.png' to render headlessly");

@@ -41,7 +41,7 @@ void ParticlesModel::declare_controls() {
     const std::string name = "obstacle" + std::to_string(i);
     const auto in_use = [this, i] { return i < obstacle_count_; };
     controls_
-        .vector3(name + ".center", &obstacles_[static_cast<std::size_t>(i)].center, -6, 6,
+        .vector3(name + ".center", &obstacles_[static_cast<std::size_t>(i)].center, -kObstacleRange, kObstacleRange,
                  "centre of obstacle " + std::to_string(i))
         .shown_when(in_use);
     controls_

@@ -207,6 +207,8 @@ void ParticlesModel::drag_obstacle(const Ray& ray) {
   const double denom = dot(ray.direction, normal);
   if (std::abs(denom) > 1e-9)
     s.center = ray.origin + ray.direction * (dot(anchor - ray.origin, normal) / denom) + drag_offset_;
+  // Within the range its parameter declares, so that the drag is a value `--set` and a replay take.
+  for (std::size_t k = 0; k < 3; ++k) s.center[k] = std::clamp(s.center[k], -kObstacleRange, kObstacleRange);
 }
 
 void ParticlesModel::pick_bouncing() {

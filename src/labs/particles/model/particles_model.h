@@ -33,6 +33,7 @@ class ParticlesModel final : public LabModel {
   void inspect(JsonWriter& json) const override;
 
   static constexpr int kMaxObstacles = 6;
+  static constexpr double kObstacleRange = 6;  // every obstacle centre coordinate lies in ±this
   enum DrawMode { kLines = 0, kPoints = 1, kBillboards = 2 };
   // Who draws the particles: GL primitives (the reference), the CPU splat layer (splat/), or
   // automatically the splat layer above kSplatAbove particles. The splat layer draws only the

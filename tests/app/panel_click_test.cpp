@@ -144,8 +144,8 @@ TEST_P(PanelClicks, EveryPanelButtonActsWhenClickedHeadlessly) {
 INSTANTIATE_TEST_SUITE_P(Labs, PanelClicks,
                          ::testing::Values("raster", "rotations", "flight", "raytrace", "particles", "homework"));
 
-// A recording made by panel clicks replays two ways to the same picture: with a panel the clicks
-// act (and the changes recorded from them are skipped), without one the changes apply.
+// Clicks on the panel replayed with a panel act, and what they changed is recorded; that recording
+// replays without a panel to the same view.
 TEST(PanelClicksReplay, ClicksAndTheirRecordedChangesMakeTheSamePicture) {
   const fs::path dir = fs::temp_directory_path() / ("cglab-clicks-replay-" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -170,7 +170,8 @@ TEST(PanelClicksReplay, ClicksAndTheirRecordedChangesMakeTheSamePicture) {
                                 path("run"));
   ASSERT_EQ(clicked.status, 0) << clicked.err;
   const std::string rec = cglab::testing::read_whole_file(path("rec"));
-  EXPECT_NE(rec.find("2 action random panel\n"), std::string::npos) << rec;
+  // Clicked in frame 2's panel, after that frame's draw: it acts from frame 3 on, where it is recorded.
+  EXPECT_NE(rec.find("3 action random panel\n"), std::string::npos) << rec;
   // The view beside the panel: 800 - 360 = 440 wide. The recording replayed there without a panel.
   const auto replayed = cglab::testing::run_cglab(
       "shot raster --size 440x700 --frames 7 --replay " + path("rec") + " -o " + path("replayed.png"), path("run"));

@@ -56,13 +56,27 @@ function(cglab_library name)
 endfunction()
 
 # cglab_test(NAME SOURCES... [DEPS ...]) — one GoogleTest executable registered with CTest.
+# cglab_test(NAME SOURCES ... [DEPS ...] [LABELS ...] [TIMEOUT SECONDS]): a GoogleTest program whose
+# tests CTest lists one by one; LABELS and TIMEOUT go to each of them (`ctest -LE long` skips the
+# long ones).
 function(cglab_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     CGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGLAB_BINARY="$<TARGET_FILE_DIR:${name}>/cglab")
   cglab_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set(properties "")
+  if(ARG_LABELS)
+    list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  if(ARG_TIMEOUT)
+    list(APPEND properties TIMEOUT ${ARG_TIMEOUT})
+  endif()
+  if(properties)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()

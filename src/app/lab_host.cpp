@@ -162,8 +162,9 @@ void run_headless_frames(const HeadlessRun& run, LabHost& host) {
   std::string message;
   for (long long frame = 0; frame < run.frames; ++frame) {
     host.begin(frame, &pointer);
-    if (run.before_step) run.before_step(frame, layout);
+    if (run.before_step) run.before_step(frame, layout, pointer);
     host.step(run.update ? 1.0 / 60.0 : -1.0, layout);
+    if (run.after_step) run.after_step(frame, layout);
 #ifndef __EMSCRIPTEN__
     if (!imgui) continue;
     imgui->render(

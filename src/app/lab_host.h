@@ -112,8 +112,12 @@ struct HeadlessRun {
   bool update = true;                       // false: draw without an animation step (the one-frame dumps)
   bool panel = false;                       // draw the docked panel each frame (`shot --panel`)
   std::vector<PanelItem>* items = nullptr;  // where the last frame's panel drew its buttons (labs/panel.h)
-  // Called before each frame's step with the frame's number (a headless session's input).
-  std::function<void(long long frame, const DockLayout& layout)> before_step;
+  // Called before each frame's step with the frame's number: a headless session's input, given to
+  // the host (LabHost::key, LabHost::mouse) and, for the panel, to the frame's panel pointer.
+  std::function<void(long long frame, const DockLayout& layout, PanelPointer& pointer)> before_step;
+  // Called after each frame's draw, before its panel: the view alone is in the framebuffer (what
+  // the window's Ctrl+S reads).
+  std::function<void(long long frame, const DockLayout& layout)> after_step;
 };
 // The loop driver of N headless frames, in the current (headless) surface; the last frame is left
 // in the framebuffer.

@@ -6,9 +6,13 @@ add_dependencies(app_cli_tests cglab)
 cglab_test(app_install_tests SOURCES install_test.cpp)
 target_compile_definitions(app_install_tests PRIVATE CGLAB_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(app_install_tests cglab)
-# The real window under Xvfb, driven with xdotool (skips without them).
-cglab_test(app_window_tests SOURCES window_keys_test.cpp DEPS cglab::core)
+# The real window under Xvfb, driven with xdotool (skips without them); minutes, so labelled long.
+cglab_test(app_window_tests SOURCES window_keys_test.cpp window_session_test.cpp DEPS cglab::core LABELS window long TIMEOUT 900)
 add_dependencies(app_window_tests cglab)
+# Recordings replay to what the user did, for every lab: random sessions through the headless lab
+# host, and every action and parameter once, replayed by `cglab shot --replay`.
+cglab_test(app_recording_tests SOURCES recording_property_test.cpp DEPS cglab_app_shared LABELS long TIMEOUT 900)
+add_dependencies(app_recording_tests cglab)
 # Command-line conventions: usage errors, suggestions, option spellings.
 cglab_test(app_usage_tests SOURCES usage_test.cpp)
 add_dependencies(app_usage_tests cglab)

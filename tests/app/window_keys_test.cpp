@@ -26,7 +26,8 @@ bool have(const char* tool) {
 
 struct Session {
   int status = -1;
-  std::vector<std::string> events;  // the recording's "FRAME EVENT" lines, frames dropped
+  std::vector<std::string> events;  // the recording's "FRAME EVENT" lines, frames dropped, its end left out
+  bool ended = false;               // the recording has its end line (the window closed, not killed)
   std::string log;
 };
 
@@ -84,7 +85,11 @@ Session drive(const Drive& d) {
   for (std::string line; std::getline(lines, line);) {
     if (line.empty() || line[0] == '#') continue;
     const auto space = line.find(' ');
-    s.events.push_back(space == std::string::npos ? line : line.substr(space + 1));
+    const std::string event = space == std::string::npos ? line : line.substr(space + 1);
+    if (event == "end")
+      s.ended = true;
+    else
+      s.events.push_back(event);
   }
   fs::remove_all(dir);
   return s;
@@ -112,6 +117,7 @@ TEST_F(WindowKeys, SpacePausesParticlesAndCtrlQQuits) {
   ASSERT_EQ(s.status, 0) << "Ctrl+Q did not close the window by itself\n" << s.log;
   const std::vector<std::string> expected = {"action pause", "action pause"};
   EXPECT_EQ(s.events, expected) << s.log;
+  EXPECT_TRUE(s.ended) << "a window closed by Ctrl+Q ends its recording";
 }
 
 // Tab flies the other helicopter and nothing else: ImGui must not take keyboard focus with it, so
@@ -136,6 +142,7 @@ TEST_F(WindowKeys, RecordingSurvivesAKilledSession) {
   const Session s = drive("flight", {"Tab", "s"}, Ending::kKill);
   const std::vector<std::string> expected = {"action select", "action pitch+"};
   EXPECT_EQ(s.events, expected) << s.log;
+  EXPECT_FALSE(s.ended);
 }
 
 }  // namespace
@@ -218,10 +225,9 @@ TEST_F(WindowKeys, EveryDeclaredKeyOfEveryLabActsAndCtrlQQuitsEveryLab) {
     d.pause = 0.1;
     const Session s = drive(d);
     EXPECT_EQ(s.status, 0) << "Ctrl+Q did not close the " << lab << " lab\n" << s.log;
-    std::vector<std::string> actions;  // the sets an action makes through Controls are left out
-    for (const auto& e : s.events)
-      if (e.rfind("action ", 0) == 0) actions.push_back(e);
-    EXPECT_EQ(actions, expected) << s.log;
+    // Each key is its action alone: what the action sets through the lab's controls is not an
+    // event of its own (a replay would do it twice).
+    EXPECT_EQ(s.events, expected) << s.log;
   }
 }
 

@@ -7,7 +7,7 @@ cglab_test(app_install_tests SOURCES install_test.cpp)
 target_compile_definitions(app_install_tests PRIVATE CGLAB_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(app_install_tests cglab)
 # The real window under Xvfb, driven with xdotool (skips without them); minutes, so labelled long.
-cglab_test(app_window_tests SOURCES window_keys_test.cpp window_session_test.cpp DEPS cglab::core LABELS window long TIMEOUT 900)
+cglab_test(app_window_tests SOURCES window_keys_test.cpp DEPS cglab::core LABELS window long TIMEOUT 900)
 add_dependencies(app_window_tests cglab)
 # Recordings replay to what the user did, for every lab: random sessions through the headless lab
 # host, and every action and parameter once, replayed by `cglab shot --replay`.

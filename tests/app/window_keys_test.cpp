@@ -43,6 +43,7 @@ struct Drive {
   fs::path home;                 // XDG_CONFIG_HOME and XDG_PICTURES_DIR live here; empty: a fresh folder
   std::string size = "900x600";  // --size; empty: none (the remembered size)
   double pause = 0.15;           // seconds after each key
+  std::string keep_recording;    // where the recording is copied before the session's folder goes
 };
 
 Session drive(const Drive& d) {
@@ -58,9 +59,12 @@ Session drive(const Drive& d) {
                        "xdotool mousemove --window \"$wid\" 20 300; sleep 0.5; ";
   char pause[32];
   std::snprintf(pause, sizeof pause, "%.2f", d.pause);
+  // "click X Y": the left button at window pixel (X, Y); "xdotool ...": that command as it is
+  // ($wid is the window); anything else: a key.
   for (const auto& k : d.keys)
-    script += (k.rfind("click ", 0) == 0 ? "xdotool mousemove --window \"$wid\" " + k.substr(6) + " click 1"
-                                         : "xdotool key --delay 60 " + k) +
+    script += (k.rfind("click ", 0) == 0     ? "xdotool mousemove --window \"$wid\" " + k.substr(6) + " click 1"
+               : k.rfind("xdotool ", 0) == 0 ? k
+                                             : "xdotool key --delay 60 " + k) +
               "; sleep " + pause + "; ";
   if (d.ending == Ending::kKill)
     script += "sleep 0.5; kill -9 $pid; wait $pid; exit 0";
@@ -81,6 +85,8 @@ Session drive(const Drive& d) {
   const int raw = std::system(command.c_str());
   s.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
   s.log = cglab::testing::read_whole_file(log);
+  if (!d.keep_recording.empty() && fs::exists(record))
+    fs::copy_file(record, d.keep_recording, fs::copy_options::overwrite_existing);
   std::istringstream lines(cglab::testing::read_whole_file(record));
   for (std::string line; std::getline(lines, line);) {
     if (line.empty() || line[0] == '#') continue;
@@ -340,6 +346,93 @@ TEST_F(WindowKeys, PanelButtonsActAndAClickRightAfterThePanelReachesTheView) {
     if (e.rfind("action ", 0) == 0) actions.push_back(e.substr(0, e.find(':')));
   const std::vector<std::string> expected = {"action random panel", "action click", "action click", "action click"};
   EXPECT_EQ(actions, expected) << s.log;
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// The recording property through the real window (docs/controls-window.md "Recording and
+// replaying"): per lab, a seeded random session typed and clicked with xdotool through the X
+// server — keys of the lab's table, clicks on the docked panel, drags, shift-drags and right clicks
+// in the view, the wheel — with --fixed-step (1/60 s a frame, as shot steps); its recording
+// replayed by `shot --replay` at the view's size gives the state the window wrote at exit
+// (--inspect), and, for the labs that are still by then, the view Ctrl+S saved.
+TEST_F(WindowKeys, ARandomWindowSessionReplaysToTheStateAndViewOfTheSession) {
+  const auto names = cglab::testing::registered_labs((fs::temp_directory_path() / "cglab-keys-labs").string());
+  ASSERT_GE(names.size(), 6u);
+  const fs::path dir = fs::temp_directory_path() / ("cglab-window-session-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const std::string& lab : names) {
+    SCOPED_TRACE(lab);
+    std::vector<std::string> keys;
+    for (const auto& [key, action] : declared_keys(lab))
+      // Not the file choosers (a modal dialog), nor what would stop the picture being still.
+      if (action.rfind("choose", 0) != 0 && action != "pause" && action != "animate.toggle" && action != "open-scene")
+        keys.push_back("'" + keysym(key) + "'");
+    std::uint64_t state = std::hash<std::string>{}(lab) ^ 0x5eedu;
+    const auto pick = [&state](int n) {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return static_cast<int>((state >> 33) % static_cast<std::uint64_t>(n));
+    };
+    // The window is 900x600; the view is its left 540 pixels, the panel the rest.
+    std::vector<std::string> steps;
+    int events = 0;
+    while (events < 120) {
+      const int kind = pick(10);
+      const std::string at = std::to_string(20 + pick(500)) + " " + std::to_string(20 + pick(560));
+      if (kind < 4) {
+        steps.push_back(keys[static_cast<std::size_t>(pick(static_cast<int>(keys.size())))]);
+        ++events;
+      } else if (kind < 6) {
+        steps.push_back("click " + std::to_string(560 + pick(320)) + " " + std::to_string(40 + pick(540)));
+        ++events;
+      } else if (kind < 9) {
+        const std::string button = kind == 8 ? "3" : "1";
+        std::string drag = std::string(kind == 7 ? "xdotool keydown shift; " : "") + "xdotool mousemove --window \"$wid\" " +
+                           at + " mousedown " + button;
+        for (int n = 1 + pick(3); n > 0; --n)
+          drag += " sleep 0.03 mousemove_relative -- " + std::to_string(pick(60) - 30) + " " + std::to_string(pick(60) - 30);
+        drag += " sleep 0.03 mouseup " + button + (kind == 7 ? "; xdotool keyup shift" : "");
+        steps.push_back(drag);
+        events += 3;
+      } else {
+        steps.push_back("xdotool mousemove --window \"$wid\" " + at + " click " + (pick(2) ? "4" : "5"));
+        ++events;
+      }
+    }
+    // Still for a moment, then the view saved.
+    steps.push_back("xdotool mousemove --window \"$wid\" 899 599; sleep 1.5; xdotool key ctrl+s; sleep 0.8");
+    const fs::path home = dir / lab;
+    fs::create_directories(home);
+    const std::string recording = (dir / (lab + ".replay")).string(), live_json = (dir / (lab + "-live.json")).string();
+    Drive d;
+    d.home = home;
+    d.arguments = "gui " + lab + " --fixed-step --inspect '" + live_json + "'";
+    d.keys = steps;
+    d.pause = 0.05;
+    d.keep_recording = recording;
+    const Session s = drive(d);
+    ASSERT_EQ(s.status, 0) << s.log;
+    ASSERT_TRUE(s.ended) << s.log;
+    const auto saved = pictures(home);
+    ASSERT_EQ(saved.size(), 1u) << s.log;
+    const std::string replay_json = (dir / (lab + "-replay.json")).string(), png = (dir / (lab + ".png")).string();
+    const auto r = cglab::testing::run_cglab("shot " + lab + " --size 540x600 --replay '" + recording +
+                                                 "' --inspect '" + replay_json + "' -o '" + png + "'",
+                                             (dir / "shot").string(), "env EGL_PLATFORM=surfaceless");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(cglab::testing::read_whole_file(replay_json), cglab::testing::read_whole_file(live_json))
+        << "the replay's state is not the window's; recording:\n"
+        << cglab::testing::read_whole_file(recording).substr(0, 3000);
+    if (lab != "particles" && lab != "flight") {  // these animate on their own
+      EXPECT_TRUE(read_image(png).pixels == read_image(saved[0].string()).pixels)
+          << "the replayed view is not the one Ctrl+S saved";
+    }
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

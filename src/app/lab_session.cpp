@@ -41,8 +41,8 @@ std::vector<ReplayEvent> read_replay(const std::string& path) {
     const long long frame = in.integer(*line, 0, "a frame number", 0, 1LL << 40);
     if (frame < last_frame) in.fail(line->number, "frame numbers must not decrease");
     last_frame = frame;
-    std::string event = end ? std::string("end")
-                            : std::string(t[1]) + " " + std::string(t[2]) + (mouse ? " " + std::string(t[3]) : "");
+    std::string event =
+        end ? std::string("end") : std::string(t[1]) + " " + std::string(t[2]) + (mouse ? " " + std::string(t[3]) : "");
     if (mouse) {
       try {
         parse_panel_mouse(event);
@@ -317,8 +317,7 @@ void print_markdown(const Controls& controls) {
   }
   if (!controls.mouse_bindings().empty()) {
     std::printf("\n| mouse | what it does |\n|---|---|\n");
-    for (const auto& m : controls.mouse_bindings())
-      std::printf("| %s | %s |\n", m.gesture.c_str(), m.help.c_str());
+    for (const auto& m : controls.mouse_bindings()) std::printf("| %s | %s |\n", m.gesture.c_str(), m.help.c_str());
   }
   std::printf("\n| parameter | default | what it sets |\n|---|---|---|\n");
   for (const auto& p : controls.parameters())

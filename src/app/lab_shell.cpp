@@ -107,7 +107,8 @@ void LabShell::mouse(const MouseEvent& e) {
   if (!host_) return;
   const ImGuiIO& io = ImGui::GetIO();
   try {
-    host_->mouse(e, io.WantCaptureMouse, view_width_, framebuffer_height_, 1.0f / std::max(io.DisplayFramebufferScale.x, 1e-3f),
+    host_->mouse(e, io.WantCaptureMouse, view_width_, framebuffer_height_,
+                 1.0f / std::max(io.DisplayFramebufferScale.x, 1e-3f),
                  1.0f / std::max(io.DisplayFramebufferScale.y, 1e-3f));
   } catch (const std::exception& error) {
     message_ = error.what();
@@ -231,8 +232,9 @@ void LabShell::stats_overlay() {
   float latest = n ? frame_times_[(frame_count_ - 1) % frame_times_.size()] : 0.0f, worst = 1.0f;
   for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, frame_times_[i]);
   ImGui::PushTextWrapPos(wide - 2 * ImGui::GetStyle().WindowPadding.x);
-  const char* keys = platform_.desktop ? (host_ ? "F1 help  F12 screenshot  Esc launcher" : "F1 help  F12 screenshot  Esc quit")
-                                       : (host_ ? "F1 help  F2 panel  Esc launcher" : "F1 help  F2 panel");
+  const char* keys = platform_.desktop
+                         ? (host_ ? "F1 help  F12 screenshot  Esc launcher" : "F1 help  F12 screenshot  Esc quit")
+                         : (host_ ? "F1 help  F2 panel  Esc launcher" : "F1 help  F2 panel");
   if (waiting_)
     ImGui::TextWrapped("idle (waiting for input)  last frame %.2f ms   %s", latest, keys);
   else
@@ -242,7 +244,8 @@ void LabShell::stats_overlay() {
   std::snprintf(scale, sizeof scale, "frame work, 0-%.0f ms", std::ceil(worst * 1.25f));
   ImGui::PlotLines("##frametimes", frame_times_.data(), static_cast<int>(n),
                    n < frame_times_.size() ? 0 : static_cast<int>(frame_count_ % frame_times_.size()), scale, 0.0f,
-                   std::ceil(worst * 1.25f), ImVec2(std::min(300.0f, wide - 2 * ImGui::GetStyle().WindowPadding.x), 40));
+                   std::ceil(worst * 1.25f),
+                   ImVec2(std::min(300.0f, wide - 2 * ImGui::GetStyle().WindowPadding.x), 40));
   if (host_) {
     const std::string status = host_->lab().status();
     if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());

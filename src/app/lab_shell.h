@@ -22,11 +22,11 @@ struct ShellPlatform {
   // The desktop has Ctrl+Q, Ctrl+S, F12 and a quit; a page is closed by its tab and the browser
   // takes screenshots.
   bool desktop = true;
-  std::function<double()> time;                              // seconds, for the messages' fade
-  std::function<void()> quit;                                // desktop only
-  std::function<void(const std::string& lab)> lab_shown;     // a lab opened; "" for the launcher
-  std::function<void(LabHost& host)> first_opened;           // a lab's host just made (record, observe)
-  std::function<std::string_view(std::string_view)> about;   // a lab's "About" text; may be null
+  std::function<double()> time;                             // seconds, for the messages' fade
+  std::function<void()> quit;                               // desktop only
+  std::function<void(const std::string& lab)> lab_shown;    // a lab opened; "" for the launcher
+  std::function<void(LabHost& host)> first_opened;          // a lab's host just made (record, observe)
+  std::function<std::string_view(std::string_view)> about;  // a lab's "About" text; may be null
   std::function<void(const LabHost& host, const DockLayout& layout)> save_view;  // Ctrl+S (desktop)
 };
 

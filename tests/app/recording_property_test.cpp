@@ -105,7 +105,6 @@ Outcome replayed(const std::string& lab, const std::string& recording, bool pane
   return out;
 }
 
-
 std::vector<std::string> lab_names() {
   std::vector<std::string> names;
   for (const LabInfo& info : labs()) names.emplace_back(info.name);

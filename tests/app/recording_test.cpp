@@ -24,7 +24,8 @@ class Recording : public ::testing::Test {
  protected:
   std::string at(const std::string& name) const { return folder_.at(name); }
   testing::CommandResult cglab(const std::string& arguments) const {
-    return testing::run_cglab(arguments, at("run"), "env -u DISPLAY -u WAYLAND_DISPLAY EGL_PLATFORM=surfaceless timeout 120");
+    return testing::run_cglab(arguments, at("run"),
+                              "env -u DISPLAY -u WAYLAND_DISPLAY EGL_PLATFORM=surfaceless timeout 120");
   }
   // The events of a recording, comments left out.
   static std::vector<std::string> events(const std::string& path) {

@@ -391,10 +391,11 @@ TEST_F(WindowKeys, ARandomWindowSessionReplaysToTheStateAndViewOfTheSession) {
         ++events;
       } else if (kind < 9) {
         const std::string button = kind == 8 ? "3" : "1";
-        std::string drag = std::string(kind == 7 ? "xdotool keydown shift; " : "") + "xdotool mousemove --window \"$wid\" " +
-                           at + " mousedown " + button;
+        std::string drag = std::string(kind == 7 ? "xdotool keydown shift; " : "") +
+                           "xdotool mousemove --window \"$wid\" " + at + " mousedown " + button;
         for (int n = 1 + pick(3); n > 0; --n)
-          drag += " sleep 0.03 mousemove_relative -- " + std::to_string(pick(60) - 30) + " " + std::to_string(pick(60) - 30);
+          drag += " sleep 0.03 mousemove_relative -- " + std::to_string(pick(60) - 30) + " " +
+                  std::to_string(pick(60) - 30);
         drag += " sleep 0.03 mouseup " + button + (kind == 7 ? "; xdotool keyup shift" : "");
         steps.push_back(drag);
         events += 3;
@@ -420,9 +421,9 @@ TEST_F(WindowKeys, ARandomWindowSessionReplaysToTheStateAndViewOfTheSession) {
     const auto saved = pictures(home);
     ASSERT_EQ(saved.size(), 1u) << s.log;
     const std::string replay_json = (dir / (lab + "-replay.json")).string(), png = (dir / (lab + ".png")).string();
-    const auto r = cglab::testing::run_cglab("shot " + lab + " --size 540x600 --replay '" + recording +
-                                                 "' --inspect '" + replay_json + "' -o '" + png + "'",
-                                             (dir / "shot").string(), "env EGL_PLATFORM=surfaceless");
+    const auto r = cglab::testing::run_cglab(
+        "shot " + lab + " --size 540x600 --replay '" + recording + "' --inspect '" + replay_json + "' -o '" + png + "'",
+        (dir / "shot").string(), "env EGL_PLATFORM=surfaceless");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(cglab::testing::read_whole_file(replay_json), cglab::testing::read_whole_file(live_json))
         << "the replay's state is not the window's; recording:\n"

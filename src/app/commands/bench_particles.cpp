@@ -22,8 +22,8 @@
 #include <string>
 
 #include "app/bench.h"
-#include "app/lab_registry.h"
 #include "app/lab_host.h"
+#include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "core/json.h"
 #include "core/profiler.h"

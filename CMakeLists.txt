@@ -35,10 +35,11 @@ else()
   find_package(Threads REQUIRED)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(MD4C REQUIRED IMPORTED_TARGET md4c)
 endif()
 
 # Logic libraries (no GL). Each folder owns its CMakeLists.txt.
-set(CGLAB_LOGIC_LIBRARIES core homework raster rotations helicopter flight raytrace particles splat curves spd)
+set(CGLAB_LOGIC_LIBRARIES core geometry homework raster rotations helicopter flight raytrace particles splat curves spd video)
 foreach(lib IN LISTS CGLAB_LOGIC_LIBRARIES)
   add_subdirectory(src/${lib})
 endforeach()

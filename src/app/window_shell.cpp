@@ -173,7 +173,7 @@ class Shell {
     std::string message;
     try {
       write_png(path, gl::read_pixels(width, height));
-      message = "saved " + path;
+      message = "saved " + std::filesystem::absolute(path).string();  // wherever the window was started from
     } catch (const std::exception& e) {
       message = e.what();
     }

@@ -20,8 +20,8 @@
 #include <cstdio>
 
 #include "core/image.h"
+#include "geometry/surfaces.h"
 #include "gl/draw.h"
-#include "helicopter/surfaces.h"
 #include "labs/flight/flight_lab.h"
 
 namespace cglab {
@@ -32,17 +32,17 @@ constexpr double kWorldAxisLength = 3, kBodyAxisLength = 2.2, kPartAxisLength = 
 const Vec3f kSky{0.55f, 0.72f, 0.92f};
 const Vec3f kTints[flight::FlightScene::kHelicopters] = {{1.0f, 0.38f, 0.28f}, {0.35f, 0.6f, 1.0f}};
 
-helicopter::Mesh make_ground_mesh(const flight::Ground& g) {
-  helicopter::Mesh mesh = helicopter::parametric_grid(g.grid, g.grid, [&g](double u, double v) {
-    return helicopter::SurfacePoint{{-g.half_size + 2 * g.half_size * u, g.y, g.half_size - 2 * g.half_size * v},
-                                    {0, 1, 0}};
+geometry::Mesh make_ground_mesh(const flight::Ground& g) {
+  geometry::Mesh mesh = geometry::parametric_grid(g.grid, g.grid, [&g](double u, double v) {
+    return geometry::SurfacePoint{{-g.half_size + 2 * g.half_size * u, g.y, g.half_size - 2 * g.half_size * v},
+                                  {0, 1, 0}};
   });
   for (auto& vertex : mesh.vertices) vertex.uv = vertex.uv * static_cast<float>(g.texture_repeats);
   return mesh;
 }
 
-const helicopter::Material& ground_material() {
-  static const helicopter::Material m = helicopter::make_material({0.92f, 0.95f, 0.80f}, 0.25f, 12.f, 0.45f);
+const geometry::Material& ground_material() {
+  static const geometry::Material m = geometry::make_material({0.92f, 0.95f, 0.80f}, 0.25f, 12.f, 0.45f);
   return m;
 }
 
@@ -76,8 +76,8 @@ ModelDrawStyle FlightView::helicopter_style(int k) const {
   style.tint = kTints[k];
   if (model_.textures()) {
     const GLuint texture = fuselage_texture_;
-    style.texture = [texture](helicopter::TextureSlot slot) {
-      return slot == helicopter::TextureSlot::Fuselage ? texture : 0u;
+    style.texture = [texture](geometry::TextureSlot slot) {
+      return slot == geometry::TextureSlot::Fuselage ? texture : 0u;
     };
   }
   return style;
@@ -216,12 +216,19 @@ void FlightView::draw_shadows() {
   glColor4f(0.f, 0.f, 0.f, static_cast<float>(model_.shadow_alpha()));
   ModelDrawStyle bare;
   bare.bare = true;
+  // Only what lies below the light casts a shadow: S gives a point at height y the homogeneous
+  // w = light.y − y, negative above the light, where the projection would throw it onto the ground
+  // from behind the light. The user clip plane w ≥ 0 cuts those parts away (set under the affine
+  // viewing transform, whose inverse keeps the plane (0, 0, 0, 1) as it is), so a helicopter the
+  // light's height passes through keeps the shadow of its lower part.
+  const GLdouble below_the_light[4] = {0, 0, 0, 1};
+  glClipPlane(GL_CLIP_PLANE0, below_the_light);
+  glEnable(GL_CLIP_PLANE0);
   stack_.push();
   stack_.mult(flight::shadow_matrix(scene.light, scene.ground),
               "glMultMatrixf(S)  the shadow projection onto the ground");
   for (int k = 0; k < flight::FlightScene::kHelicopters; ++k) {
-    // A helicopter reaching up to the light or above it would be thrown onto the ground from
-    // behind the light (the projection's known failure): it casts no ground shadow then.
+    // Wholly above the light (or the light below the ground): no shadow can be.
     if (!scene.casts_ground_shadow(k)) continue;
     const auto& h = scene.helicopters[static_cast<std::size_t>(k)];
     stack_.push();

@@ -30,8 +30,8 @@ LabHost::LabHost(const LabInfo& info, const LabContext& context, bool with_panel
   lab_->setup();
 }
 
-LabHost::LabHost(const std::string& name, bool with_panel)
-    : LabHost(registered_lab(name), app_lab_context(), with_panel) {}
+LabHost::LabHost(const std::string& name, bool with_panel, const LabContext* context)
+    : LabHost(registered_lab(name), context ? *context : app_lab_context(), with_panel) {}
 
 LabHost::~LabHost() { lab_->teardown(); }
 
@@ -181,10 +181,11 @@ void run_headless_frames(const HeadlessRun& run, LabHost& host) {
   if (!message.empty()) std::fprintf(stderr, "cglab: panel: %s\n", message.c_str());
 }
 
-LabHost& OpenedLabs::open(const std::string& name, const std::function<void(LabHost&)>& first_time) {
+LabHost& OpenedLabs::open(const std::string& name, const std::function<void(LabHost&)>& first_time,
+                          const LabContext* context) {
   auto found = opened_.find(name);
   if (found != opened_.end()) return *found->second;
-  LabHost& host = *opened_.emplace(name, std::make_unique<LabHost>(name, true)).first->second;
+  LabHost& host = *opened_.emplace(name, std::make_unique<LabHost>(name, true, context)).first->second;
   if (first_time) first_time(host);
   return host;
 }

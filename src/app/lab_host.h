@@ -43,9 +43,9 @@ class LabHost {
   // Makes the lab of `info` from `context` in the GL context that is current now, and sets it up.
   // `with_panel`: this run draws the docked panel, so replayed panel clicks reach it.
   LabHost(const LabInfo& info, const LabContext& context, bool with_panel);
-  // The lab `name` of the registry (create_lab's usage error when there is none), with the app's
-  // context (app_lab_context).
-  LabHost(const std::string& name, bool with_panel);
+  // The lab `name` of the registry (create_lab's usage error when there is none), with `context`
+  // (null: the app's, app_lab_context()).
+  LabHost(const std::string& name, bool with_panel, const LabContext* context = nullptr);
   ~LabHost();  // the lab's teardown: its GL context must still be current
   LabHost(const LabHost&) = delete;
   LabHost& operator=(const LabHost&) = delete;
@@ -131,9 +131,11 @@ class OpenedLabs {
   OpenedLabs() = default;
   OpenedLabs(const OpenedLabs&) = delete;
   OpenedLabs& operator=(const OpenedLabs&) = delete;
-  // The host of lab `name`: made (with a panel) the first time it is asked for, when `first_time`
-  // is also called (to give it a replay, to record it, to observe its controls).
-  LabHost& open(const std::string& name, const std::function<void(LabHost&)>& first_time = {});
+  // The host of lab `name`: made (with a panel, from `context`, null: the app's) the first time it
+  // is asked for, when `first_time` is also called (to give it a replay, to record it, to observe
+  // its controls).
+  LabHost& open(const std::string& name, const std::function<void(LabHost&)>& first_time = {},
+                const LabContext* context = nullptr);
 
  private:
   std::map<std::string, std::unique_ptr<LabHost>> opened_;

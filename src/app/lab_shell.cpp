@@ -19,8 +19,8 @@ namespace cglab {
 LabShell::LabShell(ShellPlatform platform, bool panel_shown, int panel_width)
     : platform_(std::move(platform)), show_panel_(panel_shown), panel_width_(panel_width) {}
 
-LabHost& LabShell::open_lab(const std::string& name) {
-  LabHost& host = opened_.open(name, platform_.first_opened);
+LabHost& LabShell::open_lab(const std::string& name, const LabContext* context) {
+  LabHost& host = opened_.open(name, platform_.first_opened, context);
   host_ = &host;
   lab_name_ = name;
   idle_frames_ = 0;

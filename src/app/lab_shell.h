@@ -34,8 +34,9 @@ class LabShell {
  public:
   LabShell(ShellPlatform platform, bool panel_shown, int panel_width);
 
-  // Opens lab `name` (made the first time, found as it was left after), or the launcher.
-  LabHost& open_lab(const std::string& name);
+  // Opens lab `name` (made the first time, from `context`, null: the app's; found as it was left
+  // after).
+  LabHost& open_lab(const std::string& name, const LabContext* context = nullptr);
   void close_lab();
   LabHost* host() { return host_; }
 

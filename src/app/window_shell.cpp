@@ -55,7 +55,8 @@ class Shell {
     window_.on_mouse = [this](const MouseEvent& e) { shell_->queue(UserInput{false, {}, e}); };
     if (!options.initial_lab.empty()) {
       // Recorded from here on: the session's --set and --input are its first events.
-      LabHost& host = shell_->open_lab(options.initial_lab);
+      LabHost& host =
+          shell_->open_lab(options.initial_lab, options.initial_context ? &*options.initial_context : nullptr);
       host.play(options.replay, options.replay_path);
       if (options.fixed_step) host.lab().set_offline(true);
       for (const auto& s : options.set) host.lab().controls().set(s);

@@ -6,6 +6,7 @@
 // panel layout remembered between runs (window_settings.h).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,8 @@ struct ShellOptions {
   bool fixed_step = false;          // --fixed-step: 1/60 s a frame and offline work, as `shot` does
   int width = 1280, height = 720;
   bool size_given = false;  // --size: else the size the window had when last closed (window_settings.h)
+  // What the initial lab is made with (--student LIB.so); none: app_lab_context().
+  std::optional<LabContext> initial_context;
 };
 
 int run_window_shell(const ShellOptions& options);

@@ -31,14 +31,16 @@ int run_shot_command(std::span<const std::string> args) {
               "with --panel: write where the last frame's panel drew each button and checkbox, 'ID X,Y' a line (for "
               "scripted clicks)");
   add_lab_options(parser);
+  add_student_option(parser);
   add_quiet_option(parser);
   if (!parser.parse(args)) return 0;
   apply_scene_option(parser);
   const std::string lab_name = *parser.positional_value("LAB");
+  const LabContext context = app_lab_context(parser, lab_name);  // with --student's library
   {
     // The lab's controls alone (its model, no GL) answer the lists and check the replay, before
     // any surface is made.
-    const auto model = create_lab_model(lab_name);
+    const auto model = create_lab_model(lab_name, context);
     if (print_lab_lists(parser, model->controls())) return 0;
   }
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
@@ -47,7 +49,8 @@ int run_shot_command(std::span<const std::string> args) {
   const auto size = parser.get_size("--size", {1280, 720}, 2, 8192);
   const int width = size.first, height = size.second;  // plain variables: lambdas capture them (clang 14)
   const long long given_frames = parser.has("--frames") ? parser.get_int("--frames", 1, 1, 1000000) : -1;
-  std::vector<ReplayEvent> replay = read_validated_replay(parser, create_lab_model(lab_name)->controls(), given_frames);
+  std::vector<ReplayEvent> replay =
+      read_validated_replay(parser, create_lab_model(lab_name, context)->controls(), given_frames);
   // Without --frames: one frame, or a replay's frames through its last (its end line).
   const long long frames = given_frames > 0 ? given_frames : parser.has("--replay") ? replay_last_frame(replay) + 1 : 1;
 
@@ -64,7 +67,7 @@ int run_shot_command(std::span<const std::string> args) {
   gl::HeadlessContext surface(width, height);
   HeadlessRun run;
   run.width = width, run.height = height, run.frames = frames, run.panel = parser.has("--panel");
-  LabHost host(lab_name, run.panel);
+  LabHost host(lab_name, run.panel, &context);
   host.lab().set_offline(true);
   apply_set_and_input(parser, host.lab().controls());
   host.play(std::move(replay), parser.get("--replay"));

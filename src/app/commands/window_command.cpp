@@ -70,13 +70,16 @@ int run_gui_command(std::span<const std::string> args) {
                    "Open one lab in a window (Esc returns to the launcher).");
   parser.positional("LAB", lab_names_in_words());
   add_lab_options(parser);
+  add_student_option(parser);
   add_window_options(parser);
   if (!parser.parse(args)) return 0;
   apply_scene_option(parser);
   ShellOptions options = shell_options(parser);
   options.initial_lab = *parser.positional_value("LAB");
-  // The lab's controls alone (its model: no GL yet) check it all before any window.
-  const auto model = create_lab_model(options.initial_lab);
+  if (parser.has("--student")) options.initial_context = app_lab_context(parser, options.initial_lab);
+  // The lab's controls alone (its model: no GL yet, made as the window will make it: a replay may
+  // set the student's view) check it all before any window.
+  const auto model = create_lab_model(options.initial_lab, options.initial_context.value_or(app_lab_context()));
   options.set = parser.all("--set");
   options.input = parser.all("--input");
   options.replay = read_validated_replay(parser, model->controls(), options.max_frames > 0 ? options.max_frames : -1);

@@ -201,14 +201,16 @@ LabContext app_lab_context() {
 void add_student_option(ArgParser& parser) {
   parser.option("--student", "LIB.so",
                 "run the lab with a student's functions (cglab exercise init; --set view=reference|student|difference; "
-                "docs/exercises.md); raster and rotations so far");
+                "docs/exercises.md)");
 }
 
 LabContext app_lab_context(const ArgParser& parser, const std::string& lab) {
   LabContext context = app_lab_context();
   if (!parser.has("--student")) return context;
-  // The labs whose models run a student's library so far; the others are graded by `cglab grade`.
-  if (lab != "raster" && lab != "rotations")
+  // The labs whose models run a student's library (LabInfo::runs_student_code); the others are
+  // graded by `cglab grade`.
+  const LabInfo* info = find_lab(lab);
+  if (info && !info->runs_student_code)
     parser.fail("--student: the " + lab + " lab does not run students' code yet; grade it with 'cglab grade " + lab +
                 " --student LIB.so'");
   const std::string library = parser.get("--student");

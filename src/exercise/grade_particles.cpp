@@ -12,6 +12,7 @@
 #include "curves/bezier_curve.h"
 #include "curves/forward_differences.h"
 #include "exercise/grader.h"
+#include "exercise/particles_exercise.h"
 #include "particles/particle_step_reference.h"
 
 namespace cglab::exercise {
@@ -38,7 +39,9 @@ ParticleParameters parameters(double dt, double k1, double k2, double restitutio
   return q;
 }
 
-std::vector<double> arguments_of(const ParticleParameters& q, const ReferenceParticle& s) {
+}  // namespace
+
+std::vector<double> particle_step_arguments(const ParticleParameters& q, const ReferenceParticle& s) {
   std::vector<double> a = {q.dt, q.k1, q.k2, q.restitution};
   put(a, q.wind);
   put(a, q.attractor);
@@ -50,19 +53,22 @@ std::vector<double> arguments_of(const ParticleParameters& q, const ReferencePar
   return a;
 }
 
+namespace {
+
 std::string particle_text(const ReferenceParticle& s) {
   return "the particle at p = " + vec_text(s.p) + " with v = " + vec_text(s.v) + ", m = " + number_text(s.mass);
 }
 
-void check_step(StudentCalls& student, ParticleParameters q, const ReferenceParticle& s) {
-  q.obstacles.clear();  // the step alone; bounce is its own function
-  const auto out = student.call("euler_step", arguments_of(q, s));
+}  // namespace
+
+std::optional<std::string> euler_step_departure(const ParticleParameters& q, const ReferenceParticle& s,
+                                                const std::vector<double>& out) {
   const Vec3d p = get3(out, 0), v = get3(out, 3);
   const particles::StepExplanation e = particles::explain_step(q, s);
   const Vec3d attraction = e.attraction / s.mass, drag = e.drag / s.mass;
   if (!close3(p, e.after.p, kStateTolerance))
-    throw CaseFailure{particle_text(s) + ": p after the step is " + vec_text(p) +
-                      ", the rule gives p + dt v = " + vec_text(e.after.p) + " (the old v)"};
+    return particle_text(s) + ": p after the step is " + vec_text(p) +
+           ", the rule gives p + dt v = " + vec_text(e.after.p) + " (the old v)";
   if (!close3(v, e.after.v, kStateTolerance)) {
     const Vec3d a = (v - s.v) / q.dt;  // the acceleration the student's v implies
     const double r = e.r, k2m = q.k2 / s.mass;
@@ -87,15 +93,15 @@ void check_step(StudentCalls& student, ParticleParameters q, const ReferencePart
         term = m.term;
         break;
       }
-    throw CaseFailure{particle_text(s) + ": v after the step is " + vec_text(v) + ", the rule gives " +
-                      vec_text(e.after.v) + ": " + term};
+    return particle_text(s) + ": v after the step is " + vec_text(v) + ", the rule gives " + vec_text(e.after.v) +
+           ": " + term;
   }
-  if (!close_enough(out[6], s.mass, 0)) throw CaseFailure{particle_text(s) + ": the step changed the mass"};
+  if (!close_enough(out[6], s.mass, 0)) return particle_text(s) + ": the step changed the mass";
+  return std::nullopt;
 }
 
-void check_bounce(StudentCalls& student, ParticleParameters q, const ReferenceParticle& s) {
-  q.dt = 0;  // the reference step with no motion: only the obstacles act
-  const auto out = student.call("bounce", arguments_of(q, s));
+std::optional<std::string> bounce_departure(const ParticleParameters& q, const ReferenceParticle& s,
+                                            const std::vector<double>& out) {
   const Vec3d p = get3(out, 0), v = get3(out, 3);
   const particles::StepExplanation e = particles::explain_step(q, s);
   std::string why;
@@ -105,10 +111,25 @@ void check_bounce(StudentCalls& student, ParticleParameters q, const ReferencePa
            ", v_t - c v_n = " + vec_text(b.v_out);
   if (why.empty()) why = "no obstacle applies (|p - c| >= R or v . n >= 0)";
   if (!close3(p, e.after.p, kStateTolerance))
-    throw CaseFailure{particle_text(s) + ": bounce moved p to " + vec_text(p) + ", the rule leaves it: " + why};
+    return particle_text(s) + ": bounce moved p to " + vec_text(p) + ", the rule leaves it: " + why;
   if (!close3(v, e.after.v, kStateTolerance))
-    throw CaseFailure{particle_text(s) + ": v after the obstacles is " + vec_text(v) + ", the rule gives " +
-                      vec_text(e.after.v) + ": " + why};
+    return particle_text(s) + ": v after the obstacles is " + vec_text(v) + ", the rule gives " + vec_text(e.after.v) +
+           ": " + why;
+  return std::nullopt;
+}
+
+namespace {
+
+void check_step(StudentCalls& student, ParticleParameters q, const ReferenceParticle& s) {
+  q.obstacles.clear();  // the step alone; bounce is its own function
+  const auto out = student.call("euler_step", particle_step_arguments(q, s));
+  if (auto departure = euler_step_departure(q, s, out)) throw CaseFailure{*departure};
+}
+
+void check_bounce(StudentCalls& student, ParticleParameters q, const ReferenceParticle& s) {
+  q.dt = 0;  // the reference step with no motion: only the obstacles act
+  const auto out = student.call("bounce", particle_step_arguments(q, s));
+  if (auto departure = bounce_departure(q, s, out)) throw CaseFailure{*departure};
 }
 
 void check_bezier(StudentCalls& student, const curves::FourRows& geometry, int steps) {

@@ -71,8 +71,9 @@ class Runner {
     return flags;
   }
 
-  // Calls function `index` with the request's values; the reply's kind, text and results.
-  Frame call(int index, const std::vector<double>& values) {
+  // Calls function `index` with the request's values (`count` times, one call's arguments after
+  // the other, when `batch`: wire.h's kBatchRequest); the reply's kind, text and results.
+  Frame call(int index, const std::vector<double>& values, bool batch = false) {
     Frame reply;
     if (index < 0 || index >= int(exercise_functions(lab_).size()) || !pointer(index)) {
       reply.kind = static_cast<std::uint32_t>(Reply::missing);
@@ -82,7 +83,12 @@ class Runner {
     WireWriter out;
     const char* status = nullptr;
     try {
-      status = dispatch(index, in, out);
+      const int count = batch ? in.get_int() : 1;
+      for (int i = 0; i < count && !status; ++i) {
+        const std::size_t before = out.values().size();
+        status = dispatch(index, in, out);
+        if (status) out.values().resize(before);  // a refused call's results are not the batch's
+      }
     } catch (const std::exception& e) {
       reply.kind = static_cast<std::uint32_t>(Reply::threw);
       reply.text = e.what();
@@ -95,6 +101,7 @@ class Runner {
     if (status) {
       reply.kind = static_cast<std::uint32_t>(Reply::refused);
       reply.text = std::string(status, strnlen(status, 200));
+      reply.values = std::move(out.values());
       return reply;
     }
     reply.values = std::move(out.values());
@@ -439,7 +446,8 @@ int run(int argc, char** argv) {
   while (read_frame(0, request, -1)) {
     Frame reply;
     try {
-      reply = runner.call(static_cast<int>(request.kind), request.values);
+      const bool batch = (request.kind & kBatchRequest) != 0;
+      reply = runner.call(static_cast<int>(request.kind & ~kBatchRequest), request.values, batch);
     } catch (const std::exception& e) {  // a malformed request (the wire's own checks)
       reply = Frame{static_cast<std::uint32_t>(Reply::invalid), e.what(), {}};
     }

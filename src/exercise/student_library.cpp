@@ -144,6 +144,19 @@ bool StudentLibrary::has(int index) {
 }
 
 CallOutcome StudentLibrary::call(int index, std::vector<double> arguments, long long deadline_ms) {
+  return exchange(static_cast<std::uint32_t>(index), index, std::move(arguments), deadline_ms);
+}
+
+CallOutcome StudentLibrary::call_batch(int index, int count, const std::vector<double>& arguments,
+                                       long long deadline_ms) {
+  std::vector<double> values;
+  values.reserve(arguments.size() + 1);
+  values.push_back(double(count));
+  values.insert(values.end(), arguments.begin(), arguments.end());
+  return exchange(kBatchRequest | static_cast<std::uint32_t>(index), index, std::move(values), deadline_ms);
+}
+
+CallOutcome StudentLibrary::exchange(std::uint32_t kind, int index, std::vector<double> values, long long deadline_ms) {
   CallOutcome outcome;
   if (pid_ < 0 && !start(std::max(deadline_ms, monotonic_ms() + 10000))) {
     outcome.kind = CallOutcome::Kind::invalid;
@@ -154,7 +167,7 @@ CallOutcome StudentLibrary::call(int index, std::vector<double> arguments, long 
     outcome.kind = CallOutcome::Kind::missing;
     return outcome;
   }
-  Frame request{static_cast<std::uint32_t>(index), {}, std::move(arguments)};
+  Frame request{kind, {}, std::move(values)};
   Frame reply;
   bool timed_out = false;
   if (!write_frame(to_child_, request) || !read_frame(from_child_, reply, deadline_ms, &timed_out)) {

@@ -6,6 +6,7 @@
 
 #include <sys/types.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,11 +53,16 @@ class StudentLibrary {
   bool has(int index);
   // Calls it with the packed arguments, waiting until deadline_ms (monotonic_ms() clock).
   CallOutcome call(int index, std::vector<double> arguments, long long deadline_ms);
+  // Calls it `count` times in one message (wire.h's kBatchRequest): `arguments` holds each call's
+  // arguments one after the other, the outcome's values each call's results. A call that does not
+  // return NULL ends the batch: the outcome is that call's, its values the results before it.
+  CallOutcome call_batch(int index, int count, const std::vector<double>& arguments, long long deadline_ms);
 
  private:
   bool start(long long deadline_ms);
   // Ends the child (killing it if it still runs) and says how it ended.
   std::string stop();
+  CallOutcome exchange(std::uint32_t kind, int index, std::vector<double> values, long long deadline_ms);
 
   StudentOptions options_;
   pid_t pid_ = -1;

@@ -20,6 +20,13 @@ enum class Reply : std::uint32_t {
   invalid = 4,  // the runner could not do what was asked (text says why)
 };
 
+// A request whose kind is kBatchRequest | index calls function `index` several times in one
+// message: values are the count, then each call's arguments one after the other; the reply's
+// values are each call's results one after the other. The batch stops at the first call that does
+// not return NULL: the reply then has that call's kind and text, and the results of the calls
+// before it. (The lab sends a whole row of rays or the whole particle array this way.)
+constexpr std::uint32_t kBatchRequest = 0x10000;
+
 struct Frame {
   std::uint32_t kind = 0;
   std::string text;

@@ -104,6 +104,9 @@ struct LabInfo {
   std::unique_ptr<LabModel> (*create_model)(const LabContext& context) = nullptr;
   const char* gallery_input = "";  // actions that make the no-display gallery picture telling
   int gallery_frames = 30;         // animation frames before the gallery picture
+  // Whether the lab's model runs a student's library (LabContext::student_library, `--student`,
+  // docs/exercises.md); the others refuse `--student` and point to `cglab grade`.
+  bool runs_student_code = false;
 };
 
 }  // namespace cglab

@@ -23,6 +23,12 @@ ParticlesModel::ParticlesModel(LabContext context) : LabModel(std::move(context)
   parameters.count = count_;
   system_ = std::make_unique<particles::ParticleSystem>(parameters, seed_, threads_, context_.pool);
   declare_controls();
+  if (!context_.student_library.empty()) {
+    student_ = std::make_unique<ParticlesStudent>(context_.student_library, context_.student_runner);
+    controls_.choice("view", &view_, {"reference", "student", "difference"},
+                     "with --student: cglab's step, the student's euler_step and bounce, or the student's with the "
+                     "first particle whose step departs from cglab's marked");
+  }
   curve_path_ = context_.locate_asset("curves/particles_animation.curve").value_or(std::filesystem::path()).string();
   if (!curve_path_.empty()) load_curve(curve_path_);
   ensure_tails();
@@ -150,7 +156,13 @@ void ParticlesModel::simulate_frame() {
   const Vec3f emitter(system_->parameters().emitter);
   for (int k = 0; k < steps_per_frame_; ++k) {
     inspector_.before(system_->parameters(), s);
-    system_->step();
+    if (student_ && view() != View::reference) {
+      const particles::ParticleState before = s;
+      system_->step();
+      student_->step(system_->parameters(), before, system_->state(), system_->last_emitted());
+    } else {
+      system_->step();
+    }
     inspector_.after(s, system_->last_emitted());
     // A re-emitted particle's segment starts at the emitter, not where it died.
     for (const std::uint32_t i : system_->last_emitted()) {
@@ -225,6 +237,8 @@ std::string ParticlesModel::status() const {
                 system_->state().size(), step_ms_, system_->threads(),
                 splatting() ? "cpu splat layer" : "gl primitives", paused_ ? ", paused" : "",
                 system_->parameters().turbulence > 0 ? ", turbulence on" : "");
+  if (student_ && view() != View::reference && student_->divergence())
+    return line + std::string("; first divergence: ") + student_->divergence()->message;
   return line;
 }
 

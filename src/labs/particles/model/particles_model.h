@@ -17,6 +17,7 @@
 #include "labs/particles/model/particle_colors.h"
 #include "labs/particles/model/particle_inspector.h"
 #include "labs/particles/model/particles_camera.h"
+#include "labs/particles/model/particles_student.h"
 #include "particles/curve_animation.h"
 #include "particles/particle_system.h"
 
@@ -119,6 +120,14 @@ class ParticlesModel final : public LabModel {
   const History& history() const { return history_; }
   double step_ms() const { return step_ms_; }
 
+  // With a student's library (LabContext::student_library, docs/exercises.md): the view shows the
+  // reference (cglab's step), the student's (the simulation goes on from the student's euler_step
+  // and bounce), or the difference (the student's, with the first departing particle marked).
+  enum class View { reference, student, difference };
+  bool has_student() const { return student_ != nullptr; }
+  View view() const { return static_cast<View>(view_); }
+  const ParticlesStudent* student() const { return student_.get(); }
+
  private:
   void declare_controls();
   void reset();
@@ -172,6 +181,9 @@ class ParticlesModel final : public LabModel {
 
   History history_;
   double step_ms_ = 0;
+
+  std::unique_ptr<ParticlesStudent> student_;
+  int view_ = static_cast<int>(View::student);
 };
 
 // The model alone (LabInfo::create_model): tests and GL-free users.

@@ -203,6 +203,7 @@ void ParticlesView::draw(int width, int height) {
   // The teaching views over the particles (nothing unless switched on).
   draw_construction();
   draw_inspected_particle();
+  draw_student_divergence();
   draw_legend(width, height);
   timer.lap("legend");
 }

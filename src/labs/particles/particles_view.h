@@ -49,6 +49,10 @@ class ParticlesView final : public LabView {
   void composite_layer();
   // Teaching views (particles_view_explain.cpp).
   void draw_inspected_particle();
+  // With --student: the first particle whose step departs from cglab's, ringed (difference view),
+  // and the panel's whose-functions notes and the departure in the grader's words.
+  void draw_student_divergence();
+  void panel_student();
   void draw_construction();
   void panel_teaching();
   void panel_inspector();

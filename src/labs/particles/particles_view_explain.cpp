@@ -6,7 +6,8 @@
 //   - the curve's construction at the current t: de Casteljau's levels on the current segment of
 //     each track (emitter, attractor) — the control polygon, the points a fraction t along each
 //     leg, and Q(t); in the panel T, M_B, G_B, M_B·G_B and Q(t) = T·M_B·G_B, and the forward-
-//     differences table beside direct evaluation with their difference.
+//     differences table beside direct evaluation with their difference;
+//   - with --student, the first particle whose step departs from cglab's (docs/exercises.md).
 // Every number comes from the model (particles::explain_step, curves/bezier_construction.h).
 #include <imgui.h>
 
@@ -91,6 +92,43 @@ void ParticlesView::draw_inspected_particle() {
     arrow(b->position, b->v_t * 0.12, 1.f, 0.9f, 0.2f);
     arrow(b->position, b->v_out * 0.12, 0.3f, 1.f, 0.4f);
   }
+}
+
+void ParticlesView::draw_student_divergence() {
+  const ParticlesStudent* student = model_.student();
+  if (!student || model_.view() != ParticlesModel::View::difference || !student->divergence()) return;
+  const auto i = student->divergence()->particle;
+  const auto& s = model_.system().state();
+  if (i >= s.size()) return;
+  gl::DebugGroup group("student divergence");
+  const Overlay overlay;
+  const Vec3d p = s.position(i);
+  glColor3f(1.f, 1.f, 1.f);
+  glPointSize(14.f);
+  glBegin(GL_POINTS);
+  vertex(p);
+  glEnd();
+  glColor3f(1.f, 0.2f, 0.2f);
+  glPointSize(8.f);
+  glBegin(GL_POINTS);
+  vertex(p);
+  glEnd();
+  arrow(p, s.velocity(i) * 0.12, 0.3f, 1.f, 0.4f);  // the student's velocity leaving the step
+}
+
+void ParticlesView::panel_student() {
+  const ParticlesStudent* student = model_.student();
+  ImGui::Separator();
+  ImGui::TextWrapped("Student library: %s", model_.context().student_library.c_str());
+  if (model_.view() == ParticlesModel::View::reference) {
+    ImGui::TextWrapped("view reference: cglab's step (the student's functions are not called)");
+    return;
+  }
+  for (const auto& note : student->notes()) ImGui::TextWrapped("- %s", note.c_str());
+  if (const auto& d = student->divergence())
+    ImGui::TextWrapped("First divergence (ringed in the difference view): %s", d->message.c_str());
+  else if (student->used())
+    ImGui::TextWrapped("Every particle's step agrees with cglab's.");
 }
 
 void ParticlesView::draw_construction() {

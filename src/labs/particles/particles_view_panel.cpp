@@ -47,6 +47,7 @@ void ParticlesView::panel() {
         "Color = age, %% of the longest life used: white-yellow newborn ... dim red at 100%% (fading out).");
   panel_curve();
   panel_teaching();
+  if (model_.has_student()) panel_student();
 }
 
 void ParticlesView::panel_curve() {

@@ -1,27 +1,34 @@
-/* A raster library that misbehaves, for the exercise tests: BEHAVIOR 1 crashes (a null pointer),
- * 2 never returns, 3 sets pixels with NaN colours, 4 throws nothing but exits the process. Its
- * particles table's euler_step does the same on the third particle of a call (the first two are
- * stepped correctly but for the forces), to show that the lab leaves a whole batch alone. */
+/* A library that misbehaves, for the exercise tests: BEHAVIOR 1 crashes (a null pointer), 2 never
+ * returns, 3 gives NaN, 4 throws nothing but exits the process. Its raster scan_convert_triangle
+ * does so on every call (3: a pixel with a NaN colour); its particles euler_step on the third
+ * particle of the child's life (the first two are moved by p += dt v alone, without forces), to
+ * show that the lab leaves a whole batch alone. */
 #include <cglab/exercise.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdlib.h>
 
-static cglab_status scan_convert_triangle(cglab_frame_buffer* f, const cglab_vertex vertices[3]) {
+/* Returns only for BEHAVIOR 3, having made *value NaN. */
+static void misbehave(double* value) {
+  (void)value;
 #if BEHAVIOR == 1
   volatile int* nowhere = NULL;
-  *nowhere = vertices[0].x;
+  *nowhere = (int)*value;
 #elif BEHAVIOR == 2
   volatile int forever = 1;
   while (forever) {
   }
 #elif BEHAVIOR == 3
-  f->set_pixel(f, vertices[0].x, vertices[0].y, NAN, 0, 0);
+  *value = NAN;
 #else
   exit(3);
 #endif
-  (void)f;
-  (void)vertices;
+}
+
+static cglab_status scan_convert_triangle(cglab_frame_buffer* f, const cglab_vertex vertices[3]) {
+  double red = 0;
+  misbehave(&red);
+  f->set_pixel(f, vertices[0].x, vertices[0].y, red, 0, 0);
   return NULL;
 }
 
@@ -33,20 +40,7 @@ CGLAB_EXPORT const cglab_raster_table* cglab_raster_exercises(int abi_version) {
 
 static cglab_status euler_step(const cglab_particle_parameters* q, cglab_particle* s) {
   static int calls = 0;
-  if (++calls == 3) {
-#if BEHAVIOR == 1
-    volatile int* nowhere = NULL;
-    *nowhere = 1;
-#elif BEHAVIOR == 2
-    volatile int forever = 1;
-    while (forever) {
-    }
-#elif BEHAVIOR == 3
-    s->v.x = NAN;
-#else
-    exit(3);
-#endif
-  }
+  if (++calls == 3) misbehave(&s->v.x);
   s->p.x += q->dt * s->v.x, s->p.y += q->dt * s->v.y, s->p.z += q->dt * s->v.z;
   return NULL;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "exercise/flight_exercise.h"
 #include "exercise/grader.h"
 #include "flight/follow_camera.h"
 #include "flight/light_and_ground.h"
@@ -23,26 +24,29 @@ struct PoseSpec {
   }
 };
 
-void check_camera(StudentCalls& student, const flight::CameraState& camera, const PoseSpec& pose) {
+}  // namespace
+
+std::vector<double> follow_camera_arguments(const flight::CameraState& camera, const Mat4d& pose) {
   std::vector<double> arguments = {camera.azimuth_deg, camera.elevation_deg, camera.distance, camera.chase ? 1.0 : 0.0};
-  const Mat4d pose_matrix = pose.matrix();
-  put_matrix(arguments, pose_matrix);
-  const auto out = student.call("follow_camera", std::move(arguments));
+  put_matrix(arguments, pose);
+  return arguments;
+}
+
+std::optional<CameraDeparture> follow_camera_departure(const flight::CameraState& camera, const Mat4d& pose,
+                                                       const std::vector<double>& out, const std::string& pose_text) {
   const std::string setting = "azimuth " + number_text(camera.azimuth_deg) + ", elevation " +
                               number_text(camera.elevation_deg) + ", distance " + number_text(camera.distance);
   std::string mismatch = matrix_mismatch(get_matrix(out, 0), flight::camera_offset(camera), kTolerance);
-  if (!mismatch.empty()) throw CaseFailure{"C = Rd Re Td (" + setting + "): " + mismatch};
-  mismatch = matrix_mismatch(get_matrix(out, 16), flight::camera_frame(camera, pose_matrix), kTolerance);
+  if (!mismatch.empty()) return CameraDeparture{"C", "C = Rd Re Td (" + setting + "): " + mismatch};
+  mismatch = matrix_mismatch(get_matrix(out, 16), flight::camera_frame(camera, pose), kTolerance);
   if (!mismatch.empty())
-    throw CaseFailure{std::string("T (") +
-                      (camera.chase ? "chasing: the whole pose" : "the helicopter's position only") +
-                      ", helicopter at " + vec_text(pose.position) + " yaw " + number_text(pose.yaw) + " pitch " +
-                      number_text(pose.pitch) + " roll " + number_text(pose.roll) + "): " + mismatch};
+    return CameraDeparture{"T", std::string("T (") +
+                                    (camera.chase ? "chasing: the whole pose" : "the helicopter's position only") +
+                                    pose_text + "): " + mismatch};
+  return std::nullopt;
 }
 
-void check_shadow(StudentCalls& student, const Vec3d& light, double ground_y) {
-  std::vector<double> arguments = {light.x, light.y, light.z, ground_y};
-  const Mat4d got = get_matrix(student.call("shadow_matrix", std::move(arguments)), 0);
+std::optional<std::string> shadow_departure(const Vec3d& light, double ground_y, const Mat4d& got) {
   flight::LightState light_state;
   light_state.position = light;
   flight::Ground ground;
@@ -54,12 +58,30 @@ void check_shadow(StudentCalls& student, const Vec3d& light, double ground_y) {
     const Vec3d expected = w.xyz() / w.w;
     const std::string where =
         "the shadow of " + vec_text(p) + " (light " + vec_text(light) + ", ground y = " + number_text(ground_y) + ")";
-    if (!(std::abs(g.w) > 1e-12)) throw CaseFailure{where + " has w = 0, the rule gives " + vec_text(expected)};
+    if (!(std::abs(g.w) > 1e-12)) return where + " has w = 0, the rule gives " + vec_text(expected);
     const Vec3d projected = g.xyz() / g.w;
     if (!close_enough(projected.x, expected.x, kTolerance) || !close_enough(projected.y, expected.y, kTolerance) ||
         !close_enough(projected.z, expected.z, kTolerance))
-      throw CaseFailure{where + " is " + vec_text(projected) + ", the rule gives " + vec_text(expected)};
+      return where + " is " + vec_text(projected) + ", the rule gives " + vec_text(expected);
   }
+  return std::nullopt;
+}
+
+namespace {
+
+void check_camera(StudentCalls& student, const flight::CameraState& camera, const PoseSpec& pose) {
+  const Mat4d pose_matrix = pose.matrix();
+  const auto out = student.call("follow_camera", follow_camera_arguments(camera, pose_matrix));
+  const std::string pose_text = ", helicopter at " + vec_text(pose.position) + " yaw " + number_text(pose.yaw) +
+                                " pitch " + number_text(pose.pitch) + " roll " + number_text(pose.roll);
+  if (auto departure = follow_camera_departure(camera, pose_matrix, out, pose_text))
+    throw CaseFailure{departure->message};
+}
+
+void check_shadow(StudentCalls& student, const Vec3d& light, double ground_y) {
+  std::vector<double> arguments = {light.x, light.y, light.z, ground_y};
+  const Mat4d got = get_matrix(student.call("shadow_matrix", std::move(arguments)), 0);
+  if (auto departure = shadow_departure(light, ground_y, got)) throw CaseFailure{*departure};
 }
 
 flight::CameraState camera(double azimuth, double elevation, double distance, bool chase) {

@@ -104,7 +104,8 @@ void FlightView::draw(int width, int height) {
 
   set_up_lighting();
   main_pass_nodes_.clear();
-  const std::vector<flight::SceneNode> nodes = model_.scene().graph();
+  std::vector<flight::SceneNode> nodes = model_.scene().graph();
+  nodes[0].edge = model_.viewing_transform();  // the student's (T*C)^-1 with --student
   walk(nodes, 0);
   glDisable(GL_LIGHTING);
   glDisable(GL_CULL_FACE);
@@ -225,8 +226,7 @@ void FlightView::draw_shadows() {
   glClipPlane(GL_CLIP_PLANE0, below_the_light);
   glEnable(GL_CLIP_PLANE0);
   stack_.push();
-  stack_.mult(flight::shadow_matrix(scene.light, scene.ground),
-              "glMultMatrixf(S)  the shadow projection onto the ground");
+  stack_.mult(model_.drawn_shadow_matrix(), "glMultMatrixf(S)  the shadow projection onto the ground");
   for (int k = 0; k < flight::FlightScene::kHelicopters; ++k) {
     // Wholly above the light (or the light below the ground): no shadow can be.
     if (!scene.casts_ground_shadow(k)) continue;

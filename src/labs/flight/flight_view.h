@@ -55,6 +55,9 @@ class FlightView final : public LabView {
   float stack_window();  // returns the x where the next window beside the picture may start
   void camera_window(float x);
   void shadow_section();
+  // With --student: whose matrices are drawn, the first departing one, and (difference view)
+  // cglab's (T*C)^-1 and S beside the student's.
+  void student_section();
   ModelDrawStyle helicopter_style(int k) const;
 
   FlightModel& model_;

@@ -51,6 +51,7 @@ void FlightView::panel() {
   if (parameter_header(controls, "Follow camera C = Rd*Re*Td and T (f)", model_.show_camera(), "view.camera.toggle"))
     ImGui::TextWrapped("The matrices are in a window beside the picture.");
   shadow_section();
+  if (model_.has_student()) student_section();
   float x = 8;
   if (model_.show_stack()) x = stack_window();
   if (model_.show_camera()) camera_window(x);
@@ -98,6 +99,24 @@ void FlightView::camera_window(float x) {
     ImGui::EndTable();
   }
   ImGui::End();
+}
+
+void FlightView::student_section() {
+  ImGui::Separator();
+  ImGui::TextWrapped("Student library: %s", model_.context().student_library.c_str());
+  for (const auto& note : model_.student_notes()) ImGui::TextWrapped("- %s", note.c_str());
+  if (const auto& d = model_.student_divergence())
+    ImGui::TextWrapped("First divergence: %s", d->c_str());
+  else
+    ImGui::TextWrapped("Your C, T and S agree with cglab's.");
+  if (model_.view() != FlightModel::View::difference) return;
+  const flight::FlightScene& scene = model_.scene();
+  ImGui::TextUnformatted("(T*C)^-1: yours, then cglab's");
+  matrix_text(model_.viewing_transform());
+  matrix_text(scene.view());
+  ImGui::TextUnformatted("S: yours, then cglab's");
+  matrix_text(model_.drawn_shadow_matrix());
+  matrix_text(flight::shadow_matrix(scene.light, scene.ground));
 }
 
 // Open while the stencil view is on (v): the matrix and the stencil's meaning beside its picture.

@@ -2,7 +2,7 @@
  * returns, 3 gives NaN, 4 throws nothing but exits the process. Its raster scan_convert_triangle
  * does so on every call (3: a pixel with a NaN colour); its particles euler_step on the third
  * particle of the child's life (the first two are moved by p += dt v alone, without forces), to
- * show that the lab leaves a whole batch alone. */
+ * show that the lab leaves a whole batch alone; its flight follow_camera on every call. */
 #include <cglab/exercise.h>
 #include <math.h>
 #include <stddef.h>
@@ -49,4 +49,18 @@ static const cglab_particles_table particles_table = {euler_step, NULL, NULL};
 
 CGLAB_EXPORT const cglab_particles_table* cglab_particles_exercises(int abi_version) {
   return abi_version == CGLAB_EXERCISE_ABI_VERSION ? &particles_table : NULL;
+}
+
+static cglab_status follow_camera(const cglab_camera* camera, const cglab_mat4* pose, cglab_mat4* C, cglab_mat4* T) {
+  double distance = camera->distance;
+  misbehave(&distance);
+  *C = *pose, *T = *pose;
+  C->m[2][3] = distance;
+  return NULL;
+}
+
+static const cglab_flight_table flight_table = {follow_camera, NULL};
+
+CGLAB_EXPORT const cglab_flight_table* cglab_flight_exercises(int abi_version) {
+  return abi_version == CGLAB_EXERCISE_ABI_VERSION ? &flight_table : NULL;
 }

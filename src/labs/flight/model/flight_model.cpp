@@ -16,6 +16,14 @@ constexpr double kAzimuthStep = 10, kElevationStep = 5, kDistanceStep = 1;
 FlightModel::FlightModel(LabContext context)
     : LabModel(std::move(context)), model_(helicopter::make_helicopter_model()), scene_(model_) {
   declare_controls();
+  if (!context_.student_library.empty()) {
+    student_ = std::make_unique<exercise::StudentLibrary>(
+        exercise::StudentOptions{exercise::Lab::flight, context_.student_library, context_.student_runner, 1024});
+    controls_.choice("view", &view_, {"reference", "student", "difference"},
+                     "with --student: cglab's camera and shadow, the student's follow_camera and shadow_matrix, or "
+                     "the student's with cglab's camera and shadow beside");
+    sync_student();
+  }
 }
 
 void FlightModel::declare_controls() {
@@ -170,7 +178,10 @@ void FlightModel::declare_controls() {
            [this] { stencil_view_ = (stencil_view_ + 1) % 3; });
 }
 
-void FlightModel::update(double dt) { scene_.update(dt); }
+void FlightModel::update(double dt) {
+  scene_.update(dt);
+  sync_student();
+}
 
 bool FlightModel::animating() const {
   for (const auto& h : scene_.helicopters)

@@ -6,8 +6,11 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "exercise/student_library.h"
 #include "flight/flight_scene.h"
 #include "helicopter/helicopter_model.h"
 #include "labs/lab_model.h"
@@ -48,8 +51,26 @@ class FlightModel final : public LabModel {
   enum StencilView { kStencilOff = 0, kStencilCorner = 1, kStencilFull = 2 };
   int stencil_view() const { return stencil_view_; }
 
+  // With a student's library (LabContext::student_library, docs/exercises.md): the view draws
+  // with cglab's matrices (reference), the student's follow_camera C and T and shadow_matrix
+  // (student), or the student's with cglab's camera and shadow beside (difference).
+  enum class View { reference, student, difference };
+  bool has_student() const { return student_ != nullptr; }
+  View view() const { return static_cast<View>(view_); }
+  // What the lab draws with: (T·C)⁻¹ and the ground-shadow matrix, the student's where the view
+  // asks for them and the student's functions gave them, cglab's otherwise.
+  Mat4d viewing_transform() const;
+  Mat4d drawn_shadow_matrix() const;
+  // Whose functions are drawn ("follow_camera: yours", "shadow_matrix: cglab's (…)").
+  const std::vector<std::string>& student_notes() const { return student_notes_; }
+  // The first departing matrix in the grader's words ("C: C = Rd Re Td (…): row 0, …").
+  const std::optional<std::string>& student_divergence() const { return student_divergence_; }
+
  private:
   void declare_controls();
+  // Calls the student's two functions for the current camera, pose and light.
+  void sync_student();
+  std::optional<std::vector<double>> call_student(int function, std::vector<double> arguments);
 
   helicopter::Model model_;
   flight::FlightScene scene_;
@@ -64,6 +85,13 @@ class FlightModel final : public LabModel {
   bool show_stack_ = false;
   bool show_camera_ = false;
   int stencil_view_ = kStencilOff;
+
+  std::unique_ptr<exercise::StudentLibrary> student_;
+  int view_ = static_cast<int>(View::student);
+  std::optional<Mat4d> student_view_, student_shadow_;
+  std::vector<std::string> student_notes_;
+  std::optional<std::string> student_divergence_;
+  std::string student_broken_;  // non-empty once the student's code crashed or hung: why
 };
 
 // The model alone, for GL-free users (the registry's create_model, tests).

@@ -8,7 +8,7 @@ set(CGLAB_IMGUI_SOURCE_DIR "" CACHE PATH "Dear ImGui sources (imgui.cpp, backend
 if(NOT EXISTS ${CGLAB_IMGUI_SOURCE_DIR}/imgui.cpp)
   message(FATAL_ERROR "CGLAB_IMGUI_SOURCE_DIR='${CGLAB_IMGUI_SOURCE_DIR}' holds no imgui.cpp (scripts/web.sh fetches it)")
 endif()
-set(CGLAB_WEB_THREADS ON CACHE BOOL "Build with -pthread (needs COOP/COEP headers where it is served)")
+set(CGLAB_WEB_THREADS ON CACHE BOOL "Build with -pthread (needs cross-origin isolation where it is served)")
 
 # Threads are a compile-and-link flag for every object under Emscripten (shared memory).
 if(CGLAB_WEB_THREADS)
@@ -53,3 +53,35 @@ endif()
 add_library(cglab_web_md4c STATIC ${CGLAB_MD4C_SOURCE_DIR}/src/md4c.c)
 target_include_directories(cglab_web_md4c SYSTEM PUBLIC ${CGLAB_MD4C_SOURCE_DIR}/src)
 add_library(PkgConfig::MD4C ALIAS cglab_web_md4c)
+
+# The single-threaded page (cglab-single.js + .wasm + .data), for browsers that give the page no
+# cross-origin isolation and so no SharedArrayBuffer (docs/web.md "Threads and static hosting"). It links
+# the very objects of the threaded cglab without shared memory: the -pthread objects run unchanged
+# on a single thread (std::thread::hardware_concurrency() is 1 there, so no pool starts a worker).
+# Only the thread pool is compiled a second time, without -pthread, so that a pool asked for more
+# threads gets libc++'s "thread constructor failed" error instead of a trap; its object comes
+# before the libraries, so the linker takes it instead of cglab_core's. Deferred to the end of the
+# top-level CMakeLists.txt, when the cglab target exists.
+function(cglab_web_single_variant)
+  if(NOT CGLAB_WEB_THREADS OR NOT TARGET cglab)
+    return()
+  endif()
+  add_library(cglab_web_thread_pool_single OBJECT ${PROJECT_SOURCE_DIR}/src/core/thread_pool.cpp)
+  target_include_directories(cglab_web_thread_pool_single PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  set_property(TARGET cglab_web_thread_pool_single PROPERTY COMPILE_OPTIONS -fexceptions)
+  cglab_target_options(cglab_web_thread_pool_single)
+
+  add_executable(cglab-single $<TARGET_OBJECTS:cglab_web_thread_pool_single> $<TARGET_OBJECTS:cglab>)
+  get_target_property(libraries cglab LINK_LIBRARIES)
+  list(REMOVE_ITEM libraries Threads::Threads)
+  target_link_libraries(cglab-single PRIVATE ${libraries})
+  get_target_property(options cglab LINK_OPTIONS)
+  list(FILTER options EXCLUDE REGEX "^-pthread$|PTHREAD_POOL_SIZE")
+  set_property(TARGET cglab-single PROPERTY LINK_OPTIONS ${options})
+  get_target_property(output_dir cglab RUNTIME_OUTPUT_DIRECTORY)
+  set_target_properties(cglab-single PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${output_dir} SUFFIX ".js")
+
+  # The service worker that gives a page from a plain static server cross-origin isolation.
+  configure_file(${PROJECT_SOURCE_DIR}/src/web/coi-serviceworker.js ${output_dir}/coi-serviceworker.js COPYONLY)
+endfunction()
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL cglab_web_single_variant)

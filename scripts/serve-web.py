@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Serves build-web/ on 127.0.0.1 with the two headers that make the page cross-origin isolated
 (Cross-Origin-Opener-Policy: same-origin, Cross-Origin-Embedder-Policy: require-corp), without
-which browsers give a page no SharedArrayBuffer and cglab runs single-threaded (issue 20 item 4).
-`python3 -m http.server` cannot send them.
+which browsers give a page no SharedArrayBuffer. A plain static server (`python3 -m http.server`)
+cannot send them; there the page gets them from its service worker (coi-serviceworker.js) or runs
+the single-threaded build. tests/web serves the page both ways.
 
 usage: python3 scripts/serve-web.py [--port 8020] [--dir build-web] [--no-isolation]
 """
@@ -33,7 +34,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--port", type=int, default=8020)
     parser.add_argument("--dir", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build-web"))
-    parser.add_argument("--no-isolation", action="store_true", help="omit COOP/COEP (the page then runs single-threaded)")
+    parser.add_argument("--no-isolation", action="store_true", help="omit COOP/COEP, like a plain static server")
     args = parser.parse_args()
     if not os.path.isfile(os.path.join(args.dir, "index.html")):
         sys.exit(f"serve-web: {args.dir}/index.html is missing (run bash scripts/web.sh)")

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Builds cglab for the browser into build-web/ (issue 20; CONTRACTS.md "Browser build"):
-# index.html, cglab.js + cglab.wasm (+ worker, preloaded data) with threads, and with
-# CGLAB_WEB_SINGLE=1 also cglab-single.* without them, for pages served without COOP/COEP. Installs what it needs from Debian 12 (like
-# install-deps.sh): emscripten 3.1.6 and, for tests/web, chromium; Dear ImGui's sources come from
-# Debian's imgui source package, the version of libimgui-dev, fetched with a private deb-src list
-# (the system's apt sources are not touched). Nothing is downloaded from anywhere else.
-#   CGLAB_WEB_SINGLE=1  also build the single-threaded variant (compiles everything a second time)
+# Builds cglab for the browser into build-web/ (README "In the browser"): index.html, the
+# threaded cglab.js + cglab.wasm (+ worker, preloaded data), the single-threaded cglab-single.* from
+# the same objects (only the thread pool is compiled twice; cmake/web.cmake) and the service worker
+# coi-serviceworker.js, so the folder works from any static server. Installs what it needs from
+# Debian 12 (like install-deps.sh): emscripten 3.1.6 and, for tests/web, chromium; Dear ImGui's and
+# md4c's sources come from Debian's source packages, the versions of libimgui-dev and libmd4c-dev,
+# fetched with a private deb-src list (the system's apt sources are not touched). Nothing is
+# downloaded from anywhere else.
+#   CGLAB_WEB_JOBS=N  parallel compile jobs (default 2)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -44,8 +46,10 @@ SOURCES
                -o APT::Sandbox::User=root)
   echo "web: fetching $1 $2 sources (Debian source package $1)" >&2
   [ -f "$deps/apt/updated" ] || { apt-get "${apt_private[@]}" update -qq && touch "$deps/apt/updated"; }
-  (cd "$deps/download" && apt-get "${apt_private[@]}" source --download-only -qq "$1=$2" >/dev/null 2>&1)
-  orig=$(ls "$deps/download"/"$1"_*.orig.tar.* | head -1)
+  # Only the upstream tarball is used: a missing Debian diff (a mirror without it) is no failure.
+  (cd "$deps/download" && apt-get "${apt_private[@]}" source --download-only -qq "$1=$2" >/dev/null 2>&1) || true
+  orig=$(ls "$deps/download"/"$1"_*.orig.tar.* 2>/dev/null | head -1)
+  [ -n "$orig" ] || { echo "web: could not fetch the sources of $1 $2 from deb.debian.org" >&2; exit 1; }
   mkdir -p "$3"
   tar -xf "$orig" -C "$3" --strip-components=1
 }
@@ -55,18 +59,9 @@ SOURCES
 [ -f "$md4c_dir/src/md4c.c" ] || fetch_source md4c "$md4c_version" "$md4c_dir"
 
 export NODE_PATH=/usr/share/nodejs
-build() {  # build DIR THREADS
-  emcmake cmake --preset web -B "$1" -DCGLAB_IMGUI_SOURCE_DIR="$imgui_dir" -DCGLAB_MD4C_SOURCE_DIR="$md4c_dir" -DCGLAB_WEB_THREADS="$2" >/dev/null
-  cmake --build "$1" --target cglab -j "${CGLAB_WEB_JOBS:-2}"
-}
+emcmake cmake --preset web -B build-web -DCGLAB_IMGUI_SOURCE_DIR="$imgui_dir" -DCGLAB_MD4C_SOURCE_DIR="$md4c_dir" -DCGLAB_WEB_THREADS=ON >/dev/null
 start=$(date +%s)
-build build-web ON
-if [ "${CGLAB_WEB_SINGLE:-0}" = "1" ]; then
-  build build-web/single OFF
-  for f in build-web/single/cglab.js build-web/single/cglab.wasm build-web/single/cglab.data; do
-    cp "$f" "build-web/cglab-single.${f##*.}"
-  done
-  # The single-threaded loader names its own wasm and data files.
-  sed -i 's/cglab\.wasm/cglab-single.wasm/g; s/cglab\.data/cglab-single.data/g' build-web/cglab-single.js
-fi
-echo "web: build-web/index.html ready in $(( $(date +%s) - start )) s; serve it with: python3 scripts/serve-web.py" >&2
+cmake --build build-web --target cglab cglab-single -j "${CGLAB_WEB_JOBS:-2}"
+rm -rf build-web/single  # the second build tree of earlier versions
+echo "web: build-web/index.html ready in $(( $(date +%s) - start )) s; serve it with: python3 scripts/serve-web.py" \
+  "(or copy build-web/ to any static server)" >&2

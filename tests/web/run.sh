@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# The browser build's tests (issue 20 item 5): installs puppeteer-core from the npm registry at the
-# version package-lock.json pins (nothing else is fetched: it drives Debian's /usr/bin/chromium),
-# then runs web_test.mjs against build-web/ (bash scripts/web.sh) and the native build/bin/cglab.
-# Prints "N passed, N failed"; exits 1 on any failure.
+# The browser build's tests, as deployed (README "In the browser"): installs puppeteer-core from the
+# npm registry at the version package-lock.json pins (nothing else is fetched: it drives Debian's
+# /usr/bin/chromium), then runs web_test.mjs against build-web/ (bash scripts/web.sh) and the
+# native build/bin/cglab: the whole page suite served by scripts/serve-web.py (COOP/COEP, threads),
+# by a plain `python3 -m http.server` (no special headers: threads through the page's service
+# worker) and by that server with service workers bypassed (the single-threaded fallback).
+# Prints a summary per mode and "N passed, N failed"; exits 1 on any failure.
+#   CGLAB_WEB_MODES=threads-headers,threads-service-worker,single   the modes to run (default all)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 [ -f build-web/index.html ] || { echo "web tests: build-web/index.html is missing (bash scripts/web.sh)" >&2; exit 1; }

@@ -55,7 +55,7 @@ target_include_directories(cglab_web_md4c SYSTEM PUBLIC ${CGLAB_MD4C_SOURCE_DIR}
 add_library(PkgConfig::MD4C ALIAS cglab_web_md4c)
 
 # The single-threaded page (cglab-single.js + .wasm + .data), for browsers that give the page no
-# cross-origin isolation and so no SharedArrayBuffer (docs/web.md "Threads and static hosting"). It links
+# cross-origin isolation and so no SharedArrayBuffer (README "In the browser"). It links
 # the very objects of the threaded cglab without shared memory: the -pthread objects run unchanged
 # on a single thread (std::thread::hardware_concurrency() is 1 there, so no pool starts a worker).
 # Only the thread pool is compiled a second time, without -pthread, so that a pool asked for more

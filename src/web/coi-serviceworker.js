@@ -1,4 +1,4 @@
-// cglab's service worker (docs/web.md "Threads and static hosting"): re-serves the page's own files
+// cglab's service worker (README "In the browser"): re-serves the page's own files
 // with the two headers that make it cross-origin isolated (Cross-Origin-Opener-Policy: same-origin,
 // Cross-Origin-Embedder-Policy: require-corp). A browser gives WebAssembly threads
 // (SharedArrayBuffer) only to such a page, and a plain static server (GitHub Pages, a university

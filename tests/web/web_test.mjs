@@ -72,7 +72,7 @@ function startServer(isolating) {
 }
 
 function nativeShot(s, file) {
-  const args = ['shot', s.lab, '--size', `${size.width}x${size.height}`, '--frames', String(s.frames || 5), '-o', file];
+  const args = ['shot', s.lab, '--size', `${size.width}x${size.height}`, '--frames', String(s.frames || 5), '-q', '-o', file];
   for (const a of s.set || []) args.push('--set', a);
   if (s.input) args.push('--input', s.input);
   execFileSync(cglab, args, { env: { ...process.env, EGL_PLATFORM: 'surfaceless' }, stdio: ['ignore', 'ignore', 'inherit'] });
@@ -202,6 +202,18 @@ async function checkMode(browser, url) {
   } catch (e) {
     report(name, false, e.message);
   }
+  if (mode.expect.mode !== 'threads') return;
+  // ?threads=0 runs the single-threaded build on an isolated page too.
+  try {
+    const page = await newPage(browser);
+    await page.goto(url + '?lab=raytrace&size=320x240&frames=2&shot=1&threads=0');
+    await loaded(page);
+    const got = await page.evaluate(() => [document.body.dataset.mode, [...document.scripts].map((s) => s.src).join(' ')]);
+    await page.close();
+    report('?threads=0 runs cglab-single.js', got[0] === 'single' && got[1].includes('cglab-single.js'), `data-mode ${got[0]}, scripts ${got[1]}`);
+  } catch (e) {
+    report('?threads=0 runs cglab-single.js', false, e.message);
+  }
 }
 
 async function runSuite(browser, url) {
@@ -225,7 +237,7 @@ async function runSuite(browser, url) {
       if (result.error) { report(name, false, result.error); continue; }
       const limit = s.lab === 'particles' ? 14 : 8;
       const ok = result.mean <= limit && result.within24 >= 0.9 && pageMode === mode.expect.mode;
-      report(name, ok, `mean difference ${result.mean.toFixed(2)} (<= ${limit}), ${(100 * result.within24).toFixed(1)} % within 24 (>= 90 %), page ${seconds.toFixed(1)} s, ${pageMode} (threads ${threads})`);
+      report(name, ok, `mean difference ${result.mean.toFixed(2)} (<= ${limit}), ${(100 * result.within24).toFixed(1)} % within 24 (>= 90 %), page ${seconds.toFixed(1)} s, ${pageMode === 'threads' ? threads + ' threads' : 'single-threaded'}`);
     } catch (e) {
       report(name, false, e.message);
     }

@@ -9,6 +9,7 @@
 
 #include "app/args.h"
 #include "core/json.h"
+#include "core/memory_budget.h"
 #include "core/output_file.h"
 #include "core/text_input.h"
 #include "raster/frame_buffer.h"
@@ -30,14 +31,15 @@ std::vector<int> integer_list(const ArgParser& parser, const std::string& option
     const auto value = parse_integer(token, min, max);
     if (!value)
       parser.fail(option + " expects " + std::to_string(count) + " comma-separated integers from " +
-                  std::to_string(min) + " to " + std::to_string(max) + ", found '" + token + "' in '" + text + "'");
+                  std::to_string(min) + " to " + std::to_string(max) + ", found " + quote_token(token) + " in " +
+                  quote_token(text));
     values.push_back(int(*value));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
   if (values.size() != count)
     parser.fail(option + " expects " + std::to_string(count) + " comma-separated integers, found " +
-                std::to_string(values.size()) + " in '" + text + "'");
+                std::to_string(values.size()) + " in " + quote_token(text));
   return values;
 }
 
@@ -99,7 +101,7 @@ int run_raster_command(std::span<const std::string> args) {
   if (!parser.parse(args)) return 0;
   const std::string action = *parser.positional_value("ACTION");
   if (action != "render" && action != "trace")
-    parser.fail("unknown action '" + action + "' (expected: render or trace)");
+    parser.fail("unknown action " + quote_token(action) + " (expected: render or trace)");
   const auto [width, height] = parser.get_size("--size", {256, 256}, 1, kMaxImageSide);
   if (action == "trace") {
     if (parser.has("-o")) parser.fail("trace prints JSON on stdout; -o is for render");
@@ -110,6 +112,11 @@ int run_raster_command(std::span<const std::string> args) {
   if (!parser.has("-o")) parser.fail("missing -o OUT.png");
   OutputFiles outputs;
   const OutputFiles::Id png = outputs.add(parser.get("-o"));  // checked before any drawing
+  // The frame buffer, the image made of it and the PNG being encoded: 3 + 3 + 6 bytes a pixel.
+  constexpr std::uint64_t kRenderBytesPerPixel = 12;
+  check_memory(
+      memory_product(static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height), kRenderBytesPerPixel),
+      "a " + std::to_string(width) + "x" + std::to_string(height) + " frame buffer");
   raster::FrameBuffer frame(width, height);
   for (const raster::Triangle& v : parse_triangles(parser)) raster::scan_convert_triangle(frame, v[0], v[1], v[2]);
   outputs.stage(png, encode_png(frame.to_image()));

@@ -27,7 +27,7 @@ Vec3d vector_option(ArgParser& parser, const std::string& name) {
     ok = x && std::isfinite(*x);
     if (ok) (i == 0 ? v.x : i == 1 ? v.y : v.z) = *x;
   }
-  if (!ok) parser.fail(name + " expects three comma-separated finite numbers X,Y,Z, found '" + text + "'");
+  if (!ok) parser.fail(name + " expects three comma-separated finite numbers X,Y,Z, found " + quote_token(text));
   return v;
 }
 

@@ -5,7 +5,7 @@ set(CGLAB_WEB_APP_SOURCES
   ${PROJECT_SOURCE_DIR}/src/app/lab_session.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_frames.cpp
   ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp)
 add_executable(cglab web_main.cpp web_shell.cpp ${CGLAB_WEB_APP_SOURCES})
-target_link_libraries(cglab PRIVATE cglab::labs Threads::Threads)
+target_link_libraries(cglab PRIVATE cglab::lab_views Threads::Threads)
 target_include_directories(cglab PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)

@@ -12,6 +12,6 @@ add_dependencies(homework_cli_tests cglab)
 # docked panel's layout rule compiled in, as app_panel_tests does).
 cglab_test(homework_lab_tests
   SOURCES homework_lab_model_test.cpp homework_lab_shot_test.cpp ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp
-  DEPS cglab::labs glm::glm)
+  DEPS cglab::homework_view glm::glm)
 target_include_directories(homework_lab_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(homework_lab_tests cglab)

@@ -4,6 +4,6 @@ cglab_test(raster_tests
   DEPS cglab::raster)
 cglab_test(raster_cli_tests SOURCES raster_cli_test.cpp raster_trace_test.cpp DEPS cglab::raster)
 add_dependencies(raster_cli_tests cglab)
-cglab_test(raster_lab_tests SOURCES raster_lab_test.cpp DEPS cglab::labs)
+cglab_test(raster_lab_tests SOURCES raster_lab_test.cpp DEPS cglab::raster_view)
 # The lab's GL-free model: no EGL, no cglab::gl.
 cglab_test(raster_model_tests SOURCES raster_model_test.cpp DEPS cglab::raster_model)

@@ -4,7 +4,7 @@ cglab_library(particles_model
   SOURCES model/particles_model.cpp model/particles_controls.cpp model/particles_config_file.cpp model/particles_camera.cpp model/particle_colors.cpp
           model/particle_inspector.cpp
   DEPS cglab::lab_model cglab::particles cglab::curves)
-target_sources(cglab_labs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/particles_lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/particles_view.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/particles_view_particles.cpp ${CMAKE_CURRENT_SOURCE_DIR}/particles_view_panel.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/particles_view_explain.cpp ${CMAKE_CURRENT_SOURCE_DIR}/segment_text.cpp)
-target_link_libraries(cglab_labs PUBLIC cglab::particles_model cglab::splat)
+cglab_lab_view(particles
+  SOURCES particles_lab.cpp particles_view.cpp particles_view_particles.cpp particles_view_panel.cpp particles_view_explain.cpp
+          segment_text.cpp
+  DEPS cglab::splat)

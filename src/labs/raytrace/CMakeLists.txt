@@ -3,6 +3,4 @@
 cglab_library(raytrace_model
   SOURCES model/raytrace_model.cpp model/raytrace_image.cpp model/pixel_inspector.cpp
   DEPS cglab::lab_model cglab::raytrace cglab::spd)
-target_sources(cglab_labs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/raytrace_lab.cpp ${CMAKE_CURRENT_SOURCE_DIR}/raytrace_view.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/raytrace_view_panel.cpp ${CMAKE_CURRENT_SOURCE_DIR}/raytrace_inspector_panel.cpp)
-target_link_libraries(cglab_labs PUBLIC cglab::raytrace_model)
+cglab_lab_view(raytrace SOURCES raytrace_lab.cpp raytrace_view.cpp raytrace_view_panel.cpp raytrace_inspector_panel.cpp)

@@ -61,7 +61,9 @@ int draw_docked_panel(Lab& lab, const std::string& title, int width, int height,
   menu_bar(choices);
   if (menu) *menu = choices;
   try {
-    draw_controls_panel(lab.controls());
+    // The file chooser's shipped files: the lab's own data paths (every registered lab has a model).
+    const LabModel* model = lab.model();
+    draw_controls_panel(lab.controls(), model != nullptr ? model->context().paths : data_paths());
     lab.panel();
   } catch (const std::exception& e) {
     if (message) *message = e.what();

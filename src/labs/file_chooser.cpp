@@ -1,7 +1,8 @@
 // The panel's built-in file chooser (issue 16 item 5): a declared file action's button opens a
 // popup listing a folder (filtered by the action's extensions) with a path field that completes on
 // Tab, and calls the action with the chosen path — so --input and replays open and save the same
-// way. Starts in the user's folder (core/user_folders.h); shipped data is never written.
+// way. Starts in the user's folder (core/user_folders.h); shipped data is never written. "Shipped
+// files" looks in the data paths of the lab's LabContext, handed in by the caller.
 #include <imgui.h>
 
 #include <algorithm>
@@ -50,15 +51,15 @@ bool holds_match(const fs::path& folder, const std::vector<std::string>& extensi
 
 // "Shipped files": the first shipped folder holding such files — the scene folders for scenes,
 // assets/curves for curves, assets/particles for configs — else the first asset root.
-fs::path shipped_folder(const Action& action) {
-  std::vector<fs::path> candidates = data_paths().scene_dirs;
+fs::path shipped_folder(const Action& action, const DataPaths& paths) {
+  std::vector<fs::path> candidates = paths.scene_dirs;
   std::error_code ec;
-  for (const fs::path& root : data_paths().asset_roots)
+  for (const fs::path& root : paths.asset_roots)
     for (fs::directory_iterator it(root, ec), end; !ec && it != end; it.increment(ec))
       if (it->is_directory(ec)) candidates.push_back(it->path());
   for (const fs::path& folder : candidates)
     if (holds_match(folder, action.extensions)) return folder;
-  return data_paths().asset_roots.empty() ? fs::current_path(ec) : data_paths().asset_roots.front();
+  return paths.asset_roots.empty() ? fs::current_path(ec) : paths.asset_roots.front();
 }
 
 void list_folder(Chooser& c, const Action& action) {
@@ -108,7 +109,7 @@ std::string popup_title(const Action& action) {
   return words + "##" + action.name;
 }
 
-void chooser_popup(Controls& controls, const Action& action) {
+void chooser_popup(Controls& controls, const Action& action, const DataPaths& paths) {
   Chooser& c = g_chooser;
   const bool saving = action.file_output;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
@@ -124,7 +125,7 @@ void chooser_popup(Controls& controls, const Action& action) {
   if (ImGui::Button("Your folder")) c.folder = user_files_folder();
   if (!saving) {
     ImGui::SameLine();
-    if (ImGui::Button("Shipped files")) c.folder = shipped_folder(action);
+    if (ImGui::Button("Shipped files")) c.folder = shipped_folder(action, paths);
   }
   ImGui::SameLine();
   if (ImGui::Button("Current folder")) c.folder = fs::current_path();
@@ -209,14 +210,14 @@ void file_chooser_button(Controls& controls, const Action& action) {
   ImGui::PopID();
 }
 
-void draw_file_chooser(Controls& controls) {
+void draw_file_chooser(Controls& controls, const DataPaths& paths) {
   if (const std::string asked = controls.take_chooser_request(); !asked.empty())
     if (const Action* action = controls.find_action(asked)) open_chooser(*action);
   Chooser& c = g_chooser;
   const Action* action = c.action.empty() ? nullptr : controls.find_action(c.action);
   if (!action) return;  // another lab's chooser
   if (std::exchange(c.open_now, false)) ImGui::OpenPopup(popup_title(*action).c_str());
-  chooser_popup(controls, *action);
+  chooser_popup(controls, *action, paths);
 }
 
 }  // namespace cglab

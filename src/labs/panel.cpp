@@ -204,11 +204,11 @@ void set_panel_item_log(std::vector<PanelItem>* items) { g_items = items; }
 void log_panel_item(const std::string& id) { log_item(id); }
 std::string key_text(const Action& a) { return a.key.empty() ? std::string("no key") : "key " + a.key; }
 
-void draw_controls_panel(Controls& controls) {
+void draw_controls_panel(Controls& controls, const DataPaths& paths) {
   // Widgets take 55 % of the panel, their labels the rest (readable, not cut at 360 pixels).
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
   draw_sections(controls);
-  draw_file_chooser(controls);
+  draw_file_chooser(controls, paths);
   ImGui::PopItemWidth();
 }
 

@@ -10,10 +10,13 @@
 #include <vector>
 
 #include "core/controls.h"
+#include "core/data_paths.h"
 
 namespace cglab {
 
-void draw_controls_panel(Controls& controls);
+// The generated panel of `controls`; its file chooser offers the shipped files of `paths` (the
+// lab's LabContext::paths).
+void draw_controls_panel(Controls& controls, const DataPaths& paths);
 // Key names as Action::key spells them, for the help overlay and buttons' tooltips.
 void draw_key_help(const Controls& controls);
 // A collapsing header that is a boolean parameter's switch: open exactly while `shown`, and a
@@ -52,7 +55,7 @@ void file_chooser_button(Controls& controls, const Action& action);  // labs/fil
 std::string file_button_label(const Action& action);                 // its words: "Open scene..."
 // The open chooser's popup, and the one a chooser action asked for; draw_controls_panel calls it
 // each frame whatever sections are open.
-void draw_file_chooser(Controls& controls);
+void draw_file_chooser(Controls& controls, const DataPaths& paths);
 // Records where the widget just drawn lies, for the replayable click log (set_panel_item_log).
 void log_panel_item(const std::string& id);
 // "key X", or "no key" for an action without one (tooltips).

@@ -9,9 +9,7 @@
 namespace cglab::particles {
 
 ParticleSystem::ParticleSystem(const ParticleParameters& parameters, std::uint64_t seed, int threads, ThreadPool* pool)
-    : parameters_(parameters), rng_(seed) {
-  if (!pool) own_pool_ = std::make_unique<ThreadPool>(1);
-  pool_ = pool ? pool : own_pool_.get();
+    : parameters_(parameters), rng_(seed), pool_(pool) {
   set_threads(threads);
   state_ = emit_initial(parameters_, rng_, static_cast<std::size_t>(parameters_.count));
 }
@@ -34,6 +32,10 @@ void ParticleSystem::resize(std::size_t count) {
 }
 
 void ParticleSystem::set_threads(int threads) {
+  if (pool_ == nullptr) {
+    threads_ = 1;
+    return;
+  }
   threads_ = threads <= 0 ? hardware_threads() : threads;
   pool_->grow(threads_);
 }
@@ -42,14 +44,15 @@ void ParticleSystem::step() {
   const std::size_t n = state_.size();
   const std::size_t chunks = (n + kChunkParticles - 1) / kChunkParticles;
   if (chunk_emits_.size() < chunks) chunk_emits_.resize(chunks);
-  pool_->for_each(
-      static_cast<int>(chunks),
-      [&](int task, int) {
-        const auto c = static_cast<std::size_t>(task);
-        chunk_emits_[c].clear();
-        step_range(parameters_, state_, c * kChunkParticles, std::min(n, (c + 1) * kChunkParticles), chunk_emits_[c]);
-      },
-      {}, threads_);
+  const auto step_chunk = [&](int task, int) {
+    const auto c = static_cast<std::size_t>(task);
+    chunk_emits_[c].clear();
+    step_range(parameters_, state_, c * kChunkParticles, std::min(n, (c + 1) * kChunkParticles), chunk_emits_[c]);
+  };
+  if (pool_ != nullptr)
+    pool_->for_each(static_cast<int>(chunks), step_chunk, {}, threads_);
+  else
+    for (int task = 0; task < static_cast<int>(chunks); ++task) step_chunk(task, 0);
   emitted_.clear();
   for (std::size_t c = 0; c < chunks; ++c)
     for (const std::uint32_t i : chunk_emits_[c]) {

@@ -19,8 +19,9 @@ namespace cglab::particles {
 class ParticleSystem {
  public:
   // Starts with parameters.count freshly emitted particles. threads: 1 = inline, 0 = all cores.
-  // The steps run on `pool` (the program's, lent by the caller and grown to `threads`) or, when
-  // it is null, on a pool of the system's own.
+  // The steps run on `pool` (the caller's, lent for the system's life and grown to `threads`);
+  // without one they run on the calling thread alone (threads() is then 1). The system keeps no
+  // threads of its own.
   ParticleSystem(const ParticleParameters& parameters, std::uint64_t seed, int threads = 1, ThreadPool* pool = nullptr);
 
   ParticleParameters& parameters() { return parameters_; }
@@ -42,16 +43,15 @@ class ParticleSystem {
   void set_threads(int threads);
   int threads() const { return threads_; }
   // The workers the step runs on, lent to the lab for its per-particle drawing work (colours, the
-  // splat layer's bands) between steps: one set of threads for the whole lab.
-  ThreadPool& pool() { return *pool_; }
+  // splat layer's bands) between steps: one set of threads for the whole lab. Null: none lent.
+  ThreadPool* pool() const { return pool_; }
 
  private:
   ParticleParameters parameters_;
   ParticleState state_;
   Rng rng_;
-  std::unique_ptr<ThreadPool> own_pool_;  // only when no pool was lent
-  ThreadPool* pool_ = nullptr;
-  int threads_ = 1;  // a step's threads, the caller's included (the pool may hold more)
+  ThreadPool* pool_ = nullptr;  // lent by the caller; null: the calling thread alone
+  int threads_ = 1;             // a step's threads, the caller's included (the pool may hold more)
   std::vector<std::vector<std::uint32_t>> chunk_emits_;
   std::vector<std::uint32_t> emitted_;
 };

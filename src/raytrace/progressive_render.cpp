@@ -24,7 +24,10 @@ void ProgressiveRender::restart(int width, int height) {
 RayStats ProgressiveRender::advance(const Tracer& tracer, const RayCamera& camera, const Budget& budget) {
   RayStats total;
   if (done_) return total;
-  const int threads = std::max(1, budget.threads);
+  // Without a pool the tiles run on the calling thread alone (a pool of one thread starts none).
+  ThreadPool calling_thread_only(1);
+  ThreadPool& pool = budget.pool != nullptr ? *budget.pool : calling_thread_only;
+  const int threads = budget.pool != nullptr ? std::max(1, budget.threads) : 1;
   const bool timed = budget.seconds > 0 && budget.clock;
   const double start = timed ? budget.clock() : 0.0;
   const int pass_at_start = pass_;
@@ -32,7 +35,7 @@ RayStats ProgressiveRender::advance(const Tracer& tracer, const RayCamera& camer
     const std::size_t batch = std::min(tiles_.size() - next_tile_, static_cast<std::size_t>(threads) * 2);
     const int spp = pass_ == 0 ? 1 : kRefinementSamples;
     std::vector<RayStats> stats(static_cast<std::size_t>(threads));
-    for_each_tile(static_cast<int>(batch), threads, [&](int t, int worker) {
+    for_each_tile(pool, static_cast<int>(batch), threads, [&](int t, int worker) {
       render_tile(tracer, camera, tiles_[next_tile_ + static_cast<std::size_t>(t)], spp, pass_, frame_,
                   stats[static_cast<std::size_t>(worker)]);
     });

@@ -27,6 +27,7 @@ class ProgressiveRender {
   struct Budget {
     int passes = 1;                 // the passes the image gets in all (at least 1)
     int threads = 1;                // render threads (resolved: at least 1)
+    ThreadPool* pool = nullptr;     // the pool they run on (the lab's LabContext::pool); null: the caller alone
     double seconds = 0;             // > 0: stop after the batch that used it up; 0: after the pass that was current
     std::function<double()> clock;  // seconds on a monotonic clock (used only when seconds > 0)
   };

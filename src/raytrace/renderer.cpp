@@ -100,12 +100,11 @@ void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile
   stats += local;
 }
 
-// The program's pool (core/thread_pool.h), grown to the most threads any render asked for and
-// kept for the program's run: the lab renders a batch of tiles every frame.
-void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn,
+// The caller's pool, grown to the most threads any render asked for and kept by its owner (the
+// lab renders a batch of tiles every frame, on the pool its LabContext lent it).
+void for_each_tile(ThreadPool& pool, int tile_count, int threads, const std::function<void(int, int)>& fn,
                    const std::function<void(int, int)>& progress) {
   if (tile_count <= 0) return;
-  ThreadPool& pool = shared_thread_pool();
   threads = std::max(1, threads);
   pool.grow(threads);
   pool.for_each(tile_count, fn, progress, threads);
@@ -130,7 +129,7 @@ RenderResult render(const Scene& scene, const Accelerator& accel, const RenderOp
   std::vector<RayStats> per_worker(static_cast<std::size_t>(result.threads));
   const auto start = std::chrono::steady_clock::now();
   for_each_tile(
-      static_cast<int>(tiles.size()), result.threads,
+      options.pool != nullptr ? *options.pool : shared_thread_pool(), static_cast<int>(tiles.size()), result.threads,
       [&](int t, int worker) {
         render_tile(tracer, camera, tiles[static_cast<std::size_t>(t)], spp, 0, grid,
                     per_worker[static_cast<std::size_t>(worker)]);

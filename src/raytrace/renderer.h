@@ -8,6 +8,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/thread_pool.h"
 #include "raytrace/camera.h"
 #include "raytrace/tracer.h"
 
@@ -51,11 +52,12 @@ Vec2d pixel_sample_offset(std::uint64_t seed, int pass, int k, int spp);
 void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame,
                  RayStats& stats);
 
-// Runs fn(tile_index, worker) for every tile on `threads` threads — the caller and threads of a
-// pool kept between calls (ThreadPool::for_each) — tiles handed out through an atomic counter
-// (one atomic operation per tile), in tile order; worker is in [0, threads). Calls progress(done, total) from the
-// calling thread about 10 times a second. Calls are serialized; one made from inside fn runs on its thread alone.
-void for_each_tile(int tile_count, int threads, const std::function<void(int, int)>& fn,
+// Runs fn(tile_index, worker) for every tile on `threads` threads of `pool` — the caller and the
+// pool's workers, kept between calls (ThreadPool::for_each; the pool is grown to `threads`) —
+// tiles handed out through an atomic counter (one atomic operation per tile), in tile order;
+// worker is in [0, threads). Calls progress(done, total) from the calling thread about 10 times a
+// second. Calls are serialized; one made from inside fn runs on its thread alone.
+void for_each_tile(ThreadPool& pool, int tile_count, int threads, const std::function<void(int, int)>& fn,
                    const std::function<void(int, int)>& progress = {});
 
 struct RenderOptions {
@@ -63,6 +65,8 @@ struct RenderOptions {
   int spp = 1;
   bool spd = false;  // SPD testing procedure: (W+1)×(H+1) corner rays, 2×2 averaged into W×H
   int max_depth = 5;
+  // The pool the tiles run on; null: the program's pool, shared_thread_pool() (core/thread_pool.h).
+  ThreadPool* pool = nullptr;
 };
 
 struct RenderResult {

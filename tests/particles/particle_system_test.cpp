@@ -16,7 +16,7 @@ namespace cglab::particles {
 namespace {
 
 std::string run(const ParticleParameters& q, std::uint64_t seed, int threads, int steps) {
-  ParticleSystem system(q, seed, threads);
+  ParticleSystem system(q, seed, threads, &shared_thread_pool());
   for (int i = 0; i < steps; ++i) system.step();
   return format_state_csv(system.state());
 }
@@ -43,13 +43,26 @@ TEST(ParticlesSystem, LentPoolGrowsToTheThreadsAskedAndGivesTheSameBytes) {
   ParticleSystem system(q, 91, 3, &pool);
   EXPECT_EQ(pool.size(), 3);
   EXPECT_EQ(system.threads(), 3);
-  EXPECT_EQ(&system.pool(), &pool);
+  EXPECT_EQ(system.pool(), &pool);
   for (int i = 0; i < 10; ++i) system.step();
   system.set_threads(1);
   EXPECT_EQ(system.threads(), 1);
   EXPECT_EQ(pool.size(), 3);
   for (int i = 0; i < 10; ++i) system.step();
   EXPECT_EQ(format_state_csv(system.state()), run(q, 91, 1, 20));
+}
+
+// Without a lent pool the system runs on the calling thread alone and keeps no threads of its
+// own: no pool, one thread whatever was asked, the same bytes as a run on a pool.
+TEST(ParticlesSystem, WithoutAPoolRunsOnTheCallingThreadAlone) {
+  ParticleParameters q;
+  q.count = 2 * static_cast<long long>(kChunkParticles) + 7;
+  q.life_min = 5, q.life_max = 30;
+  ParticleSystem system(q, 91, 4);
+  EXPECT_EQ(system.pool(), nullptr);
+  EXPECT_EQ(system.threads(), 1);
+  for (int i = 0; i < 20; ++i) system.step();
+  EXPECT_EQ(format_state_csv(system.state()), run(q, 91, 3, 20));
 }
 
 bool all_finite(const ParticleState& s) {

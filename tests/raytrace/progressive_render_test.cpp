@@ -23,6 +23,7 @@ ProgressiveRender::Budget passes_budget(int passes, int threads) {
   ProgressiveRender::Budget budget;
   budget.passes = passes;
   budget.threads = threads;
+  budget.pool = &shared_thread_pool();
   return budget;
 }
 

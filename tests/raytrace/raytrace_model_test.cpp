@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/json.h"
+#include "core/thread_pool.h"
 #include "labs/raytrace/model/raytrace_model.h"
 #include "raytrace/renderer.h"
 #include "support/run_command.h"
@@ -103,6 +104,24 @@ TEST(RaytraceModel, OfflineUpdateRendersTheOneSamplePicture) {
                     image[k + 2] != raytrace::to_byte(c.z);
     }
   EXPECT_EQ(mismatches, 0);
+}
+
+// The lab's tiles run on the pool its context lends (LabContext::pool), not on the program's: the
+// lent pool grows to the lab's render threads, and the picture is the one-sample render's.
+TEST(RaytraceModel, TilesRunOnTheContextsPool) {
+  ThreadPool pool(1);
+  RaytraceModel model(test_lab_context(&pool));
+  model.controls().set("scene", "spheres.scene");
+  model.controls().set("threads", "3");
+  model.set_offline(true);
+  model.update(1.0 / 60);
+  EXPECT_EQ(pool.size(), 3);
+  raytrace::RenderOptions options;
+  options.threads = 1;
+  const raytrace::RenderResult reference = raytrace::render(*model.scene(), *model.accelerator(), options);
+  const std::size_t k = reference.frame.index(reference.frame.width / 2, reference.frame.height / 2);
+  const Vec3d c = reference.frame.color(reference.frame.width / 2, reference.frame.height / 2);
+  EXPECT_EQ(model.image()[k * 3], raytrace::to_byte(c.x));
 }
 
 TEST(RaytraceModel, InspectedPixelIsTheCommandLinesExplanationAndTheRenderedPixel) {

@@ -187,6 +187,7 @@ TEST(RaytraceRender, ThreadsGiveTheSameImage) {
 // call to the next (the pool grows and shrinks its share), with and without progress reports, and
 // a call made from inside a tile (runs on that thread alone).
 TEST(RaytraceRender, ForEachTileRunsEveryTileOnceAcrossCalls) {
+  ThreadPool pool;  // the calling thread; for_each_tile grows it
   for (const int threads : {1, 3, 2, 8, 1, 4}) {
     for (const bool with_progress : {false, true}) {
       const int tiles = 97;
@@ -200,13 +201,13 @@ TEST(RaytraceRender, ForEachTileRunsEveryTileOnceAcrossCalls) {
         ++reports;
       };
       for_each_tile(
-          tiles, threads,
+          pool, tiles, threads,
           [&](int t, int worker) {
             if (worker < 0 || worker >= threads) ++bad_worker;
             ++seen[static_cast<std::size_t>(t)];
             if (t == 5) {
               std::atomic<int> inner{0};
-              for_each_tile(4, threads, [&](int, int w) { inner += w == 0 ? 1 : 100; });  // its own worker 0
+              for_each_tile(pool, 4, threads, [&](int, int w) { inner += w == 0 ? 1 : 100; });  // its own worker 0
               EXPECT_EQ(inner.load(), 4);
             }
           },
@@ -219,18 +220,19 @@ TEST(RaytraceRender, ForEachTileRunsEveryTileOnceAcrossCalls) {
       }
     }
   }
-  for_each_tile(0, 2, [](int, int) { FAIL(); });
+  for_each_tile(pool, 0, 2, [](int, int) { FAIL(); });
 }
 
 TEST(RaytraceRender, ForEachTilePassesOnAnExceptionAndKeepsWorking) {
+  ThreadPool pool;  // the calling thread; for_each_tile grows it
   for (const int threads : {1, 2, 4}) {
-    EXPECT_THROW(for_each_tile(50, threads,
+    EXPECT_THROW(for_each_tile(pool, 50, threads,
                                [](int t, int) {
                                  if (t == 17) throw std::runtime_error("tile 17");
                                }),
                  std::runtime_error);
     std::atomic<int> count{0};
-    for_each_tile(50, threads, [&](int, int) { ++count; });
+    for_each_tile(pool, 50, threads, [&](int, int) { ++count; });
     EXPECT_EQ(count.load(), 50);
   }
 }

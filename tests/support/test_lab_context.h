@@ -1,5 +1,5 @@
 // The LabContext tests hand a lab: this process's data paths (assets found beside the build or in
-// the source tree), no thread pool, no profiler, and a clock that never moves.
+// the source tree), no thread pool (or the one given), no profiler, and a clock that never moves.
 #pragma once
 
 #include <string>
@@ -11,9 +11,10 @@
 
 namespace cglab {
 
-inline LabContext test_lab_context() {
+inline LabContext test_lab_context(ThreadPool* pool = nullptr) {
   LabContext context;
   context.paths = data_paths();
+  context.pool = pool;
   context.now = [] { return 0.0; };
   return context;
 }

@@ -10,6 +10,7 @@
 #include "core/output_file.h"
 #include "core/standard_output.h"
 #include "core/text_input.h"
+#include "core/thread_pool.h"
 #include "curves/bezier_curve.h"
 #include "curves/curve_file.h"
 #include "curves/curve_walker.h"
@@ -113,7 +114,7 @@ int run_particles_command(std::span<const std::string> args) {
   } else if (parser.has("--curve-increment") || parser.has("--curve-method")) {
     parser.fail("--curve-increment and --curve-method need --curve");
   }
-  particles::ParticleSystem system(parameters, static_cast<std::uint64_t>(*seed), threads);
+  particles::ParticleSystem system(parameters, static_cast<std::uint64_t>(*seed), threads, &shared_thread_pool());
   if (parser.has("--state-in")) system.set_state(std::move(initial));
   for (int i = 0; i < steps; ++i) {
     if (walker) {

@@ -226,6 +226,7 @@ void RaytraceModel::update(double dt) {
   ProgressiveRender::Budget budget;
   budget.passes = passes();
   budget.threads = resolve_threads(threads_);
+  budget.pool = context_.pool;                            // the app's pool; null: the calling thread alone
   budget.seconds = offline_ ? 0.0 : budget_ms_ / 1000.0;  // 0: until the pass is complete
   budget.clock = [this] { return context_.seconds(); };
   const RayStats stats = render_.advance(Tracer(*scene_, *accel_), RayCamera(scene_->camera), budget);

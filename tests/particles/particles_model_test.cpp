@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/rng.h"
+#include "core/thread_pool.h"
 #include "labs/particles/model/particle_colors.h"
 #include "labs/particles/model/particles_model.h"
 #include "particles/state_csv.h"
@@ -30,6 +31,19 @@ void expect_near(const Vec3d& a, const Vec3d& b, double tolerance, const char* w
   EXPECT_NEAR(a.x, b.x, tolerance) << what;
   EXPECT_NEAR(a.y, b.y, tolerance) << what;
   EXPECT_NEAR(a.z, b.z, tolerance) << what;
+}
+
+// The lab's simulation and its per-particle drawing work run on the context's pool, grown to the
+// lab's threads; a context that lends none runs the lab on the calling thread alone.
+TEST(ParticlesModel, RunsOnTheContextsPool) {
+  ThreadPool pool(1);
+  ParticlesModel model(test_lab_context(&pool));
+  model.controls().set("threads", "3");
+  model.update(1.0 / 60);
+  EXPECT_EQ(model.pool(), &pool);
+  EXPECT_EQ(pool.size(), 3);
+  ParticlesModel alone(test_lab_context());
+  EXPECT_EQ(alone.pool(), nullptr);
 }
 
 TEST(ParticlesModel, ShownForcesAreTheContractsFormulas) {

@@ -248,6 +248,8 @@ bool ParticlesView::mouse(const MouseEvent& event) {
   return false;
 }
 
-void ParticlesView::inspect(JsonWriter& json) const { json.key("splat_fragments").value(fragments_); }
+void ParticlesView::inspect(JsonWriter& json) const {
+  json.key("splat_fragments").value(model_.draw_statistics().splat_fragments);
+}
 
 }  // namespace cglab

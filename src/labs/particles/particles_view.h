@@ -73,7 +73,6 @@ class ParticlesView final : public LabView {
   GLuint layer_texture_ = 0;
   int layer_w_ = 0, layer_h_ = 0;
   std::vector<float> tile_quads_;
-  std::size_t fragments_ = 0;
   // Vertex buffers the arrays are streamed into (glBufferSubData into storage kept between frames,
   // so the driver neither reallocates nor page-faults fresh memory every frame).
   struct StreamBuffer {

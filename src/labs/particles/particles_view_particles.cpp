@@ -102,7 +102,7 @@ void ParticlesView::draw_particles(const Mat4d& view, LapTimer& timer) {
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
   glPopAttrib();
-  fragments_ = 0;
+  model_.report_drawn({false, 0});
   timer.add("splat", 0);
   timer.lap("particles");
 }
@@ -123,7 +123,7 @@ void ParticlesView::splat_particles(const Mat4d& view, LapTimer& timer) {
   glPopClientAttrib();
   const auto start = std::chrono::steady_clock::now();
   // The simulation's worker threads draw the bands (the lab runs one set of threads).
-  ThreadPool* pool = &model_.pool();
+  ThreadPool* pool = model_.pool();
   if (look.draw_mode == ParticlesModel::kBillboards) {
     const Vec3d right{view(0, 0), view(0, 1), view(0, 2)}, up{view(1, 0), view(1, 1), view(1, 2)};
     splat_.sprites(s, colors_, right, up, look.billboard_size, sprite_mips_, pool);
@@ -133,7 +133,7 @@ void ParticlesView::splat_particles(const Mat4d& view, LapTimer& timer) {
     splat_.lines(model_.tails(), s, colors_, static_cast<float>(look.point_size) * 0.6f, pool);
   }
   timer.add("splat", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  fragments_ = splat_.fragments();
+  model_.report_drawn({true, splat_.fragments()});
   composite_layer();
   timer.lap("particles");
 }

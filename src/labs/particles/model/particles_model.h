@@ -54,14 +54,24 @@ class ParticlesModel final : public LabModel {
   const Appearance& appearance() const { return appearance_; }
   bool splatting() const;
 
+  // What drawing the last frame took, as the view reports it: the dump's splat_fragments and the
+  // figures `cglab bench particles` prints, read here instead of from the dump's text.
+  struct DrawStatistics {
+    bool cpu_splat = false;           // drawn by the CPU splat layer (else by GL primitives)
+    std::size_t splat_fragments = 0;  // fragments the splat layer drew (0 on the GL path)
+  };
+  const DrawStatistics& draw_statistics() const { return draw_statistics_; }
+  void report_drawn(const DrawStatistics& statistics) { draw_statistics_ = statistics; }
+
   const particles::ParticleSystem& system() const { return *system_; }
   // Motion-blur tails: 3 floats per particle, its position before this frame's steps (a re-emitted
   // particle's at the emitter).
   const std::vector<float>& tails() const { return tails_; }
   // RGBA bytes per particle (particle_colors.h) on the simulation's threads.
   void fill_colors(std::vector<std::uint8_t>& out);
-  // The simulation's worker threads, lent to the view's per-particle work between steps.
-  ThreadPool& pool() { return system_->pool(); }
+  // The simulation's worker threads (the context's pool), lent to the view's per-particle work
+  // between steps; null when the context lent none.
+  ThreadPool* pool() { return system_->pool(); }
 
   // Camera and picking. The view turns window points into rays (ParticlesCamera::ray_through).
   ParticlesCamera& camera() { return camera_; }
@@ -132,6 +142,7 @@ class ParticlesModel final : public LabModel {
   curves::Method curve_method() const { return curve_method_ ? curves::Method::Forward : curves::Method::Direct; }
 
   std::unique_ptr<particles::ParticleSystem> system_;
+  DrawStatistics draw_statistics_;
   std::uint64_t seed_ = 1;
   int count_ = 20000;
   int steps_per_frame_ = 1;

@@ -58,6 +58,7 @@ if(EMSCRIPTEN)
   add_subdirectory(src/web)  # the page replaces app/main.cpp (docs/architecture.md)
 else()
   add_subdirectory(src/app)
+  add_subdirectory(bench)  # cglab-bench, which `cglab bench` runs; Google Benchmark programs with CGLAB_BENCH
 endif()
 
 if(CGLAB_TESTS)
@@ -65,11 +66,6 @@ if(CGLAB_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
-endif()
-
-if(CGLAB_BENCH)
-  find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
 endif()
 
 if(CGLAB_FUZZ)

@@ -1,5 +1,5 @@
 // `cglab bench WORKLOAD`: fixed, documented workloads that print throughput. Each workload is one
-// function (in its lab's commands/bench_*.cpp) listed in commands/bench_command.cpp.
+// function (in bench/bench_<workload>.cpp) listed in bench/bench_command.cpp.
 #pragma once
 
 #include <string>

@@ -3,7 +3,7 @@
 #include <thread>
 
 #include "app/args.h"
-#include "app/bench.h"
+#include "bench/bench.h"
 #include "core/json.h"
 
 namespace cglab {
@@ -22,7 +22,7 @@ struct Workload {
   BenchFunction run;
 };
 
-// One line per workload, defined in commands/bench_<name>.cpp.
+// One line per workload, defined in bench/bench_<name>.cpp.
 const std::vector<Workload>& workloads() {
   static const std::vector<Workload> list = {
       {"flight", "Lab 3 frame at 1280x720 on the GL driver: lighting, textures, stencil shadows (frames/s)",

@@ -6,8 +6,8 @@
 #include <chrono>
 #include <ctime>
 
-#include "app/bench.h"
 #include "app/lab_session.h"
+#include "bench/bench.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 

@@ -1,5 +1,5 @@
-// `cglab bench particles` (CONTRACTS.md "Benchmarks"; issue "Performance"): the particle update
-// against the machine's memory bandwidth, measured in the same run.
+// `cglab bench particles` (docs/reference.md, "Benchmarks"): the particle update against the
+// machine's memory bandwidth, measured in the same run.
 //   update-1m-4-obstacles  1,000,000 particles of the default scene (its 4 obstacles, seed 1),
 //                          particle-steps/s, best of 3 runs of 10 steps, threads 1 and all;
 //   triad-bandwidth        STREAM triad a[i] = b[i] + s·c[i] over 3 × 16 Mi doubles (384 MiB),
@@ -11,24 +11,24 @@
 //                          at 100,000 particles, 1280×720, headless EGL on the current driver (Mesa
 //                          llvmpipe here), MODE = lines (the default), points, billboards: the
 //                          median ms per frame of 60 frames after 20 warm-up frames; the note
-//                          splits a frame (median of 15 more frames with glFinish between phases).
-//                          Target (issue 8): ≤ 16.7 ms, i.e. ≥ 60 frames/s.
+//                          splits a frame (median of 15 more frames with glFinish between phases,
+//                          the profiler's sections and the model's draw statistics).
+//                          Target: ≤ 16.7 ms, i.e. ≥ 60 frames/s.
 // --quick: 100,000 particles and 2 Mi-element triad arrays, 10 lab frames (numbers not comparable).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <string>
 
-#include "app/bench.h"
 #include "app/lab_registry.h"
 #include "app/lab_session.h"
-#include "core/json.h"
+#include "bench/bench.h"
 #include "core/profiler.h"
 #include "core/thread_pool.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
+#include "labs/particles/model/particles_model.h"
 #include "particles/particle_system.h"
 
 namespace cglab {
@@ -42,7 +42,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 double particle_steps_per_second(std::size_t count, int threads, int steps, int runs) {
   particles::ParticleParameters parameters;  // the default scene: 4 obstacles
   parameters.count = static_cast<long long>(count);
-  particles::ParticleSystem system(parameters, 1, threads);
+  ThreadPool pool(threads);
+  particles::ParticleSystem system(parameters, 1, threads, &pool);
   system.step();  // first touch of every page, and the pool's threads started
   double best = 1e300;
   for (int r = 0; r < runs; ++r) {
@@ -86,19 +87,6 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// The fragments the lab's splat layer drew in its last frame, from its dump (the view's
-// "splat_fragments").
-double splat_fragments(const Lab& lab) {
-  JsonWriter json;
-  json.begin_object();
-  lab.inspect(json);
-  json.end_object();
-  const std::string& text = json.str();
-  const std::string key = "\"splat_fragments\":";
-  const std::size_t at = text.find(key);
-  return at == std::string::npos ? 0.0 : std::strtod(text.c_str() + at + key.size(), nullptr);
-}
-
 // The lab's frame time per draw mode (see the header comment).
 void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
   constexpr int kWidth = 1280, kHeight = 720, kWarmUp = 20, kProfiled = 15;
@@ -112,6 +100,7 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
     lab_context.profiler = &profiler;
     const auto lab_holder = find_lab("particles")->create(lab_context);
     Lab& lab = *lab_holder;
+    const auto& model = dynamic_cast<const ParticlesModel&>(*lab.model());
     lab.setup();
     lab.controls().set("count=100000");
     lab.controls().set(std::string("draw=") + mode);
@@ -140,9 +129,9 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
       frame();
       simulate.push_back(last_ms("simulate")), scene.push_back(last_ms("scene")), fill.push_back(last_ms("fill"));
       particles.push_back(last_ms("particles")), splat.push_back(last_ms("splat")), legend.push_back(last_ms("legend"));
-      fragments.push_back(splat_fragments(lab));
+      fragments.push_back(static_cast<double>(model.draw_statistics().splat_fragments));
     }
-    const char* renderer = lab.status().find("cpu splat") != std::string::npos ? "cpu splat layer" : "gl primitives";
+    const char* renderer = model.draw_statistics().cpu_splat ? "cpu splat layer" : "gl primitives";
     lab.teardown();
     char note[320];
     std::snprintf(note, sizeof note,

@@ -24,7 +24,7 @@
 
 #include <time.h>
 
-#include "app/bench.h"
+#include "bench/bench.h"
 #include "core/rng.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"

@@ -26,13 +26,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <filesystem>
 #include <functional>
 #include <initializer_list>
 
 #include <sstream>
 
-#include "app/bench.h"
+#include "app/lab_session.h"
+#include "bench/bench.h"
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "core/math/orbit.h"
@@ -42,9 +42,11 @@
 #include "raytrace/accelerator.h"
 #include "raytrace/camera.h"
 #include "raytrace/nff_parser.h"
+#include "raytrace/progressive_render.h"
 #include "raytrace/renderer.h"
 #include "raytrace/scene_parser.h"
 #include "spd/generators.h"
+#include "spd/scene_catalog.h"
 
 #ifdef CGLAB_HAVE_EMBREE
 #include <embree3/rtcore.h>
@@ -56,6 +58,24 @@ namespace {
 
 using namespace raytrace;
 
+// The world the benchmarks run in, as the app hands it to a lab (app/lab_session.h): its data
+// paths (where the lab's scenes are found) and its thread pool (where the renderer's tiles run).
+const LabContext& bench_context() {
+  static const LabContext context = app_lab_context();
+  return context;
+}
+
+// The clouds' view: resolution² pixels through glFrustum(−0.45, 0.45, −0.45, 0.45, 1) from
+// (0, 0, eye_z) toward the origin.
+void look_at_origin(Camera& camera, int resolution, double eye_z) {
+  camera.width = camera.height = resolution;
+  camera.left = camera.bottom = -0.45;
+  camera.right = camera.top = 0.45;
+  camera.near = 1;
+  camera.eye = {0, 0, eye_z};
+  camera.center = {0, 0, 0};
+}
+
 Scene sphere_cloud(int n, int resolution) {
   Scene s;
   s.materials.push_back({});
@@ -63,12 +83,7 @@ Scene sphere_cloud(int n, int resolution) {
   const double r = 0.4 * std::cbrt(1.0 / n);
   for (int i = 0; i < n; ++i)
     s.spheres.push_back({{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)}, r, ++s.object_count, 0});
-  s.camera.width = s.camera.height = resolution;
-  s.camera.left = s.camera.bottom = -0.45;
-  s.camera.right = s.camera.top = 0.45;
-  s.camera.near = 1;
-  s.camera.eye = {0, 0, 3.5};
-  s.camera.center = {0, 0, 0};
+  look_at_origin(s.camera, resolution, 3.5);
   return s;
 }
 
@@ -85,12 +100,7 @@ Scene dense_cloud(int n, int resolution) {
     const Vec3d center{rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)};
     s.spheres.push_back({center, rng.uniform(0.05, 0.4) * scale, ++s.object_count, 0});
   }
-  s.camera.width = s.camera.height = resolution;
-  s.camera.left = s.camera.bottom = -0.45;
-  s.camera.right = s.camera.top = 0.45;
-  s.camera.near = 1;
-  s.camera.eye = {0, 0, 25};
-  s.camera.center = {0, 0, 0};
+  look_at_origin(s.camera, resolution, 25);
   return s;
 }
 
@@ -159,7 +169,7 @@ double trace_image_once(const Scene& scene, const Accelerator& accel, int thread
   std::vector<WorkerSlot> slots(static_cast<std::size_t>(threads));
   const double process0 = process_cpu_seconds();
   const double s = seconds_of([&] {
-    for_each_tile(static_cast<int>(tiles.size()), threads, [&](int t, int worker) {
+    for_each_tile(*bench_context().pool, static_cast<int>(tiles.size()), threads, [&](int t, int worker) {
       const double cpu0 = thread_cpu_seconds();
       const Tile& tile = tiles[static_cast<std::size_t>(t)];
       std::uint64_t count = 0;
@@ -430,20 +440,22 @@ void bench_spd_triangles(const BenchOptions& options, std::vector<BenchResult>& 
   }
 }
 
-// The first existing `file` in the scene folders (core/data_paths.h), as the lab finds it.
-std::string find_scene_file(const std::string& file) {
-  for (const auto& dir : data_paths().scene_dirs)
-    if (std::filesystem::exists(dir / file)) return (dir / file).string();
-  throw Error("bench raytrace: no " + file + " in the scene folders (see 'cglab paths')");
+// The scene file the ray-tracing lab opens for `name` ("spheres.scene"): the lab's own scene finder
+// (spd/scene_catalog.h) over the data paths of the lab's context, as the app hands it one.
+std::string find_scene_file(const std::string& name) {
+  const DataPaths& paths = bench_context().paths;
+  for (const spd::SceneEntry& entry : spd::scene_catalog(paths.scene_dirs))
+    if (entry.name == name) return spd::scene_file(entry, paths.spd_cache_dir).string();
+  throw Error("bench raytrace: no " + name + " in the scene folders (see 'cglab paths')");
 }
 
-// Issue 19 item 3: the ray-tracing lab's first full-resolution pass after an orbit, rendered the
-// way src/labs/raytrace renders it — render_tile over 16-pixel tiles, one eye ray per pixel center
-// (pass 0), shadows and mirror and refracted rays to depth 5, batches of two tiles per thread per
-// for_each_tile call — at 640×480 (the example scenes' 320×240 at the lab's scale 200 %) on 2
-// threads, the eye orbited 30° in azimuth and 10° in elevation; best of 5 (--quick: 160×120). Each scene's
-// accelerator is built before the clock starts, as the lab keeps it across an orbit. The tiles go
-// in raster order: the lab's center-out order changes when tiles appear, not the work.
+// The ray-tracing lab's first full-resolution pass after an orbit, rendered by the lab's own tile
+// scheduler (raytrace/progressive_render.h: 16-pixel tiles center-out, one eye ray per pixel
+// center in pass 0, shadows and mirror and refracted rays to depth 5, batches of two tiles per
+// thread) on the context's pool, at 640×480 (the example scenes' 320×240 at the lab's scale
+// 200 %) on 2 threads, the eye orbited 30° in azimuth and 10° in elevation; best of 5 (--quick:
+// 160×120). Each scene's accelerator is built before the clock starts, as the lab keeps it across
+// an orbit.
 void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>& results) {
   const int threads = 2;
   for (const char* name : {"spheres", "mirrors", "glass"}) {
@@ -457,26 +469,18 @@ void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>&
     const Accelerator accel(scene);
     const Tracer tracer(scene, accel);
     const RayCamera camera(c);
-    const auto tiles = make_tiles(c.width, c.height, 16);
+    ProgressiveRender::Budget first_pass;  // as the lab's budget in a headless shot: pass 0, whole
+    first_pass.passes = 1;
+    first_pass.threads = threads;
+    first_pass.pool = bench_context().pool;
     const double load_before = load_average();
     Timing timing;
     RayStats pass_stats;
     for (int rep = 0; rep < 5; ++rep) {
-      Frame frame(c.width, c.height);
-      std::vector<RayStats> stats(static_cast<std::size_t>(threads));
+      ProgressiveRender render;
+      render.restart(c.width, c.height);
       const double cpu0 = process_cpu_seconds();
-      const double seconds = seconds_of([&] {
-        for (std::size_t next = 0; next < tiles.size();) {
-          const std::size_t batch = std::min(tiles.size() - next, static_cast<std::size_t>(threads) * 2);
-          for_each_tile(static_cast<int>(batch), threads, [&](int t, int worker) {
-            render_tile(tracer, camera, tiles[next + static_cast<std::size_t>(t)], 1, 0, frame,
-                        stats[static_cast<std::size_t>(worker)]);
-          });
-          next += batch;
-        }
-      });
-      pass_stats = {};
-      for (const auto& s : stats) pass_stats += s;
+      const double seconds = seconds_of([&] { pass_stats = render.advance(tracer, camera, first_pass); });
       timing.add(static_cast<double>(pass_stats.total()), seconds, process_cpu_seconds() - cpu0);
     }
     char note[384];

@@ -1,6 +1,6 @@
-// cglab-bench's one subcommand (issue 15 item 5): the benchmarks are their own program, so that the
-// shipped cglab links neither Embree nor any other peer. It shares cglab's main (main.cpp) and
-// argument parser; `cglab bench ARGS` runs `cglab-bench bench ARGS` (commands/benchmark_launcher.cpp).
+// cglab-bench's one subcommand: the benchmarks are their own program, so that the shipped cglab
+// links neither Embree nor any other peer. It shares cglab's main (src/app/main.cpp) and argument
+// parser; `cglab bench ARGS` runs `cglab-bench bench ARGS` (src/app/commands/benchmark_launcher.cpp).
 #include "app/commands.h"
 
 namespace cglab {

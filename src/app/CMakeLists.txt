@@ -1,14 +1,9 @@
 # app/ — main, command line, launcher window, shot, bench, homework. Subcommands live one per file
 # in commands/ and are listed in command_registry.cpp.
 file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-# The benchmark workloads (commands/bench_*.cpp) are their own program, cglab-bench, sharing
-# main.cpp and the argument parser: the shipped cglab links no benchmark peer (issue 15 item 5),
-# and `cglab bench` runs the sibling cglab-bench (commands/benchmark_launcher.cpp).
-file(GLOB CGLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/bench_*.cpp)
-list(REMOVE_ITEM CGLAB_APP_SOURCES ${CGLAB_BENCH_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/bench_registry.cpp)
-# What both programs and the app's tests share is compiled once: the argument parser, and the lab
-# registry and sessions that bench flight and bench particles reach their lab through. Each
-# program adds main.cpp and its own command table (command_registry.cpp or bench_registry.cpp).
+# What cglab and cglab-bench (bench/CMakeLists.txt) share is compiled once: the argument parser,
+# and the lab registry and sessions that bench flight and bench particles reach their lab through.
+# Each program adds main.cpp and its own command table (command_registry.cpp, bench_registry.cpp).
 set(CGLAB_APP_SHARED_SOURCES args.cpp lab_session.cpp lab_registry.cpp)
 list(TRANSFORM CGLAB_APP_SHARED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE shared_paths)
 list(REMOVE_ITEM CGLAB_APP_SOURCES ${shared_paths})
@@ -50,18 +45,3 @@ target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)
 install(TARGETS cglab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-add_executable(cglab-bench ${CGLAB_BENCH_SOURCES} bench_registry.cpp main.cpp)
-target_link_libraries(cglab-bench PRIVATE cglab_app_shared cglab::spd)
-cglab_expose(cglab-bench PRIVATE)
-target_compile_definitions(cglab-bench PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
-cglab_target_options(cglab-bench)
-# Embree 3 is a benchmark peer of `cglab bench raytrace` only; the renderer never links it.
-find_package(embree 3 QUIET)
-if(TARGET embree)
-  target_link_libraries(cglab-bench PRIVATE embree)
-  target_compile_definitions(cglab-bench PRIVATE CGLAB_HAVE_EMBREE=1)
-endif()
-# Building cglab builds its benchmarks too, so `cglab bench` works in every build tree (and the
-# tests that run it need nothing more); installing them is opt-in: --component bench.
-add_dependencies(cglab cglab-bench)
-install(TARGETS cglab-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT bench EXCLUDE_FROM_ALL)

@@ -1,6 +1,6 @@
-// `cglab bench ARGS`: runs the sibling program cglab-bench (app/bench_registry.cpp) as
+// `cglab bench ARGS`: runs the sibling program cglab-bench (bench/bench_registry.cpp) as
 // `cglab-bench bench ARGS`, in this process's place, so its output and exit status are the
-// command's. The benchmarks link their peers (Embree, llvmpipe's GL); cglab does not (issue 15 item 5).
+// command's. The benchmarks link their peers (Embree, llvmpipe's GL); cglab does not.
 #include <cstdio>
 #include <filesystem>
 #include <span>

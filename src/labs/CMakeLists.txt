@@ -10,9 +10,17 @@
 # the app's registry). scripts/check-layers.sh checks the same, and keeps lab_context.*,
 # lab_model.* and every LAB/model/ folder GL-free.
 cglab_library(lab_model SOURCES lab_context.cpp DEPS cglab::core HEADERS lab_context.h lab_model.h)
-cglab_library(labs SOURCES file_chooser.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp model_drawing.cpp panel.cpp
-  DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI
-  HEADERS lab.h lab_view.h matrix_stack_panel.h matrix_stack_trace.h model_drawing.h orbit_drag.h panel.h)
+# The UI's fonts, embedded from Debian's fonts-dejavu-core (labs/ui_fonts.h).
+foreach(font DejaVuSans DejaVuSans-Bold DejaVuSansMono)
+  find_file(CGLAB_FONT_${font} ${font}.ttf PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+endforeach()
+cglab_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp embedded_font_sans=${CGLAB_FONT_DejaVuSans}
+  embedded_font_sans_bold=${CGLAB_FONT_DejaVuSans-Bold} embedded_font_mono=${CGLAB_FONT_DejaVuSansMono})
+cglab_library(labs SOURCES file_chooser.cpp markdown_document.cpp markdown_view.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp
+  model_drawing.cpp panel.cpp ui_fonts.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp
+  DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI PkgConfig::MD4C
+  HEADERS embedded_fonts.h lab.h lab_view.h markdown_document.h markdown_view.h matrix_stack_panel.h matrix_stack_trace.h model_drawing.h
+          orbit_drag.h panel.h ui_fonts.h)
 target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)
 
 # cglab_lab_view(LAB SOURCES ... [DEPS ...]): the view of the lab whose folder calls it (the

@@ -18,7 +18,7 @@ cglab_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp embedded_font_s
   embedded_font_sans_bold=${CGLAB_FONT_DejaVuSans-Bold} embedded_font_mono=${CGLAB_FONT_DejaVuSansMono})
 cglab_library(labs SOURCES file_chooser.cpp markdown_document.cpp markdown_view.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp
   model_drawing.cpp panel.cpp ui_fonts.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp
-  DEPS cglab::lab_model cglab::gl PkgConfig::IMGUI PkgConfig::MD4C
+  DEPS cglab::lab_model cglab::gl cglab::helicopter PkgConfig::IMGUI PkgConfig::MD4C
   HEADERS embedded_fonts.h lab.h lab_view.h markdown_document.h markdown_view.h matrix_stack_panel.h matrix_stack_trace.h model_drawing.h
           orbit_drag.h panel.h ui_fonts.h)
 target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)

@@ -19,8 +19,8 @@ class Profiler;    // core/profiler.h
 struct LabContext {
   // Asset roots, scene folders in search order and the generated-scene cache (core/data_paths.h).
   DataPaths paths;
-  // The app's one thread pool, shared_thread_pool() (null: a lab uses the calling thread or threads of
-  // its own). Results never depend on its size.
+  // The app's one thread pool, shared_thread_pool(), on which all of a lab's parallel work runs
+  // (null: the lab runs on the calling thread alone). Results never depend on its size.
   ThreadPool* pool = nullptr;
   // Section timings for the panel and `cglab bench` (null: not profiling).
   Profiler* profiler = nullptr;

@@ -61,7 +61,7 @@ class ArgParser {
 };
 
 // Commands that write files say where, one line on stderr ("cglab: wrote OUT.png"), unless given
-// -q / --quiet (issue 16 item 7).
+// -q / --quiet.
 void add_quiet_option(ArgParser& parser);
 void report_written(const ArgParser& parser, const std::vector<std::string>& paths);
 

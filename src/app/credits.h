@@ -1,5 +1,5 @@
 // The tools, libraries and data cglab uses and did not write (the spec: "at the top of the code,
-// credit every tool and existing code used"; issue 17). `cglab --version` prints these lines; the
+// credit every tool and existing code used"). `cglab --version` prints these lines; the
 // header comment of app/main.cpp and the README's "Credits" section carry the same lines.
 #pragma once
 

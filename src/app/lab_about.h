@@ -1,4 +1,4 @@
-// "About this assignment" (issue 16 item 3): the text of src/labs/<lab>/about.md, embedded into
+// "About this assignment": the text of src/labs/<lab>/about.md, embedded into
 // the binary at build time (src/app/CMakeLists.txt: cglab_embed_about globs the files and
 // generates the table), shown in a tab of the F1 overlay. A lab without one has no tab.
 #pragma once

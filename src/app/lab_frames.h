@@ -1,4 +1,4 @@
-// The one frame loop of a lab (issue 15 item 3, issue 16 item 6): what happens in each frame is
+// The one frame loop of a lab: what happens in each frame is
 // the same in the window, in `cglab shot`, in the no-display gallery and in the one-frame dumps —
 // the replay's events due at the frame, the lab's update, its draw into the view left of the
 // docked panel, and (with a panel) one ImGui frame of that panel, into which replayed mouse events
@@ -62,7 +62,7 @@ void run_headless_frames(const HeadlessRun& run, LabFrames& frames);
 
 // The labs a shell (the window, the page) has opened in this run, each with its frame loop: kept
 // alive when the student goes back to the launcher, so its triangles, poses and settings are there
-// again when it is reopened (issue 16 item 5). Set up in the shell's GL context; torn down with it.
+// again when it is reopened. Set up in the shell's GL context; torn down with it.
 class OpenedLabs {
  public:
   struct Opened {
@@ -90,7 +90,7 @@ class OpenedLabs {
 void render_single_frame(const ArgParser& parser, Lab& lab, int width, int height,
                          const std::function<void()>& inspect);
 
-// `cglab LAB dump [--json] [--size WxH]` with the lab options (CONTRACTS.md, "Rotations" and
+// `cglab LAB dump [--json] [--size WxH]` with the lab options (docs/reference.md, "Rotations" and
 // "Flight"): parses `args` with `parser`, renders one frame of the lab as render_single_frame does
 // and prints the lab's Lab::inspect as one JSON object on stdout (a failed write is an error).
 int run_lab_dump(ArgParser& parser, std::span<const std::string> args, const std::string& lab_name);

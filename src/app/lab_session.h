@@ -1,7 +1,8 @@
 // Driving a lab the same way in a window and headlessly: applying --set/--input/--replay, the
-// recorder, and the fixed-step frame loop that `shot` uses. A replay is data, not a script: every
+// recorder, and the lab options every command that opens a lab shares (the frame loop is
+// app/lab_frames.h). A replay is data, not a script: every
 // event is checked against the lab's controls before the first frame, and actions that write files
-// run from a replay only with --allow-writes (CONTRACTS.md "Window and headless panels", issue 14).
+// run from a replay only with --allow-writes (docs/reference.md, "Labs in a window and headless").
 #pragma once
 
 #include <cstdio>
@@ -45,7 +46,7 @@ std::vector<ReplayEvent> read_replay(const std::string& path);
 void write_replay(const std::string& path, const std::vector<ReplayEvent>& events);
 // `--record FILE`: writes each event as it happens, one write(2) a line through the output
 // writer (core/output_file.h, AppendingOutput), so a session that is killed keeps everything up to
-// its last event (CONTRACTS.md "Window and headless panels").
+// its last event (docs/reference.md, "Labs in a window and headless").
 class ReplayRecorder {
  public:
   explicit ReplayRecorder(

@@ -1,5 +1,5 @@
 // The launcher's keyboard (README "In the window"), one rule for both shells (app/window_shell.cpp
-// and web/web_shell.cpp, issue 15): 1–9 open the lab of that number, Up/Down move the selection
+// and web/web_shell.cpp): 1–9 open the lab of that number, Up/Down move the selection
 // (wrapping), Enter opens the selected lab, Esc quits. GL-, GLFW- and ImGui-free, for any number
 // of labs, so the registry decides how many keys there are and a test can check every one.
 #pragma once

@@ -69,7 +69,7 @@ int run(const std::vector<std::string>& args) {
     std::fprintf(stderr, "cglab: out of memory (is a count or size in the input too large?)\n");
     return 1;
   } catch (const std::exception& e) {
-    // Escaped (issue 14): a message may quote a command-line argument or an input's bytes.
+    // Escaped: a message may quote a command-line argument or an input's bytes.
     std::fprintf(stderr, "cglab: %s\n", cglab::escape_for_message(e.what()).c_str());
     return 1;
   }

@@ -1,4 +1,4 @@
-// Which mouse events of a window reach the lab's view (issue 16 item 2), for both shells (the
+// Which mouse events of a window reach the lab's view, for both shells (the
 // desktop window and the browser page): those over the view — not over the docked panel, not over
 // an ImGui window — and every release, so that a drag ending over the panel still ends. A shell
 // holds each frame's events until after ImGui::NewFrame(): only then does WantCaptureMouse say what

@@ -1,4 +1,4 @@
-// What the window remembers between runs (issue 16 item 5): its size, whether the panel is shown,
+// What the window remembers between runs: its size, whether the panel is shown,
 // the panel's width and which panel sections are open. Kept in settings_folder()/window.conf
 // (user_folders.h) as "KEY VALUE" lines, written atomically (core/output_file.h) when the window
 // closes. A missing file means the defaults; a corrupt one is ignored with one warning line.

@@ -1,4 +1,4 @@
-# web/ — the page (issue 20): the web front-end in place of app/main.cpp, with the app files that
+# web/ — the page: the web front-end in place of app/main.cpp, with the app files that
 # drive a lab the same way everywhere (registry, --set/--input/replay, the docked panel, arguments).
 set(CGLAB_WEB_APP_SOURCES
   ${PROJECT_SOURCE_DIR}/src/app/args.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_registry.cpp
@@ -19,7 +19,7 @@ target_link_options(cglab PRIVATE
   "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/assets@${CGLAB_WEB_DATA_DIR}/assets"
   "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/scenes@${CGLAB_WEB_DATA_DIR}/scenes")
 if(CGLAB_WEB_THREADS)
-  # Workers ready before main (the ray tracer's and the particles' pools, one each per core) start
+  # Workers ready before main (the app's one thread pool, up to one per core, with room to spare) start
   # without waiting for the page's event loop, which a blocked main thread never returns to.
   target_link_options(cglab PRIVATE -sPTHREAD_POOL_SIZE=2*navigator.hardwareConcurrency)
 endif()

@@ -1,4 +1,4 @@
-// The page's entry point (issue 20, CONTRACTS.md "Browser build"). index.html turns its URL
+// The page's entry point (docs/reference.md, "Browser build"). index.html turns its URL
 // `?lab=LAB&size=WxH&frames=N&set=K=V,...&input=A+B&shot=1` into these arguments:
 //   [LAB] [--size WxH] [--frames N] [--set K=V]... [--input "A B"]... [--shot]
 // With --frames or --shot the page renders what `cglab shot LAB --size WxH --frames N` renders

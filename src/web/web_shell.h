@@ -1,4 +1,4 @@
-// The interactive page (issue 20 item 2): the launcher and whichever lab is open on the page's
+// The interactive page: the launcher and whichever lab is open on the page's
 // canvas, driven by Emscripten's main loop instead of the desktop's blocking frame loop. The same
 // Controls as everywhere drive it: the docked ImGui panel (app/docked_panel.h), the lab's keys,
 // and the URL's set= / input= applied when the lab opens.

@@ -1,4 +1,4 @@
-// `cglab curve sample FILE --steps K [--method direct|forward]` (CONTRACTS.md "Curves"): samples
+// `cglab curve sample FILE --steps K [--method direct|forward]` (docs/reference.md, "Curves"): samples
 // every segment of the closed Bézier curve through a value-set file at t = j/K, j = 0 … K, and
 // prints CSV `segment,t,v0,v1,…` with %.17g numbers.
 #include <cstdio>

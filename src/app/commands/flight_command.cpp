@@ -1,4 +1,4 @@
-// `cglab flight dump --input "ACTION ..." [--json]` (CONTRACTS.md, "Flight"): renders one frame of
+// `cglab flight dump --input "ACTION ..." [--json]` (docs/reference.md, "Flight"): renders one frame of
 // the flight lab offscreen with a real GL context after the inputs, and prints the camera, the
 // helicopters' poses and subpart angles, and every scene-graph node's modelview as read back from
 // GL (glGetFloatv) when that node was drawn in the main pass. JSON with or without --json.

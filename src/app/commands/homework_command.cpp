@@ -1,5 +1,5 @@
-// `cglab homework [--json | --questions | --figure OUT.png [--size WxH] [-q]]` (CONTRACTS.md,
-// "Homework"; issue 18 item 5): the written homework's worked answers, the contract's JSON object,
+// `cglab homework [--json | --questions | --figure OUT.png [--size WxH] [-q]]` (docs/reference.md,
+// "Homework"): the written homework's worked answers, the contract's JSON object,
 // the questions alone (for instructors), or the figure of the triangle, its normal and the T and R
 // steps as a PNG. The solving, the wording and the drawing live in src/homework/.
 #include <cstdio>

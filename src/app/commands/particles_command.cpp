@@ -1,5 +1,5 @@
 // `cglab particles run [--config FILE] [--set KEY=VALUE …] [--seed N] [--steps N]
-// [--state-in CSV] [--state-out CSV] [--threads N]` (CONTRACTS.md "Particles"): runs the
+// [--state-in CSV] [--state-out CSV] [--threads N]` (docs/reference.md, "Particles"): runs the
 // simulation headlessly and writes the final state CSV (to --state-out, atomically, or stdout).
 #include <cstdio>
 #include <limits>

@@ -1,5 +1,5 @@
 // `cglab paths [--scenes DIR] [--json]` — where this cglab finds its assets and scenes and where it
-// caches the generated SPD scenes (issue 13; the rule is core/data_paths.h), and the scenes the
+// caches the generated SPD scenes (the rule is core/data_paths.h), and the scenes the
 // ray-casting lab lists. Answers "why doesn't my scene show up?" without reading code.
 #include <cstdio>
 #include <filesystem>

@@ -1,7 +1,7 @@
 // `cglab raster render --size WxH --tri X0,Y0,X1,Y1,X2,Y2 --colors R0,G0,B0,R1,G1,B1,R2,G2,B2 -o OUT.png`
-// (CONTRACTS.md "Raster"): scan-converts triangles into a black simulated frame buffer with the
+// (docs/reference.md, "Raster"): scan-converts triangles into a black simulated frame buffer with the
 // Assignment 1 algorithm (raster/scan_convert.h), in the order given, and writes it as a PNG.
-// `cglab raster trace` (same options, one triangle; CONTRACTS.md "Raster step-through", issue 18):
+// `cglab raster trace` (same options, one triangle; docs/reference.md, "Raster"):
 // the algorithm's values on every scan line it visits, as JSON (raster/scan_trace.h).
 #include <cstdio>
 #include <string>
@@ -63,7 +63,7 @@ std::vector<raster::Triangle> parse_triangles(const ArgParser& parser) {
   return result;
 }
 
-// `raster trace` (CONTRACTS.md "Raster step-through"): the running values of every scan line the
+// `raster trace` (docs/reference.md, "Raster"): the running values of every scan line the
 // algorithm visits inside the frame buffer, as JSON on stdout (raster/scan_trace.h).
 void print_trace(int width, int height, const raster::Triangle& triangle) {
   JsonWriter json;

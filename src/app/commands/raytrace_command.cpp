@@ -1,5 +1,5 @@
 // `cglab raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]`
-// (CONTRACTS.md "Ray casting"): renders a scene file or an NFF scene, with a progress bar on
+// (docs/reference.md, "Ray casting"): renders a scene file or an NFF scene, with a progress bar on
 // stderr when it is a terminal and the ray statistics as JSON on stderr's last line.
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
-// `cglab raytrace explain SCENE --pixel I,J [--spp N]` (CONTRACTS.md "Ray inspector", issue 18
-// item 2): the ray tree of one pixel with every term of the illumination equation, as JSON on
+// `cglab raytrace explain SCENE --pixel I,J [--spp N]` (docs/reference.md, "Ray casting"):
+// the ray tree of one pixel with every term of the illumination equation, as JSON on
 // stdout, recorded by the tracer that renders it (raytrace/ray_explanation.h).
 #include <cstdio>
 #include <string>

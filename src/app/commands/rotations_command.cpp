@@ -1,4 +1,4 @@
-// `cglab rotations dump --input "+X +Y -Z ..." [--json]` (CONTRACTS.md, "Rotations"): renders one
+// `cglab rotations dump --input "+X +Y -Z ..." [--json]` (docs/reference.md, "Rotations"): renders one
 // frame of the rotations lab offscreen with a real GL context after the inputs, and prints the
 // view matrix and each helicopter's stored state with its modelview read back from GL just before
 // its geometry. The output is JSON with or without --json (the contract's only format).

@@ -1,5 +1,5 @@
 // `cglab shot LAB -o OUT.png [--size WxH] [--input "..."] [--frames N] [--panel]` — renders a lab headlessly
-// exactly as its window draws it (CONTRACTS.md).
+// exactly as its window draws it (docs/reference.md).
 #include <cstdio>
 #include <optional>
 

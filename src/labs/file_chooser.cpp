@@ -1,4 +1,4 @@
-// The panel's built-in file chooser (issue 16 item 5): a declared file action's button opens a
+// The panel's built-in file chooser: a declared file action's button opens a
 // popup listing a folder (filtered by the action's extensions) with a path field that completes on
 // Tab, and calls the action with the chosen path — so --input and replays open and save the same
 // way. Starts in the user's folder (core/user_folders.h); shipped data is never written. "Shipped

@@ -48,7 +48,7 @@ class Lab {
   // Headless pictures (`cglab shot`, the no-display gallery) call this before the first update:
   // work a window spreads over frames by the wall clock (the ray tracer's progressive passes) is
   // then done completely and the same way every time, so the picture depends on neither timing
-  // nor the frame count (issue 17).
+  // nor the frame count.
   virtual void set_offline(bool /*offline*/) {}
   // The lab's state for the dumps, as members of the JSON object being written (model first, then
   // what the view read back from GL).

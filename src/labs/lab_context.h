@@ -1,4 +1,4 @@
-// What the app hands every lab (issue 15): where the shipped assets and the scene folders are,
+// What the app hands every lab: where the shipped assets and the scene folders are,
 // the one thread pool, the profiler and the clock. A lab takes these from here — never from
 // getenv, /proc/self/exe or a pool of its own — so a test, the headless shot, the window and the
 // browser build can each give a lab exactly the world they want. GL-free.

@@ -1,4 +1,4 @@
-// The GL-free half of a lab (issue 15): everything a lab knows and does — its controls, its state,
+// The GL-free half of a lab: everything a lab knows and does — its controls, its state,
 // how it advances, what a click means, what the dumps print — with no GL, EGL, GLFW or ImGui.
 // Tests, the command-line dumps and benches use a model without any GL context; the lab's view
 // (labs/lab_view.h) only draws it and turns window input into model calls.
@@ -35,7 +35,7 @@ class LabModel {
   // One line for the window's status bar ("3 triangles", "12.4 Mrays/s").
   virtual std::string status() const { return {}; }
   // Headless pictures do completely and the same way every time what a window spreads over frames
-  // by the wall clock (issue 17): called before the first update.
+  // by the wall clock: called before the first update.
   virtual void set_offline(bool /*offline*/) {}
   // The state the dumps print, as members of the JSON object being written (the caller opens and
   // closes the object). Views add what only drawing knows (GL read-backs) in LabView::inspect.

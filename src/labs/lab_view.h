@@ -1,4 +1,4 @@
-// The drawing half of a lab (issue 15): a view draws its model with legacy OpenGL (the spec's own
+// The drawing half of a lab: a view draws its model with legacy OpenGL (the spec's own
 // calls) and turns window input into model calls. It holds no state the model needs — a view can
 // be dropped and made again (a new GL context, the browser) and the lab is the same.
 #pragma once

@@ -1,4 +1,4 @@
-// The panel's live tree of the matrix stack (issue 18 item 3), shared by the rotations and flight
+// The panel's live tree of the matrix stack, shared by the rotations and flight
 // labs: a MatrixStackTrace (labs/matrix_stack_trace.h) drawn as ImGui tree nodes — each
 // glPushMatrix opens a level and its glPopMatrix closes it, each transform call is a row that
 // shows its own matrix when picked, each node a row that shows the modelview there, as the trace

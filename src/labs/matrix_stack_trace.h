@@ -1,4 +1,4 @@
-// The matrix stack as data (issue 18 item 3): while a view draws, it records every modelview
+// The matrix stack as data: while a view draws, it records every modelview
 // operation it issues — load, glPushMatrix, glPopMatrix, each transform call with the matrix it
 // multiplies on, and the named nodes where geometry is drawn — and keeps the top of the stack in
 // doubles as GL defines it (a call multiplies onto the right of the current matrix). The panel

@@ -4,7 +4,7 @@
 // gl/, so gl/ stays generic and depends on no model (docs/architecture.md, "Enforced layers").
 // Every modelview call of the walk goes through TracedStack, which also records it into a
 // MatrixStackTrace (labs/matrix_stack_trace.h) when the view keeps one: the panel's live tree of
-// the matrix stack (issue 18 item 3) is what was drawn, call for call.
+// the matrix stack is what was drawn, call for call.
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// The mouse of an orbit-camera view (issue 15 item 3, core/math/orbit.h): a left drag turns the
+// The mouse of an orbit-camera view (core/math/orbit.h): a left drag turns the
 // camera by the pixels moved, the wheel zooms, other buttons are left to the view. One gesture
 // state for the labs that have nothing else under the left button (rotations, flight, homework).
 #pragma once

@@ -1,4 +1,4 @@
-// The ImGui panel generated from a lab's Controls (issue 16 item 3): one widget per parameter
+// The ImGui panel generated from a lab's Controls: one widget per parameter
 // with a readable label (booleans as checkboxes, choices as combos, wide integer ranges on a log
 // slider, inactive rows hidden), one button per action — a +/- pair as one row of arrow buttons —
 // each with a tooltip giving its help and its key, the file actions as Open…/Save As… buttons of

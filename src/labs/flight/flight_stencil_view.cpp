@@ -1,4 +1,4 @@
-// The stencil-buffer view (issue 18 item 3): after the frame is drawn, the stencil buffer read back
+// The stencil-buffer view: after the frame is drawn, the stencil buffer read back
 // with glReadPixels(GL_STENCIL_INDEX), each value turned into a color (FlightView::stencil_color),
 // and drawn with glDrawPixels over the whole view or, scaled down, in its bottom-left corner — so
 // the ground's 1s and the shadows' 2s the stencil test works with are seen directly.

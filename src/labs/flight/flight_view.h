@@ -1,6 +1,6 @@
 // The drawing half of Lab 3: FlightModel's scene drawn with legacy GL — the scene-graph walk
 // (glPushMatrix / glMultMatrixf / glPopMatrix), glFrustum, glLightfv, glMaterialfv, textures, the
-// stencilled planar shadows — plus the teaching views of issue 18 item 3: the live matrix-stack
+// stencilled planar shadows — plus the teaching views (docs/teaching-views.md): the live matrix-stack
 // tree, the follow camera's matrices in both readings, the shadow matrix and the stencil buffer
 // shown as an image.
 #pragma once
@@ -26,7 +26,7 @@ class FlightView final : public LabView {
   void panel() override;
   bool mouse(const MouseEvent& event) override;
   // `flight dump` after the model's camera: the projection GL was given, the model's scene, and
-  // every scene-graph node's modelview read back from GL in the main pass (CONTRACTS.md, Flight).
+  // every scene-graph node's modelview read back from GL in the main pass (docs/reference.md, "Flight").
   void inspect(JsonWriter& json) const override;
 
   // The modelview read back from GL (glGetFloatv) at each scene-graph node in the last main pass,

@@ -1,6 +1,6 @@
 // FlightView::panel(): the flight lab's panel — light switches, which helicopter flies, subpart
-// angles, the modelview at each node as GL read it back — and the teaching views of issue 18
-// item 3: the live matrix-stack tree (k), the follow camera's C = Rd·Re·Td and T in both readings
+// angles, the modelview at each node as GL read it back — and the teaching views
+// (docs/teaching-views.md): the live matrix-stack tree (k), the follow camera's C = Rd·Re·Td and T in both readings
 // of the spec beside the picture (f), the shadow projection matrix and the stencil view's legend (v).
 #include <imgui.h>
 

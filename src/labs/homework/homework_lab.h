@@ -1,4 +1,4 @@
-// The written homework as a lab (issue 18 item 5): the GL-free model (model/homework_model.h: the
+// The written homework as a lab: the GL-free model (model/homework_model.h: the
 // solved homework, the step shown, the switches) joined with the view that shows its figure with
 // glDrawPixels and its questions and answers in the panel (homework_view.h). Only
 // app/lab_registry.cpp includes this.

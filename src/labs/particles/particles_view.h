@@ -1,9 +1,9 @@
-// Lab 5's drawing half (Assignment 5; issue 15 item 1): draws a ParticlesModel with legacy GL —
+// Lab 5's drawing half (Assignment 5): draws a ParticlesModel with legacy GL —
 // motion-blurred line segments (or points, or view-aligned billboards) coloured by speed or age
 // with a legend, additive blending, lit spherical obstacles, the emitter and the attractor, the
 // curve's inputs and control points — through GL primitives or, for many particles, the CPU splat
 // layer (splat/splat_layer.h) composited onto the frame; the teaching views' drawing (the
-// inspected particle's trail, forces and bounce, the curve's construction; issue 18 item 4); the
+// inspected particle's trail, forces and bounce, the curve's construction); the
 // panel's plots, legend, curve state and editor; and window mouse → model rays. It holds no
 // state the model needs. Profiling goes to the context's profiler (core/profiler.h): with it
 // enabled, draw() ends each section with glFinish so that GL work is charged to the section that

@@ -1,4 +1,4 @@
-// ParticlesView's teaching views (issue 18 item 4), drawn over the scene and listed in the panel:
+// ParticlesView's teaching views, drawn over the scene and listed in the panel:
 //   - the inspected particle: its trail (the positions of its last N steps, fading to the oldest),
 //     the forces on it now as arrows to one scale (attractor k1·m·d/r² orange, drag −k2(v − v_wind)
 //     cyan, their sum white) and its velocity (green); at its last bounce the normal n and the

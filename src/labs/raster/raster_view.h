@@ -1,8 +1,8 @@
-// The raster lab's view (Assignment 1; issue 15 item 1): shows the model's simulated frame buffer
+// The raster lab's view (Assignment 1): shows the model's simulated frame buffer
 // with glDrawPixels only — zoomed with glPixelZoom so single pixels can be seen, no GL triangle is
 // ever drawn — and maps window pixels to frame-buffer pixels for the model's clicks, drags and
 // hover. The teaching overlay (GL lines on top; off by default so that the first frame is the
-// assignment's own glDrawPixels output, `o` toggles it — issue 17) shows the last triangle's edges
+// assignment's own glDrawPixels output, `o` toggles it) shows the last triangle's edges
 // L01, L12, L02, every scan line's exact intersections xL and xR and the span of pixels set
 // (raster_view_overlay.cpp); the panel lists them and, in step mode, the running values
 // (raster_view_panel.cpp).

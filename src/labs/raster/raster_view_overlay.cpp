@@ -1,5 +1,5 @@
 // RasterView's teaching overlay, drawn with GL lines over the frame buffer (it is annotation, not
-// triangle drawing; off by default, key `o`, issue 17): the frame-buffer border and, for the last triangle, its
+// triangle drawing; off by default, key `o`): the frame-buffer border and, for the last triangle, its
 // edges — L02 orange, L01 and L12 blue — and on every visible scan line the exact intersections
 // xL and xR (ticks in their edge's color), the line between them, and the outline of the span of
 // pixels ⌈xL⌉ … ⌊xR⌋ that was set. In step mode the pixel grid, only the lines reached so far,

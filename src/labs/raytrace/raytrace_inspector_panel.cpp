@@ -1,5 +1,5 @@
 // RaytraceView::panel_inspector(): the inspected pixel's illumination equation term by term
-// (issue 18 item 2; CONTRACTS.md "Ray inspector"): per ray, ambient ka·Ia, each light's diffuse
+// (docs/reference.md, "Ray casting"): per ray, ambient ka·Ia, each light's diffuse
 // and specular or why it gives nothing, the reflect and transmit weights times their rays'
 // colors (total internal reflection marked), and the sum — the numbers of `raytrace explain`.
 #include <imgui.h>

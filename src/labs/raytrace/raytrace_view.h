@@ -1,4 +1,4 @@
-// Lab 4's drawing half (issue 15 item 1): the model's image through glDrawPixels only (debug group
+// Lab 4's drawing half: the model's image through glDrawPixels only (debug group
 // `image`), fitted to the window; over it, in the same camera as GL lines, the top levels of the
 // BVH (group `bvh`), the inspected pixel's ray tree (group `ray-tree`) and the ray the user cast
 // (group `user-ray`); the

@@ -1,7 +1,7 @@
 // The drawing half of Lab 2: RotationsModel's four helicopters drawn with legacy GL exactly as
 // each scheme's call list says (glTranslatef / glRotatef / glMultMatrixf after glPushMatrix, under
 // the view transform), the world and local axes, and the teaching panel (stored states, the GL
-// calls, drift, gimbal lock, the right-click menu, the live matrix-stack tree of issue 18).
+// calls, drift, gimbal lock, the right-click menu, the live matrix-stack tree).
 #pragma once
 
 #include <array>
@@ -28,7 +28,7 @@ class RotationsView final : public LabView {
   void panel() override;
   bool mouse(const MouseEvent& event) override;
   // `rotations dump` after the model's "inputs": "view" and, per helicopter, its scheme, the
-  // modelview read back from GL and the model's stored state (CONTRACTS.md, Rotations).
+  // modelview read back from GL and the model's stored state (docs/reference.md, "Rotations").
   void inspect(JsonWriter& json) const override;
 
   // What the last draw() read back from GL: the modelview before any helicopter's transform, and

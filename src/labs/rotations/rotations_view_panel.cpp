@@ -1,6 +1,6 @@
 // RotationsView::panel(): the teaching panel of Lab 2 — every helicopter's stored state live
 // (angles, matrix, quaternion and its angle-axis), the GL calls that built its transform, drift,
-// the gimbal-lock state, the matrix stack of the last frame as a tree (issue 18 item 3) — and the
+// the gimbal-lock state, the matrix stack of the last frame as a tree — and the
 // right-click menu with the six rotations (Assignment 2, "menu selection").
 #include <imgui.h>
 

@@ -156,7 +156,7 @@ void FlightModel::declare_controls() {
   c.action("axes.parts.toggle", "B", "show or hide every subpart's local axes",
            [this] { show_part_axes_ = !show_part_axes_; });
 
-  // Teaching views (issue 18 item 3): each a parameter for --set and a key.
+  // Teaching views: each a parameter for --set and a key.
   c.boolean("view.stack", &show_stack_,
             "show the matrix stack of the last frame as a tree (push, pop, each transform and its matrix)");
   c.action("view.stack.toggle", "k", "show or hide the matrix-stack tree", [this] { show_stack_ = !show_stack_; });

@@ -1,7 +1,7 @@
-// The GL-free half of Lab 3 (Assignment 3 Parts I and II, issue 15): two hierarchical helicopters
+// The GL-free half of Lab 3 (Assignment 3 Parts I and II): two hierarchical helicopters
 // with moving subparts (flight::FlightScene), the follow camera, the switchable point light, the
 // display switches (axes, textures, shadows, stencil, field of view) and the teaching views'
-// switches (issue 18 item 3) — every control, the state, update, and the model's part of
+// switches — every control, the state, update, and the model's part of
 // `cglab flight dump`. The view (flight_view.h) draws it with legacy GL.
 #pragma once
 
@@ -21,7 +21,7 @@ class FlightModel final : public LabModel {
   void update(double dt) override;
   bool animating() const override;
   std::string status() const override;
-  // `flight dump` (CONTRACTS.md, Flight) begins with the camera (follows, angles, distance, chase,
+  // `flight dump` (docs/reference.md, "Flight") begins with the camera (follows, angles, distance, chase,
   // C and T); the view then adds the projection it set, inspect_scene(), and the node modelviews.
   void inspect(JsonWriter& json) const override;
   // The light, the helicopters' poses and subpart angles, and ground_y, as dump members.

@@ -1,4 +1,4 @@
-// The GL-free half of the homework lab (issue 18 item 5: "a view in the launcher"): the written
+// The GL-free half of the homework lab ("a view in the launcher"): the written
 // homework (src/homework/) solved once, which of its steps the figure shows — the triangle and its
 // normal (questions 1–4), after the translation T (5–6), after the rotation R (7–9), or all three
 // side by side — what the figure draws (normals, axes), the figure's orbit view, and whether the

@@ -1,4 +1,4 @@
-// The particle inspector (issue 18 item 4): pick one particle and see why it moves as it does —
+// The particle inspector: pick one particle and see why it moves as it does —
 // the forces on it now (attractor k1·m·d/r², drag −k2(v − v_wind)), its velocity split into v_n and
 // v_t at its last bounce with the restitution applied, and its trail (its positions over the last
 // N steps). Every number comes from particles::explain_step, the plain reference step that the

@@ -1,4 +1,4 @@
-// The particles lab's camera (Assignment 5; issue 15 item 3's one orbit rule, core/math/orbit.h):
+// The particles lab's camera (Assignment 5; the one orbit rule of core/math/orbit.h):
 // an orbit about the scene centre at the camera.* controls' azimuth, elevation and distance, a
 // 45° perspective, and the ray through a point of the view for picking. GL-free: the view loads
 // these matrices into GL and hands the model rays, so a test can pick without a window.

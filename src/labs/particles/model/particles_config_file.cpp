@@ -1,5 +1,5 @@
-// ParticlesModel's Open config… / Save config as… (issue 16 item 5): the lab's parameters in the
-// one particle config format (particles/particle_config.h, CONTRACTS.md "Particles"), so a config
+// ParticlesModel's Open config… / Save config as…: the lab's parameters in the
+// one particle config format (particles/particle_config.h, docs/reference.md, "Particles"), so a config
 // saved in the lab runs with `cglab particles run --config` and one written for that opens here.
 #include <string>
 

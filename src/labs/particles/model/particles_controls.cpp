@@ -1,6 +1,6 @@
 // ParticlesModel's controls: everything the user can change or do in the particles lab, declared
 // once (core/controls.h) — the contract's parameters named as `cglab particles run --set` names
-// them, the drawing, the curve, the camera, and the teaching views (issue 18 item 4).
+// them, the drawing, the curve, the camera, and the teaching views.
 #include <algorithm>
 #include <string>
 

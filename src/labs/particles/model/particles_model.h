@@ -1,9 +1,9 @@
-// Lab 5's GL-free half (Assignment 5 Parts I and II; issue 15 item 1): the particle system
+// Lab 5's GL-free half (Assignment 5 Parts I and II): the particle system
 // (particles::ParticleSystem) with the lab's controls, the closed Bézier curve that animates the
 // emitter, the attractor and k1 (particles/curve_animation.h — what `cglab particles run --curve`
 // replays), the camera, obstacle picking and dragging in model coordinates, the particles'
-// colours, the live statistics, and the teaching views' numbers (issue 18 item 4: the particle
-// inspector and the curve's construction). ParticlesView (../particles_view.h) draws it.
+// colours, the live statistics, and the teaching views' numbers (the particle inspector and
+// the curve's construction). ParticlesView (../particles_view.h) draws it.
 #pragma once
 
 #include <array>
@@ -85,14 +85,14 @@ class ParticlesModel final : public LabModel {
   void end_obstacle_drag() { dragged_ = -1; }
   int dragged_obstacle() const { return dragged_; }
 
-  // The particle inspector (issue 18 item 4).
+  // The particle inspector.
   void pick_particle(const Ray& ray, double max_angle);
   const ParticleInspector& inspector() const { return inspector_; }
   std::optional<particles::StepExplanation> explanation() const {
     return inspector_.explain(system_->parameters(), system_->state());
   }
 
-  // The lab's simulation parameters as a particle config (CONTRACTS.md "Particles",
+  // The lab's simulation parameters as a particle config (docs/reference.md, "Particles",
   // particles/particle_config.h — what `cglab particles run --config` reads): the user's k1 (not
   // the curve's scaling of it), count and the obstacles in use. Open config… reads one over them,
   // all or nothing: a bad line, a value outside the lab's range (its slider's, --set's) or more

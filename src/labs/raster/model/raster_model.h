@@ -1,8 +1,8 @@
-// The raster lab's model (Assignment 1; issue 15 item 1), GL-free: the simulated frame buffer
+// The raster lab's model (Assignment 1), GL-free: the simulated frame buffer
 // and its triangles (raster/canvas.h), the clicks that make them — in frame-buffer pixels, y from
 // the bottom: "store three successive mouse click coordinates and call your scan conversion
 // routine once three vertices have been specified" — random triangles, undo and clear, and the
-// step mode of issue 18 item 1 (raster/scan_steps.h: the last triangle's scan conversion one scan
+// step mode (raster/scan_steps.h: the last triangle's scan conversion one scan
 // line or pixel at a time, forward and back, its vertices draggable). What a press, a drag or a
 // hover at a frame-buffer pixel means is decided here; the view (raster_view.h) only maps window
 // pixels to frame-buffer pixels and draws.

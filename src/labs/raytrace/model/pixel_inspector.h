@@ -1,4 +1,4 @@
-// The ray-tracing lab's pixel inspector (issue 18 item 2): the picked pixel's explanation — the
+// The ray-tracing lab's pixel inspector: the picked pixel's explanation — the
 // very code of `cglab raytrace explain` (raytrace/ray_explanation.h), on the lab's current scene
 // and orbited camera — and its ray tree as 3D line segments for the view to draw over the image
 // with the same camera. GL-free.

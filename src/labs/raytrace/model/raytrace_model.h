@@ -1,8 +1,8 @@
-// Lab 4 (Assignment 4), the GL-free half (issue 15 item 1): the scene — a file of the scene
+// Lab 4 (Assignment 4), the GL-free half: the scene — a file of the scene
 // folders or an SPD generator (spd/scene_catalog.h), reloaded when its file changes — the orbit
 // camera (core/math/orbit.h), the progressive render (raytrace/progressive_render.h) within a time
 // budget from the context's clock, the image of the chosen view, the Mrays/s readout and the pixel
-// inspector (issue 18 item 2). The view (labs/raytrace/raytrace_view.h) only draws it.
+// inspector. The view (labs/raytrace/raytrace_view.h) only draws it.
 #pragma once
 
 #include <filesystem>

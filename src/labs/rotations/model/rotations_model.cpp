@@ -67,7 +67,7 @@ void RotationsModel::declare_controls() {
   controls_.number("camera.elevation", &elevation_deg_, -89, 89, "orbit height angle (degrees); drag to change");
   controls_.number("camera.distance", &distance_, 6, 120, "distance from the rectangle's centre; scroll to change")
       .with_log_scale();
-  // Teaching views (issue 18 item 3).
+  // Teaching views.
   controls_.boolean("view.stack", &show_stack_,
                     "show the matrix stack of the last frame as a tree (push, pop, each call and its matrix)");
   controls_.action("view.stack.toggle", "k", "show or hide the matrix-stack tree",

@@ -1,7 +1,7 @@
-// The GL-free half of Lab 2 (Assignment 2, issue 15): four helicopters turned by the same ±X/±Y/±Z
+// The GL-free half of Lab 2 (Assignment 2): four helicopters turned by the same ±X/±Y/±Z
 // inputs through four rotation representations (rotations/helicopter_fleet.h), the orbit camera
 // that looks at them, the teaching actions (gimbal-lock demo, random inputs, repair) and the
-// optional animation of each 15° turn (issue 18 item 3) — display only: the stored state changes
+// optional animation of each 15° turn — display only: the stored state changes
 // by the spec's exact steps at once, and the view draws display_calls(), which ease from the state
 // before the turn to the state after it by the scheme's own rule.
 #pragma once
@@ -27,7 +27,7 @@ class RotationsModel final : public LabModel {
   std::string status() const override;
   // Headless pictures show the stored state: the turn animation is off for them.
   void set_offline(bool offline) override;
-  // `rotations dump` (CONTRACTS.md): the inputs since the last reset. The view adds the GL
+  // `rotations dump` (docs/reference.md): the inputs since the last reset. The view adds the GL
   // read-backs and, through stored_state(), each helicopter's stored state beside its modelview.
   void inspect(JsonWriter& json) const override;
   // Helicopter i's stored state as dump members: its angles / matrix / quaternion, position, drift.

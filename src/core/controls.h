@@ -178,7 +178,7 @@ class Controls {
 // "Curve load", "start_radius" -> "Start radius" (the sign of a +/- pair is the panel's arrows).
 std::string readable_name(std::string_view name);
 
-// "%.17g"-formatting used everywhere a number is printed for a machine (CONTRACTS.md).
+// "%.17g"-formatting used everywhere a number is printed for a machine (docs/reference.md).
 std::string format_number(double value);
 // Short for people but exact: "%.9g" when that reads back to `value`, else "%.17g" (0.6, not
 // 0.59999999999999998) — for what people read and a program reads back (Parameter::value(),

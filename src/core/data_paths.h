@@ -1,5 +1,5 @@
 // Where cglab finds what it ships (assets/: textures and curves; scenes/: ray-casting scenes) and
-// where it caches what it generates (the SPD scenes) — issue 13: a bare clone, a build tree, an
+// where it caches what it generates (the SPD scenes): a bare clone, a build tree, an
 // installed prefix and a copied binary all find their data, and a user can add scene folders.
 //
 // One rule serves the build tree and the installed tree alike: data lives in

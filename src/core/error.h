@@ -1,7 +1,7 @@
 // Errors that reach the user. An InputError names the file and the physical 1-based line where the
-// input was wrong; the app prints it as `cglab: FILE:LINE: message` and exits 1 (CONTRACTS.md).
+// input was wrong; the app prints it as `cglab: FILE:LINE: message` and exits 1 (docs/reference.md).
 // Line 0 means the file as a whole and prints as `cglab: FILE: message`. What an input said is
-// echoed escaped (issue 14, "Messages"): a message is one line of printable text, whatever bytes
+// echoed escaped (docs/hardening.md): a message is one line of printable text, whatever bytes
 // the input held.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Opening the files cglab reads (issue 14, "Inputs"): regular files only, so that a FIFO cannot
+// Opening the files cglab reads (docs/hardening.md): regular files only, so that a FIFO cannot
 // hang a command and a directory or a device (/dev/urandom, /dev/zero) is named for what it is
 // instead of being read as empty or endless; "-" is standard input for the readers that take a
 // stream. Every failure is an InputError for the file as a whole with strerror's reason

@@ -1,5 +1,5 @@
 // A small JSON writer for the machine-readable outputs (homework, dumps, stats, bench): numbers
-// as %.17g so they round-trip, matrices as nested row-major arrays (CONTRACTS.md).
+// as %.17g so they round-trip, matrices as nested row-major arrays (docs/reference.md).
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// The one output writer (issue 14, item 1): every file cglab writes — PNG, 16-bit id PNG, state
+// The one output writer: every file cglab writes — PNG, 16-bit id PNG, state
 // CSV, curve files, replay recordings — goes through here.
 //
 // - Checked before any work: a command adds its outputs while it reads its arguments, and a

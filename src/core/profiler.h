@@ -1,6 +1,6 @@
 // Per-frame timing of named sections (the step, the colours, the splat bands, the draw), shown in
 // a lab's panel and printed by `cglab bench`. One profiler per app is handed to every lab through
-// its LabContext (labs/lab_context.h), so no lab keeps its own stopwatch bookkeeping (issue 15).
+// its LabContext (labs/lab_context.h), so no lab keeps its own stopwatch bookkeeping.
 #pragma once
 
 #include <chrono>

@@ -1,4 +1,4 @@
-// Standard output, checked (issue 14, item 1): a write to stdout that fails — a full disk, a closed
+// Standard output, checked: a write to stdout that fails — a full disk, a closed
 // descriptor, an error only reported when the buffer is flushed or the stream closed — ends the
 // command with `cglab: cannot write to standard output: REASON` and exit status 1, never a silent 0.
 #pragma once

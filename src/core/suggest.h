@@ -1,5 +1,5 @@
-// "Did you mean …?" for names a user mistyped — subcommands, options, labs, actions, parameters
-// (issue 16): the closest known name by edit distance, when it is close enough to be a typo.
+// "Did you mean …?" for names a user mistyped — subcommands, options, labs, actions, parameters:
+// the closest known name by edit distance, when it is close enough to be a typo.
 #pragma once
 
 #include <optional>

@@ -1,7 +1,6 @@
 // Temporary files that must not outlive the process: the output writer (output_file.h) registers
 // each temporary it creates beside a target, and a SIGINT, SIGTERM or SIGHUP handler unlinks every
-// registered one before the signal takes its usual course (issue 14, "removes its temporary on
-// SIGINT/SIGTERM").
+// registered one before the signal takes its usual course (docs/hardening.md).
 #pragma once
 
 #include <signal.h>

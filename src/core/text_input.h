@@ -1,7 +1,7 @@
 // Line-oriented reading of the hand-written input files (scenes, NFF, curves, particle configs,
 // state CSV, replays): `#` comments, blank lines skipped, physical 1-based line numbers kept, and
 // strict number parsing (C strtod syntax; nan, inf and overflow refused) with FILE:LINE errors.
-// Streaming (issue 14, "Inputs"): the file is read in chunks and only the current line is held, so
+// Streaming (docs/hardening.md): the file is read in chunks and only the current line is held, so
 // memory follows a line's length, never the file's; every line and its token count are bounded
 // (TextLimits) and checked as the line is read, before anything else is built from it. Tokens
 // are views into the line: no allocation per token. A UTF-8 byte-order mark at the start of a

@@ -1,4 +1,4 @@
-// The program's one pool of worker threads (issue 15 item 3: one of each), and its one
+// The program's one pool of worker threads (one, not one per lab or library), and its one
 // hardware-concurrency rule. Workers are kept between jobs, because a job can be small: a particle
 // step of 100,000 particles or a batch of the ray-tracing lab's tiles takes well under a
 // millisecond, and starting threads per job would cost as much as the work. Tasks are handed out

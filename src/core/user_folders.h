@@ -1,4 +1,4 @@
-// Where the window keeps what belongs to the user, never to cglab's shipped data (issue 16 item 5):
+// Where the window keeps what belongs to the user, never to cglab's shipped data:
 // - settings: $XDG_CONFIG_HOME/cglab/ (default ~/.config/cglab/), window.conf (window_settings.h);
 // - saved images ("Save image", Ctrl+S): $XDG_PICTURES_DIR/cglab/ when XDG_PICTURES_DIR is set,
 //   else ~/cglab/ (created on first use), else the current folder when there is no $HOME;

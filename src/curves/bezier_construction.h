@@ -1,4 +1,4 @@
-// What the particles lab's curve explainer shows (issue 18 item 4; Assignment 5 Part II): how one
+// What the particles lab's curve explainer shows (Assignment 5 Part II): how one
 // point of a cubic Bézier segment comes about, three ways.
 //   - de Casteljau's construction at t: the four control points, then the points a fraction t of
 //     the way along each leg (three), along those (two), and along that last leg: Q(t). At t = ½

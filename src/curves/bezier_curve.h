@@ -1,5 +1,5 @@
 // The closed piecewise-cubic Bézier curve of Assignment 5 Part II, built exactly as the spec (and
-// CONTRACTS.md "Curves") constructs it from n >= 3 sets of values p_i of any dimension:
+// docs/reference.md, "Curves") constructs it from n >= 3 sets of values p_i of any dimension:
 //   m_i = (p_i + p_(i+1)%n) / 2, and segment i (from m_i to m_(i+1)%n) has the geometry rows
 //   P1 = m_i, P2 = m_i/3 + 2p_(i+1)%n/3, P3 = m_(i+1)%n/3 + 2p_(i+1)%n/3, P4 = m_(i+1)%n,
 // evaluated in the monomial form Q(t) = T·M_B·G_B with T = [t³ t² t 1]. The curve passes through

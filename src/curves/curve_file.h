@@ -1,5 +1,5 @@
 // Reading a curve file (Assignment 5 Part II, "Read input from an ASCII file giving the n sets of
-// values, one per line"; CONTRACTS.md "Curves"): n >= 3 lines, each the same count of
+// values, one per line"; docs/reference.md, "Curves"): n >= 3 lines, each the same count of
 // whitespace-separated numbers. `#` comments and blank lines are skipped; errors are FILE:LINE.
 #pragma once
 
@@ -13,7 +13,7 @@ namespace cglab::curves {
 // The n sets of values p_0 … p_(n-1), each of the same dimension (at least 1).
 using ValueSets = std::vector<std::vector<double>>;
 
-// The largest magnitude a curve value may have (issue 14, "never print a non-finite number"): a
+// The largest magnitude a curve value may have (docs/hardening.md): a
 // segment's cubic coefficients are sums of up to 8 control values and forward differences add a
 // few more, so 1e300 leaves every intermediate finite; 1e308 would sample as nan.
 inline constexpr double kMaxCurveValue = 1e300;

@@ -2,7 +2,7 @@
 // f(t) = a t³ + b t² + c t + d from t = 0 to 1 in K equal steps δ = 1/K with three additions per
 // value instead of evaluating the polynomial. Start values, from the monomial coefficients:
 //   f0 = d,  Δf0 = aδ³ + bδ² + cδ,  Δ²f0 = 6aδ³ + 2bδ²,  Δ³f = 6aδ³;
-// each step: f += Δf; Δf += Δ²f; Δ²f += Δ³f. Restarted at every segment (CONTRACTS.md).
+// each step: f += Δf; Δf += Δ²f; Δ²f += Δ³f. Restarted at every segment (docs/reference.md).
 #pragma once
 
 #include <span>

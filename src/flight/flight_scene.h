@@ -2,7 +2,7 @@
 // ground — and its scene graph: a small node structure where every edge carries exactly one
 // transform (camera -> world: the viewing transform (T·C)⁻¹; world -> heliK: its pose;
 // part -> subpart: attachment·R(joint)). The lab draws it by walking the graph with
-// glPushMatrix / glMultMatrixf / glPopMatrix; paths are the dump's node paths (CONTRACTS.md).
+// glPushMatrix / glMultMatrixf / glPopMatrix; paths are the dump's node paths (docs/reference.md).
 #pragma once
 
 #include <array>
@@ -41,11 +41,11 @@ class FlightScene {
   void reset();  // start poses, camera, light
   void update(double dt);
   // Every change of a helicopter goes through these three (the lab's actions and update()), and
-  // each ends with keep_above_ground: flying into the ground stops at it (issue 17).
+  // each ends with keep_above_ground: flying into the ground stops at it.
   void fly(int k, void (HelicopterState::*motion)(double), double amount);
   void move_part(int k, std::size_t part, double degrees);
   // Lifts helicopter k straight up, where needed, until its lowest point is kGroundClearance above
-  // the ground; no helicopter, model or pose, goes below ground.y (CONTRACTS.md, Flight).
+  // the ground; no helicopter, model or pose, goes below ground.y (docs/reference.md, "Flight").
   void keep_above_ground(int k);
   static constexpr double kGroundClearance = 0.02;
   const HelicopterState& followed() const { return helicopters[static_cast<std::size_t>(camera.follows)]; }

@@ -1,4 +1,4 @@
-// The follow camera of Assignment 3 Part I (CONTRACTS.md, Flight): the camera with respect to the
+// The follow camera of Assignment 3 Part I (docs/reference.md, "Flight"): the camera with respect to the
 // followed helicopter is C = Rd·Re·Td — Rd about y by the azimuth, Re about x by −elevation (a
 // positive elevation raises the camera), Td along z by the distance. It translates with the
 // helicopter but does not turn with it: the frame it hangs from, T, is the helicopter's position
@@ -28,7 +28,7 @@ Mat4d camera_frame(const CameraState& camera, const Mat4d& followed_pose);
 // (T·C)⁻¹ — the viewing transform.
 Mat4d view_matrix(const CameraState& camera, const Mat4d& followed_pose);
 
-// Both readings of the spec's follow camera, for the teaching view (issue 18 item 3): C's three
+// Both readings of the spec's follow camera, for the teaching view: C's three
 // factors, and for each reading of T — the helicopter's position only (translate-only, the
 // default) and its whole pose (chase, the implementation note's reading) — T, T·C, the viewing
 // transform (T·C)⁻¹ and where the eye is in the world.

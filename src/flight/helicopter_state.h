@@ -1,5 +1,5 @@
 // One flying helicopter of Assignment 3 Part I: its base pose and its subparts' joint angles.
-// Frame (CONTRACTS.md): local y up, nose along local −z; pitch turns about local x, yaw about
+// Frame (docs/reference.md): local y up, nose along local −z; pitch turns about local x, yaw about
 // local y, roll about local z, each post-multiplied (pose ← pose·R) so it turns about the
 // helicopter's *current* axes; forward moves along the current −z.
 #pragma once

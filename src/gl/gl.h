@@ -10,7 +10,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #ifdef __EMSCRIPTEN__
-#include "gl/web/legacy_gl.h"  // WebGL 2 has no legacy GL: the same calls, shimmed (issue 20)
+#include "gl/web/legacy_gl.h"  // WebGL 2 has no legacy GL: the same calls, shimmed
 #endif
 
 #include <string>
@@ -21,7 +21,7 @@
 namespace cglab::gl {
 
 // RAII debug group (KHR_debug), shown by apitrace and RenderDoc. Open it before an element's own
-// transform calls and let it close after its geometry (CONTRACTS.md, "GL debug groups").
+// transform calls and let it close after its geometry (docs/reference.md, "GL debug groups").
 class DebugGroup {
  public:
   explicit DebugGroup(const char* name) { glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, -1, name); }

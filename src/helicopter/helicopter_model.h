@@ -2,7 +2,7 @@
 // our own code (geometry/surfaces.h — no loaders, no glut/glu shapes), and the part hierarchy
 // with one joint per subpart. No GL here; labs/model_drawing.h uploads and draws it.
 //
-// Frame (CONTRACTS.md, Flight): origin at the centre of the body, local y up, nose along −z,
+// Frame (docs/reference.md, "Flight"): origin at the centre of the body, local y up, nose along −z,
 // right side +x. Units: the body is 3.2 long; the main rotor spans 5.2.
 //
 // How each object is made (Assignment 3, "say how each object in the scene is made"):

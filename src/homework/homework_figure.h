@@ -1,4 +1,4 @@
-// The written homework as a picture (issue 18 item 5, `cglab homework --figure OUT.png`, and the
+// The written homework as a picture (`cglab homework --figure OUT.png`, and the
 // homework lab's view): three panels, each the same view of the same world axes, drawn without GL
 // (raster/sketch.h, i.e. Assignment 1's scan converter):
 //   1. the triangle P0 P1 P2 and its normal n (questions 1–4);

@@ -1,5 +1,5 @@
 // The two presentations of the homework's Solution: the worked text a student can follow
-// (`cglab homework`) and the machine-readable object of CONTRACTS.md (`cglab homework --json`).
+// (`cglab homework`) and the machine-readable object of docs/reference.md (`cglab homework --json`).
 #pragma once
 
 #include <array>

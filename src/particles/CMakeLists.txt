@@ -9,5 +9,5 @@ cglab_library(particles
 # and no contraction into fused multiply-adds (GCC contracts by default in C++, and a clone built
 # for a target with FMA would then round differently from the others).
 target_compile_options(cglab_particles PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
-# The plain one-particle step the fast one is tested against (issue 15 item 6), built with the same flags.
+# The plain one-particle step the fast one is tested against, built with the same flags.
 target_sources(cglab_particles PRIVATE particle_step_reference.cpp)

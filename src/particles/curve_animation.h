@@ -1,5 +1,5 @@
 // How one sample of the particles lab's Bézier animation sets the simulated parameters (Assignment
-// 5 Part II, "three animated elements"; issue 17): columns 0-2 move the emitter, 3-5 the attractor,
+// 5 Part II, "three animated elements"): columns 0-2 move the emitter, 3-5 the attractor,
 // and column 6 *scales* the user's k1 (Part I's control) instead of replacing it:
 //   k1 = user_k1 · c(t) / mean |c_i|   (c_i: column 6 of the curve's input sets).
 // Why a scale and not an offset: k1 = 0 then really switches the attractor off, the sign the user

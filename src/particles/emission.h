@@ -1,5 +1,5 @@
 // Randomised emission at the emitter (Assignment 5 Part I "Creating particles", Part II lifetime
-// 1), and the initial state spread around it (issue 17): velocity, mass, life (and the initial
+// 1), and the initial state spread around it: velocity, mass, life (and the initial
 // position) drawn from the seeded generator in a fixed order, so the same seed
 // gives the same particles byte for byte on every machine and thread count.
 #pragma once

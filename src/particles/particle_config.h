@@ -1,4 +1,4 @@
-// Particle parameters from text (CONTRACTS.md "Particles"): config files of `KEY VALUE…` lines
+// Particle parameters from text (docs/reference.md, "Particles"): config files of `KEY VALUE…` lines
 // (vectors as three numbers, `wind 0.5 0 0`) and `obstacle CX CY CZ R` lines — a config's obstacles
 // replace the default ones — and `--set KEY=VALUE` assignments (vectors as `X,Y,Z`). One table of
 // keys serves both, so they accept exactly the same names, ranges and errors.
@@ -28,8 +28,8 @@ std::span<const SettingInfo> setting_keys();
 void apply_setting(ParticleParameters& parameters, std::string_view key, std::span<const std::string_view> values);
 
 // Where each key got its value (a config's FILE:LINE or a --set assignment), so that an error
-// involving several keys names the one given last (issue 14: `life_min > life_max` in a config
-// says FILE:LINE of the later key).
+// involving several keys names the one given last (`life_min > life_max` in a config says FILE:LINE
+// of the later key).
 struct SettingOrigins {
   struct Origin {
     std::string file;  // empty: from --set

@@ -1,4 +1,4 @@
-// Everything that defines a particle run (Assignment 5 Part I/II; CONTRACTS.md "Particles"): the
+// Everything that defines a particle run (Assignment 5 Part I/II; docs/reference.md, "Particles"): the
 // physics constants, the attractor, the emitter and its randomised ejection, the re-emission
 // distances and the spherical obstacles. The defaults below are the documented defaults of
 // `cglab particles run` and of the lab (assets/particles/default.config lists them all).
@@ -43,7 +43,7 @@ struct ParticleParameters {
   //   life     = integer uniform in [life_min, life_max] steps.
   // The initial particles get life uniform in [1, life_max] instead, so that they do not all die
   // on the same step and the emitter settles into a steady stream, and they start spread out
-  // ("reasonable randomized p", issue 17): uniformly in the ball of radius `start_radius` around
+  // ("reasonable randomized p"): uniformly in the ball of radius `start_radius` around
   // the emitter (0: at the emitter). Re-emission is always exactly at the emitter.
   double start_radius = 1.0;
   Vec3d velocity{2.5, 3.0, 0.0};

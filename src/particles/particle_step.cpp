@@ -126,7 +126,7 @@ CGLAB_KERNEL void age(const ParticleParameters& q, Arrays a, std::size_t n, std:
     const double v2 = a.vx[i] * a.vx[i] + a.vy[i] * a.vy[i] + a.vz[i] * a.vz[i];
     // Written so that NaN compares false and so flags the particle: !(p2 <= far2), !(v2 <= max).
     // |p|² <= DBL_MAX too, so that a `far` beyond 1e154 (far² = inf) cannot let a position run to
-    // infinity and be written into a state CSV (issue 14).
+    // infinity and be written into a state CSV.
     const bool gone = (life <= 0) | !(p2 <= far2) | !(p2 <= DBL_MAX) | (d2 < near2) | !(v2 <= DBL_MAX);
     flags[i] = gone ? 1 : 0;
   }

@@ -1,4 +1,4 @@
-// One simulation step of a range of particles, exactly in the contract's order (CONTRACTS.md
+// One simulation step of a range of particles, exactly in the contract's order (docs/reference.md
 // "Particles"; Assignment 5 Part I "Particle motion", "Collision Detection/Response",
 // "Nonpenetration Constraints", Part II lifetime):
 //   1. a = k1·d/r² − (k2/m)(v − v_wind) from the old state (d unit vector to the attractor, r its

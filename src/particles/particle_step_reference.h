@@ -1,11 +1,11 @@
-// One particle's step written plainly, to be read first: the contract's step (CONTRACTS.md
+// One particle's step written plainly, to be read first: the contract's step (docs/reference.md
 // "Particles", "One step, for every particle, in this order"; Assignment 5 Part I) with Vec3d
 // arithmetic — d and n computed and normalised, v_n and v_t formed as the spec writes them, one
 // particle at a time. particle_step.h is the same step made fast (blocked structure-of-arrays
 // loops without branches or square roots, vectorised) and is tested equal to this one
 // (tests/particles/particle_step_test.cpp, particles_command_test.cpp).
 // explain_step is this step with its intermediate values kept — the forces, and each bounce's
-// v_n, v_t and restitution — which the particles lab's inspector shows (issue 18 item 4): the
+// v_n, v_t and restitution — which the particles lab's inspector shows: the
 // numbers a student sees are the ones this step computes.
 #pragma once
 

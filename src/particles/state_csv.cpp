@@ -50,7 +50,7 @@ ParticleState read_state(TextInput& in) {
 void append_number(std::string& out, double v) {
   char buffer[40];
 #ifdef __EMSCRIPTEN__
-  // Emscripten 3.1.6's libc++ has no floating-point std::to_chars (the browser build, issue 20).
+  // Emscripten 3.1.6's libc++ has no floating-point std::to_chars (the browser build).
   const int n = std::snprintf(buffer, sizeof buffer, "%.17g", v);
   out.append(buffer, static_cast<std::size_t>(n));
 #else

@@ -1,4 +1,4 @@
-// The particle state CSV of `cglab particles run --state-in/--state-out` (CONTRACTS.md
+// The particle state CSV of `cglab particles run --state-in/--state-out` (docs/reference.md
 // "Particles"): header `id,px,py,pz,vx,vy,vz,mass,life`, then one particle a line; numbers written
 // as %.17g so they round-trip. Reading refuses, with FILE:LINE, a wrong header or field count,
 // non-finite or malformed numbers, mass <= 0, a life that is not an integer >= 1, and repeated ids.

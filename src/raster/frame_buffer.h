@@ -31,7 +31,7 @@ class FrameBuffer {
   void set_pixel(int x, int y, Rgb8 color);
   void clear(Rgb8 color = {0, 0, 0});
 
-  // As an image with row 0 at the top (PNG order, CONTRACTS.md "Images").
+  // As an image with row 0 at the top (PNG order, docs/reference.md, "General rules").
   Image to_image() const;
 
  private:

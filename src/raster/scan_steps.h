@@ -1,4 +1,4 @@
-// Stepping through one triangle's scan conversion (issue 18 item 1, the raster lab's step mode):
+// Stepping through one triangle's scan conversion (the raster lab's step mode):
 // the algorithm's order of work as a sequence of steps — on each visited scan line first the
 // line itself (its edges, xL, xR, ⌈xL⌉, ⌊xR⌋, R_L, R_R, ΔR, the initial R: scan_trace.h), then
 // each pixel of its span inside the frame buffer, left to right — and the frame buffer as it is

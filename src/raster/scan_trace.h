@@ -1,5 +1,5 @@
 // The scan conversion's running values per scan line, as Assignment 1 names them — what
-// `cglab raster trace` prints (CONTRACTS.md "Raster step-through", issue 18 item 1) and what a
+// `cglab raster trace` prints (docs/reference.md, "Raster") and what a
 // step-through view shows: which edge is on the left (L01/L02/L12), xL and xR, ⌈xL⌉ and ⌊xR⌋,
 // the edge colors R_L and R_R, ΔR and the span's initial R = R_L + (⌈xL⌉ − xL)·ΔR.
 //

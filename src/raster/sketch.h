@@ -2,7 +2,7 @@
 // buffer with Assignment 1's own scan converter (scan_convert.h): every shape is a few triangles
 // whose vertices are rounded to whole pixels, so what is filled follows the spec's coverage rule
 // (a vertex's own pixel included) and later shapes paint over earlier ones. This is how cglab
-// draws figures without GL (`cglab homework --figure`, issue 18 item 5). Coordinates are pixels,
+// draws figures without GL (`cglab homework --figure`). Coordinates are pixels,
 // x from the left and y from the bottom, as the frame buffer's.
 #pragma once
 

@@ -4,7 +4,7 @@ cglab_library(raytrace
   DEPS cglab::core Threads::Threads)
 # The window's progressive refinement (the raytrace lab's scheduler), on the renderer's public API.
 target_sources(cglab_raytrace PRIVATE progressive_render.cpp)
-# The wide BVH's box tests use AVX2 and FMA (8 lanes in one instruction, issue 19) where the build
+# The wide BVH's box tests use AVX2 and FMA (8 lanes in one instruction) where the build
 # machine has them: a compile-time choice, so such a binary needs such a CPU; -DCGLAB_AVX2=OFF (and
 # any compiler or target without them, e.g. the browser build) compiles the portable loop instead.
 if(NOT DEFINED CACHE{CGLAB_AVX2})

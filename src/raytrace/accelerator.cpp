@@ -70,7 +70,7 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
 #endif
   bvh_ = build_bvh(boxes, capped);
   // Float lane boxes take the 8-bit decode off each visit's critical path, for 192 bytes more per
-  // wide node. Measured (issue 19's rows, CPU time per ray): 9-17 % less on the SPD triangle scenes
+  // wide node. Measured (bench raytrace's rows, CPU time per ray): 9-17 % less on the SPD triangle scenes
   // and on 10^4 to 10^6 dense spheres (10^6: about 0.6 M binary nodes, 10 %), 10^3 within the
   // noise. Past the default limit (over 10^7 primitives, not measured) the compressed nodes alone
   // keep the footprint down.

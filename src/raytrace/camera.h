@@ -1,4 +1,4 @@
-// Eye rays exactly as CONTRACTS.md gives them: pixel (i, j), i from the left and j from the
+// Eye rays exactly as docs/reference.md gives them: pixel (i, j), i from the left and j from the
 // bottom, is the camera-space point (L + i(R−L)/(W−1), B + j(T−B)/(H−1), −N); with
 // f = normalize(C − E), s = normalize(f × U), u = s × f the world point is E + x·s + y·u + N·f and
 // the ray is E + t·(world point − E). Fractional (i, j) give the sub-pixel samples of --spp.

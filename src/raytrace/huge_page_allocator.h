@@ -2,7 +2,7 @@
 // for transparent huge pages where they are opt-in (/sys/kernel/mm/transparent_hugepage/enabled
 // = madvise, as on the development VM): at 10⁶ spheres the traversal touches ~50 MB at random,
 // far beyond what 4 KiB pages' TLB entries cover, and each TLB miss is a page walk in the ray's
-// dependent chain (issue 19). Elsewhere, and for small arrays, it is plain operator new.
+// dependent chain. Elsewhere, and for small arrays, it is plain operator new.
 #pragma once
 
 #include <cstddef>

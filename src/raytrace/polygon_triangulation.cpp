@@ -1,8 +1,8 @@
 // Polygon triangulation (see polygon_triangulation.h). The polygon is projected onto the coordinate
 // plane its normal is most aligned with and made counter-clockwise. A polygon with no right turn
 // (convex, checked in O(n)) is fanned. Any other is cut by ear clipping
-// on a linked ring (issue 14: the old array ring re-scanned everything per ear, 78 s for 4000
-// vertices): only a non-convex vertex can lie inside a candidate ear, so only those are tested,
+// on a linked ring (an array ring, re-scanned whole per ear, took 78 s for 4000 vertices): only a
+// non-convex vertex can lie inside a candidate ear, so only those are tested,
 // found through a uniform grid over the polygon's box. The work is counted and bounded, so a
 // pathological (self-overlapping) polygon is refused quickly instead of taking minutes.
 #include "raytrace/polygon_triangulation.h"

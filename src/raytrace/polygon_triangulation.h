@@ -1,6 +1,6 @@
 // Triangulation of planar polygons, convex or concave (NFF `p` and `pp` entities: the SPD gears
 // have 144-vertex concave faces), in the polygon's own plane: a fan for a convex polygon, ear
-// clipping for the others, in O(n·r) for n vertices of which r are reflex (issue 14).
+// clipping for the others, in O(n·r) for n vertices of which r are reflex.
 #pragma once
 
 #include <array>

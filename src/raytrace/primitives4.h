@@ -1,5 +1,5 @@
 // Four-wide versions of primitives.h's sphere and triangle tests (AVX2, double precision), for the
-// accelerator's leaves (issue 19): each performs the scalar test's operations in the same order,
+// accelerator's leaves: each performs the scalar test's operations in the same order,
 // without contraction (the library builds with -ffp-contract=off) and with IEEE division and square
 // root, so each lane's t (and u, v) is bit for bit the scalar one and the same lanes are rejected.
 // Only compiled where the build has AVX2 and FMA (CGLAB_AVX2, src/raytrace/CMakeLists.txt).

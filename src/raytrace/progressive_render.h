@@ -1,4 +1,4 @@
-// Progressive rendering for an interactive view (Assignment 4 in a window; issue 15 item 1): the
+// Progressive rendering for an interactive view (Assignment 4 in a window): the
 // image is refined in passes — pass 0 casts one ray through every pixel center (the picture of
 // `raytrace render --spp 1`), each further pass adds 4 stratified samples — tile by tile, tiles
 // nearest the image center first, within a time budget per call, so a window shows tiles as they

@@ -1,5 +1,5 @@
 // Why a pixel has its value: the ray tree of its eye ray with every term of the illumination
-// equation — what `cglab raytrace explain` prints (CONTRACTS.md "Ray inspector", issue 18 item 2)
+// equation — what `cglab raytrace explain` prints (docs/reference.md, "Ray casting")
 // and what the lab's pixel inspector draws.
 //
 // The tree is recorded by the tracer itself while it computes the color (Tracer::explain_eye, an

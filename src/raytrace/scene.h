@@ -1,4 +1,4 @@
-// The scene a ray tracer renders (Assignment 4 Parts I and II, CONTRACTS.md "Ray casting"):
+// The scene a ray tracer renders (Assignment 4 Parts I and II, docs/reference.md, "Ray casting"):
 // camera (glFrustum + gluLookAt), lights, Whitted materials, and the primitives — spheres, planes,
 // triangles (flat or with per-vertex normals: NFF patches) and cones/cylinders (NFF `c`). Both the
 // contract's scene files and NFF files are read into this one representation.

@@ -1,4 +1,4 @@
-// Scene-file reader (see scene_parser.h). The grammar is CONTRACTS.md's; checks are strict because
+// Scene-file reader (see scene_parser.h). The grammar is docs/reference.md's; checks are strict because
 // a grader edits these files by hand and a silent misreading is worse than a refusal.
 #include "raytrace/scene_parser.h"
 

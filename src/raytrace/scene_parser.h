@@ -1,4 +1,4 @@
-// Reader for the contract's scene files (CONTRACTS.md "Ray casting", documented in
+// Reader for the contract's scene files (docs/reference.md, "Ray casting", documented in
 // docs/raytrace-scenes.md): one statement a line, every mistake an InputError naming FILE:LINE.
 #pragma once
 

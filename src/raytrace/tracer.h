@@ -1,9 +1,9 @@
-// Whitted ray tracing with the contract's illumination equation (CONTRACTS.md "Shading"):
+// Whitted ray tracing with the contract's illumination equation (docs/reference.md, "Ray casting"):
 //   color = ka·Ia + Σ visible lights Il·(kd·max(0, N·L) + ks·max(0, R·V)^shininess [N·L > 0])
 //           + reflect·(mirror ray) + transmit·(refracted ray; total internal reflection → mirror)
 // N faces the ray; a shadow ray is cast only where N·L > 0 (SPD-Readme.txt rule 10; the term is 0
 // otherwise anyway); the eye ray has depth 1 and a depth-5 ray spawns nothing. Counts every ray.
-// One implementation serves the render and the pixel inspector (issue 18): a template flag
+// One implementation serves the render and the pixel inspector: a template flag
 // records the ray tree (ray_explanation.h) and is false — the recording compiled out — on the
 // render's path.
 #pragma once

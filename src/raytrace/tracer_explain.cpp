@@ -1,5 +1,5 @@
 // The pixel inspector's instantiation of Whitted tracing: the same body (tracer_shading.h), recording
-// the ray tree (ray_explanation.h; issue 18 item 2).
+// the ray tree (ray_explanation.h).
 #include "raytrace/tracer.h"
 
 #include "raytrace/ray_explanation.h"

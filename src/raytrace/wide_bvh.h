@@ -1,8 +1,8 @@
 // An 8-wide BVH collapsed from the binary SAH tree (bvh.h), with its child boxes quantised to
 // 8 bits per plane on a per-node power-of-two grid (after Ylitie, Karras and Laine, "Efficient
 // Incoherent Ray Traversal on GPUs Through Compressed Wide BVHs", HPG 2017): a node is two cache
-// lines instead of four, which is what counts once the scene outgrows the caches (10⁶ spheres,
-// issue 19), and the tree is a third as deep as the binary one — fewer dependent fetches per ray.
+// lines instead of four, which is what counts once the scene outgrows the caches (10⁶ spheres),
+// and the tree is a third as deep as the binary one — fewer dependent fetches per ray.
 // Boxes are rounded outward, so a quantised box always contains the float box it stands for.
 // Leaves are kept inline in their parent's lane; a node's interior children are stored next to
 // each other.

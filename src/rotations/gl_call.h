@@ -1,7 +1,7 @@
 // One legacy-GL modeling call (glTranslatef, glRotatef, glMultMatrixf) recorded as data. Each
 // orientation scheme says which calls build its modeling transform; the lab replays exactly this
 // list under the view transform, and the panel prints it, so "which GL calls built this
-// helicopter's transform" is answered by the same data that drew it (Assignment 2, issue 5).
+// helicopter's transform" is answered by the same data that drew it (Assignment 2).
 #pragma once
 
 #include <string>

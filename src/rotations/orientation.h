@@ -20,7 +20,7 @@ class Orientation {
   Orientation& operator=(const Orientation&) = default;
 
   // The scheme's name in `cglab rotations dump` and in its debug group: "euler", "local-matrix",
-  // "world-matrix", "quaternion" (CONTRACTS.md).
+  // "world-matrix", "quaternion" (docs/reference.md).
   virtual const char* scheme() const = 0;
   // One sentence for the panel: how the input is folded into the stored state.
   virtual const char* rule() const = 0;

@@ -1,6 +1,6 @@
 // The six user inputs of Assignment 2 (+X, -X, +Y, -Y, +Z, -Z): each a 15° turn about one
 // principal axis, positive counter-clockwise looking down the axis toward the origin (the
-// glRotatef convention, CONTRACTS.md "Rotations"). Every orientation scheme consumes these.
+// glRotatef convention, docs/reference.md, "Rotations"). Every orientation scheme consumes these.
 #pragma once
 
 #include <array>

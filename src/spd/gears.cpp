@@ -1,4 +1,4 @@
-// SPD "gears" (issue 13), written by us from Eric Haines' description in the Standard Procedural
+// SPD "gears", written by us from Eric Haines' description in the Standard Procedural
 // Databases (SPD 3.14, public domain): size³ meshed gears in a cube above a reflective square, five
 // lights. Each gear is a 144-vertex concave face on top and bottom (36 teeth × 4 points) joined by
 // 144 side rectangles; every fifth gear (by grid position) is a transmitter. The constants and

@@ -1,4 +1,4 @@
-// The SPD scenes as files, generated on first use (issue 13): the ray-casting lab lists the seven
+// The SPD scenes as files, generated on first use: the ray-casting lab lists the seven
 // generators beside the scene files and reads a generated scene from the cache folder, so a bare
 // clone shows them with nothing beside it.
 #pragma once

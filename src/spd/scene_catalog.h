@@ -1,4 +1,4 @@
-// The scenes a user can pick in the ray-casting lab (issue 13): every .scene and .nff file in the
+// The scenes a user can pick in the ray-casting lab: every .scene and .nff file in the
 // scene folders (in search order, each folder sorted by name), then the seven SPD generators,
 // generated into the cache on first use. A file and a generator of the same name are one entry:
 // the file wins (e.g. --scenes pointed at SPD's own files).

@@ -1,4 +1,4 @@
-// SPD "teapot" (issue 13), written by us from Eric Haines' description in the Standard Procedural
+// SPD "teapot", written by us from Eric Haines' description in the Standard Procedural
 // Databases (SPD 3.14, public domain): the Utah teapot's 32 Bézier patches (spd/teapot_patches.h),
 // each cut into size × size quadrilaterals of two smooth-shaded triangles (pp), sitting on a
 // size × size checkerboard, two lights. Triangles with two corners on the lid's or the base's

@@ -1,5 +1,5 @@
-// The particles lab's CPU "splat" renderer (issue 8, "≥ 60 fps with 100,000 particles on Mesa
-// llvmpipe"; a GL-free library of its own since issue 15 item 2): on a software GL, every GL_LINES / GL_POINTS /
+// The particles lab's CPU "splat" renderer ("≥ 60 fps with 100,000 particles on Mesa
+// llvmpipe"; a GL-free library of its own): on a software GL, every GL_LINES / GL_POINTS /
 // GL_QUADS primitive pays a fixed setup and binning cost (≈0.2–0.4 µs on llvmpipe) that no vertex format or state
 // change removes, and at 100,000 particles that alone is 20–70 ms a frame. The particles are tiny (a segment of a few
 // pixels, a 2×2 point, a 3-pixel sprite), so the lab draws them itself instead:

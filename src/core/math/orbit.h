@@ -1,4 +1,4 @@
-// The one orbit camera of the 3D labs (issue 15 item 3): dragging turns the scene with the hand,
+// The one orbit camera of the 3D labs: dragging turns the scene with the hand,
 // the wheel zooms by a fixed factor per notch, and the eye orbits the look-at point about the up
 // axis. One place for the feel and the geometry, so every lab's camera answers the mouse alike.
 #pragma once

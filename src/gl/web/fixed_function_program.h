@@ -1,4 +1,4 @@
-// The browser's fixed-function pipeline as one GLSL ES 3.00 program (issue 20 item 3): per-vertex
+// The browser's fixed-function pipeline as one GLSL ES 3.00 program: per-vertex
 // (Gouraud) lighting with GL 1.x's equation — emission, scene ambient, per light ambient, diffuse
 // and Blinn-Phong specular with point-light attenuation and spots, local or infinite viewer,
 // separate specular colour, GL_COLOR_MATERIAL — then GL_MODULATE / GL_REPLACE texturing, and one

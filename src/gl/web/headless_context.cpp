@@ -1,4 +1,4 @@
-// gl::HeadlessContext in the browser (gl/headless_context.h; issue 20): a WebGL 2 context on the
+// gl::HeadlessContext in the browser (gl/headless_context.h): a WebGL 2 context on the
 // page's canvas, sized to the shot, RGB with depth 24 and stencil 8 like the desktop's pbuffer and
 // no antialiasing, so `index.html?...&shot=1` renders what `cglab shot` renders.
 #include "gl/headless_context.h"

@@ -1,4 +1,4 @@
-// The browser's legacy OpenGL (issue 20 item 3). WebGL 2 has no fixed-function pipeline, and
+// The browser's legacy OpenGL. WebGL 2 has no fixed-function pipeline, and
 // Emscripten's LEGACY_GL_EMULATION lacks or gets wrong what the labs use (display lists,
 // glPushAttrib, glDrawPixels, double vertices, point lights, materials, wide lines, quads), so on
 // the web gl/gl.h includes this header after <GL/gl.h>: each legacy entry point the labs call is

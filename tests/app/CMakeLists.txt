@@ -2,7 +2,7 @@
 cglab_test(app_cli_tests SOURCES cli_test.cpp replay_test.cpp DEPS cglab_app_shared)
 target_include_directories(app_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(app_cli_tests cglab)
-# Installation and the data search path (issue 13): runs `cmake --install` of this build tree.
+# Installation and the data search path: runs `cmake --install` of this build tree.
 cglab_test(app_install_tests SOURCES install_test.cpp)
 target_compile_definitions(app_install_tests PRIVATE CGLAB_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(app_install_tests cglab)

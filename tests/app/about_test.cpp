@@ -1,4 +1,4 @@
-// "About this assignment" embedding (issue 16 item 3): each fixture lab's about.md comes back
+// "About this assignment" embedding: each fixture lab's about.md comes back
 // from lab_about() byte for byte, compared with the file read here; a lab without one has none.
 #include <gtest/gtest.h>
 

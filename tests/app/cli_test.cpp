@@ -63,8 +63,8 @@ TEST(AppCli, HelpTextsListEveryRegisteredLab) {
   }
 }
 
-// Issue 17 / the spec's credits: `cglab --version` names every outside tool and data set the
-// issue lists, one line each, and the README and main.cpp's header comment carry the same lines.
+// The spec's credits: `cglab --version` names every outside tool and data set cglab uses
+// (README, "Credits"), one line each, and the README and main.cpp's header comment carry the same lines.
 TEST(AppCli, VersionCreditsEveryToolAndDataSetOneLineEach) {
   const auto version = run("--version");
   ASSERT_EQ(version.status, 0);

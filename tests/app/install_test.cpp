@@ -1,4 +1,4 @@
-// Issue 13: cglab finds its data wherever it is — after `cmake --install` (PREFIX/bin/cglab with
+// cglab finds its data wherever it is — after `cmake --install` (PREFIX/bin/cglab with
 // PREFIX/share/cglab/{assets,scenes}), and as a binary copied away from any data (it falls back to
 // the source tree it was built from). Checked through `cglab paths --json` and real renders.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Panel buttons pressed headlessly (issue 16 item 6): `cglab shot --panel --panel-items` says where
+// Panel buttons pressed headlessly: `cglab shot --panel --panel-items` says where
 // the panel drew each button, a replay presses and releases the mouse there ("FRAME panel press
 // X,Y"), and the run's --record shows what each click did. Every button of every lab, its groups
 // opened first by clicking them too. Independent of the panel code: the expected actions are the

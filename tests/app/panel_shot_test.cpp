@@ -1,4 +1,4 @@
-// `cglab shot LAB --panel` (issue 16, CONTRACTS "Window and headless panels"): the lab's ImGui
+// `cglab shot LAB --panel` (docs/reference.md, "Labs in a window and headless"): the lab's ImGui
 // panel docked at the right, the view shrunk to the rest. Checked against a second render: the
 // view part of a panel shot is the plain shot of the view's size, pixel for pixel, and the panel
 // part is not the view (it holds the panel's widgets and text).

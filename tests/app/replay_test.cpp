@@ -1,4 +1,4 @@
-// Replays are data (issue 14, item 3; CONTRACTS.md "Window and headless panels"): every event is
+// Replays are data (docs/reference.md, "Labs in a window and headless"): every event is
 // validated before the first frame and refused as FILE:LINE; actions declared writes_file() run
 // from a replay only with --allow-writes; a file-reading action never opens a FIFO. Checked on
 // validate_replay itself and through `cglab shot` / `cglab gui`.

@@ -1,4 +1,4 @@
-// Command-line conventions (issue 16 item 7): every usage error — unknown subcommand, option, lab,
+// Command-line conventions: every usage error — unknown subcommand, option, lab,
 // action or parameter, and a bad --set — exits 2 with one line that suggests the near name;
 // --output is -o's long spelling.
 #include <gtest/gtest.h>

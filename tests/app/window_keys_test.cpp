@@ -1,4 +1,4 @@
-// The real window driven as a student drives it (issue 16): cglab under Xvfb, keys typed with
+// The real window driven as a student drives it: cglab under Xvfb, keys typed with
 // xdotool through the X server and GLFW's key path, the session recorded with --record. Skips
 // when xvfb-run or xdotool is not installed.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// core/data_paths: the search rule for shipped data and the SPD cache (issue 13), driven through
+// core/data_paths: the search rule for shipped data and the SPD cache, driven through
 // resolve_data_paths with hand-made inputs; the expected orders are written out from the rule's
 // description in data_paths.h, not computed.
 #include "core/data_paths.h"

@@ -1,4 +1,4 @@
-// The output writer (core/output_file.h, issue 14 item 1), checked on the file system itself:
+// The output writer (core/output_file.h), checked on the file system itself:
 // the file a symlink names is replaced and the link kept; a FIFO or device is written in place,
 // never replaced; an existing file's mode is kept; a missing folder, a directory and the same file
 // twice are refused before anything is written; a set is written whole or not at all; and a

@@ -1,4 +1,4 @@
-// `cglab curve sample` through the real binary (CONTRACTS.md "Curves"): CSV shape, forward vs
+// `cglab curve sample` through the real binary (docs/reference.md, "Curves"): CSV shape, forward vs
 // direct at K = 1000 within 1e-7 relative, the midpoints at t = 0, and FILE:LINE refusals.
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-// `cglab flight dump` (CONTRACTS.md, Flight) run as a program: every node's modelview, read back
+// `cglab flight dump` (docs/reference.md, "Flight") run as a program: every node's modelview, read back
 // from GL, against an independent composition from the printed camera, poses and joint angles
 // and the model's attachments; and every required action changing exactly what it names.
 #include <gtest/gtest.h>
@@ -259,7 +259,7 @@ std::string repeated(const std::string& action, int times) {
   return out;
 }
 
-// Issue 17 / CONTRACTS.md: the dump gives ground_y, and flying down into the ground stops there —
+// docs/reference.md, "Flight": the dump gives ground_y, and flying down into the ground stops there —
 // at 45 degrees, nose straight down, with the door and mast turned on the ground — with every vertex of the model (and
 // so the pose) above ground_y, yet close to it (the helicopter did come down).
 TEST(FlightDump, FlyingIntoTheGroundStopsWithTheWholeModelAboveIt) {

@@ -1,4 +1,4 @@
-// Follow camera (Assignment 3 Part I; CONTRACTS.md, Flight): C = Rd·Re·Td against its definition
+// Follow camera (Assignment 3 Part I; docs/reference.md, "Flight"): C = Rd·Re·Td against its definition
 // and against the spherical-coordinate position it must put the camera at.
 #include <gtest/gtest.h>
 
@@ -52,7 +52,7 @@ TEST(FlightCamera, TranslatesWithTheHelicopterButDoesNotTurnWithIt) {
   EXPECT_TRUE(matrices_near(view_matrix(c, pose) * pose * camera_offset(c), Mat4d::identity(), 1e-12));
 }
 
-// The teaching view's two readings (issue 18 item 3): the factors are Rd, Re, Td by their
+// The teaching view's two readings: the factors are Rd, Re, Td by their
 // definitions; translate-only puts the eye at the position plus the spherical offset in world
 // axes, chase at the pose applied to that offset (so it turns with the helicopter); each view is
 // the inverse of its T·C, and the one drawn is the one `chase` selects.

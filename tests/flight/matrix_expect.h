@@ -1,5 +1,5 @@
 // Test helper for the flight tests: element-wise matrix comparison with a readable failure, and
-// the camera matrices written out from their definitions (CONTRACTS.md, Flight) with explicit
+// the camera matrices written out from their definitions (docs/reference.md, "Flight") with explicit
 // sines and cosines, independent of the library's rotation helpers.
 #pragma once
 

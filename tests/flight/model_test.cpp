@@ -1,6 +1,6 @@
-// The flight lab's model without GL or EGL (issue 15): the contract's actions exist and change the
-// state they name, no key acts twice, the teaching views have keys and --set names (issue 18
-// item 3), a mouse drag turns the follow camera at 0.4°/px, and the model's half of the dump
+// The flight lab's model without GL or EGL: the contract's actions exist and change the
+// state they name, no key acts twice, the teaching views have keys and --set names
+// (docs/teaching-views.md), a mouse drag turns the follow camera at 0.4°/px, and the model's half of the dump
 // (camera, scene) holds C = Rd·Re·Td from its definition and T = the followed position.
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // the lit ground exactly where the shadow matrix says; the stencil keeps overlapping shadows one
 // shade and keeps them on the ground; switching specular off only removes highlights; each light
 // term shows; lighting stays visible through the textures (GL_MODULATE). The teaching views
-// (issue 18 item 3): the matrix-stack trace agrees with GL at every node, main and shadow pass;
+// (docs/teaching-views.md): the matrix-stack trace agrees with GL at every node, main and shadow pass;
 // the stencil view shows 2 exactly where the shadows darken the ground, and leaves the picture
 // alone when off.
 #include <gtest/gtest.h>
@@ -394,7 +394,7 @@ int differing_pixels(const Image& a, const Image& b) {
   return n;
 }
 
-// Issue 17: the axes toggles have keys (b: world and body axes, B: every subpart's axes), no key
+// The axes toggles have keys (b: world and body axes, B: every subpart's axes), no key
 // of the lab acts twice, and a toggle pressed twice gives back the same picture.
 TEST_F(FlightRender, KeysBAndShiftBToggleTheBodyAndSubpartAxes) {
   std::vector<std::string> keys;

@@ -1,5 +1,5 @@
 // core/math's frustum() and look_at() against the matrices Mesa itself builds for glFrustum and
-// gluLookAt, read back with glGetFloatv from a headless compatibility context (issue 3, tests).
+// gluLookAt, read back with glGetFloatv from a headless compatibility context (tests).
 // Mesa keeps matrices in float, so the comparison is to float precision relative to each entry.
 #include <gtest/gtest.h>
 

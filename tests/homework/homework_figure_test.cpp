@@ -1,4 +1,4 @@
-// The homework figure (issue 18 item 5) against geometry computed here: every panel's triangle
+// The homework figure against geometry computed here: every panel's triangle
 // corners, its normal's tip, the start of the translation arrow and the end of the rotation arc
 // lie at the pixels GLM's lookAt (the oracle) and the header's documented layout give for the
 // hand-derived answers (homework_expected.h), and have the legend's colors there.

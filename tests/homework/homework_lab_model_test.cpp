@@ -1,4 +1,4 @@
-// The homework lab's model without GL (issue 18 item 5): its controls and keys, the steps and the
+// The homework lab's model without GL: its controls and keys, the steps and the
 // questions each step answers, the switches reaching the figure's options, the orbit turning the
 // figure's view by the orbit camera's 0.4° per pixel (checked with GLM's rotation), and the texts
 // and dump holding the hand-derived answers (homework_expected.h).

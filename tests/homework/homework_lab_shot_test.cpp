@@ -1,4 +1,4 @@
-// The homework lab's picture (issue 18 item 5): `cglab shot homework` at 320x240, 800x500 and
+// The homework lab's picture: `cglab shot homework` at 320x240, 800x500 and
 // 1280x720, with and without the docked panel, all three steps or one alone. Each triangle the
 // step shows has the triangle's colour at its corners' pixels, computed here from GLM's lookAt and
 // the layout homework_figure.h documents (slots in columns or rows, whichever is larger), inside

@@ -1,5 +1,5 @@
 # The layering of docs/architecture.md checked on every include under src/ (scripts/check-layers.sh),
-# and the checker itself on a fixture tree with each rule planted once (issue 15, item 5).
+# and the checker itself on a fixture tree with each rule planted once.
 add_test(NAME Layering.IncludesFollowTheLayers
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME Layering.CheckerCatchesEveryRule

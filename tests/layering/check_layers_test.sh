@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Tests scripts/check-layers.sh itself (issue 15, item 5): a small fixture tree that follows the
+# Tests scripts/check-layers.sh itself: a small fixture tree that follows the
 # layers passes; each rule, planted once into a copy of it, fails with that rule at FILE:LINE; the
 # allow-list excuses exactly its entries and a stale entry fails.
 #
@@ -119,7 +119,7 @@ check FolderInNoLayer 1 "src/newlib: in no layer" "$d" --allow-list "$d/empty_al
 # The allow-list excuses its entry (and only it); a stale entry fails.
 d="$work/AllowList"; make_fixture "$d"
 echo '#include "labs/one/one_lab.h"' >> "$d/src/app/commands/main.cpp"
-printf '# known, issue 15\n  app/commands/main.cpp labs/one/one_lab.h  \n' > "$d/allow_list"
+printf '# known, a reason\n  app/commands/main.cpp labs/one/one_lab.h  \n' > "$d/allow_list"
 check AllowListExcusesItsEntry 0 "follows the layers" "$d" --allow-list "$d/allow_list"
 echo '#include "labs/two/two_lab.h"' >> "$d/src/app/commands/main.cpp"
 check AllowListExcusesOnlyItsEntry 1 'includes "labs/two/two_lab.h"' "$d" --allow-list "$d/allow_list"

@@ -1,4 +1,4 @@
-// particles/curve_animation.h (issue 17): the curve moves the emitter and the attractor and scales
+// particles/curve_animation.h: the curve moves the emitter and the attractor and scales
 // the user's k1 by c(t) / mean|c_i|; over one loop of the closed curve the animated k1 averages the
 // user's k1 — checked by integrating the contract's Bézier segments (Bernstein form, written out
 // here) numerically, not through src/curves.
@@ -12,7 +12,7 @@
 namespace cglab::particles {
 namespace {
 
-// Column 6 of the CONTRACTS.md "Curves" segment i at t: P1 = m_i, P2 = m_i/3 + 2p/3,
+// Column 6 of the docs/reference.md, "Curves" segment i at t: P1 = m_i, P2 = m_i/3 + 2p/3,
 // P3 = m_(i+1)/3 + 2p/3, P4 = m_(i+1), p = p_(i+1), in Bernstein form.
 double column6(const std::vector<std::vector<double>>& sets, std::size_t i, double t) {
   const std::size_t n = sets.size();

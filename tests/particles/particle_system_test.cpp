@@ -119,7 +119,7 @@ double ks_distance_from_uniform(std::vector<double> sample) {
   return d;
 }
 
-// Issue 17: the initial particles are uniform in the ball of radius start_radius around the
+// The initial particles are uniform in the ball of radius start_radius around the
 // emitter. For a uniform ball, (r/R)³ is uniform on [0, 1], and the direction is uniform on the
 // sphere: its z component uniform on [−1, 1] (Archimedes) and its azimuth uniform, independent of r.
 // KS bound 1.95/√n is the 0.1 % critical value; the seed is fixed, so the test is deterministic.

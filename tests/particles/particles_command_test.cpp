@@ -1,4 +1,4 @@
-// `cglab particles run` through the real binary (CONTRACTS.md "Particles"): one step of a state
+// `cglab particles run` through the real binary (docs/reference.md, "Particles"): one step of a state
 // file against the independent reference, --set after --config, ids kept and count ignored with
 // --state-in, seeds reproducible byte for byte, and FILE:LINE refusals of bad inputs.
 #include <unistd.h>
@@ -77,7 +77,7 @@ TEST(ParticlesCommand, SeedsAreReproducibleByteForByte) {
   EXPECT_EQ(std::count(a.out.begin(), a.out.end(), '\n'), 2001);
 }
 
-// Issue 17: `--steps 0` shows the initial state spread around the emitter (default start_radius 1),
+// `--steps 0` shows the initial state spread around the emitter (default start_radius 1),
 // reproducibly for a seed; `--set start_radius=0` puts every particle on the emitter.
 TEST(ParticlesCommand, InitialStateIsSpreadAroundTheEmitterReproducibly) {
   const std::string scratch = temp("start"), csv = temp("start.csv");

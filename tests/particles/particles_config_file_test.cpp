@@ -1,4 +1,4 @@
-// The particles lab's Open config… / Save config as… (issue 16 item 5) on its GL-free model: a
+// The particles lab's Open config… / Save config as… on its GL-free model: a
 // config opened sets exactly the values it spells (checked against the text written here), Save
 // then Open gives back every parameter, a saved config runs with `cglab particles run --config`,
 // and a bad config — a typo, a value outside the lab's range, too many obstacles — is refused at

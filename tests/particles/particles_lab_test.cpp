@@ -201,7 +201,7 @@ TEST_F(ParticlesLab, AutoRendererSplatsAboveTheThreshold) {
   lab->teardown();
 }
 
-// Issue 17: k1 is a live control while the curve animates it. The curve's 7th column scales the
+// k1 is a live control while the curve animates it. The curve's 7th column scales the
 // user's k1: after F frames the walker is at t = F/250 of segment 0 (curve.increment 0.004), where
 // the contract's segment gives c(t) from the asset's first three k1 values (30, 15, 45), and the
 // simulated k1 is k1 · c(t) / mean|c_i| (mean of 30 15 45 25 40 20). k1 = 0 and k1 = 80 then

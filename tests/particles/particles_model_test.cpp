@@ -3,7 +3,7 @@
 // k1·m·d/r² and −k2(v − v_wind), a bounce's v_n = (v·n)n, v_t = v − v_n and v_t − c·v_n), the
 // explained step against the step the simulation took, the trail, particle and obstacle picking
 // along rays, the colour table against the colour ramp, and the lab's curve animation against
-// `cglab particles run --curve` (issue 15 item 2).
+// `cglab particles run --curve`.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -206,8 +206,8 @@ TEST(ParticlesModel, IsRegisteredAndDumpsTheInspectedParticle) {
   EXPECT_NE(dump.find("\"inspected\":{\"index\":3"), std::string::npos) << dump;
 }
 
-// `cglab particles run --curve FILE` runs the lab's Bézier animation exactly (issue 15 item 2,
-// CONTRACTS "Particles and the curve"): the lab's model, with no warm-up so that both start from
+// `cglab particles run --curve FILE` runs the lab's Bézier animation exactly
+// (docs/reference.md, "Particles"): the lab's model, with no warm-up so that both start from
 // the first emission, after F frames of one step each holds the same particles, bit for bit, as
 // the command after F steps with the same curve, seed and count.
 TEST(ParticlesModel, CurveRunOfTheCommandIsTheLabsAnimation) {

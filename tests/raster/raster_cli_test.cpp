@@ -1,4 +1,4 @@
-// `cglab raster render` as CONTRACTS.md specifies it, run as a separate process (CGLAB_BINARY):
+// `cglab raster render` as docs/reference.md specifies it, run as a separate process (CGLAB_BINARY):
 // the PNG's pixels (row 0 at the top) against the exact closed-triangle rule and the vertex
 // colors, several triangles drawn in order, far-outside vertices, and one-line errors.
 #include <gtest/gtest.h>
@@ -70,9 +70,9 @@ TEST(RasterCli, DefaultColorsAreRedGreenBlueOnBlack) {
   EXPECT_EQ(pixel(image, 9, 9), (std::array<int, 3>{0, 0, 0}));
 }
 
-// `cglab bench raster --quick --json` (CONTRACTS.md "Benchmarks"): the four results, threads 1,
+// `cglab bench raster --quick --json` (docs/reference.md, "Benchmarks"): the four results, threads 1,
 // positive throughputs in the contract's units.
-// Issue 17: the lab's first frame is the assignment's own glDrawPixels output, nothing drawn over
+// The lab's first frame is the assignment's own glDrawPixels output, nothing drawn over
 // it — every window pixel of `cglab shot raster` is either the pixel `cglab raster render` writes
 // for the same triangle (as an 8 × 8 block: 80 × 60 at zoom 8 is 640 × 480, centered in 660 × 500)
 // or the window's clear color. The teaching overlay is one action (key o) away.

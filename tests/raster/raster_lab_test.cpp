@@ -73,7 +73,7 @@ TEST_F(RasterLab, ShowsTheScanConvertedFrameBufferZoomed) {
 }
 
 // A window too small for the zoom asked for shows the whole frame buffer at the largest zoom that
-// fits (issue 16: at 320 × 240 the 80 × 60 buffer at zoom 8 showed only its middle), and clicks
+// fits (at 320 × 240 the 80 × 60 buffer at zoom 8 once showed only its middle), and clicks
 // map through that zoom.
 TEST_F(RasterLab, SmallWindowFitsTheWholeFrameBuffer) {
   Controls& controls = lab_->controls();
@@ -115,7 +115,7 @@ TEST_F(RasterLab, MousePressesBecomeRecordedClicks) {
   expect_shows(image, expected(80, 60, {rgb_triangle(5, 6, 75, 10, 40, 59)}), 170, 130, 4);
 }
 
-// Step mode (issue 18): the window shows the last triangle's pixels up to the current step — after
+// Step mode: the window shows the last triangle's pixels up to the current step — after
 // k line steps exactly the lines y0 … y0 + k − 1, a pixel step back takes off the last pixel,
 // earlier triangles stay whole — and leaving step mode shows the whole frame buffer again.
 TEST_F(RasterLab, StepModeShowsTheScanConversionUpToTheCurrentStep) {
@@ -263,7 +263,7 @@ TEST_F(RasterLab, ActionsClearUndoRandomZoomAndResize) {
   EXPECT_THROW(controls.invoke("click:1,x"), Error);
 }
 
-// Step mode with the overlay (issue 18: stepping "on a pixel grid"): faint lines on the pixel
+// Step mode with the overlay (stepping "on a pixel grid"): faint lines on the pixel
 // boundaries over black pixels far from the triangle; without step mode those pixels stay black.
 TEST_F(RasterLab, StepModeOverlayDrawsThePixelGrid) {
   Controls& controls = lab_->controls();

@@ -1,4 +1,4 @@
-// The raster lab's model without any GL context (issue 15): clicks in frame-buffer pixels make the
+// The raster lab's model without any GL context: clicks in frame-buffer pixels make the
 // triangles the exact-coverage reference predicts, presses, drags and releases mean what the lab
 // says (grab a vertex in step mode, else click; right: undo) and go through recorded actions, step
 // mode shows exactly the scan lines reached, and the dump's step values agree with the edge

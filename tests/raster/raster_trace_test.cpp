@@ -1,4 +1,4 @@
-// `cglab raster trace` as CONTRACTS.md "Raster step-through" specifies it, run as a separate
+// `cglab raster trace` as docs/reference.md, "Raster" specifies it, run as a separate
 // process: every line's values against an independent computation from the vertex data (edge
 // intersections and edge colors from the edges' equations, ⌈xL⌉ and ⌊xR⌋ in exact integer
 // arithmetic, no DDA), and the traced spans against the pixels `cglab raster render` draws for
@@ -66,7 +66,7 @@ EdgePoint on_edge(const Point& a, const Point& b, std::int64_t y) {
   return p;
 }
 
-// The spec's algorithm, written out per line from the vertices (CONTRACTS.md's choices for the
+// The spec's algorithm, written out per line from the vertices (docs/reference.md's choices for the
 // horizontal and zero-area cases).
 std::vector<ExpectedLine> expected_lines(const Case& c) {
   std::array<Point, 3> v = c.v;

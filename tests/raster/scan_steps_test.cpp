@@ -1,4 +1,4 @@
-// raster::ScanSteps (the raster lab's step mode, issue 18 item 1) against independent facts: the
+// raster::ScanSteps (the raster lab's step mode) against independent facts: the
 // pixels set after any number of steps are exactly the first ones of the closed triangle's pixels
 // in scan order (bottom to top, left to right; exact_coverage.h, no scan lines), each visited line
 // contributes one step before its pixels, all steps give the rasterizer's frame, none the frame

@@ -219,7 +219,7 @@ TEST(RaytraceTriangulation, ClockwiseTiltedAndDegenerateInputs) {
 
 namespace {
 
-// Issue 19's kind of scene: many spheres of varied radii, packed so that most rays hit.
+// The bench's dense clouds: many spheres of varied radii, packed so that most rays hit.
 Scene dense_spheres(std::uint64_t seed, int count) {
   Rng rng(seed);
   Scene s;

@@ -1,4 +1,4 @@
-// `cglab raytrace render` run as a separate process (CGLAB_BINARY), as CONTRACTS.md specifies it:
+// `cglab raytrace render` run as a separate process (CGLAB_BINARY), as docs/reference.md specifies it:
 // PNG output with row 0 at the top, --ids as 16-bit object ids, --stats JSON as stderr's last line,
 // FILE:LINE errors with a non-zero exit, and every example scene in scenes/ rendering.
 #include <unistd.h>
@@ -118,7 +118,7 @@ TEST(RaytraceCli, LabShowsTheRendererImageThroughGlDrawPixels) {
   EXPECT_EQ(mismatches, 0);
 }
 
-// Issue 17: `cglab shot raytrace` shows the lab's first pass complete, whatever --frames and on
+// `cglab shot raytrace` shows the lab's first pass complete, whatever --frames and on
 // every run — byte-identical PNGs for 1 and 5 frames, and at the scene's own size (zoom 1) the very
 // pixels `cglab raytrace render` writes at --spp 1 (one ray per pixel center). The default
 // budget_ms (30 ms a frame) stays set: the shot must not depend on it.
@@ -150,7 +150,7 @@ TEST(RaytraceCli, ShotRendersTheFirstPassCompletelyForAnyFrameCount) {
   EXPECT_EQ(bytes[0], bytes[2]);
 }
 
-// `cglab bench raytrace --quick --json` (issue 13 item 5): one row per SPD balls size factor 2 … 5,
+// `cglab bench raytrace --quick --json`: one row per SPD balls size factor 2 … 5,
 // rays/s on one thread, with the scene's object count — (9^(N+1) − 1)/8 spheres plus the floor.
 TEST(RaytraceCli, BenchHasSpdBallsRowsWithTheirObjectCounts) {
   const auto r = run_cglab("bench raytrace --quick --json", scratch("bench"));

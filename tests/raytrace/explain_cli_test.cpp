@@ -1,4 +1,4 @@
-// `cglab raytrace explain` as CONTRACTS.md "Ray inspector" specifies it, run as a separate
+// `cglab raytrace explain` as docs/reference.md, "Ray casting" specifies it, run as a separate
 // process: on every example scene and an NFF scene, for many pixels, the explained value equals
 // `raytrace render`'s PNG at --spp 1 and the hit id its --ids map, and every node's color is the
 // sum of its own terms (recomputed here from the JSON); then cases built here and checked
@@ -222,7 +222,7 @@ TEST(RaytraceExplain, MoreSamplesAverageAsTheRenderDoes) {
   }
 }
 
-// The center pixel of an odd-sized image looks exactly along f (CONTRACTS.md's pixel mapping).
+// The center pixel of an odd-sized image looks exactly along f (docs/reference.md's pixel mapping).
 std::string camera(const std::string& eye, const std::string& center) {
   return "image 5 5\nfrustum -0.1 0.1 -0.1 0.1 1\nlookat " + eye + "  " + center + "  0 1 0\n";
 }

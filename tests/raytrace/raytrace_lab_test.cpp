@@ -1,8 +1,8 @@
 // The ray-casting lab (labs/raytrace) in a headless GL context: the Mrays/s readout is shown from
 // the first frame, as the rate the tracer achieved — never below the rays of that frame divided by
 // the frame's whole time; and with the pixel inspector on, a click on the fitted image explains the
-// image pixel under the pointer and frames it on screen (issue 18 item 2); Open scene… with a file
-// that does not parse leaves the picture as it was and says why (issue 16 item 5).
+// image pixel under the pointer and frames it on screen; Open scene… with a file
+// that does not parse leaves the picture as it was and says why.
 #include <gtest/gtest.h>
 
 #include <algorithm>

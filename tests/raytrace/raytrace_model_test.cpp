@@ -1,6 +1,6 @@
-// The ray-tracing lab's GL-free model (labs/raytrace/model, issue 15 item 1), without EGL: scenes
+// The ray-tracing lab's GL-free model (labs/raytrace/model), without EGL: scenes
 // come from the context's scene folders, the drag follows the one orbit rule (0.4°/px), offline it
-// renders the picture of `raytrace render`, and the pixel inspector (issue 18 item 2) explains a
+// renders the picture of `raytrace render`, and the pixel inspector explains a
 // pixel exactly as `cglab raytrace explain` prints it (run as a separate process), its value is the
 // rendered pixel and the sum of its terms, and its ray tree starts at the eye through that pixel.
 #include <gtest/gtest.h>
@@ -166,7 +166,7 @@ TEST(RaytraceModel, RayTreeStartsAtTheEyeThroughThePickedPixelOfTheOrbitedCamera
   ASSERT_EQ(c.width, 160);
   EXPECT_EQ(segments[0].kind, RaySegment::Kind::eye);
   EXPECT_NEAR(length(segments[0].from - c.eye), 0.0, 1e-12);
-  // Project the first hit with the camera's own basis (CONTRACTS.md's pixel mapping, inverted).
+  // Project the first hit with the camera's own basis (docs/reference.md's pixel mapping, inverted).
   const Vec3d f = normalize(c.center - c.eye), s = normalize(cross(f, c.up)), u = cross(s, f);
   const Vec3d d = segments[0].to - c.eye;
   const double x = dot(d, s) * c.near / dot(d, f), y = dot(d, u) * c.near / dot(d, f);

@@ -1,4 +1,4 @@
-// The ray-tracing lab's Open scene… (issue 16 item 5) on its GL-free model: an opened file joins
+// The ray-tracing lab's Open scene… on its GL-free model: an opened file joins
 // the scene list and is what gets rendered (compared with the scene read by the parser alone); a
 // file already listed is selected, not listed twice; one whose name is taken is listed by its path;
 // a file that does not parse is reported as `cglab: FILE:LINE: message` and changes nothing.

@@ -1,5 +1,5 @@
 // The camera's pixel mapping and the illumination equation term by term on tiny scenes, each
-// expected value worked out by hand from CONTRACTS.md's formulas (not from the renderer).
+// expected value worked out by hand from docs/reference.md's formulas (not from the renderer).
 #include <gtest/gtest.h>
 
 #include <atomic>

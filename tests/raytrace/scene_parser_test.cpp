@@ -1,4 +1,4 @@
-// Scene files (CONTRACTS.md grammar): a good file read completely, and every bad input the
+// Scene files (docs/reference.md grammar): a good file read completely, and every bad input the
 // contract lists refused with FILE:LINE naming the physical line.
 #include <gtest/gtest.h>
 

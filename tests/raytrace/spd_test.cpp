@@ -1,6 +1,6 @@
 // SPD statistics (SPD-Readme.txt's published table): rendering by the SPD testing procedure
 // (--spd) must count eye hits, reflection, refraction and shadow rays within 10 % of the table.
-// The scenes are generated in memory by spd/ (our SPD generators, issue 13), so this runs in a
+// The scenes are generated in memory by spd/ (our SPD generators), so this runs in a
 // bare clone; only the check that SPD's own file renders the same needs ../shared and skips
 // without it. Each scene is about 1.4 M rays (tetra 0.3 M, gears 3 M); the table is quoted in
 // docs/raytrace-scenes.md.

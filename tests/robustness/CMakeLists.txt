@@ -1,4 +1,4 @@
-# Robustness sweeps (issue 9, docs/hardening.md): extreme and degenerate input through the raster,
+# Robustness sweeps (docs/hardening.md): extreme and degenerate input through the raster,
 # particle and ray-casting libraries. Each sweep is built only once its library exists.
 if(TARGET cglab::raster)
   cglab_test(robustness_raster_tests SOURCES raster_sweep_test.cpp DEPS cglab::raster)

@@ -1,4 +1,4 @@
-// The bad-input policy end to end (issue 9, docs/hardening.md): every command that reads a file
+// The bad-input policy end to end (docs/hardening.md): every command that reads a file
 // refuses a broken one with exactly one line `cglab: FILE:LINE: message` on stderr and an
 // ordinary exit status 1 — not a signal — and leaves an existing output file untouched, with no
 // temporary file behind. One broken input per reader: scene, NFF, curve, particle config, state

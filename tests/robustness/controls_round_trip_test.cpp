@@ -1,4 +1,4 @@
-// Parameter values survive their own formatting (issue 9; found by fuzz_controls): what the panel
+// Parameter values survive their own formatting (found by fuzz_controls): what the panel
 // shows and the recorder writes as `set KEY=VALUE` must be accepted back by --set and replay and
 // give the same value — also for a value on a range bound that nine digits cannot spell (1/3).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Hostile inputs through the real binary (issue 14, "Inputs" and "Messages"): a FIFO, a directory,
+// Hostile inputs through the real binary ("Inputs" and "Messages"): a FIFO, a directory,
 // a device or a missing file is refused at once with one line naming it and strerror's reason (no
 // line 0); "-" reads standard input for scenes, curves and configs; echoed input is escaped; a
 // velocity that would overflow is refused before any state is written.

@@ -1,4 +1,4 @@
-// Texture loading at its limits (issue 9, docs/hardening.md): headers that claim far more pixels
+// Texture loading at its limits (docs/hardening.md): headers that claim far more pixels
 // than the file can hold are refused before anything that size is allocated, formats other than
 // PNG and PPM are refused rather than guessed, and a legitimate, extremely well compressed PNG is
 // still read.

@@ -1,4 +1,4 @@
-// Hostile inputs in process (issue 14, "Inputs", "Never print a non-finite number"): non-regular
+// Hostile inputs in process ("Inputs", "Never print a non-finite number"): non-regular
 // files refused at once, memory bounded by what a line or an image really holds, polygons
 // triangulated in bounded time, curves and particles that cannot overflow. Each check compares
 // with something computed here (file sizes, shoelace areas, analytic values), not the code's output.

@@ -1,4 +1,4 @@
-// The output writer through the real binary (issue 14, item 1): outputs are checked before any
+// The output writer through the real binary: outputs are checked before any
 // work, a two-output render writes both files or neither, the same file twice is refused, a
 // symlink or FIFO given as -o is written through and kept, a signal leaves no temporary, and a
 // failed write to standard output is an exit status 1 with one line, for every command that

@@ -1,4 +1,4 @@
-// Robustness sweep of the particle simulation (issue 9): the contract's step at extreme but legal
+// Robustness sweep of the particle simulation: the contract's step at extreme but legal
 // parameters — a huge time step, a huge attractor strength of either sign, an obstacle that
 // contains the emitter, a restitution that multiplies speeds a million-fold, all at once — for
 // 10^6 particle-steps each. The state must stay finite throughout (a particle whose motion

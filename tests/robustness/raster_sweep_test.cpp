@@ -1,4 +1,4 @@
-// Robustness sweep of the scan converter (issue 9): 10^5 random triangles with vertices anywhere
+// Robustness sweep of the scan converter: 10^5 random triangles with vertices anywhere
 // within ±10^6 — most of them far larger than the frame buffer or entirely outside it, some
 // slivers and zero-area ones — drawn one after another into one small frame buffer. It must never
 // write outside the buffer (ASan checks every store in the sanitizer build) and every triangle

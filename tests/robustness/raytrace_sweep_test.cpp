@@ -1,4 +1,4 @@
-// Robustness of ray casting (issue 9): scenes with degenerate triangles, zero-radius spheres and
+// Robustness of ray casting: scenes with degenerate triangles, zero-radius spheres and
 // coincident objects. Zero or negative radii are refused by the reader with FILE:LINE; degenerate
 // triangles are accepted with a warning and never hit; tiny and huge (finite) sizes render
 // without NaN; and duplicating every object in place — coincident surfaces, the classic source of

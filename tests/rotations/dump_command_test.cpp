@@ -1,4 +1,4 @@
-// `cglab rotations dump` as CONTRACTS.md specifies it, run as a separate process (CGLAB_BINARY):
+// `cglab rotations dump` as docs/reference.md specifies it, run as a separate process (CGLAB_BINARY):
 // the JSON keys and their shapes, the stored states against independent Eigen compositions of the
 // inputs, each modelview = view · T(position) · R, and one-line errors for bad input.
 #include <gtest/gtest.h>

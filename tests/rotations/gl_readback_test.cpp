@@ -2,7 +2,7 @@
 // from GL (glGetFloatv(GL_MODELVIEW_MATRIX), just before its geometry) equals the view times its
 // independently composed modeling transform, for random input sequences; helicopters 2 and 4 agree
 // in GL too; the read-back positions form the rectangle; and the KHR_debug groups named in
-// CONTRACTS.md open in order. The view's matrix-stack trace (the panel's tree, issue 18 item 3)
+// docs/reference.md open in order. The view's matrix-stack trace (the panel's tree)
 // agrees with GL at every node and with the independent composition at each helicopter.
 #include <gtest/gtest.h>
 

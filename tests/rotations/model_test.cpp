@@ -1,6 +1,6 @@
-// The rotations lab's model without GL or EGL (issue 15): the contract's action names and their
+// The rotations lab's model without GL or EGL: the contract's action names and their
 // keys, the teaching actions (reset, gimbal-lock demo, many random inputs, re-orthonormalisation),
-// the orbit camera, the dump's model half, and the animated 15° turn (issue 18 item 3) against the
+// the orbit camera, the dump's model half, and the animated 15° turn against the
 // independent Eigen reference: half-way through, each scheme shows its own half step, while the
 // stored state has taken the whole step at once.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// `cglab spd` run as a separate process (CGLAB_BINARY), as CONTRACTS.md "SPD scenes" specifies it:
+// `cglab spd` run as a separate process (CGLAB_BINARY), as docs/reference.md, "SPD scenes" specifies it:
 // the scene on stdout or atomically in -o FILE, --size range-checked, unknown names and failed
 // writes reported with a non-zero exit, and the list of generators without NAME.
 #include <sys/wait.h>

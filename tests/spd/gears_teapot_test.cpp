@@ -1,4 +1,4 @@
-// Tests of the SPD gears and teapot generators (issue 13): statement counts derived from the
+// Tests of the SPD gears and teapot generators: statement counts derived from the
 // generators' published descriptions (teeth per gear, patches × grid), the geometry they describe
 // (tooth radii, gear grid, face orientation, checkerboard), the teapot's vertices and normals
 // against a second evaluation of the Bézier patches (Bernstein polynomials, not the generator's

@@ -1,4 +1,4 @@
-// The SPD generators (issue 13 item 1): statement counts and view from SPD's published formulas
+// The SPD generators: statement counts and view from SPD's published formulas
 // and constants (not from running the code), geometric properties each scene's description
 // implies, loading by the project's NFF parser, and — where ../shared/scenes/spd is present —
 // byte-for-byte equality with SPD's own generated files.

@@ -1,4 +1,4 @@
-// spd/scene_catalog and spd/scene_cache (issue 13): which scenes the ray-casting lab lists, in
+// spd/scene_catalog and spd/scene_cache: which scenes the ray-casting lab lists, in
 // which order, and the cache that generates an SPD scene once, on first use.
 #include "spd/scene_catalog.h"
 

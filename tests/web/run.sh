@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The browser build's tests (issue 20 item 5): installs puppeteer-core from the npm registry at the
+# The browser build's tests: installs puppeteer-core from the npm registry at the
 # version package-lock.json pins (nothing else is fetched: it drives Debian's /usr/bin/chromium),
 # then runs web_test.mjs against build-web/ (bash scripts/web.sh) and the native build/bin/cglab.
 # Prints "N passed, N failed"; exits 1 on any failure.

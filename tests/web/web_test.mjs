@@ -1,4 +1,4 @@
-// Headless-Chromium tests of the browser build (issue 20 item 5). For each lab the page's
+// Headless-Chromium tests of the browser build. For each lab the page's
 // `&shot=1` screenshot is compared with the native `cglab shot` of the same lab, size, frames and
 // inputs (mean absolute difference over R, G, B and the share of pixels whose channels all lie
 // within 24 levels); then keys and panel clicks are sent to the interactive page and must arrive as

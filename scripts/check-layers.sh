@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The layering of docs/architecture.md ("Enforced layers"), checked on every #include under src/
-# (issue 15, item 5): core <- logic libraries <- gl <- labs <- app. CTest runs it as
+# The layering of docs/architecture.md ("Enforced layers"), checked on every #include under src/:
+# core <- logic libraries <- gl <- labs <- app. CTest runs it as
 # Layering.IncludesFollowTheLayers; tests/layering/check_layers_test.sh plants violations in a
 # fixture tree to show it catches each rule.
 #
@@ -24,9 +24,8 @@ while [ $# -gt 0 ]; do
 done
 src="$root/src"
 
-# Known violations, "FILE INCLUDE" (FILE relative to src/). Each is a concrete lab header included
-# by the app outside the registry; issue 15 item 4 replaces them with registry hooks (LabInfo
-# callbacks / inspect()). Remove an entry together with its include.
+# Known violations, "FILE INCLUDE" (FILE relative to src/), each with its reason; none today (the
+# app reaches every lab through the registry). Remove an entry together with its include.
 default_allow_list="
 "
 raw_allow_list="$default_allow_list"
@@ -64,7 +63,7 @@ for dir in "$src"/*/; do
   name="$(basename "$dir")"
   libraries="$libraries $name"
   links["$name"]=" $(links_of "$name" | tr '\n' ' ') "
-  # web/ is the app's browser front-end (issue 20): the app's layer and rules.
+  # web/ is the app's browser front-end: the app's layer and rules.
   if ! is_logic "$name" && [[ " gl labs app web " != *" $name "* ]]; then
     report "src/$name" "in no layer: add it to CGLAB_LOGIC_LIBRARIES in CMakeLists.txt (or to gl/labs/app/web here)"
   fi

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# House style checks a compiler does not make (issue 15 item 7): every C++ file is formatted as
+# House style checks a compiler does not make: every C++ file is formatted as
 # .clang-format says (clang-format-14 --dry-run), and every GoogleTest name is SuiteName.TestName
 # with no underscores — clang-tidy's google-readability-avoid-underscore-in-googletest-name
 # (.clang-tidy) over every test source, two at a time. Needs a configured build/ (its

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The libFuzzer smoke (issue 9, docs/hardening.md): builds the `fuzz` preset's targets and runs
+# The libFuzzer smoke (docs/hardening.md): builds the `fuzz` preset's targets and runs
 # each one on its seed corpus (fuzz/corpus/NAME/) for a few seconds. Exits non-zero if any target
 # crashes, trips a sanitizer, leaks, exceeds the memory limit or spends over 10 s on one input;
 # the offending input is kept in build-fuzz/artifacts/.

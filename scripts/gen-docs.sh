@@ -26,15 +26,15 @@ for f in "$tmp"/*.png; do
   if command -v convert >/dev/null; then convert "$f" -resize 640x360 "docs/screenshots/$(basename "$f")"; else cp "$f" docs/screenshots/; fi
 done
 rm -rf "$tmp"
-# The raster lab's step mode (issue 18), part way through a triangle, on the pixel grid, with its panel.
+# The raster lab's step mode, part way through a triangle, on the pixel grid, with its panel.
 "$bin" shot raster --panel --size 1280x720 --input "click:6,4 click:72,18 click:28,54 overlay $(printf 'step.line+ %.0s' {1..15})step.pixel+ step.pixel+" \
   -o docs/screenshots/raster-step.png
-# The written homework's figure (issue 18 item 5), drawn without GL; it replaces the gallery's
+# The written homework's figure, drawn without GL; it replaces the gallery's
 # homework.png (the lab's own picture is the same figure). The homework lab with its panel of
 # questions and answers, on the step R:
 "$bin" homework --figure docs/screenshots/homework.png -q
 "$bin" shot homework --panel --size 1280x720 --input "show.rotated" -o docs/screenshots/homework-lab.png
-# The rotations and flight labs' teaching views (issue 18 item 3): the matrix-stack tree, the
+# The rotations and flight labs' teaching views: the matrix-stack tree, the
 # follow camera's matrices in both readings, the stencil buffer as an image.
 "$bin" shot rotations --panel --size 1280x720 --set view.stack=true --input "+X +Y -Z" -o docs/screenshots/rotations-stack.png
 "$bin" shot flight --panel --size 1280x720 --set view.stack=true --input "heli0.door+ heli0.door+" -o docs/screenshots/flight-stack.png
@@ -50,7 +50,7 @@ for size in 1280x720 400x300; do
     -o "docs/screenshots/flight-canopy$suffix.png" -q
 done
 echo "wrote docs/controls.md and docs/screenshots/"
-# The ray-tracing lab's pixel inspector (issue 18): a pixel of the glass sphere, its ray tree and terms.
+# The ray-tracing lab's pixel inspector: a pixel of the glass sphere, its ray tree and terms.
 "$bin" shot raytrace --panel --size 1280x1000 --set scene=glass.scene --input "inspect:150,150" -o docs/screenshots/raytrace-inspector.png
 # A ray the user typed (Assignment 4 Part I (1)), cast from the panel: drawn to its hit, its equations listed.
 "$bin" shot raytrace --panel --size 1280x720 --set ray.origin=3,2.8,3 --set ray.direction=-3.2,-1.6,-3.2 --input cast-ray \

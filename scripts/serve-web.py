@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Serves build-web/ on 127.0.0.1 with the two headers that make the page cross-origin isolated
 (Cross-Origin-Opener-Policy: same-origin, Cross-Origin-Embedder-Policy: require-corp), without
-which browsers give a page no SharedArrayBuffer and cglab runs single-threaded (issue 20 item 4).
+which browsers give a page no SharedArrayBuffer and cglab runs single-threaded.
 `python3 -m http.server` cannot send them.
 
 usage: python3 scripts/serve-web.py [--port 8020] [--dir build-web] [--no-isolation]

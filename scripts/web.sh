@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds cglab for the browser into build-web/ (issue 20; CONTRACTS.md "Browser build"):
+# Builds cglab for the browser into build-web/ (docs/reference.md, "Browser build"):
 # index.html, cglab.js + cglab.wasm (+ worker, preloaded data) with threads, and with
 # CGLAB_WEB_SINGLE=1 also cglab-single.* without them, for pages served without COOP/COEP. Installs what it needs from Debian 12 (like
 # install-deps.sh): emscripten 3.1.6 and, for tests/web, chromium; Dear ImGui's sources come from

@@ -1,4 +1,4 @@
-// `cglab bench raster|raytrace|particles [--json] [--threads N] [--quick]` (CONTRACTS.md).
+// `cglab bench raster|raytrace|particles [--json] [--threads N] [--quick]` (docs/reference.md).
 #include <cstdio>
 #include <thread>
 

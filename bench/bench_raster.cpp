@@ -1,4 +1,4 @@
-// `cglab bench raster` (CONTRACTS.md "Benchmarks"; issue "Lab 1", Performance): the Assignment 1
+// `cglab bench raster` (docs/reference.md, "Benchmarks"; issue "Lab 1", Performance): the Assignment 1
 // scan converter against Mesa's llvmpipe drawing the same triangles, measured in the same run.
 //   large-triangles   1000 triangles, each half of a 1024×1024 frame buffer (two corners of one
 //                     side and a random point on the opposite side), pixels/s;

@@ -1,4 +1,4 @@
-// `cglab bench raytrace` (CONTRACTS.md "Benchmarks", issue 7 item 9). Workload: n spheres with
+// `cglab bench raytrace` (docs/reference.md, "Benchmarks"). Workload: n spheres with
 // centers uniform in the cube [−1, 1]³ (seeded), radius 0.4·n^(−1/3) (so every n has the same
 // packing density, 3.4 % of the cube's volume: the same local structure, finer), seen from (0, 0, 3.5) toward the
 // origin through glFrustum(−0.45, 0.45, −0.45, 0.45, 1): 1024² eye rays, closest hit only.
@@ -12,7 +12,7 @@
 //     generated in memory (spd/), rendered by SPD's testing procedure (--spd: 513² corner rays,
 //     reflections and shadows, depth 5) on one thread: all rays traced per second, against the
 //     object count ("objects" in --json) — the scaling figure with SPD's own scene
-// Issue 19, each ours against Embree on one thread, passes alternating, the ratio and the per-ray
+// Each ours against Embree on one thread, passes alternating, the ratio and the per-ray
 // breakdown (node visits, primitive tests) in our row's note:
 //   dense-1k-spheres … dense-1m-spheres   dense random clouds (dense_cloud), nearly every ray hits
 //   spd-teapot|gears|tetra|mount-triangles   SPD's triangle scenes against Embree's triangle mesh
@@ -87,7 +87,7 @@ Scene sphere_cloud(int n, int resolution) {
   return s;
 }
 
-// Issue 19's workload: n spheres with centers uniform in [−10, 10]³ and radii uniform in
+// The dense clouds: n spheres with centers uniform in [−10, 10]³ and radii uniform in
 // [0.05, 0.4]·(10⁴/n)^(1/3) (about 4.8 optical depths through the cube at every n: nearly every
 // ray hits), seen from (0, 0, 25) through glFrustum(−0.45, 0.45, −0.45, 0.45, 1), whose view at
 // the cube's near face lies inside it.
@@ -407,7 +407,7 @@ void compare_with_embree(const std::string& name, const Scene& scene, std::vecto
 #endif
 }
 
-// Issue 19's rows: dense-1k … dense-1m-spheres (--quick: 256², up to 10⁵).
+// The rows dense-1k … dense-1m-spheres (--quick: 256², up to 10⁵).
 void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& results) {
   const int resolution = options.quick ? 256 : 1024;
   const int sizes[] = {1000, 10000, 100000, 1000000};
@@ -419,7 +419,7 @@ void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& 
   }
 }
 
-// Issue 19 item 2: the SPD triangle scenes at their distributed size (teapot, gears, tetra, mount),
+// The SPD triangle scenes at their distributed size (teapot, gears, tetra, mount),
 // generated in memory (spd/), their triangles only (the polygons triangulated as the renderer
 // does; mount's spheres and the floors left out, so that Embree's triangle mesh holds the same
 // geometry), primary rays through the scene's own view at 512² (--quick: 64²).

@@ -1,4 +1,4 @@
-// Google Benchmark of core/math's hot operations (issue 3, "Performance"): Mat4×Mat4, Mat4×Vec4 and
+// Google Benchmark of core/math's hot operations: Mat4×Mat4, Mat4×Vec4 and
 // quaternion×quaternion in float and double, plus the general inverse and two conversions for
 // scale. Inputs go through DoNotOptimize every iteration so nothing is constant-folded; each loop
 // measures one independent operation (throughput), with the result consumed.

@@ -23,7 +23,7 @@ endfunction()
 # cglab_expose(TARGET SCOPE [HEADERS file...]) — gives TARGET an include folder of its own that
 # holds only its source folder (or only the listed headers of it), under its path below src/: a
 # file can then include "x/..." only from a library it links, directly or through a library that
-# links it publicly. A wrong include fails to compile (issue 15 item 5); scripts/check-layers.sh
+# links it publicly. A wrong include fails to compile; scripts/check-layers.sh
 # adds the rules a compiler cannot see (no GL in logic libraries, link only what you include).
 function(cglab_expose target scope)
   cmake_parse_arguments(ARG "" "" "HEADERS" ${ARGN})

@@ -1,4 +1,4 @@
-# The browser build (issue 20, CONTRACTS.md "Browser build"): under Emscripten the desktop
+# The browser build (docs/reference.md, "Browser build"): under Emscripten the desktop
 # packages are replaced by what the web offers — GLFW and WebGL 2 from Emscripten's ports, stb's
 # headers from Debian's libstb-dev compiled here (Debian ships the implementation only as a .so),
 # and Dear ImGui built from the sources of Debian's imgui source package (CGLAB_IMGUI_SOURCE_DIR,

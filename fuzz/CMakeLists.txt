@@ -1,4 +1,4 @@
-# fuzz/ — libFuzzer targets for every reader of untrusted input (issue 9, docs/hardening.md).
+# fuzz/ — libFuzzer targets for every reader of untrusted input (docs/hardening.md).
 # Configured by the `fuzz` preset (clang 14, CGLAB_FUZZ=ON): cmake/cglab.cmake then builds every
 # cglab library with -fsanitize=fuzzer-no-link,address,undefined, and each target here links
 # libFuzzer's driver. `fuzz_all` builds them all; scripts/fuzz-smoke.sh runs each briefly.

@@ -1,4 +1,4 @@
-// Fuzz target for curve sampling (issue 14: a constant curve of 1e308 printed -nan): whatever
+// Fuzz target for curve sampling (a constant curve of 1e308 once printed -nan): whatever
 // curve file parse_curve_text accepts, `cglab curve sample` must print only finite numbers, by
 // direct evaluation and by forward differences alike, and every sample must lie in the box of
 // the curve's values (a Bézier segment stays in the convex hull of its geometry, whose points are

@@ -1,4 +1,4 @@
-// Fuzz target for texture loading (issue 9): cglab::read_image on arbitrary bytes — PPM P3/P6 by
+// Fuzz target for texture loading: cglab::read_image on arbitrary bytes — PPM P3/P6 by
 // cglab's own reader, PNG through stb_image. A decoded image must be within the size limits and
 // hold exactly width·height·channels bytes.
 #include "core/image.h"

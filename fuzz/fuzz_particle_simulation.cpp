@@ -1,5 +1,5 @@
-// Fuzz target for particle emission and stepping (issue 14: `velocity=1e308` wrote inf into a
-// state CSV that cglab then refused): a config that parse_config_text and validate accept is
+// Fuzz target for particle emission and stepping (`velocity=1e308` once wrote inf
+// into a state CSV that cglab then refused): a config that parse_config_text and validate accept is
 // simulated — up to 64 particles, a few steps — and the state it reaches must be one cglab itself
 // reads back: format_state_csv then parse_state_csv (finite numbers, mass > 0, life >= 1,
 // distinct ids), unchanged by the round trip.

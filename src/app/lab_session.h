@@ -1,7 +1,8 @@
 // Driving a lab the same way in a window and headlessly: applying --set/--input/--replay, the
-// recorder, and the fixed-step frame loop that `shot` uses. A replay is data, not a script: every
+// recorder, and the lab options every command that opens a lab shares (the frame loop is
+// app/lab_frames.h). A replay is data, not a script: every
 // event is checked against the lab's controls before the first frame, and actions that write files
-// run from a replay only with --allow-writes (CONTRACTS.md "Window and headless panels", issue 14).
+// run from a replay only with --allow-writes (docs/reference.md, "Labs in a window and headless").
 #pragma once
 
 #include <cstdio>

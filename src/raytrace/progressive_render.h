@@ -1,4 +1,4 @@
-// Progressive rendering for an interactive view (Assignment 4 in a window; issue 15 item 1): the
+// Progressive rendering for an interactive view (Assignment 4 in a window): the
 // image is refined in passes — pass 0 casts one ray through every pixel center (the picture of
 // `raytrace render --spp 1`), each further pass adds 4 stratified samples — tile by tile, tiles
 // nearest the image center first, within a time budget per call, so a window shows tiles as they
@@ -27,6 +27,7 @@ class ProgressiveRender {
   struct Budget {
     int passes = 1;                 // the passes the image gets in all (at least 1)
     int threads = 1;                // render threads (resolved: at least 1)
+    ThreadPool* pool = nullptr;     // the pool they run on (the lab's LabContext::pool); null: the caller alone
     double seconds = 0;             // > 0: stop after the batch that used it up; 0: after the pass that was current
     std::function<double()> clock;  // seconds on a monotonic clock (used only when seconds > 0)
   };

@@ -3,7 +3,7 @@
 // k1·m·d/r² and −k2(v − v_wind), a bounce's v_n = (v·n)n, v_t = v − v_n and v_t − c·v_n), the
 // explained step against the step the simulation took, the trail, particle and obstacle picking
 // along rays, the colour table against the colour ramp, and the lab's curve animation against
-// `cglab particles run --curve` (issue 15 item 2).
+// `cglab particles run --curve`.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/memory_budget.h"
 #include "core/rng.h"
+#include "core/thread_pool.h"
 #include "labs/particles/model/particle_colors.h"
 #include "labs/particles/model/particles_model.h"
 #include "particles/state_csv.h"
@@ -32,6 +33,19 @@ void expect_near(const Vec3d& a, const Vec3d& b, double tolerance, const char* w
   EXPECT_NEAR(a.x, b.x, tolerance) << what;
   EXPECT_NEAR(a.y, b.y, tolerance) << what;
   EXPECT_NEAR(a.z, b.z, tolerance) << what;
+}
+
+// The lab's simulation and its per-particle drawing work run on the context's pool, grown to the
+// lab's threads; a context that lends none runs the lab on the calling thread alone.
+TEST(ParticlesModel, RunsOnTheContextsPool) {
+  ThreadPool pool(1);
+  ParticlesModel model(test_lab_context(&pool));
+  model.controls().set("threads", "3");
+  model.update(1.0 / 60);
+  EXPECT_EQ(model.pool(), &pool);
+  EXPECT_EQ(pool.size(), 3);
+  ParticlesModel alone(test_lab_context());
+  EXPECT_EQ(alone.pool(), nullptr);
 }
 
 TEST(ParticlesModel, ShownForcesAreTheContractsFormulas) {
@@ -194,8 +208,8 @@ TEST(ParticlesModel, IsRegisteredAndDumpsTheInspectedParticle) {
   EXPECT_NE(dump.find("\"inspected\":{\"index\":3"), std::string::npos) << dump;
 }
 
-// `cglab particles run --curve FILE` runs the lab's Bézier animation exactly (issue 15 item 2,
-// CONTRACTS "Particles and the curve"): the lab's model, with no warm-up so that both start from
+// `cglab particles run --curve FILE` runs the lab's Bézier animation exactly
+// (docs/reference.md, "Particles"): the lab's model, with no warm-up so that both start from
 // the first emission, after F frames of one step each holds the same particles, bit for bit, as
 // the command after F steps with the same curve, seed and count.
 TEST(ParticlesModel, CurveRunOfTheCommandIsTheLabsAnimation) {

@@ -1,6 +1,6 @@
-// The ray-tracing lab's GL-free model (labs/raytrace/model, issue 15 item 1), without EGL: scenes
+// The ray-tracing lab's GL-free model (labs/raytrace/model), without EGL: scenes
 // come from the context's scene folders, the drag follows the one orbit rule (0.4°/px), offline it
-// renders the picture of `raytrace render`, and the pixel inspector (issue 18 item 2) explains a
+// renders the picture of `raytrace render`, and the pixel inspector explains a
 // pixel exactly as `cglab raytrace explain` prints it (run as a separate process), its value is the
 // rendered pixel and the sum of its terms, and its ray tree starts at the eye through that pixel.
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/json.h"
+#include "core/thread_pool.h"
 #include "labs/raytrace/model/raytrace_model.h"
 #include "raytrace/renderer.h"
 #include "support/run_command.h"
@@ -105,6 +106,24 @@ TEST(RaytraceModel, OfflineUpdateRendersTheOneSamplePicture) {
   EXPECT_EQ(mismatches, 0);
 }
 
+// The lab's tiles run on the pool its context lends (LabContext::pool), not on the program's: the
+// lent pool grows to the lab's render threads, and the picture is the one-sample render's.
+TEST(RaytraceModel, TilesRunOnTheContextsPool) {
+  ThreadPool pool(1);
+  RaytraceModel model(test_lab_context(&pool));
+  model.controls().set("scene", "spheres.scene");
+  model.controls().set("threads", "3");
+  model.set_offline(true);
+  model.update(1.0 / 60);
+  EXPECT_EQ(pool.size(), 3);
+  raytrace::RenderOptions options;
+  options.threads = 1;
+  const raytrace::RenderResult reference = raytrace::render(*model.scene(), *model.accelerator(), options);
+  const std::size_t k = reference.frame.index(reference.frame.width / 2, reference.frame.height / 2);
+  const Vec3d c = reference.frame.color(reference.frame.width / 2, reference.frame.height / 2);
+  EXPECT_EQ(model.image()[k * 3], raytrace::to_byte(c.x));
+}
+
 TEST(RaytraceModel, InspectedPixelIsTheCommandLinesExplanationAndTheRenderedPixel) {
   RaytraceModel model(test_lab_context());
   model.controls().set("scene", "glass.scene");
@@ -147,7 +166,7 @@ TEST(RaytraceModel, RayTreeStartsAtTheEyeThroughThePickedPixelOfTheOrbitedCamera
   ASSERT_EQ(c.width, 160);
   EXPECT_EQ(segments[0].kind, RaySegment::Kind::eye);
   EXPECT_NEAR(length(segments[0].from - c.eye), 0.0, 1e-12);
-  // Project the first hit with the camera's own basis (CONTRACTS.md's pixel mapping, inverted).
+  // Project the first hit with the camera's own basis (docs/reference.md's pixel mapping, inverted).
   const Vec3d f = normalize(c.center - c.eye), s = normalize(cross(f, c.up)), u = cross(s, f);
   const Vec3d d = segments[0].to - c.eye;
   const double x = dot(d, s) * c.near / dot(d, f), y = dot(d, u) * c.near / dot(d, f);

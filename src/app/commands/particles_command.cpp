@@ -1,5 +1,5 @@
 // `cglab particles run [--config FILE] [--set KEY=VALUE …] [--seed N] [--steps N]
-// [--state-in CSV] [--state-out CSV] [--threads N]` (CONTRACTS.md "Particles"): runs the
+// [--state-in CSV] [--state-out CSV] [--threads N]` (docs/reference.md, "Particles"): runs the
 // simulation headlessly and writes the final state CSV (to --state-out, atomically, or stdout).
 #include <cstdio>
 #include <limits>
@@ -12,6 +12,7 @@
 #include "core/progress.h"
 #include "core/standard_output.h"
 #include "core/text_input.h"
+#include "core/thread_pool.h"
 #include "curves/bezier_curve.h"
 #include "curves/curve_file.h"
 #include "curves/curve_walker.h"
@@ -119,7 +120,7 @@ int run_particles_command(std::span<const std::string> args) {
       parser.has("--state-in") ? initial.size() : static_cast<std::uint64_t>(parameters.count);
   check_memory(memory_product(particle_count, particles::kParticleBytes + particles::kParticleCsvBytes),
                "a run of " + std::to_string(particle_count) + " particles");
-  particles::ParticleSystem system(parameters, static_cast<std::uint64_t>(*seed), threads);
+  particles::ParticleSystem system(parameters, static_cast<std::uint64_t>(*seed), threads, &shared_thread_pool());
   if (parser.has("--state-in")) system.set_state(std::move(initial));
   Progress progress("particles run", "steps", static_cast<std::uint64_t>(steps));
   for (int i = 0; i < steps; ++i) {

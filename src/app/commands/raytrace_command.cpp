@@ -1,5 +1,5 @@
 // `cglab raytrace render SCENE -o OUT.png [--ids IDS.png] [--threads N] [--spp N] [--stats] [--spd]`
-// (CONTRACTS.md "Ray casting"): renders a scene file or an NFF scene, with its progress on
+// (docs/reference.md, "Ray casting"): renders a scene file or an NFF scene, with its progress on
 // stderr past 2 s (core/progress.h) and the ray statistics as JSON on stderr's last line.
 #include <unistd.h>
 

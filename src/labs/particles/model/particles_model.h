@@ -1,9 +1,9 @@
-// Lab 5's GL-free half (Assignment 5 Parts I and II; issue 15 item 1): the particle system
+// Lab 5's GL-free half (Assignment 5 Parts I and II): the particle system
 // (particles::ParticleSystem) with the lab's controls, the closed Bézier curve that animates the
 // emitter, the attractor and k1 (particles/curve_animation.h — what `cglab particles run --curve`
 // replays), the camera, obstacle picking and dragging in model coordinates, the particles'
-// colours, the live statistics, and the teaching views' numbers (issue 18 item 4: the particle
-// inspector and the curve's construction). ParticlesView (../particles_view.h) draws it.
+// colours, the live statistics, and the teaching views' numbers (the particle inspector and
+// the curve's construction). ParticlesView (../particles_view.h) draws it.
 #pragma once
 
 #include <array>
@@ -56,14 +56,24 @@ class ParticlesModel final : public LabModel {
   const Appearance& appearance() const { return appearance_; }
   bool splatting() const;
 
+  // What drawing the last frame took, as the view reports it: the dump's splat_fragments and the
+  // figures `cglab bench particles` prints, read here instead of from the dump's text.
+  struct DrawStatistics {
+    bool cpu_splat = false;           // drawn by the CPU splat layer (else by GL primitives)
+    std::size_t splat_fragments = 0;  // fragments the splat layer drew (0 on the GL path)
+  };
+  const DrawStatistics& draw_statistics() const { return draw_statistics_; }
+  void report_drawn(const DrawStatistics& statistics) { draw_statistics_ = statistics; }
+
   const particles::ParticleSystem& system() const { return *system_; }
   // Motion-blur tails: 3 floats per particle, its position before this frame's steps (a re-emitted
   // particle's at the emitter).
   const std::vector<float>& tails() const { return tails_; }
   // RGBA bytes per particle (particle_colors.h) on the simulation's threads.
   void fill_colors(std::vector<std::uint8_t>& out);
-  // The simulation's worker threads, lent to the view's per-particle work between steps.
-  ThreadPool& pool() { return system_->pool(); }
+  // The simulation's worker threads (the context's pool), lent to the view's per-particle work
+  // between steps; null when the context lent none.
+  ThreadPool* pool() { return system_->pool(); }
 
   // Camera and picking. The view turns window points into rays (ParticlesCamera::ray_through).
   ParticlesCamera& camera() { return camera_; }
@@ -77,14 +87,14 @@ class ParticlesModel final : public LabModel {
   void end_obstacle_drag() { dragged_ = -1; }
   int dragged_obstacle() const { return dragged_; }
 
-  // The particle inspector (issue 18 item 4).
+  // The particle inspector.
   void pick_particle(const Ray& ray, double max_angle);
   const ParticleInspector& inspector() const { return inspector_; }
   std::optional<particles::StepExplanation> explanation() const {
     return inspector_.explain(system_->parameters(), system_->state());
   }
 
-  // The lab's simulation parameters as a particle config (CONTRACTS.md "Particles",
+  // The lab's simulation parameters as a particle config (docs/reference.md, "Particles",
   // particles/particle_config.h — what `cglab particles run --config` reads): the user's k1 (not
   // the curve's scaling of it), count and the obstacles in use. Open config… reads one over them,
   // all or nothing: a bad line, a value outside the lab's range (its slider's, --set's) or more
@@ -142,6 +152,7 @@ class ParticlesModel final : public LabModel {
   curves::Method curve_method() const { return curve_method_ ? curves::Method::Forward : curves::Method::Direct; }
 
   std::unique_ptr<particles::ParticleSystem> system_;
+  DrawStatistics draw_statistics_;
   std::uint64_t seed_ = 1;
   int count_ = 20000;
   int steps_per_frame_ = 1;

@@ -41,6 +41,7 @@ add_executable(cglab ${CGLAB_APP_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/lab_about.
 target_link_libraries(cglab PRIVATE cglab_app_shared)
 target_link_libraries(cglab PRIVATE cglab::homework)  # `cglab homework` (no lab front-end to bring it in)
 target_link_libraries(cglab PRIVATE cglab::spd)  # `cglab spd`
+target_link_libraries(cglab PRIVATE cglab::video)  # `cglab shot --video`
 add_dependencies(cglab cglab-exercise-runner)  # the child process that runs students' libraries
 cglab_expose(cglab PRIVATE)  # its own app/ headers; everything else through the libraries it links
 target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")

@@ -166,18 +166,19 @@ void run_headless_frames(const HeadlessRun& run, LabHost& host) {
     progress.update(static_cast<std::uint64_t>(frame));
     host.begin(frame, &pointer);
     if (run.before_step) run.before_step(frame, layout, pointer);
-    host.step(run.update ? 1.0 / 60.0 : -1.0, layout);
+    host.step(run.update ? run.step_seconds : -1.0, layout);
     if (run.after_step) run.after_step(frame, layout);
 #ifndef __EMSCRIPTEN__
-    if (!imgui) continue;
-    imgui->render(
-        run.width, run.height,
-        [&] {
-          if (run.items) run.items->clear();  // the frame drawn last is the one listed
-          host.panel(run.width, run.height, layout.panel_width, &message);
-        },
-        &pointer);
+    if (imgui)
+      imgui->render(
+          run.width, run.height,
+          [&] {
+            if (run.items) run.items->clear();  // the frame drawn last is the one listed
+            host.panel(run.width, run.height, layout.panel_width, &message);
+          },
+          &pointer);
 #endif
+    if (run.after_frame) run.after_frame(frame);
   }
   set_panel_item_log(nullptr);
   glFinish();

@@ -110,6 +110,7 @@ struct HeadlessRun {
   int width = 1280, height = 720;
   long long frames = 1;                     // frames 0 … frames-1
   bool update = true;                       // false: draw without an animation step (the one-frame dumps)
+  double step_seconds = 1.0 / 60.0;         // the lab time each frame advances (`shot --fps`)
   bool panel = false;                       // draw the docked panel each frame (`shot --panel`)
   std::vector<PanelItem>* items = nullptr;  // where the last frame's panel drew its buttons (labs/panel.h)
   // Called before each frame's step with the frame's number: a headless session's input, given to
@@ -118,6 +119,9 @@ struct HeadlessRun {
   // Called after each frame's draw, before its panel: the view alone is in the framebuffer (what
   // the window's Ctrl+S reads).
   std::function<void(long long frame, const DockLayout& layout)> after_step;
+  // Called when the frame is complete, its panel included: the picture `shot -o` would write (one
+  // frame of `shot --video`).
+  std::function<void(long long frame)> after_frame;
 };
 // The loop driver of N headless frames, in the current (headless) surface; the last frame is left
 // in the framebuffer.

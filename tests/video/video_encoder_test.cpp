@@ -14,11 +14,14 @@
 #include <vector>
 
 #include "core/error.h"
+#include "support/decoded_video.h"
 
 namespace cglab {
 namespace {
 
-bool have_ffmpeg() { return std::system("ffmpeg -version >/dev/null 2>&1") == 0; }
+using cglab::testing::block_psnr;
+using cglab::testing::decode_video;
+using cglab::testing::have_ffmpeg;
 
 // A square that moves one pixel right per frame over a horizontal colour ramp of few colours.
 Image test_frame(int width, int height, int index, int channels = 3) {
@@ -41,18 +44,6 @@ std::string temporary_path(const std::string& name) {
 
 void write_file(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
-// Every frame of a video, decoded by ffmpeg as RGB24 at `width` × `height`.
-std::vector<std::vector<std::uint8_t>> decode(const std::string& path, int width, int height) {
-  const std::string command = "ffmpeg -v error -i '" + path + "' -f rawvideo -pix_fmt rgb24 -";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::vector<std::vector<std::uint8_t>> frames;
-  const std::size_t size = static_cast<std::size_t>(width) * height * 3;
-  std::vector<std::uint8_t> frame(size);
-  while (pipe && std::fread(frame.data(), 1, size, pipe) == size) frames.push_back(frame);
-  if (pipe) pclose(pipe);
-  return frames;
-}
-
 std::string encode(VideoFormat format, int width, int height, int count, int channels = 3) {
   VideoEncoder encoder(format, width, height, 30);
   for (int i = 0; i < count; ++i) encoder.add_frame(test_frame(width, height, i, channels));
@@ -73,26 +64,11 @@ TEST(VideoEncoder, Mp4DecodesToTheFramesWithinEncodingLoss) {
   const int width = 64, height = 48, count = 12;
   const std::string path = temporary_path("a.mp4");
   write_file(path, encode(VideoFormat::mp4, width, height, count, 4));
-  const auto frames = decode(path, width, height);
+  const auto frames = decode_video(path, width, height);
   ASSERT_EQ(frames.size(), static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
     const Image expected = test_frame(width, height, i);
-    // 4:2:0 H.264 keeps colour at half resolution, so compare 2x2 block means: the peak
-    // signal-to-noise ratio of what the format keeps.
-    double squared = 0;
-    int samples = 0;
-    for (int y = 0; y + 1 < height; y += 2)
-      for (int x = 0; x + 1 < width; x += 2)
-        for (int c = 0; c < 3; ++c) {
-          double difference = 0;
-          for (int k = 0; k < 4; ++k) {
-            const std::size_t at = (static_cast<std::size_t>(y + k / 2) * width + x + k % 2) * 3 + c;
-            difference += frames[i][at] - expected.pixels[at];
-          }
-          squared += difference * difference / 16;
-          ++samples;
-        }
-    const double psnr = 10 * std::log10(255.0 * 255.0 / (squared / samples));
+    const double psnr = block_psnr(frames[i], expected.pixels, width, height);
     EXPECT_GT(psnr, 30.0) << "frame " << i;
   }
   unlink(path.c_str());
@@ -102,7 +78,7 @@ TEST(VideoEncoder, Mp4OfAnOddSizeKeepsItsPixels) {
   if (!have_ffmpeg()) GTEST_SKIP() << "ffmpeg is not installed";
   const std::string path = temporary_path("odd.mp4");
   write_file(path, encode(VideoFormat::mp4, 63, 47, 3));
-  const auto frames = decode(path, 64, 48);  // padded to even sides
+  const auto frames = decode_video(path, 64, 48);  // padded to even sides
   ASSERT_EQ(frames.size(), 3u);
   const Image expected = test_frame(63, 47, 2);
   // The square's centre keeps its colour in the padded frame.
@@ -120,7 +96,7 @@ TEST(VideoEncoder, GifDecodesToTheSameFrames) {
   const std::string bytes = encode(VideoFormat::gif, width, height, count);
   ASSERT_EQ(bytes.substr(0, 6), "GIF89a");
   write_file(path, bytes);
-  const auto frames = decode(path, width, height);
+  const auto frames = decode_video(path, width, height);
   ASSERT_EQ(frames.size(), static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) EXPECT_EQ(frames[i], test_frame(width, height, i).pixels) << "frame " << i;
   unlink(path.c_str());

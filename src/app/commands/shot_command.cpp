@@ -12,6 +12,7 @@
 #include "core/output_file.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
+#include "video/video_encoder.h"
 
 namespace cglab {
 
@@ -26,6 +27,9 @@ int run_shot_command(std::span<const std::string> args) {
       .flag("--panel",
             "draw the lab's panel docked at the right, as the window does (the view gets the rest); replayed panel "
             "clicks act")
+      .option("--video", "OUT.mp4|OUT.gif",
+              "also write every rendered frame as a video (H.264 MP4 or GIF, encoded by ffmpeg); -o is then optional")
+      .option("--fps", "F", "with --video: frames per second, each frame advancing the lab 1/F s (default 60)")
       .option("--record", "FILE", "record the changes the run makes (those of replayed panel clicks included)")
       .option("--inspect", "FILE", "also write the lab's state after the last frame as JSON (what the dumps print)")
       .option("--panel-items", "FILE",
@@ -44,9 +48,15 @@ int run_shot_command(std::span<const std::string> args) {
     const auto model = create_lab_model(lab_name, context);
     if (print_lab_lists(parser, model->controls())) return 0;
   }
-  if (!parser.has("-o")) parser.fail("missing -o OUT.png");
+  const bool video = parser.has("--video");
+  if (!parser.has("-o") && !video) parser.fail("missing -o OUT.png (or --video OUT.mp4)");
+  if (parser.has("--fps") && !video) parser.fail("--fps needs --video");
+  const int fps = parser.get_int("--fps", 60, 1, 240);
   OutputFiles outputs;
-  const OutputFiles::Id png = outputs.add(parser.get("-o"));
+  const bool png_wanted = parser.has("-o");
+  const OutputFiles::Id png = png_wanted ? outputs.add(parser.get("-o")) : OutputFiles::Id{};
+  const OutputFiles::Id video_file = video ? outputs.add(parser.get("--video")) : OutputFiles::Id{};
+  const VideoFormat video_format = video ? video_format_of(parser.get("--video")) : VideoFormat::mp4;
   const auto size = parser.get_size("--size", {1280, 720}, 2, 8192);
   const int width = size.first, height = size.second;  // plain variables: lambdas capture them (clang 14)
   const long long given_frames = parser.has("--frames") ? parser.get_int("--frames", 1, 1, 1000000) : -1;
@@ -63,7 +73,8 @@ int run_shot_command(std::span<const std::string> args) {
   const OutputFiles::Id items_file = list_items ? outputs.add(parser.get("--panel-items")) : OutputFiles::Id{};
   const bool inspect = parser.has("--inspect");
   const OutputFiles::Id inspect_file = inspect ? outputs.add(parser.get("--inspect")) : OutputFiles::Id{};
-  check_record_path(parser, {parser.get("-o"), parser.get("--panel-items"), parser.get("--inspect")}, replay);
+  check_record_path(
+      parser, {parser.get("-o"), parser.get("--panel-items"), parser.get("--inspect"), parser.get("--video")}, replay);
   std::optional<ReplayRecorder> recorder;
   if (parser.has("--record")) recorder.emplace(parser.get("--record"));
   std::vector<PanelItem> items;
@@ -77,11 +88,18 @@ int run_shot_command(std::span<const std::string> args) {
   host.play(std::move(replay), parser.get("--replay"));
   if (recorder) host.record_to(&*recorder, nullptr);
   if (list_items) run.items = &items;
+  std::optional<VideoEncoder> encoder;
+  if (video) {
+    encoder.emplace(video_format, width, height, fps);
+    run.step_seconds = 1.0 / fps;
+    run.after_frame = [&](long long) { encoder->add_frame(gl::read_pixels(width, height)); };
+  }
   run_headless_frames(run, host);
   const Image image = gl::read_pixels(width, height);
   if (inspect) outputs.stage(inspect_file, host.inspect_json());
   if (recorder) recorder->finish(frames - 1);
-  outputs.stage(png, encode_png(image));
+  if (png_wanted) outputs.stage(png, encode_png(image));
+  if (video) outputs.stage(video_file, encoder->finish());
   if (list_items) {
     std::string listing =
         "# cglab shot --panel-items: ID X,Y (the centre of each button and checkbox, panel coordinates)\n";
@@ -94,7 +112,9 @@ int run_shot_command(std::span<const std::string> args) {
     outputs.stage(items_file, listing);
   }
   outputs.commit();
-  std::vector<std::string> written = {parser.get("-o")};
+  std::vector<std::string> written;
+  if (png_wanted) written.push_back(parser.get("-o"));
+  if (video) written.push_back(parser.get("--video"));
   if (list_items) written.push_back(parser.get("--panel-items"));
   if (inspect) written.push_back(parser.get("--inspect"));
   report_written(parser, written);

@@ -2,6 +2,7 @@
 #include "app/docked_panel.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 #ifndef __EMSCRIPTEN__
 #include <imgui_impl_opengl2.h>
 #endif
@@ -60,12 +61,24 @@ int draw_docked_panel(Lab& lab, const std::string& title, int width, int height,
   PanelMenu choices;
   menu_bar(choices);
   if (menu) *menu = choices;
+  ImGuiWindow* const panel_window = ImGui::GetCurrentWindow();
   try {
     // The file chooser's shipped files: the lab's own data paths (every registered lab has a model).
     const LabModel* model = lab.model();
     draw_controls_panel(lab.controls(), model != nullptr ? model->context().paths : data_paths());
     lab.panel();
   } catch (const std::exception& e) {
+    // A change thrown out of the middle of a widget (a button whose action fails, a combo's choice
+    // that does not load) leaves ImGui's ID, tree and popup stacks as they were at the throw:
+    // close what it opened, so the frame ends balanced instead of failing ImGui's assertion.
+    while (ImGui::GetCurrentWindow() != panel_window) {
+      ImGui::ErrorCheckEndWindowRecover(nullptr);
+      if (ImGui::GetCurrentWindow()->Flags & ImGuiWindowFlags_ChildWindow)
+        ImGui::EndChild();
+      else
+        ImGui::End();
+    }
+    ImGui::ErrorCheckEndWindowRecover(nullptr);
     if (message) *message = e.what();
   }
   const int resized = static_cast<int>(ImGui::GetWindowWidth());

@@ -9,6 +9,7 @@
 
 #include "app/lab_registry.h"
 #include "app/mouse_routing.h"
+#include "core/error.h"
 #include "core/json.h"
 #include "core/progress.h"
 #include "core/standard_output.h"
@@ -182,7 +183,9 @@ void run_headless_frames(const HeadlessRun& run, LabHost& host) {
   }
   set_panel_item_log(nullptr);
   glFinish();
-  if (!message.empty()) std::fprintf(stderr, "cglab: panel: %s\n", message.c_str());
+  // A change the panel could not make (a replayed click that chose a scene that does not load) is
+  // a state the run did not reach: the run fails, and writes nothing (docs/reference.md).
+  if (!message.empty()) throw Error(message);
 }
 
 LabHost& OpenedLabs::open(const std::string& name, const std::function<void(LabHost&)>& first_time,

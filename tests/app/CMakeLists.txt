@@ -1,5 +1,5 @@
 # The app's shared part (lab_session, lab_registry, args: cglab_app_shared) is linked as the programs link it.
-cglab_test(app_cli_tests SOURCES cli_test.cpp replay_test.cpp recording_test.cpp video_cli_test.cpp DEPS cglab_app_shared)
+cglab_test(app_cli_tests SOURCES cli_test.cpp replay_test.cpp recording_test.cpp video_cli_test.cpp panel_failure_test.cpp DEPS cglab_app_shared)
 target_include_directories(app_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(app_cli_tests cglab)
 # Installation and the data search path: runs `cmake --install` of this build tree.

@@ -156,8 +156,8 @@ class SceneReader {
     if (line.tokens.size() < 2) in_.fail(line.number, "'material' needs a NAME");
     const std::string name(line.tokens[1]);
     if (const auto it = defined_line_.find(name); it != defined_line_.end())
-      in_.fail(line.number,
-               "material '" + name + "' redefined (first defined on line " + std::to_string(it->second) + ")");
+      in_.fail(line.number, "material " + quote_token(name) + " redefined (first defined on line " +
+                                std::to_string(it->second) + ")");
     Material m;
     m.name = name;
     std::map<std::string, bool> seen;

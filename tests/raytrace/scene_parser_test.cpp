@@ -122,6 +122,18 @@ TEST(RaytraceSceneParser, ErrorsNameFileAndLine) {
   expect_error("# c\n\nimage 4 3\n  # c\nfrustum -1 1 -1 1 1\n\nbogus\n", 7, "unknown keyword");
 }
 
+TEST(SceneParser, ARedefinedMaterialsLongNameIsCutInTheMessage) {
+  const std::string name(100000, 'n');
+  const std::string text = kHead + "material " + name + " kd 1 1 1\nmaterial " + name + " kd 1 0 0\n";
+  try {
+    parse(text);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 300u) << "the whole name was echoed";
+    EXPECT_NE(e.message().find("redefined"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RaytraceNffParser, ReadsEntitiesAndMapsTheView) {
   TextInput in = TextInput::from_string("t.nff",
                                         "b 0.1 0.2 0.3\n"

@@ -459,4 +459,10 @@ int run(int argc, char** argv) {
 }  // namespace
 }  // namespace cglab::exercise
 
+// Under AddressSanitizer (the asan preset) a student's crash must still end the runner by its signal,
+// as in a plain build, so that cglab reports "crashed (signal 11, ...)": ASan's own SEGV, SIGBUS
+// and SIGFPE handlers would turn it into a report and exit status 1. A plain build never calls it.
+extern "C" const char* __asan_default_options();
+extern "C" const char* __asan_default_options() { return "handle_segv=0:handle_sigbus=0:handle_sigfpe=0"; }
+
 int main(int argc, char** argv) { return cglab::exercise::run(argc, argv); }

@@ -23,10 +23,11 @@ cglab_fuzzer(image SOURCES fuzz_image.cpp stb_image_instrumented.c DEPS cglab::c
 set_source_files_properties(stb_image_instrumented.c PROPERTIES COMPILE_OPTIONS "-w;-Wno-error;-fno-sanitize=pointer-overflow,nonnull-attribute")
 cglab_fuzzer(text_input SOURCES fuzz_text_input.cpp DEPS cglab::core)
 cglab_fuzzer(controls SOURCES fuzz_controls.cpp DEPS cglab::core)
-# lab_session.cpp also holds the headless frame loop, hence cglab::gl (never called here).
+# lab_session.cpp also holds the headless frame loop, hence cglab::gl, and finds the students'
+# runner for --student, hence cglab::exercise (neither is called here).
 cglab_fuzzer(replay
   SOURCES fuzz_replay.cpp lab_registry_without_labs.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_session.cpp ${PROJECT_SOURCE_DIR}/src/app/args.cpp
-  DEPS cglab::core cglab::gl)
+  DEPS cglab::core cglab::gl cglab::exercise)
 if(TARGET cglab::raytrace)
   cglab_fuzzer(scene SOURCES fuzz_scene.cpp DEPS cglab::raytrace)
   cglab_fuzzer(nff SOURCES fuzz_nff.cpp DEPS cglab::raytrace)

@@ -262,8 +262,9 @@ class EmbreePeer {
   EmbreePeer(const EmbreePeer&) = delete;
   EmbreePeer& operator=(const EmbreePeer&) = delete;
 
-  // One pass over the image (same tile order as ours, so both see the same ray coherence).
-  void trace_once(Timing& timing) const {
+  // One pass over the image (same tile order as ours, so both see the same ray coherence); with
+  // `ids`, each pixel's hit written there (primitive + 1, 0: none), as a render writes its id.
+  void trace_once(Timing& timing, std::uint32_t* ids = nullptr) const {
     const RayCamera camera(scene_.camera);
     const int w = scene_.camera.width, h = scene_.camera.height;
     std::uint64_t hits = 0;
@@ -287,7 +288,11 @@ class EmbreePeer {
             rh.ray.mask = UINT32_MAX;
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
             rtcIntersect1(rtc_scene_, &context, &rh);
-            hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            hits += hit;
+            if (ids)
+              ids[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)] =
+                  hit ? rh.hit.primID + 1 : 0;
           }
     });
     timing.add(static_cast<double>(w) * h, s, thread_cpu_seconds() - cpu0);
@@ -416,6 +421,83 @@ void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& 
     if (options.quick && sizes[k] > 100000) break;
     if (options.wants(std::string("dense-") + names[k] + "-spheres"))
       compare_with_embree(std::string("dense-") + names[k] + "-spheres", dense_cloud(sizes[k], resolution), results);
+  }
+}
+
+// The render path on the dense clouds: render() as `raytrace render --threads 1 --stats --ids`
+// runs it (eye rays, an ambient-only material's shading, the frame buffer with each pixel's id),
+// its trace_seconds against Embree's rtcIntersect1 writing each pixel's hit id, passes
+// alternating, best of 3; then the same render on 2 threads (wall and CPU time: on the shared
+// machine the wall ratio shows the load as much as the scaling). The note counts the pixels whose
+// id differs from Embree's (float against double arithmetic at grazing hits and ties).
+void compare_render_with_embree(const std::string& name, Scene scene, std::vector<BenchResult>& results) {
+  scene.materials[0].ka = {0.2, 0.5, 0.8};
+  scene.ambient = {1, 1, 1};
+  const Accelerator accel(scene);
+  const double load_before = load_average();
+  RenderOptions options;
+  options.threads = 1;
+  options.ids = true;
+  options.pool = bench_context().pool;
+  RenderOptions two_threads = options;
+  two_threads.threads = 2;
+  Timing ours, ours2;
+  RenderResult last;
+  const auto render_once = [&](const RenderOptions& o, Timing& timing) {
+    last = render(scene, accel, o);
+    timing.add(pixels(scene), last.trace_seconds, last.trace_cpu_seconds);
+    timing.hits = last.stats.eye_hits;
+  };
+#ifdef CGLAB_HAVE_EMBREE
+  const EmbreePeer peer(scene);
+  Timing embree;
+  std::vector<std::uint32_t> embree_ids(static_cast<std::size_t>(pixels(scene)));
+#endif
+  for (int rep = 0; rep < 3; ++rep) {
+    render_once(options, ours);
+#ifdef CGLAB_HAVE_EMBREE
+    peer.trace_once(embree, embree_ids.data());
+#endif
+    render_once(two_threads, ours2);
+  }
+  char note[512];
+  int used =
+      std::snprintf(note, sizeof note, "%.1f ns/ray (trace_seconds), %llu hits; %s; 1-min load %.2f before, %.2f after",
+                    1e9 / ours.best_rays_per_second, static_cast<unsigned long long>(ours.hits), ours.spread().c_str(),
+                    load_before, load_average());
+#ifdef CGLAB_HAVE_EMBREE
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < embree_ids.size(); ++k) differing += last.frame.ids[k] != embree_ids[k];
+  std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used),
+                "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits; ids differ at %zu pixels)",
+                ours.best_rays_per_second / embree.best_rays_per_second,
+                embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray, 1e9 / embree.best_rays_per_second,
+                static_cast<unsigned long long>(embree.hits), differing);
+#else
+  (void)used;
+#endif
+  results.push_back({name, 1, ours.best_rays_per_second, "rays/s", note});
+#ifdef CGLAB_HAVE_EMBREE
+  results.push_back({"peer-embree-" + name, 1, embree.best_rays_per_second, "rays/s", embree.spread()});
+#endif
+  std::snprintf(note, sizeof note,
+                "%.2fx of 1 thread in wall time (best %.1f ms vs %.1f ms); CPU time %.1f ms (1 thread: %.1f ms); "
+                "1-min load %.2f",
+                ours.best_wall_seconds / ours2.best_wall_seconds, 1e3 * ours2.best_wall_seconds,
+                1e3 * ours.best_wall_seconds, 1e3 * ours2.best_cpu_seconds, 1e3 * ours.best_cpu_seconds,
+                load_average());
+  results.push_back({name, 2, ours2.best_rays_per_second, "rays/s", note});
+}
+
+// The rows render-dense-1k … render-dense-1m-spheres (--quick: 256², up to 10⁵).
+void bench_render_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& results) {
+  const int resolution = options.quick ? 256 : 1024;
+  const int sizes[] = {1000, 10000, 100000, 1000000};
+  const char* names[] = {"1k", "10k", "100k", "1m"};
+  for (int k = 0; k < 4; ++k) {
+    if (options.quick && sizes[k] > 100000) break;
+    const std::string name = std::string("render-dense-") + names[k] + "-spheres";
+    if (options.wants(name)) compare_render_with_embree(name, dense_cloud(sizes[k], resolution), results);
   }
 }
 
@@ -567,6 +649,7 @@ void bench_primary_scaling(const BenchOptions& options, std::vector<BenchResult>
 std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   std::vector<BenchResult> results;  // --only: each group runs only if one of its rows is wanted
   bench_dense_spheres(options, results);
+  bench_render_dense_spheres(options, results);
   bench_spd_triangles(options, results);
   bench_lab_first_pass(options, results);
   if (options.wants("primary-10k-spheres")) bench_primary_10k(options, results);

@@ -89,7 +89,7 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
         const Sphere& s = scene.spheres[index];
         refs_.push_back(ref(kSphere, static_cast<std::uint32_t>(spheres_.size())));
         spheres_.push_back({s.center, s.radius});
-        sphere_source_.push_back(index);
+        sphere_owner_.push_back({s.object, s.material});
         break;
       }
       case kTriangle: {
@@ -202,7 +202,10 @@ inline void Accelerator::leaf_spheres_closest(std::uint32_t first, std::uint32_t
     for (unsigned found = test4.roots(&spheres_[i].center.x, first_lanes(i, end), *limit, t); found;
          found &= found - 1) {
       const int k = __builtin_ctz(found);
-      if (t[k] < *limit) *limit = t[k], *hit = {t[k], ref(kSphere, i + static_cast<std::uint32_t>(k)), 0, 0};
+      if (t[k] < *limit) {
+        *limit = t[k], *hit = {t[k], ref(kSphere, i + static_cast<std::uint32_t>(k)), 0, 0};
+        prefetch_owner(i + static_cast<std::uint32_t>(k));
+      }
     }
   }
 }
@@ -252,8 +255,10 @@ inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, c
       }
 #endif
       for (std::uint32_t i = first; i < end; ++i)
-        if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, *limit, &t))
+        if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, *limit, &t)) {
           *limit = t, *hit = {t, ref(kSphere, i), 0, 0};
+          prefetch_owner(i);
+        }
       break;
     case kTriangleLeaf:
 #if defined(__AVX2__) && defined(__FMA__)
@@ -453,6 +458,26 @@ Hit Accelerator::closest_brute_force(const Ray& ray, double t_min, double t_max)
   return hit;
 }
 
+Accelerator::Owner Accelerator::owner(const Hit& hit) const {
+  const std::uint32_t index = hit.primitive & ((1u << kIndexBits) - 1);
+  switch (hit.primitive >> kIndexBits) {
+    case kSphere:
+      return sphere_owner_[index];
+    case kTriangle: {
+      const Triangle& src = scene_.triangles[triangles_[index].source];
+      return {src.object, src.material};
+    }
+    case kCone: {
+      const Cone& src = scene_.cones[cones_[index].source];
+      return {src.object, src.material};
+    }
+    default: {
+      const Plane& p = scene_.planes[index];
+      return {p.object, p.material};
+    }
+  }
+}
+
 SurfacePoint Accelerator::surface(const Ray& ray, const Hit& hit) const {
   SurfacePoint s;
   const std::uint32_t index = hit.primitive & ((1u << kIndexBits) - 1);
@@ -460,13 +485,13 @@ SurfacePoint Accelerator::surface(const Ray& ray, const Hit& hit) const {
   switch (hit.primitive >> kIndexBits) {
     case kSphere: {
       const SphereData& d = spheres_[index];
-      const Sphere& src = scene_.spheres[sphere_source_[index]];
+      const Owner& owner = sphere_owner_[index];
       const Vec3d n = normalize(s.position - d.center);
       // Project the point back onto the sphere: removes the error of o + t·d along the normal.
       s.position = d.center + n * d.radius;
       s.geometric_normal = s.shading_normal = n;
-      s.object = src.object;
-      s.material = src.material;
+      s.object = owner.object;
+      s.material = owner.material;
       break;
     }
     case kTriangle: {

@@ -49,6 +49,11 @@ class Accelerator {
   // True if anything lies on the ray with t in (t_min, t_max).
   bool occluded(const Ray& ray, double t_min, double t_max) const;
   SurfacePoint surface(const Ray& ray, const Hit& hit) const;
+  // The object id and material of a hit: surface()'s, without the point and normals.
+  struct Owner {
+    std::uint32_t object, material;
+  };
+  Owner owner(const Hit& hit) const;
 
   // The same closest-hit answer by testing every primitive: the reference for tests.
   Hit closest_brute_force(const Ray& ray, double t_min = 0, double t_max = INFINITY) const;
@@ -104,13 +109,18 @@ class Accelerator {
     float t_near;
   };
   void prefetch(const StackEntry& entry) const;
+  // Starts fetching a sphere's owner as soon as it becomes the closest hit so far: shading reads
+  // it next, and at 10⁶ spheres it is outside the caches (the rest of the traversal hides the fetch).
+  void prefetch_owner(std::uint32_t sphere) const { __builtin_prefetch(&sphere_owner_[sphere]); }
 
   const Scene& scene_;
   Bvh bvh_;
   WideBvh wide_;
   std::vector<std::uint32_t> refs_;  // BVH slot order
   std::vector<SphereData, HugePageAllocator<SphereData>> spheres_;
-  std::vector<std::uint32_t> sphere_source_;  // index in scene.spheres, parallel to spheres_
+  // Each sphere's object id and material, parallel to spheres_: what shading reads of a hit
+  // sphere, without a second dependent fetch through the scene's spheres.
+  std::vector<Owner> sphere_owner_;
   std::vector<TriangleData, HugePageAllocator<TriangleData>> triangles_;
   std::vector<ConeData, HugePageAllocator<ConeData>> cones_;
   // AVX2 builds: triangles_' v0, e1, e2 as nine coordinate arrays of triangle_stride_ each.

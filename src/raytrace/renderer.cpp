@@ -5,19 +5,20 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <utility>
 
 #include "core/thread_pool.h"
 
 namespace cglab::raytrace {
 
-Frame::Frame(int w, int h) : width(w), height(h) {
+Frame::Frame(int w, int h, FrameChannels channels) : width(w), height(h) {
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   color_sum.assign(n, Vec3d{});
   samples.assign(n, 0);
-  ids.assign(n, 0);
-  normals.assign(n, Vec3f{});
-  depth.assign(n, INFINITY);
+  if (channels.ids) ids.assign(n, 0);
+  if (channels.normals) normals.assign(n, Vec3f{});
+  if (channels.depth) depth.assign(n, INFINITY);
 }
 
 Vec3d Frame::color(int i, int j) const {
@@ -34,6 +35,9 @@ std::vector<Tile> make_tiles(int width, int height, int size) {
 }
 
 namespace {
+
+// CPU time of the whole process (every render thread), for RenderResult::trace_cpu_seconds.
+double process_cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 std::uint64_t mix(std::uint64_t z) {
   z += 0x9E3779B97F4A7C15ull;
@@ -76,22 +80,42 @@ void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile
                  RayStats& stats) {
   // Counted locally and added once: the callers' per-worker RayStats may share a cache line.
   RayStats local;
+  // Set up once per tile: whether the pixel centers alone are cast (no jitter seed needed), and
+  // which of the first eye ray's records the frame keeps.
+  const bool centered = pass == 0 && spp == 1;
+  const bool keep_ids = pass == 0 && !frame.ids.empty(), keep_normals = pass == 0 && !frame.normals.empty(),
+             keep_depth = pass == 0 && !frame.depth.empty();
+  const bool wants_info = keep_ids || keep_normals || keep_depth;
+  PrimaryInfo asked;  // what the tracer records of the first eye ray
+  asked.geometry = keep_normals || keep_depth;
   for (int j = tile.y0; j < tile.y1; ++j) {
     for (int i = tile.x0; i < tile.x1; ++i) {
       const std::size_t px = frame.index(i, j);
-      const std::uint64_t seed = pixel_seed(px, pass);
       Vec3d sum{};
+      if (centered) {
+        // Pass 0's one centered sample, the lab's first pass and the command line's default:
+        // no jitter, and a store in place of the sums (the frame is empty in pass 0).
+        PrimaryInfo info = asked;
+        sum = tracer.trace_eye(camera.ray(i, j), local, wants_info ? &info : nullptr);
+        if (keep_ids) frame.ids[px] = info.object;
+        if (keep_normals) frame.normals[px] = Vec3f(info.normal);
+        if (keep_depth) frame.depth[px] = static_cast<float>(info.distance);
+        frame.color_sum[px] = sum;
+        frame.samples[px] = 1;
+        continue;
+      }
+      const std::uint64_t seed = pixel_seed(px, pass);
       for (int k = 0; k < spp; ++k) {
         // pixel_sample_offset's rule, written out: calling it here (even inlined) changes how
         // GCC 12 allocates this loop's registers, about 40 instructions more per pixel.
-        const Vec2d o = pass == 0 && spp == 1 ? Vec2d{0, 0} : sample_offset(seed, k, spp);
-        PrimaryInfo info;
-        const bool first = pass == 0 && k == 0;
+        const Vec2d o = sample_offset(seed, k, spp);
+        PrimaryInfo info = asked;
+        const bool first = wants_info && k == 0;
         sum += tracer.trace_eye(camera.ray(i + o.x, j + o.y), local, first ? &info : nullptr);
         if (first) {
-          frame.ids[px] = info.object;
-          frame.normals[px] = Vec3f(info.normal);
-          frame.depth[px] = static_cast<float>(info.distance);
+          if (keep_ids) frame.ids[px] = info.object;
+          if (keep_normals) frame.normals[px] = Vec3f(info.normal);
+          if (keep_depth) frame.depth[px] = static_cast<float>(info.distance);
         }
       }
       frame.color_sum[px] += sum;
@@ -125,10 +149,12 @@ RenderResult render(const Scene& scene, const Accelerator& accel, const RenderOp
   const int spp = options.spd ? 1 : std::max(1, options.spp);
   const RayCamera camera(scene.camera, gw, gh);
   const Tracer tracer(scene, accel, options.max_depth, options.spd);
-  Frame grid(gw, gh);
+  const FrameChannels channels{options.ids, false, false};
+  Frame grid(gw, gh, channels);
   const auto tiles = make_tiles(gw, gh);
   std::vector<RayStats> per_worker(static_cast<std::size_t>(result.threads));
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
   const int tile_count = static_cast<int>(tiles.size());
   std::atomic<int> tiles_done{0};
   for_each_tile(options.pool != nullptr ? *options.pool : shared_thread_pool(), tile_count, result.threads,
@@ -140,21 +166,20 @@ RenderResult render(const Scene& scene, const Accelerator& accel, const RenderOp
                 },
                 {});
   result.trace_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.trace_cpu_seconds = process_cpu_seconds() - cpu_start;
   for (const auto& s : per_worker) result.stats += s;
   if (!options.spd) {
     result.frame = std::move(grid);
     return result;
   }
-  // Each pixel averages its four corners; ids, normals and depth come from its lower-left corner.
-  Frame frame(w, h);
+  // Each pixel averages its four corners; its id comes from its lower-left corner.
+  Frame frame(w, h, channels);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       const std::size_t px = frame.index(i, j), c = grid.index(i, j);
       frame.color_sum[px] = grid.color(i, j) + grid.color(i + 1, j) + grid.color(i, j + 1) + grid.color(i + 1, j + 1);
       frame.samples[px] = 4;
-      frame.ids[px] = grid.ids[c];
-      frame.normals[px] = grid.normals[c];
-      frame.depth[px] = grid.depth[c];
+      if (options.ids) frame.ids[px] = grid.ids[c];
     }
   result.frame = std::move(frame);
   return result;

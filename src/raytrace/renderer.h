@@ -15,19 +15,28 @@
 namespace cglab::raytrace {
 
 // What rendering costs per pixel at most, for the memory budget (core/memory_budget.h): a Frame's
-// 48 bytes, the RGB8 picture made of it and the PNG being encoded.
+// 48 bytes (all channels), the RGB8 picture made of it and the PNG being encoded.
 constexpr std::uint64_t kRenderBytesPerPixel = 64;
 
-// Per-pixel accumulation, row 0 at the bottom (pixel (i, j) is index j·width + i).
+// Which records of each pixel's first eye ray a Frame keeps besides its colour. The lab's views
+// show all three; a command-line render needs the ids for --ids alone, and a channel not kept is
+// neither allocated nor written (an eye ray of an ambient material costs little more than the
+// traversal, so each per-pixel store counts).
+struct FrameChannels {
+  bool ids = true, normals = true, depth = true;
+};
+
+// Per-pixel accumulation, row 0 at the bottom (pixel (i, j) is index j·width + i). The colour sum
+// stays in double: the picture is the sum's mean rounded once, as docs/reference.md gives it.
 struct Frame {
   int width = 0, height = 0;
   std::vector<Vec3d> color_sum;
   std::vector<std::uint32_t> samples;
-  std::vector<std::uint32_t> ids;  // object seen by the pixel's first eye ray (0: none)
-  std::vector<Vec3f> normals;      // its facing unit normal
-  std::vector<float> depth;        // its distance from the eye (inf: none)
+  std::vector<std::uint32_t> ids;  // object seen by the pixel's first eye ray (0: none); empty: not kept
+  std::vector<Vec3f> normals;      // its facing unit normal; empty: not kept
+  std::vector<float> depth;        // its distance from the eye (inf: none); empty: not kept
   Frame() = default;
-  Frame(int w, int h);
+  Frame(int w, int h, FrameChannels channels = {});
   std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i);
   }
@@ -52,7 +61,8 @@ std::uint64_t pixel_seed(std::size_t pixel_index, int pass);
 Vec2d pixel_sample_offset(std::uint64_t seed, int pass, int k, int spp);
 
 // Adds `spp` samples (pass `pass` of a progressive refinement: varying the jitter) to every pixel
-// of the tile. Pass 0 also records ids, normals and depth of the first sample.
+// of the tile; pass 0 stores them (the frame is empty then). Pass 0 also records the channels the
+// frame keeps (ids, normals, depth) of the first sample.
 void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile, int spp, int pass, Frame& frame,
                  RayStats& stats);
 
@@ -69,6 +79,7 @@ struct RenderOptions {
   int spp = 1;
   bool spd = false;  // SPD testing procedure: (W+1)×(H+1) corner rays, 2×2 averaged into W×H
   int max_depth = 5;
+  bool ids = true;  // keep each pixel's object id (Frame::ids, for --ids); normals and depth are the lab's alone
   // The pool the tiles run on; null: the program's pool, shared_thread_pool() (core/thread_pool.h).
   ThreadPool* pool = nullptr;
 };
@@ -77,6 +88,7 @@ struct RenderResult {
   Frame frame;  // W × H pixels (after SPD averaging)
   RayStats stats;
   double trace_seconds = 0;
+  double trace_cpu_seconds = 0;  // the process's CPU time over the same span (all render threads)
   int threads = 1;
 };
 

@@ -29,6 +29,7 @@ struct RayStats {
 
 // What the eye ray of a sample saw, besides its color (for --ids and the lab's views).
 struct PrimaryInfo {
+  bool geometry = true;      // asked for: the normal and distance too (false: the object alone)
   std::uint32_t object = 0;  // 0: background
   Vec3d normal{};            // unit shading normal facing the eye (zero on background)
   double distance = INFINITY;

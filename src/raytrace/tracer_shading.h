@@ -44,6 +44,19 @@ Vec3d Tracer::trace_ray(const Ray& ray, int depth, RayStats& stats, PrimaryInfo*
 
 template <bool kExplain> Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats,
                                              PrimaryInfo* info, RayNode* node) const {
+  if constexpr (!kExplain) {
+    // No light to shade and no record of the point asked for: if the material spawns no ray
+    // either, the color is the ambient term alone (below, the same product), and only the hit's
+    // object and material are read (Accelerator::owner), not its point and normals.
+    if (scene_.lights.empty() && !(info && info->geometry)) {
+      const Accelerator::Owner owner = accel_.owner(hit);
+      const Material& m = scene_.materials[owner.material];
+      if (depth >= max_depth_ || (!(m.reflect > 0) && !(m.transmit > 0))) {
+        if (info) info->object = owner.object;
+        return m.ka * scene_.ambient;
+      }
+    }
+  }
   const SurfacePoint sp = accel_.surface(ray, hit);
   const Material& m = scene_.materials[sp.material];
   // Face the normals toward the ray; the geometric one decides which side the ray came from
@@ -53,8 +66,11 @@ template <bool kExplain> Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int
   Vec3d n = leaving ? -sp.shading_normal : sp.shading_normal;
   if (dot(n, ng) < 0) n = ng;  // an interpolated normal may lean past the surface at silhouettes
   const Vec3d p = sp.position;
-  const double dlen = length(ray.direction);
-  const Vec3d v = ray.direction * (-1.0 / dlen);
+  // A hit with no light to shade and no ray to spawn is its ambient term alone: the view direction
+  // (a square root and a division) is worked out only where something uses it.
+  const bool spawns = depth < max_depth_ && (m.reflect > 0 || m.transmit > 0);
+  const bool lit_or_spawns = !scene_.lights.empty() || spawns;
+  const double dlen = info || lit_or_spawns ? length(ray.direction) : 1.0;
   if (info) {
     info->object = sp.object;
     info->normal = n;
@@ -70,6 +86,8 @@ template <bool kExplain> Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int
     node->normal = n;
     node->ambient = color;
   }
+  if (!lit_or_spawns) return color;
+  const Vec3d v = ray.direction * (-1.0 / dlen);
   const Vec3d shadow_origin = offset_point(p, ng);
   for (const Light& light : scene_.lights) {
     LightTerm* term = nullptr;
@@ -97,9 +115,8 @@ template <bool kExplain> Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int
     }
   }
 
-  if (depth >= max_depth_) return color;
+  if (!spawns) return color;
   const bool reflects = m.reflect > 0, transmits = m.transmit > 0;
-  if (!reflects && !transmits) return color;
 
   const Vec3d dn = -v;
   const double cos_i = -dot(dn, n);  // > 0: n faces the ray

@@ -55,6 +55,7 @@ int render_command(std::span<const std::string> args) {
   options.threads = parser.get_int("--threads", 0, 1, 1024);
   options.spp = parser.get_int("--spp", 1, 1, 65536);
   options.spd = parser.has("--spd");
+  options.ids = parser.has("--ids");  // the frame keeps the ids only for --ids
   if (options.spd && parser.has("--spp"))
     parser.fail("--spd fixes the sampling (corner rays); it cannot be combined with --spp");
   // Both outputs are checked before the scene is read, and written as one set: both or neither.

@@ -501,6 +501,66 @@ void bench_render_dense_spheres(const BenchOptions& options, std::vector<BenchRe
   }
 }
 
+// An SPD scene at its distributed size, written by spd/ and read back by the NFF parser.
+Scene spd_scene(const spd::Generator& generator) {
+  std::ostringstream text;
+  spd::NffWriter writer(text);
+  generator.write(writer, generator.default_size);
+  TextInput input = TextInput::from_string(std::string(generator.name) + ".nff", text.str());
+  return parse_nff(input);
+}
+
+// The rows spd-render-NAME for all seven SPD scenes at their distributed size: the whole render
+// by SPD's testing procedure (`raytrace render --spd`: 513² corner rays, shadow, mirror and
+// refracted rays to depth 5), every ray kind counted, on 1 thread and on 2 (passes alternating,
+// best of 3; --quick: 64² pixels, best of 1). Rays per second of trace_seconds; the note gives the
+// render's milliseconds, its rays by kind and, for 2 threads, wall and CPU time against 1 thread.
+void bench_spd_renders(const BenchOptions& options, std::vector<BenchResult>& results) {
+  for (const spd::Generator& generator : spd::generators()) {
+    const std::string name = "spd-render-" + std::string(generator.name);
+    if (!options.wants(name)) continue;
+    Scene scene = spd_scene(generator);
+    if (options.quick) scene.camera.width = scene.camera.height = 64;
+    const Accelerator accel(scene);
+    const double load_before = load_average();
+    RenderOptions one;
+    one.spd = true;
+    one.threads = 1;
+    one.ids = false;  // as `raytrace render --spd` without --ids
+    one.pool = bench_context().pool;
+    RenderOptions two = one;
+    two.threads = 2;
+    Timing timing1, timing2;
+    RayStats stats;
+    for (int rep = 0; rep < (options.quick ? 1 : 3); ++rep)
+      for (auto [o, timing] : {std::pair{&one, &timing1}, std::pair{&two, &timing2}}) {
+        const RenderResult r = render(scene, accel, *o);
+        stats = r.stats;
+        timing->add(static_cast<double>(stats.total()), r.trace_seconds, r.trace_cpu_seconds);
+      }
+    char note[512];
+    std::snprintf(
+        note, sizeof note,
+        "%.1f ms; %u objects; %llu rays (%llu eye, %llu shadow, %llu reflected, %llu refracted); CPU %.1f ms; "
+        "%s; 1-min load %.2f before",
+        1e3 * timing1.best_wall_seconds, scene.object_count, static_cast<unsigned long long>(stats.total()),
+        static_cast<unsigned long long>(stats.eye_rays), static_cast<unsigned long long>(stats.shadow_rays),
+        static_cast<unsigned long long>(stats.reflect_rays), static_cast<unsigned long long>(stats.refract_rays),
+        1e3 * timing1.best_cpu_seconds, timing1.spread().c_str(), load_before);
+    BenchResult row{name, 1, timing1.best_rays_per_second, "rays/s", note};
+    row.objects = scene.object_count;
+    results.push_back(row);
+    std::snprintf(
+        note, sizeof note,
+        "%.1f ms; %.2fx of 1 thread in wall time; CPU time %.1f ms (1 thread: %.1f ms); 1-min load %.2f after",
+        1e3 * timing2.best_wall_seconds, timing1.best_wall_seconds / timing2.best_wall_seconds,
+        1e3 * timing2.best_cpu_seconds, 1e3 * timing1.best_cpu_seconds, load_average());
+    row = {name, 2, timing2.best_rays_per_second, "rays/s", note};
+    row.objects = scene.object_count;
+    results.push_back(row);
+  }
+}
+
 // The SPD triangle scenes at their distributed size (teapot, gears, tetra, mount),
 // generated in memory (spd/), their triangles only (the polygons triangulated as the renderer
 // does; mount's spheres and the floors left out, so that Embree's triangle mesh holds the same
@@ -508,12 +568,7 @@ void bench_render_dense_spheres(const BenchOptions& options, std::vector<BenchRe
 void bench_spd_triangles(const BenchOptions& options, std::vector<BenchResult>& results) {
   for (const char* name : {"teapot", "gears", "tetra", "mount"}) {
     if (!options.wants("spd-" + std::string(name) + "-triangles")) continue;
-    const spd::Generator* generator = spd::find_generator(name);
-    std::ostringstream text;
-    spd::NffWriter writer(text);
-    generator->write(writer, generator->default_size);
-    TextInput input = TextInput::from_string(std::string(name) + ".nff", text.str());
-    Scene scene = parse_nff(input);
+    Scene scene = spd_scene(*spd::find_generator(name));
     scene.spheres.clear();
     scene.planes.clear();
     scene.cones.clear();
@@ -569,7 +624,7 @@ void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>&
     std::snprintf(note, sizeof note,
                   "first pass %dx%d after an orbit (30, 10 degrees): %llu rays (%llu eye, %llu shadow, %llu reflected, "
                   "%llu refracted), %.1f Mrays/s, "
-                  "CPU %.1f ms; target <= 100 ms; 1-min load %.2f before, %.2f after",
+                  "CPU %.1f ms; target <= 50 ms wall; 1-min load %.2f before, %.2f after",
                   c.width, c.height, static_cast<unsigned long long>(pass_stats.total()),
                   static_cast<unsigned long long>(pass_stats.eye_rays),
                   static_cast<unsigned long long>(pass_stats.shadow_rays),
@@ -656,6 +711,7 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   const std::string large_row = options.quick ? "primary-100k-spheres" : "primary-1m-spheres";
   if (options.wants("primary-1k-spheres") || options.wants(large_row)) bench_primary_scaling(options, results);
   bench_spd_balls(options, results);
+  bench_spd_renders(options, results);
   return results;
 }
 

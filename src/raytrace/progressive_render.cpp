@@ -32,7 +32,12 @@ RayStats ProgressiveRender::advance(const Tracer& tracer, const RayCamera& camer
   const double start = timed ? budget.clock() : 0.0;
   const int pass_at_start = pass_;
   for (;;) {
-    const std::size_t batch = std::min(tiles_.size() - next_tile_, static_cast<std::size_t>(threads) * 2);
+    // Timed: batches of 2 tiles per thread, so that the call stops soon after its budget. Untimed
+    // (the rest of the current pass): one hand-out of all of its tiles, each batch being a wake-up
+    // of the pool's threads (600 of them for a 640×480 pass on 2 threads otherwise); the tiles
+    // still go out center-first through the pool's counter.
+    const std::size_t left = tiles_.size() - next_tile_;
+    const std::size_t batch = timed ? std::min(left, static_cast<std::size_t>(threads) * 2) : left;
     const int spp = pass_ == 0 ? 1 : kRefinementSamples;
     std::vector<RayStats> stats(static_cast<std::size_t>(threads));
     for_each_tile(pool, static_cast<int>(batch), threads, [&](int t, int worker) {

@@ -31,7 +31,8 @@ class ProgressiveRender {
     double seconds = 0;             // > 0: stop after the batch that used it up; 0: after the pass that was current
     std::function<double()> clock;  // seconds on a monotonic clock (used only when seconds > 0)
   };
-  // Renders batches of tiles (2 per thread) until the budget is spent or the image is done.
+  // Renders batches of tiles (2 per thread; without a time budget, the rest of the pass at once)
+  // until the budget is spent or the image is done.
   // Returns the rays cast by this call.
   RayStats advance(const Tracer& tracer, const RayCamera& camera, const Budget& budget);
 

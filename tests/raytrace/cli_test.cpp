@@ -192,3 +192,34 @@ TEST(RaytraceCli, BenchOnlyRunsTheRowsNamed) {
   }
   EXPECT_TRUE(ours) << r.out;
 }
+
+// The render-path rows (render() with its frame and shading, 1 and 2 threads) beside Embree's, and
+// one whole-render row per SPD scene on 1 and 2 threads with its object count: `--only render-`
+// names both groups.
+TEST(RaytraceCli, BenchHasRenderPathAndWholeSpdRenderRows) {
+  const auto r = run_cglab("bench raytrace --quick --json --only render-", scratch("bench-render"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cglab::testing::Json json = cglab::testing::JsonParser::parse(r.out);
+  const auto count = [&](const std::string& name, int threads) {
+    int n = 0;
+    for (const auto& row : json["results"].array)
+      if (row["name"].string == name && row["threads"].number == threads && row["value"].number > 0 &&
+          row["unit"].string == "rays/s")
+        ++n;
+    return n;
+  };
+  for (const char* size : {"1k", "10k", "100k"}) {
+    const std::string name = std::string("render-dense-") + size + "-spheres";
+    EXPECT_EQ(count(name, 1), 1) << name << " in " << r.out;
+    EXPECT_EQ(count(name, 2), 1) << name << " in " << r.out;
+  }
+  for (const char* scene : {"balls", "gears", "mount", "rings", "teapot", "tetra", "tree"}) {
+    const std::string name = std::string("spd-render-") + scene;
+    EXPECT_EQ(count(name, 1), 1) << name << " in " << r.out;
+    EXPECT_EQ(count(name, 2), 1) << name << " in " << r.out;
+    for (const auto& row : json["results"].array)
+      if (row["name"].string == name) {
+        EXPECT_GT(row["objects"].number, 0) << name;
+      }
+  }
+}

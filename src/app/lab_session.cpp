@@ -13,6 +13,7 @@
 
 #include "app/lab_registry.h"
 #include "core/data_paths.h"
+#include "core/memory_budget.h"
 #include "core/output_file.h"
 #include "core/profiler.h"
 #include "core/suggest.h"
@@ -189,6 +190,9 @@ void apply_replay_event(const std::string& path, Controls& controls, const Repla
     apply_event(controls, event.event);
   } catch (const InputError&) {
     throw;  // names its own file (a curve file the action read, say)
+  } catch (const MemoryBudgetError& error) {
+    // Still over the budget (exit 2, docs/hardening.md), now naming the recorded line.
+    throw MemoryBudgetError(InputError(path, event.line, error.what()).what());
   } catch (const Error& error) {
     throw InputError(path, event.line, error.what());
   }

@@ -18,7 +18,7 @@ namespace {
 // An id in the reader's duplicate check: the hash node and its bucket.
 constexpr std::uint64_t kIdSetBytes = 48;
 
-ParticleState read_state(TextInput& in) {
+ParticleState read_state(TextInput& in, long long max_count) {
   ParticleState s;
   const auto header = in.next(',');
   if (!header) in.fail(1, std::string("missing header line '") + kStateCsvHeader + "'");
@@ -32,8 +32,8 @@ ParticleState read_state(TextInput& in) {
   std::unordered_set<std::int64_t> ids;
   std::size_t next_budget_check = std::size_t(1) << 16;
   while (auto line = in.next(',')) {
-    if (s.id.size() >= static_cast<std::size_t>(kMaxParticleCount))
-      in.fail(line->number, "more than " + std::to_string(kMaxParticleCount) + " particles (the count limit)");
+    if (s.id.size() >= static_cast<std::size_t>(max_count))
+      in.fail(line->number, "more than " + std::to_string(max_count) + " particles (the count limit)");
     if (s.id.size() == next_budget_check) {
       // The arrays double as they grow: what the next doubling, the id set and the run need.
       check_memory(memory_product(2 * s.id.size(), kParticleBytes + kIdSetBytes + kParticleCsvBytes),
@@ -81,14 +81,14 @@ TextLimits state_csv_limits() {
 
 }  // namespace
 
-ParticleState read_state_csv(const std::string& path) {
+ParticleState read_state_csv(const std::string& path, long long max_count) {
   TextInput in = TextInput::open(path, state_csv_limits());
-  return read_state(in);
+  return read_state(in, max_count);
 }
 
-ParticleState parse_state_csv(const std::string& name, const std::string& text) {
+ParticleState parse_state_csv(const std::string& name, const std::string& text, long long max_count) {
   TextInput in = TextInput::from_string(name, text, state_csv_limits());
-  return read_state(in);
+  return read_state(in, max_count);
 }
 
 std::string format_state_csv(const ParticleState& s) {

@@ -6,14 +6,18 @@
 
 #include <string>
 
+#include "particles/particle_parameters.h"
 #include "particles/particle_state.h"
 
 namespace cglab::particles {
 
 inline constexpr const char* kStateCsvHeader = "id,px,py,pz,vx,vy,vz,mass,life";
 
-ParticleState read_state_csv(const std::string& path);
-ParticleState parse_state_csv(const std::string& name, const std::string& text);
+// More than `max_count` rows (the count limit of `count`, kMaxParticleCount) are refused at the
+// first row over it; the memory budget is checked as the arrays grow.
+ParticleState read_state_csv(const std::string& path, long long max_count = kMaxParticleCount);
+ParticleState parse_state_csv(const std::string& name, const std::string& text,
+                              long long max_count = kMaxParticleCount);
 std::string format_state_csv(const ParticleState& state);
 
 }  // namespace cglab::particles

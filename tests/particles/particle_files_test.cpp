@@ -130,5 +130,22 @@ TEST(ParticlesConfig, ShippedDefaultConfigSpellsOutTheDefaults) {
   EXPECT_EQ(format_config(read), format_config(ParticleParameters{}));
 }
 
+TEST(ParticlesStateCsv, RowsOverTheCountLimitAreRefusedAtTheFirstRowOverIt) {
+  // The limit `count` has (5·10^7) also bounds --state-in: 67.5 million rows were read before. Its
+  // rule is tested at a small limit; a file of 5·10^7 rows (900 MB) is beyond a test's means.
+  EXPECT_EQ(kMaxParticleCount, 50000000);
+  std::string text = std::string(kStateCsvHeader) + "\n";
+  for (int id = 0; id < 5; ++id) text += std::to_string(id) + ",0,0,0,0,0,0,1,5\n";
+  EXPECT_EQ(parse_state_csv("s.csv", text, 5).id.size(), 5u);
+  text += "5,0,0,0,0,0,0,1,5\n";
+  try {
+    parse_state_csv("s.csv", text, 5);
+    ADD_FAILURE() << "six rows accepted under a limit of five";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "s.csv:7: more than 5 particles (the count limit)");
+  }
+  EXPECT_EQ(parse_state_csv("s.csv", text).id.size(), 6u);  // the real limit is far away
+}
+
 }  // namespace
 }  // namespace cglab::particles

@@ -71,6 +71,32 @@ TEST_F(OwnFilesAndBudgetCli, ABrokenSceneChosenBySetOrReplayFailsTheShot) {
   EXPECT_EQ(read_whole_file(out).substr(1, 3), "PNG");
 }
 
+TEST_F(OwnFilesAndBudgetCli, TheDefaultSceneFromTheUsersFolderMustLoadAsAsked) {
+  // The lab opens on spheres.scene, the user's own before the shipped one. Broken, or too large
+  // for the budget, it was shown as "no scene" or silently at a lowered scale, and the shot exited 0.
+  const std::string out = path("d.png"), own = path("scenes/spheres.scene");
+  write_whole_file(own, "image 8 8\nfrustum -1 1 -1 1 1\nbogus\n");
+  expect_refused_at(shot_raytrace("", out), own + ":3: ", out);
+  write_whole_file(own, "image 4000 4000\nfrustum -1 1 -1 1 1\nlookat 0 0 4  0 0 0  0 1 0\n");
+  const auto big = shot_raytrace("--max-memory 64M", out);
+  EXPECT_EQ(big.status, 2) << big.err;
+  EXPECT_NE(big.err.find("a 4000x4000 render needs about "), std::string::npos) << big.err;
+  EXPECT_EQ(read_whole_file(out), "previous picture");
+  // Another scene chosen on the command line is what the shot shows, whatever the default did.
+  for (const char* choice : {"--set scene=good.scene", "--set scale=5"}) {
+    const auto chosen = shot_raytrace(std::string(choice) + " --max-memory 64M", out);
+    EXPECT_EQ(chosen.status, 0) << choice << ": " << chosen.err;
+    EXPECT_EQ(read_whole_file(out).substr(1, 3), "PNG") << choice;
+  }
+  // A replayed scene change over the budget is the budget's refusal (exit 2), naming the line.
+  write_whole_file(path("big.replay"), "0 set scene=good.scene\n3 set scene=spheres.scene\n");
+  const auto replayed = shot_raytrace("--max-memory 64M --replay '" + path("big.replay") + "'", out);
+  EXPECT_EQ(replayed.status, 2) << replayed.err;
+  EXPECT_EQ(replayed.err.rfind("cglab: " + path("big.replay") + ":2: a 4000x4000 render needs about ", 0), 0u)
+      << replayed.err;
+  EXPECT_EQ(read_whole_file(out), "previous picture");
+}
+
 TEST_F(OwnFilesAndBudgetCli, AMalformedCurveLoadedByTheParticlesLabFailsTheShot) {
   const std::string out = path("p.png"), curve = path("bad.curve");
   write_whole_file(curve, "0 0 0\n1 1 1\n2 2\n");

@@ -180,6 +180,7 @@ void RaytraceModel::load_selected(Failure failure) {
   } catch (const Error& e) {
     error_ = std::string("cglab: ") + e.what();  // keep showing the previous scene
     if (chosen == loaded_index_ || loaded_index_ < 0) {
+      load_failure_ = std::current_exception();  // what is selected is not what is shown
       // The scene shown (or none yet) failed to reload: read it again once its file changes.
       loaded_file_ = file;
       std::error_code ec;
@@ -191,6 +192,15 @@ void RaytraceModel::load_selected(Failure failure) {
   }
 }
 
+void RaytraceModel::set_offline(bool offline) {
+  offline_ = offline;
+  if (!offline || lowered_from_percent_ == 0) return;
+  scale_percent_ = lowered_from_percent_;
+  lowered_from_percent_ = 0;
+  budget_note_.clear();
+  refit_pending_ = true;
+}
+
 void RaytraceModel::adopt(std::unique_ptr<Scene> scene, const fs::path& file) {
   fit_render_to_budget(scene->camera);  // before anything of the old scene is replaced
   auto accel = std::make_unique<Accelerator>(*scene);
@@ -198,6 +208,7 @@ void RaytraceModel::adopt(std::unique_ptr<Scene> scene, const fs::path& file) {
   scene_ = std::move(scene);
   file_camera_ = scene_->camera;
   error_.clear();
+  load_failure_ = nullptr;
   loaded_file_ = file;
   std::error_code ec;
   loaded_time_ = fs::last_write_time(file, ec);
@@ -246,6 +257,7 @@ void RaytraceModel::fit_render_to_budget(const Camera& camera) {
   const int requested = scale_percent_;
   while (scale_percent_ > 5 && bytes(scale_percent_) > memory_budget()) --scale_percent_;
   check_memory(bytes(scale_percent_), "a " + size(scale_percent_) + " render");  // not even at 5 %
+  if (lowered_from_percent_ == 0) lowered_from_percent_ = requested;
   budget_note_ = "scale " + std::to_string(requested) + "% lowered to " + std::to_string(scale_percent_) +
                  "% by the memory budget (--max-memory)";
 }
@@ -272,6 +284,11 @@ void RaytraceModel::restart() {
 }
 
 void RaytraceModel::update(double dt) {
+  if (offline_ && load_failure_) std::rethrow_exception(load_failure_);
+  if (offline_ && refit_pending_) {
+    refit_pending_ = false;
+    restart();  // offline, a render over the budget is refused here
+  }
   reload_check_ += dt;
   if (reload_check_ >= 0.5 && !loaded_file_.empty()) {
     reload_check_ = 0;

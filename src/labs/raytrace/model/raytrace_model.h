@@ -5,6 +5,7 @@
 // inspector. The view (labs/raytrace/raytrace_view.h) only draws it.
 #pragma once
 
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -31,7 +32,12 @@ class RaytraceModel final : public LabModel {
   // Offline (cglab shot): each update that finds the image unfinished renders its first pass — one
   // ray per pixel center, the picture of `cglab raytrace render --spp 1` — completely, regardless
   // of budget_ms, and the refinement passes are left to the window.
-  void set_offline(bool offline) override { offline_ = offline; }
+  // A headless run cannot show an error and go on: the scene shown must be the one selected, at
+  // the scale asked for. So offline, a scale lowered to fit the memory budget before is asked for
+  // again, and the first update throws (once --set, --input and the replay's first events had
+  // their chance to choose another scene) the selected scene's load failure (an InputError naming
+  // the file) or the render's estimate over the budget (a MemoryBudgetError, exit 2).
+  void set_offline(bool offline) override;
   void inspect(JsonWriter& json) const override;
 
   // The scene as loaded, with the orbited camera (null until one loaded); the panel edits its
@@ -102,6 +108,7 @@ class RaytraceModel final : public LabModel {
   std::filesystem::file_time_type loaded_time_{};
   double reload_check_ = 0;
   std::string error_;
+  std::exception_ptr load_failure_;  // why the selected scene is not the one shown (null: it is)
 
   std::unique_ptr<raytrace::Scene> scene_;
   std::unique_ptr<raytrace::Accelerator> accel_;
@@ -113,8 +120,10 @@ class RaytraceModel final : public LabModel {
   int threads_ = 0;
   double budget_ms_ = 30;
   bool offline_ = false;
-  int scale_percent_ = 100;  // render size relative to the scene's image
-  std::string budget_note_;  // why the scale was lowered, for the status line
+  int scale_percent_ = 100;       // render size relative to the scene's image
+  std::string budget_note_;       // why the scale was lowered, for the status line
+  int lowered_from_percent_ = 0;  // the scale asked for before the budget lowered it (0: not lowered)
+  bool refit_pending_ = false;    // offline with the scale asked for again: fit it at the next update
   bool bvh_overlay_ = false;
   int bvh_levels_ = 3;
   bool inspector_on_ = false;

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <string>
-#include <utility>
+#include <thread>
+#include <vector>
 
 #include "core/image.h"
 #include "support/decoded_video.h"
@@ -22,39 +24,76 @@ std::string scratch(const std::string& name) {
   return ::testing::TempDir() + "cglab-video-cli-" + std::to_string(getpid()) + "-" + name;
 }
 
-// A recorded flight session: the red helicopter flies forward and turns while its parts animate.
-// Its events before frame `frames` (a replay may hold no event past the frames a run draws); the
-// whole session ends at frame 11.
-std::string flight_replay(int frames = 12) {
+// The frames of the flight session compared: 120 as a student hands in, fewer under a sanitizer
+// (each `shot` then takes seconds).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSessionFrames = 24;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr int kSessionFrames = 24;
+#else
+constexpr int kSessionFrames = 120;
+#endif
+#else
+constexpr int kSessionFrames = 120;
+#endif
+
+// A recorded flight session of `session` frames: the red helicopter flies forward, turns and
+// climbs while its parts animate and the camera orbits. Its events before frame `frames` (a replay
+// may hold no event past the frames a run draws); the whole session ends at its last frame.
+std::string flight_replay(int frames, int session) {
   const std::string path = scratch("flight-" + std::to_string(frames) + ".replay");
-  const std::pair<int, const char*> events[] = {{0, "action heli0.forward+"}, {2, "action heli0.yaw+"},
-                                                {4, "action heli0.forward+"}, {6, "action camera.azimuth+"},
-                                                {9, "action heli0.pitch+"},   {11, "end"}};
+  const char* actions[] = {"heli0.forward+", "heli0.yaw+", "heli0.forward+", "camera.azimuth+", "heli0.pitch+"};
   std::string text;
-  for (const auto& [frame, event] : events)
-    if (frame < frames) text += std::to_string(frame) + " " + event + "\n";
+  for (int frame = 0, k = 0; frame < session - 1; frame += 2 + k % 3, ++k)
+    if (frame < frames) text += std::to_string(frame) + " action " + actions[k % 5] + "\n";
+  if (session - 1 < frames) text += std::to_string(session - 1) + " end\n";
   testing::write_whole_file(path, text);
   return path;
 }
 
 TEST(ShotVideo, Mp4FramesAreTheShotsOfTheSameFrames) {
   if (!testing::have_ffmpeg()) GTEST_SKIP() << "ffmpeg is not installed";
-  const std::string replay = flight_replay(), video = scratch("a.mp4");
-  const auto result = run_cglab("shot flight --size 160x120 --replay '" + replay + "' --video '" + video + "'",
-                                scratch("run"), "EGL_PLATFORM=surfaceless");
+  constexpr int width = 96, height = 72, session = kSessionFrames;
+  const std::string video = scratch("a.mp4");
+  const auto result =
+      run_cglab("shot flight --size 96x72 --replay '" + flight_replay(session, session) + "' --video '" + video + "'",
+                scratch("run"), "EGL_PLATFORM=surfaceless");
   ASSERT_EQ(result.status, 0) << result.err;
-  const auto frames = decode_video(video, 160, 120);
-  ASSERT_EQ(frames.size(), 12u);  // through the recording's last frame
-  for (int k = 1; k <= 12; ++k) {
-    const std::string png = scratch("frame.png");
-    const auto shot = run_cglab("shot flight --size 160x120 --replay '" + flight_replay(k) + "' --frames " +
-                                    std::to_string(k) + " -o '" + png + "'",
-                                scratch("run"), "EGL_PLATFORM=surfaceless");
-    ASSERT_EQ(shot.status, 0) << shot.err;
-    Image image = read_image(png);
-    ASSERT_EQ(image.channels, 3);
-    EXPECT_GT(block_psnr(frames[static_cast<std::size_t>(k - 1)], image.pixels, 160, 120), 30.0) << "frame " << k;
-    unlink(png.c_str());
+  const auto frames = decode_video(video, width, height);
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(session));  // through the recording's last frame
+  // Frame k's own picture, from its own run, two runs at a time.
+  std::vector<std::vector<std::uint8_t>> shots(session);
+  std::vector<std::string> failures(session);
+  const auto shoot = [&](int first) {
+    for (int k = first; k <= session; k += 2) {
+      const std::string png = scratch("frame-" + std::to_string(k) + ".png");
+      const auto shot = run_cglab("shot flight --size 96x72 --replay '" + flight_replay(k, session) + "' --frames " +
+                                      std::to_string(k) + " -q -o '" + png + "'",
+                                  scratch("run"), "EGL_PLATFORM=surfaceless");
+      if (shot.status != 0) {
+        failures[static_cast<std::size_t>(k - 1)] = shot.err;
+        continue;
+      }
+      shots[static_cast<std::size_t>(k - 1)] = read_image(png).pixels;
+      unlink(png.c_str());
+    }
+  };
+  std::thread odd(shoot, 1);
+  shoot(2);
+  odd.join();
+  for (int k = 1; k <= session; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k - 1);
+    ASSERT_EQ(failures[i], "") << "frame " << k;
+    ASSERT_EQ(shots[i].size(), frames[i].size()) << "frame " << k;
+    const double own = block_psnr(frames[i], shots[i], width, height);
+    EXPECT_GT(own, 30.0) << "frame " << k;
+    // And no other frame's: a video one frame early or late would match its neighbour better.
+    for (const std::size_t j : {i - 1, i + 1}) {
+      if (j < shots.size() && shots[j] != shots[i]) {
+        EXPECT_GT(own, block_psnr(frames[i], shots[j], width, height)) << "frame " << k << " against " << j + 1;
+      }
+    }
   }
   unlink(video.c_str());
 }

@@ -17,6 +17,10 @@
 //   dense-1k-spheres … dense-1m-spheres   dense random clouds (dense_cloud), nearly every ray hits
 //   spd-teapot|gears|tetra|mount-triangles   SPD's triangle scenes against Embree's triangle mesh
 //   lab-first-pass-spheres|mirrors|glass   the ray-tracing lab's first 640x480 pass on 2 threads (ms)
+//   render-dense-1k-spheres … render-dense-1m-spheres   the render path (render(), trace_seconds, an
+//     ambient-only material, ids kept) on the dense clouds, 1 and 2 threads, against Embree's
+//     rtcIntersect1 writing each pixel's hit id
+//   spd-render-balls … spd-render-tree   whole --spd renders of the seven SPD scenes, 1 and 2 threads
 // --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows, 64² pixels for the SPD rows. Repetitions of compared
 // configurations alternate (see bench_raytrace). --only SUBSTRING runs
 // just the groups of rows whose names contain it. Built into cglab-bench, not cglab (src/app/CMakeLists.txt).

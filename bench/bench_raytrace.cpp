@@ -32,6 +32,7 @@
 #include <ctime>
 #include <functional>
 #include <initializer_list>
+#include <utility>
 
 #include <sstream>
 
@@ -379,6 +380,22 @@ double load_average() {
   return getloadavg(load, 1) == 1 ? load[0] : -1;
 }
 
+// Our row of a comparison with `note`, and where Embree was measured (`embree` not null) the ratios
+// appended to the note (`embree_extra` inside their parentheses) and Embree's row after ours.
+void push_compared_rows(const std::string& name, const Timing& ours, const Timing* embree, std::string note,
+                        const std::string& embree_extra, std::vector<BenchResult>& results) {
+  if (embree) {
+    char ratios[256];
+    std::snprintf(ratios, sizeof ratios, "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits%s)",
+                  ours.best_rays_per_second / embree->best_rays_per_second,
+                  embree->best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray, 1e9 / embree->best_rays_per_second,
+                  static_cast<unsigned long long>(embree->hits), embree_extra.c_str());
+    note += ratios;
+  }
+  results.push_back({name, 1, ours.best_rays_per_second, "rays/s", note});
+  if (embree) results.push_back({"peer-embree-" + name, 1, embree->best_rays_per_second, "rays/s", embree->spread()});
+}
+
 // One scene's primary rays on one thread, ours and, where Embree is built in, its rtcIntersect1
 // passes alternating with ours (best of 3 each): our row with the per-ray breakdown and the ratio,
 // then Embree's row.
@@ -396,35 +413,29 @@ void compare_with_embree(const std::string& name, const Scene& scene, std::vecto
   const Timing& ours = passes.timing;
   const TraversalStats visits = traversal_stats(scene, accel);
   char note[512];
-  int used = std::snprintf(
+  std::snprintf(
       note, sizeof note,
       "%.1f ns/ray, %.2f node visits, %.2f primitive tests per ray; %llu hits; %s; 1-min load %.2f before, %.2f after",
       1e9 / ours.best_rays_per_second, visits.nodes, visits.primitives, static_cast<unsigned long long>(ours.hits),
       ours.spread().c_str(), load_before, load_average());
 #ifdef CGLAB_HAVE_EMBREE
-  std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used),
-                "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits)",
-                ours.best_rays_per_second / embree.best_rays_per_second,
-                embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray, 1e9 / embree.best_rays_per_second,
-                static_cast<unsigned long long>(embree.hits));
+  push_compared_rows(name, ours, &embree, note, "", results);
 #else
-  (void)used;
-#endif
-  results.push_back({name, 1, ours.best_rays_per_second, "rays/s", note});
-#ifdef CGLAB_HAVE_EMBREE
-  results.push_back({"peer-embree-" + name, 1, embree.best_rays_per_second, "rays/s", embree.spread()});
+  push_compared_rows(name, ours, nullptr, note, "", results);
 #endif
 }
 
-// The rows dense-1k … dense-1m-spheres (--quick: 256², up to 10⁵).
-void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& results) {
+// The dense clouds of 10³ … 10⁶ spheres (--quick: 256², up to 10⁵) whose rows PREFIX-1k-spheres …
+// PREFIX-1m-spheres are wanted, each handed to `compare` with its row name.
+void for_each_dense_cloud(const BenchOptions& options, const std::string& prefix,
+                          const std::function<void(const std::string&, Scene)>& compare) {
   const int resolution = options.quick ? 256 : 1024;
   const int sizes[] = {1000, 10000, 100000, 1000000};
   const char* names[] = {"1k", "10k", "100k", "1m"};
   for (int k = 0; k < 4; ++k) {
     if (options.quick && sizes[k] > 100000) break;
-    if (options.wants(std::string("dense-") + names[k] + "-spheres"))
-      compare_with_embree(std::string("dense-") + names[k] + "-spheres", dense_cloud(sizes[k], resolution), results);
+    const std::string name = prefix + "-" + names[k] + "-spheres";
+    if (options.wants(name)) compare(name, dense_cloud(sizes[k], resolution));
   }
 }
 
@@ -465,24 +476,15 @@ void compare_render_with_embree(const std::string& name, Scene scene, std::vecto
     render_once(two_threads, ours2);
   }
   char note[512];
-  int used =
-      std::snprintf(note, sizeof note, "%.1f ns/ray (trace_seconds), %llu hits; %s; 1-min load %.2f before, %.2f after",
-                    1e9 / ours.best_rays_per_second, static_cast<unsigned long long>(ours.hits), ours.spread().c_str(),
-                    load_before, load_average());
+  std::snprintf(note, sizeof note, "%.1f ns/ray (trace_seconds), %llu hits; %s; 1-min load %.2f before, %.2f after",
+                1e9 / ours.best_rays_per_second, static_cast<unsigned long long>(ours.hits), ours.spread().c_str(),
+                load_before, load_average());
 #ifdef CGLAB_HAVE_EMBREE
   std::size_t differing = 0;
   for (std::size_t k = 0; k < embree_ids.size(); ++k) differing += last.frame.ids[k] != embree_ids[k];
-  std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used),
-                "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits; ids differ at %zu pixels)",
-                ours.best_rays_per_second / embree.best_rays_per_second,
-                embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray, 1e9 / embree.best_rays_per_second,
-                static_cast<unsigned long long>(embree.hits), differing);
+  push_compared_rows(name, ours, &embree, note, "; ids differ at " + std::to_string(differing) + " pixels", results);
 #else
-  (void)used;
-#endif
-  results.push_back({name, 1, ours.best_rays_per_second, "rays/s", note});
-#ifdef CGLAB_HAVE_EMBREE
-  results.push_back({"peer-embree-" + name, 1, embree.best_rays_per_second, "rays/s", embree.spread()});
+  push_compared_rows(name, ours, nullptr, note, "", results);
 #endif
   std::snprintf(note, sizeof note,
                 "%.2fx of 1 thread in wall time (best %.1f ms vs %.1f ms); CPU time %.1f ms (1 thread: %.1f ms); "
@@ -491,18 +493,6 @@ void compare_render_with_embree(const std::string& name, Scene scene, std::vecto
                 1e3 * ours.best_wall_seconds, 1e3 * ours2.best_cpu_seconds, 1e3 * ours.best_cpu_seconds,
                 load_average());
   results.push_back({name, 2, ours2.best_rays_per_second, "rays/s", note});
-}
-
-// The rows render-dense-1k … render-dense-1m-spheres (--quick: 256², up to 10⁵).
-void bench_render_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& results) {
-  const int resolution = options.quick ? 256 : 1024;
-  const int sizes[] = {1000, 10000, 100000, 1000000};
-  const char* names[] = {"1k", "10k", "100k", "1m"};
-  for (int k = 0; k < 4; ++k) {
-    if (options.quick && sizes[k] > 100000) break;
-    const std::string name = std::string("render-dense-") + names[k] + "-spheres";
-    if (options.wants(name)) compare_render_with_embree(name, dense_cloud(sizes[k], resolution), results);
-  }
 }
 
 // An SPD scene at its distributed size, written by spd/ and read back by the NFF parser.
@@ -707,8 +697,12 @@ void bench_primary_scaling(const BenchOptions& options, std::vector<BenchResult>
 
 std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   std::vector<BenchResult> results;  // --only: each group runs only if one of its rows is wanted
-  bench_dense_spheres(options, results);
-  bench_render_dense_spheres(options, results);
+  // dense-1k … dense-1m-spheres, then render-dense-1k … render-dense-1m-spheres.
+  for_each_dense_cloud(options, "dense",
+                       [&](const std::string& name, const Scene& scene) { compare_with_embree(name, scene, results); });
+  for_each_dense_cloud(options, "render-dense", [&](const std::string& name, Scene scene) {
+    compare_render_with_embree(name, std::move(scene), results);
+  });
   bench_spd_triangles(options, results);
   bench_lab_first_pass(options, results);
   if (options.wants("primary-10k-spheres")) bench_primary_10k(options, results);

@@ -120,7 +120,7 @@ class Accelerator {
   std::vector<SphereData, HugePageAllocator<SphereData>> spheres_;
   // Each sphere's object id and material, parallel to spheres_: what shading reads of a hit
   // sphere, without a second dependent fetch through the scene's spheres.
-  std::vector<Owner> sphere_owner_;
+  std::vector<Owner, HugePageAllocator<Owner>> sphere_owner_;
   std::vector<TriangleData, HugePageAllocator<TriangleData>> triangles_;
   std::vector<ConeData, HugePageAllocator<ConeData>> cones_;
   // AVX2 builds: triangles_' v0, e1, e2 as nine coordinate arrays of triangle_stride_ each.

@@ -151,7 +151,10 @@ RenderResult render(const Scene& scene, const Accelerator& accel, const RenderOp
   const Tracer tracer(scene, accel, options.max_depth, options.spd);
   const FrameChannels channels{options.ids, false, false};
   Frame grid(gw, gh, channels);
-  const auto tiles = make_tiles(gw, gh);
+  // 32-pixel tiles: a quarter of the hand-outs of 16-pixel ones, and as many tiles per thread as
+  // balance needs (1024 at 1024²); measured at 10⁶ dense spheres about 1.5 % less CPU time per ray
+  // (10⁴: within the noise). The picture does not depend on the tiling.
+  const auto tiles = make_tiles(gw, gh, 32);
   std::vector<RayStats> per_worker(static_cast<std::size_t>(result.threads));
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = process_cpu_seconds();

@@ -3,7 +3,7 @@
 # batteries against cglab's references, and the starter project. No GL.
 cglab_library(exercise
   SOURCES exercise_catalog.cpp wire.cpp student_library.cpp grader.cpp grade_raster.cpp raster_exercise.cpp grade_rotations.cpp rotations_exercise.cpp
-          grade_flight.cpp grade_raytrace.cpp grade_particles.cpp starter.cpp
+          grade_flight.cpp grade_raytrace.cpp raytrace_exercise.cpp grade_particles.cpp starter.cpp
   DEPS cglab::core cglab::raster cglab::rotations cglab::flight cglab::raytrace cglab::particles cglab::curves)
 target_include_directories(cglab_exercise PUBLIC ${PROJECT_SOURCE_DIR}/include)
 

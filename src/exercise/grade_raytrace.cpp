@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "exercise/grader.h"
+#include "exercise/raytrace_exercise.h"
 #include "raytrace/primitives.h"
 #include "raytrace/scene.h"
 
@@ -17,26 +18,16 @@ namespace {
 
 using raytrace::Ray;
 
-constexpr double kTolerance = 1e-6;
-
-void put(std::vector<double>& out, const Vec3d& v) { out.insert(out.end(), {v.x, v.y, v.z}); }
 Vec3d get3(const std::vector<double>& v, std::size_t at) { return {v[at], v[at + 1], v[at + 2]}; }
-bool close3(const Vec3d& a, const Vec3d& b) {
-  return close_enough(a.x, b.x, kTolerance) && close_enough(a.y, b.y, kTolerance) && close_enough(a.z, b.z, kTolerance);
-}
 
-// The occluders of a shading case: cglab's own scene objects.
-struct Occluders {
-  std::vector<raytrace::Sphere> spheres;
-  std::vector<raytrace::Plane> planes;
-  std::vector<raytrace::Triangle> triangles;
-  std::vector<raytrace::Light> lights;
-};
+// The occluders and lights of a shading case.
+using Occluders = ShadingScene;
 
 struct Surface {
   Vec3d point, normal, eye;
   raytrace::Material material;
   Vec3d ambient;
+  ShadingPoint shading() const { return {point, normal, normalize(eye - point), material, ambient}; }
 };
 
 enum class Shape { sphere, plane, triangle };
@@ -59,8 +50,7 @@ bool reference_hit(const HitCase& c, double* t) {
 
 void check_hit(StudentCalls& student, const HitCase& c) {
   std::vector<double> arguments;
-  put(arguments, c.ray.origin);
-  put(arguments, c.ray.direction);
+  append_ray(arguments, c.ray);
   const std::size_t count = c.shape == Shape::triangle ? 9 : 4;
   arguments.insert(arguments.end(), c.values, c.values + count);
   const char* function = c.shape == Shape::sphere  ? "intersect_sphere"
@@ -75,74 +65,18 @@ void check_hit(StudentCalls& student, const HitCase& c) {
                       (hit ? ", the rule gives a hit at t = " + number_text(t)
                            : std::string(", the rule gives a miss (no root with t > 0)")) +
                       (out[0] != 0 ? " (student's t = " + number_text(out[1]) + ")" : "")};
-  if (hit && !close_enough(out[1], t, kTolerance))
+  if (hit && !close_enough(out[1], t, kRaytraceTolerance))
     throw CaseFailure{ray + " hits the " + shape_name(c.shape) + " at t = " + number_text(out[1]) +
                       ", the rule gives the closest t > 0: " + number_text(t)};
 }
 
-bool occluded(const Occluders& scene, const Ray& ray) {
-  double t = 0, u = 0, v = 0;
-  for (const auto& s : scene.spheres)
-    if (raytrace::intersect_sphere(s.center, s.radius, ray, 0, 1, &t)) return true;
-  for (const auto& p : scene.planes)
-    if (raytrace::intersect_plane(p.normal, p.offset, ray, 0, 1, &t)) return true;
-  for (const auto& tri : scene.triangles)
-    if (raytrace::intersect_triangle(tri.v[0], tri.v[1] - tri.v[0], tri.v[2] - tri.v[0], ray, 0, 1, &t, &u, &v))
-      return true;
-  return false;
-}
-
-// The illumination equation as the tracer evaluates it (tracer_shading.h), and why each light
-// counts or not, for the report.
-Vec3d reference_color(const Occluders& scene, const Surface& s, std::vector<std::string>* notes) {
-  const raytrace::Material& m = s.material;
-  Vec3d color = m.ka * s.ambient;
-  const Vec3d v = normalize(s.eye - s.point);
-  const Vec3d origin = s.point + s.normal * (1e-7 * std::max(1.0, length(s.point)));
-  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-    const auto& light = scene.lights[i];
-    const Vec3d to_light = light.position - s.point;
-    if (!(dot(s.normal, to_light) > 0)) {
-      notes->push_back("light " + std::to_string(i) + " is behind the surface");
-      continue;
-    }
-    if (occluded(scene, Ray{origin, light.position - origin})) {
-      notes->push_back("light " + std::to_string(i) + " is hidden (shadow)");
-      continue;
-    }
-    const Vec3d l = normalize(to_light);
-    const double nl = dot(s.normal, l);
-    const Vec3d r = s.normal * (2 * nl) - l;
-    const double rv = std::max(0.0, dot(r, v));
-    color += light.intensity * (m.kd * nl + m.ks * std::pow(rv, m.shininess));
-    notes->push_back("light " + std::to_string(i) + " counts (N.L = " + number_text(nl) + ", R.V = " + number_text(rv) +
-                     ")");
-  }
-  return color;
-}
-
 void check_shade(StudentCalls& student, const Occluders& scene, const Surface& s) {
   std::vector<double> arguments;
-  put(arguments, s.point);
-  put(arguments, s.normal);
-  put(arguments, normalize(s.eye - s.point));
-  put(arguments, s.material.ka);
-  put(arguments, s.material.kd);
-  put(arguments, s.material.ks);
-  arguments.push_back(s.material.shininess);
-  put(arguments, s.ambient);
-  arguments.push_back(double(scene.lights.size()));
-  for (const auto& l : scene.lights) put(arguments, l.position), put(arguments, l.intensity);
-  arguments.push_back(double(scene.spheres.size()));
-  for (const auto& o : scene.spheres) put(arguments, o.center), arguments.push_back(o.radius);
-  arguments.push_back(double(scene.planes.size()));
-  for (const auto& o : scene.planes) put(arguments, o.normal), arguments.push_back(o.offset);
-  arguments.push_back(double(scene.triangles.size()));
-  for (const auto& o : scene.triangles) put(arguments, o.v[0]), put(arguments, o.v[1]), put(arguments, o.v[2]);
+  append_shading(arguments, s.shading(), shading_scene_arguments(scene));
   const Vec3d got = get3(student.call("illuminate", std::move(arguments)), 0);
   std::vector<std::string> notes;
-  const Vec3d want = reference_color(scene, s, &notes);
-  if (!close3(got, want)) {
+  const Vec3d want = reference_illumination(scene, s.shading(), &notes);
+  if (!close_vectors(got, want)) {
     std::string why;
     for (const auto& n : notes) why += (why.empty() ? "" : "; ") + n;
     throw CaseFailure{"the colour at " + vec_text(s.point) + " is " + vec_text(got) + ", the rule gives " +
@@ -151,24 +85,14 @@ void check_shade(StudentCalls& student, const Occluders& scene, const Surface& s
   }
 }
 
-Vec3d reference_reflect(const Vec3d& d, const Vec3d& n) { return d + n * (2 * -dot(d, n)); }
-
-bool reference_refract(const Vec3d& d, const Vec3d& n, double eta, Vec3d* out) {
-  const double cos_i = -dot(d, n);
-  const double k = 1 - eta * eta * (1 - cos_i * cos_i);
-  if (k < 0) return false;
-  *out = d * eta + n * (eta * cos_i - std::sqrt(k));
-  return true;
-}
-
 void check_direction(StudentCalls& student, const Vec3d& d, const Vec3d& n, double eta, bool refract) {
   std::vector<double> arguments;
-  put(arguments, d);
-  put(arguments, n);
+  append_vec(arguments, d);
+  append_vec(arguments, n);
   const std::string setting = "d = " + vec_text(d) + ", n = " + vec_text(n);
   if (!refract) {
     const Vec3d got = get3(student.call("reflect", std::move(arguments)), 0), want = reference_reflect(d, n);
-    if (!close3(got, want))
+    if (!close_vectors(got, want))
       throw CaseFailure{"reflect(" + setting + ") is " + vec_text(got) +
                         ", the rule gives d + 2(-d.n) n = " + vec_text(want)};
     return;
@@ -182,7 +106,7 @@ void check_direction(StudentCalls& student, const Vec3d& d, const Vec3d& n, doub
     throw CaseFailure{call + (exists
                                   ? " reports total internal reflection, the rule refracts to " + vec_text(want)
                                   : " refracts, the rule gives total internal reflection (1 - eta^2 (1 - cos^2) < 0)")};
-  if (exists && !close3(get3(out, 1), want))
+  if (exists && !close_vectors(get3(out, 1), want))
     throw CaseFailure{call + " is " + vec_text(get3(out, 1)) + ", the rule gives " + vec_text(want)};
 }
 

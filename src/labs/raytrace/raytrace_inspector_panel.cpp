@@ -71,7 +71,55 @@ void node_terms(const RayNode& node) {
   ImGui::TreePop();
 }
 
+// The student's ray tree: what each of the student's functions returned for the ray.
+void student_terms(const StudentRay& ray, const char* name) {
+  const char* kind = ray_kind_name(ray.kind);
+  const bool open =
+      ray.hit
+          ? ImGui::TreeNodeEx(&ray, ImGuiTreeNodeFlags_DefaultOpen, "%s%s ray, depth %d: object %u at t = %.4f", name,
+                              kind, ray.depth, static_cast<unsigned>(ray.object), ray.t)
+          : ImGui::TreeNodeEx(&ray, ImGuiTreeNodeFlags_DefaultOpen, "%s%s ray, depth %d: miss", name, kind, ray.depth);
+  if (!open) return;
+  text_vector("direction", ray.ray.direction);
+  if (ray.hit) {
+    text_vector("point", ray.point);
+    text_vector("normal N", ray.normal);
+    text_vector("illuminate", ray.local);
+    if (ray.total_internal) ImGui::TextUnformatted("refract: total internal reflection");
+    for (const auto& s : ray.secondaries) {
+      ImGui::Text("+ weight (%.3f, %.3f, %.3f) x", s.weight.x, s.weight.y, s.weight.z);
+      student_terms(s.ray, "");
+    }
+  }
+  text_vector("= color", ray.color);
+  ImGui::TreePop();
+}
+
 }  // namespace
+
+void RaytraceView::panel_student() const {
+  const RaytraceStudent* student = model_.student();
+  if (!student || !ImGui::CollapsingHeader("Student library", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::TextWrapped("%s", model_.context().student_library.c_str());
+  for (const auto& note : student->notes()) ImGui::TextWrapped("- %s", note.c_str());
+  if (!student->done()) ImGui::Text("tracing: %d rows of %d", student->rows_done(), model_.frame().height);
+  const auto& d = student->divergence();
+  if (!d) {
+    if (student->done()) ImGui::TextWrapped("Every pixel agrees with the rule (hit exact, t and colour to 1e-6).");
+    return;
+  }
+  ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "%zu pixels differ; the first (ringed):", student->differing_pixels());
+  ImGui::TextWrapped("%s", d->message.c_str());
+  ImGui::TextColored(ImVec4(1, 0.55f, 0.1f, 1), "your rays (dashed):");
+  ImGui::PushID("student");
+  student_terms(d->student, "");
+  ImGui::PopID();
+  ImGui::TextUnformatted("cglab's rays, as `cglab raytrace explain` (solid):");
+  legend();
+  ImGui::PushID("reference");
+  node_terms(d->reference.samples.front());
+  ImGui::PopID();
+}
 
 void RaytraceView::panel_inspector() const {
   if (!model_.inspector_on()) return;

@@ -33,6 +33,7 @@ void RaytraceView::draw(int width, int height) {
   }
   if (model_.bvh_overlay()) draw_bvh_overlay();
   if (model_.inspected()) draw_ray_tree();
+  draw_student_divergence();
   if (model_.user_ray()) draw_user_ray();
   glViewport(0, 0, width, height);
 }
@@ -131,11 +132,13 @@ void RaytraceView::draw_bvh_overlay() const {
   end_scene_camera();
 }
 
-void RaytraceView::draw_ray_tree() const {
-  gl::DebugGroup group("ray-tree");
-  const std::vector<RaySegment> segments = model_.inspected_segments();
+void RaytraceView::draw_segments(const std::vector<RaySegment>& segments, bool dashed) const {
   begin_scene_camera();
-  const auto color = [](RaySegment::Kind kind) {
+  const auto color = [dashed](RaySegment::Kind kind) {
+    if (dashed && kind != RaySegment::Kind::shadow_blocked && kind != RaySegment::Kind::shadow_lit) {
+      glColor3f(1, 0.55f, 0.1f);  // the student's rays: orange
+      return;
+    }
     switch (kind) {
       case RaySegment::Kind::eye:
         glColor3f(1, 1, 1);
@@ -155,6 +158,10 @@ void RaytraceView::draw_ray_tree() const {
     }
   };
   glLineWidth(2);
+  if (dashed) {
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(2, 0x0F0F);
+  }
   glBegin(GL_LINES);
   for (const RaySegment& s : segments) {
     color(s.kind);
@@ -162,6 +169,7 @@ void RaytraceView::draw_ray_tree() const {
     glVertex3d(s.to.x, s.to.y, s.to.z);
   }
   glEnd();
+  glDisable(GL_LINE_STIPPLE);
   glLineWidth(1);
   glPointSize(6);
   glBegin(GL_POINTS);
@@ -173,8 +181,9 @@ void RaytraceView::draw_ray_tree() const {
   glEnd();
   glPointSize(1);
   end_scene_camera();
-  // The eye ray projects onto its own pixel: frame that pixel in window pixels.
-  const PixelExplanation& e = *model_.inspected();
+}
+
+void RaytraceView::frame_pixel(int i, int j, float r, float g, float b, bool ring) const {
   const Frame& frame = model_.frame();
   glMatrixMode(GL_PROJECTION);
   glPushMatrix();
@@ -184,18 +193,46 @@ void RaytraceView::draw_ray_tree() const {
   glPushMatrix();
   glLoadIdentity();
   const double half = std::max(4.0, layout_.zoom / 2 + 2);
-  const double cx = (e.i + 0.5) * layout_.zoom, cy = (e.j + 0.5) * layout_.zoom;
-  glColor3f(1, 0.3f, 1);
+  const double cx = (i + 0.5) * layout_.zoom, cy = (j + 0.5) * layout_.zoom;
+  glColor3f(r, g, b);
   glBegin(GL_LINE_LOOP);
   glVertex2d(cx - half, cy - half);
   glVertex2d(cx + half, cy - half);
   glVertex2d(cx + half, cy + half);
   glVertex2d(cx - half, cy + half);
   glEnd();
+  if (ring) {  // large enough to find at any zoom
+    const double radius = std::max(12.0, 6 * layout_.zoom);
+    glBegin(GL_LINE_LOOP);
+    for (int k = 0; k < 48; ++k) {
+      const double a = 2 * M_PI * k / 48;
+      glVertex2d(cx + radius * std::cos(a), cy + radius * std::sin(a));
+    }
+    glEnd();
+  }
   glPopMatrix();
   glMatrixMode(GL_PROJECTION);
   glPopMatrix();
   glMatrixMode(GL_MODELVIEW);
+}
+
+void RaytraceView::draw_ray_tree() const {
+  gl::DebugGroup group("ray-tree");
+  draw_segments(model_.inspected_segments(), false);
+  // The eye ray projects onto its own pixel: frame that pixel in window pixels.
+  const PixelExplanation& e = *model_.inspected();
+  frame_pixel(e.i, e.j, 1, 0.3f, 1, false);
+}
+
+void RaytraceView::draw_student_divergence() const {
+  if (!model_.shows_student() || !model_.student()->divergence()) return;
+  gl::DebugGroup group("student-divergence");
+  draw_segments(model_.divergence_segments(false), false);
+  draw_segments(model_.divergence_segments(true), true);
+  const auto& d = *model_.student()->divergence();
+  glLineWidth(2);
+  frame_pixel(d.i, d.j, 1, 1, 1, true);
+  glLineWidth(1);
 }
 
 void RaytraceView::pick(double x, double y) {

@@ -29,6 +29,14 @@ class RaytraceView final : public LabView {
   void end_scene_camera() const;
   void draw_bvh_overlay() const;
   void draw_ray_tree() const;
+  // The segments in the scene camera, in draw_ray_tree's colours; `dashed`: the student's tree.
+  void draw_segments(const std::vector<RaySegment>& segments, bool dashed) const;
+  // A square around pixel (i, j) of the image, in window pixels (and a ring around it).
+  void frame_pixel(int i, int j, float r, float g, float b, bool ring) const;
+  // With --student (student and difference views): a ring at the first diverging pixel and both
+  // its ray trees, cglab's solid and the student's dashed (group `student-divergence`).
+  void draw_student_divergence() const;
+  void panel_student() const;  // raytrace_inspector_panel.cpp
   void draw_user_ray() const;
   void pick(double x, double y);  // inspector: window pixel → image pixel → model
   void panel_scene_editor();      // raytrace_view_panel.cpp

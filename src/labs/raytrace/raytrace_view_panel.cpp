@@ -16,6 +16,7 @@ void RaytraceView::panel() {
     ImGui::PopStyleColor();
   }
   if (!model_.scene()) return;
+  panel_student();
   panel_inspector();
   panel_user_ray();
   panel_scene_editor();

@@ -2,7 +2,8 @@
  * returns, 3 gives NaN, 4 throws nothing but exits the process. Its raster scan_convert_triangle
  * does so on every call (3: a pixel with a NaN colour); its particles euler_step on the third
  * particle of the child's life (the first two are moved by p += dt v alone, without forces), to
- * show that the lab leaves a whole batch alone; its flight follow_camera on every call. */
+ * show that the lab leaves a whole batch alone; its flight follow_camera on every call; its raytrace
+ * intersect_sphere on every call (3: a NaN t). */
 #include <cglab/exercise.h>
 #include <math.h>
 #include <stddef.h>
@@ -63,4 +64,18 @@ static const cglab_flight_table flight_table = {follow_camera, NULL};
 
 CGLAB_EXPORT const cglab_flight_table* cglab_flight_exercises(int abi_version) {
   return abi_version == CGLAB_EXERCISE_ABI_VERSION ? &flight_table : NULL;
+}
+
+static cglab_status intersect_sphere(const cglab_ray* ray, const cglab_sphere* sphere, int* hit, double* t) {
+  (void)ray, (void)sphere;
+  *t = 1;
+  misbehave(t);
+  *hit = 1;
+  return NULL;
+}
+
+static const cglab_raytrace_table raytrace_table = {intersect_sphere, NULL, NULL, NULL, NULL, NULL};
+
+CGLAB_EXPORT const cglab_raytrace_table* cglab_raytrace_exercises(int abi_version) {
+  return abi_version == CGLAB_EXERCISE_ABI_VERSION ? &raytrace_table : NULL;
 }

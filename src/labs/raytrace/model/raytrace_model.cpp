@@ -28,6 +28,10 @@ constexpr double kMinDistance = 0.05, kMaxDistance = 20;
 }  // namespace
 
 RaytraceModel::RaytraceModel(LabContext context) : LabModel(std::move(context)) {
+  if (!context_.student_library.empty()) {
+    student_ = std::make_unique<RaytraceStudent>(context_.student_library, context_.student_runner);
+    view_ = static_cast<int>(View::student);
+  }
   scenes_ = spd::scene_catalog(context_.paths.scene_dirs);
   for (const auto& entry : scenes_) scene_names_.push_back(entry.name);
   if (scene_names_.empty()) scene_names_.push_back("(no scenes found)");
@@ -43,9 +47,15 @@ void RaytraceModel::declare_controls() {
               "scene: the files in the scene folders (`cglab paths` lists them), then the SPD scenes, generated on "
               "first use")
       .changed([this] { load_selected(Failure::rethrown); });
-  controls_.choice("view", &view_, {"color", "ids", "normals", "depth"}, "what the image shows").changed([this] {
-    image_dirty_ = true;
-  });
+  std::vector<std::string> views = {"color", "ids", "normals", "depth"};
+  if (student_) views.insert(views.end(), {"reference", "student", "difference"});
+  controls_
+      .choice("view", &view_, views,
+              student_ ? "what the image shows; with --student also cglab's render (reference), the image your "
+                         "functions trace (student) or where the two differ (difference: red the hit, yellow the "
+                         "colour; the ring marks the first diverging pixel)"
+                       : "what the image shows")
+      .changed([this] { image_dirty_ = true; });
   auto orbit = [this] { restart(); };
   controls_
       .number("camera.azimuth", &azimuth_, -180, 180, "orbit about the up vector through the look-at point (degrees)")
@@ -99,8 +109,9 @@ void RaytraceModel::declare_controls() {
     distance_scale_ = 1;
     restart();
   });
-  controls_.action("next-view", "v", "cycle color / ids / normals / depth",
-                   [this] { controls_.set("view", std::to_string((view_ + 1) % 4)); });
+  const int view_count = static_cast<int>(views.size());
+  controls_.action("next-view", "v", student_ ? "cycle the views" : "cycle color / ids / normals / depth",
+                   [this, view_count] { controls_.set("view", std::to_string((view_ + 1) % view_count)); });
   controls_.action("toggle-bvh", "b", "BVH overlay on/off", [this] { bvh_overlay_ = !bvh_overlay_; });
   controls_.action("toggle-inspector", "i", "pixel inspector on/off (then click a pixel)",
                    [this] { controls_.set("inspector", inspector_on_ ? "off" : "on"); });
@@ -267,6 +278,7 @@ void RaytraceModel::restart() {
   fit_render_to_budget(file_camera_);
   apply_orbit();
   render_.restart(scene_->camera.width, scene_->camera.height);
+  if (student_) student_->restart(*scene_);
   image_dirty_ = true;
   inspector_.refresh(*scene_, *accel_);
 }
@@ -278,6 +290,10 @@ void RaytraceModel::update(double dt) {
     std::error_code ec;
     const auto t = fs::last_write_time(loaded_file_, ec);
     if (!ec && t != loaded_time_) load_selected(Failure::kept);  // the error is shown; the frame goes on
+  }
+  if (scene_ && student_ && !student_->done()) {
+    student_->advance(*scene_, *accel_, offline_ ? 0.0 : budget_ms_ / 1000.0, [this] { return context_.seconds(); });
+    image_dirty_ = true;
   }
   if (!scene_ || render_.done()) {
     measure_rate(dt, 0, 0);
@@ -312,7 +328,11 @@ void RaytraceModel::measure_rate(double dt, double spent, std::uint64_t rays) {
 
 const std::vector<std::uint8_t>& RaytraceModel::image() {
   if (image_dirty_) {
-    image_ = raytrace_image(render_.frame(), static_cast<RaytraceImageView>(view_));
+    if (shows_student())
+      image_ = view() == View::student ? student_->student_image() : student_->difference_image();
+    else
+      image_ = raytrace_image(render_.frame(), view() == View::reference ? RaytraceImageView::color
+                                                                         : static_cast<RaytraceImageView>(view_));
     image_dirty_ = false;
   }
   return image_;
@@ -342,6 +362,14 @@ std::vector<RaySegment> RaytraceModel::inspected_segments() const {
   return ray_tree_segments(inspected()->samples.front(), 100 * length(c.eye - c.center));
 }
 
+std::vector<RaySegment> RaytraceModel::divergence_segments(bool students) const {
+  if (!student_ || !student_->divergence() || !scene_) return {};
+  const Camera& c = scene_->camera;
+  const double miss = 100 * length(c.eye - c.center);
+  const auto& d = *student_->divergence();
+  return students ? student_ray_segments(d.student, miss) : ray_tree_segments(d.reference.samples.front(), miss);
+}
+
 void RaytraceModel::cast_user_ray() {
   if (ray_direction_ == Vec3d{0, 0, 0}) throw Error("cast-ray: ray.direction must not be zero");
   if (scene_) user_ray_ = raytrace::cast_user_ray(*scene_, ray_origin_, ray_direction_);
@@ -357,6 +385,14 @@ std::string RaytraceModel::status() const {
                 mrays_per_second_);
   std::string line = text;
   if (!budget_note_.empty()) line += " | " + budget_note_;
+  if (student_) {
+    line += " | student: ";
+    if (const auto& d = student_->divergence())
+      line += d->message;
+    else
+      line += student_->done() ? "every pixel agrees with the rule"
+                               : std::to_string(student_->rows_done()) + " rows traced, no divergence yet";
+  }
   return error_.empty() ? line : line + " | " + error_;
 }
 
@@ -383,6 +419,27 @@ void RaytraceModel::inspect(JsonWriter& json) const {
   if (user_ray_) {
     json.key("user_ray");
     write_json(json, *user_ray_);
+  }
+  if (student_) {
+    json.key("student").begin_object().key("library").value(context_.student_library);
+    json.key("notes").begin_array();
+    for (const auto& note : student_->notes()) json.value(note);
+    json.end_array().key("rows_done").value(student_->rows_done()).key("done").value(student_->done());
+    json.key("differing_pixels").value(student_->differing_pixels());
+    json.key("divergence");
+    if (const auto& d = student_->divergence())
+      json.begin_object()
+          .key("pixel")
+          .begin_array()
+          .value(d->i)
+          .value(d->j)
+          .end_array()
+          .key("message")
+          .value(d->message)
+          .end_object();
+    else
+      json.null();
+    json.end_object();
   }
 }
 

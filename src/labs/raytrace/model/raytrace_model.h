@@ -13,6 +13,7 @@
 #include "labs/lab_model.h"
 #include "labs/raytrace/model/pixel_inspector.h"
 #include "labs/raytrace/model/raytrace_image.h"
+#include "labs/raytrace/model/raytrace_student.h"
 #include "raytrace/accelerator.h"
 #include "raytrace/progressive_render.h"
 #include "raytrace/scene.h"
@@ -26,7 +27,7 @@ class RaytraceModel final : public LabModel {
   explicit RaytraceModel(LabContext context);
 
   void update(double dt) override;
-  bool animating() const override { return scene_ && !render_.done(); }
+  bool animating() const override { return scene_ && (!render_.done() || (student_ && !student_->done())); }
   std::string status() const override;
   // Offline (cglab shot): each update that finds the image unfinished renders its first pass — one
   // ray per pixel center, the picture of `cglab raytrace render --spp 1` — completely, regardless
@@ -74,6 +75,17 @@ class RaytraceModel final : public LabModel {
   // `cast-ray` action exactly as `cglab raytrace ray` casts it (raytrace/user_ray.h); cast again
   // when either changes or another scene loads, until `clear-ray`.
   const std::optional<raytrace::UserRay>& user_ray() const { return user_ray_; }
+
+  // With a student's library (LabContext::student_library, docs/exercises.md): `view` gains
+  // reference (cglab's render, as color), student (the image the student's functions trace, one
+  // ray per pixel centre) and difference (raytrace_student.h's difference image); the student and
+  // difference views mark the first diverging pixel and draw both its ray trees.
+  enum class View { color = 0, ids, normals, depth, reference, student, difference };
+  View view() const { return static_cast<View>(view_); }
+  const RaytraceStudent* student() const { return student_.get(); }
+  bool shows_student() const { return student_ && (view() == View::student || view() == View::difference); }
+  // The divergence's two ray trees as segments (cglab's, the student's); empty without one.
+  std::vector<RaySegment> divergence_segments(bool students) const;
 
  private:
   void declare_controls();
@@ -131,6 +143,7 @@ class RaytraceModel final : public LabModel {
   std::uint64_t window_rays_ = 0;
   double mrays_per_second_ = 0;
   raytrace::RayStats total_stats_;
+  std::unique_ptr<RaytraceStudent> student_;
 };
 
 }  // namespace cglab

@@ -5,6 +5,23 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/bin/cglab
+# The labs run with a wrong student's library (docs/exercises.md), built from the exercise tests'
+# students (tests/exercise/students/): the raster lab's difference view with its divergence marker
+# (scan_convert_triangle with floor for ceil), and the ray-casting lab's (specular light without
+# the shadow test). `scripts/gen-docs.sh student` makes only these two.
+student_shots() {
+  cmake --build build --target student_raster_1 student_raytrace_2 >/dev/null
+  local students=build/tests/exercise/students
+  "$bin" shot raster --student "$students/libstudent_raster_1.so" --set view=difference --panel --size 1280x720 \
+    --input "click:6,4 click:72,22 click:28,55" -o docs/screenshots/raster-student-difference.png -q
+  "$bin" shot raytrace --student "$students/libstudent_raytrace_2.so" --set scene=mirrors.scene --set view=difference \
+    --panel --size 1280x720 -o docs/screenshots/raytrace-student-difference.png -q
+}
+if [ "${1:-}" = student ]; then
+  student_shots
+  echo "wrote docs/screenshots/raster-student-difference.png and raytrace-student-difference.png"
+  exit 0
+fi
 {
   echo "# Controls of every lab"
   echo
@@ -49,6 +66,7 @@ for size in 1280x720 400x300; do
   "$bin" shot flight --size "$size" --set camera.distance=6 --set camera.elevation=20 --set camera.azimuth=130 \
     -o "docs/screenshots/flight-canopy$suffix.png" -q
 done
+student_shots
 echo "wrote docs/controls.md and docs/screenshots/"
 # The ray-tracing lab's pixel inspector: a pixel of the glass sphere, its ray tree and terms.
 "$bin" shot raytrace --panel --size 1280x1000 --set scene=glass.scene --input "inspect:150,150" -o docs/screenshots/raytrace-inspector.png

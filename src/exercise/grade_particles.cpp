@@ -118,6 +118,51 @@ std::optional<std::string> bounce_departure(const ParticleParameters& q, const R
   return std::nullopt;
 }
 
+std::vector<double> bezier_arguments(const curves::FourRows& geometry, int steps) {
+  std::vector<double> arguments = {double(geometry[0].size()), double(steps)};
+  for (const auto& row : geometry) arguments.insert(arguments.end(), row.begin(), row.end());
+  return arguments;
+}
+
+std::vector<double> bezier_reference_samples(const curves::FourRows& geometry, int steps) {
+  const std::size_t dimension = geometry[0].size();
+  curves::FourRows coefficients;
+  for (std::size_t r = 0; r < 4; ++r) {
+    coefficients[r].assign(dimension, 0.0);
+    for (std::size_t k = 0; k < 4; ++k)
+      for (std::size_t d = 0; d < dimension; ++d) coefficients[r][d] += curves::kBezierBasis[r][k] * geometry[k][d];
+  }
+  curves::ForwardDifferences differences;
+  differences.start(coefficients, steps);
+  std::vector<double> samples;
+  for (int j = 0; j <= steps; ++j) {
+    const auto value = differences.value();
+    samples.insert(samples.end(), value.begin(), value.end());
+    if (j < steps) differences.advance();
+  }
+  return samples;
+}
+
+std::optional<BezierDeparture> bezier_departure(const curves::FourRows& geometry, int steps,
+                                                const std::vector<double>& out) {
+  const std::size_t dimension = geometry[0].size();
+  double scale = 1;
+  for (const auto& row : geometry)
+    for (double v : row) scale = std::max(scale, std::abs(v));
+  const std::vector<double> want = bezier_reference_samples(geometry, steps);
+  for (int j = 0; j <= steps; ++j)
+    for (std::size_t d = 0; d < dimension; ++d) {
+      const std::size_t k = std::size_t(j) * dimension + d;
+      const double got = out[k];
+      if (!(std::abs(got - want[k]) <= kCurveTolerance * scale))
+        return BezierDeparture{j, "sample j = " + std::to_string(j) + " (t = " + number_text(double(j) / steps) +
+                                      "), value " + std::to_string(d) + " is " + number_text(got) +
+                                      ", the rule gives Q(t) = " + number_text(want[k]) +
+                                      (j == 0 ? " (f0 = d = P1)" : "")};
+    }
+  return std::nullopt;
+}
+
 namespace {
 
 void check_step(StudentCalls& student, ParticleParameters q, const ReferenceParticle& s) {
@@ -133,32 +178,8 @@ void check_bounce(StudentCalls& student, ParticleParameters q, const ReferencePa
 }
 
 void check_bezier(StudentCalls& student, const curves::FourRows& geometry, int steps) {
-  const std::size_t dimension = geometry[0].size();
-  std::vector<double> arguments = {double(dimension), double(steps)};
-  for (const auto& row : geometry) arguments.insert(arguments.end(), row.begin(), row.end());
-  const auto out = student.call("bezier_samples", std::move(arguments));
-  curves::FourRows coefficients;
-  for (std::size_t r = 0; r < 4; ++r) {
-    coefficients[r].assign(dimension, 0.0);
-    for (std::size_t k = 0; k < 4; ++k)
-      for (std::size_t d = 0; d < dimension; ++d) coefficients[r][d] += curves::kBezierBasis[r][k] * geometry[k][d];
-  }
-  double scale = 1;
-  for (const auto& row : geometry)
-    for (double v : row) scale = std::max(scale, std::abs(v));
-  curves::ForwardDifferences differences;
-  differences.start(coefficients, steps);
-  for (int j = 0; j <= steps; ++j) {
-    const auto want = differences.value();
-    for (std::size_t d = 0; d < dimension; ++d) {
-      const double got = out[std::size_t(j) * dimension + d];
-      if (!(std::abs(got - want[d]) <= kCurveTolerance * scale))
-        throw CaseFailure{"sample j = " + std::to_string(j) + " (t = " + number_text(double(j) / steps) + "), value " +
-                          std::to_string(d) + " is " + number_text(got) +
-                          ", the rule gives Q(t) = " + number_text(want[d]) + (j == 0 ? " (f0 = d = P1)" : "")};
-    }
-    if (j < steps) differences.advance();
-  }
+  const auto out = student.call("bezier_samples", bezier_arguments(geometry, steps));
+  if (auto departure = bezier_departure(geometry, steps, out)) throw CaseFailure{departure->message};
 }
 
 void add_step(std::vector<GradeCase>& cases, std::string name, ParticleParameters q, ReferenceParticle s) {

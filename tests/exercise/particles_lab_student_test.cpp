@@ -115,5 +115,38 @@ TEST(ParticlesLabStudent, TheLabRunsTheStudentsStep) {
       << with_wrong.status();
 }
 
+// The animated curve from the student's bezier_samples: a correct student's samples move the
+// emitter as cglab's walker does; forward differences without c·δ in the first difference depart
+// at sample 1 of segment 0 (the first sample past P1, where c = 3(P2 - P1) enters), and the
+// emitter follows the student's wrong samples — unless the view is cglab's.
+TEST(ParticlesLabStudent, TheAnimatedCurveUsesTheStudentsBezierSamples) {
+  ParticlesModel reference(test_lab_context());
+  ParticlesModel correct(student_context("libstudent_particles_0.so"));
+  ParticlesModel wrong(student_context("libstudent_particles_3.so"));
+  ParticlesModel wrong_in_reference_view(student_context("libstudent_particles_3.so"));
+  wrong_in_reference_view.controls().set("view=reference");
+  for (auto* model : {&reference, &correct, &wrong, &wrong_in_reference_view}) {
+    model->controls().set("count=200");
+    for (int frame = 0; frame < 5; ++frame) model->update(0);
+  }
+  ASSERT_GT(reference.walker()->step(), 1);
+  bool c_enters = false;  // segment 0's coefficient of t is not zero everywhere
+  for (double c : reference.curve()->coefficients(0)[2]) c_enters = c_enters || std::abs(c) > 1e-6;
+  ASSERT_TRUE(c_enters);
+  const Vec3d cglab_emitter = reference.system().parameters().emitter;
+  EXPECT_EQ(correct.student()->curve_note(), "bezier_samples: yours");
+  EXPECT_FALSE(correct.student()->curve_divergence()) << correct.student()->curve_divergence()->message;
+  EXPECT_LT(length(correct.system().parameters().emitter - cglab_emitter), 1e-9);
+  ASSERT_TRUE(wrong.student()->curve_divergence());
+  EXPECT_EQ(wrong.student()->curve_divergence()->segment, 0u);
+  EXPECT_EQ(wrong.student()->curve_divergence()->sample, 1);
+  EXPECT_NE(wrong.student()->curve_divergence()->message.find("segment 0, bezier_samples: sample j = 1 (t = "),
+            std::string::npos)
+      << wrong.student()->curve_divergence()->message;
+  EXPECT_GT(length(wrong.system().parameters().emitter - cglab_emitter), 1e-6);
+  EXPECT_NE(wrong.status().find("curve: segment 0"), std::string::npos) << wrong.status();
+  EXPECT_EQ(wrong_in_reference_view.system().parameters().emitter, cglab_emitter);
+}
+
 }  // namespace
 }  // namespace cglab

@@ -96,7 +96,25 @@ void ParticlesView::draw_inspected_particle() {
 
 void ParticlesView::draw_student_divergence() {
   const ParticlesStudent* student = model_.student();
-  if (!student || model_.view() != ParticlesModel::View::difference || !student->divergence()) return;
+  if (!student || model_.view() != ParticlesModel::View::difference) return;
+  if (const auto& c = student->curve_divergence(); c && c->mine.size() >= 3) {
+    // The diverging sample's emitter point: the student's (orange) and the rule's (white), joined.
+    gl::DebugGroup group("student curve divergence");
+    const Overlay overlay;
+    const Vec3d mine{c->mine[0], c->mine[1], c->mine[2]}, rule{c->reference[0], c->reference[1], c->reference[2]};
+    glPointSize(14.f);
+    glBegin(GL_POINTS);
+    glColor3f(1.f, 1.f, 1.f);
+    vertex(rule);
+    glColor3f(1.f, 0.55f, 0.1f);
+    vertex(mine);
+    glEnd();
+    glBegin(GL_LINES);
+    vertex(rule);
+    vertex(mine);
+    glEnd();
+  }
+  if (!student->divergence()) return;
   const auto i = student->divergence()->particle;
   const auto& s = model_.system().state();
   if (i >= s.size()) return;
@@ -129,6 +147,9 @@ void ParticlesView::panel_student() {
     ImGui::TextWrapped("First divergence (ringed in the difference view): %s", d->message.c_str());
   else if (student->used())
     ImGui::TextWrapped("Every particle's step agrees with cglab's.");
+  if (!student->curve_note().empty()) ImGui::TextWrapped("- %s", student->curve_note().c_str());
+  if (const auto& c = student->curve_divergence())
+    ImGui::TextWrapped("Curve: %s (difference view: your sample orange, the rule's white)", c->message.c_str());
 }
 
 void ParticlesView::draw_construction() {

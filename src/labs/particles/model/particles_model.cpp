@@ -86,7 +86,7 @@ void ParticlesModel::rebuild_curve() {
 }
 
 void ParticlesModel::apply_curve_value() {
-  const auto v = walker_->value();
+  const auto v = curve_value();
   particles::apply_curve_sample(v, k1_reference_, k1_, system_->parameters());
   // The switch's point: both methods at the same (segment, t) differ only by rounding.
   const auto direct = curve_->evaluate(walker_->segment(), walker_->t());
@@ -94,10 +94,18 @@ void ParticlesModel::apply_curve_value() {
   for (std::size_t k = 0; k < direct.size(); ++k) forward_error_ = std::max(forward_error_, std::abs(direct[k] - v[k]));
 }
 
+std::span<const double> ParticlesModel::curve_value() const {
+  if (student_ && view() != View::reference) {
+    const auto mine = student_->curve_value(walker_->segment(), walker_->step());
+    if (!mine.empty()) return mine;
+  }
+  return walker_->value();
+}
+
 void ParticlesModel::sync_parameters() {
   auto& q = system_->parameters();
   // The control's k1, scaled by the curve's current sample while it animates (paused too).
-  q.k1 = animate_curve_ && walker_ ? particles::animated_k1(walker_->value(), k1_reference_, k1_) : k1_;
+  q.k1 = animate_curve_ && walker_ ? particles::animated_k1(curve_value(), k1_reference_, k1_) : k1_;
   q.obstacles.assign(obstacles_.begin(), obstacles_.begin() + obstacle_count_);
   q.life_max = std::max(q.life_max, q.life_min);
   system_->set_threads(threads_);
@@ -105,6 +113,7 @@ void ParticlesModel::sync_parameters() {
     const int steps = curves::steps_for_increment(t_increment_);
     if (curve_method() != walker_->method() || steps != walker_->steps_per_segment())
       walker_->restart(*curve_, steps, curve_method());
+    if (student_ && view() != View::reference) student_->sample_curve(*curve_, walker_->steps_per_segment());
   }
   if (static_cast<std::size_t>(count_) != system_->state().size()) system_->resize(static_cast<std::size_t>(count_));
 }
@@ -241,9 +250,12 @@ std::string ParticlesModel::status() const {
                 system_->state().size(), step_ms_, system_->threads(),
                 splatting() ? "cpu splat layer" : "gl primitives", paused_ ? ", paused" : "",
                 system_->parameters().turbulence > 0 ? ", turbulence on" : "");
+  std::string text = line;
   if (student_ && view() != View::reference && student_->divergence())
-    return line + std::string("; first divergence: ") + student_->divergence()->message;
-  return line;
+    text += "; first divergence: " + student_->divergence()->message;
+  if (student_ && view() != View::reference && student_->curve_divergence())
+    text += "; curve: " + student_->curve_divergence()->message;
+  return text;
 }
 
 void ParticlesModel::inspect(JsonWriter& json) const {
@@ -252,6 +264,21 @@ void ParticlesModel::inspect(JsonWriter& json) const {
   json.key("k1").value(q.k1).key("emitter").value(q.emitter).key("attractor").value(q.attractor);
   if (walker_)
     json.key("curve").begin_object().key("segment").value(walker_->segment()).key("t").value(walker_->t()).end_object();
+  if (student_) {
+    json.key("student_curve").begin_object().key("note").value(student_->curve_note()).key("divergence");
+    if (const auto& d = student_->curve_divergence())
+      json.begin_object()
+          .key("segment")
+          .value(d->segment)
+          .key("sample")
+          .value(d->sample)
+          .key("message")
+          .value(d->message)
+          .end_object();
+    else
+      json.null();
+    json.end_object();
+  }
   const auto e = explanation();
   if (!e) return;
   const auto i = static_cast<std::size_t>(inspector_.index());

@@ -138,6 +138,9 @@ class ParticlesModel final : public LabModel {
   bool has_student() const { return student_ != nullptr; }
   View view() const { return static_cast<View>(view_); }
   const ParticlesStudent* student() const { return student_.get(); }
+  // The animated curve's value at the walker's place: the student's bezier_samples there (student
+  // and difference views, when the student wrote it), else the walker's.
+  std::span<const double> curve_value() const;
 
  private:
   void declare_controls();

@@ -13,10 +13,11 @@ namespace cglab {
 
 namespace {
 
-constexpr int kEulerStep = 0, kBounce = 1;  // exercise_functions(particles) order
-constexpr const char* kNames[] = {"euler_step", "bounce"};
-constexpr std::size_t kValuesPerParticle = 7;   // p, v, mass
-constexpr long long kFrameMilliseconds = 2000;  // one frame's two calls together
+constexpr int kEulerStep = 0, kBounce = 1, kBezierSamples = 2;  // exercise_functions(particles) order
+constexpr const char* kNames[] = {"euler_step", "bounce", "bezier_samples"};
+constexpr std::size_t kMaxCurveValues = std::size_t(1) << 22;  // samples × dimension, all segments
+constexpr std::size_t kValuesPerParticle = 7;                  // p, v, mass
+constexpr long long kFrameMilliseconds = 2000;                 // one frame's two calls together
 
 particles::ReferenceParticle particle_of(const std::vector<double>& values, std::size_t i, int life) {
   const double* v = values.data() + i * kValuesPerParticle;
@@ -35,13 +36,13 @@ ParticlesStudent::ParticlesStudent(const std::string& library, const std::string
           exercise::StudentOptions{exercise::Lab::particles, library, runner, 1024})) {}
 
 std::optional<std::vector<double>> ParticlesStudent::call(int function, const std::vector<double>& arguments,
-                                                          std::size_t count) {
+                                                          std::size_t count, std::size_t size) {
   const std::string name = kNames[function];
   exercise::CallOutcome outcome =
       library_->call_batch(function, int(count), arguments, exercise::monotonic_ms() + kFrameMilliseconds);
   const bool finite =
       std::all_of(outcome.values.begin(), outcome.values.end(), [](double v) { return std::isfinite(v); });
-  if (outcome.done() && finite && outcome.values.size() == count * kValuesPerParticle) return outcome.values;
+  if (outcome.done() && finite && outcome.values.size() == count * size) return outcome.values;
   using Kind = exercise::CallOutcome::Kind;
   if (outcome.kind == Kind::missing) {
     notes_.push_back(name + ": cglab's (not in your library)");
@@ -51,7 +52,7 @@ std::optional<std::vector<double>> ParticlesStudent::call(int function, const st
   } else if (outcome.kind == Kind::crashed || outcome.kind == Kind::timed_out || outcome.kind == Kind::invalid) {
     // Not tried again on every frame: the lab stays on the reference.
     broken_ = "cglab's (yours " + outcome.describe() + " in a step of " + std::to_string(count) +
-              " particles; the lab stays on its own)";
+              (function == kBezierSamples ? " curve segments" : " particles") + "; the lab stays on its own)";
     notes_.push_back(name + ": " + broken_);
   } else {
     notes_.push_back(name + ": cglab's (yours: " + outcome.describe() + ")");
@@ -112,6 +113,70 @@ void ParticlesStudent::step(const particles::ParticleParameters& q, const partic
     after.set_position(i, mine.p);
     after.set_velocity(i, mine.v);
   }
+}
+
+}  // namespace cglab
+
+namespace cglab {
+
+void ParticlesStudent::sample_curve(const curves::BezierCurve& curve, int steps) {
+  if (steps == sampled_steps_ && curve.points() == sampled_points_ && !curve_note_.empty()) return;
+  sampled_points_ = curve.points(), sampled_steps_ = steps;
+  samples_.clear();
+  curve_divergence_.reset();
+  const std::string name = kNames[kBezierSamples];
+  const std::size_t dimension = curve.dimension(), segments = curve.segment_count();
+  const std::size_t values = (std::size_t(steps) + 1) * dimension * segments;
+  if (!broken_.empty()) {
+    curve_note_ = name + ": " + broken_;
+    return;
+  }
+  if (!library_->loads()) {
+    curve_note_ = name + ": cglab's (your library cannot be used: " + library_->load_error() + ")";
+    return;
+  }
+  if (values > kMaxCurveValues) {
+    curve_note_ = name + ": cglab's (" + std::to_string(values) +
+                  " values for this t-increment; the lab asks for at most " + std::to_string(kMaxCurveValues) + ")";
+    return;
+  }
+  std::vector<double> arguments;
+  for (std::size_t g = 0; g < segments; ++g) {
+    const auto a = exercise::bezier_arguments(curve.geometry(g), steps);
+    arguments.insert(arguments.end(), a.begin(), a.end());
+  }
+  const std::size_t notes_before = notes_.size();  // call() notes why not in the step's notes
+  const auto out = call(kBezierSamples, arguments, segments, values / segments);
+  if (!out) {
+    curve_note_ = notes_.size() > notes_before ? notes_.back() : name + ": cglab's";
+    notes_.resize(notes_before);
+    return;
+  }
+  curve_note_ = name + ": yours";
+  samples_ = *out;
+  sample_dimension_ = dimension;
+  const std::size_t per_segment = values / segments;
+  for (std::size_t g = 0; g < segments && !curve_divergence_; ++g) {
+    const std::vector<double> mine(samples_.begin() + std::ptrdiff_t(g * per_segment),
+                                   samples_.begin() + std::ptrdiff_t((g + 1) * per_segment));
+    if (auto departure = exercise::bezier_departure(curve.geometry(g), steps, mine)) {
+      const auto reference = exercise::bezier_reference_samples(curve.geometry(g), steps);
+      const auto row = [&](const std::vector<double>& v) {
+        return std::vector<double>(v.begin() + std::ptrdiff_t(std::size_t(departure->sample) * dimension),
+                                   v.begin() + std::ptrdiff_t(std::size_t(departure->sample + 1) * dimension));
+      };
+      curve_divergence_ = CurveDivergence{g, departure->sample,
+                                          "segment " + std::to_string(g) + ", " + name + ": " + departure->message,
+                                          row(mine), row(reference)};
+    }
+  }
+}
+
+std::span<const double> ParticlesStudent::curve_value(std::size_t segment, int step) const {
+  const std::size_t per_segment = (std::size_t(sampled_steps_) + 1) * sample_dimension_;
+  const std::size_t at = segment * per_segment + std::size_t(step) * sample_dimension_;
+  if (samples_.empty() || step < 0 || step > sampled_steps_ || at + sample_dimension_ > samples_.size()) return {};
+  return {samples_.data() + at, sample_dimension_};
 }
 
 }  // namespace cglab

@@ -5,7 +5,7 @@ file(GLOB CGLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp 
 # the lab registry and sessions, and the lab host (with the docked panel it draws) that every frame
 # of a lab — the window's, shot's, the benches' — goes through. Each program adds main.cpp and its
 # own command table (command_registry.cpp, bench_registry.cpp).
-set(CGLAB_APP_SHARED_SOURCES args.cpp lab_session.cpp lab_registry.cpp lab_host.cpp docked_panel.cpp)
+set(CGLAB_APP_SHARED_SOURCES args.cpp lab_session.cpp lab_registry.cpp lab_host.cpp docked_panel.cpp student_choice.cpp)
 list(TRANSFORM CGLAB_APP_SHARED_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE shared_paths)
 list(REMOVE_ITEM CGLAB_APP_SOURCES ${shared_paths})
 add_library(cglab_app_shared STATIC ${CGLAB_APP_SHARED_SOURCES})

@@ -190,9 +190,11 @@ void run_headless_frames(const HeadlessRun& run, LabHost& host) {
 
 LabHost& OpenedLabs::open(const std::string& name, const std::function<void(LabHost&)>& first_time,
                           const LabContext* context) {
-  auto found = opened_.find(name);
+  // A lab with a student's library is another lab than without (or with another library).
+  const std::string key = context && !context->student_library.empty() ? name + "\n" + context->student_library : name;
+  auto found = opened_.find(key);
   if (found != opened_.end()) return *found->second;
-  LabHost& host = *opened_.emplace(name, std::make_unique<LabHost>(name, true, context)).first->second;
+  LabHost& host = *opened_.emplace(key, std::make_unique<LabHost>(name, true, context)).first->second;
   if (first_time) first_time(host);
   return host;
 }

@@ -235,22 +235,36 @@ void add_student_option(ArgParser& parser) {
                 "docs/exercises.md)");
 }
 
-LabContext app_lab_context(const ArgParser& parser, const std::string& lab) {
-  LabContext context = app_lab_context();
-  if (!parser.has("--student")) return context;
+std::optional<std::string> student_lab_problem(const std::string& lab) {
   // The labs whose models run a student's library (LabInfo::runs_student_code); the others are
   // graded by `cglab grade`.
   const LabInfo* info = find_lab(lab);
   if (info && !info->runs_student_code)
-    parser.fail("--student: the " + lab + " lab does not run students' code yet; grade it with 'cglab grade " + lab +
-                " --student LIB.so'");
-  const std::string library = parser.get("--student");
+    return "the " + lab + " lab does not run students' code yet; grade it with 'cglab grade " + lab +
+           " --student LIB.so'";
+  return std::nullopt;
+}
+
+std::optional<std::string> student_file_problem(const std::string& library) {
   std::error_code error;
-  if (!std::filesystem::is_regular_file(library, error)) parser.fail("--student " + library + ": no such file");
+  if (!std::filesystem::is_regular_file(library, error)) return library + ": no such file";
+  return std::nullopt;
+}
+
+LabContext with_student_library(LabContext context, const std::string& library) {
   // A path with a slash, so that loading it never searches the library path.
   context.student_library = library.find('/') == std::string::npos ? "./" + library : library;
   context.student_runner = exercise::default_runner_path();
   return context;
+}
+
+LabContext app_lab_context(const ArgParser& parser, const std::string& lab) {
+  LabContext context = app_lab_context();
+  if (!parser.has("--student")) return context;
+  if (auto problem = student_lab_problem(lab)) parser.fail("--student: " + *problem);
+  const std::string library = parser.get("--student");
+  if (auto problem = student_file_problem(library)) parser.fail("--student " + *problem);
+  return with_student_library(std::move(context), library);
 }
 
 void add_scene_option(ArgParser& parser) {

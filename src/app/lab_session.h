@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,13 @@ LabContext app_lab_context();
 void add_student_option(ArgParser& parser);
 // app_lab_context() with --student's library (checked to be a file, and `lab` to run one).
 LabContext app_lab_context(const ArgParser& parser, const std::string& lab);
+// --student's two checks, which the launcher's library chooser (app/student_choice.h) makes too:
+// why `lab` runs no student's code ("the homework lab does not run students' code yet; grade it
+// with …"), why `library` cannot be loaded ("LIB: no such file"); nullopt when it can.
+std::optional<std::string> student_lab_problem(const std::string& lab);
+std::optional<std::string> student_file_problem(const std::string& library);
+// `context` running `library` (checked) in the child process of cglab-exercise-runner.
+LabContext with_student_library(LabContext context, const std::string& library);
 
 // The lab-driving options every lab command shares: --set, --input, --replay, --allow-writes,
 // --scenes.

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "app/lab_registry.h"
+#include "app/lab_session.h"
 #include "app/launcher_input.h"
 #include "core/user_folders.h"
 #include "gl/gl.h"
@@ -20,6 +21,12 @@ LabShell::LabShell(ShellPlatform platform, bool panel_shown, int panel_width)
     : platform_(std::move(platform)), show_panel_(panel_shown), panel_width_(panel_width) {}
 
 LabHost& LabShell::open_lab(const std::string& name, const LabContext* context) {
+  // The window's --student library is the launcher's choice too, for the labs opened from there.
+  if (context && !context->student_library.empty() && student_choice_.library().empty()) try {
+      student_choice_.controls().invoke("student-library:" + context->student_library);
+    } catch (const Error&) {
+      // gone since --student checked it: the launcher offers none
+    }
   LabHost& host = opened_.open(name, platform_.first_opened, context);
   host_ = &host;
   lab_name_ = name;
@@ -161,7 +168,7 @@ void LabShell::launcher_key(const std::string& key) {
   const LauncherAction action = launcher_action(key, labs().size(), launcher_choice_);
   switch (action.kind) {
     case LauncherAction::Kind::Open:
-      open_lab(labs()[action.lab].name);
+      open_from_launcher(labs()[action.lab].name);
       break;
     case LauncherAction::Kind::Select:
       launcher_choice_ = action.lab;
@@ -210,12 +217,32 @@ void LabShell::launcher() {
     ImGui::TextWrapped("%s", info.description);
     ImGui::PopID();
   }
+  ImGui::Separator();
+  // A student's library for the labs opened from here, as --student LIB.so (docs/exercises.md).
+  Controls& student = student_choice_.controls();
+  if (const Action* choose = student.find_action("student-library")) file_chooser_button(student, *choose);
+  ImGui::SameLine();
+  if (!student_choice_.library().empty() && ImGui::Button("No student library")) student.invoke("no-student-library");
+  ImGui::TextWrapped("%s", student_choice_.message().empty() ? "No student library: the labs run cglab's own code."
+                                                             : student_choice_.message().c_str());
+  draw_file_chooser(student, app_lab_context().paths);
   if (platform_.desktop) {
     ImGui::Separator();
     if (ImGui::Button("Quit  (Ctrl+Q)", ImVec2(180, 0))) platform_.quit();
   }
   ImGui::End();
-  if (!chosen_lab.empty()) open_lab(chosen_lab);
+  if (!chosen_lab.empty()) open_from_launcher(chosen_lab);
+}
+
+void LabShell::open_from_launcher(const std::string& name) {
+  if (student_choice_.library().empty()) {
+    open_lab(name);
+    return;
+  }
+  std::string refusal;
+  const LabContext context = student_choice_.context_for(name, app_lab_context(), &refusal);
+  open_lab(name, &context);
+  if (!refusal.empty()) say(refusal);
 }
 
 void LabShell::stats_overlay() {

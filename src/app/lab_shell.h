@@ -14,6 +14,7 @@
 
 #include "app/docked_panel.h"
 #include "app/lab_host.h"
+#include "app/student_choice.h"
 
 namespace cglab {
 
@@ -70,8 +71,12 @@ class LabShell {
   void stats_overlay();
   void help_overlay();
 
+  // The launcher's lab: opened with the student library chosen there, if any (student_choice.h).
+  void open_from_launcher(const std::string& name);
+
   ShellPlatform platform_;
   OpenedLabs opened_;
+  StudentChoice student_choice_;
   LabHost* host_ = nullptr;  // the one shown, of opened_; null in the launcher
   std::string lab_name_;
   std::vector<UserInput> queued_;

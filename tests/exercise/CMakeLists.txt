@@ -26,8 +26,8 @@ target_link_libraries(student_misbehaving_5 PRIVATE stdc++)
 list(APPEND CGLAB_STUDENT_LIBRARIES student_misbehaving_5)
 
 cglab_test(exercise_tests SOURCES exercise_test.cpp starter_test.cpp raster_lab_student_test.cpp rotations_lab_student_test.cpp
-           particles_lab_student_test.cpp flight_lab_student_test.cpp raytrace_lab_student_test.cpp
-           DEPS cglab::exercise cglab::raster_model cglab::rotations_model cglab::particles_model cglab::flight_model cglab::raytrace_model)
+           particles_lab_student_test.cpp flight_lab_student_test.cpp raytrace_lab_student_test.cpp student_choice_test.cpp
+           DEPS cglab::exercise cglab::raster_model cglab::rotations_model cglab::particles_model cglab::flight_model cglab::raytrace_model cglab_app_shared)
 target_compile_definitions(exercise_tests PRIVATE CGLAB_STUDENT_DIR="${CGLAB_STUDENT_DIR}"
   CGLAB_CMAKE_COMMAND="${CMAKE_COMMAND}" CGLAB_BUILD_DIR="${CMAKE_BINARY_DIR}"
   CGLAB_RUNNER="$<TARGET_FILE:cglab-exercise-runner>")

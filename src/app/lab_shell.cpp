@@ -217,7 +217,17 @@ void LabShell::launcher() {
     ImGui::TextWrapped("%s", info.description);
     ImGui::PopID();
   }
-  ImGui::Separator();
+  if (platform_.desktop) {  // a page cannot start the child process a student's library runs in
+    ImGui::Separator();
+    student_library_chooser();
+    ImGui::Separator();
+    if (ImGui::Button("Quit  (Ctrl+Q)", ImVec2(180, 0))) platform_.quit();
+  }
+  ImGui::End();
+  if (!chosen_lab.empty()) open_from_launcher(chosen_lab);
+}
+
+void LabShell::student_library_chooser() {
   // A student's library for the labs opened from here, as --student LIB.so (docs/exercises.md).
   Controls& student = student_choice_.controls();
   if (const Action* choose = student.find_action("student-library")) file_chooser_button(student, *choose);
@@ -226,12 +236,6 @@ void LabShell::launcher() {
   ImGui::TextWrapped("%s", student_choice_.message().empty() ? "No student library: the labs run cglab's own code."
                                                              : student_choice_.message().c_str());
   draw_file_chooser(student, app_lab_context().paths);
-  if (platform_.desktop) {
-    ImGui::Separator();
-    if (ImGui::Button("Quit  (Ctrl+Q)", ImVec2(180, 0))) platform_.quit();
-  }
-  ImGui::End();
-  if (!chosen_lab.empty()) open_from_launcher(chosen_lab);
 }
 
 void LabShell::open_from_launcher(const std::string& name) {

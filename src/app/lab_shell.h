@@ -73,6 +73,7 @@ class LabShell {
 
   // The launcher's lab: opened with the student library chosen there, if any (student_choice.h).
   void open_from_launcher(const std::string& name);
+  void student_library_chooser();  // the launcher's button, the choice and its file chooser
 
   ShellPlatform platform_;
   OpenedLabs opened_;

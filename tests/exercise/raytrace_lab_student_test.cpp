@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +74,23 @@ std::unique_ptr<RaytraceModel> traced(const std::string& library, const std::str
   return model;
 }
 
+// Pixel (i, j) of a lab image (RGB8, rows bottom-up).
+std::array<std::uint8_t, 3> pixel(const std::vector<std::uint8_t>& image, int width, int i, int j) {
+  const std::size_t k = (std::size_t(j) * std::size_t(width) + std::size_t(i)) * 3;
+  return {image[k], image[k + 1], image[k + 2]};
+}
+
+// Every few pixels of the model's image in `view` are `raytrace explain`'s values of that pixel.
+void expect_explained_pixels(RaytraceModel& model, const char* view) {
+  model.controls().set("view", view);
+  const auto& image = model.image();
+  const raytrace::Scene& s = *model.scene();
+  for (int j = 0; j < s.camera.height; j += 5)
+    for (int i = 0; i < s.camera.width; i += 3)
+      ASSERT_EQ(pixel(image, s.camera.width, i, j), raytrace::explain_pixel(s, *model.accelerator(), i, j, 1).value)
+          << view << " " << i << "," << j;
+}
+
 // Pixels in scan order: from the top row down, left to right.
 template <typename Predicate> std::optional<std::pair<int, int>> first_pixel(const raytrace::Scene& scene,
                                                                              const raytrace::Accelerator& accel,
@@ -91,17 +109,7 @@ TEST(RaytraceLabStudent, ACorrectStudentTracesCglabsImage) {
     EXPECT_EQ(student.differing_pixels(), 0u);
     for (const auto& note : student.notes()) EXPECT_NE(note.find(": yours"), std::string::npos) << note;
     // The student view shows the student's colours: those of `raytrace explain` for each pixel.
-    model->controls().set("view", "student");
-    const auto& image = model->image();
-    const raytrace::Scene& s = *model->scene();
-    for (int j = 0; j < s.camera.height; j += 7)
-      for (int i = 0; i < s.camera.width; i += 5) {
-        const auto want = raytrace::explain_pixel(s, *model->accelerator(), i, j, 1).value;
-        const std::size_t k = (std::size_t(j) * std::size_t(s.camera.width) + std::size_t(i)) * 3;
-        EXPECT_EQ(image[k], want[0]);
-        EXPECT_EQ(image[k + 1], want[1]);
-        EXPECT_EQ(image[k + 2], want[2]);
-      }
+    expect_explained_pixels(*model, "student");
   }
 }
 
@@ -136,10 +144,10 @@ TEST(RaytraceLabStudent, SpecularWithoutTheShadowTestIsMarkedAtTheFirstShadowWit
   // The difference image marks it yellow (a colour difference), an agreeing pixel dim.
   model->controls().set("view", "difference");
   const auto& image = model->image();
-  const std::size_t k = (std::size_t(d->j) * std::size_t(scene.camera.width) + std::size_t(d->i)) * 3;
-  EXPECT_GT(image[k], 95);
-  EXPECT_EQ(image[k], image[k + 1]);
-  EXPECT_EQ(image[k + 2], 0);
+  const auto marked = pixel(image, scene.camera.width, d->i, d->j);
+  EXPECT_GT(marked[0], 95);
+  EXPECT_EQ(marked[0], marked[1]);
+  EXPECT_EQ(marked[2], 0);
 }
 
 TEST(RaytraceLabStudent, AWrongRefractionIsMarkedAtTheFirstPixelThatRefracts) {
@@ -169,18 +177,7 @@ TEST(RaytraceLabStudent, ACrashingOrNaNLibraryIsReportedAndTheLabShowsCglabsImag
     EXPECT_NE(student.notes()[0].find("the lab stays on its own"), std::string::npos);
     EXPECT_FALSE(student.divergence());
     EXPECT_EQ(student.differing_pixels(), 0u);
-    const raytrace::Scene& s = *model->scene();
-    for (const char* view : {"student", "reference"}) {
-      model->controls().set("view", view);
-      const auto& image = model->image();
-      for (int j = 0; j < s.camera.height; j += 5)
-        for (int i = 0; i < s.camera.width; i += 3) {
-          const auto want = raytrace::explain_pixel(s, *model->accelerator(), i, j, 1).value;
-          const std::size_t k = (std::size_t(j) * std::size_t(s.camera.width) + std::size_t(i)) * 3;
-          ASSERT_EQ(image[k], want[0]) << view << " " << i << "," << j;
-          ASSERT_EQ(image[k + 2], want[2]) << view << " " << i << "," << j;
-        }
-    }
+    for (const char* view : {"student", "reference"}) expect_explained_pixels(*model, view);
   }
 }
 

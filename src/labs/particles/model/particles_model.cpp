@@ -265,18 +265,12 @@ void ParticlesModel::inspect(JsonWriter& json) const {
   if (walker_)
     json.key("curve").begin_object().key("segment").value(walker_->segment()).key("t").value(walker_->t()).end_object();
   if (student_) {
-    json.key("student_curve").begin_object().key("note").value(student_->curve_note()).key("divergence");
+    // The curve's first departing sample: its segment and index j, and the grader's words.
+    json.key("student_curve").begin_object().key("note").value(student_->curve_note());
     if (const auto& d = student_->curve_divergence())
-      json.begin_object()
-          .key("segment")
-          .value(d->segment)
-          .key("sample")
-          .value(d->sample)
-          .key("message")
-          .value(d->message)
-          .end_object();
+      json.key("segment").value(d->segment).key("sample").value(d->sample).key("divergence").value(d->message);
     else
-      json.null();
+      json.key("divergence").null();
     json.end_object();
   }
   const auto e = explanation();

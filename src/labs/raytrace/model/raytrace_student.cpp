@@ -414,47 +414,46 @@ std::vector<RaySegment> student_ray_segments(const StudentRay& root, double miss
 
 namespace {
 
-void checker(std::uint8_t* p, int i, int j) { p[0] = p[1] = p[2] = ((i / 8 + j / 8) % 2) ? 40 : 52; }
-
-}  // namespace
-
-std::vector<std::uint8_t> RaytraceStudent::student_image() const {
-  std::vector<std::uint8_t> pixels(student_.size() * 3);
-  for (int j = 0; j < height_; ++j)
-    for (int i = 0; i < width_; ++i) {
-      const std::size_t k = std::size_t(j) * std::size_t(width_) + std::size_t(i);
+// width × height RGB8 pixels, rows bottom-up, each painted by paint(p, i, j, k) with k = j·width + i
+// (a grey checkerboard where the row is not traced yet: state 0).
+template <typename Paint>
+std::vector<std::uint8_t> paint_image(int width, int height, const std::vector<std::uint8_t>& state, Paint&& paint) {
+  std::vector<std::uint8_t> pixels(state.size() * 3);
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i) {
+      const std::size_t k = std::size_t(j) * std::size_t(width) + std::size_t(i);
       std::uint8_t* p = &pixels[k * 3];
-      if (!state_[k]) {
-        checker(p, i, j);
-        continue;
-      }
-      const Vec3d c = student_[k];
-      p[0] = to_byte(c.x), p[1] = to_byte(c.y), p[2] = to_byte(c.z);
+      if (state[k] == 0)
+        p[0] = p[1] = p[2] = ((i / 8 + j / 8) % 2) ? 40 : 52;
+      else
+        paint(p, k);
     }
   return pixels;
 }
 
+}  // namespace
+
+std::vector<std::uint8_t> RaytraceStudent::student_image() const {
+  return paint_image(width_, height_, state_, [this](std::uint8_t* p, std::size_t k) {
+    const Vec3d c = student_[k];
+    p[0] = to_byte(c.x), p[1] = to_byte(c.y), p[2] = to_byte(c.z);
+  });
+}
+
 std::vector<std::uint8_t> RaytraceStudent::difference_image() const {
-  std::vector<std::uint8_t> pixels(student_.size() * 3);
-  for (int j = 0; j < height_; ++j)
-    for (int i = 0; i < width_; ++i) {
-      const std::size_t k = std::size_t(j) * std::size_t(width_) + std::size_t(i);
-      std::uint8_t* p = &pixels[k * 3];
-      const Vec3d r = reference_[k], d = student_[k] - r;
-      if (state_[k] == 0) {
-        checker(p, i, j);
-      } else if (state_[k] == 1) {  // agree: the picture, dim
-        p[0] = std::uint8_t(to_byte(r.x) / 4), p[1] = std::uint8_t(to_byte(r.y) / 4),
-        p[2] = std::uint8_t(to_byte(r.z) / 4);
-      } else if (state_[k] == 2) {
-        p[0] = 255, p[1] = 40, p[2] = 40;
-      } else {
-        const double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
-        p[0] = p[1] = std::uint8_t(96 + std::lround(159 * std::min(1.0, 8 * largest)));
-        p[2] = 0;
-      }
+  return paint_image(width_, height_, state_, [this](std::uint8_t* p, std::size_t k) {
+    const Vec3d r = reference_[k], d = student_[k] - r;
+    if (state_[k] == 1) {  // agree: the picture, dim
+      p[0] = std::uint8_t(to_byte(r.x) / 4), p[1] = std::uint8_t(to_byte(r.y) / 4),
+      p[2] = std::uint8_t(to_byte(r.z) / 4);
+    } else if (state_[k] == 2) {
+      p[0] = 255, p[1] = 40, p[2] = 40;
+    } else {
+      const double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+      p[0] = p[1] = std::uint8_t(96 + std::lround(159 * std::min(1.0, 8 * largest)));
+      p[2] = 0;
     }
-  return pixels;
+  });
 }
 
 }  // namespace cglab

@@ -3,7 +3,8 @@
 // shadow test departs first at the pixel (found here from `raytrace explain`'s trees: the first in
 // scan order where a light is hidden and its specular term would not be 0) and names illuminate;
 // a refraction with n2/n1 departs at the first pixel whose eye ray refracts into the glass; a
-// library that crashes or returns NaN is reported and the lab shows cglab's image.
+// library that crashes, hangs (past the 2 s budget of a row) or returns NaN is reported and the
+// lab shows cglab's image.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -166,14 +167,15 @@ TEST(RaytraceLabStudent, AWrongRefractionIsMarkedAtTheFirstPixelThatRefracts) {
   EXPECT_NE(d->message.find("the eye ray at object 1"), std::string::npos) << d->message;
 }
 
-TEST(RaytraceLabStudent, ACrashingOrNaNLibraryIsReportedAndTheLabShowsCglabsImage) {
-  for (const char* library : {"libstudent_misbehaving_1.so", "libstudent_misbehaving_3.so"}) {
+TEST(RaytraceLabStudent, ACrashingHangingOrNaNLibraryIsReportedAndTheLabShowsCglabsImage) {
+  const std::pair<const char*, const char*> libraries[] = {{"libstudent_misbehaving_1.so", "crashed (signal"},
+                                                           {"libstudent_misbehaving_2.so", "did not finish in time"},
+                                                           {"libstudent_misbehaving_3.so", "returned NaN"}};
+  for (const auto& [library, why] : libraries) {
     const auto model = traced(library, write_scene("crash.scene", kShadowScene));
     const RaytraceStudent& student = *model->student();
     ASSERT_EQ(student.notes().size(), 1u);
-    EXPECT_NE(student.notes()[0].find(std::string(library).find("_1") != std::string::npos ? "crashed" : "NaN"),
-              std::string::npos)
-        << student.notes()[0];
+    EXPECT_NE(student.notes()[0].find(why), std::string::npos) << student.notes()[0];
     EXPECT_NE(student.notes()[0].find("the lab stays on its own"), std::string::npos);
     EXPECT_FALSE(student.divergence());
     EXPECT_EQ(student.differing_pixels(), 0u);

@@ -11,6 +11,7 @@
 
 #include "gl/gl.h"
 #include "labs/panel.h"
+#include "labs/ui_fonts.h"
 
 namespace cglab {
 
@@ -111,6 +112,7 @@ HeadlessImGui::HeadlessImGui() {
   io.IniFilename = nullptr;
   io.LogFilename = nullptr;
   ImGui::StyleColorsDark();
+  install_ui_fonts(1.0f);  // a shot's pixels are the window's at content scale 1
   ImGui_ImplOpenGL2_Init();
 }
 

@@ -23,6 +23,7 @@
 #include "gl/headless_context.h"
 #include "gl/window.h"
 #include "labs/panel.h"
+#include "labs/ui_fonts.h"
 
 namespace cglab {
 
@@ -45,6 +46,7 @@ class Shell {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder (window.conf keeps the layout)
     ImGui::StyleColorsDark();
+    install_ui_fonts(window_.ui_scale());
     ImGui_ImplGlfw_InitForOpenGL(window_.native_handle(), true);
     ImGui_ImplOpenGL2_Init();
     set_panel_memory(&settings_.open_sections);
@@ -117,6 +119,8 @@ class Shell {
   }
 
   void render_frame(double dt) {
+    // Moved to a monitor of another content scale: the fonts again at its size (labs/ui_fonts.h).
+    if (update_ui_fonts(window_.ui_scale())) ImGui_ImplOpenGL2_DestroyFontsTexture();
     ImGui_ImplOpenGL2_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     shell_->prepare_imgui();

@@ -2,7 +2,11 @@
 #include "gl/window.h"
 
 #include <GLFW/glfw3.h>
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
+#endif
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "core/error.h"
@@ -177,6 +181,26 @@ std::pair<int, int> Window::framebuffer_size() const {
   glfwGetFramebufferSize(window_, &w, &h);
   return {w, h};
 }
+float Window::ui_scale() const {
+  const auto [framebuffer_width, framebuffer_height] = framebuffer_size();
+  (void)framebuffer_height;
+#ifdef __EMSCRIPTEN__
+  double css_width = 0, css_height = 0;
+  emscripten_get_element_css_size("#canvas", &css_width, &css_height);
+  return css_width > 0 ? static_cast<float>(framebuffer_width / css_width) : 1.0f;
+#else
+  float content_x = 1, content_y = 1;
+  glfwGetWindowContentScale(window_, &content_x, &content_y);
+  int window_width = 0, window_height = 0;
+  glfwGetWindowSize(window_, &window_width, &window_height);
+  // X11 reports the monitor's scale and leaves the framebuffer at the window's size; Wayland and
+  // macOS scale the framebuffer themselves, and ImGui's points then are already scaled pixels.
+  const float framebuffer_scale =
+      window_width > 0 ? static_cast<float>(framebuffer_width) / static_cast<float>(window_width) : 1.0f;
+  return content_x / std::max(framebuffer_scale, 1e-3f);
+#endif
+}
+
 void Window::set_title(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 double Window::time() const { return glfwGetTime(); }
 

@@ -30,6 +30,11 @@ class Window {
   void process_events(bool wait, double timeout = 0.25);
   void swap_buffers();
   std::pair<int, int> framebuffer_size() const;
+  // How much larger than at 96 dpi the UI's text must be drawn, in framebuffer pixels: the
+  // monitor's content scale (glfwGetWindowContentScale; on the page, the canvas's pixels per CSS
+  // pixel, which is the devicePixelRatio when the page sizes its canvas for it) over what the
+  // framebuffer already scales by. 1 on an ordinary monitor.
+  float ui_scale() const;
   void set_title(const std::string& title);
   double time() const;
 

@@ -5,6 +5,10 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
 #include "labs/embedded_fonts.h"
 
 namespace cglab {
@@ -33,10 +37,12 @@ ImFont* add(std::span<const unsigned char> ttf, float size) {
                                                     static_cast<int>(ttf.size()), size, &config, kGlyphRanges);
 }
 
+float usable_scale(float content_scale) { return content_scale > 0.5f && content_scale < 8.0f ? content_scale : 1.0f; }
+
 }  // namespace
 
 void install_ui_fonts(float content_scale) {
-  const float scale = content_scale > 0.5f && content_scale < 8.0f ? content_scale : 1.0f;
+  const float scale = usable_scale(content_scale);
   const float size = kUiFontSize * scale;
   ImGui::GetIO().Fonts->Clear();
   // In UiFonts' order: ui_fonts() finds them by position in the atlas.
@@ -44,7 +50,19 @@ void install_ui_fonts(float content_scale) {
   add(embedded_font_sans_bold(), size);
   add(embedded_font_mono(), size);
   add(embedded_font_sans_bold(), size * 1.3f);
-  if (scale != 1.0f) ImGui::GetStyle().ScaleAllSizes(scale);
+  // The sizes from ImGui's defaults each time (a rebuild must not scale twice), the colours kept.
+  ImGuiStyle sized;
+  std::copy(std::begin(ImGui::GetStyle().Colors), std::end(ImGui::GetStyle().Colors), std::begin(sized.Colors));
+  sized.ScaleAllSizes(scale);
+  ImGui::GetStyle() = sized;
+}
+
+bool update_ui_fonts(float content_scale) {
+  const ImVector<ImFont*>& fonts = ImGui::GetIO().Fonts->Fonts;
+  const float size = kUiFontSize * usable_scale(content_scale);
+  if (fonts.Size >= 4 && std::abs(fonts[0]->FontSize - size) < 0.01f) return false;
+  install_ui_fonts(content_scale);
+  return true;
 }
 
 UiFonts ui_fonts() {

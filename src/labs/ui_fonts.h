@@ -18,10 +18,15 @@ struct UiFonts {
 // The text size in pixels at content scale 1.
 constexpr float kUiFontSize = 15.0f;
 
-// Adds the fonts, at kUiFontSize × content_scale, to the current ImGui context's atlas and makes
-// the regular one the default; the renderer backend uploads the atlas at its next frame. Call once
-// per context, before its first frame.
+// Adds the fonts, at kUiFontSize × content_scale, to the current ImGui context's atlas (replacing
+// what it held) and makes the regular one the default; the style's sizes (padding, spacing,
+// scrollbars) are scaled alike, its colours kept. The renderer backend uploads the atlas when it
+// has no font texture: call before a context's first frame, and after a rebuild destroy the
+// backend's font texture.
 void install_ui_fonts(float content_scale = 1.0f);
+// install_ui_fonts(content_scale) when the atlas does not hold the fonts at that scale yet (the
+// first frame, a window moved to a monitor of another content scale); returns whether it rebuilt.
+bool update_ui_fonts(float content_scale);
 // The current context's fonts; each is the context's default font when install_ui_fonts was not
 // called for it.
 UiFonts ui_fonts();

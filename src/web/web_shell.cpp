@@ -17,6 +17,7 @@
 #include "app/lab_shell.h"
 #include "gl/gl.h"
 #include "gl/window.h"
+#include "labs/ui_fonts.h"
 
 namespace cglab::web {
 
@@ -39,6 +40,7 @@ class WebShell {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsDark();
+    install_ui_fonts(window_.ui_scale());
     ImGui_ImplGlfw_InitForOpenGL(window_.native_handle(), true);
     ImGui_ImplOpenGL3_Init("#version 300 es");
     window_.on_key = [this](const std::string& key) { shell_->queue(UserInput{true, key, {}}); };
@@ -57,6 +59,8 @@ class WebShell {
     const double now = window_.time();
     const double dt = now - last_;
     last_ = now;
+    // The canvas resized for another devicePixelRatio: the fonts again at its size (labs/ui_fonts.h).
+    if (update_ui_fonts(window_.ui_scale())) ImGui_ImplOpenGL3_DestroyDeviceObjects();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     shell_->prepare_imgui();

@@ -12,7 +12,9 @@
 #include "app/launcher_input.h"
 #include "core/user_folders.h"
 #include "gl/gl.h"
+#include "labs/markdown_view.h"
 #include "labs/panel.h"
+#include "labs/ui_fonts.h"
 
 namespace cglab {
 
@@ -291,9 +293,9 @@ void LabShell::help_overlay() {
     }
     const std::string_view about = platform_.about ? platform_.about(lab_name_) : std::string_view{};
     if (!about.empty() && ImGui::BeginTabItem("About this assignment")) {
-      ImGui::PushTextWrapPos(std::min(display.x * 0.85f, 900.0f));
-      ImGui::TextUnformatted(about.data(), about.data() + about.size());
-      ImGui::PopTextWrapPos();
+      // The page's Markdown as formatted text (labs/markdown_view.h), parsed once per lab shown.
+      if (about_lab_ != lab_name_) about_lab_ = lab_name_, about_blocks_ = parse_markdown(about);
+      draw_markdown(about_blocks_, std::min(display.x * 0.85f, 900.0f * ImGui::GetFontSize() / kUiFontSize));
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();

@@ -14,6 +14,7 @@
 
 #include "app/docked_panel.h"
 #include "app/lab_host.h"
+#include "labs/markdown_document.h"
 
 namespace cglab {
 
@@ -86,6 +87,8 @@ class LabShell {
   double message_since_ = 0;
   bool waiting_ = false;  // the last frame waited for an event (the lab is idle)
   std::array<float, 120> frame_times_{};
+  std::string about_lab_;  // the lab whose about page about_blocks_ holds
+  std::vector<MarkdownBlock> about_blocks_;
   std::size_t frame_count_ = 0;
 };
 

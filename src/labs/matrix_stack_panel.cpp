@@ -7,6 +7,9 @@
 #include <cmath>
 #include <vector>
 
+#include "core/counted.h"
+#include "labs/ui_fonts.h"
+
 namespace cglab {
 
 namespace {
@@ -50,9 +53,14 @@ void selected_step(const Step& step) {
 
 void matrix_text(const Mat4d& m, bool compact) {
   // + 0.0 turns a negative zero into a positive one: "-0.000" would read as a sign that is not there.
+  // In the mono face, so that the columns line up; a row never wraps (it scrolls where too wide).
+  ImGui::PushFont(ui_fonts().mono);
+  ImGui::PushTextWrapPos(-1.0f);
   for (int r = 0; r < 4; ++r)
     ImGui::Text(compact ? " [% 5.2f % 5.2f % 5.2f % 6.2f]" : "  [% 8.3f % 8.3f % 8.3f % 8.3f]", m(r, 0) + 0.0,
                 m(r, 1) + 0.0, m(r, 2) + 0.0, m(r, 3) + 0.0);
+  ImGui::PopTextWrapPos();
+  ImGui::PopFont();
 }
 
 void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::string& default_node, float height) {
@@ -62,7 +70,7 @@ void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::
     return;
   }
   if (selected < 0 || selected >= static_cast<int>(steps.size())) selected = std::max(0, trace.find_node(default_node));
-  ImGui::TextWrapped("%zu steps, %s. Pick a row:", steps.size(),
+  ImGui::TextWrapped("%s, %s. Pick a row:", counted(steps.size(), "step").c_str(),
                      trace.balanced() ? "every push popped" : "UNBALANCED: a push without its pop, or a pop too many");
   selected_step(steps[static_cast<std::size_t>(selected)]);
   ImGui::BeginChild("matrix-stack", ImVec2(0, height), true);

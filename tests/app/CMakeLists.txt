@@ -29,3 +29,6 @@ target_compile_definitions(app_about_tests PRIVATE CGLAB_FIXTURE_LABS="${CMAKE_C
 # The launcher's keyboard, shared by the window and the page (app/launcher_input.cpp compiled in).
 cglab_test(app_launcher_tests SOURCES launcher_input_test.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp)
 target_include_directories(app_launcher_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The labs' status lines: counts agree with their nouns in number.
+cglab_test(app_status_tests SOURCES status_number_test.cpp DEPS cglab_app_shared)
+target_include_directories(app_status_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/counted.h"
 #include "core/error.h"
 #include "labs/particles/particles_view.h"
 
@@ -35,7 +36,7 @@ void ParticlesView::panel() {
   plot("particles", h.count, h.next, h.size, "%.0f");
   plot("mean speed", h.speed, h.next, h.size, "%.3f");
   plot("kinetic energy", h.energy, h.next, h.size, "%.4g");
-  ImGui::Text("update: %.2f ms per frame, %d threads", model_.step_ms(), model_.system().threads());
+  ImGui::Text("update: %.2f ms per frame, %s", model_.step_ms(), counted(model_.system().threads(), "thread").c_str());
 
   ImGui::Separator();
   ImGui::TextUnformatted("Legend");
@@ -60,8 +61,8 @@ void ParticlesView::panel_curve() {
     return;
   }
   ImGui::TextWrapped("%s", model_.curve_path().c_str());
-  ImGui::Text("segment %zu of %zu, t = %.4f (%d steps a segment)", walker->segment() + 1, curve->segment_count(),
-              walker->t(), walker->steps_per_segment());
+  ImGui::Text("segment %zu of %zu, t = %.4f (%s a segment)", walker->segment() + 1, curve->segment_count(), walker->t(),
+              counted(walker->steps_per_segment(), "step").c_str());
   ImGui::Text("%s; |forward - direct| = %.3g", model_.forward_method() ? "forward differences" : "direct T*M_B*G_B",
               model_.forward_error());
   ImGui::TextWrapped("columns: emitter x y z%s%s", curve->dimension() >= 6 ? " | attractor x y z" : "",

@@ -5,6 +5,8 @@
 
 #include "labs/raster/raster_view.h"
 
+#include "core/counted.h"
+
 namespace cglab {
 
 void RasterView::step_panel() const {
@@ -67,8 +69,10 @@ void RasterView::student_panel() const {
   const auto& divergence = model_.divergence();
   if (!divergence) {
     if (model_.student_compared() > 0)
-      ImGui::TextColored(ImVec4(0.5f, 1.f, 0.5f, 1.f), "Your code agrees with the rule on all %zu triangles it drew.",
-                         model_.student_compared());
+      ImGui::TextColored(ImVec4(0.5f, 1.f, 0.5f, 1.f), "Your code agrees with the rule on %s it drew.",
+                         model_.student_compared() == 1
+                             ? "the 1 triangle"
+                             : ("all " + counted(model_.student_compared(), "triangle")).c_str());
     else
       ImGui::TextDisabled("No triangle drawn by your code yet.");
     return;

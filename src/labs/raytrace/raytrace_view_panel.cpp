@@ -7,6 +7,8 @@
 
 #include "labs/raytrace/raytrace_view.h"
 
+#include "core/counted.h"
+
 namespace cglab {
 
 void RaytraceView::panel() {
@@ -36,8 +38,9 @@ void RaytraceView::panel_scene_editor() {
   raytrace::Scene& scene = *model_.scene();
   const auto& bvh = model_.accelerator()->bvh();
   const raytrace::RayStats& stats = model_.total_stats();
-  ImGui::Text("%u objects, %zu primitives; BVH %zu nodes, depth %d", scene.object_count,
-              model_.accelerator()->primitive_count(), bvh.nodes.size(), bvh.depth);
+  ImGui::Text("%s, %s; BVH %s, depth %d", counted(scene.object_count, "object").c_str(),
+              counted(model_.accelerator()->primitive_count(), "primitive").c_str(),
+              counted(bvh.nodes.size(), "node").c_str(), bvh.depth);
   ImGui::Text("rays so far: %llu eye, %llu reflect, %llu refract, %llu shadow",
               static_cast<unsigned long long>(stats.eye_rays), static_cast<unsigned long long>(stats.reflect_rays),
               static_cast<unsigned long long>(stats.refract_rays), static_cast<unsigned long long>(stats.shadow_rays));

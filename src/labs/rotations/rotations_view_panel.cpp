@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/counted.h"
 #include "labs/matrix_stack_panel.h"
 #include "labs/panel.h"
 #include "labs/rotations/rotations_view.h"
@@ -75,7 +76,8 @@ void RotationsView::panel() {
   std::string recent;
   const std::size_t shown = std::min<std::size_t>(history.size(), 16);
   for (std::size_t i = history.size() - shown; i < history.size(); ++i) recent += history[i].name() + " ";
-  ImGui::Text("%zu inputs since reset%s %s", history.size(), history.size() > shown ? ", last:" : ":", recent.c_str());
+  ImGui::Text("%s since reset%s %s", counted(history.size(), "input").c_str(), history.size() > shown ? ", last:" : ":",
+              recent.c_str());
   ImGui::Text("worst drift from an exact rotation: %.3e", fleet.worst_drift());
   if (model_.animating())
     ImGui::TextColored(ImVec4(0.3f, 0.8f, 1.f, 1.f),

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "core/counted.h"
 #include "core/math/orbit.h"
 
 namespace cglab {
@@ -192,9 +193,9 @@ bool FlightModel::animating() const {
 std::string FlightModel::status() const {
   char line[160];
   const Vec3d p = scene_.helicopters[static_cast<std::size_t>(controlled_)].pose.translation();
-  std::snprintf(line, sizeof line,
-                "flying heli%d at (%.1f, %.1f, %.1f), camera follows heli%d, %zu triangles per helicopter", controlled_,
-                p.x, p.y, p.z, scene_.camera.follows, model_.triangle_count());
+  std::snprintf(line, sizeof line, "flying heli%d at (%.1f, %.1f, %.1f), camera follows heli%d, %s per helicopter",
+                controlled_, p.x, p.y, p.z, scene_.camera.follows,
+                counted(model_.triangle_count(), "triangle").c_str());
   return line;
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/counted.h"
 #include "core/error.h"
 #include "core/output_file.h"
 #include "core/profiler.h"
@@ -237,10 +238,10 @@ void ParticlesModel::pick_particle(const Ray& ray, double max_angle) {
 
 std::string ParticlesModel::status() const {
   char line[160];
-  std::snprintf(line, sizeof line, "%zu particles, %.2f ms per frame's steps (%d threads), %s%s%s",
-                system_->state().size(), step_ms_, system_->threads(),
-                splatting() ? "cpu splat layer" : "gl primitives", paused_ ? ", paused" : "",
-                system_->parameters().turbulence > 0 ? ", turbulence on" : "");
+  std::snprintf(line, sizeof line, "%s, %.2f ms per frame's steps (%s), %s%s%s",
+                counted(system_->state().size(), "particle").c_str(), step_ms_,
+                counted(system_->threads(), "thread").c_str(), splatting() ? "cpu splat layer" : "gl primitives",
+                paused_ ? ", paused" : "", system_->parameters().turbulence > 0 ? ", turbulence on" : "");
   if (student_ && view() != View::reference && student_->divergence())
     return line + std::string("; first divergence: ") + student_->divergence()->message;
   return line;

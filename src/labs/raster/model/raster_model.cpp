@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/counted.h"
 #include "core/error.h"
 #include "core/text_input.h"
 
@@ -214,7 +215,7 @@ void RasterModel::hover(int x, int y) {
 }
 
 std::string RasterModel::status() const {
-  std::string s = std::to_string(canvas_.triangles().size()) + " triangles, next click is vertex " +
+  std::string s = counted(canvas_.triangles().size(), "triangle") + ", next click is vertex " +
                   std::to_string(canvas_.pending().size()) + " of 0-2; frame buffer " + std::to_string(width_) + "x" +
                   std::to_string(height_) + " at zoom " + std::to_string(zoom_);
   if (shown_zoom_ > 0 && shown_zoom_ != zoom_) s += " (" + std::to_string(shown_zoom_) + " to fit the window)";

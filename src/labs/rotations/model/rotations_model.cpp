@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/counted.h"
 #include "core/math/orbit.h"
 #include "core/rng.h"
 
@@ -165,8 +166,8 @@ void RotationsModel::zoom(double notches) { distance_ = zoom_by_scroll(distance_
 
 std::string RotationsModel::status() const {
   char line[128];
-  std::snprintf(line, sizeof line, "%zu inputs, worst drift %.2e%s", fleet_.history().size(), fleet_.worst_drift(),
-                fleet_.euler().gimbal_locked() ? ", Euler helicopter in gimbal lock" : "");
+  std::snprintf(line, sizeof line, "%s, worst drift %.2e%s", counted(fleet_.history().size(), "input").c_str(),
+                fleet_.worst_drift(), fleet_.euler().gimbal_locked() ? ", Euler helicopter in gimbal lock" : "");
   return line;
 }
 

@@ -18,7 +18,8 @@ namespace cglab {
 DockLayout dock_layout(int width, int height, bool panel_shown, int preferred_width) {
   DockLayout layout{width, height, 0};
   if (!panel_shown) return layout;
-  layout.panel_width = std::clamp(preferred_width, 1, std::max(1, width * 45 / 100));
+  const int widest = std::max(1, width * 45 / 100);
+  layout.panel_width = std::clamp(preferred_width, std::min(kPanelMinWidth, widest), widest);
   layout.view_width = std::max(1, width - layout.panel_width);
   return layout;
 }
@@ -54,8 +55,9 @@ int draw_docked_panel(Lab& lab, const std::string& title, int width, int height,
   // The user may resize it between 160 pixels and the layout's 45 %; below ~355 pixels of window
   // 45 % is less than 160, and the rule wins (the panel never reaches over the view).
   const float widest = static_cast<float>(dock_layout(width, height, true, width).panel_width);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(160.0f, widest), static_cast<float>(height)),
-                                      ImVec2(widest, static_cast<float>(height)));
+  ImGui::SetNextWindowSizeConstraints(
+      ImVec2(std::min(static_cast<float>(kPanelMinWidth), widest), static_cast<float>(height)),
+      ImVec2(widest, static_cast<float>(height)));
   ImGui::Begin(title.c_str(), nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_MenuBar);
@@ -66,8 +68,16 @@ int draw_docked_panel(Lab& lab, const std::string& title, int width, int height,
   try {
     // The file chooser's shipped files: the lab's own data paths (every registered lab has a model).
     const LabModel* model = lab.model();
+    // Every text line of the panel (the generated one and the lab's own) wraps at the panel's
+    // right edge instead of running past it (ImGui's Text follows the wrap position).
+    ImGui::PushTextWrapPos(0.0f);
+    // The lab's teaching windows: where the shell's overlay leaves room, else the view's corner.
+    begin_teaching_windows(TeachingArea{kOverlayMargin, kOverlayMargin,
+                                        static_cast<float>(width - panel_width) - 2 * kOverlayMargin,
+                                        static_cast<float>(height) - 2 * kOverlayMargin});
     draw_controls_panel(lab.controls(), model != nullptr ? model->context().paths : data_paths());
     lab.panel();
+    ImGui::PopTextWrapPos();
   } catch (const std::exception& e) {
     // A change thrown out of the middle of a widget (a button whose action fails, a combo's choice
     // that does not load) leaves ImGui's ID, tree and popup stacks as they were at the throw:

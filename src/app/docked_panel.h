@@ -17,9 +17,12 @@ struct DockLayout {
 };
 
 inline constexpr int kDefaultPanelWidth = 360;
+inline constexpr int kPanelMinWidth = 160;
 
 // The panel takes `preferred_width` pixels, but never more than 45 % of the window, so the view
-// keeps most of a small window; hidden, the view fills the window.
+// keeps most of a small window, nor less than kPanelMinWidth (unless that is more than the 45 %);
+// hidden, the view fills the window. The window keeps the panel's share of its width as it is
+// resized (app/lab_shell.h).
 DockLayout dock_layout(int width, int height, bool panel_shown, int preferred_width = kDefaultPanelWidth);
 
 // The window's readout overlay (fps, status, messages) sits kOverlayMargin from the view's corner

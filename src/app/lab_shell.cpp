@@ -61,6 +61,11 @@ bool LabShell::busy() const {
 
 void LabShell::frame(double dt, int width, int height) {
   glViewport(0, 0, width, height);
+  // The panel keeps its share of the window's width as the window is resized (within the
+  // layout's minimum and maximum, docked_panel.h); the share is what it had when first shown or
+  // what the user dragged it to.
+  if (panel_share_ <= 0) panel_share_ = static_cast<double>(panel_width_) / std::max(width, 1);
+  panel_width_ = static_cast<int>(std::lround(panel_share_ * width));
   // The view gets the window left of the docked panel: nothing of it lies under the panel.
   const DockLayout layout = dock_layout(width, height, show_panel_, panel_width_);
   view_width_ = host_ ? layout.view_width : width;
@@ -81,18 +86,24 @@ void LabShell::frame(double dt, int width, int height) {
       message_ = e.what();
     }
     if (std::exchange(save_view_requested_, false) && platform_.save_view) platform_.save_view(*host_, layout);
+    stats_overlay();  // before the panel: the lab's teaching windows dock below it
     if (show_panel_) {
       set_panel_scope(lab_name_);
+      const float scale = std::max(ImGui::GetIO().DisplayFramebufferScale.x, 1e-3f);
+      const float top = overlay_bottom_ + kOverlayMargin;
+      set_teaching_area(TeachingArea{kOverlayMargin, top, overlay_width(view_width_ / scale),
+                                     ImGui::GetIO().DisplaySize.y - top - kOverlayMargin});
       PanelMenu menu;
-      panel_width_ = host_->panel(width, height, layout.panel_width, &message_, &menu);
+      const int shown_width = host_->panel(width, height, layout.panel_width, &message_, &menu);
+      if (shown_width != layout.panel_width) panel_share_ = static_cast<double>(shown_width) / std::max(width, 1);
       menu_chosen(menu);
     }
   } else {
     glClearColor(0.11f, 0.12f, 0.14f, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    stats_overlay();  // first: the launcher goes below it
     launcher();
   }
-  stats_overlay();
   if (show_help_) help_overlay();
   ++idle_frames_;
 }
@@ -187,13 +198,23 @@ void LabShell::menu_chosen(const PanelMenu& menu) {
   if (menu.launcher) close_lab();
 }
 
+// The launcher's list, centred in the window below the overlay and never wider or taller than
+// that room (a small window scrolls it); its buttons as wide as the longest lab name.
 void LabShell::launcher() {
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.45f),
-                          ImGuiCond_Always, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(620, 0));
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float top = overlay_bottom_ + kOverlayMargin;
+  const float room_height = std::max(1.0f, display.y - top - kOverlayMargin);
+  const float width = std::min(620.0f * ImGui::GetFontSize() / kUiFontSize, display.x - 2 * kOverlayMargin);
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, top + room_height * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(width, 0));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0), ImVec2(width, room_height));
   ImGui::Begin("cglab - a computer-graphics lab", nullptr,
                ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove);
+  float button_width = ImGui::CalcTextSize("Quit  (Ctrl+Q)").x;
+  for (std::size_t i = 0; i < labs().size(); ++i)
+    button_width =
+        std::max(button_width, ImGui::CalcTextSize((std::to_string(i + 1) + "  " + labs()[i].title).c_str()).x);
+  button_width += 2 * ImGui::GetStyle().FramePadding.x;
   ImGui::TextWrapped(
       "Choose a lab (click, %s, or Up/Down and Enter). Each follows one programming assignment of the course; "
       "F1 shows its keys, Esc comes back here%s.",
@@ -206,7 +227,7 @@ void LabShell::launcher() {
     const bool chosen = index == launcher_choice_;
     if (chosen) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
     const std::string label = std::to_string(++index) + "  " + info.title;
-    if (ImGui::Button(label.c_str(), ImVec2(180, 0))) chosen_lab = info.name;
+    if (ImGui::Button(label.c_str(), ImVec2(button_width, 0))) chosen_lab = info.name;
     if (chosen) ImGui::PopStyleColor();
     ImGui::SameLine();
     ImGui::TextWrapped("%s", info.description);
@@ -214,7 +235,7 @@ void LabShell::launcher() {
   }
   if (platform_.desktop) {
     ImGui::Separator();
-    if (ImGui::Button("Quit  (Ctrl+Q)", ImVec2(180, 0))) platform_.quit();
+    if (ImGui::Button("Quit  (Ctrl+Q)", ImVec2(button_width, 0))) platform_.quit();
   }
   ImGui::End();
   if (!chosen_lab.empty()) open_lab(chosen_lab);
@@ -234,6 +255,22 @@ void LabShell::stats_overlay() {
   float latest = n ? frame_times_[(frame_count_ - 1) % frame_times_.size()] : 0.0f, worst = 1.0f;
   for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, frame_times_[i]);
   ImGui::PushTextWrapPos(wide - 2 * ImGui::GetStyle().WindowPadding.x);
+  // A small view keeps most of itself for the lab: the readout shrinks to one line (the whole of
+  // it in the line's tooltip), the messages still below it while they last.
+  const float em = ImGui::GetFontSize() / kUiFontSize;
+  const bool compact = wide < 620 * em || io.DisplaySize.y < 480 * em;
+  if (compact) {
+    if (waiting_)
+      ImGui::TextWrapped("idle  %.1f ms  F1 help", latest);
+    else
+      ImGui::TextWrapped("%.0f fps  %.1f ms  F1 help", io.Framerate, latest);
+    if (ImGui::IsItemHovered() && host_) ImGui::SetTooltip("%s", host_->lab().status().c_str());
+    overlay_message();
+    overlay_bottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+    return;
+  }
   const char* keys = platform_.desktop
                          ? (host_ ? "F1 help  F12 screenshot  Esc launcher" : "F1 help  F12 screenshot  Esc quit")
                          : (host_ ? "F1 help  F2 panel  Esc launcher" : "F1 help  F2 panel");
@@ -252,7 +289,14 @@ void LabShell::stats_overlay() {
     const std::string status = host_->lab().status();
     if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
   }
-  // Messages (saved screenshots, errors from actions) stay 4 s, then fade out over 1 s.
+  overlay_message();
+  overlay_bottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
+  ImGui::PopTextWrapPos();
+  ImGui::End();
+}
+
+// Messages (saved screenshots, errors from actions) stay 4 s, then fade out over 1 s.
+void LabShell::overlay_message() {
   const double now = platform_.time ? platform_.time() : 0.0;
   if (message_ != shown_message_) shown_message_ = message_, message_since_ = now;
   const double age = now - message_since_;
@@ -263,8 +307,6 @@ void LabShell::stats_overlay() {
     ImGui::PopStyleColor();
     idle_frames_ = 0;  // keep drawing until the message has faded
   }
-  ImGui::PopTextWrapPos();
-  ImGui::End();
 }
 
 void LabShell::help_overlay() {

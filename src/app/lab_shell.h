@@ -60,7 +60,7 @@ class LabShell {
   const std::string& message() const { return message_; }
   void say(const std::string& message) { message_ = message; }
   bool panel_shown() const { return show_panel_; }
-  int panel_width() const { return panel_width_; }
+  int panel_width() const { return panel_width_; }  // its share at the last frame's window width
 
  private:
   void key(const std::string& key);
@@ -69,6 +69,7 @@ class LabShell {
   void menu_chosen(const PanelMenu& menu);
   void launcher();
   void stats_overlay();
+  void overlay_message();
   void help_overlay();
 
   ShellPlatform platform_;
@@ -81,6 +82,8 @@ class LabShell {
   bool save_view_requested_ = false, screenshot_requested_ = false;
   std::size_t launcher_choice_ = 0;
   int panel_width_ = kDefaultPanelWidth;
+  double panel_share_ = 0;    // of the window's width (0: from panel_width_ at the first frame)
+  float overlay_bottom_ = 0;  // where the overlay ended last drawn (points): teaching windows go below
   int view_width_ = 1 << 30, framebuffer_height_ = 0;  // of this frame, in framebuffer pixels
   int idle_frames_ = 0;
   std::string message_, shown_message_;

@@ -195,7 +195,7 @@ void file_chooser_button(Controls& controls, const Action& action) {
   // With a chooser action (a key for this dialog) the button is that action's, so a click is
   // recorded and replayed like the key; the chooser then opens from its request.
   const Action* opener = controls.find_chooser_of(action.name);
-  if (ImGui::Button(label.c_str())) {
+  if (ImGui::Button(fitted_button_label(label).c_str())) {
     if (opener)
       controls.invoke(opener->name);
     else

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "core/counted.h"
@@ -53,13 +54,27 @@ void selected_step(const Step& step) {
 
 void matrix_text(const Mat4d& m, bool compact) {
   // + 0.0 turns a negative zero into a positive one: "-0.000" would read as a sign that is not there.
-  // In the mono face, so that the columns line up; a row never wraps (it scrolls where too wide).
-  ImGui::PushFont(ui_fonts().mono);
-  ImGui::PushTextWrapPos(-1.0f);
+  // In the mono face, so that the columns line up; a row never wraps: where the rows are wider
+  // than the room left, they scroll sideways in a strip of their own.
+  const char* format = compact ? " [% 5.2f % 5.2f % 5.2f % 6.2f]" : "  [% 8.3f % 8.3f % 8.3f % 8.3f]";
+  char rows[4][96];
   for (int r = 0; r < 4; ++r)
-    ImGui::Text(compact ? " [% 5.2f % 5.2f % 5.2f % 6.2f]" : "  [% 8.3f % 8.3f % 8.3f % 8.3f]", m(r, 0) + 0.0,
-                m(r, 1) + 0.0, m(r, 2) + 0.0, m(r, 3) + 0.0);
+    std::snprintf(rows[r], sizeof rows[r], format, m(r, 0) + 0.0, m(r, 1) + 0.0, m(r, 2) + 0.0, m(r, 3) + 0.0);
+  ImGui::PushFont(ui_fonts().mono);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const bool strip = ImGui::CalcTextSize(rows[0]).x > ImGui::GetContentRegionAvail().x;
+  if (strip) {
+    ImGui::PushID(static_cast<int>(ImGui::GetCursorPosY()));
+    ImGui::BeginChild("matrix", ImVec2(0, 4 * ImGui::GetTextLineHeightWithSpacing() + style.ScrollbarSize), false,
+                      ImGuiWindowFlags_HorizontalScrollbar);
+  }
+  ImGui::PushTextWrapPos(-1.0f);
+  for (const char* row : rows) ImGui::TextUnformatted(row);
   ImGui::PopTextWrapPos();
+  if (strip) {
+    ImGui::EndChild();
+    ImGui::PopID();
+  }
   ImGui::PopFont();
 }
 
@@ -73,7 +88,7 @@ void matrix_stack_tree(const MatrixStackTrace& trace, int& selected, const std::
   ImGui::TextWrapped("%s, %s. Pick a row:", counted(steps.size(), "step").c_str(),
                      trace.balanced() ? "every push popped" : "UNBALANCED: a push without its pop, or a pop too many");
   selected_step(steps[static_cast<std::size_t>(selected)]);
-  ImGui::BeginChild("matrix-stack", ImVec2(0, height), true);
+  ImGui::BeginChild("matrix-stack", ImVec2(0, height), true, ImGuiWindowFlags_HorizontalScrollbar);
   // open[d]: whether the tree level opened by the push at depth d is shown (ImGui::TreeNode).
   std::vector<bool> open{true};
   for (std::size_t i = 0; i < steps.size(); ++i) {

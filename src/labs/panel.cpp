@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cfloat>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -31,6 +32,21 @@ void log_item(const std::string& id) {
                clip_hi(clip_lo.x + ImGui::GetWindowWidth(), clip_lo.y + ImGui::GetWindowHeight());
   if (lo.y < clip_lo.y || hi.y > clip_hi.y) return;
   g_items->push_back({id, (lo.x + hi.x) / 2, (lo.y + hi.y) / 2});
+}
+
+// `text`, or as much of it as fits in `room` points and "…", keeping `text`'s ImGui ID.
+std::string shortened(const std::string& title, float room) {
+  if (ImGui::CalcTextSize(title.c_str(), nullptr, true).x <= room) return title;
+  const std::string ellipsis = "\xE2\x80\xA6";  // …
+  std::size_t keep = 0;
+  for (std::size_t next = 0; next < title.size();) {
+    std::size_t after = next + 1;
+    while (after < title.size() && (static_cast<unsigned char>(title[after]) & 0xC0) == 0x80)
+      ++after;  // whole UTF-8 characters
+    if (ImGui::CalcTextSize((title.substr(0, after) + ellipsis).c_str()).x > room) break;
+    keep = next = after;
+  }
+  return title.substr(0, keep) + ellipsis + "###" + title;
 }
 
 template <typename Widget> bool remembered(const char* label, bool default_open, Widget widget) {
@@ -112,7 +128,7 @@ void action_buttons(Controls& controls, const std::vector<const Action*>& action
     wrap_row(label, first);
     first = false;
     ImGui::PushID(a);  // not the name alone: a parameter may share it (particles' turbulence)
-    if (ImGui::Button(label.c_str())) controls.invoke(a->name);
+    if (ImGui::Button(fitted_button_label(label).c_str())) controls.invoke(a->name);
     log_item(a->name);
     action_tooltip(*a);
     ImGui::PopID();
@@ -121,7 +137,9 @@ void action_buttons(Controls& controls, const std::vector<const Action*>& action
 
 bool parameter_widget(Parameter& p) {
   const std::string text = p.label.empty() ? readable_name(p.key) : p.label;
-  const char* label = text.c_str();
+  // A check box's label is its own; the others' go above the widget when the panel is narrow.
+  const std::string fitted = p.kind == ParameterKind::Boolean ? text : fitted_label(text);
+  const char* label = fitted.c_str();
   switch (p.kind) {
     case ParameterKind::Number: {
       const ImGuiSliderFlags flags = p.logarithmic ? ImGuiSliderFlags_Logarithmic : 0;
@@ -139,7 +157,10 @@ bool parameter_widget(Parameter& p) {
           ImGui::PopID();
           ImGui::SameLine();
         }
-        ImGui::TextUnformatted(label);
+        if (fitted == text)
+          ImGui::TextUnformatted(label);
+        else
+          ImGui::NewLine();  // the label is above the buttons
         return changed;
       }
       // A count over decades (particles: 0 to a million) on a linear slider jumps by thousands
@@ -148,8 +169,16 @@ bool parameter_widget(Parameter& p) {
       return ImGui::SliderInt(label, p.integer, lo, hi, "%d", log_scale ? ImGuiSliderFlags_Logarithmic : 0);
     }
     case ParameterKind::Boolean: {
-      const bool changed = ImGui::Checkbox(label, p.boolean);
+      // A label too long for a narrow panel wraps beside the box.
+      const ImGuiStyle& style = ImGui::GetStyle();
+      const bool wraps = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(label).x >
+                         ImGui::GetContentRegionAvail().x;
+      const bool changed = ImGui::Checkbox(wraps ? ("##" + text).c_str() : label, p.boolean);
       log_item("set:" + p.key);  // a click anywhere on it toggles it, so a script can click it too
+      if (wraps) {
+        ImGui::SameLine(0, style.ItemInnerSpacing.x);
+        ImGui::TextWrapped("%s", label);
+      }
       return changed;
     }
     case ParameterKind::Vector3: {
@@ -189,7 +218,7 @@ void set_panel_scope(const std::string& scope) { g_scope = scope; }
 
 bool panel_section(const char* label, bool default_open) {
   return remembered(label, default_open, [](const char* l, bool open) {
-    return ImGui::CollapsingHeader(l, open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+    return ImGui::CollapsingHeader(fitted_title(l).c_str(), open ? ImGuiTreeNodeFlags_DefaultOpen : 0);
   });
 }
 bool panel_tree(const char* label) {
@@ -198,6 +227,103 @@ bool panel_tree(const char* label) {
     log_item(std::string("tree:") + l);
     return open;
   });
+}
+
+namespace {
+
+struct TeachingLayout {
+  TeachingArea shell_area;
+  bool shell_set = false;
+  TeachingArea area;  // this frame's
+  int count_last_frame = 0, begun = 0;
+  float next_x = 0, next_y = 0;
+  std::vector<TeachingArea> placed;
+};
+TeachingLayout g_teaching;
+
+}  // namespace
+
+void set_teaching_area(const TeachingArea& area) {
+  g_teaching.shell_area = area;
+  g_teaching.shell_set = true;
+}
+
+void begin_teaching_windows(const TeachingArea& fallback) {
+  TeachingLayout& t = g_teaching;
+  t.area = t.shell_set ? t.shell_area : fallback;
+  t.shell_set = false;
+  // How many there were last frame decides side by side or stacked: a window opened this frame
+  // finds its place from the next frame on.
+  t.count_last_frame = std::max(t.begun, 1);
+  t.begun = 0;
+  t.next_x = t.area.x, t.next_y = t.area.y;
+  t.placed.clear();
+}
+
+std::vector<TeachingArea> teaching_windows() { return g_teaching.placed; }
+
+bool begin_teaching_window(const char* title, float preferred_width, float preferred_height, bool fit_content) {
+  TeachingLayout& t = g_teaching;
+  constexpr float kGap = 8;
+  const int n = std::max(t.count_last_frame, t.begun + 1), left_after = std::max(0, n - t.begun - 1);
+  const float right = t.area.x + t.area.width, bottom = t.area.y + t.area.height;
+  const bool side_by_side = t.area.width >= static_cast<float>(n) * (kTeachingMinWidth + kGap);
+  TeachingArea place{t.next_x, t.next_y, 0, 0};
+  if (side_by_side) {
+    // Each as wide as it wants while those after it still get their minimum.
+    place.width =
+        std::min(preferred_width, right - place.x - static_cast<float>(left_after) * (kTeachingMinWidth + kGap));
+    place.height = std::min(preferred_height, bottom - place.y);
+  } else {
+    place.width = std::min(preferred_width, t.area.width);
+    place.height = std::min(preferred_height, (bottom - place.y - static_cast<float>(left_after) * kGap) /
+                                                  static_cast<float>(left_after + 1));
+  }
+  place.width = std::max(place.width, 1.0f), place.height = std::max(place.height, 1.0f);
+  ImGui::SetNextWindowPos(ImVec2(place.x, place.y), ImGuiCond_Always);
+  if (fit_content)
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(place.width, place.height));
+  else
+    ImGui::SetNextWindowSize(ImVec2(place.width, place.height), ImGuiCond_Always);
+  const bool open =
+      ImGui::Begin(title, nullptr,
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoMove |
+                       ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_HorizontalScrollbar |
+                       (fit_content ? ImGuiWindowFlags_AlwaysAutoResize : 0));
+  // Where it really is this frame (a fitted window may be smaller): the next one goes beside or below.
+  const ImVec2 size = ImGui::GetWindowSize();
+  t.placed.push_back({place.x, place.y, size.x, size.y});
+  if (side_by_side)
+    t.next_x = place.x + size.x + kGap;
+  else
+    t.next_y = place.y + size.y + kGap;
+  ++t.begun;
+  return open;
+}
+
+std::string fitted_label(const std::string& label) {
+  const float label_width = ImGui::CalcTextSize(label.c_str(), nullptr, true).x;
+  if (label_width == 0 ||
+      ImGui::CalcItemWidth() + ImGui::GetStyle().ItemInnerSpacing.x + label_width <= ImGui::GetContentRegionAvail().x)
+    return label;
+  ImGui::TextWrapped("%s", label.c_str());
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  return "##" + label;
+}
+
+std::string fitted_title(const std::string& title) {
+  // The arrow before the label and the frame's padding after it.
+  return shortened(title,
+                   ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() - 3 * ImGui::GetStyle().FramePadding.x);
+}
+
+std::string fitted_button_label(const std::string& label) {
+  return shortened(label, ImGui::GetContentRegionAvail().x - 2 * ImGui::GetStyle().FramePadding.x);
+}
+
+void wrapped_bullet(const std::string& text) {
+  ImGui::Bullet();
+  ImGui::TextWrapped("%s", text.c_str());
 }
 
 void set_panel_item_log(std::vector<PanelItem>* items) { g_items = items; }
@@ -349,7 +475,7 @@ void draw_key_help(const Controls& controls) {
 
 bool parameter_header(Controls& controls, const char* title, bool shown, const char* toggle) {
   ImGui::SetNextItemOpen(shown, ImGuiCond_Always);
-  const bool open = ImGui::CollapsingHeader(title);
+  const bool open = ImGui::CollapsingHeader(fitted_title(title).c_str());
   if (open != shown) controls.invoke(toggle);
   return open;
 }

@@ -34,6 +34,40 @@ void set_panel_scope(const std::string& scope);
 bool panel_section(const char* label, bool default_open = true);
 bool panel_tree(const char* label);
 
+// A widget's label beside it while both fit the panel's width, else on a line of its own above
+// it, the widget then as wide as the panel: returns the label to give the widget ("##LABEL" when
+// the label went above).
+std::string fitted_label(const std::string& label);
+// A collapsing header's or tree node's label that fits the panel's width: `title`, or as much of
+// it as fits and "…" (the header keeps `title`'s ID, so it stays open or closed as the panel is
+// resized).
+std::string fitted_title(const std::string& title);
+// The same for a button's label.
+std::string fitted_button_label(const std::string& label);
+// A bullet and its text, wrapped at the panel's edge (ImGui::BulletText does not wrap).
+void wrapped_bullet(const std::string& text);
+
+// The teaching windows (flight's k and f windows, the particles' "why" window) dock in the view's
+// part below the window's status overlay, so they never cover it, the panel or each other. The
+// area is in ImGui points; the shell sets it before the lab's panel each frame, and a frame whose
+// shell set none (`cglab shot --panel`, no overlay) uses the view left of the panel.
+struct TeachingArea {
+  float x = 0, y = 0, width = 0, height = 0;
+};
+void set_teaching_area(const TeachingArea& area);
+// Called by the docked panel before the lab's widgets: this frame's area (the shell's, else
+// `fallback`) and an empty row of windows; the next frame starts over.
+void begin_teaching_windows(const TeachingArea& fallback);
+// The rectangle of every teaching window of this frame, in the order they were begun (the layout
+// test checks them against the overlay and the panel).
+std::vector<TeachingArea> teaching_windows();
+// ImGui::Begin of a teaching window in its place of the area: side by side while each still gets
+// kTeachingMinWidth points (each at most `preferred` wide), else one above the other; as high as
+// `preferred` allows (`fit_content`: as large as its content, up to that). What does not fit
+// scrolls. Always pair with ImGui::End().
+inline constexpr float kTeachingMinWidth = 240;
+bool begin_teaching_window(const char* title, float preferred_width, float preferred_height, bool fit_content);
+
 // Where the panel drew each of its buttons, for scripted clicks (`cglab shot --panel-items`):
 // "ACTION" for an action's button ("ACTION" of a +/- pair's arrow too), "tree:LABEL" for a group,
 // "file:ACTION" for a file chooser's button, "reset-parameters" for Reset parameters, "set:KEY" for a

@@ -84,7 +84,6 @@ ModelDrawStyle FlightView::helicopter_style(int k) const {
 }
 
 void FlightView::draw(int width, int height) {
-  view_height_ = height;
   glClearColor(kSky.x, kSky.y, kSky.z, 1.f);
   glClearStencil(0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);

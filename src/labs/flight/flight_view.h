@@ -52,8 +52,8 @@ class FlightView final : public LabView {
   void draw_shadows();
   void draw_light_marker();
   void draw_stencil_view(int width, int height);
-  float stack_window();  // returns the x where the next window beside the picture may start
-  void camera_window(float x);
+  void stack_window();
+  void camera_window();
   void shadow_section();
   // With --student: whose matrices are drawn, the first departing one, and (difference view)
   // cglab's (T*C)^-1 and S beside the student's.
@@ -68,7 +68,6 @@ class FlightView final : public LabView {
   Mat4d projection_ = Mat4d::identity();
   MatrixStackTrace trace_;
   TracedStack stack_{&trace_};
-  int view_height_ = 0;     // of the last draw(): the windows beside the picture fit in it
   int selected_step_ = -1;  // the panel's selected row of the matrix-stack tree
   OrbitDrag orbit_drag_;    // left drag turns the follow camera, the wheel zooms
 };

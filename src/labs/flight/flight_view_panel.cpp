@@ -9,6 +9,7 @@
 #include "labs/flight/flight_view.h"
 #include "labs/matrix_stack_panel.h"
 #include "labs/panel.h"
+#include "labs/ui_fonts.h"
 
 namespace cglab {
 
@@ -38,7 +39,7 @@ void FlightView::panel() {
   const auto& h = scene.helicopters[static_cast<std::size_t>(model_.controlled())];
   for (std::size_t p = 1; p < model.parts.size(); ++p)
     if (model.parts[p].joint.movable()) ImGui::Text("  %-12s %7.1f deg", model.parts[p].path.c_str(), h.angles_deg[p]);
-  if (ImGui::TreeNode("modelview at each node (read back from GL)")) {
+  if (ImGui::TreeNode("GL modelviews")) {  // the modelview at each node, read back from GL
     for (const auto& n : main_pass_nodes_) {
       ImGui::Text("%s", n.path.c_str());
       matrix_text(n.modelview);
@@ -52,33 +53,27 @@ void FlightView::panel() {
     ImGui::TextWrapped("The matrices are in a window beside the picture.");
   shadow_section();
   if (model_.has_student()) student_section();
-  float x = 8;
-  if (model_.show_stack()) x = stack_window();
-  if (model_.show_camera()) camera_window(x);
+  if (model_.show_stack()) stack_window();
+  if (model_.show_camera()) camera_window();
 }
 
-// At the left of the picture, its full height: the matrix stack of the last frame as a tree.
-float FlightView::stack_window() {
-  constexpr float kWidth = 400;
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(kWidth, static_cast<float>(std::max(200, view_height_ - 16))), ImGuiCond_Always);
+// Beside the picture, as high as the view allows (labs/panel.h's teaching windows): the matrix
+// stack of the last frame as a tree.
+void FlightView::stack_window() {
+  const float scale = ImGui::GetFontSize() / kUiFontSize;  // its width follows the text size
   ImGui::SetNextWindowBgAlpha(0.85f);
-  ImGui::Begin("Matrix stack (k)", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  begin_teaching_window("Matrix stack (k)", 400 * scale, 1e6f, false);
   matrix_stack_tree(trace_, selected_step_, flight::FlightScene::helicopter_path(model_.scene().camera.follows), 0);
   ImGui::End();
-  return 8 + kWidth + 8;
 }
 
-// Beside the picture (top left of the view, right of the stack tree if shown): C's factors and
-// both readings of T.
-void FlightView::camera_window(float x) {
+// Beside the picture (right of the stack tree if shown, else below it): C's factors and both
+// readings of T.
+void FlightView::camera_window() {
   const flight::FlightScene& scene = model_.scene();
   const flight::CameraReadings r = flight::camera_readings(scene.camera, scene.followed().pose);
-  ImGui::SetNextWindowPos(ImVec2(x, 8), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.82f);
-  ImGui::Begin(
-      "Follow camera", nullptr,
-      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  begin_teaching_window("Follow camera", 1e6f, 1e6f, true);
   const auto& c = scene.camera;
   ImGui::Text("C = Rd*Re*Td: az %.1f, el %.1f, dist %.2f", c.azimuth_deg, c.elevation_deg, c.distance);
   if (ImGui::BeginTable("factors", 2)) {
@@ -123,7 +118,7 @@ void FlightView::student_section() {
 void FlightView::shadow_section() {
   const bool stencil_shown = model_.stencil_view() != FlightModel::kStencilOff;
   ImGui::SetNextItemOpen(stencil_shown, ImGuiCond_Always);
-  const bool open = ImGui::CollapsingHeader("Shadow projection and stencil (v)");
+  const bool open = ImGui::CollapsingHeader(fitted_title("Shadow projection and stencil (v)").c_str());
   if (open != stencil_shown) model_.controls().set(open ? "view.stencil=corner" : "view.stencil=off");
   if (!open) return;
   const flight::FlightScene& scene = model_.scene();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "labs/homework/homework_view.h"
+#include "labs/panel.h"
 
 namespace cglab {
 
@@ -56,7 +57,7 @@ void HomeworkView::panel() {
     ImGui::PushID(k);
     if (step_changed) ImGui::SetNextItemOpen(k >= first && k <= last, ImGuiCond_Always);
     const std::string title = "Question " + std::to_string(k);
-    if (ImGui::CollapsingHeader(title.c_str())) {
+    if (ImGui::CollapsingHeader(fitted_title(title).c_str())) {
       ImGui::TextWrapped("%s", paragraph(model_.questions()[i]).c_str());
       if (model_.answers())
         preformatted("answer", model_.worked_answers()[i]);

@@ -14,9 +14,12 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/counted.h"
 #include "curves/bezier_construction.h"
+#include "labs/panel.h"
 #include "labs/particles/particles_view.h"
 #include "labs/particles/particles_view_support.h"
+#include "labs/ui_fonts.h"
 
 namespace cglab {
 
@@ -189,13 +192,10 @@ void ParticlesView::panel_teaching() {
   const bool inspecting = model_.explanation().has_value();
   const bool constructing = model_.show_construction() && model_.curve() != nullptr;
   if (!inspecting && !constructing) return;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float height =
-      std::min((inspecting ? 330.f : 0.f) + (constructing ? 430.f : 0.f), std::max(100.f, display.y - 20));
-  ImGui::SetNextWindowPos(ImVec2(60, std::max(0.f, display.y - height - 10)), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(560, height), ImGuiCond_FirstUseEver);
+  const float scale = ImGui::GetFontSize() / kUiFontSize;  // its size follows the text size
+  const float height = ((inspecting ? 330.f : 0.f) + (constructing ? 430.f : 0.f)) * scale;
   ImGui::SetNextWindowBgAlpha(0.85f);
-  if (ImGui::Begin("Particles: why", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+  if (begin_teaching_window("Particles: why", 560 * scale, height, false)) {
     if (inspecting) panel_inspector();
     if (constructing) panel_construction();
   }
@@ -210,8 +210,8 @@ void ParticlesView::panel_inspector() {
   const auto& q = model_.system().parameters();
   const auto i = static_cast<std::size_t>(inspector.index());
   const double m = s.mass[i];
-  ImGui::Text("Particle %d: life %d steps, mass m = %.4f, re-emitted %d times since picked", inspector.index(),
-              s.life[i], m, inspector.reemissions());
+  ImGui::Text("Particle %d: life %s, mass m = %.4f, re-emitted %s since picked", inspector.index(),
+              counted(s.life[i], "step").c_str(), m, counted(inspector.reemissions(), "time").c_str());
   text_vector("p", s.position(i));
   text_vector("v", s.velocity(i));
   ImGui::Text("attractor: k1 = %.4g, r = |a - p| = %.4f, k1*m/r^2 = %.4f", q.k1, e->r,
@@ -222,7 +222,8 @@ void ParticlesView::panel_inspector() {
   text_vector("f (sum)", e->force);
   text_vector("a = f/m", e->acceleration);
   if (const auto& b = inspector.last_bounce()) {
-    ImGui::Text("last bounce %d steps ago, obstacle %d:", inspector.steps_since_bounce(), b->obstacle);
+    ImGui::Text("last bounce %s ago, obstacle %d:", counted(inspector.steps_since_bounce(), "step").c_str(),
+                b->obstacle);
     text_vector("n", b->normal);
     text_vector("v (arriving)", b->v_in);
     text_vector("v_n = (v.n)n", b->v_n);
@@ -232,7 +233,8 @@ void ParticlesView::panel_inspector() {
   } else {
     ImGui::TextUnformatted("no bounce since it was picked (or re-emitted)");
   }
-  ImGui::Text("trail: %zu positions (inspect.trail = %d steps)", inspector.trail().size(), inspector.trail_length);
+  ImGui::Text("trail: %s (inspect.trail = %s)", counted(inspector.trail().size(), "position").c_str(),
+              counted(inspector.trail_length, "step").c_str());
 }
 
 void ParticlesView::panel_construction() {

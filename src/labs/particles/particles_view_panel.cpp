@@ -10,6 +10,7 @@
 
 #include "core/counted.h"
 #include "core/error.h"
+#include "labs/panel.h"
 #include "labs/particles/particles_view.h"
 
 namespace cglab {
@@ -23,7 +24,7 @@ void plot(const char* label, const std::array<float, 240>& values, int next, int
     ordered[static_cast<std::size_t>(i)] = values[static_cast<std::size_t>((next - size + i + 240) % 240)];
   char overlay[64];
   std::snprintf(overlay, sizeof overlay, format, size ? ordered[static_cast<std::size_t>(size - 1)] : 0.f);
-  ImGui::PlotLines(label, ordered.data(), size, 0, overlay, FLT_MAX, FLT_MAX, ImVec2(0, 50));
+  ImGui::PlotLines(fitted_label(label).c_str(), ordered.data(), size, 0, overlay, FLT_MAX, FLT_MAX, ImVec2(0, 50));
 }
 
 }  // namespace

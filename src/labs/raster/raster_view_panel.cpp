@@ -3,9 +3,12 @@
 // ⌈xL⌉ … ⌊xR⌋ rule line by line; in step mode, the current step's running values.
 #include <imgui.h>
 
+#include <cstdio>
+
 #include "labs/raster/raster_view.h"
 
 #include "core/counted.h"
+#include "labs/panel.h"
 
 namespace cglab {
 
@@ -110,8 +113,10 @@ void RasterView::panel() {
   ImGui::Text("Last triangle, sorted by y:");
   for (int k = 0; k < 3; ++k) {
     const raster::Vertex& v = t[std::size_t(trace->order[k])];
-    ImGui::BulletText("v%d = (%d, %d)  color %.0f %.0f %.0f  (click %d)", k, v.x, v.y, v.color.x, v.color.y, v.color.z,
-                      trace->order[k] + 1);
+    char line[128];
+    std::snprintf(line, sizeof line, "v%d = (%d, %d)  color %.0f %.0f %.0f  (click %d)", k, v.x, v.y, v.color.x,
+                  v.color.y, v.color.z, trace->order[k] + 1);
+    wrapped_bullet(line);
   }
   ImGui::Text("L02 is the %s edge (v1 lies %s of it).", trace->long_edge_left ? "left" : "right",
               trace->long_edge_left ? "right" : "left or on it");

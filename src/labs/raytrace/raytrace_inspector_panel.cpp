@@ -4,6 +4,7 @@
 // colors (total internal reflection marked), and the sum — the numbers of `raytrace explain`.
 #include <imgui.h>
 
+#include "labs/panel.h"
 #include "labs/raytrace/raytrace_view.h"
 
 namespace cglab {
@@ -75,7 +76,7 @@ void node_terms(const RayNode& node) {
 
 void RaytraceView::panel_inspector() const {
   if (!model_.inspector_on()) return;
-  if (!ImGui::CollapsingHeader("Pixel inspector", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader(fitted_title("Pixel inspector").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   const auto& explanation = model_.inspected();
   if (!explanation) {
     ImGui::TextWrapped("Click a pixel of the image (or action inspect:I,J).");

@@ -22,7 +22,7 @@ using rotations::GlCall;
 void gl_calls(const std::vector<GlCall>& calls) {
   ImGui::TextDisabled("GL calls (after glPushMatrix, under the view):");
   for (const GlCall& call : calls) {
-    ImGui::BulletText("%s", call.text().c_str());
+    wrapped_bullet(call.text());
     if (call.op == GlCall::Op::MultMatrix) matrix_text(call.matrix);
   }
 }
@@ -116,7 +116,7 @@ void RotationsView::helicopter_section(std::size_t i) {
   const rotations::HelicopterFleet& fleet = model_.fleet();
   const rotations::Orientation& o = fleet.orientation(i);
   ImGui::PushID(static_cast<int>(i));
-  if (ImGui::CollapsingHeader(kTitles[i], ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (ImGui::CollapsingHeader(fitted_title(kTitles[i]).c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::TextWrapped("%s", o.rule());
     switch (i) {
       case 0: {
@@ -151,7 +151,7 @@ void RotationsView::helicopter_section(std::size_t i) {
     }
     gl_calls(fleet.modeling_calls(i));
     ImGui::Text("drift %.3e", o.drift());
-    if (ImGui::TreeNode("modelview read back from GL")) {
+    if (ImGui::TreeNode("GL modelviews")) {
       matrix_text(readback_.modelviews[i]);
       ImGui::TreePop();
     }

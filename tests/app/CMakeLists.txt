@@ -32,3 +32,8 @@ target_include_directories(app_launcher_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The labs' status lines: counts agree with their nouns in number.
 cglab_test(app_status_tests SOURCES status_number_test.cpp DEPS cglab_app_shared)
 target_include_directories(app_status_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The window's layout at five sizes, every lab and teaching window: the shell the window runs
+# (lab_shell.cpp, with the launcher's keys and the about pages it draws) headless, no renderer.
+cglab_test(app_layout_tests SOURCES layout_test.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_shell.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp ${CMAKE_BINARY_DIR}/src/app/lab_about.cpp DEPS cglab_app_shared)
+target_include_directories(app_layout_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

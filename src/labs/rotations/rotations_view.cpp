@@ -40,6 +40,11 @@ void issue(const GlCall& call, TracedStack& stack) {
 // would otherwise hide the z axis.
 constexpr double kWorldAxisLength = 9.5, kLocalAxisLength = 3.0;
 constexpr double kFieldOfViewDeg = 40.0, kNear = 0.5, kFar = 300.0;
+// The default camera frames the four helicopters in a view of kContentAspect at that field of
+// view, with kMargin to spare (the labels above the top two, the skids of the bottom one); a
+// narrower view sees more above and below instead of cutting them off at the sides, so all four
+// are in sight at any aspect ratio.
+constexpr double kContentAspect = 1.4, kMargin = 1.15;
 
 }  // namespace
 
@@ -70,7 +75,7 @@ void RotationsView::draw(int width, int height) {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
   const double aspect = static_cast<double>(width) / std::max(1, height);
-  const double top = kNear * std::tan(radians(kFieldOfViewDeg) / 2);
+  const double top = kNear * std::tan(radians(kFieldOfViewDeg) / 2) * kMargin * std::max(1.0, kContentAspect / aspect);
   glFrustum(-top * aspect, top * aspect, -top, top, kNear, kFar);
   projection_ = gl::current_projection();
 

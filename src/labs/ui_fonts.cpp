@@ -58,9 +58,10 @@ void install_ui_fonts(float content_scale) {
 }
 
 bool update_ui_fonts(float content_scale) {
-  const ImVector<ImFont*>& fonts = ImGui::GetIO().Fonts->Fonts;
+  // The size asked for, known before the atlas is built (ImFont::FontSize is set by the build).
+  const ImVector<ImFontConfig>& configs = ImGui::GetIO().Fonts->ConfigData;
   const float size = kUiFontSize * usable_scale(content_scale);
-  if (fonts.Size >= 4 && std::abs(fonts[0]->FontSize - size) < 0.01f) return false;
+  if (configs.Size >= 4 && std::abs(configs[0].SizePixels - size) < 0.01f) return false;
   install_ui_fonts(content_scale);
   return true;
 }

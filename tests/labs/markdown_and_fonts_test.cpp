@@ -138,6 +138,24 @@ TEST_F(UiFontsTest, EveryCharacterOfTheAboutPagesHasAGlyph) {
     }
 }
 
+// One character of each range the labs print is a glyph of its own in every face, not the
+// fallback '?' Dear ImGui's built-in font drew for them.
+TEST_F(UiFontsTest, EachGlyphRangeTheLabsPrintIsInTheAtlas) {
+  const unsigned samples[] = {0x00E9 /* é */, 0x00D7 /* × */, 0x0302 /* combining ^ */, 0x03B8 /* θ */, 0x0394 /* Δ */,
+                              0x2014 /* — */, 0x207B /* ⁻ */, 0x2192 /* → */,           0x2212 /* − */, 0x2264 /* ≤ */,
+                              0x2308 /* ⌈ */, 0x2309 /* ⌉ */, 0x230A /* ⌊ */,           0x25A0 /* ■ */};
+  const UiFonts fonts = ui_fonts();
+  for (ImFont* font : {fonts.regular, fonts.bold, fonts.mono, fonts.heading})
+    for (const unsigned point : samples) {
+      const ImFontGlyph* glyph = font->FindGlyphNoFallback(static_cast<ImWchar>(point));
+      ASSERT_NE(glyph, nullptr) << "U+" << std::hex << point;
+      EXPECT_NE(glyph, font->FindGlyphNoFallback('?')) << "U+" << std::hex << point;
+      if (point < 0x0300 || point > 0x036F) {  // marks combine: no advance of their own
+        EXPECT_GT(glyph->AdvanceX, 0) << "U+" << std::hex << point;
+      }
+    }
+}
+
 TEST_F(UiFontsTest, TheFontsScaleWithTheContent) {
   EXPECT_FLOAT_EQ(ui_fonts().regular->FontSize, kUiFontSize);
   EXPECT_FLOAT_EQ(ui_fonts().heading->FontSize, kUiFontSize * 1.3f);
@@ -148,6 +166,14 @@ TEST_F(UiFontsTest, TheFontsScaleWithTheContent) {
   int width, height;
   ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
   EXPECT_FLOAT_EQ(ui_fonts().regular->FontSize, 2 * kUiFontSize);
+  // A monitor of another scale rebuilds the atlas once, and the style's sizes are scaled from
+  // ImGui's defaults, not again on top of the last scale.
+  EXPECT_FALSE(update_ui_fonts(2.0f));
+  EXPECT_TRUE(update_ui_fonts(1.5f));
+  EXPECT_FALSE(update_ui_fonts(1.5f));  // once, even before the atlas is built again
+  ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+  EXPECT_FLOAT_EQ(ui_fonts().regular->FontSize, 1.5f * kUiFontSize);
+  EXPECT_FLOAT_EQ(ImGui::GetStyle().WindowPadding.x, ImGuiStyle().WindowPadding.x * 1.5f);
 }
 
 // A long paragraph wraps inside the width it is given, in a frame drawn without a renderer.

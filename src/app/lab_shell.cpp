@@ -334,7 +334,8 @@ void LabShell::help_overlay() {
       ImGui::EndTabItem();
     }
     const std::string_view about = platform_.about ? platform_.about(lab_name_) : std::string_view{};
-    if (!about.empty() && ImGui::BeginTabItem("About this assignment")) {
+    const ImGuiTabItemFlags chosen = std::exchange(about_chosen_, false) ? ImGuiTabItemFlags_SetSelected : 0;
+    if (!about.empty() && ImGui::BeginTabItem("About this assignment", nullptr, chosen)) {
       // The page's Markdown as formatted text (labs/markdown_view.h), parsed once per lab shown.
       if (about_lab_ != lab_name_) about_lab_ = lab_name_, about_blocks_ = parse_markdown(about);
       draw_markdown(about_blocks_, std::min(display.x * 0.85f, 900.0f * ImGui::GetFontSize() / kUiFontSize));

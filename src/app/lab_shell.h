@@ -59,6 +59,8 @@ class LabShell {
   const std::string& lab_name() const { return lab_name_; }
   const std::string& message() const { return message_; }
   void say(const std::string& message) { message_ = message; }
+  // The F1 help, on its "About this assignment" tab when `about` (and the lab has one).
+  void show_help(bool about) { show_help_ = true, about_chosen_ = about; }
   bool panel_shown() const { return show_panel_; }
   int panel_width() const { return panel_width_; }  // its share at the last frame's window width
 
@@ -90,7 +92,8 @@ class LabShell {
   double message_since_ = 0;
   bool waiting_ = false;  // the last frame waited for an event (the lab is idle)
   std::array<float, 120> frame_times_{};
-  std::string about_lab_;  // the lab whose about page about_blocks_ holds
+  bool about_chosen_ = false;  // the About tab is to be selected at the help's next frame
+  std::string about_lab_;      // the lab whose about page about_blocks_ holds
   std::vector<MarkdownBlock> about_blocks_;
   std::size_t frame_count_ = 0;
 };

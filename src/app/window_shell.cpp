@@ -64,6 +64,7 @@ class Shell {
       for (const auto& s : options.set) host.lab().controls().set(s);
       for (const auto& list : options.input) host.lab().controls().invoke_all(list);
     }
+    if (options.show_about) shell_->show_help(true);
   }
 
   ~Shell() {

@@ -25,6 +25,7 @@ struct ShellOptions {
   std::string screenshot_path;      // --screenshot FILE: written after the last frame
   std::string inspect_path;         // --inspect FILE: the lab's state (its dump's JSON) at exit
   bool fixed_step = false;          // --fixed-step: 1/60 s a frame and offline work, as `shot` does
+  bool show_about = false;          // --show-about: the F1 help open on its About tab
   int width = 1280, height = 720;
   bool size_given = false;  // --size: else the size the window had when last closed (window_settings.h)
   // What the initial lab is made with (--student LIB.so); none: app_lab_context().

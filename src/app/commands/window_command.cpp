@@ -21,6 +21,7 @@ void add_window_options(ArgParser& parser) {
       .option("--frames", "N", "close after N frames (for scripted runs and tests)")
       .option("--screenshot", "FILE", "with --frames: save the last frame to FILE")
       .option("--inspect", "FILE", "when the window closes, write the open lab's state as JSON (what the dumps print)")
+      .flag("--show-about", "open with the F1 help shown on the lab's \"About this assignment\" tab")
       .flag("--fixed-step",
             "advance the lab 1/60 s a frame and do its work offline, as `cglab shot` does (not by the wall clock), "
             "so that a recording replays exactly");
@@ -38,6 +39,7 @@ ShellOptions shell_options(const ArgParser& parser) {
   options.screenshot_path = parser.get("--screenshot");
   options.inspect_path = parser.get("--inspect");
   options.fixed_step = parser.has("--fixed-step");
+  options.show_about = parser.has("--show-about");
   // Checked now, not when the window closes after the session they are meant to keep.
   if (!options.record_path.empty()) check_output_path(options.record_path);
   if (!options.screenshot_path.empty()) check_output_path(options.screenshot_path);

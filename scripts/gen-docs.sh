@@ -49,6 +49,20 @@ for size in 1280x720 400x300; do
   "$bin" shot flight --size "$size" --set camera.distance=6 --set camera.elevation=20 --set camera.azimuth=130 \
     -o "docs/screenshots/flight-canopy$suffix.png" -q
 done
+# The window's own layout (overlay, panel, teaching windows) at 400x300, and the About tab: the
+# real window under a virtual X server (docs/controls-window.md, "Text and layout").
+if command -v xvfb-run >/dev/null; then
+  window() { xvfb-run -a -s "-screen 0 1920x1080x24" "$bin" gui "$@" --frames 40 --fixed-step; }
+  for lab in $("$bin" labs | cut -f1); do
+    window "$lab" --size 400x300 --screenshot "docs/screenshots/layout-$lab-400x300.png"
+  done
+  xvfb-run -a -s "-screen 0 1920x1080x24" "$bin" --size 400x300 --frames 40 --screenshot docs/screenshots/layout-launcher-400x300.png
+  window flight --size 400x300 --set view.stack=true --set view.camera=true \
+    --screenshot docs/screenshots/layout-flight-teaching-400x300.png
+  window raster --size 1100x800 --show-about --screenshot docs/screenshots/about.png
+else
+  echo "gen-docs: no xvfb-run: the window's layout pictures are not regenerated" >&2
+fi
 echo "wrote docs/controls.md and docs/screenshots/"
 # The ray-tracing lab's pixel inspector: a pixel of the glass sphere, its ray tree and terms.
 "$bin" shot raytrace --panel --size 1280x1000 --set scene=glass.scene --input "inspect:150,150" -o docs/screenshots/raytrace-inspector.png

@@ -72,8 +72,10 @@ void FlightView::stack_window() {
 void FlightView::camera_window() {
   const flight::FlightScene& scene = model_.scene();
   const flight::CameraReadings r = flight::camera_readings(scene.camera, scene.followed().pose);
+  // Wide enough for two columns of matrices side by side (a narrower place scrolls them).
+  const float scale = ImGui::GetFontSize() / kUiFontSize;
   ImGui::SetNextWindowBgAlpha(0.82f);
-  begin_teaching_window("Follow camera", 1e6f, 1e6f, true);
+  begin_teaching_window("Follow camera", 580 * scale, 600 * scale, false);
   const auto& c = scene.camera;
   ImGui::Text("C = Rd*Re*Td: az %.1f, el %.1f, dist %.2f", c.azimuth_deg, c.elevation_deg, c.distance);
   if (ImGui::BeginTable("factors", 2)) {

@@ -14,6 +14,7 @@
 
 #include "app/docked_panel.h"
 #include "app/lab_host.h"
+#include "app/student_choice.h"
 #include "labs/markdown_document.h"
 
 namespace cglab {
@@ -74,8 +75,13 @@ class LabShell {
   void overlay_message();
   void help_overlay();
 
+  // The launcher's lab: opened with the student library chosen there, if any (student_choice.h).
+  void open_from_launcher(const std::string& name);
+  void student_library_chooser();  // the launcher's button, the choice and its file chooser
+
   ShellPlatform platform_;
   OpenedLabs opened_;
+  StudentChoice student_choice_;
   LabHost* host_ = nullptr;  // the one shown, of opened_; null in the launcher
   std::string lab_name_;
   std::vector<UserInput> queued_;

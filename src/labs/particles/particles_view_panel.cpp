@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <string>
 
+#include "core/counted.h"
 #include "core/error.h"
+#include "labs/panel.h"
 #include "labs/particles/particles_view.h"
 
 namespace cglab {
@@ -22,7 +24,7 @@ void plot(const char* label, const std::array<float, 240>& values, int next, int
     ordered[static_cast<std::size_t>(i)] = values[static_cast<std::size_t>((next - size + i + 240) % 240)];
   char overlay[64];
   std::snprintf(overlay, sizeof overlay, format, size ? ordered[static_cast<std::size_t>(size - 1)] : 0.f);
-  ImGui::PlotLines(label, ordered.data(), size, 0, overlay, FLT_MAX, FLT_MAX, ImVec2(0, 50));
+  ImGui::PlotLines(fitted_label(label).c_str(), ordered.data(), size, 0, overlay, FLT_MAX, FLT_MAX, ImVec2(0, 50));
 }
 
 }  // namespace
@@ -35,7 +37,7 @@ void ParticlesView::panel() {
   plot("particles", h.count, h.next, h.size, "%.0f");
   plot("mean speed", h.speed, h.next, h.size, "%.3f");
   plot("kinetic energy", h.energy, h.next, h.size, "%.4g");
-  ImGui::Text("update: %.2f ms per frame, %d threads", model_.step_ms(), model_.system().threads());
+  ImGui::Text("update: %.2f ms per frame, %s", model_.step_ms(), counted(model_.system().threads(), "thread").c_str());
 
   ImGui::Separator();
   ImGui::TextUnformatted("Legend");
@@ -60,8 +62,8 @@ void ParticlesView::panel_curve() {
     return;
   }
   ImGui::TextWrapped("%s", model_.curve_path().c_str());
-  ImGui::Text("segment %zu of %zu, t = %.4f (%d steps a segment)", walker->segment() + 1, curve->segment_count(),
-              walker->t(), walker->steps_per_segment());
+  ImGui::Text("segment %zu of %zu, t = %.4f (%s a segment)", walker->segment() + 1, curve->segment_count(), walker->t(),
+              counted(walker->steps_per_segment(), "step").c_str());
   ImGui::Text("%s; |forward - direct| = %.3g", model_.forward_method() ? "forward differences" : "direct T*M_B*G_B",
               model_.forward_error());
   ImGui::TextWrapped("columns: emitter x y z%s%s", curve->dimension() >= 6 ? " | attractor x y z" : "",

@@ -360,8 +360,9 @@ TEST_F(WindowKeys, PanelButtonsActAndAClickRightAfterThePanelReachesTheView) {
   const int y = static_cast<int>(std::stod(random_at.substr(comma + 1)));
   Drive d;
   d.arguments = "gui raster";
+  // The last click: on the panel (the Random button's column), below everything it draws.
   d.keys = {"click " + std::to_string(x) + " " + std::to_string(y), "click 200 300", "click 450 420", "click 300 150",
-            "click 700 300"};
+            "click " + std::to_string(x) + " 580"};
   d.pause = 0.3;
   const Session s = drive(d);
   ASSERT_EQ(s.status, 0) << s.log;

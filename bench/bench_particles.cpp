@@ -14,6 +14,12 @@
 //                          splits a frame (median of 15 more frames with glFinish between phases,
 //                          the profiler's sections and the model's draw statistics).
 //                          Target: ≤ 16.7 ms, i.e. ≥ 60 frames/s.
+//   lab-frame-100k-MODE-cpu and -gl  the same profiled frames split in two (medians, ms): our CPU
+//                          work — the timers around our own code: the step, the colour arrays and
+//                          the CPU splat layer's rasterisation — and the rest of the frame, the GL
+//                          calls and the wait for the driver (the depth read-back, the
+//                          composite, the scene, glFinish). The page's `?bench=particles` (README
+//                          "In the browser") prints the same rows, its GL being WebGL.
 // --quick: 100,000 particles and 2 Mi-element triad arrays, 10 lab frames (numbers not comparable).
 #include <algorithm>
 #include <chrono>
@@ -118,16 +124,19 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
       ms.push_back(1000.0 * seconds_since(start));
     }
     profiler.set_enabled(true);
-    std::vector<double> simulate, scene, fill, particles, splat, legend, fragments;
+    std::vector<double> simulate, scene, fill, particles, splat, legend, fragments, whole, ours;
     const auto last_ms = [&profiler](const char* section) {
       const Profiler::Section* s = profiler.find(section);
       return s != nullptr ? s->last_ms : 0.0;
     };
     for (int i = 0; i < (quick ? 3 : kProfiled); ++i) {
+      const auto start = Clock::now();
       frame();
+      whole.push_back(1000.0 * seconds_since(start));
       simulate.push_back(last_ms("simulate")), scene.push_back(last_ms("scene")), fill.push_back(last_ms("fill"));
       particles.push_back(last_ms("particles")), splat.push_back(last_ms("splat")), legend.push_back(last_ms("legend"));
       fragments.push_back(static_cast<double>(model.draw_statistics().splat_fragments));
+      ours.push_back(simulate.back() + fill.back() + splat.back());
     }
     const char* renderer = model.draw_statistics().cpu_splat ? "cpu splat layer" : "gl primitives";
     char note[320];
@@ -137,6 +146,12 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
                   1000.0 / median(ms), renderer, median(simulate), median(scene), median(fill), median(particles),
                   median(splat), median(fragments), median(legend));
     results.push_back({std::string("lab-frame-100k-") + mode, threads, median(ms), "ms", note});
+    std::vector<double> rest(whole.size());
+    for (std::size_t i = 0; i < whole.size(); ++i) rest[i] = std::max(0.0, whole[i] - ours[i]);
+    results.push_back({std::string("lab-frame-100k-") + mode + "-cpu", threads, median(ours), "ms",
+                       "our code: step + colour arrays + cpu splat, median of the profiled frames"});
+    results.push_back({std::string("lab-frame-100k-") + mode + "-gl", threads, median(rest), "ms",
+                       "the rest of the profiled frames: GL calls, read-back, composite, glFinish"});
   }
 }
 

@@ -39,9 +39,11 @@ using raster::Vertex;
 
 constexpr int kSide = 1024;
 
+// The calling thread's CPU time; wall time where there is no such clock (the page: WebAssembly
+// has none, README "In the browser").
 double thread_seconds() {
   timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) != 0) clock_gettime(CLOCK_MONOTONIC, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
@@ -123,7 +125,7 @@ double scan_convert_seconds(const Workload& w, int runs) {
 }
 
 // The same triangles through the current GL context: one glDrawArrays of client arrays.
-double llvmpipe_seconds(const Workload& w, int runs) {
+[[maybe_unused]] double llvmpipe_seconds(const Workload& w, int runs) {
   std::vector<float> positions;
   std::vector<std::uint8_t> colors;
   positions.reserve(w.triangles.size() * 6);
@@ -146,7 +148,7 @@ double llvmpipe_seconds(const Workload& w, int runs) {
   });
 }
 
-std::string ratio_note(double ours, double peer) {
+[[maybe_unused]] std::string ratio_note(double ours, double peer) {
   char text[64];
   std::snprintf(text, sizeof text, "%.2fx llvmpipe (1 thread)", ours / peer);
   return text;
@@ -162,6 +164,11 @@ std::vector<BenchResult> bench_raster(const BenchOptions& options) {
 
   const double ours_large = double(large.pixels) / scan_convert_seconds(large, runs);
   const double ours_small = double(small.triangles.size()) / scan_convert_seconds(small, runs);
+#ifdef __EMSCRIPTEN__
+  // The page's GL is WebGL on whatever the browser draws with, no llvmpipe: no peer rows.
+  return {{"large-triangles", 1, ours_large, "pixels/s", "the page: wall time"},
+          {"small-triangles", 1, ours_small, "triangles/s", "the page: wall time"}};
+#else
 
   // llvmpipe reads LP_NUM_THREADS when its screen is created: 0 renders on the calling thread.
   setenv("LP_NUM_THREADS", "0", 1);
@@ -188,6 +195,7 @@ std::vector<BenchResult> bench_raster(const BenchOptions& options) {
       {"peer-llvmpipe-large-triangles", 1, peer_large, "pixels/s", renderer},
       {"peer-llvmpipe-small-triangles", 1, peer_small, "triangles/s", renderer},
   };
+#endif
 }
 
 }  // namespace cglab

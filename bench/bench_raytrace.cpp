@@ -107,14 +107,14 @@ Scene dense_cloud(int n, int resolution) {
 // CPU time of the calling thread: unlike wall time it does not count the time the shared
 // machine's other processes held the core, so single-thread ratios are steadier with it.
 double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  timespec t{};  // wall time where there is no such clock (the page: WebAssembly has none)
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t) != 0) clock_gettime(CLOCK_MONOTONIC, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 double process_cpu_seconds() {
   timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t) != 0) clock_gettime(CLOCK_MONOTONIC, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
@@ -366,8 +366,12 @@ TraversalStats traversal_stats(const Scene& scene, const Accelerator& accel) {
 }
 
 double load_average() {
+#ifdef __EMSCRIPTEN__
+  return -1;  // the page cannot see the machine's load (tests/web records it beside the page)
+#else
   double load[1] = {-1};
   return getloadavg(load, 1) == 1 ? load[0] : -1;
+#endif
 }
 
 // One scene's primary rays on one thread, ours and, where Embree is built in, its rtcIntersect1

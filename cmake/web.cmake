@@ -9,6 +9,7 @@ if(NOT EXISTS ${CGLAB_IMGUI_SOURCE_DIR}/imgui.cpp)
   message(FATAL_ERROR "CGLAB_IMGUI_SOURCE_DIR='${CGLAB_IMGUI_SOURCE_DIR}' holds no imgui.cpp (scripts/web.sh fetches it)")
 endif()
 set(CGLAB_WEB_THREADS ON CACHE BOOL "Build with -pthread (needs cross-origin isolation where it is served)")
+set(CGLAB_WEB_SIMD ON CACHE BOOL "Compile the ray tracer, the particles and the splat layer with WebAssembly SIMD")
 
 # Threads are a compile-and-link flag for every object under Emscripten (shared memory).
 if(CGLAB_WEB_THREADS)
@@ -63,6 +64,14 @@ add_library(PkgConfig::MD4C ALIAS cglab_web_md4c)
 # before the libraries, so the linker takes it instead of cglab_core's. Deferred to the end of the
 # top-level CMakeLists.txt, when the cglab target exists.
 function(cglab_web_single_variant)
+  # WebAssembly SIMD (128-bit lanes; Emscripten 3.1.6 and every current browser have it) for the
+  # hot loops the page is measured on (`?bench=`, README "In the browser"): the ray tracer, the
+  # particle update and the CPU splat layer, whose GCC vector types become SIMD instructions.
+  if(CGLAB_WEB_SIMD)
+    foreach(hot cglab_raytrace cglab_particles cglab_splat)
+      target_compile_options(${hot} PRIVATE -msimd128)
+    endforeach()
+  endif()
   if(NOT CGLAB_WEB_THREADS OR NOT TARGET cglab)
     return()
   endif()

@@ -126,11 +126,11 @@ void LabShell::key(const std::string& key) {
     show_help_ = !show_help_;
     return;
   }
-  if (platform_.desktop && key == "F12") {
+  if (key == "F12") {  // the page downloads it (web/web_shell.cpp)
     screenshot_requested_ = true;
     return;
   }
-  if (platform_.desktop && key == "Ctrl+S") {
+  if (key == "Ctrl+S") {
     save_view_requested_ = host_ != nullptr;
     return;
   }
@@ -234,7 +234,7 @@ void LabShell::stats_overlay() {
   ImGui::PushTextWrapPos(wide - 2 * ImGui::GetStyle().WindowPadding.x);
   const char* keys = platform_.desktop
                          ? (host_ ? "F1 help  F12 screenshot  Esc launcher" : "F1 help  F12 screenshot  Esc quit")
-                         : (host_ ? "F1 help  F2 panel  Esc launcher" : "F1 help  F2 panel");
+                         : (host_ ? "F1 help  F12 screenshot  Esc launcher" : "F1 help  F12 screenshot");
   if (waiting_)
     ImGui::TextWrapped("idle (waiting for input)  last frame %.2f ms   %s", latest, keys);
   else
@@ -279,7 +279,9 @@ void LabShell::help_overlay() {
         "screenshot of the window to screenshots/    Esc  back to the launcher    Ctrl+Q  quit",
         pictures_folder().string().c_str());
   else
-    ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F2  panel on/off    Esc  back to the launcher");
+    ImGui::TextUnformatted(
+        "Global keys:  F1 / ?  this help    F2  panel on/off    Ctrl+S  download the view as an image    F12  "
+        "download a screenshot of the canvas    Esc  back to the launcher");
   ImGui::Separator();
   if (!host_) {
     ImGui::Text("Click a lab in the launcher (or press %s) to open it.", launcher_number_keys(labs().size()).c_str());

@@ -1,7 +1,8 @@
 // What the desktop window (app/window_shell.cpp) and the page (web/web_shell.cpp) share around
 // the lab host (app/lab_host.h): the launcher, the labs opened in this run (each kept as it was
 // left when the student goes back to the launcher), the global keys (F1/? help, F2 panel, Esc back
-// to the launcher; on the desktop also Ctrl+S, F12 and Ctrl+Q), one queue of the user's keys and
+// to the launcher, Ctrl+S and F12 (saved on the desktop, downloaded by the page); on the desktop also
+// Ctrl+Q), one queue of the user's keys and
 // mouse events handled in the order they came, the status overlay and the help overlay. One frame
 // of it is drawn between ImGui::NewFrame and ImGui::Render by the shell's loop driver (the
 // window's blocking loop, the browser's main loop), which owns the surface and the ImGui backends.
@@ -19,15 +20,15 @@ namespace cglab {
 
 // What the shell needs of the place it runs in.
 struct ShellPlatform {
-  // The desktop has Ctrl+Q, Ctrl+S, F12 and a quit; a page is closed by its tab and the browser
-  // takes screenshots.
+  // The desktop has Ctrl+Q and a quit; a page is closed by its tab. Both save (the page:
+  // download) the view on Ctrl+S and a screenshot on F12.
   bool desktop = true;
   std::function<double()> time;                             // seconds, for the messages' fade
   std::function<void()> quit;                               // desktop only
   std::function<void(const std::string& lab)> lab_shown;    // a lab opened; "" for the launcher
   std::function<void(LabHost& host)> first_opened;          // a lab's host just made (record, observe)
   std::function<std::string_view(std::string_view)> about;  // a lab's "About" text; may be null
-  std::function<void(const LabHost& host, const DockLayout& layout)> save_view;  // Ctrl+S (desktop)
+  std::function<void(const LabHost& host, const DockLayout& layout)> save_view;  // Ctrl+S
 };
 
 class LabShell {

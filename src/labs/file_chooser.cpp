@@ -34,6 +34,7 @@ struct Chooser {
   std::vector<std::pair<std::string, bool>> entries;  // name, is a folder
 };
 Chooser g_chooser;
+FileChooserHandler g_handler;  // the page's: the browser's own file picker and downloads
 
 bool matches(const std::string& name, const std::vector<std::string>& extensions) {
   if (extensions.empty()) return true;
@@ -169,8 +170,10 @@ void chooser_popup(Controls& controls, const Action& action, const DataPaths& pa
   ImGui::EndPopup();
 }
 
-// Points the chooser at `action`; it opens when draw_file_chooser runs next.
-void open_chooser(const Action& action) {
+// Points the chooser at `action`; it opens when draw_file_chooser runs next. Where a handler is
+// set (the page), it takes the action instead.
+void open_chooser(Controls& controls, const Action& action) {
+  if (g_handler && g_handler(controls, action)) return;
   Chooser& c = g_chooser;
   if (c.action != action.name) {
     c = Chooser{};
@@ -184,6 +187,8 @@ void open_chooser(const Action& action) {
 }
 
 }  // namespace
+
+void set_file_chooser_handler(FileChooserHandler handler) { g_handler = std::move(handler); }
 
 std::string file_button_label(const Action& action) {
   return action.label.empty() ? readable_name(action.name) + "..." : action.label;
@@ -199,7 +204,7 @@ void file_chooser_button(Controls& controls, const Action& action) {
     if (opener)
       controls.invoke(opener->name);
     else
-      open_chooser(action);
+      open_chooser(controls, action);
   }
   log_panel_item("file:" + action.name);
   if (opener) log_panel_item(opener->name);
@@ -212,7 +217,7 @@ void file_chooser_button(Controls& controls, const Action& action) {
 
 void draw_file_chooser(Controls& controls, const DataPaths& paths) {
   if (const std::string asked = controls.take_chooser_request(); !asked.empty())
-    if (const Action* action = controls.find_action(asked)) open_chooser(*action);
+    if (const Action* action = controls.find_action(asked)) open_chooser(controls, *action);
   Chooser& c = g_chooser;
   const Action* action = c.action.empty() ? nullptr : controls.find_action(c.action);
   if (!action) return;  // another lab's chooser

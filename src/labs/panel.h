@@ -5,6 +5,7 @@
 // a small built-in file chooser, and a reset button. Labs add their own widgets in Lab::panel().
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -53,6 +54,12 @@ void set_panel_item_log(std::vector<PanelItem>* items);
 // under its name too), and the chooser opens from the request as the action's key opens it.
 void file_chooser_button(Controls& controls, const Action& action);  // labs/file_chooser.cpp
 std::string file_button_label(const Action& action);                 // its words: "Open scene..."
+// Where the built-in chooser is not what the user needs (the page: its files are in the browser's
+// own memory, the user's are on their disk), a handler given the file action instead: true when it
+// took the action (the browser's file picker for an Open, a download for a Save As), false to
+// open the built-in chooser after all. An empty handler: the built-in chooser always.
+using FileChooserHandler = std::function<bool(Controls& controls, const Action& action)>;
+void set_file_chooser_handler(FileChooserHandler handler);
 // The open chooser's popup, and the one a chooser action asked for; draw_controls_panel calls it
 // each frame whatever sections are open.
 void draw_file_chooser(Controls& controls, const DataPaths& paths);

@@ -4,9 +4,16 @@ set(CGLAB_WEB_APP_SOURCES
   ${PROJECT_SOURCE_DIR}/src/app/args.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_registry.cpp
   ${PROJECT_SOURCE_DIR}/src/app/lab_session.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_host.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_shell.cpp
   ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp)
-add_executable(cglab web_main.cpp web_shell.cpp ${CGLAB_WEB_APP_SOURCES})
-target_link_libraries(cglab PRIVATE cglab::lab_views Threads::Threads)
-target_include_directories(cglab PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# `?bench=WORKLOAD` runs the very workloads of `cglab bench` (bench/bench_<workload>.cpp and the
+# table/JSON of bench_command.cpp); the native cglab-bench's own main and command list stay out.
+set(CGLAB_WEB_BENCH_SOURCES
+  ${PROJECT_SOURCE_DIR}/bench/bench_command.cpp ${PROJECT_SOURCE_DIR}/bench/bench_flight.cpp
+  ${PROJECT_SOURCE_DIR}/bench/bench_particles.cpp ${PROJECT_SOURCE_DIR}/bench/bench_raster.cpp
+  ${PROJECT_SOURCE_DIR}/bench/bench_raytrace.cpp)
+add_executable(cglab web_main.cpp web_shell.cpp web_files.cpp gl_self_test.cpp ${CGLAB_WEB_APP_SOURCES} ${CGLAB_WEB_BENCH_SOURCES})
+target_link_libraries(cglab PRIVATE cglab::lab_views cglab::spd Threads::Threads)
+# bench/ sources include their headers as "bench/...", from the project's root.
+target_include_directories(cglab PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cglab PRIVATE CGLAB_VERSION="${PROJECT_VERSION}")
 cglab_target_options(cglab)
 # build-web/cglab.js + cglab.wasm (+ cglab.worker.js, cglab.data) beside index.html; the shipped
@@ -15,7 +22,7 @@ set_target_properties(cglab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 set(CGLAB_WEB_DATA_DIR ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/cglab)
 target_link_options(cglab PRIVATE
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=268435456 -sEXIT_RUNTIME=0 -sENVIRONMENT=web,worker
-  -sEXPORTED_RUNTIME_METHODS=callMain -sINVOKE_RUN=0
+  -sEXPORTED_RUNTIME_METHODS=callMain,FS,ccall -sINVOKE_RUN=0
   "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/assets@${CGLAB_WEB_DATA_DIR}/assets"
   "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/scenes@${CGLAB_WEB_DATA_DIR}/scenes")
 if(CGLAB_WEB_THREADS)

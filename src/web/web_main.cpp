@@ -4,9 +4,13 @@
 // With --frames or --shot the page renders what `cglab shot LAB --size WxH --frames N` renders
 // (the same frames through app/lab_host.h's run_headless_frames, as `cglab shot`) and stops; otherwise it opens
 // the interactive page (web_shell.h) on that lab or on the launcher.
+// `?bench=WORKLOAD[&json=1][&only=S][&quick=1]` (--bench WORKLOAD …) prints the rows `cglab bench WORKLOAD`
+// prints, from the same workload code (bench/); `?selftest=gl` runs the legacy-GL shim's checks
+// (gl_self_test.h). Both print to the page and stop.
 #include <emscripten.h>
 
 #include <cstdio>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,7 +21,12 @@
 #include "core/error.h"
 #include "gl/gl.h"
 #include "gl/headless_context.h"
+#include "web/gl_self_test.h"
 #include "web/web_shell.h"
+
+namespace cglab {
+int run_bench_command(std::span<const std::string> args);  // bench/bench_command.cpp
+}
 
 namespace {
 
@@ -48,9 +57,31 @@ int run(const std::vector<std::string>& args) {
   parser.positional("LAB", cglab::lab_names_in_words(), false)
       .option("--size", "WxH", "canvas size (default 1280x720)")
       .option("--frames", "N", "render N frames at 1/60 s each, as `cglab shot` does, and stop")
-      .flag("--shot", "render like `cglab shot` (1 frame unless --frames) and show only the canvas");
+      .flag("--shot", "render like `cglab shot` (1 frame unless --frames) and show only the canvas")
+      .option("--bench", "WORKLOAD", "print the rows of `cglab bench WORKLOAD` (raster, raytrace, particles, flight)")
+      .flag("--json", "with --bench: as `cglab bench --json`")
+      .option("--only", "SUBSTRING", "with --bench: as `cglab bench --only`")
+      .flag("--quick", "with --bench: as `cglab bench --quick`")
+      .option("--selftest", "gl", "run the legacy-GL shim's checks and print them");
   cglab::add_lab_options(parser);
   parser.parse(args);
+  if (parser.has("--bench")) {
+    std::vector<std::string> bench{parser.get("--bench")};
+    if (parser.has("--json")) bench.push_back("--json");
+    if (parser.has("--quick")) bench.push_back("--quick");
+    if (parser.has("--only")) bench.insert(bench.end(), {"--only", parser.get("--only")});
+    std::fflush(stdout);
+    cglab::run_bench_command(bench);
+    std::fflush(stdout);
+    return 0;
+  }
+  if (parser.has("--selftest")) {
+    if (parser.get("--selftest") != "gl") parser.fail("--selftest: only \"gl\" is known");
+    const int failed = cglab::web::run_gl_self_test();
+    std::fflush(stdout);
+    if (failed) throw cglab::Error(std::to_string(failed) + " legacy-GL checks failed");
+    return 0;
+  }
   if (parser.has("--shot") || parser.has("--frames")) {
     render_shot(parser);
     return 0;

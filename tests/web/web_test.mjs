@@ -9,12 +9,19 @@
 // is compared with the native `cglab shot` of the same lab, size, frames and inputs (mean absolute
 // difference over R, G, B and the share of pixels whose channels all lie within 24 levels); then
 // the launcher's keys, and keys and panel clicks sent to the interactive page must arrive as
-// Controls events. Prints one line per test, a summary per mode and "N passed, N failed"; exit
-// status 1 on a failure.
+// Controls events; the legacy-GL shim's own checks (?selftest=gl); splats hidden behind an obstacle
+// as natively; F12 and Ctrl+S as downloads; Open… through the browser's file picker and Save As…
+// as a download, with the window's messages; a reopened lab keeping its state. In the
+// threads-headers and single modes `?bench=` runs each workload beside the native `cglab bench`
+// (the same run, one after the other) and records page/native for every row with the machine's
+// load (bench-MODE.json in CGLAB_WEB_OUT). Prints one line per test, a summary per mode and
+// "N passed, N failed"; exit status 1 on a failure.
 //   node tests/web/web_test.mjs   (tests/web/run.sh installs puppeteer-core and calls this)
 // Environment: CGLAB_BINARY (native cglab, default build/bin/cglab), CGLAB_WEB_DIR (build-web),
 // CHROMIUM (default /usr/bin/chromium), CGLAB_WEB_OUT (where PNGs of each comparison go),
-// CGLAB_WEB_MODES (comma-separated subset of the modes above; default all three).
+// CGLAB_WEB_MODES (comma-separated subset of the modes above; default all three),
+// CGLAB_WEB_BENCH=0 (no benchmarks), CGLAB_WEB_BENCH_QUICK=1 (both sides with --quick),
+// CGLAB_WEB_ONLY=bench|features|suite (just that part; default all).
 import { execFileSync, spawn } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -178,9 +185,9 @@ async function events(page) { return page.evaluate(() => Module.events.slice());
 async function frames(page, n) { for (let i = 0; i < n; ++i) await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r()))); }
 
 const modes = [
-  { name: 'threads-headers', isolating: true, expect: { mode: 'threads', isolation: 'server' } },
+  { name: 'threads-headers', isolating: true, bench: true, expect: { mode: 'threads', isolation: 'server' } },
   { name: 'threads-service-worker', isolating: false, expect: { mode: 'threads', isolation: 'service-worker' } },
-  { name: 'single', isolating: false, bypassServiceWorker: true, expect: { mode: 'single', isolation: 'none' } },
+  { name: 'single', isolating: false, bench: true, bypassServiceWorker: true, expect: { mode: 'single', isolation: 'none' } },
 ];
 
 // The mode the page says it runs in (index.html: body's data-mode, data-isolation and the text at
@@ -218,6 +225,16 @@ async function checkMode(browser, url) {
 
 async function runSuite(browser, url) {
   await checkMode(browser, url);
+  const only = process.env.CGLAB_WEB_ONLY || '';
+  if (!only || only === 'features') {
+    await selfTest(browser, url);
+    await splatsBehindObstacle(browser, url);
+    await pictureDownloads(browser, url);
+    await openThroughPicker(browser, url);
+    await saveAsDownload(browser, url);
+  }
+  if ((!only || only === 'bench') && mode.bench && process.env.CGLAB_WEB_BENCH !== '0') await benchSuite(browser, url);
+  if (only && only !== 'suite') return;
   for (const s of shots) {
     const name = `shot ${s.lab}${s.set ? ' set=' + s.set.join(',') : ''}${s.input ? ' input="' + s.input + '"' : ''}${s.frames ? ' frames=' + s.frames : ''}`;
     const stem = path.join(outDir, mode.name + '-' + name.replace(/[^a-z0-9]+/gi, '-'));
@@ -297,11 +314,294 @@ async function runSuite(browser, url) {
       await frames(page, 3);
       const got = (await events(page)).slice(before);
       report(`panel click ${lab} (${key} at ${box.x},${box.y})`, got.some((e) => e.startsWith(toggled)), `expected "${toggled}", got ${JSON.stringify(got)}`);
+      // Back to the launcher and the lab again (its number): the page keeps the lab as it was left.
+      const number = registered.indexOf(lab) + 1;
+      if (number >= 1 && number <= 9) {
+        const left = await parameters(page);
+        await page.keyboard.press('Escape');
+        await page.waitForFunction(() => document.body.dataset.lab === '', { timeout: 20000 });
+        await frames(page, 2);
+        await page.keyboard.type(String(number));
+        await page.waitForFunction((l) => document.body.dataset.lab === l, { timeout: 20000 }, lab);
+        await frames(page, 2);
+        const back = await parameters(page);
+        const togglTo = toggled.slice('set '.length);
+        report(`reopened ${lab} keeps its state`, back === left && back.split('\n').includes(togglTo),
+               back === left ? `${back.split('\n').filter(Boolean).length} parameters as left, ${togglTo} among them` : `left:\n${left}\nback:\n${back}`);
+      }
       await page.close();
     } catch (e) {
       report(`keys and panel ${lab}`, false, e.message);
     }
   }
+}
+
+// --- the legacy-GL shim's checks -------------------------------------------------------------------
+async function selfTest(browser, url) {
+  const name = 'legacy-GL self-test (display lists record state calls, GL_FLAT, depth read-back)';
+  try {
+    const page = await newPage(browser);
+    await page.goto(url + '?selftest=gl');
+    await page.waitForFunction(() => document.body && document.body.dataset.done, { timeout: 120000 });
+    const lines = await page.evaluate(() => Module.output.slice());
+    await page.close();
+    const checks = lines.filter((l) => /^(PASS|FAIL) /.test(l));
+    const failures = checks.filter((l) => l.startsWith('FAIL'));
+    report(name, checks.length >= 20 && failures.length === 0,
+           `${checks.length - failures.length} of ${checks.length} checks pass${failures.length ? ': ' + failures.join('; ') : ''}`);
+  } catch (e) {
+    report(name, false, e.message);
+  }
+}
+
+// --- splats behind an obstacle ----------------------------------------------------------------------
+// A large obstacle between the camera and the stream: natively the CPU splat layer tests each
+// fragment against GL's depth, so the stream behind the sphere is hidden. The sphere's pixels come
+// from two native shots of one particle, with and without obstacles; where natively the particles
+// add nothing to them (hidden, or none there), the page must match the native picture too.
+async function splatsBehindObstacle(browser, url) {
+  const set = ['obstacle1.center=0.3,0.8,3.5', 'obstacle1.radius=1.2'];
+  const name = 'particles shot: splats behind an obstacle hidden as natively (CPU splat layer, depth read-back)';
+  const stem = path.join(outDir, mode.name + '-splats-behind-obstacle');
+  try {
+    const frames = 60;
+    nativeShot({ lab: 'particles', frames, set }, stem + '-native.png');
+    nativeShot({ lab: 'particles', frames, set: [...set, 'count=1'] }, stem + '-native-obstacles.png');
+    nativeShot({ lab: 'particles', frames, set: [...set, 'count=1', 'show_obstacles=false'] }, stem + '-native-background.png');
+    const page = await newPage(browser);
+    await page.setViewport({ ...size, deviceScaleFactor: 1 });
+    await page.goto(url + pageQuery({ lab: 'particles', frames, set }));
+    await loaded(page);
+    const web = await page.screenshot({ clip: { x: 0, y: 0, ...size }, type: 'png' });
+    fs.writeFileSync(stem + '-web.png', web);
+    const result = await page.evaluate(async (images) => {
+      const decode = async (base64) => {
+        const bitmap = await createImageBitmap(await (await fetch('data:image/png;base64,' + base64)).blob());
+        const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+        const context = canvas.getContext('2d');
+        context.drawImage(bitmap, 0, 0);
+        return context.getImageData(0, 0, bitmap.width, bitmap.height).data;
+      };
+      const [web, native, obstacles, background] = await Promise.all(images.map(decode));
+      const differ = (a, b, i, limit) => Math.max(Math.abs(a[i] - b[i]), Math.abs(a[i + 1] - b[i + 1]), Math.abs(a[i + 2] - b[i + 2])) > limit;
+      let obstacle = 0, hidden = 0, matching = 0, brighter = 0;
+      for (let i = 0; i < web.length; i += 4) {
+        if (!differ(obstacles, background, i, 24)) continue;  // not an obstacle's pixel
+        ++obstacle;
+        if (differ(native, obstacles, i, 8)) continue;  // natively a particle lies in front there
+        ++hidden;
+        if (!differ(web, native, i, 24)) ++matching;
+        if (web[i] + web[i + 1] + web[i + 2] > native[i] + native[i + 1] + native[i + 2] + 48) ++brighter;
+      }
+      return { obstacle, hidden, matching, brighter };
+    }, [web, fs.readFileSync(stem + '-native.png'), fs.readFileSync(stem + '-native-obstacles.png'),
+        fs.readFileSync(stem + '-native-background.png')].map((b) => b.toString('base64')));
+    await page.close();
+    const share = result.hidden ? result.matching / result.hidden : 0;
+    report(name, result.hidden > 5000 && share >= 0.97 && result.brighter <= 0.01 * result.hidden,
+           `${result.obstacle} obstacle pixels, ${result.hidden} with no particle in front natively: ` +
+           `${(100 * share).toFixed(1)} % within 24 in the page (>= 97 %), ${result.brighter} brighter by splats (<= 1 %)`);
+  } catch (e) {
+    report(name, false, e.message);
+  }
+}
+
+// --- downloads, the file picker, a reopened lab -------------------------------------------------------
+async function allowDownloads(browser) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cglab-downloads-'));
+  const session = await browser.target().createCDPSession();
+  await session.send('Browser.setDownloadBehavior', { behavior: 'allow', downloadPath: dir });
+  return dir;
+}
+async function downloaded(dir, timeout = 30000) {
+  for (const start = Date.now(); Date.now() - start < timeout; await new Promise((r) => setTimeout(r, 200))) {
+    const files = fs.readdirSync(dir).filter((f) => !f.endsWith('.crdownload'));
+    if (files.length) return path.join(dir, files[0]);
+  }
+  throw new Error(`no download arrived in ${timeout / 1000} s`);
+}
+function pngSize(file) {
+  const b = fs.readFileSync(file);
+  if (b.readUInt32BE(0) !== 0x89504e47) throw new Error(`${path.basename(file)} is no PNG`);
+  return { width: b.readUInt32BE(16), height: b.readUInt32BE(20) };
+}
+async function parameters(page) { return page.evaluate(() => Module.ccall('cglab_web_parameters', 'string', [], [])); }
+
+async function pictureDownloads(browser, url) {
+  const dir = await allowDownloads(browser);
+  try {
+    const page = await openInteractive(browser, url, 'raster');
+    await frames(page, 5);
+    // F12: the whole canvas, as the window's screenshot.
+    await page.keyboard.press('F12');
+    const shot = await downloaded(dir);
+    const got = pngSize(shot);
+    const at = await page.evaluate(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return { x: r.x, y: r.y }; });
+    const canvas = await page.screenshot({ clip: { ...at, width: 1280, height: 720 }, type: 'png' });
+    const result = await compare(page, canvas, fs.readFileSync(shot));
+    report('F12 downloads a PNG of the canvas', got.width === 1280 && got.height === 720 && !result.error && result.within24 >= 0.95,
+           `${path.basename(shot)} ${got.width}x${got.height}, ${result.error || (100 * result.within24).toFixed(1) + ' % of its pixels within 24 of the canvas'}`);
+    fs.rmSync(shot);
+    // Ctrl+S: the view alone (left of the docked panel), read before the panel is drawn.
+    await page.keyboard.down('Control');
+    await page.keyboard.press('s');
+    await page.keyboard.up('Control');
+    const view = await downloaded(dir);
+    const viewSize = pngSize(view);
+    const message = await page.evaluate(() => document.body.dataset.message);
+    report('Ctrl+S downloads the view as an image', viewSize.height === 720 && viewSize.width > 600 && viewSize.width < 1280,
+           `${path.basename(view)} ${viewSize.width}x${viewSize.height}; the page says "${message}"`);
+    await page.close();
+  } catch (e) {
+    report('F12 and Ctrl+S downloads', false, e.message);
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+// Open scene… in the ray-tracing lab: the panel's button opens the browser's picker; a good file
+// is opened (the action runs on it), a bad one gives the window's message for it.
+async function openThroughPicker(browser, url) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'cglab-open-'));
+  try {
+    const good = path.join(dir, 'my-spheres.scene');
+    fs.copyFileSync(path.join(root, 'scenes', 'spheres.scene'), good);
+    const bad = path.join(dir, 'broken.scene');
+    fs.writeFileSync(bad, 'sphere 0 0 0\n');
+    let expected = '';
+    try {
+      execFileSync(cglab, ['shot', 'raytrace', '--size', '64x48', '-q', '-o', path.join(dir, 'x.png'), '--input', `open-scene:${bad}`],
+                   { env: { ...process.env, EGL_PLATFORM: 'surfaceless' }, stdio: ['ignore', 'ignore', 'pipe'] });
+    } catch (e) {
+      expected = e.stderr.toString().trim().replace(/^cglab: /, '');
+    }
+    const item = panelItems('raytrace', 1280, 720).find((i) => i.id === 'file:open-scene');
+    const page = await openInteractive(browser, url, 'raytrace');
+    await frames(page, 3);
+    const canvas = await page.evaluate(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return { x: r.x, y: r.y }; });
+    const choose = async (file) => {
+      const before = (await events(page)).length;
+      const [chooser] = await Promise.all([page.waitForFileChooser({ timeout: 20000 }),
+                                           page.mouse.click(canvas.x + item.x, canvas.y + item.y, { delay: 120 })]);
+      const accept = await page.evaluate(() => document.getElementById('open-file').accept);
+      await chooser.accept([file]);
+      await frames(page, 4);
+      return { accept, got: (await events(page)).slice(before), message: await page.evaluate(() => document.body.dataset.message) };
+    };
+    const first = await choose(good);
+    const opened = first.got.find((e) => e.startsWith('action open-scene:'));
+    report('Open scene… through the browser\'s file picker', !!opened && opened.endsWith('/my-spheres.scene') && first.accept === '.scene,.nff',
+           `picker accepts "${first.accept}"; events ${JSON.stringify(first.got)}`);
+    const second = await choose(bad);
+    const message = (second.message || '').replace(/\S*\/broken\.scene/, bad);
+    report('Open scene… of a bad file: the window\'s message', expected !== '' && message === expected,
+           `page "${second.message}", native "${expected}"`);
+    await page.close();
+  } catch (e) {
+    report('Open scene… through the browser\'s file picker', false, e.message);
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+// Save config as… in the particles lab: downloaded, and the same file the window writes.
+async function saveAsDownload(browser, url) {
+  const dir = await allowDownloads(browser);
+  const nativeDir = fs.mkdtempSync(path.join(os.tmpdir(), 'cglab-save-'));
+  try {
+    const [width, height] = [1280, 1300];
+    const item = panelItems('particles', width, height).find((i) => i.id === 'file:config.save');
+    if (!item) throw new Error('the native panel shows no file:config.save');
+    const nativeFile = path.join(nativeDir, 'native.config');
+    execFileSync(cglab, ['shot', 'particles', '--size', '64x48', '-q', '-o', path.join(nativeDir, 'x.png'), '--frames', '1',
+                         '--input', `config.save:${nativeFile}`], { env: { ...process.env, EGL_PLATFORM: 'surfaceless' }, stdio: 'ignore' });
+    const page = await newPage(browser);
+    await page.setViewport({ width: 1300, height: height + 100, deviceScaleFactor: 1 });
+    await page.goto(url + `?lab=particles&size=${width}x${height}`);
+    await loaded(page);
+    await page.waitForFunction(() => document.body.dataset.lab === 'particles', { timeout: 30000 });
+    await frames(page, 3);
+    const canvas = await page.evaluate(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return { x: r.x, y: r.y }; });
+    await page.mouse.click(canvas.x + item.x, canvas.y + item.y, { delay: 120 });
+    const file = await downloaded(dir);
+    const same = fs.readFileSync(file, 'utf8') === fs.readFileSync(nativeFile, 'utf8');
+    report('Save config as… downloads the file the window writes', same && file.endsWith('.config'),
+           `${path.basename(file)}: ${same ? 'the same bytes as' : 'differs from'} the native config.save`);
+    await page.close();
+  } catch (e) {
+    report('Save config as… as a download', false, e.message);
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+    fs.rmSync(nativeDir, { recursive: true, force: true });
+  }
+}
+
+// --- ?bench= beside `cglab bench` ----------------------------------------------------------------------
+const benchWorkloads = [
+  { workload: 'particles' },
+  { workload: 'raytrace', only: 'primary-10k-spheres' },
+  { workload: 'raster' },
+];
+const benchQuick = process.env.CGLAB_WEB_BENCH_QUICK === '1';
+const loadAverage = () => fs.readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ');
+
+function nativeBench(b) {
+  const args = ['bench', b.workload, '--json', ...(b.only ? ['--only', b.only] : []), ...(benchQuick ? ['--quick'] : [])];
+  const out = execFileSync(cglab, args, { encoding: 'utf8', maxBuffer: 1 << 26, env: { ...process.env, EGL_PLATFORM: 'surfaceless' } });
+  return JSON.parse(out.slice(out.indexOf('{'))).results;
+}
+
+async function pageBench(browser, url, b) {
+  const q = new URLSearchParams({ bench: b.workload, json: '1' });
+  if (b.only) q.set('only', b.only);
+  if (benchQuick) q.set('quick', '1');
+  const page = await newPage(browser);
+  await page.setViewport({ width: 1300, height: 800, deviceScaleFactor: 1 });
+  await page.goto(url + '?' + q.toString());
+  await loaded(page, 3600000);
+  const lines = await page.evaluate(() => Module.output.slice());
+  await page.close();
+  const json = lines.find((l) => l.startsWith('{'));
+  if (!json) throw new Error('the page printed no JSON: ' + lines.join(' | '));
+  return JSON.parse(json).results;
+}
+
+async function benchSuite(browser, url) {
+  const recorded = { mode: mode.name, quick: benchQuick, workloads: [] };
+  for (const b of benchWorkloads) {
+    const name = `bench ${b.workload}${b.only ? ' --only ' + b.only : ''}: the page prints cglab bench's rows`;
+    try {
+      const loadBefore = loadAverage();
+      const nativeStarted = Date.now();
+      const native = nativeBench(b);
+      const nativeSeconds = (Date.now() - nativeStarted) / 1000;
+      const pageStarted = Date.now();
+      const web = await pageBench(browser, url, b);
+      const pageSeconds = (Date.now() - pageStarted) / 1000;
+      const loadAfter = loadAverage();
+      const rows = [];
+      for (const r of web) {
+        const n = native.find((x) => x.name === r.name && x.threads === r.threads);
+        if (!n) { rows.push({ ...r, native: null }); continue; }
+        // Speed of the page relative to native: for times (ms) the inverse ratio.
+        const speed = r.unit === 'bytes' ? null : r.unit === 'ms' ? n.value / r.value : r.value / n.value;
+        rows.push({ name: r.name, threads: r.threads, unit: r.unit, page: r.value, native: n.value, speed });
+      }
+      const unmatched = rows.filter((r) => r.native === null).map((r) => r.name);
+      const expectedThreads = mode.expect.mode === 'threads' ? null : 1;
+      const wrongThreads = web.filter((r) => expectedThreads !== null && r.threads !== expectedThreads);
+      report(name, web.length > 0 && unmatched.length === 0 && wrongThreads.length === 0,
+             `${web.length} rows, native ${nativeSeconds.toFixed(0)} s then page ${pageSeconds.toFixed(0)} s, load ${loadBefore} → ${loadAfter}` +
+             `${unmatched.length ? '; no native row for ' + unmatched.join(', ') : ''}`);
+      for (const r of rows.filter((x) => x.native !== null))
+        console.log(`    ${r.name} threads ${r.threads}: page ${r.page.toPrecision(4)} ${r.unit}, native ${r.native.toPrecision(4)} ${r.unit}` +
+                    (r.speed === null ? '' : `, page/native speed ${r.speed.toFixed(2)}`));
+      recorded.workloads.push({ workload: b.workload, only: b.only || null, loadBefore, loadAfter, rows });
+    } catch (e) {
+      report(name, false, e.message);
+    }
+  }
+  fs.writeFileSync(path.join(outDir, `bench-${mode.name}.json`), JSON.stringify(recorded, null, 1) + '\n');
 }
 
 async function main() {
@@ -319,6 +619,7 @@ async function main() {
       executablePath: chromium,
       headless: true,
       args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--force-color-profile=srgb'],
+      protocolTimeout: 3600000,  // a page's benchmark holds its main thread for minutes
     });
     try {
       await runSuite(browser, url);

@@ -33,15 +33,20 @@ uniform vec4 u_clip_plane;
 out float v_clip;
 out vec4 v_primary;
 out vec4 v_secondary;
+flat out vec4 v_primary_flat;
+flat out vec4 v_secondary_flat;
 out vec2 v_texcoord;
+void shaded(vec4 primary, vec4 secondary) {
+  v_primary = v_primary_flat = primary;
+  v_secondary = v_secondary_flat = secondary;
+}
 void main() {
   vec4 eye = u_modelview * a_position;
   gl_Position = u_projection * eye;
   gl_PointSize = u_point_size;
   v_clip = u_clip ? dot(u_clip_plane, eye) : 1.0;
   v_texcoord = a_texcoord.xy;
-  v_secondary = vec4(0.0);
-  if (!u_lighting) { v_primary = a_color; return; }
+  if (!u_lighting) { shaded(a_color, vec4(0.0)); return; }
   vec3 n = u_normal_matrix * a_normal;
   if (u_normal_mode == 2) n = normalize(n);
   else if (u_normal_mode == 1) n *= u_normal_scale;
@@ -76,12 +81,10 @@ void main() {
       specular += factor * f * u_specular.rgb * u_light_specular[i].rgb;
     }
   }
-  if (u_separate_specular) {
-    v_primary = vec4(clamp(color, 0.0, 1.0), diffuse.a);
-    v_secondary = vec4(clamp(specular, 0.0, 1.0), 0.0);
-  } else {
-    v_primary = vec4(clamp(color + specular, 0.0, 1.0), diffuse.a);
-  }
+  if (u_separate_specular)
+    shaded(vec4(clamp(color, 0.0, 1.0), diffuse.a), vec4(clamp(specular, 0.0, 1.0), 0.0));
+  else
+    shaded(vec4(clamp(color + specular, 0.0, 1.0), diffuse.a), vec4(0.0));
 }
 )";
 
@@ -90,14 +93,18 @@ precision highp float;
 uniform int u_texture_mode;
 uniform bool u_texture_has_alpha;
 uniform sampler2D u_texture;
+uniform bool u_flat;
 in vec4 v_primary;
 in vec4 v_secondary;
+flat in vec4 v_primary_flat;
+flat in vec4 v_secondary_flat;
 in vec2 v_texcoord;
 in float v_clip;
 out vec4 fragment;
 void main() {
   if (v_clip < 0.0) discard;
-  vec4 c = v_primary;
+  vec4 c = u_flat ? v_primary_flat : v_primary;
+  vec4 secondary = u_flat ? v_secondary_flat : v_secondary;
   if (u_texture_mode == 1) {
     c *= texture(u_texture, v_texcoord);
   } else if (u_texture_mode == 2) {
@@ -106,7 +113,7 @@ void main() {
   } else if (u_texture_mode == 3) {
     c = texture(u_texture, v_texcoord);
   }
-  fragment = vec4(min(c.rgb + v_secondary.rgb, vec3(1.0)), c.a);
+  fragment = vec4(min(c.rgb + secondary.rgb, vec3(1.0)), c.a);
 }
 )";
 
@@ -128,7 +135,7 @@ struct Program {
   GLuint id = 0;
   GLint modelview, projection, normal_matrix, normal_mode, normal_scale, lighting, color_material, local_viewer,
       separate_specular, scene_ambient, ambient, diffuse, specular, emission, shininess, point_size, texture_mode,
-      texture_has_alpha, texture, clip, clip_plane;
+      texture_has_alpha, texture, flat, clip, clip_plane;
   GLint light_on[kLights], light_position[kLights], light_ambient[kLights], light_diffuse[kLights],
       light_specular[kLights], light_attenuation[kLights], spot_direction[kLights], spot_exponent[kLights],
       spot_cos_cutoff[kLights];
@@ -160,7 +167,7 @@ Program build() {
   p.specular = at("u_specular");
   p.emission = at("u_emission"), p.shininess = at("u_shininess"), p.point_size = at("u_point_size");
   p.texture_mode = at("u_texture_mode"), p.texture_has_alpha = at("u_texture_has_alpha"), p.texture = at("u_texture");
-  p.clip = at("u_clip"), p.clip_plane = at("u_clip_plane");
+  p.clip = at("u_clip"), p.clip_plane = at("u_clip_plane"), p.flat = at("u_flat");
   for (int i = 0; i < kLights; ++i) {
     p.light_on[i] = element(p.id, "u_light_on", i), p.light_position[i] = element(p.id, "u_light_position", i);
     p.light_ambient[i] = element(p.id, "u_light_ambient", i), p.light_diffuse[i] = element(p.id, "u_light_diffuse", i);
@@ -186,6 +193,7 @@ void use_fixed_function_program(const FixedFunctionInputs& in) {
   glUniform1i(p.texture_mode, static_cast<int>(in.texture));
   glUniform1i(p.texture_has_alpha, in.texture_has_alpha);
   glUniform1i(p.texture, 0);
+  glUniform1i(p.flat, in.flat);
   glUniform1i(p.clip, in.clip);
   set(p.clip_plane, in.clip_plane);
   glUniform1i(p.lighting, in.lighting);

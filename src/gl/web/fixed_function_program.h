@@ -46,6 +46,7 @@ struct FixedFunctionInputs {
   TextureMode texture = TextureMode::kNone;
   bool texture_has_alpha = true;  // GL_REPLACE keeps the fragment's alpha for RGB / luminance textures
   float point_size = 1;
+  bool flat = false;             // GL_FLAT: the provoking (last) vertex's colours for the whole primitive
   bool clip = false;             // GL_CLIP_PLANE0: keep fragments with clip_plane · eye ≥ 0
   Vec4f clip_plane{0, 0, 0, 1};  // in eye coordinates
 };

@@ -5,15 +5,62 @@
 #include "gl/web/legacy_gl_state.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 using namespace cglab;
 using namespace cglab::gl::web;
 using namespace cglab::gl::web::detail;
 
+// A state call made while a display list is compiled goes into the list instead (and, under
+// GL_COMPILE_AND_EXECUTE, runs too): `call` is the same call, run again by glCallList. Pointer
+// arguments are copied first (CGLAB_COPY), as GL copies them into the list.
+#define CGLAB_RECORDED(call) \
+  if (compiling_list() && recorded([=] { call; })) return
+namespace {
+template <std::size_t N> std::array<GLfloat, N> copied(const GLfloat* v) {
+  std::array<GLfloat, N> a{};
+  std::copy_n(v, N, a.begin());
+  return a;
+}
+template <std::size_t N> std::array<GLdouble, N> copied(const GLdouble* v) {
+  std::array<GLdouble, N> a{};
+  std::copy_n(v, N, a.begin());
+  return a;
+}
+// How many values glLightfv / glMaterialfv / glLightModelfv read for `name`.
+std::size_t values_of(GLenum name) {
+  switch (name) {
+    case GL_AMBIENT:
+    case GL_DIFFUSE:
+    case GL_SPECULAR:
+    case GL_POSITION:
+    case GL_EMISSION:
+    case GL_AMBIENT_AND_DIFFUSE:
+    case GL_LIGHT_MODEL_AMBIENT:
+      return 4;
+    case GL_SPOT_DIRECTION:
+      return 3;
+    default:
+      return 1;
+  }
+}
+std::array<GLfloat, 4> parameter_values(GLenum name, const GLfloat* v) {
+  std::array<GLfloat, 4> a{};
+  std::copy_n(v, values_of(name), a.begin());
+  return a;
+}
+}  // namespace
+
 // --- capabilities -------------------------------------------------------------------------------
-void cglab_web_glEnable(GLenum cap) { set_cap(cap, true); }
-void cglab_web_glDisable(GLenum cap) { set_cap(cap, false); }
+void cglab_web_glEnable(GLenum cap) {
+  CGLAB_RECORDED(cglab_web_glEnable(cap));
+  set_cap(cap, true);
+}
+void cglab_web_glDisable(GLenum cap) {
+  CGLAB_RECORDED(cglab_web_glDisable(cap));
+  set_cap(cap, false);
+}
 GLboolean cglab_web_glIsEnabled(GLenum cap) {
   const State& s = context().state;
   if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + kLights) return s.lights[cap - GL_LIGHT0].enabled;
@@ -62,7 +109,15 @@ void cglab_web_glVertex3d(GLdouble x, GLdouble y, GLdouble z) {
 void cglab_web_glVertex3f(GLfloat x, GLfloat y, GLfloat z) { vertex(x, y, z); }
 void cglab_web_glVertex3fv(const GLfloat* v) { vertex(v[0], v[1], v[2]); }
 void cglab_web_glVertex3dv(const GLdouble* v) { cglab_web_glVertex3d(v[0], v[1], v[2]); }
-void cglab_web_glColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { context().state.current.color = {r, g, b, a}; }
+// Between glBegin and glEnd the vertices carry their attributes; outside, inside a list, the
+// attribute is recorded and also set, for the list's own later vertices (glEndList puts the
+// current attributes back under GL_COMPILE).
+#define CGLAB_RECORDED_ATTRIBUTE(call) \
+  if (compiling_list() && !context().in_begin) recorded([=] { call; })
+void cglab_web_glColor4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  CGLAB_RECORDED_ATTRIBUTE(cglab_web_glColor4f(r, g, b, a));
+  context().state.current.color = {r, g, b, a};
+}
 void cglab_web_glColor3f(GLfloat r, GLfloat g, GLfloat b) { cglab_web_glColor4f(r, g, b, 1); }
 void cglab_web_glColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) {
   cglab_web_glColor4f(r / 255.f, g / 255.f, b / 255.f, a / 255.f);
@@ -70,39 +125,76 @@ void cglab_web_glColor4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) {
 void cglab_web_glColor3ub(GLubyte r, GLubyte g, GLubyte b) { cglab_web_glColor4ub(r, g, b, 255); }
 void cglab_web_glColor3fv(const GLfloat* v) { cglab_web_glColor4f(v[0], v[1], v[2], 1); }
 void cglab_web_glColor4fv(const GLfloat* v) { cglab_web_glColor4f(v[0], v[1], v[2], v[3]); }
-void cglab_web_glNormal3f(GLfloat x, GLfloat y, GLfloat z) { context().state.current.normal = {x, y, z}; }
+void cglab_web_glNormal3f(GLfloat x, GLfloat y, GLfloat z) {
+  CGLAB_RECORDED_ATTRIBUTE(cglab_web_glNormal3f(x, y, z));
+  context().state.current.normal = {x, y, z};
+}
 void cglab_web_glNormal3d(GLdouble x, GLdouble y, GLdouble z) {
   cglab_web_glNormal3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
 }
-void cglab_web_glTexCoord2f(GLfloat s, GLfloat t) { context().state.current.texcoord = {s, t}; }
+void cglab_web_glTexCoord2f(GLfloat s, GLfloat t) {
+  CGLAB_RECORDED_ATTRIBUTE(cglab_web_glTexCoord2f(s, t));
+  context().state.current.texcoord = {s, t};
+}
 void cglab_web_glTexCoord2d(GLdouble s, GLdouble t) {
   cglab_web_glTexCoord2f(static_cast<float>(s), static_cast<float>(t));
 }
 
 // --- matrices -----------------------------------------------------------------------------------
-void cglab_web_glMatrixMode(GLenum mode) { context().matrix_mode = mode; }
-void cglab_web_glLoadIdentity() { current_matrix() = Mat4d::identity(); }
-void cglab_web_glPushMatrix() { matrix_stack().push_back(current_matrix()); }
+void cglab_web_glMatrixMode(GLenum mode) {
+  CGLAB_RECORDED(cglab_web_glMatrixMode(mode));
+  context().matrix_mode = mode;
+}
+void cglab_web_glLoadIdentity() {
+  CGLAB_RECORDED(cglab_web_glLoadIdentity());
+  current_matrix() = Mat4d::identity();
+}
+void cglab_web_glPushMatrix() {
+  CGLAB_RECORDED(cglab_web_glPushMatrix());
+  matrix_stack().push_back(current_matrix());
+}
 void cglab_web_glPopMatrix() {
+  CGLAB_RECORDED(cglab_web_glPopMatrix());
   if (matrix_stack().size() > 1) matrix_stack().pop_back();
 }
-void cglab_web_glLoadMatrixf(const GLfloat* m) { current_matrix() = Mat4f::from_column_major(m).cast<double>(); }
-void cglab_web_glLoadMatrixd(const GLdouble* m) { current_matrix() = Mat4d::from_column_major(m); }
-void cglab_web_glMultMatrixf(const GLfloat* m) { multiply(Mat4f::from_column_major(m).cast<double>()); }
-void cglab_web_glMultMatrixd(const GLdouble* m) { multiply(Mat4d::from_column_major(m)); }
+void cglab_web_glLoadMatrixd(const GLdouble* m) {
+  const auto copy = copied<16>(m);
+  CGLAB_RECORDED(cglab_web_glLoadMatrixd(copy.data()));
+  current_matrix() = Mat4d::from_column_major(m);
+}
+void cglab_web_glLoadMatrixf(const GLfloat* m) {
+  cglab_web_glLoadMatrixd(Mat4f::from_column_major(m).cast<double>().data());
+}
+void cglab_web_glMultMatrixd(const GLdouble* m) {
+  const auto copy = copied<16>(m);
+  CGLAB_RECORDED(cglab_web_glMultMatrixd(copy.data()));
+  multiply(Mat4d::from_column_major(m));
+}
+void cglab_web_glMultMatrixf(const GLfloat* m) {
+  cglab_web_glMultMatrixd(Mat4f::from_column_major(m).cast<double>().data());
+}
 void cglab_web_glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  CGLAB_RECORDED(cglab_web_glFrustum(l, r, b, t, n, f));
   multiply(frustum(l, r, b, t, n, f));
 }
 void cglab_web_glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+  CGLAB_RECORDED(cglab_web_glOrtho(l, r, b, t, n, f));
   multiply(ortho(l, r, b, t, n, f));
 }
-void cglab_web_glTranslated(GLdouble x, GLdouble y, GLdouble z) { multiply(translation(Vec3d{x, y, z})); }
+void cglab_web_glTranslated(GLdouble x, GLdouble y, GLdouble z) {
+  CGLAB_RECORDED(cglab_web_glTranslated(x, y, z));
+  multiply(translation(Vec3d{x, y, z}));
+}
 void cglab_web_glTranslatef(GLfloat x, GLfloat y, GLfloat z) { cglab_web_glTranslated(x, y, z); }
 void cglab_web_glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z) {
+  CGLAB_RECORDED(cglab_web_glRotated(angle, x, y, z));
   multiply(rotation_axis_angle(Vec3d{x, y, z}, angle * kDegrees));
 }
 void cglab_web_glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z) { cglab_web_glRotated(angle, x, y, z); }
-void cglab_web_glScaled(GLdouble x, GLdouble y, GLdouble z) { multiply(scale(Vec3d{x, y, z})); }
+void cglab_web_glScaled(GLdouble x, GLdouble y, GLdouble z) {
+  CGLAB_RECORDED(cglab_web_glScaled(x, y, z));
+  multiply(scale(Vec3d{x, y, z}));
+}
 void cglab_web_glScalef(GLfloat x, GLfloat y, GLfloat z) { cglab_web_glScaled(x, y, z); }
 
 void cglab_web_glGetDoublev(GLenum name, GLdouble* out) {
@@ -144,6 +236,8 @@ void cglab_web_glGetFloatv(GLenum name, GLfloat* out) {
 // --- user clip plane (GL_CLIP_PLANE0 only: the flight lab's shadow pass) ------------------------
 void cglab_web_glClipPlane(GLenum plane, const GLdouble* equation) {
   if (plane != GL_CLIP_PLANE0) return;
+  const auto copy = copied<4>(equation);
+  CGLAB_RECORDED(cglab_web_glClipPlane(plane, copy.data()));
   // Stored in eye coordinates, as GL does: the plane times the inverse of the current modelview.
   const Vec4d eye =
       transpose(inverse(context().modelview.back())) * Vec4d(equation[0], equation[1], equation[2], equation[3]);
@@ -154,6 +248,8 @@ void cglab_web_glClipPlane(GLenum plane, const GLdouble* equation) {
 // --- lighting -----------------------------------------------------------------------------------
 void cglab_web_glLightfv(GLenum light, GLenum name, const GLfloat* v) {
   if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kLights) return;
+  const auto copy = parameter_values(name, v);
+  CGLAB_RECORDED(cglab_web_glLightfv(light, name, copy.data()));
   Context& c = context();
   Light& l = c.state.lights[light - GL_LIGHT0];
   const Mat4d& mv = c.modelview.back();
@@ -182,6 +278,7 @@ void cglab_web_glLightfv(GLenum light, GLenum name, const GLfloat* v) {
 }
 void cglab_web_glLightf(GLenum light, GLenum name, GLfloat v) {
   if (light < GL_LIGHT0 || light >= GL_LIGHT0 + kLights) return;
+  CGLAB_RECORDED(cglab_web_glLightf(light, name, v));
   Light& l = context().state.lights[light - GL_LIGHT0];
   switch (name) {
     case GL_CONSTANT_ATTENUATION:
@@ -204,6 +301,8 @@ void cglab_web_glLightf(GLenum light, GLenum name, GLfloat v) {
   }
 }
 void cglab_web_glLightModelfv(GLenum name, const GLfloat* v) {
+  const auto copy = parameter_values(name, v);
+  CGLAB_RECORDED(cglab_web_glLightModelfv(name, copy.data()));
   State& s = context().state;
   if (name == GL_LIGHT_MODEL_AMBIENT)
     s.scene_ambient = rgba(v);
@@ -211,13 +310,16 @@ void cglab_web_glLightModelfv(GLenum name, const GLfloat* v) {
     cglab_web_glLightModeli(name, static_cast<GLint>(v[0]));
 }
 void cglab_web_glLightModeli(GLenum name, GLint v) {
+  CGLAB_RECORDED(cglab_web_glLightModeli(name, v));
   State& s = context().state;
   if (name == GL_LIGHT_MODEL_LOCAL_VIEWER)
     s.local_viewer = v != 0;
   else if (name == GL_LIGHT_MODEL_COLOR_CONTROL)
     s.separate_specular = v == GL_SEPARATE_SPECULAR_COLOR;
 }
-void cglab_web_glMaterialfv(GLenum /*face: front and back are one here*/, GLenum name, const GLfloat* v) {
+void cglab_web_glMaterialfv(GLenum face /*front and back are one here*/, GLenum name, const GLfloat* v) {
+  const auto copy = parameter_values(name, v);
+  CGLAB_RECORDED(cglab_web_glMaterialfv(face, name, copy.data()));
   Material& m = context().state.material;
   switch (name) {
     case GL_AMBIENT:
@@ -243,13 +345,65 @@ void cglab_web_glMaterialfv(GLenum /*face: front and back are one here*/, GLenum
   }
 }
 void cglab_web_glMaterialf(GLenum face, GLenum name, GLfloat v) { cglab_web_glMaterialfv(face, name, &v); }
-void cglab_web_glColorMaterial(GLenum, GLenum mode) { context().state.color_material_mode = mode; }
-void cglab_web_glShadeModel(GLenum) {}  // every lab shades smoothly, WebGL's only interpolation
-void cglab_web_glTexEnvi(GLenum, GLenum name, GLint v) {
+void cglab_web_glColorMaterial(GLenum face, GLenum mode) {
+  CGLAB_RECORDED(cglab_web_glColorMaterial(face, mode));
+  context().state.color_material_mode = mode;
+}
+// GL_FLAT: the program's flat colours from the provoking vertex (legacy_gl_state.cpp, to_webgl).
+void cglab_web_glShadeModel(GLenum mode) {
+  CGLAB_RECORDED(cglab_web_glShadeModel(mode));
+  context().state.flat = mode == GL_FLAT;
+}
+void cglab_web_glTexEnvi(GLenum target, GLenum name, GLint v) {
+  CGLAB_RECORDED(cglab_web_glTexEnvi(target, name, v));
   if (name == GL_TEXTURE_ENV_MODE) context().state.texture_env_mode = v;
 }
-void cglab_web_glPointSize(GLfloat size) { context().state.point_size = size; }
-void cglab_web_glLineWidth(GLfloat width) { context().state.line_width = width; }
+void cglab_web_glPointSize(GLfloat size) {
+  CGLAB_RECORDED(cglab_web_glPointSize(size));
+  context().state.point_size = size;
+}
+void cglab_web_glLineWidth(GLfloat width) {
+  CGLAB_RECORDED(cglab_web_glLineWidth(width));
+  context().state.line_width = width;
+}
+
+// --- WebGL's own state calls, renamed so that a display list records them --------------------------
+void cglab_web_glBlendFunc(GLenum source, GLenum destination) {
+  CGLAB_RECORDED(cglab_web_glBlendFunc(source, destination));
+  glBlendFunc(source, destination);
+}
+void cglab_web_glDepthFunc(GLenum function) {
+  CGLAB_RECORDED(cglab_web_glDepthFunc(function));
+  glDepthFunc(function);
+}
+void cglab_web_glDepthMask(GLboolean flag) {
+  CGLAB_RECORDED(cglab_web_glDepthMask(flag));
+  glDepthMask(flag);
+}
+void cglab_web_glCullFace(GLenum face) {
+  CGLAB_RECORDED(cglab_web_glCullFace(face));
+  glCullFace(face);
+}
+void cglab_web_glFrontFace(GLenum mode) {
+  CGLAB_RECORDED(cglab_web_glFrontFace(mode));
+  glFrontFace(mode);
+}
+void cglab_web_glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+  CGLAB_RECORDED(cglab_web_glColorMask(r, g, b, a));
+  glColorMask(r, g, b, a);
+}
+void cglab_web_glPolygonOffset(GLfloat factor, GLfloat units) {
+  CGLAB_RECORDED(cglab_web_glPolygonOffset(factor, units));
+  glPolygonOffset(factor, units);
+}
+void cglab_web_glClear(GLbitfield mask) {
+  CGLAB_RECORDED(cglab_web_glClear(mask));
+  glClear(mask);
+}
+void cglab_web_glClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
+  CGLAB_RECORDED(cglab_web_glClearColor(r, g, b, a));
+  glClearColor(r, g, b, a);
+}
 
 // --- client arrays ------------------------------------------------------------------------------
 namespace {
@@ -338,9 +492,11 @@ void cglab_web_glDeleteBuffers(GLsizei n, const GLuint* buffers) {
 
 // --- attribute stacks ---------------------------------------------------------------------------
 void cglab_web_glPushAttrib(GLbitfield mask) {
+  CGLAB_RECORDED(cglab_web_glPushAttrib(mask));
   context().attrib_stack.push_back({mask, context().state, read_real_state()});
 }
 void cglab_web_glPopAttrib() {
+  CGLAB_RECORDED(cglab_web_glPopAttrib());
   Context& c = context();
   if (c.attrib_stack.empty()) return;
   const auto saved = c.attrib_stack.back();
@@ -366,6 +522,7 @@ void cglab_web_glPopAttrib() {
     s.lighting = o.lighting, s.color_material = o.color_material;
     s.material = o.material, s.scene_ambient = o.scene_ambient, s.local_viewer = o.local_viewer;
     s.separate_specular = o.separate_specular, s.color_material_mode = o.color_material_mode;
+    s.flat = o.flat;
   }
   if (m & GL_LINE_BIT) s.line_width = o.line_width;
   if (m & GL_POINT_BIT) s.point_size = o.point_size;
@@ -409,33 +566,52 @@ void cglab_web_glPopClientAttrib() {
     for (int i = 0; i < 8; ++i) glPixelStorei(kPixelStore[i], saved.pixel_store[i]);
 }
 
-// --- display lists: the draws they hold, as vertices ---------------------------------------------
+// --- display lists: the draws they hold, as vertices, and the state calls between them ------------
 GLuint cglab_web_glGenLists(GLsizei range) {
   Context& c = context();
   const GLuint first = c.next_list;
   c.next_list += static_cast<GLuint>(range);
   return first;
 }
-void cglab_web_glNewList(GLuint list, GLenum) {
-  context().lists[list].clear();
-  context().compiling = list;
+void cglab_web_glNewList(GLuint list, GLenum mode) {
+  Context& c = context();
+  c.lists[list].clear();
+  c.compiling = list, c.compile_mode = mode;
+  c.current_at_new_list = c.state.current;
 }
-void cglab_web_glEndList() { context().compiling = 0; }
+void cglab_web_glEndList() {
+  Context& c = context();
+  if (c.compiling && c.compile_mode == GL_COMPILE) c.state.current = c.current_at_new_list;
+  c.compiling = 0;
+}
 void cglab_web_glCallList(GLuint list) {
+  CGLAB_RECORDED(cglab_web_glCallList(list));
   Context& c = context();
   const auto found = c.lists.find(list);
   if (found == c.lists.end()) return;
-  for (const Batch& b : found->second) draw_vertices(b.mode, b.vertices, b.attributes);
+  const std::vector<Batch>& entries = found->second;
+  ++c.replaying;
+  for (const Batch& b : entries) {
+    if (b.call)
+      b.call();
+    else
+      draw_vertices(b.mode, b.vertices, b.attributes);
+  }
+  --c.replaying;
 }
 void cglab_web_glDeleteLists(GLuint list, GLsizei range) {
   for (GLsizei i = 0; i < range; ++i) context().lists.erase(list + static_cast<GLuint>(i));
 }
 
 // --- pixels ---------------------------------------------------------------------------------------
-void cglab_web_glWindowPos2i(GLint x, GLint y) { context().state.raster_x = x, context().state.raster_y = y; }
+void cglab_web_glWindowPos2i(GLint x, GLint y) {
+  CGLAB_RECORDED(cglab_web_glWindowPos2i(x, y));
+  context().state.raster_x = x, context().state.raster_y = y;
+}
 // An object-space point's raster position: through the modelview and the projection, then the
 // viewport (the flight lab's stencil view sets it under glOrtho).
 void cglab_web_glRasterPos2i(GLint x, GLint y) {
+  CGLAB_RECORDED(cglab_web_glRasterPos2i(x, y));
   Context& c = context();
   const Vec4d clip =
       c.projection.back() * (c.modelview.back() * Vec4d{static_cast<double>(x), static_cast<double>(y), 0, 1});
@@ -445,7 +621,10 @@ void cglab_web_glRasterPos2i(GLint x, GLint y) {
   c.state.raster_x = static_cast<int>(std::lround(viewport[0] + (clip.x / clip.w + 1) * 0.5 * viewport[2]));
   c.state.raster_y = static_cast<int>(std::lround(viewport[1] + (clip.y / clip.w + 1) * 0.5 * viewport[3]));
 }
-void cglab_web_glPixelZoom(GLfloat x, GLfloat y) { context().state.zoom_x = x, context().state.zoom_y = y; }
+void cglab_web_glPixelZoom(GLfloat x, GLfloat y) {
+  CGLAB_RECORDED(cglab_web_glPixelZoom(x, y));
+  context().state.zoom_x = x, context().state.zoom_y = y;
+}
 
 // A textured quad covering exactly the pixels glDrawPixels would write: nearest texels at the
 // raster position, width·zoom by height·zoom window pixels, at window depth 0.
@@ -482,15 +661,33 @@ void cglab_web_glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum
 // WebGL reads RGBA only (GL_RGB is implementation-dependent): read that, then pack as asked.
 void cglab_web_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type, void* pixels) {
   if (format == GL_DEPTH_COMPONENT) {
-    // WebGL cannot read depth back: every pixel reads as the far plane, so what is drawn against
-    // it (the particles' CPU splat layer) is never hidden by the scene — the one known difference.
-    const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    if (type == GL_FLOAT)
-      std::fill_n(static_cast<float*>(pixels), n, 1.0f);
-    else if (type == GL_UNSIGNED_SHORT)
-      std::fill_n(static_cast<std::uint16_t*>(pixels), n, std::uint16_t(0xFFFF));
-    else
-      std::fill_n(static_cast<std::uint32_t*>(pixels), n, 0xFFFFFFFFu);
+    // WebGL reads no depth: depth_readback.cpp encodes it into colour and reads that. Where even
+    // that fails (no depth buffer) every pixel reads as the far plane.
+    std::vector<std::uint32_t> z24;
+    const bool read = width > 0 && height > 0 && read_depth24(x, y, width, height, z24);
+    GLint alignment = 4;
+    glGetIntegerv(GL_PACK_ALIGNMENT, &alignment);
+    const std::size_t w = static_cast<std::size_t>(std::max(width, 0)),
+                      h = static_cast<std::size_t>(std::max(height, 0));
+    const std::size_t size = type == GL_FLOAT || type == GL_UNSIGNED_INT ? 4 : 2;
+    const std::size_t a = static_cast<std::size_t>(std::max(alignment, 1));
+    const std::size_t row = (w * size + a - 1) / a * a;
+    auto* out = static_cast<unsigned char*>(pixels);
+    for (std::size_t j = 0; j < h; ++j)
+      for (std::size_t i = 0; i < w; ++i) {
+        const std::uint32_t z = read ? z24[j * w + i] : 0xFFFFFFu;
+        unsigned char* at = out + j * row + i * size;
+        if (type == GL_FLOAT) {
+          const float f = static_cast<float>(z) / 16777215.0f;
+          std::memcpy(at, &f, 4);
+        } else if (type == GL_UNSIGNED_INT) {
+          const std::uint32_t u = (z << 8) | (z >> 16);  // 24 bits scaled to 32, as GL converts
+          std::memcpy(at, &u, 4);
+        } else {
+          const std::uint16_t u = static_cast<std::uint16_t>(z >> 8);
+          std::memcpy(at, &u, 2);
+        }
+      }
     return;
   }
   if (format != GL_RGB || type != GL_UNSIGNED_BYTE) {
@@ -516,6 +713,7 @@ void cglab_web_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLe
 
 // --- textures: the binding and whether a texture has alpha (for GL_REPLACE) ------------------------
 void cglab_web_glBindTexture(GLenum target, GLuint texture) {
+  CGLAB_RECORDED(cglab_web_glBindTexture(target, texture));
   if (target == GL_TEXTURE_2D) context().state.texture = texture;
   glBindTexture(target, texture);
 }
@@ -527,7 +725,10 @@ void cglab_web_glTexImage2D(GLenum target, GLint level, GLint internal_format, G
   glTexImage2D(target, level, internal_format, width, height, border, format, type, pixels);
 }
 
-void cglab_web_glDepthRange(GLdouble n, GLdouble f) { glDepthRangef(static_cast<float>(n), static_cast<float>(f)); }
+void cglab_web_glDepthRange(GLdouble n, GLdouble f) {
+  CGLAB_RECORDED(cglab_web_glDepthRange(n, f));
+  glDepthRangef(static_cast<float>(n), static_cast<float>(f));
+}
 // Debug groups are for apitrace and RenderDoc on the desktop; WebGL has none.
 void cglab_web_glPushDebugGroup(GLenum, GLuint, GLsizei, const GLchar*) {}
 void cglab_web_glPopDebugGroup() {}

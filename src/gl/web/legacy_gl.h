@@ -6,7 +6,9 @@
 // attributes, client arrays, lights and materials, the attribute stacks — and draws through one
 // small fixed-function shader of ours (fixed_function_program.cpp). The lab code is unchanged and
 // still reads glRotatef, glLightfv, glDrawPixels …; the desktop build never sees this file.
-// Calls not renamed here (glClear, glBlendFunc, glStencilOp, glTexParameteri …) are WebGL's own.
+// Inside a display list the state calls are recorded and run again at glCallList, as GL does
+// (WebGL's own glBlendFunc, glDepthFunc, glClear … too: they are renamed for that alone).
+// Calls not renamed here (glStencilOp, glTexParameteri …) are WebGL's own.
 #pragma once
 
 #ifdef __EMSCRIPTEN__
@@ -101,6 +103,15 @@
   X(void, glDeleteBuffers, (GLsizei n, const GLuint* buffers), (n, buffers)) \
   X(void, glDepthRange, (GLdouble n, GLdouble f), (n, f)) \
   X(void, glPushDebugGroup, (GLenum source, GLuint id, GLsizei length, const GLchar* message), (source, id, length, message)) \
+  X(void, glBlendFunc, (GLenum source, GLenum destination), (source, destination)) \
+  X(void, glDepthFunc, (GLenum function), (function)) \
+  X(void, glDepthMask, (GLboolean flag), (flag)) \
+  X(void, glCullFace, (GLenum face), (face)) \
+  X(void, glFrontFace, (GLenum mode), (mode)) \
+  X(void, glColorMask, (GLboolean r, GLboolean g, GLboolean b, GLboolean a), (r, g, b, a)) \
+  X(void, glPolygonOffset, (GLfloat factor, GLfloat units), (factor, units)) \
+  X(void, glClear, (GLbitfield mask), (mask)) \
+  X(void, glClearColor, (GLfloat r, GLfloat g, GLfloat b, GLfloat a), (r, g, b, a)) \
   X(void, glPopDebugGroup, (), ())
 // clang-format on
 
@@ -194,6 +205,15 @@ CGLAB_WEB_GL_SHIMS(CGLAB_WEB_GL_DECLARE)
 #define glDepthRange cglab_web_glDepthRange
 #define glPushDebugGroup cglab_web_glPushDebugGroup
 #define glPopDebugGroup cglab_web_glPopDebugGroup
+#define glBlendFunc cglab_web_glBlendFunc
+#define glDepthFunc cglab_web_glDepthFunc
+#define glDepthMask cglab_web_glDepthMask
+#define glCullFace cglab_web_glCullFace
+#define glFrontFace cglab_web_glFrontFace
+#define glColorMask cglab_web_glColorMask
+#define glPolygonOffset cglab_web_glPolygonOffset
+#define glClear cglab_web_glClear
+#define glClearColor cglab_web_glClearColor
 #endif
 
 #endif  // __EMSCRIPTEN__

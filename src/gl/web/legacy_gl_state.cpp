@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace cglab::gl::web::detail {
 
@@ -131,18 +132,27 @@ unsigned array_attributes() {
 // --- primitives WebGL lacks ---------------------------------------------------------------------
 
 // GL_QUADS → triangles, GL_QUAD_STRIP → a triangle strip (same vertex order), GL_POLYGON → a fan;
-// line strips and loops → separate lines when they are to be widened.
-GLenum to_webgl(GLenum mode, std::vector<Vertex>& v, bool lines_as_pairs) {
-  if (mode == GL_QUADS) {
+// line strips and loops → separate lines when they are to be widened. Flat shading takes each
+// primitive's colour from GL's provoking vertex, WebGL's from the last vertex of each triangle:
+// the last of a quad (4i+4), of a strip's quad (2i+2) and the first of a polygon (GL 2.1, table
+// 2.12), so under GL_FLAT quads, quad strips and polygons become triangles that end on it.
+GLenum to_webgl(GLenum mode, std::vector<Vertex>& v, bool lines_as_pairs, bool flat) {
+  const auto triangles = [&v](std::initializer_list<std::size_t> pattern, std::size_t step, std::size_t size) {
     std::vector<Vertex> out;
-    out.reserve(v.size() / 4 * 6);
-    for (std::size_t q = 0; q + 3 < v.size(); q += 4)
-      for (const std::size_t k : {0, 1, 2, 0, 2, 3}) out.push_back(v[q + k]);
+    for (std::size_t q = 0; q + size <= v.size(); q += step)
+      for (const std::size_t k : pattern) out.push_back(v[q + k]);
+    v.swap(out);
+    return GLenum(GL_TRIANGLES);
+  };
+  if (mode == GL_QUADS) return flat ? triangles({1, 2, 3, 0, 1, 3}, 4, 4) : triangles({0, 1, 2, 0, 2, 3}, 4, 4);
+  if (mode == GL_QUAD_STRIP) return flat ? triangles({0, 1, 3, 2, 0, 3}, 2, 4) : GLenum(GL_TRIANGLE_STRIP);
+  if (mode == GL_POLYGON) {
+    if (!flat) return GL_TRIANGLE_FAN;
+    std::vector<Vertex> out;
+    for (std::size_t i = 1; i + 1 < v.size(); ++i) out.push_back(v[i]), out.push_back(v[i + 1]), out.push_back(v[0]);
     v.swap(out);
     return GL_TRIANGLES;
   }
-  if (mode == GL_QUAD_STRIP) return GL_TRIANGLE_STRIP;
-  if (mode == GL_POLYGON) return GL_TRIANGLE_FAN;
   if (lines_as_pairs && (mode == GL_LINE_STRIP || mode == GL_LINE_LOOP) && v.size() >= 2) {
     std::vector<Vertex> out;
     for (std::size_t i = 0; i + 1 < v.size(); ++i) out.push_back(v[i]), out.push_back(v[i + 1]);
@@ -211,6 +221,7 @@ FixedFunctionInputs program_inputs() {
     in.texture_has_alpha = alpha == c.texture_has_alpha.end() || alpha->second;
   }
   in.point_size = s.point_size;
+  in.flat = s.flat;
   in.clip = s.clip_plane0;
   in.clip_plane = s.clip_plane0_eye;
   return in;
@@ -256,14 +267,23 @@ void submit(GLenum mode, const std::vector<Vertex>& v, unsigned attributes) {
   glUseProgram(0);
 }
 
+bool recorded(std::function<void()> call) {
+  Context& c = context();
+  if (!c.compiling || c.replaying) return false;
+  Batch entry;
+  entry.call = std::move(call);
+  c.lists[c.compiling].push_back(std::move(entry));
+  return c.compile_mode == GL_COMPILE;
+}
+
 void draw_vertices(GLenum mode, std::vector<Vertex> v, unsigned attributes) {
   Context& c = context();
-  if (c.compiling) {
-    c.lists[c.compiling].push_back({mode, std::move(v), attributes});
-    return;
+  if (c.compiling && !c.replaying) {
+    c.lists[c.compiling].push_back({mode, v, attributes, {}});
+    if (c.compile_mode == GL_COMPILE) return;
   }
   const bool wide = is_line(mode) && c.state.line_width > 1.5f;
-  const GLenum webgl_mode = to_webgl(mode, v, wide);
+  const GLenum webgl_mode = to_webgl(mode, v, wide, c.state.flat);
   FixedFunctionInputs inputs = program_inputs();
   if (wide) {
     int w = 1, h = 1;

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -68,6 +69,7 @@ struct State {
   Vec4f scene_ambient{0.2f, 0.2f, 0.2f, 1};
   bool local_viewer = false, separate_specular = false;
   GLenum color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+  bool flat = false;  // glShadeModel(GL_FLAT): each primitive in its provoking vertex's colour
   // GL_LINE_BIT, GL_POINT_BIT
   float line_width = 1, point_size = 1;
   // GL_TEXTURE_BIT
@@ -78,10 +80,13 @@ struct State {
   int raster_x = 0, raster_y = 0;
 };
 
-struct Batch {  // one recorded draw of a display list
-  GLenum mode;
+// One entry of a display list: a draw (its vertices), or a state call recorded while the list was
+// compiled (glColor, glTranslate, glEnable, glMaterial …), run again at each glCallList.
+struct Batch {
+  GLenum mode = GL_TRIANGLES;
   std::vector<Vertex> vertices;
-  unsigned attributes;
+  unsigned attributes = 0;
+  std::function<void()> call;  // set: a state call, and the draw fields are unused
 };
 
 struct Context {
@@ -108,6 +113,9 @@ struct Context {
   // display lists
   std::map<GLuint, std::vector<Batch>> lists;
   GLuint next_list = 1, compiling = 0;
+  GLenum compile_mode = GL_COMPILE;
+  int replaying = 0;           // > 0 while glCallList runs a list's entries: they are not recorded again
+  Vertex current_at_new_list;  // GL_COMPILE leaves the current colour, normal, texcoord as they were
   // buffer objects' contents, mirrored so client arrays may point into them
   GLuint array_buffer = 0;
   std::map<GLuint, std::vector<unsigned char>> buffers;
@@ -128,7 +136,7 @@ std::size_t type_size(GLenum type);
 void fetch(const ClientArray& a, std::size_t index, float* out, bool normalized);
 Vertex array_vertex(std::size_t index);
 unsigned array_attributes();
-GLenum to_webgl(GLenum mode, std::vector<Vertex>& v, bool lines_as_pairs);
+GLenum to_webgl(GLenum mode, std::vector<Vertex>& v, bool lines_as_pairs, bool flat = false);
 void widen_lines(std::vector<Vertex>& v, float width, const Mat4d& mvp, int viewport_width, int viewport_height);
 void viewport_size(int& width, int& height);
 FixedFunctionInputs program_inputs();
@@ -146,6 +154,14 @@ template <typename Index> std::vector<Vertex> gather_indexed(GLsizei count, cons
   }
   return v;
 }
+
+// While a display list is compiled (and not while one is being called), `call` is recorded into
+// it; returns true when the caller must not run it now (GL_COMPILE; GL_COMPILE_AND_EXECUTE runs it).
+bool recorded(std::function<void()> call);
+inline bool compiling_list() { return context().compiling != 0 && context().replaying == 0; }
+// The depth of the bound read framebuffer's region as 24-bit values, rows bottom-up
+// (depth_readback.cpp); false when it cannot be read (no depth buffer of that format).
+bool read_depth24(GLint x, GLint y, GLsizei width, GLsizei height, std::vector<std::uint32_t>& depth);
 
 bool is_real_cap(GLenum cap);
 void set_cap(GLenum cap, bool on);

@@ -114,6 +114,8 @@ bool read_depth24(GLint x, GLint y, GLsizei width, GLsizei height, std::vector<s
   // 1. The depth (and stencil: a blit moves the packed pair) of the region into our texture.
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r.depth_framebuffer);
   glDisable(GL_SCISSOR_TEST);
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+  }  // an earlier call's error is not the blit's
   glBlitFramebuffer(x, y, x + width, y + height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT,
                     GL_NEAREST);
   const bool blitted = glGetError() == GL_NO_ERROR;

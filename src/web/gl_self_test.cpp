@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -118,53 +119,43 @@ void display_lists(Checks& checks) {
   glDeleteLists(list, 3);
 }
 
+// One primitive, each vertex with its own colour.
+struct Corner {
+  float r, g, b, x, y;
+};
+void primitive(GLenum mode, std::initializer_list<Corner> corners) {
+  glBegin(mode);
+  for (const Corner& c : corners) glColor3f(c.r, c.g, c.b), glVertex2f(c.x, c.y);
+  glEnd();
+}
+
 void flat_shading(Checks& checks) {
   clear();
   glShadeModel(GL_FLAT);
   // A triangle: the third vertex's colour everywhere.
-  glBegin(GL_TRIANGLES);
-  glColor3f(1, 0, 0), glVertex2f(0, 0);
-  glColor3f(0, 1, 0), glVertex2f(30, 0);
-  glColor3f(0, 0, 1), glVertex2f(0, 30);
-  glEnd();
+  primitive(GL_TRIANGLES, {{1, 0, 0, 0, 0}, {0, 1, 0, 30, 0}, {0, 0, 1, 0, 30}});
   expect_pixel(checks, "GL_FLAT triangle: the third vertex's colour (at a corner)", 2, 2, {0, 0, 255});
   expect_pixel(checks, "GL_FLAT triangle: the third vertex's colour (near the second)", 26, 2, {0, 0, 255});
   // A quad: its fourth vertex's colour.
-  glBegin(GL_QUADS);
-  glColor3f(1, 0, 0), glVertex2f(34, 0);
-  glColor3f(0, 1, 0), glVertex2f(62, 0);
-  glColor3f(0, 0, 1), glVertex2f(62, 28);
-  glColor3f(1, 1, 0), glVertex2f(34, 28);
-  glEnd();
+  primitive(GL_QUADS, {{1, 0, 0, 34, 0}, {0, 1, 0, 62, 0}, {0, 0, 1, 62, 28}, {1, 1, 0, 34, 28}});
   expect_pixel(checks, "GL_FLAT quad: the fourth vertex's colour (near the first)", 36, 2, {255, 255, 0});
   expect_pixel(checks, "GL_FLAT quad: the fourth vertex's colour (near the third)", 60, 26, {255, 255, 0});
   // A polygon: its first vertex's colour.
-  glBegin(GL_POLYGON);
-  glColor3f(0, 1, 1), glVertex2f(0, 34);
-  glColor3f(1, 0, 0), glVertex2f(28, 34);
-  glColor3f(0, 1, 0), glVertex2f(28, 62);
-  glColor3f(0, 0, 1), glVertex2f(0, 62);
-  glEnd();
+  primitive(GL_POLYGON, {{0, 1, 1, 0, 34}, {1, 0, 0, 28, 34}, {0, 1, 0, 28, 62}, {0, 0, 1, 0, 62}});
   expect_pixel(checks, "GL_FLAT polygon: the first vertex's colour (near the third)", 26, 60, {0, 255, 255});
   // A quad strip of two quads: each in the colour of its last vertex (the 4th, then the 6th).
-  glBegin(GL_QUAD_STRIP);
-  glColor3f(1, 0, 0), glVertex2f(34, 34);
-  glColor3f(0, 1, 0), glVertex2f(34, 62);
-  glColor3f(0, 0, 1), glVertex2f(48, 34);
-  glColor3f(1, 0, 1), glVertex2f(48, 62);
-  glColor3f(1, 1, 1), glVertex2f(62, 34);
-  glColor3f(0, 1, 1), glVertex2f(62, 62);
-  glEnd();
+  primitive(GL_QUAD_STRIP, {{1, 0, 0, 34, 34},
+                            {0, 1, 0, 34, 62},
+                            {0, 0, 1, 48, 34},
+                            {1, 0, 1, 48, 62},
+                            {1, 1, 1, 62, 34},
+                            {0, 1, 1, 62, 62}});
   expect_pixel(checks, "GL_FLAT quad strip: first quad in its 4th vertex's colour", 36, 36, {255, 0, 255});
   expect_pixel(checks, "GL_FLAT quad strip: second quad in its 6th vertex's colour", 60, 36, {0, 255, 255});
-  // Back to smooth: the middle of a red-green line of colour is a mix.
+  // Back to smooth: inside a triangle from red to green the colour is a mix.
   glShadeModel(GL_SMOOTH);
   clear();
-  glBegin(GL_TRIANGLES);
-  glColor3f(1, 0, 0), glVertex2f(0, 0);
-  glColor3f(0, 1, 0), glVertex2f(64, 0);
-  glColor3f(0, 1, 0), glVertex2f(64, 64);
-  glEnd();
+  primitive(GL_TRIANGLES, {{1, 0, 0, 0, 0}, {0, 1, 0, 64, 0}, {0, 1, 0, 64, 64}});
   const Rgb mixed = pixel(40, 8);
   checks.check("GL_SMOOTH after GL_FLAT interpolates again", mixed.r > 40 && mixed.g > 40,
                "pixel 40,8 is " + text(mixed));

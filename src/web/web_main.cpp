@@ -8,6 +8,7 @@
 // prints, from the same workload code (bench/); `?selftest=gl` runs the legacy-GL shim's checks
 // (gl_self_test.h). Both print to the page and stop.
 #include <emscripten.h>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <span>
@@ -98,6 +99,9 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Emscripten's umask starts at 0777, which makes every file written here (a Save As…, through
+  // core/output_file.h) mode 0 and so unreadable for its download: a desktop's usual 022 instead.
+  ::umask(022);
   try {
     run(std::vector<std::string>(argv + 1, argv + argc));
     page_done(1, "");

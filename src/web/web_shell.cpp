@@ -74,7 +74,11 @@ class WebShell {
     shell_->prepare_imgui();
     ImGui::NewFrame();
     const auto [width, height] = window_.framebuffer_size();
+    std::vector<PanelItem> items;
+    set_panel_item_log(&items);  // where this frame's panel drew its buttons (cglab_web_panel_items)
     shell_->frame(dt, width, height);
+    set_panel_item_log(nullptr);
+    panel_items_ = std::move(items);
     ImGui::Render();
     glViewport(0, 0, width, height);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -86,6 +90,7 @@ class WebShell {
   }
 
   LabShell& lab_shell() { return *shell_; }
+  const std::vector<PanelItem>& panel_items() const { return panel_items_; }
 
  private:
   ShellPlatform platform() {
@@ -138,6 +143,7 @@ class WebShell {
   gl::Window window_;
   std::optional<LabShell> shell_;  // its labs torn down before the window's context goes
   std::string reported_;
+  std::vector<PanelItem> panel_items_;
   long long frame_ = 0;
   double last_ = 0;
 };
@@ -168,5 +174,18 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* cglab_web_parameters() {
   const std::vector<std::string> values = controls.values();
   for (std::size_t i = 0; i < values.size() && i < controls.parameters().size(); ++i)
     text += controls.parameters()[i].key + "=" + values[i] + "\n";
+  return text.c_str();
+}
+
+// Where the last frame's panel drew each button and checkbox, "ID X,Y" a line, as `cglab shot
+// --panel-items` writes them (tests/web click the page's own buttons: its font wraps rows of
+// buttons elsewhere than the desktop's).
+extern "C" EMSCRIPTEN_KEEPALIVE const char* cglab_web_panel_items() {
+  static std::string text;
+  text.clear();
+  auto& shell = cglab::web::the_shell();
+  if (!shell) return "";
+  for (const cglab::PanelItem& item : shell->panel_items())
+    text += item.id + " " + std::to_string(item.x) + "," + std::to_string(item.y) + "\n";
   return text.c_str();
 }

@@ -20,8 +20,9 @@
 // Environment: CGLAB_BINARY (native cglab, default build/bin/cglab), CGLAB_WEB_DIR (build-web),
 // CHROMIUM (default /usr/bin/chromium), CGLAB_WEB_OUT (where PNGs of each comparison go),
 // CGLAB_WEB_MODES (comma-separated subset of the modes above; default all three),
-// CGLAB_WEB_BENCH=0 (no benchmarks), CGLAB_WEB_BENCH_QUICK=1 (both sides with --quick),
-// CGLAB_WEB_ONLY=bench|features|suite (just that part; default all).
+// CGLAB_WEB_BENCH=0 (no benchmarks), CGLAB_WEB_BENCH_MODES=threads-headers,single (the modes that
+// run them; default both), CGLAB_WEB_BENCH_QUICK=1 (both sides with --quick),
+// CGLAB_WEB_ONLY=features,bench,suite (the parts to run, comma-separated; default all three).
 import { execFileSync, spawn } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -225,16 +226,18 @@ async function checkMode(browser, url) {
 
 async function runSuite(browser, url) {
   await checkMode(browser, url);
-  const only = process.env.CGLAB_WEB_ONLY || '';
-  if (!only || only === 'features') {
+  const parts = (process.env.CGLAB_WEB_ONLY || 'features,bench,suite').split(',');
+  if (parts.includes('features')) {
     await selfTest(browser, url);
     await splatsBehindObstacle(browser, url);
     await pictureDownloads(browser, url);
     await openThroughPicker(browser, url);
     await saveAsDownload(browser, url);
   }
-  if ((!only || only === 'bench') && mode.bench && process.env.CGLAB_WEB_BENCH !== '0') await benchSuite(browser, url);
-  if (only && only !== 'suite') return;
+  const benchModes = (process.env.CGLAB_WEB_BENCH_MODES || 'threads-headers,single').split(',');
+  if (parts.includes('bench') && mode.bench && benchModes.includes(mode.name) && process.env.CGLAB_WEB_BENCH !== '0')
+    await benchSuite(browser, url);
+  if (!parts.includes('suite')) return;
   for (const s of shots) {
     const name = `shot ${s.lab}${s.set ? ' set=' + s.set.join(',') : ''}${s.input ? ' input="' + s.input + '"' : ''}${s.frames ? ' frames=' + s.frames : ''}`;
     const stem = path.join(outDir, mode.name + '-' + name.replace(/[^a-z0-9]+/gi, '-'));
@@ -484,8 +487,12 @@ async function openThroughPicker(browser, url) {
       const [chooser] = await Promise.all([page.waitForFileChooser({ timeout: 20000 }),
                                            page.mouse.click(canvas.x + item.x, canvas.y + item.y, { delay: 120 })]);
       const accept = await page.evaluate(() => document.getElementById('open-file').accept);
+      const messageBefore = await page.evaluate(() => document.body.dataset.message || '');
       await chooser.accept([file]);
-      await frames(page, 4);
+      // The file is read, written into the page's file system and opened at the next frame.
+      await page.waitForFunction((n, m) => Module.events.length > n + 1 || (document.body.dataset.message || '') !== m,
+                                 { timeout: 30000 }, before, messageBefore);
+      await frames(page, 2);
       return { accept, got: (await events(page)).slice(before), message: await page.evaluate(() => document.body.dataset.message) };
     };
     const first = await choose(good);
@@ -510,19 +517,23 @@ async function saveAsDownload(browser, url) {
   const nativeDir = fs.mkdtempSync(path.join(os.tmpdir(), 'cglab-save-'));
   try {
     const [width, height] = [1280, 1300];
-    const item = panelItems('particles', width, height).find((i) => i.id === 'file:config.save');
-    if (!item) throw new Error('the native panel shows no file:config.save');
     const nativeFile = path.join(nativeDir, 'native.config');
+    // The curve's animation off on both sides: the emitter and attractor then stay where they start.
     execFileSync(cglab, ['shot', 'particles', '--size', '64x48', '-q', '-o', path.join(nativeDir, 'x.png'), '--frames', '1',
-                         '--input', `config.save:${nativeFile}`], { env: { ...process.env, EGL_PLATFORM: 'surfaceless' }, stdio: 'ignore' });
+                         '--set', 'curve.animate=false', '--input', `config.save:${nativeFile}`], { env: { ...process.env, EGL_PLATFORM: 'surfaceless' }, stdio: 'ignore' });
     const page = await newPage(browser);
     await page.setViewport({ width: 1300, height: height + 100, deviceScaleFactor: 1 });
-    await page.goto(url + `?lab=particles&size=${width}x${height}`);
+    await page.goto(url + `?lab=particles&size=${width}x${height}&set=curve.animate=false`);
     await loaded(page);
     await page.waitForFunction(() => document.body.dataset.lab === 'particles', { timeout: 30000 });
     await frames(page, 3);
+    // The page's own button (its font wraps the row of file buttons elsewhere than the window's).
+    const item = (await page.evaluate(() => Module.ccall('cglab_web_panel_items', 'string', [], []))).split('\n')
+      .map((l) => l.split(' ')).find(([id]) => id === 'file:config.save');
+    if (!item) throw new Error('the page\'s panel shows no file:config.save');
+    const [x, y] = item[1].split(',').map(Number);
     const canvas = await page.evaluate(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return { x: r.x, y: r.y }; });
-    await page.mouse.click(canvas.x + item.x, canvas.y + item.y, { delay: 120 });
+    await page.mouse.click(canvas.x + x, canvas.y + y, { delay: 120 });
     const file = await downloaded(dir);
     const same = fs.readFileSync(file, 'utf8') === fs.readFileSync(nativeFile, 'utf8');
     report('Save config as… downloads the file the window writes', same && file.endsWith('.config'),
@@ -545,8 +556,11 @@ const benchWorkloads = [
 const benchQuick = process.env.CGLAB_WEB_BENCH_QUICK === '1';
 const loadAverage = () => fs.readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ');
 
+// The single-threaded page is compared with native on one thread (--threads 1: every row, the
+// lab's frames too), the threaded page with native on all cores, as many as the page has.
 function nativeBench(b) {
-  const args = ['bench', b.workload, '--json', ...(b.only ? ['--only', b.only] : []), ...(benchQuick ? ['--quick'] : [])];
+  const args = ['bench', b.workload, '--json', ...(b.only ? ['--only', b.only] : []), ...(benchQuick ? ['--quick'] : []),
+                ...(mode.expect.mode === 'threads' ? [] : ['--threads', '1'])];
   const out = execFileSync(cglab, args, { encoding: 'utf8', maxBuffer: 1 << 26, env: { ...process.env, EGL_PLATFORM: 'surfaceless' } });
   return JSON.parse(out.slice(out.indexOf('{'))).results;
 }
@@ -580,8 +594,12 @@ async function benchSuite(browser, url) {
       const pageSeconds = (Date.now() - pageStarted) / 1000;
       const loadAfter = loadAverage();
       const rows = [];
+      const seen = new Map();  // a name and thread count printed twice (1 and "all" threads, all being 1) pairs in order
       for (const r of web) {
-        const n = native.find((x) => x.name === r.name && x.threads === r.threads);
+        const key = `${r.name}/${r.threads}`;
+        const k = seen.get(key) || 0;
+        seen.set(key, k + 1);
+        const n = native.filter((x) => x.name === r.name && x.threads === r.threads)[k];
         if (!n) { rows.push({ ...r, native: null }); continue; }
         // Speed of the page relative to native: for times (ms) the inverse ratio.
         const speed = r.unit === 'bytes' ? null : r.unit === 'ms' ? n.value / r.value : r.value / n.value;

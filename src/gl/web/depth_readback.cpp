@@ -8,10 +8,6 @@
 #define CGLAB_WEB_GL_IMPLEMENTATION
 #include "gl/web/legacy_gl_state.h"
 
-#include <string>
-
-#include "core/error.h"
-
 namespace cglab::gl::web::detail {
 
 namespace {
@@ -31,7 +27,8 @@ uniform highp sampler2D u_depth;
 out vec4 fragment;
 void main() {
   float d = texelFetch(u_depth, ivec2(gl_FragCoord.xy), 0).r;
-  uint z = uint(clamp(d, 0.0, 1.0) * 16777215.0 + 0.5);
+  // min: 16777215.0 + 0.5 rounds to 2^24 in single precision
+  uint z = min(uint(clamp(d, 0.0, 1.0) * 16777215.0 + 0.5), 16777215u);
   fragment = vec4(float(z >> 16u), float((z >> 8u) & 255u), float(z & 255u), 255.0) / 255.0;
 }
 )";
@@ -42,31 +39,10 @@ struct DepthReader {
   int width = 0, height = 0;
 };
 
-GLuint compile_stage(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[1024] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw Error(std::string("depth read-back shader does not compile: ") + log);
-  }
-  return shader;
-}
-
 DepthReader& reader(int width, int height) {
   static DepthReader r;
   if (!r.program) {
-    r.program = glCreateProgram();
-    const GLuint v = compile_stage(GL_VERTEX_SHADER, kEncodeVertex),
-                 f = compile_stage(GL_FRAGMENT_SHADER, kEncodeFragment);
-    glAttachShader(r.program, v);
-    glAttachShader(r.program, f);
-    glLinkProgram(r.program);
-    glDeleteShader(v);
-    glDeleteShader(f);
+    r.program = link_program(kEncodeVertex, kEncodeFragment, "depth read-back program");
     glGenTextures(1, &r.depth_texture);
     glGenTextures(1, &r.color_texture);
     glGenFramebuffers(1, &r.depth_framebuffer);

@@ -117,20 +117,6 @@ void main() {
 }
 )";
 
-GLuint compile(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {};
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    throw Error(std::string("fixed-function shader does not compile: ") + log);
-  }
-  return shader;
-}
-
 struct Program {
   GLuint id = 0;
   GLint modelview, projection, normal_matrix, normal_mode, normal_scale, lighting, color_material, local_viewer,
@@ -147,17 +133,7 @@ GLint element(GLuint program, const char* name, int i) {
 
 Program build() {
   Program p;
-  p.id = glCreateProgram();
-  const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader),
-               fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  glAttachShader(p.id, vertex);
-  glAttachShader(p.id, fragment);
-  glLinkProgram(p.id);
-  GLint ok = 0;
-  glGetProgramiv(p.id, GL_LINK_STATUS, &ok);
-  if (!ok) throw Error("fixed-function program does not link");
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
+  p.id = link_program(kVertexShader, kFragmentShader, "fixed-function program");
   const auto at = [&](const char* name) { return glGetUniformLocation(p.id, name); };
   p.modelview = at("u_modelview"), p.projection = at("u_projection"), p.normal_matrix = at("u_normal_matrix");
   p.normal_mode = at("u_normal_mode"), p.normal_scale = at("u_normal_scale"), p.lighting = at("u_lighting");
@@ -183,6 +159,35 @@ Program build() {
 void set(GLint location, const Vec4f& v) { glUniform4f(location, v.x, v.y, v.z, v.w); }
 
 }  // namespace
+
+GLuint link_program(const char* vertex_source, const char* fragment_source, const char* what) {
+  const GLuint program = glCreateProgram();
+  const GLuint vertex = compile_shader(GL_VERTEX_SHADER, vertex_source, what),
+               fragment = compile_shader(GL_FRAGMENT_SHADER, fragment_source, what);
+  glAttachShader(program, vertex);
+  glAttachShader(program, fragment);
+  glLinkProgram(program);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  glDeleteShader(vertex);
+  glDeleteShader(fragment);
+  if (!ok) throw Error(std::string(what) + " does not link");
+  return program;
+}
+
+GLuint compile_shader(GLenum type, const char* source, const char* what) {
+  const GLuint shader = glCreateShader(type);
+  glShaderSource(shader, 1, &source, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048] = {};
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    throw Error(std::string(what) + " does not compile: " + log);
+  }
+  return shader;
+}
 
 void use_fixed_function_program(const FixedFunctionInputs& in) {
   static const Program p = build();

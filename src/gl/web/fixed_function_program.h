@@ -51,6 +51,11 @@ struct FixedFunctionInputs {
   Vec4f clip_plane{0, 0, 0, 1};  // in eye coordinates
 };
 
+// One shader stage compiled (a context is current); throws cglab::Error with the log, naming `what`.
+GLuint compile_shader(GLenum type, const char* source, const char* what);
+// A program of the two stages, linked; throws cglab::Error naming `what` when it does not link.
+GLuint link_program(const char* vertex_source, const char* fragment_source, const char* what);
+
 // Compiles the program on first use (a context is current) and makes it current with `inputs`.
 void use_fixed_function_program(const FixedFunctionInputs& inputs);
 

@@ -368,42 +368,21 @@ void cglab_web_glLineWidth(GLfloat width) {
 }
 
 // --- WebGL's own state calls, renamed so that a display list records them --------------------------
-void cglab_web_glBlendFunc(GLenum source, GLenum destination) {
-  CGLAB_RECORDED(cglab_web_glBlendFunc(source, destination));
-  glBlendFunc(source, destination);
-}
-void cglab_web_glDepthFunc(GLenum function) {
-  CGLAB_RECORDED(cglab_web_glDepthFunc(function));
-  glDepthFunc(function);
-}
-void cglab_web_glDepthMask(GLboolean flag) {
-  CGLAB_RECORDED(cglab_web_glDepthMask(flag));
-  glDepthMask(flag);
-}
-void cglab_web_glCullFace(GLenum face) {
-  CGLAB_RECORDED(cglab_web_glCullFace(face));
-  glCullFace(face);
-}
-void cglab_web_glFrontFace(GLenum mode) {
-  CGLAB_RECORDED(cglab_web_glFrontFace(mode));
-  glFrontFace(mode);
-}
-void cglab_web_glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
-  CGLAB_RECORDED(cglab_web_glColorMask(r, g, b, a));
-  glColorMask(r, g, b, a);
-}
-void cglab_web_glPolygonOffset(GLfloat factor, GLfloat units) {
-  CGLAB_RECORDED(cglab_web_glPolygonOffset(factor, units));
-  glPolygonOffset(factor, units);
-}
-void cglab_web_glClear(GLbitfield mask) {
-  CGLAB_RECORDED(cglab_web_glClear(mask));
-  glClear(mask);
-}
-void cglab_web_glClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a) {
-  CGLAB_RECORDED(cglab_web_glClearColor(r, g, b, a));
-  glClearColor(r, g, b, a);
-}
+#define CGLAB_RECORDED_WEBGL(name, parameters, arguments) \
+  void cglab_web_##name parameters {                      \
+    CGLAB_RECORDED(cglab_web_##name arguments);           \
+    name arguments;                                       \
+  }
+CGLAB_RECORDED_WEBGL(glBlendFunc, (GLenum source, GLenum destination), (source, destination))
+CGLAB_RECORDED_WEBGL(glDepthFunc, (GLenum function), (function))
+CGLAB_RECORDED_WEBGL(glDepthMask, (GLboolean flag), (flag))
+CGLAB_RECORDED_WEBGL(glCullFace, (GLenum face), (face))
+CGLAB_RECORDED_WEBGL(glFrontFace, (GLenum mode), (mode))
+CGLAB_RECORDED_WEBGL(glColorMask, (GLboolean r, GLboolean g, GLboolean b, GLboolean a), (r, g, b, a))
+CGLAB_RECORDED_WEBGL(glPolygonOffset, (GLfloat factor, GLfloat units), (factor, units))
+CGLAB_RECORDED_WEBGL(glClear, (GLbitfield mask), (mask))
+CGLAB_RECORDED_WEBGL(glClearColor, (GLfloat r, GLfloat g, GLfloat b, GLfloat a), (r, g, b, a))
+#undef CGLAB_RECORDED_WEBGL
 
 // --- client arrays ------------------------------------------------------------------------------
 namespace {

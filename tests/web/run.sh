@@ -5,8 +5,13 @@
 # native build/bin/cglab: the whole page suite served by scripts/serve-web.py (COOP/COEP, threads),
 # by a plain `python3 -m http.server` (no special headers: threads through the page's service
 # worker) and by that server with service workers bypassed (the single-threaded fallback).
-# Prints a summary per mode and "N passed, N failed"; exits 1 on any failure.
+# Each mode also runs the page's own features (the legacy-GL self-test, splats behind an obstacle,
+# downloads, the file picker) and, threads-headers and single, `?bench=` beside the native
+# `cglab bench` (page/native per row, bench-MODE.json). Prints a summary per mode and
+# "N passed, N failed"; exits 1 on any failure.
 #   CGLAB_WEB_MODES=threads-headers,threads-service-worker,single   the modes to run (default all)
+#   CGLAB_WEB_ONLY=features,bench,suite   the parts to run (default all); CGLAB_WEB_BENCH=0 skips
+#   the benchmarks, CGLAB_WEB_BENCH_MODES=single runs them in that mode only
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 [ -f build-web/index.html ] || { echo "web tests: build-web/index.html is missing (bash scripts/web.sh)" >&2; exit 1; }

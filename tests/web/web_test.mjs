@@ -484,7 +484,11 @@ async function openThroughPicker(browser, url) {
     const canvas = await page.evaluate(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return { x: r.x, y: r.y }; });
     const choose = async (file) => {
       const before = (await events(page)).length;
-      const [chooser] = await Promise.all([page.waitForFileChooser({ timeout: 20000 }),
+      // The pointer over the button for a frame or two first: a loaded machine's slow frames would
+      // otherwise see the move, the press and the release at once.
+      await page.mouse.move(canvas.x + item.x, canvas.y + item.y);
+      await frames(page, 2);
+      const [chooser] = await Promise.all([page.waitForFileChooser({ timeout: 30000 }),
                                            page.mouse.click(canvas.x + item.x, canvas.y + item.y, { delay: 120 })]);
       const accept = await page.evaluate(() => document.getElementById('open-file').accept);
       const messageBefore = await page.evaluate(() => document.body.dataset.message || '');

@@ -3,7 +3,8 @@
 set(CGLAB_WEB_APP_SOURCES
   ${PROJECT_SOURCE_DIR}/src/app/args.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_registry.cpp
   ${PROJECT_SOURCE_DIR}/src/app/lab_session.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_host.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_shell.cpp
-  ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp)
+  ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/student_choice.cpp)
 # `?bench=WORKLOAD` runs the very workloads of `cglab bench` (bench/bench_<workload>.cpp and the
 # table/JSON of bench_command.cpp); the native cglab-bench's own main and command list stay out.
 set(CGLAB_WEB_BENCH_SOURCES

@@ -29,3 +29,11 @@ target_compile_definitions(app_about_tests PRIVATE CGLAB_FIXTURE_LABS="${CMAKE_C
 # The launcher's keyboard, shared by the window and the page (app/launcher_input.cpp compiled in).
 cglab_test(app_launcher_tests SOURCES launcher_input_test.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp)
 target_include_directories(app_launcher_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The labs' status lines: counts agree with their nouns in number.
+cglab_test(app_status_tests SOURCES status_number_test.cpp DEPS cglab_app_shared)
+target_include_directories(app_status_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The window's layout at five sizes, every lab and teaching window: the shell the window runs
+# (lab_shell.cpp, with the launcher's keys and the about pages it draws) headless, no renderer.
+cglab_test(app_layout_tests SOURCES layout_test.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_shell.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp ${CMAKE_BINARY_DIR}/src/app/lab_about.cpp DEPS cglab_app_shared)
+target_include_directories(app_layout_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -3,7 +3,12 @@
 // ⌈xL⌉ … ⌊xR⌋ rule line by line; in step mode, the current step's running values.
 #include <imgui.h>
 
+#include <cstdio>
+
 #include "labs/raster/raster_view.h"
+
+#include "core/counted.h"
+#include "labs/panel.h"
 
 namespace cglab {
 
@@ -67,8 +72,10 @@ void RasterView::student_panel() const {
   const auto& divergence = model_.divergence();
   if (!divergence) {
     if (model_.student_compared() > 0)
-      ImGui::TextColored(ImVec4(0.5f, 1.f, 0.5f, 1.f), "Your code agrees with the rule on all %zu triangles it drew.",
-                         model_.student_compared());
+      ImGui::TextColored(ImVec4(0.5f, 1.f, 0.5f, 1.f), "Your code agrees with the rule on %s it drew.",
+                         model_.student_compared() == 1
+                             ? "the 1 triangle"
+                             : ("all " + counted(model_.student_compared(), "triangle")).c_str());
     else
       ImGui::TextDisabled("No triangle drawn by your code yet.");
     return;
@@ -106,8 +113,10 @@ void RasterView::panel() {
   ImGui::Text("Last triangle, sorted by y:");
   for (int k = 0; k < 3; ++k) {
     const raster::Vertex& v = t[std::size_t(trace->order[k])];
-    ImGui::BulletText("v%d = (%d, %d)  color %.0f %.0f %.0f  (click %d)", k, v.x, v.y, v.color.x, v.color.y, v.color.z,
-                      trace->order[k] + 1);
+    char line[128];
+    std::snprintf(line, sizeof line, "v%d = (%d, %d)  color %.0f %.0f %.0f  (click %d)", k, v.x, v.y, v.color.x,
+                  v.color.y, v.color.z, trace->order[k] + 1);
+    wrapped_bullet(line);
   }
   ImGui::Text("L02 is the %s edge (v1 lies %s of it).", trace->long_edge_left ? "left" : "right",
               trace->long_edge_left ? "right" : "left or on it");

@@ -711,3 +711,7 @@ void cglab_web_glDepthRange(GLdouble n, GLdouble f) {
 // Debug groups are for apitrace and RenderDoc on the desktop; WebGL has none.
 void cglab_web_glPushDebugGroup(GLenum, GLuint, GLsizei, const GLchar*) {}
 void cglab_web_glPopDebugGroup() {}
+
+// WebGL has no line stipple: the ray-casting lab's stippled lines are drawn solid in the page. GL's
+// own name (not renamed in legacy_gl.h), so the views link unchanged.
+void glLineStipple(GLint, GLushort) {}

@@ -428,6 +428,14 @@ function pngSize(file) {
   if (b.readUInt32BE(0) !== 0x89504e47) throw new Error(`${path.basename(file)} is no PNG`);
   return { width: b.readUInt32BE(16), height: b.readUInt32BE(20) };
 }
+// Where the page's own panel drew a button (its font wraps rows of buttons elsewhere than the window's).
+async function pagePanelItem(page, id) {
+  const found = (await page.evaluate(() => Module.ccall('cglab_web_panel_items', 'string', [], []))).split('\n')
+    .map((l) => l.split(' ')).find(([name]) => name === id);
+  if (!found) throw new Error(`the page's panel shows no ${id}`);
+  const [x, y] = found[1].split(',').map(Number);
+  return { x, y };
+}
 async function parameters(page) { return page.evaluate(() => Module.ccall('cglab_web_parameters', 'string', [], [])); }
 
 async function pictureDownloads(browser, url) {
@@ -478,9 +486,9 @@ async function openThroughPicker(browser, url) {
     } catch (e) {
       expected = e.stderr.toString().trim().replace(/^cglab: /, '');
     }
-    const item = panelItems('raytrace', 1280, 720).find((i) => i.id === 'file:open-scene');
     const page = await openInteractive(browser, url, 'raytrace');
     await frames(page, 3);
+    const item = await pagePanelItem(page, 'file:open-scene');
     const canvas = await page.evaluate(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return { x: r.x, y: r.y }; });
     const choose = async (file) => {
       const before = (await events(page)).length;
@@ -520,7 +528,7 @@ async function saveAsDownload(browser, url) {
   const dir = await allowDownloads(browser);
   const nativeDir = fs.mkdtempSync(path.join(os.tmpdir(), 'cglab-save-'));
   try {
-    const [width, height] = [1280, 1300];
+    const [width, height] = [1280, 1600];
     const nativeFile = path.join(nativeDir, 'native.config');
     // The curve's animation off on both sides: the emitter and attractor then stay where they start.
     execFileSync(cglab, ['shot', 'particles', '--size', '64x48', '-q', '-o', path.join(nativeDir, 'x.png'), '--frames', '1',
@@ -531,11 +539,7 @@ async function saveAsDownload(browser, url) {
     await loaded(page);
     await page.waitForFunction(() => document.body.dataset.lab === 'particles', { timeout: 30000 });
     await frames(page, 3);
-    // The page's own button (its font wraps the row of file buttons elsewhere than the window's).
-    const item = (await page.evaluate(() => Module.ccall('cglab_web_panel_items', 'string', [], []))).split('\n')
-      .map((l) => l.split(' ')).find(([id]) => id === 'file:config.save');
-    if (!item) throw new Error('the page\'s panel shows no file:config.save');
-    const [x, y] = item[1].split(',').map(Number);
+    const { x, y } = await pagePanelItem(page, 'file:config.save');
     const canvas = await page.evaluate(() => { const r = document.getElementById('canvas').getBoundingClientRect(); return { x: r.x, y: r.y }; });
     await page.mouse.click(canvas.x + x, canvas.y + y, { delay: 120 });
     const file = await downloaded(dir);

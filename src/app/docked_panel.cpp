@@ -8,6 +8,7 @@
 #endif
 
 #include <algorithm>
+#include <utility>
 
 #include "gl/gl.h"
 #include "labs/panel.h"
@@ -81,6 +82,8 @@ int draw_docked_panel(Lab& lab, const std::string& title, int width, int height,
     ImGui::ErrorCheckEndWindowRecover(nullptr);
     if (message) *message = e.what();
   }
+  // A save or open through the file chooser says what it did, with the path it used.
+  if (std::string done = take_file_chooser_report(); !done.empty() && message) *message = std::move(done);
   const int resized = static_cast<int>(ImGui::GetWindowWidth());
   ImGui::End();
   return resized;

@@ -120,6 +120,9 @@ void LabShell::key(const std::string& key) {
     platform_.quit();
     return;
   }
+  // Esc closes an open dialog or menu first (even while its path field has the keyboard); the
+  // lab is left only by an Esc that found none.
+  if (key == "Escape" && close_open_popups()) return;
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
   if (key == "F1" || key == "?") {

@@ -16,10 +16,10 @@ foreach(font DejaVuSans DejaVuSans-Bold DejaVuSansMono)
 endforeach()
 cglab_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp embedded_font_sans=${CGLAB_FONT_DejaVuSans}
   embedded_font_sans_bold=${CGLAB_FONT_DejaVuSans-Bold} embedded_font_mono=${CGLAB_FONT_DejaVuSansMono})
-cglab_library(labs SOURCES file_chooser.cpp markdown_document.cpp markdown_view.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp
+cglab_library(labs SOURCES file_chooser.cpp file_chooser_rules.cpp markdown_document.cpp markdown_view.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp
   model_drawing.cpp panel.cpp ui_fonts.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp
   DEPS cglab::lab_model cglab::gl cglab::helicopter PkgConfig::IMGUI PkgConfig::MD4C
-  HEADERS embedded_fonts.h lab.h lab_view.h markdown_document.h markdown_view.h matrix_stack_panel.h matrix_stack_trace.h model_drawing.h
+  HEADERS embedded_fonts.h file_chooser_rules.h lab.h lab_view.h markdown_document.h markdown_view.h matrix_stack_panel.h matrix_stack_trace.h model_drawing.h
           orbit_drag.h panel.h ui_fonts.h)
 target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)
 

@@ -2,8 +2,10 @@
 // popup listing a folder (filtered by the action's extensions) with a path field that completes on
 // Tab, and calls the action with the chosen path — so --input and replays open and save the same
 // way. Starts in the user's folder (core/user_folders.h); shipped data is never written. "Shipped
-// files" looks in the data paths of the lab's LabContext, handed in by the caller.
+// files" looks in the data paths of the lab's LabContext, handed in by the caller. Where a typed
+// path leads, a failure's words and a done save's sentence are labs/file_chooser_rules.h's.
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cctype>
@@ -16,6 +18,7 @@
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "core/user_folders.h"
+#include "labs/file_chooser_rules.h"
 #include "labs/panel.h"
 
 namespace cglab {
@@ -30,22 +33,24 @@ struct Chooser {
   fs::path folder;
   char name[1024] = {};
   std::string error;
+  std::string report;                                 // what the last save or open did, for the window
+  bool refocus = false;                               // the path field takes the keyboard next frame
   fs::path listed;                                    // the folder `entries` lists
   std::vector<std::pair<std::string, bool>> entries;  // name, is a folder
 };
 Chooser g_chooser;
 
-bool matches(const std::string& name, const std::vector<std::string>& extensions) {
-  if (extensions.empty()) return true;
-  for (const auto& e : extensions)
-    if (name.size() >= e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0) return true;
-  return false;
+// The dialog's failure line, wrapped to the dialog's width; its height, for the footer.
+float error_height(const std::string& error) {
+  if (error.empty()) return 0;
+  const float wrap = ImGui::GetContentRegionAvail().x;
+  return ImGui::CalcTextSize(error.c_str(), nullptr, false, wrap).y + ImGui::GetStyle().ItemSpacing.y;
 }
 
 bool holds_match(const fs::path& folder, const std::vector<std::string>& extensions) {
   std::error_code ec;
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
-    if (it->is_regular_file(ec) && matches(it->path().filename().string(), extensions)) return true;
+    if (it->is_regular_file(ec) && lists_file(it->path().filename().string(), extensions)) return true;
   return false;
 }
 
@@ -71,12 +76,13 @@ void list_folder(Chooser& c, const Action& action) {
     const std::string name = it->path().filename().string();
     if (name.empty() || name[0] == '.') continue;
     const bool folder = it->is_directory(ec);
-    if (folder || matches(name, action.extensions)) c.entries.emplace_back(name, folder);
+    if (folder || lists_file(name, action.extensions)) c.entries.emplace_back(name, folder);
   }
   std::sort(c.entries.begin(), c.entries.end(),
             [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
   // A Save's folder that does not exist yet is made when saving (the user's folder on first use).
-  if (ec && !(action.file_output && !fs::exists(c.folder))) c.error = c.folder.string() + ": " + ec.message();
+  if (ec && !(action.file_output && !fs::exists(c.folder)))
+    c.error = describe_failure(fs::filesystem_error("cannot list the folder", c.folder, ec));
 }
 
 // Tab in the path field: completes the name typed so far to the longest prefix its matches share.
@@ -130,8 +136,7 @@ void chooser_popup(Controls& controls, const Action& action, const DataPaths& pa
   ImGui::SameLine();
   if (ImGui::Button("Current folder")) c.folder = fs::current_path();
   ImGui::TextWrapped("%s", c.folder.string().c_str());
-  const float footer =
-      ImGui::GetFrameHeightWithSpacing() * 2 + ImGui::GetTextLineHeightWithSpacing() * (c.error.empty() ? 0 : 2);
+  const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + error_height(c.error);
   if (ImGui::BeginChild("entries", ImVec2(0, -footer), true)) {
     for (const auto& [name, folder] : c.entries) {
       const std::string shown = folder ? name + "/" : name;
@@ -145,25 +150,42 @@ void chooser_popup(Controls& controls, const Action& action, const DataPaths& pa
   }
   ImGui::EndChild();
   // Opened, the path field has the keyboard: a name can be typed at once (lab keys wait meanwhile).
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-  bool confirm = ImGui::InputText("file (Tab completes)", c.name, sizeof c.name,
-                                  ImGuiInputTextFlags_CallbackCompletion | ImGuiInputTextFlags_EnterReturnsTrue,
-                                  complete_path, &c);
-  if (!c.error.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", c.error.c_str());
+  // After a folder typed or a failure, it has it again (Enter took it away).
+  if (ImGui::IsWindowAppearing() || std::exchange(c.refocus, false)) ImGui::SetKeyboardFocusHere();
+  // Clicked or focused, the whole proposed name is selected: what is typed replaces it.
+  bool confirm = ImGui::InputText(
+      "file (Tab completes)", c.name, sizeof c.name,
+      ImGuiInputTextFlags_CallbackCompletion | ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll,
+      complete_path, &c);
+  log_panel_item("chooser-path");
+  if (!c.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.5f, 0.4f, 1));
+    ImGui::TextWrapped("%s", c.error.c_str());
+    ImGui::PopStyleColor();
+  }
   confirm |= ImGui::Button(saving ? "Save" : "Open");
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
   if (confirm && c.name[0]) {
-    fs::path path = fs::path(c.name).is_absolute() ? fs::path(c.name) : c.folder / c.name;
-    if (saving && !action.extensions.empty() && !matches(path.filename().string(), action.extensions))
-      path += action.extensions.front();
-    try {
-      if (saving) fs::create_directories(path.parent_path());
-      controls.invoke(action.name + ":" + path.string());
+    const ChosenPath chosen = resolve_typed_path(c.folder, c.name, action);
+    if (chosen.kind == ChosenPath::Kind::folder) {  // a folder typed: go there, the name to be typed next
+      c.folder = chosen.path;
+      c.name[0] = '\0';
       c.error.clear();
-      ImGui::CloseCurrentPopup();
-    } catch (const std::exception& e) {
-      c.error = e.what();
+      c.refocus = true;
+    } else {
+      try {
+        if (saving) make_folders_for(chosen.path);
+        controls.invoke(action.name + ":" + chosen.path.string());
+        std::snprintf(c.name, sizeof c.name, "%s", chosen.path.filename().c_str());  // next time's proposal
+        c.folder = chosen.path.parent_path();
+        c.error.clear();
+        c.report = file_action_report(action, chosen.path);
+        ImGui::CloseCurrentPopup();
+      } catch (const std::exception& e) {
+        c.error = describe_failure(e);
+        c.refocus = true;
+      }
     }
   }
   ImGui::EndPopup();
@@ -208,6 +230,15 @@ void file_chooser_button(Controls& controls, const Action& action) {
                       action.file_output ? "Saves" : "Opens", key_text(opener ? *opener : action).c_str(),
                       action.name.c_str());
   ImGui::PopID();
+}
+
+std::string take_file_chooser_report() { return std::exchange(g_chooser.report, {}); }
+std::string file_chooser_error() { return g_chooser.error; }
+
+bool close_open_popups() {
+  if (!ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) return false;
+  ImGui::ClosePopupToLevel(0, true);
+  return true;
 }
 
 void draw_file_chooser(Controls& controls, const DataPaths& paths) {

@@ -56,6 +56,14 @@ std::string file_button_label(const Action& action);                 // its word
 // The open chooser's popup, and the one a chooser action asked for; draw_controls_panel calls it
 // each frame whatever sections are open.
 void draw_file_chooser(Controls& controls, const DataPaths& paths);
+// What the chooser's last save or open did ("saved config to /…/x.config"), once; empty when
+// nothing was done since the last call. The window shows it as its message.
+std::string take_file_chooser_report();
+// The failure the chooser shows now, wrapped inside it (empty: none).
+std::string file_chooser_error();
+// Esc: closes every open popup (a file dialog, a menu of the menu bar, a context menu) and says
+// whether there was one; called within a frame.
+bool close_open_popups();
 // Records where the widget just drawn lies, for the replayable click log (set_panel_item_log).
 void log_panel_item(const std::string& id);
 // "key X", or "no key" for an action without one (tooltips).

@@ -462,3 +462,30 @@ TEST_F(WindowKeys, ARandomWindowSessionReplaysToTheStateAndViewOfTheSession) {
 
 }  // namespace
 }  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// The file dialog in the real window: o opens the ray-casting lab's Open scene… dialog with the
+// keyboard in its path field, a typed path opens that scene (the chooser's action, recorded), and
+// Esc with the dialog open closes the dialog and leaves the lab where it is: the next key is the
+// lab's (before, Esc went to the open path field and the dialog stayed, eating the keys).
+TEST_F(WindowKeys, ATypedPathOpensASceneAndEscClosesTheDialogNotTheLab) {
+  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-dialog-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path scene = dir / "mine.scene";
+  fs::copy_file(fs::path(CGLAB_SOURCE_DIR) / "scenes" / "spheres.scene", scene, fs::copy_options::overwrite_existing);
+  Drive d;
+  d.arguments = "gui raytrace";
+  d.keys = {"o", "xdotool type --delay 40 '" + scene.string() + "'", "Return", "o", "Escape", "v"};
+  d.pause = 0.5;
+  const Session s = drive(d);
+  ASSERT_EQ(s.status, 0) << s.log;
+  const std::vector<std::string> expected = {"action choose-scene", "action open-scene:" + scene.string() + " panel",
+                                             "action choose-scene", "action next-view"};
+  EXPECT_EQ(s.events, expected) << s.log;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace cglab

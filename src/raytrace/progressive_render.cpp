@@ -31,14 +31,31 @@ RayStats ProgressiveRender::advance(const Tracer& tracer, const RayCamera& camer
   const bool timed = budget.seconds > 0 && budget.clock;
   const double start = timed ? budget.clock() : 0.0;
   const int pass_at_start = pass_;
+  const std::size_t most = static_cast<std::size_t>(threads) * 2;
+  bool rendered = false;
   for (;;) {
-    const std::size_t batch = std::min(tiles_.size() - next_tile_, static_cast<std::size_t>(threads) * 2);
+    const int kind = pass_ == 0 ? 0 : 1;
+    std::size_t batch = std::min(tiles_.size() - next_tile_, most);
+    if (timed && tile_seconds_[kind] > 0) {
+      // The tiles that finish in what is left: `threads` at a time, each costing tile_seconds.
+      const double left = budget.seconds - (budget.clock() - start);
+      const double fit = std::floor(std::max(0.0, left) / tile_seconds_[kind]) * threads;
+      if (fit < 1 && rendered) return total;
+      batch = std::min(batch, static_cast<std::size_t>(std::clamp(fit, 1.0, static_cast<double>(most))));
+    }
     const int spp = pass_ == 0 ? 1 : kRefinementSamples;
     std::vector<RayStats> stats(static_cast<std::size_t>(threads));
+    const double batch_start = timed ? budget.clock() : 0.0;
     for_each_tile(pool, static_cast<int>(batch), threads, [&](int t, int worker) {
       render_tile(tracer, camera, tiles_[next_tile_ + static_cast<std::size_t>(t)], spp, pass_, frame_,
                   stats[static_cast<std::size_t>(worker)]);
     });
+    if (timed) {
+      // Seconds per tile on one thread: the batch ran ceil(batch / threads) tiles deep.
+      const double rounds = std::ceil(static_cast<double>(batch) / threads);
+      tile_seconds_[kind] = (budget.clock() - batch_start) / rounds;
+    }
+    rendered = true;
     for (const RayStats& s : stats) total += s;
     next_tile_ += batch;
     if (next_tile_ == tiles_.size()) {

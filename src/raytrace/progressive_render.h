@@ -3,7 +3,9 @@
 // `raytrace render --spp 1`), each further pass adds 4 stratified samples — tile by tile, tiles
 // nearest the image center first, within a time budget per call, so a window shows tiles as they
 // finish and keeps refining while idle. The result never depends on the budget, the clock or the
-// thread count: only on how many passes were completed.
+// thread count: only on how many passes were completed. Within a budget, a batch of tiles is sized
+// from what tiles cost so far (the last batch's seconds per tile and thread), so that the call ends
+// within its budget instead of one batch past it.
 #pragma once
 
 #include <cstddef>
@@ -31,8 +33,10 @@ class ProgressiveRender {
     double seconds = 0;             // > 0: stop after the batch that used it up; 0: after the pass that was current
     std::function<double()> clock;  // seconds on a monotonic clock (used only when seconds > 0)
   };
-  // Renders batches of tiles (2 per thread) until the budget is spent or the image is done.
-  // Returns the rays cast by this call.
+  // Renders batches of tiles (at most 2 per thread) until the budget is spent or the image is
+  // done: with seconds > 0, a batch is only as large as the measured cost of a tile lets finish in
+  // what is left of the budget, and none starts when not even one tile fits (at least one tile is
+  // rendered per call, so the image always progresses). Returns the rays cast by this call.
   RayStats advance(const Tracer& tracer, const RayCamera& camera, const Budget& budget);
 
   const Frame& frame() const { return frame_; }
@@ -48,6 +52,8 @@ class ProgressiveRender {
   int pass_ = 0;
   std::size_t next_tile_ = 0;
   bool done_ = true;  // nothing to render before restart()
+  // What a tile cost one thread, in seconds, as last measured: the first pass's, a refinement pass's.
+  double tile_seconds_[2] = {0, 0};
 };
 
 }  // namespace cglab::raytrace

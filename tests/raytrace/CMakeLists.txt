@@ -7,5 +7,5 @@ add_dependencies(raytrace_cli_tests cglab)
 cglab_test(raytrace_lab_tests SOURCES raytrace_lab_test.cpp DEPS cglab::raytrace_view)
 cglab_test(raytrace_progressive_tests SOURCES progressive_render_test.cpp DEPS cglab::raytrace)
 # The lab's model without EGL (no cglab::gl); compares the inspector with `cglab raytrace explain`.
-cglab_test(raytrace_model_tests SOURCES raytrace_model_test.cpp raytrace_open_test.cpp DEPS cglab::raytrace_model)
+cglab_test(raytrace_model_tests SOURCES raytrace_model_test.cpp raytrace_open_test.cpp raytrace_readout_test.cpp DEPS cglab::raytrace_model)
 add_dependencies(raytrace_model_tests cglab)

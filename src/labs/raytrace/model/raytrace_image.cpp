@@ -16,13 +16,20 @@ std::array<std::uint8_t, 3> object_id_color(std::uint32_t id) {
           static_cast<std::uint8_t>(64 + ((h >> 16) & 0xBF))};
 }
 
+double depth_shade(double distance, double nearest, double farthest) {
+  if (!(farthest > nearest)) return 1.0;
+  return 0.15 + 0.85 * (1 / distance - 1 / farthest) / (1 / nearest - 1 / farthest);
+}
+
 std::vector<std::uint8_t> raytrace_image(const raytrace::Frame& frame, RaytraceImageView view) {
   const int w = frame.width, h = frame.height;
   std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3, 0);
-  float max_depth = 0;
+  // The depth view spans the hits in view, nearest to farthest (depth_shade).
+  float near = INFINITY, far = 0;
   if (view == RaytraceImageView::depth)
     for (std::size_t k = 0; k < frame.depth.size(); ++k)
-      if (frame.samples[k] && std::isfinite(frame.depth[k])) max_depth = std::max(max_depth, frame.depth[k]);
+      if (frame.samples[k] && std::isfinite(frame.depth[k]) && frame.depth[k] > 0)
+        near = std::min(near, frame.depth[k]), far = std::max(far, frame.depth[k]);
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
       const std::size_t k = frame.index(i, j);
@@ -51,7 +58,7 @@ std::vector<std::uint8_t> raytrace_image(const raytrace::Frame& frame, RaytraceI
         }
         case RaytraceImageView::depth: {
           const float d = frame.depth[k];
-          if (std::isfinite(d) && max_depth > 0) p[0] = p[1] = p[2] = to_byte(1.0 - 0.85 * d / max_depth);
+          if (std::isfinite(d) && d > 0) p[0] = p[1] = p[2] = to_byte(depth_shade(d, near, far));
           break;
         }
       }

@@ -61,7 +61,8 @@ void RaytraceModel::declare_controls() {
                     "samples (cglab shot: the first pass, complete)");
   controls_.integer("threads", &threads_, 0, 256, "render threads (0: all cores)");
   controls_.number("budget_ms", &budget_ms_, 0, 1000,
-                   "render time per frame in ms (0: a whole pass per frame; cglab shot ignores it)");
+                   "work time per frame in ms, drawing included: rendering gets what the last frame's drawing left (0: "
+                   "a whole pass per frame; cglab shot ignores it)");
   controls_.integer("scale", &scale_percent_, 5, 200, "render size in percent of the scene's image size")
       .changed([this] { restart(); });
   controls_.boolean("bvh", &bvh_overlay_, "draw the top levels of the BVH over the image");
@@ -281,19 +282,26 @@ void RaytraceModel::update(double dt) {
   }
   if (!scene_ || render_.done()) {
     measure_rate(dt, 0, 0);
+    last_render_seconds_ = -1;  // the next frame's dt may hold a wait for input: not drawing time
     return;
   }
+  // budget_ms is the frame's: what the rest of the last frame took (the image made of the frame,
+  // its drawing, the panel) comes off the render's share, which keeps a quarter of it so that the
+  // image still refines when the drawing alone is over budget (the status then says so).
+  const double frame_budget = budget_ms_ / 1000.0;
+  if (last_render_seconds_ >= 0) drawing_seconds_ = std::max(0.0, dt - last_render_seconds_);
   const double start = context_.seconds();
   ProgressiveRender::Budget budget;
   budget.passes = passes();
   budget.threads = resolve_threads(threads_);
-  budget.pool = context_.pool;                            // the app's pool; null: the calling thread alone
-  budget.seconds = offline_ ? 0.0 : budget_ms_ / 1000.0;  // 0: until the pass is complete
+  budget.pool = context_.pool;  // the app's pool; null: the calling thread alone
+  budget.seconds = offline_ ? 0.0 : std::max(frame_budget - drawing_seconds_, frame_budget / 4);  // 0: the whole pass
   budget.clock = [this] { return context_.seconds(); };
   const RayStats stats = render_.advance(Tracer(*scene_, *accel_), RayCamera(scene_->camera), budget);
   total_stats_ += stats;
   image_dirty_ = true;
-  measure_rate(dt, context_.seconds() - start, stats.total());
+  last_render_seconds_ = context_.seconds() - start;
+  measure_rate(dt, last_render_seconds_, stats.total());
 }
 
 void RaytraceModel::measure_rate(double dt, double spent, std::uint64_t rays) {
@@ -357,6 +365,13 @@ std::string RaytraceModel::status() const {
                 mrays_per_second_);
   std::string line = text;
   if (!budget_note_.empty()) line += " | " + budget_note_;
+  if (!offline_ && !render_.done() && budget_ms_ > 0 && drawing_seconds_ * 1000 > budget_ms_ * 0.75) {
+    std::snprintf(text, sizeof text,
+                  " | frames over budget_ms %.0f: drawing the image alone takes %.0f ms (rendering keeps %.0f ms; a "
+                  "lower scale is faster)",
+                  budget_ms_, drawing_seconds_ * 1000, budget_ms_ / 4);
+    line += text;
+  }
   return error_.empty() ? line : line + " | " + error_;
 }
 

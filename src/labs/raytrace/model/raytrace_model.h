@@ -111,7 +111,9 @@ class RaytraceModel final : public LabModel {
   int view_ = 0;         // RaytraceImageView
   int max_passes_ = 16;  // pass 0: one ray per pixel center; each further pass adds 4 samples
   int threads_ = 0;
-  double budget_ms_ = 30;
+  double budget_ms_ = 30;            // a frame's, drawing included
+  double drawing_seconds_ = 0;       // the last frame's work besides rendering (its dt less the render)
+  double last_render_seconds_ = -1;  // the last update's render time (-1: it rendered nothing)
   bool offline_ = false;
   int scale_percent_ = 100;  // render size relative to the scene's image
   std::string budget_note_;  // why the scale was lowered, for the status line

@@ -101,6 +101,14 @@ void LabShell::frame_done(float work_ms, bool waited) {
   frame_times_[frame_count_ % frame_times_.size()] = work_ms;
   ++frame_count_;
   waiting_ = waited;
+  // fps and ms/frame over the same frames (app/frame_readout.h); a frame that waited for input
+  // is no frame rate, and the count starts again after it.
+  const double now = platform_.time ? platform_.time() : 0.0;
+  if (waited)
+    readout_.clear();
+  else if (last_frame_end_ >= 0)
+    readout_.add(now - last_frame_end_, work_ms);
+  last_frame_end_ = now;
 }
 
 void LabShell::mouse(const MouseEvent& e) {
@@ -230,7 +238,6 @@ void LabShell::stats_overlay() {
   ImGui::Begin("##stats", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
-  const ImGuiIO& io = ImGui::GetIO();
   const std::size_t n = std::min(frame_count_, frame_times_.size());
   float latest = n ? frame_times_[(frame_count_ - 1) % frame_times_.size()] : 0.0f, worst = 1.0f;
   for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, frame_times_[i]);
@@ -241,7 +248,8 @@ void LabShell::stats_overlay() {
   if (waiting_)
     ImGui::TextWrapped("idle (waiting for input)  last frame %.2f ms   %s", latest, keys);
   else
-    ImGui::TextWrapped("%.0f fps  %.2f ms/frame work   %s", io.Framerate, latest, keys);
+    ImGui::TextWrapped("%.0f fps = %.1f ms/frame, %.1f ms of it work   %s", readout_.fps(), readout_.frame_ms(),
+                       readout_.work_ms(), keys);
   // Scaled to the slowest frame shown, so both a 2 ms and a 200 ms lab read clearly.
   char scale[48];
   std::snprintf(scale, sizeof scale, "frame work, 0-%.0f ms", std::ceil(worst * 1.25f));

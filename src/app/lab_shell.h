@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "app/docked_panel.h"
+#include "app/frame_readout.h"
 #include "app/lab_host.h"
 
 namespace cglab {
@@ -87,6 +88,8 @@ class LabShell {
   bool waiting_ = false;  // the last frame waited for an event (the lab is idle)
   std::array<float, 120> frame_times_{};
   std::size_t frame_count_ = 0;
+  FrameReadout readout_;        // the fps and ms/frame shown, over the same frames
+  double last_frame_end_ = -1;  // platform time of the last frame_done (-1: none yet)
 };
 
 }  // namespace cglab

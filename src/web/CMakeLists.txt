@@ -3,7 +3,8 @@
 set(CGLAB_WEB_APP_SOURCES
   ${PROJECT_SOURCE_DIR}/src/app/args.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_registry.cpp
   ${PROJECT_SOURCE_DIR}/src/app/lab_session.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_host.cpp ${PROJECT_SOURCE_DIR}/src/app/lab_shell.cpp
-  ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp)
+  ${PROJECT_SOURCE_DIR}/src/app/docked_panel.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/frame_readout.cpp)
 add_executable(cglab web_main.cpp web_shell.cpp ${CGLAB_WEB_APP_SOURCES})
 target_link_libraries(cglab PRIVATE cglab::lab_views Threads::Threads)
 target_include_directories(cglab PRIVATE ${PROJECT_SOURCE_DIR}/src)

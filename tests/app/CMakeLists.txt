@@ -29,3 +29,6 @@ target_compile_definitions(app_about_tests PRIVATE CGLAB_FIXTURE_LABS="${CMAKE_C
 # The launcher's keyboard, shared by the window and the page (app/launcher_input.cpp compiled in).
 cglab_test(app_launcher_tests SOURCES launcher_input_test.cpp ${PROJECT_SOURCE_DIR}/src/app/launcher_input.cpp)
 target_include_directories(app_launcher_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# The window's fps and ms/frame readout (app/frame_readout.cpp compiled in).
+cglab_test(app_frame_readout_tests SOURCES frame_readout_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_readout.cpp)
+target_include_directories(app_frame_readout_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -31,6 +31,7 @@ void menu_bar(PanelMenu& menu) {
   if (!ImGui::BeginMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
     menu.save_image = ImGui::MenuItem("Save image (the view)", "Ctrl+S");
+    menu.record_video = ImGui::MenuItem("Record video (the view), start/stop", "Ctrl+R");
     menu.screenshot = ImGui::MenuItem("Screenshot (the window)", "F12");
     ImGui::Separator();
     menu.launcher = ImGui::MenuItem("Back to the launcher", "Esc");

@@ -29,11 +29,12 @@ float overlay_width(float view_width);
 
 // What the panel's menu bar asked of the window this frame (each menu item shows its shortcut).
 struct PanelMenu {
-  bool save_image = false, screenshot = false, toggle_panel = false, help = false, launcher = false, quit = false;
+  bool save_image = false, record_video = false, screenshot = false, toggle_panel = false, help = false,
+       launcher = false, quit = false;
 };
 
 // Draws the docked panel (an ImGui window between NewFrame and Render): a menu bar (File: Save
-// image, Screenshot, Back to the launcher, Quit; View: Panel, Help), the controls generated from
+// image, Record video, Screenshot, Back to the launcher, Quit; View: Panel, Help), the controls generated from
 // the lab's declaration, then the lab's own widgets. Returns the panel's width after any resize by
 // the user; an exception from a widget becomes *message; the menu's choices go to *menu (if given).
 int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message,

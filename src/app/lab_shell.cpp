@@ -79,6 +79,7 @@ void LabShell::frame(double dt, int width, int height) {
       message_ = e.what();
     }
     if (std::exchange(save_view_requested_, false) && platform_.save_view) platform_.save_view(*host_, layout);
+    if (platform_.view_drawn) platform_.view_drawn(*host_, layout);
     if (show_panel_) {
       set_panel_scope(lab_name_);
       PanelMenu menu;
@@ -145,6 +146,10 @@ void LabShell::key(const std::string& key) {
     save_view_requested_ = host_ != nullptr;
     return;
   }
+  if (platform_.desktop && key == "Ctrl+R") {
+    video_requested_ = host_ != nullptr;
+    return;
+  }
   if (key == "F2") {
     show_panel_ = !show_panel_;
     return;
@@ -190,6 +195,7 @@ void LabShell::launcher_key(const std::string& key) {
 void LabShell::menu_chosen(const PanelMenu& menu) {
   if (menu.save_image) save_view_requested_ = true;
   if (menu.screenshot) screenshot_requested_ = true;
+  if (menu.record_video) video_requested_ = true;
   if (menu.toggle_panel) show_panel_ = false;
   if (menu.help) show_help_ = true;
   if (menu.quit && platform_.desktop) platform_.quit();
@@ -286,8 +292,9 @@ void LabShell::help_overlay() {
   ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
   if (platform_.desktop)
     ImGui::TextWrapped(
-        "Global keys:  F1 / ?  this help    F2  panel on/off    Ctrl+S  save the view as an image (to %s)    F12  "
-        "screenshot of the window to screenshots/    Esc  back to the launcher    Ctrl+Q  quit",
+        "Global keys:  F1 / ?  this help    F2  panel on/off    Ctrl+S  save the view as an image (to %s)    Ctrl+R  "
+        "start/stop recording the view as a video (MP4, there too)    F12  screenshot of the window to "
+        "screenshots/    Esc  back to the launcher (or close a dialog or menu)    Ctrl+Q  quit",
         pictures_folder().string().c_str());
   else
     ImGui::TextUnformatted("Global keys:  F1 / ?  this help    F2  panel on/off    Esc  back to the launcher");

@@ -1,7 +1,7 @@
 // What the desktop window (app/window_shell.cpp) and the page (web/web_shell.cpp) share around
 // the lab host (app/lab_host.h): the launcher, the labs opened in this run (each kept as it was
 // left when the student goes back to the launcher), the global keys (F1/? help, F2 panel, Esc back
-// to the launcher; on the desktop also Ctrl+S, F12 and Ctrl+Q), one queue of the user's keys and
+// to the launcher; on the desktop also Ctrl+S, Ctrl+R, F12 and Ctrl+Q), one queue of the user's keys and
 // mouse events handled in the order they came, the status overlay and the help overlay. One frame
 // of it is drawn between ImGui::NewFrame and ImGui::Render by the shell's loop driver (the
 // window's blocking loop, the browser's main loop), which owns the surface and the ImGui backends.
@@ -29,6 +29,9 @@ struct ShellPlatform {
   std::function<void(LabHost& host)> first_opened;          // a lab's host just made (record, observe)
   std::function<std::string_view(std::string_view)> about;  // a lab's "About" text; may be null
   std::function<void(const LabHost& host, const DockLayout& layout)> save_view;  // Ctrl+S (desktop)
+  // Each frame of a lab, once its view is drawn and before the panel and overlays are: what a
+  // video of the view records (Ctrl+R, desktop). May be null.
+  std::function<void(const LabHost& host, const DockLayout& layout)> view_drawn;
 };
 
 class LabShell {
@@ -56,6 +59,8 @@ class LabShell {
   // fading message).
   bool busy() const;
   bool take_screenshot_request() { return std::exchange(screenshot_requested_, false); }
+  // Ctrl+R (or File > Record video) since the last call: start or stop recording the view.
+  bool take_video_request() { return std::exchange(video_requested_, false); }
   const std::string& lab_name() const { return lab_name_; }
   const std::string& message() const { return message_; }
   void say(const std::string& message) { message_ = message; }
@@ -78,7 +83,7 @@ class LabShell {
   std::vector<UserInput> queued_;
   PanelPointer pointer_;
   bool show_help_ = false, show_panel_ = true;
-  bool save_view_requested_ = false, screenshot_requested_ = false;
+  bool save_view_requested_ = false, screenshot_requested_ = false, video_requested_ = false;
   std::size_t launcher_choice_ = 0;
   int panel_width_ = kDefaultPanelWidth;
   int view_width_ = 1 << 30, framebuffer_height_ = 0;  // of this frame, in framebuffer pixels

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <memory>
 #include <optional>
 
 #include "app/docked_panel.h"
@@ -23,6 +24,7 @@
 #include "gl/headless_context.h"
 #include "gl/window.h"
 #include "labs/panel.h"
+#include "video/video_encoder.h"
 
 namespace cglab {
 
@@ -79,12 +81,13 @@ class Shell {
   int run() {
     double last = window_.time();
     while (!window_.should_close()) {
-      const bool waits = !shell_->busy() && options_.max_frames <= 0;
+      const bool waits = !shell_->busy() && options_.max_frames <= 0 && !video_;  // a video's frames keep coming
       window_.process_events(waits);
       shell_->begin(frame_);
       const double now = window_.time();
-      // --fixed-step: 1/60 s a frame, as `cglab shot` steps, so that a recording replays exactly.
-      const double dt = options_.fixed_step ? 1.0 / 60.0 : now - last;
+      // --fixed-step: 1/60 s a frame, as `cglab shot` steps, so that a recording replays exactly;
+      // a video's frames, recording, are 1/kVideoFps s apart whatever the frame took (a deterministic video).
+      const double dt = video_ ? 1.0 / kVideoFps : options_.fixed_step ? 1.0 / 60.0 : now - last;
       last = now;
       render_frame(dt);
       if (options_.max_frames > 0 && frame_ + 1 >= options_.max_frames) {
@@ -95,6 +98,7 @@ class Shell {
       shell_->frame_done(static_cast<float>((window_.time() - now) * 1000.0), waits);
       ++frame_;
     }
+    stop_video("");
     finish();
     return 0;
   }
@@ -113,6 +117,7 @@ class Shell {
     };
     p.about = [](std::string_view lab) { return lab_about(lab); };
     p.save_view = [this](const LabHost& host, const DockLayout& layout) { save_view(host, layout); };
+    p.view_drawn = [this](const LabHost& host, const DockLayout& layout) { record_view(host, layout); };
     return p;
   }
 
@@ -123,6 +128,8 @@ class Shell {
     ImGui::NewFrame();
     const auto [width, height] = window_.framebuffer_size();
     shell_->frame(dt, width, height);
+    if (video_ && !shell_->host()) stop_video("recording stopped: the lab was closed; ");
+    if (video_) recording_mark(width, height);
     ImGui::Render();
     // ImGui's GL2 backend sets its own state; the lab sets all of its own each frame.
     glViewport(0, 0, width, height);
@@ -155,11 +162,7 @@ class Shell {
     std::string message;
     const std::string& lab = shell_->lab_name();
     try {
-      const std::filesystem::path folder = pictures_folder();
-      std::filesystem::create_directories(folder);
-      std::string path = (folder / ("cglab-" + lab + "-" + time_stamp() + ".png")).string();
-      for (int n = 2; std::filesystem::exists(path); ++n)
-        path = (folder / ("cglab-" + lab + "-" + time_stamp() + "-" + std::to_string(n) + ".png")).string();
+      const std::string path = new_picture_path(lab, ".png");
       // A file cglab names itself: a regular file or nothing (core/output_file.h, write_own_file).
       write_own_file(path, encode_png(host.read_view(layout)), InputFile::Links::refused);
       message = "image saved to " + path;
@@ -168,6 +171,89 @@ class Shell {
     }
     shell_->say(message);
     std::fprintf(stderr, "cglab: %s\n", message.c_str());
+  }
+
+  // A new file in pictures_folder() (user_folders.h), made if need be: cglab-LAB-TIME[-N]EXTENSION.
+  static std::string new_picture_path(const std::string& lab, const std::string& extension) {
+    const std::filesystem::path folder = pictures_folder();
+    std::filesystem::create_directories(folder);
+    std::string path = (folder / ("cglab-" + lab + "-" + time_stamp() + extension)).string();
+    for (int n = 2; std::filesystem::exists(path); ++n)
+      path = (folder / ("cglab-" + lab + "-" + time_stamp() + "-" + std::to_string(n) + extension)).string();
+    return path;
+  }
+
+  void say(const std::string& message) {
+    shell_->say(message);
+    std::fprintf(stderr, "cglab: %s\n", message.c_str());
+  }
+
+  // Ctrl+R: the view alone, each frame, into an MP4 (video/video_encoder.h, Debian's ffmpeg) —
+  // started at the first frame after the key, at the view's size then, stopped by the key again,
+  // by leaving the lab or the window, or by a change of the view's size.
+  void record_view(const LabHost& host, const DockLayout& layout) {
+    if (shell_->take_video_request()) {
+      if (video_) {
+        stop_video("");
+        return;
+      }
+      try {
+        video_.reset(new ViewVideo{VideoEncoder(VideoFormat::mp4, layout.view_width, layout.view_height, kVideoFps),
+                                   shell_->lab_name(), frame_, layout.view_width, layout.view_height});
+        say("recording the view (Ctrl+R stops)");
+      } catch (const std::exception& e) {
+        say(std::string("video not recorded: ") + e.what());
+        return;
+      }
+    }
+    if (!video_) return;
+    if (layout.view_width != video_->width || layout.view_height != video_->height) {
+      stop_video("recording stopped: the view changed size; ");
+      return;
+    }
+    try {
+      video_->encoder.add_frame(host.read_view(layout));
+    } catch (const std::exception& e) {
+      video_.reset();
+      say(std::string("video not saved: ") + e.what());
+    }
+  }
+
+  // Finishes the video and writes it, saying where; `why` starts the message ("" for the key).
+  void stop_video(const std::string& why) {
+    if (!video_) return;
+    const std::unique_ptr<ViewVideo> video = std::move(video_);
+    const int frames = video->encoder.frame_count();
+    try {
+      const std::string path = new_picture_path(video->lab, ".mp4");
+      write_own_file(path, video->encoder.finish(), InputFile::Links::refused);
+      char what[160];
+      std::snprintf(what, sizeof what, ": %d frames at %d fps (frames %lld-%lld of the session)", frames, kVideoFps,
+                    video->first_frame, video->first_frame + frames - 1);
+      say(why + "video saved to " + path + what);
+    } catch (const std::exception& e) {
+      say(why + "video not saved: " + e.what());
+    }
+  }
+
+  // The "recording" mark, in the view's bottom right corner (the readout holds the top left);
+  // drawn after the view was read, so it is in the window and never in the video.
+  void recording_mark(int framebuffer_width, int framebuffer_height) {
+    const float scale = std::max(ImGui::GetIO().DisplayFramebufferScale.x, 1e-3f);
+    const int view_width = dock_layout(framebuffer_width, 1, shell_->panel_shown(), shell_->panel_width()).view_width;
+    const double seconds = video_->encoder.frame_count() / static_cast<double>(kVideoFps);
+    char text[48];
+    std::snprintf(text, sizeof text, "REC %d:%02d  Ctrl+R stops", static_cast<int>(seconds) / 60,
+                  static_cast<int>(seconds) % 60);
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const float right = view_width / scale - kOverlayMargin;
+    const float top =
+        framebuffer_height / std::max(ImGui::GetIO().DisplayFramebufferScale.y, 1e-3f) - kOverlayMargin - size.y - 8;
+    const float radius = size.y * 0.4f, left = right - size.x - 3 * radius - 12;
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    draw->AddRectFilled(ImVec2(left, top), ImVec2(right, top + size.y + 8), IM_COL32(0, 0, 0, 170), 4);
+    draw->AddCircleFilled(ImVec2(left + 4 + radius, top + 4 + size.y / 2), radius, IM_COL32(235, 30, 30, 255));
+    draw->AddText(ImVec2(left + 8 + 2 * radius, top + 4), IM_COL32(255, 255, 255, 255), text);
   }
 
   void save_screenshot(const std::string& path) {
@@ -190,6 +276,15 @@ class Shell {
   std::optional<ReplayRecorder> recorder_;  // --record: every event written as it happens
   std::optional<LabShell> shell_;           // its labs torn down before the window's context goes
   long long frame_ = 0;
+  // The video Ctrl+R records: its encoder, the lab and the session frame it began at, its size.
+  struct ViewVideo {
+    VideoEncoder encoder;
+    std::string lab;
+    long long first_frame;
+    int width, height;
+  };
+  static constexpr int kVideoFps = 60;  // as `cglab shot --video` steps by default
+  std::unique_ptr<ViewVideo> video_;
   bool panel_shown_ = true;
   int panel_width_ = kDefaultPanelWidth;
 };

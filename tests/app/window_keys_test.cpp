@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "support/decoded_video.h"
 #include "support/registered_labs.h"
 #include "support/run_command.h"
 
@@ -45,6 +46,7 @@ struct Drive {
   double pause = 0.15;           // seconds after each key
   std::string keep_recording;    // where the recording is copied before the session's folder goes
   fs::path cwd;                  // the folder cglab starts in; empty: the test's own
+  std::string environment;       // "NAME=VALUE ..." for cglab alone
 };
 
 Session drive(const Drive& d) {
@@ -54,7 +56,8 @@ Session drive(const Drive& d) {
   fs::create_directories(dir);
   const fs::path home = d.home.empty() ? dir : d.home;
   const std::string record = (dir / "session.replay").string(), log = (dir / "log.txt").string();
-  std::string script = (d.cwd.empty() ? std::string() : "cd '" + d.cwd.string() + "' && ") + "'" CGLAB_BINARY "' " +
+  std::string script = (d.cwd.empty() ? std::string() : "cd '" + d.cwd.string() + "' && ") +
+                       (d.environment.empty() ? std::string() : "env " + d.environment + " ") + "'" CGLAB_BINARY "' " +
                        d.arguments + (d.size.empty() ? "" : " --size " + d.size) + " --record '" + record +
                        "' & pid=$!; " +
                        "wid=$(timeout 60 xdotool search --sync --onlyvisible --name cglab | head -n1); " +
@@ -485,6 +488,91 @@ TEST_F(WindowKeys, ATypedPathOpensASceneAndEscClosesTheDialogNotTheLab) {
                                              "action choose-scene", "action next-view"};
   EXPECT_EQ(s.events, expected) << s.log;
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace cglab
+
+namespace cglab {
+namespace {
+
+// Ctrl+R records the view as a video in the pictures folder: started, frames, stopped, the path
+// and the frames said. Decoded by ffmpeg, the video holds that many frames of the view's size
+// (the window less the docked panel), the first and last equal to what `shot --replay` of the
+// session renders at those frames (every frame 1/60 s on: --fixed-step, and the video's own
+// fixed steps), and the red "recording" mark in the window's view is in none of them.
+TEST_F(WindowKeys, CtrlRRecordsTheViewAsAVideoOfFixedSteps) {
+  if (!cglab::testing::have_ffmpeg()) GTEST_SKIP() << "needs ffmpeg";
+  const fs::path home = fs::temp_directory_path() / ("cglab-keys-video-" + std::to_string(::getpid()));
+  fs::create_directories(home);
+  const std::string recording = (home / "session.replay").string();
+  Drive d;
+  d.home = home;
+  d.arguments = "gui particles --fixed-step";
+  d.keys = {"ctrl+r", "xdotool sleep 1", "ctrl+r"};
+  d.pause = 0.5;
+  d.keep_recording = recording;
+  const Session s = drive(d);
+  ASSERT_EQ(s.status, 0) << s.log;
+  const auto saved = pictures(home);
+  ASSERT_EQ(saved.size(), 1u) << s.log;
+  const std::string said = "video saved to " + saved[0].string() + ": ";
+  const auto at = s.log.find(said);
+  ASSERT_NE(at, std::string::npos) << s.log;
+  int frames = 0, fps = 0;
+  long long first = 0, last = 0;
+  ASSERT_EQ(std::sscanf(s.log.c_str() + at + said.size(), "%d frames at %d fps (frames %lld-%lld", &frames, &fps,
+                        &first, &last),
+            4)
+      << s.log;
+  EXPECT_EQ(fps, 60);
+  EXPECT_EQ(last - first + 1, frames);
+  ASSERT_GE(frames, 10) << "a second of recording";
+  const int width = 900 - 360, height = 600;
+  const auto decoded = cglab::testing::decode_video(saved[0].string(), width, height);
+  ASSERT_EQ(static_cast<int>(decoded.size()), frames);
+  for (const auto& [frame, index] : {std::pair{first, std::size_t{0}}, std::pair{last, decoded.size() - 1}}) {
+    SCOPED_TRACE(frame);
+    const std::string png = (home / ("frame" + std::to_string(frame) + ".png")).string();
+    const auto r = cglab::testing::run_cglab("shot particles --size 540x600 --replay '" + recording + "' --frames " +
+                                                 std::to_string(frame + 1) + " -o '" + png + "'",
+                                             (home / "shot").string(), "env EGL_PLATFORM=surfaceless");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Image shot = read_image(png);
+    std::vector<std::uint8_t> rgb;
+    for (std::size_t k = 0; k < shot.pixels.size(); k += static_cast<std::size_t>(shot.channels))
+      rgb.insert(rgb.end(), shot.pixels.begin() + static_cast<long>(k), shot.pixels.begin() + static_cast<long>(k) + 3);
+    EXPECT_GT(cglab::testing::block_psnr(decoded[index], rgb, width, height), 35.0);
+  }
+  // The mark is red at the view's bottom right in the window; in the video that corner is the lab's.
+  int red = 0;
+  for (const auto& frame : decoded)
+    for (int y = height - 40; y < height - 10; ++y)
+      for (int x = width - 200; x < width - 10; ++x) {
+        const std::uint8_t* p = &frame[(static_cast<std::size_t>(y) * width + x) * 3];
+        red += p[0] > 200 && p[1] < 80 && p[2] < 80;
+      }
+  EXPECT_EQ(red, 0) << "the recording mark is in the video";
+  fs::remove_all(home);
+}
+
+// Without the encoder, Ctrl+R says what is missing and records nothing; the session goes on.
+TEST_F(WindowKeys, CtrlRWithoutFfmpegSaysWhatToInstall) {
+  const fs::path home = fs::temp_directory_path() / ("cglab-keys-noffmpeg-" + std::to_string(::getpid()));
+  fs::create_directories(home);
+  Drive d;
+  d.home = home;
+  d.arguments = "gui rotations";
+  d.environment = "CGLAB_FFMPEG=/nonexistent/ffmpeg";
+  d.keys = {"ctrl+r", "x"};
+  d.pause = 0.5;
+  const Session s = drive(d);
+  ASSERT_EQ(s.status, 0) << s.log;
+  EXPECT_NE(s.log.find("video not recorded: video: the encoder program '/nonexistent/ffmpeg'"), std::string::npos)
+      << s.log;
+  EXPECT_TRUE(pictures(home).empty());
+  EXPECT_EQ(s.events, std::vector<std::string>{"action +X"}) << s.log;
+  fs::remove_all(home);
 }
 
 }  // namespace

@@ -32,3 +32,6 @@ target_include_directories(app_launcher_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The window's fps and ms/frame readout (app/frame_readout.cpp compiled in).
 cglab_test(app_frame_readout_tests SOURCES frame_readout_test.cpp ${PROJECT_SOURCE_DIR}/src/app/frame_readout.cpp)
 target_include_directories(app_frame_readout_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# `shot --video x.gif` played by headless Chromium's own GIF decoder (skips without chromium).
+cglab_test(app_video_browser_tests SOURCES video_browser_test.cpp DEPS cglab::core LABELS long)
+add_dependencies(app_video_browser_tests cglab)

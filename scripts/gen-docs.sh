@@ -55,3 +55,29 @@ echo "wrote docs/controls.md and docs/screenshots/"
 # A ray the user typed (Assignment 4 Part I (1)), cast from the panel: drawn to its hit, its equations listed.
 "$bin" shot raytrace --panel --size 1280x720 --set ray.origin=3,2.8,3 --set ray.direction=-3.2,-1.6,-3.2 --input cast-ray \
   -o docs/screenshots/raytrace-cast-ray.png -q
+# The file dialogs' messages, in the real window (needs xvfb-run, xdotool and ImageMagick's import): the ray-casting lab's
+# Open scene… (key o) given a scene that does not parse — the error in words, wrapped inside the
+# dialog — and then one that does: the message saying what was opened, with its path.
+if command -v xvfb-run >/dev/null && command -v xdotool >/dev/null && command -v import >/dev/null; then
+  dialogs=$(mktemp -d)
+  printf 'image 64 48\nfrustum -1 1 -1 1 1\nsphere 0 0 -3 1 chrome\n' > "$dialogs/broken.scene"
+  cp scenes/spheres.scene "$dialogs/mine.scene"
+  cat > "$dialogs/drive.sh" <<DRIVE
+cd "$dialogs" && "$PWD/$bin" gui raytrace --size 1280x720 & pid=\$!  # (a key held 0.3 s: one slow frame does not lose it)
+wid=\$(timeout 60 xdotool search --sync --onlyvisible --name cglab | head -n1)
+xdotool mousemove --window "\$wid" 20 300; sleep 1
+xdotool key o; sleep 0.5; xdotool type --delay 20 "$dialogs/broken.scene"; sleep 0.3
+xdotool keydown Return; sleep 0.3; xdotool keyup Return; sleep 1
+import -window "\$wid" "$dialogs/error.png"
+xdotool key ctrl+a; xdotool type --delay 20 "$dialogs/mine.scene"; sleep 0.3
+xdotool keydown Return; sleep 0.3; xdotool keyup Return; sleep 1.5
+import -window "\$wid" "$dialogs/opened.png"
+xdotool key ctrl+q; wait \$pid
+DRIVE
+  env -u WAYLAND_DISPLAY HOME="$dialogs" xvfb-run -a -s '-screen 0 1400x900x24' sh "$dialogs/drive.sh" >/dev/null 2>&1
+  cp "$dialogs/error.png" docs/screenshots/file-dialog-error.png
+  cp "$dialogs/opened.png" docs/screenshots/file-dialog-opened.png
+  rm -rf "$dialogs"
+else
+  echo "gen-docs: xvfb-run, xdotool and import are needed for the file dialogs' screenshots (kept as they are)" >&2
+fi

@@ -253,6 +253,9 @@ void LabShell::student_library_chooser() {
   ImGui::TextWrapped("%s", student_choice_.message().empty() ? "No student library: the labs run cglab's own code."
                                                              : student_choice_.message().c_str());
   draw_file_chooser(student, app_lab_context().paths);
+  // The chooser's own sentence for the open is the message above ("Student library PATH: …"); taken
+  // here, it is not shown later as a lab's message.
+  take_file_chooser_report();
 }
 
 void LabShell::open_from_launcher(const std::string& name) {

@@ -480,7 +480,13 @@ TEST_F(WindowKeys, ATypedPathOpensASceneAndEscClosesTheDialogNotTheLab) {
   fs::copy_file(fs::path(CGLAB_SOURCE_DIR) / "scenes" / "spheres.scene", scene, fs::copy_options::overwrite_existing);
   Drive d;
   d.arguments = "gui raytrace";
-  d.keys = {"o", "xdotool type --delay 40 '" + scene.string() + "'", "Return", "o", "Escape", "v"};
+  // Return held a moment: ImGui 1.86 misses a press released within one (slow, loaded) frame.
+  d.keys = {"o",
+            "xdotool type --delay 40 '" + scene.string() + "'",
+            "xdotool keydown Return; sleep 0.3; xdotool keyup Return",
+            "o",
+            "Escape",
+            "v"};
   d.pause = 0.5;
   const Session s = drive(d);
   ASSERT_EQ(s.status, 0) << s.log;

@@ -93,6 +93,7 @@ void LabShell::frame(double dt, int width, int height) {
       message_ = e.what();
     }
     if (std::exchange(save_view_requested_, false) && platform_.save_view) platform_.save_view(*host_, layout);
+    if (platform_.view_drawn) platform_.view_drawn(*host_, layout);
     stats_overlay();  // before the panel: the lab's teaching windows dock below it
     if (show_panel_) {
       set_panel_scope(lab_name_);
@@ -121,6 +122,14 @@ void LabShell::frame_done(float work_ms, bool waited) {
   frame_times_[frame_count_ % frame_times_.size()] = work_ms;
   ++frame_count_;
   waiting_ = waited;
+  // fps and ms/frame over the same frames (app/frame_readout.h); a frame that waited for input
+  // is no frame rate, and the count starts again after it.
+  const double now = platform_.time ? platform_.time() : 0.0;
+  if (waited)
+    readout_.clear();
+  else if (last_frame_end_ >= 0)
+    readout_.add(now - last_frame_end_, work_ms);
+  last_frame_end_ = now;
 }
 
 void LabShell::mouse(const MouseEvent& e) {
@@ -140,6 +149,9 @@ void LabShell::key(const std::string& key) {
     platform_.quit();
     return;
   }
+  // Esc closes an open dialog or menu first (even while its path field has the keyboard); the
+  // lab is left only by an Esc that found none.
+  if (key == "Escape" && close_open_popups()) return;
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureKeyboard || io.WantTextInput) return;
   if (key == "F1" || key == "?") {
@@ -152,6 +164,10 @@ void LabShell::key(const std::string& key) {
   }
   if (key == "Ctrl+S") {
     save_view_requested_ = host_ != nullptr;
+    return;
+  }
+  if (platform_.desktop && key == "Ctrl+R") {
+    video_requested_ = host_ != nullptr;
     return;
   }
   if (key == "F2") {
@@ -199,6 +215,7 @@ void LabShell::launcher_key(const std::string& key) {
 void LabShell::menu_chosen(const PanelMenu& menu) {
   if (menu.save_image) save_view_requested_ = true;
   if (menu.screenshot) screenshot_requested_ = true;
+  if (menu.record_video) video_requested_ = true;
   if (menu.toggle_panel) show_panel_ = false;
   if (menu.help) show_help_ = true;
   if (menu.quit && platform_.desktop) platform_.quit();
@@ -259,6 +276,9 @@ void LabShell::student_library_chooser() {
   ImGui::TextWrapped("%s", student_choice_.message().empty() ? "No student library: the labs run cglab's own code."
                                                              : student_choice_.message().c_str());
   draw_file_chooser(student, app_lab_context().paths);
+  // The chooser's own sentence for the open is the message above ("Student library PATH: …"); taken
+  // here, it is not shown later as a lab's message.
+  take_file_chooser_report();
 }
 
 void LabShell::open_from_launcher(const std::string& name) {
@@ -281,7 +301,6 @@ void LabShell::stats_overlay() {
   ImGui::Begin("##stats", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
-  const ImGuiIO& io = ImGui::GetIO();
   const std::size_t n = std::min(frame_count_, frame_times_.size());
   float latest = n ? frame_times_[(frame_count_ - 1) % frame_times_.size()] : 0.0f, worst = 1.0f;
   for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, frame_times_[i]);
@@ -289,12 +308,13 @@ void LabShell::stats_overlay() {
   // A small view keeps most of itself for the lab: the readout shrinks to one line (the whole of
   // it in the line's tooltip), the messages still below it while they last.
   const float em = ImGui::GetFontSize() / kUiFontSize;
+  const ImGuiIO& io = ImGui::GetIO();
   const bool compact = wide < 620 * em || io.DisplaySize.y < 480 * em;
   if (compact) {
     if (waiting_)
       ImGui::TextWrapped("idle  %.1f ms  F1 help", latest);
     else
-      ImGui::TextWrapped("%.0f fps  %.1f ms  F1 help", io.Framerate, latest);
+      ImGui::TextWrapped("%.0f fps = %.1f ms  F1 help", readout_.fps(), readout_.frame_ms());  // the same frames
     if (ImGui::IsItemHovered() && host_) ImGui::SetTooltip("%s", host_->lab().status().c_str());
     overlay_message();
     overlay_bottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
@@ -308,7 +328,8 @@ void LabShell::stats_overlay() {
   if (waiting_)
     ImGui::TextWrapped("idle (waiting for input)  last frame %.2f ms   %s", latest, keys);
   else
-    ImGui::TextWrapped("%.0f fps  %.2f ms/frame work   %s", io.Framerate, latest, keys);
+    ImGui::TextWrapped("%.0f fps = %.1f ms/frame, %.1f ms of it work   %s", readout_.fps(), readout_.frame_ms(),
+                       readout_.work_ms(), keys);
   // Scaled to the slowest frame shown, so both a 2 ms and a 200 ms lab read clearly.
   char scale[48];
   std::snprintf(scale, sizeof scale, "frame work, 0-%.0f ms", std::ceil(worst * 1.25f));
@@ -350,8 +371,9 @@ void LabShell::help_overlay() {
   ImGui::Begin("Help (F1 or ? to close)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
   if (platform_.desktop)
     ImGui::TextWrapped(
-        "Global keys:  F1 / ?  this help    F2  panel on/off    Ctrl+S  save the view as an image (to %s)    F12  "
-        "screenshot of the window to screenshots/    Esc  back to the launcher    Ctrl+Q  quit",
+        "Global keys:  F1 / ?  this help    F2  panel on/off    Ctrl+S  save the view as an image (to %s)    Ctrl+R  "
+        "start/stop recording the view as a video (MP4, there too)    F12  screenshot of the window to "
+        "screenshots/    Esc  back to the launcher (or close a dialog or menu)    Ctrl+Q  quit",
         pictures_folder().string().c_str());
   else
     ImGui::TextUnformatted(

@@ -2,7 +2,7 @@
 // the lab host (app/lab_host.h): the launcher, the labs opened in this run (each kept as it was
 // left when the student goes back to the launcher), the global keys (F1/? help, F2 panel, Esc back
 // to the launcher, Ctrl+S and F12 (saved on the desktop, downloaded by the page); on the desktop also
-// Ctrl+Q), one queue of the user's keys and
+// Ctrl+R and Ctrl+Q), one queue of the user's keys and
 // mouse events handled in the order they came, the status overlay and the help overlay. One frame
 // of it is drawn between ImGui::NewFrame and ImGui::Render by the shell's loop driver (the
 // window's blocking loop, the browser's main loop), which owns the surface and the ImGui backends.
@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "app/docked_panel.h"
+#include "app/frame_readout.h"
 #include "app/lab_host.h"
 #include "app/student_choice.h"
 #include "labs/markdown_document.h"
@@ -31,6 +32,9 @@ struct ShellPlatform {
   std::function<void(LabHost& host)> first_opened;          // a lab's host just made (record, observe)
   std::function<std::string_view(std::string_view)> about;  // a lab's "About" text; may be null
   std::function<void(const LabHost& host, const DockLayout& layout)> save_view;  // Ctrl+S
+  // Each frame of a lab, once its view is drawn and before the panel and overlays are: what a
+  // video of the view records (Ctrl+R, desktop). May be null.
+  std::function<void(const LabHost& host, const DockLayout& layout)> view_drawn;
 };
 
 class LabShell {
@@ -58,6 +62,8 @@ class LabShell {
   // fading message).
   bool busy() const;
   bool take_screenshot_request() { return std::exchange(screenshot_requested_, false); }
+  // Ctrl+R (or File > Record video) since the last call: start or stop recording the view.
+  bool take_video_request() { return std::exchange(video_requested_, false); }
   const std::string& lab_name() const { return lab_name_; }
   const std::string& message() const { return message_; }
   void say(const std::string& message) { message_ = message; }
@@ -88,7 +94,7 @@ class LabShell {
   std::vector<UserInput> queued_;
   PanelPointer pointer_;
   bool show_help_ = false, show_panel_ = true;
-  bool save_view_requested_ = false, screenshot_requested_ = false;
+  bool save_view_requested_ = false, screenshot_requested_ = false, video_requested_ = false;
   std::size_t launcher_choice_ = 0;
   int panel_width_ = kDefaultPanelWidth;
   double panel_share_ = 0;    // of the window's width (0: from panel_width_ at the first frame)
@@ -103,6 +109,8 @@ class LabShell {
   std::string about_lab_;      // the lab whose about page about_blocks_ holds
   std::vector<MarkdownBlock> about_blocks_;
   std::size_t frame_count_ = 0;
+  FrameReadout readout_;        // the fps and ms/frame shown, over the same frames
+  double last_frame_end_ = -1;  // platform time of the last frame_done (-1: none yet)
 };
 
 }  // namespace cglab

@@ -31,19 +31,37 @@ RayStats ProgressiveRender::advance(const Tracer& tracer, const RayCamera& camer
   const bool timed = budget.seconds > 0 && budget.clock;
   const double start = timed ? budget.clock() : 0.0;
   const int pass_at_start = pass_;
+  const std::size_t most = static_cast<std::size_t>(threads) * 2;
+  bool rendered = false;
   for (;;) {
-    // Timed: batches of 2 tiles per thread, so that the call stops soon after its budget. Untimed
-    // (the rest of the current pass): one hand-out of all of its tiles, each batch being a wake-up
-    // of the pool's threads (600 of them for a 640×480 pass on 2 threads otherwise); the tiles
-    // still go out center-first through the pool's counter.
-    const std::size_t left = tiles_.size() - next_tile_;
-    const std::size_t batch = timed ? std::min(left, static_cast<std::size_t>(threads) * 2) : left;
+    // Timed: batches of at most 2 tiles per thread, each only as large as the measured cost of a
+    // tile lets finish in what is left of the budget. Untimed (the rest of the current pass): one
+    // hand-out of all of its tiles, each batch being a wake-up of the pool's threads (600 of them
+    // for a 640×480 pass on 2 threads otherwise); the tiles still go out center-first through the
+    // pool's counter.
+    const int kind = pass_ == 0 ? 0 : 1;
+    const std::size_t left_tiles = tiles_.size() - next_tile_;
+    std::size_t batch = timed ? std::min(left_tiles, most) : left_tiles;
+    if (timed && tile_seconds_[kind] > 0) {
+      // The tiles that finish in what is left: `threads` at a time, each costing tile_seconds.
+      const double left = budget.seconds - (budget.clock() - start);
+      const double fit = std::floor(std::max(0.0, left) / tile_seconds_[kind]) * threads;
+      if (fit < 1 && rendered) return total;
+      batch = std::min(batch, static_cast<std::size_t>(std::clamp(fit, 1.0, static_cast<double>(most))));
+    }
     const int spp = pass_ == 0 ? 1 : kRefinementSamples;
     std::vector<RayStats> stats(static_cast<std::size_t>(threads));
+    const double batch_start = timed ? budget.clock() : 0.0;
     for_each_tile(pool, static_cast<int>(batch), threads, [&](int t, int worker) {
       render_tile(tracer, camera, tiles_[next_tile_ + static_cast<std::size_t>(t)], spp, pass_, frame_,
                   stats[static_cast<std::size_t>(worker)]);
     });
+    if (timed) {
+      // Seconds per tile on one thread: the batch ran ceil(batch / threads) tiles deep.
+      const double rounds = std::ceil(static_cast<double>(batch) / threads);
+      tile_seconds_[kind] = (budget.clock() - batch_start) / rounds;
+    }
+    rendered = true;
     for (const RayStats& s : stats) total += s;
     next_tile_ += batch;
     if (next_tile_ == tiles_.size()) {

@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "homework_expected.h"
-#include "labs/homework/homework_lab.h"
+#include "labs/homework/homework_view.h"
 #include "labs/homework/model/homework_model.h"
 #include "support/json_reader.h"
 #include "support/test_lab_context.h"
@@ -133,23 +133,23 @@ TEST(HomeworkLabModel, TheDumpHoldsTheShownTriangle) {
 // turns the view 20° about y, the wheel zooms, the right button is not the view's. No GL is needed
 // for input.
 TEST(HomeworkLabView, LeftDragOrbitsAndTheWheelZooms) {
-  const auto lab = make_homework_lab(test_lab_context());
-  auto& model = dynamic_cast<HomeworkModel&>(*lab->model());
+  HomeworkModel model(test_lab_context());
+  HomeworkView view(model);
   auto event = [](MouseEvent::Type type, double x, double y, int button = 0) {
     MouseEvent e;
     e.type = type, e.x = x, e.y = y, e.button = button;
     return e;
   };
-  EXPECT_FALSE(lab->mouse(event(MouseEvent::Type::Press, 100, 100, 1)));
-  EXPECT_FALSE(lab->mouse(event(MouseEvent::Type::Move, 50, 100))) << "no drag without a left press";
-  EXPECT_TRUE(lab->mouse(event(MouseEvent::Type::Press, 100, 100)));
-  EXPECT_TRUE(lab->mouse(event(MouseEvent::Type::Move, 70, 100)));
-  EXPECT_TRUE(lab->mouse(event(MouseEvent::Type::Move, 50, 100)));
-  EXPECT_TRUE(lab->mouse(event(MouseEvent::Type::Release, 50, 100)));
+  EXPECT_FALSE(view.mouse(event(MouseEvent::Type::Press, 100, 100, 1)));
+  EXPECT_FALSE(view.mouse(event(MouseEvent::Type::Move, 50, 100))) << "no drag without a left press";
+  EXPECT_TRUE(view.mouse(event(MouseEvent::Type::Press, 100, 100)));
+  EXPECT_TRUE(view.mouse(event(MouseEvent::Type::Move, 70, 100)));
+  EXPECT_TRUE(view.mouse(event(MouseEvent::Type::Move, 50, 100)));
+  EXPECT_TRUE(view.mouse(event(MouseEvent::Type::Release, 50, 100)));
   EXPECT_NEAR(model.controls().find_parameter("camera.azimuth")->number[0], 20, 1e-12);
   MouseEvent wheel = event(MouseEvent::Type::Scroll, 0, 0);
   wheel.scroll = 1;
-  EXPECT_TRUE(lab->mouse(wheel));
+  EXPECT_TRUE(view.mouse(wheel));
   EXPECT_NEAR(model.figure_options().span, homework::kFigureSpan * 0.9, 1e-9);
 }
 

@@ -4,6 +4,7 @@
 // the step to the one after, which the points mode does not.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,13 +12,17 @@
 #include "gl/gl.h"
 #include "gl/headless_context.h"
 #include "labs/particles/model/particles_model.h"
-#include "labs/particles/particles_lab.h"
+#include "labs/particles/particles_view.h"
+#include "support/lab_under_test.h"
 #include "support/test_lab_context.h"
 
 namespace cglab {
 namespace {
 
 constexpr int kW = 320, kH = 240;
+
+// The lab's model and its view, set up in the test's GL context.
+using Particles = testing::LabUnderTest<ParticlesModel, ParticlesView>;
 
 class ParticlesLab : public ::testing::Test {
  protected:
@@ -27,16 +32,15 @@ class ParticlesLab : public ::testing::Test {
 
 // One particle flying along +x at constant velocity from the emitter (start_radius=0): no forces,
 // no obstacles, no re-emission.
-std::unique_ptr<Lab> single_particle_lab(const std::string& draw, double dt, double speed) {
-  auto lab = make_particles_lab(test_lab_context());
-  lab->setup();
+std::unique_ptr<Particles> single_particle_lab(const std::string& draw, double dt, double speed) {
+  auto lab = std::make_unique<Particles>(test_lab_context());
   for (const std::string& s :
        {std::string("curve.animate=false"), std::string("obstacles=0"), std::string("count=1"), std::string("warmup=0"),
         std::string("k1=0"), std::string("k2=0"), std::string("velocity_spread=0"), std::string("start_radius=0"),
         std::string("blend=false"), std::string("point_size=6"), std::string("emitter=-1,0.8,0"),
         std::string("draw=") + draw, std::string("dt=") + std::to_string(dt),
         std::string("velocity=") + std::to_string(speed) + ",0,0"})
-    lab->controls().set(s);
+    lab->model.controls().set(s);
   return lab;
 }
 
@@ -45,12 +49,12 @@ struct Frame {
   Mat4d modelview, projection;
 };
 
-Frame run_frames(Lab& lab, int frames) {
+Frame run_frames(Particles& lab, int frames) {
   Frame f;
   for (int i = 0; i < frames; ++i) {
-    lab.update(1.0 / 60.0);
+    lab.model.update(1.0 / 60.0);
     glViewport(0, 0, kW, kH);
-    lab.draw(kW, kH);
+    lab.view.draw(kW, kH);
   }
   glFinish();
   f.modelview = gl::current_modelview();
@@ -86,7 +90,6 @@ TEST_F(ParticlesLab, DrawsTheParticleWhereTheSimulationPutIt) {
   EXPECT_GT(brightest_near(f.image, project(f, expected), 2), 200);
   // Where it started (beside the emitter marker) and halfway there, nothing of it remains.
   EXPECT_LT(brightest_near(f.image, project(f, {-1 + 15 * 0.02 * 3.0, 0.8, 0}), 1), 100);
-  lab->teardown();
 }
 
 TEST_F(ParticlesLab, LinesModeDrawsTheMotionBlurSegmentPointsModeDoesNot) {
@@ -100,7 +103,6 @@ TEST_F(ParticlesLab, LinesModeDrawsTheMotionBlurSegmentPointsModeDoesNot) {
       EXPECT_GT(middle, 100);
     else
       EXPECT_LT(middle, 100);
-    lab->teardown();
   }
 }
 
@@ -111,24 +113,22 @@ void GLAPIENTRY record_group(GLenum, GLenum type, GLuint, GLenum, GLsizei length
 }
 
 TEST_F(ParticlesLab, ParticlesDebugGroupWrapsTheParticles) {
-  auto lab = make_particles_lab(test_lab_context());
-  lab->setup();
-  lab->controls().set("count=100");
-  lab->controls().set("warmup=0");
+  auto lab = std::make_unique<Particles>(test_lab_context());
+  lab->model.controls().set("count=100");
+  lab->model.controls().set("warmup=0");
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
   glDebugMessageCallback(record_group, nullptr);
   glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
   g_groups.clear();
   for (const std::string mode : {"lines", "points", "billboards"}) {
-    lab->controls().set("draw=" + mode);
+    lab->model.controls().set("draw=" + mode);
     run_frames(*lab, 1);
   }
   glDebugMessageCallback(nullptr, nullptr);
   glDisable(GL_DEBUG_OUTPUT);
   EXPECT_EQ(std::count(g_groups.begin(), g_groups.end(), "particles"), 3);
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-  lab->teardown();
 }
 
 // The CPU splat layer (splat_layer.h) against the GL reference, per draw mode, on the same
@@ -161,13 +161,11 @@ Comparison compare(const Image& a, const Image& b) {
 }
 
 Image render_with(const std::string& renderer, const std::string& mode, int frames) {
-  auto lab = make_particles_lab(test_lab_context());
-  lab->setup();
+  auto lab = std::make_unique<Particles>(test_lab_context());
   for (const std::string& s : {std::string("count=20000"), std::string("warmup=100"), std::string("draw=") + mode,
                                std::string("renderer=") + renderer})
-    lab->controls().set(s);
+    lab->model.controls().set(s);
   Image image = run_frames(*lab, frames).image;
-  lab->teardown();
   return image;
 }
 
@@ -185,20 +183,18 @@ TEST_F(ParticlesLab, SplatLayerMatchesTheGlReference) {
 }
 
 TEST_F(ParticlesLab, AutoRendererSplatsAboveTheThreshold) {
-  auto lab = make_particles_lab(test_lab_context());
-  lab->setup();
-  lab->controls().set("warmup=0");
-  lab->controls().set("count=" + std::to_string(ParticlesModel::kSplatAbove));
+  auto lab = std::make_unique<Particles>(test_lab_context());
+  lab->model.controls().set("warmup=0");
+  lab->model.controls().set("count=" + std::to_string(ParticlesModel::kSplatAbove));
   run_frames(*lab, 1);
-  EXPECT_NE(lab->status().find("gl primitives"), std::string::npos) << lab->status();
-  lab->controls().set("count=" + std::to_string(ParticlesModel::kSplatAbove + 1));
+  EXPECT_NE(lab->model.status().find("gl primitives"), std::string::npos) << lab->model.status();
+  lab->model.controls().set("count=" + std::to_string(ParticlesModel::kSplatAbove + 1));
   run_frames(*lab, 1);
-  EXPECT_NE(lab->status().find("cpu splat"), std::string::npos) << lab->status();
-  lab->controls().set("blend=false");  // the layer only adds: other blending goes to GL
+  EXPECT_NE(lab->model.status().find("cpu splat"), std::string::npos) << lab->model.status();
+  lab->model.controls().set("blend=false");  // the layer only adds: other blending goes to GL
   run_frames(*lab, 1);
-  EXPECT_NE(lab->status().find("gl primitives"), std::string::npos) << lab->status();
+  EXPECT_NE(lab->model.status().find("gl primitives"), std::string::npos) << lab->model.status();
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-  lab->teardown();
 }
 
 // k1 is a live control while the curve animates it. The curve's 7th column scales the
@@ -215,26 +211,24 @@ TEST_F(ParticlesLab, CurveScalesTheUsersK1SoTheControlStaysLive) {
   const double mean = (30 + 15 + 45 + 25 + 40 + 20) / 6.0;
   std::vector<Image> images;
   for (const double k1 : {0.0, 80.0}) {
-    auto lab = make_particles_lab(test_lab_context());
-    lab->setup();
+    auto lab = std::make_unique<Particles>(test_lab_context());
     for (const std::string& a :
          {std::string("count=3000"), std::string("warmup=50"), std::string("renderer=gl"), "k1=" + std::to_string(k1)})
-      lab->controls().set(a);
+      lab->model.controls().set(a);
     images.push_back(run_frames(*lab, kFrames).image);
-    EXPECT_NEAR(static_cast<ParticlesModel&>(*lab->model()).system().parameters().k1, k1 * c / mean, 1e-9)
-        << "k1=" << k1;
-    EXPECT_EQ(lab->controls().find_parameter("k1")->value(), format_number(k1));  // the control keeps the user's value
-    lab->teardown();
+    EXPECT_NEAR(lab->model.system().parameters().k1, k1 * c / mean, 1e-9) << "k1=" << k1;
+    EXPECT_EQ(lab->model.controls().find_parameter("k1")->value(),
+              format_number(k1));  // the control keeps the user's value
   }
   EXPECT_NE(images[0].pixels, images[1].pixels);
 }
 
 TEST_F(ParticlesLab, DeclaresTheContractKeysAndTheActions) {
-  auto lab = make_particles_lab(test_lab_context());
+  const ParticlesModel model(test_lab_context());
   for (const char* key : {"dt", "restitution", "k1", "k2", "wind", "attractor", "emitter", "count", "near", "far"})
-    EXPECT_NE(lab->controls().find_parameter(key), nullptr) << key;
+    EXPECT_NE(model.controls().find_parameter(key), nullptr) << key;
   for (const char* action : {"pause", "step", "reset", "curve.toggle", "curve.switch"})
-    EXPECT_NE(lab->controls().find_action(action), nullptr) << action;
+    EXPECT_NE(model.controls().find_action(action), nullptr) << action;
 }
 
 }  // namespace

@@ -100,11 +100,10 @@ void lab_frames(bool quick, int threads, std::vector<BenchResult>& results) {
     LabContext lab_context = app_lab_context();
     lab_context.profiler = &profiler;
     LabHost host(*find_lab("particles"), lab_context, false);
-    Lab& lab = host.lab();
-    const auto& model = dynamic_cast<const ParticlesModel&>(*lab.model());
-    lab.controls().set("count=100000");
-    lab.controls().set(std::string("draw=") + mode);
-    lab.controls().set("threads=" + std::to_string(threads));  // the step, the colours and the splat bands
+    const auto& model = dynamic_cast<const ParticlesModel&>(host.model());
+    host.controls().set("count=100000");
+    host.controls().set(std::string("draw=") + mode);
+    host.controls().set("threads=" + std::to_string(threads));  // the step, the colours and the splat bands
     const auto frame = [&host, &profiler] {
       host.step(1.0 / 60.0, dock_layout(kWidth, kHeight, false));
       glFinish();

@@ -46,8 +46,8 @@ void menu_bar(PanelMenu& menu) {
 
 }  // namespace
 
-int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message,
-                      PanelMenu* menu) {
+int draw_docked_panel(LabModel& model, LabView& view, const std::string& title, int width, int height, int panel_width,
+                      std::string* message, PanelMenu* menu) {
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width), 0), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(panel_width), static_cast<float>(height)), ImGuiCond_Always);
   // The user may resize it between 160 pixels and the layout's 45 %; below ~355 pixels of window
@@ -63,10 +63,9 @@ int draw_docked_panel(Lab& lab, const std::string& title, int width, int height,
   if (menu) *menu = choices;
   ImGuiWindow* const panel_window = ImGui::GetCurrentWindow();
   try {
-    // The file chooser's shipped files: the lab's own data paths (every registered lab has a model).
-    const LabModel* model = lab.model();
-    draw_controls_panel(lab.controls(), model != nullptr ? model->context().paths : data_paths());
-    lab.panel();
+    // The file chooser's shipped files: the lab's own data paths.
+    draw_controls_panel(model.controls(), model.context().paths);
+    view.panel();
   } catch (const std::exception& e) {
     // A change thrown out of the middle of a widget (a button whose action fails, a combo's choice
     // that does not load) leaves ImGui's ID, tree and popup stacks as they were at the throw:

@@ -7,7 +7,8 @@
 #include <string>
 
 #include "app/lab_session.h"
-#include "labs/lab.h"
+#include "labs/lab_model.h"
+#include "labs/lab_view.h"
 
 namespace cglab {
 
@@ -34,10 +35,10 @@ struct PanelMenu {
 
 // Draws the docked panel (an ImGui window between NewFrame and Render): a menu bar (File: Save
 // image, Screenshot, Back to the launcher, Quit; View: Panel, Help), the controls generated from
-// the lab's declaration, then the lab's own widgets. Returns the panel's width after any resize by
-// the user; an exception from a widget becomes *message; the menu's choices go to *menu (if given).
-int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message,
-                      PanelMenu* menu = nullptr);
+// the model's declaration, then the view's own widgets. Returns the panel's width after any resize
+// by the user; an exception from a widget becomes *message; the menu's choices go to *menu (if given).
+int draw_docked_panel(LabModel& model, LabView& view, const std::string& title, int width, int height, int panel_width,
+                      std::string* message, PanelMenu* menu = nullptr);
 
 // Replayed mouse events over the panel, fed to ImGui frame by frame (before ImGui::NewFrame): the
 // pointer's position and left button. A press and its release never reach ImGui in the same

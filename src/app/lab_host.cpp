@@ -18,24 +18,18 @@
 
 namespace cglab {
 
-namespace {
-
-const LabInfo& registered_lab(const std::string& name) {
-  create_lab_model(name);  // the usage error for an unknown name
-  return *find_lab(name);
-}
-
-}  // namespace
-
 LabHost::LabHost(const LabInfo& info, const LabContext& context, bool with_panel)
-    : info_(info), lab_(info.create(context)), with_panel_(with_panel) {
-  lab_->setup();
-}
+    : LabHost(info, info.create(context), with_panel) {}
 
 LabHost::LabHost(const std::string& name, bool with_panel, const LabContext* context)
     : LabHost(registered_lab(name), context ? *context : app_lab_context(), with_panel) {}
 
-LabHost::~LabHost() { lab_->teardown(); }
+LabHost::LabHost(const LabInfo& info, ModelAndView lab, bool with_panel)
+    : info_(info), model_(std::move(lab.model)), view_(std::move(lab.view)), with_panel_(with_panel) {
+  view_->setup();
+}
+
+LabHost::~LabHost() { view_->teardown(); }
 
 void LabHost::play(std::vector<ReplayEvent> events, std::string path) {
   replay_ = std::move(events);
@@ -47,7 +41,7 @@ void LabHost::play(std::vector<ReplayEvent> events, std::string path) {
 
 void LabHost::record_to(ReplayRecorder* recorder, const long long* clock) {
   recorder_ = recorder, clock_ = clock;
-  lab_->controls().set_observer([this](const std::string& event) { record(event, in_panel_); });
+  model_->controls().set_observer([this](const std::string& event) { record(event, in_panel_); });
 }
 
 void LabHost::record(const std::string& event, bool from_panel) {
@@ -55,7 +49,7 @@ void LabHost::record(const std::string& event, bool from_panel) {
   const long long frame = (clock_ ? *clock_ : frame_) + (from_panel ? 1 : 0);
   recorder_->record(ReplayEvent{frame, event, 0, from_panel});
   // A gesture's own changes are compared with what was last written, not written twice.
-  if (in_gesture_) gesture_baseline_ = lab_->controls().values();
+  if (in_gesture_) gesture_baseline_ = model_->controls().values();
 }
 
 void LabHost::begin(long long frame, PanelPointer* pointer) {
@@ -66,13 +60,13 @@ void LabHost::begin(long long frame, PanelPointer* pointer) {
     if (is_panel_mouse(e)) {
       if (with_panel_ && pointer) pointer->push(parse_panel_mouse(e.event));
     } else if (replay_has_panel_changes_ || !(with_panel_ && e.from_panel)) {
-      apply_replay_event(replay_path_, lab_->controls(), e);
+      apply_replay_event(replay_path_, model_->controls(), e);
     }
   }
 }
 
 void LabHost::key(const std::string& key) {
-  if (const Action* a = lab_->controls().find_action_by_key(key)) lab_->controls().invoke(a->name);
+  if (const Action* a = model_->controls().find_action_by_key(key)) model_->controls().invoke(a->name);
 }
 
 void LabHost::mouse(const MouseEvent& e, bool imgui_wants_mouse, int view_width, int framebuffer_height,
@@ -82,11 +76,11 @@ void LabHost::mouse(const MouseEvent& e, bool imgui_wants_mouse, int view_width,
     // What the gesture changed in the lab's parameters (a drag's camera angles, the wheel's
     // distance, a dragged obstacle, a picked particle), beyond the events the lab itself sent
     // through its controls meanwhile: recorded as the lab's own `set` events.
-    Controls& controls = lab_->controls();
+    Controls& controls = model_->controls();
     in_gesture_ = recorder_ != nullptr;
     if (in_gesture_) gesture_baseline_ = controls.values();
     try {
-      lab_->mouse(e);
+      view_->mouse(e);
     } catch (...) {
       in_gesture_ = false;
       throw;
@@ -114,22 +108,22 @@ void LabHost::mouse(const MouseEvent& e, bool imgui_wants_mouse, int view_width,
 }
 
 void LabHost::step(double dt, const DockLayout& layout) {
-  if (dt >= 0) lab_->update(dt);
+  if (dt >= 0) model_->update(dt);
   glViewport(0, 0, layout.view_width, layout.view_height);
-  lab_->draw(layout.view_width, layout.view_height);
+  view_->draw(layout.view_width, layout.view_height);
 }
 
 int LabHost::panel(int width, int height, int panel_width, std::string* message, PanelMenu* menu) {
   // Replaying a recording that holds the panel's changes: the replayed clicks move the pointer
   // and nothing else (their changes come from the recording, exactly as made).
-  Controls& controls = lab_->controls();
+  Controls& controls = model_->controls();
   const bool mute = replay_has_panel_changes_ && replay_pending();
   std::vector<std::string> before;
   if (mute) before = controls.values(), controls.set_muted(true);
   in_panel_ = true;
   int resized = panel_width;
   try {
-    resized = draw_docked_panel(*lab_, info_.title, width, height, panel_width, message, menu);
+    resized = draw_docked_panel(*model_, *view_, info_.title, width, height, panel_width, message, menu);
   } catch (...) {
     in_panel_ = false;
     if (mute) controls.set_muted(false), controls.restore_values(before);
@@ -148,7 +142,8 @@ Image LabHost::read_view(const DockLayout& layout) const {
 std::string LabHost::inspect_json() const {
   JsonWriter json;
   json.begin_object();
-  lab_->inspect(json);
+  model_->inspect(json);
+  view_->inspect(json);
   json.end_object();
   return json.str() + "\n";
 }
@@ -200,7 +195,7 @@ LabHost& OpenedLabs::open(const std::string& name, const std::function<void(LabH
 std::string render_single_frame(const ArgParser& parser, const std::string& lab_name, int width, int height) {
   gl::HeadlessContext surface(width, height);
   LabHost host(lab_name, false);
-  host.play(apply_lab_options(parser, host.lab(), -1), parser.get("--replay"));
+  host.play(apply_lab_options(parser, host.controls(), -1), parser.get("--replay"));
   host.begin(std::numeric_limits<long long>::max(), nullptr);
   HeadlessRun run;
   run.width = width, run.height = height, run.update = false;

@@ -1,9 +1,14 @@
 // The one owner of an opened lab's frame (docs/architecture.md "The lab host"): LabHost makes the
-// lab in the GL context of its surface and tears it down there, and does what happens in every
+// lab — its GL-free model and the view that draws it, through the registry (app/lab_registry.h) —
+// in the GL context of its surface and tears the view down there, and does what happens in every
 // frame the same way in the window, the page, `cglab shot`, the no-display gallery, the one-frame
 // dumps and the benches — the replay's events due at the frame, the user's input in the order it
 // came (keys and mouse, one queue), the lab's update, its draw into the view left of the docked
 // panel, one ImGui frame of that panel, the recording and the read-back.
+//
+// Each call goes to the half of the lab it belongs to: controls, update, animating, status,
+// offline work and the dump's state to the model; setup, teardown, drawing, the panel's own
+// widgets, mouse events and what drawing read back (the dump's rest) to the view.
 //
 // What differs between those runs lies behind two small backends: the surface the frames are
 // drawn on (a GLFW window, the EGL pbuffer, the page's WebGL canvas — gl/window.h,
@@ -24,6 +29,7 @@
 #include <vector>
 
 #include "app/docked_panel.h"
+#include "app/lab_registry.h"
 #include "app/lab_session.h"
 #include "core/image.h"
 #include "labs/panel.h"
@@ -40,18 +46,31 @@ struct UserInput {
 
 class LabHost {
  public:
-  // Makes the lab of `info` from `context` in the GL context that is current now, and sets it up.
+  // Makes the lab of `info` from `context` in the GL context that is current now, and sets its
+  // view up.
   // `with_panel`: this run draws the docked panel, so replayed panel clicks reach it.
   LabHost(const LabInfo& info, const LabContext& context, bool with_panel);
-  // The lab `name` of the registry (create_lab's usage error when there is none), with `context`
+  // The lab `name` of the registry (registered_lab's usage error when there is none), with `context`
   // (null: the app's, app_lab_context()).
   LabHost(const std::string& name, bool with_panel, const LabContext* context = nullptr);
-  ~LabHost();  // the lab's teardown: its GL context must still be current
+  ~LabHost();  // the view's teardown: its GL context must still be current
   LabHost(const LabHost&) = delete;
   LabHost& operator=(const LabHost&) = delete;
 
-  Lab& lab() { return *lab_; }
   const LabInfo& info() const { return info_; }
+  // The lab's model, for what a caller reads of its own lab (a bench's statistics).
+  LabModel& model() { return *model_; }
+
+  // Everything the user can change or do (the model's declaration, core/controls.h).
+  Controls& controls() { return model_->controls(); }
+  // True while the model wants continuous frames (simulation running, progressive render).
+  bool animating() const { return model_->animating(); }
+  // The model's line for the status bar.
+  std::string status() const { return model_->status(); }
+  // Headless pictures (`cglab shot`, the gallery, the dumps) call this before the first frame: the
+  // model then does completely and the same way every time what a window spreads over frames by
+  // the wall clock (the ray tracer's progressive passes).
+  void set_offline(bool offline) { model_->set_offline(offline); }
 
   // The replay to play from the next begin(): validated events of `path` (lab_session.h). When it
   // carries the panel's own changes (events marked from_panel), those are applied as recorded and
@@ -78,19 +97,23 @@ class LabHost {
   // recorded at panel coordinates (ImGui's: y down, points).
   void mouse(const MouseEvent& event, bool imgui_wants_mouse, int view_width, int framebuffer_height,
              float points_per_pixel_x, float points_per_pixel_y);
-  // The lab's update(dt) (none when dt < 0), then its draw into the view of `layout`.
+  // The model's update(dt) (none when dt < 0), then the view's draw into the view of `layout`.
   void step(double dt, const DockLayout& layout);
-  // draw_docked_panel; the changes it makes are the panel's.
+  // draw_docked_panel of the model's controls and the view's widgets; the changes it makes are the
+  // panel's.
   int panel(int width, int height, int panel_width, std::string* message, PanelMenu* menu = nullptr);
   // The view as drawn (the framebuffer's bottom-left layout.view_width × view_height pixels).
   Image read_view(const DockLayout& layout) const;
-  // Lab::inspect as one JSON object and a newline, as the dumps print it.
+  // The lab's state as the dumps print it: one JSON object of the model's members, then the view's
+  // (what it read back from GL), and a newline.
   std::string inspect_json() const;
 
  private:
   void record(const std::string& event, bool from_panel);
+  LabHost(const LabInfo& info, ModelAndView lab, bool with_panel);
   const LabInfo& info_;
-  std::unique_ptr<Lab> lab_;
+  std::unique_ptr<LabModel> model_;
+  std::unique_ptr<LabView> view_;  // after model_: destroyed first, as it refers to the model
   std::vector<ReplayEvent> replay_;
   std::string replay_path_;
   bool with_panel_;
@@ -148,7 +171,7 @@ class OpenedLabs {
 // The one-frame dumps (`rotations dump`, `flight dump`): in a headless surface of the given size,
 // makes the lab, applies --set, --input and every --replay event in order (a dump is one frame,
 // and no animation step runs, so the state is exactly what the inputs made), draws one frame, and
-// returns Lab::inspect's JSON, read while the surface is still current.
+// returns LabHost::inspect_json, read while the surface is still current.
 std::string render_single_frame(const ArgParser& parser, const std::string& lab_name, int width, int height);
 
 // `cglab LAB dump [--json] [--size WxH]` with the lab options (docs/rotations-and-flight.md): parses `args`

@@ -194,9 +194,7 @@ void apply_replay_event(const std::string& path, Controls& controls, const Repla
   }
 }
 
-std::unique_ptr<Lab> create_lab(const std::string& name) { return create_lab(name, app_lab_context()); }
-
-std::unique_ptr<Lab> create_lab(const std::string& name, LabContext context) {
+const LabInfo& registered_lab(const std::string& name) {
   const LabInfo* info = find_lab(name);
   if (!info) {
     std::string list;
@@ -204,7 +202,7 @@ std::unique_ptr<Lab> create_lab(const std::string& name, LabContext context) {
     for (const auto& l : labs()) list += (list.empty() ? "" : ", ") + std::string(l.name), names.emplace_back(l.name);
     throw UsageError("unknown lab '" + name + "'" + did_you_mean(name, names) + "; labs: " + list);
   }
-  return info->create(std::move(context));
+  return *info;
 }
 
 std::unique_ptr<LabModel> create_lab_model(const std::string& name) {
@@ -212,9 +210,7 @@ std::unique_ptr<LabModel> create_lab_model(const std::string& name) {
 }
 
 std::unique_ptr<LabModel> create_lab_model(const std::string& name, LabContext context) {
-  const LabInfo* info = find_lab(name);
-  if (!info) create_lab(name);  // the usage error
-  return info->create_model(std::move(context));
+  return registered_lab(name).create_model(std::move(context));
 }
 
 LabContext app_lab_context() {
@@ -310,9 +306,9 @@ void check_record_path(const ArgParser& parser, const std::vector<std::string>& 
     if (e.event.rfind("action ", 0) == 0) refuse_argument(std::string_view(e.event).substr(7));
 }
 
-std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, long long frames) {
-  std::vector<ReplayEvent> replay = read_validated_replay(parser, lab.controls(), frames);
-  apply_set_and_input(parser, lab.controls());
+std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Controls& controls, long long frames) {
+  std::vector<ReplayEvent> replay = read_validated_replay(parser, controls, frames);
+  apply_set_and_input(parser, controls);
   return replay;
 }
 

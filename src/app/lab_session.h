@@ -1,6 +1,6 @@
 // Driving a lab the same way in a window and headlessly: applying --set/--input/--replay, the
 // recorder, and the lab options every command that opens a lab shares (the frame loop is
-// app/lab_frames.h). A replay is data, not a script: every
+// app/lab_host.h). A replay is data, not a script: every
 // event is checked against the lab's controls before the first frame, and actions that write files
 // run from a replay only with --allow-writes (docs/reference.md, "Labs in a window and headless").
 #pragma once
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "app/args.h"
+#include "app/lab_registry.h"
 #include "core/output_file.h"
-#include "labs/lab.h"
 
 namespace cglab {
 
@@ -82,10 +82,9 @@ void validate_replay(const std::string& path, const std::vector<ReplayEvent>& ev
 // apply_event for a replayed event: a failure is an InputError at the event's line of `path`.
 void apply_replay_event(const std::string& path, Controls& controls, const ReplayEvent& event);
 
-// Creates the named lab or fails with a usage error listing the built labs. The lab's view needs
-// a current GL context (LabHost makes one in its surface's); the model alone needs none.
-std::unique_ptr<Lab> create_lab(const std::string& name);
-std::unique_ptr<Lab> create_lab(const std::string& name, LabContext context);
+// The named lab's registry entry, or a usage error listing the built labs. Its view needs a
+// current GL context (LabHost makes the lab in its surface's); the model alone needs none.
+const LabInfo& registered_lab(const std::string& name);
 std::unique_ptr<LabModel> create_lab_model(const std::string& name);
 std::unique_ptr<LabModel> create_lab_model(const std::string& name, LabContext context);
 // What the app hands every lab it creates (labs/lab_context.h): the process's data paths (as set
@@ -114,7 +113,7 @@ void check_record_path(const ArgParser& parser, const std::vector<std::string>& 
 void apply_set_and_input(const ArgParser& parser, Controls& controls);
 // Validates --replay, then applies --set (all), then --input (in order). Replay events are
 // returned for frame-wise use (apply_replay_event with parser.get("--replay")).
-std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Lab& lab, long long frames);
+std::vector<ReplayEvent> apply_lab_options(const ArgParser& parser, Controls& controls, long long frames);
 
 // Handles --list-actions, --list-parameters and --describe-markdown: prints and returns true if
 // any was given (the command then exits 0).

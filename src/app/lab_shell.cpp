@@ -53,9 +53,7 @@ void LabShell::prepare_imgui() {
   if (!io.WantTextInput && io.KeyMap[ImGuiKey_Tab] >= 0) io.KeysDown[io.KeyMap[ImGuiKey_Tab]] = false;
 }
 
-bool LabShell::busy() const {
-  return (host_ && (host_->lab().animating() || host_->replay_pending())) || idle_frames_ <= 2;
-}
+bool LabShell::busy() const { return (host_ && (host_->animating() || host_->replay_pending())) || idle_frames_ <= 2; }
 
 void LabShell::frame(double dt, int width, int height) {
   glViewport(0, 0, width, height);
@@ -247,7 +245,7 @@ void LabShell::stats_overlay() {
                    std::ceil(worst * 1.25f),
                    ImVec2(std::min(300.0f, wide - 2 * ImGui::GetStyle().WindowPadding.x), 40));
   if (host_) {
-    const std::string status = host_->lab().status();
+    const std::string status = host_->status();
     if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
   }
   // Messages (saved screenshots, errors from actions) stay 4 s, then fade out over 1 s.
@@ -286,7 +284,7 @@ void LabShell::help_overlay() {
   } else if (ImGui::BeginTabBar("help")) {
     if (ImGui::BeginTabItem("Keys and mouse")) {
       ImGui::Text("%s - keys and actions", host_->info().title);
-      draw_key_help(host_->lab().controls());
+      draw_key_help(host_->controls());
       ImGui::EndTabItem();
     }
     const std::string_view about = platform_.about ? platform_.about(lab_name_) : std::string_view{};

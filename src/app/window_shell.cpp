@@ -58,9 +58,9 @@ class Shell {
       LabHost& host =
           shell_->open_lab(options.initial_lab, options.initial_context ? &*options.initial_context : nullptr);
       host.play(options.replay, options.replay_path);
-      if (options.fixed_step) host.lab().set_offline(true);
-      for (const auto& s : options.set) host.lab().controls().set(s);
-      for (const auto& list : options.input) host.lab().controls().invoke_all(list);
+      if (options.fixed_step) host.set_offline(true);
+      for (const auto& s : options.set) host.controls().set(s);
+      for (const auto& list : options.input) host.controls().invoke_all(list);
     }
   }
 
@@ -208,8 +208,8 @@ std::vector<std::string> render_gallery(const std::string& directory, int width,
   for (const LabInfo& info : labs()) {
     if (!info.create) continue;
     LabHost host(info, app_lab_context(), false);
-    host.lab().set_offline(true);
-    host.lab().controls().invoke_all(info.gallery_input);
+    host.set_offline(true);
+    host.controls().invoke_all(info.gallery_input);
     HeadlessRun run;
     run.width = width, run.height = height, run.frames = info.gallery_frames;
     run_headless_frames(run, host);

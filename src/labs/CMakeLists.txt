@@ -1,10 +1,11 @@
 # labs/ — one lab per folder: a GL-free model and a view that draws it (docs/architecture.md).
 #
 # cglab::lab_model is the GL-free half every lab model builds on (LabContext, LabModel);
-# cglab::labs is the code the views share (the Lab interface, the panel, the file chooser, the
+# cglab::labs is the code the views share (the LabView interface, the panel, the file chooser, the
 # matrix-stack panel), exposing only its own headers. A lab's folder adds, in its own CMakeLists.txt,
 #   cglab_library(mylab_model SOURCES model/my_model.cpp DEPS cglab::lab_model cglab::mylogic)
-#   cglab_lab_view(mylab SOURCES my_lab.cpp my_view.cpp [DEPS ...])
+#   cglab_lab_view(mylab SOURCES my_view.cpp [DEPS ...])
+# and its registry entry (app/lab_registry.cpp) names MyModel and MyView.
 # Each view is its own target, cglab::LAB_view, that links cglab::labs, its own model and its DEPS:
 # one lab including another lab's folder does not compile. cglab::lab_views links them all (for
 # the app's registry). scripts/check-layers.sh checks the same, and keeps lab_context.*,
@@ -19,7 +20,7 @@ cglab_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp embedded_font_s
 cglab_library(labs SOURCES file_chooser.cpp markdown_document.cpp markdown_view.cpp matrix_stack_panel.cpp matrix_stack_trace.cpp
   model_drawing.cpp panel.cpp ui_fonts.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_fonts.cpp
   DEPS cglab::lab_model cglab::gl cglab::helicopter PkgConfig::IMGUI PkgConfig::MD4C
-  HEADERS embedded_fonts.h lab.h lab_view.h markdown_document.h markdown_view.h matrix_stack_panel.h matrix_stack_trace.h model_drawing.h
+  HEADERS embedded_fonts.h lab_view.h markdown_document.h markdown_view.h matrix_stack_panel.h matrix_stack_trace.h model_drawing.h
           orbit_drag.h panel.h ui_fonts.h)
 target_include_directories(cglab_labs PUBLIC ${IMGUI_INCLUDEDIR}/backends)
 

@@ -2,7 +2,7 @@
 // with a readable label (booleans as checkboxes, choices as combos, wide integer ranges on a log
 // slider, inactive rows hidden), one button per action — a +/- pair as one row of arrow buttons —
 // each with a tooltip giving its help and its key, the file actions as Open…/Save As… buttons of
-// a small built-in file chooser, and a reset button. Labs add their own widgets in Lab::panel().
+// a small built-in file chooser, and a reset button. Labs add their own widgets in LabView::panel().
 #pragma once
 
 #include <map>

@@ -32,11 +32,11 @@ void render_shot(const cglab::ArgParser& parser) {
   const auto [width, height] = parser.get_size("--size", {1280, 720}, 2, 8192);
   const int frames = parser.get_int("--frames", 1, 1, 1000000);
   const std::string lab_name = parser.positional_value("LAB").value_or("");
-  cglab::create_lab_model(lab_name);                         // an unknown lab fails before the canvas is made
+  cglab::registered_lab(lab_name);                           // an unknown lab fails before the canvas is made
   static cglab::gl::HeadlessContext surface(width, height);  // the canvas keeps the picture
   cglab::LabHost host(lab_name, false);
-  host.lab().set_offline(true);
-  host.play(cglab::apply_lab_options(parser, host.lab(), frames), parser.get("--replay"));
+  host.set_offline(true);
+  host.play(cglab::apply_lab_options(parser, host.controls(), frames), parser.get("--replay"));
   cglab::HeadlessRun run;
   run.width = width, run.height = height, run.frames = frames;
   cglab::run_headless_frames(run, host);

@@ -45,8 +45,8 @@ class WebShell {
     window_.on_mouse = [this](const MouseEvent& e) { shell_->queue(UserInput{false, {}, e}); };
     if (!options.lab.empty()) {
       LabHost& host = shell_->open_lab(options.lab);
-      for (const auto& s : options.set) host.lab().controls().set(s);
-      for (const auto& list : options.input) host.lab().controls().invoke_all(list);
+      for (const auto& s : options.set) host.controls().set(s);
+      for (const auto& list : options.input) host.controls().invoke_all(list);
     }
     last_ = window_.time();
   }
@@ -80,7 +80,7 @@ class WebShell {
     p.lab_shown = [](const std::string& lab) { report_to_page("lab", lab.c_str()); };
     p.first_opened = [](LabHost& host) {
       // Every change through Controls — panel, key or URL — reaches the page too (tests/web read it).
-      host.lab().controls().set_observer([](const std::string& event) { report_to_page("event", event.c_str()); });
+      host.controls().set_observer([](const std::string& event) { report_to_page("event", event.c_str()); });
     };
     return p;
   }

@@ -64,8 +64,8 @@ using Script = std::function<void(long long frame, const DockLayout& layout, Pan
 Outcome run_live(const std::string& lab, long long frames, const std::string& recording, const Script& script) {
   gl::HeadlessContext surface(kWidth, kHeight);
   LabHost host(lab, true);
-  host.lab().set_offline(true);
-  for (const auto& s : starting_sets(lab)) host.lab().controls().set(s);
+  host.set_offline(true);
+  for (const auto& s : starting_sets(lab)) host.controls().set(s);
   ReplayRecorder recorder(recording);
   host.record_to(&recorder, nullptr);
   HeadlessRun run;
@@ -260,9 +260,9 @@ TEST_P(RecordingProperty, EachActionAndParameterRoundTrips) {
     if (next >= actions.size() + assignments.size()) return;
     try {
       if (next < actions.size())
-        host.lab().controls().invoke(actions[next]);
+        host.controls().invoke(actions[next]);
       else
-        host.lab().controls().set(assignments[next - actions.size()]);
+        host.controls().set(assignments[next - actions.size()]);
     } catch (const std::exception&) {  // refused now (no inspected pixel, no curve): not an event
     }
     ++next;

@@ -83,8 +83,8 @@ int run_shot_command(std::span<const std::string> args) {
   HeadlessRun run;
   run.width = width, run.height = height, run.frames = frames, run.panel = parser.has("--panel");
   LabHost host(lab_name, run.panel, &context);
-  host.lab().set_offline(true);
-  apply_set_and_input(parser, host.lab().controls());
+  host.set_offline(true);
+  apply_set_and_input(parser, host.controls());
   host.play(std::move(replay), parser.get("--replay"));
   if (recorder) host.record_to(&*recorder, nullptr);
   if (list_items) run.items = &items;

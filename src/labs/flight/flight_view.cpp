@@ -22,7 +22,6 @@
 #include "core/image.h"
 #include "geometry/surfaces.h"
 #include "gl/draw.h"
-#include "labs/flight/flight_lab.h"
 
 namespace cglab {
 
@@ -268,10 +267,6 @@ void FlightView::inspect(JsonWriter& json) const {
   for (const auto& n : main_pass_nodes_)
     json.begin_object().key("path").value(n.path).key("modelview").value(n.modelview).end_object();
   json.end_array();
-}
-
-std::unique_ptr<Lab> make_flight_lab(const LabContext& context) {
-  return make_model_view_lab<FlightModel, FlightView>(context);
 }
 
 }  // namespace cglab

@@ -3,7 +3,6 @@
 #include "labs/homework/homework_view.h"
 
 #include "gl/gl.h"
-#include "labs/homework/homework_lab.h"
 
 namespace cglab {
 
@@ -26,10 +25,6 @@ void HomeworkView::draw(int width, int height) {
 bool HomeworkView::mouse(const MouseEvent& event) {
   return drag_.handle(
       event, [this](double dx, double dy) { model_.orbit(dx, dy); }, [this](double notches) { model_.zoom(notches); });
-}
-
-std::unique_ptr<Lab> make_homework_lab(const LabContext& context) {
-  return make_model_view_lab<HomeworkModel, HomeworkView>(context);
 }
 
 }  // namespace cglab

@@ -5,6 +5,6 @@ cglab_library(particles_model
           model/particle_inspector.cpp model/particles_student.cpp
   DEPS cglab::lab_model cglab::particles cglab::curves cglab::exercise)
 cglab_lab_view(particles
-  SOURCES particles_lab.cpp particles_view.cpp particles_view_particles.cpp particles_view_panel.cpp particles_view_explain.cpp
+  SOURCES particles_view.cpp particles_view_particles.cpp particles_view_panel.cpp particles_view_explain.cpp
           segment_text.cpp
   DEPS cglab::splat)

@@ -3,4 +3,4 @@
 cglab_library(raytrace_model
   SOURCES model/raytrace_model.cpp model/raytrace_image.cpp model/pixel_inspector.cpp
   DEPS cglab::lab_model cglab::raytrace cglab::spd)
-cglab_lab_view(raytrace SOURCES raytrace_lab.cpp raytrace_view.cpp raytrace_view_panel.cpp raytrace_inspector_panel.cpp)
+cglab_lab_view(raytrace SOURCES raytrace_view.cpp raytrace_view_panel.cpp raytrace_inspector_panel.cpp)

@@ -8,7 +8,6 @@
 #include "gl/draw.h"
 #include "gl/gl.h"
 #include "helicopter/helicopter_model.h"
-#include "labs/rotations/rotations_lab.h"
 
 namespace cglab {
 
@@ -136,10 +135,6 @@ void RotationsView::inspect(JsonWriter& json) const {
     json.end_object();
   }
   json.end_array();
-}
-
-std::unique_ptr<Lab> make_rotations_lab(const LabContext& context) {
-  return make_model_view_lab<RotationsModel, RotationsView>(context);
 }
 
 }  // namespace cglab

@@ -198,12 +198,12 @@ TEST(ParticleColors, TableMatchesTheRampWithinOneUnit) {
   }
 }
 
-TEST(ParticlesModel, IsRegisteredAndDumpsTheInspectedParticle) {
-  auto model = make_particles_model(test_lab_context());
-  model->controls().set("count=50");
-  model->controls().set("inspect.particle=3");
-  model->update(1.0 / 60);
-  const std::string dump = inspected_json(*model);
+TEST(ParticlesModel, DumpsTheInspectedParticle) {
+  ParticlesModel model(test_lab_context());
+  model.controls().set("count=50");
+  model.controls().set("inspect.particle=3");
+  model.update(1.0 / 60);
+  const std::string dump = inspected_json(model);
   EXPECT_NE(dump.find("\"particles\":50"), std::string::npos) << dump;
   EXPECT_NE(dump.find("\"inspected\":{\"index\":3"), std::string::npos) << dump;
 }

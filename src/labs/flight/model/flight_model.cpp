@@ -255,8 +255,4 @@ void FlightModel::inspect_scene(JsonWriter& json) const {
   json.key("ground_y").value(scene_.ground.y);
 }
 
-std::unique_ptr<LabModel> make_flight_model(const LabContext& context) {
-  return std::make_unique<FlightModel>(context);
-}
-
 }  // namespace cglab

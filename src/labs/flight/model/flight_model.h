@@ -94,7 +94,4 @@ class FlightModel final : public LabModel {
   std::string student_broken_;  // non-empty once the student's code crashed or hung: why
 };
 
-// The model alone, for GL-free users (the registry's create_model, tests).
-std::unique_ptr<LabModel> make_flight_model(const LabContext& context);
-
 }  // namespace cglab

@@ -141,8 +141,4 @@ void HomeworkModel::inspect(JsonWriter& json) const {
   json.end_array();
 }
 
-std::unique_ptr<LabModel> make_homework_model(const LabContext& context) {
-  return std::make_unique<HomeworkModel>(context);
-}
-
 }  // namespace cglab

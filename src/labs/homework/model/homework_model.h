@@ -66,7 +66,4 @@ class HomeworkModel final : public LabModel {
   double span_ = homework::kFigureSpan;
 };
 
-// The model alone, for GL-free users (the registry's create_model, tests).
-std::unique_ptr<LabModel> make_homework_model(const LabContext& context);
-
 }  // namespace cglab

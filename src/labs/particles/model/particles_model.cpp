@@ -36,10 +36,6 @@ ParticlesModel::ParticlesModel(LabContext context) : LabModel(std::move(context)
 
 ParticlesModel::~ParticlesModel() = default;
 
-std::unique_ptr<LabModel> make_particles_model(const LabContext& context) {
-  return std::make_unique<ParticlesModel>(context);
-}
-
 void ParticlesModel::reset() {
   needs_warmup_ = true;
   if (walker_) walker_->restart(*curve_, curves::steps_for_increment(t_increment_), curve_method());

@@ -198,7 +198,4 @@ class ParticlesModel final : public LabModel {
   int view_ = static_cast<int>(View::student);
 };
 
-// The model alone (LabInfo::create_model): tests and GL-free users.
-std::unique_ptr<LabModel> make_particles_model(const LabContext& context);
-
 }  // namespace cglab

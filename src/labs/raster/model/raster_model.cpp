@@ -294,8 +294,4 @@ void RasterModel::inspect(JsonWriter& json) const {
   json.end_object();
 }
 
-std::unique_ptr<LabModel> make_raster_model(const LabContext& context) {
-  return std::make_unique<RasterModel>(context);
-}
-
 }  // namespace cglab

@@ -123,7 +123,4 @@ class RasterModel final : public LabModel {
   std::vector<char> student_covered_, reference_covered_;
 };
 
-// The model alone, for GL-free users (tests, dumps); LabInfo::create_model.
-std::unique_ptr<LabModel> make_raster_model(const LabContext& context);
-
 }  // namespace cglab

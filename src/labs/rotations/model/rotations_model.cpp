@@ -198,9 +198,3 @@ void RotationsModel::stored_state(JsonWriter& json, std::size_t i) const {
 }
 
 }  // namespace cglab
-
-namespace cglab {
-std::unique_ptr<LabModel> make_rotations_model(const LabContext& context) {
-  return std::make_unique<RotationsModel>(context);
-}
-}  // namespace cglab

@@ -105,8 +105,3 @@ class RotationsModel final : public LabModel {
 };
 
 }  // namespace cglab
-
-namespace cglab {
-// The model alone, for GL-free users (the registry's create_model, tests).
-std::unique_ptr<LabModel> make_rotations_model(const LabContext& context);
-}  // namespace cglab

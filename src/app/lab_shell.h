@@ -15,6 +15,7 @@
 #include "app/docked_panel.h"
 #include "app/lab_host.h"
 #include "app/student_choice.h"
+#include "labs/markdown_document.h"
 
 namespace cglab {
 
@@ -59,8 +60,10 @@ class LabShell {
   const std::string& lab_name() const { return lab_name_; }
   const std::string& message() const { return message_; }
   void say(const std::string& message) { message_ = message; }
+  // The F1 help, on its "About this assignment" tab when `about` (and the lab has one).
+  void show_help(bool about) { show_help_ = true, about_chosen_ = about; }
   bool panel_shown() const { return show_panel_; }
-  int panel_width() const { return panel_width_; }
+  int panel_width() const { return panel_width_; }  // its share at the last frame's window width
 
  private:
   void key(const std::string& key);
@@ -69,6 +72,7 @@ class LabShell {
   void menu_chosen(const PanelMenu& menu);
   void launcher();
   void stats_overlay();
+  void overlay_message();
   void help_overlay();
 
   // The launcher's lab: opened with the student library chosen there, if any (student_choice.h).
@@ -86,12 +90,17 @@ class LabShell {
   bool save_view_requested_ = false, screenshot_requested_ = false;
   std::size_t launcher_choice_ = 0;
   int panel_width_ = kDefaultPanelWidth;
+  double panel_share_ = 0;    // of the window's width (0: from panel_width_ at the first frame)
+  float overlay_bottom_ = 0;  // where the overlay ended last drawn (points): teaching windows go below
   int view_width_ = 1 << 30, framebuffer_height_ = 0;  // of this frame, in framebuffer pixels
   int idle_frames_ = 0;
   std::string message_, shown_message_;
   double message_since_ = 0;
   bool waiting_ = false;  // the last frame waited for an event (the lab is idle)
   std::array<float, 120> frame_times_{};
+  bool about_chosen_ = false;  // the About tab is to be selected at the help's next frame
+  std::string about_lab_;      // the lab whose about page about_blocks_ holds
+  std::vector<MarkdownBlock> about_blocks_;
   std::size_t frame_count_ = 0;
 };
 

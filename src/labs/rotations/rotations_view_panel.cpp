@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/counted.h"
 #include "labs/matrix_stack_panel.h"
 #include "labs/panel.h"
 #include "labs/rotations/rotations_view.h"
@@ -21,7 +22,7 @@ using rotations::GlCall;
 void gl_calls(const std::vector<GlCall>& calls) {
   ImGui::TextDisabled("GL calls (after glPushMatrix, under the view):");
   for (const GlCall& call : calls) {
-    ImGui::BulletText("%s", call.text().c_str());
+    wrapped_bullet(call.text());
     if (call.op == GlCall::Op::MultMatrix) matrix_text(call.matrix);
   }
 }
@@ -75,7 +76,8 @@ void RotationsView::panel() {
   std::string recent;
   const std::size_t shown = std::min<std::size_t>(history.size(), 16);
   for (std::size_t i = history.size() - shown; i < history.size(); ++i) recent += history[i].name() + " ";
-  ImGui::Text("%zu inputs since reset%s %s", history.size(), history.size() > shown ? ", last:" : ":", recent.c_str());
+  ImGui::Text("%s since reset%s %s", counted(history.size(), "input").c_str(), history.size() > shown ? ", last:" : ":",
+              recent.c_str());
   ImGui::Text("worst drift from an exact rotation: %.3e", fleet.worst_drift());
   if (model_.animating())
     ImGui::TextColored(ImVec4(0.3f, 0.8f, 1.f, 1.f),
@@ -114,7 +116,7 @@ void RotationsView::helicopter_section(std::size_t i) {
   const rotations::HelicopterFleet& fleet = model_.fleet();
   const rotations::Orientation& o = fleet.orientation(i);
   ImGui::PushID(static_cast<int>(i));
-  if (ImGui::CollapsingHeader(kTitles[i], ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (ImGui::CollapsingHeader(fitted_title(kTitles[i]).c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::TextWrapped("%s", o.rule());
     switch (i) {
       case 0: {
@@ -149,7 +151,7 @@ void RotationsView::helicopter_section(std::size_t i) {
     }
     gl_calls(fleet.modeling_calls(i));
     ImGui::Text("drift %.3e", o.drift());
-    if (ImGui::TreeNode("modelview read back from GL")) {
+    if (ImGui::TreeNode("GL modelviews")) {
       matrix_text(readback_.modelviews[i]);
       ImGui::TreePop();
     }

@@ -17,6 +17,10 @@
 //   dense-1k-spheres … dense-1m-spheres   dense random clouds (dense_cloud), nearly every ray hits
 //   spd-teapot|gears|tetra|mount-triangles   SPD's triangle scenes against Embree's triangle mesh
 //   lab-first-pass-spheres|mirrors|glass   the ray-tracing lab's first 640x480 pass on 2 threads (ms)
+//   render-dense-1k-spheres … render-dense-1m-spheres   the render path (render(), trace_seconds, an
+//     ambient-only material, ids kept) on the dense clouds, 1 and 2 threads, against Embree's
+//     rtcIntersect1 writing each pixel's hit id
+//   spd-render-balls … spd-render-tree   whole --spd renders of the seven SPD scenes, 1 and 2 threads
 // --quick: 256² rays, 10^3 and 10^5 spheres for the scaling rows, 64² pixels for the SPD rows. Repetitions of compared
 // configurations alternate (see bench_raytrace). --only SUBSTRING runs
 // just the groups of rows whose names contain it. Built into cglab-bench, not cglab (src/app/CMakeLists.txt).
@@ -28,6 +32,7 @@
 #include <ctime>
 #include <functional>
 #include <initializer_list>
+#include <utility>
 
 #include <sstream>
 
@@ -262,8 +267,9 @@ class EmbreePeer {
   EmbreePeer(const EmbreePeer&) = delete;
   EmbreePeer& operator=(const EmbreePeer&) = delete;
 
-  // One pass over the image (same tile order as ours, so both see the same ray coherence).
-  void trace_once(Timing& timing) const {
+  // One pass over the image (same tile order as ours, so both see the same ray coherence); with
+  // `ids`, each pixel's hit written there (primitive + 1, 0: none), as a render writes its id.
+  void trace_once(Timing& timing, std::uint32_t* ids = nullptr) const {
     const RayCamera camera(scene_.camera);
     const int w = scene_.camera.width, h = scene_.camera.height;
     std::uint64_t hits = 0;
@@ -287,7 +293,11 @@ class EmbreePeer {
             rh.ray.mask = UINT32_MAX;
             rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
             rtcIntersect1(rtc_scene_, &context, &rh);
-            hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            const bool hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+            hits += hit;
+            if (ids)
+              ids[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)] =
+                  hit ? rh.hit.primID + 1 : 0;
           }
     });
     timing.add(static_cast<double>(w) * h, s, thread_cpu_seconds() - cpu0);
@@ -370,6 +380,22 @@ double load_average() {
   return getloadavg(load, 1) == 1 ? load[0] : -1;
 }
 
+// Our row of a comparison with `note`, and where Embree was measured (`embree` not null) the ratios
+// appended to the note (`embree_extra` inside their parentheses) and Embree's row after ours.
+void push_compared_rows(const std::string& name, const Timing& ours, const Timing* embree, std::string note,
+                        const std::string& embree_extra, std::vector<BenchResult>& results) {
+  if (embree) {
+    char ratios[256];
+    std::snprintf(ratios, sizeof ratios, "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits%s)",
+                  ours.best_rays_per_second / embree->best_rays_per_second,
+                  embree->best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray, 1e9 / embree->best_rays_per_second,
+                  static_cast<unsigned long long>(embree->hits), embree_extra.c_str());
+    note += ratios;
+  }
+  results.push_back({name, 1, ours.best_rays_per_second, "rays/s", note});
+  if (embree) results.push_back({"peer-embree-" + name, 1, embree->best_rays_per_second, "rays/s", embree->spread()});
+}
+
 // One scene's primary rays on one thread, ours and, where Embree is built in, its rtcIntersect1
 // passes alternating with ours (best of 3 each): our row with the per-ray breakdown and the ratio,
 // then Embree's row.
@@ -387,35 +413,145 @@ void compare_with_embree(const std::string& name, const Scene& scene, std::vecto
   const Timing& ours = passes.timing;
   const TraversalStats visits = traversal_stats(scene, accel);
   char note[512];
-  int used = std::snprintf(
+  std::snprintf(
       note, sizeof note,
       "%.1f ns/ray, %.2f node visits, %.2f primitive tests per ray; %llu hits; %s; 1-min load %.2f before, %.2f after",
       1e9 / ours.best_rays_per_second, visits.nodes, visits.primitives, static_cast<unsigned long long>(ours.hits),
       ours.spread().c_str(), load_before, load_average());
 #ifdef CGLAB_HAVE_EMBREE
-  std::snprintf(note + used, sizeof note - static_cast<std::size_t>(used),
-                "; ours/embree %.2f (CPU time %.2f; embree %.1f ns/ray, %llu hits)",
-                ours.best_rays_per_second / embree.best_rays_per_second,
-                embree.best_cpu_ns_per_ray / ours.best_cpu_ns_per_ray, 1e9 / embree.best_rays_per_second,
-                static_cast<unsigned long long>(embree.hits));
+  push_compared_rows(name, ours, &embree, note, "", results);
 #else
-  (void)used;
-#endif
-  results.push_back({name, 1, ours.best_rays_per_second, "rays/s", note});
-#ifdef CGLAB_HAVE_EMBREE
-  results.push_back({"peer-embree-" + name, 1, embree.best_rays_per_second, "rays/s", embree.spread()});
+  push_compared_rows(name, ours, nullptr, note, "", results);
 #endif
 }
 
-// The rows dense-1k … dense-1m-spheres (--quick: 256², up to 10⁵).
-void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& results) {
+// The dense clouds of 10³ … 10⁶ spheres (--quick: 256², up to 10⁵) whose rows PREFIX-1k-spheres …
+// PREFIX-1m-spheres are wanted, each handed to `compare` with its row name.
+void for_each_dense_cloud(const BenchOptions& options, const std::string& prefix,
+                          const std::function<void(const std::string&, Scene)>& compare) {
   const int resolution = options.quick ? 256 : 1024;
   const int sizes[] = {1000, 10000, 100000, 1000000};
   const char* names[] = {"1k", "10k", "100k", "1m"};
   for (int k = 0; k < 4; ++k) {
     if (options.quick && sizes[k] > 100000) break;
-    if (options.wants(std::string("dense-") + names[k] + "-spheres"))
-      compare_with_embree(std::string("dense-") + names[k] + "-spheres", dense_cloud(sizes[k], resolution), results);
+    const std::string name = prefix + "-" + names[k] + "-spheres";
+    if (options.wants(name)) compare(name, dense_cloud(sizes[k], resolution));
+  }
+}
+
+// The render path on the dense clouds: render() as `raytrace render --threads 1 --stats --ids`
+// runs it (eye rays, an ambient-only material's shading, the frame buffer with each pixel's id),
+// its trace_seconds against Embree's rtcIntersect1 writing each pixel's hit id, passes
+// alternating, best of 3; then the same render on 2 threads (wall and CPU time: on the shared
+// machine the wall ratio shows the load as much as the scaling). The note counts the pixels whose
+// id differs from Embree's (float against double arithmetic at grazing hits and ties).
+void compare_render_with_embree(const std::string& name, Scene scene, std::vector<BenchResult>& results) {
+  scene.materials[0].ka = {0.2, 0.5, 0.8};
+  scene.ambient = {1, 1, 1};
+  const Accelerator accel(scene);
+  const double load_before = load_average();
+  RenderOptions options;
+  options.threads = 1;
+  options.ids = true;
+  options.pool = bench_context().pool;
+  RenderOptions two_threads = options;
+  two_threads.threads = 2;
+  Timing ours, ours2;
+  RenderResult last;
+  const auto render_once = [&](const RenderOptions& o, Timing& timing) {
+    last = render(scene, accel, o);
+    timing.add(pixels(scene), last.trace_seconds, last.trace_cpu_seconds);
+    timing.hits = last.stats.eye_hits;
+  };
+#ifdef CGLAB_HAVE_EMBREE
+  const EmbreePeer peer(scene);
+  Timing embree;
+  std::vector<std::uint32_t> embree_ids(static_cast<std::size_t>(pixels(scene)));
+#endif
+  for (int rep = 0; rep < 3; ++rep) {
+    render_once(options, ours);
+#ifdef CGLAB_HAVE_EMBREE
+    peer.trace_once(embree, embree_ids.data());
+#endif
+    render_once(two_threads, ours2);
+  }
+  char note[512];
+  std::snprintf(note, sizeof note, "%.1f ns/ray (trace_seconds), %llu hits; %s; 1-min load %.2f before, %.2f after",
+                1e9 / ours.best_rays_per_second, static_cast<unsigned long long>(ours.hits), ours.spread().c_str(),
+                load_before, load_average());
+#ifdef CGLAB_HAVE_EMBREE
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < embree_ids.size(); ++k) differing += last.frame.ids[k] != embree_ids[k];
+  push_compared_rows(name, ours, &embree, note, "; ids differ at " + std::to_string(differing) + " pixels", results);
+#else
+  push_compared_rows(name, ours, nullptr, note, "", results);
+#endif
+  std::snprintf(note, sizeof note,
+                "%.2fx of 1 thread in wall time (best %.1f ms vs %.1f ms); CPU time %.1f ms (1 thread: %.1f ms); "
+                "1-min load %.2f",
+                ours.best_wall_seconds / ours2.best_wall_seconds, 1e3 * ours2.best_wall_seconds,
+                1e3 * ours.best_wall_seconds, 1e3 * ours2.best_cpu_seconds, 1e3 * ours.best_cpu_seconds,
+                load_average());
+  results.push_back({name, 2, ours2.best_rays_per_second, "rays/s", note});
+}
+
+// An SPD scene at its distributed size, written by spd/ and read back by the NFF parser.
+Scene spd_scene(const spd::Generator& generator) {
+  std::ostringstream text;
+  spd::NffWriter writer(text);
+  generator.write(writer, generator.default_size);
+  TextInput input = TextInput::from_string(std::string(generator.name) + ".nff", text.str());
+  return parse_nff(input);
+}
+
+// The rows spd-render-NAME for all seven SPD scenes at their distributed size: the whole render
+// by SPD's testing procedure (`raytrace render --spd`: 513² corner rays, shadow, mirror and
+// refracted rays to depth 5), every ray kind counted, on 1 thread and on 2 (passes alternating,
+// best of 3; --quick: 64² pixels, best of 1). Rays per second of trace_seconds; the note gives the
+// render's milliseconds, its rays by kind and, for 2 threads, wall and CPU time against 1 thread.
+void bench_spd_renders(const BenchOptions& options, std::vector<BenchResult>& results) {
+  for (const spd::Generator& generator : spd::generators()) {
+    const std::string name = "spd-render-" + std::string(generator.name);
+    if (!options.wants(name)) continue;
+    Scene scene = spd_scene(generator);
+    if (options.quick) scene.camera.width = scene.camera.height = 64;
+    const Accelerator accel(scene);
+    const double load_before = load_average();
+    RenderOptions one;
+    one.spd = true;
+    one.threads = 1;
+    one.ids = false;  // as `raytrace render --spd` without --ids
+    one.pool = bench_context().pool;
+    RenderOptions two = one;
+    two.threads = 2;
+    Timing timing1, timing2;
+    RayStats stats;
+    for (int rep = 0; rep < (options.quick ? 1 : 3); ++rep)
+      for (auto [o, timing] : {std::pair{&one, &timing1}, std::pair{&two, &timing2}}) {
+        const RenderResult r = render(scene, accel, *o);
+        stats = r.stats;
+        timing->add(static_cast<double>(stats.total()), r.trace_seconds, r.trace_cpu_seconds);
+      }
+    char note[512];
+    std::snprintf(
+        note, sizeof note,
+        "%.1f ms; %u objects; %llu rays (%llu eye, %llu shadow, %llu reflected, %llu refracted); CPU %.1f ms; "
+        "%s; 1-min load %.2f before",
+        1e3 * timing1.best_wall_seconds, scene.object_count, static_cast<unsigned long long>(stats.total()),
+        static_cast<unsigned long long>(stats.eye_rays), static_cast<unsigned long long>(stats.shadow_rays),
+        static_cast<unsigned long long>(stats.reflect_rays), static_cast<unsigned long long>(stats.refract_rays),
+        1e3 * timing1.best_cpu_seconds, timing1.spread().c_str(), load_before);
+    BenchResult row{name, 1, timing1.best_rays_per_second, "rays/s", note};
+    row.objects = scene.object_count;
+    results.push_back(row);
+    std::snprintf(
+        note, sizeof note,
+        "%.1f ms; %.2fx of 1 thread in wall time; CPU time %.1f ms (1 thread: %.1f ms); 1-min load %.2f after",
+        1e3 * timing2.best_wall_seconds, timing1.best_wall_seconds / timing2.best_wall_seconds,
+        1e3 * timing2.best_cpu_seconds, 1e3 * timing1.best_cpu_seconds, load_average());
+    row = {name, 2, timing2.best_rays_per_second, "rays/s", note};
+    row.objects = scene.object_count;
+    results.push_back(row);
   }
 }
 
@@ -426,12 +562,7 @@ void bench_dense_spheres(const BenchOptions& options, std::vector<BenchResult>& 
 void bench_spd_triangles(const BenchOptions& options, std::vector<BenchResult>& results) {
   for (const char* name : {"teapot", "gears", "tetra", "mount"}) {
     if (!options.wants("spd-" + std::string(name) + "-triangles")) continue;
-    const spd::Generator* generator = spd::find_generator(name);
-    std::ostringstream text;
-    spd::NffWriter writer(text);
-    generator->write(writer, generator->default_size);
-    TextInput input = TextInput::from_string(std::string(name) + ".nff", text.str());
-    Scene scene = parse_nff(input);
+    Scene scene = spd_scene(*spd::find_generator(name));
     scene.spheres.clear();
     scene.planes.clear();
     scene.cones.clear();
@@ -487,7 +618,7 @@ void bench_lab_first_pass(const BenchOptions& options, std::vector<BenchResult>&
     std::snprintf(note, sizeof note,
                   "first pass %dx%d after an orbit (30, 10 degrees): %llu rays (%llu eye, %llu shadow, %llu reflected, "
                   "%llu refracted), %.1f Mrays/s, "
-                  "CPU %.1f ms; target <= 100 ms; 1-min load %.2f before, %.2f after",
+                  "CPU %.1f ms; target <= 50 ms wall; 1-min load %.2f before, %.2f after",
                   c.width, c.height, static_cast<unsigned long long>(pass_stats.total()),
                   static_cast<unsigned long long>(pass_stats.eye_rays),
                   static_cast<unsigned long long>(pass_stats.shadow_rays),
@@ -566,13 +697,19 @@ void bench_primary_scaling(const BenchOptions& options, std::vector<BenchResult>
 
 std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   std::vector<BenchResult> results;  // --only: each group runs only if one of its rows is wanted
-  bench_dense_spheres(options, results);
+  // dense-1k … dense-1m-spheres, then render-dense-1k … render-dense-1m-spheres.
+  for_each_dense_cloud(options, "dense",
+                       [&](const std::string& name, const Scene& scene) { compare_with_embree(name, scene, results); });
+  for_each_dense_cloud(options, "render-dense", [&](const std::string& name, Scene scene) {
+    compare_render_with_embree(name, std::move(scene), results);
+  });
   bench_spd_triangles(options, results);
   bench_lab_first_pass(options, results);
   if (options.wants("primary-10k-spheres")) bench_primary_10k(options, results);
   const std::string large_row = options.quick ? "primary-100k-spheres" : "primary-1m-spheres";
   if (options.wants("primary-1k-spheres") || options.wants(large_row)) bench_primary_scaling(options, results);
   bench_spd_balls(options, results);
+  bench_spd_renders(options, results);
   return results;
 }
 

@@ -50,8 +50,8 @@ void menu_bar(PanelMenu& menu) {
 
 }  // namespace
 
-int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message,
-                      PanelMenu* menu) {
+int draw_docked_panel(LabModel& model, LabView& view, const std::string& title, int width, int height, int panel_width,
+                      std::string* message, PanelMenu* menu) {
   ImGui::SetNextWindowPos(ImVec2(static_cast<float>(width), 0), ImGuiCond_Always, ImVec2(1, 0));
   ImGui::SetNextWindowSize(ImVec2(static_cast<float>(panel_width), static_cast<float>(height)), ImGuiCond_Always);
   // The user may resize it between 160 pixels and the layout's 45 %; below ~355 pixels of window
@@ -68,8 +68,7 @@ int draw_docked_panel(Lab& lab, const std::string& title, int width, int height,
   if (menu) *menu = choices;
   ImGuiWindow* const panel_window = ImGui::GetCurrentWindow();
   try {
-    // The file chooser's shipped files: the lab's own data paths (every registered lab has a model).
-    const LabModel* model = lab.model();
+    // The file chooser's shipped files: the lab's own data paths.
     // Every text line of the panel (the generated one and the lab's own) wraps at the panel's
     // right edge instead of running past it (ImGui's Text follows the wrap position).
     ImGui::PushTextWrapPos(0.0f);
@@ -77,8 +76,8 @@ int draw_docked_panel(Lab& lab, const std::string& title, int width, int height,
     begin_teaching_windows(TeachingArea{kOverlayMargin, kOverlayMargin,
                                         static_cast<float>(width - panel_width) - 2 * kOverlayMargin,
                                         static_cast<float>(height) - 2 * kOverlayMargin});
-    draw_controls_panel(lab.controls(), model != nullptr ? model->context().paths : data_paths());
-    lab.panel();
+    draw_controls_panel(model.controls(), model.context().paths);
+    view.panel();
     ImGui::PopTextWrapPos();
   } catch (const std::exception& e) {
     // A change thrown out of the middle of a widget (a button whose action fails, a combo's choice

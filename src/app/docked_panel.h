@@ -1,5 +1,5 @@
-// The lab's ImGui panel docked at the right edge of the window, the lab's view in the rest (issue
-// 16): one layout rule and one panel drawing for the window and for `cglab shot --panel`, so a
+// The lab's ImGui panel docked at the right edge of the window, the lab's view in the rest
+// (docs/architecture.md): one layout rule and one panel drawing for the window and for `cglab shot --panel`, so a
 // headless shot shows exactly what a student sees, panel included.
 #pragma once
 
@@ -7,7 +7,8 @@
 #include <string>
 
 #include "app/lab_session.h"
-#include "labs/lab.h"
+#include "labs/lab_model.h"
+#include "labs/lab_view.h"
 
 namespace cglab {
 
@@ -38,10 +39,10 @@ struct PanelMenu {
 
 // Draws the docked panel (an ImGui window between NewFrame and Render): a menu bar (File: Save
 // image, Record video, Screenshot, Back to the launcher, Quit; View: Panel, Help), the controls generated from
-// the lab's declaration, then the lab's own widgets. Returns the panel's width after any resize by
-// the user; an exception from a widget becomes *message; the menu's choices go to *menu (if given).
-int draw_docked_panel(Lab& lab, const std::string& title, int width, int height, int panel_width, std::string* message,
-                      PanelMenu* menu = nullptr);
+// the model's declaration, then the view's own widgets. Returns the panel's width after any resize
+// by the user; an exception from a widget becomes *message; the menu's choices go to *menu (if given).
+int draw_docked_panel(LabModel& model, LabView& view, const std::string& title, int width, int height, int panel_width,
+                      std::string* message, PanelMenu* menu = nullptr);
 
 // Replayed mouse events over the panel, fed to ImGui frame by frame (before ImGui::NewFrame): the
 // pointer's position and left button. A press and its release never reach ImGui in the same

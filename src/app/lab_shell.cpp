@@ -62,9 +62,7 @@ void LabShell::prepare_imgui() {
   if (!io.WantTextInput && io.KeyMap[ImGuiKey_Tab] >= 0) io.KeysDown[io.KeyMap[ImGuiKey_Tab]] = false;
 }
 
-bool LabShell::busy() const {
-  return (host_ && (host_->lab().animating() || host_->replay_pending())) || idle_frames_ <= 2;
-}
+bool LabShell::busy() const { return (host_ && (host_->animating() || host_->replay_pending())) || idle_frames_ <= 2; }
 
 void LabShell::frame(double dt, int width, int height) {
   glViewport(0, 0, width, height);
@@ -315,7 +313,7 @@ void LabShell::stats_overlay() {
       ImGui::TextWrapped("idle  %.1f ms  F1 help", latest);
     else
       ImGui::TextWrapped("%.0f fps = %.1f ms  F1 help", readout_.fps(), readout_.frame_ms());  // the same frames
-    if (ImGui::IsItemHovered() && host_) ImGui::SetTooltip("%s", host_->lab().status().c_str());
+    if (ImGui::IsItemHovered() && host_) ImGui::SetTooltip("%s", host_->status().c_str());
     overlay_message();
     overlay_bottom_ = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
     ImGui::PopTextWrapPos();
@@ -338,7 +336,7 @@ void LabShell::stats_overlay() {
                    std::ceil(worst * 1.25f),
                    ImVec2(std::min(300.0f, wide - 2 * ImGui::GetStyle().WindowPadding.x), 40));
   if (host_) {
-    const std::string status = host_->lab().status();
+    const std::string status = host_->status();
     if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
   }
   overlay_message();
@@ -385,7 +383,7 @@ void LabShell::help_overlay() {
   } else if (ImGui::BeginTabBar("help")) {
     if (ImGui::BeginTabItem("Keys and mouse")) {
       ImGui::Text("%s - keys and actions", host_->info().title);
-      draw_key_help(host_->lab().controls());
+      draw_key_help(host_->controls());
       ImGui::EndTabItem();
     }
     const std::string_view about = platform_.about ? platform_.about(lab_name_) : std::string_view{};

@@ -58,8 +58,8 @@ class WebShell {
     });
     if (!options.lab.empty()) {
       LabHost& host = shell_->open_lab(options.lab);
-      for (const auto& s : options.set) host.lab().controls().set(s);
-      for (const auto& list : options.input) host.lab().controls().invoke_all(list);
+      for (const auto& s : options.set) host.controls().set(s);
+      for (const auto& list : options.input) host.controls().invoke_all(list);
     }
     last_ = window_.time();
   }
@@ -114,7 +114,7 @@ class WebShell {
     };
     p.first_opened = [](LabHost& host) {
       // Every change through Controls — panel, key or URL — reaches the page too (tests/web read it).
-      host.lab().controls().set_observer([](const std::string& event) { report_to_page("event", event.c_str()); });
+      host.controls().set_observer([](const std::string& event) { report_to_page("event", event.c_str()); });
     };
     return p;
   }

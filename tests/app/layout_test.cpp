@@ -118,9 +118,9 @@ TEST_P(WindowLayout, NothingOverlapsAndNoLabelIsCut) {
   shell_.emplace(std::move(platform), true, kDefaultPanelWidth);
   if (!c.lab.empty()) {
     LabHost& host = shell_->open_lab(c.lab);
-    host.lab().set_offline(true);
+    host.set_offline(true);
     for (int i = 0; i < 30; ++i) frame({1280, 720});  // particles to inspect
-    if (!c.input.empty()) host.lab().controls().invoke_all(c.input);
+    if (!c.input.empty()) host.controls().invoke_all(c.input);
   }
   for (int i = 0; i < 3; ++i) frame({1280, 720});
   const float first_panel = static_cast<float>(dock_layout(1280, 720, true).panel_width) / 1280;

@@ -7,7 +7,6 @@
 #pragma once
 
 #include <array>
-#include <memory>
 #include <string>
 
 #include "homework/homework.h"
@@ -65,8 +64,5 @@ class HomeworkModel final : public LabModel {
   double azimuth_deg_ = 0, elevation_deg_ = 0;  // turned from the CLI figure's view (0, 0: that view)
   double span_ = homework::kFigureSpan;
 };
-
-// The model alone, for GL-free users (the registry's create_model, tests).
-std::unique_ptr<LabModel> make_homework_model(const LabContext& context);
 
 }  // namespace cglab

@@ -137,7 +137,7 @@ class WebShell {
       LabHost* host = shell_->host();
       if (!host || file.lab != shell_->lab_name()) continue;  // the lab it was chosen for is gone
       try {
-        host->lab().controls().invoke(file.action + ":" + file.path);
+        host->controls().invoke(file.action + ":" + file.path);
       } catch (const std::exception& e) {
         shell_->say(e.what());
       }
@@ -174,7 +174,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* cglab_web_parameters() {
   auto& shell = cglab::web::the_shell();
   cglab::LabHost* host = shell ? shell->lab_shell().host() : nullptr;
   if (!host) return "";
-  const cglab::Controls& controls = host->lab().controls();
+  const cglab::Controls& controls = host->controls();
   const std::vector<std::string> values = controls.values();
   for (std::size_t i = 0; i < values.size() && i < controls.parameters().size(); ++i)
     text += controls.parameters()[i].key + "=" + values[i] + "\n";

@@ -56,6 +56,12 @@ TEST(RaytraceOpenScene, OpenedFileJoinsTheListAndIsRendered) {
   EXPECT_EQ(scene_list(model).size(), listed + 1);
   EXPECT_EQ(model.controls().find_parameter("scene")->value(), "two.scene");
   EXPECT_EQ(model.scene()->object_count, 2u);
+  // One object is counted in the singular.
+  const std::string one = folder.at("one.scene");
+  std::ofstream(one) << "image 8 8\nfrustum -1 1 -1 1 1\nmaterial m kd 1 1 1\nsphere 0 0 -3 1 m\n";
+  model.controls().invoke("open-scene:" + one);
+  model.update(1.0 / 60);
+  EXPECT_EQ(model.status().rfind("one.scene: 1 object, 8x8,", 0), 0u) << model.status();
 }
 
 TEST(RaytraceOpenScene, FileNamedLikeAListedOneIsListedByItsPath) {

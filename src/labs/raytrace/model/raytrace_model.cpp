@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/counted.h"
 #include "core/error.h"
 #include "core/math/orbit.h"
 #include "core/memory_budget.h"
@@ -408,10 +409,10 @@ std::string RaytraceModel::status() const {
   if (!scene_) return error_.empty() ? "no scene" : error_;
   const Frame& frame = render_.frame();
   char text[256];
-  std::snprintf(text, sizeof text, "%s: %u objects, %dx%d, pass %d/%d%s, %.2f Mrays/s",
-                scene_names_[static_cast<std::size_t>(scene_index_)].c_str(), scene_->object_count, frame.width,
-                frame.height, std::min(render_.pass() + 1, passes()), passes(), render_.done() ? " (done)" : "",
-                mrays_per_second_);
+  std::snprintf(text, sizeof text, "%s: %s, %dx%d, pass %d/%d%s, %.2f Mrays/s",
+                scene_names_[static_cast<std::size_t>(scene_index_)].c_str(),
+                counted(scene_->object_count, "object").c_str(), frame.width, frame.height,
+                std::min(render_.pass() + 1, passes()), passes(), render_.done() ? " (done)" : "", mrays_per_second_);
   std::string line = text;
   if (!budget_note_.empty()) line += " | " + budget_note_;
   if (!offline_ && !render_.done() && budget_ms_ > 0 && drawing_seconds_ * 1000 > budget_ms_ * 0.75) {

@@ -12,6 +12,7 @@
 #include "core/image.h"
 #include "support/decoded_video.h"
 #include "support/run_command.h"
+#include "support/sanitized_build.h"
 
 namespace cglab {
 namespace {
@@ -26,17 +27,7 @@ std::string scratch(const std::string& name) {
 
 // The frames of the flight session compared: 120 as a student hands in, fewer under a sanitizer
 // (each `shot` then takes seconds).
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kSessionFrames = 24;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr int kSessionFrames = 24;
-#else
-constexpr int kSessionFrames = 120;
-#endif
-#else
-constexpr int kSessionFrames = 120;
-#endif
+constexpr int kSessionFrames = testing::kSanitizedBuild ? 24 : 120;
 
 // A recorded flight session of `session` frames: the red helicopter flies forward, turns and
 // climbs while its parts animate and the camera orbits. Its events before frame `frames` (a replay

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "support/run_command.h"
+#include "support/sanitized_build.h"
 #include "support/scratch_folder.h"
 
 namespace cglab {
@@ -261,8 +262,10 @@ TEST_F(OwnFilesAndBudgetCli, EchoedTokensAreCutAndEscapedInOnePlace) {
 }
 
 TEST_F(OwnFilesAndBudgetCli, LongJobsSayHowFarTheyAreOnStderr) {
-  // Long enough to pass the 2 s of silence on any machine (10^9 particle-steps, 7 s of CPU here).
-  const auto r = run("particles run --set count=1000000 --steps 1000 --state-out /dev/null");
+  // Long enough to pass the 2 s of silence on any machine: 10^9 particle-steps take 7 s of CPU
+  // here; a sanitized build is about 8 times slower, and a fifth of them is still long enough.
+  const char* count = testing::kSanitizedBuild ? "200000" : "1000000";
+  const auto r = run(std::string("particles run --set count=") + count + " --steps 1000 --state-out /dev/null");
   ASSERT_EQ(r.status, 0) << r.err;
   // Not a terminal: whole lines, each with the share done and what is left.
   EXPECT_EQ(r.err.rfind("cglab: particles run: ", 0), 0u) << r.err;

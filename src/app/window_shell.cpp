@@ -306,7 +306,6 @@ std::vector<std::string> render_gallery(const std::string& directory, int width,
   std::vector<std::string> written;
   gl::HeadlessContext surface(width, height);
   for (const LabInfo& info : labs()) {
-    if (!info.create) continue;
     LabHost host(info, app_lab_context(), false);
     host.set_offline(true);
     host.controls().invoke_all(info.gallery_input);

@@ -32,6 +32,7 @@
 #include <ctime>
 #include <functional>
 #include <initializer_list>
+#include <type_traits>
 #include <utility>
 
 #include <sstream>
@@ -304,7 +305,91 @@ class EmbreePeer {
     timing.hits = hits;
   }
 
+  // rtcIntersect8 over `rays` in packets of eight (rays.size() a multiple of 8; `lanes[p]` valid
+  // rays in packet p, null: all eight), hits counted; and rtcIntersect1 over the same rays.
+  void intersect8_once(const std::vector<Ray>& rays, Timing& timing) const {
+    std::uint64_t hits = 0;
+    const double cpu0 = thread_cpu_seconds();
+    const double s = seconds_of([&] {
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      alignas(32) int valid[8];
+      std::fill(valid, valid + 8, -1);
+      for (std::size_t first = 0; first < rays.size(); first += 8) {
+        RTCRayHit8 rh;
+        for (std::size_t k = 0; k < 8; ++k) {
+          set_ray(rays[first + k], k, rh.ray, INFINITY);
+          rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect8(valid, rtc_scene_, &context, &rh);
+        for (std::size_t k = 0; k < 8; ++k) hits += rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+      }
+    });
+    timing.add(static_cast<double>(rays.size()), s, thread_cpu_seconds() - cpu0);
+    timing.hits = hits;
+  }
+  void intersect1_once(const std::vector<Ray>& rays, Timing& timing) const {
+    std::uint64_t hits = 0;
+    const double cpu0 = thread_cpu_seconds();
+    const double s = seconds_of([&] {
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      for (const Ray& ray : rays) {
+        RTCRayHit rh{};
+        set_ray(ray, 0, rh.ray, INFINITY);
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(rtc_scene_, &context, &rh);
+        hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      }
+    });
+    timing.add(static_cast<double>(rays.size()), s, thread_cpu_seconds() - cpu0);
+    timing.hits = hits;
+  }
+  // rtcOccluded8 over packets of eight, lanes[p] of packet p valid (t in (0, 1)); counts the occluded.
+  void occluded8_once(const std::vector<Ray>& rays, const std::vector<int>& lanes, Timing& timing) const {
+    std::uint64_t blocked = 0, traced = 0;
+    const double cpu0 = thread_cpu_seconds();
+    const double s = seconds_of([&] {
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      for (std::size_t p = 0; p < lanes.size(); ++p) {
+        alignas(32) int valid[8];
+        RTCRay8 ray;
+        for (std::size_t k = 0; k < 8; ++k) {
+          valid[k] = static_cast<int>(k) < lanes[p] ? -1 : 0;
+          set_ray(rays[8 * p + k], k, ray, 1.0f);
+        }
+        rtcOccluded8(valid, rtc_scene_, &context, &ray);
+        for (int k = 0; k < lanes[p]; ++k) blocked += ray.tfar[k] < 0;  // Embree marks an occluded ray tfar = −inf
+        traced += static_cast<std::uint64_t>(lanes[p]);
+      }
+    });
+    timing.add(static_cast<double>(traced), s, thread_cpu_seconds() - cpu0);
+    timing.hits = blocked;
+  }
+
  private:
+  // Lane k of an RTCRay1/4/8 (k = 0 for RTCRay) set to `ray` in float, t in (0, tfar).
+  template <typename R> static void set_ray(const Ray& ray, std::size_t k, R& r, float tfar) {
+    auto lane = [k](auto& field) -> auto& {
+      if constexpr (std::is_array_v<std::remove_reference_t<decltype(field)>>)
+        return field[k];
+      else
+        return field;
+    };
+    lane(r.org_x) = static_cast<float>(ray.origin.x);
+    lane(r.org_y) = static_cast<float>(ray.origin.y);
+    lane(r.org_z) = static_cast<float>(ray.origin.z);
+    lane(r.dir_x) = static_cast<float>(ray.direction.x);
+    lane(r.dir_y) = static_cast<float>(ray.direction.y);
+    lane(r.dir_z) = static_cast<float>(ray.direction.z);
+    lane(r.tnear) = 0;
+    lane(r.tfar) = tfar;
+    lane(r.time) = 0;
+    lane(r.mask) = UINT32_MAX;
+    lane(r.flags) = 0;
+    lane(r.id) = 0;
+  }
   void attach(RTCGeometry geometry) {
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(rtc_scene_, geometry);
@@ -430,16 +515,19 @@ void compare_with_embree(const std::string& name, const Scene& scene, std::vecto
 }
 
 // The dense clouds of 10³ … 10⁶ spheres (--quick: 256², up to 10⁵) whose rows PREFIX-1k-spheres …
-// PREFIX-1m-spheres are wanted, each handed to `compare` with its row name.
+// PREFIX-1m-spheres (or ALSO_PREFIX-…, rows measured with them) are wanted, each handed to
+// `compare` with its row name.
 void for_each_dense_cloud(const BenchOptions& options, const std::string& prefix,
-                          const std::function<void(const std::string&, Scene)>& compare) {
+                          const std::function<void(const std::string&, Scene)>& compare,
+                          const std::string& also_prefix = "") {
   const int resolution = options.quick ? 256 : 1024;
   const int sizes[] = {1000, 10000, 100000, 1000000};
   const char* names[] = {"1k", "10k", "100k", "1m"};
   for (int k = 0; k < 4; ++k) {
     if (options.quick && sizes[k] > 100000) break;
     const std::string name = prefix + "-" + names[k] + "-spheres";
-    if (options.wants(name)) compare(name, dense_cloud(sizes[k], resolution));
+    const bool also = !also_prefix.empty() && options.wants(also_prefix + "-" + names[k] + "-spheres");
+    if (options.wants(name) || also) compare(name, dense_cloud(sizes[k], resolution));
   }
 }
 
@@ -697,6 +785,158 @@ void bench_primary_scaling(const BenchOptions& options, std::vector<BenchResult>
 #endif
 }
 
+// The image's eye rays in packet order: 32-pixel tiles as the render takes them, in each the 4×2
+// pixel blocks row by row, eight rays a block (the image's sides are multiples of 32 here).
+std::vector<Ray> eye_rays_in_packets(const Scene& scene) {
+  const RayCamera camera(scene.camera);
+  std::vector<Ray> rays;
+  for (const Tile& tile : make_tiles(scene.camera.width, scene.camera.height, 32))
+    for (int y = tile.y0; y < tile.y1; y += 2)
+      for (int x = tile.x0; x < tile.x1; x += 4)
+        for (int j = y; j < y + 2; ++j)
+          for (int i = x; i < x + 4; ++i) rays.push_back(camera.ray(i, j));
+  return rays;
+}
+
+// The shadow rays of the eye packets' hits to a point light at (8, 12, 25) (above, right of and
+// behind the eye: every hit point has the same direction signs to it), as the tracer casts them
+// (from the hit point moved off its surface, t in (0, 1)): each eye packet's hits, in its lane
+// order, one packet (lanes[p] of its eight valid; the rest copies of a valid one).
+struct ShadowPackets {
+  std::vector<Ray> rays;
+  std::vector<int> lanes;
+};
+ShadowPackets shadow_packets(const Accelerator& accel, const std::vector<Ray>& eye_rays) {
+  const Vec3d light{8, 12, 25};
+  ShadowPackets packets;
+  std::vector<Hit> hits(eye_rays.size());
+  accel.closest_packet(eye_rays.data(), static_cast<int>(eye_rays.size()), 0, INFINITY, hits.data());
+  for (std::size_t first = 0; first < eye_rays.size(); first += 8) {
+    int count = 0;
+    for (std::size_t k = first; k < first + 8; ++k) {
+      if (!hits[k].found()) continue;
+      const SurfacePoint sp = accel.surface(eye_rays[k], hits[k]);
+      const Vec3d origin = offset_point(sp.position, sp.geometric_normal);
+      packets.rays.push_back({origin, light - origin});
+      ++count;
+    }
+    if (count == 0) continue;
+    for (int k = count; k < 8; ++k) packets.rays.push_back(packets.rays[packets.rays.size() - 1]);
+    packets.lanes.push_back(count);
+  }
+  return packets;
+}
+
+// Our closest_packet over the eye rays in packets of eight on one thread (the same rays as the peers'),
+// hits counted.
+void closest_packets_once(const Accelerator& accel, const std::vector<Ray>& rays, Timing& timing) {
+  std::vector<Hit> hits(8);
+  std::uint64_t count = 0;
+  const double cpu0 = thread_cpu_seconds();
+  const double s = seconds_of([&] {
+    for (std::size_t first = 0; first < rays.size(); first += 8) {
+      accel.closest_packet(rays.data() + first, 8, 0, INFINITY, hits.data());
+      for (const Hit& h : hits) count += h.found();
+    }
+  });
+  timing.add(static_cast<double>(rays.size()), s, thread_cpu_seconds() - cpu0);
+  timing.hits = count;
+}
+
+void occluded_packets_once(const Accelerator& accel, const ShadowPackets& packets, Timing& timing) {
+  bool blocked[8];
+  std::uint64_t count = 0, traced = 0;
+  const double cpu0 = thread_cpu_seconds();
+  const double s = seconds_of([&] {
+    for (std::size_t p = 0; p < packets.lanes.size(); ++p) {
+      accel.occluded_packet(packets.rays.data() + 8 * p, packets.lanes[p], 0, 1, blocked);
+      for (int k = 0; k < packets.lanes[p]; ++k) count += blocked[k];
+      traced += static_cast<std::uint64_t>(packets.lanes[p]);
+    }
+  });
+  timing.add(static_cast<double>(traced), s, thread_cpu_seconds() - cpu0);
+  timing.hits = count;
+}
+
+// The rows packet-dense-N-spheres (eye rays of 4×2 pixel blocks as packets, Accelerator::
+// closest_packet) against Embree's rtcIntersect8 on the same packets, with rtcIntersect1 on the
+// same rays as a second ratio; and packet-shadow-dense-N-spheres (those packets' hits' shadow
+// rays to a point light, occluded_packet) against rtcOccluded8. One thread, passes alternating,
+// best of 3; the ratios by rays per second of wall time and, in parentheses, of CPU time.
+void compare_packets_with_embree(const std::string& name, const Scene& scene, const BenchOptions& options,
+                                 std::vector<BenchResult>& results) {
+  const Accelerator accel(scene);
+  const std::vector<Ray> eye_rays = eye_rays_in_packets(scene);
+  const ShadowPackets shadows = shadow_packets(accel, eye_rays);
+  const bool primary = options.wants(name), shadow = options.wants("packet-shadow-" + name.substr(7));
+  const double load_before = load_average();
+  Timing ours, ours_shadow;
+#ifdef CGLAB_HAVE_EMBREE
+  const EmbreePeer peer(scene);
+  Timing embree8, embree1, embree_shadow;
+#endif
+  for (int rep = 0; rep < 3; ++rep) {
+    if (primary) {
+      closest_packets_once(accel, eye_rays, ours);
+#ifdef CGLAB_HAVE_EMBREE
+      peer.intersect8_once(eye_rays, embree8);
+      peer.intersect1_once(eye_rays, embree1);
+#endif
+    }
+    if (shadow) {
+      occluded_packets_once(accel, shadows, ours_shadow);
+#ifdef CGLAB_HAVE_EMBREE
+      peer.occluded8_once(shadows.rays, shadows.lanes, embree_shadow);
+#endif
+    }
+  }
+  const auto ratio = [](const Timing& a, const Timing& b) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%.2f (CPU time %.2f)", a.best_rays_per_second / b.best_rays_per_second,
+                  b.best_cpu_ns_per_ray / a.best_cpu_ns_per_ray);
+    return std::string(buf);
+  };
+  char note[768];
+  if (primary) {
+    std::snprintf(note, sizeof note, "%.1f ns/ray, %llu hits; %s; 1-min load %.2f before, %.2f after",
+                  1e9 / ours.best_rays_per_second, static_cast<unsigned long long>(ours.hits), ours.spread().c_str(),
+                  load_before, load_average());
+    std::string text = note;
+#ifdef CGLAB_HAVE_EMBREE
+    std::snprintf(
+        note, sizeof note,
+        "; ours/embree rtcIntersect8 %s, ours/embree rtcIntersect1 %s (embree8 %.1f, embree1 %.1f CPU ns/ray; "
+        "%llu / %llu hits)",
+        ratio(ours, embree8).c_str(), ratio(ours, embree1).c_str(), embree8.best_cpu_ns_per_ray,
+        embree1.best_cpu_ns_per_ray, static_cast<unsigned long long>(embree8.hits),
+        static_cast<unsigned long long>(embree1.hits));
+    text += note;
+#endif
+    results.push_back({name, 1, ours.best_rays_per_second, "rays/s", text});
+#ifdef CGLAB_HAVE_EMBREE
+    results.push_back({"peer-embree8-" + name, 1, embree8.best_rays_per_second, "rays/s", embree8.spread()});
+#endif
+  }
+  if (shadow) {
+    const std::string shadow_name = "packet-shadow-" + name.substr(7);
+    std::snprintf(note, sizeof note, "%.1f ns/ray, %llu of %zu packets' rays occluded; %s; 1-min load %.2f",
+                  1e9 / ours_shadow.best_rays_per_second, static_cast<unsigned long long>(ours_shadow.hits),
+                  shadows.lanes.size(), ours_shadow.spread().c_str(), load_average());
+    std::string text = note;
+#ifdef CGLAB_HAVE_EMBREE
+    std::snprintf(note, sizeof note, "; ours/embree rtcOccluded8 %s (embree %.1f CPU ns/ray, %llu occluded)",
+                  ratio(ours_shadow, embree_shadow).c_str(), embree_shadow.best_cpu_ns_per_ray,
+                  static_cast<unsigned long long>(embree_shadow.hits));
+    text += note;
+#endif
+    results.push_back({shadow_name, 1, ours_shadow.best_rays_per_second, "rays/s", text});
+#ifdef CGLAB_HAVE_EMBREE
+    results.push_back(
+        {"peer-embree8-" + shadow_name, 1, embree_shadow.best_rays_per_second, "rays/s", embree_shadow.spread()});
+#endif
+  }
+}
+
 }  // namespace
 
 std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
@@ -707,6 +947,11 @@ std::vector<BenchResult> bench_raytrace(const BenchOptions& options) {
   for_each_dense_cloud(options, "render-dense", [&](const std::string& name, Scene scene) {
     compare_render_with_embree(name, std::move(scene), results);
   });
+  // packet-dense-1k … -1m-spheres with packet-shadow-dense-1k … -1m-spheres.
+  for_each_dense_cloud(
+      options, "packet-dense",
+      [&](const std::string& name, const Scene& scene) { compare_packets_with_embree(name, scene, options, results); },
+      "packet-shadow-dense");
   bench_spd_triangles(options, results);
   bench_lab_first_pass(options, results);
   if (options.wants("primary-10k-spheres")) bench_primary_10k(options, results);

@@ -322,6 +322,28 @@ inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, 
   }
 }
 
+void Accelerator::leaf_closest_call(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min,
+                                    double* limit, Hit* hit) const {
+  leaf_closest(first, meta, ray, t_min, limit, hit);
+}
+
+bool Accelerator::leaf_occluded_call(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min,
+                                     double t_max) const {
+  return leaf_occluded(first, meta, ray, t_min, t_max);
+}
+
+void Accelerator::planes_closest(const Ray& ray, double t_min, double* limit, Hit* hit) const {
+  for (std::uint32_t p : planes_)
+    if (test(ref(kPlane, p), ray, t_min, *limit, hit)) *limit = hit->t;
+}
+
+bool Accelerator::planes_occluded(const Ray& ray, double t_min, double t_max) const {
+  Hit hit;
+  for (std::uint32_t p : planes_)
+    if (test(ref(kPlane, p), ray, t_min, t_max, &hit)) return true;
+  return false;
+}
+
 Hit Accelerator::closest(const Ray& ray, double t_min, double t_max) const {
   return wide_.boxes.empty() ? closest_impl<false, false>(ray, t_min, t_max, nullptr)
                              : closest_impl<false, true>(ray, t_min, t_max, nullptr);

@@ -48,6 +48,13 @@ class Accelerator {
   Hit closest_counted(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const;
   // True if anything lies on the ray with t in (t_min, t_max).
   bool occluded(const Ray& ray, double t_min, double t_max) const;
+  // closest() and occluded() of `count` rays, traced as packets of up to kPacketRays (ray_packet.h,
+  // packet_traversal.cpp): the same answers ray by ray (the same primitive tests in double; where
+  // two primitives tie at the same t the one found first is kept, as closest() keeps the one it
+  // finds first), for coherent rays — a tile's eye rays, its hits' shadow rays to one light —
+  // at a fraction of the node visits.
+  void closest_packet(const Ray* rays, int count, double t_min, double t_max, Hit* hits) const;
+  void occluded_packet(const Ray* rays, int count, double t_min, double t_max, bool* blocked) const;
   SurfacePoint surface(const Ray& ray, const Hit& hit) const;
   // The object id and material of a hit: surface()'s, without the point and normals.
   struct Owner {
@@ -90,6 +97,17 @@ class Accelerator {
   template <bool kCount, bool kFloatBoxes>
   Hit closest_impl(const Ray& ray, double t_min, double t_max, TraversalCounts* counts) const;
   template <bool kFloatBoxes> bool occluded_impl(const Ray& ray, double t_min, double t_max) const;
+  template <bool kFloatBoxes>
+  void closest_packet_impl(const Ray* rays, unsigned lanes, double t_min, double t_max, Hit* hits) const;
+  template <bool kFloatBoxes>
+  void occluded_packet_impl(const Ray* rays, unsigned lanes, double t_min, double t_max, bool* blocked) const;
+  // leaf_closest and leaf_occluded called from the packet traversal's translation unit.
+  void leaf_closest_call(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit,
+                         Hit* hit) const;
+  bool leaf_occluded_call(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double t_max) const;
+  // The planes' closest hit (before the tree's) and whether a plane occludes.
+  void planes_closest(const Ray& ray, double t_min, double* limit, Hit* hit) const;
+  bool planes_occluded(const Ray& ray, double t_min, double t_max) const;
   template <bool kFloatBoxes>
   unsigned visit(std::uint32_t index, const FloatRay& ray, float t_max, NearDistances& t_near) const;
   void leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double* limit,

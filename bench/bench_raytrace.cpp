@@ -345,7 +345,12 @@ class EmbreePeer {
     timing.add(static_cast<double>(rays.size()), s, thread_cpu_seconds() - cpu0);
     timing.hits = hits;
   }
-  // rtcOccluded8 over packets of eight, lanes[p] of packet p valid (t in (0, 1)); counts the occluded.
+  // rtcOccluded8 over packets of eight, lanes[p] of packet p valid, t in (kShadowTnear, 1): the
+  // ray's origin in float may lie just inside the surface it leaves (ours is moved off it in
+  // double), and a t_min of 10⁻⁵
+  // keeps Embree from finding that surface again (3·10⁻⁴ on these rays of about 30 units, a thirtieth
+  // of the smallest sphere radius at 10⁶). Counts the occluded.
+  static constexpr float kShadowTnear = 1e-5f;
   void occluded8_once(const std::vector<Ray>& rays, const std::vector<int>& lanes, Timing& timing) const {
     std::uint64_t blocked = 0, traced = 0;
     const double cpu0 = thread_cpu_seconds();
@@ -358,6 +363,7 @@ class EmbreePeer {
         for (std::size_t k = 0; k < 8; ++k) {
           valid[k] = static_cast<int>(k) < lanes[p] ? -1 : 0;
           set_ray(rays[8 * p + k], k, ray, 1.0f);
+          ray.tnear[k] = kShadowTnear;
         }
         rtcOccluded8(valid, rtc_scene_, &context, &ray);
         for (int k = 0; k < lanes[p]; ++k) blocked += ray.tfar[k] < 0;  // Embree marks an occluded ray tfar = −inf
@@ -800,8 +806,9 @@ std::vector<Ray> eye_rays_in_packets(const Scene& scene) {
 
 // The shadow rays of the eye packets' hits to a point light at (8, 12, 25) (above, right of and
 // behind the eye: every hit point has the same direction signs to it), as the tracer casts them
-// (from the hit point moved off its surface, t in (0, 1)): each eye packet's hits, in its lane
-// order, one packet (lanes[p] of its eight valid; the rest copies of a valid one).
+// (from the hits whose facing normal faces the light, moved off the surface, t in (0, 1)): each
+// eye packet's such hits, in its lane order, one packet (lanes[p] of its eight valid; the rest
+// copies of a valid one).
 struct ShadowPackets {
   std::vector<Ray> rays;
   std::vector<int> lanes;
@@ -816,7 +823,9 @@ ShadowPackets shadow_packets(const Accelerator& accel, const std::vector<Ray>& e
     for (std::size_t k = first; k < first + 8; ++k) {
       if (!hits[k].found()) continue;
       const SurfacePoint sp = accel.surface(eye_rays[k], hits[k]);
-      const Vec3d origin = offset_point(sp.position, sp.geometric_normal);
+      const Vec3d n = dot(sp.geometric_normal, eye_rays[k].direction) > 0 ? -sp.geometric_normal : sp.geometric_normal;
+      if (!(dot(n, light - sp.position) > 0)) continue;  // facing away: the tracer casts no shadow ray
+      const Vec3d origin = offset_point(sp.position, n);
       packets.rays.push_back({origin, light - origin});
       ++count;
     }

@@ -129,7 +129,7 @@ template <bool kFloatBoxes> void Accelerator::occluded_packet_impl(const Ray* ra
     if (!blocked[k]) open |= 1u << k;
   }
   if (wide_.nodes.empty() || open == 0) return;
-  const RayPacket packet(rays, open);
+  RayPacket packet(rays, open);
   if (!packet.coherent) {
     for (unsigned m = open; m; m &= m - 1) {
       const int k = __builtin_ctz(m);
@@ -147,6 +147,7 @@ template <bool kFloatBoxes> void Accelerator::occluded_packet_impl(const Ray* ra
   while (top > 0) {
     const PacketEntry e = stack[--top];
     if (e.meta != 0) {
+      const unsigned before = open;
       for (unsigned m = e.rays & open; m; m &= m - 1) {
         const int k = __builtin_ctz(m);
         if (leaf_occluded_call(e.child, e.meta, rays[k], t_min, t_max)) {
@@ -155,6 +156,7 @@ template <bool kFloatBoxes> void Accelerator::occluded_packet_impl(const Ray* ra
         }
       }
       if (open == 0) return;
+      if (open != before) packet.bound(open);  // some rays answered: the rest's bounds
       continue;
     }
     const WideNode& node = wide_.nodes[e.child];

@@ -116,13 +116,24 @@ struct RayPacket {
         coherent = coherent && f.negative[a] == negative[a];
       }
     }
+    bound(lanes);
+  }
+
+  // The interval bounds over the rays `lanes` alone (valid ones): an any-hit packet narrows them
+  // as its rays are answered.
+  void bound(unsigned lanes) {
     for (int a = 0; a < 3; ++a) {
-      const float o_lo = *std::min_element(origin[a], origin[a] + kPacketRays);
-      const float o_hi = *std::max_element(origin[a], origin[a] + kPacketRays);
+      const int first = __builtin_ctz(lanes);
+      float o_lo = origin[a][first], o_hi = o_lo, i_lo = inverse[a][first], i_hi = i_lo;
+      for (unsigned m = lanes & (lanes - 1); m; m &= m - 1) {
+        const int k = __builtin_ctz(m);
+        o_lo = std::min(o_lo, origin[a][k]), o_hi = std::max(o_hi, origin[a][k]);
+        i_lo = std::min(i_lo, inverse[a][k]), i_hi = std::max(i_hi, inverse[a][k]);
+      }
       entry_origin[a] = negative[a] ? o_lo : o_hi;
       exit_origin[a] = negative[a] ? o_hi : o_lo;
-      inverse_lo[a] = *std::min_element(inverse[a], inverse[a] + kPacketRays);
-      inverse_hi[a] = *std::max_element(inverse[a], inverse[a] + kPacketRays);
+      inverse_lo[a] = i_lo;
+      inverse_hi[a] = i_hi;
     }
   }
 

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/thread_pool.h"
+#include "raytrace/ray_packet.h"
 
 namespace cglab::raytrace {
 
@@ -88,13 +89,43 @@ void render_tile(const Tracer& tracer, const RayCamera& camera, const Tile& tile
   const bool wants_info = keep_ids || keep_normals || keep_depth;
   PrimaryInfo asked;  // what the tracer records of the first eye ray
   asked.geometry = keep_normals || keep_depth;
+  if (centered && tracer.packets_pay()) {
+    // Pass 0's one centered sample (the lab's first pass and the command line's default) where
+    // the scene is large enough for packets: the eye rays of each 4×2 pixel block (fewer at the
+    // tile's edges) traced as one packet (Tracer::trace_eye_packet), and a store in place of the
+    // sums (the frame is empty in pass 0).
+    for (int y = tile.y0; y < tile.y1; y += 2)
+      for (int x = tile.x0; x < tile.x1; x += 4) {
+        Ray rays[kPacketRays];
+        std::size_t pixels[kPacketRays];
+        int count = 0;
+        for (int j = y; j < std::min(y + 2, tile.y1); ++j)
+          for (int i = x; i < std::min(x + 4, tile.x1); ++i) {
+            pixels[count] = frame.index(i, j);
+            rays[count++] = camera.ray(i, j);
+          }
+        PrimaryInfo infos[kPacketRays];
+        Vec3d colors[kPacketRays];
+        for (int k = 0; k < count; ++k) infos[k] = asked;
+        tracer.trace_eye_packet(rays, count, local, wants_info ? infos : nullptr, colors);
+        for (int k = 0; k < count; ++k) {
+          const std::size_t px = pixels[k];
+          if (keep_ids) frame.ids[px] = infos[k].object;
+          if (keep_normals) frame.normals[px] = Vec3f(infos[k].normal);
+          if (keep_depth) frame.depth[px] = static_cast<float>(infos[k].distance);
+          frame.color_sum[px] = colors[k];
+          frame.samples[px] = 1;
+        }
+      }
+    stats += local;
+    return;
+  }
   for (int j = tile.y0; j < tile.y1; ++j) {
     for (int i = tile.x0; i < tile.x1; ++i) {
       const std::size_t px = frame.index(i, j);
       Vec3d sum{};
       if (centered) {
-        // Pass 0's one centered sample, the lab's first pass and the command line's default:
-        // no jitter, and a store in place of the sums (the frame is empty in pass 0).
+        // The same one centered sample ray by ray (a scene too small for packets).
         PrimaryInfo info = asked;
         sum = tracer.trace_eye(camera.ray(i, j), local, wants_info ? &info : nullptr);
         if (keep_ids) frame.ids[px] = info.object;

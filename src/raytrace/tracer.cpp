@@ -22,4 +22,9 @@ Vec3d Tracer::trace(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* inf
   return trace_ray<false>(ray, depth, stats, info, nullptr);
 }
 
+// Out of line here, for the packet path's translation unit (tracer_packet.cpp), which shades its
+// hits' mirror and refracted rays through it without compiling a copy of its own.
+template Vec3d Tracer::trace_ray<false>(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info,
+                                        RayNode* node) const;
+
 }  // namespace cglab::raytrace

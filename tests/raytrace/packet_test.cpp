@@ -16,6 +16,7 @@
 #include "raytrace/accelerator.h"
 #include "raytrace/camera.h"
 #include "raytrace/primitives.h"
+#include "raytrace/renderer.h"
 #include "raytrace/tracer.h"
 
 using namespace cglab;
@@ -300,4 +301,42 @@ TEST(RaytracePackets, TrianglesAndMixedLeavesEqualBruteForce) {
     const Accelerator mixed_accel(mixed, options);
     expect_eye_packets_as_brute_force(mixed_accel, view({1, 3, 24}, {0, 0, 0}, 30, 20, 0.5), 4, 2, "mixed");
   }
+}
+
+// The render's packet path (renderer.cpp's pass 0 through Tracer::trace_eye_packet: eye and
+// shadow packets, secondary rays one by one) against tracing each pixel's eye ray alone: the same
+// colors and ids bit for bit, on a scene large enough for packets with two lights, a plane, and
+// mirror and glass materials, at a size whose tiles end in partial packets.
+TEST(RaytracePackets, RenderedPacketsEqualRayByRayTracing) {
+  Scene scene = mixed_scene(4);
+  scene.materials = {{}, {}, {}};
+  scene.materials[0].ka = {0.1, 0.2, 0.3}, scene.materials[0].kd = {0.6, 0.5, 0.4}, scene.materials[0].ks = Vec3d(0.3);
+  scene.materials[1].kd = Vec3d(0.2), scene.materials[1].reflect = 0.5;
+  scene.materials[2].transmit = 0.7, scene.materials[2].ior = 1.5, scene.materials[2].ks = Vec3d(0.5);
+  for (std::size_t i = 0; i < scene.spheres.size(); ++i) scene.spheres[i].material = static_cast<std::uint32_t>(i % 3);
+  scene.lights = {{{8, 12, 25}, Vec3d(0.7)}, {{-6, 3, 14}, Vec3d(0.4)}};
+  scene.ambient = Vec3d(0.2);
+  scene.camera = view({1, 3, 24}, {0, 0, 0}, 37, 23, 0.5);
+  const Accelerator accel(scene);
+  ASSERT_TRUE(accel.packets_pay());
+  RenderOptions options;
+  options.threads = 1;
+  const RenderResult result = render(scene, accel, options);
+  const Tracer tracer(scene, accel);
+  const RayCamera camera(scene.camera);
+  int lit = 0;
+  for (int j = 0; j < scene.camera.height; ++j)
+    for (int i = 0; i < scene.camera.width; ++i) {
+      RayStats stats;
+      PrimaryInfo info;
+      info.geometry = false;
+      const Vec3d expected = tracer.trace_eye(camera.ray(i, j), stats, &info);
+      const Vec3d got = result.frame.color(i, j);
+      ASSERT_EQ(got.x, expected.x) << i << "," << j;
+      ASSERT_EQ(got.y, expected.y) << i << "," << j;
+      ASSERT_EQ(got.z, expected.z) << i << "," << j;
+      ASSERT_EQ(result.frame.ids[result.frame.index(i, j)], info.object) << i << "," << j;
+      lit += stats.shadow_rays > 0;
+    }
+  EXPECT_GT(lit, scene.camera.width * scene.camera.height / 3);
 }

@@ -163,6 +163,7 @@ template <bool kFloatBoxes> void Accelerator::occluded_packet_impl(const Ray* ra
     Floats8 t_near;
     unsigned mask = kFloatBoxes ? packet.enter_lanes(wide_.boxes[e.child], node, bound, t_near)
                                 : packet.enter_lanes(node, bound, t_near);
+    // In lane order: sorting by distance measured slower (an any-hit query needs no order).
     for (; mask; mask &= mask - 1) {
       const int k = __builtin_ctz(mask);
       PacketEntry entry{node.child[k], node.meta[k], t_near[k], open};

@@ -44,7 +44,7 @@ struct Floats8 {
   float operator[](int k) const { return _mm256_cvtss_f32(_mm256_permutevar8x32_ps(v, _mm256_set1_epi32(k))); }
   void store(float* p) const { _mm256_store_ps(p, v); }
 #else
-  alignas(32) float v[kWideLanes];
+  alignas(16) float v[kWideLanes];
   template <typename F> static Floats8 each(F&& f) {
     Floats8 r;
     for (int k = 0; k < kWideLanes; ++k) r.v[k] = f(k);

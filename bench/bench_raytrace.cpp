@@ -899,12 +899,14 @@ void compare_packets_with_embree(const std::string& name, const Scene& scene, co
 #endif
     }
   }
+#ifdef CGLAB_HAVE_EMBREE
   const auto ratio = [](const Timing& a, const Timing& b) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "%.2f (CPU time %.2f)", a.best_rays_per_second / b.best_rays_per_second,
                   b.best_cpu_ns_per_ray / a.best_cpu_ns_per_ray);
     return std::string(buf);
   };
+#endif
   char note[768];
   if (primary) {
     std::snprintf(note, sizeof note, "%.1f ns/ray, %llu hits; %s; 1-min load %.2f before, %.2f after",

@@ -23,8 +23,10 @@ Vec3d Tracer::trace(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* inf
 }
 
 // Out of line here, for the packet path's translation unit (tracer_packet.cpp), which shades its
-// hits' mirror and refracted rays through it without compiling a copy of its own.
+// hits through them without compiling copies of its own.
 template Vec3d Tracer::trace_ray<false>(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info,
                                         RayNode* node) const;
+template Vec3d Tracer::shade<false>(const Ray& ray, const Hit& hit, int depth, RayStats& stats, PrimaryInfo* info,
+                                    RayNode* node) const;
 
 }  // namespace cglab::raytrace

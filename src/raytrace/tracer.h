@@ -52,11 +52,10 @@ class Tracer {
   // The color along a ray of the given depth (secondary rays: misses give the background).
   Vec3d trace(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info = nullptr) const;
   // trace_eye of `count` rays (at most kPacketRays: a pixel block of a tile), the eye rays traced
-  // as one packet and, with at most kPacketLights lights, their hits' shadow rays to each light as
-  // packets (Accelerator::closest_packet, occluded_packet); mirror and refracted rays one by one.
-  // colors[k] and infos[k] (infos may be null) as trace_eye(rays[k], stats, &infos[k]) gives them.
+  // as one packet (Accelerator::closest_packet), each hit shaded as trace_eye shades it (shadow,
+  // mirror and refracted rays one by one): colors[k] and infos[k] (infos may be null) as
+  // trace_eye(rays[k], stats, &infos[k]) gives them. Ray by ray where packets do not pay.
   void trace_eye_packet(const Ray* rays, int count, RayStats& stats, PrimaryInfo* infos, Vec3d* colors) const;
-  static constexpr int kPacketLights = 16;
   // Whether trace_eye_packet traces packets here (Accelerator::packets_pay), or ray by ray.
   bool packets_pay() const { return accel_.packets_pay(); }
   // trace_eye, recording the ray tree into `root` (its kind, depth and ray are set here): the
@@ -67,19 +66,8 @@ class Tracer {
   // kExplain: record into *node (whose kind, depth and ray the caller has set).
   template <bool kExplain>
   Vec3d trace_ray(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info, RayNode* node) const;
-  // A hit's surface point with its normals turned to face the ray.
-  struct FacingPoint {
-    SurfacePoint surface;
-    bool leaving;  // the ray leaves the surface's inside (its geometric normal pointed along the ray)
-    Vec3d geometric_normal, normal;
-  };
-  FacingPoint facing_point(const Ray& ray, const Hit& hit) const;
-  // The color of a hit. kPacket: the packet path's eye-ray hit, whose point (`given`) was found
-  // before its shadow rays were cast, and `light_visible` says per light whether its shadow ray
-  // found nothing in the way (else both are unused: worked out and cast here).
-  template <bool kExplain, bool kPacket = false>
-  Vec3d shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, PrimaryInfo* info, RayNode* node,
-              const FacingPoint* given = nullptr, const bool* light_visible = nullptr) const;
+  template <bool kExplain>
+  Vec3d shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats, PrimaryInfo* info, RayNode* node) const;
 
   const Scene& scene_;
   const Accelerator& accel_;

@@ -1,18 +1,18 @@
 // The packet path of Whitted tracing (tracer.h's trace_eye_packet): a pixel block's eye rays as
-// one packet, their hits' shadow rays per light as packets (accelerator.h), then the shading
-// body of tracer_shading.h. A translation unit of its own, so that the render's single-ray
-// instantiation in tracer.cpp is compiled as it was without it (GCC's inlining there depends on
-// what else the unit holds); the secondary rays go through tracer.cpp's trace_ray.
-#include <cmath>
-
+// one packet (Accelerator::closest_packet), each hit then shaded by the single-ray shading of
+// tracer.cpp (tracer_shading.h's body, instantiated there alone: this unit compiles no copy of
+// it, so that the render's single-ray code is compiled as it was without the packet path). The
+// shadow rays stay one by one: as packets (Accelerator::occluded_packet) they measured slower on
+// the SPD scenes, whose lights stand near the objects, so that a block's shadow rays diverge.
 #include "raytrace/ray_packet.h"
 #include "raytrace/tracer.h"
-#include "raytrace/tracer_shading.h"
 
 namespace cglab::raytrace {
 
 extern template Vec3d Tracer::trace_ray<false>(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info,
                                                RayNode* node) const;
+extern template Vec3d Tracer::shade<false>(const Ray& ray, const Hit& hit, int depth, RayStats& stats,
+                                           PrimaryInfo* info, RayNode* node) const;
 
 void Tracer::trace_eye_packet(const Ray* rays, int count, RayStats& stats, PrimaryInfo* infos, Vec3d* colors) const {
   stats.eye_rays += static_cast<std::uint64_t>(count);
@@ -22,50 +22,13 @@ void Tracer::trace_eye_packet(const Ray* rays, int count, RayStats& stats, Prima
   }
   Hit hits[kPacketRays];
   accel_.closest_packet(rays, count, 0.0, INFINITY, hits);
-  const std::size_t lights = scene_.lights.size();
-  if (lights == 0 || lights > kPacketLights) {  // no shadow rays (or too many lights): shaded one by one
-    for (int k = 0; k < count; ++k) {
-      if (!hits[k].found()) {
-        colors[k] = scene_.background;
-        continue;
-      }
-      ++stats.eye_hits;
-      colors[k] = shade<false>(rays[k], hits[k], 1, stats, infos ? &infos[k] : nullptr, nullptr);
-    }
-    return;
-  }
-  // The hits' points, then each light's shadow rays from the points that face it as one packet
-  // (the rays shade_at would cast, in the same arithmetic), then the shading with their answers.
-  FacingPoint points[kPacketRays];
-  Vec3d shadow_origins[kPacketRays];
-  bool visible[kPacketRays][kPacketLights];
   for (int k = 0; k < count; ++k) {
-    if (!hits[k].found()) continue;
-    points[k] = facing_point(rays[k], hits[k]);
-    shadow_origins[k] = offset_point(points[k].surface.position, points[k].geometric_normal);
-  }
-  for (std::size_t i = 0; i < lights; ++i) {
-    const Light& light = scene_.lights[i];
-    Ray shadows[kPacketRays];
-    int lane_of[kPacketRays], cast = 0;
-    for (int k = 0; k < count; ++k) {
-      visible[k][i] = false;
-      if (!hits[k].found() || !(dot(points[k].normal, light.position - points[k].surface.position) > 0)) continue;
-      lane_of[cast] = k;
-      shadows[cast++] = shadow_ray(shadow_origins[k], light);
-    }
-    bool blocked[kPacketRays];
-    accel_.occluded_packet(shadows, cast, 0.0, 1.0, blocked);
-    for (int c = 0; c < cast; ++c) visible[lane_of[c]][i] = !blocked[c];
-  }
-  for (int k = 0; k < count; ++k) {
-    if (!hits[k].found()) {
+    if (!hits[k].found()) {  // as trace_ray: the background, the info left as it was
       colors[k] = scene_.background;
       continue;
     }
     ++stats.eye_hits;
-    colors[k] =
-        shade<false, true>(rays[k], hits[k], 1, stats, infos ? &infos[k] : nullptr, nullptr, &points[k], visible[k]);
+    colors[k] = shade<false>(rays[k], hits[k], 1, stats, infos ? &infos[k] : nullptr, nullptr);
   }
 }
 

@@ -25,25 +25,6 @@ inline std::shared_ptr<RayNode> explained_child(RayKind kind, int depth, const R
   return node;
 }
 
-inline Tracer::FacingPoint Tracer::facing_point(const Ray& ray, const Hit& hit) const {
-  FacingPoint f{accel_.surface(ray, hit), false, {}, {}};
-  const SurfacePoint& sp = f.surface;
-  // Face the normals toward the ray; the geometric one decides which side the ray came from
-  // (for a sphere: whether the ray started inside, i.e. is leaving the medium).
-  f.leaving = dot(sp.geometric_normal, ray.direction) > 0;
-  f.geometric_normal = f.leaving ? -sp.geometric_normal : sp.geometric_normal;
-  f.normal = f.leaving ? -sp.shading_normal : sp.shading_normal;
-  if (dot(f.normal, f.geometric_normal) < 0)
-    f.normal = f.geometric_normal;  // an interpolated normal may lean past the surface at silhouettes
-  return f;
-}
-
-// The shadow ray from a point moved off its surface (offset_point) toward a light: the light sits at
-// t = 1 on it, and objects strictly between count.
-inline Ray shadow_ray(const Vec3d& shadow_origin, const Light& light) {
-  return {shadow_origin, light.position - shadow_origin};
-}
-
 template <bool kExplain>
 Vec3d Tracer::trace_ray(const Ray& ray, int depth, RayStats& stats, PrimaryInfo* info, RayNode* node) const {
   const Hit hit = accel_.closest(ray, 0.0, INFINITY);
@@ -61,10 +42,9 @@ Vec3d Tracer::trace_ray(const Ray& ray, int depth, RayStats& stats, PrimaryInfo*
   }
 }
 
-template <bool kExplain, bool kPacket> Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats,
-                                                           PrimaryInfo* info, RayNode* node, const FacingPoint* given,
-                                                           const bool* light_visible) const {
-  if constexpr (!kExplain && !kPacket) {
+template <bool kExplain> Vec3d Tracer::shade(const Ray& ray, const Hit& hit, int depth, RayStats& stats,
+                                             PrimaryInfo* info, RayNode* node) const {
+  if constexpr (!kExplain) {
     // No light to shade and no record of the point asked for: if the material spawns no ray
     // either, the color is the ambient term alone (below, the same product), and only the hit's
     // object and material are read (Accelerator::owner), not its point and normals.
@@ -77,13 +57,14 @@ template <bool kExplain, bool kPacket> Vec3d Tracer::shade(const Ray& ray, const
       }
     }
   }
-  // The packet path hands its point over (found before its shadow rays were cast).
-  const FacingPoint point = kPacket ? *given : facing_point(ray, hit);
-  const SurfacePoint& sp = point.surface;
+  const SurfacePoint sp = accel_.surface(ray, hit);
   const Material& m = scene_.materials[sp.material];
-  const bool leaving = point.leaving;
-  const Vec3d& ng = point.geometric_normal;
-  const Vec3d& n = point.normal;
+  // Face the normals toward the ray; the geometric one decides which side the ray came from
+  // (for a sphere: whether the ray started inside, i.e. is leaving the medium).
+  const bool leaving = dot(sp.geometric_normal, ray.direction) > 0;
+  const Vec3d ng = leaving ? -sp.geometric_normal : sp.geometric_normal;
+  Vec3d n = leaving ? -sp.shading_normal : sp.shading_normal;
+  if (dot(n, ng) < 0) n = ng;  // an interpolated normal may lean past the surface at silhouettes
   const Vec3d p = sp.position;
   // A hit with no light to shade and no ray to spawn is its ambient term alone: the view direction
   // (a square root and a division) is worked out only where something uses it.
@@ -118,9 +99,10 @@ template <bool kExplain, bool kPacket> Vec3d Tracer::shade(const Ray& ray, const
     const double n_dot = dot(n, to_light);
     if (!(n_dot > 0)) continue;  // surface faces away: no shadow ray, no contribution
     ++stats.shadow_rays;
-    const Ray shadow = shadow_ray(shadow_origin, light);
+    // The light sits at t = 1 on this ray; objects strictly between count.
+    const Ray shadow{shadow_origin, light.position - shadow_origin};
     if constexpr (kExplain) term->facing = true, term->shadow_ray = shadow;
-    if (kPacket ? !light_visible[&light - scene_.lights.data()] : accel_.occluded(shadow, 0.0, 1.0)) continue;
+    if (accel_.occluded(shadow, 0.0, 1.0)) continue;
     const Vec3d l = normalize(to_light);
     const double nl = dot(n, l);
     const Vec3d r = n * (2 * nl) - l;

@@ -17,8 +17,19 @@ if(CGLAB_WEB_THREADS)
   add_link_options(-pthread)
 endif()
 # Exceptions carry cglab's error messages (cglab::Error) and are off by default in Emscripten.
-add_compile_options(-fexceptions)
-add_link_options(-fexceptions)
+# Emscripten 3.1.6 cannot catch WebAssembly's own exceptions in a -pthread program (the throw
+# reaches JavaScript uncaught), so the threaded page uses its JavaScript-based exceptions; the
+# single-threaded page uses WebAssembly's, which spare each call that may throw a round trip
+# through JavaScript. Its objects are therefore compiled apart (scripts/web.sh, build-web/single):
+# the threaded objects linked without threads trapped at every throw (their invoke wrappers saw no
+# throw flag set and ran on past __cxa_throw).
+if(CGLAB_WEB_THREADS)
+  add_compile_options(-fexceptions)
+  add_link_options(-fexceptions)
+else()
+  add_compile_options(-fwasm-exceptions)
+  add_link_options(-fwasm-exceptions)
+endif()
 find_package(Threads REQUIRED)
 
 # GL and the window: Emscripten's GLFW 3 on a WebGL 2 context. The legacy calls the labs make are
@@ -55,42 +66,28 @@ add_library(cglab_web_md4c STATIC ${CGLAB_MD4C_SOURCE_DIR}/src/md4c.c)
 target_include_directories(cglab_web_md4c SYSTEM PUBLIC ${CGLAB_MD4C_SOURCE_DIR}/src)
 add_library(PkgConfig::MD4C ALIAS cglab_web_md4c)
 
-# The single-threaded page (cglab-single.js + .wasm + .data), for browsers that give the page no
-# cross-origin isolation and so no SharedArrayBuffer (README "In the browser"). It links
-# the very objects of the threaded cglab without shared memory: the -pthread objects run unchanged
-# on a single thread (std::thread::hardware_concurrency() is 1 there, so no pool starts a worker).
-# Only the thread pool is compiled a second time, without -pthread, so that a pool asked for more
-# threads gets libc++'s "thread constructor failed" error instead of a trap; its object comes
-# before the libraries, so the linker takes it instead of cglab_core's. Deferred to the end of the
-# top-level CMakeLists.txt, when the cglab target exists.
-function(cglab_web_single_variant)
-  # WebAssembly SIMD (128-bit lanes; Emscripten 3.1.6 and every current browser have it) for the
-  # hot loops the page is measured on (`?bench=`, README "In the browser"): the ray tracer, the
-  # particle update and the CPU splat layer, whose GCC vector types become SIMD instructions.
+# The hot loops the page is measured on (`?bench=`, README "In the browser"): the ray tracer,
+# the particle update and the CPU splat layer, with WebAssembly SIMD (128-bit lanes; Emscripten
+# 3.1.6 and every current browser have it), whose GCC vector types become SIMD instructions.
+# Deferred to the end of the top-level CMakeLists.txt, when those targets exist.
+function(cglab_web_targets)
   if(CGLAB_WEB_SIMD)
     foreach(hot cglab_raytrace cglab_particles cglab_splat)
       target_compile_options(${hot} PRIVATE -msimd128)
     endforeach()
   endif()
-  if(NOT CGLAB_WEB_THREADS OR NOT TARGET cglab)
+  if(NOT TARGET cglab)
     return()
   endif()
-  add_library(cglab_web_thread_pool_single OBJECT ${PROJECT_SOURCE_DIR}/src/core/thread_pool.cpp)
-  target_include_directories(cglab_web_thread_pool_single PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  set_property(TARGET cglab_web_thread_pool_single PROPERTY COMPILE_OPTIONS -fexceptions)
-  cglab_target_options(cglab_web_thread_pool_single)
-
-  add_executable(cglab-single $<TARGET_OBJECTS:cglab_web_thread_pool_single> $<TARGET_OBJECTS:cglab>)
-  get_target_property(libraries cglab LINK_LIBRARIES)
-  list(REMOVE_ITEM libraries Threads::Threads)
-  target_link_libraries(cglab-single PRIVATE ${libraries})
-  get_target_property(options cglab LINK_OPTIONS)
-  list(FILTER options EXCLUDE REGEX "^-pthread$|PTHREAD_POOL_SIZE")
-  set_property(TARGET cglab-single PROPERTY LINK_OPTIONS ${options})
   get_target_property(output_dir cglab RUNTIME_OUTPUT_DIRECTORY)
-  set_target_properties(cglab-single PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${output_dir} SUFFIX ".js")
-
-  # The service worker that gives a page from a plain static server cross-origin isolation.
-  configure_file(${PROJECT_SOURCE_DIR}/src/web/coi-serviceworker.js ${output_dir}/coi-serviceworker.js COPYONLY)
+  if(CGLAB_WEB_THREADS)
+    # The service worker that gives a page from a plain static server cross-origin isolation.
+    configure_file(${PROJECT_SOURCE_DIR}/src/web/coi-serviceworker.js ${output_dir}/coi-serviceworker.js COPYONLY)
+  else()
+    # The single-threaded page, for browsers that give the page no cross-origin isolation and so no
+    # SharedArrayBuffer (README "In the browser"): cglab-single.js + .wasm + .data, which
+    # scripts/web.sh copies beside the threaded page.
+    set_target_properties(cglab PROPERTIES OUTPUT_NAME cglab-single)
+  endif()
 endfunction()
-cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL cglab_web_single_variant)
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL cglab_web_targets)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds cglab for the browser into build-web/ (README "In the browser"): index.html, the
-# threaded cglab.js + cglab.wasm (+ worker, preloaded data), the single-threaded cglab-single.* from
-# the same objects (only the thread pool is compiled twice; cmake/web.cmake) and the service worker
+# threaded cglab.js + cglab.wasm (+ worker, preloaded data), the single-threaded cglab-single.*
+# (compiled apart in build-web/single: another exception handling, cmake/web.cmake) and the service worker
 # coi-serviceworker.js, so the folder works from any static server. Installs what it needs from
 # Debian 12 (like install-deps.sh): emscripten 3.1.6 and, for tests/web, chromium; Dear ImGui's and
 # md4c's sources come from Debian's source packages, the versions of libimgui-dev and libmd4c-dev,
@@ -60,8 +60,15 @@ SOURCES
 
 export NODE_PATH=/usr/share/nodejs
 emcmake cmake --preset web -B build-web -DCGLAB_IMGUI_SOURCE_DIR="$imgui_dir" -DCGLAB_MD4C_SOURCE_DIR="$md4c_dir" -DCGLAB_WEB_THREADS=ON >/dev/null
+# The single-threaded page in a second tree: Emscripten 3.1.6 needs other exception handling with
+# threads than without (cmake/web.cmake), so its objects cannot be the threaded ones.
+emcmake cmake --preset web -B build-web/single -DCGLAB_IMGUI_SOURCE_DIR="$imgui_dir" -DCGLAB_MD4C_SOURCE_DIR="$md4c_dir" -DCGLAB_WEB_THREADS=OFF >/dev/null
 start=$(date +%s)
-cmake --build build-web --target cglab cglab-single -j "${CGLAB_WEB_JOBS:-2}"
-rm -rf build-web/single  # the second build tree of earlier versions
+cmake --build build-web --target cglab -j "${CGLAB_WEB_JOBS:-2}"
+cmake --build build-web/single --target cglab -j "${CGLAB_WEB_JOBS:-2}"
+for part in js wasm data; do
+  cp build-web/single/cglab-single.$part build-web/cglab-single.$part.tmp
+  mv -f build-web/cglab-single.$part.tmp build-web/cglab-single.$part
+done
 echo "web: build-web/index.html ready in $(( $(date +%s) - start )) s; serve it with: python3 scripts/serve-web.py" \
   "(or copy build-web/ to any static server)" >&2

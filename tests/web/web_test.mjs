@@ -511,9 +511,6 @@ async function openThroughPicker(browser, url) {
     const opened = first.got.find((e) => e.startsWith('action open-scene:'));
     report('Open scene… through the browser\'s file picker', !!opened && opened.endsWith('/my-spheres.scene') && first.accept === '.scene,.nff',
            `picker accepts "${first.accept}"; events ${JSON.stringify(first.got)}`);
-    // Known to fail in the single-threaded page (no message comes; cause not found yet, stated
-    // in docs/reference.md): reported as KNOWN there, and an unexpected pass fails so the mark goes.
-    const known = mode.name === 'single';
     let ok = false, detail = '';
     try {
       const second = await choose(bad);
@@ -523,9 +520,7 @@ async function openThroughPicker(browser, url) {
     } catch (e) {
       detail = e.message;
     }
-    if (known && !ok) console.log(`KNOWN [${mode.name}] Open scene… of a bad file: the window's message: ${detail}`);
-    else report('Open scene… of a bad file: the window\'s message' + (known ? ' (marked known to fail: remove the mark)' : ''),
-                ok && !known, detail);
+    report('Open scene… of a bad file: the window\'s message', ok, detail);
     await page.close();
   } catch (e) {
     report('Open scene… through the browser\'s file picker', false, e.message);

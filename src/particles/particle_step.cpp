@@ -8,13 +8,18 @@
 
 #include "particles/wind_field.h"
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#define CGLAB_PARTICLES_NATIVE 1
+#include <immintrin.h>
+#endif
+
 namespace cglab::particles {
 
 namespace {
 
 constexpr std::size_t kBlock = 256;
 
-// The passes are inlined into step_range, which is compiled twice (target_clones): for AVX2, with
+// The passes are inlined into step_range_passes, which is compiled twice (target_clones): for AVX2, with
 // 4-lane vectors, and for the baseline x86-64 (SSE2), chosen at load time by the CPU. Both run the
 // same IEEE operations in the same order (no FMA contraction), so they give the same bits.
 #define CGLAB_KERNEL [[gnu::always_inline]] inline
@@ -132,13 +137,121 @@ CGLAB_KERNEL void age(const ParticleParameters& q, Arrays a, std::size_t n, std:
   }
 }
 
+// ---- Native x86-64 section: the fused AVX-512 step. ----
+// The passes above are each bound by the arithmetic in L1 or by memory, never both at once: while
+// a block's obstacles and lifetimes are computed from L1, no load misses, and the hardware
+// prefetchers (which follow the misses) leave the memory idle. On 1,000,000 particles the time is
+// about their sum. One pass that loads a particle's state once, runs the whole step in registers
+// and stores it back keeps the loads streaming while it computes: measured on AMD Zen 5, 1.9×
+// the passes' particle-steps/s on one thread, at the memory bandwidth (docs/particles.md,
+// "Performance"). Eight particles per iteration; the rare bounce is a branch per obstacle taken
+// when any of the eight lanes is inside and moving inward, computed for those lanes alone under a
+// mask. Every lane runs the same IEEE operations in the same order as the passes (no FMA), so the
+// results are the same bits (tests/particles/particle_step_test.cpp compares the two).
+#if CGLAB_PARTICLES_NATIVE
+#define CGLAB_AVX512 __attribute__((target("avx512f,avx512vl")))
+
+bool cpu_has_avx512() {
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
+  return has;
+}
+
+// √x in every lane (GCC 12 warns of _mm512_sqrt_pd's undefined pass-through operand).
+CGLAB_AVX512 inline __m512d sqrt8(__m512d x) { return _mm512_maskz_sqrt_pd(__mmask8(0xff), x); }
+// |(x, y, z)|² as the passes compute it: (x·x + y·y) + z·z.
+CGLAB_AVX512 inline __m512d norm2(__m512d x, __m512d y, __m512d z) {
+  return _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(x, x), _mm512_mul_pd(y, y)), _mm512_mul_pd(z, z));
+}
+CGLAB_AVX512 inline __m512d dot(__m512d ax, __m512d ay, __m512d az, __m512d bx, __m512d by, __m512d bz) {
+  return _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ax, bx), _mm512_mul_pd(ay, by)), _mm512_mul_pd(az, bz));
+}
+
+// Steps particles [begin, begin + 8·groups) (turbulence off) and appends the re-emitted ones.
+CGLAB_AVX512 void step_fused_avx512(const ParticleParameters& q, ParticleState& state, std::size_t begin,
+                                    std::size_t groups, std::vector<std::uint32_t>& to_emit) {
+  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const __m512d ax = _mm512_set1_pd(q.attractor.x), ay = _mm512_set1_pd(q.attractor.y),
+                az = _mm512_set1_pd(q.attractor.z);
+  const __m512d wind_x = _mm512_set1_pd(q.wind.x), wind_y = _mm512_set1_pd(q.wind.y), wind_z = _mm512_set1_pd(q.wind.z);
+  const __m512d k1 = _mm512_set1_pd(q.k1), k2 = _mm512_set1_pd(q.k2), dt = _mm512_set1_pd(q.dt);
+  const __m512d bounce = _mm512_set1_pd(1.0 + q.restitution);
+  const __m512d far2 = _mm512_set1_pd(q.far * q.far), near2 = _mm512_set1_pd(q.near * q.near),
+                largest = _mm512_set1_pd(DBL_MAX);
+  const Obstacle* const obstacles = q.obstacles.data();
+  const std::size_t obstacle_count = q.obstacles.size();
+  const bool push_out = q.push_out;
+  double* const px = state.px.data();
+  double* const py = state.py.data();
+  double* const pz = state.pz.data();
+  double* const vx = state.vx.data();
+  double* const vy = state.vy.data();
+  double* const vz = state.vz.data();
+  const double* const mass = state.mass.data();
+  std::int32_t* const life = state.life.data();
+  for (std::size_t i = begin, end = begin + 8 * groups; i < end; i += 8) {
+    // Steps 1 and 2 (integrate): forces from the old state, explicit Euler.
+    const __m512d old_px = _mm512_loadu_pd(px + i), old_py = _mm512_loadu_pd(py + i), old_pz = _mm512_loadu_pd(pz + i);
+    const __m512d old_vx = _mm512_loadu_pd(vx + i), old_vy = _mm512_loadu_pd(vy + i), old_vz = _mm512_loadu_pd(vz + i);
+    const __m512d dx = _mm512_sub_pd(ax, old_px), dy = _mm512_sub_pd(ay, old_py), dz = _mm512_sub_pd(az, old_pz);
+    const __m512d r2 = norm2(dx, dy, dz);
+    const __m512d s = _mm512_maskz_div_pd(_mm512_cmp_pd_mask(r2, zero, _CMP_GT_OQ), k1, _mm512_mul_pd(r2, sqrt8(r2)));
+    const __m512d drag = _mm512_div_pd(k2, _mm512_loadu_pd(mass + i));
+    const __m512d acc_x = _mm512_sub_pd(_mm512_mul_pd(s, dx), _mm512_mul_pd(drag, _mm512_sub_pd(old_vx, wind_x)));
+    const __m512d acc_y = _mm512_sub_pd(_mm512_mul_pd(s, dy), _mm512_mul_pd(drag, _mm512_sub_pd(old_vy, wind_y)));
+    const __m512d acc_z = _mm512_sub_pd(_mm512_mul_pd(s, dz), _mm512_mul_pd(drag, _mm512_sub_pd(old_vz, wind_z)));
+    __m512d x = _mm512_add_pd(old_px, _mm512_mul_pd(dt, old_vx)), y = _mm512_add_pd(old_py, _mm512_mul_pd(dt, old_vy)),
+            z = _mm512_add_pd(old_pz, _mm512_mul_pd(dt, old_vz));
+    __m512d u = _mm512_add_pd(old_vx, _mm512_mul_pd(dt, acc_x)), v = _mm512_add_pd(old_vy, _mm512_mul_pd(dt, acc_y)),
+            w = _mm512_add_pd(old_vz, _mm512_mul_pd(dt, acc_z));
+    // Step 3 (collide), each sphere on the result of the previous one.
+    for (std::size_t k = 0; k < obstacle_count; ++k) {
+      const Obstacle& o = obstacles[k];
+      const __m512d ex = _mm512_sub_pd(x, _mm512_set1_pd(o.center.x)),
+                    ey = _mm512_sub_pd(y, _mm512_set1_pd(o.center.y)),
+                    ez = _mm512_sub_pd(z, _mm512_set1_pd(o.center.z));
+      const __m512d e2 = norm2(ex, ey, ez), ve = dot(u, v, w, ex, ey, ez);
+      const __mmask8 hit = _mm512_cmp_pd_mask(e2, _mm512_set1_pd(o.radius * o.radius), _CMP_LT_OQ) &
+                           _mm512_cmp_pd_mask(ve, zero, _CMP_LT_OQ);
+      if (hit == 0) [[likely]]
+        continue;
+      const __m512d kk = _mm512_maskz_div_pd(hit, _mm512_mul_pd(bounce, ve), e2);
+      u = _mm512_mask_sub_pd(u, hit, u, _mm512_mul_pd(kk, ex));
+      v = _mm512_mask_sub_pd(v, hit, v, _mm512_mul_pd(kk, ey));
+      w = _mm512_mask_sub_pd(w, hit, w, _mm512_mul_pd(kk, ez));
+      if (push_out) {
+        const __m512d out = _mm512_sub_pd(_mm512_maskz_div_pd(hit, _mm512_set1_pd(o.radius), sqrt8(e2)), one);
+        x = _mm512_mask_add_pd(x, hit, x, _mm512_mul_pd(out, ex));
+        y = _mm512_mask_add_pd(y, hit, y, _mm512_mul_pd(out, ey));
+        z = _mm512_mask_add_pd(z, hit, z, _mm512_mul_pd(out, ez));
+      }
+    }
+    _mm512_storeu_pd(px + i, x), _mm512_storeu_pd(py + i, y), _mm512_storeu_pd(pz + i, z);
+    _mm512_storeu_pd(vx + i, u), _mm512_storeu_pd(vy + i, v), _mm512_storeu_pd(vz + i, w);
+    // Step 4 (age): life − 1 and the re-emission test, NaN flagging as in the passes.
+    const __m256i lives =
+        _mm256_sub_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(life + i)), _mm256_set1_epi32(1));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(life + i), lives);
+    const __m512d p2 = norm2(x, y, z);
+    const __m512d d2 = norm2(_mm512_sub_pd(x, ax), _mm512_sub_pd(y, ay), _mm512_sub_pd(z, az));
+    const __m512d v2 = norm2(u, v, w);
+    const __mmask8 kept = _mm512_cmp_pd_mask(p2, far2, _CMP_LE_OQ) & _mm512_cmp_pd_mask(p2, largest, _CMP_LE_OQ) &
+                          _mm512_cmp_pd_mask(d2, near2, _CMP_NLT_UQ) & _mm512_cmp_pd_mask(v2, largest, _CMP_LE_OQ);
+    unsigned gone = (_mm256_cmple_epi32_mask(lives, _mm256_setzero_si256()) | unsigned(~kept)) & 0xffu;
+    for (; gone != 0; gone &= gone - 1)
+      to_emit.push_back(static_cast<std::uint32_t>(i + unsigned(__builtin_ctz(gone))));
+  }
+}
+#endif
+
 }  // namespace
 
+// The blocked passes: the step of every CPU and of the browser, and of the native path's last
+// few particles (fewer than eight) and its turbulent wind.
 #if defined(__x86_64__) && defined(__GNUC__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin, std::size_t end,
-                std::vector<std::uint32_t>& to_emit) {
+void step_range_passes(const ParticleParameters& q, ParticleState& s, std::size_t begin, std::size_t end,
+                       std::vector<std::uint32_t>& to_emit) {
   std::uint8_t flags[kBlock], hits[kBlock];
   for (std::size_t b = begin; b < end; b += kBlock) {
     const std::size_t n = std::min(kBlock, end - b);
@@ -157,6 +270,18 @@ void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin
     age(q, a, n, flags);
     for_each_set(flags, n, [&](std::size_t i) { to_emit.push_back(static_cast<std::uint32_t>(b + i)); });
   }
+}
+
+void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin, std::size_t end,
+                std::vector<std::uint32_t>& to_emit) {
+#if CGLAB_PARTICLES_NATIVE
+  if (q.turbulence == 0 && cpu_has_avx512()) {
+    const std::size_t groups = (end - begin) / 8;
+    step_fused_avx512(q, s, begin, groups, to_emit);
+    begin += 8 * groups;
+  }
+#endif
+  step_range_passes(q, s, begin, end, to_emit);
 }
 
 }  // namespace cglab::particles

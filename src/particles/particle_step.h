@@ -12,9 +12,12 @@
 //      `near` to the attractor — or whose state overflowed to inf/NaN under extreme parameters —
 //      is listed for re-emission (the caller re-emits in index order, so results do not depend on
 //      how the range was split among threads).
-// The loops run over blocks of particles held in L1 cache, branch-free, so the compiler vectorises
-// each pass (forces + Euler, one pass per obstacle, lifetimes). Read particle_step_reference.h
-// first: the same step for one particle, written plainly; the tests hold this one equal to it.
+// Two forms, the same bits. The portable one (step_range_passes) runs over blocks of particles held
+// in L1 cache, branch-free, so the compiler vectorises each pass (forces + Euler, one pass per
+// obstacle, lifetimes). On x86-64 CPUs with AVX-512, step_range runs the whole step in one pass
+// over the particles instead, eight at a time in registers, so the memory streams while it
+// computes (docs/particles.md, "Performance"). Read particle_step_reference.h first: the same step
+// for one particle, written plainly; the tests hold both forms equal to it and to each other.
 #pragma once
 
 #include <cstddef>
@@ -29,5 +32,10 @@ namespace cglab::particles {
 // Steps particles [begin, end) and appends the indices due for re-emission to `to_emit`.
 void step_range(const ParticleParameters& parameters, ParticleState& state, std::size_t begin, std::size_t end,
                 std::vector<std::uint32_t>& to_emit);
+
+// The same step by the blocked passes alone, on every CPU: what step_range runs where the CPU has
+// no AVX-512 (and the browser), and for its last few particles and the turbulent wind.
+void step_range_passes(const ParticleParameters& parameters, ParticleState& state, std::size_t begin, std::size_t end,
+                       std::vector<std::uint32_t>& to_emit);
 
 }  // namespace cglab::particles

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/rng.h"
 #include "particles/particle_step.h"
@@ -73,6 +74,55 @@ TEST(ParticlesStep, MatchesAnIndependentComputationInContractOrder) {
     }
   }
   EXPECT_GT(bounced, 50);  // the obstacles were exercised, not just the free flight
+}
+
+// step_range (on x86-64 with AVX-512: one fused pass, eight particles at a time) against
+// step_range_passes (the blocked passes every CPU runs), bit for bit: positions, velocities, lives
+// and the re-emission list, in both collision modes, for ranges that start and end anywhere (the
+// fused pass's last particles fall back to the passes), with particles inside two overlapping
+// spheres, at the attractor, and with states that overflow to inf and NaN. Where the CPU has no
+// AVX-512 the two are the same code and this holds trivially.
+TEST(ParticlesStep, TheFusedNativeStepGivesTheSameBitsAsThePasses) {
+  for (const bool push_out : {false, true}) {
+    ParticleParameters q = scene();
+    q.push_out = push_out, q.near = 0.2, q.far = 40;
+    q.obstacles.push_back({{-0.5, 0.5, 0.2}, 0.6});
+    Rng rng(push_out ? 77 : 78);
+    std::vector<ReferenceParticle> ps;
+    for (int i = 0; i < 3001; ++i) {
+      ReferenceParticle p{{rng.uniform(-2, 2.5), rng.uniform(-1.5, 2.5), rng.uniform(-1.5, 1.5)},
+                          {rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)},
+                          rng.uniform(0.5, 2.0),
+                          static_cast<int>(rng.integer(-1, 40))};
+      if (i % 97 == 5) p.p = q.attractor;              // no direction to the attractor
+      if (i % 101 == 7) p.v = {1e200, -1e200, 1e200};  // |v|² overflows to inf
+      if (i % 103 == 9) p.p = {1e300, 0, 0};           // beyond `far`, |p|² = inf
+      if (i % 107 == 11) p.v.y = std::nan("");         // a NaN state is re-emitted
+      if (i % 109 == 13) p.mass = 1e-300;              // k2/m overflows
+      ps.push_back(p);
+    }
+    int bounced = 0;  // the first step's bounces, so that the masked response is exercised
+    for (const ReferenceParticle& p : ps) bounced += !explain_step(q, p).bounces.empty();
+    EXPECT_GT(bounced, 150);
+    ParticleState fused = state_of(ps), passes = state_of(ps);
+    for (int step = 0; step < 4; ++step) {
+      // Ranges of every length modulo 8 at every offset, the same split for both.
+      std::vector<std::uint32_t> emit_fused, emit_passes;
+      for (std::size_t begin = 0, length = 1; begin < ps.size(); begin += length, length = length % 29 + 3) {
+        const std::size_t end = std::min(ps.size(), begin + length);
+        step_range(q, fused, begin, end, emit_fused);
+        step_range_passes(q, passes, begin, end, emit_passes);
+      }
+      EXPECT_EQ(emit_fused, emit_passes) << "step " << step;
+      for (const auto member : {&ParticleState::px, &ParticleState::py, &ParticleState::pz, &ParticleState::vx,
+                                &ParticleState::vy, &ParticleState::vz}) {
+        const std::vector<double>& a = fused.*member;
+        const std::vector<double>& b = passes.*member;
+        ASSERT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double))) << "step " << step;
+      }
+      EXPECT_EQ(fused.life, passes.life);
+    }
+  }
 }
 
 TEST(ParticlesStep, TurbulentWindFieldIsDivergenceFreeAndDrivesTheDrag) {

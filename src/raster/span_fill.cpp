@@ -1,7 +1,79 @@
 // The vectorised span loop (see span_fill.h).
 #include "raster/span_fill.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace cglab::raster::span_detail {
+
+#if defined(__SSE2__)
+
+namespace {
+
+// A block is 16 pixels, 48 bytes, held as 12 vectors of four 32-bit values: vector k holds bytes
+// 4k … 4k + 3 (byte j is channel j % 3 of pixel j / 3). Vector k + 3 is vector k four pixels on,
+// the same channels, so a block is its first three vectors, each next one the one three before
+// plus four pixels' steps — three vectors kept across iterations instead of twelve, which all fit
+// in registers with the constants.
+
+// The four lanes of bytes 4k … 4k + 3 of `per_channel` (R, G, B), for channel pattern k = 0, 1, 2.
+__m128i channel_pattern(const std::int32_t per_channel[3], int k) {
+  return _mm_set_epi32(per_channel[(4 * k + 3) % 3], per_channel[(4 * k + 2) % 3], per_channel[(4 * k + 1) % 3],
+                       per_channel[(4 * k) % 3]);
+}
+
+// The block's first three vectors when it starts at pixel `first_pixel`: first + (first_pixel +
+// j / 3)·step for byte j. The same integers as adding `step` pixel by pixel: 32-bit addition is
+// exact modulo 2³², and the values stay in range by span_fill.h's precondition.
+void block_start(const SpanGradient& gradient, int first_pixel, __m128i start[3]) {
+  for (int k = 0; k < 3; ++k) {
+    std::int32_t lanes[4];
+    for (int j = 0; j < 4; ++j) {
+      const int byte = 4 * k + j, c = byte % 3;
+      lanes[j] = gradient.first[c] + (first_pixel + byte / 3) * gradient.step[c];
+    }
+    start[k] = _mm_set_epi32(lanes[3], lanes[2], lanes[1], lanes[0]);
+  }
+}
+
+// Bits 16 … 23 of each value: exactly the scalar loop's uint8_t(value >> 16) (masked, so that
+// the packs' saturation below never applies).
+inline __m128i level_bits(__m128i value) { return _mm_and_si128(_mm_srli_epi32(value, 16), _mm_set1_epi32(0xff)); }
+
+// Stores the block whose first vectors are `v` (48 bytes) and leaves in `v` the next block's.
+inline void store_block(std::uint8_t* out, __m128i v[3], const __m128i four_pixels[3]) {
+  for (int part = 0; part < 3; ++part) {  // 16 bytes from vectors 4·part … 4·part + 3
+    __m128i b[4];
+    for (int j = 0; j < 4; ++j) {
+      const int k = (4 * part + j) % 3;
+      b[j] = level_bits(v[k]);
+      v[k] = _mm_add_epi32(v[k], four_pixels[k]);
+    }
+    const __m128i low = _mm_packs_epi32(b[0], b[1]), high = _mm_packs_epi32(b[2], b[3]);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 16 * part), _mm_packus_epi16(low, high));
+  }
+}
+
+}  // namespace
+
+void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient) {
+  const std::int32_t four_steps[3] = {4 * gradient.step[0], 4 * gradient.step[1], 4 * gradient.step[2]};
+  const __m128i four_pixels[3] = {channel_pattern(four_steps, 0), channel_pattern(four_steps, 1),
+                                  channel_pattern(four_steps, 2)};
+  __m128i v[3];
+  block_start(gradient, 0, v);
+  int pixel = 0;
+  for (; pixel + kBlock <= count; pixel += kBlock) store_block(out + 3 * pixel, v, four_pixels);
+  // The last pixels as the block that ends at the span's end: it writes again some pixels just
+  // written, with the same values, and nothing outside the span (count ≥ kBlock).
+  if (pixel < count) {
+    block_start(gradient, count - kBlock, v);
+    store_block(out + 3 * (count - kBlock), v, four_pixels);
+  }
+}
+
+#else
 
 void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient) {
   // Byte j of a block belongs to channel j % 3 of pixel j / 3: one accumulator per byte, all
@@ -19,5 +91,7 @@ void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient) 
     }
   for (int j = 0; j < 3 * count; ++j) out[j] = static_cast<std::uint8_t>(value[j] >> 16);
 }
+
+#endif
 
 }  // namespace cglab::raster::span_detail

@@ -32,6 +32,30 @@ TEST(RasterSpan, MatchesTheRoundedLinearFormula) {
     }
 }
 
+// Every byte is exactly the fixed-point formula uint8(⌊(first + i·step) / 65536⌋) of span_fill.h —
+// the vector loop, its last block that ends at the span's end, and the short spans alike — and
+// nothing outside the span is written.
+TEST(RasterSpan, EveryByteIsTheFixedPointFormula) {
+  Rng rng(29);
+  for (int count = 1; count <= 300; ++count)
+    for (int trial = 0; trial < 10; ++trial) {
+      Vec3d first, last;
+      for (std::size_t c = 0; c < 3; ++c) first[c] = rng.uniform(-0.1, 255.1), last[c] = rng.uniform(-0.1, 255.1);
+      const Vec3d step = count > 1 ? (last - first) / double(count - 1) : Vec3d{};
+      const SpanGradient gradient = make_span_gradient(levels(first), levels(step));
+      std::vector<std::uint8_t> out(std::size_t(count) * 3 + 6, 77);
+      fill_span(out.data() + 3, count, gradient);
+      for (int i = 0; i < count; ++i)
+        for (std::size_t c = 0; c < 3; ++c) {
+          const std::int64_t fixed = std::int64_t(gradient.first[c]) + std::int64_t(i) * gradient.step[c];
+          ASSERT_EQ(out[3 + std::size_t(i) * 3 + c], std::uint8_t(fixed >> 16)) << count << " " << i << " " << c;
+        }
+      for (std::size_t b :
+           {std::size_t(0), std::size_t(1), std::size_t(2), out.size() - 3, out.size() - 2, out.size() - 1})
+        ASSERT_EQ(out[b], 77) << "wrote outside the span of " << count;
+    }
+}
+
 TEST(RasterSpan, RoundingHairsOutsideTheRangeDoNotWrapAround) {
   for (int count : {1, 2, 15, 16, 17, 1000, 16384}) {
     std::vector<std::uint8_t> out(std::size_t(count) * 3);

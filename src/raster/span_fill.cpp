@@ -2,7 +2,7 @@
 #include "raster/span_fill.h"
 
 #if defined(__SSE2__)
-#include <emmintrin.h>
+#include <immintrin.h>
 #endif
 
 namespace cglab::raster::span_detail {
@@ -55,9 +55,9 @@ inline void store_block(std::uint8_t* out, __m128i v[3], const __m128i four_pixe
   }
 }
 
-}  // namespace
-
-void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient) {
+// The 16-pixel blocks (SSE2, every x86-64 CPU): spans of 16 … 31 pixels, and all spans where
+// the CPU has no AVX2.
+void fill_span_by_16(std::uint8_t* out, int count, const SpanGradient& gradient) {
   const std::int32_t four_steps[3] = {4 * gradient.step[0], 4 * gradient.step[1], 4 * gradient.step[2]};
   const __m128i four_pixels[3] = {channel_pattern(four_steps, 0), channel_pattern(four_steps, 1),
                                   channel_pattern(four_steps, 2)};
@@ -71,6 +71,72 @@ void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient) 
     block_start(gradient, count - kBlock, v);
     store_block(out + 3 * (count - kBlock), v, four_pixels);
   }
+}
+
+// The same with AVX2, 32 pixels (96 bytes) per iteration, for spans of at least 32 pixels. Vector m
+// holds bytes 8m … 8m + 7 of the 96 and vector m + 3 is vector m eight pixels on; the packs work
+// within 128-bit halves, so each 32 bytes come out with their 4-byte groups in the order 0 2 4 6
+// 1 3 5 7, which one permutation puts back.
+#define CGLAB_AVX2 __attribute__((target("avx2")))
+
+CGLAB_AVX2 __m256i channel_pattern8(const std::int32_t per_channel[3], int k) {
+  std::int32_t lanes[8];
+  for (int j = 0; j < 8; ++j) lanes[j] = per_channel[(8 * k + j) % 3];
+  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
+}
+
+CGLAB_AVX2 void block_start8(const SpanGradient& gradient, int first_pixel, __m256i start[3]) {
+  for (int k = 0; k < 3; ++k) {
+    std::int32_t lanes[8];
+    for (int j = 0; j < 8; ++j) {
+      const int byte = 8 * k + j, c = byte % 3;
+      lanes[j] = gradient.first[c] + (first_pixel + byte / 3) * gradient.step[c];
+    }
+    start[k] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
+  }
+}
+
+CGLAB_AVX2 inline void store_block32(std::uint8_t* out, __m256i v[3], const __m256i eight_pixels[3]) {
+  const __m256i low_byte = _mm256_set1_epi32(0xff), order = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
+  for (int part = 0; part < 3; ++part) {  // 32 bytes from vectors 4·part … 4·part + 3
+    __m256i b[4];
+    for (int j = 0; j < 4; ++j) {
+      const int k = (4 * part + j) % 3;
+      b[j] = _mm256_and_si256(_mm256_srli_epi32(v[k], 16), low_byte);
+      v[k] = _mm256_add_epi32(v[k], eight_pixels[k]);
+    }
+    const __m256i bytes = _mm256_packus_epi16(_mm256_packs_epi32(b[0], b[1]), _mm256_packs_epi32(b[2], b[3]));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 32 * part), _mm256_permutevar8x32_epi32(bytes, order));
+  }
+}
+
+CGLAB_AVX2 void fill_span_by_32(std::uint8_t* out, int count, const SpanGradient& gradient) {
+  constexpr int kWide = 32;
+  const std::int32_t eight_steps[3] = {8 * gradient.step[0], 8 * gradient.step[1], 8 * gradient.step[2]};
+  const __m256i eight_pixels[3] = {channel_pattern8(eight_steps, 0), channel_pattern8(eight_steps, 1),
+                                   channel_pattern8(eight_steps, 2)};
+  __m256i v[3];
+  block_start8(gradient, 0, v);
+  int pixel = 0;
+  for (; pixel + kWide <= count; pixel += kWide) store_block32(out + 3 * pixel, v, eight_pixels);
+  if (pixel < count) {  // as above: the block that ends at the span's end (count ≥ kWide)
+    block_start8(gradient, count - kWide, v);
+    store_block32(out + 3 * (count - kWide), v, eight_pixels);
+  }
+}
+
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+}  // namespace
+
+void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient) {
+  if (count >= 32 && cpu_has_avx2())
+    fill_span_by_32(out, count, gradient);
+  else
+    fill_span_by_16(out, count, gradient);
 }
 
 #else

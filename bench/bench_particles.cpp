@@ -6,7 +6,9 @@
 //                          bytes/s counted as STREAM does (24 bytes per element), best of 5,
 //                          threads 1 and all;
 //   bytes-per-particle-step the bytes one particle-step must read and write (112), so that
-//                          bandwidth / bytes is the bound the update is compared with (the note).
+//                          bandwidth / bytes is the bound the update is compared with (the note;
+//                          also against the triad's real traffic, 32 bytes per element with the
+//                          write-allocate of its stores, which the update does not pay).
 //   lab-frame-100k-MODE    the particles lab's whole frame (update with its step, draw, glFinish)
 //                          at 100,000 particles, 1280×720, headless EGL on the current driver (Mesa
 //                          llvmpipe here), MODE = lines (the default), points, billboards: the
@@ -168,8 +170,13 @@ std::vector<BenchResult> bench_particles(const BenchOptions& options) {
   for (const int threads : all > 1 ? std::vector<int>{1, all} : std::vector<int>{1}) {
     const double rate = particle_steps_per_second(count, threads, options.quick ? 3 : 10, 3);
     const double bound = (threads == 1 ? triad1 : triad_all) / bytes;
-    char note[128];
-    std::snprintf(note, sizeof note, "%.0f%% of the bandwidth bound %.4g steps/s", 100.0 * rate / bound, bound);
+    // The triad's memory carries 32 bytes per element, not the 24 STREAM counts: its stores first
+    // read their lines (write-allocate). The update's 112 bytes are all carried (it writes only lines
+    // it has read), so the stricter figure compares like with like.
+    char note[192];
+    std::snprintf(note, sizeof note,
+                  "%.0f%% of the bandwidth bound %.4g steps/s (%.0f%% counting the triad's write-allocate)",
+                  100.0 * rate / bound, bound, 100.0 * rate / (bound * 4.0 / 3.0));
     results.push_back({"update-1m-4-obstacles", threads, rate, "particle-steps/s", note});
   }
   results.push_back({"triad-bandwidth", 1, triad1, "bytes/s", "STREAM triad, 24 bytes per element"});

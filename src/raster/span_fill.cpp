@@ -1,13 +1,14 @@
-// The vectorised span loop (see span_fill.h).
+// The vectorised span loop (see span_fill.h): SSE2 and AVX2 on x86-64 (every byte exactly the
+// fixed-point formula, tests/raster/span_fill_test.cpp), the compiler's vectors elsewhere.
 #include "raster/span_fill.h"
 
-#if defined(__SSE2__)
+#if defined(__x86_64__) && defined(__SSE2__)
 #include <immintrin.h>
 #endif
 
 namespace cglab::raster::span_detail {
 
-#if defined(__SSE2__)
+#if defined(__x86_64__) && defined(__SSE2__)
 
 namespace {
 

@@ -1,8 +1,10 @@
 // The inner loop of the scan converter: one span of RGB8 pixels whose color grows by a constant
 // step per pixel — the spec's "R is incremented by ΔR for each rightward move" (Assignment 1,
 // "Coloring the triangle"), for R, G and B at once. The step is held in 16.16 fixed point, so the
-// loop has no division, no float→int conversion and no bounds check, and the compiler vectorises
-// it (16 pixels = 48 bytes per iteration).
+// loop has no division, no float→int conversion and no bounds check. Spans of 16 pixels and more
+// are written by vector code (span_fill.cpp): on x86-64 SSE2 intrinsics, 16 pixels = 48 bytes per
+// iteration, and AVX2 where the CPU has it, 32 pixels = 96 bytes, at about the store bandwidth;
+// elsewhere (the browser) a loop the compiler vectorises. All give the same bytes.
 #pragma once
 
 #include <cstdint>

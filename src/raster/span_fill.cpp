@@ -18,23 +18,37 @@ namespace {
 // plus four pixels' steps — three vectors kept across iterations instead of twelve, which all fit
 // in registers with the constants.
 
-// The four lanes of bytes 4k … 4k + 3 of `per_channel` (R, G, B), for channel pattern k = 0, 1, 2.
-__m128i channel_pattern(const std::int32_t per_channel[3], int k) {
-  return _mm_set_epi32(per_channel[(4 * k + 3) % 3], per_channel[(4 * k + 2) % 3], per_channel[(4 * k + 1) % 3],
-                       per_channel[(4 * k) % 3]);
+// The 32-bit lanes of vector k when vectors of `width` lanes hold bytes width·k, width·k + 1, …
+// of a block: `per_channel` (R, G, B) of each byte's channel ...
+inline void pattern_lanes(const std::int32_t per_channel[3], int width, int k, std::int32_t* lanes) {
+  for (int j = 0; j < width; ++j) lanes[j] = per_channel[(width * k + j) % 3];
 }
 
-// The block's first three vectors when it starts at pixel `first_pixel`: first + (first_pixel +
-// j / 3)·step for byte j. The same integers as adding `step` pixel by pixel: 32-bit addition is
-// exact modulo 2³², and the values stay in range by span_fill.h's precondition.
-void block_start(const SpanGradient& gradient, int first_pixel, __m128i start[3]) {
+// ... and each byte's value in a block starting at pixel `first_pixel`: first + (first_pixel +
+// byte / 3)·step. The same integers as adding `step` pixel by pixel: 32-bit addition is exact
+// modulo 2³², and the values stay in range by span_fill.h's precondition.
+inline void start_lanes(const SpanGradient& gradient, int first_pixel, int width, int k, std::int32_t* lanes) {
+  for (int j = 0; j < width; ++j) {
+    const int byte = width * k + j, c = byte % 3;
+    lanes[j] = gradient.first[c] + (first_pixel + byte / 3) * gradient.step[c];
+  }
+}
+
+// The first three vectors of the block starting at pixel `first_pixel`, and the three vectors
+// that advance a vector by four pixels (its channels' steps).
+inline void block_start(const SpanGradient& gradient, int first_pixel, __m128i start[3]) {
   for (int k = 0; k < 3; ++k) {
     std::int32_t lanes[4];
-    for (int j = 0; j < 4; ++j) {
-      const int byte = 4 * k + j, c = byte % 3;
-      lanes[j] = gradient.first[c] + (first_pixel + byte / 3) * gradient.step[c];
-    }
-    start[k] = _mm_set_epi32(lanes[3], lanes[2], lanes[1], lanes[0]);
+    start_lanes(gradient, first_pixel, 4, k, lanes);
+    start[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(lanes));
+  }
+}
+void four_pixel_steps(const SpanGradient& gradient, __m128i steps[3]) {
+  const std::int32_t four_steps[3] = {4 * gradient.step[0], 4 * gradient.step[1], 4 * gradient.step[2]};
+  for (int k = 0; k < 3; ++k) {
+    std::int32_t lanes[4];
+    pattern_lanes(four_steps, 4, k, lanes);
+    steps[k] = _mm_loadu_si128(reinterpret_cast<const __m128i*>(lanes));
   }
 }
 
@@ -56,74 +70,50 @@ inline void store_block(std::uint8_t* out, __m128i v[3], const __m128i four_pixe
   }
 }
 
-// The 16-pixel blocks (SSE2, every x86-64 CPU): spans of 16 … 31 pixels, and all spans where
-// the CPU has no AVX2.
-void fill_span_by_16(std::uint8_t* out, int count, const SpanGradient& gradient) {
-  const std::int32_t four_steps[3] = {4 * gradient.step[0], 4 * gradient.step[1], 4 * gradient.step[2]};
-  const __m128i four_pixels[3] = {channel_pattern(four_steps, 0), channel_pattern(four_steps, 1),
-                                  channel_pattern(four_steps, 2)};
-  __m128i v[3];
+// The span in 16-pixel blocks (SSE2, every x86-64 CPU), the last pixels as the block that ends
+// at the span's end: it writes again some pixels just written, with the same values, and nothing
+// outside the span (count ≥ kBlock).
+void fill_by_16(std::uint8_t* out, int count, const SpanGradient& gradient) {
+  __m128i v[3], four_pixels[3];
+  four_pixel_steps(gradient, four_pixels);
   block_start(gradient, 0, v);
   int pixel = 0;
   for (; pixel + kBlock <= count; pixel += kBlock) store_block(out + 3 * pixel, v, four_pixels);
-  // The last pixels as the block that ends at the span's end: it writes again some pixels just
-  // written, with the same values, and nothing outside the span (count ≥ kBlock).
   if (pixel < count) {
     block_start(gradient, count - kBlock, v);
     store_block(out + 3 * (count - kBlock), v, four_pixels);
   }
 }
 
-// The same with AVX2, 32 pixels (96 bytes) per iteration, for spans of at least 32 pixels. Vector m
-// holds bytes 8m … 8m + 7 of the 96 and vector m + 3 is vector m eight pixels on; the packs work
-// within 128-bit halves, so each 32 bytes come out with their 4-byte groups in the order 0 2 4 6
-// 1 3 5 7, which one permutation puts back.
-#define CGLAB_AVX2 __attribute__((target("avx2")))
-
-CGLAB_AVX2 __m256i channel_pattern8(const std::int32_t per_channel[3], int k) {
-  std::int32_t lanes[8];
-  for (int j = 0; j < 8; ++j) lanes[j] = per_channel[(8 * k + j) % 3];
-  return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
-}
-
-CGLAB_AVX2 void block_start8(const SpanGradient& gradient, int first_pixel, __m256i start[3]) {
+// AVX2: 32 pixels (96 bytes) per iteration. Vector m holds bytes 8m … 8m + 7 of the 96 and vector
+// m + 3 is vector m eight pixels on; the packs work within 128-bit halves, so each 32 bytes come
+// out with their 4-byte groups in the order 0 2 4 6 1 3 5 7, which one permutation puts back.
+// Writes the span's whole 32-pixel blocks and returns how many pixels that was.
+__attribute__((target("avx2"))) int fill_blocks_by_32(std::uint8_t* out, int count, const SpanGradient& gradient) {
+  const std::int32_t eight_steps[3] = {8 * gradient.step[0], 8 * gradient.step[1], 8 * gradient.step[2]};
+  __m256i v[3], eight_pixels[3];
   for (int k = 0; k < 3; ++k) {
     std::int32_t lanes[8];
-    for (int j = 0; j < 8; ++j) {
-      const int byte = 8 * k + j, c = byte % 3;
-      lanes[j] = gradient.first[c] + (first_pixel + byte / 3) * gradient.step[c];
-    }
-    start[k] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
+    start_lanes(gradient, 0, 8, k, lanes);
+    v[k] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
+    pattern_lanes(eight_steps, 8, k, lanes);
+    eight_pixels[k] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lanes));
   }
-}
-
-CGLAB_AVX2 inline void store_block32(std::uint8_t* out, __m256i v[3], const __m256i eight_pixels[3]) {
   const __m256i low_byte = _mm256_set1_epi32(0xff), order = _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7);
-  for (int part = 0; part < 3; ++part) {  // 32 bytes from vectors 4·part … 4·part + 3
-    __m256i b[4];
-    for (int j = 0; j < 4; ++j) {
-      const int k = (4 * part + j) % 3;
-      b[j] = _mm256_and_si256(_mm256_srli_epi32(v[k], 16), low_byte);
-      v[k] = _mm256_add_epi32(v[k], eight_pixels[k]);
-    }
-    const __m256i bytes = _mm256_packus_epi16(_mm256_packs_epi32(b[0], b[1]), _mm256_packs_epi32(b[2], b[3]));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 32 * part), _mm256_permutevar8x32_epi32(bytes, order));
-  }
-}
-
-CGLAB_AVX2 void fill_span_by_32(std::uint8_t* out, int count, const SpanGradient& gradient) {
-  constexpr int kWide = 32;
-  const std::int32_t eight_steps[3] = {8 * gradient.step[0], 8 * gradient.step[1], 8 * gradient.step[2]};
-  const __m256i eight_pixels[3] = {channel_pattern8(eight_steps, 0), channel_pattern8(eight_steps, 1),
-                                   channel_pattern8(eight_steps, 2)};
-  __m256i v[3];
-  block_start8(gradient, 0, v);
   int pixel = 0;
-  for (; pixel + kWide <= count; pixel += kWide) store_block32(out + 3 * pixel, v, eight_pixels);
-  if (pixel < count) {  // as above: the block that ends at the span's end (count ≥ kWide)
-    block_start8(gradient, count - kWide, v);
-    store_block32(out + 3 * (count - kWide), v, eight_pixels);
-  }
+  for (; pixel + 32 <= count; pixel += 32)
+    for (int part = 0; part < 3; ++part) {  // 32 bytes from vectors 4·part … 4·part + 3
+      __m256i b[4];
+      for (int j = 0; j < 4; ++j) {
+        const int k = (4 * part + j) % 3;
+        b[j] = _mm256_and_si256(_mm256_srli_epi32(v[k], 16), low_byte);
+        v[k] = _mm256_add_epi32(v[k], eight_pixels[k]);
+      }
+      const __m256i bytes = _mm256_packus_epi16(_mm256_packs_epi32(b[0], b[1]), _mm256_packs_epi32(b[2], b[3]));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + 3 * pixel + 32 * part),
+                          _mm256_permutevar8x32_epi32(bytes, order));
+    }
+  return pixel;
 }
 
 bool cpu_has_avx2() {
@@ -134,10 +124,12 @@ bool cpu_has_avx2() {
 }  // namespace
 
 void fill_long_span(std::uint8_t* out, int count, const SpanGradient& gradient) {
-  if (count >= 32 && cpu_has_avx2())
-    fill_span_by_32(out, count, gradient);
-  else
-    fill_span_by_16(out, count, gradient);
+  if (count < 32 || !cpu_has_avx2()) return fill_by_16(out, count, gradient);
+  if (fill_blocks_by_32(out, count, gradient) < count) {
+    // As in fill_by_16: the last pixels as the block that ends at the span's end.
+    const int first = count - 32;
+    fill_blocks_by_32(out + 3 * first, 32, {gradient.first + first * gradient.step, gradient.step});
+  }
 }
 
 #else

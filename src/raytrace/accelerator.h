@@ -57,7 +57,7 @@ class Accelerator {
   void occluded_packet(const Ray* rays, int count, double t_min, double t_max, bool* blocked) const;
   // Whether packets pay here: not in a tree of one wide node (eight primitives or fewer, the
   // lab's example scenes), where every ray visits the same node and the leaves' tests are all the
-  // work (measured: the lab's first pass 3 ms slower on 2 threads with packets).
+  // work (measured: the lab's first pass took 3 ms more CPU time with packets).
   bool packets_pay() const { return wide_.nodes.size() >= 8; }
   SurfacePoint surface(const Ray& ray, const Hit& hit) const;
   // The object id and material of a hit: surface()'s, without the point and normals.

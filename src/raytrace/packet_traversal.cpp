@@ -33,19 +33,6 @@ struct PacketEntry {
   unsigned rays;  // leaf: the rays whose own box test entered it
 };
 
-// The packet's rays that enter some lane of the root, each by its own box test: the rays that miss
-// the whole tree leave the packet before its first interval test (where the packet's rays spread
-// around the scene, as shadow rays from a ground plane past a small object do, its intervals
-// would otherwise take every such ray down to the leaves).
-template <bool kFloatBoxes> unsigned rays_entering_root(const WideBvh& wide, const RayPacket& packet, const Floats8& bounds) {
-  unsigned rays = 0;
-  for (unsigned lanes = wide.nodes[0].valid; lanes && rays != packet.valid; lanes &= lanes - 1) {
-    const int k = __builtin_ctz(lanes);
-    rays |= kFloatBoxes ? packet.rays_entering(wide.boxes[0], k, bounds) : packet.rays_entering(wide.nodes[0], k, bounds);
-  }
-  return rays;
-}
-
 unsigned lanes_of(int count) { return count >= kPacketRays ? (1u << kPacketRays) - 1 : (1u << count) - 1; }
 
 }  // namespace
@@ -85,24 +72,13 @@ void Accelerator::closest_packet_impl(const Ray* rays, unsigned lanes, double t_
     packet_bound = std::max(packet_bound, bound[k]);
   }
   if (wide_.nodes.empty()) return;
-  RayPacket packet(rays, lanes);
+  const RayPacket packet(rays, lanes);
   if (!packet.coherent) {
     for (unsigned m = lanes; m; m &= m - 1) {
       const int k = __builtin_ctz(m);
       hits[k] = closest(rays[k], t_min, t_max);
     }
     return;
-  }
-  const unsigned entering = rays_entering_root<kFloatBoxes>(wide_, packet, Floats8::load(bound));
-  if (entering == 0) return;
-  if (entering != lanes) {
-    packet.keep(entering);
-    packet_bound = 0;
-    for (int k = 0; k < kPacketRays; ++k) {
-      if (!((entering >> k) & 1)) bound[k] = -1;
-      packet_bound = std::max(packet_bound, bound[k]);
-    }
-    lanes = entering;
   }
   PacketEntry stack[kPacketStackSize];
   int top = 0;
@@ -165,16 +141,10 @@ template <bool kFloatBoxes> void Accelerator::occluded_packet_impl(const Ray* ra
   alignas(32) float bounds[kPacketRays];
   for (int k = 0; k < kPacketRays; ++k) bounds[k] = (open >> k) & 1 ? bound : -1.0f;
   const Floats8 ray_bounds = Floats8::load(bounds);
-  const unsigned entering = rays_entering_root<kFloatBoxes>(wide_, packet, ray_bounds);
-  if (entering == 0) return;
-  if (entering != open) packet.keep(open = entering);
   // Segments that end closer together than they start (shadow rays to a light) are bounded
   // backwards, their interval distances then in [0, 1].
-  const bool reversed = std::isfinite(t_max) && packet.bound_segments_reversed(rays, open, t_max);
+  const bool reversed = std::isfinite(t_max) && packet.reverse(rays, t_max);
   const float interval_bound = reversed ? float_bound(1.0) : bound;
-  const auto narrow = [&] {  // a subset of the rays keeps the set's signs and ends
-    if (!reversed || !packet.bound_segments_reversed(rays, open, t_max)) packet.bound(open);
-  };
   PacketEntry stack[kPacketStackSize];
   int top = 0;
   stack[top++] = {0, 0, 0.0f, open};
@@ -190,7 +160,7 @@ template <bool kFloatBoxes> void Accelerator::occluded_packet_impl(const Ray* ra
         }
       }
       if (open == 0) return;
-      if (open != before) narrow();  // some rays answered: the rest's bounds
+      if (open != before) packet.bound(open);  // some rays answered: the rest's bounds
       continue;
     }
     const WideNode& node = wide_.nodes[e.child];

@@ -102,7 +102,7 @@ struct RayPacket {
   bool coherent = true;
   bool negative[3] = {false, false, false};
   // The signs the interval test picks near and far planes by: the rays' own (negative), or their
-  // opposite where the bounds are those of the reversed segments (bound_segments_reversed).
+  // opposite where the bounds are those of the reversed segments (reverse()).
   bool interval_negative[3] = {false, false, false};
   // The bounds over the valid lanes, per axis: the origins' extremes that give the nearest entry
   // and the farthest exit (entry: the largest origin for a positive direction, the smallest for a
@@ -123,68 +123,56 @@ struct RayPacket {
     bound(lanes);
   }
 
-  // The packet narrowed to the rays `lanes` (valid ones): the others are no longer tested.
-  void keep(unsigned lanes) {
-    valid = lanes;
-    bound(lanes);
-  }
-  // The interval bounds over the rays `lanes` alone (valid ones): an any-hit packet narrows them
-  // as its rays are answered.
+  // The interval bounds over the rays `lanes` alone (valid ones), forwards or, once reversed(),
+  // backwards: an any-hit packet narrows them as its rays are answered.
   void bound(unsigned lanes) {
+    const float(&o)[3][kPacketRays] = backwards_ ? back_origin_ : origin;
+    const float(&inv)[3][kPacketRays] = backwards_ ? back_inverse_ : inverse;
     for (int a = 0; a < 3; ++a) {
       const int first = __builtin_ctz(lanes);
-      float o_lo = origin[a][first], o_hi = o_lo, i_lo = inverse[a][first], i_hi = i_lo;
+      float o_lo = o[a][first], o_hi = o_lo, i_lo = inv[a][first], i_hi = i_lo;
       for (unsigned m = lanes & (lanes - 1); m; m &= m - 1) {
         const int k = __builtin_ctz(m);
-        o_lo = std::min(o_lo, origin[a][k]), o_hi = std::max(o_hi, origin[a][k]);
-        i_lo = std::min(i_lo, inverse[a][k]), i_hi = std::max(i_hi, inverse[a][k]);
+        o_lo = std::min(o_lo, o[a][k]), o_hi = std::max(o_hi, o[a][k]);
+        i_lo = std::min(i_lo, inv[a][k]), i_hi = std::max(i_hi, inv[a][k]);
       }
-      entry_origin[a] = negative[a] ? o_lo : o_hi;
-      exit_origin[a] = negative[a] ? o_hi : o_lo;
+      const bool sign = backwards_ ? !negative[a] : negative[a];
+      interval_negative[a] = sign;
+      entry_origin[a] = sign ? o_lo : o_hi;
+      exit_origin[a] = sign ? o_hi : o_lo;
       inverse_lo[a] = i_lo;
       inverse_hi[a] = i_hi;
-      interval_negative[a] = negative[a];
     }
   }
 
-  // Bounds of the segments o + t·d, t in [0, t_end], of the rays `lanes` taken backwards: from
+  // Bounds the segments o + t·d, t in [0, t_end], of the valid rays backwards from now on: from
   // their ends e = o + t_end·d toward their origins, e + s·(o − e) for s in [0, 1] (the interval
   // test then takes distances s, bounded by 1). Rays that end at one point — shadow rays to a
   // point light — have one origin backwards, and the intervals are as tight as an eye packet's,
-  // where forwards their spread origins and converging directions make them loose. Returns
-  // false (nothing changed) where the reversed directions' signs differ between the rays, or the
-  // ends spread as far as the origins (the forward bounds, which must be set, are as tight).
-  bool bound_segments_reversed(const Ray* rays, unsigned lanes, double t_end) {
-    float o_lo[3] = {}, o_hi[3] = {}, i_lo[3] = {}, i_hi[3] = {};
-    bool sign[3] = {};
-    for (unsigned m = lanes; m; m &= m - 1) {
+  // where forwards their spread origins and converging directions make them loose. Returns false
+  // (nothing changed) where a reversed direction's sign is not the opposite of the ray's (a
+  // component too small to invert), or the ends spread as far as the origins.
+  bool reverse(const Ray* rays, double t_end) {
+    for (unsigned m = valid; m; m &= m - 1) {
       const int k = __builtin_ctz(m);
       const Vec3d end = rays[k].at(t_end);
       const FloatRay back(Ray{end, rays[k].origin - end});
       for (int a = 0; a < 3; ++a) {
-        if (m == lanes) {
-          o_lo[a] = o_hi[a] = back.origin[a], i_lo[a] = i_hi[a] = back.inverse[a], sign[a] = back.negative[a];
-          continue;
-        }
-        if (back.negative[a] != sign[a]) return false;
-        o_lo[a] = std::min(o_lo[a], back.origin[a]), o_hi[a] = std::max(o_hi[a], back.origin[a]);
-        i_lo[a] = std::min(i_lo[a], back.inverse[a]), i_hi[a] = std::max(i_hi[a], back.inverse[a]);
+        if (back.negative[a] == negative[a]) return false;
+        back_origin_[a][k] = back.origin[a];
+        back_inverse_[a][k] = back.inverse[a];
       }
     }
-    float forward_spread = 0, backward_spread = 0;
-    for (int a = 0; a < 3; ++a) {
-      forward_spread += std::abs(entry_origin[a] - exit_origin[a]);
-      backward_spread += o_hi[a] - o_lo[a];
-    }
-    if (!(backward_spread < forward_spread)) return false;  // forwards is as tight
-    for (int a = 0; a < 3; ++a) {
-      interval_negative[a] = sign[a];
-      entry_origin[a] = sign[a] ? o_lo[a] : o_hi[a];
-      exit_origin[a] = sign[a] ? o_hi[a] : o_lo[a];
-      inverse_lo[a] = i_lo[a];
-      inverse_hi[a] = i_hi[a];
-    }
-    return true;
+    float forward_spread = 0;
+    for (int a = 0; a < 3; ++a) forward_spread += std::abs(entry_origin[a] - exit_origin[a]);
+    backwards_ = true;
+    bound(valid);
+    float backward_spread = 0;
+    for (int a = 0; a < 3; ++a) backward_spread += std::abs(entry_origin[a] - exit_origin[a]);
+    if (backward_spread < forward_spread) return true;
+    backwards_ = false;  // forwards is as tight
+    bound(valid);
+    return false;
   }
 
   // The node's lanes that some ray of the packet may enter before `bound`, and a lower bound of
@@ -210,15 +198,14 @@ struct RayPacket {
   unsigned enter_lanes(const WideBoxes& boxes, const WideNode& node, float bound, Floats8& t_near) const {
     return enter_lanes(
         [&](int a, bool near) { return Floats8::load(interval_negative[a] == near ? boxes.hi[a] : boxes.lo[a]); },
-                       bound, node.valid, t_near);
+        bound, node.valid, t_near);
   }
   // The same on the quantised boxes, decoded to world coordinates (origin + q·scale).
   unsigned enter_lanes(const WideNode& node, float bound, Floats8& t_near) const {
     return enter_lanes(
         [&](int a, bool near) {
           return multiply_add(quantised(interval_negative[a] == near ? node.hi[a] : node.lo[a]),
-                              Floats8::all(node.scale[a]),
-                              Floats8::all(node.origin[a]));
+                              Floats8::all(node.scale[a]), Floats8::all(node.origin[a]));
         },
         bound, node.valid, t_near);
   }
@@ -255,6 +242,10 @@ struct RayPacket {
   }
 
  private:
+  bool backwards_ = false;
+  alignas(32) float back_origin_[3][kPacketRays];  // reverse(): each ray's end, and its reversed inverse direction
+  alignas(32) float back_inverse_[3][kPacketRays];
+
   static Floats8 quantised(const std::uint8_t* q) {
 #if defined(__AVX2__) && defined(__FMA__)
     return {_mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(q))))};

@@ -305,14 +305,11 @@ class EmbreePeer {
     timing.hits = hits;
   }
 
-  // rtcIntersect8 over `rays` in packets of eight (rays.size() a multiple of 8; `lanes[p]` valid
-  // rays in packet p, null: all eight), hits counted; and rtcIntersect1 over the same rays.
+  // rtcIntersect8 over `rays` in packets of eight (rays.size() a multiple of 8), and rtcIntersect1
+  // over the same rays, hits counted.
   void intersect8_once(const std::vector<Ray>& rays, Timing& timing) const {
-    std::uint64_t hits = 0;
-    const double cpu0 = thread_cpu_seconds();
-    const double s = seconds_of([&] {
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
+    timed_pass(timing, [&](RTCIntersectContext& context) {
+      std::uint64_t hits = 0;
       alignas(32) int valid[8];
       std::fill(valid, valid + 8, -1);
       for (std::size_t first = 0; first < rays.size(); first += 8) {
@@ -324,16 +321,12 @@ class EmbreePeer {
         rtcIntersect8(valid, rtc_scene_, &context, &rh);
         for (std::size_t k = 0; k < 8; ++k) hits += rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
       }
+      return std::pair{rays.size(), hits};
     });
-    timing.add(static_cast<double>(rays.size()), s, thread_cpu_seconds() - cpu0);
-    timing.hits = hits;
   }
   void intersect1_once(const std::vector<Ray>& rays, Timing& timing) const {
-    std::uint64_t hits = 0;
-    const double cpu0 = thread_cpu_seconds();
-    const double s = seconds_of([&] {
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
+    timed_pass(timing, [&](RTCIntersectContext& context) {
+      std::uint64_t hits = 0;
       for (const Ray& ray : rays) {
         RTCRayHit rh{};
         set_ray(ray, 0, rh.ray, INFINITY);
@@ -341,22 +334,17 @@ class EmbreePeer {
         rtcIntersect1(rtc_scene_, &context, &rh);
         hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
       }
+      return std::pair{rays.size(), hits};
     });
-    timing.add(static_cast<double>(rays.size()), s, thread_cpu_seconds() - cpu0);
-    timing.hits = hits;
   }
   // rtcOccluded8 over packets of eight, lanes[p] of packet p valid, t in (kShadowTnear, 1): the
   // ray's origin in float may lie just inside the surface it leaves (ours is moved off it in
-  // double), and a t_min of 10⁻⁵
-  // keeps Embree from finding that surface again (3·10⁻⁴ on these rays of about 30 units, a thirtieth
-  // of the smallest sphere radius at 10⁶). Counts the occluded.
+  // double), and a t_min of 10⁻⁵ keeps Embree from finding that surface again (3·10⁻⁴ on these
+  // rays of about 30 units, a thirtieth of the smallest sphere radius at 10⁶). Counts the occluded.
   static constexpr float kShadowTnear = 1e-5f;
   void occluded8_once(const std::vector<Ray>& rays, const std::vector<int>& lanes, Timing& timing) const {
-    std::uint64_t blocked = 0, traced = 0;
-    const double cpu0 = thread_cpu_seconds();
-    const double s = seconds_of([&] {
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
+    timed_pass(timing, [&](RTCIntersectContext& context) {
+      std::uint64_t blocked = 0, traced = 0;
       for (std::size_t p = 0; p < lanes.size(); ++p) {
         alignas(32) int valid[8];
         RTCRay8 ray;
@@ -369,12 +357,23 @@ class EmbreePeer {
         for (int k = 0; k < lanes[p]; ++k) blocked += ray.tfar[k] < 0;  // Embree marks an occluded ray tfar = −inf
         traced += static_cast<std::uint64_t>(lanes[p]);
       }
+      return std::pair{static_cast<std::size_t>(traced), blocked};
     });
-    timing.add(static_cast<double>(traced), s, thread_cpu_seconds() - cpu0);
-    timing.hits = blocked;
   }
 
  private:
+  // One timed pass on the calling thread: trace(context) returns the rays it traced and its hits.
+  template <typename Trace> void timed_pass(Timing& timing, Trace&& trace) const {
+    std::pair<std::size_t, std::uint64_t> counts{0, 0};
+    const double cpu0 = thread_cpu_seconds();
+    const double s = seconds_of([&] {
+      RTCIntersectContext context;
+      rtcInitIntersectContext(&context);
+      counts = trace(context);
+    });
+    timing.add(static_cast<double>(counts.first), s, thread_cpu_seconds() - cpu0);
+    timing.hits = counts.second;
+  }
   // Lane k of an RTCRay1/4/8 (k = 0 for RTCRay) set to `ray` in float, t in (0, tfar).
   template <typename R> static void set_ray(const Ray& ray, std::size_t k, R& r, float tfar) {
     auto lane = [k](auto& field) -> auto& {

@@ -15,19 +15,6 @@
 
 namespace cglab::raytrace {
 
-namespace {
-
-// Depth is bounded (bvh.cpp halves past depth 48): log2(n) + 48 binary levels, at most seven
-// pending lanes per wide level.
-constexpr int kStackSize = 1024;
-
-float float_bound(double t) {
-  if (!(t < 3e38)) return 3e38f;
-  return static_cast<float>(t) * 1.000001f;
-}
-
-}  // namespace
-
 Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : scene_(scene) {
   const std::uint64_t primitives = scene.spheres.size() + scene.triangles.size() + scene.cones.size();
   check_memory(memory_product(primitives, kAcceleratorBytesPerPrimitive),

@@ -126,6 +126,14 @@ class Accelerator {
   bool leaf_spheres_occluded(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min, double t_max) const;
   bool leaf_occluded(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min, double t_max) const;
   void tag_leaves();
+  // Depth is bounded (bvh.cpp halves past depth 48): log2(n) + 48 binary levels, at most seven
+  // pending lanes per wide level.
+  static constexpr int kStackSize = 1024;
+  // A closest hit's distance so far as the box tests' float bound (a hair above it).
+  static float float_bound(double t) {
+    if (!(t < 3e38)) return 3e38f;
+    return static_cast<float>(t) * 1.000001f;
+  }
   struct StackEntry {
     std::uint32_t child, meta;  // meta 0: wide node `child`; else a leaf (WideNode::meta)
     float t_near;

@@ -17,15 +17,6 @@ namespace cglab::raytrace {
 
 namespace {
 
-// As accelerator.cpp: log2(n) + 48 binary levels, at most seven pending lanes per wide level.
-constexpr int kPacketStackSize = 1024;
-
-// A ray's closest hit so far as a float bound for the box tests (accelerator.cpp's rule).
-float float_bound(double t) {
-  if (!(t < 3e38)) return 3e38f;
-  return static_cast<float>(t) * 1.000001f;
-}
-
 // A pending lane: a wide node (meta 0) or a leaf (WideNode::meta) with the rays that enter it.
 struct PacketEntry {
   std::uint32_t child, meta;
@@ -33,28 +24,29 @@ struct PacketEntry {
   unsigned rays;  // leaf: the rays whose own box test entered it
 };
 
-unsigned lanes_of(int count) { return count >= kPacketRays ? (1u << kPacketRays) - 1 : (1u << count) - 1; }
+// trace(first, lanes) for each packet of up to kPacketRays of `count` rays: `first` its first ray,
+// `lanes` the lanes it uses.
+template <typename Trace> void for_each_packet(int count, Trace&& trace) {
+  for (int first = 0; first < count; first += kPacketRays) {
+    const int n = std::min(kPacketRays, count - first);
+    trace(first, (1u << n) - 1);
+  }
+}
 
 }  // namespace
 
 void Accelerator::closest_packet(const Ray* rays, int count, double t_min, double t_max, Hit* hits) const {
-  for (int first = 0; first < count; first += kPacketRays) {
-    const unsigned lanes = lanes_of(count - first);
-    if (wide_.boxes.empty())
-      closest_packet_impl<false>(rays + first, lanes, t_min, t_max, hits + first);
-    else
-      closest_packet_impl<true>(rays + first, lanes, t_min, t_max, hits + first);
-  }
+  for_each_packet(count, [&](int first, unsigned lanes) {
+    if (wide_.boxes.empty()) return closest_packet_impl<false>(rays + first, lanes, t_min, t_max, hits + first);
+    closest_packet_impl<true>(rays + first, lanes, t_min, t_max, hits + first);
+  });
 }
 
 void Accelerator::occluded_packet(const Ray* rays, int count, double t_min, double t_max, bool* blocked) const {
-  for (int first = 0; first < count; first += kPacketRays) {
-    const unsigned lanes = lanes_of(count - first);
-    if (wide_.boxes.empty())
-      occluded_packet_impl<false>(rays + first, lanes, t_min, t_max, blocked + first);
-    else
-      occluded_packet_impl<true>(rays + first, lanes, t_min, t_max, blocked + first);
-  }
+  for_each_packet(count, [&](int first, unsigned lanes) {
+    if (wide_.boxes.empty()) return occluded_packet_impl<false>(rays + first, lanes, t_min, t_max, blocked + first);
+    occluded_packet_impl<true>(rays + first, lanes, t_min, t_max, blocked + first);
+  });
 }
 
 template <bool kFloatBoxes>
@@ -80,7 +72,7 @@ void Accelerator::closest_packet_impl(const Ray* rays, unsigned lanes, double t_
     }
     return;
   }
-  PacketEntry stack[kPacketStackSize];
+  PacketEntry stack[kStackSize];
   int top = 0;
   PacketEntry cur{0, 0, 0.0f, lanes};
   for (;;) {
@@ -145,7 +137,7 @@ template <bool kFloatBoxes> void Accelerator::occluded_packet_impl(const Ray* ra
   // backwards, their interval distances then in [0, 1].
   const bool reversed = std::isfinite(t_max) && packet.reverse(rays, t_max);
   const float interval_bound = reversed ? float_bound(1.0) : bound;
-  PacketEntry stack[kPacketStackSize];
+  PacketEntry stack[kStackSize];
   int top = 0;
   stack[top++] = {0, 0, 0.0f, open};
   while (top > 0) {

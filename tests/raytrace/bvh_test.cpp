@@ -9,15 +9,14 @@
 #include "core/rng.h"
 #include "raytrace/accelerator.h"
 #include "raytrace/polygon_triangulation.h"
+#include "raytrace/scene_helpers.h"
 
 using namespace cglab;
 using namespace cglab::raytrace;
+using cglab::raytrace::testing::dense_spheres;
+using cglab::raytrace::testing::random_point;
 
 namespace {
-
-Vec3d random_point(Rng& rng, double extent) {
-  return {rng.uniform(-extent, extent), rng.uniform(-extent, extent), rng.uniform(-extent, extent)};
-}
 
 Scene random_scene(std::uint64_t seed, int count) {
   Rng rng(seed);
@@ -218,17 +217,6 @@ TEST(RaytraceTriangulation, ClockwiseTiltedAndDegenerateInputs) {
 }
 
 namespace {
-
-// The bench's dense clouds: many spheres of varied radii, packed so that most rays hit.
-Scene dense_spheres(std::uint64_t seed, int count) {
-  Rng rng(seed);
-  Scene s;
-  s.materials.push_back({});
-  const double scale = std::cbrt(1e4 / count);
-  for (int i = 0; i < count; ++i)
-    s.spheres.push_back({random_point(rng, 10), rng.uniform(0.05, 0.4) * scale, ++s.object_count, 0});
-  return s;
-}
 
 // What any ray query must answer, by testing every primitive.
 void expect_same_as_brute_force(const Accelerator& accel, const Ray& ray, double t_min, double t_max,

@@ -17,26 +17,15 @@
 #include "raytrace/camera.h"
 #include "raytrace/primitives.h"
 #include "raytrace/renderer.h"
+#include "raytrace/scene_helpers.h"
 #include "raytrace/tracer.h"
 
 using namespace cglab;
 using namespace cglab::raytrace;
+using cglab::raytrace::testing::dense_spheres;
+using cglab::raytrace::testing::random_point;
 
 namespace {
-
-Vec3d random_point(Rng& rng, double extent) {
-  return {rng.uniform(-extent, extent), rng.uniform(-extent, extent), rng.uniform(-extent, extent)};
-}
-
-Scene sphere_cloud(std::uint64_t seed, int count) {
-  Rng rng(seed);
-  Scene s;
-  s.materials.push_back({});
-  const double scale = std::cbrt(1e4 / count);
-  for (int i = 0; i < count; ++i)
-    s.spheres.push_back({random_point(rng, 10), rng.uniform(0.05, 0.4) * scale, ++s.object_count, 0});
-  return s;
-}
 
 // A grid of unit squares in the plane z = 0, each split into two triangles along its diagonal
 // (edges and vertices shared: rays through them tie), and a soup of random triangles above it.
@@ -68,7 +57,7 @@ Scene triangle_scene(std::uint64_t seed) {
 // Spheres, triangles, cones and a plane, in mixed leaves.
 Scene mixed_scene(std::uint64_t seed) {
   Rng rng(seed);
-  Scene s = sphere_cloud(seed, 300);
+  Scene s = dense_spheres(seed, 300);
   for (int i = 0; i < 300; ++i) {
     const Vec3d c = random_point(rng, 10);
     if (i % 2) {
@@ -188,7 +177,7 @@ TEST(RaytracePackets, EyeAndShadowPacketsOnSpheresEqualBruteForce) {
   for (const auto& [count, float_boxes] : {std::pair{1000, true}, {30000, true}, {1000, false}, {30000, false}}) {
     BvhBuildOptions options;
     if (!float_boxes) options.float_boxes_up_to = 0;
-    const Scene scene = sphere_cloud(static_cast<std::uint64_t>(count), count);
+    const Scene scene = dense_spheres(static_cast<std::uint64_t>(count), count);
     const Accelerator accel(scene, options);
     const std::string what = std::to_string(count) + (float_boxes ? " float" : " quantised");
     const Camera camera = view({3, 2, 25}, {0, 0, 0}, 36, 22, 0.55);
@@ -214,7 +203,7 @@ TEST(RaytracePackets, EyeAndShadowPacketsOnSpheresEqualBruteForce) {
 // packet goes ray by ray), the same sign but spread over a wide cone, a packet where one lane is
 // far from the rest, partial packets of 1 to 7 rays, and t windows around the hits.
 TEST(RaytracePackets, DivergentAndPartialPacketsEqualBruteForce) {
-  const Scene scene = sphere_cloud(7, 5000);
+  const Scene scene = dense_spheres(7, 5000);
   const Accelerator accel(scene);
   Rng rng(11);
   for (int p = 0; p < 60; ++p) {
@@ -248,7 +237,7 @@ TEST(RaytracePackets, DivergentAndPartialPacketsEqualBruteForce) {
 // (ties between the two triangles of a square and between squares), and packets that hit
 // nothing.
 TEST(RaytracePackets, AxisParallelRaysTiesAndMissesEqualBruteForce) {
-  const Scene spheres = sphere_cloud(3, 3000), triangles = triangle_scene(5);
+  const Scene spheres = dense_spheres(3, 3000), triangles = triangle_scene(5);
   const Accelerator sphere_accel(spheres), triangle_accel(triangles);
   Rng rng(13);
   int tied = 0;

@@ -123,7 +123,7 @@ struct RayPacket {
     bound(lanes);
   }
 
-  // The interval bounds over the rays `lanes` alone (valid ones), forwards or, once reversed(),
+  // The interval bounds over the rays `lanes` alone (valid ones), forwards or, once reverse() has succeeded,
   // backwards: an any-hit packet narrows them as its rays are answered.
   void bound(unsigned lanes) {
     const float(&o)[3][kPacketRays] = backwards_ ? back_origin_ : origin;

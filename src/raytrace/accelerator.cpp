@@ -4,10 +4,6 @@
 
 #include <algorithm>
 
-#if defined(__AVX2__) && defined(__FMA__)
-#include <immintrin.h>
-#endif
-
 #include "core/memory_budget.h"
 #include "raytrace/primitives.h"
 #include "raytrace/primitives4.h"
@@ -64,7 +60,7 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
   // A wide node's lane counts a leaf in six bits.
   BvhBuildOptions capped = options;
   capped.max_leaf = std::clamp(options.max_leaf, 1, static_cast<int>(WideNode::kCountMask));
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(CGLAB_WIDE_PRIMITIVES)
   // The SAH's unit is one primitive test. Four-wide, a sphere or triangle test costs about a third
   // of a wide node visit (measured: dense clouds of 10^3..10^6 spheres and the SPD triangle scenes
   // are fastest at 2-3, with leaves of 3-4 instead of 1-2), so a tree of spheres alone or of
@@ -110,7 +106,7 @@ Accelerator::Accelerator(const Scene& scene, const BvhBuildOptions& options) : s
         break;
     }
   }
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(CGLAB_WIDE_PRIMITIVES)
   // The triangles again, one array per coordinate of v0, e1, e2 (each padded by three for the
   // four-wide test's reads past a leaf's end).
   triangle_stride_ = triangles_.size() + 3;
@@ -181,7 +177,7 @@ inline bool Accelerator::test(std::uint32_t primitive, const Ray& ray, double t_
   return true;
 }
 
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(CGLAB_WIDE_PRIMITIVES)
 namespace {
 
 // Leaves of one or two primitives are tested one by one: the four-wide test costs more there
@@ -248,7 +244,7 @@ inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, c
   double t, u, v;
   switch (meta >> WideNode::kTagShift) {
     case kSphereLeaf:
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(CGLAB_WIDE_PRIMITIVES)
       if (end - first >= kFourWideFrom) {
         leaf_spheres_closest(first, end, ray, t_min, limit, hit);
         break;
@@ -261,7 +257,7 @@ inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, c
         }
       break;
     case kTriangleLeaf:
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(CGLAB_WIDE_PRIMITIVES)
       if (end - first >= kFourWideFrom) {
         leaf_triangles_closest(first, end, ray, t_min, limit, hit);
         break;
@@ -293,14 +289,14 @@ inline bool Accelerator::leaf_occluded(std::uint32_t first, std::uint32_t meta, 
   double t, u, v;
   switch (meta >> WideNode::kTagShift) {
     case kSphereLeaf:
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(CGLAB_WIDE_PRIMITIVES)
       if (end - first >= kFourWideFrom) return leaf_spheres_occluded(first, end, ray, t_min, t_max);
 #endif
       for (std::uint32_t i = first; i < end; ++i)
         if (intersect_sphere(spheres_[i].center, spheres_[i].radius, ray, t_min, t_max, &t)) return true;
       return false;
     case kTriangleLeaf:
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(CGLAB_WIDE_PRIMITIVES)
       if (end - first >= kFourWideFrom) return leaf_triangles_occluded(first, end, ray, t_min, t_max);
 #endif
       for (std::uint32_t i = first; i < end; ++i)

@@ -2,17 +2,29 @@
 // accelerator's leaves: each performs the scalar test's operations in the same order,
 // without contraction (the library builds with -ffp-contract=off) and with IEEE division and square
 // root, so each lane's t (and u, v) is bit for bit the scalar one and the same lanes are rejected.
-// Only compiled where the build has AVX2 and FMA (CGLAB_AVX2, src/raytrace/CMakeLists.txt).
+// The AVX2 forms are compiled where the build has AVX2 and FMA (CGLAB_AVX2,
+// src/raytrace/CMakeLists.txt); the same tests two lanes at a time (SphereTestByTwo,
+// TriangleTestByTwo: 128-bit vectors, WebAssembly SIMD in the browser build, SSE2 natively, where
+// tests compare them with the scalar ones) stand in for them in the page. CGLAB_WIDE_PRIMITIVES
+// says whether the accelerator has four-wide tests.
 #pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/vector128.h"
+#include "raytrace/ray.h"
 
 #if defined(__AVX2__) && defined(__FMA__)
 #include <immintrin.h>
-
-#include <cstddef>
-
-#include "raytrace/ray.h"
+#define CGLAB_WIDE_PRIMITIVES 1
+#elif defined(__wasm_simd128__)
+#define CGLAB_WIDE_PRIMITIVES 1
+#endif
 
 namespace cglab::raytrace {
+
+#if defined(__AVX2__) && defined(__FMA__)
 
 // The ray's origin, direction and t_min in all four lanes.
 struct RayLanes4 {
@@ -130,6 +142,120 @@ struct TriangleTest4 : RayLanes4 {
   }
 };
 
-}  // namespace cglab::raytrace
-
 #endif
+
+// The portable four-wide tests: two pairs of lanes, each pair as the AVX2 forms do all four.
+struct RayLanesByTwo {
+  using Double2 = vector128::Double2;
+  Double2 ox, oy, oz, dx, dy, dz, lo;
+  RayLanesByTwo(const Ray& ray, double t_min)
+      : ox(Double2{} + ray.origin.x),
+        oy(Double2{} + ray.origin.y),
+        oz(Double2{} + ray.origin.z),
+        dx(Double2{} + ray.direction.x),
+        dy(Double2{} + ray.direction.y),
+        dz(Double2{} + ray.direction.z),
+        lo(Double2{} + t_min) {}
+  static Double2 dot(Double2 ax, Double2 ay, Double2 az, Double2 bx, Double2 by, Double2 bz) {
+    return ax * bx + ay * by + az * bz;
+  }
+  // |v|, and v with the sign of s (std::abs, std::copysign), on the bits.
+  static Double2 abs(Double2 v) {
+    return reinterpret_cast<Double2>(reinterpret_cast<vector128::Long2>(v) & ~sign_bits());
+  }
+  static Double2 copysign(Double2 v, Double2 s) {
+    return reinterpret_cast<Double2>((reinterpret_cast<vector128::Long2>(v) & ~sign_bits()) |
+                                     (reinterpret_cast<vector128::Long2>(s) & sign_bits()));
+  }
+  static vector128::Long2 sign_bits() { return vector128::Long2{} + static_cast<std::int64_t>(UINT64_C(1) << 63); }
+};
+
+// SphereTest4::roots two lanes at a time: the same operations (intersect_sphere's) in the same order.
+struct SphereTestByTwo : RayLanesByTwo {
+  Double2 a;
+  SphereTestByTwo(const Ray& ray, double t_min)
+      : RayLanesByTwo(ray, t_min), a(Double2{} + cglab::dot(ray.direction, ray.direction)) {}
+
+  unsigned roots(const double* p, unsigned lanes, double t_max, double t[4]) const {
+    unsigned found_all = 0;
+    for (int pair = 0; pair < 2; ++pair) {
+      const unsigned pair_lanes = (lanes >> (2 * pair)) & 3u;
+      if (!pair_lanes) continue;
+      const double* s = p + 8 * pair;  // (x0 y0) (z0 r0) (x1 y1) (z1 r1)
+      const Double2 s0 = vector128::load2(s), s1 = vector128::load2(s + 2), s2 = vector128::load2(s + 4),
+                    s3 = vector128::load2(s + 6);
+      const Double2 cx = __builtin_shufflevector(s0, s2, 0, 2), cy = __builtin_shufflevector(s0, s2, 1, 3);
+      const Double2 cz = __builtin_shufflevector(s1, s3, 0, 2), r = __builtin_shufflevector(s1, s3, 1, 3);
+      const Double2 fx = ox - cx, fy = oy - cy, fz = oz - cz;
+      const Double2 b = -dot(fx, fy, fz, dx, dy, dz);
+      const Double2 ba = b / a;
+      const Double2 lx = fx + dx * ba, ly = fy + dy * ba, lz = fz + dz * ba;
+      const Double2 r2 = r * r;
+      const Double2 disc = r2 - dot(lx, ly, lz, lx, ly, lz);
+      // The scalar test returns early only for disc < 0 (a NaN goes on, and fails below).
+      unsigned found = vector128::lane_bits2(~(disc < 0.0)) & pair_lanes;
+      if (!found) continue;
+      const Double2 c = dot(fx, fy, fz, fx, fy, fz) - r2;
+      const Double2 q = b + copysign(vector128::sqrt2(a * disc), b);
+      const auto q_zero = q == 0.0;
+      const Double2 zero{};
+      const Double2 t0 = q_zero ? zero : c / q, t1 = q_zero ? zero : q / a;
+      const auto swap = t0 > t1;
+      const Double2 near = swap ? t1 : t0, far = swap ? t0 : t1;
+      const auto near_in = (near > lo) & (near < t_max), far_in = (far > lo) & (far < t_max);
+      found &= vector128::lane_bits2(near_in | far_in);
+      if (found) vector128::store2(t + 2 * pair, near_in ? near : far);
+      found_all |= found << (2 * pair);
+    }
+    return found_all;
+  }
+};
+
+// TriangleTest4::hits two lanes at a time (intersect_triangle's operations in its order).
+struct TriangleTestByTwo : RayLanesByTwo {
+  using RayLanesByTwo::RayLanesByTwo;
+
+  static Double2 cross_part(Double2 a1, Double2 b2, Double2 a2, Double2 b1) { return a1 * b2 - a2 * b1; }
+
+  unsigned hits(const double* p, std::size_t stride, unsigned lanes, double t_max, double t[4], double u[4],
+                double v[4]) const {
+    unsigned found_all = 0;
+    for (int pair = 0; pair < 2; ++pair) {
+      const unsigned pair_lanes = (lanes >> (2 * pair)) & 3u;
+      if (!pair_lanes) continue;
+      auto at = [&](std::size_t c) { return vector128::load2(p + c * stride + 2 * pair); };
+      const Double2 e1x = at(3), e1y = at(4), e1z = at(5), e2x = at(6), e2y = at(7), e2z = at(8);
+      const Double2 px = cross_part(dy, e2z, dz, e2y), py = cross_part(dz, e2x, dx, e2z),
+                    pz = cross_part(dx, e2y, dy, e2x);
+      const Double2 det = dot(e1x, e1y, e1z, px, py, pz);
+      const Double2 sign = det > 0.0 ? Double2{} + 1.0 : Double2{} - 1.0;
+      const Double2 size = abs(det);
+      const Double2 sx = ox - at(0), sy = oy - at(1), sz = oz - at(2);
+      const Double2 u_det = dot(sx, sy, sz, px, py, pz) * sign;
+      unsigned found = ~vector128::lane_bits2((det == 0.0) | (u_det < 0.0) | (u_det > size)) & pair_lanes;
+      if (!found) continue;
+      const Double2 qx = cross_part(sy, e1z, sz, e1y), qy = cross_part(sz, e1x, sx, e1z),
+                    qz = cross_part(sx, e1y, sy, e1x);
+      const Double2 v_det = dot(dx, dy, dz, qx, qy, qz) * sign;
+      found &= ~vector128::lane_bits2((v_det < 0.0) | (u_det + v_det > size));
+      if (!found) continue;
+      const Double2 inv = 1.0 / det;
+      const Double2 tt = dot(e2x, e2y, e2z, qx, qy, qz) * inv;
+      found &= vector128::lane_bits2((tt > lo) & (tt < t_max));
+      if (found) {
+        vector128::store2(t + 2 * pair, tt);
+        vector128::store2(u + 2 * pair, u_det * sign * inv);
+        vector128::store2(v + 2 * pair, v_det * sign * inv);
+      }
+      found_all |= found << (2 * pair);
+    }
+    return found_all;
+  }
+};
+
+#if !(defined(__AVX2__) && defined(__FMA__)) && defined(__wasm_simd128__)
+using SphereTest4 = SphereTestByTwo;
+using TriangleTest4 = TriangleTestByTwo;
+#endif
+
+}  // namespace cglab::raytrace

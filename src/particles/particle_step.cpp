@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/vector128.h"
 #include "particles/wind_field.h"
 
 namespace cglab::particles {
@@ -61,6 +62,47 @@ template <bool kTurbulent> CGLAB_KERNEL void integrate(const ParticleParameters&
     a.vz[i] = old_vz + dt * accz;
   }
 }
+
+#if defined(__wasm_simd128__)
+// The page (WebAssembly SIMD; docs/reference.md, "Browser build"). Clang does not vectorise the
+// loop above (it ignores __restrict on struct members, so it cannot prove the arrays apart), so
+// without turbulence it is written here two lanes at a time: the same operations in the same
+// order, so the same bits. An odd last particle runs in both lanes, and lane 0 is stored.
+template <> CGLAB_KERNEL void integrate<false>(const ParticleParameters& q, Arrays a, std::size_t n) {
+  using vector128::Double2;
+  const Double2 ax = Double2{} + q.attractor.x, ay = Double2{} + q.attractor.y, az = Double2{} + q.attractor.z;
+  const Double2 wind_x = Double2{} + q.wind.x, wind_y = Double2{} + q.wind.y, wind_z = Double2{} + q.wind.z;
+  const Double2 k1 = Double2{} + q.k1, k2 = Double2{} + q.k2, dt = Double2{} + q.dt;
+  const auto pair = [&](std::size_t i, bool both) {
+    const auto load = [&](const double* p) { return both ? vector128::load2(p + i) : Double2{} + p[i]; };
+    const auto store = [&](double* p, Double2 v) {
+      if (both)
+        vector128::store2(p + i, v);
+      else
+        p[i] = v[0];
+    };
+    const Double2 px = load(a.px), py = load(a.py), pz = load(a.pz);
+    const Double2 dx = ax - px, dy = ay - py, dz = az - pz;
+    const Double2 r2 = dx * dx + dy * dy + dz * dz;
+    const Double2 unguarded = k1 / (r2 * vector128::sqrt2(r2));
+    const Double2 s = r2 > 0.0 ? unguarded : Double2{};
+    const Double2 drag = k2 / load(a.mass);
+    const Double2 old_vx = load(a.vx), old_vy = load(a.vy), old_vz = load(a.vz);
+    const Double2 accx = s * dx - drag * (old_vx - wind_x);
+    const Double2 accy = s * dy - drag * (old_vy - wind_y);
+    const Double2 accz = s * dz - drag * (old_vz - wind_z);
+    store(a.px, px + dt * old_vx);
+    store(a.py, py + dt * old_vy);
+    store(a.pz, pz + dt * old_vz);
+    store(a.vx, old_vx + dt * accx);
+    store(a.vy, old_vy + dt * accy);
+    store(a.vz, old_vz + dt * accz);
+  };
+  std::size_t i = 0;
+  for (; i + 2 <= n; i += 2) pair(i, true);
+  if (i < n) pair(i, false);
+}
+#endif
 
 // Calls visit(i) for each i < n with flags[i] set, skipping eight clear flags at a time (flags are
 // rare: a particle inside a sphere, or one to re-emit).

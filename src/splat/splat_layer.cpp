@@ -8,6 +8,8 @@
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#elif defined(__wasm_simd128__)
+#include <wasm_simd128.h>  // the page (docs/reference.md, "Browser build")
 #endif
 
 namespace cglab {
@@ -81,6 +83,9 @@ inline void add_saturated(std::uint8_t* p, std::uint32_t add) {
 #if defined(__SSE2__)
   dst = static_cast<std::uint32_t>(_mm_cvtsi128_si32(
       _mm_adds_epu8(_mm_cvtsi32_si128(static_cast<int>(dst)), _mm_cvtsi32_si128(static_cast<int>(add)))));
+#elif defined(__wasm_simd128__)
+  dst = static_cast<std::uint32_t>(wasm_i32x4_extract_lane(
+      wasm_u8x16_add_sat(wasm_i32x4_splat(static_cast<int>(dst)), wasm_i32x4_splat(static_cast<int>(add))), 0));
 #else
   std::uint32_t sum = 0;
   for (int k = 0; k < 32; k += 8) sum |= std::min(255u, ((dst >> k) & 255u) + ((add >> k) & 255u)) << k;
@@ -101,6 +106,10 @@ inline std::uint32_t premultiplied(SplatLayer::Color4 c) {
 #if defined(__SSE2__)
   const __m128i lanes = _mm_cvttps_epi32(__m128(product));  // 0 … 255 (NaN → 0x80000000, saturates to 0)
   return static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_packus_epi16(_mm_packs_epi32(lanes, lanes), lanes)));
+#elif defined(__wasm_simd128__)
+  const v128_t lanes = wasm_i32x4_trunc_sat_f32x4(reinterpret_cast<v128_t>(product));  // 0 … 255, NaN → 0
+  return static_cast<std::uint32_t>(
+      wasm_i32x4_extract_lane(wasm_i8x16_shuffle(lanes, lanes, 0, 4, 8, 12, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0), 0));
 #else
   std::uint32_t packed = 0;
   for (int k = 0; k < 4; ++k)

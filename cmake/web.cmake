@@ -9,12 +9,19 @@ if(NOT EXISTS ${CGLAB_IMGUI_SOURCE_DIR}/imgui.cpp)
   message(FATAL_ERROR "CGLAB_IMGUI_SOURCE_DIR='${CGLAB_IMGUI_SOURCE_DIR}' holds no imgui.cpp (scripts/web.sh fetches it)")
 endif()
 set(CGLAB_WEB_THREADS ON CACHE BOOL "Build with -pthread (needs cross-origin isolation where it is served)")
-set(CGLAB_WEB_SIMD ON CACHE BOOL "Compile the ray tracer, the particles and the splat layer with WebAssembly SIMD")
+set(CGLAB_WEB_SIMD ON CACHE BOOL "Compile with WebAssembly SIMD")
 
 # Threads are a compile-and-link flag for every object under Emscripten (shared memory).
 if(CGLAB_WEB_THREADS)
   add_compile_options(-pthread)
   add_link_options(-pthread)
+endif()
+# WebAssembly SIMD (128-bit lanes; Emscripten 3.1.6 and every current browser have it) for every
+# object: the hot loops the page is measured on (`?bench=`, README "In the
+# browser") have SIMD128 forms (src/core/vector128.h), and clang vectorises the rest, such as the
+# particles lab's colour and vertex arrays.
+if(CGLAB_WEB_SIMD)
+  add_compile_options(-msimd128)
 endif()
 # Exceptions carry cglab's error messages (cglab::Error) and are off by default in Emscripten.
 add_compile_options(-fexceptions)
@@ -64,14 +71,6 @@ add_library(PkgConfig::MD4C ALIAS cglab_web_md4c)
 # before the libraries, so the linker takes it instead of cglab_core's. Deferred to the end of the
 # top-level CMakeLists.txt, when the cglab target exists.
 function(cglab_web_single_variant)
-  # WebAssembly SIMD (128-bit lanes; Emscripten 3.1.6 and every current browser have it) for the
-  # hot loops the page is measured on (`?bench=`, README "In the browser"): the ray tracer, the
-  # particle update and the CPU splat layer, whose GCC vector types become SIMD instructions.
-  if(CGLAB_WEB_SIMD)
-    foreach(hot cglab_raytrace cglab_particles cglab_splat)
-      target_compile_options(${hot} PRIVATE -msimd128)
-    endforeach()
-  endif()
   if(NOT CGLAB_WEB_THREADS OR NOT TARGET cglab)
     return()
   endif()

@@ -63,11 +63,13 @@ template <bool kTurbulent> CGLAB_KERNEL void integrate(const ParticleParameters&
   }
 }
 
-#if defined(__wasm_simd128__)
+#if defined(__wasm_simd128__) || defined(CGLAB_PARTICLE_STEP_BY_TWO)
 // The page (WebAssembly SIMD; docs/reference.md, "Browser build"). Clang does not vectorise the
 // loop above (it ignores __restrict on struct members, so it cannot prove the arrays apart), so
 // without turbulence it is written here two lanes at a time: the same operations in the same
 // order, so the same bits. An odd last particle runs in both lanes, and lane 0 is stored.
+// (CGLAB_PARTICLE_STEP_BY_TWO compiles it natively too, for the test that holds it equal to the
+// loop above: tests/particles/particle_step_by_two_test.cpp.)
 template <> CGLAB_KERNEL void integrate<false>(const ParticleParameters& q, Arrays a, std::size_t n) {
   using vector128::Double2;
   const Double2 ax = Double2{} + q.attractor.x, ay = Double2{} + q.attractor.y, az = Double2{} + q.attractor.z;

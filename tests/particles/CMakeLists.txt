@@ -7,3 +7,10 @@ cglab_test(particles_lab_tests SOURCES particles_lab_test.cpp DEPS cglab::partic
 # The lab's model, GL-free (no EGL, no cglab::gl): its teaching views' numbers and the CLI twin.
 cglab_test(particles_model_tests SOURCES particles_model_test.cpp particles_config_file_test.cpp DEPS cglab::particles_model)
 add_dependencies(particles_model_tests cglab)
+# The page's two-lane particle update (particle_step.cpp, compiled here a second time with it on
+# natively, as step_range_by_two) against the library's step_range, bit for bit.
+cglab_test(particles_by_two_tests SOURCES particle_step_by_two_test.cpp ${PROJECT_SOURCE_DIR}/src/particles/particle_step.cpp
+           DEPS cglab::particles)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/particles/particle_step.cpp TARGET_DIRECTORY particles_by_two_tests
+                            PROPERTIES COMPILE_DEFINITIONS "CGLAB_PARTICLE_STEP_BY_TWO;step_range=step_range_by_two")
+target_compile_options(particles_by_two_tests PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)

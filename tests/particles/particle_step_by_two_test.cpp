@@ -1,6 +1,7 @@
 // The browser build's two-lane particle update (particle_step.cpp's WebAssembly SIMD section,
-// compiled here natively on SSE2 as step_range_by_two) against the library's step_range: the same
-// bits in every array and the same particles listed for re-emission.
+// compiled here natively as step_range_passes_by_two) against the library's step_range_passes
+// (the form the page runs; step_range may take its AVX-512 path instead): the same bits in every
+// array and the same particles listed for re-emission.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -12,8 +13,8 @@
 
 namespace cglab::particles {
 
-void step_range_by_two(const ParticleParameters& parameters, ParticleState& state, std::size_t begin, std::size_t end,
-                       std::vector<std::uint32_t>& to_emit);
+void step_range_passes_by_two(const ParticleParameters& parameters, ParticleState& state, std::size_t begin,
+                              std::size_t end, std::vector<std::uint32_t>& to_emit);
 
 namespace {
 
@@ -24,7 +25,7 @@ void expect_same_bits(const std::vector<double>& a, const std::vector<double>& b
         << what << "[" << i << "] after step " << step << ": " << a[i] << " vs " << b[i];
 }
 
-TEST(ParticleStepByTwo, SameBitsAsTheLibrarysStep) {
+TEST(ParticleStepByTwo, SameBitsAsTheLibrarysPasses) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-3, 3), mass(0.5, 1.5);
   ParticleParameters q;
@@ -51,10 +52,10 @@ TEST(ParticleStepByTwo, SameBitsAsTheLibrarysStep) {
     std::size_t emitted = 0;
     for (int step = 0; step < 30; ++step) {
       std::vector<std::uint32_t> emit_s, emit_t;
-      step_range(q, s, 0, 500, emit_s);  // two ranges, as two threads would split it
-      step_range(q, s, 500, kCount, emit_s);
-      step_range_by_two(q, t, 0, 500, emit_t);
-      step_range_by_two(q, t, 500, kCount, emit_t);
+      step_range_passes(q, s, 0, 500, emit_s);  // two ranges, as two threads would split it
+      step_range_passes(q, s, 500, kCount, emit_s);
+      step_range_passes_by_two(q, t, 0, 500, emit_t);
+      step_range_passes_by_two(q, t, 500, kCount, emit_t);
       ASSERT_EQ(emit_s, emit_t) << "step " << step;
       expect_same_bits(s.px, t.px, "px", step), expect_same_bits(s.py, t.py, "py", step);
       expect_same_bits(s.pz, t.pz, "pz", step), expect_same_bits(s.vx, t.vx, "vx", step);

@@ -262,10 +262,13 @@ TEST_F(OwnFilesAndBudgetCli, EchoedTokensAreCutAndEscapedInOnePlace) {
 }
 
 TEST_F(OwnFilesAndBudgetCli, LongJobsSayHowFarTheyAreOnStderr) {
-  // Long enough to pass the 2 s of silence on any machine: 10^9 particle-steps take 7 s of CPU
-  // here; a sanitized build is about 8 times slower, and a fifth of them is still long enough.
-  const char* count = testing::kSanitizedBuild ? "200000" : "1000000";
-  const auto r = run(std::string("particles run --set count=") + count + " --steps 1000 --state-out /dev/null");
+  // Long enough to pass the 2 s of silence on any machine. The turbulent wind keeps the step on
+  // its plain passes, whose speed does not hang on the CPU's vector width (the fused AVX-512 step
+  // ran 10^9 steps in under 2 s): 10^8 turbulent steps take about 8 s here, and half of them about
+  // 6 s in a sanitized build.
+  const char* count = testing::kSanitizedBuild ? "50000" : "100000";
+  const auto r = run(std::string("particles run --set count=") + count +
+                     " --set turbulence=0.5 --steps 1000 --state-out /dev/null");
   ASSERT_EQ(r.status, 0) << r.err;
   // Not a terminal: whole lines, each with the share done and what is left.
   EXPECT_EQ(r.err.rfind("cglab: particles run: ", 0), 0u) << r.err;

@@ -49,6 +49,13 @@ struct Drive {
   std::string environment;       // "NAME=VALUE ..." for cglab alone
 };
 
+// A fresh folder of this test process under the system's temporary one ("cglab-keys-NAME-PID").
+fs::path scratch_folder(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-" + name + "-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
 Session drive(const Drive& d) {
   static int counter = 0;
   const fs::path dir =
@@ -253,8 +260,7 @@ std::vector<fs::path> pictures(const fs::path& home) {
 // Esc and reopening a lab finds it as it was left; Ctrl+S saves the view alone (not the panel) at
 // the window's resolution into $XDG_PICTURES_DIR/cglab and says where.
 TEST_F(WindowKeys, ALabKeepsItsStateAcrossEscAndCtrlSSavesTheViewAlone) {
-  const fs::path home = fs::temp_directory_path() / ("cglab-keys-state-" + std::to_string(::getpid()));
-  fs::create_directories(home);
+  const fs::path home = scratch_folder("state");
   Drive d;
   d.home = home;
   d.keys = {"1", "r", "r", "ctrl+s", "Escape", "1", "ctrl+s"};
@@ -285,8 +291,7 @@ TEST_F(WindowKeys, ALabKeepsItsStateAcrossEscAndCtrlSSavesTheViewAlone) {
 // F12 saves the whole window into screenshots/ of the folder cglab was started in, and says where
 // with an absolute path (the user need not know which folder that was).
 TEST_F(WindowKeys, F12SaysTheAbsolutePathOfTheScreenshot) {
-  const fs::path home = fs::temp_directory_path() / ("cglab-keys-f12-" + std::to_string(::getpid()));
-  fs::create_directories(home);
+  const fs::path home = scratch_folder("f12");
   Drive d;
   d.home = home;
   d.cwd = home;
@@ -307,8 +312,7 @@ TEST_F(WindowKeys, F12SaysTheAbsolutePathOfTheScreenshot) {
 // The window's size and the panel's state are remembered in $XDG_CONFIG_HOME/cglab/window.conf; a
 // corrupt file costs one warning line and the defaults, never the session.
 TEST_F(WindowKeys, WindowSizeAndPanelAreRememberedAndACorruptFileIsIgnored) {
-  const fs::path home = fs::temp_directory_path() / ("cglab-keys-settings-" + std::to_string(::getpid()));
-  fs::create_directories(home);
+  const fs::path home = scratch_folder("settings");
   const fs::path conf = home / "config" / "cglab" / "window.conf";
   Drive first;
   first.home = home, first.arguments = "gui raster", first.size = "700x450", first.keys = {"F2"};
@@ -346,8 +350,7 @@ TEST_F(WindowKeys, WindowSizeAndPanelAreRememberedAndACorruptFileIsIgnored) {
 // it — the move and the press in one batch of events, so ImGui's last answer still says "over the
 // panel" — is a vertex, as are the two after it; a click on the panel is never one.
 TEST_F(WindowKeys, PanelButtonsActAndAClickRightAfterThePanelReachesTheView) {
-  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-mouse-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = scratch_folder("mouse");
   const auto shot = cglab::testing::run_cglab("shot raster --panel --size 900x600 -o '" + (dir / "p.png").string() +
                                                   "' --panel-items '" + (dir / "items.txt").string() + "'",
                                               (dir / "shot").string(), "env EGL_PLATFORM=surfaceless");
@@ -475,8 +478,7 @@ namespace {
 // Esc with the dialog open closes the dialog and leaves the lab where it is: the next key is the
 // lab's (before, Esc went to the open path field and the dialog stayed, eating the keys).
 TEST_F(WindowKeys, ATypedPathOpensASceneAndEscClosesTheDialogNotTheLab) {
-  const fs::path dir = fs::temp_directory_path() / ("cglab-keys-dialog-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = scratch_folder("dialog");
   const fs::path scene = dir / "mine.scene";
   fs::copy_file(fs::path(CGLAB_SOURCE_DIR) / "scenes" / "spheres.scene", scene, fs::copy_options::overwrite_existing);
   Drive d;
@@ -510,8 +512,7 @@ namespace {
 // fixed steps), and the red "recording" mark in the window's view is in none of them.
 TEST_F(WindowKeys, CtrlRRecordsTheViewAsAVideoOfFixedSteps) {
   if (!cglab::testing::have_ffmpeg()) GTEST_SKIP() << "needs ffmpeg";
-  const fs::path home = fs::temp_directory_path() / ("cglab-keys-video-" + std::to_string(::getpid()));
-  fs::create_directories(home);
+  const fs::path home = scratch_folder("video");
   const std::string recording = (home / "session.replay").string();
   Drive d;
   d.home = home;
@@ -565,8 +566,7 @@ TEST_F(WindowKeys, CtrlRRecordsTheViewAsAVideoOfFixedSteps) {
 
 // Without the encoder, Ctrl+R says what is missing and records nothing; the session goes on.
 TEST_F(WindowKeys, CtrlRWithoutFfmpegSaysWhatToInstall) {
-  const fs::path home = fs::temp_directory_path() / ("cglab-keys-noffmpeg-" + std::to_string(::getpid()));
-  fs::create_directories(home);
+  const fs::path home = scratch_folder("noffmpeg");
   Drive d;
   d.home = home;
   d.arguments = "gui rotations";

@@ -1,9 +1,9 @@
 // SPD statistics (SPD-Readme.txt's published table): rendering by the SPD testing procedure
 // (--spd) must count eye hits, reflection, refraction and shadow rays within 10 % of the table.
 // The scenes are generated in memory by spd/ (our SPD generators), so this runs in a
-// bare clone; only the check that SPD's own file renders the same needs ../shared and skips
-// without it. Each scene is about 1.4 M rays (tetra 0.3 M, gears 3 M); the table is quoted in
-// docs/raytrace-scenes.md.
+// bare clone; only the check that SPD's own file renders the same needs SPD's own files
+// (tests/support/spd_reference.h) and skips without them. Each scene is about 1.4 M rays (tetra 0.3 M, gears 3 M); the
+// table is quoted in docs/raytrace-scenes.md.
 #include <gtest/gtest.h>
 
 #include "core/text_input.h"
@@ -70,7 +70,7 @@ INSTANTIATE_TEST_SUITE_P(RaytraceSpd, SpdStatistics,
                                            Published{"tree", 169836, 0, 0, 1097419}),
                          [](const ::testing::TestParamInfo<Published>& info) { return std::string(info.param.name); });
 
-// SPD's own tetra.nff, read from ../shared, loads and renders exactly like the generated one.
+// SPD's own tetra.nff, where present (spd_reference.h), loads and renders exactly like the generated one.
 TEST(RaytraceSpd, SpdsOwnTetraFileRendersLikeTheGeneratedScene) {
   const auto path = cglab::testing::spd_reference_file("tetra");
   if (!path) GTEST_SKIP() << cglab::testing::kNoSpdReference;

@@ -1,5 +1,5 @@
-# spd/ tests: the generators against SPD's published counts (and SPD's own files when ../shared is
-# there), the scene catalog and cache, and `cglab spd`.
+# spd/ tests: the generators against SPD's published counts (and SPD's own files when they are beside
+# the checkout, tests/support/spd_reference.h), the scene catalog and cache, and `cglab spd`.
 # balls, mount, rings, tetra, tree: counts, views and geometry from SPD's formulas, NFF load, SPD's files.
 cglab_test(spd_tests SOURCES generators_test.cpp DEPS cglab::spd cglab::raytrace)
 cglab_test(spd_cli_tests SOURCES cli_test.cpp DEPS cglab::spd)

@@ -1,6 +1,6 @@
 // The SPD generators: statement counts and view from SPD's published formulas
 // and constants (not from running the code), geometric properties each scene's description
-// implies, loading by the project's NFF parser, and — where ../shared/scenes/spd is present —
+// implies, loading by the project's NFF parser, and — where SPD's own files are present (spd_reference.h) —
 // byte-for-byte equality with SPD's own generated files.
 #include <gtest/gtest.h>
 

@@ -23,6 +23,13 @@ endif()
 if(CGLAB_WEB_SIMD)
   add_compile_options(-msimd128)
 endif()
+# Saturating float-to-int conversions (i32.trunc_sat; every browser with SIMD has them): without
+# them each static_cast<int>(float) is a range test and a branch around the trapping conversion,
+# in the per-pixel loops of the raster, the splat layer's sprites and the ray tracer's tiles.
+# (Bulk memory, which -pthread brings, cannot be named without it: wasm-ld 14 then refuses
+# thread-local storage without atomics.)
+add_compile_options(-mnontrapping-fptoint)
+add_link_options(-mnontrapping-fptoint)
 # Exceptions carry cglab's error messages (cglab::Error) and are off by default in Emscripten.
 # Emscripten 3.1.6 cannot catch WebAssembly's own exceptions in a -pthread program (the throw
 # reaches JavaScript uncaught), so the threaded page uses its JavaScript-based exceptions; the

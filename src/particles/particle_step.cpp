@@ -9,7 +9,7 @@
 #include "core/vector128.h"
 #include "particles/wind_field.h"
 
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(CGLAB_PARTICLE_STEP_BY_TWO)
 #define CGLAB_PARTICLES_NATIVE 1
 #include <immintrin.h>
 #endif
@@ -35,6 +35,12 @@ struct Arrays {
   const double* __restrict mass;
   std::int32_t* __restrict life;
 };
+
+// The arrays from particle `first` on.
+Arrays arrays_from(ParticleState& s, std::size_t first) {
+  return {s.px.data() + first, s.py.data() + first, s.pz.data() + first,   s.vx.data() + first,
+          s.vy.data() + first, s.vz.data() + first, s.mass.data() + first, s.life.data() + first};
+}
 
 // Steps 1 and 2: forces from the old state, then explicit Euler. kTurbulent adds the graduate
 // feature's wind field (wind_field.h) to v_wind; without it the loop is exactly the contract's.
@@ -67,49 +73,6 @@ template <bool kTurbulent> CGLAB_KERNEL void integrate(const ParticleParameters&
     a.vz[i] = old_vz + dt * accz;
   }
 }
-
-#if defined(__wasm_simd128__) || defined(CGLAB_PARTICLE_STEP_BY_TWO)
-// The page (WebAssembly SIMD; docs/reference.md, "Browser build"). Clang does not vectorise the
-// loop above (it ignores __restrict on struct members, so it cannot prove the arrays apart), so
-// without turbulence it is written here two lanes at a time: the same operations in the same
-// order, so the same bits. An odd last particle runs in both lanes, and lane 0 is stored.
-// (CGLAB_PARTICLE_STEP_BY_TWO compiles it natively too, for the test that holds it equal to the
-// loop above: tests/particles/particle_step_by_two_test.cpp.)
-template <> CGLAB_KERNEL void integrate<false>(const ParticleParameters& q, Arrays a, std::size_t n) {
-  using vector128::Double2;
-  const Double2 ax = Double2{} + q.attractor.x, ay = Double2{} + q.attractor.y, az = Double2{} + q.attractor.z;
-  const Double2 wind_x = Double2{} + q.wind.x, wind_y = Double2{} + q.wind.y, wind_z = Double2{} + q.wind.z;
-  const Double2 k1 = Double2{} + q.k1, k2 = Double2{} + q.k2, dt = Double2{} + q.dt;
-  const auto pair = [&](std::size_t i, bool both) {
-    const auto load = [&](const double* p) { return both ? vector128::load2(p + i) : Double2{} + p[i]; };
-    const auto store = [&](double* p, Double2 v) {
-      if (both)
-        vector128::store2(p + i, v);
-      else
-        p[i] = v[0];
-    };
-    const Double2 px = load(a.px), py = load(a.py), pz = load(a.pz);
-    const Double2 dx = ax - px, dy = ay - py, dz = az - pz;
-    const Double2 r2 = dx * dx + dy * dy + dz * dz;
-    const Double2 unguarded = k1 / (r2 * vector128::sqrt2(r2));
-    const Double2 s = r2 > 0.0 ? unguarded : Double2{};
-    const Double2 drag = k2 / load(a.mass);
-    const Double2 old_vx = load(a.vx), old_vy = load(a.vy), old_vz = load(a.vz);
-    const Double2 accx = s * dx - drag * (old_vx - wind_x);
-    const Double2 accy = s * dy - drag * (old_vy - wind_y);
-    const Double2 accz = s * dz - drag * (old_vz - wind_z);
-    store(a.px, px + dt * old_vx);
-    store(a.py, py + dt * old_vy);
-    store(a.pz, pz + dt * old_vz);
-    store(a.vx, old_vx + dt * accx);
-    store(a.vy, old_vy + dt * accy);
-    store(a.vz, old_vz + dt * accz);
-  };
-  std::size_t i = 0;
-  for (; i + 2 <= n; i += 2) pair(i, true);
-  if (i < n) pair(i, false);
-}
-#endif
 
 // Calls visit(i) for each i < n with flags[i] set, skipping eight clear flags at a time (flags are
 // rare: a particle inside a sphere, or one to re-emit).
@@ -181,6 +144,80 @@ CGLAB_KERNEL void age(const ParticleParameters& q, Arrays a, std::size_t n, std:
   }
 }
 
+#if defined(__wasm_simd128__) || defined(CGLAB_PARTICLE_STEP_BY_TWO)
+// ---- The page's fused step: two particles per WebAssembly SIMD128 instruction. ----
+// The passes' collision and lifetime loops stay scalar under clang (it ignores __restrict on
+// struct members, so it cannot prove the arrays apart), and the page paid for each pass over a
+// block. As natively with AVX-512 (below), the whole step runs in one pass instead, a pair of
+// particles in registers, the rare bounce a branch per obstacle taken when either lane is inside
+// and moving inward. Every lane runs the passes' IEEE operations in their order, so the same bits.
+// (CGLAB_PARTICLE_STEP_BY_TWO compiles it natively too, for the test that holds it equal to the
+// passes: tests/particles/particle_step_by_two_test.cpp.)
+void step_fused_by_two(const ParticleParameters& q, ParticleState& state, std::size_t begin, std::size_t pairs,
+                       std::vector<std::uint32_t>& to_emit) {
+  using vector128::Double2;
+  using vector128::lane_bits2;
+  using vector128::load2;
+  using vector128::store2;
+  const Double2 zero{}, one = zero + 1.0;
+  const Double2 ax = zero + q.attractor.x, ay = zero + q.attractor.y, az = zero + q.attractor.z;
+  const Double2 wind_x = zero + q.wind.x, wind_y = zero + q.wind.y, wind_z = zero + q.wind.z;
+  const Double2 k1 = zero + q.k1, k2 = zero + q.k2, dt = zero + q.dt, bounce = zero + (1.0 + q.restitution);
+  const Double2 far2 = zero + q.far * q.far, near2 = zero + q.near * q.near, largest = zero + DBL_MAX;
+  const auto norm2 = [](Double2 x, Double2 y, Double2 z) { return x * x + y * y + z * z; };
+  const auto [px, py, pz, vx, vy, vz, mass, life] = arrays_from(state, 0);
+  for (std::size_t i = begin, end = begin + 2 * pairs; i < end; i += 2) {
+    // Steps 1 and 2 (integrate): forces from the old state, explicit Euler.
+    const Double2 old_px = load2(px + i), old_py = load2(py + i), old_pz = load2(pz + i);
+    const Double2 old_vx = load2(vx + i), old_vy = load2(vy + i), old_vz = load2(vz + i);
+    const Double2 dx = ax - old_px, dy = ay - old_py, dz = az - old_pz;
+    const Double2 r2 = norm2(dx, dy, dz);
+    const Double2 unguarded = k1 / (r2 * vector128::sqrt2(r2));
+    const Double2 s = r2 > zero ? unguarded : zero;
+    const Double2 drag = k2 / load2(mass + i);
+    Double2 x = old_px + dt * old_vx, y = old_py + dt * old_vy, z = old_pz + dt * old_vz;
+    Double2 u = old_vx + dt * (s * dx - drag * (old_vx - wind_x));
+    Double2 v = old_vy + dt * (s * dy - drag * (old_vy - wind_y));
+    Double2 w = old_vz + dt * (s * dz - drag * (old_vz - wind_z));
+    // Step 3 (collide), each sphere on the result of the previous one.
+    // The inward test waits until a lane is inside: most pairs are in no sphere, and the page is
+    // bound by the instructions it runs.
+    for (const Obstacle& o : q.obstacles) {
+      const Double2 ex = x - o.center.x, ey = y - o.center.y, ez = z - o.center.z;
+      const Double2 e2 = norm2(ex, ey, ez);
+      const auto inside = e2 < o.radius * o.radius;
+      if (lane_bits2(inside) == 0) [[likely]]
+        continue;
+      const Double2 ve = u * ex + v * ey + w * ez;
+      const auto hit = inside & (ve < zero);
+      if (lane_bits2(hit) == 0) continue;
+      const Double2 k = bounce * ve / e2;
+      u = hit ? u - k * ex : u;
+      v = hit ? v - k * ey : v;
+      w = hit ? w - k * ez : w;
+      if (q.push_out) {
+        const Double2 out = o.radius / vector128::sqrt2(e2) - one;
+        x = hit ? x + out * ex : x;
+        y = hit ? y + out * ey : y;
+        z = hit ? z + out * ez : z;
+      }
+    }
+    store2(px + i, x), store2(py + i, y), store2(pz + i, z);
+    store2(vx + i, u), store2(vy + i, v), store2(vz + i, w);
+    // Step 4 (age): life − 1 and the re-emission test, NaN flagging as in the passes.
+    const Double2 p2 = norm2(x, y, z), d2 = norm2(x - ax, y - ay, z - az), v2 = norm2(u, v, w);
+    const auto kept = (p2 <= far2) & (p2 <= largest) & ~(d2 < near2) & (v2 <= largest);
+    vector128::Int4 lives{};  // the pair's lives in lanes 0 and 1
+    std::memcpy(&lives, life + i, 2 * sizeof(std::int32_t));
+    lives -= 1;
+    std::memcpy(life + i, &lives, 2 * sizeof(std::int32_t));
+    unsigned gone = (vector128::lane_bits4(lives <= 0) | ~lane_bits2(kept)) & 3u;
+    for (; gone != 0; gone &= gone - 1)
+      to_emit.push_back(static_cast<std::uint32_t>(i + unsigned(__builtin_ctz(gone))));
+  }
+}
+#endif
+
 // ---- Native x86-64 section: the fused AVX-512 step. ----
 // The passes above are each bound by the arithmetic in L1 or by memory, never both at once: while
 // a block's obstacles and lifetimes are computed from L1, no load misses, and the hardware
@@ -224,14 +261,7 @@ CGLAB_AVX512 void step_fused_avx512(const ParticleParameters& q, ParticleState& 
   const Obstacle* const obstacles = q.obstacles.data();
   const std::size_t obstacle_count = q.obstacles.size();
   const bool push_out = q.push_out;
-  double* const px = state.px.data();
-  double* const py = state.py.data();
-  double* const pz = state.pz.data();
-  double* const vx = state.vx.data();
-  double* const vy = state.vy.data();
-  double* const vz = state.vz.data();
-  const double* const mass = state.mass.data();
-  std::int32_t* const life = state.life.data();
+  const auto [px, py, pz, vx, vy, vz, mass, life] = arrays_from(state, 0);
   for (std::size_t i = begin, end = begin + 8 * groups; i < end; i += 8) {
     // Steps 1 and 2 (integrate): forces from the old state, explicit Euler.
     const __m512d old_px = _mm512_loadu_pd(px + i), old_py = _mm512_loadu_pd(py + i), old_pz = _mm512_loadu_pd(pz + i);
@@ -299,8 +329,7 @@ void step_range_passes(const ParticleParameters& q, ParticleState& s, std::size_
   std::uint8_t flags[kBlock], hits[kBlock];
   for (std::size_t b = begin; b < end; b += kBlock) {
     const std::size_t n = std::min(kBlock, end - b);
-    const Arrays a{s.px.data() + b, s.py.data() + b, s.pz.data() + b,   s.vx.data() + b,
-                   s.vy.data() + b, s.vz.data() + b, s.mass.data() + b, s.life.data() + b};
+    const Arrays a = arrays_from(s, b);
     if (q.turbulence != 0)
       integrate<true>(q, a, n);
     else
@@ -323,6 +352,12 @@ void step_range(const ParticleParameters& q, ParticleState& s, std::size_t begin
     const std::size_t groups = (end - begin) / 8;
     step_fused_avx512(q, s, begin, groups, to_emit);
     begin += 8 * groups;
+  }
+#elif defined(__wasm_simd128__) || defined(CGLAB_PARTICLE_STEP_BY_TWO)
+  if (q.turbulence == 0) {
+    const std::size_t pairs = (end - begin) / 2;
+    step_fused_by_two(q, s, begin, pairs, to_emit);
+    begin += 2 * pairs;
   }
 #endif
   step_range_passes(q, s, begin, end, to_emit);

@@ -167,6 +167,15 @@ inline bool Accelerator::test(std::uint32_t primitive, const Ray& ray, double t_
 #if defined(CGLAB_WIDE_PRIMITIVES)
 namespace {
 
+// The traversal's leaf steps. Clang leaves them out of line in the page, where every call then
+// passes the ray and the running hit through the shadow stack in linear memory: they are inlined
+// there (measured: 6.6·10⁶ → 7.1·10⁶ rays/s on primary-10k-spheres, one thread).
+#if defined(__wasm__)
+#define CGLAB_INLINE_IN_PAGE [[gnu::always_inline]] inline
+#else
+#define CGLAB_INLINE_IN_PAGE inline
+#endif
+
 // Leaves of one or two primitives are tested one by one: the four-wide test costs more there
 // (measured on the lab's small scenes and 10^3 spheres).
 constexpr std::uint32_t kFourWideFrom = 3;
@@ -177,8 +186,8 @@ unsigned first_lanes(std::uint32_t i, std::uint32_t end) { return (1u << std::mi
 
 // The lanes are accepted in order against the running limit, exactly as the scalar loop would: a
 // lane's root below the group's starting limit is the scalar's root if it is below the running one.
-inline void Accelerator::leaf_spheres_closest(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
-                                              double* limit, Hit* hit) const {
+CGLAB_INLINE_IN_PAGE void Accelerator::leaf_spheres_closest(std::uint32_t first, std::uint32_t end, const Ray& ray,
+                                                            double t_min, double* limit, Hit* hit) const {
   const SphereTest4 test4(ray, t_min);
   for (std::uint32_t i = first; i < end; i += 4) {
     double t[4];
@@ -193,8 +202,8 @@ inline void Accelerator::leaf_spheres_closest(std::uint32_t first, std::uint32_t
   }
 }
 
-inline void Accelerator::leaf_triangles_closest(std::uint32_t first, std::uint32_t end, const Ray& ray, double t_min,
-                                                double* limit, Hit* hit) const {
+CGLAB_INLINE_IN_PAGE void Accelerator::leaf_triangles_closest(std::uint32_t first, std::uint32_t end, const Ray& ray,
+                                                              double t_min, double* limit, Hit* hit) const {
   const TriangleTest4 test4(ray, t_min);
   for (std::uint32_t i = first; i < end; i += 4) {
     double t[4], u[4], v[4];
@@ -225,8 +234,8 @@ inline bool Accelerator::leaf_spheres_occluded(std::uint32_t first, std::uint32_
 }
 #endif
 
-inline void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray, double t_min,
-                                      double* limit, Hit* hit) const {
+CGLAB_INLINE_IN_PAGE void Accelerator::leaf_closest(std::uint32_t first, std::uint32_t meta, const Ray& ray,
+                                                    double t_min, double* limit, Hit* hit) const {
   const std::uint32_t end = first + (meta & WideNode::kCountMask);
   double t, u, v;
   switch (meta >> WideNode::kTagShift) {

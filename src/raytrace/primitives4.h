@@ -171,12 +171,14 @@ struct RayLanesByTwo {
 };
 
 // SphereTest4::roots two lanes at a time: the same operations (intersect_sphere's) in the same order.
+// Both tests are inlined into the leaf loops whatever clang judges of their size: a call in the page
+// passes the ray's lanes and the results through the shadow stack in linear memory.
 struct SphereTestByTwo : RayLanesByTwo {
   Double2 a;
   SphereTestByTwo(const Ray& ray, double t_min)
       : RayLanesByTwo(ray, t_min), a(Double2{} + cglab::dot(ray.direction, ray.direction)) {}
 
-  unsigned roots(const double* p, unsigned lanes, double t_max, double t[4]) const {
+  [[gnu::always_inline]] unsigned roots(const double* p, unsigned lanes, double t_max, double t[4]) const {
     unsigned found_all = 0;
     for (int pair = 0; pair < 2; ++pair) {
       const unsigned pair_lanes = (lanes >> (2 * pair)) & 3u;
@@ -217,8 +219,8 @@ struct TriangleTestByTwo : RayLanesByTwo {
 
   static Double2 cross_part(Double2 a1, Double2 b2, Double2 a2, Double2 b1) { return a1 * b2 - a2 * b1; }
 
-  unsigned hits(const double* p, std::size_t stride, unsigned lanes, double t_max, double t[4], double u[4],
-                double v[4]) const {
+  [[gnu::always_inline]] unsigned hits(const double* p, std::size_t stride, unsigned lanes, double t_max, double t[4],
+                                       double u[4], double v[4]) const {
     unsigned found_all = 0;
     for (int pair = 0; pair < 2; ++pair) {
       const unsigned pair_lanes = (lanes >> (2 * pair)) & 3u;

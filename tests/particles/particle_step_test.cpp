@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "core/rng.h"
+#include "fast_step_cases.h"
 #include "particles/particle_step.h"
 #include "particles/particle_step_reference.h"
 #include "particles/particle_system.h"
@@ -14,19 +15,6 @@
 
 namespace cglab::particles {
 namespace {
-
-ParticleState state_of(const std::vector<ReferenceParticle>& ps) {
-  ParticleState s;
-  s.resize(ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    s.id[i] = static_cast<std::int64_t>(i);
-    s.set_position(i, ps[i].p);
-    s.set_velocity(i, ps[i].v);
-    s.mass[i] = ps[i].mass;
-    s.life[i] = ps[i].life;
-  }
-  return s;
-}
 
 void expect_near_relative(const Vec3d& a, const Vec3d& b, double tolerance, const std::string& what) {
   for (std::size_t k = 0; k < 3; ++k)
@@ -83,46 +71,7 @@ TEST(ParticlesStep, MatchesAnIndependentComputationInContractOrder) {
 // spheres, at the attractor, and with states that overflow to inf and NaN. Where the CPU has no
 // AVX-512 the two are the same code and this holds trivially.
 TEST(ParticlesStep, TheFusedNativeStepGivesTheSameBitsAsThePasses) {
-  for (const bool push_out : {false, true}) {
-    ParticleParameters q = scene();
-    q.push_out = push_out, q.near = 0.2, q.far = 40;
-    q.obstacles.push_back({{-0.5, 0.5, 0.2}, 0.6});
-    Rng rng(push_out ? 77 : 78);
-    std::vector<ReferenceParticle> ps;
-    for (int i = 0; i < 3001; ++i) {
-      ReferenceParticle p{{rng.uniform(-2, 2.5), rng.uniform(-1.5, 2.5), rng.uniform(-1.5, 1.5)},
-                          {rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)},
-                          rng.uniform(0.5, 2.0),
-                          static_cast<int>(rng.integer(-1, 40))};
-      if (i % 97 == 5) p.p = q.attractor;              // no direction to the attractor
-      if (i % 101 == 7) p.v = {1e200, -1e200, 1e200};  // |v|² overflows to inf
-      if (i % 103 == 9) p.p = {1e300, 0, 0};           // beyond `far`, |p|² = inf
-      if (i % 107 == 11) p.v.y = std::nan("");         // a NaN state is re-emitted
-      if (i % 109 == 13) p.mass = 1e-300;              // k2/m overflows
-      ps.push_back(p);
-    }
-    int bounced = 0;  // the first step's bounces, so that the masked response is exercised
-    for (const ReferenceParticle& p : ps) bounced += !explain_step(q, p).bounces.empty();
-    EXPECT_GT(bounced, 150);
-    ParticleState fused = state_of(ps), passes = state_of(ps);
-    for (int step = 0; step < 4; ++step) {
-      // Ranges of every length modulo 8 at every offset, the same split for both.
-      std::vector<std::uint32_t> emit_fused, emit_passes;
-      for (std::size_t begin = 0, length = 1; begin < ps.size(); begin += length, length = length % 29 + 3) {
-        const std::size_t end = std::min(ps.size(), begin + length);
-        step_range(q, fused, begin, end, emit_fused);
-        step_range_passes(q, passes, begin, end, emit_passes);
-      }
-      EXPECT_EQ(emit_fused, emit_passes) << "step " << step;
-      for (const auto member : {&ParticleState::px, &ParticleState::py, &ParticleState::pz, &ParticleState::vx,
-                                &ParticleState::vy, &ParticleState::vz}) {
-        const std::vector<double>& a = fused.*member;
-        const std::vector<double>& b = passes.*member;
-        ASSERT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double))) << "step " << step;
-      }
-      EXPECT_EQ(fused.life, passes.life);
-    }
-  }
+  expect_fast_form_equals_passes(step_range, step_range_passes);
 }
 
 TEST(ParticlesStep, TurbulentWindFieldIsDivergenceFreeAndDrivesTheDrag) {

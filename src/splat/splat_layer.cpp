@@ -6,6 +6,8 @@
 #include <cstring>
 #include <functional>
 
+#include "core/vector128.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #elif defined(__wasm_simd128__)
@@ -100,8 +102,8 @@ inline void add_saturated(std::uint8_t* p, std::uint32_t add) {
 inline std::uint32_t premultiplied(SplatLayer::Color4 c) {
   using Color4 = SplatLayer::Color4;
   const Color4 zero{}, top = zero + 255.0f;
-  c = c < zero ? zero : c;  // vector selects: NaN stays and is caught below
-  c = c > top ? top : c;
+  c = vector128::max_of(c, zero);  // (c < 0) ? 0 : c, and the like: NaN stays and is caught below
+  c = vector128::min_of(c, top);
   const Color4 product = c * (c[3] * (1.0f / 255.0f)) + 0.5f;
 #if defined(__SSE2__)
   const __m128i lanes = _mm_cvttps_epi32(__m128(product));  // 0 … 255 (NaN → 0x80000000, saturates to 0)

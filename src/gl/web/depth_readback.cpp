@@ -83,7 +83,7 @@ bool read_depth24(GLint x, GLint y, GLsizei width, GLsizei height, std::vector<s
   glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertex_array);
   glGetIntegerv(GL_VIEWPORT, viewport);
   glGetBooleanv(GL_COLOR_WRITEMASK, color_mask);
-  const RealState saved = read_real_state();
+  const RealState saved = read_real_state(GL_ENABLE_BIT);  // the enables this function changes
   const bool dither = glIsEnabled(GL_DITHER), polygon_offset = glIsEnabled(GL_POLYGON_OFFSET_FILL);
 
   DepthReader& r = reader(width, height);

@@ -472,7 +472,7 @@ void cglab_web_glDeleteBuffers(GLsizei n, const GLuint* buffers) {
 // --- attribute stacks ---------------------------------------------------------------------------
 void cglab_web_glPushAttrib(GLbitfield mask) {
   CGLAB_RECORDED(cglab_web_glPushAttrib(mask));
-  context().attrib_stack.push_back({mask, context().state, read_real_state()});
+  context().attrib_stack.push_back({mask, context().state, read_real_state(mask)});
 }
 void cglab_web_glPopAttrib() {
   CGLAB_RECORDED(cglab_web_glPopAttrib());
@@ -532,7 +532,8 @@ void cglab_web_glPopAttrib() {
 void cglab_web_glPushClientAttrib(GLbitfield mask) {
   Context& c = context();
   Context::SavedClient saved{mask, c.client, {}};
-  for (int i = 0; i < 8; ++i) glGetIntegerv(kPixelStore[i], &saved.pixel_store[i]);
+  if (mask & GL_CLIENT_PIXEL_STORE_BIT)
+    for (int i = 0; i < 8; ++i) glGetIntegerv(kPixelStore[i], &saved.pixel_store[i]);
   c.client_stack.push_back(saved);
 }
 void cglab_web_glPopClientAttrib() {

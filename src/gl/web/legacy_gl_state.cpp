@@ -346,20 +346,30 @@ void set_cap(GLenum cap, bool on) {
   // Other legacy capabilities (smoothing, alpha test …) have no WebGL counterpart: ignored.
 }
 
-RealState read_real_state() {
+RealState read_real_state(GLbitfield mask) {
+  // Only what glPopAttrib restores for `mask`: each query is a call out to WebGL, most of them a
+  // round trip to the browser's GPU process, and the labs push attributes many times a frame.
   RealState r{};
-  r.depth_test = glIsEnabled(GL_DEPTH_TEST), r.cull_face = glIsEnabled(GL_CULL_FACE), r.blend = glIsEnabled(GL_BLEND);
-  r.stencil_test = glIsEnabled(GL_STENCIL_TEST), r.scissor_test = glIsEnabled(GL_SCISSOR_TEST);
-  glGetIntegerv(GL_BLEND_SRC_RGB, &r.blend_src_rgb), glGetIntegerv(GL_BLEND_DST_RGB, &r.blend_dst_rgb);
-  glGetIntegerv(GL_BLEND_SRC_ALPHA, &r.blend_src_alpha), glGetIntegerv(GL_BLEND_DST_ALPHA, &r.blend_dst_alpha);
-  glGetIntegerv(GL_DEPTH_FUNC, &r.depth_func);
-  glGetBooleanv(GL_DEPTH_WRITEMASK, &r.depth_mask);
-  glGetIntegerv(GL_STENCIL_FUNC, &r.stencil_func), glGetIntegerv(GL_STENCIL_REF, &r.stencil_ref);
-  glGetIntegerv(GL_STENCIL_VALUE_MASK, &r.stencil_value_mask), glGetIntegerv(GL_STENCIL_FAIL, &r.stencil_fail);
-  glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &r.stencil_pass_depth_fail),
-      glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &r.stencil_pass_depth_pass);
-  glGetIntegerv(GL_STENCIL_WRITEMASK, &r.stencil_writemask);
-  glGetFloatv(GL_COLOR_CLEAR_VALUE, r.clear_color);
+  if (mask & (GL_ENABLE_BIT | GL_DEPTH_BUFFER_BIT)) r.depth_test = glIsEnabled(GL_DEPTH_TEST);
+  if (mask & (GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT)) r.blend = glIsEnabled(GL_BLEND);
+  if (mask & (GL_ENABLE_BIT | GL_STENCIL_BUFFER_BIT)) r.stencil_test = glIsEnabled(GL_STENCIL_TEST);
+  if (mask & GL_ENABLE_BIT) r.cull_face = glIsEnabled(GL_CULL_FACE), r.scissor_test = glIsEnabled(GL_SCISSOR_TEST);
+  if (mask & GL_COLOR_BUFFER_BIT) {
+    glGetIntegerv(GL_BLEND_SRC_RGB, &r.blend_src_rgb), glGetIntegerv(GL_BLEND_DST_RGB, &r.blend_dst_rgb);
+    glGetIntegerv(GL_BLEND_SRC_ALPHA, &r.blend_src_alpha), glGetIntegerv(GL_BLEND_DST_ALPHA, &r.blend_dst_alpha);
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, r.clear_color);
+  }
+  if (mask & GL_DEPTH_BUFFER_BIT) {
+    glGetIntegerv(GL_DEPTH_FUNC, &r.depth_func);
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &r.depth_mask);
+  }
+  if (mask & GL_STENCIL_BUFFER_BIT) {
+    glGetIntegerv(GL_STENCIL_FUNC, &r.stencil_func), glGetIntegerv(GL_STENCIL_REF, &r.stencil_ref);
+    glGetIntegerv(GL_STENCIL_VALUE_MASK, &r.stencil_value_mask), glGetIntegerv(GL_STENCIL_FAIL, &r.stencil_fail);
+    glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &r.stencil_pass_depth_fail),
+        glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &r.stencil_pass_depth_pass);
+    glGetIntegerv(GL_STENCIL_WRITEMASK, &r.stencil_writemask);
+  }
   return r;
 }
 

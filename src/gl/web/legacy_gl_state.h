@@ -165,7 +165,8 @@ bool read_depth24(GLint x, GLint y, GLsizei width, GLsizei height, std::vector<s
 
 bool is_real_cap(GLenum cap);
 void set_cap(GLenum cap, bool on);
-RealState read_real_state();
+// The real GL state that glPopAttrib restores for `mask` (the rest left zero).
+RealState read_real_state(GLbitfield mask);
 inline void enable_real(GLenum cap, bool on) { on ? glEnable(cap) : glDisable(cap); }
 
 constexpr GLenum kPixelStore[8] = {GL_UNPACK_ALIGNMENT, GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS,

@@ -71,12 +71,13 @@ inline unsigned lane_bits2(Long2 mask) {
 #endif
 }
 
-// Four bytes, each converted to float (exactly: 0..255).
+// Four bytes, each converted to float (exactly: 0..255). Converted as signed integers, which they
+// equal: browsers on x86 have no unsigned conversion instruction and emulate f32x4.convert_u32x4.
 inline Float4 bytes_to_float4(const std::uint8_t* p) {
 #if defined(__wasm_simd128__)
   const v128_t bytes = wasm_v128_load32_zero(p);
   return reinterpret_cast<Float4>(
-      wasm_f32x4_convert_u32x4(wasm_u32x4_extend_low_u16x8(wasm_u16x8_extend_low_u8x16(bytes))));
+      wasm_f32x4_convert_i32x4(wasm_u32x4_extend_low_u16x8(wasm_u16x8_extend_low_u8x16(bytes))));
 #else
   return Float4{static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]), static_cast<float>(p[3])};
 #endif

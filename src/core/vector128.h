@@ -38,20 +38,17 @@ inline void store2(double* p, Double2 v) { std::memcpy(p, &v, sizeof v); }
 // page named as WebAssembly's pmax/pmin, which are exactly these: left to itself, clang may match
 // the select to f32x4.max/min instead (equal but for the sign of zero), which propagate NaN and
 // cost browsers on x86 about eight instructions each where pmax/pmin cost one.
-inline Float4 max_of(Float4 a, Float4 b) {
 #if defined(__wasm_simd128__)
+inline Float4 max_of(Float4 a, Float4 b) {
   return reinterpret_cast<Float4>(wasm_f32x4_pmax(reinterpret_cast<v128_t>(a), reinterpret_cast<v128_t>(b)));
-#else
-  return a < b ? b : a;
-#endif
 }
 inline Float4 min_of(Float4 a, Float4 b) {
-#if defined(__wasm_simd128__)
   return reinterpret_cast<Float4>(wasm_f32x4_pmin(reinterpret_cast<v128_t>(a), reinterpret_cast<v128_t>(b)));
-#else
-  return b < a ? b : a;
-#endif
 }
+#else
+inline Float4 max_of(Float4 a, Float4 b) { return a < b ? b : a; }
+inline Float4 min_of(Float4 a, Float4 b) { return b < a ? b : a; }
+#endif
 
 // Bit k set where lane k of a comparison's mask is true (all ones).
 inline unsigned lane_bits4(Int4 mask) {

@@ -49,8 +49,9 @@ void ThreadPool::grow(int threads) {
   size_.store(static_cast<int>(workers_.size()) + 1, std::memory_order_relaxed);
 }
 
-void ThreadPool::run(std::size_t tasks, const std::function<void(std::size_t)>& task) {
-  for_each(static_cast<int>(tasks), [&](int t, int) { task(static_cast<std::size_t>(t)); });
+void ThreadPool::run(std::size_t tasks, const std::function<void(std::size_t)>& task, int threads) {
+  for_each(
+      static_cast<int>(tasks), [&](int t, int) { task(static_cast<std::size_t>(t)); }, {}, threads);
 }
 
 void ThreadPool::for_each(int tasks, const Task& task, const Progress& progress, int threads) {

@@ -53,8 +53,8 @@ class ThreadPool {
   // Jobs are serialized; a job started from inside a task (of any pool) runs on its thread alone,
   // as worker 0.
   void for_each(int tasks, const Task& task, const Progress& progress = {}, int threads = 0);
-  // task(0) … task(tasks − 1), on all of the pool's threads.
-  void run(std::size_t tasks, const std::function<void(std::size_t)>& task);
+  // task(0) … task(tasks − 1), on min(threads, size()) threads (threads 0: all of the pool's).
+  void run(std::size_t tasks, const std::function<void(std::size_t)>& task, int threads = 0);
 
  private:
   struct InsideJob;

@@ -54,8 +54,9 @@ void centre_range(float lo, float hi, int n, int* first, int* last) {
 
 }  // namespace
 
-void SplatLayer::begin(int width, int height, const Mat4d& clip_from_world) {
+void SplatLayer::begin(int width, int height, const Mat4d& clip_from_world, int threads) {
   width_ = std::max(0, width), height_ = std::max(0, height);
+  threads_ = threads;
   tiles_x_ = (width_ + kTile - 1) / kTile, tiles_y_ = (height_ + kTile - 1) / kTile;
   const std::size_t pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   rgba_.assign(4 * pixels, 0);
@@ -233,13 +234,14 @@ void SplatLayer::sort_by_tile(ThreadPool* pool) {
   // A parallel counting sort: each chunk of records keys and counts its own, the counts are summed
   // into each chunk's start per bin (chunk order within a bin, so the order does not depend on the
   // thread count), and each chunk scatters its records.
-  const std::size_t chunks = pool ? static_cast<std::size_t>(2 * pool->size()) : 1;
+  const int used = pool == nullptr ? 0 : threads_ <= 0 ? pool->size() : std::min(threads_, pool->size());
+  const std::size_t chunks = pool ? static_cast<std::size_t>(2 * used) : 1;
   const std::size_t per_chunk = (n + chunks - 1) / chunks;
   keys_.resize(n);
   chunk_bins_.assign(chunks * (bins + 1), 0);
   const auto run = [&](const auto& task) {
     if (pool)
-      pool->run(chunks, task);
+      pool->run(chunks, task, threads_);
     else
       for (std::size_t c = 0; c < chunks; ++c) task(c);
   };
@@ -304,7 +306,7 @@ template <typename Draw> void SplatLayer::raster(ThreadPool* pool, const Draw& d
     counts[t] = count;
   };
   if (pool)
-    pool->run(tasks, band_task);
+    pool->run(tasks, band_task, threads_);
   else
     for (std::size_t t = 0; t < tasks; ++t) band_task(t);
   for (const std::size_t c : counts) fragments_ += c;
@@ -344,7 +346,7 @@ template <typename Finish> void SplatLayer::project(std::size_t n, const particl
   };
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   if (pool)
-    pool->run(chunks, chunk_task);
+    pool->run(chunks, chunk_task, threads_);
   else
     for (std::size_t c = 0; c < chunks; ++c) chunk_task(c);
 }

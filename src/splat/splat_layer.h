@@ -38,8 +38,9 @@ class SplatLayer {
   using Color4 = float __attribute__((vector_size(16)));
 
   // Starts a frame: width × height pixels (row 0 at the bottom, as GL's), the world-to-clip matrix
-  // (projection · modelview). Clears the layer; depth() must then be filled before drawing.
-  void begin(int width, int height, const Mat4d& clip_from_world);
+  // (projection · modelview), and at most how many of a pool's threads the drawing calls use (0:
+  // all). Clears the layer; depth() must then be filled before drawing.
+  void begin(int width, int height, const Mat4d& clip_from_world, int threads = 0);
   // glReadPixels(GL_DEPTH_COMPONENT, GL_UNSIGNED_INT) values (24-bit depth in the top bits).
   std::uint32_t* depth() { return depth_.data(); }
 
@@ -105,6 +106,7 @@ class SplatLayer {
   void sort_by_tile(ThreadPool* pool);
 
   int width_ = 0, height_ = 0, tiles_x_ = 0, tiles_y_ = 0;
+  int threads_ = 0;  // of the pool's threads, at most (0: all)
   Mat4f clip_;
   std::vector<std::uint8_t> rgba_;
   std::vector<std::uint32_t> depth_;

@@ -52,6 +52,28 @@ TEST(ThreadPool, WorkersStayWithinTheThreadsAsked) {
   }
 }
 
+// run() with a thread limit, as a lab whose update runs on fewer threads than the shared pool
+// holds draws with them (the particles lab's colours and splat bands).
+TEST(ThreadPool, RunStaysWithinTheThreadsAsked) {
+  ThreadPool pool(4);
+  for (const int threads : {1, 2}) {
+    std::mutex mutex;
+    std::set<std::thread::id> ids;
+    pool.run(
+        200,
+        [&](std::size_t) {
+          std::this_thread::yield();
+          std::lock_guard lock(mutex);
+          ids.insert(std::this_thread::get_id());
+        },
+        threads);
+    EXPECT_LE(static_cast<int>(ids.size()), threads);
+    if (threads == 1) {
+      EXPECT_EQ(*ids.begin(), std::this_thread::get_id()) << "one thread: the caller's";
+    }
+  }
+}
+
 TEST(ThreadPool, NestedJobRunsOnItsThreadAsWorkerZero) {
   ThreadPool pool(3);
   std::atomic<int> inner_total{0}, wrong{0};

@@ -184,7 +184,7 @@ TEST(ParticleColors, TableMatchesTheRampWithinOneUnit) {
   ParticleColors colors;
   std::vector<std::uint8_t> out;
   for (const ColorBy by : {ColorBy::Speed, ColorBy::Age}) {
-    colors.fill(s, by, 8.0, 450, nullptr, out);
+    colors.fill(s, by, 8.0, 450, nullptr, 0, out);
     ASSERT_EQ(out.size(), 8 * s.size());
     int worst = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {

@@ -115,14 +115,15 @@ void ParticlesView::splat_particles(const Mat4d& view, LapTimer& timer) {
   model_.fill_colors(colors_);
   timer.lap("fill", false);
   const int w = viewport_w_, h = viewport_h_;
-  splat_.begin(w, h, model_.camera().projection_matrix(w, h) * view);
+  splat_.begin(w, h, model_.camera().projection_matrix(w, h) * view, model_.system().threads());
   glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glPixelStorei(GL_PACK_ROW_LENGTH, 0);
   glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, splat_.depth());
   glPopClientAttrib();
   const auto start = std::chrono::steady_clock::now();
-  // The simulation's worker threads draw the bands (the lab runs one set of threads).
+  // The simulation's worker threads draw the bands (the lab runs one set of threads), as many as
+  // the update runs on: the shared pool may hold more, grown by another lab or an earlier setting.
   ThreadPool* pool = model_.pool();
   if (look.draw_mode == ParticlesModel::kBillboards) {
     const Vec3d right{view(0, 0), view(0, 1), view(0, 2)}, up{view(1, 0), view(1, 1), view(1, 2)};

@@ -12,7 +12,7 @@ int ParticleColors::index(double f) {
 }
 
 void ParticleColors::fill(const particles::ParticleState& s, ColorBy by, double speed_scale, int life_max,
-                          ThreadPool* pool, std::vector<std::uint8_t>& out) {
+                          ThreadPool* pool, int threads, std::vector<std::uint8_t>& out) {
   const std::size_t n = s.size();
   out.resize(8 * n);
   const bool by_speed = by == ColorBy::Speed;
@@ -40,7 +40,7 @@ void ParticleColors::fill(const particles::ParticleState& s, ColorBy by, double 
   };
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   if (pool != nullptr)
-    pool->run(chunks, chunk);
+    pool->run(chunks, chunk, threads);
   else
     for (std::size_t c = 0; c < chunks; ++c) chunk(c);
 }

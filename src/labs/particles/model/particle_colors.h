@@ -22,9 +22,10 @@ class ParticleColors {
   static constexpr int kSteps = 1024;
 
   // out[8i … 8i+7]: tail RGBA (alpha / 4), head RGBA. speed_scale: the speed at the top of the
-  // scale; life_max: the longest life (age = 1 − life/life_max). Chunks run on `pool` if given.
+  // scale; life_max: the longest life (age = 1 − life/life_max). Chunks run on `pool` if given, on
+  // at most `threads` of its threads (0: all).
   void fill(const particles::ParticleState& state, ColorBy by, double speed_scale, int life_max, ThreadPool* pool,
-            std::vector<std::uint8_t>& out);
+            int threads, std::vector<std::uint8_t>& out);
   // The table entry a value f ∈ [0, 1] of the scale maps to (NaN and beyond the top: the top).
   static int index(double f_times_steps);
 

@@ -193,7 +193,7 @@ void ParticlesModel::record_statistics() {
 
 void ParticlesModel::fill_colors(std::vector<std::uint8_t>& out) {
   colors_.fill(system_->state(), static_cast<ColorBy>(appearance_.color_by), appearance_.speed_scale,
-               system_->parameters().life_max, system_->pool(), out);
+               system_->parameters().life_max, system_->pool(), system_->threads(), out);
 }
 
 bool ParticlesModel::splatting() const {

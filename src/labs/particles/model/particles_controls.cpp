@@ -55,7 +55,8 @@ void ParticlesModel::declare_controls() {
         .shown_when(in_use);
   }
   controls_.integer("steps_per_frame", &steps_per_frame_, 1, 20, "simulation steps per drawn frame");
-  controls_.integer("threads", &threads_, 0, 64, "worker threads of the update (0 = all cores)");
+  controls_.integer("threads", &threads_, 0, 64,
+                    "worker threads of the update and of the drawing: colours, CPU splat (0 = all cores)");
   controls_.integer("warmup", &warmup_steps_, 0, 5000, "steps run at reset so the stream starts in its steady state");
   controls_.choice(
       "draw", &a.draw_mode, {"lines", "points", "billboards"},

@@ -9,6 +9,10 @@ cmake --preset release >/dev/null
 cmake --build --preset release
 ctest --preset release
 bash scripts/check-style.sh build
+# The ray tracer as a CPU without AVX2 gets it (-DCGLAB_AVX2=OFF: the portable box and leaf tests),
+# compiled only: the sections it keeps are otherwise never compiled here.
+cmake --preset release -B build-portable -DCGLAB_AVX2=OFF >/dev/null
+cmake --build build-portable --target cglab_raytrace
 if [ "${CGLAB_SKIP_ASAN:-0}" != "1" ]; then
   cmake --preset asan >/dev/null
   cmake --build --preset asan

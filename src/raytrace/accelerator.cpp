@@ -164,9 +164,6 @@ inline bool Accelerator::test(std::uint32_t primitive, const Ray& ray, double t_
   return true;
 }
 
-#if defined(CGLAB_WIDE_PRIMITIVES)
-namespace {
-
 // The traversal's leaf steps. Clang leaves them out of line in the page, where every call then
 // passes the ray and the running hit through the shadow stack in linear memory: they are inlined
 // there (measured: 6.6·10⁶ → 7.1·10⁶ rays/s on primary-10k-spheres, one thread).
@@ -175,6 +172,9 @@ namespace {
 #else
 #define CGLAB_INLINE_IN_PAGE inline
 #endif
+
+#if defined(CGLAB_WIDE_PRIMITIVES)
+namespace {
 
 // Leaves of one or two primitives are tested one by one: the four-wide test costs more there
 // (measured on the lab's small scenes and 10^3 spheres).

@@ -234,8 +234,7 @@ void SplatLayer::sort_by_tile(ThreadPool* pool) {
   // A parallel counting sort: each chunk of records keys and counts its own, the counts are summed
   // into each chunk's start per bin (chunk order within a bin, so the order does not depend on the
   // thread count), and each chunk scatters its records.
-  const int used = pool == nullptr ? 0 : threads_ <= 0 ? pool->size() : std::min(threads_, pool->size());
-  const std::size_t chunks = pool ? static_cast<std::size_t>(2 * used) : 1;
+  const std::size_t chunks = pool ? static_cast<std::size_t>(2 * pool->size()) : 1;
   const std::size_t per_chunk = (n + chunks - 1) / chunks;
   keys_.resize(n);
   chunk_bins_.assign(chunks * (bins + 1), 0);

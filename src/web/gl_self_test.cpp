@@ -186,6 +186,42 @@ void depth_read_back(Checks& checks) {
   expect_pixel(checks, "depth read-back: the frame's colour untouched", 8, 8, {255, 255, 255});
 }
 
+// glPushAttrib/glPopAttrib restore exactly the groups of the mask pushed (GL 2.1 §6.1.14): the
+// colour buffer bit the blend function and clear colour, the depth buffer bit the depth function
+// and mask, the enable bit the enables; what the mask leaves out keeps its later value.
+void attribute_stack(Checks& checks) {
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  glPushAttrib(GL_COLOR_BUFFER_BIT);
+  glBlendFunc(GL_ONE, GL_ONE);
+  glDepthFunc(GL_ALWAYS);
+  glEnable(GL_CULL_FACE);
+  glPopAttrib();
+  GLint source = 0, depth_func = 0;
+  glGetIntegerv(GL_BLEND_SRC_RGB, &source);
+  glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
+  checks.check("attribute stack: GL_COLOR_BUFFER_BIT restores the blend function", source == GL_SRC_ALPHA,
+               "source " + std::to_string(source));
+  checks.check("attribute stack: GL_COLOR_BUFFER_BIT leaves the depth function", depth_func == GL_ALWAYS,
+               "depth function " + std::to_string(depth_func));
+  checks.check("attribute stack: GL_COLOR_BUFFER_BIT leaves the enables", glIsEnabled(GL_CULL_FACE) == GL_TRUE);
+  glPushAttrib(GL_DEPTH_BUFFER_BIT | GL_ENABLE_BIT);
+  glDepthFunc(GL_GREATER);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  glPopAttrib();
+  GLboolean depth_mask = GL_FALSE;
+  glGetIntegerv(GL_DEPTH_FUNC, &depth_func);
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
+  checks.check("attribute stack: GL_DEPTH_BUFFER_BIT restores the depth function and mask",
+               depth_func == GL_ALWAYS && depth_mask == GL_TRUE, "depth function " + std::to_string(depth_func));
+  checks.check("attribute stack: GL_ENABLE_BIT restores the enables", glIsEnabled(GL_CULL_FACE) == GL_TRUE);
+  glDisable(GL_CULL_FACE);
+  glDepthFunc(GL_LESS);
+  glBlendFunc(GL_ONE, GL_ZERO);
+}
+
 }  // namespace
 
 int run_gl_self_test() {
@@ -195,6 +231,7 @@ int run_gl_self_test() {
   display_lists(checks);
   flat_shading(checks);
   depth_read_back(checks);
+  attribute_stack(checks);
   std::printf("legacy-GL checks: %d failed\n", checks.failed);
   return checks.failed;
 }

@@ -341,7 +341,7 @@ async function runSuite(browser, url) {
 
 // --- the legacy-GL shim's checks -------------------------------------------------------------------
 async function selfTest(browser, url) {
-  const name = 'legacy-GL self-test (display lists record state calls, GL_FLAT, depth read-back)';
+  const name = 'legacy-GL self-test (display lists record state calls, GL_FLAT, depth read-back, attribute stacks)';
   try {
     const page = await newPage(browser);
     await page.goto(url + '?selftest=gl');
